@@ -1,0 +1,237 @@
+// Physics adapter on box2d-wasm (Box2D 2.4 compiled to WebAssembly).
+// Contract: lib/physics-adapter.js. Memory model: every object we `new` is
+// destroyed right after use, bodies and joints belong to the world, and the
+// binding's wrapper caches (one JS object per C++ pointer) are pruned when a
+// world is destroyed so that thousands of evaluations keep a flat heap.
+import { createRequire } from 'node:module';
+import { readFileSync } from 'node:fs';
+
+const require = createRequire(import.meta.url);
+
+export const name = 'box2d-wasm';
+
+// The non-SIMD build: it runs on every WebAssembly host, so an elite recorded
+// on one machine replays bit-for-bit on another (the SIMD build may differ in
+// the last bits, and not every host has SIMD).
+const BUILD = 'Box2D.wasm';
+
+/** @type {Promise<any> | undefined} */
+let loading;
+
+function loadBox2D() {
+  if (!loading) {
+    const factory = require('box2d-wasm/dist/umd/Box2D.js');
+    const wasmBinary = readFileSync(require.resolve(`box2d-wasm/dist/umd/${BUILD}`));
+    // Emscripten's Node glue installs process-wide handlers that rethrow
+    // every uncaught error and unhandled rejection; they are not ours to
+    // install, and they would turn a handled rejection elsewhere into a crash.
+    const before = {
+      uncaughtException: new Set(process.listeners('uncaughtException')),
+      unhandledRejection: new Set(process.listeners('unhandledRejection')),
+    };
+    loading = factory({ wasmBinary }).then((box2d) => {
+      for (const [event, had] of Object.entries(before)) {
+        for (const l of process.listeners(event)) if (!had.has(l)) process.removeListener(event, l);
+      }
+      return box2d;
+    });
+  }
+  return loading;
+}
+
+/**
+ * Loads box2d-wasm once per process (later calls share the module).
+ * @returns {Promise<import('../lib/physics-adapter.js').Engine>}
+ */
+export async function createEngine() {
+  const box2d = await loadBox2D();
+  const version = require('box2d-wasm/package.json').version;
+  return {
+    name,
+    version,
+    build: BUILD,
+    createWorld: (def) => createWorld(box2d, def),
+  };
+}
+
+function checkFinite(what, values) {
+  for (const [k, v] of Object.entries(values)) {
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new RangeError(`box2d-wasm ${what}: ${k} must be a finite number, got ${v}`);
+    }
+  }
+}
+
+function createWorld(box2d, def) {
+  const {
+    b2World, b2Vec2, b2BodyDef, b2FixtureDef, b2PolygonShape, b2CircleShape, b2EdgeShape,
+    b2RevoluteJointDef, b2_dynamicBody, getPointer, getCache, castObject, b2RevoluteJoint,
+  } = box2d;
+  checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
+  const { timeStep, velocityIterations, positionIterations } = def;
+
+  const g = new b2Vec2(def.gravity[0], def.gravity[1]);
+  const world = new b2World(g);
+  box2d.destroy(g);
+
+  /** @type {any[]} */ const bodies = [];
+  /** @type {any[]} */ const joints = [];
+  /** @type {any[]} */ const positions = [];  // b2Vec2 views into each body's transform
+  let ground = null;
+  let destroyed = false;
+  // Every wrapper the binding caches for this world's objects, so destroy()
+  // can drop them: [cache, pointer] pairs.
+  const wrapped = [];
+  const track = (obj) => { wrapped.push([getCache(obj.__class__ ?? Object.getPrototypeOf(obj).constructor), getPointer(obj)]); return obj; };
+
+  // Creature bodies share a negative group: Box2D then never lets them touch
+  // each other, while the ground (group 0) still collides with all of them.
+  const CREATURE_GROUP = -1;
+
+  function addFixture(body, shape, density, friction, group) {
+    const fd = new b2FixtureDef();
+    fd.set_shape(shape);
+    fd.set_density(density);
+    fd.set_friction(friction);
+    const filter = fd.get_filter();
+    filter.set_groupIndex(group);
+    fd.set_filter(filter);
+    track(body.CreateFixture(fd));
+    box2d.destroy(fd);
+  }
+
+  function addDynamic(x, y, angle, shape, density, friction) {
+    const bd = new b2BodyDef();
+    bd.set_type(b2_dynamicBody);
+    const p = new b2Vec2(x, y);
+    bd.set_position(p);
+    bd.set_angle(angle);
+    // An open-loop controller keeps driving the motors; a sleeping creature
+    // would silently stop responding.
+    bd.set_allowSleep(false);
+    const body = track(world.CreateBody(bd));
+    box2d.destroy(p);
+    box2d.destroy(bd);
+    addFixture(body, shape, density, friction, CREATURE_GROUP);
+    box2d.destroy(shape);
+    bodies.push(body);
+    positions.push(track(body.GetPosition()));
+    return bodies.length - 1;
+  }
+
+  function body(id, what) {
+    const b = bodies[id];
+    if (b === undefined) throw new RangeError(`box2d-wasm ${what}: unknown body ${id}`);
+    return b;
+  }
+  function joint(id, what) {
+    const j = joints[id];
+    if (j === undefined) throw new RangeError(`box2d-wasm ${what}: unknown joint ${id}`);
+    return j;
+  }
+  function alive(what) {
+    if (destroyed) throw new Error(`box2d-wasm ${what}: world was destroyed`);
+  }
+
+  return {
+    addGround({ friction }) {
+      alive('addGround');
+      checkFinite('addGround', { friction });
+      const bd = new b2BodyDef();
+      ground = track(world.CreateBody(bd));
+      box2d.destroy(bd);
+      const edge = new b2EdgeShape();
+      const a = new b2Vec2(-1e4, 0);
+      const b = new b2Vec2(1e4, 0);
+      edge.SetTwoSided(a, b);
+      addFixture(ground, edge, 0, friction, 0);
+      box2d.destroy(a); box2d.destroy(b); box2d.destroy(edge);
+    },
+
+    addBox({ x, y, angle, halfLength, halfWidth, density, friction }) {
+      alive('addBox');
+      checkFinite('addBox', { x, y, angle, halfLength, halfWidth, density, friction });
+      const shape = new b2PolygonShape();
+      shape.SetAsBox(halfLength, halfWidth);
+      return addDynamic(x, y, angle, shape, density, friction);
+    },
+
+    addCircle({ x, y, radius, density, friction }) {
+      alive('addCircle');
+      checkFinite('addCircle', { x, y, radius, density, friction });
+      const shape = new b2CircleShape();
+      shape.set_m_radius(radius);
+      return addDynamic(x, y, 0, shape, density, friction);
+    },
+
+    addRevoluteJoint({ bodyA, bodyB, x, y, lowerAngle, upperAngle, enableMotor, maxMotorTorque, motorSpeed }) {
+      alive('addRevoluteJoint');
+      checkFinite('addRevoluteJoint', { x, y, lowerAngle, upperAngle, maxMotorTorque, motorSpeed });
+      const a = body(bodyA, 'addRevoluteJoint'), b = body(bodyB, 'addRevoluteJoint');
+      const jd = new b2RevoluteJointDef();
+      const anchor = new b2Vec2(x, y);
+      jd.Initialize(a, b, anchor);
+      jd.set_enableLimit(true);
+      jd.set_lowerAngle(lowerAngle);
+      jd.set_upperAngle(upperAngle);
+      jd.set_enableMotor(enableMotor);
+      jd.set_maxMotorTorque(maxMotorTorque);
+      jd.set_motorSpeed(motorSpeed);
+      const j = castObject(world.CreateJoint(jd), b2RevoluteJoint);
+      wrapped.push([getCache(box2d.b2Joint), getPointer(j)], [getCache(b2RevoluteJoint), getPointer(j)]);
+      box2d.destroy(anchor);
+      box2d.destroy(jd);
+      joints.push(j);
+      return joints.length - 1;
+    },
+
+    setMotorSpeed(id, speed) {
+      joint(id, 'setMotorSpeed').SetMotorSpeed(speed);
+    },
+    getJointAngle(id) {
+      return joint(id, 'getJointAngle').GetJointAngle();
+    },
+    getJointSpeed(id) {
+      return joint(id, 'getJointSpeed').GetJointSpeed();
+    },
+
+    readPose(id, out, offset) {
+      const b = body(id, 'readPose');
+      const p = positions[id];
+      out[offset] = p.get_x();
+      out[offset + 1] = p.get_y();
+      out[offset + 2] = b.GetAngle();
+    },
+
+    isTouchingGround(id) {
+      // Walk the body's contact edges: creature bodies only ever make
+      // contacts with the ground, so any touching contact is a ground contact.
+      const b = body(id, 'isTouchingGround');
+      for (let edge = b.GetContactList(); getPointer(edge) !== 0; edge = edge.get_next()) {
+        track(edge);
+        const c = edge.get_contact();
+        track(c);
+        if (c.IsTouching() && getPointer(edge.get_other()) === getPointer(ground)) return true;
+      }
+      return false;
+    },
+
+    step() {
+      alive('step');
+      world.Step(timeStep, velocityIterations, positionIterations);
+    },
+
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      box2d.destroy(world);
+      for (const [cache, ptr] of wrapped) delete cache[ptr];
+      wrapped.length = 0;
+      bodies.length = 0;
+      joints.length = 0;
+      positions.length = 0;
+    },
+  };
+}
+
+export default { name, createEngine };

@@ -1,0 +1,30 @@
+// Progress output for `evolve`: a bar on a terminal, plain lines otherwise
+// (CI logs and pipes get one readable line per generation).
+import cliProgress from 'cli-progress';
+
+/**
+ * @param {{ total: number, quiet: boolean, stream: NodeJS.WriteStream }} options
+ */
+export function createProgress({ total, quiet, stream }) {
+  if (quiet) return { update() {}, stop() {} };
+  if (stream.isTTY) {
+    const bar = new cliProgress.SingleBar({
+      stream,
+      format: 'gen {value}/{total} [{bar}] elite {elite} mean {mean} goal {goal} eta {eta_formatted}',
+      hideCursor: true,
+      clearOnComplete: false,
+    }, cliProgress.Presets.shades_classic);
+    bar.start(total, 0, { elite: '-', mean: '-', goal: 'no' });
+    return {
+      update(r) { bar.update(r.generation + 1, { elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), goal: r.goalReached ? 'yes' : 'no' }); },
+      stop() { bar.stop(); },
+    };
+  }
+  return {
+    update(r) {
+      stream.write(`gen ${r.generation + 1}/${total} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
+        + `mean ${r.mean.toFixed(1)} worst ${r.worst.toFixed(1)} goal ${r.goalReached ? 'yes' : 'no'} (${r.seconds.toFixed(2)} s)\n`);
+    },
+    stop() {},
+  };
+}

@@ -1,0 +1,175 @@
+#!/usr/bin/env node
+// The skelevo command line: parses flags, calls the library, prints, and
+// turns errors into one line and an exit code (0 ok, 1 runtime failure,
+// 2 bad usage or bad input). Nothing here simulates or evolves by itself.
+import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+import {
+  DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, ReplayMismatchError, VERSION,
+  listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
+  validateSkeleton, parseEliteDocument, bodyLength,
+} from '../lib/index.js';
+import { createProgress } from './progress.js';
+
+const EXIT_RUNTIME = 1;
+const EXIT_USAGE = 2;
+
+const integer = (min) => (value) => {
+  const n = Number(value);
+  if (!/^-?\d+$/.test(value.trim()) || !Number.isSafeInteger(n) || n < min) {
+    throw new InvalidArgumentError(`expected an integer >= ${min}, got "${value}"`);
+  }
+  return n;
+};
+const real = (min, max) => (value) => {
+  const n = Number(value);
+  if (value.trim() === '' || !Number.isFinite(n) || n < min || n > max) {
+    throw new InvalidArgumentError(`expected a number in [${min}, ${max}], got "${value}"`);
+  }
+  return n;
+};
+const positive = (value) => {
+  const n = Number(value);
+  if (value.trim() === '' || !Number.isFinite(n) || n <= 0) throw new InvalidArgumentError(`expected a number > 0, got "${value}"`);
+  return n;
+};
+
+const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
+
+function printFitness(out, f) {
+  for (const k of ['distance', 'backtrack', 'headContact', 'time', 'total']) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
+}
+
+const program = new Command()
+  .name('skelevo')
+  .description('Evolve 2D skeletal creatures with a genetic algorithm on real physics.')
+  .version(VERSION)
+  .showHelpAfterError('(run with --help for usage)')
+  .configureOutput({ outputError: (str, write) => write(str) })
+  .exitOverride();
+
+program.command('evolve')
+  .description('evolve a creature and write elite.json, generations.jsonl and config.json into --out')
+  .addOption(new Option('--preset <name>', `built-in creature (${listPresets().join(', ')})`).conflicts('skeleton'))
+  .option('--skeleton <file>', 'skeleton JSON file')
+  .option('--generations <n>', 'generations to run', integer(1), DEFAULT_CONFIG.generations)
+  .option('--population <n>', 'individuals per generation, elites included', integer(2), DEFAULT_CONFIG.populationSize)
+  .option('--mutation-rate <r>', 'per-gene probability of resampling', real(0, 1), DEFAULT_CONFIG.mutationRate)
+  .option('--elites <k>', 'best-of-run individuals carried over unchanged', integer(0), DEFAULT_CONFIG.elites)
+  .option('--seed <s>', 'random seed (integer)', integer(0), DEFAULT_CONFIG.seed)
+  .option('--steps <n>', 'physics steps per evaluation (60 per simulated second)', integer(1), DEFAULT_CONFIG.maxSteps)
+  .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
+  .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
+  .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
+  .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
+  .option('--force', 'overwrite a directory that already holds a run', false)
+  .option('--quiet', 'print only the final summary', false)
+  .action(async (o) => {
+    if (!o.preset && !o.skeleton) o.preset = 'mudfish';
+    const model = o.preset ? loadPreset(o.preset) : loadSkeletonFile(o.skeleton);
+    const outDir = o.out ?? join('runs', `${model.name}-seed${o.seed}`);
+    if (existsSync(join(outDir, 'elite.json')) && !o.force) {
+      throw new SkelevoError(`already holds a run (elite.json); choose another --out or pass --force to overwrite it`, { file: outDir });
+    }
+    const engine = await loadEngine(o.engine);
+    const config = {
+      seed: o.seed, generations: o.generations, populationSize: o.population, mutationRate: o.mutationRate,
+      elites: o.elites, maxSteps: o.steps, motorStrength: o.motorStrength, stopAtGoal: o.stopAtGoal,
+    };
+    const controller = new AbortController();
+    const onSignal = () => {
+      if (controller.signal.aborted) process.exit(130);
+      controller.abort();
+      process.stderr.write('\nstopping after this generation (press Ctrl-C again to quit now)\n');
+    };
+    process.on('SIGINT', onSignal);
+    process.on('SIGTERM', onSignal);
+    const progress = createProgress({ total: o.generations, quiet: o.quiet, stream: process.stderr });
+    process.stderr.write(`evolving ${model.name} (${model.joints.length} joints, goal ${model.goal.distance} m) `
+      + `with ${engine.name} ${engine.version}, seed ${o.seed}, into ${outDir}\n`);
+    let result;
+    try {
+      result = await runEvolution({ model, engine, config, outDir, signal: controller.signal, onGeneration: (s) => progress.update(s.report) });
+    } finally {
+      progress.stop();
+      process.off('SIGINT', onSignal);
+      process.off('SIGTERM', onSignal);
+    }
+    const e = result.elite;
+    process.stdout.write(`${model.name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
+      + `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`
+      + ` (${result.generations} generations)\n`);
+    printFitness(process.stdout, e.fitness);
+    process.stdout.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}\n`);
+    if (result.stopped) {
+      process.stderr.write('stopped early: the files hold the last completed generation\n');
+      process.exitCode = 130;
+    }
+  });
+
+program.command('replay')
+  .description('re-simulate an elite, print its fitness terms, and fail if they differ from the recorded ones')
+  .argument('<file>', 'elite.json')
+  .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .action(async (file, o) => {
+    const doc = readEliteFile(file);
+    const parsed = parseEliteDocument(doc, { file });
+    const engine = await loadEngine(o.engine ?? parsed.engine?.name ?? DEFAULT_ENGINE);
+    const rec = parsed.engine ?? {};
+    if (rec.name !== engine.name || rec.version !== engine.version || (rec.build && rec.build !== engine.build)) {
+      process.stderr.write(`note: recorded with ${rec.name} ${rec.version}${rec.build ? ` (${rec.build})` : ''}, `
+        + `replaying with ${engine.name} ${engine.version}${engine.build ? ` (${engine.build})` : ''}: results may differ\n`);
+    }
+    const r = replayElite(doc, engine, { file });
+    process.stdout.write(`${parsed.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
+      + `goal ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+    printFitness(process.stdout, r.result.fitness);
+    if (!r.matches) {
+      const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
+      throw new ReplayMismatchError(`fitness differs from the recording: ${diff}`, { file });
+    }
+    process.stdout.write('fitness matches the recording exactly\n');
+  });
+
+program.command('presets')
+  .description('list the built-in creatures')
+  .action(() => {
+    for (const name of listPresets()) {
+      const m = loadPreset(name);
+      process.stdout.write(`${name.padEnd(10)} ${String(m.joints.length).padStart(2)} joints, ${m.bones.length} bones, `
+        + `body ${fmt(bodyLength(m))} m, goal ${m.goal.distance} m  ${m.document.description ?? ''}\n`);
+    }
+  });
+
+program.command('validate')
+  .description('check a skeleton or elite file')
+  .argument('<file>', 'skeleton or elite JSON file')
+  .action((file) => {
+    const doc = readEliteFile(file);
+    if (doc && typeof doc === 'object' && 'chromosome' in doc) {
+      const e = parseEliteDocument(doc, { file });
+      process.stdout.write(`${file}: valid elite of "${e.model.name}" (${e.model.joints.length} joints, fitness ${e.fitness.total})\n`);
+    } else {
+      const m = validateSkeleton(doc, { file });
+      process.stdout.write(`${file}: valid skeleton "${m.name}" (${m.bones.length} bones, ${m.joints.length} joints, goal ${m.goal.distance} m)\n`);
+    }
+  });
+
+try {
+  await program.parseAsync(process.argv);
+} catch (e) {
+  if (e instanceof CommanderError) {
+    // Commander already printed its message (or the help / version text).
+    process.exitCode = e.exitCode === 0 ? 0 : EXIT_USAGE;
+  } else if (e instanceof ReplayMismatchError) {
+    process.stderr.write(`skelevo: ${e}\n`);
+    process.exitCode = EXIT_RUNTIME;
+  } else if (e instanceof SkelevoError) {
+    process.stderr.write(`skelevo: ${e}\n`);
+    process.exitCode = e.name === 'EngineError' ? EXIT_RUNTIME : EXIT_USAGE;
+  } else {
+    process.stderr.write(`skelevo: internal error (please report it): ${e?.stack ?? e}\n`);
+    process.exitCode = EXIT_RUNTIME;
+  }
+}

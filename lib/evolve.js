@@ -1,0 +1,113 @@
+// The run loop: ask the strategy for chromosomes, evaluate them through the
+// evaluator seam, tell the fitnesses back, report the generation. It knows
+// nothing about files, threads or terminals.
+import { createGeneticAlgorithm } from './genetic-algorithm.js';
+import { createInlineEvaluator } from './evaluator.js';
+import { createRandom } from './random.js';
+import { resolveConfig, simulationOptions } from './config.js';
+
+/**
+ * @typedef {object} GenerationReport  one line of generations.jsonl
+ * @property {number} generation
+ * @property {number} best      best fitness among this generation's evaluated individuals
+ * @property {number} mean      mean over them
+ * @property {number} worst     worst among them
+ * @property {number} elite     fitness of the best individual of the run so far
+ * @property {boolean} goalReached  whether the run's elite has crossed the goal line
+ * @property {number} evaluations   individuals simulated in this generation
+ * @property {number} seconds       wall-clock time of the generation (not deterministic)
+ * @property {{ index: number, error: string }[]} [failed]  individuals whose evaluation failed
+ */
+
+/**
+ * @typedef {object} Elite
+ * @property {number[]} chromosome
+ * @property {import('./fitness.js').FitnessTerms} fitness
+ * @property {number} generation  when it was found
+ * @property {number} steps
+ * @property {boolean} goalReached
+ */
+
+/**
+ * @typedef {object} EvolveOptions
+ * @property {import('./skeleton.js').SkeletonModel} model
+ * @property {import('./physics-adapter.js').Engine} engine
+ * @property {Partial<import('./config.js').RunConfig>} [config]
+ * @property {import('./evaluator.js').Evaluator} [evaluator]  default: inline on `engine`
+ * @property {AbortSignal} [signal]  stops the run after the generation under way
+ */
+
+const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+/**
+ * Runs the evolution, yielding after every generation. Breaking out of the
+ * loop, or aborting the signal, stops it cleanly.
+ * @param {EvolveOptions} options
+ * @returns {AsyncGenerator<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig }>}
+ */
+export async function* evolveGenerations({ model, engine, config: options, evaluator, signal }) {
+  const config = resolveConfig(options);
+  const sim = simulationOptions(config);
+  const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
+  const ga = createGeneticAlgorithm({
+    jointCount: model.joints.length,
+    populationSize: config.populationSize,
+    mutationRate: config.mutationRate,
+    elites: config.elites,
+    crossoverRate: config.crossoverRate,
+    random: createRandom(config.seed),
+  });
+  let previous = null;
+  try {
+    for (let g = 0; g < config.generations; g++) {
+      if (signal?.aborted) return;
+      const t0 = now();
+      const chromosomes = ga.ask();
+      const results = await ev.evaluate(chromosomes);
+      const { evaluated, elite: best } = ga.tell(results.map((r) => r.fitness.total), results);
+      const totals = evaluated.map((i) => i.fitness);
+      const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
+      const elite = { chromosome: best.chromosome, fitness: r.fitness, generation: best.generation, steps: r.steps, goalReached: r.goalReached };
+      /** @type {GenerationReport} */
+      const report = {
+        generation: g,
+        best: Math.max(...totals),
+        mean: totals.reduce((a, b) => a + b, 0) / totals.length,
+        worst: Math.min(...totals),
+        elite: elite.fitness.total,
+        goalReached: elite.goalReached,
+        evaluations: chromosomes.length,
+        seconds: (now() - t0) / 1000,
+      };
+      const failed = results.flatMap((res, index) => (res.failed ? [{ index, error: res.failed }] : []));
+      if (failed.length) report.failed = failed;
+      const improved = previous === null || elite.fitness.total > previous;
+      previous = elite.fitness.total;
+      yield { report, elite, improved, config };
+      if (config.stopAtGoal && elite.goalReached) return;
+    }
+  } finally {
+    if (!evaluator) await ev.close();
+  }
+}
+
+/**
+ * Runs a whole evolution.
+ * @param {EvolveOptions & { onGeneration?: (g: { report: GenerationReport, elite: Elite, improved: boolean }) => void | Promise<void> }} options
+ * @returns {Promise<{ elite: Elite | null, generations: GenerationReport[], config: import('./config.js').RunConfig, firstGoalGeneration: number | null, stopped: boolean }>}
+ */
+export async function evolve(options) {
+  const generations = [];
+  let elite = null;
+  let config = resolveConfig(options.config);
+  let firstGoalGeneration = null;
+  for await (const step of evolveGenerations(options)) {
+    generations.push(step.report);
+    elite = step.elite;
+    config = step.config;
+    if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
+    await options.onGeneration?.(step);
+  }
+  const stopped = Boolean(options.signal?.aborted) && generations.length < config.generations;
+  return { elite, generations, config, firstGoalGeneration, stopped };
+}

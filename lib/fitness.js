@@ -1,0 +1,56 @@
+// The reference report's fitness, term by term. Every term is reported on
+// its own so that a user sees why an individual scored what it did.
+
+/** @typedef {{ goal: number, backtrack: number, headContact: number, time: number }} FitnessWeights */
+
+/** @type {Readonly<FitnessWeights>} */
+export const DEFAULT_FITNESS_WEIGHTS = Object.freeze({
+  goal: 100000,       // score of a head that reaches the goal line
+  backtrack: 0.25,    // times the distance the head ended behind its maximum (same scale)
+  headContact: 5000,  // subtracted once when the head touches the ground
+  time: 0.01,         // subtracted per physics step taken
+});
+
+/**
+ * @typedef {object} FitnessTerms
+ * @property {number} total
+ * @property {number} distance     maximum head progress, scaled: the goal line scores `goal`
+ * @property {number} backtrack    <= 0
+ * @property {number} headContact  0 or -headContact
+ * @property {number} time         <= 0
+ */
+
+/**
+ * @param {object} outcome
+ * @param {number} outcome.maxDistance    furthest head progress towards the goal, m (>= 0)
+ * @param {number} outcome.finalDistance  head progress at the end, m
+ * @param {boolean} outcome.headTouched
+ * @param {number} outcome.steps          physics steps taken
+ * @param {number} goalDistance  m
+ * @param {FitnessWeights} [weights]
+ * @returns {FitnessTerms}
+ */
+export function computeFitness({ maxDistance, finalDistance, headTouched, steps }, goalDistance, weights = DEFAULT_FITNESS_WEIGHTS) {
+  const scale = weights.goal / goalDistance;
+  // Progress past the goal line does not score more: the run ends there, and
+  // the time term alone separates fast from slow finishers.
+  const distance = Math.min(maxDistance, goalDistance) * scale;
+  const backtrack = -weights.backtrack * (maxDistance - finalDistance) * scale;
+  const headContact = headTouched ? -weights.headContact : 0;
+  const time = -weights.time * steps;
+  return { total: distance + backtrack + headContact + time, distance, backtrack, headContact, time };
+}
+
+/**
+ * Fitness given to an individual whose evaluation failed (the engine threw,
+ * or the simulation blew up): below anything a real run can score, finite so
+ * that it survives JSON and roulette arithmetic.
+ * @param {FitnessWeights} [weights]
+ * @param {number} maxSteps
+ */
+export function failedFitness(maxSteps, weights = DEFAULT_FITNESS_WEIGHTS) {
+  const time = -weights.time * maxSteps;
+  const headContact = -weights.headContact;
+  const backtrack = -weights.backtrack * weights.goal;
+  return { total: headContact + time + backtrack, distance: 0, backtrack, headContact, time };
+}

@@ -1,0 +1,106 @@
+// The reference report's GA as an ask/tell strategy: the caller asks for
+// chromosomes, evaluates them however it likes (inline, on workers, on other
+// machines) and tells the fitnesses back. The strategy never runs physics.
+import { randomChromosome } from './chromosome.js';
+import { mutateUniform } from './mutation.js';
+import { twoPointCrossover } from './crossover.js';
+import { rouletteSelect } from './roulette.js';
+import { ConfigError } from './errors.js';
+
+/**
+ * @typedef {object} Individual
+ * @property {number[]} chromosome
+ * @property {number} fitness
+ * @property {number} generation  the generation it was first evaluated in
+ * @property {unknown} [details]   whatever the caller passed to tell()
+ */
+
+/**
+ * @typedef {object} GeneticAlgorithmOptions
+ * @property {number} jointCount
+ * @property {number} populationSize  individuals per generation, elites included
+ * @property {number} mutationRate    per-gene probability of resampling
+ * @property {number} elites          best-of-run individuals carried over unchanged
+ * @property {number} crossoverRate   probability that a pair of parents is crossed
+ * @property {import('./random.js').Random} random
+ */
+
+/**
+ * @param {GeneticAlgorithmOptions} options
+ */
+export function createGeneticAlgorithm({ jointCount, populationSize, mutationRate, elites, crossoverRate, random }) {
+  if (!(elites < populationSize)) {
+    throw new ConfigError(`must be smaller than population (${populationSize}), got ${elites}`, { path: 'elites' });
+  }
+  let generation = 0;
+  /** @type {Individual[]} this generation's whole population, elites first */
+  let population = [];
+  /** @type {Individual[]} best of the whole run, best first */
+  let best = [];
+  /** @type {number[][] | null} chromosomes handed out by ask() and not yet told */
+  let pending = null;
+
+  function breed(count) {
+    const fitness = population.map((p) => p.fitness);
+    const children = [];
+    while (children.length < count) {
+      const [i, j] = rouletteSelect(fitness, 2, random);
+      let [a, b] = random.next() < crossoverRate
+        ? twoPointCrossover(population[i].chromosome, population[j].chromosome, random)
+        : [population[i].chromosome, population[j].chromosome];
+      children.push(mutateUniform(a, mutationRate, random));
+      if (children.length < count) children.push(mutateUniform(b, mutationRate, random));
+    }
+    return children;
+  }
+
+  return {
+    /** Generation number of the chromosomes the next ask() returns (0-based). */
+    get generation() { return generation; },
+
+    /** Best individuals of the run so far, best first (at most `elites`, at least 1 once told). */
+    get elites() { return best.slice(); },
+
+    /**
+     * The chromosomes to evaluate for the current generation. Elites are not
+     * among them: they are carried over with their known fitness.
+     * @returns {number[][]}
+     */
+    ask() {
+      if (pending) throw new Error('ask() called twice without tell()');
+      pending = generation === 0
+        ? Array.from({ length: populationSize }, () => randomChromosome(jointCount, random))
+        : breed(populationSize - best.slice(0, elites).length);
+      return pending.map((c) => c.slice());
+    },
+
+    /**
+     * Fitnesses for the chromosomes of the last ask(), in the same order.
+     * `details`, if given, is kept on each individual (as `details`) so the
+     * caller can recover e.g. the fitness terms of the elite.
+     * @param {ArrayLike<number>} fitnesses
+     * @param {unknown[]} [details]
+     * @returns {{ generation: number, evaluated: Individual[], elite: Individual }}
+     */
+    tell(fitnesses, details) {
+      if (!pending) throw new Error('tell() called without ask()');
+      if (fitnesses.length !== pending.length) {
+        throw new RangeError(`tell() expected ${pending.length} fitnesses, got ${fitnesses.length}`);
+      }
+      const evaluated = pending.map((chromosome, k) => ({ chromosome, fitness: fitnesses[k], generation, details: details?.[k] }));
+      pending = null;
+      population = [...best.slice(0, elites), ...evaluated];
+      // Stable sort: among equals the earlier-found individual stays ahead, so
+      // ties resolve the same way on every run.
+      best = [...best, ...evaluated].sort((x, y) => y.fitness - x.fitness).slice(0, Math.max(1, elites));
+      const told = { generation, evaluated, elite: best[0] };
+      generation += 1;
+      return told;
+    },
+
+    /** Plain-data snapshot of the strategy (for checkpoints). */
+    getState() {
+      return { generation, population, best, random: random.getState() };
+    },
+  };
+}

@@ -1,0 +1,124 @@
+/**
+ * The physics adapter contract. The core (everything under `lib/`) talks to a
+ * physics engine only through these shapes; engines live under `adapters/`.
+ * This file holds types and one runtime check, never an engine import.
+ *
+ * Units and conventions: metres, kilograms, seconds, radians; y points up,
+ * x points towards the goal; the ground is the line y = 0 and everything
+ * above it is free space. Angles are counter-clockwise.
+ *
+ * An adapter module exports `name` (string) and `createEngine(options)`,
+ * which loads the engine once (WASM, if any) and resolves to an {@link Engine}.
+ *
+ * @module physics-adapter
+ */
+
+/**
+ * @typedef {object} WorldDef
+ * @property {[number, number]} gravity        m/s²
+ * @property {number} timeStep                 s, fixed for the world's life
+ * @property {number} velocityIterations
+ * @property {number} positionIterations
+ */
+
+/**
+ * @typedef {object} BoxDef    A dynamic box: one creature bone.
+ * @property {number} x        centre, m
+ * @property {number} y        centre, m
+ * @property {number} angle    rad, of the box's long axis
+ * @property {number} halfLength  m, along the long axis
+ * @property {number} halfWidth   m, across it
+ * @property {number} density  kg/m²
+ * @property {number} friction
+ */
+
+/**
+ * @typedef {object} CircleDef A dynamic circle: the creature's head.
+ * @property {number} x
+ * @property {number} y
+ * @property {number} radius
+ * @property {number} density
+ * @property {number} friction
+ */
+
+/**
+ * @typedef {object} JointDef  A revolute joint with limits and a motor. The
+ *   joint angle is measured from the bodies' relative angle at creation, so it
+ *   starts at 0; limits are relative to that pose.
+ * @property {number} bodyA    parent body id
+ * @property {number} bodyB    child body id
+ * @property {number} x        anchor in world coordinates, m
+ * @property {number} y
+ * @property {number} lowerAngle  rad, <= 0
+ * @property {number} upperAngle  rad, >= 0
+ * @property {boolean} enableMotor
+ * @property {number} maxMotorTorque N·m
+ * @property {number} motorSpeed     rad/s
+ */
+
+/**
+ * @typedef {object} World
+ * Every body added with addBox/addCircle belongs to the one creature: those
+ * bodies never collide with each other, and all of them collide with the
+ * ground. Ids are small integers, dense from 0, in order of creation.
+ * @property {(def: {friction: number}) => void} addGround  the plane y = 0
+ * @property {(def: BoxDef) => number} addBox
+ * @property {(def: CircleDef) => number} addCircle
+ * @property {(def: JointDef) => number} addRevoluteJoint
+ * @property {(joint: number, speed: number) => void} setMotorSpeed rad/s
+ * @property {(joint: number) => number} getJointAngle  rad, 0 at creation
+ * @property {(joint: number) => number} getJointSpeed  rad/s
+ * @property {(body: number, out: Float64Array, offset: number) => void} readPose
+ *   writes x, y, angle of the body's origin (its centre) at out[offset..offset+2]
+ * @property {(body: number) => boolean} isTouchingGround  true once the body's
+ *   shape is in contact with the ground after the last step
+ * @property {() => void} step  advances by the world's fixed time step
+ * @property {() => void} destroy  frees everything the world made; the world
+ *   must not be used afterwards
+ */
+
+/**
+ * @typedef {object} Engine
+ * @property {string} name
+ * @property {string} version    the engine package's version
+ * @property {string} [build]    which build of the engine, when it has several
+ * @property {(def: WorldDef) => World} createWorld
+ */
+
+/**
+ * @typedef {object} AdapterModule
+ * @property {string} name
+ * @property {(options?: object) => Promise<Engine>} createEngine
+ */
+
+const WORLD_METHODS = ['addGround', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed',
+  'getJointAngle', 'getJointSpeed', 'readPose', 'isTouchingGround', 'step', 'destroy'];
+
+/**
+ * Checks that an object has the adapter module's shape, so that a broken
+ * third-party adapter fails at load with a message instead of mid-run.
+ * @param {any} mod
+ * @param {string} where  how to name it in the error
+ * @returns {AdapterModule}
+ */
+export function checkAdapterModule(mod, where) {
+  if (!mod || typeof mod.createEngine !== 'function' || typeof mod.name !== 'string') {
+    throw new TypeError(`${where}: a physics adapter must export "name" (string) and "createEngine" (function)`);
+  }
+  return mod;
+}
+
+/**
+ * Checks a world returned by an engine for the contract's methods.
+ * @param {any} world
+ * @param {string} engineName
+ * @returns {World}
+ */
+export function checkWorld(world, engineName) {
+  for (const m of WORLD_METHODS) {
+    if (!world || typeof world[m] !== 'function') {
+      throw new TypeError(`engine ${engineName}: world is missing method "${m}"`);
+    }
+  }
+  return world;
+}

@@ -1,0 +1,58 @@
+// Turns an ajv error into the one line a user reads: a field path in
+// JavaScript notation (`bones[3].width`) and what was expected versus found.
+
+/** `/bones/3/width` → `bones[3].width` */
+export function pointerToPath(pointer) {
+  return pointer.split('/').slice(1).map((s) => s.replace(/~1/g, '/').replace(/~0/g, '~'))
+    .reduce((acc, seg) => (/^\d+$/.test(seg) ? `${acc}[${seg}]` : acc ? `${acc}.${seg}` : seg), '');
+}
+
+function found(value) {
+  if (value === undefined) return 'nothing';
+  if (value === null) return 'null';
+  if (Array.isArray(value)) return `an array of ${value.length}`;
+  if (typeof value === 'object') return 'an object';
+  return `${typeof value} ${JSON.stringify(value)}`;
+}
+
+function valueAt(doc, pointer) {
+  let v = doc;
+  for (const seg of pointer.split('/').slice(1)) v = v?.[seg.replace(/~1/g, '/').replace(/~0/g, '~')];
+  return v;
+}
+
+/**
+ * @param {import('ajv').ErrorObject} e
+ * @param {unknown} doc  the document that was validated
+ * @returns {{ path: string, message: string }}
+ */
+export function describeSchemaError(e, doc) {
+  const path = pointerToPath(e.instancePath);
+  const v = valueAt(doc, e.instancePath);
+  const join = (p, k) => (p ? `${p}.${k}` : k);
+  switch (e.keyword) {
+    case 'required':
+      return { path: join(path, e.params.missingProperty), message: 'required field is missing' };
+    case 'additionalProperties':
+      return { path: join(path, e.params.additionalProperty), message: 'unknown field (check its spelling)' };
+    case 'type':
+      return { path, message: `expected ${e.params.type}, found ${found(v)}` };
+    case 'const':
+      return { path, message: `expected ${JSON.stringify(e.params.allowedValue)}, found ${found(v)}` };
+    case 'enum':
+      return { path, message: `expected one of ${e.params.allowedValues.map((x) => JSON.stringify(x)).join(', ')}, found ${found(v)}` };
+    case 'exclusiveMinimum':
+      return { path, message: `expected a number > ${e.params.limit}, found ${found(v)}` };
+    case 'minimum':
+      return { path, message: `expected a number >= ${e.params.limit}, found ${found(v)}` };
+    case 'maximum':
+      return { path, message: `expected a number <= ${e.params.limit}, found ${found(v)}` };
+    case 'minItems':
+    case 'maxItems':
+      return { path, message: `expected ${e.keyword === 'minItems' ? 'at least' : 'at most'} ${e.params.limit} items, found ${found(v)}` };
+    case 'minLength':
+      return { path, message: `expected a non-empty string, found ${found(v)}` };
+    default:
+      return { path, message: `${e.message}, found ${found(v)}` };
+  }
+}

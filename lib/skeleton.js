@@ -1,0 +1,176 @@
+// The skeleton model: validates a skeleton document (structure by JSON
+// Schema, then the physics-shaped rules a schema cannot say) and derives the
+// engine-agnostic model the simulation builds from.
+import Ajv from 'ajv';
+import schema from '../schemas/skeleton.schema.json' with { type: 'json' };
+import { SkeletonError } from './errors.js';
+import { describeSchemaError } from './schema-errors.js';
+
+export const SKELETON_DEFAULTS = Object.freeze({
+  density: 1,          // kg/m², for bones and head alike
+  friction: 0.8,
+  groundFriction: 0.8,
+  gravity: Object.freeze([0, -10]),
+});
+
+// Tolerance for "the joint lies on the parent bone": hand-drawn and rounded
+// coordinates put joints exactly on an edge or corner.
+const ON_BONE_EPS = 1e-6;
+
+const ajv = new Ajv({ allErrors: false, strict: true });
+const checkSchema = ajv.compile(schema);
+
+/**
+ * @typedef {object} BoneModel
+ * @property {string} id
+ * @property {number} parent  index of the parent bone, -1 for the torso
+ * @property {[number, number]} from
+ * @property {[number, number]} to
+ * @property {number} width
+ * @property {number} density
+ * @property {number} friction
+ * @property {number} x        centre
+ * @property {number} y
+ * @property {number} angle    of from→to
+ * @property {number} halfLength
+ * @property {number} halfWidth
+ * @property {number} mass
+ */
+
+/**
+ * @typedef {object} SkeletonModel
+ * @property {string} name
+ * @property {BoneModel[]} bones   torso first, then the document's order
+ * @property {{ radius: number, density: number, friction: number, x: number, y: number, mass: number }} head
+ * @property {{ child: number, parent: number, x: number, y: number, name: string }[]} joints
+ *   one per non-torso bone, in bone order: joint j drives bone j + 1
+ * @property {{ distance: number }} goal
+ * @property {{ gravity: [number, number], groundFriction: number }} world
+ * @property {number} mass   total, kg
+ * @property {object} document  the validated document, as given
+ */
+
+function fail(message, path, file) {
+  throw new SkeletonError(message, { path, file });
+}
+
+const fmt = (n) => String(Math.round(n * 1000) / 1000);
+
+/**
+ * Validates a skeleton document and returns its model.
+ * @param {unknown} doc
+ * @param {{ file?: string }} [options]  file name to put in error messages
+ * @returns {SkeletonModel}
+ */
+export function validateSkeleton(doc, { file } = {}) {
+  if (!checkSchema(doc)) {
+    const { path, message } = describeSchemaError(checkSchema.errors[0], doc);
+    fail(message, path, file);
+  }
+  const d = /** @type {any} */ (doc);
+  const index = new Map();
+  d.bones.forEach((b, i) => {
+    if (index.has(b.id)) fail(`duplicate bone id "${b.id}" (also bones[${index.get(b.id)}])`, `bones[${i}].id`, file);
+    index.set(b.id, i);
+  });
+  if (d.bones[0].parent !== undefined) {
+    fail('the first bone is the torso and has no parent', 'bones[0].parent', file);
+  }
+
+  const bones = d.bones.map((b, i) => {
+    const [fx, fy] = b.from;
+    const [tx, ty] = b.to;
+    for (const [k, v] of [['from', b.from], ['to', b.to]]) {
+      if (!v.every(Number.isFinite)) fail('expected two finite numbers', `bones[${i}].${k}`, file);
+    }
+    const length = Math.hypot(tx - fx, ty - fy);
+    if (!(length > 0)) fail('bone has zero length (from equals to)', `bones[${i}].to`, file);
+    const density = b.density ?? SKELETON_DEFAULTS.density;
+    let parent = -1;
+    if (i > 0) {
+      if (b.parent === undefined) fail('every bone but the first (the torso) needs a parent', `bones[${i}].parent`, file);
+      if (!index.has(b.parent)) fail(`unknown bone "${b.parent}"`, `bones[${i}].parent`, file);
+      parent = index.get(b.parent);
+      if (parent === i) fail(`bone "${b.id}" cannot be its own parent`, `bones[${i}].parent`, file);
+    }
+    return {
+      id: b.id, parent, from: [fx, fy], to: [tx, ty], width: b.width, density,
+      friction: b.friction ?? SKELETON_DEFAULTS.friction,
+      x: (fx + tx) / 2, y: (fy + ty) / 2, angle: Math.atan2(ty - fy, tx - fx),
+      halfLength: length / 2, halfWidth: b.width / 2, mass: density * length * b.width,
+    };
+  });
+
+  // One tree rooted at the torso: following parents from any bone must reach
+  // bone 0 without revisiting a bone.
+  bones.forEach((b, i) => {
+    const seen = [i];
+    for (let p = b.parent; p > 0; p = bones[p].parent) {
+      if (seen.includes(p)) {
+        const loop = [...seen, p].map((k) => bones[k].id).join(' → ');
+        fail(`parents form a cycle (${loop}) instead of leading to the torso`, `bones[${i}].parent`, file);
+      }
+      seen.push(p);
+    }
+  });
+
+  bones.forEach((b, i) => {
+    if (i === 0) return;
+    const p = bones[b.parent];
+    const dx = b.from[0] - p.x;
+    const dy = b.from[1] - p.y;
+    const along = dx * Math.cos(p.angle) + dy * Math.sin(p.angle);
+    const across = -dx * Math.sin(p.angle) + dy * Math.cos(p.angle);
+    if (Math.abs(along) > p.halfLength + ON_BONE_EPS || Math.abs(across) > p.halfWidth + ON_BONE_EPS) {
+      fail(`joint point [${b.from.map(fmt)}] is not on parent bone "${p.id}" (the joint is a child's "from" and must lie inside its parent's box)`,
+        `bones[${i}].from`, file);
+    }
+  });
+
+  bones.forEach((b, i) => {
+    const lowest = b.y - Math.abs(Math.sin(b.angle)) * b.halfLength - Math.abs(Math.cos(b.angle)) * b.halfWidth;
+    if (lowest < -ON_BONE_EPS) {
+      fail(`bone starts below the ground (its lowest corner is at y = ${fmt(lowest)}; the ground is y = 0)`, `bones[${i}]`, file);
+    }
+  });
+
+  const torso = bones[0];
+  const headDensity = d.head.density ?? SKELETON_DEFAULTS.density;
+  const head = {
+    radius: d.head.radius, density: headDensity, friction: d.head.friction ?? SKELETON_DEFAULTS.friction,
+    x: torso.to[0], y: torso.to[1], mass: headDensity * Math.PI * d.head.radius ** 2,
+  };
+  if (head.y - head.radius <= 0) {
+    fail(`head starts touching the ground (its bottom is at y = ${fmt(head.y - head.radius)}); move the torso's "to" end up`, 'head.radius', file);
+  }
+
+  const gravity = d.world?.gravity ?? SKELETON_DEFAULTS.gravity;
+  if (!gravity.every(Number.isFinite)) fail('expected two finite numbers', 'world.gravity', file);
+
+  return {
+    name: d.name,
+    bones,
+    head,
+    joints: bones.slice(1).map((b, k) => ({ child: k + 1, parent: b.parent, x: b.from[0], y: b.from[1], name: b.id })),
+    goal: { distance: d.goal.distance },
+    world: { gravity: [gravity[0], gravity[1]], groundFriction: d.world?.groundFriction ?? SKELETON_DEFAULTS.groundFriction },
+    mass: bones.reduce((m, b) => m + b.mass, 0) + head.mass,
+    document: d,
+  };
+}
+
+/**
+ * The creature's size: the larger side of the box around its bones and head,
+ * in metres. Presets put their goal at least five of these ahead.
+ * @param {SkeletonModel} model
+ */
+export function bodyLength(model) {
+  let x0 = model.head.x - model.head.radius, x1 = model.head.x + model.head.radius;
+  let y0 = model.head.y - model.head.radius, y1 = model.head.y + model.head.radius;
+  for (const b of model.bones) {
+    for (const [x, y] of [b.from, b.to]) {
+      x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    }
+  }
+  return Math.max(x1 - x0, y1 - y0);
+}

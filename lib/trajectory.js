@@ -1,0 +1,65 @@
+// Recorded trajectories: the poses of every body at chosen steps, plus what a
+// renderer needs to draw them (shapes, goal, head contact), and nothing that
+// needs the physics engine to read back.
+
+/**
+ * @typedef {object} Trajectory
+ * @property {number} timeStep   s per physics step
+ * @property {number} every      steps between recorded frames (the last frame may be closer)
+ * @property {{ kind: 'box' | 'circle', id: string, halfLength?: number, halfWidth?: number, radius?: number }[]} bodies
+ * @property {number} goalX      world x of the goal line
+ * @property {number} frameCount
+ * @property {Int32Array} steps        step number of each frame
+ * @property {Float64Array} poses      frameCount × bodies × [x, y, angle]
+ * @property {Uint8Array} headContact  1 where the head touched the ground
+ */
+
+/**
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {number} bodyCount
+ * @param {number} every
+ * @param {number} timeStep
+ */
+export function createRecorder(model, bodyCount, every, timeStep) {
+  const bodies = [
+    ...model.bones.map((b) => ({ kind: 'box', id: b.id, halfLength: b.halfLength, halfWidth: b.halfWidth })),
+    { kind: 'circle', id: 'head', radius: model.head.radius },
+  ];
+  const poses = [];
+  const steps = [];
+  const contact = [];
+  const buf = new Float64Array(bodyCount * 3);
+  return {
+    capture(world, ids, step, headContact) {
+      for (let i = 0; i < ids.length; i++) world.readPose(ids[i], buf, i * 3);
+      for (let i = 0; i < buf.length; i++) poses.push(buf[i]);
+      steps.push(step);
+      contact.push(headContact ? 1 : 0);
+    },
+    /** @returns {Trajectory} */
+    finish() {
+      return {
+        timeStep, every, bodies, goalX: model.head.x + model.goal.distance,
+        frameCount: steps.length,
+        steps: Int32Array.from(steps), poses: Float64Array.from(poses), headContact: Uint8Array.from(contact),
+      };
+    },
+  };
+}
+
+/**
+ * A 64-bit FNV-1a hash (hex) of a trajectory's exact bits: two trajectories
+ * hash alike only if every recorded coordinate is bit-identical.
+ * @param {Trajectory} t
+ */
+export function trajectoryHash(t) {
+  let h = 0xcbf29ce484222325n;
+  const prime = 0x100000001b3n;
+  const mask = 0xffffffffffffffffn;
+  const bytes = new Uint8Array(t.poses.buffer, t.poses.byteOffset, t.poses.byteLength);
+  // Hash 8 bytes at a time as one BigInt word: same bits, fewer BigInt ops.
+  const words = new BigUint64Array(bytes.slice().buffer);
+  for (const w of words) h = ((h ^ w) * prime) & mask;
+  for (const s of t.steps) h = ((h ^ BigInt(s)) * prime) & mask;
+  return h.toString(16).padStart(16, '0');
+}

@@ -1,0 +1,48 @@
+import { describe, it, expect } from 'vitest';
+import { createRandom, fromState } from '../lib/random.js';
+
+describe('random source', () => {
+  it('gives the same stream for the same seed and different streams for nearby seeds', () => {
+    const a = createRandom(42), b = createRandom(42), c = createRandom(43);
+    const sa = Array.from({ length: 100 }, () => a.next());
+    expect(Array.from({ length: 100 }, () => b.next())).toEqual(sa);
+    expect(Array.from({ length: 100 }, () => c.next())).not.toEqual(sa);
+  });
+
+  it('pins its output, so that a change of generator is caught (seeded runs depend on it)', () => {
+    const r = createRandom(1);
+    expect(Array.from({ length: 3 }, () => r.next())).toMatchSnapshot();
+  });
+
+  it('stays in [0, 1) and is roughly uniform', () => {
+    const r = createRandom(5);
+    const bins = new Array(10).fill(0);
+    for (let i = 0; i < 100000; i++) {
+      const x = r.next();
+      expect(x >= 0 && x < 1).toBe(true);
+      bins[Math.floor(x * 10)] += 1;
+    }
+    for (const n of bins) expect(Math.abs(n - 10000)).toBeLessThan(500);
+  });
+
+  it('continues exactly from a saved state', () => {
+    const r = createRandom(9);
+    for (let i = 0; i < 17; i++) r.next();
+    const copy = fromState(r.getState());
+    expect(Array.from({ length: 50 }, () => copy.next())).toEqual(Array.from({ length: 50 }, () => r.next()));
+  });
+
+  it('draws integers in [0, n)', () => {
+    const r = createRandom(3);
+    const seen = new Set();
+    for (let i = 0; i < 1000; i++) seen.add(r.int(4));
+    expect([...seen].sort()).toEqual([0, 1, 2, 3]);
+  });
+
+  it('rejects seeds that are not 32-bit unsigned integers', () => {
+    expect(() => createRandom(-1)).toThrow(/seed must be an integer/);
+    expect(() => createRandom(1.5)).toThrow(/seed must be an integer/);
+    expect(() => createRandom(2 ** 32)).toThrow(/seed must be an integer/);
+    expect(() => fromState([1, 2, 3])).toThrow(/four unsigned/);
+  });
+});
