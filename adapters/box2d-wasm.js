@@ -46,11 +46,27 @@ function loadBox2D() {
 export async function createEngine() {
   const box2d = await loadBox2D();
   const version = require('box2d-wasm/package.json').version;
+  const caches = ['b2Body', 'b2Fixture', 'b2Joint', 'b2RevoluteJoint', 'b2Vec2', 'b2ContactEdge', 'b2Contact']
+    .map((k) => box2d.getCache(box2d[k]));
   return {
     name,
     version,
     build: BUILD,
     createWorld: (def) => createWorld(box2d, def),
+    // For leak tests. WebAssembly memory never shrinks, so a leak shows as
+    // growth of nativeBytes, but only once the free space is used up; the
+    // heap top is sharper: a 1 MB block comes from the top of the malloc
+    // heap, so its address moves up as soon as anything below leaks. The
+    // wrapper count shows JS objects kept for freed C++ objects.
+    memory: () => {
+      const probe = box2d._malloc(1 << 20);
+      box2d._free(probe);
+      return {
+        nativeBytes: box2d.HEAPU8.length,
+        heapTop: probe,
+        wrappers: caches.reduce((n, c) => n + Object.keys(c).length, 0),
+      };
+    },
   };
 }
 

@@ -37,6 +37,16 @@ import { resolveConfig, simulationOptions } from './config.js';
  * @property {AbortSignal} [signal]  stops the run after the generation under way
  */
 
+/**
+ * The fitness the GA sees: the recorded total, except that a failed
+ * evaluation never ranks above the generation's worst successful one.
+ * @param {import('./evaluator.js').EvaluationResult[]} results
+ */
+function selectionFitness(results) {
+  const worstOk = Math.min(...results.filter((r) => !r.failed).map((r) => r.fitness.total));
+  return results.map((r) => (r.failed ? Math.min(r.fitness.total, worstOk) : r.fitness.total));
+}
+
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
@@ -64,7 +74,7 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
       const t0 = now();
       const chromosomes = ga.ask();
       const results = await ev.evaluate(chromosomes);
-      const { evaluated, elite: best } = ga.tell(results.map((r) => r.fitness.total), results);
+      const { evaluated, elite: best } = ga.tell(selectionFitness(results), results);
       const totals = evaluated.map((i) => i.fitness);
       const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
       const elite = { chromosome: best.chromosome, fitness: r.fitness, generation: best.generation, steps: r.steps, goalReached: r.goalReached };

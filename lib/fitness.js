@@ -35,22 +35,26 @@ export function computeFitness({ maxDistance, finalDistance, headTouched, steps 
   // Progress past the goal line does not score more: the run ends there, and
   // the time term alone separates fast from slow finishers.
   const distance = Math.min(maxDistance, goalDistance) * scale;
-  const backtrack = -weights.backtrack * (maxDistance - finalDistance) * scale;
-  const headContact = headTouched ? -weights.headContact : 0;
-  const time = -weights.time * steps;
+  // `0 - x` rather than `-x`: a zero term is +0, never -0, which JSON would
+  // silently turn into +0 and so break exact replay comparison.
+  const backtrack = 0 - weights.backtrack * (maxDistance - finalDistance) * scale;
+  const headContact = headTouched ? 0 - weights.headContact : 0;
+  const time = 0 - weights.time * steps;
   return { total: distance + backtrack + headContact + time, distance, backtrack, headContact, time };
 }
 
 /**
  * Fitness given to an individual whose evaluation failed (the engine threw,
- * or the simulation blew up): below anything a real run can score, finite so
- * that it survives JSON and roulette arithmetic.
+ * or the simulation blew up): below a creature that hits its head on the last
+ * step after backtracking a whole goal length, and finite so that it survives
+ * JSON and roulette arithmetic. The run loop also caps it at the worst
+ * successful fitness of the generation, so a failure never outranks a success.
  * @param {FitnessWeights} [weights]
  * @param {number} maxSteps
  */
 export function failedFitness(maxSteps, weights = DEFAULT_FITNESS_WEIGHTS) {
   const time = -weights.time * maxSteps;
   const headContact = -weights.headContact;
-  const backtrack = -weights.backtrack * weights.goal;
+  const backtrack = -2 * weights.backtrack * weights.goal;
   return { total: headContact + time + backtrack, distance: 0, backtrack, headContact, time };
 }

@@ -83,6 +83,10 @@
  * @property {string} version    the engine package's version
  * @property {string} [build]    which build of the engine, when it has several
  * @property {(def: WorldDef) => World} createWorld
+ * @property {() => { nativeBytes: number, heapTop?: number, wrappers?: number }} [memory]
+ *   optional, for leak tests: native memory reserved by the engine (WASM
+ *   memory only grows), the address where a large allocation would land
+ *   (rises when anything leaks), and live binding wrappers
  */
 
 /**

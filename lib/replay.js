@@ -17,7 +17,8 @@ export function replayElite(doc, engine, { file, recordEvery } = {}) {
   const result = simulate(engine, elite.model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery });
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
-  const differences = TERMS.filter((t) => !Object.is(result.fitness[t], elite.fitness[t]))
+  // (=== rather than Object.is: JSON cannot keep the sign of a zero.)
+  const differences = TERMS.filter((t) => result.fitness[t] !== elite.fitness[t])
     .map((term) => ({ term, recorded: elite.fitness[term], replayed: result.fitness[term] }));
   return { result, recorded: elite.fitness, matches: differences.length === 0, differences, elite };
 }

@@ -20,16 +20,42 @@ export function readJsonFile(file) {
   try {
     return JSON.parse(text);
   } catch (e) {
-    // V8 says "... at position N"; turn that into a line and column.
-    const m = /position (\d+)/.exec(e.message);
-    let where = '';
-    if (m) {
-      const before = text.slice(0, Number(m[1]));
-      const line = before.split('\n').length;
-      where = ` at line ${line}, column ${Number(m[1]) - before.lastIndexOf('\n')}`;
-    }
-    throw new FileFormatError(`not valid JSON${where}: ${e.message.replace(/ in JSON at position \d+.*$/, '')}`, { file });
+    const offset = jsonErrorOffset(text);
+    const before = text.slice(0, offset);
+    const line = before.split('\n').length;
+    const column = offset - before.lastIndexOf('\n');
+    const near = JSON.stringify(text.slice(Math.max(0, offset - 12), offset + 8));
+    throw new FileFormatError(`not valid JSON at line ${line}, column ${column} (near ${near})`, { file });
   }
+}
+
+/**
+ * The offset of the first character that makes `text` invalid JSON. V8
+ * names a position for some errors and not for others, so find it directly:
+ * a prefix of the text that stops before the bad character fails only for
+ * running out of input, and every longer prefix fails for the bad character,
+ * so a binary search over prefix lengths finds it.
+ * @param {string} text
+ */
+export function jsonErrorOffset(text) {
+  const failsInside = (k) => {
+    try {
+      JSON.parse(text.slice(0, k));
+      return false;
+    } catch (e) {
+      if (/Unexpected end/.test(e.message)) return false;
+      const m = /position (\d+)/.exec(e.message);
+      return !(m && Number(m[1]) >= k);
+    }
+  };
+  let lo = 0;
+  let hi = text.length;
+  if (!failsInside(hi)) return text.length; // only the end was missing
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (failsInside(mid + 1)) hi = mid; else lo = mid + 1;
+  }
+  return lo;
 }
 
 function fsyncPath(path, flags) {

@@ -1,0 +1,55 @@
+import { describe, it, expect, beforeAll } from 'vitest';
+import { evolve } from '../lib/evolve.js';
+import { createEliteDocument, parseEliteDocument } from '../lib/elite.js';
+import { replayElite } from '../lib/replay.js';
+import { loadPreset } from '../lib/node/presets.js';
+import { createEngine } from '../adapters/box2d-wasm.js';
+import { VERSION } from '../lib/version.js';
+
+describe('elite documents and replay', () => {
+  let engine;
+  let doc;
+  beforeAll(async () => {
+    engine = await createEngine();
+    const model = loadPreset('spider');
+    const run = await evolve({ model, engine, config: { seed: 5, generations: 5 } });
+    // through JSON, exactly as elite.json is written and read
+    doc = JSON.parse(JSON.stringify(createEliteDocument({ model, elite: run.elite, config: run.config, engine })));
+  });
+
+  it('holds everything needed to replay: skeleton, chromosome, fitness terms, config, engine, versions', () => {
+    expect(doc).toMatchObject({
+      version: 1, seed: 5, skelevo: VERSION,
+      engine: { name: 'box2d-wasm', version: expect.any(String), build: 'Box2D.wasm' },
+      skeleton: { name: 'spider' },
+    });
+    expect(doc.chromosome).toHaveLength(10 * 7);
+    expect(Object.keys(doc.fitness).sort()).toEqual(['backtrack', 'distance', 'headContact', 'time', 'total']);
+  });
+
+  it('replays to exactly the recorded fitness, every term', () => {
+    const r = replayElite(doc, engine);
+    expect(r.matches).toBe(true);
+    expect(r.result.fitness).toEqual(doc.fitness);
+  });
+
+  it('reports a mismatch when the recording does not match the physics', () => {
+    const tampered = { ...doc, fitness: { ...doc.fitness, total: doc.fitness.total + 1e-9 } };
+    const r = replayElite(tampered, engine);
+    expect(r.matches).toBe(false);
+    expect(r.differences).toEqual([{ term: 'total', recorded: doc.fitness.total + 1e-9, replayed: doc.fitness.total }]);
+  });
+
+  it('rejects malformed elite documents with the file and field named', () => {
+    const bad = (patch) => {
+      try { parseEliteDocument({ ...doc, ...patch }, { file: 'e.json' }); } catch (e) { return String(e); }
+      return 'no error';
+    };
+    expect(bad({ chromosome: doc.chromosome.slice(1) })).toBe('e.json: chromosome: expected 70 genes (7 for each of 10 joints), found 69');
+    expect(bad({ chromosome: [9, ...doc.chromosome.slice(1)] })).toBe('e.json: chromosome[0]: joint 0 maxRotation: expected a number in [0, 3], found 9');
+    expect(bad({ version: 7 })).toBe('e.json: version: expected 1, found 7');
+    expect(bad({ skeleton: { ...doc.skeleton, bones: [] } })).toBe('e.json: skeleton.bones: expected at least 2 items, found an array of 0');
+    expect(bad({ fitness: { total: 1 } })).toBe('e.json: fitness.distance: expected a number, found undefined');
+    expect(bad({ config: { ...doc.config, seed: -1 } })).toBe('e.json: seed: expected an integer in [0, 4294967295], found -1');
+  });
+});
