@@ -3,6 +3,13 @@
 // parametrised over adapters, so a new engine (or a user's own) runs the same
 // cases. Tolerances are stated where the integrator makes answers approximate.
 import { describe, it, expect, beforeAll, afterEach } from 'vitest';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
+
+// A real garbage collection before each heap reading, so that the leak check
+// measures live objects, not garbage that has not been collected yet.
+setFlagsFromString('--expose-gc');
+const gc = runInNewContext('gc');
 
 const DT = 1 / 60;
 const WORLD = { gravity: [0, -10], timeStep: DT, velocityIterations: 8, positionIterations: 3 };
@@ -172,18 +179,20 @@ export function describeAdapter(label, load) {
         w.destroy();
       };
       for (let i = 0; i < 500; i++) cycle();
+      gc();
       const before = engine.memory?.();
       const heapBefore = process.memoryUsage().heapUsed;
       for (let i = 0; i < 10000; i++) cycle();
+      gc();
       const after = engine.memory?.();
       if (before) {
         expect(after.nativeBytes).toBe(before.nativeBytes);
         if (before.heapTop !== undefined) expect(after.heapTop).toBe(before.heapTop);
         if (before.wrappers !== undefined) expect(after.wrappers).toBeLessThanOrEqual(before.wrappers);
       }
-      // JS garbage is collected lazily; a leak of even 100 bytes per cycle
-      // would pass 1 MB here, while collection noise stays well below 16 MB.
-      expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(16 * 1024 * 1024);
+      // A leak of 100 bytes of JS per cycle would pass 1 MB.
+      gc();
+      expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(1024 * 1024);
     });
 
     it('rejects bad calls with a clear error instead of corrupting the world', () => {
