@@ -1,26 +1,7 @@
 // skelevo's public API. Everything a program needs is exported here; the CLI
-// (bin/skelevo.js) uses nothing else.
+// (bin/skelevo.js) uses nothing else. The browser-safe part is `skelevo/core`.
 
-export { validateSkeleton, bodyLength, SKELETON_DEFAULTS } from './skeleton.js';
-export { GENES, GENES_PER_JOINT, GENE, geneAt } from './genes.js';
-export { randomChromosome, validateChromosome, describeChromosome } from './chromosome.js';
-export { createRandom, fromState } from './random.js';
-export { mutateUniform } from './mutation.js';
-export { twoPointCrossover } from './crossover.js';
-export { rouletteWeights, rouletteSelect } from './roulette.js';
-export { createGeneticAlgorithm } from './genetic-algorithm.js';
-export { createController } from './controller.js';
-export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
-export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
-export { trajectoryHash } from './trajectory.js';
-export { DEFAULT_CONFIG, resolveConfig } from './config.js';
-export { createInlineEvaluator } from './evaluator.js';
-export { evolve, evolveGenerations } from './evolve.js';
-export { createEliteDocument, parseEliteDocument } from './elite.js';
-export { replayElite } from './replay.js';
-export { checkAdapterModule } from './physics-adapter.js';
-export * from './errors.js';
-export { VERSION } from './version.js';
+export * from './core.js';
 export { listPresets, loadPreset, loadSkeletonFile } from './node/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engine-loader.js';
 export { runEvolution, readEliteFile } from './node/run.js';

@@ -1,0 +1,23 @@
+// skelevo's engine-agnostic core: no Node built-ins, no physics engine, so it
+// also runs in a browser. `skelevo` (lib/index.js) re-exports all of it.
+
+export { validateSkeleton, bodyLength, SKELETON_DEFAULTS } from './skeleton.js';
+export { GENES, GENES_PER_JOINT, GENE, geneAt } from './genes.js';
+export { randomChromosome, validateChromosome, describeChromosome } from './chromosome.js';
+export { createRandom, fromState } from './random.js';
+export { mutateUniform } from './mutation.js';
+export { twoPointCrossover } from './crossover.js';
+export { rouletteWeights, rouletteSelect } from './roulette.js';
+export { createGeneticAlgorithm } from './genetic-algorithm.js';
+export { createController } from './controller.js';
+export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
+export { trajectoryHash } from './trajectory.js';
+export { DEFAULT_CONFIG, resolveConfig } from './config.js';
+export { createInlineEvaluator } from './evaluator.js';
+export { evolve, evolveGenerations } from './evolve.js';
+export { createEliteDocument, parseEliteDocument } from './elite.js';
+export { replayElite } from './replay.js';
+export { checkAdapterModule } from './physics-adapter.js';
+export * from './errors.js';
+export { VERSION } from './version.js';
