@@ -6,6 +6,7 @@
 import { parseArgs } from 'node:util';
 import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, createRandom, DEFAULT_CONFIG } from '../lib/index.js';
 import { loadBox2D, bareEvaluate } from './bare-box2d.js';
+import { runScaling } from './scaling.js';
 
 const { values } = parseArgs({ options: {
   rounds: { type: 'string', default: '5' },
@@ -52,3 +53,5 @@ for (const name of listPresets()) {
   const b = median(bareTimes) / 1000;
   console.log(`${name.padEnd(8)} ${String(model.joints.length).padStart(6)} ${(N / a).toFixed(0).padStart(8)} ${(totalSteps / a).toFixed(0).padStart(8)} ${(totalSteps / b).toFixed(0).padStart(14)}  ${((a / b - 1) * 100).toFixed(1).padStart(6)} %  (goal <= 10 %)`);
 }
+
+await runScaling();

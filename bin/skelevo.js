@@ -4,11 +4,12 @@
 // 2 bad usage or bad input). Nothing here simulates or evolves by itself.
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
 import { existsSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, ReplayMismatchError, VERSION,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
-  validateSkeleton, parseEliteDocument, bodyLength,
+  validateSkeleton, parseEliteDocument, bodyLength, POOL_DEFAULTS,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 
@@ -62,6 +63,8 @@ program.command('evolve')
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
+  .option('--workers <n>', 'worker threads evaluating the population; 1 evaluates inline', integer(1), availableParallelism())
+  .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker before it is stopped and retried', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
   .option('--force', 'overwrite a directory that already holds a run', false)
   .option('--quiet', 'print only the final summary', false)
@@ -81,29 +84,34 @@ program.command('evolve')
     const onSignal = () => {
       if (controller.signal.aborted) process.exit(130);
       controller.abort();
-      process.stderr.write('\nstopping after this generation (press Ctrl-C again to quit now)\n');
+      process.stderr.write('\nstopping: the files keep the last completed generation (press Ctrl-C again to quit now)\n');
     };
     process.on('SIGINT', onSignal);
     process.on('SIGTERM', onSignal);
     const progress = createProgress({ total: o.generations, quiet: o.quiet, stream: process.stderr });
     process.stderr.write(`evolving ${model.name} (${model.joints.length} joints, goal ${model.goal.distance} m) `
-      + `with ${engine.name} ${engine.version}, seed ${o.seed}, into ${outDir}\n`);
+      + `with ${engine.name} ${engine.version} on ${o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, seed ${o.seed}, into ${outDir}\n`);
     let result;
     try {
-      result = await runEvolution({ model, engine, config, outDir, signal: controller.signal, onGeneration: (s) => progress.update(s.report) });
+      result = await runEvolution({
+        model, engine, config, outDir, signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout,
+        onGeneration: (s) => progress.update(s.report),
+      });
     } finally {
       progress.stop();
       process.off('SIGINT', onSignal);
       process.off('SIGTERM', onSignal);
     }
     const e = result.elite;
-    process.stdout.write(`${model.name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
-      + `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`
-      + ` (${result.generations} generations)\n`);
-    printFitness(process.stdout, e.fitness);
-    process.stdout.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}\n`);
+    if (e) {
+      process.stdout.write(`${model.name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
+        + `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`
+        + ` (${result.generations} generations)\n`);
+      printFitness(process.stdout, e.fitness);
+      process.stdout.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}\n`);
+    }
     if (result.stopped) {
-      process.stderr.write('stopped early: the files hold the last completed generation\n');
+      process.stderr.write(`stopped after ${result.generations} completed generations\n`);
       process.exitCode = 130;
     }
   });

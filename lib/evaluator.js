@@ -14,12 +14,14 @@ import { simulate } from './simulate.js';
 
 /**
  * @typedef {object} Evaluator
- * @property {(chromosomes: number[][]) => Promise<EvaluationResult[]>} evaluate
+ * @property {(chromosomes: number[][], options?: { signal?: AbortSignal }) => Promise<EvaluationResult[]>} evaluate
+ *   results in input order; may reject early when the signal aborts
  * @property {() => Promise<void>} close
  */
 
 /**
- * Evaluates on the calling thread, one after another.
+ * Evaluates on the calling thread, one after another. It cannot be stopped
+ * mid-generation (the simulation is synchronous) and has no time limit.
  * @param {import('./physics-adapter.js').Engine} engine
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {object} simulationOptions

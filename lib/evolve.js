@@ -73,7 +73,15 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
       if (signal?.aborted) return;
       const t0 = now();
       const chromosomes = ga.ask();
-      const results = await ev.evaluate(chromosomes);
+      let results;
+      try {
+        results = await ev.evaluate(chromosomes, { signal });
+      } catch (e) {
+        // An evaluator that can stop mid-generation (the worker pool) rejects
+        // on abort: the generation is dropped, the completed ones stand.
+        if (signal?.aborted) return;
+        throw e;
+      }
       const { evaluated, elite: best } = ga.tell(selectionFitness(results), results);
       const totals = evaluated.map((i) => i.fitness);
       const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
@@ -104,20 +112,39 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
 /**
  * Runs a whole evolution.
  * @param {EvolveOptions & { onGeneration?: (g: { report: GenerationReport, elite: Elite, improved: boolean }) => void | Promise<void> }} options
- * @returns {Promise<{ elite: Elite | null, generations: GenerationReport[], config: import('./config.js').RunConfig, firstGoalGeneration: number | null, stopped: boolean }>}
+ * @returns {Promise<RunSummary>}
  */
-export async function evolve(options) {
+export function evolve(options) {
+  return collectRun(evolveGenerations(options), options);
+}
+
+/**
+ * @typedef {object} RunSummary
+ * @property {Elite | null} elite
+ * @property {GenerationReport[]} generations
+ * @property {import('./config.js').RunConfig} config
+ * @property {number | null} firstGoalGeneration
+ * @property {boolean} stopped  true if the signal ended the run before its generation limit
+ */
+
+/**
+ * Drains a run's generations into a summary, calling onGeneration for each.
+ * @param {AsyncIterable<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig }>} steps
+ * @param {{ config?: object, signal?: AbortSignal, onGeneration?: Function }} options
+ * @returns {Promise<RunSummary>}
+ */
+export async function collectRun(steps, { config: options, signal, onGeneration }) {
   const generations = [];
   let elite = null;
-  let config = resolveConfig(options.config);
+  let config = resolveConfig(options);
   let firstGoalGeneration = null;
-  for await (const step of evolveGenerations(options)) {
+  for await (const step of steps) {
     generations.push(step.report);
     elite = step.elite;
     config = step.config;
     if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
-    await options.onGeneration?.(step);
+    await onGeneration?.(step);
   }
-  const stopped = Boolean(options.signal?.aborted) && generations.length < config.generations;
+  const stopped = Boolean(signal?.aborted) && generations.length < config.generations;
   return { elite, generations, config, firstGoalGeneration, stopped };
 }

@@ -5,3 +5,6 @@ export * from './core.js';
 export { listPresets, loadPreset, loadSkeletonFile } from './node/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engine-loader.js';
 export { runEvolution, readEliteFile } from './node/run.js';
+// Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
+export { evolve, evolveGenerations } from './node/evolve.js';
+export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';

@@ -30,7 +30,8 @@ export function adapterSpecifier(spec) {
 
 /**
  * @param {string | import('../physics-adapter.js').AdapterModule | import('../physics-adapter.js').Engine} [spec]
- * @returns {Promise<import('../physics-adapter.js').Engine>}
+ * @returns {Promise<import('../physics-adapter.js').Engine & { specifier?: string }>}
+ *   `specifier` (when loaded by name or path) is the module worker threads import
  */
 export async function loadEngine(spec = DEFAULT_ENGINE) {
   if (spec && typeof spec === 'object' && typeof spec.createWorld === 'function') return spec;
@@ -50,6 +51,8 @@ export async function loadEngine(spec = DEFAULT_ENGINE) {
   } catch (e) {
     throw new EngineError(`engine "${mod.name}" failed to start: ${e.message}`, { path: 'engine', cause: e });
   }
+  // Worker threads import the adapter themselves; remember what to import.
+  if (typeof spec === 'string' && !engine.specifier) engine = { ...engine, specifier: adapterSpecifier(spec) };
   const probe = engine.createWorld({ gravity: [0, -10], timeStep: 1 / 60, velocityIterations: 8, positionIterations: 3 });
   try { checkWorld(probe, mod.name); } finally { probe.destroy?.(); }
   return engine;

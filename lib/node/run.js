@@ -4,7 +4,7 @@
 // files of its last completed generation intact.
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { evolveGenerations } from '../evolve.js';
+import { evolveGenerations } from './evolve.js';
 import { createEliteDocument } from '../elite.js';
 import { resolveConfig } from '../config.js';
 import { VERSION } from '../version.js';
@@ -19,8 +19,11 @@ import { replayElite } from '../replay.js';
  * @param {string} options.outDir
  * @param {AbortSignal} [options.signal]
  * @param {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean }) => void} [options.onGeneration]
+ * @param {number} [options.workers]  worker threads, see evolve()
+ * @param {number} [options.evaluationTimeout]
+ * @param {number} [options.retries]
  */
-export async function runEvolution({ model, engine, config: options, outDir, signal, onGeneration }) {
+export async function runEvolution({ model, engine, config: options, outDir, signal, onGeneration, ...evaluation }) {
   const config = resolveConfig(options);
   mkdirSync(outDir, { recursive: true });
   const files = {
@@ -36,7 +39,7 @@ export async function runEvolution({ model, engine, config: options, outDir, sig
   let elite = null;
   let firstGoalGeneration = null;
   let generations = 0;
-  for await (const step of evolveGenerations({ model, engine, config, signal })) {
+  for await (const step of evolveGenerations({ model, engine, config, signal, ...evaluation })) {
     // The elite file first: generations.jsonl never names an elite that is
     // not on disk yet.
     if (step.improved) writeJsonAtomic(files.elite, createEliteDocument({ model, elite: step.elite, config, engine }));

@@ -1,0 +1,44 @@
+// evolve() for Node: the core run loop plus what needs Node — engines named
+// by string, and evaluation on a worker-thread pool (`workers`, default
+// os.availableParallelism(); 1 evaluates inline on the calling thread).
+import { availableParallelism } from 'node:os';
+import { evolveGenerations as coreGenerations, collectRun } from '../evolve.js';
+import { resolveConfig, simulationOptions } from '../config.js';
+import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
+import { createPoolEvaluator } from './pool-evaluator.js';
+
+/**
+ * @typedef {object} NodeEvolveOptions
+ * @property {import('../skeleton.js').SkeletonModel} model
+ * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default box2d-wasm)
+ * @property {Partial<import('../config.js').RunConfig>} [config]
+ * @property {number} [workers]  worker threads (default: os.availableParallelism()); 1 runs inline
+ * @property {number} [evaluationTimeout]  ms per evaluation on workers before it is stopped and retried
+ * @property {number} [retries]  runs of a failed individual before it is marked failed
+ * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers
+ * @property {AbortSignal} [signal]
+ */
+
+/**
+ * @param {NodeEvolveOptions} options
+ */
+export async function* evolveGenerations({ engine = DEFAULT_ENGINE, workers = availableParallelism(), evaluationTimeout, retries, evaluator, ...options }) {
+  const loaded = await loadEngine(engine);
+  const config = resolveConfig(options.config);
+  const own = !evaluator && workers > 1
+    ? createPoolEvaluator({ engine: loaded, model: options.model, simulation: simulationOptions(config), workers, evaluationTimeout, retries })
+    : null;
+  try {
+    yield* coreGenerations({ ...options, engine: loaded, evaluator: evaluator ?? own ?? undefined });
+  } finally {
+    await own?.close();
+  }
+}
+
+/**
+ * Runs a whole evolution; resolves once every worker thread has stopped.
+ * @param {NodeEvolveOptions & { onGeneration?: Function }} options
+ */
+export function evolve(options) {
+  return collectRun(evolveGenerations(options), options);
+}
