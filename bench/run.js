@@ -7,6 +7,7 @@ import { parseArgs } from 'node:util';
 import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, createRandom, DEFAULT_CONFIG } from '../lib/index.js';
 import { loadBox2D, bareEvaluate } from './bare-box2d.js';
 import { runScaling } from './scaling.js';
+import { runRenderBench } from './render.js';
 
 const { values } = parseArgs({ options: {
   rounds: { type: 'string', default: '5' },
@@ -55,3 +56,4 @@ for (const name of listPresets()) {
 }
 
 await runScaling();
+await runRenderBench();

@@ -10,6 +10,7 @@ import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, ReplayMismatchError, VERSION,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
   validateSkeleton, parseEliteDocument, bodyLength, POOL_DEFAULTS,
+  RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 
@@ -65,6 +66,7 @@ program.command('evolve')
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
   .option('--workers <n>', 'worker threads evaluating the population; 1 evaluates inline', integer(1), availableParallelism())
   .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker before it is stopped and retried', integer(1), POOL_DEFAULTS.evaluationTimeout)
+  .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
   .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
   .option('--force', 'overwrite a directory that already holds a run', false)
   .option('--quiet', 'print only the final summary', false)
@@ -95,6 +97,7 @@ program.command('evolve')
     try {
       result = await runEvolution({
         model, engine, config, outDir, signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout,
+        renderEvery: o.renderEvery ?? 0, render: { width: 480, height: 270 },
         onGeneration: (s) => progress.update(s.report),
       });
     } finally {
@@ -140,6 +143,46 @@ program.command('replay')
     process.stdout.write('fitness matches the recording exactly\n');
   });
 
+program.command('render')
+  .description('re-simulate an elite, check its fitness, and render it to PNG frames and/or an animated GIF')
+  .argument('<file>', 'elite.json')
+  .requiredOption('--out <dir>', 'output directory')
+  .addOption(new Option('--format <format>', 'what to write').choices(['png', 'gif', 'both']).default('gif'))
+  .option('--fps <n>', 'frames per second of simulated time', integer(1), RENDER_DEFAULTS.fps)
+  .option('--width <px>', 'image width', integer(16), RENDER_DEFAULTS.width)
+  .option('--height <px>', 'image height', integer(16), RENDER_DEFAULTS.height)
+  .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
+  .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .action(async (file, o) => {
+    const doc = readEliteFile(file);
+    const parsed = parseEliteDocument(doc, { file });
+    const engine = await loadEngine(o.engine ?? parsed.engine?.name ?? DEFAULT_ENGINE);
+    const replay = prepareReplay(doc, engine, { file });
+    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold };
+    if (o.format !== 'gif') {
+      const r = await renderPngSequence(replay, o.out, options);
+      process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.png')} …\n`);
+    }
+    if (o.format !== 'png') {
+      const gif = join(o.out, 'replay.gif');
+      const r = await renderGif(replay, gif, options);
+      process.stdout.write(`wrote ${gif} (${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+    }
+  });
+
+program.command('plot')
+  .description('plot elite, best, mean and worst fitness per generation to a PNG')
+  .argument('<file>', 'generations.jsonl')
+  .requiredOption('--out <file>', 'PNG file to write')
+  .option('--width <px>', 'image width', integer(100), 900)
+  .option('--height <px>', 'image height', integer(100), 500)
+  .option('--title <text>', 'chart title', 'fitness per generation')
+  .action(async (file, o) => {
+    const generations = readGenerations(file);
+    await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title });
+    process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);
+  });
+
 program.command('presets')
   .description('list the built-in creatures')
   .action(() => {
@@ -175,7 +218,8 @@ try {
     process.exitCode = EXIT_RUNTIME;
   } else if (e instanceof SkelevoError) {
     process.stderr.write(`skelevo: ${e}\n`);
-    process.exitCode = e.name === 'EngineError' ? EXIT_RUNTIME : EXIT_USAGE;
+    // A missing engine or canvas is this machine's problem, not the input's.
+    process.exitCode = ['EngineError', 'CanvasMissingError'].includes(e.name) ? EXIT_RUNTIME : EXIT_USAGE;
   } else {
     process.stderr.write(`skelevo: internal error (please report it): ${e?.stack ?? e}\n`);
     process.exitCode = EXIT_RUNTIME;

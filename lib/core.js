@@ -21,3 +21,6 @@ export { replayElite } from './replay.js';
 export { checkAdapterModule } from './physics-adapter.js';
 export * from './errors.js';
 export { VERSION } from './version.js';
+export { drawFrame } from './render/draw.js';
+export { planFrames, createCamera } from './render/view.js';
+export { DEFAULT_STYLE } from './render/style.js';

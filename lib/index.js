@@ -8,3 +8,7 @@ export { runEvolution, readEliteFile } from './node/run.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';
+// Rendering and plotting (node-canvas is loaded only when they are called).
+export { prepareReplay, renderFrames, renderPngSequence, renderGif, pngFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
+export { plotGenerations, readGenerations } from './node/plot.js';
+export { CanvasMissingError } from './node/canvas.js';

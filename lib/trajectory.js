@@ -6,8 +6,11 @@
  * @typedef {object} Trajectory
  * @property {number} timeStep   s per physics step
  * @property {number} every      steps between recorded frames (the last frame may be closer)
- * @property {{ kind: 'box' | 'circle', id: string, halfLength?: number, halfWidth?: number, radius?: number }[]} bodies
+ * @property {{ kind: 'box' | 'circle', id: string, parent: number, halfLength?: number, halfWidth?: number, radius?: number }[]} bodies
+ *   bones in skeleton order, then the head; `parent` is the index of the body
+ *   it is jointed to (-1 for the torso), the joint sitting at a bone's `from` end
  * @property {number} goalX      world x of the goal line
+ * @property {number} startX     world x of the head at the start
  * @property {number} frameCount
  * @property {Int32Array} steps        step number of each frame
  * @property {Float64Array} poses      frameCount × bodies × [x, y, angle]
@@ -22,8 +25,8 @@
  */
 export function createRecorder(model, bodyCount, every, timeStep) {
   const bodies = [
-    ...model.bones.map((b) => ({ kind: 'box', id: b.id, halfLength: b.halfLength, halfWidth: b.halfWidth })),
-    { kind: 'circle', id: 'head', radius: model.head.radius },
+    ...model.bones.map((b) => ({ kind: 'box', id: b.id, parent: b.parent, halfLength: b.halfLength, halfWidth: b.halfWidth })),
+    { kind: 'circle', id: 'head', parent: 0, radius: model.head.radius },
   ];
   const poses = [];
   const steps = [];
@@ -39,7 +42,7 @@ export function createRecorder(model, bodyCount, every, timeStep) {
     /** @returns {Trajectory} */
     finish() {
       return {
-        timeStep, every, bodies, goalX: model.head.x + model.goal.distance,
+        timeStep, every, bodies, goalX: model.head.x + model.goal.distance, startX: model.head.x,
         frameCount: steps.length,
         steps: Int32Array.from(steps), poses: Float64Array.from(poses), headContact: Uint8Array.from(contact),
       };

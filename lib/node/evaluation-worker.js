@@ -8,9 +8,11 @@ import { simulate } from '../simulate.js';
 import { validateSkeleton } from '../skeleton.js';
 import { RESULT_WIDTH, packResult } from './result-packing.js';
 
-const { adapter, skeleton, simulation, expectEngine } = workerData;
+const { adapter, skeleton, simulation, expectEngine, started } = workerData;
 
-const ready = (async () => {
+// Top-level await: piscina hands this worker no task until its engine is
+// loaded, so start-up time never counts against an evaluation's time limit.
+const { engine, model } = await (async () => {
   const mod = await import(adapter);
   const engine = await mod.createEngine();
   // A worker must run the very engine build the main thread recorded, or the
@@ -22,12 +24,21 @@ const ready = (async () => {
   }
   return { engine, model: validateSkeleton(skeleton) };
 })();
+Atomics.add(started, 0, 1);
+
+/** Blocks until `count` workers have started (or `ms` pass): see the pool's warm-up. */
+function waitForStarted(count, ms) {
+  const deadline = Date.now() + ms;
+  while (Atomics.load(started, 0) < count && Date.now() < deadline) Atomics.wait(started, 0, Atomics.load(started, 0), 50);
+  return Atomics.load(started, 0) >= count;
+}
 
 /**
- * @param {{ chromosomes: Float64Array, count: number }} task
+ * @param {{ chromosomes: Float64Array, count: number } | { warmUp: number, ms: number }} task
  */
-export default async function evaluateBatch({ chromosomes, count }) {
-  const { engine, model } = await ready;
+export default function evaluateBatch(task) {
+  if ('warmUp' in task) return waitForStarted(task.warmUp, task.ms);
+  const { chromosomes, count } = task;
   const genes = chromosomes.length / count;
   const out = new Float64Array(count * RESULT_WIDTH);
   for (let i = 0; i < count; i++) {

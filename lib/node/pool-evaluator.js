@@ -11,7 +11,7 @@ import { Piscina } from 'piscina';
 import { availableParallelism } from 'node:os';
 import { failedFitness } from '../fitness.js';
 import { RESULT_WIDTH, unpackResult } from './result-packing.js';
-import { ConfigError } from '../errors.js';
+import { ConfigError, EngineError } from '../errors.js';
 
 const WORKER = new URL('./evaluation-worker.js', import.meta.url).href;
 
@@ -22,6 +22,8 @@ export const POOL_DEFAULTS = Object.freeze({
   retries: 2,
   /** batches per worker and generation: more balances uneven evaluations, fewer saves messages */
   batchesPerWorker: 3,
+  /** ms all workers together may take to load the engine at start */
+  startupTimeout: 120_000,
 });
 
 /**
@@ -43,6 +45,7 @@ export function createPoolEvaluator({ engine, model, simulation, workers = avail
   if (!engine.specifier) {
     throw new ConfigError('worker threads load the engine themselves: give it by name or module path (loadEngine("box2d-wasm")), not as an object', { path: 'engine' });
   }
+  const started = new Int32Array(new SharedArrayBuffer(4));
   const pool = new Piscina({
     filename: WORKER,
     minThreads: workers,
@@ -54,8 +57,25 @@ export function createPoolEvaluator({ engine, model, simulation, workers = avail
       skeleton: model.document,
       simulation,
       expectEngine: { name: engine.name, version: engine.version, build: engine.build },
+      started,
     },
   });
+  // Warm-up: one task per worker, each blocking until every worker has
+  // loaded its engine, so that all workers are warm (and time limits count
+  // evaluation only) before the first generation.
+  // A worker that fails while loading never takes a task; piscina reports it
+  // as an 'error' event on the pool.
+  const startFailure = new Promise((_, reject) => pool.once('error', reject));
+  const pings = Promise.all(Array.from({ length: workers }, () => pool.run({ warmUp: workers, ms: o.startupTimeout },
+    { signal: AbortSignal.timeout(o.startupTimeout + 5000) })));
+  let warm = Promise.race([pings, startFailure])
+    .then((ok) => {
+      if (!ok.every(Boolean)) throw new EngineError(`worker threads did not all start within ${o.startupTimeout} ms`, { path: 'workers' });
+    }, (e) => {
+      throw new EngineError(`worker threads could not start the engine: ${String(e?.message ?? e).split('\n')[0]}`, { path: 'workers', cause: e });
+    });
+  warm.catch(() => {}); // reported by the first evaluate()
+  startFailure.catch(() => {});
   const genes = model.joints.length * 7;
   const failed = (error) => ({
     fitness: failedFitness(simulation.maxSteps, simulation.fitnessWeights),
@@ -86,6 +106,7 @@ export function createPoolEvaluator({ engine, model, simulation, workers = avail
      */
     async evaluate(chromosomes, { signal } = {}) {
       if (closed) throw new Error('evaluator is closed');
+      if (warm) { await warm; warm = null; }
       const n = chromosomes.length;
       const results = new Array(n);
       // Several batches per worker balance evaluations of very different

@@ -10,6 +10,7 @@ import { resolveConfig } from '../config.js';
 import { VERSION } from '../version.js';
 import { appendJsonLine, readJsonFile, writeJsonAtomic } from './files.js';
 import { replayElite } from '../replay.js';
+import { prepareReplay, renderGif } from './render.js';
 
 /**
  * @param {object} options
@@ -22,8 +23,12 @@ import { replayElite } from '../replay.js';
  * @param {number} [options.workers]  worker threads, see evolve()
  * @param {number} [options.evaluationTimeout]
  * @param {number} [options.retries]
+ * @param {number} [options.renderEvery]  render the elite to renders/generation-NNNNN.gif when it
+ *   improves, at most every this many generations, and the final elite at the end (0: never)
+ * @param {object} [options.render]  renderGif options for those GIFs
+ * @param {(file: string) => void} [options.onRender]
  */
-export async function runEvolution({ model, engine, config: options, outDir, signal, onGeneration, ...evaluation }) {
+export async function runEvolution({ model, engine, config: options, outDir, signal, onGeneration, renderEvery = 0, render = {}, onRender, ...evaluation }) {
   const config = resolveConfig(options);
   mkdirSync(outDir, { recursive: true });
   const files = {
@@ -39,16 +44,31 @@ export async function runEvolution({ model, engine, config: options, outDir, sig
   let elite = null;
   let firstGoalGeneration = null;
   let generations = 0;
+  let lastRendered = -Infinity;
+  let unrendered = null;
+  const renderElite = async (doc) => {
+    const file = join(outDir, 'renders', `generation-${String(doc.generation).padStart(5, '0')}.gif`);
+    await renderGif(prepareReplay(doc, engine), file, render);
+    lastRendered = doc.generation;
+    unrendered = null;
+    onRender?.(file);
+  };
   for await (const step of evolveGenerations({ model, engine, config, signal, ...evaluation })) {
     // The elite file first: generations.jsonl never names an elite that is
     // not on disk yet.
-    if (step.improved) writeJsonAtomic(files.elite, createEliteDocument({ model, elite: step.elite, config, engine }));
+    if (step.improved) {
+      const doc = createEliteDocument({ model, elite: step.elite, config, engine });
+      writeJsonAtomic(files.elite, doc);
+      if (renderEvery > 0) unrendered = doc;
+    }
     appendJsonLine(files.generations, step.report);
+    if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
     elite = step.elite;
     generations += 1;
     if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
     onGeneration?.(step);
   }
+  if (unrendered) await renderElite(unrendered);
   return { elite, generations, firstGoalGeneration, files, stopped: generations < config.generations && !(config.stopAtGoal && elite?.goalReached) };
 }
 

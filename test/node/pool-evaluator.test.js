@@ -103,6 +103,14 @@ describe('worker-pool evaluator', () => {
     });
   });
 
+  it('refuses to evaluate when the workers load another engine version than the main thread', async () => {
+    const mismatched = await loadEngine(fileURLToPath(new URL('../fixtures/mismatched-adapter.js', import.meta.url)));
+    await withPool({ engine: mismatched, workers: 2 }, async (pool) => {
+      await expect(pool.evaluate(chromosomes.slice(0, 2))).rejects.toThrow(
+        'worker threads could not start the engine: worker loaded engine version "0.0.0-other", the run uses "7.0.0"');
+    });
+  });
+
   it('needs an engine given by name or path, since each worker loads its own', () => {
     const { specifier, ...anonymous } = engine;
     expect(() => createPoolEvaluator({ engine: anonymous, model, simulation: sim, workers: 2 }))

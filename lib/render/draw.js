@@ -1,0 +1,131 @@
+// Draws one frame of a creature on any 2D canvas context: node-canvas's for
+// PNG and GIF files, a browser's for the studio. Pure drawing: it is given
+// poses and numbers, never touches physics.
+
+/**
+ * @typedef {object} FrameState
+ * @property {import('../trajectory.js').Trajectory} trajectory
+ * @property {number} frame        index of the recorded pose to draw
+ * @property {number} cameraX      world x at the image's centre
+ * @property {number} scale        pixels per metre
+ * @property {number} groundY      pixel row of the ground line
+ * @property {number} width
+ * @property {number} height
+ * @property {string[]} [overlay]  lines of text, top left
+ */
+
+/**
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {FrameState} f
+ * @param {import('./style.js').RenderStyle} style
+ */
+export function drawFrame(ctx, f, style) {
+  const { trajectory: t, frame, cameraX, scale, groundY, width, height } = f;
+  const sx = (x) => width / 2 + (x - cameraX) * scale;
+  const sy = (y) => groundY - y * scale;
+  const worldLeft = cameraX - width / 2 / scale;
+  const worldRight = cameraX + width / 2 / scale;
+
+  ctx.save();
+  ctx.fillStyle = style.background;
+  ctx.fillRect(0, 0, width, height);
+
+  // ground and a mark every metre, a longer one every five
+  ctx.fillStyle = style.ground;
+  ctx.fillRect(0, groundY, width, height - groundY);
+  ctx.strokeStyle = style.marks;
+  ctx.fillStyle = style.marks;
+  ctx.lineWidth = 1;
+  ctx.font = `${Math.max(9, Math.round(height / 32))}px ${style.font}`;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  for (let m = Math.ceil(worldLeft - t.startX); m <= worldRight - t.startX; m++) {
+    const x = Math.round(sx(t.startX + m)) + 0.5;
+    const long = m % 5 === 0;
+    ctx.beginPath();
+    ctx.moveTo(x, groundY);
+    ctx.lineTo(x, groundY + (long ? 10 : 5));
+    ctx.stroke();
+    if (long && style.labels) ctx.fillText(`${m} m`, x, groundY + 12);
+  }
+  ctx.strokeStyle = style.groundLine;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(0, groundY);
+  ctx.lineTo(width, groundY);
+  ctx.stroke();
+
+  // start (faint) and goal (green) lines
+  for (const [x, colour, w] of [[t.startX, style.startLine, 1.5], [t.goalX, style.goal, 3]]) {
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = w;
+    ctx.beginPath();
+    ctx.moveTo(sx(x), 0);
+    ctx.lineTo(sx(x), groundY);
+    ctx.stroke();
+  }
+
+  const n = t.bodies.length;
+  const base = frame * n * 3;
+  const p = t.poses;
+  // bones
+  ctx.lineWidth = Math.max(1, scale * 0.012);
+  for (let b = 0; b < n; b++) {
+    const body = t.bodies[b];
+    if (body.kind !== 'box') continue;
+    const x = p[base + b * 3];
+    const y = p[base + b * 3 + 1];
+    const a = p[base + b * 3 + 2];
+    ctx.save();
+    ctx.translate(sx(x), sy(y));
+    ctx.rotate(-a);
+    ctx.fillStyle = style.bone;
+    ctx.strokeStyle = style.boneOutline;
+    const w = body.halfLength * scale;
+    const h = body.halfWidth * scale;
+    ctx.fillRect(-w, -h, 2 * w, 2 * h);
+    ctx.strokeRect(-w, -h, 2 * w, 2 * h);
+    ctx.restore();
+  }
+  // joints, at each child bone's `from` end
+  const jr = Math.max(2, scale * 0.03);
+  ctx.fillStyle = style.joint;
+  ctx.strokeStyle = style.jointOutline;
+  for (let b = 0; b < n; b++) {
+    const body = t.bodies[b];
+    if (body.kind !== 'box' || body.parent < 0) continue;
+    const a = p[base + b * 3 + 2];
+    const jx = p[base + b * 3] - Math.cos(a) * body.halfLength;
+    const jy = p[base + b * 3 + 1] - Math.sin(a) * body.halfLength;
+    ctx.beginPath();
+    ctx.arc(sx(jx), sy(jy), jr, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+  }
+  // the head, red while it touches the ground
+  for (let b = 0; b < n; b++) {
+    const body = t.bodies[b];
+    if (body.kind !== 'circle') continue;
+    ctx.fillStyle = t.headContact[frame] ? style.headContact : style.head;
+    ctx.strokeStyle = style.headOutline;
+    ctx.beginPath();
+    ctx.arc(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]), body.radius * scale, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+  }
+
+  if (style.labels && f.overlay?.length) {
+    const size = Math.max(10, Math.round(height / 26));
+    ctx.font = `${size}px ${style.font}`;
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'top';
+    const pad = Math.round(size * 0.5);
+    const boxW = Math.max(...f.overlay.map((l) => ctx.measureText(l).width)) + 2 * pad;
+    const boxH = f.overlay.length * size * 1.25 + 2 * pad - size * 0.25;
+    ctx.fillStyle = style.overlay;
+    ctx.fillRect(pad, pad, boxW, boxH);
+    ctx.fillStyle = style.text;
+    f.overlay.forEach((line, i) => ctx.fillText(line, 2 * pad, 2 * pad + i * size * 1.25));
+  }
+  ctx.restore();
+}

@@ -1,0 +1,29 @@
+// How a frame looks. Every colour and size here can be overridden per call.
+
+/** @typedef {typeof DEFAULT_STYLE} RenderStyle */
+export const DEFAULT_STYLE = Object.freeze({
+  background: '#eef3f8',
+  ground: '#c9b79c',
+  groundLine: '#7a6a55',
+  marks: '#8a7a63',
+  startLine: '#9aa5b1',
+  goal: '#2e9e44',
+  bone: '#4a6fa5',
+  boneOutline: '#1f3556',
+  joint: '#f2f5f9',
+  jointOutline: '#1f3556',
+  head: '#f0b429',
+  headContact: '#d64545',
+  headOutline: '#7a4d00',
+  text: '#1c2733',
+  overlay: 'rgba(255, 255, 255, 0.82)',
+  font: 'sans-serif',
+  /** metres of world shown from top to bottom, at least; grows with the creature */
+  viewHeight: 3,
+  /** share of the image height below the ground line */
+  groundShare: 0.22,
+  /** seconds the camera takes to catch up with the creature (exponential smoothing) */
+  cameraLag: 0.4,
+  /** draw the overlay and the distance labels (tests of pure geometry turn text off) */
+  labels: true,
+});

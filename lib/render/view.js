@@ -1,0 +1,81 @@
+// From a recorded trajectory to what each output frame shows: which recorded
+// pose, where the camera is, and the numbers of the overlay. No drawing and
+// no engine here; the camera is computed frame by frame so that frames can
+// be streamed.
+
+/**
+ * @typedef {object} FramePlan
+ * @property {number} frameCount   output frames
+ * @property {(i: number) => number} recordedFrame  index into the trajectory for output frame i
+ * @property {number} scale        pixels per metre
+ * @property {number} groundY      pixel row of y = 0
+ */
+
+/**
+ * The extent of the creature in its first recorded pose, m.
+ * @param {import('../trajectory.js').Trajectory} t
+ */
+function creatureSize(t) {
+  let y1 = 0;
+  let x0 = Infinity;
+  let x1 = -Infinity;
+  const n = t.bodies.length;
+  for (let b = 0; b < n; b++) {
+    const body = t.bodies[b];
+    const r = body.kind === 'circle' ? body.radius : body.halfLength;
+    const x = t.poses[b * 3];
+    const y = t.poses[b * 3 + 1];
+    y1 = Math.max(y1, y + r);
+    x0 = Math.min(x0, x - r);
+    x1 = Math.max(x1, x + r);
+  }
+  return Math.max(y1, x1 - x0);
+}
+
+/**
+ * @param {import('../trajectory.js').Trajectory} t  recorded every step (every = 1) for smooth frames
+ * @param {{ width: number, height: number, fps: number, holdEnd?: number, style: import('./style.js').RenderStyle }} o
+ * @returns {FramePlan}
+ */
+export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
+  const lastStep = t.steps[t.frameCount - 1];
+  const duration = lastStep * t.timeStep;
+  const moving = Math.floor(duration * fps + 1e-9) + 1;
+  const frameCount = moving + Math.round(holdEnd * fps);
+  // recorded frames are at known steps; pick the latest one not after the frame's time
+  const recordedFrame = (i) => {
+    const step = Math.min(lastStep, Math.round(Math.min(i, moving - 1) / fps / t.timeStep));
+    let lo = 0;
+    let hi = t.frameCount - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (t.steps[mid] <= step) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  };
+  const metres = Math.max(style.viewHeight, creatureSize(t) * 2.2);
+  const scale = height / metres;
+  return { frameCount, recordedFrame, scale, groundY: height * (1 - style.groundShare), width, height, fps };
+}
+
+/**
+ * A camera that follows the creature's centre of bodies smoothly: each
+ * frame it closes the gap by 1 − e^(−Δt/lag). Call `next(poses, offset)` once
+ * per output frame, in order.
+ * @param {number} bodyCount
+ * @param {number} fps
+ * @param {number} lag  s
+ */
+export function createCamera(bodyCount, fps, lag) {
+  const k = lag > 0 ? 1 - Math.exp(-1 / (fps * lag)) : 1;
+  let x = null;
+  return {
+    next(poses, offset) {
+      let sum = 0;
+      for (let b = 0; b < bodyCount; b++) sum += poses[offset + b * 3];
+      const target = sum / bodyCount;
+      x = x === null ? target : x + (target - x) * k;
+      return x;
+    },
+  };
+}

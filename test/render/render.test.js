@@ -1,0 +1,177 @@
+// Rendering with node-canvas: golden images per primitive scene (compared
+// with a pixel-diff tolerance), determinism, the PNG sequence, the GIF, the
+// plot, and the CLI. node-canvas is an optional dependency, but in CI these
+// tests always run: a missing canvas fails them rather than skipping them.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { readFileSync, writeFileSync, mkdtempSync, readdirSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { spawnSync } from 'node:child_process';
+import pixelmatch from 'pixelmatch';
+import omggif from 'omggif';
+import { loadCanvas } from '../../lib/node/canvas.js';
+import { drawFrame } from '../../lib/render/draw.js';
+import { DEFAULT_STYLE } from '../../lib/render/style.js';
+import { prepareReplay, renderFrames, renderPngSequence, renderGif } from '../../lib/node/render.js';
+import { plotGenerations, readGenerations } from '../../lib/node/plot.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { evolve } from '../../lib/node/evolve.js';
+import { createEliteDocument } from '../../lib/elite.js';
+import { SCENES } from './scenes.js';
+
+const GOLDEN = fileURLToPath(new URL('../../fixtures/golden-render/', import.meta.url));
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+const W = 160;
+const H = 90;
+const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-render-'));
+
+describe('rendering', () => {
+  let canvasLib;
+  let engine;
+  let eliteDoc;
+  beforeAll(async () => {
+    canvasLib = await loadCanvas();
+    engine = await loadEngine('box2d-wasm');
+    const model = loadPreset('mudfish');
+    const run = await evolve({ model, engine, workers: 1, config: { seed: 1, generations: 3 } });
+    eliteDoc = JSON.parse(JSON.stringify(createEliteDocument({ model, elite: run.elite, config: run.config, engine })));
+  });
+
+  function draw(trajectory) {
+    const c = canvasLib.createCanvas(W, H);
+    const style = { ...DEFAULT_STYLE, labels: false, viewHeight: 2 };
+    drawFrame(c.getContext('2d'), { trajectory, frame: 0, cameraX: 0.5, scale: H / 2, groundY: H * 0.78, width: W, height: H }, style);
+    return c;
+  }
+
+  async function pixels(pngBuffer) {
+    const img = await canvasLib.loadImage(pngBuffer);
+    const c = canvasLib.createCanvas(img.width, img.height);
+    c.getContext('2d').drawImage(img, 0, 0);
+    return c.getContext('2d').getImageData(0, 0, img.width, img.height).data;
+  }
+
+  it.each(Object.keys(SCENES))('draws the "%s" scene as its golden image (within a pixel-diff tolerance)', async (name) => {
+    const png = draw(SCENES[name]).toBuffer('image/png');
+    const file = join(GOLDEN, `${name}.png`);
+    if (process.env.UPDATE_GOLDEN || !existsSync(file)) {
+      if (process.env.CI) throw new Error(`missing golden image ${file}`);
+      writeFileSync(file, png);
+    }
+    const actual = await pixels(png);
+    const expected = await pixels(readFileSync(file));
+    const differing = pixelmatch(actual, expected, null, W, H, { threshold: 0.1 });
+    // anti-aliasing may differ by a few pixels between cairo builds
+    expect(differing).toBeLessThanOrEqual(W * H * 0.005);
+  });
+
+  it('tells the scenes apart: the golden comparison is not blind', async () => {
+    const a = await pixels(draw(SCENES['head-free']).toBuffer('image/png'));
+    const b = await pixels(draw(SCENES['head-contact']).toBuffer('image/png'));
+    expect(pixelmatch(a, b, null, W, H, { threshold: 0.1 })).toBeGreaterThan(W * H * 0.01);
+  });
+
+  it('colours the head red while it touches the ground', async () => {
+    const at = (c, x, y) => [...c.getContext('2d').getImageData(x, y, 1, 1).data.slice(0, 3)];
+    // head centre at world (0.5, 0.15): pixel (W/2 + 0, groundY − 0.15 × scale)
+    const x = W / 2;
+    const y = Math.round(H * 0.78 - 0.15 * (H / 2));
+    expect(at(draw(SCENES['head-contact']), x, y)).toEqual([0xd6, 0x45, 0x45]);
+  });
+
+  it('renders the same elite to the same pixels every time', async () => {
+    const replay = prepareReplay(eliteDoc, engine);
+    const grab = async () => {
+      const frames = [];
+      for await (const { canvas } of renderFrames(replay, { width: 200, height: 120, fps: 10 })) frames.push(canvas.toBuffer('image/png'));
+      return frames;
+    };
+    const [a, b] = [await grab(), await grab()];
+    expect(a.length).toBeGreaterThan(1);
+    expect(b).toEqual(a);
+  });
+
+  it('writes a complete, sortable PNG sequence, one frame per 1/fps of the replay', async () => {
+    const dir = tmp();
+    const replay = prepareReplay(eliteDoc, engine);
+    const r = await renderPngSequence(replay, dir, { width: 160, height: 90, fps: 15, holdEnd: 0 });
+    const files = readdirSync(dir);
+    const lastStep = replay.trajectory.steps[replay.trajectory.frameCount - 1];
+    expect(r.frames).toBe(Math.floor(lastStep / 60 * 15 + 1e-9) + 1);
+    expect(files).toEqual(Array.from({ length: r.frames }, (_, i) => `frame-${String(i + 1).padStart(5, '0')}.png`));
+    expect([...files].sort()).toEqual(files);
+    const img = await canvasLib.loadImage(readFileSync(join(dir, files.at(-1))));
+    expect([img.width, img.height]).toEqual([160, 90]);
+  });
+
+  it('writes a looping GIF that decodes to the right frame count and size, and matches the PNG frames closely', async () => {
+    const dir = tmp();
+    const replay = prepareReplay(eliteDoc, engine);
+    const options = { width: 200, height: 112, fps: 12, holdEnd: 0.5 };
+    const r = await renderGif(replay, join(dir, 'replay.gif'), options);
+    const gif = new omggif.GifReader(readFileSync(join(dir, 'replay.gif')));
+    expect([gif.width, gif.height, gif.numFrames()]).toEqual([200, 112, r.frames]);
+    expect(gif.loopCount()).toBe(0);
+    // composite the frames and compare the last with the PNG renderer's
+    const rgba = new Uint8Array(200 * 112 * 4);
+    for (let i = 0; i < gif.numFrames(); i++) gif.decodeAndBlitFrameRGBA(i, rgba);
+    let last;
+    for await (const { ctx } of renderFrames(replay, options)) last = ctx.getImageData(0, 0, 200, 112).data;
+    const differing = pixelmatch(rgba, last, null, 200, 112, { threshold: 0.2 });
+    expect(differing).toBeLessThan(200 * 112 * 0.02); // palette quantisation only
+  });
+
+  it('refuses to render an elite whose replay does not match its recorded fitness', () => {
+    const tampered = { ...eliteDoc, fitness: { ...eliteDoc.fitness, total: 1 } };
+    let message;
+    try { prepareReplay(tampered, engine, { file: 'x.json' }); } catch (e) { message = String(e); }
+    expect(message).toMatch(/^x\.json: fitness differs from the recording, not rendering: total recorded 1, replayed /);
+  });
+
+  it('plots elite, best, mean and worst fitness to a PNG of the requested size', async () => {
+    const dir = tmp();
+    const file = join(dir, 'g.jsonl');
+    const lines = Array.from({ length: 30 }, (_, g) => JSON.stringify({ generation: g, best: g * 3000, mean: g * 1000, worst: -5000, elite: g * 3400, goalReached: g > 25, evaluations: 19, seconds: 0.1 }));
+    writeFileSync(file, `${lines.join('\n')}\n{"generation": 30, "be`); // a torn last line is dropped
+    const gens = readGenerations(file);
+    expect(gens).toHaveLength(30);
+    await plotGenerations(gens, join(dir, 'fitness.png'), { width: 600, height: 300 });
+    const img = await canvasLib.loadImage(readFileSync(join(dir, 'fitness.png')));
+    expect([img.width, img.height]).toEqual([600, 300]);
+    writeFileSync(file, `${lines[0]}\nnot json\n${lines[1]}\n`);
+    expect(() => readGenerations(file)).toThrow(/line 2 is not valid JSON/);
+  });
+
+  it('skelevo render and plot write their files; a tampered elite exits 1 and writes nothing', () => {
+    const dir = tmp();
+    writeFileSync(join(dir, 'elite.json'), JSON.stringify(eliteDoc));
+    const ok = spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', 'out', '--format', 'both', '--width', '160', '--height', '90', '--fps', '10'], { cwd: dir, encoding: 'utf8' });
+    expect(ok.stderr).toBe('');
+    expect(ok.status).toBe(0);
+    const files = readdirSync(join(dir, 'out'));
+    expect(files).toContain('replay.gif');
+    expect(files).toContain('frame-00001.png');
+
+    writeFileSync(join(dir, 'bad.json'), JSON.stringify({ ...eliteDoc, fitness: { ...eliteDoc.fitness, total: 1 } }));
+    const bad = spawnSync(process.execPath, [BIN, 'render', 'bad.json', '--out', 'out2'], { cwd: dir, encoding: 'utf8' });
+    expect(bad.status).toBe(1);
+    expect(bad.stderr).toMatch(/^skelevo: bad\.json: fitness differs from the recording, not rendering/);
+    expect(existsSync(join(dir, 'out2'))).toBe(false);
+
+    const usage = spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', 'o', '--format', 'jpeg'], { cwd: dir, encoding: 'utf8' });
+    expect(usage.status).toBe(2);
+    expect(usage.stderr).toMatch(/Allowed choices are png, gif, both/);
+  });
+
+  it('says how to install node-canvas, in one line with exit code 1, when it is missing', () => {
+    const hook = fileURLToPath(new URL('../fixtures/hide-canvas.js', import.meta.url));
+    const dir = tmp();
+    writeFileSync(join(dir, 'elite.json'), JSON.stringify(eliteDoc));
+    const r = spawnSync(process.execPath, ['--import', hook, BIN, 'render', 'elite.json', '--out', 'out'], { cwd: dir, encoding: 'utf8' });
+    expect(r.status).toBe(1);
+    expect(r.stderr.trim().split('\n')).toHaveLength(1);
+    expect(r.stderr).toMatch(/rendering needs node-canvas.*apt-get install libcairo2-dev libpango1\.0-dev libjpeg-dev libgif-dev librsvg2-dev.*npm install canvas/);
+  });
+});
