@@ -5,6 +5,7 @@
 // world is destroyed so that thousands of evaluations keep a flat heap.
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
+import { checkFinite as check, registry } from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
 
@@ -70,13 +71,7 @@ export async function createEngine() {
   };
 }
 
-function checkFinite(what, values) {
-  for (const [k, v] of Object.entries(values)) {
-    if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new RangeError(`box2d-wasm ${what}: ${k} must be a finite number, got ${v}`);
-    }
-  }
-}
+const checkFinite = (what, values) => check(name, what, values);
 
 function createWorld(box2d, def) {
   const {
@@ -90,11 +85,10 @@ function createWorld(box2d, def) {
   const world = new b2World(g);
   box2d.destroy(g);
 
-  /** @type {any[]} */ const bodies = [];
-  /** @type {any[]} */ const joints = [];
+  const ids = registry(name);
+  const { bodies, joints, body, joint, alive } = ids;
   /** @type {any[]} */ const positions = [];  // b2Vec2 views into each body's transform
   let ground = null;
-  let destroyed = false;
   // Every wrapper the binding caches for this world's objects, so destroy()
   // can drop them: [cache, pointer] pairs.
   const wrapped = [];
@@ -133,20 +127,6 @@ function createWorld(box2d, def) {
     bodies.push(body);
     positions.push(track(body.GetPosition()));
     return bodies.length - 1;
-  }
-
-  function body(id, what) {
-    const b = bodies[id];
-    if (b === undefined) throw new RangeError(`box2d-wasm ${what}: unknown body ${id}`);
-    return b;
-  }
-  function joint(id, what) {
-    const j = joints[id];
-    if (j === undefined) throw new RangeError(`box2d-wasm ${what}: unknown joint ${id}`);
-    return j;
-  }
-  function alive(what) {
-    if (destroyed) throw new Error(`box2d-wasm ${what}: world was destroyed`);
   }
 
   return {
@@ -238,13 +218,10 @@ function createWorld(box2d, def) {
     },
 
     destroy() {
-      if (destroyed) return;
-      destroyed = true;
+      if (!ids.destroy()) return;
       box2d.destroy(world);
       for (const [cache, ptr] of wrapped) delete cache[ptr];
       wrapped.length = 0;
-      bodies.length = 0;
-      joints.length = 0;
       positions.length = 0;
     },
   };

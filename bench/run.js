@@ -8,6 +8,7 @@ import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, create
 import { loadBox2D, bareEvaluate } from './bare-box2d.js';
 import { runScaling } from './scaling.js';
 import { runRenderBench } from './render.js';
+import { runAdapterBench } from './adapters.js';
 
 const { values } = parseArgs({ options: {
   rounds: { type: 'string', default: '5' },
@@ -57,3 +58,4 @@ for (const name of listPresets()) {
 
 await runScaling();
 await runRenderBench();
+await runAdapterBench();

@@ -13,6 +13,7 @@ import {
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
+import { checkAdapter } from '../lib/node/conformance.js';
 
 const EXIT_RUNTIME = 1;
 const EXIT_USAGE = 2;
@@ -135,6 +136,16 @@ program.command('replay')
     const r = replayElite(doc, engine, { file });
     process.stdout.write(`${parsed.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
       + `goal ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+    const otherEngine = rec.name !== engine.name || rec.version !== engine.version || (rec.build ?? engine.build) !== engine.build;
+    if (otherEngine) {
+      // Another engine is expected to differ: report how, do not fail.
+      process.stdout.write(`  ${'term'.padEnd(12)}${`recorded (${rec.name})`.padStart(22)}${`replayed (${engine.name})`.padStart(22)}${'difference'.padStart(14)}\n`);
+      for (const k of ['distance', 'backtrack', 'headContact', 'time', 'total']) {
+        process.stdout.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
+      }
+      process.stdout.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
+      return;
+    }
     printFitness(process.stdout, r.result.fitness);
     if (!r.matches) {
       const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
@@ -181,6 +192,20 @@ program.command('plot')
     const generations = readGenerations(file);
     await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title });
     process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);
+  });
+
+program.command('check-adapter')
+  .description('run the physics adapter conformance suite against an adapter module')
+  .argument('<adapter>', 'a built-in adapter name or the path of an adapter module')
+  .action(async (spec) => {
+    const engine = await loadEngine(spec);
+    const results = checkAdapter(engine);
+    for (const r of results) {
+      process.stdout.write(`${r.ok ? 'ok  ' : 'FAIL'} ${r.name}${r.ok ? '' : `\n     ${r.error}`}\n`);
+    }
+    const failed = results.filter((r) => !r.ok).length;
+    process.stdout.write(`${engine.name} ${engine.version}: ${results.length - failed} passed, ${failed} failed\n`);
+    if (failed) process.exitCode = EXIT_RUNTIME;
   });
 
 program.command('presets')

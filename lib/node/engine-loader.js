@@ -10,6 +10,7 @@ import { EngineError } from '../errors.js';
 /** Built-in adapters by name. */
 export const BUILTIN_ADAPTERS = Object.freeze({
   'box2d-wasm': new URL('../../adapters/box2d-wasm.js', import.meta.url).href,
+  planck: new URL('../../adapters/planck.js', import.meta.url).href,
 });
 
 export const DEFAULT_ENGINE = 'box2d-wasm';

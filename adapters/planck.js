@@ -1,0 +1,113 @@
+// Physics adapter on planck.js, a pure-JavaScript port of Box2D 2.x: no
+// WASM, so it runs anywhere JavaScript does. Contract: lib/physics-adapter.js.
+// planck is an optional dependency; this module says how to install it.
+import { createRequire } from 'node:module';
+import { readFileSync, existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { checkFinite as check, registry } from './shared/checks.js';
+
+const require = createRequire(import.meta.url);
+
+export const name = 'planck';
+
+const checkFinite = (what, values) => check(name, what, values);
+
+let planck;
+let version;
+
+/**
+ * @returns {Promise<import('../lib/physics-adapter.js').Engine>}
+ */
+export async function createEngine() {
+  if (!planck) {
+    try {
+      planck = require('planck');
+      // planck's exports do not include package.json: find it from the entry.
+      let dir = dirname(require.resolve('planck'));
+      while (!existsSync(join(dir, 'package.json'))) dir = dirname(dir);
+      version = JSON.parse(readFileSync(join(dir, 'package.json'), 'utf8')).version;
+    } catch (e) {
+      throw new Error(`the planck engine needs the planck package: run "npm install planck" (${String(e.message).split('\n')[0]})`);
+    }
+  }
+  return { name, version, createWorld: (def) => createWorld(planck, def) };
+}
+
+function createWorld(pl, def) {
+  checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
+  const { timeStep, velocityIterations, positionIterations } = def;
+  let world = new pl.World({ gravity: pl.Vec2(def.gravity[0], def.gravity[1]) });
+  const ids = registry(name);
+  const { bodies, joints, body, joint, alive } = ids;
+  let ground = null;
+  // Creature bodies share a negative group, so they never collide with each
+  // other; the ground (group 0) collides with all of them.
+  const CREATURE_GROUP = -1;
+
+  function addDynamic(x, y, angle, shape, density, friction) {
+    const b = world.createBody({ type: 'dynamic', position: pl.Vec2(x, y), angle, allowSleep: false });
+    b.createFixture(shape, { density, friction, filterGroupIndex: CREATURE_GROUP });
+    bodies.push(b);
+    return bodies.length - 1;
+  }
+
+  return {
+    addGround({ friction }) {
+      alive('addGround');
+      checkFinite('addGround', { friction });
+      ground = world.createBody({ type: 'static' });
+      ground.createFixture(new pl.Edge(pl.Vec2(-1e4, 0), pl.Vec2(1e4, 0)), { friction, density: 0 });
+    },
+    addBox({ x, y, angle, halfLength, halfWidth, density, friction }) {
+      alive('addBox');
+      checkFinite('addBox', { x, y, angle, halfLength, halfWidth, density, friction });
+      return addDynamic(x, y, angle, new pl.Box(halfLength, halfWidth), density, friction);
+    },
+    addCircle({ x, y, radius, density, friction }) {
+      alive('addCircle');
+      checkFinite('addCircle', { x, y, radius, density, friction });
+      return addDynamic(x, y, 0, new pl.Circle(radius), density, friction);
+    },
+    addRevoluteJoint({ bodyA, bodyB, x, y, lowerAngle, upperAngle, enableMotor, maxMotorTorque, motorSpeed }) {
+      alive('addRevoluteJoint');
+      checkFinite('addRevoluteJoint', { x, y, lowerAngle, upperAngle, maxMotorTorque, motorSpeed });
+      const a = body(bodyA, 'addRevoluteJoint');
+      const b = body(bodyB, 'addRevoluteJoint');
+      const j = world.createJoint(new pl.RevoluteJoint({
+        enableLimit: true, lowerAngle, upperAngle, enableMotor, maxMotorTorque, motorSpeed,
+      }, a, b, pl.Vec2(x, y)));
+      joints.push(j);
+      return joints.length - 1;
+    },
+    setMotorSpeed(id, speed) { joint(id, 'setMotorSpeed').setMotorSpeed(speed); },
+    getJointAngle(id) { return joint(id, 'getJointAngle').getJointAngle(); },
+    getJointSpeed(id) { return joint(id, 'getJointSpeed').getJointSpeed(); },
+    readPose(id, out, offset) {
+      const b = body(id, 'readPose');
+      const p = b.getPosition();
+      out[offset] = p.x;
+      out[offset + 1] = p.y;
+      out[offset + 2] = b.getAngle();
+    },
+    isTouchingGround(id) {
+      const b = body(id, 'isTouchingGround');
+      for (let ce = b.getContactList(); ce; ce = ce.next) {
+        if (ce.contact.isTouching() && ce.other === ground) return true;
+      }
+      return false;
+    },
+    step() {
+      alive('step');
+      world.step(timeStep, velocityIterations, positionIterations);
+    },
+    destroy() {
+      // planck's objects are garbage-collected: dropping every reference is
+      // all a world needs.
+      if (!ids.destroy()) return;
+      world = null;
+      ground = null;
+    },
+  };
+}
+
+export default { name, createEngine };

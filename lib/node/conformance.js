@@ -1,0 +1,317 @@
+// The physics adapter conformance suite, as plain functions: physical facts
+// and contract rules (lib/physics-adapter.js) that every adapter must meet.
+// skelevo's own tests run it under vitest for each adapter; anyone can run it
+// on theirs with `npx skelevo check-adapter ./my-adapter.js` or
+// `import { conformanceCases } from 'skelevo/testing'`.
+// Tolerances are stated where the integrator makes answers approximate.
+import assert from 'node:assert/strict';
+import { setFlagsFromString } from 'node:v8';
+import { runInNewContext } from 'node:vm';
+
+const DT = 1 / 60;
+const WORLD = { gravity: [0, -10], timeStep: DT, velocityIterations: 8, positionIterations: 3 };
+const BOX = { angle: 0, halfLength: 0.5, halfWidth: 0.1, density: 1, friction: 0.8 };
+
+let gc;
+/** A real garbage collection, so a heap reading measures live objects only. */
+function collect() {
+  if (!gc) {
+    setFlagsFromString('--expose-gc');
+    gc = runInNewContext('gc');
+  }
+  gc();
+}
+
+const near = (actual, expected, tolerance, what) => assert.ok(Math.abs(actual - expected) <= tolerance,
+  `${what}: expected ${expected} ± ${tolerance}, got ${actual}`);
+
+/**
+ * @typedef {object} ConformanceCase
+ * @property {string} name
+ * @property {(engine: import('../physics-adapter.js').Engine, world: (def?: object) => import('../physics-adapter.js').World) => void} run
+ *   `world(def)` makes a world that is destroyed after the case
+ */
+
+/** @type {ConformanceCase[]} */
+export const conformanceCases = [
+  {
+    name: 'names itself and its version',
+    run(engine) {
+      assert.equal(typeof engine.name, 'string');
+      assert.match(String(engine.version), /^\d+\.\d+/);
+    },
+  },
+  {
+    name: 'drops a free body by ½gt² (within one step of semi-implicit Euler error)',
+    run(engine, world) {
+      const w = world();
+      const b = w.addBox({ ...BOX, x: 0, y: 100 });
+      const n = 60;
+      for (let i = 0; i < n; i++) w.step();
+      const t = n * DT;
+      const fallen = 100 - pose(w, b)[1];
+      near(fallen, 0.5 * 10 * t * t, 10 * DT * t + 1e-4, 'distance fallen in 1 s');
+    },
+  },
+  {
+    name: 'swings a pendulum with the small-angle period 2π√(I/(m g d)) (within 3%)',
+    run(engine, world) {
+      // The contract has no static bodies but the ground, so the pivot is a
+      // stand: a heavy base lying on the ground with a heavy post locked to
+      // it. A slender rod hangs from the post's top, released 0.1 rad out.
+      const w = world();
+      w.addGround({ friction: 1 });
+      const base = w.addBox({ ...BOX, x: 0, y: 0.1, halfLength: 5, halfWidth: 0.1, density: 1e4 });
+      const post = w.addBox({ ...BOX, x: 0, y: 1.6, angle: Math.PI / 2, halfLength: 1.4, halfWidth: 0.05, density: 1e4 });
+      const L = 1;
+      const bob = w.addBox({ ...BOX, x: (L / 2) * Math.sin(0.1), y: 3 - (L / 2) * Math.cos(0.1), angle: 0.1 - Math.PI / 2,
+        halfLength: L / 2, halfWidth: 0.02, density: 1 });
+      w.addRevoluteJoint({ bodyA: base, bodyB: post, x: 0, y: 0.2, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
+      w.addRevoluteJoint({ bodyA: post, bodyB: bob, x: 0, y: 3, lowerAngle: -3, upperAngle: 3, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
+      for (let i = 0; i < 30; i++) w.step(); // settle the stand
+      // period from successive upward zero crossings of the bob's angle
+      const crossings = [];
+      let prev = pose(w, bob)[2] + Math.PI / 2;
+      for (let i = 1; i <= 60 * 12 && crossings.length < 4; i++) {
+        w.step();
+        const a = pose(w, bob)[2] + Math.PI / 2;
+        if (prev < 0 && a >= 0) crossings.push(i - a / (a - prev));
+        prev = a;
+      }
+      assert.ok(crossings.length >= 3, 'the pendulum swings');
+      const period = (crossings.at(-1) - crossings[0]) / (crossings.length - 1) * DT;
+      // slender rod pivoting at one end: I = m L²/3, d = L/2  →  T = 2π √(2L / 3g)
+      const expected = 2 * Math.PI * Math.sqrt((2 * L) / (3 * 10));
+      near(period, expected, 0.03 * expected, 'pendulum period (s)');
+    },
+  },
+  {
+    name: 'lands bodies on the ground and holds them there',
+    run(engine, world) {
+      const w = world();
+      w.addGround({ friction: 0.8 });
+      const b = w.addBox({ ...BOX, x: 0, y: 1 });
+      for (let i = 0; i < 180; i++) w.step();
+      const [x, y, a] = pose(w, b);
+      near(y, BOX.halfWidth, 0.02, 'resting height');
+      near(x, 0, 1e-3, 'x');
+      near(a, 0, 1e-3, 'angle');
+    },
+  },
+  {
+    name: 'never lets bodies of the creature collide with each other',
+    run(engine, world) {
+      const w = world({ gravity: [0, 0] });
+      const a = w.addBox({ ...BOX, x: 0, y: 1 });
+      const b = w.addBox({ ...BOX, x: 0.2, y: 1.05 }); // overlapping a
+      for (let i = 0; i < 60; i++) w.step();
+      near(pose(w, a)[0], 0, 1e-6, 'a.x');
+      near(pose(w, b)[0], 0.2, 1e-6, 'b.x');
+      near(pose(w, b)[1], 1.05, 1e-6, 'b.y');
+    },
+  },
+  {
+    name: 'holds joint limits under a motor pushing against them (within 2°)',
+    run(engine, world) {
+      const w = world({ gravity: [0, 0] });
+      const a = w.addBox({ ...BOX, x: 0, y: 1, density: 20 });
+      const b = w.addBox({ ...BOX, x: 1, y: 1 });
+      const j = w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 1, lowerAngle: -0.5, upperAngle: 0.5,
+        enableMotor: true, maxMotorTorque: 50, motorSpeed: 4 });
+      let max = -Infinity;
+      for (let i = 0; i < 180; i++) { w.step(); max = Math.max(max, w.getJointAngle(j)); }
+      assert.ok(max > 0.45 && max < 0.5 + 0.035, `upper limit 0.5 held, got ${max}`);
+      w.setMotorSpeed(j, -4);
+      let min = Infinity;
+      for (let i = 0; i < 180; i++) { w.step(); min = Math.min(min, w.getJointAngle(j)); }
+      assert.ok(min < -0.45 && min > -0.5 - 0.035, `lower limit -0.5 held, got ${min}`);
+    },
+  },
+  {
+    name: 'drives a motor to its commanded speed within its torque limit, and not beyond it',
+    run(engine, world) {
+      const w = world({ gravity: [0, 0] });
+      const a = w.addBox({ ...BOX, x: 0, y: 1, density: 50 });
+      const b = w.addBox({ ...BOX, x: 1, y: 1 });
+      const j = w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 1, lowerAngle: -3, upperAngle: 3,
+        enableMotor: true, maxMotorTorque: 10, motorSpeed: 1.5 });
+      for (let i = 0; i < 30; i++) w.step();
+      near(w.getJointSpeed(j), 1.5, 1e-3, 'joint speed');
+      assert.ok(w.getJointAngle(j) > 0, 'the joint turned');
+      const w2 = world({ gravity: [0, 0] });
+      const a2 = w2.addBox({ ...BOX, x: 0, y: 1, density: 50 });
+      const b2 = w2.addBox({ ...BOX, x: 1, y: 1 });
+      const j2 = w2.addRevoluteJoint({ bodyA: a2, bodyB: b2, x: 0.5, y: 1, lowerAngle: -3, upperAngle: 3,
+        enableMotor: true, maxMotorTorque: 0.001, motorSpeed: 1.5 });
+      w2.step();
+      assert.ok(w2.getJointSpeed(j2) < 0.5, 'a weak motor accelerates slowly');
+    },
+  },
+  {
+    name: 'measures the joint angle from the pose at creation',
+    run(engine, world) {
+      const w = world({ gravity: [0, 0] });
+      const a = w.addBox({ ...BOX, x: 0, y: 1 });
+      const b = w.addBox({ ...BOX, x: 0.5, y: 1.5, angle: Math.PI / 2 });
+      const j = w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 1, lowerAngle: -1, upperAngle: 1,
+        enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
+      w.step();
+      near(w.getJointAngle(j), 0, 1e-6, 'joint angle');
+    },
+  },
+  {
+    name: 'reports head–ground contact on the step it happens and not before',
+    run(engine, world) {
+      const w = world();
+      w.addGround({ friction: 0.8 });
+      const r = 0.2;
+      const h = w.addCircle({ x: 0, y: 1, radius: r, density: 1, friction: 0.8 });
+      let first = -1;
+      let before = NaN;
+      let after = NaN;
+      for (let i = 1; i <= 120 && first < 0; i++) {
+        const b = pose(w, h)[1] - r;
+        assert.equal(w.isTouchingGround(h), false, `no contact reported at step ${i - 1}, ${b} m up`);
+        w.step();
+        if (w.isTouchingGround(h)) { first = i; before = b; after = pose(w, h)[1] - r; }
+      }
+      assert.ok(first > 0, 'contact is reported');
+      assert.ok(before > 0, 'it was clear of the ground the step before');
+      assert.ok(after < 0.01 + 10 * first * DT * DT, `within one step's travel of the ground, got ${after}`);
+    },
+  },
+  {
+    name: 'keeps a locked revolute joint (both limits 0) from rotating (within 2°)',
+    run(engine, world) {
+      const w = world();
+      w.addGround({ friction: 0.8 });
+      const torso = w.addBox({ ...BOX, x: 0, y: 2, angle: 0.3 });
+      const head = w.addCircle({ x: 0.5, y: 2.2, radius: 0.15, density: 1, friction: 0.8 });
+      const j = w.addRevoluteJoint({ bodyA: torso, bodyB: head, x: 0.5, y: 2.2, lowerAngle: 0, upperAngle: 0,
+        enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
+      let worst = 0;
+      for (let i = 0; i < 240; i++) { w.step(); worst = Math.max(worst, Math.abs(w.getJointAngle(j))); }
+      assert.ok(worst < 0.035, `locked joint turned ${worst} rad`);
+    },
+  },
+  {
+    name: 'gives the same trajectory for the same inputs, bit for bit',
+    run(engine) {
+      const run = () => {
+        const w = engine.createWorld(WORLD);
+        try {
+          w.addGround({ friction: 0.8 });
+          const a = w.addBox({ ...BOX, x: 0, y: 1, angle: 0.2 });
+          const b = w.addBox({ ...BOX, x: 1, y: 1.2 });
+          const j = w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 1.1, lowerAngle: -1, upperAngle: 1,
+            enableMotor: true, maxMotorTorque: 5, motorSpeed: 2 });
+          const out = [];
+          for (let i = 0; i < 200; i++) {
+            w.setMotorSpeed(j, i % 40 < 20 ? 2 : -2);
+            w.step();
+            out.push(...pose(w, a), ...pose(w, b), w.getJointAngle(j));
+          }
+          return out;
+        } finally {
+          w.destroy();
+        }
+      };
+      assert.deepEqual(run(), run());
+    },
+  },
+  {
+    name: 'frees what a world made: 10,000 create/destroy cycles keep memory flat',
+    run(engine) {
+      const cycle = () => {
+        const w = engine.createWorld(WORLD);
+        w.addGround({ friction: 0.8 });
+        const a = w.addBox({ ...BOX, x: 0, y: 0.2 });
+        const b = w.addBox({ ...BOX, x: 1, y: 0.2 });
+        const h = w.addCircle({ x: 1.5, y: 0.3, radius: 0.1, density: 1, friction: 0.8 });
+        w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 0.2, lowerAngle: -1, upperAngle: 1, enableMotor: true, maxMotorTorque: 1, motorSpeed: 1 });
+        w.addRevoluteJoint({ bodyA: b, bodyB: h, x: 1.5, y: 0.3, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
+        for (let i = 0; i < 3; i++) { w.step(); w.isTouchingGround(h); w.readPose(a, new Float64Array(3), 0); }
+        w.destroy();
+      };
+      for (let i = 0; i < 500; i++) cycle();
+      collect();
+      const before = engine.memory?.();
+      const heapBefore = process.memoryUsage().heapUsed;
+      for (let i = 0; i < 10000; i++) cycle();
+      collect();
+      const after = engine.memory?.();
+      if (before) {
+        assert.equal(after.nativeBytes, before.nativeBytes, 'native memory grew');
+        if (before.heapTop !== undefined) assert.equal(after.heapTop, before.heapTop, 'the native heap top moved: something leaked');
+        if (before.wrappers !== undefined) assert.ok(after.wrappers <= before.wrappers, 'binding wrappers piled up');
+      }
+      // a leak of 100 bytes of JS per cycle would pass 1 MB
+      const grown = process.memoryUsage().heapUsed - heapBefore;
+      assert.ok(grown < 1024 * 1024, `JS heap grew ${grown} bytes over 10,000 cycles`);
+    },
+  },
+  {
+    name: 'rejects bad calls with a clear error instead of corrupting the world',
+    run(engine, world) {
+      const w = world();
+      const a = w.addBox({ ...BOX, x: 0, y: 1 });
+      assert.throws(() => w.readPose(42, new Float64Array(3), 0), /unknown body 42/);
+      assert.throws(() => w.setMotorSpeed(7, 1), /unknown joint 7/);
+      assert.throws(() => w.addBox({ ...BOX, x: NaN, y: 1 }), /x must be a finite number/);
+      assert.throws(() => w.addRevoluteJoint({ bodyA: a, bodyB: 9, x: 0, y: 1, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 }),
+        /unknown body 9/);
+      w.step();
+      assert.ok(pose(w, a)[1] < 1, 'the world still works');
+    },
+  },
+  {
+    name: 'refuses use after destroy, and destroys twice harmlessly',
+    run(engine) {
+      const w = engine.createWorld(WORLD);
+      w.destroy();
+      assert.throws(() => w.step(), /destroyed/);
+      w.destroy();
+    },
+  },
+];
+
+function pose(w, id) {
+  const o = new Float64Array(3);
+  w.readPose(id, o, 0);
+  return [...o];
+}
+
+/**
+ * Runs one case with worlds that are destroyed afterwards.
+ * @param {ConformanceCase} c
+ * @param {import('../physics-adapter.js').Engine} engine
+ */
+export function runCase(c, engine) {
+  const worlds = [];
+  try {
+    c.run(engine, (def = {}) => {
+      const w = engine.createWorld({ ...WORLD, ...def });
+      worlds.push(w);
+      return w;
+    });
+  } finally {
+    for (const w of worlds) w.destroy();
+  }
+}
+
+/**
+ * Runs the whole suite; never throws for a failed case.
+ * @param {import('../physics-adapter.js').Engine} engine
+ * @returns {{ name: string, ok: boolean, error?: string, ms: number }[]}
+ */
+export function checkAdapter(engine) {
+  return conformanceCases.map((c) => {
+    const t = performance.now();
+    try {
+      runCase(c, engine);
+      return { name: c.name, ok: true, ms: performance.now() - t };
+    } catch (e) {
+      return { name: c.name, ok: false, error: String(e?.message ?? e).split('\n')[0], ms: performance.now() - t };
+    }
+  });
+}

@@ -1,0 +1,57 @@
+// The adapter seam from the command line: a second built-in engine, a
+// user's adapter module, the conformance check, and cross-engine replay.
+import { describe, it, expect } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+const fixture = (f) => fileURLToPath(new URL(`../fixtures/${f}`, import.meta.url));
+const skelevo = (args, cwd) => {
+  const r = spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8' });
+  return { code: r.status, out: r.stdout, err: r.stderr };
+};
+
+describe('engines from the command line', () => {
+  it('check-adapter passes the built-in engines and fails a broken adapter, naming the failed case', () => {
+    const ok = skelevo(['check-adapter', 'planck']);
+    expect(ok.code).toBe(0);
+    expect(ok.out).toMatch(/planck \d+\.\d+\.\d+: 14 passed, 0 failed/);
+    const bad = skelevo(['check-adapter', fixture('broken-adapter.js')]);
+    expect(bad.code).toBe(1);
+    // its motor cannot be reversed, so the lower joint limit is never reached
+    expect(bad.out).toMatch(/FAIL holds joint limits under a motor pushing against them/);
+    expect(bad.out).toMatch(/broken \d+\.\d+\.\d+: \d+ passed, [1-9]\d* failed/);
+  });
+
+  it('evolves on planck in worker threads, records the engine, and replays exactly on it', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-planck-'));
+    const r = skelevo(['evolve', '--engine', 'planck', '--generations', '2', '--workers', '2', '--out', 'run', '--quiet'], dir);
+    expect(r.code).toBe(0);
+    const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
+    expect(elite.engine).toEqual({ name: 'planck', version: expect.stringMatching(/^\d+\.\d+\.\d+$/) });
+    const same = skelevo(['replay', 'run/elite.json'], dir);
+    expect(same.code).toBe(0);
+    expect(same.out).toMatch(/fitness matches the recording exactly/);
+    // on the other engine the result differs, which is reported, not failed
+    const other = skelevo(['replay', 'run/elite.json', '--engine', 'box2d-wasm'], dir);
+    expect(other.code).toBe(0);
+    expect(other.err).toMatch(/recorded with planck .*replaying with box2d-wasm/);
+    expect(other.out).toMatch(/recorded \(planck\)\s+replayed \(box2d-wasm\)\s+difference/);
+  });
+
+  it('runs a user adapter given by path, and names a missing one clearly', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-user-adapter-'));
+    const r = skelevo(['evolve', '--engine', fixture('exploding-adapter.js'), '--generations', '1', '--workers', '1', '--out', 'run', '--quiet'], dir);
+    expect(r.code).toBe(0);
+    const lines = readFileSync(join(dir, 'run', 'generations.jsonl'), 'utf8').trim().split('\n').map(JSON.parse);
+    expect(lines[0].failed.length).toBeGreaterThan(0); // the exploding adapter's individuals are marked failed
+    const missing = skelevo(['evolve', '--engine', './nope.js', '--out', 'x'], dir);
+    expect(missing.code).toBe(1);
+    expect(missing.err).toMatch(/^skelevo: engine: cannot load engine "\.\/nope\.js": /);
+    const unknown = skelevo(['evolve', '--engine', 'havok', '--out', 'x'], dir);
+    expect(unknown.err).toMatch(/unknown engine "havok" \(built in: box2d-wasm, planck; or give a path/);
+  });
+});
