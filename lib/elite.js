@@ -5,6 +5,7 @@ import { validateChromosome } from './chromosome.js';
 import { resolveConfig } from './config.js';
 import { FileFormatError } from './errors.js';
 import { VERSION } from './version.js';
+import { checkDocument } from './documents.js';
 
 export const ELITE_FORMAT_VERSION = 1;
 
@@ -31,8 +32,6 @@ export function createEliteDocument({ model, elite, config, engine }) {
   };
 }
 
-const FITNESS_KEYS = ['total', 'distance', 'backtrack', 'headContact', 'time'];
-
 /**
  * Checks an elite document and returns its parts, ready to replay.
  * @param {unknown} doc
@@ -41,23 +40,10 @@ const FITNESS_KEYS = ['total', 'distance', 'backtrack', 'headContact', 'time'];
 export function parseEliteDocument(doc, { file } = {}) {
   const d = /** @type {any} */ (doc);
   if (typeof d !== 'object' || d === null || Array.isArray(d)) throw new FileFormatError('expected an elite object', { file });
-  if (d.version !== ELITE_FORMAT_VERSION) {
-    throw new FileFormatError(`expected ${ELITE_FORMAT_VERSION}, found ${JSON.stringify(d.version)}`, { file, path: 'version' });
-  }
   if (d.skeleton === undefined) throw new FileFormatError('required field is missing (is this an elite file?)', { file, path: 'skeleton' });
-  let model;
-  try {
-    model = validateSkeleton(d.skeleton, { file });
-  } catch (e) {
-    if (e.path !== undefined) e.path = `skeleton.${e.path}`;
-    throw e;
-  }
+  checkDocument('elite', d, { file });
+  const model = validateSkeleton(d.skeleton, { file, path: 'skeleton' });
   validateChromosome(d.chromosome, model.joints.length, { file });
-  if (typeof d.fitness !== 'object' || d.fitness === null) throw new FileFormatError('expected an object of fitness terms', { file, path: 'fitness' });
-  for (const k of FITNESS_KEYS) {
-    if (typeof d.fitness[k] !== 'number') throw new FileFormatError(`expected a number, found ${JSON.stringify(d.fitness[k])}`, { file, path: `fitness.${k}` });
-  }
-  if (typeof d.config !== 'object' || d.config === null) throw new FileFormatError('expected the run configuration object', { file, path: 'config' });
   const config = resolveConfig(d.config, { file });
   return { model, chromosome: d.chromosome, fitness: d.fitness, config, engine: d.engine, generation: d.generation };
 }

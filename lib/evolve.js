@@ -3,7 +3,7 @@
 // nothing about files, threads or terminals.
 import { createGeneticAlgorithm } from './genetic-algorithm.js';
 import { createInlineEvaluator } from './evaluator.js';
-import { createRandom } from './random.js';
+import { createRandom, fromState } from './random.js';
 import { resolveConfig, simulationOptions } from './config.js';
 
 /**
@@ -35,6 +35,8 @@ import { resolveConfig, simulationOptions } from './config.js';
  * @property {Partial<import('./config.js').RunConfig>} [config]
  * @property {import('./evaluator.js').Evaluator} [evaluator]  default: inline on `engine`
  * @property {AbortSignal} [signal]  stops the run after the generation under way
+ * @property {import('./genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a
+ *   state a previous run yielded (`step.state`): the result is that of the uninterrupted run
  */
 
 /**
@@ -53,9 +55,10 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * Runs the evolution, yielding after every generation. Breaking out of the
  * loop, or aborting the signal, stops it cleanly.
  * @param {EvolveOptions} options
- * @returns {AsyncGenerator<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig }>}
+ * @returns {AsyncGenerator<{ report: GenerationReport, elite: Elite, improved: boolean,
+ *   config: import('./config.js').RunConfig, state: import('./genetic-algorithm.js').GeneticAlgorithmState }>}
  */
-export async function* evolveGenerations({ model, engine, config: options, evaluator, signal }) {
+export async function* evolveGenerations({ model, engine, config: options, evaluator, signal, resume }) {
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
@@ -65,11 +68,12 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
     mutationRate: config.mutationRate,
     elites: config.elites,
     crossoverRate: config.crossoverRate,
-    random: createRandom(config.seed),
+    random: resume ? fromState(resume.random) : createRandom(config.seed),
+    state: resume,
   });
-  let previous = null;
+  let previous = resume?.best.length ? resume.best[0].fitness : null;
   try {
-    for (let g = 0; g < config.generations; g++) {
+    for (let g = ga.generation; g < config.generations; g++) {
       if (signal?.aborted) return;
       const t0 = now();
       const chromosomes = ga.ask();
@@ -101,7 +105,7 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
       if (failed.length) report.failed = failed;
       const improved = previous === null || elite.fitness.total > previous;
       previous = elite.fitness.total;
-      yield { report, elite, improved, config };
+      yield { report, elite, improved, config, state: ga.getState() };
       if (config.stopAtGoal && elite.goalReached) return;
     }
   } finally {

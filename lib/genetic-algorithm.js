@@ -23,12 +23,22 @@ import { ConfigError } from './errors.js';
  * @property {number} elites          best-of-run individuals carried over unchanged
  * @property {number} crossoverRate   probability that a pair of parents is crossed
  * @property {import('./random.js').Random} random
+ * @property {GeneticAlgorithmState} [state]  continue from a saved state (getState()); `random` must
+ *   then be rebuilt from state.random
+ */
+
+/**
+ * @typedef {object} GeneticAlgorithmState  plain data, JSON-safe
+ * @property {number} generation   the next generation to ask for
+ * @property {Individual[]} population
+ * @property {Individual[]} best
+ * @property {number[]} random     the random source's state
  */
 
 /**
  * @param {GeneticAlgorithmOptions} options
  */
-export function createGeneticAlgorithm({ jointCount, populationSize, mutationRate, elites, crossoverRate, random }) {
+export function createGeneticAlgorithm({ jointCount, populationSize, mutationRate, elites, crossoverRate, random, state }) {
   if (!(elites < populationSize)) {
     throw new ConfigError(`must be smaller than population (${populationSize}), got ${elites}`, { path: 'elites' });
   }
@@ -39,6 +49,11 @@ export function createGeneticAlgorithm({ jointCount, populationSize, mutationRat
   let best = [];
   /** @type {number[][] | null} chromosomes handed out by ask() and not yet told */
   let pending = null;
+  if (state) {
+    ({ generation } = state);
+    population = state.population.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
+    best = state.best.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
+  }
 
   function breed(count) {
     const fitness = population.map((p) => p.fitness);
@@ -98,8 +113,14 @@ export function createGeneticAlgorithm({ jointCount, populationSize, mutationRat
       return told;
     },
 
-    /** Plain-data snapshot of the strategy (for checkpoints). */
+    /**
+     * Plain-data snapshot of the strategy between generations (for
+     * checkpoints): createGeneticAlgorithm({ ..., state, random: fromState(state.random) })
+     * continues exactly where this one is.
+     * @returns {GeneticAlgorithmState}
+     */
     getState() {
+      if (pending) throw new Error('getState() between ask() and tell()');
       return { generation, population, best, random: random.getState() };
     },
   };

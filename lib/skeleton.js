@@ -1,10 +1,8 @@
 // The skeleton model: validates a skeleton document (structure by JSON
 // Schema, then the physics-shaped rules a schema cannot say) and derives the
 // engine-agnostic model the simulation builds from.
-import Ajv from 'ajv';
-import schema from '../schemas/skeleton.schema.json' with { type: 'json' };
 import { SkeletonError } from './errors.js';
-import { describeSchemaError } from './schema-errors.js';
+import { checkDocument } from './documents.js';
 
 export const SKELETON_DEFAULTS = Object.freeze({
   density: 1,          // kg/m², for bones and head alike
@@ -17,8 +15,6 @@ export const SKELETON_DEFAULTS = Object.freeze({
 // coordinates put joints exactly on an edge or corner.
 const ON_BONE_EPS = 1e-6;
 
-const ajv = new Ajv({ allErrors: false, strict: true });
-const checkSchema = ajv.compile(schema);
 
 /**
  * @typedef {object} BoneModel
@@ -50,22 +46,29 @@ const checkSchema = ajv.compile(schema);
  * @property {object} document  the validated document, as given
  */
 
-function fail(message, path, file) {
-  throw new SkeletonError(message, { path, file });
-}
+
 
 const fmt = (n) => String(Math.round(n * 1000) / 1000);
 
 /**
  * Validates a skeleton document and returns its model.
  * @param {unknown} doc
- * @param {{ file?: string }} [options]  file name to put in error messages
+ * @param {{ file?: string, path?: string }} [options]  file name to put in error messages, and
+ *   the skeleton's own path when it sits inside another document (e.g. "skeleton")
  * @returns {SkeletonModel}
  */
-export function validateSkeleton(doc, { file } = {}) {
-  if (!checkSchema(doc)) {
-    const { path, message } = describeSchemaError(checkSchema.errors[0], doc);
-    fail(message, path, file);
+export function validateSkeleton(doc, { file, path: prefix = '' } = {}) {
+  const fail = (message, path) => {
+    throw new SkeletonError(message, { path: prefix && path ? `${prefix}.${path}` : prefix || path, file });
+  };
+  return buildModel(doc, file, fail);
+}
+
+function buildModel(doc, file, fail) {
+  try {
+    checkDocument('skeleton', doc, { file, ErrorClass: SkeletonError });
+  } catch (e) {
+    fail(e.message, e.path, file);
   }
   const d = /** @type {any} */ (doc);
   const index = new Map();

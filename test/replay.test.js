@@ -47,9 +47,9 @@ describe('elite documents and replay', () => {
     };
     expect(bad({ chromosome: doc.chromosome.slice(1) })).toBe('e.json: chromosome: expected 70 genes (7 for each of 10 joints), found 69');
     expect(bad({ chromosome: [9, ...doc.chromosome.slice(1)] })).toBe('e.json: chromosome[0]: joint 0 maxRotation: expected a number in [0, 3], found 9');
-    expect(bad({ version: 7 })).toBe('e.json: version: expected 1, found 7');
+    expect(bad({ version: 7 })).toBe('e.json: version: expected 1, found number 7');
     expect(bad({ skeleton: { ...doc.skeleton, bones: [] } })).toBe('e.json: skeleton.bones: expected at least 2 items, found an array of 0');
-    expect(bad({ fitness: { total: 1 } })).toBe('e.json: fitness.distance: expected a number, found undefined');
-    expect(bad({ config: { ...doc.config, seed: -1 } })).toBe('e.json: seed: expected an integer in [0, 4294967295], found -1');
+    expect(bad({ fitness: { total: 1 } })).toBe('e.json: fitness.distance: required field is missing');
+    expect(bad({ config: { ...doc.config, seed: -1 } })).toBe('e.json: config.seed: expected a number >= 0, found number -1');
   });
 });
