@@ -11,6 +11,7 @@ import {
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
   validateSkeleton, parseEliteDocument, bodyLength, POOL_DEFAULTS,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
+  readCheckpoint, holdsRun, archiveRun,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkAdapter } from '../lib/node/conformance.js';
@@ -69,20 +70,44 @@ program.command('evolve')
   .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker before it is stopped and retried', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
   .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
-  .option('--force', 'overwrite a directory that already holds a run', false)
+  .option('--resume <dir>', 'continue the run in <dir> from its checkpoint (same result as if it had never stopped)')
+  .option('--checkpoint-every <k>', 'generations between checkpoints', integer(1), 1)
+  .option('--force', 'start over in a directory that holds a run (its files move to replaced-N/)', false)
   .option('--quiet', 'print only the final summary', false)
-  .action(async (o) => {
-    if (!o.preset && !o.skeleton) o.preset = 'mudfish';
-    const model = o.preset ? loadPreset(o.preset) : loadSkeletonFile(o.skeleton);
-    const outDir = o.out ?? join('runs', `${model.name}-seed${o.seed}`);
-    if (existsSync(join(outDir, 'elite.json')) && !o.force) {
-      throw new SkelevoError(`already holds a run (elite.json); choose another --out or pass --force to overwrite it`, { file: outDir });
+  .action(async (o, cmd) => {
+    const fromCli = (k) => cmd.getOptionValueSource(k) === 'cli';
+    if (o.resume) {
+      const clash = ['preset', 'skeleton', 'population', 'mutationRate', 'elites', 'seed', 'steps', 'motorStrength', 'stopAtGoal', 'out', 'force']
+        .find((k) => fromCli(k));
+      if (clash) throw new SkelevoError(`cannot be combined with --resume: a resumed run keeps its own settings (only --generations, --workers and --eval-timeout may be given)`, { path: `--${clash.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
     }
-    const engine = await loadEngine(o.engine);
-    const config = {
-      seed: o.seed, generations: o.generations, populationSize: o.population, mutationRate: o.mutationRate,
-      elites: o.elites, maxSteps: o.steps, motorStrength: o.motorStrength, stopAtGoal: o.stopAtGoal,
-    };
+    let model;
+    let outDir;
+    let engineSpec = o.engine;
+    if (o.resume) {
+      const cp = readCheckpoint(o.resume);
+      model = cp.model;
+      outDir = o.resume;
+      if (!fromCli('engine')) engineSpec = cp.doc.engine.name;
+    } else {
+      if (!o.preset && !o.skeleton) o.preset = 'mudfish';
+      model = o.preset ? loadPreset(o.preset) : loadSkeletonFile(o.skeleton);
+      outDir = o.out ?? join('runs', `${model.name}-seed${o.seed}`);
+      if (holdsRun(outDir) && !o.force) {
+        throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: outDir });
+      }
+    }
+    const engine = await loadEngine(engineSpec);
+    if (o.force && !o.resume) {
+      const moved = archiveRun(outDir);
+      if (moved) process.stderr.write(`moved the earlier run's files to ${moved}\n`);
+    }
+    const config = o.resume
+      ? (fromCli('generations') ? { generations: o.generations } : {})
+      : {
+        seed: o.seed, generations: o.generations, populationSize: o.population, mutationRate: o.mutationRate,
+        elites: o.elites, maxSteps: o.steps, motorStrength: o.motorStrength, stopAtGoal: o.stopAtGoal,
+      };
     const controller = new AbortController();
     const onSignal = () => {
       if (controller.signal.aborted) process.exit(130);
@@ -91,14 +116,16 @@ program.command('evolve')
     };
     process.on('SIGINT', onSignal);
     process.on('SIGTERM', onSignal);
-    const progress = createProgress({ total: o.generations, quiet: o.quiet, stream: process.stderr });
+    const progress = createProgress({ total: o.resume && !fromCli('generations') ? readCheckpoint(o.resume).config.generations : o.generations, quiet: o.quiet, stream: process.stderr });
     process.stderr.write(`evolving ${model.name} (${model.joints.length} joints, goal ${model.goal.distance} m) `
-      + `with ${engine.name} ${engine.version} on ${o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, seed ${o.seed}, into ${outDir}\n`);
+      + `with ${engine.name} ${engine.version} on ${o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, `
+      + `${o.resume ? `resuming from its checkpoint in ${outDir}` : `seed ${o.seed}, into ${outDir}`}\n`);
     let result;
     try {
       result = await runEvolution({
         model, engine, config, outDir, signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout,
         renderEvery: o.renderEvery ?? 0, render: { width: 480, height: 270 },
+        resume: Boolean(o.resume), checkpointEvery: o.checkpointEvery,
         onGeneration: (s) => progress.update(s.report),
       });
     } finally {

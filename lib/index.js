@@ -4,7 +4,7 @@
 export * from './core.js';
 export { listPresets, loadPreset, loadSkeletonFile } from './node/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engine-loader.js';
-export { runEvolution, readEliteFile } from './node/run.js';
+export { runEvolution, readEliteFile, readCheckpoint, holdsRun, archiveRun, RUN_FILES } from './node/run.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';
@@ -12,3 +12,4 @@ export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';
 export { prepareReplay, renderFrames, renderPngSequence, renderGif, pngFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
 export { plotGenerations, readGenerations } from './node/plot.js';
 export { CanvasMissingError } from './node/canvas.js';
+export { checkDocument } from './documents.js';

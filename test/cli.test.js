@@ -22,7 +22,7 @@ describe('skelevo CLI', () => {
     expect(r.err).not.toMatch(/at .*\.js:\d+/); // no stack trace
     expect(r.code).toBe(0);
     expect(r.out).toMatch(/mudfish: elite fitness -?\d+\.\d+ from generation \d/);
-    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['config.json', 'elite.json', 'generations.jsonl']);
+    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['checkpoint.json', 'config.json', 'elite.json', 'generations.jsonl']);
 
     const lines = readFileSync(join(dir, 'run', 'generations.jsonl'), 'utf8').trim().split('\n').map(JSON.parse);
     expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);
@@ -52,13 +52,13 @@ describe('skelevo CLI', () => {
     expect(r.err).toMatch(/elite\.json: fitness differs from the recording: time recorded/);
   });
 
-  it('refuses to overwrite an earlier run unless --force', () => {
+  it('refuses to write into an earlier run unless --force (or --resume)', () => {
     const dir = tmp();
     expect(skelevo(['evolve', '--generations', '1', '--out', 'run', '--quiet'], dir).code).toBe(0);
     const before = readFileSync(join(dir, 'run', 'elite.json'), 'utf8');
     const r = skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet'], dir);
     expect(r.code).toBe(2);
-    expect(r.err).toBe('skelevo: run: already holds a run (elite.json); choose another --out or pass --force to overwrite it\n');
+    expect(r.err).toBe('skelevo: run: already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out\n');
     expect(readFileSync(join(dir, 'run', 'elite.json'), 'utf8')).toBe(before);
     expect(skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet', '--force'], dir).code).toBe(0);
   });

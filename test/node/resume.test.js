@@ -1,0 +1,88 @@
+// Checkpoint and resume for real: a run in a child process is SIGKILLed at
+// random moments, several times, and resumed each time; its final files
+// must equal, byte for byte (timings aside), those of a run never stopped.
+import { describe, it, expect } from 'vitest';
+import { spawn, spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, existsSync, appendFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createRandom } from '../../lib/random.js';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+const RUN = ['--preset', 'mudfish', '--generations', '60', '--seed', '5', '--quiet'];
+
+const lines = (dir) => (existsSync(join(dir, 'generations.jsonl'))
+  ? readFileSync(join(dir, 'generations.jsonl'), 'utf8').split('\n').filter(Boolean).length : 0);
+const withoutTimes = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n')
+  .map((l) => { const { seconds, ...g } = JSON.parse(l); return JSON.stringify(g); }).join('\n');
+
+/** Starts `skelevo evolve args`, SIGKILLs it once the run has `atLines` generations (or it ends). */
+async function runAndKill(args, cwd, dir, atLines) {
+  const child = spawn(process.execPath, [BIN, 'evolve', ...args], { cwd, stdio: 'ignore' });
+  const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal })));
+  let done = false;
+  exited.then(() => { done = true; });
+  while (!done && lines(dir) < atLines) await new Promise((r) => setTimeout(r, 2));
+  child.kill('SIGKILL');
+  return exited;
+}
+
+describe('checkpoint and resume', () => {
+  it('gives the uninterrupted result after several SIGKILLs at random generations', async () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-'));
+    const full = spawnSync(process.execPath, [BIN, 'evolve', ...RUN, '--workers', '1', '--out', 'full'], { cwd, encoding: 'utf8' });
+    expect(full.status).toBe(0);
+
+    const dir = join(cwd, 'cut');
+    const random = createRandom(20261213);
+    const kills = [2 + random.int(15), 20 + random.int(15), 38 + random.int(15)];
+    const killed = [];
+    let r = await runAndKill([...RUN, '--workers', '1', '--out', 'cut'], cwd, dir, kills[0]);
+    killed.push(r.signal);
+    r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '2'], cwd, dir, kills[1]);
+    killed.push(r.signal);
+    // a kill can also tear the last line mid-write: simulate the worst case
+    appendFileSync(join(dir, 'generations.jsonl'), '{"generation": 99, "be');
+    r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '1'], cwd, dir, kills[2]);
+    killed.push(r.signal);
+    expect(killed.filter((s) => s === 'SIGKILL').length).toBeGreaterThanOrEqual(2); // the run was really killed
+
+    const last = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '2'], { cwd, encoding: 'utf8' });
+    expect(last.stderr).not.toMatch(/Error|at .*\.js/);
+    expect(last.status).toBe(0);
+    expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
+    expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
+    expect(lines(dir)).toBe(60);
+  });
+
+  it('refuses to resume a directory without a checkpoint, a damaged checkpoint, or on another engine', () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-bad-'));
+    const none = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'nothing'], { cwd, encoding: 'utf8' });
+    expect(none.status).toBe(2);
+    expect(none.stderr).toMatch(/^skelevo: nothing: no checkpoint\.json: nothing to resume/);
+
+    expect(spawnSync(process.execPath, [BIN, 'evolve', '--generations', '2', '--out', 'run', '--quiet', '--workers', '1'], { cwd }).status).toBe(0);
+    const other = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run', '--engine', 'planck'], { cwd, encoding: 'utf8' });
+    expect(other.status).toBe(2);
+    expect(other.stderr).toMatch(/engine: the run used engine box2d-wasm .* not planck/);
+
+    const file = join(cwd, 'run', 'checkpoint.json');
+    const cp = JSON.parse(readFileSync(file, 'utf8'));
+    cp.state.random = [1, 2, 3];
+    writeFileSync(file, JSON.stringify(cp));
+    const torn = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run'], { cwd, encoding: 'utf8' });
+    expect(torn.status).toBe(2);
+    expect(torn.stderr).toMatch(/checkpoint\.json: state\.random: expected at least 4 items, found an array of 3/);
+  });
+
+  it('--force moves an earlier run aside instead of destroying it', () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-force-'));
+    expect(spawnSync(process.execPath, [BIN, 'evolve', '--generations', '3', '--out', 'run', '--quiet', '--workers', '1'], { cwd }).status).toBe(0);
+    const before = readFileSync(join(cwd, 'run', 'elite.json'), 'utf8');
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '1', '--seed', '9', '--out', 'run', '--quiet', '--force', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(r.status).toBe(0);
+    expect(r.stderr).toMatch(/moved the earlier run's files to run\/replaced-1/);
+    expect(readFileSync(join(cwd, 'run', 'replaced-1', 'elite.json'), 'utf8')).toBe(before);
+  });
+});
