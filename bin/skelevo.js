@@ -11,7 +11,7 @@ import {
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
   validateSkeleton, parseEliteDocument, bodyLength, POOL_DEFAULTS,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
-  readCheckpoint, holdsRun, archiveRun,
+  readCheckpoint, holdsRun, archiveRun, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkAdapter } from '../lib/node/conformance.js';
@@ -246,17 +246,10 @@ program.command('presets')
   });
 
 program.command('validate')
-  .description('check a skeleton or elite file')
-  .argument('<file>', 'skeleton or elite JSON file')
+  .description('check a skeleton, elite, config or checkpoint file')
+  .argument('<file>', 'a JSON file skelevo reads')
   .action((file) => {
-    const doc = readEliteFile(file);
-    if (doc && typeof doc === 'object' && 'chromosome' in doc) {
-      const e = parseEliteDocument(doc, { file });
-      process.stdout.write(`${file}: valid elite of "${e.model.name}" (${e.model.joints.length} joints, fitness ${e.fitness.total})\n`);
-    } else {
-      const m = validateSkeleton(doc, { file });
-      process.stdout.write(`${file}: valid skeleton "${m.name}" (${m.bones.length} bones, ${m.joints.length} joints, goal ${m.goal.distance} m)\n`);
-    }
+    process.stdout.write(`${file}: ${validateFile(file).summary}\n`);
   });
 
 try {

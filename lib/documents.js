@@ -11,7 +11,9 @@ import checkpoint from '../schemas/checkpoint.schema.json' with { type: 'json' }
 import { FileFormatError } from './errors.js';
 import { describeSchemaError } from './schema-errors.js';
 
-const ajv = new Ajv({ allErrors: false, strict: true });
+// allErrors, so that a misspelt field can be reported as such rather than
+// as the required field it was meant to be (see pickError).
+const ajv = new Ajv({ allErrors: true, strict: true });
 for (const s of [skeleton, config, engine, elite, checkpoint]) ajv.addSchema(s);
 const validators = {
   skeleton: ajv.getSchema(skeleton.$id),
@@ -19,6 +21,35 @@ const validators = {
   elite: ajv.getSchema(elite.$id),
   checkpoint: ajv.getSchema(checkpoint.$id),
 };
+
+/**
+ * The error a user can act on first: an unknown field, when there is one, in
+ * place of the "required field missing" it causes (a typo shows as both),
+ * with the intended name suggested; otherwise the first error.
+ * @param {import('ajv').ErrorObject[]} errors
+ */
+function pickError(errors) {
+  const unknown = errors.find((e) => e.keyword === 'additionalProperties');
+  if (!unknown) return errors[0];
+  const missing = errors.find((e) => e.keyword === 'required' && e.instancePath === unknown.instancePath);
+  if (missing && close(unknown.params.additionalProperty, missing.params.missingProperty)) {
+    return { ...unknown, params: { ...unknown.params, suggestion: missing.params.missingProperty } };
+  }
+  return unknown;
+}
+
+/** Whether two names are within two edits of each other (a typo). */
+function close(a, b) {
+  const d = Array.from({ length: a.length + 1 }, (_, i) => [i, ...new Array(b.length).fill(0)]);
+  for (let j = 1; j <= b.length; j++) d[0][j] = j;
+  for (let i = 1; i <= a.length; i++) {
+    for (let j = 1; j <= b.length; j++) {
+      d[i][j] = Math.min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1),
+        i > 1 && j > 1 && a[i - 1] === b[j - 2] && a[i - 2] === b[j - 1] ? d[i - 2][j - 2] + 1 : Infinity);
+    }
+  }
+  return d[a.length][b.length] <= 2;
+}
 
 /**
  * Throws `ErrorClass` (default FileFormatError) naming the first field that
@@ -30,7 +61,7 @@ const validators = {
 export function checkDocument(kind, doc, { file, ErrorClass = FileFormatError } = {}) {
   const validate = validators[kind];
   if (!validate(doc)) {
-    const { path, message } = describeSchemaError(validate.errors[0], doc);
+    const { path, message } = describeSchemaError(pickError(validate.errors), doc);
     throw new ErrorClass(message, { file, path });
   }
   return doc;

@@ -13,3 +13,4 @@ export { prepareReplay, renderFrames, renderPngSequence, renderGif, pngFrameName
 export { plotGenerations, readGenerations } from './node/plot.js';
 export { CanvasMissingError } from './node/canvas.js';
 export { checkDocument } from './documents.js';
+export { validateFile } from './node/validate.js';

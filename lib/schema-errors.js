@@ -34,7 +34,10 @@ export function describeSchemaError(e, doc) {
     case 'required':
       return { path: join(path, e.params.missingProperty), message: 'required field is missing' };
     case 'additionalProperties':
-      return { path: join(path, e.params.additionalProperty), message: 'unknown field (check its spelling)' };
+      return {
+        path: join(path, e.params.additionalProperty),
+        message: e.params.suggestion ? `unknown field (did you mean "${e.params.suggestion}"?)` : 'unknown field (check its spelling)',
+      };
     case 'type':
       return { path, message: `expected ${e.params.type}, found ${found(v)}` };
     case 'const':

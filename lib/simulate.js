@@ -25,8 +25,13 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
 });
 
-// Positions beyond this (m) or NaN mean the solver has blown up.
-const ABSURD_POSITION = 1e4;
+// Physics guards. A solver that has blown up shows NaN or infinite
+// coordinates, positions far beyond any walk, or a head moving faster than
+// any creature does; the evaluation then ends as a 'physics-explosion' with
+// the failed fitness instead of feeding nonsense to the GA.
+const ABSURD_POSITION = 1e4;      // m from the origin
+const ABSURD_HEAD_TRAVEL = 1;     // m in one step (60 m/s at 60 Hz)
+const BODY_CHECK_EVERY = 30;      // steps between checks of every body
 
 /** Standard gravity used to scale motor torque, m/s² (not the world's: a
  * zero-gravity world still needs motors that move). */
@@ -109,8 +114,16 @@ export function simulate(engine, model, chromosome, options = {}) {
     const { head, joints } = creature;
     const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep) : null;
     const pose = new Float64Array(3);
+    const all = new Float64Array(creature.bodies.length * 3);
     world.readPose(head, pose, 0);
     const x0 = pose[0];
+    let lastX = pose[0];
+    let lastY = pose[1];
+    const exploded = () => {
+      for (let b = 0; b < creature.bodies.length; b++) world.readPose(creature.bodies[b], all, b * 3);
+      for (let i = 0; i < all.length; i++) if (!(Math.abs(all[i]) < ABSURD_POSITION)) return true;
+      return false;
+    };
     const goal = model.goal.distance;
     let maxDistance = 0;
     let distance = 0;
@@ -128,7 +141,11 @@ export function simulate(engine, model, chromosome, options = {}) {
       world.step();
       steps += 1;
       world.readPose(head, pose, 0);
-      if (!(Math.abs(pose[0]) < ABSURD_POSITION && Math.abs(pose[1]) < ABSURD_POSITION)) {
+      const travel = Math.hypot(pose[0] - lastX, pose[1] - lastY);
+      lastX = pose[0];
+      lastY = pose[1];
+      if (!(Math.abs(pose[0]) < ABSURD_POSITION && Math.abs(pose[1]) < ABSURD_POSITION && travel < ABSURD_HEAD_TRAVEL)
+        || (steps % BODY_CHECK_EVERY === 0 && exploded())) {
         failed = 'physics-explosion';
         break;
       }
@@ -141,6 +158,7 @@ export function simulate(engine, model, chromosome, options = {}) {
       if (headTouched || goalReached) break;
     }
 
+    if (!failed && exploded()) failed = 'physics-explosion';
     const fitness = failed
       ? failedFitness(o.maxSteps, o.fitnessWeights)
       : computeFitness({ maxDistance, finalDistance: distance, headTouched, steps }, goal, o.fitnessWeights);

@@ -89,6 +89,13 @@ describe('simulate', () => {
     expect(r.fitness.total).toBeLessThan(-5000);
   });
 
+  it('treats a head moving faster than any creature (over 1 m in a step) as a physics explosion', () => {
+    const model = worm({ world: { gravity: [1e6, 0], groundFriction: 0 }, goal: { distance: 1000 } });
+    const r = simulate(engine, model, resting, { maxSteps: 100 });
+    expect(r.failed).toBe('physics-explosion');
+    expect(r.steps).toBeLessThan(5);
+  });
+
   it('scales motor torque with the creature’s mass and the driven bone’s length', () => {
     const m = worm();
     const [t] = motorTorques(m, 1);

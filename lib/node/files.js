@@ -17,6 +17,7 @@ export function readJsonFile(file) {
     const why = e.code === 'ENOENT' ? 'no such file' : e.code === 'EISDIR' ? 'is a directory, expected a JSON file' : e.message;
     throw new FileFormatError(why, { file });
   }
+  if (text.trim() === '') throw new FileFormatError('is empty, expected JSON', { file });
   try {
     return JSON.parse(text);
   } catch (e) {
