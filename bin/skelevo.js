@@ -4,6 +4,8 @@
 // 2 bad usage or bad input). Nothing here simulates or evolves by itself.
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
 import { existsSync } from 'node:fs';
+import { spawn } from 'node:child_process';
+import { startStudio } from '../lib/node/studio/server.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
@@ -233,6 +235,29 @@ program.command('check-adapter')
     const failed = results.filter((r) => !r.ok).length;
     process.stdout.write(`${engine.name} ${engine.version}: ${results.length - failed} passed, ${failed} failed\n`);
     if (failed) process.exitCode = EXIT_RUNTIME;
+  });
+
+program.command('studio')
+  .description('open the browser studio: draw a skeleton, evolve it live, play and export its elites')
+  .option('--port <n>', 'port on 127.0.0.1 (0: any free port)', integer(0), 0)
+  .option('--open', 'open it in the default browser', false)
+  .option('--runs <dir>', 'where runs started in the studio are written', 'runs')
+  .option('--engine <name|path>', 'physics adapter', DEFAULT_ENGINE)
+  .action(async (o) => {
+    const studio = await startStudio({ port: o.port, runsDir: o.runs, engine: o.engine });
+    process.stdout.write(`skelevo studio on ${studio.url} (loopback only; Ctrl-C to stop)\n`);
+    if (o.open) {
+      const opener = process.platform === 'darwin' ? 'open' : process.platform === 'win32' ? 'start' : 'xdg-open';
+      spawn(opener, [studio.url], { stdio: 'ignore', detached: true, shell: process.platform === 'win32' }).on('error', () => {
+        process.stderr.write(`could not start a browser: open ${studio.url} yourself\n`);
+      }).unref();
+    }
+    await new Promise((resolve) => {
+      const stop = () => { process.off('SIGINT', stop); process.off('SIGTERM', stop); resolve(); };
+      process.on('SIGINT', stop);
+      process.on('SIGTERM', stop);
+    });
+    await studio.close();
   });
 
 program.command('presets')

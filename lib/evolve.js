@@ -49,6 +49,14 @@ function selectionFitness(results) {
   return results.map((r) => (r.failed ? Math.min(r.fitness.total, worstOk) : r.fitness.total));
 }
 
+// Yield to the event loop between generations: an inline evaluator runs
+// synchronously, and without this a signal handler, a server's request or a
+// page's UI would wait for the whole run. setImmediate where there is one
+// (Node), a zero timeout elsewhere.
+const yieldToEventLoop = typeof setImmediate === 'function'
+  ? () => new Promise((resolve) => setImmediate(resolve))
+  : () => new Promise((resolve) => setTimeout(resolve, 0));
+
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
@@ -106,6 +114,7 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
       const improved = previous === null || elite.fitness.total > previous;
       previous = elite.fitness.total;
       yield { report, elite, improved, config, state: ga.getState() };
+      await yieldToEventLoop();
       if (config.stopAtGoal && elite.goalReached) return;
     }
   } finally {

@@ -169,7 +169,8 @@ export async function runEvolution({
       });
     }
     if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
-    onGeneration?.(step);
+    // awaited: a caller may hold the run between generations (the studio's pause)
+    await onGeneration?.(step);
   }
   if (unrendered) await renderElite(unrendered);
   const done = (state?.generation ?? 0) + generations;

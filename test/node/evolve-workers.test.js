@@ -40,9 +40,9 @@ describe('evolve on worker threads', () => {
     expect(r.stdout.trim()).toBe('done 3');
   });
 
-  it('stops on SIGTERM: exits non-zero promptly and leaves the last completed generation intact', async () => {
+  it.each([1, 2])('stops on SIGTERM with %i worker(s): exits non-zero promptly and leaves the last completed generation intact', async (workers) => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-sigterm-'));
-    const child = spawn(process.execPath, [BIN, 'evolve', '--preset', 'human', '--generations', '100000', '--workers', '2', '--out', 'run'],
+    const child = spawn(process.execPath, [BIN, 'evolve', '--preset', 'human', '--generations', '100000', '--workers', String(workers), '--out', 'run'],
       { cwd: dir, stdio: ['ignore', 'pipe', 'pipe'] });
     let err = '';
     child.stderr.on('data', (d) => { err += d; });

@@ -1,0 +1,102 @@
+// Runs started from the studio: ordinary run directories written by
+// runEvolution (so the CLI can resume, replay or render them), plus the
+// event log each page subscribes to over Server-Sent Events. A page that
+// goes away never stops or corrupts its run.
+import { join } from 'node:path';
+import { runEvolution } from '../run.js';
+import { createEliteDocument } from '../../elite.js';
+
+/**
+ * @param {{ engine: any, runsDir: string, workers?: number }} options
+ */
+export function createRunManager({ engine, runsDir, workers: defaultWorkers }) {
+  const runs = new Map();
+  let counter = 0;
+
+  function start(model, config, workers = defaultWorkers) {
+    counter += 1;
+    const id = `studio-${Date.now().toString(36)}-${counter}`;
+    const outDir = join(runsDir, `${model.name}-${id}`);
+    const controller = new AbortController();
+    const events = [];
+    const clients = new Set();
+    const elites = new Map();
+    let paused = null;
+    let state = 'running';
+    const emit = (type, data) => {
+      const e = { id: events.length, type, data };
+      events.push(e);
+      for (const res of clients) send(res, e);
+    };
+    const done = runEvolution({
+      model, engine, config, outDir, signal: controller.signal, workers,
+      onGeneration: async (step) => {
+        emit('generation', step.report);
+        if (step.improved) {
+          const doc = createEliteDocument({ model, elite: step.elite, config, engine });
+          elites.set(step.elite.generation, doc);
+          emit('elite', { generation: step.elite.generation, fitness: step.elite.fitness, goalReached: step.elite.goalReached });
+        }
+        if (paused) await paused.promise;
+      },
+    }).then((r) => {
+      state = r.stopped ? 'stopped' : 'finished';
+      emit('done', { state, generations: r.generations, firstGoalGeneration: r.firstGoalGeneration, dir: outDir });
+    }, (e) => {
+      state = 'failed';
+      emit('failed', { error: String(e) });
+    });
+    const run = {
+      id,
+      dir: outDir,
+      done,
+      summary: () => ({ id, dir: outDir, state, generations: events.filter((e) => e.type === 'generation').length }),
+      elite: (generation) => elites.get(generation),
+      subscribe(req, res) {
+        res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
+        const from = Number(req.headers['last-event-id'] ?? -1) + 1;
+        for (const e of events.slice(from)) send(res, e);
+        clients.add(res);
+        req.on('close', () => clients.delete(res));
+      },
+      pause() {
+        if (state === 'running' && !paused) {
+          let resolve;
+          paused = { promise: new Promise((r) => { resolve = r; }), resolve };
+          state = 'paused';
+          emit('state', { state });
+        }
+        return run.summary();
+      },
+      resume() {
+        if (paused) {
+          paused.resolve();
+          paused = null;
+          state = 'running';
+          emit('state', { state });
+        }
+        return run.summary();
+      },
+      stop() {
+        controller.abort();
+        run.resume();
+        return run.summary();
+      },
+    };
+    runs.set(id, run);
+    return { id, dir: outDir };
+  }
+
+  return {
+    start,
+    get: (id) => runs.get(id),
+    async stopAll() {
+      for (const r of runs.values()) r.stop();
+      await Promise.all([...runs.values()].map((r) => r.done));
+    },
+  };
+}
+
+function send(res, e) {
+  res.write(`id: ${e.id}\nevent: ${e.type}\ndata: ${JSON.stringify(e.data)}\n\n`);
+}

@@ -1,0 +1,197 @@
+// `skelevo studio`: a local HTTP server for the browser studio. It serves
+// the page (studio/), the shared drawing code (lib/render/) and Chart.js, and
+// a small JSON + Server-Sent-Events API over the same library the CLI uses.
+// Bound to loopback; requests whose Host or Origin is not this server are
+// refused, so a web page elsewhere cannot drive it (DNS rebinding, CSRF).
+import { createServer } from 'node:http';
+import { readFileSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { join, extname, normalize, sep, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { tmpdir } from 'node:os';
+import { createRequire } from 'node:module';
+import { validateSkeleton } from '../../skeleton.js';
+import { resolveConfig } from '../../config.js';
+import { SkelevoError } from '../../errors.js';
+import { loadEngine } from '../engine-loader.js';
+import { listPresets, loadPreset } from '../presets.js';
+import { replayElite } from '../../replay.js';
+import { renderGif } from '../render.js';
+import { createRunManager } from './runs.js';
+
+const require = createRequire(import.meta.url);
+const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
+const STATIC = {
+  '/': join(ROOT, 'studio', 'index.html'),
+};
+const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
+const MAX_BODY = 2 * 1024 * 1024;
+
+class HttpError extends Error {
+  constructor(status, message) { super(message); this.status = status; }
+}
+
+/** Serves a file from one of the allowed folders, never outside them. */
+function staticFile(pathname) {
+  if (STATIC[pathname]) return STATIC[pathname];
+  const roots = [['/studio/', join(ROOT, 'studio')], ['/lib/render/', join(ROOT, 'lib', 'render')]];
+  for (const [prefix, dir] of roots) {
+    if (pathname.startsWith(prefix)) {
+      const file = normalize(join(dir, pathname.slice(prefix.length)));
+      if (file.startsWith(dir + sep) && existsSync(file)) return file;
+    }
+  }
+  // chart.js's exports hide its UMD build; it sits beside the CommonJS entry
+  if (pathname === '/vendor/chart.umd.js') return join(dirname(require.resolve('chart.js')), 'chart.umd.js');
+  return null;
+}
+
+async function readBody(req) {
+  const chunks = [];
+  let size = 0;
+  for await (const c of req) {
+    size += c.length;
+    if (size > MAX_BODY) throw new HttpError(413, 'request body too large (2 MiB at most)');
+    chunks.push(c);
+  }
+  try {
+    return JSON.parse(Buffer.concat(chunks).toString('utf8') || 'null');
+  } catch {
+    throw new HttpError(400, 'request body is not valid JSON');
+  }
+}
+
+/** Run options from the page, checked as strictly as the CLI's. */
+function runOptions(o) {
+  if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
+  const { workers, ...config } = o;
+  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 1 && workers <= 64)) {
+    throw new SkelevoError(`expected an integer in [1, 64], found ${JSON.stringify(workers)}`, { path: 'options.workers' });
+  }
+  return { config: resolveConfig(config), workers };
+}
+
+/**
+ * @param {object} [options]
+ * @param {number} [options.port]  0 picks a free port
+ * @param {string} [options.runsDir]  where studio runs are written (ordinary run directories)
+ * @param {string} [options.engine]
+ * @param {number} [options.workers]  default for runs
+ * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager> }>}
+ */
+export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers } = {}) {
+  const engine = await loadEngine(engineSpec);
+  const runs = createRunManager({ engine, runsDir, workers });
+  let origin = null;
+
+  const api = {
+    'GET /api/presets': () => listPresets().map((name) => ({ name, skeleton: loadPreset(name).document })),
+    'POST /api/validate': async (req) => {
+      const body = await readBody(req);
+      try {
+        const m = validateSkeleton(body?.skeleton, { file: 'skeleton' });
+        return { ok: true, joints: m.joints.length, bones: m.bones.length };
+      } catch (e) {
+        if (e instanceof SkelevoError) return { ok: false, error: String(e) };
+        throw e;
+      }
+    },
+    'POST /api/runs': async (req) => {
+      const body = await readBody(req);
+      const model = validateSkeleton(body?.skeleton, { file: 'skeleton' });
+      const { config, workers: w } = runOptions(body?.options ?? {});
+      return runs.start(model, config, w);
+    },
+    'POST /api/replay': async (req) => {
+      const body = await readBody(req);
+      const r = replayElite(body?.elite, engine, { file: 'elite', recordEvery: 2 });
+      return { matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded,
+        name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(r.result.trajectory) };
+    },
+  };
+
+  async function handle(req, res) {
+    const url = new URL(req.url, origin);
+    // Only this server's own pages may call it.
+    const host = req.headers.host;
+    if (host !== `127.0.0.1:${actualPort}` && host !== `localhost:${actualPort}`) throw new HttpError(403, `refused: Host "${host}" is not this studio`);
+    const from = req.headers.origin;
+    if (from !== undefined && from !== `http://127.0.0.1:${actualPort}` && from !== `http://localhost:${actualPort}`) {
+      throw new HttpError(403, `refused: Origin "${from}" is not this studio`);
+    }
+    const key = `${req.method} ${url.pathname}`;
+    if (api[key]) return sendJson(res, 200, await api[key](req));
+
+    const m = /^\/api\/runs\/([\w-]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(url.pathname);
+    if (m) {
+      const run = runs.get(m[1]);
+      if (!run) throw new HttpError(404, `no run "${m[1]}"`);
+      const [, , action, n] = m;
+      if (req.method === 'GET' && action === 'events') return run.subscribe(req, res);
+      if (req.method === 'GET' && action === undefined) return sendJson(res, 200, run.summary());
+      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action)) return sendJson(res, 200, run[action]());
+      if (req.method === 'GET' && action === 'elites' && n !== undefined) {
+        const doc = run.elite(Number(n));
+        if (!doc) throw new HttpError(404, `run "${m[1]}" has no elite from generation ${n}`);
+        const r = replayElite(doc, engine, { recordEvery: 2 });
+        return sendJson(res, 200, { elite: doc, matches: r.matches, fitness: r.result.fitness, trajectory: packTrajectory(r.result.trajectory) });
+      }
+    }
+    if (req.method === 'POST' && url.pathname === '/api/gif') {
+      const body = await readBody(req);
+      const r = replayElite(body?.elite, engine, { file: 'elite', recordEvery: 1 });
+      const dir = mkdtempSync(join(tmpdir(), 'skelevo-studio-gif-'));
+      try {
+        await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness.total },
+          join(dir, 'replay.gif'), { width: 480, height: 270, fps: 20 });
+        const gif = readFileSync(join(dir, 'replay.gif'));
+        res.writeHead(200, { 'content-type': 'image/gif', 'content-length': gif.length, 'content-disposition': 'attachment; filename="replay.gif"' });
+        return res.end(gif);
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
+      }
+    }
+    if (req.method === 'GET' && url.pathname === '/favicon.ico') { res.writeHead(204); return res.end(); }
+    if (req.method === 'GET') {
+      const file = staticFile(url.pathname);
+      if (file) {
+        const body = readFileSync(file);
+        res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+        return res.end(body);
+      }
+    }
+    throw new HttpError(404, `not found: ${req.method} ${url.pathname}`);
+  }
+
+  const server = createServer((req, res) => {
+    handle(req, res).catch((e) => {
+      if (res.headersSent) { res.end(); return; }
+      if (e instanceof HttpError) return sendJson(res, e.status, { error: e.message });
+      if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e) });
+      sendJson(res, 500, { error: `internal error: ${e.message}` });
+    });
+  });
+  await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', resolve); });
+  const actualPort = server.address().port;
+  origin = `http://127.0.0.1:${actualPort}`;
+  return {
+    url: `${origin}/`,
+    port: actualPort,
+    runs,
+    async close() {
+      await runs.stopAll();
+      server.closeAllConnections?.();
+      await new Promise((resolve) => server.close(() => resolve()));
+    },
+  };
+}
+
+function sendJson(res, status, value) {
+  const body = JSON.stringify(value);
+  res.writeHead(status, { 'content-type': 'application/json; charset=utf-8', 'content-length': Buffer.byteLength(body), 'cache-control': 'no-store' });
+  res.end(body);
+}
+
+/** A trajectory as plain JSON for the page (typed arrays become arrays). */
+export function packTrajectory(t) {
+  return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact) };
+}

@@ -1,0 +1,125 @@
+// The studio's server: loopback only, other origins refused, bad input
+// rejected with the library's messages, and runs that outlive their page.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { request } from 'node:http';
+import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { loadPreset } from '../../lib/node/presets.js';
+
+function call(port, path, { method = 'GET', body, headers = {} } = {}) {
+  return new Promise((resolve, reject) => {
+    const req = request({ host: '127.0.0.1', port, path, method, headers: { ...(body ? { 'content-type': 'application/json' } : {}), ...headers } }, (res) => {
+      const chunks = [];
+      res.on('data', (c) => chunks.push(c));
+      res.on('end', () => {
+        const text = Buffer.concat(chunks).toString('utf8');
+        resolve({ status: res.statusCode, type: res.headers['content-type'], text, json: () => JSON.parse(text) });
+      });
+    });
+    req.on('error', reject);
+    if (body !== undefined) req.write(typeof body === 'string' ? body : JSON.stringify(body));
+    req.end();
+  });
+}
+
+describe('studio server', () => {
+  let studio;
+  let runsDir;
+  beforeAll(async () => {
+    runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-'));
+    studio = await startStudio({ port: 0, runsDir, workers: 1 });
+  });
+  afterAll(() => studio.close());
+
+  it('listens on 127.0.0.1 only, on a free port, and serves the page, the shared drawing code and Chart.js', async () => {
+    expect(studio.url).toBe(`http://127.0.0.1:${studio.port}/`);
+    const page = await call(studio.port, '/');
+    expect(page.status).toBe(200);
+    expect(page.text).toMatch(/<title>skelevo studio<\/title>/);
+    const draw = await call(studio.port, '/lib/render/draw.js');
+    expect(draw.text).toBe(readFileSync(new URL('../../lib/render/draw.js', import.meta.url), 'utf8'));
+    expect((await call(studio.port, '/vendor/chart.umd.js')).status).toBe(200);
+    expect((await call(studio.port, '/studio/../package.json')).status).toBe(404);
+  });
+
+  it('refuses requests whose Host or Origin is not this studio (DNS rebinding, cross-site requests)', async () => {
+    const badHost = await call(studio.port, '/api/presets', { headers: { host: 'evil.example' } });
+    expect(badHost.status).toBe(403);
+    expect(badHost.json().error).toMatch(/Host "evil.example" is not this studio/);
+    const badOrigin = await call(studio.port, '/api/runs', { method: 'POST', body: {}, headers: { origin: 'http://evil.example' } });
+    expect(badOrigin.status).toBe(403);
+    const ok = await call(studio.port, '/api/presets', { headers: { origin: `http://localhost:${studio.port}`, host: `localhost:${studio.port}` } });
+    expect(ok.status).toBe(200);
+    expect(ok.json().map((p) => p.name)).toEqual(['human', 'mudfish', 'snake', 'spider']);
+  });
+
+  it('validates skeletons with the library, giving the CLI’s messages', async () => {
+    const doc = loadPreset('mudfish').document;
+    expect((await call(studio.port, '/api/validate', { method: 'POST', body: { skeleton: doc } })).json()).toEqual({ ok: true, joints: 3, bones: 4 });
+    const bad = { ...doc, bones: [doc.bones[0], { ...doc.bones[1], parent: 'shin' }] };
+    expect((await call(studio.port, '/api/validate', { method: 'POST', body: { skeleton: bad } })).json())
+      .toEqual({ ok: false, error: 'skeleton: bones[1].parent: unknown bone "shin"' });
+  });
+
+  it('rejects a malformed skeleton, bad options and broken JSON with a clear message', async () => {
+    const doc = loadPreset('mudfish').document;
+    const r1 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: { ...doc, head: {} }, options: {} } });
+    expect(r1.status).toBe(400);
+    expect(r1.json().error).toBe('skeleton: head.radius: required field is missing');
+    const r2 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { mutationRate: 7 } } });
+    expect(r2.status).toBe(400);
+    expect(r2.json().error).toBe('mutationRate: expected a number in [0, 1], found 7');
+    const r3 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 0 } } });
+    expect(r3.json().error).toMatch(/options.workers: expected an integer in \[1, 64\]/);
+    const r4 = await call(studio.port, '/api/runs', { method: 'POST', body: '{"skeleton": ' });
+    expect(r4.status).toBe(400);
+    expect(r4.json().error).toBe('request body is not valid JSON');
+  });
+
+  it('keeps a run going when its page disconnects mid-run, and writes an ordinary run directory', async () => {
+    const doc = loadPreset('mudfish').document;
+    const { id, dir } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 25, seed: 2 } } })).json();
+    // subscribe, read a little of the event stream, then hang up
+    await new Promise((resolve, reject) => {
+      const req = request({ host: '127.0.0.1', port: studio.port, path: `/api/runs/${id}/events` }, (res) => {
+        expect(res.headers['content-type']).toBe('text/event-stream');
+        res.once('data', (chunk) => { expect(String(chunk)).toMatch(/^id: 0\nevent: generation\n/); req.destroy(); resolve(); });
+      });
+      req.on('error', (e) => (e.code === 'ECONNRESET' ? resolve() : reject(e)));
+      req.end();
+    });
+    await studio.runs.get(id).done;
+    const summary = (await call(studio.port, `/api/runs/${id}`)).json();
+    expect(summary).toMatchObject({ state: 'finished', generations: 25 });
+    const lines = readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n');
+    expect(lines).toHaveLength(25);
+    expect(existsSync(join(dir, 'checkpoint.json'))).toBe(true);
+    // the events a late page gets are the whole run, from the start
+    const late = await new Promise((resolve) => {
+      let text = '';
+      const req = request({ host: '127.0.0.1', port: studio.port, path: `/api/runs/${id}/events` }, (res) => {
+        res.on('data', (c) => { text += c; if (text.includes('event: done')) { req.destroy(); resolve(text); } });
+      });
+      req.on('error', () => resolve(text));
+      req.end();
+    });
+    expect(late.match(/event: generation/g)).toHaveLength(25);
+  });
+
+  it('pauses and resumes a run between generations, and stops it', async () => {
+    const doc = loadPreset('mudfish').document;
+    const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 100000 } } })).json();
+    await new Promise((r) => setTimeout(r, 300));
+    expect((await call(studio.port, `/api/runs/${id}/pause`, { method: 'POST', body: {} })).json().state).toBe('paused');
+    const a = (await call(studio.port, `/api/runs/${id}`)).json().generations;
+    await new Promise((r) => setTimeout(r, 300));
+    const b = (await call(studio.port, `/api/runs/${id}`)).json().generations;
+    expect(b - a).toBeLessThanOrEqual(1); // at most the generation under way finished
+    expect((await call(studio.port, `/api/runs/${id}/resume`, { method: 'POST', body: {} })).json().state).toBe('running');
+    await call(studio.port, `/api/runs/${id}/stop`, { method: 'POST', body: {} });
+    await studio.runs.get(id).done;
+    expect((await call(studio.port, `/api/runs/${id}`)).json().state).toBe('stopped');
+  });
+});
