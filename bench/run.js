@@ -9,6 +9,7 @@ import { loadBox2D, bareEvaluate } from './bare-box2d.js';
 import { runScaling } from './scaling.js';
 import { runRenderBench } from './render.js';
 import { runAdapterBench } from './adapters.js';
+import { runQueueBench } from './queue.js';
 
 const { values } = parseArgs({ options: {
   rounds: { type: 'string', default: '5' },
@@ -59,3 +60,4 @@ for (const name of listPresets()) {
 await runScaling();
 await runRenderBench();
 await runAdapterBench();
+await runQueueBench();

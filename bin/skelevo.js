@@ -6,6 +6,8 @@ import { Command, InvalidArgumentError, Option, CommanderError } from 'commander
 import { existsSync } from 'node:fs';
 import { spawn } from 'node:child_process';
 import { startStudio } from '../lib/node/studio/server.js';
+import { startQueueWorker } from '../lib/node/queue/queue-worker.js';
+import { redactUrl } from '../lib/node/queue/connection.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
@@ -69,6 +71,7 @@ program.command('evolve')
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
   .option('--workers <n>', 'worker threads evaluating the population; 1 evaluates inline', integer(1), availableParallelism())
+  .option('--queue <url>', 'evaluate on `skelevo worker` processes through Redis (redis://HOST:PORT[/DB], rediss:// for TLS)')
   .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker before it is stopped and retried', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
   .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
@@ -120,12 +123,13 @@ program.command('evolve')
     process.on('SIGTERM', onSignal);
     const progress = createProgress({ total: o.resume && !fromCli('generations') ? readCheckpoint(o.resume).config.generations : o.generations, quiet: o.quiet, stream: process.stderr });
     process.stderr.write(`evolving ${model.name} (${model.joints.length} joints, goal ${model.goal.distance} m) `
-      + `with ${engine.name} ${engine.version} on ${o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, `
+      + `with ${engine.name} ${engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, `
       + `${o.resume ? `resuming from its checkpoint in ${outDir}` : `seed ${o.seed}, into ${outDir}`}\n`);
     let result;
     try {
       result = await runEvolution({
         model, engine, config, outDir, signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout,
+        queue: o.queue, engineSpec,
         renderEvery: o.renderEvery ?? 0, render: { width: 480, height: 270 },
         resume: Boolean(o.resume), checkpointEvery: o.checkpointEvery,
         onGeneration: (s) => progress.update(s.report),
@@ -258,6 +262,24 @@ program.command('studio')
       process.on('SIGTERM', stop);
     });
     await studio.close();
+  });
+
+program.command('worker')
+  .description('take evaluation jobs from a Redis queue (skelevo evolve --queue) and evaluate them here')
+  .requiredOption('--queue <url>', 'redis://HOST:PORT[/DB] or rediss://… (a password in the URL is never printed)')
+  .option('--concurrency <n>', 'jobs taken at once (default: twice --threads, so that no thread idles at the end of a job)', integer(1))
+  .option('--threads <n>', 'worker threads evaluating each job on this machine', integer(1), availableParallelism())
+  .option('--lock-duration <ms>', 'a job whose worker stops renewing its lock this long is re-run elsewhere', integer(500), 30_000)
+  .action(async (o) => {
+    const log = (line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
+    const w = await startQueueWorker({ url: o.queue, concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads, lockDuration: o.lockDuration, log });
+    await new Promise((resolve) => {
+      const stop = () => { process.off('SIGINT', stop); process.off('SIGTERM', stop); resolve(); };
+      process.on('SIGINT', stop);
+      process.on('SIGTERM', stop);
+    });
+    log('stopping: finishing the jobs under way');
+    await w.close();
   });
 
 program.command('presets')

@@ -6,6 +6,7 @@ import { evolveGenerations as coreGenerations, collectRun } from '../evolve.js';
 import { resolveConfig, simulationOptions } from '../config.js';
 import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
+import { createQueueEvaluator } from './queue/queue-evaluator.js';
 
 /**
  * @typedef {object} NodeEvolveOptions
@@ -15,19 +16,27 @@ import { createPoolEvaluator } from './pool-evaluator.js';
  * @property {number} [workers]  worker threads (default: os.availableParallelism()); 1 runs inline
  * @property {number} [evaluationTimeout]  ms per evaluation on workers before it is stopped and retried
  * @property {number} [retries]  runs of a failed individual before it is marked failed
- * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers
+ * @property {string} [queue]  redis://… : evaluate on `skelevo worker` processes through BullMQ (overrides workers)
+ * @property {object} [queueTuning]  see QUEUE_DEFAULTS
+ * @property {string} [engineSpec]  the engine's name or path as queue workers should load it
+ *   (default: `engine` when it is a string, else the engine's name)
+ * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
  */
 
 /**
  * @param {NodeEvolveOptions} options
  */
-export async function* evolveGenerations({ engine = DEFAULT_ENGINE, workers = availableParallelism(), evaluationTimeout, retries, evaluator, ...options }) {
+export async function* evolveGenerations({ engine = DEFAULT_ENGINE, engineSpec, workers = availableParallelism(), evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
   const loaded = await loadEngine(engine);
   const config = resolveConfig(options.config);
-  const own = !evaluator && workers > 1
-    ? createPoolEvaluator({ engine: loaded, model: options.model, simulation: simulationOptions(config), workers, evaluationTimeout, retries })
-    : null;
+  const simulation = simulationOptions(config);
+  let own = null;
+  if (!evaluator && queue) {
+    own = await createQueueEvaluator({ url: queue, engine: loaded, engineSpec: engineSpec ?? (typeof engine === 'string' ? engine : loaded.name), model: options.model, simulation, tuning: queueTuning });
+  } else if (!evaluator && workers > 1) {
+    own = createPoolEvaluator({ engine: loaded, model: options.model, simulation, workers, evaluationTimeout, retries });
+  }
   try {
     yield* coreGenerations({ ...options, engine: loaded, evaluator: evaluator ?? own ?? undefined });
   } finally {

@@ -4,7 +4,7 @@
 // writes, in order: the elite (if it improved), its line, the checkpoint. A
 // kill at any instant therefore leaves a checkpoint and at most one line
 // (perhaps torn) past it, which resume cuts off and recomputes identically.
-import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, readdirSync, truncateSync } from 'node:fs';
+import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, truncateSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations } from './evolve.js';
 import { createEliteDocument } from '../elite.js';
@@ -109,6 +109,7 @@ export async function runEvolution({
     checkpoint: join(outDir, 'checkpoint.json'),
   };
   let model = givenModel;
+  let createdDir = false;
   let config;
   let state;
   let generationsWritten = 0;
@@ -133,6 +134,7 @@ export async function runEvolution({
     }
   } else {
     config = resolveConfig(options);
+    createdDir = !existsSync(outDir);
     mkdirSync(outDir, { recursive: true });
     writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: engineId(engine) });
     writeFileSync(files.generations, '');
@@ -148,29 +150,40 @@ export async function runEvolution({
     unrendered = null;
     onRender?.(file);
   };
-  for await (const step of evolveGenerations({ model, engine, config, signal, resume: state, ...evaluation })) {
-    // The elite file first: generations.jsonl never names an elite that is
-    // not on disk yet.
-    if (step.improved) {
-      const doc = createEliteDocument({ model, elite: step.elite, config, engine });
-      writeJsonAtomic(files.elite, doc);
-      if (renderEvery > 0) unrendered = doc;
+  try {
+    for await (const step of evolveGenerations({ model, engine, config, signal, resume: state, ...evaluation })) {
+      // The elite file first: generations.jsonl never names an elite that is
+      // not on disk yet.
+      if (step.improved) {
+        const doc = createEliteDocument({ model, elite: step.elite, config, engine });
+        writeJsonAtomic(files.elite, doc);
+        if (renderEvery > 0) unrendered = doc;
+      }
+      appendJsonLine(files.generations, step.report);
+      generationsWritten += 1;
+      elite = step.elite;
+      generations += 1;
+      if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
+      const last = step.report.generation === config.generations - 1 || (config.stopAtGoal && step.elite.goalReached);
+      if ((step.report.generation + 1) % checkpointEvery === 0 || last) {
+        writeJsonAtomic(files.checkpoint, {
+          version: 1, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: engineId(engine),
+          skeleton: model.document, config, generationsWritten, firstGoalGeneration, state: step.state,
+        });
+      }
+      if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
+      // awaited: a caller may hold the run between generations (the studio's pause)
+      await onGeneration?.(step);
     }
-    appendJsonLine(files.generations, step.report);
-    generationsWritten += 1;
-    elite = step.elite;
-    generations += 1;
-    if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
-    const last = step.report.generation === config.generations - 1 || (config.stopAtGoal && step.elite.goalReached);
-    if ((step.report.generation + 1) % checkpointEvery === 0 || last) {
-      writeJsonAtomic(files.checkpoint, {
-        version: 1, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: engineId(engine),
-        skeleton: model.document, config, generationsWritten, firstGoalGeneration, state: step.state,
-      });
+  } catch (e) {
+    // A new run that fails before its first generation (no Redis, an engine
+    // that will not start) leaves nothing behind, so that it can simply be
+    // run again; a run with results keeps them.
+    if (!resume && generations === 0) {
+      for (const f of [files.config, files.generations]) rmSync(f, { force: true });
+      if (createdDir) rmSync(outDir, { recursive: true, force: true });
     }
-    if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
-    // awaited: a caller may hold the run between generations (the studio's pause)
-    await onGeneration?.(step);
+    throw e;
   }
   if (unrendered) await renderElite(unrendered);
   const done = (state?.generation ?? 0) + generations;

@@ -1,0 +1,57 @@
+// Redis connections for the queue, from a URL: redis://[:password@]host:port[/db]
+// or rediss:// for TLS. The password never appears in anything we print.
+import IORedis from 'ioredis';
+import { ConfigError } from '../../errors.js';
+
+/** The URL with any password replaced by ***, for messages and logs. */
+export function redactUrl(url) {
+  try {
+    const u = new URL(url);
+    if (u.password) u.password = '***';
+    return u.toString();
+  } catch {
+    return '(an invalid URL)';
+  }
+}
+
+/**
+ * @param {string} url
+ * @returns {IORedis}
+ */
+export function connect(url) {
+  let u;
+  try { u = new URL(url); } catch { u = null; }
+  if (!u || !['redis:', 'rediss:'].includes(u.protocol)) {
+    throw new ConfigError(`expected redis://HOST:PORT[/DB] or rediss://… (TLS), found ${redactUrl(url)}`, { path: 'queue' });
+  }
+  // BullMQ's blocking commands need maxRetriesPerRequest: null; ioredis
+  // reconnects by itself when Redis restarts.
+  const redis = new IORedis(url, { maxRetriesPerRequest: null, enableReadyCheck: true, lazyConnect: false });
+  // Connection errors are retried by ioredis; keep them from crashing the
+  // process as unhandled 'error' events, and never print the URL with its password.
+  redis.on('error', () => {});
+  return redis;
+}
+
+/**
+ * Checks that Redis answers, failing fast (the queue's own connections
+ * retry for ever, which is right for a long run, wrong for a typo).
+ * @param {string} url
+ */
+export async function checkReachable(url) {
+  connect(url).disconnect(); // validates the URL's form
+  const probe = new IORedis(url, { lazyConnect: true, maxRetriesPerRequest: 1, retryStrategy: () => null, connectTimeout: 5000 });
+  let cause = null;
+  probe.on('error', (e) => { cause ??= e; });
+  try {
+    await probe.connect();
+    await probe.ping();
+  } catch (e) {
+    throw cause ?? e; // "ECONNREFUSED 127.0.0.1:1" says more than "Connection is closed"
+  } finally {
+    probe.disconnect();
+  }
+}
+
+export const QUEUE_NAME = 'skelevo-evaluate';
+export const specKey = (runId) => `skelevo:run:${runId}`;
