@@ -157,6 +157,34 @@ describe.skipIf(!haveRedis && !process.env.CI)('distributed evaluation (BullMQ o
     await stop(ws);
   });
 
+  it('keeps a worker serving through a Redis restart (it reconnects)', async () => {
+    const port = await freePort();
+    const own = `redis://127.0.0.1:${port}`;
+    const startRedis = () => spawn('redis-server', ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
+    let server = startRedis();
+    await new Promise((r) => setTimeout(r, 300));
+    const w = spawn(process.execPath, [BIN, 'worker', '--queue', own, '--threads', '1'], { stdio: ['ignore', 'ignore', 'pipe'] });
+    workers.add(w);
+    let log = '';
+    w.stderr.on('data', (d) => { log += d; });
+    while (!log.includes('worker ready')) await new Promise((r) => setTimeout(r, 20));
+    server.kill('SIGKILL');
+    await new Promise((r) => server.on('exit', r));
+    await new Promise((r) => setTimeout(r, 500));
+    server = startRedis();
+    await new Promise((r) => setTimeout(r, 500));
+    try {
+      const model = loadPreset('mudfish');
+      const config = { seed: 2, generations: 2 };
+      const queued = await evolve({ model, queue: own, config });
+      expect(noTimes(queued.generations)).toEqual(noTimes((await evolve({ model, workers: 1, config })).generations));
+      expect(w.exitCode).toBeNull(); // the same worker process, still running
+    } finally {
+      await stop([w]);
+      server.kill();
+    }
+  });
+
   it('never prints a Redis password', () => {
     expect(redactUrl('redis://:s3cret@db.example:6380/2')).toBe('redis://:***@db.example:6380/2');
     expect(redactUrl('rediss://user:s3cret@db.example:6380')).toBe('rediss://user:***@db.example:6380');

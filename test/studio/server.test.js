@@ -108,6 +108,29 @@ describe('studio server', () => {
     expect(late.match(/event: generation/g)).toHaveLength(25);
   });
 
+  it('replays an imported elite and renders it to a GIF for download', async () => {
+    const doc = loadPreset('mudfish').document;
+    const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 2, seed: 4 } } })).json();
+    await studio.runs.get(id).done;
+    const elite = studio.runs.get(id).elite(0) ?? studio.runs.get(id).elite(1);
+    const replay = (await call(studio.port, '/api/replay', { method: 'POST', body: { elite } })).json();
+    expect(replay.matches).toBe(true);
+    expect(replay.trajectory.bodies).toHaveLength(5);
+    const gif = await new Promise((resolve) => {
+      const req = request({ host: '127.0.0.1', port: studio.port, path: '/api/gif', method: 'POST', headers: { 'content-type': 'application/json' } }, (res) => {
+        const chunks = [];
+        res.on('data', (c) => chunks.push(c));
+        res.on('end', () => resolve({ type: res.headers['content-type'], body: Buffer.concat(chunks) }));
+      });
+      req.end(JSON.stringify({ elite }));
+    });
+    expect(gif.type).toBe('image/gif');
+    expect(gif.body.subarray(0, 6).toString('latin1')).toBe('GIF89a');
+    const bad = await call(studio.port, '/api/replay', { method: 'POST', body: { elite: { ...elite, chromosome: [1] } } });
+    expect(bad.status).toBe(400);
+    expect(bad.json().error).toMatch(/^elite: chromosome: expected 21 genes/);
+  });
+
   it('pauses and resumes a run between generations, and stops it', async () => {
     const doc = loadPreset('mudfish').document;
     const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 100000 } } })).json();
