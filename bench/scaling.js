@@ -59,9 +59,9 @@ export async function runScaling({ generations = 40 } = {}) {
   for (const name of ['human', 'snake']) {
     const model = loadPreset(name);
     const config = { seed: 1, generations };
-    // Interleaved, twice each, best of two: the machines are noisy.
+    // Interleaved, three times each, best of three: the machines are noisy.
     const rates = { inline: [], ...Object.fromEntries(counts.map((w) => [`pool ${w}`, []])) };
-    for (let round = 0; round < 2; round++) {
+    for (let round = 0; round < 3; round++) {
       rates.inline.push(steadyRate(await evolve({ model, workers: 1, config })));
       for (const w of counts) {
         // An explicit pool, so that one worker means a pool of one, not inline.

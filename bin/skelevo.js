@@ -3,7 +3,6 @@
 // turns errors into one line and an exit code (0 ok, 1 runtime failure,
 // 2 bad usage or bad input). Nothing here simulates or evolves by itself.
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
-import { existsSync } from 'node:fs';
 import { spawn } from 'node:child_process';
 import { startStudio } from '../lib/node/studio/server.js';
 import { startQueueWorker } from '../lib/node/queue/queue-worker.js';
@@ -13,7 +12,7 @@ import { join } from 'node:path';
 import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, ReplayMismatchError, VERSION,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
-  validateSkeleton, parseEliteDocument, bodyLength, POOL_DEFAULTS,
+  parseEliteDocument, bodyLength, POOL_DEFAULTS,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
   readCheckpoint, holdsRun, archiveRun, validateFile,
 } from '../lib/index.js';

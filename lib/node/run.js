@@ -11,7 +11,6 @@ import { createEliteDocument } from '../elite.js';
 import { resolveConfig } from '../config.js';
 import { VERSION } from '../version.js';
 import { appendJsonLine, readJsonFile, writeJsonAtomic } from './files.js';
-import { replayElite } from '../replay.js';
 import { prepareReplay, renderGif } from './render.js';
 import { checkDocument } from '../documents.js';
 import { validateSkeleton } from '../skeleton.js';
@@ -197,11 +196,9 @@ function pickElite(ind) {
 }
 
 /**
- * Reads and checks an elite file.
+ * Reads an elite file's JSON (parseEliteDocument checks it).
  * @param {string} file
  */
 export function readEliteFile(file) {
   return readJsonFile(file);
 }
-
-export { replayElite };
