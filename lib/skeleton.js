@@ -68,33 +68,33 @@ function buildModel(doc, file, fail) {
   try {
     checkDocument('skeleton', doc, { file, ErrorClass: SkeletonError });
   } catch (e) {
-    fail(e.message, e.path, file);
+    fail(e.message, e.path);
   }
   const d = /** @type {any} */ (doc);
   const index = new Map();
   d.bones.forEach((b, i) => {
-    if (index.has(b.id)) fail(`duplicate bone id "${b.id}" (also bones[${index.get(b.id)}])`, `bones[${i}].id`, file);
+    if (index.has(b.id)) fail(`duplicate bone id "${b.id}" (also bones[${index.get(b.id)}])`, `bones[${i}].id`);
     index.set(b.id, i);
   });
   if (d.bones[0].parent !== undefined) {
-    fail('the first bone is the torso and has no parent', 'bones[0].parent', file);
+    fail('the first bone is the torso and has no parent', 'bones[0].parent');
   }
 
   const bones = d.bones.map((b, i) => {
     const [fx, fy] = b.from;
     const [tx, ty] = b.to;
     for (const [k, v] of [['from', b.from], ['to', b.to]]) {
-      if (!v.every(Number.isFinite)) fail('expected two finite numbers', `bones[${i}].${k}`, file);
+      if (!v.every(Number.isFinite)) fail('expected two finite numbers', `bones[${i}].${k}`);
     }
     const length = Math.hypot(tx - fx, ty - fy);
-    if (!(length > 0)) fail('bone has zero length (from equals to)', `bones[${i}].to`, file);
+    if (!(length > 0)) fail('bone has zero length (from equals to)', `bones[${i}].to`);
     const density = b.density ?? SKELETON_DEFAULTS.density;
     let parent = -1;
     if (i > 0) {
-      if (b.parent === undefined) fail('every bone but the first (the torso) needs a parent', `bones[${i}].parent`, file);
-      if (!index.has(b.parent)) fail(`unknown bone "${b.parent}"`, `bones[${i}].parent`, file);
+      if (b.parent === undefined) fail('every bone but the first (the torso) needs a parent', `bones[${i}].parent`);
+      if (!index.has(b.parent)) fail(`unknown bone "${b.parent}"`, `bones[${i}].parent`);
       parent = index.get(b.parent);
-      if (parent === i) fail(`bone "${b.id}" cannot be its own parent`, `bones[${i}].parent`, file);
+      if (parent === i) fail(`bone "${b.id}" cannot be its own parent`, `bones[${i}].parent`);
     }
     return {
       id: b.id, parent, from: [fx, fy], to: [tx, ty], width: b.width, density,
@@ -111,7 +111,7 @@ function buildModel(doc, file, fail) {
     for (let p = b.parent; p > 0; p = bones[p].parent) {
       if (seen.includes(p)) {
         const loop = [...seen, p].map((k) => bones[k].id).join(' → ');
-        fail(`parents form a cycle (${loop}) instead of leading to the torso`, `bones[${i}].parent`, file);
+        fail(`parents form a cycle (${loop}) instead of leading to the torso`, `bones[${i}].parent`);
       }
       seen.push(p);
     }
@@ -133,7 +133,7 @@ function buildModel(doc, file, fail) {
   bones.forEach((b, i) => {
     const lowest = b.y - Math.abs(Math.sin(b.angle)) * b.halfLength - Math.abs(Math.cos(b.angle)) * b.halfWidth;
     if (lowest < -ON_BONE_EPS) {
-      fail(`bone starts below the ground (its lowest corner is at y = ${fmt(lowest)}; the ground is y = 0)`, `bones[${i}]`, file);
+      fail(`bone starts below the ground (its lowest corner is at y = ${fmt(lowest)}; the ground is y = 0)`, `bones[${i}]`);
     }
   });
 
@@ -144,11 +144,11 @@ function buildModel(doc, file, fail) {
     x: torso.to[0], y: torso.to[1], mass: headDensity * Math.PI * d.head.radius ** 2,
   };
   if (head.y - head.radius <= 0) {
-    fail(`head starts touching the ground (its bottom is at y = ${fmt(head.y - head.radius)}); move the torso's "to" end up`, 'head.radius', file);
+    fail(`head starts touching the ground (its bottom is at y = ${fmt(head.y - head.radius)}); move the torso's "to" end up`, 'head.radius');
   }
 
   const gravity = d.world?.gravity ?? SKELETON_DEFAULTS.gravity;
-  if (!gravity.every(Number.isFinite)) fail('expected two finite numbers', 'world.gravity', file);
+  if (!gravity.every(Number.isFinite)) fail('expected two finite numbers', 'world.gravity');
 
   return {
     name: d.name,
