@@ -126,7 +126,7 @@ function buildModel(doc, file, fail) {
     const across = -dx * Math.sin(p.angle) + dy * Math.cos(p.angle);
     if (Math.abs(along) > p.halfLength + ON_BONE_EPS || Math.abs(across) > p.halfWidth + ON_BONE_EPS) {
       fail(`joint point [${b.from.map(fmt)}] is not on parent bone "${p.id}" (the joint is a child's "from" and must lie inside its parent's box)`,
-        `bones[${i}].from`, file);
+        `bones[${i}].from`);
     }
   });
 
