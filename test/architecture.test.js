@@ -32,3 +32,13 @@ describe('architecture', () => {
     for (const f of walk(LIB)) expect(readFileSync(f, 'utf8'), f).not.toMatch(/Math\.random\s*\(/);
   });
 });
+
+describe('layout', () => {
+  it('fixtures/ holds only the creatures users get: every file there is a valid preset skeleton', async () => {
+    const { validateSkeleton } = await import('../lib/skeleton.js');
+    const dir = fileURLToPath(new URL('../fixtures/', import.meta.url));
+    const entries = readdirSync(dir, { withFileTypes: true });
+    expect(entries.filter((e) => !e.isFile() || !e.name.endsWith('.json')).map((e) => e.name)).toEqual([]);
+    for (const e of entries) validateSkeleton(JSON.parse(readFileSync(join(dir, e.name), 'utf8')), { file: e.name });
+  });
+});

@@ -1,5 +1,5 @@
-// The corpus of hand-written malformed files in fixtures/invalid/: each must
-// produce exactly its one-line error (fixtures/invalid/expected-errors.json).
+// The corpus of hand-written malformed files in test/fixtures/invalid/: each must
+// produce exactly its one-line error (test/fixtures/invalid/expected-errors.json).
 import { describe, it, expect } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -8,7 +8,7 @@ import { spawnSync } from 'node:child_process';
 import { validateFile } from '../../lib/node/validate.js';
 import { SkelevoError } from '../../lib/errors.js';
 
-const DIR = fileURLToPath(new URL('../../fixtures/invalid/', import.meta.url));
+const DIR = fileURLToPath(new URL('../fixtures/invalid/', import.meta.url));
 const EXPECTED = JSON.parse(readFileSync(join(DIR, 'expected-errors.json'), 'utf8'));
 const FILES = readdirSync(DIR).filter((f) => f !== 'expected-errors.json').sort();
 
@@ -25,9 +25,9 @@ describe('malformed files', () => {
   });
 
   it('skelevo validate prints that line and exits 2', () => {
-    const r = spawnSync(process.execPath, [fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url)), 'validate', 'fixtures/invalid/misspelled-field.json'],
+    const r = spawnSync(process.execPath, [fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url)), 'validate', 'test/fixtures/invalid/misspelled-field.json'],
       { cwd: fileURLToPath(new URL('../..', import.meta.url)), encoding: 'utf8' });
     expect(r.status).toBe(2);
-    expect(r.stderr).toBe(`skelevo: fixtures/invalid/misspelled-field.json: ${EXPECTED['misspelled-field.json']}\n`);
+    expect(r.stderr).toBe(`skelevo: test/fixtures/invalid/misspelled-field.json: ${EXPECTED['misspelled-field.json']}\n`);
   });
 });

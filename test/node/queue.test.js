@@ -20,14 +20,14 @@ import { randomChromosome } from '../../lib/chromosome.js';
 import { createRandom } from '../../lib/random.js';
 import { redactUrl } from '../../lib/node/queue/connection.js';
 import { THROWS } from '../fixtures/faulty-adapter.js';
+import { describeWith } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const FAULTY = fileURLToPath(new URL('../fixtures/faulty-adapter.js', import.meta.url));
-const haveRedis = Boolean(process.env.SKELEVO_TEST_REDIS_URL) || spawnSync('which', ['redis-server']).status === 0;
 const noTimes = (gs) => gs.map(({ seconds, ...g }) => g);
 const freePort = () => new Promise((resolve) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); }); });
 
-describe.skipIf(!haveRedis && !process.env.CI)('distributed evaluation (BullMQ on Redis)', () => {
+describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
   let url;
   let redisProcess;
   const workers = new Set();

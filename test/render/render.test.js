@@ -20,23 +20,30 @@ import { loadPreset } from '../../lib/node/presets.js';
 import { evolve } from '../../lib/node/evolve.js';
 import { createEliteDocument } from '../../lib/elite.js';
 import { SCENES } from './scenes.js';
+import { describeWith } from '../support/requirements.js';
 
-const GOLDEN = fileURLToPath(new URL('../../fixtures/golden-render/', import.meta.url));
+const GOLDEN = fileURLToPath(new URL('../golden/render/', import.meta.url));
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const W = 160;
 const H = 90;
 const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-render-'));
 
-describe('rendering', () => {
+/** A short run's elite document, as a file would hold it. */
+async function smallElite() {
+  const engine = await loadEngine('box2d-wasm');
+  const model = loadPreset('mudfish');
+  const run = await evolve({ model, engine, workers: 1, config: { seed: 1, generations: 3 } });
+  return JSON.parse(JSON.stringify(createEliteDocument({ model, elite: run.elite, config: run.config, engine })));
+}
+
+describeWith(['canvas'], 'rendering', () => {
   let canvasLib;
   let engine;
   let eliteDoc;
   beforeAll(async () => {
     canvasLib = await loadCanvas();
     engine = await loadEngine('box2d-wasm');
-    const model = loadPreset('mudfish');
-    const run = await evolve({ model, engine, workers: 1, config: { seed: 1, generations: 3 } });
-    eliteDoc = JSON.parse(JSON.stringify(createEliteDocument({ model, elite: run.elite, config: run.config, engine })));
+    eliteDoc = await smallElite();
   });
 
   function draw(trajectory) {
@@ -56,10 +63,9 @@ describe('rendering', () => {
   it.each(Object.keys(SCENES))('draws the "%s" scene as its golden image (within a pixel-diff tolerance)', async (name) => {
     const png = draw(SCENES[name]).toBuffer('image/png');
     const file = join(GOLDEN, `${name}.png`);
-    if (process.env.UPDATE_GOLDEN || !existsSync(file)) {
-      if (process.env.CI) throw new Error(`missing golden image ${file}`);
-      writeFileSync(file, png);
-    }
+    // A missing golden fails: writing it here would compare it with itself.
+    if (process.env.UPDATE_GOLDEN) writeFileSync(file, png);
+    else if (!existsSync(file)) throw new Error(`missing golden image ${file} (UPDATE_GOLDEN=1 npx vitest run test/render writes it)`);
     const actual = await pixels(png);
     const expected = await pixels(readFileSync(file));
     const differing = pixelmatch(actual, expected, null, W, H, { threshold: 0.1 });
@@ -164,11 +170,14 @@ describe('rendering', () => {
     expect(usage.status).toBe(2);
     expect(usage.stderr).toMatch(/Allowed choices are png, gif, both/);
   });
+});
 
-  it('says how to install node-canvas, in one line with exit code 1, when it is missing', () => {
+// Needs no node-canvas: it hides the package to see what a machine without it says.
+describe('rendering without node-canvas', () => {
+  it('says how to install node-canvas, in one line with exit code 1, when it is missing', async () => {
     const hook = fileURLToPath(new URL('../fixtures/hide-canvas.js', import.meta.url));
     const dir = tmp();
-    writeFileSync(join(dir, 'elite.json'), JSON.stringify(eliteDoc));
+    writeFileSync(join(dir, 'elite.json'), JSON.stringify(await smallElite()));
     const r = spawnSync(process.execPath, ['--import', hook, BIN, 'render', 'elite.json', '--out', 'out'], { cwd: dir, encoding: 'utf8' });
     expect(r.status).toBe(1);
     expect(r.stderr.trim().split('\n')).toHaveLength(1);

@@ -12,13 +12,12 @@ import { spawnSync } from 'node:child_process';
 import pixelmatch from 'pixelmatch';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadCanvas } from '../../lib/node/canvas.js';
+import { describeWith, itWith, CHROMIUM } from '../support/requirements.js';
 
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
-const GOLDEN = fileURLToPath(new URL('../../fixtures/golden-studio/editor.png', import.meta.url));
-const available = existsSync(CHROMIUM) || process.env.CI;
+const GOLDEN = fileURLToPath(new URL('../golden/studio/editor.png', import.meta.url));
 
-describe.skipIf(!available)('studio in a browser', () => {
+describeWith(['chromium'], 'studio in a browser', () => {
   let studio;
   let browser;
   let page;
@@ -76,12 +75,11 @@ describe.skipIf(!available)('studio in a browser', () => {
     await page.waitForFunction(() => document.getElementById('validation').textContent === 'valid: 3 bones, 2 joints');
   });
 
-  it('looks like its golden screenshot (within a tolerance for fonts and anti-aliasing)', async () => {
+  itWith(['canvas'], 'looks like its golden screenshot (within a tolerance for fonts and anti-aliasing)', async () => {
     const shot = await page.locator('#editor').screenshot();
-    if (process.env.UPDATE_GOLDEN || !existsSync(GOLDEN)) {
-      if (process.env.CI) throw new Error(`missing golden screenshot ${GOLDEN}`);
-      writeFileSync(GOLDEN, shot);
-    }
+    // A missing golden fails: writing it here would compare it with itself.
+    if (process.env.UPDATE_GOLDEN) writeFileSync(GOLDEN, shot);
+    else if (!existsSync(GOLDEN)) throw new Error(`missing golden screenshot ${GOLDEN} (UPDATE_GOLDEN=1 writes it)`);
     const { createCanvas, loadImage } = await loadCanvas();
     const rgba = async (buf) => {
       const img = await loadImage(buf);

@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadPreset } from '../../lib/node/presets.js';
+import { itWith } from '../support/requirements.js';
 
 function call(port, path, { method = 'GET', body, headers = {} } = {}) {
   return new Promise((resolve, reject) => {
@@ -108,7 +109,7 @@ describe('studio server', () => {
     expect(late.match(/event: generation/g)).toHaveLength(25);
   });
 
-  it('replays an imported elite and renders it to a GIF for download', async () => {
+  itWith(['canvas'], 'replays an imported elite and renders it to a GIF for download', async () => {
     const doc = loadPreset('mudfish').document;
     const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 2, seed: 4 } } })).json();
     await studio.runs.get(id).done;

@@ -1,0 +1,92 @@
+// What some tests need beyond `npm ci`: node-canvas (a native addon, so an
+// optional dependency that does not build without the cairo headers),
+// Debian's Chromium, and a Redis server. On a machine without one, the tests
+// that need it skip with one line saying what is missing and how to install
+// it. Under CI=true nothing may skip: .ci/run installs everything, so a
+// missing requirement there fails its tests instead of hiding them.
+import { createRequire } from 'node:module';
+import { existsSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { describe, it } from 'vitest';
+
+const require = createRequire(import.meta.url);
+
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+
+const canLoad = (name) => {
+  try { require(name); return true; } catch { return false; }
+};
+
+/** @type {Record<string, { what: string, present: () => boolean, install: string }>} */
+const REQUIREMENTS = {
+  canvas: {
+    what: 'node-canvas',
+    present: () => canLoad('canvas'),
+    install: 'sudo apt-get install libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev, then npm install canvas',
+  },
+  chromium: {
+    what: `Chromium (${CHROMIUM})`,
+    present: () => existsSync(CHROMIUM),
+    install: 'sudo apt-get install chromium, or set CHROMIUM_PATH',
+  },
+  redis: {
+    what: 'a Redis server',
+    present: () => Boolean(process.env.SKELEVO_TEST_REDIS_URL) || spawnSync('which', ['redis-server']).status === 0,
+    install: 'sudo apt-get install redis-server, or set SKELEVO_TEST_REDIS_URL',
+  },
+};
+
+const cache = new Map();
+const present = (name) => {
+  if (!REQUIREMENTS[name]) throw new Error(`unknown test requirement "${name}"`);
+  if (!cache.has(name)) cache.set(name, REQUIREMENTS[name].present());
+  return cache.get(name);
+};
+
+/**
+ * Why the named requirements are not met, or null when they all are.
+ * @param {string[]} names
+ */
+export function unmet(names) {
+  const missing = names.filter((n) => !present(n)).map((n) => REQUIREMENTS[n]);
+  return missing.length ? missing.map((r) => `${r.what} is missing (${r.install})`).join('; ') : null;
+}
+
+const reported = new Set();
+function skipping(title, why) {
+  const line = `skelevo tests: skipping "${title}": ${why}`;
+  if (!reported.has(line)) { reported.add(line); process.stderr.write(`${line}\n`); }
+}
+
+/**
+ * `describe` for tests that need some of canvas, chromium, redis.
+ * @param {string[]} names
+ * @param {string} title
+ * @param {() => void} body
+ */
+export function describeWith(names, title, body) {
+  const why = unmet(names);
+  if (!why) return describe(title, body);
+  if (process.env.CI) {
+    return describe(title, () => {
+      it(`has what it needs (${names.join(', ')})`, () => { throw new Error(`CI must run these tests, but ${why}`); });
+    });
+  }
+  skipping(title, why);
+  return describe.skip(title, body);
+}
+
+/**
+ * `it` for one test that needs some of canvas, chromium, redis.
+ * @param {string[]} names
+ * @param {string} title
+ * @param {() => unknown} body
+ * @param {number} [timeout]
+ */
+export function itWith(names, title, body, timeout) {
+  const why = unmet(names);
+  if (!why) return it(title, body, timeout);
+  if (process.env.CI) return it(title, () => { throw new Error(`CI must run this test, but ${why}`); });
+  skipping(title, why);
+  return it.skip(title, body, timeout);
+}
