@@ -1,12 +1,13 @@
 // The worker-thread side of the pool evaluator. Each worker loads the
 // physics adapter (and its WASM) once, builds the skeleton model once from
 // the run's workerData, and then evaluates batches of chromosomes: a packed
-// Float64Array in, a packed Float64Array of results out, both transferred.
+// Float64Array in, results out through the task's shared block (task-block.js).
 import { workerData } from 'node:worker_threads';
-import { Piscina } from 'piscina';
 import { simulate } from '../simulate.js';
 import { validateSkeleton } from '../skeleton.js';
+import { engineErrorText, isEngineTrap } from '../evaluator.js';
 import { RESULT_WIDTH, packResult } from './result-packing.js';
+import { openTaskBlock } from './task-block.js';
 
 const { adapter, skeleton, simulation, expectEngine, started } = workerData;
 
@@ -34,24 +35,35 @@ function waitForStarted(count, ms) {
 }
 
 /**
- * @param {{ chromosomes: Float64Array, count: number } | { warmUp: number, ms: number }} task
+ * @param {{ chromosomes: Float64Array, count: number, block: SharedArrayBuffer } | { warmUp: number, ms: number }} task
+ *   a batch's outcomes go to its shared block (task-block.js)
  */
 export default function evaluateBatch(task) {
   if ('warmUp' in task) return waitForStarted(task.warmUp, task.ms);
   const { chromosomes, count } = task;
+  const block = openTaskBlock(task.block, count);
   const genes = chromosomes.length / count;
-  const out = new Float64Array(count * RESULT_WIDTH);
   for (let i = 0; i < count; i++) {
+    block.start(i);
     const c = Array.from(chromosomes.subarray(i * genes, (i + 1) * genes));
+    let result;
     try {
-      packResult(simulate(engine, model, c, simulation), out, i * RESULT_WIDTH);
+      result = simulate(engine, model, c, simulation);
     } catch (e) {
-      // The engine threw: its state may be corrupt (a WASM trap leaves the
-      // module unusable), so this worker retires and the pool starts a fresh
-      // one; the main thread re-runs the batch's individuals.
-      setImmediate(() => process.exit(1));
-      throw e;
+      if (isEngineTrap(e)) {
+        // A trapped engine may be corrupt: this worker retires, and the pool
+        // starts a fresh one. It exits here, inside the task, rather than
+        // after replying: once it replied, piscina could hand it the next
+        // task, and that innocent individual would die with it.
+        block.trapped(i, engineErrorText(e));
+        process.exit(1);
+      }
+      // Any other throw left the engine as it was (see isEngineTrap).
+      block.threw(i, engineErrorText(e));
+      continue;
     }
+    packResult(result, block.results, i * RESULT_WIDTH);
+    block.evaluated(i);
   }
-  return Piscina.move(out);
+  return null;
 }

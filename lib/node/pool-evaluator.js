@@ -3,46 +3,77 @@
 // placed by index, so they are identical whatever the worker count and
 // whatever order the workers finish in.
 //
-// Faults: a batch whose worker throws, runs out of memory, is killed or
-// overruns its time limit is re-run one individual at a time on fresh
-// workers, up to `retries` more times each; an individual that fails every
-// time gets the failed fitness and its error, and the generation goes on.
+// Faults are charged to the individual that caused them and to no other.
+// Each task's shared block (task-block.js) tells which individuals finished,
+// which one was running and why it failed; the time limit counts from when a
+// worker starts an evaluation (time-limit.js). An individual whose engine
+// throws or traps, that overruns its time limit, or whose worker dies under
+// it, is run again alone up to `retries` times, then gets the failed fitness
+// and its error. Individuals of the same batch that finished keep their
+// results; those not yet started go round again, which is no retry of theirs.
 import { Piscina } from 'piscina';
 import { availableParallelism } from 'node:os';
-import { failedFitness } from '../fitness.js';
-import { RESULT_WIDTH, unpackResult } from './result-packing.js';
+import { createTaskBlock } from './task-block.js';
+import { watchTimeLimit } from './time-limit.js';
+import { checkWorkers } from './worker-count.js';
+import { DEFAULT_RETRIES, checkRetries, failedResult } from '../evaluator.js';
 import { ConfigError, EngineError } from '../errors.js';
 
 const WORKER = new URL('./evaluation-worker.js', import.meta.url).href;
 
 export const POOL_DEFAULTS = Object.freeze({
-  /** ms one evaluation may take before its worker is stopped */
+  /** ms one evaluation may take, counted from when a worker starts it, before that worker is stopped */
   evaluationTimeout: 30_000,
-  /** runs of each individual of a failed batch, one at a time on fresh workers, before it is marked failed */
-  retries: 2,
+  /** re-runs of a failed individual after its first failure, alone, before it is marked failed (0: none) */
+  retries: DEFAULT_RETRIES,
   /** batches per worker and generation: more balances uneven evaluations, fewer saves messages */
   batchesPerWorker: 3,
   /** ms all workers together may take to load the engine at start */
   startupTimeout: 120_000,
 });
 
+const positiveInteger = (v) => (Number.isInteger(v) && v >= 1 ? null : 'expected an integer >= 1');
+const OPTION_RULES = {
+  evaluationTimeout: positiveInteger,
+  retries: (v) => { try { checkRetries(v); return null; } catch (e) { return e.message.replace(/, found .*/, ''); } },
+  batchesPerWorker: positiveInteger,
+  startupTimeout: positiveInteger,
+  resourceLimits: (v) => (typeof v === 'object' && v !== null ? null : 'expected an object of worker_threads resource limits'),
+};
+const KNOWN = ['engine', 'model', 'simulation', 'workers', ...Object.keys(OPTION_RULES)];
+
+/** Would-be blameless failures of the same individuals in a row before the pool gives up. */
+const STRIKES = 3;
+
+const firstLine = (e) => String(e?.message ?? e).split('\n')[0];
+
 /**
  * @param {object} options
  * @param {import('../physics-adapter.js').Engine & { specifier?: string }} options.engine  loaded with loadEngine(name or path)
  * @param {import('../skeleton.js').SkeletonModel} options.model
  * @param {object} options.simulation  simulation options (from the run config)
- * @param {number} [options.workers]   default os.availableParallelism()
+ * @param {number} [options.workers]   default os.availableParallelism(); at most maxWorkers()
  * @param {number} [options.evaluationTimeout]
  * @param {number} [options.retries]
  * @param {number} [options.batchesPerWorker]
+ * @param {number} [options.startupTimeout]
  * @param {object} [options.resourceLimits]  worker_threads resource limits
  * @returns {import('../evaluator.js').Evaluator & { workers: number }}
  */
-export function createPoolEvaluator({ engine, model, simulation, workers = availableParallelism(), ...rest }) {
+export function createPoolEvaluator(options) {
+  for (const k of Object.keys(options)) {
+    if (!KNOWN.includes(k)) throw new ConfigError(`unknown option (known: ${KNOWN.join(', ')})`, { path: k });
+  }
+  const { engine, model, simulation } = options;
   const o = { ...POOL_DEFAULTS };
-  for (const [k, v] of Object.entries(rest)) if (v !== undefined) o[k] = v;
-  if (!Number.isInteger(workers) || workers < 1) throw new ConfigError(`expected an integer >= 1, found ${workers}`, { path: 'workers' });
-  if (!engine.specifier) {
+  for (const [k, rule] of Object.entries(OPTION_RULES)) {
+    if (options[k] === undefined) continue;
+    const err = rule(options[k]);
+    if (err) throw new ConfigError(`${err}, found ${JSON.stringify(options[k])}`, { path: k });
+    o[k] = options[k];
+  }
+  const workers = checkWorkers(options.workers ?? availableParallelism());
+  if (!engine?.specifier) {
     throw new ConfigError('worker threads load the engine themselves: give it by name or module path (loadEngine("box2d-wasm")), not as an object', { path: 'engine' });
   }
   const started = new Int32Array(new SharedArrayBuffer(4));
@@ -60,42 +91,92 @@ export function createPoolEvaluator({ engine, model, simulation, workers = avail
       started,
     },
   });
+
+  // piscina reports a worker that fails outside any task (one that cannot
+  // load the engine, at start or as a replacement) as an 'error' on the pool,
+  // for the pool's whole life. No individual is at fault, so none is failed
+  // for it: the run stops with this error instead.
+  let broken = null;
+  let warming = true;
+  let reportBroken;
+  const whenBroken = new Promise((_, reject) => { reportBroken = reject; });
+  whenBroken.catch(() => {});
+  pool.on('error', (e) => {
+    if (broken) return;
+    broken = new EngineError(warming
+      ? `worker threads could not start the engine: ${firstLine(e)}`
+      : `a worker thread failed outside any evaluation (a replacement starting the engine), so the pool cannot go on: ${firstLine(e)}`,
+    { path: 'workers', cause: e });
+    reportBroken(broken);
+  });
+
   // Warm-up: one task per worker, each blocking until every worker has
-  // loaded its engine, so that all workers are warm (and time limits count
-  // evaluation only) before the first generation.
-  // A worker that fails while loading never takes a task; piscina reports it
-  // as an 'error' event on the pool.
-  const startFailure = new Promise((_, reject) => pool.once('error', reject));
+  // loaded its engine, so that all workers are warm before the first
+  // generation.
   const pings = Promise.all(Array.from({ length: workers }, () => pool.run({ warmUp: workers, ms: o.startupTimeout },
     { signal: AbortSignal.timeout(o.startupTimeout + 5000) })));
-  let warm = Promise.race([pings, startFailure])
+  let warm = Promise.race([pings, whenBroken])
     .then((ok) => {
       if (!ok.every(Boolean)) throw new EngineError(`worker threads did not all start within ${o.startupTimeout} ms`, { path: 'workers' });
     }, (e) => {
-      throw new EngineError(`worker threads could not start the engine: ${String(e?.message ?? e).split('\n')[0]}`, { path: 'workers', cause: e });
-    });
+      throw broken ?? new EngineError(`worker threads could not start the engine: ${firstLine(e)}`, { path: 'workers', cause: e });
+    })
+    .finally(() => { warming = false; });
   warm.catch(() => {}); // reported by the first evaluate()
-  startFailure.catch(() => {});
+  pings.catch(() => {});
   const genes = model.joints.length * 7;
-  const failed = (error) => ({
-    fitness: failedFitness(simulation.maxSteps, simulation.fitnessWeights),
-    steps: 0, goalReached: false, headTouched: false, failed: error,
-  });
   let closed = false;
 
+  /**
+   * Runs one task and says what became of each of its individuals:
+   * `results[k]` if it finished, `faults.get(k)` if it is to blame, neither
+   * if it was not reached. Rejects only when the run or the pool stops.
+   */
   async function runTask(chromosomes, indices, signal) {
-    const packed = new Float64Array(indices.length * genes);
+    if (signal?.aborted) throw signal.reason;
+    if (broken) throw broken;
+    const count = indices.length;
+    const packed = new Float64Array(count * genes);
     indices.forEach((i, k) => packed.set(chromosomes[i], k * genes));
-    const timeout = AbortSignal.timeout(o.evaluationTimeout * indices.length);
-    const out = await pool.run({ chromosomes: packed, count: indices.length }, {
-      transferList: [packed.buffer],
-      signal: signal ? AbortSignal.any([signal, timeout]) : timeout,
-    }).catch((e) => {
-      if (signal?.aborted) throw signal.reason ?? e;
-      if (timeout.aborted) throw Object.assign(new Error(`evaluation took longer than ${o.evaluationTimeout} ms`), { code: 'timeout' });
-      throw e;
-    });
-    return indices.map((_, k) => unpackResult(out, k * RESULT_WIDTH));
+    const block = createTaskBlock(count);
+    // One controller per task, aborted by its time limit or by the run's
+    // signal (combined by hand: AbortSignal.any needs Node 20.3).
+    const ac = new AbortController();
+    let late = -1;
+    const stopClock = watchTimeLimit(block, o.evaluationTimeout, (k) => { late = k; ac.abort(new Error('time limit')); });
+    const onAbort = () => ac.abort(signal.reason);
+    signal?.addEventListener('abort', onAbort, { once: true });
+    let failure = null;
+    try {
+      await Promise.race([
+        pool.run({ chromosomes: packed, count, block: block.buffer }, { transferList: [packed.buffer], signal: ac.signal }),
+        whenBroken,
+      ]);
+    } catch (e) {
+      failure = e;
+    } finally {
+      stopClock();
+      signal?.removeEventListener('abort', onAbort);
+    }
+    if (signal?.aborted) throw signal.reason ?? failure;
+    if (broken) throw broken;
+    if (closed) throw failure;
+    const results = new Array(count);
+    const faults = new Map();
+    for (let k = 0; k < count; k++) {
+      const out = block.outcome(k);
+      if (out?.result) results[k] = out.result;
+      else if (out) faults.set(k, out.fault);
+    }
+    if (failure && ![...faults.keys()].some((k) => block.outcome(k).trapped)) {
+      // Not a trap (that one is already charged): the task overran its time
+      // limit, or its worker died (out of memory, killed) under the
+      // individual it was running.
+      const running = block.started() - 1;
+      if (late >= 0 && !block.finished(late)) faults.set(late, `timeout: evaluation took longer than ${o.evaluationTimeout} ms`);
+      else if (late < 0 && running >= 0 && !block.finished(running)) faults.set(running, `worker-error: ${firstLine(failure)}`.slice(0, 300));
+    }
+    return { results, faults, failure };
   }
 
   return {
@@ -107,39 +188,44 @@ export function createPoolEvaluator({ engine, model, simulation, workers = avail
     async evaluate(chromosomes, { signal } = {}) {
       if (closed) throw new Error('evaluator is closed');
       if (warm) { await warm; warm = null; }
+      if (broken) throw broken;
       const n = chromosomes.length;
       const results = new Array(n);
+
+      // Re-runs an individual that failed once, alone, `retries` times.
+      const charge = async (i, fault) => {
+        let last = fault;
+        for (let r = 0; r < o.retries; r++) {
+          const out = await runTask(chromosomes, [i], signal);
+          if (out.results[0]) { results[i] = out.results[0]; return; }
+          last = out.faults.get(0) ?? `worker-error: ${firstLine(out.failure)}`.slice(0, 300);
+        }
+        results[i] = failedResult(simulation, last);
+      };
+      const run = async (indices, strikes = 0) => {
+        const out = await runTask(chromosomes, indices, signal);
+        const again = [];
+        const charged = [];
+        indices.forEach((i, k) => {
+          if (out.results[k]) results[i] = out.results[k];
+          else if (out.faults.has(k)) charged.push(charge(i, out.faults.get(k)));
+          else again.push(i);
+        });
+        // A task that failed before anyone started, with nobody to blame,
+        // goes round again; but not for ever.
+        const idle = again.length === indices.length;
+        if (idle && strikes + 1 >= STRIKES) {
+          throw new EngineError(`worker threads fail before evaluating anything: ${firstLine(out.failure)}`, { path: 'workers', cause: out.failure });
+        }
+        await Promise.all([...charged, again.length ? run(again, idle ? strikes + 1 : 0) : null]);
+      };
+
       // Several batches per worker balance evaluations of very different
       // lengths across workers; a single worker gains nothing from them.
       const size = Math.max(1, Math.ceil(n / (workers === 1 ? 1 : workers * o.batchesPerWorker)));
       const batches = [];
       for (let i = 0; i < n; i += size) batches.push(Array.from({ length: Math.min(size, n - i) }, (_, k) => i + k));
-
-      await Promise.all(batches.map(async (indices) => {
-        try {
-          const rs = await runTask(chromosomes, indices, signal);
-          indices.forEach((i, k) => { results[i] = rs[k]; });
-        } catch (e) {
-          if (signal?.aborted) throw e;
-          // One at a time, so that one bad individual cannot fail the
-          // others; at least once each, so siblings are never blamed.
-          for (const i of indices) {
-            let last = e;
-            for (let attempt = 0; attempt < Math.max(1, o.retries) && results[i] === undefined; attempt++) {
-              try {
-                [results[i]] = await runTask(chromosomes, [i], signal);
-              } catch (err) {
-                if (signal?.aborted) throw err;
-                last = err;
-              }
-            }
-            if (results[i] === undefined) {
-              const why = last?.code === 'timeout' ? 'timeout' : 'worker-error';
-              results[i] = failed(`${why}: ${String(last?.message ?? last).split('\n')[0]}`.slice(0, 300));
-            }
-          }
-        }
-      }));
+      await Promise.all(batches.map((indices) => run(indices)));
       return results;
     },
     async close() {

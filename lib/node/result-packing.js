@@ -16,7 +16,10 @@ export function packResult(r, out, o) {
   out[o + 5] = r.steps;
   out[o + 6] = (r.goalReached ? 1 : 0) | (r.headTouched ? 2 : 0);
   const code = r.failed ? FAILURES.indexOf(r.failed) : 0;
-  if (code < 0) throw new Error(`unknown failure kind "${r.failed}"`);
+  // A failure with a text of its own (an engine's error) has no code here.
+  // An inline evaluator's result still holds the error it came from: raising
+  // that fails the packer's job as the engine's throw itself would have.
+  if (code < 0) throw r.error ?? new Error(`unknown failure kind "${r.failed}"`);
   out[o + 7] = code;
 }
 
