@@ -18,6 +18,7 @@ import {
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkAdapter } from '../lib/node/conformance.js';
+import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
 
 const EXIT_RUNTIME = 1;
 const EXIT_USAGE = 2;
@@ -69,9 +70,10 @@ program.command('evolve')
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
-  .option('--workers <n>', 'worker threads evaluating the population; 1 evaluates inline', integer(1), availableParallelism())
+  .option('--workers <n>', `worker threads evaluating the population: at most ${maxWorkers()} here (the larger of 8 and the cores), and never more are started than the population; 1 evaluates inline`,
+    (v) => checkWorkers(integer(1)(v), '--workers'), availableParallelism())
   .option('--queue <url>', 'evaluate on `skelevo worker` processes through Redis (redis://HOST:PORT[/DB], rediss:// for TLS)')
-  .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker before it is stopped and retried', integer(1), POOL_DEFAULTS.evaluationTimeout)
+  .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker, counted from its start: an evaluation that overruns it is stopped and run again, then marked failed', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
   .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
   .option('--resume <dir>', 'continue the run in <dir> from its checkpoint (same result as if it had never stopped)')

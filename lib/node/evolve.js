@@ -1,8 +1,11 @@
 // evolve() for Node: the core run loop plus what needs Node — engines named
-// by string, and evaluation on a worker-thread pool (`workers`, default
-// os.availableParallelism(); 1 evaluates inline on the calling thread).
-import { availableParallelism } from 'node:os';
+// by string, and evaluation on a worker-thread pool (`workers`, default one
+// per core, never more than the population; 1 evaluates inline on the
+// calling thread).
 import { evolveGenerations as coreGenerations, collectRun } from '../evolve.js';
+import { createInlineEvaluator } from '../evaluator.js';
+import { ConfigError } from '../errors.js';
+import { workersFor } from './worker-count.js';
 import { resolveConfig, simulationOptions } from '../config.js';
 import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
@@ -13,9 +16,13 @@ import { createQueueEvaluator } from './queue/queue-evaluator.js';
  * @property {import('../skeleton.js').SkeletonModel} model
  * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default box2d-wasm)
  * @property {Partial<import('../config.js').RunConfig>} [config]
- * @property {number} [workers]  worker threads (default: os.availableParallelism()); 1 runs inline
- * @property {number} [evaluationTimeout]  ms per evaluation on workers before it is stopped and retried
- * @property {number} [retries]  runs of a failed individual before it is marked failed
+ * @property {number} [workers]  worker threads (default: one per core, or 1 for an engine given
+ *   as an object); at most the larger of 8 and the cores; more than the population starts only
+ *   as many as the population; 1 runs inline
+ * @property {number} [evaluationTimeout]  ms one evaluation on a worker may take, from its start,
+ *   before it is stopped and counts as failed (workers only)
+ * @property {number} [retries]  re-runs of a failed individual after its first failure before it
+ *   is marked failed (default 2; 0: none)
  * @property {string} [queue]  redis://… : evaluate on `skelevo worker` processes through BullMQ (overrides workers)
  * @property {object} [queueTuning]  see QUEUE_DEFAULTS
  * @property {string} [engineSpec]  the engine's name or path as queue workers should load it
@@ -27,21 +34,36 @@ import { createQueueEvaluator } from './queue/queue-evaluator.js';
 /**
  * @param {NodeEvolveOptions} options
  */
-export async function* evolveGenerations({ engine = DEFAULT_ENGINE, engineSpec, workers = availableParallelism(), evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
+export async function* evolveGenerations({ engine = DEFAULT_ENGINE, engineSpec, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
   const loaded = await loadEngine(engine);
   const config = resolveConfig(options.config);
   const simulation = simulationOptions(config);
   let own = null;
   if (!evaluator && queue) {
     own = await createQueueEvaluator({ url: queue, engine: loaded, engineSpec: engineSpec ?? (typeof engine === 'string' ? engine : loaded.name), model: options.model, simulation, tuning: queueTuning });
-  } else if (!evaluator && workers > 1) {
-    own = createPoolEvaluator({ engine: loaded, model: options.model, simulation, workers, evaluationTimeout, retries });
+  } else if (!evaluator) {
+    own = localEvaluator({ engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize, evaluationTimeout, retries });
   }
   try {
     yield* coreGenerations({ ...options, engine: loaded, evaluator: evaluator ?? own ?? undefined });
   } finally {
     await own?.close();
   }
+}
+
+/**
+ * Inline or on a pool. Worker threads load the engine themselves, by name or
+ * module path: an engine given as an object (no `specifier`) evaluates
+ * inline unless workers are asked for, which is then a mistake to name.
+ */
+function localEvaluator({ engine, model, simulation, workers, populationSize, evaluationTimeout, retries }) {
+  const canThread = Boolean(engine.specifier);
+  const threads = workers === undefined && !canThread ? 1 : workersFor(workers, populationSize);
+  if (threads === 1) return createInlineEvaluator(engine, model, simulation, { retries });
+  if (!canThread) {
+    throw new ConfigError(`worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" (or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline`, { path: 'engine' });
+  }
+  return createPoolEvaluator({ engine, model, simulation, workers: threads, evaluationTimeout, retries });
 }
 
 /**
