@@ -25,7 +25,7 @@ const TRAPPED = 'engine-error: RuntimeError: unreachable';
 // the environment when they are created) and removed after each test.
 const env = (vars) => Object.assign(process.env, vars);
 afterEach(() => {
-  for (const k of Object.keys(process.env)) if (k.startsWith('FAULTY_') || k === 'START_ONCE') delete process.env[k];
+  for (const k of Object.keys(process.env)) if (k.startsWith('FAULTY_') || k.startsWith('START_')) delete process.env[k];
 });
 
 /** Evaluations per individual, from the faulty adapter's FAULTY_LOG. */
@@ -89,9 +89,9 @@ describe('worker-pool evaluator', () => {
     });
   });
 
-  it.each([['throws', THROWS, CRASHED], ['traps', TRAPS, TRAPPED]])(
+  it.each([['throws', THROWS, CRASHED, 0], ['traps', TRAPS, TRAPPED, 3]])(
     'when the engine %s for one individual, evaluates every other one exactly once and never fails it (2 workers)',
-    async (_, gene, error) => {
+    async (_, gene, error, replaced) => {
       const log = join(mkdtempSync(join(tmpdir(), 'skelevo-count-')), 'evaluations.log');
       env({ FAULTY_LOG: log });
       const bad = 9; // mid-batch: batches of 4 here
@@ -100,11 +100,16 @@ describe('worker-pool evaluator', () => {
         const results = await pool.evaluate(batch);
         results.forEach((r, i) => { if (i !== bad) expect(r, `individual ${i}`).toEqual(expected[i]); });
         expect(results[bad].failed).toBe(error);
+        // A trap retires its worker each time, and the pool starts another;
+        // a throw leaves the engine as it was. (The last replacement may
+        // still be loading: wait for it, a while.)
+        for (let t = 0; t < 200 && (evaluationCounts(log).get('start') ?? 0) < 2 + replaced; t++) await new Promise((r) => setTimeout(r, 50));
       });
       const counts = evaluationCounts(log);
       batch.forEach((c, i) => { if (i !== bad) expect(counts.get(key(c)), `evaluations of individual ${i}`).toBe(1); });
       expect(counts.get(key(batch[bad]))).toBe(3); // its first run and 2 retries
-      expect(counts.size).toBe(batch.length);
+      expect(counts.get('start')).toBe(2 + replaced);
+      expect(counts.size).toBe(batch.length + 1);
     });
 
   it.each([[0, 1], [2, 3]])('with retries: %i, runs a failing individual %i time(s) in all, on workers and inline', async (retries, runs) => {
@@ -164,9 +169,10 @@ describe('worker-pool evaluator', () => {
     }
   });
 
-  it('rejects at once when the run is aborted, instead of finishing the generation', async () => {
+  // Without the abort, the runaway would hold the test for its 120 s limit.
+  it('rejects at once when the run is aborted, instead of finishing the generation', { timeout: 15_000 }, async () => {
     const batch = [withGene(chromosomes[0], RUNAWAY), chromosomes[1]];
-    await withPool({ engine: faulty, workers: 1 }, async (pool) => {
+    await withPool({ engine: faulty, workers: 1, evaluationTimeout: 120_000 }, async (pool) => {
       await pool.evaluate([chromosomes[1]]); // warm, so that the abort comes mid-evaluation
       const ac = new AbortController();
       setTimeout(() => ac.abort(), 200);
@@ -185,15 +191,17 @@ describe('worker-pool evaluator', () => {
   });
 
   it('stops with a clear error, and does not crash, when replacement workers cannot start the engine', async () => {
-    env({ START_ONCE: mkdtempSync(join(tmpdir(), 'skelevo-start-once-')) });
+    env({ START_ONCE: mkdtempSync(join(tmpdir(), 'skelevo-start-once-')), START_LOADS: '2' });
     const startOnce = await loadEngine(START_ONCE);
     const message = 'a worker thread failed outside any evaluation (a replacement starting the engine), so the pool cannot go on: '
       + 'start-once adapter: the engine starts only once';
-    await withPool({ engine: startOnce, workers: 1 }, async (pool) => {
+    await withPool({ engine: startOnce, workers: 2, batchesPerWorker: 1 }, async (pool) => {
       expect(await pool.evaluate(chromosomes.slice(0, 2))).toEqual(expected.slice(0, 2));
-      // the trap retires the only worker; each replacement fails to start
-      await expect(pool.evaluate([withGene(chromosomes[0], TRAPS), chromosomes[1]])).rejects.toThrow(message);
+      // Both workers trap at once and retire; both replacements fail to
+      // start: two errors on the pool, the second long after the start.
+      await expect(pool.evaluate([withGene(chromosomes[0], TRAPS), withGene(chromosomes[1], TRAPS)])).rejects.toThrow(message);
       await expect(pool.evaluate(chromosomes.slice(0, 2))).rejects.toThrow(message);
+      await new Promise((r) => setTimeout(r, 1000)); // time for the second replacement to fail too
     });
   });
 
