@@ -1,17 +1,33 @@
 // evolve() on worker threads as a user runs it: faults mid-run, shutdown,
-// and signals, with real processes.
-import { describe, it, expect } from 'vitest';
+// signals and the choice of evaluator, with real processes.
+import { describe, it, expect, afterEach } from 'vitest';
 import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { evolve } from '../../lib/node/evolve.js';
+import { runEvolution } from '../../lib/node/run.js';
 import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
+import { maxWorkers } from '../../lib/node/worker-count.js';
+import { createEngine } from '../../adapters/box2d-wasm.js';
 
 const FAULTY = fileURLToPath(new URL('../fixtures/faulty-adapter.js', import.meta.url));
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const noTimes = (gs) => gs.map(({ seconds, ...g }) => g);
+afterEach(() => {
+  for (const k of Object.keys(process.env)) if (k.startsWith('FAULTY_')) delete process.env[k];
+});
+
+/** A run's files as the determinism test compares them: generations.jsonl without `seconds`, elite.json. */
+async function runFiles(workers, engine) {
+  const outDir = mkdtempSync(join(tmpdir(), `skelevo-faults-${workers}-`));
+  await runEvolution({ model: loadPreset('spider'), engine, config: { seed: 5, generations: 8 }, outDir, workers });
+  const generations = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n')
+    .map((line) => { const { seconds, ...rest } = JSON.parse(line); return JSON.stringify(rest); }).join('\n');
+  return { generations, elite: readFileSync(join(outDir, 'elite.json'), 'utf8') };
+}
 
 describe('evolve on worker threads', () => {
   it('loses no generation when a worker is killed mid-run: results equal the inline run', async () => {
@@ -30,6 +46,51 @@ describe('evolve on worker threads', () => {
       delete process.env.FAULTY_CRASH_ONCE;
       delete process.env.FAULTY_CRASH_AFTER;
     }
+  });
+
+  it('gives byte-identical files on the main thread and on workers when the engine throws or the physics explodes', async () => {
+    process.env.FAULTY_ONE_IN = '9'; // some individuals of every generation throw, others explode
+    const engine = await loadEngine(FAULTY);
+    const inline = await runFiles(1, engine);
+    const pooled = await runFiles(2, engine);
+    const failures = inline.generations.split('\n').flatMap((l) => JSON.parse(l).failed ?? []).map((f) => f.error);
+    expect(new Set(failures)).toEqual(new Set(['engine-error: faulty adapter: the engine crashed', 'physics-explosion']));
+    expect(pooled.generations).toBe(inline.generations);
+    expect(pooled.elite).toBe(inline.elite);
+  });
+
+  it('evaluates inline an engine given as an object, as the README shows, on any number of cores', async () => {
+    const model = loadPreset('mudfish');
+    const config = { seed: 2, generations: 3 };
+    const run = await evolve({ model, engine: await createEngine(), config });
+    const named = await evolve({ model, engine: 'box2d-wasm', workers: 1, config });
+    expect(noTimes(run.generations)).toEqual(noTimes(named.generations));
+  });
+
+  it('says what to pass when workers are asked for with an engine object', async () => {
+    await expect(evolve({ model: loadPreset('mudfish'), engine: await createEngine(), workers: 2, config: { generations: 1 } }))
+      .rejects.toThrow(expect.objectContaining({
+        name: 'ConfigError', path: 'engine',
+        message: 'worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" '
+          + '(or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline',
+      }));
+  });
+
+  it(`refuses more worker threads than the machine allows (${maxWorkers()}), from the library and the command line`, async () => {
+    await expect(evolve({ model: loadPreset('mudfish'), workers: 999, config: { generations: 1 } }))
+      .rejects.toThrow(expect.objectContaining({ name: 'ConfigError', path: 'workers', message: expect.stringMatching(/^expected at most \d+ worker threads on this machine/) }));
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--workers', '999'], { cwd: mkdtempSync(join(tmpdir(), 'skelevo-999-')), encoding: 'utf8', timeout: 60_000 });
+    expect(r.status).toBe(2);
+    // one line, naming the option, the cap and why
+    expect(r.stderr).toMatch(new RegExp(`^skelevo: --workers: expected at most ${maxWorkers()} worker threads on this machine \\(the larger of 8 and its \\d+ cores: .*\\), found 999\n$`));
+  });
+
+  it('starts no more workers than a generation has individuals', async () => {
+    const log = join(mkdtempSync(join(tmpdir(), 'skelevo-starts-')), 'evaluations.log');
+    process.env.FAULTY_LOG = log;
+    const run = await evolve({ model: loadPreset('mudfish'), engine: FAULTY, workers: 8, config: { populationSize: 3, generations: 2 } });
+    expect(run.generations).toHaveLength(2);
+    expect(readFileSync(log, 'utf8').split('\n').filter((l) => l === 'start')).toHaveLength(3);
   });
 
   it('leaves no thread running once evolve() resolves: the process ends by itself', () => {
