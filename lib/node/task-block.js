@@ -56,9 +56,9 @@ export function createTaskBlock(count) {
      * when wake() is called.
      * @param {number} seen
      */
-    async nextStart(seen) {
+    nextStart(seen) {
       const w = Atomics.waitAsync(ints, 0, seen);
-      if (w.async) await w.value;
+      return w.async ? w.value : Promise.resolve(w.value);
     },
     /** Releases a pending nextStart(). */
     wake: () => { Atomics.notify(ints, 0); },

@@ -151,11 +151,13 @@ describe('worker-pool evaluator', () => {
     });
   });
 
-  it('counts the time limit from when an evaluation starts: six 200 ms evaluations, a 300 ms limit, 2 workers: none times out', async () => {
+  // On 2 workers, six batches of one, four of them queued behind the first
+  // two; on 1 worker, one batch of six, one after another.
+  it.each([2, 1])('counts the time limit from when an evaluation starts: six 200 ms evaluations, a 300 ms limit, %i worker(s): none times out', async (workers) => {
     const slowSim = { ...sim, maxSteps: 20 }; // the 200 ms sleep is nearly all of each evaluation
     const slow = chromosomes.slice(0, 6).map((c) => withGene(c, SLOW));
     const inline = await createInlineEvaluator(faulty, model, slowSim).evaluate(slow);
-    const pool = createPoolEvaluator({ engine: faulty, model, simulation: slowSim, workers: 2, evaluationTimeout: 300, retries: 0 });
+    const pool = createPoolEvaluator({ engine: faulty, model, simulation: slowSim, workers, evaluationTimeout: 300, retries: 0 });
     try {
       const results = await pool.evaluate(slow);
       expect(results.map((r) => r.failed)).toEqual(slow.map(() => undefined));
