@@ -62,12 +62,11 @@ export function failedResult(simulation, failed) {
 }
 
 /**
+ * What is wrong with a `retries` value, or null.
  * @param {unknown} retries
- * @param {string} [path]
  */
-export function checkRetries(retries, path = 'retries') {
-  if (!Number.isInteger(retries) || retries < 0) throw new ConfigError(`expected an integer >= 0 (re-runs of a failed individual), found ${JSON.stringify(retries)}`, { path });
-  return retries;
+export function retriesProblem(retries) {
+  return Number.isInteger(retries) && retries >= 0 ? null : 'expected an integer >= 0 (re-runs of a failed individual)';
 }
 
 const pick = ({ fitness, steps, goalReached, headTouched, failed }) => (failed
@@ -90,7 +89,8 @@ const pick = ({ fitness, steps, goalReached, headTouched, failed }) => (failed
  * @returns {Evaluator}
  */
 export function createInlineEvaluator(engine, model, simulationOptions, { retries = DEFAULT_RETRIES } = {}) {
-  checkRetries(retries);
+  const problem = retriesProblem(retries);
+  if (problem) throw new ConfigError(`${problem}, found ${JSON.stringify(retries)}`, { path: 'retries' });
   const evaluateOne = (c, index) => {
     let error;
     for (let run = 0; run <= retries; run++) {

@@ -16,7 +16,7 @@ import { availableParallelism } from 'node:os';
 import { createTaskBlock } from './task-block.js';
 import { watchTimeLimit } from './time-limit.js';
 import { checkWorkers } from './worker-count.js';
-import { DEFAULT_RETRIES, checkRetries, failedResult } from '../evaluator.js';
+import { DEFAULT_RETRIES, retriesProblem, failedResult } from '../evaluator.js';
 import { ConfigError, EngineError } from '../errors.js';
 
 const WORKER = new URL('./evaluation-worker.js', import.meta.url).href;
@@ -35,7 +35,7 @@ export const POOL_DEFAULTS = Object.freeze({
 const positiveInteger = (v) => (Number.isInteger(v) && v >= 1 ? null : 'expected an integer >= 1');
 const OPTION_RULES = {
   evaluationTimeout: positiveInteger,
-  retries: (v) => { try { checkRetries(v); return null; } catch (e) { return e.message.replace(/, found .*/, ''); } },
+  retries: retriesProblem,
   batchesPerWorker: positiveInteger,
   startupTimeout: positiveInteger,
   resourceLimits: (v) => (typeof v === 'object' && v !== null ? null : 'expected an object of worker_threads resource limits'),
@@ -160,7 +160,7 @@ export function createPoolEvaluator(options) {
     }
     if (signal?.aborted) throw signal.reason ?? failure;
     if (broken) throw broken;
-    if (closed) throw failure;
+    if (closed && failure) throw failure;
     const results = new Array(count);
     const faults = new Map();
     for (let k = 0; k < count; k++) {
