@@ -3,7 +3,7 @@
 // wait for a free worker, so that whether an evaluation times out would
 // depend on the worker count and on scheduling. The worker announces each
 // start in the task's shared block; Atomics.waitAsync wakes the main thread
-// for it without a message, a poll or a thread of its own (measured: 14-32 µs
+// for it without a message, a poll or a thread of its own (measured: 14-24 µs
 // of main-thread time per evaluation on the 2-core VM).
 
 /**
