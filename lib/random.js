@@ -1,7 +1,8 @@
 // A small, fast, seedable random source with a serialisable state.
 // sfc32 (Chris Doty-Humphrey's Small Fast Counting generator, from PractRand)
 // passes PractRand and BigCrush; its state is four 32-bit words, which
-// checkpoints can save and restore exactly. Seeds are expanded with splitmix32
+// checkpoints can save and restore exactly. Seeds are expanded with a
+// splitmix-style Weyl sequence finished by MurmurHash3's fmix32 (splitmix32)
 // so that nearby seeds give unrelated streams. Nothing in the core calls
 // Math.random: every operator takes one of these.
 

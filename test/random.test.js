@@ -9,9 +9,23 @@ describe('random source', () => {
     expect(Array.from({ length: 100 }, () => c.next())).not.toEqual(sa);
   });
 
-  it('pins its output, so that a change of generator is caught (seeded runs depend on it)', () => {
+  // Known answers from a C implementation written from the generators'
+  // published definitions (test/fixtures/sfc32-reference.c), not from this
+  // code's own output: seeded runs and checkpoints depend on every bit.
+  const words = (r, n) => Array.from({ length: n }, () => r.next() * 2 ** 32);
+
+  it('is sfc32: from the state (1, 2, 3, counter 4) it gives the reference outputs', () => {
+    expect(words(fromState([1, 2, 3, 4]), 8)).toEqual([7, 34, 56623200, 188882296, 3431242869, 399395954, 785775158, 3843710725]);
+  });
+
+  it('expands a seed with a Weyl sequence and MurmurHash3 fmix32, then discards 12 outputs', () => {
     const r = createRandom(1);
-    expect(Array.from({ length: 3 }, () => r.next())).toMatchSnapshot();
+    const expanded = fromState([2527132011, 314344336, 2535364964, 2041432039]);
+    words(expanded, 12);
+    const reference = [1828152527, 3394835397, 2967886022, 2251045104];
+    expect(words(expanded, 4)).toEqual(reference);
+    expect(words(r, 4)).toEqual(reference);
+    expect(words(r, 100)).toEqual(words(expanded, 100));
   });
 
   it('stays in [0, 1) and is roughly uniform', () => {
