@@ -3,6 +3,8 @@
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
 import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+import { GA_DEFAULTS } from './genetic-algorithm.js';
+import { checkOptions, integerIn, numberIn, boolean } from './options.js';
 
 /**
  * @typedef {object} RunConfig
@@ -23,12 +25,12 @@ import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
 
 /** @type {Readonly<RunConfig>} */
 export const DEFAULT_CONFIG = Object.freeze({
-  seed: 1,
+  seed: GA_DEFAULTS.seed,
   generations: 300,
-  populationSize: 20,
-  mutationRate: 0.35,
-  elites: 1,
-  crossoverRate: 1,
+  populationSize: GA_DEFAULTS.populationSize,
+  mutationRate: GA_DEFAULTS.mutationRate,
+  elites: GA_DEFAULTS.elites,
+  crossoverRate: GA_DEFAULTS.crossoverRate,
   timeStep: SIMULATION_DEFAULTS.timeStep,
   velocityIterations: SIMULATION_DEFAULTS.velocityIterations,
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
@@ -38,57 +40,39 @@ export const DEFAULT_CONFIG = Object.freeze({
   stopAtGoal: false,
 });
 
-const int = (min, max = Number.MAX_SAFE_INTEGER) => (v) => Number.isInteger(v) && v >= min && v <= max
-  ? null : `expected an integer in [${min}, ${max}]`;
-const num = (min, max, { openMin = false } = {}) => (v) => typeof v === 'number' && Number.isFinite(v)
-  && (openMin ? v > min : v >= min) && v <= max ? null : `expected a number in ${openMin ? '(' : '['}${min}, ${max}]`;
-const bool = (v) => (typeof v === 'boolean' ? null : 'expected true or false');
-
 const RULES = {
-  seed: int(0, 0xffffffff),
-  generations: int(1),
-  populationSize: int(2),
-  mutationRate: num(0, 1),
-  elites: int(0),
-  crossoverRate: num(0, 1),
-  timeStep: num(0, 1, { openMin: true }),
-  velocityIterations: int(1, 1000),
-  positionIterations: int(1, 1000),
-  maxSteps: int(1),
-  motorStrength: num(0, 1e6, { openMin: true }),
-  stopAtGoal: bool,
+  seed: integerIn(0, 0xffffffff),
+  generations: integerIn(1),
+  populationSize: integerIn(2),
+  mutationRate: numberIn(0, 1),
+  elites: integerIn(0),
+  crossoverRate: numberIn(0, 1),
+  timeStep: numberIn(0, 1, { openMin: true }),
+  velocityIterations: integerIn(1, 1000),
+  positionIterations: integerIn(1, 1000),
+  maxSteps: integerIn(1),
+  motorStrength: numberIn(0, 1e6, { openMin: true }),
+  stopAtGoal: boolean,
+  fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
 const WEIGHT_RULES = {
-  goal: num(0, 1e12, { openMin: true }), backtrack: num(0, 1e12), headContact: num(0, 1e12), time: num(0, 1e12),
+  goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
 
-function check(rules, obj, prefix, file) {
-  for (const [k, v] of Object.entries(obj)) {
-    const rule = rules[k];
-    if (!rule) throw new ConfigError(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + k, file });
-    const err = rule(v);
-    if (err) throw new ConfigError(`${err}, found ${JSON.stringify(v)}`, { path: prefix + k, file });
-  }
-}
-
 /**
- * Merges options over the defaults and validates the result.
+ * Merges options over the defaults and validates the result. Options left
+ * undefined take their default; unknown options are refused.
  * @param {Partial<RunConfig>} [options]
  * @param {{ file?: string }} [where]
  * @returns {RunConfig}
  */
 export function resolveConfig(options = {}, { file } = {}) {
-  const { fitnessWeights = {}, ...rest } = options;
-  check({ ...RULES, fitnessWeights: () => null }, rest, '', file);
-  if (typeof fitnessWeights !== 'object' || fitnessWeights === null) {
-    throw new ConfigError('expected an object', { path: 'fitnessWeights', file });
-  }
-  check(WEIGHT_RULES, fitnessWeights, 'fitnessWeights.', file);
-  const config = { ...DEFAULT_CONFIG, ...rest, fitnessWeights: { ...DEFAULT_FITNESS_WEIGHTS, ...fitnessWeights } };
+  const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
+  config.fitnessWeights = checkOptions(WEIGHT_RULES, DEFAULT_FITNESS_WEIGHTS, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
-  return config;
+  return /** @type {RunConfig} */ (config);
 }
 
 /** The simulation options a config implies. */

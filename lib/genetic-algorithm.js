@@ -1,28 +1,43 @@
 // The reference report's GA as an ask/tell strategy: the caller asks for
 // chromosomes, evaluates them however it likes (inline, on workers, on other
-// machines) and tells the fitnesses back. The strategy never runs physics.
+// machines) and tells their scores back. The strategy never runs physics.
 import { randomChromosome } from './chromosome.js';
 import { mutateUniform } from './mutation.js';
 import { twoPointCrossover } from './crossover.js';
 import { rouletteSelect } from './roulette.js';
+import { createRandom } from './random.js';
+import { checkOptions, integerIn, numberIn } from './options.js';
 import { ConfigError } from './errors.js';
 
 /**
  * @typedef {object} Individual
  * @property {number[]} chromosome
- * @property {number} fitness
+ * @property {number} score       what selection maximises (the fitness total, failures capped)
  * @property {number} generation  the generation it was first evaluated in
- * @property {unknown} [details]   whatever the caller passed to tell()
+ * @property {unknown} [details]  whatever the caller passed to tell()
  */
 
 /**
+ * The report's settings ("Genetic Algorithm" section): population 20,
+ * resampling mutation at 0.35 per gene, one elite, every selected pair crossed.
+ */
+export const GA_DEFAULTS = Object.freeze({
+  populationSize: 20,
+  mutationRate: 0.35,
+  elites: 1,
+  crossoverRate: 1,
+  seed: 1,
+});
+
+/**
  * @typedef {object} GeneticAlgorithmOptions
- * @property {number} jointCount
- * @property {number} populationSize  individuals per generation, elites included
- * @property {number} mutationRate    per-gene probability of resampling
- * @property {number} elites          best-of-run individuals carried over unchanged
- * @property {number} crossoverRate   probability that a pair of parents is crossed
- * @property {import('./random.js').Random} random
+ * @property {number} jointCount      joints of the creature (7 genes each); required
+ * @property {number} [populationSize]  individuals per generation, elites included (20)
+ * @property {number} [mutationRate]    per-gene probability of resampling (0.35)
+ * @property {number} [elites]          best-of-run individuals carried over unchanged (1)
+ * @property {number} [crossoverRate]   probability that a pair of parents is crossed (1)
+ * @property {import('./random.js').Random} [random]  the random source (default: createRandom(seed))
+ * @property {number} [seed]            seeds the default random source (1); ignored with `random`
  * @property {GeneticAlgorithmState} [state]  continue from a saved state (getState()); `random` must
  *   then be rebuilt from state.random
  */
@@ -35,15 +50,29 @@ import { ConfigError } from './errors.js';
  * @property {number[]} random     the random source's state
  */
 
+const RULES = {
+  jointCount: integerIn(1, 10_000),
+  populationSize: integerIn(2),
+  mutationRate: numberIn(0, 1),
+  elites: integerIn(0),
+  crossoverRate: numberIn(0, 1),
+  seed: integerIn(0, 0xffffffff),
+  random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
+  state: (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
+};
+
 /**
  * @param {GeneticAlgorithmOptions} options
  */
-export function createGeneticAlgorithm({ jointCount, populationSize, mutationRate, elites, crossoverRate, random, state }) {
+export function createGeneticAlgorithm(options) {
+  const o = checkOptions(RULES, GA_DEFAULTS, options, { required: ['jointCount'] });
+  const { jointCount, populationSize, mutationRate, elites, crossoverRate, state } = o;
   if (!(elites < populationSize)) {
-    throw new ConfigError(`must be smaller than population (${populationSize}), got ${elites}`, { path: 'elites' });
+    throw new ConfigError(`expected fewer elites than the population (${populationSize}), found ${elites}`, { path: 'elites' });
   }
+  const random = o.random ?? createRandom(o.seed);
   let generation = 0;
-  /** @type {Individual[]} this generation's whole population, elites first */
+  /** @type {Individual[]} this generation's whole population, elites first: the breeding pool */
   let population = [];
   /** @type {Individual[]} best of the whole run, best first */
   let best = [];
@@ -56,11 +85,11 @@ export function createGeneticAlgorithm({ jointCount, populationSize, mutationRat
   }
 
   function breed(count) {
-    const fitness = population.map((p) => p.fitness);
+    const scores = population.map((p) => p.score);
     const children = [];
     while (children.length < count) {
-      const [i, j] = rouletteSelect(fitness, 2, random);
-      let [a, b] = random.next() < crossoverRate
+      const [i, j] = rouletteSelect(scores, 2, random);
+      const [a, b] = random.next() < crossoverRate
         ? twoPointCrossover(population[i].chromosome, population[j].chromosome, random)
         : [population[i].chromosome, population[j].chromosome];
       children.push(mutateUniform(a, mutationRate, random));
@@ -78,7 +107,7 @@ export function createGeneticAlgorithm({ jointCount, populationSize, mutationRat
 
     /**
      * The chromosomes to evaluate for the current generation. Elites are not
-     * among them: they are carried over with their known fitness.
+     * among them: they are carried over with their known score.
      * @returns {number[][]}
      */
     ask() {
@@ -90,24 +119,24 @@ export function createGeneticAlgorithm({ jointCount, populationSize, mutationRat
     },
 
     /**
-     * Fitnesses for the chromosomes of the last ask(), in the same order.
+     * Scores for the chromosomes of the last ask(), in the same order.
      * `details`, if given, is kept on each individual (as `details`) so the
      * caller can recover e.g. the fitness terms of the elite.
-     * @param {ArrayLike<number>} fitnesses
+     * @param {ArrayLike<number>} scores
      * @param {unknown[]} [details]
      * @returns {{ generation: number, evaluated: Individual[], elite: Individual }}
      */
-    tell(fitnesses, details) {
+    tell(scores, details) {
       if (!pending) throw new Error('tell() called without ask()');
-      if (fitnesses.length !== pending.length) {
-        throw new RangeError(`tell() expected ${pending.length} fitnesses, got ${fitnesses.length}`);
+      if (scores.length !== pending.length) {
+        throw new RangeError(`tell() expected ${pending.length} scores, got ${scores.length}`);
       }
-      const evaluated = pending.map((chromosome, k) => ({ chromosome, fitness: fitnesses[k], generation, details: details?.[k] }));
+      const evaluated = pending.map((chromosome, k) => ({ chromosome, score: scores[k], generation, details: details?.[k] }));
       pending = null;
       population = [...best.slice(0, elites), ...evaluated];
       // Stable sort: among equals the earlier-found individual stays ahead, so
       // ties resolve the same way on every run.
-      best = [...best, ...evaluated].sort((x, y) => y.fitness - x.fitness).slice(0, Math.max(1, elites));
+      best = [...best, ...evaluated].sort((x, y) => y.score - x.score).slice(0, Math.max(1, elites));
       const told = { generation, evaluated, elite: best[0] };
       generation += 1;
       return told;

@@ -1,0 +1,51 @@
+// Options objects everywhere in the library follow one pattern: a frozen
+// defaults object, one merge, one validation with exact messages. A key
+// whose value is undefined counts as absent (so `{ seed: undefined }` takes
+// the default, as spreading optional values produces), and an unknown key
+// is an error, so that a misspelt option is never silently ignored.
+import { ConfigError } from './errors.js';
+
+/** A rule returns null for a good value, else what was expected. */
+/** @typedef {(value: unknown) => string | null} Rule */
+
+/** @returns {Rule} */
+export const integerIn = (min, max = Number.MAX_SAFE_INTEGER) => (v) => (Number.isInteger(v) && v >= min && v <= max
+  ? null : `expected an integer in [${min}, ${max}]`);
+
+/** @returns {Rule} */
+export const numberIn = (min, max, { openMin = false } = {}) => (v) => (typeof v === 'number' && Number.isFinite(v)
+  && (openMin ? v > min : v >= min) && v <= max ? null : `expected a number in ${openMin ? '(' : '['}${min}, ${max}]`);
+
+/** @type {Rule} */
+export const boolean = (v) => (typeof v === 'boolean' ? null : 'expected true or false');
+
+/** @returns {Rule} */
+export const oneOf = (values) => (v) => (values.includes(v) ? null : `expected one of ${values.map((x) => JSON.stringify(x)).join(', ')}`);
+
+/**
+ * Merges `options` over `defaults` and checks every key against `rules`.
+ * @template {object} T
+ * @param {Record<string, Rule>} rules  every allowed key
+ * @param {T} defaults
+ * @param {object | undefined} options
+ * @param {{ required?: string[], prefix?: string, file?: string, ErrorClass?: typeof ConfigError }} [where]
+ * @returns {T & Record<string, any>}
+ */
+export function checkOptions(rules, defaults, options, { required = [], prefix = '', file, ErrorClass = ConfigError } = {}) {
+  if (options !== undefined && (options === null || typeof options !== 'object' || Array.isArray(options))) {
+    throw new ErrorClass(`expected an options object, found ${options === null ? 'null' : Array.isArray(options) ? 'an array' : typeof options}`, { path: prefix.replace(/\.$/, '') || 'options', file });
+  }
+  const out = { ...defaults };
+  for (const [k, v] of Object.entries(options ?? {})) {
+    const rule = rules[k];
+    if (!rule) throw new ErrorClass(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + k, file });
+    if (v === undefined) continue;
+    const err = rule(v);
+    if (err) throw new ErrorClass(`${err}, found ${JSON.stringify(v)}`, { path: prefix + k, file });
+    out[k] = v;
+  }
+  for (const k of required) {
+    if (out[k] === undefined) throw new ErrorClass('required option is missing', { path: prefix + k, file });
+  }
+  return out;
+}
