@@ -25,7 +25,7 @@ for (const name of presets) {
   for (const seed of seeds) {
     const t0 = performance.now();
     const run = await evolve({ model, engine, config: { seed, generations, stopAtGoal: true } });
-    const evaluations = run.generations.reduce((n, g) => n + g.evaluations, 0);
+    const evaluations = run.reports.reduce((n, g) => n + g.evaluations, 0);
     rows.push({
       preset: name, seed, goalGeneration: run.firstGoalGeneration ?? '—',
       elite: run.elite.fitness.total.toFixed(1), evaluations,

@@ -13,7 +13,7 @@ import { evolve, loadPreset, loadEngine, createPoolEvaluator, resolveConfig } fr
 import { simulationOptions } from '../lib/config.js';
 
 const steadyRate = (run) => {
-  const gs = run.generations.slice(1);
+  const gs = run.reports.slice(1);
   return gs.reduce((n, g) => n + g.evaluations, 0) / gs.reduce((s, g) => s + g.seconds, 0);
 };
 
@@ -83,5 +83,5 @@ export async function runScaling({ generations = 40 } = {}) {
   const t = performance.now();
   const run = await evolve({ model: loadPreset('mudfish'), config: { seed: 1, generations: 547 } });
   console.log(`\nfull mudfish run, 547 generations × 20 on ${cores} workers: ${((performance.now() - t) / 1000).toFixed(1)} s `
-    + `(goal < 20 s; ${run.generations.reduce((n, g) => n + g.evaluations, 0)} evaluations)`);
+    + `(goal < 20 s; ${run.reports.reduce((n, g) => n + g.evaluations, 0)} evaluations)`);
 }

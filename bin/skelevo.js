@@ -1,26 +1,24 @@
 #!/usr/bin/env node
 // The skelevo command line: parses flags, calls the library, prints, and
-// turns errors into one line and an exit code (0 ok, 1 runtime failure,
-// 2 bad usage or bad input). Nothing here simulates or evolves by itself.
+// turns errors into one line and their class's exit code (0 ok, 1 runtime
+// failure, 2 bad usage or bad input, 130 stopped by a signal). Run policy
+// (resume rules, engines, files) lives in the library, not here.
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
 import { spawn } from 'node:child_process';
-import { startStudio } from '../lib/node/studio/server.js';
 import { startQueueWorker } from '../lib/node/queue/queue-worker.js';
 import { redactUrl } from '../lib/node/queue/connection.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
-  DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, ReplayMismatchError, VERSION,
-  listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
-  parseEliteDocument, bodyLength, POOL_DEFAULTS,
-  RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
-  readCheckpoint, holdsRun, archiveRun, validateFile,
+  DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, VERSION, FITNESS_TERMS, describeEngine,
+  listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
+  bodyLength, POOL_DEFAULTS, startStudio, checkAdapter,
+  RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
-import { checkAdapter } from '../lib/node/conformance.js';
 
-const EXIT_RUNTIME = 1;
 const EXIT_USAGE = 2;
+const EXIT_STOPPED = 130;
 
 const integer = (min) => (value) => {
   const n = Number(value);
@@ -45,8 +43,15 @@ const positive = (value) => {
 const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
 function printFitness(out, f) {
-  for (const k of ['distance', 'backtrack', 'headContact', 'time', 'total']) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
+  for (const k of [...FITNESS_TERMS.slice(1), 'total']) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
 }
+
+/** Library options by the flag that sets them, so that an error about one names what the user typed. */
+const FLAGS = {
+  seed: '--seed', generations: '--generations', populationSize: '--population', mutationRate: '--mutation-rate', elites: '--elites',
+  maxSteps: '--steps', motorStrength: '--motor-strength', stopAtGoal: '--stop-at-goal', engine: '--engine', workers: '--workers',
+  evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
+};
 
 const program = new Command()
   .name('skelevo')
@@ -79,68 +84,56 @@ program.command('evolve')
   .option('--force', 'start over in a directory that holds a run (its files move to replaced-N/)', false)
   .option('--quiet', 'print only the final summary', false)
   .action(async (o, cmd) => {
-    const fromCli = (k) => cmd.getOptionValueSource(k) === 'cli';
-    if (o.resume) {
-      const clash = ['preset', 'skeleton', 'population', 'mutationRate', 'elites', 'seed', 'steps', 'motorStrength', 'stopAtGoal', 'out', 'force']
-        .find((k) => fromCli(k));
-      if (clash) throw new SkelevoError(`cannot be combined with --resume: a resumed run keeps its own settings (only --generations, --workers and --eval-timeout may be given)`, { path: `--${clash.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
+    // Only what the user typed: defaults are the library's to apply, and a
+    // resumed run must be told only what it may change.
+    const given = (k) => cmd.getOptionValueSource(k) === 'cli';
+    const pick = (pairs) => Object.fromEntries(pairs.filter(([flag]) => given(flag)).map(([flag, key]) => [key, o[flag]]));
+    const config = pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
+      ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal']]);
+    if (o.resume && (o.preset || o.skeleton || o.out || o.force)) {
+      const flag = o.preset ? '--preset' : o.skeleton ? '--skeleton' : o.out ? '--out' : '--force';
+      throw new SkelevoError('cannot be combined with --resume: a resumed run keeps its own skeleton and directory', { path: flag });
     }
-    let model;
-    let outDir;
-    let engineSpec = o.engine;
-    if (o.resume) {
-      const cp = readCheckpoint(o.resume);
-      model = cp.model;
-      outDir = o.resume;
-      if (!fromCli('engine')) engineSpec = cp.doc.engine.name;
-    } else {
-      if (!o.preset && !o.skeleton) o.preset = 'mudfish';
-      model = o.preset ? loadPreset(o.preset) : loadSkeletonFile(o.skeleton);
-      outDir = o.out ?? join('runs', `${model.name}-seed${o.seed}`);
-      if (holdsRun(outDir) && !o.force) {
-        throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: outDir });
-      }
-    }
-    const engine = await loadEngine(engineSpec);
-    if (o.force && !o.resume) {
-      const moved = archiveRun(outDir);
-      if (moved) process.stderr.write(`moved the earlier run's files to ${moved}\n`);
-    }
-    const config = o.resume
-      ? (fromCli('generations') ? { generations: o.generations } : {})
-      : {
-        seed: o.seed, generations: o.generations, populationSize: o.population, mutationRate: o.mutationRate,
-        elites: o.elites, maxSteps: o.steps, motorStrength: o.motorStrength, stopAtGoal: o.stopAtGoal,
-      };
+    const model = o.resume ? undefined : o.skeleton ? loadSkeletonFile(o.skeleton) : loadPreset(o.preset ?? 'mudfish');
     const controller = new AbortController();
     const onSignal = () => {
-      if (controller.signal.aborted) process.exit(130);
+      if (controller.signal.aborted) process.exit(EXIT_STOPPED);
       controller.abort();
       process.stderr.write('\nstopping: the files keep the last completed generation (press Ctrl-C again to quit now)\n');
     };
     process.on('SIGINT', onSignal);
     process.on('SIGTERM', onSignal);
-    const progress = createProgress({ total: o.resume && !fromCli('generations') ? readCheckpoint(o.resume).config.generations : o.generations, quiet: o.quiet, stream: process.stderr });
-    process.stderr.write(`evolving ${model.name} (${model.joints.length} joints, goal ${model.goal.distance} m) `
-      + `with ${engine.name} ${engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, `
-      + `${o.resume ? `resuming from its checkpoint in ${outDir}` : `seed ${o.seed}, into ${outDir}`}\n`);
+    let progress = null;
+    let name = model?.name;
     let result;
     try {
       result = await runEvolution({
-        model, engine, config, outDir, signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout,
-        queue: o.queue, engineSpec,
-        renderEvery: o.renderEvery ?? 0, render: { width: 480, height: 270 },
-        resume: Boolean(o.resume), checkpointEvery: o.checkpointEvery,
-        onGeneration: (s) => progress.update(s.report),
+        model, config, outDir: o.resume ?? o.out, resume: Boolean(o.resume), force: o.force,
+        engine: given('engine') || !o.resume ? o.engine : undefined,
+        signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout, queue: o.queue,
+        renderEvery: o.renderEvery ?? 0, render: { width: 480, height: 270 }, checkpointEvery: o.checkpointEvery,
+        onStart: (run) => {
+          name = run.model.name;
+          if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
+          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) `
+            + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, `
+            + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
+          progress = createProgress({ total: run.config.generations, quiet: o.quiet, stream: process.stderr });
+        },
+        onGeneration: (s) => progress?.update(s.report),
       });
+    } catch (e) {
+      // An option's error names the flag the user typed (a file's error keeps its field).
+      if (e instanceof SkelevoError && !e.file && FLAGS[e.path]) e.path = FLAGS[e.path];
+      throw e;
     } finally {
-      progress.stop();
+      progress?.stop();
       process.off('SIGINT', onSignal);
       process.off('SIGTERM', onSignal);
     }
     const e = result.elite;
     if (e) {
-      process.stdout.write(`${model.name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
+      process.stdout.write(`${name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
         + `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`
         + ` (${result.generations} generations)\n`);
       printFitness(process.stdout, e.fitness);
@@ -148,7 +141,7 @@ program.command('evolve')
     }
     if (result.stopped) {
       process.stderr.write(`stopped after ${result.generations} completed generations\n`);
-      process.exitCode = 130;
+      process.exitCode = EXIT_STOPPED;
     }
   });
 
@@ -157,32 +150,24 @@ program.command('replay')
   .argument('<file>', 'elite.json')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .action(async (file, o) => {
-    const doc = readEliteFile(file);
-    const parsed = parseEliteDocument(doc, { file });
-    const engine = await loadEngine(o.engine ?? parsed.engine?.name ?? DEFAULT_ENGINE);
-    const rec = parsed.engine ?? {};
-    if (rec.name !== engine.name || rec.version !== engine.version || (rec.build && rec.build !== engine.build)) {
-      process.stderr.write(`note: recorded with ${rec.name} ${rec.version}${rec.build ? ` (${rec.build})` : ''}, `
-        + `replaying with ${engine.name} ${engine.version}${engine.build ? ` (${engine.build})` : ''}: results may differ\n`);
+    const r = await replayEliteFile(file, { engine: o.engine });
+    const { engine, elite } = r;
+    const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
+    if (!r.sameEngine) {
+      process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
     }
-    const r = replayElite(doc, engine, { file });
-    process.stdout.write(`${parsed.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
+    process.stdout.write(`${elite.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
       + `goal ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
-    const otherEngine = rec.name !== engine.name || rec.version !== engine.version || (rec.build ?? engine.build) !== engine.build;
-    if (otherEngine) {
-      // Another engine is expected to differ: report how, do not fail.
+    if (!r.sameEngine) {
+      // Another engine is expected to differ: report how (the library did not fail it).
       process.stdout.write(`  ${'term'.padEnd(12)}${`recorded (${rec.name})`.padStart(22)}${`replayed (${engine.name})`.padStart(22)}${'difference'.padStart(14)}\n`);
-      for (const k of ['distance', 'backtrack', 'headContact', 'time', 'total']) {
+      for (const k of [...FITNESS_TERMS.slice(1), 'total']) {
         process.stdout.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
       }
       process.stdout.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
       return;
     }
     printFitness(process.stdout, r.result.fitness);
-    if (!r.matches) {
-      const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
-      throw new ReplayMismatchError(`fitness differs from the recording: ${diff}`, { file });
-    }
     process.stdout.write('fitness matches the recording exactly\n');
   });
 
@@ -197,10 +182,8 @@ program.command('render')
   .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .action(async (file, o) => {
-    const doc = readEliteFile(file);
-    const parsed = parseEliteDocument(doc, { file });
-    const engine = await loadEngine(o.engine ?? parsed.engine?.name ?? DEFAULT_ENGINE);
-    const replay = prepareReplay(doc, engine, { file });
+    const elite = readEliteFile(file);
+    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
     const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold };
     if (o.format !== 'gif') {
       const r = await renderPngSequence(replay, o.out, options);
@@ -222,7 +205,7 @@ program.command('plot')
   .option('--title <text>', 'chart title', 'fitness per generation')
   .action(async (file, o) => {
     const generations = readGenerations(file);
-    await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title });
+    await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file) });
     process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);
   });
 
@@ -237,7 +220,7 @@ program.command('check-adapter')
     }
     const failed = results.filter((r) => !r.ok).length;
     process.stdout.write(`${engine.name} ${engine.version}: ${results.length - failed} passed, ${failed} failed\n`);
-    if (failed) process.exitCode = EXIT_RUNTIME;
+    if (failed) process.exitCode = 1;
   });
 
 program.command('studio')
@@ -304,15 +287,11 @@ try {
   if (e instanceof CommanderError) {
     // Commander already printed its message (or the help / version text).
     process.exitCode = e.exitCode === 0 ? 0 : EXIT_USAGE;
-  } else if (e instanceof ReplayMismatchError) {
-    process.stderr.write(`skelevo: ${e}\n`);
-    process.exitCode = EXIT_RUNTIME;
   } else if (e instanceof SkelevoError) {
     process.stderr.write(`skelevo: ${e}\n`);
-    // A missing engine or canvas is this machine's problem, not the input's.
-    process.exitCode = ['EngineError', 'CanvasMissingError'].includes(e.name) ? EXIT_RUNTIME : EXIT_USAGE;
+    process.exitCode = e.exitCode;
   } else {
     process.stderr.write(`skelevo: internal error (please report it): ${e?.stack ?? e}\n`);
-    process.exitCode = EXIT_RUNTIME;
+    process.exitCode = 1;
   }
 }

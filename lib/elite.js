@@ -6,6 +6,8 @@ import { resolveConfig } from './config.js';
 import { FileFormatError } from './errors.js';
 import { VERSION } from './version.js';
 import { checkDocument } from './documents.js';
+import { engineIdentity } from './engine-identity.js';
+import { runtimeIdentity } from './runtime.js';
 
 export const ELITE_FORMAT_VERSION = 1;
 
@@ -27,17 +29,38 @@ export function createEliteDocument({ model, elite, config, engine }) {
     generation: elite.generation,
     seed: config.seed,
     config,
-    engine: { name: engine.name, version: engine.version, ...(engine.build ? { build: engine.build } : {}) },
+    engine: engineIdentity(engine),
+    runtime: runtimeIdentity(),
     skelevo: VERSION,
   };
 }
 
 /**
+ * @typedef {object} ParsedElite  an elite document, checked and ready to replay
+ * @property {import('./skeleton.js').SkeletonModel} model
+ * @property {number[]} chromosome
+ * @property {import('./fitness.js').FitnessTerms} fitness  the recorded terms
+ * @property {import('./config.js').RunConfig} config
+ * @property {import('./engine-identity.js').EngineIdentity} [engine]
+ * @property {import('./runtime.js').RuntimeIdentity} [runtime]
+ * @property {number} [generation]
+ * @property {object} document  the document as given
+ * @property {string} [file]
+ */
+
+const parsed = new WeakSet();
+
+/** Whether `x` came from parseEliteDocument (so it need not be checked again). */
+export const isParsedElite = (x) => typeof x === 'object' && x !== null && parsed.has(x);
+
+/**
  * Checks an elite document and returns its parts, ready to replay.
  * @param {unknown} doc
  * @param {{ file?: string }} [where]
+ * @returns {ParsedElite}
  */
 export function parseEliteDocument(doc, { file } = {}) {
+  if (isParsedElite(doc)) return /** @type {ParsedElite} */ (doc);
   const d = /** @type {any} */ (doc);
   if (typeof d !== 'object' || d === null || Array.isArray(d)) throw new FileFormatError('expected an elite object', { file });
   if (d.skeleton === undefined) throw new FileFormatError('required field is missing (is this an elite file?)', { file, path: 'skeleton' });
@@ -45,5 +68,10 @@ export function parseEliteDocument(doc, { file } = {}) {
   const model = validateSkeleton(d.skeleton, { file, path: 'skeleton' });
   validateChromosome(d.chromosome, model.joints.length, { file });
   const config = resolveConfig(d.config, { file });
-  return { model, chromosome: d.chromosome, fitness: d.fitness, config, engine: d.engine, generation: d.generation };
+  const out = {
+    model, chromosome: d.chromosome, fitness: d.fitness, config, engine: d.engine, runtime: d.runtime,
+    generation: d.generation, document: d, file,
+  };
+  parsed.add(out);
+  return out;
 }

@@ -1,8 +1,11 @@
 // Every error the library throws on purpose. The CLI turns these into one
-// line and an exit code; anything else is a bug and keeps its stack.
+// line and the class's exit code; anything else is a bug and keeps its stack.
 
-/** Base class: a user's input or request was wrong (exit code 2 in the CLI). */
+/** Base class: a user's input or request was wrong. */
 export class SkelevoError extends Error {
+  /** The CLI's exit status for this kind of error: 2, bad usage or input. */
+  static exitCode = 2;
+
   /**
    * @param {string} message
    * @param {{ file?: string, path?: string, cause?: unknown }} [details]
@@ -14,6 +17,11 @@ export class SkelevoError extends Error {
     this.file = file;
     /** JSON-pointer-like path of the bad field, e.g. `bones[3].parent` */
     this.path = path;
+  }
+
+  /** The exit status a command line should end with (the class's). */
+  get exitCode() {
+    return /** @type {typeof SkelevoError} */ (this.constructor).exitCode;
   }
 
   /** `file: path: message`, the one line a user sees. */
@@ -34,8 +42,12 @@ export class ConfigError extends SkelevoError {}
 /** A file could not be read or parsed, or is not the kind expected. */
 export class FileFormatError extends SkelevoError {}
 
-/** A replay did not reproduce the recorded fitness. */
-export class ReplayMismatchError extends SkelevoError {}
+/** A replay did not reproduce the recorded fitness: a runtime failure (exit 1), not bad input. */
+export class ReplayMismatchError extends SkelevoError {
+  static exitCode = 1;
+}
 
-/** The physics engine could not be loaded. */
-export class EngineError extends SkelevoError {}
+/** The physics engine could not be loaded, or failed: this machine's problem (exit 1). */
+export class EngineError extends SkelevoError {
+  static exitCode = 1;
+}

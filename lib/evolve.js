@@ -40,11 +40,11 @@ import { resolveConfig, simulationOptions } from './config.js';
  */
 
 /**
- * The fitness the GA sees: the recorded total, except that a failed
+ * The score the GA maximises: the fitness total, except that a failed
  * evaluation never ranks above the generation's worst successful one.
  * @param {import('./evaluator.js').EvaluationResult[]} results
  */
-function selectionFitness(results) {
+function selectionScores(results) {
   const worstOk = Math.min(...results.filter((r) => !r.failed).map((r) => r.fitness.total));
   return results.map((r) => (r.failed ? Math.min(r.fitness.total, worstOk) : r.fitness.total));
 }
@@ -79,7 +79,7 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
     random: resume ? fromState(resume.random) : createRandom(config.seed),
     state: resume,
   });
-  let previous = resume?.best.length ? resume.best[0].fitness : null;
+  let previous = resume?.best.length ? resume.best[0].score : null;
   try {
     for (let g = ga.generation; g < config.generations; g++) {
       if (signal?.aborted) return;
@@ -94,8 +94,8 @@ export async function* evolveGenerations({ model, engine, config: options, evalu
         if (signal?.aborted) return;
         throw e;
       }
-      const { evaluated, elite: best } = ga.tell(selectionFitness(results), results);
-      const totals = evaluated.map((i) => i.fitness);
+      const { evaluated, elite: best } = ga.tell(selectionScores(results), results);
+      const totals = evaluated.map((i) => i.score);
       const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
       const elite = { chromosome: best.chromosome, fitness: r.fitness, generation: best.generation, steps: r.steps, goalReached: r.goalReached };
       /** @type {GenerationReport} */
@@ -133,31 +133,45 @@ export function evolve(options) {
 
 /**
  * @typedef {object} RunSummary
- * @property {Elite | null} elite
- * @property {GenerationReport[]} generations
+ * @property {Elite | null} elite   the best individual of the run
+ * @property {GenerationReport[]} reports  one per generation this call ran (a resumed run's earlier
+ *   generations are in its generations.jsonl)
+ * @property {number} generations   generations the run has completed, counting any before a resume
  * @property {import('./config.js').RunConfig} config
  * @property {number | null} firstGoalGeneration
- * @property {boolean} stopped  true if the signal ended the run before its generation limit
+ * @property {boolean} stopped  true when the signal ended the run before its end (the generation
+ *   limit, or the goal with stopAtGoal); false when it ran to its end
  */
+
+/**
+ * Whether a run that has completed `generations` generations, with this
+ * elite, is over by its own rules (as opposed to stopped by its signal).
+ * @param {import('./config.js').RunConfig} config
+ * @param {number} generations
+ * @param {{ goalReached: boolean } | null} elite
+ */
+export function runIsComplete(config, generations, elite) {
+  return generations >= config.generations || Boolean(config.stopAtGoal && elite?.goalReached);
+}
 
 /**
  * Drains a run's generations into a summary, calling onGeneration for each.
  * @param {AsyncIterable<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig }>} steps
- * @param {{ config?: object, signal?: AbortSignal, onGeneration?: Function }} options
+ * @param {{ config?: object, resume?: { generation: number }, onGeneration?: Function }} options
  * @returns {Promise<RunSummary>}
  */
-export async function collectRun(steps, { config: options, signal, onGeneration }) {
-  const generations = [];
+export async function collectRun(steps, { config: options, resume, onGeneration }) {
+  const reports = [];
   let elite = null;
   let config = resolveConfig(options);
   let firstGoalGeneration = null;
   for await (const step of steps) {
-    generations.push(step.report);
+    reports.push(step.report);
     elite = step.elite;
     config = step.config;
     if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
     await onGeneration?.(step);
   }
-  const stopped = Boolean(signal?.aborted) && generations.length < config.generations;
-  return { elite, generations, config, firstGoalGeneration, stopped };
+  const generations = reports.length ? reports.at(-1).generation + 1 : resume?.generation ?? 0;
+  return { elite, reports, generations, config, firstGoalGeneration, stopped: !runIsComplete(config, generations, elite) };
 }

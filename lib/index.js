@@ -4,13 +4,16 @@
 export * from './core.js';
 export { listPresets, loadPreset, loadSkeletonFile } from './node/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engine-loader.js';
-export { runEvolution, readEliteFile, readCheckpoint, holdsRun, archiveRun, RUN_FILES } from './node/run.js';
+export { runEvolution, readCheckpoint, defaultRunDir } from './node/run.js';
+export { readEliteFile, replayEliteFile, engineForElite } from './node/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { prepareReplay, renderFrames, renderPngSequence, renderGif, pngFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
-export { plotGenerations, readGenerations } from './node/plot.js';
+export { plotGenerations, readGenerations, goalLevelOf } from './node/plot.js';
 export { CanvasMissingError } from './node/canvas.js';
 export { checkDocument } from './documents.js';
 export { validateFile } from './node/validate.js';
+export { startStudio } from './node/studio/server.js';
+export { checkAdapter } from './node/conformance.js';

@@ -2,15 +2,28 @@
 import { parseEliteDocument } from './elite.js';
 import { simulate } from './simulate.js';
 import { simulationOptions } from './config.js';
+import { ReplayMismatchError } from './errors.js';
+import { sameEngine, describeEngine } from './engine-identity.js';
+import { runtimeIdentity, sameRuntime, describeRuntime } from './runtime.js';
 
-const TERMS = ['total', 'distance', 'backtrack', 'headContact', 'time'];
+export const FITNESS_TERMS = Object.freeze(['total', 'distance', 'backtrack', 'headContact', 'time']);
 
 /**
- * @param {unknown} doc  an elite document
+ * @typedef {object} ReplayResult
+ * @property {import('./simulate.js').SimulationResult} result
+ * @property {import('./fitness.js').FitnessTerms} recorded
+ * @property {boolean} matches  every term reproduced to the bit
+ * @property {{ term: string, recorded: number, replayed: number }[]} differences
+ * @property {boolean} sameEngine   replayed on the engine build that recorded it
+ * @property {boolean} sameRuntime  replayed on the JavaScript runtime (V8) that recorded it
+ * @property {import('./elite.js').ParsedElite} elite
+ */
+
+/**
+ * @param {unknown} doc  an elite document, or what parseEliteDocument returned
  * @param {import('./physics-adapter.js').Engine} engine
  * @param {{ file?: string, recordEvery?: number }} [options]
- * @returns {{ result: import('./simulate.js').SimulationResult, recorded: import('./fitness.js').FitnessTerms,
- *   matches: boolean, differences: { term: string, recorded: number, replayed: number }[], elite: ReturnType<typeof parseEliteDocument> }}
+ * @returns {ReplayResult}
  */
 export function replayElite(doc, engine, { file, recordEvery } = {}) {
   const elite = parseEliteDocument(doc, { file });
@@ -18,7 +31,29 @@ export function replayElite(doc, engine, { file, recordEvery } = {}) {
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
   // (=== rather than Object.is: JSON cannot keep the sign of a zero.)
-  const differences = TERMS.filter((t) => result.fitness[t] !== elite.fitness[t])
+  const differences = FITNESS_TERMS.filter((t) => result.fitness[t] !== elite.fitness[t])
     .map((term) => ({ term, recorded: elite.fitness[term], replayed: result.fitness[term] }));
-  return { result, recorded: elite.fitness, matches: differences.length === 0, differences, elite };
+  return {
+    result, recorded: elite.fitness, matches: differences.length === 0, differences, elite,
+    sameEngine: sameEngine(elite.engine, engine),
+    sameRuntime: !elite.runtime || sameRuntime(elite.runtime, runtimeIdentity()),
+  };
+}
+
+/**
+ * Throws ReplayMismatchError unless the replay reproduced its recording.
+ * The message says what differed and, when the replay ran on another engine
+ * build or another V8, that this is the likely reason.
+ * @param {ReplayResult} r
+ * @param {{ file?: string, doing?: string }} [options]  `doing`: what was refused, e.g. "not rendering"
+ */
+export function assertReplayMatches(r, { file, doing } = {}) {
+  if (r.matches) return;
+  const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
+  const why = [];
+  if (!r.sameEngine && r.elite.engine) why.push(`it was recorded with ${describeEngine(r.elite.engine)}`);
+  if (!r.sameRuntime) {
+    why.push(`it was recorded on ${describeRuntime(r.elite.runtime)} and replayed on ${describeRuntime(runtimeIdentity())}, whose Math functions may round differently`);
+  }
+  throw new ReplayMismatchError(`fitness differs from the recording${doing ? `, ${doing}` : ''}: ${diff}${why.length ? ` (${why.join('; ')})` : ''}`, { file: file ?? r.elite.file });
 }

@@ -18,7 +18,7 @@ for (const name of listPresets()) {
   console.log(`${gif}: ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB, elite ${run.elite.fitness.total.toFixed(1)} from generation ${run.elite.generation}`);
   if (name === 'human') {
     const plot = join(OUT, 'human-fitness.png');
-    await plotGenerations(run.generations, plot, { title: 'human, seed 1, population 20' });
+    await plotGenerations(run.reports, plot, { title: 'human, seed 1, population 20' });
     console.log(plot);
   }
 }

@@ -1,7 +1,7 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { evolve } from '../lib/evolve.js';
 import { createEliteDocument, parseEliteDocument } from '../lib/elite.js';
-import { replayElite } from '../lib/replay.js';
+import { replayElite, assertReplayMatches } from '../lib/replay.js';
 import { loadPreset } from '../lib/node/presets.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
 import { VERSION } from '../lib/version.js';
@@ -21,6 +21,7 @@ describe('elite documents and replay', () => {
     expect(doc).toMatchObject({
       version: 1, seed: 5, skelevo: VERSION,
       engine: { name: 'box2d-wasm', version: expect.any(String), build: 'Box2D.wasm' },
+      runtime: { node: process.versions.node, v8: process.versions.v8 },
       skeleton: { name: 'spider' },
     });
     expect(doc.chromosome).toHaveLength(10 * 7);
@@ -51,5 +52,17 @@ describe('elite documents and replay', () => {
     expect(bad({ skeleton: { ...doc.skeleton, bones: [] } })).toBe('e.json: skeleton.bones: expected at least 2 items, found an array of 0');
     expect(bad({ fitness: { total: 1 } })).toBe('e.json: fitness.distance: required field is missing');
     expect(bad({ config: { ...doc.config, seed: -1 } })).toBe('e.json: config.seed: expected a number >= 0, found number -1');
+  });
+
+  it('says when a mismatch may come from another V8, whose Math functions may round differently', () => {
+    const elsewhere = { ...doc, runtime: { node: '99.0.0', v8: '99.1' }, fitness: { ...doc.fitness, total: doc.fitness.total + 1 } };
+    const r = replayElite(elsewhere, engine, { file: 'e.json' });
+    expect(r.sameRuntime).toBe(false);
+    expect(() => assertReplayMatches(r)).toThrow(new RegExp(`^fitness differs from the recording: total recorded .*\\(it was recorded on Node 99\\.0\\.0 \\(V8 99\\.1\\) and replayed on Node ${process.versions.node.replace(/\./g, '\\.')} `));
+    // on this runtime, the same mismatch names no runtime
+    const here = replayElite({ ...elsewhere, runtime: doc.runtime }, engine);
+    expect(() => assertReplayMatches(here)).toThrow(/^fitness differs from the recording: total recorded [^(]*$/);
+    // an exact replay elsewhere is still exact
+    expect(replayElite({ ...doc, runtime: { node: '99.0.0', v8: '99.1' } }, engine).matches).toBe(true);
   });
 });

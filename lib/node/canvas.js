@@ -2,7 +2,10 @@
 // without it, and only rendering and plotting load it, here.
 import { SkelevoError } from '../errors.js';
 
-export class CanvasMissingError extends SkelevoError {}
+/** node-canvas is not installed: this machine's problem (exit 1), not the input's. */
+export class CanvasMissingError extends SkelevoError {
+  static exitCode = 1;
+}
 
 let loaded;
 

@@ -1,11 +1,13 @@
 // Fitness per generation as a PNG chart: elite, best, mean and worst, with
 // the goal level marked. Chart.js draws it on a node-canvas canvas, so the
 // axes, ticks and legend are a chart library's, not ours.
-import { readFileSync, mkdirSync } from 'node:fs';
-import { dirname } from 'node:path';
+import { readFileSync, mkdirSync, existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
-import { writeFileAtomic } from './files.js';
+import { writeFileAtomic, readJsonFile } from './files.js';
+import { resolveConfig } from '../config.js';
 import { FileFormatError } from '../errors.js';
+import { DEFAULT_FITNESS_WEIGHTS } from '../fitness.js';
 
 /**
  * Reads generations.jsonl. A torn last line (a run killed mid-write) is
@@ -36,15 +38,29 @@ export function readGenerations(file) {
   return out;
 }
 
+/**
+ * The goal level of the run whose generations.jsonl this is: its
+ * config.json's `fitnessWeights.goal` when the file sits in a run directory,
+ * else the default.
+ * @param {string} generationsFile
+ */
+export function goalLevelOf(generationsFile) {
+  const config = join(dirname(generationsFile), 'config.json');
+  if (!existsSync(config)) return DEFAULT_FITNESS_WEIGHTS.goal;
+  const doc = /** @type {any} */ (readJsonFile(config));
+  return resolveConfig(doc?.config, { file: config }).fitnessWeights.goal;
+}
+
 let chartModule;
 
 /**
  * Draws the fitness chart and writes it as a PNG, atomically.
  * @param {import('../evolve.js').GenerationReport[]} generations
  * @param {string} file
- * @param {{ width?: number, height?: number, title?: string, goal?: number }} [options]
+ * @param {{ width?: number, height?: number, title?: string, goal?: number }} [options]  `goal`: the
+ *   fitness of a head on the goal line, the run's `fitnessWeights.goal` (default 100,000)
  */
-export async function plotGenerations(generations, file, { width = 900, height = 500, title = 'fitness per generation', goal = 100000 } = {}) {
+export async function plotGenerations(generations, file, { width = 900, height = 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal } = {}) {
   const { createCanvas } = await loadCanvas();
   chartModule ??= (await import('chart.js/auto')).default;
   const Chart = chartModule;

@@ -9,8 +9,8 @@ import { loadCanvas } from './canvas.js';
 import { drawFrame } from '../render/draw.js';
 import { planFrames, createCamera } from '../render/view.js';
 import { DEFAULT_STYLE } from '../render/style.js';
-import { replayElite } from '../replay.js';
-import { ReplayMismatchError, ConfigError } from '../errors.js';
+import { replayElite, assertReplayMatches } from '../replay.js';
+import { ConfigError } from '../errors.js';
 import { writeFileAtomic } from './files.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
@@ -24,24 +24,21 @@ export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30,
  * @property {import('../trajectory.js').Trajectory} trajectory  recorded every step
  * @property {string} name
  * @property {number} [generation]
- * @property {number} fitness
+ * @property {import('../fitness.js').FitnessTerms} fitness  the replay's terms
  */
 
 /**
  * Re-simulates an elite with every step recorded and checks that it scores
  * what its file says.
- * @param {unknown} doc  elite document
+ * @param {unknown} doc  elite document (or what readEliteFile / parseEliteDocument returned)
  * @param {import('../physics-adapter.js').Engine} engine
  * @param {{ file?: string, allowMismatch?: boolean }} [options]
  * @returns {Replay}
  */
 export function prepareReplay(doc, engine, { file, allowMismatch = false } = {}) {
   const r = replayElite(doc, engine, { file, recordEvery: 1 });
-  if (!r.matches && !allowMismatch) {
-    const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
-    throw new ReplayMismatchError(`fitness differs from the recording, not rendering: ${diff}`, { file });
-  }
-  return { trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness.total };
+  if (!allowMismatch) assertReplayMatches(r, { file, doing: 'not rendering' });
+  return { trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness };
 }
 
 function checkOptions(o) {
@@ -75,7 +72,7 @@ export async function* renderFrames(replay, options = {}) {
     const headX = t.poses[base + head * 3];
     const overlay = [
       `${replay.name}${replay.generation === undefined ? '' : `, generation ${replay.generation}`}`,
-      `fitness ${replay.fitness.toFixed(1)}`,
+      `fitness ${replay.fitness.total.toFixed(1)}`,
       `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
       `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
     ];

@@ -1,5 +1,6 @@
-// A run on disk: evolve() plus the files it leaves in the output directory.
-// elite.json, config.json and checkpoint.json are replaced atomically;
+// A run on disk: evolve() plus the files it leaves in the output directory,
+// and the rules for starting, replacing and resuming one. elite.json,
+// config.json and checkpoint.json are replaced atomically;
 // generations.jsonl gets one line per finished generation. Each generation
 // writes, in order: the elite (if it improved), its line, the checkpoint. A
 // kill at any instant therefore leaves a checkpoint and at most one line
@@ -7,35 +8,43 @@
 import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, truncateSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations } from './evolve.js';
+import { collectRun, runIsComplete } from '../evolve.js';
 import { createEliteDocument } from '../elite.js';
 import { resolveConfig } from '../config.js';
 import { VERSION } from '../version.js';
 import { appendJsonLine, readJsonFile, writeJsonAtomic } from './files.js';
 import { prepareReplay, renderGif } from './render.js';
+import { loadCanvas } from './canvas.js';
+import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from './engine-loader.js';
 import { checkDocument } from '../documents.js';
 import { validateSkeleton } from '../skeleton.js';
 import { validateChromosome } from '../chromosome.js';
-import { SkelevoError, FileFormatError } from '../errors.js';
+import { engineIdentity, sameEngine, describeEngine } from '../engine-identity.js';
+import { runtimeIdentity } from '../runtime.js';
+import { SkelevoError, FileFormatError, ConfigError } from '../errors.js';
 
 export const RUN_FILES = ['config.json', 'elite.json', 'generations.jsonl', 'checkpoint.json'];
 
-const engineId = (engine) => ({ name: engine.name, version: engine.version, ...(engine.build ? { build: engine.build } : {}) });
+export const CHECKPOINT_FORMAT_VERSION = 2;
+
+/** Where a new run of `model` with `seed` goes unless told otherwise. */
+export const defaultRunDir = (model, seed) => join('runs', `${model.name}-seed${seed}`);
 
 /**
  * Whether `dir` already holds (part of) a run.
  * @param {string} dir
  */
-export function holdsRun(dir) {
+function holdsRun(dir) {
   return existsSync(dir) && RUN_FILES.some((f) => existsSync(join(dir, f)));
 }
 
 /**
  * Moves an earlier run's files out of the way, into DIR/replaced-N/, so that
- * --force never destroys an earlier result.
+ * `force` never destroys an earlier result.
  * @param {string} dir
  * @returns {string | null} where they went
  */
-export function archiveRun(dir) {
+function archiveRun(dir) {
   if (!holdsRun(dir)) return null;
   let n = 1;
   while (existsSync(join(dir, `replaced-${n}`))) n += 1;
@@ -46,7 +55,8 @@ export function archiveRun(dir) {
 }
 
 /**
- * Reads and checks a run directory's checkpoint.
+ * Reads and checks a run directory's checkpoint (once: resume passes the
+ * result along rather than reading it again).
  * @param {string} dir
  */
 export function readCheckpoint(dir) {
@@ -54,11 +64,18 @@ export function readCheckpoint(dir) {
   if (!existsSync(file)) {
     throw new SkelevoError(`no checkpoint.json: nothing to resume (was the run started by skelevo ${VERSION.split('.')[0]}.x, and did it finish a generation?)`, { file: dir });
   }
-  const doc = checkDocument('checkpoint', readJsonFile(file), { file });
+  const doc = /** @type {any} */ (checkDocument('checkpoint', readJsonFile(file), { file }));
+  // Version 1 called the GA's score `fitness`; the numbers are the same.
+  if (doc.version === 1) {
+    for (const list of [doc.state.population, doc.state.best]) for (const ind of list) if (ind.score === undefined) ind.score = ind.fitness;
+  }
   const model = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
   const config = resolveConfig(doc.config, { file });
   for (const [k, list] of [['population', doc.state.population], ['best', doc.state.best]]) {
-    list.forEach((ind, i) => validateChromosome(ind.chromosome, model.joints.length, { file, path: `state.${k}[${i}].chromosome` }));
+    list.forEach((ind, i) => {
+      validateChromosome(ind.chromosome, model.joints.length, { file, path: `state.${k}[${i}].chromosome` });
+      if (typeof ind.score !== 'number') throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
+    });
   }
   return { file, doc, model, config };
 }
@@ -79,67 +96,125 @@ function repairGenerations(file, keep) {
 }
 
 /**
- * @param {object} options
- * @param {import('../skeleton.js').SkeletonModel} options.model
- * @param {import('../physics-adapter.js').Engine} options.engine
- * @param {Partial<import('../config.js').RunConfig>} [options.config]
- * @param {string} options.outDir
- * @param {AbortSignal} [options.signal]
- * @param {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean }) => void} [options.onGeneration]
- * @param {number} [options.workers]  worker threads, see evolve()
- * @param {number} [options.evaluationTimeout]
- * @param {number} [options.retries]
- * @param {number} [options.renderEvery]  render the elite to renders/generation-NNNNN.gif when it
- *   improves, at most every this many generations, and the final elite at the end (0: never)
- * @param {object} [options.render]  renderGif options for those GIFs
- * @param {(file: string) => void} [options.onRender]
- * @param {boolean} [options.resume]  continue the run in outDir from its checkpoint (model and
- *   config come from the checkpoint; `generations` in config may raise the limit)
- * @param {number} [options.checkpointEvery]  generations between checkpoints (1)
+ * The engine a resumed run must use: the one its checkpoint records. A
+ * built-in engine is loaded by name; a custom adapter from the module the run
+ * recorded, or from `given` when the user names it (it must be that build).
+ */
+async function resumeEngine(cp, given) {
+  const rec = cp.doc.engine;
+  let spec = given;
+  if (spec === undefined) {
+    if (BUILTIN_ADAPTERS[rec.name]) spec = rec.name;
+    else if (cp.doc.engineModule) spec = cp.doc.engineModule;
+    else {
+      throw new ConfigError(`the run used engine "${rec.name}", which is not built in: give its adapter module (--engine PATH)`, { file: cp.file, path: 'engine' });
+    }
+  }
+  const engine = await loadEngine(spec);
+  if (!sameEngine(rec, engine)) {
+    throw new SkelevoError(`the run used engine ${describeEngine(rec)}, not ${describeEngine(engine)}: resuming on another engine would not give the run's result`, { file: cp.file, path: 'engine' });
+  }
+  return engine;
+}
+
+/** The options a resumed run may change: the rest would change its result. */
+const RESUMABLE = ['generations'];
+
+/**
+ * @typedef {object} RunOptions
+ * @property {import('../skeleton.js').SkeletonModel} [model]  required for a new run; a resumed run keeps its own
+ * @property {string | object} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
+ *   resume, the run's own)
+ * @property {Partial<import('../config.js').RunConfig>} [config]  a new run's settings; on resume only
+ *   `generations` may be given (to run longer)
+ * @property {string} [outDir]  default runs/<creature>-seed<seed>; required with resume
+ * @property {boolean} [resume]  continue the run in outDir from its checkpoint, to the result it would
+ *   have had uninterrupted
+ * @property {boolean} [force]  start a new run in a directory that holds one: its files move to replaced-N/
+ * @property {number} [checkpointEvery]  generations between checkpoints (1)
+ * @property {number} [renderEvery]  render the elite to renders/generation-NNNNN.gif when it improves, at
+ *   most every this many generations, and the final elite at the end (0: never; needs node-canvas)
+ * @property {object} [render]  renderGif options for those GIFs
+ * @property {(file: string) => void} [onRender]
+ * @property {(run: { model: import('../skeleton.js').SkeletonModel, engine: import('../physics-adapter.js').Engine,
+ *   config: import('../config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null }) => void} [onStart]
+ *   called once everything is checked, before generation 0 (or the first resumed one)
+ * @property {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean }) => unknown} [onGeneration]
+ *   awaited: a caller may hold the run between generations (the studio's pause)
+ * @property {AbortSignal} [signal]  stops the run after the generation under way
+ * @property {number} [workers]  see evolve()
+ * @property {number} [evaluationTimeout]
+ * @property {number} [retries]
+ * @property {string} [queue]
+ * @property {object} [queueTuning]
+ */
+
+/**
+ * Runs an evolution into a directory, or resumes one.
+ * @param {RunOptions} options
+ * @returns {Promise<import('../evolve.js').RunSummary & { files: Record<string, string>, outDir: string }>}
  */
 export async function runEvolution({
-  model: givenModel, engine, config: options, outDir, signal, onGeneration, renderEvery = 0, render = {}, onRender,
-  resume = false, checkpointEvery = 1, ...evaluation
+  model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
+  renderEvery = 0, render = {}, onRender, resume = false, force = false, checkpointEvery = 1, ...evaluation
 }) {
+  let cp = null;
+  let model = givenModel;
+  let engine;
+  let config;
+  let outDir = givenDir;
+  if (resume) {
+    if (!outDir) throw new ConfigError('give the directory of the run to resume', { path: 'outDir' });
+    if (model) throw new ConfigError('a resumed run keeps its own skeleton: give no model', { path: 'model' });
+    if (force) throw new ConfigError('cannot be combined with resume: force starts over, resume continues', { path: 'force' });
+    const changed = Object.keys(options ?? {}).find((k) => options[k] !== undefined && !RESUMABLE.includes(k));
+    if (changed) {
+      throw new ConfigError(`cannot be changed on resume: a resumed run keeps its own settings (only ${RESUMABLE.join(', ')} may change)`, { path: changed });
+    }
+    cp = readCheckpoint(outDir);
+    model = cp.model;
+    engine = await resumeEngine(cp, engineSpec);
+    // Only the generation limit may change on resume; everything else would
+    // make the result differ from the uninterrupted run.
+    config = resolveConfig({ ...cp.config, ...(options?.generations ? { generations: options.generations } : {}) });
+  } else {
+    if (!model) throw new ConfigError('required option is missing', { path: 'model' });
+    config = resolveConfig(options);
+    outDir ??= defaultRunDir(model, config.seed);
+    if (holdsRun(outDir) && !force) {
+      throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: outDir });
+    }
+    engine = await loadEngine(engineSpec ?? DEFAULT_ENGINE);
+  }
+  // Rendering needs node-canvas: find out now, not after hours of evolution.
+  if (renderEvery > 0) await loadCanvas();
+  const archived = !resume && force ? archiveRun(outDir) : null;
   const files = {
     config: join(outDir, 'config.json'),
     elite: join(outDir, 'elite.json'),
     generations: join(outDir, 'generations.jsonl'),
     checkpoint: join(outDir, 'checkpoint.json'),
   };
-  let model = givenModel;
+  const identity = engineIdentity(engine);
+  const writeConfig = () => writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: identity, runtime: runtimeIdentity() });
   let createdDir = false;
-  let config;
-  let state;
   let generationsWritten = 0;
-  let firstGoalGeneration = null;
-  if (resume) {
-    const cp = readCheckpoint(outDir);
-    const rec = cp.doc.engine;
-    if (rec.name !== engine.name || rec.version !== engine.version || (rec.build ?? engine.build) !== engine.build) {
-      throw new SkelevoError(`the run used engine ${rec.name} ${rec.version}${rec.build ? ` (${rec.build})` : ''}, `
-        + `not ${engine.name} ${engine.version}: resuming on another engine would not give the run's result`, { file: cp.file, path: 'engine' });
-    }
-    model = cp.model;
-    // Only the generation limit may change on resume; everything else would
-    // make the result differ from the uninterrupted run.
-    config = resolveConfig({ ...cp.config, ...(options?.generations ? { generations: options.generations } : {}) });
+  let state;
+  if (cp) {
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
-    firstGoalGeneration = cp.doc.firstGoalGeneration ?? null;
     repairGenerations(files.generations, generationsWritten);
-    if (config.generations !== cp.config.generations) {
-      writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: engineId(engine) });
-    }
+    if (config.generations !== cp.config.generations) writeConfig();
   } else {
-    config = resolveConfig(options);
     createdDir = !existsSync(outDir);
     mkdirSync(outDir, { recursive: true });
-    writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: engineId(engine) });
+    writeConfig();
     writeFileSync(files.generations, '');
   }
-  let elite = state?.best[0] ? { chromosome: state.best[0].chromosome, ...pickElite(state.best[0]) } : null;
-  let generations = 0;
+  // A custom adapter is recorded by module, so that resume can load it again.
+  const engineModule = engine.specifier && !Object.values(BUILTIN_ADAPTERS).includes(engine.specifier) ? engine.specifier : undefined;
+  let firstGoalGeneration = cp?.doc.firstGoalGeneration ?? null;
+  let ran = 0;
   let lastRendered = -Infinity;
   let unrendered = null;
   const renderElite = async (doc) => {
@@ -149,8 +224,10 @@ export async function runEvolution({
     unrendered = null;
     onRender?.(file);
   };
-  try {
-    for await (const step of evolveGenerations({ model, engine, config, signal, resume: state, ...evaluation })) {
+  onStart?.({ model, engine, config, outDir, resumed: Boolean(cp), archived });
+
+  async function* withFiles(steps) {
+    for await (const step of steps) {
       // The elite file first: generations.jsonl never names an elite that is
       // not on disk yet.
       if (step.improved) {
@@ -160,45 +237,42 @@ export async function runEvolution({
       }
       appendJsonLine(files.generations, step.report);
       generationsWritten += 1;
-      elite = step.elite;
-      generations += 1;
+      ran += 1;
       if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
       const last = step.report.generation === config.generations - 1 || (config.stopAtGoal && step.elite.goalReached);
       if ((step.report.generation + 1) % checkpointEvery === 0 || last) {
         writeJsonAtomic(files.checkpoint, {
-          version: 1, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: engineId(engine),
+          version: CHECKPOINT_FORMAT_VERSION, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: identity,
+          ...(engineModule ? { engineModule } : {}), runtime: runtimeIdentity(),
           skeleton: model.document, config, generationsWritten, firstGoalGeneration, state: step.state,
         });
       }
       if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
-      // awaited: a caller may hold the run between generations (the studio's pause)
-      await onGeneration?.(step);
+      yield step;
     }
+  }
+
+  let summary;
+  try {
+    summary = await collectRun(withFiles(evolveGenerations({ model, engine, config, signal, resume: state, ...evaluation })),
+      { config, resume: state, onGeneration });
   } catch (e) {
     // A new run that fails before its first generation (no Redis, an engine
     // that will not start) leaves nothing behind, so that it can simply be
     // run again; a run with results keeps them.
-    if (!resume && generations === 0) {
+    if (!cp && ran === 0) {
       for (const f of [files.config, files.generations]) rmSync(f, { force: true });
       if (createdDir) rmSync(outDir, { recursive: true, force: true });
     }
     throw e;
   }
   if (unrendered) await renderElite(unrendered);
-  const done = (state?.generation ?? 0) + generations;
-  return { elite, generations: done, firstGoalGeneration, files, stopped: done < config.generations && !(config.stopAtGoal && elite?.goalReached) };
+  const elite = summary.elite ?? (state?.best[0] ? { chromosome: state.best[0].chromosome, ...pickElite(state.best[0]) } : null);
+  return { ...summary, elite, firstGoalGeneration, stopped: !runIsComplete(config, summary.generations, elite), files, outDir };
 }
 
 /** The Elite of a checkpointed individual. */
 function pickElite(ind) {
   const d = ind.details ?? {};
   return { fitness: d.fitness, generation: ind.generation, steps: d.steps, goalReached: d.goalReached };
-}
-
-/**
- * Reads an elite file's JSON (parseEliteDocument checks it).
- * @param {string} file
- */
-export function readEliteFile(file) {
-  return readJsonFile(file);
 }

@@ -50,7 +50,7 @@ describe('engines from the command line', () => {
     expect(lines[0].failed.length).toBeGreaterThan(0); // the exploding adapter's individuals are marked failed
     const missing = skelevo(['evolve', '--engine', './nope.js', '--out', 'x'], dir);
     expect(missing.code).toBe(1);
-    expect(missing.err).toMatch(/^skelevo: engine: cannot load engine "\.\/nope\.js": /);
+    expect(missing.err).toMatch(/^skelevo: --engine: cannot load engine "\.\/nope\.js": /);
     const unknown = skelevo(['evolve', '--engine', 'havok', '--out', 'x'], dir);
     expect(unknown.err).toMatch(/unknown engine "havok" \(built in: box2d-wasm, planck; or give a path/);
   });

@@ -24,7 +24,7 @@ describe('evolve on worker threads', () => {
     try {
       const pooled = await evolve({ model, engine: FAULTY, workers: 2, config });
       expect(existsSync(join(token, 'crashed'))).toBe(true);
-      expect(noTimes(pooled.generations)).toEqual(noTimes(inline.generations));
+      expect(noTimes(pooled.reports)).toEqual(noTimes(inline.reports));
       expect(pooled.elite).toEqual(inline.elite);
     } finally {
       delete process.env.FAULTY_CRASH_ONCE;

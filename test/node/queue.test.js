@@ -70,7 +70,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const inline = await evolve({ model, workers: 1, config });
     const ws = await Promise.all(Array.from({ length: n }, () => startWorker()));
     const queued = await evolve({ model, queue: url, config });
-    expect(noTimes(queued.generations)).toEqual(noTimes(inline.generations));
+    expect(noTimes(queued.reports)).toEqual(noTimes(inline.reports));
     expect(queued.elite).toEqual(inline.elite);
     await stop(ws);
   });
@@ -86,7 +86,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const queued = await evolve({ model, engine: FAULTY, queue: url, config });
     expect(existsSync(join(token, 'crashed'))).toBe(true);
     expect(ws.some((w) => w.exitCode === 1)).toBe(true);
-    expect(noTimes(queued.generations)).toEqual(noTimes(inline.generations));
+    expect(noTimes(queued.reports)).toEqual(noTimes(inline.reports));
     await stop(ws.filter((w) => w.exitCode === null));
   });
 
@@ -128,8 +128,8 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const b = { model: loadPreset('snake'), config: { seed: 2, generations: 5 } };
     const [qa, qb] = await Promise.all([evolve({ ...a, queue: url }), evolve({ ...b, queue: url })]);
     const [ia, ib] = [await evolve({ ...a, workers: 1 }), await evolve({ ...b, workers: 1 })];
-    expect(noTimes(qa.generations)).toEqual(noTimes(ia.generations));
-    expect(noTimes(qb.generations)).toEqual(noTimes(ib.generations));
+    expect(noTimes(qa.reports)).toEqual(noTimes(ia.reports));
+    expect(noTimes(qb.reports)).toEqual(noTimes(ib.reports));
     const redis = new IORedis(url);
     expect(await redis.keys('skelevo:run:*')).toEqual([]);
     expect(await redis.llen('bull:skelevo-evaluate:wait')).toBe(0);
@@ -177,7 +177,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       const model = loadPreset('mudfish');
       const config = { seed: 2, generations: 2 };
       const queued = await evolve({ model, queue: own, config });
-      expect(noTimes(queued.generations)).toEqual(noTimes((await evolve({ model, workers: 1, config })).generations));
+      expect(noTimes(queued.reports)).toEqual(noTimes((await evolve({ model, workers: 1, config })).reports));
       expect(w.exitCode).toBeNull(); // the same worker process, still running
     } finally {
       await stop([w]);

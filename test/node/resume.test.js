@@ -85,4 +85,39 @@ describe('checkpoint and resume', () => {
     expect(r.stderr).toMatch(/moved the earlier run's files to run\/replaced-1/);
     expect(readFileSync(join(cwd, 'run', 'replaced-1', 'elite.json'), 'utf8')).toBe(before);
   });
+
+  it('resumes from the last checkpoint when checkpoints are written every k > 1 generations', async () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-every-'));
+    const args = ['--preset', 'mudfish', '--generations', '30', '--seed', '8', '--quiet', '--workers', '1'];
+    expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--out', 'full'], { cwd }).status).toBe(0);
+    const dir = join(cwd, 'cut');
+    await runAndKill([...args, '--out', 'cut', '--checkpoint-every', '7'], cwd, dir, 17);
+    const cp = JSON.parse(readFileSync(join(dir, 'checkpoint.json'), 'utf8'));
+    expect(cp.state.generation % 7).toBe(0); // written only every 7th generation
+    expect(lines(dir)).toBeGreaterThan(cp.generationsWritten); // lines past it, to be recomputed
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(r.status).toBe(0);
+    expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
+    expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
+  });
+
+  it('resumes a run made with a custom adapter module, from the module the run recorded', () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-custom-'));
+    const adapter = fileURLToPath(new URL('../fixtures/renamed-adapter.js', import.meta.url));
+    const args = ['--preset', 'mudfish', '--seed', '2', '--quiet', '--workers', '1'];
+    expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--generations', '6', '--engine', adapter, '--out', 'full'], { cwd }).status).toBe(0);
+    expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--generations', '3', '--engine', adapter, '--out', 'part'], { cwd }).status).toBe(0);
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(readFileSync(join(cwd, 'part', 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
+    expect(JSON.parse(readFileSync(join(cwd, 'part', 'elite.json'), 'utf8')).engine.name).toBe('renamed');
+    // with no module recorded, resume says what to pass rather than guessing
+    const cp = JSON.parse(readFileSync(join(cwd, 'part', 'checkpoint.json'), 'utf8'));
+    delete cp.engineModule;
+    writeFileSync(join(cwd, 'part', 'checkpoint.json'), JSON.stringify(cp));
+    const lost = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '8', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(lost.status).toBe(2);
+    expect(lost.stderr).toBe('skelevo: part/checkpoint.json: engine: the run used engine "renamed", which is not built in: give its adapter module (--engine PATH)\n');
+  });
 });

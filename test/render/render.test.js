@@ -14,7 +14,8 @@ import { loadCanvas } from '../../lib/node/canvas.js';
 import { drawFrame } from '../../lib/render/draw.js';
 import { DEFAULT_STYLE } from '../../lib/render/style.js';
 import { prepareReplay, renderFrames, renderPngSequence, renderGif } from '../../lib/node/render.js';
-import { plotGenerations, readGenerations } from '../../lib/node/plot.js';
+import { plotGenerations, readGenerations, goalLevelOf } from '../../lib/node/plot.js';
+import { runEvolution } from '../../lib/node/run.js';
 import { loadEngine } from '../../lib/node/engine-loader.js';
 import { loadPreset } from '../../lib/node/presets.js';
 import { evolve } from '../../lib/node/evolve.js';
@@ -169,6 +170,40 @@ describeWith(['canvas'], 'rendering', () => {
     const usage = spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', 'o', '--format', 'jpeg'], { cwd: dir, encoding: 'utf8' });
     expect(usage.status).toBe(2);
     expect(usage.stderr).toMatch(/Allowed choices are png, gif, both/);
+
+    const run = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '4', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
+    expect(run.status).toBe(0);
+    const plot = spawnSync(process.execPath, [BIN, 'plot', 'run/generations.jsonl', '--out', 'plot/fitness.png', '--width', '300', '--height', '200'], { cwd: dir, encoding: 'utf8' });
+    expect(plot.stderr).toBe('');
+    expect(plot.status).toBe(0);
+    expect(plot.stdout).toBe('wrote plot/fitness.png (4 generations)\n');
+    const png = readFileSync(join(dir, 'plot', 'fitness.png'));
+    expect(png.subarray(1, 4).toString('latin1')).toBe('PNG');
+    expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([300, 200]);
+  });
+
+  it('marks the goal at the level the run scores a head on the goal line (its fitnessWeights.goal)', async () => {
+    const dir = tmp();
+    const run = await runEvolution({ model: loadPreset('mudfish'), engine, workers: 1, outDir: join(dir, 'run'), config: { generations: 2, fitnessWeights: { goal: 2500 } } });
+    expect(goalLevelOf(run.files.generations)).toBe(2500);
+    writeFileSync(join(dir, 'loose.jsonl'), readFileSync(run.files.generations));
+    expect(goalLevelOf(join(dir, 'loose.jsonl'))).toBe(100000); // no config.json beside it: the default
+  });
+
+  it('renders GIFs during a run with --render-every, at most every k generations, and the final elite', () => {
+    const dir = tmp();
+    const ok = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '6', '--render-every', '3', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
+    expect(ok.status).toBe(0);
+    const gifs = readdirSync(join(dir, 'run', 'renders'));
+    expect(gifs.length).toBeGreaterThanOrEqual(1);
+    expect(gifs.every((f) => /^generation-\d{5}\.gif$/.test(f))).toBe(true);
+    const generations = gifs.map((f) => Number(f.slice(11, 16)));
+    // at most one render every 3 generations during the run, and the final elite at its end
+    for (let i = 1; i < generations.length - 1; i++) expect(generations[i] - generations[i - 1]).toBeGreaterThanOrEqual(3);
+    const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
+    expect(generations.at(-1)).toBe(elite.generation);
+    const gif = new omggif.GifReader(readFileSync(join(dir, 'run', 'renders', gifs.at(-1))));
+    expect([gif.width, gif.height]).toEqual([480, 270]);
   });
 });
 
@@ -182,5 +217,14 @@ describe('rendering without node-canvas', () => {
     expect(r.status).toBe(1);
     expect(r.stderr.trim().split('\n')).toHaveLength(1);
     expect(r.stderr).toMatch(/rendering needs node-canvas.*apt-get install libcairo2-dev libpango1\.0-dev libjpeg-dev libgif-dev librsvg2-dev.*npm install canvas/);
+  });
+
+  it('refuses evolve --render-every before generation 0, leaving no run behind', () => {
+    const hook = fileURLToPath(new URL('../fixtures/hide-canvas.js', import.meta.url));
+    const dir = tmp();
+    const r = spawnSync(process.execPath, ['--import', hook, BIN, 'evolve', '--generations', '50', '--render-every', '5', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(/^skelevo: canvas: rendering needs node-canvas/);
+    expect(existsSync(join(dir, 'run'))).toBe(false);
   });
 });

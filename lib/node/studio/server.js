@@ -141,7 +141,7 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
       const r = replayElite(body?.elite, engine, { file: 'elite', recordEvery: 1 });
       const dir = mkdtempSync(join(tmpdir(), 'skelevo-studio-gif-'));
       try {
-        await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness.total },
+        await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness },
           join(dir, 'replay.gif'), { width: 480, height: 270, fps: 20 });
         const gif = readFileSync(join(dir, 'replay.gif'));
         res.writeHead(200, { 'content-type': 'image/gif', 'content-length': gif.length, 'content-disposition': 'attachment; filename="replay.gif"' });

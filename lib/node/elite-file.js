@@ -1,0 +1,46 @@
+// An elite file and the engine to replay it on: the one it records, unless
+// the caller names another (then the replay is a comparison, not a check).
+import { readJsonFile } from './files.js';
+import { parseEliteDocument } from '../elite.js';
+import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from './engine-loader.js';
+import { replayElite, assertReplayMatches } from '../replay.js';
+import { EngineError } from '../errors.js';
+
+/**
+ * Reads and checks an elite file, ready to replay or render.
+ * @param {string} file
+ * @returns {import('../elite.js').ParsedElite}
+ */
+export function readEliteFile(file) {
+  return parseEliteDocument(readJsonFile(file), { file });
+}
+
+/**
+ * The engine an elite replays on: `given` if any, else the one it records.
+ * @param {import('../elite.js').ParsedElite} elite
+ * @param {string | object} [given]  name, module path, adapter module or engine
+ */
+export async function engineForElite(elite, given) {
+  if (given !== undefined) return loadEngine(given);
+  const name = elite.engine?.name ?? DEFAULT_ENGINE;
+  if (!BUILTIN_ADAPTERS[name]) {
+    throw new EngineError(`recorded with engine "${name}", which is not built in: give its adapter module (--engine PATH)`, { file: elite.file, path: 'engine' });
+  }
+  return loadEngine(name);
+}
+
+/**
+ * Replays an elite file. On the engine build that recorded it the replay is
+ * a check: any difference throws ReplayMismatchError. On another engine it is
+ * a comparison (engines do not reproduce each other's chaotic walks): the
+ * differences are returned, never thrown.
+ * @param {string} file
+ * @param {{ engine?: string | object, recordEvery?: number }} [options]
+ */
+export async function replayEliteFile(file, { engine: given, recordEvery } = {}) {
+  const elite = readEliteFile(file);
+  const engine = await engineForElite(elite, given);
+  const r = replayElite(elite, engine, { recordEvery });
+  if (r.sameEngine) assertReplayMatches(r, { file });
+  return { ...r, engine };
+}

@@ -1,0 +1,28 @@
+// The JavaScript runtime a result was computed on. Math.sin, Math.atan2 and
+// friends feed the physics (joint anchors, angles), and V8 does not promise
+// the same last bit for them across versions, so an exact replay is promised
+// only on the runtime that recorded it; a mismatch elsewhere says so.
+// Read from globals (no imports), so the core still runs in a browser.
+
+/**
+ * @typedef {{ node?: string, v8?: string, userAgent?: string }} RuntimeIdentity
+ */
+
+/** @returns {RuntimeIdentity} */
+export function runtimeIdentity() {
+  const versions = /** @type {any} */ (globalThis).process?.versions;
+  if (versions?.node) return { node: versions.node, v8: versions.v8 };
+  return { userAgent: /** @type {any} */ (globalThis).navigator?.userAgent ?? 'unknown' };
+}
+
+/** Whether two runtimes compute Math the same way, as far as we can tell: the same V8, or the same browser. */
+export function sameRuntime(a, b) {
+  if (!a || !b) return false;
+  return a.v8 !== undefined ? a.v8 === b.v8 : a.userAgent === b.userAgent;
+}
+
+/** `Node 20.20.2 (V8 11.3.244.8-node.33)`, for messages. */
+export function describeRuntime(r) {
+  if (!r) return 'an unrecorded runtime';
+  return r.node ? `Node ${r.node} (V8 ${r.v8})` : r.userAgent ?? 'an unknown runtime';
+}
