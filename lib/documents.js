@@ -1,26 +1,12 @@
 // JSON Schema validation of every file skelevo reads: skeleton, elite,
 // config and checkpoint. The schemas ship in schemas/ and document the
 // formats; semantic checks (joints on parents, gene ranges, ...) follow in
-// the modules that own them.
-import Ajv from 'ajv';
-import skeleton from '../schemas/skeleton.schema.json' with { type: 'json' };
-import config from '../schemas/config.schema.json' with { type: 'json' };
-import engine from '../schemas/engine.schema.json' with { type: 'json' };
-import elite from '../schemas/elite.schema.json' with { type: 'json' };
-import checkpoint from '../schemas/checkpoint.schema.json' with { type: 'json' };
+// the modules that own them. The validators are compiled ahead of time from
+// those schemas (scripts/build-validators.js), so that this module, like the
+// rest of the core, loads in a browser without ajv or JSON imports.
+import * as validators from './generated/validators.js';
 import { FileFormatError } from './errors.js';
 import { describeSchemaError } from './schema-errors.js';
-
-// allErrors, so that a misspelt field can be reported as such rather than
-// as the required field it was meant to be (see pickError).
-const ajv = new Ajv({ allErrors: true, strict: true });
-for (const s of [skeleton, config, engine, elite, checkpoint]) ajv.addSchema(s);
-const validators = {
-  skeleton: ajv.getSchema(skeleton.$id),
-  config: ajv.getSchema(config.$id),
-  elite: ajv.getSchema(elite.$id),
-  checkpoint: ajv.getSchema(checkpoint.$id),
-};
 
 /**
  * The error a user can act on first: an unknown field, when there is one, in

@@ -1,4 +1,4 @@
-import pkg from '../package.json' with { type: 'json' };
-
+// Generated from package.json (scripts/build-validators.js): a JSON import
+// would keep the core out of browsers and need Node >= 20.10.
 /** This package's version, recorded in every file a run writes. */
-export const VERSION = pkg.version;
+export { VERSION } from './generated/version.js';
