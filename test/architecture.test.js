@@ -1,8 +1,9 @@
 // Structural rules of the code base, checked so that they stay true.
-import { describe, it, expect } from 'vitest';
-import { readdirSync, readFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { describe, it, expect, beforeAll } from 'vitest';
+import { readdirSync, readFileSync, existsSync } from 'node:fs';
+import { join, dirname, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { moduleGraph, withoutComments } from './support/module-graph.js';
 
 const LIB = fileURLToPath(new URL('../lib/', import.meta.url));
 const imports = (file) => [...readFileSync(file, 'utf8').matchAll(/(?:^|\n)\s*(?:import|export)[^'"]*?from\s+['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g)]
@@ -17,19 +18,40 @@ describe('architecture', () => {
     }
   });
 
-  it('the core (lib/ outside lib/node/) uses no Node built-ins, so it runs in a browser', () => {
-    const core = walk(LIB).filter((f) => !f.includes(`${join(LIB, 'node')}`) && !f.endsWith('index.js'));
-    expect(core.length).toBeGreaterThan(10);
-    for (const f of core) {
-      for (const spec of imports(f)) {
-        expect(spec, f).not.toMatch(/^node:|^(fs|path|os|url|worker_threads|child_process)$/);
-        expect(spec, f).not.toMatch(/\/node\//);
+  it('no Math.random in lib/: every random draw comes from an explicit source', () => {
+    for (const f of walk(LIB)) expect(readFileSync(f, 'utf8'), f).not.toMatch(/Math\.random\s*\(/);
+  });
+});
+
+// What makes skelevo/core browser-safe: a browser resolves neither bare
+// specifiers (ajv), nor node: built-ins, nor JSON without import attributes,
+// and the page is never served lib/node/.
+describe('the core (skelevo/core, lib/core.js) loads in a browser', () => {
+  const NODE = join(LIB, 'node') + sep;
+  const inCore = (f) => f.startsWith(LIB) && !f.startsWith(NODE);
+  let graph;
+  beforeAll(() => { graph = moduleGraph(join(LIB, 'core.js')); });
+
+  it('every module reachable from lib/core.js imports only core modules: relative .js paths inside lib/, outside lib/node/', () => {
+    expect(Object.keys(graph).length).toBeGreaterThan(10);
+    for (const [file, specs] of Object.entries(graph)) {
+      for (const spec of specs) {
+        const where = `${file} imports "${spec}"`;
+        expect(spec, where).toMatch(/^\.\.?\/.*\.js$/);
+        const target = resolve(dirname(file), spec);
+        expect(inCore(target), where).toBe(true);
+        expect(existsSync(target), where).toBe(true);
       }
     }
   });
 
-  it('no Math.random in lib/: every random draw comes from an explicit source', () => {
-    for (const f of walk(LIB)) expect(readFileSync(f, 'utf8'), f).not.toMatch(/Math\.random\s*\(/);
+  it('no module reachable from lib/core.js loads code otherwise (import(), require())', () => {
+    for (const f of Object.keys(graph)) expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(/\bimport\s*\(|\brequire\s*\(/);
+  });
+
+  it('lib/ outside lib/node/ is the core: every module there but lib/index.js is reachable from lib/core.js (the studio serves exactly these)', () => {
+    const outside = walk(LIB).filter((f) => inCore(f) && f !== join(LIB, 'index.js'));
+    expect(outside.sort()).toEqual(Object.keys(graph).sort());
   });
 });
 
