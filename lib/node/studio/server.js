@@ -33,11 +33,16 @@ class HttpError extends Error {
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
   if (STATIC[pathname]) return STATIC[pathname];
-  const roots = [['/studio/', join(ROOT, 'studio')], ['/lib/render/', join(ROOT, 'lib', 'render')]];
-  for (const [prefix, dir] of roots) {
+  // The page imports skelevo's core to validate edits itself: lib/core.js and
+  // every module it reaches, which is lib/ less lib/node/ and lib/index.js
+  // (test/architecture.test.js keeps it so). The Node side is never served.
+  const lib = join(ROOT, 'lib');
+  const isCore = (file) => file.endsWith('.js') && !file.startsWith(join(lib, 'node') + sep) && file !== join(lib, 'index.js');
+  const roots = [['/studio/', join(ROOT, 'studio'), () => true], ['/lib/', lib, isCore]];
+  for (const [prefix, dir, allowed] of roots) {
     if (pathname.startsWith(prefix)) {
       const file = normalize(join(dir, pathname.slice(prefix.length)));
-      if (file.startsWith(dir + sep) && existsSync(file)) return file;
+      if (file.startsWith(dir + sep) && allowed(file) && existsSync(file)) return file;
     }
   }
   // chart.js's exports hide its UMD build; it sits beside the CommonJS entry
