@@ -5,6 +5,7 @@ import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames, createCamera } from '/lib/render/view.js';
 import { emptyDoc, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf } from '/studio/skeleton-doc.js';
+import { validateSkeleton, SkelevoError } from '/lib/core.js';
 
 const $ = (id) => document.getElementById(id);
 const api = async (path, body) => {
@@ -76,13 +77,19 @@ function refresh() {
   clearTimeout(validateTimer);
   validateTimer = setTimeout(validate, 120);
 }
-async function validate() {
+// In the page, with the library's own code: every edit gets the CLI's exact
+// message without a round trip to the server.
+function validate() {
   const el = $('validation');
   if (studio.doc.bones.length === 0) { el.textContent = 'draw a torso to start'; el.className = 'validation'; studio.valid = false; return; }
-  const r = await api('/api/validate', { skeleton: studio.doc });
-  studio.valid = r.ok;
-  el.textContent = r.ok ? `valid: ${r.bones} bones, ${r.joints} joints` : r.error;
-  el.className = `validation ${r.ok ? 'ok' : 'error'}`;
+  const show = (ok, text) => { studio.valid = ok; el.textContent = text; el.className = `validation ${ok ? 'ok' : 'error'}`; };
+  try {
+    const m = validateSkeleton(studio.doc, { file: 'skeleton' });
+    show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`);
+  } catch (e) {
+    if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
+    show(false, String(e));
+  }
 }
 
 const mode = () => document.querySelector('input[name=mode]:checked').value;
