@@ -2,10 +2,10 @@
 // Regenerate with `npm run build:validators`; test/generated.test.js checks it is current.
 "use strict";
 export const checkpoint = validate10;
-const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the GA's population, run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"const":1},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","required":["generation","population","best","random"],"properties":{"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","fitness","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"number"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
+const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the GA's population, run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","required":["generation","population","best","random"],"properties":{"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
 const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}}}};
-const schema18 = {"type":"object","required":["chromosome","fitness","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"number"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
+const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
     let length = 0;
@@ -826,8 +826,9 @@ vErrors.push(err7);
 errors++;
 }
 if(data.version !== undefined){
-if(1 !== data.version){
-const err8 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/const",keyword:"const",params:{allowedValue: 1},message:"must be equal to constant"};
+let data0 = data.version;
+if(!((data0 === 1) || (data0 === 2))){
+const err8 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/enum",keyword:"enum",params:{allowedValues: schema11.properties.version.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err8];
 }
@@ -958,18 +959,9 @@ vErrors.push(err18);
 errors++;
 }
 }
-if(data.skeleton !== undefined){
-if(!(validate11(data.skeleton, {instancePath:instancePath+"/skeleton",parentData:data,parentDataProperty:"skeleton",rootData}))){
-vErrors = vErrors === null ? validate11.errors : vErrors.concat(validate11.errors);
-errors = vErrors.length;
-}
-}
-if(data.config !== undefined){
-let data8 = data.config;
-if(data8 && typeof data8 == "object" && !Array.isArray(data8)){
-for(const key0 in data8){
-if(!(func7.call(schema17.properties, key0))){
-const err19 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
+if(data.engineModule !== undefined){
+if(typeof data.engineModule !== "string"){
+const err19 = {instancePath:instancePath+"/engineModule",schemaPath:"#/properties/engineModule/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -979,10 +971,12 @@ vErrors.push(err19);
 errors++;
 }
 }
-if(data8.seed !== undefined){
-let data9 = data8.seed;
-if(!(((typeof data9 == "number") && (!(data9 % 1) && !isNaN(data9))) && (isFinite(data9)))){
-const err20 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.runtime !== undefined){
+let data8 = data.runtime;
+if(data8 && typeof data8 == "object" && !Array.isArray(data8)){
+if(data8.node !== undefined){
+if(typeof data8.node !== "string"){
+const err20 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -991,9 +985,10 @@ vErrors.push(err20);
 }
 errors++;
 }
-if((typeof data9 == "number") && (isFinite(data9))){
-if(data9 > 4294967295 || isNaN(data9)){
-const err21 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+if(data8.v8 !== undefined){
+if(typeof data8.v8 !== "string"){
+const err21 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -1002,8 +997,10 @@ vErrors.push(err21);
 }
 errors++;
 }
-if(data9 < 0 || isNaN(data9)){
-const err22 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data8.userAgent !== undefined){
+if(typeof data8.userAgent !== "string"){
+const err22 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -1014,10 +1011,8 @@ errors++;
 }
 }
 }
-if(data8.generations !== undefined){
-let data10 = data8.generations;
-if(!(((typeof data10 == "number") && (!(data10 % 1) && !isNaN(data10))) && (isFinite(data10)))){
-const err23 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err23 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -1026,9 +1021,19 @@ vErrors.push(err23);
 }
 errors++;
 }
-if((typeof data10 == "number") && (isFinite(data10))){
-if(data10 < 1 || isNaN(data10)){
-const err24 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.skeleton !== undefined){
+if(!(validate11(data.skeleton, {instancePath:instancePath+"/skeleton",parentData:data,parentDataProperty:"skeleton",rootData}))){
+vErrors = vErrors === null ? validate11.errors : vErrors.concat(validate11.errors);
+errors = vErrors.length;
+}
+}
+if(data.config !== undefined){
+let data13 = data.config;
+if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
+for(const key0 in data13){
+if(!(func7.call(schema17.properties, key0))){
+const err24 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -1038,11 +1043,10 @@ vErrors.push(err24);
 errors++;
 }
 }
-}
-if(data8.populationSize !== undefined){
-let data11 = data8.populationSize;
-if(!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))){
-const err25 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data13.seed !== undefined){
+let data14 = data13.seed;
+if(!(((typeof data14 == "number") && (!(data14 % 1) && !isNaN(data14))) && (isFinite(data14)))){
+const err25 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -1051,9 +1055,9 @@ vErrors.push(err25);
 }
 errors++;
 }
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 < 2 || isNaN(data11)){
-const err26 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 > 4294967295 || isNaN(data14)){
+const err26 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -1062,13 +1066,8 @@ vErrors.push(err26);
 }
 errors++;
 }
-}
-}
-if(data8.mutationRate !== undefined){
-let data12 = data8.mutationRate;
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 > 1 || isNaN(data12)){
-const err27 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data14 < 0 || isNaN(data14)){
+const err27 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -1077,8 +1076,12 @@ vErrors.push(err27);
 }
 errors++;
 }
-if(data12 < 0 || isNaN(data12)){
-const err28 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data13.generations !== undefined){
+let data15 = data13.generations;
+if(!(((typeof data15 == "number") && (!(data15 % 1) && !isNaN(data15))) && (isFinite(data15)))){
+const err28 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -1087,9 +1090,9 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-else {
-const err29 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 < 1 || isNaN(data15)){
+const err29 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -1099,10 +1102,11 @@ vErrors.push(err29);
 errors++;
 }
 }
-if(data8.elites !== undefined){
-let data13 = data8.elites;
-if(!(((typeof data13 == "number") && (!(data13 % 1) && !isNaN(data13))) && (isFinite(data13)))){
-const err30 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data13.populationSize !== undefined){
+let data16 = data13.populationSize;
+if(!(((typeof data16 == "number") && (!(data16 % 1) && !isNaN(data16))) && (isFinite(data16)))){
+const err30 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -1111,9 +1115,9 @@ vErrors.push(err30);
 }
 errors++;
 }
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 < 0 || isNaN(data13)){
-const err31 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data16 == "number") && (isFinite(data16))){
+if(data16 < 2 || isNaN(data16)){
+const err31 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -1124,11 +1128,11 @@ errors++;
 }
 }
 }
-if(data8.crossoverRate !== undefined){
-let data14 = data8.crossoverRate;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 > 1 || isNaN(data14)){
-const err32 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data13.mutationRate !== undefined){
+let data17 = data13.mutationRate;
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 > 1 || isNaN(data17)){
+const err32 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -1137,8 +1141,8 @@ vErrors.push(err32);
 }
 errors++;
 }
-if(data14 < 0 || isNaN(data14)){
-const err33 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data17 < 0 || isNaN(data17)){
+const err33 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -1149,7 +1153,7 @@ errors++;
 }
 }
 else {
-const err34 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err34 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -1159,11 +1163,10 @@ vErrors.push(err34);
 errors++;
 }
 }
-if(data8.timeStep !== undefined){
-let data15 = data8.timeStep;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 > 1 || isNaN(data15)){
-const err35 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data13.elites !== undefined){
+let data18 = data13.elites;
+if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
+const err35 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -1172,8 +1175,9 @@ vErrors.push(err35);
 }
 errors++;
 }
-if(data15 <= 0 || isNaN(data15)){
-const err36 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 0 || isNaN(data18)){
+const err36 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -1183,8 +1187,12 @@ vErrors.push(err36);
 errors++;
 }
 }
-else {
-const err37 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data13.crossoverRate !== undefined){
+let data19 = data13.crossoverRate;
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 > 1 || isNaN(data19)){
+const err37 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -1193,11 +1201,8 @@ vErrors.push(err37);
 }
 errors++;
 }
-}
-if(data8.velocityIterations !== undefined){
-let data16 = data8.velocityIterations;
-if(!(((typeof data16 == "number") && (!(data16 % 1) && !isNaN(data16))) && (isFinite(data16)))){
-const err38 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data19 < 0 || isNaN(data19)){
+const err38 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -1206,9 +1211,9 @@ vErrors.push(err38);
 }
 errors++;
 }
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 < 1 || isNaN(data16)){
-const err39 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err39 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -1218,11 +1223,11 @@ vErrors.push(err39);
 errors++;
 }
 }
-}
-if(data8.positionIterations !== undefined){
-let data17 = data8.positionIterations;
-if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
-const err40 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data13.timeStep !== undefined){
+let data20 = data13.timeStep;
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 > 1 || isNaN(data20)){
+const err40 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -1231,9 +1236,8 @@ vErrors.push(err40);
 }
 errors++;
 }
-if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 < 1 || isNaN(data17)){
-const err41 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data20 <= 0 || isNaN(data20)){
+const err41 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -1243,11 +1247,8 @@ vErrors.push(err41);
 errors++;
 }
 }
-}
-if(data8.maxSteps !== undefined){
-let data18 = data8.maxSteps;
-if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
-const err42 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err42 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -1256,9 +1257,11 @@ vErrors.push(err42);
 }
 errors++;
 }
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 < 1 || isNaN(data18)){
-const err43 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data13.velocityIterations !== undefined){
+let data21 = data13.velocityIterations;
+if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
+const err43 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -1267,13 +1270,9 @@ vErrors.push(err43);
 }
 errors++;
 }
-}
-}
-if(data8.motorStrength !== undefined){
-let data19 = data8.motorStrength;
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 <= 0 || isNaN(data19)){
-const err44 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 1 || isNaN(data21)){
+const err44 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -1283,8 +1282,11 @@ vErrors.push(err44);
 errors++;
 }
 }
-else {
-const err45 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data13.positionIterations !== undefined){
+let data22 = data13.positionIterations;
+if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
+const err45 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -1293,10 +1295,9 @@ vErrors.push(err45);
 }
 errors++;
 }
-}
-if(data8.stopAtGoal !== undefined){
-if(typeof data8.stopAtGoal !== "boolean"){
-const err46 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 1 || isNaN(data22)){
+const err46 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -1306,12 +1307,11 @@ vErrors.push(err46);
 errors++;
 }
 }
-if(data8.fitnessWeights !== undefined){
-let data21 = data8.fitnessWeights;
-if(data21 && typeof data21 == "object" && !Array.isArray(data21)){
-for(const key1 in data21){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err47 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+}
+if(data13.maxSteps !== undefined){
+let data23 = data13.maxSteps;
+if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
+const err47 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -1320,12 +1320,9 @@ vErrors.push(err47);
 }
 errors++;
 }
-}
-if(data21.goal !== undefined){
-let data22 = data21.goal;
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 <= 0 || isNaN(data22)){
-const err48 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 1 || isNaN(data23)){
+const err48 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -1335,8 +1332,12 @@ vErrors.push(err48);
 errors++;
 }
 }
-else {
-const err49 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data13.motorStrength !== undefined){
+let data24 = data13.motorStrength;
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 <= 0 || isNaN(data24)){
+const err49 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -1346,11 +1347,8 @@ vErrors.push(err49);
 errors++;
 }
 }
-if(data21.backtrack !== undefined){
-let data23 = data21.backtrack;
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 0 || isNaN(data23)){
-const err50 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err50 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -1360,8 +1358,9 @@ vErrors.push(err50);
 errors++;
 }
 }
-else {
-const err51 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data13.stopAtGoal !== undefined){
+if(typeof data13.stopAtGoal !== "boolean"){
+const err51 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -1371,11 +1370,12 @@ vErrors.push(err51);
 errors++;
 }
 }
-if(data21.headContact !== undefined){
-let data24 = data21.headContact;
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 < 0 || isNaN(data24)){
-const err52 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data13.fitnessWeights !== undefined){
+let data26 = data13.fitnessWeights;
+if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
+for(const key1 in data26){
+if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
+const err52 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -1385,8 +1385,11 @@ vErrors.push(err52);
 errors++;
 }
 }
-else {
-const err53 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.goal !== undefined){
+let data27 = data26.goal;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 <= 0 || isNaN(data27)){
+const err53 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -1396,11 +1399,8 @@ vErrors.push(err53);
 errors++;
 }
 }
-if(data21.time !== undefined){
-let data25 = data21.time;
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 < 0 || isNaN(data25)){
-const err54 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err54 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -1410,8 +1410,11 @@ vErrors.push(err54);
 errors++;
 }
 }
-else {
-const err55 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.backtrack !== undefined){
+let data28 = data26.backtrack;
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 0 || isNaN(data28)){
+const err55 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -1421,9 +1424,8 @@ vErrors.push(err55);
 errors++;
 }
 }
-}
 else {
-const err56 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err56 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -1433,9 +1435,11 @@ vErrors.push(err56);
 errors++;
 }
 }
-}
-else {
-const err57 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data26.headContact !== undefined){
+let data29 = data26.headContact;
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 0 || isNaN(data29)){
+const err57 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -1445,10 +1449,8 @@ vErrors.push(err57);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data26 = data.generationsWritten;
-if(!(((typeof data26 == "number") && (!(data26 % 1) && !isNaN(data26))) && (isFinite(data26)))){
-const err58 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err58 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -1457,9 +1459,12 @@ vErrors.push(err58);
 }
 errors++;
 }
-if((typeof data26 == "number") && (isFinite(data26))){
-if(data26 < 0 || isNaN(data26)){
-const err59 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data26.time !== undefined){
+let data30 = data26.time;
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 0 || isNaN(data30)){
+const err59 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -1469,12 +1474,8 @@ vErrors.push(err59);
 errors++;
 }
 }
-}
-if(data.state !== undefined){
-let data27 = data.state;
-if(data27 && typeof data27 == "object" && !Array.isArray(data27)){
-if(data27.generation === undefined){
-const err60 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+else {
+const err60 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -1483,8 +1484,10 @@ vErrors.push(err60);
 }
 errors++;
 }
-if(data27.population === undefined){
-const err61 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+}
+}
+else {
+const err61 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -1493,8 +1496,10 @@ vErrors.push(err61);
 }
 errors++;
 }
-if(data27.best === undefined){
-const err62 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+}
+else {
+const err62 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -1503,8 +1508,11 @@ vErrors.push(err62);
 }
 errors++;
 }
-if(data27.random === undefined){
-const err63 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+if(data.generationsWritten !== undefined){
+let data31 = data.generationsWritten;
+if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
+const err63 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -1513,10 +1521,9 @@ vErrors.push(err63);
 }
 errors++;
 }
-if(data27.generation !== undefined){
-let data28 = data27.generation;
-if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
-const err64 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 < 0 || isNaN(data31)){
+const err64 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -1525,9 +1532,13 @@ vErrors.push(err64);
 }
 errors++;
 }
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 0 || isNaN(data28)){
-const err65 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data.state !== undefined){
+let data32 = data.state;
+if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
+if(data32.generation === undefined){
+const err65 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -1536,17 +1547,8 @@ vErrors.push(err65);
 }
 errors++;
 }
-}
-}
-if(data27.population !== undefined){
-let data29 = data27.population;
-if(Array.isArray(data29)){
-const len0 = data29.length;
-for(let i0=0; i0<len0; i0++){
-let data30 = data29[i0];
-if(data30 && typeof data30 == "object" && !Array.isArray(data30)){
-if(data30.chromosome === undefined){
-const err66 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data32.population === undefined){
+const err66 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -1555,8 +1557,8 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data30.fitness === undefined){
-const err67 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "fitness"},message:"must have required property '"+"fitness"+"'"};
+if(data32.best === undefined){
+const err67 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1565,8 +1567,8 @@ vErrors.push(err67);
 }
 errors++;
 }
-if(data30.generation === undefined){
-const err68 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data32.random === undefined){
+const err68 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -1575,14 +1577,10 @@ vErrors.push(err68);
 }
 errors++;
 }
-if(data30.chromosome !== undefined){
-let data31 = data30.chromosome;
-if(Array.isArray(data31)){
-const len1 = data31.length;
-for(let i1=0; i1<len1; i1++){
-let data32 = data31[i1];
-if(!((typeof data32 == "number") && (isFinite(data32)))){
-const err69 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data32.generation !== undefined){
+let data33 = data32.generation;
+if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
+const err69 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -1591,10 +1589,9 @@ vErrors.push(err69);
 }
 errors++;
 }
-}
-}
-else {
-const err70 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 0 || isNaN(data33)){
+const err70 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -1604,10 +1601,16 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data30.fitness !== undefined){
-let data33 = data30.fitness;
-if(!((typeof data33 == "number") && (isFinite(data33)))){
-const err71 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data32.population !== undefined){
+let data34 = data32.population;
+if(Array.isArray(data34)){
+const len0 = data34.length;
+for(let i0=0; i0<len0; i0++){
+let data35 = data34[i0];
+if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
+if(data35.chromosome === undefined){
+const err71 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -1616,11 +1619,8 @@ vErrors.push(err71);
 }
 errors++;
 }
-}
-if(data30.generation !== undefined){
-let data34 = data30.generation;
-if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
-const err72 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data35.generation === undefined){
+const err72 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -1629,9 +1629,14 @@ vErrors.push(err72);
 }
 errors++;
 }
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 0 || isNaN(data34)){
-const err73 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data35.chromosome !== undefined){
+let data36 = data35.chromosome;
+if(Array.isArray(data36)){
+const len1 = data36.length;
+for(let i1=0; i1<len1; i1++){
+let data37 = data36[i1];
+if(!((typeof data37 == "number") && (isFinite(data37)))){
+const err73 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -1642,10 +1647,8 @@ errors++;
 }
 }
 }
-if(data30.details !== undefined){
-let data35 = data30.details;
-if(!(data35 && typeof data35 == "object" && !Array.isArray(data35))){
-const err74 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+else {
+const err74 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -1655,9 +1658,10 @@ vErrors.push(err74);
 errors++;
 }
 }
-}
-else {
-const err75 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data35.score !== undefined){
+let data38 = data35.score;
+if(!((typeof data38 == "number") && (isFinite(data38)))){
+const err75 = {instancePath:instancePath+"/state/population/" + i0+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -1667,9 +1671,10 @@ vErrors.push(err75);
 errors++;
 }
 }
-}
-else {
-const err76 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data35.fitness !== undefined){
+let data39 = data35.fitness;
+if(!((typeof data39 == "number") && (isFinite(data39)))){
+const err76 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -1679,15 +1684,10 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data27.best !== undefined){
-let data36 = data27.best;
-if(Array.isArray(data36)){
-const len2 = data36.length;
-for(let i2=0; i2<len2; i2++){
-let data37 = data36[i2];
-if(data37 && typeof data37 == "object" && !Array.isArray(data37)){
-if(data37.chromosome === undefined){
-const err77 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data35.generation !== undefined){
+let data40 = data35.generation;
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err77 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -1696,8 +1696,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-if(data37.fitness === undefined){
-const err78 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "fitness"},message:"must have required property '"+"fitness"+"'"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 0 || isNaN(data40)){
+const err78 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -1706,8 +1707,12 @@ vErrors.push(err78);
 }
 errors++;
 }
-if(data37.generation === undefined){
-const err79 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data35.details !== undefined){
+let data41 = data35.details;
+if(!(data41 && typeof data41 == "object" && !Array.isArray(data41))){
+const err79 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1716,14 +1721,10 @@ vErrors.push(err79);
 }
 errors++;
 }
-if(data37.chromosome !== undefined){
-let data38 = data37.chromosome;
-if(Array.isArray(data38)){
-const len3 = data38.length;
-for(let i3=0; i3<len3; i3++){
-let data39 = data38[i3];
-if(!((typeof data39 == "number") && (isFinite(data39)))){
-const err80 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err80 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1735,7 +1736,7 @@ errors++;
 }
 }
 else {
-const err81 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err81 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1745,10 +1746,15 @@ vErrors.push(err81);
 errors++;
 }
 }
-if(data37.fitness !== undefined){
-let data40 = data37.fitness;
-if(!((typeof data40 == "number") && (isFinite(data40)))){
-const err82 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data32.best !== undefined){
+let data42 = data32.best;
+if(Array.isArray(data42)){
+const len2 = data42.length;
+for(let i2=0; i2<len2; i2++){
+let data43 = data42[i2];
+if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
+if(data43.chromosome === undefined){
+const err82 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1757,11 +1763,8 @@ vErrors.push(err82);
 }
 errors++;
 }
-}
-if(data37.generation !== undefined){
-let data41 = data37.generation;
-if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
-const err83 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data43.generation === undefined){
+const err83 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1770,9 +1773,14 @@ vErrors.push(err83);
 }
 errors++;
 }
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 0 || isNaN(data41)){
-const err84 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data43.chromosome !== undefined){
+let data44 = data43.chromosome;
+if(Array.isArray(data44)){
+const len3 = data44.length;
+for(let i3=0; i3<len3; i3++){
+let data45 = data44[i3];
+if(!((typeof data45 == "number") && (isFinite(data45)))){
+const err84 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1783,10 +1791,8 @@ errors++;
 }
 }
 }
-if(data37.details !== undefined){
-let data42 = data37.details;
-if(!(data42 && typeof data42 == "object" && !Array.isArray(data42))){
-const err85 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+else {
+const err85 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1796,9 +1802,10 @@ vErrors.push(err85);
 errors++;
 }
 }
-}
-else {
-const err86 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data43.score !== undefined){
+let data46 = data43.score;
+if(!((typeof data46 == "number") && (isFinite(data46)))){
+const err86 = {instancePath:instancePath+"/state/best/" + i2+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1808,9 +1815,10 @@ vErrors.push(err86);
 errors++;
 }
 }
-}
-else {
-const err87 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data43.fitness !== undefined){
+let data47 = data43.fitness;
+if(!((typeof data47 == "number") && (isFinite(data47)))){
+const err87 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1820,11 +1828,10 @@ vErrors.push(err87);
 errors++;
 }
 }
-if(data27.random !== undefined){
-let data43 = data27.random;
-if(Array.isArray(data43)){
-if(data43.length > 4){
-const err88 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data43.generation !== undefined){
+let data48 = data43.generation;
+if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
+const err88 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1833,8 +1840,9 @@ vErrors.push(err88);
 }
 errors++;
 }
-if(data43.length < 4){
-const err89 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 0 || isNaN(data48)){
+const err89 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1843,11 +1851,12 @@ vErrors.push(err89);
 }
 errors++;
 }
-const len4 = data43.length;
-for(let i4=0; i4<len4; i4++){
-let data44 = data43[i4];
-if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
-const err90 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+}
+if(data43.details !== undefined){
+let data49 = data43.details;
+if(!(data49 && typeof data49 == "object" && !Array.isArray(data49))){
+const err90 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1856,9 +1865,10 @@ vErrors.push(err90);
 }
 errors++;
 }
-if((typeof data44 == "number") && (isFinite(data44))){
-if(data44 > 4294967295 || isNaN(data44)){
-const err91 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+else {
+const err91 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1867,8 +1877,10 @@ vErrors.push(err91);
 }
 errors++;
 }
-if(data44 < 0 || isNaN(data44)){
-const err92 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err92 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1878,10 +1890,11 @@ vErrors.push(err92);
 errors++;
 }
 }
-}
-}
-else {
-const err93 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data32.random !== undefined){
+let data50 = data32.random;
+if(Array.isArray(data50)){
+if(data50.length > 4){
+const err93 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1890,10 +1903,8 @@ vErrors.push(err93);
 }
 errors++;
 }
-}
-}
-else {
-const err94 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data50.length < 4){
+const err94 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1902,15 +1913,74 @@ vErrors.push(err94);
 }
 errors++;
 }
-}
-}
-else {
-const err95 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const len4 = data50.length;
+for(let i4=0; i4<len4; i4++){
+let data51 = data50[i4];
+if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
+const err95 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err95];
 }
 else {
 vErrors.push(err95);
+}
+errors++;
+}
+if((typeof data51 == "number") && (isFinite(data51))){
+if(data51 > 4294967295 || isNaN(data51)){
+const err96 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err96];
+}
+else {
+vErrors.push(err96);
+}
+errors++;
+}
+if(data51 < 0 || isNaN(data51)){
+const err97 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err97];
+}
+else {
+vErrors.push(err97);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err98 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err98];
+}
+else {
+vErrors.push(err98);
+}
+errors++;
+}
+}
+}
+else {
+const err99 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err99];
+}
+else {
+vErrors.push(err99);
+}
+errors++;
+}
+}
+}
+else {
+const err100 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err100];
+}
+else {
+vErrors.push(err100);
 }
 errors++;
 }
@@ -2407,7 +2477,7 @@ return errors === 0;
 }
 
 export const elite = validate14;
-const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","required":["total","distance","backtrack","headContact","time"],"properties":{"total":{"type":"number"},"distance":{"type":"number"},"backtrack":{"type":"number"},"headContact":{"type":"number"},"time":{"type":"number"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"skelevo":{"type":"string"}}};
+const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","required":["total","distance","backtrack","headContact","time"],"properties":{"total":{"type":"number"},"distance":{"type":"number"},"backtrack":{"type":"number"},"headContact":{"type":"number"},"time":{"type":"number"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate14(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -3306,9 +3376,12 @@ vErrors.push(err72);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err73 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.runtime !== undefined){
+let data36 = data.runtime;
+if(data36 && typeof data36 == "object" && !Array.isArray(data36)){
+if(data36.node !== undefined){
+if(typeof data36.node !== "string"){
+const err73 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3318,14 +3391,62 @@ vErrors.push(err73);
 errors++;
 }
 }
-}
-else {
-const err74 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data36.v8 !== undefined){
+if(typeof data36.v8 !== "string"){
+const err74 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err74];
 }
 else {
 vErrors.push(err74);
+}
+errors++;
+}
+}
+if(data36.userAgent !== undefined){
+if(typeof data36.userAgent !== "string"){
+const err75 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err75];
+}
+else {
+vErrors.push(err75);
+}
+errors++;
+}
+}
+}
+else {
+const err76 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err76];
+}
+else {
+vErrors.push(err76);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err77 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err77];
+}
+else {
+vErrors.push(err77);
+}
+errors++;
+}
+}
+}
+else {
+const err78 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err78];
+}
+else {
+vErrors.push(err78);
 }
 errors++;
 }
