@@ -1,0 +1,106 @@
+// The package as npm publishes it: `npm pack`, install the tarball into an
+// empty project, and use it from there as a new user would (the CLI's
+// evolve, replay, render and studio, and the library's documented example).
+// A file missing from package.json's "files" fails here, not on a user's
+// machine. It needs the npm registry (for skelevo's own dependencies).
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { execFileSync, spawn, spawnSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync, readFileSync, existsSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { request } from 'node:http';
+import { unmet } from './support/requirements.js';
+
+const ROOT = fileURLToPath(new URL('../', import.meta.url));
+const NPM = process.platform === 'win32' ? 'npm.cmd' : 'npm';
+
+function get(url) {
+  return new Promise((resolve, reject) => {
+    request(url, (res) => {
+      const chunks = [];
+      res.on('data', (c) => chunks.push(c));
+      res.on('end', () => resolve({ status: res.statusCode, type: res.headers['content-type'], body: Buffer.concat(chunks).toString('utf8') }));
+    }).on('error', reject).end();
+  });
+}
+
+describe('the published package, installed into an empty project', () => {
+  let dir;
+  let project;
+  let files;
+  const skelevo = (args, options = {}) => spawnSync(process.execPath, [join(project, 'node_modules', 'skelevo', 'bin', 'skelevo.js'), ...args],
+    { cwd: project, encoding: 'utf8', ...options });
+
+  beforeAll(() => {
+    dir = mkdtempSync(join(tmpdir(), 'skelevo-package-'));
+    const [packed] = JSON.parse(execFileSync(NPM, ['pack', '--json', '--pack-destination', dir], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] }));
+    files = packed.files.map((f) => f.path);
+    project = join(dir, 'project');
+    execFileSync('mkdir', [project]);
+    // As a user's project would: node-canvas builds from source, so its
+    // install script must be allowed (npm 11 runs no unlisted scripts).
+    writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', version: '1.0.0', private: true, type: 'module', allowScripts: { canvas: true } }));
+    execFileSync(NPM, ['install', join(dir, packed.filename), '--no-audit', '--no-fund', '--loglevel=error'], { cwd: project, stdio: 'pipe' });
+  }, 600_000);
+  afterAll(() => { if (dir) rmSync(dir, { recursive: true, force: true }); });
+
+  it('ships what a user runs, and not the README media or the tests', () => {
+    for (const f of ['bin/skelevo.js', 'lib/index.js', 'lib/core.js', 'lib/generated/validators.js', 'adapters/box2d-wasm.js',
+      'studio/index.html', 'studio/app.js', 'fixtures/human.json', 'schemas/elite.schema.json', 'README.md']) {
+      expect(files, f).toContain(f);
+    }
+    expect(files.filter((f) => /^(test|bench|scripts|docs\/media|\.ci)\//.test(f))).toEqual([]);
+  });
+
+  it('evolves, replays exactly and renders from the installed package', () => {
+    const run = skelevo(['evolve', '--preset', 'mudfish', '--generations', '3', '--workers', '2', '--quiet']);
+    expect(run.stderr).toBe('');
+    expect(run.status).toBe(0);
+    const replay = skelevo(['replay', 'runs/mudfish-seed1/elite.json']);
+    expect(replay.status).toBe(0);
+    expect(replay.stdout).toMatch(/fitness matches the recording exactly/);
+    if (unmet(['canvas'])) return; // node-canvas did not build here either: rendering is covered where it did
+    const render = skelevo(['render', 'runs/mudfish-seed1/elite.json', '--out', 'out', '--width', '160', '--height', '90', '--fps', '10']);
+    expect(render.stderr).toBe('');
+    expect(render.status).toBe(0);
+    expect(readFileSync(join(project, 'out', 'replay.gif')).subarray(0, 6).toString('latin1')).toBe('GIF89a');
+  });
+
+  it("runs the README's library example from the installed package", () => {
+    writeFileSync(join(project, 'example.js'), `
+      import { loadPreset, evolve, simulate } from 'skelevo';
+      import { createEngine } from 'skelevo/adapters/box2d-wasm';
+      const model = loadPreset('spider');
+      const engine = await createEngine();
+      const run = await evolve({ model, engine, config: { seed: 7, generations: 3 } });
+      const again = simulate(engine, model, run.elite.chromosome);
+      console.log(JSON.stringify({ generations: run.generations, same: again.fitness.total === run.elite.fitness.total }));
+    `);
+    const r = spawnSync(process.execPath, ['example.js'], { cwd: project, encoding: 'utf8' });
+    expect(r.stderr).toBe('');
+    expect(JSON.parse(r.stdout)).toEqual({ generations: 3, same: true });
+  });
+
+  it('serves the studio page, its scripts and its API', async () => {
+    const child = spawn(process.execPath, [join(project, 'node_modules', 'skelevo', 'bin', 'skelevo.js'), 'studio', '--port', '0'], { cwd: project, stdio: ['ignore', 'pipe', 'pipe'] });
+    try {
+      const url = await new Promise((resolve, reject) => {
+        let out = '';
+        child.stdout.on('data', (d) => { out += d; const m = /on (http:\/\/\S+)/.exec(out); if (m) resolve(m[1]); });
+        child.on('exit', (code) => reject(new Error(`studio exited with ${code}`)));
+      });
+      const page = await get(url);
+      expect(page.status).toBe(200);
+      expect(page.body).toMatch(/<title>skelevo studio<\/title>/);
+      for (const path of ['studio/app.js', 'studio/style.css', 'vendor/chart.umd.js', 'lib/core.js', 'lib/render/draw.js']) {
+        const r = await get(new URL(path, url));
+        expect([path, r.status]).toEqual([path, 200]);
+      }
+      const presets = JSON.parse((await get(new URL('api/presets', url))).body);
+      expect(presets.map((p) => p.name)).toEqual(['human', 'mudfish', 'snake', 'spider']);
+    } finally {
+      child.kill('SIGTERM');
+    }
+  });
+});
