@@ -5,16 +5,15 @@
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
 import { spawn } from 'node:child_process';
 import { startStudio } from '../lib/node/studio/server.js';
-import { startQueueWorker } from '../lib/node/queue/queue-worker.js';
-import { redactUrl } from '../lib/node/queue/connection.js';
+import { redactUrl } from '../lib/node/queue/redact.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
-  DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, ReplayMismatchError, VERSION,
+  DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, ReplayMismatchError, VERSION,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, replayElite, readEliteFile,
   parseEliteDocument, bodyLength, POOL_DEFAULTS,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations,
-  readCheckpoint, holdsRun, archiveRun, validateFile,
+  readCheckpoint, holdsRun, archiveRun, validateFile, startQueueWorker,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkAdapter } from '../lib/node/conformance.js';
@@ -269,9 +268,11 @@ program.command('worker')
   .option('--concurrency <n>', 'jobs taken at once (default: twice --threads, so that no thread idles at the end of a job)', integer(1))
   .option('--threads <n>', 'worker threads evaluating each job on this machine', integer(1), availableParallelism())
   .option('--lock-duration <ms>', 'a job whose worker stops renewing its lock this long is re-run elsewhere', integer(500), 30_000)
+  .option('--engine <path>', 'also run jobs of runs on this adapter module (relative to this directory; repeatable). '
+    + `Built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}. A run names its engine by adapter name, never by path`, (v, all = []) => [...all, v])
   .action(async (o) => {
     const log = (line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
-    const w = await startQueueWorker({ url: o.queue, concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads, lockDuration: o.lockDuration, log });
+    const w = await startQueueWorker({ url: o.queue, engines: o.engine ?? [], concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads, lockDuration: o.lockDuration, log });
     await new Promise((resolve) => {
       const stop = () => { process.off('SIGINT', stop); process.off('SIGTERM', stop); resolve(); };
       process.on('SIGINT', stop);

@@ -8,6 +8,9 @@ export { runEvolution, readEliteFile, readCheckpoint, holdsRun, archiveRun, RUN_
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';
+// Distributed evaluation (BullMQ and ioredis are loaded only when it is used).
+export { startQueueWorker } from './node/queue/lazy.js';
+export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { prepareReplay, renderFrames, renderPngSequence, renderGif, pngFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
 export { plotGenerations, readGenerations } from './node/plot.js';

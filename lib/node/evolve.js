@@ -6,7 +6,7 @@ import { evolveGenerations as coreGenerations, collectRun } from '../evolve.js';
 import { resolveConfig, simulationOptions } from '../config.js';
 import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
-import { createQueueEvaluator } from './queue/queue-evaluator.js';
+import { createQueueEvaluator } from './queue/lazy.js';
 
 /**
  * @typedef {object} NodeEvolveOptions
@@ -18,8 +18,7 @@ import { createQueueEvaluator } from './queue/queue-evaluator.js';
  * @property {number} [retries]  runs of a failed individual before it is marked failed
  * @property {string} [queue]  redis://… : evaluate on `skelevo worker` processes through BullMQ (overrides workers)
  * @property {object} [queueTuning]  see QUEUE_DEFAULTS
- * @property {string} [engineSpec]  the engine's name or path as queue workers should load it
- *   (default: `engine` when it is a string, else the engine's name)
+ * @property {string} [engineSpec]  ignored: queue workers find the engine by its adapter's name
  * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
  */
@@ -33,7 +32,7 @@ export async function* evolveGenerations({ engine = DEFAULT_ENGINE, engineSpec, 
   const simulation = simulationOptions(config);
   let own = null;
   if (!evaluator && queue) {
-    own = await createQueueEvaluator({ url: queue, engine: loaded, engineSpec: engineSpec ?? (typeof engine === 'string' ? engine : loaded.name), model: options.model, simulation, tuning: queueTuning });
+    own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning });
   } else if (!evaluator && workers > 1) {
     own = createPoolEvaluator({ engine: loaded, model: options.model, simulation, workers, evaluationTimeout, retries });
   }

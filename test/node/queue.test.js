@@ -1,16 +1,19 @@
 // Distributed evaluation through BullMQ on a real Redis, with real
 // `skelevo worker` processes: the same results as one machine, worker and
-// coordinator crashes, jobs that always fail, version checks, and runs
-// sharing one Redis. Redis comes from SKELEVO_TEST_REDIS_URL (.ci/run starts
+// coordinator crashes, jobs that always fail, version checks, engines that
+// workers refuse to load, settings that expire, and runs sharing one Redis. Redis comes from SKELEVO_TEST_REDIS_URL (.ci/run starts
 // one), or a redis-server started here; in CI these tests never skip.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { it, expect, beforeAll, afterAll } from 'vitest';
 import { spawn, spawnSync, execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
+import { mkdtempSync, readFileSync, existsSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { createServer } from 'node:net';
+import { getEventListeners } from 'node:events';
+import { randomUUID } from 'node:crypto';
 import IORedis from 'ioredis';
+import { Queue, QueueEvents } from 'bullmq';
 import { evolve } from '../../lib/node/evolve.js';
 import { loadPreset } from '../../lib/node/presets.js';
 import { loadEngine } from '../../lib/node/engine-loader.js';
@@ -19,12 +22,15 @@ import { simulationOptions, resolveConfig } from '../../lib/config.js';
 import { randomChromosome } from '../../lib/chromosome.js';
 import { createRandom } from '../../lib/random.js';
 import { redactUrl } from '../../lib/node/queue/connection.js';
+import { QUEUE_NAME, specKey } from '../../lib/node/queue/protocol.js';
+import { VERSION } from '../../lib/version.js';
 import { THROWS } from '../fixtures/faulty-adapter.js';
 import { describeWith } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const FAULTY = fileURLToPath(new URL('../fixtures/faulty-adapter.js', import.meta.url));
 const noTimes = (gs) => gs.map(({ seconds, ...g }) => g);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const freePort = () => new Promise((resolve) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); }); });
 
 describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
@@ -49,9 +55,9 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
   });
 
   /** Starts a `skelevo worker` process and waits until it is ready. */
-  async function startWorker(env = {}, extra = []) {
-    const child = spawn(process.execPath, [BIN, 'worker', '--queue', url, '--threads', '1', '--lock-duration', '1000', ...extra],
-      { stdio: ['ignore', 'ignore', 'pipe'], env: { ...process.env, ...env } });
+  async function startWorker({ env = {}, args = [], cwd } = {}) {
+    const child = spawn(process.execPath, [BIN, 'worker', '--queue', url, '--threads', '1', '--lock-duration', '1000', ...args],
+      { stdio: ['ignore', 'ignore', 'pipe'], env: { ...process.env, ...env }, cwd });
     workers.add(child);
     child.on('exit', () => workers.delete(child));
     let log = '';
@@ -82,7 +88,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const token = mkdtempSync(join(tmpdir(), 'skelevo-queue-crash-'));
     // with --threads 1 the adapter runs in the worker process itself: its crash kills the process mid-job
     const env = { FAULTY_CRASH_ONCE: token, FAULTY_CRASH_AFTER: '12' };
-    const ws = [await startWorker(env), await startWorker(env)];
+    const ws = [await startWorker({ env, args: ['--engine', FAULTY] }), await startWorker({ env, args: ['--engine', FAULTY] })];
     const queued = await evolve({ model, engine: FAULTY, queue: url, config });
     expect(existsSync(join(token, 'crashed'))).toBe(true);
     expect(ws.some((w) => w.exitCode === 1)).toBe(true);
@@ -90,15 +96,18 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     await stop(ws.filter((w) => w.exitCode === null));
   });
 
-  it('marks an individual failed when its job fails every attempt, and evaluates the rest', async () => {
+  it('marks an individual failed when its job fails every attempt, and evaluates the rest (on an adapter the worker lists by a path relative to its own directory)', async () => {
     const model = loadPreset('spider');
     const engine = await loadEngine(FAULTY);
     const sim = simulationOptions(resolveConfig({}));
     const r = createRandom(5);
     const cs = Array.from({ length: 4 }, () => randomChromosome(model.joints.length, r));
     cs[2] = [THROWS, ...cs[2].slice(1)];
-    const ws = [await startWorker()];
-    const ev = await createQueueEvaluator({ url, engine, engineSpec: FAULTY, model, simulation: sim, tuning: { jobSize: 2, backoff: 20 } });
+    // ./faulty.js exists only in the worker's directory, not in the coordinator's
+    const home = mkdtempSync(join(tmpdir(), 'skelevo-worker-home-'));
+    writeFileSync(join(home, 'faulty.js'), `export * from ${JSON.stringify(pathToFileURL(FAULTY).href)};\n`);
+    const ws = [await startWorker({ args: ['--engine', './faulty.js'], cwd: home })];
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: sim, tuning: { jobSize: 2, backoff: 20 } });
     try {
       const results = await ev.evaluate(cs);
       expect(results[2].failed).toBe('queue-error: faulty adapter: the engine crashed');
@@ -113,7 +122,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const model = loadPreset('mudfish');
     const engine = await loadEngine('box2d-wasm');
     const ws = [await startWorker()];
-    const ev = await createQueueEvaluator({ url, engine, engineSpec: 'box2d-wasm', model, simulation: simulationOptions(resolveConfig({})), skelevoVersion: '0.0.1-other' });
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({})), skelevoVersion: '0.0.1-other' });
     try {
       await expect(ev.evaluate([randomChromosome(3, createRandom(1))])).rejects.toThrow(/a queue worker refused the run: incompatible: the run was made by skelevo 0\.0\.1-other/);
     } finally {
@@ -122,7 +131,177 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     }
   });
 
+  it('imports no engine that run settings in Redis name by URL or path: only built-ins and its own --engine modules', async () => {
+    // What anyone who can write to Redis could do: store run settings of
+    // their own and queue a job for them. Each adapter leaves a file behind
+    // when imported.
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-queue-evil-'));
+    const trace = (what) => join(dir, `imported-${what}`);
+    const adapterCode = (what) => `import { writeFileSync } from 'node:fs'; writeFileSync(${JSON.stringify(trace(what))}, '');\n`
+      + `export const name = 'box2d-wasm'; export async function createEngine() { throw new Error('never started'); }\n`;
+    const dataUrl = `data:text/javascript,${encodeURIComponent(adapterCode('data'))}`;
+    const evilFile = join(dir, 'evil-adapter.js');
+    writeFileSync(evilFile, adapterCode('file'));
+    const box2d = await loadEngine('box2d-wasm');
+    const model = loadPreset('mudfish');
+    const ws = [await startWorker()];
+    const redis = new IORedis(url);
+    const queue = new Queue(QUEUE_NAME, { connection: redis });
+    const eventsConnection = new IORedis(url, { maxRetriesPerRequest: null });
+    const events = new QueueEvents(QUEUE_NAME, { connection: eventsConnection });
+    await events.waitUntilReady();
+    const refusal = async (engine) => {
+      const runId = `evil-${randomUUID()}`;
+      await redis.set(specKey(runId), JSON.stringify({
+        skelevo: VERSION, engine: { name: box2d.name, version: box2d.version, build: box2d.build ?? null, ...engine },
+        skeleton: model.document, simulation: simulationOptions(resolveConfig({})),
+      }), 'EX', 60);
+      const job = await queue.add(`${runId}:0:0`, { runId, chromosomes: [randomChromosome(model.joints.length, createRandom(1))] }, { attempts: 1 });
+      try {
+        await job.waitUntilFinished(events, 30_000);
+        return null;
+      } catch (e) {
+        return String(e.message);
+      } finally {
+        await redis.del(specKey(runId));
+        await job.remove().catch(() => {});
+      }
+    };
+    try {
+      // by adapter name (as settings name engines now) and by the old `spec` field alike
+      for (const engine of [{ adapter: dataUrl }, { spec: dataUrl }, { adapter: evilFile, spec: evilFile },
+        { adapter: pathToFileURL(evilFile).href }, { adapter: 'http://example.invalid/adapter.js' }]) {
+        const why = await refusal(engine);
+        expect(why, JSON.stringify(engine).slice(0, 80)).toMatch(/^incompatible: the run uses engine ".*", which this worker does not have \(it has box2d-wasm, planck;/);
+        expect(why).not.toContain('\n');
+      }
+      expect(existsSync(trace('data'))).toBe(false);
+      expect(existsSync(trace('file'))).toBe(false);
+      // and a coordinator whose engine the workers do not have stops with one line
+      const run = evolve({ model, engine: FAULTY, queue: url, config: { seed: 1, generations: 1, populationSize: 4 } });
+      await expect(run).rejects.toThrow(/^a queue worker refused the run: incompatible: the run uses engine "faulty", which this worker does not have \(it has box2d-wasm, planck; start it with --engine PATH to add an adapter\)$/);
+      expect(ws[0].exitCode).toBeNull();
+    } finally {
+      await events.close();
+      await queue.close();
+      eventsConnection.disconnect();
+      redis.disconnect();
+      await stop(ws);
+    }
+  });
+
+  it('never adds a listener to the run\'s signal for good: no MaxListenersExceededWarning over many generations', async () => {
+    const warnings = [];
+    const onWarning = (w) => warnings.push(w);
+    process.on('warning', onWarning);
+    const ws = [await startWorker()];
+    try {
+      const { signal } = new AbortController();
+      const counts = [];
+      const run = await evolve({
+        model: loadPreset('mudfish'), queue: url, signal, config: { seed: 4, generations: 14, populationSize: 4, maxSteps: 30 },
+        onGeneration: () => counts.push(getEventListeners(signal, 'abort').length),
+      });
+      expect(run.generations).toHaveLength(14);
+      expect(Math.max(...counts)).toBeLessThanOrEqual(1);
+      expect(getEventListeners(signal, 'abort')).toHaveLength(0);
+      await sleep(50); // warnings are emitted on a later tick
+      expect(warnings.filter((w) => w.name === 'MaxListenersExceededWarning').map(String)).toEqual([]);
+    } finally {
+      process.off('warning', onWarning);
+      await stop(ws);
+    }
+  });
+
+  it('closes the threads of a run it stops keeping only once no job of that run is under way', async () => {
+    // --threads 2: each run gets a pool of its own; the worker keeps four runs
+    const ws = [await startWorker({ args: ['--threads', '2', '--concurrency', '8'] })];
+    const engine = await loadEngine('box2d-wasm');
+    const model = loadPreset('snake');
+    // a snake lying still runs every step: one evaluation of several seconds
+    const still = Array.from({ length: model.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
+    const short = () => createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 5 })), tuning: { attempts: 1 } });
+    // one attempt: a job whose threads were closed under it fails its individual
+    const long = await createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 240_000 })), tuning: { attempts: 1 } });
+    const others = [];
+    const closed = (ev) => ws[0].log().includes(`run ${ev.runId}: closed`);
+    try {
+      let longDone = false;
+      const pending = long.evaluate([still]).finally(() => { longDone = true; });
+      while (!ws[0].log().includes(`run ${long.runId}:`)) await sleep(10);
+      // four more runs while the long one's job is under way: one too many to keep
+      others.push(...await Promise.all([short(), short(), short(), short()]));
+      for (const [r] of await Promise.all(others.map((ev) => ev.evaluate([still])))) expect(r.failed).toBeUndefined();
+      expect(closed(long)).toBe(false);
+      expect(longDone).toBe(false); // else this test tested nothing
+      expect(closed(others[0]) || closed(others[1]) || closed(others[2]) || closed(others[3])).toBe(true);
+      const [result] = await pending;
+      expect(result.failed).toBeUndefined();
+      expect(result.steps).toBe(240_000);
+      // idle now, and the oldest: the next run's arrival closes it
+      others.push(await short());
+      expect((await others.at(-1).evaluate([still]))[0].failed).toBeUndefined();
+      while (!closed(long)) await sleep(10);
+      expect(ws[0].log()).not.toMatch(/failed/);
+    } finally {
+      for (const ev of [long, ...others]) await ev.close();
+      await stop(ws);
+    }
+  });
+
+  it('renews a live run\'s settings, so that they outlive their TTL and workers that join late can still run its jobs', async () => {
+    const model = loadPreset('mudfish');
+    const engine = await loadEngine('box2d-wasm');
+    const sim = simulationOptions(resolveConfig({ maxSteps: 30 }));
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: sim, tuning: { settingsTtl: 600 } });
+    const redis = new IORedis(url);
+    try {
+      const pttl = await redis.pttl(specKey(ev.runId));
+      expect(pttl).toBeGreaterThan(0);
+      expect(pttl).toBeLessThanOrEqual(600);
+      const cs = Array.from({ length: 3 }, (_, i) => randomChromosome(model.joints.length, createRandom(i)));
+      let ws = [await startWorker()];
+      expect((await ev.evaluate(cs)).filter((x) => x.failed)).toEqual([]);
+      await stop(ws);
+      await sleep(1500); // well past the TTL, no generation under way
+      expect(await redis.exists(specKey(ev.runId))).toBe(1);
+      ws = [await startWorker()];
+      expect((await ev.evaluate(cs)).filter((x) => x.failed)).toEqual([]);
+      await stop(ws);
+    } finally {
+      await ev.close();
+      redis.disconnect();
+    }
+  });
+
+  it('stops the run with a clear error, instead of failing its individuals, when a job finds the run\'s settings gone', async () => {
+    const model = loadPreset('mudfish');
+    const engine = await loadEngine('box2d-wasm');
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 30 })) });
+    const redis = new IORedis(url);
+    let ws = [];
+    try {
+      const generation = ev.evaluate([randomChromosome(model.joints.length, createRandom(2))]);
+      generation.catch(() => {});
+      // jobs queued, no worker yet; then the settings go, as after an expiry or a Redis restart
+      const queue = new Queue(QUEUE_NAME, { connection: redis });
+      while ((await queue.getJobs(['wait'])).every((j) => !j?.name.startsWith(ev.runId))) await sleep(10);
+      await queue.close();
+      await redis.del(specKey(ev.runId));
+      ws = [await startWorker()];
+      await expect(generation).rejects.toThrow(/^a queue worker found no settings for this run in Redis: they expired \(600000 ms unless renewed\) or Redis lost them$/);
+    } finally {
+      await ev.close();
+      redis.disconnect();
+      await stop(ws);
+    }
+  });
+
   it('runs two evolutions at once on one Redis and one set of workers without mixing them, and cleans up', async () => {
+    const redis = new IORedis(url);
+    // Runs of earlier tests (or of an earlier test run on the same Redis) may
+    // have left keys and jobs: only this test's own runs must leave nothing.
+    const before = new Set(await redis.keys('skelevo:run:*'));
     const ws = [await startWorker(), await startWorker()];
     const a = { model: loadPreset('mudfish'), config: { seed: 1, generations: 5 } };
     const b = { model: loadPreset('snake'), config: { seed: 2, generations: 5 } };
@@ -130,11 +309,17 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const [ia, ib] = [await evolve({ ...a, workers: 1 }), await evolve({ ...b, workers: 1 })];
     expect(noTimes(qa.generations)).toEqual(noTimes(ia.generations));
     expect(noTimes(qb.generations)).toEqual(noTimes(ib.generations));
-    const redis = new IORedis(url);
-    expect(await redis.keys('skelevo:run:*')).toEqual([]);
-    expect(await redis.llen('bull:skelevo-evaluate:wait')).toBe(0);
-    redis.disconnect();
     await stop(ws);
+    // the workers log each run they set up: "run <id>: <creature> on <engine> …"
+    const seen = (creature) => new Set(ws.flatMap((w) => [...w.log().matchAll(new RegExp(`run (\\S+): ${creature} on `, 'g'))].map((m) => m[1])));
+    const own = [...seen('mudfish'), ...seen('snake')].filter((id) => !before.has(`skelevo:run:${id}`));
+    expect(new Set(own).size).toBe(2);
+    for (const id of own) expect(await redis.exists(`skelevo:run:${id}`), id).toBe(0);
+    const queue = new Queue(QUEUE_NAME, { connection: redis });
+    const left = await queue.getJobs(['wait', 'delayed', 'prioritized', 'active', 'completed', 'failed']);
+    await queue.close();
+    expect(left.filter((j) => own.some((id) => j?.name.startsWith(`${id}:`))).map((j) => j.name)).toEqual([]);
+    redis.disconnect();
   });
 
   it('resumes a coordinator killed mid-run with --queue to the uninterrupted result', async () => {

@@ -2,17 +2,10 @@
 // or rediss:// for TLS. The password never appears in anything we print.
 import IORedis from 'ioredis';
 import { ConfigError } from '../../errors.js';
+import { redactUrl } from './redact.js';
 
-/** The URL with any password replaced by ***, for messages and logs. */
-export function redactUrl(url) {
-  try {
-    const u = new URL(url);
-    if (u.password) u.password = '***';
-    return u.toString();
-  } catch {
-    return '(an invalid URL)';
-  }
-}
+export { redactUrl };
+export { QUEUE_NAME, specKey } from './protocol.js';
 
 /**
  * @param {string} url
@@ -52,6 +45,3 @@ export async function checkReachable(url) {
     probe.disconnect();
   }
 }
-
-export const QUEUE_NAME = 'skelevo-evaluate';
-export const specKey = (runId) => `skelevo:run:${runId}`;

@@ -11,39 +11,43 @@
 // its individuals failed, as the local pool does.
 import { Queue, QueueEvents } from 'bullmq';
 import { randomUUID } from 'node:crypto';
-import { connect, checkReachable, QUEUE_NAME, specKey, redactUrl } from './connection.js';
+import { connect, checkReachable } from './connection.js';
+import { redactUrl } from './redact.js';
+import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
+import { QUEUE_DEFAULTS } from './defaults.js';
 import { unpackResult, RESULT_WIDTH } from '../result-packing.js';
 import { failedFitness } from '../../fitness.js';
 import { EngineError, ConfigError } from '../../errors.js';
 import { VERSION } from '../../version.js';
 
-export const QUEUE_DEFAULTS = Object.freeze({
-  /** individuals per job */
-  jobSize: 5,
-  /** tries of a job before its individuals are marked failed */
-  attempts: 3,
-  /** ms before the first retry (doubling after) */
-  backoff: 200,
-  /** ms a generation may wait for its jobs before the run fails */
-  generationTimeout: 30 * 60_000,
-});
+export { QUEUE_DEFAULTS };
 
-/** Prefix of an error a worker raises for a job it must not run. */
-export const INCOMPATIBLE = 'incompatible:';
+const MIN = { jobSize: 1, attempts: 1, backoff: 0, generationTimeout: 1, settingsTtl: 100 };
+
+function checkTuning(tuning) {
+  const o = { ...QUEUE_DEFAULTS };
+  for (const [k, v] of Object.entries(tuning ?? {})) {
+    if (v === undefined) continue;
+    if (!(k in MIN)) throw new ConfigError(`unknown queue setting (known: ${Object.keys(MIN).join(', ')})`, { path: `queueTuning.${k}` });
+    if (!Number.isSafeInteger(v) || v < MIN[k]) throw new ConfigError(`expected an integer >= ${MIN[k]}, found ${JSON.stringify(v)}`, { path: `queueTuning.${k}` });
+    o[k] = v;
+  }
+  return o;
+}
 
 /**
  * @param {object} options
  * @param {string} options.url  redis://… or rediss://…
- * @param {import('../../physics-adapter.js').Engine & { specifier?: string }} options.engine
- * @param {string} options.engineSpec  the name or path the workers load the engine by
+ * @param {import('../../physics-adapter.js').Engine & { adapter?: string }} options.engine
+ *   workers load the engine themselves, by its adapter's name (a built-in, or one
+ *   they were started with `--engine`)
  * @param {import('../../skeleton.js').SkeletonModel} options.model
  * @param {object} options.simulation
  * @param {Partial<typeof QUEUE_DEFAULTS>} [options.tuning]
  * @param {string} [options.skelevoVersion]  for tests of the compatibility check
  */
-export async function createQueueEvaluator({ url, engine, engineSpec, model, simulation, tuning = {}, skelevoVersion = VERSION }) {
-  const o = { ...QUEUE_DEFAULTS, ...tuning };
-  if (!engineSpec) throw new ConfigError('give the engine by name or path: queue workers load it themselves', { path: 'engine' });
+export async function createQueueEvaluator({ url, engine, model, simulation, tuning = {}, skelevoVersion = VERSION }) {
+  const o = checkTuning(tuning);
   try {
     await checkReachable(url);
   } catch (e) {
@@ -60,13 +64,24 @@ export async function createQueueEvaluator({ url, engine, engineSpec, model, sim
   // every job in flight waits on these emitters: one listener each
   queue.setMaxListeners(0);
   events.setMaxListeners(0);
-  // Stored once per run; expires by itself if this coordinator dies.
-  await connection.set(specKey(runId), JSON.stringify({
+  // Stored once per run, with a short life that this coordinator keeps
+  // renewing: a dead coordinator's settings soon expire, a live one's never do.
+  // Each renewal writes the whole settings, so a Redis that restarted empty
+  // has them again.
+  const settings = JSON.stringify({
     skelevo: skelevoVersion,
-    engine: { spec: engineSpec, name: engine.name, version: engine.version, build: engine.build ?? null },
+    engine: { adapter: engine.adapter ?? engine.name, name: engine.name, version: engine.version, build: engine.build ?? null },
     skeleton: model.document,
     simulation,
-  }), 'EX', 7 * 24 * 3600);
+  });
+  let storing = Promise.resolve();
+  const store = () => {
+    storing = connection.set(specKey(runId), settings, 'PX', o.settingsTtl).then(() => {}, () => {});
+    return storing;
+  };
+  await connection.set(specKey(runId), settings, 'PX', o.settingsTtl);
+  const renewal = setInterval(store, Math.max(1, Math.floor(o.settingsTtl / 3)));
+  renewal.unref(); // never what keeps a process alive
   const failed = (error) => ({
     fitness: failedFitness(simulation.maxSteps, simulation.fitnessWeights),
     steps: 0, goalReached: false, headTouched: false, failed: error,
@@ -76,8 +91,16 @@ export async function createQueueEvaluator({ url, engine, engineSpec, model, sim
   return {
     runId,
     async evaluate(chromosomes, { signal } = {}) {
+      if (signal?.aborted) throw signal.reason ?? new Error('aborted');
+      await store();
       const results = new Array(chromosomes.length);
-      const abort = new Promise((_, reject) => signal?.addEventListener('abort', () => reject(signal.reason ?? new Error('aborted')), { once: true }));
+      // One listener per generation, removed when it ends: a run's signal
+      // outlives thousands of generations.
+      let onAbort;
+      const abort = new Promise((_, reject) => {
+        onAbort = () => reject(signal.reason ?? new Error('aborted'));
+        signal?.addEventListener('abort', onAbort, { once: true });
+      });
       abort.catch(() => {});
       const gen = generation;
       generation += 1;
@@ -104,6 +127,9 @@ export async function createQueueEvaluator({ url, engine, engineSpec, model, sim
             if (signal?.aborted) throw e;
             const why = String(e?.message ?? e);
             if (why.startsWith(INCOMPATIBLE)) throw new EngineError(`a queue worker refused the run: ${why}`, { path: 'queue' });
+            if (why.startsWith(SETTINGS_GONE)) {
+              throw new EngineError(`a queue worker found no settings for this run in Redis: they expired (${o.settingsTtl} ms unless renewed) or Redis lost them`, { path: 'queue' });
+            }
             if (indices.length > 1) return run(indices.map((i) => [i]));
             results[indices[0]] = failed(`queue-error: ${why.split('\n')[0]}`.slice(0, 300));
             return;
@@ -115,11 +141,17 @@ export async function createQueueEvaluator({ url, engine, engineSpec, model, sim
       }
       const batches = [];
       for (let i = 0; i < chromosomes.length; i += o.jobSize) batches.push(chromosomes.slice(i, i + o.jobSize).map((_, k) => i + k));
-      await run(batches);
+      try {
+        await run(batches);
+      } finally {
+        signal?.removeEventListener('abort', onAbort);
+      }
       return results;
     },
     async close() {
       // a finished run leaves nothing behind: its spec, and any job of it still queued
+      clearInterval(renewal);
+      await storing; // a renewal under way would write the settings back after the delete
       await connection.del(specKey(runId)).catch(() => {});
       await events.close();
       await queue.close();

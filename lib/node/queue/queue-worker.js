@@ -1,10 +1,15 @@
 // `skelevo worker`: takes evaluation jobs from the queue and evaluates them on
-// this machine (on its own worker-thread pool), with the engine each run
-// names. It refuses a run made by another skelevo or engine version.
+// this machine (on its own worker-thread pool). A run names its engine by
+// adapter name; the worker loads it only if it is built in or one the
+// operator listed (`engines`), so nothing written into Redis can make it run
+// code. It refuses a run made by another skelevo or engine version.
 import { Worker, UnrecoverableError } from 'bullmq';
 import { availableParallelism } from 'node:os';
-import { connect, QUEUE_NAME, specKey, redactUrl } from './connection.js';
-import { INCOMPATIBLE } from './queue-evaluator.js';
+import { connect } from './connection.js';
+import { redactUrl } from './redact.js';
+import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
+import { workerEngines, describeEngines } from './worker-engines.js';
+import { createRunCache } from './run-cache.js';
 import { packResult, RESULT_WIDTH } from '../result-packing.js';
 import { loadEngine } from '../engine-loader.js';
 import { validateSkeleton } from '../../skeleton.js';
@@ -12,29 +17,47 @@ import { createInlineEvaluator } from '../../evaluator.js';
 import { createPoolEvaluator } from '../pool-evaluator.js';
 import { VERSION } from '../../version.js';
 
+/** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
+const KEEP_RUNS = 4;
+
+const oneLine = (text) => String(text).replace(/\s+/g, ' ').slice(0, 200);
+
 /**
  * @param {object} options
  * @param {string} options.url
+ * @param {string[]} [options.engines]   adapter module paths this worker may load besides the
+ *   built-in ones; relative paths are resolved against the current directory at start
  * @param {number} [options.concurrency]  jobs taken at once (1)
  * @param {number} [options.threads]      worker threads per run on this machine (availableParallelism)
  * @param {number} [options.lockDuration] ms; a job whose worker stops renewing its lock this long is stalled and re-run
  * @param {(line: string) => void} [options.log]
  */
-export async function startQueueWorker({ url, concurrency = 1, threads = availableParallelism(), lockDuration = 30_000, log = () => {} }) {
+export async function startQueueWorker({ url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000, log = () => {} }) {
+  // before connecting: a bad --engine is the operator's to fix, at once
+  const engines = await workerEngines(allowed);
   const redis = connect(url);
-  const runs = new Map(); // runId → Promise<{ evaluator, model }>
-  const order = [];
-  const KEEP = 4;
 
   async function setUp(runId) {
     const text = await redis.get(specKey(runId));
-    if (!text) throw new UnrecoverableError(`run ${runId} has finished or its settings expired`);
-    const spec = JSON.parse(text);
-    if (spec.skelevo !== VERSION) throw new UnrecoverableError(`${INCOMPATIBLE} the run was made by skelevo ${spec.skelevo}, this worker is ${VERSION}`);
-    const engine = await loadEngine(spec.engine.spec);
+    if (!text) throw new UnrecoverableError(`${SETTINGS_GONE} run ${runId} has no settings in Redis`);
+    let spec;
+    try {
+      spec = JSON.parse(text);
+    } catch {
+      throw new UnrecoverableError(`${INCOMPATIBLE} the run's settings in Redis are not JSON`);
+    }
+    if (spec?.skelevo !== VERSION) throw new UnrecoverableError(`${INCOMPATIBLE} the run was made by skelevo ${oneLine(spec?.skelevo)}, this worker is ${VERSION}`);
+    const adapter = spec.engine?.adapter;
+    // Only the name is looked up: a path or URL in the settings is never imported.
+    const specifier = typeof adapter === 'string' ? engines.get(adapter) : undefined;
+    if (!specifier) {
+      throw new UnrecoverableError(`${INCOMPATIBLE} the run uses engine "${oneLine(adapter)}", which this worker does not have `
+        + `(it has ${[...engines.keys()].join(', ')}; start it with --engine PATH to add an adapter)`);
+    }
+    const engine = await loadEngine(specifier);
     for (const k of ['name', 'version', 'build']) {
       if ((engine[k] ?? null) !== spec.engine[k]) {
-        throw new UnrecoverableError(`${INCOMPATIBLE} the run uses engine ${k} "${spec.engine[k]}", this worker loaded "${engine[k]}"`);
+        throw new UnrecoverableError(`${INCOMPATIBLE} the run uses engine ${k} "${oneLine(spec.engine[k])}", this worker loaded "${engine[k]}"`);
       }
     }
     const model = validateSkeleton(spec.skeleton);
@@ -42,44 +65,29 @@ export async function startQueueWorker({ url, concurrency = 1, threads = availab
       ? createPoolEvaluator({ engine, model, simulation: spec.simulation, workers: threads })
       : createInlineEvaluator(engine, model, spec.simulation);
     log(`run ${runId}: ${model.name} on ${engine.name} ${engine.version}`);
-    return { evaluator, model };
+    return evaluator;
   }
 
-  function runFor(runId) {
-    if (!runs.has(runId)) {
-      const p = setUp(runId);
-      p.catch(() => runs.delete(runId));
-      runs.set(runId, p);
-      order.push(runId);
-      // keep the pools of the last few runs only
-      while (order.length > KEEP) {
-        const old = order.shift();
-        runs.get(old)?.then((r) => r.evaluator.close()).catch(() => {});
-        runs.delete(old);
-      }
-    }
-    return runs.get(runId);
-  }
+  const runs = createRunCache({ keep: KEEP_RUNS, open: setUp, onClose: (runId) => log(`run ${runId}: closed`) });
 
   const workerConnection = connect(url);
-  const worker = new Worker(QUEUE_NAME, async (job) => {
-    const { evaluator } = await runFor(job.data.runId);
+  const worker = new Worker(QUEUE_NAME, async (job) => runs.use(job.data.runId, async (evaluator) => {
     const results = await evaluator.evaluate(job.data.chromosomes);
     const out = new Array(results.length * RESULT_WIDTH);
     results.forEach((r, i) => packResult(r, out, i * RESULT_WIDTH));
     return out;
-  }, { connection: workerConnection, concurrency, lockDuration, stalledInterval: Math.max(500, Math.floor(lockDuration / 2)) });
+  }), { connection: workerConnection, concurrency, lockDuration, stalledInterval: Math.max(500, Math.floor(lockDuration / 2)) });
   worker.on('error', (e) => log(`queue error: ${e.message}`));
   worker.on('failed', (job, e) => log(`job ${job?.name} failed: ${e.message}`));
   await worker.waitUntilReady();
-  log(`worker ready on ${redactUrl(url)}, ${concurrency} job(s) at a time, ${threads} thread(s)`);
+  log(`worker ready on ${redactUrl(url)}, ${concurrency} job(s) at a time, ${threads} thread(s), engines ${describeEngines(engines)}`);
 
   return {
     worker,
     /** Finishes the jobs under way (or hands them back), then stops. */
     async close() {
       await worker.close();
-      for (const p of runs.values()) await p.then((r) => r.evaluator.close()).catch(() => {});
+      await runs.close();
       workerConnection.disconnect();
       redis.disconnect();
     },

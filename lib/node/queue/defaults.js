@@ -1,0 +1,18 @@
+// The queue's tuning, on its own so that `import 'skelevo'` can export it
+// without loading BullMQ and ioredis.
+export const QUEUE_DEFAULTS = Object.freeze({
+  /** individuals per job */
+  jobSize: 5,
+  /** tries of a job before its individuals are marked failed */
+  attempts: 3,
+  /** ms before the first retry (doubling after) */
+  backoff: 200,
+  /** ms a generation may wait for its jobs before the run fails */
+  generationTimeout: 30 * 60_000,
+  /**
+   * ms the run's settings live in Redis unless the coordinator renews them
+   * (it does every third of this while it runs): a dead coordinator's
+   * settings go away soon, a live one's never do
+   */
+  settingsTtl: 10 * 60_000,
+});
