@@ -65,7 +65,7 @@ export async function loadEngine(spec = DEFAULT_ENGINE) {
     try {
       mod = await import(url);
     } catch (e) {
-      throw new EngineError(`cannot load engine "${spec}": ${e.message}`, { path: 'engine', cause: e });
+      throw new EngineError(`cannot load engine "${shown(spec)}": ${String(e?.message ?? e).split('\n')[0]}`, { path: 'engine', cause: e });
     }
   }
   checkAdapterModule(mod, typeof spec === 'string' ? spec : 'engine');
