@@ -1,14 +1,17 @@
 // Distributed evaluation, measured on this machine with a local Redis:
-// evaluations/s through the BullMQ queue with 1 and 2 `skelevo worker`
-// processes against the local worker pool, at population 100 with full
-// 1,200-step evaluations; then the queue's per-job overhead, and from it a
-// projection of the speed-up for 8, 32 and 128 workers.
+// evaluations/s inline on one thread, on the local worker pool (one thread a
+// core), and through the BullMQ queue with one `skelevo worker` using every
+// core and with one single-thread worker a core, at population 100 with full
+// 1,200-step evaluations; then the queue's per-job overhead. From the two
+// measured costs (one evaluation on one thread, one job's overhead) it
+// projects the speed-up for 8, 32 and 128 single-thread workers.
 import { spawn, spawnSync } from 'node:child_process';
 import { createServer } from 'node:net';
+import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { loadPreset, loadEngine, createPoolEvaluator, resolveConfig } from '../lib/index.js';
+import { loadPreset, loadEngine, createPoolEvaluator, createInlineEvaluator, resolveConfig, QUEUE_DEFAULTS } from '../lib/index.js';
 import { simulationOptions } from '../lib/config.js';
-import { createQueueEvaluator, QUEUE_DEFAULTS } from '../lib/node/queue/queue-evaluator.js';
+import { createQueueEvaluator } from '../lib/node/queue/queue-evaluator.js';
 
 const BIN = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
 const freePort = () => new Promise((resolve) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); }); });
@@ -49,36 +52,41 @@ export async function runQueueBench() {
     // a snake lying still runs the full 1,200 steps without touching its head
     const still = Array.from({ length: model.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
     const gens = Array.from({ length: 3 }, () => Array.from({ length: 100 }, () => still.slice()));
-    const cores = 2;
+    const cores = availableParallelism();
+    const row = (label, s, extra = '') => console.log(`  ${label.padEnd(44)}${(gens.length * 100 / s).toFixed(0).padStart(6)} evals/s  ${(tPool / s).toFixed(2)}×${extra}`);
 
+    // One thread, no queue: the cost of one evaluation, measured, not
+    // derived from the pool (which need not scale by exactly its thread count).
+    const tInline = await time(createInlineEvaluator(engine, model, sim), gens);
     const pool = createPoolEvaluator({ engine, model, simulation: sim, workers: cores });
     const tPool = await time(pool, gens);
     await pool.close();
-    const rate = (s) => (gens.length * 100 / s).toFixed(0).padStart(6);
-    console.log('\ndistributed evaluation on this machine (local Redis), population 100, 1,200-step evaluations');
-    console.log(`  local pool, ${cores} threads                     ${rate(tPool)} evals/s  1.00×`);
-    for (const [n, threads] of [[1, cores], [2, 1]]) {
+    console.log(`\ndistributed evaluation on this machine (local Redis, ${cores} cores), population 100, 1,200-step evaluations`);
+    row('inline, 1 thread', tInline);
+    row(`local pool, ${cores} threads`, tPool);
+    for (const [n, threads] of [[1, cores], [cores, 1]]) {
       const ws = await startWorkers(url, n, threads);
-      const ev = await createQueueEvaluator({ url, engine, engineSpec: 'box2d-wasm', model, simulation: sim });
+      const ev = await createQueueEvaluator({ url, engine, model, simulation: sim });
       const tq = await time(ev, gens);
       await ev.close();
       await stopAll(ws);
-      console.log(`  queue, ${n} worker process(es) × ${threads} thread(s)   ${rate(tq)} evals/s  ${(tPool / tq).toFixed(2)}×  (queue overhead ${((tq / tPool - 1) * 100).toFixed(1)} %, goal <= 10 %)`);
+      row(`queue, ${n} worker process(es) × ${threads} thread(s)`, tq, `  (queue overhead ${((tq / tPool - 1) * 100).toFixed(1)} %, goal <= 10 %)`);
     }
 
     // per-job overhead: one-step evaluations, one worker process, one thread
     const tiny = { ...sim, maxSteps: 1 };
     const ws = await startWorkers(url, 1, 1);
-    const ev = await createQueueEvaluator({ url, engine, engineSpec: 'box2d-wasm', model, simulation: tiny, tuning: { jobSize: 1 } });
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: tiny, tuning: { jobSize: 1 } });
     const jobs = Array.from({ length: 5 }, () => Array.from({ length: 40 }, () => still.slice()));
     const tJobs = await time(ev, jobs);
     await ev.close();
     await stopAll(ws);
     const h = tJobs / (jobs.length * 40); // s per job (one worker, jobs in sequence)
-    const c = tPool * cores / (gens.length * 100); // s per 1,200-step evaluation on one thread
+    const c = tInline / (gens.length * 100); // s per 1,200-step evaluation on one thread, measured inline
     const J = QUEUE_DEFAULTS.jobSize;
     console.log(`  per-job overhead ${(h * 1000).toFixed(2)} ms; one 1,200-step snake evaluation ${(c * 1000).toFixed(1)} ms on one thread; ${J} individuals a job`);
-    console.log('\nprojected speed-up over one single-thread worker (generation time = job rounds × (job size × evaluation + overhead)):');
+    console.log('\nprojected speed-up of W single-thread workers over one thread evaluating inline, from the measured evaluation and job costs:');
+    console.log('  (inline: population × evaluation; W workers: ceil(jobs / W) rounds × (job size × evaluation + job overhead))');
     console.log('  workers   population 20   population 100   population 1000');
     for (const W of [8, 32, 128]) {
       const cells = [20, 100, 1000].map((P) => {
