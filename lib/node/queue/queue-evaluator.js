@@ -2,7 +2,8 @@
 // as inline and worker-pool, on a BullMQ queue in Redis. Each generation's
 // individuals become batched jobs; any number of `skelevo worker` processes
 // on any machines take them. The run's skeleton and settings are stored once
-// per run in Redis; jobs carry only chromosomes and the run's id. Results are
+// per run in Redis (and kept alive while the run is); jobs carry only
+// chromosomes and the run's id. Results are
 // placed by index, so they are identical to an inline run's.
 //
 // Faults use BullMQ's own mechanisms: a worker that dies mid-job leaves a
@@ -22,13 +23,14 @@ import { VERSION } from '../../version.js';
 
 export { QUEUE_DEFAULTS };
 
+// Smallest sensible values; a TTL under 100 ms would be renewed every few ms.
 const MIN = { jobSize: 1, attempts: 1, backoff: 0, generationTimeout: 1, settingsTtl: 100 };
 
 function checkTuning(tuning) {
   const o = { ...QUEUE_DEFAULTS };
   for (const [k, v] of Object.entries(tuning ?? {})) {
     if (v === undefined) continue;
-    if (!(k in MIN)) throw new ConfigError(`unknown queue setting (known: ${Object.keys(MIN).join(', ')})`, { path: `queueTuning.${k}` });
+    if (!Object.hasOwn(MIN, k)) throw new ConfigError(`unknown queue setting (known: ${Object.keys(MIN).join(', ')})`, { path: `queueTuning.${k}` });
     if (!Number.isSafeInteger(v) || v < MIN[k]) throw new ConfigError(`expected an integer >= ${MIN[k]}, found ${JSON.stringify(v)}`, { path: `queueTuning.${k}` });
     o[k] = v;
   }
