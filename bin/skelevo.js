@@ -5,14 +5,13 @@
 // (resume rules, engines, files) lives in the library, not here.
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
 import { spawn } from 'node:child_process';
-import { startQueueWorker } from '../lib/node/queue/queue-worker.js';
-import { redactUrl } from '../lib/node/queue/connection.js';
+import { redactUrl } from '../lib/node/queue/redact.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
-  DEFAULT_CONFIG, DEFAULT_ENGINE, SkelevoError, VERSION, FITNESS_TERMS, describeEngine,
+  DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, FITNESS_TERMS, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
-  bodyLength, POOL_DEFAULTS, startStudio, checkAdapter,
+  bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
@@ -252,9 +251,11 @@ program.command('worker')
   .option('--concurrency <n>', 'jobs taken at once (default: twice --threads, so that no thread idles at the end of a job)', integer(1))
   .option('--threads <n>', 'worker threads evaluating each job on this machine', integer(1), availableParallelism())
   .option('--lock-duration <ms>', 'a job whose worker stops renewing its lock this long is re-run elsewhere', integer(500), 30_000)
+  .option('--engine <path>', 'also run jobs of runs on this adapter module (relative to this directory; repeatable). '
+    + `Built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}. A run names its engine by adapter name, never by path`, (v, all = []) => [...all, v])
   .action(async (o) => {
     const log = (line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
-    const w = await startQueueWorker({ url: o.queue, concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads, lockDuration: o.lockDuration, log });
+    const w = await startQueueWorker({ url: o.queue, engines: o.engine ?? [], concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads, lockDuration: o.lockDuration, log });
     await new Promise((resolve) => {
       const stop = () => { process.off('SIGINT', stop); process.off('SIGTERM', stop); resolve(); };
       process.on('SIGINT', stop);
