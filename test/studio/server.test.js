@@ -146,4 +146,13 @@ describe('studio server', () => {
     await studio.runs.get(id).done;
     expect((await call(studio.port, `/api/runs/${id}`)).json().state).toBe('stopped');
   });
+
+  it('answers 404, not a 500 naming the server’s internals, for a folder under a served root', async () => {
+    for (const path of ['/studio/', '/studio//', '/lib/render//', '/lib/render/', '/studio/./']) {
+      const r = await call(studio.port, path);
+      expect(r.status, path).toBe(404);
+      expect(r.json().error, path).toMatch(/^not found: GET /);
+      expect(r.text, path).not.toMatch(/EISDIR|internal/);
+    }
+  });
 });

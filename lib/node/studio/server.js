@@ -4,7 +4,7 @@
 // Bound to loopback; requests whose Host or Origin is not this server are
 // refused, so a web page elsewhere cannot drive it (DNS rebinding, CSRF).
 import { createServer } from 'node:http';
-import { readFileSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { readFileSync, statSync, mkdtempSync, rmSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { tmpdir } from 'node:os';
@@ -37,13 +37,17 @@ function staticFile(pathname) {
   for (const [prefix, dir] of roots) {
     if (pathname.startsWith(prefix)) {
       const file = normalize(join(dir, pathname.slice(prefix.length)));
-      if (file.startsWith(dir + sep) && existsSync(file)) return file;
+      if (file.startsWith(dir + sep) && isFile(file)) return file;
     }
   }
   // chart.js's exports hide its UMD build; it sits beside the CommonJS entry
   if (pathname === '/vendor/chart.umd.js') return join(dirname(require.resolve('chart.js')), 'chart.umd.js');
   return null;
 }
+
+// Only regular files: reading a folder would fail with EISDIR (a 500 that
+// names the server's internals) where the answer is simply "not found".
+const isFile = (file) => statSync(file, { throwIfNoEntry: false })?.isFile() ?? false;
 
 async function readBody(req) {
   const chunks = [];
@@ -167,7 +171,9 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
       if (res.headersSent) { res.end(); return; }
       if (e instanceof HttpError) return sendJson(res, e.status, { error: e.message });
       if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e) });
-      sendJson(res, 500, { error: `internal error: ${e.message}` });
+      // A bug: its details are for the terminal, not for the page.
+      process.stderr.write(`skelevo studio: ${req.method} ${req.url}: ${e?.stack ?? e}\n`);
+      sendJson(res, 500, { error: 'internal error (details are in the studio\'s terminal)' });
     });
   });
   await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', resolve); });
