@@ -8,22 +8,7 @@ import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadPreset } from '../../lib/node/presets.js';
 import { itWith } from '../support/requirements.js';
-
-function call(port, path, { method = 'GET', body, headers = {} } = {}) {
-  return new Promise((resolve, reject) => {
-    const req = request({ host: '127.0.0.1', port, path, method, headers: { ...(body ? { 'content-type': 'application/json' } : {}), ...headers } }, (res) => {
-      const chunks = [];
-      res.on('data', (c) => chunks.push(c));
-      res.on('end', () => {
-        const text = Buffer.concat(chunks).toString('utf8');
-        resolve({ status: res.statusCode, type: res.headers['content-type'], text, json: () => JSON.parse(text) });
-      });
-    });
-    req.on('error', reject);
-    if (body !== undefined) req.write(typeof body === 'string' ? body : JSON.stringify(body));
-    req.end();
-  });
-}
+import { call, peek, readEvents } from './http.js';
 
 describe('studio server', () => {
   let studio;
@@ -154,5 +139,42 @@ describe('studio server', () => {
       expect(r.json().error, path).toMatch(/^not found: GET /);
       expect(r.text, path).not.toMatch(/EISDIR|internal/);
     }
+  });
+
+  it('refuses a request body over 2 MiB with a 413', async () => {
+    const big = JSON.stringify({ elite: { pad: 'x'.repeat(2 * 1024 * 1024) } });
+    for (const path of ['/api/replay', '/api/runs']) {
+      const r = await call(studio.port, path, { method: 'POST', body: big });
+      expect(r.status, path).toBe(413);
+      expect(r.json().error).toBe('request body too large (2 MiB at most)');
+    }
+  });
+
+  describe('event streams', () => {
+    let id;
+    let all;
+    beforeAll(async () => {
+      ({ id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { generations: 4, seed: 5 } } })).json());
+      all = await readEvents(studio.port, id);
+    });
+
+    it('refuses a page of another origin', async () => {
+      const r = await peek(studio.port, `/api/runs/${id}/events`, { headers: { origin: 'http://evil.example' } });
+      expect(r.status).toBe(403);
+      expect(r.type).toMatch(/^application\/json/);
+      expect(JSON.parse(r.text).error).toBe('refused: Origin "http://evil.example" is not this studio');
+      // and the same stream for this studio's own page
+      const own = await peek(studio.port, `/api/runs/${id}/events`, { headers: { origin: `http://127.0.0.1:${studio.port}` } });
+      expect([own.status, own.type]).toEqual([200, 'text/event-stream']);
+    });
+
+    it('sends a reconnecting page (Last-Event-ID) only the events after that id', async () => {
+      expect(all.map((e) => e.id)).toEqual(all.map((_, i) => i));
+      expect(all.at(-1).type).toBe('done');
+      const after = await readEvents(studio.port, id, { headers: { 'last-event-id': '2' } });
+      expect(after).toEqual(all.slice(3));
+      // anything but an event id is a first connection: the whole run
+      for (const bad of ['-3', 'x', '']) expect(await readEvents(studio.port, id, { headers: { 'last-event-id': bad } })).toEqual(all);
+    });
   });
 });

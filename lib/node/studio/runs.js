@@ -54,7 +54,10 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers }) {
       elite: (generation) => elites.get(generation),
       subscribe(req, res) {
         res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
-        const from = Number(req.headers['last-event-id'] ?? -1) + 1;
+        // A reconnecting EventSource sends the last id it saw; anything but
+        // an event id (a page's first connection) gets the whole run.
+        const last = req.headers['last-event-id'];
+        const from = /^\d+$/.test(last ?? '') ? Number(last) + 1 : 0;
         for (const e of events.slice(from)) send(res, e);
         clients.add(res);
         req.on('close', () => clients.delete(res));
