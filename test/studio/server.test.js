@@ -1,5 +1,6 @@
 // The studio's server: loopback only, other origins refused, bad input
-// rejected with the library's messages, and runs that outlive their page.
+// rejected with the library's messages, and runs that outlive their page
+// (the last few finished ones in memory).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { request } from 'node:http';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
@@ -10,12 +11,14 @@ import { loadPreset } from '../../lib/node/presets.js';
 import { itWith } from '../support/requirements.js';
 import { call, peek, readEvents } from './http.js';
 
+const KEEP_FINISHED = 2;
+
 describe('studio server', () => {
   let studio;
   let runsDir;
   beforeAll(async () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-'));
-    studio = await startStudio({ port: 0, runsDir, workers: 1 });
+    studio = await startStudio({ port: 0, runsDir, workers: 1, keepFinishedRuns: KEEP_FINISHED });
   });
   afterAll(() => studio.close());
 
@@ -177,4 +180,25 @@ describe('studio server', () => {
       for (const bad of ['-3', 'x', '']) expect(await readEvents(studio.port, id, { headers: { 'last-event-id': bad } })).toEqual(all);
     });
   });
+
+  it(`keeps running runs and the last ${KEEP_FINISHED} finished ones in memory; older ones only on disk`, async () => {
+    const doc = loadPreset('mudfish').document;
+    const start = async (options) => (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options } })).json();
+    const going = await start({ generations: 100000 });
+    const finished = [];
+    for (let i = 0; i <= KEEP_FINISHED; i++) {
+      const r = await start({ generations: 1, seed: 10 + i });
+      await studio.runs.get(r.id).done;
+      finished.push(r);
+    }
+    const [oldest, ...kept] = finished;
+    const gone = await call(studio.port, `/api/runs/${oldest.id}`);
+    expect(gone.status).toBe(404);
+    expect(gone.json().error).toBe(`no run "${oldest.id}" in memory (the studio keeps its last ${KEEP_FINISHED} finished runs; all are on disk in ${runsDir})`);
+    expect(existsSync(join(oldest.dir, 'elite.json'))).toBe(true);
+    for (const r of kept) expect((await call(studio.port, `/api/runs/${r.id}`)).json().state).toBe('finished');
+    expect((await call(studio.port, `/api/runs/${going.id}`)).json().state).toBe('running');
+    await call(studio.port, `/api/runs/${going.id}/stop`, { method: 'POST', body: {} });
+    await studio.runs.get(going.id).done;
+  }, 60_000);
 });

@@ -1,17 +1,32 @@
 // Runs started from the studio: ordinary run directories written by
 // runEvolution (so the CLI can resume, replay or render them), plus the
 // event log each page subscribes to over Server-Sent Events. A page that
-// goes away never stops or corrupts its run.
+// goes away never stops or corrupts its run. Running and paused runs stay in
+// memory; of the finished ones only the last few do (each holds every event
+// and improved elite), the rest are on disk only.
 import { join } from 'node:path';
 import { runEvolution } from '../run.js';
 import { createEliteDocument } from '../../elite.js';
 
+export const KEEP_FINISHED_RUNS = 20;
+
 /**
- * @param {{ engine: any, runsDir: string, workers?: number }} options
+ * @param {{ engine: any, runsDir: string, workers?: number, keepFinished?: number }} options
+ *   keepFinished: finished runs kept in memory (older ones are dropped, their files stay)
  */
-export function createRunManager({ engine, runsDir, workers: defaultWorkers }) {
+export function createRunManager({ engine, runsDir, workers: defaultWorkers, keepFinished = KEEP_FINISHED_RUNS }) {
   const runs = new Map();
+  const finished = [];
   let counter = 0;
+
+  function retire(run) {
+    finished.push(run.id);
+    while (finished.length > keepFinished) {
+      const old = runs.get(finished.shift());
+      runs.delete(old.id);
+      old.disconnect();
+    }
+  }
 
   function start(model, config, workers = defaultWorkers) {
     counter += 1;
@@ -45,7 +60,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers }) {
     }, (e) => {
       state = 'failed';
       emit('failed', { error: String(e) });
-    });
+    }).finally(() => retire(run));
     const run = {
       id,
       dir: outDir,
@@ -61,6 +76,11 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers }) {
         for (const e of events.slice(from)) send(res, e);
         clients.add(res);
         req.on('close', () => clients.delete(res));
+      },
+      /** Ends the event streams of a run dropped from memory: a reconnect then gets a 404, and stops. */
+      disconnect() {
+        for (const res of clients) res.end();
+        clients.clear();
       },
       pause() {
         if (state === 'running' && !paused) {
@@ -92,6 +112,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers }) {
 
   return {
     start,
+    keepFinished,
     get: (id) => runs.get(id),
     async stopAll() {
       for (const r of runs.values()) r.stop();

@@ -80,11 +80,12 @@ function runOptions(o) {
  * @param {string} [options.runsDir]  where studio runs are written (ordinary run directories)
  * @param {string} [options.engine]
  * @param {number} [options.workers]  default for runs
+ * @param {number} [options.keepFinishedRuns]  finished runs kept in memory (see runs.js)
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager> }>}
  */
-export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers } = {}) {
+export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns } = {}) {
   const engine = await loadEngine(engineSpec);
-  const runs = createRunManager({ engine, runsDir, workers });
+  const runs = createRunManager({ engine, runsDir, workers, keepFinished: keepFinishedRuns });
   let origin = null;
 
   const api = {
@@ -128,7 +129,7 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
     const m = /^\/api\/runs\/([\w-]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(url.pathname);
     if (m) {
       const run = runs.get(m[1]);
-      if (!run) throw new HttpError(404, `no run "${m[1]}"`);
+      if (!run) throw new HttpError(404, `no run "${m[1]}" in memory (the studio keeps its last ${runs.keepFinished} finished runs; all are on disk in ${runsDir})`);
       const [, , action, n] = m;
       if (req.method === 'GET' && action === 'events') return run.subscribe(req, res);
       if (req.method === 'GET' && action === undefined) return sendJson(res, 200, run.summary());
