@@ -181,7 +181,7 @@ const chart = new window.Chart($('chart').getContext('2d'), {
     { label: 'best', data: [], borderColor: '#4a90d9', pointRadius: 0, borderWidth: 2 },
     { label: 'mean', data: [], borderColor: '#f0b429', pointRadius: 0, borderWidth: 2 },
     { label: 'worst', data: [], borderColor: '#c9c9c9', pointRadius: 0, borderWidth: 2 },
-    { label: 'goal (100,000)', data: [], borderColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
+    { label: 'goal', data: [], borderColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
   ] },
   options: { animation: false, responsive: false, plugins: { legend: { position: 'bottom' } }, scales: { x: { title: { display: true, text: 'generation' } } } },
 });
@@ -196,6 +196,8 @@ $('start').onclick = async () => {
     studio.generations = [];
     studio.elites = [];
     for (const d of chart.data.datasets) d.data = [];
+    // the goal level is the run's fitnessWeights.goal, as the server reports it
+    chart.data.datasets[4].label = `goal (${r.goal.toLocaleString('en-US')})`;
     chart.data.labels = [];
     chart.update();
     $('elites-list').innerHTML = '';
@@ -220,7 +222,7 @@ function onGeneration(g) {
   studio.generations.push(g);
   chart.data.labels.push(g.generation);
   const [elite, best, mean, worst, goal] = chart.data.datasets;
-  elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goal.data.push(100000);
+  elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goal.data.push(studio.run.goal);
   chart.update();
   $('run-status').textContent = `generation ${g.generation + 1}: elite ${g.elite.toFixed(1)}${goalNote()}`;
 }

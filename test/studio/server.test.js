@@ -181,6 +181,16 @@ describe('studio server', () => {
     });
   });
 
+  it('reports the run’s goal level (fitnessWeights.goal), which the page’s chart draws', async () => {
+    const doc = loadPreset('mudfish').document;
+    const own = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 1, fitnessWeights: { goal: 5000 } } } })).json();
+    expect(own.goal).toBe(5000);
+    const usual = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 1 } } })).json();
+    expect(usual.goal).toBe(100000);
+    await Promise.all([own, usual].map((r) => studio.runs.get(r.id).done));
+    expect((await call(studio.port, `/api/runs/${own.id}`)).json().goal).toBe(5000);
+  });
+
   it(`keeps running runs and the last ${KEEP_FINISHED} finished ones in memory; older ones only on disk`, async () => {
     const doc = loadPreset('mudfish').document;
     const start = async (options) => (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options } })).json();

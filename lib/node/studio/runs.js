@@ -61,11 +61,13 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       state = 'failed';
       emit('failed', { error: String(e) });
     }).finally(() => retire(run));
+    // The page draws the goal level on its chart; it is the run's, not a constant.
+    const goal = config.fitnessWeights.goal;
     const run = {
       id,
       dir: outDir,
       done,
-      summary: () => ({ id, dir: outDir, state, generations: events.filter((e) => e.type === 'generation').length }),
+      summary: () => ({ id, dir: outDir, state, goal, generations: events.filter((e) => e.type === 'generation').length }),
       elite: (generation) => elites.get(generation),
       subscribe(req, res) {
         res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
@@ -107,7 +109,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       },
     };
     runs.set(id, run);
-    return { id, dir: outDir };
+    return { id, dir: outDir, goal };
   }
 
   return {
