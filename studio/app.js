@@ -232,8 +232,12 @@ async function onElite(e) {
   if ($('follow').checked) { $('elites-list').value = e.generation; await showRunElite(e.generation); }
 }
 async function showRunElite(generation) {
-  const r = await api(`/api/runs/${studio.run.id}/elites/${generation}`);
-  setReplay({ trajectory: r.trajectory, fitness: r.fitness, elite: r.elite, name: r.elite.skeleton.name, generation });
+  try {
+    const r = await api(`/api/runs/${studio.run.id}/elites/${generation}`);
+    setReplay({ trajectory: r.trajectory, fitness: r.fitness, elite: r.elite, name: r.elite.skeleton.name, generation });
+  } catch (err) {
+    $('run-status').textContent = `replay of generation ${generation} failed: ${err.message}`; // e.g. the studio is busy
+  }
 }
 $('elites-list').onchange = () => { $('follow').checked = false; showRunElite(Number($('elites-list').value)); };
 
@@ -296,7 +300,10 @@ $('import').onclick = async () => {
   }
 };
 $('download-elite').onclick = () => { if (studio.replay?.elite) download(new Blob([`${JSON.stringify(studio.replay.elite, null, 2)}\n`], { type: 'application/json' }), 'elite.json'); };
-$('download-gif').onclick = async () => { if (studio.replay?.elite) download(await api('/api/gif', { elite: studio.replay.elite }), 'replay.gif'); };
+$('download-gif').onclick = async () => {
+  if (!studio.replay?.elite) return;
+  try { download(await api('/api/gif', { elite: studio.replay.elite }), 'replay.gif'); } catch (err) { $('run-status').textContent = `GIF failed: ${err.message}`; }
+};
 
 refresh();
 studio.ready = true;

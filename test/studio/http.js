@@ -1,5 +1,10 @@
-// Real HTTP requests to a studio under test.
+// Real HTTP requests to a studio under test, and the documents they post.
 import { request } from 'node:http';
+import { validateSkeleton } from '../../lib/skeleton.js';
+import { randomChromosome } from '../../lib/chromosome.js';
+import { createRandom } from '../../lib/random.js';
+import { resolveConfig } from '../../lib/config.js';
+import { createEliteDocument } from '../../lib/elite.js';
 
 /** One request; resolves with the whole reply. */
 export function call(port, path, { method = 'GET', body, headers = {} } = {}) {
@@ -56,3 +61,27 @@ export function readEvents(port, id, { headers = {}, until = 'done' } = {}) {
   });
 }
 
+/**
+ * A skeleton of `bones` thin bones in a chain, high up in a world without
+ * gravity, so that its head never reaches the ground: every simulation of it
+ * runs its full maxSteps.
+ */
+export function chainSkeleton(bones) {
+  const list = [{ id: 'torso', from: [0, 50], to: [0.2, 50], width: 0.05 }];
+  for (let i = 1; i < bones; i++) list.push({ id: `b${i}`, parent: list[i - 1].id, from: [-(i - 1) * 0.1, 50], to: [-i * 0.1, 50], width: 0.05 });
+  return { version: 1, name: `chain${bones}`, head: { radius: 0.05 }, bones: list, goal: { distance: 1000 }, world: { gravity: [0, 0] } };
+}
+
+/**
+ * An elite document of a random individual (its recorded fitness is made
+ * up, so a replay reports that it differs).
+ * @param {object} engine  a loaded engine (its name and version are recorded)
+ */
+export function eliteOf(skeleton, config, engine, seed = 3) {
+  const model = validateSkeleton(skeleton);
+  const fitness = { total: 0, distance: 0, backtrack: 0, headContact: 0, time: 0 };
+  return createEliteDocument({
+    model, config: resolveConfig(config), engine,
+    elite: { chromosome: randomChromosome(model.joints.length, createRandom(seed)), fitness, goalReached: false, steps: 0, generation: 0 },
+  });
+}

@@ -1,6 +1,7 @@
 // The studio's server: loopback only, other origins refused, bad input
-// rejected with the library's messages, and runs that outlive their page
-// (the last few finished ones in memory).
+// rejected with the library's messages, documents beyond the studio's limits
+// refused, and runs that outlive their page (the last few finished ones in
+// memory). Simulating off the server's thread: simulations.test.js.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { request } from 'node:http';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
@@ -8,8 +9,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
 import { itWith } from '../support/requirements.js';
-import { call, peek, readEvents } from './http.js';
+import { call, peek, readEvents, chainSkeleton, eliteOf } from './http.js';
 
 const KEEP_FINISHED = 2;
 
@@ -151,6 +153,51 @@ describe('studio server', () => {
       expect(r.status, path).toBe(413);
       expect(r.json().error).toBe('request body too large (2 MiB at most)');
     }
+  });
+
+  describe('the studio’s limits on what a document may ask for', () => {
+    let engine;
+    let elite;
+    beforeAll(async () => {
+      engine = await loadEngine('box2d-wasm');
+      elite = eliteOf(loadPreset('mudfish').document, {}, engine);
+    });
+    const post = (path, body) => call(studio.port, path, { method: 'POST', body });
+    const refusal = async (path, body) => {
+      const r = await post(path, body);
+      expect(r.status).toBe(400);
+      return r.json().error;
+    };
+
+    it('refuses an elite asking for more steps than the limit, before simulating it', async () => {
+      const huge = { ...elite, config: { ...elite.config, maxSteps: 2 ** 53 } };
+      const message = 'elite: config.maxSteps: expected at most 12000 (the studio\'s limit), found 9007199254740992';
+      expect(await refusal('/api/replay', { elite: huge })).toBe(message);
+      expect(await refusal('/api/gif', { elite: huge })).toBe(message);
+      expect(studio.simulations.running).toBe(0);
+    });
+
+    it('refuses too many bones, solver iterations, simulated seconds or individuals, naming the field and the limit', async () => {
+      const many = chainSkeleton(65);
+      expect(await refusal('/api/replay', { elite: { ...elite, skeleton: many } }))
+        .toBe('elite: skeleton.bones: expected at most 64 bones (the studio\'s limit), found 65');
+      expect((await post('/api/validate', { skeleton: many })).json())
+        .toEqual({ ok: false, error: 'skeleton: bones: expected at most 64 bones (the studio\'s limit), found 65' });
+      expect(await refusal('/api/runs', { skeleton: many, options: {} })).toBe('skeleton: bones: expected at most 64 bones (the studio\'s limit), found 65');
+      expect(await refusal('/api/replay', { elite: { ...elite, config: { ...elite.config, velocityIterations: 101 } } }))
+        .toBe('elite: config.velocityIterations: expected at most 100 (the studio\'s limit), found 101');
+      expect(await refusal('/api/gif', { elite: { ...elite, config: { ...elite.config, timeStep: 1 } } }))
+        .toBe('elite: config.maxSteps: expected at most 200 s of simulated time, maxSteps × timeStep (the studio\'s limit), found 1200 × 1 s = 1200 s');
+      const doc = loadPreset('mudfish').document;
+      expect(await refusal('/api/runs', { skeleton: doc, options: { maxSteps: 12001 } })).toBe('maxSteps: expected at most 12000 (the studio\'s limit), found 12001');
+      expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 (the studio\'s limit), found 1001');
+    });
+
+    it('accepts a document at the limits', async () => {
+      expect((await post('/api/validate', { skeleton: chainSkeleton(64) })).json()).toEqual({ ok: true, joints: 63, bones: 64 });
+      const r = await post('/api/replay', { elite: { ...elite, config: { ...elite.config, maxSteps: 12000, timeStep: 1 / 60 } } });
+      expect(r.status).toBe(200);
+    });
   });
 
   describe('event streams', () => {

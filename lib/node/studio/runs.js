@@ -5,8 +5,11 @@
 // memory; of the finished ones only the last few do (each holds every event
 // and improved elite), the rest are on disk only.
 import { join } from 'node:path';
+import { availableParallelism } from 'node:os';
 import { runEvolution } from '../run.js';
+import { createPoolEvaluator } from '../pool-evaluator.js';
 import { createEliteDocument } from '../../elite.js';
+import { simulationOptions } from '../../config.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
@@ -28,7 +31,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
     }
   }
 
-  function start(model, config, workers = defaultWorkers) {
+  function start(model, config, workers = defaultWorkers ?? availableParallelism()) {
     counter += 1;
     const id = `studio-${Date.now().toString(36)}-${counter}`;
     const outDir = join(runsDir, `${model.name}-${id}`);
@@ -43,8 +46,11 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       events.push(e);
       for (const res of clients) send(res, e);
     };
+    // One worker still evaluates off the server's thread: evolve() would
+    // run a single worker's evaluations inline, holding every request.
+    const evaluator = workers === 1 ? createPoolEvaluator({ engine, model, simulation: simulationOptions(config), workers: 1 }) : undefined;
     const done = runEvolution({
-      model, engine, config, outDir, signal: controller.signal, workers,
+      model, engine, config, outDir, signal: controller.signal, workers, evaluator,
       onGeneration: async (step) => {
         emit('generation', step.report);
         if (step.improved) {
@@ -60,7 +66,10 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
     }, (e) => {
       state = 'failed';
       emit('failed', { error: String(e) });
-    }).finally(() => retire(run));
+    }).finally(async () => {
+      await evaluator?.close();
+      retire(run);
+    });
     // The page draws the goal level on its chart; it is the run's, not a constant.
     const goal = config.fitnessWeights.goal;
     const run = {

@@ -3,20 +3,22 @@
 // a small JSON + Server-Sent-Events API over the same library the CLI uses.
 // Bound to loopback; requests whose Host or Origin is not this server are
 // refused, so a web page elsewhere cannot drive it (DNS rebinding, CSRF).
+// Replays and GIFs are simulated on worker threads (simulations.js), within
+// the studio's limits (limits.js), so no request holds up the others.
 import { createServer } from 'node:http';
-import { readFileSync, statSync, mkdtempSync, rmSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { tmpdir } from 'node:os';
 import { createRequire } from 'node:module';
 import { validateSkeleton } from '../../skeleton.js';
 import { resolveConfig } from '../../config.js';
 import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
-import { replayElite } from '../../replay.js';
-import { renderGif } from '../render.js';
 import { createRunManager } from './runs.js';
+import { createSimulationPool } from './simulations.js';
+import { checkSkeletonSize, checkConfigLimits, parseStudioElite } from './limits.js';
+import { HttpError } from './http-error.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
@@ -25,10 +27,6 @@ const STATIC = {
 };
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
 const MAX_BODY = 2 * 1024 * 1024;
-
-class HttpError extends Error {
-  constructor(status, message) { super(message); this.status = status; }
-}
 
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
@@ -71,7 +69,14 @@ function runOptions(o) {
   if (workers !== undefined && !(Number.isInteger(workers) && workers >= 1 && workers <= 64)) {
     throw new SkelevoError(`expected an integer in [1, 64], found ${JSON.stringify(workers)}`, { path: 'options.workers' });
   }
+  checkConfigLimits(config, { run: true });
   return { config: resolveConfig(config), workers };
+}
+
+/** A posted skeleton, validated by the library within the studio's limits. */
+function studioSkeleton(doc) {
+  checkSkeletonSize(doc, { file: 'skeleton', path: 'bones' });
+  return validateSkeleton(doc, { file: 'skeleton' });
 }
 
 /**
@@ -81,19 +86,38 @@ function runOptions(o) {
  * @param {string} [options.engine]
  * @param {number} [options.workers]  default for runs
  * @param {number} [options.keepFinishedRuns]  finished runs kept in memory (see runs.js)
- * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager> }>}
+ * @param {{ threads?: number, queue?: number }} [options.simulation]  the replay and GIF threads (see simulations.js)
+ * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager>,
+ *   simulations: { running: number, aborted: number } }>}
  */
-export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns } = {}) {
+export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns, simulation = {} } = {}) {
   const engine = await loadEngine(engineSpec);
+  const simulations = await createSimulationPool({ engine, ...simulation });
   const runs = createRunManager({ engine, runsDir, workers, keepFinished: keepFinishedRuns });
   let origin = null;
+
+  /**
+   * A task on a simulation thread for this request; stopped if the client
+   * hangs up first, so that an abandoned replay does not keep a thread.
+   */
+  async function simulate(res, task) {
+    const hangUp = new AbortController();
+    const onClose = () => { if (!res.writableFinished) hangUp.abort(); };
+    res.on('close', onClose);
+    try {
+      const out = await simulations.run(task, hangUp.signal);
+      return Buffer.from(out.buffer, out.byteOffset, out.length);
+    } finally {
+      res.off('close', onClose);
+    }
+  }
 
   const api = {
     'GET /api/presets': () => listPresets().map((name) => ({ name, skeleton: loadPreset(name).document })),
     'POST /api/validate': async (req) => {
       const body = await readBody(req);
       try {
-        const m = validateSkeleton(body?.skeleton, { file: 'skeleton' });
+        const m = studioSkeleton(body?.skeleton);
         return { ok: true, joints: m.joints.length, bones: m.bones.length };
       } catch (e) {
         if (e instanceof SkelevoError) return { ok: false, error: String(e) };
@@ -102,15 +126,9 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
     },
     'POST /api/runs': async (req) => {
       const body = await readBody(req);
-      const model = validateSkeleton(body?.skeleton, { file: 'skeleton' });
+      const model = studioSkeleton(body?.skeleton);
       const { config, workers: w } = runOptions(body?.options ?? {});
       return runs.start(model, config, w);
-    },
-    'POST /api/replay': async (req) => {
-      const body = await readBody(req);
-      const r = replayElite(body?.elite, engine, { file: 'elite', recordEvery: 2 });
-      return { matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded,
-        name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(r.result.trajectory) };
     },
   };
 
@@ -125,6 +143,17 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
     }
     const key = `${req.method} ${url.pathname}`;
     if (api[key]) return sendJson(res, 200, await api[key](req));
+    if (key === 'POST /api/replay') {
+      const { elite } = (await readBody(req)) ?? {};
+      parseStudioElite(elite);
+      return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite }));
+    }
+    if (key === 'POST /api/gif') {
+      const { elite } = (await readBody(req)) ?? {};
+      parseStudioElite(elite);
+      const gif = await simulate(res, { kind: 'gif', elite });
+      return sendBytes(res, 'image/gif', gif, { 'content-disposition': 'attachment; filename="replay.gif"' });
+    }
 
     const m = /^\/api\/runs\/([\w-]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(url.pathname);
     if (m) {
@@ -137,22 +166,7 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
       if (req.method === 'GET' && action === 'elites' && n !== undefined) {
         const doc = run.elite(Number(n));
         if (!doc) throw new HttpError(404, `run "${m[1]}" has no elite from generation ${n}`);
-        const r = replayElite(doc, engine, { recordEvery: 2 });
-        return sendJson(res, 200, { elite: doc, matches: r.matches, fitness: r.result.fitness, trajectory: packTrajectory(r.result.trajectory) });
-      }
-    }
-    if (req.method === 'POST' && url.pathname === '/api/gif') {
-      const body = await readBody(req);
-      const r = replayElite(body?.elite, engine, { file: 'elite', recordEvery: 1 });
-      const dir = mkdtempSync(join(tmpdir(), 'skelevo-studio-gif-'));
-      try {
-        await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness.total },
-          join(dir, 'replay.gif'), { width: 480, height: 270, fps: 20 });
-        const gif = readFileSync(join(dir, 'replay.gif'));
-        res.writeHead(200, { 'content-type': 'image/gif', 'content-length': gif.length, 'content-disposition': 'attachment; filename="replay.gif"' });
-        return res.end(gif);
-      } finally {
-        rmSync(dir, { recursive: true, force: true });
+        return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: doc, echo: true }));
       }
     }
     if (req.method === 'GET' && url.pathname === '/favicon.ico') { res.writeHead(204); return res.end(); }
@@ -170,6 +184,7 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
   const server = createServer((req, res) => {
     handle(req, res).catch((e) => {
       if (res.headersSent) { res.end(); return; }
+      if (res.destroyed) return; // the client hung up (and its simulation was stopped)
       if (e instanceof HttpError) return sendJson(res, e.status, { error: e.message });
       if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e) });
       // A bug: its details are for the terminal, not for the page.
@@ -177,17 +192,24 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
       sendJson(res, 500, { error: 'internal error (details are in the studio\'s terminal)' });
     });
   });
-  await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', resolve); });
+  try {
+    await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', resolve); });
+  } catch (e) {
+    await simulations.close(); // its threads would keep the process alive
+    throw e;
+  }
   const actualPort = server.address().port;
   origin = `http://127.0.0.1:${actualPort}`;
   return {
     url: `${origin}/`,
     port: actualPort,
     runs,
+    simulations: simulations.stats,
     async close() {
       await runs.stopAll();
       server.closeAllConnections?.();
       await new Promise((resolve) => server.close(() => resolve()));
+      await simulations.close();
     },
   };
 }
@@ -198,7 +220,7 @@ function sendJson(res, status, value) {
   res.end(body);
 }
 
-/** A trajectory as plain JSON for the page (typed arrays become arrays). */
-export function packTrajectory(t) {
-  return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact) };
+function sendBytes(res, type, bytes, headers = {}) {
+  res.writeHead(200, { 'content-type': type, 'content-length': bytes.length, 'cache-control': 'no-store', ...headers });
+  res.end(bytes);
 }

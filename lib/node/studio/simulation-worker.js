@@ -1,0 +1,73 @@
+// A studio simulation thread: replays a posted elite and returns the reply's
+// JSON, or renders its GIF and returns the bytes. The server checks every
+// document (and the studio's limits) before it gets here; this thread does
+// the long part, so that the server keeps answering meanwhile.
+import { workerData } from 'node:worker_threads';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { Piscina } from 'piscina';
+import { replayElite } from '../../replay.js';
+import { renderGif } from '../render.js';
+import { SkelevoError } from '../../errors.js';
+import { CanvasMissingError } from '../canvas.js';
+
+const { adapter, expectEngine } = workerData;
+
+// Top-level await: piscina gives this thread no task until its engine is loaded.
+const engine = await (async () => {
+  const mod = await import(adapter);
+  const e = await mod.createEngine();
+  // The server's engine recorded the elites; another build could replay them differently.
+  for (const k of ['name', 'version', 'build']) {
+    if (expectEngine[k] !== e[k]) throw new Error(`simulation thread loaded engine ${k} "${e[k]}", the studio uses "${expectEngine[k]}"`);
+  }
+  return e;
+})();
+
+/** A trajectory as plain JSON for the page (typed arrays become arrays). */
+export function packTrajectory(t) {
+  return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact) };
+}
+
+/** The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread. */
+function replayReply(doc, echo) {
+  const r = replayElite(doc, engine, { file: 'elite', recordEvery: 2 });
+  const reply = {
+    ...(echo ? { elite: doc } : {}),
+    matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded,
+    name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(r.result.trajectory),
+  };
+  return new TextEncoder().encode(JSON.stringify(reply));
+}
+
+async function gif(doc) {
+  const r = replayElite(doc, engine, { file: 'elite', recordEvery: 1 });
+  const dir = mkdtempSync(join(tmpdir(), 'skelevo-studio-gif-'));
+  try {
+    const file = join(dir, 'replay.gif');
+    await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness.total },
+      file, { width: 480, height: 270, fps: 20 });
+    // a copy, so that moving its buffer to the server cannot take a shared Buffer pool along
+    return new Uint8Array(readFileSync(file));
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+/**
+ * @param {{ kind: 'ping' } | { kind: 'replay', elite: object, echo?: boolean } | { kind: 'gif', elite: object }} task
+ * @returns {Promise<true | Uint8Array | { error: string, status: number }>}
+ */
+export default async function simulate(task) {
+  if (task.kind === 'ping') return true;
+  try {
+    return Piscina.move(task.kind === 'gif' ? await gif(task.elite) : replayReply(task.elite, task.echo));
+  } catch (e) {
+    // An error's class does not cross to the server's thread: decide here
+    // which errors are the request's (or a missing renderer) and not a bug.
+    if (e instanceof CanvasMissingError) return { error: String(e), status: 501 };
+    if (e instanceof SkelevoError) return { error: String(e), status: 400 };
+    throw e;
+  }
+}

@@ -1,0 +1,77 @@
+// The studio's simulation threads: one small piscina pool for the studio's
+// life, so that replays and GIFs never run on the thread that answers
+// requests. Work is bounded three ways: the studio's limits on each
+// document (limits.js), a fixed number of waiting tasks (more is a 503), and
+// a task whose client hangs up is stopped rather than finished for nobody.
+import { Piscina } from 'piscina';
+import { ConfigError, EngineError } from '../../errors.js';
+import { HttpError } from './http-error.js';
+
+const WORKER = new URL('./simulation-worker.js', import.meta.url).href;
+
+export const SIMULATION_DEFAULTS = Object.freeze({
+  /** threads: one replay can wait while a GIF renders */
+  threads: 2,
+  /** tasks that may wait for a thread before more are refused */
+  queue: 8,
+});
+
+/**
+ * @param {object} options
+ * @param {import('../../physics-adapter.js').Engine & { specifier?: string }} options.engine  loaded by name or path
+ * @param {number} [options.threads]
+ * @param {number} [options.queue]
+ */
+export async function createSimulationPool({ engine, threads = SIMULATION_DEFAULTS.threads, queue = SIMULATION_DEFAULTS.queue }) {
+  if (!engine.specifier) {
+    throw new ConfigError('the studio simulates on worker threads, which load the engine themselves: give it by name or module path', { path: 'engine' });
+  }
+  const pool = new Piscina({
+    filename: WORKER,
+    minThreads: 1,
+    maxThreads: threads,
+    idleTimeout: 60_000,
+    workerData: { adapter: engine.specifier, expectEngine: { name: engine.name, version: engine.version, build: engine.build } },
+  });
+  // A thread that cannot load the engine never takes a task; piscina reports
+  // it as an 'error' on the pool. Waiting for one task here makes a broken
+  // engine fail the studio's start instead of its first replay.
+  const startFailure = new Promise((_, reject) => pool.once('error', reject));
+  try {
+    await Promise.race([pool.run({ kind: 'ping' }), startFailure]);
+  } catch (e) {
+    await pool.destroy();
+    throw new EngineError(`the studio's simulation threads could not start the engine: ${String(e?.message ?? e).split('\n')[0]}`, { path: 'engine', cause: e });
+  }
+  startFailure.catch(() => {});
+
+  /** what the pool is doing, for tests and diagnostics */
+  const stats = { running: 0, aborted: 0 };
+
+  return {
+    stats,
+    /**
+     * Runs one task (see simulation-worker.js) on a thread.
+     * @param {object} task
+     * @param {AbortSignal} [signal]  aborting stops the thread at once (piscina starts a fresh one)
+     * @returns {Promise<Uint8Array>}  the reply's bytes
+     */
+    async run(task, signal) {
+      if (stats.running >= threads + queue) {
+        throw new HttpError(503, `the studio is busy: ${stats.running} replays are running or waiting (${threads + queue} at most); try again when one finishes`);
+      }
+      stats.running += 1;
+      try {
+        const out = await pool.run(task, { signal });
+        if (out.error) throw new HttpError(out.status, out.error);
+        return out;
+      } catch (e) {
+        if (signal?.aborted) stats.aborted += 1;
+        throw e;
+      } finally {
+        stats.running -= 1;
+      }
+    },
+    close: () => pool.destroy(),
+  };
+}

@@ -1,0 +1,99 @@
+// The studio simulates on worker threads: while a long replay (or a run's
+// generation) simulates, the server goes on answering. Shown by order — a
+// second request is answered while the first is still simulating — never by
+// timing. The studio here has one simulation thread and room for one waiting
+// task, so that "busy" is easy to reach.
+import { describe, it, expect, beforeAll, afterAll, vi } from 'vitest';
+import { request } from 'node:http';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { call, chainSkeleton, eliteOf } from './http.js';
+
+// Legal, and at the studio's limits of steps and solver iterations: about a
+// second of simulation where a request takes milliseconds.
+const LONG = { maxSteps: 12000, velocityIterations: 100, positionIterations: 100 };
+
+describe('studio simulations off the server thread', () => {
+  let studio;
+  let engine;
+  let long;
+  let short;
+  const post = (path, body) => call(studio.port, path, { method: 'POST', body });
+  const running = (n) => vi.waitFor(() => expect(studio.simulations.running).toBe(n), { timeout: 20_000, interval: 5 });
+  beforeAll(async () => {
+    engine = await loadEngine('box2d-wasm');
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-sim-')), workers: 1, simulation: { threads: 1, queue: 1 } });
+    long = eliteOf(chainSkeleton(24), LONG, engine);
+    short = eliteOf(loadPreset('mudfish').document, {}, engine);
+  });
+  afterAll(() => studio?.close());
+
+  it('answers other requests while a long replay is simulating, and refuses work beyond its queue', async () => {
+    let replied = false;
+    const replay = post('/api/replay', { elite: long }).then((r) => { replied = true; return r; });
+    await running(1);
+    const presets = await call(studio.port, '/api/presets');
+    expect(presets.status).toBe(200);
+    expect(replied).toBe(false);
+    expect(studio.simulations.running).toBe(1);
+
+    // one more may wait for the thread; the one after is refused at once
+    const waiting = post('/api/replay', { elite: short });
+    await running(2);
+    const refused = await post('/api/gif', { elite: short });
+    expect(refused.status).toBe(503);
+    expect(refused.json().error).toBe('the studio is busy: 2 replays are running or waiting (2 at most); try again when one finishes');
+    expect(replied).toBe(false);
+
+    const r = await replay;
+    expect(r.status).toBe(200);
+    const body = r.json();
+    expect(body.trajectory.steps.at(-1)).toBe(12000); // it did simulate all of it
+    expect(body.matches).toBe(false); // the made-up recorded fitness
+    expect((await waiting).status).toBe(200);
+  }, 60_000);
+
+  it('stops the simulation of a client that hangs up, and goes on with a fresh thread', async () => {
+    const req = request({ host: '127.0.0.1', port: studio.port, path: '/api/replay', method: 'POST', headers: { 'content-type': 'application/json' } });
+    req.on('error', () => {});
+    req.end(JSON.stringify({ elite: long }));
+    await running(1);
+    const abortedBefore = studio.simulations.aborted;
+    req.destroy();
+    // with one thread, this waits behind the long replay unless that was stopped
+    const next = await post('/api/replay', { elite: short });
+    expect(next.status).toBe(200);
+    expect(studio.simulations.aborted).toBe(abortedBefore + 1);
+  }, 60_000);
+
+  it('evaluates a one-worker run off the server thread too', async () => {
+    const { id } = (await post('/api/runs', { skeleton: chainSkeleton(24), options: { workers: 1, populationSize: 4, generations: 3, maxSteps: 12000 } })).json();
+    // On generation 0's event the run is evaluating generation 1: a request
+    // sent then is answered before generation 1's event, unless the
+    // evaluation holds the server's thread.
+    const order = await new Promise((resolve, reject) => {
+      const seen = [];
+      const req = request({ host: '127.0.0.1', port: studio.port, path: `/api/runs/${id}/events` }, (res) => {
+        let text = '';
+        res.on('data', (c) => {
+          text += c;
+          const gens = (text.match(/event: generation/g) ?? []).length;
+          if (gens === 1 && !seen.includes('generation 0')) {
+            seen.push('generation 0');
+            call(studio.port, '/api/presets').then((p) => { seen.push(`presets ${p.status}`); }, reject);
+          }
+          if (gens === 2) { seen.push('generation 1'); req.destroy(); resolve(seen); }
+        });
+      });
+      req.on('error', (e) => (e.code === 'ECONNRESET' ? undefined : reject(e)));
+      req.end();
+    });
+    expect(order).toEqual(['generation 0', 'presets 200', 'generation 1']);
+    await post(`/api/runs/${id}/stop`, {});
+    await studio.runs.get(id).done;
+  }, 60_000);
+});
