@@ -5,13 +5,18 @@
 // task, so that "busy" is easy to reach.
 import { describe, it, expect, beforeAll, afterAll, vi } from 'vitest';
 import { request } from 'node:http';
+import { spawn } from 'node:child_process';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadEngine } from '../../lib/node/engine-loader.js';
 import { loadPreset } from '../../lib/node/presets.js';
 import { call, chainSkeleton, eliteOf } from './http.js';
+import { itWith } from '../support/requirements.js';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 
 // Legal, and at the studio's limits of steps and solver iterations: about a
 // second of simulation where a request takes milliseconds.
@@ -95,5 +100,24 @@ describe('studio simulations off the server thread', () => {
     expect(order).toEqual(['generation 0', 'presets 200', 'generation 1']);
     await post(`/api/runs/${id}/stop`, {});
     await studio.runs.get(id).done;
+  }, 60_000);
+
+  // In its own process: this test process has node-canvas loaded on its main
+  // thread (test/support/requirements.js does), which would hide the crash.
+  itWith(['canvas'], '`skelevo studio` exits cleanly on Ctrl-C after a GIF was rendered on a simulation thread', async () => {
+    const child = spawn(process.execPath, [BIN, 'studio', '--port', '0', '--runs', mkdtempSync(join(tmpdir(), 'skelevo-studio-cli-'))], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let stderr = '';
+    child.stderr.on('data', (c) => { stderr += c; });
+    const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal })));
+    const port = await new Promise((resolve, reject) => {
+      let out = '';
+      child.stdout.on('data', (c) => { out += c; const m = /127\.0\.0\.1:(\d+)/.exec(out); if (m) resolve(Number(m[1])); });
+      exited.then(() => reject(new Error(`studio exited before listening: ${stderr}`)));
+    });
+    const gif = await call(port, '/api/gif', { method: 'POST', body: { elite: short } });
+    expect(gif.status).toBe(200);
+    expect(gif.raw.subarray(0, 6).toString('latin1')).toBe('GIF89a');
+    child.kill('SIGINT');
+    expect({ ...(await exited), stderr }).toEqual({ code: 0, signal: null, stderr: '' });
   }, 60_000);
 });

@@ -6,6 +6,7 @@
 import { Piscina } from 'piscina';
 import { ConfigError, EngineError } from '../../errors.js';
 import { HttpError } from './http-error.js';
+import { loadCanvas } from '../canvas.js';
 
 const WORKER = new URL('./simulation-worker.js', import.meta.url).href;
 
@@ -26,6 +27,11 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
   if (!engine.specifier) {
     throw new ConfigError('the studio simulates on worker threads, which load the engine themselves: give it by name or module path', { path: 'engine' });
   }
+  // node-canvas loaded only on worker threads crashes the process (SIGSEGV)
+  // when the last of them exits: its native library is unloaded while cairo
+  // still holds on to it. Loaded here too, it stays for the process's life.
+  // Without node-canvas a GIF is answered 501, so its absence is no error.
+  await loadCanvas().catch(() => {});
   const pool = new Piscina({
     filename: WORKER,
     minThreads: 1,
