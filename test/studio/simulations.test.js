@@ -51,7 +51,7 @@ describe('studio simulations off the server thread', () => {
     await running(2);
     const refused = await post('/api/gif', { elite: short });
     expect(refused.status).toBe(503);
-    expect(refused.json().error).toBe('the studio is busy: 2 replays are running or waiting (2 at most); try again when one finishes');
+    expect(refused.json().error).toBe('the studio is busy: 2 replays or GIFs are running or waiting (2 at most); try again when one finishes');
     expect(replied).toBe(false);
 
     const r = await replay;

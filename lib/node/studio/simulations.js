@@ -64,7 +64,7 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
      */
     async run(task, signal) {
       if (stats.running >= threads + queue) {
-        throw new HttpError(503, `the studio is busy: ${stats.running} replays are running or waiting (${threads + queue} at most); try again when one finishes`);
+        throw new HttpError(503, `the studio is busy: ${stats.running} replays or GIFs are running or waiting (${threads + queue} at most); try again when one finishes`);
       }
       stats.running += 1;
       try {
