@@ -1,5 +1,7 @@
 // The studio's server: loopback only, other origins refused, bad input
-// rejected with the library's messages, and runs that outlive their page.
+// rejected with the library's messages, documents beyond the studio's limits
+// refused, and runs that outlive their page (the last few finished ones in
+// memory). Simulating off the server's thread: simulations.test.js.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { request } from 'node:http';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
@@ -7,30 +9,18 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
 import { itWith } from '../support/requirements.js';
+import { call, peek, readEvents, chainSkeleton, eliteOf } from './http.js';
 
-function call(port, path, { method = 'GET', body, headers = {} } = {}) {
-  return new Promise((resolve, reject) => {
-    const req = request({ host: '127.0.0.1', port, path, method, headers: { ...(body ? { 'content-type': 'application/json' } : {}), ...headers } }, (res) => {
-      const chunks = [];
-      res.on('data', (c) => chunks.push(c));
-      res.on('end', () => {
-        const text = Buffer.concat(chunks).toString('utf8');
-        resolve({ status: res.statusCode, type: res.headers['content-type'], text, json: () => JSON.parse(text) });
-      });
-    });
-    req.on('error', reject);
-    if (body !== undefined) req.write(typeof body === 'string' ? body : JSON.stringify(body));
-    req.end();
-  });
-}
+const KEEP_FINISHED = 2;
 
 describe('studio server', () => {
   let studio;
   let runsDir;
   beforeAll(async () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-'));
-    studio = await startStudio({ port: 0, runsDir, workers: 1 });
+    studio = await startStudio({ port: 0, runsDir, workers: 1, keepFinishedRuns: KEEP_FINISHED });
   });
   afterAll(() => studio.close());
 
@@ -146,4 +136,126 @@ describe('studio server', () => {
     await studio.runs.get(id).done;
     expect((await call(studio.port, `/api/runs/${id}`)).json().state).toBe('stopped');
   });
+
+  it('answers 404, not a 500 naming the server’s internals, for a folder under a served root', async () => {
+    for (const path of ['/studio/', '/studio//', '/lib/render//', '/lib/render/', '/studio/./']) {
+      const r = await call(studio.port, path);
+      expect(r.status, path).toBe(404);
+      expect(r.json().error, path).toMatch(/^not found: GET /);
+      expect(r.text, path).not.toMatch(/EISDIR|internal/);
+    }
+  });
+
+  it('refuses a request body over 2 MiB with a 413', async () => {
+    const big = JSON.stringify({ elite: { pad: 'x'.repeat(2 * 1024 * 1024) } });
+    for (const path of ['/api/replay', '/api/runs']) {
+      const r = await call(studio.port, path, { method: 'POST', body: big });
+      expect(r.status, path).toBe(413);
+      expect(r.json().error).toBe('request body too large (2 MiB at most)');
+    }
+  });
+
+  describe('the studio’s limits on what a document may ask for', () => {
+    let engine;
+    let elite;
+    beforeAll(async () => {
+      engine = await loadEngine('box2d-wasm');
+      elite = eliteOf(loadPreset('mudfish').document, {}, engine);
+    });
+    const post = (path, body) => call(studio.port, path, { method: 'POST', body });
+    const refusal = async (path, body) => {
+      const r = await post(path, body);
+      expect(r.status).toBe(400);
+      return r.json().error;
+    };
+
+    it('refuses an elite asking for more steps than the limit, before simulating it', async () => {
+      const huge = { ...elite, config: { ...elite.config, maxSteps: 2 ** 53 } };
+      const message = 'elite: config.maxSteps: expected at most 12000 (the studio\'s limit), found 9007199254740992';
+      expect(await refusal('/api/replay', { elite: huge })).toBe(message);
+      expect(await refusal('/api/gif', { elite: huge })).toBe(message);
+      expect(studio.simulations.running).toBe(0);
+    });
+
+    it('refuses too many bones, solver iterations, simulated seconds or individuals, naming the field and the limit', async () => {
+      const many = chainSkeleton(65);
+      expect(await refusal('/api/replay', { elite: { ...elite, skeleton: many } }))
+        .toBe('elite: skeleton.bones: expected at most 64 bones (the studio\'s limit), found 65');
+      expect((await post('/api/validate', { skeleton: many })).json())
+        .toEqual({ ok: false, error: 'skeleton: bones: expected at most 64 bones (the studio\'s limit), found 65' });
+      expect(await refusal('/api/runs', { skeleton: many, options: {} })).toBe('skeleton: bones: expected at most 64 bones (the studio\'s limit), found 65');
+      expect(await refusal('/api/replay', { elite: { ...elite, config: { ...elite.config, velocityIterations: 101 } } }))
+        .toBe('elite: config.velocityIterations: expected at most 100 (the studio\'s limit), found 101');
+      expect(await refusal('/api/gif', { elite: { ...elite, config: { ...elite.config, timeStep: 1 } } }))
+        .toBe('elite: config.maxSteps: expected at most 200 s of simulated time, maxSteps × timeStep (the studio\'s limit), found 1200 × 1 s = 1200 s');
+      const doc = loadPreset('mudfish').document;
+      expect(await refusal('/api/runs', { skeleton: doc, options: { maxSteps: 12001 } })).toBe('maxSteps: expected at most 12000 (the studio\'s limit), found 12001');
+      expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 (the studio\'s limit), found 1001');
+    });
+
+    it('accepts a document at the limits', async () => {
+      expect((await post('/api/validate', { skeleton: chainSkeleton(64) })).json()).toEqual({ ok: true, joints: 63, bones: 64 });
+      const r = await post('/api/replay', { elite: { ...elite, config: { ...elite.config, maxSteps: 12000, timeStep: 1 / 60 } } });
+      expect(r.status).toBe(200);
+    });
+  });
+
+  describe('event streams', () => {
+    let id;
+    let all;
+    beforeAll(async () => {
+      ({ id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { generations: 4, seed: 5 } } })).json());
+      all = await readEvents(studio.port, id);
+    });
+
+    it('refuses a page of another origin', async () => {
+      const r = await peek(studio.port, `/api/runs/${id}/events`, { headers: { origin: 'http://evil.example' } });
+      expect(r.status).toBe(403);
+      expect(r.type).toMatch(/^application\/json/);
+      expect(JSON.parse(r.text).error).toBe('refused: Origin "http://evil.example" is not this studio');
+      // and the same stream for this studio's own page
+      const own = await peek(studio.port, `/api/runs/${id}/events`, { headers: { origin: `http://127.0.0.1:${studio.port}` } });
+      expect([own.status, own.type]).toEqual([200, 'text/event-stream']);
+    });
+
+    it('sends a reconnecting page (Last-Event-ID) only the events after that id', async () => {
+      expect(all.map((e) => e.id)).toEqual(all.map((_, i) => i));
+      expect(all.at(-1).type).toBe('done');
+      const after = await readEvents(studio.port, id, { headers: { 'last-event-id': '2' } });
+      expect(after).toEqual(all.slice(3));
+      // anything but an event id is a first connection: the whole run
+      for (const bad of ['-3', 'x', '']) expect(await readEvents(studio.port, id, { headers: { 'last-event-id': bad } })).toEqual(all);
+    });
+  });
+
+  it('reports the run’s goal level (fitnessWeights.goal), which the page’s chart draws', async () => {
+    const doc = loadPreset('mudfish').document;
+    const own = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 1, fitnessWeights: { goal: 5000 } } } })).json();
+    expect(own.goal).toBe(5000);
+    const usual = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 1 } } })).json();
+    expect(usual.goal).toBe(100000);
+    await Promise.all([own, usual].map((r) => studio.runs.get(r.id).done));
+    expect((await call(studio.port, `/api/runs/${own.id}`)).json().goal).toBe(5000);
+  });
+
+  it(`keeps running runs and the last ${KEEP_FINISHED} finished ones in memory; older ones only on disk`, async () => {
+    const doc = loadPreset('mudfish').document;
+    const start = async (options) => (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options } })).json();
+    const going = await start({ generations: 100000 });
+    const finished = [];
+    for (let i = 0; i <= KEEP_FINISHED; i++) {
+      const r = await start({ generations: 1, seed: 10 + i });
+      await studio.runs.get(r.id).done;
+      finished.push(r);
+    }
+    const [oldest, ...kept] = finished;
+    const gone = await call(studio.port, `/api/runs/${oldest.id}`);
+    expect(gone.status).toBe(404);
+    expect(gone.json().error).toBe(`no run "${oldest.id}" in memory (the studio keeps its last ${KEEP_FINISHED} finished runs; all are on disk in ${runsDir})`);
+    expect(existsSync(join(oldest.dir, 'elite.json'))).toBe(true);
+    for (const r of kept) expect((await call(studio.port, `/api/runs/${r.id}`)).json().state).toBe('finished');
+    expect((await call(studio.port, `/api/runs/${going.id}`)).json().state).toBe('running');
+    await call(studio.port, `/api/runs/${going.id}/stop`, { method: 'POST', body: {} });
+    await studio.runs.get(going.id).done;
+  }, 60_000);
 });
