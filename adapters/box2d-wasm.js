@@ -21,6 +21,7 @@ let loading;
 
 function loadBox2D() {
   if (!loading) {
+    /** @type {(options: { wasmBinary: Uint8Array }) => Promise<any>} */
     const factory = require('box2d-wasm/dist/umd/Box2D.js');
     const wasmBinary = readFileSync(require.resolve(`box2d-wasm/dist/umd/${BUILD}`));
     // Emscripten's Node glue installs process-wide handlers that rethrow
@@ -32,7 +33,8 @@ function loadBox2D() {
     };
     loading = factory({ wasmBinary }).then((box2d) => {
       for (const [event, had] of Object.entries(before)) {
-        for (const l of process.listeners(event)) if (!had.has(l)) process.removeListener(event, l);
+        const e = /** @type {any} */ (event);
+        for (const l of process.listeners(e)) if (!had.has(l)) process.removeListener(e, l);
       }
       return box2d;
     });

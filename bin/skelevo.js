@@ -102,6 +102,7 @@ program.command('evolve')
     };
     process.on('SIGINT', onSignal);
     process.on('SIGTERM', onSignal);
+    /** @type {ReturnType<typeof createProgress> | null} */
     let progress = null;
     let name = model?.name;
     let result;

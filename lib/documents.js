@@ -12,7 +12,7 @@ import { describeSchemaError } from './schema-errors.js';
  * The error a user can act on first: an unknown field, when there is one, in
  * place of the "required field missing" it causes (a typo shows as both),
  * with the intended name suggested; otherwise the first error.
- * @param {import('ajv').ErrorObject[]} errors
+ * @param {import('./schema-errors.js').SchemaError[]} errors
  */
 function pickError(errors) {
   const unknown = errors.find((e) => e.keyword === 'additionalProperties');

@@ -12,8 +12,8 @@
  * @property {string} description
  */
 
-/** @type {readonly Gene[]} */
-export const GENES = Object.freeze([
+/** @type {readonly Readonly<Gene>[]} */
+export const GENES = Object.freeze(/** @type {Gene[]} */ ([
   { name: 'maxRotation', min: 0, max: 3, kind: 'real', unit: 'rad', description: "upper joint limit, relative to the drawn pose" },
   { name: 'minRotation', min: -3, max: 0, kind: 'real', unit: 'rad', description: 'lower joint limit, relative to the drawn pose' },
   { name: 'rotationSpeed', min: 0, max: 6, kind: 'real', unit: 'rad/s', description: 'motor speed while active' },
@@ -21,7 +21,7 @@ export const GENES = Object.freeze([
   { name: 'restTime', min: 0, max: 30, kind: 'integer', unit: 'steps', description: 'steps the motor holds still before driving again' },
   { name: 'stuckTime', min: 0, max: 30, kind: 'integer', unit: 'steps', description: 'active and motionless steps tolerated before the direction flips' },
   { name: 'activeStart', min: 0, max: 1, kind: 'boolean', unit: '', description: '1 if the motor drives from the first step' },
-].map(Object.freeze));
+]).map((g) => Object.freeze(g)));
 
 export const GENES_PER_JOINT = GENES.length;
 

@@ -9,7 +9,7 @@ import { ConfigError } from './errors.js';
 /** @typedef {(value: unknown) => string | null} Rule */
 
 /** @returns {Rule} */
-export const integerIn = (min, max = Number.MAX_SAFE_INTEGER) => (v) => (Number.isInteger(v) && v >= min && v <= max
+export const integerIn = (min, max = Number.MAX_SAFE_INTEGER) => (v) => (typeof v === 'number' && Number.isInteger(v) && v >= min && v <= max
   ? null : `expected an integer in [${min}, ${max}]`);
 
 /** @returns {Rule} */
@@ -29,13 +29,13 @@ export const oneOf = (values) => (v) => (values.includes(v) ? null : `expected o
  * @param {T} defaults
  * @param {object | undefined} options
  * @param {{ required?: string[], prefix?: string, file?: string, ErrorClass?: typeof ConfigError }} [where]
- * @returns {T & Record<string, any>}
+ * @returns {{ -readonly [K in keyof T]: T[K] } & Record<string, any>}
  */
 export function checkOptions(rules, defaults, options, { required = [], prefix = '', file, ErrorClass = ConfigError } = {}) {
   if (options !== undefined && (options === null || typeof options !== 'object' || Array.isArray(options))) {
     throw new ErrorClass(`expected an options object, found ${options === null ? 'null' : Array.isArray(options) ? 'an array' : typeof options}`, { path: prefix.replace(/\.$/, '') || 'options', file });
   }
-  const out = { ...defaults };
+  const out = { .../** @type {any} */ (defaults) };
   for (const [k, v] of Object.entries(options ?? {})) {
     const rule = rules[k];
     if (!rule) throw new ErrorClass(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + k, file });

@@ -1,6 +1,22 @@
 // Turns an ajv error into the one line a user reads: a field path in
 // JavaScript notation (`bones[3].width`) and what was expected versus found.
 
+/**
+ * One error of a compiled JSON Schema validator (the fields of ajv's
+ * ErrorObject that skelevo reads).
+ * @typedef {object} SchemaError
+ * @property {string} instancePath  JSON pointer of the bad value, e.g. `/bones/3/width`
+ * @property {string} keyword       the schema keyword that failed
+ * @property {Record<string, any>} params
+ * @property {string} [message]
+ */
+
+/**
+ * A compiled validator (lib/generated/validators.js): true for a valid
+ * document; after a false, `errors` lists why.
+ * @typedef {((data: unknown) => boolean) & { errors?: SchemaError[] | null }} Validator
+ */
+
 /** `/bones/3/width` → `bones[3].width` */
 export function pointerToPath(pointer) {
   return pointer.split('/').slice(1).map((s) => s.replace(/~1/g, '/').replace(/~0/g, '~'))
@@ -22,7 +38,7 @@ function valueAt(doc, pointer) {
 }
 
 /**
- * @param {import('ajv').ErrorObject} e
+ * @param {SchemaError} e
  * @param {unknown} doc  the document that was validated
  * @returns {{ path: string, message: string }}
  */

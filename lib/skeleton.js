@@ -156,7 +156,7 @@ function buildModel(doc, file, fail) {
     head,
     joints: bones.slice(1).map((b, k) => ({ child: k + 1, parent: b.parent, x: b.from[0], y: b.from[1], name: b.id })),
     goal: { distance: d.goal.distance },
-    world: { gravity: [gravity[0], gravity[1]], groundFriction: d.world?.groundFriction ?? SKELETON_DEFAULTS.groundFriction },
+    world: { gravity: /** @type {[number, number]} */ ([gravity[0], gravity[1]]), groundFriction: d.world?.groundFriction ?? SKELETON_DEFAULTS.groundFriction },
     mass: bones.reduce((m, b) => m + b.mass, 0) + head.mass,
     document: d,
   };

@@ -24,8 +24,9 @@
  * @param {number} timeStep
  */
 export function createRecorder(model, bodyCount, every, timeStep) {
+  /** @type {import('./trajectory.js').Trajectory['bodies']} */
   const bodies = [
-    ...model.bones.map((b) => ({ kind: 'box', id: b.id, parent: b.parent, halfLength: b.halfLength, halfWidth: b.halfWidth })),
+    ...model.bones.map((b) => ({ kind: /** @type {const} */ ('box'), id: b.id, parent: b.parent, halfLength: b.halfLength, halfWidth: b.halfWidth })),
     { kind: 'circle', id: 'head', parent: 0, radius: model.head.radius },
   ];
   const poses = [];

@@ -55,7 +55,11 @@ export function validatorsSource() {
   for (const s of Object.values(schemas)) ajv.addSchema(s);
   const exports = Object.fromEntries(Object.entries(schemas).map(([name, s]) => [name, s.$id]));
   const { version } = require('ajv/package.json');
-  return header(`schemas/*.json with ajv ${version}`) + inlineHelpers(standaloneCode(ajv, exports));
+  // ajv's output is not written for the type checker: skip checking it, and
+  // give each export the one type its callers need.
+  const typed = inlineHelpers(standaloneCode(ajv, exports))
+    .replace(/^export const (\w+) = (\w+);$/gm, "/** @type {import('../schema-errors.js').Validator} */\nexport const $1 = $2;");
+  return `// @ts-nocheck\n${header(`schemas/*.json with ajv ${version}`)}${typed}`;
 }
 
 /** The source of lib/generated/version.js. */

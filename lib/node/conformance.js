@@ -9,6 +9,7 @@ import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
 
 const DT = 1 / 60;
+/** @type {import('../physics-adapter.js').WorldDef} */
 const WORLD = { gravity: [0, -10], timeStep: DT, velocityIterations: 8, positionIterations: 3 };
 const BOX = { angle: 0, halfLength: 0.5, halfWidth: 0.1, density: 1, friction: 0.8 };
 

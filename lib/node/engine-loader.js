@@ -58,7 +58,8 @@ export function adapterSpecifier(spec) {
  *   `adapter` (unless given a loaded engine) is the adapter module's `name`
  */
 export async function loadEngine(spec = DEFAULT_ENGINE) {
-  if (spec && typeof spec === 'object' && typeof spec.createWorld === 'function') return spec;
+  if (spec && typeof spec === 'object' && 'createWorld' in spec && typeof spec.createWorld === 'function') return spec;
+  /** @type {any} */
   let mod = spec;
   if (typeof spec === 'string') {
     const url = adapterSpecifier(spec);

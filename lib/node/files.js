@@ -67,7 +67,7 @@ function fsyncPath(path, flags) {
 /**
  * Replaces `file` with `text` atomically.
  * @param {string} file
- * @param {string} text
+ * @param {string | Uint8Array} text
  */
 export function writeFileAtomic(file, text) {
   const tmp = join(dirname(file), `.${basename(file)}.${process.pid}.tmp`);

@@ -17,6 +17,7 @@ import { writeFileAtomic } from './files.js';
 // build (which bundlers and vitest pick, with named exports): take either.
 const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 
+/** @type {Readonly<{ width: number, height: number, fps: number, holdEnd: number }>} px, px, frames per simulated second, s */
 export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30, holdEnd: 1 });
 
 /**
@@ -52,7 +53,7 @@ function checkOptions(o) {
  * Draws every frame of a replay, in order, on one reused canvas.
  * @param {Replay} replay
  * @param {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../render/style.js').RenderStyle> }} [options]
- * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('canvas').Canvas, ctx: CanvasRenderingContext2D }>}
+ * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('canvas').Canvas, ctx: import('canvas').CanvasRenderingContext2D }>}
  */
 export async function* renderFrames(replay, options = {}) {
   const o = { ...RENDER_DEFAULTS, ...options };
@@ -76,7 +77,8 @@ export async function* renderFrames(replay, options = {}) {
       `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
       `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
     ];
-    drawFrame(ctx, { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
+    // node-canvas's context has the DOM's 2D API that drawFrame uses
+    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
     yield { index: i, frameCount: plan.frameCount, canvas, ctx };
   }
 }

@@ -147,6 +147,7 @@ const RESUMABLE = ['generations'];
  * @property {number} [retries]
  * @property {string} [queue]
  * @property {object} [queueTuning]
+ * @property {import('../evaluator.js').Evaluator} [evaluator]  evaluate here instead (overrides workers and queue)
  */
 
 /**

@@ -12,7 +12,7 @@ import { resolveConfig } from '../config.js';
  * @throws {import('../errors.js').SkelevoError} naming the file, field and problem
  */
 export function validateFile(file) {
-  const doc = readJsonFile(file);
+  const doc = /** @type {any} */ (readJsonFile(file));
   const has = (k) => doc !== null && typeof doc === 'object' && !Array.isArray(doc) && k in doc;
   if (has('kind') && doc.kind === 'skelevo-checkpoint') {
     checkDocument('checkpoint', doc, { file });

@@ -56,7 +56,7 @@ export function drawFrame(ctx, f, style) {
   ctx.stroke();
 
   // start (faint) and goal (green) lines
-  for (const [x, colour, w] of [[t.startX, style.startLine, 1.5], [t.goalX, style.goal, 3]]) {
+  for (const [x, colour, w] of /** @type {[number, string, number][]} */ ([[t.startX, style.startLine, 1.5], [t.goalX, style.goal, 3]])) {
     ctx.strokeStyle = colour;
     ctx.lineWidth = w;
     ctx.beginPath();

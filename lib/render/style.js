@@ -1,6 +1,30 @@
 // How a frame looks. Every colour and size here can be overridden per call.
 
-/** @typedef {typeof DEFAULT_STYLE} RenderStyle */
+/**
+ * @typedef {object} RenderStyle  colours are CSS colours; sizes as noted
+ * @property {string} background
+ * @property {string} ground
+ * @property {string} groundLine
+ * @property {string} marks
+ * @property {string} startLine
+ * @property {string} goal
+ * @property {string} bone
+ * @property {string} boneOutline
+ * @property {string} joint
+ * @property {string} jointOutline
+ * @property {string} head
+ * @property {string} headContact
+ * @property {string} headOutline
+ * @property {string} text
+ * @property {string} overlay
+ * @property {string} font
+ * @property {number} viewHeight   metres of world shown from top to bottom, at least
+ * @property {number} groundShare  share of the image height below the ground line
+ * @property {number} cameraLag    seconds the camera takes to catch up with the creature
+ * @property {boolean} labels      draw the overlay and the distance labels
+ */
+
+/** @type {Readonly<RenderStyle>} */
 export const DEFAULT_STYLE = Object.freeze({
   background: '#eef3f8',
   ground: '#c9b79c',

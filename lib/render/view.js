@@ -9,6 +9,9 @@
  * @property {(i: number) => number} recordedFrame  index into the trajectory for output frame i
  * @property {number} scale        pixels per metre
  * @property {number} groundY      pixel row of y = 0
+ * @property {number} width        px
+ * @property {number} height       px
+ * @property {number} fps
  */
 
 /**

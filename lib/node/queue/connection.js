@@ -1,6 +1,6 @@
 // Redis connections for the queue, from a URL: redis://[:password@]host:port[/db]
 // or rediss:// for TLS. The password never appears in anything we print.
-import IORedis from 'ioredis';
+import { Redis } from 'ioredis';
 import { ConfigError } from '../../errors.js';
 import { redactUrl } from './redact.js';
 
@@ -9,7 +9,7 @@ export { QUEUE_NAME, specKey } from './protocol.js';
 
 /**
  * @param {string} url
- * @returns {IORedis}
+ * @returns {Redis}
  */
 export function connect(url) {
   let u;
@@ -19,7 +19,7 @@ export function connect(url) {
   }
   // BullMQ's blocking commands need maxRetriesPerRequest: null; ioredis
   // reconnects by itself when Redis restarts.
-  const redis = new IORedis(url, { maxRetriesPerRequest: null, enableReadyCheck: true, lazyConnect: false });
+  const redis = new Redis(url, { maxRetriesPerRequest: null, enableReadyCheck: true, lazyConnect: false });
   // Connection errors are retried by ioredis; keep them from crashing the
   // process as unhandled 'error' events, and never print the URL with its password.
   redis.on('error', () => {});
@@ -33,7 +33,7 @@ export function connect(url) {
  */
 export async function checkReachable(url) {
   connect(url).disconnect(); // validates the URL's form
-  const probe = new IORedis(url, { lazyConnect: true, maxRetriesPerRequest: 1, retryStrategy: () => null, connectTimeout: 5000 });
+  const probe = new Redis(url, { lazyConnect: true, maxRetriesPerRequest: 1, retryStrategy: () => null, connectTimeout: 5000 });
   let cause = null;
   probe.on('error', (e) => { cause ??= e; });
   try {

@@ -92,6 +92,10 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
 
   return {
     runId,
+    /**
+     * @param {number[][]} chromosomes
+     * @param {{ signal?: AbortSignal }} [options]
+     */
     async evaluate(chromosomes, { signal } = {}) {
       if (signal?.aborted) throw signal.reason ?? new Error('aborted');
       await store();

@@ -36,6 +36,7 @@ function staticFile(pathname) {
   // (test/architecture.test.js keeps it so). The Node side is never served.
   const lib = join(ROOT, 'lib');
   const isCore = (file) => file.endsWith('.js') && !file.startsWith(join(lib, 'node') + sep) && file !== join(lib, 'index.js');
+  /** @type {[string, string, (file: string) => boolean][]} */
   const roots = [['/studio/', join(ROOT, 'studio'), () => true], ['/lib/', lib, isCore]];
   for (const [prefix, dir, allowed] of roots) {
     if (pathname.startsWith(prefix)) {
@@ -198,12 +199,12 @@ export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSp
     });
   });
   try {
-    await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', resolve); });
+    await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', () => resolve(undefined)); });
   } catch (e) {
     await simulations.close(); // its threads would keep the process alive
     throw e;
   }
-  const actualPort = server.address().port;
+  const actualPort = /** @type {import('node:net').AddressInfo} */ (server.address()).port;
   origin = `http://127.0.0.1:${actualPort}`;
   return {
     url: `${origin}/`,

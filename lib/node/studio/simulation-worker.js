@@ -62,7 +62,7 @@ async function gif(doc) {
 export default async function simulate(task) {
   if (task.kind === 'ping') return true;
   try {
-    return Piscina.move(task.kind === 'gif' ? await gif(task.elite) : replayReply(task.elite, task.echo));
+    return /** @type {Uint8Array} */ (Piscina.move(task.kind === 'gif' ? await gif(task.elite) : replayReply(task.elite, task.echo)));
   } catch (e) {
     // An error's class does not cross to the server's thread: decide here
     // which errors are the request's (or a missing renderer) and not a bug.
