@@ -33,8 +33,8 @@ function loadBox2D() {
     };
     loading = factory({ wasmBinary }).then((box2d) => {
       for (const [event, had] of Object.entries(before)) {
-        const e = /** @type {any} */ (event);
-        for (const l of process.listeners(e)) if (!had.has(l)) process.removeListener(e, l);
+        /** @type {Function[]} */ (process.listeners(/** @type {any} */ (event)))
+          .filter((l) => !had.has(l)).forEach((l) => process.removeListener(event, /** @type {any} */ (l)));
       }
       return box2d;
     });
