@@ -34,7 +34,7 @@ function loadBox2D() {
     loading = factory({ wasmBinary }).then((box2d) => {
       for (const [event, had] of Object.entries(before)) {
         /** @type {Function[]} */ (process.listeners(/** @type {any} */ (event)))
-          .filter((l) => !had.has(l)).forEach((l) => process.removeListener(event, /** @type {any} */ (l)));
+          .filter((l) => !/** @type {Set<unknown>} */ (had).has(l)).forEach((l) => process.removeListener(event, /** @type {any} */ (l)));
       }
       return box2d;
     });
