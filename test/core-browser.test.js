@@ -9,7 +9,8 @@ import { readFileSync, readdirSync, existsSync, statSync } from 'node:fs';
 import { join, normalize, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import * as core from '../lib/core.js';
-import { describeWith, CHROMIUM } from './support/requirements.js';
+import { describeWith } from './support/requirements.js';
+import { launchChromium } from './support/browser.js';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const LIB = join(ROOT, 'lib');
@@ -94,12 +95,8 @@ describeWith(['chromium'], 'skelevo/core in a browser', () => {
   let problems = [];
 
   beforeAll(async () => {
-    const { chromium } = await import('playwright-core');
     server = await serveLib();
-    browser = await chromium.launch({
-      executablePath: CHROMIUM, headless: true,
-      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    });
+    browser = await launchChromium();
     page = await browser.newPage();
     page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
     page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });

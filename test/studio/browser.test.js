@@ -12,7 +12,8 @@ import { spawnSync } from 'node:child_process';
 import pixelmatch from 'pixelmatch';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadCanvas } from '../../lib/node/canvas.js';
-import { describeWith, itWith, CHROMIUM } from '../support/requirements.js';
+import { describeWith, itWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const GOLDEN = fileURLToPath(new URL('../golden/studio/editor.png', import.meta.url));
@@ -23,12 +24,8 @@ describeWith(['chromium'], 'studio in a browser', () => {
   let page;
   const errors = [];
   beforeAll(async () => {
-    const { chromium } = await import('playwright-core');
     studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-ui-')), workers: 2 });
-    browser = await chromium.launch({
-      executablePath: CHROMIUM, headless: true,
-      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    });
+    browser = await launchChromium();
     page = await browser.newPage({ viewport: { width: 1520, height: 1100 }, deviceScaleFactor: 1 });
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(studio.url);

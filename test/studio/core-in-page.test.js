@@ -10,7 +10,8 @@ import { fileURLToPath } from 'node:url';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { validateSkeleton } from '../../lib/skeleton.js';
 import { moduleGraph } from '../support/module-graph.js';
-import { describeWith, CHROMIUM } from '../support/requirements.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const HUMAN = JSON.parse(readFileSync(join(ROOT, 'fixtures', 'human.json'), 'utf8'));
@@ -47,11 +48,7 @@ describeWith(['chromium'], 'studio page validation', () => {
   const problems = [];
   const asked = [];
   beforeAll(async () => {
-    const { chromium } = await import('playwright-core');
-    browser = await chromium.launch({
-      executablePath: CHROMIUM, headless: true,
-      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    });
+    browser = await launchChromium();
     page = await browser.newPage({ viewport: { width: 1520, height: 1100 } });
     page.on('pageerror', (e) => problems.push(e.message));
     // The server's validation is out of reach: whatever the page shows, it worked out itself.
