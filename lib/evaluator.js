@@ -17,6 +17,7 @@ import { ConfigError, EngineError } from './errors.js';
  * @property {boolean} goalReached
  * @property {boolean} headTouched
  * @property {string} [failed]
+ * @property {unknown} [error]  not enumerable: what an inline evaluation threw, if it did
  */
 
 /**
@@ -66,9 +67,10 @@ export function failedResult(simulation, failed) {
  * @param {unknown} retries
  */
 export function retriesProblem(retries) {
-  return Number.isInteger(retries) && retries >= 0 ? null : 'expected an integer >= 0 (re-runs of a failed individual)';
+  return typeof retries === 'number' && Number.isInteger(retries) && retries >= 0 ? null : 'expected an integer >= 0 (re-runs of a failed individual)';
 }
 
+/** @param {import('./simulate.js').SimulationResult} r @returns {EvaluationResult} */
 const pick = ({ fitness, steps, goalReached, headTouched, failed }) => (failed
   ? { fitness, steps, goalReached, headTouched, failed }
   : { fitness, steps, goalReached, headTouched });

@@ -5,6 +5,7 @@ import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames, createCamera } from '/lib/render/view.js';
 import { emptyDoc, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf } from '/studio/skeleton-doc.js';
+import { validateSkeleton, SkelevoError } from '/lib/core.js';
 
 const $ = (id) => document.getElementById(id);
 const api = async (path, body) => {
@@ -76,13 +77,19 @@ function refresh() {
   clearTimeout(validateTimer);
   validateTimer = setTimeout(validate, 120);
 }
-async function validate() {
+// In the page, with the library's own code: every edit gets the CLI's exact
+// message without a round trip to the server.
+function validate() {
   const el = $('validation');
   if (studio.doc.bones.length === 0) { el.textContent = 'draw a torso to start'; el.className = 'validation'; studio.valid = false; return; }
-  const r = await api('/api/validate', { skeleton: studio.doc });
-  studio.valid = r.ok;
-  el.textContent = r.ok ? `valid: ${r.bones} bones, ${r.joints} joints` : r.error;
-  el.className = `validation ${r.ok ? 'ok' : 'error'}`;
+  const show = (ok, text) => { studio.valid = ok; el.textContent = text; el.className = `validation ${ok ? 'ok' : 'error'}`; };
+  try {
+    const m = validateSkeleton(studio.doc, { file: 'skeleton' });
+    show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`);
+  } catch (e) {
+    if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
+    show(false, String(e));
+  }
 }
 
 const mode = () => document.querySelector('input[name=mode]:checked').value;
@@ -181,7 +188,7 @@ const chart = new window.Chart($('chart').getContext('2d'), {
     { label: 'best', data: [], borderColor: '#4a90d9', pointRadius: 0, borderWidth: 2 },
     { label: 'mean', data: [], borderColor: '#f0b429', pointRadius: 0, borderWidth: 2 },
     { label: 'worst', data: [], borderColor: '#c9c9c9', pointRadius: 0, borderWidth: 2 },
-    { label: 'goal (100,000)', data: [], borderColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
+    { label: 'goal', data: [], borderColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
   ] },
   options: { animation: false, responsive: false, plugins: { legend: { position: 'bottom' } }, scales: { x: { title: { display: true, text: 'generation' } } } },
 });
@@ -196,6 +203,8 @@ $('start').onclick = async () => {
     studio.generations = [];
     studio.elites = [];
     for (const d of chart.data.datasets) d.data = [];
+    // the goal level is the run's fitnessWeights.goal, as the server reports it
+    chart.data.datasets[4].label = `goal (${r.goal.toLocaleString('en-US')})`;
     chart.data.labels = [];
     chart.update();
     $('elites-list').innerHTML = '';
@@ -220,7 +229,7 @@ function onGeneration(g) {
   studio.generations.push(g);
   chart.data.labels.push(g.generation);
   const [elite, best, mean, worst, goal] = chart.data.datasets;
-  elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goal.data.push(100000);
+  elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goal.data.push(studio.run.goal);
   chart.update();
   $('run-status').textContent = `generation ${g.generation + 1}: elite ${g.elite.toFixed(1)}${goalNote()}`;
 }
@@ -230,8 +239,12 @@ async function onElite(e) {
   if ($('follow').checked) { $('elites-list').value = e.generation; await showRunElite(e.generation); }
 }
 async function showRunElite(generation) {
-  const r = await api(`/api/runs/${studio.run.id}/elites/${generation}`);
-  setReplay({ trajectory: r.trajectory, fitness: r.fitness, elite: r.elite, name: r.elite.skeleton.name, generation });
+  try {
+    const r = await api(`/api/runs/${studio.run.id}/elites/${generation}`);
+    setReplay({ trajectory: r.trajectory, fitness: r.fitness, elite: r.elite, name: r.elite.skeleton.name, generation });
+  } catch (err) {
+    $('run-status').textContent = `replay of generation ${generation} failed: ${err.message}`; // e.g. the studio is busy
+  }
 }
 $('elites-list').onchange = () => { $('follow').checked = false; showRunElite(Number($('elites-list').value)); };
 
@@ -294,7 +307,10 @@ $('import').onclick = async () => {
   }
 };
 $('download-elite').onclick = () => { if (studio.replay?.elite) download(new Blob([`${JSON.stringify(studio.replay.elite, null, 2)}\n`], { type: 'application/json' }), 'elite.json'); };
-$('download-gif').onclick = async () => { if (studio.replay?.elite) download(await api('/api/gif', { elite: studio.replay.elite }), 'replay.gif'); };
+$('download-gif').onclick = async () => {
+  if (!studio.replay?.elite) return;
+  try { download(await api('/api/gif', { elite: studio.replay.elite }), 'replay.gif'); } catch (err) { $('run-status').textContent = `GIF failed: ${err.message}`; }
+};
 
 refresh();
 studio.ready = true;

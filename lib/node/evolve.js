@@ -9,7 +9,7 @@ import { workersFor } from './worker-count.js';
 import { resolveConfig, simulationOptions } from '../config.js';
 import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
-import { createQueueEvaluator } from './queue/queue-evaluator.js';
+import { createQueueEvaluator } from './queue/lazy.js';
 
 /**
  * @typedef {object} NodeEvolveOptions
@@ -25,22 +25,22 @@ import { createQueueEvaluator } from './queue/queue-evaluator.js';
  *   is marked failed (default 2; 0: none)
  * @property {string} [queue]  redis://… : evaluate on `skelevo worker` processes through BullMQ (overrides workers)
  * @property {object} [queueTuning]  see QUEUE_DEFAULTS
- * @property {string} [engineSpec]  the engine's name or path as queue workers should load it
- *   (default: `engine` when it is a string, else the engine's name)
  * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
+ * @property {import('../genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a state a
+ *   previous run yielded (`step.state`): the result is that of the uninterrupted run
  */
 
 /**
  * @param {NodeEvolveOptions} options
  */
-export async function* evolveGenerations({ engine = DEFAULT_ENGINE, engineSpec, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
+export async function* evolveGenerations({ engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
   const loaded = await loadEngine(engine);
   const config = resolveConfig(options.config);
   const simulation = simulationOptions(config);
   let own = null;
   if (!evaluator && queue) {
-    own = await createQueueEvaluator({ url: queue, engine: loaded, engineSpec: engineSpec ?? (typeof engine === 'string' ? engine : loaded.name), model: options.model, simulation, tuning: queueTuning });
+    own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning });
   } else if (!evaluator) {
     own = localEvaluator({ engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize, evaluationTimeout, retries });
   }

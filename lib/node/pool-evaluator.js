@@ -65,6 +65,7 @@ export function createPoolEvaluator(options) {
     if (!KNOWN.includes(k)) throw new ConfigError(`unknown option (known: ${KNOWN.join(', ')})`, { path: k });
   }
   const { engine, model, simulation } = options;
+  /** @type {{ evaluationTimeout: number, retries: number, batchesPerWorker: number, startupTimeout: number, resourceLimits?: import('node:worker_threads').ResourceLimits }} */
   const o = { ...POOL_DEFAULTS };
   for (const [k, rule] of Object.entries(OPTION_RULES)) {
     if (options[k] === undefined) continue;

@@ -9,14 +9,15 @@ import { loadCanvas } from './canvas.js';
 import { drawFrame } from '../render/draw.js';
 import { planFrames, createCamera } from '../render/view.js';
 import { DEFAULT_STYLE } from '../render/style.js';
-import { replayElite } from '../replay.js';
-import { ReplayMismatchError, ConfigError } from '../errors.js';
+import { replayElite, assertReplayMatches } from '../replay.js';
+import { ConfigError } from '../errors.js';
 import { writeFileAtomic } from './files.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
 // build (which bundlers and vitest pick, with named exports): take either.
 const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 
+/** @type {Readonly<{ width: number, height: number, fps: number, holdEnd: number }>} px, px, frames per simulated second, s */
 export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30, holdEnd: 1 });
 
 /**
@@ -24,24 +25,21 @@ export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30,
  * @property {import('../trajectory.js').Trajectory} trajectory  recorded every step
  * @property {string} name
  * @property {number} [generation]
- * @property {number} fitness
+ * @property {import('../fitness.js').FitnessTerms} fitness  the replay's terms
  */
 
 /**
  * Re-simulates an elite with every step recorded and checks that it scores
  * what its file says.
- * @param {unknown} doc  elite document
+ * @param {unknown} doc  elite document (or what readEliteFile / parseEliteDocument returned)
  * @param {import('../physics-adapter.js').Engine} engine
  * @param {{ file?: string, allowMismatch?: boolean }} [options]
  * @returns {Replay}
  */
 export function prepareReplay(doc, engine, { file, allowMismatch = false } = {}) {
   const r = replayElite(doc, engine, { file, recordEvery: 1 });
-  if (!r.matches && !allowMismatch) {
-    const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
-    throw new ReplayMismatchError(`fitness differs from the recording, not rendering: ${diff}`, { file });
-  }
-  return { trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness.total };
+  if (!allowMismatch) assertReplayMatches(r, { file, doing: 'not rendering' });
+  return { trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness };
 }
 
 function checkOptions(o) {
@@ -55,7 +53,7 @@ function checkOptions(o) {
  * Draws every frame of a replay, in order, on one reused canvas.
  * @param {Replay} replay
  * @param {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../render/style.js').RenderStyle> }} [options]
- * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('canvas').Canvas, ctx: CanvasRenderingContext2D }>}
+ * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('canvas').Canvas, ctx: import('canvas').CanvasRenderingContext2D }>}
  */
 export async function* renderFrames(replay, options = {}) {
   const o = { ...RENDER_DEFAULTS, ...options };
@@ -75,11 +73,12 @@ export async function* renderFrames(replay, options = {}) {
     const headX = t.poses[base + head * 3];
     const overlay = [
       `${replay.name}${replay.generation === undefined ? '' : `, generation ${replay.generation}`}`,
-      `fitness ${replay.fitness.toFixed(1)}`,
+      `fitness ${replay.fitness.total.toFixed(1)}`,
       `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
       `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
     ];
-    drawFrame(ctx, { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
+    // node-canvas's context has the DOM's 2D API that drawFrame uses
+    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
     yield { index: i, frameCount: plan.frameCount, canvas, ctx };
   }
 }

@@ -7,7 +7,7 @@ export const RESULT_WIDTH = 8;
 
 /**
  * @param {import('../evaluator.js').EvaluationResult} r
- * @param {Float64Array} out
+ * @param {Float64Array | number[]} out
  * @param {number} o  offset
  */
 export function packResult(r, out, o) {

@@ -42,7 +42,7 @@ export function createTaskBlock(count) {
     finished: (k) => Atomics.load(status, k) !== PENDING,
     /**
      * @param {number} k
-     * @returns {{ result: import('../evaluator.js').EvaluationResult } | { fault: string, trapped: boolean } | null}  null: not finished
+     * @returns {{ result?: import('../evaluator.js').EvaluationResult, fault?: string, trapped?: boolean } | null}  null: not finished
      */
     outcome(k) {
       const s = Atomics.load(status, k);
@@ -57,7 +57,8 @@ export function createTaskBlock(count) {
      * @param {number} seen
      */
     nextStart(seen) {
-      const w = Atomics.waitAsync(ints, 0, seen);
+      // (TypeScript's ES2022 library does not declare waitAsync; Node has it since 16.)
+      const w = /** @type {any} */ (Atomics).waitAsync(ints, 0, seen);
       return w.async ? w.value : Promise.resolve(w.value);
     },
     /** Releases a pending nextStart(). */

@@ -20,7 +20,7 @@ export function maxWorkers(cores = availableParallelism()) {
  * @returns {number}
  */
 export function checkWorkers(workers, path = 'workers') {
-  if (!Number.isInteger(workers) || workers < 1) throw new ConfigError(`expected an integer >= 1, found ${JSON.stringify(workers)}`, { path });
+  if (typeof workers !== 'number' || !Number.isInteger(workers) || workers < 1) throw new ConfigError(`expected an integer >= 1, found ${JSON.stringify(workers)}`, { path });
   const cores = availableParallelism();
   if (workers > maxWorkers(cores)) {
     throw new ConfigError(`expected at most ${maxWorkers(cores)} worker threads on this machine (the larger of ${WORKER_FLOOR} and its ${cores} cores: `

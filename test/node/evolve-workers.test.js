@@ -40,7 +40,7 @@ describe('evolve on worker threads', () => {
     try {
       const pooled = await evolve({ model, engine: FAULTY, workers: 2, config });
       expect(existsSync(join(token, 'crashed'))).toBe(true);
-      expect(noTimes(pooled.generations)).toEqual(noTimes(inline.generations));
+      expect(noTimes(pooled.reports)).toEqual(noTimes(inline.reports));
       expect(pooled.elite).toEqual(inline.elite);
     } finally {
       delete process.env.FAULTY_CRASH_ONCE;
@@ -64,7 +64,7 @@ describe('evolve on worker threads', () => {
     const config = { seed: 2, generations: 3 };
     const run = await evolve({ model, engine: await createEngine(), config });
     const named = await evolve({ model, engine: 'box2d-wasm', workers: 1, config });
-    expect(noTimes(run.generations)).toEqual(noTimes(named.generations));
+    expect(noTimes(run.reports)).toEqual(noTimes(named.reports));
   });
 
   it('says what to pass when workers are asked for with an engine object', async () => {
@@ -89,7 +89,7 @@ describe('evolve on worker threads', () => {
     const log = join(mkdtempSync(join(tmpdir(), 'skelevo-starts-')), 'evaluations.log');
     process.env.FAULTY_LOG = log;
     const run = await evolve({ model: loadPreset('mudfish'), engine: FAULTY, workers: 8, config: { populationSize: 3, generations: 2 } });
-    expect(run.generations).toHaveLength(2);
+    expect(run.reports).toHaveLength(2);
     expect(readFileSync(log, 'utf8').split('\n').filter((l) => l === 'start')).toHaveLength(3);
   });
 

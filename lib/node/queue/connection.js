@@ -1,22 +1,15 @@
 // Redis connections for the queue, from a URL: redis://[:password@]host:port[/db]
 // or rediss:// for TLS. The password never appears in anything we print.
-import IORedis from 'ioredis';
+import { Redis } from 'ioredis';
 import { ConfigError } from '../../errors.js';
+import { redactUrl } from './redact.js';
 
-/** The URL with any password replaced by ***, for messages and logs. */
-export function redactUrl(url) {
-  try {
-    const u = new URL(url);
-    if (u.password) u.password = '***';
-    return u.toString();
-  } catch {
-    return '(an invalid URL)';
-  }
-}
+export { redactUrl };
+export { QUEUE_NAME, specKey } from './protocol.js';
 
 /**
  * @param {string} url
- * @returns {IORedis}
+ * @returns {Redis}
  */
 export function connect(url) {
   let u;
@@ -26,7 +19,7 @@ export function connect(url) {
   }
   // BullMQ's blocking commands need maxRetriesPerRequest: null; ioredis
   // reconnects by itself when Redis restarts.
-  const redis = new IORedis(url, { maxRetriesPerRequest: null, enableReadyCheck: true, lazyConnect: false });
+  const redis = new Redis(url, { maxRetriesPerRequest: null, enableReadyCheck: true, lazyConnect: false });
   // Connection errors are retried by ioredis; keep them from crashing the
   // process as unhandled 'error' events, and never print the URL with its password.
   redis.on('error', () => {});
@@ -40,7 +33,7 @@ export function connect(url) {
  */
 export async function checkReachable(url) {
   connect(url).disconnect(); // validates the URL's form
-  const probe = new IORedis(url, { lazyConnect: true, maxRetriesPerRequest: 1, retryStrategy: () => null, connectTimeout: 5000 });
+  const probe = new Redis(url, { lazyConnect: true, maxRetriesPerRequest: 1, retryStrategy: () => null, connectTimeout: 5000 });
   let cause = null;
   probe.on('error', (e) => { cause ??= e; });
   try {
@@ -52,6 +45,3 @@ export async function checkReachable(url) {
     probe.disconnect();
   }
 }
-
-export const QUEUE_NAME = 'skelevo-evaluate';
-export const specKey = (runId) => `skelevo:run:${runId}`;
