@@ -5,6 +5,7 @@
 import { workerData } from 'node:worker_threads';
 import { simulate } from '../simulate.js';
 import { validateSkeleton } from '../skeleton.js';
+import { sameEngine, describeEngine } from '../engine-identity.js';
 import { engineErrorText, isEngineTrap } from '../evaluator.js';
 import { RESULT_WIDTH, packResult } from './result-packing.js';
 import { openTaskBlock } from './task-block.js';
@@ -18,10 +19,8 @@ const { engine, model } = await (async () => {
   const engine = await mod.createEngine();
   // A worker must run the very engine build the main thread recorded, or the
   // run's results would depend on which thread evaluated what.
-  for (const k of ['name', 'version', 'build']) {
-    if (expectEngine[k] !== engine[k]) {
-      throw new Error(`worker loaded engine ${k} "${engine[k]}", the run uses "${expectEngine[k]}"`);
-    }
+  if (!sameEngine(engine, expectEngine)) {
+    throw new Error(`worker loaded engine ${describeEngine(engine)}, the run uses ${describeEngine(expectEngine)}`);
   }
   return { engine, model: validateSkeleton(skeleton) };
 })();

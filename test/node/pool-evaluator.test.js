@@ -188,7 +188,7 @@ describe('worker-pool evaluator', () => {
     const mismatched = await loadEngine(fileURLToPath(new URL('../fixtures/mismatched-adapter.js', import.meta.url)));
     await withPool({ engine: mismatched, workers: 2 }, async (pool) => {
       await expect(pool.evaluate(chromosomes.slice(0, 2))).rejects.toThrow(
-        'worker threads could not start the engine: worker loaded engine version "0.0.0-other", the run uses "7.0.0"');
+        'worker threads could not start the engine: worker loaded engine box2d-wasm 0.0.0-other (Box2D.wasm), the run uses box2d-wasm 7.0.0 (Box2D.wasm)');
     });
   });
 

@@ -63,7 +63,10 @@ describe('studio server', () => {
     expect(r2.status).toBe(400);
     expect(r2.json().error).toBe('mutationRate: expected a number in [0, 1], found 7');
     const r3 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 0 } } });
-    expect(r3.json().error).toMatch(/options.workers: expected an integer in \[1, 64\]/);
+    expect(r3.json().error).toBe('options.workers: expected an integer >= 1, found 0');
+    const many = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 999 } } });
+    expect(many.status).toBe(400);
+    expect(many.json().error).toMatch(/^options\.workers: expected at most \d+ worker threads on this machine/);
     const r4 = await call(studio.port, '/api/runs', { method: 'POST', body: '{"skeleton": ' });
     expect(r4.status).toBe(400);
     expect(r4.json().error).toBe('request body is not valid JSON');

@@ -15,6 +15,7 @@ import { resolveConfig } from '../../config.js';
 import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
+import { checkWorkers } from '../worker-count.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
 import { checkSkeletonSize, checkConfigLimits, parseStudioElite } from './limits.js';
@@ -72,9 +73,7 @@ async function readBody(req) {
 function runOptions(o) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
   const { workers, ...config } = o;
-  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 1 && workers <= 64)) {
-    throw new SkelevoError(`expected an integer in [1, 64], found ${JSON.stringify(workers)}`, { path: 'options.workers' });
-  }
+  if (workers !== undefined) checkWorkers(workers, 'options.workers');
   checkConfigLimits(config, { run: true });
   return { config: resolveConfig(config), workers };
 }
