@@ -22,6 +22,37 @@ export { engineIdentity, sameEngine, describeEngine } from './engine-identity.js
 export { runtimeIdentity } from './runtime.js';
 export { checkAdapterModule } from './physics-adapter.js';
 export * from './errors.js';
+
+// The public types, re-exported for TypeScript users (JSDoc typedefs are a
+// module's own types; these make them the entry's).
+/** @typedef {import('./skeleton.js').SkeletonModel} SkeletonModel */
+/** @typedef {import('./skeleton.js').BoneModel} BoneModel */
+/** @typedef {import('./config.js').RunConfig} RunConfig */
+/** @typedef {import('./fitness.js').FitnessTerms} FitnessTerms */
+/** @typedef {import('./fitness.js').FitnessWeights} FitnessWeights */
+/** @typedef {import('./genes.js').Gene} Gene */
+/** @typedef {import('./random.js').Random} Random */
+/** @typedef {import('./genetic-algorithm.js').Individual} Individual */
+/** @typedef {import('./genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */
+/** @typedef {import('./genetic-algorithm.js').GeneticAlgorithmState} GeneticAlgorithmState */
+/** @typedef {import('./evolve.js').GenerationReport} GenerationReport */
+/** @typedef {import('./evolve.js').GenerationStep} GenerationStep */
+/** @typedef {import('./evolve.js').Elite} Elite */
+/** @typedef {import('./evolve.js').EvolveOptions} EvolveOptions */
+/** @typedef {import('./evolve.js').RunSummary} RunSummary */
+/** @typedef {import('./evaluator.js').Evaluator} Evaluator */
+/** @typedef {import('./evaluator.js').EvaluationResult} EvaluationResult */
+/** @typedef {import('./simulate.js').SimulationOptions} SimulationOptions */
+/** @typedef {import('./simulate.js').SimulationResult} SimulationResult */
+/** @typedef {import('./trajectory.js').Trajectory} Trajectory */
+/** @typedef {import('./elite.js').ParsedElite} ParsedElite */
+/** @typedef {import('./replay.js').ReplayResult} ReplayResult */
+/** @typedef {import('./engine-identity.js').EngineIdentity} EngineIdentity */
+/** @typedef {import('./runtime.js').RuntimeIdentity} RuntimeIdentity */
+/** @typedef {import('./physics-adapter.js').Engine} Engine */
+/** @typedef {import('./physics-adapter.js').World} World */
+/** @typedef {import('./physics-adapter.js').AdapterModule} AdapterModule */
+/** @typedef {import('./render/style.js').RenderStyle} RenderStyle */
 export { VERSION } from './version.js';
 export { drawFrame } from './render/draw.js';
 export { planFrames, createCamera } from './render/view.js';

@@ -29,6 +29,15 @@ import { resolveConfig, simulationOptions } from './config.js';
  */
 
 /**
+ * @typedef {object} GenerationStep  what a run yields after each generation
+ * @property {GenerationReport} report
+ * @property {Elite} elite      the best individual of the run so far
+ * @property {boolean} improved  whether this generation improved the elite
+ * @property {import('./config.js').RunConfig} config
+ * @property {import('./genetic-algorithm.js').GeneticAlgorithmState} state  the strategy's state, to resume from
+ */
+
+/**
  * @typedef {object} EvolveOptions
  * @property {import('./skeleton.js').SkeletonModel} model
  * @property {import('./physics-adapter.js').Engine} engine
@@ -63,8 +72,7 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * Runs the evolution, yielding after every generation. Breaking out of the
  * loop, or aborting the signal, stops it cleanly.
  * @param {EvolveOptions} options
- * @returns {AsyncGenerator<{ report: GenerationReport, elite: Elite, improved: boolean,
- *   config: import('./config.js').RunConfig, state: import('./genetic-algorithm.js').GeneticAlgorithmState }>}
+ * @returns {AsyncGenerator<GenerationStep>}
  */
 export async function* evolveGenerations({ model, engine, config: options, evaluator, signal, resume }) {
   const config = resolveConfig(options);

@@ -2,6 +2,10 @@
 // (bin/skelevo.js) uses nothing else. The browser-safe part is `skelevo/core`.
 
 export * from './core.js';
+
+/** @typedef {import('./node/evolve.js').NodeEvolveOptions} NodeEvolveOptions */
+/** @typedef {import('./node/run.js').RunOptions} RunOptions */
+/** @typedef {import('./node/render.js').Replay} Replay */
 export { listPresets, loadPreset, loadSkeletonFile } from './node/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engine-loader.js';
 export { runEvolution, readCheckpoint, defaultRunDir } from './node/run.js';

@@ -82,6 +82,44 @@ describe('the published package, installed into an empty project', () => {
     expect(JSON.parse(r.stdout)).toEqual({ generations: 3, same: true });
   });
 
+  it('has TypeScript declarations: a --strict consumer compiles, and a wrong call is a type error', () => {
+    const tsc = join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc');
+    const options = ['--strict', '--noEmit', '--target', 'es2022', '--module', 'nodenext', '--moduleResolution', 'nodenext',
+      '--types', 'node', '--typeRoots', join(ROOT, 'node_modules', '@types')];
+    writeFileSync(join(project, 'good.ts'), `
+      import { evolve, simulate, validateSkeleton, loadPreset, runEvolution, SkeletonError, type SkeletonModel } from 'skelevo';
+      import { createEngine } from 'skelevo/adapters/box2d-wasm';
+      import { createGeneticAlgorithm, createRandom } from 'skelevo/core';
+      const model: SkeletonModel = validateSkeleton(loadPreset('mudfish').document, { file: 'm.json' });
+      const engine = await createEngine();
+      const run = await evolve({ model, engine, config: { seed: 2, generations: 3 } });
+      const completed: number = run.generations;
+      const best: number | undefined = run.elite?.fitness.total;
+      const result = simulate(engine, model, run.elite!.chromosome, { recordEvery: 2 });
+      const steps: number = result.steps;
+      const onDisk = await runEvolution({ model, engine: 'box2d-wasm', outDir: 'typed', config: { generations: 2 } });
+      const file: string = onDisk.files.elite;
+      const ga = createGeneticAlgorithm({ jointCount: model.joints.length, random: createRandom(3) });
+      ga.tell(ga.ask().map(() => 0));
+      try { validateSkeleton({}); } catch (e) { if (e instanceof SkeletonError) console.log(e.path, e.exitCode); }
+      console.log(completed, best, steps, file);
+    `);
+    const good = spawnSync(process.execPath, [tsc, ...options, 'good.ts'], { cwd: project, encoding: 'utf8' });
+    expect(good.stdout + good.stderr).toBe('');
+    expect(good.status).toBe(0);
+    writeFileSync(join(project, 'bad.ts'), `
+      import { evolve, loadPreset } from 'skelevo';
+      await evolve({ model: loadPreset('mudfish'), config: { generations: '3' } });
+    `);
+    // Optional dependencies may be missing (node-canvas without the cairo
+    // headers): the declarations must not need their types.
+    const declarations = spawnSync('grep', ['-rlE', 'from "(canvas|planck)"|import\\("(canvas|planck)"\\)', join(project, 'node_modules', 'skelevo', 'types')], { encoding: 'utf8' });
+    expect(declarations.stdout).toBe('');
+    const bad = spawnSync(process.execPath, [tsc, ...options, 'bad.ts'], { cwd: project, encoding: 'utf8' });
+    expect(bad.status).not.toBe(0);
+    expect(bad.stdout).toMatch(/bad\.ts\(3,\d+\): error TS2322: Type 'string' is not assignable to type 'number'/);
+  });
+
   it('serves the studio page, its scripts and its API', async () => {
     const child = spawn(process.execPath, [join(project, 'node_modules', 'skelevo', 'bin', 'skelevo.js'), 'studio', '--port', '0'], { cwd: project, stdio: ['ignore', 'pipe', 'pipe'] });
     try {

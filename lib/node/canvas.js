@@ -7,9 +7,27 @@ export class CanvasMissingError extends SkelevoError {
   static exitCode = 1;
 }
 
+/**
+ * The parts of a node-canvas canvas that skelevo's renderers hand out. Typed
+ * here rather than as node-canvas's own types, so that the declarations of a
+ * package whose node-canvas did not build still compile.
+ * @typedef {object} Canvas
+ * @property {number} width
+ * @property {number} height
+ * @property {(kind: '2d') => any} getContext  a CanvasRenderingContext2D
+ * @property {(mime?: string, config?: object) => Uint8Array} toBuffer  the encoded image
+ */
+
+/**
+ * node-canvas's module, as far as skelevo uses it.
+ * @typedef {object} CanvasModule
+ * @property {(width: number, height: number, type?: 'svg' | 'pdf') => Canvas} createCanvas
+ * @property {(source: string | Uint8Array) => Promise<any>} loadImage
+ */
+
 let loaded;
 
-/** @returns {Promise<typeof import('canvas')>} */
+/** @returns {Promise<CanvasModule>} */
 export async function loadCanvas() {
   if (!loaded) {
     loaded = import('canvas').then((m) => m.default ?? m).catch((e) => {

@@ -33,6 +33,7 @@ import { createQueueEvaluator } from './queue/lazy.js';
 
 /**
  * @param {NodeEvolveOptions} options
+ * @returns {AsyncGenerator<import('../evolve.js').GenerationStep>}
  */
 export async function* evolveGenerations({ engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
   const loaded = await loadEngine(engine);

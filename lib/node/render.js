@@ -53,7 +53,7 @@ function checkOptions(o) {
  * Draws every frame of a replay, in order, on one reused canvas.
  * @param {Replay} replay
  * @param {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../render/style.js').RenderStyle> }} [options]
- * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('canvas').Canvas, ctx: import('canvas').CanvasRenderingContext2D }>}
+ * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('./canvas.js').Canvas, ctx: any }>}  `ctx`: the canvas's CanvasRenderingContext2D
  */
 export async function* renderFrames(replay, options = {}) {
   const o = { ...RENDER_DEFAULTS, ...options };
