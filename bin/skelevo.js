@@ -118,7 +118,7 @@ program.command('evolve')
           name = run.model.name;
           if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
           if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) `
-            + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : o.workers === 1 ? 'the main thread' : `${o.workers} worker threads`}, `
+            + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread' : `${run.threads} worker threads`}, `
             + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
           progress = createProgress({ total: run.config.generations, quiet: o.quiet, stream: process.stderr });
         },

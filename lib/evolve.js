@@ -5,6 +5,11 @@ import { createGeneticAlgorithm } from './genetic-algorithm.js';
 import { createInlineEvaluator } from './evaluator.js';
 import { createRandom, fromState } from './random.js';
 import { resolveConfig, simulationOptions } from './config.js';
+import { refuseUnknown } from './options.js';
+import { ConfigError } from './errors.js';
+
+/** Every option evolve() and evolveGenerations() take. */
+export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration']);
 
 /**
  * @typedef {object} GenerationReport  one line of generations.jsonl
@@ -71,10 +76,14 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
 /**
  * Runs the evolution, yielding after every generation. Breaking out of the
  * loop, or aborting the signal, stops it cleanly.
- * @param {EvolveOptions} options
+ * @param {EvolveOptions} evolveOptions
  * @returns {AsyncGenerator<GenerationStep>}
  */
-export async function* evolveGenerations({ model, engine, config: options, evaluator, signal, resume }) {
+export async function* evolveGenerations(evolveOptions) {
+  refuseUnknown(evolveOptions, EVOLVE_OPTIONS);
+  const { model, engine, config: options, evaluator, signal, resume } = evolveOptions;
+  if (!model) throw new ConfigError('required option is missing', { path: 'model' });
+  if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);

@@ -49,3 +49,20 @@ export function checkOptions(rules, defaults, options, { required = [], prefix =
   }
   return out;
 }
+
+/**
+ * Refuses a key of `options` that is not in `known`, for options objects
+ * whose values are checked where they are used (callbacks, engines, signals).
+ * @param {object | undefined} options
+ * @param {readonly string[]} known
+ * @param {{ prefix?: string, ErrorClass?: typeof ConfigError }} [where]
+ */
+export function refuseUnknown(options, known, { prefix = '', ErrorClass = ConfigError } = {}) {
+  if (options === undefined) return;
+  if (options === null || typeof options !== 'object' || Array.isArray(options)) {
+    throw new ErrorClass(`expected an options object, found ${options === null ? 'null' : Array.isArray(options) ? 'an array' : typeof options}`, { path: prefix.replace(/\.$/, '') || 'options' });
+  }
+  for (const k of Object.keys(options)) {
+    if (!known.includes(k)) throw new ErrorClass(`unknown option (known: ${known.join(', ')})`, { path: prefix + k });
+  }
+}

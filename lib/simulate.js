@@ -4,6 +4,7 @@
 import { createController } from './controller.js';
 import { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
 import { createRecorder } from './trajectory.js';
+import { refuseUnknown } from './options.js';
 
 /**
  * @typedef {object} SimulationOptions
@@ -24,6 +25,8 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   motorStrength: 10,
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
 });
+
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -103,6 +106,7 @@ export function buildCreature(world, model, limits, torques) {
  * @returns {SimulationResult}
  */
 export function simulate(engine, model, chromosome, options = {}) {
+  refuseUnknown(options, SIMULATION_OPTIONS);
   const o = { ...SIMULATION_DEFAULTS, ...options };
   const controller = createController(chromosome);
   const world = engine.createWorld({

@@ -125,5 +125,8 @@ describe('evolve', () => {
     await expect(evolve({ model: mudfish, engine, config: { mutationRate: 2 } })).rejects.toThrow(/expected a number in \[0, 1\]/);
     await expect(evolve({ model: mudfish, engine, config: { elites: 20 } })).rejects.toMatchObject({ path: 'elites' });
     await expect(evolve({ model: mudfish, engine, config: { populaton: 20 } })).rejects.toMatchObject({ path: 'populaton' });
+    // and unknown options, outside the config too
+    await expect(evolve({ model: mudfish, engine, generations: 5 })).rejects.toThrow(/^unknown option \(known: model, engine, config/);
+    await expect(evolve({ engine })).rejects.toMatchObject({ path: 'model', message: 'required option is missing' });
   });
 });

@@ -2,7 +2,11 @@
 // by string, and evaluation on a worker-thread pool (`workers`, default one
 // per core, never more than the population; 1 evaluates inline on the
 // calling thread).
-import { evolveGenerations as coreGenerations, collectRun } from '../evolve.js';
+import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS } from '../evolve.js';
+import { refuseUnknown } from '../options.js';
+
+/** Every option Node's evolve() takes: the core's, and where to evaluate. */
+export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning']);
 import { createInlineEvaluator } from '../evaluator.js';
 import { ConfigError } from '../errors.js';
 import { workersFor } from './worker-count.js';
@@ -32,10 +36,12 @@ import { createQueueEvaluator } from './queue/lazy.js';
  */
 
 /**
- * @param {NodeEvolveOptions} options
+ * @param {NodeEvolveOptions} evolveOptions
  * @returns {AsyncGenerator<import('../evolve.js').GenerationStep>}
  */
-export async function* evolveGenerations({ engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options }) {
+export async function* evolveGenerations(evolveOptions) {
+  refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);
+  const { engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options } = evolveOptions;
   const loaded = await loadEngine(engine);
   const config = resolveConfig(options.config);
   const simulation = simulationOptions(config);
@@ -53,13 +59,24 @@ export async function* evolveGenerations({ engine = DEFAULT_ENGINE, workers, eva
 }
 
 /**
- * Inline or on a pool. Worker threads load the engine themselves, by name or
- * module path: an engine given as an object (no `specifier`) evaluates
- * inline unless workers are asked for, which is then a mistake to name.
+ * How many threads a run evaluates on here: 1 is inline. Worker threads load
+ * the engine themselves, by name or module path, so an engine given as an
+ * object (no `specifier`) evaluates inline unless workers are asked for.
+ * @param {{ specifier?: string }} engine  a loaded engine
+ * @param {number | undefined} workers
+ * @param {number} populationSize
+ */
+export function plannedThreads(engine, workers, populationSize) {
+  return workers === undefined && !engine.specifier ? 1 : workersFor(workers, populationSize);
+}
+
+/**
+ * Inline or on a pool (see plannedThreads); worker threads asked for with
+ * an engine object are a mistake to name.
  */
 function localEvaluator({ engine, model, simulation, workers, populationSize, evaluationTimeout, retries }) {
   const canThread = Boolean(engine.specifier);
-  const threads = workers === undefined && !canThread ? 1 : workersFor(workers, populationSize);
+  const threads = plannedThreads(engine, workers, populationSize);
   if (threads === 1) return createInlineEvaluator(engine, model, simulation, { retries });
   if (!canThread) {
     throw new ConfigError(`worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" (or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline`, { path: 'engine' });

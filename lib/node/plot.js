@@ -6,6 +6,7 @@ import { dirname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { writeFileAtomic, readJsonFile } from './files.js';
 import { resolveConfig } from '../config.js';
+import { refuseUnknown } from '../options.js';
 import { FileFormatError } from '../errors.js';
 import { DEFAULT_FITNESS_WEIGHTS } from '../fitness.js';
 
@@ -60,7 +61,9 @@ let chartModule;
  * @param {{ width?: number, height?: number, title?: string, goal?: number }} [options]  `goal`: the
  *   fitness of a head on the goal line, the run's `fitnessWeights.goal` (default 100,000)
  */
-export async function plotGenerations(generations, file, { width = 900, height = 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal } = {}) {
+export async function plotGenerations(generations, file, options = {}) {
+  refuseUnknown(options, ['width', 'height', 'title', 'goal']);
+  const { width = 900, height = 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal } = options;
   const { createCanvas } = await loadCanvas();
   chartModule ??= (await import('chart.js/auto')).default;
   const Chart = chartModule;

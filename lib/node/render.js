@@ -11,6 +11,7 @@ import { planFrames, createCamera } from '../render/view.js';
 import { DEFAULT_STYLE } from '../render/style.js';
 import { replayElite, assertReplayMatches } from '../replay.js';
 import { ConfigError } from '../errors.js';
+import { refuseUnknown } from '../options.js';
 import { writeFileAtomic } from './files.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
@@ -43,6 +44,7 @@ export function prepareReplay(doc, engine, { file, allowMismatch = false } = {})
 }
 
 function checkOptions(o) {
+  refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style']);
   for (const k of ['width', 'height', 'fps']) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
   }

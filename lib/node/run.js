@@ -9,6 +9,8 @@ import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, truncat
 import { join } from 'node:path';
 import { evolveGenerations } from './evolve.js';
 import { collectRun, runIsComplete } from '../evolve.js';
+import { refuseUnknown } from '../options.js';
+import { NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { createEliteDocument } from '../elite.js';
 import { resolveConfig } from '../config.js';
 import { VERSION } from '../version.js';
@@ -26,6 +28,9 @@ import { SkelevoError, FileFormatError, ConfigError } from '../errors.js';
 export const RUN_FILES = ['config.json', 'elite.json', 'generations.jsonl', 'checkpoint.json'];
 
 export const CHECKPOINT_FORMAT_VERSION = 2;
+
+/** Every option runEvolution() takes: evolve()'s, and the run directory's. */
+const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery']);
 
 /** Where a new run of `model` with `seed` goes unless told otherwise. */
 export const defaultRunDir = (model, seed) => join('runs', `${model.name}-seed${seed}`);
@@ -137,8 +142,9 @@ const RESUMABLE = ['generations'];
  * @property {object} [render]  renderGif options for those GIFs
  * @property {(file: string) => void} [onRender]
  * @property {(run: { model: import('../skeleton.js').SkeletonModel, engine: import('../physics-adapter.js').Engine,
- *   config: import('../config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null }) => void} [onStart]
- *   called once everything is checked, before generation 0 (or the first resumed one)
+ *   config: import('../config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null, threads: number | null }) => void} [onStart]
+ *   called once everything is checked, before generation 0 (or the first resumed one); `threads`:
+ *   the worker threads evaluating here (1: inline; null: a queue or a given evaluator)
  * @property {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean }) => unknown} [onGeneration]
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
@@ -152,13 +158,15 @@ const RESUMABLE = ['generations'];
 
 /**
  * Runs an evolution into a directory, or resumes one.
- * @param {RunOptions} options
+ * @param {RunOptions} runOptions
  * @returns {Promise<import('../evolve.js').RunSummary & { files: Record<string, string>, outDir: string }>}
  */
-export async function runEvolution({
-  model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
-  renderEvery = 0, render = {}, onRender, resume = false, force = false, checkpointEvery = 1, ...evaluation
-}) {
+export async function runEvolution(runOptions) {
+  refuseUnknown(runOptions, RUN_OPTIONS);
+  const {
+    model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
+    renderEvery = 0, render = {}, onRender, resume = false, force = false, checkpointEvery = 1, ...evaluation
+  } = runOptions;
   let cp = null;
   let model = givenModel;
   let engine;
@@ -225,7 +233,10 @@ export async function runEvolution({
     unrendered = null;
     onRender?.(file);
   };
-  onStart?.({ model, engine, config, outDir, resumed: Boolean(cp), archived });
+  onStart?.({
+    model, engine, config, outDir, resumed: Boolean(cp), archived,
+    threads: evaluation.queue || evaluation.evaluator ? null : plannedThreads(engine, evaluation.workers, config.populationSize),
+  });
 
   async function* withFiles(steps) {
     for await (const step of steps) {

@@ -13,6 +13,7 @@ import { createRunCache } from './run-cache.js';
 import { packResult, RESULT_WIDTH } from '../result-packing.js';
 import { loadEngine } from '../engine-loader.js';
 import { validateSkeleton } from '../../skeleton.js';
+import { refuseUnknown } from '../../options.js';
 import { sameEngine, describeEngine } from '../../engine-identity.js';
 import { createInlineEvaluator } from '../../evaluator.js';
 import { createPoolEvaluator } from '../pool-evaluator.js';
@@ -33,7 +34,9 @@ const oneLine = (text) => String(text).replace(/\s+/g, ' ').slice(0, 200);
  * @param {number} [options.lockDuration] ms; a job whose worker stops renewing its lock this long is stalled and re-run
  * @param {(line: string) => void} [options.log]
  */
-export async function startQueueWorker({ url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000, log = () => {} }) {
+export async function startQueueWorker(options) {
+  refuseUnknown(options, ['url', 'engines', 'concurrency', 'threads', 'lockDuration', 'log']);
+  const { url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000, log = () => {} } = options;
   // before connecting: a bad --engine is the operator's to fix, at once
   const engines = await workerEngines(allowed);
   const redis = connect(url);

@@ -16,6 +16,7 @@ import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
 import { checkWorkers } from '../worker-count.js';
+import { refuseUnknown } from '../../options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
 import { checkSkeletonSize, checkConfigLimits, parseStudioElite } from './limits.js';
@@ -95,7 +96,9 @@ function studioSkeleton(doc) {
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager>,
  *   simulations: { running: number, aborted: number } }>}
  */
-export async function startStudio({ port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns, simulation = {} } = {}) {
+export async function startStudio(options = {}) {
+  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'keepFinishedRuns', 'simulation']);
+  const { port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns, simulation = {} } = options;
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
   const runs = createRunManager({ engine, runsDir, workers, keepFinished: keepFinishedRuns });
