@@ -18,6 +18,7 @@ import { ConfigError, EngineError } from './errors.js';
  * @property {boolean} headTouched
  * @property {string} [failed]
  * @property {unknown} [error]  not enumerable: what an inline evaluation threw, if it did
+ * @property {number[]} [descriptor]  the individual's behaviour, for optimizers that keep an archive of them
  */
 
 /**

@@ -7,10 +7,11 @@ import { simulate } from '../simulate.js';
 import { validateSkeleton } from '../skeleton.js';
 import { sameEngine, describeEngine } from '../engine-identity.js';
 import { engineErrorText, isEngineTrap } from '../evaluator.js';
-import { RESULT_WIDTH, packResult } from './result-packing.js';
+import { layoutFor } from './result-packing.js';
 import { openTaskBlock } from './task-block.js';
 
 const { adapter, skeleton, simulation, expectEngine, started } = workerData;
+const layout = layoutFor(simulation);
 
 // Top-level await: piscina hands this worker no task until its engine is
 // loaded, so start-up time never counts against an evaluation's time limit.
@@ -40,7 +41,7 @@ function waitForStarted(count, ms) {
 export default function evaluateBatch(task) {
   if ('warmUp' in task) return waitForStarted(task.warmUp, task.ms);
   const { chromosomes, count } = task;
-  const block = openTaskBlock(task.block, count);
+  const block = openTaskBlock(task.block, count, layout);
   const genes = chromosomes.length / count;
   for (let i = 0; i < count; i++) {
     block.start(i);
@@ -61,7 +62,7 @@ export default function evaluateBatch(task) {
       block.threw(i, engineErrorText(e));
       continue;
     }
-    packResult(result, block.results, i * RESULT_WIDTH);
+    layout.pack(result, block.results, i * layout.width);
     block.evaluated(i);
   }
   return null;

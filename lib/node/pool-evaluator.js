@@ -14,6 +14,7 @@
 import { Piscina } from 'piscina';
 import { availableParallelism } from 'node:os';
 import { createTaskBlock } from './task-block.js';
+import { layoutFor } from './result-packing.js';
 import { watchTimeLimit } from './time-limit.js';
 import { checkWorkers } from './worker-count.js';
 import { DEFAULT_RETRIES, retriesProblem, failedResult } from '../evaluator.js';
@@ -65,6 +66,7 @@ export function createPoolEvaluator(options) {
     if (!KNOWN.includes(k)) throw new ConfigError(`unknown option (known: ${KNOWN.join(', ')})`, { path: k });
   }
   const { engine, model, simulation } = options;
+  const layout = layoutFor(simulation);
   /** @type {{ evaluationTimeout: number, retries: number, batchesPerWorker: number, startupTimeout: number, resourceLimits?: import('node:worker_threads').ResourceLimits }} */
   const o = { ...POOL_DEFAULTS };
   for (const [k, rule] of Object.entries(OPTION_RULES)) {
@@ -139,7 +141,7 @@ export function createPoolEvaluator(options) {
     const count = indices.length;
     const packed = new Float64Array(count * genes);
     indices.forEach((i, k) => packed.set(chromosomes[i], k * genes));
-    const block = createTaskBlock(count);
+    const block = createTaskBlock(count, layout);
     // One controller per task, aborted by its time limit or by the run's
     // signal (combined by hand: AbortSignal.any needs Node 20.3).
     const ac = new AbortController();

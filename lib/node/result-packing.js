@@ -1,40 +1,69 @@
 // Evaluation results as fixed-width rows of a Float64Array, so that a
-// batch's results cross the thread boundary as one transferred buffer.
+// batch's results cross the thread (or Redis) boundary as numbers: the
+// fitness terms in a fixed order, steps, flags, a failure code, and the
+// behaviour descriptor if the run has one. The width depends on the run's
+// settings (which terms its fitness has, how long its descriptor is), so
+// both sides derive the same layout from the settings they share.
+import { FITNESS_TERMS } from '../replay.js';
+
 const FAILURES = ['', 'physics-explosion'];
 
-/** Numbers per result: total, distance, backtrack, headContact, time, steps, flags, failure code. */
-export const RESULT_WIDTH = 8;
+/**
+ * @typedef {object} ResultLayout
+ * @property {number} width  numbers per result
+ * @property {readonly string[]} terms  fitness term names, in packing order (total first)
+ * @property {(r: import('../evaluator.js').EvaluationResult, out: Float64Array | number[], o: number) => void} pack
+ * @property {(a: Float64Array | number[], o: number) => import('../evaluator.js').EvaluationResult} unpack
+ */
 
 /**
- * @param {import('../evaluator.js').EvaluationResult} r
- * @param {Float64Array | number[]} out
- * @param {number} o  offset
+ * @param {{ terms?: readonly string[], descriptorLength?: number }} [shape]  the run's fitness terms
+ *   (default: the report's) and the length of its behaviour descriptor (default: none)
+ * @returns {ResultLayout}
  */
-export function packResult(r, out, o) {
-  const f = r.fitness;
-  out[o] = f.total; out[o + 1] = f.distance; out[o + 2] = f.backtrack; out[o + 3] = f.headContact; out[o + 4] = f.time;
-  out[o + 5] = r.steps;
-  out[o + 6] = (r.goalReached ? 1 : 0) | (r.headTouched ? 2 : 0);
-  const code = r.failed ? FAILURES.indexOf(r.failed) : 0;
-  // A failure with a text of its own (an engine's error) has no code here.
-  // An inline evaluator's result still holds the error it came from: raising
-  // that fails the packer's job as the engine's throw itself would have.
-  if (code < 0) throw r.error ?? new Error(`unknown failure kind "${r.failed}"`);
-  out[o + 7] = code;
+export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {}) {
+  const n = terms.length;
+  const width = n + 3 + descriptorLength;
+  return {
+    width,
+    terms,
+    pack(r, out, o) {
+      const f = r.fitness;
+      for (let t = 0; t < n; t++) out[o + t] = f[terms[t]];
+      out[o + n] = r.steps;
+      out[o + n + 1] = (r.goalReached ? 1 : 0) | (r.headTouched ? 2 : 0);
+      const code = r.failed ? FAILURES.indexOf(r.failed) : 0;
+      // A failure with a text of its own (an engine's error) has no code here.
+      // An inline evaluator's result still holds the error it came from: raising
+      // that fails the packer's job as the engine's throw itself would have.
+      if (code < 0) throw r.error ?? new Error(`unknown failure kind "${r.failed}"`);
+      out[o + n + 2] = code;
+      for (let d = 0; d < descriptorLength; d++) out[o + n + 3 + d] = r.descriptor?.[d] ?? NaN;
+    },
+    unpack(a, o) {
+      const fitness = /** @type {any} */ ({});
+      for (let t = 0; t < n; t++) fitness[terms[t]] = a[o + t];
+      /** @type {import('../evaluator.js').EvaluationResult} */
+      const r = {
+        fitness,
+        steps: a[o + n],
+        goalReached: (a[o + n + 1] & 1) === 1,
+        headTouched: (a[o + n + 1] & 2) === 2,
+      };
+      if (a[o + n + 2]) r.failed = FAILURES[a[o + n + 2]];
+      if (descriptorLength) r.descriptor = Array.from({ length: descriptorLength }, (_, d) => a[o + n + 3 + d]);
+      return r;
+    },
+  };
 }
 
 /**
- * @param {Float64Array} a
- * @param {number} o
- * @returns {import('../evaluator.js').EvaluationResult}
+ * The layout of a run with these simulation settings. Today every run has
+ * the report's terms and no descriptor; a fitness profile with other terms
+ * will say so here.
+ * @param {object} [simulation]
  */
-export function unpackResult(a, o) {
-  const r = {
-    fitness: { total: a[o], distance: a[o + 1], backtrack: a[o + 2], headContact: a[o + 3], time: a[o + 4] },
-    steps: a[o + 5],
-    goalReached: (a[o + 6] & 1) === 1,
-    headTouched: (a[o + 6] & 2) === 2,
-  };
-  if (a[o + 7]) r.failed = FAILURES[a[o + 7]];
-  return r;
+// eslint-disable-next-line no-unused-vars
+export function layoutFor(simulation) {
+  return resultLayout();
 }

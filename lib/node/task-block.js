@@ -3,7 +3,7 @@
 // dies, is stopped at a time limit or retires after a trap, the main thread
 // still reads which individuals finished (and their results), which one was
 // running, and why it failed, so that nobody else is blamed or re-run.
-import { RESULT_WIDTH, unpackResult } from './result-packing.js';
+/** @typedef {import('./result-packing.js').ResultLayout} ResultLayout */
 
 // What became of an individual.
 const PENDING = 0;
@@ -18,22 +18,27 @@ const TEXT_BYTES = 904; // a failure text is at most 300 UTF-16 units: 900 bytes
  * then Float64 results × count, then text bytes × count.
  * @param {SharedArrayBuffer} buffer
  * @param {number} count  individuals in the task
+ * @param {ResultLayout} layout
  */
-function views(buffer, count) {
+function views(buffer, count, layout) {
   const ints = new Int32Array(buffer, 0, 2 + 2 * count);
   return {
     ints,
     status: ints.subarray(2, 2 + count),
     lengths: ints.subarray(2 + count),
-    results: new Float64Array(buffer, ints.byteLength, count * RESULT_WIDTH),
-    texts: new Uint8Array(buffer, ints.byteLength + count * RESULT_WIDTH * 8, count * TEXT_BYTES),
+    results: new Float64Array(buffer, ints.byteLength, count * layout.width),
+    texts: new Uint8Array(buffer, ints.byteLength + count * layout.width * 8, count * TEXT_BYTES),
   };
 }
 
-/** The main thread's side. @param {number} count */
-export function createTaskBlock(count) {
-  const buffer = new SharedArrayBuffer(4 * (2 + 2 * count) + count * (RESULT_WIDTH * 8 + TEXT_BYTES));
-  const { ints, status, lengths, results, texts } = views(buffer, count);
+/**
+ * The main thread's side.
+ * @param {number} count
+ * @param {ResultLayout} layout  how the run's results are packed
+ */
+export function createTaskBlock(count, layout) {
+  const buffer = new SharedArrayBuffer(4 * (2 + 2 * count) + count * (layout.width * 8 + TEXT_BYTES));
+  const { ints, status, lengths, results, texts } = views(buffer, count, layout);
   return {
     buffer,
     /** individuals the worker has started so far */
@@ -47,7 +52,7 @@ export function createTaskBlock(count) {
     outcome(k) {
       const s = Atomics.load(status, k);
       if (s === PENDING) return null;
-      if (s === EVALUATED) return { result: unpackResult(results, k * RESULT_WIDTH) };
+      if (s === EVALUATED) return { result: layout.unpack(results, k * layout.width) };
       const bytes = texts.slice(k * TEXT_BYTES, k * TEXT_BYTES + Atomics.load(lengths, k));
       return { fault: new TextDecoder().decode(bytes), trapped: s === TRAPPED };
     },
@@ -70,9 +75,10 @@ export function createTaskBlock(count) {
  * The worker's side of the same block.
  * @param {SharedArrayBuffer} buffer
  * @param {number} count
+ * @param {ResultLayout} layout
  */
-export function openTaskBlock(buffer, count) {
-  const { ints, status, lengths, results, texts } = views(buffer, count);
+export function openTaskBlock(buffer, count, layout) {
+  const { ints, status, lengths, results, texts } = views(buffer, count, layout);
   const fail = (k, text, s) => {
     const { written } = new TextEncoder().encodeInto(text, texts.subarray(k * TEXT_BYTES, (k + 1) * TEXT_BYTES));
     Atomics.store(lengths, k, written);

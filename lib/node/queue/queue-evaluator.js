@@ -16,7 +16,7 @@ import { connect, checkReachable } from './connection.js';
 import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { QUEUE_DEFAULTS } from './defaults.js';
-import { unpackResult, RESULT_WIDTH } from '../result-packing.js';
+import { layoutFor } from '../result-packing.js';
 import { failedFitness } from '../../fitness.js';
 import { EngineError, ConfigError } from '../../errors.js';
 import { VERSION } from '../../version.js';
@@ -84,6 +84,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
   await connection.set(specKey(runId), settings, 'PX', o.settingsTtl);
   const renewal = setInterval(store, Math.max(1, Math.floor(o.settingsTtl / 3)));
   renewal.unref(); // never what keeps a process alive
+  const layout = layoutFor(simulation);
   const failed = (error) => ({
     fitness: failedFitness(simulation.maxSteps, simulation.fitnessWeights),
     steps: 0, goalReached: false, headTouched: false, failed: error,
@@ -142,7 +143,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
           } finally {
             await job.remove().catch(() => {});
           }
-          indices.forEach((i, k) => { results[i] = unpackResult(out, k * RESULT_WIDTH); });
+          indices.forEach((i, k) => { results[i] = layout.unpack(out, k * layout.width); });
         }));
       }
       const batches = [];

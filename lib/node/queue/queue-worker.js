@@ -10,7 +10,7 @@ import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { workerEngines, describeEngines } from './worker-engines.js';
 import { createRunCache } from './run-cache.js';
-import { packResult, RESULT_WIDTH } from '../result-packing.js';
+import { layoutFor } from '../result-packing.js';
 import { loadEngine } from '../engine-loader.js';
 import { validateSkeleton } from '../../skeleton.js';
 import { refuseUnknown } from '../../options.js';
@@ -67,16 +67,18 @@ export async function startQueueWorker(options) {
       ? createPoolEvaluator({ engine, model, simulation: spec.simulation, workers: threads })
       : createInlineEvaluator(engine, model, spec.simulation);
     log(`run ${runId}: ${model.name} on ${engine.name} ${engine.version}`);
-    return evaluator;
+    // results go back packed, in the layout the run's settings imply
+    const layout = layoutFor(spec.simulation);
+    return { evaluate: (chromosomes) => evaluator.evaluate(chromosomes), close: () => evaluator.close(), layout };
   }
 
   const runs = createRunCache({ keep: KEEP_RUNS, open: setUp, onClose: (runId) => log(`run ${runId}: closed`) });
 
   const workerConnection = connect(url);
-  const worker = new Worker(QUEUE_NAME, async (job) => runs.use(job.data.runId, async (evaluator) => {
-    const results = await evaluator.evaluate(job.data.chromosomes);
-    const out = new Array(results.length * RESULT_WIDTH);
-    results.forEach((r, i) => packResult(r, out, i * RESULT_WIDTH));
+  const worker = new Worker(QUEUE_NAME, async (job) => runs.use(job.data.runId, async (run) => {
+    const results = await run.evaluate(job.data.chromosomes);
+    const out = new Array(results.length * run.layout.width);
+    results.forEach((r, i) => run.layout.pack(r, out, i * run.layout.width));
     return out;
   }), { connection: workerConnection, concurrency, lockDuration, stalledInterval: Math.max(500, Math.floor(lockDuration / 2)) });
   worker.on('error', (e) => log(`queue error: ${e.message}`));
