@@ -90,6 +90,7 @@ function createWorld(box2d, def) {
   const ids = registry(name);
   const { bodies, joints, body, joint, alive } = ids;
   /** @type {any[]} */ const positions = [];  // b2Vec2 views into each body's transform
+  /** @type {any[]} */ const velocities = [];  // and into its linear velocity
   let ground = null;
   // Every wrapper the binding caches for this world's objects, so destroy()
   // can drop them: [cache, pointer] pairs.
@@ -128,6 +129,7 @@ function createWorld(box2d, def) {
     box2d.destroy(shape);
     bodies.push(body);
     positions.push(track(body.GetPosition()));
+    velocities.push(track(body.GetLinearVelocity()));
     return bodies.length - 1;
   }
 
@@ -201,6 +203,19 @@ function createWorld(box2d, def) {
       out[offset + 2] = b.GetAngle();
     },
 
+    readVelocity(id, out, offset) {
+      const b = body(id, 'readVelocity');
+      const v = velocities[id];
+      out[offset] = v.get_x();
+      out[offset + 1] = v.get_y();
+      out[offset + 2] = b.GetAngularVelocity();
+    },
+
+    getMotorTorque(id) {
+      // Box2D reports the motor's impulse over the step; times 1/dt is the torque.
+      return joint(id, 'getMotorTorque').GetMotorTorque(1 / timeStep);
+    },
+
     isTouchingGround(id) {
       // Walk the body's contact edges: creature bodies only ever make
       // contacts with the ground, so any touching contact is a ground contact.
@@ -225,6 +240,7 @@ function createWorld(box2d, def) {
       for (const [cache, ptr] of wrapped) delete cache[ptr];
       wrapped.length = 0;
       positions.length = 0;
+      velocities.length = 0;
     },
   };
 }

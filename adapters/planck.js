@@ -89,6 +89,17 @@ function createWorld(pl, def) {
       out[offset + 1] = p.y;
       out[offset + 2] = b.getAngle();
     },
+    readVelocity(id, out, offset) {
+      const b = body(id, 'readVelocity');
+      const v = b.getLinearVelocity();
+      out[offset] = v.x;
+      out[offset + 1] = v.y;
+      out[offset + 2] = b.getAngularVelocity();
+    },
+    getMotorTorque(id) {
+      // planck reports the motor's impulse over the step; times 1/dt is the torque.
+      return joint(id, 'getMotorTorque').getMotorTorque(1 / timeStep);
+    },
     isTouchingGround(id) {
       const b = body(id, 'isTouchingGround');
       for (let ce = b.getContactList(); ce; ce = ce.next) {

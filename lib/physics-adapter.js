@@ -72,6 +72,11 @@
  *   writes x, y, angle of the body's origin (its centre) at out[offset..offset+2]
  * @property {(body: number) => boolean} isTouchingGround  true once the body's
  *   shape is in contact with the ground after the last step
+ * @property {(body: number, out: Float64Array, offset: number) => void} readVelocity
+ *   writes vx, vy (m/s, of the body's origin, its centre) and ω (rad/s, counter-clockwise)
+ *   at out[offset..offset+2]
+ * @property {(joint: number) => number} getMotorTorque  N·m: the torque the joint's motor
+ *   applied over the last step (on body B, counter-clockwise positive; 0 without a motor)
  * @property {() => void} step  advances by the world's fixed time step
  * @property {() => void} destroy  frees everything the world made; the world
  *   must not be used afterwards
@@ -96,7 +101,7 @@
  */
 
 const WORLD_METHODS = ['addGround', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed',
-  'getJointAngle', 'getJointSpeed', 'readPose', 'isTouchingGround', 'step', 'destroy'];
+  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'step', 'destroy'];
 
 /**
  * Checks that an object has the adapter module's shape, so that a broken

@@ -161,6 +161,49 @@ export const conformanceCases = [
     },
   },
   {
+    name: 'reports velocity: v = −g t for a falling body, and none with contact for a body at rest',
+    run(engine, world) {
+      const w = world();
+      w.addGround({ friction: 0.8 });
+      const falling = w.addBox({ ...BOX, x: 0, y: 100 });
+      const resting = w.addBox({ ...BOX, x: 5, y: BOX.halfWidth });
+      for (let i = 0; i < 60; i++) w.step();
+      const v = new Float64Array(3);
+      w.readVelocity(falling, v, 0);
+      near(v[0], 0, 1e-9, 'falling vx');
+      near(v[1], -10 * 60 * DT, 1e-6, 'falling vy after 1 s (m/s)');
+      near(v[2], 0, 1e-9, 'falling ω');
+      assert.equal(w.isTouchingGround(falling), false, 'a body in the air touches nothing');
+      w.readVelocity(resting, v, 0);
+      for (const [k, what] of [[0, 'vx'], [1, 'vy'], [2, 'ω']]) near(v[k], 0, 1e-6, `resting ${what}`);
+      assert.equal(w.isTouchingGround(resting), true, 'a body at rest on the ground reports contact');
+    },
+  },
+  {
+    name: 'reports the torque a motor holds a weight with: m g L/2 for a cantilevered bar (within 1%)',
+    run(engine, world) {
+      // A bar of mass m and length L held level by a motor at one end, on a
+      // heavy base resting on the ground. Gravity's moment about the joint
+      // is m g (L/2) cos θ, counter-clockwise on the bar to hold it up.
+      const w = world();
+      w.addGround({ friction: 1 });
+      const base = w.addBox({ ...BOX, x: 0, y: 0.1, halfLength: 2, halfWidth: 0.1, density: 1e4, friction: 1 });
+      const L = 1;
+      const bar = w.addBox({ ...BOX, x: 2 + L / 2, y: 0.4, halfLength: L / 2, halfWidth: 0.05, density: 1 });
+      const j = w.addRevoluteJoint({ bodyA: base, bodyB: bar, x: 2, y: 0.4, lowerAngle: -3, upperAngle: 3,
+        enableMotor: true, maxMotorTorque: 100, motorSpeed: 0 });
+      for (let i = 0; i < 120; i++) w.step();
+      const m = 1 * L * 0.1;
+      const expected = m * 10 * (L / 2) * Math.cos(w.getJointAngle(j));
+      near(w.getMotorTorque(j), expected, 0.01 * expected, 'holding torque (N·m)');
+      // a joint without a motor applies none
+      const free = w.addRevoluteJoint({ bodyA: base, bodyB: w.addBox({ ...BOX, x: -1, y: 1 }), x: -1, y: 1, lowerAngle: -3, upperAngle: 3,
+        enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
+      w.step();
+      near(w.getMotorTorque(free), 0, 1e-12, 'torque without a motor');
+    },
+  },
+  {
     name: 'reports head–ground contact on the step it happens and not before',
     run(engine, world) {
       const w = world();
@@ -231,7 +274,9 @@ export const conformanceCases = [
         const h = w.addCircle({ x: 1.5, y: 0.3, radius: 0.1, density: 1, friction: 0.8 });
         w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 0.2, lowerAngle: -1, upperAngle: 1, enableMotor: true, maxMotorTorque: 1, motorSpeed: 1 });
         w.addRevoluteJoint({ bodyA: b, bodyB: h, x: 1.5, y: 0.3, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
-        for (let i = 0; i < 3; i++) { w.step(); w.isTouchingGround(h); w.readPose(a, new Float64Array(3), 0); }
+        for (let i = 0; i < 3; i++) {
+          w.step(); w.isTouchingGround(h); w.readPose(a, new Float64Array(3), 0); w.readVelocity(b, new Float64Array(3), 0); w.getMotorTorque(0);
+        }
         w.destroy();
       };
       for (let i = 0; i < 500; i++) cycle();
@@ -258,6 +303,8 @@ export const conformanceCases = [
       const a = w.addBox({ ...BOX, x: 0, y: 1 });
       assert.throws(() => w.readPose(42, new Float64Array(3), 0), /unknown body 42/);
       assert.throws(() => w.setMotorSpeed(7, 1), /unknown joint 7/);
+      assert.throws(() => w.readVelocity(42, new Float64Array(3), 0), /unknown body 42/);
+      assert.throws(() => w.getMotorTorque(7), /unknown joint 7/);
       assert.throws(() => w.addBox({ ...BOX, x: NaN, y: 1 }), /x must be a finite number/);
       assert.throws(() => w.addRevoluteJoint({ bodyA: a, bodyB: 9, x: 0, y: 1, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 }),
         /unknown body 9/);

@@ -1,6 +1,7 @@
 // The adapter seam from the command line: a second built-in engine, a
 // user's adapter module, the conformance check, and cross-engine replay.
 import { describe, it, expect } from 'vitest';
+import { conformanceCases } from '../../lib/node/conformance.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -18,7 +19,7 @@ describe('engines from the command line', () => {
   it('check-adapter passes the built-in engines and fails a broken adapter, naming the failed case', () => {
     const ok = skelevo(['check-adapter', 'planck']);
     expect(ok.code).toBe(0);
-    expect(ok.out).toMatch(/planck \d+\.\d+\.\d+: 14 passed, 0 failed/);
+    expect(ok.out).toMatch(new RegExp(`planck \\d+\\.\\d+\\.\\d+: ${conformanceCases.length} passed, 0 failed`));
     const bad = skelevo(['check-adapter', fixture('broken-adapter.js')]);
     expect(bad.code).toBe(1);
     // its motor cannot be reversed, so the lower joint limit is never reached
