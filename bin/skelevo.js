@@ -9,7 +9,7 @@ import { redactUrl } from '../lib/node/queue/redact.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
-  DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, FITNESS_TERMS, describeEngine,
+  DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
@@ -42,8 +42,11 @@ const positive = (value) => {
 
 const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
+/** A fitness's terms in print order: the profile's, then the total. */
+const termsOf = (f) => [...Object.keys(f).filter((k) => k !== 'total'), 'total'];
+
 function printFitness(out, f) {
-  for (const k of [...FITNESS_TERMS.slice(1), 'total']) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
+  for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
 }
 
 /** Library options by the flag that sets them, so that an error about one names what the user typed. */
@@ -163,7 +166,7 @@ program.command('replay')
     if (!r.sameEngine) {
       // Another engine is expected to differ: report how (the library did not fail it).
       process.stdout.write(`  ${'term'.padEnd(12)}${`recorded (${rec.name})`.padStart(22)}${`replayed (${engine.name})`.padStart(22)}${'difference'.padStart(14)}\n`);
-      for (const k of [...FITNESS_TERMS.slice(1), 'total']) {
+      for (const k of termsOf(r.recorded)) {
         process.stdout.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
       }
       process.stdout.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');

@@ -2,7 +2,7 @@
 // exact messages. Numbers are the reference report's where it gives them.
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
-import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile } from './fitness/index.js';
 import { GA_DEFAULTS } from './genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean } from './options.js';
 
@@ -19,7 +19,9 @@ import { checkOptions, integerIn, numberIn, boolean } from './options.js';
  * @property {number} positionIterations (3)
  * @property {number} maxSteps        steps per evaluation (1200 = 20 s)
  * @property {number} motorStrength   motor torque scale (see motorTorques)
- * @property {import('./fitness.js').FitnessWeights} fitnessWeights
+ * @property {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} fitness
+ *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
+ * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
  * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
  */
 
@@ -36,6 +38,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
   maxSteps: SIMULATION_DEFAULTS.maxSteps,
   motorStrength: SIMULATION_DEFAULTS.motorStrength,
+  fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
 });
@@ -53,11 +56,15 @@ const RULES = {
   maxSteps: integerIn(1),
   motorStrength: numberIn(0, 1e6, { openMin: true }),
   stopAtGoal: boolean,
+  fitness: () => null, // checked by resolveProfile, with its own messages
   fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
-const WEIGHT_RULES = {
+const REPORT_WEIGHT_RULES = {
   goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
+/** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0). */
+const weightRules = (profile) => (profile === reportProfile ? REPORT_WEIGHT_RULES
+  : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)])));
 
 /**
  * Merges options over the defaults and validates the result. Options left
@@ -68,7 +75,8 @@ const WEIGHT_RULES = {
  */
 export function resolveConfig(options = {}, { file } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
-  config.fitnessWeights = checkOptions(WEIGHT_RULES, DEFAULT_FITNESS_WEIGHTS, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
+  const profile = resolveProfile(config.fitness, { file });
+  config.fitnessWeights = checkOptions(weightRules(profile), profile.weights, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
@@ -77,6 +85,6 @@ export function resolveConfig(options = {}, { file } = {}) {
 
 /** The simulation options a config implies. */
 export function simulationOptions(config) {
-  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitnessWeights } = config;
-  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitnessWeights };
+  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
+  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
 }

@@ -10,7 +10,7 @@ export { twoPointCrossover } from './crossover.js';
 export { rouletteWeights, rouletteSelect } from './roulette.js';
 export { createGeneticAlgorithm, GA_DEFAULTS } from './genetic-algorithm.js';
 export { createController } from './controller.js';
-export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness/index.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { trajectoryHash } from './trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig } from './config.js';
@@ -28,8 +28,8 @@ export * from './errors.js';
 /** @typedef {import('./skeleton.js').SkeletonModel} SkeletonModel */
 /** @typedef {import('./skeleton.js').BoneModel} BoneModel */
 /** @typedef {import('./config.js').RunConfig} RunConfig */
-/** @typedef {import('./fitness.js').FitnessTerms} FitnessTerms */
-/** @typedef {import('./fitness.js').FitnessWeights} FitnessWeights */
+/** @typedef {import('./fitness/index.js').FitnessTerms} FitnessTerms */
+/** @typedef {import('./fitness/report.js').FitnessWeights} FitnessWeights */
 /** @typedef {import('./genes.js').Gene} Gene */
 /** @typedef {import('./random.js').Random} Random */
 /** @typedef {import('./genetic-algorithm.js').Individual} Individual */

@@ -8,6 +8,7 @@ import { VERSION } from './version.js';
 import { checkDocument } from './documents.js';
 import { engineIdentity } from './engine-identity.js';
 import { runtimeIdentity } from './runtime.js';
+import { resolveProfile } from './fitness/index.js';
 
 export const ELITE_FORMAT_VERSION = 1;
 
@@ -27,6 +28,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
     goalReached: elite.goalReached,
     steps: elite.steps,
     generation: elite.generation,
+    ...(elite.gait ? { gait: elite.gait } : {}),
     seed: config.seed,
     config,
     engine: engineIdentity(engine),
@@ -39,11 +41,12 @@ export function createEliteDocument({ model, elite, config, engine }) {
  * @typedef {object} ParsedElite  an elite document, checked and ready to replay
  * @property {import('./skeleton.js').SkeletonModel} model
  * @property {number[]} chromosome
- * @property {import('./fitness.js').FitnessTerms} fitness  the recorded terms
+ * @property {import('./fitness/index.js').FitnessTerms} fitness  the recorded terms
  * @property {import('./config.js').RunConfig} config
  * @property {import('./engine-identity.js').EngineIdentity} [engine]
  * @property {import('./runtime.js').RuntimeIdentity} [runtime]
  * @property {number} [generation]
+ * @property {import('./gait.js').GaitMetrics} [gait]  as recorded
  * @property {object} document  the document as given
  * @property {string} [file]
  */
@@ -68,9 +71,15 @@ export function parseEliteDocument(doc, { file } = {}) {
   const model = validateSkeleton(d.skeleton, { file, path: 'skeleton' });
   validateChromosome(d.chromosome, model.joints.length, { file });
   const config = resolveConfig(d.config, { file });
+  const profile = resolveProfile(config.fitness, { file });
+  for (const t of profile.terms) {
+    if (typeof d.fitness[t] !== 'number') throw new FileFormatError(`required field is missing (a term of the "${profile.name}" fitness profile)`, { file, path: `fitness.${t}` });
+  }
+  const stray = Object.keys(d.fitness).find((t) => !profile.terms.includes(t));
+  if (stray) throw new FileFormatError(`unknown term: the "${profile.name}" fitness profile has ${profile.terms.join(', ')}`, { file, path: `fitness.${stray}` });
   const out = {
     model, chromosome: d.chromosome, fitness: d.fitness, config, engine: d.engine, runtime: d.runtime,
-    generation: d.generation, document: d, file,
+    generation: d.generation, gait: d.gait, document: d, file,
   };
   parsed.add(out);
   return out;

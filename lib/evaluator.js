@@ -7,12 +7,12 @@
 // throws fails that individual (the failed fitness and an `engine-error: …`
 // text), it is run again up to `retries` times, and the generation goes on.
 import { simulate } from './simulate.js';
-import { failedFitness } from './fitness.js';
+import { failedTerms } from './fitness/index.js';
 import { ConfigError, EngineError } from './errors.js';
 
 /**
  * @typedef {object} EvaluationResult
- * @property {import('./fitness.js').FitnessTerms} fitness
+ * @property {import('./fitness/index.js').FitnessTerms} fitness
  * @property {number} steps
  * @property {boolean} goalReached
  * @property {boolean} headTouched
@@ -55,12 +55,12 @@ export function engineErrorText(e) {
 
 /**
  * The result recorded for an individual whose evaluation failed.
- * @param {{ maxSteps: number, fitnessWeights?: import('./fitness.js').FitnessWeights }} simulation
+ * @param {{ maxSteps: number, fitness?: any, fitnessWeights?: Record<string, number> }} simulation
  * @param {string} failed  why, e.g. `engine-error: …`
  * @returns {EvaluationResult}
  */
 export function failedResult(simulation, failed) {
-  return { fitness: failedFitness(simulation.maxSteps, simulation.fitnessWeights), steps: 0, goalReached: false, headTouched: false, failed };
+  return { fitness: failedTerms(simulation), steps: 0, goalReached: false, headTouched: false, failed };
 }
 
 /**

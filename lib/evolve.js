@@ -6,7 +6,8 @@ import { createInlineEvaluator } from './evaluator.js';
 import { createRandom, fromState } from './random.js';
 import { resolveConfig, simulationOptions } from './config.js';
 import { refuseUnknown } from './options.js';
-import { ConfigError } from './errors.js';
+import { ConfigError, EngineError } from './errors.js';
+import { simulate } from './simulate.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration']);
@@ -22,15 +23,17 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {number} evaluations   individuals simulated in this generation
  * @property {number} seconds       wall-clock time of the generation (not deterministic)
  * @property {{ index: number, error: string }[]} [failed]  individuals whose evaluation failed
+ * @property {Omit<import('./gait.js').GaitMetrics, 'dutyFactors'>} [gait]  the elite's gait (when the run has an engine)
  */
 
 /**
  * @typedef {object} Elite
  * @property {number[]} chromosome
- * @property {import('./fitness.js').FitnessTerms} fitness
+ * @property {import('./fitness/index.js').FitnessTerms} fitness
  * @property {number} generation  when it was found
  * @property {number} steps
  * @property {boolean} goalReached
+ * @property {import('./gait.js').GaitMetrics} [gait]  how it moved (measured on its replay)
  */
 
 /**
@@ -52,6 +55,23 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {import('./genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a
  *   state a previous run yielded (`step.state`): the result is that of the uninterrupted run
  */
+
+/**
+ * The elite's gait metrics, from a measured replay on this thread. The
+ * replay must score exactly what the evaluation did (wherever it ran): if it
+ * does not, the run's results are not reproducible, which is worth stopping
+ * for rather than recording an elite that will not replay.
+ * @returns {import('./gait.js').GaitMetrics}
+ */
+function measureGait(engine, model, elite, sim, details) {
+  const replay = simulate(engine, model, elite.chromosome, { ...sim, gait: true });
+  if (replay.fitness.total !== elite.fitness.total) {
+    throw new EngineError(`the elite of generation ${elite.generation} scored ${elite.fitness.total} where it was evaluated and ${replay.fitness.total} `
+      + 'replayed here: its evaluators run another engine build or JavaScript runtime, so the run would not replay', { path: 'engine' });
+  }
+  details.gait = replay.gait;
+  return replay.gait;
+}
 
 /**
  * The score the GA maximises: the fitness total, except that a failed
@@ -97,6 +117,8 @@ export async function* evolveGenerations(evolveOptions) {
     state: resume,
   });
   let previous = resume?.best.length ? resume.best[0].score : null;
+  // the elite's gait, measured once per improvement (kept in its details, so a checkpoint has it)
+  let gait = /** @type {any} */ (resume?.best[0]?.details)?.gait ?? null;
   try {
     for (let g = ga.generation; g < config.generations; g++) {
       if (signal?.aborted) return;
@@ -130,6 +152,12 @@ export async function* evolveGenerations(evolveOptions) {
       if (failed.length) report.failed = failed;
       const improved = previous === null || elite.fitness.total > previous;
       previous = elite.fitness.total;
+      if (improved && engine) gait = measureGait(engine, model, elite, sim, r);
+      if (gait) {
+        elite.gait = gait;
+        const { dutyFactors, ...summary } = gait;
+        report.gait = summary;
+      }
       yield { report, elite, improved, config, state: ga.getState() };
       await yieldToEventLoop();
       if (config.stopAtGoal && elite.goalReached) return;

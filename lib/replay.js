@@ -3,15 +3,17 @@ import { parseEliteDocument } from './elite.js';
 import { simulate } from './simulate.js';
 import { simulationOptions } from './config.js';
 import { ReplayMismatchError } from './errors.js';
+import { reportProfile } from './fitness/index.js';
 import { sameEngine, describeEngine } from './engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from './runtime.js';
 
-export const FITNESS_TERMS = Object.freeze(['total', 'distance', 'backtrack', 'headContact', 'time']);
+/** The report profile's terms (every profile's list is its `terms`). */
+export const FITNESS_TERMS = reportProfile.terms;
 
 /**
  * @typedef {object} ReplayResult
  * @property {import('./simulate.js').SimulationResult} result
- * @property {import('./fitness.js').FitnessTerms} recorded
+ * @property {import('./fitness/index.js').FitnessTerms} recorded
  * @property {boolean} matches  every term reproduced to the bit
  * @property {{ term: string, recorded: number, replayed: number }[]} differences
  * @property {boolean} sameEngine   replayed on the engine build that recorded it
@@ -31,7 +33,9 @@ export function replayElite(doc, engine, { file, recordEvery } = {}) {
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
   // (=== rather than Object.is: JSON cannot keep the sign of a zero.)
-  const differences = FITNESS_TERMS.filter((t) => result.fitness[t] !== elite.fitness[t])
+  // every term either side has: a term missing on one side is a difference too
+  const terms = [...new Set([...Object.keys(elite.fitness), ...Object.keys(result.fitness)])];
+  const differences = terms.filter((t) => result.fitness[t] !== elite.fitness[t])
     .map((term) => ({ term, recorded: elite.fitness[term], replayed: result.fitness[term] }));
   return {
     result, recorded: elite.fitness, matches: differences.length === 0, differences, elite,

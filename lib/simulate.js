@@ -1,9 +1,13 @@
 // One evaluation: build the creature in a fresh world, drive its joints with
-// the controller step by step, measure the head, free the world. Engine
-// access goes only through the adapter contract (physics-adapter.js).
+// the controller step by step, measure what the fitness profile needs,
+// score it, free the world. Engine access goes only through the adapter
+// contract (physics-adapter.js); which terms are scored, and when an
+// evaluation ends, is the profile's (lib/fitness/).
 import { createController } from './controller.js';
-import { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile } from './fitness/index.js';
 import { createRecorder } from './trajectory.js';
+import { createProbe } from './probe.js';
+import { gaitMetrics } from './gait.js';
 import { refuseUnknown } from './options.js';
 
 /**
@@ -13,8 +17,10 @@ import { refuseUnknown } from './options.js';
  * @property {number} positionIterations  (3)
  * @property {number} maxSteps            evaluation length limit (1200 = 20 s)
  * @property {number} motorStrength       motor torque scale, see motorTorques()
- * @property {import('./fitness.js').FitnessWeights} fitnessWeights
+ * @property {string | object} fitness  the fitness profile: a built-in name or a definition (see lib/fitness/)
+ * @property {Record<string, number>} fitnessWeights  the profile's weights
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
+ * @property {boolean} [gait]             also measure the gait metrics (result.gait)
  */
 
 export const SIMULATION_DEFAULTS = Object.freeze({
@@ -23,10 +29,11 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   positionIterations: 3,
   maxSteps: 1200,
   motorStrength: 10,
+  fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -87,7 +94,7 @@ export function buildCreature(world, model, limits, torques) {
 
 /**
  * @typedef {object} SimulationResult
- * @property {import('./fitness.js').FitnessTerms} fitness
+ * @property {import('./fitness/index.js').FitnessTerms} fitness
  * @property {number} steps
  * @property {boolean} goalReached
  * @property {boolean} headTouched
@@ -95,6 +102,7 @@ export function buildCreature(world, model, limits, torques) {
  * @property {number} finalDistance  m
  * @property {string} [failed]       why the evaluation failed, if it did
  * @property {import('./trajectory.js').Trajectory} [trajectory]
+ * @property {import('./gait.js').GaitMetrics} [gait]  with options.gait
  */
 
 /**
@@ -108,6 +116,7 @@ export function buildCreature(world, model, limits, torques) {
 export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
   const o = { ...SIMULATION_DEFAULTS, ...options };
+  const profile = resolveProfile(o.fitness);
   const controller = createController(chromosome);
   const world = engine.createWorld({
     gravity: model.world.gravity, timeStep: o.timeStep,
@@ -115,61 +124,54 @@ export function simulate(engine, model, chromosome, options = {}) {
   });
   try {
     const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength));
-    const { head, joints } = creature;
+    const { joints } = creature;
     const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep) : null;
-    const pose = new Float64Array(3);
+    // Each joint's angle and speed after the last step: what the controller
+    // reads next, and what the probe's work and the gait record use.
+    const angles = new Float64Array(joints.length);
+    const speeds = new Float64Array(joints.length);
+    const readJoints = () => {
+      for (let j = 0; j < joints.length; j++) { angles[j] = world.getJointAngle(joints[j]); speeds[j] = world.getJointSpeed(joints[j]); }
+    };
+    const probe = createProbe(world, creature, model, o.gait ? { ...profile.needs, gait: true } : profile.needs,
+      { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles });
+    const scorer = profile.createScorer(model, o.fitnessWeights, { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles });
+    const { m } = probe;
     const all = new Float64Array(creature.bodies.length * 3);
-    world.readPose(head, pose, 0);
-    const x0 = pose[0];
-    let lastX = pose[0];
-    let lastY = pose[1];
     const exploded = () => {
       for (let b = 0; b < creature.bodies.length; b++) world.readPose(creature.bodies[b], all, b * 3);
       for (let i = 0; i < all.length; i++) if (!(Math.abs(all[i]) < ABSURD_POSITION)) return true;
       return false;
     };
     const goal = model.goal.distance;
-    let maxDistance = 0;
-    let distance = 0;
-    let steps = 0;
-    let headTouched = false;
-    let goalReached = false;
     let failed;
+    probe.start();
+    readJoints();
     recorder?.capture(world, creature.bodies, 0, false);
 
-    while (steps < o.maxSteps) {
-      for (let j = 0; j < joints.length; j++) {
-        const id = joints[j];
-        world.setMotorSpeed(id, controller.update(j, world.getJointAngle(id), world.getJointSpeed(id)));
-      }
+    while (m.step < o.maxSteps) {
+      for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], controller.update(j, angles[j], speeds[j]));
       world.step();
-      steps += 1;
-      world.readPose(head, pose, 0);
-      const travel = Math.hypot(pose[0] - lastX, pose[1] - lastY);
-      lastX = pose[0];
-      lastY = pose[1];
-      if (!(Math.abs(pose[0]) < ABSURD_POSITION && Math.abs(pose[1]) < ABSURD_POSITION && travel < ABSURD_HEAD_TRAVEL)
-        || (steps % BODY_CHECK_EVERY === 0 && exploded())) {
+      readJoints();
+      probe.afterStep(goal);
+      if (!(Math.abs(m.headX) < ABSURD_POSITION && Math.abs(m.headY) < ABSURD_POSITION && m.travel < ABSURD_HEAD_TRAVEL)
+        || (m.step % BODY_CHECK_EVERY === 0 && exploded())) {
         failed = 'physics-explosion';
         break;
       }
-      distance = pose[0] - x0;
-      if (distance > maxDistance) maxDistance = distance;
-      headTouched = world.isTouchingGround(head);
-      goalReached = distance >= goal;
-      const last = headTouched || goalReached || steps === o.maxSteps;
-      if (recorder && (last || steps % o.recordEvery === 0)) recorder.capture(world, creature.bodies, steps, headTouched);
-      if (headTouched || goalReached) break;
+      const end = scorer.observe(m);
+      const last = end || m.step === o.maxSteps;
+      if (recorder && (last || m.step % o.recordEvery === 0)) recorder.capture(world, creature.bodies, m.step, m.headTouched);
+      if (end) break;
     }
 
     if (!failed && exploded()) failed = 'physics-explosion';
-    const fitness = failed
-      ? failedFitness(o.maxSteps, o.fitnessWeights)
-      : computeFitness({ maxDistance, finalDistance: distance, headTouched, steps }, goal, o.fitnessWeights);
+    const fitness = failed ? profile.failed(o.fitnessWeights, { maxSteps: o.maxSteps }) : scorer.finish(m);
     /** @type {SimulationResult} */
-    const result = { fitness, steps, goalReached, headTouched, maxDistance, finalDistance: distance };
+    const result = { fitness, steps: m.step, goalReached: m.goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
     if (failed) result.failed = failed;
     if (recorder) result.trajectory = recorder.finish();
+    if (o.gait) result.gait = gaitMetrics(probe.gaitRecord());
     return result;
   } finally {
     world.destroy();

@@ -2,7 +2,9 @@
 // elite.json and generations.jsonl (timings aside) whatever the number of
 // worker threads; and one fixed run is pinned to committed values, in the
 // spirit of Box2D v3's test_determinism.c, so that a change of code, engine
-// build or Node version that alters results is caught.
+// build or Node version that alters results is caught. (The golden run
+// predates the gait metrics: its generations hash covers the report's own
+// fields, which must not change; the elite's gait is checked elsewhere.)
 //
 // When a change is meant to alter results, regenerate the golden file with
 //   UPDATE_GOLDEN=1 npx vitest run test/determinism.test.js
@@ -28,7 +30,7 @@ async function runWith(workers) {
   await runEvolution({ model: loadPreset(RUN.preset), engine, config: RUN.config, outDir, workers });
   const elite = readFileSync(join(outDir, 'elite.json'), 'utf8');
   const generations = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n')
-    .map((line) => { const { seconds, ...rest } = JSON.parse(line); return JSON.stringify(rest); }).join('\n');
+    .map((line) => { const { seconds, gait, ...rest } = JSON.parse(line); return JSON.stringify(rest); }).join('\n');
   const replay = replayElite(JSON.parse(elite), engine, { recordEvery: 1 });
   return { elite, generations, replay };
 }

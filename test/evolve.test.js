@@ -113,7 +113,7 @@ describe('evolve', () => {
       },
       async close() {},
     };
-    for await (const { report, state, elite } of coreGenerations({ model: mudfish, engine, evaluator, config: { seed: 1, generations: 1, populationSize: 6 } })) {
+    for await (const { report, state, elite } of coreGenerations({ model: mudfish, evaluator, config: { seed: 1, generations: 1, populationSize: 6 } })) {
       const scores = state.population.map((ind) => ind.score);
       expect(scores).toEqual([-100, -104, -102, -104, -104, -104]);
       expect(report.best).toBe(-100);

@@ -50,7 +50,7 @@ describe('elite documents and replay', () => {
     expect(bad({ chromosome: [9, ...doc.chromosome.slice(1)] })).toBe('e.json: chromosome[0]: joint 0 maxRotation: expected a number in [0, 3], found 9');
     expect(bad({ version: 7 })).toBe('e.json: version: expected 1, found number 7');
     expect(bad({ skeleton: { ...doc.skeleton, bones: [] } })).toBe('e.json: skeleton.bones: expected at least 2 items, found an array of 0');
-    expect(bad({ fitness: { total: 1 } })).toBe('e.json: fitness.distance: required field is missing');
+    expect(bad({ fitness: { total: 1 } })).toBe('e.json: fitness.distance: required field is missing (a term of the "report" fitness profile)');
     expect(bad({ config: { ...doc.config, seed: -1 } })).toBe('e.json: config.seed: expected a number >= 0, found number -1');
   });
 

@@ -6,7 +6,7 @@
 export const checkpoint = validate10;
 const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the GA's population, run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","required":["generation","population","best","random"],"properties":{"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}}}};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}}}};
 const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
@@ -1372,12 +1372,14 @@ vErrors.push(err51);
 errors++;
 }
 }
-if(data13.fitnessWeights !== undefined){
-let data26 = data13.fitnessWeights;
-if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
-for(const key1 in data26){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err52 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data13.fitness !== undefined){
+let data26 = data13.fitness;
+const _errs54 = errors;
+let valid6 = false;
+let passing0 = null;
+const _errs55 = errors;
+if(typeof data26 !== "string"){
+const err52 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -1386,12 +1388,8 @@ vErrors.push(err52);
 }
 errors++;
 }
-}
-if(data26.goal !== undefined){
-let data27 = data26.goal;
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 <= 0 || isNaN(data27)){
-const err53 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(!((data26 === "report") || (data26 === "natural"))){
+const err53 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -1400,9 +1398,15 @@ vErrors.push(err53);
 }
 errors++;
 }
+var _valid0 = _errs55 === errors;
+if(_valid0){
+valid6 = true;
+passing0 = 0;
 }
-else {
-const err54 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs57 = errors;
+if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
+if(data26.name === undefined){
+const err54 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -1411,12 +1415,8 @@ vErrors.push(err54);
 }
 errors++;
 }
-}
-if(data26.backtrack !== undefined){
-let data28 = data26.backtrack;
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 0 || isNaN(data28)){
-const err55 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26.terms === undefined){
+const err55 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -1425,9 +1425,9 @@ vErrors.push(err55);
 }
 errors++;
 }
-}
-else {
-const err56 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key1 in data26){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err56 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -1437,11 +1437,11 @@ vErrors.push(err56);
 errors++;
 }
 }
-if(data26.headContact !== undefined){
-let data29 = data26.headContact;
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 0 || isNaN(data29)){
-const err57 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26.name !== undefined){
+let data27 = data26.name;
+if(typeof data27 === "string"){
+if(func2(data27) < 1){
+const err57 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -1452,7 +1452,7 @@ errors++;
 }
 }
 else {
-const err58 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err58 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -1462,11 +1462,14 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data26.time !== undefined){
-let data30 = data26.time;
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 0 || isNaN(data30)){
-const err59 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26.terms !== undefined){
+let data28 = data26.terms;
+if(data28 && typeof data28 == "object" && !Array.isArray(data28)){
+for(const key2 in data28){
+let data29 = data28[key2];
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 0 || isNaN(data29)){
+const err59 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -1477,7 +1480,7 @@ errors++;
 }
 }
 else {
-const err60 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err60 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -1489,7 +1492,7 @@ errors++;
 }
 }
 else {
-const err61 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err61 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -1499,9 +1502,9 @@ vErrors.push(err61);
 errors++;
 }
 }
-}
-else {
-const err62 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data26.endWhenFallen !== undefined){
+if(typeof data26.endWhenFallen !== "boolean"){
+const err62 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -1511,10 +1514,9 @@ vErrors.push(err62);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data31 = data.generationsWritten;
-if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
-const err63 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err63 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -1523,9 +1525,19 @@ vErrors.push(err63);
 }
 errors++;
 }
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 0 || isNaN(data31)){
-const err64 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+var _valid0 = _errs57 === errors;
+if(_valid0 && valid6){
+valid6 = false;
+passing0 = [passing0, 1];
+}
+else {
+if(_valid0){
+valid6 = true;
+passing0 = 1;
+}
+}
+if(!valid6){
+const err64 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -1534,13 +1546,27 @@ vErrors.push(err64);
 }
 errors++;
 }
+else {
+errors = _errs54;
+if(vErrors !== null){
+if(_errs54){
+vErrors.length = _errs54;
+}
+else {
+vErrors = null;
 }
 }
-if(data.state !== undefined){
-let data32 = data.state;
-if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
-if(data32.generation === undefined){
-const err65 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data13.fitnessWeights !== undefined){
+let data31 = data13.fitnessWeights;
+if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
+for(const key3 in data31){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data32 = data31[key3];
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 0 || isNaN(data32)){
+const err65 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -1549,8 +1575,9 @@ vErrors.push(err65);
 }
 errors++;
 }
-if(data32.population === undefined){
-const err66 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+}
+else {
+const err66 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -1559,8 +1586,13 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data32.best === undefined){
-const err67 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+}
+if(data31.goal !== undefined){
+let data33 = data31.goal;
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 <= 0 || isNaN(data33)){
+const err67 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1569,8 +1601,9 @@ vErrors.push(err67);
 }
 errors++;
 }
-if(data32.random === undefined){
-const err68 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+else {
+const err68 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -1579,10 +1612,12 @@ vErrors.push(err68);
 }
 errors++;
 }
-if(data32.generation !== undefined){
-let data33 = data32.generation;
-if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
-const err69 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data31.backtrack !== undefined){
+let data34 = data31.backtrack;
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 < 0 || isNaN(data34)){
+const err69 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -1591,9 +1626,9 @@ vErrors.push(err69);
 }
 errors++;
 }
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 < 0 || isNaN(data33)){
-const err70 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err70 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -1603,16 +1638,11 @@ vErrors.push(err70);
 errors++;
 }
 }
-}
-if(data32.population !== undefined){
-let data34 = data32.population;
-if(Array.isArray(data34)){
-const len0 = data34.length;
-for(let i0=0; i0<len0; i0++){
-let data35 = data34[i0];
-if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
-if(data35.chromosome === undefined){
-const err71 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data31.headContact !== undefined){
+let data35 = data31.headContact;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 0 || isNaN(data35)){
+const err71 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -1621,8 +1651,9 @@ vErrors.push(err71);
 }
 errors++;
 }
-if(data35.generation === undefined){
-const err72 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+else {
+const err72 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -1631,14 +1662,12 @@ vErrors.push(err72);
 }
 errors++;
 }
-if(data35.chromosome !== undefined){
-let data36 = data35.chromosome;
-if(Array.isArray(data36)){
-const len1 = data36.length;
-for(let i1=0; i1<len1; i1++){
-let data37 = data36[i1];
-if(!((typeof data37 == "number") && (isFinite(data37)))){
-const err73 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data31.time !== undefined){
+let data36 = data31.time;
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err73 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -1648,9 +1677,8 @@ vErrors.push(err73);
 errors++;
 }
 }
-}
 else {
-const err74 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err74 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -1660,10 +1688,9 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data35.score !== undefined){
-let data38 = data35.score;
-if(!((typeof data38 == "number") && (isFinite(data38)))){
-const err75 = {instancePath:instancePath+"/state/population/" + i0+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err75 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -1673,10 +1700,9 @@ vErrors.push(err75);
 errors++;
 }
 }
-if(data35.fitness !== undefined){
-let data39 = data35.fitness;
-if(!((typeof data39 == "number") && (isFinite(data39)))){
-const err76 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err76 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -1686,10 +1712,10 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data35.generation !== undefined){
-let data40 = data35.generation;
-if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
-const err77 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.generationsWritten !== undefined){
+let data37 = data.generationsWritten;
+if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
+const err77 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -1698,9 +1724,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 0 || isNaN(data40)){
-const err78 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 0 || isNaN(data37)){
+const err78 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -1711,10 +1737,11 @@ errors++;
 }
 }
 }
-if(data35.details !== undefined){
-let data41 = data35.details;
-if(!(data41 && typeof data41 == "object" && !Array.isArray(data41))){
-const err79 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.state !== undefined){
+let data38 = data.state;
+if(data38 && typeof data38 == "object" && !Array.isArray(data38)){
+if(data38.generation === undefined){
+const err79 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1723,10 +1750,8 @@ vErrors.push(err79);
 }
 errors++;
 }
-}
-}
-else {
-const err80 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data38.population === undefined){
+const err80 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1735,10 +1760,8 @@ vErrors.push(err80);
 }
 errors++;
 }
-}
-}
-else {
-const err81 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data38.best === undefined){
+const err81 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1747,16 +1770,8 @@ vErrors.push(err81);
 }
 errors++;
 }
-}
-if(data32.best !== undefined){
-let data42 = data32.best;
-if(Array.isArray(data42)){
-const len2 = data42.length;
-for(let i2=0; i2<len2; i2++){
-let data43 = data42[i2];
-if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
-if(data43.chromosome === undefined){
-const err82 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data38.random === undefined){
+const err82 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1765,8 +1780,10 @@ vErrors.push(err82);
 }
 errors++;
 }
-if(data43.generation === undefined){
-const err83 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data38.generation !== undefined){
+let data39 = data38.generation;
+if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
+const err83 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1775,14 +1792,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-if(data43.chromosome !== undefined){
-let data44 = data43.chromosome;
-if(Array.isArray(data44)){
-const len3 = data44.length;
-for(let i3=0; i3<len3; i3++){
-let data45 = data44[i3];
-if(!((typeof data45 == "number") && (isFinite(data45)))){
-const err84 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 0 || isNaN(data39)){
+const err84 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1793,8 +1805,15 @@ errors++;
 }
 }
 }
-else {
-const err85 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data38.population !== undefined){
+let data40 = data38.population;
+if(Array.isArray(data40)){
+const len0 = data40.length;
+for(let i0=0; i0<len0; i0++){
+let data41 = data40[i0];
+if(data41 && typeof data41 == "object" && !Array.isArray(data41)){
+if(data41.chromosome === undefined){
+const err85 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1803,11 +1822,8 @@ vErrors.push(err85);
 }
 errors++;
 }
-}
-if(data43.score !== undefined){
-let data46 = data43.score;
-if(!((typeof data46 == "number") && (isFinite(data46)))){
-const err86 = {instancePath:instancePath+"/state/best/" + i2+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data41.generation === undefined){
+const err86 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1816,11 +1832,14 @@ vErrors.push(err86);
 }
 errors++;
 }
-}
-if(data43.fitness !== undefined){
-let data47 = data43.fitness;
-if(!((typeof data47 == "number") && (isFinite(data47)))){
-const err87 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data41.chromosome !== undefined){
+let data42 = data41.chromosome;
+if(Array.isArray(data42)){
+const len1 = data42.length;
+for(let i1=0; i1<len1; i1++){
+let data43 = data42[i1];
+if(!((typeof data43 == "number") && (isFinite(data43)))){
+const err87 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1830,10 +1849,9 @@ vErrors.push(err87);
 errors++;
 }
 }
-if(data43.generation !== undefined){
-let data48 = data43.generation;
-if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
-const err88 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err88 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1842,9 +1860,11 @@ vErrors.push(err88);
 }
 errors++;
 }
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 0 || isNaN(data48)){
-const err89 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data41.score !== undefined){
+let data44 = data41.score;
+if(!((typeof data44 == "number") && (isFinite(data44)))){
+const err89 = {instancePath:instancePath+"/state/population/" + i0+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1854,11 +1874,10 @@ vErrors.push(err89);
 errors++;
 }
 }
-}
-if(data43.details !== undefined){
-let data49 = data43.details;
-if(!(data49 && typeof data49 == "object" && !Array.isArray(data49))){
-const err90 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data41.fitness !== undefined){
+let data45 = data41.fitness;
+if(!((typeof data45 == "number") && (isFinite(data45)))){
+const err90 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1868,9 +1887,10 @@ vErrors.push(err90);
 errors++;
 }
 }
-}
-else {
-const err91 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data41.generation !== undefined){
+let data46 = data41.generation;
+if(!(((typeof data46 == "number") && (!(data46 % 1) && !isNaN(data46))) && (isFinite(data46)))){
+const err91 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1879,10 +1899,9 @@ vErrors.push(err91);
 }
 errors++;
 }
-}
-}
-else {
-const err92 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 < 0 || isNaN(data46)){
+const err92 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1892,11 +1911,11 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data32.random !== undefined){
-let data50 = data32.random;
-if(Array.isArray(data50)){
-if(data50.length > 4){
-const err93 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+if(data41.details !== undefined){
+let data47 = data41.details;
+if(!(data47 && typeof data47 == "object" && !Array.isArray(data47))){
+const err93 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1905,8 +1924,10 @@ vErrors.push(err93);
 }
 errors++;
 }
-if(data50.length < 4){
-const err94 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+}
+else {
+const err94 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1915,11 +1936,10 @@ vErrors.push(err94);
 }
 errors++;
 }
-const len4 = data50.length;
-for(let i4=0; i4<len4; i4++){
-let data51 = data50[i4];
-if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
-const err95 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+}
+else {
+const err95 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1928,9 +1948,16 @@ vErrors.push(err95);
 }
 errors++;
 }
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 > 4294967295 || isNaN(data51)){
-const err96 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+if(data38.best !== undefined){
+let data48 = data38.best;
+if(Array.isArray(data48)){
+const len2 = data48.length;
+for(let i2=0; i2<len2; i2++){
+let data49 = data48[i2];
+if(data49 && typeof data49 == "object" && !Array.isArray(data49)){
+if(data49.chromosome === undefined){
+const err96 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1939,8 +1966,8 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data51 < 0 || isNaN(data51)){
-const err97 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data49.generation === undefined){
+const err97 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1949,11 +1976,14 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err98 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data49.chromosome !== undefined){
+let data50 = data49.chromosome;
+if(Array.isArray(data50)){
+const len3 = data50.length;
+for(let i3=0; i3<len3; i3++){
+let data51 = data50[i3];
+if(!((typeof data51 == "number") && (isFinite(data51)))){
+const err98 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1965,7 +1995,7 @@ errors++;
 }
 }
 else {
-const err99 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err99 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -1975,14 +2005,185 @@ vErrors.push(err99);
 errors++;
 }
 }
-}
-else {
-const err100 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data49.score !== undefined){
+let data52 = data49.score;
+if(!((typeof data52 == "number") && (isFinite(data52)))){
+const err100 = {instancePath:instancePath+"/state/best/" + i2+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err100];
 }
 else {
 vErrors.push(err100);
+}
+errors++;
+}
+}
+if(data49.fitness !== undefined){
+let data53 = data49.fitness;
+if(!((typeof data53 == "number") && (isFinite(data53)))){
+const err101 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+if(data49.generation !== undefined){
+let data54 = data49.generation;
+if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
+const err102 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 0 || isNaN(data54)){
+const err103 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+}
+}
+if(data49.details !== undefined){
+let data55 = data49.details;
+if(!(data55 && typeof data55 == "object" && !Array.isArray(data55))){
+const err104 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
+}
+errors++;
+}
+}
+}
+else {
+const err105 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err105];
+}
+else {
+vErrors.push(err105);
+}
+errors++;
+}
+}
+}
+else {
+const err106 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+}
+if(data38.random !== undefined){
+let data56 = data38.random;
+if(Array.isArray(data56)){
+if(data56.length > 4){
+const err107 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+if(data56.length < 4){
+const err108 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+const len4 = data56.length;
+for(let i4=0; i4<len4; i4++){
+let data57 = data56[i4];
+if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
+const err109 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
+}
+errors++;
+}
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 > 4294967295 || isNaN(data57)){
+const err110 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err110];
+}
+else {
+vErrors.push(err110);
+}
+errors++;
+}
+if(data57 < 0 || isNaN(data57)){
+const err111 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err111];
+}
+else {
+vErrors.push(err111);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err112 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err112];
+}
+else {
+vErrors.push(err112);
+}
+errors++;
+}
+}
+}
+else {
+const err113 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err113];
+}
+else {
+vErrors.push(err113);
+}
+errors++;
+}
+}
+}
+else {
+const err114 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err114];
+}
+else {
+vErrors.push(err114);
 }
 errors++;
 }
@@ -2337,12 +2538,14 @@ vErrors.push(err27);
 errors++;
 }
 }
-if(data.fitnessWeights !== undefined){
-let data12 = data.fitnessWeights;
-if(data12 && typeof data12 == "object" && !Array.isArray(data12)){
-for(const key1 in data12){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err28 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data.fitness !== undefined){
+let data12 = data.fitness;
+const _errs27 = errors;
+let valid1 = false;
+let passing0 = null;
+const _errs28 = errors;
+if(typeof data12 !== "string"){
+const err28 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -2351,12 +2554,8 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-if(data12.goal !== undefined){
-let data13 = data12.goal;
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 <= 0 || isNaN(data13)){
-const err29 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(!((data12 === "report") || (data12 === "natural"))){
+const err29 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -2365,9 +2564,15 @@ vErrors.push(err29);
 }
 errors++;
 }
+var _valid0 = _errs28 === errors;
+if(_valid0){
+valid1 = true;
+passing0 = 0;
 }
-else {
-const err30 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs30 = errors;
+if(data12 && typeof data12 == "object" && !Array.isArray(data12)){
+if(data12.name === undefined){
+const err30 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -2376,12 +2581,8 @@ vErrors.push(err30);
 }
 errors++;
 }
-}
-if(data12.backtrack !== undefined){
-let data14 = data12.backtrack;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 < 0 || isNaN(data14)){
-const err31 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data12.terms === undefined){
+const err31 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -2390,9 +2591,9 @@ vErrors.push(err31);
 }
 errors++;
 }
-}
-else {
-const err32 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key1 in data12){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err32 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -2402,11 +2603,11 @@ vErrors.push(err32);
 errors++;
 }
 }
-if(data12.headContact !== undefined){
-let data15 = data12.headContact;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 < 0 || isNaN(data15)){
-const err33 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data12.name !== undefined){
+let data13 = data12.name;
+if(typeof data13 === "string"){
+if(func2(data13) < 1){
+const err33 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -2417,7 +2618,7 @@ errors++;
 }
 }
 else {
-const err34 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err34 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -2427,11 +2628,14 @@ vErrors.push(err34);
 errors++;
 }
 }
-if(data12.time !== undefined){
-let data16 = data12.time;
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 < 0 || isNaN(data16)){
-const err35 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data12.terms !== undefined){
+let data14 = data12.terms;
+if(data14 && typeof data14 == "object" && !Array.isArray(data14)){
+for(const key2 in data14){
+let data15 = data14[key2];
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 < 0 || isNaN(data15)){
+const err35 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -2442,7 +2646,7 @@ errors++;
 }
 }
 else {
-const err36 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err36 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -2454,7 +2658,7 @@ errors++;
 }
 }
 else {
-const err37 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err37 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -2464,14 +2668,212 @@ vErrors.push(err37);
 errors++;
 }
 }
-}
-else {
-const err38 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data12.endWhenFallen !== undefined){
+if(typeof data12.endWhenFallen !== "boolean"){
+const err38 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err38];
 }
 else {
 vErrors.push(err38);
+}
+errors++;
+}
+}
+}
+else {
+const err39 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err39];
+}
+else {
+vErrors.push(err39);
+}
+errors++;
+}
+var _valid0 = _errs30 === errors;
+if(_valid0 && valid1){
+valid1 = false;
+passing0 = [passing0, 1];
+}
+else {
+if(_valid0){
+valid1 = true;
+passing0 = 1;
+}
+}
+if(!valid1){
+const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
+if(vErrors === null){
+vErrors = [err40];
+}
+else {
+vErrors.push(err40);
+}
+errors++;
+}
+else {
+errors = _errs27;
+if(vErrors !== null){
+if(_errs27){
+vErrors.length = _errs27;
+}
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data.fitnessWeights !== undefined){
+let data17 = data.fitnessWeights;
+if(data17 && typeof data17 == "object" && !Array.isArray(data17)){
+for(const key3 in data17){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data18 = data17[key3];
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 0 || isNaN(data18)){
+const err41 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err41];
+}
+else {
+vErrors.push(err41);
+}
+errors++;
+}
+}
+else {
+const err42 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err42];
+}
+else {
+vErrors.push(err42);
+}
+errors++;
+}
+}
+}
+if(data17.goal !== undefined){
+let data19 = data17.goal;
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 <= 0 || isNaN(data19)){
+const err43 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err43];
+}
+else {
+vErrors.push(err43);
+}
+errors++;
+}
+}
+else {
+const err44 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err44];
+}
+else {
+vErrors.push(err44);
+}
+errors++;
+}
+}
+if(data17.backtrack !== undefined){
+let data20 = data17.backtrack;
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 < 0 || isNaN(data20)){
+const err45 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err45];
+}
+else {
+vErrors.push(err45);
+}
+errors++;
+}
+}
+else {
+const err46 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err46];
+}
+else {
+vErrors.push(err46);
+}
+errors++;
+}
+}
+if(data17.headContact !== undefined){
+let data21 = data17.headContact;
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err47 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err47];
+}
+else {
+vErrors.push(err47);
+}
+errors++;
+}
+}
+else {
+const err48 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err48];
+}
+else {
+vErrors.push(err48);
+}
+errors++;
+}
+}
+if(data17.time !== undefined){
+let data22 = data17.time;
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 0 || isNaN(data22)){
+const err49 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err49];
+}
+else {
+vErrors.push(err49);
+}
+errors++;
+}
+}
+else {
+const err50 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err50];
+}
+else {
+vErrors.push(err50);
+}
+errors++;
+}
+}
+}
+else {
+const err51 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err51];
+}
+else {
+vErrors.push(err51);
+}
+errors++;
+}
+}
+}
+else {
+const err52 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err52];
+}
+else {
+vErrors.push(err52);
 }
 errors++;
 }
@@ -2481,7 +2883,7 @@ return errors === 0;
 
 /** @type {import('../schema-errors.js').Validator} */
 export const elite = validate14;
-const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","required":["total","distance","backtrack","headContact","time"],"properties":{"total":{"type":"number"},"distance":{"type":"number"},"backtrack":{"type":"number"},"headContact":{"type":"number"},"time":{"type":"number"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate14(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -2598,8 +3000,11 @@ vErrors.push(err8);
 }
 errors++;
 }
-if(data4.distance === undefined){
-const err9 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "distance"},message:"must have required property '"+"distance"+"'"};
+for(const key0 in data4){
+if(!(key0 === "total")){
+let data5 = data4[key0];
+if(!((typeof data5 == "number") && (isFinite(data5)))){
+const err9 = {instancePath:instancePath+"/fitness/" + key0.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err9];
 }
@@ -2608,8 +3013,12 @@ vErrors.push(err9);
 }
 errors++;
 }
-if(data4.backtrack === undefined){
-const err10 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "backtrack"},message:"must have required property '"+"backtrack"+"'"};
+}
+}
+if(data4.total !== undefined){
+let data6 = data4.total;
+if(!((typeof data6 == "number") && (isFinite(data6)))){
+const err10 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err10];
 }
@@ -2618,8 +3027,10 @@ vErrors.push(err10);
 }
 errors++;
 }
-if(data4.headContact === undefined){
-const err11 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "headContact"},message:"must have required property '"+"headContact"+"'"};
+}
+}
+else {
+const err11 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err11];
 }
@@ -2628,8 +3039,12 @@ vErrors.push(err11);
 }
 errors++;
 }
-if(data4.time === undefined){
-const err12 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "time"},message:"must have required property '"+"time"+"'"};
+}
+if(data.gait !== undefined){
+let data7 = data.gait;
+if(data7 && typeof data7 == "object" && !Array.isArray(data7)){
+if(data7.upright === undefined){
+const err12 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "upright"},message:"must have required property '"+"upright"+"'"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -2638,10 +3053,8 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data4.total !== undefined){
-let data5 = data4.total;
-if(!((typeof data5 == "number") && (isFinite(data5)))){
-const err13 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.maxTilt === undefined){
+const err13 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "maxTilt"},message:"must have required property '"+"maxTilt"+"'"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -2650,11 +3063,8 @@ vErrors.push(err13);
 }
 errors++;
 }
-}
-if(data4.distance !== undefined){
-let data6 = data4.distance;
-if(!((typeof data6 == "number") && (isFinite(data6)))){
-const err14 = {instancePath:instancePath+"/fitness/distance",schemaPath:"#/properties/fitness/properties/distance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.speed === undefined){
+const err14 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "speed"},message:"must have required property '"+"speed"+"'"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -2663,11 +3073,8 @@ vErrors.push(err14);
 }
 errors++;
 }
-}
-if(data4.backtrack !== undefined){
-let data7 = data4.backtrack;
-if(!((typeof data7 == "number") && (isFinite(data7)))){
-const err15 = {instancePath:instancePath+"/fitness/backtrack",schemaPath:"#/properties/fitness/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.stepsToGoal === undefined){
+const err15 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "stepsToGoal"},message:"must have required property '"+"stepsToGoal"+"'"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -2676,11 +3083,8 @@ vErrors.push(err15);
 }
 errors++;
 }
-}
-if(data4.headContact !== undefined){
-let data8 = data4.headContact;
-if(!((typeof data8 == "number") && (isFinite(data8)))){
-const err16 = {instancePath:instancePath+"/fitness/headContact",schemaPath:"#/properties/fitness/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.costOfTransport === undefined){
+const err16 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "costOfTransport"},message:"must have required property '"+"costOfTransport"+"'"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -2689,11 +3093,8 @@ vErrors.push(err16);
 }
 errors++;
 }
-}
-if(data4.time !== undefined){
-let data9 = data4.time;
-if(!((typeof data9 == "number") && (isFinite(data9)))){
-const err17 = {instancePath:instancePath+"/fitness/time",schemaPath:"#/properties/fitness/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.dutyFactors === undefined){
+const err17 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "dutyFactors"},message:"must have required property '"+"dutyFactors"+"'"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -2702,10 +3103,8 @@ vErrors.push(err17);
 }
 errors++;
 }
-}
-}
-else {
-const err18 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data7.period === undefined){
+const err18 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "period"},message:"must have required property '"+"period"+"'"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -2714,10 +3113,11 @@ vErrors.push(err18);
 }
 errors++;
 }
-}
-if(data.goalReached !== undefined){
-if(typeof data.goalReached !== "boolean"){
-const err19 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data7.upright !== undefined){
+let data8 = data7.upright;
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 > 1 || isNaN(data8)){
+const err19 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -2726,11 +3126,8 @@ vErrors.push(err19);
 }
 errors++;
 }
-}
-if(data.steps !== undefined){
-let data11 = data.steps;
-if(!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))){
-const err20 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data8 < 0 || isNaN(data8)){
+const err20 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -2739,9 +3136,9 @@ vErrors.push(err20);
 }
 errors++;
 }
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 < 0 || isNaN(data11)){
-const err21 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err21 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -2751,11 +3148,11 @@ vErrors.push(err21);
 errors++;
 }
 }
-}
-if(data.generation !== undefined){
-let data12 = data.generation;
-if(!(((typeof data12 == "number") && (!(data12 % 1) && !isNaN(data12))) && (isFinite(data12)))){
-const err22 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data7.maxTilt !== undefined){
+let data9 = data7.maxTilt;
+if((typeof data9 == "number") && (isFinite(data9))){
+if(data9 < 0 || isNaN(data9)){
+const err22 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -2764,9 +3161,9 @@ vErrors.push(err22);
 }
 errors++;
 }
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 < 0 || isNaN(data12)){
-const err23 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err23 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -2776,11 +3173,10 @@ vErrors.push(err23);
 errors++;
 }
 }
-}
-if(data.seed !== undefined){
-let data13 = data.seed;
-if(!(((typeof data13 == "number") && (!(data13 % 1) && !isNaN(data13))) && (isFinite(data13)))){
-const err24 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data7.speed !== undefined){
+let data10 = data7.speed;
+if(!((typeof data10 == "number") && (isFinite(data10)))){
+const err24 = {instancePath:instancePath+"/gait/speed",schemaPath:"#/properties/gait/properties/speed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -2789,9 +3185,11 @@ vErrors.push(err24);
 }
 errors++;
 }
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 < 0 || isNaN(data13)){
-const err25 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data7.stepsToGoal !== undefined){
+let data11 = data7.stepsToGoal;
+if((!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))) && (data11 !== null)){
+const err25 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema21.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -2800,14 +3198,9 @@ vErrors.push(err25);
 }
 errors++;
 }
-}
-}
-if(data.config !== undefined){
-let data14 = data.config;
-if(data14 && typeof data14 == "object" && !Array.isArray(data14)){
-for(const key0 in data14){
-if(!(func7.call(schema17.properties, key0))){
-const err26 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 < 1 || isNaN(data11)){
+const err26 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -2817,10 +3210,11 @@ vErrors.push(err26);
 errors++;
 }
 }
-if(data14.seed !== undefined){
-let data15 = data14.seed;
-if(!(((typeof data15 == "number") && (!(data15 % 1) && !isNaN(data15))) && (isFinite(data15)))){
-const err27 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data7.costOfTransport !== undefined){
+let data12 = data7.costOfTransport;
+if((!((typeof data12 == "number") && (isFinite(data12)))) && (data12 !== null)){
+const err27 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema21.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -2829,9 +3223,9 @@ vErrors.push(err27);
 }
 errors++;
 }
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 > 4294967295 || isNaN(data15)){
-const err28 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 < 0 || isNaN(data12)){
+const err28 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -2840,8 +3234,16 @@ vErrors.push(err28);
 }
 errors++;
 }
-if(data15 < 0 || isNaN(data15)){
-const err29 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data7.dutyFactors !== undefined){
+let data13 = data7.dutyFactors;
+if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
+for(const key1 in data13){
+let data14 = data13[key1];
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 > 1 || isNaN(data14)){
+const err29 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -2850,12 +3252,8 @@ vErrors.push(err29);
 }
 errors++;
 }
-}
-}
-if(data14.generations !== undefined){
-let data16 = data14.generations;
-if(!(((typeof data16 == "number") && (!(data16 % 1) && !isNaN(data16))) && (isFinite(data16)))){
-const err30 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data14 < 0 || isNaN(data14)){
+const err30 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -2864,9 +3262,9 @@ vErrors.push(err30);
 }
 errors++;
 }
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 < 1 || isNaN(data16)){
-const err31 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err31 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -2877,10 +3275,8 @@ errors++;
 }
 }
 }
-if(data14.populationSize !== undefined){
-let data17 = data14.populationSize;
-if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
-const err32 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err32 = {instancePath:instancePath+"/gait/dutyFactors",schemaPath:"#/properties/gait/properties/dutyFactors/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -2889,9 +3285,11 @@ vErrors.push(err32);
 }
 errors++;
 }
-if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 < 2 || isNaN(data17)){
-const err33 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data7.period !== undefined){
+let data15 = data7.period;
+if((!((typeof data15 == "number") && (isFinite(data15)))) && (data15 !== null)){
+const err33 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema21.properties.gait.properties.period.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -2900,13 +3298,9 @@ vErrors.push(err33);
 }
 errors++;
 }
-}
-}
-if(data14.mutationRate !== undefined){
-let data18 = data14.mutationRate;
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 > 1 || isNaN(data18)){
-const err34 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 <= 0 || isNaN(data15)){
+const err34 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -2915,8 +3309,11 @@ vErrors.push(err34);
 }
 errors++;
 }
-if(data18 < 0 || isNaN(data18)){
-const err35 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+}
+else {
+const err35 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -2926,8 +3323,9 @@ vErrors.push(err35);
 errors++;
 }
 }
-else {
-const err36 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.goalReached !== undefined){
+if(typeof data.goalReached !== "boolean"){
+const err36 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -2937,10 +3335,10 @@ vErrors.push(err36);
 errors++;
 }
 }
-if(data14.elites !== undefined){
-let data19 = data14.elites;
-if(!(((typeof data19 == "number") && (!(data19 % 1) && !isNaN(data19))) && (isFinite(data19)))){
-const err37 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.steps !== undefined){
+let data17 = data.steps;
+if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
+const err37 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -2949,9 +3347,9 @@ vErrors.push(err37);
 }
 errors++;
 }
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 < 0 || isNaN(data19)){
-const err38 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 < 0 || isNaN(data17)){
+const err38 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -2962,11 +3360,10 @@ errors++;
 }
 }
 }
-if(data14.crossoverRate !== undefined){
-let data20 = data14.crossoverRate;
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 > 1 || isNaN(data20)){
-const err39 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data.generation !== undefined){
+let data18 = data.generation;
+if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
+const err39 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -2975,8 +3372,9 @@ vErrors.push(err39);
 }
 errors++;
 }
-if(data20 < 0 || isNaN(data20)){
-const err40 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 0 || isNaN(data18)){
+const err40 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -2986,8 +3384,11 @@ vErrors.push(err40);
 errors++;
 }
 }
-else {
-const err41 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data.seed !== undefined){
+let data19 = data.seed;
+if(!(((typeof data19 == "number") && (!(data19 % 1) && !isNaN(data19))) && (isFinite(data19)))){
+const err41 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -2996,12 +3397,9 @@ vErrors.push(err41);
 }
 errors++;
 }
-}
-if(data14.timeStep !== undefined){
-let data21 = data14.timeStep;
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 > 1 || isNaN(data21)){
-const err42 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 < 0 || isNaN(data19)){
+const err42 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -3010,8 +3408,14 @@ vErrors.push(err42);
 }
 errors++;
 }
-if(data21 <= 0 || isNaN(data21)){
-const err43 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data.config !== undefined){
+let data20 = data.config;
+if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
+for(const key2 in data20){
+if(!(func7.call(schema17.properties, key2))){
+const err43 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -3021,8 +3425,10 @@ vErrors.push(err43);
 errors++;
 }
 }
-else {
-const err44 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data20.seed !== undefined){
+let data21 = data20.seed;
+if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
+const err44 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -3031,11 +3437,9 @@ vErrors.push(err44);
 }
 errors++;
 }
-}
-if(data14.velocityIterations !== undefined){
-let data22 = data14.velocityIterations;
-if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
-const err45 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 > 4294967295 || isNaN(data21)){
+const err45 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -3044,9 +3448,8 @@ vErrors.push(err45);
 }
 errors++;
 }
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 1 || isNaN(data22)){
-const err46 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data21 < 0 || isNaN(data21)){
+const err46 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -3057,10 +3460,10 @@ errors++;
 }
 }
 }
-if(data14.positionIterations !== undefined){
-let data23 = data14.positionIterations;
-if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
-const err47 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data20.generations !== undefined){
+let data22 = data20.generations;
+if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
+const err47 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -3069,9 +3472,9 @@ vErrors.push(err47);
 }
 errors++;
 }
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 1 || isNaN(data23)){
-const err48 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 1 || isNaN(data22)){
+const err48 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -3082,10 +3485,10 @@ errors++;
 }
 }
 }
-if(data14.maxSteps !== undefined){
-let data24 = data14.maxSteps;
-if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
-const err49 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data20.populationSize !== undefined){
+let data23 = data20.populationSize;
+if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
+const err49 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -3094,9 +3497,9 @@ vErrors.push(err49);
 }
 errors++;
 }
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 < 1 || isNaN(data24)){
-const err50 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 2 || isNaN(data23)){
+const err50 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -3107,11 +3510,11 @@ errors++;
 }
 }
 }
-if(data14.motorStrength !== undefined){
-let data25 = data14.motorStrength;
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 <= 0 || isNaN(data25)){
-const err51 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data20.mutationRate !== undefined){
+let data24 = data20.mutationRate;
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 > 1 || isNaN(data24)){
+const err51 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -3120,9 +3523,8 @@ vErrors.push(err51);
 }
 errors++;
 }
-}
-else {
-const err52 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data24 < 0 || isNaN(data24)){
+const err52 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -3132,9 +3534,8 @@ vErrors.push(err52);
 errors++;
 }
 }
-if(data14.stopAtGoal !== undefined){
-if(typeof data14.stopAtGoal !== "boolean"){
-const err53 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err53 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -3144,12 +3545,10 @@ vErrors.push(err53);
 errors++;
 }
 }
-if(data14.fitnessWeights !== undefined){
-let data27 = data14.fitnessWeights;
-if(data27 && typeof data27 == "object" && !Array.isArray(data27)){
-for(const key1 in data27){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err54 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data20.elites !== undefined){
+let data25 = data20.elites;
+if(!(((typeof data25 == "number") && (!(data25 % 1) && !isNaN(data25))) && (isFinite(data25)))){
+const err54 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -3158,12 +3557,9 @@ vErrors.push(err54);
 }
 errors++;
 }
-}
-if(data27.goal !== undefined){
-let data28 = data27.goal;
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 <= 0 || isNaN(data28)){
-const err55 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data25 == "number") && (isFinite(data25))){
+if(data25 < 0 || isNaN(data25)){
+const err55 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -3173,8 +3569,12 @@ vErrors.push(err55);
 errors++;
 }
 }
-else {
-const err56 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data20.crossoverRate !== undefined){
+let data26 = data20.crossoverRate;
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 > 1 || isNaN(data26)){
+const err56 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -3183,12 +3583,8 @@ vErrors.push(err56);
 }
 errors++;
 }
-}
-if(data27.backtrack !== undefined){
-let data29 = data27.backtrack;
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 0 || isNaN(data29)){
-const err57 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26 < 0 || isNaN(data26)){
+const err57 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -3199,7 +3595,7 @@ errors++;
 }
 }
 else {
-const err58 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err58 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -3209,11 +3605,11 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data27.headContact !== undefined){
-let data30 = data27.headContact;
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 0 || isNaN(data30)){
-const err59 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data20.timeStep !== undefined){
+let data27 = data20.timeStep;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 > 1 || isNaN(data27)){
+const err59 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -3222,9 +3618,8 @@ vErrors.push(err59);
 }
 errors++;
 }
-}
-else {
-const err60 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data27 <= 0 || isNaN(data27)){
+const err60 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -3234,11 +3629,8 @@ vErrors.push(err60);
 errors++;
 }
 }
-if(data27.time !== undefined){
-let data31 = data27.time;
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 0 || isNaN(data31)){
-const err61 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err61 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -3248,8 +3640,10 @@ vErrors.push(err61);
 errors++;
 }
 }
-else {
-const err62 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data20.velocityIterations !== undefined){
+let data28 = data20.velocityIterations;
+if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
+const err62 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -3258,10 +3652,9 @@ vErrors.push(err62);
 }
 errors++;
 }
-}
-}
-else {
-const err63 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 1 || isNaN(data28)){
+const err63 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -3272,8 +3665,10 @@ errors++;
 }
 }
 }
-else {
-const err64 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data20.positionIterations !== undefined){
+let data29 = data20.positionIterations;
+if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
+const err64 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -3282,12 +3677,9 @@ vErrors.push(err64);
 }
 errors++;
 }
-}
-if(data.engine !== undefined){
-let data32 = data.engine;
-if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
-if(data32.name === undefined){
-const err65 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 1 || isNaN(data29)){
+const err65 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -3296,8 +3688,12 @@ vErrors.push(err65);
 }
 errors++;
 }
-if(data32.version === undefined){
-const err66 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+}
+if(data20.maxSteps !== undefined){
+let data30 = data20.maxSteps;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err66 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -3306,11 +3702,9 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data32.name !== undefined){
-let data33 = data32.name;
-if(typeof data33 === "string"){
-if(func2(data33) < 1){
-const err67 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 1 || isNaN(data30)){
+const err67 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -3320,8 +3714,12 @@ vErrors.push(err67);
 errors++;
 }
 }
-else {
-const err68 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data20.motorStrength !== undefined){
+let data31 = data20.motorStrength;
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 <= 0 || isNaN(data31)){
+const err68 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -3331,11 +3729,8 @@ vErrors.push(err68);
 errors++;
 }
 }
-if(data32.version !== undefined){
-let data34 = data32.version;
-if(typeof data34 === "string"){
-if(func2(data34) < 1){
-const err69 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+else {
+const err69 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -3345,8 +3740,9 @@ vErrors.push(err69);
 errors++;
 }
 }
-else {
-const err70 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data20.stopAtGoal !== undefined){
+if(typeof data20.stopAtGoal !== "boolean"){
+const err70 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -3356,9 +3752,14 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data32.build !== undefined){
-if(typeof data32.build !== "string"){
-const err71 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data20.fitness !== undefined){
+let data33 = data20.fitness;
+const _errs70 = errors;
+let valid9 = false;
+let passing0 = null;
+const _errs71 = errors;
+if(typeof data33 !== "string"){
+const err71 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -3367,10 +3768,8 @@ vErrors.push(err71);
 }
 errors++;
 }
-}
-}
-else {
-const err72 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(!((data33 === "report") || (data33 === "natural"))){
+const err72 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3379,13 +3778,15 @@ vErrors.push(err72);
 }
 errors++;
 }
+var _valid0 = _errs71 === errors;
+if(_valid0){
+valid9 = true;
+passing0 = 0;
 }
-if(data.runtime !== undefined){
-let data36 = data.runtime;
-if(data36 && typeof data36 == "object" && !Array.isArray(data36)){
-if(data36.node !== undefined){
-if(typeof data36.node !== "string"){
-const err73 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const _errs73 = errors;
+if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
+if(data33.name === undefined){
+const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3394,10 +3795,8 @@ vErrors.push(err73);
 }
 errors++;
 }
-}
-if(data36.v8 !== undefined){
-if(typeof data36.v8 !== "string"){
-const err74 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data33.terms === undefined){
+const err74 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3406,10 +3805,9 @@ vErrors.push(err74);
 }
 errors++;
 }
-}
-if(data36.userAgent !== undefined){
-if(typeof data36.userAgent !== "string"){
-const err75 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+for(const key3 in data33){
+if(!(((key3 === "name") || (key3 === "terms")) || (key3 === "endWhenFallen"))){
+const err75 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3419,9 +3817,11 @@ vErrors.push(err75);
 errors++;
 }
 }
-}
-else {
-const err76 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.name !== undefined){
+let data34 = data33.name;
+if(typeof data34 === "string"){
+if(func2(data34) < 1){
+const err76 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3431,9 +3831,8 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err77 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err77 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3443,14 +3842,424 @@ vErrors.push(err77);
 errors++;
 }
 }
-}
-else {
-const err78 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.terms !== undefined){
+let data35 = data33.terms;
+if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
+for(const key4 in data35){
+let data36 = data35[key4];
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err78 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err78];
 }
 else {
 vErrors.push(err78);
+}
+errors++;
+}
+}
+else {
+const err79 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err79];
+}
+else {
+vErrors.push(err79);
+}
+errors++;
+}
+}
+}
+else {
+const err80 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err80];
+}
+else {
+vErrors.push(err80);
+}
+errors++;
+}
+}
+if(data33.endWhenFallen !== undefined){
+if(typeof data33.endWhenFallen !== "boolean"){
+const err81 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err81];
+}
+else {
+vErrors.push(err81);
+}
+errors++;
+}
+}
+}
+else {
+const err82 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err82];
+}
+else {
+vErrors.push(err82);
+}
+errors++;
+}
+var _valid0 = _errs73 === errors;
+if(_valid0 && valid9){
+valid9 = false;
+passing0 = [passing0, 1];
+}
+else {
+if(_valid0){
+valid9 = true;
+passing0 = 1;
+}
+}
+if(!valid9){
+const err83 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
+if(vErrors === null){
+vErrors = [err83];
+}
+else {
+vErrors.push(err83);
+}
+errors++;
+}
+else {
+errors = _errs70;
+if(vErrors !== null){
+if(_errs70){
+vErrors.length = _errs70;
+}
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data20.fitnessWeights !== undefined){
+let data38 = data20.fitnessWeights;
+if(data38 && typeof data38 == "object" && !Array.isArray(data38)){
+for(const key5 in data38){
+if(!((((key5 === "goal") || (key5 === "backtrack")) || (key5 === "headContact")) || (key5 === "time"))){
+let data39 = data38[key5];
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 0 || isNaN(data39)){
+const err84 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err84];
+}
+else {
+vErrors.push(err84);
+}
+errors++;
+}
+}
+else {
+const err85 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err85];
+}
+else {
+vErrors.push(err85);
+}
+errors++;
+}
+}
+}
+if(data38.goal !== undefined){
+let data40 = data38.goal;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 <= 0 || isNaN(data40)){
+const err86 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err86];
+}
+else {
+vErrors.push(err86);
+}
+errors++;
+}
+}
+else {
+const err87 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err87];
+}
+else {
+vErrors.push(err87);
+}
+errors++;
+}
+}
+if(data38.backtrack !== undefined){
+let data41 = data38.backtrack;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 0 || isNaN(data41)){
+const err88 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err88];
+}
+else {
+vErrors.push(err88);
+}
+errors++;
+}
+}
+else {
+const err89 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err89];
+}
+else {
+vErrors.push(err89);
+}
+errors++;
+}
+}
+if(data38.headContact !== undefined){
+let data42 = data38.headContact;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err90 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err90];
+}
+else {
+vErrors.push(err90);
+}
+errors++;
+}
+}
+else {
+const err91 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err91];
+}
+else {
+vErrors.push(err91);
+}
+errors++;
+}
+}
+if(data38.time !== undefined){
+let data43 = data38.time;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 0 || isNaN(data43)){
+const err92 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err92];
+}
+else {
+vErrors.push(err92);
+}
+errors++;
+}
+}
+else {
+const err93 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err93];
+}
+else {
+vErrors.push(err93);
+}
+errors++;
+}
+}
+}
+else {
+const err94 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err94];
+}
+else {
+vErrors.push(err94);
+}
+errors++;
+}
+}
+}
+else {
+const err95 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err95];
+}
+else {
+vErrors.push(err95);
+}
+errors++;
+}
+}
+if(data.engine !== undefined){
+let data44 = data.engine;
+if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
+if(data44.name === undefined){
+const err96 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(vErrors === null){
+vErrors = [err96];
+}
+else {
+vErrors.push(err96);
+}
+errors++;
+}
+if(data44.version === undefined){
+const err97 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if(vErrors === null){
+vErrors = [err97];
+}
+else {
+vErrors.push(err97);
+}
+errors++;
+}
+if(data44.name !== undefined){
+let data45 = data44.name;
+if(typeof data45 === "string"){
+if(func2(data45) < 1){
+const err98 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err98];
+}
+else {
+vErrors.push(err98);
+}
+errors++;
+}
+}
+else {
+const err99 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err99];
+}
+else {
+vErrors.push(err99);
+}
+errors++;
+}
+}
+if(data44.version !== undefined){
+let data46 = data44.version;
+if(typeof data46 === "string"){
+if(func2(data46) < 1){
+const err100 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err100];
+}
+else {
+vErrors.push(err100);
+}
+errors++;
+}
+}
+else {
+const err101 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+if(data44.build !== undefined){
+if(typeof data44.build !== "string"){
+const err102 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+}
+}
+else {
+const err103 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data48 = data.runtime;
+if(data48 && typeof data48 == "object" && !Array.isArray(data48)){
+if(data48.node !== undefined){
+if(typeof data48.node !== "string"){
+const err104 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
+}
+errors++;
+}
+}
+if(data48.v8 !== undefined){
+if(typeof data48.v8 !== "string"){
+const err105 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err105];
+}
+else {
+vErrors.push(err105);
+}
+errors++;
+}
+}
+if(data48.userAgent !== undefined){
+if(typeof data48.userAgent !== "string"){
+const err106 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+}
+}
+else {
+const err107 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err108 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+}
+}
+else {
+const err109 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
 }
 errors++;
 }

@@ -8,7 +8,7 @@ import { writeFileAtomic, readJsonFile } from './files.js';
 import { resolveConfig } from '../config.js';
 import { refuseUnknown } from '../options.js';
 import { FileFormatError } from '../errors.js';
-import { DEFAULT_FITNESS_WEIGHTS } from '../fitness.js';
+import { DEFAULT_FITNESS_WEIGHTS } from '../fitness/index.js';
 
 /**
  * Reads generations.jsonl. A torn last line (a run killed mid-write) is

@@ -26,7 +26,7 @@ export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30,
  * @property {import('../trajectory.js').Trajectory} trajectory  recorded every step
  * @property {string} name
  * @property {number} [generation]
- * @property {import('../fitness.js').FitnessTerms} fitness  the replay's terms
+ * @property {import('../fitness/index.js').FitnessTerms} fitness  the replay's terms
  */
 
 /**

@@ -5,6 +5,7 @@
 // settings (which terms its fitness has, how long its descriptor is), so
 // both sides derive the same layout from the settings they share.
 import { FITNESS_TERMS } from '../replay.js';
+import { resolveProfile } from '../fitness/index.js';
 
 const FAILURES = ['', 'physics-explosion'];
 
@@ -58,12 +59,10 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
 }
 
 /**
- * The layout of a run with these simulation settings. Today every run has
- * the report's terms and no descriptor; a fitness profile with other terms
- * will say so here.
- * @param {object} [simulation]
+ * The layout of a run with these simulation settings: its fitness
+ * profile's terms (no descriptor yet: optimizers that need one say so).
+ * @param {{ fitness?: any }} [simulation]
  */
-// eslint-disable-next-line no-unused-vars
 export function layoutFor(simulation) {
-  return resultLayout();
+  return resultLayout({ terms: resolveProfile(simulation?.fitness).terms });
 }

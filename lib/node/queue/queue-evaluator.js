@@ -17,7 +17,7 @@ import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { QUEUE_DEFAULTS } from './defaults.js';
 import { layoutFor } from '../result-packing.js';
-import { failedFitness } from '../../fitness.js';
+import { failedTerms } from '../../fitness/index.js';
 import { EngineError, ConfigError } from '../../errors.js';
 import { VERSION } from '../../version.js';
 
@@ -86,7 +86,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
   renewal.unref(); // never what keeps a process alive
   const layout = layoutFor(simulation);
   const failed = (error) => ({
-    fitness: failedFitness(simulation.maxSteps, simulation.fitnessWeights),
+    fitness: failedTerms(simulation),
     steps: 0, goalReached: false, headTouched: false, failed: error,
   });
   let generation = 0;

@@ -1,5 +1,8 @@
 // The reference report's fitness, term by term. Every term is reported on
-// its own so that a user sees why an individual scored what it did.
+// its own so that a user sees why an individual scored what it did. This is
+// the `report` profile: the default, and bit-identical to the first wave's
+// runs (test/golden/determinism.json pins one), so its arithmetic is its own
+// rather than a weighted sum of the term library's terms.
 
 /** @typedef {{ goal: number, backtrack: number, headContact: number, time: number }} FitnessWeights */
 
@@ -58,3 +61,26 @@ export function failedFitness(maxSteps, weights = DEFAULT_FITNESS_WEIGHTS) {
   const backtrack = -2 * weights.backtrack * weights.goal;
   return { total: headContact + time + backtrack, distance: 0, backtrack, headContact, time };
 }
+
+/**
+ * The `report` profile (see lib/fitness/index.js for the profile contract):
+ * head progress towards the goal line, less backtracking, head contact and
+ * time. An evaluation ends at head contact or at the goal line.
+ * @type {import('./index.js').FitnessProfile}
+ */
+export const reportProfile = Object.freeze({
+  name: 'report',
+  terms: Object.freeze(['total', 'distance', 'backtrack', 'headContact', 'time']),
+  weights: DEFAULT_FITNESS_WEIGHTS,
+  needs: Object.freeze({}),
+  createScorer(model, w) {
+    const goal = model.goal.distance;
+    const weights = /** @type {FitnessWeights} */ (/** @type {unknown} */ (w));
+    return {
+      observe: (m) => m.headTouched || m.goalReached,
+      finish: (m) => computeFitness({ maxDistance: m.maxDistance, finalDistance: m.distance, headTouched: m.headTouched, steps: m.step }, goal, weights),
+    };
+  },
+  failed: (w, { maxSteps }) => failedFitness(maxSteps, /** @type {FitnessWeights} */ (/** @type {unknown} */ (w))),
+  goalLevel: (weights) => weights.goal,
+});

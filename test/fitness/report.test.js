@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS } from '../lib/fitness.js';
+import { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS } from '../../lib/fitness/report.js';
 
 describe('fitness', () => {
   it('scores a head that reaches the goal line 100,000 for distance', () => {

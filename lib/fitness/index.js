@@ -1,0 +1,84 @@
+// Fitness profiles. A profile says what an evaluation measures (its
+// `needs`), when it ends, and how its terms are scored; the simulation loop
+// feeds it measurements and never knows which profile it runs. `report` is
+// the reference report's (the default, bit-identical to the first wave);
+// `natural` rewards walking; a config file may define its own from the term
+// library ({ "name", "terms": { term: weight } }).
+import { reportProfile, computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS } from './report.js';
+import { naturalProfile } from './natural.js';
+import { composeProfile } from './compose.js';
+import { TERMS } from './terms.js';
+import { ConfigError } from '../errors.js';
+
+export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, composeProfile, TERMS };
+
+/**
+ * @typedef {object} FitnessProfile
+ * @property {string} name
+ * @property {string} [description]
+ * @property {readonly string[]} terms  the terms it reports, `total` first (the packing order)
+ * @property {Readonly<Record<string, number>>} weights  default weights
+ * @property {import('../probe.js').ProbeNeeds} needs  what it measures beyond the head
+ * @property {(model: import('../skeleton.js').SkeletonModel, weights: Record<string, number>,
+ *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array }) => { observe: (m: import('../probe.js').Measurements) => boolean, finish: (m: import('../probe.js').Measurements) => FitnessTerms }} createScorer
+ *   observe after every step (true: the evaluation ends now); finish gives the terms
+ * @property {(weights: Record<string, number>, context: { maxSteps: number }) => FitnessTerms} failed
+ *   the fitness of an evaluation that failed (an explosion, an engine error)
+ * @property {(weights: Record<string, number>) => number} goalLevel  the total of a creature that just
+ *   reaches the goal line upright (the level plots mark)
+ */
+
+/** @typedef {{ total: number } & Record<string, number>} FitnessTerms */
+
+// A definition is composed once per object: an evaluation resolves its
+// profile every time, and a worker evaluates thousands with the same one.
+const composed = new WeakMap();
+
+/**
+ * The fitness of an evaluation that failed, for the run's settings.
+ * @param {{ maxSteps: number, fitness?: any, fitnessWeights?: Record<string, number> }} simulation
+ * @returns {FitnessTerms}
+ */
+export function failedTerms(simulation) {
+  const profile = resolveProfile(simulation.fitness);
+  return profile.failed(simulation.fitnessWeights ?? profile.weights, { maxSteps: simulation.maxSteps });
+}
+
+/** The built-in profiles by name. */
+export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalProfile });
+
+/**
+ * The profile a config names: a built-in's name, or a user's own definition.
+ * @param {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} spec
+ * @param {{ file?: string }} [where]
+ * @returns {FitnessProfile}
+ */
+export function resolveProfile(spec = 'report', { file } = {}) {
+  if (typeof spec === 'object' && spec !== null && composed.has(spec)) return composed.get(spec);
+  if (typeof spec === 'string') {
+    if (PROFILES[spec]) return PROFILES[spec];
+    throw new ConfigError(`expected one of ${Object.keys(PROFILES).map((k) => JSON.stringify(k)).join(', ')} or a profile definition { name, terms }, found ${JSON.stringify(spec)}`, { path: 'fitness', file });
+  }
+  if (spec === null || typeof spec !== 'object' || Array.isArray(spec)) {
+    throw new ConfigError(`expected a profile name or { name, terms }, found ${JSON.stringify(spec)}`, { path: 'fitness', file });
+  }
+  const { name, terms, endWhenFallen, ...rest } = /** @type {any} */ (spec);
+  const extra = Object.keys(rest)[0];
+  if (extra) throw new ConfigError('unknown field (known: name, terms, endWhenFallen)', { path: `fitness.${extra}`, file });
+  if (typeof name !== 'string' || !name || PROFILES[name]) {
+    throw new ConfigError(`expected a name of your own (not ${Object.keys(PROFILES).join(' or ')}), found ${JSON.stringify(name)}`, { path: 'fitness.name', file });
+  }
+  if (terms === null || typeof terms !== 'object' || Array.isArray(terms)) throw new ConfigError('expected { term: weight }', { path: 'fitness.terms', file });
+  for (const [t, w] of Object.entries(terms)) {
+    if (!(typeof w === 'number' && Number.isFinite(w) && w >= 0)) throw new ConfigError(`expected a weight >= 0, found ${JSON.stringify(w)}`, { path: `fitness.terms.${t}`, file });
+  }
+  if (endWhenFallen !== undefined && typeof endWhenFallen !== 'boolean') throw new ConfigError('expected true or false', { path: 'fitness.endWhenFallen', file });
+  try {
+    const profile = composeProfile({ name, weights: terms, endWhenFallen });
+    composed.set(spec, profile);
+    return profile;
+  } catch (e) {
+    if (e instanceof ConfigError) { e.file = file; }
+    throw e;
+  }
+}

@@ -1,0 +1,117 @@
+// The term library: each fitness term is one entry, computed from the
+// per-step measurements (lib/probe.js). A profile is a set of these with a
+// weight each; its total is the sum of weight × term. Every term is scaled
+// by the creature itself (its goal distance, its starting head height, its
+// weight), never by constants tuned to one creature, so that one set of
+// weights serves creatures of any size. Raw values are dimensionless.
+
+/**
+ * How upright the creature is after a step, in [0, 1]: 1 while the head is
+ * at least UPRIGHT_HEIGHT of its starting height and the torso within
+ * UPRIGHT_TILT of its starting angle; 0 once the head is below
+ * FALLEN_HEIGHT or the torso past FALLEN_TILT; linear in between, so that
+ * a little lean costs a little, not everything.
+ */
+export const UPRIGHT_HEIGHT = 0.6;
+export const FALLEN_HEIGHT = 0.5;
+export const UPRIGHT_TILT = Math.PI / 4;
+export const FALLEN_TILT = Math.PI / 3;
+
+const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
+
+/**
+ * (Without the torso measured, m.tilt stays 0 and only the head counts.)
+ * @param {import('../probe.js').Measurements} m
+ */
+export function uprightness(m) {
+  const h = m.headY0 > 0 ? clamp01((m.headY / m.headY0 - FALLEN_HEIGHT) / (UPRIGHT_HEIGHT - FALLEN_HEIGHT)) : 1;
+  const t = clamp01((FALLEN_TILT - Math.abs(m.tilt)) / (FALLEN_TILT - UPRIGHT_TILT));
+  return h * t;
+}
+
+/**
+ * @typedef {object} TermContext
+ * @property {number} goal      m
+ * @property {number} maxSteps
+ * @property {number} timeStep  s
+ * @property {number} weight    the creature's weight, N (mass × |g|, or × 10 in zero gravity)
+ * @property {Float64Array} jointAngles  the joints' angles after the step, rad
+ */
+
+/**
+ * @typedef {object} Term
+ * @property {string} description  what it rewards, for docs and --help
+ * @property {import('../probe.js').ProbeNeeds} needs
+ * @property {() => any} init  per-evaluation state
+ * @property {(s: any, m: import('../probe.js').Measurements, u: number, c: TermContext) => void} [observe]  after each step
+ * @property {(s: any, m: import('../probe.js').Measurements, c: TermContext) => number} value  the raw term at the end
+ */
+
+/** @type {Readonly<Record<string, Term>>} */
+export const TERMS = Object.freeze({
+  progress: {
+    description: 'head progress towards the goal counted while upright (each step\'s advance × uprightness), over the goal distance; 1 at the goal line',
+    needs: { torso: true },
+    init: () => ({ sum: 0 }),
+    observe: (s, m, u) => { s.sum += m.dx * u; },
+    value: (s, m, c) => Math.min(s.sum / c.goal, 1),
+  },
+  finish: {
+    description: 'reaching the goal sooner: 1 − steps to the goal / step limit, 0 without the goal',
+    needs: {},
+    init: () => null,
+    value: (s, m, c) => (m.goalReached ? 1 - m.step / c.maxSteps : 0),
+  },
+  upright: {
+    description: 'the mean uprightness over the run, in [0, 1]',
+    needs: { torso: true },
+    init: () => ({ sum: 0 }),
+    observe: (s, m, u) => { s.sum += u; },
+    value: (s, m) => (m.step ? s.sum / m.step : 1),
+  },
+  height: {
+    description: 'the mean head height over its starting height, capped at 1',
+    needs: {},
+    init: () => ({ sum: 0 }),
+    observe: (s, m) => { s.sum += m.headY0 > 0 ? Math.min(1, m.headY / m.headY0) : 1; },
+    value: (s, m) => (m.step ? s.sum / m.step : 1),
+  },
+  tilt: {
+    description: 'minus the mean |torso rotation from its start| over a right angle',
+    needs: { torso: true },
+    init: () => ({ sum: 0 }),
+    observe: (s, m) => { s.sum += Math.abs(m.tilt); },
+    value: (s, m) => 0 - (m.step ? s.sum / m.step / (Math.PI / 2) : 0),
+  },
+  energy: {
+    description: 'minus the motors\' work over the creature\'s weight × the goal distance (the cost of transport of a run that reaches the goal)',
+    needs: { work: true },
+    init: () => null,
+    value: (s, m, c) => 0 - m.work / (c.weight * c.goal),
+  },
+  crossing: {
+    description: 'minus the mean, over steps and joints, of how far a joint turned beyond a right angle from its drawn pose (limbs swinging through the body)',
+    needs: {},
+    init: () => ({ sum: 0 }),
+    observe: (s, m, u, c) => {
+      const a = c.jointAngles;
+      if (a.length === 0) return;
+      let over = 0;
+      for (let j = 0; j < a.length; j++) { const e = Math.abs(a[j]) - Math.PI / 2; if (e > 0) over += e; }
+      s.sum += over / a.length / (Math.PI / 2);
+    },
+    value: (s, m) => 0 - (m.step ? s.sum / m.step : 0),
+  },
+  headContact: {
+    description: 'minus 1 if the head touched the ground',
+    needs: {},
+    init: () => null,
+    value: (s, m) => (m.headTouched ? -1 : 0),
+  },
+  time: {
+    description: 'minus the steps taken over the step limit',
+    needs: {},
+    init: () => null,
+    value: (s, m, c) => 0 - m.step / c.maxSteps,
+  },
+});
