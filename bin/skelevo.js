@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
-  bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker,
+  bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
@@ -45,6 +45,20 @@ const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 /** A fitness's terms in print order: the profile's, then the total. */
 const termsOf = (f) => [...Object.keys(f).filter((k) => k !== 'total'), 'total'];
 
+/** The gait metrics, one per line, in their units. */
+function printGait(out, g) {
+  const n = (x, d) => (x === null ? '—' : x.toFixed(d));
+  out.write('gait:\n');
+  out.write(`  upright     ${n(g.upright, 3)}  (share of steps with the head at 60% of its height or more)\n`);
+  out.write(`  maxTilt     ${n(g.maxTilt, 1)}°  (largest torso rotation)\n`);
+  out.write(`  speed       ${n(g.speed, 3)} m/s\n`);
+  out.write(`  stepsToGoal ${g.stepsToGoal ?? '— (not reached)'}\n`);
+  out.write(`  costOfTransport ${n(g.costOfTransport, 3)}\n`);
+  out.write(`  period      ${g.period === null ? '— (not periodic)' : `${g.period.toFixed(3)} s`}\n`);
+  const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${d.toFixed(2)}`).join(', ');
+  out.write(`  dutyFactors ${duty || '— (no bone touched the ground)'}\n`);
+}
+
 function printFitness(out, f) {
   for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
 }
@@ -76,6 +90,9 @@ program.command('evolve')
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
+  .addOption(new Option('--selection <kind>', 'how the GA picks parents (roulette is the report\'s; see docs/fitness.md)').choices(['roulette', 'rank', 'tournament']).default(DEFAULT_CONFIG.selection))
+  .option('--fitness <profile>', `fitness profile: ${Object.keys(PROFILES).join(', ')} (see docs/fitness.md); a profile of your own goes in --config`, 'report')
+  .option('--config <file>', 'run settings from a JSON file (a run\'s config.json, or a bare settings object); flags given here override it')
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
   .option('--workers <n>', `worker threads evaluating the population: at most ${maxWorkers()} here (the larger of 8 and the cores), and never more are started than the population; 1 evaluates inline`,
     (v) => checkWorkers(integer(1)(v), '--workers'), availableParallelism())
@@ -92,8 +109,11 @@ program.command('evolve')
     // resumed run must be told only what it may change.
     const given = (k) => cmd.getOptionValueSource(k) === 'cli';
     const pick = (pairs) => Object.fromEntries(pairs.filter(([flag]) => given(flag)).map(([flag, key]) => [key, o[flag]]));
-    const config = pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
-      ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal']]);
+    const config = {
+      ...(o.config ? readConfigFile(o.config) : {}),
+      ...pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
+        ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection']]),
+    };
     if (o.resume && (o.preset || o.skeleton || o.out || o.force)) {
       const flag = o.preset ? '--preset' : o.skeleton ? '--skeleton' : o.out ? '--out' : '--force';
       throw new SkelevoError('cannot be combined with --resume: a resumed run keeps its own skeleton and directory', { path: flag });
@@ -154,9 +174,18 @@ program.command('replay')
   .description('re-simulate an elite, print its fitness terms, and fail if they differ from the recorded ones')
   .argument('<file>', 'elite.json')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
   .action(async (file, o) => {
-    const r = await replayEliteFile(file, { engine: o.engine });
+    const r = await replayEliteFile(file, { engine: o.engine, gait: true });
     const { engine, elite } = r;
+    if (o.json) {
+      const { steps, goalReached, headTouched, maxDistance } = r.result;
+      process.stdout.write(`${JSON.stringify({
+        creature: elite.model.name, fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
+        matches: r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
+      })}\n`);
+      return;
+    }
     const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
     if (!r.sameEngine) {
       process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
@@ -173,6 +202,7 @@ program.command('replay')
       return;
     }
     printFitness(process.stdout, r.result.fitness);
+    printGait(process.stdout, r.result.gait);
     process.stdout.write('fitness matches the recording exactly\n');
   });
 

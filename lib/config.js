@@ -4,7 +4,7 @@ import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile } from './fitness/index.js';
 import { GA_DEFAULTS } from './genetic-algorithm.js';
-import { checkOptions, integerIn, numberIn, boolean } from './options.js';
+import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 
 /**
  * @typedef {object} RunConfig
@@ -14,6 +14,7 @@ import { checkOptions, integerIn, numberIn, boolean } from './options.js';
  * @property {number} mutationRate    per-gene resampling probability (0.35)
  * @property {number} elites          best-of-run individuals carried over unchanged (1)
  * @property {number} crossoverRate   probability a selected pair is crossed (1)
+ * @property {'roulette' | 'rank' | 'tournament'} selection  how the GA picks parents ('roulette', the report's)
  * @property {number} timeStep        s (1/60)
  * @property {number} velocityIterations (8)
  * @property {number} positionIterations (3)
@@ -33,6 +34,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   mutationRate: GA_DEFAULTS.mutationRate,
   elites: GA_DEFAULTS.elites,
   crossoverRate: GA_DEFAULTS.crossoverRate,
+  selection: GA_DEFAULTS.selection,
   timeStep: SIMULATION_DEFAULTS.timeStep,
   velocityIterations: SIMULATION_DEFAULTS.velocityIterations,
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
@@ -50,6 +52,7 @@ const RULES = {
   mutationRate: numberIn(0, 1),
   elites: integerIn(0),
   crossoverRate: numberIn(0, 1),
+  selection: oneOf(['roulette', 'rank', 'tournament']),
   timeStep: numberIn(0, 1, { openMin: true }),
   velocityIterations: integerIn(1, 1000),
   positionIterations: integerIn(1, 1000),

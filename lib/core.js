@@ -8,9 +8,11 @@ export { createRandom, fromState } from './random.js';
 export { mutateUniform } from './mutation.js';
 export { twoPointCrossover } from './crossover.js';
 export { rouletteWeights, rouletteSelect } from './roulette.js';
+export { rankWeights, rankSelect, tournamentSelect, SELECTIONS, RANK_PRESSURE, TOURNAMENT_SIZE } from './selection.js';
 export { createGeneticAlgorithm, GA_DEFAULTS } from './genetic-algorithm.js';
 export { createController } from './controller.js';
-export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness/index.js';
+export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, composeProfile } from './fitness/index.js';
+export { gaitMetrics } from './gait.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { trajectoryHash } from './trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig } from './config.js';
@@ -29,6 +31,8 @@ export * from './errors.js';
 /** @typedef {import('./skeleton.js').BoneModel} BoneModel */
 /** @typedef {import('./config.js').RunConfig} RunConfig */
 /** @typedef {import('./fitness/index.js').FitnessTerms} FitnessTerms */
+/** @typedef {import('./fitness/index.js').FitnessProfile} FitnessProfile */
+/** @typedef {import('./gait.js').GaitMetrics} GaitMetrics */
 /** @typedef {import('./fitness/report.js').FitnessWeights} FitnessWeights */
 /** @typedef {import('./genes.js').Gene} Gene */
 /** @typedef {import('./random.js').Random} Random */

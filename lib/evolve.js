@@ -113,6 +113,7 @@ export async function* evolveGenerations(evolveOptions) {
     mutationRate: config.mutationRate,
     elites: config.elites,
     crossoverRate: config.crossoverRate,
+    selection: config.selection,
     random: resume ? fromState(resume.random) : createRandom(config.seed),
     state: resume,
   });

@@ -4,9 +4,9 @@
 import { randomChromosome } from './chromosome.js';
 import { mutateUniform } from './mutation.js';
 import { twoPointCrossover } from './crossover.js';
-import { rouletteSelect } from './roulette.js';
+import { SELECTIONS } from './selection.js';
 import { createRandom } from './random.js';
-import { checkOptions, integerIn, numberIn } from './options.js';
+import { checkOptions, integerIn, numberIn, oneOf } from './options.js';
 import { ConfigError } from './errors.js';
 
 /**
@@ -26,6 +26,7 @@ export const GA_DEFAULTS = Object.freeze({
   mutationRate: 0.35,
   elites: 1,
   crossoverRate: 1,
+  selection: 'roulette',
   seed: 1,
 });
 
@@ -36,6 +37,7 @@ export const GA_DEFAULTS = Object.freeze({
  * @property {number} [mutationRate]    per-gene probability of resampling (0.35)
  * @property {number} [elites]          best-of-run individuals carried over unchanged (1)
  * @property {number} [crossoverRate]   probability that a pair of parents is crossed (1)
+ * @property {'roulette' | 'rank' | 'tournament'} [selection]  how parents are picked ('roulette', the report's)
  * @property {import('./random.js').Random} [random]  the random source (default: createRandom(seed))
  * @property {number} [seed]            seeds the default random source (1); ignored with `random`
  * @property {GeneticAlgorithmState} [state]  continue from a saved state (getState()); `random` must
@@ -56,6 +58,7 @@ const RULES = {
   mutationRate: numberIn(0, 1),
   elites: integerIn(0),
   crossoverRate: numberIn(0, 1),
+  selection: oneOf(Object.keys(SELECTIONS)),
   seed: integerIn(0, 0xffffffff),
   random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
   state: (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
@@ -67,6 +70,7 @@ const RULES = {
 export function createGeneticAlgorithm(options) {
   const o = checkOptions(RULES, GA_DEFAULTS, options, { required: ['jointCount'] });
   const { jointCount, populationSize, mutationRate, elites, crossoverRate, state } = o;
+  const select = SELECTIONS[o.selection];
   if (!(elites < populationSize)) {
     throw new ConfigError(`expected fewer elites than the population (${populationSize}), found ${elites}`, { path: 'elites' });
   }
@@ -88,7 +92,7 @@ export function createGeneticAlgorithm(options) {
     const scores = population.map((p) => p.score);
     const children = [];
     while (children.length < count) {
-      const [i, j] = rouletteSelect(scores, 2, random);
+      const [i, j] = select(scores, 2, random);
       const [a, b] = random.next() < crossoverRate
         ? twoPointCrossover(population[i].chromosome, population[j].chromosome, random)
         : [population[i].chromosome, population[j].chromosome];

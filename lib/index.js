@@ -22,5 +22,6 @@ export { plotGenerations, readGenerations, goalLevelOf } from './node/plot.js';
 export { CanvasMissingError } from './node/canvas.js';
 export { checkDocument } from './documents.js';
 export { validateFile } from './node/validate.js';
+export { readConfigFile } from './node/config-file.js';
 export { startStudio } from './node/studio/server.js';
 export { checkAdapter } from './node/conformance.js';

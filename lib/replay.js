@@ -24,12 +24,12 @@ export const FITNESS_TERMS = reportProfile.terms;
 /**
  * @param {unknown} doc  an elite document, or what parseEliteDocument returned
  * @param {import('./physics-adapter.js').Engine} engine
- * @param {{ file?: string, recordEvery?: number }} [options]
+ * @param {{ file?: string, recordEvery?: number, gait?: boolean }} [options]  gait: measure the gait metrics too
  * @returns {ReplayResult}
  */
-export function replayElite(doc, engine, { file, recordEvery } = {}) {
+export function replayElite(doc, engine, { file, recordEvery, gait } = {}) {
   const elite = parseEliteDocument(doc, { file });
-  const result = simulate(engine, elite.model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery });
+  const result = simulate(engine, elite.model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery, gait });
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
   // (=== rather than Object.is: JSON cannot keep the sign of a zero.)

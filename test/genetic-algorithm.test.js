@@ -77,7 +77,7 @@ describe('genetic algorithm (ask/tell)', () => {
   });
 
   it("defaults every option to the report's GA: population 20, mutation 0.35, one elite, every pair crossed", () => {
-    expect(GA_DEFAULTS).toEqual({ populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1, seed: 1 });
+    expect(GA_DEFAULTS).toEqual({ populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1, selection: 'roulette', seed: 1 });
     const g = createGeneticAlgorithm({ jointCount: 3 });
     const first = g.ask();
     expect(first).toHaveLength(20);

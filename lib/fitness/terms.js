@@ -56,6 +56,30 @@ export const TERMS = Object.freeze({
     observe: (s, m, u) => { s.sum += m.dx * u; },
     value: (s, m, c) => Math.min(s.sum / c.goal, 1),
   },
+  steadyProgress: {
+    description: 'progress (as above) times survival: the share of the step limit the creature lasted before it first fell (1 once it reaches the goal), so that a lunge that falls early scores little',
+    needs: { torso: true },
+    init: () => ({ sum: 0, run: 0, fellAt: -1 }),
+    observe: (s, m, u, c) => {
+      if (s.fellAt < 0) s.sum += m.dx * u;
+      s.run = u === 0 ? s.run + 1 : 0;
+      if (s.fellAt < 0 && (m.headTouched && !m.goalReached || s.run * c.timeStep >= 0.5)) s.fellAt = m.step;
+    },
+    value: (s, m, c) => {
+      const survival = m.goalReached && s.fellAt < 0 ? 1 : (s.fellAt < 0 ? m.step : s.fellAt) / c.maxSteps;
+      return Math.min(s.sum / c.goal, 1) * survival;
+    },
+  },
+  survival: {
+    description: 'the share of the step limit the creature lasted before it first fell (head contact, or half a second fully fallen); 1 once it reaches the goal without falling',
+    needs: { torso: true },
+    init: () => ({ run: 0, fellAt: -1 }),
+    observe: (s, m, u, c) => {
+      s.run = u === 0 ? s.run + 1 : 0;
+      if (s.fellAt < 0 && (m.headTouched && !m.goalReached || s.run * c.timeStep >= 0.5)) s.fellAt = m.step;
+    },
+    value: (s, m, c) => (s.fellAt >= 0 ? s.fellAt / c.maxSteps : m.goalReached ? 1 : m.step / c.maxSteps),
+  },
   finish: {
     description: 'reaching the goal sooner: 1 − steps to the goal / step limit, 0 without the goal',
     needs: {},
@@ -63,11 +87,21 @@ export const TERMS = Object.freeze({
     value: (s, m, c) => (m.goalReached ? 1 - m.step / c.maxSteps : 0),
   },
   upright: {
-    description: 'the mean uprightness over the run, in [0, 1]',
+    description: 'uprightness summed over the steps, over the step limit; the steps after reaching the goal count as upright, the steps after an early end as fallen',
     needs: { torso: true },
     init: () => ({ sum: 0 }),
     observe: (s, m, u) => { s.sum += u; },
-    value: (s, m) => (m.step ? s.sum / m.step : 1),
+    value: (s, m, c) => (s.sum + (m.goalReached ? c.maxSteps - m.step : 0)) / c.maxSteps,
+  },
+  fall: {
+    description: 'minus 1 if the creature fell before the goal: its head touched the ground, or it was fully fallen (uprightness 0) for half a second',
+    needs: { torso: true },
+    init: () => ({ run: 0, fell: false }),
+    observe: (s, m, u, c) => {
+      s.run = u === 0 ? s.run + 1 : 0;
+      if (s.run * c.timeStep >= 0.5) s.fell = true;
+    },
+    value: (s, m) => (s.fell || (m.headTouched && !m.goalReached) ? -1 : 0),
   },
   height: {
     description: 'the mean head height over its starting height, capped at 1',

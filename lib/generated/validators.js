@@ -6,7 +6,7 @@
 export const checkpoint = validate10;
 const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the GA's population, run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","required":["generation","population","best","random"],"properties":{"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}}}};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}}}};
 const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
@@ -1225,11 +1225,10 @@ vErrors.push(err39);
 errors++;
 }
 }
-if(data13.timeStep !== undefined){
-let data20 = data13.timeStep;
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 > 1 || isNaN(data20)){
-const err40 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data13.selection !== undefined){
+let data20 = data13.selection;
+if(!(((data20 === "roulette") || (data20 === "rank")) || (data20 === "tournament"))){
+const err40 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -1238,8 +1237,12 @@ vErrors.push(err40);
 }
 errors++;
 }
-if(data20 <= 0 || isNaN(data20)){
-const err41 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data13.timeStep !== undefined){
+let data21 = data13.timeStep;
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 > 1 || isNaN(data21)){
+const err41 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -1248,9 +1251,8 @@ vErrors.push(err41);
 }
 errors++;
 }
-}
-else {
-const err42 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data21 <= 0 || isNaN(data21)){
+const err42 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -1260,10 +1262,8 @@ vErrors.push(err42);
 errors++;
 }
 }
-if(data13.velocityIterations !== undefined){
-let data21 = data13.velocityIterations;
-if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
-const err43 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err43 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -1272,9 +1272,11 @@ vErrors.push(err43);
 }
 errors++;
 }
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 < 1 || isNaN(data21)){
-const err44 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data13.velocityIterations !== undefined){
+let data22 = data13.velocityIterations;
+if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
+const err44 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -1283,12 +1285,9 @@ vErrors.push(err44);
 }
 errors++;
 }
-}
-}
-if(data13.positionIterations !== undefined){
-let data22 = data13.positionIterations;
-if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
-const err45 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 1 || isNaN(data22)){
+const err45 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -1297,9 +1296,12 @@ vErrors.push(err45);
 }
 errors++;
 }
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 1 || isNaN(data22)){
-const err46 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data13.positionIterations !== undefined){
+let data23 = data13.positionIterations;
+if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
+const err46 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -1308,12 +1310,9 @@ vErrors.push(err46);
 }
 errors++;
 }
-}
-}
-if(data13.maxSteps !== undefined){
-let data23 = data13.maxSteps;
-if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
-const err47 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 1 || isNaN(data23)){
+const err47 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -1322,9 +1321,12 @@ vErrors.push(err47);
 }
 errors++;
 }
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 1 || isNaN(data23)){
-const err48 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data13.maxSteps !== undefined){
+let data24 = data13.maxSteps;
+if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
+const err48 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -1333,13 +1335,9 @@ vErrors.push(err48);
 }
 errors++;
 }
-}
-}
-if(data13.motorStrength !== undefined){
-let data24 = data13.motorStrength;
 if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 <= 0 || isNaN(data24)){
-const err49 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data24 < 1 || isNaN(data24)){
+const err49 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -1349,8 +1347,12 @@ vErrors.push(err49);
 errors++;
 }
 }
-else {
-const err50 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data13.motorStrength !== undefined){
+let data25 = data13.motorStrength;
+if((typeof data25 == "number") && (isFinite(data25))){
+if(data25 <= 0 || isNaN(data25)){
+const err50 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -1360,9 +1362,8 @@ vErrors.push(err50);
 errors++;
 }
 }
-if(data13.stopAtGoal !== undefined){
-if(typeof data13.stopAtGoal !== "boolean"){
-const err51 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err51 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -1372,14 +1373,9 @@ vErrors.push(err51);
 errors++;
 }
 }
-if(data13.fitness !== undefined){
-let data26 = data13.fitness;
-const _errs54 = errors;
-let valid6 = false;
-let passing0 = null;
-const _errs55 = errors;
-if(typeof data26 !== "string"){
-const err52 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data13.stopAtGoal !== undefined){
+if(typeof data13.stopAtGoal !== "boolean"){
+const err52 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -1388,8 +1384,15 @@ vErrors.push(err52);
 }
 errors++;
 }
-if(!((data26 === "report") || (data26 === "natural"))){
-const err53 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+if(data13.fitness !== undefined){
+let data27 = data13.fitness;
+const _errs55 = errors;
+let valid6 = false;
+let passing0 = null;
+const _errs56 = errors;
+if(typeof data27 !== "string"){
+const err53 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -1398,15 +1401,8 @@ vErrors.push(err53);
 }
 errors++;
 }
-var _valid0 = _errs55 === errors;
-if(_valid0){
-valid6 = true;
-passing0 = 0;
-}
-const _errs57 = errors;
-if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
-if(data26.name === undefined){
-const err54 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(!((data27 === "report") || (data27 === "natural"))){
+const err54 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -1415,8 +1411,15 @@ vErrors.push(err54);
 }
 errors++;
 }
-if(data26.terms === undefined){
-const err55 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+var _valid0 = _errs56 === errors;
+if(_valid0){
+valid6 = true;
+passing0 = 0;
+}
+const _errs58 = errors;
+if(data27 && typeof data27 == "object" && !Array.isArray(data27)){
+if(data27.name === undefined){
+const err55 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -1425,9 +1428,8 @@ vErrors.push(err55);
 }
 errors++;
 }
-for(const key1 in data26){
-if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
-const err56 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data27.terms === undefined){
+const err56 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -1436,12 +1438,9 @@ vErrors.push(err56);
 }
 errors++;
 }
-}
-if(data26.name !== undefined){
-let data27 = data26.name;
-if(typeof data27 === "string"){
-if(func2(data27) < 1){
-const err57 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+for(const key1 in data27){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err57 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -1451,8 +1450,11 @@ vErrors.push(err57);
 errors++;
 }
 }
-else {
-const err58 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data27.name !== undefined){
+let data28 = data27.name;
+if(typeof data28 === "string"){
+if(func2(data28) < 1){
+const err58 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -1462,14 +1464,8 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data26.terms !== undefined){
-let data28 = data26.terms;
-if(data28 && typeof data28 == "object" && !Array.isArray(data28)){
-for(const key2 in data28){
-let data29 = data28[key2];
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 0 || isNaN(data29)){
-const err59 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err59 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -1479,8 +1475,14 @@ vErrors.push(err59);
 errors++;
 }
 }
-else {
-const err60 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data27.terms !== undefined){
+let data29 = data27.terms;
+if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
+for(const key2 in data29){
+let data30 = data29[key2];
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 0 || isNaN(data30)){
+const err60 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -1490,9 +1492,8 @@ vErrors.push(err60);
 errors++;
 }
 }
-}
 else {
-const err61 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err61 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -1502,9 +1503,9 @@ vErrors.push(err61);
 errors++;
 }
 }
-if(data26.endWhenFallen !== undefined){
-if(typeof data26.endWhenFallen !== "boolean"){
-const err62 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+else {
+const err62 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -1514,9 +1515,9 @@ vErrors.push(err62);
 errors++;
 }
 }
-}
-else {
-const err63 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data27.endWhenFallen !== undefined){
+if(typeof data27.endWhenFallen !== "boolean"){
+const err63 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -1525,7 +1526,19 @@ vErrors.push(err63);
 }
 errors++;
 }
-var _valid0 = _errs57 === errors;
+}
+}
+else {
+const err64 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err64];
+}
+else {
+vErrors.push(err64);
+}
+errors++;
+}
+var _valid0 = _errs58 === errors;
 if(_valid0 && valid6){
 valid6 = false;
 passing0 = [passing0, 1];
@@ -1537,36 +1550,7 @@ passing0 = 1;
 }
 }
 if(!valid6){
-const err64 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err64];
-}
-else {
-vErrors.push(err64);
-}
-errors++;
-}
-else {
-errors = _errs54;
-if(vErrors !== null){
-if(_errs54){
-vErrors.length = _errs54;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data13.fitnessWeights !== undefined){
-let data31 = data13.fitnessWeights;
-if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
-for(const key3 in data31){
-if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
-let data32 = data31[key3];
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 0 || isNaN(data32)){
-const err65 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err65 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -1575,9 +1559,27 @@ vErrors.push(err65);
 }
 errors++;
 }
+else {
+errors = _errs55;
+if(vErrors !== null){
+if(_errs55){
+vErrors.length = _errs55;
 }
 else {
-const err66 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data13.fitnessWeights !== undefined){
+let data32 = data13.fitnessWeights;
+if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
+for(const key3 in data32){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data33 = data32[key3];
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 0 || isNaN(data33)){
+const err66 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -1587,12 +1589,8 @@ vErrors.push(err66);
 errors++;
 }
 }
-}
-if(data31.goal !== undefined){
-let data33 = data31.goal;
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 <= 0 || isNaN(data33)){
-const err67 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err67 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1602,8 +1600,12 @@ vErrors.push(err67);
 errors++;
 }
 }
-else {
-const err68 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data32.goal !== undefined){
+let data34 = data32.goal;
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 <= 0 || isNaN(data34)){
+const err68 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -1613,11 +1615,8 @@ vErrors.push(err68);
 errors++;
 }
 }
-if(data31.backtrack !== undefined){
-let data34 = data31.backtrack;
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 0 || isNaN(data34)){
-const err69 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err69 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -1627,8 +1626,11 @@ vErrors.push(err69);
 errors++;
 }
 }
-else {
-const err70 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data32.backtrack !== undefined){
+let data35 = data32.backtrack;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 0 || isNaN(data35)){
+const err70 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -1638,11 +1640,8 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data31.headContact !== undefined){
-let data35 = data31.headContact;
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 0 || isNaN(data35)){
-const err71 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err71 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -1652,8 +1651,11 @@ vErrors.push(err71);
 errors++;
 }
 }
-else {
-const err72 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data32.headContact !== undefined){
+let data36 = data32.headContact;
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err72 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -1663,11 +1665,8 @@ vErrors.push(err72);
 errors++;
 }
 }
-if(data31.time !== undefined){
-let data36 = data31.time;
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 0 || isNaN(data36)){
-const err73 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err73 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -1677,8 +1676,11 @@ vErrors.push(err73);
 errors++;
 }
 }
-else {
-const err74 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data32.time !== undefined){
+let data37 = data32.time;
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 0 || isNaN(data37)){
+const err74 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -1688,9 +1690,8 @@ vErrors.push(err74);
 errors++;
 }
 }
-}
 else {
-const err75 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err75 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -1702,7 +1703,7 @@ errors++;
 }
 }
 else {
-const err76 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err76 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -1712,10 +1713,9 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data37 = data.generationsWritten;
-if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
-const err77 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err77 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -1724,9 +1724,11 @@ vErrors.push(err77);
 }
 errors++;
 }
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 0 || isNaN(data37)){
-const err78 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data.generationsWritten !== undefined){
+let data38 = data.generationsWritten;
+if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
+const err78 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -1735,13 +1737,9 @@ vErrors.push(err78);
 }
 errors++;
 }
-}
-}
-if(data.state !== undefined){
-let data38 = data.state;
-if(data38 && typeof data38 == "object" && !Array.isArray(data38)){
-if(data38.generation === undefined){
-const err79 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 0 || isNaN(data38)){
+const err79 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1750,8 +1748,13 @@ vErrors.push(err79);
 }
 errors++;
 }
-if(data38.population === undefined){
-const err80 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+}
+}
+if(data.state !== undefined){
+let data39 = data.state;
+if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
+if(data39.generation === undefined){
+const err80 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1760,8 +1763,8 @@ vErrors.push(err80);
 }
 errors++;
 }
-if(data38.best === undefined){
-const err81 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+if(data39.population === undefined){
+const err81 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1770,8 +1773,8 @@ vErrors.push(err81);
 }
 errors++;
 }
-if(data38.random === undefined){
-const err82 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+if(data39.best === undefined){
+const err82 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1780,10 +1783,8 @@ vErrors.push(err82);
 }
 errors++;
 }
-if(data38.generation !== undefined){
-let data39 = data38.generation;
-if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
-const err83 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data39.random === undefined){
+const err83 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1792,9 +1793,10 @@ vErrors.push(err83);
 }
 errors++;
 }
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 0 || isNaN(data39)){
-const err84 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data39.generation !== undefined){
+let data40 = data39.generation;
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err84 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1803,17 +1805,9 @@ vErrors.push(err84);
 }
 errors++;
 }
-}
-}
-if(data38.population !== undefined){
-let data40 = data38.population;
-if(Array.isArray(data40)){
-const len0 = data40.length;
-for(let i0=0; i0<len0; i0++){
-let data41 = data40[i0];
-if(data41 && typeof data41 == "object" && !Array.isArray(data41)){
-if(data41.chromosome === undefined){
-const err85 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 0 || isNaN(data40)){
+const err85 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1822,8 +1816,17 @@ vErrors.push(err85);
 }
 errors++;
 }
-if(data41.generation === undefined){
-const err86 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data39.population !== undefined){
+let data41 = data39.population;
+if(Array.isArray(data41)){
+const len0 = data41.length;
+for(let i0=0; i0<len0; i0++){
+let data42 = data41[i0];
+if(data42 && typeof data42 == "object" && !Array.isArray(data42)){
+if(data42.chromosome === undefined){
+const err86 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1832,14 +1835,8 @@ vErrors.push(err86);
 }
 errors++;
 }
-if(data41.chromosome !== undefined){
-let data42 = data41.chromosome;
-if(Array.isArray(data42)){
-const len1 = data42.length;
-for(let i1=0; i1<len1; i1++){
-let data43 = data42[i1];
-if(!((typeof data43 == "number") && (isFinite(data43)))){
-const err87 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data42.generation === undefined){
+const err87 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1848,10 +1845,14 @@ vErrors.push(err87);
 }
 errors++;
 }
-}
-}
-else {
-const err88 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data42.chromosome !== undefined){
+let data43 = data42.chromosome;
+if(Array.isArray(data43)){
+const len1 = data43.length;
+for(let i1=0; i1<len1; i1++){
+let data44 = data43[i1];
+if(!((typeof data44 == "number") && (isFinite(data44)))){
+const err88 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1861,10 +1862,9 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data41.score !== undefined){
-let data44 = data41.score;
-if(!((typeof data44 == "number") && (isFinite(data44)))){
-const err89 = {instancePath:instancePath+"/state/population/" + i0+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err89 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1874,10 +1874,10 @@ vErrors.push(err89);
 errors++;
 }
 }
-if(data41.fitness !== undefined){
-let data45 = data41.fitness;
+if(data42.score !== undefined){
+let data45 = data42.score;
 if(!((typeof data45 == "number") && (isFinite(data45)))){
-const err90 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err90 = {instancePath:instancePath+"/state/population/" + i0+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1887,10 +1887,10 @@ vErrors.push(err90);
 errors++;
 }
 }
-if(data41.generation !== undefined){
-let data46 = data41.generation;
-if(!(((typeof data46 == "number") && (!(data46 % 1) && !isNaN(data46))) && (isFinite(data46)))){
-const err91 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data42.fitness !== undefined){
+let data46 = data42.fitness;
+if(!((typeof data46 == "number") && (isFinite(data46)))){
+const err91 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1899,9 +1899,11 @@ vErrors.push(err91);
 }
 errors++;
 }
-if((typeof data46 == "number") && (isFinite(data46))){
-if(data46 < 0 || isNaN(data46)){
-const err92 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data42.generation !== undefined){
+let data47 = data42.generation;
+if(!(((typeof data47 == "number") && (!(data47 % 1) && !isNaN(data47))) && (isFinite(data47)))){
+const err92 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1910,12 +1912,9 @@ vErrors.push(err92);
 }
 errors++;
 }
-}
-}
-if(data41.details !== undefined){
-let data47 = data41.details;
-if(!(data47 && typeof data47 == "object" && !Array.isArray(data47))){
-const err93 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 < 0 || isNaN(data47)){
+const err93 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1926,8 +1925,10 @@ errors++;
 }
 }
 }
-else {
-const err94 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data42.details !== undefined){
+let data48 = data42.details;
+if(!(data48 && typeof data48 == "object" && !Array.isArray(data48))){
+const err94 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1939,7 +1940,7 @@ errors++;
 }
 }
 else {
-const err95 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err95 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1949,15 +1950,9 @@ vErrors.push(err95);
 errors++;
 }
 }
-if(data38.best !== undefined){
-let data48 = data38.best;
-if(Array.isArray(data48)){
-const len2 = data48.length;
-for(let i2=0; i2<len2; i2++){
-let data49 = data48[i2];
-if(data49 && typeof data49 == "object" && !Array.isArray(data49)){
-if(data49.chromosome === undefined){
-const err96 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+}
+else {
+const err96 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1966,8 +1961,16 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data49.generation === undefined){
-const err97 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+if(data39.best !== undefined){
+let data49 = data39.best;
+if(Array.isArray(data49)){
+const len2 = data49.length;
+for(let i2=0; i2<len2; i2++){
+let data50 = data49[i2];
+if(data50 && typeof data50 == "object" && !Array.isArray(data50)){
+if(data50.chromosome === undefined){
+const err97 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1976,14 +1979,8 @@ vErrors.push(err97);
 }
 errors++;
 }
-if(data49.chromosome !== undefined){
-let data50 = data49.chromosome;
-if(Array.isArray(data50)){
-const len3 = data50.length;
-for(let i3=0; i3<len3; i3++){
-let data51 = data50[i3];
-if(!((typeof data51 == "number") && (isFinite(data51)))){
-const err98 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data50.generation === undefined){
+const err98 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1992,10 +1989,14 @@ vErrors.push(err98);
 }
 errors++;
 }
-}
-}
-else {
-const err99 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data50.chromosome !== undefined){
+let data51 = data50.chromosome;
+if(Array.isArray(data51)){
+const len3 = data51.length;
+for(let i3=0; i3<len3; i3++){
+let data52 = data51[i3];
+if(!((typeof data52 == "number") && (isFinite(data52)))){
+const err99 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -2005,10 +2006,9 @@ vErrors.push(err99);
 errors++;
 }
 }
-if(data49.score !== undefined){
-let data52 = data49.score;
-if(!((typeof data52 == "number") && (isFinite(data52)))){
-const err100 = {instancePath:instancePath+"/state/best/" + i2+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err100 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -2018,10 +2018,10 @@ vErrors.push(err100);
 errors++;
 }
 }
-if(data49.fitness !== undefined){
-let data53 = data49.fitness;
+if(data50.score !== undefined){
+let data53 = data50.score;
 if(!((typeof data53 == "number") && (isFinite(data53)))){
-const err101 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err101 = {instancePath:instancePath+"/state/best/" + i2+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -2031,10 +2031,10 @@ vErrors.push(err101);
 errors++;
 }
 }
-if(data49.generation !== undefined){
-let data54 = data49.generation;
-if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
-const err102 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data50.fitness !== undefined){
+let data54 = data50.fitness;
+if(!((typeof data54 == "number") && (isFinite(data54)))){
+const err102 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -2043,9 +2043,11 @@ vErrors.push(err102);
 }
 errors++;
 }
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 0 || isNaN(data54)){
-const err103 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data50.generation !== undefined){
+let data55 = data50.generation;
+if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
+const err103 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -2054,12 +2056,9 @@ vErrors.push(err103);
 }
 errors++;
 }
-}
-}
-if(data49.details !== undefined){
-let data55 = data49.details;
-if(!(data55 && typeof data55 == "object" && !Array.isArray(data55))){
-const err104 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 0 || isNaN(data55)){
+const err104 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -2070,8 +2069,10 @@ errors++;
 }
 }
 }
-else {
-const err105 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data50.details !== undefined){
+let data56 = data50.details;
+if(!(data56 && typeof data56 == "object" && !Array.isArray(data56))){
+const err105 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -2083,7 +2084,7 @@ errors++;
 }
 }
 else {
-const err106 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err106 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -2093,11 +2094,9 @@ vErrors.push(err106);
 errors++;
 }
 }
-if(data38.random !== undefined){
-let data56 = data38.random;
-if(Array.isArray(data56)){
-if(data56.length > 4){
-const err107 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+else {
+const err107 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -2106,8 +2105,12 @@ vErrors.push(err107);
 }
 errors++;
 }
-if(data56.length < 4){
-const err108 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+if(data39.random !== undefined){
+let data57 = data39.random;
+if(Array.isArray(data57)){
+if(data57.length > 4){
+const err108 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -2116,11 +2119,8 @@ vErrors.push(err108);
 }
 errors++;
 }
-const len4 = data56.length;
-for(let i4=0; i4<len4; i4++){
-let data57 = data56[i4];
-if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
-const err109 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data57.length < 4){
+const err109 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -2129,9 +2129,11 @@ vErrors.push(err109);
 }
 errors++;
 }
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 > 4294967295 || isNaN(data57)){
-const err110 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+const len4 = data57.length;
+for(let i4=0; i4<len4; i4++){
+let data58 = data57[i4];
+if(!(((typeof data58 == "number") && (!(data58 % 1) && !isNaN(data58))) && (isFinite(data58)))){
+const err110 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -2140,8 +2142,9 @@ vErrors.push(err110);
 }
 errors++;
 }
-if(data57 < 0 || isNaN(data57)){
-const err111 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 > 4294967295 || isNaN(data58)){
+const err111 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -2150,11 +2153,8 @@ vErrors.push(err111);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err112 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data58 < 0 || isNaN(data58)){
+const err112 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -2165,8 +2165,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err113 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err113 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -2178,12 +2179,24 @@ errors++;
 }
 }
 else {
-const err114 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err114 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err114];
 }
 else {
 vErrors.push(err114);
+}
+errors++;
+}
+}
+}
+else {
+const err115 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err115];
+}
+else {
+vErrors.push(err115);
 }
 errors++;
 }
@@ -2391,11 +2404,10 @@ vErrors.push(err15);
 errors++;
 }
 }
-if(data.timeStep !== undefined){
-let data6 = data.timeStep;
-if((typeof data6 == "number") && (isFinite(data6))){
-if(data6 > 1 || isNaN(data6)){
-const err16 = {instancePath:instancePath+"/timeStep",schemaPath:"#/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data.selection !== undefined){
+let data6 = data.selection;
+if(!(((data6 === "roulette") || (data6 === "rank")) || (data6 === "tournament"))){
+const err16 = {instancePath:instancePath+"/selection",schemaPath:"#/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -2404,8 +2416,12 @@ vErrors.push(err16);
 }
 errors++;
 }
-if(data6 <= 0 || isNaN(data6)){
-const err17 = {instancePath:instancePath+"/timeStep",schemaPath:"#/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data.timeStep !== undefined){
+let data7 = data.timeStep;
+if((typeof data7 == "number") && (isFinite(data7))){
+if(data7 > 1 || isNaN(data7)){
+const err17 = {instancePath:instancePath+"/timeStep",schemaPath:"#/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -2414,9 +2430,8 @@ vErrors.push(err17);
 }
 errors++;
 }
-}
-else {
-const err18 = {instancePath:instancePath+"/timeStep",schemaPath:"#/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7 <= 0 || isNaN(data7)){
+const err18 = {instancePath:instancePath+"/timeStep",schemaPath:"#/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -2426,10 +2441,8 @@ vErrors.push(err18);
 errors++;
 }
 }
-if(data.velocityIterations !== undefined){
-let data7 = data.velocityIterations;
-if(!(((typeof data7 == "number") && (!(data7 % 1) && !isNaN(data7))) && (isFinite(data7)))){
-const err19 = {instancePath:instancePath+"/velocityIterations",schemaPath:"#/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err19 = {instancePath:instancePath+"/timeStep",schemaPath:"#/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -2438,9 +2451,11 @@ vErrors.push(err19);
 }
 errors++;
 }
-if((typeof data7 == "number") && (isFinite(data7))){
-if(data7 < 1 || isNaN(data7)){
-const err20 = {instancePath:instancePath+"/velocityIterations",schemaPath:"#/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.velocityIterations !== undefined){
+let data8 = data.velocityIterations;
+if(!(((typeof data8 == "number") && (!(data8 % 1) && !isNaN(data8))) && (isFinite(data8)))){
+const err20 = {instancePath:instancePath+"/velocityIterations",schemaPath:"#/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -2449,12 +2464,9 @@ vErrors.push(err20);
 }
 errors++;
 }
-}
-}
-if(data.positionIterations !== undefined){
-let data8 = data.positionIterations;
-if(!(((typeof data8 == "number") && (!(data8 % 1) && !isNaN(data8))) && (isFinite(data8)))){
-const err21 = {instancePath:instancePath+"/positionIterations",schemaPath:"#/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 < 1 || isNaN(data8)){
+const err21 = {instancePath:instancePath+"/velocityIterations",schemaPath:"#/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -2463,9 +2475,12 @@ vErrors.push(err21);
 }
 errors++;
 }
-if((typeof data8 == "number") && (isFinite(data8))){
-if(data8 < 1 || isNaN(data8)){
-const err22 = {instancePath:instancePath+"/positionIterations",schemaPath:"#/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data.positionIterations !== undefined){
+let data9 = data.positionIterations;
+if(!(((typeof data9 == "number") && (!(data9 % 1) && !isNaN(data9))) && (isFinite(data9)))){
+const err22 = {instancePath:instancePath+"/positionIterations",schemaPath:"#/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -2474,12 +2489,9 @@ vErrors.push(err22);
 }
 errors++;
 }
-}
-}
-if(data.maxSteps !== undefined){
-let data9 = data.maxSteps;
-if(!(((typeof data9 == "number") && (!(data9 % 1) && !isNaN(data9))) && (isFinite(data9)))){
-const err23 = {instancePath:instancePath+"/maxSteps",schemaPath:"#/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data9 == "number") && (isFinite(data9))){
+if(data9 < 1 || isNaN(data9)){
+const err23 = {instancePath:instancePath+"/positionIterations",schemaPath:"#/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -2488,9 +2500,12 @@ vErrors.push(err23);
 }
 errors++;
 }
-if((typeof data9 == "number") && (isFinite(data9))){
-if(data9 < 1 || isNaN(data9)){
-const err24 = {instancePath:instancePath+"/maxSteps",schemaPath:"#/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data.maxSteps !== undefined){
+let data10 = data.maxSteps;
+if(!(((typeof data10 == "number") && (!(data10 % 1) && !isNaN(data10))) && (isFinite(data10)))){
+const err24 = {instancePath:instancePath+"/maxSteps",schemaPath:"#/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -2499,13 +2514,9 @@ vErrors.push(err24);
 }
 errors++;
 }
-}
-}
-if(data.motorStrength !== undefined){
-let data10 = data.motorStrength;
 if((typeof data10 == "number") && (isFinite(data10))){
-if(data10 <= 0 || isNaN(data10)){
-const err25 = {instancePath:instancePath+"/motorStrength",schemaPath:"#/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data10 < 1 || isNaN(data10)){
+const err25 = {instancePath:instancePath+"/maxSteps",schemaPath:"#/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -2515,8 +2526,12 @@ vErrors.push(err25);
 errors++;
 }
 }
-else {
-const err26 = {instancePath:instancePath+"/motorStrength",schemaPath:"#/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data.motorStrength !== undefined){
+let data11 = data.motorStrength;
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 <= 0 || isNaN(data11)){
+const err26 = {instancePath:instancePath+"/motorStrength",schemaPath:"#/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -2526,9 +2541,8 @@ vErrors.push(err26);
 errors++;
 }
 }
-if(data.stopAtGoal !== undefined){
-if(typeof data.stopAtGoal !== "boolean"){
-const err27 = {instancePath:instancePath+"/stopAtGoal",schemaPath:"#/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err27 = {instancePath:instancePath+"/motorStrength",schemaPath:"#/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -2538,14 +2552,9 @@ vErrors.push(err27);
 errors++;
 }
 }
-if(data.fitness !== undefined){
-let data12 = data.fitness;
-const _errs27 = errors;
-let valid1 = false;
-let passing0 = null;
-const _errs28 = errors;
-if(typeof data12 !== "string"){
-const err28 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.stopAtGoal !== undefined){
+if(typeof data.stopAtGoal !== "boolean"){
+const err28 = {instancePath:instancePath+"/stopAtGoal",schemaPath:"#/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -2554,8 +2563,15 @@ vErrors.push(err28);
 }
 errors++;
 }
-if(!((data12 === "report") || (data12 === "natural"))){
-const err29 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+if(data.fitness !== undefined){
+let data13 = data.fitness;
+const _errs28 = errors;
+let valid1 = false;
+let passing0 = null;
+const _errs29 = errors;
+if(typeof data13 !== "string"){
+const err29 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -2564,15 +2580,8 @@ vErrors.push(err29);
 }
 errors++;
 }
-var _valid0 = _errs28 === errors;
-if(_valid0){
-valid1 = true;
-passing0 = 0;
-}
-const _errs30 = errors;
-if(data12 && typeof data12 == "object" && !Array.isArray(data12)){
-if(data12.name === undefined){
-const err30 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(!((data13 === "report") || (data13 === "natural"))){
+const err30 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -2581,8 +2590,15 @@ vErrors.push(err30);
 }
 errors++;
 }
-if(data12.terms === undefined){
-const err31 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+var _valid0 = _errs29 === errors;
+if(_valid0){
+valid1 = true;
+passing0 = 0;
+}
+const _errs31 = errors;
+if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
+if(data13.name === undefined){
+const err31 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -2591,9 +2607,8 @@ vErrors.push(err31);
 }
 errors++;
 }
-for(const key1 in data12){
-if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
-const err32 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data13.terms === undefined){
+const err32 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -2602,12 +2617,9 @@ vErrors.push(err32);
 }
 errors++;
 }
-}
-if(data12.name !== undefined){
-let data13 = data12.name;
-if(typeof data13 === "string"){
-if(func2(data13) < 1){
-const err33 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+for(const key1 in data13){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err33 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -2617,8 +2629,11 @@ vErrors.push(err33);
 errors++;
 }
 }
-else {
-const err34 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data13.name !== undefined){
+let data14 = data13.name;
+if(typeof data14 === "string"){
+if(func2(data14) < 1){
+const err34 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -2628,14 +2643,8 @@ vErrors.push(err34);
 errors++;
 }
 }
-if(data12.terms !== undefined){
-let data14 = data12.terms;
-if(data14 && typeof data14 == "object" && !Array.isArray(data14)){
-for(const key2 in data14){
-let data15 = data14[key2];
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 < 0 || isNaN(data15)){
-const err35 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err35 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -2645,8 +2654,14 @@ vErrors.push(err35);
 errors++;
 }
 }
-else {
-const err36 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data13.terms !== undefined){
+let data15 = data13.terms;
+if(data15 && typeof data15 == "object" && !Array.isArray(data15)){
+for(const key2 in data15){
+let data16 = data15[key2];
+if((typeof data16 == "number") && (isFinite(data16))){
+if(data16 < 0 || isNaN(data16)){
+const err36 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -2656,9 +2671,8 @@ vErrors.push(err36);
 errors++;
 }
 }
-}
 else {
-const err37 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err37 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -2668,9 +2682,9 @@ vErrors.push(err37);
 errors++;
 }
 }
-if(data12.endWhenFallen !== undefined){
-if(typeof data12.endWhenFallen !== "boolean"){
-const err38 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+else {
+const err38 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -2680,9 +2694,9 @@ vErrors.push(err38);
 errors++;
 }
 }
-}
-else {
-const err39 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data13.endWhenFallen !== undefined){
+if(typeof data13.endWhenFallen !== "boolean"){
+const err39 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -2691,7 +2705,19 @@ vErrors.push(err39);
 }
 errors++;
 }
-var _valid0 = _errs30 === errors;
+}
+}
+else {
+const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err40];
+}
+else {
+vErrors.push(err40);
+}
+errors++;
+}
+var _valid0 = _errs31 === errors;
 if(_valid0 && valid1){
 valid1 = false;
 passing0 = [passing0, 1];
@@ -2703,36 +2729,7 @@ passing0 = 1;
 }
 }
 if(!valid1){
-const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err40];
-}
-else {
-vErrors.push(err40);
-}
-errors++;
-}
-else {
-errors = _errs27;
-if(vErrors !== null){
-if(_errs27){
-vErrors.length = _errs27;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data.fitnessWeights !== undefined){
-let data17 = data.fitnessWeights;
-if(data17 && typeof data17 == "object" && !Array.isArray(data17)){
-for(const key3 in data17){
-if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
-let data18 = data17[key3];
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 < 0 || isNaN(data18)){
-const err41 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err41 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -2741,9 +2738,27 @@ vErrors.push(err41);
 }
 errors++;
 }
+else {
+errors = _errs28;
+if(vErrors !== null){
+if(_errs28){
+vErrors.length = _errs28;
 }
 else {
-const err42 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data.fitnessWeights !== undefined){
+let data18 = data.fitnessWeights;
+if(data18 && typeof data18 == "object" && !Array.isArray(data18)){
+for(const key3 in data18){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data19 = data18[key3];
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 < 0 || isNaN(data19)){
+const err42 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -2753,12 +2768,8 @@ vErrors.push(err42);
 errors++;
 }
 }
-}
-if(data17.goal !== undefined){
-let data19 = data17.goal;
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 <= 0 || isNaN(data19)){
-const err43 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err43 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -2768,8 +2779,12 @@ vErrors.push(err43);
 errors++;
 }
 }
-else {
-const err44 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data18.goal !== undefined){
+let data20 = data18.goal;
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 <= 0 || isNaN(data20)){
+const err44 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -2779,11 +2794,8 @@ vErrors.push(err44);
 errors++;
 }
 }
-if(data17.backtrack !== undefined){
-let data20 = data17.backtrack;
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 < 0 || isNaN(data20)){
-const err45 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err45 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -2793,8 +2805,11 @@ vErrors.push(err45);
 errors++;
 }
 }
-else {
-const err46 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data18.backtrack !== undefined){
+let data21 = data18.backtrack;
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err46 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -2804,11 +2819,8 @@ vErrors.push(err46);
 errors++;
 }
 }
-if(data17.headContact !== undefined){
-let data21 = data17.headContact;
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 < 0 || isNaN(data21)){
-const err47 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err47 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -2818,8 +2830,11 @@ vErrors.push(err47);
 errors++;
 }
 }
-else {
-const err48 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data18.headContact !== undefined){
+let data22 = data18.headContact;
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 0 || isNaN(data22)){
+const err48 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -2829,11 +2844,8 @@ vErrors.push(err48);
 errors++;
 }
 }
-if(data17.time !== undefined){
-let data22 = data17.time;
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 0 || isNaN(data22)){
-const err49 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err49 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -2843,8 +2855,11 @@ vErrors.push(err49);
 errors++;
 }
 }
-else {
-const err50 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data18.time !== undefined){
+let data23 = data18.time;
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 0 || isNaN(data23)){
+const err50 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -2854,9 +2869,8 @@ vErrors.push(err50);
 errors++;
 }
 }
-}
 else {
-const err51 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err51 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -2868,12 +2882,24 @@ errors++;
 }
 }
 else {
-const err52 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err52 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err52];
 }
 else {
 vErrors.push(err52);
+}
+errors++;
+}
+}
+}
+else {
+const err53 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err53];
+}
+else {
+vErrors.push(err53);
 }
 errors++;
 }
@@ -3605,11 +3631,10 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data20.timeStep !== undefined){
-let data27 = data20.timeStep;
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 > 1 || isNaN(data27)){
-const err59 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data20.selection !== undefined){
+let data27 = data20.selection;
+if(!(((data27 === "roulette") || (data27 === "rank")) || (data27 === "tournament"))){
+const err59 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -3618,8 +3643,12 @@ vErrors.push(err59);
 }
 errors++;
 }
-if(data27 <= 0 || isNaN(data27)){
-const err60 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data20.timeStep !== undefined){
+let data28 = data20.timeStep;
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 > 1 || isNaN(data28)){
+const err60 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -3628,9 +3657,8 @@ vErrors.push(err60);
 }
 errors++;
 }
-}
-else {
-const err61 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data28 <= 0 || isNaN(data28)){
+const err61 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -3640,10 +3668,8 @@ vErrors.push(err61);
 errors++;
 }
 }
-if(data20.velocityIterations !== undefined){
-let data28 = data20.velocityIterations;
-if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
-const err62 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err62 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -3652,9 +3678,11 @@ vErrors.push(err62);
 }
 errors++;
 }
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 1 || isNaN(data28)){
-const err63 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data20.velocityIterations !== undefined){
+let data29 = data20.velocityIterations;
+if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
+const err63 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -3663,12 +3691,9 @@ vErrors.push(err63);
 }
 errors++;
 }
-}
-}
-if(data20.positionIterations !== undefined){
-let data29 = data20.positionIterations;
-if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
-const err64 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 1 || isNaN(data29)){
+const err64 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -3677,9 +3702,12 @@ vErrors.push(err64);
 }
 errors++;
 }
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 1 || isNaN(data29)){
-const err65 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data20.positionIterations !== undefined){
+let data30 = data20.positionIterations;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err65 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -3688,12 +3716,9 @@ vErrors.push(err65);
 }
 errors++;
 }
-}
-}
-if(data20.maxSteps !== undefined){
-let data30 = data20.maxSteps;
-if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
-const err66 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 1 || isNaN(data30)){
+const err66 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -3702,9 +3727,12 @@ vErrors.push(err66);
 }
 errors++;
 }
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 1 || isNaN(data30)){
-const err67 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data20.maxSteps !== undefined){
+let data31 = data20.maxSteps;
+if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
+const err67 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -3713,13 +3741,9 @@ vErrors.push(err67);
 }
 errors++;
 }
-}
-}
-if(data20.motorStrength !== undefined){
-let data31 = data20.motorStrength;
 if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 <= 0 || isNaN(data31)){
-const err68 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data31 < 1 || isNaN(data31)){
+const err68 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -3729,8 +3753,12 @@ vErrors.push(err68);
 errors++;
 }
 }
-else {
-const err69 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data20.motorStrength !== undefined){
+let data32 = data20.motorStrength;
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 <= 0 || isNaN(data32)){
+const err69 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -3740,9 +3768,8 @@ vErrors.push(err69);
 errors++;
 }
 }
-if(data20.stopAtGoal !== undefined){
-if(typeof data20.stopAtGoal !== "boolean"){
-const err70 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err70 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -3752,14 +3779,9 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data20.fitness !== undefined){
-let data33 = data20.fitness;
-const _errs70 = errors;
-let valid9 = false;
-let passing0 = null;
-const _errs71 = errors;
-if(typeof data33 !== "string"){
-const err71 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data20.stopAtGoal !== undefined){
+if(typeof data20.stopAtGoal !== "boolean"){
+const err71 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -3768,8 +3790,15 @@ vErrors.push(err71);
 }
 errors++;
 }
-if(!((data33 === "report") || (data33 === "natural"))){
-const err72 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+if(data20.fitness !== undefined){
+let data34 = data20.fitness;
+const _errs71 = errors;
+let valid9 = false;
+let passing0 = null;
+const _errs72 = errors;
+if(typeof data34 !== "string"){
+const err72 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3778,15 +3807,8 @@ vErrors.push(err72);
 }
 errors++;
 }
-var _valid0 = _errs71 === errors;
-if(_valid0){
-valid9 = true;
-passing0 = 0;
-}
-const _errs73 = errors;
-if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
-if(data33.name === undefined){
-const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(!((data34 === "report") || (data34 === "natural"))){
+const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3795,8 +3817,15 @@ vErrors.push(err73);
 }
 errors++;
 }
-if(data33.terms === undefined){
-const err74 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+var _valid0 = _errs72 === errors;
+if(_valid0){
+valid9 = true;
+passing0 = 0;
+}
+const _errs74 = errors;
+if(data34 && typeof data34 == "object" && !Array.isArray(data34)){
+if(data34.name === undefined){
+const err74 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3805,9 +3834,8 @@ vErrors.push(err74);
 }
 errors++;
 }
-for(const key3 in data33){
-if(!(((key3 === "name") || (key3 === "terms")) || (key3 === "endWhenFallen"))){
-const err75 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if(data34.terms === undefined){
+const err75 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3816,12 +3844,9 @@ vErrors.push(err75);
 }
 errors++;
 }
-}
-if(data33.name !== undefined){
-let data34 = data33.name;
-if(typeof data34 === "string"){
-if(func2(data34) < 1){
-const err76 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+for(const key3 in data34){
+if(!(((key3 === "name") || (key3 === "terms")) || (key3 === "endWhenFallen"))){
+const err76 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3831,8 +3856,11 @@ vErrors.push(err76);
 errors++;
 }
 }
-else {
-const err77 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data34.name !== undefined){
+let data35 = data34.name;
+if(typeof data35 === "string"){
+if(func2(data35) < 1){
+const err77 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3842,14 +3870,8 @@ vErrors.push(err77);
 errors++;
 }
 }
-if(data33.terms !== undefined){
-let data35 = data33.terms;
-if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
-for(const key4 in data35){
-let data36 = data35[key4];
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 0 || isNaN(data36)){
-const err78 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err78 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -3859,8 +3881,14 @@ vErrors.push(err78);
 errors++;
 }
 }
-else {
-const err79 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data34.terms !== undefined){
+let data36 = data34.terms;
+if(data36 && typeof data36 == "object" && !Array.isArray(data36)){
+for(const key4 in data36){
+let data37 = data36[key4];
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 0 || isNaN(data37)){
+const err79 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -3870,9 +3898,8 @@ vErrors.push(err79);
 errors++;
 }
 }
-}
 else {
-const err80 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err80 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -3882,9 +3909,9 @@ vErrors.push(err80);
 errors++;
 }
 }
-if(data33.endWhenFallen !== undefined){
-if(typeof data33.endWhenFallen !== "boolean"){
-const err81 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+else {
+const err81 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -3894,9 +3921,9 @@ vErrors.push(err81);
 errors++;
 }
 }
-}
-else {
-const err82 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data34.endWhenFallen !== undefined){
+if(typeof data34.endWhenFallen !== "boolean"){
+const err82 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -3905,7 +3932,19 @@ vErrors.push(err82);
 }
 errors++;
 }
-var _valid0 = _errs73 === errors;
+}
+}
+else {
+const err83 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err83];
+}
+else {
+vErrors.push(err83);
+}
+errors++;
+}
+var _valid0 = _errs74 === errors;
 if(_valid0 && valid9){
 valid9 = false;
 passing0 = [passing0, 1];
@@ -3917,36 +3956,7 @@ passing0 = 1;
 }
 }
 if(!valid9){
-const err83 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err83];
-}
-else {
-vErrors.push(err83);
-}
-errors++;
-}
-else {
-errors = _errs70;
-if(vErrors !== null){
-if(_errs70){
-vErrors.length = _errs70;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data20.fitnessWeights !== undefined){
-let data38 = data20.fitnessWeights;
-if(data38 && typeof data38 == "object" && !Array.isArray(data38)){
-for(const key5 in data38){
-if(!((((key5 === "goal") || (key5 === "backtrack")) || (key5 === "headContact")) || (key5 === "time"))){
-let data39 = data38[key5];
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 0 || isNaN(data39)){
-const err84 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err84 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -3955,9 +3965,27 @@ vErrors.push(err84);
 }
 errors++;
 }
+else {
+errors = _errs71;
+if(vErrors !== null){
+if(_errs71){
+vErrors.length = _errs71;
 }
 else {
-const err85 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data20.fitnessWeights !== undefined){
+let data39 = data20.fitnessWeights;
+if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
+for(const key5 in data39){
+if(!((((key5 === "goal") || (key5 === "backtrack")) || (key5 === "headContact")) || (key5 === "time"))){
+let data40 = data39[key5];
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 0 || isNaN(data40)){
+const err85 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -3967,12 +3995,8 @@ vErrors.push(err85);
 errors++;
 }
 }
-}
-if(data38.goal !== undefined){
-let data40 = data38.goal;
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 <= 0 || isNaN(data40)){
-const err86 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err86 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -3982,8 +4006,12 @@ vErrors.push(err86);
 errors++;
 }
 }
-else {
-const err87 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data39.goal !== undefined){
+let data41 = data39.goal;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 <= 0 || isNaN(data41)){
+const err87 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -3993,11 +4021,8 @@ vErrors.push(err87);
 errors++;
 }
 }
-if(data38.backtrack !== undefined){
-let data41 = data38.backtrack;
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 0 || isNaN(data41)){
-const err88 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err88 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -4007,8 +4032,11 @@ vErrors.push(err88);
 errors++;
 }
 }
-else {
-const err89 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.backtrack !== undefined){
+let data42 = data39.backtrack;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err89 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -4018,11 +4046,8 @@ vErrors.push(err89);
 errors++;
 }
 }
-if(data38.headContact !== undefined){
-let data42 = data38.headContact;
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 0 || isNaN(data42)){
-const err90 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err90 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -4032,8 +4057,11 @@ vErrors.push(err90);
 errors++;
 }
 }
-else {
-const err91 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.headContact !== undefined){
+let data43 = data39.headContact;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 0 || isNaN(data43)){
+const err91 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -4043,11 +4071,8 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data38.time !== undefined){
-let data43 = data38.time;
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 < 0 || isNaN(data43)){
-const err92 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err92 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -4057,8 +4082,11 @@ vErrors.push(err92);
 errors++;
 }
 }
-else {
-const err93 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.time !== undefined){
+let data44 = data39.time;
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 < 0 || isNaN(data44)){
+const err93 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -4068,9 +4096,8 @@ vErrors.push(err93);
 errors++;
 }
 }
-}
 else {
-const err94 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err94 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -4082,7 +4109,7 @@ errors++;
 }
 }
 else {
-const err95 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err95 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -4092,11 +4119,9 @@ vErrors.push(err95);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data44 = data.engine;
-if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
-if(data44.name === undefined){
-const err96 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+}
+else {
+const err96 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -4105,8 +4130,12 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data44.version === undefined){
-const err97 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+if(data.engine !== undefined){
+let data45 = data.engine;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+if(data45.name === undefined){
+const err97 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -4115,11 +4144,8 @@ vErrors.push(err97);
 }
 errors++;
 }
-if(data44.name !== undefined){
-let data45 = data44.name;
-if(typeof data45 === "string"){
-if(func2(data45) < 1){
-const err98 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data45.version === undefined){
+const err98 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -4128,9 +4154,11 @@ vErrors.push(err98);
 }
 errors++;
 }
-}
-else {
-const err99 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data45.name !== undefined){
+let data46 = data45.name;
+if(typeof data46 === "string"){
+if(func2(data46) < 1){
+const err99 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -4140,11 +4168,8 @@ vErrors.push(err99);
 errors++;
 }
 }
-if(data44.version !== undefined){
-let data46 = data44.version;
-if(typeof data46 === "string"){
-if(func2(data46) < 1){
-const err100 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+else {
+const err100 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -4154,8 +4179,11 @@ vErrors.push(err100);
 errors++;
 }
 }
-else {
-const err101 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data45.version !== undefined){
+let data47 = data45.version;
+if(typeof data47 === "string"){
+if(func2(data47) < 1){
+const err101 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -4165,9 +4193,8 @@ vErrors.push(err101);
 errors++;
 }
 }
-if(data44.build !== undefined){
-if(typeof data44.build !== "string"){
-const err102 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err102 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -4177,9 +4204,9 @@ vErrors.push(err102);
 errors++;
 }
 }
-}
-else {
-const err103 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data45.build !== undefined){
+if(typeof data45.build !== "string"){
+const err103 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -4189,12 +4216,9 @@ vErrors.push(err103);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data48 = data.runtime;
-if(data48 && typeof data48 == "object" && !Array.isArray(data48)){
-if(data48.node !== undefined){
-if(typeof data48.node !== "string"){
-const err104 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err104 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -4204,9 +4228,12 @@ vErrors.push(err104);
 errors++;
 }
 }
-if(data48.v8 !== undefined){
-if(typeof data48.v8 !== "string"){
-const err105 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.runtime !== undefined){
+let data49 = data.runtime;
+if(data49 && typeof data49 == "object" && !Array.isArray(data49)){
+if(data49.node !== undefined){
+if(typeof data49.node !== "string"){
+const err105 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -4216,9 +4243,9 @@ vErrors.push(err105);
 errors++;
 }
 }
-if(data48.userAgent !== undefined){
-if(typeof data48.userAgent !== "string"){
-const err106 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data49.v8 !== undefined){
+if(typeof data49.v8 !== "string"){
+const err106 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -4228,9 +4255,9 @@ vErrors.push(err106);
 errors++;
 }
 }
-}
-else {
-const err107 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data49.userAgent !== undefined){
+if(typeof data49.userAgent !== "string"){
+const err107 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -4240,9 +4267,9 @@ vErrors.push(err107);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err108 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err108 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -4252,14 +4279,26 @@ vErrors.push(err108);
 errors++;
 }
 }
-}
-else {
-const err109 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err109 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err109];
 }
 else {
 vErrors.push(err109);
+}
+errors++;
+}
+}
+}
+else {
+const err110 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err110];
+}
+else {
+vErrors.push(err110);
 }
 errors++;
 }

@@ -35,12 +35,12 @@ export async function engineForElite(elite, given) {
  * a comparison (engines do not reproduce each other's chaotic walks): the
  * differences are returned, never thrown.
  * @param {string} file
- * @param {{ engine?: string | object, recordEvery?: number }} [options]
+ * @param {{ engine?: string | object, recordEvery?: number, gait?: boolean }} [options]
  */
-export async function replayEliteFile(file, { engine: given, recordEvery } = {}) {
+export async function replayEliteFile(file, { engine: given, recordEvery, gait } = {}) {
   const elite = readEliteFile(file);
   const engine = await engineForElite(elite, given);
-  const r = replayElite(elite, engine, { recordEvery });
+  const r = replayElite(elite, engine, { recordEvery, gait });
   if (r.sameEngine) assertReplayMatches(r, { file });
   return { ...r, engine };
 }

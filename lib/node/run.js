@@ -213,7 +213,15 @@ export async function runEvolution(runOptions) {
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
     repairGenerations(files.generations, generationsWritten);
-    if (config.generations !== cp.config.generations) writeConfig();
+    if (config.generations !== cp.config.generations) {
+      writeConfig();
+      // The elite on disk names the run's settings too: with the new limit, it
+      // is what the uninterrupted run with that limit would have written.
+      if (existsSync(files.elite)) {
+        const doc = /** @type {any} */ (readJsonFile(files.elite));
+        if (doc && typeof doc === 'object' && doc.config) writeJsonAtomic(files.elite, { ...doc, config });
+      }
+    }
   } else {
     createdDir = !existsSync(outDir);
     mkdirSync(outDir, { recursive: true });
