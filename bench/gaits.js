@@ -48,19 +48,20 @@ if (values.json) {
 } else {
   const f = (x, d) => (x === null || x === undefined ? '—' : x.toFixed(d));
   console.log(`gaits: ${values.generations} generations × ${values.population}, ${values.selection ?? 'roulette'} selection, seeds ${values.seeds}`);
-  console.log('creature  profile  seed  goal  upright  maxTilt  speed   CoT     first gen at goal  steps to goal (first → final)');
+  console.log('creature  profile  seed  goal  upright  maxTilt  speed   CoT    upright progress  first gen at goal  steps to goal (first → final)');
   for (const r of rows) {
-    console.log(`${r.creature.padEnd(9)} ${r.profile.padEnd(8)} ${String(r.seed).padStart(4)}  ${r.goal ? 'yes ' : 'no  '} ${f(r.upright, 2).padStart(7)} ${f(r.maxTilt, 0).padStart(7)}° ${f(r.speed, 2).padStart(6)} ${f(r.costOfTransport, 2).padStart(7)}  ${String(r.firstGoalGeneration ?? '—').padStart(17)}  ${r.stepsToGoalFirst ?? '—'} → ${r.stepsToGoalFinal ?? '—'}`);
+    console.log(`${r.creature.padEnd(9)} ${r.profile.padEnd(8)} ${String(r.seed).padStart(4)}  ${r.goal ? 'yes ' : 'no  '} ${f(r.upright, 2).padStart(7)} ${f(r.maxTilt, 0).padStart(7)}° ${f(r.speed, 2).padStart(6)} ${f(r.costOfTransport, 2).padStart(7)}  ${`${f(r.uprightProgress * 100, 0)}%`.padStart(16)}  ${String(r.firstGoalGeneration ?? '—').padStart(17)}  ${r.stepsToGoalFirst ?? '—'} → ${r.stepsToGoalFinal ?? '—'}`);
   }
   console.log();
-  console.log('summary (seeds that reach the goal; of those, upright ≥ 0.9 and maxTilt ≤ 45°; maxTilt ≤ 90°; median steps to goal first → final):');
+  console.log('(upright progress: how far the elite gets, as a share of the goal distance, before it first falls, scored by the natural profile\'s progress term)');
+  console.log('summary (seeds that reach the goal; of those, upright ≥ 0.9 and maxTilt ≤ 45°; maxTilt ≤ 90°; median upright progress; median steps to goal first → final):');
   const median = (xs) => { const s = xs.filter((x) => x !== null).sort((a, b) => a - b); return s.length ? s[Math.floor(s.length / 2)] : null; };
   for (const creature of creatures) for (const profile of profiles) {
     const mine = rows.filter((r) => r.creature === creature && r.profile === profile);
     const goal = mine.filter((r) => r.goal);
     const walk = goal.filter((r) => r.upright >= 0.9 && r.maxTilt <= 45);
     const noFlip = goal.filter((r) => r.maxTilt <= 90);
-    console.log(`  ${creature.padEnd(9)} ${profile.padEnd(8)} goal ${goal.length}/${mine.length}, walks ${walk.length}/${mine.length}, no flip ${noFlip.length}/${mine.length}, `
+    console.log(`  ${creature.padEnd(9)} ${profile.padEnd(8)} goal ${goal.length}/${mine.length}, walks ${walk.length}/${mine.length}, no flip ${noFlip.length}/${mine.length}, upright progress ${(median(mine.map((r) => r.uprightProgress)) * 100).toFixed(0)}%, `
       + `steps to goal ${median(goal.map((r) => r.stepsToGoalFirst)) ?? '—'} → ${median(goal.map((r) => r.stepsToGoalFinal)) ?? '—'}`);
   }
 }

@@ -232,11 +232,11 @@ program.command('render')
   });
 
 program.command('plot')
-  .description('plot elite, best, mean and worst fitness per generation to a PNG')
+  .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
   .argument('<file>', 'generations.jsonl')
   .requiredOption('--out <file>', 'PNG file to write')
   .option('--width <px>', 'image width', integer(100), 900)
-  .option('--height <px>', 'image height', integer(100), 500)
+  .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
   .option('--title <text>', 'chart title', 'fitness per generation')
   .action(async (file, o) => {
     const generations = readGenerations(file);

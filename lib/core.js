@@ -15,7 +15,7 @@ export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfil
 export { gaitMetrics } from './gait.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { trajectoryHash } from './trajectory.js';
-export { DEFAULT_CONFIG, resolveConfig } from './config.js';
+export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './config.js';
 export { createInlineEvaluator } from './evaluator.js';
 export { evolve, evolveGenerations } from './evolve.js';
 export { createEliteDocument, parseEliteDocument } from './elite.js';

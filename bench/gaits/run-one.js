@@ -1,7 +1,7 @@
 // One evolution of the gait benchmark, on a worker thread (bench/gaits.js
 // runs several at once): returns when the elite first reached the goal, and
 // the elite's gait then and at the end.
-import { evolveGenerations, loadPreset, loadSkeletonFile, loadEngine } from '../../lib/index.js';
+import { evolveGenerations, loadPreset, loadSkeletonFile, loadEngine, simulate, simulationOptions, resolveConfig } from '../../lib/index.js';
 
 const engine = await loadEngine('box2d-wasm');
 
@@ -20,7 +20,11 @@ export default async function runOne({ creature, config }) {
     if (!first && elite.goalReached) first = { generation: report.generation, stepsToGoal: elite.gait.stepsToGoal, evaluations };
   }
   const g = last.elite.gait;
+  // How far the elite gets upright before it first falls, whatever profile
+  // made it: its natural progress term (1 = the goal line, upright).
+  const natural = simulate(engine, model, last.elite.chromosome, simulationOptions(resolveConfig({ ...config, fitness: 'natural', fitnessWeights: undefined })));
   return {
+    uprightProgress: natural.fitness.progress / 100000,
     goal: last.elite.goalReached, firstGoalGeneration: first?.generation ?? null, firstGoalEvaluations: first?.evaluations ?? null,
     stepsToGoalFirst: first?.stepsToGoal ?? null, stepsToGoalFinal: g.stepsToGoal,
     upright: g.upright, maxTilt: g.maxTilt, speed: g.speed, costOfTransport: g.costOfTransport, period: g.period,
