@@ -241,7 +241,7 @@ describe('studio server', () => {
     expect((await call(studio.port, `/api/runs/${own.id}`)).json().goal).toBe(5000);
   });
 
-  it(`keeps running runs and the last ${KEEP_FINISHED} finished ones in memory; older ones only on disk`, async () => {
+  it(`keeps running runs and the last ${KEEP_FINISHED} finished ones in memory; older ones are read from their directories`, async () => {
     const doc = loadPreset('mudfish').document;
     const start = async (options) => (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options } })).json();
     const going = await start({ generations: 100000 });
@@ -252,12 +252,18 @@ describe('studio server', () => {
       finished.push(r);
     }
     const [oldest, ...kept] = finished;
-    const gone = await call(studio.port, `/api/runs/${oldest.id}`);
-    expect(gone.status).toBe(404);
-    expect(gone.json().error).toBe(`no run "${oldest.id}" in memory (the studio keeps its last ${KEEP_FINISHED} finished runs; all are on disk in ${runsDir})`);
+    expect(studio.runs.get(oldest.id)).toBeUndefined();
+    const fromDisk = await call(studio.port, `/api/runs/${oldest.id}`);
+    expect(fromDisk.status).toBe(200);
+    expect(fromDisk.json()).toMatchObject({ id: oldest.id, state: 'finished', generations: 1, planned: 1, live: false, creature: 'mudfish' });
     expect(existsSync(join(oldest.dir, 'elite.json'))).toBe(true);
+    // its events are its directory's: the generation, its elite, the end
+    expect((await readEvents(studio.port, oldest.id)).map((e) => e.type)).toEqual(['generation', 'elite', 'done']);
+    for (const r of kept) expect(studio.runs.get(r.id)).toBeDefined();
     for (const r of kept) expect((await call(studio.port, `/api/runs/${r.id}`)).json().state).toBe('finished');
     expect((await call(studio.port, `/api/runs/${going.id}`)).json().state).toBe('running');
+    const missing = await call(studio.port, '/api/runs/no-such-run');
+    expect([missing.status, missing.json().error]).toEqual([404, `no run "no-such-run" in ${runsDir}`]);
     await call(studio.port, `/api/runs/${going.id}/stop`, { method: 'POST', body: {} });
     await studio.runs.get(going.id).done;
   }, 60_000);

@@ -1,17 +1,27 @@
-// Runs started from the studio: ordinary run directories written by
-// runEvolution (so the CLI can resume, replay or render them), plus the
-// event log each page subscribes to over Server-Sent Events. A page that
-// goes away never stops or corrupts its run. Running and paused runs stay in
-// memory; of the finished ones only the last few do (each holds every event
-// and improved elite), the rest are on disk only.
+// Runs in the studio: ordinary run directories written by runEvolution (so
+// the CLI can resume, replay or render them), plus the event log each page
+// subscribes to over Server-Sent Events. A page that goes away never stops
+// or corrupts its run. Running and paused runs stay in memory; of the
+// finished ones only the last few do (each holds every event and improved
+// elite), the rest are read from their directories (run-directory.js), as
+// are the CLI's runs in the same folder.
 import { join } from 'node:path';
+import { rmSync, existsSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
-import { runEvolution } from '../run.js';
+import { runEvolution, readCheckpoint } from '../run.js';
 import { createPoolEvaluator } from '../pool-evaluator.js';
 import { createEliteDocument } from '../../elite.js';
 import { simulationOptions } from '../../config.js';
+import { HttpError } from './http-error.js';
+import { runDirOf, holdsRun, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;
+
+// A directory name from a creature's name: the name is the user's free text,
+// and must not reach outside the runs folder or make an awkward path.
+const slug = (name) => name.replace(/[^\w-]+/g, '-').replace(/^-+|-+$/g, '').slice(0, 60) || 'creature';
+const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) => String(n).padStart(2, '0')).join('')
+  + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
 
 /**
  * @param {{ engine: any, runsDir: string, workers?: number, keepFinished?: number }} options
@@ -20,37 +30,76 @@ export const KEEP_FINISHED_RUNS = 20;
 export function createRunManager({ engine, runsDir, workers: defaultWorkers, keepFinished = KEEP_FINISHED_RUNS }) {
   const runs = new Map();
   const finished = [];
-  let counter = 0;
 
   function retire(run) {
+    // a resumed run finishes again under the same id: counted once
+    if (finished.includes(run.id)) finished.splice(finished.indexOf(run.id), 1);
     finished.push(run.id);
     while (finished.length > keepFinished) {
       const old = runs.get(finished.shift());
+      if (!old || old.live()) continue; // resumed since, or deleted
       runs.delete(old.id);
       old.disconnect();
     }
   }
 
-  function start(model, config, workers = defaultWorkers ?? availableParallelism()) {
-    counter += 1;
-    const id = `studio-${Date.now().toString(36)}-${counter}`;
-    const outDir = join(runsDir, `${model.name}-${id}`);
+  /** A new run's directory: named after the creature and the time, never an existing one. */
+  function newRunId(model) {
+    const base = `${slug(model.name)}-${stamp(new Date())}`;
+    let id = base;
+    for (let n = 2; runs.has(id) || existsSync(join(runsDir, id)); n++) id = `${base}-${n}`;
+    return id;
+  }
+
+  /**
+   * Starts runEvolution for a new run or a resumed one, with its event log.
+   * @param {object} o
+   * @param {string} o.id
+   * @param {any} o.model
+   * @param {any} o.config
+   * @param {number} [o.workers]
+   * @param {boolean} [o.resume]
+   * @param {Map<number, object>} [o.elites]  elites of the run's earlier part, for a resumed run
+   */
+  function launch({ id, model, config, workers = defaultWorkers ?? availableParallelism(), resume = false, elites = new Map() }) {
+    const outDir = join(runsDir, id);
     const controller = new AbortController();
     const events = [];
     const clients = new Set();
-    const elites = new Map();
     let paused = null;
     let state = 'running';
+    let error;
+    let last = null;
+    let firstGoalGeneration = null;
+    let generations = 0;
+    let updated = Date.now();
     const emit = (type, data) => {
       const e = { id: events.length, type, data };
       events.push(e);
+      updated = Date.now();
+      if (type === 'generation') {
+        generations += 1;
+        last = data;
+        if (firstGoalGeneration === null && data.goalReached) firstGoalGeneration = data.generation;
+      }
       for (const res of clients) send(res, e);
     };
     // One worker still evaluates off the server's thread: evolve() would
     // run a single worker's evaluations inline, holding every request.
     const evaluator = workers === 1 ? createPoolEvaluator({ engine, model, simulation: simulationOptions(config), workers: 1 }) : undefined;
     const done = runEvolution({
-      model, engine, config, outDir, signal: controller.signal, workers, evaluator,
+      ...(resume ? { resume: true, engine } : { model, engine, config }),
+      outDir, signal: controller.signal, workers, evaluator,
+      // A resumed run's page sees the whole run: the generations before the
+      // stop are read back once resume has cut generations.jsonl to its checkpoint.
+      onStart: () => {
+        if (!resume) return;
+        for (const r of readRunDirectory(outDir)?.reports ?? []) {
+          emit('generation', r);
+          const e = elites.get(r.generation);
+          if (e) emit('elite', { generation: e.generation, fitness: e.fitness, goalReached: e.goalReached });
+        }
+      },
       onGeneration: async (step) => {
         emit('generation', step.report);
         if (step.improved) {
@@ -65,7 +114,8 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       emit('done', { state, generations: r.generations, firstGoalGeneration: r.firstGoalGeneration, dir: outDir });
     }, (e) => {
       state = 'failed';
-      emit('failed', { error: String(e) });
+      error = String(e);
+      emit('failed', { error });
     }).finally(async () => {
       await evaluator?.close();
       retire(run);
@@ -76,19 +126,26 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       id,
       dir: outDir,
       done,
-      summary: () => ({ id, dir: outDir, state, goal, generations: events.filter((e) => e.type === 'generation').length }),
+      live: () => state === 'running' || state === 'paused',
+      /** @returns {import('./run-directory.js').RunSummary} */
+      summary: () => ({
+        id, dir: outDir, creature: model.name, state, generations, planned: config.generations,
+        generation: last?.generation ?? null, bestFitness: last?.elite ?? null, firstGoalGeneration, goal, seed: config.seed,
+        resumable: state === 'stopped', live: run.live(), updated, ...(error ? { error } : {}),
+      }),
       elite: (generation) => elites.get(generation),
+      elites,
       subscribe(req, res) {
         res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
         // A reconnecting EventSource sends the last id it saw; anything but
         // an event id (a page's first connection) gets the whole run.
-        const last = req.headers['last-event-id'];
-        const from = /^\d+$/.test(last ?? '') ? Number(last) + 1 : 0;
+        const lastId = req.headers['last-event-id'];
+        const from = /^\d+$/.test(lastId ?? '') ? Number(lastId) + 1 : 0;
         for (const e of events.slice(from)) send(res, e);
         clients.add(res);
         req.on('close', () => clients.delete(res));
       },
-      /** Ends the event streams of a run dropped from memory: a reconnect then gets a 404, and stops. */
+      /** Ends the event streams of a run dropped from memory: a reconnect then reads its directory. */
       disconnect() {
         for (const res of clients) res.end();
         clients.clear();
@@ -102,7 +159,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
         }
         return run.summary();
       },
-      resume() {
+      unpause() {
         if (paused) {
           paused.resolve();
           paused = null;
@@ -113,18 +170,92 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       },
       stop() {
         controller.abort();
-        run.resume();
+        run.unpause();
         return run.summary();
       },
     };
     runs.set(id, run);
-    return { id, dir: outDir, goal };
+    return run;
   }
 
+  /** The directory of a run this studio can see, or a 404. */
+  function dirOf(id) {
+    const dir = runDirOf(runsDir, id);
+    if (!dir || !readRunDirectory(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
+    return dir;
+  }
+
+  const summary = (id) => runs.get(id)?.summary() ?? readRunDirectory(dirOf(id)).summary;
+
   return {
-    start,
     keepFinished,
+    runsDir,
+    summary,
+    /** @returns {import('./run-directory.js').RunSummary} */
+    start(model, config, workers) {
+      return launch({ id: newRunId(model), model, config, workers }).summary();
+    },
+    /** A run in memory (live, or recently finished): its events and every improved elite. */
     get: (id) => runs.get(id),
+    /** Every run: this studio's in memory, and every run directory on disk. */
+    list() {
+      const mine = [...runs.values()].map((r) => r.summary());
+      const seen = new Set(mine.map((s) => s.id));
+      const all = [...mine, ...listRunDirectories(runsDir).filter((s) => !seen.has(s.id))];
+      return all.sort((a, b) => Number(b.live) - Number(a.live) || b.updated - a.updated);
+    },
+    subscribe(id, req, res) {
+      const run = runs.get(id);
+      if (run) return run.subscribe(req, res);
+      // A run on disk is over: its whole story at once, then the end.
+      const events = eventsOnDisk(dirOf(id));
+      res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store' });
+      for (const e of events) send(res, e);
+      return res.end();
+    },
+    elite(id, generation) {
+      const doc = runs.get(id)?.elite(generation) ?? eliteOnDisk(dirOf(id), generation);
+      if (!doc) throw new HttpError(404, `run "${id}" has no elite from generation ${generation} (a run on disk keeps its best one only)`);
+      return doc;
+    },
+    pause(id) {
+      const run = runs.get(id);
+      if (!run?.live()) throw new HttpError(409, `run "${id}" is not running: only a running run can be paused`);
+      return run.pause();
+    },
+    stop(id) {
+      const run = runs.get(id);
+      if (!run?.live()) return summary(id); // stopping what has stopped is no error
+      return run.stop();
+    },
+    /**
+     * Continues a paused run, or a stopped one (from its checkpoint, as
+     * `skelevo evolve --resume` does: to the result it would have had).
+     */
+    resume(id, workers) {
+      const run = runs.get(id);
+      if (run?.live()) return run.unpause();
+      const dir = dirOf(id);
+      const s = readRunDirectory(dir).summary;
+      if (s.state === 'finished') throw new HttpError(409, `run "${id}" has finished all ${s.planned} generations: nothing to resume`);
+      if (!s.resumable) throw new HttpError(409, `run "${id}" cannot be resumed: ${s.error ?? 'it has no checkpoint (it stopped before finishing a generation)'}`);
+      const cp = readCheckpoint(dir);
+      const elites = run?.elites ?? new Map();
+      const onDisk = eliteOnDisk(dir);
+      if (onDisk && !elites.has(onDisk.generation)) elites.set(onDisk.generation, onDisk);
+      return launch({ id, model: cp.model, config: cp.config, workers, resume: true, elites }).summary();
+    },
+    /** Deletes a run's directory; a live run must be stopped first. */
+    remove(id) {
+      const run = runs.get(id);
+      if (run?.live()) throw new HttpError(409, `run "${id}" is ${run.summary().state}: stop it before deleting it`);
+      const dir = runDirOf(runsDir, id);
+      if (!dir || !holdsRun(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
+      rmSync(dir, { recursive: true, force: true });
+      runs.delete(id);
+      if (finished.includes(id)) finished.splice(finished.indexOf(id), 1);
+      return { id, deleted: true };
+    },
     async stopAll() {
       for (const r of runs.values()) r.stop();
       await Promise.all([...runs.values()].map((r) => r.done));

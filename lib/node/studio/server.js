@@ -132,6 +132,7 @@ export async function startStudio(options = {}) {
         throw e;
       }
     },
+    'GET /api/runs': () => ({ runsDir, runs: runs.list() }),
     'POST /api/runs': async (req) => {
       const body = await readBody(req);
       const model = studioSkeleton(body?.skeleton);
@@ -158,22 +159,22 @@ export async function startStudio(options = {}) {
     }
     if (key === 'POST /api/gif') {
       const { elite } = (await readBody(req)) ?? {};
-      parseStudioElite(elite);
+      const parsed = parseStudioElite(elite);
       const gif = await simulate(res, { kind: 'gif', elite });
-      return sendBytes(res, 'image/gif', gif, { 'content-disposition': 'attachment; filename="replay.gif"' });
+      const name = `${parsed.model.name.replace(/[^\w-]+/g, '-')}-generation-${parsed.generation ?? 0}.gif`;
+      return sendBytes(res, 'image/gif', gif, { 'content-disposition': `attachment; filename="${name}"` });
     }
 
-    const m = /^\/api\/runs\/([\w-]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(url.pathname);
+    const m = /^\/api\/runs\/([^/]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(url.pathname);
     if (m) {
-      const run = runs.get(m[1]);
-      if (!run) throw new HttpError(404, `no run "${m[1]}" in memory (the studio keeps its last ${runs.keepFinished} finished runs; all are on disk in ${runsDir})`);
+      const id = decodeId(m[1]);
       const [, , action, n] = m;
-      if (req.method === 'GET' && action === 'events') return run.subscribe(req, res);
-      if (req.method === 'GET' && action === undefined) return sendJson(res, 200, run.summary());
-      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action)) return sendJson(res, 200, run[action]());
+      if (req.method === 'GET' && action === undefined) return sendJson(res, 200, runs.summary(id));
+      if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
+      if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
+      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
       if (req.method === 'GET' && action === 'elites' && n !== undefined) {
-        const doc = run.elite(Number(n));
-        if (!doc) throw new HttpError(404, `run "${m[1]}" has no elite from generation ${n}`);
+        const doc = runs.elite(id, Number(n));
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: doc, echo: true }));
       }
     }
@@ -194,7 +195,8 @@ export async function startStudio(options = {}) {
       if (res.headersSent) { res.end(); return; }
       if (res.destroyed) return; // the client hung up (and its simulation was stopped)
       if (e instanceof HttpError) return sendJson(res, e.status, { error: e.message });
-      if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e) });
+      // `path` lets the page show the message at the field it names, in the form's own words.
+      if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e), ...(e.path ? { path: e.path } : {}) });
       // A bug: its details are for the terminal, not for the page.
       process.stderr.write(`skelevo studio: ${req.method} ${req.url}: ${e?.stack ?? e}\n`);
       sendJson(res, 500, { error: 'internal error (details are in the studio\'s terminal)' });
@@ -220,6 +222,15 @@ export async function startStudio(options = {}) {
       await simulations.close();
     },
   };
+}
+
+/** A run id from the URL: a directory's name, which may hold any character but a slash. */
+function decodeId(raw) {
+  try {
+    return decodeURIComponent(raw);
+  } catch {
+    throw new HttpError(404, `not a run id: ${raw}`);
+  }
 }
 
 function sendJson(res, status, value) {

@@ -1,0 +1,176 @@
+// Runs as they are on disk: any run directory under the studio's runs
+// folder, whether the studio or `skelevo evolve` wrote it, finished, stopped
+// or killed half-way. Nothing here may throw for a directory's contents: a
+// folder that holds no run file is not a run (skipped), and a run whose files
+// cannot be read is listed as unreadable with the reason, so that one broken
+// directory never hides the others.
+import { readdirSync, readFileSync, statSync, existsSync } from 'node:fs';
+import { join, basename } from 'node:path';
+import { RUN_FILES } from '../run.js';
+import { readJsonFile } from '../files.js';
+import { resolveConfig } from '../../config.js';
+import { parseEliteDocument } from '../../elite.js';
+import { runIsComplete } from '../../evolve.js';
+import { SkelevoError } from '../../errors.js';
+
+/**
+ * @typedef {object} RunSummary  what GET /api/runs lists for each run
+ * @property {string} id           the directory's name
+ * @property {string} dir
+ * @property {string | null} creature  the skeleton's name
+ * @property {'running' | 'paused' | 'stopped' | 'finished' | 'failed' | 'unreadable'} state
+ * @property {number} generations  generations finished
+ * @property {number | null} planned   generations the run was asked for
+ * @property {number | null} generation  the last finished generation
+ * @property {number | null} bestFitness  the run's elite after it
+ * @property {number | null} firstGoalGeneration
+ * @property {number | null} goal   the run's goal level (fitnessWeights.goal)
+ * @property {number | null} seed
+ * @property {boolean} resumable   stopped with a checkpoint to continue from
+ * @property {boolean} live        running or paused in this studio
+ * @property {number} updated      ms since the epoch of its last write
+ * @property {string} [error]      why it is unreadable, or why it failed
+ */
+
+/** The run directory of `id` under `runsDir`, or null for a name that is not one directory's. */
+export function runDirOf(runsDir, id) {
+  if (typeof id !== 'string' || id === '' || id === '.' || id === '..' || basename(id) !== id || /[\\/\0]/.test(id)) return null;
+  return join(runsDir, id);
+}
+
+/** Whether a directory holds (part of) a run, as the CLI decides it. */
+export const holdsRun = (dir) => RUN_FILES.some((f) => existsSync(join(dir, f)));
+
+/**
+ * The finished generations' reports. A torn last line is a kill in the middle
+ * of a write, which resume cuts off: it is not a generation. A torn line
+ * before the last is not something skelevo writes.
+ * @param {string} file
+ */
+function readReports(file) {
+  if (!existsSync(file)) return [];
+  const lines = readFileSync(file, 'utf8').split('\n');
+  const complete = lines.slice(0, -1); // after the last '\n': nothing, or the torn line
+  return complete.map((line, i) => {
+    try {
+      return JSON.parse(line);
+    } catch {
+      throw new SkelevoError(`line ${i + 1} is not valid JSON`, { file });
+    }
+  });
+}
+
+const mtime = (file) => statSync(file, { throwIfNoEntry: false })?.mtimeMs ?? 0;
+
+// Listing reads every run's reports; a run not written to since the last
+// listing is answered from here.
+const cache = new Map();
+
+/**
+ * Reads one run directory. Never throws for what is in it.
+ * @param {string} dir
+ * @returns {{ summary: RunSummary, reports: object[] } | null}  null: not a run
+ */
+export function readRunDirectory(dir) {
+  if (!statSync(dir, { throwIfNoEntry: false })?.isDirectory() || !holdsRun(dir)) return null;
+  const files = Object.fromEntries(RUN_FILES.map((f) => [f, join(dir, f)]));
+  const key = RUN_FILES.map((f) => `${mtime(files[f])}:${statSync(files[f], { throwIfNoEntry: false })?.size ?? -1}`).join('|');
+  const cached = cache.get(dir);
+  if (cached?.key === key) return cached.value;
+  const updated = Math.max(...RUN_FILES.map((f) => mtime(files[f])));
+  const base = {
+    id: basename(dir), dir, creature: null, generations: 0, planned: null, generation: null, bestFitness: null,
+    firstGoalGeneration: null, goal: null, seed: null, resumable: false, live: false, updated,
+  };
+  let value;
+  try {
+    const doc = /** @type {any} */ (readJsonFile(files['config.json']));
+    if (doc === null || typeof doc !== 'object' || typeof doc.skeleton !== 'string') {
+      throw new SkelevoError('expected a run\'s config.json (with "skeleton" and "config")', { file: files['config.json'] });
+    }
+    const config = resolveConfig(doc.config, { file: files['config.json'] });
+    const reports = readReports(files['generations.jsonl']);
+    const last = reports.at(-1);
+    const eliteReached = Boolean(last?.goalReached);
+    const complete = runIsComplete(config, reports.length, { goalReached: eliteReached });
+    const checkpoint = existsSync(files['checkpoint.json']);
+    value = {
+      reports,
+      summary: {
+        ...base,
+        creature: doc.skeleton,
+        state: complete ? 'finished' : 'stopped',
+        generations: reports.length,
+        planned: config.generations,
+        generation: last?.generation ?? null,
+        bestFitness: last?.elite ?? null,
+        firstGoalGeneration: reports.find((r) => r.goalReached)?.generation ?? null,
+        goal: config.fitnessWeights.goal,
+        seed: config.seed,
+        resumable: !complete && checkpoint,
+      },
+    };
+  } catch (e) {
+    if (!(e instanceof SkelevoError)) throw e;
+    value = { reports: [], summary: { ...base, state: 'unreadable', error: String(e) } };
+  }
+  cache.set(dir, { key, value });
+  return value;
+}
+
+/**
+ * Every run under `runsDir`, newest first. A missing folder has none.
+ * @param {string} runsDir
+ * @returns {RunSummary[]}
+ */
+export function listRunDirectories(runsDir) {
+  let names;
+  try {
+    names = readdirSync(runsDir);
+  } catch {
+    return [];
+  }
+  return names.filter((n) => !n.startsWith('.')).map((n) => readRunDirectory(join(runsDir, n))?.summary).filter(Boolean)
+    .sort((a, b) => b.updated - a.updated);
+}
+
+/**
+ * The elite a run directory holds (elite.json: its best so far), if it is
+ * from `generation` and can be read.
+ * @param {string} dir
+ * @param {number} [generation]  any when absent
+ */
+export function eliteOnDisk(dir, generation) {
+  const file = join(dir, 'elite.json');
+  if (!existsSync(file)) return null;
+  try {
+    const doc = /** @type {any} */ (readJsonFile(file));
+    parseEliteDocument(doc, { file });
+    return generation === undefined || doc.generation === generation ? doc : null;
+  } catch (e) {
+    if (e instanceof SkelevoError) return null;
+    throw e;
+  }
+}
+
+/**
+ * A run on disk as the event stream a page reads for a live run: its
+ * generations, its elite where it was found, and how it ended.
+ * @param {string} dir
+ */
+export function eventsOnDisk(dir) {
+  const read = readRunDirectory(dir);
+  if (!read) return [];
+  const { summary, reports } = read;
+  const elite = eliteOnDisk(dir);
+  const events = [];
+  for (const r of reports) {
+    events.push({ type: 'generation', data: r });
+    if (elite && elite.generation === r.generation) {
+      events.push({ type: 'elite', data: { generation: elite.generation, fitness: elite.fitness, goalReached: elite.goalReached } });
+    }
+  }
+  if (summary.state === 'unreadable') events.push({ type: 'failed', data: { error: summary.error } });
+  else events.push({ type: 'done', data: { state: summary.state, generations: summary.generations, firstGoalGeneration: summary.firstGoalGeneration, dir } });
+  return events.map((e, id) => ({ id, ...e }));
+}
