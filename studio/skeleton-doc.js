@@ -1,20 +1,40 @@
 // Editing operations on a skeleton document (the JSON the CLI reads). Pure
 // functions: each returns a new document, so undo/redo is a list of them.
+// The editor also holds documents that are not skeletons yet (typed or
+// opened JSON); the drawing helpers below draw what can be drawn of them and
+// never throw, so that the library's message is what the user gets.
 
 export const emptyDoc = (goal = 8) => ({ version: 1, name: 'my-creature', head: { radius: 0.15 }, bones: [], goal: { distance: goal } });
 
 const round = (v) => Math.round(v * 1000) / 1000;
 const pt = ([x, y]) => [round(x), round(y)];
+const isPoint = (p) => Array.isArray(p) && p.length === 2 && p.every(Number.isFinite);
+const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
-/** The bone whose box contains the world point p, topmost (last drawn) first. */
+/** Whether the mouse can edit this document: an object with a list of bone objects. */
+export const isEditable = (doc) => isObject(doc) && Array.isArray(doc.bones) && doc.bones.every(isObject);
+
+/** Whether a bone can be drawn as a box: finite ends apart, and a width above 0. */
+export const isDrawable = (b) => isObject(b) && isPoint(b.from) && isPoint(b.to) && Number.isFinite(b.width) && b.width > 0
+  && Math.hypot(b.to[0] - b.from[0], b.to[1] - b.from[1]) > 0;
+
+/** The bone list of any value, as far as it is one. */
+const bonesOf = (doc) => (isObject(doc) && Array.isArray(doc.bones) ? doc.bones : []);
+
+/** The goal distance of any value, or NaN. */
+export const goalOf = (doc) => (isObject(doc) && isObject(doc.goal) && Number.isFinite(doc.goal.distance) && doc.goal.distance > 0 ? doc.goal.distance : NaN);
+
+/** Length of a bone, m. */
+export const boneLength = (b) => Math.hypot(b.to[0] - b.from[0], b.to[1] - b.from[1]);
+
+/** The drawable bone whose box contains the world point p, topmost (last drawn) first; its index in doc.bones. */
 export function boneAt(doc, p) {
-  for (let i = doc.bones.length - 1; i >= 0; i--) {
-    const b = doc.bones[i];
-    const dx = b.to[0] - b.from[0];
-    const dy = b.to[1] - b.from[1];
-    const len = Math.hypot(dx, dy);
-    if (len === 0) continue;
-    const ux = dx / len, uy = dy / len;
+  const bones = bonesOf(doc);
+  for (let i = bones.length - 1; i >= 0; i--) {
+    const b = bones[i];
+    if (!isDrawable(b)) continue;
+    const len = boneLength(b);
+    const ux = (b.to[0] - b.from[0]) / len, uy = (b.to[1] - b.from[1]) / len;
     const rx = p[0] - (b.from[0] + b.to[0]) / 2, ry = p[1] - (b.from[1] + b.to[1]) / 2;
     if (Math.abs(rx * ux + ry * uy) <= len / 2 && Math.abs(-rx * uy + ry * ux) <= b.width / 2) return i;
   }
@@ -56,25 +76,52 @@ export function setWidth(doc, index, width) {
 }
 
 export function setGoal(doc, distance) {
-  return { ...doc, goal: { distance: round(distance) } };
+  return { ...doc, goal: { ...(isObject(doc.goal) ? doc.goal : {}), distance: round(distance) } };
 }
 
 /** Every draggable end: [bone index, 'from' | 'to', point]. */
 export function ends(doc) {
-  return doc.bones.flatMap((b, i) => [[i, 'from', b.from], [i, 'to', b.to]]);
+  return bonesOf(doc).flatMap((b, i) => (isObject(b) ? [[i, 'from', b.from], [i, 'to', b.to]] : [])).filter(([, , p]) => isPoint(p));
 }
 
-/** A one-frame trajectory of the drawn pose, for the shared drawing code. */
+/**
+ * A one-frame trajectory of the drawn pose, for the shared drawing code.
+ * Bones that cannot be drawn (a bad width, a missing end) are left out; the
+ * validation message says what is wrong with them.
+ */
 export function poseOf(doc) {
-  const bones = doc.bones.filter((b) => Math.hypot(b.to[0] - b.from[0], b.to[1] - b.from[1]) > 0);
+  const all = bonesOf(doc);
+  const bones = all.filter(isDrawable);
   const index = new Map(bones.map((b, i) => [b.id, i]));
-  const bodies = bones.map((b) => ({ kind: 'box', id: b.id, parent: b.parent ? index.get(b.parent) ?? 0 : -1,
-    halfLength: Math.hypot(b.to[0] - b.from[0], b.to[1] - b.from[1]) / 2, halfWidth: b.width / 2 }));
+  const bodies = bones.map((b) => ({ kind: 'box', id: String(b.id), parent: b === all[0] ? -1 : index.get(b.parent) ?? 0,
+    halfLength: boneLength(b) / 2, halfWidth: b.width / 2 }));
   const poses = bones.flatMap((b) => [(b.from[0] + b.to[0]) / 2, (b.from[1] + b.to[1]) / 2, Math.atan2(b.to[1] - b.from[1], b.to[0] - b.from[0])]);
-  if (bones.length) {
-    bodies.push({ kind: 'circle', id: 'head', parent: 0, radius: doc.head.radius });
-    poses.push(bones[0].to[0], bones[0].to[1], 0);
+  const torso = isDrawable(all[0]) ? all[0] : null;
+  const radius = isObject(doc?.head) && Number.isFinite(doc.head.radius) && doc.head.radius > 0 ? doc.head.radius : 0;
+  if (torso && radius) {
+    bodies.push({ kind: 'circle', id: 'head', parent: 0, radius });
+    poses.push(torso.to[0], torso.to[1], 0);
   }
-  const startX = bones.length ? bones[0].to[0] : 0;
-  return { timeStep: 1 / 60, every: 1, frameCount: 1, steps: [0], bodies, poses, headContact: [0], startX, goalX: startX + doc.goal.distance };
+  const startX = torso ? torso.to[0] : 0;
+  return { timeStep: 1 / 60, every: 1, frameCount: 1, steps: [0], bodies, poses, headContact: [0], startX, goalX: startX + goalOf(doc) };
+}
+
+/**
+ * What a parsed JSON value gives the editor: a skeleton document as it is,
+ * or the skeleton inside an elite document (opened by mistake, or on purpose
+ * to edit the creature of a run).
+ * @param {unknown} value
+ * @returns {{ doc: unknown, elite?: { generation: unknown } }}
+ */
+export function documentOf(value) {
+  if (isObject(value) && value.skeleton !== undefined && ('chromosome' in value || 'fitness' in value)) {
+    return { doc: value.skeleton, elite: { generation: value.generation } };
+  }
+  return { doc: value };
+}
+
+/** The index of the bone a library message names (its path starts `bones[i]`), or -1. */
+export function boneOfPath(path) {
+  const m = /^(?:skeleton\.)?bones\[(\d+)\]/.exec(path ?? '');
+  return m ? Number(m[1]) : -1;
 }

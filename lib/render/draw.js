@@ -36,7 +36,9 @@ export function drawFrame(ctx, f, style) {
   ctx.strokeStyle = style.marks;
   ctx.fillStyle = style.marks;
   ctx.lineWidth = 1;
-  ctx.font = `${Math.max(9, Math.round(height / 32))}px ${style.font}`;
+  // Text scales with the image unless the style fixes it: a page shows a
+  // small canvas at its own size, where height-scaled text would be too small to read.
+  ctx.font = `${style.textSize ?? Math.max(9, Math.round(height / 32))}px ${style.font}`;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   for (let m = Math.ceil(worldLeft - t.startX); m <= worldRight - t.startX; m++) {
@@ -115,7 +117,7 @@ export function drawFrame(ctx, f, style) {
   }
 
   if (style.labels && f.overlay?.length) {
-    const size = Math.max(10, Math.round(height / 26));
+    const size = style.textSize ? Math.round(style.textSize * 1.15) : Math.max(10, Math.round(height / 26));
     ctx.font = `${size}px ${style.font}`;
     ctx.textAlign = 'left';
     ctx.textBaseline = 'top';

@@ -1,0 +1,33 @@
+// Canvases drawn at the size they are shown. A canvas whose backing store is
+// scaled by CSS scales its text too (a 12 px label shown at half size is
+// 6 px), so each canvas here gets a backing store of its CSS size times the
+// device pixel ratio, and is drawn in CSS pixels.
+
+/**
+ * Keeps `canvas` sized to its box and calls `draw(width, height)` (CSS px)
+ * whenever the box changes (not for the first size, which is there on return).
+ * @param {HTMLCanvasElement} canvas
+ * @param {(width: number, height: number) => void} onResize
+ * @returns {{ width: number, height: number, ctx: CanvasRenderingContext2D }}
+ */
+export function autoSize(canvas, onResize) {
+  const ctx = canvas.getContext('2d');
+  const size = { width: 0, height: 0, ctx };
+  const apply = (notify = true) => {
+    const r = canvas.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(r.width));
+    const h = Math.max(1, Math.round(r.height));
+    if (w === size.width && h === size.height && canvas.width === Math.round(w * dpr)) return;
+    size.width = w;
+    size.height = h;
+    canvas.width = Math.round(w * dpr);
+    canvas.height = Math.round(h * dpr);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    if (notify) onResize(w, h);
+  };
+  new ResizeObserver(() => apply()).observe(canvas);
+  // sized at once, drawn by its owner once it is ready
+  apply(false);
+  return size;
+}

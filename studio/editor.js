@@ -1,0 +1,434 @@
+// The skeleton editor: a canvas to draw, move and select bones, a view that
+// zooms and pans, undo and redo, the JSON the CLI reads, and the library's
+// own validation. Every message has one place and is recomputed from the
+// document, so that none outlives the edit it was about.
+import { drawFrame } from '/lib/render/draw.js';
+import { DEFAULT_STYLE } from '/lib/render/style.js';
+import { validateSkeleton, SkelevoError } from '/lib/core.js';
+import {
+  emptyDoc, isEditable, isDrawable, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength,
+  documentOf, boneOfPath,
+} from '/studio/skeleton-doc.js';
+import { autoSize } from '/studio/canvas-size.js';
+import { load, save } from '/studio/storage.js';
+import { download, jsonBlob } from '/studio/downloads.js';
+
+/** A drag shorter than this (CSS px) draws no bone: a slip of the hand, not a 5 cm bone. */
+export const MIN_DRAG_PX = 12;
+/** A click this far from a bone end or the goal line still takes it. */
+const GRAB_PX = 8;
+const GRID = 0.05;
+const ZOOM = { min: 10, max: 1500 };
+/** Text on the canvas, CSS px: legible at every canvas size. */
+const STYLE = { ...DEFAULT_STYLE, labels: true, textSize: 12 };
+const SELECTED = '#b7791f';
+const BAD = '#c62828';
+
+const $ = (id) => document.getElementById(id);
+
+/**
+ * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void }} o
+ */
+export function createEditor({ presets, onChange = () => {} }) {
+  const canvas = /** @type {HTMLCanvasElement} */ ($('editor'));
+  const stored = load('local', 'doc');
+  let doc = stored !== undefined && stored !== null && typeof stored === 'object' ? stored : emptyDoc();
+  const history = [JSON.stringify(doc)];
+  let future = [];
+  let lastSource = null;
+  let selected = -1;
+  let drag = null;
+  let jsonError = null;
+  let bad = -1;
+  let valid = false;
+  const view = { scale: 100, left: -1.5, groundY: 300, auto: true };
+  const size = autoSize(canvas, () => { if (view.auto) fit(); else draw(); });
+
+  // ---------- messages: each in its place ----------
+  const message = (text = '', kind = '') => { $('editor-message').textContent = text; $('editor-message').className = `message ${kind}`; };
+
+  function validate() {
+    const show = (ok, text, kind) => { valid = ok; $('validation').textContent = text; $('validation').className = `validation ${kind}`; };
+    bad = -1;
+    let where = '';
+    if (jsonError) {
+      show(false, `the JSON does not parse: ${jsonError}`, 'error');
+    } else if (isEditable(doc) && doc.bones.length === 0) {
+      show(false, 'draw a torso to start', '');
+    } else {
+      try {
+        const m = validateSkeleton(doc, { file: 'skeleton' });
+        show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`, 'ok');
+      } catch (e) {
+        if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
+        show(false, String(e), 'error');
+        bad = boneOfPath(e.path);
+        const b = isEditable(doc) ? doc.bones[bad] : undefined;
+        if (b) {
+          const id = typeof b.id === 'string' ? `bone "${b.id}"` : 'a bone without an id';
+          where = `bones[${bad}] is ${id}${isDrawable(b) || (Array.isArray(b.from) && Array.isArray(b.to)) ? ', marked in red on the canvas' : ''}`;
+        }
+      }
+    }
+    $('validation-bone').textContent = where;
+  }
+
+  // ---------- view ----------
+  const toWorld = (e) => {
+    const r = canvas.getBoundingClientRect();
+    return [view.left + (e.clientX - r.left) / view.scale, (view.groundY - (e.clientY - r.top)) / view.scale];
+  };
+  const toScreen = ([x, y]) => [(x - view.left) * view.scale, view.groundY - y * view.scale];
+  const clientOf = (e) => [e.clientX, e.clientY];
+
+  /** Shows the whole creature and its goal line, zooming out as far as that needs. */
+  function fit() {
+    const W = size.width;
+    const H = size.height;
+    const t = poseOf(doc);
+    const xs = [t.startX, ...(Number.isFinite(t.goalX) ? [t.goalX] : [])];
+    let top = 0.5;
+    for (const b of (isEditable(doc) ? doc.bones : []).filter(isDrawable)) {
+      for (const p of [b.from, b.to]) { xs.push(p[0] - b.width, p[0] + b.width); top = Math.max(top, p[1] + b.width); }
+    }
+    const head = t.bodies.find((b) => b.kind === 'circle');
+    if (head) top = Math.max(top, t.poses[t.poses.length - 2] + head.radius);
+    const x0 = Math.min(...xs);
+    const x1 = Math.max(...xs);
+    const margin = 40;
+    const ground = H * 0.82;
+    view.scale = Math.max(ZOOM.min, Math.min(300, (W - 2 * margin) / Math.max(0.5, x1 - x0), (ground - 24) / top));
+    view.left = (x0 + x1) / 2 - W / 2 / view.scale;
+    view.groundY = ground;
+    view.auto = true;
+    draw();
+  }
+
+  function zoomAt(factor, [px, py]) {
+    const scale = Math.min(ZOOM.max, Math.max(ZOOM.min, view.scale * factor));
+    const wx = view.left + px / view.scale;
+    const wy = (view.groundY - py) / view.scale;
+    view.scale = scale;
+    view.left = wx - px / scale;
+    view.groundY = py + wy * scale;
+    view.auto = false;
+    draw();
+  }
+  function pan(dx, dy) {
+    view.left -= dx / view.scale;
+    view.groundY += dy;
+    view.auto = false;
+    draw();
+  }
+
+  // ---------- drawing ----------
+  function outline(ctx, b, colour, { dash = [], pad = 3 } = {}) {
+    const [ax, ay] = toScreen(b.from);
+    const [bx, by] = toScreen(b.to);
+    ctx.save();
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 3;
+    ctx.setLineDash(dash);
+    if (isDrawable(b)) {
+      const len = Math.hypot(bx - ax, by - ay);
+      const w = b.width * view.scale / 2 + pad;
+      ctx.translate((ax + bx) / 2, (ay + by) / 2);
+      ctx.rotate(Math.atan2(by - ay, bx - ax));
+      ctx.strokeRect(-len / 2 - pad, -w, len + 2 * pad, 2 * w);
+    } else {
+      // no box to draw (a bad width, or both ends at one point): where it would be
+      ctx.beginPath();
+      ctx.moveTo(ax, ay);
+      ctx.lineTo(bx, by);
+      ctx.stroke();
+      ctx.beginPath();
+      ctx.arc(ax, ay, 6, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  function draw(preview) {
+    const d = preview ?? doc;
+    const t = poseOf(d);
+    const { ctx, width: W, height: H } = size;
+    drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
+    const bones = isEditable(d) ? d.bones : [];
+    const fin = (b) => b && Array.isArray(b.from) && Array.isArray(b.to) && [...b.from, ...b.to].every(Number.isFinite);
+    if (selected >= 0 && fin(bones[selected])) outline(ctx, bones[selected], SELECTED);
+    if (bad >= 0 && fin(bones[bad]) && !preview) outline(ctx, bones[bad], BAD, { dash: [6, 4], pad: 6 });
+    if (mode() === 'move') {
+      ctx.fillStyle = '#1f3556';
+      for (const [, , q] of ends(d)) { const [x, y] = toScreen(q); ctx.fillRect(x - 3, y - 3, 6, 6); }
+    }
+    // the goal line's label, pointing to it when it is off the canvas
+    const g = goalOf(d);
+    if (Number.isFinite(g)) {
+      const gx = toScreen([t.goalX, 0])[0];
+      ctx.fillStyle = '#1e7a34';
+      ctx.font = `bold ${STYLE.textSize}px ${STYLE.font}`;
+      ctx.textBaseline = 'top';
+      const off = gx > W ? ' →' : gx < 0 ? ' ←' : '';
+      const label = `${off === ' ←' ? '← ' : ''}goal ${g} m${off === ' →' ? off : ''}${off ? '' : ' (drag)'}`;
+      ctx.textAlign = 'left';
+      ctx.fillText(label, Math.max(4, Math.min(gx + 5, W - ctx.measureText(label).width - 4)), 6);
+    }
+  }
+
+  // ---------- changes ----------
+  function refresh({ keepText = false } = {}) {
+    if (!isEditable(doc) || selected >= doc.bones.length) selected = -1;
+    validate();
+    draw();
+    if (!keepText) { $('json').value = JSON.stringify(doc, null, 2); jsonError = null; }
+    const g = goalOf(doc);
+    if (Number.isFinite(g)) $('goal').value = String(g);
+    if (selected >= 0 && Number.isFinite(doc.bones[selected].width)) $('width').value = String(doc.bones[selected].width);
+    $('undo').disabled = history.length <= 1;
+    $('redo').disabled = future.length === 0;
+    $('delete').disabled = selected < 0;
+    describePreset();
+    save('local', 'doc', doc);
+    window.studio.doc = doc;
+    window.studio.valid = valid;
+    onChange(doc, valid);
+  }
+
+  /**
+   * A new version of the document. Consecutive edits of the JSON text are
+   * one step of undo, not one per keystroke.
+   */
+  function commit(next, { source = 'canvas', keepText = false } = {}) {
+    if (source === 'json' && lastSource === 'json' && history.length > 1) history[history.length - 1] = JSON.stringify(next);
+    else history.push(JSON.stringify(next));
+    lastSource = source;
+    future = [];
+    doc = next;
+    refresh({ keepText });
+  }
+  function undo() {
+    if (history.length <= 1) return;
+    future.push(history.pop());
+    doc = JSON.parse(history.at(-1));
+    lastSource = null;
+    message();
+    refresh();
+  }
+  function redo() {
+    if (!future.length) return;
+    history.push(future.pop());
+    doc = JSON.parse(history.at(-1));
+    lastSource = null;
+    message();
+    refresh();
+  }
+  /** Replaces the drawing (a preset, a file): undo brings the old one back, and the message says so. */
+  function replace(next, what) {
+    const hadDrawing = isEditable(doc) && doc.bones.length > 0 && JSON.stringify(doc) !== JSON.stringify(next);
+    selected = -1;
+    commit(next);
+    fit();
+    message(hadDrawing ? `${what}. Undo (Ctrl+Z) brings your drawing back.` : `${what}.`);
+  }
+
+  // ---------- the preset menu says what is loaded ----------
+  function describePreset() {
+    const sel = /** @type {HTMLSelectElement} */ ($('preset'));
+    const text = JSON.stringify(doc);
+    const match = presets.find((p) => JSON.stringify(p.skeleton) === text);
+    const name = doc && typeof doc === 'object' && typeof doc.name === 'string' ? doc.name : null;
+    const own = sel.options[0];
+    if (match) { own.textContent = 'choose a preset'; sel.value = match.name; return; }
+    sel.value = '';
+    if (isEditable(doc) && doc.bones.length === 0) own.textContent = 'choose a preset';
+    else if (presets.some((p) => p.name === name)) own.textContent = `${name} (edited)`;
+    else own.textContent = name ? `${name} (your own)` : 'your own';
+  }
+
+  // ---------- the mouse ----------
+  const mode = () => /** @type {HTMLInputElement} */ (document.querySelector('input[name=mode]:checked')).value;
+  function snap(p) {
+    if (!(/** @type {HTMLInputElement} */ ($('snap')).checked)) return p;
+    for (const [, , q] of ends(doc)) if (Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX) return [...q];
+    return p.map((v) => Math.round(v / GRID) * GRID);
+  }
+  const widthValue = () => { const w = Number($('width').value); return w > 0 ? w : 0.1; };
+  const travelled = (e) => Math.hypot(e.clientX - drag.client[0], e.clientY - drag.client[1]);
+
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 && e.button !== 1) return;
+    canvas.setPointerCapture(e.pointerId);
+    canvas.focus({ preventScroll: true });
+    const p = toWorld(e);
+    const base = { client: clientOf(e), last: clientOf(e) };
+    if (e.button === 1 || e.shiftKey) { drag = { kind: 'pan', ...base }; return; }
+    const t = poseOf(doc);
+    const editable = isEditable(doc);
+    if (editable && Number.isFinite(t.goalX) && Math.abs(toScreen([t.goalX, 0])[0] - toScreen(p)[0]) < GRAB_PX / 2 + 2) {
+      drag = { kind: 'goal', ...base };
+      return;
+    }
+    if (!editable) { drag = { kind: 'pan', ...base, why: 'the JSON is not a skeleton the mouse can edit: fix it, or undo' }; return; }
+    if (mode() === 'draw') {
+      const parent = boneAt(doc, p);
+      if (doc.bones.length === 0 || parent >= 0) drag = { kind: 'bone', from: snap(p), parent, ...base };
+      else drag = { kind: 'pan', ...base, why: 'to add a bone, start the drag on an existing one (it is jointed there); a drag on empty space pans the view' };
+    } else if (mode() === 'move') {
+      const hit = ends(doc).find(([, , q]) => Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX);
+      drag = hit ? { kind: 'end', index: hit[0], end: hit[1], ...base } : { kind: 'pan', ...base };
+    } else {
+      selected = boneAt(doc, p);
+      message();
+      refresh();
+      drag = selected < 0 ? { kind: 'pan', ...base } : null;
+    }
+  });
+
+  canvas.addEventListener('pointermove', (e) => {
+    if (!drag) return;
+    const p = snap(toWorld(e));
+    if (drag.kind === 'pan') {
+      pan(e.clientX - drag.last[0], e.clientY - drag.last[1]);
+      drag.last = clientOf(e);
+      canvas.classList.add('panning');
+    } else if (drag.kind === 'bone') {
+      draw(travelled(e) >= MIN_DRAG_PX ? addBone(doc, drag.from, p, drag.parent, widthValue()) : undefined);
+    } else if (drag.kind === 'end') {
+      drag.preview = moveEnd(doc, drag.index, drag.end, p);
+      draw(drag.preview);
+    } else if (drag.kind === 'goal') {
+      drag.preview = setGoal(doc, Math.max(0.1, toWorld(e)[0] - poseOf(doc).startX));
+      draw(drag.preview);
+    }
+  });
+
+  const endDrag = (e) => {
+    if (!drag) return;
+    const d = drag;
+    drag = null;
+    canvas.classList.remove('panning');
+    const px = Math.hypot(e.clientX - d.client[0], e.clientY - d.client[1]);
+    if (d.kind === 'bone') {
+      const to = snap(toWorld(e));
+      const len = Math.hypot(to[0] - d.from[0], to[1] - d.from[1]);
+      if (px < MIN_DRAG_PX || len === 0) {
+        draw();
+        message(px < 3 && d.parent >= 0
+          ? `to add a bone jointed to "${doc.bones[d.parent].id}", drag from it`
+          : `too short for a bone: drag at least ${MIN_DRAG_PX} px (that was ${Math.round(px)} px)`, 'hint');
+        return;
+      }
+      const next = addBone(doc, d.from, to, d.parent, widthValue());
+      selected = next.bones.length - 1;
+      const b = next.bones[selected];
+      commit(next);
+      message(d.parent < 0
+        ? `added the torso "${b.id}", ${boneLength(b).toFixed(2)} m: its head is at the end you released`
+        : `added "${b.id}", ${boneLength(b).toFixed(2)} m, jointed to "${doc.bones[d.parent].id}" (selected: its width can be changed)`);
+    } else if (d.kind === 'end' || d.kind === 'goal') {
+      if (d.preview && JSON.stringify(d.preview) !== JSON.stringify(doc)) {
+        commit(d.preview);
+        message(d.kind === 'goal' ? `goal at ${goalOf(doc)} m` : '');
+      } else draw();
+    } else if (d.kind === 'pan' && px < 3 && d.why) {
+      message(d.why, 'hint');
+    }
+  };
+  canvas.addEventListener('pointerup', endDrag);
+  canvas.addEventListener('pointercancel', () => { drag = null; draw(); });
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    const r = canvas.getBoundingClientRect();
+    zoomAt(Math.exp(-e.deltaY * 0.0015), [e.clientX - r.left, e.clientY - r.top]);
+  }, { passive: false });
+  canvas.addEventListener('keydown', (e) => {
+    const step = 40;
+    const keys = { ArrowLeft: () => pan(step, 0), ArrowRight: () => pan(-step, 0), ArrowUp: () => pan(0, step), ArrowDown: () => pan(0, -step),
+      '+': () => zoomAt(1.25, [size.width / 2, size.height / 2]), '=': () => zoomAt(1.25, [size.width / 2, size.height / 2]),
+      '-': () => zoomAt(0.8, [size.width / 2, size.height / 2]) };
+    if (keys[e.key] && !e.ctrlKey && !e.metaKey) { e.preventDefault(); keys[e.key](); }
+  });
+
+  // ---------- the keyboard and the toolbar ----------
+  document.addEventListener('keydown', (e) => {
+    if (['TEXTAREA', 'INPUT', 'SELECT'].includes(/** @type {HTMLElement} */ (e.target).tagName)) return;
+    const k = e.key.toLowerCase();
+    if ((e.ctrlKey || e.metaKey) && k === 'z') { e.preventDefault(); if (e.shiftKey) redo(); else undo(); }
+    else if ((e.ctrlKey || e.metaKey) && k === 'y') { e.preventDefault(); redo(); }
+    else if ((e.key === 'Delete' || e.key === 'Backspace') && selected >= 0) { e.preventDefault(); removeSelected(); }
+  });
+  function removeSelected() {
+    if (selected < 0) return;
+    const id = doc.bones[selected].id;
+    const next = deleteBone(doc, selected);
+    const gone = doc.bones.length - next.bones.length;
+    selected = -1;
+    commit(next);
+    message(`deleted "${id}"${gone > 1 ? ` and the ${gone - 1} bones below it` : ''}. Undo brings it back.`);
+  }
+  $('undo').onclick = undo;
+  $('redo').onclick = redo;
+  $('delete').onclick = removeSelected;
+  $('width').onchange = () => {
+    const w = Number($('width').value);
+    $('width').setAttribute('aria-invalid', String(!(w > 0)));
+    if (!(w > 0)) { message(`width: expected a number > 0 (m), found ${$('width').value || 'nothing'}`, 'error'); return; }
+    if (selected >= 0) { commit(setWidth(doc, selected, w)); message(`"${doc.bones[selected].id}" is ${w} m wide`); } else message(`new bones will be ${w} m wide`);
+  };
+  $('goal').onchange = () => {
+    const g = Number($('goal').value);
+    $('goal').setAttribute('aria-invalid', String(!(g > 0)));
+    if (!(g > 0)) { message(`goal: expected a distance > 0 (m), found ${$('goal').value || 'nothing'}`, 'error'); return; }
+    if (isEditable(doc)) { commit(setGoal(doc, g)); message(`goal at ${g} m`); }
+  };
+  $('clear').onclick = () => replace(emptyDoc(Number.isFinite(goalOf(doc)) ? goalOf(doc) : 8), 'cleared');
+  $('fit').onclick = () => fit();
+  for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => { message(); draw(); };
+  $('json').addEventListener('input', () => {
+    let value;
+    try {
+      value = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('json')).value);
+    } catch (err) {
+      jsonError = err.message;
+      validate();
+      return;
+    }
+    jsonError = null;
+    const { doc: next, elite } = documentOf(value);
+    selected = -1;
+    commit(next, { source: 'json', keepText: !elite });
+    if (elite) message(`that was an elite (generation ${elite.generation}): its skeleton is loaded`);
+  });
+  for (const p of presets) $('preset').append(new Option(p.name, p.name));
+  $('preset').onchange = () => {
+    const p = presets.find((x) => x.name === /** @type {HTMLSelectElement} */ ($('preset')).value);
+    if (p) replace(structuredClone(p.skeleton), `loaded the ${p.name} preset`);
+  };
+  $('open-file').onchange = async (e) => {
+    const input = /** @type {HTMLInputElement} */ (e.target);
+    const f = input.files?.[0];
+    if (!f) return;
+    input.value = ''; // the same file can be opened again
+    let value;
+    try {
+      value = JSON.parse(await f.text());
+    } catch (err) {
+      message(`${f.name}: not valid JSON: ${err.message}`, 'error');
+      return;
+    }
+    const { doc: next, elite } = documentOf(value);
+    replace(next, elite ? `opened the skeleton of the elite in ${f.name} (generation ${elite.generation})` : `opened ${f.name}`);
+  };
+  $('save').onclick = () => download(jsonBlob(doc), `${typeof doc?.name === 'string' ? doc.name : 'skeleton'}.json`);
+
+  window.studio.editorView = () => ({ scale: view.scale, left: view.left, groundY: view.groundY });
+  refresh();
+  fit();
+  if (stored !== undefined && isEditable(doc) && doc.bones.length) message('your drawing from last time (clear starts a new one)');
+  return {
+    get doc() { return doc; },
+    get valid() { return valid; },
+    /** Loads a skeleton from elsewhere (a run's creature). */
+    load: (next, what) => replace(structuredClone(next), what),
+  };
+}

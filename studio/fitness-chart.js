@@ -1,0 +1,85 @@
+// The live fitness chart of the run the page shows. Once the elite reaches
+// the goal its total sits near the goal level (100,000 by default) while the
+// worst are thousands below, so the gains that remain (a few points of time
+// and backtrack) are flat on the whole range: the "zoom on the elite" view
+// fits the axis to the elite and best lines from the goal on.
+
+const COLOURS = { elite: '#1f3556', best: '#2b6cb0', mean: '#b7791f', worst: '#8a94a3', goal: '#2e7d32' };
+const fmt = (v) => v.toLocaleString('en-US', { maximumFractionDigits: 1 });
+
+/**
+ * @param {HTMLCanvasElement} canvas
+ * @param {HTMLSelectElement} viewSelect  'all' | 'zoom'
+ */
+export function createFitnessChart(canvas, viewSelect) {
+  const Chart = /** @type {any} */ (window).Chart;
+  const chart = new Chart(canvas.getContext('2d'), {
+    type: 'line',
+    data: { labels: [], datasets: [
+      { label: 'elite', data: [], borderColor: COLOURS.elite, backgroundColor: COLOURS.elite, pointRadius: 0, borderWidth: 3 },
+      { label: 'best', data: [], borderColor: COLOURS.best, backgroundColor: COLOURS.best, pointRadius: 0, borderWidth: 2 },
+      { label: 'mean', data: [], borderColor: COLOURS.mean, backgroundColor: COLOURS.mean, pointRadius: 0, borderWidth: 2 },
+      { label: 'worst', data: [], borderColor: COLOURS.worst, backgroundColor: COLOURS.worst, pointRadius: 0, borderWidth: 2 },
+      { label: 'goal', data: [], borderColor: COLOURS.goal, backgroundColor: COLOURS.goal, borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
+    ] },
+    options: {
+      animation: false, responsive: true, maintainAspectRatio: false,
+      font: { size: 12 },
+      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 } } } },
+      scales: {
+        x: { title: { display: true, text: 'generation', font: { size: 12 } }, ticks: { font: { size: 12 } } },
+        y: { title: { display: true, text: 'fitness', font: { size: 12 } }, ticks: { font: { size: 12 } } },
+      },
+    },
+  });
+  let goal = null;
+  let firstGoal = null;
+  let describe = () => 'no run yet';
+
+  function applyView() {
+    const y = chart.options.scales.y;
+    const [elite, best] = chart.data.datasets;
+    if (viewSelect.value === 'zoom' && elite.data.length) {
+      const from = firstGoal ?? 0;
+      const values = [...elite.data.slice(from), ...best.data.slice(from)];
+      const lo = Math.min(...values);
+      const hi = Math.max(...elite.data.slice(from));
+      const pad = Math.max(1, (hi - lo) * 0.08);
+      y.min = lo - pad;
+      y.max = hi + pad;
+      y.title.text = firstGoal === null ? 'fitness, zoomed' : `fitness from generation ${firstGoal}`;
+    } else {
+      delete y.min;
+      delete y.max;
+      y.title.text = 'fitness';
+    }
+    chart.update();
+    canvas.setAttribute('aria-label', `fitness chart: ${describe()}`);
+  }
+  viewSelect.addEventListener('change', applyView);
+
+  return {
+    chart,
+    /** Empties the chart for a run whose goal level is `goalLevel`. */
+    reset(goalLevel, label = 'no run yet') {
+      goal = goalLevel;
+      firstGoal = null;
+      for (const d of chart.data.datasets) d.data = [];
+      chart.data.labels = [];
+      // the goal level is the run's fitnessWeights.goal, as the server reports it
+      chart.data.datasets[4].label = goal === null ? 'goal' : `goal (${fmt(goal)})`;
+      describe = () => label;
+      applyView();
+    },
+    add(g, planned) {
+      chart.data.labels.push(g.generation);
+      const [elite, best, mean, worst, goalLine] = chart.data.datasets;
+      elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goalLine.data.push(goal);
+      if (firstGoal === null && g.goalReached) firstGoal = chart.data.labels.length - 1;
+      const done = chart.data.labels.length;
+      describe = () => `elite ${fmt(g.elite)} after ${done}${planned ? ` of ${planned}` : ''} generations`;
+    },
+    /** Draws what was added (once per batch of events, not per event). */
+    update: applyView,
+  };
+}

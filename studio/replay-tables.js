@@ -1,0 +1,75 @@
+// The tables under the replay, one entry each: a later table (the gait
+// metrics of the replayed elite, say) is one more entry in REPLAY_TABLES.
+// Each gets the elite being replayed and returns its rows; every value says
+// its unit, since fitness points are not metres and the "time" term is not
+// seconds.
+import { DEFAULT_FITNESS_WEIGHTS, DEFAULT_CONFIG } from '/lib/core.js';
+
+const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
+// `|| 0`: a term of -0 points reads as 0, not "-0"
+const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleString('en-US');
+
+/**
+ * @typedef {object} Shown  the elite the replay shows
+ * @property {{ total: number, distance: number, backtrack: number, headContact: number, time: number }} fitness  as replayed
+ * @property {any} elite  its elite document
+ */
+
+/**
+ * @typedef {object} ReplayTable
+ * @property {string} id
+ * @property {string} caption
+ * @property {string[]} columns
+ * @property {(shown: Shown) => string[][]} rows
+ */
+
+/** @type {ReplayTable[]} */
+export const REPLAY_TABLES = [
+  {
+    id: 'terms',
+    caption: 'fitness terms',
+    columns: ['term', 'points', 'what it measured'],
+    rows({ fitness: f, elite }) {
+      const w = { ...DEFAULT_FITNESS_WEIGHTS, ...elite?.config?.fitnessWeights };
+      const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
+      const goal = elite?.skeleton?.goal?.distance;
+      const perMetre = goal > 0 ? w.goal / goal : NaN;
+      const steps = w.time > 0 ? Math.round(-f.time / w.time) : null;
+      return [
+        ['distance', pts(f.distance), Number.isFinite(perMetre)
+          ? `furthest head progress ${num(f.distance / perMetre)} m of ${num(goal)} m (${num(perMetre, 1)} a metre)` : ''],
+        ['backtrack', pts(f.backtrack), Number.isFinite(perMetre) && w.backtrack > 0
+          ? `ended ${num(-f.backtrack / w.backtrack / perMetre)} m behind its furthest (× ${w.backtrack})` : ''],
+        ['head contact', pts(f.headContact), f.headContact ? `head touched the ground (−${num(w.headContact)} once)` : 'head never touched the ground'],
+        ['time', pts(f.time), steps === null ? '' : `${steps.toLocaleString('en-US')} steps = ${num(steps * dt)} s (−${w.time} a step)`],
+        ['total', pts(f.total), 'the sum, which the run ranks by'],
+      ];
+    },
+  },
+];
+
+/** Renders every table for `shown` (or empty ones, when nothing is shown). */
+export function renderReplayTables(container, shown, caption) {
+  container.replaceChildren(...REPLAY_TABLES.map((t) => {
+    const table = document.createElement('table');
+    table.id = t.id;
+    table.dataset.testid = t.id;
+    const cap = table.createCaption();
+    cap.textContent = shown ? `${t.caption}: ${caption}` : `${t.caption}: no elite shown`;
+    const head = table.createTHead().insertRow();
+    for (const c of t.columns) { const th = document.createElement('th'); th.scope = 'col'; th.textContent = c; head.append(th); }
+    const body = table.createTBody();
+    if (shown) {
+      for (const cells of t.rows(shown)) {
+        const tr = body.insertRow();
+        cells.forEach((c, i) => {
+          const cell = document.createElement(i === 0 ? 'th' : 'td');
+          if (i === 0) /** @type {HTMLTableCellElement} */ (cell).scope = 'row';
+          cell.textContent = c;
+          tr.append(cell);
+        });
+      }
+    }
+    return table;
+  }));
+}

@@ -1,0 +1,274 @@
+// The replay panel: one elite at a time, of the run the page shows or
+// imported. What the list selects, what the canvas draws, the caption and the
+// tables all come from one `shown` elite, set in one place (show()), and each
+// says which run it belongs to. A reply that arrives after the user picked
+// something else is dropped, never drawn.
+import { drawFrame } from '/lib/render/draw.js';
+import { DEFAULT_STYLE } from '/lib/render/style.js';
+import { planFrames, createCamera } from '/lib/render/view.js';
+import { api, runPath } from '/studio/api.js';
+import { autoSize } from '/studio/canvas-size.js';
+import { renderReplayTables } from '/studio/replay-tables.js';
+import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
+
+const FPS = 30;
+const HOLD_END = 0.5;
+const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
+const $ = (id) => document.getElementById(id);
+const fmt = (v) => v.toFixed(1);
+
+export function createReplay() {
+  const canvas = /** @type {HTMLCanvasElement} */ ($('replay'));
+  const list = /** @type {HTMLSelectElement} */ ($('elites-list'));
+  const follow = /** @type {HTMLInputElement} */ ($('follow'));
+  const scrub = /** @type {HTMLInputElement} */ ($('scrub'));
+  const size = autoSize(canvas, () => { if (shown) shown.plan = plan(shown.trajectory); drawNow(); });
+  /** the run whose elites the list offers */
+  let run = null;
+  /** @type {{ key: string, kind: 'run' | 'import', generation: number, fitness: any, goalReached?: boolean, name: string, runId?: string, reply?: any }[]} */
+  let entries = [];
+  let imports = 0;
+  /** the elite on the canvas, or null */
+  let shown = null;
+  /** what the canvas says instead, when nothing is shown */
+  let placeholder = 'no elite yet: start a run, open one from the list of runs, or import one';
+  let token = 0;
+  let playing = true;
+  let clock = 0;
+  let last = performance.now();
+  const state = { gifRendering: false };
+
+  const plan = (t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
+  const entryLabel = (e) => (e.kind === 'run'
+    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
+    : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
+  const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}` : `${e.name}, generation ${e.generation}, imported (not from a run)`);
+
+  function renderList(value) {
+    const options = [];
+    if (value === '') options.push(new Option(entries.length ? 'pick an elite' : 'no elite yet', ''));
+    const group = (label, items) => {
+      if (!items.length) return;
+      const g = document.createElement('optgroup');
+      g.label = label;
+      for (const e of items) g.append(new Option(entryLabel(e), e.key));
+      options.push(g);
+    };
+    group(run ? `run ${run.id}` : 'run', entries.filter((e) => e.kind === 'run'));
+    group('imported', entries.filter((e) => e.kind === 'import'));
+    list.replaceChildren(...options);
+    list.value = value;
+  }
+
+  /** The one place the shown elite changes: list, caption, tables and canvas follow it. */
+  function show(entry, reply) {
+    shown = entry && reply ? { entry, ...reply, plan: plan(reply.trajectory) } : null;
+    clock = 0;
+    const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
+    $('replay-caption').textContent = caption;
+    renderReplayTables($('replay-tables'), shown, caption);
+    renderList(shown ? entry.key : '');
+    scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);
+    scrub.value = '0';
+    scrub.disabled = !shown;
+    for (const id of ['export', 'download-elite', 'download-gif']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown || (id === 'download-gif' && state.gifRendering);
+    window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, caption };
+    drawNow();
+  }
+  function clear(text) {
+    token += 1; // a reply on its way is for something no longer asked for
+    placeholder = text;
+    show(null, null);
+  }
+
+  async function load(entry, { auto = false } = {}) {
+    const mine = ++token;
+    if (!auto) {
+      // picked by the user: say so at once, rather than go on showing the last one
+      placeholder = `loading ${belongs(entry)}…`;
+      shown = null;
+      show(null, null);
+      renderList(entry.key);
+    }
+    try {
+      const reply = entry.reply ?? await api(runPath(entry.runId, `/elites/${entry.generation}`));
+      if (mine === token) show(entry, reply);
+    } catch (err) {
+      if (mine !== token) return;
+      placeholder = `could not replay ${belongs(entry)}: ${err.message}`;
+      show(null, null);
+      renderList(entry.key);
+    }
+  }
+
+  list.onchange = () => {
+    follow.checked = false;
+    const entry = entries.find((e) => e.key === list.value);
+    if (entry) load(entry); else clear('pick an elite');
+  };
+  follow.onchange = () => {
+    const newest = entries.filter((e) => e.kind === 'run').at(-1);
+    if (follow.checked && newest && shown?.entry !== newest) load(newest, { auto: true });
+  };
+
+  // ---------- drawing ----------
+  /** The recorded frame output frame i shows: the final pose (the goal reached, or the fall) is held at the end. */
+  function frameAt(i) {
+    const { trajectory: t, plan: p } = shown;
+    const moving = p.frameCount - Math.round(HOLD_END * FPS);
+    return i >= moving - 1 ? t.frameCount - 1 : p.recordedFrame(i);
+  }
+  function cameraAt(i) {
+    const t = shown.trajectory;
+    // a fresh camera run up to frame i: scrubbing shows what playing would
+    const cam = createCamera(t.bodies.length, FPS, STYLE.cameraLag);
+    let x = 0;
+    for (let k = Math.max(0, i - 4 * FPS); k <= i; k++) x = cam.next(t.poses, frameAt(k) * t.bodies.length * 3);
+    return x;
+  }
+  /** What the time label and the overlay say about frame i. */
+  function moment(i) {
+    const t = shown.trajectory;
+    const frame = frameAt(i);
+    const headX = t.poses[(frame * t.bodies.length + t.bodies.length - 1) * 3];
+    const end = t.steps[t.frameCount - 1] * t.timeStep;
+    const now = t.steps[frame] * t.timeStep;
+    // the simulation ends at the step the head crosses the goal line: the last frame is that moment
+    const reached = frame === t.frameCount - 1 && headX >= t.goalX - 1e-4;
+    const where = reached ? `goal reached at ${end.toFixed(2)} s` : `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
+    return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
+  }
+  function drawPlaceholder() {
+    const { ctx, width: W, height: H } = size;
+    ctx.fillStyle = STYLE.background;
+    ctx.fillRect(0, 0, W, H);
+    ctx.fillStyle = '#44505e';
+    ctx.font = `14px ${STYLE.font}`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(placeholder.length > 90 ? `${placeholder.slice(0, 87)}…` : placeholder, W / 2, H / 2, W - 20);
+  }
+  let drawnIndex = -1;
+  function drawAt(i) {
+    const r = shown;
+    const t = r.trajectory;
+    const m = moment(i);
+    drawFrame(size.ctx, {
+      trajectory: t, frame: m.frame, cameraX: cameraAt(i), scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
+      overlay: [`${r.entry.name}, generation ${r.entry.generation}${r.entry.kind === 'run' ? '' : ' (imported)'}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
+    }, STYLE);
+    window.studio.framesDrawn += 1;
+    if (i !== drawnIndex) {
+      drawnIndex = i;
+      scrub.value = String(i);
+      const label = `${m.time} · ${m.where}`;
+      $('replay-time').textContent = label;
+      scrub.setAttribute('aria-valuetext', label);
+    }
+  }
+  function drawNow() {
+    drawnIndex = -1;
+    if (shown) drawAt(Math.min(shown.plan.frameCount - 1, Math.floor(clock * FPS)));
+    else {
+      drawPlaceholder();
+      $('replay-time').textContent = 't = –';
+      scrub.setAttribute('aria-valuetext', 'no elite shown');
+    }
+  }
+  function tick(now) {
+    const dt = (now - last) / 1000;
+    last = now;
+    if (shown) {
+      if (playing) clock = (clock + dt * Number(/** @type {HTMLSelectElement} */ ($('speed')).value)) % (shown.plan.frameCount / FPS);
+      drawAt(Math.min(shown.plan.frameCount - 1, Math.floor(clock * FPS)));
+    }
+    requestAnimationFrame(tick);
+  }
+  requestAnimationFrame(tick);
+  const setPlaying = (on) => { playing = on; $('play').textContent = on ? 'pause' : 'play'; $('play').setAttribute('aria-pressed', String(!on)); };
+  $('play').onclick = () => setPlaying(!playing);
+  scrub.oninput = () => { setPlaying(false); clock = Number(scrub.value) / FPS; drawNow(); };
+
+  // ---------- export, import, downloads ----------
+  const result = (text, kind = '') => { $('elite-result').textContent = text; $('elite-result').className = `message ${kind}`; };
+  const names = () => ({ creature: shown.entry.name, run: shown.entry.runId ?? null, generation: shown.entry.generation });
+  $('elite-json').addEventListener('input', () => result(''));
+  $('export').onclick = () => {
+    if (!shown) return;
+    /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = JSON.stringify(shown.elite, null, 2);
+    result(`the elite of ${belongs(shown.entry)} is in the box below`);
+  };
+  $('import').onclick = async () => {
+    let elite;
+    try {
+      elite = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
+    } catch (err) {
+      result(`import failed: not valid JSON: ${err.message}`, 'error');
+      return;
+    }
+    result('replaying the import…');
+    try {
+      const reply = await api('/api/replay', { elite });
+      imports += 1;
+      const entry = { key: `import:${imports}`, kind: /** @type {const} */ ('import'), name: reply.name, generation: reply.generation ?? 0, fitness: reply.fitness, reply: { ...reply, elite } };
+      entries.push(entry);
+      follow.checked = false; // the user asked to see this one: the next run elite must not take its place
+      token += 1;
+      show(entry, entry.reply);
+      result(reply.matches ? 'imported: replays to its recorded fitness exactly'
+        : `imported, but it replays differently: ${reply.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ')}`, reply.matches ? 'ok' : 'error');
+    } catch (err) {
+      result(`import failed: ${err.message}`, 'error');
+    }
+  };
+  $('download-elite').onclick = () => { if (shown) download(jsonBlob(shown.elite), eliteFileName(names(), 'json')); };
+  $('download-gif').onclick = async () => {
+    if (!shown || state.gifRendering) return;
+    const button = /** @type {HTMLButtonElement} */ ($('download-gif'));
+    const name = eliteFileName(names(), 'gif');
+    state.gifRendering = true;
+    button.disabled = true;
+    button.textContent = 'rendering GIF…';
+    button.setAttribute('aria-busy', 'true');
+    result(`rendering ${name} on the server…`);
+    try {
+      download(await api('/api/gif', { elite: shown.elite }), name);
+      result(`downloaded ${name}`, 'ok');
+    } catch (err) {
+      result(`GIF failed: ${err.message}`, 'error');
+    } finally {
+      state.gifRendering = false;
+      button.textContent = 'download GIF';
+      button.removeAttribute('aria-busy');
+      button.disabled = !shown;
+    }
+  };
+
+  show(null, null);
+  return {
+    state,
+    /** The page now shows run `r` ({ id, creature }): the list offers its elites, and an elite of another run is no longer shown. */
+    setRun(r) {
+      if (run?.id === r?.id) return;
+      run = r;
+      entries = entries.filter((e) => e.kind === 'import');
+      if (!shown || shown.entry.kind === 'run') clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
+      else renderList(shown.entry.key);
+    },
+    /** A run's improved elite (its `elite` event). */
+    addElite(runId, e) {
+      if (run?.id !== runId || entries.some((x) => x.key === `run:${e.generation}`)) return;
+      const entry = { key: `run:${e.generation}`, kind: /** @type {const} */ ('run'), runId, name: run.creature, generation: e.generation, fitness: e.fitness, goalReached: e.goalReached };
+      entries.push(entry);
+      if (follow.checked) {
+        renderList(shown ? shown.entry.key : '');
+        load(entry, { auto: true });
+      } else {
+        if (!shown && !list.value) {
+          placeholder = `pick an elite of run ${runId} ("follow the newest" is off)`;
+          show(null, null);
+        } else renderList(shown ? shown.entry.key : list.value);
+      }
+    },
+  };
+}

@@ -1,0 +1,109 @@
+// The Evolve form: one entry per field, rendered and read from this list,
+// so that a new run option (a fitness profile, an optimizer, a controller,
+// terrain) is one more entry. `key` is the run option (a dotted path for a
+// nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
+// that path are shown under the field's own label, never the option's name.
+import { resolveConfig, SkelevoError } from '/lib/core.js';
+
+/**
+ * @typedef {object} RunField
+ * @property {string} key     option path in the POST /api/runs options
+ * @property {string} id      the input's id
+ * @property {string} label   what the page calls it (and its messages)
+ * @property {'number' | 'select' | 'checkbox'} type
+ * @property {number | string | boolean} value  the default
+ * @property {string} title   what it does, shown on hover
+ * @property {number} [min]
+ * @property {number} [max]
+ * @property {number} [step]
+ * @property {{ value: string, label: string }[]} [choices]  for a select
+ * @property {boolean} [config]  false: not part of the run's config (checked by the server alone)
+ */
+
+/** @type {RunField[]} */
+export const RUN_FIELDS = [
+  { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: 20, min: 2, step: 1, title: 'individuals per generation' },
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: 0.35, min: 0, max: 1, step: 0.05, title: 'chance that each gene is drawn afresh in a child' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: 1, min: 0, step: 1, title: 'best individuals carried over unchanged' },
+  { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: 1, min: 0, step: 1, title: 'the same seed and settings give the same run' },
+  { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, title: 'generations to run' },
+  { key: 'workers', id: 'workers', label: 'workers', type: 'number', value: 2, min: 1, step: 1, title: 'threads evaluating the population (the result does not depend on it)', config: false },
+];
+
+const $ = (id) => document.getElementById(id);
+
+/** Renders the fields into `form`. */
+export function renderRunOptions(form, fields = RUN_FIELDS) {
+  for (const f of fields) {
+    const label = document.createElement('label');
+    label.className = `field field-${f.type}`;
+    label.title = f.title;
+    const input = f.type === 'select' ? document.createElement('select') : document.createElement('input');
+    input.id = f.id;
+    input.name = f.key;
+    if (f.type === 'select') for (const c of f.choices ?? []) input.append(new Option(c.label, c.value));
+    else input.type = f.type;
+    if (f.type === 'checkbox') input.checked = Boolean(f.value);
+    else input.value = String(f.value);
+    for (const a of ['min', 'max', 'step']) if (f[a] !== undefined) input.setAttribute(a, String(f[a]));
+    input.setAttribute('aria-describedby', 'options-error');
+    const text = document.createElement('span');
+    text.textContent = f.label;
+    label.append(text, input);
+    form.append(label);
+  }
+}
+
+const setPath = (obj, path, value) => {
+  const keys = path.split('.');
+  let o = obj;
+  for (const k of keys.slice(0, -1)) o = o[k] ??= {};
+  o[keys.at(-1)] = value;
+};
+
+/** The field an error's path names: `populationSize`, or the server's `options.workers`. */
+export const fieldOf = (path, fields = RUN_FIELDS) => fields.find((f) => path === f.key || path === `options.${f.key}`);
+
+/**
+ * The options the form asks for, checked in the page by the library (as
+ * the server will check them), or the first problem, in the form's words.
+ * @returns {{ options: object, problem: null } | { options: null, problem: { field: RunField | undefined, message: string } }}
+ */
+export function readRunOptions(fields = RUN_FIELDS) {
+  const options = {};
+  const config = {};
+  for (const f of fields) {
+    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    let value;
+    if (f.type === 'checkbox') value = input.checked;
+    else if (f.type === 'select') value = input.value;
+    else {
+      if (input.value.trim() === '') return { options: null, problem: { field: f, message: `${f.label}: enter a number` } };
+      value = Number(input.value);
+    }
+    setPath(options, f.key, value);
+    if (f.config !== false) setPath(config, f.key, value);
+    if (f.key === 'workers' && !(Number.isInteger(value) && value >= 1)) {
+      return { options: null, problem: { field: f, message: `${f.label}: expected an integer >= 1, found ${input.value}` } };
+    }
+  }
+  try {
+    resolveConfig(config);
+  } catch (e) {
+    if (!(e instanceof SkelevoError)) throw e;
+    return { options: null, problem: describeProblem(e.path, e.message, fields) };
+  }
+  return { options, problem: null };
+}
+
+/** A library message about `path`, under the form's name for it. */
+export function describeProblem(path, message, fields = RUN_FIELDS) {
+  const field = fieldOf(path ?? '', fields);
+  return { field, message: field ? `${field.label}: ${message}` : message };
+}
+
+/** Shows a problem at its field, or clears every field's. */
+export function showProblem(problem, fields = RUN_FIELDS) {
+  for (const f of fields) $(f.id).setAttribute('aria-invalid', String(problem?.field === f));
+  $('options-error').textContent = problem?.message ?? '';
+}

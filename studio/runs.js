@@ -1,0 +1,250 @@
+// Runs in the page: the one run it shows (its chart, its progress, its
+// pause and stop), and the list of every run the studio can see (its own
+// and the CLI's, live or on disk), each of which can be opened, resumed,
+// stopped or deleted. The shown run is kept per tab, so a reload comes back
+// to it, still live if it is still going.
+import { api, runPath } from '/studio/api.js';
+import { load, save } from '/studio/storage.js';
+import { readRunOptions, showProblem, describeProblem } from '/studio/run-options.js';
+
+const $ = (id) => document.getElementById(id);
+const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
+const LIVE = new Set(['running', 'paused']);
+const LIST_EVERY_MS = 3000;
+
+/** "about 1 min 20 s left", from the generations' own wall-clock times. */
+function timeLeft(reports, planned) {
+  const recent = reports.slice(-10);
+  const left = planned - reports.length;
+  if (!recent.length || left <= 0) return '';
+  const s = Math.round((recent.reduce((a, r) => a + (r.seconds ?? 0), 0) / recent.length) * left);
+  const text = s < 1 ? 'under a second' : s < 60 ? `${s} s` : s < 3600 ? `${Math.floor(s / 60)} min ${s % 60} s` : `${Math.floor(s / 3600)} h ${Math.floor((s % 3600) / 60)} min`;
+  return `about ${text} left`;
+}
+
+/** The run's state as the list says it: "running: 12 of 40". */
+const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state}: ${s.generations} of ${s.planned ?? '?'}`);
+
+/**
+ * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('/studio/fitness-chart.js').createFitnessChart>,
+ *   replay: ReturnType<typeof import('/studio/replay.js').createReplay> }} o
+ */
+export function createRuns({ editor, chart, replay }) {
+  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
+  let shown = null;
+  let starting = false;
+
+  // ---------- the shown run ----------
+  function status(text) {
+    $('run-status').textContent = text ?? describe();
+  }
+  function describe() {
+    if (!shown) return 'no run shown: draw or pick a creature, then start (or open a run from the list below)';
+    const { id, reports, planned, state, firstGoal } = shown;
+    const k = reports.length;
+    const elite = reports.length ? ` · elite ${fmt(reports.at(-1).elite)}` : '';
+    const goal = firstGoal !== null ? ` · goal reached in generation ${firstGoal}` : '';
+    switch (state) {
+      case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${elite}${goal} · ${timeLeft(reports, planned)}`;
+      case 'paused': return `${id}: paused after generation ${k} of ${planned}${elite} · resume goes on`;
+      case 'finished': return `${id}: finished · generation ${k} of ${planned}${elite}${goal}`;
+      case 'stopped': return `${id}: stopped after generation ${k} of ${planned}${elite}${shown.resumable ? ' · resume continues it' : ''}`;
+      case 'failed': return `${id} failed: ${shown.error}`;
+      default: return `${id} cannot be read: ${shown.error}`;
+    }
+  }
+  function buttons() {
+    const live = Boolean(shown && LIVE.has(shown.state));
+    const start = /** @type {HTMLButtonElement} */ ($('start'));
+    start.disabled = starting || live;
+    start.title = live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
+    $('start-another').hidden = !live;
+    /** @type {HTMLButtonElement} */ ($('start-another')).disabled = starting;
+    const pause = /** @type {HTMLButtonElement} */ ($('pause'));
+    const canResume = shown?.state === 'paused' || (shown?.state === 'stopped' && shown.resumable);
+    pause.disabled = !(shown?.state === 'running' || canResume);
+    pause.textContent = canResume ? 'resume' : 'pause';
+    /** @type {HTMLButtonElement} */ ($('stop')).disabled = !live;
+  }
+  const refresh = () => { status(); buttons(); };
+
+  let chartQueued = false;
+  const queueChart = () => {
+    // a reattached page gets hundreds of generations at once: draw once for them
+    if (chartQueued) return;
+    chartQueued = true;
+    requestAnimationFrame(() => { chartQueued = false; chart.update(); });
+  };
+
+  function forget() {
+    shown?.source?.close();
+    shown = null;
+    save('session', 'run', undefined);
+    window.studio.run = null;
+    chart.reset(null);
+    replay.setRun(null);
+    refresh();
+  }
+
+  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. */
+  async function show(id, summary) {
+    const s = summary ?? await api(runPath(id));
+    shown?.source?.close();
+    shown = { id: s.id, creature: s.creature, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
+    const mine = shown;
+    save('session', 'run', s.id);
+    window.studio.run = { id: s.id };
+    window.studio.generations = mine.reports;
+    chart.reset(s.goal ?? null, `run ${s.id}`);
+    replay.setRun({ id: s.id, creature: s.creature ?? 'creature' });
+    refresh();
+    markShown();
+    if (s.state === 'unreadable') return;
+    const source = new EventSource(runPath(s.id, '/events'));
+    mine.source = source;
+    const on = (type, f) => source.addEventListener(type, (e) => { if (shown === mine) f(JSON.parse(/** @type {MessageEvent} */ (e).data)); });
+    on('generation', (g) => {
+      if (mine.reports.length && g.generation <= mine.reports.at(-1).generation) return; // already had it
+      mine.reports.push(g);
+      if (mine.firstGoal === null && g.goalReached) mine.firstGoal = g.generation;
+      chart.add(g, mine.planned);
+      queueChart();
+      status();
+    });
+    on('elite', (e) => replay.addElite(mine.id, e));
+    on('state', (d) => { mine.state = d.state; refresh(); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); });
+    on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
+  }
+
+  async function start() {
+    const { options, problem } = readRunOptions();
+    showProblem(problem);
+    if (problem) return;
+    if (!editor.valid) { status(`the skeleton is not valid yet: ${$('validation').textContent}`); return; }
+    starting = true; // a second click while the first is on its way starts nothing
+    buttons();
+    try {
+      const r = await api('/api/runs', { skeleton: editor.doc, options });
+      await show(r.id, r);
+      refreshList();
+    } catch (err) {
+      if (err.path) showProblem(describeProblem(err.path, err.message.startsWith(`${err.path}: `) ? err.message.slice(err.path.length + 2) : err.message));
+      else status(`could not start: ${err.message}`);
+    } finally {
+      starting = false;
+      buttons();
+    }
+  }
+  $('run-options').addEventListener('submit', (e) => { e.preventDefault(); if (!(/** @type {HTMLButtonElement} */ ($('start'))).disabled) start(); });
+  $('run-options').addEventListener('input', () => showProblem(readRunOptions().problem));
+  $('start-another').onclick = start;
+  $('pause').onclick = async () => {
+    if (!shown) return;
+    const { id, state } = shown;
+    try {
+      if (state === 'running') await api(runPath(id, '/pause'), {});
+      else {
+        const s = await api(runPath(id, '/resume'), {});
+        // a stopped run resumes as a new event stream, from its first generation
+        if (state === 'stopped') await show(id, s);
+      }
+    } catch (err) { status(err.message); }
+    refreshList();
+  };
+  $('stop').onclick = async () => { if (shown) { try { await api(runPath(shown.id, '/stop'), {}); } catch (err) { status(err.message); } } };
+
+  // ---------- the list of runs ----------
+  const rows = new Map();
+  function markShown() {
+    for (const [id, tr] of rows) if (shown?.id === id) tr.setAttribute('aria-current', 'true'); else tr.removeAttribute('aria-current');
+  }
+  function actionsOf(s) {
+    return [
+      s.state !== 'unreadable' && ['open', `open ${s.id}: its chart and replay`],
+      (s.resumable || s.state === 'paused') && ['resume', `resume ${s.id}`],
+      s.state === 'running' && ['pause', `pause ${s.id}`],
+      s.live && ['stop', `stop ${s.id}`],
+      !s.live && ['delete', `delete ${s.id} and its directory`],
+    ].filter(Boolean);
+  }
+  async function refreshList() {
+    let data;
+    try {
+      data = await api('/api/runs');
+    } catch (err) {
+      $('runs-status').textContent = `could not list the runs: ${err.message}`;
+      return;
+    }
+    $('runs-status').textContent = data.runs.length ? `${data.runs.length} in ${data.runsDir}` : `none yet in ${data.runsDir}`;
+    const body = $('runs-body');
+    const seen = new Set();
+    // rows are updated in place, so that a button keeps the keyboard's focus across refreshes
+    data.runs.forEach((s, i) => {
+      seen.add(s.id);
+      let tr = rows.get(s.id);
+      if (!tr) {
+        tr = document.createElement('tr');
+        tr.dataset.id = s.id;
+        for (let c = 0; c < 5; c++) tr.append(document.createElement(c === 1 ? 'th' : 'td'));
+        tr.children[1].setAttribute('scope', 'row');
+        rows.set(s.id, tr);
+      }
+      const [creature, run, state, best, actions] = tr.children;
+      creature.textContent = s.creature ?? '?';
+      run.textContent = s.id;
+      state.textContent = progress(s);
+      state.title = s.error ?? s.dir;
+      best.textContent = fmt(s.bestFitness);
+      const wanted = actionsOf(s);
+      if (actions.dataset.actions !== wanted.map(([a]) => a).join()) {
+        actions.dataset.actions = wanted.map(([a]) => a).join();
+        actions.replaceChildren(...wanted.map(([a, label]) => {
+          const b = document.createElement('button');
+          b.type = 'button';
+          b.textContent = a;
+          b.dataset.action = a;
+          b.setAttribute('aria-label', label);
+          return b;
+        }));
+      }
+      if (body.children[i] !== tr) body.insertBefore(tr, body.children[i] ?? null);
+    });
+    for (const [id, tr] of rows) if (!seen.has(id)) { tr.remove(); rows.delete(id); }
+    markShown();
+    window.studio.runsListed = (window.studio.runsListed ?? 0) + 1;
+  }
+  $('runs-body').addEventListener('click', async (e) => {
+    const b = /** @type {HTMLElement} */ (e.target).closest('button');
+    if (!b) return;
+    const id = b.closest('tr').dataset.id;
+    const act = b.dataset.action;
+    try {
+      if (act === 'open') await show(id);
+      else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s); }
+      else if (act === 'pause') await api(runPath(id, '/pause'), {});
+      else if (act === 'stop') await api(runPath(id, '/stop'), {});
+      else if (act === 'delete') {
+        if (!window.confirm(`Delete run ${id} and its directory? This cannot be undone.`)) return;
+        await api(runPath(id), undefined, 'DELETE');
+        if (shown?.id === id) forget();
+      }
+    } catch (err) {
+      $('runs-status').textContent = `${act} ${id}: ${err.message}`;
+    }
+    refreshList();
+  });
+  setInterval(() => { if (!document.hidden) refreshList(); }, LIST_EVERY_MS);
+
+  refresh();
+  return {
+    async init() {
+      await refreshList();
+      const id = load('session', 'run');
+      if (typeof id === 'string') {
+        try { await show(id); } catch { forget(); }
+      }
+    },
+    get shown() { return shown; },
+  };
+}

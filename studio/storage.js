@@ -1,0 +1,31 @@
+// What the page keeps across reloads. The drawing is the user's work, kept
+// in localStorage (shared by this studio's tabs); the run a tab shows is the
+// tab's own, in sessionStorage. Storage can be full or switched off: `saved`
+// says whether the last write held, so that leaving can warn when it did not.
+
+const PREFIX = 'skelevo.studio.';
+
+export const kept = { saved: true };
+
+/** @param {'local' | 'session'} where */
+const store = (where) => { try { return where === 'local' ? window.localStorage : window.sessionStorage; } catch { return null; } };
+
+export function load(where, key) {
+  try {
+    const text = store(where)?.getItem(PREFIX + key);
+    return text == null ? undefined : JSON.parse(text);
+  } catch {
+    return undefined;
+  }
+}
+
+export function save(where, key, value) {
+  try {
+    const s = store(where);
+    if (!s) throw new Error('no storage');
+    if (value === undefined) s.removeItem(PREFIX + key); else s.setItem(PREFIX + key, JSON.stringify(value));
+    if (where === 'local') kept.saved = true;
+  } catch {
+    if (where === 'local') kept.saved = false;
+  }
+}
