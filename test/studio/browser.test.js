@@ -14,6 +14,7 @@ import { startStudio } from '../../lib/node/studio/server.js';
 import { loadCanvas } from '../../lib/node/canvas.js';
 import { describeWith, itWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
+import { drag as dragTo, shownDoc } from './page.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const GOLDEN = fileURLToPath(new URL('../golden/studio/editor.png', import.meta.url));
@@ -33,17 +34,8 @@ describeWith(['chromium'], 'studio in a browser', () => {
   }, 60_000);
   afterAll(async () => { await browser?.close(); await studio?.close(); });
 
-  /** Drags with the mouse between two world points of the editor (view: 100 px/m, x from -1.5 m). */
-  async function drag(a, b) {
-    const box = await page.locator('#editor').boundingBox();
-    const k = box.width / 800;
-    const at = ([x, y]) => [box.x + (x + 1.5) * 100 * k, box.y + (380 * 0.82 - y * 100) * k];
-    await page.mouse.move(...at(a));
-    await page.mouse.down();
-    await page.mouse.move(...at(b), { steps: 6 });
-    await page.mouse.up();
-  }
-  const doc = async () => JSON.parse(await page.locator('#json').inputValue());
+  const drag = (a, b) => dragTo(page, a, b);
+  const doc = () => shownDoc(page);
 
   it('draws a torso and two jointed legs with the mouse; the JSON and live validation follow', async () => {
     await drag([0, 0.6], [1, 0.6]);
@@ -53,7 +45,7 @@ describeWith(['chromium'], 'studio in a browser', () => {
     const d = await doc();
     expect(d.bones.map((b) => [b.id, b.parent])).toEqual([['torso', undefined], ['bone1', 'torso'], ['bone2', 'torso']]);
     expect(d.bones[0]).toMatchObject({ from: [0, 0.6], to: [1, 0.6] }); // snapped to the 5 cm grid
-    // a drag that starts off every bone makes nothing
+    // a drag that starts off every bone makes no bone (it pans the view)
     await drag([2.5, 2], [3, 2]);
     expect((await doc()).bones).toHaveLength(3);
   });
@@ -93,12 +85,11 @@ describeWith(['chromium'], 'studio in a browser', () => {
   it('runs 5 generations live: the chart, the elites list and the replay update', async () => {
     await page.fill('#generations', '5');
     await page.click('#start');
-    await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('finished after 5 generations'), null, { timeout: 60_000 });
-    const state = await page.evaluate(() => ({ gens: window.studio.generations.length, elites: window.studio.elites.length, frames: window.studio.framesDrawn }));
+    await page.waitForFunction(() => / finished · generation 5 of 5/.test(document.getElementById('run-status').textContent), null, { timeout: 60_000 });
+    const state = await page.evaluate(() => ({ gens: window.studio.generations.length, frames: window.studio.framesDrawn }));
     expect(state.gens).toBe(5);
-    expect(state.elites).toBeGreaterThanOrEqual(1);
     await page.waitForFunction((n) => window.studio.framesDrawn > n + 5, state.frames);
-    expect(await page.locator('#elites-list option').count()).toBe(state.elites);
+    expect(await page.locator('#elites-list option').count()).toBeGreaterThanOrEqual(1);
     expect(await page.locator('#terms').textContent()).toMatch(/total/);
     // the chart and the replay have drawn something other than background
     for (const id of ['#chart', '#replay']) {
@@ -124,8 +115,8 @@ describeWith(['chromium'], 'studio in a browser', () => {
     expect(r.stdout).toMatch(/fitness matches the recording exactly/);
     expect(r.stdout).toContain(elite.fitness.total.toFixed(4));
     await page.click('#import');
-    await page.waitForFunction(() => document.getElementById('run-status').textContent.startsWith('imported'));
-    expect(await page.locator('#run-status').textContent()).toBe('imported: replays to its recorded fitness exactly');
+    await page.waitForFunction(() => document.getElementById('elite-result').textContent.startsWith('imported'));
+    expect(await page.locator('#elite-result').textContent()).toBe('imported: replays to its recorded fitness exactly');
     expect(errors).toEqual([]);
   });
 });

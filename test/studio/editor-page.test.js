@@ -1,0 +1,260 @@
+// The skeleton editor used as people use it, in Chromium: JSON that is not a
+// skeleton, an elite opened by mistake, slips of the mouse, messages that
+// must go when they stop being true, a goal that must be reachable, the
+// keyboard, the preset menu, and the run form's own names in its errors.
+// Each test drives the page with the mouse and keyboard and checks what the
+// page shows: its text, its buttons, and its canvas's pixels.
+import { it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { validateSkeleton } from '../../lib/skeleton.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
+import { openPage, drag, dragPixels, screenOf, shownDoc, waitText, pixelsOf, hex, VIEWPORTS } from './page.js';
+import { eliteOf } from './http.js';
+
+const BONE = hex('#4a6fa5');
+const SELECTED = hex('#b7791f');
+const BAD = hex('#c62828');
+const GOAL = hex('#2e9e44');
+const libraryMessage = (doc) => { try { validateSkeleton(doc, { file: 'skeleton' }); return 'valid'; } catch (e) { return String(e); } };
+
+describeWith(['chromium'], 'studio editor, used for real', () => {
+  let studio;
+  let browser;
+  beforeAll(async () => {
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-editor-')), workers: 1 });
+    browser = await launchChromium();
+  }, 60_000);
+  afterAll(async () => { await browser?.close(); await studio?.close(); });
+
+  /** A fresh page (its own storage) with a three-bone creature drawn by mouse. */
+  async function withCreature(viewport = VIEWPORTS.wide) {
+    const p = await openPage(browser, studio, viewport);
+    await drag(p.page, [0, 0.6], [1, 0.6]);
+    await drag(p.page, [0.2, 0.6], [0, 0.05]);
+    await drag(p.page, [0.8, 0.6], [1, 0.05]);
+    await waitText(p.page, '#validation', 'valid: 3 bones, 2 joints');
+    return p;
+  }
+
+  it('answers JSON that is not a skeleton with the library’s one-line message, and loads the skeleton of an elite', async () => {
+    const { page, errors, context } = await withCreature();
+    for (const text of ['{"version":1}', '[]', 'null', '{"version":1,"name":"x","head":{"radius":0.1},"bones":"none","goal":{"distance":1}}']) {
+      await page.fill('#json', text);
+      await waitText(page, '#validation', libraryMessage(JSON.parse(text)));
+      // drawing on it is refused with a reason, not a crash
+      await dragPixels(page, [0.5, 0.6], [60, 0]);
+      expect(await page.locator('#editor-message').textContent()).toBe('the JSON is not a skeleton the mouse can edit: fix it, or undo');
+    }
+    expect(errors).toEqual([]);
+    expect(await page.locator('#validation').textContent()).not.toMatch(/Cannot read|undefined/);
+
+    // an elite's JSON pasted in, or opened as a file: its skeleton is what gets edited
+    const engine = await loadEngine('box2d-wasm');
+    const elite = eliteOf(loadPreset('mudfish').document, {}, engine);
+    await page.fill('#json', JSON.stringify({ ...elite, generation: 4 }));
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    expect((await shownDoc(page)).name).toBe('mudfish');
+    expect(await page.locator('#editor-message').textContent()).toBe('that was an elite (generation 4): its skeleton is loaded');
+    const file = join(mkdtempSync(join(tmpdir(), 'skelevo-elite-file-')), 'spider-run-elite.json');
+    writeFileSync(file, JSON.stringify({ ...eliteOf(loadPreset('spider').document, {}, engine), generation: 7 }));
+    await page.setInputFiles('#open-file', file);
+    await waitText(page, '#validation', 'valid: 11 bones, 10 joints');
+    expect((await shownDoc(page)).name).toBe('spider');
+    expect(await page.locator('#editor-message').textContent())
+      .toBe('opened the skeleton of the elite in spider-run-elite.json (generation 7). Undo (Ctrl+Z) brings your drawing back.');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('draws no bone for a slip of the mouse, and shows the bone it does draw', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    // a 5-pixel drag on the empty canvas: no torso hidden under its head
+    await dragPixels(page, [0, 0.6], [5, 0]);
+    expect((await shownDoc(page)).bones).toEqual([]);
+    expect(await page.locator('#editor-message').textContent()).toBe('too short for a bone: drag at least 12 px (that was 5 px)');
+    await drag(page, [0, 0.6], [1, 0.6]);
+    expect((await shownDoc(page)).bones).toHaveLength(1);
+    // a 3-pixel slip on the torso: no 5 cm bone along it
+    await dragPixels(page, [0.5, 0.6], [3, 0]);
+    expect((await shownDoc(page)).bones).toHaveLength(1);
+    expect(await page.locator('#editor-message').textContent()).toMatch(/^too short for a bone/);
+    // a real drag makes a bone, says so, and outlines it on top of everything
+    await drag(page, [0.8, 0.6], [1, 0.05]);
+    expect((await shownDoc(page)).bones.map((b) => b.id)).toEqual(['torso', 'bone1']);
+    expect(await page.locator('#editor-message').textContent()).toMatch(/^added "bone1", 0\.59 m, jointed to "torso"/);
+    const [x0, y0] = await screenOf(page, [0.8, 0.6]);
+    const [x1, y1] = await screenOf(page, [1, 0.05]);
+    const box = await page.locator('#editor').boundingBox();
+    const region = [Math.min(x0, x1) - box.x - 12, Math.min(y0, y1) - box.y, Math.max(x0, x1) - box.x + 12, Math.max(y0, y1) - box.y];
+    expect((await pixelsOf(page, '#editor', SELECTED, { region })).count).toBeGreaterThan(20);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('clears each message when it no longer holds, names the bad bone by id and marks it on the canvas', async () => {
+    const { page, errors, context } = await withCreature();
+    // a click on empty space explains itself, and the next edit clears that
+    await dragPixels(page, [2.5, 1.5], [0, 0]);
+    expect(await page.locator('#editor-message').textContent()).toMatch(/^to add a bone, start the drag on an existing one/);
+    expect(await page.locator('#status').count()).toBe(0);
+    await drag(page, [0.5, 0.6], [0.5, 1.1]);
+    expect(await page.locator('#editor-message').textContent()).toMatch(/^added "bone3"/);
+
+    const d = await shownDoc(page);
+    d.bones[2].parent = 'shin';
+    await page.fill('#json', JSON.stringify(d));
+    await waitText(page, '#validation', 'skeleton: bones[2].parent: unknown bone "shin"');
+    expect(await page.locator('#validation-bone').textContent()).toBe('bones[2] is bone "bone2", marked in red on the canvas');
+    expect((await pixelsOf(page, '#editor', BAD)).count).toBeGreaterThan(30);
+    await page.keyboard.press('Control+z');
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    expect(await page.locator('#validation-bone').textContent()).toBe('');
+    expect((await pixelsOf(page, '#editor', BAD)).count).toBe(0);
+
+    // the import's result appears beside the import button, not in another panel
+    await page.fill('#elite-json', '{"not json');
+    await page.click('#import');
+    const result = await waitText(page, '#elite-result', /^import failed: not valid JSON/);
+    expect(result).toMatch(/^import failed: not valid JSON/);
+    const [button, message] = await Promise.all(['#import', '#elite-result'].map((s) => page.locator(s).boundingBox()));
+    expect(message.y - (button.y + button.height)).toBeLessThan(40);
+    expect(message.y + message.height).toBeLessThanOrEqual(VIEWPORTS.wide.height);
+    await page.fill('#elite-json', '');
+    expect(await page.locator('#elite-result').textContent()).toBe('');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('shows the default goal, lets it be dragged, zooms with the wheel, pans by dragging, and fits creature and goal', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    const box = await page.locator('#editor').boundingBox();
+    const goalColumn = async () => {
+      // the line, a few px wide from top to ground; not the few pixels of its label's text
+      const px = await pixelsOf(page, '#editor', GOAL, { tolerance: 30 });
+      return px.count > 300 ? px.xs.reduce((a, b) => a + b, 0) / px.count : null;
+    };
+    // the 8 m goal is on screen from the start
+    const gx = await goalColumn();
+    expect(gx).not.toBeNull();
+    // and can be dragged, in the default tool, by 60 px
+    await page.mouse.move(box.x + gx, box.y + 100);
+    await page.mouse.down();
+    await page.mouse.move(box.x + gx + 60, box.y + 100, { steps: 5 });
+    await page.mouse.up();
+    const goal = Number(await page.locator('#goal').inputValue());
+    expect(goal).toBeGreaterThan(8.3);
+    expect((await shownDoc(page)).goal.distance).toBe(goal);
+
+    await drag(page, [0, 0.6], [1, 0.6]);
+    await drag(page, [0.2, 0.6], [0, 0.05]);
+    const bone = async () => {
+      const px = await pixelsOf(page, '#editor', BONE, { tolerance: 20 });
+      return { count: px.count, right: Math.max(...px.xs) };
+    };
+    const before = await bone();
+    // the wheel zooms in around the pointer
+    const [tx, ty] = await screenOf(page, [0.5, 0.6]);
+    await page.mouse.move(tx, ty);
+    for (let i = 0; i < 4; i++) await page.mouse.wheel(0, -240);
+    const zoomed = await bone();
+    expect(zoomed.count).toBeGreaterThan(before.count * 3);
+    // a drag on empty space moves the view along with it
+    await dragPixels(page, [0.5, 0.9], [-150, 0], { steps: 6 });
+    const panned = await bone();
+    expect(panned.right - zoomed.right).toBeCloseTo(-150, -1);
+    expect(await goalColumn()).toBeNull(); // the goal is now far off to the right
+    // fit shows the creature and the goal again, zoomed out
+    await page.click('#fit');
+    expect(await goalColumn()).not.toBeNull();
+    expect((await bone()).count).toBeGreaterThan(0);
+    expect((await bone()).count).toBeLessThan(zoomed.count);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('redoes with Ctrl+Shift+Z, greys out undo and redo with nothing to do, and its preset menu says what is loaded', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    const disabled = async () => ({ undo: await page.locator('#undo').isDisabled(), redo: await page.locator('#redo').isDisabled() });
+    const menu = () => page.locator('#preset option:checked').textContent();
+    expect(await disabled()).toEqual({ undo: true, redo: true });
+    expect(await menu()).toBe('choose a preset');
+    await drag(page, [0, 0.6], [1, 0.6]);
+    await drag(page, [0.2, 0.6], [0, 0.05]);
+    expect(await disabled()).toEqual({ undo: false, redo: true });
+    expect(await menu()).toBe('my-creature (your own)');
+    await page.locator('#editor').focus();
+    await page.keyboard.press('Control+z');
+    expect((await shownDoc(page)).bones).toHaveLength(1);
+    expect(await disabled()).toEqual({ undo: false, redo: false });
+    await page.keyboard.press('Control+Shift+Z');
+    expect((await shownDoc(page)).bones).toHaveLength(2);
+    expect(await disabled()).toEqual({ undo: false, redo: true });
+
+    // a preset over a drawing says how to get the drawing back, and undo does
+    await page.selectOption('#preset', 'spider');
+    expect(await menu()).toBe('spider');
+    expect(await page.locator('#editor-message').textContent()).toBe('loaded the spider preset. Undo (Ctrl+Z) brings your drawing back.');
+    await page.click('#undo');
+    expect((await shownDoc(page)).bones.map((b) => b.id)).toEqual(['torso', 'bone1']);
+    expect(await menu()).toBe('my-creature (your own)');
+    await page.click('#redo');
+    expect(await menu()).toBe('spider');
+    await page.click('input[value=move]');
+    const spider = loadPreset('spider').document;
+    const end = spider.bones[3].to;
+    await drag(page, end, [end[0] + 0.3, end[1]]);
+    expect(await menu()).toBe('spider (edited)');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('reports a negative width typed in the JSON and draws no block for it', async () => {
+    const { page, errors, context } = await withCreature();
+    const boneArea = async () => (await pixelsOf(page, '#editor', BONE, { tolerance: 20 })).count;
+    const d = await shownDoc(page);
+    const without = { ...d, bones: d.bones.slice(0, 2) };
+    await page.fill('#json', JSON.stringify(without));
+    await waitText(page, '#validation', 'valid: 2 bones, 1 joints');
+    const area = await boneArea();
+    d.bones[2].width = -1;
+    await page.fill('#json', JSON.stringify(d));
+    await waitText(page, '#validation', 'skeleton: bones[2].width: expected a number > 0, found number -1');
+    expect(await page.locator('#validation-bone').textContent()).toBe('bones[2] is bone "bone2", marked in red on the canvas');
+    expect(await boneArea()).toBeLessThan(area * 1.1);
+    expect((await pixelsOf(page, '#editor', BAD)).count).toBeGreaterThan(20);
+    // and the width field refuses one with its own name
+    await page.fill('#width', '-0.2');
+    await page.press('#width', 'Enter');
+    expect(await page.locator('#editor-message').textContent()).toBe('width: expected a number > 0 (m), found -0.2');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('names the run form’s fields in their errors, as the form calls them, and starts nothing while one is wrong', async () => {
+    const { page, errors, context } = await withCreature();
+    await page.fill('#mutation', '7');
+    expect(await page.locator('#options-error').textContent()).toBe('mutation: expected a number in [0, 1], found 7');
+    expect(await page.locator('#mutation').getAttribute('aria-invalid')).toBe('true');
+    await page.click('#start');
+    expect(await page.locator('#stop').isDisabled()).toBe(true);
+    await page.fill('#mutation', '0.3');
+    expect(await page.locator('#options-error').textContent()).toBe('');
+    await page.fill('#population', '1');
+    expect(await page.locator('#options-error').textContent()).toBe('population: expected an integer in [2, 9007199254740991], found 1');
+    await page.fill('#population', '6');
+    await page.fill('#elites', '6');
+    expect(await page.locator('#options-error').textContent()).toBe('elites: expected fewer elites than the population (6), found 6');
+    await page.fill('#elites', '1');
+    await page.fill('#generations', '');
+    expect(await page.locator('#options-error').textContent()).toBe('generations: enter a number');
+    expect(await page.locator('#options-error').textContent()).not.toMatch(/populationSize|mutationRate/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});

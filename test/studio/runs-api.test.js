@@ -1,0 +1,103 @@
+// The studio's runs are ordinary run directories: GET /api/runs lists the
+// CLI's runs beside the studio's, reports a half-written directory and skips
+// a foreign one; a stopped run resumes from its checkpoint to exactly the
+// result an uninterrupted run has; a run is deleted only once stopped; and
+// no run id reaches outside the runs folder.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { spawnSync } from 'node:child_process';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { call, readEvents } from './http.js';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+const withoutClock = (text) => text.trim().split('\n').map((l) => { const { seconds, ...r } = JSON.parse(l); return r; });
+
+describe('studio runs on disk', () => {
+  let studio;
+  let runsDir;
+  const post = (path, body = {}) => call(studio.port, path, { method: 'POST', body });
+  const start = async (options) => (await post('/api/runs', { skeleton: loadPreset('mudfish').document, options: { populationSize: 6, ...options } })).json();
+  beforeAll(async () => {
+    runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-disk-'));
+    const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-cli')], { encoding: 'utf8' });
+    expect(cli.status, cli.stderr).toBe(0);
+    mkdirSync(join(runsDir, 'torn'));
+    writeFileSync(join(runsDir, 'torn', 'config.json'), '{"version": 1, "skel');
+    mkdirSync(join(runsDir, 'notes'));
+    writeFileSync(join(runsDir, 'notes', 'readme.txt'), 'not a run');
+    writeFileSync(join(runsDir, 'stray.txt'), 'not a directory');
+    studio = await startStudio({ port: 0, runsDir, workers: 1 });
+  }, 60_000);
+  afterAll(() => studio?.close());
+
+  it('lists the CLI’s run, reports the half-written one and skips what is not a run', async () => {
+    const { runs, runsDir: dir } = (await call(studio.port, '/api/runs')).json();
+    expect(dir).toBe(runsDir);
+    const byId = Object.fromEntries(runs.map((r) => [r.id, r]));
+    expect(Object.keys(byId).sort()).toEqual(['mudfish-cli', 'torn']);
+    expect(byId['mudfish-cli']).toMatchObject({ creature: 'mudfish', state: 'finished', generations: 2, planned: 2, generation: 1, live: false, resumable: false });
+    expect(typeof byId['mudfish-cli'].bestFitness).toBe('number');
+    expect(byId.torn.state).toBe('unreadable');
+    expect(byId.torn.error).toMatch(/config\.json: not valid JSON at line 1/);
+    // the CLI's run opens like the studio's: its generations, its elite, its end
+    expect((await readEvents(studio.port, 'mudfish-cli')).map((e) => e.type)).toEqual(expect.arrayContaining(['generation', 'elite', 'done']));
+    const elite = JSON.parse(readFileSync(join(runsDir, 'mudfish-cli', 'elite.json'), 'utf8'));
+    const replay = await call(studio.port, `/api/runs/mudfish-cli/elites/${elite.generation}`);
+    expect(replay.status).toBe(200);
+    expect(replay.json().fitness).toEqual(elite.fitness);
+  });
+
+  it('resumes a stopped run from its checkpoint to the result of an uninterrupted one (determinism untouched)', async () => {
+    const whole = await start({ generations: 6, seed: 9 });
+    await studio.runs.get(whole.id).done;
+    const cut = await start({ generations: 6, seed: 9 });
+    expect(cut.id).not.toBe(whole.id);
+    await readEvents(studio.port, cut.id, { until: 'generation' });
+    await post(`/api/runs/${cut.id}/stop`);
+    await studio.runs.get(cut.id).done;
+    const stopped = (await call(studio.port, `/api/runs/${cut.id}`)).json();
+    expect(stopped).toMatchObject({ state: 'stopped', resumable: true });
+    expect(stopped.generations).toBeLessThan(6);
+    const resumed = (await post(`/api/runs/${cut.id}/resume`)).json();
+    expect(resumed.state).toBe('running');
+    await studio.runs.get(cut.id).done;
+    expect((await call(studio.port, `/api/runs/${cut.id}`)).json()).toMatchObject({ state: 'finished', generations: 6 });
+    // the whole run's story, generations before the stop included
+    expect((await readEvents(studio.port, cut.id)).filter((e) => e.type === 'generation').map((e) => e.data.generation)).toEqual([0, 1, 2, 3, 4, 5]);
+    const read = (id, f) => readFileSync(join(runsDir, id, f), 'utf8');
+    expect(withoutClock(read(cut.id, 'generations.jsonl'))).toEqual(withoutClock(read(whole.id, 'generations.jsonl')));
+    const [a, b] = [whole.id, cut.id].map((id) => JSON.parse(read(id, 'elite.json')));
+    expect([b.chromosome, b.fitness, b.generation]).toEqual([a.chromosome, a.fitness, a.generation]);
+    const again = await post(`/api/runs/${cut.id}/resume`);
+    expect([again.status, again.json().error]).toEqual([409, `run "${cut.id}" has finished all 6 generations: nothing to resume`]);
+  }, 60_000);
+
+  it('deletes a stopped run with its directory, refuses a live one, and never reaches outside the runs folder', async () => {
+    const live = await start({ generations: 100000 });
+    const refused = await call(studio.port, `/api/runs/${live.id}`, { method: 'DELETE' });
+    expect([refused.status, refused.json().error]).toEqual([409, `run "${live.id}" is running: stop it before deleting it`]);
+    await post(`/api/runs/${live.id}/stop`);
+    await studio.runs.get(live.id).done;
+    const gone = await call(studio.port, `/api/runs/${live.id}`, { method: 'DELETE' });
+    expect(gone.json()).toEqual({ id: live.id, deleted: true });
+    expect(existsSync(join(runsDir, live.id))).toBe(false);
+    expect((await call(studio.port, '/api/runs')).json().runs.map((r) => r.id)).not.toContain(live.id);
+    for (const id of ['..', '%2e%2e', 'notes', '%2Fetc', 'a%00b']) {
+      const r = await call(studio.port, `/api/runs/${id}`, { method: 'DELETE' });
+      expect(r.status, id).toBe(404);
+    }
+    expect(existsSync(join(runsDir, 'notes', 'readme.txt'))).toBe(true);
+    const bad = await call(studio.port, '/api/runs/%E0%A4%A', {});
+    expect(bad.status).toBe(404);
+  });
+
+  it('names the field of a bad option in its 400, for the page to show under the field', async () => {
+    const r = await post('/api/runs', { skeleton: loadPreset('mudfish').document, options: { mutationRate: 7 } });
+    expect(r.status).toBe(400);
+    expect(r.json()).toEqual({ error: 'mutationRate: expected a number in [0, 1], found 7', path: 'mutationRate' });
+  });
+});
