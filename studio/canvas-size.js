@@ -14,10 +14,10 @@ export function autoSize(canvas, onResize) {
   const ctx = canvas.getContext('2d');
   const size = { width: 0, height: 0, ctx };
   const apply = (notify = true) => {
-    const r = canvas.getBoundingClientRect();
+    // the content box: a border around the canvas is not drawn on
     const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(r.width));
-    const h = Math.max(1, Math.round(r.height));
+    const w = Math.max(1, canvas.clientWidth);
+    const h = Math.max(1, canvas.clientHeight);
     if (w === size.width && h === size.height && canvas.width === Math.round(w * dpr)) return;
     size.width = w;
     size.height = h;

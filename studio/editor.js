@@ -74,9 +74,11 @@ export function createEditor({ presets, onChange = () => {} }) {
   }
 
   // ---------- view ----------
+  /** The canvas's drawing area on the screen (inside its border). */
+  const origin = () => { const r = canvas.getBoundingClientRect(); return [r.left + canvas.clientLeft, r.top + canvas.clientTop]; };
   const toWorld = (e) => {
-    const r = canvas.getBoundingClientRect();
-    return [view.left + (e.clientX - r.left) / view.scale, (view.groundY - (e.clientY - r.top)) / view.scale];
+    const [ox, oy] = origin();
+    return [view.left + (e.clientX - ox) / view.scale, (view.groundY - (e.clientY - oy)) / view.scale];
   };
   const toScreen = ([x, y]) => [(x - view.left) * view.scale, view.groundY - y * view.scale];
   const clientOf = (e) => [e.clientX, e.clientY];
@@ -268,7 +270,11 @@ export function createEditor({ presets, onChange = () => {} }) {
       drag = { kind: 'goal', ...base };
       return;
     }
-    if (!editable) { drag = { kind: 'pan', ...base, why: 'the JSON is not a skeleton the mouse can edit: fix it, or undo' }; return; }
+    if (!editable) {
+      message('the JSON is not a skeleton the mouse can edit: fix it, or undo', 'hint');
+      drag = { kind: 'pan', ...base };
+      return;
+    }
     if (mode() === 'draw') {
       const parent = boneAt(doc, p);
       if (doc.bones.length === 0 || parent >= 0) drag = { kind: 'bone', from: snap(p), parent, ...base };
@@ -338,8 +344,8 @@ export function createEditor({ presets, onChange = () => {} }) {
   canvas.addEventListener('pointercancel', () => { drag = null; draw(); });
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
-    const r = canvas.getBoundingClientRect();
-    zoomAt(Math.exp(-e.deltaY * 0.0015), [e.clientX - r.left, e.clientY - r.top]);
+    const [ox, oy] = origin();
+    zoomAt(Math.exp(-e.deltaY * 0.0015), [e.clientX - ox, e.clientY - oy]);
   }, { passive: false });
   canvas.addEventListener('keydown', (e) => {
     const step = 40;

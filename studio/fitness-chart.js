@@ -38,12 +38,13 @@ export function createFitnessChart(canvas, viewSelect) {
 
   function applyView() {
     const y = chart.options.scales.y;
-    const [elite, best] = chart.data.datasets;
+    const [elite] = chart.data.datasets;
     if (viewSelect.value === 'zoom' && elite.data.length) {
       const from = firstGoal ?? 0;
-      const values = [...elite.data.slice(from), ...best.data.slice(from)];
+      // the elite's own range: a generation's best falls far below it and is clipped
+      const values = elite.data.slice(from);
       const lo = Math.min(...values);
-      const hi = Math.max(...elite.data.slice(from));
+      const hi = Math.max(...values);
       const pad = Math.max(1, (hi - lo) * 0.08);
       y.min = lo - pad;
       y.max = hi + pad;

@@ -22,9 +22,11 @@ export async function openPage(browser, studio, viewport = VIEWPORTS.wide, { con
 
 /** Client coordinates of a world point (m) in the editor, as the editor's view now maps it. */
 export async function screenOf(page, [x, y]) {
-  const box = await page.locator('#editor').boundingBox();
-  const v = await page.evaluate(() => window.studio.editorView());
-  return [box.x + (x - v.left) * v.scale, box.y + v.groundY - y * v.scale];
+  const { ox, oy, v } = await page.locator('#editor').evaluate((c) => {
+    const r = c.getBoundingClientRect();
+    return { ox: r.left + c.clientLeft, oy: r.top + c.clientTop, v: window.studio.editorView() };
+  });
+  return [ox + (x - v.left) * v.scale, oy + v.groundY - y * v.scale];
 }
 
 /** A mouse drag in the editor between two world points. */

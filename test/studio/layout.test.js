@@ -1,0 +1,121 @@
+// The page at 1520×1000, 1280×720 and 800×600 in Chromium: nothing is off
+// to the side, a laptop screen has the replay and its export on it without
+// scrolling, text is legible in the page and on its canvases, and axe-core
+// finds no violation of WCAG 2.1 A and AA (nor of its best practices).
+import { it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
+import { openPage, waitText, axeViolations, VIEWPORTS } from './page.js';
+
+const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
+const MIN_TEXT_PX = 12;
+
+describeWith(['chromium'], 'studio layout and accessibility', () => {
+  let studio;
+  let browser;
+  let context;
+  let runId;
+  beforeAll(async () => {
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-layout-')), workers: 1 });
+    browser = await launchChromium();
+    context = await browser.newContext({ deviceScaleFactor: 1 });
+    // every text the canvases draw, in the CSS pixels it is shown at
+    await context.addInitScript(() => {
+      const w = /** @type {any} */ (window);
+      w.canvasText = [];
+      const fillText = CanvasRenderingContext2D.prototype.fillText;
+      CanvasRenderingContext2D.prototype.fillText = function (...args) {
+        const px = Number(/([\d.]+)px/.exec(this.font)?.[1]);
+        const c = this.canvas;
+        const m = this.getTransform();
+        if (c.clientWidth) w.canvasText.push({ canvas: c.id, text: String(args[0]), px: px * Math.hypot(m.a, m.b) * (c.clientWidth / c.width) });
+        return fillText.apply(this, args);
+      };
+    });
+    // one finished run, so that the chart, the replay and its tables have something in them
+    const { page } = await openPage(browser, studio, VIEWPORTS.wide, { context });
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '6');
+    await page.fill('#generations', '2');
+    await page.click('#start');
+    runId = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000)).split(':')[0];
+    await page.close();
+  }, 90_000);
+  afterAll(async () => { await browser?.close(); await studio?.close(); });
+
+  /** A page at `viewport` showing the run, its elite replaying. */
+  async function at(viewport) {
+    const { page, errors } = await openPage(browser, studio, viewport, { context });
+    await page.setViewportSize(viewport);
+    await page.locator(`#runs-body tr[data-id="${runId}"]`).getByRole('button', { name: new RegExp(`^open ${runId}`) }).click();
+    await waitText(page, '#replay-caption', new RegExp(`of run ${runId}: fitness`));
+    await page.selectOption('#preset', 'spider');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    return { page, errors };
+  }
+  const box = (page, sel) => page.locator(sel).boundingBox();
+
+  for (const [name, viewport] of Object.entries(VIEWPORTS)) {
+    it(`fits ${viewport.width}×${viewport.height} (${name}): nothing off to the side, legible text, no accessibility violations`, async () => {
+      const { page, errors } = await at(viewport);
+      // nothing wider than the window, start included
+      expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(viewport.width);
+      for (const sel of ['#start', '#stop', '#editor', '#replay', '#chart', '#export', '#download-gif', '#runs']) {
+        const b = await box(page, sel);
+        expect(b.x, sel).toBeGreaterThanOrEqual(0);
+        expect(b.x + b.width, sel).toBeLessThanOrEqual(viewport.width);
+      }
+      // on a laptop screen and above, the replay and its export are on the first screen
+      if (viewport.height >= 720) {
+        for (const sel of ['#start', '#editor', '#chart', '#replay', '#scrub', '#terms', '#export', '#download-gif']) {
+          const b = await box(page, sel);
+          expect(b.y + b.height, sel).toBeLessThanOrEqual(viewport.height);
+        }
+      }
+      // text in the page: at least 12 px
+      const small = await page.evaluate((min) => [...document.querySelectorAll('body *')].filter((el) => {
+        const own = [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent.trim());
+        const r = el.getBoundingClientRect();
+        return own && r.width > 0 && r.height > 0 && parseFloat(getComputedStyle(el).fontSize) < min;
+      }).map((el) => `${el.tagName}#${el.id}: ${getComputedStyle(el).fontSize} "${el.textContent.trim().slice(0, 30)}"`), MIN_TEXT_PX);
+      expect(small).toEqual([]);
+      // text on the canvases, as shown: at least 12 px too (a canvas is drawn at its displayed size)
+      await page.evaluate(() => { /** @type {any} */ (window).canvasText = []; });
+      await page.locator('#editor').focus();
+      await page.keyboard.press('+'); // each canvas draws again, at this size
+      await page.keyboard.press('-');
+      await page.selectOption('#chart-view', 'zoom');
+      await page.selectOption('#chart-view', 'all');
+      await page.waitForFunction(() => new Set(/** @type {any} */ (window).canvasText.map((t) => t.canvas)).size >= 3);
+      const drawn = await page.evaluate(() => /** @type {any} */ (window).canvasText);
+      const tiny = drawn.filter((t) => t.px < MIN_TEXT_PX - 0.01).map((t) => `${t.canvas}: ${t.px.toFixed(1)} px "${t.text}"`);
+      expect([...new Set(tiny)]).toEqual([]);
+      for (const sel of ['#editor', '#replay']) {
+        const scale = await page.locator(sel).evaluate((c) => c.width / c.clientWidth);
+        expect(scale, sel).toBe(1);
+      }
+      expect(await axeViolations(page, AXE_TAGS)).toEqual([]);
+      expect(errors).toEqual([]);
+      await page.close();
+    }, 60_000);
+  }
+
+  it('gives the scrub bar, the canvases and every button a name, and the scrub bar a time label', async () => {
+    const { page } = await at(VIEWPORTS.laptop);
+    await page.click('#play'); // paused, so that the label holds still
+    expect(await page.locator('#play').textContent()).toBe('play');
+    const scrub = page.getByRole('slider', { name: 'time' });
+    expect(await scrub.getAttribute('aria-valuetext')).toMatch(/^t = [\d.]+ s of [\d.]+ s · /);
+    expect(await page.locator('#replay-time').textContent()).toBe(await scrub.getAttribute('aria-valuetext'));
+    expect(await page.getByRole('img', { name: /^skeleton editor/ }).count()).toBe(1);
+    expect(await page.getByRole('img', { name: /^fitness chart: elite [\d,.-]+ after 2 of 2 generations$/ }).count()).toBe(1);
+    expect(await page.getByRole('img', { name: new RegExp(`^mudfish, generation \\d+ of run ${runId}`) }).count()).toBe(1);
+    const unnamed = await page.locator('button').evaluateAll((bs) => bs.filter((b) => !b.hidden && !(b.getAttribute('aria-label') || b.textContent.trim())).length);
+    expect(unnamed).toBe(0);
+    await page.close();
+  });
+});

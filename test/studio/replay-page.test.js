@@ -1,0 +1,155 @@
+// The replay panel and the chart, in Chromium: what the elite list selects,
+// what the canvas draws, what the caption and the terms say are always one
+// elite of one named run (or an import), through runs started one after the
+// other, "follow the newest" on and off, and an import. The scrub bar says
+// the time and where the goal is; the terms say their units; the chart has a
+// view in which gains after the goal show.
+import { it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
+import { openPage, waitText, fitnessIn } from './page.js';
+
+describeWith(['chromium'], 'studio replay and chart, used for real', () => {
+  let studio;
+  let browser;
+  beforeAll(async () => {
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-replay-')), workers: 1 });
+    browser = await launchChromium();
+  }, 60_000);
+  afterAll(async () => { await browser?.close(); await studio?.close(); });
+
+  async function run(page, { seed, generations = 3 }) {
+    await page.fill('#seed', String(seed));
+    await page.fill('#generations', String(generations));
+    await page.click('#start');
+    const status = await waitText(page, '#run-status', new RegExp(`^mudfish-[\\w-]+: finished · generation ${generations} of ${generations}`), 60_000);
+    return status.split(':')[0];
+  }
+  /** What the user sees of the replay: the list's choice, the caption, the total in the terms. */
+  const seen = (page) => page.evaluate(() => {
+    const list = /** @type {HTMLSelectElement} */ (document.getElementById('elites-list'));
+    const option = list.selectedOptions[0];
+    const total = [...document.querySelectorAll('#terms tbody tr')].find((tr) => tr.firstElementChild.textContent === 'total');
+    return {
+      option: option?.textContent ?? '', group: option?.parentElement.tagName === 'OPTGROUP' ? option.parentElement.label : '',
+      caption: document.getElementById('replay-caption').textContent, total: total ? total.children[1].textContent : null,
+    };
+  });
+  /** The three agree on one fitness (the list and caption show one decimal). */
+  function agree(s) {
+    expect(fitnessIn(s.option)).toBe(fitnessIn(s.caption));
+    expect(Number(s.total.replace(/,/g, '')).toFixed(1)).toBe(fitnessIn(s.caption).toFixed(1));
+  }
+  const pick = (page, label) => page.selectOption('#elites-list', { label });
+
+  it('always shows one elite of one named run in the list, the canvas, the caption and the terms', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '6');
+    const a = await run(page, { seed: 1 });
+    await waitText(page, '#replay-caption', new RegExp(`of run ${a}: fitness`));
+    agree(await seen(page));
+
+    // follow off, generation 0 of run A, then a run B with seed 2
+    await page.uncheck('#follow');
+    const first = (await seen(page)) && await page.locator('#elites-list option').first().textContent();
+    expect(first).toMatch(/^generation 0: /);
+    await pick(page, first);
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation 0 of run ${a}: fitness`));
+    const a0 = await seen(page);
+    agree(a0);
+    expect(a0.group).toBe(`run ${a}`);
+    const b = await run(page, { seed: 2 });
+    const afterB = await seen(page);
+    // nothing of run A is shown while run B's elites are listed
+    expect(afterB.caption).toBe(`pick an elite of run ${b} ("follow the newest" is off)`);
+    expect(afterB.option).toBe('pick an elite');
+    expect(afterB.total).toBeNull();
+    expect(await page.locator('#elites-list optgroup').getAttribute('label')).toBe(`run ${b}`);
+    await pick(page, await page.locator('#elites-list optgroup option').first().textContent());
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation 0 of run ${b}: fitness`));
+    agree(await seen(page));
+
+    // follow on: run B's newest, then run C's, never one of another run
+    await page.check('#follow');
+    const newestB = await page.locator('#elites-list optgroup option').last().textContent();
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation ${/generation (\d+)/.exec(newestB)[1]} of run ${b}: fitness`));
+    agree(await seen(page));
+    await page.fill('#seed', '3');
+    await page.click('#start');
+    const c = (await waitText(page, '#run-status', /^mudfish-[\w-]+: (evaluating|generation)/)).split(':')[0];
+    expect(c).not.toBe(b);
+    expect((await seen(page)).caption).not.toContain(`run ${b}`);
+    await waitText(page, '#run-status', new RegExp(`^${c}: finished`), 60_000);
+    const newestC = await page.locator('#elites-list optgroup option').last().textContent();
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation ${/generation (\d+)/.exec(newestC)[1]} of run ${c}: fitness`));
+    const shownC = await seen(page);
+    agree(shownC);
+    expect(shownC.option).toBe(newestC);
+
+    // an import is selected in the list as what plays, and says it is not from a run
+    await page.click('#export');
+    await page.click('#import');
+    await waitText(page, '#elite-result', 'imported: replays to its recorded fitness exactly');
+    const imported = await seen(page);
+    expect(imported.group).toBe('imported');
+    expect(imported.option).toMatch(/^imported mudfish, generation \d+: /);
+    expect(imported.caption).toMatch(/^mudfish, generation \d+, imported \(not from a run\): fitness /);
+    agree(imported);
+    expect(await page.locator('#follow').isChecked()).toBe(false);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 180_000);
+
+  it('labels the scrub bar with the time and the goal, ending at the moment the goal is reached; the terms say their units; the chart zooms on the elite', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    // a goal 1 m away: the elite reaches it in generation 0, and goes on getting faster
+    await page.fill('#goal', '1');
+    await page.press('#goal', 'Enter');
+    await page.fill('#population', '6');
+    const id = await run(page, { seed: 1, generations: 8 });
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation \\d+ of run ${id}: fitness 99`));
+
+    const slider = page.getByRole('slider', { name: 'time' });
+    await slider.focus();
+    await page.keyboard.press('End');
+    const end = await waitText(page, '#replay-time', /^t = ([\d.]+) s of \1 s · goal reached at \1 s$/);
+    expect(await slider.getAttribute('aria-valuetext')).toBe(end);
+    const seconds = Number(/of ([\d.]+) s/.exec(end)[1]);
+    await page.keyboard.press('Home');
+    expect(await waitText(page, '#replay-time', /^t = 0\.00 s/)).toBe(`t = 0.00 s of ${seconds.toFixed(2)} s · to goal 1.00 m`);
+    // back from the end, past the half second the last pose is held for
+    await page.keyboard.press('End');
+    for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowLeft');
+    expect(await page.locator('#replay-time').textContent()).toMatch(/ · to goal 0\.\d\d m$/);
+
+    // the terms, in their units: the time term is points for steps, and the steps are the replay's
+    const rows = await page.locator('#terms tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.children].map((c) => c.textContent)));
+    expect(await page.locator('#terms thead th').allTextContents()).toEqual(['term', 'points', 'what it measured']);
+    const byTerm = Object.fromEntries(rows.map(([t, ...rest]) => [t, rest]));
+    expect(byTerm.distance[1]).toBe('furthest head progress 1 m of 1 m (100,000 a metre)');
+    const [, steps, s] = /^(\d+) steps = ([\d.]+) s \(−0\.01 a step\)$/.exec(byTerm.time[1]);
+    expect(Number(s)).toBeCloseTo(seconds, 2);
+    expect(Number(steps)).toBe(Math.round(seconds * 60));
+    expect(Number(byTerm.time[0])).toBeCloseTo(-0.01 * Number(steps), 6);
+    expect(byTerm['head contact'][1]).toBe('head never touched the ground');
+
+    // the chart: on the whole range the elite is flat once the goal is reached; zoomed, its gains show
+    const eliteSpan = () => page.evaluate(() => {
+      const ys = /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).getDatasetMeta(0).data.map((p) => p.y);
+      return Math.max(...ys) - Math.min(...ys);
+    });
+    expect(await eliteSpan()).toBeLessThan(3);
+    await page.selectOption('#chart-view', 'zoom');
+    expect(await eliteSpan()).toBeGreaterThan(40);
+    expect(await page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).options.scales.y.title.text))
+      .toBe('fitness from generation 0');
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+});
