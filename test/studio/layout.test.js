@@ -10,6 +10,8 @@ import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, waitText, axeViolations, VIEWPORTS } from './page.js';
+import { call } from './http.js';
+import { loadPreset } from '../../lib/node/presets.js';
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
 const MIN_TEXT_PX = 12;
@@ -37,31 +39,29 @@ describeWith(['chromium'], 'studio layout and accessibility', () => {
       };
     });
     // one finished run, so that the chart, the replay and its tables have something in them
-    const { page } = await openPage(browser, studio, VIEWPORTS.wide, { context });
-    await page.selectOption('#preset', 'mudfish');
-    await page.fill('#population', '6');
-    await page.fill('#generations', '2');
-    await page.click('#start');
-    runId = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000)).split(':')[0];
-    await page.close();
+    const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { populationSize: 6, generations: 2 } } });
+    runId = r.json().id;
+    await studio.runs.get(runId).done;
   }, 90_000);
   afterAll(async () => { await browser?.close(); await studio?.close(); });
 
-  /** A page at `viewport` showing the run, its elite replaying. */
-  async function at(viewport) {
+  /** A page at `viewport`, as it opens; with `withRun`, showing the run with its elite replaying. */
+  async function at(viewport, { withRun = true } = {}) {
     const { page, errors } = await openPage(browser, studio, viewport, { context });
     await page.setViewportSize(viewport);
-    await page.locator(`#runs-body tr[data-id="${runId}"]`).getByRole('button', { name: new RegExp(`^open ${runId}`) }).click();
-    await waitText(page, '#replay-caption', new RegExp(`of run ${runId}: fitness`));
     await page.selectOption('#preset', 'spider');
+    if (withRun) {
+      await page.locator(`#runs-body tr[data-id="${runId}"]`).getByRole('button', { name: new RegExp(`^open ${runId}`) }).click();
+      await waitText(page, '#replay-caption', new RegExp(`of run ${runId}: fitness`));
+    }
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     return { page, errors };
   }
   const box = (page, sel) => page.locator(sel).boundingBox();
 
-  for (const [name, viewport] of Object.entries(VIEWPORTS)) {
-    it(`fits ${viewport.width}×${viewport.height} (${name}): nothing off to the side, legible text, no accessibility violations`, async () => {
-      const { page, errors } = await at(viewport);
+  for (const [[name, viewport], withRun] of Object.entries(VIEWPORTS).flatMap((v) => [[v, false], [v, true]])) {
+    it(`fits ${viewport.width}×${viewport.height} (${name}) ${withRun ? 'with a run open' : 'as it opens'}: nothing off to the side, legible text, no accessibility violations`, async () => {
+      const { page, errors } = await at(viewport, { withRun });
       // nothing wider than the window, start included
       expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(viewport.width);
       for (const sel of ['#start', '#stop', '#editor', '#replay', '#chart', '#export', '#download-gif', '#runs']) {
@@ -90,7 +90,8 @@ describeWith(['chromium'], 'studio layout and accessibility', () => {
       await page.keyboard.press('-');
       await page.selectOption('#chart-view', 'zoom');
       await page.selectOption('#chart-view', 'all');
-      await page.waitForFunction(() => new Set(/** @type {any} */ (window).canvasText.map((t) => t.canvas)).size >= 3);
+      // the editor and the chart; the replay too once it plays (it redraws every frame)
+      await page.waitForFunction((n) => new Set(/** @type {any} */ (window).canvasText.map((t) => t.canvas)).size >= n, withRun ? 3 : 2);
       const drawn = await page.evaluate(() => /** @type {any} */ (window).canvasText);
       const tiny = drawn.filter((t) => t.px < MIN_TEXT_PX - 0.01).map((t) => `${t.canvas}: ${t.px.toFixed(1)} px "${t.text}"`);
       expect([...new Set(tiny)]).toEqual([]);
