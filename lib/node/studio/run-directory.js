@@ -18,7 +18,7 @@ import { SkelevoError } from '../../errors.js';
  * @property {string} id           the directory's name
  * @property {string} dir
  * @property {string | null} creature  the skeleton's name
- * @property {'running' | 'paused' | 'stopped' | 'finished' | 'failed' | 'unreadable'} state
+ * @property {string} state  'running', 'paused', 'stopped', 'finished', 'failed' or 'unreadable'
  * @property {number} generations  generations finished
  * @property {number | null} planned   generations the run was asked for
  * @property {number | null} generation  the last finished generation
