@@ -1,12 +1,14 @@
 // The skeleton editor: a canvas to draw, move and select bones, a view that
 // zooms and pans, undo and redo, the JSON the CLI reads, and the library's
-// own validation. Every message has one place and is recomputed from the
-// document, so that none outlives the edit it was about.
+// own validation. Each message has one place: the validation is worked out
+// again from the document after every change, undo included, and the line
+// under the canvas is about the last gesture only, so that none outlives
+// the edit it was about.
 import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { validateSkeleton, SkelevoError } from '/lib/core.js';
 import {
-  emptyDoc, isEditable, isDrawable, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength,
+  emptyDoc, isEditable, isDrawable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength,
   documentOf, boneOfPath,
 } from '/studio/skeleton-doc.js';
 import { autoSize } from '/studio/canvas-size.js';
@@ -66,7 +68,7 @@ export function createEditor({ presets, onChange = () => {} }) {
         const b = isEditable(doc) ? doc.bones[bad] : undefined;
         if (b) {
           const id = typeof b.id === 'string' ? `bone "${b.id}"` : 'a bone without an id';
-          where = `bones[${bad}] is ${id}${isDrawable(b) || (Array.isArray(b.from) && Array.isArray(b.to)) ? ', marked in red on the canvas' : ''}`;
+          where = `bones[${bad}] is ${id}${hasEnds(b) ? ', marked in red on the canvas' : ''}`;
         }
       }
     }
@@ -156,9 +158,8 @@ export function createEditor({ presets, onChange = () => {} }) {
     const { ctx, width: W, height: H } = size;
     drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
     const bones = isEditable(d) ? d.bones : [];
-    const fin = (b) => b && Array.isArray(b.from) && Array.isArray(b.to) && [...b.from, ...b.to].every(Number.isFinite);
-    if (selected >= 0 && fin(bones[selected])) outline(ctx, bones[selected], SELECTED);
-    if (bad >= 0 && fin(bones[bad]) && !preview) outline(ctx, bones[bad], BAD, { dash: [6, 4], pad: 6 });
+    if (selected >= 0 && hasEnds(bones[selected])) outline(ctx, bones[selected], SELECTED);
+    if (bad >= 0 && hasEnds(bones[bad]) && !preview) outline(ctx, bones[bad], BAD, { dash: [6, 4], pad: 6 });
     if (mode() === 'move') {
       ctx.fillStyle = '#1f3556';
       for (const [, , q] of ends(d)) { const [x, y] = toScreen(q); ctx.fillRect(x - 3, y - 3, 6, 6); }
@@ -170,8 +171,7 @@ export function createEditor({ presets, onChange = () => {} }) {
       ctx.fillStyle = '#1e7a34';
       ctx.font = `bold ${STYLE.textSize}px ${STYLE.font}`;
       ctx.textBaseline = 'top';
-      const off = gx > W ? ' →' : gx < 0 ? ' ←' : '';
-      const label = `${off === ' ←' ? '← ' : ''}goal ${g} m${off === ' →' ? off : ''}${off ? '' : ' (drag)'}`;
+      const label = gx > W ? `goal ${g} m →` : gx < 0 ? `← goal ${g} m` : `goal ${g} m (drag)`;
       ctx.textAlign = 'left';
       ctx.fillText(label, Math.max(4, Math.min(gx + 5, W - ctx.measureText(label).width - 4)), 6);
     }
@@ -180,13 +180,14 @@ export function createEditor({ presets, onChange = () => {} }) {
   // ---------- changes ----------
   function refresh({ keepText = false } = {}) {
     if (!isEditable(doc) || selected >= doc.bones.length) selected = -1;
+    // the text first: a parse error of text that is replaced no longer holds
+    if (!keepText) { $('json').value = JSON.stringify(doc, null, 2); jsonError = null; }
     validate();
     draw();
-    if (!keepText) { $('json').value = JSON.stringify(doc, null, 2); jsonError = null; }
     const g = goalOf(doc);
     if (Number.isFinite(g)) $('goal').value = String(g);
     if (selected >= 0 && Number.isFinite(doc.bones[selected].width)) $('width').value = String(doc.bones[selected].width);
-    $('undo').disabled = history.length <= 1;
+    $('undo').disabled = history.length <= 1 && !jsonError;
     $('redo').disabled = future.length === 0;
     $('delete').disabled = selected < 0;
     describePreset();
@@ -209,6 +210,12 @@ export function createEditor({ presets, onChange = () => {} }) {
     refresh({ keepText });
   }
   function undo() {
+    if (jsonError) {
+      // what is to undo is the typing that broke the JSON: back to the last text that parsed
+      refresh();
+      message('the JSON is back to its last version that parsed');
+      return;
+    }
     if (history.length <= 1) return;
     future.push(history.pop());
     doc = JSON.parse(history.at(-1));
@@ -397,6 +404,7 @@ export function createEditor({ presets, onChange = () => {} }) {
     } catch (err) {
       jsonError = err.message;
       validate();
+      $('undo').disabled = false;
       return;
     }
     jsonError = null;

@@ -18,6 +18,9 @@ export const isEditable = (doc) => isObject(doc) && Array.isArray(doc.bones) && 
 export const isDrawable = (b) => isObject(b) && isPoint(b.from) && isPoint(b.to) && Number.isFinite(b.width) && b.width > 0
   && Math.hypot(b.to[0] - b.from[0], b.to[1] - b.from[1]) > 0;
 
+/** Whether a bone has two finite ends, so that where it is can be shown even if it cannot be drawn. */
+export const hasEnds = (b) => isObject(b) && isPoint(b.from) && isPoint(b.to);
+
 /** The bone list of any value, as far as it is one. */
 const bonesOf = (doc) => (isObject(doc) && Array.isArray(doc.bones) ? doc.bones : []);
 

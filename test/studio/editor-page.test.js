@@ -116,6 +116,12 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
     expect(await page.locator('#validation-bone').textContent()).toBe('');
     expect((await pixelsOf(page, '#editor', BAD)).count).toBe(0);
+    // JSON broken while typing: undo goes back to the text that parsed, and the error goes with it
+    await page.fill('#json', '{"version": 1, "bones": [');
+    await waitText(page, '#validation', /^the JSON does not parse: /);
+    await page.click('#undo');
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    expect((await shownDoc(page)).bones).toHaveLength(4);
 
     // the import's result appears beside the import button, not in another panel
     await page.fill('#elite-json', '{"not json');
