@@ -15,11 +15,12 @@ const studio = window.studio = { doc: null, valid: false, generations: [], repla
 
 renderRunOptions(document.getElementById('run-options-fields'));
 const presets = await api('/api/presets');
-const editor = createEditor({ presets });
+let runs = null;
+const editor = createEditor({ presets, onChange: (doc, valid) => runs?.skeletonChanged(valid) });
 const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getElementById('chart')), /** @type {HTMLSelectElement} */ (document.getElementById('chart-view')));
 chart.reset(null);
 const replay = createReplay();
-const runs = createRuns({ editor, chart, replay });
+runs = createRuns({ editor, chart, replay });
 
 // Nothing is lost by leaving: the drawing is kept and runs go on without the
 // page. Leaving asks first only when something would be: a drawing the

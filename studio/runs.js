@@ -117,11 +117,14 @@ export function createRuns({ editor, chart, replay }) {
     on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
   }
 
+  // Why the last start did not start: beside start, until the skeleton is fixed or start is tried again.
+  const startError = (text = '') => { $('start-error').textContent = text; };
   async function start() {
+    startError();
     const { options, problem } = readRunOptions();
     showProblem(problem);
     if (problem) return;
-    if (!editor.valid) { status(`the skeleton is not valid yet: ${$('validation').textContent}`); return; }
+    if (!editor.valid) { startError(`the skeleton is not valid yet: ${$('validation').textContent}`); return; }
     starting = true; // a second click while the first is on its way starts nothing
     buttons();
     try {
@@ -130,7 +133,7 @@ export function createRuns({ editor, chart, replay }) {
       refreshList();
     } catch (err) {
       if (err.path) showProblem(describeProblem(err.path, err.message.startsWith(`${err.path}: `) ? err.message.slice(err.path.length + 2) : err.message));
-      else status(`could not start: ${err.message}`);
+      else startError(`could not start: ${err.message}`);
     } finally {
       starting = false;
       buttons();
@@ -238,6 +241,8 @@ export function createRuns({ editor, chart, replay }) {
 
   refresh();
   return {
+    /** The editor's document changed: a start refused for its skeleton may no longer be. */
+    skeletonChanged(valid) { if (valid && $('start-error').textContent.startsWith('the skeleton')) startError(); },
     async init() {
       await refreshList();
       const id = load('session', 'run');

@@ -260,6 +260,14 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await page.fill('#generations', '');
     expect(await page.locator('#options-error').textContent()).toBe('generations: enter a number');
     expect(await page.locator('#options-error').textContent()).not.toMatch(/populationSize|mutationRate/);
+    // a skeleton that is not valid: start says why, beside start, until it is fixed
+    await page.fill('#generations', '3');
+    await page.click('#clear');
+    await page.click('#start');
+    expect(await page.locator('#start-error').textContent()).toBe('the skeleton is not valid yet: draw a torso to start');
+    await page.keyboard.press('Control+z');
+    await waitText(page, '#validation', 'valid: 3 bones, 2 joints');
+    expect(await page.locator('#start-error').textContent()).toBe('');
     expect(errors).toEqual([]);
     await context.close();
   });
