@@ -2,9 +2,9 @@
 // exact messages. Numbers are the reference report's where it gives them.
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
-import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile } from './fitness/index.js';
 import { GA_DEFAULTS } from './genetic-algorithm.js';
-import { checkOptions, integerIn, numberIn, boolean } from './options.js';
+import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 
 /**
  * @typedef {object} RunConfig
@@ -14,12 +14,15 @@ import { checkOptions, integerIn, numberIn, boolean } from './options.js';
  * @property {number} mutationRate    per-gene resampling probability (0.35)
  * @property {number} elites          best-of-run individuals carried over unchanged (1)
  * @property {number} crossoverRate   probability a selected pair is crossed (1)
+ * @property {'roulette' | 'rank' | 'tournament'} selection  how the GA picks parents ('roulette', the report's)
  * @property {number} timeStep        s (1/60)
  * @property {number} velocityIterations (8)
  * @property {number} positionIterations (3)
  * @property {number} maxSteps        steps per evaluation (1200 = 20 s)
  * @property {number} motorStrength   motor torque scale (see motorTorques)
- * @property {import('./fitness.js').FitnessWeights} fitnessWeights
+ * @property {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} fitness
+ *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
+ * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
  * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
  */
 
@@ -31,11 +34,13 @@ export const DEFAULT_CONFIG = Object.freeze({
   mutationRate: GA_DEFAULTS.mutationRate,
   elites: GA_DEFAULTS.elites,
   crossoverRate: GA_DEFAULTS.crossoverRate,
+  selection: GA_DEFAULTS.selection,
   timeStep: SIMULATION_DEFAULTS.timeStep,
   velocityIterations: SIMULATION_DEFAULTS.velocityIterations,
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
   maxSteps: SIMULATION_DEFAULTS.maxSteps,
   motorStrength: SIMULATION_DEFAULTS.motorStrength,
+  fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
 });
@@ -47,17 +52,22 @@ const RULES = {
   mutationRate: numberIn(0, 1),
   elites: integerIn(0),
   crossoverRate: numberIn(0, 1),
+  selection: oneOf(['roulette', 'rank', 'tournament']),
   timeStep: numberIn(0, 1, { openMin: true }),
   velocityIterations: integerIn(1, 1000),
   positionIterations: integerIn(1, 1000),
   maxSteps: integerIn(1),
   motorStrength: numberIn(0, 1e6, { openMin: true }),
   stopAtGoal: boolean,
+  fitness: () => null, // checked by resolveProfile, with its own messages
   fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
-const WEIGHT_RULES = {
+const REPORT_WEIGHT_RULES = {
   goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
+/** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0). */
+const weightRules = (profile) => (profile === reportProfile ? REPORT_WEIGHT_RULES
+  : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)])));
 
 /**
  * Merges options over the defaults and validates the result. Options left
@@ -68,7 +78,8 @@ const WEIGHT_RULES = {
  */
 export function resolveConfig(options = {}, { file } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
-  config.fitnessWeights = checkOptions(WEIGHT_RULES, DEFAULT_FITNESS_WEIGHTS, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
+  const profile = resolveProfile(config.fitness, { file });
+  config.fitnessWeights = checkOptions(weightRules(profile), profile.weights, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
@@ -77,6 +88,6 @@ export function resolveConfig(options = {}, { file } = {}) {
 
 /** The simulation options a config implies. */
 export function simulationOptions(config) {
-  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitnessWeights } = config;
-  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitnessWeights };
+  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
+  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
 }

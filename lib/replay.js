@@ -3,15 +3,17 @@ import { parseEliteDocument } from './elite.js';
 import { simulate } from './simulate.js';
 import { simulationOptions } from './config.js';
 import { ReplayMismatchError } from './errors.js';
+import { reportProfile } from './fitness/index.js';
 import { sameEngine, describeEngine } from './engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from './runtime.js';
 
-export const FITNESS_TERMS = Object.freeze(['total', 'distance', 'backtrack', 'headContact', 'time']);
+/** The report profile's terms (every profile's list is its `terms`). */
+export const FITNESS_TERMS = reportProfile.terms;
 
 /**
  * @typedef {object} ReplayResult
  * @property {import('./simulate.js').SimulationResult} result
- * @property {import('./fitness.js').FitnessTerms} recorded
+ * @property {import('./fitness/index.js').FitnessTerms} recorded
  * @property {boolean} matches  every term reproduced to the bit
  * @property {{ term: string, recorded: number, replayed: number }[]} differences
  * @property {boolean} sameEngine   replayed on the engine build that recorded it
@@ -22,16 +24,18 @@ export const FITNESS_TERMS = Object.freeze(['total', 'distance', 'backtrack', 'h
 /**
  * @param {unknown} doc  an elite document, or what parseEliteDocument returned
  * @param {import('./physics-adapter.js').Engine} engine
- * @param {{ file?: string, recordEvery?: number }} [options]
+ * @param {{ file?: string, recordEvery?: number, gait?: boolean }} [options]  gait: measure the gait metrics too
  * @returns {ReplayResult}
  */
-export function replayElite(doc, engine, { file, recordEvery } = {}) {
+export function replayElite(doc, engine, { file, recordEvery, gait } = {}) {
   const elite = parseEliteDocument(doc, { file });
-  const result = simulate(engine, elite.model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery });
+  const result = simulate(engine, elite.model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery, gait });
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
   // (=== rather than Object.is: JSON cannot keep the sign of a zero.)
-  const differences = FITNESS_TERMS.filter((t) => result.fitness[t] !== elite.fitness[t])
+  // every term either side has: a term missing on one side is a difference too
+  const terms = [...new Set([...Object.keys(elite.fitness), ...Object.keys(result.fitness)])];
+  const differences = terms.filter((t) => result.fitness[t] !== elite.fitness[t])
     .map((term) => ({ term, recorded: elite.fitness[term], replayed: result.fitness[term] }));
   return {
     result, recorded: elite.fitness, matches: differences.length === 0, differences, elite,
