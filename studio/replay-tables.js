@@ -3,7 +3,7 @@
 // Each gets the elite being replayed and returns its rows; every value says
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
-import { DEFAULT_FITNESS_WEIGHTS, DEFAULT_CONFIG } from '/lib/core.js';
+import { DEFAULT_CONFIG, TERMS, resolveProfile, SkelevoError } from '/lib/core.js';
 
 const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
 // `|| 0`: a term of -0 points reads as 0, not "-0"
@@ -30,7 +30,15 @@ export const REPLAY_TABLES = [
     caption: 'fitness terms',
     columns: ['term', 'points', 'what it measured'],
     rows({ fitness: f, elite }) {
-      const w = { ...DEFAULT_FITNESS_WEIGHTS, ...elite?.config?.fitnessWeights };
+      let profile;
+      try {
+        profile = resolveProfile(elite?.config?.fitness);
+      } catch (e) {
+        if (!(e instanceof SkelevoError)) throw e;
+        return Object.entries(f).map(([t, v]) => [t, pts(v), '']);
+      }
+      const w = { ...profile.weights, ...elite?.config?.fitnessWeights };
+      if (profile.name !== 'report') return [...profileRows(profile, f, w), ['total', pts(f.total), 'the sum, which the run ranks by']];
       const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
       const goal = elite?.skeleton?.goal?.distance;
       const perMetre = goal > 0 ? w.goal / goal : NaN;
@@ -47,6 +55,15 @@ export const REPLAY_TABLES = [
     },
   },
 ];
+
+/**
+ * The terms of a profile made of library terms: each is its weight times a
+ * dimensionless value, which the description says how to read.
+ */
+function profileRows(profile, f, w) {
+  return profile.terms.filter((t) => t !== 'total').map((t) => [t, pts(f[t] ?? 0),
+    `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${TERMS[t]?.description ?? ''}`]);
+}
 
 /** Renders every table for `shown` (or empty ones, when nothing is shown). */
 export function renderReplayTables(container, shown, caption) {

@@ -25,6 +25,8 @@ describe('studio runs on disk', () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-disk-'));
     const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-cli')], { encoding: 'utf8' });
     expect(cli.status, cli.stderr).toBe(0);
+    const natural = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--fitness', 'natural', '--generations', '1', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-natural')], { encoding: 'utf8' });
+    expect(natural.status, natural.stderr).toBe(0);
     mkdirSync(join(runsDir, 'torn'));
     writeFileSync(join(runsDir, 'torn', 'config.json'), '{"version": 1, "skel');
     mkdirSync(join(runsDir, 'notes'));
@@ -38,7 +40,10 @@ describe('studio runs on disk', () => {
     const { runs, runsDir: dir } = (await call(studio.port, '/api/runs')).json();
     expect(dir).toBe(runsDir);
     const byId = Object.fromEntries(runs.map((r) => [r.id, r]));
-    expect(Object.keys(byId).sort()).toEqual(['mudfish-cli', 'torn']);
+    expect(Object.keys(byId).sort()).toEqual(['mudfish-cli', 'mudfish-natural', 'torn']);
+    // each run's goal level is its own profile's: the report's goal weight, the natural one's progress weight
+    expect(byId['mudfish-cli'].goal).toBe(100000);
+    expect(byId['mudfish-natural']).toMatchObject({ state: 'finished', goal: 100000, generations: 1 });
     expect(byId['mudfish-cli']).toMatchObject({ creature: 'mudfish', state: 'finished', generations: 2, planned: 2, generation: 1, live: false, resumable: false });
     expect(typeof byId['mudfish-cli'].bestFitness).toBe('number');
     expect(byId.torn.state).toBe('unreadable');

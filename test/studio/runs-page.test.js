@@ -26,6 +26,8 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-runs-'));
     const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-cli')], { encoding: 'utf8' });
     expect(cli.status, cli.stderr).toBe(0);
+    const natural = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--fitness', 'natural', '--generations', '1', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-natural')], { encoding: 'utf8' });
+    expect(natural.status, natural.stderr).toBe(0);
     mkdirSync(join(runsDir, 'torn'));
     writeFileSync(join(runsDir, 'torn', 'config.json'), '{"version": 1, "skel');
     mkdirSync(join(runsDir, 'notes'));
@@ -140,6 +142,12 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     await row(page, 'mudfish-cli').getByRole('button', { name: /^open mudfish-cli/ }).click();
     await waitText(page, '#run-status', /^mudfish-cli: finished · generation 2 of 2 · elite /);
     await waitText(page, '#replay-caption', `mudfish, generation ${elite.generation} of run mudfish-cli: fitness ${elite.fitness.total.toFixed(1)}`);
+
+    // a run of another fitness profile: its own terms, each with its weight
+    await row(page, 'mudfish-natural').getByRole('button', { name: /^open mudfish-natural/ }).click();
+    await waitText(page, '#replay-caption', /^mudfish, generation 0 of run mudfish-natural: fitness/);
+    expect(await page.locator('#terms tbody th').allTextContents()).toEqual(['progress', 'survival', 'finish', 'tilt', 'energy', 'total']);
+    expect(await page.locator('#terms tbody tr').first().locator('td').nth(1).textContent()).toMatch(/^[\d.]+ × 100,000: head progress towards the goal/);
 
     // a stopped run resumes from the list to its end (paused first, so that it stops before its end)
     await page.selectOption('#preset', 'mudfish');

@@ -9,6 +9,7 @@ import { join, basename } from 'node:path';
 import { RUN_FILES } from '../run.js';
 import { readJsonFile } from '../files.js';
 import { resolveConfig } from '../../config.js';
+import { goalLevel } from './goal-level.js';
 import { parseEliteDocument } from '../../elite.js';
 import { runIsComplete } from '../../evolve.js';
 import { SkelevoError } from '../../errors.js';
@@ -24,7 +25,7 @@ import { SkelevoError } from '../../errors.js';
  * @property {number | null} generation  the last finished generation
  * @property {number | null} bestFitness  the run's elite after it
  * @property {number | null} firstGoalGeneration
- * @property {number | null} goal   the run's goal level (fitnessWeights.goal)
+ * @property {number | null} goal   the run's goal level: the total of a head on the goal line, under its fitness profile
  * @property {number | null} seed
  * @property {boolean} resumable   stopped with a checkpoint to continue from
  * @property {boolean} live        running or paused in this studio
@@ -105,7 +106,7 @@ export function readRunDirectory(dir) {
         generation: last?.generation ?? null,
         bestFitness: last?.elite ?? null,
         firstGoalGeneration: reports.find((r) => r.goalReached)?.generation ?? null,
-        goal: config.fitnessWeights.goal,
+        goal: goalLevel(config),
         seed: config.seed,
         resumable: !complete && checkpoint,
       },

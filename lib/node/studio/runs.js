@@ -13,6 +13,7 @@ import { createPoolEvaluator } from '../pool-evaluator.js';
 import { createEliteDocument } from '../../elite.js';
 import { simulationOptions } from '../../config.js';
 import { HttpError } from './http-error.js';
+import { goalLevel } from './goal-level.js';
 import { runDirOf, holdsRun, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;
@@ -121,7 +122,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       retire(run);
     });
     // The page draws the goal level on its chart; it is the run's, not a constant.
-    const goal = config.fitnessWeights.goal;
+    const goal = goalLevel(config);
     const run = {
       id,
       dir: outDir,
