@@ -29,6 +29,10 @@ describe('studio runs on disk', () => {
     expect(natural.status, natural.stderr).toBe(0);
     mkdirSync(join(runsDir, 'torn'));
     writeFileSync(join(runsDir, 'torn', 'config.json'), '{"version": 1, "skel');
+    // a run whose generations file holds something else: copied from the CLI's run, then overwritten
+    mkdirSync(join(runsDir, 'odd'));
+    writeFileSync(join(runsDir, 'odd', 'config.json'), readFileSync(join(runsDir, 'mudfish-cli', 'config.json')));
+    writeFileSync(join(runsDir, 'odd', 'generations.jsonl'), 'null\n');
     mkdirSync(join(runsDir, 'notes'));
     writeFileSync(join(runsDir, 'notes', 'readme.txt'), 'not a run');
     writeFileSync(join(runsDir, 'stray.txt'), 'not a directory');
@@ -40,7 +44,8 @@ describe('studio runs on disk', () => {
     const { runs, runsDir: dir } = (await call(studio.port, '/api/runs')).json();
     expect(dir).toBe(runsDir);
     const byId = Object.fromEntries(runs.map((r) => [r.id, r]));
-    expect(Object.keys(byId).sort()).toEqual(['mudfish-cli', 'mudfish-natural', 'torn']);
+    expect(Object.keys(byId).sort()).toEqual(['mudfish-cli', 'mudfish-natural', 'odd', 'torn']);
+    expect(byId.odd).toMatchObject({ state: 'unreadable', error: `${join(runsDir, 'odd', 'generations.jsonl')}: line 1 is not a generation's report` });
     // each run's goal level is its own profile's: the report's goal weight, the natural one's progress weight
     expect(byId['mudfish-cli'].goal).toBe(100000);
     expect(byId['mudfish-natural']).toMatchObject({ state: 'finished', goal: 100000, generations: 1 });

@@ -50,14 +50,23 @@ export const holdsRun = (dir) => RUN_FILES.some((f) => existsSync(join(dir, f)))
  */
 function readReports(file) {
   if (!existsSync(file)) return [];
-  const lines = readFileSync(file, 'utf8').split('\n');
+  let text;
+  try {
+    text = readFileSync(file, 'utf8');
+  } catch (e) {
+    throw new SkelevoError(`cannot be read (${e.code ?? e.message})`, { file });
+  }
+  const lines = text.split('\n');
   const complete = lines.slice(0, -1); // after the last '\n': nothing, or the torn line
   return complete.map((line, i) => {
+    let r;
     try {
-      return JSON.parse(line);
+      r = JSON.parse(line);
     } catch {
       throw new SkelevoError(`line ${i + 1} is not valid JSON`, { file });
     }
+    if (r === null || typeof r !== 'object' || !Number.isInteger(r.generation)) throw new SkelevoError(`line ${i + 1} is not a generation's report`, { file });
+    return r;
   });
 }
 
