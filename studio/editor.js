@@ -4,14 +4,14 @@
 // again from the document after every change, undo included, and the line
 // under the canvas is about the last gesture only, so that none outlives
 // the edit it was about.
-import { drawFrame } from '/lib/render/draw.js';
-import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { validateSkeleton, SkelevoError } from '/lib/core.js';
 import {
-  emptyDoc, isEditable, isDrawable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength,
+  emptyDoc, isEditable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength,
   documentOf, boneOfPath,
 } from '/studio/skeleton-doc.js';
 import { autoSize } from '/studio/canvas-size.js';
+import { createView } from '/studio/editor-view.js';
+import { drawEditor } from '/studio/editor-draw.js';
 import { load, save } from '/studio/storage.js';
 import { download, jsonBlob } from '/studio/downloads.js';
 
@@ -20,11 +20,6 @@ export const MIN_DRAG_PX = 12;
 /** A click this far from a bone end or the goal line still takes it. */
 const GRAB_PX = 8;
 const GRID = 0.05;
-const ZOOM = { min: 10, max: 1500 };
-/** Text on the canvas, CSS px: legible at every canvas size. */
-const STYLE = { ...DEFAULT_STYLE, labels: true, textSize: 12 };
-const SELECTED = '#b7791f';
-const BAD = '#c62828';
 
 const $ = (id) => document.getElementById(id);
 
@@ -43,8 +38,8 @@ export function createEditor({ presets, onChange = () => {} }) {
   let jsonError = null;
   let bad = -1;
   let valid = false;
-  const view = { scale: 100, left: -1.5, groundY: 300, auto: true };
   const size = autoSize(canvas, () => { if (view.auto) fit(); else draw(); });
+  const view = createView(canvas, size, () => draw());
 
   // ---------- messages: each in its place ----------
   const message = (text = '', kind = '') => { $('editor-message').textContent = text; $('editor-message').className = `message ${kind}`; };
@@ -75,106 +70,12 @@ export function createEditor({ presets, onChange = () => {} }) {
     $('validation-bone').textContent = where;
   }
 
-  // ---------- view ----------
-  /** The canvas's drawing area on the screen (inside its border). */
-  const origin = () => { const r = canvas.getBoundingClientRect(); return [r.left + canvas.clientLeft, r.top + canvas.clientTop]; };
-  const toWorld = (e) => {
-    const [ox, oy] = origin();
-    return [view.left + (e.clientX - ox) / view.scale, (view.groundY - (e.clientY - oy)) / view.scale];
-  };
-  const toScreen = ([x, y]) => [(x - view.left) * view.scale, view.groundY - y * view.scale];
+  // ---------- view and drawing ----------
+  const { toWorld, toScreen, fit: fitView, zoomAt, pan } = view;
+  const fit = () => { fitView(poseOf(doc)); draw(); };
   const clientOf = (e) => [e.clientX, e.clientY];
-
-  /** Shows the whole creature and its goal line, zooming out as far as that needs. */
-  function fit() {
-    const W = size.width;
-    const H = size.height;
-    const t = poseOf(doc);
-    const xs = [t.startX, ...(Number.isFinite(t.goalX) ? [t.goalX] : [])];
-    let top = 0.5;
-    for (const b of (isEditable(doc) ? doc.bones : []).filter(isDrawable)) {
-      for (const p of [b.from, b.to]) { xs.push(p[0] - b.width, p[0] + b.width); top = Math.max(top, p[1] + b.width); }
-    }
-    const head = t.bodies.find((b) => b.kind === 'circle');
-    if (head) top = Math.max(top, t.poses[t.poses.length - 2] + head.radius);
-    const x0 = Math.min(...xs);
-    const x1 = Math.max(...xs);
-    const margin = 40;
-    const ground = H * 0.82;
-    view.scale = Math.max(ZOOM.min, Math.min(300, (W - 2 * margin) / Math.max(0.5, x1 - x0), (ground - 24) / top));
-    view.left = (x0 + x1) / 2 - W / 2 / view.scale;
-    view.groundY = ground;
-    view.auto = true;
-    draw();
-  }
-
-  function zoomAt(factor, [px, py]) {
-    const scale = Math.min(ZOOM.max, Math.max(ZOOM.min, view.scale * factor));
-    const wx = view.left + px / view.scale;
-    const wy = (view.groundY - py) / view.scale;
-    view.scale = scale;
-    view.left = wx - px / scale;
-    view.groundY = py + wy * scale;
-    view.auto = false;
-    draw();
-  }
-  function pan(dx, dy) {
-    view.left -= dx / view.scale;
-    view.groundY += dy;
-    view.auto = false;
-    draw();
-  }
-
-  // ---------- drawing ----------
-  function outline(ctx, b, colour, { dash = [], pad = 3 } = {}) {
-    const [ax, ay] = toScreen(b.from);
-    const [bx, by] = toScreen(b.to);
-    ctx.save();
-    ctx.strokeStyle = colour;
-    ctx.lineWidth = 3;
-    ctx.setLineDash(dash);
-    if (isDrawable(b)) {
-      const len = Math.hypot(bx - ax, by - ay);
-      const w = b.width * view.scale / 2 + pad;
-      ctx.translate((ax + bx) / 2, (ay + by) / 2);
-      ctx.rotate(Math.atan2(by - ay, bx - ax));
-      ctx.strokeRect(-len / 2 - pad, -w, len + 2 * pad, 2 * w);
-    } else {
-      // no box to draw (a bad width, or both ends at one point): where it would be
-      ctx.beginPath();
-      ctx.moveTo(ax, ay);
-      ctx.lineTo(bx, by);
-      ctx.stroke();
-      ctx.beginPath();
-      ctx.arc(ax, ay, 6, 0, 2 * Math.PI);
-      ctx.stroke();
-    }
-    ctx.restore();
-  }
-
   function draw(preview) {
-    const d = preview ?? doc;
-    const t = poseOf(d);
-    const { ctx, width: W, height: H } = size;
-    drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
-    const bones = isEditable(d) ? d.bones : [];
-    if (selected >= 0 && hasEnds(bones[selected])) outline(ctx, bones[selected], SELECTED);
-    if (bad >= 0 && hasEnds(bones[bad]) && !preview) outline(ctx, bones[bad], BAD, { dash: [6, 4], pad: 6 });
-    if (mode() === 'move') {
-      ctx.fillStyle = '#1f3556';
-      for (const [, , q] of ends(d)) { const [x, y] = toScreen(q); ctx.fillRect(x - 3, y - 3, 6, 6); }
-    }
-    // the goal line's label, pointing to it when it is off the canvas
-    const g = goalOf(d);
-    if (Number.isFinite(g)) {
-      const gx = toScreen([t.goalX, 0])[0];
-      ctx.fillStyle = '#1e7a34';
-      ctx.font = `bold ${STYLE.textSize}px ${STYLE.font}`;
-      ctx.textBaseline = 'top';
-      const label = gx > W ? `goal ${g} m →` : gx < 0 ? `← goal ${g} m` : `goal ${g} m (drag)`;
-      ctx.textAlign = 'left';
-      ctx.fillText(label, Math.max(4, Math.min(gx + 5, W - ctx.measureText(label).width - 4)), 6);
-    }
+    drawEditor(size, view, preview ?? doc, { selected, bad: preview ? -1 : bad, handles: mode() === 'move' });
   }
 
   // ---------- changes ----------
@@ -351,7 +252,7 @@ export function createEditor({ presets, onChange = () => {} }) {
   canvas.addEventListener('pointercancel', () => { drag = null; draw(); });
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
-    const [ox, oy] = origin();
+    const [ox, oy] = view.origin();
     zoomAt(Math.exp(-e.deltaY * 0.0015), [e.clientX - ox, e.clientY - oy]);
   }, { passive: false });
   canvas.addEventListener('keydown', (e) => {
