@@ -83,7 +83,8 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     await page.click('#start');
     const c = (await waitText(page, '#run-status', /^mudfish-[\w-]+: (evaluating|generation)/)).split(':')[0];
     expect(c).not.toBe(b);
-    expect((await seen(page)).caption).not.toContain(`run ${b}`);
+    // (run ids are directory names: C's may be B's with a suffix, so each is matched whole)
+    expect((await seen(page)).caption).toMatch(new RegExp(`run ${c}(:|$)`));
     await waitText(page, '#run-status', new RegExp(`^${c}: finished`), 60_000);
     const newestC = await page.locator('#elites-list optgroup option').last().textContent();
     await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation ${/generation (\d+)/.exec(newestC)[1]} of run ${c}: fitness`));

@@ -111,7 +111,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     expect(await one.page.locator('#pause').textContent()).toBe('pause');
 
     await one.page.click('#start-another');
-    const second = (await waitText(one.page, '#run-status', new RegExp(`^(?!${first})mudfish-[\\w-]+: generation \\d+ of 100000`))).split(':')[0];
+    const second = (await waitText(one.page, '#run-status', new RegExp(`^(?!${first}:)mudfish-[\\w-]+: generation \\d+ of 100000`))).split(':')[0];
     expect((await liveRuns()).sort()).toEqual([first, second].sort());
 
     // another page, which started neither, lists both with a stop, and stops the first
