@@ -13,6 +13,7 @@ const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleStr
  * @typedef {object} Shown  the elite the replay shows
  * @property {{ total: number, distance: number, backtrack: number, headContact: number, time: number }} fitness  as replayed
  * @property {any} elite  its elite document
+ * @property {import('../lib/gait.js').GaitMetrics | undefined} [gait]  measured on the replay
  */
 
 /**
@@ -55,6 +56,27 @@ export const REPLAY_TABLES = [
     },
   },
 ];
+
+/** The gait metrics of the replayed elite, each with its unit (lib/gait.js; the README defines them). */
+REPLAY_TABLES.push({
+  id: 'gait',
+  caption: 'gait',
+  columns: ['metric', 'value', 'what it measures'],
+  rows({ gait: g, elite }) {
+    if (!g) return [['—', '—', 'not measured for this elite']];
+    const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
+    const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${num(d * 100, 0)}%`).join(', ');
+    return [
+      ['upright', `${num(g.upright * 100, 0)}%`, 'steps with the head at 60% of its starting height or more'],
+      ['max tilt', `${num(g.maxTilt, 0)}°`, 'the largest turn of the torso from its start (a cartwheel is 360°)'],
+      ['speed', `${num(g.speed)} m/s`, 'head progress per simulated second'],
+      ['steps to goal', g.stepsToGoal === null ? 'not reached' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`, 'when the head crossed the goal line'],
+      ['cost of transport', g.costOfTransport === null ? '—' : num(g.costOfTransport), "the motors' work over weight × distance"],
+      ['period', g.period === null ? 'not periodic' : `${num(g.period, 3)} s`, 'how often the joints repeat their motion'],
+      ['duty factors', duty || 'no bone touched the ground', 'share of steps each bone touches the ground'],
+    ];
+  },
+});
 
 /**
  * The terms of a profile made of library terms: each is its weight times a

@@ -27,6 +27,12 @@ export const RUN_FIELDS = [
   { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: 1, min: 0, step: 1, title: 'best individuals carried over unchanged' },
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: 1, min: 0, step: 1, title: 'the same seed and settings give the same run' },
   { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, title: 'generations to run' },
+  { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: 'report',
+    choices: [{ value: 'report', label: 'report (reach the goal)' }, { value: 'natural', label: 'natural (walk upright)' }],
+    title: "what the run rewards: the report's goal line by any means, or walking upright to it (docs/fitness.md)" },
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: 'roulette',
+    choices: [{ value: 'roulette', label: 'roulette' }, { value: 'rank', label: 'rank' }, { value: 'tournament', label: 'tournament' }],
+    title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
   { key: 'workers', id: 'workers', label: 'workers', type: 'number', value: 2, min: 1, step: 1, title: 'threads evaluating the population (the result does not depend on it)', config: false },
 ];
 

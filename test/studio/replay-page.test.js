@@ -46,6 +46,27 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   }
   const pick = (page, label) => page.selectOption('#elites-list', { label });
 
+  it('runs with the fitness profile picked in the form, and shows the replayed elite\'s gait with its units', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '6');
+    await page.selectOption('#fitness', 'natural');
+    await page.selectOption('#selection', 'tournament');
+    await run(page, { seed: 3, generations: 2 });
+    await page.waitForFunction(() => window.studio.replay?.gait);
+    // the natural profile's terms, not the report's
+    const terms = await page.locator('#terms tbody tr > :first-child').allTextContents();
+    expect(terms).toEqual(['progress', 'survival', 'finish', 'tilt', 'energy', 'total']);
+    const gait = Object.fromEntries((await page.locator('#gait tbody tr').evaluateAll((rows) => rows.map((r) => [r.children[0].textContent, r.children[1].textContent]))));
+    const replay = await page.evaluate(() => window.studio.replay.gait);
+    expect(gait.upright).toBe(`${Math.round(replay.upright * 100)}%`);
+    expect(gait['max tilt']).toBe(`${Math.round(replay.maxTilt)}°`);
+    expect(gait.speed).toMatch(/^-?[\d.]+ m\/s$/);
+    expect(Object.keys(gait)).toEqual(['upright', 'max tilt', 'speed', 'steps to goal', 'cost of transport', 'period', 'duty factors']);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('always shows one elite of one named run in the list, the canvas, the caption and the terms', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');

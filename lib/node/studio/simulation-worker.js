@@ -32,10 +32,10 @@ export function packTrajectory(t) {
 
 /** The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread. */
 function replayReply(doc, echo) {
-  const r = replayElite(doc, engine, { file: 'elite', recordEvery: 2 });
+  const r = replayElite(doc, engine, { file: 'elite', recordEvery: 2, gait: true });
   const reply = {
     ...(echo ? { elite: doc } : {}),
-    matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded,
+    matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded, gait: r.result.gait,
     name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(r.result.trajectory),
   };
   return new TextEncoder().encode(JSON.stringify(reply));
