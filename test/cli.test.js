@@ -39,6 +39,22 @@ describe('skelevo CLI', () => {
     expect(replay.code).toBe(0);
     expect(replay.out).toMatch(/fitness matches the recording exactly/);
     expect(replay.out).toContain(elite.fitness.total.toFixed(4));
+    expect(replay.out).toMatch(/gait:\n {2}upright {5}\d\.\d{3}/);
+  });
+
+  it('replay --json prints the fitness terms and the gait block as one JSON object, for scripts', () => {
+    const dir = tmp();
+    expect(skelevo(['evolve', '--preset', 'spider', '--generations', '3', '--fitness', 'natural', '--out', 'run', '--workers', '1', '--quiet'], dir).code).toBe(0);
+    const r = skelevo(['replay', 'run/elite.json', '--json'], dir);
+    expect(r.code).toBe(0);
+    expect(r.out.trim().split('\n')).toHaveLength(1);
+    const j = JSON.parse(r.out);
+    const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
+    expect(j.fitness).toEqual(elite.fitness);
+    expect(Object.keys(j.fitness)).toEqual(['total', 'progress', 'survival', 'finish', 'tilt', 'energy']);
+    expect(Object.keys(j.gait)).toEqual(['upright', 'maxTilt', 'speed', 'stepsToGoal', 'costOfTransport', 'dutyFactors', 'period']);
+    expect(j.gait).toEqual(elite.gait); // the replay measures what the run recorded
+    expect(j).toMatchObject({ creature: 'spider', matches: true, engine: 'box2d-wasm' });
   });
 
   it('replay exits 1 and says which term differs when the recording does not match', () => {
