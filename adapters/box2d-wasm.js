@@ -5,7 +5,7 @@
 // world is destroyed so that thousands of evaluations keep a flat heap.
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
-import { checkFinite as check, registry } from './shared/checks.js';
+import { checkFinite as check, checkTerrainPoints, registry } from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
 
@@ -77,7 +77,7 @@ const checkFinite = (what, values) => check(name, what, values);
 
 function createWorld(box2d, def) {
   const {
-    b2World, b2Vec2, b2BodyDef, b2FixtureDef, b2PolygonShape, b2CircleShape, b2EdgeShape,
+    b2World, b2Vec2, b2BodyDef, b2FixtureDef, b2PolygonShape, b2CircleShape, b2EdgeShape, b2ChainShape,
     b2RevoluteJointDef, b2_dynamicBody, getPointer, getCache, castObject, b2RevoluteJoint,
   } = box2d;
   checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
@@ -92,6 +92,7 @@ function createWorld(box2d, def) {
   /** @type {any[]} */ const positions = [];  // b2Vec2 views into each body's transform
   /** @type {any[]} */ const velocities = [];  // and into its linear velocity
   let ground = null;
+  let obstacles = null;  // the static body holding the obstacle pieces (addTerrain with obstacle: true)
   // Every wrapper the binding caches for this world's objects, so destroy()
   // can drop them: [cache, pointer] pairs.
   const wrapped = [];
@@ -133,19 +134,67 @@ function createWorld(box2d, def) {
     return bodies.length - 1;
   }
 
+  // Walks the body's contact edges: creature bodies make contacts only with
+  // static bodies (the ground and the obstacles), never with each other.
+  function touching(b, obstaclesOnly) {
+    const g = ground ? getPointer(ground) : -1;
+    const o = obstacles ? getPointer(obstacles) : -1;
+    for (let edge = b.GetContactList(); getPointer(edge) !== 0; edge = edge.get_next()) {
+      track(edge);
+      const c = edge.get_contact();
+      track(c);
+      if (!c.IsTouching()) continue;
+      const other = getPointer(edge.get_other());
+      if (other === o || (!obstaclesOnly && other === g)) return true;
+    }
+    return false;
+  }
+
   return {
     addGround({ friction }) {
       alive('addGround');
       checkFinite('addGround', { friction });
-      const bd = new b2BodyDef();
-      ground = track(world.CreateBody(bd));
-      box2d.destroy(bd);
+      if (!ground) {
+        const bd = new b2BodyDef();
+        ground = track(world.CreateBody(bd));
+        box2d.destroy(bd);
+      }
       const edge = new b2EdgeShape();
       const a = new b2Vec2(-1e4, 0);
       const b = new b2Vec2(1e4, 0);
       edge.SetTwoSided(a, b);
       addFixture(ground, edge, 0, friction, 0);
       box2d.destroy(a); box2d.destroy(b); box2d.destroy(edge);
+    },
+
+    addTerrain({ points, friction, obstacle = false }) {
+      alive('addTerrain');
+      checkFinite('addTerrain', { friction });
+      checkTerrainPoints(name, points);
+      const staticBody = () => { const bd = new b2BodyDef(); const b = track(world.CreateBody(bd)); box2d.destroy(bd); return b; };
+      const body = obstacle ? (obstacles ??= staticBody()) : (ground ??= staticBody());
+      // Box2D 2.4's chains are one-sided: they collide only on the right of
+      // their direction of travel. Given left to right with the solid below,
+      // the chain runs right to left. Its ghost vertices continue the end
+      // segments, so that a body sliding off an end meets no phantom corner.
+      const n = points.length / 2;
+      const vertices = box2d._malloc(n * 8);
+      const f32 = vertices >> 2;
+      for (let i = 0; i < n; i++) {
+        box2d.HEAPF32[f32 + 2 * i] = points[2 * (n - 1 - i)];
+        box2d.HEAPF32[f32 + 2 * i + 1] = points[2 * (n - 1 - i) + 1];
+      }
+      const at = (i) => [box2d.HEAPF32[f32 + 2 * i], box2d.HEAPF32[f32 + 2 * i + 1]];
+      const [ax, ay] = at(0), [bx, by] = at(1), [yx, yy] = at(n - 2), [zx, zy] = at(n - 1);
+      const prev = new b2Vec2(2 * ax - bx, 2 * ay - by);
+      const next = new b2Vec2(2 * zx - yx, 2 * zy - yy);
+      const chain = new b2ChainShape();
+      const view = box2d.wrapPointer(vertices, b2Vec2);
+      chain.CreateChain(view, n, prev, next);
+      delete getCache(b2Vec2)[vertices];
+      box2d._free(vertices);
+      addFixture(body, chain, 0, friction, 0);
+      box2d.destroy(chain); box2d.destroy(prev); box2d.destroy(next);
     },
 
     addBox({ x, y, angle, halfLength, halfWidth, density, friction }) {
@@ -217,16 +266,11 @@ function createWorld(box2d, def) {
     },
 
     isTouchingGround(id) {
-      // Walk the body's contact edges: creature bodies only ever make
-      // contacts with the ground, so any touching contact is a ground contact.
-      const b = body(id, 'isTouchingGround');
-      for (let edge = b.GetContactList(); getPointer(edge) !== 0; edge = edge.get_next()) {
-        track(edge);
-        const c = edge.get_contact();
-        track(c);
-        if (c.IsTouching() && getPointer(edge.get_other()) === getPointer(ground)) return true;
-      }
-      return false;
+      return touching(body(id, 'isTouchingGround'), false);
+    },
+
+    isTouchingObstacle(id) {
+      return touching(body(id, 'isTouchingObstacle'), true);
     },
 
     step() {

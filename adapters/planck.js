@@ -4,7 +4,7 @@
 import { createRequire } from 'node:module';
 import { readFileSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { checkFinite as check, registry } from './shared/checks.js';
+import { checkFinite as check, checkTerrainPoints, registry } from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
 
@@ -40,6 +40,7 @@ function createWorld(pl, def) {
   const ids = registry(name);
   const { bodies, joints, body, joint, alive } = ids;
   let ground = null;
+  let obstacles = null;  // the static body holding the obstacle pieces
   // Creature bodies share a negative group, so they never collide with each
   // other; the ground (group 0) collides with all of them.
   const CREATURE_GROUP = -1;
@@ -55,8 +56,22 @@ function createWorld(pl, def) {
     addGround({ friction }) {
       alive('addGround');
       checkFinite('addGround', { friction });
-      ground = world.createBody({ type: 'static' });
+      ground ??= world.createBody({ type: 'static' });
       ground.createFixture(new pl.Edge(pl.Vec2(-1e4, 0), pl.Vec2(1e4, 0)), { friction, density: 0 });
+    },
+    addTerrain({ points, friction, obstacle = false }) {
+      alive('addTerrain');
+      checkFinite('addTerrain', { friction });
+      checkTerrainPoints(name, points);
+      const body = obstacle ? (obstacles ??= world.createBody({ type: 'static' })) : (ground ??= world.createBody({ type: 'static' }));
+      // planck's chains collide on both sides, so their direction does not
+      // matter; its ghost vertices continue the end segments, as Box2D's do.
+      const n = points.length / 2;
+      const v = Array.from({ length: n }, (_, i) => pl.Vec2(points[2 * i], points[2 * i + 1]));
+      const chain = new pl.Chain(v, false);
+      chain.setPrevVertex(pl.Vec2(2 * v[0].x - v[1].x, 2 * v[0].y - v[1].y));
+      chain.setNextVertex(pl.Vec2(2 * v[n - 1].x - v[n - 2].x, 2 * v[n - 1].y - v[n - 2].y));
+      body.createFixture(chain, { friction, density: 0 });
     },
     addBox({ x, y, angle, halfLength, halfWidth, density, friction }) {
       alive('addBox');
@@ -103,7 +118,15 @@ function createWorld(pl, def) {
     isTouchingGround(id) {
       const b = body(id, 'isTouchingGround');
       for (let ce = b.getContactList(); ce; ce = ce.next) {
-        if (ce.contact.isTouching() && ce.other === ground) return true;
+        if (ce.contact.isTouching() && (ce.other === ground || (obstacles && ce.other === obstacles))) return true;
+      }
+      return false;
+    },
+    isTouchingObstacle(id) {
+      const b = body(id, 'isTouchingObstacle');
+      if (!obstacles) return false;
+      for (let ce = b.getContactList(); ce; ce = ce.next) {
+        if (ce.contact.isTouching() && ce.other === obstacles) return true;
       }
       return false;
     },
@@ -117,6 +140,7 @@ function createWorld(pl, def) {
       if (!ids.destroy()) return;
       world = null;
       ground = null;
+      obstacles = null;
     },
   };
 }

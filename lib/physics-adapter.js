@@ -4,13 +4,24 @@
  * This file holds types and one runtime check, never an engine import.
  *
  * Units and conventions: metres, kilograms, seconds, radians; y points up,
- * x points towards the goal; the ground is the line y = 0 and everything
- * above it is free space. Angles are counter-clockwise.
+ * x points towards the goal; angles are counter-clockwise. The ground is
+ * either the line y = 0 (addGround) or static terrain pieces (addTerrain):
+ * polylines given left to right, solid below them and free space above.
  *
  * An adapter module exports `name` (string) and `createEngine(options)`,
  * which loads the engine once (WASM, if any) and resolves to an {@link Engine}.
  *
  * @module physics-adapter
+ */
+
+/**
+ * @typedef {object} TerrainDef  A static piece of ground: a chain of segments.
+ * @property {ArrayLike<number>} points  x0, y0, x1, y1, … m: at least two points, left to right
+ *   (x never decreases; equal x is a vertical wall), consecutive points at least 5 mm apart.
+ *   The solid side is below the chain: bodies above it rest on it and slide along it.
+ * @property {number} friction
+ * @property {boolean} [obstacle]  an obstacle (a stump) rather than ground: contact with it
+ *   is reported by isTouchingObstacle as well as isTouchingGround
  */
 
 /**
@@ -57,11 +68,24 @@
  */
 
 /**
+ * @typedef {object} TerrainDef  A static piece of ground: a chain of segments.
+ * @property {ArrayLike<number>} points  x0, y0, x1, y1, … m: at least two points, left to right
+ *   (x never decreases; equal x is a vertical wall), consecutive points at least 5 mm apart.
+ *   The solid side is below the chain: bodies above it rest on it and slide along it.
+ * @property {number} friction
+ * @property {boolean} [obstacle]  an obstacle (a stump) rather than ground: contact with it
+ *   is reported by isTouchingObstacle as well as isTouchingGround
+ */
+
+/**
  * @typedef {object} World
  * Every body added with addBox/addCircle belongs to the one creature: those
  * bodies never collide with each other, and all of them collide with the
- * ground. Ids are small integers, dense from 0, in order of creation.
+ * ground and every terrain piece. Ids are small integers, dense from 0, in
+ * order of creation.
  * @property {(def: {friction: number}) => void} addGround  the plane y = 0
+ * @property {(def: TerrainDef) => void} addTerrain  a static terrain piece; call it once per piece
+ *   (a world may have several: the ground, and each obstacle)
  * @property {(def: BoxDef) => number} addBox
  * @property {(def: CircleDef) => number} addCircle
  * @property {(def: JointDef) => number} addRevoluteJoint
@@ -71,7 +95,9 @@
  * @property {(body: number, out: Float64Array, offset: number) => void} readPose
  *   writes x, y, angle of the body's origin (its centre) at out[offset..offset+2]
  * @property {(body: number) => boolean} isTouchingGround  true once the body's
- *   shape is in contact with the ground after the last step
+ *   shape is in contact with the ground, or any terrain piece, after the last step
+ * @property {(body: number) => boolean} isTouchingObstacle  true once it is in contact
+ *   with a piece added with `obstacle: true` after the last step
  * @property {(body: number, out: Float64Array, offset: number) => void} readVelocity
  *   writes vx, vy (m/s, of the body's origin, its centre) and ω (rad/s, counter-clockwise)
  *   at out[offset..offset+2]
@@ -100,8 +126,8 @@
  * @property {(options?: object) => Promise<Engine>} createEngine
  */
 
-const WORLD_METHODS = ['addGround', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed',
-  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'step', 'destroy'];
+const WORLD_METHODS = ['addGround', 'addTerrain', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed',
+  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'isTouchingObstacle', 'step', 'destroy'];
 
 /**
  * Checks that an object has the adapter module's shape, so that a broken

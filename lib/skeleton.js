@@ -3,6 +3,8 @@
 // engine-agnostic model the simulation builds from.
 import { SkeletonError } from './errors.js';
 import { checkDocument } from './documents.js';
+import { resolveTerrainSpec, buildTerrain, GENERATORS, RUNWAY as RUNWAY_SHARE } from './terrain/index.js';
+import { boxOverlap, circleOverlaps } from './terrain/geometry.js';
 
 export const SKELETON_DEFAULTS = Object.freeze({
   density: 1,          // kg/m², for bones and head alike
@@ -41,7 +43,8 @@ const ON_BONE_EPS = 1e-6;
  * @property {{ child: number, parent: number, x: number, y: number, name: string }[]} joints
  *   one per non-torso bone, in bone order: joint j drives bone j + 1
  * @property {{ distance: number }} goal
- * @property {{ gravity: [number, number], groundFriction: number }} world
+ * @property {{ gravity: [number, number], groundFriction: number, terrain: import('./terrain/index.js').TerrainSpec }} world
+ *   terrain: the ground (lib/terrain/), its sizes resolved for this creature; kind 'flat' is the plane y = 0
  * @property {number} mass   total, kg
  * @property {object} document  the validated document, as given
  */
@@ -130,12 +133,16 @@ function buildModel(doc, file, fail) {
     }
   });
 
-  bones.forEach((b, i) => {
-    const lowest = b.y - Math.abs(Math.sin(b.angle)) * b.halfLength - Math.abs(Math.cos(b.angle)) * b.halfWidth;
-    if (lowest < -ON_BONE_EPS) {
-      fail(`bone starts below the ground (its lowest corner is at y = ${fmt(lowest)}; the ground is y = 0)`, `bones[${i}]`);
-    }
-  });
+  const terrainDoc = d.world?.terrain;
+  const flat = (terrainDoc?.kind ?? 'flat') === 'flat';
+  if (flat) {
+    bones.forEach((b, i) => {
+      const lowest = b.y - Math.abs(Math.sin(b.angle)) * b.halfLength - Math.abs(Math.cos(b.angle)) * b.halfWidth;
+      if (lowest < -ON_BONE_EPS) {
+        fail(`bone starts below the ground (its lowest corner is at y = ${fmt(lowest)}; the ground is y = 0)`, `bones[${i}]`);
+      }
+    });
+  }
 
   const torso = bones[0];
   const headDensity = d.head.density ?? SKELETON_DEFAULTS.density;
@@ -143,23 +150,87 @@ function buildModel(doc, file, fail) {
     radius: d.head.radius, density: headDensity, friction: d.head.friction ?? SKELETON_DEFAULTS.friction,
     x: torso.to[0], y: torso.to[1], mass: headDensity * Math.PI * d.head.radius ** 2,
   };
-  if (head.y - head.radius <= 0) {
+  if (flat && head.y - head.radius <= 0) {
     fail(`head starts touching the ground (its bottom is at y = ${fmt(head.y - head.radius)}); move the torso's "to" end up`, 'head.radius');
   }
 
   const gravity = d.world?.gravity ?? SKELETON_DEFAULTS.gravity;
   if (!gravity.every(Number.isFinite)) fail('expected two finite numbers', 'world.gravity');
 
-  return {
+  const model = {
     name: d.name,
     bones,
     head,
     joints: bones.slice(1).map((b, k) => ({ child: k + 1, parent: b.parent, x: b.from[0], y: b.from[1], name: b.id })),
     goal: { distance: d.goal.distance },
-    world: { gravity: /** @type {[number, number]} */ ([gravity[0], gravity[1]]), groundFriction: d.world?.groundFriction ?? SKELETON_DEFAULTS.groundFriction },
+    world: {
+      gravity: /** @type {[number, number]} */ ([gravity[0], gravity[1]]),
+      groundFriction: d.world?.groundFriction ?? SKELETON_DEFAULTS.groundFriction,
+      terrain: /** @type {import('./terrain/index.js').TerrainSpec} */ ({ kind: 'flat', params: {} }),
+    },
     mass: bones.reduce((m, b) => m + b.mass, 0) + head.mass,
     document: d,
   };
+  if (!flat) {
+    const { L, front } = creatureFrame(model);
+    if (terrainDoc.kind === 'polyline') {
+      const problem = GENERATORS.polyline.pointsProblem(terrainDoc.points);
+      if (problem) fail(problem.message, `world.terrain.points[${problem.index}]`);
+    }
+    model.world.terrain = resolveTerrainSpec(terrainDoc, { L, front });
+    const overlap = startOverlap(model);
+    if (overlap) fail(overlap.message, overlap.path);
+  }
+  return model;
+}
+
+/**
+ * The creature's size and its front (the largest x of its bones and head), m.
+ * @param {SkeletonModel} model
+ */
+export function creatureFrame(model) {
+  let front = model.head.x + model.head.radius;
+  for (const b of model.bones) front = Math.max(front, b.from[0], b.to[0]);
+  return { L: bodyLength(model), front };
+}
+
+/** The four corners of a bone's box, in order around it. */
+export function boneCorners(b) {
+  const c = Math.cos(b.angle), s = Math.sin(b.angle);
+  return [[1, 1], [-1, 1], [-1, -1], [1, -1]].map(([u, v]) => [
+    b.x + u * b.halfLength * c - v * b.halfWidth * s,
+    b.y + u * b.halfLength * s + v * b.halfWidth * c,
+  ]);
+}
+
+/**
+ * Why the creature cannot start on its terrain (with this seed), or null:
+ * a bone or the head inside the ground or an obstacle, or the head touching
+ * it. The message names the bone, where, and what to change.
+ * @param {SkeletonModel} model
+ * @param {number} [seed]  default: the terrain's own
+ * @returns {{ message: string, path: string } | null}
+ */
+export function startOverlap(model, seed) {
+  const spec = model.world.terrain;
+  if (spec.kind === 'flat') return null;
+  const terrain = buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model) }, seed);
+  const surface = /** @type {import('./terrain/index.js').Terrain} */ (terrain).surface;
+  const user = spec.kind === 'polyline';
+  const what = user ? 'the ground' : `the ${spec.kind} (seed ${terrain?.seed})`;
+  const fix = user ? 'lower the points under it' : `begin the terrain ahead of the creature's front (leave "start" out for ${fmt(RUNWAY_SHARE)} body lengths ahead)`;
+  const path = user ? 'world.terrain.points' : 'world.terrain.start';
+  for (const b of model.bones) {
+    const o = boxOverlap(surface, boneCorners(b));
+    if (o) {
+      return { path, message: `the creature would start inside ${what}: bone "${b.id}" reaches y = ${fmt(o.y)} at x = ${fmt(o.x)}, where the ground is at y = ${fmt(o.ground)}; ${fix}` };
+    }
+  }
+  const h = model.head;
+  if (circleOverlaps(surface, h.x, h.y, h.radius)) {
+    return { path, message: `the creature would start with its head touching ${what} (head at [${fmt(h.x)}, ${fmt(h.y)}], radius ${fmt(h.radius)}); ${fix}` };
+  }
+  return null;
 }
 
 /**

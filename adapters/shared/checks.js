@@ -48,3 +48,26 @@ export function registry(engine) {
     },
   };
 }
+
+/**
+ * Checks a terrain piece's points (lib/physics-adapter.js, TerrainDef): at
+ * least two points, finite, x never decreasing, consecutive points apart.
+ * @param {string} engine
+ * @param {ArrayLike<number>} points  x0, y0, x1, y1, …
+ */
+export function checkTerrainPoints(engine, points) {
+  const n = points?.length;
+  if (!(n >= 4) || n % 2 !== 0) throw new RangeError(`${engine} addTerrain: points must hold at least two [x, y] pairs, got ${n} numbers`);
+  for (let i = 0; i < n; i++) {
+    if (typeof points[i] !== 'number' || !Number.isFinite(points[i])) throw new RangeError(`${engine} addTerrain: points[${i}] must be a finite number, got ${points[i]}`);
+  }
+  for (let i = 2; i < n; i += 2) {
+    if (points[i] < points[i - 2]) throw new RangeError(`${engine} addTerrain: x must not decrease along the points (point ${i / 2} at x = ${points[i]} after ${points[i - 2]})`);
+    if (Math.hypot(points[i] - points[i - 2], points[i + 1] - points[i - 1]) < MIN_TERRAIN_SEGMENT) {
+      throw new RangeError(`${engine} addTerrain: point ${i / 2} is within ${MIN_TERRAIN_SEGMENT} m of the one before`);
+    }
+  }
+}
+
+/** m: consecutive terrain points closer than this make no segment an engine can collide with (Box2D's linear slop). */
+export const MIN_TERRAIN_SEGMENT = 0.005;

@@ -6,8 +6,8 @@
 export const checkpoint = validate10;
 const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the GA's population, run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","required":["generation","population","best","random"],"properties":{"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}}}};
-const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
+const schema28 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}}}};
+const schema29 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
     let length = 0;
@@ -26,8 +26,10 @@ const func2 = (function ucs2length(str) {
     return length;
 });
 const func7 = Object.prototype.hasOwnProperty;
-const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/skeleton.schema.json","title":"skelevo skeleton","description":"A 2D creature: boxes (bones) joined by motorised revolute joints, a round head on the torso's `to` end, and a goal line. Lengths in metres, y up, x towards the goal.","type":"object","required":["name","head","bones","goal"],"additionalProperties":false,"properties":{"version":{"const":1,"description":"format version; 1 if absent"},"name":{"type":"string","minLength":1},"description":{"type":"string"},"head":{"type":"object","required":["radius"],"additionalProperties":false,"properties":{"radius":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}},"bones":{"type":"array","minItems":2,"items":{"type":"object","required":["id","from","to","width"],"additionalProperties":false,"properties":{"id":{"type":"string","minLength":1},"parent":{"type":"string","minLength":1},"from":{"$ref":"#/definitions/point"},"to":{"$ref":"#/definitions/point"},"width":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}}},"goal":{"type":"object","required":["distance"],"additionalProperties":false,"properties":{"distance":{"type":"number","exclusiveMinimum":0,"description":"metres from the head's start to the goal line"}}},"world":{"type":"object","additionalProperties":false,"properties":{"gravity":{"$ref":"#/definitions/point"},"groundFriction":{"type":"number","minimum":0}}}},"definitions":{"point":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}}};
+const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/skeleton.schema.json","title":"skelevo skeleton","description":"A 2D creature: boxes (bones) joined by motorised revolute joints, a round head on the torso's `to` end, and a goal line. Lengths in metres, y up, x towards the goal.","type":"object","required":["name","head","bones","goal"],"additionalProperties":false,"properties":{"version":{"const":1,"description":"format version; 1 if absent"},"name":{"type":"string","minLength":1},"description":{"type":"string"},"head":{"type":"object","required":["radius"],"additionalProperties":false,"properties":{"radius":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}},"bones":{"type":"array","minItems":2,"items":{"type":"object","required":["id","from","to","width"],"additionalProperties":false,"properties":{"id":{"type":"string","minLength":1},"parent":{"type":"string","minLength":1},"from":{"$ref":"#/definitions/point"},"to":{"$ref":"#/definitions/point"},"width":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}}},"goal":{"type":"object","required":["distance"],"additionalProperties":false,"properties":{"distance":{"type":"number","exclusiveMinimum":0,"description":"metres from the head's start to the goal line"}}},"world":{"type":"object","additionalProperties":false,"properties":{"gravity":{"$ref":"#/definitions/point"},"groundFriction":{"type":"number","minimum":0},"terrain":{"type":"object","description":"the ground (default flat: the plane y = 0). Sizes are in metres and default to multiples of the creature's body length (the larger side of its bounding box); see the README's Terrain section","required":["kind"],"properties":{"kind":{"enum":["flat","hills","stairs","gaps","stumps","course","polyline"]}},"allOf":[{"if":{"type":"object","properties":{"kind":{"const":"flat"}}},"then":{"type":"object","description":"the plane y = 0","additionalProperties":false,"properties":{"kind":true}}},{"if":{"type":"object","properties":{"kind":{"const":"hills"}}},"then":{"type":"object","description":"smooth seeded hills","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"amplitude":{"type":"number","exclusiveMinimum":0,"description":"the largest crest or trough height, m; default 0.1 body lengths"},"wavelength":{"type":"number","exclusiveMinimum":0,"description":"about twice the crest-to-trough spacing, m; default 2 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stairs"}}},"then":{"type":"object","description":"flights of 3-5 steps up, a landing, as many down, a landing","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"stepHeight":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"stepDepth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.3 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"gaps"}}},"then":{"type":"object","description":"pits in level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"},"depth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stumps"}}},"then":{"type":"object","description":"obstacles on level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"height":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"course"}}},"then":{"type":"object","description":"a seeded mix of hills, stairs, pits and stumps that gets harder with distance","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"difficulty":{"type":"number","exclusiveMinimum":0,"description":"scales every feature (default 1)"}}}},{"if":{"type":"object","properties":{"kind":{"const":"polyline"}}},"then":{"type":"object","description":"your own ground, continued level beyond its ends","additionalProperties":false,"required":["points"],"properties":{"kind":true,"points":{"type":"array","minItems":2,"items":{"$ref":"#/definitions/point"},"description":"[x, y] in the skeleton's coordinates, left to right (x never decreasing: equal x makes a vertical wall)"}}}}]}}}},"definitions":{"terrainSeed":{"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"},"terrainStart":{"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"},"point":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}}};
 const schema14 = {"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2};
+const schema17 = {"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"};
+const schema18 = {"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"};
 
 function validate11(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/skeleton.schema.json" */;
@@ -629,7 +631,7 @@ if(data.world !== undefined){
 let data20 = data.world;
 if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
 for(const key4 in data20){
-if(!((key4 === "gravity") || (key4 === "groundFriction"))){
+if(!(((key4 === "gravity") || (key4 === "groundFriction")) || (key4 === "terrain"))){
 const err49 = {instancePath:instancePath+"/world",schemaPath:"#/properties/world/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err49];
@@ -714,9 +716,16 @@ vErrors.push(err55);
 errors++;
 }
 }
-}
-else {
-const err56 = {instancePath:instancePath+"/world",schemaPath:"#/properties/world/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data20.terrain !== undefined){
+let data24 = data20.terrain;
+const _errs59 = errors;
+let valid17 = true;
+const _errs60 = errors;
+if(errors === _errs60){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("flat" !== data24.kind){
+const err56 = {};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -728,12 +737,1139 @@ errors++;
 }
 }
 else {
-const err57 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err57 = {};
 if(vErrors === null){
 vErrors = [err57];
 }
 else {
 vErrors.push(err57);
+}
+errors++;
+}
+}
+var _valid0 = _errs60 === errors;
+errors = _errs59;
+if(vErrors !== null){
+if(_errs59){
+vErrors.length = _errs59;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid0){
+const _errs63 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+for(const key5 in data24){
+if(!(key5 === "kind")){
+const err58 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/0/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err58];
+}
+else {
+vErrors.push(err58);
+}
+errors++;
+}
+}
+}
+else {
+const err59 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/0/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err59];
+}
+else {
+vErrors.push(err59);
+}
+errors++;
+}
+var _valid0 = _errs63 === errors;
+valid17 = _valid0;
+}
+if(!valid17){
+const err60 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/0/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err60];
+}
+else {
+vErrors.push(err60);
+}
+errors++;
+}
+const _errs67 = errors;
+let valid19 = true;
+const _errs68 = errors;
+if(errors === _errs68){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("hills" !== data24.kind){
+const err61 = {};
+if(vErrors === null){
+vErrors = [err61];
+}
+else {
+vErrors.push(err61);
+}
+errors++;
+}
+}
+}
+else {
+const err62 = {};
+if(vErrors === null){
+vErrors = [err62];
+}
+else {
+vErrors.push(err62);
+}
+errors++;
+}
+}
+var _valid1 = _errs68 === errors;
+errors = _errs67;
+if(vErrors !== null){
+if(_errs67){
+vErrors.length = _errs67;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid1){
+const _errs71 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+for(const key6 in data24){
+if(!(((((key6 === "kind") || (key6 === "seed")) || (key6 === "start")) || (key6 === "amplitude")) || (key6 === "wavelength"))){
+const err63 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/1/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err63];
+}
+else {
+vErrors.push(err63);
+}
+errors++;
+}
+}
+if(data24.seed !== undefined){
+let data27 = data24.seed;
+if(!(((typeof data27 == "number") && (!(data27 % 1) && !isNaN(data27))) && (isFinite(data27)))){
+const err64 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err64];
+}
+else {
+vErrors.push(err64);
+}
+errors++;
+}
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 > 4294967295 || isNaN(data27)){
+const err65 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err65];
+}
+else {
+vErrors.push(err65);
+}
+errors++;
+}
+if(data27 < 0 || isNaN(data27)){
+const err66 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err66];
+}
+else {
+vErrors.push(err66);
+}
+errors++;
+}
+}
+}
+if(data24.start !== undefined){
+let data28 = data24.start;
+if(!((typeof data28 == "number") && (isFinite(data28)))){
+const err67 = {instancePath:instancePath+"/world/terrain/start",schemaPath:"#/definitions/terrainStart/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err67];
+}
+else {
+vErrors.push(err67);
+}
+errors++;
+}
+}
+if(data24.amplitude !== undefined){
+let data29 = data24.amplitude;
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 <= 0 || isNaN(data29)){
+const err68 = {instancePath:instancePath+"/world/terrain/amplitude",schemaPath:"#/properties/world/properties/terrain/allOf/1/then/properties/amplitude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err68];
+}
+else {
+vErrors.push(err68);
+}
+errors++;
+}
+}
+else {
+const err69 = {instancePath:instancePath+"/world/terrain/amplitude",schemaPath:"#/properties/world/properties/terrain/allOf/1/then/properties/amplitude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err69];
+}
+else {
+vErrors.push(err69);
+}
+errors++;
+}
+}
+if(data24.wavelength !== undefined){
+let data30 = data24.wavelength;
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 <= 0 || isNaN(data30)){
+const err70 = {instancePath:instancePath+"/world/terrain/wavelength",schemaPath:"#/properties/world/properties/terrain/allOf/1/then/properties/wavelength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err70];
+}
+else {
+vErrors.push(err70);
+}
+errors++;
+}
+}
+else {
+const err71 = {instancePath:instancePath+"/world/terrain/wavelength",schemaPath:"#/properties/world/properties/terrain/allOf/1/then/properties/wavelength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err71];
+}
+else {
+vErrors.push(err71);
+}
+errors++;
+}
+}
+}
+else {
+const err72 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/1/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err72];
+}
+else {
+vErrors.push(err72);
+}
+errors++;
+}
+var _valid1 = _errs71 === errors;
+valid19 = _valid1;
+}
+if(!valid19){
+const err73 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/1/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err73];
+}
+else {
+vErrors.push(err73);
+}
+errors++;
+}
+const _errs85 = errors;
+let valid24 = true;
+const _errs86 = errors;
+if(errors === _errs86){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("stairs" !== data24.kind){
+const err74 = {};
+if(vErrors === null){
+vErrors = [err74];
+}
+else {
+vErrors.push(err74);
+}
+errors++;
+}
+}
+}
+else {
+const err75 = {};
+if(vErrors === null){
+vErrors = [err75];
+}
+else {
+vErrors.push(err75);
+}
+errors++;
+}
+}
+var _valid2 = _errs86 === errors;
+errors = _errs85;
+if(vErrors !== null){
+if(_errs85){
+vErrors.length = _errs85;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid2){
+const _errs89 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+for(const key7 in data24){
+if(!(((((key7 === "kind") || (key7 === "seed")) || (key7 === "start")) || (key7 === "stepHeight")) || (key7 === "stepDepth"))){
+const err76 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/2/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err76];
+}
+else {
+vErrors.push(err76);
+}
+errors++;
+}
+}
+if(data24.seed !== undefined){
+let data32 = data24.seed;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err77 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err77];
+}
+else {
+vErrors.push(err77);
+}
+errors++;
+}
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 > 4294967295 || isNaN(data32)){
+const err78 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err78];
+}
+else {
+vErrors.push(err78);
+}
+errors++;
+}
+if(data32 < 0 || isNaN(data32)){
+const err79 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err79];
+}
+else {
+vErrors.push(err79);
+}
+errors++;
+}
+}
+}
+if(data24.start !== undefined){
+let data33 = data24.start;
+if(!((typeof data33 == "number") && (isFinite(data33)))){
+const err80 = {instancePath:instancePath+"/world/terrain/start",schemaPath:"#/definitions/terrainStart/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err80];
+}
+else {
+vErrors.push(err80);
+}
+errors++;
+}
+}
+if(data24.stepHeight !== undefined){
+let data34 = data24.stepHeight;
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 <= 0 || isNaN(data34)){
+const err81 = {instancePath:instancePath+"/world/terrain/stepHeight",schemaPath:"#/properties/world/properties/terrain/allOf/2/then/properties/stepHeight/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err81];
+}
+else {
+vErrors.push(err81);
+}
+errors++;
+}
+}
+else {
+const err82 = {instancePath:instancePath+"/world/terrain/stepHeight",schemaPath:"#/properties/world/properties/terrain/allOf/2/then/properties/stepHeight/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err82];
+}
+else {
+vErrors.push(err82);
+}
+errors++;
+}
+}
+if(data24.stepDepth !== undefined){
+let data35 = data24.stepDepth;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 <= 0 || isNaN(data35)){
+const err83 = {instancePath:instancePath+"/world/terrain/stepDepth",schemaPath:"#/properties/world/properties/terrain/allOf/2/then/properties/stepDepth/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err83];
+}
+else {
+vErrors.push(err83);
+}
+errors++;
+}
+}
+else {
+const err84 = {instancePath:instancePath+"/world/terrain/stepDepth",schemaPath:"#/properties/world/properties/terrain/allOf/2/then/properties/stepDepth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err84];
+}
+else {
+vErrors.push(err84);
+}
+errors++;
+}
+}
+}
+else {
+const err85 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/2/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err85];
+}
+else {
+vErrors.push(err85);
+}
+errors++;
+}
+var _valid2 = _errs89 === errors;
+valid24 = _valid2;
+}
+if(!valid24){
+const err86 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/2/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err86];
+}
+else {
+vErrors.push(err86);
+}
+errors++;
+}
+const _errs103 = errors;
+let valid29 = true;
+const _errs104 = errors;
+if(errors === _errs104){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("gaps" !== data24.kind){
+const err87 = {};
+if(vErrors === null){
+vErrors = [err87];
+}
+else {
+vErrors.push(err87);
+}
+errors++;
+}
+}
+}
+else {
+const err88 = {};
+if(vErrors === null){
+vErrors = [err88];
+}
+else {
+vErrors.push(err88);
+}
+errors++;
+}
+}
+var _valid3 = _errs104 === errors;
+errors = _errs103;
+if(vErrors !== null){
+if(_errs103){
+vErrors.length = _errs103;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid3){
+const _errs107 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+for(const key8 in data24){
+if(!(((((key8 === "kind") || (key8 === "seed")) || (key8 === "start")) || (key8 === "width")) || (key8 === "depth"))){
+const err89 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/3/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err89];
+}
+else {
+vErrors.push(err89);
+}
+errors++;
+}
+}
+if(data24.seed !== undefined){
+let data37 = data24.seed;
+if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
+const err90 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err90];
+}
+else {
+vErrors.push(err90);
+}
+errors++;
+}
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 > 4294967295 || isNaN(data37)){
+const err91 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err91];
+}
+else {
+vErrors.push(err91);
+}
+errors++;
+}
+if(data37 < 0 || isNaN(data37)){
+const err92 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err92];
+}
+else {
+vErrors.push(err92);
+}
+errors++;
+}
+}
+}
+if(data24.start !== undefined){
+let data38 = data24.start;
+if(!((typeof data38 == "number") && (isFinite(data38)))){
+const err93 = {instancePath:instancePath+"/world/terrain/start",schemaPath:"#/definitions/terrainStart/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err93];
+}
+else {
+vErrors.push(err93);
+}
+errors++;
+}
+}
+if(data24.width !== undefined){
+let data39 = data24.width;
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 <= 0 || isNaN(data39)){
+const err94 = {instancePath:instancePath+"/world/terrain/width",schemaPath:"#/properties/world/properties/terrain/allOf/3/then/properties/width/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err94];
+}
+else {
+vErrors.push(err94);
+}
+errors++;
+}
+}
+else {
+const err95 = {instancePath:instancePath+"/world/terrain/width",schemaPath:"#/properties/world/properties/terrain/allOf/3/then/properties/width/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err95];
+}
+else {
+vErrors.push(err95);
+}
+errors++;
+}
+}
+if(data24.depth !== undefined){
+let data40 = data24.depth;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 <= 0 || isNaN(data40)){
+const err96 = {instancePath:instancePath+"/world/terrain/depth",schemaPath:"#/properties/world/properties/terrain/allOf/3/then/properties/depth/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err96];
+}
+else {
+vErrors.push(err96);
+}
+errors++;
+}
+}
+else {
+const err97 = {instancePath:instancePath+"/world/terrain/depth",schemaPath:"#/properties/world/properties/terrain/allOf/3/then/properties/depth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err97];
+}
+else {
+vErrors.push(err97);
+}
+errors++;
+}
+}
+}
+else {
+const err98 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/3/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err98];
+}
+else {
+vErrors.push(err98);
+}
+errors++;
+}
+var _valid3 = _errs107 === errors;
+valid29 = _valid3;
+}
+if(!valid29){
+const err99 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/3/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err99];
+}
+else {
+vErrors.push(err99);
+}
+errors++;
+}
+const _errs121 = errors;
+let valid34 = true;
+const _errs122 = errors;
+if(errors === _errs122){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("stumps" !== data24.kind){
+const err100 = {};
+if(vErrors === null){
+vErrors = [err100];
+}
+else {
+vErrors.push(err100);
+}
+errors++;
+}
+}
+}
+else {
+const err101 = {};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+var _valid4 = _errs122 === errors;
+errors = _errs121;
+if(vErrors !== null){
+if(_errs121){
+vErrors.length = _errs121;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid4){
+const _errs125 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+for(const key9 in data24){
+if(!(((((key9 === "kind") || (key9 === "seed")) || (key9 === "start")) || (key9 === "height")) || (key9 === "width"))){
+const err102 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/4/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+}
+if(data24.seed !== undefined){
+let data42 = data24.seed;
+if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
+const err103 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 > 4294967295 || isNaN(data42)){
+const err104 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
+}
+errors++;
+}
+if(data42 < 0 || isNaN(data42)){
+const err105 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err105];
+}
+else {
+vErrors.push(err105);
+}
+errors++;
+}
+}
+}
+if(data24.start !== undefined){
+let data43 = data24.start;
+if(!((typeof data43 == "number") && (isFinite(data43)))){
+const err106 = {instancePath:instancePath+"/world/terrain/start",schemaPath:"#/definitions/terrainStart/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+}
+if(data24.height !== undefined){
+let data44 = data24.height;
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 <= 0 || isNaN(data44)){
+const err107 = {instancePath:instancePath+"/world/terrain/height",schemaPath:"#/properties/world/properties/terrain/allOf/4/then/properties/height/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+}
+else {
+const err108 = {instancePath:instancePath+"/world/terrain/height",schemaPath:"#/properties/world/properties/terrain/allOf/4/then/properties/height/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+}
+if(data24.width !== undefined){
+let data45 = data24.width;
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 <= 0 || isNaN(data45)){
+const err109 = {instancePath:instancePath+"/world/terrain/width",schemaPath:"#/properties/world/properties/terrain/allOf/4/then/properties/width/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
+}
+errors++;
+}
+}
+else {
+const err110 = {instancePath:instancePath+"/world/terrain/width",schemaPath:"#/properties/world/properties/terrain/allOf/4/then/properties/width/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err110];
+}
+else {
+vErrors.push(err110);
+}
+errors++;
+}
+}
+}
+else {
+const err111 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/4/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err111];
+}
+else {
+vErrors.push(err111);
+}
+errors++;
+}
+var _valid4 = _errs125 === errors;
+valid34 = _valid4;
+}
+if(!valid34){
+const err112 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/4/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err112];
+}
+else {
+vErrors.push(err112);
+}
+errors++;
+}
+const _errs139 = errors;
+let valid39 = true;
+const _errs140 = errors;
+if(errors === _errs140){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("course" !== data24.kind){
+const err113 = {};
+if(vErrors === null){
+vErrors = [err113];
+}
+else {
+vErrors.push(err113);
+}
+errors++;
+}
+}
+}
+else {
+const err114 = {};
+if(vErrors === null){
+vErrors = [err114];
+}
+else {
+vErrors.push(err114);
+}
+errors++;
+}
+}
+var _valid5 = _errs140 === errors;
+errors = _errs139;
+if(vErrors !== null){
+if(_errs139){
+vErrors.length = _errs139;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid5){
+const _errs143 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+for(const key10 in data24){
+if(!((((key10 === "kind") || (key10 === "seed")) || (key10 === "start")) || (key10 === "difficulty"))){
+const err115 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/5/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err115];
+}
+else {
+vErrors.push(err115);
+}
+errors++;
+}
+}
+if(data24.seed !== undefined){
+let data47 = data24.seed;
+if(!(((typeof data47 == "number") && (!(data47 % 1) && !isNaN(data47))) && (isFinite(data47)))){
+const err116 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err116];
+}
+else {
+vErrors.push(err116);
+}
+errors++;
+}
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 > 4294967295 || isNaN(data47)){
+const err117 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err117];
+}
+else {
+vErrors.push(err117);
+}
+errors++;
+}
+if(data47 < 0 || isNaN(data47)){
+const err118 = {instancePath:instancePath+"/world/terrain/seed",schemaPath:"#/definitions/terrainSeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err118];
+}
+else {
+vErrors.push(err118);
+}
+errors++;
+}
+}
+}
+if(data24.start !== undefined){
+let data48 = data24.start;
+if(!((typeof data48 == "number") && (isFinite(data48)))){
+const err119 = {instancePath:instancePath+"/world/terrain/start",schemaPath:"#/definitions/terrainStart/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err119];
+}
+else {
+vErrors.push(err119);
+}
+errors++;
+}
+}
+if(data24.difficulty !== undefined){
+let data49 = data24.difficulty;
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 <= 0 || isNaN(data49)){
+const err120 = {instancePath:instancePath+"/world/terrain/difficulty",schemaPath:"#/properties/world/properties/terrain/allOf/5/then/properties/difficulty/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err120];
+}
+else {
+vErrors.push(err120);
+}
+errors++;
+}
+}
+else {
+const err121 = {instancePath:instancePath+"/world/terrain/difficulty",schemaPath:"#/properties/world/properties/terrain/allOf/5/then/properties/difficulty/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err121];
+}
+else {
+vErrors.push(err121);
+}
+errors++;
+}
+}
+}
+else {
+const err122 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/5/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err122];
+}
+else {
+vErrors.push(err122);
+}
+errors++;
+}
+var _valid5 = _errs143 === errors;
+valid39 = _valid5;
+}
+if(!valid39){
+const err123 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/5/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err123];
+}
+else {
+vErrors.push(err123);
+}
+errors++;
+}
+const _errs155 = errors;
+let valid44 = true;
+const _errs156 = errors;
+if(errors === _errs156){
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind !== undefined){
+if("polyline" !== data24.kind){
+const err124 = {};
+if(vErrors === null){
+vErrors = [err124];
+}
+else {
+vErrors.push(err124);
+}
+errors++;
+}
+}
+}
+else {
+const err125 = {};
+if(vErrors === null){
+vErrors = [err125];
+}
+else {
+vErrors.push(err125);
+}
+errors++;
+}
+}
+var _valid6 = _errs156 === errors;
+errors = _errs155;
+if(vErrors !== null){
+if(_errs155){
+vErrors.length = _errs155;
+}
+else {
+vErrors = null;
+}
+}
+if(_valid6){
+const _errs159 = errors;
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.points === undefined){
+const err126 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/6/then/required",keyword:"required",params:{missingProperty: "points"},message:"must have required property '"+"points"+"'"};
+if(vErrors === null){
+vErrors = [err126];
+}
+else {
+vErrors.push(err126);
+}
+errors++;
+}
+for(const key11 in data24){
+if(!((key11 === "kind") || (key11 === "points"))){
+const err127 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/6/then/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err127];
+}
+else {
+vErrors.push(err127);
+}
+errors++;
+}
+}
+if(data24.points !== undefined){
+let data51 = data24.points;
+if(Array.isArray(data51)){
+if(data51.length < 2){
+const err128 = {instancePath:instancePath+"/world/terrain/points",schemaPath:"#/properties/world/properties/terrain/allOf/6/then/properties/points/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(vErrors === null){
+vErrors = [err128];
+}
+else {
+vErrors.push(err128);
+}
+errors++;
+}
+const len4 = data51.length;
+for(let i4=0; i4<len4; i4++){
+let data52 = data51[i4];
+if(Array.isArray(data52)){
+if(data52.length > 2){
+const err129 = {instancePath:instancePath+"/world/terrain/points/" + i4,schemaPath:"#/definitions/point/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(vErrors === null){
+vErrors = [err129];
+}
+else {
+vErrors.push(err129);
+}
+errors++;
+}
+if(data52.length < 2){
+const err130 = {instancePath:instancePath+"/world/terrain/points/" + i4,schemaPath:"#/definitions/point/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(vErrors === null){
+vErrors = [err130];
+}
+else {
+vErrors.push(err130);
+}
+errors++;
+}
+const len5 = data52.length;
+for(let i5=0; i5<len5; i5++){
+let data53 = data52[i5];
+if(!((typeof data53 == "number") && (isFinite(data53)))){
+const err131 = {instancePath:instancePath+"/world/terrain/points/" + i4+"/" + i5,schemaPath:"#/definitions/point/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err131];
+}
+else {
+vErrors.push(err131);
+}
+errors++;
+}
+}
+}
+else {
+const err132 = {instancePath:instancePath+"/world/terrain/points/" + i4,schemaPath:"#/definitions/point/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err132];
+}
+else {
+vErrors.push(err132);
+}
+errors++;
+}
+}
+}
+else {
+const err133 = {instancePath:instancePath+"/world/terrain/points",schemaPath:"#/properties/world/properties/terrain/allOf/6/then/properties/points/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err133];
+}
+else {
+vErrors.push(err133);
+}
+errors++;
+}
+}
+}
+else {
+const err134 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/6/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err134];
+}
+else {
+vErrors.push(err134);
+}
+errors++;
+}
+var _valid6 = _errs159 === errors;
+valid44 = _valid6;
+}
+if(!valid44){
+const err135 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/allOf/6/if",keyword:"if",params:{failingKeyword: "then"},message:"must match \"then\" schema"};
+if(vErrors === null){
+vErrors = [err135];
+}
+else {
+vErrors.push(err135);
+}
+errors++;
+}
+if(data24 && typeof data24 == "object" && !Array.isArray(data24)){
+if(data24.kind === undefined){
+const err136 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
+if(vErrors === null){
+vErrors = [err136];
+}
+else {
+vErrors.push(err136);
+}
+errors++;
+}
+if(data24.kind !== undefined){
+let data54 = data24.kind;
+if(!(((((((data54 === "flat") || (data54 === "hills")) || (data54 === "stairs")) || (data54 === "gaps")) || (data54 === "stumps")) || (data54 === "course")) || (data54 === "polyline"))){
+const err137 = {instancePath:instancePath+"/world/terrain/kind",schemaPath:"#/properties/world/properties/terrain/properties/kind/enum",keyword:"enum",params:{allowedValues: schema13.properties.world.properties.terrain.properties.kind.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err137];
+}
+else {
+vErrors.push(err137);
+}
+errors++;
+}
+}
+}
+else {
+const err138 = {instancePath:instancePath+"/world/terrain",schemaPath:"#/properties/world/properties/terrain/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err138];
+}
+else {
+vErrors.push(err138);
+}
+errors++;
+}
+}
+}
+else {
+const err139 = {instancePath:instancePath+"/world",schemaPath:"#/properties/world/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err139];
+}
+else {
+vErrors.push(err139);
+}
+errors++;
+}
+}
+}
+else {
+const err140 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err140];
+}
+else {
+vErrors.push(err140);
 }
 errors++;
 }
@@ -1034,7 +2170,7 @@ if(data.config !== undefined){
 let data13 = data.config;
 if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
 for(const key0 in data13){
-if(!(func7.call(schema17.properties, key0))){
+if(!(func7.call(schema28.properties, key0))){
 const err24 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err24];
@@ -1228,7 +2364,7 @@ errors++;
 if(data13.selection !== undefined){
 let data20 = data13.selection;
 if(!(((data20 === "roulette") || (data20 === "rank")) || (data20 === "tournament"))){
-const err40 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
+const err40 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema28.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -1402,7 +2538,7 @@ vErrors.push(err53);
 errors++;
 }
 if(!((data27 === "report") || (data27 === "natural"))){
-const err54 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+const err54 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema28.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -2213,7 +3349,7 @@ let vErrors = null;
 let errors = 0;
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(func7.call(schema17.properties, key0))){
+if(!(func7.call(schema28.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -2407,7 +3543,7 @@ errors++;
 if(data.selection !== undefined){
 let data6 = data.selection;
 if(!(((data6 === "roulette") || (data6 === "rank")) || (data6 === "tournament"))){
-const err16 = {instancePath:instancePath+"/selection",schemaPath:"#/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
+const err16 = {instancePath:instancePath+"/selection",schemaPath:"#/properties/selection/enum",keyword:"enum",params:{allowedValues: schema28.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -2581,7 +3717,7 @@ vErrors.push(err29);
 errors++;
 }
 if(!((data13 === "report") || (data13 === "natural"))){
-const err30 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+const err30 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema28.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -2909,7 +4045,7 @@ return errors === 0;
 
 /** @type {import('../schema-errors.js').Validator} */
 export const elite = validate14;
-const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema32 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate14(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -3215,7 +4351,7 @@ errors++;
 if(data7.stepsToGoal !== undefined){
 let data11 = data7.stepsToGoal;
 if((!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))) && (data11 !== null)){
-const err25 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema21.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
+const err25 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema32.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -3240,7 +4376,7 @@ errors++;
 if(data7.costOfTransport !== undefined){
 let data12 = data7.costOfTransport;
 if((!((typeof data12 == "number") && (isFinite(data12)))) && (data12 !== null)){
-const err27 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema21.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
+const err27 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema32.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -3315,7 +4451,7 @@ errors++;
 if(data7.period !== undefined){
 let data15 = data7.period;
 if((!((typeof data15 == "number") && (isFinite(data15)))) && (data15 !== null)){
-const err33 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema21.properties.gait.properties.period.type},message:"must be number,null"};
+const err33 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema32.properties.gait.properties.period.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -3440,7 +4576,7 @@ if(data.config !== undefined){
 let data20 = data.config;
 if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
 for(const key2 in data20){
-if(!(func7.call(schema17.properties, key2))){
+if(!(func7.call(schema28.properties, key2))){
 const err43 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err43];
@@ -3634,7 +4770,7 @@ errors++;
 if(data20.selection !== undefined){
 let data27 = data20.selection;
 if(!(((data27 === "roulette") || (data27 === "rank")) || (data27 === "tournament"))){
-const err59 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
+const err59 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema28.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -3808,7 +4944,7 @@ vErrors.push(err72);
 errors++;
 }
 if(!((data34 === "report") || (data34 === "natural"))){
-const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema28.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err73];
 }

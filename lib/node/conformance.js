@@ -239,6 +239,83 @@ export const conformanceCases = [
     },
   },
   {
+    name: 'rolls a ball down a terrain slope with a rolling disc\'s acceleration, a = (2/3) g sin θ (within 3%)',
+    run(engine, world) {
+      // A solid disc (I = m r²/2) that rolls without slipping accelerates
+      // along the slope at g sin θ / (1 + I/(m r²)). Over n steps of
+      // semi-implicit Euler it covers a Δt² n(n+1)/2.
+      const w = world();
+      const th = 0.3;
+      w.addTerrain({ points: [-20, 20 * Math.tan(th), 20, -20 * Math.tan(th)], friction: 1 });
+      const r = 0.5;
+      const ball = w.addCircle({ x: r * Math.sin(th), y: r * Math.cos(th), radius: r, density: 1, friction: 1 });
+      const [x0, y0] = pose(w, ball);
+      const n = 60;
+      for (let i = 0; i < n; i++) w.step();
+      const [x, y] = pose(w, ball);
+      const a = (2 / 3) * 10 * Math.sin(th);
+      const expected = a * DT * DT * n * (n + 1) / 2;
+      near(Math.hypot(x - x0, y - y0), expected, 0.03 * expected, 'distance rolled down the slope in 1 s (m)');
+      near(Math.atan2(y0 - y, x - x0), th, 0.01, 'direction of travel: along the slope (rad)');
+      const v = new Float64Array(3);
+      w.readVelocity(ball, v, 0);
+      near(-v[2] * r, Math.hypot(v[0], v[1]), 0.03 * Math.hypot(v[0], v[1]), 'rolling, not sliding: ω r = v (m/s)');
+    },
+  },
+  {
+    name: 'rests a box on a step of terrain, and stops one that slides into the step\'s wall',
+    run(engine, world) {
+      const w = world();
+      // a step 0.3 m high at x = 0: lower ground to its left, the tread to its right
+      w.addTerrain({ points: [-5, 0, 0, 0, 0, 0.3, 5, 0.3], friction: 0.8 });
+      const onTread = w.addBox({ ...BOX, x: 0.6, y: 0.6 });
+      for (let i = 0; i < 180; i++) w.step();
+      const [x, y, a] = pose(w, onTread);
+      near(y, 0.3 + BOX.halfWidth, 0.02, 'resting height on the tread');
+      near(x, 0.6, 1e-3, 'x on the tread');
+      near(a, 0, 1e-3, 'angle on the tread');
+      assert.equal(w.isTouchingGround(onTread), true, 'a box resting on a step reports contact');
+      // a box pushed along the lower ground at 3 m/s (frictionless) stops at the wall
+      const w2 = world({ gravity: [4, -10] });
+      w2.addTerrain({ points: [-5, 0, 0, 0, 0, 0.3, 5, 0.3], friction: 0 });
+      const b = w2.addBox({ ...BOX, x: -2, y: BOX.halfWidth, friction: 0 });
+      for (let i = 0; i < 180; i++) w2.step();
+      near(pose(w2, b)[0], -BOX.halfLength, 0.02, 'a box pushed into the wall stops against it (x of its centre)');
+      assert.ok(pose(w2, b)[1] < 0.3, 'and stays below the tread');
+    },
+  },
+  {
+    name: 'reports contact on terrain as on the ground, and contact with obstacles on its own',
+    run(engine, world) {
+      const w = world();
+      const th = 0.2;
+      w.addTerrain({ points: [-10, 10 * Math.tan(th), 10, -10 * Math.tan(th)], friction: 0.8 });
+      // a stump: an obstacle piece standing on the slope's line at x = 4..4.5
+      const foot = (x) => -x * Math.tan(th);
+      w.addTerrain({ points: [4, foot(4), 4, foot(4) + 0.5, 4.5, foot(4) + 0.5, 4.5, foot(4.5)], friction: 0.8, obstacle: true });
+      const r = 0.2;
+      const ball = w.addCircle({ x: 0, y: 1, radius: r, density: 1, friction: 0.8 });
+      const onStump = w.addBox({ ...BOX, x: 4.25, y: foot(4) + 0.5 + BOX.halfWidth + 0.05, halfLength: 0.2 });
+      let first = -1;
+      for (let i = 1; i <= 120 && first < 0; i++) {
+        const clear = pose(w, ball)[1] - r - foot(pose(w, ball)[0]);
+        assert.equal(w.isTouchingGround(ball), false, `no contact reported at step ${i - 1}, ${clear} m above the slope`);
+        w.step();
+        if (w.isTouchingGround(ball)) first = i;
+      }
+      assert.ok(first > 0, 'contact with the slope is reported');
+      assert.equal(w.isTouchingObstacle(ball), false, 'the slope is ground, not an obstacle');
+      for (let i = 0; i < 30; i++) w.step();
+      assert.equal(w.isTouchingObstacle(onStump), true, 'a box on a stump touches an obstacle');
+      assert.equal(w.isTouchingGround(onStump), true, 'and that counts as touching the ground');
+      const w2 = world();
+      w2.addGround({ friction: 0.8 });
+      const plain = w2.addBox({ ...BOX, x: 0, y: BOX.halfWidth });
+      w2.step();
+      assert.equal(w2.isTouchingObstacle(plain), false, 'a world without obstacles reports none');
+    },
+  },
+  {
     name: 'gives the same trajectory for the same inputs, bit for bit',
     run(engine) {
       const run = () => {
@@ -269,13 +346,15 @@ export const conformanceCases = [
       const cycle = () => {
         const w = engine.createWorld(WORLD);
         w.addGround({ friction: 0.8 });
+        w.addTerrain({ points: [-3, 0, 1, 0, 1, 0.05, 3, 0.05], friction: 0.8 });
+        w.addTerrain({ points: [3, 0.05, 3, 0.3, 3.3, 0.3, 3.3, 0.05], friction: 0.8, obstacle: true });
         const a = w.addBox({ ...BOX, x: 0, y: 0.2 });
         const b = w.addBox({ ...BOX, x: 1, y: 0.2 });
         const h = w.addCircle({ x: 1.5, y: 0.3, radius: 0.1, density: 1, friction: 0.8 });
         w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 0.2, lowerAngle: -1, upperAngle: 1, enableMotor: true, maxMotorTorque: 1, motorSpeed: 1 });
         w.addRevoluteJoint({ bodyA: b, bodyB: h, x: 1.5, y: 0.3, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
         for (let i = 0; i < 3; i++) {
-          w.step(); w.isTouchingGround(h); w.readPose(a, new Float64Array(3), 0); w.readVelocity(b, new Float64Array(3), 0); w.getMotorTorque(0);
+          w.step(); w.isTouchingGround(h); w.isTouchingObstacle(a); w.readPose(a, new Float64Array(3), 0); w.readVelocity(b, new Float64Array(3), 0); w.getMotorTorque(0);
         }
         w.destroy();
       };
@@ -306,6 +385,10 @@ export const conformanceCases = [
       assert.throws(() => w.readVelocity(42, new Float64Array(3), 0), /unknown body 42/);
       assert.throws(() => w.getMotorTorque(7), /unknown joint 7/);
       assert.throws(() => w.addBox({ ...BOX, x: NaN, y: 1 }), /x must be a finite number/);
+      assert.throws(() => w.addTerrain({ points: [0, 0, -1, 0], friction: 1 }), /x must not decrease/);
+      assert.throws(() => w.addTerrain({ points: [0, 0, 1, NaN], friction: 1 }), /points\[3\] must be a finite number/);
+      assert.throws(() => w.addTerrain({ points: [0, 0], friction: 1 }), /at least two/);
+      assert.throws(() => w.addTerrain({ points: [0, 0, 0.001, 0], friction: 1 }), /within 0.005 m/);
       assert.throws(() => w.addRevoluteJoint({ bodyA: a, bodyB: 9, x: 0, y: 1, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 }),
         /unknown body 9/);
       w.step();

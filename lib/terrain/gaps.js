@@ -1,0 +1,27 @@
+// Pits in level ground: vertical sides, a flat bottom, `width` wide and
+// `depth` deep, with 1–2 body lengths of ground between them (seeded).
+
+export const name = 'gaps';
+
+export const DEFAULTS = Object.freeze({ width: 0.25, depth: 0.25 });
+
+export const DESCRIPTION = 'pits `width` wide and `depth` deep, 1–2 L apart';
+
+/**
+ * @param {{ width: number, depth: number }} params
+ * @param {import('./index.js').Frame} frame
+ * @param {import('../random.js').Random} random
+ * @param {ReturnType<import('./path.js').createPath>} p
+ */
+export function generate({ width, depth }, frame, random, p) {
+  while (p.x < frame.end) {
+    pit(p, width, depth);
+    p.flat(frame.L * random.uniform(1, 2));
+  }
+  return { obstacles: [] };
+}
+
+/** @param {ReturnType<import('./path.js').createPath>} p */
+export function pit(p, width, depth) {
+  p.wall(-depth).flat(width).wall(depth);
+}

@@ -1,0 +1,136 @@
+// Terrain: the ground a creature moves on, from the skeleton document's
+// `world.terrain`. One generator per kind (this folder), each a pure
+// function of its parameters, the creature's frame and its own seeded
+// random source (sfc32, lib/random.js; never Math.random), so the same seed
+// gives the same ground on every machine and every thread.
+//
+// Sizes default to multiples of the creature's own size L = bodyLength(model)
+// (DEFAULTS of each kind), never per preset. Generated ground is level from
+// far behind the creature to `start` (0.5 L ahead of its front by default),
+// so that no seed can put a creature inside a hill; features run from there
+// to END_MARGIN past the goal line, then the ground stays level.
+import { createRandom } from '../random.js';
+import { createPath } from './path.js';
+import { heightAt } from './geometry.js';
+import * as hills from './hills.js';
+import * as stairs from './stairs.js';
+import * as gaps from './gaps.js';
+import * as stumps from './stumps.js';
+import * as course from './course.js';
+import * as polyline from './polyline.js';
+
+/** The generated kinds, by name; `flat` (the plane y = 0) has no generator. */
+export const GENERATORS = Object.freeze({ hills, stairs, gaps, stumps, course, polyline });
+
+export const TERRAIN_KINDS = Object.freeze(['flat', ...Object.keys(GENERATORS)]);
+
+/** Kinds drawn from a seed (flat and polyline are the same every time). */
+export const SEEDED_KINDS = Object.freeze(['hills', 'stairs', 'gaps', 'stumps', 'course']);
+
+/** Default `start`: this many L ahead of the creature's front. */
+export const RUNWAY = 0.5;
+/** Features run this many L past the goal line. */
+export const END_MARGIN = 2;
+/** m: how far the ground reaches either way (as the flat ground's edge does). */
+export const FAR = 1e4;
+/** The seed of a seeded kind that names none. */
+export const DEFAULT_TERRAIN_SEED = 1;
+
+/**
+ * @typedef {object} Frame  where the terrain's features go, m (world x)
+ * @property {number} start  features begin here (the ground is level at y = 0 before it)
+ * @property {number} end    they end here
+ * @property {number} goalX  the goal line
+ * @property {number} L      the creature's size, bodyLength(model)
+ */
+
+/**
+ * @typedef {object} TerrainSpec  a skeleton's terrain, with every default filled in
+ * @property {string} kind
+ * @property {number} [seed]   seeded kinds
+ * @property {number} [start]  generated kinds: m
+ * @property {Record<string, any>} params  the kind's sizes, m (polyline: points)
+ */
+
+/**
+ * @typedef {object} Terrain  the ground itself
+ * @property {string} kind
+ * @property {number | null} seed
+ * @property {Float64Array} ground       x0, y0, x1, y1, …: one polyline, x never decreasing, FAR either way
+ * @property {Float64Array[]} obstacles  each an outline standing on the ground, left to right
+ * @property {Float64Array} surface      the ground with the obstacles on it: what a height is measured from
+ */
+
+/**
+ * Fills in a terrain's defaults for a creature of size L.
+ * @param {any} doc  world.terrain as the schema checked it
+ * @param {{ L: number, front: number }} creature  its size and its front (largest x)
+ * @returns {TerrainSpec}
+ */
+export function resolveTerrainSpec(doc, { L, front }) {
+  const kind = doc?.kind ?? 'flat';
+  if (kind === 'flat') return { kind, params: {} };
+  if (kind === 'polyline') return { kind, params: { points: doc.points } };
+  const gen = GENERATORS[kind];
+  const params = Object.fromEntries(Object.entries(gen.DEFAULTS).map(([k, v]) => [k, doc[k] ?? (k === 'difficulty' ? v : v * L)]));
+  return { kind, seed: doc.seed ?? DEFAULT_TERRAIN_SEED, start: doc.start ?? front + RUNWAY * L, params };
+}
+
+/**
+ * Builds the ground of a spec, for one seed.
+ * @param {TerrainSpec} spec
+ * @param {{ goalX: number, L: number }} where
+ * @param {number} [seed]  default: the spec's
+ * @returns {Terrain | null}  null for flat ground
+ */
+export function buildTerrain(spec, { goalX, L }, seed = spec.seed) {
+  if (spec.kind === 'flat') return null;
+  const gen = GENERATORS[spec.kind];
+  let ground;
+  let obstacles = [];
+  if (spec.kind === 'polyline') {
+    ground = gen.generate(spec.params).ground;
+  } else {
+    const frame = { start: spec.start, end: Math.max(goalX, spec.start) + END_MARGIN * L, goalX: Math.max(goalX, spec.start + L), L };
+    const path = createPath(spec.start, 0);
+    ({ obstacles } = gen.generate(spec.params, frame, createRandom(seed), path));
+    ground = path.points();
+  }
+  const far = [-FAR, ground[1], ...ground, FAR, ground[ground.length - 1]];
+  return {
+    kind: spec.kind,
+    seed: spec.kind === 'polyline' ? null : seed,
+    ground: Float64Array.from(far),
+    obstacles: obstacles.map((o) => Float64Array.from(o)),
+    surface: Float64Array.from(withObstacles(far, obstacles)),
+  };
+}
+
+/**
+ * The ground with each obstacle's outline in place of the ground under it.
+ * Obstacles stand on level ground whose points include their feet, and do
+ * not overlap (the generators make them so).
+ */
+function withObstacles(ground, obstacles) {
+  if (!obstacles.length) return ground;
+  const out = [];
+  let i = 0;
+  for (const o of obstacles) {
+    const x0 = o[0];
+    const x1 = o[o.length - 2];
+    while (i < ground.length && ground[i] <= x0) { out.push(ground[i], ground[i + 1]); i += 2; }
+    for (let k = 2; k < o.length - 2; k++) out.push(o[k]);
+    while (i < ground.length && ground[i] < x1) i += 2;
+  }
+  for (; i < ground.length; i += 2) out.push(ground[i], ground[i + 1]);
+  return out;
+}
+
+/**
+ * The height of the ground (obstacles included) at x; 0 on flat ground.
+ * @param {Terrain | null} terrain
+ * @param {number} x
+ */
+export function surfaceHeight(terrain, x) {
+  return terrain ? heightAt(terrain.surface, x) : 0;
+}

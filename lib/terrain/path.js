@@ -1,0 +1,35 @@
+// A polyline built left to right, for the generators: the ground is a
+// height over x, so x never decreases; equal x is a vertical wall (a step,
+// a pit's side). Points closer than MIN_SEGMENT are dropped, because a
+// physics engine cannot make a segment out of two points that coincide.
+
+/** m: the shortest segment kept (Box2D's linear slop is 5 mm). */
+export const MIN_SEGMENT = 0.005;
+
+/**
+ * @param {number} x
+ * @param {number} y
+ */
+export function createPath(x, y) {
+  const pts = [x, y];
+  const path = {
+    get x() { return pts[pts.length - 2]; },
+    get y() { return pts[pts.length - 1]; },
+    /** Adds a point (x >= the last one's). */
+    lineTo(nx, ny) {
+      const lx = pts[pts.length - 2];
+      const ly = pts[pts.length - 1];
+      if (nx < lx) throw new RangeError(`a terrain path runs left to right: x ${nx} after ${lx}`);
+      if (Math.hypot(nx - lx, ny - ly) < MIN_SEGMENT) return path;
+      pts.push(nx, ny);
+      return path;
+    },
+    /** A level stretch of `length` m. */
+    flat(length) { return path.lineTo(path.x + length, path.y); },
+    /** A vertical wall up (dy > 0) or down. */
+    wall(dy) { return path.lineTo(path.x, path.y + dy); },
+    /** @returns {number[]} x0, y0, x1, y1, … */
+    points: () => pts.slice(),
+  };
+  return path;
+}
