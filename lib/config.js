@@ -2,7 +2,8 @@
 // exact messages. Numbers are the reference report's where it gives them.
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
-import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile } from './fitness/index.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS } from './fitness/index.js';
+import { TASK_NAMES, resolveTask } from './tasks.js';
 import { GA_DEFAULTS } from './genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 
@@ -24,6 +25,10 @@ import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js'
  *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
  * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
  * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
+ * @property {'distance' | 'jump' | 'climb' | 'obstacles'} task  what the creature is asked to do ('distance',
+ *   the goal line); the task's terms are added to the profile's (lib/tasks.js, docs/tasks.md)
+ * @property {number} terrainSamples  terrain seeds each individual is scored over (1): the skeleton's
+ *   terrain seed and the ones after it, so that the search breeds for a kind of ground, not one track
  */
 
 /** @type {Readonly<RunConfig>} */
@@ -43,6 +48,8 @@ export const DEFAULT_CONFIG = Object.freeze({
   fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
+  task: 'distance',
+  terrainSamples: SIMULATION_DEFAULTS.terrainSamples,
 });
 
 const RULES = {
@@ -59,15 +66,19 @@ const RULES = {
   maxSteps: integerIn(1),
   motorStrength: numberIn(0, 1e6, { openMin: true }),
   stopAtGoal: boolean,
+  task: oneOf(TASK_NAMES),
+  terrainSamples: integerIn(1, 64),
   fitness: () => null, // checked by resolveProfile, with its own messages
   fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
 const REPORT_WEIGHT_RULES = {
   goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
-/** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0). */
-const weightRules = (profile) => (profile === reportProfile ? REPORT_WEIGHT_RULES
-  : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)])));
+/** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0), and its task's. */
+const weightRules = (profile, task) => ({
+  ...(profile === reportProfile ? REPORT_WEIGHT_RULES : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)]))),
+  ...Object.fromEntries(Object.keys(task.terms).filter((t) => TERMS[t]).map((t) => [t, numberIn(0, 1e12)])),
+});
 
 /**
  * Merges options over the defaults and validates the result. Options left
@@ -79,7 +90,8 @@ const weightRules = (profile) => (profile === reportProfile ? REPORT_WEIGHT_RULE
 export function resolveConfig(options = {}, { file } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
   const profile = resolveProfile(config.fitness, { file });
-  config.fitnessWeights = checkOptions(weightRules(profile), profile.weights, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
+  const task = resolveTask(config.task, { file });
+  config.fitnessWeights = checkOptions(weightRules(profile, task), { ...profile.weights, ...Object.fromEntries(Object.entries(task.terms).filter(([t]) => !(t in profile.weights))) }, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
@@ -88,6 +100,6 @@ export function resolveConfig(options = {}, { file } = {}) {
 
 /** The simulation options a config implies. */
 export function simulationOptions(config) {
-  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
-  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights, task, terrainSamples } = config;
+  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights, task, terrainSamples };
 }

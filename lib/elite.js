@@ -8,7 +8,7 @@ import { VERSION } from './version.js';
 import { checkDocument } from './documents.js';
 import { engineIdentity } from './engine-identity.js';
 import { runtimeIdentity } from './runtime.js';
-import { resolveProfile } from './fitness/index.js';
+import { resolveScoring } from './fitness/index.js';
 
 export const ELITE_FORMAT_VERSION = 1;
 
@@ -71,7 +71,7 @@ export function parseEliteDocument(doc, { file } = {}) {
   const model = validateSkeleton(d.skeleton, { file, path: 'skeleton' });
   validateChromosome(d.chromosome, model.joints.length, { file });
   const config = resolveConfig(d.config, { file });
-  const profile = resolveProfile(config.fitness, { file });
+  const profile = resolveScoring(config.fitness, config.task, { file });
   for (const t of profile.terms) {
     if (typeof d.fitness[t] !== 'number') throw new FileFormatError(`required field is missing (a term of the "${profile.name}" fitness profile)`, { file, path: `fitness.${t}` });
   }

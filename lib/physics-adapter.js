@@ -68,16 +68,6 @@
  */
 
 /**
- * @typedef {object} TerrainDef  A static piece of ground: a chain of segments.
- * @property {ArrayLike<number>} points  x0, y0, x1, y1, … m: at least two points, left to right
- *   (x never decreases; equal x is a vertical wall), consecutive points at least 5 mm apart.
- *   The solid side is below the chain: bodies above it rest on it and slide along it.
- * @property {number} friction
- * @property {boolean} [obstacle]  an obstacle (a stump) rather than ground: contact with it
- *   is reported by isTouchingObstacle as well as isTouchingGround
- */
-
-/**
  * @typedef {object} World
  * Every body added with addBox/addCircle belongs to the one creature: those
  * bodies never collide with each other, and all of them collide with the

@@ -1,24 +1,37 @@
 // What a simulation measures after each step: the head's position and
 // progress for every fitness profile, and only on request the torso's tilt,
-// the motors' work, and a full per-step record for the gait metrics. Each
+// the motors' work, the tasks' readings (clearance, height climbed, contact
+// with obstacles), and a full per-step record for the gait metrics. Each
 // extra reading is a call across the JS–WASM boundary per step, so the
 // report's profile, which needs none of them, pays for none.
+//
+// Over terrain, the head's height is measured above the ground under it,
+// not above y = 0: uprightness asks whether the creature stands, and a
+// creature on a hilltop stands no taller than in the valley. (On level
+// ground the two are the same number.) The ground under the head rather
+// than under the feet, because it costs one look-up and no engine reads;
+// on stairs the head may be over a higher step than the feet, which lowers
+// its height by at most a step (a tenth of the creature's size by default).
 import { SkelevoError } from './errors.js';
+import { heightAt } from './terrain/geometry.js';
 
 /**
  * @typedef {object} ProbeNeeds
  * @property {boolean} [torso]  the torso's tilt from its starting angle, each step
  * @property {boolean} [work]   the motors' mechanical work, Σ|τ ω| dt
  * @property {boolean} [gait]   a full record for gaitMetrics() (implies torso and work)
+ * @property {boolean} [clearance]  the lowest point's clearance above the ground (the jump task)
+ * @property {boolean} [climb]  the highest the creature has stood (the climb task)
+ * @property {boolean} [obstacles]  steps with a body touching an obstacle (the obstacles task)
  */
 
 /**
  * @typedef {object} Measurements  the state after the last step (reused: read, do not keep)
  * @property {number} step         steps taken
  * @property {number} x0           the head's starting x, m
- * @property {number} headY0       the head's starting height, m
+ * @property {number} headY0       the head's starting height above the ground under it, m
  * @property {number} headX        m
- * @property {number} headY        m
+ * @property {number} headY        the head's height above the ground under it, m (on level ground, its y)
  * @property {number} dx           the head's x change over the last step, m
  * @property {number} distance     headX − x0, m
  * @property {number} maxDistance  the largest distance so far (>= 0), m
@@ -27,6 +40,11 @@ import { SkelevoError } from './errors.js';
  * @property {boolean} goalReached distance >= the goal distance
  * @property {number} tilt         the torso's rotation from its start, unwrapped, rad (with needs.torso)
  * @property {number} work         J so far (with needs.work)
+ * @property {number} clearance    m: the creature's lowest point above the ground under it (with needs.clearance)
+ * @property {number} maxClearance m: the largest clearance since the creature first touched the ground
+ * @property {number} climbed      m: the highest its lowest point has stood, touching the ground, above
+ *   the ground under its head at the start (with needs.climb)
+ * @property {number} obstacleSteps  steps after which some body touched an obstacle (with needs.obstacles)
  */
 
 /**
@@ -34,14 +52,19 @@ import { SkelevoError } from './errors.js';
  * @param {{ bodies: number[], head: number, joints: number[] }} creature
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {ProbeNeeds} needs
- * @param {{ timeStep: number, maxSteps: number, jointSpeeds: Float64Array, jointAngles: Float64Array }} context
+ * @param {{ timeStep: number, maxSteps: number, jointSpeeds: Float64Array, jointAngles: Float64Array,
+ *   terrain?: import('./terrain/index.js').Terrain | null }} context
  *   jointSpeeds/jointAngles: the simulation's own readings after each step, shared so that
- *   nothing is read from the engine twice
+ *   nothing is read from the engine twice; terrain: the ground heights are measured from (null: y = 0)
  */
-export function createProbe(world, creature, model, needs, { timeStep, maxSteps, jointSpeeds, jointAngles }) {
+export function createProbe(world, creature, model, needs, { timeStep, maxSteps, jointSpeeds, jointAngles, terrain = null }) {
   const gait = Boolean(needs.gait);
   const torso = gait || Boolean(needs.torso);
   const work = gait || Boolean(needs.work);
+  const clearance = Boolean(needs.clearance);
+  const climb = Boolean(needs.climb);
+  const obstacles = Boolean(needs.obstacles) && Boolean(terrain?.obstacles.length);
+  const surface = terrain?.surface ?? null;
   const pose = new Float64Array(3);
   const { head, joints, bodies } = creature;
   const bones = model.bones.length;
@@ -50,8 +73,45 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
   const m = {
     step: 0, x0: 0, headY0: 0, headX: 0, headY: 0, dx: 0, distance: 0, maxDistance: 0, travel: 0,
     headTouched: false, goalReached: false, tilt: 0, work: 0,
+    clearance: 0, maxClearance: 0, climbed: 0, obstacleSteps: 0,
   };
+  // the head's y as the engine reports it, for its travel over a step
+  let lastY = 0;
   let lastAngle = 0;
+  // clearance counts from the creature's first contact with the ground: a
+  // creature drawn in the air is not jumping
+  let landed = false;
+  let climbBase = 0;
+  let climbBest = -Infinity;
+  const shapes = [...model.bones.map((b) => ({ halfLength: b.halfLength, halfWidth: b.halfWidth, radius: 0 })),
+    { halfLength: 0, halfWidth: 0, radius: model.head.radius }];
+  const lowest = { x: 0, y: 0, clearance: 0 };
+  /** The creature's lowest point (its x and y), and its least clearance over the ground. */
+  function readLowest() {
+    lowest.y = Infinity;
+    lowest.clearance = Infinity;
+    for (let b = 0; b < bodies.length; b++) {
+      world.readPose(bodies[b], pose, 0);
+      const s = shapes[b];
+      let x = pose[0];
+      let y = pose[1] - s.radius;
+      if (s.radius === 0) {
+        // the box's lowest corner
+        const c = Math.cos(pose[2]), sn = Math.sin(pose[2]);
+        const u = sn > 0 ? -1 : 1, v = c > 0 ? -1 : 1;
+        x += u * s.halfLength * c - v * s.halfWidth * sn;
+        y += u * s.halfLength * sn + v * s.halfWidth * c;
+      }
+      const ground = surface ? heightAt(surface, x) : 0;
+      if (y - ground < lowest.clearance) lowest.clearance = y - ground;
+      if (y < lowest.y) { lowest.y = y; lowest.x = x; }
+    }
+    return lowest;
+  }
+  const touchingAny = () => {
+    for (let b = 0; b < bodies.length; b++) if (world.isTouchingGround(bodies[b])) return true;
+    return false;
+  };
   const record = gait ? {
     headX: new Float64Array(maxSteps + 1), headY: new Float64Array(maxSteps + 1), torsoAngle: new Float64Array(maxSteps + 1),
     contacts: new Uint8Array(maxSteps * bones), jointAngles: new Float64Array(maxSteps * nJoints),
@@ -68,7 +128,9 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
     start() {
       world.readPose(head, pose, 0);
       m.x0 = m.headX = pose[0];
-      m.headY0 = m.headY = pose[1];
+      lastY = pose[1];
+      m.headY0 = m.headY = surface ? pose[1] - heightAt(surface, pose[0]) : pose[1];
+      if (climb) climbBase = surface ? heightAt(surface, pose[0]) : 0;
       if (torso) lastAngle = readTorso();
       if (record) { record.headX[0] = m.headX; record.headY[0] = m.headY; record.torsoAngle[0] = lastAngle; }
     },
@@ -76,10 +138,11 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
     afterStep(goal) {
       world.readPose(head, pose, 0);
       m.step += 1;
-      m.travel = Math.hypot(pose[0] - m.headX, pose[1] - m.headY);
+      m.travel = Math.hypot(pose[0] - m.headX, pose[1] - lastY);
       m.dx = pose[0] - m.headX;
       m.headX = pose[0];
-      m.headY = pose[1];
+      lastY = pose[1];
+      m.headY = surface ? pose[1] - heightAt(surface, pose[0]) : pose[1];
       // as the report's loop computed them, so its fitness stays bit-identical
       m.distance = pose[0] - m.x0;
       if (m.distance > m.maxDistance) m.maxDistance = m.distance;
@@ -91,6 +154,25 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
         if (d > Math.PI) d -= 2 * Math.PI; else if (d <= -Math.PI) d += 2 * Math.PI;
         m.tilt += d;
         lastAngle = a;
+      }
+      if (clearance || climb) {
+        const low = readLowest();
+        if (clearance) {
+          m.clearance = low.clearance;
+          if (!landed) landed = touchingAny();
+          else if (low.clearance > m.maxClearance) m.maxClearance = low.clearance;
+        }
+        // Only a new best needs the contact check that tells standing from
+        // flying: the reads stay rare once the creature has found its level.
+        if (climb && low.y > climbBest && touchingAny()) {
+          climbBest = low.y;
+          m.climbed = Math.max(0, low.y - climbBase);
+        }
+      }
+      if (obstacles) {
+        for (let b = 0; b < bodies.length; b++) {
+          if (world.isTouchingObstacle(bodies[b])) { m.obstacleSteps += 1; break; }
+        }
       }
       if (work) {
         let w = 0;

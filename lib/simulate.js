@@ -4,7 +4,10 @@
 // contract (physics-adapter.js); which terms are scored, and when an
 // evaluation ends, is the profile's (lib/fitness/).
 import { createController } from './controller.js';
-import { DEFAULT_FITNESS_WEIGHTS, resolveProfile } from './fitness/index.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveScoring } from './fitness/index.js';
+import { resolveTask } from './tasks.js';
+import { termContext } from './fitness/terms.js';
+import { terrainFor, sampleSeeds } from './terrain/model.js';
 import { createRecorder } from './trajectory.js';
 import { createProbe } from './probe.js';
 import { gaitMetrics } from './gait.js';
@@ -19,6 +22,10 @@ import { refuseUnknown } from './options.js';
  * @property {number} motorStrength       motor torque scale, see motorTorques()
  * @property {string | object} fitness  the fitness profile: a built-in name or a definition (see lib/fitness/)
  * @property {Record<string, number>} fitnessWeights  the profile's weights
+ * @property {string} task               what the creature is asked to do (lib/tasks.js): 'distance'
+ * @property {number} terrainSamples     score over this many terrain seeds, the terrain's own and the
+ *   ones after it (1): the fitness is the mean over them, the goal reached only if it is on every one
+ * @property {number} [terrainSeed]       the first seed instead of the terrain's own (an unseen track)
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
  */
@@ -31,9 +38,11 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   motorStrength: 10,
   fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
+  task: 'distance',
+  terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -63,15 +72,22 @@ export function motorTorques(model, motorStrength) {
 }
 
 /**
- * Adds the creature to a world. Body ids: bones in model order, then the head.
+ * Adds the ground and the creature to a world. Body ids: bones in model
+ * order, then the head.
  * @param {import('./physics-adapter.js').World} world
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {{ lower: ArrayLike<number>, upper: ArrayLike<number> }} limits  per joint
  * @param {number[]} torques  per joint
+ * @param {import('./terrain/index.js').Terrain | null} [terrain]  null: the plane y = 0
  * @returns {{ bodies: number[], head: number, joints: number[] }}
  */
-export function buildCreature(world, model, limits, torques) {
-  world.addGround({ friction: model.world.groundFriction });
+export function buildCreature(world, model, limits, torques, terrain = null) {
+  const friction = model.world.groundFriction;
+  if (!terrain) world.addGround({ friction });
+  else {
+    world.addTerrain({ points: terrain.ground, friction });
+    for (const o of terrain.obstacles) world.addTerrain({ points: o, friction, obstacle: true });
+  }
   const bodies = model.bones.map((b) => world.addBox({
     x: b.x, y: b.y, angle: b.angle, halfLength: b.halfLength, halfWidth: b.halfWidth,
     density: b.density, friction: b.friction,
@@ -103,10 +119,16 @@ export function buildCreature(world, model, limits, torques) {
  * @property {string} [failed]       why the evaluation failed, if it did
  * @property {import('./trajectory.js').Trajectory} [trajectory]
  * @property {import('./gait.js').GaitMetrics} [gait]  with options.gait
+ * @property {{ seed: number | null, goalReached: boolean, total: number, maxDistance: number, steps: number }[]} [samples]
+ *   with terrainSamples > 1: each terrain seed's own outcome
  */
 
 /**
- * Simulates one chromosome on one skeleton.
+ * Simulates one chromosome on one skeleton: on its terrain, or over
+ * `terrainSamples` seeds of it. With several, the fitness terms are the
+ * means over the seeds, steps their sum, the goal reached only if it is on
+ * every seed, the head touched if it is on any, and the trajectory and gait
+ * those of the first seed; an evaluation that fails on one seed fails.
  * @param {import('./physics-adapter.js').Engine} engine
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {ArrayLike<number>} chromosome  already validated against the model
@@ -116,16 +138,54 @@ export function buildCreature(world, model, limits, torques) {
 export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
   const o = { ...SIMULATION_DEFAULTS, ...options };
-  const profile = resolveProfile(o.fitness);
+  // Weights the caller left out (a task's terms, say) are the profile's own.
+  const scoring = resolveScoring(o.fitness, o.task);
+  if (scoring.terms.some((t) => t !== 'total' && !(t in o.fitnessWeights))) o.fitnessWeights = { ...scoring.weights, ...o.fitnessWeights };
+  const seeds = sampleSeeds(model, o.terrainSamples, o.terrainSeed);
+  if (seeds.length === 1) return simulateOn(engine, model, chromosome, o, seeds[0]);
+  const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, gait: false }, seed));
+  const failed = runs.find((r) => r.failed);
+  const mean = (f) => runs.reduce((a, r) => a + f(r), 0) / runs.length;
+  const fitness = failed ? failed.fitness : /** @type {import('./fitness/index.js').FitnessTerms} */ (
+    Object.fromEntries(Object.keys(runs[0].fitness).map((t) => [t, mean((r) => r.fitness[t])])));
+  /** @type {SimulationResult} */
+  const result = {
+    fitness,
+    steps: runs.reduce((a, r) => a + r.steps, 0),
+    goalReached: runs.every((r) => r.goalReached),
+    headTouched: runs.some((r) => r.headTouched),
+    maxDistance: mean((r) => r.maxDistance),
+    finalDistance: mean((r) => r.finalDistance),
+    samples: runs.map((r, k) => ({ seed: seeds[k] ?? null, goalReached: r.goalReached, total: r.fitness.total, maxDistance: r.maxDistance, steps: r.steps })),
+  };
+  if (failed) result.failed = failed.failed;
+  if (runs[0].trajectory) result.trajectory = runs[0].trajectory;
+  if (runs[0].gait) result.gait = runs[0].gait;
+  return result;
+}
+
+/**
+ * One evaluation on the terrain with one seed.
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {ArrayLike<number>} chromosome
+ * @param {SimulationOptions} o
+ * @param {number | undefined} seed
+ * @returns {SimulationResult}
+ */
+function simulateOn(engine, model, chromosome, o, seed) {
+  const profile = resolveScoring(o.fitness, o.task);
+  const task = resolveTask(o.task);
+  const terrain = terrainFor(model, seed);
   const controller = createController(chromosome);
   const world = engine.createWorld({
     gravity: model.world.gravity, timeStep: o.timeStep,
     velocityIterations: o.velocityIterations, positionIterations: o.positionIterations,
   });
   try {
-    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength));
+    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), terrain);
     const { joints } = creature;
-    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep) : null;
+    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain) : null;
     // Each joint's angle and speed after the last step: what the controller
     // reads next, and what the probe's work and the gait record use.
     const angles = new Float64Array(joints.length);
@@ -134,8 +194,9 @@ export function simulate(engine, model, chromosome, options = {}) {
       for (let j = 0; j < joints.length; j++) { angles[j] = world.getJointAngle(joints[j]); speeds[j] = world.getJointSpeed(joints[j]); }
     };
     const probe = createProbe(world, creature, model, o.gait ? { ...profile.needs, gait: true } : profile.needs,
-      { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles });
-    const scorer = profile.createScorer(model, o.fitnessWeights, { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles });
+      { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles, terrain });
+    const run = { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles, terrain };
+    const scorer = profile.createScorer(model, o.fitnessWeights, run);
     const { m } = probe;
     const all = new Float64Array(creature.bodies.length * 3);
     const exploded = () => {
@@ -167,8 +228,10 @@ export function simulate(engine, model, chromosome, options = {}) {
 
     if (!failed && exploded()) failed = 'physics-explosion';
     const fitness = failed ? profile.failed(o.fitnessWeights, { maxSteps: o.maxSteps }) : scorer.finish(m);
+    // The task says what "done" is; for the distance task, the goal line.
+    const goalReached = o.task === 'distance' ? m.goalReached : task.reached(m, termContext(model, run));
     /** @type {SimulationResult} */
-    const result = { fitness, steps: m.step, goalReached: m.goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
+    const result = { fitness, steps: m.step, goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
     if (failed) result.failed = failed;
     if (recorder) result.trajectory = recorder.finish();
     if (o.gait) result.gait = gaitMetrics(probe.gaitRecord());

@@ -15,6 +15,8 @@
  * @property {Int32Array} steps        step number of each frame
  * @property {Float64Array} poses      frameCount × bodies × [x, y, angle]
  * @property {Uint8Array} headContact  1 where the head touched the ground
+ * @property {{ kind: string, seed: number | null, ground: Float64Array, obstacles: Float64Array[] } | null} terrain
+ *   the ground the creature moved on (lib/terrain/), or null for the plane y = 0
  */
 
 /**
@@ -22,8 +24,9 @@
  * @param {number} bodyCount
  * @param {number} every
  * @param {number} timeStep
+ * @param {import('./terrain/index.js').Terrain | null} [terrain]
  */
-export function createRecorder(model, bodyCount, every, timeStep) {
+export function createRecorder(model, bodyCount, every, timeStep, terrain = null) {
   /** @type {import('./trajectory.js').Trajectory['bodies']} */
   const bodies = [
     ...model.bones.map((b) => ({ kind: /** @type {const} */ ('box'), id: b.id, parent: b.parent, halfLength: b.halfLength, halfWidth: b.halfWidth })),
@@ -46,6 +49,7 @@ export function createRecorder(model, bodyCount, every, timeStep) {
         timeStep, every, bodies, goalX: model.head.x + model.goal.distance, startX: model.head.x,
         frameCount: steps.length,
         steps: Int32Array.from(steps), poses: Float64Array.from(poses), headContact: Uint8Array.from(contact),
+        terrain: terrain && { kind: terrain.kind, seed: terrain.seed, ground: terrain.ground, obstacles: terrain.obstacles },
       };
     },
   };

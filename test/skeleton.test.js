@@ -35,7 +35,7 @@ describe('skeleton model', () => {
     expect(m.bones[1].parent).toBe(0);
     expect(m.joints).toEqual([{ child: 1, parent: 0, x: 0, y: 1, name: 'tail' }]);
     expect(m.head).toMatchObject({ x: 1.2, y: 1.0, radius: 0.3 });
-    expect(m.world).toEqual({ gravity: [0, -10], groundFriction: 0.8 });
+    expect(m.world).toEqual({ gravity: [0, -10], groundFriction: 0.8, terrain: { kind: 'flat', params: {} } });
     expect(m.mass).toBeCloseTo(1.2 * 0.25 + Math.hypot(1, 0.4) * 0.2 + Math.PI * 0.09, 12);
   });
 
@@ -94,6 +94,6 @@ describe('skeleton model', () => {
     d.world = { gravity: [0, -9.81], groundFriction: 1.5 };
     const m = validateSkeleton(d);
     expect(m.bones[1]).toMatchObject({ density: 3, friction: 0.1 });
-    expect(m.world).toEqual({ gravity: [0, -9.81], groundFriction: 1.5 });
+    expect(m.world).toEqual({ gravity: [0, -9.81], groundFriction: 1.5, terrain: { kind: 'flat', params: {} } });
   });
 });

@@ -2,7 +2,7 @@
 // is Σ weight × term, and each weighted term is reported on its own. This is
 // how the `natural` profile is built, and how a user defines one in a config
 // file ({ "name": "…", "terms": { "progress": 100000, … } }).
-import { TERMS, uprightness } from './terms.js';
+import { TERMS, uprightness, termContext } from './terms.js';
 import { ConfigError } from '../errors.js';
 
 /** Seconds a creature may stay fully fallen (uprightness 0) before its evaluation ends. */
@@ -30,12 +30,9 @@ export function composeProfile({ name, weights, endWhenFallen = false, descripti
     terms,
     weights: Object.freeze({ ...weights }),
     needs: Object.freeze(needs),
-    createScorer(model, w, { maxSteps, timeStep, jointAngles }) {
-      const g = model.world.gravity;
-      const c = {
-        goal: model.goal.distance, maxSteps, timeStep, jointAngles,
-        weight: model.mass * (Math.hypot(g[0], g[1]) || 10),
-      };
+    createScorer(model, w, run) {
+      const c = termContext(model, run);
+      const { timeStep } = run;
       const states = names.map((t) => TERMS[t].init());
       const observers = names.map((t, i) => [TERMS[t].observe, states[i]]).filter(([o]) => o);
       const fallenSteps = Math.max(1, Math.round(FALLEN_TIME / timeStep));
@@ -67,7 +64,7 @@ export function composeProfile({ name, weights, endWhenFallen = false, descripti
       const out = { total: 0 };
       let total = 0;
       for (const t of names) {
-        const worst = t === 'progress' ? -2 : t === 'finish' || t === 'upright' || t === 'height' ? 0 : -2;
+        const worst = t === 'progress' ? -2 : ['finish', 'upright', 'height', 'jump', 'climb'].includes(t) ? 0 : -2;
         const v = 0 + w[t] * worst;
         out[t] = v;
         total += v;

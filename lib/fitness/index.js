@@ -9,18 +9,21 @@ import { naturalProfile } from './natural.js';
 import { composeProfile } from './compose.js';
 import { TERMS } from './terms.js';
 import { ConfigError } from '../errors.js';
+import { withTask } from '../tasks.js';
 
 export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, composeProfile, TERMS };
+export { TASKS, TASK_NAMES, withTask } from '../tasks.js';
 
 /**
  * @typedef {object} FitnessProfile
  * @property {string} name
  * @property {string} [description]
  * @property {readonly string[]} terms  the terms it reports, `total` first (the packing order)
+ * @property {string} [task]  the task whose terms it carries (lib/tasks.js), if any
  * @property {Readonly<Record<string, number>>} weights  default weights
  * @property {import('../probe.js').ProbeNeeds} needs  what it measures beyond the head
  * @property {(model: import('../skeleton.js').SkeletonModel, weights: Record<string, number>,
- *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array }) => { observe: (m: import('../probe.js').Measurements) => boolean, finish: (m: import('../probe.js').Measurements) => FitnessTerms }} createScorer
+ *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null }) => { observe: (m: import('../probe.js').Measurements) => boolean, finish: (m: import('../probe.js').Measurements) => FitnessTerms }} createScorer
  *   observe after every step (true: the evaluation ends now); finish gives the terms
  * @property {(weights: Record<string, number>, context: { maxSteps: number }) => FitnessTerms} failed
  *   the fitness of an evaluation that failed (an explosion, an engine error)
@@ -36,12 +39,24 @@ const composed = new WeakMap();
 
 /**
  * The fitness of an evaluation that failed, for the run's settings.
- * @param {{ maxSteps: number, fitness?: any, fitnessWeights?: Record<string, number> }} simulation
+ * @param {{ maxSteps: number, fitness?: any, fitnessWeights?: Record<string, number>, task?: string }} simulation
  * @returns {FitnessTerms}
  */
 export function failedTerms(simulation) {
-  const profile = resolveProfile(simulation.fitness);
+  const profile = resolveScoring(simulation.fitness, simulation.task);
   return profile.failed(simulation.fitnessWeights ?? profile.weights, { maxSteps: simulation.maxSteps });
+}
+
+/**
+ * What an evaluation is scored by: the profile a config names with its
+ * task's terms added (lib/tasks.js). With the default task, the profile itself.
+ * @param {Parameters<typeof resolveProfile>[0]} [spec]
+ * @param {string} [task]
+ * @param {{ file?: string }} [where]
+ * @returns {FitnessProfile}
+ */
+export function resolveScoring(spec, task, { file } = {}) {
+  return withTask(resolveProfile(spec, { file }), task);
 }
 
 /** The built-in profiles by name. */

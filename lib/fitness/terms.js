@@ -4,6 +4,10 @@
 // by the creature itself (its goal distance, its starting head height, its
 // weight), never by constants tuned to one creature, so that one set of
 // weights serves creatures of any size. Raw values are dimensionless.
+// The tasks' terms (jump, climb, obstacleContact) are here too, so that a
+// profile of one's own may use them; lib/tasks.js adds them to any profile.
+import { bodyLength } from '../skeleton.js';
+import { heightAt, highestOver } from '../terrain/geometry.js';
 
 /**
  * How upright the creature is after a step, in [0, 1]: 1 while the head is
@@ -36,7 +40,49 @@ export function uprightness(m) {
  * @property {number} timeStep  s
  * @property {number} weight    the creature's weight, N (mass × |g|, or × 10 in zero gravity)
  * @property {Float64Array} jointAngles  the joints' angles after the step, rad
+ * @property {number} L         the creature's size, bodyLength(model), m
+ * @property {number} jumpHeight  m: the clearance the jump task counts as done (JUMP_HEIGHT × L)
+ * @property {number} climbHeight m: the height the climb task counts as done: the highest ground
+ *   between the creature's start and its goal line, above the ground it starts on (0 on level ground)
  */
+
+/** The jump task's target: a clearance of this share of the creature's size (docs/tasks.md). */
+export const JUMP_HEIGHT = 0.25;
+
+/**
+ * The context terms are computed in, for one evaluation.
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {{ maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null }} run
+ * @returns {TermContext}
+ */
+export function termContext(model, { maxSteps, timeStep, jointAngles, terrain = null }) {
+  const g = model.world.gravity;
+  /** @type {number | undefined} */
+  let L;
+  /** @type {number | undefined} */
+  let climb;
+  // The tasks' sizes are worked out when a term first reads them: most
+  // profiles never do, and need no more of the model than they did.
+  return {
+    goal: model.goal.distance, maxSteps, timeStep, jointAngles,
+    weight: model.mass * (Math.hypot(g[0], g[1]) || 10),
+    get L() { return L ??= bodyLength(model); },
+    get jumpHeight() { return JUMP_HEIGHT * this.L; },
+    get climbHeight() { return climb ??= climbHeight(model, terrain); },
+  };
+}
+
+/**
+ * The highest ground between the creature's start (its head's x) and its
+ * goal line, above the ground under its head at the start; 0 on level ground.
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../terrain/index.js').Terrain | null} terrain
+ */
+export function climbHeight(model, terrain) {
+  if (!terrain) return 0;
+  const x0 = model.head.x;
+  return Math.max(0, highestOver(terrain.surface, x0, x0 + model.goal.distance) - heightAt(terrain.surface, x0));
+}
 
 /**
  * @typedef {object} Term
@@ -147,5 +193,23 @@ export const TERMS = Object.freeze({
     needs: {},
     init: () => null,
     value: (s, m, c) => 0 - m.step / c.maxSteps,
+  },
+  jump: {
+    description: 'the jump task: the highest clearance of the creature\'s lowest point above the ground under it (every body off the ground), after it first touched the ground, over the jump height (a quarter of its size)',
+    needs: { clearance: true },
+    init: () => null,
+    value: (s, m, c) => m.maxClearance / c.jumpHeight,
+  },
+  climb: {
+    description: 'the climb task: the highest the creature\'s lowest point stood (touching the ground) above where it started, over the height of the highest ground before the goal line; capped at 1, 0 on level ground',
+    needs: { climb: true },
+    init: () => null,
+    value: (s, m, c) => (c.climbHeight > 0 ? Math.min(1, m.climbed / c.climbHeight) : 0),
+  },
+  obstacleContact: {
+    description: 'the obstacles task: minus the share of the step limit during which some body touched an obstacle (a stump)',
+    needs: { obstacles: true },
+    init: () => null,
+    value: (s, m, c) => 0 - m.obstacleSteps / c.maxSteps,
   },
 });

@@ -6,7 +6,7 @@ import { dirname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { writeFileAtomic, readJsonFile } from './files.js';
 import { resolveConfig } from '../config.js';
-import { resolveProfile, DEFAULT_FITNESS_WEIGHTS } from '../fitness/index.js';
+import { resolveScoring, DEFAULT_FITNESS_WEIGHTS } from '../fitness/index.js';
 import { refuseUnknown } from '../options.js';
 import { FileFormatError } from '../errors.js';
 
@@ -50,7 +50,7 @@ export function goalLevelOf(generationsFile) {
   if (!existsSync(file)) return DEFAULT_FITNESS_WEIGHTS.goal;
   const doc = /** @type {any} */ (readJsonFile(file));
   const config = resolveConfig(doc?.config, { file });
-  return resolveProfile(config.fitness).goalLevel(config.fitnessWeights);
+  return resolveScoring(config.fitness, config.task).goalLevel(config.fitnessWeights);
 }
 
 let chartModule;

@@ -5,7 +5,7 @@
 // settings (which terms its fitness has, how long its descriptor is), so
 // both sides derive the same layout from the settings they share.
 import { FITNESS_TERMS } from '../replay.js';
-import { resolveProfile } from '../fitness/index.js';
+import { resolveScoring } from '../fitness/index.js';
 
 const FAILURES = ['', 'physics-explosion'];
 
@@ -61,8 +61,8 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
 /**
  * The layout of a run with these simulation settings: its fitness
  * profile's terms (no descriptor yet: optimizers that need one say so).
- * @param {{ fitness?: any }} [simulation]
+ * @param {{ fitness?: any, task?: string }} [simulation]
  */
 export function layoutFor(simulation) {
-  return resultLayout({ terms: resolveProfile(simulation?.fitness).terms });
+  return resultLayout({ terms: resolveScoring(simulation?.fitness, simulation?.task).terms });
 }

@@ -1,0 +1,65 @@
+// A creature's terrain for one seed: built once and kept (every evaluation
+// of a run asks for the same few), and checked, for a seed other than the
+// document's own, that the creature does not start inside it.
+import { buildTerrain, SEEDED_KINDS } from './index.js';
+import { bodyLength, startOverlap } from '../skeleton.js';
+import { SkeletonError, ConfigError } from '../errors.js';
+
+/** Seeds kept per model: a run uses a handful; replays on unseen seeds add one each. */
+const KEPT = 64;
+
+/** @type {WeakMap<object, Map<number | undefined, import('./index.js').Terrain | null>>} */
+const built = new WeakMap();
+
+/**
+ * The model's terrain with this seed (default: its own), or null on flat ground.
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {number} [seed]
+ * @returns {import('./index.js').Terrain | null}
+ */
+export function terrainFor(model, seed) {
+  const spec = model.world.terrain;
+  if (spec.kind === 'flat') return null;
+  const key = spec.kind === 'polyline' ? undefined : seed ?? spec.seed;
+  let bySeed = built.get(model);
+  if (!bySeed) built.set(model, bySeed = new Map());
+  if (bySeed.has(key)) return /** @type {any} */ (bySeed.get(key));
+  if (key !== spec.seed) {
+    const overlap = startOverlap(model, key);
+    if (overlap) throw new SkeletonError(overlap.message, { path: overlap.path });
+  }
+  const terrain = buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model) }, key);
+  if (bySeed.size >= KEPT) bySeed.delete(bySeed.keys().next().value);
+  bySeed.set(key, terrain);
+  return terrain;
+}
+
+/**
+ * The seeds an individual is scored over: `samples` of them from `base`
+ * (the terrain's own seed unless given), consecutively.
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {number} samples
+ * @param {number} [base]
+ * @returns {(number | undefined)[]}  undefined: the terrain has no seed
+ */
+export function sampleSeeds(model, samples, base) {
+  const spec = model.world.terrain;
+  if (!SEEDED_KINDS.includes(spec.kind)) {
+    if (samples > 1) {
+      throw new ConfigError(`expected 1: ${spec.kind === 'flat' ? 'flat ground' : 'a polyline'} has no seed, so every sample would be the same ground (terrainSamples is for seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSamples' });
+    }
+    return [undefined];
+  }
+  const first = base ?? /** @type {number} */ (spec.seed);
+  return Array.from({ length: samples }, (_, k) => (first + k) >>> 0);
+}
+
+/**
+ * Checks, before a run starts, that its terrain can be sampled this many
+ * times and that the creature starts clear of the ground on every seed.
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {number} samples
+ */
+export function checkTerrainSamples(model, samples) {
+  for (const seed of sampleSeeds(model, samples)) terrainFor(model, seed);
+}
