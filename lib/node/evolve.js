@@ -1,7 +1,8 @@
 // evolve() for Node: the core run loop plus what needs Node — engines named
-// by string, and evaluation on a worker-thread pool (`workers`, default one
-// per core, never more than the population; 1 evaluates inline on the
-// calling thread).
+// by string, and evaluation on a worker-thread pool (`workers`: 'auto' by
+// default, see auto-evaluator.js and autoWorkers(); a count asks for that
+// many, never more than the population; 1 evaluates inline on the calling
+// thread).
 import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS } from '../evolve.js';
 import { refuseUnknown } from '../options.js';
 
@@ -9,10 +10,11 @@ import { refuseUnknown } from '../options.js';
 export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning']);
 import { createInlineEvaluator } from '../evaluator.js';
 import { ConfigError } from '../errors.js';
-import { workersFor } from './worker-count.js';
+import { workersFor, checkWorkersOption } from './worker-count.js';
 import { resolveConfig, simulationOptions } from '../config.js';
 import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
+import { createAutoEvaluator } from './auto-evaluator.js';
 import { createQueueEvaluator } from './queue/lazy.js';
 
 /**
@@ -20,9 +22,11 @@ import { createQueueEvaluator } from './queue/lazy.js';
  * @property {import('../skeleton.js').SkeletonModel} model
  * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default box2d-wasm)
  * @property {Partial<import('../config.js').RunConfig>} [config]
- * @property {number} [workers]  worker threads (default: one per core, or 1 for an engine given
- *   as an object); at most the larger of 8 and the cores; more than the population starts only
- *   as many as the population; 1 runs inline
+ * @property {number | 'auto'} [workers]  worker threads: 'auto' (the default) starts one per core, never
+ *   more than the population, once the run is long enough for them to pay, and evaluates on the
+ *   calling thread until they are warm; an engine given as an object evaluates inline. A count (at
+ *   most the larger of 8 and the cores; more than the population starts only as many as the
+ *   population) evaluates every individual on a worker from the first; 1 runs inline
  * @property {number} [evaluationTimeout]  ms one evaluation on a worker may take, from its start,
  *   before it is stopped and counts as failed (workers only)
  * @property {number} [retries]  re-runs of a failed individual after its first failure before it
@@ -49,7 +53,10 @@ export async function* evolveGenerations(evolveOptions) {
   if (!evaluator && queue) {
     own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning });
   } else if (!evaluator) {
-    own = localEvaluator({ engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize, evaluationTimeout, retries });
+    own = localEvaluator({
+      engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize,
+      generations: config.generations - (options.resume?.generation ?? 0), evaluationTimeout, retries,
+    });
   }
   try {
     yield* coreGenerations({ ...options, engine: loaded, evaluator: evaluator ?? own ?? undefined });
@@ -61,26 +68,28 @@ export async function* evolveGenerations(evolveOptions) {
 /**
  * How many threads a run evaluates on here: 1 is inline. Worker threads load
  * the engine themselves, by name or module path, so an engine given as an
- * object (no `specifier`) evaluates inline unless workers are asked for.
+ * object (no `specifier`) evaluates inline unless a count is asked for.
+ * With 'auto', this is the most it uses: it may end before it needs them.
  * @param {{ specifier?: string }} engine  a loaded engine
- * @param {number | undefined} workers
+ * @param {number | 'auto' | undefined} workers
  * @param {number} populationSize
  */
 export function plannedThreads(engine, workers, populationSize) {
-  return workers === undefined && !engine.specifier ? 1 : workersFor(workers, populationSize);
+  return checkWorkersOption(workers) === 'auto' && !engine.specifier ? 1 : workersFor(workers, populationSize);
 }
 
 /**
- * Inline or on a pool (see plannedThreads); worker threads asked for with
- * an engine object are a mistake to name.
+ * Inline, on a pool, or 'auto' (see plannedThreads); worker threads asked
+ * for with an engine object are a mistake to name.
  */
-function localEvaluator({ engine, model, simulation, workers, populationSize, evaluationTimeout, retries }) {
+function localEvaluator({ engine, model, simulation, workers, populationSize, generations, evaluationTimeout, retries }) {
   const canThread = Boolean(engine.specifier);
   const threads = plannedThreads(engine, workers, populationSize);
   if (threads === 1) return createInlineEvaluator(engine, model, simulation, { retries });
   if (!canThread) {
     throw new ConfigError(`worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" (or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline`, { path: 'engine' });
   }
+  if (checkWorkersOption(workers) === 'auto') return createAutoEvaluator({ engine, model, simulation, workers: threads, generations, evaluationTimeout, retries });
   return createPoolEvaluator({ engine, model, simulation, workers: threads, evaluationTimeout, retries });
 }
 

@@ -1,36 +1,40 @@
 // The worker-pool evaluator: the same `evaluate(chromosomes) → results`
-// seam as the inline one, on worker_threads through piscina. Results are
+// seam as the inline one, on worker threads (worker-pool.js). Results are
 // placed by index, so they are identical whatever the worker count and
 // whatever order the workers finish in.
 //
+// Each generation is one shared work block (work-block.js); the workers'
+// lanes claim its individuals one at a time, so the generation is balanced
+// to within one evaluation whatever their lengths, and handing out an
+// individual costs a compare-and-swap, not a message.
+//
 // Faults are charged to the individual that caused them and to no other.
-// Each task's shared block (task-block.js) tells which individuals finished,
-// which one was running and why it failed; the time limit counts from when a
-// worker starts an evaluation (time-limit.js). An individual whose engine
-// throws or traps, that overruns its time limit, or whose worker dies under
-// it, is run again alone up to `retries` times, then gets the failed fitness
-// and its error. Individuals of the same batch that finished keep their
-// results; those not yet started go round again, which is no retry of theirs.
-import { Piscina } from 'piscina';
-import { availableParallelism } from 'node:os';
-import { createTaskBlock } from './task-block.js';
+// An individual whose engine throws is tried again in place, up to
+// `retries` more times (a throw leaves the engine as it was). One whose
+// engine traps, that overruns its time limit (counted from its start:
+// time-limit.js), or whose worker dies under it, goes back into the block
+// for another worker, while it has tries left; then it gets the failed
+// fitness and its error. No other individual is re-run or failed for it: an
+// item is claimed and started in one atomic write that names the lane, so
+// the block always says who was running where.
+import { createWorkerPool, WORKER_POOL_DEFAULTS } from './worker-pool.js';
+import { createWorkBlock, openWorkBlock } from './work-block.js';
 import { layoutFor } from './result-packing.js';
-import { watchTimeLimit } from './time-limit.js';
-import { checkWorkers } from './worker-count.js';
+import { watchTimeLimits } from './time-limit.js';
+import { prepareSpec, runItem } from './lane.js';
 import { DEFAULT_RETRIES, retriesProblem, failedResult } from '../evaluator.js';
-import { ConfigError, EngineError } from '../errors.js';
-
-const WORKER = new URL('./evaluation-worker.js', import.meta.url).href;
+import { sameEngine, describeEngine } from '../engine-identity.js';
+import { ConfigError } from '../errors.js';
 
 export const POOL_DEFAULTS = Object.freeze({
   /** ms one evaluation may take, counted from when a worker starts it, before that worker is stopped */
   evaluationTimeout: 30_000,
   /** re-runs of a failed individual after its first failure, alone, before it is marked failed (0: none) */
   retries: DEFAULT_RETRIES,
-  /** batches per worker and generation: more balances uneven evaluations, fewer saves messages */
+  /** no longer used: individuals are handed out one at a time (kept so that callers that set it still work) */
   batchesPerWorker: 3,
   /** ms all workers together may take to load the engine at start */
-  startupTimeout: 120_000,
+  startupTimeout: WORKER_POOL_DEFAULTS.startupTimeout,
 });
 
 const positiveInteger = (v) => (Number.isInteger(v) && v >= 1 ? null : 'expected an integer >= 1');
@@ -40,201 +44,193 @@ const OPTION_RULES = {
   batchesPerWorker: positiveInteger,
   startupTimeout: positiveInteger,
   resourceLimits: (v) => (typeof v === 'object' && v !== null ? null : 'expected an object of worker_threads resource limits'),
+  inlineUntilWarm: (v) => (typeof v === 'boolean' ? null : 'expected true or false'),
+  pool: (v) => (v && typeof v.open === 'function' && typeof v.warm === 'function' ? null : 'expected a pool from createWorkerPool()'),
 };
 const KNOWN = ['engine', 'model', 'simulation', 'workers', ...Object.keys(OPTION_RULES)];
-
-/** Would-be blameless failures of the same individuals in a row before the pool gives up. */
-const STRIKES = 3;
+// options that belong to the pool's threads, not to one run on them
+const POOL_ONLY = ['workers', 'startupTimeout', 'resourceLimits'];
 
 const firstLine = (e) => String(e?.message ?? e).split('\n')[0];
+const nextTurn = () => new Promise((resolve) => setImmediate(resolve));
 
 /**
  * @param {object} options
- * @param {import('../physics-adapter.js').Engine & { specifier?: string }} options.engine  loaded with loadEngine(name or path)
+ * @param {import('../physics-adapter.js').Engine & { specifier?: string }} [options.engine]  loaded with
+ *   loadEngine(name or path); with `pool`, the pool's (default)
  * @param {import('../skeleton.js').SkeletonModel} options.model
  * @param {object} options.simulation  simulation options (from the run config)
  * @param {number} [options.workers]   default os.availableParallelism(); at most maxWorkers()
  * @param {number} [options.evaluationTimeout]
  * @param {number} [options.retries]
- * @param {number} [options.batchesPerWorker]
+ * @param {number} [options.batchesPerWorker]  ignored (see POOL_DEFAULTS)
  * @param {number} [options.startupTimeout]
  * @param {object} [options.resourceLimits]  worker_threads resource limits
+ * @param {boolean} [options.inlineUntilWarm]  evaluate on the calling thread too, with `engine`,
+ *   until every worker has loaded its engine (default false): start-up then costs no time, but
+ *   those evaluations have no time limit, and a trap there stops that help (the individual is
+ *   re-run on a worker) rather than the run
+ * @param {ReturnType<typeof createWorkerPool>} [options.pool]  run on these threads (kept warm by
+ *   the caller, who closes them) instead of starting a pool of its own
  * @returns {import('../evaluator.js').Evaluator & { workers: number }}
  */
 export function createPoolEvaluator(options) {
   for (const k of Object.keys(options)) {
     if (!KNOWN.includes(k)) throw new ConfigError(`unknown option (known: ${KNOWN.join(', ')})`, { path: k });
   }
-  const { engine, model, simulation } = options;
+  const { model, simulation } = options;
   const layout = layoutFor(simulation);
-  /** @type {{ evaluationTimeout: number, retries: number, batchesPerWorker: number, startupTimeout: number, resourceLimits?: import('node:worker_threads').ResourceLimits }} */
-  const o = { ...POOL_DEFAULTS };
+  /** @type {typeof POOL_DEFAULTS & { resourceLimits?: import('node:worker_threads').ResourceLimits, inlineUntilWarm: boolean, pool?: ReturnType<typeof createWorkerPool> }} */
+  const o = { ...POOL_DEFAULTS, inlineUntilWarm: false };
   for (const [k, rule] of Object.entries(OPTION_RULES)) {
     if (options[k] === undefined) continue;
     const err = rule(options[k]);
-    if (err) throw new ConfigError(`${err}, found ${JSON.stringify(options[k])}`, { path: k });
+    if (err) throw new ConfigError(`${err}, found ${k === 'pool' ? typeof options[k] : JSON.stringify(options[k])}`, { path: k });
     o[k] = options[k];
   }
-  const workers = checkWorkers(options.workers ?? availableParallelism());
-  if (!engine?.specifier) {
-    throw new ConfigError('worker threads load the engine themselves: give it by name or module path (loadEngine("box2d-wasm")), not as an object', { path: 'engine' });
+  let pool = o.pool;
+  const own = !pool;
+  if (pool) {
+    const clash = POOL_ONLY.find((k) => options[k] !== undefined);
+    if (clash) throw new ConfigError('belongs to the pool\'s threads: give it to createWorkerPool(), not to an evaluator on a shared pool', { path: clash });
+    if (options.engine && !sameEngine(options.engine, pool.engine)) {
+      throw new ConfigError(`the pool's threads run ${describeEngine(pool.engine)}, not ${describeEngine(options.engine)}`, { path: 'engine' });
+    }
+  } else {
+    pool = createWorkerPool({ engine: options.engine, workers: options.workers, startupTimeout: o.startupTimeout, resourceLimits: o.resourceLimits });
   }
-  const started = new Int32Array(new SharedArrayBuffer(4));
-  const pool = new Piscina({
-    filename: WORKER,
-    minThreads: workers,
-    maxThreads: workers,
-    idleTimeout: Infinity,
-    resourceLimits: o.resourceLimits,
-    workerData: {
-      adapter: engine.specifier,
-      skeleton: model.document,
-      simulation,
-      expectEngine: { name: engine.name, version: engine.version, build: engine.build },
-      started,
-    },
-  });
-
-  // piscina reports a worker that fails outside any task (one that cannot
-  // load the engine, at start or as a replacement) as an 'error' on the pool,
-  // for the pool's whole life. No individual is at fault, so none is failed
-  // for it: the run stops with this error instead.
-  let broken = null;
-  let warming = true;
-  let reportBroken;
-  const whenBroken = new Promise((_, reject) => { reportBroken = reject; });
-  whenBroken.catch(() => {});
-  pool.on('error', (e) => {
-    if (broken) return;
-    broken = new EngineError(warming
-      ? `worker threads could not start the engine: ${firstLine(e)}`
-      : `a worker thread failed outside any evaluation (a replacement starting the engine), so the pool cannot go on: ${firstLine(e)}`,
-    { path: 'workers', cause: e });
-    reportBroken(broken);
-  });
-
-  // Warm-up: one task per worker, each blocking until every worker has
-  // loaded its engine, so that all workers are warm before the first
-  // generation.
-  const pings = Promise.all(Array.from({ length: workers }, () => pool.run({ warmUp: workers, ms: o.startupTimeout },
-    { signal: AbortSignal.timeout(o.startupTimeout + 5000) })));
-  let warm = Promise.race([pings, whenBroken])
-    .then((ok) => {
-      if (!ok.every(Boolean)) throw new EngineError(`worker threads did not all start within ${o.startupTimeout} ms`, { path: 'workers' });
-    }, (e) => {
-      throw broken ?? new EngineError(`worker threads could not start the engine: ${firstLine(e)}`, { path: 'workers', cause: e });
-    })
-    .finally(() => { warming = false; });
-  warm.catch(() => {}); // reported by the first evaluate()
-  pings.catch(() => {});
-  const genes = model.joints.length * 7;
+  const workers = pool.workers;
+  const tries = 1 + o.retries;
+  const specId = pool.addSpec({ skeleton: model.document, simulation });
+  // the main thread's own way of running an item, for its help at start-up
+  let inlineEngine = o.inlineUntilWarm ? options.engine ?? pool.engine : null;
+  const inlineSpec = inlineEngine ? prepareSpec({ skeleton: model.document, simulation }) : null;
   let closed = false;
-
-  /**
-   * Runs one task and says what became of each of its individuals:
-   * `results[k]` if it finished, `faults.get(k)` if it is to blame, neither
-   * if it was not reached. Rejects only when the run or the pool stops.
-   */
-  async function runTask(chromosomes, indices, signal) {
-    if (signal?.aborted) throw signal.reason;
-    if (broken) throw broken;
-    const count = indices.length;
-    const packed = new Float64Array(count * genes);
-    indices.forEach((i, k) => packed.set(chromosomes[i], k * genes));
-    const block = createTaskBlock(count, layout);
-    // One controller per task, aborted by its time limit or by the run's
-    // signal (combined by hand: AbortSignal.any needs Node 20.3).
-    const ac = new AbortController();
-    let late = -1;
-    const stopClock = watchTimeLimit(block, o.evaluationTimeout, (k) => { late = k; ac.abort(new Error('time limit')); });
-    const onAbort = () => ac.abort(signal.reason);
-    signal?.addEventListener('abort', onAbort, { once: true });
-    let failure = null;
-    try {
-      await Promise.race([
-        pool.run({ chromosomes: packed, count, block: block.buffer }, { transferList: [packed.buffer], signal: ac.signal }),
-        whenBroken,
-      ]);
-    } catch (e) {
-      failure = e;
-    } finally {
-      stopClock();
-      signal?.removeEventListener('abort', onAbort);
-    }
-    if (signal?.aborted) throw signal.reason ?? failure;
-    if (broken) throw broken;
-    if (closed && failure) throw failure;
-    const results = new Array(count);
-    const faults = new Map();
-    for (let k = 0; k < count; k++) {
-      const out = block.outcome(k);
-      if (out?.result) results[k] = out.result;
-      else if (out) faults.set(k, out.fault);
-    }
-    if (failure && ![...faults.keys()].some((k) => block.outcome(k).trapped)) {
-      // Not a trap (that one is already charged): the task overran its time
-      // limit, or its worker died (out of memory, killed) under the
-      // individual it was running.
-      const running = block.started() - 1;
-      if (late >= 0 && !block.finished(late)) faults.set(late, `timeout: evaluation took longer than ${o.evaluationTimeout} ms`);
-      else if (late < 0 && running >= 0 && !block.finished(running)) faults.set(running, `worker-error: ${firstLine(failure)}`.slice(0, 300));
-    }
-    return { results, faults, failure };
-  }
 
   return {
     workers,
     /**
      * @param {number[][]} chromosomes
-     * @param {{ signal?: AbortSignal }} [options]  aborting stops the workers at once
+     * @param {{ signal?: AbortSignal }} [options]  aborting stops, at once, the workers evaluating this generation
      */
     async evaluate(chromosomes, { signal } = {}) {
       if (closed) throw new Error('evaluator is closed');
-      if (warm) { await warm; warm = null; }
-      if (broken) throw broken;
+      if (signal?.aborted) throw signal.reason;
+      if (pool.broken) throw pool.broken;
       const n = chromosomes.length;
+      if (n === 0) return [];
+      // Every item beyond the first tries is a charged failure (at most
+      // n × retries) or an innocent victim of a worker stopped for another
+      // individual (at most one per stop, one stop per timeout).
+      const capacity = 2 * n * tries + 2 * workers + 8;
+      const block = createWorkBlock(chromosomes, { capacity, lanes: workers + 1, layout, tries });
+      for (let i = 0; i < n; i++) block.post(i);
       const results = new Array(n);
+      const done = new Uint8Array(capacity); // items this thread has dealt with
+      let resolved = 0;
+      let wake = () => {};
 
-      // Re-runs an individual that failed once, alone, `retries` times.
-      const charge = async (i, fault) => {
-        let last = fault;
-        for (let r = 0; r < o.retries; r++) {
-          const out = await runTask(chromosomes, [i], signal);
-          if (out.results[0]) { results[i] = out.results[0]; return; }
-          last = out.faults.get(0) ?? `worker-error: ${firstLine(out.failure)}`.slice(0, 300);
-        }
-        results[i] = failedResult(simulation, last);
+      const resolve = (i, result) => {
+        if (results[i] !== undefined) return;
+        results[i] = result;
+        resolved += 1;
       };
-      const run = async (indices, strikes = 0) => {
-        const out = await runTask(chromosomes, indices, signal);
-        const again = [];
-        const charged = [];
-        indices.forEach((i, k) => {
-          if (out.results[k]) results[i] = out.results[k];
-          else if (out.faults.has(k)) charged.push(charge(i, out.faults.get(k)));
-          else again.push(i);
-        });
-        // A task that failed before anyone started, with nobody to blame,
-        // goes round again; but not for ever.
-        const idle = again.length === indices.length;
-        if (idle && strikes + 1 >= STRIKES) {
-          throw new EngineError(`worker threads fail before evaluating anything: ${firstLine(out.failure)}`, { path: 'workers', cause: out.failure });
+      // Individual i's try on item t failed by its own fault: again on
+      // another worker while it has tries left, else failed.
+      const charge = (t, why) => {
+        const i = block.individualOf(t);
+        if (block.triesLeft(i) > 0) {
+          block.post(i);
+          pool.posted();
+        } else {
+          resolve(i, failedResult(simulation, why));
         }
-        await Promise.all([...charged, again.length ? run(again, idle ? strikes + 1 : 0) : null]);
+      };
+      const scan = () => {
+        const posted = block.posted();
+        for (let t = 0; t < posted; t++) {
+          if (done[t]) continue;
+          const { kind } = block.state(t);
+          const i = block.individualOf(t);
+          if (kind === 'evaluated') resolve(i, block.result(i));
+          else if (kind === 'threw') resolve(i, failedResult(simulation, block.text(i)));
+          else if (kind === 'trapped') charge(t, block.text(i));
+          else continue;
+          done[t] = 1;
+        }
       };
 
-      // Several batches per worker balance evaluations of very different
-      // lengths across workers; a single worker gains nothing from them.
-      const size = Math.max(1, Math.ceil(n / (workers === 1 ? 1 : workers * o.batchesPerWorker)));
-      const batches = [];
-      for (let i = 0; i < n; i += size) batches.push(Array.from({ length: Math.min(size, n - i) }, (_, k) => i + k));
-      await Promise.all(batches.map((indices) => run(indices)));
-      return results;
+      /** @type {import('./worker-pool.js').BlockOwner & { wake: () => void }} */
+      const owner = {
+        block,
+        specId,
+        wake: () => wake(),
+        onLaneDeath(k, error, stoppedFor) {
+          wake();
+          const t = block.runningItemOf(k);
+          if (t < 0) return block.trappedOn(k); // a trap is charged by scan(), from its text
+          block.settle(t);
+          done[t] = 1;
+          const i = block.individualOf(t);
+          const why = /** @type {any} */ (stoppedFor);
+          if (why?.owner === owner && why.item === t) {
+            charge(t, `timeout: evaluation took longer than ${o.evaluationTimeout} ms`);
+          } else if (why !== undefined) {
+            // stopped for another individual's sake, or for an abort: not its fault
+            block.refund(i);
+            block.post(i);
+            pool.posted();
+          } else {
+            charge(t, `worker-error: ${firstLine(error)}`.slice(0, 300));
+          }
+          return true;
+        },
+      };
+      const stopClocks = watchTimeLimits(block, workers, o.evaluationTimeout, (k, t) => pool.stop(k, { owner, item: t }));
+      const onAbort = () => wake();
+      signal?.addEventListener('abort', onAbort, { once: true });
+      pool.open(owner);
+      try {
+        // While the workers load their engine, this thread evaluates too.
+        if (inlineEngine && pool.warm() < workers) {
+          const lane = openWorkBlock(block.buffer, block.shape, workers);
+          while (inlineEngine && pool.warm() < workers && !signal?.aborted && !pool.broken) {
+            const t = lane.claim();
+            if (t < 0) break;
+            // A trapped engine here cannot be replaced (see the inline
+            // evaluator): this thread stops helping, and the individual goes
+            // back to the workers as a failed try.
+            if (runItem(inlineEngine, inlineSpec, lane, t) === 'trapped') inlineEngine = null;
+            scan();
+            await nextTurn(); // a signal, a dead worker or a timer can come in
+          }
+        }
+        for (;;) {
+          const seen = block.progress();
+          scan();
+          if (resolved === n) return results;
+          if (signal?.aborted) {
+            for (let k = 0; k < workers; k++) if (block.runningItemOf(k) >= 0) pool.stop(k, { owner, abort: true });
+            throw signal.reason;
+          }
+          if (pool.broken) throw pool.broken;
+          await new Promise((r) => {
+            wake = r;
+            block.nextProgress(seen).then(r);
+          });
+        }
+      } finally {
+        stopClocks();
+        signal?.removeEventListener('abort', onAbort);
+        block.close();
+        pool.release(owner);
+      }
     },
     async close() {
       if (closed) return;
       closed = true;
-      await pool.destroy();
+      if (own) await pool.close();
+      else pool.removeSpec(specId);
     },
   };
 }

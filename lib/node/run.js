@@ -148,7 +148,7 @@ const RESUMABLE = ['generations'];
  * @property {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean }) => unknown} [onGeneration]
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
- * @property {number} [workers]  see evolve()
+ * @property {number | 'auto'} [workers]  see evolve()
  * @property {number} [evaluationTimeout]
  * @property {number} [retries]
  * @property {string} [queue]

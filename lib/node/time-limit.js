@@ -1,40 +1,40 @@
-// One task's time limit, counted per evaluation from the moment the worker
-// starts it. A limit started when the task is queued would also count the
+// The time limit of one evaluation, counted from the moment a lane starts
+// it. A limit started when the generation is posted would also count the
 // wait for a free worker, so that whether an evaluation times out would
-// depend on the worker count and on scheduling. The worker announces each
-// start in the task's shared block; Atomics.waitAsync wakes the main thread
-// for it without a message, a poll or a thread of its own (measured: 14-24 µs
-// of main-thread time per evaluation on the 2-core VM).
+// depend on the worker count and on scheduling.
+//
+// A lane writes each start time into the work block (on the process's
+// monotonic clock, which every thread shares); the main thread keeps one
+// timer per lane and, when it fires, reads what that lane is running and
+// since when: overrun, or re-armed for the rest of that evaluation's time.
+// So a timer fires about once per limit (30 s by default), not once per
+// evaluation: waking the main thread at every start, as this module did
+// before, cost 14-24 µs of main-thread time per evaluation, taken from the
+// cores the workers run on.
+import { monotonicMs } from './work-block.js';
 
 /**
- * @param {ReturnType<import('./task-block.js').createTaskBlock>} block
+ * @param {{ running(k: number): { item: number, since: number } | null }} block
+ * @param {number} lanes  lanes 0 … lanes − 1 are watched
  * @param {number} ms  limit of one evaluation
- * @param {(index: number) => void} onOverrun  called once, with the index of the late individual
- * @returns {() => void}  stops watching (call it when the task settles)
+ * @param {(lane: number, item: number) => void} onOverrun  called once per overrunning item
+ * @returns {() => void}  stops watching (call it when the block is done)
  */
-export function watchTimeLimit(block, ms, onOverrun) {
+export function watchTimeLimits(block, lanes, ms, onOverrun) {
+  const timers = new Array(lanes);
   let stopped = false;
-  let timer = null;
-  let running = -1;
-  const expire = () => {
-    // Still unfinished when the limit passes: late. (Finished, and the
-    // wake-up for the next start not yet handled: not late.)
-    if (!stopped && !block.finished(running)) { stopped = true; onOverrun(running); }
-  };
-  const onStart = () => {
+  const check = (k) => {
     if (stopped) return;
-    const started = block.started();
-    if (started - 1 !== running) {
-      running = started - 1;
-      // one timer per task, restarted (not re-made) at every start
-      if (timer) timer.refresh(); else timer = setTimeout(expire, ms);
-    }
-    block.nextStart(started).then(onStart);
+    const r = block.running(k);
+    if (!r) { timers[k] = setTimeout(check, ms, k); return; }
+    const left = r.since + ms - monotonicMs();
+    if (left <= 0) { onOverrun(k, r.item); timers[k] = setTimeout(check, ms, k); return; }
+    // + 1: a timer may fire up to a millisecond early
+    timers[k] = setTimeout(check, left + 1, k);
   };
-  block.nextStart(0).then(onStart);
+  for (let k = 0; k < lanes; k++) timers[k] = setTimeout(check, ms, k);
   return () => {
     stopped = true;
-    clearTimeout(timer);
-    block.wake();
+    timers.forEach(clearTimeout);
   };
 }

@@ -217,7 +217,7 @@ describe('worker-pool evaluator', () => {
     const make = (o) => () => createPoolEvaluator({ engine, model, simulation: sim, workers: 1, ...o });
     expect(make({ retry: 1 })).toThrow(expect.objectContaining({
       name: 'ConfigError', path: 'retry',
-      message: 'unknown option (known: engine, model, simulation, workers, evaluationTimeout, retries, batchesPerWorker, startupTimeout, resourceLimits)',
+      message: 'unknown option (known: engine, model, simulation, workers, evaluationTimeout, retries, batchesPerWorker, startupTimeout, resourceLimits, inlineUntilWarm, pool)',
     }));
     expect(make({ retries: -1 })).toThrow(expect.objectContaining({ path: 'retries', message: 'expected an integer >= 0 (re-runs of a failed individual), found -1' }));
     expect(make({ evaluationTimeout: '300' })).toThrow(expect.objectContaining({ path: 'evaluationTimeout', message: 'expected an integer >= 1, found "300"' }));
