@@ -13,6 +13,8 @@ export { readEliteFile, replayEliteFile, engineForElite } from './node/elite-fil
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/pool-evaluator.js';
+// Worker threads kept warm across runs (the studio, a queue worker, sweeps).
+export { createWorkerPool, WORKER_POOL_DEFAULTS } from './node/worker-pool.js';
 // Distributed evaluation (BullMQ and ioredis are loaded only when it is used).
 export { startQueueWorker } from './node/queue/lazy.js';
 export { QUEUE_DEFAULTS } from './node/queue/defaults.js';

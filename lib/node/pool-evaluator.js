@@ -72,7 +72,7 @@ const nextTurn = () => new Promise((resolve) => setImmediate(resolve));
  *   re-run on a worker) rather than the run
  * @param {ReturnType<typeof createWorkerPool>} [options.pool]  run on these threads (kept warm by
  *   the caller, who closes them) instead of starting a pool of its own
- * @returns {import('../evaluator.js').Evaluator & { workers: number }}
+ * @returns {import('../evaluator.js').Evaluator & { workers: number, stats: { inline: number } }}
  */
 export function createPoolEvaluator(options) {
   for (const k of Object.keys(options)) {
@@ -106,9 +106,12 @@ export function createPoolEvaluator(options) {
   let inlineEngine = o.inlineUntilWarm ? options.engine ?? pool.engine : null;
   const inlineSpec = inlineEngine ? prepareSpec({ skeleton: model.document, simulation }) : null;
   let closed = false;
+  /** what this evaluator did, for diagnostics and tests: `inline`, individuals tried on the calling thread */
+  const stats = { inline: 0 };
 
   return {
     workers,
+    stats,
     /**
      * @param {number[][]} chromosomes
      * @param {{ signal?: AbortSignal }} [options]  aborting stops, at once, the workers evaluating this generation
@@ -197,6 +200,7 @@ export function createPoolEvaluator(options) {
           while (inlineEngine && pool.warm() < workers && !signal?.aborted && !pool.broken) {
             const t = lane.claim();
             if (t < 0) break;
+            stats.inline += 1;
             // A trapped engine here cannot be replaced (see the inline
             // evaluator): this thread stops helping, and the individual goes
             // back to the workers as a failed try.
@@ -215,7 +219,7 @@ export function createPoolEvaluator(options) {
           }
           if (pool.broken) throw pool.broken;
           await new Promise((r) => {
-            wake = r;
+            wake = () => r(undefined);
             block.nextProgress(seen).then(r);
           });
         }

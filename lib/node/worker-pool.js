@@ -92,6 +92,8 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
   let nextSpec = 1;
   let strikes = 0;
   let closed = false;
+  /** for diagnostics and tests: `lanes`, lane tasks started (a parked or dead lane is started again) */
+  const stats = { lanes: 0 };
 
   /**
    * @typedef {object} Lane
@@ -118,6 +120,7 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
     /** @type {Lane} */
     const lane = { running: true, port: port1, specs: new Set(), ac: new AbortController(), stoppedFor: undefined, task: null };
     lanes[k] = lane;
+    stats.lanes += 1;
     for (const owner of owners) send(lane, owner);
     lane.task = piscina.run({ lane: k, port: port2, ctrl: words.buffer, idleMs }, { transferList: [port2], signal: lane.ac.signal }).then(
       () => {
@@ -149,6 +152,7 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
 
   return {
     workers,
+    stats,
     /** the pool's engine, as the main thread loaded it */
     engine,
     /** worker threads that have loaded the engine so far (replacements included) */
