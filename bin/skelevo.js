@@ -188,10 +188,12 @@ program.command('render')
   .option('--height <px>', 'image height', integer(16), RENDER_DEFAULTS.height)
   .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number',
+    (v) => (v.trim() === 'auto' ? 'auto' : integer(1)(v)), 'auto')
   .action(async (file, o) => {
     const elite = readEliteFile(file);
     const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
-    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold };
+    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold, threads: o.threads };
     if (o.format !== 'gif') {
       const r = await renderPngSequence(replay, o.out, options);
       process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.png')} …\n`);

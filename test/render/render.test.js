@@ -130,6 +130,47 @@ describeWith(['canvas'], 'rendering', () => {
     expect(differing).toBeLessThan(200 * 112 * 0.02); // palette quantisation only
   });
 
+  it('writes the same GIF and PNG bytes on 1, 2 and 3 threads', async () => {
+    const replay = prepareReplay(eliteDoc, engine);
+    // 2 s held at the end: enough frames for several chunks per thread
+    const options = { width: 160, height: 90, fps: 30, holdEnd: 2 };
+    const gifs = [];
+    const pngs = [];
+    for (const threads of [1, 2, 3]) {
+      const dir = tmp();
+      const r = await renderGif(replay, join(dir, 'replay.gif'), { ...options, threads });
+      gifs.push(readFileSync(join(dir, 'replay.gif')));
+      const seq = await renderPngSequence(replay, join(dir, 'png'), { ...options, threads });
+      pngs.push(seq.files.map((f) => readFileSync(f)));
+      expect(r.frames).toBeGreaterThanOrEqual(3 * 16 + 1); // more than one chunk on each of 3 threads
+    }
+    expect(gifs[1].equals(gifs[0])).toBe(true);
+    expect(gifs[2].equals(gifs[0])).toBe(true);
+    expect(pngs[1]).toEqual(pngs[0]);
+    expect(pngs[2]).toEqual(pngs[0]);
+    // and the file is a whole GIF: every frame decodes
+    const gif = new omggif.GifReader(gifs[2]);
+    const rgba = new Uint8Array(160 * 90 * 4);
+    for (let i = 0; i < gif.numFrames(); i++) gif.decodeAndBlitFrameRGBA(i, rgba);
+    expect(gif.numFrames()).toBe(pngs[0].length);
+  });
+
+  it('skelevo render on worker threads writes what one thread writes, and exits cleanly', () => {
+    const dir = tmp();
+    writeFileSync(join(dir, 'elite.json'), JSON.stringify(eliteDoc));
+    const render = (threads) => spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', `out${threads}`, '--format', 'both', '--width', '160', '--height', '90', '--hold', '2', '--threads', String(threads)],
+      { cwd: dir, encoding: 'utf8', timeout: 60_000 });
+    for (const threads of [1, 2]) {
+      const r = render(threads);
+      expect(r.signal).toBeNull(); // node-canvas unloaded under cairo would be a SIGSEGV at exit
+      expect(r.stderr).toBe('');
+      expect(r.status).toBe(0);
+    }
+    expect(readFileSync(join(dir, 'out2', 'replay.gif')).equals(readFileSync(join(dir, 'out1', 'replay.gif')))).toBe(true);
+    expect(readdirSync(join(dir, 'out2'))).toEqual(readdirSync(join(dir, 'out1')));
+    expect(readFileSync(join(dir, 'out2', 'frame-00030.png')).equals(readFileSync(join(dir, 'out1', 'frame-00030.png')))).toBe(true);
+  });
+
   it('refuses to render an elite whose replay does not match its recorded fitness', () => {
     const tampered = { ...eliteDoc, fitness: { ...eliteDoc.fitness, total: 1 } };
     let message;
