@@ -196,7 +196,7 @@ export function encodeGifFrames(canvasLib, replay, options, from, to) {
     [previous, index] = [index, previous ?? new Uint8Array(canvas.width * canvas.height)];
     quantize(data, colours, cache, index);
     if (i < from) continue; // the frame before the range: only compared against
-    if (i > 0) {
+    if (i > 0 && previous) {
       const delta = new Uint8Array(index.length);
       for (let p = 0; p < index.length; p++) delta[p] = index[p] === previous[p] ? clear : index[p];
       gif.writeFrame(delta, canvas.width, canvas.height, { delay, transparent: true, transparentIndex: clear, dispose: 1 });

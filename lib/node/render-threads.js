@@ -52,6 +52,7 @@ export function renderThreads(threads, frames, width, height) {
 export function frameChunks(frames, threads) {
   if (threads === 1) return [[0, frames]];
   const size = Math.max(MIN_CHUNK, Math.ceil(frames / (threads * CHUNKS_PER_THREAD)));
+  /** @type {[number, number][]} */
   const chunks = [];
   for (let from = 0; from < frames; from += size) chunks.push([from, Math.min(frames, from + size)]);
   return chunks;
