@@ -214,7 +214,8 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
   });
 
   it('closes the threads of a run it stops keeping only once no job of that run is under way', async () => {
-    // --threads 2: each run gets a pool of its own; the worker keeps four runs
+    // --threads 2: runs share the worker's threads, each with its own
+    // settings on them; the worker keeps four runs set up
     const ws = [await startWorker({ args: ['--threads', '2', '--concurrency', '8'] })];
     const engine = await loadEngine('box2d-wasm');
     const model = loadPreset('snake');

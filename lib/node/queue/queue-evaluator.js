@@ -91,6 +91,29 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
   });
   let generation = 0;
 
+  // One listener for all of this run's jobs, not one per job: a job's end
+  // arrives as a 'completed' or 'failed' event that carries its result or
+  // reason, found here by job id. The ids are chosen before the jobs are
+  // added, and the handlers registered first, so that no end can come before
+  // its handler; so the coordinator makes no call per job to Redis (no
+  // isFinished check, no removal: jobs remove themselves when they end).
+  /** @type {Map<string, { done: (out: number[]) => void, fail: (why: string) => void }>} */
+  const pending = new Map();
+  const onCompleted = ({ jobId, returnvalue }) => {
+    const p = pending.get(jobId);
+    if (!p) return;
+    pending.delete(jobId);
+    p.done(returnvalue); // QueueEvents has parsed it
+  };
+  const onFailed = ({ jobId, failedReason }) => {
+    const p = pending.get(jobId);
+    if (!p) return;
+    pending.delete(jobId);
+    p.fail(String(failedReason ?? 'failed'));
+  };
+  events.on('completed', onCompleted);
+  events.on('failed', onFailed);
+
   return {
     runId,
     /**
@@ -101,37 +124,40 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
       if (signal?.aborted) throw signal.reason ?? new Error('aborted');
       await store();
       const results = new Array(chromosomes.length);
-      // One listener per generation, removed when it ends: a run's signal
-      // outlives thousands of generations.
-      let onAbort;
-      const abort = new Promise((_, reject) => {
-        onAbort = () => reject(signal.reason ?? new Error('aborted'));
-        signal?.addEventListener('abort', onAbort, { once: true });
-      });
-      abort.catch(() => {});
       const gen = generation;
       generation += 1;
       let serial = 0;
+      const ids = new Set();
+      // The generation's limit and its abort: one timer and one listener,
+      // removed when it ends (a run's signal outlives thousands of generations).
+      let stop;
+      const stopped = new Promise((_, reject) => { stop = reject; });
+      stopped.catch(() => {});
+      const timer = setTimeout(() => stop(new EngineError(`generation ${gen}'s jobs did not all finish within ${o.generationTimeout} ms (queueTuning.generationTimeout): are queue workers running?`, { path: 'queue' })), o.generationTimeout);
+      const onAbort = () => stop(signal.reason ?? new Error('aborted'));
+      signal?.addEventListener('abort', onAbort, { once: true });
       // One job per batch; a batch that fails every attempt is split into
       // single-individual jobs, so one bad individual never fails the others.
       async function run(batches) {
-        const jobs = await queue.addBulk(batches.map((indices) => ({
-          name: `${runId}:${gen}:${serial++}`,
+        const jobs = batches.map((indices) => {
+          // BullMQ refuses ':' in custom ids
+          const jobId = `${runId}-${gen}-${serial++}`;
+          ids.add(jobId);
+          const end = new Promise((done, fail) => pending.set(jobId, { done, fail: (why) => fail(new Error(why)) }));
+          return { jobId, indices, end };
+        });
+        await queue.addBulk(jobs.map(({ jobId, indices }) => ({
+          name: jobId,
           data: { runId, chromosomes: indices.map((i) => chromosomes[i]) },
-          opts: {
-            attempts: o.attempts, backoff: { type: 'exponential', delay: o.backoff },
-            // kept until read (removed below): a job removed on completion
-            // could finish before we start waiting for it
-            removeOnComplete: { age: 3600 }, removeOnFail: { age: 3600 },
-          },
+          opts: { jobId, attempts: o.attempts, backoff: { type: 'exponential', delay: o.backoff }, removeOnComplete: true, removeOnFail: true },
         })));
-        await Promise.all(jobs.map(async (job, b) => {
-          const indices = batches[b];
+        await Promise.all(jobs.map(async ({ jobId, indices, end }) => {
           let out;
           try {
-            out = await Promise.race([job.waitUntilFinished(events, o.generationTimeout), abort]);
+            out = await Promise.race([end, stopped]);
           } catch (e) {
-            if (signal?.aborted) throw e;
+            // still pending: the generation stopped (an abort, its time limit), not the job
+            if (pending.has(jobId)) throw e;
             const why = String(e?.message ?? e);
             if (why.startsWith(INCOMPATIBLE)) throw new EngineError(`a queue worker refused the run: ${why}`, { path: 'queue' });
             if (why.startsWith(SETTINGS_GONE)) {
@@ -140,9 +166,8 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
             if (indices.length > 1) return run(indices.map((i) => [i]));
             results[indices[0]] = failed(`queue-error: ${why.split('\n')[0]}`.slice(0, 300));
             return;
-          } finally {
-            await job.remove().catch(() => {});
           }
+          ids.delete(jobId);
           indices.forEach((i, k) => { results[i] = layout.unpack(out, k * layout.width); });
         }));
       }
@@ -151,13 +176,23 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
       try {
         await run(batches);
       } finally {
+        clearTimeout(timer);
         signal?.removeEventListener('abort', onAbort);
+        // A generation that ends early (an abort, a refusal, its time limit)
+        // leaves no job of it behind: those not yet taken are removed (one
+        // under way cannot be, and removes itself when it ends).
+        for (const jobId of ids) {
+          if (!pending.delete(jobId)) continue;
+          await queue.remove(jobId).catch(() => {});
+        }
       }
       return results;
     },
     async close() {
       // a finished run leaves nothing behind: its spec, and any job of it still queued
       clearInterval(renewal);
+      events.off('completed', onCompleted);
+      events.off('failed', onFailed);
       await storing; // a renewal under way would write the settings back after the delete
       await connection.del(specKey(runId)).catch(() => {});
       await events.close();

@@ -17,6 +17,7 @@ import { refuseUnknown } from '../../options.js';
 import { sameEngine, describeEngine } from '../../engine-identity.js';
 import { createInlineEvaluator } from '../../evaluator.js';
 import { createPoolEvaluator } from '../pool-evaluator.js';
+import { createWorkerPool } from '../worker-pool.js';
 import { VERSION } from '../../version.js';
 
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
@@ -40,6 +41,21 @@ export async function startQueueWorker(options) {
   // before connecting: a bad --engine is the operator's to fix, at once
   const engines = await workerEngines(allowed);
   const redis = connect(url);
+  // One set of threads per engine, shared by every run on it: a new run
+  // costs no thread start-up (each thread loads its engine once), and the
+  // runs this worker keeps set up do not each hold threads of their own.
+  /** @type {Map<string, ReturnType<typeof createWorkerPool>>} */
+  const pools = new Map();
+  const poolFor = (engine) => {
+    let pool = pools.get(engine.specifier);
+    if (!pool || pool.broken) {
+      // a broken pool (its threads cannot start the engine) is replaced, so that the next run tries afresh
+      pool?.close().catch(() => {});
+      pool = createWorkerPool({ engine, workers: threads });
+      pools.set(engine.specifier, pool);
+    }
+    return pool;
+  };
 
   async function setUp(runId) {
     const text = await redis.get(specKey(runId));
@@ -64,7 +80,7 @@ export async function startQueueWorker(options) {
     }
     const model = validateSkeleton(spec.skeleton);
     const evaluator = threads > 1
-      ? createPoolEvaluator({ engine, model, simulation: spec.simulation, workers: threads })
+      ? createPoolEvaluator({ model, simulation: spec.simulation, pool: poolFor(engine) })
       : createInlineEvaluator(engine, model, spec.simulation);
     log(`run ${runId}: ${model.name} on ${engine.name} ${engine.version}`);
     // results go back packed, in the layout the run's settings imply
@@ -92,6 +108,7 @@ export async function startQueueWorker(options) {
     async close() {
       await worker.close();
       await runs.close();
+      await Promise.all([...pools.values()].map((p) => p.close()));
       workerConnection.disconnect();
       redis.disconnect();
     },
