@@ -76,6 +76,7 @@ export async function runRenderBench({ rounds = 3 } = {}) {
       console.log(`  ${String(n).padStart(2)} thread(s)  ${(median(times[n]) / 1000).toFixed(2).padStart(6)} s  ${(one / median(times[n])).toFixed(2)}×  ${same[n] ? 'byte-identical' : 'DIFFERENT BYTES'}${goal}`);
     }
     if (cores < 2) console.log('  (this machine has one core: 2 threads measure only the overhead)');
+    return { twoThreads: one / median(times[2]), identical: same[2] };
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

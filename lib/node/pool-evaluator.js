@@ -72,7 +72,7 @@ const nextTurn = () => new Promise((resolve) => setImmediate(resolve));
  *   re-run on a worker) rather than the run
  * @param {ReturnType<typeof createWorkerPool>} [options.pool]  run on these threads (kept warm by
  *   the caller, who closes them) instead of starting a pool of its own
- * @returns {import('../evaluator.js').Evaluator & { workers: number, stats: { inline: number } }}
+ * @returns {import('../evaluator.js').Evaluator & { workers: number, stats: { inline: number }, readonly warm: boolean }}
  */
 export function createPoolEvaluator(options) {
   for (const k of Object.keys(options)) {
@@ -112,6 +112,8 @@ export function createPoolEvaluator(options) {
   return {
     workers,
     stats,
+    /** whether every worker has loaded its engine (the calling thread no longer helps) */
+    get warm() { return pool.warm() >= workers; },
     /**
      * @param {number[][]} chromosomes
      * @param {{ signal?: AbortSignal }} [options]  aborting stops, at once, the workers evaluating this generation

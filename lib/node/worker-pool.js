@@ -211,6 +211,8 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
       if (closed) return;
       closed = true;
       clearTimeout(startClock);
+      // an evaluation still waiting on the pool ends with this, not never
+      breakWith(new EngineError('the worker pool was closed while evaluating', { path: 'workers' }));
       Atomics.store(words, STOP, 1);
       signal();
       // Lanes that are waiting return at once; one that is mid-evaluation is

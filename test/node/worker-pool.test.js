@@ -78,6 +78,16 @@ describe('worker pool, start-up and auto', () => {
     }
   });
 
+  it('ends an evaluation under way with an error when its pool is closed, instead of waiting for ever', async () => {
+    const pool = createWorkerPool({ engine, workers: 1 });
+    const ev = createPoolEvaluator({ model: snake, simulation: { ...sim, maxSteps: 100_000 }, pool });
+    const still = Array.from({ length: snake.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
+    const ended = expect(ev.evaluate([still, still])).rejects.toThrow('the worker pool was closed while evaluating');
+    await new Promise((r) => setTimeout(r, 300));
+    await pool.close();
+    await ended;
+  });
+
   it('refuses options that belong to a shared pool\'s threads, and another engine than theirs', async () => {
     const pool = createWorkerPool({ engine, workers: 1 });
     try {
@@ -143,6 +153,25 @@ describe('worker pool, start-up and auto', () => {
     expect(short.started).toBe(false); // a run this short never pays for its workers
     expect(noTimes(run.reports)).toEqual(noTimes(inline.reports));
     await short.close();
+  });
+
+  it('auto: goes back to inline for good when its warm workers are slower than the calling thread alone', async () => {
+    // Workers slower by construction: each evaluation on a worker thread
+    // first sleeps 20 ms (FAULTY_SLOW_WORKERS), so the comparison must give them up.
+    process.env.FAULTY_SLOW_WORKERS = '20';
+    const faulty = await loadEngine(FAULTY);
+    const config = { seed: 3, generations: 30, populationSize: 6 };
+    const simulation = simulationOptions(resolveConfig(config));
+    const inline = await evolve({ model: spider, engine: faulty, workers: 1, config });
+    const auto = createAutoEvaluator({ engine: faulty, model: spider, simulation, workers: 2, generations: config.generations, startAfterMs: 0 });
+    try {
+      const run = await evolve({ model: spider, engine: faulty, evaluator: auto, config });
+      expect(auto.started).toBe(true);
+      expect(auto.mode).toBe('inline again');
+      expect(noTimes(run.reports)).toEqual(noTimes(inline.reports));
+    } finally {
+      await auto.close();
+    }
   });
 
   it('auto: a trap while inline sends the generation to workers instead of stopping the run', async () => {
