@@ -1,0 +1,73 @@
+// The order in which a generation's individuals are handed out: longest
+// first, by a guess at each one's length. A worker that takes a long
+// evaluation last keeps the generation waiting while the others idle; taken
+// first, it runs while the others share out the short ones.
+//
+// The guess is the parents' lengths: the GA breeds a child by crossover
+// (which copies genes) and mutation (which redraws some), so a child's
+// parents are the recent individuals it shares the most exact genes with. An
+// optimizer whose children share no genes with earlier individuals (CMA-ES
+// samples every gene afresh) gets no guess, and its individuals go out in
+// order. Measured on recorded generations (bench/barrier.js): on two workers
+// it saves 2-3% of a snake generation and nothing on the human, against
+// 1-8% for the true lengths, which nobody knows in advance. The order never
+// changes a result: results are placed by index.
+
+/** Individuals remembered as possible parents: the last two generations (an elite may be older, and is missed). */
+const REMEMBER = 2;
+/** A child is taken to descend from an individual only if it shares at least this share of its genes. */
+const MIN_SHARED = 0.25;
+
+export function createCostOrder() {
+  /** @type {{ chromosome: ArrayLike<number>, steps: number }[][]} */
+  let past = [];
+  return {
+    /**
+     * Indices 0 … n − 1, longest guess first (ties, and no guess, in index order).
+     * @param {ArrayLike<number>[]} chromosomes
+     */
+    order(chromosomes) {
+      const n = chromosomes.length;
+      const idx = Array.from({ length: n }, (_, i) => i);
+      const known = past.flat();
+      if (!known.length || !n) return idx;
+      const genes = chromosomes[0].length;
+      // gene position → value → the known individuals with it
+      const byGene = Array.from({ length: genes }, () => new Map());
+      known.forEach((k, j) => {
+        for (let g = 0; g < genes; g++) {
+          const m = byGene[g];
+          const v = k.chromosome[g];
+          const list = m.get(v);
+          if (list) list.push(j); else m.set(v, [j]);
+        }
+      });
+      const shared = new Int32Array(known.length);
+      const guess = chromosomes.map((c) => {
+        shared.fill(0);
+        for (let g = 0; g < genes; g++) {
+          const list = byGene[g].get(c[g]);
+          if (list) for (const j of list) shared[j] += 1;
+        }
+        // the two it shares most with: its parents, if it has any
+        let a = -1;
+        let b = -1;
+        for (let j = 0; j < known.length; j++) {
+          if (a < 0 || shared[j] > shared[a]) { b = a; a = j; } else if (b < 0 || shared[j] > shared[b]) b = j;
+        }
+        const min = MIN_SHARED * genes;
+        const lengths = [a, b].filter((j) => j >= 0 && shared[j] >= min).map((j) => known[j].steps);
+        return lengths.length ? Math.max(...lengths) : -1;
+      });
+      return idx.sort((x, y) => guess[y] - guess[x] || x - y);
+    },
+    /**
+     * Remembers a generation's individuals and their lengths.
+     * @param {ArrayLike<number>[]} chromosomes
+     * @param {{ steps: number }[]} results
+     */
+    learn(chromosomes, results) {
+      past = [...past.slice(1 - REMEMBER), chromosomes.map((chromosome, i) => ({ chromosome, steps: results[i].steps }))];
+    },
+  };
+}
