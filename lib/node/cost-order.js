@@ -32,32 +32,24 @@ export function createCostOrder() {
       const known = past.flat();
       if (!known.length || !n) return idx;
       const genes = chromosomes[0].length;
-      // gene position → value → the known individuals with it
-      const byGene = Array.from({ length: genes }, () => new Map());
-      known.forEach((k, j) => {
-        for (let g = 0; g < genes; g++) {
-          const m = byGene[g];
-          const v = k.chromosome[g];
-          const list = m.get(v);
-          if (list) list.push(j); else m.set(v, [j]);
-        }
-      });
-      const shared = new Int32Array(known.length);
+      const min = MIN_SHARED * genes;
+      // A plain comparison of every child with every remembered individual:
+      // at 20 × 40 × 77 genes, faster than any index (measured).
       const guess = chromosomes.map((c) => {
-        shared.fill(0);
-        for (let g = 0; g < genes; g++) {
-          const list = byGene[g].get(c[g]);
-          if (list) for (const j of list) shared[j] += 1;
-        }
-        // the two it shares most with: its parents, if it has any
         let a = -1;
+        let sa = -1;
         let b = -1;
+        let sb = -1;
         for (let j = 0; j < known.length; j++) {
-          if (a < 0 || shared[j] > shared[a]) { b = a; a = j; } else if (b < 0 || shared[j] > shared[b]) b = j;
+          const k = known[j].chromosome;
+          let same = 0;
+          for (let g = 0; g < genes; g++) if (c[g] === k[g]) same += 1;
+          if (same > sa) { b = a; sb = sa; a = j; sa = same; } else if (same > sb) { b = j; sb = same; }
         }
-        const min = MIN_SHARED * genes;
-        const lengths = [a, b].filter((j) => j >= 0 && shared[j] >= min).map((j) => known[j].steps);
-        return lengths.length ? Math.max(...lengths) : -1;
+        let longest = -1;
+        if (sa >= min) longest = known[a].steps;
+        if (sb >= min) longest = Math.max(longest, known[b].steps);
+        return longest;
       });
       return idx.sort((x, y) => guess[y] - guess[x] || x - y);
     },
