@@ -22,7 +22,6 @@ import { createWorkBlock, openWorkBlock } from './work-block.js';
 import { layoutFor } from './result-packing.js';
 import { watchTimeLimits } from './time-limit.js';
 import { prepareSpec, runItem } from './lane.js';
-import { createCostOrder } from './cost-order.js';
 import { DEFAULT_RETRIES, retriesProblem, failedResult } from '../evaluator.js';
 import { sameEngine, describeEngine } from '../engine-identity.js';
 import { ConfigError } from '../errors.js';
@@ -107,7 +106,6 @@ export function createPoolEvaluator(options) {
   let inlineEngine = o.inlineUntilWarm ? options.engine ?? pool.engine : null;
   const inlineSpec = inlineEngine ? prepareSpec({ skeleton: model.document, simulation }) : null;
   let closed = false;
-  const costs = createCostOrder();
   /** what this evaluator did, for diagnostics and tests: `inline`, individuals tried on the calling thread */
   const stats = { inline: 0 };
 
@@ -131,8 +129,8 @@ export function createPoolEvaluator(options) {
       // individual (at most one per stop, one stop per timeout).
       const capacity = 2 * n * tries + 2 * workers + 8;
       const block = createWorkBlock(chromosomes, { capacity, lanes: workers + 1, layout, tries });
-      // longest first, by the parents' lengths (cost-order.js)
-      for (const i of costs.order(chromosomes)) block.post(i);
+      // in index order: see the README's "Measured, not adopted" for longest first
+      for (let i = 0; i < n; i++) block.post(i);
       const results = new Array(n);
       const done = new Uint8Array(capacity); // items this thread has dealt with
       let resolved = 0;
@@ -217,10 +215,7 @@ export function createPoolEvaluator(options) {
         for (;;) {
           const seen = block.progress();
           scan();
-          if (resolved === n) {
-            costs.learn(chromosomes, results);
-            return results;
-          }
+          if (resolved === n) return results;
           if (signal?.aborted) {
             for (let k = 0; k < workers; k++) if (block.runningItemOf(k) >= 0) pool.stop(k, { owner, abort: true });
             throw signal.reason;
