@@ -15,6 +15,7 @@ import { fileURLToPath } from 'node:url';
 import { loadPreset, loadEngine, createPoolEvaluator, createInlineEvaluator, resolveConfig, QUEUE_DEFAULTS, evolve } from '../lib/index.js';
 import { simulationOptions } from '../lib/config.js';
 import { createQueueEvaluator } from '../lib/node/queue/queue-evaluator.js';
+import { jobSizeFor } from '../lib/node/queue/job-size.js';
 
 const BIN = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
 const freePort = () => new Promise((resolve) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); }); });
@@ -65,7 +66,7 @@ export async function runQueueBench() {
     const still = Array.from({ length: model.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
     const gens = Array.from({ length: 3 }, () => Array.from({ length: 100 }, () => still.slice()));
     const cores = availableParallelism();
-    const J0 = QUEUE_DEFAULTS.jobSize;
+    const J0 = QUEUE_DEFAULTS.jobSize; // 'auto'
 
     // One thread, no queue: the cost of one evaluation, measured, not
     // derived from the pool (which need not scale by exactly its thread count).
@@ -74,7 +75,7 @@ export async function runQueueBench() {
     const tPool = await time(pool, gens);
     await pool.close();
     const row = (label, s, extra = '') => console.log(`  ${label.padEnd(44)}${(gens.length * 100 / s).toFixed(0).padStart(6)} evals/s  ${(tPool / s).toFixed(2)}×${extra}`);
-    console.log(`\ndistributed evaluation on this machine (local Redis, ${cores} cores), population 100, 1,200-step evaluations, ${J0} individuals a job`);
+    console.log(`\ndistributed evaluation on this machine (local Redis, ${cores} cores), population 100, 1,200-step evaluations, job size ${J0}`);
     row('inline, 1 thread', tInline);
     row(`local pool, ${cores} threads`, tPool);
     const overheads = {};
@@ -93,7 +94,7 @@ export async function runQueueBench() {
     // overhead of a job (its intercept) apart from the evaluations in it.
     const tiny = { ...simulationOptions(resolveConfig({})), maxSteps: 1 };
     const tinyGens = Array.from({ length: 5 }, () => Array.from({ length: 40 }, () => still.slice()));
-    const sizes = [1, 2, 5, 10, 20];
+    const sizes = [1, 2, 5, 10, 20, 50];
     const perJob = {};
     const ws = await startWorkers(url, 1, 1);
     for (let round = 0; round < 3; round++) {
@@ -124,7 +125,7 @@ export async function runQueueBench() {
     const tRealInline = await time(createInlineEvaluator(engine, human, hsim), real);
     const pw = await startWorkers(url, 1, cores);
     const realRates = {};
-    for (const J of sizes) {
+    for (const J of [...sizes, 'auto']) {
       const ev = await createQueueEvaluator({ url, engine, model: human, simulation: hsim, tuning: { jobSize: J } });
       realRates[J] = tRealInline / (await time(ev, real));
       await ev.close();
@@ -132,22 +133,23 @@ export async function runQueueBench() {
     await stopAll(pw);
     const mean = tRealInline / (real.length * population.length);
     console.log(`\n  job size on an evolved population (human, generation 40, population ${population.length}, mean evaluation ${(mean * 1000).toFixed(2)} ms), one worker × ${cores} threads, vs inline:`);
-    console.log(`  ${sizes.map((J) => `${J} a job ${realRates[J].toFixed(2)}×`).join(', ')}`);
+    console.log(`  ${sizes.map((J) => `${J} a job ${realRates[J].toFixed(2)}×`).join(', ')}; auto (${jobSizeFor(population.length, cores)} a job) ${realRates.auto.toFixed(2)}×`);
 
     console.log('\nprojected speed-up of W single-thread workers over one thread evaluating inline, from the measured evaluation and job costs:');
     console.log('  (inline: population × evaluation; W workers: ceil(jobs / W) rounds × (job size × evaluation + job overhead))');
     for (const [label, cost] of [['1,200-step evaluations', c], [`evolved-population evaluations (${(mean * 1000).toFixed(2)} ms)`, mean]]) {
-      console.log(`  ${label}: default job size ${J0} | best job size`);
-      console.log('  workers   population 20        population 100       population 1000');
+      console.log(`  ${label}: job size auto (two jobs a thread) | the best size`);
+      console.log('  workers   population 20            population 100           population 1000');
       for (const W of [8, 32, 128]) {
         const cells = [20, 100, 1000].map((P) => {
           const best = sizes.reduce((b, J) => (projected(W, P, J, cost, h) > projected(W, P, b, cost, h) ? J : b), sizes[0]);
-          return `${projected(W, P, J0, cost, h).toFixed(1)}× | ${projected(W, P, best, cost, h).toFixed(1)}× (${best})`.padEnd(20);
+          const auto = jobSizeFor(P, W);
+          return `${projected(W, P, auto, cost, h).toFixed(1)}× (${auto}) | ${projected(W, P, best, cost, h).toFixed(1)}× (${best})`.padEnd(24);
         });
         console.log(`  ${String(W).padStart(7)}   ${cells.join(' ')}`);
       }
     }
-    console.log(`  (a generation cannot use more than population / job size workers: beyond that, more machines do not help)`);
+    console.log('  (a generation cannot use more workers than it has jobs: beyond population / job size, more machines do not help)');
     return { overheads, perJob: h };
   } finally {
     redis?.kill();

@@ -29,7 +29,7 @@ describe('loading the queue', () => {
     const r = script(`const s = await import('./lib/index.js');
       console.log(typeof s.startQueueWorker, s.QUEUE_DEFAULTS.jobSize, typeof s.evolve);`);
     expect(r.stderr).toBe('');
-    expect(r.stdout.trim()).toBe('function 5 function');
+    expect(r.stdout.trim()).toBe('function auto function');
     expect(r.urls.some((u) => u.includes('/node_modules/piscina/'))).toBe(true); // the record works
     expect(r.queue).toEqual([]);
   });
@@ -62,7 +62,7 @@ describe('queue tuning', () => {
   it.each([
     [{ settingsTtl: 'soon' }, 'queueTuning.settingsTtl: expected an integer >= 100, found "soon"'],
     [{ settingsTtl: 10 }, 'queueTuning.settingsTtl: expected an integer >= 100, found 10'],
-    [{ jobSize: 0 }, 'queueTuning.jobSize: expected an integer >= 1, found 0'],
+    [{ jobSize: 0 }, 'queueTuning.jobSize: expected an integer >= 1 or "auto", found 0'],
     [{ jobsize: 5 }, 'queueTuning.jobsize: unknown queue setting (known: jobSize, attempts, backoff, generationTimeout, settingsTtl)'],
   ])('refuses %j with one line naming the field', async (tuning, message) => {
     const e = await run(tuning).catch((x) => x);

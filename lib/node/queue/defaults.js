@@ -1,8 +1,12 @@
 // The queue's tuning, on its own so that `import 'skelevo'` can export it
 // without loading BullMQ and ioredis.
 export const QUEUE_DEFAULTS = Object.freeze({
-  /** individuals per job */
-  jobSize: 5,
+  /**
+   * individuals per job: a number, or 'auto' (see job-size.js): two jobs per
+   * worker thread connected, so that every thread has work and a faster
+   * machine takes more of it
+   */
+  jobSize: /** @type {number | 'auto'} */ ('auto'),
   /** tries of a job before its individuals are marked failed */
   attempts: 3,
   /** ms before the first retry (doubling after) */

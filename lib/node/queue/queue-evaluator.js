@@ -16,6 +16,7 @@ import { connect, checkReachable } from './connection.js';
 import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { QUEUE_DEFAULTS } from './defaults.js';
+import { jobSizeFor, connectedThreads } from './job-size.js';
 import { layoutFor } from '../result-packing.js';
 import { failedTerms } from '../../fitness/index.js';
 import { EngineError, ConfigError } from '../../errors.js';
@@ -31,7 +32,10 @@ function checkTuning(tuning) {
   for (const [k, v] of Object.entries(tuning ?? {})) {
     if (v === undefined) continue;
     if (!Object.hasOwn(MIN, k)) throw new ConfigError(`unknown queue setting (known: ${Object.keys(MIN).join(', ')})`, { path: `queueTuning.${k}` });
-    if (!Number.isSafeInteger(v) || v < MIN[k]) throw new ConfigError(`expected an integer >= ${MIN[k]}, found ${JSON.stringify(v)}`, { path: `queueTuning.${k}` });
+    if (k === 'jobSize' && v === 'auto') { o[k] = v; continue; }
+    if (!Number.isSafeInteger(v) || v < MIN[k]) {
+      throw new ConfigError(`expected an integer >= ${MIN[k]}${k === 'jobSize' ? ' or "auto"' : ''}, found ${JSON.stringify(v)}`, { path: `queueTuning.${k}` });
+    }
     o[k] = v;
   }
   return o;
@@ -90,6 +94,15 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
     steps: 0, goalReached: false, headTouched: false, failed: error,
   });
   let generation = 0;
+  // the workers' threads, looked up at most every few seconds (CLIENT LIST)
+  let threadsSeen = { at: -Infinity, threads: 0 };
+  const threadsNow = async () => {
+    if (performance.now() - threadsSeen.at > 5000) {
+      const workers = await queue.getWorkers().catch(() => []);
+      threadsSeen = { at: performance.now(), threads: connectedThreads(workers) };
+    }
+    return threadsSeen.threads;
+  };
 
   // One listener for all of this run's jobs, not one per job: a job's end
   // arrives as a 'completed' or 'failed' event that carries its result or
@@ -171,8 +184,9 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
           indices.forEach((i, k) => { results[i] = layout.unpack(out, k * layout.width); });
         }));
       }
+      const size = o.jobSize === 'auto' ? jobSizeFor(chromosomes.length, await threadsNow()) : o.jobSize;
       const batches = [];
-      for (let i = 0; i < chromosomes.length; i += o.jobSize) batches.push(chromosomes.slice(i, i + o.jobSize).map((_, k) => i + k));
+      for (let i = 0; i < chromosomes.length; i += size) batches.push(chromosomes.slice(i, i + size).map((_, k) => i + k));
       try {
         await run(batches);
       } finally {

@@ -18,6 +18,7 @@ import { sameEngine, describeEngine } from '../../engine-identity.js';
 import { createInlineEvaluator } from '../../evaluator.js';
 import { createPoolEvaluator } from '../pool-evaluator.js';
 import { createWorkerPool } from '../worker-pool.js';
+import { workerName } from './job-size.js';
 import { VERSION } from '../../version.js';
 
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
@@ -96,7 +97,11 @@ export async function startQueueWorker(options) {
     const out = new Array(results.length * run.layout.width);
     results.forEach((r, i) => run.layout.pack(r, out, i * run.layout.width));
     return out;
-  }), { connection: workerConnection, concurrency, lockDuration, stalledInterval: Math.max(500, Math.floor(lockDuration / 2)) });
+  }), {
+    connection: workerConnection, concurrency, lockDuration, stalledInterval: Math.max(500, Math.floor(lockDuration / 2)),
+    // how coordinators with jobSize 'auto' know how many threads are here
+    name: workerName(threads),
+  });
   worker.on('error', (e) => log(`queue error: ${e.message}`));
   worker.on('failed', (job, e) => log(`job ${job?.name} failed: ${e.message}`));
   await worker.waitUntilReady();
