@@ -72,8 +72,8 @@ export function runItem(engine, spec, block, t) {
 
 /**
  * A worker thread's lane. Messages on `port` bring the runs' specs
- * ({ spec: { id, skeleton, simulation } }) and blocks
- * ({ block, shape, specId }); the signal words say when to look.
+ * ({ spec: { id, skeleton, simulation } }), blocks ({ block, shape, specId })
+ * and the end of a run ({ forget: id }); the signal words say when to look.
  * @param {import('../physics-adapter.js').Engine} engine
  * @param {{ lane: number, port: import('node:worker_threads').MessagePort, ctrl: SharedArrayBuffer, idleMs: number }} task
  * @returns {'parked' | 'stopped'}
@@ -93,6 +93,8 @@ export function serveLane(engine, { lane, port, ctrl, idleMs }) {
         const msg = m.message;
         if (msg.spec) {
           specs.set(msg.spec.id, prepareSpec(msg.spec));
+        } else if (msg.forget) {
+          specs.delete(msg.forget); // its run is over
         } else {
           open.push({ block: openWorkBlock(msg.block, msg.shape, lane), spec: specs.get(msg.specId), dry: false });
         }

@@ -173,7 +173,10 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
     /** @param {number} id */
     removeSpec(id) {
       specs.delete(id);
-      for (const lane of lanes) lane?.specs.delete(id);
+      for (const lane of lanes) {
+        if (!lane?.specs.delete(id)) continue;
+        if (lane.running) lane.port.postMessage({ forget: id });
+      }
     },
     /**
      * Hands a block to every lane, starting the lanes that are not running.
