@@ -162,7 +162,8 @@ describe('worker pool, start-up and auto', () => {
     // first sleeps 20 ms (FAULTY_SLOW_WORKERS), so the comparison must give them up.
     process.env.FAULTY_SLOW_WORKERS = '20';
     const faulty = await loadEngine(FAULTY);
-    const config = { seed: 3, generations: 30, populationSize: 6 };
+    // long enough that the workers are warm, and judged, however slowly they load
+    const config = { seed: 3, generations: 120, populationSize: 6 };
     const simulation = simulationOptions(resolveConfig(config));
     const inline = await evolve({ model: spider, engine: faulty, workers: 1, config });
     const auto = createAutoEvaluator({ engine: faulty, model: spider, simulation, workers: 2, generations: config.generations, startAfterMs: 0 });
