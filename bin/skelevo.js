@@ -96,7 +96,11 @@ program.command('evolve')
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
   .option('--workers <n|auto>', `worker threads evaluating the population. auto: one per core (${availableParallelism()} here), never more than the population, started once the run is long enough to gain from them, `
     + `with the main thread evaluating until they are warm; N: every evaluation on one of N workers, at most ${maxWorkers()} here (the larger of 8 and the cores), never more than the population; 1 evaluates inline`,
-    (v) => (v.trim() === 'auto' ? 'auto' : checkWorkers(integer(1)(v), '--workers')), 'auto')
+    (v) => {
+      if (v.trim() === 'auto') return 'auto';
+      if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
+      return checkWorkers(integer(1)(v), '--workers');
+    }, 'auto')
   .option('--queue <url>', 'evaluate on `skelevo worker` processes through Redis (redis://HOST:PORT[/DB], rediss:// for TLS)')
   .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker, counted from its start: an evaluation that overruns it is stopped and run again, then marked failed', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
@@ -219,7 +223,11 @@ program.command('render')
   .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number',
-    (v) => (v.trim() === 'auto' ? 'auto' : integer(1)(v)), 'auto')
+    (v) => {
+      if (v.trim() === 'auto') return 'auto';
+      if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
+      return integer(1)(v);
+    }, 'auto')
   .action(async (file, o) => {
     const elite = readEliteFile(file);
     const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
