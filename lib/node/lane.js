@@ -6,9 +6,12 @@
 //
 // Why a lane stays in its task between generations instead of returning: a
 // piscina task costs a message round trip each way (about 0.2-0.4 ms here);
-// waking a lane blocked in Atomics.wait costs 30-50 µs. A lane that has had
-// nothing to do for `idleMs` returns all the same, so that an idle pool holds
-// no thread busy and does not keep the process alive.
+// waking a lane that waits on the pool's signal word costs 30-50 µs. It
+// waits with Atomics.waitAsync rather than Atomics.wait, so that its thread's
+// event loop runs V8's own tasks (incremental marking, memory reduction)
+// between generations; the two measured the same per generation. A lane that
+// has had nothing to do for `idleMs` returns all the same, so that an idle
+// pool holds no thread busy and does not keep the process alive.
 import { receiveMessageOnPort } from 'node:worker_threads';
 import { simulate } from '../simulate.js';
 import { validateSkeleton } from '../skeleton.js';
@@ -76,9 +79,9 @@ export function runItem(engine, spec, block, t) {
  * and the end of a run ({ forget: id }); the signal words say when to look.
  * @param {import('../physics-adapter.js').Engine} engine
  * @param {{ lane: number, port: import('node:worker_threads').MessagePort, ctrl: SharedArrayBuffer, idleMs: number }} task
- * @returns {'parked' | 'stopped'}
+ * @returns {Promise<'parked' | 'stopped'>}
  */
-export function serveLane(engine, { lane, port, ctrl, idleMs }) {
+export async function serveLane(engine, { lane, port, ctrl, idleMs }) {
   const words = new Int32Array(ctrl);
   const specs = new Map();
   /** @type {{ block: ReturnType<typeof openWorkBlock>, spec: ReturnType<typeof prepareSpec>, dry: boolean }[]} */
@@ -120,7 +123,10 @@ export function serveLane(engine, { lane, port, ctrl, idleMs }) {
       for (const entry of open) {
         if (!entry.dry) { entry.dry = true; entry.block.ranDry(); }
       }
-      if (Atomics.wait(words, SIGNAL, seen, idleMs) === 'timed-out') return 'parked';
+      // Waiting asynchronously lets this thread's event loop run V8's own
+      // tasks (incremental marking, memory reduction) between generations.
+      const w = /** @type {any} */ (Atomics).waitAsync(words, SIGNAL, seen, idleMs);
+      if ((w.async ? await w.value : w.value) === 'timed-out') return 'parked';
     }
   } finally {
     port.close();
