@@ -27,6 +27,7 @@ function setupSteps(engine, model) {
     }
     return best;
   };
+  timeOf(201); // the JIT warm first
   const one = timeOf(1);
   const step = (timeOf(201) - one) / 200;
   return Math.max(0, Math.round(one / step - 1));

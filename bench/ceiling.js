@@ -47,3 +47,25 @@ export async function startCeiling(preset, threads, evaluations = 200) {
     close: () => Promise.all(ws.map((w) => w.terminate())),
   };
 }
+
+// `node bench/ceiling.js`: the ceiling for 2, 4 and 8 threads where the
+// machine has the cores, on two creatures, median of five rounds.
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const { availableParallelism } = await import('node:os');
+  const cores = availableParallelism();
+  const ks = [2, 4, 8].filter((k) => k <= Math.max(2, cores));
+  console.log(`parallel ceiling, ${cores} cores: k threads of bare simulation at once vs one alone, median of 5 rounds`);
+  for (const preset of ['human', 'snake']) {
+    const one = await startCeiling(preset, 1);
+    const many = await Promise.all(ks.map((k) => startCeiling(preset, k)));
+    const ratios = ks.map(() => []);
+    for (let round = 0; round < 5; round++) {
+      const alone = await one.measure();
+      for (let i = 0; i < ks.length; i++) ratios[i].push((await many[i].measure()) / alone);
+    }
+    await one.close();
+    await Promise.all(many.map((m) => m.close()));
+    const median = (xs) => [...xs].sort((a, b) => a - b)[2];
+    console.log(`  ${preset.padEnd(6)} ${ks.map((k, i) => `${k} threads ${median(ratios[i]).toFixed(2)}×`).join('   ')}`);
+  }
+}

@@ -124,16 +124,20 @@ export async function runQueueBench() {
     const real = Array.from({ length: 3 }, () => population.map((x) => x.slice()));
     const tRealInline = await time(createInlineEvaluator(engine, human, hsim), real);
     const pw = await startWorkers(url, 1, cores);
+    const tried = [1, 2, 5, 10, 25, 50];
     const realRates = {};
-    for (const J of [...sizes, 'auto']) {
-      const ev = await createQueueEvaluator({ url, engine, model: human, simulation: hsim, tuning: { jobSize: J } });
-      realRates[J] = tRealInline / (await time(ev, real));
-      await ev.close();
+    for (let round = 0; round < 3; round++) { // interleaved, median of three: the machines are noisy
+      for (const J of tried) {
+        const ev = await createQueueEvaluator({ url, engine, model: human, simulation: hsim, tuning: { jobSize: J } });
+        (realRates[J] ??= []).push(tRealInline / (await time(ev, real)));
+        await ev.close();
+      }
     }
     await stopAll(pw);
     const mean = tRealInline / (real.length * population.length);
-    console.log(`\n  job size on an evolved population (human, generation 40, population ${population.length}, mean evaluation ${(mean * 1000).toFixed(2)} ms), one worker × ${cores} threads, vs inline:`);
-    console.log(`  ${sizes.map((J) => `${J} a job ${realRates[J].toFixed(2)}×`).join(', ')}; auto (${jobSizeFor(population.length, cores)} a job) ${realRates.auto.toFixed(2)}×`);
+    const auto = jobSizeFor(population.length, cores);
+    console.log(`\n  job size on an evolved population (human, generation 40, population ${population.length}, mean evaluation ${(mean * 1000).toFixed(2)} ms), one worker × ${cores} threads, vs inline, median of 3:`);
+    console.log(`  ${tried.map((J) => `${J} a job ${median(realRates[J]).toFixed(2)}×`).join(', ')}  (auto here: ${auto} a job)`);
 
     console.log('\nprojected speed-up of W single-thread workers over one thread evaluating inline, from the measured evaluation and job costs:');
     console.log('  (inline: population × evaluation; W workers: ceil(jobs / W) rounds × (job size × evaluation + job overhead))');
@@ -142,7 +146,8 @@ export async function runQueueBench() {
       console.log('  workers   population 20            population 100           population 1000');
       for (const W of [8, 32, 128]) {
         const cells = [20, 100, 1000].map((P) => {
-          const best = sizes.reduce((b, J) => (projected(W, P, J, cost, h) > projected(W, P, b, cost, h) ? J : b), sizes[0]);
+          let best = 1;
+          for (let J = 2; J <= 50; J++) if (projected(W, P, J, cost, h) > projected(W, P, best, cost, h)) best = J;
           const auto = jobSizeFor(P, W);
           return `${projected(W, P, auto, cost, h).toFixed(1)}× (${auto}) | ${projected(W, P, best, cost, h).toFixed(1)}× (${best})`.padEnd(24);
         });

@@ -15,11 +15,12 @@ import { runStartupBench } from './startup.js';
 import { runRenderBench } from './render.js';
 import { runAdapterBench } from './adapters.js';
 import { runQueueBench } from './queue.js';
+import { runBarrierBench } from './barrier.js';
 
 const { values } = parseArgs({ options: {
   rounds: { type: 'string', default: '5' },
   individuals: { type: 'string', default: '40' },
-  only: { type: 'string' }, // comma-separated: overhead, scaling, startup, render, engines, queue
+  only: { type: 'string' }, // comma-separated: overhead, scaling, barrier, startup, render, engines, queue
 } });
 const ROUNDS = Number(values.rounds);
 const N = Number(values.individuals);
@@ -85,6 +86,7 @@ if (wanted('scaling')) {
     goal(`${name}: pool of 2 / inline, as a share of the ceiling (${s[name].ceiling[2].toFixed(2)}×)`, s[name].ofCeiling[2], 0.95, '');
   }
 }
+if (wanted('barrier')) await runBarrierBench();
 if (wanted('startup')) {
   const r = await runStartupBench();
   goal('40-generation human run: --workers auto vs 1, start-up included', r.short, 1);
