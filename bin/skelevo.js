@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
-  bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
+  bodyLength, POOL_DEFAULTS, TERRAIN_KINDS, TASK_NAMES, withTerrain, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
@@ -68,6 +68,7 @@ const FLAGS = {
   seed: '--seed', generations: '--generations', populationSize: '--population', mutationRate: '--mutation-rate', elites: '--elites',
   maxSteps: '--steps', motorStrength: '--motor-strength', stopAtGoal: '--stop-at-goal', engine: '--engine', workers: '--workers',
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
+  terrain: '--terrain', terrainSeed: '--terrain-seed', task: '--task', terrainSamples: '--terrain-samples',
 };
 
 const program = new Command()
@@ -92,6 +93,10 @@ program.command('evolve')
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
   .addOption(new Option('--selection <kind>', 'how the GA picks parents (roulette is the report\'s; see docs/fitness.md)').choices(['roulette', 'rank', 'tournament']).default(DEFAULT_CONFIG.selection))
   .option('--fitness <profile>', `fitness profile: ${Object.keys(PROFILES).join(', ')} (see docs/fitness.md); a profile of your own goes in --config`, 'report')
+  .option('--terrain <kind>', `the ground, over the skeleton's own: ${TERRAIN_KINDS.filter((k) => k !== 'polyline').join(', ')} (sizes in the creature's body lengths; a polyline goes in the skeleton, see README "Terrain")`)
+  .option('--terrain-seed <s>', 'the seed of a seeded terrain (hills, stairs, gaps, stumps, course)', integer(0))
+  .option('--task <kind>', `what the creature is asked to do: ${TASK_NAMES.join(', ')} (see docs/tasks.md)`)
+  .option('--terrain-samples <k>', 'score each individual over k terrain seeds (the terrain\'s seed and the ones after it), to breed for a kind of ground rather than one track', integer(1))
   .option('--config <file>', 'run settings from a JSON file (a run\'s config.json, or a bare settings object); flags given here override it')
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
   .option('--workers <n|auto>', `worker threads evaluating the population. auto: one per core (${availableParallelism()} here), never more than the population, started once the run is long enough to gain from them, `
@@ -117,13 +122,20 @@ program.command('evolve')
     const config = {
       ...(o.config ? readConfigFile(o.config) : {}),
       ...pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
-        ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection']]),
+        ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection'],
+        ['task', 'task'], ['terrainSamples', 'terrainSamples']]),
     };
-    if (o.resume && (o.preset || o.skeleton || o.out || o.force)) {
-      const flag = o.preset ? '--preset' : o.skeleton ? '--skeleton' : o.out ? '--out' : '--force';
-      throw new SkelevoError('cannot be combined with --resume: a resumed run keeps its own skeleton and directory', { path: flag });
+    if (o.resume && (o.preset || o.skeleton || o.out || o.force || o.terrain || o.terrainSeed !== undefined)) {
+      const flag = o.preset ? '--preset' : o.skeleton ? '--skeleton' : o.out ? '--out' : o.force ? '--force' : o.terrain ? '--terrain' : '--terrain-seed';
+      throw new SkelevoError('cannot be combined with --resume: a resumed run keeps its own skeleton, terrain and directory', { path: flag });
     }
-    const model = o.resume ? undefined : o.skeleton ? loadSkeletonFile(o.skeleton) : loadPreset(o.preset ?? 'mudfish');
+    let model;
+    try {
+      model = o.resume ? undefined : withTerrain(o.skeleton ? loadSkeletonFile(o.skeleton) : loadPreset(o.preset ?? 'mudfish'), { kind: o.terrain, seed: o.terrainSeed });
+    } catch (e) {
+      if (e instanceof SkelevoError && !e.file && FLAGS[e.path]) e.path = FLAGS[e.path];
+      throw e;
+    }
     const controller = new AbortController();
     const onSignal = () => {
       if (controller.signal.aborted) process.exit(EXIT_STOPPED);
@@ -181,15 +193,32 @@ program.command('replay')
   .argument('<file>', 'elite.json')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
+  .option('--terrain-seed <s>', 'replay on the elite\'s kind of terrain with this seed, an unseen track: says how it does there (no check against the recording)', integer(0))
   .action(async (file, o) => {
-    const r = await replayEliteFile(file, { engine: o.engine, gait: true });
+    let r;
+    try {
+      r = await replayEliteFile(file, { engine: o.engine, gait: true, terrainSeed: o.terrainSeed });
+    } catch (e) {
+      if (e instanceof SkelevoError && e.path === 'terrainSeed') e.path = '--terrain-seed';
+      throw e;
+    }
     const { engine, elite } = r;
+    const spec = elite.model.world.terrain;
+    const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };
     if (o.json) {
       const { steps, goalReached, headTouched, maxDistance } = r.result;
       process.stdout.write(`${JSON.stringify({
-        creature: elite.model.name, fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
-        matches: r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
+        creature: elite.model.name, task: elite.config.task, terrain, unseen: r.unseen,
+        fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
+        matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
       })}\n`);
+      return;
+    }
+    if (r.unseen) {
+      process.stdout.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
+        + `${elite.config.task === 'distance' ? 'goal' : `task ${elite.config.task}`} ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+      printFitness(process.stdout, r.result.fitness);
+      printGait(process.stdout, r.result.gait);
       return;
     }
     const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };

@@ -14,6 +14,9 @@ export { createController } from './controller.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
+export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';
+export { terrainFor, withTerrain, sampleSeeds } from './terrain/model.js';
+export { TASKS, TASK_NAMES, resolveTask } from './tasks.js';
 export { trajectoryHash } from './trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './config.js';
 export { createInlineEvaluator } from './evaluator.js';
@@ -49,6 +52,8 @@ export * from './errors.js';
 /** @typedef {import('./simulate.js').SimulationOptions} SimulationOptions */
 /** @typedef {import('./simulate.js').SimulationResult} SimulationResult */
 /** @typedef {import('./trajectory.js').Trajectory} Trajectory */
+/** @typedef {import('./terrain/index.js').Terrain} Terrain */
+/** @typedef {import('./tasks.js').Task} Task */
 /** @typedef {import('./elite.js').ParsedElite} ParsedElite */
 /** @typedef {import('./replay.js').ReplayResult} ReplayResult */
 /** @typedef {import('./engine-identity.js').EngineIdentity} EngineIdentity */

@@ -8,7 +8,7 @@ import { resolveConfig, simulationOptions } from './config.js';
 import { refuseUnknown } from './options.js';
 import { ConfigError, EngineError } from './errors.js';
 import { simulate } from './simulate.js';
-import { checkTerrainSamples } from './terrain/model.js';
+import { checkRunGround } from './tasks.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration']);
@@ -107,7 +107,7 @@ export async function* evolveGenerations(evolveOptions) {
   if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
-  checkTerrainSamples(model, config.terrainSamples);
+  checkRunGround(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const ga = createGeneticAlgorithm({
     jointCount: model.joints.length,

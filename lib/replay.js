@@ -2,7 +2,8 @@
 import { parseEliteDocument } from './elite.js';
 import { simulate } from './simulate.js';
 import { simulationOptions } from './config.js';
-import { ReplayMismatchError } from './errors.js';
+import { ReplayMismatchError, ConfigError } from './errors.js';
+import { SEEDED_KINDS } from './terrain/index.js';
 import { reportProfile } from './fitness/index.js';
 import { sameEngine, describeEngine } from './engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from './runtime.js';
@@ -19,17 +20,31 @@ export const FITNESS_TERMS = reportProfile.terms;
  * @property {boolean} sameEngine   replayed on the engine build that recorded it
  * @property {boolean} sameRuntime  replayed on the JavaScript runtime (V8) that recorded it
  * @property {import('./elite.js').ParsedElite} elite
+ * @property {boolean} unseen  replayed on a terrain seed of the caller's (not compared with the recording)
  */
 
 /**
  * @param {unknown} doc  an elite document, or what parseEliteDocument returned
  * @param {import('./physics-adapter.js').Engine} engine
- * @param {{ file?: string, recordEvery?: number, gait?: boolean }} [options]  gait: measure the gait metrics too
+ * @param {{ file?: string, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
+ *   gait: measure the gait metrics too; terrainSeed: replay on the elite's kind of terrain with this
+ *   seed, once (an unseen track: `matches` then says nothing, and `unseen` is true)
  * @returns {ReplayResult}
  */
-export function replayElite(doc, engine, { file, recordEvery, gait } = {}) {
+export function replayElite(doc, engine, { file, recordEvery, gait, terrainSeed } = {}) {
   const elite = parseEliteDocument(doc, { file });
-  const result = simulate(engine, elite.model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery, gait });
+  const unseen = terrainSeed !== undefined;
+  if (unseen) {
+    const kind = elite.model.world.terrain.kind;
+    if (!SEEDED_KINDS.includes(kind)) {
+      throw new ConfigError(`the elite was bred on ${kind === 'flat' ? 'flat ground' : 'a polyline'}, which has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
+    }
+    if (!Number.isSafeInteger(terrainSeed) || terrainSeed < 0 || terrainSeed > 0xffffffff) {
+      throw new ConfigError(`expected an integer in [0, 4294967295], found ${terrainSeed}`, { path: 'terrainSeed' });
+    }
+  }
+  const sim = { ...simulationOptions(elite.config), recordEvery, gait };
+  const result = simulate(engine, elite.model, elite.chromosome, unseen ? { ...sim, terrainSeed, terrainSamples: 1 } : sim);
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
   // (=== rather than Object.is: JSON cannot keep the sign of a zero.)
@@ -38,7 +53,7 @@ export function replayElite(doc, engine, { file, recordEvery, gait } = {}) {
   const differences = terms.filter((t) => result.fitness[t] !== elite.fitness[t])
     .map((term) => ({ term, recorded: elite.fitness[term], replayed: result.fitness[term] }));
   return {
-    result, recorded: elite.fitness, matches: differences.length === 0, differences, elite,
+    result, recorded: elite.fitness, matches: differences.length === 0, differences, elite, unseen,
     sameEngine: sameEngine(elite.engine, engine),
     sameRuntime: !elite.runtime || sameRuntime(elite.runtime, runtimeIdentity()),
   };

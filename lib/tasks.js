@@ -5,7 +5,8 @@
 // `distance`, the default, adds nothing: its profile is the profile itself,
 // so runs without a task are bit-identical to those before tasks existed.
 // docs/tasks.md defines each task's fitness.
-import { TERMS, uprightness, termContext } from './fitness/terms.js';
+import { TERMS, uprightness, termContext, climbHeight } from './fitness/terms.js';
+import { terrainFor, checkTerrainSamples } from './terrain/model.js';
 import { ConfigError } from './errors.js';
 
 /**
@@ -135,4 +136,28 @@ export function withTask(profile, taskName = 'distance') {
   });
   byTask.set(taskName, wrapped);
   return wrapped;
+}
+
+/**
+ * Checks, before a run starts, that its task can be done on its ground:
+ * climbing needs ground that rises between the start and the goal line.
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {string} taskName
+ */
+export function checkTaskGround(model, taskName) {
+  if (taskName === 'climb' && climbHeight(model, terrainFor(model)) <= 0) {
+    throw new ConfigError(`the climb task needs ground that rises between the creature and its goal line, and ${model.world.terrain.kind} ground does not (try the terrain "stairs")`, { path: 'task' });
+  }
+}
+
+/**
+ * Checks, before a run starts, that its ground suits its settings: the
+ * terrain can be sampled `terrainSamples` times with the creature clear of
+ * it on every seed, and the task can be done on it.
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {{ task: string, terrainSamples: number }} config  resolved
+ */
+export function checkRunGround(model, config) {
+  checkTerrainSamples(model, config.terrainSamples);
+  checkTaskGround(model, config.task);
 }

@@ -34,13 +34,15 @@ export async function engineForElite(elite, given) {
  * a check: any difference throws ReplayMismatchError. On another engine it is
  * a comparison (engines do not reproduce each other's chaotic walks): the
  * differences are returned, never thrown.
+ * On an unseen terrain seed (`terrainSeed`) there is nothing to check against: the
+ * result says how the elite did there.
  * @param {string} file
- * @param {{ engine?: string | object, recordEvery?: number, gait?: boolean }} [options]
+ * @param {{ engine?: string | object, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
  */
-export async function replayEliteFile(file, { engine: given, recordEvery, gait } = {}) {
+export async function replayEliteFile(file, { engine: given, recordEvery, gait, terrainSeed } = {}) {
   const elite = readEliteFile(file);
   const engine = await engineForElite(elite, given);
-  const r = replayElite(elite, engine, { recordEvery, gait });
-  if (r.sameEngine) assertReplayMatches(r, { file });
+  const r = replayElite(elite, engine, { recordEvery, gait, terrainSeed });
+  if (r.sameEngine && !r.unseen) assertReplayMatches(r, { file });
   return { ...r, engine };
 }

@@ -13,6 +13,7 @@ import { refuseUnknown } from '../options.js';
 import { NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { createEliteDocument } from '../elite.js';
 import { resolveConfig } from '../config.js';
+import { checkRunGround } from '../tasks.js';
 import { VERSION } from '../version.js';
 import { appendJsonLine, readJsonFile, writeJsonAtomic } from './files.js';
 import { prepareReplay, renderGif } from './render.js';
@@ -189,6 +190,7 @@ export async function runEvolution(runOptions) {
   } else {
     if (!model) throw new ConfigError('required option is missing', { path: 'model' });
     config = resolveConfig(options);
+    checkRunGround(model, config);
     outDir ??= defaultRunDir(model, config.seed);
     if (holdsRun(outDir) && !force) {
       throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: outDir });

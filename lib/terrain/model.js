@@ -1,8 +1,8 @@
 // A creature's terrain for one seed: built once and kept (every evaluation
 // of a run asks for the same few), and checked, for a seed other than the
 // document's own, that the creature does not start inside it.
-import { buildTerrain, SEEDED_KINDS } from './index.js';
-import { bodyLength, startOverlap } from '../skeleton.js';
+import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from './index.js';
+import { bodyLength, startOverlap, validateSkeleton } from '../skeleton.js';
 import { SkeletonError, ConfigError } from '../errors.js';
 
 /** Seeds kept per model: a run uses a handful; replays on unseen seeds add one each. */
@@ -62,4 +62,41 @@ export function sampleSeeds(model, samples, base) {
  */
 export function checkTerrainSamples(model, samples) {
   for (const seed of sampleSeeds(model, samples)) terrainFor(model, seed);
+}
+
+/**
+ * The model with its terrain set from run options (the CLI's --terrain and
+ * --terrain-seed, the studio's menu): its skeleton document gets that
+ * `world.terrain` and is validated again, so that the elite records the
+ * ground it was bred on and a creature that would start inside it is
+ * refused. A kind the document already has keeps its sizes; another kind
+ * starts from its defaults. Nothing given, or flat ground on flat ground:
+ * the model itself, so its document stays byte for byte what it was.
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {{ kind?: string, seed?: number }} [options]
+ * @returns {import('../skeleton.js').SkeletonModel}
+ */
+export function withTerrain(model, { kind, seed } = {}) {
+  if (kind === undefined && seed === undefined) return model;
+  const doc = /** @type {any} */ (model.document);
+  const current = doc.world?.terrain ?? { kind: 'flat' };
+  const k = kind ?? current.kind;
+  if (!TERRAIN_KINDS.includes(k)) {
+    throw new ConfigError(`expected one of ${TERRAIN_KINDS.join(', ')}, found ${JSON.stringify(k)}`, { path: 'terrain' });
+  }
+  if (k === 'polyline' && current.kind !== 'polyline') {
+    throw new ConfigError('a polyline is the user\'s own points: give it in the skeleton\'s world.terrain ({ "kind": "polyline", "points": [[x, y], …] })', { path: 'terrain' });
+  }
+  if (seed !== undefined && !SEEDED_KINDS.includes(k)) {
+    throw new ConfigError(`${k === 'flat' ? 'flat ground' : 'a polyline'} has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
+  }
+  if (seed !== undefined && (!Number.isSafeInteger(seed) || seed < 0 || seed > 0xffffffff)) {
+    throw new ConfigError(`expected an integer in [0, 4294967295], found ${seed}`, { path: 'terrainSeed' });
+  }
+  if (k === 'flat' && current.kind === 'flat') return model;
+  const terrain = k === current.kind ? { ...current } : { kind: k };
+  if (seed !== undefined) terrain.seed = seed;
+  const world = { ...(doc.world ?? {}), terrain };
+  if (k === 'flat') delete world.terrain;
+  return validateSkeleton({ ...doc, world });
 }
