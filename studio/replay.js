@@ -121,10 +121,10 @@ export function createReplay() {
   function cameraAt(i) {
     const t = shown.trajectory;
     // a fresh camera run up to frame i: scrubbing shows what playing would
-    const cam = createCamera(t.bodies.length, FPS, STYLE.cameraLag);
+    const cam = createCamera(t.bodies.length, FPS, STYLE.cameraLag, t.terrain ?? null);
     let x = 0;
     for (let k = Math.max(0, i - 4 * FPS); k <= i; k++) x = cam.next(t.poses, frameAt(k) * t.bodies.length * 3);
-    return x;
+    return { x, y: cam.y };
   }
   /** What the time label and the overlay say about frame i. */
   function moment(i) {
@@ -153,8 +153,9 @@ export function createReplay() {
     const r = shown;
     const t = r.trajectory;
     const m = moment(i);
+    const cam = cameraAt(i);
     drawFrame(size.ctx, {
-      trajectory: t, frame: m.frame, cameraX: cameraAt(i), scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
+      trajectory: t, frame: m.frame, cameraX: cam.x, cameraY: cam.y, scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
       overlay: [`${r.entry.name}, generation ${r.entry.generation}${r.entry.kind === 'run' ? '' : ' (imported)'}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
     }, STYLE);
     window.studio.framesDrawn += 1;

@@ -51,7 +51,7 @@ export function framePlan(replay, options) {
 export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity) {
   const { o, style, plan } = framePlan(replay, options);
   const t = replay.trajectory;
-  const camera = createCamera(t.bodies.length, o.fps, style.cameraLag);
+  const camera = createCamera(t.bodies.length, o.fps, style.cameraLag, t.terrain);
   const canvas = canvasLib.createCanvas(o.width, o.height);
   const ctx = canvas.getContext('2d');
   const head = t.bodies.length - 1;
@@ -69,7 +69,7 @@ export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity)
       `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
     ];
     // node-canvas's context has the DOM's 2D API that drawFrame uses
-    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
+    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, cameraY: camera.y, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
     yield { index: i, frameCount: plan.frameCount, canvas, ctx };
   }
 }

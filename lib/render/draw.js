@@ -1,6 +1,7 @@
 // Draws one frame of a creature on any 2D canvas context: node-canvas's for
 // PNG and GIF files, a browser's for the studio. Pure drawing: it is given
 // poses and numbers, never touches physics.
+import { heightAt } from '../terrain/geometry.js';
 
 /**
  * @typedef {object} FrameState
@@ -8,7 +9,8 @@
  * @property {number} frame        index of the recorded pose to draw
  * @property {number} cameraX      world x at the image's centre
  * @property {number} scale        pixels per metre
- * @property {number} groundY      pixel row of the ground line
+ * @property {number} groundY      pixel row of the ground line (of world height cameraY)
+ * @property {number} [cameraY]    world height drawn at groundY (0: the flat ground's line)
  * @property {number} width
  * @property {number} height
  * @property {string[]} [overlay]  lines of text, top left
@@ -21,8 +23,9 @@
  */
 export function drawFrame(ctx, f, style) {
   const { trajectory: t, frame, cameraX, scale, groundY, width, height } = f;
+  const cameraY = f.cameraY ?? 0;
   const sx = (x) => width / 2 + (x - cameraX) * scale;
-  const sy = (y) => groundY - y * scale;
+  const sy = (y) => groundY - (y - cameraY) * scale;
   const worldLeft = cameraX - width / 2 / scale;
   const worldRight = cameraX + width / 2 / scale;
 
@@ -30,32 +33,41 @@ export function drawFrame(ctx, f, style) {
   ctx.fillStyle = style.background;
   ctx.fillRect(0, 0, width, height);
 
-  // ground and a mark every metre, a longer one every five
-  ctx.fillStyle = style.ground;
-  ctx.fillRect(0, groundY, width, height - groundY);
+  // Text scales with the image unless the style fixes it: a page shows a
+  // small canvas at its own size, where height-scaled text would be too small to read.
+  const font = `${style.textSize ?? Math.max(9, Math.round(height / 32))}px ${style.font}`;
+  /** @type {(x: number) => number} the ground's pixel row at world x */
+  let groundAt = () => groundY;
+  if (t.terrain) groundAt = drawTerrain(ctx, t.terrain, { sx, sy, worldLeft, worldRight, height }, style);
+  else {
+    // ground and a mark every metre, a longer one every five
+    ctx.fillStyle = style.ground;
+    ctx.fillRect(0, groundY, width, height - groundY);
+  }
   ctx.strokeStyle = style.marks;
   ctx.fillStyle = style.marks;
   ctx.lineWidth = 1;
-  // Text scales with the image unless the style fixes it: a page shows a
-  // small canvas at its own size, where height-scaled text would be too small to read.
-  ctx.font = `${style.textSize ?? Math.max(9, Math.round(height / 32))}px ${style.font}`;
+  ctx.font = font;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   for (let m = Math.ceil(worldLeft - t.startX); m <= worldRight - t.startX; m++) {
     const x = Math.round(sx(t.startX + m)) + 0.5;
+    const gy = groundAt(t.startX + m);
     const long = m % 5 === 0;
     ctx.beginPath();
-    ctx.moveTo(x, groundY);
-    ctx.lineTo(x, groundY + (long ? 10 : 5));
+    ctx.moveTo(x, gy);
+    ctx.lineTo(x, gy + (long ? 10 : 5));
     ctx.stroke();
-    if (long && style.labels) ctx.fillText(`${m} m`, x, groundY + 12);
+    if (long && style.labels) ctx.fillText(`${m} m`, x, gy + 12);
   }
-  ctx.strokeStyle = style.groundLine;
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  ctx.moveTo(0, groundY);
-  ctx.lineTo(width, groundY);
-  ctx.stroke();
+  if (!t.terrain) {
+    ctx.strokeStyle = style.groundLine;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(0, groundY);
+    ctx.lineTo(width, groundY);
+    ctx.stroke();
+  }
 
   // start (faint) and goal (green) lines
   for (const [x, colour, w] of /** @type {[number, string, number][]} */ ([[t.startX, style.startLine, 1.5], [t.goalX, style.goal, 3]])) {
@@ -63,7 +75,7 @@ export function drawFrame(ctx, f, style) {
     ctx.lineWidth = w;
     ctx.beginPath();
     ctx.moveTo(sx(x), 0);
-    ctx.lineTo(sx(x), groundY);
+    ctx.lineTo(sx(x), groundAt(x));
     ctx.stroke();
   }
 
@@ -130,4 +142,48 @@ export function drawFrame(ctx, f, style) {
     f.overlay.forEach((line, i) => ctx.fillText(line, 2 * pad, 2 * pad + i * size * 1.25));
   }
   ctx.restore();
+}
+
+/**
+ * Draws a recorded terrain: the ground filled below its line, then each
+ * obstacle. Only the points in view (and one either side) are drawn.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {{ ground: ArrayLike<number>, obstacles: ArrayLike<number>[] }} terrain
+ * @param {{ sx: (x: number) => number, sy: (y: number) => number, worldLeft: number, worldRight: number, height: number }} view
+ * @param {import('./style.js').RenderStyle} style
+ * @returns {(x: number) => number}  the ground's pixel row at world x
+ */
+function drawTerrain(ctx, terrain, { sx, sy, worldLeft, worldRight, height }, style) {
+  const g = terrain.ground;
+  const n = g.length >> 1;
+  let first = 0;
+  while (first + 1 < n && g[2 * (first + 1)] < worldLeft) first += 1;
+  let last = n - 1;
+  while (last - 1 > first && g[2 * (last - 1)] > worldRight) last -= 1;
+  const line = () => {
+    ctx.beginPath();
+    ctx.moveTo(sx(g[2 * first]), sy(g[2 * first + 1]));
+    for (let i = first + 1; i <= last; i++) ctx.lineTo(sx(g[2 * i]), sy(g[2 * i + 1]));
+  };
+  ctx.fillStyle = style.ground;
+  line();
+  ctx.lineTo(sx(g[2 * last]), height + 1);
+  ctx.lineTo(sx(g[2 * first]), height + 1);
+  ctx.closePath();
+  ctx.fill();
+  ctx.strokeStyle = style.groundLine;
+  ctx.lineWidth = 2;
+  line();
+  ctx.stroke();
+  for (const o of terrain.obstacles) {
+    if (o[o.length - 2] < worldLeft || o[0] > worldRight) continue;
+    ctx.fillStyle = style.obstacle ?? style.groundLine;
+    ctx.beginPath();
+    ctx.moveTo(sx(o[0]), sy(o[1]));
+    for (let i = 2; i < o.length; i += 2) ctx.lineTo(sx(o[i]), sy(o[i + 1]));
+    ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+  }
+  return (x) => sy(heightAt(g, x));
 }

@@ -5,6 +5,7 @@
  * @property {string} background
  * @property {string} ground
  * @property {string} groundLine
+ * @property {string} obstacle   stumps and other obstacles on the terrain
  * @property {string} marks
  * @property {string} startLine
  * @property {string} goal
@@ -30,6 +31,7 @@ export const DEFAULT_STYLE = Object.freeze({
   background: '#eef3f8',
   ground: '#c9b79c',
   groundLine: '#7a6a55',
+  obstacle: '#8c6239',
   marks: '#8a7a63',
   startLine: '#9aa5b1',
   goal: '#2e9e44',

@@ -2,6 +2,7 @@
 // pose, where the camera is, and the numbers of the overlay. No drawing and
 // no engine here; the camera is computed frame by frame so that frames can
 // be streamed.
+import { heightAt } from '../terrain/geometry.js';
 
 /**
  * @typedef {object} FramePlan
@@ -64,21 +65,32 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
 /**
  * A camera that follows the creature's centre of bodies smoothly: each
  * frame it closes the gap by 1 − e^(−Δt/lag). Call `next(poses, offset)` once
- * per output frame, in order.
+ * per output frame, in order; it returns the camera's x. Over terrain the
+ * camera also follows the height of the ground under it, with the same lag,
+ * so that a creature on a hilltop or at the top of the stairs stays in the
+ * picture (`y`, the world height at the image's ground row; 0 on flat ground).
  * @param {number} bodyCount
  * @param {number} fps
  * @param {number} lag  s
+ * @param {{ ground: ArrayLike<number> } | null} [terrain]  the trajectory's terrain
  */
-export function createCamera(bodyCount, fps, lag) {
+export function createCamera(bodyCount, fps, lag, terrain = null) {
   const k = lag > 0 ? 1 - Math.exp(-1 / (fps * lag)) : 1;
   let x = null;
+  let y = 0;
   return {
     next(poses, offset) {
       let sum = 0;
       for (let b = 0; b < bodyCount; b++) sum += poses[offset + b * 3];
       const target = sum / bodyCount;
-      x = x === null ? target : x + (target - x) * k;
+      const first = x === null;
+      x = first ? target : x + (target - x) * k;
+      if (terrain) {
+        const h = heightAt(terrain.ground, target);
+        y = first ? h : y + (h - y) * k;
+      }
       return x;
     },
+    get y() { return y; },
   };
 }

@@ -27,7 +27,8 @@ const engine = await (async () => {
 
 /** A trajectory as plain JSON for the page (typed arrays become arrays). */
 export function packTrajectory(t) {
-  return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact) };
+  return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact),
+    terrain: t.terrain && { ...t.terrain, ground: Array.from(t.terrain.ground), obstacles: t.terrain.obstacles.map((o) => Array.from(o)) } };
 }
 
 /** The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread. */
