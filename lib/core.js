@@ -11,7 +11,7 @@ export { rouletteWeights, rouletteSelect } from './roulette.js';
 export { rankWeights, rankSelect, tournamentSelect, SELECTIONS, RANK_PRESSURE, TOURNAMENT_SIZE } from './selection.js';
 export { createGeneticAlgorithm, GA_DEFAULTS } from './genetic-algorithm.js';
 export { createController } from './controller.js';
-export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, composeProfile } from './fitness/index.js';
+export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';

@@ -5,6 +5,19 @@
 import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf } from '/studio/skeleton-doc.js';
+import { validateSkeleton, terrainFor } from '/lib/core.js';
+
+/** The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0. */
+function groundOf(doc) {
+  const kind = /** @type {any} */ (doc)?.world?.terrain?.kind;
+  if (kind === undefined || kind === 'flat') return null;
+  try {
+    const t = terrainFor(validateSkeleton(doc));
+    return t && { kind: t.kind, seed: t.seed, ground: t.ground, obstacles: t.obstacles };
+  } catch {
+    return null; // the validation message says what is wrong
+  }
+}
 
 /** Text on the canvas, CSS px: legible at every canvas size. */
 export const STYLE = Object.freeze({ ...DEFAULT_STYLE, labels: true, textSize: 12 });
@@ -44,7 +57,7 @@ function outline(ctx, view, b, colour, { dash = [], pad = 3 } = {}) {
  * @param {{ selected: number, bad: number, handles: boolean }} marks  bone indices (-1: none); handles: the draggable ends
  */
 export function drawEditor({ ctx, width: W, height: H }, view, doc, { selected, bad, handles }) {
-  const t = poseOf(doc);
+  const t = { ...poseOf(doc), terrain: groundOf(doc) };
   drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
   const bones = isEditable(doc) ? /** @type {any} */ (doc).bones : [];
   if (selected >= 0 && hasEnds(bones[selected])) outline(ctx, view, bones[selected], SELECTED);

@@ -3,7 +3,7 @@
 // Each gets the elite being replayed and returns its rows; every value says
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
-import { DEFAULT_CONFIG, TERMS, resolveProfile, SkelevoError } from '/lib/core.js';
+import { DEFAULT_CONFIG, TERMS, resolveScoring, SkelevoError } from '/lib/core.js';
 
 const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
 // `|| 0`: a term of -0 points reads as 0, not "-0"
@@ -33,7 +33,7 @@ export const REPLAY_TABLES = [
     rows({ fitness: f, elite }) {
       let profile;
       try {
-        profile = resolveProfile(elite?.config?.fitness);
+        profile = resolveScoring(elite?.config?.fitness, elite?.config?.task);
       } catch (e) {
         if (!(e instanceof SkelevoError)) throw e;
         return Object.entries(f).map(([t, v]) => [t, pts(v), '']);
@@ -51,6 +51,8 @@ export const REPLAY_TABLES = [
           ? `ended ${num(-f.backtrack / w.backtrack / perMetre)} m behind its furthest (× ${w.backtrack})` : ''],
         ['head contact', pts(f.headContact), f.headContact ? `head touched the ground (−${num(w.headContact)} once)` : 'head never touched the ground'],
         ['time', pts(f.time), steps === null ? '' : `${steps.toLocaleString('en-US')} steps = ${num(steps * dt)} s (−${w.time} a step)`],
+        // the task's terms (docs/tasks.md), after the report's own
+        ...profileRows({ terms: profile.terms.slice(5) }, f, w),
         ['total', pts(f.total), 'the sum, which the run ranks by'],
       ];
     },
@@ -82,6 +84,7 @@ REPLAY_TABLES.push({
  * The terms of a profile made of library terms: each is its weight times a
  * dimensionless value, which the description says how to read.
  */
+/** @param {{ terms: readonly string[] }} profile */
 function profileRows(profile, f, w) {
   return profile.terms.filter((t) => t !== 'total').map((t) => [t, pts(f[t] ?? 0),
     `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${TERMS[t]?.description ?? ''}`]);

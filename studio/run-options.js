@@ -33,6 +33,14 @@ export const RUN_FIELDS = [
   { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: 'roulette',
     choices: [{ value: 'roulette', label: 'roulette' }, { value: 'rank', label: 'rank' }, { value: 'tournament', label: 'tournament' }],
     title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
+  { key: 'task', id: 'task', label: 'task', type: 'select', value: 'distance',
+    choices: [{ value: 'distance', label: 'distance (the goal line)' }, { value: 'jump', label: 'jump' }, { value: 'climb', label: 'climb (stairs)' }, { value: 'obstacles', label: 'obstacles (course)' }],
+    title: 'what the creature is asked to do; its terms are added to the fitness (docs/tasks.md)' },
+  { key: 'terrain', id: 'terrain', label: 'terrain', type: 'select', value: '',
+    choices: [{ value: '', label: "the skeleton's" }, ...['flat', 'hills', 'stairs', 'gaps', 'stumps', 'course'].map((k) => ({ value: k, label: k }))],
+    title: "the ground, over the skeleton's own world.terrain: sizes in the creature's body lengths (docs/tasks.md)", config: false },
+  { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
+  { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 64, step: 1, title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
   { key: 'workers', id: 'workers', label: 'workers', type: 'number', value: 2, min: 1, step: 1, title: 'threads evaluating the population (the result does not depend on it)', config: false },
 ];
 
@@ -89,6 +97,9 @@ export function readRunOptions(fields = RUN_FIELDS) {
     }
     setPath(options, f.key, value);
     if (f.config !== false) setPath(config, f.key, value);
+    if (f.key === 'terrainSeed' && !(Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
+      return { options: null, problem: { field: f, message: `${f.label}: expected an integer in [0, 4294967295], found ${input.value}` } };
+    }
     if (f.key === 'workers' && !(Number.isInteger(value) && value >= 1)) {
       return { options: null, problem: { field: f, message: `${f.label}: expected an integer >= 1, found ${input.value}` } };
     }

@@ -12,6 +12,9 @@ import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
 import { validateSkeleton } from '../../skeleton.js';
 import { resolveConfig } from '../../config.js';
+import { withTerrain } from '../../terrain/model.js';
+import { SEEDED_KINDS } from '../../terrain/index.js';
+import { checkRunGround } from '../../tasks.js';
 import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
@@ -70,13 +73,28 @@ async function readBody(req) {
   }
 }
 
-/** Run options from the page, checked as strictly as the CLI's. */
+/**
+ * Run options from the page, checked as strictly as the CLI's. `terrain` and
+ * `terrainSeed` are the CLI's --terrain and --terrain-seed: they set the
+ * skeleton's ground (a seed only where the kind has one).
+ */
 function runOptions(o) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
-  const { workers, ...config } = o;
+  const { workers, terrain, terrainSeed, ...config } = o;
   if (workers !== undefined) checkWorkers(workers, 'options.workers');
   checkConfigLimits(config, { run: true });
-  return { config: resolveConfig(config), workers };
+  return { config: resolveConfig(config), workers, terrain: terrain === '' ? undefined : terrain, terrainSeed };
+}
+
+/** The posted skeleton on the ground the options ask for. */
+function onTerrain(model, { terrain, terrainSeed }) {
+  const kind = terrain ?? model.world.terrain.kind;
+  try {
+    return withTerrain(model, { kind: terrain, seed: SEEDED_KINDS.includes(kind) ? terrainSeed : undefined });
+  } catch (e) {
+    if (e instanceof SkelevoError && (e.path === 'terrain' || e.path === 'terrainSeed')) e.path = `options.${e.path}`;
+    throw e;
+  }
 }
 
 /** A posted skeleton, validated by the library within the studio's limits. */
@@ -136,8 +154,10 @@ export async function startStudio(options = {}) {
     'POST /api/runs': async (req) => {
       const body = await readBody(req);
       const model = studioSkeleton(body?.skeleton);
-      const { config, workers: w } = runOptions(body?.options ?? {});
-      return runs.start(model, config, w);
+      const { config, workers: w, ...ground } = runOptions(body?.options ?? {});
+      const onGround = onTerrain(model, ground);
+      checkRunGround(onGround, config);
+      return runs.start(onGround, config, w);
     },
   };
 
