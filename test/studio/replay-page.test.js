@@ -67,6 +67,26 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     await context.close();
   });
 
+  it('runs on the terrain and with the task picked in the form, and replays on that ground with the task\'s terms', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '6');
+    await page.selectOption('#task', 'climb');
+    await page.selectOption('#terrain', 'stairs');
+    await page.fill('#terrain-seed', '4');
+    await run(page, { seed: 2, generations: 2 });
+    await page.waitForFunction(() => window.studio.replay?.terrain);
+    expect(await page.evaluate(() => window.studio.replay.terrain)).toEqual({ kind: 'stairs', seed: 4 });
+    const terms = await page.locator('#terms tbody tr > :first-child').allTextContents();
+    expect(terms).toEqual(['distance', 'backtrack', 'head contact', 'time', 'climb', 'total']);
+    // the form's name for a bad seed, checked in the page
+    await page.fill('#terrain-seed', '-1');
+    await page.click('#start');
+    await waitText(page, '#options-error', /^terrain seed: expected an integer in \[0, 4294967295\], found -1$/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('always shows one elite of one named run in the list, the canvas, the caption and the terms', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');
