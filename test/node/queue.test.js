@@ -16,6 +16,7 @@ import IORedis from 'ioredis';
 import { Queue, QueueEvents } from 'bullmq';
 import { evolve } from '../../lib/node/evolve.js';
 import { loadPreset } from '../../lib/node/presets.js';
+import { withTerrain } from '../../lib/terrain/model.js';
 import { loadEngine } from '../../lib/node/engine-loader.js';
 import { createQueueEvaluator } from '../../lib/node/queue/queue-evaluator.js';
 import { simulationOptions, resolveConfig } from '../../lib/config.js';
@@ -79,6 +80,18 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     expect(noTimes(queued.reports)).toEqual(noTimes(inline.reports));
     expect(queued.elite).toEqual(inline.elite);
     await stop(ws);
+  });
+
+  it('carries the terrain and the task to its workers: the same results as inline on hills, jumping, over 2 seeds', async () => {
+    const model = withTerrain(loadPreset('mudfish'), { kind: 'hills', seed: 8 });
+    const config = { seed: 2, generations: 3, populationSize: 10, task: 'jump', terrainSamples: 2 };
+    const inline = await evolve({ model, workers: 1, config });
+    const [w] = await Promise.all([startWorker()]);
+    const queued = await evolve({ model, queue: url, config });
+    expect(noTimes(queued.reports)).toEqual(noTimes(inline.reports));
+    expect(queued.elite).toEqual(inline.elite);
+    expect(Object.keys(queued.elite.fitness)).toContain('jump');
+    await stop([w]);
   });
 
   it('re-runs the jobs of a worker killed mid-job elsewhere (stalled-job detection), losing nothing', async () => {
