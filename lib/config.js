@@ -3,7 +3,7 @@
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
 import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
-import { GA_DEFAULTS } from './genetic-algorithm.js';
+import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean } from './options.js';
 
 /**

@@ -8,7 +8,7 @@ export { createRandom, fromState } from './random.js';
 export { mutateUniform } from './mutation.js';
 export { twoPointCrossover } from './crossover.js';
 export { rouletteWeights, rouletteSelect } from './roulette.js';
-export { createGeneticAlgorithm, GA_DEFAULTS } from './genetic-algorithm.js';
+export { createGeneticAlgorithm, GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 export { createController } from './controller.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
@@ -32,9 +32,9 @@ export * from './errors.js';
 /** @typedef {import('./fitness.js').FitnessWeights} FitnessWeights */
 /** @typedef {import('./genes.js').Gene} Gene */
 /** @typedef {import('./random.js').Random} Random */
-/** @typedef {import('./genetic-algorithm.js').Individual} Individual */
-/** @typedef {import('./genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */
-/** @typedef {import('./genetic-algorithm.js').GeneticAlgorithmState} GeneticAlgorithmState */
+/** @typedef {import('./optimizers/genetic-algorithm.js').Individual} Individual */
+/** @typedef {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */
+/** @typedef {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} GeneticAlgorithmState */
 /** @typedef {import('./evolve.js').GenerationReport} GenerationReport */
 /** @typedef {import('./evolve.js').GenerationStep} GenerationStep */
 /** @typedef {import('./evolve.js').Elite} Elite */

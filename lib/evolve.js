@@ -1,7 +1,7 @@
 // The run loop: ask the strategy for chromosomes, evaluate them through the
 // evaluator seam, tell the fitnesses back, report the generation. It knows
 // nothing about files, threads or terminals.
-import { createGeneticAlgorithm } from './genetic-algorithm.js';
+import { createGeneticAlgorithm } from './optimizers/genetic-algorithm.js';
 import { createInlineEvaluator } from './evaluator.js';
 import { createRandom, fromState } from './random.js';
 import { resolveConfig, simulationOptions } from './config.js';
@@ -39,7 +39,7 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {Elite} elite      the best individual of the run so far
  * @property {boolean} improved  whether this generation improved the elite
  * @property {import('./config.js').RunConfig} config
- * @property {import('./genetic-algorithm.js').GeneticAlgorithmState} state  the strategy's state, to resume from
+ * @property {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} state  the strategy's state, to resume from
  */
 
 /**
@@ -49,7 +49,7 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {Partial<import('./config.js').RunConfig>} [config]
  * @property {import('./evaluator.js').Evaluator} [evaluator]  default: inline on `engine`
  * @property {AbortSignal} [signal]  stops the run after the generation under way
- * @property {import('./genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a
+ * @property {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a
  *   state a previous run yielded (`step.state`): the result is that of the uninterrupted run
  */
 

@@ -31,7 +31,7 @@ import { createQueueEvaluator } from './queue/lazy.js';
  * @property {object} [queueTuning]  see QUEUE_DEFAULTS
  * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
- * @property {import('../genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a state a
+ * @property {import('../optimizers/genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a state a
  *   previous run yielded (`step.state`): the result is that of the uninterrupted run
  */
 

@@ -1,13 +1,13 @@
 // The reference report's GA as an ask/tell strategy: the caller asks for
 // chromosomes, evaluates them however it likes (inline, on workers, on other
 // machines) and tells their scores back. The strategy never runs physics.
-import { randomChromosome } from './chromosome.js';
-import { mutateUniform } from './mutation.js';
-import { twoPointCrossover } from './crossover.js';
-import { rouletteSelect } from './roulette.js';
-import { createRandom } from './random.js';
-import { checkOptions, integerIn, numberIn } from './options.js';
-import { ConfigError } from './errors.js';
+import { randomChromosome } from '../chromosome.js';
+import { mutateUniform } from '../mutation.js';
+import { twoPointCrossover } from '../crossover.js';
+import { rouletteSelect } from '../roulette.js';
+import { createRandom } from '../random.js';
+import { checkOptions, integerIn, numberIn } from '../options.js';
+import { ConfigError } from '../errors.js';
 
 /**
  * @typedef {object} Individual
@@ -36,7 +36,7 @@ export const GA_DEFAULTS = Object.freeze({
  * @property {number} [mutationRate]    per-gene probability of resampling (0.35)
  * @property {number} [elites]          best-of-run individuals carried over unchanged (1)
  * @property {number} [crossoverRate]   probability that a pair of parents is crossed (1)
- * @property {import('./random.js').Random} [random]  the random source (default: createRandom(seed))
+ * @property {import('../random.js').Random} [random]  the random source (default: createRandom(seed))
  * @property {number} [seed]            seeds the default random source (1); ignored with `random`
  * @property {GeneticAlgorithmState} [state]  continue from a saved state (getState()); `random` must
  *   then be rebuilt from state.random
