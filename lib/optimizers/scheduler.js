@@ -1,0 +1,39 @@
+// The scheduler drives a MAP-Elites generation (pyribs' Scheduler): it asks
+// each emitter for its share of the batch, and offers every evaluated
+// individual to the archive. Neither the archive nor the emitters know about
+// each other's internals.
+
+/**
+ * @param {{ archive: ReturnType<typeof import('./archive.js').createGridArchive>,
+ *   emitters: import('./emitters.js').Emitter[] }} parts
+ */
+export function createScheduler({ archive, emitters }) {
+  return {
+    archive,
+    emitters,
+    /**
+     * One batch of genotypes, the emitters' shares in order (the first ones
+     * take the remainder of an uneven split).
+     * @param {number} batchSize
+     * @param {import('../random.js').Random} random
+     * @returns {{ genotypes: number[][], emitter: number[] }}
+     */
+    ask(batchSize, random) {
+      const genotypes = [];
+      const emitter = [];
+      emitters.forEach((e, k) => {
+        const share = Math.floor(batchSize / emitters.length) + (k < batchSize % emitters.length ? 1 : 0);
+        for (const g of e.ask(archive, share, random)) { genotypes.push(g); emitter.push(k); }
+      });
+      return { genotypes, emitter };
+    },
+    /**
+     * Offers the evaluated individuals to the archive, in batch order (so an
+     * earlier one wins a tie for a cell).
+     * @param {Omit<import('./archive.js').ArchiveEntry, 'index'>[]} entries  null entries (failed evaluations) are skipped
+     */
+    tell(entries) {
+      return entries.map((e) => (e ? archive.add(e) : { status: /** @type {'rejected'} */ ('rejected'), index: -1 }));
+    },
+  };
+}
