@@ -3,26 +3,30 @@
 import cliProgress from 'cli-progress';
 
 /**
- * @param {{ total: number, quiet: boolean, stream: NodeJS.WriteStream }} options
+ * @param {{ total: number, unit?: 'generations' | 'evaluations', quiet: boolean, stream: NodeJS.WriteStream }} options
+ *   `unit`: what `total` counts (a run with an evaluation budget counts evaluations)
  */
-export function createProgress({ total, quiet, stream }) {
+export function createProgress({ total, unit = 'generations', quiet, stream }) {
   if (quiet) return { update() {}, stop() {} };
+  const byEvaluations = unit === 'evaluations';
   if (stream.isTTY) {
     const bar = new cliProgress.SingleBar({
       stream,
-      format: 'gen {value}/{total} [{bar}] elite {elite} mean {mean} goal {goal} eta {eta_formatted}',
+      format: `${byEvaluations ? 'evals' : 'gen'} {value}/{total} [{bar}] elite {elite} mean {mean} goal {goal} eta {eta_formatted}`,
       hideCursor: true,
       clearOnComplete: false,
     }, cliProgress.Presets.shades_classic);
     bar.start(total, 0, { elite: '-', mean: '-', goal: 'no' });
     return {
-      update(r) { bar.update(r.generation + 1, { elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), goal: r.goalReached ? 'yes' : 'no' }); },
+      update(r, evaluations) {
+        bar.update(byEvaluations ? Math.min(total, evaluations) : r.generation + 1, { elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), goal: r.goalReached ? 'yes' : 'no' });
+      },
       stop() { bar.stop(); },
     };
   }
   return {
-    update(r) {
-      stream.write(`gen ${r.generation + 1}/${total} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
+    update(r, evaluations) {
+      stream.write(`${byEvaluations ? `evals ${evaluations}/${total} gen ${r.generation + 1}` : `gen ${r.generation + 1}/${total}`} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
         + `mean ${r.mean.toFixed(1)} worst ${r.worst.toFixed(1)} goal ${r.goalReached ? 'yes' : 'no'} (${r.seconds.toFixed(2)} s)\n`);
     },
     stop() {},

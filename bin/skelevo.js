@@ -51,6 +51,7 @@ const FLAGS = {
   seed: '--seed', generations: '--generations', populationSize: '--population', mutationRate: '--mutation-rate', elites: '--elites',
   maxSteps: '--steps', motorStrength: '--motor-strength', stopAtGoal: '--stop-at-goal', engine: '--engine', workers: '--workers',
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
+  optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
 };
 
 const program = new Command()
@@ -66,10 +67,13 @@ program.command('evolve')
   .addOption(new Option('--preset <name>', `built-in creature (${listPresets().join(', ')})`).conflicts('skeleton'))
   .option('--skeleton <file>', 'skeleton JSON file')
   .option('--generations <n>', 'generations to run', integer(1), DEFAULT_CONFIG.generations)
-  .option('--population <n>', 'individuals per generation, elites included', integer(2), DEFAULT_CONFIG.populationSize)
+  .option('--population <n>', 'individuals per generation, elites included (CMA-ES: λ of its first run, default 4 + ⌊3 ln n⌋; MAP-Elites: its batch)', integer(2), DEFAULT_CONFIG.populationSize)
   .option('--mutation-rate <r>', 'per-gene probability of resampling', real(0, 1), DEFAULT_CONFIG.mutationRate)
   .option('--elites <k>', 'best-of-run individuals carried over unchanged', integer(0), DEFAULT_CONFIG.elites)
   .option('--seed <s>', 'random seed, an integer', integer(0), DEFAULT_CONFIG.seed)
+  .addOption(new Option('--optimizer <name>', 'the search: the report\'s genetic algorithm, CMA-ES, or MAP-Elites (an archive of many different gaits; see docs/optimizers.md)')
+    .choices(['ga', 'cmaes', 'map-elites']).default(DEFAULT_CONFIG.optimizer))
+  .option('--evaluations <n>', 'a budget of evaluations, for every optimizer: the run ends after the generation that reaches it (given alone, it is the only limit)', integer(1))
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
@@ -90,7 +94,13 @@ program.command('evolve')
     const given = (k) => cmd.getOptionValueSource(k) === 'cli';
     const pick = (pairs) => Object.fromEntries(pairs.filter(([flag]) => given(flag)).map(([flag, key]) => [key, o[flag]]));
     const config = pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
-      ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal']]);
+      ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'],
+      ['optimizer', 'optimizer'], ['evaluations', 'evaluations']]);
+    // CMA-ES sizes its own population; --population sets its first one.
+    if (config.optimizer === 'cmaes' && config.populationSize !== undefined) {
+      config.cmaes = { populationSize: config.populationSize };
+      delete config.populationSize;
+    }
     if (o.resume && (o.preset || o.skeleton || o.out || o.force)) {
       const flag = o.preset ? '--preset' : o.skeleton ? '--skeleton' : o.out ? '--out' : '--force';
       throw new SkelevoError('cannot be combined with --resume: a resumed run keeps its own skeleton and directory', { path: flag });
@@ -114,15 +124,16 @@ program.command('evolve')
         engine: given('engine') || !o.resume ? o.engine : undefined,
         signal: controller.signal, workers: o.workers, evaluationTimeout: o.evalTimeout, queue: o.queue,
         renderEvery: o.renderEvery ?? 0, render: { width: 480, height: 270 }, checkpointEvery: o.checkpointEvery,
+        onNotice: (message) => process.stderr.write(`note: ${message}\n`),
         onStart: (run) => {
           name = run.model.name;
           if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
-          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) `
+          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer} `
             + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread' : `${run.threads} worker threads`}, `
             + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
-          progress = createProgress({ total: run.config.generations, quiet: o.quiet, stream: process.stderr });
+          progress = createProgress({ total: run.config.evaluations ?? run.config.generations, unit: run.config.evaluations ? 'evaluations' : 'generations', quiet: o.quiet, stream: process.stderr });
         },
-        onGeneration: (s) => progress?.update(s.report),
+        onGeneration: (s) => progress?.update(s.report, s.evaluations),
       });
     } catch (e) {
       // An option's error names the flag the user typed (a file's error keeps its field).
@@ -137,9 +148,9 @@ program.command('evolve')
     if (e) {
       process.stdout.write(`${name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
         + `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`
-        + ` (${result.generations} generations)\n`);
+        + ` (${result.generations} generations, ${result.evaluations} evaluations)\n`);
       printFitness(process.stdout, e.fitness);
-      process.stdout.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}\n`);
+      process.stdout.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}${result.files.archive ? `, ${result.files.archive}` : ''}\n`);
     }
     if (result.stopped) {
       process.stderr.write(`stopped after ${result.generations} completed generations\n`);

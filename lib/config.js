@@ -4,7 +4,12 @@ import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
 import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
 import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
-import { checkOptions, integerIn, numberIn, boolean } from './options.js';
+import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
+import { resolveCmaesSettings } from './optimizers/cmaes.js';
+import { resolveMapElitesSettings } from './optimizers/map-elites.js';
+
+/** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
+const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
 
 /**
  * @typedef {object} RunConfig
@@ -21,6 +26,12 @@ import { checkOptions, integerIn, numberIn, boolean } from './options.js';
  * @property {number} motorStrength   motor torque scale (see motorTorques)
  * @property {import('./fitness.js').FitnessWeights} fitnessWeights
  * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
+ * @property {'ga' | 'cmaes' | 'map-elites'} optimizer  the search (default: the report's GA)
+ * @property {number} [evaluations]  a budget of evaluations, for every optimizer: the run ends after the
+ *   first generation that brings the total to it (given without `generations`, only the budget binds)
+ * @property {import('./optimizers/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
+ * @property {import('./optimizers/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
+ *   optimizer map-elites)
  */
 
 /** @type {Readonly<RunConfig>} */
@@ -38,6 +49,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   motorStrength: SIMULATION_DEFAULTS.motorStrength,
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
+  optimizer: 'ga',
 });
 
 const RULES = {
@@ -54,7 +66,20 @@ const RULES = {
   motorStrength: numberIn(0, 1e6, { openMin: true }),
   stopAtGoal: boolean,
   fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  optimizer: oneOf(OPTIMIZER_NAMES),
+  evaluations: integerIn(1),
+  cmaes: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  mapElites: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
+
+/**
+ * Where each optimizer keeps its own settings in a config, and their resolver.
+ * @type {Readonly<Record<string, { key: 'cmaes' | 'mapElites', resolve: (s: any, where: { prefix: string, file?: string }) => object }>>}
+ */
+const SETTINGS = Object.freeze({
+  cmaes: { key: 'cmaes', resolve: resolveCmaesSettings },
+  'map-elites': { key: 'mapElites', resolve: resolveMapElitesSettings },
+});
 const WEIGHT_RULES = {
   goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
@@ -69,6 +94,18 @@ const WEIGHT_RULES = {
 export function resolveConfig(options = {}, { file } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
   config.fitnessWeights = checkOptions(WEIGHT_RULES, DEFAULT_FITNESS_WEIGHTS, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
+  // One nested object per optimizer beyond the GA, filled with its defaults
+  // so that the run records every setting it used; another optimizer's
+  // settings are refused, since the run would silently ignore them.
+  for (const [name, { key, resolve }] of Object.entries(SETTINGS)) {
+    if (config.optimizer === name) config[key] = resolve(options[key], { prefix: `${key}.`, file });
+    else if (options[key] !== undefined) {
+      throw new ConfigError(`settings of an optimizer this run does not use (its optimizer is "${config.optimizer}")`, { path: key, file });
+    }
+  }
+  // A budget given alone is the only limit: no generation evaluates fewer
+  // than one individual, so the generation limit cannot bind before it.
+  if (options.evaluations !== undefined && options.generations === undefined) config.generations = config.evaluations;
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }

@@ -9,6 +9,15 @@ export { mutateUniform } from './mutation.js';
 export { twoPointCrossover } from './crossover.js';
 export { rouletteWeights, rouletteSelect } from './roulette.js';
 export { createGeneticAlgorithm, GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
+export { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer } from './optimizers/index.js';
+export { createCmaes, CMAES_DEFAULTS, cmaesParameters, integerStdLowerBound } from './optimizers/cmaes.js';
+export { createMapElites, MAP_ELITES_DEFAULTS } from './optimizers/map-elites.js';
+export { createGridArchive } from './optimizers/archive.js';
+export { createIsoLineEmitter } from './optimizers/emitters.js';
+export { createScheduler } from './optimizers/scheduler.js';
+export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './optimizers/descriptors.js';
+export { createGeneSpace } from './optimizers/gene-space.js';
+export { createBoundTransform } from './optimizers/bound-transform.js';
 export { createController } from './controller.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
@@ -35,6 +44,13 @@ export * from './errors.js';
 /** @typedef {import('./optimizers/genetic-algorithm.js').Individual} Individual */
 /** @typedef {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */
 /** @typedef {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} GeneticAlgorithmState */
+/** @typedef {import('./optimizers/index.js').Optimizer} Optimizer */
+/** @typedef {import('./optimizers/cmaes.js').CmaesSettings} CmaesSettings */
+/** @typedef {import('./optimizers/cmaes.js').CmaesState} CmaesState */
+/** @typedef {import('./optimizers/cmaes.js').SymmetricEigen} SymmetricEigen */
+/** @typedef {import('./optimizers/map-elites.js').MapElitesSettings} MapElitesSettings */
+/** @typedef {import('./optimizers/map-elites.js').MapElitesState} MapElitesState */
+/** @typedef {import('./optimizers/archive.js').DescriptorSpec} DescriptorSpec */
 /** @typedef {import('./evolve.js').GenerationReport} GenerationReport */
 /** @typedef {import('./evolve.js').GenerationStep} GenerationStep */
 /** @typedef {import('./evolve.js').Elite} Elite */

@@ -1,7 +1,7 @@
-// The run loop: ask the strategy for chromosomes, evaluate them through the
+// The run loop: ask the optimizer for chromosomes, evaluate them through the
 // evaluator seam, tell the fitnesses back, report the generation. It knows
-// nothing about files, threads or terminals.
-import { createGeneticAlgorithm } from './optimizers/genetic-algorithm.js';
+// nothing about files, threads or terminals, nor which optimizer it drives.
+import { createRunOptimizer } from './optimizers/index.js';
 import { createInlineEvaluator } from './evaluator.js';
 import { createRandom, fromState } from './random.js';
 import { resolveConfig, simulationOptions } from './config.js';
@@ -9,7 +9,7 @@ import { refuseUnknown } from './options.js';
 import { ConfigError } from './errors.js';
 
 /** Every option evolve() and evolveGenerations() take. */
-export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration']);
+export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
 
 /**
  * @typedef {object} GenerationReport  one line of generations.jsonl
@@ -19,7 +19,16 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {number} worst     worst among them
  * @property {number} elite     fitness of the best individual of the run so far
  * @property {boolean} goalReached  whether the run's elite has crossed the goal line
- * @property {number} evaluations   individuals simulated in this generation
+ * @property {number} evaluations   individuals simulated in this generation (not cumulative: a run's
+ *   evaluations to the goal are the sum over the lines up to the first with goalReached)
+ * @property {number} [sigma]       CMA-ES: the step size after this generation
+ * @property {number} [populationSize]  CMA-ES: λ of the run under way
+ * @property {number} [restarts]    CMA-ES: IPOP restarts so far
+ * @property {string} [restartedOn] CMA-ES: the criterion that ended the run after this generation
+ * @property {number} [coverage]    MAP-Elites: share of the archive's cells filled
+ * @property {number} [qdScore]     MAP-Elites: Σ over filled cells of (score − the failed fitness)
+ * @property {number} [cells]       MAP-Elites: filled cells
+ * @property {number} [added]       MAP-Elites: individuals of this generation that entered the archive
  * @property {number} seconds       wall-clock time of the generation (not deterministic)
  * @property {{ index: number, error: string }[]} [failed]  individuals whose evaluation failed
  */
@@ -39,7 +48,8 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {Elite} elite      the best individual of the run so far
  * @property {boolean} improved  whether this generation improved the elite
  * @property {import('./config.js').RunConfig} config
- * @property {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} state  the strategy's state, to resume from
+ * @property {any} state  the optimizer's state, to resume from (the GA's is a GeneticAlgorithmState)
+ * @property {number} evaluations  individuals evaluated since the run began, this generation's included
  */
 
 /**
@@ -49,8 +59,10 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {Partial<import('./config.js').RunConfig>} [config]
  * @property {import('./evaluator.js').Evaluator} [evaluator]  default: inline on `engine`
  * @property {AbortSignal} [signal]  stops the run after the generation under way
- * @property {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a
- *   state a previous run yielded (`step.state`): the result is that of the uninterrupted run
+ * @property {any} [resume]  continue from a state a previous run yielded (`step.state`): the result is
+ *   that of the uninterrupted run
+ * @property {import('./optimizers/cmaes.js').SymmetricEigen} [eigen]  the eigensolver CMA-ES needs (the core
+ *   has none of its own; skelevo's Node entry passes ml-matrix's)
  */
 
 /**
@@ -81,27 +93,24 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  */
 export async function* evolveGenerations(evolveOptions) {
   refuseUnknown(evolveOptions, EVOLVE_OPTIONS);
-  const { model, engine, config: options, evaluator, signal, resume } = evolveOptions;
+  const { model, engine, config: options, evaluator, signal, resume, eigen } = evolveOptions;
   if (!model) throw new ConfigError('required option is missing', { path: 'model' });
   if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
-  const ga = createGeneticAlgorithm({
-    jointCount: model.joints.length,
-    populationSize: config.populationSize,
-    mutationRate: config.mutationRate,
-    elites: config.elites,
-    crossoverRate: config.crossoverRate,
+  const optimizer = createRunOptimizer({
+    config, jointCount: model.joints.length, eigen,
     random: resume ? fromState(resume.random) : createRandom(config.seed),
     state: resume,
   });
   let previous = resume?.best.length ? resume.best[0].score : null;
   try {
-    for (let g = ga.generation; g < config.generations; g++) {
+    for (let g = optimizer.generation; g < config.generations; g++) {
       if (signal?.aborted) return;
+      if (budgetSpent(config, optimizer.evaluations)) return;
       const t0 = now();
-      const chromosomes = ga.ask();
+      const chromosomes = optimizer.ask();
       let results;
       try {
         results = await ev.evaluate(chromosomes, { signal });
@@ -111,7 +120,7 @@ export async function* evolveGenerations(evolveOptions) {
         if (signal?.aborted) return;
         throw e;
       }
-      const { evaluated, elite: best } = ga.tell(selectionScores(results), results);
+      const { evaluated, elite: best, report: extra } = optimizer.tell(selectionScores(results), results);
       const totals = evaluated.map((i) => i.score);
       const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
       const elite = { chromosome: best.chromosome, fitness: r.fitness, generation: best.generation, steps: r.steps, goalReached: r.goalReached };
@@ -124,19 +133,30 @@ export async function* evolveGenerations(evolveOptions) {
         elite: elite.fitness.total,
         goalReached: elite.goalReached,
         evaluations: chromosomes.length,
+        ...extra,
         seconds: (now() - t0) / 1000,
       };
       const failed = results.flatMap((res, index) => (res.failed ? [{ index, error: res.failed }] : []));
       if (failed.length) report.failed = failed;
       const improved = previous === null || elite.fitness.total > previous;
       previous = elite.fitness.total;
-      yield { report, elite, improved, config, state: ga.getState() };
+      yield { report, elite, improved, config, state: optimizer.getState(), evaluations: optimizer.evaluations };
       await yieldToEventLoop();
       if (config.stopAtGoal && elite.goalReached) return;
     }
   } finally {
     if (!evaluator) await ev.close();
   }
+}
+
+/**
+ * Whether a run has used its evaluation budget (it has none unless
+ * `config.evaluations` is set).
+ * @param {import('./config.js').RunConfig} config
+ * @param {number} evaluations
+ */
+export function budgetSpent(config, evaluations) {
+  return config.evaluations !== undefined && evaluations >= config.evaluations;
 }
 
 /**
@@ -156,8 +176,11 @@ export function evolve(options) {
  * @property {number} generations   generations the run has completed, counting any before a resume
  * @property {import('./config.js').RunConfig} config
  * @property {number | null} firstGoalGeneration
+ * @property {number | null} firstGoalEvaluations  evaluations up to and including that generation's
+ *   (null when this call did not see the goal first reached)
+ * @property {number} evaluations  individuals evaluated since the run began (0 when this call ran none)
  * @property {boolean} stopped  true when the signal ended the run before its end (the generation
- *   limit, or the goal with stopAtGoal); false when it ran to its end
+ *   limit, the evaluation budget, or the goal with stopAtGoal); false when it ran to its end
  */
 
 /**
@@ -166,15 +189,16 @@ export function evolve(options) {
  * @param {import('./config.js').RunConfig} config
  * @param {number} generations
  * @param {{ goalReached: boolean } | null} elite
+ * @param {number} [evaluations]  individuals evaluated so far
  */
-export function runIsComplete(config, generations, elite) {
-  return generations >= config.generations || Boolean(config.stopAtGoal && elite?.goalReached);
+export function runIsComplete(config, generations, elite, evaluations = 0) {
+  return generations >= config.generations || budgetSpent(config, evaluations) || Boolean(config.stopAtGoal && elite?.goalReached);
 }
 
 /**
  * Drains a run's generations into a summary, calling onGeneration for each.
- * @param {AsyncIterable<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig }>} steps
- * @param {{ config?: object, resume?: { generation: number }, onGeneration?: Function }} options
+ * @param {AsyncIterable<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig, evaluations?: number }>} steps
+ * @param {{ config?: object, resume?: { generation: number, evaluations?: number }, onGeneration?: Function }} options
  * @returns {Promise<RunSummary>}
  */
 export async function collectRun(steps, { config: options, resume, onGeneration }) {
@@ -182,13 +206,22 @@ export async function collectRun(steps, { config: options, resume, onGeneration 
   let elite = null;
   let config = resolveConfig(options);
   let firstGoalGeneration = null;
+  let firstGoalEvaluations = null;
+  let evaluations = resume?.evaluations ?? 0;
   for await (const step of steps) {
     reports.push(step.report);
     elite = step.elite;
     config = step.config;
-    if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
+    evaluations = step.evaluations ?? evaluations + step.report.evaluations;
+    if (firstGoalGeneration === null && step.report.goalReached) {
+      firstGoalGeneration = step.report.generation;
+      firstGoalEvaluations = evaluations;
+    }
     await onGeneration?.(step);
   }
   const generations = reports.length ? reports.at(-1).generation + 1 : resume?.generation ?? 0;
-  return { elite, reports, generations, config, firstGoalGeneration, stopped: !runIsComplete(config, generations, elite) };
+  return {
+    elite, reports, generations, config, firstGoalGeneration, firstGoalEvaluations, evaluations,
+    stopped: !runIsComplete(config, generations, elite, evaluations),
+  };
 }

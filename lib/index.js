@@ -9,6 +9,9 @@ export * from './core.js';
 export { listPresets, loadPreset, loadSkeletonFile } from './node/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engine-loader.js';
 export { runEvolution, readCheckpoint, defaultRunDir } from './node/run.js';
+// CMA-ES's eigendecomposition (ml-matrix), which the core takes as an option.
+export { symmetricEigen } from './node/eigen.js';
+export { archiveDocument, readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/archive-files.js';
 export { readEliteFile, replayEliteFile, engineForElite } from './node/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/evolve.js';

@@ -4,9 +4,9 @@
 "use strict";
 /** @type {import('../schema-errors.js').Validator} */
 export const checkpoint = validate10;
-const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the GA's population, run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","required":["generation","population","best","random"],"properties":{"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
+const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}}}};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}}}};
 const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
@@ -1499,9 +1499,10 @@ vErrors.push(err61);
 errors++;
 }
 }
-}
-else {
-const err62 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data13.optimizer !== undefined){
+let data31 = data13.optimizer;
+if(!(((data31 === "ga") || (data31 === "cmaes")) || (data31 === "map-elites"))){
+const err62 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -1511,10 +1512,10 @@ vErrors.push(err62);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data31 = data.generationsWritten;
-if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
-const err63 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data13.evaluations !== undefined){
+let data32 = data13.evaluations;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err63 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -1523,9 +1524,9 @@ vErrors.push(err63);
 }
 errors++;
 }
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 0 || isNaN(data31)){
-const err64 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 1 || isNaN(data32)){
+const err64 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -1536,11 +1537,12 @@ errors++;
 }
 }
 }
-if(data.state !== undefined){
-let data32 = data.state;
-if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
-if(data32.generation === undefined){
-const err65 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data13.cmaes !== undefined){
+let data33 = data13.cmaes;
+if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
+for(const key2 in data33){
+if(!(func7.call(schema17.properties.cmaes.properties, key2))){
+const err65 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -1549,8 +1551,11 @@ vErrors.push(err65);
 }
 errors++;
 }
-if(data32.population === undefined){
-const err66 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+}
+if(data33.populationSize !== undefined){
+let data34 = data33.populationSize;
+if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
+const err66 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -1559,8 +1564,9 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data32.best === undefined){
-const err67 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 < 2 || isNaN(data34)){
+const err67 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1569,8 +1575,13 @@ vErrors.push(err67);
 }
 errors++;
 }
-if(data32.random === undefined){
-const err68 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+}
+if(data33.sigma0 !== undefined){
+let data35 = data33.sigma0;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 > 10 || isNaN(data35)){
+const err68 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -1579,10 +1590,8 @@ vErrors.push(err68);
 }
 errors++;
 }
-if(data32.generation !== undefined){
-let data33 = data32.generation;
-if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
-const err69 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data35 <= 0 || isNaN(data35)){
+const err69 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -1591,9 +1600,9 @@ vErrors.push(err69);
 }
 errors++;
 }
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 < 0 || isNaN(data33)){
-const err70 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err70 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -1603,16 +1612,10 @@ vErrors.push(err70);
 errors++;
 }
 }
-}
-if(data32.population !== undefined){
-let data34 = data32.population;
-if(Array.isArray(data34)){
-const len0 = data34.length;
-for(let i0=0; i0<len0; i0++){
-let data35 = data34[i0];
-if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
-if(data35.chromosome === undefined){
-const err71 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data33.restarts !== undefined){
+let data36 = data33.restarts;
+if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
+const err71 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -1621,8 +1624,9 @@ vErrors.push(err71);
 }
 errors++;
 }
-if(data35.generation === undefined){
-const err72 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err72 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -1631,14 +1635,13 @@ vErrors.push(err72);
 }
 errors++;
 }
-if(data35.chromosome !== undefined){
-let data36 = data35.chromosome;
-if(Array.isArray(data36)){
-const len1 = data36.length;
-for(let i1=0; i1<len1; i1++){
-let data37 = data36[i1];
-if(!((typeof data37 == "number") && (isFinite(data37)))){
-const err73 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome/" + i1,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+if(data33.populationGrowth !== undefined){
+let data37 = data33.populationGrowth;
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 1 || isNaN(data37)){
+const err73 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -1648,9 +1651,8 @@ vErrors.push(err73);
 errors++;
 }
 }
-}
 else {
-const err74 = {instancePath:instancePath+"/state/population/" + i0+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err74 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -1660,10 +1662,10 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data35.score !== undefined){
-let data38 = data35.score;
-if(!((typeof data38 == "number") && (isFinite(data38)))){
-const err75 = {instancePath:instancePath+"/state/population/" + i0+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data33.stallGenerations !== undefined){
+let data38 = data33.stallGenerations;
+if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
+const err75 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -1672,11 +1674,9 @@ vErrors.push(err75);
 }
 errors++;
 }
-}
-if(data35.fitness !== undefined){
-let data39 = data35.fitness;
-if(!((typeof data39 == "number") && (isFinite(data39)))){
-const err76 = {instancePath:instancePath+"/state/population/" + i0+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 1 || isNaN(data38)){
+const err76 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -1686,10 +1686,12 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data35.generation !== undefined){
-let data40 = data35.generation;
-if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
-const err77 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data33.tolFun !== undefined){
+let data39 = data33.tolFun;
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 0 || isNaN(data39)){
+const err77 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -1698,9 +1700,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 0 || isNaN(data40)){
-const err78 = {instancePath:instancePath+"/state/population/" + i0+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err78 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -1710,11 +1712,11 @@ vErrors.push(err78);
 errors++;
 }
 }
-}
-if(data35.details !== undefined){
-let data41 = data35.details;
-if(!(data41 && typeof data41 == "object" && !Array.isArray(data41))){
-const err79 = {instancePath:instancePath+"/state/population/" + i0+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.tolFunHist !== undefined){
+let data40 = data33.tolFunHist;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 0 || isNaN(data40)){
+const err79 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1724,9 +1726,8 @@ vErrors.push(err79);
 errors++;
 }
 }
-}
 else {
-const err80 = {instancePath:instancePath+"/state/population/" + i0,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err80 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1736,9 +1737,11 @@ vErrors.push(err80);
 errors++;
 }
 }
-}
-else {
-const err81 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data33.tolX !== undefined){
+let data41 = data33.tolX;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 0 || isNaN(data41)){
+const err81 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1748,15 +1751,8 @@ vErrors.push(err81);
 errors++;
 }
 }
-if(data32.best !== undefined){
-let data42 = data32.best;
-if(Array.isArray(data42)){
-const len2 = data42.length;
-for(let i2=0; i2<len2; i2++){
-let data43 = data42[i2];
-if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
-if(data43.chromosome === undefined){
-const err82 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+else {
+const err82 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1765,8 +1761,12 @@ vErrors.push(err82);
 }
 errors++;
 }
-if(data43.generation === undefined){
-const err83 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+if(data33.tolConditionCov !== undefined){
+let data42 = data33.tolConditionCov;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 1 || isNaN(data42)){
+const err83 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1775,14 +1775,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-if(data43.chromosome !== undefined){
-let data44 = data43.chromosome;
-if(Array.isArray(data44)){
-const len3 = data44.length;
-for(let i3=0; i3<len3; i3++){
-let data45 = data44[i3];
-if(!((typeof data45 == "number") && (isFinite(data45)))){
-const err84 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome/" + i3,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err84 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1792,9 +1787,10 @@ vErrors.push(err84);
 errors++;
 }
 }
-}
-else {
-const err85 = {instancePath:instancePath+"/state/best/" + i2+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data33.tolFlatFitness !== undefined){
+let data43 = data33.tolFlatFitness;
+if(!(((typeof data43 == "number") && (!(data43 % 1) && !isNaN(data43))) && (isFinite(data43)))){
+const err85 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1803,11 +1799,9 @@ vErrors.push(err85);
 }
 errors++;
 }
-}
-if(data43.score !== undefined){
-let data46 = data43.score;
-if(!((typeof data46 == "number") && (isFinite(data46)))){
-const err86 = {instancePath:instancePath+"/state/best/" + i2+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 1 || isNaN(data43)){
+const err86 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1817,10 +1811,10 @@ vErrors.push(err86);
 errors++;
 }
 }
-if(data43.fitness !== undefined){
-let data47 = data43.fitness;
-if(!((typeof data47 == "number") && (isFinite(data47)))){
-const err87 = {instancePath:instancePath+"/state/best/" + i2+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data33.active !== undefined){
+if(typeof data33.active !== "boolean"){
+const err87 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1830,10 +1824,9 @@ vErrors.push(err87);
 errors++;
 }
 }
-if(data43.generation !== undefined){
-let data48 = data43.generation;
-if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
-const err88 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err88 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1842,9 +1835,13 @@ vErrors.push(err88);
 }
 errors++;
 }
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 0 || isNaN(data48)){
-const err89 = {instancePath:instancePath+"/state/best/" + i2+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data13.mapElites !== undefined){
+let data45 = data13.mapElites;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+for(const key3 in data45){
+if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
+const err89 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1854,11 +1851,11 @@ vErrors.push(err89);
 errors++;
 }
 }
-}
-if(data43.details !== undefined){
-let data49 = data43.details;
-if(!(data49 && typeof data49 == "object" && !Array.isArray(data49))){
-const err90 = {instancePath:instancePath+"/state/best/" + i2+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data45.descriptor !== undefined){
+let data46 = data45.descriptor;
+if(data46 && typeof data46 == "object" && !Array.isArray(data46)){
+if(data46.names === undefined){
+const err90 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1867,10 +1864,8 @@ vErrors.push(err90);
 }
 errors++;
 }
-}
-}
-else {
-const err91 = {instancePath:instancePath+"/state/best/" + i2,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data46.bins === undefined){
+const err91 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1879,10 +1874,9 @@ vErrors.push(err91);
 }
 errors++;
 }
-}
-}
-else {
-const err92 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+for(const key4 in data46){
+if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
+const err92 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1892,11 +1886,11 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data32.random !== undefined){
-let data50 = data32.random;
-if(Array.isArray(data50)){
-if(data50.length > 4){
-const err93 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data46.names !== undefined){
+let data47 = data46.names;
+if(Array.isArray(data47)){
+if(data47.length > 8){
+const err93 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1905,8 +1899,8 @@ vErrors.push(err93);
 }
 errors++;
 }
-if(data50.length < 4){
-const err94 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(data47.length < 1){
+const err94 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1915,11 +1909,10 @@ vErrors.push(err94);
 }
 errors++;
 }
-const len4 = data50.length;
-for(let i4=0; i4<len4; i4++){
-let data51 = data50[i4];
-if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
-const err95 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const len0 = data47.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data47[i0] !== "string"){
+const err95 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1928,9 +1921,10 @@ vErrors.push(err95);
 }
 errors++;
 }
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 > 4294967295 || isNaN(data51)){
-const err96 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+else {
+const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1939,8 +1933,16 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data51 < 0 || isNaN(data51)){
-const err97 = {instancePath:instancePath+"/state/random/" + i4,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data46.ranges !== undefined){
+let data49 = data46.ranges;
+if(Array.isArray(data49)){
+const len1 = data49.length;
+for(let i1=0; i1<len1; i1++){
+let data50 = data49[i1];
+if(Array.isArray(data50)){
+if(data50.length > 2){
+const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1949,11 +1951,8 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err98 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data50.length < 2){
+const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1962,10 +1961,11 @@ vErrors.push(err98);
 }
 errors++;
 }
-}
-}
-else {
-const err99 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const len2 = data50.length;
+for(let i2=0; i2<len2; i2++){
+let data51 = data50[i2];
+if(!((typeof data51 == "number") && (isFinite(data51)))){
+const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -1977,12 +1977,799 @@ errors++;
 }
 }
 else {
-const err100 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err100];
 }
 else {
 vErrors.push(err100);
+}
+errors++;
+}
+}
+}
+else {
+const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+if(data46.bins !== undefined){
+let data52 = data46.bins;
+if(Array.isArray(data52)){
+const len3 = data52.length;
+for(let i3=0; i3<len3; i3++){
+let data53 = data52[i3];
+if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
+const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 1 || isNaN(data53)){
+const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
+}
+errors++;
+}
+}
+}
+else {
+const err105 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err105];
+}
+else {
+vErrors.push(err105);
+}
+errors++;
+}
+}
+if(data45.initialEvaluations !== undefined){
+let data54 = data45.initialEvaluations;
+if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
+const err106 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 1 || isNaN(data54)){
+const err107 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+}
+}
+if(data45.isoSigma !== undefined){
+let data55 = data45.isoSigma;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 0 || isNaN(data55)){
+const err108 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+}
+else {
+const err109 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
+}
+errors++;
+}
+}
+if(data45.lineSigma !== undefined){
+let data56 = data45.lineSigma;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 < 0 || isNaN(data56)){
+const err110 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err110];
+}
+else {
+vErrors.push(err110);
+}
+errors++;
+}
+}
+else {
+const err111 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err111];
+}
+else {
+vErrors.push(err111);
+}
+errors++;
+}
+}
+}
+else {
+const err112 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err112];
+}
+else {
+vErrors.push(err112);
+}
+errors++;
+}
+}
+}
+else {
+const err113 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err113];
+}
+else {
+vErrors.push(err113);
+}
+errors++;
+}
+}
+if(data.generationsWritten !== undefined){
+let data57 = data.generationsWritten;
+if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
+const err114 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err114];
+}
+else {
+vErrors.push(err114);
+}
+errors++;
+}
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 0 || isNaN(data57)){
+const err115 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err115];
+}
+else {
+vErrors.push(err115);
+}
+errors++;
+}
+}
+}
+if(data.state !== undefined){
+let data58 = data.state;
+const _errs122 = errors;
+let valid18 = true;
+const _errs123 = errors;
+if(errors === _errs123){
+if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
+let missing0;
+if((data58.optimizer === undefined) && (missing0 = "optimizer")){
+const err116 = {};
+if(vErrors === null){
+vErrors = [err116];
+}
+else {
+vErrors.push(err116);
+}
+errors++;
+}
+else {
+if(data58.optimizer !== undefined){
+if(typeof data58.optimizer !== "string"){
+const err117 = {};
+if(vErrors === null){
+vErrors = [err117];
+}
+else {
+vErrors.push(err117);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err118 = {};
+if(vErrors === null){
+vErrors = [err118];
+}
+else {
+vErrors.push(err118);
+}
+errors++;
+}
+}
+var _valid0 = _errs123 === errors;
+errors = _errs122;
+if(vErrors !== null){
+if(_errs122){
+vErrors.length = _errs122;
+}
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid0){
+const _errs127 = errors;
+if(!(data58 && typeof data58 == "object" && !Array.isArray(data58))){
+const err119 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err119];
+}
+else {
+vErrors.push(err119);
+}
+errors++;
+}
+var _valid0 = _errs127 === errors;
+valid18 = _valid0;
+ifClause0 = "then";
+}
+else {
+const _errs129 = errors;
+if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
+if(data58.population === undefined){
+const err120 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+if(vErrors === null){
+vErrors = [err120];
+}
+else {
+vErrors.push(err120);
+}
+errors++;
+}
+if(data58.population !== undefined){
+if(!(Array.isArray(data58.population))){
+const err121 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err121];
+}
+else {
+vErrors.push(err121);
+}
+errors++;
+}
+}
+}
+else {
+const err122 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err122];
+}
+else {
+vErrors.push(err122);
+}
+errors++;
+}
+var _valid0 = _errs129 === errors;
+valid18 = _valid0;
+ifClause0 = "else";
+}
+if(!valid18){
+const err123 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+if(vErrors === null){
+vErrors = [err123];
+}
+else {
+vErrors.push(err123);
+}
+errors++;
+}
+if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
+if(data58.generation === undefined){
+const err124 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(vErrors === null){
+vErrors = [err124];
+}
+else {
+vErrors.push(err124);
+}
+errors++;
+}
+if(data58.best === undefined){
+const err125 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+if(vErrors === null){
+vErrors = [err125];
+}
+else {
+vErrors.push(err125);
+}
+errors++;
+}
+if(data58.random === undefined){
+const err126 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+if(vErrors === null){
+vErrors = [err126];
+}
+else {
+vErrors.push(err126);
+}
+errors++;
+}
+if(data58.optimizer !== undefined){
+let data61 = data58.optimizer;
+if(!((data61 === "cmaes") || (data61 === "map-elites"))){
+const err127 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err127];
+}
+else {
+vErrors.push(err127);
+}
+errors++;
+}
+}
+if(data58.evaluations !== undefined){
+let data62 = data58.evaluations;
+if(!(((typeof data62 == "number") && (!(data62 % 1) && !isNaN(data62))) && (isFinite(data62)))){
+const err128 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err128];
+}
+else {
+vErrors.push(err128);
+}
+errors++;
+}
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 < 0 || isNaN(data62)){
+const err129 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err129];
+}
+else {
+vErrors.push(err129);
+}
+errors++;
+}
+}
+}
+if(data58.generation !== undefined){
+let data63 = data58.generation;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err130 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err130];
+}
+else {
+vErrors.push(err130);
+}
+errors++;
+}
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 < 0 || isNaN(data63)){
+const err131 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err131];
+}
+else {
+vErrors.push(err131);
+}
+errors++;
+}
+}
+}
+if(data58.population !== undefined){
+let data64 = data58.population;
+if(Array.isArray(data64)){
+const len4 = data64.length;
+for(let i4=0; i4<len4; i4++){
+let data65 = data64[i4];
+if(data65 && typeof data65 == "object" && !Array.isArray(data65)){
+if(data65.chromosome === undefined){
+const err132 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(vErrors === null){
+vErrors = [err132];
+}
+else {
+vErrors.push(err132);
+}
+errors++;
+}
+if(data65.generation === undefined){
+const err133 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(vErrors === null){
+vErrors = [err133];
+}
+else {
+vErrors.push(err133);
+}
+errors++;
+}
+if(data65.chromosome !== undefined){
+let data66 = data65.chromosome;
+if(Array.isArray(data66)){
+const len5 = data66.length;
+for(let i5=0; i5<len5; i5++){
+let data67 = data66[i5];
+if(!((typeof data67 == "number") && (isFinite(data67)))){
+const err134 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err134];
+}
+else {
+vErrors.push(err134);
+}
+errors++;
+}
+}
+}
+else {
+const err135 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err135];
+}
+else {
+vErrors.push(err135);
+}
+errors++;
+}
+}
+if(data65.score !== undefined){
+let data68 = data65.score;
+if(!((typeof data68 == "number") && (isFinite(data68)))){
+const err136 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err136];
+}
+else {
+vErrors.push(err136);
+}
+errors++;
+}
+}
+if(data65.fitness !== undefined){
+let data69 = data65.fitness;
+if(!((typeof data69 == "number") && (isFinite(data69)))){
+const err137 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err137];
+}
+else {
+vErrors.push(err137);
+}
+errors++;
+}
+}
+if(data65.generation !== undefined){
+let data70 = data65.generation;
+if(!(((typeof data70 == "number") && (!(data70 % 1) && !isNaN(data70))) && (isFinite(data70)))){
+const err138 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err138];
+}
+else {
+vErrors.push(err138);
+}
+errors++;
+}
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 < 0 || isNaN(data70)){
+const err139 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err139];
+}
+else {
+vErrors.push(err139);
+}
+errors++;
+}
+}
+}
+if(data65.details !== undefined){
+let data71 = data65.details;
+if(!(data71 && typeof data71 == "object" && !Array.isArray(data71))){
+const err140 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err140];
+}
+else {
+vErrors.push(err140);
+}
+errors++;
+}
+}
+}
+else {
+const err141 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err141];
+}
+else {
+vErrors.push(err141);
+}
+errors++;
+}
+}
+}
+else {
+const err142 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err142];
+}
+else {
+vErrors.push(err142);
+}
+errors++;
+}
+}
+if(data58.best !== undefined){
+let data72 = data58.best;
+if(Array.isArray(data72)){
+const len6 = data72.length;
+for(let i6=0; i6<len6; i6++){
+let data73 = data72[i6];
+if(data73 && typeof data73 == "object" && !Array.isArray(data73)){
+if(data73.chromosome === undefined){
+const err143 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(vErrors === null){
+vErrors = [err143];
+}
+else {
+vErrors.push(err143);
+}
+errors++;
+}
+if(data73.generation === undefined){
+const err144 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(vErrors === null){
+vErrors = [err144];
+}
+else {
+vErrors.push(err144);
+}
+errors++;
+}
+if(data73.chromosome !== undefined){
+let data74 = data73.chromosome;
+if(Array.isArray(data74)){
+const len7 = data74.length;
+for(let i7=0; i7<len7; i7++){
+let data75 = data74[i7];
+if(!((typeof data75 == "number") && (isFinite(data75)))){
+const err145 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err145];
+}
+else {
+vErrors.push(err145);
+}
+errors++;
+}
+}
+}
+else {
+const err146 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err146];
+}
+else {
+vErrors.push(err146);
+}
+errors++;
+}
+}
+if(data73.score !== undefined){
+let data76 = data73.score;
+if(!((typeof data76 == "number") && (isFinite(data76)))){
+const err147 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err147];
+}
+else {
+vErrors.push(err147);
+}
+errors++;
+}
+}
+if(data73.fitness !== undefined){
+let data77 = data73.fitness;
+if(!((typeof data77 == "number") && (isFinite(data77)))){
+const err148 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err148];
+}
+else {
+vErrors.push(err148);
+}
+errors++;
+}
+}
+if(data73.generation !== undefined){
+let data78 = data73.generation;
+if(!(((typeof data78 == "number") && (!(data78 % 1) && !isNaN(data78))) && (isFinite(data78)))){
+const err149 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err149];
+}
+else {
+vErrors.push(err149);
+}
+errors++;
+}
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 < 0 || isNaN(data78)){
+const err150 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err150];
+}
+else {
+vErrors.push(err150);
+}
+errors++;
+}
+}
+}
+if(data73.details !== undefined){
+let data79 = data73.details;
+if(!(data79 && typeof data79 == "object" && !Array.isArray(data79))){
+const err151 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err151];
+}
+else {
+vErrors.push(err151);
+}
+errors++;
+}
+}
+}
+else {
+const err152 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err152];
+}
+else {
+vErrors.push(err152);
+}
+errors++;
+}
+}
+}
+else {
+const err153 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err153];
+}
+else {
+vErrors.push(err153);
+}
+errors++;
+}
+}
+if(data58.random !== undefined){
+let data80 = data58.random;
+if(Array.isArray(data80)){
+if(data80.length > 4){
+const err154 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err154];
+}
+else {
+vErrors.push(err154);
+}
+errors++;
+}
+if(data80.length < 4){
+const err155 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err155];
+}
+else {
+vErrors.push(err155);
+}
+errors++;
+}
+const len8 = data80.length;
+for(let i8=0; i8<len8; i8++){
+let data81 = data80[i8];
+if(!(((typeof data81 == "number") && (!(data81 % 1) && !isNaN(data81))) && (isFinite(data81)))){
+const err156 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err156];
+}
+else {
+vErrors.push(err156);
+}
+errors++;
+}
+if((typeof data81 == "number") && (isFinite(data81))){
+if(data81 > 4294967295 || isNaN(data81)){
+const err157 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err157];
+}
+else {
+vErrors.push(err157);
+}
+errors++;
+}
+if(data81 < 0 || isNaN(data81)){
+const err158 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err158];
+}
+else {
+vErrors.push(err158);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err159 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err159];
+}
+else {
+vErrors.push(err159);
+}
+errors++;
+}
+}
+}
+else {
+const err160 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err160];
+}
+else {
+vErrors.push(err160);
+}
+errors++;
+}
+}
+}
+else {
+const err161 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err161];
+}
+else {
+vErrors.push(err161);
 }
 errors++;
 }
@@ -2464,14 +3251,654 @@ vErrors.push(err37);
 errors++;
 }
 }
-}
-else {
-const err38 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.optimizer !== undefined){
+let data17 = data.optimizer;
+if(!(((data17 === "ga") || (data17 === "cmaes")) || (data17 === "map-elites"))){
+const err38 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err38];
 }
 else {
 vErrors.push(err38);
+}
+errors++;
+}
+}
+if(data.evaluations !== undefined){
+let data18 = data.evaluations;
+if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
+const err39 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err39];
+}
+else {
+vErrors.push(err39);
+}
+errors++;
+}
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 1 || isNaN(data18)){
+const err40 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err40];
+}
+else {
+vErrors.push(err40);
+}
+errors++;
+}
+}
+}
+if(data.cmaes !== undefined){
+let data19 = data.cmaes;
+if(data19 && typeof data19 == "object" && !Array.isArray(data19)){
+for(const key2 in data19){
+if(!(func7.call(schema17.properties.cmaes.properties, key2))){
+const err41 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err41];
+}
+else {
+vErrors.push(err41);
+}
+errors++;
+}
+}
+if(data19.populationSize !== undefined){
+let data20 = data19.populationSize;
+if(!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))){
+const err42 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err42];
+}
+else {
+vErrors.push(err42);
+}
+errors++;
+}
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 < 2 || isNaN(data20)){
+const err43 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(vErrors === null){
+vErrors = [err43];
+}
+else {
+vErrors.push(err43);
+}
+errors++;
+}
+}
+}
+if(data19.sigma0 !== undefined){
+let data21 = data19.sigma0;
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 > 10 || isNaN(data21)){
+const err44 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err44];
+}
+else {
+vErrors.push(err44);
+}
+errors++;
+}
+if(data21 <= 0 || isNaN(data21)){
+const err45 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err45];
+}
+else {
+vErrors.push(err45);
+}
+errors++;
+}
+}
+else {
+const err46 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err46];
+}
+else {
+vErrors.push(err46);
+}
+errors++;
+}
+}
+if(data19.restarts !== undefined){
+let data22 = data19.restarts;
+if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
+const err47 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err47];
+}
+else {
+vErrors.push(err47);
+}
+errors++;
+}
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 0 || isNaN(data22)){
+const err48 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err48];
+}
+else {
+vErrors.push(err48);
+}
+errors++;
+}
+}
+}
+if(data19.populationGrowth !== undefined){
+let data23 = data19.populationGrowth;
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 1 || isNaN(data23)){
+const err49 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err49];
+}
+else {
+vErrors.push(err49);
+}
+errors++;
+}
+}
+else {
+const err50 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err50];
+}
+else {
+vErrors.push(err50);
+}
+errors++;
+}
+}
+if(data19.stallGenerations !== undefined){
+let data24 = data19.stallGenerations;
+if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
+const err51 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err51];
+}
+else {
+vErrors.push(err51);
+}
+errors++;
+}
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 < 1 || isNaN(data24)){
+const err52 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err52];
+}
+else {
+vErrors.push(err52);
+}
+errors++;
+}
+}
+}
+if(data19.tolFun !== undefined){
+let data25 = data19.tolFun;
+if((typeof data25 == "number") && (isFinite(data25))){
+if(data25 < 0 || isNaN(data25)){
+const err53 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err53];
+}
+else {
+vErrors.push(err53);
+}
+errors++;
+}
+}
+else {
+const err54 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err54];
+}
+else {
+vErrors.push(err54);
+}
+errors++;
+}
+}
+if(data19.tolFunHist !== undefined){
+let data26 = data19.tolFunHist;
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 < 0 || isNaN(data26)){
+const err55 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err55];
+}
+else {
+vErrors.push(err55);
+}
+errors++;
+}
+}
+else {
+const err56 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err56];
+}
+else {
+vErrors.push(err56);
+}
+errors++;
+}
+}
+if(data19.tolX !== undefined){
+let data27 = data19.tolX;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 < 0 || isNaN(data27)){
+const err57 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err57];
+}
+else {
+vErrors.push(err57);
+}
+errors++;
+}
+}
+else {
+const err58 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err58];
+}
+else {
+vErrors.push(err58);
+}
+errors++;
+}
+}
+if(data19.tolConditionCov !== undefined){
+let data28 = data19.tolConditionCov;
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 1 || isNaN(data28)){
+const err59 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err59];
+}
+else {
+vErrors.push(err59);
+}
+errors++;
+}
+}
+else {
+const err60 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err60];
+}
+else {
+vErrors.push(err60);
+}
+errors++;
+}
+}
+if(data19.tolFlatFitness !== undefined){
+let data29 = data19.tolFlatFitness;
+if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
+const err61 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err61];
+}
+else {
+vErrors.push(err61);
+}
+errors++;
+}
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 1 || isNaN(data29)){
+const err62 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err62];
+}
+else {
+vErrors.push(err62);
+}
+errors++;
+}
+}
+}
+if(data19.active !== undefined){
+if(typeof data19.active !== "boolean"){
+const err63 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err63];
+}
+else {
+vErrors.push(err63);
+}
+errors++;
+}
+}
+}
+else {
+const err64 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err64];
+}
+else {
+vErrors.push(err64);
+}
+errors++;
+}
+}
+if(data.mapElites !== undefined){
+let data31 = data.mapElites;
+if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
+for(const key3 in data31){
+if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
+const err65 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err65];
+}
+else {
+vErrors.push(err65);
+}
+errors++;
+}
+}
+if(data31.descriptor !== undefined){
+let data32 = data31.descriptor;
+if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
+if(data32.names === undefined){
+const err66 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(vErrors === null){
+vErrors = [err66];
+}
+else {
+vErrors.push(err66);
+}
+errors++;
+}
+if(data32.bins === undefined){
+const err67 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if(vErrors === null){
+vErrors = [err67];
+}
+else {
+vErrors.push(err67);
+}
+errors++;
+}
+for(const key4 in data32){
+if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
+const err68 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err68];
+}
+else {
+vErrors.push(err68);
+}
+errors++;
+}
+}
+if(data32.names !== undefined){
+let data33 = data32.names;
+if(Array.isArray(data33)){
+if(data33.length > 8){
+const err69 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(vErrors === null){
+vErrors = [err69];
+}
+else {
+vErrors.push(err69);
+}
+errors++;
+}
+if(data33.length < 1){
+const err70 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(vErrors === null){
+vErrors = [err70];
+}
+else {
+vErrors.push(err70);
+}
+errors++;
+}
+const len0 = data33.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data33[i0] !== "string"){
+const err71 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err71];
+}
+else {
+vErrors.push(err71);
+}
+errors++;
+}
+}
+}
+else {
+const err72 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err72];
+}
+else {
+vErrors.push(err72);
+}
+errors++;
+}
+}
+if(data32.ranges !== undefined){
+let data35 = data32.ranges;
+if(Array.isArray(data35)){
+const len1 = data35.length;
+for(let i1=0; i1<len1; i1++){
+let data36 = data35[i1];
+if(Array.isArray(data36)){
+if(data36.length > 2){
+const err73 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(vErrors === null){
+vErrors = [err73];
+}
+else {
+vErrors.push(err73);
+}
+errors++;
+}
+if(data36.length < 2){
+const err74 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(vErrors === null){
+vErrors = [err74];
+}
+else {
+vErrors.push(err74);
+}
+errors++;
+}
+const len2 = data36.length;
+for(let i2=0; i2<len2; i2++){
+let data37 = data36[i2];
+if(!((typeof data37 == "number") && (isFinite(data37)))){
+const err75 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err75];
+}
+else {
+vErrors.push(err75);
+}
+errors++;
+}
+}
+}
+else {
+const err76 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err76];
+}
+else {
+vErrors.push(err76);
+}
+errors++;
+}
+}
+}
+else {
+const err77 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err77];
+}
+else {
+vErrors.push(err77);
+}
+errors++;
+}
+}
+if(data32.bins !== undefined){
+let data38 = data32.bins;
+if(Array.isArray(data38)){
+const len3 = data38.length;
+for(let i3=0; i3<len3; i3++){
+let data39 = data38[i3];
+if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
+const err78 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err78];
+}
+else {
+vErrors.push(err78);
+}
+errors++;
+}
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 1 || isNaN(data39)){
+const err79 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err79];
+}
+else {
+vErrors.push(err79);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err80 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err80];
+}
+else {
+vErrors.push(err80);
+}
+errors++;
+}
+}
+}
+else {
+const err81 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err81];
+}
+else {
+vErrors.push(err81);
+}
+errors++;
+}
+}
+if(data31.initialEvaluations !== undefined){
+let data40 = data31.initialEvaluations;
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err82 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err82];
+}
+else {
+vErrors.push(err82);
+}
+errors++;
+}
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 1 || isNaN(data40)){
+const err83 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err83];
+}
+else {
+vErrors.push(err83);
+}
+errors++;
+}
+}
+}
+if(data31.isoSigma !== undefined){
+let data41 = data31.isoSigma;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 0 || isNaN(data41)){
+const err84 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err84];
+}
+else {
+vErrors.push(err84);
+}
+errors++;
+}
+}
+else {
+const err85 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err85];
+}
+else {
+vErrors.push(err85);
+}
+errors++;
+}
+}
+if(data31.lineSigma !== undefined){
+let data42 = data31.lineSigma;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err86 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err86];
+}
+else {
+vErrors.push(err86);
+}
+errors++;
+}
+}
+else {
+const err87 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err87];
+}
+else {
+vErrors.push(err87);
+}
+errors++;
+}
+}
+}
+else {
+const err88 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err88];
+}
+else {
+vErrors.push(err88);
+}
+errors++;
+}
+}
+}
+else {
+const err89 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err89];
+}
+else {
+vErrors.push(err89);
 }
 errors++;
 }
@@ -3271,9 +4698,10 @@ vErrors.push(err63);
 errors++;
 }
 }
-}
-else {
-const err64 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data14.optimizer !== undefined){
+let data32 = data14.optimizer;
+if(!(((data32 === "ga") || (data32 === "cmaes")) || (data32 === "map-elites"))){
+const err64 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -3283,11 +4711,10 @@ vErrors.push(err64);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data32 = data.engine;
-if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
-if(data32.name === undefined){
-const err65 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(data14.evaluations !== undefined){
+let data33 = data14.evaluations;
+if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
+const err65 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -3296,8 +4723,9 @@ vErrors.push(err65);
 }
 errors++;
 }
-if(data32.version === undefined){
-const err66 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 1 || isNaN(data33)){
+const err66 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -3306,11 +4734,14 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data32.name !== undefined){
-let data33 = data32.name;
-if(typeof data33 === "string"){
-if(func2(data33) < 1){
-const err67 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+}
+if(data14.cmaes !== undefined){
+let data34 = data14.cmaes;
+if(data34 && typeof data34 == "object" && !Array.isArray(data34)){
+for(const key2 in data34){
+if(!(func7.call(schema17.properties.cmaes.properties, key2))){
+const err67 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -3320,8 +4751,10 @@ vErrors.push(err67);
 errors++;
 }
 }
-else {
-const err68 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data34.populationSize !== undefined){
+let data35 = data34.populationSize;
+if(!(((typeof data35 == "number") && (!(data35 % 1) && !isNaN(data35))) && (isFinite(data35)))){
+const err68 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -3330,12 +4763,9 @@ vErrors.push(err68);
 }
 errors++;
 }
-}
-if(data32.version !== undefined){
-let data34 = data32.version;
-if(typeof data34 === "string"){
-if(func2(data34) < 1){
-const err69 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 2 || isNaN(data35)){
+const err69 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -3345,8 +4775,12 @@ vErrors.push(err69);
 errors++;
 }
 }
-else {
-const err70 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data34.sigma0 !== undefined){
+let data36 = data34.sigma0;
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 > 10 || isNaN(data36)){
+const err70 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -3355,10 +4789,8 @@ vErrors.push(err70);
 }
 errors++;
 }
-}
-if(data32.build !== undefined){
-if(typeof data32.build !== "string"){
-const err71 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data36 <= 0 || isNaN(data36)){
+const err71 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -3368,9 +4800,8 @@ vErrors.push(err71);
 errors++;
 }
 }
-}
 else {
-const err72 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err72 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3380,12 +4811,10 @@ vErrors.push(err72);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data36 = data.runtime;
-if(data36 && typeof data36 == "object" && !Array.isArray(data36)){
-if(data36.node !== undefined){
-if(typeof data36.node !== "string"){
-const err73 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data34.restarts !== undefined){
+let data37 = data34.restarts;
+if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
+const err73 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3394,10 +4823,9 @@ vErrors.push(err73);
 }
 errors++;
 }
-}
-if(data36.v8 !== undefined){
-if(typeof data36.v8 !== "string"){
-const err74 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 0 || isNaN(data37)){
+const err74 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3407,9 +4835,12 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data36.userAgent !== undefined){
-if(typeof data36.userAgent !== "string"){
-const err75 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data34.populationGrowth !== undefined){
+let data38 = data34.populationGrowth;
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 1 || isNaN(data38)){
+const err75 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3419,9 +4850,8 @@ vErrors.push(err75);
 errors++;
 }
 }
-}
 else {
-const err76 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err76 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3431,9 +4861,10 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err77 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data34.stallGenerations !== undefined){
+let data39 = data34.stallGenerations;
+if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
+const err77 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3442,15 +4873,651 @@ vErrors.push(err77);
 }
 errors++;
 }
-}
-}
-else {
-const err78 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 1 || isNaN(data39)){
+const err78 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err78];
 }
 else {
 vErrors.push(err78);
+}
+errors++;
+}
+}
+}
+if(data34.tolFun !== undefined){
+let data40 = data34.tolFun;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 0 || isNaN(data40)){
+const err79 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err79];
+}
+else {
+vErrors.push(err79);
+}
+errors++;
+}
+}
+else {
+const err80 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err80];
+}
+else {
+vErrors.push(err80);
+}
+errors++;
+}
+}
+if(data34.tolFunHist !== undefined){
+let data41 = data34.tolFunHist;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 0 || isNaN(data41)){
+const err81 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err81];
+}
+else {
+vErrors.push(err81);
+}
+errors++;
+}
+}
+else {
+const err82 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err82];
+}
+else {
+vErrors.push(err82);
+}
+errors++;
+}
+}
+if(data34.tolX !== undefined){
+let data42 = data34.tolX;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err83 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err83];
+}
+else {
+vErrors.push(err83);
+}
+errors++;
+}
+}
+else {
+const err84 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err84];
+}
+else {
+vErrors.push(err84);
+}
+errors++;
+}
+}
+if(data34.tolConditionCov !== undefined){
+let data43 = data34.tolConditionCov;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 1 || isNaN(data43)){
+const err85 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err85];
+}
+else {
+vErrors.push(err85);
+}
+errors++;
+}
+}
+else {
+const err86 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err86];
+}
+else {
+vErrors.push(err86);
+}
+errors++;
+}
+}
+if(data34.tolFlatFitness !== undefined){
+let data44 = data34.tolFlatFitness;
+if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
+const err87 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err87];
+}
+else {
+vErrors.push(err87);
+}
+errors++;
+}
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 < 1 || isNaN(data44)){
+const err88 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err88];
+}
+else {
+vErrors.push(err88);
+}
+errors++;
+}
+}
+}
+if(data34.active !== undefined){
+if(typeof data34.active !== "boolean"){
+const err89 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err89];
+}
+else {
+vErrors.push(err89);
+}
+errors++;
+}
+}
+}
+else {
+const err90 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err90];
+}
+else {
+vErrors.push(err90);
+}
+errors++;
+}
+}
+if(data14.mapElites !== undefined){
+let data46 = data14.mapElites;
+if(data46 && typeof data46 == "object" && !Array.isArray(data46)){
+for(const key3 in data46){
+if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
+const err91 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err91];
+}
+else {
+vErrors.push(err91);
+}
+errors++;
+}
+}
+if(data46.descriptor !== undefined){
+let data47 = data46.descriptor;
+if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
+if(data47.names === undefined){
+const err92 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(vErrors === null){
+vErrors = [err92];
+}
+else {
+vErrors.push(err92);
+}
+errors++;
+}
+if(data47.bins === undefined){
+const err93 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if(vErrors === null){
+vErrors = [err93];
+}
+else {
+vErrors.push(err93);
+}
+errors++;
+}
+for(const key4 in data47){
+if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
+const err94 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err94];
+}
+else {
+vErrors.push(err94);
+}
+errors++;
+}
+}
+if(data47.names !== undefined){
+let data48 = data47.names;
+if(Array.isArray(data48)){
+if(data48.length > 8){
+const err95 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(vErrors === null){
+vErrors = [err95];
+}
+else {
+vErrors.push(err95);
+}
+errors++;
+}
+if(data48.length < 1){
+const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(vErrors === null){
+vErrors = [err96];
+}
+else {
+vErrors.push(err96);
+}
+errors++;
+}
+const len1 = data48.length;
+for(let i1=0; i1<len1; i1++){
+if(typeof data48[i1] !== "string"){
+const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err97];
+}
+else {
+vErrors.push(err97);
+}
+errors++;
+}
+}
+}
+else {
+const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err98];
+}
+else {
+vErrors.push(err98);
+}
+errors++;
+}
+}
+if(data47.ranges !== undefined){
+let data50 = data47.ranges;
+if(Array.isArray(data50)){
+const len2 = data50.length;
+for(let i2=0; i2<len2; i2++){
+let data51 = data50[i2];
+if(Array.isArray(data51)){
+if(data51.length > 2){
+const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(vErrors === null){
+vErrors = [err99];
+}
+else {
+vErrors.push(err99);
+}
+errors++;
+}
+if(data51.length < 2){
+const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(vErrors === null){
+vErrors = [err100];
+}
+else {
+vErrors.push(err100);
+}
+errors++;
+}
+const len3 = data51.length;
+for(let i3=0; i3<len3; i3++){
+let data52 = data51[i3];
+if(!((typeof data52 == "number") && (isFinite(data52)))){
+const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+}
+else {
+const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+}
+}
+else {
+const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+}
+if(data47.bins !== undefined){
+let data53 = data47.bins;
+if(Array.isArray(data53)){
+const len4 = data53.length;
+for(let i4=0; i4<len4; i4++){
+let data54 = data53[i4];
+if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
+const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
+}
+errors++;
+}
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 1 || isNaN(data54)){
+const err105 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err105];
+}
+else {
+vErrors.push(err105);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err106 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+}
+}
+else {
+const err107 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+}
+if(data46.initialEvaluations !== undefined){
+let data55 = data46.initialEvaluations;
+if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
+const err108 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 1 || isNaN(data55)){
+const err109 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
+}
+errors++;
+}
+}
+}
+if(data46.isoSigma !== undefined){
+let data56 = data46.isoSigma;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 < 0 || isNaN(data56)){
+const err110 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err110];
+}
+else {
+vErrors.push(err110);
+}
+errors++;
+}
+}
+else {
+const err111 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err111];
+}
+else {
+vErrors.push(err111);
+}
+errors++;
+}
+}
+if(data46.lineSigma !== undefined){
+let data57 = data46.lineSigma;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 0 || isNaN(data57)){
+const err112 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err112];
+}
+else {
+vErrors.push(err112);
+}
+errors++;
+}
+}
+else {
+const err113 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err113];
+}
+else {
+vErrors.push(err113);
+}
+errors++;
+}
+}
+}
+else {
+const err114 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err114];
+}
+else {
+vErrors.push(err114);
+}
+errors++;
+}
+}
+}
+else {
+const err115 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err115];
+}
+else {
+vErrors.push(err115);
+}
+errors++;
+}
+}
+if(data.engine !== undefined){
+let data58 = data.engine;
+if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
+if(data58.name === undefined){
+const err116 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(vErrors === null){
+vErrors = [err116];
+}
+else {
+vErrors.push(err116);
+}
+errors++;
+}
+if(data58.version === undefined){
+const err117 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if(vErrors === null){
+vErrors = [err117];
+}
+else {
+vErrors.push(err117);
+}
+errors++;
+}
+if(data58.name !== undefined){
+let data59 = data58.name;
+if(typeof data59 === "string"){
+if(func2(data59) < 1){
+const err118 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err118];
+}
+else {
+vErrors.push(err118);
+}
+errors++;
+}
+}
+else {
+const err119 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err119];
+}
+else {
+vErrors.push(err119);
+}
+errors++;
+}
+}
+if(data58.version !== undefined){
+let data60 = data58.version;
+if(typeof data60 === "string"){
+if(func2(data60) < 1){
+const err120 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err120];
+}
+else {
+vErrors.push(err120);
+}
+errors++;
+}
+}
+else {
+const err121 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err121];
+}
+else {
+vErrors.push(err121);
+}
+errors++;
+}
+}
+if(data58.build !== undefined){
+if(typeof data58.build !== "string"){
+const err122 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err122];
+}
+else {
+vErrors.push(err122);
+}
+errors++;
+}
+}
+}
+else {
+const err123 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err123];
+}
+else {
+vErrors.push(err123);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data62 = data.runtime;
+if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
+if(data62.node !== undefined){
+if(typeof data62.node !== "string"){
+const err124 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err124];
+}
+else {
+vErrors.push(err124);
+}
+errors++;
+}
+}
+if(data62.v8 !== undefined){
+if(typeof data62.v8 !== "string"){
+const err125 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err125];
+}
+else {
+vErrors.push(err125);
+}
+errors++;
+}
+}
+if(data62.userAgent !== undefined){
+if(typeof data62.userAgent !== "string"){
+const err126 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err126];
+}
+else {
+vErrors.push(err126);
+}
+errors++;
+}
+}
+}
+else {
+const err127 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err127];
+}
+else {
+vErrors.push(err127);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err128 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err128];
+}
+else {
+vErrors.push(err128);
+}
+errors++;
+}
+}
+}
+else {
+const err129 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err129];
+}
+else {
+vErrors.push(err129);
 }
 errors++;
 }

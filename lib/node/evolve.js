@@ -14,6 +14,7 @@ import { resolveConfig, simulationOptions } from '../config.js';
 import { loadEngine, DEFAULT_ENGINE } from './engine-loader.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
 import { createQueueEvaluator } from './queue/lazy.js';
+import { symmetricEigen } from './eigen.js';
 
 /**
  * @typedef {object} NodeEvolveOptions
@@ -31,8 +32,9 @@ import { createQueueEvaluator } from './queue/lazy.js';
  * @property {object} [queueTuning]  see QUEUE_DEFAULTS
  * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
- * @property {import('../optimizers/genetic-algorithm.js').GeneticAlgorithmState} [resume]  continue from a state a
- *   previous run yielded (`step.state`): the result is that of the uninterrupted run
+ * @property {any} [resume]  continue from a state a previous run yielded (`step.state`): the result is
+ *   that of the uninterrupted run
+ * @property {import('../optimizers/cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver (default ml-matrix's)
  */
 
 /**
@@ -52,7 +54,8 @@ export async function* evolveGenerations(evolveOptions) {
     own = localEvaluator({ engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize, evaluationTimeout, retries });
   }
   try {
-    yield* coreGenerations({ ...options, engine: loaded, evaluator: evaluator ?? own ?? undefined });
+    // CMA-ES's eigendecomposition is ml-matrix's here (the core takes one in).
+    yield* coreGenerations({ ...options, eigen: options.eigen ?? symmetricEigen, engine: loaded, evaluator: evaluator ?? own ?? undefined });
   } finally {
     await own?.close();
   }

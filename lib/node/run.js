@@ -8,7 +8,7 @@
 import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, truncateSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations } from './evolve.js';
-import { collectRun, runIsComplete } from '../evolve.js';
+import { collectRun, runIsComplete, budgetSpent } from '../evolve.js';
 import { refuseUnknown } from '../options.js';
 import { NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { createEliteDocument } from '../elite.js';
@@ -24,13 +24,17 @@ import { validateChromosome } from '../chromosome.js';
 import { engineIdentity, sameEngine, describeEngine } from '../engine-identity.js';
 import { runtimeIdentity } from '../runtime.js';
 import { SkelevoError, FileFormatError, ConfigError } from '../errors.js';
+import { createRunOptimizer, stateEvaluations } from '../optimizers/index.js';
+import { fromState } from '../random.js';
+import { symmetricEigen } from './eigen.js';
+import { archiveDocument, writeArchiveMedia, ARCHIVE_FILES } from './archive-files.js';
 
-export const RUN_FILES = ['config.json', 'elite.json', 'generations.jsonl', 'checkpoint.json'];
+export const RUN_FILES = ['config.json', 'elite.json', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES];
 
 export const CHECKPOINT_FORMAT_VERSION = 2;
 
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
-const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery']);
+const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'onNotice']);
 
 /** Where a new run of `model` with `seed` goes unless told otherwise. */
 export const defaultRunDir = (model, seed) => join('runs', `${model.name}-seed${seed}`);
@@ -76,11 +80,22 @@ export function readCheckpoint(dir) {
   }
   const model = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
   const config = resolveConfig(doc.config, { file });
-  for (const [k, list] of [['population', doc.state.population], ['best', doc.state.best]]) {
+  const kind = doc.state.optimizer ?? 'ga';
+  if (kind !== config.optimizer) {
+    throw new FileFormatError(`expected the state of the run's optimizer "${config.optimizer}", found one of "${kind}"`, { file, path: 'state.optimizer' });
+  }
+  for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
     list.forEach((ind, i) => {
       validateChromosome(ind.chromosome, model.joints.length, { file, path: `state.${k}[${i}].chromosome` });
       if (typeof ind.score !== 'number') throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
     });
+  }
+  // The optimizer checks the rest of its own state: restore it once, here.
+  try {
+    createRunOptimizer({ config, jointCount: model.joints.length, random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
+  } catch (e) {
+    if (e instanceof ConfigError) throw new FileFormatError(e.message, { file, path: e.path });
+    throw e;
   }
   return { file, doc, model, config };
 }
@@ -123,7 +138,7 @@ async function resumeEngine(cp, given) {
 }
 
 /** The options a resumed run may change: the rest would change its result. */
-const RESUMABLE = ['generations'];
+const RESUMABLE = ['generations', 'evaluations'];
 
 /**
  * @typedef {object} RunOptions
@@ -131,7 +146,7 @@ const RESUMABLE = ['generations'];
  * @property {string | object} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
  *   resume, the run's own)
  * @property {Partial<import('../config.js').RunConfig>} [config]  a new run's settings; on resume only
- *   `generations` may be given (to run longer)
+ *   `generations` and `evaluations` may be given (to run longer)
  * @property {string} [outDir]  default runs/<creature>-seed<seed>; required with resume
  * @property {boolean} [resume]  continue the run in outDir from its checkpoint, to the result it would
  *   have had uninterrupted
@@ -141,11 +156,15 @@ const RESUMABLE = ['generations'];
  *   most every this many generations, and the final elite at the end (0: never; needs node-canvas)
  * @property {object} [render]  renderGif options for those GIFs
  * @property {(file: string) => void} [onRender]
+ * @property {boolean} [archiveMedia]  with MAP-Elites, draw archive.png and gallery.gif at the end (true; needs
+ *   node-canvas, and is skipped with a notice without it)
+ * @property {(message: string) => void} [onNotice]  something the user should know that is not an error (a
+ *   skipped picture)
  * @property {(run: { model: import('../skeleton.js').SkeletonModel, engine: import('../physics-adapter.js').Engine,
  *   config: import('../config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null, threads: number | null }) => void} [onStart]
  *   called once everything is checked, before generation 0 (or the first resumed one); `threads`:
  *   the worker threads evaluating here (1: inline; null: a queue or a given evaluator)
- * @property {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean }) => unknown} [onGeneration]
+ * @property {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean, evaluations: number }) => unknown} [onGeneration]
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
  * @property {number} [workers]  see evolve()
@@ -165,7 +184,8 @@ export async function runEvolution(runOptions) {
   refuseUnknown(runOptions, RUN_OPTIONS);
   const {
     model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
-    renderEvery = 0, render = {}, onRender, resume = false, force = false, checkpointEvery = 1, ...evaluation
+    renderEvery = 0, render = {}, onRender, resume = false, force = false, checkpointEvery = 1,
+    archiveMedia = true, onNotice, ...evaluation
   } = runOptions;
   let cp = null;
   let model = givenModel;
@@ -183,9 +203,16 @@ export async function runEvolution(runOptions) {
     cp = readCheckpoint(outDir);
     model = cp.model;
     engine = await resumeEngine(cp, engineSpec);
-    // Only the generation limit may change on resume; everything else would
-    // make the result differ from the uninterrupted run.
-    config = resolveConfig({ ...cp.config, ...(options?.generations ? { generations: options.generations } : {}) });
+    // Only the limits may change on resume; everything else would make the
+    // result differ from the uninterrupted run. A generation limit that was
+    // set from the budget alone follows a new budget.
+    const limits = {};
+    if (options?.generations) limits.generations = options.generations;
+    if (options?.evaluations) {
+      limits.evaluations = options.evaluations;
+      if (!options.generations && cp.config.generations === cp.config.evaluations) limits.generations = options.evaluations;
+    }
+    config = resolveConfig({ ...cp.config, ...limits });
   } else {
     if (!model) throw new ConfigError('required option is missing', { path: 'model' });
     config = resolveConfig(options);
@@ -203,6 +230,7 @@ export async function runEvolution(runOptions) {
     elite: join(outDir, 'elite.json'),
     generations: join(outDir, 'generations.jsonl'),
     checkpoint: join(outDir, 'checkpoint.json'),
+    ...(config.optimizer === 'map-elites' ? { archive: join(outDir, 'archive.json') } : {}),
   };
   const identity = engineIdentity(engine);
   const writeConfig = () => writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: identity, runtime: runtimeIdentity() });
@@ -213,7 +241,7 @@ export async function runEvolution(runOptions) {
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
     repairGenerations(files.generations, generationsWritten);
-    if (config.generations !== cp.config.generations) writeConfig();
+    if (config.generations !== cp.config.generations || config.evaluations !== cp.config.evaluations) writeConfig();
   } else {
     createdDir = !existsSync(outDir);
     mkdirSync(outDir, { recursive: true });
@@ -251,8 +279,12 @@ export async function runEvolution(runOptions) {
       generationsWritten += 1;
       ran += 1;
       if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
-      const last = step.report.generation === config.generations - 1 || (config.stopAtGoal && step.elite.goalReached);
+      const last = step.report.generation === config.generations - 1 || (config.stopAtGoal && step.elite.goalReached)
+        || budgetSpent(config, step.evaluations);
       if ((step.report.generation + 1) % checkpointEvery === 0 || last) {
+        // The archive first, like the elite: the checkpoint never vouches
+        // for an archive that is not on disk.
+        if (files.archive) writeJsonAtomic(files.archive, archiveDocument({ model, config, engine, state: step.state }));
         writeJsonAtomic(files.checkpoint, {
           version: CHECKPOINT_FORMAT_VERSION, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: identity,
           ...(engineModule ? { engineModule } : {}), runtime: runtimeIdentity(),
@@ -280,7 +312,13 @@ export async function runEvolution(runOptions) {
   }
   if (unrendered) await renderElite(unrendered);
   const elite = summary.elite ?? (state?.best[0] ? { chromosome: state.best[0].chromosome, ...pickElite(state.best[0]) } : null);
-  return { ...summary, elite, firstGoalGeneration, stopped: !runIsComplete(config, summary.generations, elite), files, outDir };
+  const evaluations = summary.reports.length ? summary.evaluations : state ? stateEvaluations(config, state) : 0;
+  const stopped = !runIsComplete(config, summary.generations, elite, evaluations);
+  if (files.archive && !stopped && archiveMedia && existsSync(files.archive)) {
+    const written = await writeArchiveMedia({ archiveFile: files.archive, engine, outDir, onNotice });
+    for (const f of written) onRender?.(f);
+  }
+  return { ...summary, evaluations, elite, firstGoalGeneration, stopped, files, outDir };
 }
 
 /** The Elite of a checkpointed individual. */

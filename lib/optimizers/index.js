@@ -1,0 +1,133 @@
+// Every optimizer a run can use, behind one ask/tell shape (pycma's and
+// evosax's): ask() for chromosomes, tell() their scores (higher is better)
+// in the same order, getState() for plain data to continue from. The run
+// loop, workers, checkpoints and resume see nothing else.
+import { createGeneticAlgorithm } from './genetic-algorithm.js';
+import { createCmaes } from './cmaes.js';
+import { createMapElites } from './map-elites.js';
+import { createDescriber } from './descriptors.js';
+import { geneAt, GENES_PER_JOINT } from '../genes.js';
+import { failedFitness } from '../fitness.js';
+import { ConfigError } from '../errors.js';
+
+/**
+ * @typedef {object} Optimizer
+ * @property {string} name
+ * @property {number} generation   the generation the next ask() is for (0-based)
+ * @property {number} evaluations  individuals told so far
+ * @property {import('./genetic-algorithm.js').Individual[]} elites  the run's best, best first (at least one once told)
+ * @property {() => number[][]} ask
+ * @property {(scores: ArrayLike<number>, details?: unknown[]) => { generation: number,
+ *   evaluated: import('./genetic-algorithm.js').Individual[], elite: import('./genetic-algorithm.js').Individual,
+ *   report?: Record<string, number | string> }} tell  `report`: extra fields for this generation's line
+ * @property {() => any} getState  plain, JSON-safe data
+ */
+
+/**
+ * @typedef {object} OptimizerProblem  what every optimizer is built from
+ * @property {readonly import('../genes.js').Gene[]} genes  the gene of each chromosome position
+ * @property {import('../random.js').Random} random
+ * @property {any} [state]   a getState() to continue from (random rebuilt from state.random)
+ * @property {any} [settings]  the optimizer's own settings
+ * @property {import('./cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver
+ * @property {(chromosome: number[], details: any) => number[]} [describe]  MAP-Elites' descriptor
+ * @property {number} [batchSize]  MAP-Elites' individuals per generation
+ * @property {number} [qdOffset]   MAP-Elites' QD-score offset
+ */
+
+/** The GA's evaluations after `generation` generations (generation 0 evaluates everyone, later ones all but the elites). */
+const gaEvaluations = (generation, populationSize, elites) => (generation === 0 ? 0 : populationSize + (generation - 1) * (populationSize - elites));
+
+/**
+ * The report's GA under the shared shape (it is unchanged: the same draws,
+ * the same results).
+ * @param {OptimizerProblem} problem
+ * @returns {Optimizer}
+ */
+function createGa({ genes, random, state, settings = {} }) {
+  const { populationSize = 20, mutationRate, elites = 1, crossoverRate } = settings;
+  const ga = createGeneticAlgorithm({ jointCount: genes.length / GENES_PER_JOINT, populationSize, mutationRate, elites, crossoverRate, random, state });
+  let evaluations = gaEvaluations(ga.generation, populationSize, elites);
+  return {
+    name: 'ga',
+    get generation() { return ga.generation; },
+    get evaluations() { return evaluations; },
+    get elites() { return ga.elites; },
+    ask: () => ga.ask(),
+    tell(scores, details) {
+      const told = ga.tell(scores, details);
+      evaluations += scores.length;
+      return told;
+    },
+    getState: () => ga.getState(),
+  };
+}
+
+/**
+ * The registered optimizers. `settingsKey`: where a run's config keeps its
+ * settings (the GA's are the config's top-level keys, as in the report).
+ */
+export const OPTIMIZERS = Object.freeze({
+  ga: Object.freeze({
+    name: 'ga', settingsKey: null,
+    description: "the reference report's genetic algorithm: roulette selection, two-point crossover, uniform resampling",
+    /** @param {OptimizerProblem} problem */
+    create: (problem) => createGa(problem),
+  }),
+  cmaes: Object.freeze({
+    name: 'cmaes', settingsKey: 'cmaes',
+    description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
+    /** @param {OptimizerProblem} problem @returns {Optimizer} */
+    create: ({ genes, random, state, settings, eigen }) => createCmaes({ genes, random, state, settings, eigen }),
+  }),
+  'map-elites': Object.freeze({
+    name: 'map-elites', settingsKey: 'mapElites',
+    description: 'MAP-Elites: an archive of the best individual in each cell of a behaviour space',
+    /** @param {OptimizerProblem} problem @returns {Optimizer} */
+    create: ({ genes, random, state, settings, describe, batchSize, qdOffset }) => createMapElites({ genes, random, state, settings, describe, batchSize, qdOffset }),
+  }),
+});
+
+export const OPTIMIZER_NAMES = Object.freeze(Object.keys(OPTIMIZERS));
+
+/** The gene of each position of a creature's chromosome. */
+export const genesFor = (jointCount) => Array.from({ length: jointCount * GENES_PER_JOINT }, (_, i) => geneAt(i));
+
+/**
+ * Individuals a saved state has been told (the GA's state does not count
+ * them; its count follows from its generation).
+ * @param {import('../config.js').RunConfig} config
+ * @param {any} state
+ */
+export function stateEvaluations(config, state) {
+  return state.evaluations ?? gaEvaluations(state.generation, config.populationSize, config.elites);
+}
+
+/**
+ * The optimizer a run's configuration asks for, for a creature.
+ * @param {{ config: import('../config.js').RunConfig, jointCount: number, random: import('../random.js').Random,
+ *   state?: any, eigen?: import('./cmaes.js').SymmetricEigen }} run
+ * @returns {Optimizer}
+ */
+export function createRunOptimizer({ config, jointCount, random, state, eigen }) {
+  const entry = OPTIMIZERS[config.optimizer ?? 'ga'];
+  if (!entry) throw new ConfigError(`unknown optimizer (known: ${OPTIMIZER_NAMES.join(', ')})`, { path: 'optimizer' });
+  const genes = genesFor(jointCount);
+  if (entry.name === 'ga') {
+    return entry.create({ genes, random, state, settings: config });
+  }
+  if (entry.name === 'cmaes') {
+    if (typeof eigen !== 'function') {
+      throw new ConfigError('CMA-ES needs a symmetric eigensolver: pass `eigen` to evolve() (skelevo\'s Node entry passes ml-matrix\'s)', { path: 'eigen' });
+    }
+    return entry.create({ genes, random, state, settings: config.cmaes, eigen });
+  }
+  const { maxSteps, fitnessWeights } = config;
+  return entry.create({
+    genes, random, state, settings: config.mapElites,
+    describe: createDescriber(config.mapElites.descriptor, { maxSteps, fitnessWeights }),
+    batchSize: config.populationSize,
+    // The failed fitness is below anything a simulation scores (fitness.js).
+    qdOffset: failedFitness(maxSteps, fitnessWeights).total,
+  });
+}
