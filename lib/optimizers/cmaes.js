@@ -55,6 +55,7 @@ export const CMAES_DEFAULTS = Object.freeze({
   tolX: 1e-11,
   tolConditionCov: 1e14,
   active: true,
+  elitist: false,
 });
 
 /** Rules for the settings (shared with the run configuration). */
@@ -70,6 +71,7 @@ export const CMAES_RULES = Object.freeze({
   tolConditionCov: numberIn(1, Number.MAX_VALUE),
   tolFlatFitness: integerIn(1),
   active: boolean,
+  elitist: boolean,
 });
 
 /**
@@ -214,7 +216,7 @@ export function createCmaes(options) {
   const freshRun = (restart, lambda, mean) => ({
     restart, lambda, runGeneration: 0, mean, sigma: settings.sigma0,
     C: Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? 1 : 0))),
-    pc: new Array(n).fill(0), ps: new Array(n).fill(0), history: [], runBest: null, runBestGeneration: 0, flat: 0,
+    pc: new Array(n).fill(0), ps: new Array(n).fill(0), history: [], runBest: null, runBestGeneration: 0, runBestX: null, flat: 0,
   });
   const uniformMean = () => Array.from({ length: n }, () => random.uniform(0, BOX));
   if (o.state) {
@@ -350,7 +352,18 @@ export function createCmaes(options) {
 
       const { mu, weights, mueff, cs, ds, cc, c1, cmu, chiN } = p;
       const old = s.mean;
-      const ys = order.map((k) => xs[k].map((v, i) => (v - old[i]) / s.sigma));
+      let ys = order.map((k) => xs[k].map((v, i) => (v - old[i]) / s.sigma));
+      if (settings.elitist && s.runBestX && s.runBest > sorted[0]) {
+        // pycma's CMA_elitist: the run's best so far joins the ranking (it
+        // is known, so it costs no evaluation), its step clipped to the
+        // Mahalanobis length of a typical sample as pycma clips injections.
+        const y = s.runBestX.map((v, i) => (v - old[i]) / s.sigma);
+        const len = Math.hypot(...invSqrt(y));
+        const limit = Math.sqrt(n) + (2 * n) / (n + 2);
+        ys = [len > limit ? y.map((v) => (v * limit) / len) : y, ...ys.slice(0, -1)];
+        sorted.unshift(s.runBest);
+        sorted.pop();
+      }
       const yw = new Array(n).fill(0);
       for (let r = 0; r < mu; r++) for (let i = 0; i < n; i++) yw[i] += weights[r] * ys[r][i];
       s.mean = old.map((m, i) => m + s.sigma * yw[i]);
@@ -398,7 +411,11 @@ export function createCmaes(options) {
       s.runGeneration += 1;
       s.history.push(sorted[0]);
       if (s.history.length > historyLength) s.history.shift();
-      if (s.runBest === null || sorted[0] > s.runBest) { s.runBest = sorted[0]; s.runBestGeneration = s.runGeneration; }
+      if (s.runBest === null || scores[order[0]] > s.runBest) {
+        s.runBest = scores[order[0]];
+        s.runBestGeneration = s.runGeneration;
+        s.runBestX = xs[order[0]].slice();
+      }
       s.flat = sorted[0] === sorted[Math.min(sorted.length - 1, Math.ceil(0.1 + s.lambda / 4) - 1)] ? s.flat + 1 : 0;
       decompose();
       const stopped = stopReason(sorted);
