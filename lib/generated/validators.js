@@ -6,7 +6,7 @@
 export const checkpoint = validate10;
 const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}}}};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}}}};
 const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
@@ -1824,9 +1824,9 @@ vErrors.push(err87);
 errors++;
 }
 }
-}
-else {
-const err88 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.elitist !== undefined){
+if(typeof data33.elitist !== "boolean"){
+const err88 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1836,12 +1836,9 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data13.mapElites !== undefined){
-let data45 = data13.mapElites;
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-for(const key3 in data45){
-if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
-const err89 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+}
+else {
+const err89 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1851,11 +1848,12 @@ vErrors.push(err89);
 errors++;
 }
 }
-if(data45.descriptor !== undefined){
-let data46 = data45.descriptor;
+if(data13.mapElites !== undefined){
+let data46 = data13.mapElites;
 if(data46 && typeof data46 == "object" && !Array.isArray(data46)){
-if(data46.names === undefined){
-const err90 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+for(const key3 in data46){
+if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
+const err90 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1864,8 +1862,12 @@ vErrors.push(err90);
 }
 errors++;
 }
-if(data46.bins === undefined){
-const err91 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data46.descriptor !== undefined){
+let data47 = data46.descriptor;
+if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
+if(data47.names === undefined){
+const err91 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1874,9 +1876,8 @@ vErrors.push(err91);
 }
 errors++;
 }
-for(const key4 in data46){
-if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
-const err92 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(data47.bins === undefined){
+const err92 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1885,12 +1886,9 @@ vErrors.push(err92);
 }
 errors++;
 }
-}
-if(data46.names !== undefined){
-let data47 = data46.names;
-if(Array.isArray(data47)){
-if(data47.length > 8){
-const err93 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+for(const key4 in data47){
+if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
+const err93 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1899,8 +1897,12 @@ vErrors.push(err93);
 }
 errors++;
 }
-if(data47.length < 1){
-const err94 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data47.names !== undefined){
+let data48 = data47.names;
+if(Array.isArray(data48)){
+if(data48.length > 8){
+const err94 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1909,10 +1911,8 @@ vErrors.push(err94);
 }
 errors++;
 }
-const len0 = data47.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data47[i0] !== "string"){
-const err95 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data48.length < 1){
+const err95 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1921,10 +1921,10 @@ vErrors.push(err95);
 }
 errors++;
 }
-}
-}
-else {
-const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len0 = data48.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data48[i0] !== "string"){
+const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1934,15 +1934,9 @@ vErrors.push(err96);
 errors++;
 }
 }
-if(data46.ranges !== undefined){
-let data49 = data46.ranges;
-if(Array.isArray(data49)){
-const len1 = data49.length;
-for(let i1=0; i1<len1; i1++){
-let data50 = data49[i1];
-if(Array.isArray(data50)){
-if(data50.length > 2){
-const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+else {
+const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1951,8 +1945,16 @@ vErrors.push(err97);
 }
 errors++;
 }
-if(data50.length < 2){
-const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data47.ranges !== undefined){
+let data50 = data47.ranges;
+if(Array.isArray(data50)){
+const len1 = data50.length;
+for(let i1=0; i1<len1; i1++){
+let data51 = data50[i1];
+if(Array.isArray(data51)){
+if(data51.length > 2){
+const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1961,11 +1963,8 @@ vErrors.push(err98);
 }
 errors++;
 }
-const len2 = data50.length;
-for(let i2=0; i2<len2; i2++){
-let data51 = data50[i2];
-if(!((typeof data51 == "number") && (isFinite(data51)))){
-const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data51.length < 2){
+const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -1974,10 +1973,11 @@ vErrors.push(err99);
 }
 errors++;
 }
-}
-}
-else {
-const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len2 = data51.length;
+for(let i2=0; i2<len2; i2++){
+let data52 = data51[i2];
+if(!((typeof data52 == "number") && (isFinite(data52)))){
+const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -1989,7 +1989,7 @@ errors++;
 }
 }
 else {
-const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -1999,14 +1999,9 @@ vErrors.push(err101);
 errors++;
 }
 }
-if(data46.bins !== undefined){
-let data52 = data46.bins;
-if(Array.isArray(data52)){
-const len3 = data52.length;
-for(let i3=0; i3<len3; i3++){
-let data53 = data52[i3];
-if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
-const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -2015,9 +2010,15 @@ vErrors.push(err102);
 }
 errors++;
 }
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 < 1 || isNaN(data53)){
-const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data47.bins !== undefined){
+let data53 = data47.bins;
+if(Array.isArray(data53)){
+const len3 = data53.length;
+for(let i3=0; i3<len3; i3++){
+let data54 = data53[i3];
+if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
+const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -2026,11 +2027,9 @@ vErrors.push(err103);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 1 || isNaN(data54)){
+const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -2041,8 +2040,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err105 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err105 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -2052,10 +2052,9 @@ vErrors.push(err105);
 errors++;
 }
 }
-if(data45.initialEvaluations !== undefined){
-let data54 = data45.initialEvaluations;
-if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
-const err106 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err106 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -2064,9 +2063,11 @@ vErrors.push(err106);
 }
 errors++;
 }
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 1 || isNaN(data54)){
-const err107 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data46.initialEvaluations !== undefined){
+let data55 = data46.initialEvaluations;
+if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
+const err107 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -2075,13 +2076,9 @@ vErrors.push(err107);
 }
 errors++;
 }
-}
-}
-if(data45.isoSigma !== undefined){
-let data55 = data45.isoSigma;
 if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 0 || isNaN(data55)){
-const err108 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data55 < 1 || isNaN(data55)){
+const err108 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -2091,8 +2088,12 @@ vErrors.push(err108);
 errors++;
 }
 }
-else {
-const err109 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data46.isoSigma !== undefined){
+let data56 = data46.isoSigma;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 < 0 || isNaN(data56)){
+const err109 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -2102,11 +2103,8 @@ vErrors.push(err109);
 errors++;
 }
 }
-if(data45.lineSigma !== undefined){
-let data56 = data45.lineSigma;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 < 0 || isNaN(data56)){
-const err110 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err110 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -2116,8 +2114,11 @@ vErrors.push(err110);
 errors++;
 }
 }
-else {
-const err111 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data46.lineSigma !== undefined){
+let data57 = data46.lineSigma;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 0 || isNaN(data57)){
+const err111 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -2127,9 +2128,8 @@ vErrors.push(err111);
 errors++;
 }
 }
-}
 else {
-const err112 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err112 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -2141,7 +2141,7 @@ errors++;
 }
 }
 else {
-const err113 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err113 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -2151,10 +2151,9 @@ vErrors.push(err113);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data57 = data.generationsWritten;
-if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
-const err114 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err114 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -2163,9 +2162,11 @@ vErrors.push(err114);
 }
 errors++;
 }
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 0 || isNaN(data57)){
-const err115 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data.generationsWritten !== undefined){
+let data58 = data.generationsWritten;
+if(!(((typeof data58 == "number") && (!(data58 % 1) && !isNaN(data58))) && (isFinite(data58)))){
+const err115 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -2174,18 +2175,9 @@ vErrors.push(err115);
 }
 errors++;
 }
-}
-}
-if(data.state !== undefined){
-let data58 = data.state;
-const _errs122 = errors;
-let valid18 = true;
-const _errs123 = errors;
-if(errors === _errs123){
-if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
-let missing0;
-if((data58.optimizer === undefined) && (missing0 = "optimizer")){
-const err116 = {};
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 < 0 || isNaN(data58)){
+const err116 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -2194,9 +2186,17 @@ vErrors.push(err116);
 }
 errors++;
 }
-else {
-if(data58.optimizer !== undefined){
-if(typeof data58.optimizer !== "string"){
+}
+}
+if(data.state !== undefined){
+let data59 = data.state;
+const _errs124 = errors;
+let valid18 = true;
+const _errs125 = errors;
+if(errors === _errs125){
+if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
+let missing0;
+if((data59.optimizer === undefined) && (missing0 = "optimizer")){
 const err117 = {};
 if(vErrors === null){
 vErrors = [err117];
@@ -2206,10 +2206,9 @@ vErrors.push(err117);
 }
 errors++;
 }
-}
-}
-}
 else {
+if(data59.optimizer !== undefined){
+if(typeof data59.optimizer !== "string"){
 const err118 = {};
 if(vErrors === null){
 vErrors = [err118];
@@ -2220,21 +2219,10 @@ vErrors.push(err118);
 errors++;
 }
 }
-var _valid0 = _errs123 === errors;
-errors = _errs122;
-if(vErrors !== null){
-if(_errs122){
-vErrors.length = _errs122;
+}
 }
 else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid0){
-const _errs127 = errors;
-if(!(data58 && typeof data58 == "object" && !Array.isArray(data58))){
-const err119 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err119 = {};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -2243,15 +2231,22 @@ vErrors.push(err119);
 }
 errors++;
 }
-var _valid0 = _errs127 === errors;
-valid18 = _valid0;
-ifClause0 = "then";
+}
+var _valid0 = _errs125 === errors;
+errors = _errs124;
+if(vErrors !== null){
+if(_errs124){
+vErrors.length = _errs124;
 }
 else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid0){
 const _errs129 = errors;
-if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
-if(data58.population === undefined){
-const err120 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+if(!(data59 && typeof data59 == "object" && !Array.isArray(data59))){
+const err120 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -2260,9 +2255,15 @@ vErrors.push(err120);
 }
 errors++;
 }
-if(data58.population !== undefined){
-if(!(Array.isArray(data58.population))){
-const err121 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+var _valid0 = _errs129 === errors;
+valid18 = _valid0;
+ifClause0 = "then";
+}
+else {
+const _errs131 = errors;
+if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
+if(data59.population === undefined){
+const err121 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -2271,10 +2272,9 @@ vErrors.push(err121);
 }
 errors++;
 }
-}
-}
-else {
-const err122 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data59.population !== undefined){
+if(!(Array.isArray(data59.population))){
+const err122 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -2283,12 +2283,10 @@ vErrors.push(err122);
 }
 errors++;
 }
-var _valid0 = _errs129 === errors;
-valid18 = _valid0;
-ifClause0 = "else";
 }
-if(!valid18){
-const err123 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+}
+else {
+const err123 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -2297,9 +2295,12 @@ vErrors.push(err123);
 }
 errors++;
 }
-if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
-if(data58.generation === undefined){
-const err124 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+var _valid0 = _errs131 === errors;
+valid18 = _valid0;
+ifClause0 = "else";
+}
+if(!valid18){
+const err124 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -2308,8 +2309,9 @@ vErrors.push(err124);
 }
 errors++;
 }
-if(data58.best === undefined){
-const err125 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
+if(data59.generation === undefined){
+const err125 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -2318,8 +2320,8 @@ vErrors.push(err125);
 }
 errors++;
 }
-if(data58.random === undefined){
-const err126 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+if(data59.best === undefined){
+const err126 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -2328,10 +2330,8 @@ vErrors.push(err126);
 }
 errors++;
 }
-if(data58.optimizer !== undefined){
-let data61 = data58.optimizer;
-if(!((data61 === "cmaes") || (data61 === "map-elites"))){
-const err127 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data59.random === undefined){
+const err127 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -2340,11 +2340,10 @@ vErrors.push(err127);
 }
 errors++;
 }
-}
-if(data58.evaluations !== undefined){
-let data62 = data58.evaluations;
-if(!(((typeof data62 == "number") && (!(data62 % 1) && !isNaN(data62))) && (isFinite(data62)))){
-const err128 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data59.optimizer !== undefined){
+let data62 = data59.optimizer;
+if(!((data62 === "cmaes") || (data62 === "map-elites"))){
+const err128 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -2353,9 +2352,11 @@ vErrors.push(err128);
 }
 errors++;
 }
-if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 < 0 || isNaN(data62)){
-const err129 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data59.evaluations !== undefined){
+let data63 = data59.evaluations;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err129 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -2364,12 +2365,9 @@ vErrors.push(err129);
 }
 errors++;
 }
-}
-}
-if(data58.generation !== undefined){
-let data63 = data58.generation;
-if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
-const err130 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 < 0 || isNaN(data63)){
+const err130 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -2378,9 +2376,12 @@ vErrors.push(err130);
 }
 errors++;
 }
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 < 0 || isNaN(data63)){
-const err131 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data59.generation !== undefined){
+let data64 = data59.generation;
+if(!(((typeof data64 == "number") && (!(data64 % 1) && !isNaN(data64))) && (isFinite(data64)))){
+const err131 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -2389,17 +2390,9 @@ vErrors.push(err131);
 }
 errors++;
 }
-}
-}
-if(data58.population !== undefined){
-let data64 = data58.population;
-if(Array.isArray(data64)){
-const len4 = data64.length;
-for(let i4=0; i4<len4; i4++){
-let data65 = data64[i4];
-if(data65 && typeof data65 == "object" && !Array.isArray(data65)){
-if(data65.chromosome === undefined){
-const err132 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 < 0 || isNaN(data64)){
+const err132 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -2408,8 +2401,17 @@ vErrors.push(err132);
 }
 errors++;
 }
-if(data65.generation === undefined){
-const err133 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data59.population !== undefined){
+let data65 = data59.population;
+if(Array.isArray(data65)){
+const len4 = data65.length;
+for(let i4=0; i4<len4; i4++){
+let data66 = data65[i4];
+if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
+if(data66.chromosome === undefined){
+const err133 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -2418,14 +2420,8 @@ vErrors.push(err133);
 }
 errors++;
 }
-if(data65.chromosome !== undefined){
-let data66 = data65.chromosome;
-if(Array.isArray(data66)){
-const len5 = data66.length;
-for(let i5=0; i5<len5; i5++){
-let data67 = data66[i5];
-if(!((typeof data67 == "number") && (isFinite(data67)))){
-const err134 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data66.generation === undefined){
+const err134 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -2434,10 +2430,14 @@ vErrors.push(err134);
 }
 errors++;
 }
-}
-}
-else {
-const err135 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data66.chromosome !== undefined){
+let data67 = data66.chromosome;
+if(Array.isArray(data67)){
+const len5 = data67.length;
+for(let i5=0; i5<len5; i5++){
+let data68 = data67[i5];
+if(!((typeof data68 == "number") && (isFinite(data68)))){
+const err135 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -2447,10 +2447,9 @@ vErrors.push(err135);
 errors++;
 }
 }
-if(data65.score !== undefined){
-let data68 = data65.score;
-if(!((typeof data68 == "number") && (isFinite(data68)))){
-const err136 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err136 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -2460,10 +2459,10 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data65.fitness !== undefined){
-let data69 = data65.fitness;
+if(data66.score !== undefined){
+let data69 = data66.score;
 if(!((typeof data69 == "number") && (isFinite(data69)))){
-const err137 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err137 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -2473,10 +2472,10 @@ vErrors.push(err137);
 errors++;
 }
 }
-if(data65.generation !== undefined){
-let data70 = data65.generation;
-if(!(((typeof data70 == "number") && (!(data70 % 1) && !isNaN(data70))) && (isFinite(data70)))){
-const err138 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data66.fitness !== undefined){
+let data70 = data66.fitness;
+if(!((typeof data70 == "number") && (isFinite(data70)))){
+const err138 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -2485,9 +2484,11 @@ vErrors.push(err138);
 }
 errors++;
 }
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 < 0 || isNaN(data70)){
-const err139 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data66.generation !== undefined){
+let data71 = data66.generation;
+if(!(((typeof data71 == "number") && (!(data71 % 1) && !isNaN(data71))) && (isFinite(data71)))){
+const err139 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -2496,12 +2497,9 @@ vErrors.push(err139);
 }
 errors++;
 }
-}
-}
-if(data65.details !== undefined){
-let data71 = data65.details;
-if(!(data71 && typeof data71 == "object" && !Array.isArray(data71))){
-const err140 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 < 0 || isNaN(data71)){
+const err140 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -2512,8 +2510,10 @@ errors++;
 }
 }
 }
-else {
-const err141 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data66.details !== undefined){
+let data72 = data66.details;
+if(!(data72 && typeof data72 == "object" && !Array.isArray(data72))){
+const err141 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -2525,7 +2525,7 @@ errors++;
 }
 }
 else {
-const err142 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err142 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -2535,15 +2535,9 @@ vErrors.push(err142);
 errors++;
 }
 }
-if(data58.best !== undefined){
-let data72 = data58.best;
-if(Array.isArray(data72)){
-const len6 = data72.length;
-for(let i6=0; i6<len6; i6++){
-let data73 = data72[i6];
-if(data73 && typeof data73 == "object" && !Array.isArray(data73)){
-if(data73.chromosome === undefined){
-const err143 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+}
+else {
+const err143 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -2552,8 +2546,16 @@ vErrors.push(err143);
 }
 errors++;
 }
-if(data73.generation === undefined){
-const err144 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+if(data59.best !== undefined){
+let data73 = data59.best;
+if(Array.isArray(data73)){
+const len6 = data73.length;
+for(let i6=0; i6<len6; i6++){
+let data74 = data73[i6];
+if(data74 && typeof data74 == "object" && !Array.isArray(data74)){
+if(data74.chromosome === undefined){
+const err144 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -2562,14 +2564,8 @@ vErrors.push(err144);
 }
 errors++;
 }
-if(data73.chromosome !== undefined){
-let data74 = data73.chromosome;
-if(Array.isArray(data74)){
-const len7 = data74.length;
-for(let i7=0; i7<len7; i7++){
-let data75 = data74[i7];
-if(!((typeof data75 == "number") && (isFinite(data75)))){
-const err145 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data74.generation === undefined){
+const err145 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -2578,10 +2574,14 @@ vErrors.push(err145);
 }
 errors++;
 }
-}
-}
-else {
-const err146 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data74.chromosome !== undefined){
+let data75 = data74.chromosome;
+if(Array.isArray(data75)){
+const len7 = data75.length;
+for(let i7=0; i7<len7; i7++){
+let data76 = data75[i7];
+if(!((typeof data76 == "number") && (isFinite(data76)))){
+const err146 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -2591,10 +2591,9 @@ vErrors.push(err146);
 errors++;
 }
 }
-if(data73.score !== undefined){
-let data76 = data73.score;
-if(!((typeof data76 == "number") && (isFinite(data76)))){
-const err147 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err147 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -2604,10 +2603,10 @@ vErrors.push(err147);
 errors++;
 }
 }
-if(data73.fitness !== undefined){
-let data77 = data73.fitness;
+if(data74.score !== undefined){
+let data77 = data74.score;
 if(!((typeof data77 == "number") && (isFinite(data77)))){
-const err148 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err148 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -2617,10 +2616,10 @@ vErrors.push(err148);
 errors++;
 }
 }
-if(data73.generation !== undefined){
-let data78 = data73.generation;
-if(!(((typeof data78 == "number") && (!(data78 % 1) && !isNaN(data78))) && (isFinite(data78)))){
-const err149 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data74.fitness !== undefined){
+let data78 = data74.fitness;
+if(!((typeof data78 == "number") && (isFinite(data78)))){
+const err149 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -2629,9 +2628,11 @@ vErrors.push(err149);
 }
 errors++;
 }
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 < 0 || isNaN(data78)){
-const err150 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data74.generation !== undefined){
+let data79 = data74.generation;
+if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
+const err150 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -2640,12 +2641,9 @@ vErrors.push(err150);
 }
 errors++;
 }
-}
-}
-if(data73.details !== undefined){
-let data79 = data73.details;
-if(!(data79 && typeof data79 == "object" && !Array.isArray(data79))){
-const err151 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 < 0 || isNaN(data79)){
+const err151 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -2656,8 +2654,10 @@ errors++;
 }
 }
 }
-else {
-const err152 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data74.details !== undefined){
+let data80 = data74.details;
+if(!(data80 && typeof data80 == "object" && !Array.isArray(data80))){
+const err152 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -2669,7 +2669,7 @@ errors++;
 }
 }
 else {
-const err153 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err153 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -2679,11 +2679,9 @@ vErrors.push(err153);
 errors++;
 }
 }
-if(data58.random !== undefined){
-let data80 = data58.random;
-if(Array.isArray(data80)){
-if(data80.length > 4){
-const err154 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+else {
+const err154 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -2692,8 +2690,12 @@ vErrors.push(err154);
 }
 errors++;
 }
-if(data80.length < 4){
-const err155 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+if(data59.random !== undefined){
+let data81 = data59.random;
+if(Array.isArray(data81)){
+if(data81.length > 4){
+const err155 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -2702,11 +2704,8 @@ vErrors.push(err155);
 }
 errors++;
 }
-const len8 = data80.length;
-for(let i8=0; i8<len8; i8++){
-let data81 = data80[i8];
-if(!(((typeof data81 == "number") && (!(data81 % 1) && !isNaN(data81))) && (isFinite(data81)))){
-const err156 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data81.length < 4){
+const err156 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -2715,9 +2714,11 @@ vErrors.push(err156);
 }
 errors++;
 }
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 > 4294967295 || isNaN(data81)){
-const err157 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+const len8 = data81.length;
+for(let i8=0; i8<len8; i8++){
+let data82 = data81[i8];
+if(!(((typeof data82 == "number") && (!(data82 % 1) && !isNaN(data82))) && (isFinite(data82)))){
+const err157 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -2726,8 +2727,9 @@ vErrors.push(err157);
 }
 errors++;
 }
-if(data81 < 0 || isNaN(data81)){
-const err158 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 > 4294967295 || isNaN(data82)){
+const err158 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -2736,11 +2738,8 @@ vErrors.push(err158);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err159 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data82 < 0 || isNaN(data82)){
+const err159 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -2751,8 +2750,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err160 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err160 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -2764,12 +2764,24 @@ errors++;
 }
 }
 else {
-const err161 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err161 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err161];
 }
 else {
 vErrors.push(err161);
+}
+errors++;
+}
+}
+}
+else {
+const err162 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err162];
+}
+else {
+vErrors.push(err162);
 }
 errors++;
 }
@@ -3576,9 +3588,9 @@ vErrors.push(err63);
 errors++;
 }
 }
-}
-else {
-const err64 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data19.elitist !== undefined){
+if(typeof data19.elitist !== "boolean"){
+const err64 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -3588,12 +3600,9 @@ vErrors.push(err64);
 errors++;
 }
 }
-if(data.mapElites !== undefined){
-let data31 = data.mapElites;
-if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
-for(const key3 in data31){
-if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
-const err65 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+}
+else {
+const err65 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -3603,11 +3612,12 @@ vErrors.push(err65);
 errors++;
 }
 }
-if(data31.descriptor !== undefined){
-let data32 = data31.descriptor;
+if(data.mapElites !== undefined){
+let data32 = data.mapElites;
 if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
-if(data32.names === undefined){
-const err66 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+for(const key3 in data32){
+if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
+const err66 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -3616,8 +3626,12 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data32.bins === undefined){
-const err67 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data32.descriptor !== undefined){
+let data33 = data32.descriptor;
+if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
+if(data33.names === undefined){
+const err67 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -3626,9 +3640,8 @@ vErrors.push(err67);
 }
 errors++;
 }
-for(const key4 in data32){
-if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
-const err68 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(data33.bins === undefined){
+const err68 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -3637,12 +3650,9 @@ vErrors.push(err68);
 }
 errors++;
 }
-}
-if(data32.names !== undefined){
-let data33 = data32.names;
-if(Array.isArray(data33)){
-if(data33.length > 8){
-const err69 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+for(const key4 in data33){
+if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
+const err69 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -3651,8 +3661,12 @@ vErrors.push(err69);
 }
 errors++;
 }
-if(data33.length < 1){
-const err70 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data33.names !== undefined){
+let data34 = data33.names;
+if(Array.isArray(data34)){
+if(data34.length > 8){
+const err70 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -3661,10 +3675,8 @@ vErrors.push(err70);
 }
 errors++;
 }
-const len0 = data33.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data33[i0] !== "string"){
-const err71 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data34.length < 1){
+const err71 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -3673,10 +3685,10 @@ vErrors.push(err71);
 }
 errors++;
 }
-}
-}
-else {
-const err72 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len0 = data34.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data34[i0] !== "string"){
+const err72 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3686,15 +3698,9 @@ vErrors.push(err72);
 errors++;
 }
 }
-if(data32.ranges !== undefined){
-let data35 = data32.ranges;
-if(Array.isArray(data35)){
-const len1 = data35.length;
-for(let i1=0; i1<len1; i1++){
-let data36 = data35[i1];
-if(Array.isArray(data36)){
-if(data36.length > 2){
-const err73 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+else {
+const err73 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3703,8 +3709,16 @@ vErrors.push(err73);
 }
 errors++;
 }
-if(data36.length < 2){
-const err74 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data33.ranges !== undefined){
+let data36 = data33.ranges;
+if(Array.isArray(data36)){
+const len1 = data36.length;
+for(let i1=0; i1<len1; i1++){
+let data37 = data36[i1];
+if(Array.isArray(data37)){
+if(data37.length > 2){
+const err74 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3713,11 +3727,8 @@ vErrors.push(err74);
 }
 errors++;
 }
-const len2 = data36.length;
-for(let i2=0; i2<len2; i2++){
-let data37 = data36[i2];
-if(!((typeof data37 == "number") && (isFinite(data37)))){
-const err75 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data37.length < 2){
+const err75 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3726,10 +3737,11 @@ vErrors.push(err75);
 }
 errors++;
 }
-}
-}
-else {
-const err76 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len2 = data37.length;
+for(let i2=0; i2<len2; i2++){
+let data38 = data37[i2];
+if(!((typeof data38 == "number") && (isFinite(data38)))){
+const err76 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3741,7 +3753,7 @@ errors++;
 }
 }
 else {
-const err77 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err77 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3751,14 +3763,9 @@ vErrors.push(err77);
 errors++;
 }
 }
-if(data32.bins !== undefined){
-let data38 = data32.bins;
-if(Array.isArray(data38)){
-const len3 = data38.length;
-for(let i3=0; i3<len3; i3++){
-let data39 = data38[i3];
-if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
-const err78 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err78 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -3767,9 +3774,15 @@ vErrors.push(err78);
 }
 errors++;
 }
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 1 || isNaN(data39)){
-const err79 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data33.bins !== undefined){
+let data39 = data33.bins;
+if(Array.isArray(data39)){
+const len3 = data39.length;
+for(let i3=0; i3<len3; i3++){
+let data40 = data39[i3];
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err79 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -3778,11 +3791,9 @@ vErrors.push(err79);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err80 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 1 || isNaN(data40)){
+const err80 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -3793,8 +3804,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err81 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err81 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -3804,10 +3816,9 @@ vErrors.push(err81);
 errors++;
 }
 }
-if(data31.initialEvaluations !== undefined){
-let data40 = data31.initialEvaluations;
-if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
-const err82 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err82 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -3816,9 +3827,11 @@ vErrors.push(err82);
 }
 errors++;
 }
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 1 || isNaN(data40)){
-const err83 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data32.initialEvaluations !== undefined){
+let data41 = data32.initialEvaluations;
+if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
+const err83 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -3827,13 +3840,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-}
-}
-if(data31.isoSigma !== undefined){
-let data41 = data31.isoSigma;
 if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 0 || isNaN(data41)){
-const err84 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data41 < 1 || isNaN(data41)){
+const err84 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -3843,8 +3852,12 @@ vErrors.push(err84);
 errors++;
 }
 }
-else {
-const err85 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data32.isoSigma !== undefined){
+let data42 = data32.isoSigma;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err85 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -3854,11 +3867,8 @@ vErrors.push(err85);
 errors++;
 }
 }
-if(data31.lineSigma !== undefined){
-let data42 = data31.lineSigma;
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 0 || isNaN(data42)){
-const err86 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err86 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -3868,8 +3878,11 @@ vErrors.push(err86);
 errors++;
 }
 }
-else {
-const err87 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data32.lineSigma !== undefined){
+let data43 = data32.lineSigma;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 0 || isNaN(data43)){
+const err87 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -3879,9 +3892,8 @@ vErrors.push(err87);
 errors++;
 }
 }
-}
 else {
-const err88 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err88 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -3893,12 +3905,24 @@ errors++;
 }
 }
 else {
-const err89 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err89 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err89];
 }
 else {
 vErrors.push(err89);
+}
+errors++;
+}
+}
+}
+else {
+const err90 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err90];
+}
+else {
+vErrors.push(err90);
 }
 errors++;
 }
@@ -5023,9 +5047,9 @@ vErrors.push(err89);
 errors++;
 }
 }
-}
-else {
-const err90 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data34.elitist !== undefined){
+if(typeof data34.elitist !== "boolean"){
+const err90 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -5035,12 +5059,9 @@ vErrors.push(err90);
 errors++;
 }
 }
-if(data14.mapElites !== undefined){
-let data46 = data14.mapElites;
-if(data46 && typeof data46 == "object" && !Array.isArray(data46)){
-for(const key3 in data46){
-if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
-const err91 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+}
+else {
+const err91 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -5050,11 +5071,12 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data46.descriptor !== undefined){
-let data47 = data46.descriptor;
+if(data14.mapElites !== undefined){
+let data47 = data14.mapElites;
 if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
-if(data47.names === undefined){
-const err92 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+for(const key3 in data47){
+if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
+const err92 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -5063,8 +5085,12 @@ vErrors.push(err92);
 }
 errors++;
 }
-if(data47.bins === undefined){
-const err93 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data47.descriptor !== undefined){
+let data48 = data47.descriptor;
+if(data48 && typeof data48 == "object" && !Array.isArray(data48)){
+if(data48.names === undefined){
+const err93 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -5073,9 +5099,8 @@ vErrors.push(err93);
 }
 errors++;
 }
-for(const key4 in data47){
-if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
-const err94 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(data48.bins === undefined){
+const err94 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -5084,12 +5109,9 @@ vErrors.push(err94);
 }
 errors++;
 }
-}
-if(data47.names !== undefined){
-let data48 = data47.names;
-if(Array.isArray(data48)){
-if(data48.length > 8){
-const err95 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+for(const key4 in data48){
+if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
+const err95 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -5098,8 +5120,12 @@ vErrors.push(err95);
 }
 errors++;
 }
-if(data48.length < 1){
-const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data48.names !== undefined){
+let data49 = data48.names;
+if(Array.isArray(data49)){
+if(data49.length > 8){
+const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -5108,10 +5134,8 @@ vErrors.push(err96);
 }
 errors++;
 }
-const len1 = data48.length;
-for(let i1=0; i1<len1; i1++){
-if(typeof data48[i1] !== "string"){
-const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data49.length < 1){
+const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -5120,10 +5144,10 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-}
-else {
-const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len1 = data49.length;
+for(let i1=0; i1<len1; i1++){
+if(typeof data49[i1] !== "string"){
+const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -5133,15 +5157,9 @@ vErrors.push(err98);
 errors++;
 }
 }
-if(data47.ranges !== undefined){
-let data50 = data47.ranges;
-if(Array.isArray(data50)){
-const len2 = data50.length;
-for(let i2=0; i2<len2; i2++){
-let data51 = data50[i2];
-if(Array.isArray(data51)){
-if(data51.length > 2){
-const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+else {
+const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -5150,8 +5168,16 @@ vErrors.push(err99);
 }
 errors++;
 }
-if(data51.length < 2){
-const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data48.ranges !== undefined){
+let data51 = data48.ranges;
+if(Array.isArray(data51)){
+const len2 = data51.length;
+for(let i2=0; i2<len2; i2++){
+let data52 = data51[i2];
+if(Array.isArray(data52)){
+if(data52.length > 2){
+const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -5160,11 +5186,8 @@ vErrors.push(err100);
 }
 errors++;
 }
-const len3 = data51.length;
-for(let i3=0; i3<len3; i3++){
-let data52 = data51[i3];
-if(!((typeof data52 == "number") && (isFinite(data52)))){
-const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.length < 2){
+const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -5173,10 +5196,11 @@ vErrors.push(err101);
 }
 errors++;
 }
-}
-}
-else {
-const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len3 = data52.length;
+for(let i3=0; i3<len3; i3++){
+let data53 = data52[i3];
+if(!((typeof data53 == "number") && (isFinite(data53)))){
+const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -5188,7 +5212,7 @@ errors++;
 }
 }
 else {
-const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -5198,14 +5222,9 @@ vErrors.push(err103);
 errors++;
 }
 }
-if(data47.bins !== undefined){
-let data53 = data47.bins;
-if(Array.isArray(data53)){
-const len4 = data53.length;
-for(let i4=0; i4<len4; i4++){
-let data54 = data53[i4];
-if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
-const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -5214,9 +5233,15 @@ vErrors.push(err104);
 }
 errors++;
 }
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 1 || isNaN(data54)){
-const err105 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data48.bins !== undefined){
+let data54 = data48.bins;
+if(Array.isArray(data54)){
+const len4 = data54.length;
+for(let i4=0; i4<len4; i4++){
+let data55 = data54[i4];
+if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
+const err105 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -5225,11 +5250,9 @@ vErrors.push(err105);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err106 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 1 || isNaN(data55)){
+const err106 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -5240,8 +5263,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err107 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err107 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -5251,10 +5275,9 @@ vErrors.push(err107);
 errors++;
 }
 }
-if(data46.initialEvaluations !== undefined){
-let data55 = data46.initialEvaluations;
-if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
-const err108 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err108 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -5263,9 +5286,11 @@ vErrors.push(err108);
 }
 errors++;
 }
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 1 || isNaN(data55)){
-const err109 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data47.initialEvaluations !== undefined){
+let data56 = data47.initialEvaluations;
+if(!(((typeof data56 == "number") && (!(data56 % 1) && !isNaN(data56))) && (isFinite(data56)))){
+const err109 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -5274,13 +5299,9 @@ vErrors.push(err109);
 }
 errors++;
 }
-}
-}
-if(data46.isoSigma !== undefined){
-let data56 = data46.isoSigma;
 if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 < 0 || isNaN(data56)){
-const err110 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data56 < 1 || isNaN(data56)){
+const err110 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -5290,8 +5311,12 @@ vErrors.push(err110);
 errors++;
 }
 }
-else {
-const err111 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data47.isoSigma !== undefined){
+let data57 = data47.isoSigma;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 0 || isNaN(data57)){
+const err111 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -5301,11 +5326,8 @@ vErrors.push(err111);
 errors++;
 }
 }
-if(data46.lineSigma !== undefined){
-let data57 = data46.lineSigma;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 0 || isNaN(data57)){
-const err112 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err112 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -5315,8 +5337,11 @@ vErrors.push(err112);
 errors++;
 }
 }
-else {
-const err113 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data47.lineSigma !== undefined){
+let data58 = data47.lineSigma;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 < 0 || isNaN(data58)){
+const err113 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -5326,9 +5351,8 @@ vErrors.push(err113);
 errors++;
 }
 }
-}
 else {
-const err114 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err114 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -5340,7 +5364,7 @@ errors++;
 }
 }
 else {
-const err115 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err115 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -5350,11 +5374,9 @@ vErrors.push(err115);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data58 = data.engine;
-if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
-if(data58.name === undefined){
-const err116 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+}
+else {
+const err116 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -5363,8 +5385,12 @@ vErrors.push(err116);
 }
 errors++;
 }
-if(data58.version === undefined){
-const err117 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+if(data.engine !== undefined){
+let data59 = data.engine;
+if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
+if(data59.name === undefined){
+const err117 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -5373,11 +5399,8 @@ vErrors.push(err117);
 }
 errors++;
 }
-if(data58.name !== undefined){
-let data59 = data58.name;
-if(typeof data59 === "string"){
-if(func2(data59) < 1){
-const err118 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data59.version === undefined){
+const err118 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -5386,9 +5409,11 @@ vErrors.push(err118);
 }
 errors++;
 }
-}
-else {
-const err119 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data59.name !== undefined){
+let data60 = data59.name;
+if(typeof data60 === "string"){
+if(func2(data60) < 1){
+const err119 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -5398,11 +5423,8 @@ vErrors.push(err119);
 errors++;
 }
 }
-if(data58.version !== undefined){
-let data60 = data58.version;
-if(typeof data60 === "string"){
-if(func2(data60) < 1){
-const err120 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+else {
+const err120 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -5412,8 +5434,11 @@ vErrors.push(err120);
 errors++;
 }
 }
-else {
-const err121 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data59.version !== undefined){
+let data61 = data59.version;
+if(typeof data61 === "string"){
+if(func2(data61) < 1){
+const err121 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -5423,9 +5448,8 @@ vErrors.push(err121);
 errors++;
 }
 }
-if(data58.build !== undefined){
-if(typeof data58.build !== "string"){
-const err122 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err122 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -5435,9 +5459,9 @@ vErrors.push(err122);
 errors++;
 }
 }
-}
-else {
-const err123 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data59.build !== undefined){
+if(typeof data59.build !== "string"){
+const err123 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -5447,12 +5471,9 @@ vErrors.push(err123);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data62 = data.runtime;
-if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
-if(data62.node !== undefined){
-if(typeof data62.node !== "string"){
-const err124 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err124 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -5462,9 +5483,12 @@ vErrors.push(err124);
 errors++;
 }
 }
-if(data62.v8 !== undefined){
-if(typeof data62.v8 !== "string"){
-const err125 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.runtime !== undefined){
+let data63 = data.runtime;
+if(data63 && typeof data63 == "object" && !Array.isArray(data63)){
+if(data63.node !== undefined){
+if(typeof data63.node !== "string"){
+const err125 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -5474,9 +5498,9 @@ vErrors.push(err125);
 errors++;
 }
 }
-if(data62.userAgent !== undefined){
-if(typeof data62.userAgent !== "string"){
-const err126 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data63.v8 !== undefined){
+if(typeof data63.v8 !== "string"){
+const err126 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -5486,9 +5510,9 @@ vErrors.push(err126);
 errors++;
 }
 }
-}
-else {
-const err127 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data63.userAgent !== undefined){
+if(typeof data63.userAgent !== "string"){
+const err127 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -5498,9 +5522,9 @@ vErrors.push(err127);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err128 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err128 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -5510,14 +5534,26 @@ vErrors.push(err128);
 errors++;
 }
 }
-}
-else {
-const err129 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err129 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err129];
 }
 else {
 vErrors.push(err129);
+}
+errors++;
+}
+}
+}
+else {
+const err130 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err130];
+}
+else {
+vErrors.push(err130);
 }
 errors++;
 }

@@ -56,6 +56,36 @@ describe('checkpoint and resume', () => {
     expect(lines(dir)).toBe(60);
   });
 
+  // Every optimizer beyond the GA, through the same kills, with a budget of
+  // evaluations instead of generations. MAP-Elites' archive.json must come
+  // out byte for byte too.
+  it.each([
+    ['cmaes', ['--preset', 'mudfish', '--optimizer', 'cmaes', '--evaluations', '520', '--seed', '4', '--quiet']],
+    ['map-elites', ['--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '700', '--seed', '4', '--quiet']],
+  ])('resumes a %s run to its uninterrupted result after SIGKILLs', async (optimizer, args) => {
+    const cwd = mkdtempSync(join(tmpdir(), `skelevo-resume-${optimizer}-`));
+    const full = spawnSync(process.execPath, [BIN, 'evolve', ...args, '--workers', '1', '--out', 'full'], { cwd, encoding: 'utf8' });
+    expect(full.stderr).toBe('');
+    expect(full.status).toBe(0);
+    const total = lines(join(cwd, 'full'));
+    const dir = join(cwd, 'cut');
+    const killed = [];
+    let r = await runAndKill([...args, '--workers', '1', '--out', 'cut'], cwd, dir, Math.floor(total / 3));
+    killed.push(r.signal);
+    r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '2'], cwd, dir, Math.floor((2 * total) / 3));
+    killed.push(r.signal);
+    expect(killed.filter((sig) => sig === 'SIGKILL').length).toBeGreaterThanOrEqual(1);
+    const last = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(last.stderr).toBe('');
+    expect(last.status).toBe(0);
+    expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
+    expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
+    expect(JSON.parse(readFileSync(join(dir, 'elite.json'), 'utf8')).config.optimizer).toBe(optimizer);
+    if (optimizer === 'map-elites') {
+      expect(readFileSync(join(dir, 'archive.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'archive.json'), 'utf8'));
+    }
+  });
+
   it('refuses to resume a directory without a checkpoint, a damaged checkpoint, or on another engine', () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-bad-'));
     const none = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'nothing'], { cwd, encoding: 'utf8' });

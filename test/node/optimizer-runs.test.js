@@ -1,0 +1,154 @@
+// Runs with each optimizer, end to end: the same seed gives byte-identical
+// files on any number of worker threads, the budget of evaluations ends the
+// run, elites record their optimizer and replay exactly, and a MAP-Elites
+// run's archive.json holds complete elite documents.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { runEvolution, readCheckpoint } from '../../lib/node/run.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
+import { replayElite } from '../../lib/replay.js';
+import { readArchiveFile, diverseCells } from '../../lib/node/archive-files.js';
+import { itWith } from '../support/requirements.js';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+const withoutTimes = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n')
+  .map((l) => { const { seconds, ...g } = JSON.parse(l); return JSON.stringify(g); }).join('\n');
+
+let engine;
+beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
+
+async function run(config, workers, extra = {}) {
+  const outDir = mkdtempSync(join(tmpdir(), `skelevo-opt-${config.optimizer}-${workers}-`));
+  const summary = await runEvolution({ model: loadPreset('spider'), engine: 'box2d-wasm', config, outDir, workers, archiveMedia: false, ...extra });
+  return { outDir, summary, elite: readFileSync(join(outDir, 'elite.json'), 'utf8'), generations: withoutTimes(outDir) };
+}
+
+describe.each([
+  ['cmaes', { optimizer: 'cmaes', seed: 3, evaluations: 300 }],
+  ['map-elites', { optimizer: 'map-elites', seed: 3, evaluations: 300 }],
+])('%s runs', (name, config) => {
+  const runs = {};
+
+  it.each([1, 2, 3])('give the same elite.json and generations.jsonl, byte for byte, on %i worker(s)', async (workers) => {
+    runs[workers] = await run(config, workers);
+    if (workers === 1) return;
+    expect(runs[workers].elite).toBe(runs[1].elite);
+    expect(runs[workers].generations).toBe(runs[1].generations);
+    if (name === 'map-elites') {
+      expect(readFileSync(join(runs[workers].outDir, 'archive.json'), 'utf8')).toBe(readFileSync(join(runs[1].outDir, 'archive.json'), 'utf8'));
+    }
+  });
+
+  it('stops at the first generation that reaches the budget, and counts every evaluation', async () => {
+    const { summary, outDir } = runs[1] ?? await run(config, 1);
+    const lines = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+    const total = lines.reduce((a, l) => a + l.evaluations, 0);
+    expect(total).toBe(summary.evaluations);
+    expect(total).toBeGreaterThanOrEqual(300);
+    expect(total - lines.at(-1).evaluations).toBeLessThan(300);
+    expect(summary.stopped).toBe(false);
+    expect(summary.generations).toBe(lines.length);
+    // generations was set from the budget, so only the budget bound
+    expect(JSON.parse(readFileSync(join(outDir, 'config.json'), 'utf8')).config.generations).toBe(300);
+  });
+
+  it('records its optimizer in the elite, which replays exactly, and checkpoints a state resume accepts', async () => {
+    const { elite, outDir } = runs[1] ?? await run(config, 1);
+    const doc = JSON.parse(elite);
+    expect(doc.config.optimizer).toBe(name);
+    expect(replayElite(doc, engine).matches).toBe(true);
+    const cp = readCheckpoint(outDir);
+    expect(cp.doc.state.optimizer).toBe(name);
+    expect(cp.config).toEqual(doc.config);
+  });
+});
+
+describe('a MAP-Elites run', () => {
+  let outDir;
+  beforeAll(async () => {
+    outDir = mkdtempSync(join(tmpdir(), 'skelevo-archive-'));
+    await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', config: { optimizer: 'map-elites', seed: 2, evaluations: 400 }, outDir, workers: 1, archiveMedia: false });
+  });
+
+  it('writes archive.json: every cell a complete elite document that replays to its recorded fitness', () => {
+    const doc = readArchiveFile(join(outDir, 'archive.json'));
+    expect(doc.cells.length).toBeGreaterThan(20);
+    expect(doc.descriptor.names).toEqual(['time', 'drive']);
+    const last = JSON.parse(readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n').at(-1));
+    expect(doc.coverage).toBe(last.coverage);
+    expect(doc.qdScore).toBe(last.qdScore);
+    expect(doc.cells.map((c) => c.index)).toEqual([...doc.cells.map((c) => c.index)].sort((a, b) => a - b));
+    for (const c of doc.cells.slice(0, 6)) {
+      expect(Object.keys(c).sort()).toEqual(['bin', 'descriptor', 'elite', 'index']);
+      expect(c.elite.config.optimizer).toBe('map-elites');
+      expect(replayElite(c.elite, engine).matches).toBe(true);
+    }
+    // the run's elite is the archive's best
+    const best = Math.max(...doc.cells.map((c) => c.elite.fitness.total));
+    expect(JSON.parse(readFileSync(join(outDir, 'elite.json'), 'utf8')).fitness.total).toBe(best);
+  });
+
+  it('reports coverage and QD-score on every line of generations.jsonl, never decreasing', () => {
+    const lines = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+    for (let i = 1; i < lines.length; i++) {
+      expect(lines[i].coverage).toBeGreaterThanOrEqual(lines[i - 1].coverage);
+      expect(lines[i].qdScore).toBeGreaterThanOrEqual(lines[i - 1].qdScore);
+    }
+  });
+
+  it('chooses gallery cells far apart, those at the goal first', () => {
+    const doc = readArchiveFile(join(outDir, 'archive.json'));
+    const picked = diverseCells(doc.cells, 4);
+    expect(new Set(picked.map((c) => c.index)).size).toBe(picked.length);
+    const atGoal = doc.cells.filter((c) => c.elite.goalReached).length;
+    picked.slice(0, Math.min(4, atGoal)).forEach((c) => expect(c.elite.goalReached).toBe(true));
+  });
+
+  itWith(['canvas'], 'draws archive.png and gallery.gif with the CLI, and `skelevo replay` takes a cell as it is', () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-archive-cli-'));
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '200', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(r.stdout).toMatch(/wrote .*archive\.json/);
+    expect(readdirSync(join(cwd, 'run')).sort()).toEqual(['archive.json', 'archive.png', 'checkpoint.json', 'config.json', 'elite.json', 'gallery.gif', 'generations.jsonl']);
+    const png = readFileSync(join(cwd, 'run', 'archive.png'));
+    expect(png.subarray(1, 4).toString()).toBe('PNG');
+    expect(readFileSync(join(cwd, 'run', 'gallery.gif')).subarray(0, 6).toString()).toBe('GIF89a');
+    const doc = readArchiveFile(join(cwd, 'run', 'archive.json'));
+    const cell = doc.cells.at(-1);
+    const file = join(cwd, 'cell.json');
+    writeFileSync(file, JSON.stringify(cell.elite));
+    const replay = spawnSync(process.execPath, [BIN, 'replay', file], { cwd, encoding: 'utf8' });
+    expect(replay.status).toBe(0);
+    expect(replay.stdout).toMatch(/fitness matches the recording exactly/);
+  }, 120_000);
+});
+
+describe('the CLI', () => {
+  it('takes --optimizer and --evaluations, names its flags in errors, and prints the evaluations used', () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-opt-cli-'));
+    const cli = (args) => spawnSync(process.execPath, [BIN, 'evolve', ...args], { cwd, encoding: 'utf8' });
+    const ok = cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--evaluations', '60', '--population', '6', '--workers', '1', '--quiet', '--out', 'run']);
+    expect(ok.stderr).toBe('');
+    expect(ok.status).toBe(0);
+    expect(ok.stdout).toMatch(/\(10 generations, 60 evaluations\)/);
+    const config = JSON.parse(readFileSync(join(cwd, 'run', 'config.json'), 'utf8')).config;
+    expect(config).toMatchObject({ optimizer: 'cmaes', evaluations: 60, generations: 60, populationSize: 20 });
+    expect(config.cmaes.populationSize).toBe(6);
+    const bad = cli(['--preset', 'mudfish', '--optimizer', 'pso']);
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/option '--optimizer <name>' argument 'pso' is invalid\. Allowed choices are ga, cmaes, map-elites/);
+    const small = cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--population', '1']);
+    expect(small.status).toBe(2);
+    // resume may raise the budget, and the run continues to it
+    const more = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run', '--evaluations', '90', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(more.stderr).toBe('');
+    expect(more.stdout).toMatch(/\(15 generations, 90 evaluations\)/);
+    expect(existsSync(join(cwd, 'run', 'archive.json'))).toBe(false);
+  });
+});
