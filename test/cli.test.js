@@ -84,7 +84,7 @@ describe('skelevo CLI', () => {
       [['evolve', '--generations', 'ten'], /argument 'ten' is invalid. expected an integer >= 1/],
       [['evolve', '--mutation-rate', '1.5'], /expected a number in \[0, 1\]/],
       [['evolve', '--populaton', '5'], /unknown option '--populaton'/],
-      [['evolve', '--preset', 'dragon'], /unknown preset "dragon" \(presets: human, mudfish, snake, spider\)/],
+      [['evolve', '--preset', 'dragon'], /unknown preset "dragon" \(presets: chain, human, mudfish, snake, spider, strider\)/],
       [['replay', 'missing.json'], /skelevo: missing\.json: no such file/],
       [['frobnicate'], /unknown command 'frobnicate'/],
       [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /cannot be used with option '--skeleton/],
@@ -100,7 +100,7 @@ describe('skelevo CLI', () => {
   it('lists presets, validates files, and documents every option with its default', () => {
     const presets = skelevo(['presets']);
     expect(presets.code).toBe(0);
-    expect(presets.out.trim().split('\n').map((l) => l.split(/\s+/)[0])).toEqual(['human', 'mudfish', 'snake', 'spider']);
+    expect(presets.out.trim().split('\n').map((l) => l.split(/\s+/)[0])).toEqual(['chain', 'human', 'mudfish', 'snake', 'spider', 'strider']);
     const ok = skelevo(['validate', fileURLToPath(new URL('../fixtures/human.json', import.meta.url))]);
     expect(ok.code).toBe(0);
     expect(ok.out).toMatch(/valid skeleton "human" \(12 bones, 11 joints, goal 8\.1 m\)/);

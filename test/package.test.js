@@ -136,7 +136,7 @@ describe('the published package, installed into an empty project', () => {
         expect([path, r.status]).toEqual([path, 200]);
       }
       const presets = JSON.parse((await get(new URL('api/presets', url))).body);
-      expect(presets.map((p) => p.name)).toEqual(['human', 'mudfish', 'snake', 'spider']);
+      expect(presets.map((p) => p.name)).toEqual(['chain', 'human', 'mudfish', 'snake', 'spider', 'strider']);
     } finally {
       child.kill('SIGTERM');
     }

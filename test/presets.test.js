@@ -3,8 +3,8 @@ import { listPresets, loadPreset } from '../lib/node/presets.js';
 import { bodyLength } from '../lib/skeleton.js';
 
 describe('built-in creatures', () => {
-  it("are the report's four", () => {
-    expect(listPresets()).toEqual(['human', 'mudfish', 'snake', 'spider']);
+  it("are the report's four and two harder ones for the optimizers (chain, strider)", () => {
+    expect(listPresets()).toEqual(['chain', 'human', 'mudfish', 'snake', 'spider', 'strider']);
   });
 
   it.each(listPresets())('%s is a valid skeleton with its goal at least five body lengths ahead', (name) => {
@@ -25,6 +25,6 @@ describe('built-in creatures', () => {
   });
 
   it('names the known presets when asked for an unknown one', () => {
-    expect(() => loadPreset('dragon')).toThrow('unknown preset "dragon" (presets: human, mudfish, snake, spider)');
+    expect(() => loadPreset('dragon')).toThrow('unknown preset "dragon" (presets: chain, human, mudfish, snake, spider, strider)');
   });
 });

@@ -43,7 +43,7 @@ describe('studio server', () => {
     expect(badOrigin.status).toBe(403);
     const ok = await call(studio.port, '/api/presets', { headers: { origin: `http://localhost:${studio.port}`, host: `localhost:${studio.port}` } });
     expect(ok.status).toBe(200);
-    expect(ok.json().map((p) => p.name)).toEqual(['human', 'mudfish', 'snake', 'spider']);
+    expect(ok.json().map((p) => p.name)).toEqual(['chain', 'human', 'mudfish', 'snake', 'spider', 'strider']);
   });
 
   it('validates skeletons with the library, giving the CLI’s messages', async () => {
