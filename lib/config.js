@@ -2,7 +2,7 @@
 // exact messages. Numbers are the reference report's where it gives them.
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
-import { DEFAULT_FITNESS_WEIGHTS } from './fitness.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile } from './fitness/index.js';
 import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 import { resolveCmaesSettings } from './optimizers/cmaes.js';
@@ -24,7 +24,9 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  * @property {number} positionIterations (3)
  * @property {number} maxSteps        steps per evaluation (1200 = 20 s)
  * @property {number} motorStrength   motor torque scale (see motorTorques)
- * @property {import('./fitness.js').FitnessWeights} fitnessWeights
+ * @property {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} fitness
+ *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
+ * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
  * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
  * @property {'ga' | 'cmaes' | 'map-elites'} optimizer  the search (default: the report's GA)
  * @property {number} [evaluations]  a budget of evaluations, for every optimizer: the run ends after the
@@ -47,6 +49,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
   maxSteps: SIMULATION_DEFAULTS.maxSteps,
   motorStrength: SIMULATION_DEFAULTS.motorStrength,
+  fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
   optimizer: 'ga',
@@ -65,6 +68,7 @@ const RULES = {
   maxSteps: integerIn(1),
   motorStrength: numberIn(0, 1e6, { openMin: true }),
   stopAtGoal: boolean,
+  fitness: () => null, // checked by resolveProfile, with its own messages
   fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   optimizer: oneOf(OPTIMIZER_NAMES),
   evaluations: integerIn(1),
@@ -80,9 +84,12 @@ const SETTINGS = Object.freeze({
   cmaes: { key: 'cmaes', resolve: resolveCmaesSettings },
   'map-elites': { key: 'mapElites', resolve: resolveMapElitesSettings },
 });
-const WEIGHT_RULES = {
+const REPORT_WEIGHT_RULES = {
   goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
+/** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0). */
+const weightRules = (profile) => (profile === reportProfile ? REPORT_WEIGHT_RULES
+  : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)])));
 
 /**
  * Merges options over the defaults and validates the result. Options left
@@ -93,7 +100,8 @@ const WEIGHT_RULES = {
  */
 export function resolveConfig(options = {}, { file } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
-  config.fitnessWeights = checkOptions(WEIGHT_RULES, DEFAULT_FITNESS_WEIGHTS, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
+  const profile = resolveProfile(config.fitness, { file });
+  config.fitnessWeights = checkOptions(weightRules(profile), profile.weights, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
   // One nested object per optimizer beyond the GA, filled with its defaults
   // so that the run records every setting it used; another optimizer's
   // settings are refused, since the run would silently ignore them.
@@ -114,6 +122,6 @@ export function resolveConfig(options = {}, { file } = {}) {
 
 /** The simulation options a config implies. */
 export function simulationOptions(config) {
-  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitnessWeights } = config;
-  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitnessWeights };
+  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
+  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
 }

@@ -6,7 +6,7 @@
 export const checkpoint = validate10;
 const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitnessWeights":{"type":"object","additionalProperties":false,"properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}}}};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}}}};
 const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
@@ -1372,12 +1372,14 @@ vErrors.push(err51);
 errors++;
 }
 }
-if(data13.fitnessWeights !== undefined){
-let data26 = data13.fitnessWeights;
-if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
-for(const key1 in data26){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err52 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data13.fitness !== undefined){
+let data26 = data13.fitness;
+const _errs54 = errors;
+let valid6 = false;
+let passing0 = null;
+const _errs55 = errors;
+if(typeof data26 !== "string"){
+const err52 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -1386,12 +1388,8 @@ vErrors.push(err52);
 }
 errors++;
 }
-}
-if(data26.goal !== undefined){
-let data27 = data26.goal;
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 <= 0 || isNaN(data27)){
-const err53 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(!((data26 === "report") || (data26 === "natural"))){
+const err53 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -1400,9 +1398,15 @@ vErrors.push(err53);
 }
 errors++;
 }
+var _valid0 = _errs55 === errors;
+if(_valid0){
+valid6 = true;
+passing0 = 0;
 }
-else {
-const err54 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs57 = errors;
+if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
+if(data26.name === undefined){
+const err54 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -1411,12 +1415,8 @@ vErrors.push(err54);
 }
 errors++;
 }
-}
-if(data26.backtrack !== undefined){
-let data28 = data26.backtrack;
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 0 || isNaN(data28)){
-const err55 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26.terms === undefined){
+const err55 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -1425,9 +1425,9 @@ vErrors.push(err55);
 }
 errors++;
 }
-}
-else {
-const err56 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key1 in data26){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err56 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -1437,11 +1437,11 @@ vErrors.push(err56);
 errors++;
 }
 }
-if(data26.headContact !== undefined){
-let data29 = data26.headContact;
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 0 || isNaN(data29)){
-const err57 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26.name !== undefined){
+let data27 = data26.name;
+if(typeof data27 === "string"){
+if(func2(data27) < 1){
+const err57 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -1452,7 +1452,7 @@ errors++;
 }
 }
 else {
-const err58 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err58 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -1462,11 +1462,14 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data26.time !== undefined){
-let data30 = data26.time;
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 0 || isNaN(data30)){
-const err59 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26.terms !== undefined){
+let data28 = data26.terms;
+if(data28 && typeof data28 == "object" && !Array.isArray(data28)){
+for(const key2 in data28){
+let data29 = data28[key2];
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 0 || isNaN(data29)){
+const err59 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -1477,7 +1480,7 @@ errors++;
 }
 }
 else {
-const err60 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err60 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -1489,7 +1492,7 @@ errors++;
 }
 }
 else {
-const err61 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err61 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -1499,10 +1502,9 @@ vErrors.push(err61);
 errors++;
 }
 }
-if(data13.optimizer !== undefined){
-let data31 = data13.optimizer;
-if(!(((data31 === "ga") || (data31 === "cmaes")) || (data31 === "map-elites"))){
-const err62 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data26.endWhenFallen !== undefined){
+if(typeof data26.endWhenFallen !== "boolean"){
+const err62 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -1512,10 +1514,9 @@ vErrors.push(err62);
 errors++;
 }
 }
-if(data13.evaluations !== undefined){
-let data32 = data13.evaluations;
-if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
-const err63 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err63 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -1524,9 +1525,19 @@ vErrors.push(err63);
 }
 errors++;
 }
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 1 || isNaN(data32)){
-const err64 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+var _valid0 = _errs57 === errors;
+if(_valid0 && valid6){
+valid6 = false;
+passing0 = [passing0, 1];
+}
+else {
+if(_valid0){
+valid6 = true;
+passing0 = 1;
+}
+}
+if(!valid6){
+const err64 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -1535,14 +1546,27 @@ vErrors.push(err64);
 }
 errors++;
 }
+else {
+errors = _errs54;
+if(vErrors !== null){
+if(_errs54){
+vErrors.length = _errs54;
+}
+else {
+vErrors = null;
 }
 }
-if(data13.cmaes !== undefined){
-let data33 = data13.cmaes;
-if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
-for(const key2 in data33){
-if(!(func7.call(schema17.properties.cmaes.properties, key2))){
-const err65 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
+}
+}
+if(data13.fitnessWeights !== undefined){
+let data31 = data13.fitnessWeights;
+if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
+for(const key3 in data31){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data32 = data31[key3];
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 0 || isNaN(data32)){
+const err65 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -1552,10 +1576,8 @@ vErrors.push(err65);
 errors++;
 }
 }
-if(data33.populationSize !== undefined){
-let data34 = data33.populationSize;
-if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
-const err66 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err66 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -1564,9 +1586,13 @@ vErrors.push(err66);
 }
 errors++;
 }
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 2 || isNaN(data34)){
-const err67 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+}
+if(data31.goal !== undefined){
+let data33 = data31.goal;
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 <= 0 || isNaN(data33)){
+const err67 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -1576,12 +1602,8 @@ vErrors.push(err67);
 errors++;
 }
 }
-}
-if(data33.sigma0 !== undefined){
-let data35 = data33.sigma0;
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 > 10 || isNaN(data35)){
-const err68 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+else {
+const err68 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -1590,8 +1612,12 @@ vErrors.push(err68);
 }
 errors++;
 }
-if(data35 <= 0 || isNaN(data35)){
-const err69 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data31.backtrack !== undefined){
+let data34 = data31.backtrack;
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 < 0 || isNaN(data34)){
+const err69 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -1602,7 +1628,7 @@ errors++;
 }
 }
 else {
-const err70 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err70 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -1612,10 +1638,11 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data33.restarts !== undefined){
-let data36 = data33.restarts;
-if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
-const err71 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data31.headContact !== undefined){
+let data35 = data31.headContact;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 0 || isNaN(data35)){
+const err71 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -1624,9 +1651,9 @@ vErrors.push(err71);
 }
 errors++;
 }
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 0 || isNaN(data36)){
-const err72 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err72 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -1636,12 +1663,11 @@ vErrors.push(err72);
 errors++;
 }
 }
-}
-if(data33.populationGrowth !== undefined){
-let data37 = data33.populationGrowth;
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 1 || isNaN(data37)){
-const err73 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data31.time !== undefined){
+let data36 = data31.time;
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err73 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -1652,7 +1678,7 @@ errors++;
 }
 }
 else {
-const err74 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err74 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -1662,10 +1688,9 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data33.stallGenerations !== undefined){
-let data38 = data33.stallGenerations;
-if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
-const err75 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err75 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -1674,9 +1699,11 @@ vErrors.push(err75);
 }
 errors++;
 }
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 < 1 || isNaN(data38)){
-const err76 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data13.optimizer !== undefined){
+let data37 = data13.optimizer;
+if(!(((data37 === "ga") || (data37 === "cmaes")) || (data37 === "map-elites"))){
+const err76 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -1686,12 +1713,10 @@ vErrors.push(err76);
 errors++;
 }
 }
-}
-if(data33.tolFun !== undefined){
-let data39 = data33.tolFun;
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 0 || isNaN(data39)){
-const err77 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data13.evaluations !== undefined){
+let data38 = data13.evaluations;
+if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
+const err77 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -1700,9 +1725,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-}
-else {
-const err78 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 1 || isNaN(data38)){
+const err78 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -1712,11 +1737,13 @@ vErrors.push(err78);
 errors++;
 }
 }
-if(data33.tolFunHist !== undefined){
-let data40 = data33.tolFunHist;
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 0 || isNaN(data40)){
-const err79 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data13.cmaes !== undefined){
+let data39 = data13.cmaes;
+if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
+for(const key4 in data39){
+if(!(func7.call(schema17.properties.cmaes.properties, key4))){
+const err79 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1726,8 +1753,10 @@ vErrors.push(err79);
 errors++;
 }
 }
-else {
-const err80 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.populationSize !== undefined){
+let data40 = data39.populationSize;
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err80 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1736,12 +1765,9 @@ vErrors.push(err80);
 }
 errors++;
 }
-}
-if(data33.tolX !== undefined){
-let data41 = data33.tolX;
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 0 || isNaN(data41)){
-const err81 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 2 || isNaN(data40)){
+const err81 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1751,8 +1777,12 @@ vErrors.push(err81);
 errors++;
 }
 }
-else {
-const err82 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data39.sigma0 !== undefined){
+let data41 = data39.sigma0;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 > 10 || isNaN(data41)){
+const err82 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1761,12 +1791,8 @@ vErrors.push(err82);
 }
 errors++;
 }
-}
-if(data33.tolConditionCov !== undefined){
-let data42 = data33.tolConditionCov;
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 1 || isNaN(data42)){
-const err83 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data41 <= 0 || isNaN(data41)){
+const err83 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1777,7 +1803,7 @@ errors++;
 }
 }
 else {
-const err84 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err84 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1787,10 +1813,10 @@ vErrors.push(err84);
 errors++;
 }
 }
-if(data33.tolFlatFitness !== undefined){
-let data43 = data33.tolFlatFitness;
-if(!(((typeof data43 == "number") && (!(data43 % 1) && !isNaN(data43))) && (isFinite(data43)))){
-const err85 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data39.restarts !== undefined){
+let data42 = data39.restarts;
+if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
+const err85 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1799,9 +1825,9 @@ vErrors.push(err85);
 }
 errors++;
 }
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 < 1 || isNaN(data43)){
-const err86 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err86 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1812,9 +1838,11 @@ errors++;
 }
 }
 }
-if(data33.active !== undefined){
-if(typeof data33.active !== "boolean"){
-const err87 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data39.populationGrowth !== undefined){
+let data43 = data39.populationGrowth;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 1 || isNaN(data43)){
+const err87 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1824,9 +1852,8 @@ vErrors.push(err87);
 errors++;
 }
 }
-if(data33.elitist !== undefined){
-if(typeof data33.elitist !== "boolean"){
-const err88 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err88 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -1836,9 +1863,10 @@ vErrors.push(err88);
 errors++;
 }
 }
-}
-else {
-const err89 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data39.stallGenerations !== undefined){
+let data44 = data39.stallGenerations;
+if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
+const err89 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -1847,13 +1875,9 @@ vErrors.push(err89);
 }
 errors++;
 }
-}
-if(data13.mapElites !== undefined){
-let data46 = data13.mapElites;
-if(data46 && typeof data46 == "object" && !Array.isArray(data46)){
-for(const key3 in data46){
-if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
-const err90 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 < 1 || isNaN(data44)){
+const err90 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -1863,11 +1887,12 @@ vErrors.push(err90);
 errors++;
 }
 }
-if(data46.descriptor !== undefined){
-let data47 = data46.descriptor;
-if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
-if(data47.names === undefined){
-const err91 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+}
+if(data39.tolFun !== undefined){
+let data45 = data39.tolFun;
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 < 0 || isNaN(data45)){
+const err91 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -1876,8 +1901,9 @@ vErrors.push(err91);
 }
 errors++;
 }
-if(data47.bins === undefined){
-const err92 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+else {
+const err92 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -1886,9 +1912,12 @@ vErrors.push(err92);
 }
 errors++;
 }
-for(const key4 in data47){
-if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
-const err93 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+}
+if(data39.tolFunHist !== undefined){
+let data46 = data39.tolFunHist;
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 < 0 || isNaN(data46)){
+const err93 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -1898,11 +1927,8 @@ vErrors.push(err93);
 errors++;
 }
 }
-if(data47.names !== undefined){
-let data48 = data47.names;
-if(Array.isArray(data48)){
-if(data48.length > 8){
-const err94 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+else {
+const err94 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -1911,8 +1937,12 @@ vErrors.push(err94);
 }
 errors++;
 }
-if(data48.length < 1){
-const err95 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data39.tolX !== undefined){
+let data47 = data39.tolX;
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 < 0 || isNaN(data47)){
+const err95 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -1921,10 +1951,9 @@ vErrors.push(err95);
 }
 errors++;
 }
-const len0 = data48.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data48[i0] !== "string"){
-const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err96 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -1934,9 +1963,11 @@ vErrors.push(err96);
 errors++;
 }
 }
-}
-else {
-const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data39.tolConditionCov !== undefined){
+let data48 = data39.tolConditionCov;
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 1 || isNaN(data48)){
+const err97 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -1946,15 +1977,8 @@ vErrors.push(err97);
 errors++;
 }
 }
-if(data47.ranges !== undefined){
-let data50 = data47.ranges;
-if(Array.isArray(data50)){
-const len1 = data50.length;
-for(let i1=0; i1<len1; i1++){
-let data51 = data50[i1];
-if(Array.isArray(data51)){
-if(data51.length > 2){
-const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+else {
+const err98 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -1963,8 +1987,11 @@ vErrors.push(err98);
 }
 errors++;
 }
-if(data51.length < 2){
-const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data39.tolFlatFitness !== undefined){
+let data49 = data39.tolFlatFitness;
+if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
+const err99 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -1973,11 +2000,9 @@ vErrors.push(err99);
 }
 errors++;
 }
-const len2 = data51.length;
-for(let i2=0; i2<len2; i2++){
-let data52 = data51[i2];
-if(!((typeof data52 == "number") && (isFinite(data52)))){
-const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 < 1 || isNaN(data49)){
+const err100 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -1988,8 +2013,9 @@ errors++;
 }
 }
 }
-else {
-const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data39.active !== undefined){
+if(typeof data39.active !== "boolean"){
+const err101 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -1999,9 +2025,9 @@ vErrors.push(err101);
 errors++;
 }
 }
-}
-else {
-const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data39.elitist !== undefined){
+if(typeof data39.elitist !== "boolean"){
+const err102 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -2011,14 +2037,9 @@ vErrors.push(err102);
 errors++;
 }
 }
-if(data47.bins !== undefined){
-let data53 = data47.bins;
-if(Array.isArray(data53)){
-const len3 = data53.length;
-for(let i3=0; i3<len3; i3++){
-let data54 = data53[i3];
-if(!(((typeof data54 == "number") && (!(data54 % 1) && !isNaN(data54))) && (isFinite(data54)))){
-const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err103 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -2027,9 +2048,13 @@ vErrors.push(err103);
 }
 errors++;
 }
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 1 || isNaN(data54)){
-const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data13.mapElites !== undefined){
+let data52 = data13.mapElites;
+if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
+for(const key5 in data52){
+if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
+const err104 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -2039,10 +2064,11 @@ vErrors.push(err104);
 errors++;
 }
 }
-}
-}
-else {
-const err105 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data52.descriptor !== undefined){
+let data53 = data52.descriptor;
+if(data53 && typeof data53 == "object" && !Array.isArray(data53)){
+if(data53.names === undefined){
+const err105 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -2051,10 +2077,8 @@ vErrors.push(err105);
 }
 errors++;
 }
-}
-}
-else {
-const err106 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data53.bins === undefined){
+const err106 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -2063,11 +2087,9 @@ vErrors.push(err106);
 }
 errors++;
 }
-}
-if(data46.initialEvaluations !== undefined){
-let data55 = data46.initialEvaluations;
-if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
-const err107 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+for(const key6 in data53){
+if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
+const err107 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -2076,9 +2098,12 @@ vErrors.push(err107);
 }
 errors++;
 }
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 1 || isNaN(data55)){
-const err108 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data53.names !== undefined){
+let data54 = data53.names;
+if(Array.isArray(data54)){
+if(data54.length > 8){
+const err108 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -2087,13 +2112,8 @@ vErrors.push(err108);
 }
 errors++;
 }
-}
-}
-if(data46.isoSigma !== undefined){
-let data56 = data46.isoSigma;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 < 0 || isNaN(data56)){
-const err109 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data54.length < 1){
+const err109 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -2102,9 +2122,10 @@ vErrors.push(err109);
 }
 errors++;
 }
-}
-else {
-const err110 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len0 = data54.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data54[i0] !== "string"){
+const err110 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -2114,11 +2135,9 @@ vErrors.push(err110);
 errors++;
 }
 }
-if(data46.lineSigma !== undefined){
-let data57 = data46.lineSigma;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 0 || isNaN(data57)){
-const err111 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err111 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -2128,8 +2147,15 @@ vErrors.push(err111);
 errors++;
 }
 }
-else {
-const err112 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data53.ranges !== undefined){
+let data56 = data53.ranges;
+if(Array.isArray(data56)){
+const len1 = data56.length;
+for(let i1=0; i1<len1; i1++){
+let data57 = data56[i1];
+if(Array.isArray(data57)){
+if(data57.length > 2){
+const err112 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -2138,10 +2164,8 @@ vErrors.push(err112);
 }
 errors++;
 }
-}
-}
-else {
-const err113 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data57.length < 2){
+const err113 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -2150,10 +2174,11 @@ vErrors.push(err113);
 }
 errors++;
 }
-}
-}
-else {
-const err114 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const len2 = data57.length;
+for(let i2=0; i2<len2; i2++){
+let data58 = data57[i2];
+if(!((typeof data58 == "number") && (isFinite(data58)))){
+const err114 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -2163,10 +2188,9 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data58 = data.generationsWritten;
-if(!(((typeof data58 == "number") && (!(data58 % 1) && !isNaN(data58))) && (isFinite(data58)))){
-const err115 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err115 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -2175,9 +2199,10 @@ vErrors.push(err115);
 }
 errors++;
 }
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 < 0 || isNaN(data58)){
-const err116 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err116 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -2187,17 +2212,14 @@ vErrors.push(err116);
 errors++;
 }
 }
-}
-if(data.state !== undefined){
-let data59 = data.state;
-const _errs124 = errors;
-let valid18 = true;
-const _errs125 = errors;
-if(errors === _errs125){
-if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
-let missing0;
-if((data59.optimizer === undefined) && (missing0 = "optimizer")){
-const err117 = {};
+if(data53.bins !== undefined){
+let data59 = data53.bins;
+if(Array.isArray(data59)){
+const len3 = data59.length;
+for(let i3=0; i3<len3; i3++){
+let data60 = data59[i3];
+if(!(((typeof data60 == "number") && (!(data60 % 1) && !isNaN(data60))) && (isFinite(data60)))){
+const err117 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -2206,10 +2228,9 @@ vErrors.push(err117);
 }
 errors++;
 }
-else {
-if(data59.optimizer !== undefined){
-if(typeof data59.optimizer !== "string"){
-const err118 = {};
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 < 1 || isNaN(data60)){
+const err118 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -2222,7 +2243,7 @@ errors++;
 }
 }
 else {
-const err119 = {};
+const err119 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -2232,21 +2253,9 @@ vErrors.push(err119);
 errors++;
 }
 }
-var _valid0 = _errs125 === errors;
-errors = _errs124;
-if(vErrors !== null){
-if(_errs124){
-vErrors.length = _errs124;
 }
 else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid0){
-const _errs129 = errors;
-if(!(data59 && typeof data59 == "object" && !Array.isArray(data59))){
-const err120 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err120 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -2255,15 +2264,11 @@ vErrors.push(err120);
 }
 errors++;
 }
-var _valid0 = _errs129 === errors;
-valid18 = _valid0;
-ifClause0 = "then";
 }
-else {
-const _errs131 = errors;
-if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
-if(data59.population === undefined){
-const err121 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+if(data52.initialEvaluations !== undefined){
+let data61 = data52.initialEvaluations;
+if(!(((typeof data61 == "number") && (!(data61 % 1) && !isNaN(data61))) && (isFinite(data61)))){
+const err121 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -2272,9 +2277,9 @@ vErrors.push(err121);
 }
 errors++;
 }
-if(data59.population !== undefined){
-if(!(Array.isArray(data59.population))){
-const err122 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 < 1 || isNaN(data61)){
+const err122 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -2285,8 +2290,11 @@ errors++;
 }
 }
 }
-else {
-const err123 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data52.isoSigma !== undefined){
+let data62 = data52.isoSigma;
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 < 0 || isNaN(data62)){
+const err123 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -2295,12 +2303,9 @@ vErrors.push(err123);
 }
 errors++;
 }
-var _valid0 = _errs131 === errors;
-valid18 = _valid0;
-ifClause0 = "else";
 }
-if(!valid18){
-const err124 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+else {
+const err124 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -2309,9 +2314,12 @@ vErrors.push(err124);
 }
 errors++;
 }
-if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
-if(data59.generation === undefined){
-const err125 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+if(data52.lineSigma !== undefined){
+let data63 = data52.lineSigma;
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 < 0 || isNaN(data63)){
+const err125 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -2320,8 +2328,9 @@ vErrors.push(err125);
 }
 errors++;
 }
-if(data59.best === undefined){
-const err126 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+else {
+const err126 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -2330,8 +2339,10 @@ vErrors.push(err126);
 }
 errors++;
 }
-if(data59.random === undefined){
-const err127 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+}
+else {
+const err127 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -2340,10 +2351,10 @@ vErrors.push(err127);
 }
 errors++;
 }
-if(data59.optimizer !== undefined){
-let data62 = data59.optimizer;
-if(!((data62 === "cmaes") || (data62 === "map-elites"))){
-const err128 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+}
+}
+else {
+const err128 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -2353,10 +2364,10 @@ vErrors.push(err128);
 errors++;
 }
 }
-if(data59.evaluations !== undefined){
-let data63 = data59.evaluations;
-if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
-const err129 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.generationsWritten !== undefined){
+let data64 = data.generationsWritten;
+if(!(((typeof data64 == "number") && (!(data64 % 1) && !isNaN(data64))) && (isFinite(data64)))){
+const err129 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -2365,9 +2376,9 @@ vErrors.push(err129);
 }
 errors++;
 }
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 < 0 || isNaN(data63)){
-const err130 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 < 0 || isNaN(data64)){
+const err130 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -2378,10 +2389,16 @@ errors++;
 }
 }
 }
-if(data59.generation !== undefined){
-let data64 = data59.generation;
-if(!(((typeof data64 == "number") && (!(data64 % 1) && !isNaN(data64))) && (isFinite(data64)))){
-const err131 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.state !== undefined){
+let data65 = data.state;
+const _errs142 = errors;
+let valid22 = true;
+const _errs143 = errors;
+if(errors === _errs143){
+if(data65 && typeof data65 == "object" && !Array.isArray(data65)){
+let missing0;
+if((data65.optimizer === undefined) && (missing0 = "optimizer")){
+const err131 = {};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -2390,9 +2407,10 @@ vErrors.push(err131);
 }
 errors++;
 }
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 < 0 || isNaN(data64)){
-const err132 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+if(data65.optimizer !== undefined){
+if(typeof data65.optimizer !== "string"){
+const err132 = {};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -2403,15 +2421,9 @@ errors++;
 }
 }
 }
-if(data59.population !== undefined){
-let data65 = data59.population;
-if(Array.isArray(data65)){
-const len4 = data65.length;
-for(let i4=0; i4<len4; i4++){
-let data66 = data65[i4];
-if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
-if(data66.chromosome === undefined){
-const err133 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+}
+else {
+const err133 = {};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -2420,8 +2432,22 @@ vErrors.push(err133);
 }
 errors++;
 }
-if(data66.generation === undefined){
-const err134 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+var _valid1 = _errs143 === errors;
+errors = _errs142;
+if(vErrors !== null){
+if(_errs142){
+vErrors.length = _errs142;
+}
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid1){
+const _errs147 = errors;
+if(!(data65 && typeof data65 == "object" && !Array.isArray(data65))){
+const err134 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -2430,14 +2456,15 @@ vErrors.push(err134);
 }
 errors++;
 }
-if(data66.chromosome !== undefined){
-let data67 = data66.chromosome;
-if(Array.isArray(data67)){
-const len5 = data67.length;
-for(let i5=0; i5<len5; i5++){
-let data68 = data67[i5];
-if(!((typeof data68 == "number") && (isFinite(data68)))){
-const err135 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+var _valid1 = _errs147 === errors;
+valid22 = _valid1;
+ifClause0 = "then";
+}
+else {
+const _errs149 = errors;
+if(data65 && typeof data65 == "object" && !Array.isArray(data65)){
+if(data65.population === undefined){
+const err135 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -2446,10 +2473,9 @@ vErrors.push(err135);
 }
 errors++;
 }
-}
-}
-else {
-const err136 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data65.population !== undefined){
+if(!(Array.isArray(data65.population))){
+const err136 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -2459,10 +2485,9 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data66.score !== undefined){
-let data69 = data66.score;
-if(!((typeof data69 == "number") && (isFinite(data69)))){
-const err137 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err137 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -2471,11 +2496,12 @@ vErrors.push(err137);
 }
 errors++;
 }
+var _valid1 = _errs149 === errors;
+valid22 = _valid1;
+ifClause0 = "else";
 }
-if(data66.fitness !== undefined){
-let data70 = data66.fitness;
-if(!((typeof data70 == "number") && (isFinite(data70)))){
-const err138 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(!valid22){
+const err138 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -2484,11 +2510,9 @@ vErrors.push(err138);
 }
 errors++;
 }
-}
-if(data66.generation !== undefined){
-let data71 = data66.generation;
-if(!(((typeof data71 == "number") && (!(data71 % 1) && !isNaN(data71))) && (isFinite(data71)))){
-const err139 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data65 && typeof data65 == "object" && !Array.isArray(data65)){
+if(data65.generation === undefined){
+const err139 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -2497,9 +2521,8 @@ vErrors.push(err139);
 }
 errors++;
 }
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 < 0 || isNaN(data71)){
-const err140 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data65.best === undefined){
+const err140 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -2508,12 +2531,8 @@ vErrors.push(err140);
 }
 errors++;
 }
-}
-}
-if(data66.details !== undefined){
-let data72 = data66.details;
-if(!(data72 && typeof data72 == "object" && !Array.isArray(data72))){
-const err141 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data65.random === undefined){
+const err141 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -2522,10 +2541,10 @@ vErrors.push(err141);
 }
 errors++;
 }
-}
-}
-else {
-const err142 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data65.optimizer !== undefined){
+let data68 = data65.optimizer;
+if(!((data68 === "cmaes") || (data68 === "map-elites"))){
+const err142 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -2535,9 +2554,10 @@ vErrors.push(err142);
 errors++;
 }
 }
-}
-else {
-const err143 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data65.evaluations !== undefined){
+let data69 = data65.evaluations;
+if(!(((typeof data69 == "number") && (!(data69 % 1) && !isNaN(data69))) && (isFinite(data69)))){
+const err143 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -2546,16 +2566,9 @@ vErrors.push(err143);
 }
 errors++;
 }
-}
-if(data59.best !== undefined){
-let data73 = data59.best;
-if(Array.isArray(data73)){
-const len6 = data73.length;
-for(let i6=0; i6<len6; i6++){
-let data74 = data73[i6];
-if(data74 && typeof data74 == "object" && !Array.isArray(data74)){
-if(data74.chromosome === undefined){
-const err144 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 < 0 || isNaN(data69)){
+const err144 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -2564,8 +2577,12 @@ vErrors.push(err144);
 }
 errors++;
 }
-if(data74.generation === undefined){
-const err145 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data65.generation !== undefined){
+let data70 = data65.generation;
+if(!(((typeof data70 == "number") && (!(data70 % 1) && !isNaN(data70))) && (isFinite(data70)))){
+const err145 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -2574,14 +2591,9 @@ vErrors.push(err145);
 }
 errors++;
 }
-if(data74.chromosome !== undefined){
-let data75 = data74.chromosome;
-if(Array.isArray(data75)){
-const len7 = data75.length;
-for(let i7=0; i7<len7; i7++){
-let data76 = data75[i7];
-if(!((typeof data76 == "number") && (isFinite(data76)))){
-const err146 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 < 0 || isNaN(data70)){
+const err146 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -2592,8 +2604,15 @@ errors++;
 }
 }
 }
-else {
-const err147 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data65.population !== undefined){
+let data71 = data65.population;
+if(Array.isArray(data71)){
+const len4 = data71.length;
+for(let i4=0; i4<len4; i4++){
+let data72 = data71[i4];
+if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
+if(data72.chromosome === undefined){
+const err147 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -2602,11 +2621,8 @@ vErrors.push(err147);
 }
 errors++;
 }
-}
-if(data74.score !== undefined){
-let data77 = data74.score;
-if(!((typeof data77 == "number") && (isFinite(data77)))){
-const err148 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72.generation === undefined){
+const err148 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -2615,11 +2631,14 @@ vErrors.push(err148);
 }
 errors++;
 }
-}
-if(data74.fitness !== undefined){
-let data78 = data74.fitness;
-if(!((typeof data78 == "number") && (isFinite(data78)))){
-const err149 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72.chromosome !== undefined){
+let data73 = data72.chromosome;
+if(Array.isArray(data73)){
+const len5 = data73.length;
+for(let i5=0; i5<len5; i5++){
+let data74 = data73[i5];
+if(!((typeof data74 == "number") && (isFinite(data74)))){
+const err149 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -2629,10 +2648,9 @@ vErrors.push(err149);
 errors++;
 }
 }
-if(data74.generation !== undefined){
-let data79 = data74.generation;
-if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
-const err150 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err150 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -2641,9 +2659,11 @@ vErrors.push(err150);
 }
 errors++;
 }
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 < 0 || isNaN(data79)){
-const err151 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data72.score !== undefined){
+let data75 = data72.score;
+if(!((typeof data75 == "number") && (isFinite(data75)))){
+const err151 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -2653,11 +2673,10 @@ vErrors.push(err151);
 errors++;
 }
 }
-}
-if(data74.details !== undefined){
-let data80 = data74.details;
-if(!(data80 && typeof data80 == "object" && !Array.isArray(data80))){
-const err152 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data72.fitness !== undefined){
+let data76 = data72.fitness;
+if(!((typeof data76 == "number") && (isFinite(data76)))){
+const err152 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -2667,9 +2686,10 @@ vErrors.push(err152);
 errors++;
 }
 }
-}
-else {
-const err153 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data72.generation !== undefined){
+let data77 = data72.generation;
+if(!(((typeof data77 == "number") && (!(data77 % 1) && !isNaN(data77))) && (isFinite(data77)))){
+const err153 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -2678,10 +2698,9 @@ vErrors.push(err153);
 }
 errors++;
 }
-}
-}
-else {
-const err154 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 < 0 || isNaN(data77)){
+const err154 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -2691,11 +2710,11 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data59.random !== undefined){
-let data81 = data59.random;
-if(Array.isArray(data81)){
-if(data81.length > 4){
-const err155 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+if(data72.details !== undefined){
+let data78 = data72.details;
+if(!(data78 && typeof data78 == "object" && !Array.isArray(data78))){
+const err155 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -2704,8 +2723,10 @@ vErrors.push(err155);
 }
 errors++;
 }
-if(data81.length < 4){
-const err156 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+}
+else {
+const err156 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -2714,11 +2735,10 @@ vErrors.push(err156);
 }
 errors++;
 }
-const len8 = data81.length;
-for(let i8=0; i8<len8; i8++){
-let data82 = data81[i8];
-if(!(((typeof data82 == "number") && (!(data82 % 1) && !isNaN(data82))) && (isFinite(data82)))){
-const err157 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+}
+else {
+const err157 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -2727,9 +2747,16 @@ vErrors.push(err157);
 }
 errors++;
 }
-if((typeof data82 == "number") && (isFinite(data82))){
-if(data82 > 4294967295 || isNaN(data82)){
-const err158 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+if(data65.best !== undefined){
+let data79 = data65.best;
+if(Array.isArray(data79)){
+const len6 = data79.length;
+for(let i6=0; i6<len6; i6++){
+let data80 = data79[i6];
+if(data80 && typeof data80 == "object" && !Array.isArray(data80)){
+if(data80.chromosome === undefined){
+const err158 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -2738,8 +2765,8 @@ vErrors.push(err158);
 }
 errors++;
 }
-if(data82 < 0 || isNaN(data82)){
-const err159 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data80.generation === undefined){
+const err159 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -2748,11 +2775,14 @@ vErrors.push(err159);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err160 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data80.chromosome !== undefined){
+let data81 = data80.chromosome;
+if(Array.isArray(data81)){
+const len7 = data81.length;
+for(let i7=0; i7<len7; i7++){
+let data82 = data81[i7];
+if(!((typeof data82 == "number") && (isFinite(data82)))){
+const err160 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -2764,7 +2794,7 @@ errors++;
 }
 }
 else {
-const err161 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err161 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -2774,14 +2804,185 @@ vErrors.push(err161);
 errors++;
 }
 }
-}
-else {
-const err162 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data80.score !== undefined){
+let data83 = data80.score;
+if(!((typeof data83 == "number") && (isFinite(data83)))){
+const err162 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err162];
 }
 else {
 vErrors.push(err162);
+}
+errors++;
+}
+}
+if(data80.fitness !== undefined){
+let data84 = data80.fitness;
+if(!((typeof data84 == "number") && (isFinite(data84)))){
+const err163 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err163];
+}
+else {
+vErrors.push(err163);
+}
+errors++;
+}
+}
+if(data80.generation !== undefined){
+let data85 = data80.generation;
+if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
+const err164 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err164];
+}
+else {
+vErrors.push(err164);
+}
+errors++;
+}
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 < 0 || isNaN(data85)){
+const err165 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err165];
+}
+else {
+vErrors.push(err165);
+}
+errors++;
+}
+}
+}
+if(data80.details !== undefined){
+let data86 = data80.details;
+if(!(data86 && typeof data86 == "object" && !Array.isArray(data86))){
+const err166 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err166];
+}
+else {
+vErrors.push(err166);
+}
+errors++;
+}
+}
+}
+else {
+const err167 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err167];
+}
+else {
+vErrors.push(err167);
+}
+errors++;
+}
+}
+}
+else {
+const err168 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err168];
+}
+else {
+vErrors.push(err168);
+}
+errors++;
+}
+}
+if(data65.random !== undefined){
+let data87 = data65.random;
+if(Array.isArray(data87)){
+if(data87.length > 4){
+const err169 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err169];
+}
+else {
+vErrors.push(err169);
+}
+errors++;
+}
+if(data87.length < 4){
+const err170 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err170];
+}
+else {
+vErrors.push(err170);
+}
+errors++;
+}
+const len8 = data87.length;
+for(let i8=0; i8<len8; i8++){
+let data88 = data87[i8];
+if(!(((typeof data88 == "number") && (!(data88 % 1) && !isNaN(data88))) && (isFinite(data88)))){
+const err171 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err171];
+}
+else {
+vErrors.push(err171);
+}
+errors++;
+}
+if((typeof data88 == "number") && (isFinite(data88))){
+if(data88 > 4294967295 || isNaN(data88)){
+const err172 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err172];
+}
+else {
+vErrors.push(err172);
+}
+errors++;
+}
+if(data88 < 0 || isNaN(data88)){
+const err173 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err173];
+}
+else {
+vErrors.push(err173);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err174 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err174];
+}
+else {
+vErrors.push(err174);
+}
+errors++;
+}
+}
+}
+else {
+const err175 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err175];
+}
+else {
+vErrors.push(err175);
+}
+errors++;
+}
+}
+}
+else {
+const err176 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err176];
+}
+else {
+vErrors.push(err176);
 }
 errors++;
 }
@@ -3136,12 +3337,14 @@ vErrors.push(err27);
 errors++;
 }
 }
-if(data.fitnessWeights !== undefined){
-let data12 = data.fitnessWeights;
-if(data12 && typeof data12 == "object" && !Array.isArray(data12)){
-for(const key1 in data12){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err28 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data.fitness !== undefined){
+let data12 = data.fitness;
+const _errs27 = errors;
+let valid1 = false;
+let passing0 = null;
+const _errs28 = errors;
+if(typeof data12 !== "string"){
+const err28 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -3150,12 +3353,8 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-if(data12.goal !== undefined){
-let data13 = data12.goal;
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 <= 0 || isNaN(data13)){
-const err29 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(!((data12 === "report") || (data12 === "natural"))){
+const err29 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -3164,9 +3363,15 @@ vErrors.push(err29);
 }
 errors++;
 }
+var _valid0 = _errs28 === errors;
+if(_valid0){
+valid1 = true;
+passing0 = 0;
 }
-else {
-const err30 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs30 = errors;
+if(data12 && typeof data12 == "object" && !Array.isArray(data12)){
+if(data12.name === undefined){
+const err30 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -3175,12 +3380,8 @@ vErrors.push(err30);
 }
 errors++;
 }
-}
-if(data12.backtrack !== undefined){
-let data14 = data12.backtrack;
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 < 0 || isNaN(data14)){
-const err31 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data12.terms === undefined){
+const err31 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -3189,9 +3390,9 @@ vErrors.push(err31);
 }
 errors++;
 }
-}
-else {
-const err32 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key1 in data12){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err32 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -3201,11 +3402,11 @@ vErrors.push(err32);
 errors++;
 }
 }
-if(data12.headContact !== undefined){
-let data15 = data12.headContact;
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 < 0 || isNaN(data15)){
-const err33 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data12.name !== undefined){
+let data13 = data12.name;
+if(typeof data13 === "string"){
+if(func2(data13) < 1){
+const err33 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -3216,7 +3417,7 @@ errors++;
 }
 }
 else {
-const err34 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err34 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -3226,11 +3427,14 @@ vErrors.push(err34);
 errors++;
 }
 }
-if(data12.time !== undefined){
-let data16 = data12.time;
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 < 0 || isNaN(data16)){
-const err35 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data12.terms !== undefined){
+let data14 = data12.terms;
+if(data14 && typeof data14 == "object" && !Array.isArray(data14)){
+for(const key2 in data14){
+let data15 = data14[key2];
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 < 0 || isNaN(data15)){
+const err35 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -3241,7 +3445,7 @@ errors++;
 }
 }
 else {
-const err36 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err36 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -3253,7 +3457,7 @@ errors++;
 }
 }
 else {
-const err37 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err37 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -3263,10 +3467,9 @@ vErrors.push(err37);
 errors++;
 }
 }
-if(data.optimizer !== undefined){
-let data17 = data.optimizer;
-if(!(((data17 === "ga") || (data17 === "cmaes")) || (data17 === "map-elites"))){
-const err38 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data12.endWhenFallen !== undefined){
+if(typeof data12.endWhenFallen !== "boolean"){
+const err38 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -3276,10 +3479,9 @@ vErrors.push(err38);
 errors++;
 }
 }
-if(data.evaluations !== undefined){
-let data18 = data.evaluations;
-if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
-const err39 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err39 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -3288,9 +3490,19 @@ vErrors.push(err39);
 }
 errors++;
 }
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 < 1 || isNaN(data18)){
-const err40 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+var _valid0 = _errs30 === errors;
+if(_valid0 && valid1){
+valid1 = false;
+passing0 = [passing0, 1];
+}
+else {
+if(_valid0){
+valid1 = true;
+passing0 = 1;
+}
+}
+if(!valid1){
+const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -3299,14 +3511,27 @@ vErrors.push(err40);
 }
 errors++;
 }
+else {
+errors = _errs27;
+if(vErrors !== null){
+if(_errs27){
+vErrors.length = _errs27;
+}
+else {
+vErrors = null;
 }
 }
-if(data.cmaes !== undefined){
-let data19 = data.cmaes;
-if(data19 && typeof data19 == "object" && !Array.isArray(data19)){
-for(const key2 in data19){
-if(!(func7.call(schema17.properties.cmaes.properties, key2))){
-const err41 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
+}
+}
+if(data.fitnessWeights !== undefined){
+let data17 = data.fitnessWeights;
+if(data17 && typeof data17 == "object" && !Array.isArray(data17)){
+for(const key3 in data17){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data18 = data17[key3];
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 0 || isNaN(data18)){
+const err41 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -3316,10 +3541,8 @@ vErrors.push(err41);
 errors++;
 }
 }
-if(data19.populationSize !== undefined){
-let data20 = data19.populationSize;
-if(!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))){
-const err42 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err42 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -3328,9 +3551,13 @@ vErrors.push(err42);
 }
 errors++;
 }
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 < 2 || isNaN(data20)){
-const err43 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+}
+if(data17.goal !== undefined){
+let data19 = data17.goal;
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 <= 0 || isNaN(data19)){
+const err43 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -3340,12 +3567,8 @@ vErrors.push(err43);
 errors++;
 }
 }
-}
-if(data19.sigma0 !== undefined){
-let data21 = data19.sigma0;
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 > 10 || isNaN(data21)){
-const err44 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+else {
+const err44 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -3354,8 +3577,12 @@ vErrors.push(err44);
 }
 errors++;
 }
-if(data21 <= 0 || isNaN(data21)){
-const err45 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data17.backtrack !== undefined){
+let data20 = data17.backtrack;
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 < 0 || isNaN(data20)){
+const err45 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -3366,7 +3593,7 @@ errors++;
 }
 }
 else {
-const err46 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err46 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -3376,10 +3603,11 @@ vErrors.push(err46);
 errors++;
 }
 }
-if(data19.restarts !== undefined){
-let data22 = data19.restarts;
-if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
-const err47 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data17.headContact !== undefined){
+let data21 = data17.headContact;
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err47 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -3388,9 +3616,9 @@ vErrors.push(err47);
 }
 errors++;
 }
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 0 || isNaN(data22)){
-const err48 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err48 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -3400,12 +3628,11 @@ vErrors.push(err48);
 errors++;
 }
 }
-}
-if(data19.populationGrowth !== undefined){
-let data23 = data19.populationGrowth;
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 1 || isNaN(data23)){
-const err49 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data17.time !== undefined){
+let data22 = data17.time;
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 0 || isNaN(data22)){
+const err49 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -3416,7 +3643,7 @@ errors++;
 }
 }
 else {
-const err50 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err50 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -3426,10 +3653,9 @@ vErrors.push(err50);
 errors++;
 }
 }
-if(data19.stallGenerations !== undefined){
-let data24 = data19.stallGenerations;
-if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
-const err51 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err51 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -3438,9 +3664,11 @@ vErrors.push(err51);
 }
 errors++;
 }
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 < 1 || isNaN(data24)){
-const err52 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.optimizer !== undefined){
+let data23 = data.optimizer;
+if(!(((data23 === "ga") || (data23 === "cmaes")) || (data23 === "map-elites"))){
+const err52 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -3450,12 +3678,10 @@ vErrors.push(err52);
 errors++;
 }
 }
-}
-if(data19.tolFun !== undefined){
-let data25 = data19.tolFun;
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 < 0 || isNaN(data25)){
-const err53 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data.evaluations !== undefined){
+let data24 = data.evaluations;
+if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
+const err53 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -3464,9 +3690,9 @@ vErrors.push(err53);
 }
 errors++;
 }
-}
-else {
-const err54 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 < 1 || isNaN(data24)){
+const err54 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -3476,11 +3702,13 @@ vErrors.push(err54);
 errors++;
 }
 }
-if(data19.tolFunHist !== undefined){
-let data26 = data19.tolFunHist;
-if((typeof data26 == "number") && (isFinite(data26))){
-if(data26 < 0 || isNaN(data26)){
-const err55 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data.cmaes !== undefined){
+let data25 = data.cmaes;
+if(data25 && typeof data25 == "object" && !Array.isArray(data25)){
+for(const key4 in data25){
+if(!(func7.call(schema17.properties.cmaes.properties, key4))){
+const err55 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -3490,8 +3718,10 @@ vErrors.push(err55);
 errors++;
 }
 }
-else {
-const err56 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data25.populationSize !== undefined){
+let data26 = data25.populationSize;
+if(!(((typeof data26 == "number") && (!(data26 % 1) && !isNaN(data26))) && (isFinite(data26)))){
+const err56 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -3500,12 +3730,9 @@ vErrors.push(err56);
 }
 errors++;
 }
-}
-if(data19.tolX !== undefined){
-let data27 = data19.tolX;
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 < 0 || isNaN(data27)){
-const err57 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 < 2 || isNaN(data26)){
+const err57 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -3515,8 +3742,12 @@ vErrors.push(err57);
 errors++;
 }
 }
-else {
-const err58 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data25.sigma0 !== undefined){
+let data27 = data25.sigma0;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 > 10 || isNaN(data27)){
+const err58 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -3525,12 +3756,8 @@ vErrors.push(err58);
 }
 errors++;
 }
-}
-if(data19.tolConditionCov !== undefined){
-let data28 = data19.tolConditionCov;
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 1 || isNaN(data28)){
-const err59 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data27 <= 0 || isNaN(data27)){
+const err59 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -3541,7 +3768,7 @@ errors++;
 }
 }
 else {
-const err60 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err60 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -3551,10 +3778,10 @@ vErrors.push(err60);
 errors++;
 }
 }
-if(data19.tolFlatFitness !== undefined){
-let data29 = data19.tolFlatFitness;
-if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
-const err61 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data25.restarts !== undefined){
+let data28 = data25.restarts;
+if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
+const err61 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -3563,9 +3790,9 @@ vErrors.push(err61);
 }
 errors++;
 }
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 1 || isNaN(data29)){
-const err62 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 0 || isNaN(data28)){
+const err62 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -3576,9 +3803,11 @@ errors++;
 }
 }
 }
-if(data19.active !== undefined){
-if(typeof data19.active !== "boolean"){
-const err63 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data25.populationGrowth !== undefined){
+let data29 = data25.populationGrowth;
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 1 || isNaN(data29)){
+const err63 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -3588,9 +3817,8 @@ vErrors.push(err63);
 errors++;
 }
 }
-if(data19.elitist !== undefined){
-if(typeof data19.elitist !== "boolean"){
-const err64 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err64 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -3600,9 +3828,10 @@ vErrors.push(err64);
 errors++;
 }
 }
-}
-else {
-const err65 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data25.stallGenerations !== undefined){
+let data30 = data25.stallGenerations;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err65 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -3611,13 +3840,9 @@ vErrors.push(err65);
 }
 errors++;
 }
-}
-if(data.mapElites !== undefined){
-let data32 = data.mapElites;
-if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
-for(const key3 in data32){
-if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
-const err66 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 1 || isNaN(data30)){
+const err66 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -3627,11 +3852,12 @@ vErrors.push(err66);
 errors++;
 }
 }
-if(data32.descriptor !== undefined){
-let data33 = data32.descriptor;
-if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
-if(data33.names === undefined){
-const err67 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+}
+if(data25.tolFun !== undefined){
+let data31 = data25.tolFun;
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 < 0 || isNaN(data31)){
+const err67 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -3640,8 +3866,9 @@ vErrors.push(err67);
 }
 errors++;
 }
-if(data33.bins === undefined){
-const err68 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+else {
+const err68 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -3650,9 +3877,12 @@ vErrors.push(err68);
 }
 errors++;
 }
-for(const key4 in data33){
-if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
-const err69 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+}
+if(data25.tolFunHist !== undefined){
+let data32 = data25.tolFunHist;
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 0 || isNaN(data32)){
+const err69 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -3662,11 +3892,8 @@ vErrors.push(err69);
 errors++;
 }
 }
-if(data33.names !== undefined){
-let data34 = data33.names;
-if(Array.isArray(data34)){
-if(data34.length > 8){
-const err70 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+else {
+const err70 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -3675,8 +3902,12 @@ vErrors.push(err70);
 }
 errors++;
 }
-if(data34.length < 1){
-const err71 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data25.tolX !== undefined){
+let data33 = data25.tolX;
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 0 || isNaN(data33)){
+const err71 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -3685,10 +3916,9 @@ vErrors.push(err71);
 }
 errors++;
 }
-const len0 = data34.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data34[i0] !== "string"){
-const err72 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err72 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3698,9 +3928,11 @@ vErrors.push(err72);
 errors++;
 }
 }
-}
-else {
-const err73 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data25.tolConditionCov !== undefined){
+let data34 = data25.tolConditionCov;
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 < 1 || isNaN(data34)){
+const err73 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3710,15 +3942,8 @@ vErrors.push(err73);
 errors++;
 }
 }
-if(data33.ranges !== undefined){
-let data36 = data33.ranges;
-if(Array.isArray(data36)){
-const len1 = data36.length;
-for(let i1=0; i1<len1; i1++){
-let data37 = data36[i1];
-if(Array.isArray(data37)){
-if(data37.length > 2){
-const err74 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+else {
+const err74 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3727,8 +3952,11 @@ vErrors.push(err74);
 }
 errors++;
 }
-if(data37.length < 2){
-const err75 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data25.tolFlatFitness !== undefined){
+let data35 = data25.tolFlatFitness;
+if(!(((typeof data35 == "number") && (!(data35 % 1) && !isNaN(data35))) && (isFinite(data35)))){
+const err75 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3737,11 +3965,9 @@ vErrors.push(err75);
 }
 errors++;
 }
-const len2 = data37.length;
-for(let i2=0; i2<len2; i2++){
-let data38 = data37[i2];
-if(!((typeof data38 == "number") && (isFinite(data38)))){
-const err76 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 1 || isNaN(data35)){
+const err76 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3752,8 +3978,9 @@ errors++;
 }
 }
 }
-else {
-const err77 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data25.active !== undefined){
+if(typeof data25.active !== "boolean"){
+const err77 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3763,9 +3990,9 @@ vErrors.push(err77);
 errors++;
 }
 }
-}
-else {
-const err78 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data25.elitist !== undefined){
+if(typeof data25.elitist !== "boolean"){
+const err78 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -3775,14 +4002,9 @@ vErrors.push(err78);
 errors++;
 }
 }
-if(data33.bins !== undefined){
-let data39 = data33.bins;
-if(Array.isArray(data39)){
-const len3 = data39.length;
-for(let i3=0; i3<len3; i3++){
-let data40 = data39[i3];
-if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
-const err79 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err79 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -3791,9 +4013,13 @@ vErrors.push(err79);
 }
 errors++;
 }
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 1 || isNaN(data40)){
-const err80 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.mapElites !== undefined){
+let data38 = data.mapElites;
+if(data38 && typeof data38 == "object" && !Array.isArray(data38)){
+for(const key5 in data38){
+if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
+const err80 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -3803,10 +4029,11 @@ vErrors.push(err80);
 errors++;
 }
 }
-}
-}
-else {
-const err81 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data38.descriptor !== undefined){
+let data39 = data38.descriptor;
+if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
+if(data39.names === undefined){
+const err81 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -3815,10 +4042,8 @@ vErrors.push(err81);
 }
 errors++;
 }
-}
-}
-else {
-const err82 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data39.bins === undefined){
+const err82 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -3827,11 +4052,9 @@ vErrors.push(err82);
 }
 errors++;
 }
-}
-if(data32.initialEvaluations !== undefined){
-let data41 = data32.initialEvaluations;
-if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
-const err83 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+for(const key6 in data39){
+if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
+const err83 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -3840,9 +4063,12 @@ vErrors.push(err83);
 }
 errors++;
 }
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 1 || isNaN(data41)){
-const err84 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data39.names !== undefined){
+let data40 = data39.names;
+if(Array.isArray(data40)){
+if(data40.length > 8){
+const err84 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -3851,13 +4077,8 @@ vErrors.push(err84);
 }
 errors++;
 }
-}
-}
-if(data32.isoSigma !== undefined){
-let data42 = data32.isoSigma;
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 0 || isNaN(data42)){
-const err85 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data40.length < 1){
+const err85 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -3866,9 +4087,10 @@ vErrors.push(err85);
 }
 errors++;
 }
-}
-else {
-const err86 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len0 = data40.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data40[i0] !== "string"){
+const err86 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -3878,11 +4100,9 @@ vErrors.push(err86);
 errors++;
 }
 }
-if(data32.lineSigma !== undefined){
-let data43 = data32.lineSigma;
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 < 0 || isNaN(data43)){
-const err87 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err87 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -3892,8 +4112,15 @@ vErrors.push(err87);
 errors++;
 }
 }
-else {
-const err88 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.ranges !== undefined){
+let data42 = data39.ranges;
+if(Array.isArray(data42)){
+const len1 = data42.length;
+for(let i1=0; i1<len1; i1++){
+let data43 = data42[i1];
+if(Array.isArray(data43)){
+if(data43.length > 2){
+const err88 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -3902,10 +4129,8 @@ vErrors.push(err88);
 }
 errors++;
 }
-}
-}
-else {
-const err89 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data43.length < 2){
+const err89 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -3914,15 +4139,192 @@ vErrors.push(err89);
 }
 errors++;
 }
-}
-}
-else {
-const err90 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const len2 = data43.length;
+for(let i2=0; i2<len2; i2++){
+let data44 = data43[i2];
+if(!((typeof data44 == "number") && (isFinite(data44)))){
+const err90 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err90];
 }
 else {
 vErrors.push(err90);
+}
+errors++;
+}
+}
+}
+else {
+const err91 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err91];
+}
+else {
+vErrors.push(err91);
+}
+errors++;
+}
+}
+}
+else {
+const err92 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err92];
+}
+else {
+vErrors.push(err92);
+}
+errors++;
+}
+}
+if(data39.bins !== undefined){
+let data45 = data39.bins;
+if(Array.isArray(data45)){
+const len3 = data45.length;
+for(let i3=0; i3<len3; i3++){
+let data46 = data45[i3];
+if(!(((typeof data46 == "number") && (!(data46 % 1) && !isNaN(data46))) && (isFinite(data46)))){
+const err93 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err93];
+}
+else {
+vErrors.push(err93);
+}
+errors++;
+}
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 < 1 || isNaN(data46)){
+const err94 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err94];
+}
+else {
+vErrors.push(err94);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err95 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err95];
+}
+else {
+vErrors.push(err95);
+}
+errors++;
+}
+}
+}
+else {
+const err96 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err96];
+}
+else {
+vErrors.push(err96);
+}
+errors++;
+}
+}
+if(data38.initialEvaluations !== undefined){
+let data47 = data38.initialEvaluations;
+if(!(((typeof data47 == "number") && (!(data47 % 1) && !isNaN(data47))) && (isFinite(data47)))){
+const err97 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err97];
+}
+else {
+vErrors.push(err97);
+}
+errors++;
+}
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 < 1 || isNaN(data47)){
+const err98 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err98];
+}
+else {
+vErrors.push(err98);
+}
+errors++;
+}
+}
+}
+if(data38.isoSigma !== undefined){
+let data48 = data38.isoSigma;
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 0 || isNaN(data48)){
+const err99 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err99];
+}
+else {
+vErrors.push(err99);
+}
+errors++;
+}
+}
+else {
+const err100 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err100];
+}
+else {
+vErrors.push(err100);
+}
+errors++;
+}
+}
+if(data38.lineSigma !== undefined){
+let data49 = data38.lineSigma;
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 < 0 || isNaN(data49)){
+const err101 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+else {
+const err102 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+}
+}
+else {
+const err103 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+}
+}
+else {
+const err104 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
 }
 errors++;
 }
@@ -3932,7 +4334,7 @@ return errors === 0;
 
 /** @type {import('../schema-errors.js').Validator} */
 export const elite = validate14;
-const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","required":["total","distance","backtrack","headContact","time"],"properties":{"total":{"type":"number"},"distance":{"type":"number"},"backtrack":{"type":"number"},"headContact":{"type":"number"},"time":{"type":"number"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate14(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -4049,8 +4451,11 @@ vErrors.push(err8);
 }
 errors++;
 }
-if(data4.distance === undefined){
-const err9 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "distance"},message:"must have required property '"+"distance"+"'"};
+for(const key0 in data4){
+if(!(key0 === "total")){
+let data5 = data4[key0];
+if(!((typeof data5 == "number") && (isFinite(data5)))){
+const err9 = {instancePath:instancePath+"/fitness/" + key0.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err9];
 }
@@ -4059,8 +4464,12 @@ vErrors.push(err9);
 }
 errors++;
 }
-if(data4.backtrack === undefined){
-const err10 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "backtrack"},message:"must have required property '"+"backtrack"+"'"};
+}
+}
+if(data4.total !== undefined){
+let data6 = data4.total;
+if(!((typeof data6 == "number") && (isFinite(data6)))){
+const err10 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err10];
 }
@@ -4069,8 +4478,10 @@ vErrors.push(err10);
 }
 errors++;
 }
-if(data4.headContact === undefined){
-const err11 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "headContact"},message:"must have required property '"+"headContact"+"'"};
+}
+}
+else {
+const err11 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err11];
 }
@@ -4079,8 +4490,12 @@ vErrors.push(err11);
 }
 errors++;
 }
-if(data4.time === undefined){
-const err12 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "time"},message:"must have required property '"+"time"+"'"};
+}
+if(data.gait !== undefined){
+let data7 = data.gait;
+if(data7 && typeof data7 == "object" && !Array.isArray(data7)){
+if(data7.upright === undefined){
+const err12 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "upright"},message:"must have required property '"+"upright"+"'"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -4089,10 +4504,8 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data4.total !== undefined){
-let data5 = data4.total;
-if(!((typeof data5 == "number") && (isFinite(data5)))){
-const err13 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.maxTilt === undefined){
+const err13 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "maxTilt"},message:"must have required property '"+"maxTilt"+"'"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -4101,11 +4514,8 @@ vErrors.push(err13);
 }
 errors++;
 }
-}
-if(data4.distance !== undefined){
-let data6 = data4.distance;
-if(!((typeof data6 == "number") && (isFinite(data6)))){
-const err14 = {instancePath:instancePath+"/fitness/distance",schemaPath:"#/properties/fitness/properties/distance/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.speed === undefined){
+const err14 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "speed"},message:"must have required property '"+"speed"+"'"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -4114,11 +4524,8 @@ vErrors.push(err14);
 }
 errors++;
 }
-}
-if(data4.backtrack !== undefined){
-let data7 = data4.backtrack;
-if(!((typeof data7 == "number") && (isFinite(data7)))){
-const err15 = {instancePath:instancePath+"/fitness/backtrack",schemaPath:"#/properties/fitness/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.stepsToGoal === undefined){
+const err15 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "stepsToGoal"},message:"must have required property '"+"stepsToGoal"+"'"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -4127,11 +4534,8 @@ vErrors.push(err15);
 }
 errors++;
 }
-}
-if(data4.headContact !== undefined){
-let data8 = data4.headContact;
-if(!((typeof data8 == "number") && (isFinite(data8)))){
-const err16 = {instancePath:instancePath+"/fitness/headContact",schemaPath:"#/properties/fitness/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.costOfTransport === undefined){
+const err16 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "costOfTransport"},message:"must have required property '"+"costOfTransport"+"'"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -4140,11 +4544,8 @@ vErrors.push(err16);
 }
 errors++;
 }
-}
-if(data4.time !== undefined){
-let data9 = data4.time;
-if(!((typeof data9 == "number") && (isFinite(data9)))){
-const err17 = {instancePath:instancePath+"/fitness/time",schemaPath:"#/properties/fitness/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data7.dutyFactors === undefined){
+const err17 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "dutyFactors"},message:"must have required property '"+"dutyFactors"+"'"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -4153,10 +4554,8 @@ vErrors.push(err17);
 }
 errors++;
 }
-}
-}
-else {
-const err18 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data7.period === undefined){
+const err18 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "period"},message:"must have required property '"+"period"+"'"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -4165,10 +4564,11 @@ vErrors.push(err18);
 }
 errors++;
 }
-}
-if(data.goalReached !== undefined){
-if(typeof data.goalReached !== "boolean"){
-const err19 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data7.upright !== undefined){
+let data8 = data7.upright;
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 > 1 || isNaN(data8)){
+const err19 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -4177,11 +4577,8 @@ vErrors.push(err19);
 }
 errors++;
 }
-}
-if(data.steps !== undefined){
-let data11 = data.steps;
-if(!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))){
-const err20 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data8 < 0 || isNaN(data8)){
+const err20 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -4190,9 +4587,9 @@ vErrors.push(err20);
 }
 errors++;
 }
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 < 0 || isNaN(data11)){
-const err21 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err21 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -4202,11 +4599,11 @@ vErrors.push(err21);
 errors++;
 }
 }
-}
-if(data.generation !== undefined){
-let data12 = data.generation;
-if(!(((typeof data12 == "number") && (!(data12 % 1) && !isNaN(data12))) && (isFinite(data12)))){
-const err22 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data7.maxTilt !== undefined){
+let data9 = data7.maxTilt;
+if((typeof data9 == "number") && (isFinite(data9))){
+if(data9 < 0 || isNaN(data9)){
+const err22 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -4215,9 +4612,9 @@ vErrors.push(err22);
 }
 errors++;
 }
-if((typeof data12 == "number") && (isFinite(data12))){
-if(data12 < 0 || isNaN(data12)){
-const err23 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err23 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -4227,11 +4624,10 @@ vErrors.push(err23);
 errors++;
 }
 }
-}
-if(data.seed !== undefined){
-let data13 = data.seed;
-if(!(((typeof data13 == "number") && (!(data13 % 1) && !isNaN(data13))) && (isFinite(data13)))){
-const err24 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data7.speed !== undefined){
+let data10 = data7.speed;
+if(!((typeof data10 == "number") && (isFinite(data10)))){
+const err24 = {instancePath:instancePath+"/gait/speed",schemaPath:"#/properties/gait/properties/speed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -4240,9 +4636,11 @@ vErrors.push(err24);
 }
 errors++;
 }
-if((typeof data13 == "number") && (isFinite(data13))){
-if(data13 < 0 || isNaN(data13)){
-const err25 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data7.stepsToGoal !== undefined){
+let data11 = data7.stepsToGoal;
+if((!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))) && (data11 !== null)){
+const err25 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema21.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -4251,14 +4649,9 @@ vErrors.push(err25);
 }
 errors++;
 }
-}
-}
-if(data.config !== undefined){
-let data14 = data.config;
-if(data14 && typeof data14 == "object" && !Array.isArray(data14)){
-for(const key0 in data14){
-if(!(func7.call(schema17.properties, key0))){
-const err26 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 < 1 || isNaN(data11)){
+const err26 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -4268,10 +4661,11 @@ vErrors.push(err26);
 errors++;
 }
 }
-if(data14.seed !== undefined){
-let data15 = data14.seed;
-if(!(((typeof data15 == "number") && (!(data15 % 1) && !isNaN(data15))) && (isFinite(data15)))){
-const err27 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data7.costOfTransport !== undefined){
+let data12 = data7.costOfTransport;
+if((!((typeof data12 == "number") && (isFinite(data12)))) && (data12 !== null)){
+const err27 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema21.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -4280,9 +4674,9 @@ vErrors.push(err27);
 }
 errors++;
 }
-if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 > 4294967295 || isNaN(data15)){
-const err28 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 < 0 || isNaN(data12)){
+const err28 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -4291,8 +4685,16 @@ vErrors.push(err28);
 }
 errors++;
 }
-if(data15 < 0 || isNaN(data15)){
-const err29 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data7.dutyFactors !== undefined){
+let data13 = data7.dutyFactors;
+if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
+for(const key1 in data13){
+let data14 = data13[key1];
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 > 1 || isNaN(data14)){
+const err29 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -4301,12 +4703,8 @@ vErrors.push(err29);
 }
 errors++;
 }
-}
-}
-if(data14.generations !== undefined){
-let data16 = data14.generations;
-if(!(((typeof data16 == "number") && (!(data16 % 1) && !isNaN(data16))) && (isFinite(data16)))){
-const err30 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data14 < 0 || isNaN(data14)){
+const err30 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -4315,9 +4713,9 @@ vErrors.push(err30);
 }
 errors++;
 }
-if((typeof data16 == "number") && (isFinite(data16))){
-if(data16 < 1 || isNaN(data16)){
-const err31 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err31 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -4328,10 +4726,8 @@ errors++;
 }
 }
 }
-if(data14.populationSize !== undefined){
-let data17 = data14.populationSize;
-if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
-const err32 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err32 = {instancePath:instancePath+"/gait/dutyFactors",schemaPath:"#/properties/gait/properties/dutyFactors/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -4340,9 +4736,11 @@ vErrors.push(err32);
 }
 errors++;
 }
-if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 < 2 || isNaN(data17)){
-const err33 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data7.period !== undefined){
+let data15 = data7.period;
+if((!((typeof data15 == "number") && (isFinite(data15)))) && (data15 !== null)){
+const err33 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema21.properties.gait.properties.period.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -4351,13 +4749,9 @@ vErrors.push(err33);
 }
 errors++;
 }
-}
-}
-if(data14.mutationRate !== undefined){
-let data18 = data14.mutationRate;
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 > 1 || isNaN(data18)){
-const err34 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 <= 0 || isNaN(data15)){
+const err34 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -4366,8 +4760,11 @@ vErrors.push(err34);
 }
 errors++;
 }
-if(data18 < 0 || isNaN(data18)){
-const err35 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+}
+else {
+const err35 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -4377,8 +4774,9 @@ vErrors.push(err35);
 errors++;
 }
 }
-else {
-const err36 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.goalReached !== undefined){
+if(typeof data.goalReached !== "boolean"){
+const err36 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -4388,10 +4786,10 @@ vErrors.push(err36);
 errors++;
 }
 }
-if(data14.elites !== undefined){
-let data19 = data14.elites;
-if(!(((typeof data19 == "number") && (!(data19 % 1) && !isNaN(data19))) && (isFinite(data19)))){
-const err37 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.steps !== undefined){
+let data17 = data.steps;
+if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
+const err37 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -4400,9 +4798,9 @@ vErrors.push(err37);
 }
 errors++;
 }
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 < 0 || isNaN(data19)){
-const err38 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 < 0 || isNaN(data17)){
+const err38 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -4413,11 +4811,10 @@ errors++;
 }
 }
 }
-if(data14.crossoverRate !== undefined){
-let data20 = data14.crossoverRate;
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 > 1 || isNaN(data20)){
-const err39 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data.generation !== undefined){
+let data18 = data.generation;
+if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
+const err39 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -4426,8 +4823,9 @@ vErrors.push(err39);
 }
 errors++;
 }
-if(data20 < 0 || isNaN(data20)){
-const err40 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 0 || isNaN(data18)){
+const err40 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -4437,8 +4835,11 @@ vErrors.push(err40);
 errors++;
 }
 }
-else {
-const err41 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data.seed !== undefined){
+let data19 = data.seed;
+if(!(((typeof data19 == "number") && (!(data19 % 1) && !isNaN(data19))) && (isFinite(data19)))){
+const err41 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -4447,12 +4848,9 @@ vErrors.push(err41);
 }
 errors++;
 }
-}
-if(data14.timeStep !== undefined){
-let data21 = data14.timeStep;
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 > 1 || isNaN(data21)){
-const err42 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 < 0 || isNaN(data19)){
+const err42 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -4461,8 +4859,14 @@ vErrors.push(err42);
 }
 errors++;
 }
-if(data21 <= 0 || isNaN(data21)){
-const err43 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data.config !== undefined){
+let data20 = data.config;
+if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
+for(const key2 in data20){
+if(!(func7.call(schema17.properties, key2))){
+const err43 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -4472,8 +4876,10 @@ vErrors.push(err43);
 errors++;
 }
 }
-else {
-const err44 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data20.seed !== undefined){
+let data21 = data20.seed;
+if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
+const err44 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -4482,11 +4888,9 @@ vErrors.push(err44);
 }
 errors++;
 }
-}
-if(data14.velocityIterations !== undefined){
-let data22 = data14.velocityIterations;
-if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
-const err45 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 > 4294967295 || isNaN(data21)){
+const err45 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -4495,9 +4899,8 @@ vErrors.push(err45);
 }
 errors++;
 }
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 1 || isNaN(data22)){
-const err46 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data21 < 0 || isNaN(data21)){
+const err46 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -4508,10 +4911,10 @@ errors++;
 }
 }
 }
-if(data14.positionIterations !== undefined){
-let data23 = data14.positionIterations;
-if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
-const err47 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data20.generations !== undefined){
+let data22 = data20.generations;
+if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
+const err47 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -4520,9 +4923,9 @@ vErrors.push(err47);
 }
 errors++;
 }
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 1 || isNaN(data23)){
-const err48 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 1 || isNaN(data22)){
+const err48 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -4533,10 +4936,10 @@ errors++;
 }
 }
 }
-if(data14.maxSteps !== undefined){
-let data24 = data14.maxSteps;
-if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
-const err49 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data20.populationSize !== undefined){
+let data23 = data20.populationSize;
+if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
+const err49 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -4545,9 +4948,9 @@ vErrors.push(err49);
 }
 errors++;
 }
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 < 1 || isNaN(data24)){
-const err50 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 2 || isNaN(data23)){
+const err50 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -4558,11 +4961,11 @@ errors++;
 }
 }
 }
-if(data14.motorStrength !== undefined){
-let data25 = data14.motorStrength;
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 <= 0 || isNaN(data25)){
-const err51 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data20.mutationRate !== undefined){
+let data24 = data20.mutationRate;
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 > 1 || isNaN(data24)){
+const err51 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -4571,9 +4974,8 @@ vErrors.push(err51);
 }
 errors++;
 }
-}
-else {
-const err52 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data24 < 0 || isNaN(data24)){
+const err52 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -4583,9 +4985,8 @@ vErrors.push(err52);
 errors++;
 }
 }
-if(data14.stopAtGoal !== undefined){
-if(typeof data14.stopAtGoal !== "boolean"){
-const err53 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err53 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -4595,12 +4996,10 @@ vErrors.push(err53);
 errors++;
 }
 }
-if(data14.fitnessWeights !== undefined){
-let data27 = data14.fitnessWeights;
-if(data27 && typeof data27 == "object" && !Array.isArray(data27)){
-for(const key1 in data27){
-if(!((((key1 === "goal") || (key1 === "backtrack")) || (key1 === "headContact")) || (key1 === "time"))){
-const err54 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(data20.elites !== undefined){
+let data25 = data20.elites;
+if(!(((typeof data25 == "number") && (!(data25 % 1) && !isNaN(data25))) && (isFinite(data25)))){
+const err54 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -4609,12 +5008,9 @@ vErrors.push(err54);
 }
 errors++;
 }
-}
-if(data27.goal !== undefined){
-let data28 = data27.goal;
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 <= 0 || isNaN(data28)){
-const err55 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data25 == "number") && (isFinite(data25))){
+if(data25 < 0 || isNaN(data25)){
+const err55 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -4624,8 +5020,12 @@ vErrors.push(err55);
 errors++;
 }
 }
-else {
-const err56 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data20.crossoverRate !== undefined){
+let data26 = data20.crossoverRate;
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 > 1 || isNaN(data26)){
+const err56 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -4634,12 +5034,8 @@ vErrors.push(err56);
 }
 errors++;
 }
-}
-if(data27.backtrack !== undefined){
-let data29 = data27.backtrack;
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 0 || isNaN(data29)){
-const err57 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data26 < 0 || isNaN(data26)){
+const err57 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -4650,7 +5046,7 @@ errors++;
 }
 }
 else {
-const err58 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err58 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -4660,11 +5056,11 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data27.headContact !== undefined){
-let data30 = data27.headContact;
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 0 || isNaN(data30)){
-const err59 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data20.timeStep !== undefined){
+let data27 = data20.timeStep;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 > 1 || isNaN(data27)){
+const err59 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -4673,9 +5069,8 @@ vErrors.push(err59);
 }
 errors++;
 }
-}
-else {
-const err60 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data27 <= 0 || isNaN(data27)){
+const err60 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -4685,11 +5080,8 @@ vErrors.push(err60);
 errors++;
 }
 }
-if(data27.time !== undefined){
-let data31 = data27.time;
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 0 || isNaN(data31)){
-const err61 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err61 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -4699,8 +5091,10 @@ vErrors.push(err61);
 errors++;
 }
 }
-else {
-const err62 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data20.velocityIterations !== undefined){
+let data28 = data20.velocityIterations;
+if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
+const err62 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -4709,10 +5103,9 @@ vErrors.push(err62);
 }
 errors++;
 }
-}
-}
-else {
-const err63 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 1 || isNaN(data28)){
+const err63 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -4722,10 +5115,11 @@ vErrors.push(err63);
 errors++;
 }
 }
-if(data14.optimizer !== undefined){
-let data32 = data14.optimizer;
-if(!(((data32 === "ga") || (data32 === "cmaes")) || (data32 === "map-elites"))){
-const err64 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+}
+if(data20.positionIterations !== undefined){
+let data29 = data20.positionIterations;
+if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
+const err64 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -4734,11 +5128,9 @@ vErrors.push(err64);
 }
 errors++;
 }
-}
-if(data14.evaluations !== undefined){
-let data33 = data14.evaluations;
-if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
-const err65 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 1 || isNaN(data29)){
+const err65 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -4747,9 +5139,12 @@ vErrors.push(err65);
 }
 errors++;
 }
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 < 1 || isNaN(data33)){
-const err66 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data20.maxSteps !== undefined){
+let data30 = data20.maxSteps;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err66 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -4758,14 +5153,9 @@ vErrors.push(err66);
 }
 errors++;
 }
-}
-}
-if(data14.cmaes !== undefined){
-let data34 = data14.cmaes;
-if(data34 && typeof data34 == "object" && !Array.isArray(data34)){
-for(const key2 in data34){
-if(!(func7.call(schema17.properties.cmaes.properties, key2))){
-const err67 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 1 || isNaN(data30)){
+const err67 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -4775,10 +5165,12 @@ vErrors.push(err67);
 errors++;
 }
 }
-if(data34.populationSize !== undefined){
-let data35 = data34.populationSize;
-if(!(((typeof data35 == "number") && (!(data35 % 1) && !isNaN(data35))) && (isFinite(data35)))){
-const err68 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data20.motorStrength !== undefined){
+let data31 = data20.motorStrength;
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 <= 0 || isNaN(data31)){
+const err68 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -4787,9 +5179,9 @@ vErrors.push(err68);
 }
 errors++;
 }
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 2 || isNaN(data35)){
-const err69 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+else {
+const err69 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -4799,12 +5191,9 @@ vErrors.push(err69);
 errors++;
 }
 }
-}
-if(data34.sigma0 !== undefined){
-let data36 = data34.sigma0;
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 > 10 || isNaN(data36)){
-const err70 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data20.stopAtGoal !== undefined){
+if(typeof data20.stopAtGoal !== "boolean"){
+const err70 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -4813,8 +5202,15 @@ vErrors.push(err70);
 }
 errors++;
 }
-if(data36 <= 0 || isNaN(data36)){
-const err71 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data20.fitness !== undefined){
+let data33 = data20.fitness;
+const _errs70 = errors;
+let valid9 = false;
+let passing0 = null;
+const _errs71 = errors;
+if(typeof data33 !== "string"){
+const err71 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -4823,9 +5219,8 @@ vErrors.push(err71);
 }
 errors++;
 }
-}
-else {
-const err72 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(!((data33 === "report") || (data33 === "natural"))){
+const err72 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -4834,11 +5229,15 @@ vErrors.push(err72);
 }
 errors++;
 }
+var _valid0 = _errs71 === errors;
+if(_valid0){
+valid9 = true;
+passing0 = 0;
 }
-if(data34.restarts !== undefined){
-let data37 = data34.restarts;
-if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
-const err73 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const _errs73 = errors;
+if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
+if(data33.name === undefined){
+const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -4847,9 +5246,8 @@ vErrors.push(err73);
 }
 errors++;
 }
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 0 || isNaN(data37)){
-const err74 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data33.terms === undefined){
+const err74 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -4858,13 +5256,9 @@ vErrors.push(err74);
 }
 errors++;
 }
-}
-}
-if(data34.populationGrowth !== undefined){
-let data38 = data34.populationGrowth;
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 < 1 || isNaN(data38)){
-const err75 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+for(const key3 in data33){
+if(!(((key3 === "name") || (key3 === "terms")) || (key3 === "endWhenFallen"))){
+const err75 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -4874,8 +5268,11 @@ vErrors.push(err75);
 errors++;
 }
 }
-else {
-const err76 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data33.name !== undefined){
+let data34 = data33.name;
+if(typeof data34 === "string"){
+if(func2(data34) < 1){
+const err76 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -4885,10 +5282,8 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data34.stallGenerations !== undefined){
-let data39 = data34.stallGenerations;
-if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
-const err77 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err77 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -4897,9 +5292,15 @@ vErrors.push(err77);
 }
 errors++;
 }
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 1 || isNaN(data39)){
-const err78 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data33.terms !== undefined){
+let data35 = data33.terms;
+if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
+for(const key4 in data35){
+let data36 = data35[key4];
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err78 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -4909,12 +5310,8 @@ vErrors.push(err78);
 errors++;
 }
 }
-}
-if(data34.tolFun !== undefined){
-let data40 = data34.tolFun;
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 0 || isNaN(data40)){
-const err79 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err79 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -4924,8 +5321,9 @@ vErrors.push(err79);
 errors++;
 }
 }
+}
 else {
-const err80 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err80 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -4935,11 +5333,9 @@ vErrors.push(err80);
 errors++;
 }
 }
-if(data34.tolFunHist !== undefined){
-let data41 = data34.tolFunHist;
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 0 || isNaN(data41)){
-const err81 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data33.endWhenFallen !== undefined){
+if(typeof data33.endWhenFallen !== "boolean"){
+const err81 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -4949,8 +5345,9 @@ vErrors.push(err81);
 errors++;
 }
 }
+}
 else {
-const err82 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err82 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -4959,12 +5356,19 @@ vErrors.push(err82);
 }
 errors++;
 }
+var _valid0 = _errs73 === errors;
+if(_valid0 && valid9){
+valid9 = false;
+passing0 = [passing0, 1];
 }
-if(data34.tolX !== undefined){
-let data42 = data34.tolX;
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 0 || isNaN(data42)){
-const err83 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+if(_valid0){
+valid9 = true;
+passing0 = 1;
+}
+}
+if(!valid9){
+const err83 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -4973,9 +5377,27 @@ vErrors.push(err83);
 }
 errors++;
 }
+else {
+errors = _errs70;
+if(vErrors !== null){
+if(_errs70){
+vErrors.length = _errs70;
 }
 else {
-const err84 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data20.fitnessWeights !== undefined){
+let data38 = data20.fitnessWeights;
+if(data38 && typeof data38 == "object" && !Array.isArray(data38)){
+for(const key5 in data38){
+if(!((((key5 === "goal") || (key5 === "backtrack")) || (key5 === "headContact")) || (key5 === "time"))){
+let data39 = data38[key5];
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 0 || isNaN(data39)){
+const err84 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -4985,11 +5407,8 @@ vErrors.push(err84);
 errors++;
 }
 }
-if(data34.tolConditionCov !== undefined){
-let data43 = data34.tolConditionCov;
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 < 1 || isNaN(data43)){
-const err85 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err85 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -4999,8 +5418,12 @@ vErrors.push(err85);
 errors++;
 }
 }
-else {
-const err86 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data38.goal !== undefined){
+let data40 = data38.goal;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 <= 0 || isNaN(data40)){
+const err86 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -5010,10 +5433,8 @@ vErrors.push(err86);
 errors++;
 }
 }
-if(data34.tolFlatFitness !== undefined){
-let data44 = data34.tolFlatFitness;
-if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
-const err87 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err87 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -5022,9 +5443,12 @@ vErrors.push(err87);
 }
 errors++;
 }
-if((typeof data44 == "number") && (isFinite(data44))){
-if(data44 < 1 || isNaN(data44)){
-const err88 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data38.backtrack !== undefined){
+let data41 = data38.backtrack;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 0 || isNaN(data41)){
+const err88 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -5034,10 +5458,8 @@ vErrors.push(err88);
 errors++;
 }
 }
-}
-if(data34.active !== undefined){
-if(typeof data34.active !== "boolean"){
-const err89 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err89 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -5047,9 +5469,11 @@ vErrors.push(err89);
 errors++;
 }
 }
-if(data34.elitist !== undefined){
-if(typeof data34.elitist !== "boolean"){
-const err90 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data38.headContact !== undefined){
+let data42 = data38.headContact;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 0 || isNaN(data42)){
+const err90 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -5059,9 +5483,8 @@ vErrors.push(err90);
 errors++;
 }
 }
-}
 else {
-const err91 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err91 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -5071,12 +5494,11 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data14.mapElites !== undefined){
-let data47 = data14.mapElites;
-if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
-for(const key3 in data47){
-if(!((((key3 === "descriptor") || (key3 === "initialEvaluations")) || (key3 === "isoSigma")) || (key3 === "lineSigma"))){
-const err92 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if(data38.time !== undefined){
+let data43 = data38.time;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 0 || isNaN(data43)){
+const err92 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -5086,11 +5508,8 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data47.descriptor !== undefined){
-let data48 = data47.descriptor;
-if(data48 && typeof data48 == "object" && !Array.isArray(data48)){
-if(data48.names === undefined){
-const err93 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+else {
+const err93 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -5099,8 +5518,10 @@ vErrors.push(err93);
 }
 errors++;
 }
-if(data48.bins === undefined){
-const err94 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+}
+else {
+const err94 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -5109,9 +5530,11 @@ vErrors.push(err94);
 }
 errors++;
 }
-for(const key4 in data48){
-if(!(((key4 === "names") || (key4 === "ranges")) || (key4 === "bins"))){
-const err95 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+}
+if(data20.optimizer !== undefined){
+let data44 = data20.optimizer;
+if(!(((data44 === "ga") || (data44 === "cmaes")) || (data44 === "map-elites"))){
+const err95 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -5121,11 +5544,10 @@ vErrors.push(err95);
 errors++;
 }
 }
-if(data48.names !== undefined){
-let data49 = data48.names;
-if(Array.isArray(data49)){
-if(data49.length > 8){
-const err96 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data20.evaluations !== undefined){
+let data45 = data20.evaluations;
+if(!(((typeof data45 == "number") && (!(data45 % 1) && !isNaN(data45))) && (isFinite(data45)))){
+const err96 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -5134,8 +5556,9 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data49.length < 1){
-const err97 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 < 1 || isNaN(data45)){
+const err97 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -5144,10 +5567,14 @@ vErrors.push(err97);
 }
 errors++;
 }
-const len1 = data49.length;
-for(let i1=0; i1<len1; i1++){
-if(typeof data49[i1] !== "string"){
-const err98 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+}
+if(data20.cmaes !== undefined){
+let data46 = data20.cmaes;
+if(data46 && typeof data46 == "object" && !Array.isArray(data46)){
+for(const key6 in data46){
+if(!(func7.call(schema17.properties.cmaes.properties, key6))){
+const err98 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -5157,9 +5584,10 @@ vErrors.push(err98);
 errors++;
 }
 }
-}
-else {
-const err99 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data46.populationSize !== undefined){
+let data47 = data46.populationSize;
+if(!(((typeof data47 == "number") && (!(data47 % 1) && !isNaN(data47))) && (isFinite(data47)))){
+const err99 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -5168,16 +5596,9 @@ vErrors.push(err99);
 }
 errors++;
 }
-}
-if(data48.ranges !== undefined){
-let data51 = data48.ranges;
-if(Array.isArray(data51)){
-const len2 = data51.length;
-for(let i2=0; i2<len2; i2++){
-let data52 = data51[i2];
-if(Array.isArray(data52)){
-if(data52.length > 2){
-const err100 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 < 2 || isNaN(data47)){
+const err100 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -5186,8 +5607,13 @@ vErrors.push(err100);
 }
 errors++;
 }
-if(data52.length < 2){
-const err101 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+}
+if(data46.sigma0 !== undefined){
+let data48 = data46.sigma0;
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 > 10 || isNaN(data48)){
+const err101 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -5196,11 +5622,8 @@ vErrors.push(err101);
 }
 errors++;
 }
-const len3 = data52.length;
-for(let i3=0; i3<len3; i3++){
-let data53 = data52[i3];
-if(!((typeof data53 == "number") && (isFinite(data53)))){
-const err102 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data48 <= 0 || isNaN(data48)){
+const err102 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -5210,9 +5633,8 @@ vErrors.push(err102);
 errors++;
 }
 }
-}
 else {
-const err103 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err103 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -5222,9 +5644,10 @@ vErrors.push(err103);
 errors++;
 }
 }
-}
-else {
-const err104 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data46.restarts !== undefined){
+let data49 = data46.restarts;
+if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
+const err104 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -5233,15 +5656,9 @@ vErrors.push(err104);
 }
 errors++;
 }
-}
-if(data48.bins !== undefined){
-let data54 = data48.bins;
-if(Array.isArray(data54)){
-const len4 = data54.length;
-for(let i4=0; i4<len4; i4++){
-let data55 = data54[i4];
-if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
-const err105 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 < 0 || isNaN(data49)){
+const err105 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -5250,9 +5667,13 @@ vErrors.push(err105);
 }
 errors++;
 }
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 1 || isNaN(data55)){
-const err106 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data46.populationGrowth !== undefined){
+let data50 = data46.populationGrowth;
+if((typeof data50 == "number") && (isFinite(data50))){
+if(data50 < 1 || isNaN(data50)){
+const err106 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -5262,10 +5683,8 @@ vErrors.push(err106);
 errors++;
 }
 }
-}
-}
 else {
-const err107 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err107 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -5275,9 +5694,10 @@ vErrors.push(err107);
 errors++;
 }
 }
-}
-else {
-const err108 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data46.stallGenerations !== undefined){
+let data51 = data46.stallGenerations;
+if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
+const err108 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -5286,11 +5706,9 @@ vErrors.push(err108);
 }
 errors++;
 }
-}
-if(data47.initialEvaluations !== undefined){
-let data56 = data47.initialEvaluations;
-if(!(((typeof data56 == "number") && (!(data56 % 1) && !isNaN(data56))) && (isFinite(data56)))){
-const err109 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data51 == "number") && (isFinite(data51))){
+if(data51 < 1 || isNaN(data51)){
+const err109 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -5299,9 +5717,13 @@ vErrors.push(err109);
 }
 errors++;
 }
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 < 1 || isNaN(data56)){
-const err110 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data46.tolFun !== undefined){
+let data52 = data46.tolFun;
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 < 0 || isNaN(data52)){
+const err110 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -5311,12 +5733,8 @@ vErrors.push(err110);
 errors++;
 }
 }
-}
-if(data47.isoSigma !== undefined){
-let data57 = data47.isoSigma;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 0 || isNaN(data57)){
-const err111 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err111 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -5326,8 +5744,11 @@ vErrors.push(err111);
 errors++;
 }
 }
-else {
-const err112 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data46.tolFunHist !== undefined){
+let data53 = data46.tolFunHist;
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 0 || isNaN(data53)){
+const err112 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -5337,11 +5758,8 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data47.lineSigma !== undefined){
-let data58 = data47.lineSigma;
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 < 0 || isNaN(data58)){
-const err113 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err113 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -5351,8 +5769,11 @@ vErrors.push(err113);
 errors++;
 }
 }
-else {
-const err114 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data46.tolX !== undefined){
+let data54 = data46.tolX;
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 0 || isNaN(data54)){
+const err114 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -5362,9 +5783,8 @@ vErrors.push(err114);
 errors++;
 }
 }
-}
 else {
-const err115 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err115 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -5374,9 +5794,11 @@ vErrors.push(err115);
 errors++;
 }
 }
-}
-else {
-const err116 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data46.tolConditionCov !== undefined){
+let data55 = data46.tolConditionCov;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 1 || isNaN(data55)){
+const err116 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -5386,11 +5808,8 @@ vErrors.push(err116);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data59 = data.engine;
-if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
-if(data59.name === undefined){
-const err117 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+else {
+const err117 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -5399,8 +5818,11 @@ vErrors.push(err117);
 }
 errors++;
 }
-if(data59.version === undefined){
-const err118 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+if(data46.tolFlatFitness !== undefined){
+let data56 = data46.tolFlatFitness;
+if(!(((typeof data56 == "number") && (!(data56 % 1) && !isNaN(data56))) && (isFinite(data56)))){
+const err118 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -5409,11 +5831,9 @@ vErrors.push(err118);
 }
 errors++;
 }
-if(data59.name !== undefined){
-let data60 = data59.name;
-if(typeof data60 === "string"){
-if(func2(data60) < 1){
-const err119 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 < 1 || isNaN(data56)){
+const err119 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -5423,8 +5843,10 @@ vErrors.push(err119);
 errors++;
 }
 }
-else {
-const err120 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data46.active !== undefined){
+if(typeof data46.active !== "boolean"){
+const err120 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -5434,11 +5856,9 @@ vErrors.push(err120);
 errors++;
 }
 }
-if(data59.version !== undefined){
-let data61 = data59.version;
-if(typeof data61 === "string"){
-if(func2(data61) < 1){
-const err121 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data46.elitist !== undefined){
+if(typeof data46.elitist !== "boolean"){
+const err121 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -5448,8 +5868,9 @@ vErrors.push(err121);
 errors++;
 }
 }
+}
 else {
-const err122 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err122 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -5459,9 +5880,12 @@ vErrors.push(err122);
 errors++;
 }
 }
-if(data59.build !== undefined){
-if(typeof data59.build !== "string"){
-const err123 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data20.mapElites !== undefined){
+let data59 = data20.mapElites;
+if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
+for(const key7 in data59){
+if(!((((key7 === "descriptor") || (key7 === "initialEvaluations")) || (key7 === "isoSigma")) || (key7 === "lineSigma"))){
+const err123 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -5471,9 +5895,11 @@ vErrors.push(err123);
 errors++;
 }
 }
-}
-else {
-const err124 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data59.descriptor !== undefined){
+let data60 = data59.descriptor;
+if(data60 && typeof data60 == "object" && !Array.isArray(data60)){
+if(data60.names === undefined){
+const err124 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -5482,13 +5908,8 @@ vErrors.push(err124);
 }
 errors++;
 }
-}
-if(data.runtime !== undefined){
-let data63 = data.runtime;
-if(data63 && typeof data63 == "object" && !Array.isArray(data63)){
-if(data63.node !== undefined){
-if(typeof data63.node !== "string"){
-const err125 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data60.bins === undefined){
+const err125 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -5497,10 +5918,9 @@ vErrors.push(err125);
 }
 errors++;
 }
-}
-if(data63.v8 !== undefined){
-if(typeof data63.v8 !== "string"){
-const err126 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+for(const key8 in data60){
+if(!(((key8 === "names") || (key8 === "ranges")) || (key8 === "bins"))){
+const err126 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -5510,9 +5930,11 @@ vErrors.push(err126);
 errors++;
 }
 }
-if(data63.userAgent !== undefined){
-if(typeof data63.userAgent !== "string"){
-const err127 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data60.names !== undefined){
+let data61 = data60.names;
+if(Array.isArray(data61)){
+if(data61.length > 8){
+const err127 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -5521,10 +5943,8 @@ vErrors.push(err127);
 }
 errors++;
 }
-}
-}
-else {
-const err128 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data61.length < 1){
+const err128 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -5533,10 +5953,10 @@ vErrors.push(err128);
 }
 errors++;
 }
-}
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err129 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const len1 = data61.length;
+for(let i1=0; i1<len1; i1++){
+if(typeof data61[i1] !== "string"){
+const err129 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -5548,12 +5968,401 @@ errors++;
 }
 }
 else {
-const err130 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err130 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err130];
 }
 else {
 vErrors.push(err130);
+}
+errors++;
+}
+}
+if(data60.ranges !== undefined){
+let data63 = data60.ranges;
+if(Array.isArray(data63)){
+const len2 = data63.length;
+for(let i2=0; i2<len2; i2++){
+let data64 = data63[i2];
+if(Array.isArray(data64)){
+if(data64.length > 2){
+const err131 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(vErrors === null){
+vErrors = [err131];
+}
+else {
+vErrors.push(err131);
+}
+errors++;
+}
+if(data64.length < 2){
+const err132 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(vErrors === null){
+vErrors = [err132];
+}
+else {
+vErrors.push(err132);
+}
+errors++;
+}
+const len3 = data64.length;
+for(let i3=0; i3<len3; i3++){
+let data65 = data64[i3];
+if(!((typeof data65 == "number") && (isFinite(data65)))){
+const err133 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err133];
+}
+else {
+vErrors.push(err133);
+}
+errors++;
+}
+}
+}
+else {
+const err134 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err134];
+}
+else {
+vErrors.push(err134);
+}
+errors++;
+}
+}
+}
+else {
+const err135 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err135];
+}
+else {
+vErrors.push(err135);
+}
+errors++;
+}
+}
+if(data60.bins !== undefined){
+let data66 = data60.bins;
+if(Array.isArray(data66)){
+const len4 = data66.length;
+for(let i4=0; i4<len4; i4++){
+let data67 = data66[i4];
+if(!(((typeof data67 == "number") && (!(data67 % 1) && !isNaN(data67))) && (isFinite(data67)))){
+const err136 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err136];
+}
+else {
+vErrors.push(err136);
+}
+errors++;
+}
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 < 1 || isNaN(data67)){
+const err137 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err137];
+}
+else {
+vErrors.push(err137);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err138 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err138];
+}
+else {
+vErrors.push(err138);
+}
+errors++;
+}
+}
+}
+else {
+const err139 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err139];
+}
+else {
+vErrors.push(err139);
+}
+errors++;
+}
+}
+if(data59.initialEvaluations !== undefined){
+let data68 = data59.initialEvaluations;
+if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
+const err140 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err140];
+}
+else {
+vErrors.push(err140);
+}
+errors++;
+}
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 < 1 || isNaN(data68)){
+const err141 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err141];
+}
+else {
+vErrors.push(err141);
+}
+errors++;
+}
+}
+}
+if(data59.isoSigma !== undefined){
+let data69 = data59.isoSigma;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 < 0 || isNaN(data69)){
+const err142 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err142];
+}
+else {
+vErrors.push(err142);
+}
+errors++;
+}
+}
+else {
+const err143 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err143];
+}
+else {
+vErrors.push(err143);
+}
+errors++;
+}
+}
+if(data59.lineSigma !== undefined){
+let data70 = data59.lineSigma;
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 < 0 || isNaN(data70)){
+const err144 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err144];
+}
+else {
+vErrors.push(err144);
+}
+errors++;
+}
+}
+else {
+const err145 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err145];
+}
+else {
+vErrors.push(err145);
+}
+errors++;
+}
+}
+}
+else {
+const err146 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err146];
+}
+else {
+vErrors.push(err146);
+}
+errors++;
+}
+}
+}
+else {
+const err147 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err147];
+}
+else {
+vErrors.push(err147);
+}
+errors++;
+}
+}
+if(data.engine !== undefined){
+let data71 = data.engine;
+if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
+if(data71.name === undefined){
+const err148 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(vErrors === null){
+vErrors = [err148];
+}
+else {
+vErrors.push(err148);
+}
+errors++;
+}
+if(data71.version === undefined){
+const err149 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if(vErrors === null){
+vErrors = [err149];
+}
+else {
+vErrors.push(err149);
+}
+errors++;
+}
+if(data71.name !== undefined){
+let data72 = data71.name;
+if(typeof data72 === "string"){
+if(func2(data72) < 1){
+const err150 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err150];
+}
+else {
+vErrors.push(err150);
+}
+errors++;
+}
+}
+else {
+const err151 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err151];
+}
+else {
+vErrors.push(err151);
+}
+errors++;
+}
+}
+if(data71.version !== undefined){
+let data73 = data71.version;
+if(typeof data73 === "string"){
+if(func2(data73) < 1){
+const err152 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err152];
+}
+else {
+vErrors.push(err152);
+}
+errors++;
+}
+}
+else {
+const err153 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err153];
+}
+else {
+vErrors.push(err153);
+}
+errors++;
+}
+}
+if(data71.build !== undefined){
+if(typeof data71.build !== "string"){
+const err154 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err154];
+}
+else {
+vErrors.push(err154);
+}
+errors++;
+}
+}
+}
+else {
+const err155 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err155];
+}
+else {
+vErrors.push(err155);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data75 = data.runtime;
+if(data75 && typeof data75 == "object" && !Array.isArray(data75)){
+if(data75.node !== undefined){
+if(typeof data75.node !== "string"){
+const err156 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err156];
+}
+else {
+vErrors.push(err156);
+}
+errors++;
+}
+}
+if(data75.v8 !== undefined){
+if(typeof data75.v8 !== "string"){
+const err157 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err157];
+}
+else {
+vErrors.push(err157);
+}
+errors++;
+}
+}
+if(data75.userAgent !== undefined){
+if(typeof data75.userAgent !== "string"){
+const err158 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err158];
+}
+else {
+vErrors.push(err158);
+}
+errors++;
+}
+}
+}
+else {
+const err159 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err159];
+}
+else {
+vErrors.push(err159);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err160 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err160];
+}
+else {
+vErrors.push(err160);
+}
+errors++;
+}
+}
+}
+else {
+const err161 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err161];
+}
+else {
+vErrors.push(err161);
 }
 errors++;
 }

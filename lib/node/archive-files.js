@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import * as gifenc from 'gifenc';
 import { createGridArchive } from '../optimizers/archive.js';
 import { createEliteDocument } from '../elite.js';
-import { failedFitness } from '../fitness.js';
+import { failedTerms } from '../fitness/index.js';
 import { VERSION } from '../version.js';
 import { FileFormatError } from '../errors.js';
 import { DEFAULT_STYLE } from '../render/style.js';
@@ -30,7 +30,7 @@ export const ARCHIVE_FORMAT_VERSION = 1;
 export function archiveDocument({ model, config, engine, state }) {
   const spec = /** @type {import('../optimizers/map-elites.js').MapElitesSettings} */ (config.mapElites).descriptor;
   const archive = createGridArchive(spec, { state: state.archive });
-  const offset = failedFitness(config.maxSteps, config.fitnessWeights).total;
+  const offset = failedTerms(config).total;
   return {
     version: ARCHIVE_FORMAT_VERSION,
     kind: 'skelevo-archive',

@@ -7,7 +7,7 @@ import { createCmaes } from './cmaes.js';
 import { createMapElites } from './map-elites.js';
 import { createDescriber } from './descriptors.js';
 import { geneAt, GENES_PER_JOINT } from '../genes.js';
-import { failedFitness } from '../fitness.js';
+import { failedTerms } from '../fitness/index.js';
 import { ConfigError } from '../errors.js';
 
 /**
@@ -127,7 +127,7 @@ export function createRunOptimizer({ config, jointCount, random, state, eigen })
     genes, random, state, settings: config.mapElites,
     describe: createDescriber(config.mapElites.descriptor, { maxSteps, fitnessWeights }),
     batchSize: config.populationSize,
-    // The failed fitness is below anything a simulation scores (fitness.js).
-    qdOffset: failedFitness(maxSteps, fitnessWeights).total,
+    // The failed fitness is below anything a simulation scores (lib/fitness/).
+    qdOffset: failedTerms(config).total,
   });
 }
