@@ -10,8 +10,8 @@
 // Evaluations to the goal are counted to the end of the generation in which
 // the elite first reached it (generations.jsonl's `evaluations` summed to its
 // first line with goalReached). A median over seeds counts a seed that never
-// reached the goal as beyond the budget. Gait columns are filled when the
-// evaluation results carry gait metrics (issue 13); until then they show —.
+// reached the goal as beyond the budget. The gait columns are the final
+// elite's gait metrics (lib/gait.js), medians over the seeds at the goal.
 import { parseArgs } from 'node:util';
 import { writeFileSync } from 'node:fs';
 import { evolve, listPresets, loadPreset, loadEngine } from '../lib/index.js';
@@ -91,9 +91,12 @@ for (const name of creatures) {
     const mine = rows.filter((r) => r.creature === name && r.optimizer === optimizer);
     const reached = mine.filter((r) => r.goal);
     const gaits = reached.map((r) => r);
+    // "walks": the gait issue's bar, goal reached upright (≥ 0.9) without tilting past 45°
+    const walks = mine.filter((r) => r.goal && r.upright !== null && r.upright >= 0.9 && r.maxTilt <= 45).length;
     summary.push({
       creature: name, optimizer,
       reached: `${reached.length}/${mine.length}`,
+      walks: mine.some((r) => r.upright !== null) ? `${walks}/${mine.length}` : '—',
       median: median(mine.map((r) => (r.goal ? r.toGoal : Infinity))),
       upright: median(gaits.map((r) => r.upright).filter((v) => v !== null)),
       maxTilt: median(gaits.map((r) => r.maxTilt).filter((v) => v !== null)),
@@ -107,11 +110,13 @@ for (const name of creatures) {
 const lines = [];
 lines.push(`${creatures.length} creatures × ${optimizers.length} optimizers × seeds ${values.seeds}, ${budget} evaluations each${values['stop-at-goal'] ? ', stopped at the goal' : ''}${values.fitness ? `, fitness ${values.fitness}` : ''}, ${engine.name} ${engine.version}`);
 lines.push('');
-lines.push('| creature | optimizer | reached the goal | median evaluations to goal | upright | maxTilt (°) | speed (m/s) | archive coverage | seconds |');
-lines.push('|---|---|---|---|---|---|---|---|---|');
+lines.push('| creature | optimizer | reached the goal | median evaluations to goal | walks | upright | maxTilt (°) | speed (m/s) | archive coverage | seconds |');
+lines.push('|---|---|---|---|---|---|---|---|---|---|');
 for (const s of summary) {
-  lines.push(`| ${s.creature} | ${s.optimizer} | ${s.reached} | ${fmt(s.median)} | ${fmt(s.upright, 2)} | ${fmt(s.maxTilt, 0)} | ${fmt(s.speed, 2)} | ${Number.isNaN(s.coverage) ? '—' : `${(s.coverage * 100).toFixed(0)} %`} | ${s.seconds.toFixed(0)} |`);
+  lines.push(`| ${s.creature} | ${s.optimizer} | ${s.reached} | ${fmt(s.median)} | ${s.walks} | ${fmt(s.upright, 2)} | ${fmt(s.maxTilt, 0)} | ${fmt(s.speed, 2)} | ${Number.isNaN(s.coverage) ? '—' : `${(s.coverage * 100).toFixed(0)} %`} | ${s.seconds.toFixed(0)} |`);
 }
+lines.push('');
+lines.push('Gait columns are medians over the seeds that reached the goal, of the final elite; "walks": goal, upright ≥ 0.9 and maxTilt ≤ 45° (the gait issue\'s bar).');
 lines.push('');
 // The issue's targets, checked against the numbers above.
 const get = (c, o) => summary.find((s) => s.creature === c && s.optimizer === o);

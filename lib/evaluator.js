@@ -71,10 +71,12 @@ export function retriesProblem(retries) {
   return typeof retries === 'number' && Number.isInteger(retries) && retries >= 0 ? null : 'expected an integer >= 0 (re-runs of a failed individual)';
 }
 
-/** @param {import('./simulate.js').SimulationResult} r @returns {EvaluationResult} */
-const pick = ({ fitness, steps, goalReached, headTouched, failed }) => (failed
-  ? { fitness, steps, goalReached, headTouched, failed }
-  : { fitness, steps, goalReached, headTouched });
+// A behaviour descriptor, when the simulation measured one, rides along for
+// MAP-Elites (as it does across threads in result-packing.js).
+/** @param {import('./simulate.js').SimulationResult & { descriptor?: number[] }} r @returns {EvaluationResult} */
+const pick = ({ fitness, steps, goalReached, headTouched, failed, descriptor }) => ({
+  fitness, steps, goalReached, headTouched, ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}),
+});
 
 /**
  * Evaluates on the calling thread, one after another. It cannot be stopped

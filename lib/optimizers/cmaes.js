@@ -40,6 +40,7 @@ import { fillNormal, normalQuantile } from './normal.js';
  * @property {number} [tolFlatFitness] restart after this many generations whose best equals their ⌈λ/4⌉-th best
  *   (default pycma's with integer variables: 3 + 30 n_int / n)
  * @property {boolean} active           active CMA (negative weights for the worst half)
+ * @property {boolean} elitist          pycma's CMA_elitist: the run's best so far joins every ranking
  */
 
 /** @type {Readonly<CmaesSettings>} */
@@ -107,6 +108,7 @@ export const CMAES_RULES = Object.freeze({
  * @property {number[]} history     the current run's best score of each of its last generations, oldest first
  * @property {number | null} runBest  the current run's best score
  * @property {number} runBestGeneration  the run generation it was found in
+ * @property {number[] | null} runBestX  its point (genotype)
  * @property {number} flat          consecutive generations with flat fitness
  * @property {import('./genetic-algorithm.js').Individual[]} best  the best individual of all runs (one)
  * @property {number[]} random
@@ -194,6 +196,7 @@ function checkState(s, n) {
   if (!(s.sigma > 0 && Number.isFinite(s.sigma))) bad('sigma', 'a number > 0');
   if (!Array.isArray(s.history) || !s.history.every(Number.isFinite)) bad('history', 'an array of numbers');
   if (s.runBest !== null && !Number.isFinite(s.runBest)) bad('runBest', 'a number or null');
+  if (s.runBestX !== null && s.runBestX !== undefined && !vector(s.runBestX, n)) bad('runBestX', `null or ${n} numbers`);
   if (!Array.isArray(s.best)) bad('best', 'an array of individuals');
 }
 

@@ -23,7 +23,7 @@ import { GENE, GENES_PER_JOINT } from '../genes.js';
  * @property {string} description
  * @property {[number, number]} range  its natural span (the default range in a spec)
  * @property {(chromosome: ArrayLike<number>, result: import('../evaluator.js').EvaluationResult,
- *   context: { maxSteps: number, fitnessWeights: { goal: number } }) => number} [measure]
+ *   context: { maxSteps: number, fitnessWeights: Record<string, number> }) => number} [measure]
  *   computes it on the main thread; absent: only the simulation can (the result's `descriptor`)
  * @property {boolean} [fromResult]  computed during the simulation and delivered in `descriptor`
  */
@@ -38,7 +38,7 @@ export const MEASURES = Object.freeze({
   progress: {
     description: "furthest head progress as a share of the goal distance (the report's distance term over its goal weight; provisional)",
     range: [0, 1],
-    measure: (c, r, ctx) => (typeof r.fitness.distance === 'number' ? r.fitness.distance / ctx.fitnessWeights.goal : NaN),
+    measure: (c, r, ctx) => (typeof r.fitness.distance === 'number' && ctx.fitnessWeights.goal > 0 ? r.fitness.distance / ctx.fitnessWeights.goal : NaN),
   },
   drive: {
     description: "mean over joints of activeTime / (activeTime + restTime): the share of the time the motors drive (a controller measure, not a behaviour; provisional)",
@@ -103,7 +103,7 @@ export function resolveDescriptorSpec(spec, { prefix = 'descriptor', file } = {}
  * The function that places an individual: the result's own `descriptor`
  * when the simulation supplied one, else the spec's measures computed here.
  * @param {import('./archive.js').DescriptorSpec} spec
- * @param {{ maxSteps: number, fitnessWeights: { goal: number } }} context
+ * @param {{ maxSteps: number, fitnessWeights: Record<string, number> }} context
  * @returns {(chromosome: ArrayLike<number>, result: import('../evaluator.js').EvaluationResult) => number[]}
  */
 export function createDescriber(spec, context) {
