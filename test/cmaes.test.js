@@ -175,6 +175,27 @@ describe('CMA-ES settings', () => {
     expect(es.elites[0].generation).toBe(0);
   });
 
+  it("with pycma's elitist option, lets the run's best so far join each ranking, at no evaluation", () => {
+    const genes = Array.from({ length: 4 }, () => real(-5, 5));
+    const run = (elitist) => {
+      const es = createCmaes({ genes, eigen: symmetricEigen, seed: 6, mean0: [5, 5, 5, 5], settings: { sigma0: 1, elitist } });
+      const asked = [];
+      for (let g = 0; g < 8; g++) {
+        const xs = es.ask();
+        asked.push(xs.length);
+        // a fitness that only the first generation's best ever reaches
+        es.tell(xs.map((x, k) => (g === 0 && k === 0 ? 10 : -sphere(x.map((v) => v - 3)))));
+      }
+      return { es, asked };
+    };
+    const plain = run(false);
+    const elitist = run(true);
+    expect(elitist.asked).toEqual(plain.asked); // no extra evaluations
+    expect(elitist.es.getState().runBestX).toEqual(plain.es.getState().runBestX);
+    expect(elitist.es.getState().mean).not.toEqual(plain.es.getState().mean);
+    expect(JSON.stringify(run(true).es.getState())).toBe(JSON.stringify(elitist.es.getState()));
+  });
+
   it('refuses bad settings and a state of another shape, naming the field', () => {
     const genes = genesFor(1);
     expect(() => createCmaes({ genes, eigen: symmetricEigen, settings: { sigma0: 0 } })).toThrow(expect.objectContaining({ path: 'settings.sigma0' }));

@@ -28,3 +28,21 @@ describe('run configuration', () => {
     expect(err({ populationSize: 5, elites: 5 })).toBe('c.json: elites: expected fewer elites than the population (5), found 5');
   });
 });
+
+describe('run configuration: optimizers and the evaluation budget', () => {
+  it('records the optimizer (the GA by default) and fills the chosen one\'s settings, and only its', () => {
+    expect(resolveConfig({}).optimizer).toBe('ga');
+    expect(resolveConfig({}).cmaes).toBeUndefined();
+    const c = resolveConfig({ optimizer: 'cmaes', cmaes: { sigma0: 2 } });
+    expect(c.cmaes).toMatchObject({ sigma0: 2, restarts: 9, populationGrowth: 2, active: true });
+    expect(c.cmaes.populationSize).toBeUndefined(); // derived from the creature: 4 + ⌊3 ln n⌋
+    expect(resolveConfig(c)).toEqual(c); // a resolved config resolves to itself (elite.json, checkpoint.json)
+  });
+
+  it('takes a budget alone as the only limit, and keeps an explicit generation limit', () => {
+    expect(resolveConfig({ evaluations: 6000 })).toMatchObject({ evaluations: 6000, generations: 6000 });
+    expect(resolveConfig({ evaluations: 6000, generations: 50 })).toMatchObject({ evaluations: 6000, generations: 50 });
+    expect(resolveConfig({}).evaluations).toBeUndefined();
+    expect(() => resolveConfig({ evaluations: 0 })).toThrow(expect.objectContaining({ path: 'evaluations' }));
+  });
+});

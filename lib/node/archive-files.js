@@ -187,7 +187,7 @@ export async function renderArchiveHeatmap(doc, file, { width = 640, height = 52
  * @param {string} file
  * @param {{ count?: number, panelWidth?: number, panelHeight?: number, fps?: number }} [options]
  */
-export async function renderGallery(doc, engine, file, { count = 4, panelWidth = 320, panelHeight = 180, fps = 20 } = {}) {
+export async function renderGallery(doc, engine, file, { count = 4, panelWidth = 320, panelHeight = 180, fps = 12 } = {}) {
   const { createCanvas } = await loadCanvas();
   const cells = diverseCells(doc.cells, count);
   if (!cells.length) return { frames: 0, cells: [] };
