@@ -26,6 +26,8 @@
  * @property {ArchiveEntry[]} cells  filled cells, by index
  */
 
+/** @typedef {ReturnType<typeof createGridArchive>} GridArchive */
+
 /**
  * @param {DescriptorSpec} spec
  * @param {{ state?: ArchiveState }} [options]

@@ -3,13 +3,17 @@
 // own, so the random source is the only thing a checkpoint needs to continue
 // them; an adaptive emitter (CMA-ME's) would add its state next to the
 // archive's.
+/** @typedef {import('./archive.js').GridArchive} GridArchive */
+/** @typedef {import('./archive.js').ArchiveEntry} ArchiveEntry */
+/** @typedef {import('./archive.js').ArchiveState} ArchiveState */
+/** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
 import { BOX } from './gene-space.js';
 import { fillNormal } from './normal.js';
 
 /**
  * @typedef {object} Emitter
  * @property {string} name
- * @property {(archive: ReturnType<typeof import('./archive.js').createGridArchive>, count: number,
+ * @property {(archive: GridArchive, count: number,
  *   random: import('../random.js').Random) => number[][]} ask  `count` genotypes (points of the box)
  */
 

@@ -6,6 +6,10 @@
 //
 // It starts with `initialEvaluations` uniform random individuals, then asks
 // for batches of children. Every batch is one "generation" of the run loop.
+/** @typedef {import('./archive.js').GridArchive} GridArchive */
+/** @typedef {import('./archive.js').ArchiveEntry} ArchiveEntry */
+/** @typedef {import('./archive.js').ArchiveState} ArchiveState */
+/** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
 import { createRandom } from '../random.js';
 import { checkOptions, integerIn, numberIn } from '../options.js';
 import { ConfigError } from '../errors.js';
@@ -17,7 +21,7 @@ import { DEFAULT_DESCRIPTOR, resolveDescriptorSpec } from './descriptors.js';
 
 /**
  * @typedef {object} MapElitesSettings  the run's `mapElites` settings (config.mapElites)
- * @property {import('./archive.js').DescriptorSpec} descriptor  the behaviour space
+ * @property {DescriptorSpec} descriptor  the behaviour space
  * @property {number} initialEvaluations  uniform random individuals before any child
  * @property {number} isoSigma   isotropic mutation, as a share of each gene's range
  * @property {number} lineSigma  mutation along the line between two elites
@@ -58,7 +62,7 @@ export function resolveMapElitesSettings(settings, { prefix = '', file } = {}) {
  * @property {'map-elites'} optimizer
  * @property {number} generation
  * @property {number} evaluations
- * @property {import('./archive.js').ArchiveState} archive
+ * @property {ArchiveState} archive
  * @property {import('./genetic-algorithm.js').Individual[]} best  the best individual told (one)
  * @property {number[]} random
  */

@@ -3,8 +3,12 @@
 // individual to the archive. Neither the archive nor the emitters know about
 // each other's internals.
 
+/** @typedef {import('./archive.js').GridArchive} GridArchive */
+/** @typedef {import('./archive.js').ArchiveEntry} ArchiveEntry */
+/** @typedef {import('./archive.js').ArchiveState} ArchiveState */
+/** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
 /**
- * @param {{ archive: ReturnType<typeof import('./archive.js').createGridArchive>,
+ * @param {{ archive: GridArchive,
  *   emitters: import('./emitters.js').Emitter[] }} parts
  */
 export function createScheduler({ archive, emitters }) {
@@ -30,7 +34,7 @@ export function createScheduler({ archive, emitters }) {
     /**
      * Offers the evaluated individuals to the archive, in batch order (so an
      * earlier one wins a tie for a cell).
-     * @param {Omit<import('./archive.js').ArchiveEntry, 'index'>[]} entries  null entries (failed evaluations) are skipped
+     * @param {Omit<ArchiveEntry, 'index'>[]} entries  null entries (failed evaluations) are skipped
      */
     tell(entries) {
       return entries.map((e) => (e ? archive.add(e) : { status: /** @type {'rejected'} */ ('rejected'), index: -1 }));
