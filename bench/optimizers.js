@@ -59,12 +59,17 @@ for (const name of creatures) {
       const run = await evolve({ model, engine, workers: 1, config });
       const last = run.reports.at(-1);
       const gait = gaitOf(run.elite);
+      // how far the final elite got: the profile's progress term as a share (natural), or the report's distance
+      const f = run.elite.fitness;
+      const w = run.config.fitnessWeights;
+      const progress = f.progress !== undefined && w.progress ? f.progress / w.progress : f.distance !== undefined && w.goal ? f.distance / w.goal : null;
       const row = {
         creature: name, optimizer, seed,
         goal: run.firstGoalEvaluations !== null,
         toGoal: run.firstGoalEvaluations,
         evaluations: run.evaluations,
         elite: run.elite.fitness.total,
+        progress,
         upright: gait?.upright ?? null,
         maxTilt: gait?.maxTilt ?? null,
         speed: gait?.speed ?? null,
@@ -98,6 +103,7 @@ for (const name of creatures) {
       reached: `${reached.length}/${mine.length}`,
       walks: mine.some((r) => r.upright !== null) ? `${walks}/${mine.length}` : '—',
       median: median(mine.map((r) => (r.goal ? r.toGoal : Infinity))),
+      progress: median(mine.map((r) => r.progress).filter((v) => v !== null)),
       upright: median(gaits.map((r) => r.upright).filter((v) => v !== null)),
       maxTilt: median(gaits.map((r) => r.maxTilt).filter((v) => v !== null)),
       speed: median(gaits.map((r) => r.speed).filter((v) => v !== null)),
@@ -110,13 +116,13 @@ for (const name of creatures) {
 const lines = [];
 lines.push(`${creatures.length} creatures × ${optimizers.length} optimizers × seeds ${values.seeds}, ${budget} evaluations each${values['stop-at-goal'] ? ', stopped at the goal' : ''}${values.fitness ? `, fitness ${values.fitness}` : ''}, ${engine.name} ${engine.version}`);
 lines.push('');
-lines.push('| creature | optimizer | reached the goal | median evaluations to goal | walks | upright | maxTilt (°) | speed (m/s) | archive coverage | seconds |');
-lines.push('|---|---|---|---|---|---|---|---|---|---|');
+lines.push('| creature | optimizer | reached the goal | median evaluations to goal | progress | walks | upright | maxTilt (°) | speed (m/s) | archive coverage | seconds |');
+lines.push('|---|---|---|---|---|---|---|---|---|---|---|');
 for (const s of summary) {
-  lines.push(`| ${s.creature} | ${s.optimizer} | ${s.reached} | ${fmt(s.median)} | ${s.walks} | ${fmt(s.upright, 2)} | ${fmt(s.maxTilt, 0)} | ${fmt(s.speed, 2)} | ${Number.isNaN(s.coverage) ? '—' : `${(s.coverage * 100).toFixed(0)} %`} | ${s.seconds.toFixed(0)} |`);
+  lines.push(`| ${s.creature} | ${s.optimizer} | ${s.reached} | ${fmt(s.median)} | ${fmt(s.progress, 2)} | ${s.walks} | ${fmt(s.upright, 2)} | ${fmt(s.maxTilt, 0)} | ${fmt(s.speed, 2)} | ${Number.isNaN(s.coverage) ? '—' : `${(s.coverage * 100).toFixed(0)} %`} | ${s.seconds.toFixed(0)} |`);
 }
 lines.push('');
-lines.push('Gait columns are medians over the seeds that reached the goal, of the final elite; "walks": goal, upright ≥ 0.9 and maxTilt ≤ 45° (the gait issue\'s bar).');
+lines.push('"progress": median over all seeds of how far the final elite got, as a share of the goal (the natural profile counts only progress made upright). Gait columns: medians over the seeds that reached the goal, of the final elite. "walks": goal, upright ≥ 0.9 and maxTilt ≤ 45° (the gait issue\'s bar).');
 lines.push('');
 // The issue's targets, checked against the numbers above.
 const get = (c, o) => summary.find((s) => s.creature === c && s.optimizer === o);
@@ -125,7 +131,7 @@ if (optimizers.includes('cmaes')) {
     const cma = get(c, 'cmaes');
     const ga = optimizers.includes('ga') ? get(c, 'ga') : null;
     const all = cma.reached.split('/')[0] === cma.reached.split('/')[1];
-    const half = ga ? cma.median <= ga.median / 2 : null;
+    const half = ga ? Number.isFinite(cma.median) && cma.median <= ga.median / 2 : null;
     lines.push(`- ${c}: CMA-ES reached the goal on ${cma.reached} seeds${ga ? `; median ${fmt(cma.median)} against the GA's ${fmt(ga.median)} (${half ? 'at most half: met' : 'more than half: not met'})` : ''}${all ? '' : ' (not every seed: not met)'}`);
   }
 }
