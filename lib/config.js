@@ -19,6 +19,7 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  * @property {number} mutationRate    per-gene resampling probability (0.35)
  * @property {number} elites          best-of-run individuals carried over unchanged (1)
  * @property {number} crossoverRate   probability a selected pair is crossed (1)
+ * @property {'roulette' | 'rank' | 'tournament'} selection  how the GA picks parents ('roulette', the report's)
  * @property {number} timeStep        s (1/60)
  * @property {number} velocityIterations (8)
  * @property {number} positionIterations (3)
@@ -44,6 +45,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   mutationRate: GA_DEFAULTS.mutationRate,
   elites: GA_DEFAULTS.elites,
   crossoverRate: GA_DEFAULTS.crossoverRate,
+  selection: GA_DEFAULTS.selection,
   timeStep: SIMULATION_DEFAULTS.timeStep,
   velocityIterations: SIMULATION_DEFAULTS.velocityIterations,
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
@@ -62,6 +64,7 @@ const RULES = {
   mutationRate: numberIn(0, 1),
   elites: integerIn(0),
   crossoverRate: numberIn(0, 1),
+  selection: oneOf(['roulette', 'rank', 'tournament']),
   timeStep: numberIn(0, 1, { openMin: true }),
   velocityIterations: integerIn(1, 1000),
   positionIterations: integerIn(1, 1000),

@@ -45,8 +45,8 @@ const gaEvaluations = (generation, populationSize, elites) => (generation === 0 
  * @returns {Optimizer}
  */
 function createGa({ genes, random, state, settings = {} }) {
-  const { populationSize = 20, mutationRate, elites = 1, crossoverRate } = settings;
-  const ga = createGeneticAlgorithm({ jointCount: genes.length / GENES_PER_JOINT, populationSize, mutationRate, elites, crossoverRate, random, state });
+  const { populationSize = 20, mutationRate, elites = 1, crossoverRate, selection } = settings;
+  const ga = createGeneticAlgorithm({ jointCount: genes.length / GENES_PER_JOINT, populationSize, mutationRate, elites, crossoverRate, selection, random, state });
   let evaluations = gaEvaluations(ga.generation, populationSize, elites);
   return {
     name: 'ga',
@@ -70,7 +70,7 @@ function createGa({ genes, random, state, settings = {} }) {
 export const OPTIMIZERS = Object.freeze({
   ga: Object.freeze({
     name: 'ga', settingsKey: null,
-    description: "the reference report's genetic algorithm: roulette selection, two-point crossover, uniform resampling",
+    description: "the reference report's genetic algorithm: roulette (or rank, tournament) selection, two-point crossover, uniform resampling",
     /** @param {OptimizerProblem} problem */
     create: (problem) => createGa(problem),
   }),

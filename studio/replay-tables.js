@@ -1,0 +1,114 @@
+// The tables under the replay, one entry each: a later table (the gait
+// metrics of the replayed elite, say) is one more entry in REPLAY_TABLES.
+// Each gets the elite being replayed and returns its rows; every value says
+// its unit, since fitness points are not metres and the "time" term is not
+// seconds.
+import { DEFAULT_CONFIG, TERMS, resolveProfile, SkelevoError } from '/lib/core.js';
+
+const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
+// `|| 0`: a term of -0 points reads as 0, not "-0"
+const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleString('en-US');
+
+/**
+ * @typedef {object} Shown  the elite the replay shows
+ * @property {{ total: number, distance: number, backtrack: number, headContact: number, time: number }} fitness  as replayed
+ * @property {any} elite  its elite document
+ * @property {import('../lib/gait.js').GaitMetrics | undefined} [gait]  measured on the replay
+ */
+
+/**
+ * @typedef {object} ReplayTable
+ * @property {string} id
+ * @property {string} caption
+ * @property {string[]} columns
+ * @property {(shown: Shown) => string[][]} rows
+ */
+
+/** @type {ReplayTable[]} */
+export const REPLAY_TABLES = [
+  {
+    id: 'terms',
+    caption: 'fitness terms',
+    columns: ['term', 'points', 'what it measured'],
+    rows({ fitness: f, elite }) {
+      let profile;
+      try {
+        profile = resolveProfile(elite?.config?.fitness);
+      } catch (e) {
+        if (!(e instanceof SkelevoError)) throw e;
+        return Object.entries(f).map(([t, v]) => [t, pts(v), '']);
+      }
+      const w = { ...profile.weights, ...elite?.config?.fitnessWeights };
+      if (profile.name !== 'report') return [...profileRows(profile, f, w), ['total', pts(f.total), 'the sum, which the run ranks by']];
+      const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
+      const goal = elite?.skeleton?.goal?.distance;
+      const perMetre = goal > 0 ? w.goal / goal : NaN;
+      const steps = w.time > 0 ? Math.round(-f.time / w.time) : null;
+      return [
+        ['distance', pts(f.distance), Number.isFinite(perMetre)
+          ? `furthest head progress ${num(f.distance / perMetre)} m of ${num(goal)} m (${num(perMetre, 1)} a metre)` : ''],
+        ['backtrack', pts(f.backtrack), Number.isFinite(perMetre) && w.backtrack > 0
+          ? `ended ${num(-f.backtrack / w.backtrack / perMetre)} m behind its furthest (× ${w.backtrack})` : ''],
+        ['head contact', pts(f.headContact), f.headContact ? `head touched the ground (−${num(w.headContact)} once)` : 'head never touched the ground'],
+        ['time', pts(f.time), steps === null ? '' : `${steps.toLocaleString('en-US')} steps = ${num(steps * dt)} s (−${w.time} a step)`],
+        ['total', pts(f.total), 'the sum, which the run ranks by'],
+      ];
+    },
+  },
+];
+
+/** The gait metrics of the replayed elite, each with its unit (lib/gait.js; the README defines them). */
+REPLAY_TABLES.push({
+  id: 'gait',
+  caption: 'gait',
+  columns: ['metric', 'value', 'what it measures'],
+  rows({ gait: g, elite }) {
+    if (!g) return [['—', '—', 'not measured for this elite']];
+    const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
+    const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${num(d * 100, 0)}%`).join(', ');
+    return [
+      ['upright', `${num(g.upright * 100, 0)}%`, 'steps with the head at 60% of its starting height or more'],
+      ['max tilt', `${num(g.maxTilt, 0)}°`, 'the largest turn of the torso from its start (a cartwheel is 360°)'],
+      ['speed', `${num(g.speed)} m/s`, 'head progress per simulated second'],
+      ['steps to goal', g.stepsToGoal === null ? 'not reached' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`, 'when the head crossed the goal line'],
+      ['cost of transport', g.costOfTransport === null ? '—' : num(g.costOfTransport), "the motors' work over weight × distance"],
+      ['period', g.period === null ? 'not periodic' : `${num(g.period, 3)} s`, 'how often the joints repeat their motion'],
+      ['duty factors', duty || 'no bone touched the ground', 'share of steps each bone touches the ground'],
+    ];
+  },
+});
+
+/**
+ * The terms of a profile made of library terms: each is its weight times a
+ * dimensionless value, which the description says how to read.
+ */
+function profileRows(profile, f, w) {
+  return profile.terms.filter((t) => t !== 'total').map((t) => [t, pts(f[t] ?? 0),
+    `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${TERMS[t]?.description ?? ''}`]);
+}
+
+/** Renders every table for `shown` (or empty ones, when nothing is shown). */
+export function renderReplayTables(container, shown, caption) {
+  container.replaceChildren(...REPLAY_TABLES.map((t) => {
+    const table = document.createElement('table');
+    table.id = t.id;
+    table.dataset.testid = t.id;
+    const cap = table.createCaption();
+    cap.textContent = shown ? `${t.caption}: ${caption}` : `${t.caption}: no elite shown`;
+    const head = table.createTHead().insertRow();
+    for (const c of t.columns) { const th = document.createElement('th'); th.scope = 'col'; th.textContent = c; head.append(th); }
+    const body = table.createTBody();
+    if (shown) {
+      for (const cells of t.rows(shown)) {
+        const tr = body.insertRow();
+        cells.forEach((c, i) => {
+          const cell = document.createElement(i === 0 ? 'th' : 'td');
+          if (i === 0) /** @type {HTMLTableCellElement} */ (cell).scope = 'row';
+          cell.textContent = c;
+          tr.append(cell);
+        });
+      }
+    }
+    return table;
+  }));
+}
