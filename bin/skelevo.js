@@ -98,8 +98,13 @@ program.command('evolve')
   .option('--fitness <profile>', `fitness profile: ${Object.keys(PROFILES).join(', ')} (see docs/fitness.md); a profile of your own goes in --config`, 'report')
   .option('--config <file>', 'run settings from a JSON file (a run\'s config.json, or a bare settings object); flags given here override it')
   .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
-  .option('--workers <n>', `worker threads evaluating the population: at most ${maxWorkers()} here (the larger of 8 and the cores), and never more are started than the population; 1 evaluates inline`,
-    (v) => checkWorkers(integer(1)(v), '--workers'), availableParallelism())
+  .option('--workers <n|auto>', `worker threads evaluating the population. auto: one per core (${availableParallelism()} here), never more than the population, started once the run is long enough to gain from them, `
+    + `with the main thread evaluating until they are warm; N: every evaluation on one of N workers, at most ${maxWorkers()} here (the larger of 8 and the cores), never more than the population; 1 evaluates inline`,
+    (v) => {
+      if (v.trim() === 'auto') return 'auto';
+      if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
+      return checkWorkers(integer(1)(v), '--workers');
+    }, 'auto')
   .option('--queue <url>', 'evaluate on `skelevo worker` processes through Redis (redis://HOST:PORT[/DB], rediss:// for TLS)')
   .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker, counted from its start: an evaluation that overruns it is stopped and run again, then marked failed', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
@@ -152,7 +157,8 @@ program.command('evolve')
           name = run.model.name;
           if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
           if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer} `
-            + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread' : `${run.threads} worker threads`}, `
+            + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread'
+              : o.workers === 'auto' ? `up to ${run.threads} worker threads (auto: the main thread until they pay)` : `${run.threads} worker threads`}, `
             + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
           progress = createProgress({ total: run.config.evaluations ?? run.config.generations, unit: run.config.evaluations ? 'evaluations' : 'generations', quiet: o.quiet, stream: process.stderr });
         },
@@ -227,10 +233,16 @@ program.command('render')
   .option('--height <px>', 'image height', integer(16), RENDER_DEFAULTS.height)
   .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number',
+    (v) => {
+      if (v.trim() === 'auto') return 'auto';
+      if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
+      return integer(1)(v);
+    }, 'auto')
   .action(async (file, o) => {
     const elite = readEliteFile(file);
     const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
-    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold };
+    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold, threads: o.threads };
     if (o.format !== 'gif') {
       const r = await renderPngSequence(replay, o.out, options);
       process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.png')} …\n`);

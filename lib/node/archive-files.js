@@ -13,7 +13,7 @@ import { FileFormatError } from '../errors.js';
 import { DEFAULT_STYLE } from '../render/style.js';
 import { loadCanvas, CanvasMissingError } from './canvas.js';
 import { readJsonFile, writeFileAtomic } from './files.js';
-import { prepareReplay, renderFrames, gifPalette, quantize } from './render.js';
+import { prepareReplay, renderFrames, gifPalette, quantize, colourCache } from './render.js';
 
 const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 
@@ -211,7 +211,7 @@ export async function renderGallery(doc, engine, file, { count = 4, panelWidth =
   const clear = colours.length;
   const palette = [...colours, [255, 0, 255]];
   const gif = GIFEncoder();
-  const cache = new Int16Array(65536).fill(-1);
+  const cache = colourCache();
   const delay = Math.round(1000 / fps);
   let frames = 0;
   let previous = null;

@@ -167,7 +167,7 @@ const RESUMABLE = ['generations', 'evaluations'];
  * @property {(g: { report: import('../evolve.js').GenerationReport, elite: import('../evolve.js').Elite, improved: boolean, evaluations: number }) => unknown} [onGeneration]
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
- * @property {number} [workers]  see evolve()
+ * @property {number | 'auto'} [workers]  see evolve()
  * @property {number} [evaluationTimeout]
  * @property {number} [retries]
  * @property {string} [queue]
