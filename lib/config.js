@@ -7,6 +7,7 @@ import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 import { resolveCmaesSettings } from './optimizers/cmaes.js';
 import { resolveMapElitesSettings } from './optimizers/map-elites.js';
+import { GAIT_MEASURES } from './gait-descriptors.js';
 
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
 const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
@@ -126,5 +127,9 @@ export function resolveConfig(options = {}, { file } = {}) {
 /** The simulation options a config implies. */
 export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
-  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  const options = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  // MAP-Elites places individuals by behaviour measured where they are
+  // simulated: the names travel with the simulation settings to every worker.
+  const names = config.optimizer === 'map-elites' ? config.mapElites?.descriptor?.names : undefined;
+  return names?.some((n) => Object.hasOwn(GAIT_MEASURES, n)) ? { ...options, descriptor: [...names] } : options;
 }

@@ -8,6 +8,7 @@ import { DEFAULT_FITNESS_WEIGHTS, resolveProfile } from './fitness/index.js';
 import { createRecorder } from './trajectory.js';
 import { createProbe } from './probe.js';
 import { gaitMetrics } from './gait.js';
+import { gaitDescriptor } from './gait-descriptors.js';
 import { refuseUnknown } from './options.js';
 
 /**
@@ -21,6 +22,8 @@ import { refuseUnknown } from './options.js';
  * @property {Record<string, number>} fitnessWeights  the profile's weights
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
+ * @property {string[]} [descriptor]     behaviour measures to compute from the gait (result.descriptor;
+ *   lib/gait-descriptors.js), for MAP-Elites
  */
 
 export const SIMULATION_DEFAULTS = Object.freeze({
@@ -33,7 +36,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait', 'descriptor']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -103,6 +106,7 @@ export function buildCreature(world, model, limits, torques) {
  * @property {string} [failed]       why the evaluation failed, if it did
  * @property {import('./trajectory.js').Trajectory} [trajectory]
  * @property {import('./gait.js').GaitMetrics} [gait]  with options.gait
+ * @property {number[]} [descriptor]  with options.descriptor: one number per name, NaN for a name that is not a gait measure
  */
 
 /**
@@ -133,7 +137,8 @@ export function simulate(engine, model, chromosome, options = {}) {
     const readJoints = () => {
       for (let j = 0; j < joints.length; j++) { angles[j] = world.getJointAngle(joints[j]); speeds[j] = world.getJointSpeed(joints[j]); }
     };
-    const probe = createProbe(world, creature, model, o.gait ? { ...profile.needs, gait: true } : profile.needs,
+    const measureGait = o.gait || Boolean(o.descriptor?.length);
+    const probe = createProbe(world, creature, model, measureGait ? { ...profile.needs, gait: true } : profile.needs,
       { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles });
     const scorer = profile.createScorer(model, o.fitnessWeights, { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles });
     const { m } = probe;
@@ -171,7 +176,11 @@ export function simulate(engine, model, chromosome, options = {}) {
     const result = { fitness, steps: m.step, goalReached: m.goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
     if (failed) result.failed = failed;
     if (recorder) result.trajectory = recorder.finish();
-    if (o.gait) result.gait = gaitMetrics(probe.gaitRecord());
+    if (measureGait) {
+      const gait = gaitMetrics(probe.gaitRecord());
+      if (o.gait) result.gait = gait;
+      if (o.descriptor?.length) result.descriptor = gaitDescriptor(o.descriptor, gait, model);
+    }
     return result;
   } finally {
     world.destroy();

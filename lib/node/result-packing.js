@@ -60,9 +60,9 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
 
 /**
  * The layout of a run with these simulation settings: its fitness
- * profile's terms (no descriptor yet: optimizers that need one say so).
- * @param {{ fitness?: any }} [simulation]
+ * profile's terms, and the behaviour descriptor when the run measures one.
+ * @param {{ fitness?: any, descriptor?: readonly string[] }} [simulation]
  */
 export function layoutFor(simulation) {
-  return resultLayout({ terms: resolveProfile(simulation?.fitness).terms });
+  return resultLayout({ terms: resolveProfile(simulation?.fitness).terms, descriptorLength: simulation?.descriptor?.length ?? 0 });
 }

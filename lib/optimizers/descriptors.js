@@ -2,21 +2,17 @@
 // the archive. A descriptor spec names the measures, their ranges and bins
 // (configuration, not code: `config.mapElites.descriptor`).
 //
-// THE HOOK. An evaluation result may carry `descriptor`, an array with one
-// number per name of the spec, in the spec's order, computed wherever the
-// simulation ran (worker threads and Redis workers carry it: see
-// lib/node/result-packing.js, resultLayout({ descriptorLength })). When it
-// does, that array is the descriptor. When it does not, each name is looked
-// up in MEASURES below and computed here, on the main thread, from what every
-// result carries (fitness terms, steps) and the chromosome.
-//
-// The measures below are PROVISIONAL: they stand in until the gait metrics of
-// issue 13 (duty factors per ground-touching bone, uprightness, speed) are
-// computed during the simulation. Those will be registered here with
-// `fromResult: true` (no `measure` function), and simulate() will fill
-// `descriptor` for the names the run's spec lists.
+// Two kinds of measure. Gait measures (lib/gait-descriptors.js: upright,
+// contact, tilt) are behaviour: they are computed during the simulation,
+// wherever it runs, from the gait metrics of lib/gait.js, and travel back in
+// the result's `descriptor` (worker threads and Redis workers carry it:
+// lib/node/result-packing.js). Main-thread measures (time, progress, drive)
+// are computed here from what every result carries and the chromosome; they
+// describe outcome and controller rather than motion, and stay for runs that
+// want them.
 import { ConfigError } from '../errors.js';
 import { GENE, GENES_PER_JOINT } from '../genes.js';
+import { GAIT_MEASURES } from '../gait-descriptors.js';
 
 /**
  * @typedef {object} Measure
@@ -29,19 +25,19 @@ import { GENE, GENES_PER_JOINT } from '../genes.js';
  */
 
 /** @type {Readonly<Record<string, Measure>>} */
-export const MEASURES = Object.freeze({
+const MAIN_THREAD_MEASURES = Object.freeze({
   time: {
-    description: 'share of the simulation the individual used: its time to the goal, to a fall of the head, or all of it (provisional)',
+    description: 'share of the simulation the individual used: its time to the goal, to a fall of the head, or all of it',
     range: [0, 1],
     measure: (c, r, ctx) => r.steps / ctx.maxSteps,
   },
   progress: {
-    description: "furthest head progress as a share of the goal distance (the report's distance term over its goal weight; provisional)",
+    description: "furthest head progress as a share of the goal distance (the report's distance term over its goal weight)",
     range: [0, 1],
     measure: (c, r, ctx) => (typeof r.fitness.distance === 'number' && ctx.fitnessWeights.goal > 0 ? r.fitness.distance / ctx.fitnessWeights.goal : NaN),
   },
   drive: {
-    description: "mean over joints of activeTime / (activeTime + restTime): the share of the time the motors drive (a controller measure, not a behaviour; provisional)",
+    description: "mean over joints of activeTime / (activeTime + restTime): the share of the time the motors drive (a controller measure, not a behaviour)",
     range: [0, 1],
     measure: (c) => {
       let sum = 0;
@@ -56,13 +52,22 @@ export const MEASURES = Object.freeze({
   },
 });
 
+/** Every measure a spec may name. */
+/** @type {Readonly<Record<string, Measure>>} */
+export const MEASURES = Object.freeze({
+  ...Object.fromEntries(Object.entries(GAIT_MEASURES).map(([name, m]) => [name, { description: m.description, range: m.range, fromResult: true }])),
+  ...MAIN_THREAD_MEASURES,
+});
+
 /**
- * The provisional default: time to the goal (or the fall) against the share
- * of time the motors drive. Among individuals that reach the goal, the first
- * separates fast from slow and the second a driving rhythm from a resting one.
+ * The default behaviour space: how upright the creature moves against how
+ * much of its body is on the ground. Walking (upright, a few feet down),
+ * crawling and dragging (low, much contact), hopping (upright, little
+ * contact) and tumbling (neither) fall in different corners, and the two are
+ * shares, so the same grid fits every creature.
  * @type {import('./archive.js').DescriptorSpec}
  */
-export const DEFAULT_DESCRIPTOR = Object.freeze({ names: ['time', 'drive'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
+export const DEFAULT_DESCRIPTOR = Object.freeze({ names: ['upright', 'contact'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
 
 /** Largest archive a spec may ask for (cells). */
 export const MAX_CELLS = 1_000_000;
@@ -110,7 +115,11 @@ export function createDescriber(spec, context) {
   const measures = spec.names.map((name) => MEASURES[name]);
   return (chromosome, result) => {
     const given = result?.descriptor;
-    if (Array.isArray(given) && given.length === spec.names.length) return given.slice();
-    return measures.map((m) => (m.measure ? m.measure(chromosome, result, context) : NaN));
+    return measures.map((m, i) => {
+      if (m.measure) return m.measure(chromosome, result, context);
+      // a gait measure: the simulation's (NaN when it did not supply one,
+      // e.g. a failed evaluation, which the archive then leaves out)
+      return Array.isArray(given) && Number.isFinite(given[i]) ? given[i] : NaN;
+    });
   };
 }

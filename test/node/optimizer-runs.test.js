@@ -78,7 +78,7 @@ describe('a MAP-Elites run', () => {
   it('writes archive.json: every cell a complete elite document that replays to its recorded fitness', () => {
     const doc = readArchiveFile(join(outDir, 'archive.json'));
     expect(doc.cells.length).toBeGreaterThan(20);
-    expect(doc.descriptor.names).toEqual(['time', 'drive']);
+    expect(doc.descriptor.names).toEqual(['upright', 'contact']);
     const last = JSON.parse(readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n').at(-1));
     expect(doc.coverage).toBe(last.coverage);
     expect(doc.qdScore).toBe(last.qdScore);
@@ -86,8 +86,14 @@ describe('a MAP-Elites run', () => {
     for (const c of doc.cells.slice(0, 6)) {
       expect(Object.keys(c).sort()).toEqual(['bin', 'descriptor', 'elite', 'index']);
       expect(c.elite.config.optimizer).toBe('map-elites');
-      expect(replayElite(c.elite, engine).matches).toBe(true);
+      const r = replayElite(c.elite, engine);
+      expect(r.matches).toBe(true);
+      // the cell is where the replayed motion puts it: its gait, measured again
+      expect(r.result.descriptor).toEqual(c.descriptor);
     }
+    // a behaviour space, not one point: the cells' gaits differ
+    expect(new Set(doc.cells.map((c) => c.descriptor[0])).size).toBeGreaterThan(3);
+    expect(new Set(doc.cells.map((c) => c.descriptor[1])).size).toBeGreaterThan(3);
     // the run's elite is the archive's best
     const best = Math.max(...doc.cells.map((c) => c.elite.fitness.total));
     expect(JSON.parse(readFileSync(join(outDir, 'elite.json'), 'utf8')).fitness.total).toBe(best);
