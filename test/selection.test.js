@@ -3,7 +3,7 @@ import { describe, it, expect } from 'vitest';
 import { rouletteWeights } from '../lib/roulette.js';
 import { rankWeights, rankSelect, tournamentSelect, RANK_PRESSURE, SELECTIONS } from '../lib/selection.js';
 import { createRandom } from '../lib/random.js';
-import { createGeneticAlgorithm } from '../lib/genetic-algorithm.js';
+import { createGeneticAlgorithm } from '../lib/optimizers/genetic-algorithm.js';
 
 // A population after the goal: nineteen near 99,990, one that fell.
 const late = [...Array.from({ length: 19 }, (_, i) => 99990 + i * 0.4), -5000];

@@ -12,11 +12,11 @@ import { ConfigError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
 import { writeFileAtomic } from './files.js';
 import {
-  RENDER_DEFAULTS, pngFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, GIF_HEAD, GIF_TRAILER,
+  RENDER_DEFAULTS, pngFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
 } from './render-chunks.js';
 import { renderThreads, frameChunks, renderChunks } from './render-threads.js';
 
-export { RENDER_DEFAULTS, pngFrameName, gifPalette, quantize };
+export { RENDER_DEFAULTS, pngFrameName, gifPalette, quantize, colourCache };
 
 /**
  * @typedef {object} Replay  what a renderer needs: a trajectory and its labels
