@@ -26,12 +26,12 @@ describe('gait descriptors', () => {
     const c = randomChromosome(human.joints.length, random);
     const config = resolveConfig({ optimizer: 'map-elites', seed: 1 });
     const sim = simulationOptions(config);
-    expect(sim.descriptor).toEqual(['upright', 'contact']);
+    expect(sim.descriptor).toEqual(['upright', 'tilt']);
     const plain = simulate(engine, human, c, simulationOptions(resolveConfig({ seed: 1 })));
     const described = simulate(engine, human, c, sim);
     const withGait = simulate(engine, human, c, { ...simulationOptions(resolveConfig({ seed: 1 })), gait: true });
     expect(described.fitness).toEqual(plain.fitness);
-    expect(described.descriptor).toEqual(gaitDescriptor(['upright', 'contact'], /** @type {any} */ (withGait.gait), human));
+    expect(described.descriptor).toEqual(gaitDescriptor(['upright', 'tilt'], /** @type {any} */ (withGait.gait), human));
     described.descriptor.forEach((d) => { expect(d).toBeGreaterThanOrEqual(0); expect(d).toBeLessThanOrEqual(1); });
   });
 });

@@ -117,8 +117,8 @@ describe('descriptor spec and hook', () => {
     expect(MEASURES.progress.measure(c, r, { maxSteps: 1200, fitnessWeights: { goal: 100000 } })).toBe(0.5);
   });
 
-  it('defaults to how upright the creature moves against how much of it is on the ground', () => {
-    expect(DEFAULT_DESCRIPTOR).toEqual({ names: ['upright', 'contact'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
+  it('defaults to how much of the time the creature stays up against how far its torso turns', () => {
+    expect(DEFAULT_DESCRIPTOR).toEqual({ names: ['upright', 'tilt'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
   });
 });
 

@@ -60,14 +60,15 @@ export const MEASURES = Object.freeze({
 });
 
 /**
- * The default behaviour space: how upright the creature moves against how
- * much of its body is on the ground. Walking (upright, a few feet down),
- * crawling and dragging (low, much contact), hopping (upright, little
- * contact) and tumbling (neither) fall in different corners, and the two are
- * shares, so the same grid fits every creature.
+ * The default behaviour space: how much of the time the creature stays up
+ * against how far its torso turns. Walking (up, little turn), lunging (up
+ * part of the time, a half turn), crawling (low, little turn) and tumbling
+ * (a full turn) land in different places, and both are shares, so the same
+ * grid fits every creature. (A creature whose head starts on the ground is
+ * always "upright": its archive is one column; give it tilt × contact.)
  * @type {import('./archive.js').DescriptorSpec}
  */
-export const DEFAULT_DESCRIPTOR = Object.freeze({ names: ['upright', 'contact'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
+export const DEFAULT_DESCRIPTOR = Object.freeze({ names: ['upright', 'tilt'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
 
 /** Largest archive a spec may ask for (cells). */
 export const MAX_CELLS = 1_000_000;

@@ -78,7 +78,7 @@ describe('a MAP-Elites run', () => {
   it('writes archive.json: every cell a complete elite document that replays to its recorded fitness', () => {
     const doc = readArchiveFile(join(outDir, 'archive.json'));
     expect(doc.cells.length).toBeGreaterThan(20);
-    expect(doc.descriptor.names).toEqual(['upright', 'contact']);
+    expect(doc.descriptor.names).toEqual(['upright', 'tilt']);
     const last = JSON.parse(readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n').at(-1));
     expect(doc.coverage).toBe(last.coverage);
     expect(doc.qdScore).toBe(last.qdScore);
