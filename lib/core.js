@@ -9,7 +9,16 @@ export { mutateUniform } from './mutation.js';
 export { twoPointCrossover } from './crossover.js';
 export { rouletteWeights, rouletteSelect } from './roulette.js';
 export { rankWeights, rankSelect, tournamentSelect, SELECTIONS, RANK_PRESSURE, TOURNAMENT_SIZE } from './selection.js';
-export { createGeneticAlgorithm, GA_DEFAULTS } from './genetic-algorithm.js';
+export { createGeneticAlgorithm, GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
+export { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer } from './optimizers/index.js';
+export { createCmaes, CMAES_DEFAULTS, cmaesParameters, integerStdLowerBound } from './optimizers/cmaes.js';
+export { createMapElites, MAP_ELITES_DEFAULTS } from './optimizers/map-elites.js';
+export { createGridArchive } from './optimizers/archive.js';
+export { createIsoLineEmitter } from './optimizers/emitters.js';
+export { createScheduler } from './optimizers/scheduler.js';
+export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './optimizers/descriptors.js';
+export { createGeneSpace } from './optimizers/gene-space.js';
+export { createBoundTransform } from './optimizers/bound-transform.js';
 export { createController } from './controller.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
@@ -39,9 +48,16 @@ export * from './errors.js';
 /** @typedef {import('./fitness/report.js').FitnessWeights} FitnessWeights */
 /** @typedef {import('./genes.js').Gene} Gene */
 /** @typedef {import('./random.js').Random} Random */
-/** @typedef {import('./genetic-algorithm.js').Individual} Individual */
-/** @typedef {import('./genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */
-/** @typedef {import('./genetic-algorithm.js').GeneticAlgorithmState} GeneticAlgorithmState */
+/** @typedef {import('./optimizers/genetic-algorithm.js').Individual} Individual */
+/** @typedef {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */
+/** @typedef {import('./optimizers/genetic-algorithm.js').GeneticAlgorithmState} GeneticAlgorithmState */
+/** @typedef {import('./optimizers/index.js').Optimizer} Optimizer */
+/** @typedef {import('./optimizers/cmaes.js').CmaesSettings} CmaesSettings */
+/** @typedef {import('./optimizers/cmaes.js').CmaesState} CmaesState */
+/** @typedef {import('./optimizers/cmaes.js').SymmetricEigen} SymmetricEigen */
+/** @typedef {import('./optimizers/map-elites.js').MapElitesSettings} MapElitesSettings */
+/** @typedef {import('./optimizers/map-elites.js').MapElitesState} MapElitesState */
+/** @typedef {import('./optimizers/archive.js').DescriptorSpec} DescriptorSpec */
 /** @typedef {import('./evolve.js').GenerationReport} GenerationReport */
 /** @typedef {import('./evolve.js').GenerationStep} GenerationStep */
 /** @typedef {import('./evolve.js').Elite} Elite */

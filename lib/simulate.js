@@ -11,6 +11,7 @@ import { terrainFor, sampleSeeds } from './terrain/model.js';
 import { createRecorder } from './trajectory.js';
 import { createProbe } from './probe.js';
 import { gaitMetrics } from './gait.js';
+import { gaitDescriptor } from './gait-descriptors.js';
 import { refuseUnknown } from './options.js';
 
 /**
@@ -28,6 +29,8 @@ import { refuseUnknown } from './options.js';
  * @property {number} [terrainSeed]       the first seed instead of the terrain's own (an unseen track)
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
+ * @property {string[]} [descriptor]     behaviour measures to compute from the gait (result.descriptor;
+ *   lib/gait-descriptors.js), for MAP-Elites
  */
 
 export const SIMULATION_DEFAULTS = Object.freeze({
@@ -42,7 +45,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait', 'descriptor']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -121,14 +124,15 @@ export function buildCreature(world, model, limits, torques, terrain = null) {
  * @property {import('./gait.js').GaitMetrics} [gait]  with options.gait
  * @property {{ seed: number | null, goalReached: boolean, total: number, maxDistance: number, steps: number }[]} [samples]
  *   with terrainSamples > 1: each terrain seed's own outcome
+ * @property {number[]} [descriptor]  with options.descriptor: one number per name, NaN for a name that is not a gait measure
  */
 
 /**
  * Simulates one chromosome on one skeleton: on its terrain, or over
  * `terrainSamples` seeds of it. With several, the fitness terms are the
  * means over the seeds, steps their sum, the goal reached only if it is on
- * every seed, the head touched if it is on any, and the trajectory and gait
- * those of the first seed; an evaluation that fails on one seed fails.
+ * every seed, the head touched if it is on any, and the trajectory, gait and
+ * descriptor those of the first seed; an evaluation that fails on one seed fails.
  * @param {import('./physics-adapter.js').Engine} engine
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {ArrayLike<number>} chromosome  already validated against the model
@@ -143,7 +147,7 @@ export function simulate(engine, model, chromosome, options = {}) {
   if (scoring.terms.some((t) => t !== 'total' && !(t in o.fitnessWeights))) o.fitnessWeights = { ...scoring.weights, ...o.fitnessWeights };
   const seeds = sampleSeeds(model, o.terrainSamples, o.terrainSeed);
   if (seeds.length === 1) return simulateOn(engine, model, chromosome, o, seeds[0]);
-  const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, gait: false }, seed));
+  const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, gait: false, descriptor: undefined }, seed));
   const failed = runs.find((r) => r.failed);
   const mean = (f) => runs.reduce((a, r) => a + f(r), 0) / runs.length;
   const fitness = failed ? failed.fitness : /** @type {import('./fitness/index.js').FitnessTerms} */ (
@@ -161,6 +165,7 @@ export function simulate(engine, model, chromosome, options = {}) {
   if (failed) result.failed = failed.failed;
   if (runs[0].trajectory) result.trajectory = runs[0].trajectory;
   if (runs[0].gait) result.gait = runs[0].gait;
+  if (runs[0].descriptor) result.descriptor = runs[0].descriptor;
   return result;
 }
 
@@ -193,7 +198,8 @@ function simulateOn(engine, model, chromosome, o, seed) {
     const readJoints = () => {
       for (let j = 0; j < joints.length; j++) { angles[j] = world.getJointAngle(joints[j]); speeds[j] = world.getJointSpeed(joints[j]); }
     };
-    const probe = createProbe(world, creature, model, o.gait ? { ...profile.needs, gait: true } : profile.needs,
+    const measureGait = o.gait || Boolean(o.descriptor?.length);
+    const probe = createProbe(world, creature, model, measureGait ? { ...profile.needs, gait: true } : profile.needs,
       { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles, terrain });
     const run = { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles, terrain };
     const scorer = profile.createScorer(model, o.fitnessWeights, run);
@@ -234,7 +240,11 @@ function simulateOn(engine, model, chromosome, o, seed) {
     const result = { fitness, steps: m.step, goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
     if (failed) result.failed = failed;
     if (recorder) result.trajectory = recorder.finish();
-    if (o.gait) result.gait = gaitMetrics(probe.gaitRecord());
+    if (measureGait) {
+      const gait = gaitMetrics(probe.gaitRecord());
+      if (o.gait) result.gait = gait;
+      if (o.descriptor?.length) result.descriptor = gaitDescriptor(o.descriptor, gait, model);
+    }
     return result;
   } finally {
     world.destroy();

@@ -60,9 +60,9 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
 
 /**
  * The layout of a run with these simulation settings: its fitness
- * profile's terms (no descriptor yet: optimizers that need one say so).
- * @param {{ fitness?: any, task?: string }} [simulation]
+ * profile's terms with its task's, and the behaviour descriptor when the run measures one.
+ * @param {{ fitness?: any, task?: string, descriptor?: readonly string[] }} [simulation]
  */
 export function layoutFor(simulation) {
-  return resultLayout({ terms: resolveScoring(simulation?.fitness, simulation?.task).terms });
+  return resultLayout({ terms: resolveScoring(simulation?.fitness, simulation?.task).terms, descriptorLength: simulation?.descriptor?.length ?? 0 });
 }
