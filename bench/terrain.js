@@ -10,8 +10,10 @@
 //   tasks       jump (flat ground) and climb (stairs): the task done or not.
 // Runs are independent, so they go in parallel (--jobs, default one per core).
 // Usage: node bench/terrain.js [--sections goal,generalise,tasks] [--presets human,mudfish]
-//   [--kinds hills,stairs,gaps,stumps,course] [--seeds 1-10] [--generations 300] [--population 20]
-//   [--fitness report] [--samples 4] [--unseen 20] [--breed-seeds 1-5] [--jobs N] [--json]
+//   [--kinds hills,stairs,gaps,stumps,course] [--seeds 1-10] [--optimizer cmaes] [--evaluations 6000]
+//   [--stop-at-goal] [--fitness report] [--samples 4] [--unseen 20] [--breed-seeds 1-5] [--jobs N] [--json]
+// The optimizer defaults to CMA-ES at 6,000 evaluations, the best of issue 14 (docs/optimizers.md);
+// --optimizer ga runs the report's GA (--generations, --population).
 // SKELEVO_BENCH_ELITES=DIR also writes every elite there (for the README's GIFs).
 import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
@@ -24,6 +26,9 @@ const { values } = parseArgs({
     presets: { type: 'string' },
     kinds: { type: 'string', default: 'hills,stairs,gaps,stumps,course' },
     seeds: { type: 'string', default: '1-10' },
+    optimizer: { type: 'string', default: 'cmaes' },
+    evaluations: { type: 'string', default: '6000' },
+    'stop-at-goal': { type: 'boolean', default: false },
     generations: { type: 'string', default: '300' },
     population: { type: 'string', default: '20' },
     fitness: { type: 'string', default: 'report' },
@@ -45,7 +50,11 @@ const seeds = range(values.seeds);
 const breedSeeds = range(values['breed-seeds']);
 // unseen hill seeds: far from every seed a run breeds on
 const unseen = Array.from({ length: Number(values.unseen) }, (_, i) => 1001 + i);
-const base = { generations: Number(values.generations), populationSize: Number(values.population), fitness: values.fitness };
+const base = values.optimizer === 'ga'
+  ? { generations: Number(values.generations), populationSize: Number(values.population), fitness: values.fitness }
+  : { optimizer: values.optimizer, evaluations: Number(values.evaluations), fitness: values.fitness };
+if (values['stop-at-goal']) base.stopAtGoal = true;
+const budget = values.optimizer === 'ga' ? `the GA, ${base.generations} generations × ${base.populationSize}` : `${values.optimizer}, ${base.evaluations} evaluations`;
 const pool = new Piscina({ filename: new URL('./terrain/run-one.js', import.meta.url).href, minThreads: Number(values.jobs), maxThreads: Number(values.jobs), idleTimeout: Infinity });
 
 const jobs = [];
@@ -74,7 +83,7 @@ if (values.json) {
   process.exit(0);
 }
 const f = (x, d) => (x === null || x === undefined ? '—' : x.toFixed(d));
-console.log(`terrain: ${base.generations} generations × ${base.populationSize}, the GA with roulette selection, ${base.fitness} profile, box2d-wasm`);
+console.log(`terrain: ${budget}${base.stopAtGoal ? ' (stopping at the goal)' : ''}, ${base.fitness} profile, box2d-wasm`);
 const goalRows = rows.filter((r) => r.section === 'goal');
 if (goalRows.length) {
   console.log(`\ngoal: presets × kinds × seeds ${values.seeds}`);
