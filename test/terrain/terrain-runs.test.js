@@ -106,6 +106,19 @@ describe('runs on terrain, on real physics', () => {
     expect(r.result.fitness.total).toBeCloseTo(mean, 6);
   });
 
+  it('resumes a run over several seeds to exactly the uninterrupted result', async () => {
+    const model = withTerrain(loadPreset('mudfish'), { kind: 'course', seed: 3 });
+    const config = { seed: 6, populationSize: 10, terrainSamples: 2, task: 'obstacles' };
+    const whole = mkdtempSync(join(tmpdir(), 'skelevo-terrain-whole-'));
+    await runEvolution({ model, engine, config: { ...config, generations: 4 }, outDir: whole, workers: 1 });
+    const parts = mkdtempSync(join(tmpdir(), 'skelevo-terrain-parts-'));
+    await runEvolution({ model, engine, config: { ...config, generations: 2 }, outDir: parts, workers: 1 });
+    await runEvolution({ engine, config: { generations: 4 }, outDir: parts, resume: true, workers: 2 });
+    const lines = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => { const { seconds, ...g } = JSON.parse(l); return g; });
+    expect(lines(parts)).toEqual(lines(whole));
+    expect(readFileSync(join(parts, 'elite.json'), 'utf8')).toBe(readFileSync(join(whole, 'elite.json'), 'utf8'));
+  });
+
   it('replays on an unseen seed: another track, the same result each time, and whether the goal was reached', async () => {
     const { doc } = await run(1);
     const a = replayElite(doc, engine, { terrainSeed: 1234 });
