@@ -4,13 +4,21 @@
 // end points to drag, and the goal line's label.
 import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
-import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf } from '/studio/skeleton-doc.js';
+import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from '/studio/skeleton-doc.js';
 import { validateSkeleton, terrainFor } from '/lib/core.js';
 
 /** The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0. */
 function groundOf(doc) {
   const kind = /** @type {any} */ (doc)?.world?.terrain?.kind;
   if (kind === undefined || kind === 'flat') return null;
+  // a polyline is drawn from its points as they are, valid or not, so that a
+  // point dragged into a bone shows where it is (the message says what is wrong)
+  const pts = groundPoints(doc);
+  if (kind === 'polyline') {
+    if (pts.length < 2) return null;
+    const ground = [-1e4, pts[0][1], ...pts.flat(), 1e4, pts.at(-1)[1]];
+    return { kind, seed: null, ground, obstacles: [] };
+  }
   try {
     const t = terrainFor(validateSkeleton(doc));
     return t && { kind: t.kind, seed: t.seed, ground: t.ground, obstacles: t.obstacles };
@@ -65,6 +73,10 @@ export function drawEditor({ ctx, width: W, height: H }, view, doc, { selected, 
   if (handles) {
     ctx.fillStyle = '#1f3556';
     for (const [, , q] of ends(doc)) { const [x, y] = view.toScreen(q); ctx.fillRect(x - 3, y - 3, 6, 6); }
+    // the points of a polyline ground, as rings: they drag like ends
+    ctx.strokeStyle = '#5a4a35';
+    ctx.lineWidth = 2;
+    for (const q of groundPoints(doc)) { const [x, y] = view.toScreen(q); ctx.beginPath(); ctx.arc(x, y, 5, 0, 2 * Math.PI); ctx.stroke(); }
   }
   // the goal line's label, pointing to it when it is off the canvas
   const g = goalOf(doc);

@@ -6,7 +6,7 @@
 // the edit it was about.
 import { validateSkeleton, SkelevoError } from '/lib/core.js';
 import {
-  emptyDoc, isEditable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength,
+  emptyDoc, isEditable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength, groundPoints, moveGroundPoint,
   documentOf, boneOfPath,
 } from '/studio/skeleton-doc.js';
 import { autoSize } from '/studio/canvas-size.js';
@@ -188,8 +188,12 @@ export function createEditor({ presets, onChange = () => {} }) {
       if (doc.bones.length === 0 || parent >= 0) drag = { kind: 'bone', from: snap(p), parent, ...base };
       else drag = { kind: 'pan', ...base, why: 'to add a bone, start the drag on an existing one (it is jointed there); a drag on empty space pans the view' };
     } else if (mode() === 'move') {
-      const hit = ends(doc).find(([, , q]) => Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX);
-      drag = hit ? { kind: 'end', index: hit[0], end: hit[1], ...base } : { kind: 'pan', ...base };
+      const near = (q) => Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX;
+      const hit = ends(doc).find(([, , q]) => near(q));
+      // a bone end first, then a point of the skeleton's own ground (a polyline)
+      const ground = hit ? -1 : groundPoints(doc).findIndex(near);
+      drag = hit ? { kind: 'end', index: hit[0], end: hit[1], ...base }
+        : ground >= 0 ? { kind: 'ground', index: ground, ...base } : { kind: 'pan', ...base };
     } else {
       selected = boneAt(doc, p);
       message();
@@ -209,6 +213,9 @@ export function createEditor({ presets, onChange = () => {} }) {
       draw(travelled(e) >= MIN_DRAG_PX ? addBone(doc, drag.from, p, drag.parent, widthValue()) : undefined);
     } else if (drag.kind === 'end') {
       drag.preview = moveEnd(doc, drag.index, drag.end, p);
+      draw(drag.preview);
+    } else if (drag.kind === 'ground') {
+      drag.preview = moveGroundPoint(doc, drag.index, p);
       draw(drag.preview);
     } else if (drag.kind === 'goal') {
       drag.preview = setGoal(doc, Math.max(0.1, toWorld(e)[0] - poseOf(doc).startX));
@@ -239,10 +246,11 @@ export function createEditor({ presets, onChange = () => {} }) {
       message(d.parent < 0
         ? `added the torso "${b.id}", ${boneLength(b).toFixed(2)} m: its head is at the end you released`
         : `added "${b.id}", ${boneLength(b).toFixed(2)} m, jointed to "${doc.bones[d.parent].id}" (selected: its width can be changed)`);
-    } else if (d.kind === 'end' || d.kind === 'goal') {
+    } else if (d.kind === 'end' || d.kind === 'goal' || d.kind === 'ground') {
       if (d.preview && JSON.stringify(d.preview) !== JSON.stringify(doc)) {
         commit(d.preview);
-        message(d.kind === 'goal' ? `goal at ${goalOf(doc)} m` : '');
+        const q = d.kind === 'ground' ? groundPoints(doc)[d.index] : null;
+        message(d.kind === 'goal' ? `goal at ${goalOf(doc)} m` : q ? `ground point ${d.index} at [${q[0]}, ${q[1]}]` : '');
       } else draw();
     } else if (d.kind === 'pan' && px < 3 && d.why) {
       message(d.why, 'hint');

@@ -74,6 +74,28 @@ export function moveEnd(doc, index, end, p) {
   return { ...doc, bones };
 }
 
+/**
+ * The points of the document's own ground, when it is a polyline
+ * (world.terrain.points), that the editor can drag; [] otherwise.
+ * @returns {[number, number][]}
+ */
+export function groundPoints(doc) {
+  const t = isObject(doc) && isObject(doc.world) && isObject(doc.world.terrain) ? doc.world.terrain : null;
+  return t?.kind === 'polyline' && Array.isArray(t.points) ? t.points.filter(isPoint) : [];
+}
+
+/**
+ * Moves ground point i to p, its x kept between its neighbours' (the ground
+ * is a height over x: x never decreases along it).
+ */
+export function moveGroundPoint(doc, i, p) {
+  const pts = groundPoints(doc);
+  const lo = i > 0 ? pts[i - 1][0] : -Infinity;
+  const hi = i < pts.length - 1 ? pts[i + 1][0] : Infinity;
+  const points = pts.map((q, k) => (k === i ? pt([Math.min(hi, Math.max(lo, p[0])), p[1]]) : q));
+  return { ...doc, world: { ...doc.world, terrain: { ...doc.world.terrain, points } } };
+}
+
 export function setWidth(doc, index, width) {
   return { ...doc, bones: doc.bones.map((b, i) => (i === index ? { ...b, width } : b)) };
 }

@@ -220,6 +220,35 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  it('drags the points of a polyline ground in the move tool, keeping x in order along it, and draws the ground', async () => {
+    const { page, errors, context } = await withCreature();
+    const d = await shownDoc(page);
+    d.world = { terrain: { kind: 'polyline', points: [[-1, 0], [2, 0], [3, 0], [4, 0.2]] } };
+    await page.fill('#json', JSON.stringify(d));
+    await waitText(page, '#validation', 'valid: 3 bones, 2 joints');
+    await page.check('input[name=mode][value=move]');
+    await drag(page, [3, 0], [3.2, 0.3]);
+    expect((await shownDoc(page)).world.terrain.points[2]).toEqual([3.2, 0.3]);
+    expect(await page.locator('#editor-message').textContent()).toBe('ground point 2 at [3.2, 0.3]');
+    // the ground rises to the point: ground colour above y = 0 under it
+    const [x, y] = await screenOf(page, [3.2, 0.15]);
+    const box = await page.locator('#editor').boundingBox();
+    const colour = await page.evaluate(([px, py]) => {
+      const c = /** @type {HTMLCanvasElement} */ (document.getElementById('editor'));
+      const r = window.devicePixelRatio;
+      return Array.from(c.getContext('2d').getImageData(Math.round(px * r), Math.round(py * r), 1, 1).data.slice(0, 3));
+    }, [x - box.x, y - box.y]);
+    expect(colour).toEqual(hex('#c9b79c'));
+    // past its right neighbour, x stops at the neighbour's
+    await drag(page, [3.2, 0.3], [5, 0.3]);
+    expect((await shownDoc(page)).world.terrain.points[2]).toEqual([4, 0.3]);
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    expect((await shownDoc(page)).world.terrain.points[2]).toEqual([3, 0]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('reports a negative width typed in the JSON and draws no block for it', async () => {
     const { page, errors, context } = await withCreature();
     const boneArea = async () => (await pixelsOf(page, '#editor', BONE, { tolerance: 20 })).count;
