@@ -13,8 +13,8 @@ import { ConfigError } from './errors.js';
  * @typedef {object} Task
  * @property {string} description
  * @property {Readonly<Record<string, number>>} terms  library terms it adds, with their default weights
- * @property {string | null} terrain  the terrain kind it is meant for (the CLI and the studio
- *   propose it when the skeleton has none); null: any
+ * @property {string | null} terrain  the terrain kind it is meant for (a check that refuses the
+ *   task on unsuitable ground names it); null: any
  * @property {(m: import('./probe.js').Measurements, c: import('./fitness/terms.js').TermContext) => boolean} reached
  *   whether the task is done, after the last step
  * @property {number} goalTerm  the raw value of its terms' weighted sum when just done, per unit
@@ -146,7 +146,7 @@ export function withTask(profile, taskName = 'distance') {
  */
 export function checkTaskGround(model, taskName) {
   if (taskName === 'climb' && climbHeight(model, terrainFor(model)) <= 0) {
-    throw new ConfigError(`the climb task needs ground that rises between the creature and its goal line, and ${model.world.terrain.kind} ground does not (try the terrain "stairs")`, { path: 'task' });
+    throw new ConfigError(`the climb task needs ground that rises between the creature and its goal line, and ${model.world.terrain.kind} ground does not (try the terrain "${TASKS.climb.terrain}")`, { path: 'task' });
   }
 }
 
