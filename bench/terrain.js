@@ -75,7 +75,11 @@ if (sections.includes('tasks')) {
   }
 }
 const rows = [];
-for (const j of jobs) rows.push({ section: j.section, creature: j.creature, kind: j.kind, seed: j.config.seed, ...j.label, ...(await j.run) });
+for (const j of jobs) {
+  rows.push({ section: j.section, creature: j.creature, kind: j.kind, seed: j.config.seed, ...j.label, ...(await j.run) });
+  // each run as it ends, so that a long benchmark stopped early keeps what it measured
+  process.stderr.write(`${JSON.stringify(rows.at(-1))}\n`);
+}
 await pool.destroy();
 
 if (values.json) {
