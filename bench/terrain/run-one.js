@@ -26,7 +26,7 @@ export default async function runOne({ creature, kind, terrainSeed, config, unse
   if (process.env.SKELEVO_BENCH_ELITES) {
     const { writeFileSync, mkdirSync } = await import('node:fs');
     mkdirSync(process.env.SKELEVO_BENCH_ELITES, { recursive: true });
-    writeFileSync(`${process.env.SKELEVO_BENCH_ELITES}/${creature}-${kind}-${config.task ?? 'distance'}-s${config.terrainSamples ?? 1}-seed${config.seed}.json`, JSON.stringify(doc));
+    writeFileSync(`${process.env.SKELEVO_BENCH_ELITES}/${creature}-${kind}-${config.task ?? 'distance'}-${config.fitness ?? 'report'}-s${config.terrainSamples ?? 1}-seed${config.seed}.json`, JSON.stringify(doc));
   }
   return {
     goal: own.result.goalReached, firstGoalGeneration: first, fitness: last.elite.fitness,
