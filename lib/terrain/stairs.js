@@ -1,4 +1,4 @@
-// Stairs up and down: a flight of 3–5 steps up, a landing, as many steps
+// Stairs up and down: a flight of 3–5 steps up, a landing, 3–5 steps
 // down, a landing, and again. The step height and depth are fixed; the
 // seed chooses the number of steps of each flight and the landings' lengths.
 
