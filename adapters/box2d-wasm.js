@@ -229,6 +229,14 @@ function createWorld(box2d, def) {
       return false;
     },
 
+    applyImpulse(id, ix, iy) {
+      const b = body(id, 'applyImpulse');
+      checkFinite('applyImpulse', { ix, iy });
+      const v = new b2Vec2(ix, iy);
+      b.ApplyLinearImpulseToCenter(v, true);
+      box2d.destroy(v);
+    },
+
     step() {
       alive('step');
       world.Step(timeStep, velocityIterations, positionIterations);

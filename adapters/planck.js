@@ -107,6 +107,11 @@ function createWorld(pl, def) {
       }
       return false;
     },
+    applyImpulse(id, ix, iy) {
+      const b = body(id, 'applyImpulse');
+      checkFinite('applyImpulse', { ix, iy });
+      b.applyLinearImpulse(pl.Vec2(ix, iy), b.getWorldCenter(), true);
+    },
     step() {
       alive('step');
       world.step(timeStep, velocityIterations, positionIterations);

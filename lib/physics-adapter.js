@@ -77,6 +77,9 @@
  *   at out[offset..offset+2]
  * @property {(joint: number) => number} getMotorTorque  N·m: the torque the joint's motor
  *   applied over the last step (on body B, counter-clockwise positive; 0 without a motor)
+ * @property {(body: number, ix: number, iy: number) => void} applyImpulse  applies a linear impulse
+ *   (N·s) at the body's centre, now: its velocity changes at once by the impulse over its mass (a push,
+ *   for disturbance trials)
  * @property {() => void} step  advances by the world's fixed time step
  * @property {() => void} destroy  frees everything the world made; the world
  *   must not be used afterwards
@@ -101,7 +104,7 @@
  */
 
 const WORLD_METHODS = ['addGround', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed',
-  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'step', 'destroy'];
+  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'applyImpulse', 'step', 'destroy'];
 
 /**
  * Checks that an object has the adapter module's shape, so that a broken

@@ -204,6 +204,34 @@ export const conformanceCases = [
     },
   },
   {
+    name: 'applies an impulse at the centre: Δv = J / m at once, no spin; a pushed box slides v²/(2 μ g) (within 10%)',
+    run(engine, world) {
+      const w = world();
+      w.addGround({ friction: 0.5 });
+      const free = w.addBox({ ...BOX, x: 0, y: 100 });
+      const m = BOX.density * 4 * BOX.halfLength * BOX.halfWidth;
+      w.applyImpulse(free, 0.3 * m, 0.1 * m);
+      const v = new Float64Array(3);
+      w.readVelocity(free, v, 0);
+      near(v[0], 0.3, 1e-6, 'vx right after the impulse (m/s), float32');
+      near(v[1], 0.1, 1e-6, 'vy right after the impulse (m/s)');
+      near(v[2], 0, 1e-12, 'ω after an impulse at the centre');
+      // A box at rest on the ground, pushed sideways, slides until friction
+      // stops it. The contact friction is √(0.5 × 0.8) (both engines' mix).
+      const box = w.addBox({ ...BOX, x: 10, y: BOX.halfWidth });
+      for (let i = 0; i < 30; i++) w.step();
+      const x0 = pose(w, box)[0];
+      const v0 = 2;
+      w.applyImpulse(box, v0 * m, 0);
+      for (let i = 0; i < 120; i++) w.step();
+      const mu = Math.sqrt(0.5 * BOX.friction);
+      const expected = (v0 * v0) / (2 * mu * 10);
+      near(pose(w, box)[0] - x0, expected, 0.1 * expected, 'slide (m)');
+      w.readVelocity(box, v, 0);
+      near(v[0], 0, 1e-6, 'at rest again');
+    },
+  },
+  {
     name: 'reports head–ground contact on the step it happens and not before',
     run(engine, world) {
       const w = world();
@@ -275,7 +303,7 @@ export const conformanceCases = [
         w.addRevoluteJoint({ bodyA: a, bodyB: b, x: 0.5, y: 0.2, lowerAngle: -1, upperAngle: 1, enableMotor: true, maxMotorTorque: 1, motorSpeed: 1 });
         w.addRevoluteJoint({ bodyA: b, bodyB: h, x: 1.5, y: 0.3, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
         for (let i = 0; i < 3; i++) {
-          w.step(); w.isTouchingGround(h); w.readPose(a, new Float64Array(3), 0); w.readVelocity(b, new Float64Array(3), 0); w.getMotorTorque(0);
+          w.step(); w.isTouchingGround(h); w.readPose(a, new Float64Array(3), 0); w.readVelocity(b, new Float64Array(3), 0); w.getMotorTorque(0); w.applyImpulse(b, 0, 1e-6);
         }
         w.destroy();
       };
@@ -305,6 +333,8 @@ export const conformanceCases = [
       assert.throws(() => w.setMotorSpeed(7, 1), /unknown joint 7/);
       assert.throws(() => w.readVelocity(42, new Float64Array(3), 0), /unknown body 42/);
       assert.throws(() => w.getMotorTorque(7), /unknown joint 7/);
+      assert.throws(() => w.applyImpulse(42, 1, 0), /unknown body 42/);
+      assert.throws(() => w.applyImpulse(a, NaN, 0), /ix must be a finite number/);
       assert.throws(() => w.addBox({ ...BOX, x: NaN, y: 1 }), /x must be a finite number/);
       assert.throws(() => w.addRevoluteJoint({ bodyA: a, bodyB: 9, x: 0, y: 1, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 }),
         /unknown body 9/);
