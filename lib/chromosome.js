@@ -16,6 +16,42 @@ export function randomChromosome(jointCount, random) {
 }
 
 /**
+ * A chromosome drawn over any gene table (a controller's), one draw per
+ * position in order: over the report's table it is randomChromosome's.
+ * @param {readonly import('./genes.js').Gene[]} genes  the gene of each position
+ * @param {import('./random.js').Random} random
+ * @returns {number[]}
+ */
+export function randomGenes(genes, random) {
+  const c = new Array(genes.length);
+  for (let i = 0; i < c.length; i++) c[i] = sampleGene(genes[i], random);
+  return c;
+}
+
+/**
+ * Throws a ChromosomeError naming the first bad gene of a chromosome for any
+ * gene table (a controller's).
+ * @param {unknown} chromosome
+ * @param {readonly import('./genes.js').Gene[]} genes
+ * @param {{ file?: string, path?: string }} [where]
+ * @returns {number[]}
+ */
+export function validateGenes(chromosome, genes, { file, path = 'chromosome' } = {}) {
+  if (!Array.isArray(chromosome)) throw new ChromosomeError(`expected an array of ${genes.length} numbers`, { file, path });
+  if (chromosome.length !== genes.length) {
+    throw new ChromosomeError(`expected ${genes.length} genes for this controller and creature, found ${chromosome.length}`, { file, path });
+  }
+  chromosome.forEach((v, i) => {
+    const g = genes[i];
+    if (!isValidGene(g, v)) {
+      const kind = g.kind === 'real' ? 'a number' : 'an integer';
+      throw new ChromosomeError(`${g.name}: expected ${kind} in [${g.min}, ${g.max}], found ${JSON.stringify(v)}`, { file, path: `${path}[${i}]` });
+    }
+  });
+  return chromosome;
+}
+
+/**
  * Throws a ChromosomeError naming the first bad gene.
  * @param {unknown} chromosome
  * @param {number} jointCount

@@ -7,6 +7,7 @@ import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 import { resolveCmaesSettings } from './optimizers/cmaes.js';
 import { resolveMapElitesSettings } from './optimizers/map-elites.js';
+import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from './controllers/index.js';
 
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
 const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
@@ -35,6 +36,12 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  * @property {import('./optimizers/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
  * @property {import('./optimizers/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
  *   optimizer map-elites)
+ * @property {'open-loop' | 'cpg' | 'neural'} controller  what drives the joints (default: the report's open loop;
+ *   lib/controllers/, docs/controllers.md)
+ * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
+ * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)
+ * @property {number} [perturbTrain]  score each individual by the worst of this many disturbed trials
+ *   (lib/perturbation.js); absent or 0: one undisturbed trial, the report's
  */
 
 /** @type {Readonly<RunConfig>} */
@@ -55,6 +62,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
   optimizer: 'ga',
+  controller: DEFAULT_CONTROLLER,
 });
 
 const RULES = {
@@ -77,6 +85,10 @@ const RULES = {
   evaluations: integerIn(1),
   cmaes: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   mapElites: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  controller: oneOf(CONTROLLER_NAMES),
+  cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  perturbTrain: integerIn(0, 1000),
 };
 
 /**
@@ -114,6 +126,7 @@ export function resolveConfig(options = {}, { file } = {}) {
       throw new ConfigError(`settings of an optimizer this run does not use (its optimizer is "${config.optimizer}")`, { path: key, file });
     }
   }
+  resolveControllerConfig(config, options, { file });
   // A budget given alone is the only limit: no generation evaluates fewer
   // than one individual, so the generation limit cannot bind before it.
   if (options.evaluations !== undefined && options.generations === undefined) config.generations = config.evaluations;
@@ -123,8 +136,11 @@ export function resolveConfig(options = {}, { file } = {}) {
   return /** @type {RunConfig} */ (config);
 }
 
-/** The simulation options a config implies. */
+/** The simulation options a config implies (the report's controller and one undisturbed trial add none). */
 export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
-  return { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
+  if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
+  return sim;
 }

@@ -1,7 +1,7 @@
 // The elite document (elite.json): everything needed to replay an individual
 // exactly, and the reference report's import/export format in spirit.
 import { validateSkeleton } from './skeleton.js';
-import { validateChromosome } from './chromosome.js';
+import { controllerSpec, validateControllerChromosome } from './controllers/index.js';
 import { resolveConfig } from './config.js';
 import { FileFormatError } from './errors.js';
 import { VERSION } from './version.js';
@@ -10,7 +10,8 @@ import { engineIdentity } from './engine-identity.js';
 import { runtimeIdentity } from './runtime.js';
 import { resolveProfile } from './fitness/index.js';
 
-export const ELITE_FORMAT_VERSION = 1;
+/** 2 adds `controller` (its kind and settings); version-1 elites (the report's open loop) still load and replay. */
+export const ELITE_FORMAT_VERSION = 2;
 
 /**
  * @param {object} args
@@ -23,6 +24,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
   return {
     version: ELITE_FORMAT_VERSION,
     skeleton: model.document,
+    controller: controllerSpec(config),
     chromosome: elite.chromosome,
     fitness: elite.fitness,
     goalReached: elite.goalReached,
@@ -41,6 +43,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
  * @typedef {object} ParsedElite  an elite document, checked and ready to replay
  * @property {import('./skeleton.js').SkeletonModel} model
  * @property {number[]} chromosome
+ * @property {import('./controllers/index.js').ControllerSpec} controller  (version 1: the report's open loop)
  * @property {import('./fitness/index.js').FitnessTerms} fitness  the recorded terms
  * @property {import('./config.js').RunConfig} config
  * @property {import('./engine-identity.js').EngineIdentity} [engine]
@@ -69,8 +72,13 @@ export function parseEliteDocument(doc, { file } = {}) {
   if (d.skeleton === undefined) throw new FileFormatError('required field is missing (is this an elite file?)', { file, path: 'skeleton' });
   checkDocument('elite', d, { file });
   const model = validateSkeleton(d.skeleton, { file, path: 'skeleton' });
-  validateChromosome(d.chromosome, model.joints.length, { file });
   const config = resolveConfig(d.config, { file });
+  const controller = controllerSpec(config);
+  // The controller a document names must be its config's (a hand edit of one alone would replay another).
+  if (d.controller !== undefined && (d.controller.kind !== controller.kind || JSON.stringify(d.controller.settings) !== JSON.stringify(controller.settings))) {
+    throw new FileFormatError(`the controller (${d.controller.kind}) differs from the one its config runs (${controller.kind}, ${JSON.stringify(controller.settings)})`, { file, path: 'controller' });
+  }
+  validateControllerChromosome(d.chromosome, model, controller, { file });
   const profile = resolveProfile(config.fitness, { file });
   for (const t of profile.terms) {
     if (typeof d.fitness[t] !== 'number') throw new FileFormatError(`required field is missing (a term of the "${profile.name}" fitness profile)`, { file, path: `fitness.${t}` });
@@ -78,7 +86,7 @@ export function parseEliteDocument(doc, { file } = {}) {
   const stray = Object.keys(d.fitness).find((t) => !profile.terms.includes(t));
   if (stray) throw new FileFormatError(`unknown term: the "${profile.name}" fitness profile has ${profile.terms.join(', ')}`, { file, path: `fitness.${stray}` });
   const out = {
-    model, chromosome: d.chromosome, fitness: d.fitness, config, engine: d.engine, runtime: d.runtime,
+    model, chromosome: d.chromosome, controller, fitness: d.fitness, config, engine: d.engine, runtime: d.runtime,
     generation: d.generation, gait: d.gait, document: d, file,
   };
   parsed.add(out);

@@ -8,6 +8,7 @@ import { resolveConfig, simulationOptions } from './config.js';
 import { refuseUnknown } from './options.js';
 import { ConfigError, EngineError } from './errors.js';
 import { simulate } from './simulate.js';
+import { controllerGenes, controllerSpec } from './controllers/index.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
@@ -120,7 +121,7 @@ export async function* evolveGenerations(evolveOptions) {
   const sim = simulationOptions(config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
-    config, jointCount: model.joints.length, eigen,
+    config, jointCount: model.joints.length, eigen, genes: controllerGenes(model, controllerSpec(config)),
     random: resume ? fromState(resume.random) : createRandom(config.seed),
     state: resume,
   });

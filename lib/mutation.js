@@ -7,12 +7,13 @@ import { geneAt, sampleGene } from './genes.js';
  * @param {ArrayLike<number>} chromosome
  * @param {number} rate  per-gene probability in [0, 1]
  * @param {import('./random.js').Random} random
+ * @param {readonly import('./genes.js').Gene[]} [genes]  the gene of each position (default: the report's table)
  * @returns {number[]}
  */
-export function mutateUniform(chromosome, rate, random) {
+export function mutateUniform(chromosome, rate, random, genes) {
   const out = Array.from(chromosome);
   for (let i = 0; i < out.length; i++) {
-    if (random.next() < rate) out[i] = sampleGene(geneAt(i), random);
+    if (random.next() < rate) out[i] = sampleGene(genes ? genes[i] : geneAt(i), random);
   }
   return out;
 }

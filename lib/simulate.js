@@ -3,7 +3,9 @@
 // score it, free the world. Engine access goes only through the adapter
 // contract (physics-adapter.js); which terms are scored, and when an
 // evaluation ends, is the profile's (lib/fitness/).
-import { createController } from './controller.js';
+import { createControllerFor } from './controllers/index.js';
+import { createSenses } from './controllers/senses.js';
+import { drawPerturbations } from './perturbation.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveProfile } from './fitness/index.js';
 import { createRecorder } from './trajectory.js';
 import { createProbe } from './probe.js';
@@ -21,6 +23,9 @@ import { refuseUnknown } from './options.js';
  * @property {Record<string, number>} fitnessWeights  the profile's weights
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
+ * @property {import('./controllers/index.js').ControllerSpec} [controller]  what drives the joints (absent: the report's open loop)
+ * @property {import('./perturbation.js').Perturbation} [perturbation]  disturb this trial
+ * @property {{ trials: number, seed: number }} [perturbTrain]  score the worst of this many disturbed trials
  */
 
 export const SIMULATION_DEFAULTS = Object.freeze({
@@ -33,7 +38,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait', 'controller', 'perturbation', 'perturbTrain']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -68,10 +73,11 @@ export function motorTorques(model, motorStrength) {
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {{ lower: ArrayLike<number>, upper: ArrayLike<number> }} limits  per joint
  * @param {number[]} torques  per joint
+ * @param {number} [frictionScale]  factor on every contact's friction (a disturbance; see lib/perturbation.js)
  * @returns {{ bodies: number[], head: number, joints: number[] }}
  */
-export function buildCreature(world, model, limits, torques) {
-  world.addGround({ friction: model.world.groundFriction });
+export function buildCreature(world, model, limits, torques, frictionScale = 1) {
+  world.addGround({ friction: frictionScale === 1 ? model.world.groundFriction : model.world.groundFriction * frictionScale * frictionScale });
   const bodies = model.bones.map((b) => world.addBox({
     x: b.x, y: b.y, angle: b.angle, halfLength: b.halfLength, halfWidth: b.halfWidth,
     density: b.density, friction: b.friction,
@@ -115,15 +121,16 @@ export function buildCreature(world, model, limits, torques) {
  */
 export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
+  if (options.perturbTrain?.trials > 0) return worstTrial(engine, model, chromosome, options);
   const o = { ...SIMULATION_DEFAULTS, ...options };
   const profile = resolveProfile(o.fitness);
-  const controller = createController(chromosome);
+  const controller = createControllerFor(model, o.controller, chromosome);
   const world = engine.createWorld({
     gravity: model.world.gravity, timeStep: o.timeStep,
     velocityIterations: o.velocityIterations, positionIterations: o.positionIterations,
   });
   try {
-    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength));
+    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), o.perturbation?.frictionScale);
     const { joints } = creature;
     const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep) : null;
     // Each joint's angle and speed after the last step: what the controller
@@ -145,12 +152,26 @@ export function simulate(engine, model, chromosome, options = {}) {
     };
     const goal = model.goal.distance;
     let failed;
+    // A closed-loop controller senses the world before each step and writes
+    // every motor's speed; the report's is called per joint, as it always was.
+    const closed = 'drive' in controller ? controller : null;
+    const open = /** @type {import('./controllers/index.js').OpenLoopController} */ (controller);
+    const senses = closed && createSenses(world, creature, closed.needs, { bones: model.bones.length, timeStep: o.timeStep, angles, speeds });
+    const motors = new Float64Array(joints.length);
+    const pushStep = o.perturbation ? o.perturbation.pushStep : -1;
     probe.start();
     readJoints();
     recorder?.capture(world, creature.bodies, 0, false);
 
     while (m.step < o.maxSteps) {
-      for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], controller.update(j, angles[j], speeds[j]));
+      if (closed === null) {
+        for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], open.update(j, angles[j], speeds[j]));
+      } else {
+        senses.read();
+        closed.drive(senses, motors);
+        for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
+      }
+      if (m.step === pushStep) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);
       world.step();
       readJoints();
       probe.afterStep(goal);
@@ -176,4 +197,24 @@ export function simulate(engine, model, chromosome, options = {}) {
   } finally {
     world.destroy();
   }
+}
+
+/**
+ * Scores a chromosome by the worst of several disturbed trials (the first of
+ * equals): a gait bred on it has to survive every one of them.
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {ArrayLike<number>} chromosome
+ * @param {Partial<SimulationOptions>} options  with perturbTrain
+ * @returns {SimulationResult}
+ */
+function worstTrial(engine, model, chromosome, options) {
+  const { perturbTrain, ...rest } = options;
+  const timeStep = options.timeStep ?? SIMULATION_DEFAULTS.timeStep;
+  let worst = null;
+  for (const perturbation of drawPerturbations(model, { trials: perturbTrain.trials, seed: perturbTrain.seed, timeStep, stream: 'train' })) {
+    const r = simulate(engine, model, chromosome, { ...rest, perturbation });
+    if (worst === null || r.fitness.total < worst.fitness.total) worst = r;
+  }
+  return /** @type {SimulationResult} */ (worst);
 }

@@ -92,7 +92,7 @@ describe('genetic algorithm (ask/tell)', () => {
   });
 
   it('refuses unknown and bad options, naming them', () => {
-    expect(() => createGeneticAlgorithm({ jointCount: 3, mutationrate: 0.2 })).toThrow(/unknown option \(known: jointCount, populationSize/);
+    expect(() => createGeneticAlgorithm({ jointCount: 3, mutationrate: 0.2 })).toThrow(/unknown option \(known: jointCount, genes, populationSize/);
     expect(() => createGeneticAlgorithm({ jointCount: 3, mutationRate: 2 })).toThrow(expect.objectContaining({ path: 'mutationRate' }));
     expect(() => createGeneticAlgorithm({})).toThrow(expect.objectContaining({ path: 'jointCount', message: 'required option is missing' }));
   });

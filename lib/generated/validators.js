@@ -6,7 +6,7 @@
 export const checkpoint = validate10;
 const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}}}};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, or a neural network (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/perturbation.js)"}}};
 const schema18 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
@@ -2365,9 +2365,10 @@ vErrors.push(err128);
 errors++;
 }
 }
-}
-else {
-const err129 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data13.controller !== undefined){
+let data65 = data13.controller;
+if(!(((data65 === "open-loop") || (data65 === "cpg")) || (data65 === "neural"))){
+const err129 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema17.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -2377,10 +2378,12 @@ vErrors.push(err129);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data65 = data.generationsWritten;
-if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
-const err130 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data13.cpg !== undefined){
+let data66 = data13.cpg;
+if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
+for(const key7 in data66){
+if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
+const err130 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -2389,9 +2392,12 @@ vErrors.push(err130);
 }
 errors++;
 }
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 < 0 || isNaN(data65)){
-const err131 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data66.servoGain !== undefined){
+let data67 = data66.servoGain;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 <= 0 || isNaN(data67)){
+const err131 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -2401,17 +2407,8 @@ vErrors.push(err131);
 errors++;
 }
 }
-}
-if(data.state !== undefined){
-let data66 = data.state;
-const _errs143 = errors;
-let valid22 = true;
-const _errs144 = errors;
-if(errors === _errs144){
-if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
-let missing0;
-if((data66.optimizer === undefined) && (missing0 = "optimizer")){
-const err132 = {};
+else {
+const err132 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -2420,10 +2417,12 @@ vErrors.push(err132);
 }
 errors++;
 }
-else {
-if(data66.optimizer !== undefined){
-if(typeof data66.optimizer !== "string"){
-const err133 = {};
+}
+if(data66.maxSpeed !== undefined){
+let data68 = data66.maxSpeed;
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 <= 0 || isNaN(data68)){
+const err133 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -2433,10 +2432,8 @@ vErrors.push(err133);
 errors++;
 }
 }
-}
-}
 else {
-const err134 = {};
+const err134 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -2446,21 +2443,11 @@ vErrors.push(err134);
 errors++;
 }
 }
-var _valid1 = _errs144 === errors;
-errors = _errs143;
-if(vErrors !== null){
-if(_errs143){
-vErrors.length = _errs143;
-}
-else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid1){
-const _errs148 = errors;
-if(!(data66 && typeof data66 == "object" && !Array.isArray(data66))){
-const err135 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data66.limitMargin !== undefined){
+let data69 = data66.limitMargin;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 > 3 || isNaN(data69)){
+const err135 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -2469,15 +2456,8 @@ vErrors.push(err135);
 }
 errors++;
 }
-var _valid1 = _errs148 === errors;
-valid22 = _valid1;
-ifClause0 = "then";
-}
-else {
-const _errs150 = errors;
-if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
-if(data66.population === undefined){
-const err136 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+if(data69 < 0 || isNaN(data69)){
+const err136 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -2486,9 +2466,9 @@ vErrors.push(err136);
 }
 errors++;
 }
-if(data66.population !== undefined){
-if(!(Array.isArray(data66.population))){
-const err137 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+}
+else {
+const err137 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -2498,9 +2478,10 @@ vErrors.push(err137);
 errors++;
 }
 }
-}
-else {
-const err138 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data66.resetBone !== undefined){
+let data70 = data66.resetBone;
+if((typeof data70 !== "string") && (data70 !== null)){
+const err138 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema17.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -2509,12 +2490,10 @@ vErrors.push(err138);
 }
 errors++;
 }
-var _valid1 = _errs150 === errors;
-valid22 = _valid1;
-ifClause0 = "else";
 }
-if(!valid22){
-const err139 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+}
+else {
+const err139 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -2523,9 +2502,13 @@ vErrors.push(err139);
 }
 errors++;
 }
-if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
-if(data66.generation === undefined){
-const err140 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+if(data13.neural !== undefined){
+let data71 = data13.neural;
+if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
+for(const key8 in data71){
+if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
+const err140 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -2534,8 +2517,12 @@ vErrors.push(err140);
 }
 errors++;
 }
-if(data66.best === undefined){
-const err141 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+if(data71.servoGain !== undefined){
+let data72 = data71.servoGain;
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 <= 0 || isNaN(data72)){
+const err141 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -2544,8 +2531,9 @@ vErrors.push(err141);
 }
 errors++;
 }
-if(data66.random === undefined){
-const err142 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+else {
+const err142 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -2554,10 +2542,12 @@ vErrors.push(err142);
 }
 errors++;
 }
-if(data66.optimizer !== undefined){
-let data69 = data66.optimizer;
-if(!((data69 === "cmaes") || (data69 === "map-elites"))){
-const err143 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+}
+if(data71.maxSpeed !== undefined){
+let data73 = data71.maxSpeed;
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 <= 0 || isNaN(data73)){
+const err143 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -2567,10 +2557,8 @@ vErrors.push(err143);
 errors++;
 }
 }
-if(data66.evaluations !== undefined){
-let data70 = data66.evaluations;
-if(!(((typeof data70 == "number") && (!(data70 % 1) && !isNaN(data70))) && (isFinite(data70)))){
-const err144 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err144 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -2579,9 +2567,11 @@ vErrors.push(err144);
 }
 errors++;
 }
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 < 0 || isNaN(data70)){
-const err145 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data71.hidden !== undefined){
+let data74 = data71.hidden;
+if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
+const err145 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -2590,12 +2580,9 @@ vErrors.push(err145);
 }
 errors++;
 }
-}
-}
-if(data66.generation !== undefined){
-let data71 = data66.generation;
-if(!(((typeof data71 == "number") && (!(data71 % 1) && !isNaN(data71))) && (isFinite(data71)))){
-const err146 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 > 64 || isNaN(data74)){
+const err146 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -2604,9 +2591,8 @@ vErrors.push(err146);
 }
 errors++;
 }
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 < 0 || isNaN(data71)){
-const err147 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data74 < 0 || isNaN(data74)){
+const err147 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -2617,15 +2603,11 @@ errors++;
 }
 }
 }
-if(data66.population !== undefined){
-let data72 = data66.population;
-if(Array.isArray(data72)){
-const len4 = data72.length;
-for(let i4=0; i4<len4; i4++){
-let data73 = data72[i4];
-if(data73 && typeof data73 == "object" && !Array.isArray(data73)){
-if(data73.chromosome === undefined){
-const err148 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data71.outputRange !== undefined){
+let data75 = data71.outputRange;
+if((typeof data75 == "number") && (isFinite(data75))){
+if(data75 > 3 || isNaN(data75)){
+const err148 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -2634,8 +2616,8 @@ vErrors.push(err148);
 }
 errors++;
 }
-if(data73.generation === undefined){
-const err149 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data75 <= 0 || isNaN(data75)){
+const err149 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -2644,14 +2626,9 @@ vErrors.push(err149);
 }
 errors++;
 }
-if(data73.chromosome !== undefined){
-let data74 = data73.chromosome;
-if(Array.isArray(data74)){
-const len5 = data74.length;
-for(let i5=0; i5<len5; i5++){
-let data75 = data74[i5];
-if(!((typeof data75 == "number") && (isFinite(data75)))){
-const err150 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err150 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -2661,9 +2638,11 @@ vErrors.push(err150);
 errors++;
 }
 }
-}
-else {
-const err151 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data71.limitMargin !== undefined){
+let data76 = data71.limitMargin;
+if((typeof data76 == "number") && (isFinite(data76))){
+if(data76 > 3 || isNaN(data76)){
+const err151 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -2672,11 +2651,8 @@ vErrors.push(err151);
 }
 errors++;
 }
-}
-if(data73.score !== undefined){
-let data76 = data73.score;
-if(!((typeof data76 == "number") && (isFinite(data76)))){
-const err152 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data76 < 0 || isNaN(data76)){
+const err152 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -2686,10 +2662,8 @@ vErrors.push(err152);
 errors++;
 }
 }
-if(data73.fitness !== undefined){
-let data77 = data73.fitness;
-if(!((typeof data77 == "number") && (isFinite(data77)))){
-const err153 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+else {
+const err153 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -2699,10 +2673,9 @@ vErrors.push(err153);
 errors++;
 }
 }
-if(data73.generation !== undefined){
-let data78 = data73.generation;
-if(!(((typeof data78 == "number") && (!(data78 % 1) && !isNaN(data78))) && (isFinite(data78)))){
-const err154 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err154 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -2711,9 +2684,11 @@ vErrors.push(err154);
 }
 errors++;
 }
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 < 0 || isNaN(data78)){
-const err155 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data13.perturbTrain !== undefined){
+let data77 = data13.perturbTrain;
+if(!(((typeof data77 == "number") && (!(data77 % 1) && !isNaN(data77))) && (isFinite(data77)))){
+const err155 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -2722,12 +2697,9 @@ vErrors.push(err155);
 }
 errors++;
 }
-}
-}
-if(data73.details !== undefined){
-let data79 = data73.details;
-if(!(data79 && typeof data79 == "object" && !Array.isArray(data79))){
-const err156 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 > 1000 || isNaN(data77)){
+const err156 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -2736,10 +2708,8 @@ vErrors.push(err156);
 }
 errors++;
 }
-}
-}
-else {
-const err157 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data77 < 0 || isNaN(data77)){
+const err157 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -2750,8 +2720,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err158 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err158 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -2761,15 +2732,10 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data66.best !== undefined){
-let data80 = data66.best;
-if(Array.isArray(data80)){
-const len6 = data80.length;
-for(let i6=0; i6<len6; i6++){
-let data81 = data80[i6];
-if(data81 && typeof data81 == "object" && !Array.isArray(data81)){
-if(data81.chromosome === undefined){
-const err159 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data.generationsWritten !== undefined){
+let data78 = data.generationsWritten;
+if(!(((typeof data78 == "number") && (!(data78 % 1) && !isNaN(data78))) && (isFinite(data78)))){
+const err159 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -2778,8 +2744,9 @@ vErrors.push(err159);
 }
 errors++;
 }
-if(data81.generation === undefined){
-const err160 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 < 0 || isNaN(data78)){
+const err160 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -2788,14 +2755,18 @@ vErrors.push(err160);
 }
 errors++;
 }
-if(data81.chromosome !== undefined){
-let data82 = data81.chromosome;
-if(Array.isArray(data82)){
-const len7 = data82.length;
-for(let i7=0; i7<len7; i7++){
-let data83 = data82[i7];
-if(!((typeof data83 == "number") && (isFinite(data83)))){
-const err161 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+if(data.state !== undefined){
+let data79 = data.state;
+const _errs170 = errors;
+let valid24 = true;
+const _errs171 = errors;
+if(errors === _errs171){
+if(data79 && typeof data79 == "object" && !Array.isArray(data79)){
+let missing0;
+if((data79.optimizer === undefined) && (missing0 = "optimizer")){
+const err161 = {};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -2804,10 +2775,10 @@ vErrors.push(err161);
 }
 errors++;
 }
-}
-}
 else {
-const err162 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data79.optimizer !== undefined){
+if(typeof data79.optimizer !== "string"){
+const err162 = {};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -2817,10 +2788,10 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data81.score !== undefined){
-let data84 = data81.score;
-if(!((typeof data84 == "number") && (isFinite(data84)))){
-const err163 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err163 = {};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -2830,10 +2801,21 @@ vErrors.push(err163);
 errors++;
 }
 }
-if(data81.fitness !== undefined){
-let data85 = data81.fitness;
-if(!((typeof data85 == "number") && (isFinite(data85)))){
-const err164 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+var _valid1 = _errs171 === errors;
+errors = _errs170;
+if(vErrors !== null){
+if(_errs170){
+vErrors.length = _errs170;
+}
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid1){
+const _errs175 = errors;
+if(!(data79 && typeof data79 == "object" && !Array.isArray(data79))){
+const err164 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -2842,11 +2824,15 @@ vErrors.push(err164);
 }
 errors++;
 }
+var _valid1 = _errs175 === errors;
+valid24 = _valid1;
+ifClause0 = "then";
 }
-if(data81.generation !== undefined){
-let data86 = data81.generation;
-if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
-const err165 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const _errs177 = errors;
+if(data79 && typeof data79 == "object" && !Array.isArray(data79)){
+if(data79.population === undefined){
+const err165 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -2855,9 +2841,9 @@ vErrors.push(err165);
 }
 errors++;
 }
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 < 0 || isNaN(data86)){
-const err166 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data79.population !== undefined){
+if(!(Array.isArray(data79.population))){
+const err166 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -2868,10 +2854,8 @@ errors++;
 }
 }
 }
-if(data81.details !== undefined){
-let data87 = data81.details;
-if(!(data87 && typeof data87 == "object" && !Array.isArray(data87))){
-const err167 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+else {
+const err167 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -2880,10 +2864,12 @@ vErrors.push(err167);
 }
 errors++;
 }
+var _valid1 = _errs177 === errors;
+valid24 = _valid1;
+ifClause0 = "else";
 }
-}
-else {
-const err168 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(!valid24){
+const err168 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -2892,10 +2878,9 @@ vErrors.push(err168);
 }
 errors++;
 }
-}
-}
-else {
-const err169 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data79 && typeof data79 == "object" && !Array.isArray(data79)){
+if(data79.generation === undefined){
+const err169 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -2904,12 +2889,8 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-if(data66.random !== undefined){
-let data88 = data66.random;
-if(Array.isArray(data88)){
-if(data88.length > 4){
-const err170 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data79.best === undefined){
+const err170 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -2918,8 +2899,8 @@ vErrors.push(err170);
 }
 errors++;
 }
-if(data88.length < 4){
-const err171 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(data79.random === undefined){
+const err171 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -2928,11 +2909,10 @@ vErrors.push(err171);
 }
 errors++;
 }
-const len8 = data88.length;
-for(let i8=0; i8<len8; i8++){
-let data89 = data88[i8];
-if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
-const err172 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data79.optimizer !== undefined){
+let data82 = data79.optimizer;
+if(!((data82 === "cmaes") || (data82 === "map-elites"))){
+const err172 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema11.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -2941,9 +2921,11 @@ vErrors.push(err172);
 }
 errors++;
 }
-if((typeof data89 == "number") && (isFinite(data89))){
-if(data89 > 4294967295 || isNaN(data89)){
-const err173 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+if(data79.evaluations !== undefined){
+let data83 = data79.evaluations;
+if(!(((typeof data83 == "number") && (!(data83 % 1) && !isNaN(data83))) && (isFinite(data83)))){
+const err173 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -2952,8 +2934,9 @@ vErrors.push(err173);
 }
 errors++;
 }
-if(data89 < 0 || isNaN(data89)){
-const err174 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data83 == "number") && (isFinite(data83))){
+if(data83 < 0 || isNaN(data83)){
+const err174 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -2964,9 +2947,10 @@ errors++;
 }
 }
 }
-}
-else {
-const err175 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data79.generation !== undefined){
+let data84 = data79.generation;
+if(!(((typeof data84 == "number") && (!(data84 % 1) && !isNaN(data84))) && (isFinite(data84)))){
+const err175 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -2975,10 +2959,9 @@ vErrors.push(err175);
 }
 errors++;
 }
-}
-}
-else {
-const err176 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data84 == "number") && (isFinite(data84))){
+if(data84 < 0 || isNaN(data84)){
+const err176 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -2989,13 +2972,385 @@ errors++;
 }
 }
 }
-else {
-const err177 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data79.population !== undefined){
+let data85 = data79.population;
+if(Array.isArray(data85)){
+const len4 = data85.length;
+for(let i4=0; i4<len4; i4++){
+let data86 = data85[i4];
+if(data86 && typeof data86 == "object" && !Array.isArray(data86)){
+if(data86.chromosome === undefined){
+const err177 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err177];
 }
 else {
 vErrors.push(err177);
+}
+errors++;
+}
+if(data86.generation === undefined){
+const err178 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(vErrors === null){
+vErrors = [err178];
+}
+else {
+vErrors.push(err178);
+}
+errors++;
+}
+if(data86.chromosome !== undefined){
+let data87 = data86.chromosome;
+if(Array.isArray(data87)){
+const len5 = data87.length;
+for(let i5=0; i5<len5; i5++){
+let data88 = data87[i5];
+if(!((typeof data88 == "number") && (isFinite(data88)))){
+const err179 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err179];
+}
+else {
+vErrors.push(err179);
+}
+errors++;
+}
+}
+}
+else {
+const err180 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err180];
+}
+else {
+vErrors.push(err180);
+}
+errors++;
+}
+}
+if(data86.score !== undefined){
+let data89 = data86.score;
+if(!((typeof data89 == "number") && (isFinite(data89)))){
+const err181 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err181];
+}
+else {
+vErrors.push(err181);
+}
+errors++;
+}
+}
+if(data86.fitness !== undefined){
+let data90 = data86.fitness;
+if(!((typeof data90 == "number") && (isFinite(data90)))){
+const err182 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err182];
+}
+else {
+vErrors.push(err182);
+}
+errors++;
+}
+}
+if(data86.generation !== undefined){
+let data91 = data86.generation;
+if(!(((typeof data91 == "number") && (!(data91 % 1) && !isNaN(data91))) && (isFinite(data91)))){
+const err183 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err183];
+}
+else {
+vErrors.push(err183);
+}
+errors++;
+}
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 < 0 || isNaN(data91)){
+const err184 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err184];
+}
+else {
+vErrors.push(err184);
+}
+errors++;
+}
+}
+}
+if(data86.details !== undefined){
+let data92 = data86.details;
+if(!(data92 && typeof data92 == "object" && !Array.isArray(data92))){
+const err185 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err185];
+}
+else {
+vErrors.push(err185);
+}
+errors++;
+}
+}
+}
+else {
+const err186 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err186];
+}
+else {
+vErrors.push(err186);
+}
+errors++;
+}
+}
+}
+else {
+const err187 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err187];
+}
+else {
+vErrors.push(err187);
+}
+errors++;
+}
+}
+if(data79.best !== undefined){
+let data93 = data79.best;
+if(Array.isArray(data93)){
+const len6 = data93.length;
+for(let i6=0; i6<len6; i6++){
+let data94 = data93[i6];
+if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
+if(data94.chromosome === undefined){
+const err188 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(vErrors === null){
+vErrors = [err188];
+}
+else {
+vErrors.push(err188);
+}
+errors++;
+}
+if(data94.generation === undefined){
+const err189 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(vErrors === null){
+vErrors = [err189];
+}
+else {
+vErrors.push(err189);
+}
+errors++;
+}
+if(data94.chromosome !== undefined){
+let data95 = data94.chromosome;
+if(Array.isArray(data95)){
+const len7 = data95.length;
+for(let i7=0; i7<len7; i7++){
+let data96 = data95[i7];
+if(!((typeof data96 == "number") && (isFinite(data96)))){
+const err190 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err190];
+}
+else {
+vErrors.push(err190);
+}
+errors++;
+}
+}
+}
+else {
+const err191 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err191];
+}
+else {
+vErrors.push(err191);
+}
+errors++;
+}
+}
+if(data94.score !== undefined){
+let data97 = data94.score;
+if(!((typeof data97 == "number") && (isFinite(data97)))){
+const err192 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err192];
+}
+else {
+vErrors.push(err192);
+}
+errors++;
+}
+}
+if(data94.fitness !== undefined){
+let data98 = data94.fitness;
+if(!((typeof data98 == "number") && (isFinite(data98)))){
+const err193 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err193];
+}
+else {
+vErrors.push(err193);
+}
+errors++;
+}
+}
+if(data94.generation !== undefined){
+let data99 = data94.generation;
+if(!(((typeof data99 == "number") && (!(data99 % 1) && !isNaN(data99))) && (isFinite(data99)))){
+const err194 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err194];
+}
+else {
+vErrors.push(err194);
+}
+errors++;
+}
+if((typeof data99 == "number") && (isFinite(data99))){
+if(data99 < 0 || isNaN(data99)){
+const err195 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err195];
+}
+else {
+vErrors.push(err195);
+}
+errors++;
+}
+}
+}
+if(data94.details !== undefined){
+let data100 = data94.details;
+if(!(data100 && typeof data100 == "object" && !Array.isArray(data100))){
+const err196 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err196];
+}
+else {
+vErrors.push(err196);
+}
+errors++;
+}
+}
+}
+else {
+const err197 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err197];
+}
+else {
+vErrors.push(err197);
+}
+errors++;
+}
+}
+}
+else {
+const err198 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err198];
+}
+else {
+vErrors.push(err198);
+}
+errors++;
+}
+}
+if(data79.random !== undefined){
+let data101 = data79.random;
+if(Array.isArray(data101)){
+if(data101.length > 4){
+const err199 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err199];
+}
+else {
+vErrors.push(err199);
+}
+errors++;
+}
+if(data101.length < 4){
+const err200 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err200];
+}
+else {
+vErrors.push(err200);
+}
+errors++;
+}
+const len8 = data101.length;
+for(let i8=0; i8<len8; i8++){
+let data102 = data101[i8];
+if(!(((typeof data102 == "number") && (!(data102 % 1) && !isNaN(data102))) && (isFinite(data102)))){
+const err201 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err201];
+}
+else {
+vErrors.push(err201);
+}
+errors++;
+}
+if((typeof data102 == "number") && (isFinite(data102))){
+if(data102 > 4294967295 || isNaN(data102)){
+const err202 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err202];
+}
+else {
+vErrors.push(err202);
+}
+errors++;
+}
+if(data102 < 0 || isNaN(data102)){
+const err203 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err203];
+}
+else {
+vErrors.push(err203);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err204 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err204];
+}
+else {
+vErrors.push(err204);
+}
+errors++;
+}
+}
+}
+else {
+const err205 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err205];
+}
+else {
+vErrors.push(err205);
+}
+errors++;
+}
+}
+}
+else {
+const err206 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err206];
+}
+else {
+vErrors.push(err206);
 }
 errors++;
 }
@@ -4343,14 +4698,369 @@ vErrors.push(err104);
 errors++;
 }
 }
-}
-else {
-const err105 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.controller !== undefined){
+let data51 = data.controller;
+if(!(((data51 === "open-loop") || (data51 === "cpg")) || (data51 === "neural"))){
+const err105 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema17.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err105];
 }
 else {
 vErrors.push(err105);
+}
+errors++;
+}
+}
+if(data.cpg !== undefined){
+let data52 = data.cpg;
+if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
+for(const key7 in data52){
+if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
+const err106 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+}
+if(data52.servoGain !== undefined){
+let data53 = data52.servoGain;
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 <= 0 || isNaN(data53)){
+const err107 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+}
+else {
+const err108 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+}
+if(data52.maxSpeed !== undefined){
+let data54 = data52.maxSpeed;
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 <= 0 || isNaN(data54)){
+const err109 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
+}
+errors++;
+}
+}
+else {
+const err110 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err110];
+}
+else {
+vErrors.push(err110);
+}
+errors++;
+}
+}
+if(data52.limitMargin !== undefined){
+let data55 = data52.limitMargin;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 > 3 || isNaN(data55)){
+const err111 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err111];
+}
+else {
+vErrors.push(err111);
+}
+errors++;
+}
+if(data55 < 0 || isNaN(data55)){
+const err112 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err112];
+}
+else {
+vErrors.push(err112);
+}
+errors++;
+}
+}
+else {
+const err113 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err113];
+}
+else {
+vErrors.push(err113);
+}
+errors++;
+}
+}
+if(data52.resetBone !== undefined){
+let data56 = data52.resetBone;
+if((typeof data56 !== "string") && (data56 !== null)){
+const err114 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema17.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(vErrors === null){
+vErrors = [err114];
+}
+else {
+vErrors.push(err114);
+}
+errors++;
+}
+}
+}
+else {
+const err115 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err115];
+}
+else {
+vErrors.push(err115);
+}
+errors++;
+}
+}
+if(data.neural !== undefined){
+let data57 = data.neural;
+if(data57 && typeof data57 == "object" && !Array.isArray(data57)){
+for(const key8 in data57){
+if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
+const err116 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err116];
+}
+else {
+vErrors.push(err116);
+}
+errors++;
+}
+}
+if(data57.servoGain !== undefined){
+let data58 = data57.servoGain;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 <= 0 || isNaN(data58)){
+const err117 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err117];
+}
+else {
+vErrors.push(err117);
+}
+errors++;
+}
+}
+else {
+const err118 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err118];
+}
+else {
+vErrors.push(err118);
+}
+errors++;
+}
+}
+if(data57.maxSpeed !== undefined){
+let data59 = data57.maxSpeed;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 <= 0 || isNaN(data59)){
+const err119 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err119];
+}
+else {
+vErrors.push(err119);
+}
+errors++;
+}
+}
+else {
+const err120 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err120];
+}
+else {
+vErrors.push(err120);
+}
+errors++;
+}
+}
+if(data57.hidden !== undefined){
+let data60 = data57.hidden;
+if(!(((typeof data60 == "number") && (!(data60 % 1) && !isNaN(data60))) && (isFinite(data60)))){
+const err121 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err121];
+}
+else {
+vErrors.push(err121);
+}
+errors++;
+}
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 > 64 || isNaN(data60)){
+const err122 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(vErrors === null){
+vErrors = [err122];
+}
+else {
+vErrors.push(err122);
+}
+errors++;
+}
+if(data60 < 0 || isNaN(data60)){
+const err123 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err123];
+}
+else {
+vErrors.push(err123);
+}
+errors++;
+}
+}
+}
+if(data57.outputRange !== undefined){
+let data61 = data57.outputRange;
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 > 3 || isNaN(data61)){
+const err124 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err124];
+}
+else {
+vErrors.push(err124);
+}
+errors++;
+}
+if(data61 <= 0 || isNaN(data61)){
+const err125 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err125];
+}
+else {
+vErrors.push(err125);
+}
+errors++;
+}
+}
+else {
+const err126 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err126];
+}
+else {
+vErrors.push(err126);
+}
+errors++;
+}
+}
+if(data57.limitMargin !== undefined){
+let data62 = data57.limitMargin;
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 > 3 || isNaN(data62)){
+const err127 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err127];
+}
+else {
+vErrors.push(err127);
+}
+errors++;
+}
+if(data62 < 0 || isNaN(data62)){
+const err128 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err128];
+}
+else {
+vErrors.push(err128);
+}
+errors++;
+}
+}
+else {
+const err129 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err129];
+}
+else {
+vErrors.push(err129);
+}
+errors++;
+}
+}
+}
+else {
+const err130 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err130];
+}
+else {
+vErrors.push(err130);
+}
+errors++;
+}
+}
+if(data.perturbTrain !== undefined){
+let data63 = data.perturbTrain;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err131 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err131];
+}
+else {
+vErrors.push(err131);
+}
+errors++;
+}
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 > 1000 || isNaN(data63)){
+const err132 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err132];
+}
+else {
+vErrors.push(err132);
+}
+errors++;
+}
+if(data63 < 0 || isNaN(data63)){
+const err133 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err133];
+}
+else {
+vErrors.push(err133);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err134 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err134];
+}
+else {
+vErrors.push(err134);
 }
 errors++;
 }
@@ -4360,7 +5070,7 @@ return errors === 0;
 
 /** @type {import('../schema-errors.js').Validator} */
 export const elite = validate14;
-const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"const":1},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema21 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2],"description":"2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate14(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -4418,8 +5128,9 @@ vErrors.push(err4);
 errors++;
 }
 if(data.version !== undefined){
-if(1 !== data.version){
-const err5 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/const",keyword:"const",params:{allowedValue: 1},message:"must be equal to constant"};
+let data0 = data.version;
+if(!((data0 === 1) || (data0 === 2))){
+const err5 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/enum",keyword:"enum",params:{allowedValues: schema21.properties.version.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err5];
 }
@@ -4429,20 +5140,11 @@ vErrors.push(err5);
 errors++;
 }
 }
-if(data.skeleton !== undefined){
-if(!(validate11(data.skeleton, {instancePath:instancePath+"/skeleton",parentData:data,parentDataProperty:"skeleton",rootData}))){
-vErrors = vErrors === null ? validate11.errors : vErrors.concat(validate11.errors);
-errors = vErrors.length;
-}
-}
-if(data.chromosome !== undefined){
-let data2 = data.chromosome;
-if(Array.isArray(data2)){
-const len0 = data2.length;
-for(let i0=0; i0<len0; i0++){
-let data3 = data2[i0];
-if(!((typeof data3 == "number") && (isFinite(data3)))){
-const err6 = {instancePath:instancePath+"/chromosome/" + i0,schemaPath:"#/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.controller !== undefined){
+let data1 = data.controller;
+if(data1 && typeof data1 == "object" && !Array.isArray(data1)){
+if(data1.kind === undefined){
+const err6 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/required",keyword:"required",params:{missingProperty: "kind"},message:"must have required property '"+"kind"+"'"};
 if(vErrors === null){
 vErrors = [err6];
 }
@@ -4451,10 +5153,8 @@ vErrors.push(err6);
 }
 errors++;
 }
-}
-}
-else {
-const err7 = {instancePath:instancePath+"/chromosome",schemaPath:"#/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data1.settings === undefined){
+const err7 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/required",keyword:"required",params:{missingProperty: "settings"},message:"must have required property '"+"settings"+"'"};
 if(vErrors === null){
 vErrors = [err7];
 }
@@ -4463,12 +5163,9 @@ vErrors.push(err7);
 }
 errors++;
 }
-}
-if(data.fitness !== undefined){
-let data4 = data.fitness;
-if(data4 && typeof data4 == "object" && !Array.isArray(data4)){
-if(data4.total === undefined){
-const err8 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "total"},message:"must have required property '"+"total"+"'"};
+for(const key0 in data1){
+if(!((key0 === "kind") || (key0 === "settings"))){
+const err8 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err8];
 }
@@ -4477,11 +5174,11 @@ vErrors.push(err8);
 }
 errors++;
 }
-for(const key0 in data4){
-if(!(key0 === "total")){
-let data5 = data4[key0];
-if(!((typeof data5 == "number") && (isFinite(data5)))){
-const err9 = {instancePath:instancePath+"/fitness/" + key0.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data1.kind !== undefined){
+let data2 = data1.kind;
+if(!(((data2 === "open-loop") || (data2 === "cpg")) || (data2 === "neural"))){
+const err9 = {instancePath:instancePath+"/controller/kind",schemaPath:"#/properties/controller/properties/kind/enum",keyword:"enum",params:{allowedValues: schema21.properties.controller.properties.kind.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err9];
 }
@@ -4491,11 +5188,10 @@ vErrors.push(err9);
 errors++;
 }
 }
-}
-if(data4.total !== undefined){
-let data6 = data4.total;
-if(!((typeof data6 == "number") && (isFinite(data6)))){
-const err10 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data1.settings !== undefined){
+let data3 = data1.settings;
+if(!(data3 && typeof data3 == "object" && !Array.isArray(data3))){
+const err10 = {instancePath:instancePath+"/controller/settings",schemaPath:"#/properties/controller/properties/settings/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err10];
 }
@@ -4507,7 +5203,7 @@ errors++;
 }
 }
 else {
-const err11 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err11 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err11];
 }
@@ -4517,11 +5213,20 @@ vErrors.push(err11);
 errors++;
 }
 }
-if(data.gait !== undefined){
-let data7 = data.gait;
-if(data7 && typeof data7 == "object" && !Array.isArray(data7)){
-if(data7.upright === undefined){
-const err12 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "upright"},message:"must have required property '"+"upright"+"'"};
+if(data.skeleton !== undefined){
+if(!(validate11(data.skeleton, {instancePath:instancePath+"/skeleton",parentData:data,parentDataProperty:"skeleton",rootData}))){
+vErrors = vErrors === null ? validate11.errors : vErrors.concat(validate11.errors);
+errors = vErrors.length;
+}
+}
+if(data.chromosome !== undefined){
+let data5 = data.chromosome;
+if(Array.isArray(data5)){
+const len0 = data5.length;
+for(let i0=0; i0<len0; i0++){
+let data6 = data5[i0];
+if(!((typeof data6 == "number") && (isFinite(data6)))){
+const err12 = {instancePath:instancePath+"/chromosome/" + i0,schemaPath:"#/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -4530,8 +5235,10 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data7.maxTilt === undefined){
-const err13 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "maxTilt"},message:"must have required property '"+"maxTilt"+"'"};
+}
+}
+else {
+const err13 = {instancePath:instancePath+"/chromosome",schemaPath:"#/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -4540,8 +5247,12 @@ vErrors.push(err13);
 }
 errors++;
 }
-if(data7.speed === undefined){
-const err14 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "speed"},message:"must have required property '"+"speed"+"'"};
+}
+if(data.fitness !== undefined){
+let data7 = data.fitness;
+if(data7 && typeof data7 == "object" && !Array.isArray(data7)){
+if(data7.total === undefined){
+const err14 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "total"},message:"must have required property '"+"total"+"'"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -4550,8 +5261,11 @@ vErrors.push(err14);
 }
 errors++;
 }
-if(data7.stepsToGoal === undefined){
-const err15 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "stepsToGoal"},message:"must have required property '"+"stepsToGoal"+"'"};
+for(const key1 in data7){
+if(!(key1 === "total")){
+let data8 = data7[key1];
+if(!((typeof data8 == "number") && (isFinite(data8)))){
+const err15 = {instancePath:instancePath+"/fitness/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -4560,8 +5274,12 @@ vErrors.push(err15);
 }
 errors++;
 }
-if(data7.costOfTransport === undefined){
-const err16 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "costOfTransport"},message:"must have required property '"+"costOfTransport"+"'"};
+}
+}
+if(data7.total !== undefined){
+let data9 = data7.total;
+if(!((typeof data9 == "number") && (isFinite(data9)))){
+const err16 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -4570,8 +5288,10 @@ vErrors.push(err16);
 }
 errors++;
 }
-if(data7.dutyFactors === undefined){
-const err17 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "dutyFactors"},message:"must have required property '"+"dutyFactors"+"'"};
+}
+}
+else {
+const err17 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err17];
 }
@@ -4580,8 +5300,12 @@ vErrors.push(err17);
 }
 errors++;
 }
-if(data7.period === undefined){
-const err18 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "period"},message:"must have required property '"+"period"+"'"};
+}
+if(data.gait !== undefined){
+let data10 = data.gait;
+if(data10 && typeof data10 == "object" && !Array.isArray(data10)){
+if(data10.upright === undefined){
+const err18 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "upright"},message:"must have required property '"+"upright"+"'"};
 if(vErrors === null){
 vErrors = [err18];
 }
@@ -4590,11 +5314,8 @@ vErrors.push(err18);
 }
 errors++;
 }
-if(data7.upright !== undefined){
-let data8 = data7.upright;
-if((typeof data8 == "number") && (isFinite(data8))){
-if(data8 > 1 || isNaN(data8)){
-const err19 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data10.maxTilt === undefined){
+const err19 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "maxTilt"},message:"must have required property '"+"maxTilt"+"'"};
 if(vErrors === null){
 vErrors = [err19];
 }
@@ -4603,8 +5324,8 @@ vErrors.push(err19);
 }
 errors++;
 }
-if(data8 < 0 || isNaN(data8)){
-const err20 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data10.speed === undefined){
+const err20 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "speed"},message:"must have required property '"+"speed"+"'"};
 if(vErrors === null){
 vErrors = [err20];
 }
@@ -4613,9 +5334,8 @@ vErrors.push(err20);
 }
 errors++;
 }
-}
-else {
-const err21 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data10.stepsToGoal === undefined){
+const err21 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "stepsToGoal"},message:"must have required property '"+"stepsToGoal"+"'"};
 if(vErrors === null){
 vErrors = [err21];
 }
@@ -4624,12 +5344,8 @@ vErrors.push(err21);
 }
 errors++;
 }
-}
-if(data7.maxTilt !== undefined){
-let data9 = data7.maxTilt;
-if((typeof data9 == "number") && (isFinite(data9))){
-if(data9 < 0 || isNaN(data9)){
-const err22 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data10.costOfTransport === undefined){
+const err22 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "costOfTransport"},message:"must have required property '"+"costOfTransport"+"'"};
 if(vErrors === null){
 vErrors = [err22];
 }
@@ -4638,9 +5354,8 @@ vErrors.push(err22);
 }
 errors++;
 }
-}
-else {
-const err23 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data10.dutyFactors === undefined){
+const err23 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "dutyFactors"},message:"must have required property '"+"dutyFactors"+"'"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -4649,11 +5364,8 @@ vErrors.push(err23);
 }
 errors++;
 }
-}
-if(data7.speed !== undefined){
-let data10 = data7.speed;
-if(!((typeof data10 == "number") && (isFinite(data10)))){
-const err24 = {instancePath:instancePath+"/gait/speed",schemaPath:"#/properties/gait/properties/speed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data10.period === undefined){
+const err24 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "period"},message:"must have required property '"+"period"+"'"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -4662,11 +5374,11 @@ vErrors.push(err24);
 }
 errors++;
 }
-}
-if(data7.stepsToGoal !== undefined){
-let data11 = data7.stepsToGoal;
-if((!(((typeof data11 == "number") && (!(data11 % 1) && !isNaN(data11))) && (isFinite(data11)))) && (data11 !== null)){
-const err25 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema21.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
+if(data10.upright !== undefined){
+let data11 = data10.upright;
+if((typeof data11 == "number") && (isFinite(data11))){
+if(data11 > 1 || isNaN(data11)){
+const err25 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -4675,9 +5387,8 @@ vErrors.push(err25);
 }
 errors++;
 }
-if((typeof data11 == "number") && (isFinite(data11))){
-if(data11 < 1 || isNaN(data11)){
-const err26 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data11 < 0 || isNaN(data11)){
+const err26 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -4687,11 +5398,8 @@ vErrors.push(err26);
 errors++;
 }
 }
-}
-if(data7.costOfTransport !== undefined){
-let data12 = data7.costOfTransport;
-if((!((typeof data12 == "number") && (isFinite(data12)))) && (data12 !== null)){
-const err27 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema21.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
+else {
+const err27 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -4700,9 +5408,12 @@ vErrors.push(err27);
 }
 errors++;
 }
+}
+if(data10.maxTilt !== undefined){
+let data12 = data10.maxTilt;
 if((typeof data12 == "number") && (isFinite(data12))){
 if(data12 < 0 || isNaN(data12)){
-const err28 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err28 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -4712,15 +5423,8 @@ vErrors.push(err28);
 errors++;
 }
 }
-}
-if(data7.dutyFactors !== undefined){
-let data13 = data7.dutyFactors;
-if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
-for(const key1 in data13){
-let data14 = data13[key1];
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 > 1 || isNaN(data14)){
-const err29 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err29 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -4729,8 +5433,11 @@ vErrors.push(err29);
 }
 errors++;
 }
-if(data14 < 0 || isNaN(data14)){
-const err30 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data10.speed !== undefined){
+let data13 = data10.speed;
+if(!((typeof data13 == "number") && (isFinite(data13)))){
+const err30 = {instancePath:instancePath+"/gait/speed",schemaPath:"#/properties/gait/properties/speed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -4740,8 +5447,10 @@ vErrors.push(err30);
 errors++;
 }
 }
-else {
-const err31 = {instancePath:instancePath+"/gait/dutyFactors/" + key1.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data10.stepsToGoal !== undefined){
+let data14 = data10.stepsToGoal;
+if((!(((typeof data14 == "number") && (!(data14 % 1) && !isNaN(data14))) && (isFinite(data14)))) && (data14 !== null)){
+const err31 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema21.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -4750,10 +5459,9 @@ vErrors.push(err31);
 }
 errors++;
 }
-}
-}
-else {
-const err32 = {instancePath:instancePath+"/gait/dutyFactors",schemaPath:"#/properties/gait/properties/dutyFactors/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data14 == "number") && (isFinite(data14))){
+if(data14 < 1 || isNaN(data14)){
+const err32 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -4763,10 +5471,11 @@ vErrors.push(err32);
 errors++;
 }
 }
-if(data7.period !== undefined){
-let data15 = data7.period;
+}
+if(data10.costOfTransport !== undefined){
+let data15 = data10.costOfTransport;
 if((!((typeof data15 == "number") && (isFinite(data15)))) && (data15 !== null)){
-const err33 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema21.properties.gait.properties.period.type},message:"must be number,null"};
+const err33 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema21.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -4776,8 +5485,8 @@ vErrors.push(err33);
 errors++;
 }
 if((typeof data15 == "number") && (isFinite(data15))){
-if(data15 <= 0 || isNaN(data15)){
-const err34 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data15 < 0 || isNaN(data15)){
+const err34 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -4788,9 +5497,14 @@ errors++;
 }
 }
 }
-}
-else {
-const err35 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data10.dutyFactors !== undefined){
+let data16 = data10.dutyFactors;
+if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
+for(const key2 in data16){
+let data17 = data16[key2];
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 > 1 || isNaN(data17)){
+const err35 = {instancePath:instancePath+"/gait/dutyFactors/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -4799,10 +5513,8 @@ vErrors.push(err35);
 }
 errors++;
 }
-}
-if(data.goalReached !== undefined){
-if(typeof data.goalReached !== "boolean"){
-const err36 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data17 < 0 || isNaN(data17)){
+const err36 = {instancePath:instancePath+"/gait/dutyFactors/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -4812,10 +5524,8 @@ vErrors.push(err36);
 errors++;
 }
 }
-if(data.steps !== undefined){
-let data17 = data.steps;
-if(!(((typeof data17 == "number") && (!(data17 % 1) && !isNaN(data17))) && (isFinite(data17)))){
-const err37 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err37 = {instancePath:instancePath+"/gait/dutyFactors/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -4824,9 +5534,10 @@ vErrors.push(err37);
 }
 errors++;
 }
-if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 < 0 || isNaN(data17)){
-const err38 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err38 = {instancePath:instancePath+"/gait/dutyFactors",schemaPath:"#/properties/gait/properties/dutyFactors/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -4836,11 +5547,10 @@ vErrors.push(err38);
 errors++;
 }
 }
-}
-if(data.generation !== undefined){
-let data18 = data.generation;
-if(!(((typeof data18 == "number") && (!(data18 % 1) && !isNaN(data18))) && (isFinite(data18)))){
-const err39 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data10.period !== undefined){
+let data18 = data10.period;
+if((!((typeof data18 == "number") && (isFinite(data18)))) && (data18 !== null)){
+const err39 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema21.properties.gait.properties.period.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -4850,8 +5560,8 @@ vErrors.push(err39);
 errors++;
 }
 if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 < 0 || isNaN(data18)){
-const err40 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data18 <= 0 || isNaN(data18)){
+const err40 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -4862,10 +5572,9 @@ errors++;
 }
 }
 }
-if(data.seed !== undefined){
-let data19 = data.seed;
-if(!(((typeof data19 == "number") && (!(data19 % 1) && !isNaN(data19))) && (isFinite(data19)))){
-const err41 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err41 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -4874,9 +5583,10 @@ vErrors.push(err41);
 }
 errors++;
 }
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 < 0 || isNaN(data19)){
-const err42 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data.goalReached !== undefined){
+if(typeof data.goalReached !== "boolean"){
+const err42 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -4886,13 +5596,10 @@ vErrors.push(err42);
 errors++;
 }
 }
-}
-if(data.config !== undefined){
-let data20 = data.config;
-if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
-for(const key2 in data20){
-if(!(func7.call(schema17.properties, key2))){
-const err43 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key2},message:"must NOT have additional properties"};
+if(data.steps !== undefined){
+let data20 = data.steps;
+if(!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))){
+const err43 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -4901,11 +5608,9 @@ vErrors.push(err43);
 }
 errors++;
 }
-}
-if(data20.seed !== undefined){
-let data21 = data20.seed;
-if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
-const err44 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 < 0 || isNaN(data20)){
+const err44 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -4914,9 +5619,12 @@ vErrors.push(err44);
 }
 errors++;
 }
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 > 4294967295 || isNaN(data21)){
-const err45 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+if(data.generation !== undefined){
+let data21 = data.generation;
+if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
+const err45 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -4925,8 +5633,9 @@ vErrors.push(err45);
 }
 errors++;
 }
+if((typeof data21 == "number") && (isFinite(data21))){
 if(data21 < 0 || isNaN(data21)){
-const err46 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err46 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -4937,10 +5646,10 @@ errors++;
 }
 }
 }
-if(data20.generations !== undefined){
-let data22 = data20.generations;
+if(data.seed !== undefined){
+let data22 = data.seed;
 if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
-const err47 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err47 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -4950,8 +5659,8 @@ vErrors.push(err47);
 errors++;
 }
 if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 1 || isNaN(data22)){
-const err48 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data22 < 0 || isNaN(data22)){
+const err48 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -4962,10 +5671,12 @@ errors++;
 }
 }
 }
-if(data20.populationSize !== undefined){
-let data23 = data20.populationSize;
-if(!(((typeof data23 == "number") && (!(data23 % 1) && !isNaN(data23))) && (isFinite(data23)))){
-const err49 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.config !== undefined){
+let data23 = data.config;
+if(data23 && typeof data23 == "object" && !Array.isArray(data23)){
+for(const key3 in data23){
+if(!(func7.call(schema17.properties, key3))){
+const err49 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -4974,9 +5685,11 @@ vErrors.push(err49);
 }
 errors++;
 }
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 2 || isNaN(data23)){
-const err50 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data23.seed !== undefined){
+let data24 = data23.seed;
+if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
+const err50 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -4985,13 +5698,9 @@ vErrors.push(err50);
 }
 errors++;
 }
-}
-}
-if(data20.mutationRate !== undefined){
-let data24 = data20.mutationRate;
 if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 > 1 || isNaN(data24)){
-const err51 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data24 > 4294967295 || isNaN(data24)){
+const err51 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -5001,7 +5710,7 @@ vErrors.push(err51);
 errors++;
 }
 if(data24 < 0 || isNaN(data24)){
-const err52 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err52 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -5011,8 +5720,11 @@ vErrors.push(err52);
 errors++;
 }
 }
-else {
-const err53 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data23.generations !== undefined){
+let data25 = data23.generations;
+if(!(((typeof data25 == "number") && (!(data25 % 1) && !isNaN(data25))) && (isFinite(data25)))){
+const err53 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -5021,11 +5733,9 @@ vErrors.push(err53);
 }
 errors++;
 }
-}
-if(data20.elites !== undefined){
-let data25 = data20.elites;
-if(!(((typeof data25 == "number") && (!(data25 % 1) && !isNaN(data25))) && (isFinite(data25)))){
-const err54 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data25 == "number") && (isFinite(data25))){
+if(data25 < 1 || isNaN(data25)){
+const err54 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -5034,9 +5744,12 @@ vErrors.push(err54);
 }
 errors++;
 }
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 < 0 || isNaN(data25)){
-const err55 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data23.populationSize !== undefined){
+let data26 = data23.populationSize;
+if(!(((typeof data26 == "number") && (!(data26 % 1) && !isNaN(data26))) && (isFinite(data26)))){
+const err55 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -5045,13 +5758,9 @@ vErrors.push(err55);
 }
 errors++;
 }
-}
-}
-if(data20.crossoverRate !== undefined){
-let data26 = data20.crossoverRate;
 if((typeof data26 == "number") && (isFinite(data26))){
-if(data26 > 1 || isNaN(data26)){
-const err56 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data26 < 2 || isNaN(data26)){
+const err56 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -5060,8 +5769,13 @@ vErrors.push(err56);
 }
 errors++;
 }
-if(data26 < 0 || isNaN(data26)){
-const err57 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data23.mutationRate !== undefined){
+let data27 = data23.mutationRate;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 > 1 || isNaN(data27)){
+const err57 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -5070,9 +5784,8 @@ vErrors.push(err57);
 }
 errors++;
 }
-}
-else {
-const err58 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data27 < 0 || isNaN(data27)){
+const err58 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -5082,10 +5795,8 @@ vErrors.push(err58);
 errors++;
 }
 }
-if(data20.selection !== undefined){
-let data27 = data20.selection;
-if(!(((data27 === "roulette") || (data27 === "rank")) || (data27 === "tournament"))){
-const err59 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
+else {
+const err59 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -5095,11 +5806,10 @@ vErrors.push(err59);
 errors++;
 }
 }
-if(data20.timeStep !== undefined){
-let data28 = data20.timeStep;
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 > 1 || isNaN(data28)){
-const err60 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data23.elites !== undefined){
+let data28 = data23.elites;
+if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
+const err60 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -5108,8 +5818,9 @@ vErrors.push(err60);
 }
 errors++;
 }
-if(data28 <= 0 || isNaN(data28)){
-const err61 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 0 || isNaN(data28)){
+const err61 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -5119,8 +5830,12 @@ vErrors.push(err61);
 errors++;
 }
 }
-else {
-const err62 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data23.crossoverRate !== undefined){
+let data29 = data23.crossoverRate;
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 > 1 || isNaN(data29)){
+const err62 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -5129,11 +5844,8 @@ vErrors.push(err62);
 }
 errors++;
 }
-}
-if(data20.velocityIterations !== undefined){
-let data29 = data20.velocityIterations;
-if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
-const err63 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data29 < 0 || isNaN(data29)){
+const err63 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -5142,9 +5854,9 @@ vErrors.push(err63);
 }
 errors++;
 }
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 1 || isNaN(data29)){
-const err64 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err64 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -5154,11 +5866,10 @@ vErrors.push(err64);
 errors++;
 }
 }
-}
-if(data20.positionIterations !== undefined){
-let data30 = data20.positionIterations;
-if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
-const err65 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data23.selection !== undefined){
+let data30 = data23.selection;
+if(!(((data30 === "roulette") || (data30 === "rank")) || (data30 === "tournament"))){
+const err65 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema17.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -5167,9 +5878,12 @@ vErrors.push(err65);
 }
 errors++;
 }
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 1 || isNaN(data30)){
-const err66 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data23.timeStep !== undefined){
+let data31 = data23.timeStep;
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 > 1 || isNaN(data31)){
+const err66 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -5178,12 +5892,8 @@ vErrors.push(err66);
 }
 errors++;
 }
-}
-}
-if(data20.maxSteps !== undefined){
-let data31 = data20.maxSteps;
-if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
-const err67 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data31 <= 0 || isNaN(data31)){
+const err67 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -5192,9 +5902,9 @@ vErrors.push(err67);
 }
 errors++;
 }
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 1 || isNaN(data31)){
-const err68 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err68 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -5204,12 +5914,10 @@ vErrors.push(err68);
 errors++;
 }
 }
-}
-if(data20.motorStrength !== undefined){
-let data32 = data20.motorStrength;
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 <= 0 || isNaN(data32)){
-const err69 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data23.velocityIterations !== undefined){
+let data32 = data23.velocityIterations;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err69 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -5218,9 +5926,9 @@ vErrors.push(err69);
 }
 errors++;
 }
-}
-else {
-const err70 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 1 || isNaN(data32)){
+const err70 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -5230,9 +5938,11 @@ vErrors.push(err70);
 errors++;
 }
 }
-if(data20.stopAtGoal !== undefined){
-if(typeof data20.stopAtGoal !== "boolean"){
-const err71 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+if(data23.positionIterations !== undefined){
+let data33 = data23.positionIterations;
+if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
+const err71 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -5241,15 +5951,9 @@ vErrors.push(err71);
 }
 errors++;
 }
-}
-if(data20.fitness !== undefined){
-let data34 = data20.fitness;
-const _errs71 = errors;
-let valid9 = false;
-let passing0 = null;
-const _errs72 = errors;
-if(typeof data34 !== "string"){
-const err72 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 1 || isNaN(data33)){
+const err72 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -5258,8 +5962,12 @@ vErrors.push(err72);
 }
 errors++;
 }
-if(!((data34 === "report") || (data34 === "natural"))){
-const err73 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+}
+if(data23.maxSteps !== undefined){
+let data34 = data23.maxSteps;
+if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
+const err73 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -5268,15 +5976,9 @@ vErrors.push(err73);
 }
 errors++;
 }
-var _valid0 = _errs72 === errors;
-if(_valid0){
-valid9 = true;
-passing0 = 0;
-}
-const _errs74 = errors;
-if(data34 && typeof data34 == "object" && !Array.isArray(data34)){
-if(data34.name === undefined){
-const err74 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 < 1 || isNaN(data34)){
+const err74 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -5285,8 +5987,13 @@ vErrors.push(err74);
 }
 errors++;
 }
-if(data34.terms === undefined){
-const err75 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+}
+if(data23.motorStrength !== undefined){
+let data35 = data23.motorStrength;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 <= 0 || isNaN(data35)){
+const err75 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -5295,9 +6002,9 @@ vErrors.push(err75);
 }
 errors++;
 }
-for(const key3 in data34){
-if(!(((key3 === "name") || (key3 === "terms")) || (key3 === "endWhenFallen"))){
-const err76 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+}
+else {
+const err76 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -5307,11 +6014,9 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data34.name !== undefined){
-let data35 = data34.name;
-if(typeof data35 === "string"){
-if(func2(data35) < 1){
-const err77 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data23.stopAtGoal !== undefined){
+if(typeof data23.stopAtGoal !== "boolean"){
+const err77 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -5321,8 +6026,14 @@ vErrors.push(err77);
 errors++;
 }
 }
-else {
-const err78 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data23.fitness !== undefined){
+let data37 = data23.fitness;
+const _errs77 = errors;
+let valid10 = false;
+let passing0 = null;
+const _errs78 = errors;
+if(typeof data37 !== "string"){
+const err78 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -5331,15 +6042,8 @@ vErrors.push(err78);
 }
 errors++;
 }
-}
-if(data34.terms !== undefined){
-let data36 = data34.terms;
-if(data36 && typeof data36 == "object" && !Array.isArray(data36)){
-for(const key4 in data36){
-let data37 = data36[key4];
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 0 || isNaN(data37)){
-const err79 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(!((data37 === "report") || (data37 === "natural"))){
+const err79 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema17.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -5348,9 +6052,15 @@ vErrors.push(err79);
 }
 errors++;
 }
+var _valid0 = _errs78 === errors;
+if(_valid0){
+valid10 = true;
+passing0 = 0;
 }
-else {
-const err80 = {instancePath:instancePath+"/config/fitness/terms/" + key4.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs80 = errors;
+if(data37 && typeof data37 == "object" && !Array.isArray(data37)){
+if(data37.name === undefined){
+const err80 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -5359,10 +6069,8 @@ vErrors.push(err80);
 }
 errors++;
 }
-}
-}
-else {
-const err81 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data37.terms === undefined){
+const err81 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -5371,10 +6079,9 @@ vErrors.push(err81);
 }
 errors++;
 }
-}
-if(data34.endWhenFallen !== undefined){
-if(typeof data34.endWhenFallen !== "boolean"){
-const err82 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+for(const key4 in data37){
+if(!(((key4 === "name") || (key4 === "terms")) || (key4 === "endWhenFallen"))){
+const err82 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -5384,9 +6091,11 @@ vErrors.push(err82);
 errors++;
 }
 }
-}
-else {
-const err83 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data37.name !== undefined){
+let data38 = data37.name;
+if(typeof data38 === "string"){
+if(func2(data38) < 1){
+const err83 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -5395,19 +6104,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-var _valid0 = _errs74 === errors;
-if(_valid0 && valid9){
-valid9 = false;
-passing0 = [passing0, 1];
 }
 else {
-if(_valid0){
-valid9 = true;
-passing0 = 1;
-}
-}
-if(!valid9){
-const err84 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
+const err84 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -5416,27 +6115,15 @@ vErrors.push(err84);
 }
 errors++;
 }
-else {
-errors = _errs71;
-if(vErrors !== null){
-if(_errs71){
-vErrors.length = _errs71;
 }
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data20.fitnessWeights !== undefined){
-let data39 = data20.fitnessWeights;
+if(data37.terms !== undefined){
+let data39 = data37.terms;
 if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
 for(const key5 in data39){
-if(!((((key5 === "goal") || (key5 === "backtrack")) || (key5 === "headContact")) || (key5 === "time"))){
 let data40 = data39[key5];
 if((typeof data40 == "number") && (isFinite(data40))){
 if(data40 < 0 || isNaN(data40)){
-const err85 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err85 = {instancePath:instancePath+"/config/fitness/terms/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -5447,7 +6134,7 @@ errors++;
 }
 }
 else {
-const err86 = {instancePath:instancePath+"/config/fitnessWeights/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err86 = {instancePath:instancePath+"/config/fitness/terms/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -5458,11 +6145,8 @@ errors++;
 }
 }
 }
-if(data39.goal !== undefined){
-let data41 = data39.goal;
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 <= 0 || isNaN(data41)){
-const err87 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err87 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -5472,8 +6156,9 @@ vErrors.push(err87);
 errors++;
 }
 }
-else {
-const err88 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data37.endWhenFallen !== undefined){
+if(typeof data37.endWhenFallen !== "boolean"){
+const err88 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -5483,11 +6168,9 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data39.backtrack !== undefined){
-let data42 = data39.backtrack;
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 0 || isNaN(data42)){
-const err89 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err89 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -5496,9 +6179,19 @@ vErrors.push(err89);
 }
 errors++;
 }
+var _valid0 = _errs80 === errors;
+if(_valid0 && valid10){
+valid10 = false;
+passing0 = [passing0, 1];
 }
 else {
-const err90 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(_valid0){
+valid10 = true;
+passing0 = 1;
+}
+}
+if(!valid10){
+const err90 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -5507,12 +6200,27 @@ vErrors.push(err90);
 }
 errors++;
 }
+else {
+errors = _errs77;
+if(vErrors !== null){
+if(_errs77){
+vErrors.length = _errs77;
 }
-if(data39.headContact !== undefined){
-let data43 = data39.headContact;
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data23.fitnessWeights !== undefined){
+let data42 = data23.fitnessWeights;
+if(data42 && typeof data42 == "object" && !Array.isArray(data42)){
+for(const key6 in data42){
+if(!((((key6 === "goal") || (key6 === "backtrack")) || (key6 === "headContact")) || (key6 === "time"))){
+let data43 = data42[key6];
 if((typeof data43 == "number") && (isFinite(data43))){
 if(data43 < 0 || isNaN(data43)){
-const err91 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err91 = {instancePath:instancePath+"/config/fitnessWeights/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -5523,7 +6231,7 @@ errors++;
 }
 }
 else {
-const err92 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err92 = {instancePath:instancePath+"/config/fitnessWeights/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -5533,11 +6241,12 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data39.time !== undefined){
-let data44 = data39.time;
+}
+if(data42.goal !== undefined){
+let data44 = data42.goal;
 if((typeof data44 == "number") && (isFinite(data44))){
-if(data44 < 0 || isNaN(data44)){
-const err93 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data44 <= 0 || isNaN(data44)){
+const err93 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -5548,7 +6257,7 @@ errors++;
 }
 }
 else {
-const err94 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err94 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -5558,9 +6267,11 @@ vErrors.push(err94);
 errors++;
 }
 }
-}
-else {
-const err95 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data42.backtrack !== undefined){
+let data45 = data42.backtrack;
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 < 0 || isNaN(data45)){
+const err95 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -5570,10 +6281,8 @@ vErrors.push(err95);
 errors++;
 }
 }
-if(data20.optimizer !== undefined){
-let data45 = data20.optimizer;
-if(!(((data45 === "ga") || (data45 === "cmaes")) || (data45 === "map-elites"))){
-const err96 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+else {
+const err96 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -5583,10 +6292,11 @@ vErrors.push(err96);
 errors++;
 }
 }
-if(data20.evaluations !== undefined){
-let data46 = data20.evaluations;
-if(!(((typeof data46 == "number") && (!(data46 % 1) && !isNaN(data46))) && (isFinite(data46)))){
-const err97 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data42.headContact !== undefined){
+let data46 = data42.headContact;
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 < 0 || isNaN(data46)){
+const err97 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -5595,9 +6305,9 @@ vErrors.push(err97);
 }
 errors++;
 }
-if((typeof data46 == "number") && (isFinite(data46))){
-if(data46 < 1 || isNaN(data46)){
-const err98 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err98 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -5607,13 +6317,11 @@ vErrors.push(err98);
 errors++;
 }
 }
-}
-if(data20.cmaes !== undefined){
-let data47 = data20.cmaes;
-if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
-for(const key6 in data47){
-if(!(func7.call(schema17.properties.cmaes.properties, key6))){
-const err99 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+if(data42.time !== undefined){
+let data47 = data42.time;
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 < 0 || isNaN(data47)){
+const err99 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -5623,10 +6331,8 @@ vErrors.push(err99);
 errors++;
 }
 }
-if(data47.populationSize !== undefined){
-let data48 = data47.populationSize;
-if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
-const err100 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err100 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -5635,9 +6341,10 @@ vErrors.push(err100);
 }
 errors++;
 }
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 2 || isNaN(data48)){
-const err101 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+}
+else {
+const err101 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -5647,12 +6354,10 @@ vErrors.push(err101);
 errors++;
 }
 }
-}
-if(data47.sigma0 !== undefined){
-let data49 = data47.sigma0;
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 > 10 || isNaN(data49)){
-const err102 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data23.optimizer !== undefined){
+let data48 = data23.optimizer;
+if(!(((data48 === "ga") || (data48 === "cmaes")) || (data48 === "map-elites"))){
+const err102 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema17.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -5661,8 +6366,11 @@ vErrors.push(err102);
 }
 errors++;
 }
-if(data49 <= 0 || isNaN(data49)){
-const err103 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data23.evaluations !== undefined){
+let data49 = data23.evaluations;
+if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
+const err103 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -5671,9 +6379,9 @@ vErrors.push(err103);
 }
 errors++;
 }
-}
-else {
-const err104 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 < 1 || isNaN(data49)){
+const err104 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -5683,10 +6391,13 @@ vErrors.push(err104);
 errors++;
 }
 }
-if(data47.restarts !== undefined){
-let data50 = data47.restarts;
-if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
-const err105 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data23.cmaes !== undefined){
+let data50 = data23.cmaes;
+if(data50 && typeof data50 == "object" && !Array.isArray(data50)){
+for(const key7 in data50){
+if(!(func7.call(schema17.properties.cmaes.properties, key7))){
+const err105 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -5695,9 +6406,11 @@ vErrors.push(err105);
 }
 errors++;
 }
-if((typeof data50 == "number") && (isFinite(data50))){
-if(data50 < 0 || isNaN(data50)){
-const err106 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data50.populationSize !== undefined){
+let data51 = data50.populationSize;
+if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
+const err106 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -5706,13 +6419,9 @@ vErrors.push(err106);
 }
 errors++;
 }
-}
-}
-if(data47.populationGrowth !== undefined){
-let data51 = data47.populationGrowth;
 if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 < 1 || isNaN(data51)){
-const err107 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data51 < 2 || isNaN(data51)){
+const err107 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -5722,8 +6431,12 @@ vErrors.push(err107);
 errors++;
 }
 }
-else {
-const err108 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data50.sigma0 !== undefined){
+let data52 = data50.sigma0;
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 > 10 || isNaN(data52)){
+const err108 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -5732,11 +6445,8 @@ vErrors.push(err108);
 }
 errors++;
 }
-}
-if(data47.stallGenerations !== undefined){
-let data52 = data47.stallGenerations;
-if(!(((typeof data52 == "number") && (!(data52 % 1) && !isNaN(data52))) && (isFinite(data52)))){
-const err109 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data52 <= 0 || isNaN(data52)){
+const err109 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -5745,9 +6455,9 @@ vErrors.push(err109);
 }
 errors++;
 }
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 < 1 || isNaN(data52)){
-const err110 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err110 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -5757,12 +6467,10 @@ vErrors.push(err110);
 errors++;
 }
 }
-}
-if(data47.tolFun !== undefined){
-let data53 = data47.tolFun;
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 < 0 || isNaN(data53)){
-const err111 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data50.restarts !== undefined){
+let data53 = data50.restarts;
+if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
+const err111 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -5771,9 +6479,9 @@ vErrors.push(err111);
 }
 errors++;
 }
-}
-else {
-const err112 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 0 || isNaN(data53)){
+const err112 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -5783,11 +6491,12 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data47.tolFunHist !== undefined){
-let data54 = data47.tolFunHist;
+}
+if(data50.populationGrowth !== undefined){
+let data54 = data50.populationGrowth;
 if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 0 || isNaN(data54)){
-const err113 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data54 < 1 || isNaN(data54)){
+const err113 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -5798,7 +6507,7 @@ errors++;
 }
 }
 else {
-const err114 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err114 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -5808,11 +6517,10 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data47.tolX !== undefined){
-let data55 = data47.tolX;
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 0 || isNaN(data55)){
-const err115 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data50.stallGenerations !== undefined){
+let data55 = data50.stallGenerations;
+if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
+const err115 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -5821,9 +6529,9 @@ vErrors.push(err115);
 }
 errors++;
 }
-}
-else {
-const err116 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 1 || isNaN(data55)){
+const err116 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -5833,11 +6541,12 @@ vErrors.push(err116);
 errors++;
 }
 }
-if(data47.tolConditionCov !== undefined){
-let data56 = data47.tolConditionCov;
+}
+if(data50.tolFun !== undefined){
+let data56 = data50.tolFun;
 if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 < 1 || isNaN(data56)){
-const err117 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data56 < 0 || isNaN(data56)){
+const err117 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -5848,7 +6557,7 @@ errors++;
 }
 }
 else {
-const err118 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err118 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -5858,10 +6567,11 @@ vErrors.push(err118);
 errors++;
 }
 }
-if(data47.tolFlatFitness !== undefined){
-let data57 = data47.tolFlatFitness;
-if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
-const err119 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data50.tolFunHist !== undefined){
+let data57 = data50.tolFunHist;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 0 || isNaN(data57)){
+const err119 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -5870,9 +6580,9 @@ vErrors.push(err119);
 }
 errors++;
 }
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 1 || isNaN(data57)){
-const err120 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err120 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -5882,10 +6592,11 @@ vErrors.push(err120);
 errors++;
 }
 }
-}
-if(data47.active !== undefined){
-if(typeof data47.active !== "boolean"){
-const err121 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data50.tolX !== undefined){
+let data58 = data50.tolX;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 < 0 || isNaN(data58)){
+const err121 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -5895,9 +6606,8 @@ vErrors.push(err121);
 errors++;
 }
 }
-if(data47.elitist !== undefined){
-if(typeof data47.elitist !== "boolean"){
-const err122 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err122 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -5907,9 +6617,11 @@ vErrors.push(err122);
 errors++;
 }
 }
-}
-else {
-const err123 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data50.tolConditionCov !== undefined){
+let data59 = data50.tolConditionCov;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 < 1 || isNaN(data59)){
+const err123 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -5919,12 +6631,8 @@ vErrors.push(err123);
 errors++;
 }
 }
-if(data20.mapElites !== undefined){
-let data60 = data20.mapElites;
-if(data60 && typeof data60 == "object" && !Array.isArray(data60)){
-for(const key7 in data60){
-if(!((((key7 === "descriptor") || (key7 === "initialEvaluations")) || (key7 === "isoSigma")) || (key7 === "lineSigma"))){
-const err124 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+else {
+const err124 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -5934,11 +6642,10 @@ vErrors.push(err124);
 errors++;
 }
 }
-if(data60.descriptor !== undefined){
-let data61 = data60.descriptor;
-if(data61 && typeof data61 == "object" && !Array.isArray(data61)){
-if(data61.names === undefined){
-const err125 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(data50.tolFlatFitness !== undefined){
+let data60 = data50.tolFlatFitness;
+if(!(((typeof data60 == "number") && (!(data60 % 1) && !isNaN(data60))) && (isFinite(data60)))){
+const err125 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -5947,8 +6654,9 @@ vErrors.push(err125);
 }
 errors++;
 }
-if(data61.bins === undefined){
-const err126 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 < 1 || isNaN(data60)){
+const err126 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -5957,9 +6665,11 @@ vErrors.push(err126);
 }
 errors++;
 }
-for(const key8 in data61){
-if(!(((key8 === "names") || (key8 === "ranges")) || (key8 === "bins"))){
-const err127 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+}
+}
+if(data50.active !== undefined){
+if(typeof data50.active !== "boolean"){
+const err127 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -5969,11 +6679,9 @@ vErrors.push(err127);
 errors++;
 }
 }
-if(data61.names !== undefined){
-let data62 = data61.names;
-if(Array.isArray(data62)){
-if(data62.length > 8){
-const err128 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data50.elitist !== undefined){
+if(typeof data50.elitist !== "boolean"){
+const err128 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -5982,8 +6690,10 @@ vErrors.push(err128);
 }
 errors++;
 }
-if(data62.length < 1){
-const err129 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+else {
+const err129 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -5992,10 +6702,13 @@ vErrors.push(err129);
 }
 errors++;
 }
-const len1 = data62.length;
-for(let i1=0; i1<len1; i1++){
-if(typeof data62[i1] !== "string"){
-const err130 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data23.mapElites !== undefined){
+let data63 = data23.mapElites;
+if(data63 && typeof data63 == "object" && !Array.isArray(data63)){
+for(const key8 in data63){
+if(!((((key8 === "descriptor") || (key8 === "initialEvaluations")) || (key8 === "isoSigma")) || (key8 === "lineSigma"))){
+const err130 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -6005,9 +6718,11 @@ vErrors.push(err130);
 errors++;
 }
 }
-}
-else {
-const err131 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data63.descriptor !== undefined){
+let data64 = data63.descriptor;
+if(data64 && typeof data64 == "object" && !Array.isArray(data64)){
+if(data64.names === undefined){
+const err131 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -6016,16 +6731,8 @@ vErrors.push(err131);
 }
 errors++;
 }
-}
-if(data61.ranges !== undefined){
-let data64 = data61.ranges;
-if(Array.isArray(data64)){
-const len2 = data64.length;
-for(let i2=0; i2<len2; i2++){
-let data65 = data64[i2];
-if(Array.isArray(data65)){
-if(data65.length > 2){
-const err132 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data64.bins === undefined){
+const err132 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -6034,8 +6741,9 @@ vErrors.push(err132);
 }
 errors++;
 }
-if(data65.length < 2){
-const err133 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+for(const key9 in data64){
+if(!(((key9 === "names") || (key9 === "ranges")) || (key9 === "bins"))){
+const err133 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -6044,11 +6752,12 @@ vErrors.push(err133);
 }
 errors++;
 }
-const len3 = data65.length;
-for(let i3=0; i3<len3; i3++){
-let data66 = data65[i3];
-if(!((typeof data66 == "number") && (isFinite(data66)))){
-const err134 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data64.names !== undefined){
+let data65 = data64.names;
+if(Array.isArray(data65)){
+if(data65.length > 8){
+const err134 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -6057,10 +6766,8 @@ vErrors.push(err134);
 }
 errors++;
 }
-}
-}
-else {
-const err135 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data65.length < 1){
+const err135 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -6069,10 +6776,10 @@ vErrors.push(err135);
 }
 errors++;
 }
-}
-}
-else {
-const err136 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len1 = data65.length;
+for(let i1=0; i1<len1; i1++){
+if(typeof data65[i1] !== "string"){
+const err136 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -6082,14 +6789,9 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data61.bins !== undefined){
-let data67 = data61.bins;
-if(Array.isArray(data67)){
-const len4 = data67.length;
-for(let i4=0; i4<len4; i4++){
-let data68 = data67[i4];
-if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
-const err137 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err137 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -6098,9 +6800,16 @@ vErrors.push(err137);
 }
 errors++;
 }
-if((typeof data68 == "number") && (isFinite(data68))){
-if(data68 < 1 || isNaN(data68)){
-const err138 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data64.ranges !== undefined){
+let data67 = data64.ranges;
+if(Array.isArray(data67)){
+const len2 = data67.length;
+for(let i2=0; i2<len2; i2++){
+let data68 = data67[i2];
+if(Array.isArray(data68)){
+if(data68.length > 2){
+const err138 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -6109,11 +6818,8 @@ vErrors.push(err138);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err139 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data68.length < 2){
+const err139 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -6122,10 +6828,11 @@ vErrors.push(err139);
 }
 errors++;
 }
-}
-}
-else {
-const err140 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const len3 = data68.length;
+for(let i3=0; i3<len3; i3++){
+let data69 = data68[i3];
+if(!((typeof data69 == "number") && (isFinite(data69)))){
+const err140 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -6135,10 +6842,9 @@ vErrors.push(err140);
 errors++;
 }
 }
-if(data60.initialEvaluations !== undefined){
-let data69 = data60.initialEvaluations;
-if(!(((typeof data69 == "number") && (!(data69 % 1) && !isNaN(data69))) && (isFinite(data69)))){
-const err141 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err141 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -6147,9 +6853,10 @@ vErrors.push(err141);
 }
 errors++;
 }
-if((typeof data69 == "number") && (isFinite(data69))){
-if(data69 < 1 || isNaN(data69)){
-const err142 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err142 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -6159,12 +6866,14 @@ vErrors.push(err142);
 errors++;
 }
 }
-}
-if(data60.isoSigma !== undefined){
-let data70 = data60.isoSigma;
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 < 0 || isNaN(data70)){
-const err143 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data64.bins !== undefined){
+let data70 = data64.bins;
+if(Array.isArray(data70)){
+const len4 = data70.length;
+for(let i4=0; i4<len4; i4++){
+let data71 = data70[i4];
+if(!(((typeof data71 == "number") && (!(data71 % 1) && !isNaN(data71))) && (isFinite(data71)))){
+const err143 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -6173,9 +6882,9 @@ vErrors.push(err143);
 }
 errors++;
 }
-}
-else {
-const err144 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 < 1 || isNaN(data71)){
+const err144 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -6185,11 +6894,10 @@ vErrors.push(err144);
 errors++;
 }
 }
-if(data60.lineSigma !== undefined){
-let data71 = data60.lineSigma;
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 < 0 || isNaN(data71)){
-const err145 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err145 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -6199,8 +6907,9 @@ vErrors.push(err145);
 errors++;
 }
 }
+}
 else {
-const err146 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err146 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -6210,9 +6919,10 @@ vErrors.push(err146);
 errors++;
 }
 }
-}
-else {
-const err147 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data63.initialEvaluations !== undefined){
+let data72 = data63.initialEvaluations;
+if(!(((typeof data72 == "number") && (!(data72 % 1) && !isNaN(data72))) && (isFinite(data72)))){
+const err147 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -6221,10 +6931,9 @@ vErrors.push(err147);
 }
 errors++;
 }
-}
-}
-else {
-const err148 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 < 1 || isNaN(data72)){
+const err148 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -6234,11 +6943,12 @@ vErrors.push(err148);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data72 = data.engine;
-if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
-if(data72.name === undefined){
-const err149 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+}
+if(data63.isoSigma !== undefined){
+let data73 = data63.isoSigma;
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 < 0 || isNaN(data73)){
+const err149 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -6247,8 +6957,9 @@ vErrors.push(err149);
 }
 errors++;
 }
-if(data72.version === undefined){
-const err150 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+else {
+const err150 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -6257,11 +6968,12 @@ vErrors.push(err150);
 }
 errors++;
 }
-if(data72.name !== undefined){
-let data73 = data72.name;
-if(typeof data73 === "string"){
-if(func2(data73) < 1){
-const err151 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+if(data63.lineSigma !== undefined){
+let data74 = data63.lineSigma;
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 < 0 || isNaN(data74)){
+const err151 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -6272,7 +6984,7 @@ errors++;
 }
 }
 else {
-const err152 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err152 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -6282,11 +6994,9 @@ vErrors.push(err152);
 errors++;
 }
 }
-if(data72.version !== undefined){
-let data74 = data72.version;
-if(typeof data74 === "string"){
-if(func2(data74) < 1){
-const err153 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+else {
+const err153 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -6296,8 +7006,10 @@ vErrors.push(err153);
 errors++;
 }
 }
-else {
-const err154 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data23.controller !== undefined){
+let data75 = data23.controller;
+if(!(((data75 === "open-loop") || (data75 === "cpg")) || (data75 === "neural"))){
+const err154 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema17.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -6307,9 +7019,12 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data72.build !== undefined){
-if(typeof data72.build !== "string"){
-const err155 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data23.cpg !== undefined){
+let data76 = data23.cpg;
+if(data76 && typeof data76 == "object" && !Array.isArray(data76)){
+for(const key10 in data76){
+if(!((((key10 === "servoGain") || (key10 === "maxSpeed")) || (key10 === "limitMargin")) || (key10 === "resetBone"))){
+const err155 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -6319,9 +7034,11 @@ vErrors.push(err155);
 errors++;
 }
 }
-}
-else {
-const err156 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data76.servoGain !== undefined){
+let data77 = data76.servoGain;
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 <= 0 || isNaN(data77)){
+const err156 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -6331,12 +7048,8 @@ vErrors.push(err156);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data76 = data.runtime;
-if(data76 && typeof data76 == "object" && !Array.isArray(data76)){
-if(data76.node !== undefined){
-if(typeof data76.node !== "string"){
-const err157 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err157 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -6346,9 +7059,11 @@ vErrors.push(err157);
 errors++;
 }
 }
-if(data76.v8 !== undefined){
-if(typeof data76.v8 !== "string"){
-const err158 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data76.maxSpeed !== undefined){
+let data78 = data76.maxSpeed;
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 <= 0 || isNaN(data78)){
+const err158 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -6358,9 +7073,8 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data76.userAgent !== undefined){
-if(typeof data76.userAgent !== "string"){
-const err159 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err159 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -6370,9 +7084,11 @@ vErrors.push(err159);
 errors++;
 }
 }
-}
-else {
-const err160 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data76.limitMargin !== undefined){
+let data79 = data76.limitMargin;
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 > 3 || isNaN(data79)){
+const err160 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -6381,10 +7097,8 @@ vErrors.push(err160);
 }
 errors++;
 }
-}
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err161 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data79 < 0 || isNaN(data79)){
+const err161 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -6394,14 +7108,439 @@ vErrors.push(err161);
 errors++;
 }
 }
-}
 else {
-const err162 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err162 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err162];
 }
 else {
 vErrors.push(err162);
+}
+errors++;
+}
+}
+if(data76.resetBone !== undefined){
+let data80 = data76.resetBone;
+if((typeof data80 !== "string") && (data80 !== null)){
+const err163 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema17.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(vErrors === null){
+vErrors = [err163];
+}
+else {
+vErrors.push(err163);
+}
+errors++;
+}
+}
+}
+else {
+const err164 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err164];
+}
+else {
+vErrors.push(err164);
+}
+errors++;
+}
+}
+if(data23.neural !== undefined){
+let data81 = data23.neural;
+if(data81 && typeof data81 == "object" && !Array.isArray(data81)){
+for(const key11 in data81){
+if(!(((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "hidden")) || (key11 === "outputRange")) || (key11 === "limitMargin"))){
+const err165 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err165];
+}
+else {
+vErrors.push(err165);
+}
+errors++;
+}
+}
+if(data81.servoGain !== undefined){
+let data82 = data81.servoGain;
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 <= 0 || isNaN(data82)){
+const err166 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err166];
+}
+else {
+vErrors.push(err166);
+}
+errors++;
+}
+}
+else {
+const err167 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err167];
+}
+else {
+vErrors.push(err167);
+}
+errors++;
+}
+}
+if(data81.maxSpeed !== undefined){
+let data83 = data81.maxSpeed;
+if((typeof data83 == "number") && (isFinite(data83))){
+if(data83 <= 0 || isNaN(data83)){
+const err168 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err168];
+}
+else {
+vErrors.push(err168);
+}
+errors++;
+}
+}
+else {
+const err169 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err169];
+}
+else {
+vErrors.push(err169);
+}
+errors++;
+}
+}
+if(data81.hidden !== undefined){
+let data84 = data81.hidden;
+if(!(((typeof data84 == "number") && (!(data84 % 1) && !isNaN(data84))) && (isFinite(data84)))){
+const err170 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err170];
+}
+else {
+vErrors.push(err170);
+}
+errors++;
+}
+if((typeof data84 == "number") && (isFinite(data84))){
+if(data84 > 64 || isNaN(data84)){
+const err171 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(vErrors === null){
+vErrors = [err171];
+}
+else {
+vErrors.push(err171);
+}
+errors++;
+}
+if(data84 < 0 || isNaN(data84)){
+const err172 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err172];
+}
+else {
+vErrors.push(err172);
+}
+errors++;
+}
+}
+}
+if(data81.outputRange !== undefined){
+let data85 = data81.outputRange;
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 > 3 || isNaN(data85)){
+const err173 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err173];
+}
+else {
+vErrors.push(err173);
+}
+errors++;
+}
+if(data85 <= 0 || isNaN(data85)){
+const err174 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err174];
+}
+else {
+vErrors.push(err174);
+}
+errors++;
+}
+}
+else {
+const err175 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err175];
+}
+else {
+vErrors.push(err175);
+}
+errors++;
+}
+}
+if(data81.limitMargin !== undefined){
+let data86 = data81.limitMargin;
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 > 3 || isNaN(data86)){
+const err176 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err176];
+}
+else {
+vErrors.push(err176);
+}
+errors++;
+}
+if(data86 < 0 || isNaN(data86)){
+const err177 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err177];
+}
+else {
+vErrors.push(err177);
+}
+errors++;
+}
+}
+else {
+const err178 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err178];
+}
+else {
+vErrors.push(err178);
+}
+errors++;
+}
+}
+}
+else {
+const err179 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err179];
+}
+else {
+vErrors.push(err179);
+}
+errors++;
+}
+}
+if(data23.perturbTrain !== undefined){
+let data87 = data23.perturbTrain;
+if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
+const err180 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err180];
+}
+else {
+vErrors.push(err180);
+}
+errors++;
+}
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 > 1000 || isNaN(data87)){
+const err181 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err181];
+}
+else {
+vErrors.push(err181);
+}
+errors++;
+}
+if(data87 < 0 || isNaN(data87)){
+const err182 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err182];
+}
+else {
+vErrors.push(err182);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err183 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err183];
+}
+else {
+vErrors.push(err183);
+}
+errors++;
+}
+}
+if(data.engine !== undefined){
+let data88 = data.engine;
+if(data88 && typeof data88 == "object" && !Array.isArray(data88)){
+if(data88.name === undefined){
+const err184 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(vErrors === null){
+vErrors = [err184];
+}
+else {
+vErrors.push(err184);
+}
+errors++;
+}
+if(data88.version === undefined){
+const err185 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if(vErrors === null){
+vErrors = [err185];
+}
+else {
+vErrors.push(err185);
+}
+errors++;
+}
+if(data88.name !== undefined){
+let data89 = data88.name;
+if(typeof data89 === "string"){
+if(func2(data89) < 1){
+const err186 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err186];
+}
+else {
+vErrors.push(err186);
+}
+errors++;
+}
+}
+else {
+const err187 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err187];
+}
+else {
+vErrors.push(err187);
+}
+errors++;
+}
+}
+if(data88.version !== undefined){
+let data90 = data88.version;
+if(typeof data90 === "string"){
+if(func2(data90) < 1){
+const err188 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err188];
+}
+else {
+vErrors.push(err188);
+}
+errors++;
+}
+}
+else {
+const err189 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err189];
+}
+else {
+vErrors.push(err189);
+}
+errors++;
+}
+}
+if(data88.build !== undefined){
+if(typeof data88.build !== "string"){
+const err190 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err190];
+}
+else {
+vErrors.push(err190);
+}
+errors++;
+}
+}
+}
+else {
+const err191 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err191];
+}
+else {
+vErrors.push(err191);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data92 = data.runtime;
+if(data92 && typeof data92 == "object" && !Array.isArray(data92)){
+if(data92.node !== undefined){
+if(typeof data92.node !== "string"){
+const err192 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err192];
+}
+else {
+vErrors.push(err192);
+}
+errors++;
+}
+}
+if(data92.v8 !== undefined){
+if(typeof data92.v8 !== "string"){
+const err193 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err193];
+}
+else {
+vErrors.push(err193);
+}
+errors++;
+}
+}
+if(data92.userAgent !== undefined){
+if(typeof data92.userAgent !== "string"){
+const err194 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err194];
+}
+else {
+vErrors.push(err194);
+}
+errors++;
+}
+}
+}
+else {
+const err195 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err195];
+}
+else {
+vErrors.push(err195);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err196 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err196];
+}
+else {
+vErrors.push(err196);
+}
+errors++;
+}
+}
+}
+else {
+const err197 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err197];
+}
+else {
+vErrors.push(err197);
 }
 errors++;
 }

@@ -20,7 +20,7 @@ import { loadCanvas } from './canvas.js';
 import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from './engine-loader.js';
 import { checkDocument } from '../documents.js';
 import { validateSkeleton } from '../skeleton.js';
-import { validateChromosome } from '../chromosome.js';
+import { controllerGenes, controllerSpec, validateControllerChromosome } from '../controllers/index.js';
 import { engineIdentity, sameEngine, describeEngine } from '../engine-identity.js';
 import { runtimeIdentity } from '../runtime.js';
 import { SkelevoError, FileFormatError, ConfigError } from '../errors.js';
@@ -86,13 +86,13 @@ export function readCheckpoint(dir) {
   }
   for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
     list.forEach((ind, i) => {
-      validateChromosome(ind.chromosome, model.joints.length, { file, path: `state.${k}[${i}].chromosome` });
+      validateControllerChromosome(ind.chromosome, model, controllerSpec(config), { file, path: `state.${k}[${i}].chromosome` });
       if (typeof ind.score !== 'number') throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
     });
   }
   // The optimizer checks the rest of its own state: restore it once, here.
   try {
-    createRunOptimizer({ config, jointCount: model.joints.length, random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
+    createRunOptimizer({ config, jointCount: model.joints.length, genes: controllerGenes(model, controllerSpec(config)), random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
   } catch (e) {
     if (e instanceof ConfigError) throw new FileFormatError(e.message, { file, path: e.path });
     throw e;

@@ -1,7 +1,7 @@
 // The reference report's GA as an ask/tell strategy: the caller asks for
 // chromosomes, evaluates them however it likes (inline, on workers, on other
 // machines) and tells their scores back. The strategy never runs physics.
-import { randomChromosome } from '../chromosome.js';
+import { randomChromosome, randomGenes } from '../chromosome.js';
 import { mutateUniform } from '../mutation.js';
 import { twoPointCrossover } from '../crossover.js';
 import { SELECTIONS } from '../selection.js';
@@ -32,7 +32,8 @@ export const GA_DEFAULTS = Object.freeze({
 
 /**
  * @typedef {object} GeneticAlgorithmOptions
- * @property {number} jointCount      joints of the creature (7 genes each); required
+ * @property {number} [jointCount]    joints of the creature (7 genes each, the report's table); this or `genes`
+ * @property {readonly import('../genes.js').Gene[]} [genes]  the gene of each position (a controller's table)
  * @property {number} [populationSize]  individuals per generation, elites included (20)
  * @property {number} [mutationRate]    per-gene probability of resampling (0.35)
  * @property {number} [elites]          best-of-run individuals carried over unchanged (1)
@@ -54,6 +55,7 @@ export const GA_DEFAULTS = Object.freeze({
 
 const RULES = {
   jointCount: integerIn(1, 10_000),
+  genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
   mutationRate: numberIn(0, 1),
   elites: integerIn(0),
@@ -68,8 +70,9 @@ const RULES = {
  * @param {GeneticAlgorithmOptions} options
  */
 export function createGeneticAlgorithm(options) {
-  const o = checkOptions(RULES, GA_DEFAULTS, options, { required: ['jointCount'] });
-  const { jointCount, populationSize, mutationRate, elites, crossoverRate, state } = o;
+  const o = checkOptions(RULES, GA_DEFAULTS, options, { required: options?.genes ? [] : ['jointCount'] });
+  const { jointCount, genes, populationSize, mutationRate, elites, crossoverRate, state } = o;
+  const draw = genes ? () => randomGenes(genes, random) : () => randomChromosome(jointCount, random);
   const select = SELECTIONS[o.selection];
   if (!(elites < populationSize)) {
     throw new ConfigError(`expected fewer elites than the population (${populationSize}), found ${elites}`, { path: 'elites' });
@@ -96,8 +99,8 @@ export function createGeneticAlgorithm(options) {
       const [a, b] = random.next() < crossoverRate
         ? twoPointCrossover(population[i].chromosome, population[j].chromosome, random)
         : [population[i].chromosome, population[j].chromosome];
-      children.push(mutateUniform(a, mutationRate, random));
-      if (children.length < count) children.push(mutateUniform(b, mutationRate, random));
+      children.push(mutateUniform(a, mutationRate, random, genes));
+      if (children.length < count) children.push(mutateUniform(b, mutationRate, random, genes));
     }
     return children;
   }
@@ -117,7 +120,7 @@ export function createGeneticAlgorithm(options) {
     ask() {
       if (pending) throw new Error('ask() called twice without tell()');
       pending = generation === 0
-        ? Array.from({ length: populationSize }, () => randomChromosome(jointCount, random))
+        ? Array.from({ length: populationSize }, draw)
         : breed(populationSize - best.slice(0, elites).length);
       return pending.map((c) => c.slice());
     },

@@ -46,7 +46,7 @@ const gaEvaluations = (generation, populationSize, elites) => (generation === 0 
  */
 function createGa({ genes, random, state, settings = {} }) {
   const { populationSize = 20, mutationRate, elites = 1, crossoverRate, selection } = settings;
-  const ga = createGeneticAlgorithm({ jointCount: genes.length / GENES_PER_JOINT, populationSize, mutationRate, elites, crossoverRate, selection, random, state });
+  const ga = createGeneticAlgorithm({ genes, populationSize, mutationRate, elites, crossoverRate, selection, random, state });
   let evaluations = gaEvaluations(ga.generation, populationSize, elites);
   return {
     name: 'ga',
@@ -106,13 +106,14 @@ export function stateEvaluations(config, state) {
 /**
  * The optimizer a run's configuration asks for, for a creature.
  * @param {{ config: import('../config.js').RunConfig, jointCount: number, random: import('../random.js').Random,
- *   state?: any, eigen?: import('./cmaes.js').SymmetricEigen }} run
+ *   state?: any, eigen?: import('./cmaes.js').SymmetricEigen, genes?: readonly import('../genes.js').Gene[] }} run
+ *   genes: the controller's gene table (default: the report's, for jointCount joints)
  * @returns {Optimizer}
  */
-export function createRunOptimizer({ config, jointCount, random, state, eigen }) {
+export function createRunOptimizer({ config, jointCount, random, state, eigen, genes: table }) {
   const entry = OPTIMIZERS[config.optimizer ?? 'ga'];
   if (!entry) throw new ConfigError(`unknown optimizer (known: ${OPTIMIZER_NAMES.join(', ')})`, { path: 'optimizer' });
-  const genes = genesFor(jointCount);
+  const genes = table ?? genesFor(jointCount);
   if (entry.name === 'ga') {
     return entry.create({ genes, random, state, settings: config });
   }

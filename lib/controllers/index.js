@@ -1,0 +1,153 @@
+// Every controller kind a run can use. A kind owns its gene table (names,
+// ranges, integer or real), its settings (one defaults object and its rules)
+// and its state machine; nothing else knows what a gene means. The
+// optimizers see only the table, the simulation only the controller it
+// makes. Nothing here is engine-specific: controllers read numbers the
+// simulation senses through the adapter contract (senses.js).
+import { openLoop } from './open-loop.js';
+import { cpg } from './cpg.js';
+import { neural } from './neural.js';
+import { checkOptions } from '../options.js';
+import { validateChromosome, validateGenes } from '../chromosome.js';
+import { ConfigError } from '../errors.js';
+
+/**
+ * @typedef {object} ClosedLoopController
+ * @property {number} jointCount
+ * @property {Float64Array} lower  per joint limits, rad
+ * @property {Float64Array} upper
+ * @property {import('./senses.js').SenseNeeds} needs  what drive() reads
+ * @property {(senses: import('./senses.js').Senses, out: Float64Array) => void} drive
+ *   writes each joint's motor speed (rad/s) for the next step
+ */
+
+/**
+ * @typedef {object} OpenLoopController  the report's, called per joint
+ * @property {number} jointCount
+ * @property {Float64Array} lower
+ * @property {Float64Array} upper
+ * @property {(joint: number, angle: number, speed: number) => number} update
+ */
+
+/** @typedef {ClosedLoopController | OpenLoopController} Controller */
+
+/**
+ * @typedef {object} ControllerKind
+ * @property {string} name
+ * @property {string} description
+ * @property {Readonly<Record<string, unknown>>} defaults  its settings' defaults
+ * @property {Record<string, import('../options.js').Rule>} rules  and their rules
+ * @property {(model: import('../skeleton.js').SkeletonModel, settings: any) => readonly import('../genes.js').Gene[]} genes
+ *   the gene of each chromosome position, for this creature
+ * @property {(model: import('../skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
+ */
+
+/**
+ * @typedef {object} ControllerSpec  what a run's config says about its controller
+ * @property {string} kind
+ * @property {Record<string, unknown>} settings  every setting, defaults filled in
+ */
+
+/** @type {Readonly<Record<string, ControllerKind>>} */
+export const CONTROLLERS = Object.freeze({ 'open-loop': openLoop, cpg, neural });
+export const CONTROLLER_NAMES = Object.freeze(Object.keys(CONTROLLERS));
+/** The report's controller, and the default. */
+export const DEFAULT_CONTROLLER = 'open-loop';
+
+/** The config key holding a kind's settings (the kind's name; open-loop has none). */
+export const settingsKeyOf = (kind) => (kind === DEFAULT_CONTROLLER ? null : kind);
+
+/**
+ * A kind's settings over its defaults, checked.
+ * @param {string} kind
+ * @param {unknown} settings
+ * @param {{ file?: string }} [where]
+ */
+export function resolveControllerSettings(kind, settings, { file } = {}) {
+  const k = CONTROLLERS[kind];
+  if (!k) throw new ConfigError(`unknown controller (known: ${CONTROLLER_NAMES.join(', ')})`, { path: 'controller', file });
+  return checkOptions(k.rules, k.defaults, /** @type {object | undefined} */ (settings), { prefix: `${kind}.`, file });
+}
+
+/**
+ * The controller a resolved run config uses.
+ * @param {{ controller?: string } & Record<string, any>} config
+ * @returns {ControllerSpec}
+ */
+export function controllerSpec(config) {
+  const kind = config.controller ?? DEFAULT_CONTROLLER;
+  const key = settingsKeyOf(kind);
+  return { kind, settings: key ? resolveControllerSettings(kind, config[key]) : {} };
+}
+
+const OPEN_LOOP = Object.freeze({ kind: DEFAULT_CONTROLLER, settings: Object.freeze({}) });
+
+/**
+ * @param {ControllerSpec | undefined} spec
+ * @returns {ControllerKind}
+ */
+function kindOf(spec) {
+  const k = CONTROLLERS[(spec ?? OPEN_LOOP).kind];
+  if (!k) throw new ConfigError(`unknown controller (known: ${CONTROLLER_NAMES.join(', ')})`, { path: 'controller' });
+  return k;
+}
+
+/**
+ * The gene of each chromosome position, for a creature and a controller
+ * (default: the report's).
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {ControllerSpec} [spec]
+ */
+export function controllerGenes(model, spec) {
+  return kindOf(spec).genes(model, (spec ?? OPEN_LOOP).settings);
+}
+
+/**
+ * The controller for one chromosome (already validated against the genes).
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {ControllerSpec | undefined} spec
+ * @param {ArrayLike<number>} chromosome
+ * @returns {Controller}
+ */
+export function createControllerFor(model, spec, chromosome) {
+  return kindOf(spec).create(model, (spec ?? OPEN_LOOP).settings, chromosome);
+}
+
+/**
+ * Fills in a run config's controller settings (under the kind's own key, e.g.
+ * `config.cpg`), so that the run records every setting it used, and refuses
+ * settings of a kind the run does not use (they would be silently ignored).
+ * @param {Record<string, any>} config   the merged config, changed in place
+ * @param {Record<string, any>} options  as given
+ * @param {{ file?: string }} [where]
+ */
+export function resolveControllerConfig(config, options, { file } = {}) {
+  for (const kind of CONTROLLER_NAMES) {
+    const key = settingsKeyOf(kind);
+    if (!key) continue;
+    if (config.controller === kind) config[key] = resolveControllerSettings(kind, options[key], { file });
+    else if (options[key] !== undefined) {
+      throw new ConfigError(`settings of a controller this run does not use (its controller is "${config.controller}")`, { path: key, file });
+    }
+  }
+  // MAP-Elites' provisional "drive" measure reads the report's genes.
+  const names = config.mapElites?.descriptor?.names;
+  if (config.controller !== DEFAULT_CONTROLLER && Array.isArray(names) && names.includes('drive')) {
+    throw new ConfigError(`the "drive" measure reads open-loop genes, and this run's controller is "${config.controller}": name other measures (e.g. ["time", "progress"])`,
+      { path: 'mapElites.descriptor.names', file });
+  }
+}
+
+/**
+ * Throws a ChromosomeError naming the first gene that does not fit the
+ * controller's table for this creature (the report's messages for open-loop).
+ * @param {unknown} chromosome
+ * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {ControllerSpec | undefined} spec
+ * @param {{ file?: string, path?: string }} [where]
+ * @returns {number[]}
+ */
+export function validateControllerChromosome(chromosome, model, spec, where = {}) {
+  if ((spec ?? OPEN_LOOP).kind === DEFAULT_CONTROLLER) return validateChromosome(chromosome, model.joints.length, where);
+  return validateGenes(chromosome, controllerGenes(model, spec), where);
+}
