@@ -12,7 +12,7 @@ import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
-  RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
+  CONTROLLER_NAMES, measureRobustness, RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
@@ -69,6 +69,7 @@ const FLAGS = {
   maxSteps: '--steps', motorStrength: '--motor-strength', stopAtGoal: '--stop-at-goal', engine: '--engine', workers: '--workers',
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
   optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
+  controller: '--controller', perturbTrain: '--perturb-train',
 };
 
 const program = new Command()
@@ -90,6 +91,9 @@ program.command('evolve')
   .option('--seed <s>', 'random seed, an integer', integer(0), DEFAULT_CONFIG.seed)
   .addOption(new Option('--optimizer <name>', 'the search: the report\'s genetic algorithm, CMA-ES, or MAP-Elites (an archive of many different gaits; see docs/optimizers.md)')
     .choices(['ga', 'cmaes', 'map-elites']).default(DEFAULT_CONFIG.optimizer))
+  .addOption(new Option('--controller <kind>', 'what drives the joints: the report\'s open loop, a central pattern generator with tilt feedback, or a small neural network (see docs/controllers.md); settings go in --config')
+    .choices(CONTROLLER_NAMES).default(DEFAULT_CONFIG.controller))
+  .option('--perturb-train <k>', 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits', integer(0))
   .option('--evaluations <n>', 'a budget of evaluations, for every optimizer: the run ends after the generation that reaches it (given alone, it is the only limit)', integer(1))
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
@@ -122,7 +126,7 @@ program.command('evolve')
       ...(o.config ? readConfigFile(o.config) : {}),
       ...pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
         ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection'],
-        ['optimizer', 'optimizer'], ['evaluations', 'evaluations']]),
+        ['optimizer', 'optimizer'], ['evaluations', 'evaluations'], ['controller', 'controller'], ['perturbTrain', 'perturbTrain']]),
     };
     // CMA-ES sizes its own population; --population sets its first one.
     if (config.optimizer === 'cmaes' && given('population')) {
@@ -192,17 +196,28 @@ program.command('replay')
   .argument('<file>', 'elite.json')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
+  .option('--perturb <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal', integer(1))
+  .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
   .action(async (file, o) => {
     const r = await replayEliteFile(file, { engine: o.engine, gait: true });
     const { engine, elite } = r;
+    const robustness = o.perturb ? measureRobustness(elite, engine, { trials: o.perturb, seed: o.perturbSeed }) : null;
     if (o.json) {
       const { steps, goalReached, headTouched, maxDistance } = r.result;
       process.stdout.write(`${JSON.stringify({
-        creature: elite.model.name, fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
+        creature: elite.model.name, controller: elite.controller.kind, fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
         matches: r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
+        ...(robustness ? { robustness } : {}),
       })}\n`);
       return;
     }
+    const printRobustness = () => {
+      if (!robustness) return;
+      const { trials, reached, walked, seed, gait: g } = robustness;
+      process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays reached the goal (${((100 * reached) / trials).toFixed(0)}%), `
+        + `${walked} walking upright (seed ${seed})\n`);
+      process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
+    };
     const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
     if (!r.sameEngine) {
       process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
@@ -216,11 +231,13 @@ program.command('replay')
         process.stdout.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
       }
       process.stdout.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
+      printRobustness();
       return;
     }
     printFitness(process.stdout, r.result.fitness);
     printGait(process.stdout, r.result.gait);
     process.stdout.write('fitness matches the recording exactly\n');
+    printRobustness();
   });
 
 program.command('render')

@@ -32,7 +32,7 @@ describe('skelevo CLI', () => {
     expect(r.err).toMatch(/gen 4\/4 elite/);
 
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
-    expect(elite).toMatchObject({ version: 1, seed: 2, engine: { name: 'box2d-wasm' }, config: { populationSize: 20, generations: 4 } });
+    expect(elite).toMatchObject({ version: 2, seed: 2, engine: { name: 'box2d-wasm' }, controller: { kind: 'open-loop' }, config: { populationSize: 20, generations: 4 } });
     expect(elite.fitness.total).toBe(lines.at(-1).elite);
 
     const replay = skelevo(['replay', 'run/elite.json'], dir);
