@@ -105,6 +105,18 @@ describe('studio runs on disk', () => {
     expect(bad.status).toBe(404);
   });
 
+  it('runs the controller the form chooses, records it in the elite, and replays it', async () => {
+    const run = await start({ generations: 2, seed: 3, controller: 'cpg', maxSteps: 240 });
+    await studio.runs.get(run.id).done;
+    const elite = JSON.parse(readFileSync(join(runsDir, run.id, 'elite.json'), 'utf8'));
+    expect(elite.controller.kind).toBe('cpg');
+    const replay = await call(studio.port, `/api/runs/${run.id}/elites/${elite.generation}`);
+    expect(replay.status).toBe(200);
+    expect(replay.json().fitness).toEqual(elite.fitness);
+    const bad = await post('/api/runs', { skeleton: loadPreset('mudfish').document, options: { controller: 'pid' } });
+    expect([bad.status, bad.json().path]).toEqual([400, 'controller']);
+  }, 60_000);
+
   it('names the field of a bad option in its 400, for the page to show under the field', async () => {
     const r = await post('/api/runs', { skeleton: loadPreset('mudfish').document, options: { mutationRate: 7 } });
     expect(r.status).toBe(400);
