@@ -133,7 +133,8 @@ describe('cpg', () => {
   const n = mudfish.joints.length;
   const chromosome = (o) => {
     const c = [o.period ?? 2];
-    for (let j = 0; j < n; j++) c.push(...(j === 0 ? [o.amplitude ?? 0.5, o.phase ?? 0, o.duty ?? 0.5, o.offset ?? 0.1, o.tiltGain ?? 0] : [0, 0, 0.5, 0, 0]));
+    for (let j = 0; j < n; j++) c.push(...(j === 0 ? [o.amplitude ?? 0.5, o.phase ?? 0, o.duty ?? 0.5, o.offset ?? 0.1, o.tiltGain ?? 0, o.tiltRateGain ?? 0] : [0, 0, 0.5, 0, 0, 0]));
+    expect(c).toHaveLength(1 + n * CPG_GENES_PER_JOINT);
     return c;
   };
   const target = (ctrl, s) => { const out = new Float64Array(n); ctrl.drive(s, out); return out[0]; }; // gain 1, angle 0: speed = target
@@ -162,6 +163,13 @@ describe('cpg', () => {
     expect(ctrl.lower[0]).toBeCloseTo(-0.4 - 0.3, 12);
     expect(ctrl.upper[0]).toBeCloseTo(0.6 + 0.3, 12);
     expect([ctrl.lower[1], ctrl.upper[1]]).toEqual([-0.3, 0.3]);
+  });
+
+  it('adds tiltRateGain × the torso\'s angular speed in radians per natural time: a damper on the tilt', () => {
+    const ctrl = createControllerFor(mudfish, spec, chromosome({ tiltRateGain: 0.5 }));
+    const s = senses(n, mudfish.bones.length);
+    s.torsoSpeed = 2; // rad/s
+    expect(target(ctrl, s)).toBeCloseTo(0.6 + 0.5 * 2 * naturalTime(mudfish), 12);
   });
 
   it('restarts the clock when the reset bone lands, and not while it stays down', () => {

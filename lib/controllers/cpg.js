@@ -1,8 +1,8 @@
 // A central pattern generator: one shared clock for the whole creature (its
 // period is a gene) and, per joint, a wave with an amplitude, a phase, a duty
 // cycle and an offset. The wave is the joint's angle target, plus a gain on
-// the torso's tilt (the feedback that keeps a biped upright), held by the
-// servo. Optionally the clock restarts when a chosen bone lands, which
+// the torso's tilt (the feedback that keeps a biped upright) and one on its
+// angular speed (a damper on that feedback), held by the servo. Optionally the clock restarts when a chosen bone lands, which
 // entrains the rhythm to the body (Ijspeert 2008).
 //
 // The shared clock and per-joint amplitude/phase/duty follow Cully et al.'s
@@ -36,6 +36,7 @@ const JOINT_GENES = Object.freeze([
   { name: 'duty', min: 0.1, max: 0.9, kind: 'real', unit: '', description: 'share of the period spent sweeping from +amplitude to −amplitude' },
   { name: 'offset', min: -1, max: 1, kind: 'real', unit: 'rad', description: 'centre of the swing, from the drawn pose' },
   { name: 'tiltGain', min: -2, max: 2, kind: 'real', unit: 'rad/rad', description: "added to the target per radian of the torso's tilt" },
+  { name: 'tiltRateGain', min: -1, max: 1, kind: 'real', unit: 'rad per rad/√(size/g)', description: "added to the target per unit of the torso's angular speed (in radians per natural time)" },
 ]);
 export const CPG_GENES_PER_JOINT = JOINT_GENES.length;
 
@@ -70,7 +71,7 @@ export function resetBoneIndex(model, id) {
 /** @type {import('./index.js').ControllerKind} */
 export const cpg = Object.freeze({
   name: 'cpg',
-  description: 'a shared clock; per joint amplitude, phase, duty cycle, offset and torso-tilt gain give a target held by a servo',
+  description: 'a shared clock; per joint amplitude, phase, duty cycle, offset and torso tilt and tilt-rate gains give a target held by a servo',
   defaults: CPG_DEFAULTS,
   rules: CPG_RULES,
   genes(model, settings) {
@@ -84,12 +85,13 @@ export const cpg = Object.freeze({
     const n = model.joints.length;
     const period = chromosome[0] * naturalTime(model);
     const amplitude = new Float64Array(n), phase = new Float64Array(n), duty = new Float64Array(n);
-    const offset = new Float64Array(n), tiltGain = new Float64Array(n);
+    const offset = new Float64Array(n), tiltGain = new Float64Array(n), tiltRateGain = new Float64Array(n);
+    const t0 = naturalTime(model);
     const lower = new Float64Array(n), upper = new Float64Array(n);
     for (let j = 0; j < n; j++) {
       const g = 1 + j * CPG_GENES_PER_JOINT;
       amplitude[j] = chromosome[g]; phase[j] = chromosome[g + 1]; duty[j] = chromosome[g + 2];
-      offset[j] = chromosome[g + 3]; tiltGain[j] = chromosome[g + 4];
+      offset[j] = chromosome[g + 3]; tiltGain[j] = chromosome[g + 4]; tiltRateGain[j] = chromosome[g + 5] * t0;
       lower[j] = Math.min(0, offset[j] - amplitude[j]) - settings.limitMargin;
       upper[j] = Math.max(0, offset[j] + amplitude[j]) + settings.limitMargin;
     }
@@ -113,7 +115,7 @@ export const cpg = Object.freeze({
         const clock = (s.time - clockStart) / period;
         for (let j = 0; j < n; j++) {
           const p = clock + phase[j];
-          const target = offset[j] + amplitude[j] * dutyWave(p - Math.floor(p), duty[j]) + tiltGain[j] * s.tilt;
+          const target = offset[j] + amplitude[j] * dutyWave(p - Math.floor(p), duty[j]) + tiltGain[j] * s.tilt + tiltRateGain[j] * s.torsoSpeed;
           out[j] = servoSpeed(target, s.angles[j], servoGain, maxSpeed);
         }
       },
