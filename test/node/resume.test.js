@@ -62,6 +62,8 @@ describe('checkpoint and resume', () => {
   it.each([
     ['cmaes', ['--preset', 'mudfish', '--optimizer', 'cmaes', '--evaluations', '520', '--seed', '4', '--quiet']],
     ['map-elites', ['--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '700', '--seed', '4', '--quiet']],
+    // a closed-loop controller's own gene table through the same kills
+    ['cmaes', ['--preset', 'mudfish', '--optimizer', 'cmaes', '--controller', 'neural', '--steps', '300', '--evaluations', '400', '--seed', '4', '--quiet']],
   ])('resumes a %s run to its uninterrupted result after SIGKILLs', async (optimizer, args) => {
     const cwd = mkdtempSync(join(tmpdir(), `skelevo-resume-${optimizer}-`));
     const full = spawnSync(process.execPath, [BIN, 'evolve', ...args, '--workers', '1', '--out', 'full'], { cwd, encoding: 'utf8' });
