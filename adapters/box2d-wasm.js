@@ -80,6 +80,11 @@ function createWorld(box2d, def) {
     b2World, b2Vec2, b2BodyDef, b2FixtureDef, b2PolygonShape, b2CircleShape, b2EdgeShape,
     b2RevoluteJointDef, b2_dynamicBody, getPointer, getCache, castObject, b2RevoluteJoint,
   } = box2d;
+  const {
+    _emscripten_bind_b2Body_GetContactList_0: rawContactList, _emscripten_bind_b2ContactEdge_get_next_0: rawEdgeNext,
+    _emscripten_bind_b2ContactEdge_get_other_0: rawEdgeOther, _emscripten_bind_b2ContactEdge_get_contact_0: rawEdgeContact,
+    _emscripten_bind_b2Contact_IsTouching_0: rawIsTouching,
+  } = box2d;
   checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
   const { timeStep, velocityIterations, positionIterations } = def;
 
@@ -217,14 +222,14 @@ function createWorld(box2d, def) {
     },
 
     isTouchingGround(id) {
-      // Walk the body's contact edges: creature bodies only ever make
-      // contacts with the ground, so any touching contact is a ground contact.
-      const b = body(id, 'isTouchingGround');
-      for (let edge = b.GetContactList(); getPointer(edge) !== 0; edge = edge.get_next()) {
-        track(edge);
-        const c = edge.get_contact();
-        track(c);
-        if (c.IsTouching() && getPointer(edge.get_other()) === getPointer(ground)) return true;
+      // Walk the body's contact edges for a touching contact with the ground.
+      // Through the binding's raw glue functions, which take and return
+      // pointers: the wrapped methods build a JS object per edge and per
+      // contact, and the closed-loop controllers read every bone, every step.
+      const p = getPointer(body(id, 'isTouchingGround'));
+      const groundPtr = ground ? getPointer(ground) : 0;
+      for (let edge = rawContactList(p); edge !== 0; edge = rawEdgeNext(edge)) {
+        if (rawEdgeOther(edge) === groundPtr && rawIsTouching(rawEdgeContact(edge))) return true;
       }
       return false;
     },

@@ -13,7 +13,7 @@
 // threads: test/node/controller-runs.test.js), one after another.
 //
 // Usage: node bench/controllers.js [--creatures human,spider] [--variants open-loop,cpg,neural,cpg+pt3]
-//   [--seeds 1-10] [--evaluations 3000] [--perturb 50] [--speed-rounds 5] [--markdown] [--out FILE]
+//   [--seeds 1-10] [--evaluations 3000] [--perturb 50] [--speed-rounds 5] [--hidden H] [--speed-only] [--markdown] [--out FILE]
 import { parseArgs } from 'node:util';
 import { writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
@@ -21,6 +21,9 @@ import {
   evolve, loadPreset, loadEngine, createEliteDocument, measureRobustness, walks, simulate, randomGenes, createRandom,
   controllerGenes, controllerSpec, resolveConfig, simulationOptions,
 } from '../lib/index.js';
+import { buildCreature, motorTorques } from '../lib/simulate.js';
+import { createControllerFor } from '../lib/controllers/index.js';
+import { createSenses } from '../lib/controllers/senses.js';
 
 const { values } = parseArgs({
   options: {
@@ -31,6 +34,7 @@ const { values } = parseArgs({
     perturb: { type: 'string', default: '50' },
     'speed-rounds': { type: 'string', default: '5' },
     hidden: { type: 'string' },
+    'speed-only': { type: 'boolean', default: false },
     markdown: { type: 'boolean', default: false },
     out: { type: 'string' },
   },
@@ -41,7 +45,7 @@ const range = (s) => s.split(',').flatMap((part) => {
   return m ? Array.from({ length: Number(m[2]) - Number(m[1]) + 1 }, (_, i) => Number(m[1]) + i) : [Number(part)];
 });
 const creatures = values.creatures.split(',');
-const variants = values.variants.split(',').map((v) => {
+const variants = (values['speed-only'] ? [] : values.variants.split(',')).map((v) => {
   const [kind, pt] = v.split('+pt');
   return { label: v, kind, perturbTrain: pt ? Number(pt) : 0 };
 });
@@ -132,6 +136,45 @@ for (const name of creatures) {
   speed.push({ creature: name, openLoop: median(rates['open-loop']), neural: median(rates.neural), ratio: median(ratios) });
 }
 
+// The controller's own cost per step against the physics step's, timed
+// separately inside one loop (sensing, deciding and commanding the motors vs
+// world.step()), on the same random individuals: what the controller adds,
+// whatever the physics it leads to.
+const cost = [];
+for (const name of creatures) {
+  const model = loadPreset(name);
+  const row = { creature: name };
+  for (const kind of ['open-loop', 'neural']) {
+    const config = resolveConfig(configOf(kind, 1, 0));
+    const spec = controllerSpec(config);
+    const r = createRandom(7);
+    let control = 0, physics = 0;
+    for (let round = -1; round < ROUNDS; round++) {
+      for (let i = 0; i < 10; i++) {
+        const ctrl = /** @type {any} */ (createControllerFor(model, spec, randomGenes(controllerGenes(model, spec), r)));
+        const world = engine.createWorld({ gravity: model.world.gravity, timeStep: config.timeStep, velocityIterations: config.velocityIterations, positionIterations: config.positionIterations });
+        const creature = buildCreature(world, model, ctrl, motorTorques(model, config.motorStrength));
+        const n = creature.joints.length;
+        const angles = new Float64Array(n), speeds = new Float64Array(n), motors = new Float64Array(n);
+        const senses = ctrl.drive ? createSenses(world, creature, ctrl.needs, { bones: model.bones.length, timeStep: config.timeStep, angles, speeds }) : null;
+        for (let k = 0; k < 600; k++) {
+          const t0 = performance.now();
+          for (let j = 0; j < n; j++) { angles[j] = world.getJointAngle(creature.joints[j]); speeds[j] = world.getJointSpeed(creature.joints[j]); }
+          if (senses) { senses.read(); ctrl.drive(senses, motors); for (let j = 0; j < n; j++) world.setMotorSpeed(creature.joints[j], motors[j]); }
+          else for (let j = 0; j < n; j++) world.setMotorSpeed(creature.joints[j], ctrl.update(j, angles[j], speeds[j]));
+          const t1 = performance.now();
+          world.step();
+          const t2 = performance.now();
+          if (round >= 0) { control += t1 - t0; physics += t2 - t1; }
+        }
+        world.destroy();
+      }
+    }
+    row[kind] = { control, physics };
+  }
+  cost.push(row);
+}
+
 const lines = [];
 const out = (s) => { lines.push(s); console.log(s); };
 out('');
@@ -148,5 +191,14 @@ for (const s of summary) {
 out('');
 out(`evaluation speed, neural / open-loop (physics steps per second, 20 random individuals × 600 steps, median of ${ROUNDS} interleaved rounds; target ≥ 0.75):`);
 for (const s of speed) out(`${s.creature.padEnd(8)} open-loop ${s.openLoop.toFixed(0).padStart(7)} steps/s  neural ${s.neural.toFixed(0).padStart(7)} steps/s  ratio ${s.ratio.toFixed(3)}`);
+out('');
+out(`the controller's own cost per step (reading joints and senses, deciding, commanding the motors) against world.step()'s, 10 random individuals × 600 steps × ${ROUNDS} rounds:`);
+for (const c of cost) {
+  const share = (k) => c[k].control / c[k].physics;
+  const perStep = (k, w) => (1000 * c[k][w]) / (10 * 600 * ROUNDS);
+  out(`${c.creature.padEnd(8)} open-loop ${perStep('open-loop', 'control').toFixed(2)} µs/step (${(100 * share('open-loop')).toFixed(1)}% of its physics)  `
+    + `neural ${perStep('neural', 'control').toFixed(2)} µs/step (${(100 * share('neural')).toFixed(1)}% of its physics, ${perStep('neural', 'physics').toFixed(1)} µs)  `
+    + `neural's time per step / open-loop's ${((c.neural.control + c.neural.physics) / (c['open-loop'].control + c['open-loop'].physics)).toFixed(3)}`);
+}
 out(`(${((performance.now() - t0) / 1000).toFixed(0)} s in all; load average now ${loadavg().map((l) => l.toFixed(2)).join(' ')})`);
-if (values.out) writeFileSync(values.out, `${JSON.stringify({ rows, summary, speed }, null, 2)}\n`);
+if (values.out) writeFileSync(values.out, `${JSON.stringify({ rows, summary, speed, cost }, null, 2)}\n`);
