@@ -12,7 +12,7 @@ import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
-  CONTROLLER_NAMES, measureRobustness, RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
+  CONTROLLER_NAMES, measureRobustness, disturbedReplay, RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
@@ -256,9 +256,18 @@ program.command('render')
       if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
       return integer(1)(v);
     }, 'auto')
+  .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb`, after checking the undisturbed one', integer(1))
+  .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
   .action(async (file, o) => {
     const elite = readEliteFile(file);
-    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
+    const engine = await engineForElite(elite, o.engine);
+    let replay = prepareReplay(elite, engine, { file });
+    if (o.perturbTrial) {
+      const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
+      replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
+      process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
+        + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
+    }
     const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold, threads: o.threads };
     if (o.format !== 'gif') {
       const r = await renderPngSequence(replay, o.out, options);

@@ -23,7 +23,7 @@ export { createController } from './controller.js';
 export { CONTROLLERS, CONTROLLER_NAMES, DEFAULT_CONTROLLER, controllerGenes, controllerSpec, createControllerFor, validateControllerChromosome } from './controllers/index.js';
 export { randomGenes, validateGenes } from './chromosome.js';
 export { drawPerturbations, PERTURBATION_DEFAULTS } from './perturbation.js';
-export { measureRobustness, walks, WALK } from './robustness.js';
+export { measureRobustness, disturbedReplay, walks, WALK } from './robustness.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';

@@ -21,6 +21,27 @@ export const walks = (r) => Boolean(r.goalReached && r.gait && r.gait.upright >=
  * @property {{ upright: number, maxTilt: number, speed: number }} gait  means over the trials (maxTilt: the largest)
  */
 
+/** One trial each, disturbed by the replay's draws (not the training's worst-of-K). */
+function trialOptions(elite) {
+  const { perturbTrain, ...sim } = simulationOptions(elite.config);
+  return sim;
+}
+
+/**
+ * One of the disturbed replays measureRobustness() runs: trial `trial`
+ * (0-based) of `seed`, with its perturbation, e.g. to render it.
+ * @param {unknown} doc
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {{ trial: number, seed?: number, recordEvery?: number }} options
+ * @returns {{ result: import('./simulate.js').SimulationResult, perturbation: import('./perturbation.js').Perturbation }}
+ */
+export function disturbedReplay(doc, engine, { trial, seed = 1, recordEvery }) {
+  const elite = parseEliteDocument(doc);
+  const sim = trialOptions(elite);
+  const perturbation = drawPerturbations(elite.model, { trials: trial + 1, seed, timeStep: sim.timeStep, stream: 'replay' })[trial];
+  return { result: simulate(engine, elite.model, elite.chromosome, { ...sim, perturbation, recordEvery, gait: true }), perturbation };
+}
+
 /**
  * @param {unknown} doc  an elite document, or what parseEliteDocument returned
  * @param {import('./physics-adapter.js').Engine} engine
@@ -29,8 +50,7 @@ export const walks = (r) => Boolean(r.goalReached && r.gait && r.gait.upright >=
  */
 export function measureRobustness(doc, engine, { trials, seed = 1 }) {
   const elite = parseEliteDocument(doc);
-  // one trial each, disturbed by the replay's draws (not the training's worst-of-K)
-  const { perturbTrain, ...sim } = simulationOptions(elite.config);
+  const sim = trialOptions(elite);
   const draws = drawPerturbations(elite.model, { trials, seed, timeStep: sim.timeStep, stream: 'replay' });
   let reached = 0, walked = 0, upright = 0, speed = 0, maxTilt = 0;
   for (const perturbation of draws) {

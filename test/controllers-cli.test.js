@@ -35,6 +35,11 @@ describe('skelevo CLI: controllers and robustness', () => {
     expect(j).toMatchObject({ controller: 'cpg', matches: true, robustness: { trials: 4, seed: 9 } });
     expect(j.robustness.reached).toBeGreaterThanOrEqual(0);
     expect(j.robustness.reached).toBeLessThanOrEqual(4);
+    // one of those disturbed replays, rendered
+    const gif = skelevo(['render', 'run/elite.json', '--out', 'gif', '--perturb-trial', '2', '--perturb-seed', '9', '--width', '64', '--height', '36', '--fps', '5', '--threads', '1'], dir);
+    expect(gif.code).toBe(0);
+    expect(gif.out).toMatch(/^disturbed replay 2 \(seed 9\): pushed (forwards|backwards) at \d\.\d\d s, friction ×\d\.\d\d; goal (not )?reached\nwrote /);
+    expect(existsSync(join(dir, 'gif', 'replay.gif'))).toBe(true);
     // the same disturbances every time
     expect(JSON.parse(skelevo(['replay', 'run/elite.json', '--perturb', '4', '--perturb-seed', '9', '--json'], dir).out).robustness).toEqual(j.robustness);
   });
