@@ -7,6 +7,7 @@ import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
 import { resolveCmaesSettings } from './optimizers/cmaes.js';
 import { resolveMapElitesSettings } from './optimizers/map-elites.js';
+import { GAIT_MEASURES } from './gait-descriptors.js';
 import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from './controllers/index.js';
 
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
@@ -139,7 +140,12 @@ export function resolveConfig(options = {}, { file } = {}) {
 /** The simulation options a config implies (the report's controller and one undisturbed trial add none). */
 export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
+  /** @type {Record<string, any> & { timeStep: number }} */
   const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  // MAP-Elites places individuals by behaviour measured where they are
+  // simulated: the names travel with the simulation settings to every worker.
+  const names = config.optimizer === 'map-elites' ? config.mapElites?.descriptor?.names : undefined;
+  if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n))) sim.descriptor = [...names];
   if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
   if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
   return sim;
