@@ -160,7 +160,7 @@ program.command('evolve')
         onStart: (run) => {
           name = run.model.name;
           if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
-          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer} `
+          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer}${run.config.controller !== 'open-loop' ? ` and the ${run.config.controller} controller` : ''} `
             + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread'
               : o.workers === 'auto' ? `up to ${run.threads} worker threads (auto: the main thread until they pay)` : `${run.threads} worker threads`}, `
             + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
