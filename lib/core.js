@@ -22,6 +22,7 @@ export { createBoundTransform } from './optimizers/bound-transform.js';
 export { createController } from './controller.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
+export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from './loop.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { trajectoryHash } from './trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './config.js';

@@ -51,3 +51,6 @@ export class ReplayMismatchError extends SkelevoError {
 export class EngineError extends SkelevoError {
   static exitCode = 1;
 }
+
+/** An animation was asked of a motion that cannot give it: a gait loop of a motion with no steady cycle. */
+export class NoGaitCycleError extends SkelevoError {}

@@ -15,7 +15,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as gifenc from 'gifenc';
 import { drawFrame } from '../render/draw.js';
-import { planFrames, createCamera } from '../render/view.js';
+import { planFrames, planLoopFrames, createCamera } from '../render/view.js';
 import { DEFAULT_STYLE } from '../render/style.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
@@ -28,6 +28,9 @@ export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30,
 /** File name of PNG frame i (0-based): frame-00001.png, sortable. */
 export const pngFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.png`;
 
+/** File name of SVG frame i (0-based): frame-00001.svg. */
+export const svgFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.svg`;
+
 /**
  * The frames of a replay with these options.
  * @param {import('./render.js').Replay} replay
@@ -36,7 +39,32 @@ export const pngFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.png`
 export function framePlan(replay, options) {
   const o = { ...RENDER_DEFAULTS, ...options };
   const style = { ...DEFAULT_STYLE, ...options.style };
+  if (o.loop) return { o, style, plan: planLoopFrames(replay.trajectory, o.loop, { width: o.width, height: o.height, fps: o.fps, style }) };
   return { o, style, plan: planFrames(replay.trajectory, { width: o.width, height: o.height, fps: o.fps, holdEnd: o.holdEnd, style }) };
+}
+
+/**
+ * The overlay's lines for frame `frame` of a replay (a loop's are the same on
+ * every frame, so that nothing jumps at the seam).
+ * @param {import('./render.js').Replay} replay
+ * @param {import('../loop.js').GaitLoop | undefined} loop
+ * @param {number} frame  recorded frame
+ */
+function overlayLines(replay, loop, frame) {
+  const t = replay.trajectory;
+  const title = `${replay.name}${replay.generation === undefined ? '' : `, generation ${replay.generation}`}`;
+  if (replay.label) return [title, ...replay.label];
+  if (loop) {
+    return [title, `fitness ${replay.fitness.total.toFixed(1)}`,
+      `gait loop: ${loop.duration.toFixed(2)} s, ${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}`, `${(loop.speed).toFixed(2)} m/s`];
+  }
+  const headX = t.poses[frame * t.bodies.length * 3 + (t.bodies.length - 1) * 3];
+  return [
+    title,
+    `fitness ${replay.fitness.total.toFixed(1)}`,
+    `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
+    `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
+  ];
 }
 
 /**
@@ -52,24 +80,23 @@ export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity)
   const { o, style, plan } = framePlan(replay, options);
   const t = replay.trajectory;
   const camera = createCamera(t.bodies.length, o.fps, style.cameraLag);
-  const canvas = canvasLib.createCanvas(o.width, o.height);
-  const ctx = canvas.getContext('2d');
-  const head = t.bodies.length - 1;
+  const looped = /** @type {ReturnType<typeof planLoopFrames>} */ (o.loop ? plan : null);
+  // An SVG surface keeps every drawing operation ever made on it, so each SVG frame gets its own.
+  const svg = o.surface === 'svg';
+  let canvas = canvasLib.createCanvas(o.width, o.height, svg ? 'svg' : undefined);
+  let ctx = canvas.getContext('2d');
   const end = Math.min(to, plan.frameCount);
-  for (let i = 0; i < end; i++) {
+  for (let i = looped ? from : 0; i < end; i++) {
     const frame = plan.recordedFrame(i);
     const base = frame * t.bodies.length * 3;
-    const cameraX = camera.next(t.poses, base);
+    // a loop's camera is a function of the frame; a replay's a recurrence, run from frame 0
+    const cameraX = looped ? looped.cameraAt(i) : camera.next(t.poses, base);
     if (i < from) continue;
-    const headX = t.poses[base + head * 3];
-    const overlay = [
-      `${replay.name}${replay.generation === undefined ? '' : `, generation ${replay.generation}`}`,
-      `fitness ${replay.fitness.total.toFixed(1)}`,
-      `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
-      `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
-    ];
+    if (svg && i > from) { canvas = canvasLib.createCanvas(o.width, o.height, 'svg'); ctx = canvas.getContext('2d'); }
+    const overlay = overlayLines(replay, o.loop, frame);
+    const view = looped ? { marks: looped.marks, lines: false } : {};
     // node-canvas's context has the DOM's 2D API that drawFrame uses
-    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay }, style);
+    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay, ...view }, style);
     yield { index: i, frameCount: plan.frameCount, canvas, ctx };
   }
 }
@@ -168,15 +195,18 @@ export const GIF_TRAILER = Uint8Array.of(0x3b);
 
 /**
  * GIF frames from … to − 1, encoded: the file's bytes for those frames
- * (frame 0's include the screen descriptor, palette and loop setting).
+ * (frame 0's include the screen descriptor, palette and loop setting, unless
+ * `opensFile` is false: then frame 0 is a whole frame that follows another
+ * replay's in the same file, as a film's next elite does).
  * @param {import('./canvas.js').CanvasModule} canvasLib
  * @param {import('./render.js').Replay} replay
  * @param {object} options
  * @param {number} from
  * @param {number} to
+ * @param {{ opensFile?: boolean }} [where]
  * @returns {Uint8Array}
  */
-export function encodeGifFrames(canvasLib, replay, options, from, to) {
+export function encodeGifFrames(canvasLib, replay, options, from, to, { opensFile = true } = {}) {
   const style = { ...DEFAULT_STYLE, ...options.style };
   const colours = gifPalette(style).slice(0, 255);
   // One extra entry marks "unchanged since the last frame": those pixels are
@@ -200,8 +230,10 @@ export function encodeGifFrames(canvasLib, replay, options, from, to) {
       const delta = new Uint8Array(index.length);
       for (let p = 0; p < index.length; p++) delta[p] = index[p] === previous[p] ? clear : index[p];
       gif.writeFrame(delta, canvas.width, canvas.height, { delay, transparent: true, transparentIndex: clear, dispose: 1 });
-    } else {
+    } else if (opensFile) {
       gif.writeFrame(index, canvas.width, canvas.height, { first: true, palette, delay, repeat: 0, dispose: 1 });
+    } else {
+      gif.writeFrame(index, canvas.width, canvas.height, { delay, dispose: 1 });
     }
   }
   return gif.bytes();

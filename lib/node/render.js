@@ -4,7 +4,7 @@
 // and only the encoded GIF bytes (not the frames) are kept until the file is
 // written. Big renders share their frames out among threads
 // (render-threads.js), with the same bytes as on one (render-chunks.js).
-import { mkdirSync, renameSync, rmSync, readdirSync } from 'node:fs';
+import { mkdirSync, renameSync, rmSync, readdirSync, writeFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { replayElite, assertReplayMatches } from '../replay.js';
@@ -12,11 +12,11 @@ import { ConfigError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
 import { writeFileAtomic } from './files.js';
 import {
-  RENDER_DEFAULTS, pngFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
+  RENDER_DEFAULTS, pngFrameName, svgFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
 } from './render-chunks.js';
 import { renderThreads, frameChunks, renderChunks } from './render-threads.js';
 
-export { RENDER_DEFAULTS, pngFrameName, gifPalette, quantize, colourCache };
+export { RENDER_DEFAULTS, pngFrameName, svgFrameName, gifPalette, quantize, colourCache };
 
 /**
  * @typedef {object} Replay  what a renderer needs: a trajectory and its labels
@@ -24,6 +24,7 @@ export { RENDER_DEFAULTS, pngFrameName, gifPalette, quantize, colourCache };
  * @property {string} name
  * @property {number} [generation]
  * @property {import('../fitness/index.js').FitnessTerms} fitness  the replay's terms
+ * @property {string[]} [label]  the overlay's lines after the name, instead of fitness, time and distance (a film's)
  */
 
 /**
@@ -41,7 +42,7 @@ export function prepareReplay(doc, engine, { file, allowMismatch = false } = {})
 }
 
 function checkOptions(o) {
-  refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style']);
+  refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style', 'loop']);
   for (const k of ['width', 'height', 'fps']) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
   }
@@ -51,7 +52,7 @@ function checkOptions(o) {
 /**
  * Draws every frame of a replay, in order, on one reused canvas.
  * @param {Replay} replay
- * @param {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../render/style.js').RenderStyle> }} [options]
+ * @param {DrawOptions} [options]
  * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('./canvas.js').Canvas, ctx: any }>}  `ctx`: the canvas's CanvasRenderingContext2D
  */
 export async function* renderFrames(replay, options = {}) {
@@ -60,7 +61,12 @@ export async function* renderFrames(replay, options = {}) {
 }
 
 /**
- * @typedef {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../render/style.js').RenderStyle>, threads?: number | 'auto' }} FileRenderOptions
+ * @typedef {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../render/style.js').RenderStyle>, loop?: import('../loop.js').GaitLoop }} DrawOptions
+ *   loop: draw one pass of this gait loop (findGaitLoop) in place, instead of the whole replay
+ */
+
+/**
+ * @typedef {DrawOptions & { threads?: number | 'auto' }} FileRenderOptions
  *   threads: how many threads draw ('auto', the default: one per core once the render is big enough
  *   to pay for starting a worker, else 1); the file is the same byte for byte on any number
  */
@@ -103,6 +109,37 @@ export async function renderPngSequence(replay, outDir, options = {}) {
     rmSync(tmp, { recursive: true, force: true });
   }
   return { frames, files: Array.from({ length: frames }, (_, i) => join(outDir, pngFrameName(i))) };
+}
+
+/**
+ * Writes frame-00001.svg … into `outDir`: vector frames (node-canvas's SVG
+ * surface), crisp at any size. Like the PNG sequence, the frames replace an
+ * earlier sequence only once all are written.
+ * @param {Replay} replay
+ * @param {string} outDir
+ * @param {DrawOptions} [options]
+ * @returns {Promise<{ frames: number, files: string[] }>}
+ */
+export async function renderSvgSequence(replay, outDir, options = {}) {
+  checkOptions({ ...RENDER_DEFAULTS, ...options });
+  const canvasLib = await loadCanvas();
+  mkdirSync(outDir, { recursive: true });
+  const tmp = join(outDir, `.svg-frames-${process.pid}.tmp`);
+  rmSync(tmp, { recursive: true, force: true });
+  mkdirSync(tmp);
+  let frames = 0;
+  try {
+    for (const { index, canvas } of drawFrames(canvasLib, replay, { ...options, surface: 'svg' })) {
+      // cairo numbers its surfaces per process: the only part of the file that is not the drawing's
+      writeFileSync(join(tmp, svgFrameName(index)), String(canvas.toBuffer()).replace(/ id="surface\d+"/g, ' id="surface1"'));
+      frames += 1;
+    }
+    for (const old of readdirSync(outDir)) if (/^frame-\d+\.svg$/.test(old)) rmSync(join(outDir, old));
+    for (let i = 0; i < frames; i++) renameSync(join(tmp, svgFrameName(i)), join(outDir, svgFrameName(i)));
+  } finally {
+    rmSync(tmp, { recursive: true, force: true });
+  }
+  return { frames, files: Array.from({ length: frames }, (_, i) => join(outDir, svgFrameName(i))) };
 }
 
 /**

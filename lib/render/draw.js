@@ -12,6 +12,9 @@
  * @property {number} width
  * @property {number} height
  * @property {string[]} [overlay]  lines of text, top left
+ * @property {{ origin: number, spacing: number }} [marks]  ground marks at origin + k × spacing, m, unlabelled
+ *   (default: every metre from the start, labelled every five); a loop's marks repeat with its progress
+ * @property {boolean} [lines]  draw the start and goal lines (true)
  */
 
 /**
@@ -27,44 +30,13 @@ export function drawFrame(ctx, f, style) {
   const worldRight = cameraX + width / 2 / scale;
 
   ctx.save();
-  ctx.fillStyle = style.background;
-  ctx.fillRect(0, 0, width, height);
-
-  // ground and a mark every metre, a longer one every five
-  ctx.fillStyle = style.ground;
-  ctx.fillRect(0, groundY, width, height - groundY);
-  ctx.strokeStyle = style.marks;
-  ctx.fillStyle = style.marks;
-  ctx.lineWidth = 1;
-  // Text scales with the image unless the style fixes it: a page shows a
-  // small canvas at its own size, where height-scaled text would be too small to read.
-  ctx.font = `${style.textSize ?? Math.max(9, Math.round(height / 32))}px ${style.font}`;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'top';
-  for (let m = Math.ceil(worldLeft - t.startX); m <= worldRight - t.startX; m++) {
-    const x = Math.round(sx(t.startX + m)) + 0.5;
-    const long = m % 5 === 0;
-    ctx.beginPath();
-    ctx.moveTo(x, groundY);
-    ctx.lineTo(x, groundY + (long ? 10 : 5));
-    ctx.stroke();
-    if (long && style.labels) ctx.fillText(`${m} m`, x, groundY + 12);
-  }
-  ctx.strokeStyle = style.groundLine;
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  ctx.moveTo(0, groundY);
-  ctx.lineTo(width, groundY);
-  ctx.stroke();
-
-  // start (faint) and goal (green) lines
-  for (const [x, colour, w] of /** @type {[number, string, number][]} */ ([[t.startX, style.startLine, 1.5], [t.goalX, style.goal, 3]])) {
-    ctx.strokeStyle = colour;
-    ctx.lineWidth = w;
-    ctx.beginPath();
-    ctx.moveTo(sx(x), 0);
-    ctx.lineTo(sx(x), groundY);
-    ctx.stroke();
+  if (style.scenery === false) {
+    // a sprite: the creature alone, on whatever the background colour is
+    ctx.clearRect(0, 0, width, height);
+    ctx.fillStyle = style.background;
+    ctx.fillRect(0, 0, width, height);
+  } else {
+    drawScenery(ctx, f, style, sx, worldLeft, worldRight);
   }
 
   const n = t.bodies.length;
@@ -130,4 +102,59 @@ export function drawFrame(ctx, f, style) {
     f.overlay.forEach((line, i) => ctx.fillText(line, 2 * pad, 2 * pad + i * size * 1.25));
   }
   ctx.restore();
+}
+
+/**
+ * Sky, ground, distance marks, start and goal lines.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {FrameState} f
+ * @param {import('./style.js').RenderStyle} style
+ * @param {(x: number) => number} sx
+ * @param {number} worldLeft
+ * @param {number} worldRight
+ */
+function drawScenery(ctx, f, style, sx, worldLeft, worldRight) {
+  const { trajectory: t, groundY, width, height } = f;
+  ctx.fillStyle = style.background;
+  ctx.fillRect(0, 0, width, height);
+
+  // ground and a mark every metre, a longer one every five
+  ctx.fillStyle = style.ground;
+  ctx.fillRect(0, groundY, width, height - groundY);
+  ctx.strokeStyle = style.marks;
+  ctx.fillStyle = style.marks;
+  ctx.lineWidth = 1;
+  // Text scales with the image unless the style fixes it: a page shows a
+  // small canvas at its own size, where height-scaled text would be too small to read.
+  ctx.font = `${style.textSize ?? Math.max(9, Math.round(height / 32))}px ${style.font}`;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  const origin = f.marks ? f.marks.origin : t.startX;
+  const spacing = f.marks ? f.marks.spacing : 1;
+  for (let m = Math.ceil((worldLeft - origin) / spacing); m <= (worldRight - origin) / spacing; m++) {
+    const x = Math.round(sx(origin + m * spacing)) + 0.5;
+    const long = !f.marks && m % 5 === 0;
+    ctx.beginPath();
+    ctx.moveTo(x, groundY);
+    ctx.lineTo(x, groundY + (long ? 10 : 5));
+    ctx.stroke();
+    if (long && style.labels) ctx.fillText(`${m} m`, x, groundY + 12);
+  }
+  ctx.strokeStyle = style.groundLine;
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(0, groundY);
+  ctx.lineTo(width, groundY);
+  ctx.stroke();
+
+  // start (faint) and goal (green) lines
+  if (f.lines === false) return;
+  for (const [x, colour, w] of /** @type {[number, string, number][]} */ ([[t.startX, style.startLine, 1.5], [t.goalX, style.goal, 3]])) {
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = w;
+    ctx.beginPath();
+    ctx.moveTo(sx(x), 0);
+    ctx.lineTo(sx(x), groundY);
+    ctx.stroke();
+  }
 }

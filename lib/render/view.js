@@ -62,6 +62,31 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
 }
 
 /**
+ * The frames of one pass of a gait loop (lib/loop.js): its recorded frames
+ * resampled to whole output frames, the camera moving at the torso's mean
+ * speed, and ground marks spaced so that a whole number of them passes in
+ * one loop, so the last frame leads seamlessly into the first.
+ * @param {import('../trajectory.js').Trajectory} t
+ * @param {import('../loop.js').GaitLoop} loop
+ * @param {{ width: number, height: number, fps: number, style: import('./style.js').RenderStyle }} o
+ * @returns {FramePlan & { cameraAt: (i: number) => number, marks: { origin: number, spacing: number } }}
+ */
+export function planLoopFrames(t, loop, { width, height, fps, style }) {
+  const frameCount = Math.max(1, Math.round(loop.duration * fps));
+  const offset = (i) => Math.round((i * loop.length) / frameCount);
+  const recordedFrame = (i) => loop.startFrame + offset(i);
+  const cameraAt = (i) => loop.cameraStart + (loop.progress * offset(i)) / loop.length;
+  const travel = Math.abs(loop.progress);
+  // about a mark a metre, but a whole number of marks per loop
+  const spacing = travel < 1e-3 ? 1 : travel < 0.5 ? travel * Math.ceil(0.5 / travel) : travel / Math.round(travel);
+  const metres = Math.max(style.viewHeight, creatureSize(t) * 2.2);
+  return {
+    frameCount, recordedFrame, cameraAt, scale: height / metres, groundY: height * (1 - style.groundShare), width, height, fps,
+    marks: { origin: loop.cameraStart, spacing },
+  };
+}
+
+/**
  * A camera that follows the creature's centre of bodies smoothly: each
  * frame it closes the gap by 1 − e^(−Δt/lag). Call `next(poses, offset)` once
  * per output frame, in order.
