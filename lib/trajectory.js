@@ -67,3 +67,18 @@ export function trajectoryHash(t) {
   for (const s of t.steps) h = ((h ^ BigInt(s)) * prime) & mask;
   return h.toString(16).padStart(16, '0');
 }
+
+/**
+ * The first `seconds` of a trajectory (its frames at steps up to that time).
+ * @param {Trajectory} t
+ * @param {number} seconds
+ * @returns {Trajectory}
+ */
+export function clipTrajectory(t, seconds) {
+  let n = 0;
+  while (n < t.frameCount && t.steps[n] * t.timeStep <= seconds + 1e-9) n += 1;
+  n = Math.max(1, n);
+  if (n === t.frameCount) return t;
+  const per = t.bodies.length * 3;
+  return { ...t, frameCount: n, steps: t.steps.slice(0, n), poses: t.poses.slice(0, n * per), headContact: t.headContact.slice(0, n) };
+}

@@ -1,10 +1,13 @@
 // A run on disk: evolve() plus the files it leaves in the output directory,
 // and the rules for starting, replacing and resuming one. elite.json,
 // config.json and checkpoint.json are replaced atomically;
-// generations.jsonl gets one line per finished generation. Each generation
-// writes, in order: the elite (if it improved), its line, the checkpoint. A
-// kill at any instant therefore leaves a checkpoint and at most one line
-// (perhaps torn) past it, which resume cuts off and recomputes identically.
+// generations.jsonl gets one line per finished generation, and elites.jsonl
+// one per improved elite (its generation, chromosome and fitness: what the
+// evolution film replays). Each generation writes, in order: the elite (if it
+// improved) and its elites.jsonl line, its generations line, the checkpoint.
+// A kill at any instant therefore leaves a checkpoint and at most one line
+// (perhaps torn) past it in each file, which resume cuts off and recomputes
+// identically.
 import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, truncateSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations } from './evolve.js';
@@ -29,7 +32,7 @@ import { fromState } from '../random.js';
 import { symmetricEigen } from './eigen.js';
 import { archiveDocument, writeArchiveMedia, ARCHIVE_FILES } from './archive-files.js';
 
-export const RUN_FILES = ['config.json', 'elite.json', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES];
+export const RUN_FILES = ['config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES];
 
 export const CHECKPOINT_FORMAT_VERSION = 2;
 
@@ -110,6 +113,26 @@ function repairGenerations(file, keep) {
   for (let i = 0; i < keep; i++) {
     const nl = text.indexOf('\n', offset);
     if (nl < 0) throw new FileFormatError(`holds ${i} complete lines, the checkpoint expects ${keep}`, { file });
+    offset = nl + 1;
+  }
+  if (offset < text.length) truncateSync(file, Buffer.byteLength(text.slice(0, offset)));
+}
+
+/**
+ * Cuts elites.jsonl back to the elites of the generations a checkpoint
+ * vouches for (generation < keep), dropping a torn last line. A run from
+ * before elites.jsonl existed has none, and gets none.
+ */
+function repairElites(file, keep) {
+  if (!existsSync(file)) return;
+  const text = readFileSync(file, 'utf8');
+  let offset = 0;
+  for (;;) {
+    const nl = text.indexOf('\n', offset);
+    if (nl < 0) break;
+    let line;
+    try { line = JSON.parse(text.slice(offset, nl)); } catch { break; }
+    if (!(line?.generation < keep)) break;
     offset = nl + 1;
   }
   if (offset < text.length) truncateSync(file, Buffer.byteLength(text.slice(0, offset)));
@@ -228,6 +251,7 @@ export async function runEvolution(runOptions) {
   const files = {
     config: join(outDir, 'config.json'),
     elite: join(outDir, 'elite.json'),
+    elites: join(outDir, 'elites.jsonl'),
     generations: join(outDir, 'generations.jsonl'),
     checkpoint: join(outDir, 'checkpoint.json'),
     ...(config.optimizer === 'map-elites' ? { archive: join(outDir, 'archive.json') } : {}),
@@ -241,6 +265,7 @@ export async function runEvolution(runOptions) {
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
     repairGenerations(files.generations, generationsWritten);
+    repairElites(files.elites, generationsWritten);
     if (config.generations !== cp.config.generations || config.evaluations !== cp.config.evaluations) {
       writeConfig();
       // The elite on disk names the run's settings too: with the new limit, it
@@ -255,6 +280,7 @@ export async function runEvolution(runOptions) {
     mkdirSync(outDir, { recursive: true });
     writeConfig();
     writeFileSync(files.generations, '');
+    writeFileSync(files.elites, '');
   }
   // A custom adapter is recorded by module, so that resume can load it again.
   const engineModule = engine.specifier && !Object.values(BUILTIN_ADAPTERS).includes(engine.specifier) ? engine.specifier : undefined;
@@ -281,6 +307,8 @@ export async function runEvolution(runOptions) {
       if (step.improved) {
         const doc = createEliteDocument({ model, elite: step.elite, config, engine });
         writeJsonAtomic(files.elite, doc);
+        // a run from before elites.jsonl keeps going without one (its film has its last elite only)
+        if (!cp || existsSync(files.elites)) appendJsonLine(files.elites, eliteLine(doc));
         if (renderEvery > 0) unrendered = doc;
       }
       appendJsonLine(files.generations, step.report);
@@ -313,7 +341,7 @@ export async function runEvolution(runOptions) {
     // that will not start) leaves nothing behind, so that it can simply be
     // run again; a run with results keeps them.
     if (!cp && ran === 0) {
-      for (const f of [files.config, files.generations]) rmSync(f, { force: true });
+      for (const f of [files.config, files.generations, files.elites]) rmSync(f, { force: true });
       if (createdDir) rmSync(outDir, { recursive: true, force: true });
     }
     throw e;
@@ -327,6 +355,16 @@ export async function runEvolution(runOptions) {
     for (const f of written) onRender?.(f);
   }
   return { ...summary, evaluations, elite, firstGoalGeneration, stopped, files, outDir };
+}
+
+/**
+ * An improved elite's line in elites.jsonl: what differs from elite to elite
+ * of one run (the skeleton, config and engine are the run's, in elite.json).
+ * @param {ReturnType<typeof createEliteDocument>} doc
+ */
+export function eliteLine(doc) {
+  const { generation, chromosome, fitness, goalReached, steps, gait } = doc;
+  return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome };
 }
 
 /** The Elite of a checkpointed individual. */
