@@ -13,6 +13,7 @@ import {
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
+  findGaitLoop, LOOP_DEFAULTS, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
@@ -224,13 +225,22 @@ program.command('replay')
   });
 
 program.command('render')
-  .description('re-simulate an elite, check its fitness, and render it to PNG frames and/or an animated GIF')
-  .argument('<file>', 'elite.json')
+  .description('re-simulate an elite, check its fitness, and render it: PNG or SVG frames, an animated GIF, or a sprite sheet; '
+    + 'with --loop one seamless gait cycle in place; with --film every improved elite of a run')
+  .argument('<path>', 'elite.json, or a run directory (its elite.json)')
   .requiredOption('--out <dir>', 'output directory')
-  .addOption(new Option('--format <format>', 'what to write').choices(['png', 'gif', 'both']).default('gif'))
+  .addOption(new Option('--format <format>', 'what to write: PNG frames, a GIF, both, SVG frames, or a sprite sheet (PNG atlas + TexturePacker JSON hash)')
+    .choices(['png', 'gif', 'both', 'svg', 'spritesheet']).default('gif'))
+  .option('--loop', 'one seamless gait cycle (or a few) in place, camera moving with the torso; refused when the motion has no cycle', false)
+  .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', (v) => real(0.0001, 1)(v), LOOP_DEFAULTS.tolerance)
+  .option('--film', 'every improved elite of the run directory, in order, labelled with generation and fitness, into film.gif', false)
+  .option('--film-seconds <s>', 'with --film: seconds of each elite\'s replay', positive, FILM_DEFAULTS.seconds)
   .option('--fps <n>', 'frames per second of simulated time', integer(1), RENDER_DEFAULTS.fps)
-  .option('--width <px>', 'image width', integer(16), RENDER_DEFAULTS.width)
-  .option('--height <px>', 'image height', integer(16), RENDER_DEFAULTS.height)
+  .option('--width <px>', 'image (or sprite frame) width', integer(16))
+  .option('--height <px>', 'image (or sprite frame) height', integer(16))
+  .option('--columns <n>', 'sprite sheet: frames per row (default: a near-square atlas)', integer(1))
+  .option('--opaque', 'sprite sheet: draw the sky and ground behind each frame (default: the creature alone, on transparency)', false)
+  .option('--transparent', 'PNG and SVG frames: the creature alone, on transparency', false)
   .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number',
@@ -239,29 +249,77 @@ program.command('render')
       if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
       return integer(1)(v);
     }, 'auto')
-  .action(async (file, o) => {
+  .action(async (path, o, cmd) => {
+    const given = (k) => cmd.getOptionValueSource(k) === 'cli';
+    if (o.film) {
+      for (const flag of ['loop', 'columns', 'opaque', 'transparent']) if (o[flag]) throw new SkelevoError('cannot be combined with --film', { path: `--${flag}` });
+      if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
+      const { elites, complete } = readRunElites(path);
+      if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
+      const engine = await engineForElite(elites.at(-1), o.engine);
+      const file = join(o.out, 'film.gif');
+      const r = await renderFilm(elites, engine, file, {
+        seconds: o.filmSeconds, fps: o.fps, threads: o.threads, ...(given('hold') ? { holdEnd: o.hold } : {}),
+        ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}),
+      });
+      process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+      return;
+    }
+    const file = runFile(path, 'elite.json');
     const elite = readEliteFile(file);
     const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
-    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold, threads: o.threads };
+    /** @type {import('../lib/node/render.js').DrawOptions} */
+    const options = {
+      fps: o.fps, width: o.width ?? RENDER_DEFAULTS.width, height: o.height ?? RENDER_DEFAULTS.height, holdEnd: o.hold,
+      ...(o.transparent ? { style: SPRITE_STYLE } : {}),
+    };
+    if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
+    if (o.loop) {
+      let loop;
+      try {
+        loop = findGaitLoop(replay.trajectory, { tolerance: o.seamTolerance });
+      } catch (e) {
+        if (e instanceof SkelevoError) e.file ??= file;
+        throw e;
+      }
+      options.loop = loop;
+      process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
+        + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
+        + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${(loop.relativeSeamError * 100).toFixed(2)}% of the creature's size\n`);
+    }
+    if (o.format === 'spritesheet') {
+      const size = { width: o.width ?? 256, height: o.height ?? 256 };
+      const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, ...size, columns: o.columns, transparent: !o.opaque });
+      process.stdout.write(`wrote ${r.image} (${r.frames} frames of ${size.width}×${size.height} px in ${r.columns} columns, ${r.size.w}×${r.size.h} px) and ${r.atlas}\n`);
+      return;
+    }
+    if (o.columns || o.opaque) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
+    if (o.format === 'svg') {
+      const r = await renderSvgSequence(replay, o.out, options);
+      process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.svg')} …\n`);
+      return;
+    }
+    const fileOptions = { ...options, threads: o.threads };
     if (o.format !== 'gif') {
-      const r = await renderPngSequence(replay, o.out, options);
+      const r = await renderPngSequence(replay, o.out, fileOptions);
       process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.png')} …\n`);
     }
     if (o.format !== 'png') {
-      const gif = join(o.out, 'replay.gif');
-      const r = await renderGif(replay, gif, options);
+      const gif = join(o.out, o.loop ? 'loop.gif' : 'replay.gif');
+      const r = await renderGif(replay, gif, fileOptions);
       process.stdout.write(`wrote ${gif} (${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
     }
   });
 
 program.command('plot')
   .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
-  .argument('<file>', 'generations.jsonl')
+  .argument('<path>', 'generations.jsonl, or a run directory (its generations.jsonl)')
   .requiredOption('--out <file>', 'PNG file to write')
   .option('--width <px>', 'image width', integer(100), 900)
   .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
   .option('--title <text>', 'chart title', 'fitness per generation')
-  .action(async (file, o) => {
+  .action(async (path, o) => {
+    const file = runFile(path, 'generations.jsonl');
     const generations = readGenerations(file);
     await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file) });
     process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);

@@ -22,7 +22,9 @@ export { createWorkerPool, WORKER_POOL_DEFAULTS } from './node/worker-pool.js';
 export { startQueueWorker } from './node/queue/lazy.js';
 export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
-export { prepareReplay, renderFrames, renderPngSequence, renderGif, pngFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
+export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
+export { renderSpriteSheet, SPRITE_STYLE, MAX_ATLAS_SIDE } from './node/spritesheet.js';
+export { readRunElites, renderFilm, runFile, FILM_DEFAULTS } from './node/film.js';
 export { plotGenerations, readGenerations, goalLevelOf } from './node/plot.js';
 export { CanvasMissingError } from './node/canvas.js';
 export { checkDocument } from './documents.js';
