@@ -10,7 +10,9 @@
 // chosen on the whole body's pose: among all starts after the settling time
 // and all lengths within ±15% of 1, 2, … cycles, the one whose end pose is
 // nearest its start pose, with the pose taken relative to the torso's
-// horizontal progress (every bone end and the head centre, in metres). A
+// horizontal progress (every bone end and the head centre, in metres),
+// over the three frame pairs around the seam, so that the motion through it
+// matches as well as the pose. A
 // tumble, a fall or a lurch finds no such cut, and is refused with the best
 // seam error it found.
 import { SETTLING_TIME } from './gait.js';
@@ -38,8 +40,11 @@ const LENGTH_SLACK = 0.15;
  * @property {number} period       s, the pose's period (YIN's difference function)
  * @property {number} periodicity  YIN's normalised difference at that period: 0 an exact repeat, up to PERIODIC_DIFFERENCE
  * @property {number} duration     s, one pass of the loop
- * @property {number} seamError    m, RMS distance of the bone ends and head between the first pose and the one after the last
- * @property {number} relativeSeamError  seamError over the creature's size
+ * @property {number} seamError    m, the pose error at the seam: RMS distance of the bone ends and head between
+ *   the first pose and the one after the last
+ * @property {number} seamWindowError  m, the same over the three frame pairs around the seam (the pose and its
+ *   motion through the seam): what the cut minimises and the tolerance judges
+ * @property {number} relativeSeamError  seamWindowError over the creature's size
  * @property {number} size         m, the creature's size (the larger side of its box in the first pose)
  * @property {number} progress     m the torso moves forward in one pass
  * @property {number} cameraStart  world x of the camera at the loop's first frame
@@ -209,12 +214,18 @@ export function findGaitLoop(t, options = {}) {
     const hi = Math.ceil(k * found.frames * (1 + LENGTH_SLACK));
     if (settle + lo >= t.frameCount) break;
     for (let length = lo; length <= hi; length++) {
-      for (let s = settle; s + length < t.frameCount; s++) {
-        const e = poseDistance(pp, s, s + length);
+      for (let s = Math.max(1, settle); s + length + 1 < t.frameCount; s++) {
+        // The seam joins frame s + length − 1 to frame s: the poses either
+        // side of it must match, and so must the motion through it (a pose
+        // passed on the way back matches too, moving the wrong way).
+        const e = Math.hypot(poseDistance(pp, s - 1, s + length - 1), poseDistance(pp, s, s + length), poseDistance(pp, s + 1, s + length + 1)) / Math.sqrt(3);
         // strictly better only: ties keep the fewest cycles and the earliest start
         if (!best || e < best.error) best = { error: e, start: s, length, cycles: k };
       }
     }
+  }
+  if (!best) {
+    throw new NoGaitCycleError(`no gait cycle: the pose's period is ${p.toFixed(3)} s, longer than what is left of the replay after the first ${o.settlingTime} s`);
   }
   const relative = best.error / size;
   if (relative > o.tolerance) {
@@ -231,7 +242,7 @@ export function findGaitLoop(t, options = {}) {
   for (let i = 0; i < best.length; i++) offset += torsoX(best.start + i) - (torsoX(best.start) + (progress * i) / best.length);
   return {
     startFrame: best.start, length: best.length, cycles: best.cycles, period: p, periodicity: found.score, duration: best.length * t.timeStep,
-    seamError: best.error, relativeSeamError: relative, size, progress,
+    seamError: poseDistance(pp, best.start, best.start + best.length), seamWindowError: best.error, relativeSeamError: relative, size, progress,
     cameraStart: torsoX(best.start) + offset / best.length, speed,
   };
 }
