@@ -44,6 +44,7 @@ describe('checkpoint and resume', () => {
     killed.push(r.signal);
     // a kill can also tear the last line mid-write: simulate the worst case
     appendFileSync(join(dir, 'generations.jsonl'), '{"generation": 99, "be');
+    appendFileSync(join(dir, 'elites.jsonl'), '{"generation": 99, "fi');
     r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '1'], cwd, dir, kills[2]);
     killed.push(r.signal);
     expect(killed.filter((s) => s === 'SIGKILL').length).toBeGreaterThanOrEqual(2); // the run was really killed
@@ -54,6 +55,9 @@ describe('checkpoint and resume', () => {
     expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
     expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
     expect(lines(dir)).toBe(60);
+    // every improved elite, once, as the uninterrupted run kept them (the evolution film's input)
+    expect(readFileSync(join(dir, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elites.jsonl'), 'utf8'));
+    expect(readFileSync(join(dir, 'elites.jsonl'), 'utf8').split('\n').filter(Boolean).length).toBeGreaterThan(1);
   });
 
   // Every optimizer beyond the GA, through the same kills, with a budget of
