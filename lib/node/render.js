@@ -112,6 +112,18 @@ export async function renderPngSequence(replay, outDir, options = {}) {
 }
 
 /**
+ * cairo's SVG, made deterministic and pixel-sized: cairo numbers its surfaces
+ * per process (the only part of the file that is not the drawing's), and
+ * sizes the image in points, which a browser shows at 4/3 of the pixels drawn.
+ * @param {Uint8Array} bytes
+ */
+function svgText(bytes) {
+  return new TextDecoder().decode(bytes)
+    .replace(/ id="surface\d+"/g, ' id="surface1"')
+    .replace(/(<svg[^>]*? width=")([\d.]+)pt(" height=")([\d.]+)pt"/, '$1$2$3$4"');
+}
+
+/**
  * Writes frame-00001.svg … into `outDir`: vector frames (node-canvas's SVG
  * surface), crisp at any size. Like the PNG sequence, the frames replace an
  * earlier sequence only once all are written.
@@ -130,8 +142,7 @@ export async function renderSvgSequence(replay, outDir, options = {}) {
   let frames = 0;
   try {
     for (const { index, canvas } of drawFrames(canvasLib, replay, { ...options, surface: 'svg' })) {
-      // cairo numbers its surfaces per process: the only part of the file that is not the drawing's
-      writeFileSync(join(tmp, svgFrameName(index)), String(canvas.toBuffer()).replace(/ id="surface\d+"/g, ' id="surface1"'));
+      writeFileSync(join(tmp, svgFrameName(index)), svgText(canvas.toBuffer()));
       frames += 1;
     }
     for (const old of readdirSync(outDir)) if (/^frame-\d+\.svg$/.test(old)) rmSync(join(outDir, old));
