@@ -13,7 +13,7 @@ import {
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
-  findGaitLoop, LOOP_DEFAULTS, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
+  findGaitLoop, LOOP_DEFAULTS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
@@ -62,6 +62,22 @@ function printGait(out, g) {
 
 function printFitness(out, f) {
   for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
+}
+
+/** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
+function gaitLoopOf(replay, file, tolerance) {
+  let loop;
+  try {
+    loop = findGaitLoop(replay.trajectory, { tolerance });
+  } catch (e) {
+    if (e instanceof SkelevoError) e.file ??= file;
+    throw e;
+  }
+  process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
+    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
+    + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${((loop.seamError / loop.size) * 100).toFixed(2)}% of the creature's size `
+    + `(${(loop.relativeSeamError * 100).toFixed(2)}% with the motion through the seam, tolerance ${(tolerance * 100).toFixed(1)}%)\n`);
+  return loop;
 }
 
 /** Library options by the flag that sets them, so that an error about one names what the user typed. */
@@ -274,19 +290,7 @@ program.command('render')
       ...(o.transparent ? { style: SPRITE_STYLE } : {}),
     };
     if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
-    if (o.loop) {
-      let loop;
-      try {
-        loop = findGaitLoop(replay.trajectory, { tolerance: o.seamTolerance });
-      } catch (e) {
-        if (e instanceof SkelevoError) e.file ??= file;
-        throw e;
-      }
-      options.loop = loop;
-      process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
-        + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
-        + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${(loop.relativeSeamError * 100).toFixed(2)}% of the creature's size\n`);
-    }
+    if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
     if (o.format === 'spritesheet') {
       const size = { width: o.width ?? 256, height: o.height ?? 256 };
       const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, ...size, columns: o.columns, transparent: !o.opaque });
@@ -309,6 +313,26 @@ program.command('render')
       const r = await renderGif(replay, gif, fileOptions);
       process.stdout.write(`wrote ${gif} (${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
     }
+  });
+
+program.command('export-animation')
+  .description('re-simulate an elite, check its fitness, and write its bones\' keyframes: animation.json (skelevo\'s format, docs/animation.md) and animation.spine.json (Spine JSON)')
+  .argument('<path>', 'elite.json, or a run directory (its elite.json)')
+  .requiredOption('--out <dir>', 'output directory')
+  .option('--loop', 'one seamless gait cycle, in place (as render --loop cuts it); refused when the motion has no cycle', false)
+  .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', (v) => real(0.0001, 1)(v), LOOP_DEFAULTS.tolerance)
+  .option('--position-tolerance <m>', 'keep only the keys needed to re-create every frame within this many metres (0: every frame)', (v) => real(0, 10)(v), 0)
+  .option('--rotation-tolerance <deg>', 'and within this many degrees (0: every frame)', (v) => real(0, 180)(v), 0)
+  .option('--scale <px>', 'Spine units per metre', positive, 100)
+  .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .action(async (path, o) => {
+    const file = runFile(path, 'elite.json');
+    const elite = readEliteFile(file);
+    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
+    const loop = o.loop ? gaitLoopOf(replay, file, o.seamTolerance) : null;
+    const r = writeAnimationFiles(replay, o.out, { loop, position: o.positionTolerance, rotation: (o.rotationTolerance * Math.PI) / 180, scale: o.scale });
+    process.stdout.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `
+      + `${r.keys} keys, ${r.spineKeys} Spine keys)\n`);
   });
 
 program.command('plot')

@@ -23,6 +23,7 @@ export { createController } from './controller.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
 export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from './loop.js';
+export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { trajectoryHash } from './trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './config.js';

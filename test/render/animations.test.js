@@ -240,7 +240,7 @@ describeWith(['canvas'], 'animation outputs', () => {
       const r = spawnSync(process.execPath, [BIN, 'render', join(dir, 'elite.json'), '--loop', '--out', join(dir, 'out'), '--width', '160', '--height', '90', '--fps', '10'], { encoding: 'utf8' });
       expect(r.stderr).toBe('');
       expect(r.status).toBe(0);
-      expect(r.stdout).toMatch(/^gait loop: frames \d+–\d+ of the replay .* seam pose error [\d.]+ mm = [\d.]+% of the creature's size\n/);
+      expect(r.stdout).toMatch(/^gait loop: frames \d+–\d+ of the replay .* seam pose error [\d.]+ mm = [\d.]+% of the creature's size \([\d.]+% with the motion through the seam, tolerance 5.0%\)\n/);
       expect(existsSync(join(dir, 'out', 'loop.gif'))).toBe(true);
       const sheet = spawnSync(process.execPath, [BIN, 'render', join(dir, 'elite.json'), '--loop', '--format', 'spritesheet', '--width', '64', '--height', '64', '--fps', '10', '--out', join(dir, 'sheet')], { encoding: 'utf8' });
       expect(sheet.status).toBe(0);
@@ -252,6 +252,20 @@ describeWith(['canvas'], 'animation outputs', () => {
       const render = spawnSync(process.execPath, [BIN, 'render', run, '--out', join(dir, 'r'), '--width', '80', '--height', '48', '--fps', '5'], { encoding: 'utf8' });
       expect(render.status).toBe(0);
       expect(existsSync(join(dir, 'r', 'replay.gif'))).toBe(true);
+    });
+
+    it('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', () => {
+      const dir = tmp();
+      const run = (out) => spawnSync(process.execPath, [BIN, 'export-animation', fixture('mudfish-natural'), '--loop', '--rotation-tolerance', '0.5', '--position-tolerance', '0.005', '--out', join(dir, out)], { encoding: 'utf8' });
+      const r = run('a');
+      expect(r.stderr).toBe('');
+      expect(r.status).toBe(0);
+      expect(r.stdout).toMatch(/\nwrote .*animation\.json and .*animation\.spine\.json \(5 bones, \d+ frames over [\d.]+ s; \d+ keys, \d+ Spine keys\)\n$/);
+      run('b');
+      for (const f of ['animation.json', 'animation.spine.json']) expect(readFileSync(join(dir, 'b', f), 'utf8')).toBe(readFileSync(join(dir, 'a', f), 'utf8'));
+      const doc = JSON.parse(readFileSync(join(dir, 'a', 'animation.json'), 'utf8'));
+      expect(doc).toMatchObject({ format: 'skelevo-animation', version: 1, tolerance: { position: 0.005 } });
+      expect(Object.keys(JSON.parse(readFileSync(join(dir, 'a', 'animation.spine.json'), 'utf8')).animations)).toEqual(['walk']);
     });
 
     it('render --loop of a creature that falls exits 2 with one line naming the file, and writes nothing', () => {
