@@ -16,13 +16,13 @@ function skelevo(args, cwd) {
 const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-cli-'));
 
 describe('skelevo CLI', () => {
-  it('evolve writes elite.json, generations.jsonl and config.json, and replay reproduces the elite exactly', () => {
+  it('evolve writes elite.json, elites.jsonl, generations.jsonl and config.json, and replay reproduces the elite exactly', () => {
     const dir = tmp();
     const r = skelevo(['evolve', '--preset', 'mudfish', '--generations', '4', '--seed', '2', '--out', 'run'], dir);
     expect(r.err).not.toMatch(/at .*\.js:\d+/); // no stack trace
     expect(r.code).toBe(0);
     expect(r.out).toMatch(/mudfish: elite fitness -?\d+\.\d+ from generation \d/);
-    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['checkpoint.json', 'config.json', 'elite.json', 'generations.jsonl']);
+    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl']);
 
     const lines = readFileSync(join(dir, 'run', 'generations.jsonl'), 'utf8').trim().split('\n').map(JSON.parse);
     expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);

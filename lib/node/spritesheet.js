@@ -18,8 +18,12 @@ import { VERSION } from '../version.js';
 /** Atlas side limit, px: what WebGL guarantees on phones (and TexturePacker's default). */
 export const MAX_ATLAS_SIDE = 8192;
 
-/** The style of a transparent sprite: the creature alone, no scenery, no text. */
-export const SPRITE_STYLE = Object.freeze({ scenery: false, background: 'rgba(0, 0, 0, 0)', labels: false });
+/**
+ * The style of a transparent sprite: the creature alone, no scenery, no
+ * text, framed closer than a replay (1.5 of its sizes tall, the ground near
+ * the frame's foot).
+ */
+export const SPRITE_STYLE = Object.freeze({ scenery: false, background: 'rgba(0, 0, 0, 0)', labels: false, viewHeight: 0, creatureViews: 1.5, groundShare: 0.06 });
 
 /**
  * @typedef {import('./render.js').DrawOptions & { columns?: number, transparent?: boolean, animation?: string }} SpriteSheetOptions

@@ -22,6 +22,7 @@
  * @property {number} groundShare  share of the image height below the ground line
  * @property {number} cameraLag    seconds the camera takes to catch up with the creature
  * @property {boolean} labels      draw the overlay and the distance labels
+ * @property {number} [creatureViews]  the view is at least this many times the creature's size tall (2.2)
  * @property {boolean} [scenery]  draw sky, ground, marks and lines (true); false: the creature alone on the background colour (a sprite)
  * @property {number} [textSize]   px of the distance labels (the overlay's is 15% larger); unset: from the image height
  */

@@ -56,7 +56,7 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
     }
     return lo;
   };
-  const metres = Math.max(style.viewHeight, creatureSize(t) * 2.2);
+  const metres = Math.max(style.viewHeight, creatureSize(t) * (style.creatureViews ?? 2.2));
   const scale = height / metres;
   return { frameCount, recordedFrame, scale, groundY: height * (1 - style.groundShare), width, height, fps };
 }
@@ -79,7 +79,7 @@ export function planLoopFrames(t, loop, { width, height, fps, style }) {
   const travel = Math.abs(loop.progress);
   // about a mark a metre, but a whole number of marks per loop
   const spacing = travel < 1e-3 ? 1 : travel < 0.5 ? travel * Math.ceil(0.5 / travel) : travel / Math.round(travel);
-  const metres = Math.max(style.viewHeight, creatureSize(t) * 2.2);
+  const metres = Math.max(style.viewHeight, creatureSize(t) * (style.creatureViews ?? 2.2));
   return {
     frameCount, recordedFrame, cameraAt, scale: height / metres, groundY: height * (1 - style.groundShare), width, height, fps,
     marks: { origin: loop.cameraStart, spacing },
