@@ -9,9 +9,10 @@ import { renderRunOptions } from '/studio/run-options.js';
 import { createFitnessChart } from '/studio/fitness-chart.js';
 import { createReplay } from '/studio/replay.js';
 import { createRuns } from '/studio/runs.js';
+import { createArchiveView } from '/studio/archive-view.js';
 
 // state shared with the browser tests
-const studio = window.studio = { doc: null, valid: false, generations: [], replay: null, framesDrawn: 0, run: null };
+const studio = window.studio = { doc: null, valid: false, generations: [], replay: null, framesDrawn: 0, run: null, archive: null };
 
 renderRunOptions(document.getElementById('run-options-fields'));
 const presets = await api('/api/presets');
@@ -20,7 +21,8 @@ const editor = createEditor({ presets, onChange: (doc, valid) => runs?.skeletonC
 const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getElementById('chart')), /** @type {HTMLSelectElement} */ (document.getElementById('chart-view')));
 chart.reset(null);
 const replay = createReplay();
-runs = createRuns({ editor, chart, replay });
+const archive = createArchiveView(replay);
+runs = createRuns({ editor, chart, replay, archive });
 
 // Nothing is lost by leaving: the drawing is kept and runs go on without the
 // page. Leaving asks first only when something would be: a drawing the

@@ -25,7 +25,7 @@ export function createReplay() {
   const size = autoSize(canvas, () => { if (shown) shown.plan = plan(shown.trajectory); drawNow(); });
   /** the run whose elites the list offers */
   let run = null;
-  /** @type {{ key: string, kind: 'run' | 'import', generation: number, fitness: any, goalReached?: boolean, name: string, runId?: string, reply?: any }[]} */
+  /** @type {{ key: string, kind: 'run' | 'import' | 'cell', generation: number, fitness: any, goalReached?: boolean, name: string, runId?: string, cell?: { index: number, label: string }, reply?: any }[]} */
   let entries = [];
   let imports = 0;
   /** the elite on the canvas, or null */
@@ -41,8 +41,11 @@ export function createReplay() {
   const plan = (t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
   const entryLabel = (e) => (e.kind === 'run'
     ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
-    : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
-  const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}` : `${e.name}, generation ${e.generation}, imported (not from a run)`);
+    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
+      : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
+  const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}`
+    : e.kind === 'cell' ? `${e.name}, archive cell ${e.cell.index} (${e.cell.label}) of run ${e.runId}`
+      : `${e.name}, generation ${e.generation}, imported (not from a run)`);
 
   function renderList(value) {
     const options = [];
@@ -55,6 +58,7 @@ export function createReplay() {
       options.push(g);
     };
     group(run ? `run ${run.id}` : 'run', entries.filter((e) => e.kind === 'run'));
+    group(run ? `archive of run ${run.id}` : 'archive', entries.filter((e) => e.kind === 'cell'));
     group('imported', entries.filter((e) => e.kind === 'import'));
     list.replaceChildren(...options);
     list.value = value;
@@ -91,7 +95,8 @@ export function createReplay() {
       renderList(entry.key);
     }
     try {
-      const reply = entry.reply ?? await api(runPath(entry.runId, `/elites/${entry.generation}`));
+      const reply = entry.reply ?? await api(runPath(entry.runId, entry.kind === 'cell' ? `/cells/${entry.cell.index}` : `/elites/${entry.generation}`));
+      if (entry.kind === 'cell' && typeof reply.generation === 'number') entry.generation = reply.generation;
       if (mine === token) show(entry, reply);
     } catch (err) {
       if (mine !== token) return;
@@ -155,7 +160,7 @@ export function createReplay() {
     const m = moment(i);
     drawFrame(size.ctx, {
       trajectory: t, frame: m.frame, cameraX: cameraAt(i), scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
-      overlay: [`${r.entry.name}, generation ${r.entry.generation}${r.entry.kind === 'run' ? '' : ' (imported)'}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
+      overlay: [`${r.entry.name}, ${r.entry.kind === 'cell' ? `archive cell ${r.entry.cell.index}, ` : ''}generation ${r.entry.generation}${r.entry.kind === 'import' ? ' (imported)' : ''}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
     }, STYLE);
     window.studio.framesDrawn += 1;
     if (i !== drawnIndex) {
@@ -254,6 +259,18 @@ export function createReplay() {
       entries = entries.filter((e) => e.kind === 'import');
       if (!shown || shown.entry.kind === 'run') clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
       else renderList(shown.entry.key);
+    },
+    /** Plays a cell of run `runId`'s archive (the run the page shows): the user picked it, so "follow the newest" lets go. */
+    play(runId, cell) {
+      if (run?.id !== runId) return;
+      const key = `cell:${cell.index}`;
+      let entry = entries.find((e) => e.key === key);
+      if (!entry) {
+        entry = { key, kind: /** @type {const} */ ('cell'), runId, name: run.creature, generation: 0, cell: { index: cell.index, label: cell.label }, fitness: { total: cell.fitness }, goalReached: cell.goalReached };
+        entries.push(entry);
+      }
+      follow.checked = false;
+      load(entry);
     },
     /** A run's improved elite (its `elite` event). */
     addElite(runId, e) {

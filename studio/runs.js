@@ -29,7 +29,7 @@ const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state}: 
  * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('/studio/fitness-chart.js').createFitnessChart>,
  *   replay: ReturnType<typeof import('/studio/replay.js').createReplay> }} o
  */
-export function createRuns({ editor, chart, replay }) {
+export function createRuns({ editor, chart, replay, archive }) {
   /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
   let shown = null;
   let starting = false;
@@ -83,6 +83,7 @@ export function createRuns({ editor, chart, replay }) {
     window.studio.run = null;
     chart.reset(null);
     replay.setRun(null);
+    archive.hide();
     refresh();
   }
 
@@ -97,6 +98,7 @@ export function createRuns({ editor, chart, replay }) {
     window.studio.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
     replay.setRun({ id: s.id, creature: s.creature ?? 'creature' });
+    if (LIVE.has(s.state)) archive.hide(); else archive.show(s.id);
     refresh();
     markShown();
     if (s.state === 'unreadable') return;
@@ -113,7 +115,7 @@ export function createRuns({ editor, chart, replay }) {
     });
     on('elite', (e) => replay.addElite(mine.id, e));
     on('state', (d) => { mine.state = d.state; refresh(); });
-    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); archive.show(mine.id); });
     on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
   }
 

@@ -14,6 +14,7 @@ import { createEliteDocument } from '../../elite.js';
 import { simulationOptions } from '../../config.js';
 import { HttpError } from './http-error.js';
 import { goalLevel } from './goal-level.js';
+import { readArchiveFile } from '../archive-files.js';
 import { runDirOf, holdsRun, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;
@@ -218,6 +219,17 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       const doc = runs.get(id)?.elite(generation) ?? eliteOnDisk(dirOf(id), generation);
       if (!doc) throw new HttpError(404, `run "${id}" has no elite from generation ${generation} (a run on disk keeps its best one only)`);
       return doc;
+    },
+    /**
+     * A MAP-Elites run's archive (archive.json, written when the run ends or
+     * stops), or a 404 for a run that has none.
+     */
+    archive(id) {
+      const run = runs.get(id);
+      if (run?.live()) throw new HttpError(404, `run "${id}" is still going: its archive is written when it ends`);
+      const file = join(dirOf(id), 'archive.json');
+      if (!existsSync(file)) throw new HttpError(404, `run "${id}" has no archive (only MAP-Elites runs write one)`);
+      return readArchiveFile(file);
     },
     pause(id) {
       const run = runs.get(id);

@@ -173,6 +173,16 @@ export async function startStudio(options = {}) {
       if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
       if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
+      if (req.method === 'GET' && action === 'archive' && n === undefined) {
+        // the cells without their elite documents: a page wants the map, then one cell at a time
+        const { cells, ...doc } = runs.archive(id);
+        return sendJson(res, 200, { ...doc, cells: cells.map((c) => ({ index: c.index, bin: c.bin, descriptor: c.descriptor, fitness: c.elite.fitness.total, goalReached: c.elite.goalReached })) });
+      }
+      if (req.method === 'GET' && action === 'cells' && n !== undefined) {
+        const cell = runs.archive(id).cells.find((c) => c.index === Number(n));
+        if (!cell) throw new HttpError(404, `run "${id}" has no elite in archive cell ${n}`);
+        return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: cell.elite, echo: true }));
+      }
       if (req.method === 'GET' && action === 'elites' && n !== undefined) {
         const doc = runs.elite(id, Number(n));
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: doc, echo: true }));

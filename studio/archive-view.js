@@ -1,0 +1,97 @@
+// A MAP-Elites run's archive: one button per cell of its behaviour space,
+// coloured by fitness and ringed where the cell reaches the goal; clicking
+// one plays that cell's elite in the replay. Buttons rather than a canvas, so
+// that every cell has a name a screen reader and a keyboard can reach.
+import { api, runPath } from '/studio/api.js';
+
+const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
+const fmt = (x) => (Math.abs(x) >= 1000 ? x.toFixed(0) : x.toFixed(1));
+
+/** viridis at t in [0, 1], coarsely: the heat map's colours (archive.png uses the same ramp). */
+function colour(t) {
+  const stops = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+  const x = Math.min(1, Math.max(0, t)) * (stops.length - 1);
+  const i = Math.min(stops.length - 2, Math.floor(x));
+  const f = x - i;
+  const c = stops[i].map((v, k) => Math.round(v + (stops[i + 1][k] - v) * f));
+  return { css: `rgb(${c.join(',')})`, dark: 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2] < 140 };
+}
+
+/**
+ * @param {{ play: (runId: string, cell: { index: number, label: string, fitness: number, goalReached: boolean }) => void }} replay
+ */
+export function createArchiveView(replay) {
+  const panel = $('archive-panel');
+  const grid = $('archive-grid');
+  let token = 0;
+
+  function hide() {
+    token += 1;
+    panel.hidden = true;
+    grid.replaceChildren();
+    window.studio.archive = null;
+  }
+
+  function render(runId, doc) {
+    const { names, bins } = doc.descriptor;
+    const label = (c) => names.map((n, i) => `${n} ${c.descriptor[i].toFixed(2)}`).join(', ');
+    const lo = Math.min(...doc.cells.map((c) => c.fitness));
+    const hi = Math.max(...doc.cells.map((c) => c.fitness));
+    const atGoal = doc.cells.filter((c) => c.goalReached).length;
+    $('archive-caption').textContent = `${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells filled (${(doc.coverage * 100).toFixed(0)} %), ${atGoal} reach the goal · `
+      + `${names.join(' × ')} · pick a cell to replay its elite`;
+    const button = (c) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = `cell${c.goalReached ? ' goal' : ''}`;
+      const { css, dark } = colour(hi > lo ? (c.fitness - lo) / (hi - lo) : 1);
+      b.style.background = css;
+      if (dark) b.classList.add('dark');
+      b.textContent = c.goalReached ? '◯' : '';
+      const text = `cell ${c.index}: ${label(c)}, fitness ${fmt(c.fitness)}${c.goalReached ? ' (goal)' : ''}`;
+      b.setAttribute('aria-label', text);
+      b.title = text;
+      b.dataset.cell = String(c.index);
+      b.onclick = () => replay.play(runId, { index: c.index, label: label(c), fitness: c.fitness, goalReached: c.goalReached });
+      return b;
+    };
+    if (bins.length === 2) {
+      // first measure across, second up, as archive.png draws it
+      grid.className = 'archive-grid';
+      grid.style.gridTemplateColumns = `repeat(${bins[0]}, minmax(0, 1fr))`;
+      const byBin = new Map(doc.cells.map((c) => [`${c.bin[0]},${c.bin[1]}`, c]));
+      const items = [];
+      for (let y = bins[1] - 1; y >= 0; y--) {
+        for (let x = 0; x < bins[0]; x++) {
+          const c = byBin.get(`${x},${y}`);
+          if (c) items.push(button(c));
+          else { const e = document.createElement('span'); e.className = 'cell empty'; items.push(e); }
+        }
+      }
+      grid.replaceChildren(...items);
+    } else {
+      grid.className = 'archive-list';
+      grid.style.gridTemplateColumns = '';
+      grid.replaceChildren(...[...doc.cells].sort((a, b) => b.fitness - a.fitness).map(button));
+    }
+    $('archive-axes').textContent = bins.length === 2 ? `across: ${names[0]} (${doc.descriptor.ranges[0].join('–')}) · up: ${names[1]} (${doc.descriptor.ranges[1].join('–')})` : '';
+    panel.hidden = false;
+    window.studio.archive = { runId, cells: doc.cells.length, coverage: doc.coverage, atGoal };
+  }
+
+  return {
+    hide,
+    /** Shows run `id`'s archive if it has one (a MAP-Elites run that has ended); hides the panel otherwise. */
+    async show(id) {
+      const mine = ++token;
+      let doc;
+      try {
+        doc = await api(runPath(id, '/archive'));
+      } catch {
+        if (mine === token) hide();
+        return;
+      }
+      if (mine === token) render(id, doc);
+    },
+  };
+}

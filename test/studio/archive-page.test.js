@@ -1,0 +1,76 @@
+// A MAP-Elites run in the studio, in Chromium: the optimizer is picked in the
+// form, and when the run ends its archive appears as one button per filled
+// cell; clicking one replays that cell's elite, named as such, to the fitness
+// the archive recorded for it. A GA run has no archive, and the panel hides.
+import { it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { readArchiveFile } from '../../lib/node/archive-files.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
+import { openPage, waitText, fitnessIn } from './page.js';
+
+describeWith(['chromium', 'canvas'], 'studio: a MAP-Elites run and its archive', () => {
+  let studio;
+  let browser;
+  let runsDir;
+  beforeAll(async () => {
+    runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-archive-'));
+    studio = await startStudio({ port: 0, runsDir, workers: 1 });
+    browser = await launchChromium();
+  }, 60_000);
+  afterAll(async () => { await browser?.close(); await studio?.close(); });
+
+  async function run(page, { optimizer, generations }) {
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '10');
+    await page.fill('#generations', String(generations));
+    await page.selectOption('#optimizer', optimizer);
+    await page.click('#start');
+    const status = await waitText(page, '#run-status', new RegExp(`^mudfish-[\\w-]+: finished · generation ${generations} of ${generations}`), 90_000);
+    return status.split(':')[0];
+  }
+
+  it('shows the archive of a finished MAP-Elites run, and replays the cell the user picks', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    const id = await run(page, { optimizer: 'map-elites', generations: 12 });
+    await page.waitForFunction(() => window.studio.archive);
+    const onDisk = readArchiveFile(join(runsDir, id, 'archive.json'));
+    // one button per filled cell, each named by its place in the behaviour space
+    const buttons = page.locator('#archive-grid button');
+    expect(await buttons.count()).toBe(onDisk.cells.length);
+    expect(await page.locator('#archive-grid .cell.empty').count()).toBe(100 - onDisk.cells.length);
+    expect(await page.textContent('#archive-caption')).toMatch(new RegExp(`^${onDisk.cells.length} of 100 cells filled`));
+    // the best cell, picked by its name
+    const best = [...onDisk.cells].sort((a, b) => b.elite.fitness.total - a.elite.fitness.total)[0];
+    const name = `cell ${best.index}: upright ${best.descriptor[0].toFixed(2)}, tilt ${best.descriptor[1].toFixed(2)}`;
+    await page.getByRole('button', { name: new RegExp(`^${name}`) }).click();
+    const caption = await waitText(page, '#replay-caption', new RegExp(`archive cell ${best.index} \\(upright [\\d.]+, tilt [\\d.]+\\) of run ${id}: fitness`));
+    // the replay reproduces what the archive recorded, and the list says which cell it is
+    expect(fitnessIn(caption).toFixed(1)).toBe(best.elite.fitness.total.toFixed(1));
+    const replayed = await page.evaluate(() => window.studio.replay);
+    expect(replayed.fitness.total).toBe(best.elite.fitness.total);
+    expect(await page.locator('#elites-list option:checked').textContent()).toMatch(new RegExp(`^archive cell ${best.index} `));
+    expect(await page.isChecked('#follow')).toBe(false);
+    // a cell the archive does not have is a one-line 404
+    const res = await fetch(`${studio.url}api/runs/${encodeURIComponent(id)}/cells/100000`);
+    expect(res.status).toBe(404);
+    expect((await res.json()).error).toBe(`run "${id}" has no elite in archive cell 100000`);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 180_000);
+
+  it('hides the archive for a run without one', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    const id = await run(page, { optimizer: 'ga', generations: 2 });
+    expect(await page.isHidden('#archive-panel')).toBe(true);
+    const res = await fetch(`${studio.url}api/runs/${encodeURIComponent(id)}/archive`);
+    expect(res.status).toBe(404);
+    expect((await res.json()).error).toBe(`run "${id}" has no archive (only MAP-Elites runs write one)`);
+    expect(await page.evaluate(() => window.studio.archive)).toBe(null);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+});
