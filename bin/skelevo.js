@@ -281,6 +281,9 @@ program.command('render')
       process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
       return;
     }
+    // flags that do not go together, before any simulating
+    if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
+    if (o.format !== 'spritesheet' && (o.columns || o.opaque)) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
     const file = runFile(path, 'elite.json');
     const elite = readEliteFile(file);
     const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
@@ -289,7 +292,6 @@ program.command('render')
       fps: o.fps, width: o.width ?? RENDER_DEFAULTS.width, height: o.height ?? RENDER_DEFAULTS.height, holdEnd: o.hold,
       ...(o.transparent ? { style: SPRITE_STYLE } : {}),
     };
-    if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
     if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
     if (o.format === 'spritesheet') {
       const size = { width: o.width ?? 256, height: o.height ?? 256 };
@@ -297,7 +299,6 @@ program.command('render')
       process.stdout.write(`wrote ${r.image} (${r.frames} frames of ${size.width}×${size.height} px in ${r.columns} columns, ${r.size.w}×${r.size.h} px) and ${r.atlas}\n`);
       return;
     }
-    if (o.columns || o.opaque) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
     if (o.format === 'svg') {
       const r = await renderSvgSequence(replay, o.out, options);
       process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.svg')} …\n`);

@@ -268,6 +268,23 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(Object.keys(JSON.parse(readFileSync(join(dir, 'a', 'animation.spine.json'), 'utf8')).animations)).toEqual(['walk']);
     });
 
+    it('render --transparent writes PNG frames of the creature alone; --format svg writes SVG frames; a GIF cannot be transparent', async () => {
+      const dir = tmp();
+      const args = (format, out, ...more) => [BIN, 'render', fixture('mudfish-natural'), '--loop', '--format', format, '--width', '80', '--height', '60', '--fps', '5', '--out', join(dir, out), ...more];
+      const png = spawnSync(process.execPath, args('png', 'png', '--transparent'), { encoding: 'utf8' });
+      expect(png.status).toBe(0);
+      const frame = await pngPixels(readFileSync(join(dir, 'png', 'frame-00001.png')));
+      expect(frame.data[3]).toBe(0); // the corner: no sky
+      expect(Math.max(...frame.data.filter((_, k) => k % 4 === 3))).toBe(255); // the creature
+      const svg = spawnSync(process.execPath, args('svg', 'svg'), { encoding: 'utf8' });
+      expect(svg.status).toBe(0);
+      expect(svg.stdout).toMatch(/wrote \d+ frames to .*frame-00001\.svg/);
+      expect(readdirSync(join(dir, 'svg')).every((f) => /^frame-\d{5}\.svg$/.test(f))).toBe(true);
+      const gif = spawnSync(process.execPath, args('gif', 'gif', '--transparent'), { encoding: 'utf8' });
+      expect(gif.status).toBe(2);
+      expect(gif.stderr).toMatch(/^skelevo: --transparent: is for PNG and SVG frames/);
+    });
+
     it('render --loop of a creature that falls exits 2 with one line naming the file, and writes nothing', () => {
       const dir = tmp();
       const r = spawnSync(process.execPath, [BIN, 'render', fixture('human-natural'), '--loop', '--out', join(dir, 'out')], { encoding: 'utf8' });
