@@ -12,6 +12,7 @@ import { readEliteFile } from '../lib/node/elite-file.js';
 import { loadEngine } from '../lib/node/engine-loader.js';
 import { replayElite } from '../lib/replay.js';
 import { ConfigError } from '../lib/errors.js';
+import { checkDocument } from '../lib/documents.js';
 
 const fixture = (name) => fileURLToPath(new URL(`./fixtures/elites/${name}.json`, import.meta.url));
 
@@ -74,6 +75,15 @@ describe('bone keyframes of a replay', () => {
     // in place: the torso starts and ends within the seam error of where it began
     const torso = doc.bones[0].keys;
     expect(Math.abs(torso.x.at(-1) - torso.x[0])).toBeLessThan(3 * loop.seamError + 1e-9);
+  });
+
+  it('writes documents that match schemas/animation.schema.json, with and without a loop', () => {
+    for (const doc of [keyframeAnimation(replay), keyframeAnimation(replay, { loop, position: 0.01, rotation: 0.01 })]) {
+      expect(checkDocument('animation', JSON.parse(JSON.stringify(doc)))).toBeTruthy();
+    }
+    const broken = JSON.parse(JSON.stringify(keyframeAnimation(replay)));
+    broken.bones[1].kind = 'triangle';
+    expect(() => checkDocument('animation', broken)).toThrow(expect.objectContaining({ path: 'bones[1].kind' }));
   });
 
   it('keeps fewer keys within a tolerance, and every frame re-created from them is within it', () => {
