@@ -24,7 +24,8 @@ export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, MAX_ATLAS_SIDE } from './node/spritesheet.js';
-export { readRunElites, renderFilm, runFile, FILM_DEFAULTS } from './node/film.js';
+export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/film.js';
+export { runFile } from './node/run-file.js';
 export { writeAnimationFiles } from './node/animation-files.js';
 export { plotGenerations, readGenerations, goalLevelOf } from './node/plot.js';
 export { CanvasMissingError } from './node/canvas.js';

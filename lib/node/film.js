@@ -4,7 +4,8 @@
 // elites.jsonl (lib/node/run.js writes one line per improvement); a run
 // from before that file has its last elite only (elite.json), and its film
 // is that one elite.
-import { existsSync, readFileSync, statSync, mkdirSync } from 'node:fs';
+import { existsSync, readFileSync, mkdirSync } from 'node:fs';
+import { runFile } from './run-file.js';
 import { join, dirname } from 'node:path';
 import { readEliteFile } from './elite-file.js';
 import { parseEliteDocument } from '../elite.js';
@@ -14,24 +15,11 @@ import { encodeGifFrames, GIF_HEAD, GIF_TRAILER, RENDER_DEFAULTS } from './rende
 import { renderThreads, renderChunks } from './render-threads.js';
 import { clipTrajectory } from '../trajectory.js';
 import { writeFileAtomic } from './files.js';
-import { ConfigError, FileFormatError, SkelevoError } from '../errors.js';
+import { ConfigError, FileFormatError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
 
 /** @type {Readonly<{ seconds: number, holdEnd: number, width: number, height: number, fps: number }>} s of each elite's replay, s of its last frame held */
 export const FILM_DEFAULTS = Object.freeze({ seconds: 2, holdEnd: 0.5, width: 480, height: 270, fps: 30 });
-
-/**
- * The file a run directory holds, or the path itself when it is a file:
- * `render` and `plot` take either.
- * @param {string} path
- * @param {string} name  the run file wanted: elite.json, generations.jsonl
- */
-export function runFile(path, name) {
-  if (!existsSync(path) || !statSync(path).isDirectory()) return path;
-  const file = join(path, name);
-  if (!existsSync(file)) throw new SkelevoError(`holds no ${name}: is it a run directory?`, { file: path });
-  return file;
-}
 
 /**
  * Every improved elite of a run directory, in order, as parsed elites.
