@@ -12,6 +12,7 @@ import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
+  CONTROLLER_NAMES, measureRobustness, disturbedReplay,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
   findGaitLoop, LOOP_DEFAULTS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
@@ -86,6 +87,7 @@ const FLAGS = {
   maxSteps: '--steps', motorStrength: '--motor-strength', stopAtGoal: '--stop-at-goal', engine: '--engine', workers: '--workers',
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
   optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
+  controller: '--controller', perturbTrain: '--perturb-train',
 };
 
 const program = new Command()
@@ -107,6 +109,9 @@ program.command('evolve')
   .option('--seed <s>', 'random seed, an integer', integer(0), DEFAULT_CONFIG.seed)
   .addOption(new Option('--optimizer <name>', 'the search: the report\'s genetic algorithm, CMA-ES, or MAP-Elites (an archive of many different gaits; see docs/optimizers.md)')
     .choices(['ga', 'cmaes', 'map-elites']).default(DEFAULT_CONFIG.optimizer))
+  .addOption(new Option('--controller <kind>', 'what drives the joints: the report\'s open loop, a central pattern generator with tilt feedback, or a small neural network (see docs/controllers.md); settings go in --config')
+    .choices(CONTROLLER_NAMES).default(DEFAULT_CONFIG.controller))
+  .option('--perturb-train <k>', 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits', integer(0))
   .option('--evaluations <n>', 'a budget of evaluations, for every optimizer: the run ends after the generation that reaches it (given alone, it is the only limit)', integer(1))
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
@@ -139,7 +144,7 @@ program.command('evolve')
       ...(o.config ? readConfigFile(o.config) : {}),
       ...pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
         ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection'],
-        ['optimizer', 'optimizer'], ['evaluations', 'evaluations']]),
+        ['optimizer', 'optimizer'], ['evaluations', 'evaluations'], ['controller', 'controller'], ['perturbTrain', 'perturbTrain']]),
     };
     // CMA-ES sizes its own population; --population sets its first one.
     if (config.optimizer === 'cmaes' && given('population')) {
@@ -173,7 +178,7 @@ program.command('evolve')
         onStart: (run) => {
           name = run.model.name;
           if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
-          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer} `
+          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer}${run.config.controller !== 'open-loop' ? ` and the ${run.config.controller} controller` : ''} `
             + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread'
               : o.workers === 'auto' ? `up to ${run.threads} worker threads (auto: the main thread until they pay)` : `${run.threads} worker threads`}, `
             + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
@@ -209,17 +214,28 @@ program.command('replay')
   .argument('<file>', 'elite.json')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
+  .option('--perturb <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal', integer(1))
+  .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
   .action(async (file, o) => {
     const r = await replayEliteFile(file, { engine: o.engine, gait: true });
     const { engine, elite } = r;
+    const robustness = o.perturb ? measureRobustness(elite, engine, { trials: o.perturb, seed: o.perturbSeed }) : null;
     if (o.json) {
       const { steps, goalReached, headTouched, maxDistance } = r.result;
       process.stdout.write(`${JSON.stringify({
-        creature: elite.model.name, fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
+        creature: elite.model.name, controller: elite.controller.kind, fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
         matches: r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
+        ...(robustness ? { robustness } : {}),
       })}\n`);
       return;
     }
+    const printRobustness = () => {
+      if (!robustness) return;
+      const { trials, reached, walked, seed, gait: g } = robustness;
+      process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays reached the goal (${((100 * reached) / trials).toFixed(0)}%), `
+        + `${walked} walking upright (seed ${seed})\n`);
+      process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
+    };
     const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
     if (!r.sameEngine) {
       process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
@@ -233,11 +249,13 @@ program.command('replay')
         process.stdout.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
       }
       process.stdout.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
+      printRobustness();
       return;
     }
     printFitness(process.stdout, r.result.fitness);
     printGait(process.stdout, r.result.gait);
     process.stdout.write('fitness matches the recording exactly\n');
+    printRobustness();
   });
 
 program.command('render')
@@ -265,10 +283,12 @@ program.command('render')
       if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
       return integer(1)(v);
     }, 'auto')
+  .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb`, after checking the undisturbed one', integer(1))
+  .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
   .action(async (path, o, cmd) => {
     const given = (k) => cmd.getOptionValueSource(k) === 'cli';
     if (o.film) {
-      for (const flag of ['loop', 'columns', 'opaque', 'transparent']) if (o[flag]) throw new SkelevoError('cannot be combined with --film', { path: `--${flag}` });
+      for (const flag of ['loop', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag]) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
       if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
       const { elites, complete } = readRunElites(path);
       if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
@@ -286,7 +306,14 @@ program.command('render')
     if (o.format !== 'spritesheet' && (o.columns || o.opaque)) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
     const file = runFile(path, 'elite.json');
     const elite = readEliteFile(file);
-    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
+    const engine = await engineForElite(elite, o.engine);
+    let replay = prepareReplay(elite, engine, { file });
+    if (o.perturbTrial) {
+      const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
+      replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
+      process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
+        + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
+    }
     /** @type {import('../lib/node/render.js').DrawOptions} */
     const options = {
       fps: o.fps, width: o.width ?? RENDER_DEFAULTS.width, height: o.height ?? RENDER_DEFAULTS.height, holdEnd: o.hold,
