@@ -307,7 +307,7 @@ program.command('render')
     const file = runFile(path, 'elite.json');
     const elite = readEliteFile(file);
     const engine = await engineForElite(elite, o.engine);
-    let replay = prepareReplay(elite, engine, { file });
+    let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial });
     if (o.perturbTrial) {
       const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
       replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
@@ -356,7 +356,7 @@ program.command('export-animation')
   .action(async (path, o) => {
     const file = runFile(path, 'elite.json');
     const elite = readEliteFile(file);
-    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
+    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file, pastTheGoal: o.loop });
     const loop = o.loop ? gaitLoopOf(replay, file, o.seamTolerance) : null;
     const r = writeAnimationFiles(replay, o.out, { loop, position: o.positionTolerance, rotation: (o.rotationTolerance * Math.PI) / 180, scale: o.scale });
     process.stdout.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `

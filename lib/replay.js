@@ -61,3 +61,32 @@ export function assertReplayMatches(r, { file, doing } = {}) {
   }
   throw new ReplayMismatchError(`fitness differs from the recording${doing ? `, ${doing}` : ''}: ${diff}${why.length ? ` (${why.join('; ')})` : ''}`, { file: file ?? r.elite.file });
 }
+
+/**
+ * An elite's motion continued past its goal line: the same simulation with
+ * the goal moved out of reach, so that it runs on to `maxSteps` (or until the
+ * profile ends it otherwise, e.g. a fall). A walker that reaches its goal in
+ * three seconds has barely settled into its gait by then; what a gait loop or
+ * an animation wants is the walk that would have gone on. Nothing the
+ * creature senses or the physics sees depends on the goal, so the motion up
+ * to the goal is the recorded one; this is checked, frame by frame, against
+ * `recorded`, and null is returned if it ever differs (a terrain or a
+ * controller that did depend on the goal), so callers fall back to the replay.
+ * @param {unknown} doc  an elite document, or what parseEliteDocument returned
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {import('./trajectory.js').Trajectory} recorded  the replay's own trajectory, every step recorded
+ * @param {{ file?: string }} [options]
+ * @returns {import('./trajectory.js').Trajectory | null}
+ */
+export function replayPastTheGoal(doc, engine, recorded, { file } = {}) {
+  const elite = parseEliteDocument(doc, { file });
+  const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
+  const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery: 1 });
+  if (!t || recorded.every !== 1 || t.bodies.length !== recorded.bodies.length || t.frameCount < recorded.frameCount) return null;
+  const n = recorded.frameCount;
+  for (let f = 0; f < n; f++) if (t.steps[f] !== recorded.steps[f]) return null;
+  const values = n * recorded.bodies.length * 3;
+  for (let i = 0; i < values; i++) if (t.poses[i] !== recorded.poses[i]) return null;
+  // the goal line stays where the creature's goal is: only the motion goes on
+  return { ...t, goalX: recorded.goalX };
+}

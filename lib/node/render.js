@@ -7,7 +7,7 @@
 import { mkdirSync, renameSync, rmSync, readdirSync, writeFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { loadCanvas } from './canvas.js';
-import { replayElite, assertReplayMatches } from '../replay.js';
+import { replayElite, replayPastTheGoal, assertReplayMatches } from '../replay.js';
 import { ConfigError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
 import { writeFileAtomic } from './files.js';
@@ -32,13 +32,17 @@ export { RENDER_DEFAULTS, pngFrameName, svgFrameName, gifPalette, quantize, colo
  * what its file says.
  * @param {unknown} doc  elite document (or what readEliteFile / parseEliteDocument returned)
  * @param {import('../physics-adapter.js').Engine} engine
- * @param {{ file?: string, allowMismatch?: boolean }} [options]
+ * @param {{ file?: string, allowMismatch?: boolean, pastTheGoal?: boolean }} [options]  pastTheGoal: the motion
+ *   as it would go on past the goal line, for cutting a gait loop (the recorded fitness is still checked)
  * @returns {Replay}
  */
-export function prepareReplay(doc, engine, { file, allowMismatch = false } = {}) {
+export function prepareReplay(doc, engine, { file, allowMismatch = false, pastTheGoal = false } = {}) {
   const r = replayElite(doc, engine, { file, recordEvery: 1 });
   if (!allowMismatch) assertReplayMatches(r, { file, doing: 'not rendering' });
-  return { trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness };
+  // a gait loop is cut from the walk as it would go on past the goal line
+  // (lib/replay.js replayPastTheGoal); the recorded motion if that differs
+  const trajectory = (pastTheGoal && replayPastTheGoal(r.elite, engine, r.result.trajectory, { file })) || r.result.trajectory;
+  return { trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness };
 }
 
 function checkOptions(o) {
