@@ -80,6 +80,11 @@ function createWorld(box2d, def) {
     b2World, b2Vec2, b2BodyDef, b2FixtureDef, b2PolygonShape, b2CircleShape, b2EdgeShape, b2ChainShape,
     b2RevoluteJointDef, b2_dynamicBody, getPointer, getCache, castObject, b2RevoluteJoint,
   } = box2d;
+  const {
+    _emscripten_bind_b2Body_GetContactList_0: rawContactList, _emscripten_bind_b2ContactEdge_get_next_0: rawEdgeNext,
+    _emscripten_bind_b2ContactEdge_get_other_0: rawEdgeOther, _emscripten_bind_b2ContactEdge_get_contact_0: rawEdgeContact,
+    _emscripten_bind_b2Contact_IsTouching_0: rawIsTouching,
+  } = box2d;
   checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
   const { timeStep, velocityIterations, positionIterations } = def;
 
@@ -136,16 +141,15 @@ function createWorld(box2d, def) {
 
   // Walks the body's contact edges: creature bodies make contacts only with
   // static bodies (the ground and the obstacles), never with each other.
+  // Through the binding's raw glue functions, which take and return
+  // pointers: the wrapped methods build a JS object per edge and per
+  // contact, and the closed-loop controllers read every bone, every step.
   function touching(b, obstaclesOnly) {
     const g = ground ? getPointer(ground) : -1;
     const o = obstacles ? getPointer(obstacles) : -1;
-    for (let edge = b.GetContactList(); getPointer(edge) !== 0; edge = edge.get_next()) {
-      track(edge);
-      const c = edge.get_contact();
-      track(c);
-      if (!c.IsTouching()) continue;
-      const other = getPointer(edge.get_other());
-      if (other === o || (!obstaclesOnly && other === g)) return true;
+    for (let edge = rawContactList(getPointer(b)); edge !== 0; edge = rawEdgeNext(edge)) {
+      const other = rawEdgeOther(edge);
+      if ((other === o || (!obstaclesOnly && other === g)) && rawIsTouching(rawEdgeContact(edge))) return true;
     }
     return false;
   }
@@ -271,6 +275,14 @@ function createWorld(box2d, def) {
 
     isTouchingObstacle(id) {
       return touching(body(id, 'isTouchingObstacle'), true);
+    },
+
+    applyImpulse(id, ix, iy) {
+      const b = body(id, 'applyImpulse');
+      checkFinite('applyImpulse', { ix, iy });
+      const v = new b2Vec2(ix, iy);
+      b.ApplyLinearImpulseToCenter(v, true);
+      box2d.destroy(v);
     },
 
     step() {

@@ -12,7 +12,9 @@ import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, TERRAIN_KINDS, TASK_NAMES, withTerrain, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
+  CONTROLLER_NAMES, measureRobustness, disturbedReplay,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
+  findGaitLoop, LOOP_DEFAULTS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
@@ -63,6 +65,22 @@ function printFitness(out, f) {
   for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
 }
 
+/** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
+function gaitLoopOf(replay, file, tolerance) {
+  let loop;
+  try {
+    loop = findGaitLoop(replay.trajectory, { tolerance });
+  } catch (e) {
+    if (e instanceof SkelevoError) e.file ??= file;
+    throw e;
+  }
+  process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
+    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
+    + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${((loop.seamError / loop.size) * 100).toFixed(2)}% of the creature's size `
+    + `(${(loop.relativeSeamError * 100).toFixed(2)}% with the motion through the seam, tolerance ${(tolerance * 100).toFixed(1)}%)\n`);
+  return loop;
+}
+
 /** Library options by the flag that sets them, so that an error about one names what the user typed. */
 const FLAGS = {
   seed: '--seed', generations: '--generations', populationSize: '--population', mutationRate: '--mutation-rate', elites: '--elites',
@@ -70,6 +88,7 @@ const FLAGS = {
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
   optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
   terrain: '--terrain', terrainSeed: '--terrain-seed', task: '--task', terrainSamples: '--terrain-samples',
+  controller: '--controller', perturbTrain: '--perturb-train',
 };
 
 const program = new Command()
@@ -91,6 +110,9 @@ program.command('evolve')
   .option('--seed <s>', 'random seed, an integer', integer(0), DEFAULT_CONFIG.seed)
   .addOption(new Option('--optimizer <name>', 'the search: the report\'s genetic algorithm, CMA-ES, or MAP-Elites (an archive of many different gaits; see docs/optimizers.md)')
     .choices(['ga', 'cmaes', 'map-elites']).default(DEFAULT_CONFIG.optimizer))
+  .addOption(new Option('--controller <kind>', 'what drives the joints: the report\'s open loop, a central pattern generator with tilt feedback, or a small neural network (see docs/controllers.md); settings go in --config')
+    .choices(CONTROLLER_NAMES).default(DEFAULT_CONFIG.controller))
+  .option('--perturb-train <k>', 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits', integer(0))
   .option('--evaluations <n>', 'a budget of evaluations, for every optimizer: the run ends after the generation that reaches it (given alone, it is the only limit)', integer(1))
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
@@ -127,7 +149,8 @@ program.command('evolve')
       ...(o.config ? readConfigFile(o.config) : {}),
       ...pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
         ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection'],
-        ['task', 'task'], ['terrainSamples', 'terrainSamples'], ['optimizer', 'optimizer'], ['evaluations', 'evaluations']]),
+        ['task', 'task'], ['terrainSamples', 'terrainSamples'], ['optimizer', 'optimizer'], ['evaluations', 'evaluations'],
+        ['controller', 'controller'], ['perturbTrain', 'perturbTrain']]),
     };
     // CMA-ES sizes its own population; --population sets its first one.
     if (config.optimizer === 'cmaes' && given('population')) {
@@ -167,7 +190,7 @@ program.command('evolve')
         onStart: (run) => {
           name = run.model.name;
           if (run.archived) process.stderr.write(`moved the earlier run's files to ${run.archived}\n`);
-          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer} `
+          if (!o.quiet) process.stderr.write(`evolving ${run.model.name} (${run.model.joints.length} joints, goal ${run.model.goal.distance} m) with ${run.config.optimizer}${run.config.controller !== 'open-loop' ? ` and the ${run.config.controller} controller` : ''} `
             + `with ${run.engine.name} ${run.engine.version} on ${o.queue ? `queue workers via ${redactUrl(o.queue)}` : run.threads === 1 ? 'the main thread'
               : o.workers === 'auto' ? `up to ${run.threads} worker threads (auto: the main thread until they pay)` : `${run.threads} worker threads`}, `
             + `${run.resumed ? `resuming from its checkpoint in ${run.outDir}` : `seed ${run.config.seed}, into ${run.outDir}`}\n`);
@@ -204,6 +227,8 @@ program.command('replay')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
   .option('--terrain-seed <s>', 'replay on the elite\'s kind of terrain with this seed, an unseen track: says how it does there (no check against the recording)', integer(0))
+  .option('--perturb <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal', integer(1))
+  .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
   .action(async (file, o) => {
     let r;
     try {
@@ -215,20 +240,30 @@ program.command('replay')
     const { engine, elite } = r;
     const spec = elite.model.world.terrain;
     const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };
+    const robustness = o.perturb ? measureRobustness(elite, engine, { trials: o.perturb, seed: o.perturbSeed }) : null;
     if (o.json) {
       const { steps, goalReached, headTouched, maxDistance } = r.result;
       process.stdout.write(`${JSON.stringify({
-        creature: elite.model.name, task: elite.config.task, terrain, unseen: r.unseen,
+        creature: elite.model.name, controller: elite.controller.kind, task: elite.config.task, terrain, unseen: r.unseen,
         fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
         matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
+        ...(robustness ? { robustness } : {}),
       })}\n`);
       return;
     }
+    const printRobustness = () => {
+      if (!robustness) return;
+      const { trials, reached, walked, seed, gait: g } = robustness;
+      process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays reached the goal (${((100 * reached) / trials).toFixed(0)}%), `
+        + `${walked} walking upright (seed ${seed})\n`);
+      process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
+    };
     if (r.unseen) {
       process.stdout.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
         + `${elite.config.task === 'distance' ? 'goal' : `task ${elite.config.task}`} ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
       printFitness(process.stdout, r.result.fitness);
       printGait(process.stdout, r.result.gait);
+      printRobustness();
       return;
     }
     const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
@@ -244,21 +279,32 @@ program.command('replay')
         process.stdout.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
       }
       process.stdout.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
+      printRobustness();
       return;
     }
     printFitness(process.stdout, r.result.fitness);
     printGait(process.stdout, r.result.gait);
     process.stdout.write('fitness matches the recording exactly\n');
+    printRobustness();
   });
 
 program.command('render')
-  .description('re-simulate an elite, check its fitness, and render it to PNG frames and/or an animated GIF')
-  .argument('<file>', 'elite.json')
+  .description('re-simulate an elite, check its fitness, and render it: PNG or SVG frames, an animated GIF, or a sprite sheet; '
+    + 'with --loop one seamless gait cycle in place; with --film every improved elite of a run')
+  .argument('<path>', 'elite.json, or a run directory (its elite.json)')
   .requiredOption('--out <dir>', 'output directory')
-  .addOption(new Option('--format <format>', 'what to write').choices(['png', 'gif', 'both']).default('gif'))
+  .addOption(new Option('--format <format>', 'what to write: PNG frames, a GIF, both, SVG frames, or a sprite sheet (PNG atlas + TexturePacker JSON hash)')
+    .choices(['png', 'gif', 'both', 'svg', 'spritesheet']).default('gif'))
+  .option('--loop', 'one seamless gait cycle (or a few) in place, camera moving with the torso; refused when the motion has no cycle', false)
+  .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', (v) => real(0.0001, 1)(v), LOOP_DEFAULTS.tolerance)
+  .option('--film', 'every improved elite of the run directory, in order, labelled with generation and fitness, into film.gif', false)
+  .option('--film-seconds <s>', 'with --film: seconds of each elite\'s replay', positive, FILM_DEFAULTS.seconds)
   .option('--fps <n>', 'frames per second of simulated time', integer(1), RENDER_DEFAULTS.fps)
-  .option('--width <px>', 'image width', integer(16), RENDER_DEFAULTS.width)
-  .option('--height <px>', 'image height', integer(16), RENDER_DEFAULTS.height)
+  .option('--width <px>', 'image (or sprite frame) width', integer(16))
+  .option('--height <px>', 'image (or sprite frame) height', integer(16))
+  .option('--columns <n>', 'sprite sheet: frames per row (default: a near-square atlas)', integer(1))
+  .option('--opaque', 'sprite sheet: draw the sky and ground behind each frame (default: the creature alone, on transparency)', false)
+  .option('--transparent', 'PNG and SVG frames: the creature alone, on transparency', false)
   .option('--hold <s>', 'seconds to hold the last frame', (v) => real(0, 60)(v), RENDER_DEFAULTS.holdEnd)
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number',
@@ -267,29 +313,95 @@ program.command('render')
       if (!/^\s*\d+\s*$/.test(v)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", got "${v}"`);
       return integer(1)(v);
     }, 'auto')
-  .action(async (file, o) => {
+  .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb`, after checking the undisturbed one', integer(1))
+  .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
+  .action(async (path, o, cmd) => {
+    const given = (k) => cmd.getOptionValueSource(k) === 'cli';
+    if (o.film) {
+      for (const flag of ['loop', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag]) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
+      if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
+      const { elites, complete } = readRunElites(path);
+      if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
+      const engine = await engineForElite(elites.at(-1), o.engine);
+      const file = join(o.out, 'film.gif');
+      const r = await renderFilm(elites, engine, file, {
+        seconds: o.filmSeconds, fps: o.fps, threads: o.threads, ...(given('hold') ? { holdEnd: o.hold } : {}),
+        ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}),
+      });
+      process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+      return;
+    }
+    // flags that do not go together, before any simulating
+    if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
+    if (o.format !== 'spritesheet' && (o.columns || o.opaque)) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
+    const file = runFile(path, 'elite.json');
     const elite = readEliteFile(file);
-    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file });
-    const options = { fps: o.fps, width: o.width, height: o.height, holdEnd: o.hold, threads: o.threads };
+    const engine = await engineForElite(elite, o.engine);
+    let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial });
+    if (o.perturbTrial) {
+      const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
+      replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
+      process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
+        + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
+    }
+    /** @type {import('../lib/node/render.js').DrawOptions} */
+    const options = {
+      fps: o.fps, width: o.width ?? RENDER_DEFAULTS.width, height: o.height ?? RENDER_DEFAULTS.height, holdEnd: o.hold,
+      ...(o.transparent ? { style: SPRITE_STYLE } : {}),
+    };
+    if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
+    if (o.format === 'spritesheet') {
+      const size = { width: o.width ?? 256, height: o.height ?? 256 };
+      const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, ...size, columns: o.columns, transparent: !o.opaque });
+      process.stdout.write(`wrote ${r.image} (${r.frames} frames of ${size.width}×${size.height} px in ${r.columns} columns, ${r.size.w}×${r.size.h} px) and ${r.atlas}\n`);
+      return;
+    }
+    if (o.format === 'svg') {
+      const r = await renderSvgSequence(replay, o.out, options);
+      process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.svg')} …\n`);
+      return;
+    }
+    const fileOptions = { ...options, threads: o.threads };
     if (o.format !== 'gif') {
-      const r = await renderPngSequence(replay, o.out, options);
+      const r = await renderPngSequence(replay, o.out, fileOptions);
       process.stdout.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.png')} …\n`);
     }
     if (o.format !== 'png') {
-      const gif = join(o.out, 'replay.gif');
-      const r = await renderGif(replay, gif, options);
+      const gif = join(o.out, o.loop ? 'loop.gif' : 'replay.gif');
+      const r = await renderGif(replay, gif, fileOptions);
       process.stdout.write(`wrote ${gif} (${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
     }
   });
 
+program.command('export-animation')
+  .description('re-simulate an elite, check its fitness, and write its bones\' keyframes: animation.json (skelevo\'s format, docs/animation.md) and animation.spine.json (Spine JSON)')
+  .argument('<path>', 'elite.json, or a run directory (its elite.json)')
+  .requiredOption('--out <dir>', 'output directory')
+  .option('--loop', 'one seamless gait cycle, in place (as render --loop cuts it); refused when the motion has no cycle', false)
+  .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', (v) => real(0.0001, 1)(v), LOOP_DEFAULTS.tolerance)
+  .option('--position-tolerance <m>', 'keep only the keys needed to re-create every frame within this many metres (0: every frame)', (v) => real(0, 10)(v), 0)
+  .option('--rotation-tolerance <deg>', 'and within this many degrees (0: every frame)', (v) => real(0, 180)(v), 0)
+  .option('--scale <px>', 'Spine units per metre', positive, 100)
+  .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+  .action(async (path, o) => {
+    const file = runFile(path, 'elite.json');
+    const elite = readEliteFile(file);
+    const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file, pastTheGoal: o.loop });
+    const loop = o.loop ? gaitLoopOf(replay, file, o.seamTolerance) : null;
+    const r = writeAnimationFiles(replay, o.out, { loop, position: o.positionTolerance, rotation: (o.rotationTolerance * Math.PI) / 180, scale: o.scale });
+    process.stdout.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `
+      + `${r.keys} keys, ${r.spineKeys} Spine keys)\n`);
+  });
+
 program.command('plot')
   .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
-  .argument('<file>', 'generations.jsonl')
+  .argument('<path>', 'generations.jsonl, or a run directory (its generations.jsonl)')
   .requiredOption('--out <file>', 'PNG file to write')
   .option('--width <px>', 'image width', integer(100), 900)
   .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
   .option('--title <text>', 'chart title', 'fitness per generation')
-  .action(async (file, o) => {
+  .action(async (path, o) => {
+    const file = runFile(path, 'generations.jsonl');
     const generations = readGenerations(file);
     await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file) });
     process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);

@@ -9,6 +9,7 @@ import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js'
 import { resolveCmaesSettings } from './optimizers/cmaes.js';
 import { resolveMapElitesSettings } from './optimizers/map-elites.js';
 import { GAIT_MEASURES } from './gait-descriptors.js';
+import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from './controllers/index.js';
 
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
 const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
@@ -41,6 +42,12 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  * @property {import('./optimizers/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
  * @property {import('./optimizers/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
  *   optimizer map-elites)
+ * @property {'open-loop' | 'cpg' | 'neural'} controller  what drives the joints (default: the report's open loop;
+ *   lib/controllers/, docs/controllers.md)
+ * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
+ * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)
+ * @property {number} [perturbTrain]  score each individual by the worst of this many disturbed trials
+ *   (lib/perturbation.js); absent or 0: one undisturbed trial, the report's
  */
 
 /** @type {Readonly<RunConfig>} */
@@ -63,6 +70,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   task: 'distance',
   terrainSamples: SIMULATION_DEFAULTS.terrainSamples,
   optimizer: 'ga',
+  controller: DEFAULT_CONTROLLER,
 });
 
 const RULES = {
@@ -87,6 +95,10 @@ const RULES = {
   evaluations: integerIn(1),
   cmaes: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   mapElites: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  controller: oneOf(CONTROLLER_NAMES),
+  cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  perturbTrain: integerIn(0, 1000),
 };
 
 /**
@@ -127,6 +139,7 @@ export function resolveConfig(options = {}, { file } = {}) {
       throw new ConfigError(`settings of an optimizer this run does not use (its optimizer is "${config.optimizer}")`, { path: key, file });
     }
   }
+  resolveControllerConfig(config, options, { file });
   // A budget given alone is the only limit: no generation evaluates fewer
   // than one individual, so the generation limit cannot bind before it.
   if (options.evaluations !== undefined && options.generations === undefined) config.generations = config.evaluations;
@@ -136,12 +149,19 @@ export function resolveConfig(options = {}, { file } = {}) {
   return /** @type {RunConfig} */ (config);
 }
 
-/** The simulation options a config implies. */
+/** The simulation options a config implies (the report's controller, one undisturbed trial, the distance task and one terrain sample add none). */
 export function simulationOptions(config) {
-  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights, task, terrainSamples } = config;
-  const options = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights, task, terrainSamples };
+  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
+  /** @type {Record<string, any> & { timeStep: number }} */
+  const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  // the distance task on one track adds none either
+  if ((config.task ?? 'distance') !== 'distance') sim.task = config.task;
+  if ((config.terrainSamples ?? 1) !== 1) sim.terrainSamples = config.terrainSamples;
   // MAP-Elites places individuals by behaviour measured where they are
   // simulated: the names travel with the simulation settings to every worker.
   const names = config.optimizer === 'map-elites' ? config.mapElites?.descriptor?.names : undefined;
-  return names?.some((n) => Object.hasOwn(GAIT_MEASURES, n)) ? { ...options, descriptor: [...names] } : options;
+  if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n))) sim.descriptor = [...names];
+  if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
+  if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
+  return sim;
 }

@@ -20,8 +20,14 @@ export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './optimizers/desc
 export { createGeneSpace } from './optimizers/gene-space.js';
 export { createBoundTransform } from './optimizers/bound-transform.js';
 export { createController } from './controller.js';
+export { CONTROLLERS, CONTROLLER_NAMES, DEFAULT_CONTROLLER, controllerGenes, controllerSpec, createControllerFor, validateControllerChromosome } from './controllers/index.js';
+export { randomGenes, validateGenes } from './chromosome.js';
+export { drawPerturbations, PERTURBATION_DEFAULTS } from './perturbation.js';
+export { measureRobustness, disturbedReplay, walks, WALK } from './robustness.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait.js';
+export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from './loop.js';
+export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulate.js';
 export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';
 export { terrainFor, withTerrain, sampleSeeds } from './terrain/model.js';

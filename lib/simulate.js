@@ -3,7 +3,9 @@
 // score it, free the world. Engine access goes only through the adapter
 // contract (physics-adapter.js); which terms are scored, and when an
 // evaluation ends, is the profile's (lib/fitness/).
-import { createController } from './controller.js';
+import { createControllerFor } from './controllers/index.js';
+import { createSenses } from './controllers/senses.js';
+import { drawPerturbations } from './perturbation.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveScoring } from './fitness/index.js';
 import { resolveTask } from './tasks.js';
 import { termContext } from './fitness/terms.js';
@@ -31,6 +33,9 @@ import { refuseUnknown } from './options.js';
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
  * @property {string[]} [descriptor]     behaviour measures to compute from the gait (result.descriptor;
  *   lib/gait-descriptors.js), for MAP-Elites
+ * @property {import('./controllers/index.js').ControllerSpec} [controller]  what drives the joints (absent: the report's open loop)
+ * @property {import('./perturbation.js').Perturbation} [perturbation]  disturb this trial
+ * @property {{ trials: number, seed: number }} [perturbTrain]  score the worst of this many disturbed trials
  */
 
 export const SIMULATION_DEFAULTS = Object.freeze({
@@ -45,7 +50,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait', 'descriptor']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -81,11 +86,12 @@ export function motorTorques(model, motorStrength) {
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {{ lower: ArrayLike<number>, upper: ArrayLike<number> }} limits  per joint
  * @param {number[]} torques  per joint
+ * @param {number} [frictionScale]  factor on every contact's friction (a disturbance; see lib/perturbation.js)
  * @param {import('./terrain/index.js').Terrain | null} [terrain]  null: the plane y = 0
  * @returns {{ bodies: number[], head: number, joints: number[] }}
  */
-export function buildCreature(world, model, limits, torques, terrain = null) {
-  const friction = model.world.groundFriction;
+export function buildCreature(world, model, limits, torques, frictionScale = 1, terrain = null) {
+  const friction = frictionScale === 1 ? model.world.groundFriction : model.world.groundFriction * frictionScale * frictionScale;
   if (!terrain) world.addGround({ friction });
   else {
     world.addTerrain({ points: terrain.ground, friction });
@@ -122,9 +128,9 @@ export function buildCreature(world, model, limits, torques, terrain = null) {
  * @property {string} [failed]       why the evaluation failed, if it did
  * @property {import('./trajectory.js').Trajectory} [trajectory]
  * @property {import('./gait.js').GaitMetrics} [gait]  with options.gait
+ * @property {number[]} [descriptor]  with options.descriptor: one number per name, NaN for a name that is not a gait measure
  * @property {{ seed: number | null, goalReached: boolean, total: number, maxDistance: number, steps: number }[]} [samples]
  *   with terrainSamples > 1: each terrain seed's own outcome
- * @property {number[]} [descriptor]  with options.descriptor: one number per name, NaN for a name that is not a gait measure
  */
 
 /**
@@ -141,6 +147,7 @@ export function buildCreature(world, model, limits, torques, terrain = null) {
  */
 export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
+  if (options.perturbTrain?.trials > 0) return worstTrial(engine, model, chromosome, options);
   const o = { ...SIMULATION_DEFAULTS, ...options };
   // Weights the caller left out (a task's terms, say) are the profile's own.
   const scoring = resolveScoring(o.fitness, o.task);
@@ -182,13 +189,13 @@ function simulateOn(engine, model, chromosome, o, seed) {
   const profile = resolveScoring(o.fitness, o.task);
   const task = resolveTask(o.task);
   const terrain = terrainFor(model, seed);
-  const controller = createController(chromosome);
+  const controller = createControllerFor(model, o.controller, chromosome);
   const world = engine.createWorld({
     gravity: model.world.gravity, timeStep: o.timeStep,
     velocityIterations: o.velocityIterations, positionIterations: o.positionIterations,
   });
   try {
-    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), terrain);
+    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), o.perturbation?.frictionScale, terrain);
     const { joints } = creature;
     const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain) : null;
     // Each joint's angle and speed after the last step: what the controller
@@ -212,12 +219,26 @@ function simulateOn(engine, model, chromosome, o, seed) {
     };
     const goal = model.goal.distance;
     let failed;
+    // A closed-loop controller senses the world before each step and writes
+    // every motor's speed; the report's is called per joint, as it always was.
+    const closed = 'drive' in controller ? controller : null;
+    const open = /** @type {import('./controllers/index.js').OpenLoopController} */ (controller);
+    const senses = closed && createSenses(world, creature, closed.needs, { bones: model.bones.length, timeStep: o.timeStep, angles, speeds });
+    const motors = new Float64Array(joints.length);
+    const pushStep = o.perturbation ? o.perturbation.pushStep : -1;
     probe.start();
     readJoints();
     recorder?.capture(world, creature.bodies, 0, false);
 
     while (m.step < o.maxSteps) {
-      for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], controller.update(j, angles[j], speeds[j]));
+      if (closed === null) {
+        for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], open.update(j, angles[j], speeds[j]));
+      } else {
+        senses.read();
+        closed.drive(senses, motors);
+        for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
+      }
+      if (m.step === pushStep) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);
       world.step();
       readJoints();
       probe.afterStep(goal);
@@ -249,4 +270,24 @@ function simulateOn(engine, model, chromosome, o, seed) {
   } finally {
     world.destroy();
   }
+}
+
+/**
+ * Scores a chromosome by the worst of several disturbed trials (the first of
+ * equals): a gait bred on it has to survive every one of them.
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {ArrayLike<number>} chromosome
+ * @param {Partial<SimulationOptions>} options  with perturbTrain
+ * @returns {SimulationResult}
+ */
+function worstTrial(engine, model, chromosome, options) {
+  const { perturbTrain, ...rest } = options;
+  const timeStep = options.timeStep ?? SIMULATION_DEFAULTS.timeStep;
+  let worst = null;
+  for (const perturbation of drawPerturbations(model, { trials: perturbTrain.trials, seed: perturbTrain.seed, timeStep, stream: 'train' })) {
+    const r = simulate(engine, model, chromosome, { ...rest, perturbation });
+    if (worst === null || r.fitness.total < worst.fitness.total) worst = r;
+  }
+  return /** @type {SimulationResult} */ (worst);
 }
