@@ -80,6 +80,10 @@ export function assertReplayMatches(r, { file, doing } = {}) {
  */
 export function replayPastTheGoal(doc, engine, recorded, { file } = {}) {
   const elite = parseEliteDocument(doc, { file });
+  // Terrain is laid out to its goal line and a margin past it: moving the
+  // goal would move (or multiply) the ground, so only flat ground goes on.
+  const terrain = /** @type {any} */ (elite.model.world).terrain;
+  if (terrain && terrain.kind !== 'flat') return null;
   const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
   const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery: 1 });
   if (!t || recorded.every !== 1 || t.bodies.length !== recorded.bodies.length || t.frameCount < recorded.frameCount) return null;
