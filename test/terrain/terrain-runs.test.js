@@ -150,18 +150,20 @@ describe('terrain and tasks with every optimizer', () => {
   it.each([
     ['cmaes', { optimizer: 'cmaes', evaluations: 60 }],
     ['map-elites', { optimizer: 'map-elites', evaluations: 60 }],
-  ])('%s breeds on stairs over 2 seeds for the climb task: the same on 1 and 2 workers, and replays exactly', async (name, opt) => {
+    ['ga', { optimizer: 'ga', generations: 3, populationSize: 10, controller: 'cpg' }],
+    ['ga', { optimizer: 'ga', generations: 3, populationSize: 10, controller: 'neural' }],
+  ])('%s breeds on stairs over 2 seeds for the climb task: the same on 1 and 2 workers, and replays exactly (%o)', async (name, opt) => {
     const model = withTerrain(loadPreset('mudfish'), { kind: 'stairs', seed: 3 });
     const config = { ...opt, seed: 1, task: 'climb', fitness: 'natural', terrainSamples: 2 };
     const runOn = async (workers) => {
-      const outDir = mkdtempSync(join(tmpdir(), `skelevo-terrain-${name}-${workers}-`));
+      const outDir = mkdtempSync(join(tmpdir(), `skelevo-terrain-${name}-${opt.controller ?? ''}-${workers}-`));
       await runEvolution({ model, engine, config, outDir, workers, archiveMedia: false });
       return readFileSync(join(outDir, 'elite.json'), 'utf8');
     };
     const one = await runOn(1);
     expect(await runOn(2)).toBe(one);
     const doc = JSON.parse(one);
-    expect(doc.config).toMatchObject({ optimizer: name, task: 'climb', terrainSamples: 2 });
+    expect(doc.config).toMatchObject({ optimizer: name, task: 'climb', terrainSamples: 2, ...(opt.controller ? { controller: opt.controller } : {}) });
     expect(Object.keys(doc.fitness)).toContain('climb');
     expect(replayElite(doc, engine).matches).toBe(true);
   });
