@@ -8,7 +8,7 @@ import { VERSION } from './version.js';
 import { checkDocument } from './documents.js';
 import { engineIdentity } from './engine-identity.js';
 import { runtimeIdentity } from './runtime.js';
-import { resolveProfile } from './fitness/index.js';
+import { resolveScoring } from './fitness/index.js';
 
 /** 2 adds `controller` (its kind and settings); version-1 elites (the report's open loop) still load and replay. */
 export const ELITE_FORMAT_VERSION = 2;
@@ -79,7 +79,7 @@ export function parseEliteDocument(doc, { file } = {}) {
     throw new FileFormatError(`the controller (${d.controller.kind}) differs from the one its config runs (${controller.kind}, ${JSON.stringify(controller.settings)})`, { file, path: 'controller' });
   }
   validateControllerChromosome(d.chromosome, model, controller, { file });
-  const profile = resolveProfile(config.fitness, { file });
+  const profile = resolveScoring(config.fitness, config.task, { file });
   for (const t of profile.terms) {
     if (typeof d.fitness[t] !== 'number') throw new FileFormatError(`required field is missing (a term of the "${profile.name}" fitness profile)`, { file, path: `fitness.${t}` });
   }

@@ -8,6 +8,7 @@ import { resolveConfig, simulationOptions } from './config.js';
 import { refuseUnknown } from './options.js';
 import { ConfigError, EngineError } from './errors.js';
 import { simulate } from './simulate.js';
+import { checkRunGround } from './tasks.js';
 import { controllerGenes, controllerSpec } from './controllers/index.js';
 
 /** Every option evolve() and evolveGenerations() take. */
@@ -119,6 +120,7 @@ export async function* evolveGenerations(evolveOptions) {
   if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
+  checkRunGround(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
     config, jointCount: model.joints.length, eigen, genes: controllerGenes(model, controllerSpec(config)),

@@ -6,7 +6,10 @@
 import { createControllerFor } from './controllers/index.js';
 import { createSenses } from './controllers/senses.js';
 import { drawPerturbations } from './perturbation.js';
-import { DEFAULT_FITNESS_WEIGHTS, resolveProfile } from './fitness/index.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveScoring } from './fitness/index.js';
+import { resolveTask } from './tasks.js';
+import { termContext } from './fitness/terms.js';
+import { terrainFor, sampleSeeds } from './terrain/model.js';
 import { createRecorder } from './trajectory.js';
 import { createProbe } from './probe.js';
 import { gaitMetrics } from './gait.js';
@@ -22,6 +25,10 @@ import { refuseUnknown } from './options.js';
  * @property {number} motorStrength       motor torque scale, see motorTorques()
  * @property {string | object} fitness  the fitness profile: a built-in name or a definition (see lib/fitness/)
  * @property {Record<string, number>} fitnessWeights  the profile's weights
+ * @property {string} task               what the creature is asked to do (lib/tasks.js): 'distance'
+ * @property {number} terrainSamples     score over this many terrain seeds, the terrain's own and the
+ *   ones after it (1): the fitness is the mean over them, the goal reached only if it is on every one
+ * @property {number} [terrainSeed]       the first seed instead of the terrain's own (an unseen track)
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
  * @property {string[]} [descriptor]     behaviour measures to compute from the gait (result.descriptor;
@@ -39,9 +46,11 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   motorStrength: 10,
   fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
+  task: 'distance',
+  terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -71,16 +80,23 @@ export function motorTorques(model, motorStrength) {
 }
 
 /**
- * Adds the creature to a world. Body ids: bones in model order, then the head.
+ * Adds the ground and the creature to a world. Body ids: bones in model
+ * order, then the head.
  * @param {import('./physics-adapter.js').World} world
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {{ lower: ArrayLike<number>, upper: ArrayLike<number> }} limits  per joint
  * @param {number[]} torques  per joint
  * @param {number} [frictionScale]  factor on every contact's friction (a disturbance; see lib/perturbation.js)
+ * @param {import('./terrain/index.js').Terrain | null} [terrain]  null: the plane y = 0
  * @returns {{ bodies: number[], head: number, joints: number[] }}
  */
-export function buildCreature(world, model, limits, torques, frictionScale = 1) {
-  world.addGround({ friction: frictionScale === 1 ? model.world.groundFriction : model.world.groundFriction * frictionScale * frictionScale });
+export function buildCreature(world, model, limits, torques, frictionScale = 1, terrain = null) {
+  const friction = frictionScale === 1 ? model.world.groundFriction : model.world.groundFriction * frictionScale * frictionScale;
+  if (!terrain) world.addGround({ friction });
+  else {
+    world.addTerrain({ points: terrain.ground, friction });
+    for (const o of terrain.obstacles) world.addTerrain({ points: o, friction, obstacle: true });
+  }
   const bodies = model.bones.map((b) => world.addBox({
     x: b.x, y: b.y, angle: b.angle, halfLength: b.halfLength, halfWidth: b.halfWidth,
     density: b.density, friction: b.friction,
@@ -113,10 +129,16 @@ export function buildCreature(world, model, limits, torques, frictionScale = 1) 
  * @property {import('./trajectory.js').Trajectory} [trajectory]
  * @property {import('./gait.js').GaitMetrics} [gait]  with options.gait
  * @property {number[]} [descriptor]  with options.descriptor: one number per name, NaN for a name that is not a gait measure
+ * @property {{ seed: number | null, goalReached: boolean, total: number, maxDistance: number, steps: number }[]} [samples]
+ *   with terrainSamples > 1: each terrain seed's own outcome
  */
 
 /**
- * Simulates one chromosome on one skeleton.
+ * Simulates one chromosome on one skeleton: on its terrain, or over
+ * `terrainSamples` seeds of it. With several, the fitness terms are the
+ * means over the seeds, steps their sum, the goal reached only if it is on
+ * every seed, the head touched if it is on any, and the trajectory, gait and
+ * descriptor those of the first seed; an evaluation that fails on one seed fails.
  * @param {import('./physics-adapter.js').Engine} engine
  * @param {import('./skeleton.js').SkeletonModel} model
  * @param {ArrayLike<number>} chromosome  already validated against the model
@@ -127,16 +149,55 @@ export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
   if (options.perturbTrain?.trials > 0) return worstTrial(engine, model, chromosome, options);
   const o = { ...SIMULATION_DEFAULTS, ...options };
-  const profile = resolveProfile(o.fitness);
+  // Weights the caller left out (a task's terms, say) are the profile's own.
+  const scoring = resolveScoring(o.fitness, o.task);
+  if (scoring.terms.some((t) => t !== 'total' && !(t in o.fitnessWeights))) o.fitnessWeights = { ...scoring.weights, ...o.fitnessWeights };
+  const seeds = sampleSeeds(model, o.terrainSamples, o.terrainSeed);
+  if (seeds.length === 1) return simulateOn(engine, model, chromosome, o, seeds[0]);
+  const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, gait: false, descriptor: undefined }, seed));
+  const failed = runs.find((r) => r.failed);
+  const mean = (f) => runs.reduce((a, r) => a + f(r), 0) / runs.length;
+  const fitness = failed ? failed.fitness : /** @type {import('./fitness/index.js').FitnessTerms} */ (
+    Object.fromEntries(Object.keys(runs[0].fitness).map((t) => [t, mean((r) => r.fitness[t])])));
+  /** @type {SimulationResult} */
+  const result = {
+    fitness,
+    steps: runs.reduce((a, r) => a + r.steps, 0),
+    goalReached: runs.every((r) => r.goalReached),
+    headTouched: runs.some((r) => r.headTouched),
+    maxDistance: mean((r) => r.maxDistance),
+    finalDistance: mean((r) => r.finalDistance),
+    samples: runs.map((r, k) => ({ seed: seeds[k] ?? null, goalReached: r.goalReached, total: r.fitness.total, maxDistance: r.maxDistance, steps: r.steps })),
+  };
+  if (failed) result.failed = failed.failed;
+  if (runs[0].trajectory) result.trajectory = runs[0].trajectory;
+  if (runs[0].gait) result.gait = runs[0].gait;
+  if (runs[0].descriptor) result.descriptor = runs[0].descriptor;
+  return result;
+}
+
+/**
+ * One evaluation on the terrain with one seed.
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @param {ArrayLike<number>} chromosome
+ * @param {SimulationOptions} o
+ * @param {number | undefined} seed
+ * @returns {SimulationResult}
+ */
+function simulateOn(engine, model, chromosome, o, seed) {
+  const profile = resolveScoring(o.fitness, o.task);
+  const task = resolveTask(o.task);
+  const terrain = terrainFor(model, seed);
   const controller = createControllerFor(model, o.controller, chromosome);
   const world = engine.createWorld({
     gravity: model.world.gravity, timeStep: o.timeStep,
     velocityIterations: o.velocityIterations, positionIterations: o.positionIterations,
   });
   try {
-    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), o.perturbation?.frictionScale);
+    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), o.perturbation?.frictionScale, terrain);
     const { joints } = creature;
-    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep) : null;
+    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain) : null;
     // Each joint's angle and speed after the last step: what the controller
     // reads next, and what the probe's work and the gait record use.
     const angles = new Float64Array(joints.length);
@@ -146,8 +207,9 @@ export function simulate(engine, model, chromosome, options = {}) {
     };
     const measureGait = o.gait || Boolean(o.descriptor?.length);
     const probe = createProbe(world, creature, model, measureGait ? { ...profile.needs, gait: true } : profile.needs,
-      { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles });
-    const scorer = profile.createScorer(model, o.fitnessWeights, { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles });
+      { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles, terrain });
+    const run = { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles, terrain };
+    const scorer = profile.createScorer(model, o.fitnessWeights, run);
     const { m } = probe;
     const all = new Float64Array(creature.bodies.length * 3);
     const exploded = () => {
@@ -193,8 +255,10 @@ export function simulate(engine, model, chromosome, options = {}) {
 
     if (!failed && exploded()) failed = 'physics-explosion';
     const fitness = failed ? profile.failed(o.fitnessWeights, { maxSteps: o.maxSteps }) : scorer.finish(m);
+    // The task says what "done" is; for the distance task, the goal line.
+    const goalReached = o.task === 'distance' ? m.goalReached : task.reached(m, termContext(model, run));
     /** @type {SimulationResult} */
-    const result = { fitness, steps: m.step, goalReached: m.goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
+    const result = { fitness, steps: m.step, goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
     if (failed) result.failed = failed;
     if (recorder) result.trajectory = recorder.finish();
     if (measureGait) {

@@ -76,7 +76,8 @@ export function createReplay() {
     scrub.value = '0';
     scrub.disabled = !shown;
     for (const id of ['export', 'download-elite', 'download-gif']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown || (id === 'download-gif' && state.gifRendering);
-    window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, caption };
+    window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, caption,
+      terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
     drawNow();
   }
   function clear(text) {
@@ -126,10 +127,10 @@ export function createReplay() {
   function cameraAt(i) {
     const t = shown.trajectory;
     // a fresh camera run up to frame i: scrubbing shows what playing would
-    const cam = createCamera(t.bodies.length, FPS, STYLE.cameraLag);
+    const cam = createCamera(t.bodies.length, FPS, STYLE.cameraLag, t.terrain ?? null);
     let x = 0;
     for (let k = Math.max(0, i - 4 * FPS); k <= i; k++) x = cam.next(t.poses, frameAt(k) * t.bodies.length * 3);
-    return x;
+    return { x, y: cam.y };
   }
   /** What the time label and the overlay say about frame i. */
   function moment(i) {
@@ -158,8 +159,9 @@ export function createReplay() {
     const r = shown;
     const t = r.trajectory;
     const m = moment(i);
+    const cam = cameraAt(i);
     drawFrame(size.ctx, {
-      trajectory: t, frame: m.frame, cameraX: cameraAt(i), scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
+      trajectory: t, frame: m.frame, cameraX: cam.x, cameraY: cam.y, scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
       overlay: [`${r.entry.name}, ${r.entry.kind === 'cell' ? `archive cell ${r.entry.cell.index}, ` : ''}generation ${r.entry.generation}${r.entry.kind === 'import' ? ' (imported)' : ''}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
     }, STYLE);
     window.studio.framesDrawn += 1;

@@ -17,6 +17,7 @@ import * as gifenc from 'gifenc';
 import { drawFrame } from '../render/draw.js';
 import { planFrames, planLoopFrames, createCamera } from '../render/view.js';
 import { DEFAULT_STYLE } from '../render/style.js';
+import { heightAt } from '../terrain/geometry.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
 // build (which bundlers and vitest pick, with named exports): take either.
@@ -79,7 +80,7 @@ function overlayLines(replay, loop, frame) {
 export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity) {
   const { o, style, plan } = framePlan(replay, options);
   const t = replay.trajectory;
-  const camera = createCamera(t.bodies.length, o.fps, style.cameraLag);
+  const camera = createCamera(t.bodies.length, o.fps, style.cameraLag, t.terrain);
   const looped = /** @type {ReturnType<typeof planLoopFrames>} */ (o.loop ? plan : null);
   // An SVG surface keeps every drawing operation ever made on it, so each SVG frame gets its own.
   const svg = o.surface === 'svg';
@@ -96,7 +97,9 @@ export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity)
     const overlay = overlayLines(replay, o.loop, frame);
     const view = looped ? { marks: looped.marks, lines: false } : {};
     // node-canvas's context has the DOM's 2D API that drawFrame uses
-    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay, ...view }, style);
+    // over terrain the camera follows the ground's height too (a loop's, the height under it)
+    const cameraY = !t.terrain ? 0 : looped ? heightAt(t.terrain.ground, cameraX) : camera.y;
+    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, cameraY, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay, ...view }, style);
     yield { index: i, frameCount: plan.frameCount, canvas, ctx };
   }
 }

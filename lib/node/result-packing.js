@@ -5,7 +5,7 @@
 // settings (which terms its fitness has, how long its descriptor is), so
 // both sides derive the same layout from the settings they share.
 import { FITNESS_TERMS } from '../replay.js';
-import { resolveProfile } from '../fitness/index.js';
+import { resolveScoring } from '../fitness/index.js';
 
 const FAILURES = ['', 'physics-explosion'];
 
@@ -60,9 +60,9 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
 
 /**
  * The layout of a run with these simulation settings: its fitness
- * profile's terms, and the behaviour descriptor when the run measures one.
- * @param {{ fitness?: any, descriptor?: readonly string[] }} [simulation]
+ * profile's terms with its task's, and the behaviour descriptor when the run measures one.
+ * @param {{ fitness?: any, task?: string, descriptor?: readonly string[] }} [simulation]
  */
 export function layoutFor(simulation) {
-  return resultLayout({ terms: resolveProfile(simulation?.fitness).terms, descriptorLength: simulation?.descriptor?.length ?? 0 });
+  return resultLayout({ terms: resolveScoring(simulation?.fitness, simulation?.task).terms, descriptorLength: simulation?.descriptor?.length ?? 0 });
 }
