@@ -19,6 +19,13 @@ import {
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
 
+// A reader that stops reading (`skelevo replay … | head`) is not an error:
+// what it wanted has been written, and the rest has nowhere to go.
+process.stdout.on('error', (e) => {
+  if (/** @type {NodeJS.ErrnoException} */ (e).code === 'EPIPE') process.exit(0);
+  throw e;
+});
+
 const EXIT_USAGE = 2;
 const EXIT_STOPPED = 130;
 

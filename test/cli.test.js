@@ -129,3 +129,14 @@ describe('skelevo CLI', () => {
     expect(skelevo(['--version']).out.trim()).toMatch(/^\d+\.\d+\.\d+$/);
   });
 });
+
+describe('skelevo CLI into a pipe that closes early', () => {
+  it('stops quietly with exit code 0 when its reader stops reading (`skelevo replay … | head -1`)', () => {
+    const elite = fileURLToPath(new URL('./fixtures/elites/mudfish-natural.json', import.meta.url));
+    const bin = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
+    const r = spawnSync('bash', ['-c', `set -o pipefail; "${process.execPath}" "${bin}" replay "${elite}" | head -1`], { encoding: 'utf8' });
+    expect(r.stdout).toMatch(/^mudfish: \d+ steps/);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+  });
+});
