@@ -15,6 +15,7 @@ import { join } from 'node:path';
 import {
   evolve, loadPreset, loadEngine, listPresets, createEliteDocument, prepareReplay, findGaitLoop, runEvolution, readRunElites, renderFilm,
 } from '../lib/index.js';
+import { seedRange } from './support.js';
 
 const { values } = parseArgs({
   options: {
@@ -24,10 +25,6 @@ const { values } = parseArgs({
     only: { type: 'string', default: 'loops,film' },
   },
 });
-const range = (s) => s.split(',').flatMap((part) => {
-  const [a, b] = part.split('-').map(Number);
-  return b === undefined ? [a] : Array.from({ length: b - a + 1 }, (_, i) => a + i);
-});
 const only = values.only.split(',');
 const engine = await loadEngine('box2d-wasm');
 console.log(`load average at start: ${loadavg().map((x) => x.toFixed(2)).join(' ')}`);
@@ -36,7 +33,7 @@ if (only.includes('loops')) {
   console.log(`gait loops of natural-profile elites (${values.generations} generations × 20, seeds ${values.seeds}); tolerance 5% of the creature's size`);
   console.log('preset    seed  replay s  loop                                         seam (pose)  seam (with motion)');
   for (const name of values.presets ? values.presets.split(',') : listPresets()) {
-    for (const seed of range(values.seeds)) {
+    for (const seed of seedRange(values.seeds)) {
       const model = loadPreset(name);
       const run = await evolve({ model, engine, workers: 1, config: { seed, generations: Number(values.generations), fitness: 'natural' } });
       const replay = prepareReplay(createEliteDocument({ model, elite: run.elite, config: run.config, engine }), engine);

@@ -24,6 +24,7 @@ import {
 import { buildCreature, motorTorques } from '../lib/simulate.js';
 import { createControllerFor } from '../lib/controllers/index.js';
 import { createSenses } from '../lib/controllers/senses.js';
+import { seedRange, median } from './support.js';
 
 const { values } = parseArgs({
   options: {
@@ -40,25 +41,15 @@ const { values } = parseArgs({
   },
 });
 
-const range = (s) => s.split(',').flatMap((part) => {
-  const m = /^(\d+)-(\d+)$/.exec(part);
-  return m ? Array.from({ length: Number(m[2]) - Number(m[1]) + 1 }, (_, i) => Number(m[1]) + i) : [Number(part)];
-});
 const creatures = values.creatures.split(',');
 const variants = (values['speed-only'] ? [] : values.variants.split(',')).map((v) => {
   const [kind, pt] = v.split('+pt');
   return { label: v, kind, perturbTrain: pt ? Number(pt) : 0 };
 });
-const seeds = range(values.seeds);
+const seeds = seedRange(values.seeds);
 const budget = Number(values.evaluations);
 const trials = Number(values.perturb);
 const engine = await loadEngine();
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  if (!s.length) return NaN;
-  const m = Math.floor(s.length / 2);
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 const fmt = (x, d = 0) => (x === null || x === undefined || Number.isNaN(x) ? '—' : Number.isFinite(x) ? x.toFixed(d) : `> ${budget}`);
 const configOf = (kind, seed, perturbTrain) => ({
   seed, optimizer: 'cmaes', fitness: 'natural', evaluations: budget, controller: kind,

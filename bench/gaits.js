@@ -11,6 +11,7 @@ import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { Piscina } from 'piscina';
 import { listPresets } from '../lib/index.js';
+import { seedRange } from './support.js';
 
 const { values } = parseArgs({
   options: {
@@ -24,13 +25,9 @@ const { values } = parseArgs({
     json: { type: 'boolean', default: false },
   },
 });
-const range = (s) => s.split(',').flatMap((part) => {
-  const [a, b] = part.split('-').map(Number);
-  return b === undefined ? [a] : Array.from({ length: b - a + 1 }, (_, i) => a + i);
-});
 const creatures = values.presets ? values.presets.split(',') : listPresets();
 const profiles = values.profiles.split(',');
-const seeds = range(values.seeds);
+const seeds = seedRange(values.seeds);
 const pool = new Piscina({ filename: new URL('./gaits/run-one.js', import.meta.url).href, minThreads: Number(values.jobs), maxThreads: Number(values.jobs), idleTimeout: Infinity });
 
 const tasks = [];

@@ -15,6 +15,7 @@
 import { parseArgs } from 'node:util';
 import { writeFileSync } from 'node:fs';
 import { evolve, listPresets, loadPreset, loadEngine } from '../lib/index.js';
+import { seedRange, median } from './support.js';
 
 const { values } = parseArgs({
   options: {
@@ -29,22 +30,12 @@ const { values } = parseArgs({
   },
 });
 
-const range = (s) => s.split(',').flatMap((part) => {
-  const m = /^(\d+)-(\d+)$/.exec(part);
-  return m ? Array.from({ length: Number(m[2]) - Number(m[1]) + 1 }, (_, i) => Number(m[1]) + i) : [Number(part)];
-});
 const creatures = values.creatures ? values.creatures.split(',') : listPresets();
 const optimizers = values.optimizers.split(',');
-const seeds = range(values.seeds);
+const seeds = seedRange(values.seeds);
 const budget = Number(values.evaluations);
 const engine = await loadEngine();
 
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  if (!s.length) return NaN;
-  const m = Math.floor(s.length / 2);
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 const gaitOf = (elite) => elite?.gait ?? elite?.details?.gait ?? null;
 const fmt = (x, d = 0) => (x === null || x === undefined || Number.isNaN(x) ? '—' : Number.isFinite(x) ? x.toFixed(d) : `> ${budget}`);
 

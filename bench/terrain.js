@@ -19,6 +19,7 @@ import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { Piscina } from 'piscina';
 import { listPresets } from '../lib/index.js';
+import { seedRange } from './support.js';
 
 const { values } = parseArgs({
   options: {
@@ -39,15 +40,11 @@ const { values } = parseArgs({
     json: { type: 'boolean', default: false },
   },
 });
-const range = (s) => s.split(',').flatMap((part) => {
-  const [a, b] = part.split('-').map(Number);
-  return b === undefined ? [a] : Array.from({ length: b - a + 1 }, (_, i) => a + i);
-});
 const sections = values.sections.split(',');
 const creatures = values.presets ? values.presets.split(',') : listPresets();
 const kinds = values.kinds.split(',');
-const seeds = range(values.seeds);
-const breedSeeds = range(values['breed-seeds']);
+const seeds = seedRange(values.seeds);
+const breedSeeds = seedRange(values['breed-seeds']);
 // unseen hill seeds: far from every seed a run breeds on
 const unseen = Array.from({ length: Number(values.unseen) }, (_, i) => 1001 + i);
 const base = values.optimizer === 'ga'
