@@ -2,6 +2,7 @@
 // --controller and --perturb-train, replay --perturb with and without --json,
 // and one-line errors for bad values.
 import { describe, it, expect } from 'vitest';
+import { unmet } from './support/requirements.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -37,9 +38,16 @@ describe('skelevo CLI: controllers and robustness', () => {
     expect(j.robustness.reached).toBeLessThanOrEqual(4);
     // one of those disturbed replays, rendered
     const gif = skelevo(['render', 'run/elite.json', '--out', 'gif', '--perturb-trial', '2', '--perturb-seed', '9', '--width', '64', '--height', '36', '--fps', '5', '--threads', '1'], dir);
-    expect(gif.code).toBe(0);
-    expect(gif.out).toMatch(/^disturbed replay 2 \(seed 9\): pushed (forwards|backwards) at \d\.\d\d s, friction ×\d\.\d\d; goal (not )?reached\nwrote /);
-    expect(existsSync(join(dir, 'gif', 'replay.gif'))).toBe(true);
+    if (unmet(['canvas'])) {
+      // without node-canvas (never under CI): one line naming what is missing, and no file
+      expect(gif.code).not.toBe(0);
+      expect(gif.err).toMatch(/rendering needs node-canvas/);
+      expect(existsSync(join(dir, 'gif', 'replay.gif'))).toBe(false);
+    } else {
+      expect(gif.code).toBe(0);
+      expect(gif.out).toMatch(/^disturbed replay 2 \(seed 9\): pushed (forwards|backwards) at \d\.\d\d s, friction ×\d\.\d\d; goal (not )?reached\nwrote /);
+      expect(existsSync(join(dir, 'gif', 'replay.gif'))).toBe(true);
+    }
     // the same disturbances every time
     expect(JSON.parse(skelevo(['replay', 'run/elite.json', '--perturb', '4', '--perturb-seed', '9', '--json'], dir).out).robustness).toEqual(j.robustness);
   });

@@ -30,7 +30,10 @@ let loaded;
 /** @returns {Promise<CanvasModule>} */
 export async function loadCanvas() {
   if (!loaded) {
-    loaded = import('canvas').then((m) => m.default ?? m).catch((e) => {
+    // The name is a variable so that type-checking (and `npm pack`, which
+    // emits declarations) does not need node-canvas installed: it is optional.
+    const name = 'canvas';
+    loaded = import(name).then((m) => m.default ?? m).catch((e) => {
       loaded = undefined;
       throw new CanvasMissingError(
         'rendering needs node-canvas, which is not installed or did not build: on Debian/Ubuntu run '

@@ -69,9 +69,11 @@ describe('checkpoint and resume', () => {
     // a closed-loop controller's own gene table through the same kills
     ['cmaes', ['--preset', 'mudfish', '--optimizer', 'cmaes', '--controller', 'neural', '--steps', '300', '--evaluations', '400', '--seed', '4', '--quiet']],
   ])('resumes a %s run to its uninterrupted result after SIGKILLs', async (optimizer, args) => {
+    // without node-canvas a MAP-Elites run says, in one line, that it skipped its pictures: that is all it may say
+    const said = (stderr) => stderr.split('\n').filter((l) => l && !/^note: skipped archive\.png and gallery\.gif: rendering needs node-canvas/.test(l)).join('\n');
     const cwd = mkdtempSync(join(tmpdir(), `skelevo-resume-${optimizer}-`));
     const full = spawnSync(process.execPath, [BIN, 'evolve', ...args, '--workers', '1', '--out', 'full'], { cwd, encoding: 'utf8' });
-    expect(full.stderr).toBe('');
+    expect(said(full.stderr)).toBe('');
     expect(full.status).toBe(0);
     const total = lines(join(cwd, 'full'));
     const dir = join(cwd, 'cut');
@@ -82,7 +84,7 @@ describe('checkpoint and resume', () => {
     killed.push(r.signal);
     expect(killed.filter((sig) => sig === 'SIGKILL').length).toBeGreaterThanOrEqual(1);
     const last = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
-    expect(last.stderr).toBe('');
+    expect(said(last.stderr)).toBe('');
     expect(last.status).toBe(0);
     expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
     expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
