@@ -195,8 +195,10 @@ describe('worker-pool evaluator', () => {
   it('stops with a clear error, and does not crash, when replacement workers cannot start the engine', async () => {
     env({ START_ONCE: mkdtempSync(join(tmpdir(), 'skelevo-start-once-')), START_LOADS: '2' });
     const startOnce = await loadEngine(START_ONCE);
-    const message = 'a worker thread failed outside any evaluation (a replacement starting the engine), so the pool cannot go on: '
-      + 'start-once adapter: the engine starts only once';
+    // Which of the two clear messages comes depends on timing: a lane that
+    // went idle between the generations has returned its thread, and the
+    // next generation's thread is then a fresh start rather than a replacement.
+    const message = /^(a worker thread failed outside any evaluation \(a replacement starting the engine\), so the pool cannot go on|worker threads could not start the engine): start-once adapter: the engine starts only once$/;
     await withPool({ engine: startOnce, workers: 2, batchesPerWorker: 1 }, async (pool) => {
       expect(await pool.evaluate(chromosomes.slice(0, 2))).toEqual(expected.slice(0, 2));
       // Both workers trap at once and retire; both replacements fail to
