@@ -15,7 +15,7 @@
  * @property {Int32Array} steps        step number of each frame
  * @property {Float64Array} poses      frameCount × bodies × [x, y, angle]
  * @property {Uint8Array} headContact  1 where the head touched the ground
- * @property {{ kind: string, seed: number | null, ground: Float64Array, obstacles: Float64Array[] } | null} terrain
+ * @property {{ kind: string, seed: number | null, ground: Float64Array, obstacles: Float64Array[], surface?: Float64Array } | null} terrain
  *   the ground the creature moved on (lib/terrain/), or null for the plane y = 0
  */
 
@@ -49,7 +49,7 @@ export function createRecorder(model, bodyCount, every, timeStep, terrain = null
         timeStep, every, bodies, goalX: model.head.x + model.goal.distance, startX: model.head.x,
         frameCount: steps.length,
         steps: Int32Array.from(steps), poses: Float64Array.from(poses), headContact: Uint8Array.from(contact),
-        terrain: terrain && { kind: terrain.kind, seed: terrain.seed, ground: terrain.ground, obstacles: terrain.obstacles },
+        terrain: terrain && { kind: terrain.kind, seed: terrain.seed, ground: terrain.ground, obstacles: terrain.obstacles, surface: terrain.surface },
       };
     },
   };
