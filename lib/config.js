@@ -2,7 +2,7 @@
 // exact messages. Numbers are the reference report's where it gives them.
 import { ConfigError } from './errors.js';
 import { SIMULATION_DEFAULTS } from './simulate.js';
-import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS } from './fitness/index.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES } from './fitness/index.js';
 import { TASK_NAMES, resolveTask } from './tasks.js';
 import { GA_DEFAULTS } from './optimizers/genetic-algorithm.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from './options.js';
@@ -28,6 +28,8 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  * @property {number} positionIterations (3)
  * @property {number} maxSteps        steps per evaluation (1200 = 20 s)
  * @property {number} motorStrength   motor torque scale (see motorTorques)
+ * @property {number} [jointSpeed]    the motors' top speed, radians per natural time √(size/g), whatever the
+ *   controller asks (absent or 0: the controller's own limits only; the locomotion profile sets one)
  * @property {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} fitness
  *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
  * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
@@ -46,6 +48,8 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  *   lib/controllers/, docs/controllers.md)
  * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
  * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)
+ * @property {{ seconds: number, froude: number }} [locomotion]  the locomotion profile's settings (with fitness
+ *   locomotion; lib/fitness/locomotion.js)
  * @property {number} [perturbTrain]  score each individual by the worst of this many disturbed trials
  *   (lib/perturbation.js); absent or 0: one undisturbed trial, the report's
  */
@@ -86,6 +90,7 @@ const RULES = {
   positionIterations: integerIn(1, 1000),
   maxSteps: integerIn(1),
   motorStrength: numberIn(0, 1e6, { openMin: true }),
+  jointSpeed: numberIn(0, 1e3),
   stopAtGoal: boolean,
   task: oneOf(TASK_NAMES),
   terrainSamples: integerIn(1, 64),
@@ -99,6 +104,7 @@ const RULES = {
   cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   perturbTrain: integerIn(0, 1000),
+  locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
 
 /**
@@ -129,6 +135,7 @@ export function resolveConfig(options = {}, { file } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
   const profile = resolveProfile(config.fitness, { file });
   const task = resolveTask(config.task, { file });
+  resolveProfileSettings(config, options, profile, { file });
   config.fitnessWeights = checkOptions(weightRules(profile, task), { ...profile.weights, ...Object.fromEntries(Object.entries(task.terms).filter(([t]) => !(t in profile.weights))) }, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
   // One nested object per optimizer beyond the GA, filled with its defaults
   // so that the run records every setting it used; another optimizer's
@@ -140,13 +147,44 @@ export function resolveConfig(options = {}, { file } = {}) {
     }
   }
   resolveControllerConfig(config, options, { file });
+  // A profile's own budget, for a run that sets no limit of its own.
+  if (profile.budget && options.evaluations === undefined && options.generations === undefined) config.evaluations = profile.budget;
   // A budget given alone is the only limit: no generation evaluates fewer
   // than one individual, so the generation limit cannot bind before it.
-  if (options.evaluations !== undefined && options.generations === undefined) config.generations = config.evaluations;
+  if (config.evaluations !== undefined && options.generations === undefined) config.generations = config.evaluations;
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
   return /** @type {RunConfig} */ (config);
+}
+
+/**
+ * Fills in the settings of a profile that has them (under its own key, e.g.
+ * `config.locomotion`), and what the profile derives from them unless the
+ * user gave it (its evaluation length, its motor strength); refuses the
+ * settings of a profile the run does not use.
+ * @param {Record<string, any>} config   the merged config, changed in place
+ * @param {Record<string, any>} options  as given
+ * @param {import('./fitness/index.js').FitnessProfile} profile
+ * @param {{ file?: string }} where
+ */
+function resolveProfileSettings(config, options, profile, { file }) {
+  for (const p of Object.values(PROFILES)) {
+    if (!p.settings || p === profile) continue;
+    if (options[p.settings.key] !== undefined) {
+      throw new ConfigError(`settings of a fitness profile this run does not use (its profile is "${profile.name}")`, { path: p.settings.key, file });
+    }
+  }
+  if (!profile.settings) return;
+  const { key, defaults, rules } = profile.settings;
+  config[key] = checkOptions(rules, defaults, options[key], { prefix: `${key}.`, file });
+  if (!profile.derive) return;
+  for (const [k, v] of Object.entries(profile.derive(config[key], /** @type {{ timeStep: number }} */ (config)))) {
+    if (options[k] === undefined) config[k] = v;
+    else if (k === 'maxSteps' && options[k] !== v) {
+      throw new ConfigError(`the ${profile.name} profile's evaluations last ${key}.seconds (${config[key].seconds} s = ${v} steps), found ${options[k]} steps: set the seconds instead`, { path: k, file });
+    }
+  }
 }
 
 /** The simulation options a config implies (the report's controller, one undisturbed trial, the distance task and one terrain sample add none). */
@@ -154,6 +192,7 @@ export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
   /** @type {Record<string, any> & { timeStep: number }} */
   const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  if (config.jointSpeed > 0) sim.jointSpeed = config.jointSpeed;
   // the distance task on one track adds none either
   if ((config.task ?? 'distance') !== 'distance') sim.task = config.task;
   if ((config.terrainSamples ?? 1) !== 1) sim.terrainSamples = config.terrainSamples;
@@ -163,5 +202,7 @@ export function simulationOptions(config) {
   if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n))) sim.descriptor = [...names];
   if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
   if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
+  const settingsKey = typeof config.fitness === 'string' ? PROFILES[config.fitness]?.settings?.key : undefined;
+  if (settingsKey) sim.fitnessSettings = config[settingsKey];
   return sim;
 }

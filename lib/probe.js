@@ -39,6 +39,9 @@ import { heightAt } from './terrain/geometry.js';
  * @property {boolean} headTouched
  * @property {boolean} goalReached distance >= the goal distance
  * @property {number} tilt         the torso's rotation from its start, unwrapped, rad (with needs.torso)
+ * @property {number} torsoX       the torso centre's x, m (with needs.torso)
+ * @property {number} torsoX0      its starting x, m (with needs.torso)
+ * @property {number} torsoY0      its starting height above the ground under it, m (with needs.torso)
  * @property {number} work         J so far (with needs.work)
  * @property {number} clearance    m: the creature's lowest point above the ground under it (with needs.clearance)
  * @property {number} maxClearance m: the largest clearance since the creature first touched the ground
@@ -72,7 +75,7 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
   /** @type {Measurements} */
   const m = {
     step: 0, x0: 0, headY0: 0, headX: 0, headY: 0, dx: 0, distance: 0, maxDistance: 0, travel: 0,
-    headTouched: false, goalReached: false, tilt: 0, work: 0,
+    headTouched: false, goalReached: false, tilt: 0, torsoX: 0, torsoX0: 0, torsoY0: 0, work: 0,
     clearance: 0, maxClearance: 0, climbed: 0, obstacleSteps: 0,
   };
   // the head's y as the engine reports it, for its travel over a step
@@ -131,7 +134,11 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
       lastY = pose[1];
       m.headY0 = m.headY = surface ? pose[1] - heightAt(surface, pose[0]) : pose[1];
       if (climb) climbBase = surface ? heightAt(surface, pose[0]) : 0;
-      if (torso) lastAngle = readTorso();
+      if (torso) {
+        lastAngle = readTorso();
+        m.torsoX0 = m.torsoX = pose[0];
+        m.torsoY0 = surface ? pose[1] - heightAt(surface, pose[0]) : pose[1];
+      }
       if (record) { record.headX[0] = m.headX; record.headY[0] = m.headY; record.torsoAngle[0] = lastAngle; }
     },
     /** Reads the state after a step; `goal` is the goal distance. */
@@ -150,6 +157,7 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
       m.goalReached = m.distance >= goal;
       if (torso) {
         const a = readTorso();
+        m.torsoX = pose[0];
         let d = (a - lastAngle) % (2 * Math.PI);
         if (d > Math.PI) d -= 2 * Math.PI; else if (d <= -Math.PI) d += 2 * Math.PI;
         m.tilt += d;

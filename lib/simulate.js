@@ -15,6 +15,7 @@ import { createProbe } from './probe.js';
 import { gaitMetrics } from './gait.js';
 import { gaitDescriptor } from './gait-descriptors.js';
 import { refuseUnknown } from './options.js';
+import { naturalTime } from './controllers/scale.js';
 
 /**
  * @typedef {object} SimulationOptions
@@ -23,8 +24,11 @@ import { refuseUnknown } from './options.js';
  * @property {number} positionIterations  (3)
  * @property {number} maxSteps            evaluation length limit (1200 = 20 s)
  * @property {number} motorStrength       motor torque scale, see motorTorques()
+ * @property {number} [jointSpeed]        the motors' top speed in radians per natural time √(size/g)
+ *   (lib/controllers/scale.js), whatever the controller asks; absent: the controller's own limits only
  * @property {string | object} fitness  the fitness profile: a built-in name or a definition (see lib/fitness/)
  * @property {Record<string, number>} fitnessWeights  the profile's weights
+ * @property {Record<string, unknown>} [fitnessSettings]  the profile's own settings, for a profile that has them
  * @property {string} task               what the creature is asked to do (lib/tasks.js): 'distance'
  * @property {number} terrainSamples     score over this many terrain seeds, the terrain's own and the
  *   ones after it (1): the fitness is the mean over them, the goal reached only if it is on every one
@@ -50,7 +54,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'fitnessSettings', 'jointSpeed', 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -78,6 +82,9 @@ const TORQUE_GRAVITY = 10;
 export function motorTorques(model, motorStrength) {
   return model.joints.map((j) => motorStrength * model.mass * TORQUE_GRAVITY * 2 * model.bones[j.child].halfLength);
 }
+
+/** A motor speed within ±cap. */
+const clampSpeed = (v, cap) => (v > cap ? cap : v < -cap ? -cap : v);
 
 /**
  * Adds the ground and the creature to a world. Body ids: bones in model
@@ -208,7 +215,7 @@ function simulateOn(engine, model, chromosome, o, seed) {
     const measureGait = o.gait || Boolean(o.descriptor?.length);
     const probe = createProbe(world, creature, model, measureGait ? { ...profile.needs, gait: true } : profile.needs,
       { timeStep: o.timeStep, maxSteps: o.maxSteps, jointSpeeds: speeds, jointAngles: angles, terrain });
-    const run = { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles, terrain };
+    const run = { maxSteps: o.maxSteps, timeStep: o.timeStep, jointAngles: angles, terrain, settings: o.fitnessSettings };
     const scorer = profile.createScorer(model, o.fitnessWeights, run);
     const { m } = probe;
     const all = new Float64Array(creature.bodies.length * 3);
@@ -226,17 +233,20 @@ function simulateOn(engine, model, chromosome, o, seed) {
     const senses = closed && createSenses(world, creature, closed.needs, { bones: model.bones.length, timeStep: o.timeStep, angles, speeds });
     const motors = new Float64Array(joints.length);
     const pushStep = o.perturbation ? o.perturbation.pushStep : -1;
+    const cap = o.jointSpeed > 0 ? o.jointSpeed / naturalTime(model) : 0;
     probe.start();
     readJoints();
     recorder?.capture(world, creature.bodies, 0, false);
 
     while (m.step < o.maxSteps) {
       if (closed === null) {
-        for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], open.update(j, angles[j], speeds[j]));
+        if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], open.update(j, angles[j], speeds[j]));
+        else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(open.update(j, angles[j], speeds[j]), cap));
       } else {
         senses.read();
         closed.drive(senses, motors);
-        for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
+        if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
+        else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(motors[j], cap));
       }
       if (m.step === pushStep) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);
       world.step();

@@ -7,11 +7,12 @@
 import { reportProfile, computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS } from './report.js';
 import { naturalProfile } from './natural.js';
 import { composeProfile } from './compose.js';
+import { locomotionProfile } from './locomotion.js';
 import { TERMS } from './terms.js';
 import { ConfigError } from '../errors.js';
 import { withTask } from '../tasks.js';
 
-export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, composeProfile, TERMS };
+export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, locomotionProfile, composeProfile, TERMS };
 export { TASKS, TASK_NAMES, withTask } from '../tasks.js';
 
 /**
@@ -23,10 +24,18 @@ export { TASKS, TASK_NAMES, withTask } from '../tasks.js';
  * @property {Readonly<Record<string, number>>} weights  default weights
  * @property {import('../probe.js').ProbeNeeds} needs  what it measures beyond the head
  * @property {(model: import('../skeleton.js').SkeletonModel, weights: Record<string, number>,
- *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null }) => { observe: (m: import('../probe.js').Measurements) => boolean, finish: (m: import('../probe.js').Measurements) => FitnessTerms }} createScorer
+ *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null, settings?: any }) => { observe: (m: import('../probe.js').Measurements) => boolean, finish: (m: import('../probe.js').Measurements) => FitnessTerms }} createScorer
  *   observe after every step (true: the evaluation ends now); finish gives the terms
  * @property {(weights: Record<string, number>, context: { maxSteps: number }) => FitnessTerms} failed
  *   the fitness of an evaluation that failed (an explosion, an engine error)
+ * @property {{ key: string, defaults: Readonly<Record<string, any>>, rules: Record<string, import('../options.js').Rule> }} [settings]
+ *   the profile's own settings, kept in a run's config under `key`
+ * @property {Readonly<Record<string, string>>} [descriptions]  what each of its own terms measures (the
+ *   term library's describe themselves)
+ * @property {boolean} [judgesWalk]  its elites are judged as walks (lib/walk.js) on their replay
+ * @property {number} [budget]  the evaluations a run of it gets unless it sets a budget or a generation count
+ * @property {(settings: any, config: { timeStep: number }) => Record<string, number>} [derive]
+ *   run settings the profile sets unless the user gives them (its evaluation length, its motor strength)
  * @property {(weights: Record<string, number>) => number} goalLevel  the total of a creature that just
  *   reaches the goal line upright (the level plots mark)
  */
@@ -60,7 +69,7 @@ export function resolveScoring(spec, task, { file } = {}) {
 }
 
 /** The built-in profiles by name. */
-export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalProfile });
+export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalProfile, locomotion: locomotionProfile });
 
 /**
  * The profile a config names: a built-in's name, or a user's own definition.

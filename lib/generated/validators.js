@@ -1121,7 +1121,7 @@ return errors === 0;
 export const checkpoint = validate11;
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2],"description":"2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from, so that resume can load it again"},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
-const schema29 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, or a neural network (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/perturbation.js)"}}};
+const schema29 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, or a neural network (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/perturbation.js)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"type":"number","exclusiveMinimum":0,"maximum":10,"description":"the target speed as a Froude number v²/(g h), h the torso's starting height"}}}}};
 const schema30 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func8 = Object.prototype.hasOwnProperty;
 const schema14 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/skeleton.schema.json","title":"skelevo skeleton","description":"A 2D creature: boxes (bones) joined by motorised revolute joints, a round head on the torso's `to` end, and a goal line. Lengths in metres, y up, x towards the goal.","type":"object","required":["name","head","bones","goal"],"additionalProperties":false,"properties":{"version":{"const":1,"description":"format version; 1 if absent"},"name":{"type":"string","minLength":1},"description":{"type":"string"},"head":{"type":"object","required":["radius"],"additionalProperties":false,"properties":{"radius":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}},"bones":{"type":"array","minItems":2,"items":{"type":"object","required":["id","from","to","width"],"additionalProperties":false,"properties":{"id":{"type":"string","minLength":1},"parent":{"type":"string","minLength":1},"from":{"$ref":"#/definitions/point"},"to":{"$ref":"#/definitions/point"},"width":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}}},"goal":{"type":"object","required":["distance"],"additionalProperties":false,"properties":{"distance":{"type":"number","exclusiveMinimum":0,"description":"metres from the head's start to the goal line"}}},"world":{"type":"object","additionalProperties":false,"properties":{"gravity":{"$ref":"#/definitions/point"},"groundFriction":{"type":"number","minimum":0},"terrain":{"type":"object","description":"the ground (default flat: the plane y = 0). Sizes are in metres and default to multiples of the creature's body length (the larger side of its bounding box); see the README's Terrain section","required":["kind"],"properties":{"kind":{"enum":["flat","hills","stairs","gaps","stumps","course","polyline"]}},"allOf":[{"if":{"type":"object","properties":{"kind":{"const":"flat"}}},"then":{"type":"object","description":"the plane y = 0","additionalProperties":false,"properties":{"kind":true}}},{"if":{"type":"object","properties":{"kind":{"const":"hills"}}},"then":{"type":"object","description":"smooth seeded hills","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"amplitude":{"type":"number","exclusiveMinimum":0,"description":"the largest crest or trough height, m; default 0.1 body lengths"},"wavelength":{"type":"number","exclusiveMinimum":0,"description":"about twice the crest-to-trough spacing, m; default 2 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stairs"}}},"then":{"type":"object","description":"flights of 3-5 steps up, a landing, 3-5 down, a landing (so the ground may go below where it started)","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"stepHeight":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"stepDepth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.3 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"gaps"}}},"then":{"type":"object","description":"pits in level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"},"depth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stumps"}}},"then":{"type":"object","description":"obstacles on level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"height":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"course"}}},"then":{"type":"object","description":"a seeded mix of hills, stairs, pits and stumps that gets harder with distance","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"difficulty":{"type":"number","exclusiveMinimum":0,"description":"scales every feature (default 1)"}}}},{"if":{"type":"object","properties":{"kind":{"const":"polyline"}}},"then":{"type":"object","description":"your own ground, continued level beyond its ends","additionalProperties":false,"required":["points"],"properties":{"kind":true,"points":{"type":"array","minItems":2,"items":{"$ref":"#/definitions/point"},"description":"[x, y] in the skeleton's coordinates, left to right (x never decreasing: equal x makes a vertical wall)"}}}}]}}}},"definitions":{"terrainSeed":{"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"},"terrainStart":{"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"},"point":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}}};
@@ -3607,9 +3607,11 @@ vErrors.push(err51);
 errors++;
 }
 }
-if(data13.stopAtGoal !== undefined){
-if(typeof data13.stopAtGoal !== "boolean"){
-const err52 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data13.jointSpeed !== undefined){
+let data26 = data13.jointSpeed;
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 > 1000 || isNaN(data26)){
+const err52 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -3618,11 +3620,8 @@ vErrors.push(err52);
 }
 errors++;
 }
-}
-if(data13.task !== undefined){
-let data27 = data13.task;
-if(!((((data27 === "distance") || (data27 === "jump")) || (data27 === "climb")) || (data27 === "obstacles"))){
-const err53 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema29.properties.task.enum},message:"must be equal to one of the allowed values"};
+if(data26 < 0 || isNaN(data26)){
+const err53 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -3632,10 +3631,8 @@ vErrors.push(err53);
 errors++;
 }
 }
-if(data13.terrainSamples !== undefined){
-let data28 = data13.terrainSamples;
-if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
-const err54 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err54 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -3644,9 +3641,10 @@ vErrors.push(err54);
 }
 errors++;
 }
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 > 64 || isNaN(data28)){
-const err55 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+if(data13.stopAtGoal !== undefined){
+if(typeof data13.stopAtGoal !== "boolean"){
+const err55 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -3655,8 +3653,11 @@ vErrors.push(err55);
 }
 errors++;
 }
-if(data28 < 1 || isNaN(data28)){
-const err56 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data13.task !== undefined){
+let data28 = data13.task;
+if(!((((data28 === "distance") || (data28 === "jump")) || (data28 === "climb")) || (data28 === "obstacles"))){
+const err56 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema29.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -3666,15 +3667,10 @@ vErrors.push(err56);
 errors++;
 }
 }
-}
-if(data13.fitness !== undefined){
-let data29 = data13.fitness;
-const _errs58 = errors;
-let valid6 = false;
-let passing0 = null;
-const _errs59 = errors;
-if(typeof data29 !== "string"){
-const err57 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data13.terrainSamples !== undefined){
+let data29 = data13.terrainSamples;
+if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
+const err57 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -3683,8 +3679,9 @@ vErrors.push(err57);
 }
 errors++;
 }
-if(!((data29 === "report") || (data29 === "natural"))){
-const err58 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema29.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 > 64 || isNaN(data29)){
+const err58 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -3693,15 +3690,8 @@ vErrors.push(err58);
 }
 errors++;
 }
-var _valid0 = _errs59 === errors;
-if(_valid0){
-valid6 = true;
-passing0 = 0;
-}
-const _errs61 = errors;
-if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
-if(data29.name === undefined){
-const err59 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(data29 < 1 || isNaN(data29)){
+const err59 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -3710,8 +3700,16 @@ vErrors.push(err59);
 }
 errors++;
 }
-if(data29.terms === undefined){
-const err60 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+}
+if(data13.fitness !== undefined){
+let data30 = data13.fitness;
+const _errs60 = errors;
+let valid6 = false;
+let passing0 = null;
+const _errs61 = errors;
+if(typeof data30 !== "string"){
+const err60 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -3720,9 +3718,8 @@ vErrors.push(err60);
 }
 errors++;
 }
-for(const key1 in data29){
-if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
-const err61 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(!(((data30 === "report") || (data30 === "natural")) || (data30 === "locomotion"))){
+const err61 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema29.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -3731,12 +3728,15 @@ vErrors.push(err61);
 }
 errors++;
 }
+var _valid0 = _errs61 === errors;
+if(_valid0){
+valid6 = true;
+passing0 = 0;
 }
-if(data29.name !== undefined){
-let data30 = data29.name;
-if(typeof data30 === "string"){
-if(func2(data30) < 1){
-const err62 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+const _errs63 = errors;
+if(data30 && typeof data30 == "object" && !Array.isArray(data30)){
+if(data30.name === undefined){
+const err62 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -3745,9 +3745,8 @@ vErrors.push(err62);
 }
 errors++;
 }
-}
-else {
-const err63 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data30.terms === undefined){
+const err63 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -3756,15 +3755,9 @@ vErrors.push(err63);
 }
 errors++;
 }
-}
-if(data29.terms !== undefined){
-let data31 = data29.terms;
-if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
-for(const key2 in data31){
-let data32 = data31[key2];
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 0 || isNaN(data32)){
-const err64 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+for(const key1 in data30){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err64 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -3774,8 +3767,11 @@ vErrors.push(err64);
 errors++;
 }
 }
-else {
-const err65 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data30.name !== undefined){
+let data31 = data30.name;
+if(typeof data31 === "string"){
+if(func2(data31) < 1){
+const err65 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -3785,9 +3781,8 @@ vErrors.push(err65);
 errors++;
 }
 }
-}
 else {
-const err66 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err66 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -3797,9 +3792,14 @@ vErrors.push(err66);
 errors++;
 }
 }
-if(data29.endWhenFallen !== undefined){
-if(typeof data29.endWhenFallen !== "boolean"){
-const err67 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data30.terms !== undefined){
+let data32 = data30.terms;
+if(data32 && typeof data32 == "object" && !Array.isArray(data32)){
+for(const key2 in data32){
+let data33 = data32[key2];
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 0 || isNaN(data33)){
+const err67 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -3809,9 +3809,8 @@ vErrors.push(err67);
 errors++;
 }
 }
-}
 else {
-const err68 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err68 = {instancePath:instancePath+"/config/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -3820,7 +3819,43 @@ vErrors.push(err68);
 }
 errors++;
 }
-var _valid0 = _errs61 === errors;
+}
+}
+else {
+const err69 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err69];
+}
+else {
+vErrors.push(err69);
+}
+errors++;
+}
+}
+if(data30.endWhenFallen !== undefined){
+if(typeof data30.endWhenFallen !== "boolean"){
+const err70 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err70];
+}
+else {
+vErrors.push(err70);
+}
+errors++;
+}
+}
+}
+else {
+const err71 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err71];
+}
+else {
+vErrors.push(err71);
+}
+errors++;
+}
+var _valid0 = _errs63 === errors;
 if(_valid0 && valid6){
 valid6 = false;
 passing0 = [passing0, 1];
@@ -3832,62 +3867,7 @@ passing0 = 1;
 }
 }
 if(!valid6){
-const err69 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err69];
-}
-else {
-vErrors.push(err69);
-}
-errors++;
-}
-else {
-errors = _errs58;
-if(vErrors !== null){
-if(_errs58){
-vErrors.length = _errs58;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data13.fitnessWeights !== undefined){
-let data34 = data13.fitnessWeights;
-if(data34 && typeof data34 == "object" && !Array.isArray(data34)){
-for(const key3 in data34){
-if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
-let data35 = data34[key3];
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 0 || isNaN(data35)){
-const err70 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err70];
-}
-else {
-vErrors.push(err70);
-}
-errors++;
-}
-}
-else {
-const err71 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err71];
-}
-else {
-vErrors.push(err71);
-}
-errors++;
-}
-}
-}
-if(data34.goal !== undefined){
-let data36 = data34.goal;
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 <= 0 || isNaN(data36)){
-const err72 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err72 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3896,9 +3876,27 @@ vErrors.push(err72);
 }
 errors++;
 }
+else {
+errors = _errs60;
+if(vErrors !== null){
+if(_errs60){
+vErrors.length = _errs60;
 }
 else {
-const err73 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data13.fitnessWeights !== undefined){
+let data35 = data13.fitnessWeights;
+if(data35 && typeof data35 == "object" && !Array.isArray(data35)){
+for(const key3 in data35){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data36 = data35[key3];
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err73 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3908,11 +3906,8 @@ vErrors.push(err73);
 errors++;
 }
 }
-if(data34.backtrack !== undefined){
-let data37 = data34.backtrack;
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 0 || isNaN(data37)){
-const err74 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err74 = {instancePath:instancePath+"/config/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3922,8 +3917,12 @@ vErrors.push(err74);
 errors++;
 }
 }
-else {
-const err75 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data35.goal !== undefined){
+let data37 = data35.goal;
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 <= 0 || isNaN(data37)){
+const err75 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3933,11 +3932,8 @@ vErrors.push(err75);
 errors++;
 }
 }
-if(data34.headContact !== undefined){
-let data38 = data34.headContact;
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 < 0 || isNaN(data38)){
-const err76 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err76 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3947,8 +3943,11 @@ vErrors.push(err76);
 errors++;
 }
 }
-else {
-const err77 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data35.backtrack !== undefined){
+let data38 = data35.backtrack;
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 0 || isNaN(data38)){
+const err77 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3958,11 +3957,8 @@ vErrors.push(err77);
 errors++;
 }
 }
-if(data34.time !== undefined){
-let data39 = data34.time;
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 0 || isNaN(data39)){
-const err78 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err78 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -3972,8 +3968,11 @@ vErrors.push(err78);
 errors++;
 }
 }
-else {
-const err79 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data35.headContact !== undefined){
+let data39 = data35.headContact;
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 0 || isNaN(data39)){
+const err79 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -3983,9 +3982,8 @@ vErrors.push(err79);
 errors++;
 }
 }
-}
 else {
-const err80 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err80 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -3995,10 +3993,11 @@ vErrors.push(err80);
 errors++;
 }
 }
-if(data13.optimizer !== undefined){
-let data40 = data13.optimizer;
-if(!(((data40 === "ga") || (data40 === "cmaes")) || (data40 === "map-elites"))){
-const err81 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema29.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data35.time !== undefined){
+let data40 = data35.time;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 0 || isNaN(data40)){
+const err81 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -4008,10 +4007,8 @@ vErrors.push(err81);
 errors++;
 }
 }
-if(data13.evaluations !== undefined){
-let data41 = data13.evaluations;
-if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
-const err82 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err82 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -4020,9 +4017,10 @@ vErrors.push(err82);
 }
 errors++;
 }
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 1 || isNaN(data41)){
-const err83 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err83 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -4032,13 +4030,10 @@ vErrors.push(err83);
 errors++;
 }
 }
-}
-if(data13.cmaes !== undefined){
-let data42 = data13.cmaes;
-if(data42 && typeof data42 == "object" && !Array.isArray(data42)){
-for(const key4 in data42){
-if(!(func8.call(schema29.properties.cmaes.properties, key4))){
-const err84 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(data13.optimizer !== undefined){
+let data41 = data13.optimizer;
+if(!(((data41 === "ga") || (data41 === "cmaes")) || (data41 === "map-elites"))){
+const err84 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema29.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -4048,10 +4043,10 @@ vErrors.push(err84);
 errors++;
 }
 }
-if(data42.populationSize !== undefined){
-let data43 = data42.populationSize;
-if(!(((typeof data43 == "number") && (!(data43 % 1) && !isNaN(data43))) && (isFinite(data43)))){
-const err85 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data13.evaluations !== undefined){
+let data42 = data13.evaluations;
+if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
+const err85 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -4060,9 +4055,9 @@ vErrors.push(err85);
 }
 errors++;
 }
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 < 2 || isNaN(data43)){
-const err86 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 1 || isNaN(data42)){
+const err86 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -4073,11 +4068,12 @@ errors++;
 }
 }
 }
-if(data42.sigma0 !== undefined){
-let data44 = data42.sigma0;
-if((typeof data44 == "number") && (isFinite(data44))){
-if(data44 > 10 || isNaN(data44)){
-const err87 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data13.cmaes !== undefined){
+let data43 = data13.cmaes;
+if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
+for(const key4 in data43){
+if(!(func8.call(schema29.properties.cmaes.properties, key4))){
+const err87 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -4086,8 +4082,11 @@ vErrors.push(err87);
 }
 errors++;
 }
-if(data44 <= 0 || isNaN(data44)){
-const err88 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data43.populationSize !== undefined){
+let data44 = data43.populationSize;
+if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
+const err88 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -4096,9 +4095,9 @@ vErrors.push(err88);
 }
 errors++;
 }
-}
-else {
-const err89 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 < 2 || isNaN(data44)){
+const err89 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -4108,10 +4107,12 @@ vErrors.push(err89);
 errors++;
 }
 }
-if(data42.restarts !== undefined){
-let data45 = data42.restarts;
-if(!(((typeof data45 == "number") && (!(data45 % 1) && !isNaN(data45))) && (isFinite(data45)))){
-const err90 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data43.sigma0 !== undefined){
+let data45 = data43.sigma0;
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 > 10 || isNaN(data45)){
+const err90 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -4120,9 +4121,8 @@ vErrors.push(err90);
 }
 errors++;
 }
-if((typeof data45 == "number") && (isFinite(data45))){
-if(data45 < 0 || isNaN(data45)){
-const err91 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data45 <= 0 || isNaN(data45)){
+const err91 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -4132,12 +4132,8 @@ vErrors.push(err91);
 errors++;
 }
 }
-}
-if(data42.populationGrowth !== undefined){
-let data46 = data42.populationGrowth;
-if((typeof data46 == "number") && (isFinite(data46))){
-if(data46 < 1 || isNaN(data46)){
-const err92 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err92 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -4147,8 +4143,10 @@ vErrors.push(err92);
 errors++;
 }
 }
-else {
-const err93 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data43.restarts !== undefined){
+let data46 = data43.restarts;
+if(!(((typeof data46 == "number") && (!(data46 % 1) && !isNaN(data46))) && (isFinite(data46)))){
+const err93 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -4157,11 +4155,9 @@ vErrors.push(err93);
 }
 errors++;
 }
-}
-if(data42.stallGenerations !== undefined){
-let data47 = data42.stallGenerations;
-if(!(((typeof data47 == "number") && (!(data47 % 1) && !isNaN(data47))) && (isFinite(data47)))){
-const err94 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 < 0 || isNaN(data46)){
+const err94 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -4170,9 +4166,13 @@ vErrors.push(err94);
 }
 errors++;
 }
+}
+}
+if(data43.populationGrowth !== undefined){
+let data47 = data43.populationGrowth;
 if((typeof data47 == "number") && (isFinite(data47))){
 if(data47 < 1 || isNaN(data47)){
-const err95 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const err95 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -4182,12 +4182,8 @@ vErrors.push(err95);
 errors++;
 }
 }
-}
-if(data42.tolFun !== undefined){
-let data48 = data42.tolFun;
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 0 || isNaN(data48)){
-const err96 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err96 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -4197,8 +4193,10 @@ vErrors.push(err96);
 errors++;
 }
 }
-else {
-const err97 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data43.stallGenerations !== undefined){
+let data48 = data43.stallGenerations;
+if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
+const err97 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -4207,12 +4205,9 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-if(data42.tolFunHist !== undefined){
-let data49 = data42.tolFunHist;
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 < 0 || isNaN(data49)){
-const err98 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 1 || isNaN(data48)){
+const err98 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -4222,8 +4217,12 @@ vErrors.push(err98);
 errors++;
 }
 }
-else {
-const err99 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data43.tolFun !== undefined){
+let data49 = data43.tolFun;
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 < 0 || isNaN(data49)){
+const err99 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -4233,11 +4232,8 @@ vErrors.push(err99);
 errors++;
 }
 }
-if(data42.tolX !== undefined){
-let data50 = data42.tolX;
-if((typeof data50 == "number") && (isFinite(data50))){
-if(data50 < 0 || isNaN(data50)){
-const err100 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err100 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -4247,8 +4243,11 @@ vErrors.push(err100);
 errors++;
 }
 }
-else {
-const err101 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data43.tolFunHist !== undefined){
+let data50 = data43.tolFunHist;
+if((typeof data50 == "number") && (isFinite(data50))){
+if(data50 < 0 || isNaN(data50)){
+const err101 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -4258,11 +4257,8 @@ vErrors.push(err101);
 errors++;
 }
 }
-if(data42.tolConditionCov !== undefined){
-let data51 = data42.tolConditionCov;
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 < 1 || isNaN(data51)){
-const err102 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err102 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -4272,8 +4268,11 @@ vErrors.push(err102);
 errors++;
 }
 }
-else {
-const err103 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data43.tolX !== undefined){
+let data51 = data43.tolX;
+if((typeof data51 == "number") && (isFinite(data51))){
+if(data51 < 0 || isNaN(data51)){
+const err103 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -4283,10 +4282,8 @@ vErrors.push(err103);
 errors++;
 }
 }
-if(data42.tolFlatFitness !== undefined){
-let data52 = data42.tolFlatFitness;
-if(!(((typeof data52 == "number") && (!(data52 % 1) && !isNaN(data52))) && (isFinite(data52)))){
-const err104 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err104 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -4295,9 +4292,12 @@ vErrors.push(err104);
 }
 errors++;
 }
+}
+if(data43.tolConditionCov !== undefined){
+let data52 = data43.tolConditionCov;
 if((typeof data52 == "number") && (isFinite(data52))){
 if(data52 < 1 || isNaN(data52)){
-const err105 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const err105 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -4307,10 +4307,8 @@ vErrors.push(err105);
 errors++;
 }
 }
-}
-if(data42.active !== undefined){
-if(typeof data42.active !== "boolean"){
-const err106 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err106 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -4320,9 +4318,10 @@ vErrors.push(err106);
 errors++;
 }
 }
-if(data42.elitist !== undefined){
-if(typeof data42.elitist !== "boolean"){
-const err107 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data43.tolFlatFitness !== undefined){
+let data53 = data43.tolFlatFitness;
+if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
+const err107 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -4331,10 +4330,9 @@ vErrors.push(err107);
 }
 errors++;
 }
-}
-}
-else {
-const err108 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 1 || isNaN(data53)){
+const err108 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -4344,12 +4342,10 @@ vErrors.push(err108);
 errors++;
 }
 }
-if(data13.mapElites !== undefined){
-let data55 = data13.mapElites;
-if(data55 && typeof data55 == "object" && !Array.isArray(data55)){
-for(const key5 in data55){
-if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
-const err109 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+}
+if(data43.active !== undefined){
+if(typeof data43.active !== "boolean"){
+const err109 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -4359,11 +4355,9 @@ vErrors.push(err109);
 errors++;
 }
 }
-if(data55.descriptor !== undefined){
-let data56 = data55.descriptor;
-if(data56 && typeof data56 == "object" && !Array.isArray(data56)){
-if(data56.names === undefined){
-const err110 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(data43.elitist !== undefined){
+if(typeof data43.elitist !== "boolean"){
+const err110 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -4372,8 +4366,10 @@ vErrors.push(err110);
 }
 errors++;
 }
-if(data56.bins === undefined){
-const err111 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+}
+else {
+const err111 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -4382,9 +4378,13 @@ vErrors.push(err111);
 }
 errors++;
 }
-for(const key6 in data56){
-if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
-const err112 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+}
+if(data13.mapElites !== undefined){
+let data56 = data13.mapElites;
+if(data56 && typeof data56 == "object" && !Array.isArray(data56)){
+for(const key5 in data56){
+if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
+const err112 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -4394,11 +4394,11 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data56.names !== undefined){
-let data57 = data56.names;
-if(Array.isArray(data57)){
-if(data57.length > 8){
-const err113 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data56.descriptor !== undefined){
+let data57 = data56.descriptor;
+if(data57 && typeof data57 == "object" && !Array.isArray(data57)){
+if(data57.names === undefined){
+const err113 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -4407,8 +4407,8 @@ vErrors.push(err113);
 }
 errors++;
 }
-if(data57.length < 1){
-const err114 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(data57.bins === undefined){
+const err114 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -4417,10 +4417,9 @@ vErrors.push(err114);
 }
 errors++;
 }
-const len0 = data57.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data57[i0] !== "string"){
-const err115 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+for(const key6 in data57){
+if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
+const err115 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -4430,9 +4429,11 @@ vErrors.push(err115);
 errors++;
 }
 }
-}
-else {
-const err116 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data57.names !== undefined){
+let data58 = data57.names;
+if(Array.isArray(data58)){
+if(data58.length > 8){
+const err116 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -4441,16 +4442,8 @@ vErrors.push(err116);
 }
 errors++;
 }
-}
-if(data56.ranges !== undefined){
-let data59 = data56.ranges;
-if(Array.isArray(data59)){
-const len1 = data59.length;
-for(let i1=0; i1<len1; i1++){
-let data60 = data59[i1];
-if(Array.isArray(data60)){
-if(data60.length > 2){
-const err117 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data58.length < 1){
+const err117 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -4459,8 +4452,10 @@ vErrors.push(err117);
 }
 errors++;
 }
-if(data60.length < 2){
-const err118 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+const len0 = data58.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data58[i0] !== "string"){
+const err118 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -4469,11 +4464,10 @@ vErrors.push(err118);
 }
 errors++;
 }
-const len2 = data60.length;
-for(let i2=0; i2<len2; i2++){
-let data61 = data60[i2];
-if(!((typeof data61 == "number") && (isFinite(data61)))){
-const err119 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err119 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -4483,9 +4477,15 @@ vErrors.push(err119);
 errors++;
 }
 }
-}
-else {
-const err120 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data57.ranges !== undefined){
+let data60 = data57.ranges;
+if(Array.isArray(data60)){
+const len1 = data60.length;
+for(let i1=0; i1<len1; i1++){
+let data61 = data60[i1];
+if(Array.isArray(data61)){
+if(data61.length > 2){
+const err120 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -4494,10 +4494,8 @@ vErrors.push(err120);
 }
 errors++;
 }
-}
-}
-else {
-const err121 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data61.length < 2){
+const err121 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -4506,15 +4504,11 @@ vErrors.push(err121);
 }
 errors++;
 }
-}
-if(data56.bins !== undefined){
-let data62 = data56.bins;
-if(Array.isArray(data62)){
-const len3 = data62.length;
-for(let i3=0; i3<len3; i3++){
-let data63 = data62[i3];
-if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
-const err122 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const len2 = data61.length;
+for(let i2=0; i2<len2; i2++){
+let data62 = data61[i2];
+if(!((typeof data62 == "number") && (isFinite(data62)))){
+const err122 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -4523,9 +4517,10 @@ vErrors.push(err122);
 }
 errors++;
 }
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 < 1 || isNaN(data63)){
-const err123 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err123 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -4536,9 +4531,8 @@ errors++;
 }
 }
 }
-}
 else {
-const err124 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err124 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -4548,9 +4542,14 @@ vErrors.push(err124);
 errors++;
 }
 }
-}
-else {
-const err125 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data57.bins !== undefined){
+let data63 = data57.bins;
+if(Array.isArray(data63)){
+const len3 = data63.length;
+for(let i3=0; i3<len3; i3++){
+let data64 = data63[i3];
+if(!(((typeof data64 == "number") && (!(data64 % 1) && !isNaN(data64))) && (isFinite(data64)))){
+const err125 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -4559,11 +4558,9 @@ vErrors.push(err125);
 }
 errors++;
 }
-}
-if(data55.initialEvaluations !== undefined){
-let data64 = data55.initialEvaluations;
-if(!(((typeof data64 == "number") && (!(data64 % 1) && !isNaN(data64))) && (isFinite(data64)))){
-const err126 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 < 1 || isNaN(data64)){
+const err126 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -4572,9 +4569,11 @@ vErrors.push(err126);
 }
 errors++;
 }
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 < 1 || isNaN(data64)){
-const err127 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+}
+else {
+const err127 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -4585,11 +4584,8 @@ errors++;
 }
 }
 }
-if(data55.isoSigma !== undefined){
-let data65 = data55.isoSigma;
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 < 0 || isNaN(data65)){
-const err128 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err128 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -4599,8 +4595,10 @@ vErrors.push(err128);
 errors++;
 }
 }
-else {
-const err129 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data56.initialEvaluations !== undefined){
+let data65 = data56.initialEvaluations;
+if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
+const err129 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -4609,12 +4607,9 @@ vErrors.push(err129);
 }
 errors++;
 }
-}
-if(data55.lineSigma !== undefined){
-let data66 = data55.lineSigma;
-if((typeof data66 == "number") && (isFinite(data66))){
-if(data66 < 0 || isNaN(data66)){
-const err130 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 < 1 || isNaN(data65)){
+const err130 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -4624,8 +4619,12 @@ vErrors.push(err130);
 errors++;
 }
 }
-else {
-const err131 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data56.isoSigma !== undefined){
+let data66 = data56.isoSigma;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 < 0 || isNaN(data66)){
+const err131 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -4635,9 +4634,8 @@ vErrors.push(err131);
 errors++;
 }
 }
-}
 else {
-const err132 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err132 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -4647,10 +4645,11 @@ vErrors.push(err132);
 errors++;
 }
 }
-if(data13.controller !== undefined){
-let data67 = data13.controller;
-if(!(((data67 === "open-loop") || (data67 === "cpg")) || (data67 === "neural"))){
-const err133 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema29.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if(data56.lineSigma !== undefined){
+let data67 = data56.lineSigma;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 < 0 || isNaN(data67)){
+const err133 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -4660,12 +4659,8 @@ vErrors.push(err133);
 errors++;
 }
 }
-if(data13.cpg !== undefined){
-let data68 = data13.cpg;
-if(data68 && typeof data68 == "object" && !Array.isArray(data68)){
-for(const key7 in data68){
-if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
-const err134 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+else {
+const err134 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -4675,11 +4670,9 @@ vErrors.push(err134);
 errors++;
 }
 }
-if(data68.servoGain !== undefined){
-let data69 = data68.servoGain;
-if((typeof data69 == "number") && (isFinite(data69))){
-if(data69 <= 0 || isNaN(data69)){
-const err135 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err135 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -4689,8 +4682,10 @@ vErrors.push(err135);
 errors++;
 }
 }
-else {
-const err136 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data13.controller !== undefined){
+let data68 = data13.controller;
+if(!(((data68 === "open-loop") || (data68 === "cpg")) || (data68 === "neural"))){
+const err136 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema29.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -4700,11 +4695,12 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data68.maxSpeed !== undefined){
-let data70 = data68.maxSpeed;
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 <= 0 || isNaN(data70)){
-const err137 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data13.cpg !== undefined){
+let data69 = data13.cpg;
+if(data69 && typeof data69 == "object" && !Array.isArray(data69)){
+for(const key7 in data69){
+if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
+const err137 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -4714,8 +4710,11 @@ vErrors.push(err137);
 errors++;
 }
 }
-else {
-const err138 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data69.servoGain !== undefined){
+let data70 = data69.servoGain;
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 <= 0 || isNaN(data70)){
+const err138 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -4725,11 +4724,8 @@ vErrors.push(err138);
 errors++;
 }
 }
-if(data68.limitMargin !== undefined){
-let data71 = data68.limitMargin;
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 > 3 || isNaN(data71)){
-const err139 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err139 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -4738,8 +4734,12 @@ vErrors.push(err139);
 }
 errors++;
 }
-if(data71 < 0 || isNaN(data71)){
-const err140 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data69.maxSpeed !== undefined){
+let data71 = data69.maxSpeed;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 <= 0 || isNaN(data71)){
+const err140 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -4750,7 +4750,7 @@ errors++;
 }
 }
 else {
-const err141 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err141 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -4760,10 +4760,11 @@ vErrors.push(err141);
 errors++;
 }
 }
-if(data68.resetBone !== undefined){
-let data72 = data68.resetBone;
-if((typeof data72 !== "string") && (data72 !== null)){
-const err142 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema29.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(data69.limitMargin !== undefined){
+let data72 = data69.limitMargin;
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 > 3 || isNaN(data72)){
+const err142 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -4772,10 +4773,8 @@ vErrors.push(err142);
 }
 errors++;
 }
-}
-}
-else {
-const err143 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data72 < 0 || isNaN(data72)){
+const err143 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -4785,12 +4784,8 @@ vErrors.push(err143);
 errors++;
 }
 }
-if(data13.neural !== undefined){
-let data73 = data13.neural;
-if(data73 && typeof data73 == "object" && !Array.isArray(data73)){
-for(const key8 in data73){
-if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
-const err144 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+else {
+const err144 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -4800,11 +4795,10 @@ vErrors.push(err144);
 errors++;
 }
 }
-if(data73.servoGain !== undefined){
-let data74 = data73.servoGain;
-if((typeof data74 == "number") && (isFinite(data74))){
-if(data74 <= 0 || isNaN(data74)){
-const err145 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data69.resetBone !== undefined){
+let data73 = data69.resetBone;
+if((typeof data73 !== "string") && (data73 !== null)){
+const err145 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema29.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -4814,8 +4808,9 @@ vErrors.push(err145);
 errors++;
 }
 }
+}
 else {
-const err146 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err146 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -4825,11 +4820,12 @@ vErrors.push(err146);
 errors++;
 }
 }
-if(data73.maxSpeed !== undefined){
-let data75 = data73.maxSpeed;
-if((typeof data75 == "number") && (isFinite(data75))){
-if(data75 <= 0 || isNaN(data75)){
-const err147 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data13.neural !== undefined){
+let data74 = data13.neural;
+if(data74 && typeof data74 == "object" && !Array.isArray(data74)){
+for(const key8 in data74){
+if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
+const err147 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -4839,8 +4835,11 @@ vErrors.push(err147);
 errors++;
 }
 }
-else {
-const err148 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data74.servoGain !== undefined){
+let data75 = data74.servoGain;
+if((typeof data75 == "number") && (isFinite(data75))){
+if(data75 <= 0 || isNaN(data75)){
+const err148 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -4850,10 +4849,8 @@ vErrors.push(err148);
 errors++;
 }
 }
-if(data73.hidden !== undefined){
-let data76 = data73.hidden;
-if(!(((typeof data76 == "number") && (!(data76 % 1) && !isNaN(data76))) && (isFinite(data76)))){
-const err149 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err149 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -4862,9 +4859,12 @@ vErrors.push(err149);
 }
 errors++;
 }
+}
+if(data74.maxSpeed !== undefined){
+let data76 = data74.maxSpeed;
 if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 > 64 || isNaN(data76)){
-const err150 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(data76 <= 0 || isNaN(data76)){
+const err150 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -4873,8 +4873,9 @@ vErrors.push(err150);
 }
 errors++;
 }
-if(data76 < 0 || isNaN(data76)){
-const err151 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err151 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -4884,12 +4885,10 @@ vErrors.push(err151);
 errors++;
 }
 }
-}
-if(data73.outputRange !== undefined){
-let data77 = data73.outputRange;
-if((typeof data77 == "number") && (isFinite(data77))){
-if(data77 > 3 || isNaN(data77)){
-const err152 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data74.hidden !== undefined){
+let data77 = data74.hidden;
+if(!(((typeof data77 == "number") && (!(data77 % 1) && !isNaN(data77))) && (isFinite(data77)))){
+const err152 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -4898,8 +4897,9 @@ vErrors.push(err152);
 }
 errors++;
 }
-if(data77 <= 0 || isNaN(data77)){
-const err153 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 > 64 || isNaN(data77)){
+const err153 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -4908,9 +4908,8 @@ vErrors.push(err153);
 }
 errors++;
 }
-}
-else {
-const err154 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data77 < 0 || isNaN(data77)){
+const err154 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -4920,11 +4919,12 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data73.limitMargin !== undefined){
-let data78 = data73.limitMargin;
+}
+if(data74.outputRange !== undefined){
+let data78 = data74.outputRange;
 if((typeof data78 == "number") && (isFinite(data78))){
 if(data78 > 3 || isNaN(data78)){
-const err155 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+const err155 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -4933,8 +4933,8 @@ vErrors.push(err155);
 }
 errors++;
 }
-if(data78 < 0 || isNaN(data78)){
-const err156 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data78 <= 0 || isNaN(data78)){
+const err156 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -4945,7 +4945,7 @@ errors++;
 }
 }
 else {
-const err157 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err157 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -4955,9 +4955,11 @@ vErrors.push(err157);
 errors++;
 }
 }
-}
-else {
-const err158 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data74.limitMargin !== undefined){
+let data79 = data74.limitMargin;
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 > 3 || isNaN(data79)){
+const err158 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -4966,11 +4968,8 @@ vErrors.push(err158);
 }
 errors++;
 }
-}
-if(data13.perturbTrain !== undefined){
-let data79 = data13.perturbTrain;
-if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
-const err159 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data79 < 0 || isNaN(data79)){
+const err159 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -4979,9 +4978,9 @@ vErrors.push(err159);
 }
 errors++;
 }
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 > 1000 || isNaN(data79)){
-const err160 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err160 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -4990,8 +4989,10 @@ vErrors.push(err160);
 }
 errors++;
 }
-if(data79 < 0 || isNaN(data79)){
-const err161 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err161 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -5001,10 +5002,10 @@ vErrors.push(err161);
 errors++;
 }
 }
-}
-}
-else {
-const err162 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data13.perturbTrain !== undefined){
+let data80 = data13.perturbTrain;
+if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
+const err162 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -5013,11 +5014,9 @@ vErrors.push(err162);
 }
 errors++;
 }
-}
-if(data.generationsWritten !== undefined){
-let data80 = data.generationsWritten;
-if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
-const err163 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data80 == "number") && (isFinite(data80))){
+if(data80 > 1000 || isNaN(data80)){
+const err163 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -5026,9 +5025,8 @@ vErrors.push(err163);
 }
 errors++;
 }
-if((typeof data80 == "number") && (isFinite(data80))){
 if(data80 < 0 || isNaN(data80)){
-const err164 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err164 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -5039,16 +5037,12 @@ errors++;
 }
 }
 }
-if(data.state !== undefined){
-let data81 = data.state;
-const _errs173 = errors;
-let valid24 = true;
-const _errs174 = errors;
-if(errors === _errs174){
+if(data13.locomotion !== undefined){
+let data81 = data13.locomotion;
 if(data81 && typeof data81 == "object" && !Array.isArray(data81)){
-let missing0;
-if((data81.optimizer === undefined) && (missing0 = "optimizer")){
-const err165 = {};
+for(const key9 in data81){
+if(!((key9 === "seconds") || (key9 === "froude"))){
+const err165 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -5057,10 +5051,12 @@ vErrors.push(err165);
 }
 errors++;
 }
-else {
-if(data81.optimizer !== undefined){
-if(typeof data81.optimizer !== "string"){
-const err166 = {};
+}
+if(data81.seconds !== undefined){
+let data82 = data81.seconds;
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 > 3600 || isNaN(data82)){
+const err166 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -5069,11 +5065,8 @@ vErrors.push(err166);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err167 = {};
+if(data82 < 0.5 || isNaN(data82)){
+const err167 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -5083,21 +5076,8 @@ vErrors.push(err167);
 errors++;
 }
 }
-var _valid1 = _errs174 === errors;
-errors = _errs173;
-if(vErrors !== null){
-if(_errs173){
-vErrors.length = _errs173;
-}
 else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid1){
-const _errs178 = errors;
-if(!(data81 && typeof data81 == "object" && !Array.isArray(data81))){
-const err168 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err168 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -5106,15 +5086,12 @@ vErrors.push(err168);
 }
 errors++;
 }
-var _valid1 = _errs178 === errors;
-valid24 = _valid1;
-ifClause0 = "then";
 }
-else {
-const _errs180 = errors;
-if(data81 && typeof data81 == "object" && !Array.isArray(data81)){
-if(data81.population === undefined){
-const err169 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+if(data81.froude !== undefined){
+let data83 = data81.froude;
+if((typeof data83 == "number") && (isFinite(data83))){
+if(data83 > 10 || isNaN(data83)){
+const err169 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -5123,9 +5100,8 @@ vErrors.push(err169);
 }
 errors++;
 }
-if(data81.population !== undefined){
-if(!(Array.isArray(data81.population))){
-const err170 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data83 <= 0 || isNaN(data83)){
+const err170 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -5135,9 +5111,8 @@ vErrors.push(err170);
 errors++;
 }
 }
-}
 else {
-const err171 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err171 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -5146,12 +5121,10 @@ vErrors.push(err171);
 }
 errors++;
 }
-var _valid1 = _errs180 === errors;
-valid24 = _valid1;
-ifClause0 = "else";
 }
-if(!valid24){
-const err172 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+}
+else {
+const err172 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -5160,9 +5133,10 @@ vErrors.push(err172);
 }
 errors++;
 }
-if(data81 && typeof data81 == "object" && !Array.isArray(data81)){
-if(data81.generation === undefined){
-const err173 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+else {
+const err173 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -5171,8 +5145,11 @@ vErrors.push(err173);
 }
 errors++;
 }
-if(data81.best === undefined){
-const err174 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+if(data.generationsWritten !== undefined){
+let data84 = data.generationsWritten;
+if(!(((typeof data84 == "number") && (!(data84 % 1) && !isNaN(data84))) && (isFinite(data84)))){
+const err174 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -5181,8 +5158,9 @@ vErrors.push(err174);
 }
 errors++;
 }
-if(data81.random === undefined){
-const err175 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+if((typeof data84 == "number") && (isFinite(data84))){
+if(data84 < 0 || isNaN(data84)){
+const err175 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -5191,10 +5169,18 @@ vErrors.push(err175);
 }
 errors++;
 }
-if(data81.optimizer !== undefined){
-let data84 = data81.optimizer;
-if(!((data84 === "cmaes") || (data84 === "map-elites"))){
-const err176 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+}
+}
+if(data.state !== undefined){
+let data85 = data.state;
+const _errs182 = errors;
+let valid25 = true;
+const _errs183 = errors;
+if(errors === _errs183){
+if(data85 && typeof data85 == "object" && !Array.isArray(data85)){
+let missing0;
+if((data85.optimizer === undefined) && (missing0 = "optimizer")){
+const err176 = {};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -5203,11 +5189,10 @@ vErrors.push(err176);
 }
 errors++;
 }
-}
-if(data81.evaluations !== undefined){
-let data85 = data81.evaluations;
-if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
-const err177 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+if(data85.optimizer !== undefined){
+if(typeof data85.optimizer !== "string"){
+const err177 = {};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -5216,9 +5201,11 @@ vErrors.push(err177);
 }
 errors++;
 }
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 < 0 || isNaN(data85)){
-const err178 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+}
+else {
+const err178 = {};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -5228,11 +5215,21 @@ vErrors.push(err178);
 errors++;
 }
 }
+var _valid1 = _errs183 === errors;
+errors = _errs182;
+if(vErrors !== null){
+if(_errs182){
+vErrors.length = _errs182;
 }
-if(data81.generation !== undefined){
-let data86 = data81.generation;
-if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
-const err179 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid1){
+const _errs187 = errors;
+if(!(data85 && typeof data85 == "object" && !Array.isArray(data85))){
+const err179 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -5241,9 +5238,15 @@ vErrors.push(err179);
 }
 errors++;
 }
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 < 0 || isNaN(data86)){
-const err180 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+var _valid1 = _errs187 === errors;
+valid25 = _valid1;
+ifClause0 = "then";
+}
+else {
+const _errs189 = errors;
+if(data85 && typeof data85 == "object" && !Array.isArray(data85)){
+if(data85.population === undefined){
+const err180 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -5252,17 +5255,9 @@ vErrors.push(err180);
 }
 errors++;
 }
-}
-}
-if(data81.population !== undefined){
-let data87 = data81.population;
-if(Array.isArray(data87)){
-const len4 = data87.length;
-for(let i4=0; i4<len4; i4++){
-let data88 = data87[i4];
-if(data88 && typeof data88 == "object" && !Array.isArray(data88)){
-if(data88.chromosome === undefined){
-const err181 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data85.population !== undefined){
+if(!(Array.isArray(data85.population))){
+const err181 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -5271,8 +5266,10 @@ vErrors.push(err181);
 }
 errors++;
 }
-if(data88.generation === undefined){
-const err182 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+else {
+const err182 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -5281,14 +5278,12 @@ vErrors.push(err182);
 }
 errors++;
 }
-if(data88.chromosome !== undefined){
-let data89 = data88.chromosome;
-if(Array.isArray(data89)){
-const len5 = data89.length;
-for(let i5=0; i5<len5; i5++){
-let data90 = data89[i5];
-if(!((typeof data90 == "number") && (isFinite(data90)))){
-const err183 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+var _valid1 = _errs189 === errors;
+valid25 = _valid1;
+ifClause0 = "else";
+}
+if(!valid25){
+const err183 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -5297,10 +5292,9 @@ vErrors.push(err183);
 }
 errors++;
 }
-}
-}
-else {
-const err184 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data85 && typeof data85 == "object" && !Array.isArray(data85)){
+if(data85.generation === undefined){
+const err184 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -5309,11 +5303,8 @@ vErrors.push(err184);
 }
 errors++;
 }
-}
-if(data88.score !== undefined){
-let data91 = data88.score;
-if(!((typeof data91 == "number") && (isFinite(data91)))){
-const err185 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data85.best === undefined){
+const err185 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -5322,11 +5313,8 @@ vErrors.push(err185);
 }
 errors++;
 }
-}
-if(data88.fitness !== undefined){
-let data92 = data88.fitness;
-if(!((typeof data92 == "number") && (isFinite(data92)))){
-const err186 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data85.random === undefined){
+const err186 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -5335,11 +5323,10 @@ vErrors.push(err186);
 }
 errors++;
 }
-}
-if(data88.generation !== undefined){
-let data93 = data88.generation;
-if(!(((typeof data93 == "number") && (!(data93 % 1) && !isNaN(data93))) && (isFinite(data93)))){
-const err187 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data85.optimizer !== undefined){
+let data88 = data85.optimizer;
+if(!((data88 === "cmaes") || (data88 === "map-elites"))){
+const err187 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -5348,9 +5335,11 @@ vErrors.push(err187);
 }
 errors++;
 }
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 < 0 || isNaN(data93)){
-const err188 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data85.evaluations !== undefined){
+let data89 = data85.evaluations;
+if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
+const err188 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -5359,12 +5348,9 @@ vErrors.push(err188);
 }
 errors++;
 }
-}
-}
-if(data88.details !== undefined){
-let data94 = data88.details;
-if(!(data94 && typeof data94 == "object" && !Array.isArray(data94))){
-const err189 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data89 == "number") && (isFinite(data89))){
+if(data89 < 0 || isNaN(data89)){
+const err189 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -5375,8 +5361,10 @@ errors++;
 }
 }
 }
-else {
-const err190 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data85.generation !== undefined){
+let data90 = data85.generation;
+if(!(((typeof data90 == "number") && (!(data90 % 1) && !isNaN(data90))) && (isFinite(data90)))){
+const err190 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -5385,10 +5373,9 @@ vErrors.push(err190);
 }
 errors++;
 }
-}
-}
-else {
-const err191 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 < 0 || isNaN(data90)){
+const err191 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -5398,15 +5385,16 @@ vErrors.push(err191);
 errors++;
 }
 }
-if(data81.best !== undefined){
-let data95 = data81.best;
-if(Array.isArray(data95)){
-const len6 = data95.length;
-for(let i6=0; i6<len6; i6++){
-let data96 = data95[i6];
-if(data96 && typeof data96 == "object" && !Array.isArray(data96)){
-if(data96.chromosome === undefined){
-const err192 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+}
+if(data85.population !== undefined){
+let data91 = data85.population;
+if(Array.isArray(data91)){
+const len4 = data91.length;
+for(let i4=0; i4<len4; i4++){
+let data92 = data91[i4];
+if(data92 && typeof data92 == "object" && !Array.isArray(data92)){
+if(data92.chromosome === undefined){
+const err192 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -5415,8 +5403,8 @@ vErrors.push(err192);
 }
 errors++;
 }
-if(data96.generation === undefined){
-const err193 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data92.generation === undefined){
+const err193 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -5425,14 +5413,14 @@ vErrors.push(err193);
 }
 errors++;
 }
-if(data96.chromosome !== undefined){
-let data97 = data96.chromosome;
-if(Array.isArray(data97)){
-const len7 = data97.length;
-for(let i7=0; i7<len7; i7++){
-let data98 = data97[i7];
-if(!((typeof data98 == "number") && (isFinite(data98)))){
-const err194 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data92.chromosome !== undefined){
+let data93 = data92.chromosome;
+if(Array.isArray(data93)){
+const len5 = data93.length;
+for(let i5=0; i5<len5; i5++){
+let data94 = data93[i5];
+if(!((typeof data94 == "number") && (isFinite(data94)))){
+const err194 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -5444,7 +5432,7 @@ errors++;
 }
 }
 else {
-const err195 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err195 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -5454,10 +5442,10 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data96.score !== undefined){
-let data99 = data96.score;
-if(!((typeof data99 == "number") && (isFinite(data99)))){
-const err196 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data92.score !== undefined){
+let data95 = data92.score;
+if(!((typeof data95 == "number") && (isFinite(data95)))){
+const err196 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -5467,10 +5455,10 @@ vErrors.push(err196);
 errors++;
 }
 }
-if(data96.fitness !== undefined){
-let data100 = data96.fitness;
-if(!((typeof data100 == "number") && (isFinite(data100)))){
-const err197 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data92.fitness !== undefined){
+let data96 = data92.fitness;
+if(!((typeof data96 == "number") && (isFinite(data96)))){
+const err197 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -5480,10 +5468,10 @@ vErrors.push(err197);
 errors++;
 }
 }
-if(data96.generation !== undefined){
-let data101 = data96.generation;
-if(!(((typeof data101 == "number") && (!(data101 % 1) && !isNaN(data101))) && (isFinite(data101)))){
-const err198 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data92.generation !== undefined){
+let data97 = data92.generation;
+if(!(((typeof data97 == "number") && (!(data97 % 1) && !isNaN(data97))) && (isFinite(data97)))){
+const err198 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -5492,9 +5480,9 @@ vErrors.push(err198);
 }
 errors++;
 }
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 < 0 || isNaN(data101)){
-const err199 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data97 == "number") && (isFinite(data97))){
+if(data97 < 0 || isNaN(data97)){
+const err199 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -5505,10 +5493,10 @@ errors++;
 }
 }
 }
-if(data96.details !== undefined){
-let data102 = data96.details;
-if(!(data102 && typeof data102 == "object" && !Array.isArray(data102))){
-const err200 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data92.details !== undefined){
+let data98 = data92.details;
+if(!(data98 && typeof data98 == "object" && !Array.isArray(data98))){
+const err200 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -5520,7 +5508,7 @@ errors++;
 }
 }
 else {
-const err201 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err201 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -5532,7 +5520,7 @@ errors++;
 }
 }
 else {
-const err202 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err202 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -5542,11 +5530,15 @@ vErrors.push(err202);
 errors++;
 }
 }
-if(data81.random !== undefined){
-let data103 = data81.random;
-if(Array.isArray(data103)){
-if(data103.length > 4){
-const err203 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data85.best !== undefined){
+let data99 = data85.best;
+if(Array.isArray(data99)){
+const len6 = data99.length;
+for(let i6=0; i6<len6; i6++){
+let data100 = data99[i6];
+if(data100 && typeof data100 == "object" && !Array.isArray(data100)){
+if(data100.chromosome === undefined){
+const err203 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -5555,8 +5547,8 @@ vErrors.push(err203);
 }
 errors++;
 }
-if(data103.length < 4){
-const err204 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(data100.generation === undefined){
+const err204 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -5565,11 +5557,14 @@ vErrors.push(err204);
 }
 errors++;
 }
-const len8 = data103.length;
-for(let i8=0; i8<len8; i8++){
-let data104 = data103[i8];
-if(!(((typeof data104 == "number") && (!(data104 % 1) && !isNaN(data104))) && (isFinite(data104)))){
-const err205 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data100.chromosome !== undefined){
+let data101 = data100.chromosome;
+if(Array.isArray(data101)){
+const len7 = data101.length;
+for(let i7=0; i7<len7; i7++){
+let data102 = data101[i7];
+if(!((typeof data102 == "number") && (isFinite(data102)))){
+const err205 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -5578,9 +5573,10 @@ vErrors.push(err205);
 }
 errors++;
 }
-if((typeof data104 == "number") && (isFinite(data104))){
-if(data104 > 4294967295 || isNaN(data104)){
-const err206 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+else {
+const err206 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -5589,8 +5585,11 @@ vErrors.push(err206);
 }
 errors++;
 }
-if(data104 < 0 || isNaN(data104)){
-const err207 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data100.score !== undefined){
+let data103 = data100.score;
+if(!((typeof data103 == "number") && (isFinite(data103)))){
+const err207 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -5600,10 +5599,10 @@ vErrors.push(err207);
 errors++;
 }
 }
-}
-}
-else {
-const err208 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data100.fitness !== undefined){
+let data104 = data100.fitness;
+if(!((typeof data104 == "number") && (isFinite(data104)))){
+const err208 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -5613,9 +5612,10 @@ vErrors.push(err208);
 errors++;
 }
 }
-}
-else {
-const err209 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data100.generation !== undefined){
+let data105 = data100.generation;
+if(!(((typeof data105 == "number") && (!(data105 % 1) && !isNaN(data105))) && (isFinite(data105)))){
+const err209 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -5624,15 +5624,147 @@ vErrors.push(err209);
 }
 errors++;
 }
-}
-}
-else {
-const err210 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 < 0 || isNaN(data105)){
+const err210 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err210];
 }
 else {
 vErrors.push(err210);
+}
+errors++;
+}
+}
+}
+if(data100.details !== undefined){
+let data106 = data100.details;
+if(!(data106 && typeof data106 == "object" && !Array.isArray(data106))){
+const err211 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err211];
+}
+else {
+vErrors.push(err211);
+}
+errors++;
+}
+}
+}
+else {
+const err212 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err212];
+}
+else {
+vErrors.push(err212);
+}
+errors++;
+}
+}
+}
+else {
+const err213 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err213];
+}
+else {
+vErrors.push(err213);
+}
+errors++;
+}
+}
+if(data85.random !== undefined){
+let data107 = data85.random;
+if(Array.isArray(data107)){
+if(data107.length > 4){
+const err214 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err214];
+}
+else {
+vErrors.push(err214);
+}
+errors++;
+}
+if(data107.length < 4){
+const err215 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err215];
+}
+else {
+vErrors.push(err215);
+}
+errors++;
+}
+const len8 = data107.length;
+for(let i8=0; i8<len8; i8++){
+let data108 = data107[i8];
+if(!(((typeof data108 == "number") && (!(data108 % 1) && !isNaN(data108))) && (isFinite(data108)))){
+const err216 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err216];
+}
+else {
+vErrors.push(err216);
+}
+errors++;
+}
+if((typeof data108 == "number") && (isFinite(data108))){
+if(data108 > 4294967295 || isNaN(data108)){
+const err217 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err217];
+}
+else {
+vErrors.push(err217);
+}
+errors++;
+}
+if(data108 < 0 || isNaN(data108)){
+const err218 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err218];
+}
+else {
+vErrors.push(err218);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err219 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err219];
+}
+else {
+vErrors.push(err219);
+}
+errors++;
+}
+}
+}
+else {
+const err220 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err220];
+}
+else {
+vErrors.push(err220);
+}
+errors++;
+}
+}
+}
+else {
+const err221 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err221];
+}
+else {
+vErrors.push(err221);
 }
 errors++;
 }
@@ -5988,9 +6120,11 @@ vErrors.push(err27);
 errors++;
 }
 }
-if(data.stopAtGoal !== undefined){
-if(typeof data.stopAtGoal !== "boolean"){
-const err28 = {instancePath:instancePath+"/stopAtGoal",schemaPath:"#/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.jointSpeed !== undefined){
+let data12 = data.jointSpeed;
+if((typeof data12 == "number") && (isFinite(data12))){
+if(data12 > 1000 || isNaN(data12)){
+const err28 = {instancePath:instancePath+"/jointSpeed",schemaPath:"#/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -5999,11 +6133,8 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-if(data.task !== undefined){
-let data13 = data.task;
-if(!((((data13 === "distance") || (data13 === "jump")) || (data13 === "climb")) || (data13 === "obstacles"))){
-const err29 = {instancePath:instancePath+"/task",schemaPath:"#/properties/task/enum",keyword:"enum",params:{allowedValues: schema29.properties.task.enum},message:"must be equal to one of the allowed values"};
+if(data12 < 0 || isNaN(data12)){
+const err29 = {instancePath:instancePath+"/jointSpeed",schemaPath:"#/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -6013,10 +6144,8 @@ vErrors.push(err29);
 errors++;
 }
 }
-if(data.terrainSamples !== undefined){
-let data14 = data.terrainSamples;
-if(!(((typeof data14 == "number") && (!(data14 % 1) && !isNaN(data14))) && (isFinite(data14)))){
-const err30 = {instancePath:instancePath+"/terrainSamples",schemaPath:"#/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err30 = {instancePath:instancePath+"/jointSpeed",schemaPath:"#/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -6025,9 +6154,10 @@ vErrors.push(err30);
 }
 errors++;
 }
-if((typeof data14 == "number") && (isFinite(data14))){
-if(data14 > 64 || isNaN(data14)){
-const err31 = {instancePath:instancePath+"/terrainSamples",schemaPath:"#/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+if(data.stopAtGoal !== undefined){
+if(typeof data.stopAtGoal !== "boolean"){
+const err31 = {instancePath:instancePath+"/stopAtGoal",schemaPath:"#/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -6036,8 +6166,11 @@ vErrors.push(err31);
 }
 errors++;
 }
-if(data14 < 1 || isNaN(data14)){
-const err32 = {instancePath:instancePath+"/terrainSamples",schemaPath:"#/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data.task !== undefined){
+let data14 = data.task;
+if(!((((data14 === "distance") || (data14 === "jump")) || (data14 === "climb")) || (data14 === "obstacles"))){
+const err32 = {instancePath:instancePath+"/task",schemaPath:"#/properties/task/enum",keyword:"enum",params:{allowedValues: schema29.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -6047,15 +6180,10 @@ vErrors.push(err32);
 errors++;
 }
 }
-}
-if(data.fitness !== undefined){
-let data15 = data.fitness;
-const _errs31 = errors;
-let valid1 = false;
-let passing0 = null;
-const _errs32 = errors;
-if(typeof data15 !== "string"){
-const err33 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.terrainSamples !== undefined){
+let data15 = data.terrainSamples;
+if(!(((typeof data15 == "number") && (!(data15 % 1) && !isNaN(data15))) && (isFinite(data15)))){
+const err33 = {instancePath:instancePath+"/terrainSamples",schemaPath:"#/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -6064,8 +6192,9 @@ vErrors.push(err33);
 }
 errors++;
 }
-if(!((data15 === "report") || (data15 === "natural"))){
-const err34 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema29.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+if((typeof data15 == "number") && (isFinite(data15))){
+if(data15 > 64 || isNaN(data15)){
+const err34 = {instancePath:instancePath+"/terrainSamples",schemaPath:"#/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -6074,15 +6203,8 @@ vErrors.push(err34);
 }
 errors++;
 }
-var _valid0 = _errs32 === errors;
-if(_valid0){
-valid1 = true;
-passing0 = 0;
-}
-const _errs34 = errors;
-if(data15 && typeof data15 == "object" && !Array.isArray(data15)){
-if(data15.name === undefined){
-const err35 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(data15 < 1 || isNaN(data15)){
+const err35 = {instancePath:instancePath+"/terrainSamples",schemaPath:"#/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -6091,8 +6213,16 @@ vErrors.push(err35);
 }
 errors++;
 }
-if(data15.terms === undefined){
-const err36 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+}
+if(data.fitness !== undefined){
+let data16 = data.fitness;
+const _errs33 = errors;
+let valid1 = false;
+let passing0 = null;
+const _errs34 = errors;
+if(typeof data16 !== "string"){
+const err36 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -6101,9 +6231,8 @@ vErrors.push(err36);
 }
 errors++;
 }
-for(const key1 in data15){
-if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
-const err37 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+if(!(((data16 === "report") || (data16 === "natural")) || (data16 === "locomotion"))){
+const err37 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema29.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -6112,12 +6241,15 @@ vErrors.push(err37);
 }
 errors++;
 }
+var _valid0 = _errs34 === errors;
+if(_valid0){
+valid1 = true;
+passing0 = 0;
 }
-if(data15.name !== undefined){
-let data16 = data15.name;
-if(typeof data16 === "string"){
-if(func2(data16) < 1){
-const err38 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+const _errs36 = errors;
+if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
+if(data16.name === undefined){
+const err38 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -6126,9 +6258,8 @@ vErrors.push(err38);
 }
 errors++;
 }
-}
-else {
-const err39 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data16.terms === undefined){
+const err39 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -6137,15 +6268,9 @@ vErrors.push(err39);
 }
 errors++;
 }
-}
-if(data15.terms !== undefined){
-let data17 = data15.terms;
-if(data17 && typeof data17 == "object" && !Array.isArray(data17)){
-for(const key2 in data17){
-let data18 = data17[key2];
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 < 0 || isNaN(data18)){
-const err40 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+for(const key1 in data16){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -6155,8 +6280,11 @@ vErrors.push(err40);
 errors++;
 }
 }
-else {
-const err41 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data16.name !== undefined){
+let data17 = data16.name;
+if(typeof data17 === "string"){
+if(func2(data17) < 1){
+const err41 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -6166,9 +6294,8 @@ vErrors.push(err41);
 errors++;
 }
 }
-}
 else {
-const err42 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err42 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -6178,9 +6305,14 @@ vErrors.push(err42);
 errors++;
 }
 }
-if(data15.endWhenFallen !== undefined){
-if(typeof data15.endWhenFallen !== "boolean"){
-const err43 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data16.terms !== undefined){
+let data18 = data16.terms;
+if(data18 && typeof data18 == "object" && !Array.isArray(data18)){
+for(const key2 in data18){
+let data19 = data18[key2];
+if((typeof data19 == "number") && (isFinite(data19))){
+if(data19 < 0 || isNaN(data19)){
+const err43 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -6190,9 +6322,8 @@ vErrors.push(err43);
 errors++;
 }
 }
-}
 else {
-const err44 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err44 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -6201,7 +6332,43 @@ vErrors.push(err44);
 }
 errors++;
 }
-var _valid0 = _errs34 === errors;
+}
+}
+else {
+const err45 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err45];
+}
+else {
+vErrors.push(err45);
+}
+errors++;
+}
+}
+if(data16.endWhenFallen !== undefined){
+if(typeof data16.endWhenFallen !== "boolean"){
+const err46 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err46];
+}
+else {
+vErrors.push(err46);
+}
+errors++;
+}
+}
+}
+else {
+const err47 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err47];
+}
+else {
+vErrors.push(err47);
+}
+errors++;
+}
+var _valid0 = _errs36 === errors;
 if(_valid0 && valid1){
 valid1 = false;
 passing0 = [passing0, 1];
@@ -6213,62 +6380,7 @@ passing0 = 1;
 }
 }
 if(!valid1){
-const err45 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err45];
-}
-else {
-vErrors.push(err45);
-}
-errors++;
-}
-else {
-errors = _errs31;
-if(vErrors !== null){
-if(_errs31){
-vErrors.length = _errs31;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data.fitnessWeights !== undefined){
-let data20 = data.fitnessWeights;
-if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
-for(const key3 in data20){
-if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
-let data21 = data20[key3];
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 < 0 || isNaN(data21)){
-const err46 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err46];
-}
-else {
-vErrors.push(err46);
-}
-errors++;
-}
-}
-else {
-const err47 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err47];
-}
-else {
-vErrors.push(err47);
-}
-errors++;
-}
-}
-}
-if(data20.goal !== undefined){
-let data22 = data20.goal;
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 <= 0 || isNaN(data22)){
-const err48 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err48 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -6277,9 +6389,27 @@ vErrors.push(err48);
 }
 errors++;
 }
+else {
+errors = _errs33;
+if(vErrors !== null){
+if(_errs33){
+vErrors.length = _errs33;
 }
 else {
-const err49 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data.fitnessWeights !== undefined){
+let data21 = data.fitnessWeights;
+if(data21 && typeof data21 == "object" && !Array.isArray(data21)){
+for(const key3 in data21){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data22 = data21[key3];
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 0 || isNaN(data22)){
+const err49 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -6289,11 +6419,8 @@ vErrors.push(err49);
 errors++;
 }
 }
-if(data20.backtrack !== undefined){
-let data23 = data20.backtrack;
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 < 0 || isNaN(data23)){
-const err50 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err50 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -6303,8 +6430,12 @@ vErrors.push(err50);
 errors++;
 }
 }
-else {
-const err51 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data21.goal !== undefined){
+let data23 = data21.goal;
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 <= 0 || isNaN(data23)){
+const err51 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -6314,11 +6445,8 @@ vErrors.push(err51);
 errors++;
 }
 }
-if(data20.headContact !== undefined){
-let data24 = data20.headContact;
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 < 0 || isNaN(data24)){
-const err52 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err52 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -6328,8 +6456,11 @@ vErrors.push(err52);
 errors++;
 }
 }
-else {
-const err53 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data21.backtrack !== undefined){
+let data24 = data21.backtrack;
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 < 0 || isNaN(data24)){
+const err53 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -6339,11 +6470,8 @@ vErrors.push(err53);
 errors++;
 }
 }
-if(data20.time !== undefined){
-let data25 = data20.time;
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 < 0 || isNaN(data25)){
-const err54 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err54 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -6353,8 +6481,11 @@ vErrors.push(err54);
 errors++;
 }
 }
-else {
-const err55 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data21.headContact !== undefined){
+let data25 = data21.headContact;
+if((typeof data25 == "number") && (isFinite(data25))){
+if(data25 < 0 || isNaN(data25)){
+const err55 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -6364,9 +6495,8 @@ vErrors.push(err55);
 errors++;
 }
 }
-}
 else {
-const err56 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err56 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -6376,10 +6506,11 @@ vErrors.push(err56);
 errors++;
 }
 }
-if(data.optimizer !== undefined){
-let data26 = data.optimizer;
-if(!(((data26 === "ga") || (data26 === "cmaes")) || (data26 === "map-elites"))){
-const err57 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema29.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data21.time !== undefined){
+let data26 = data21.time;
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 < 0 || isNaN(data26)){
+const err57 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -6389,10 +6520,8 @@ vErrors.push(err57);
 errors++;
 }
 }
-if(data.evaluations !== undefined){
-let data27 = data.evaluations;
-if(!(((typeof data27 == "number") && (!(data27 % 1) && !isNaN(data27))) && (isFinite(data27)))){
-const err58 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err58 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -6401,9 +6530,10 @@ vErrors.push(err58);
 }
 errors++;
 }
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 < 1 || isNaN(data27)){
-const err59 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err59 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -6413,13 +6543,10 @@ vErrors.push(err59);
 errors++;
 }
 }
-}
-if(data.cmaes !== undefined){
-let data28 = data.cmaes;
-if(data28 && typeof data28 == "object" && !Array.isArray(data28)){
-for(const key4 in data28){
-if(!(func8.call(schema29.properties.cmaes.properties, key4))){
-const err60 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+if(data.optimizer !== undefined){
+let data27 = data.optimizer;
+if(!(((data27 === "ga") || (data27 === "cmaes")) || (data27 === "map-elites"))){
+const err60 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema29.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -6429,10 +6556,10 @@ vErrors.push(err60);
 errors++;
 }
 }
-if(data28.populationSize !== undefined){
-let data29 = data28.populationSize;
-if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
-const err61 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.evaluations !== undefined){
+let data28 = data.evaluations;
+if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
+const err61 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -6441,9 +6568,9 @@ vErrors.push(err61);
 }
 errors++;
 }
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 2 || isNaN(data29)){
-const err62 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 1 || isNaN(data28)){
+const err62 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -6454,11 +6581,12 @@ errors++;
 }
 }
 }
-if(data28.sigma0 !== undefined){
-let data30 = data28.sigma0;
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 > 10 || isNaN(data30)){
-const err63 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data.cmaes !== undefined){
+let data29 = data.cmaes;
+if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
+for(const key4 in data29){
+if(!(func8.call(schema29.properties.cmaes.properties, key4))){
+const err63 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -6467,8 +6595,11 @@ vErrors.push(err63);
 }
 errors++;
 }
-if(data30 <= 0 || isNaN(data30)){
-const err64 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data29.populationSize !== undefined){
+let data30 = data29.populationSize;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err64 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -6477,9 +6608,9 @@ vErrors.push(err64);
 }
 errors++;
 }
-}
-else {
-const err65 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 2 || isNaN(data30)){
+const err65 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -6489,10 +6620,12 @@ vErrors.push(err65);
 errors++;
 }
 }
-if(data28.restarts !== undefined){
-let data31 = data28.restarts;
-if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
-const err66 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data29.sigma0 !== undefined){
+let data31 = data29.sigma0;
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 > 10 || isNaN(data31)){
+const err66 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -6501,9 +6634,8 @@ vErrors.push(err66);
 }
 errors++;
 }
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 0 || isNaN(data31)){
-const err67 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data31 <= 0 || isNaN(data31)){
+const err67 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -6513,12 +6645,8 @@ vErrors.push(err67);
 errors++;
 }
 }
-}
-if(data28.populationGrowth !== undefined){
-let data32 = data28.populationGrowth;
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 1 || isNaN(data32)){
-const err68 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err68 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -6528,8 +6656,10 @@ vErrors.push(err68);
 errors++;
 }
 }
-else {
-const err69 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data29.restarts !== undefined){
+let data32 = data29.restarts;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err69 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -6538,11 +6668,9 @@ vErrors.push(err69);
 }
 errors++;
 }
-}
-if(data28.stallGenerations !== undefined){
-let data33 = data28.stallGenerations;
-if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
-const err70 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 0 || isNaN(data32)){
+const err70 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -6551,9 +6679,13 @@ vErrors.push(err70);
 }
 errors++;
 }
+}
+}
+if(data29.populationGrowth !== undefined){
+let data33 = data29.populationGrowth;
 if((typeof data33 == "number") && (isFinite(data33))){
 if(data33 < 1 || isNaN(data33)){
-const err71 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const err71 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -6563,12 +6695,8 @@ vErrors.push(err71);
 errors++;
 }
 }
-}
-if(data28.tolFun !== undefined){
-let data34 = data28.tolFun;
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 0 || isNaN(data34)){
-const err72 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err72 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -6578,8 +6706,10 @@ vErrors.push(err72);
 errors++;
 }
 }
-else {
-const err73 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data29.stallGenerations !== undefined){
+let data34 = data29.stallGenerations;
+if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
+const err73 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -6588,12 +6718,9 @@ vErrors.push(err73);
 }
 errors++;
 }
-}
-if(data28.tolFunHist !== undefined){
-let data35 = data28.tolFunHist;
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 0 || isNaN(data35)){
-const err74 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 < 1 || isNaN(data34)){
+const err74 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -6603,8 +6730,12 @@ vErrors.push(err74);
 errors++;
 }
 }
-else {
-const err75 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data29.tolFun !== undefined){
+let data35 = data29.tolFun;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 0 || isNaN(data35)){
+const err75 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -6614,11 +6745,8 @@ vErrors.push(err75);
 errors++;
 }
 }
-if(data28.tolX !== undefined){
-let data36 = data28.tolX;
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 0 || isNaN(data36)){
-const err76 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err76 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -6628,8 +6756,11 @@ vErrors.push(err76);
 errors++;
 }
 }
-else {
-const err77 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data29.tolFunHist !== undefined){
+let data36 = data29.tolFunHist;
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err77 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -6639,11 +6770,8 @@ vErrors.push(err77);
 errors++;
 }
 }
-if(data28.tolConditionCov !== undefined){
-let data37 = data28.tolConditionCov;
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 1 || isNaN(data37)){
-const err78 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err78 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -6653,8 +6781,11 @@ vErrors.push(err78);
 errors++;
 }
 }
-else {
-const err79 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data29.tolX !== undefined){
+let data37 = data29.tolX;
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 0 || isNaN(data37)){
+const err79 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -6664,10 +6795,8 @@ vErrors.push(err79);
 errors++;
 }
 }
-if(data28.tolFlatFitness !== undefined){
-let data38 = data28.tolFlatFitness;
-if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
-const err80 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err80 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -6676,9 +6805,12 @@ vErrors.push(err80);
 }
 errors++;
 }
+}
+if(data29.tolConditionCov !== undefined){
+let data38 = data29.tolConditionCov;
 if((typeof data38 == "number") && (isFinite(data38))){
 if(data38 < 1 || isNaN(data38)){
-const err81 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const err81 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -6688,10 +6820,8 @@ vErrors.push(err81);
 errors++;
 }
 }
-}
-if(data28.active !== undefined){
-if(typeof data28.active !== "boolean"){
-const err82 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err82 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -6701,9 +6831,10 @@ vErrors.push(err82);
 errors++;
 }
 }
-if(data28.elitist !== undefined){
-if(typeof data28.elitist !== "boolean"){
-const err83 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data29.tolFlatFitness !== undefined){
+let data39 = data29.tolFlatFitness;
+if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
+const err83 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -6712,10 +6843,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-}
-}
-else {
-const err84 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 1 || isNaN(data39)){
+const err84 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -6725,12 +6855,10 @@ vErrors.push(err84);
 errors++;
 }
 }
-if(data.mapElites !== undefined){
-let data41 = data.mapElites;
-if(data41 && typeof data41 == "object" && !Array.isArray(data41)){
-for(const key5 in data41){
-if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
-const err85 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+}
+if(data29.active !== undefined){
+if(typeof data29.active !== "boolean"){
+const err85 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -6740,11 +6868,9 @@ vErrors.push(err85);
 errors++;
 }
 }
-if(data41.descriptor !== undefined){
-let data42 = data41.descriptor;
-if(data42 && typeof data42 == "object" && !Array.isArray(data42)){
-if(data42.names === undefined){
-const err86 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(data29.elitist !== undefined){
+if(typeof data29.elitist !== "boolean"){
+const err86 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -6753,8 +6879,10 @@ vErrors.push(err86);
 }
 errors++;
 }
-if(data42.bins === undefined){
-const err87 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+}
+else {
+const err87 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -6763,9 +6891,13 @@ vErrors.push(err87);
 }
 errors++;
 }
-for(const key6 in data42){
-if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
-const err88 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+}
+if(data.mapElites !== undefined){
+let data42 = data.mapElites;
+if(data42 && typeof data42 == "object" && !Array.isArray(data42)){
+for(const key5 in data42){
+if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
+const err88 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -6775,11 +6907,11 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data42.names !== undefined){
-let data43 = data42.names;
-if(Array.isArray(data43)){
-if(data43.length > 8){
-const err89 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data42.descriptor !== undefined){
+let data43 = data42.descriptor;
+if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
+if(data43.names === undefined){
+const err89 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -6788,8 +6920,8 @@ vErrors.push(err89);
 }
 errors++;
 }
-if(data43.length < 1){
-const err90 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(data43.bins === undefined){
+const err90 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -6798,10 +6930,9 @@ vErrors.push(err90);
 }
 errors++;
 }
-const len0 = data43.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data43[i0] !== "string"){
-const err91 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+for(const key6 in data43){
+if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
+const err91 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -6811,9 +6942,11 @@ vErrors.push(err91);
 errors++;
 }
 }
-}
-else {
-const err92 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data43.names !== undefined){
+let data44 = data43.names;
+if(Array.isArray(data44)){
+if(data44.length > 8){
+const err92 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -6822,16 +6955,8 @@ vErrors.push(err92);
 }
 errors++;
 }
-}
-if(data42.ranges !== undefined){
-let data45 = data42.ranges;
-if(Array.isArray(data45)){
-const len1 = data45.length;
-for(let i1=0; i1<len1; i1++){
-let data46 = data45[i1];
-if(Array.isArray(data46)){
-if(data46.length > 2){
-const err93 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data44.length < 1){
+const err93 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -6840,8 +6965,10 @@ vErrors.push(err93);
 }
 errors++;
 }
-if(data46.length < 2){
-const err94 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+const len0 = data44.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data44[i0] !== "string"){
+const err94 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -6850,11 +6977,10 @@ vErrors.push(err94);
 }
 errors++;
 }
-const len2 = data46.length;
-for(let i2=0; i2<len2; i2++){
-let data47 = data46[i2];
-if(!((typeof data47 == "number") && (isFinite(data47)))){
-const err95 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err95 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -6864,9 +6990,15 @@ vErrors.push(err95);
 errors++;
 }
 }
-}
-else {
-const err96 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data43.ranges !== undefined){
+let data46 = data43.ranges;
+if(Array.isArray(data46)){
+const len1 = data46.length;
+for(let i1=0; i1<len1; i1++){
+let data47 = data46[i1];
+if(Array.isArray(data47)){
+if(data47.length > 2){
+const err96 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -6875,10 +7007,8 @@ vErrors.push(err96);
 }
 errors++;
 }
-}
-}
-else {
-const err97 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data47.length < 2){
+const err97 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -6887,15 +7017,11 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-if(data42.bins !== undefined){
-let data48 = data42.bins;
-if(Array.isArray(data48)){
-const len3 = data48.length;
-for(let i3=0; i3<len3; i3++){
-let data49 = data48[i3];
-if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
-const err98 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const len2 = data47.length;
+for(let i2=0; i2<len2; i2++){
+let data48 = data47[i2];
+if(!((typeof data48 == "number") && (isFinite(data48)))){
+const err98 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -6904,9 +7030,10 @@ vErrors.push(err98);
 }
 errors++;
 }
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 < 1 || isNaN(data49)){
-const err99 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err99 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -6917,9 +7044,8 @@ errors++;
 }
 }
 }
-}
 else {
-const err100 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err100 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -6929,9 +7055,14 @@ vErrors.push(err100);
 errors++;
 }
 }
-}
-else {
-const err101 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data43.bins !== undefined){
+let data49 = data43.bins;
+if(Array.isArray(data49)){
+const len3 = data49.length;
+for(let i3=0; i3<len3; i3++){
+let data50 = data49[i3];
+if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
+const err101 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -6940,11 +7071,9 @@ vErrors.push(err101);
 }
 errors++;
 }
-}
-if(data41.initialEvaluations !== undefined){
-let data50 = data41.initialEvaluations;
-if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
-const err102 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data50 == "number") && (isFinite(data50))){
+if(data50 < 1 || isNaN(data50)){
+const err102 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -6953,9 +7082,11 @@ vErrors.push(err102);
 }
 errors++;
 }
-if((typeof data50 == "number") && (isFinite(data50))){
-if(data50 < 1 || isNaN(data50)){
-const err103 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+}
+else {
+const err103 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -6966,11 +7097,8 @@ errors++;
 }
 }
 }
-if(data41.isoSigma !== undefined){
-let data51 = data41.isoSigma;
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 < 0 || isNaN(data51)){
-const err104 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err104 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -6980,8 +7108,10 @@ vErrors.push(err104);
 errors++;
 }
 }
-else {
-const err105 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data42.initialEvaluations !== undefined){
+let data51 = data42.initialEvaluations;
+if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
+const err105 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -6990,12 +7120,9 @@ vErrors.push(err105);
 }
 errors++;
 }
-}
-if(data41.lineSigma !== undefined){
-let data52 = data41.lineSigma;
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 < 0 || isNaN(data52)){
-const err106 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data51 == "number") && (isFinite(data51))){
+if(data51 < 1 || isNaN(data51)){
+const err106 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -7005,8 +7132,12 @@ vErrors.push(err106);
 errors++;
 }
 }
-else {
-const err107 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data42.isoSigma !== undefined){
+let data52 = data42.isoSigma;
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 < 0 || isNaN(data52)){
+const err107 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -7016,9 +7147,8 @@ vErrors.push(err107);
 errors++;
 }
 }
-}
 else {
-const err108 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err108 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -7028,10 +7158,11 @@ vErrors.push(err108);
 errors++;
 }
 }
-if(data.controller !== undefined){
-let data53 = data.controller;
-if(!(((data53 === "open-loop") || (data53 === "cpg")) || (data53 === "neural"))){
-const err109 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema29.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if(data42.lineSigma !== undefined){
+let data53 = data42.lineSigma;
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 0 || isNaN(data53)){
+const err109 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -7041,12 +7172,8 @@ vErrors.push(err109);
 errors++;
 }
 }
-if(data.cpg !== undefined){
-let data54 = data.cpg;
-if(data54 && typeof data54 == "object" && !Array.isArray(data54)){
-for(const key7 in data54){
-if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
-const err110 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+else {
+const err110 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -7056,11 +7183,9 @@ vErrors.push(err110);
 errors++;
 }
 }
-if(data54.servoGain !== undefined){
-let data55 = data54.servoGain;
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 <= 0 || isNaN(data55)){
-const err111 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err111 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -7070,8 +7195,10 @@ vErrors.push(err111);
 errors++;
 }
 }
-else {
-const err112 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.controller !== undefined){
+let data54 = data.controller;
+if(!(((data54 === "open-loop") || (data54 === "cpg")) || (data54 === "neural"))){
+const err112 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema29.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -7081,11 +7208,12 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data54.maxSpeed !== undefined){
-let data56 = data54.maxSpeed;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 <= 0 || isNaN(data56)){
-const err113 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.cpg !== undefined){
+let data55 = data.cpg;
+if(data55 && typeof data55 == "object" && !Array.isArray(data55)){
+for(const key7 in data55){
+if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
+const err113 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -7095,8 +7223,11 @@ vErrors.push(err113);
 errors++;
 }
 }
-else {
-const err114 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data55.servoGain !== undefined){
+let data56 = data55.servoGain;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 <= 0 || isNaN(data56)){
+const err114 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -7106,11 +7237,8 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data54.limitMargin !== undefined){
-let data57 = data54.limitMargin;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 > 3 || isNaN(data57)){
-const err115 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err115 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -7119,8 +7247,12 @@ vErrors.push(err115);
 }
 errors++;
 }
-if(data57 < 0 || isNaN(data57)){
-const err116 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data55.maxSpeed !== undefined){
+let data57 = data55.maxSpeed;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 <= 0 || isNaN(data57)){
+const err116 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -7131,7 +7263,7 @@ errors++;
 }
 }
 else {
-const err117 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err117 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -7141,10 +7273,11 @@ vErrors.push(err117);
 errors++;
 }
 }
-if(data54.resetBone !== undefined){
-let data58 = data54.resetBone;
-if((typeof data58 !== "string") && (data58 !== null)){
-const err118 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema29.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(data55.limitMargin !== undefined){
+let data58 = data55.limitMargin;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 > 3 || isNaN(data58)){
+const err118 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -7153,10 +7286,8 @@ vErrors.push(err118);
 }
 errors++;
 }
-}
-}
-else {
-const err119 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data58 < 0 || isNaN(data58)){
+const err119 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -7166,12 +7297,8 @@ vErrors.push(err119);
 errors++;
 }
 }
-if(data.neural !== undefined){
-let data59 = data.neural;
-if(data59 && typeof data59 == "object" && !Array.isArray(data59)){
-for(const key8 in data59){
-if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
-const err120 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+else {
+const err120 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -7181,11 +7308,10 @@ vErrors.push(err120);
 errors++;
 }
 }
-if(data59.servoGain !== undefined){
-let data60 = data59.servoGain;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 <= 0 || isNaN(data60)){
-const err121 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data55.resetBone !== undefined){
+let data59 = data55.resetBone;
+if((typeof data59 !== "string") && (data59 !== null)){
+const err121 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema29.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -7195,8 +7321,9 @@ vErrors.push(err121);
 errors++;
 }
 }
+}
 else {
-const err122 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err122 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -7206,11 +7333,12 @@ vErrors.push(err122);
 errors++;
 }
 }
-if(data59.maxSpeed !== undefined){
-let data61 = data59.maxSpeed;
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 <= 0 || isNaN(data61)){
-const err123 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.neural !== undefined){
+let data60 = data.neural;
+if(data60 && typeof data60 == "object" && !Array.isArray(data60)){
+for(const key8 in data60){
+if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
+const err123 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -7220,8 +7348,11 @@ vErrors.push(err123);
 errors++;
 }
 }
-else {
-const err124 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data60.servoGain !== undefined){
+let data61 = data60.servoGain;
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 <= 0 || isNaN(data61)){
+const err124 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -7231,10 +7362,8 @@ vErrors.push(err124);
 errors++;
 }
 }
-if(data59.hidden !== undefined){
-let data62 = data59.hidden;
-if(!(((typeof data62 == "number") && (!(data62 % 1) && !isNaN(data62))) && (isFinite(data62)))){
-const err125 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err125 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -7243,9 +7372,12 @@ vErrors.push(err125);
 }
 errors++;
 }
+}
+if(data60.maxSpeed !== undefined){
+let data62 = data60.maxSpeed;
 if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 > 64 || isNaN(data62)){
-const err126 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(data62 <= 0 || isNaN(data62)){
+const err126 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -7254,8 +7386,9 @@ vErrors.push(err126);
 }
 errors++;
 }
-if(data62 < 0 || isNaN(data62)){
-const err127 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err127 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -7265,12 +7398,10 @@ vErrors.push(err127);
 errors++;
 }
 }
-}
-if(data59.outputRange !== undefined){
-let data63 = data59.outputRange;
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 > 3 || isNaN(data63)){
-const err128 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data60.hidden !== undefined){
+let data63 = data60.hidden;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err128 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -7279,8 +7410,9 @@ vErrors.push(err128);
 }
 errors++;
 }
-if(data63 <= 0 || isNaN(data63)){
-const err129 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 > 64 || isNaN(data63)){
+const err129 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -7289,9 +7421,8 @@ vErrors.push(err129);
 }
 errors++;
 }
-}
-else {
-const err130 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data63 < 0 || isNaN(data63)){
+const err130 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -7301,11 +7432,12 @@ vErrors.push(err130);
 errors++;
 }
 }
-if(data59.limitMargin !== undefined){
-let data64 = data59.limitMargin;
+}
+if(data60.outputRange !== undefined){
+let data64 = data60.outputRange;
 if((typeof data64 == "number") && (isFinite(data64))){
 if(data64 > 3 || isNaN(data64)){
-const err131 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+const err131 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -7314,8 +7446,8 @@ vErrors.push(err131);
 }
 errors++;
 }
-if(data64 < 0 || isNaN(data64)){
-const err132 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data64 <= 0 || isNaN(data64)){
+const err132 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -7326,7 +7458,7 @@ errors++;
 }
 }
 else {
-const err133 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err133 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -7336,9 +7468,11 @@ vErrors.push(err133);
 errors++;
 }
 }
-}
-else {
-const err134 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data60.limitMargin !== undefined){
+let data65 = data60.limitMargin;
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 > 3 || isNaN(data65)){
+const err134 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -7347,11 +7481,8 @@ vErrors.push(err134);
 }
 errors++;
 }
-}
-if(data.perturbTrain !== undefined){
-let data65 = data.perturbTrain;
-if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
-const err135 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data65 < 0 || isNaN(data65)){
+const err135 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -7360,9 +7491,9 @@ vErrors.push(err135);
 }
 errors++;
 }
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 > 1000 || isNaN(data65)){
-const err136 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err136 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -7371,8 +7502,10 @@ vErrors.push(err136);
 }
 errors++;
 }
-if(data65 < 0 || isNaN(data65)){
-const err137 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err137 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -7382,15 +7515,146 @@ vErrors.push(err137);
 errors++;
 }
 }
-}
-}
-else {
-const err138 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.perturbTrain !== undefined){
+let data66 = data.perturbTrain;
+if(!(((typeof data66 == "number") && (!(data66 % 1) && !isNaN(data66))) && (isFinite(data66)))){
+const err138 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err138];
 }
 else {
 vErrors.push(err138);
+}
+errors++;
+}
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 > 1000 || isNaN(data66)){
+const err139 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err139];
+}
+else {
+vErrors.push(err139);
+}
+errors++;
+}
+if(data66 < 0 || isNaN(data66)){
+const err140 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err140];
+}
+else {
+vErrors.push(err140);
+}
+errors++;
+}
+}
+}
+if(data.locomotion !== undefined){
+let data67 = data.locomotion;
+if(data67 && typeof data67 == "object" && !Array.isArray(data67)){
+for(const key9 in data67){
+if(!((key9 === "seconds") || (key9 === "froude"))){
+const err141 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err141];
+}
+else {
+vErrors.push(err141);
+}
+errors++;
+}
+}
+if(data67.seconds !== undefined){
+let data68 = data67.seconds;
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 > 3600 || isNaN(data68)){
+const err142 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(vErrors === null){
+vErrors = [err142];
+}
+else {
+vErrors.push(err142);
+}
+errors++;
+}
+if(data68 < 0.5 || isNaN(data68)){
+const err143 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(vErrors === null){
+vErrors = [err143];
+}
+else {
+vErrors.push(err143);
+}
+errors++;
+}
+}
+else {
+const err144 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err144];
+}
+else {
+vErrors.push(err144);
+}
+errors++;
+}
+}
+if(data67.froude !== undefined){
+let data69 = data67.froude;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 > 10 || isNaN(data69)){
+const err145 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err145];
+}
+else {
+vErrors.push(err145);
+}
+errors++;
+}
+if(data69 <= 0 || isNaN(data69)){
+const err146 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err146];
+}
+else {
+vErrors.push(err146);
+}
+errors++;
+}
+}
+else {
+const err147 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err147];
+}
+else {
+vErrors.push(err147);
+}
+errors++;
+}
+}
+}
+else {
+const err148 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err148];
+}
+else {
+vErrors.push(err148);
+}
+errors++;
+}
+}
+}
+else {
+const err149 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err149];
+}
+else {
+vErrors.push(err149);
 }
 errors++;
 }
@@ -7400,7 +7664,7 @@ return errors === 0;
 
 /** @type {import('../schema-errors.js').Validator} */
 export const elite = validate15;
-const schema33 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2],"description":"2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema33 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2],"description":"2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"walk":{"type":"object","description":"the walk verdict (lib/walk.js, docs/fitness.md): measured on its replay of the whole time with the goal out of reach","required":["seconds","survived","froude","tiltRms","headBob","headLow","loopSeam","headRidesLow","natural"],"additionalProperties":false,"properties":{"seconds":{"type":"number","exclusiveMinimum":0},"survived":{"type":"number","minimum":0},"froude":{"type":["number","null"]},"tiltRms":{"type":["number","null"],"minimum":0},"headBob":{"type":["number","null"]},"headLow":{"type":["number","null"]},"loopSeam":{"type":["number","null"],"minimum":0},"headRidesLow":{"type":"boolean"},"natural":{"type":"boolean"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate15(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -7914,9 +8178,11 @@ vErrors.push(err41);
 errors++;
 }
 }
-if(data.goalReached !== undefined){
-if(typeof data.goalReached !== "boolean"){
-const err42 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.walk !== undefined){
+let data19 = data.walk;
+if(data19 && typeof data19 == "object" && !Array.isArray(data19)){
+if(data19.seconds === undefined){
+const err42 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "seconds"},message:"must have required property '"+"seconds"+"'"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -7925,11 +8191,8 @@ vErrors.push(err42);
 }
 errors++;
 }
-}
-if(data.steps !== undefined){
-let data20 = data.steps;
-if(!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))){
-const err43 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data19.survived === undefined){
+const err43 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "survived"},message:"must have required property '"+"survived"+"'"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -7938,9 +8201,8 @@ vErrors.push(err43);
 }
 errors++;
 }
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 < 0 || isNaN(data20)){
-const err44 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data19.froude === undefined){
+const err44 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "froude"},message:"must have required property '"+"froude"+"'"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -7949,12 +8211,8 @@ vErrors.push(err44);
 }
 errors++;
 }
-}
-}
-if(data.generation !== undefined){
-let data21 = data.generation;
-if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
-const err45 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data19.tiltRms === undefined){
+const err45 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "tiltRms"},message:"must have required property '"+"tiltRms"+"'"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -7963,9 +8221,8 @@ vErrors.push(err45);
 }
 errors++;
 }
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 < 0 || isNaN(data21)){
-const err46 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data19.headBob === undefined){
+const err46 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headBob"},message:"must have required property '"+"headBob"+"'"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -7974,12 +8231,8 @@ vErrors.push(err46);
 }
 errors++;
 }
-}
-}
-if(data.seed !== undefined){
-let data22 = data.seed;
-if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
-const err47 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data19.headLow === undefined){
+const err47 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headLow"},message:"must have required property '"+"headLow"+"'"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -7988,9 +8241,8 @@ vErrors.push(err47);
 }
 errors++;
 }
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 0 || isNaN(data22)){
-const err48 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data19.loopSeam === undefined){
+const err48 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "loopSeam"},message:"must have required property '"+"loopSeam"+"'"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -7999,14 +8251,8 @@ vErrors.push(err48);
 }
 errors++;
 }
-}
-}
-if(data.config !== undefined){
-let data23 = data.config;
-if(data23 && typeof data23 == "object" && !Array.isArray(data23)){
-for(const key3 in data23){
-if(!(func8.call(schema29.properties, key3))){
-const err49 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
+if(data19.headRidesLow === undefined){
+const err49 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headRidesLow"},message:"must have required property '"+"headRidesLow"+"'"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -8015,11 +8261,8 @@ vErrors.push(err49);
 }
 errors++;
 }
-}
-if(data23.seed !== undefined){
-let data24 = data23.seed;
-if(!(((typeof data24 == "number") && (!(data24 % 1) && !isNaN(data24))) && (isFinite(data24)))){
-const err50 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data19.natural === undefined){
+const err50 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "natural"},message:"must have required property '"+"natural"+"'"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -8028,9 +8271,9 @@ vErrors.push(err50);
 }
 errors++;
 }
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 > 4294967295 || isNaN(data24)){
-const err51 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+for(const key3 in data19){
+if(!(func8.call(schema33.properties.walk.properties, key3))){
+const err51 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key3},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -8039,8 +8282,12 @@ vErrors.push(err51);
 }
 errors++;
 }
-if(data24 < 0 || isNaN(data24)){
-const err52 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data19.seconds !== undefined){
+let data20 = data19.seconds;
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 <= 0 || isNaN(data20)){
+const err52 = {instancePath:instancePath+"/walk/seconds",schemaPath:"#/properties/walk/properties/seconds/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -8050,11 +8297,8 @@ vErrors.push(err52);
 errors++;
 }
 }
-}
-if(data23.generations !== undefined){
-let data25 = data23.generations;
-if(!(((typeof data25 == "number") && (!(data25 % 1) && !isNaN(data25))) && (isFinite(data25)))){
-const err53 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err53 = {instancePath:instancePath+"/walk/seconds",schemaPath:"#/properties/walk/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -8063,9 +8307,12 @@ vErrors.push(err53);
 }
 errors++;
 }
-if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 < 1 || isNaN(data25)){
-const err54 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data19.survived !== undefined){
+let data21 = data19.survived;
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err54 = {instancePath:instancePath+"/walk/survived",schemaPath:"#/properties/walk/properties/survived/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -8075,11 +8322,8 @@ vErrors.push(err54);
 errors++;
 }
 }
-}
-if(data23.populationSize !== undefined){
-let data26 = data23.populationSize;
-if(!(((typeof data26 == "number") && (!(data26 % 1) && !isNaN(data26))) && (isFinite(data26)))){
-const err55 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err55 = {instancePath:instancePath+"/walk/survived",schemaPath:"#/properties/walk/properties/survived/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -8088,9 +8332,11 @@ vErrors.push(err55);
 }
 errors++;
 }
-if((typeof data26 == "number") && (isFinite(data26))){
-if(data26 < 2 || isNaN(data26)){
-const err56 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data19.froude !== undefined){
+let data22 = data19.froude;
+if((!((typeof data22 == "number") && (isFinite(data22)))) && (data22 !== null)){
+const err56 = {instancePath:instancePath+"/walk/froude",schemaPath:"#/properties/walk/properties/froude/type",keyword:"type",params:{type: schema33.properties.walk.properties.froude.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -8100,12 +8346,10 @@ vErrors.push(err56);
 errors++;
 }
 }
-}
-if(data23.mutationRate !== undefined){
-let data27 = data23.mutationRate;
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 > 1 || isNaN(data27)){
-const err57 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data19.tiltRms !== undefined){
+let data23 = data19.tiltRms;
+if((!((typeof data23 == "number") && (isFinite(data23)))) && (data23 !== null)){
+const err57 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/type",keyword:"type",params:{type: schema33.properties.walk.properties.tiltRms.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -8114,8 +8358,9 @@ vErrors.push(err57);
 }
 errors++;
 }
-if(data27 < 0 || isNaN(data27)){
-const err58 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data23 == "number") && (isFinite(data23))){
+if(data23 < 0 || isNaN(data23)){
+const err58 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -8125,8 +8370,11 @@ vErrors.push(err58);
 errors++;
 }
 }
-else {
-const err59 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data19.headBob !== undefined){
+let data24 = data19.headBob;
+if((!((typeof data24 == "number") && (isFinite(data24)))) && (data24 !== null)){
+const err59 = {instancePath:instancePath+"/walk/headBob",schemaPath:"#/properties/walk/properties/headBob/type",keyword:"type",params:{type: schema33.properties.walk.properties.headBob.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -8136,10 +8384,10 @@ vErrors.push(err59);
 errors++;
 }
 }
-if(data23.elites !== undefined){
-let data28 = data23.elites;
-if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
-const err60 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data19.headLow !== undefined){
+let data25 = data19.headLow;
+if((!((typeof data25 == "number") && (isFinite(data25)))) && (data25 !== null)){
+const err60 = {instancePath:instancePath+"/walk/headLow",schemaPath:"#/properties/walk/properties/headLow/type",keyword:"type",params:{type: schema33.properties.walk.properties.headLow.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -8148,9 +8396,11 @@ vErrors.push(err60);
 }
 errors++;
 }
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 0 || isNaN(data28)){
-const err61 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data19.loopSeam !== undefined){
+let data26 = data19.loopSeam;
+if((!((typeof data26 == "number") && (isFinite(data26)))) && (data26 !== null)){
+const err61 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/type",keyword:"type",params:{type: schema33.properties.walk.properties.loopSeam.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -8159,13 +8409,9 @@ vErrors.push(err61);
 }
 errors++;
 }
-}
-}
-if(data23.crossoverRate !== undefined){
-let data29 = data23.crossoverRate;
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 > 1 || isNaN(data29)){
-const err62 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 < 0 || isNaN(data26)){
+const err62 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -8174,8 +8420,11 @@ vErrors.push(err62);
 }
 errors++;
 }
-if(data29 < 0 || isNaN(data29)){
-const err63 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data19.headRidesLow !== undefined){
+if(typeof data19.headRidesLow !== "boolean"){
+const err63 = {instancePath:instancePath+"/walk/headRidesLow",schemaPath:"#/properties/walk/properties/headRidesLow/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -8185,8 +8434,9 @@ vErrors.push(err63);
 errors++;
 }
 }
-else {
-const err64 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data19.natural !== undefined){
+if(typeof data19.natural !== "boolean"){
+const err64 = {instancePath:instancePath+"/walk/natural",schemaPath:"#/properties/walk/properties/natural/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -8196,10 +8446,9 @@ vErrors.push(err64);
 errors++;
 }
 }
-if(data23.selection !== undefined){
-let data30 = data23.selection;
-if(!(((data30 === "roulette") || (data30 === "rank")) || (data30 === "tournament"))){
-const err65 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema29.properties.selection.enum},message:"must be equal to one of the allowed values"};
+}
+else {
+const err65 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -8209,11 +8458,9 @@ vErrors.push(err65);
 errors++;
 }
 }
-if(data23.timeStep !== undefined){
-let data31 = data23.timeStep;
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 > 1 || isNaN(data31)){
-const err66 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(data.goalReached !== undefined){
+if(typeof data.goalReached !== "boolean"){
+const err66 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -8222,8 +8469,11 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data31 <= 0 || isNaN(data31)){
-const err67 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data.steps !== undefined){
+let data30 = data.steps;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err67 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -8232,9 +8482,9 @@ vErrors.push(err67);
 }
 errors++;
 }
-}
-else {
-const err68 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 0 || isNaN(data30)){
+const err68 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -8244,10 +8494,11 @@ vErrors.push(err68);
 errors++;
 }
 }
-if(data23.velocityIterations !== undefined){
-let data32 = data23.velocityIterations;
-if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
-const err69 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data.generation !== undefined){
+let data31 = data.generation;
+if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
+const err69 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -8256,9 +8507,9 @@ vErrors.push(err69);
 }
 errors++;
 }
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 1 || isNaN(data32)){
-const err70 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 < 0 || isNaN(data31)){
+const err70 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -8269,10 +8520,10 @@ errors++;
 }
 }
 }
-if(data23.positionIterations !== undefined){
-let data33 = data23.positionIterations;
-if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
-const err71 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.seed !== undefined){
+let data32 = data.seed;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err71 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -8281,9 +8532,9 @@ vErrors.push(err71);
 }
 errors++;
 }
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 < 1 || isNaN(data33)){
-const err72 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 0 || isNaN(data32)){
+const err72 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -8294,10 +8545,12 @@ errors++;
 }
 }
 }
-if(data23.maxSteps !== undefined){
-let data34 = data23.maxSteps;
-if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
-const err73 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.config !== undefined){
+let data33 = data.config;
+if(data33 && typeof data33 == "object" && !Array.isArray(data33)){
+for(const key4 in data33){
+if(!(func8.call(schema29.properties, key4))){
+const err73 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -8306,9 +8559,11 @@ vErrors.push(err73);
 }
 errors++;
 }
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 1 || isNaN(data34)){
-const err74 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data33.seed !== undefined){
+let data34 = data33.seed;
+if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
+const err74 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -8317,13 +8572,9 @@ vErrors.push(err74);
 }
 errors++;
 }
-}
-}
-if(data23.motorStrength !== undefined){
-let data35 = data23.motorStrength;
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 <= 0 || isNaN(data35)){
-const err75 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 > 4294967295 || isNaN(data34)){
+const err75 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -8332,9 +8583,8 @@ vErrors.push(err75);
 }
 errors++;
 }
-}
-else {
-const err76 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data34 < 0 || isNaN(data34)){
+const err76 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -8344,9 +8594,11 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data23.stopAtGoal !== undefined){
-if(typeof data23.stopAtGoal !== "boolean"){
-const err77 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+if(data33.generations !== undefined){
+let data35 = data33.generations;
+if(!(((typeof data35 == "number") && (!(data35 % 1) && !isNaN(data35))) && (isFinite(data35)))){
+const err77 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -8355,11 +8607,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-}
-if(data23.task !== undefined){
-let data37 = data23.task;
-if(!((((data37 === "distance") || (data37 === "jump")) || (data37 === "climb")) || (data37 === "obstacles"))){
-const err78 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema29.properties.task.enum},message:"must be equal to one of the allowed values"};
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 1 || isNaN(data35)){
+const err78 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -8369,10 +8619,11 @@ vErrors.push(err78);
 errors++;
 }
 }
-if(data23.terrainSamples !== undefined){
-let data38 = data23.terrainSamples;
-if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
-const err79 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data33.populationSize !== undefined){
+let data36 = data33.populationSize;
+if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
+const err79 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -8381,9 +8632,9 @@ vErrors.push(err79);
 }
 errors++;
 }
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 > 64 || isNaN(data38)){
-const err80 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 2 || isNaN(data36)){
+const err80 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -8392,8 +8643,13 @@ vErrors.push(err80);
 }
 errors++;
 }
-if(data38 < 1 || isNaN(data38)){
-const err81 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data33.mutationRate !== undefined){
+let data37 = data33.mutationRate;
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 > 1 || isNaN(data37)){
+const err81 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -8402,16 +8658,8 @@ vErrors.push(err81);
 }
 errors++;
 }
-}
-}
-if(data23.fitness !== undefined){
-let data39 = data23.fitness;
-const _errs80 = errors;
-let valid10 = false;
-let passing0 = null;
-const _errs81 = errors;
-if(typeof data39 !== "string"){
-const err82 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data37 < 0 || isNaN(data37)){
+const err82 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -8420,8 +8668,9 @@ vErrors.push(err82);
 }
 errors++;
 }
-if(!((data39 === "report") || (data39 === "natural"))){
-const err83 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema29.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+else {
+const err83 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -8430,15 +8679,11 @@ vErrors.push(err83);
 }
 errors++;
 }
-var _valid0 = _errs81 === errors;
-if(_valid0){
-valid10 = true;
-passing0 = 0;
 }
-const _errs83 = errors;
-if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
-if(data39.name === undefined){
-const err84 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(data33.elites !== undefined){
+let data38 = data33.elites;
+if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
+const err84 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -8447,8 +8692,9 @@ vErrors.push(err84);
 }
 errors++;
 }
-if(data39.terms === undefined){
-const err85 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 0 || isNaN(data38)){
+const err85 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -8457,9 +8703,13 @@ vErrors.push(err85);
 }
 errors++;
 }
-for(const key4 in data39){
-if(!(((key4 === "name") || (key4 === "terms")) || (key4 === "endWhenFallen"))){
-const err86 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+}
+}
+if(data33.crossoverRate !== undefined){
+let data39 = data33.crossoverRate;
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 > 1 || isNaN(data39)){
+const err86 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -8468,12 +8718,8 @@ vErrors.push(err86);
 }
 errors++;
 }
-}
-if(data39.name !== undefined){
-let data40 = data39.name;
-if(typeof data40 === "string"){
-if(func2(data40) < 1){
-const err87 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data39 < 0 || isNaN(data39)){
+const err87 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -8484,7 +8730,7 @@ errors++;
 }
 }
 else {
-const err88 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err88 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -8494,14 +8740,10 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data39.terms !== undefined){
-let data41 = data39.terms;
-if(data41 && typeof data41 == "object" && !Array.isArray(data41)){
-for(const key5 in data41){
-let data42 = data41[key5];
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 0 || isNaN(data42)){
-const err89 = {instancePath:instancePath+"/config/fitness/terms/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data33.selection !== undefined){
+let data40 = data33.selection;
+if(!(((data40 === "roulette") || (data40 === "rank")) || (data40 === "tournament"))){
+const err89 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema29.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -8511,8 +8753,11 @@ vErrors.push(err89);
 errors++;
 }
 }
-else {
-const err90 = {instancePath:instancePath+"/config/fitness/terms/" + key5.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data33.timeStep !== undefined){
+let data41 = data33.timeStep;
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 > 1 || isNaN(data41)){
+const err90 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -8521,10 +8766,8 @@ vErrors.push(err90);
 }
 errors++;
 }
-}
-}
-else {
-const err91 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data41 <= 0 || isNaN(data41)){
+const err91 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -8534,9 +8777,8 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data39.endWhenFallen !== undefined){
-if(typeof data39.endWhenFallen !== "boolean"){
-const err92 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err92 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -8546,9 +8788,10 @@ vErrors.push(err92);
 errors++;
 }
 }
-}
-else {
-const err93 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.velocityIterations !== undefined){
+let data42 = data33.velocityIterations;
+if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
+const err93 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -8557,19 +8800,9 @@ vErrors.push(err93);
 }
 errors++;
 }
-var _valid0 = _errs83 === errors;
-if(_valid0 && valid10){
-valid10 = false;
-passing0 = [passing0, 1];
-}
-else {
-if(_valid0){
-valid10 = true;
-passing0 = 1;
-}
-}
-if(!valid10){
-const err94 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 1 || isNaN(data42)){
+const err94 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -8578,27 +8811,12 @@ vErrors.push(err94);
 }
 errors++;
 }
-else {
-errors = _errs80;
-if(vErrors !== null){
-if(_errs80){
-vErrors.length = _errs80;
-}
-else {
-vErrors = null;
 }
 }
-}
-}
-if(data23.fitnessWeights !== undefined){
-let data44 = data23.fitnessWeights;
-if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
-for(const key6 in data44){
-if(!((((key6 === "goal") || (key6 === "backtrack")) || (key6 === "headContact")) || (key6 === "time"))){
-let data45 = data44[key6];
-if((typeof data45 == "number") && (isFinite(data45))){
-if(data45 < 0 || isNaN(data45)){
-const err95 = {instancePath:instancePath+"/config/fitnessWeights/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data33.positionIterations !== undefined){
+let data43 = data33.positionIterations;
+if(!(((typeof data43 == "number") && (!(data43 % 1) && !isNaN(data43))) && (isFinite(data43)))){
+const err95 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -8607,9 +8825,9 @@ vErrors.push(err95);
 }
 errors++;
 }
-}
-else {
-const err96 = {instancePath:instancePath+"/config/fitnessWeights/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 < 1 || isNaN(data43)){
+const err96 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -8620,11 +8838,10 @@ errors++;
 }
 }
 }
-if(data44.goal !== undefined){
-let data46 = data44.goal;
-if((typeof data46 == "number") && (isFinite(data46))){
-if(data46 <= 0 || isNaN(data46)){
-const err97 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data33.maxSteps !== undefined){
+let data44 = data33.maxSteps;
+if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
+const err97 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -8633,9 +8850,9 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-else {
-const err98 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 < 1 || isNaN(data44)){
+const err98 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -8645,11 +8862,12 @@ vErrors.push(err98);
 errors++;
 }
 }
-if(data44.backtrack !== undefined){
-let data47 = data44.backtrack;
-if((typeof data47 == "number") && (isFinite(data47))){
-if(data47 < 0 || isNaN(data47)){
-const err99 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data33.motorStrength !== undefined){
+let data45 = data33.motorStrength;
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 <= 0 || isNaN(data45)){
+const err99 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -8660,7 +8878,7 @@ errors++;
 }
 }
 else {
-const err100 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err100 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -8670,11 +8888,11 @@ vErrors.push(err100);
 errors++;
 }
 }
-if(data44.headContact !== undefined){
-let data48 = data44.headContact;
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 0 || isNaN(data48)){
-const err101 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data33.jointSpeed !== undefined){
+let data46 = data33.jointSpeed;
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 > 1000 || isNaN(data46)){
+const err101 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -8683,9 +8901,8 @@ vErrors.push(err101);
 }
 errors++;
 }
-}
-else {
-const err102 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data46 < 0 || isNaN(data46)){
+const err102 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -8695,11 +8912,8 @@ vErrors.push(err102);
 errors++;
 }
 }
-if(data44.time !== undefined){
-let data49 = data44.time;
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 < 0 || isNaN(data49)){
-const err103 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err103 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -8709,8 +8923,9 @@ vErrors.push(err103);
 errors++;
 }
 }
-else {
-const err104 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data33.stopAtGoal !== undefined){
+if(typeof data33.stopAtGoal !== "boolean"){
+const err104 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -8720,9 +8935,10 @@ vErrors.push(err104);
 errors++;
 }
 }
-}
-else {
-const err105 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.task !== undefined){
+let data48 = data33.task;
+if(!((((data48 === "distance") || (data48 === "jump")) || (data48 === "climb")) || (data48 === "obstacles"))){
+const err105 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema29.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -8732,10 +8948,10 @@ vErrors.push(err105);
 errors++;
 }
 }
-if(data23.optimizer !== undefined){
-let data50 = data23.optimizer;
-if(!(((data50 === "ga") || (data50 === "cmaes")) || (data50 === "map-elites"))){
-const err106 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema29.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data33.terrainSamples !== undefined){
+let data49 = data33.terrainSamples;
+if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
+const err106 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -8744,11 +8960,9 @@ vErrors.push(err106);
 }
 errors++;
 }
-}
-if(data23.evaluations !== undefined){
-let data51 = data23.evaluations;
-if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
-const err107 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 > 64 || isNaN(data49)){
+const err107 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -8757,9 +8971,8 @@ vErrors.push(err107);
 }
 errors++;
 }
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 < 1 || isNaN(data51)){
-const err108 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data49 < 1 || isNaN(data49)){
+const err108 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -8770,12 +8983,14 @@ errors++;
 }
 }
 }
-if(data23.cmaes !== undefined){
-let data52 = data23.cmaes;
-if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
-for(const key7 in data52){
-if(!(func8.call(schema29.properties.cmaes.properties, key7))){
-const err109 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+if(data33.fitness !== undefined){
+let data50 = data33.fitness;
+const _errs103 = errors;
+let valid11 = false;
+let passing0 = null;
+const _errs104 = errors;
+if(typeof data50 !== "string"){
+const err109 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -8784,11 +8999,8 @@ vErrors.push(err109);
 }
 errors++;
 }
-}
-if(data52.populationSize !== undefined){
-let data53 = data52.populationSize;
-if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
-const err110 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(!(((data50 === "report") || (data50 === "natural")) || (data50 === "locomotion"))){
+const err110 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema29.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -8797,9 +9009,15 @@ vErrors.push(err110);
 }
 errors++;
 }
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 < 2 || isNaN(data53)){
-const err111 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+var _valid0 = _errs104 === errors;
+if(_valid0){
+valid11 = true;
+passing0 = 0;
+}
+const _errs106 = errors;
+if(data50 && typeof data50 == "object" && !Array.isArray(data50)){
+if(data50.name === undefined){
+const err111 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -8808,13 +9026,8 @@ vErrors.push(err111);
 }
 errors++;
 }
-}
-}
-if(data52.sigma0 !== undefined){
-let data54 = data52.sigma0;
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 > 10 || isNaN(data54)){
-const err112 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data50.terms === undefined){
+const err112 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -8823,8 +9036,9 @@ vErrors.push(err112);
 }
 errors++;
 }
-if(data54 <= 0 || isNaN(data54)){
-const err113 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+for(const key5 in data50){
+if(!(((key5 === "name") || (key5 === "terms")) || (key5 === "endWhenFallen"))){
+const err113 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -8834,8 +9048,11 @@ vErrors.push(err113);
 errors++;
 }
 }
-else {
-const err114 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data50.name !== undefined){
+let data51 = data50.name;
+if(typeof data51 === "string"){
+if(func2(data51) < 1){
+const err114 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -8845,10 +9062,8 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data52.restarts !== undefined){
-let data55 = data52.restarts;
-if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
-const err115 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err115 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -8857,9 +9072,15 @@ vErrors.push(err115);
 }
 errors++;
 }
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 0 || isNaN(data55)){
-const err116 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data50.terms !== undefined){
+let data52 = data50.terms;
+if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
+for(const key6 in data52){
+let data53 = data52[key6];
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 0 || isNaN(data53)){
+const err116 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -8869,12 +9090,8 @@ vErrors.push(err116);
 errors++;
 }
 }
-}
-if(data52.populationGrowth !== undefined){
-let data56 = data52.populationGrowth;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 < 1 || isNaN(data56)){
-const err117 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err117 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -8884,8 +9101,9 @@ vErrors.push(err117);
 errors++;
 }
 }
+}
 else {
-const err118 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err118 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -8895,10 +9113,9 @@ vErrors.push(err118);
 errors++;
 }
 }
-if(data52.stallGenerations !== undefined){
-let data57 = data52.stallGenerations;
-if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
-const err119 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data50.endWhenFallen !== undefined){
+if(typeof data50.endWhenFallen !== "boolean"){
+const err119 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -8907,9 +9124,10 @@ vErrors.push(err119);
 }
 errors++;
 }
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 1 || isNaN(data57)){
-const err120 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err120 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -8918,13 +9136,19 @@ vErrors.push(err120);
 }
 errors++;
 }
+var _valid0 = _errs106 === errors;
+if(_valid0 && valid11){
+valid11 = false;
+passing0 = [passing0, 1];
+}
+else {
+if(_valid0){
+valid11 = true;
+passing0 = 1;
 }
 }
-if(data52.tolFun !== undefined){
-let data58 = data52.tolFun;
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 < 0 || isNaN(data58)){
-const err121 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(!valid11){
+const err121 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -8933,9 +9157,27 @@ vErrors.push(err121);
 }
 errors++;
 }
+else {
+errors = _errs103;
+if(vErrors !== null){
+if(_errs103){
+vErrors.length = _errs103;
 }
 else {
-const err122 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+vErrors = null;
+}
+}
+}
+}
+if(data33.fitnessWeights !== undefined){
+let data55 = data33.fitnessWeights;
+if(data55 && typeof data55 == "object" && !Array.isArray(data55)){
+for(const key7 in data55){
+if(!((((key7 === "goal") || (key7 === "backtrack")) || (key7 === "headContact")) || (key7 === "time"))){
+let data56 = data55[key7];
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 < 0 || isNaN(data56)){
+const err122 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -8945,11 +9187,8 @@ vErrors.push(err122);
 errors++;
 }
 }
-if(data52.tolFunHist !== undefined){
-let data59 = data52.tolFunHist;
-if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 < 0 || isNaN(data59)){
-const err123 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err123 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -8959,8 +9198,12 @@ vErrors.push(err123);
 errors++;
 }
 }
-else {
-const err124 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data55.goal !== undefined){
+let data57 = data55.goal;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 <= 0 || isNaN(data57)){
+const err124 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -8970,11 +9213,8 @@ vErrors.push(err124);
 errors++;
 }
 }
-if(data52.tolX !== undefined){
-let data60 = data52.tolX;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 < 0 || isNaN(data60)){
-const err125 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err125 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -8984,8 +9224,11 @@ vErrors.push(err125);
 errors++;
 }
 }
-else {
-const err126 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data55.backtrack !== undefined){
+let data58 = data55.backtrack;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 < 0 || isNaN(data58)){
+const err126 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -8995,11 +9238,8 @@ vErrors.push(err126);
 errors++;
 }
 }
-if(data52.tolConditionCov !== undefined){
-let data61 = data52.tolConditionCov;
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 < 1 || isNaN(data61)){
-const err127 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+else {
+const err127 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -9009,8 +9249,11 @@ vErrors.push(err127);
 errors++;
 }
 }
-else {
-const err128 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data55.headContact !== undefined){
+let data59 = data55.headContact;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 < 0 || isNaN(data59)){
+const err128 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -9020,10 +9263,8 @@ vErrors.push(err128);
 errors++;
 }
 }
-if(data52.tolFlatFitness !== undefined){
-let data62 = data52.tolFlatFitness;
-if(!(((typeof data62 == "number") && (!(data62 % 1) && !isNaN(data62))) && (isFinite(data62)))){
-const err129 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err129 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -9032,9 +9273,12 @@ vErrors.push(err129);
 }
 errors++;
 }
-if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 < 1 || isNaN(data62)){
-const err130 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data55.time !== undefined){
+let data60 = data55.time;
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 < 0 || isNaN(data60)){
+const err130 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -9044,10 +9288,8 @@ vErrors.push(err130);
 errors++;
 }
 }
-}
-if(data52.active !== undefined){
-if(typeof data52.active !== "boolean"){
-const err131 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err131 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -9057,9 +9299,9 @@ vErrors.push(err131);
 errors++;
 }
 }
-if(data52.elitist !== undefined){
-if(typeof data52.elitist !== "boolean"){
-const err132 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+else {
+const err132 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -9069,9 +9311,10 @@ vErrors.push(err132);
 errors++;
 }
 }
-}
-else {
-const err133 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data33.optimizer !== undefined){
+let data61 = data33.optimizer;
+if(!(((data61 === "ga") || (data61 === "cmaes")) || (data61 === "map-elites"))){
+const err133 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema29.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -9081,12 +9324,10 @@ vErrors.push(err133);
 errors++;
 }
 }
-if(data23.mapElites !== undefined){
-let data65 = data23.mapElites;
-if(data65 && typeof data65 == "object" && !Array.isArray(data65)){
-for(const key8 in data65){
-if(!((((key8 === "descriptor") || (key8 === "initialEvaluations")) || (key8 === "isoSigma")) || (key8 === "lineSigma"))){
-const err134 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+if(data33.evaluations !== undefined){
+let data62 = data33.evaluations;
+if(!(((typeof data62 == "number") && (!(data62 % 1) && !isNaN(data62))) && (isFinite(data62)))){
+const err134 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -9095,12 +9336,9 @@ vErrors.push(err134);
 }
 errors++;
 }
-}
-if(data65.descriptor !== undefined){
-let data66 = data65.descriptor;
-if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
-if(data66.names === undefined){
-const err135 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 < 1 || isNaN(data62)){
+const err135 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -9109,8 +9347,14 @@ vErrors.push(err135);
 }
 errors++;
 }
-if(data66.bins === undefined){
-const err136 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+}
+if(data33.cmaes !== undefined){
+let data63 = data33.cmaes;
+if(data63 && typeof data63 == "object" && !Array.isArray(data63)){
+for(const key8 in data63){
+if(!(func8.call(schema29.properties.cmaes.properties, key8))){
+const err136 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -9119,9 +9363,11 @@ vErrors.push(err136);
 }
 errors++;
 }
-for(const key9 in data66){
-if(!(((key9 === "names") || (key9 === "ranges")) || (key9 === "bins"))){
-const err137 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+}
+if(data63.populationSize !== undefined){
+let data64 = data63.populationSize;
+if(!(((typeof data64 == "number") && (!(data64 % 1) && !isNaN(data64))) && (isFinite(data64)))){
+const err137 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -9130,12 +9376,9 @@ vErrors.push(err137);
 }
 errors++;
 }
-}
-if(data66.names !== undefined){
-let data67 = data66.names;
-if(Array.isArray(data67)){
-if(data67.length > 8){
-const err138 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 < 2 || isNaN(data64)){
+const err138 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -9144,8 +9387,13 @@ vErrors.push(err138);
 }
 errors++;
 }
-if(data67.length < 1){
-const err139 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+if(data63.sigma0 !== undefined){
+let data65 = data63.sigma0;
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 > 10 || isNaN(data65)){
+const err139 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -9154,10 +9402,8 @@ vErrors.push(err139);
 }
 errors++;
 }
-const len1 = data67.length;
-for(let i1=0; i1<len1; i1++){
-if(typeof data67[i1] !== "string"){
-const err140 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data65 <= 0 || isNaN(data65)){
+const err140 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -9167,9 +9413,8 @@ vErrors.push(err140);
 errors++;
 }
 }
-}
 else {
-const err141 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err141 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -9179,15 +9424,10 @@ vErrors.push(err141);
 errors++;
 }
 }
-if(data66.ranges !== undefined){
-let data69 = data66.ranges;
-if(Array.isArray(data69)){
-const len2 = data69.length;
-for(let i2=0; i2<len2; i2++){
-let data70 = data69[i2];
-if(Array.isArray(data70)){
-if(data70.length > 2){
-const err142 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data63.restarts !== undefined){
+let data66 = data63.restarts;
+if(!(((typeof data66 == "number") && (!(data66 % 1) && !isNaN(data66))) && (isFinite(data66)))){
+const err142 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -9196,8 +9436,9 @@ vErrors.push(err142);
 }
 errors++;
 }
-if(data70.length < 2){
-const err143 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 < 0 || isNaN(data66)){
+const err143 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -9206,11 +9447,13 @@ vErrors.push(err143);
 }
 errors++;
 }
-const len3 = data70.length;
-for(let i3=0; i3<len3; i3++){
-let data71 = data70[i3];
-if(!((typeof data71 == "number") && (isFinite(data71)))){
-const err144 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+if(data63.populationGrowth !== undefined){
+let data67 = data63.populationGrowth;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 < 1 || isNaN(data67)){
+const err144 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -9220,9 +9463,8 @@ vErrors.push(err144);
 errors++;
 }
 }
-}
 else {
-const err145 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err145 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -9232,9 +9474,10 @@ vErrors.push(err145);
 errors++;
 }
 }
-}
-else {
-const err146 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data63.stallGenerations !== undefined){
+let data68 = data63.stallGenerations;
+if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
+const err146 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -9243,15 +9486,9 @@ vErrors.push(err146);
 }
 errors++;
 }
-}
-if(data66.bins !== undefined){
-let data72 = data66.bins;
-if(Array.isArray(data72)){
-const len4 = data72.length;
-for(let i4=0; i4<len4; i4++){
-let data73 = data72[i4];
-if(!(((typeof data73 == "number") && (!(data73 % 1) && !isNaN(data73))) && (isFinite(data73)))){
-const err147 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 < 1 || isNaN(data68)){
+const err147 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -9260,9 +9497,13 @@ vErrors.push(err147);
 }
 errors++;
 }
-if((typeof data73 == "number") && (isFinite(data73))){
-if(data73 < 1 || isNaN(data73)){
-const err148 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data63.tolFun !== undefined){
+let data69 = data63.tolFun;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 < 0 || isNaN(data69)){
+const err148 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -9272,10 +9513,8 @@ vErrors.push(err148);
 errors++;
 }
 }
-}
-}
 else {
-const err149 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err149 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -9285,9 +9524,11 @@ vErrors.push(err149);
 errors++;
 }
 }
-}
-else {
-const err150 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data63.tolFunHist !== undefined){
+let data70 = data63.tolFunHist;
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 < 0 || isNaN(data70)){
+const err150 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -9297,10 +9538,8 @@ vErrors.push(err150);
 errors++;
 }
 }
-if(data65.initialEvaluations !== undefined){
-let data74 = data65.initialEvaluations;
-if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
-const err151 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err151 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -9309,9 +9548,12 @@ vErrors.push(err151);
 }
 errors++;
 }
-if((typeof data74 == "number") && (isFinite(data74))){
-if(data74 < 1 || isNaN(data74)){
-const err152 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data63.tolX !== undefined){
+let data71 = data63.tolX;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 < 0 || isNaN(data71)){
+const err152 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -9321,12 +9563,8 @@ vErrors.push(err152);
 errors++;
 }
 }
-}
-if(data65.isoSigma !== undefined){
-let data75 = data65.isoSigma;
-if((typeof data75 == "number") && (isFinite(data75))){
-if(data75 < 0 || isNaN(data75)){
-const err153 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err153 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -9336,8 +9574,11 @@ vErrors.push(err153);
 errors++;
 }
 }
-else {
-const err154 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data63.tolConditionCov !== undefined){
+let data72 = data63.tolConditionCov;
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 < 1 || isNaN(data72)){
+const err154 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -9347,11 +9588,8 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data65.lineSigma !== undefined){
-let data76 = data65.lineSigma;
-if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 < 0 || isNaN(data76)){
-const err155 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err155 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -9361,8 +9599,10 @@ vErrors.push(err155);
 errors++;
 }
 }
-else {
-const err156 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data63.tolFlatFitness !== undefined){
+let data73 = data63.tolFlatFitness;
+if(!(((typeof data73 == "number") && (!(data73 % 1) && !isNaN(data73))) && (isFinite(data73)))){
+const err156 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -9371,10 +9611,9 @@ vErrors.push(err156);
 }
 errors++;
 }
-}
-}
-else {
-const err157 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 < 1 || isNaN(data73)){
+const err157 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -9384,10 +9623,10 @@ vErrors.push(err157);
 errors++;
 }
 }
-if(data23.controller !== undefined){
-let data77 = data23.controller;
-if(!(((data77 === "open-loop") || (data77 === "cpg")) || (data77 === "neural"))){
-const err158 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema29.properties.controller.enum},message:"must be equal to one of the allowed values"};
+}
+if(data63.active !== undefined){
+if(typeof data63.active !== "boolean"){
+const err158 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -9397,12 +9636,9 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data23.cpg !== undefined){
-let data78 = data23.cpg;
-if(data78 && typeof data78 == "object" && !Array.isArray(data78)){
-for(const key10 in data78){
-if(!((((key10 === "servoGain") || (key10 === "maxSpeed")) || (key10 === "limitMargin")) || (key10 === "resetBone"))){
-const err159 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(data63.elitist !== undefined){
+if(typeof data63.elitist !== "boolean"){
+const err159 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -9412,11 +9648,9 @@ vErrors.push(err159);
 errors++;
 }
 }
-if(data78.servoGain !== undefined){
-let data79 = data78.servoGain;
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 <= 0 || isNaN(data79)){
-const err160 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err160 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -9426,8 +9660,12 @@ vErrors.push(err160);
 errors++;
 }
 }
-else {
-const err161 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data33.mapElites !== undefined){
+let data76 = data33.mapElites;
+if(data76 && typeof data76 == "object" && !Array.isArray(data76)){
+for(const key9 in data76){
+if(!((((key9 === "descriptor") || (key9 === "initialEvaluations")) || (key9 === "isoSigma")) || (key9 === "lineSigma"))){
+const err161 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -9437,11 +9675,11 @@ vErrors.push(err161);
 errors++;
 }
 }
-if(data78.maxSpeed !== undefined){
-let data80 = data78.maxSpeed;
-if((typeof data80 == "number") && (isFinite(data80))){
-if(data80 <= 0 || isNaN(data80)){
-const err162 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data76.descriptor !== undefined){
+let data77 = data76.descriptor;
+if(data77 && typeof data77 == "object" && !Array.isArray(data77)){
+if(data77.names === undefined){
+const err162 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -9450,9 +9688,8 @@ vErrors.push(err162);
 }
 errors++;
 }
-}
-else {
-const err163 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data77.bins === undefined){
+const err163 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -9461,12 +9698,9 @@ vErrors.push(err163);
 }
 errors++;
 }
-}
-if(data78.limitMargin !== undefined){
-let data81 = data78.limitMargin;
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 > 3 || isNaN(data81)){
-const err164 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+for(const key10 in data77){
+if(!(((key10 === "names") || (key10 === "ranges")) || (key10 === "bins"))){
+const err164 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -9475,8 +9709,12 @@ vErrors.push(err164);
 }
 errors++;
 }
-if(data81 < 0 || isNaN(data81)){
-const err165 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data77.names !== undefined){
+let data78 = data77.names;
+if(Array.isArray(data78)){
+if(data78.length > 8){
+const err165 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -9485,9 +9723,8 @@ vErrors.push(err165);
 }
 errors++;
 }
-}
-else {
-const err166 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data78.length < 1){
+const err166 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -9496,11 +9733,10 @@ vErrors.push(err166);
 }
 errors++;
 }
-}
-if(data78.resetBone !== undefined){
-let data82 = data78.resetBone;
-if((typeof data82 !== "string") && (data82 !== null)){
-const err167 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema29.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+const len1 = data78.length;
+for(let i1=0; i1<len1; i1++){
+if(typeof data78[i1] !== "string"){
+const err167 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -9512,7 +9748,7 @@ errors++;
 }
 }
 else {
-const err168 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err168 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -9522,12 +9758,15 @@ vErrors.push(err168);
 errors++;
 }
 }
-if(data23.neural !== undefined){
-let data83 = data23.neural;
-if(data83 && typeof data83 == "object" && !Array.isArray(data83)){
-for(const key11 in data83){
-if(!(((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "hidden")) || (key11 === "outputRange")) || (key11 === "limitMargin"))){
-const err169 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if(data77.ranges !== undefined){
+let data80 = data77.ranges;
+if(Array.isArray(data80)){
+const len2 = data80.length;
+for(let i2=0; i2<len2; i2++){
+let data81 = data80[i2];
+if(Array.isArray(data81)){
+if(data81.length > 2){
+const err169 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -9536,12 +9775,8 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-if(data83.servoGain !== undefined){
-let data84 = data83.servoGain;
-if((typeof data84 == "number") && (isFinite(data84))){
-if(data84 <= 0 || isNaN(data84)){
-const err170 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data81.length < 2){
+const err170 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -9550,9 +9785,11 @@ vErrors.push(err170);
 }
 errors++;
 }
-}
-else {
-const err171 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len3 = data81.length;
+for(let i3=0; i3<len3; i3++){
+let data82 = data81[i3];
+if(!((typeof data82 == "number") && (isFinite(data82)))){
+const err171 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2+"/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -9562,11 +9799,9 @@ vErrors.push(err171);
 errors++;
 }
 }
-if(data83.maxSpeed !== undefined){
-let data85 = data83.maxSpeed;
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 <= 0 || isNaN(data85)){
-const err172 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err172 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -9576,8 +9811,9 @@ vErrors.push(err172);
 errors++;
 }
 }
+}
 else {
-const err173 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err173 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -9587,10 +9823,14 @@ vErrors.push(err173);
 errors++;
 }
 }
-if(data83.hidden !== undefined){
-let data86 = data83.hidden;
-if(!(((typeof data86 == "number") && (!(data86 % 1) && !isNaN(data86))) && (isFinite(data86)))){
-const err174 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data77.bins !== undefined){
+let data83 = data77.bins;
+if(Array.isArray(data83)){
+const len4 = data83.length;
+for(let i4=0; i4<len4; i4++){
+let data84 = data83[i4];
+if(!(((typeof data84 == "number") && (!(data84 % 1) && !isNaN(data84))) && (isFinite(data84)))){
+const err174 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -9599,9 +9839,9 @@ vErrors.push(err174);
 }
 errors++;
 }
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 > 64 || isNaN(data86)){
-const err175 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if((typeof data84 == "number") && (isFinite(data84))){
+if(data84 < 1 || isNaN(data84)){
+const err175 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -9610,8 +9850,11 @@ vErrors.push(err175);
 }
 errors++;
 }
-if(data86 < 0 || isNaN(data86)){
-const err176 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+}
+else {
+const err176 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -9622,11 +9865,8 @@ errors++;
 }
 }
 }
-if(data83.outputRange !== undefined){
-let data87 = data83.outputRange;
-if((typeof data87 == "number") && (isFinite(data87))){
-if(data87 > 3 || isNaN(data87)){
-const err177 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err177 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -9635,8 +9875,11 @@ vErrors.push(err177);
 }
 errors++;
 }
-if(data87 <= 0 || isNaN(data87)){
-const err178 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data76.initialEvaluations !== undefined){
+let data85 = data76.initialEvaluations;
+if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
+const err178 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -9645,9 +9888,9 @@ vErrors.push(err178);
 }
 errors++;
 }
-}
-else {
-const err179 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 < 1 || isNaN(data85)){
+const err179 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -9657,11 +9900,12 @@ vErrors.push(err179);
 errors++;
 }
 }
-if(data83.limitMargin !== undefined){
-let data88 = data83.limitMargin;
-if((typeof data88 == "number") && (isFinite(data88))){
-if(data88 > 3 || isNaN(data88)){
-const err180 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+}
+if(data76.isoSigma !== undefined){
+let data86 = data76.isoSigma;
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 < 0 || isNaN(data86)){
+const err180 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -9670,8 +9914,9 @@ vErrors.push(err180);
 }
 errors++;
 }
-if(data88 < 0 || isNaN(data88)){
-const err181 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err181 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -9681,8 +9926,11 @@ vErrors.push(err181);
 errors++;
 }
 }
-else {
-const err182 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data76.lineSigma !== undefined){
+let data87 = data76.lineSigma;
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 < 0 || isNaN(data87)){
+const err182 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -9692,9 +9940,8 @@ vErrors.push(err182);
 errors++;
 }
 }
-}
 else {
-const err183 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err183 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -9704,10 +9951,9 @@ vErrors.push(err183);
 errors++;
 }
 }
-if(data23.perturbTrain !== undefined){
-let data89 = data23.perturbTrain;
-if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
-const err184 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err184 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -9716,9 +9962,11 @@ vErrors.push(err184);
 }
 errors++;
 }
-if((typeof data89 == "number") && (isFinite(data89))){
-if(data89 > 1000 || isNaN(data89)){
-const err185 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+if(data33.controller !== undefined){
+let data88 = data33.controller;
+if(!(((data88 === "open-loop") || (data88 === "cpg")) || (data88 === "neural"))){
+const err185 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema29.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -9727,8 +9975,13 @@ vErrors.push(err185);
 }
 errors++;
 }
-if(data89 < 0 || isNaN(data89)){
-const err186 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data33.cpg !== undefined){
+let data89 = data33.cpg;
+if(data89 && typeof data89 == "object" && !Array.isArray(data89)){
+for(const key11 in data89){
+if(!((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "limitMargin")) || (key11 === "resetBone"))){
+const err186 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -9738,10 +9991,11 @@ vErrors.push(err186);
 errors++;
 }
 }
-}
-}
-else {
-const err187 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data89.servoGain !== undefined){
+let data90 = data89.servoGain;
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 <= 0 || isNaN(data90)){
+const err187 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -9751,11 +10005,8 @@ vErrors.push(err187);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data90 = data.engine;
-if(data90 && typeof data90 == "object" && !Array.isArray(data90)){
-if(data90.name === undefined){
-const err188 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+else {
+const err188 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -9764,8 +10015,12 @@ vErrors.push(err188);
 }
 errors++;
 }
-if(data90.version === undefined){
-const err189 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+if(data89.maxSpeed !== undefined){
+let data91 = data89.maxSpeed;
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 <= 0 || isNaN(data91)){
+const err189 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -9774,11 +10029,9 @@ vErrors.push(err189);
 }
 errors++;
 }
-if(data90.name !== undefined){
-let data91 = data90.name;
-if(typeof data91 === "string"){
-if(func2(data91) < 1){
-const err190 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+else {
+const err190 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -9788,8 +10041,11 @@ vErrors.push(err190);
 errors++;
 }
 }
-else {
-const err191 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data89.limitMargin !== undefined){
+let data92 = data89.limitMargin;
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 > 3 || isNaN(data92)){
+const err191 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -9798,12 +10054,8 @@ vErrors.push(err191);
 }
 errors++;
 }
-}
-if(data90.version !== undefined){
-let data92 = data90.version;
-if(typeof data92 === "string"){
-if(func2(data92) < 1){
-const err192 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data92 < 0 || isNaN(data92)){
+const err192 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -9814,7 +10066,7 @@ errors++;
 }
 }
 else {
-const err193 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err193 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -9824,9 +10076,10 @@ vErrors.push(err193);
 errors++;
 }
 }
-if(data90.build !== undefined){
-if(typeof data90.build !== "string"){
-const err194 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data89.resetBone !== undefined){
+let data93 = data89.resetBone;
+if((typeof data93 !== "string") && (data93 !== null)){
+const err194 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema29.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -9838,7 +10091,7 @@ errors++;
 }
 }
 else {
-const err195 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err195 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -9848,12 +10101,12 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data94 = data.runtime;
+if(data33.neural !== undefined){
+let data94 = data33.neural;
 if(data94 && typeof data94 == "object" && !Array.isArray(data94)){
-if(data94.node !== undefined){
-if(typeof data94.node !== "string"){
-const err196 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+for(const key12 in data94){
+if(!(((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "hidden")) || (key12 === "outputRange")) || (key12 === "limitMargin"))){
+const err196 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -9863,9 +10116,11 @@ vErrors.push(err196);
 errors++;
 }
 }
-if(data94.v8 !== undefined){
-if(typeof data94.v8 !== "string"){
-const err197 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data94.servoGain !== undefined){
+let data95 = data94.servoGain;
+if((typeof data95 == "number") && (isFinite(data95))){
+if(data95 <= 0 || isNaN(data95)){
+const err197 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -9875,9 +10130,8 @@ vErrors.push(err197);
 errors++;
 }
 }
-if(data94.userAgent !== undefined){
-if(typeof data94.userAgent !== "string"){
-const err198 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err198 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -9887,9 +10141,11 @@ vErrors.push(err198);
 errors++;
 }
 }
-}
-else {
-const err199 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data94.maxSpeed !== undefined){
+let data96 = data94.maxSpeed;
+if((typeof data96 == "number") && (isFinite(data96))){
+if(data96 <= 0 || isNaN(data96)){
+const err199 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -9899,9 +10155,8 @@ vErrors.push(err199);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err200 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err200 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -9911,14 +10166,435 @@ vErrors.push(err200);
 errors++;
 }
 }
-}
-else {
-const err201 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data94.hidden !== undefined){
+let data97 = data94.hidden;
+if(!(((typeof data97 == "number") && (!(data97 % 1) && !isNaN(data97))) && (isFinite(data97)))){
+const err201 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err201];
 }
 else {
 vErrors.push(err201);
+}
+errors++;
+}
+if((typeof data97 == "number") && (isFinite(data97))){
+if(data97 > 64 || isNaN(data97)){
+const err202 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(vErrors === null){
+vErrors = [err202];
+}
+else {
+vErrors.push(err202);
+}
+errors++;
+}
+if(data97 < 0 || isNaN(data97)){
+const err203 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err203];
+}
+else {
+vErrors.push(err203);
+}
+errors++;
+}
+}
+}
+if(data94.outputRange !== undefined){
+let data98 = data94.outputRange;
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 > 3 || isNaN(data98)){
+const err204 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err204];
+}
+else {
+vErrors.push(err204);
+}
+errors++;
+}
+if(data98 <= 0 || isNaN(data98)){
+const err205 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err205];
+}
+else {
+vErrors.push(err205);
+}
+errors++;
+}
+}
+else {
+const err206 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err206];
+}
+else {
+vErrors.push(err206);
+}
+errors++;
+}
+}
+if(data94.limitMargin !== undefined){
+let data99 = data94.limitMargin;
+if((typeof data99 == "number") && (isFinite(data99))){
+if(data99 > 3 || isNaN(data99)){
+const err207 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err207];
+}
+else {
+vErrors.push(err207);
+}
+errors++;
+}
+if(data99 < 0 || isNaN(data99)){
+const err208 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err208];
+}
+else {
+vErrors.push(err208);
+}
+errors++;
+}
+}
+else {
+const err209 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err209];
+}
+else {
+vErrors.push(err209);
+}
+errors++;
+}
+}
+}
+else {
+const err210 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err210];
+}
+else {
+vErrors.push(err210);
+}
+errors++;
+}
+}
+if(data33.perturbTrain !== undefined){
+let data100 = data33.perturbTrain;
+if(!(((typeof data100 == "number") && (!(data100 % 1) && !isNaN(data100))) && (isFinite(data100)))){
+const err211 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err211];
+}
+else {
+vErrors.push(err211);
+}
+errors++;
+}
+if((typeof data100 == "number") && (isFinite(data100))){
+if(data100 > 1000 || isNaN(data100)){
+const err212 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err212];
+}
+else {
+vErrors.push(err212);
+}
+errors++;
+}
+if(data100 < 0 || isNaN(data100)){
+const err213 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err213];
+}
+else {
+vErrors.push(err213);
+}
+errors++;
+}
+}
+}
+if(data33.locomotion !== undefined){
+let data101 = data33.locomotion;
+if(data101 && typeof data101 == "object" && !Array.isArray(data101)){
+for(const key13 in data101){
+if(!((key13 === "seconds") || (key13 === "froude"))){
+const err214 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err214];
+}
+else {
+vErrors.push(err214);
+}
+errors++;
+}
+}
+if(data101.seconds !== undefined){
+let data102 = data101.seconds;
+if((typeof data102 == "number") && (isFinite(data102))){
+if(data102 > 3600 || isNaN(data102)){
+const err215 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(vErrors === null){
+vErrors = [err215];
+}
+else {
+vErrors.push(err215);
+}
+errors++;
+}
+if(data102 < 0.5 || isNaN(data102)){
+const err216 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(vErrors === null){
+vErrors = [err216];
+}
+else {
+vErrors.push(err216);
+}
+errors++;
+}
+}
+else {
+const err217 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err217];
+}
+else {
+vErrors.push(err217);
+}
+errors++;
+}
+}
+if(data101.froude !== undefined){
+let data103 = data101.froude;
+if((typeof data103 == "number") && (isFinite(data103))){
+if(data103 > 10 || isNaN(data103)){
+const err218 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err218];
+}
+else {
+vErrors.push(err218);
+}
+errors++;
+}
+if(data103 <= 0 || isNaN(data103)){
+const err219 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err219];
+}
+else {
+vErrors.push(err219);
+}
+errors++;
+}
+}
+else {
+const err220 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err220];
+}
+else {
+vErrors.push(err220);
+}
+errors++;
+}
+}
+}
+else {
+const err221 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err221];
+}
+else {
+vErrors.push(err221);
+}
+errors++;
+}
+}
+}
+else {
+const err222 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err222];
+}
+else {
+vErrors.push(err222);
+}
+errors++;
+}
+}
+if(data.engine !== undefined){
+let data104 = data.engine;
+if(data104 && typeof data104 == "object" && !Array.isArray(data104)){
+if(data104.name === undefined){
+const err223 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(vErrors === null){
+vErrors = [err223];
+}
+else {
+vErrors.push(err223);
+}
+errors++;
+}
+if(data104.version === undefined){
+const err224 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if(vErrors === null){
+vErrors = [err224];
+}
+else {
+vErrors.push(err224);
+}
+errors++;
+}
+if(data104.name !== undefined){
+let data105 = data104.name;
+if(typeof data105 === "string"){
+if(func2(data105) < 1){
+const err225 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err225];
+}
+else {
+vErrors.push(err225);
+}
+errors++;
+}
+}
+else {
+const err226 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err226];
+}
+else {
+vErrors.push(err226);
+}
+errors++;
+}
+}
+if(data104.version !== undefined){
+let data106 = data104.version;
+if(typeof data106 === "string"){
+if(func2(data106) < 1){
+const err227 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err227];
+}
+else {
+vErrors.push(err227);
+}
+errors++;
+}
+}
+else {
+const err228 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err228];
+}
+else {
+vErrors.push(err228);
+}
+errors++;
+}
+}
+if(data104.build !== undefined){
+if(typeof data104.build !== "string"){
+const err229 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err229];
+}
+else {
+vErrors.push(err229);
+}
+errors++;
+}
+}
+}
+else {
+const err230 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err230];
+}
+else {
+vErrors.push(err230);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data108 = data.runtime;
+if(data108 && typeof data108 == "object" && !Array.isArray(data108)){
+if(data108.node !== undefined){
+if(typeof data108.node !== "string"){
+const err231 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err231];
+}
+else {
+vErrors.push(err231);
+}
+errors++;
+}
+}
+if(data108.v8 !== undefined){
+if(typeof data108.v8 !== "string"){
+const err232 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err232];
+}
+else {
+vErrors.push(err232);
+}
+errors++;
+}
+}
+if(data108.userAgent !== undefined){
+if(typeof data108.userAgent !== "string"){
+const err233 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err233];
+}
+else {
+vErrors.push(err233);
+}
+errors++;
+}
+}
+}
+else {
+const err234 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err234];
+}
+else {
+vErrors.push(err234);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err235 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err235];
+}
+else {
+vErrors.push(err235);
+}
+errors++;
+}
+}
+}
+else {
+const err236 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err236];
+}
+else {
+vErrors.push(err236);
 }
 errors++;
 }

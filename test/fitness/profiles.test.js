@@ -74,9 +74,9 @@ describe('a composed profile', () => {
 
 describe('profiles from a config', () => {
   it('names the built-ins, and checks a user definition field by field', () => {
-    expect(Object.keys(PROFILES)).toEqual(['report', 'natural']);
+    expect(Object.keys(PROFILES)).toEqual(['report', 'natural', 'locomotion']);
     const err = (spec) => { try { resolveProfile(spec, { file: 'c.json' }); } catch (e) { return String(e); } return null; };
-    expect(err('walky')).toMatch(/^c\.json: fitness: expected one of "report", "natural" or a profile definition/);
+    expect(err('walky')).toMatch(/^c\.json: fitness: expected one of "report", "natural", "locomotion" or a profile definition/);
     expect(err({ name: 'mine', terms: { progres: 1 } })).toMatch(/^c\.json: fitness\.terms\.progres: unknown term \(known: progress, /);
     expect(err({ name: 'natural', terms: { progress: 1 } })).toMatch(/^c\.json: fitness\.name: expected a name of your own/);
     expect(err({ name: 'mine', terms: { progress: -1 } })).toBe('c.json: fitness.terms.progress: expected a weight >= 0, found -1');

@@ -1,0 +1,145 @@
+// The `locomotion` profile: walk for as long as you are watched, at a
+// natural speed. An evaluation lasts a fixed time (its `seconds` setting),
+// ends early at the first fall (lib/fitness/falls.js), and the goal line is
+// only a distance marker: it neither ends the run nor pays for arriving.
+// Each step scores uprightness × (alive + speed towards a target), and the
+// torso's tilt costs; every term is a mean over the whole time, so a fall
+// forfeits the rest of it.
+//
+// The target speed is a Froude number, v²/(g h) (its `froude` setting, 0.25
+// by default), with h the torso's starting height: animals of any size move
+// alike at equal Froude numbers, people walk near 0.25 and start to run near
+// 0.5 (Alexander 1989), so one setting serves every creature. The speed term
+// is a ramp, rewarded linearly up to the target, so that a creature standing
+// still always has a gradient towards moving; a bell around the target does
+// not give one (docs/fitness.md has what was measured).
+//
+// The anchors: an alive bonus plus forward speed (MuJoCo's Walker2d and
+// Humanoid), progress minus hull angle (BipedalWalker), a target speed, a
+// steady head and a fall that ends the run (Wang, Fleet & Hertzmann 2009;
+// Geijtenbeek et al. 2013).
+import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './falls.js';
+import { numberIn } from '../options.js';
+import { naturalTime, gravityOf } from '../controllers/scale.js';
+
+/** The head counts as fully upright from this share of its starting height (a crouch is not upright). */
+export const UPRIGHT_HEAD = 0.85;
+/** rad: the torso counts as fully upright within this rotation from its start. */
+export const UPRIGHT_TILT = Math.PI / 4;
+/** rad: the tilt cost is (tilt / TILT_SCALE)² a step, capped at 1. */
+export const TILT_SCALE = FALL_TILT;
+/** The speed the ramp rewards is smoothed over this many of the creature's natural times. */
+export const SPEED_SMOOTHING = 1;
+
+/**
+ * The actuation the profile runs with unless the user sets it: motors that
+ * a creature has to balance with, not fling itself by (docs/fitness.md has
+ * the strengths and speeds measured). A motor strength of 1 gives each joint
+ * a torque of the creature's weight times the driven bone's length; the
+ * report's 10 lets a creature throw itself across the goal line.
+ */
+export const LOCOMOTION_ACTUATION = Object.freeze({
+  motorStrength: 1,
+  /** rad per natural time √(size/g): for the human preset the servo's own 6 rad/s */
+  jointSpeed: 2.4,
+});
+
+export const LOCOMOTION_DEFAULTS = Object.freeze({
+  /** s: how long every evaluation lasts (unless the creature falls first) */
+  seconds: 20,
+  /** the target speed as a Froude number v²/(g h), h the torso's starting height */
+  froude: 0.25,
+});
+
+export const LOCOMOTION_RULES = {
+  seconds: numberIn(0.5, 3600),
+  froude: numberIn(0, 10, { openMin: true }),
+};
+
+const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
+
+/**
+ * The creature's uprightness after a step, in [0, 1]: 1 with the head at
+ * UPRIGHT_HEAD of its starting height or more and the torso within
+ * UPRIGHT_TILT, 0 at a fall's bars, linear in between.
+ * @param {import('../probe.js').Measurements} m
+ * @param {boolean} low  the head rides on the ground: only the torso counts
+ */
+export function standing(m, low) {
+  const h = low || !(m.headY0 > 0) ? 1 : clamp01((m.headY / m.headY0 - FALL_HEAD) / (UPRIGHT_HEAD - FALL_HEAD));
+  const t = clamp01((FALL_TILT - Math.abs(m.tilt)) / (FALL_TILT - UPRIGHT_TILT));
+  return h * t;
+}
+
+/**
+ * The target speed for a creature, m/s: √(froude × g × h).
+ * @param {number} froude
+ * @param {number} gravity  |g|, m/s² (10 where there is none)
+ * @param {number} height   the torso's starting height above the ground, m
+ */
+export const targetSpeed = (froude, gravity, height) => Math.sqrt(froude * gravity * Math.max(height, 0));
+
+/** @type {import('./index.js').FitnessProfile} */
+export const locomotionProfile = Object.freeze({
+  name: 'locomotion',
+  description: 'walk upright for a fixed time at a target speed (a Froude number); a fall ends the evaluation',
+  terms: Object.freeze(['total', 'alive', 'speed', 'tilt']),
+  weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000 }),
+  descriptions: Object.freeze({
+    alive: 'uprightness summed over the steps, over the whole time\'s steps: 1 for a creature that stands fully upright (head at 85% of its height or more, torso within 45°) the whole time',
+    speed: 'uprightness × the torso\'s forward speed (smoothed over a natural time) over the target speed, capped at ±1, summed over the steps, over the whole time\'s steps: 1 at the target speed the whole time',
+    tilt: 'minus the mean over the whole time of (torso rotation from its start / 60°)², each step\'s capped at 1',
+  }),
+  needs: Object.freeze({ torso: true }),
+  /** Its elites get a walk verdict (lib/walk.js) on their replay of the whole time. */
+  judgesWalk: true,
+  settings: Object.freeze({ key: 'locomotion', defaults: LOCOMOTION_DEFAULTS, rules: LOCOMOTION_RULES }),
+  /** The evaluations a run gets unless it sets a budget or a generation count: what bench:locomotion measures. */
+  budget: 6000,
+  /** What the profile sets in a run's config unless the user gives it. */
+  derive: (settings, config) => ({ maxSteps: Math.max(1, Math.round(settings.seconds / config.timeStep)), ...LOCOMOTION_ACTUATION }),
+  createScorer(model, w, run) {
+    const settings = { ...LOCOMOTION_DEFAULTS, ...run.settings };
+    const g = gravityOf(model);
+    const { timeStep, maxSteps: n } = run;
+    // the torso's forward speed, smoothed exponentially over ~ a natural time
+    const alpha = Math.min(1, timeStep / (SPEED_SMOOTHING * naturalTime(model)));
+    let started = false;
+    let low = false;
+    let target = 0;
+    let lastX = 0;
+    let v = 0;
+    let alive = 0, speed = 0, tilt = 0;
+    return {
+      observe(m) {
+        if (!started) {
+          // from the engine's own starting pose, as the walk verdict reads it
+          started = true;
+          low = headRidesLow(m.headY0, model.head.radius);
+          target = targetSpeed(settings.froude, g, m.torsoY0);
+          lastX = m.torsoX0;
+        }
+        v += alpha * ((m.torsoX - lastX) / timeStep - v);
+        lastX = m.torsoX;
+        const u = standing(m, low);
+        const r = target > 0 ? v / target : 0;
+        alive += u;
+        speed += u * (r > 1 ? 1 : r < -1 ? -1 : r);
+        const q = m.tilt / TILT_SCALE;
+        tilt += q * q > 1 ? 1 : q * q;
+        return hasFallen(m, low);
+      },
+      finish() {
+        const out = { total: 0, alive: 0 + (w.alive * alive) / n, speed: 0 + (w.speed * speed) / n, tilt: 0 - (w.tilt * tilt) / n };
+        out.total = out.alive + out.speed + out.tilt;
+        return out;
+      },
+    };
+  },
+  failed(w) {
+    const out = { total: 0, alive: 0, speed: 0 - w.speed, tilt: 0 - w.tilt };
+    out.total = out.speed + out.tilt;
+    return out;
+  },
+  goalLevel: (w) => w.alive + w.speed,
+});

@@ -1,0 +1,133 @@
+// The locomotion profile (lib/fitness/locomotion.js): a fixed time, the goal
+// line only a marker, a target speed from the creature's own height, a fall
+// that ends the evaluation exactly where the walk verdict says it fell, and
+// its settings resolved once into the run's config.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { resolveConfig, simulationOptions } from '../../lib/config.js';
+import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD } from '../../lib/fitness/locomotion.js';
+import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/fitness/falls.js';
+import { walkVerdict } from '../../lib/walk.js';
+import { simulate } from '../../lib/simulate.js';
+import { controllerGenes, controllerSpec } from '../../lib/controllers/index.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
+import { ConfigError } from '../../lib/errors.js';
+
+const derived = locomotionProfile.derive(LOCOMOTION_DEFAULTS, { timeStep: 1 / 60 });
+
+describe('the locomotion profile in a run config', () => {
+  it('lasts its seconds (20 s = 1200 steps), with its own motor strength and joint speed, and records its settings', () => {
+    const c = resolveConfig({ fitness: 'locomotion' });
+    expect(c.maxSteps).toBe(1200);
+    expect(c.motorStrength).toBe(derived.motorStrength);
+    expect(c.jointSpeed).toBe(derived.jointSpeed);
+    expect(c.locomotion).toEqual({ seconds: 20, froude: 0.25 });
+    expect(simulationOptions(c).fitnessSettings).toEqual({ seconds: 20, froude: 0.25 });
+  });
+
+  it('runs 6,000 evaluations unless the run sets a budget or a generation count', () => {
+    expect(resolveConfig({ fitness: 'locomotion' })).toMatchObject({ evaluations: 6000, generations: 6000 });
+    expect(resolveConfig({ fitness: 'locomotion', evaluations: 100 })).toMatchObject({ evaluations: 100, generations: 100 });
+    const g = resolveConfig({ fitness: 'locomotion', generations: 5 });
+    expect(g.generations).toBe(5);
+    expect(g.evaluations).toBeUndefined();
+    expect(resolveConfig({}).evaluations).toBeUndefined();
+  });
+
+  it('turns seconds into steps at the run\'s time step', () => {
+    expect(resolveConfig({ fitness: 'locomotion', locomotion: { seconds: 5 } }).maxSteps).toBe(300);
+    expect(resolveConfig({ fitness: 'locomotion', locomotion: { seconds: 5 }, timeStep: 1 / 120 }).maxSteps).toBe(600);
+  });
+
+  it('lets --motor-strength override its own, and leaves the report\'s default alone', () => {
+    expect(resolveConfig({ fitness: 'locomotion', motorStrength: 7 }).motorStrength).toBe(7);
+    expect(resolveConfig({}).motorStrength).toBe(10);
+    expect(resolveConfig({}).jointSpeed).toBeUndefined();
+  });
+
+  it('refuses a step count that contradicts its seconds, naming the setting to use', () => {
+    expect(() => resolveConfig({ fitness: 'locomotion', maxSteps: 600 })).toThrow(/locomotion\.seconds \(20 s = 1200 steps\), found 600 steps: set the seconds instead/);
+    expect(resolveConfig({ fitness: 'locomotion', maxSteps: 1200 }).maxSteps).toBe(1200);
+  });
+
+  it('refuses its settings under another profile, and bad settings by their path', () => {
+    const e = (o) => { try { resolveConfig(o); } catch (err) { return err; } return null; };
+    expect(e({ fitness: 'natural', locomotion: { seconds: 10 } })).toBeInstanceOf(ConfigError);
+    expect(e({ fitness: 'natural', locomotion: { seconds: 10 } }).path).toBe('locomotion');
+    expect(e({ fitness: 'locomotion', locomotion: { seconds: 0.1 } }).path).toBe('locomotion.seconds');
+    expect(e({ fitness: 'locomotion', locomotion: { froude: 0 } }).path).toBe('locomotion.froude');
+    expect(e({ fitness: 'locomotion', locomotion: { speed: 1 } }).path).toBe('locomotion.speed');
+  });
+});
+
+describe('the locomotion profile\'s scoring', () => {
+  it('targets the speed of its Froude number at the torso\'s height: 1.77 m/s for the human\'s 1.25 m at 0.25', () => {
+    expect(targetSpeed(0.25, 10, 1.25)).toBeCloseTo(1.7678, 4);
+    expect(targetSpeed(0.25, 10, 0.11)).toBeCloseTo(Math.sqrt(0.275), 12);
+  });
+
+  it('counts a creature upright from 85% of its head height and within 45°, fallen at the fall bars, linear between', () => {
+    const m = (share, tilt = 0) => ({ headY: share, headY0: 1, tilt });
+    expect(standing(m(UPRIGHT_HEAD), false)).toBe(1);
+    expect(standing(m(1.2), false)).toBe(1);
+    expect(standing(m(FALL_HEAD), false)).toBe(0);
+    expect(standing(m((FALL_HEAD + UPRIGHT_HEAD) / 2), false)).toBeCloseTo(0.5, 12);
+    expect(standing(m(1, FALL_TILT), false)).toBe(0);
+    expect(standing(m(1, (Math.PI / 4 + FALL_TILT) / 2), false)).toBeCloseTo(0.5, 12);
+    // a head that rides on the ground counts only by the torso
+    expect(standing(m(0.1), true)).toBe(1);
+  });
+
+  it('does not end at the goal line: only a fall ends it', () => {
+    const model = loadPreset('mudfish');
+    const scorer = locomotionProfile.createScorer(model, locomotionProfile.weights, { maxSteps: 100, timeStep: 1 / 60, jointAngles: new Float64Array(3), settings: LOCOMOTION_DEFAULTS });
+    const m = { headY: 1, headY0: 1, headTouched: false, tilt: 0, torsoX: 0, torsoX0: 0, torsoY0: 0.5, goalReached: true };
+    expect(scorer.observe(m)).toBe(false);
+    expect(scorer.observe({ ...m, headTouched: true })).toBe(true);
+  });
+
+  it('scores the failed fitness at or below anything a run can score', () => {
+    const w = locomotionProfile.weights;
+    const worst = -w.speed - w.tilt;
+    expect(locomotionProfile.failed(w, { maxSteps: 1200 }).total).toBeLessThanOrEqual(worst);
+  });
+});
+
+describe('the locomotion profile on real physics', () => {
+  let engine;
+  beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
+
+  const still = (model, config) => controllerGenes(model, controllerSpec(config)).map((g) => (g.name === 'period' ? 2 : g.name.endsWith('duty') ? 0.5 : 0));
+
+  it('gives a creature that holds its drawn pose upright the whole time the whole alive weight and no speed', () => {
+    const model = loadPreset('mudfish');
+    const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg' });
+    const r = simulate(engine, model, still(model, config), simulationOptions(config));
+    expect(r.steps).toBe(1200);
+    expect(r.fitness.alive).toBe(locomotionProfile.weights.alive);
+    expect(Math.abs(r.fitness.speed)).toBeLessThan(0.001 * locomotionProfile.weights.speed);
+  });
+
+  it('ends the evaluation at the step the walk verdict times its fall', () => {
+    // a biped whose servos hold its drawn pose does not balance: it topples
+    const model = loadPreset('human');
+    const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg' });
+    const r = simulate(engine, model, still(model, config), { ...simulationOptions(config), recordEvery: 1 });
+    expect(r.steps).toBeLessThan(1200);
+    const w = walkVerdict(r.trajectory, { seconds: 20, gravity: 10 });
+    expect(w.survived).toBeCloseTo(r.steps / 60, 12);
+    expect(w.natural).toBe(false);
+  });
+
+  it('treats the snake\'s and the chain\'s heads as riding on the ground, and the human\'s as not', () => {
+    for (const [name, low] of [['snake', true], ['chain', true], ['human', false], ['mudfish', false]]) {
+      const m = loadPreset(name);
+      expect(headRidesLow(m.head.y, m.head.radius)).toBe(low);
+    }
+    // as the engine reports it, in single precision: the chain's head at 0.1 m starts at 0.10000000149 m
+    expect(headRidesLow(Math.fround(0.1), 0.05)).toBe(true);
+    expect(headRidesLow(0.1 + 1e-4, 0.05)).toBe(false);
+    expect(hasFallen({ headY: 0.07, headY0: 0.11, headTouched: true, tilt: 0 }, true)).toBe(false);
+    expect(hasFallen({ headY: 0.07, headY0: 0.11, headTouched: true, tilt: 0 }, false)).toBe(true);
+  });
+});
