@@ -37,7 +37,9 @@ export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './config.js';
 export { createInlineEvaluator } from './evaluator.js';
 export { evolve, evolveGenerations } from './evolve.js';
 export { createEliteDocument, parseEliteDocument } from './elite.js';
-export { replayElite, assertReplayMatches, FITNESS_TERMS } from './replay.js';
+export { replayElite, assertReplayMatches, judgeWalk, FITNESS_TERMS } from './replay.js';
+export { walkVerdict, WALK_BARS } from './walk.js';
+export { LOCOMOTION_DEFAULTS, targetSpeed } from './fitness/locomotion.js';
 export { engineIdentity, sameEngine, describeEngine } from './engine-identity.js';
 export { runtimeIdentity } from './runtime.js';
 export { checkAdapterModule } from './physics-adapter.js';
@@ -51,6 +53,7 @@ export * from './errors.js';
 /** @typedef {import('./fitness/index.js').FitnessTerms} FitnessTerms */
 /** @typedef {import('./fitness/index.js').FitnessProfile} FitnessProfile */
 /** @typedef {import('./gait.js').GaitMetrics} GaitMetrics */
+/** @typedef {import('./walk.js').WalkVerdict} WalkVerdict */
 /** @typedef {import('./fitness/report.js').FitnessWeights} FitnessWeights */
 /** @typedef {import('./genes.js').Gene} Gene */
 /** @typedef {import('./random.js').Random} Random */

@@ -31,6 +31,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
     steps: elite.steps,
     generation: elite.generation,
     ...(elite.gait ? { gait: elite.gait } : {}),
+    ...(elite.walk ? { walk: elite.walk } : {}),
     seed: config.seed,
     config,
     engine: engineIdentity(engine),
@@ -50,6 +51,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
  * @property {import('./runtime.js').RuntimeIdentity} [runtime]
  * @property {number} [generation]
  * @property {import('./gait.js').GaitMetrics} [gait]  as recorded
+ * @property {import('./walk.js').WalkVerdict} [walk]  as recorded
  * @property {object} document  the document as given
  * @property {string} [file]
  */
@@ -87,7 +89,7 @@ export function parseEliteDocument(doc, { file } = {}) {
   if (stray) throw new FileFormatError(`unknown term: the "${profile.name}" fitness profile has ${profile.terms.join(', ')}`, { file, path: `fitness.${stray}` });
   const out = {
     model, chromosome: d.chromosome, controller, fitness: d.fitness, config, engine: d.engine, runtime: d.runtime,
-    generation: d.generation, gait: d.gait, document: d, file,
+    generation: d.generation, gait: d.gait, walk: d.walk, document: d, file,
   };
   parsed.add(out);
   return out;

@@ -10,6 +10,9 @@ import { ConfigError, EngineError } from './errors.js';
 import { simulate } from './simulate.js';
 import { checkRunGround } from './tasks.js';
 import { controllerGenes, controllerSpec } from './controllers/index.js';
+import { resolveProfile } from './fitness/index.js';
+import { walkVerdict } from './walk.js';
+import { gravityOf } from './controllers/scale.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
@@ -35,6 +38,7 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {number} seconds       wall-clock time of the generation (not deterministic)
  * @property {{ index: number, error: string }[]} [failed]  individuals whose evaluation failed
  * @property {Omit<import('./gait.js').GaitMetrics, 'dutyFactors'>} [gait]  the elite's gait (when the run has an engine)
+ * @property {import('./walk.js').WalkVerdict} [walk]  the elite's walk verdict (under a profile that judges walks)
  */
 
 /**
@@ -45,6 +49,8 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {number} steps
  * @property {boolean} goalReached
  * @property {import('./gait.js').GaitMetrics} [gait]  how it moved (measured on its replay)
+ * @property {import('./walk.js').WalkVerdict} [walk]  whether it walks naturally (under a profile that
+ *   judges walks, e.g. locomotion: lib/walk.js), judged on the same replay
  */
 
 /**
@@ -77,13 +83,14 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * for rather than recording an elite that will not replay.
  * @returns {import('./gait.js').GaitMetrics}
  */
-function measureGait(engine, model, elite, sim, details) {
-  const replay = simulate(engine, model, elite.chromosome, { ...sim, gait: true });
+function measureGait(engine, model, elite, sim, details, judge) {
+  const replay = simulate(engine, model, elite.chromosome, { ...sim, gait: true, ...(judge ? { recordEvery: 1 } : {}) });
   if (replay.fitness.total !== elite.fitness.total) {
     throw new EngineError(`the elite of generation ${elite.generation} scored ${elite.fitness.total} where it was evaluated and ${replay.fitness.total} `
       + 'replayed here: its evaluators run another engine build or JavaScript runtime, so the run would not replay', { path: 'engine' });
   }
   details.gait = replay.gait;
+  if (judge) details.walk = walkVerdict(/** @type {any} */ (replay.trajectory), { seconds: judge.seconds, gravity: gravityOf(model) });
   return replay.gait;
 }
 
@@ -130,6 +137,10 @@ export async function* evolveGenerations(evolveOptions) {
   let previous = resume?.best.length ? resume.best[0].score : null;
   // the elite's gait, measured once per improvement (kept in its details, so a checkpoint has it)
   let gait = /** @type {any} */ (resume?.best[0]?.details)?.gait ?? null;
+  let walk = /** @type {any} */ (resume?.best[0]?.details)?.walk ?? null;
+  // A profile that runs for a fixed time judges its elites' walks on the same replay.
+  const profile = typeof config.fitness === 'string' ? resolveProfile(config.fitness) : null;
+  const judge = profile?.judgesWalk ? { seconds: config.maxSteps * config.timeStep } : null;
   try {
     for (let g = optimizer.generation; g < config.generations; g++) {
       if (signal?.aborted) return;
@@ -165,7 +176,14 @@ export async function* evolveGenerations(evolveOptions) {
       if (failed.length) report.failed = failed;
       const improved = previous === null || elite.fitness.total > previous;
       previous = elite.fitness.total;
-      if (improved && engine) gait = measureGait(engine, model, elite, sim, r);
+      if (improved && engine) {
+        gait = measureGait(engine, model, elite, sim, r, judge);
+        walk = /** @type {any} */ (r).walk ?? null;
+      }
+      if (walk) {
+        elite.walk = walk;
+        report.walk = walk;
+      }
       if (gait) {
         elite.gait = gait;
         const { dutyFactors, ...summary } = gait;
@@ -207,6 +225,8 @@ export function evolve(options) {
  * @property {number} generations   generations the run has completed, counting any before a resume
  * @property {import('./config.js').RunConfig} config
  * @property {number | null} firstGoalGeneration
+ * @property {number | null} firstNaturalGeneration  the first generation whose elite walked naturally (under a
+ *   profile that judges walks; null otherwise, or when this call did not see it first)
  * @property {number | null} firstGoalEvaluations  evaluations up to and including that generation's
  *   (null when this call did not see the goal first reached)
  * @property {number} evaluations  individuals evaluated since the run began (0 when this call ran none)
@@ -238,6 +258,7 @@ export async function collectRun(steps, { config: options, resume, onGeneration 
   let config = resolveConfig(options);
   let firstGoalGeneration = null;
   let firstGoalEvaluations = null;
+  let firstNaturalGeneration = null;
   let evaluations = resume?.evaluations ?? 0;
   for await (const step of steps) {
     reports.push(step.report);
@@ -248,11 +269,12 @@ export async function collectRun(steps, { config: options, resume, onGeneration 
       firstGoalGeneration = step.report.generation;
       firstGoalEvaluations = evaluations;
     }
+    if (firstNaturalGeneration === null && step.report.walk?.natural) firstNaturalGeneration = step.report.generation;
     await onGeneration?.(step);
   }
   const generations = reports.length ? reports.at(-1).generation + 1 : resume?.generation ?? 0;
   return {
-    elite, reports, generations, config, firstGoalGeneration, firstGoalEvaluations, evaluations,
+    elite, reports, generations, config, firstGoalGeneration, firstGoalEvaluations, firstNaturalGeneration, evaluations,
     stopped: !runIsComplete(config, generations, elite, evaluations),
   };
 }

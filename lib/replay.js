@@ -7,6 +7,9 @@ import { SEEDED_KINDS } from './terrain/index.js';
 import { reportProfile } from './fitness/index.js';
 import { sameEngine, describeEngine } from './engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from './runtime.js';
+import { walkVerdict } from './walk.js';
+import { gravityOf } from './controllers/scale.js';
+import { LOCOMOTION_DEFAULTS } from './fitness/locomotion.js';
 
 /** The report profile's terms (every profile's list is its `terms`). */
 export const FITNESS_TERMS = reportProfile.terms;
@@ -108,4 +111,36 @@ export function replayPastTheGoal(doc, engine, recorded, { file } = {}) {
   for (let i = 0; i < values; i++) if (t.poses[i] !== recorded.poses[i]) return null;
   // the goal line stays where the creature's goal is: only the motion goes on
   return { ...t, goalX: recorded.goalX };
+}
+
+/**
+ * An elite's walk verdict (lib/walk.js), judged as the locomotion issue
+ * defines it: over a fixed time with the goal out of reach. An elite of a
+ * profile that judges walks (locomotion) is judged on its own replay, which
+ * lasts its run's time; any other is replayed again for `seconds` with its
+ * goal moved out of reach, so that a lunge to the goal line is seen to fall
+ * after it. Over terrain, which is laid out only to the goal line, only a
+ * profile that judges walks can be judged: null otherwise.
+ * @param {unknown} doc  an elite document, or what parseEliteDocument returned
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {{ file?: string, seconds?: number, trajectory?: import('./trajectory.js').Trajectory }} [options]
+ *   seconds: how long an elite of another profile is watched (20 s, the locomotion default);
+ *   trajectory: the elite's own replay, recorded every step, if the caller has it
+ * @returns {import('./walk.js').WalkVerdict | null}
+ */
+export function judgeWalk(doc, engine, { file, seconds = LOCOMOTION_DEFAULTS.seconds, trajectory } = {}) {
+  const elite = parseEliteDocument(doc, { file });
+  const gravity = gravityOf(elite.model);
+  const sim = simulationOptions(elite.config);
+  const own = typeof elite.config.fitness === 'string' && elite.config.fitness === 'locomotion';
+  if (own) {
+    const t = trajectory?.every === 1 ? trajectory : simulate(engine, elite.model, elite.chromosome, { ...sim, recordEvery: 1 }).trajectory;
+    return walkVerdict(/** @type {any} */ (t), { seconds: elite.config.maxSteps * elite.config.timeStep, gravity });
+  }
+  const terrain = /** @type {any} */ (elite.model.world).terrain;
+  if (terrain && terrain.kind !== 'flat') return null;
+  const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
+  const maxSteps = Math.max(1, Math.round(seconds / elite.config.timeStep));
+  const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...sim, maxSteps, recordEvery: 1 });
+  return walkVerdict(/** @type {any} */ (t), { seconds, gravity });
 }
