@@ -12,14 +12,14 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
   if (stream.isTTY) {
     const bar = new cliProgress.SingleBar({
       stream,
-      format: `${byEvaluations ? 'evals' : 'gen'} {value}/{total} [{bar}] elite {elite} mean {mean} goal {goal} eta {eta_formatted}`,
+      format: `${byEvaluations ? 'evals' : 'gen'} {value}/{total} [{bar}] elite {elite} mean {mean} {label} {goal} eta {eta_formatted}`,
       hideCursor: true,
       clearOnComplete: false,
     }, cliProgress.Presets.shades_classic);
-    bar.start(total, 0, { elite: '-', mean: '-', goal: 'no' });
+    bar.start(total, 0, { elite: '-', mean: '-', label: 'goal', goal: 'no' });
     return {
       update(r, evaluations) {
-        bar.update(byEvaluations ? Math.min(total, evaluations) : r.generation + 1, { elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), goal: r.goalReached ? 'yes' : 'no' });
+        bar.update(byEvaluations ? Math.min(total, evaluations) : r.generation + 1, { elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), ...verdict(r) });
       },
       stop() { bar.stop(); },
     };
@@ -27,8 +27,17 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
   return {
     update(r, evaluations) {
       stream.write(`${byEvaluations ? `evals ${evaluations}/${total} gen ${r.generation + 1}` : `gen ${r.generation + 1}/${total}`} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
-        + `mean ${r.mean.toFixed(1)} worst ${r.worst.toFixed(1)} goal ${r.goalReached ? 'yes' : 'no'} (${r.seconds.toFixed(2)} s)\n`);
+        + `mean ${r.mean.toFixed(1)} worst ${r.worst.toFixed(1)} ${Object.values(verdict(r)).join(' ')} (${r.seconds.toFixed(2)} s)\n`);
     },
     stop() {},
   };
+}
+
+/**
+ * What the elite has achieved: under a profile that judges walks, whether it
+ * walks naturally (lib/walk.js); otherwise whether it reached the goal.
+ * @param {{ goalReached: boolean, walk?: { natural: boolean } }} r
+ */
+function verdict(r) {
+  return r.walk ? { label: 'walk', goal: r.walk.natural ? 'natural' : 'no' } : { label: 'goal', goal: r.goalReached ? 'yes' : 'no' };
 }

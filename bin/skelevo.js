@@ -14,7 +14,7 @@ import {
   bodyLength, POOL_DEFAULTS, TERRAIN_KINDS, TASK_NAMES, withTerrain, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
   CONTROLLER_NAMES, measureRobustness, disturbedReplay,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
-  findGaitLoop, LOOP_DEFAULTS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
+  findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
@@ -68,6 +68,20 @@ function printGait(out, g) {
   out.write(`  dutyFactors ${duty || '— (no bone touched the ground)'}\n`);
 }
 
+/** The walk verdict, each field against its bar. */
+function printWalk(out, w) {
+  if (!w) return;
+  const n = (x, d) => (x === null ? '—' : x.toFixed(d));
+  const b = WALK_BARS;
+  out.write(`walk over ${w.seconds} s with the goal out of reach: ${w.natural ? 'natural' : 'not natural'}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
+  out.write(`  survived    ${n(w.survived, 2)} s  (of ${w.seconds})\n`);
+  out.write(`  froude      ${n(w.froude, 3)}  (${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed after ${b.settle} s)\n`);
+  out.write(`  tiltRms     ${w.tiltRms === null ? '—' : `${n(w.tiltRms, 1)}°`}  (at most ${b.tiltRms}°)\n`);
+  out.write(`  headBob     ${n(w.headBob, 3)}  (at most ${b.headBob} of the head's starting height)\n`);
+  out.write(`  headLow     ${n(w.headLow, 3)}  (at least ${b.headLow})\n`);
+  out.write(`  loopSeam    ${w.loopSeam === null ? '— (no gait cycle)' : `${(w.loopSeam * 100).toFixed(2)}%`}  (at most ${b.loopSeam * 100}% of its size)\n`);
+}
+
 function printFitness(out, f) {
   for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
 }
@@ -95,7 +109,7 @@ const FLAGS = {
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
   optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
   terrain: '--terrain', terrainSeed: '--terrain-seed', task: '--task', terrainSamples: '--terrain-samples',
-  controller: '--controller', perturbTrain: '--perturb-train',
+  controller: '--controller', perturbTrain: '--perturb-train', 'locomotion.seconds': '--seconds', 'locomotion.froude': '--froude',
 };
 
 const program = new Command()
@@ -126,6 +140,8 @@ program.command('evolve')
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
   .addOption(new Option('--selection <kind>', 'how the GA picks parents (roulette is the report\'s; see docs/fitness.md)').choices(['roulette', 'rank', 'tournament']).default(DEFAULT_CONFIG.selection))
   .option('--fitness <profile>', `fitness profile: ${Object.keys(PROFILES).join(', ')} (see docs/fitness.md); a profile of your own goes in --config`, 'report')
+  .option('--seconds <s>', `with --fitness locomotion: seconds every evaluation lasts, unless the creature falls first (default ${LOCOMOTION_DEFAULTS.seconds})`, positive)
+  .option('--froude <F>', `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the torso's starting height; people walk near 0.25 (default ${LOCOMOTION_DEFAULTS.froude})`, positive)
   .option('--terrain <kind>', `the ground, over the skeleton's own: ${TERRAIN_KINDS.filter((k) => k !== 'polyline').join(', ')} (sizes in the creature's body lengths; a polyline goes in the skeleton, see README "Terrain")`)
   .option('--terrain-seed <s>', 'the seed of a seeded terrain (hills, stairs, gaps, stumps, course)', integer(0))
   .option('--task <kind>', `what the creature is asked to do: ${TASK_NAMES.join(', ')} (see docs/tasks.md)`)
@@ -159,6 +175,10 @@ program.command('evolve')
         ['task', 'task'], ['terrainSamples', 'terrainSamples'], ['optimizer', 'optimizer'], ['evaluations', 'evaluations'],
         ['controller', 'controller'], ['perturbTrain', 'perturbTrain']]),
     };
+    // The locomotion profile's own settings.
+    if (given('seconds') || given('froude')) {
+      config.locomotion = { ...config.locomotion, ...(given('seconds') ? { seconds: o.seconds } : {}), ...(given('froude') ? { froude: o.froude } : {}) };
+    }
     // CMA-ES sizes its own population; --population sets its first one.
     if (config.optimizer === 'cmaes' && given('population')) {
       config.cmaes = { ...config.cmaes, populationSize: config.populationSize };
@@ -217,9 +237,11 @@ program.command('evolve')
     const e = result.elite;
     if (e) {
       process.stdout.write(`${name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
-        + `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`
+        + (e.walk ? `, ${e.walk.natural ? 'walks naturally' : 'does not walk naturally'}${result.firstNaturalGeneration === null ? '' : ` (the first natural elite came in generation ${result.firstNaturalGeneration})`}`
+          : `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`)
         + ` (${result.generations} generations, ${result.evaluations} evaluations)\n`);
       printFitness(process.stdout, e.fitness);
+      printWalk(process.stdout, e.walk);
       process.stdout.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}${result.files.archive ? `, ${result.files.archive}` : ''}\n`);
     }
     if (result.stopped) {
@@ -248,11 +270,13 @@ program.command('replay')
     const spec = elite.model.world.terrain;
     const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };
     const robustness = o.perturb ? measureRobustness(elite, engine, { trials: o.perturb, seed: o.perturbSeed }) : null;
+    // judged as a viewer would: for the whole time, with the goal out of reach (not on an unseen track)
+    const walk = r.unseen ? null : judgeWalk(elite, engine);
     if (o.json) {
       const { steps, goalReached, headTouched, maxDistance } = r.result;
       process.stdout.write(`${JSON.stringify({
         creature: elite.model.name, controller: elite.controller.kind, task: elite.config.task, terrain, unseen: r.unseen,
-        fitness: r.result.fitness, gait: r.result.gait, steps, goalReached, headTouched, maxDistance,
+        fitness: r.result.fitness, gait: r.result.gait, walk, steps, goalReached, headTouched, maxDistance,
         matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
         ...(robustness ? { robustness } : {}),
       })}\n`);
@@ -291,6 +315,7 @@ program.command('replay')
     }
     printFitness(process.stdout, r.result.fitness);
     printGait(process.stdout, r.result.gait);
+    printWalk(process.stdout, walk);
     process.stdout.write('fitness matches the recording exactly\n');
     printRobustness();
   });

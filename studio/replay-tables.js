@@ -3,7 +3,7 @@
 // Each gets the elite being replayed and returns its rows; every value says
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
-import { DEFAULT_CONFIG, TERMS, resolveScoring, SkelevoError } from '/lib/core.js';
+import { DEFAULT_CONFIG, TERMS, WALK_BARS, resolveScoring, SkelevoError } from '/lib/core.js';
 
 const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
 // `|| 0`: a term of -0 points reads as 0, not "-0"
@@ -14,6 +14,7 @@ const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleStr
  * @property {{ total: number, distance: number, backtrack: number, headContact: number, time: number }} fitness  as replayed
  * @property {any} elite  its elite document
  * @property {import('../lib/gait.js').GaitMetrics | undefined} [gait]  measured on the replay
+ * @property {import('../lib/walk.js').WalkVerdict | null | undefined} [walk]  judged on a replay of the whole time
  */
 
 /**
@@ -80,14 +81,36 @@ REPLAY_TABLES.push({
   },
 });
 
+/** The walk verdict of the replayed elite (lib/walk.js; docs/fitness.md defines it), each value against its bar. */
+REPLAY_TABLES.push({
+  id: 'walk',
+  caption: 'walk',
+  columns: ['measure', 'value', 'a natural walk'],
+  rows({ walk: w }) {
+    if (!w) return [['—', '—', 'not judged (terrain is laid out only to the goal line)']];
+    const b = WALK_BARS;
+    const or = (x, f) => (x === null ? '—' : f(x));
+    const head = w.headRidesLow ? 'not judged: its head rides on the ground' : null;
+    return [
+      ['verdict', w.natural ? 'natural' : 'not natural', `watched for ${num(w.seconds, 1)} s with the goal out of reach`],
+      ['survived', `${num(w.survived, 1)} s`, `the whole ${num(w.seconds, 1)} s without a fall`],
+      ['Froude number', or(w.froude, (x) => num(x, 3)), `${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed`],
+      ['torso tilt', or(w.tiltRms, (x) => `${num(x, 1)}° RMS`), `at most ${b.tiltRms}°`],
+      ['head bob', or(w.headBob, (x) => `${num(x * 100, 0)}%`), head ?? `at most ${num(b.headBob * 100, 0)}% of its height`],
+      ['head low point', or(w.headLow, (x) => `${num(x * 100, 0)}%`), head ?? `at least ${num(b.headLow * 100, 0)}% of its height`],
+      ['gait loop seam', or(w.loopSeam, (x) => `${num(x * 100, 1)}%`), `at most ${num(b.loopSeam * 100, 0)}% of its size`],
+    ];
+  },
+});
+
 /**
  * The terms of a profile made of library terms: each is its weight times a
  * dimensionless value, which the description says how to read.
  */
-/** @param {{ terms: readonly string[] }} profile */
+/** @param {{ terms: readonly string[], descriptions?: Readonly<Record<string, string>> }} profile */
 function profileRows(profile, f, w) {
   return profile.terms.filter((t) => t !== 'total').map((t) => [t, pts(f[t] ?? 0),
-    `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${TERMS[t]?.description ?? ''}`]);
+    `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${profile.descriptions?.[t] ?? TERMS[t]?.description ?? ''}`]);
 }
 
 /** Renders every table for `shown` (or empty ones, when nothing is shown). */

@@ -76,7 +76,7 @@ export function createReplay() {
     scrub.value = '0';
     scrub.disabled = !shown;
     for (const id of ['export', 'download-elite', 'download-gif']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown || (id === 'download-gif' && state.gifRendering);
-    window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, caption,
+    window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
       terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
     drawNow();
   }

@@ -18,6 +18,8 @@ import { resolveConfig, SkelevoError } from '/lib/core.js';
  * @property {number} [step]
  * @property {{ value: string, label: string }[]} [choices]  for a select
  * @property {boolean} [config]  false: not part of the run's config (checked by the server alone)
+ * @property {{ key: string, value: string }} [when]  only with this choice of another field (e.g. a profile's
+ *   own settings): hidden and left out of the options otherwise
  */
 
 /** @type {RunField[]} */
@@ -31,8 +33,13 @@ export const RUN_FIELDS = [
     choices: [{ value: 'ga', label: "GA (the report's)" }, { value: 'cmaes', label: 'CMA-ES' }, { value: 'map-elites', label: 'MAP-Elites (many gaits)' }],
     title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
   { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: 'report',
-    choices: [{ value: 'report', label: 'report (reach the goal)' }, { value: 'natural', label: 'natural (walk upright)' }],
-    title: "what the run rewards: the report's goal line by any means, or walking upright to it (docs/fitness.md)" },
+    choices: [{ value: 'report', label: 'report (reach the goal)' }, { value: 'natural', label: 'natural (walk upright)' },
+      { value: 'locomotion', label: 'locomotion (walk as long as watched)' }],
+    title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
+  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: 20, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' },
+    title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
+  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: 0.25, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' },
+    title: "the target speed as a Froude number v²/(g h), h the torso's starting height: people walk near 0.25 and start to run near 0.5, whatever their size" },
   { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: 'open-loop',
     choices: [{ value: 'open-loop', label: 'open loop (the report\'s)' }, { value: 'cpg', label: 'cpg (shared clock, tilt feedback)' }, { value: 'neural', label: 'neural (senses the body)' }],
     title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, or a small neural network reading joints, contacts, torso and head (docs/controllers.md)" },
@@ -72,6 +79,23 @@ export function renderRunOptions(form, fields = RUN_FIELDS) {
     label.append(text, input);
     form.append(label);
   }
+  // A field that belongs to one choice of another shows only with it.
+  for (const f of fields) {
+    if (!f.when) continue;
+    const owner = fields.find((o) => o.key === f.when?.key);
+    const select = owner && /** @type {HTMLSelectElement} */ ($(owner.id));
+    const label = /** @type {HTMLElement} */ ($(f.id).parentElement);
+    const sync = () => { label.hidden = !applies(f, fields); };
+    select?.addEventListener('change', sync);
+    sync();
+  }
+}
+
+/** Whether a field applies with the form's other choices as they are. */
+function applies(f, fields) {
+  if (!f.when) return true;
+  const owner = fields.find((o) => o.key === f.when?.key);
+  return Boolean(owner) && /** @type {HTMLSelectElement} */ ($(owner.id)).value === f.when.value;
 }
 
 const setPath = (obj, path, value) => {
@@ -93,6 +117,7 @@ export function readRunOptions(fields = RUN_FIELDS) {
   const options = {};
   const config = {};
   for (const f of fields) {
+    if (!applies(f, fields)) continue;
     const input = /** @type {HTMLInputElement} */ ($(f.id));
     let value;
     if (f.type === 'checkbox') value = input.checked;

@@ -7,7 +7,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Piscina } from 'piscina';
-import { replayElite } from '../../replay.js';
+import { replayElite, judgeWalk } from '../../replay.js';
 import { renderGif } from '../render.js';
 import { SkelevoError } from '../../errors.js';
 import { CanvasMissingError } from '../canvas.js';
@@ -37,6 +37,8 @@ function replayReply(doc, echo) {
   const reply = {
     ...(echo ? { elite: doc } : {}),
     matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded, gait: r.result.gait,
+    // judged as the CLI judges it: for the whole time, with the goal out of reach
+    walk: judgeWalk(r.elite, engine),
     name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(r.result.trajectory),
   };
   return new TextEncoder().encode(JSON.stringify(reply));
