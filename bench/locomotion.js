@@ -1,0 +1,88 @@
+#!/usr/bin/env node
+// npm run bench:locomotion: do the creatures walk for as long as you watch?
+// Presets × seeds, each an evolution under the `locomotion` profile (CMA-ES
+// and the cpg controller by default, at most 6,000 evaluations), and for each
+// the final elite's walk verdict (lib/walk.js: survived, Froude number,
+// torso tilt, head bob and low point, gait loop, natural), the evaluations
+// and wall seconds to the run's first natural elite, and the run's wall time.
+// Runs are independent: --jobs N runs N at once, each on one thread; with
+// --jobs 1 --workers auto a run has the whole machine, as a user's would.
+//
+// Usage: node bench/locomotion.js [--presets human,spider|file.json] [--seeds 1-10] [--evaluations 6000]
+//   [--optimizer cmaes] [--controller cpg] [--config '{"motorStrength":2}'] [--jobs 2] [--workers 1]
+//   [--elites DIR] [--json] [--markdown]
+import { parseArgs } from 'node:util';
+import { availableParallelism, loadavg } from 'node:os';
+import { Piscina } from 'piscina';
+import { listPresets } from '../lib/index.js';
+import { seedRange, median } from './support.js';
+
+const { values } = parseArgs({
+  options: {
+    presets: { type: 'string' },
+    seeds: { type: 'string', default: '1-10' },
+    evaluations: { type: 'string', default: '6000' },
+    optimizer: { type: 'string', default: 'cmaes' },
+    controller: { type: 'string', default: 'cpg' },
+    config: { type: 'string', default: '{}' },
+    jobs: { type: 'string', default: String(availableParallelism()) },
+    workers: { type: 'string', default: '1' },
+    elites: { type: 'string' },
+    json: { type: 'boolean', default: false },
+    markdown: { type: 'boolean', default: false },
+  },
+});
+const creatures = values.presets ? values.presets.split(',') : ['human', 'spider', 'mudfish', 'strider', 'snake', 'chain'];
+const seeds = seedRange(values.seeds);
+const extra = JSON.parse(values.config);
+const workers = values.workers === 'auto' ? 'auto' : Number(values.workers);
+const jobs = Number(values.jobs);
+const pool = new Piscina({ filename: new URL('./locomotion/run-one.js', import.meta.url).href, minThreads: jobs, maxThreads: jobs, idleTimeout: Infinity });
+
+const started = performance.now();
+const load0 = loadavg()[0];
+const tasks = [];
+for (const creature of creatures) for (const seed of seeds) {
+  const config = { seed, optimizer: values.optimizer, controller: values.controller, fitness: 'locomotion', evaluations: Number(values.evaluations), ...extra };
+  tasks.push({ creature, seed, run: pool.run({ creature, config, workers, elitesDir: values.elites }) });
+}
+const rows = [];
+for (const t of tasks) {
+  const r = await t.run;
+  rows.push({ creature: t.creature, seed: t.seed, ...r });
+  if (!values.json) process.stderr.write(`${t.creature} seed ${t.seed}: ${line(rows.at(-1))}\n`);
+}
+await pool.destroy();
+
+function f(x, d) { return x === null || x === undefined ? '—' : x.toFixed(d); }
+function line(r) {
+  const w = r.walk;
+  return `${w?.natural ? 'natural' : 'no     '} survived ${f(w?.survived, 1).padStart(4)} s  Fr ${f(w?.froude, 3).padStart(6)} (${f(r.speed, 2)} m/s)  tilt ${f(w?.tiltRms, 1).padStart(5)}°  `
+    + `bob ${f(w?.headBob, 2)}  low ${f(w?.headLow, 2)}  loop ${f(w?.loopSeam, 3)}  first natural ${r.firstNaturalEvaluations ?? '—'} evals / ${f(r.firstNaturalSeconds, 0)} s  wall ${f(r.seconds, 0)} s  fitness ${f(r.fitness.total, 0)}`;
+}
+
+if (values.json) {
+  console.log(JSON.stringify(rows));
+} else {
+  console.log(`bench:locomotion: ${values.optimizer}, ${values.controller} controller, ${values.evaluations} evaluations, seeds ${values.seeds}, `
+    + `config ${values.config}, ${jobs} run(s) at once on ${workers} thread(s) each; load ${load0.toFixed(2)} at start, ${loadavg()[0].toFixed(2)} at end, `
+    + `${((performance.now() - started) / 60000).toFixed(1)} min`);
+  const head = '| creature | seeds | natural | survived 20 s | loop | Froude (median) | tiltRms ° (median) | headBob (median) | headLow (median) | evaluations to first natural (median) | wall s (median) |';
+  console.log(head);
+  console.log(head.replace(/[^|]+/g, '---'));
+  for (const c of creatures) {
+    const mine = rows.filter((r) => r.creature === c);
+    const w = mine.map((r) => r.walk);
+    const med = (k) => median(w.map((x) => x?.[k]).filter((x) => x !== null && x !== undefined));
+    const firsts = mine.map((r) => r.firstNaturalEvaluations ?? Infinity);
+    const m1 = median(firsts);
+    console.log(`| ${c} | ${values.seeds} | ${w.filter((x) => x?.natural).length}/${mine.length} | ${w.filter((x) => x && x.survived >= x.seconds - 1e-9).length}/${mine.length} `
+      + `| ${w.filter((x) => x?.loopSeam !== null && x?.loopSeam <= 0.05).length}/${mine.length} | ${f(med('froude'), 3)} | ${f(med('tiltRms'), 1)} | ${f(med('headBob'), 2)} | ${f(med('headLow'), 2)} `
+      + `| ${Number.isFinite(m1) ? m1 : `> ${values.evaluations}`} | ${f(median(mine.map((r) => r.seconds)), 0)} |`);
+  }
+  const human = rows.filter((r) => r.creature === 'human');
+  if (human.length) {
+    const t = median(human.map((r) => r.firstNaturalSeconds ?? Infinity));
+    console.log(`\nmedian wall time to the human's first natural elite: ${Number.isFinite(t) ? `${t.toFixed(0)} s` : 'not reached on half the seeds'} (goal <= 60 s; ${jobs} run(s) at once)`);
+  }
+}
