@@ -5,15 +5,17 @@
 // the final elite's walk verdict (lib/walk.js: survived, Froude number,
 // torso tilt, head bob and low point, gait loop, natural), the evaluations
 // and wall seconds to the run's first natural elite, and the run's wall time.
-// Runs are independent: --jobs N runs N at once, each on one thread; with
-// --jobs 1 --workers auto a run has the whole machine, as a user's would.
+// Runs are independent: --jobs N runs N at once, each in a process of its own
+// on one thread (so that its wall time is its own); with --jobs 1 --workers
+// auto a run has the whole machine, as a user's would.
 //
 // Usage: node bench/locomotion.js [--presets human,spider|file.json] [--seeds 1-10] [--evaluations 6000]
 //   [--optimizer cmaes] [--controller cpg] [--config '{"motorStrength":2}'] [--jobs 2] [--workers 1]
 //   [--elites DIR] [--json] [--markdown]
 import { parseArgs } from 'node:util';
 import { availableParallelism, loadavg } from 'node:os';
-import { Piscina } from 'piscina';
+import { execFile } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import { listPresets } from '../lib/index.js';
 import { seedRange, median } from './support.js';
 
@@ -37,14 +39,29 @@ const seeds = seedRange(values.seeds);
 const extra = JSON.parse(values.config);
 const workers = values.workers === 'auto' ? 'auto' : Number(values.workers);
 const jobs = Number(values.jobs);
-const pool = new Piscina({ filename: new URL('./locomotion/run-one.js', import.meta.url).href, minThreads: jobs, maxThreads: jobs, idleTimeout: Infinity });
+const RUN_ONE = fileURLToPath(new URL('./locomotion/run-one.js', import.meta.url));
+// at most `jobs` runs at once, each a process
+let running = 0;
+const waiting = [];
+const slot = () => (running < jobs ? (running += 1, Promise.resolve()) : new Promise((resolve) => waiting.push(resolve)));
+const release = () => { const next = waiting.shift(); if (next) next(); else running -= 1; };
+async function runInProcess(task) {
+  await slot();
+  try {
+    return await new Promise((resolve, reject) => {
+      execFile(process.execPath, [RUN_ONE, JSON.stringify(task)], { maxBuffer: 1 << 24 }, (err, stdout) => (err ? reject(err) : resolve(JSON.parse(stdout))));
+    });
+  } finally {
+    release();
+  }
+}
 
 const started = performance.now();
 const load0 = loadavg()[0];
 const tasks = [];
 for (const creature of creatures) for (const seed of seeds) {
   const config = { seed, optimizer: values.optimizer, controller: values.controller, fitness: 'locomotion', evaluations: Number(values.evaluations), ...extra };
-  tasks.push({ creature, seed, run: pool.run({ creature, config, workers, elitesDir: values.elites }) });
+  tasks.push({ creature, seed, run: runInProcess({ creature, config, workers, elitesDir: values.elites }) });
 }
 const rows = [];
 for (const t of tasks) {
@@ -52,7 +69,6 @@ for (const t of tasks) {
   rows.push({ creature: t.creature, seed: t.seed, ...r });
   if (!values.json) process.stderr.write(`${t.creature} seed ${t.seed}: ${line(rows.at(-1))}\n`);
 }
-await pool.destroy();
 
 function f(x, d) { return x === null || x === undefined ? '—' : x.toFixed(d); }
 function line(r) {

@@ -1,6 +1,8 @@
-// One evolution of the locomotion benchmark, on a worker thread
-// (bench/locomotion.js runs several at once): the final elite's walk
-// verdict, and when the run first had a natural elite.
+// One evolution of the locomotion benchmark, in a process of its own
+// (bench/locomotion.js runs several at once, so that each run's wall time is
+// its own): the final elite's walk verdict, and when the run first had a
+// natural elite. Run as a script, it takes its task as JSON in argv[2] and
+// prints its result as JSON.
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations, loadPreset, loadSkeletonFile, loadEngine, createEliteDocument } from '../../lib/index.js';
@@ -33,4 +35,9 @@ export default async function runOne({ creature, config, workers = 1, elitesDir 
     eliteGeneration: elite.generation, evaluations, seconds,
     firstNaturalEvaluations: first?.evaluations ?? null, firstNaturalSeconds: first?.seconds ?? null,
   };
+}
+
+if (process.argv[1] === new URL(import.meta.url).pathname) {
+  const result = await runOne(JSON.parse(process.argv[2]));
+  process.stdout.write(`${JSON.stringify(result)}\n`);
 }
