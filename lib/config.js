@@ -10,6 +10,8 @@ import { resolveCmaesSettings } from './optimizers/cmaes.js';
 import { resolveMapElitesSettings } from './optimizers/map-elites.js';
 import { GAIT_MEASURES } from './gait-descriptors.js';
 import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from './controllers/index.js';
+import { LIBRARY_LIMITS as LIB, LIMITS } from './limits.js';
+import { checkConfigLimits } from './limit-checks.js';
 
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
 const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
@@ -73,32 +75,34 @@ export const DEFAULT_CONFIG = Object.freeze({
   controller: DEFAULT_CONTROLLER,
 });
 
+// The library's limits (lib/limits.js) are these ranges; a tighter profile
+// (the studio's, a queue worker's) is checked after them.
 const RULES = {
   seed: integerIn(0, 0xffffffff),
-  generations: integerIn(1),
-  populationSize: integerIn(2),
+  generations: integerIn(1, LIB.generations),
+  populationSize: integerIn(2, LIB.populationSize),
   mutationRate: numberIn(0, 1),
-  elites: integerIn(0),
+  elites: integerIn(0, LIB.populationSize),
   crossoverRate: numberIn(0, 1),
   selection: oneOf(['roulette', 'rank', 'tournament']),
-  timeStep: numberIn(0, 1, { openMin: true }),
-  velocityIterations: integerIn(1, 1000),
-  positionIterations: integerIn(1, 1000),
-  maxSteps: integerIn(1),
+  timeStep: numberIn(LIMITS.timeStep.min, LIB.timeStep),
+  velocityIterations: integerIn(1, LIB.iterations),
+  positionIterations: integerIn(1, LIB.iterations),
+  maxSteps: integerIn(1, LIB.maxSteps),
   motorStrength: numberIn(0, 1e6, { openMin: true }),
   stopAtGoal: boolean,
   task: oneOf(TASK_NAMES),
-  terrainSamples: integerIn(1, 64),
+  terrainSamples: integerIn(1, LIB.terrainSamples),
   fitness: () => null, // checked by resolveProfile, with its own messages
   fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   optimizer: oneOf(OPTIMIZER_NAMES),
-  evaluations: integerIn(1),
+  evaluations: integerIn(1, LIB.evaluations),
   cmaes: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   mapElites: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   controller: oneOf(CONTROLLER_NAMES),
   cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
-  perturbTrain: integerIn(0, 1000),
+  perturbTrain: integerIn(0, LIB.perturbTrain),
 };
 
 /**
@@ -122,10 +126,12 @@ const weightRules = (profile, task) => ({
  * Merges options over the defaults and validates the result. Options left
  * undefined take their default; unknown options are refused.
  * @param {Partial<RunConfig>} [options]
- * @param {{ file?: string }} [where]
+ * @param {{ file?: string, limits?: import('./limits.js').Limits, run?: boolean }} [where]  limits: a
+ *   profile tighter than the library's (lib/limits.js) the config must keep too; run: false for the
+ *   config of one simulation (an elite's replay), whose population and generations are not run
  * @returns {RunConfig}
  */
-export function resolveConfig(options = {}, { file } = {}) {
+export function resolveConfig(options = {}, { file, limits = LIB, run = true } = {}) {
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
   const profile = resolveProfile(config.fitness, { file });
   const task = resolveTask(config.task, { file });
@@ -146,6 +152,7 @@ export function resolveConfig(options = {}, { file } = {}) {
   if (config.elites >= config.populationSize) {
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
+  if (limits !== LIB) checkConfigLimits(/** @type {RunConfig} */ (config), limits, { file, run });
   return /** @type {RunConfig} */ (config);
 }
 

@@ -43,12 +43,28 @@ function close(a, b) {
  * @param {'skeleton' | 'config' | 'elite' | 'checkpoint'} kind
  * @param {unknown} doc
  * @param {{ file?: string, ErrorClass?: typeof FileFormatError }} [options]
+ * @returns {unknown} the document
  */
 export function checkDocument(kind, doc, { file, ErrorClass = FileFormatError } = {}) {
-  const validate = validators[kind];
-  if (!validate(doc)) {
-    const { path, message } = describeSchemaError(pickError(validate.errors), doc);
-    throw new ErrorClass(message, { file, path });
-  }
+  checkDocumentDeferring(kind, doc, { file, ErrorClass, defer: () => false });
   return doc;
+}
+
+/**
+ * checkDocument, except for the errors `defer` picks: the caller reports those
+ * itself, after checks of its own, so that they do not hide a fault it would
+ * find first. When only such errors break the schema, the first is returned.
+ * @param {'skeleton' | 'config' | 'elite' | 'checkpoint'} kind
+ * @param {unknown} doc
+ * @param {{ file?: string, ErrorClass?: typeof FileFormatError, defer: (e: import('./schema-errors.js').SchemaError) => boolean }} options
+ * @returns {{ path: string, message: string } | null}  the deferred error, or null for a valid document
+ */
+export function checkDocumentDeferring(kind, doc, { file, ErrorClass = FileFormatError, defer }) {
+  const validate = validators[kind];
+  if (validate(doc)) return null;
+  const errors = /** @type {import('./schema-errors.js').SchemaError[]} */ (validate.errors);
+  const now = errors.filter((e) => !defer(e));
+  const { path, message } = describeSchemaError(pickError(now.length ? now : errors), doc);
+  if (now.length) throw new ErrorClass(message, { file, path });
+  return { path, message };
 }

@@ -3,7 +3,9 @@
 import { validateSkeleton } from './skeleton.js';
 import { controllerSpec, validateControllerChromosome } from './controllers/index.js';
 import { resolveConfig } from './config.js';
-import { FileFormatError } from './errors.js';
+import { FileFormatError, SkeletonError, ConfigError } from './errors.js';
+import { LIBRARY_LIMITS } from './limits.js';
+import { checkBoneCount, checkRunLimits } from './limit-checks.js';
 import { VERSION } from './version.js';
 import { checkDocument } from './documents.js';
 import { engineIdentity } from './engine-identity.js';
@@ -62,17 +64,26 @@ export const isParsedElite = (x) => typeof x === 'object' && x !== null && parse
 /**
  * Checks an elite document and returns its parts, ready to replay.
  * @param {unknown} doc
- * @param {{ file?: string }} [where]
+ * @param {{ file?: string, limits?: import('./limits.js').Limits }} [where]  limits: a profile tighter
+ *   than the library's (lib/limits.js) the elite must keep too (its config's errors then name `config.`)
  * @returns {ParsedElite}
  */
-export function parseEliteDocument(doc, { file } = {}) {
-  if (isParsedElite(doc)) return /** @type {ParsedElite} */ (doc);
+export function parseEliteDocument(doc, { file, limits } = {}) {
+  if (isParsedElite(doc) && !limits) return /** @type {ParsedElite} */ (doc);
   const d = /** @type {any} */ (doc);
   if (typeof d !== 'object' || d === null || Array.isArray(d)) throw new FileFormatError('expected an elite object', { file });
   if (d.skeleton === undefined) throw new FileFormatError('required field is missing (is this an elite file?)', { file, path: 'skeleton' });
+  checkBoneCount(d.skeleton, limits ?? LIBRARY_LIMITS, (message, path) => { throw new SkeletonError(message, { file, path: `skeleton.${path}` }); });
   checkDocument('elite', d, { file });
-  const model = validateSkeleton(d.skeleton, { file, path: 'skeleton' });
-  const config = resolveConfig(d.config, { file });
+  const model = validateSkeleton(d.skeleton, { file, path: 'skeleton', ...(limits ? { limits } : {}) });
+  let config;
+  try {
+    config = resolveConfig(d.config, { file, run: false, ...(limits ? { limits } : {}) });
+    checkRunLimits(model, config, { file, run: false, ...(limits ? { limits } : {}) });
+  } catch (e) {
+    if (limits && e instanceof ConfigError && e.path) e.path = `config.${e.path}`;
+    throw e;
+  }
   const controller = controllerSpec(config);
   // The controller a document names must be its config's (a hand edit of one alone would replay another).
   if (d.controller !== undefined && (d.controller.kind !== controller.kind || JSON.stringify(d.controller.settings) !== JSON.stringify(controller.settings))) {

@@ -9,6 +9,7 @@ import { refuseUnknown } from './options.js';
 import { ConfigError, EngineError } from './errors.js';
 import { simulate } from './simulate.js';
 import { checkRunGround } from './tasks.js';
+import { checkRunLimits } from './limit-checks.js';
 import { controllerGenes, controllerSpec } from './controllers/index.js';
 
 /** Every option evolve() and evolveGenerations() take. */
@@ -121,6 +122,7 @@ export async function* evolveGenerations(evolveOptions) {
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
   checkRunGround(model, config);
+  checkRunLimits(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
     config, jointCount: model.joints.length, eigen, genes: controllerGenes(model, controllerSpec(config)),

@@ -37,7 +37,8 @@ export function checkOptions(rules, defaults, options, { required = [], prefix =
   }
   const out = { .../** @type {any} */ (defaults) };
   for (const [k, v] of Object.entries(options ?? {})) {
-    const rule = rules[k];
+    // own keys only: a document's "__proto__" or "constructor" is an unknown option, not Object's
+    const rule = Object.hasOwn(rules, k) ? rules[k] : undefined;
     if (!rule) throw new ErrorClass(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + k, file });
     if (v === undefined) continue;
     const err = rule(v);

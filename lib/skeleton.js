@@ -2,9 +2,11 @@
 // Schema, then the physics-shaped rules a schema cannot say) and derives the
 // engine-agnostic model the simulation builds from.
 import { SkeletonError } from './errors.js';
-import { checkDocument } from './documents.js';
+import { checkDocumentDeferring } from './documents.js';
 import { resolveTerrainSpec, buildTerrain, GENERATORS, RUNWAY as RUNWAY_SHARE } from './terrain/index.js';
 import { boxOverlap, circleOverlaps } from './terrain/geometry.js';
+import { LIBRARY_LIMITS, whose } from './limits.js';
+import { checkBoneCount, checkSkeletonLimits } from './limit-checks.js';
 
 export const SKELETON_DEFAULTS = Object.freeze({
   density: 1,          // kg/m², for bones and head alike
@@ -56,24 +58,33 @@ const fmt = (n) => String(Math.round(n * 1000) / 1000);
 /**
  * Validates a skeleton document and returns its model.
  * @param {unknown} doc
- * @param {{ file?: string, path?: string }} [options]  file name to put in error messages, and
- *   the skeleton's own path when it sits inside another document (e.g. "skeleton")
+ * @param {{ file?: string, path?: string, limits?: import('./limits.js').Limits }} [options]  file name to put
+ *   in error messages, the skeleton's own path when it sits inside another document (e.g. "skeleton"), and
+ *   the limits it must keep (lib/limits.js; default the library's)
  * @returns {SkeletonModel}
  */
-export function validateSkeleton(doc, { file, path: prefix = '' } = {}) {
+export function validateSkeleton(doc, { file, path: prefix = '', limits = LIBRARY_LIMITS } = {}) {
   const fail = (message, path) => {
     throw new SkeletonError(message, { path: prefix && path ? `${prefix}.${path}` : prefix || path, file });
   };
-  return buildModel(doc, file, fail);
+  return buildModel(doc, file, fail, limits);
 }
 
-function buildModel(doc, file, fail) {
+// A skeleton of one bone is checked as fully as any other before it is
+// refused for its count: the missing joint is rarely its only fault.
+const oneBone = (e) => e.keyword === 'minItems' && e.instancePath === '/bones' && e.params.limit === 2;
+
+function buildModel(doc, file, fail, limits) {
+  checkBoneCount(doc, limits, fail);
+  let deferred = null;
   try {
-    checkDocument('skeleton', doc, { file, ErrorClass: SkeletonError });
+    const d = /** @type {any} */ (doc);
+    deferred = checkDocumentDeferring('skeleton', doc, { file, ErrorClass: SkeletonError, defer: (e) => oneBone(e) && d.bones.length === 1 });
   } catch (e) {
     fail(e.message, e.path);
   }
   const d = /** @type {any} */ (doc);
+  checkSkeletonLimits(d, limits, fail);
   const index = new Map();
   d.bones.forEach((b, i) => {
     if (index.has(b.id)) fail(`duplicate bone id "${b.id}" (also bones[${index.get(b.id)}])`, `bones[${i}].id`);
@@ -108,16 +119,23 @@ function buildModel(doc, file, fail) {
   });
 
   // One tree rooted at the torso: following parents from any bone must reach
-  // bone 0 without revisiting a bone.
+  // bone 0 without revisiting a bone. Each bone is walked once: a walk stops
+  // at a bone already known to reach the torso, and marks its own path so.
+  const ON_PATH = 1, REACHES = 2;
+  const state = new Uint8Array(bones.length);
   bones.forEach((b, i) => {
-    const seen = [i];
-    for (let p = b.parent; p > 0; p = bones[p].parent) {
-      if (seen.includes(p)) {
-        const loop = [...seen, p].map((k) => bones[k].id).join(' → ');
+    if (state[i]) return;
+    const path = [i];
+    state[i] = ON_PATH;
+    for (let p = b.parent; p > 0 && state[p] !== REACHES; p = bones[p].parent) {
+      if (state[p] === ON_PATH) {
+        const loop = [...path, p].map((k) => bones[k].id).join(' → ');
         fail(`parents form a cycle (${loop}) instead of leading to the torso`, `bones[${i}].parent`);
       }
-      seen.push(p);
+      state[p] = ON_PATH;
+      path.push(p);
     }
+    for (const k of path) state[k] = REACHES;
   });
 
   bones.forEach((b, i) => {
@@ -171,6 +189,9 @@ function buildModel(doc, file, fail) {
     mass: bones.reduce((m, b) => m + b.mass, 0) + head.mass,
     document: d,
   };
+  if (deferred) {
+    fail('expected at least 2 bones, found 1: a creature needs a torso and at least one bone jointed to it (its joints are what move)', deferred.path);
+  }
   if (!flat) {
     const { L, front } = creatureFrame(model);
     if (terrainDoc.kind === 'polyline') {
@@ -178,7 +199,13 @@ function buildModel(doc, file, fail) {
       if (problem) fail(problem.message, `world.terrain.points[${problem.index}]`);
     }
     model.world.terrain = resolveTerrainSpec(terrainDoc, { L, front });
-    const overlap = startOverlap(model);
+    let overlap;
+    try {
+      overlap = startOverlap(model, undefined, { maxPoints: limits.terrainPoints });
+    } catch (e) {
+      if (!(e instanceof SkeletonError) || e.file) throw e;
+      fail(`${e.message} (${whose(limits)})`, e.path);
+    }
     if (overlap) fail(overlap.message, overlap.path);
   }
   return model;
@@ -209,12 +236,13 @@ export function boneCorners(b) {
  * it. The message names the bone, where, and what to change.
  * @param {SkeletonModel} model
  * @param {number} [seed]  default: the terrain's own
+ * @param {{ maxPoints?: number }} [limit]  refuse a terrain that needs more points than this
  * @returns {{ message: string, path: string } | null}
  */
-export function startOverlap(model, seed) {
+export function startOverlap(model, seed, { maxPoints } = {}) {
   const spec = model.world.terrain;
   if (spec.kind === 'flat') return null;
-  const terrain = buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model) }, seed);
+  const terrain = buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model), maxPoints }, seed);
   const surface = /** @type {import('./terrain/index.js').Terrain} */ (terrain).surface;
   const user = spec.kind === 'polyline';
   const what = user ? 'the ground' : `the ${spec.kind} (seed ${terrain?.seed})`;

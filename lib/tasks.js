@@ -61,7 +61,7 @@ export const TASK_NAMES = Object.freeze(Object.keys(TASKS));
  * @returns {Task}
  */
 export function resolveTask(name = 'distance', { file } = {}) {
-  const t = TASKS[name];
+  const t = Object.hasOwn(TASKS, name) ? TASKS[name] : undefined;
   if (!t) throw new ConfigError(`expected one of ${TASK_NAMES.map((k) => JSON.stringify(k)).join(', ')}, found ${JSON.stringify(name)}`, { path: 'task', file });
   return t;
 }

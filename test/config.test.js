@@ -19,7 +19,7 @@ describe('run configuration', () => {
 
   it('rejects each bad value with its field, what was expected and what was found', () => {
     const err = (o) => { try { resolveConfig(o, { file: 'c.json' }); } catch (e) { return String(e); } return null; };
-    expect(err({ populationSize: 1 })).toBe('c.json: populationSize: expected an integer in [2, 9007199254740991], found 1');
+    expect(err({ populationSize: 1 })).toBe('c.json: populationSize: expected an integer in [2, 100000], found 1');
     expect(err({ mutationRate: -0.1 })).toBe('c.json: mutationRate: expected a number in [0, 1], found -0.1');
     expect(err({ seed: 'x' })).toBe('c.json: seed: expected an integer in [0, 4294967295], found "x"');
     expect(err({ fitnessWeights: { goal: 0 } })).toBe('c.json: fitnessWeights.goal: expected a number in (0, 1000000000000], found 0');

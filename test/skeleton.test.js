@@ -50,8 +50,19 @@ describe('skeleton model', () => {
     expect(errorOf((d) => { delete d.goal; })).toBe('worm.json: goal: required field is missing');
     expect(errorOf((d) => { d.bones[0].widht = 1; })).toBe('worm.json: bones[0].widht: unknown field (check its spelling)');
     expect(errorOf((d) => { d.bones[1].from = [0, 'a']; })).toBe('worm.json: bones[1].from[1]: expected number, found string "a"');
-    expect(errorOf((d) => { d.bones = [d.bones[0]]; })).toBe('worm.json: bones: expected at least 2 items, found an array of 1');
+    expect(errorOf((d) => { d.bones = [d.bones[0]]; })).toBe('worm.json: bones: expected at least 2 bones, found 1: a creature needs a torso and at least one bone jointed to it (its joints are what move)');
     for (const line of [errorOf((d) => { d.head = 3; })]) expect(line).not.toMatch(/\n/);
+  });
+
+  it('checks a one-bone skeleton as fully as any other before refusing its count: its real fault comes first', () => {
+    const one = (mutate) => errorOf((d) => { d.bones = [d.bones[0]]; mutate(d); });
+    expect(one((d) => { d.bones[0].width = -0.2; })).toBe('worm.json: bones[0].width: expected a number > 0, found number -0.2');
+    expect(one((d) => { d.goal.distance = -4; })).toBe('worm.json: goal.distance: expected a number > 0, found number -4');
+    expect(one((d) => { d.bones[0].to = [0, 1]; })).toBe('worm.json: bones[0].to: bone has zero length (from equals to)');
+    expect(one((d) => { d.head.radius = 2; })).toMatch(/^worm\.json: head\.radius: head starts touching the ground/);
+    expect(one(() => {})).toMatch(/^worm\.json: bones: expected at least 2 bones, found 1/);
+    // no bones at all: nothing else to check
+    expect(errorOf((d) => { d.bones = []; })).toBe('worm.json: bones: expected at least 2 items, found an array of 0');
   });
 
   it('requires the torso first and a parent for every other bone', () => {

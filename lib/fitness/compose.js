@@ -18,7 +18,7 @@ export function composeProfile({ name, weights, endWhenFallen = false, descripti
   const names = Object.keys(weights);
   if (names.length === 0) throw new ConfigError('a profile needs at least one term', { path: 'fitness.terms' });
   for (const t of names) {
-    if (!TERMS[t]) throw new ConfigError(`unknown term (known: ${Object.keys(TERMS).join(', ')})`, { path: `fitness.terms.${t}` });
+    if (!Object.hasOwn(TERMS, t)) throw new ConfigError(`unknown term (known: ${Object.keys(TERMS).join(', ')})`, { path: `fitness.terms.${t}` });
   }
   const needs = {};
   for (const t of names) Object.assign(needs, TERMS[t].needs);

@@ -71,7 +71,7 @@ export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalP
 export function resolveProfile(spec = 'report', { file } = {}) {
   if (typeof spec === 'object' && spec !== null && composed.has(spec)) return composed.get(spec);
   if (typeof spec === 'string') {
-    if (PROFILES[spec]) return PROFILES[spec];
+    if (Object.hasOwn(PROFILES, spec)) return PROFILES[spec];
     throw new ConfigError(`expected one of ${Object.keys(PROFILES).map((k) => JSON.stringify(k)).join(', ')} or a profile definition { name, terms }, found ${JSON.stringify(spec)}`, { path: 'fitness', file });
   }
   if (spec === null || typeof spec !== 'object' || Array.isArray(spec)) {
@@ -80,7 +80,7 @@ export function resolveProfile(spec = 'report', { file } = {}) {
   const { name, terms, endWhenFallen, ...rest } = /** @type {any} */ (spec);
   const extra = Object.keys(rest)[0];
   if (extra) throw new ConfigError('unknown field (known: name, terms, endWhenFallen)', { path: `fitness.${extra}`, file });
-  if (typeof name !== 'string' || !name || PROFILES[name]) {
+  if (typeof name !== 'string' || !name || Object.hasOwn(PROFILES, name)) {
     throw new ConfigError(`expected a name of your own (not ${Object.keys(PROFILES).join(' or ')}), found ${JSON.stringify(name)}`, { path: 'fitness.name', file });
   }
   if (terms === null || typeof terms !== 'object' || Array.isArray(terms)) throw new ConfigError('expected { term: weight }', { path: 'fitness.terms', file });

@@ -33,8 +33,25 @@ export function heightAt(p, x) {
  */
 export function lowestAt(p, x) {
   let h = heightAt(p, x);
-  for (let i = 0; i < p.length; i += 2) if (p[i] === x && p[i + 1] < h) h = p[i + 1];
+  for (let i = 2 * firstAtOrAfter(p, x); i < p.length && p[i] === x; i += 2) if (p[i + 1] < h) h = p[i + 1];
   return h;
+}
+
+/**
+ * The first vertex whose x is at least x (the vertex count if none): the
+ * polyline's x never decreases, so a binary search finds it, and a check
+ * near a point reads only the vertices near it.
+ * @param {ArrayLike<number>} p
+ * @param {number} x
+ */
+function firstAtOrAfter(p, x) {
+  let lo = 0;
+  let hi = p.length >> 1;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (p[2 * mid] < x) lo = mid + 1; else hi = mid;
+  }
+  return lo;
 }
 
 /**
@@ -86,7 +103,10 @@ export function boxOverlap(p, corners) {
     const ground = lowestAt(p, x);
     if (y < ground - EPS) return { x, y, ground };
   }
-  for (let i = 0; i < p.length; i += 2) {
+  // only vertices within the box's x range can be inside it
+  const xs = corners.map((c) => c[0]);
+  const right = Math.max(...xs);
+  for (let i = 2 * firstAtOrAfter(p, Math.min(...xs)); i < p.length && p[i] <= right; i += 2) {
     if (insideConvex(corners, p[i], p[i + 1])) return { x: p[i], y: p[i + 1], ground: p[i + 1] };
   }
   return null;
@@ -100,7 +120,8 @@ export function boxOverlap(p, corners) {
 export function circleOverlaps(p, x, y, r) {
   if (y < lowestAt(p, x)) return true;
   const n = p.length >> 1;
-  for (let i = 0; i + 1 < n; i++) {
+  // only segments reaching into [x - r, x + r] can come within r of the centre
+  for (let i = Math.max(0, firstAtOrAfter(p, x - r) - 1); i + 1 < n && p[2 * i] <= x + r; i++) {
     if (segmentDistance(x, y, p[2 * i], p[2 * i + 1], p[2 * i + 2], p[2 * i + 3]) <= r) return true;
   }
   return false;

@@ -18,6 +18,8 @@ import * as gaps from './gaps.js';
 import * as stumps from './stumps.js';
 import * as course from './course.js';
 import * as polyline from './polyline.js';
+import { SkeletonError } from '../errors.js';
+import { LIBRARY_LIMITS } from '../limits.js';
 
 /** The generated kinds, by name; `flat` (the plane y = 0) has no generator. */
 export const GENERATORS = Object.freeze({ hills, stairs, gaps, stumps, course, polyline });
@@ -35,6 +37,12 @@ export const END_MARGIN = 2;
 export const FAR = 1e4;
 /** The seed of a seeded kind that names none. */
 export const DEFAULT_TERRAIN_SEED = 1;
+/**
+ * Points a terrain may ask for when built for a simulation: twice the
+ * library's limit, since validation checked the document's own seed against
+ * the limit and another seed's features differ in size by a quarter at most.
+ */
+const BUILD_POINTS = 2 * LIBRARY_LIMITS.terrainPoints;
 
 /**
  * @typedef {object} Frame  where the terrain's features go, m (world x)
@@ -79,11 +87,12 @@ export function resolveTerrainSpec(doc, { L, front }) {
 /**
  * Builds the ground of a spec, for one seed.
  * @param {TerrainSpec} spec
- * @param {{ goalX: number, L: number }} where
+ * @param {{ goalX: number, L: number, maxPoints?: number }} where  maxPoints: refuse (a SkeletonError
+ *   at world.terrain) a terrain that would need more points than this
  * @param {number} [seed]  default: the spec's
  * @returns {Terrain | null}  null for flat ground
  */
-export function buildTerrain(spec, { goalX, L }, seed = spec.seed) {
+export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed = spec.seed) {
   if (spec.kind === 'flat') return null;
   const gen = GENERATORS[spec.kind];
   let ground;
@@ -92,7 +101,11 @@ export function buildTerrain(spec, { goalX, L }, seed = spec.seed) {
     ground = gen.generate(spec.params).ground;
   } else {
     const frame = { start: spec.start, end: Math.max(goalX, spec.start) + END_MARGIN * L, goalX: Math.max(goalX, spec.start + L), L };
-    const path = createPath(spec.start, 0);
+    const tooMany = () => {
+      throw new SkeletonError(`the ${spec.kind} would need more than ${maxPoints} points of ground from x = ${+spec.start.toFixed(3)} to ${+frame.end.toFixed(3)} m: `
+        + 'begin it nearer the creature (start), bring the goal nearer, or make its features larger', { path: 'world.terrain' });
+    };
+    const path = createPath(spec.start, 0, { maxPoints, tooMany });
     ({ obstacles } = gen.generate(spec.params, frame, createRandom(seed), path));
     ground = path.points();
   }

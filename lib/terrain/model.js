@@ -74,9 +74,11 @@ export function checkTerrainSamples(model, samples) {
  * the model itself, so its document stays byte for byte what it was.
  * @param {import('../skeleton.js').SkeletonModel} model
  * @param {{ kind?: string, seed?: number }} [options]
+ * @param {{ limits?: import('../limits.js').Limits }} [where]  the limits the skeleton on its new
+ *   ground must keep (lib/limits.js; default the library's)
  * @returns {import('../skeleton.js').SkeletonModel}
  */
-export function withTerrain(model, { kind, seed } = {}) {
+export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
   if (kind === undefined && seed === undefined) return model;
   const doc = /** @type {any} */ (model.document);
   const current = doc.world?.terrain ?? { kind: 'flat' };
@@ -98,5 +100,5 @@ export function withTerrain(model, { kind, seed } = {}) {
   if (seed !== undefined) terrain.seed = seed;
   const world = { ...(doc.world ?? {}), terrain };
   if (k === 'flat') delete world.terrain;
-  return validateSkeleton({ ...doc, world });
+  return validateSkeleton({ ...doc, world }, limits ? { limits } : {});
 }

@@ -9,14 +9,19 @@ export const MIN_SEGMENT = 0.005;
 /**
  * @param {number} x
  * @param {number} y
+ * @param {{ maxPoints?: number, tooMany?: () => never }} [limit]  a generator asks for at most
+ *   this many points (every call counts, kept or not, so that features too small to
+ *   advance cannot loop for ever); `tooMany` throws when it asks for more
  */
-export function createPath(x, y) {
+export function createPath(x, y, { maxPoints = Infinity, tooMany = () => { throw new RangeError(`a terrain path of more than ${maxPoints} points`); } } = {}) {
   const pts = [x, y];
+  let asked = 1;
   const path = {
     get x() { return pts[pts.length - 2]; },
     get y() { return pts[pts.length - 1]; },
     /** Adds a point (x >= the last one's). */
     lineTo(nx, ny) {
+      if (++asked > maxPoints) tooMany();
       const lx = pts[pts.length - 2];
       const ly = pts[pts.length - 1];
       if (nx < lx) throw new RangeError(`a terrain path runs left to right: x ${nx} after ${lx}`);

@@ -222,7 +222,7 @@ describe('worker-pool evaluator', () => {
       message: 'unknown option (known: engine, model, simulation, workers, evaluationTimeout, retries, batchesPerWorker, startupTimeout, resourceLimits, inlineUntilWarm, pool)',
     }));
     expect(make({ retries: -1 })).toThrow(expect.objectContaining({ path: 'retries', message: 'expected an integer >= 0 (re-runs of a failed individual), found -1' }));
-    expect(make({ evaluationTimeout: '300' })).toThrow(expect.objectContaining({ path: 'evaluationTimeout', message: 'expected an integer >= 1, found "300"' }));
+    expect(make({ evaluationTimeout: '300' })).toThrow(expect.objectContaining({ path: 'evaluationTimeout', message: 'expected an integer in [1, 86400000] ms, found "300"' }));
     expect(make({ workers: 0 })).toThrow(expect.objectContaining({ path: 'workers', message: 'expected an integer >= 1, found 0' }));
     expect(() => createInlineEvaluator(engine, model, sim, { retries: 1.5 }))
       .toThrow(expect.objectContaining({ name: 'ConfigError', path: 'retries', message: 'expected an integer >= 0 (re-runs of a failed individual), found 1.5' }));

@@ -281,7 +281,7 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await page.fill('#mutation', '0.3');
     expect(await page.locator('#options-error').textContent()).toBe('');
     await page.fill('#population', '1');
-    expect(await page.locator('#options-error').textContent()).toBe('population: expected an integer in [2, 9007199254740991], found 1');
+    expect(await page.locator('#options-error').textContent()).toBe('population: expected an integer in [2, 100000], found 1');
     await page.fill('#population', '6');
     await page.fill('#elites', '6');
     expect(await page.locator('#options-error').textContent()).toBe('elites: expected fewer elites than the population (6), found 6');

@@ -70,6 +70,10 @@ describe('studio server', () => {
     const r4 = await call(studio.port, '/api/runs', { method: 'POST', body: '{"skeleton": ' });
     expect(r4.status).toBe(400);
     expect(r4.json().error).toBe('request body is not valid JSON');
+    // an option named like a property every object has is an unknown option, not a 500
+    const proto = await call(studio.port, '/api/runs', { method: 'POST', body: `{"skeleton": ${JSON.stringify(doc)}, "options": {"__proto__": {}}}` });
+    expect(proto.status).toBe(400);
+    expect(proto.json().error).toMatch(/^__proto__: unknown option \(known: seed, /);
   });
 
   it('keeps a run going when its page disconnects mid-run, and writes an ordinary run directory', async () => {
@@ -174,7 +178,7 @@ describe('studio server', () => {
 
     it('refuses an elite asking for more steps than the limit, before simulating it', async () => {
       const huge = { ...elite, config: { ...elite.config, maxSteps: 2 ** 53 } };
-      const message = 'elite: config.maxSteps: expected at most 12000 (the studio\'s limit), found 9007199254740992';
+      const message = 'elite: config.maxSteps: expected an integer in [1, 1000000], found 9007199254740992';
       expect(await refusal('/api/replay', { elite: huge })).toBe(message);
       expect(await refusal('/api/gif', { elite: huge })).toBe(message);
       expect(studio.simulations.running).toBe(0);
@@ -192,8 +196,8 @@ describe('studio server', () => {
       expect(await refusal('/api/gif', { elite: { ...elite, config: { ...elite.config, timeStep: 1 } } }))
         .toBe('elite: config.maxSteps: expected at most 200 s of simulated time, maxSteps × timeStep (the studio\'s limit), found 1200 × 1 s = 1200 s');
       const doc = loadPreset('mudfish').document;
-      expect(await refusal('/api/runs', { skeleton: doc, options: { maxSteps: 12001 } })).toBe('maxSteps: expected at most 12000 (the studio\'s limit), found 12001');
-      expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 (the studio\'s limit), found 1001');
+      expect(await refusal('/api/runs', { skeleton: doc, options: { maxSteps: 12001 } })).toBe('maxSteps: expected at most 12000 steps (the studio\'s limit), found 12001');
+      expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 individuals (the studio\'s limit), found 1001');
     });
 
     it('accepts a document at the limits', async () => {

@@ -1,59 +1,40 @@
-// What a document posted to the studio may ask the server to simulate. The
-// library accepts any size (a CLI user pays for their own CPU); the studio is
-// a shared server whose replies wait on these simulations, so it bounds them
+// What a document posted to the studio may ask the server to simulate: the
+// studio's column of the limits table (lib/limits.js). The library's are
+// generous (a CLI user pays for their own CPU); the studio is a shared
+// server whose replies wait on its simulations, so it holds tighter ones,
 // well above anything the defaults or the presets come near.
-import { SkeletonError, ConfigError } from '../../errors.js';
-import { DEFAULT_CONFIG } from '../../config.js';
+import { limitsFor } from '../../limits.js';
+import { checkRunLimits } from '../../limit-checks.js';
+import { validateSkeleton } from '../../skeleton.js';
+import { resolveConfig } from '../../config.js';
 import { parseEliteDocument } from '../../elite.js';
 
-export const STUDIO_LIMITS = Object.freeze({
-  /** bones of a skeleton (the presets have 4 to 12; bodies are bones + the head) */
-  bones: 64,
-  /** steps of one simulation: 10× the default 1200 */
-  maxSteps: 10 * DEFAULT_CONFIG.maxSteps,
-  /** simulated seconds (maxSteps × timeStep): 10× the default 20 s; a GIF has a frame for each 1/20 s */
-  seconds: 10 * DEFAULT_CONFIG.maxSteps * DEFAULT_CONFIG.timeStep,
-  /** solver iterations per step (defaults 8 and 3): each multiplies the cost of every step */
-  velocityIterations: 100,
-  positionIterations: 100,
-  /** individuals per generation of a run (default 20) */
-  populationSize: 1000,
-});
-
-// Checked on documents as posted, before the library validates them: a huge
-// skeleton is refused without the work of validating it, and a huge number
-// is refused with the studio's limit even where the library's own range
-// (up to 2^53 steps) would refuse it too. Values of the wrong type are left
-// to the library, whose messages name them.
+export const STUDIO_LIMITS = limitsFor('studio');
 
 /**
- * @param {unknown} doc  a skeleton document
- * @param {{ file: string, path: string }} where  where `doc.bones` is, for the message
+ * A posted skeleton, validated by the library within the studio's limits.
+ * @param {unknown} doc
  */
-export function checkSkeletonSize(doc, { file, path }) {
-  const bones = /** @type {any} */ (doc)?.bones;
-  if (Array.isArray(bones) && bones.length > STUDIO_LIMITS.bones) {
-    throw new SkeletonError(`expected at most ${STUDIO_LIMITS.bones} bones (the studio's limit), found ${bones.length}`, { file, path });
-  }
+export function studioSkeleton(doc) {
+  return validateSkeleton(doc, { file: 'skeleton', limits: STUDIO_LIMITS });
 }
 
 /**
- * @param {unknown} options  run config options (unset ones take the defaults)
- * @param {{ file?: string, prefix?: string, run?: boolean }} [where]  `run`: also a run's limits (the population)
+ * A run's settings as posted, resolved within the studio's limits.
+ * @param {object} options
  */
-export function checkConfigLimits(options, { file, prefix = '', run = false } = {}) {
-  const o = /** @type {any} */ (options) ?? {};
-  const value = (k) => (typeof o[k] === 'number' ? o[k] : DEFAULT_CONFIG[k]);
-  for (const k of ['maxSteps', 'velocityIterations', 'positionIterations', ...(run ? ['populationSize'] : [])]) {
-    if (value(k) > STUDIO_LIMITS[k]) {
-      throw new ConfigError(`expected at most ${STUDIO_LIMITS[k]} (the studio's limit), found ${value(k)}`, { file, path: prefix + k });
-    }
-  }
-  const seconds = value('maxSteps') * value('timeStep');
-  if (seconds > STUDIO_LIMITS.seconds * (1 + 1e-12)) {
-    throw new ConfigError(`expected at most ${STUDIO_LIMITS.seconds} s of simulated time, maxSteps × timeStep (the studio's limit), `
-      + `found ${value('maxSteps')} × ${value('timeStep')} s = ${+seconds.toFixed(3)} s`, { file, path: `${prefix}maxSteps` });
-  }
+export function studioConfig(options) {
+  return resolveConfig(options, { limits: STUDIO_LIMITS });
+}
+
+/**
+ * What a run of this skeleton with this config would ask for in all: the
+ * products of the studio's limits (steps × population × trials, ...).
+ * @param {import('../../skeleton.js').SkeletonModel} model
+ * @param {import('../../config.js').RunConfig} config
+ */
+export function checkStudioRun(model, config) {
+  checkRunLimits(model, config, { limits: STUDIO_LIMITS });
 }
 
 /**
@@ -61,8 +42,5 @@ export function checkConfigLimits(options, { file, prefix = '', run = false } = 
  * @param {unknown} doc  as posted
  */
 export function parseStudioElite(doc) {
-  const d = /** @type {any} */ (doc);
-  checkSkeletonSize(d?.skeleton, { file: 'elite', path: 'skeleton.bones' });
-  checkConfigLimits(d?.config, { file: 'elite', prefix: 'config.' });
-  return parseEliteDocument(doc, { file: 'elite' });
+  return parseEliteDocument(doc, { file: 'elite', limits: STUDIO_LIMITS });
 }

@@ -10,8 +10,6 @@ import { readFileSync, statSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
-import { validateSkeleton } from '../../skeleton.js';
-import { resolveConfig } from '../../config.js';
 import { withTerrain } from '../../terrain/model.js';
 import { SEEDED_KINDS } from '../../terrain/index.js';
 import { checkRunGround } from '../../tasks.js';
@@ -22,7 +20,7 @@ import { checkWorkers } from '../worker-count.js';
 import { refuseUnknown } from '../../options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
-import { checkSkeletonSize, checkConfigLimits, parseStudioElite } from './limits.js';
+import { studioSkeleton, studioConfig, checkStudioRun, parseStudioElite, STUDIO_LIMITS } from './limits.js';
 import { HttpError } from './http-error.js';
 
 const require = createRequire(import.meta.url);
@@ -82,25 +80,18 @@ function runOptions(o) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
   const { workers, terrain, terrainSeed, ...config } = o;
   if (workers !== undefined) checkWorkers(workers, 'options.workers');
-  checkConfigLimits(config, { run: true });
-  return { config: resolveConfig(config), workers, terrain: terrain === '' ? undefined : terrain, terrainSeed };
+  return { config: studioConfig(config), workers, terrain: terrain === '' ? undefined : terrain, terrainSeed };
 }
 
 /** The posted skeleton on the ground the options ask for. */
 function onTerrain(model, { terrain, terrainSeed }) {
   const kind = terrain ?? model.world.terrain.kind;
   try {
-    return withTerrain(model, { kind: terrain, seed: SEEDED_KINDS.includes(kind) ? terrainSeed : undefined });
+    return withTerrain(model, { kind: terrain, seed: SEEDED_KINDS.includes(kind) ? terrainSeed : undefined }, { limits: STUDIO_LIMITS });
   } catch (e) {
     if (e instanceof SkelevoError && (e.path === 'terrain' || e.path === 'terrainSeed')) e.path = `options.${e.path}`;
     throw e;
   }
-}
-
-/** A posted skeleton, validated by the library within the studio's limits. */
-function studioSkeleton(doc) {
-  checkSkeletonSize(doc, { file: 'skeleton', path: 'bones' });
-  return validateSkeleton(doc, { file: 'skeleton' });
 }
 
 /**
@@ -157,6 +148,7 @@ export async function startStudio(options = {}) {
       const { config, workers: w, ...ground } = runOptions(body?.options ?? {});
       const onGround = onTerrain(model, ground);
       checkRunGround(onGround, config);
+      checkStudioRun(onGround, config);
       return runs.start(onGround, config, w);
     },
   };
