@@ -79,6 +79,13 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @returns {import('./gait.js').GaitMetrics}
  */
 function measureGait(engine, model, elite, sim, details) {
+  // A failed evaluation's fitness is the fixed failed one, not a score its
+  // replay could reproduce: it has no gait to measure (see allFailed).
+  if (details.failed) return null;
+  if (!Number.isFinite(elite.fitness.total)) {
+    throw new EngineError(`the elite of generation ${elite.generation} scored ${elite.fitness.total}, which is not a fitness: its simulation went wrong `
+      + '(please report it, with the skeleton and settings)', { path: 'engine' });
+  }
   const replay = simulate(engine, model, elite.chromosome, { ...sim, gait: true });
   if (replay.fitness.total !== elite.fitness.total) {
     throw new EngineError(`the elite of generation ${elite.generation} scored ${elite.fitness.total} where it was evaluated and ${replay.fitness.total} `
@@ -86,6 +93,18 @@ function measureGait(engine, model, elite, sim, details) {
   }
   details.gait = replay.gait;
   return replay.gait;
+}
+
+/**
+ * Stops a run whose every evaluation of a generation ran out of time: the
+ * time limit is too short for this creature, and breeding from nothing but
+ * failures would only hide that.
+ * @param {import('./evaluator.js').EvaluationResult[]} results
+ * @param {number} generation
+ */
+function checkNotAllTimedOut(results, generation) {
+  if (!results.length || !results.every((r) => typeof r.failed === 'string' && r.failed.startsWith('timeout:'))) return;
+  throw new ConfigError(`every evaluation of generation ${generation} ran out of time (${results[0].failed}): raise the time limit of one evaluation`, { path: 'evaluationTimeout' });
 }
 
 /**
@@ -147,6 +166,7 @@ export async function* evolveGenerations(evolveOptions) {
         if (signal?.aborted) return;
         throw e;
       }
+      checkNotAllTimedOut(results, g);
       const { evaluated, elite: best, report: extra } = optimizer.tell(selectionScores(results), results);
       const totals = evaluated.map((i) => i.score);
       const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
