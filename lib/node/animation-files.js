@@ -1,8 +1,7 @@
 // Bone keyframes to files: skelevo's animation JSON and Spine's, side by side.
-import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { keyframeAnimation, spineAnimation } from '../animation.js';
-import { writeJsonAtomic } from './files.js';
+import { writeJsonAtomic, ensureDirectory } from './files.js';
 import { refuseUnknown } from '../options.js';
 
 /**
@@ -21,7 +20,7 @@ export function writeAnimationFiles(replay, outDir, options = {}) {
   const doc = keyframeAnimation(replay, { loop, position, rotation });
   const every = position === 0 && rotation === 0 ? doc : keyframeAnimation(replay, { loop });
   const sp = spineAnimation(every, { scale, animation, tolerance: { position: position * scale, rotation: (rotation * 180) / Math.PI } });
-  mkdirSync(outDir, { recursive: true });
+  ensureDirectory(outDir);
   const files = [join(outDir, 'animation.json'), join(outDir, 'animation.spine.json')];
   writeJsonAtomic(files[0], doc);
   writeJsonAtomic(files[1], sp);

@@ -4,7 +4,7 @@
 // elites.jsonl (lib/node/run.js writes one line per improvement); a run
 // from before that file has its last elite only (elite.json), and its film
 // is that one elite.
-import { existsSync, readFileSync, mkdirSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { runFile } from './run-file.js';
 import { join, dirname } from 'node:path';
 import { readEliteFile } from './elite-file.js';
@@ -14,8 +14,9 @@ import { loadCanvas } from './canvas.js';
 import { encodeGifFrames, GIF_HEAD, GIF_TRAILER, RENDER_DEFAULTS } from './render-chunks.js';
 import { renderThreads, renderChunks } from './render-threads.js';
 import { clipTrajectory } from '../trajectory.js';
-import { writeFileAtomic } from './files.js';
-import { ConfigError, FileFormatError } from '../errors.js';
+import { writeFileAtomic, ensureDirectory } from './files.js';
+import { readJsonLines } from './jsonl.js';
+import { ConfigError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
 
 /** @type {Readonly<{ seconds: number, holdEnd: number, width: number, height: number, fps: number }>} s of each elite's replay, s of its last frame held */
@@ -32,17 +33,10 @@ export function readRunElites(dir) {
   const file = join(dir, 'elites.jsonl');
   if (!existsSync(file)) return { elites: [last], complete: false };
   const base = /** @type {any} */ (last.document);
-  const lines = readFileSync(file, 'utf8').split('\n');
-  const elites = [];
-  lines.forEach((text, i) => {
-    if (text.trim() === '') return;
-    let line;
-    try { line = JSON.parse(text); } catch (e) {
-      throw new FileFormatError(`line ${i + 1} is not JSON (${/** @type {Error} */ (e).message})`, { file });
-    }
+  const elites = readJsonLines(file).values.map((line, i) => {
     // The run's skeleton, config and engine (elite.json's), with this elite's own parts.
     const { gait: _gait, ...rest } = base;
-    elites.push(parseEliteDocument({ ...rest, ...line }, { file: `${file}:${i + 1}` }));
+    return parseEliteDocument({ ...rest, ...line }, { file: `${file}:${i + 1}` });
   });
   if (elites.length === 0) return { elites: [last], complete: false };
   return { elites, complete: true };
@@ -100,7 +94,7 @@ export async function renderFilm(elites, engine, file, options = {}) {
   const bytes = new Uint8Array(GIF_HEAD.length + parts.reduce((m, p) => m + p.length, 0) + GIF_TRAILER.length);
   let at = 0;
   for (const part of [GIF_HEAD, ...parts, GIF_TRAILER]) { bytes.set(part, at); at += part.length; }
-  mkdirSync(dirname(file), { recursive: true });
+  ensureDirectory(dirname(file));
   writeFileAtomic(file, bytes);
   return { frames, bytes: bytes.length, elites: replays.length };
 }

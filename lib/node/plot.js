@@ -1,10 +1,11 @@
 // Fitness per generation as a PNG chart: elite, best, mean and worst, with
 // the goal level marked. Chart.js draws it on a node-canvas canvas, so the
 // axes, ticks and legend are a chart library's, not ours.
-import { readFileSync, mkdirSync, existsSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
-import { writeFileAtomic, readJsonFile } from './files.js';
+import { writeFileAtomic, readJsonFile, ensureDirectory } from './files.js';
+import { readJsonLines } from './jsonl.js';
 import { resolveConfig } from '../config.js';
 import { resolveScoring, DEFAULT_FITNESS_WEIGHTS } from '../fitness/index.js';
 import { refuseUnknown } from '../options.js';
@@ -17,23 +18,11 @@ import { FileFormatError } from '../errors.js';
  * @returns {import('../evolve.js').GenerationReport[]}
  */
 export function readGenerations(file) {
-  let text;
-  try { text = readFileSync(file, 'utf8'); } catch (e) {
-    throw new FileFormatError(e.code === 'ENOENT' ? 'no such file' : e.message, { file });
-  }
-  const lines = text.split('\n');
-  const out = [];
-  lines.forEach((line, i) => {
-    if (line.trim() === '') return;
-    let g;
-    try { g = JSON.parse(line); } catch {
-      if (i === lines.length - 1) return; // torn last line, no newline yet
-      throw new FileFormatError(`line ${i + 1} is not valid JSON`, { file });
-    }
+  const out = readJsonLines(file, { missing: 'error' }).values;
+  out.forEach((g, i) => {
     for (const k of ['generation', 'best', 'mean', 'worst', 'elite']) {
-      if (typeof g[k] !== 'number') throw new FileFormatError(`line ${i + 1}: expected a number, found ${JSON.stringify(g[k])}`, { file, path: k });
+      if (typeof g?.[k] !== 'number') throw new FileFormatError(`line ${i + 1}: expected a number, found ${JSON.stringify(g?.[k])}`, { file, path: k });
     }
-    out.push(g);
   });
   if (out.length === 0) throw new FileFormatError('holds no generations', { file });
   return out;
@@ -108,7 +97,7 @@ export async function plotGenerations(generations, file, options = {}) {
     });
   }
   const png = out.toBuffer('image/png');
-  mkdirSync(dirname(file), { recursive: true });
+  ensureDirectory(dirname(file));
   writeFileAtomic(file, png);
   return { bytes: png.length };
 }

@@ -10,7 +10,7 @@ import { loadCanvas } from './canvas.js';
 import { replayElite, replayPastTheGoal, assertReplayMatches } from '../replay.js';
 import { ConfigError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
-import { writeFileAtomic } from './files.js';
+import { writeFileAtomic, ensureDirectory } from './files.js';
 import {
   RENDER_DEFAULTS, pngFrameName, svgFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
 } from './render-chunks.js';
@@ -96,7 +96,7 @@ function split(replay, options) {
 export async function renderPngSequence(replay, outDir, options = {}) {
   const { drawing, frames, threads, chunks } = split(replay, options);
   const canvasLib = await loadCanvas();
-  mkdirSync(outDir, { recursive: true });
+  ensureDirectory(outDir);
   const tmp = join(outDir, `.frames-${process.pid}.tmp`);
   rmSync(tmp, { recursive: true, force: true });
   mkdirSync(tmp);
@@ -139,7 +139,7 @@ function svgText(bytes) {
 export async function renderSvgSequence(replay, outDir, options = {}) {
   checkOptions({ ...RENDER_DEFAULTS, ...options });
   const canvasLib = await loadCanvas();
-  mkdirSync(outDir, { recursive: true });
+  ensureDirectory(outDir);
   const tmp = join(outDir, `.svg-frames-${process.pid}.tmp`);
   rmSync(tmp, { recursive: true, force: true });
   mkdirSync(tmp);
@@ -176,7 +176,7 @@ export async function renderGif(replay, file, options = {}) {
   const bytes = new Uint8Array(GIF_HEAD.length + parts.reduce((n, p) => n + p.length, 0) + GIF_TRAILER.length);
   let at = 0;
   for (const part of [GIF_HEAD, ...parts, GIF_TRAILER]) { bytes.set(part, at); at += part.length; }
-  mkdirSync(dirname(file), { recursive: true });
+  ensureDirectory(dirname(file));
   writeFileAtomic(file, bytes);
   return { frames, bytes: bytes.length };
 }

@@ -6,11 +6,10 @@
 // `animations` (PixiJS's list of frame names per animation) and `meta`
 // (`image`, `size`, `format`, `scale`). Frames are neither trimmed nor
 // rotated, so a frame's rectangle is its whole image.
-import { mkdirSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { drawFrames, framePlan, RENDER_DEFAULTS } from './render-chunks.js';
-import { writeFileAtomic, writeJsonAtomic } from './files.js';
+import { writeFileAtomic, writeJsonAtomic, ensureDirectory } from './files.js';
 import { ConfigError } from '../errors.js';
 import { refuseUnknown } from '../options.js';
 import { VERSION } from '../version.js';
@@ -82,7 +81,7 @@ export async function renderSpriteSheet(replay, file, options = {}) {
       fps: o.fps, loop: o.loop ? { cycles: o.loop.cycles, seamError: o.loop.seamError, duration: o.loop.duration } : null,
     },
   };
-  mkdirSync(dirname(file) || '.', { recursive: true });
+  ensureDirectory(dirname(file) || '.');
   const atlasFile = join(dirname(file), `${stem}.json`);
   writeFileAtomic(file, atlas.toBuffer('image/png'));
   writeJsonAtomic(atlasFile, doc);

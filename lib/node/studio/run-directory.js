@@ -4,10 +4,11 @@
 // folder that holds no run file is not a run (skipped), and a run whose files
 // cannot be read is listed as unreadable with the reason, so that one broken
 // directory never hides the others.
-import { readdirSync, readFileSync, statSync, existsSync } from 'node:fs';
+import { readdirSync, statSync, existsSync } from 'node:fs';
 import { join, basename } from 'node:path';
 import { RUN_FILES } from '../run.js';
 import { readJsonFile } from '../files.js';
+import { readJsonLines } from '../jsonl.js';
 import { resolveConfig } from '../../config.js';
 import { goalLevel } from './goal-level.js';
 import { parseEliteDocument } from '../../elite.js';
@@ -44,30 +45,14 @@ export const holdsRun = (dir) => RUN_FILES.some((f) => existsSync(join(dir, f)))
 
 /**
  * The finished generations' reports. A torn last line is a kill in the middle
- * of a write, which resume cuts off: it is not a generation. A torn line
- * before the last is not something skelevo writes.
+ * of a write, which resume cuts off: it is not a generation. Any other bad
+ * line is not something skelevo writes (jsonl.js).
  * @param {string} file
  */
 function readReports(file) {
-  if (!existsSync(file)) return [];
-  let text;
-  try {
-    text = readFileSync(file, 'utf8');
-  } catch (e) {
-    throw new SkelevoError(`cannot be read (${e.code ?? e.message})`, { file });
-  }
-  const lines = text.split('\n');
-  const complete = lines.slice(0, -1); // after the last '\n': nothing, or the torn line
-  return complete.map((line, i) => {
-    let r;
-    try {
-      r = JSON.parse(line);
-    } catch {
-      throw new SkelevoError(`line ${i + 1} is not valid JSON`, { file });
-    }
-    if (r === null || typeof r !== 'object' || !Number.isInteger(r.generation)) throw new SkelevoError(`line ${i + 1} is not a generation's report`, { file });
-    return r;
-  });
+  return readJsonLines(file, {
+    check: (r) => (r === null || typeof r !== 'object' || !Number.isInteger(r.generation) ? "is not a generation's report" : null),
+  }).values;
 }
 
 const mtime = (file) => statSync(file, { throwIfNoEntry: false })?.mtimeMs ?? 0;
