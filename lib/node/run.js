@@ -8,7 +8,7 @@
 // A kill at any instant therefore leaves a checkpoint and at most one line
 // (perhaps torn) past it in each file, which resume cuts off and recomputes
 // identically.
-import { mkdirSync, writeFileSync, readFileSync, existsSync, renameSync, truncateSync, rmSync } from 'node:fs';
+import { mkdirSync, writeFileSync, existsSync, renameSync, truncateSync, rmSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations } from './evolve.js';
 import { collectRun, runIsComplete, budgetSpent } from '../evolve.js';
@@ -17,8 +17,12 @@ import { NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { createEliteDocument } from '../elite.js';
 import { resolveConfig } from '../config.js';
 import { checkRunGround } from '../tasks.js';
+import { checkRunLimits } from '../limit-checks.js';
 import { VERSION } from '../version.js';
-import { appendJsonLine, readJsonFile, writeJsonAtomic } from './files.js';
+import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, statOrNull } from './files.js';
+import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker } from './run-files.js';
+import { emptyChain, extendChain, eliteHash, sealCheckpoint, verifyCheckpointContent, verifyLines, verifyElite } from './checkpoint-integrity.js';
+import { slug } from './slug.js';
 import { prepareReplay, renderGif } from './render.js';
 import { loadCanvas } from './canvas.js';
 import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from './engine-loader.js';
@@ -31,25 +35,18 @@ import { SkelevoError, FileFormatError, ConfigError } from '../errors.js';
 import { createRunOptimizer, stateEvaluations } from '../optimizers/index.js';
 import { fromState } from '../random.js';
 import { symmetricEigen } from './eigen.js';
-import { archiveDocument, writeArchiveMedia, ARCHIVE_FILES } from './archive-files.js';
+import { archiveDocument, writeArchiveMedia } from './archive-files.js';
 
-export const RUN_FILES = ['config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES];
+export { RUN_FILES };
 
-export const CHECKPOINT_FORMAT_VERSION = 2;
+/** 3 adds `integrity` (checkpoint-integrity.js); versions 1 and 2, which have none, still resume, with a notice. */
+export const CHECKPOINT_FORMAT_VERSION = 3;
 
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
 const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'onNotice']);
 
-/** Where a new run of `model` with `seed` goes unless told otherwise. */
-export const defaultRunDir = (model, seed) => join('runs', `${model.name}-seed${seed}`);
-
-/**
- * Whether `dir` already holds (part of) a run.
- * @param {string} dir
- */
-function holdsRun(dir) {
-  return existsSync(dir) && RUN_FILES.some((f) => existsSync(join(dir, f)));
-}
+/** Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js). */
+export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-seed${seed}`);
 
 /**
  * Moves an earlier run's files out of the way, into DIR/replaced-N/, so that
@@ -58,7 +55,7 @@ function holdsRun(dir) {
  * @returns {string | null} where they went
  */
 function archiveRun(dir) {
-  if (!holdsRun(dir)) return null;
+  if (!existsSync(dir) || !holdsRun(dir)) return null;
   let n = 1;
   while (existsSync(join(dir, `replaced-${n}`))) n += 1;
   const to = join(dir, `replaced-${n}`);
@@ -78,20 +75,23 @@ export function readCheckpoint(dir) {
     throw new SkelevoError(`no checkpoint.json: nothing to resume (was the run started by skelevo ${VERSION.split('.')[0]}.x, and did it finish a generation?)`, { file: dir });
   }
   const doc = /** @type {any} */ (checkDocument('checkpoint', readJsonFile(file), { file }));
+  verifyCheckpointContent(doc, file);
   // Version 1 called the GA's score `fitness`; the numbers are the same.
   if (doc.version === 1) {
     for (const list of [doc.state.population, doc.state.best]) for (const ind of list) if (ind.score === undefined) ind.score = ind.fitness;
   }
   const model = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
   const config = resolveConfig(doc.config, { file });
+  checkRunLimits(model, config, { file });
   const kind = doc.state.optimizer ?? 'ga';
   if (kind !== config.optimizer) {
     throw new FileFormatError(`expected the state of the run's optimizer "${config.optimizer}", found one of "${kind}"`, { file, path: 'state.optimizer' });
   }
+  checkStateConsistency(doc, config, file);
   for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
     list.forEach((ind, i) => {
       validateControllerChromosome(ind.chromosome, model, controllerSpec(config), { file, path: `state.${k}[${i}].chromosome` });
-      if (typeof ind.score !== 'number') throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
+      if (typeof ind.score !== 'number' || Number.isNaN(ind.score)) throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
     });
   }
   // The optimizer checks the rest of its own state: restore it once, here.
@@ -101,57 +101,92 @@ export function readCheckpoint(dir) {
     if (e instanceof ConfigError) throw new FileFormatError(e.message, { file, path: e.path });
     throw e;
   }
-  return { file, doc, model, config };
+  return { file, doc, model, config, sealed: Boolean(doc.integrity) };
 }
 
 /**
- * Cuts generations.jsonl back to the lines a checkpoint vouches for,
- * dropping a line written after it and any torn last line.
+ * What any checkpoint must agree with, hash or no hash (a checkpoint from
+ * before the integrity hash is checked this far only): its generation count
+ * within the run's and the lines it vouches for, a random state the generator
+ * can leave (sfc32's is never all zero), and a GA population of the run's size.
+ * @param {any} doc
+ * @param {import('../config.js').RunConfig} config
+ * @param {string} file
  */
-function repairGenerations(file, keep) {
-  const text = existsSync(file) ? readFileSync(file, 'utf8') : '';
-  let offset = 0;
-  for (let i = 0; i < keep; i++) {
-    const nl = text.indexOf('\n', offset);
-    if (nl < 0) throw new FileFormatError(`holds ${i} complete lines, the checkpoint expects ${keep}`, { file });
-    offset = nl + 1;
+function checkStateConsistency(doc, config, file) {
+  const { state } = doc;
+  if (state.generation > config.generations) {
+    throw new FileFormatError(`expected at most the run's ${config.generations} generations, found ${state.generation}`, { file, path: 'state.generation' });
   }
-  if (offset < text.length) truncateSync(file, Buffer.byteLength(text.slice(0, offset)));
+  if (doc.generationsWritten !== state.generation) {
+    throw new FileFormatError(`expected the ${state.generation} lines of its ${state.generation} generations, found ${doc.generationsWritten}`, { file, path: 'generationsWritten' });
+  }
+  if (state.random.every((w) => w === 0)) throw new FileFormatError('expected a state the random generator can be in, found all zeros', { file, path: 'state.random' });
+  if (config.optimizer === 'ga' && state.population.length !== config.populationSize) {
+    throw new FileFormatError(`expected the run's population of ${config.populationSize}, found ${state.population.length}`, { file, path: 'state.population' });
+  }
+  if (state.generation > 0 && !state.best.length) throw new FileFormatError('expected the run-best individual of its generations, found none', { file, path: 'state.best' });
 }
 
 /**
- * Cuts elites.jsonl back to the elites of the generations a checkpoint
- * vouches for (generation < keep), dropping a torn last line. A run from
- * before elites.jsonl existed has none, and gets none.
+ * The run files a checkpoint vouches for, checked against it before
+ * anything is written: the lines of generations.jsonl and elites.jsonl up to
+ * the checkpoint (against its hash chains, or line by line for a checkpoint
+ * without them), and elite.json. Returns each file's chain as far as the
+ * checkpoint goes, which resume cuts the file back to and continues from.
+ * @param {{ file: string, doc: any }} cp
+ * @param {{ generations: string, elites: string }} files
  */
-function repairElites(file, keep) {
-  if (!existsSync(file)) return;
-  const text = readFileSync(file, 'utf8');
-  let offset = 0;
-  for (;;) {
-    const nl = text.indexOf('\n', offset);
-    if (nl < 0) break;
-    let line;
-    try { line = JSON.parse(text.slice(offset, nl)); } catch { break; }
-    if (!(line?.generation < keep)) break;
-    offset = nl + 1;
-  }
-  if (offset < text.length) truncateSync(file, Buffer.byteLength(text.slice(0, offset)));
+function verifyRunFiles(cp, files, dir) {
+  const recorded = cp.doc.integrity?.files ?? {};
+  const keep = cp.doc.generationsWritten;
+  const generations = verifyLines(files.generations, {
+    lines: keep, recorded: recorded['generations.jsonl'], keep: (v, k) => v?.generation === k, name: 'generations.jsonl',
+  });
+  // a run from before elites.jsonl has none, and gets none
+  const elites = existsSync(files.elites)
+    ? verifyLines(files.elites, { recorded: recorded['elites.jsonl'], keep: (v) => Number.isInteger(v?.generation) && v.generation < keep, name: 'elites.jsonl' })
+    : null;
+  verifyElite(dir, cp.doc);
+  return { generations, elites };
+}
+
+/**
+ * The files of the run in `dir`.
+ * @param {string} dir
+ * @param {{ optimizer: string }} [config]  with MAP-Elites, its archive too
+ */
+function runFilesOf(dir, config) {
+  return {
+    config: join(dir, 'config.json'),
+    elite: join(dir, 'elite.json'),
+    elites: join(dir, 'elites.jsonl'),
+    generations: join(dir, 'generations.jsonl'),
+    checkpoint: join(dir, 'checkpoint.json'),
+    ...(config?.optimizer === 'map-elites' ? { archive: join(dir, 'archive.json') } : {}),
+  };
+}
+
+/** Cuts a JSON-lines file back to the lines a checkpoint vouches for, dropping any written after it (and a torn last line). */
+function cutBack(file, chain) {
+  if (chain && (statSync(file, { throwIfNoEntry: false })?.size ?? 0) > chain.bytes) truncateSync(file, chain.bytes);
 }
 
 /**
  * The engine a resumed run must use: the one its checkpoint records. A
- * built-in engine is loaded by name; a custom adapter from the module the run
- * recorded, or from `given` when the user names it (it must be that build).
+ * built-in engine is loaded by name; a custom adapter only from `given`, the
+ * module the user names (it must be that build).
  */
 async function resumeEngine(cp, given) {
   const rec = cp.doc.engine;
   let spec = given;
   if (spec === undefined) {
-    if (BUILTIN_ADAPTERS[rec.name]) spec = rec.name;
-    else if (cp.doc.engineModule) spec = cp.doc.engineModule;
+    // Code is loaded only from what the user names: the module a checkpoint
+    // records is a hint to them, never imported (a run directory is data).
+    if (Object.hasOwn(BUILTIN_ADAPTERS, rec.name)) spec = rec.name;
     else {
-      throw new ConfigError(`the run used engine "${rec.name}", which is not built in: give its adapter module (--engine PATH)`, { file: cp.file, path: 'engine' });
+      const hint = typeof cp.doc.engineModule === 'string' ? ` (the run recorded ${JSON.stringify(cp.doc.engineModule.replace(/\s+/g, ' ').slice(0, 200))}; skelevo never loads code named in a file)` : '';
+      throw new ConfigError(`the run used engine "${rec.name}", which is not built in: give its adapter module (--engine PATH)${hint}`, { file: cp.file, path: 'engine' });
     }
   }
   const engine = await loadEngine(spec);
@@ -212,6 +247,7 @@ export async function runEvolution(runOptions) {
     archiveMedia = true, onNotice, ...evaluation
   } = runOptions;
   let cp = null;
+  let chains = null;
   let model = givenModel;
   let engine;
   let config;
@@ -226,7 +262,11 @@ export async function runEvolution(runOptions) {
     }
     cp = readCheckpoint(outDir);
     model = cp.model;
+    chains = verifyRunFiles(cp, runFilesOf(outDir), outDir);
     engine = await resumeEngine(cp, engineSpec);
+    if (!cp.sealed) {
+      onNotice?.(`${cp.file} has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only`);
+    }
     // Only the limits may change on resume; everything else would make the
     // result differ from the uninterrupted run. A generation limit that was
     // set from the budget alone follows a new budget.
@@ -241,8 +281,12 @@ export async function runEvolution(runOptions) {
     if (!model) throw new ConfigError('required option is missing', { path: 'model' });
     config = resolveConfig(options);
     checkRunGround(model, config);
+    checkRunLimits(model, config);
     outDir ??= defaultRunDir(model, config.seed);
-    if (holdsRun(outDir) && !force) {
+    if (statOrNull(outDir)?.isDirectory() === false) {
+      throw new SkelevoError('is not a directory (a file of that name is in the way): choose another --out', { file: outDir });
+    }
+    if (existsSync(outDir) && holdsRun(outDir) && !force) {
       throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: outDir });
     }
     engine = await loadEngine(engineSpec ?? DEFAULT_ENGINE);
@@ -250,24 +294,26 @@ export async function runEvolution(runOptions) {
   // Rendering needs node-canvas: find out now, not after hours of evolution.
   if (renderEvery > 0) await loadCanvas();
   const archived = !resume && force ? archiveRun(outDir) : null;
-  const files = {
-    config: join(outDir, 'config.json'),
-    elite: join(outDir, 'elite.json'),
-    elites: join(outDir, 'elites.jsonl'),
-    generations: join(outDir, 'generations.jsonl'),
-    checkpoint: join(outDir, 'checkpoint.json'),
-    ...(config.optimizer === 'map-elites' ? { archive: join(outDir, 'archive.json') } : {}),
-  };
+  const files = runFilesOf(outDir, config);
   const identity = engineIdentity(engine);
   const writeConfig = () => writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: identity, runtime: runtimeIdentity() });
   let createdDir = false;
   let generationsWritten = 0;
   let state;
+  // what the next checkpoint vouches for: the JSON-lines files as far as they
+  // are written, and elite.json (checkpoint-integrity.js)
+  let generationsChain = emptyChain();
+  let elitesChain = /** @type {import('./checkpoint-integrity.js').LineChain | null} */ (emptyChain());
+  let eliteFileHash = null;
   if (cp) {
+    // Everything has been checked: only now is anything written.
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
-    repairGenerations(files.generations, generationsWritten);
-    repairElites(files.elites, generationsWritten);
+    ({ generations: generationsChain, elites: elitesChain } = chains);
+    cutBack(files.generations, generationsChain);
+    cutBack(files.elites, elitesChain);
+    if (existsSync(files.elite)) eliteFileHash = eliteHash(readJsonFile(files.elite));
+    if (!isMarkedRun(outDir)) writeRunMarker(outDir); // a run from before the marker
     if (config.generations !== cp.config.generations || config.evaluations !== cp.config.evaluations) {
       writeConfig();
       // The elite on disk names the run's settings too: with the new limit, it
@@ -278,13 +324,14 @@ export async function runEvolution(runOptions) {
       }
     }
   } else {
-    createdDir = !existsSync(outDir);
-    mkdirSync(outDir, { recursive: true });
+    createdDir = ensureDirectory(outDir);
+    writeRunMarker(outDir);
     writeConfig();
     writeFileSync(files.generations, '');
     writeFileSync(files.elites, '');
   }
-  // A custom adapter is recorded by module, so that resume can load it again.
+  // A custom adapter's module is recorded as a hint for the user who resumes
+  // the run (resume never loads it: --engine PATH names it).
   const engineModule = engine.specifier && !Object.values(BUILTIN_ADAPTERS).includes(engine.specifier) ? engine.specifier : undefined;
   let firstGoalGeneration = cp?.doc.firstGoalGeneration ?? null;
   let ran = 0;
@@ -309,11 +356,12 @@ export async function runEvolution(runOptions) {
       if (step.improved) {
         const doc = createEliteDocument({ model, elite: step.elite, config, engine });
         writeJsonAtomic(files.elite, doc);
+        eliteFileHash = eliteHash(doc);
         // a run from before elites.jsonl keeps going without one (its film has its last elite only)
-        if (!cp || existsSync(files.elites)) appendJsonLine(files.elites, eliteLine(doc));
+        if (elitesChain) elitesChain = extendChain(elitesChain, appendJsonLine(files.elites, eliteLine(doc)));
         if (renderEvery > 0) unrendered = doc;
       }
-      appendJsonLine(files.generations, step.report);
+      generationsChain = extendChain(generationsChain, appendJsonLine(files.generations, step.report));
       generationsWritten += 1;
       ran += 1;
       if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
@@ -323,11 +371,11 @@ export async function runEvolution(runOptions) {
         // The archive first, like the elite: the checkpoint never vouches
         // for an archive that is not on disk.
         if (files.archive) writeJsonAtomic(files.archive, archiveDocument({ model, config, engine, state: step.state }));
-        writeJsonAtomic(files.checkpoint, {
+        writeJsonAtomic(files.checkpoint, sealCheckpoint({
           version: CHECKPOINT_FORMAT_VERSION, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: identity,
           ...(engineModule ? { engineModule } : {}), runtime: runtimeIdentity(),
           skeleton: model.document, config, generationsWritten, firstGoalGeneration, state: step.state,
-        });
+        }, { generations: generationsChain, elites: elitesChain, elite: eliteFileHash }));
       }
       if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
       yield step;
@@ -343,7 +391,7 @@ export async function runEvolution(runOptions) {
     // that will not start) leaves nothing behind, so that it can simply be
     // run again; a run with results keeps them.
     if (!cp && ran === 0) {
-      for (const f of [files.config, files.generations, files.elites]) rmSync(f, { force: true });
+      for (const f of [files.config, files.generations, files.elites, join(outDir, RUN_MARKER)]) rmSync(f, { force: true });
       if (createdDir) rmSync(outDir, { recursive: true, force: true });
     }
     throw e;

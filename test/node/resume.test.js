@@ -107,6 +107,8 @@ describe('checkpoint and resume', () => {
 
     const file = join(cwd, 'run', 'checkpoint.json');
     const cp = JSON.parse(readFileSync(file, 'utf8'));
+    delete cp.integrity; // as written before the integrity hash, which would refuse any edit first
+    cp.version = 2;
     cp.state.random = [1, 2, 3];
     writeFileSync(file, JSON.stringify(cp));
     const torn = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run'], { cwd, encoding: 'utf8' });
@@ -139,13 +141,17 @@ describe('checkpoint and resume', () => {
     expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
   });
 
-  it('resumes a run made with a custom adapter module, from the module the run recorded', () => {
+  it('resumes a run made with a custom adapter module from the module the user names, never from the one the run recorded', () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-custom-'));
     const adapter = fileURLToPath(new URL('../fixtures/renamed-adapter.js', import.meta.url));
     const args = ['--preset', 'mudfish', '--seed', '2', '--quiet', '--workers', '1'];
     expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--generations', '6', '--engine', adapter, '--out', 'full'], { cwd }).status).toBe(0);
     expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--generations', '3', '--engine', adapter, '--out', 'part'], { cwd }).status).toBe(0);
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    // the recorded module is a hint in the message, not something resume imports
+    const asked = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    expect(asked.status).toBe(2);
+    expect(asked.stderr).toMatch(/^skelevo: part\/checkpoint\.json: engine: the run used engine "renamed", which is not built in: give its adapter module \(--engine PATH\) \(the run recorded "file:.*renamed-adapter\.js"; skelevo never loads code named in a file\)\n$/);
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1', '--engine', adapter], { cwd, encoding: 'utf8' });
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(readFileSync(join(cwd, 'part', 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
@@ -153,6 +159,8 @@ describe('checkpoint and resume', () => {
     // with no module recorded, resume says what to pass rather than guessing
     const cp = JSON.parse(readFileSync(join(cwd, 'part', 'checkpoint.json'), 'utf8'));
     delete cp.engineModule;
+    delete cp.integrity;
+    cp.version = 2;
     writeFileSync(join(cwd, 'part', 'checkpoint.json'), JSON.stringify(cp));
     const lost = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '8', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
     expect(lost.status).toBe(2);
