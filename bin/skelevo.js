@@ -434,8 +434,16 @@ program.command('studio')
   .option('--open', 'open it in the default browser', false)
   .option('--runs <dir>', 'where runs started in the studio are written', 'runs')
   .option('--engine <name|path>', 'physics adapter', DEFAULT_ENGINE)
+  .option('--workers <n>', `worker threads every run evaluates on, shared (default: one per core, ${availableParallelism()} here)`, (v) => checkWorkers(integer(1)(v), '--workers'))
+  .option('--max-runs <n>', `runs going at once; one more is refused with a 503 (default: one per core, ${availableParallelism()} here)`, integer(1))
   .action(async (o) => {
-    const studio = await startStudio({ port: o.port, runsDir: o.runs, engine: o.engine });
+    let studio;
+    try {
+      studio = await startStudio({ port: o.port, runsDir: o.runs, engine: o.engine, workers: o.workers, maxRuns: o.maxRuns });
+    } catch (e) {
+      if (e instanceof SkelevoError && e.path === 'maxRuns') e.path = '--max-runs';
+      throw e;
+    }
     process.stdout.write(`skelevo studio on ${studio.url} (loopback only; Ctrl-C to stop)\n`);
     if (o.open) {
       const opener = process.platform === 'darwin' ? 'open' : process.platform === 'win32' ? 'start' : 'xdg-open';

@@ -34,6 +34,8 @@ export { terrainFor, withTerrain, sampleSeeds } from './terrain/model.js';
 export { TASKS, TASK_NAMES, resolveTask } from './tasks.js';
 export { trajectoryHash } from './trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './config.js';
+export { LIMITS, LIMIT_PROFILES, limitsFor } from './limits.js';
+export { checkRunLimits } from './limit-checks.js';
 export { createInlineEvaluator } from './evaluator.js';
 export { evolve, evolveGenerations } from './evolve.js';
 export { createEliteDocument, parseEliteDocument } from './elite.js';

@@ -3,7 +3,9 @@
 // terrain) is one more entry. `key` is the run option (a dotted path for a
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
-import { resolveConfig, SkelevoError } from '/lib/core.js';
+import { resolveConfig, SkelevoError, limitsFor } from '/lib/core.js';
+
+const STUDIO = limitsFor('studio');
 
 /**
  * @typedef {object} RunField
@@ -46,8 +48,7 @@ export const RUN_FIELDS = [
     choices: [{ value: '', label: 'as drawn' }, ...['flat', 'hills', 'stairs', 'gaps', 'stumps', 'course'].map((k) => ({ value: k, label: k }))],
     title: "the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", config: false },
   { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
-  { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 64, step: 1, title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
-  { key: 'workers', id: 'workers', label: 'workers', type: 'number', value: 2, min: 1, step: 1, title: 'threads evaluating the population (the result does not depend on it)', config: false },
+  { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
 ];
 
 const $ = (id) => document.getElementById(id);
@@ -81,7 +82,7 @@ const setPath = (obj, path, value) => {
   o[keys.at(-1)] = value;
 };
 
-/** The field an error's path names: `populationSize`, or the server's `options.workers`. */
+/** The field an error's path names: `populationSize`, or the server's `options.terrainSeed`. */
 export const fieldOf = (path, fields = RUN_FIELDS) => fields.find((f) => path === f.key || path === `options.${f.key}`);
 
 /**
@@ -106,12 +107,10 @@ export function readRunOptions(fields = RUN_FIELDS) {
     if (f.key === 'terrainSeed' && !(Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
       return { options: null, problem: { field: f, message: `${f.label}: expected an integer in [0, 4294967295], found ${input.value}` } };
     }
-    if (f.key === 'workers' && !(Number.isInteger(value) && value >= 1)) {
-      return { options: null, problem: { field: f, message: `${f.label}: expected an integer >= 1, found ${input.value}` } };
-    }
   }
   try {
-    resolveConfig(config);
+    // the studio's limits, as the server will hold them (lib/limits.js)
+    resolveConfig(config, { limits: STUDIO });
   } catch (e) {
     if (!(e instanceof SkelevoError)) throw e;
     return { options: null, problem: describeProblem(e.path, e.message, fields) };

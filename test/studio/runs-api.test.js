@@ -1,10 +1,12 @@
 // The studio's runs are ordinary run directories: GET /api/runs lists the
 // CLI's runs beside the studio's, reports a half-written directory and skips
-// a foreign one; a stopped run resumes from its checkpoint to exactly the
-// result an uninterrupted run has; a run is deleted only once stopped; and
-// no run id reaches outside the runs folder.
+// a foreign one (any directory without skelevo's marker, whatever it holds);
+// a stopped run resumes from its checkpoint to exactly the result an
+// uninterrupted run has; a run is deleted only once stopped, file by file,
+// and never with a file no run writes; and no run id reaches outside the
+// runs folder.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync, cpSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -14,6 +16,8 @@ import { loadPreset } from '../../lib/node/presets.js';
 import { call, readEvents } from './http.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+/** What skelevo writes into a directory it makes for a run (lib/node/run-files.js). */
+const mark = (dir) => writeFileSync(join(dir, '.skelevo-run'), '{"kind": "skelevo-run", "version": 1}');
 const withoutClock = (text) => text.trim().split('\n').map((l) => { const { seconds, ...r } = JSON.parse(l); return r; });
 
 describe('studio runs on disk', () => {
@@ -28,11 +32,25 @@ describe('studio runs on disk', () => {
     const natural = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--fitness', 'natural', '--generations', '1', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-natural')], { encoding: 'utf8' });
     expect(natural.status, natural.stderr).toBe(0);
     mkdirSync(join(runsDir, 'torn'));
+    mark(join(runsDir, 'torn'));
     writeFileSync(join(runsDir, 'torn', 'config.json'), '{"version": 1, "skel');
     // a run whose generations file holds something else: copied from the CLI's run, then overwritten
     mkdirSync(join(runsDir, 'odd'));
+    mark(join(runsDir, 'odd'));
     writeFileSync(join(runsDir, 'odd', 'config.json'), readFileSync(join(runsDir, 'mudfish-cli', 'config.json')));
     writeFileSync(join(runsDir, 'odd', 'generations.jsonl'), 'null\n');
+    // a project of the user's own that happens to hold a config.json: not a run, whatever it holds
+    mkdirSync(join(runsDir, 'proj', 'src'), { recursive: true });
+    writeFileSync(join(runsDir, 'proj', 'config.json'), readFileSync(join(runsDir, 'mudfish-cli', 'config.json')));
+    writeFileSync(join(runsDir, 'proj', 'src', 'main.c'), 'int main(void) { return 0; }\n');
+    // a run the user has put a file of their own into
+    cpSync(join(runsDir, 'mudfish-cli'), join(runsDir, 'annotated'), { recursive: true });
+    writeFileSync(join(runsDir, 'annotated', 'notes.md'), 'seed 1 looked promising');
+    // a run started again with --force: its earlier files are in replaced-1/
+    for (const extra of [[], ['--force']]) {
+      const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '1', '--population', '2', '--workers', '1', '--quiet', ...extra, '--out', join(runsDir, 'twice')], { encoding: 'utf8' });
+      expect(r.status, r.stderr).toBe(0);
+    }
     mkdirSync(join(runsDir, 'notes'));
     writeFileSync(join(runsDir, 'notes', 'readme.txt'), 'not a run');
     writeFileSync(join(runsDir, 'stray.txt'), 'not a directory');
@@ -44,7 +62,7 @@ describe('studio runs on disk', () => {
     const { runs, runsDir: dir } = (await call(studio.port, '/api/runs')).json();
     expect(dir).toBe(runsDir);
     const byId = Object.fromEntries(runs.map((r) => [r.id, r]));
-    expect(Object.keys(byId).sort()).toEqual(['mudfish-cli', 'mudfish-natural', 'odd', 'torn']);
+    expect(Object.keys(byId).sort()).toEqual(['annotated', 'mudfish-cli', 'mudfish-natural', 'odd', 'torn', 'twice']);
     expect(byId.odd).toMatchObject({ state: 'unreadable', error: `${join(runsDir, 'odd', 'generations.jsonl')}: line 1 is not a generation's report` });
     // each run's goal level is its own profile's: the report's goal weight, the natural one's progress weight
     expect(byId['mudfish-cli'].goal).toBe(100000);
@@ -103,6 +121,24 @@ describe('studio runs on disk', () => {
     expect(existsSync(join(runsDir, 'notes', 'readme.txt'))).toBe(true);
     const bad = await call(studio.port, '/api/runs/%E0%A4%A', {});
     expect(bad.status).toBe(404);
+  });
+
+  it("deletes only what a run writes: never a directory without skelevo's marker, nor one holding a file of the user's", async () => {
+    // the issue's: runs/proj/config.json and runs/proj/src/main.c, answered {"deleted": true} and removed whole
+    const proj = await call(studio.port, '/api/runs/proj', { method: 'DELETE' });
+    expect([proj.status, proj.json().error]).toEqual([404, `no run "proj" in ${runsDir}`]);
+    expect(readFileSync(join(runsDir, 'proj', 'src', 'main.c'), 'utf8')).toMatch(/int main/);
+    expect((await post('/api/runs/proj/resume')).status).toBe(404);
+    expect((await call(studio.port, '/api/runs/proj')).status).toBe(404);
+    const annotated = await call(studio.port, '/api/runs/annotated', { method: 'DELETE' });
+    expect(annotated.status).toBe(409);
+    expect(annotated.json().error).toBe(`${join(runsDir, 'annotated')}: holds a file that no run writes ("notes.md"): delete it by hand, or move those out first`);
+    expect(existsSync(join(runsDir, 'annotated', 'notes.md'))).toBe(true);
+    expect(existsSync(join(runsDir, 'annotated', 'elite.json'))).toBe(true);
+    // what --force moved aside is the run's too
+    expect(existsSync(join(runsDir, 'twice', 'replaced-1', 'elite.json'))).toBe(true);
+    expect((await call(studio.port, '/api/runs/twice', { method: 'DELETE' })).json()).toEqual({ id: 'twice', deleted: true });
+    expect(existsSync(join(runsDir, 'twice'))).toBe(false);
   });
 
   it('runs the controller the form chooses, records it in the elite, and replays it', async () => {

@@ -62,11 +62,10 @@ describe('studio server', () => {
     const r2 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { mutationRate: 7 } } });
     expect(r2.status).toBe(400);
     expect(r2.json().error).toBe('mutationRate: expected a number in [0, 1], found 7');
-    const r3 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 0 } } });
-    expect(r3.json().error).toBe('options.workers: expected an integer >= 1, found 0');
-    const many = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 999 } } });
-    expect(many.status).toBe(400);
-    expect(many.json().error).toMatch(/^options\.workers: expected at most \d+ worker threads on this machine/);
+    // every run evaluates on the studio's one pool of threads
+    const r3 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 999 } } });
+    expect(r3.status).toBe(400);
+    expect(r3.json().error).toBe("options.workers: the studio's runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own");
     const r4 = await call(studio.port, '/api/runs', { method: 'POST', body: '{"skeleton": ' });
     expect(r4.status).toBe(400);
     expect(r4.json().error).toBe('request body is not valid JSON');

@@ -3,6 +3,11 @@ export class HttpError extends Error {
   /**
    * @param {number} status
    * @param {string} message
+   * @param {Record<string, string>} [headers]  with the answer (connection: close for a body never read)
    */
-  constructor(status, message) { super(message); this.status = status; }
+  constructor(status, message, headers = {}) {
+    super(message);
+    this.status = status;
+    this.headers = headers;
+  }
 }

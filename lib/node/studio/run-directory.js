@@ -1,12 +1,13 @@
 // Runs as they are on disk: any run directory under the studio's runs
 // folder, whether the studio or `skelevo evolve` wrote it, finished, stopped
 // or killed half-way. Nothing here may throw for a directory's contents: a
-// folder that holds no run file is not a run (skipped), and a run whose files
-// cannot be read is listed as unreadable with the reason, so that one broken
-// directory never hides the others.
+// folder without skelevo's run marker is not a run (skipped, whatever files
+// it holds: run-files.js), and a run whose files cannot be read is listed as
+// unreadable with the reason, so that one broken directory never hides the
+// others.
 import { readdirSync, statSync, existsSync } from 'node:fs';
 import { join, basename } from 'node:path';
-import { RUN_FILES } from '../run.js';
+import { RUN_FILES, isMarkedRun } from '../run-files.js';
 import { readJsonFile } from '../files.js';
 import { readJsonLines } from '../jsonl.js';
 import { resolveConfig } from '../../config.js';
@@ -40,9 +41,6 @@ export function runDirOf(runsDir, id) {
   return join(runsDir, id);
 }
 
-/** Whether a directory holds (part of) a run, as the CLI decides it. */
-export const holdsRun = (dir) => RUN_FILES.some((f) => existsSync(join(dir, f)));
-
 /**
  * The finished generations' reports. A torn last line is a kill in the middle
  * of a write, which resume cuts off: it is not a generation. Any other bad
@@ -67,7 +65,7 @@ const cache = new Map();
  * @returns {{ summary: RunSummary, reports: object[] } | null}  null: not a run
  */
 export function readRunDirectory(dir) {
-  if (!statSync(dir, { throwIfNoEntry: false })?.isDirectory() || !holdsRun(dir)) return null;
+  if (!statSync(dir, { throwIfNoEntry: false })?.isDirectory() || !isMarkedRun(dir)) return null;
   const files = Object.fromEntries(RUN_FILES.map((f) => [f, join(dir, f)]));
   const key = RUN_FILES.map((f) => `${mtime(files[f])}:${statSync(files[f], { throwIfNoEntry: false })?.size ?? -1}`).join('|');
   const cached = cache.get(dir);

@@ -4,34 +4,65 @@
 // or corrupts its run. Running and paused runs stay in memory; of the
 // finished ones only the last few do (each holds every event and improved
 // elite), the rest are read from their directories (run-directory.js), as
-// are the CLI's runs in the same folder.
+// are the CLI's runs in the same folder. Every run evaluates on one pool of
+// worker threads that the studio shares out (the lanes take whichever run's
+// individuals are waiting), and at most `maxRuns` go at once.
 import { join } from 'node:path';
-import { rmSync, existsSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { runEvolution, readCheckpoint } from '../run.js';
 import { createPoolEvaluator } from '../pool-evaluator.js';
+import { createWorkerPool } from '../worker-pool.js';
+import { deleteRunDirectory, isMarkedRun } from '../run-files.js';
+import { slug } from '../slug.js';
+import { SkelevoError } from '../../errors.js';
 import { createEliteDocument } from '../../elite.js';
 import { simulationOptions } from '../../config.js';
 import { HttpError } from './http-error.js';
 import { goalLevel } from './goal-level.js';
 import { readArchiveFile } from '../archive-files.js';
-import { runDirOf, holdsRun, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
+import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
-// A directory name from a creature's name: the name is the user's free text,
-// and must not reach outside the runs folder or make an awkward path.
-const slug = (name) => name.replace(/[^\w-]+/g, '-').replace(/^-+|-+$/g, '').slice(0, 60) || 'creature';
 const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) => String(n).padStart(2, '0')).join('')
   + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
 
 /**
- * @param {{ engine: any, runsDir: string, workers?: number, keepFinished?: number }} options
- *   keepFinished: finished runs kept in memory (older ones are dropped, their files stay)
+ * @param {{ engine: any, runsDir: string, workers?: number, maxRuns?: number, keepFinished?: number }} options
+ *   workers: threads of the pool every run evaluates on (default: one per core); maxRuns: runs going at
+ *   once (default: one per core; one more gets a 503); keepFinished: finished runs kept in memory (older
+ *   ones are dropped, their files stay)
  */
-export function createRunManager({ engine, runsDir, workers: defaultWorkers, keepFinished = KEEP_FINISHED_RUNS }) {
+export function createRunManager({ engine, runsDir, workers = availableParallelism(), maxRuns = availableParallelism(), keepFinished = KEEP_FINISHED_RUNS }) {
   const runs = new Map();
   const finished = [];
+  // Started with the first run, kept for the studio's life (its threads hold
+  // their engines); a pool whose threads cannot start the engine is replaced.
+  let pool = null;
+  const sharedPool = () => {
+    if (!pool || pool.broken) {
+      pool?.close().catch(() => {});
+      pool = createWorkerPool({ engine, workers });
+    }
+    return pool;
+  };
+
+  /** Closes the pool once no run is going: its threads' engines are most of an idle studio's memory. */
+  function releasePool() {
+    if (!pool || [...runs.values()].some((r) => r.live())) return;
+    const idle = pool;
+    pool = null;
+    idle.close().catch(() => {});
+  }
+
+  /** Refuses one run more than the studio runs at once. */
+  function checkCapacity() {
+    const live = [...runs.values()].filter((r) => r.live()).length;
+    if (live >= maxRuns) {
+      throw new HttpError(503, `the studio is running ${live} runs, as many as it runs at once (${maxRuns}): stop one, or wait for one to finish`, { 'retry-after': '10' });
+    }
+  }
 
   function retire(run) {
     // a resumed run finishes again under the same id: counted once
@@ -59,11 +90,10 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
    * @param {string} o.id
    * @param {any} o.model
    * @param {any} o.config
-   * @param {number} [o.workers]
    * @param {boolean} [o.resume]
    * @param {Map<number, object>} [o.elites]  elites of the run's earlier part, for a resumed run
    */
-  function launch({ id, model, config, workers = defaultWorkers ?? availableParallelism(), resume = false, elites = new Map() }) {
+  function launch({ id, model, config, resume = false, elites = new Map() }) {
     const outDir = join(runsDir, id);
     const controller = new AbortController();
     const events = [];
@@ -86,12 +116,11 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       }
       for (const res of clients) send(res, e);
     };
-    // One worker still evaluates off the server's thread: evolve() would
-    // run a single worker's evaluations inline, holding every request.
-    const evaluator = workers === 1 ? createPoolEvaluator({ engine, model, simulation: simulationOptions(config), workers: 1 }) : undefined;
+    // Off the server's thread, always: inline evaluations would hold every request.
+    const evaluator = createPoolEvaluator({ model, simulation: simulationOptions(config), pool: sharedPool() });
     const done = runEvolution({
       ...(resume ? { resume: true, engine } : { model, engine, config }),
-      outDir, signal: controller.signal, workers, evaluator,
+      outDir, signal: controller.signal, evaluator,
       // A resumed run's page sees the whole run: the generations before the
       // stop are read back once resume has cut generations.jsonl to its checkpoint.
       onStart: () => {
@@ -119,8 +148,9 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       error = String(e);
       emit('failed', { error });
     }).finally(async () => {
-      await evaluator?.close();
+      await evaluator.close();
       retire(run);
+      releasePool();
     });
     // The page draws the goal level on its chart; it is the run's, not a constant.
     const goal = goalLevel(config);
@@ -180,7 +210,7 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
     return run;
   }
 
-  /** The directory of a run this studio can see, or a 404. */
+  /** The directory of a run this studio can see (a marked one: run-files.js), or a 404. */
   function dirOf(id) {
     const dir = runDirOf(runsDir, id);
     if (!dir || !readRunDirectory(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
@@ -192,10 +222,13 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
   return {
     keepFinished,
     runsDir,
+    /** threads of the shared pool now (0 while no run is going) */
+    get threads() { return pool ? workers : 0; },
     summary,
     /** @returns {import('./run-directory.js').RunSummary} */
-    start(model, config, workers) {
-      return launch({ id: newRunId(model), model, config, workers }).summary();
+    start(model, config) {
+      checkCapacity();
+      return launch({ id: newRunId(model), model, config }).summary();
     },
     /** A run in memory (live, or recently finished): its events and every improved elite. */
     get: (id) => runs.get(id),
@@ -245,9 +278,10 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
      * Continues a paused run, or a stopped one (from its checkpoint, as
      * `skelevo evolve --resume` does: to the result it would have had).
      */
-    resume(id, workers) {
+    resume(id) {
       const run = runs.get(id);
       if (run?.live()) return run.unpause();
+      checkCapacity();
       const dir = dirOf(id);
       const s = readRunDirectory(dir).summary;
       if (s.state === 'finished') throw new HttpError(409, `run "${id}" has finished all ${s.planned} generations: nothing to resume`);
@@ -256,15 +290,24 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
       const elites = run?.elites ?? new Map();
       const onDisk = eliteOnDisk(dir);
       if (onDisk && !elites.has(onDisk.generation)) elites.set(onDisk.generation, onDisk);
-      return launch({ id, model: cp.model, config: cp.config, workers, resume: true, elites }).summary();
+      return launch({ id, model: cp.model, config: cp.config, resume: true, elites }).summary();
     },
-    /** Deletes a run's directory; a live run must be stopped first. */
+    /**
+     * Deletes a run's directory, file by file: only a marked one, and only
+     * when it holds nothing but what a run writes (run-files.js). A live run
+     * must be stopped first.
+     */
     remove(id) {
       const run = runs.get(id);
       if (run?.live()) throw new HttpError(409, `run "${id}" is ${run.summary().state}: stop it before deleting it`);
       const dir = runDirOf(runsDir, id);
-      if (!dir || !holdsRun(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
-      rmSync(dir, { recursive: true, force: true });
+      if (!dir || !isMarkedRun(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
+      try {
+        deleteRunDirectory(dir);
+      } catch (e) {
+        if (e instanceof SkelevoError) throw new HttpError(409, String(e));
+        throw e;
+      }
       runs.delete(id);
       if (finished.includes(id)) finished.splice(finished.indexOf(id), 1);
       return { id, deleted: true };
@@ -272,6 +315,8 @@ export function createRunManager({ engine, runsDir, workers: defaultWorkers, kee
     async stopAll() {
       for (const r of runs.values()) r.stop();
       await Promise.all([...runs.values()].map((r) => r.done));
+      await pool?.close();
+      pool = null;
     },
   };
 }

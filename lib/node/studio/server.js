@@ -16,7 +16,9 @@ import { checkRunGround } from '../../tasks.js';
 import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
-import { checkWorkers } from '../worker-count.js';
+import { checkWorkers, maxWorkers } from '../worker-count.js';
+import { slug } from '../slug.js';
+import { LIBRARY_LIMITS } from '../../limits.js';
 import { refuseUnknown } from '../../options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
@@ -29,7 +31,11 @@ const STATIC = {
   '/': join(ROOT, 'studio', 'index.html'),
 };
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
-const MAX_BODY = 2 * 1024 * 1024;
+const MAX_BODY = STUDIO_LIMITS.documentBytes;
+const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at most)`;
+
+/** ms a client may take to send a whole request, and its headers: then Node answers 408 and hangs up. */
+export const STUDIO_TIMEOUTS = Object.freeze({ requestTimeout: STUDIO_LIMITS.requestMs, headersTimeout: 10_000 });
 
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
@@ -57,11 +63,13 @@ function staticFile(pathname) {
 const isFile = (file) => statSync(file, { throwIfNoEntry: false })?.isFile() ?? false;
 
 async function readBody(req) {
+  // refused before a byte of it is read: a declared 1 GB would otherwise be waited for
+  if (Number(req.headers['content-length']) > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
   const chunks = [];
   let size = 0;
   for await (const c of req) {
     size += c.length;
-    if (size > MAX_BODY) throw new HttpError(413, 'request body too large (2 MiB at most)');
+    if (size > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
     chunks.push(c);
   }
   try {
@@ -79,8 +87,10 @@ async function readBody(req) {
 function runOptions(o) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
   const { workers, terrain, terrainSeed, ...config } = o;
-  if (workers !== undefined) checkWorkers(workers, 'options.workers');
-  return { config: studioConfig(config), workers, terrain: terrain === '' ? undefined : terrain, terrainSeed };
+  if (workers !== undefined) {
+    throw new SkelevoError('the studio\'s runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own', { path: 'options.workers' });
+  }
+  return { config: studioConfig(config), terrain: terrain === '' ? undefined : terrain, terrainSeed };
 }
 
 /** The posted skeleton on the ground the options ask for. */
@@ -99,18 +109,31 @@ function onTerrain(model, { terrain, terrainSeed }) {
  * @param {number} [options.port]  0 picks a free port
  * @param {string} [options.runsDir]  where studio runs are written (ordinary run directories)
  * @param {string} [options.engine]
- * @param {number} [options.workers]  default for runs
+ * @param {number} [options.workers]  threads of the pool every run evaluates on (default: one per core)
+ * @param {number} [options.maxRuns]  runs going at once (default: one per core); one more gets a 503
+ * @param {number} [options.requestTimeout]  ms a client may take to send a whole request (STUDIO_TIMEOUTS)
+ * @param {number} [options.headersTimeout]  ms it may take to send the headers
  * @param {number} [options.keepFinishedRuns]  finished runs kept in memory (see runs.js)
  * @param {{ threads?: number, queue?: number }} [options.simulation]  the replay and GIF threads (see simulations.js)
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager>,
  *   simulations: { running: number, aborted: number } }>}
  */
 export async function startStudio(options = {}) {
-  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'keepFinishedRuns', 'simulation']);
-  const { port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns, simulation = {} } = options;
+  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'simulation', 'requestTimeout', 'headersTimeout']);
+  const {
+    port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, maxRuns, keepFinishedRuns, simulation = {},
+    requestTimeout = STUDIO_TIMEOUTS.requestTimeout, headersTimeout = STUDIO_TIMEOUTS.headersTimeout,
+  } = options;
+  if (workers !== undefined) checkWorkers(workers, 'workers');
+  if (maxRuns !== undefined && !(Number.isInteger(maxRuns) && maxRuns >= 1 && maxRuns <= maxWorkers())) {
+    throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${JSON.stringify(maxRuns)}`, { path: 'maxRuns' });
+  }
+  for (const [k, v] of /** @type {[string, number][]} */ ([['requestTimeout', requestTimeout], ['headersTimeout', headersTimeout]])) {
+    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${JSON.stringify(v)}`, { path: k });
+  }
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
-  const runs = createRunManager({ engine, runsDir, workers, keepFinished: keepFinishedRuns });
+  const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns });
   let origin = null;
 
   /**
@@ -145,16 +168,19 @@ export async function startStudio(options = {}) {
     'POST /api/runs': async (req) => {
       const body = await readBody(req);
       const model = studioSkeleton(body?.skeleton);
-      const { config, workers: w, ...ground } = runOptions(body?.options ?? {});
+      const { config, ...ground } = runOptions(body?.options ?? {});
       const onGround = onTerrain(model, ground);
       checkRunGround(onGround, config);
       checkStudioRun(onGround, config);
-      return runs.start(onGround, config, w);
+      return runs.start(onGround, config);
     },
   };
 
   async function handle(req, res) {
     const url = new URL(req.url, origin);
+    // One Host, as HTTP/1.1 requires (a proxy and this server could read two differently).
+    const hosts = req.rawHeaders.filter((h, i) => i % 2 === 0 && h.toLowerCase() === 'host').length;
+    if (hosts !== 1) throw new HttpError(400, `refused: a request has exactly one Host header, this one has ${hosts}`, { connection: 'close' });
     // Only this server's own pages may call it.
     const host = req.headers.host;
     if (host !== `127.0.0.1:${actualPort}` && host !== `localhost:${actualPort}`) throw new HttpError(403, `refused: Host "${host}" is not this studio`);
@@ -173,7 +199,7 @@ export async function startStudio(options = {}) {
       const { elite } = (await readBody(req)) ?? {};
       const parsed = parseStudioElite(elite);
       const gif = await simulate(res, { kind: 'gif', elite });
-      const name = `${parsed.model.name.replace(/[^\w-]+/g, '-')}-generation-${parsed.generation ?? 0}.gif`;
+      const name = `${slug(parsed.model.name)}-generation-${parsed.generation ?? 0}.gif`;
       return sendBytes(res, 'image/gif', gif, { 'content-disposition': `attachment; filename="${name}"` });
     }
 
@@ -212,11 +238,20 @@ export async function startStudio(options = {}) {
     throw new HttpError(404, `not found: ${req.method} ${url.pathname}`);
   }
 
-  const server = createServer((req, res) => {
+  // Node answers 408 and hangs up on a request not received in time; it looks every connectionsCheckingInterval.
+  const server = createServer({ requestTimeout, headersTimeout, connectionsCheckingInterval: Math.min(1000, headersTimeout) }, (req, res) => {
     handle(req, res).catch((e) => {
       if (res.headersSent) { res.end(); return; }
       if (res.destroyed) return; // the client hung up (and its simulation was stopped)
-      if (e instanceof HttpError) return sendJson(res, e.status, { error: e.message });
+      if (e instanceof HttpError) {
+        sendJson(res, e.status, { error: e.message }, e.headers);
+        // what is left of a refused body is never read: the connection goes
+        if (e.headers.connection === 'close') {
+          const { socket } = req;
+          res.on('finish', () => socket?.destroySoon());
+        }
+        return;
+      }
       // `path` lets the page show the message at the field it names, in the form's own words.
       if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e), ...(e.path ? { path: e.path } : {}) });
       // A bug: its details are for the terminal, not for the page.
@@ -255,9 +290,9 @@ function decodeId(raw) {
   }
 }
 
-function sendJson(res, status, value) {
+function sendJson(res, status, value, headers = {}) {
   const body = JSON.stringify(value);
-  res.writeHead(status, { 'content-type': 'application/json; charset=utf-8', 'content-length': Buffer.byteLength(body), 'cache-control': 'no-store' });
+  res.writeHead(status, { 'content-type': 'application/json; charset=utf-8', 'content-length': Buffer.byteLength(body), 'cache-control': 'no-store', ...headers });
   res.end(body);
 }
 
