@@ -95,7 +95,7 @@ const FLAGS = {
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
   optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
   terrain: '--terrain', terrainSeed: '--terrain-seed', task: '--task', terrainSamples: '--terrain-samples',
-  controller: '--controller', perturbTrain: '--perturb-train',
+  controller: '--controller', perturbTrain: '--perturb-train', lockDuration: '--lock-duration',
 };
 
 const program = new Command()
@@ -465,17 +465,34 @@ program.command('worker')
   .option('--concurrency <n>', 'jobs taken at once (default: twice --threads, so that no thread idles at the end of a job)', integer(1))
   .option('--threads <n>', 'worker threads evaluating each job on this machine', integer(1), availableParallelism())
   .option('--lock-duration <ms>', 'a job whose worker stops renewing its lock this long is re-run elsewhere', integer(500), 30_000)
+  .option('--eval-timeout <ms>', 'time limit of one evaluation: one that overruns it is stopped and counts as failed; SIGTERM waits at most this long for the jobs under way', integer(1), POOL_DEFAULTS.evaluationTimeout)
   .option('--engine <path>', 'also run jobs of runs on this adapter module (relative to this directory; repeatable). '
     + `Built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}. A run names its engine by adapter name, never by path`, (v, all = []) => [...all, v])
   .action(async (o) => {
     const log = (line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
-    const w = await startQueueWorker({ url: o.queue, engines: o.engine ?? [], concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads, lockDuration: o.lockDuration, log });
+    let w;
+    try {
+      w = await startQueueWorker({
+        url: o.queue, engines: o.engine ?? [], concurrency: o.concurrency ?? 2 * o.threads, threads: o.threads,
+        lockDuration: o.lockDuration, evaluationTimeout: o.evalTimeout, log,
+      });
+    } catch (e) {
+      if (e instanceof SkelevoError && !e.file && FLAGS[e.path]) e.path = FLAGS[e.path];
+      throw e;
+    }
     await new Promise((resolve) => {
-      const stop = () => { process.off('SIGINT', stop); process.off('SIGTERM', stop); resolve(); };
+      const stop = () => {
+        process.off('SIGINT', stop);
+        process.off('SIGTERM', stop);
+        // a second signal stops at once
+        process.once('SIGINT', () => process.exit(EXIT_STOPPED));
+        process.once('SIGTERM', () => process.exit(EXIT_STOPPED));
+        resolve();
+      };
       process.on('SIGINT', stop);
       process.on('SIGTERM', stop);
     });
-    log('stopping: finishing the jobs under way');
+    log(`stopping: finishing the jobs under way (for at most ${o.evalTimeout} ms, --eval-timeout)`);
     await w.close();
   });
 

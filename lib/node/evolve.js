@@ -7,7 +7,7 @@ import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS } from
 import { refuseUnknown } from '../options.js';
 
 /** Every option Node's evolve() takes: the core's, and where to evaluate. */
-export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning']);
+export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning', 'onNotice']);
 import { createInlineEvaluator } from '../evaluator.js';
 import { ConfigError } from '../errors.js';
 import { workersFor, checkWorkersOption } from './worker-count.js';
@@ -34,6 +34,8 @@ import { symmetricEigen } from './eigen.js';
  *   is marked failed (default 2; 0: none)
  * @property {string} [queue]  redis://… : evaluate on `skelevo worker` processes through BullMQ (overrides workers)
  * @property {object} [queueTuning]  see QUEUE_DEFAULTS
+ * @property {(message: string) => void} [onNotice]  something the user should know that is not an error
+ *   (queue jobs waiting with no worker connected)
  * @property {import('../evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
  * @property {any} [resume]  continue from a state a previous run yielded (`step.state`): the result is
@@ -47,13 +49,13 @@ import { symmetricEigen } from './eigen.js';
  */
 export async function* evolveGenerations(evolveOptions) {
   refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);
-  const { engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, ...options } = evolveOptions;
+  const { engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, onNotice, ...options } = evolveOptions;
   const loaded = await loadEngine(engine);
   const config = resolveConfig(options.config);
   const simulation = simulationOptions(config);
   let own = null;
   if (!evaluator && queue) {
-    own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning });
+    own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning, onNotice });
   } else if (!evaluator) {
     own = localEvaluator({
       engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize,

@@ -37,7 +37,7 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
       // A failure with a text of its own (an engine's error) has no code here.
       // An inline evaluator's result still holds the error it came from: raising
       // that fails the packer's job as the engine's throw itself would have.
-      if (code < 0) throw r.error ?? new Error(`unknown failure kind "${r.failed}"`);
+      if (code < 0) throw r.error ?? new Error(r.failed.replace(/^engine-error: /, ''));
       out[o + n + 2] = code;
       for (let d = 0; d < descriptorLength; d++) out[o + n + 3 + d] = r.descriptor?.[d] ?? NaN;
     },

@@ -43,7 +43,7 @@ export { RUN_FILES };
 export const CHECKPOINT_FORMAT_VERSION = 3;
 
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
-const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'onNotice']);
+const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia']);
 
 /** Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js). */
 export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-seed${seed}`);
@@ -384,7 +384,7 @@ export async function runEvolution(runOptions) {
 
   let summary;
   try {
-    summary = await collectRun(withFiles(evolveGenerations({ model, engine, config, signal, resume: state, ...evaluation })),
+    summary = await collectRun(withFiles(evolveGenerations({ model, engine, config, signal, resume: state, onNotice, ...evaluation })),
       { config, resume: state, onGeneration });
   } catch (e) {
     // A new run that fails before its first generation (no Redis, an engine

@@ -63,7 +63,7 @@ describe('queue tuning', () => {
     [{ settingsTtl: 'soon' }, 'queueTuning.settingsTtl: expected an integer >= 100, found "soon"'],
     [{ settingsTtl: 10 }, 'queueTuning.settingsTtl: expected an integer >= 100, found 10'],
     [{ jobSize: 0 }, 'queueTuning.jobSize: expected an integer >= 1 or "auto", found 0'],
-    [{ jobsize: 5 }, 'queueTuning.jobsize: unknown queue setting (known: jobSize, attempts, backoff, generationTimeout, settingsTtl)'],
+    [{ jobsize: 5 }, 'queueTuning.jobsize: unknown queue setting (known: jobSize, attempts, backoff, generationTimeout, settingsTtl, noWorkerNotice)'],
   ])('refuses %j with one line naming the field', async (tuning, message) => {
     const e = await run(tuning).catch((x) => x);
     expect(e.name).toBe('ConfigError');

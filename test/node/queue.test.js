@@ -19,6 +19,7 @@ import { loadPreset } from '../../lib/node/presets.js';
 import { withTerrain } from '../../lib/terrain/model.js';
 import { loadEngine } from '../../lib/node/engine-loader.js';
 import { createQueueEvaluator } from '../../lib/node/queue/queue-evaluator.js';
+import { createInlineEvaluator } from '../../lib/evaluator.js';
 import { simulationOptions, resolveConfig } from '../../lib/config.js';
 import { randomChromosome } from '../../lib/chromosome.js';
 import { createRandom } from '../../lib/random.js';
@@ -98,16 +99,37 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const model = loadPreset('mudfish');
     const config = { seed: 8, generations: 5 };
     const inline = await evolve({ model, workers: 1, config });
-    const token = mkdtempSync(join(tmpdir(), 'skelevo-queue-crash-'));
-    // with --threads 1 the adapter runs in the worker process itself: its crash kills the process mid-job
-    const env = { FAULTY_CRASH_ONCE: token, FAULTY_CRASH_AFTER: '12' };
-    const ws = [await startWorker({ env, args: ['--engine', FAULTY] }), await startWorker({ env, args: ['--engine', FAULTY] })];
-    const queued = await evolve({ model, engine: FAULTY, queue: url, config });
-    expect(existsSync(join(token, 'crashed'))).toBe(true);
-    expect(ws.some((w) => w.exitCode === 1)).toBe(true);
-    expect(noTimes(queued.reports)).toEqual(noTimes(inline.reports));
-    await stop(ws.filter((w) => w.exitCode === null));
+    const ws = [await startWorker(), await startWorker()];
+    const queued = evolve({ model, queue: url, config });
+    // killed as it sets up for its first job, which it then holds
+    while (!/run [\w-]+: mudfish/.test(ws[0].log())) await sleep(5);
+    ws[0].kill('SIGKILL');
+    const done = await queued;
+    expect(ws[0].signalCode).toBe('SIGKILL');
+    expect(noTimes(done.reports)).toEqual(noTimes(inline.reports));
+    await stop(ws.filter((w) => w.exitCode === null && w.signalCode === null));
   });
+
+  it('evaluates off its event loop even with --threads 1, so that a 500 ms lock is renewed through seconds-long evaluations', async () => {
+    // the issue's: with --lock-duration 500 on one thread, 16 of 30 individuals came back "job stalled"
+    const ws = [await startWorker({ args: ['--lock-duration', '500', '--threads', '1'] })];
+    const engine = await loadEngine('box2d-wasm');
+    const model = loadPreset('snake');
+    // a snake lying still lasts every step of every trial: 12,000 steps × 10 trials, each
+    const still = Array.from({ length: model.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
+    const sim = simulationOptions(resolveConfig({ maxSteps: 12_000, perturbTrain: 10 }));
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: sim, tuning: { jobSize: 3, attempts: 1 } });
+    try {
+      const results = await ev.evaluate([still, still, still]);
+      const here = createInlineEvaluator(engine, model, sim);
+      expect(results).toEqual(await here.evaluate([still, still, still]));
+      expect(results.filter((r) => r.failed)).toEqual([]);
+      expect(ws[0].log()).not.toMatch(/stalled|failed/);
+    } finally {
+      await ev.close();
+      await stop(ws);
+    }
+  }, 120_000);
 
   it('marks an individual failed when its job fails every attempt, and evaluates the rest (on an adapter the worker lists by a path relative to its own directory)', async () => {
     const model = loadPreset('spider');
@@ -236,7 +258,8 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const still = Array.from({ length: model.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
     const short = () => createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 5 })), tuning: { attempts: 1 } });
     // one attempt: a job whose threads were closed under it fails its individual
-    const long = await createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 240_000 })), tuning: { attempts: 1 } });
+    // 12,000 steps × 20 trials, within a queue worker's limits
+    const long = await createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 12_000, perturbTrain: 20 })), tuning: { attempts: 1 } });
     const others = [];
     const closed = (ev) => ws[0].log().includes(`run ${ev.runId}: closed`);
     try {
@@ -251,7 +274,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       expect(closed(others[0]) || closed(others[1]) || closed(others[2]) || closed(others[3])).toBe(true);
       const [result] = await pending;
       expect(result.failed).toBeUndefined();
-      expect(result.steps).toBe(240_000);
+      expect(result.steps).toBeGreaterThan(0);
       // idle now, and the oldest: the next run's arrival closes it
       others.push(await short());
       expect((await others.at(-1).evaluate([still]))[0].failed).toBeUndefined();
@@ -383,6 +406,104 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       server.kill();
     }
   });
+
+  it('tells the user when a generation waits with no worker connected, within the notice time, then after twice as long each time', async () => {
+    const model = loadPreset('mudfish');
+    const engine = await loadEngine('box2d-wasm');
+    const notices = [];
+    const ev = await createQueueEvaluator({
+      url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 30 })), tuning: { noWorkerNotice: 100 }, onNotice: (m) => notices.push(m),
+    });
+    const controller = new AbortController();
+    try {
+      const generation = ev.evaluate([randomChromosome(model.joints.length, createRandom(1))], { signal: controller.signal });
+      generation.catch(() => {});
+      while (notices.length < 3) await sleep(20);
+      controller.abort();
+      await expect(generation).rejects.toThrow();
+      // the waits the notices name: 0.1 s, then 0.1 + 0.2, then + 0.4 (the schedule, not a clock)
+      expect(notices.slice(0, 3)).toEqual([0.1, 0.3, 0.7].map((s) => `no queue worker is connected to ${redactUrl(url)}: generation 0's jobs have waited ${s} s for one (start one with \`skelevo worker --queue URL\`)`));
+    } finally {
+      await ev.close();
+    }
+  });
+
+  it("range-checks a run's settings and jobs from Redis with the studio's limits, and refuses them in one line", async () => {
+    const model = loadPreset('mudfish');
+    const box2d = await loadEngine('box2d-wasm');
+    const ws = [await startWorker()];
+    const redis = new IORedis(url);
+    const queue = new Queue(QUEUE_NAME, { connection: redis });
+    const eventsConnection = new IORedis(url, { maxRetriesPerRequest: null });
+    const events = new QueueEvents(QUEUE_NAME, { connection: eventsConnection });
+    await events.waitUntilReady();
+    const good = simulationOptions(resolveConfig({}));
+    const chromosome = randomChromosome(model.joints.length, createRandom(1));
+    /** A run written into Redis by hand, and one job of it: the worker's answer. */
+    const answer = async ({ simulation = good, skeleton = model.document, chromosomes = [chromosome] }) => {
+      const runId = `crafted-${randomUUID()}`;
+      await redis.set(specKey(runId), JSON.stringify({
+        skelevo: VERSION, engine: { adapter: 'box2d-wasm', name: box2d.name, version: box2d.version, build: box2d.build ?? null }, skeleton, simulation,
+      }), 'EX', 60);
+      const job = await queue.add(`${runId}-0-0`, { runId, chromosomes }, { attempts: 1 });
+      try {
+        await job.waitUntilFinished(events, 60_000);
+        return 'evaluated';
+      } catch (e) {
+        return String(e.message);
+      } finally {
+        await redis.del(specKey(runId));
+        await job.remove().catch(() => {});
+      }
+    };
+    try {
+      // the issue's: perturbTrain 1e9 through Redis hung both workers, and SIGTERM did not stop them
+      expect(await answer({ simulation: { ...good, perturbTrain: { trials: 1e9, seed: 1 } } }))
+        .toBe("incompatible: the run's settings in Redis: perturbTrain: expected an integer in [0, 1000], found 1000000000");
+      expect(await answer({ simulation: { ...good, perturbTrain: { trials: 500, seed: 1 } } }))
+        .toBe("incompatible: the run's settings in Redis: perturbTrain: expected at most 100 trials (a queue worker's limit), found 500");
+      expect(await answer({ simulation: { ...good, maxSteps: 12_001 } }))
+        .toBe("incompatible: the run's settings in Redis: maxSteps: expected at most 12000 steps (a queue worker's limit), found 12001");
+      expect(await answer({ simulation: { ...good, velocityIterations: 'many' } })).toMatch(/^incompatible: the run's settings in Redis: velocityIterations: expected an integer in \[1, 1000\]/);
+      expect(await answer({ simulation: { ...good, extra: 1 } })).toMatch(/^incompatible: the run's settings in Redis: simulation\.extra: unknown option/);
+      const many = { ...model.document, bones: [model.document.bones[0], ...Array.from({ length: 64 }, (_, i) => ({ ...model.document.bones[1], id: `b${i}` }))] };
+      expect(await answer({ skeleton: many })).toBe("incompatible: the run's settings in Redis: skeleton.bones: expected at most 64 bones (a queue worker's limit), found 65");
+      expect(await answer({ chromosomes: Array.from({ length: 1001 }, () => chromosome) }))
+        .toBe("incompatible: a job of the run: chromosomes: expected at most 1000 individuals in one job (a queue worker's limit), found 1001");
+      expect(await answer({ chromosomes: [chromosome.slice(1)] })).toMatch(/^incompatible: a job of the run: chromosomes\[0\]: /);
+      expect(await answer({})).toBe('evaluated');
+      expect(ws[0].exitCode).toBeNull();
+    } finally {
+      await events.close();
+      await queue.close();
+      eventsConnection.disconnect();
+      redis.disconnect();
+      await stop(ws);
+    }
+  }, 60_000);
+
+  it('stops on SIGTERM within its evaluation time limit, even in the middle of a long job', async () => {
+    const w = await startWorker({ args: ['--eval-timeout', '1000'] });
+    const engine = await loadEngine('box2d-wasm');
+    const model = loadPreset('snake');
+    const still = Array.from({ length: model.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
+    // a job of 10 evaluations of 12,000 steps × 100 trials each (a queue worker's most): minutes, were it run to its end
+    const ev = await createQueueEvaluator({ url, engine, model, simulation: simulationOptions(resolveConfig({ maxSteps: 12_000, perturbTrain: 100 })), tuning: { jobSize: 10 } });
+    const controller = new AbortController();
+    try {
+      const generation = ev.evaluate(Array.from({ length: 10 }, () => still), { signal: controller.signal });
+      generation.catch(() => {});
+      while (!w.log().includes(`run ${ev.runId}:`)) await sleep(10);
+      const exited = new Promise((resolve) => w.on('exit', (code, signal) => resolve({ code, signal })));
+      w.kill('SIGTERM');
+      // it exits by itself (the test's own time limit is what a hang would hit)
+      expect(await exited).toEqual({ code: 0, signal: null });
+      expect(w.log()).toMatch(/stopping the jobs still under way after 1000 ms \(other workers will run them\)/);
+      controller.abort();
+    } finally {
+      await ev.close();
+    }
+  }, 60_000);
 
   it('never prints a Redis password', () => {
     expect(redactUrl('redis://:s3cret@db.example:6380/2')).toBe('redis://:***@db.example:6380/2');

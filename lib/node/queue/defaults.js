@@ -19,4 +19,9 @@ export const QUEUE_DEFAULTS = Object.freeze({
    * settings go away soon, a live one's never do
    */
   settingsTtl: 10 * 60_000,
+  /**
+   * ms a generation's jobs may wait with no worker connected before the run
+   * says so (onNotice); then again after twice as long each time
+   */
+  noWorkerNotice: 60_000,
 });

@@ -24,8 +24,11 @@ import { VERSION } from '../../version.js';
 
 export { QUEUE_DEFAULTS };
 
+/** 90 s, 3 min: how long a wait was, as a notice says it. */
+const seconds = (ms) => (ms < 120_000 ? `${+(ms / 1000).toFixed(1)} s` : `${+(ms / 60_000).toFixed(1)} min`);
+
 // Smallest sensible values; a TTL under 100 ms would be renewed every few ms.
-const MIN = { jobSize: 1, attempts: 1, backoff: 0, generationTimeout: 1, settingsTtl: 100 };
+const MIN = { jobSize: 1, attempts: 1, backoff: 0, generationTimeout: 1, settingsTtl: 100, noWorkerNotice: 1 };
 
 function checkTuning(tuning) {
   const o = { ...QUEUE_DEFAULTS };
@@ -50,9 +53,11 @@ function checkTuning(tuning) {
  * @param {import('../../skeleton.js').SkeletonModel} options.model
  * @param {object} options.simulation
  * @param {Partial<typeof QUEUE_DEFAULTS>} [options.tuning]
+ * @param {(message: string) => void} [options.onNotice]  told when a generation's jobs wait with no worker
+ *   to take them (after tuning.noWorkerNotice, then at doubling intervals)
  * @param {string} [options.skelevoVersion]  for tests of the compatibility check
  */
-export async function createQueueEvaluator({ url, engine, model, simulation, tuning = {}, skelevoVersion = VERSION }) {
+export async function createQueueEvaluator({ url, engine, model, simulation, tuning = {}, onNotice = () => {}, skelevoVersion = VERSION }) {
   const o = checkTuning(tuning);
   try {
     await checkReachable(url);
@@ -127,6 +132,31 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
   events.on('completed', onCompleted);
   events.on('failed', onFailed);
 
+  /**
+   * Tells the user when a generation's jobs wait with no worker connected:
+   * after noWorkerNotice, then after twice as long each time (1, 3, 7, 15
+   * minutes by default), for as long as the generation waits.
+   * @param {number} gen
+   */
+  function watchForWorkers(gen) {
+    let timer;
+    let waited = 0;
+    const schedule = (interval) => {
+      timer = setTimeout(async () => {
+        waited += interval;
+        const connected = await queue.getWorkers().then((w) => w.length, () => null);
+        if (connected === 0) {
+          onNotice(`no queue worker is connected to ${redactUrl(url)}: generation ${gen}'s jobs have waited ${seconds(waited)} for one `
+            + `(start one with \`skelevo worker --queue URL\`)`);
+        }
+        schedule(interval * 2);
+      }, interval);
+      timer.unref();
+    };
+    schedule(o.noWorkerNotice);
+    return { stop: () => clearTimeout(timer) };
+  }
+
   return {
     runId,
     /**
@@ -147,6 +177,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
       const stopped = new Promise((_, reject) => { stop = reject; });
       stopped.catch(() => {});
       const timer = setTimeout(() => stop(new EngineError(`generation ${gen}'s jobs did not all finish within ${o.generationTimeout} ms (queueTuning.generationTimeout): are queue workers running?`, { path: 'queue' })), o.generationTimeout);
+      const watch = watchForWorkers(gen);
       const onAbort = () => stop(signal.reason ?? new Error('aborted'));
       signal?.addEventListener('abort', onAbort, { once: true });
       // One job per batch; a batch that fails every attempt is split into
@@ -191,6 +222,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
         await run(batches);
       } finally {
         clearTimeout(timer);
+        watch.stop();
         signal?.removeEventListener('abort', onAbort);
         // A generation that ends early (an abort, a refusal, its time limit)
         // leaves no job of it behind: those not yet taken are removed (one

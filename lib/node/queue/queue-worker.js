@@ -1,8 +1,11 @@
 // `skelevo worker`: takes evaluation jobs from the queue and evaluates them on
-// this machine (on its own worker-thread pool). A run names its engine by
-// adapter name; the worker loads it only if it is built in or one the
-// operator listed (`engines`), so nothing written into Redis can make it run
-// code. It refuses a run made by another skelevo or engine version.
+// this machine, always on its own worker-thread pool (never on its event
+// loop, which must stay free to renew the jobs' locks in Redis). A run names
+// its engine by adapter name; the worker loads it only if it is built in or
+// one the operator listed (`engines`), so nothing written into Redis can make
+// it run code. Everything else a run's settings and jobs hold is checked
+// against a queue worker's limits (run-settings.js). It refuses a run made by
+// another skelevo or engine version.
 import { Worker, UnrecoverableError } from 'bullmq';
 import { availableParallelism } from 'node:os';
 import { connect } from './connection.js';
@@ -12,11 +15,12 @@ import { workerEngines, describeEngines } from './worker-engines.js';
 import { createRunCache } from './run-cache.js';
 import { layoutFor } from '../result-packing.js';
 import { loadEngine } from '../engine-loader.js';
-import { validateSkeleton } from '../../skeleton.js';
 import { refuseUnknown } from '../../options.js';
 import { sameEngine, describeEngine } from '../../engine-identity.js';
-import { createInlineEvaluator } from '../../evaluator.js';
-import { createPoolEvaluator } from '../pool-evaluator.js';
+import { SkelevoError } from '../../errors.js';
+import { LIBRARY_LIMITS } from '../../limits.js';
+import { createPoolEvaluator, POOL_DEFAULTS } from '../pool-evaluator.js';
+import { checkRunSettings, checkJobChromosomes, QUEUE_LIMITS } from './run-settings.js';
 import { createWorkerPool } from '../worker-pool.js';
 import { workerName } from './job-size.js';
 import { VERSION } from '../../version.js';
@@ -34,11 +38,19 @@ const oneLine = (text) => String(text).replace(/\s+/g, ' ').slice(0, 200);
  * @param {number} [options.concurrency]  jobs taken at once (1)
  * @param {number} [options.threads]      worker threads per run on this machine (availableParallelism)
  * @param {number} [options.lockDuration] ms; a job whose worker stops renewing its lock this long is stalled and re-run
+ * @param {number} [options.evaluationTimeout] ms one evaluation may take before it is stopped and counts as failed
+ *   (POOL_DEFAULTS'); close() waits at most this long for the jobs under way
  * @param {(line: string) => void} [options.log]
  */
 export async function startQueueWorker(options) {
-  refuseUnknown(options, ['url', 'engines', 'concurrency', 'threads', 'lockDuration', 'log']);
-  const { url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000, log = () => {} } = options;
+  refuseUnknown(options, ['url', 'engines', 'concurrency', 'threads', 'lockDuration', 'evaluationTimeout', 'log']);
+  const {
+    url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000,
+    evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {},
+  } = options;
+  for (const [k, v] of /** @type {[string, number][]} */ ([['lockDuration', lockDuration], ['evaluationTimeout', evaluationTimeout]])) {
+    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${JSON.stringify(v)}`, { path: k });
+  }
   // before connecting: a bad --engine is the operator's to fix, at once
   const engines = await workerEngines(allowed);
   const redis = connect(url);
@@ -61,6 +73,7 @@ export async function startQueueWorker(options) {
   async function setUp(runId) {
     const text = await redis.get(specKey(runId));
     if (!text) throw new UnrecoverableError(`${SETTINGS_GONE} run ${runId} has no settings in Redis`);
+    if (text.length > QUEUE_LIMITS.documentBytes) throw new UnrecoverableError(`${INCOMPATIBLE} the run's settings in Redis are larger than ${QUEUE_LIMITS.documentBytes} bytes (a queue worker's limit)`);
     let spec;
     try {
       spec = JSON.parse(text);
@@ -79,25 +92,53 @@ export async function startQueueWorker(options) {
     if (!sameEngine(engine, spec.engine)) {
       throw new UnrecoverableError(`${INCOMPATIBLE} the run uses engine ${oneLine(describeEngine(spec.engine))}, this worker loaded ${describeEngine(engine)}`);
     }
-    const model = validateSkeleton(spec.skeleton);
-    const evaluator = threads > 1
-      ? createPoolEvaluator({ model, simulation: spec.simulation, pool: poolFor(engine) })
-      : createInlineEvaluator(engine, model, spec.simulation);
+    let run;
+    try {
+      run = checkRunSettings(spec);
+    } catch (e) {
+      if (e instanceof SkelevoError) throw new UnrecoverableError(`${INCOMPATIBLE} the run's settings in Redis: ${oneLine(e)}`);
+      throw e;
+    }
+    const { model, simulation } = run;
+    // on the pool's threads whatever --threads says, so that this event loop renews the jobs' locks
+    const evaluator = createPoolEvaluator({ model, simulation, pool: poolFor(engine), evaluationTimeout });
     log(`run ${runId}: ${model.name} on ${engine.name} ${engine.version}`);
     // results go back packed, in the layout the run's settings imply
-    const layout = layoutFor(spec.simulation);
-    return { evaluate: (chromosomes) => evaluator.evaluate(chromosomes), close: () => evaluator.close(), layout };
+    const layout = layoutFor(simulation);
+    return {
+      evaluate: (chromosomes) => {
+        try {
+          checkJobChromosomes(chromosomes, run);
+        } catch (e) {
+          if (e instanceof SkelevoError) throw new UnrecoverableError(`${INCOMPATIBLE} a job of the run: ${oneLine(e)}`);
+          throw e;
+        }
+        return evaluator.evaluate(chromosomes);
+      },
+      close: () => evaluator.close(),
+      layout,
+    };
   }
 
   const runs = createRunCache({ keep: KEEP_RUNS, open: setUp, onClose: (runId) => log(`run ${runId}: closed`) });
 
   const workerConnection = connect(url);
-  const worker = new Worker(QUEUE_NAME, async (job) => runs.use(job.data.runId, async (run) => {
-    const results = await run.evaluate(job.data.chromosomes);
-    const out = new Array(results.length * run.layout.width);
-    results.forEach((r, i) => run.layout.pack(r, out, i * run.layout.width));
-    return out;
-  }), {
+  /** the jobs under way, for close() to wait on */
+  const active = new Set();
+  const worker = new Worker(QUEUE_NAME, async (job) => {
+    const done = runs.use(job.data.runId, async (run) => {
+      const results = await run.evaluate(job.data.chromosomes);
+      const out = new Array(results.length * run.layout.width);
+      results.forEach((r, i) => run.layout.pack(r, out, i * run.layout.width));
+      return out;
+    });
+    active.add(done);
+    try {
+      return await done;
+    } finally {
+      active.delete(done);
+    }
+  }, {
     connection: workerConnection, concurrency, lockDuration, stalledInterval: Math.max(500, Math.floor(lockDuration / 2)),
     // how coordinators with jobSize 'auto' know how many threads are here
     name: workerName(threads),
@@ -109,8 +150,30 @@ export async function startQueueWorker(options) {
 
   return {
     worker,
-    /** Finishes the jobs under way (or hands them back), then stops. */
+    /**
+     * Finishes the jobs under way, waiting at most one evaluation's time
+     * limit; then stops them (their locks lapse, and other workers run them).
+     */
     async close() {
+      await worker.pause(true); // no new job
+      let timer;
+      const late = await Promise.race([
+        Promise.allSettled([...active]).then(() => false),
+        new Promise((resolve) => { timer = setTimeout(() => resolve(true), evaluationTimeout); }),
+      ]);
+      clearTimeout(timer);
+      if (late) {
+        log(`stopping the jobs still under way after ${evaluationTimeout} ms (other workers will run them)`);
+        // BullMQ stops first, without waiting for them or renewing their locks,
+        // so that no job is marked failed for being cut short: its lock lapses,
+        // and another worker runs it. Then the threads stop, ending the evaluations.
+        await worker.close(true).catch(() => {});
+        workerConnection.disconnect();
+        redis.disconnect();
+        await Promise.all([...pools.values()].map((p) => p.close()));
+        await runs.close().catch(() => {});
+        return;
+      }
       await worker.close();
       await runs.close();
       await Promise.all([...pools.values()].map((p) => p.close()));

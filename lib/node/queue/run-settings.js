@@ -1,0 +1,79 @@
+// A run's settings as a queue worker reads them from Redis: written by
+// anyone who can reach that Redis, so checked as a document from outside
+// is, against a queue worker's column of the limits table (lib/limits.js,
+// the studio's numbers). The simulation options must be exactly what a
+// valid run configuration implies (simulationOptions), so every number in
+// them is checked by the same rules as a run's config; the skeleton is
+// validated as a posted one is; and each job's chromosomes are the run's.
+import { validateSkeleton } from '../../skeleton.js';
+import { resolveConfig, simulationOptions } from '../../config.js';
+import { limitsFor, whose } from '../../limits.js';
+import { checkRunLimits } from '../../limit-checks.js';
+import { validateControllerChromosome } from '../../controllers/index.js';
+import { GAIT_MEASURES } from '../../gait-descriptors.js';
+import { ConfigError } from '../../errors.js';
+
+export const QUEUE_LIMITS = limitsFor('queue');
+
+const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain'];
+const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
+/**
+ * The run configuration a run's simulation options come from (those that
+ * only a run has, its population and generations, are not a worker's).
+ * @param {any} sim
+ */
+function configOf(sim) {
+  if (!isObject(sim)) throw new ConfigError('expected an object', { path: 'simulation' });
+  const stray = Object.keys(sim).find((k) => !SIMULATION_KEYS.includes(k));
+  if (stray) throw new ConfigError(`unknown option (known: ${SIMULATION_KEYS.join(', ')})`, { path: `simulation.${stray}` });
+  const { descriptor, controller, perturbTrain, ...config } = sim;
+  if (controller !== undefined) {
+    if (!isObject(controller) || typeof controller.kind !== 'string') throw new ConfigError('expected { kind, settings }', { path: 'simulation.controller' });
+    config.controller = controller.kind;
+    config[controller.kind] = controller.settings;
+  }
+  if (perturbTrain !== undefined) {
+    if (!isObject(perturbTrain)) throw new ConfigError('expected { trials, seed }', { path: 'simulation.perturbTrain' });
+    config.perturbTrain = perturbTrain.trials;
+    config.seed = perturbTrain.seed;
+  }
+  if (descriptor !== undefined && !(Array.isArray(descriptor) && descriptor.length <= 8 && descriptor.every((n) => typeof n === 'string' && Object.hasOwn(GAIT_MEASURES, n)))) {
+    throw new ConfigError('expected at most 8 names of gait measures', { path: 'simulation.descriptor' });
+  }
+  return config;
+}
+
+/**
+ * @param {any} spec  the run's settings, parsed
+ * @returns {{ model: import('../../skeleton.js').SkeletonModel, simulation: object }}
+ * @throws {import('../../errors.js').SkelevoError}  naming the field that is beyond a limit or wrong
+ */
+export function checkRunSettings(spec) {
+  const model = validateSkeleton(spec.skeleton, { path: 'skeleton', limits: QUEUE_LIMITS });
+  const config = resolveConfig(configOf(spec.simulation), { limits: QUEUE_LIMITS, run: false });
+  checkRunLimits(model, config, { limits: QUEUE_LIMITS, run: false });
+  const { descriptor, ...given } = spec.simulation;
+  const { descriptor: _d, ...implied } = simulationOptions(config);
+  if (JSON.stringify(given) !== JSON.stringify(implied)) {
+    throw new ConfigError('expected the simulation options of a run configuration (each option once, as skelevo writes them)', { path: 'simulation' });
+  }
+  return { model, simulation: spec.simulation };
+}
+
+/**
+ * A job's chromosomes, checked against its run: no more than a queue
+ * worker evaluates in one job, each one the run's controller's genes.
+ * @param {unknown} chromosomes
+ * @param {{ model: import('../../skeleton.js').SkeletonModel, simulation: any }} run
+ */
+export function checkJobChromosomes(chromosomes, { model, simulation }) {
+  if (!Array.isArray(chromosomes) || chromosomes.length === 0) throw new ConfigError('expected a list of chromosomes', { path: 'chromosomes' });
+  const limit = QUEUE_LIMITS.populationSize;
+  if (chromosomes.length > limit) throw new ConfigError(`expected at most ${limit} individuals in one job (${whose(QUEUE_LIMITS)}), found ${chromosomes.length}`, { path: 'chromosomes' });
+  const steps = simulation.maxSteps * Math.max(1, simulation.perturbTrain?.trials ?? 0) * (simulation.terrainSamples ?? 1) * chromosomes.length;
+  if (steps > QUEUE_LIMITS.stepsPerGeneration) {
+    throw new ConfigError(`expected at most ${QUEUE_LIMITS.stepsPerGeneration} steps in one job (${whose(QUEUE_LIMITS)}), found ${steps}`, { path: 'chromosomes' });
+  }
+  chromosomes.forEach((c, i) => validateControllerChromosome(c, model, simulation.controller, { path: `chromosomes[${i}]` }));
+}
