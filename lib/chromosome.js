@@ -3,6 +3,7 @@
 // values round-trip through JSON exactly.
 import { GENES, GENES_PER_JOINT, geneAt, sampleGene, isValidGene } from './genes.js';
 import { ChromosomeError } from './errors.js';
+import { brief } from './brief.js';
 
 /**
  * @param {number} jointCount
@@ -45,7 +46,7 @@ export function validateGenes(chromosome, genes, { file, path = 'chromosome' } =
     const g = genes[i];
     if (!isValidGene(g, v)) {
       const kind = g.kind === 'real' ? 'a number' : 'an integer';
-      throw new ChromosomeError(`${g.name}: expected ${kind} in [${g.min}, ${g.max}], found ${JSON.stringify(v)}`, { file, path: `${path}[${i}]` });
+      throw new ChromosomeError(`${g.name}: expected ${kind} in [${g.min}, ${g.max}], found ${brief(v)}`, { file, path: `${path}[${i}]` });
     }
   });
   return chromosome;
@@ -72,7 +73,7 @@ export function validateChromosome(chromosome, jointCount, { file, path = 'chrom
     if (!isValidGene(g, v)) {
       const kind = g.kind === 'real' ? 'a number' : 'an integer';
       throw new ChromosomeError(
-        `joint ${Math.floor(i / GENES_PER_JOINT)} ${g.name}: expected ${kind} in [${g.min}, ${g.max}], found ${JSON.stringify(v)}`,
+        `joint ${Math.floor(i / GENES_PER_JOINT)} ${g.name}: expected ${kind} in [${g.min}, ${g.max}], found ${brief(v)}`,
         { file, path: `${path}[${i}]` });
     }
   });

@@ -24,9 +24,14 @@ export class SkelevoError extends Error {
     return /** @type {typeof SkelevoError} */ (this.constructor).exitCode;
   }
 
-  /** `file: path: message`, the one line a user sees. */
+  /**
+   * `file: path: message`, the one line a user sees. A path is a document's
+   * field names, which may be of any length: the line shows its first 120
+   * characters.
+   */
   toString() {
-    return [this.file, this.path, this.message].filter(Boolean).join(': ');
+    const path = this.path && this.path.length > 120 ? `${this.path.slice(0, 119)}…` : this.path;
+    return [this.file, path, this.message].filter(Boolean).join(': ');
   }
 }
 

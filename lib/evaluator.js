@@ -9,6 +9,7 @@
 import { simulate } from './simulate.js';
 import { failedTerms } from './fitness/index.js';
 import { ConfigError, EngineError } from './errors.js';
+import { brief } from './brief.js';
 
 /**
  * @typedef {object} EvaluationResult
@@ -95,7 +96,7 @@ const pick = ({ fitness, steps, goalReached, headTouched, failed, descriptor }) 
  */
 export function createInlineEvaluator(engine, model, simulationOptions, { retries = DEFAULT_RETRIES } = {}) {
   const problem = retriesProblem(retries);
-  if (problem) throw new ConfigError(`${problem}, found ${JSON.stringify(retries)}`, { path: 'retries' });
+  if (problem) throw new ConfigError(`${problem}, found ${brief(retries)}`, { path: 'retries' });
   const evaluateOne = (c, index) => {
     let error;
     for (let run = 0; run <= retries; run++) {

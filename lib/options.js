@@ -4,6 +4,7 @@
 // the default, as spreading optional values produces), and an unknown key
 // is an error, so that a misspelt option is never silently ignored.
 import { ConfigError } from './errors.js';
+import { brief, briefKey } from './brief.js';
 
 /** A rule returns null for a good value, else what was expected. */
 /** @typedef {(value: unknown) => string | null} Rule */
@@ -39,10 +40,10 @@ export function checkOptions(rules, defaults, options, { required = [], prefix =
   for (const [k, v] of Object.entries(options ?? {})) {
     // own keys only: a document's "__proto__" or "constructor" is an unknown option, not Object's
     const rule = Object.hasOwn(rules, k) ? rules[k] : undefined;
-    if (!rule) throw new ErrorClass(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + k, file });
+    if (!rule) throw new ErrorClass(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + briefKey(k), file });
     if (v === undefined) continue;
     const err = rule(v);
-    if (err) throw new ErrorClass(`${err}, found ${JSON.stringify(v)}`, { path: prefix + k, file });
+    if (err) throw new ErrorClass(`${err}, found ${brief(v)}`, { path: prefix + briefKey(k), file });
     out[k] = v;
   }
   for (const k of required) {
@@ -64,6 +65,6 @@ export function refuseUnknown(options, known, { prefix = '', ErrorClass = Config
     throw new ErrorClass(`expected an options object, found ${options === null ? 'null' : Array.isArray(options) ? 'an array' : typeof options}`, { path: prefix.replace(/\.$/, '') || 'options' });
   }
   for (const k of Object.keys(options)) {
-    if (!known.includes(k)) throw new ErrorClass(`unknown option (known: ${known.join(', ')})`, { path: prefix + k });
+    if (!known.includes(k)) throw new ErrorClass(`unknown option (known: ${known.join(', ')})`, { path: prefix + briefKey(k) });
   }
 }

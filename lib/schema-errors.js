@@ -1,5 +1,6 @@
 // Turns an ajv error into the one line a user reads: a field path in
 // JavaScript notation (`bones[3].width`) and what was expected versus found.
+import { brief, briefKey } from './brief.js';
 
 /**
  * One error of a compiled JSON Schema validator (the fields of ajv's
@@ -19,7 +20,7 @@
 
 /** `/bones/3/width` → `bones[3].width` */
 export function pointerToPath(pointer) {
-  return pointer.split('/').slice(1).map((s) => s.replace(/~1/g, '/').replace(/~0/g, '~'))
+  return pointer.split('/').slice(1).map((s) => briefKey(s.replace(/~1/g, '/').replace(/~0/g, '~')))
     .reduce((acc, seg) => (/^\d+$/.test(seg) ? `${acc}[${seg}]` : acc ? `${acc}.${seg}` : seg), '');
 }
 
@@ -28,7 +29,7 @@ function found(value) {
   if (value === null) return 'null';
   if (Array.isArray(value)) return `an array of ${value.length}`;
   if (typeof value === 'object') return 'an object';
-  return `${typeof value} ${JSON.stringify(value)}`;
+  return `${typeof value} ${brief(value)}`;
 }
 
 function valueAt(doc, pointer) {
@@ -48,10 +49,10 @@ export function describeSchemaError(e, doc) {
   const join = (p, k) => (p ? `${p}.${k}` : k);
   switch (e.keyword) {
     case 'required':
-      return { path: join(path, e.params.missingProperty), message: 'required field is missing' };
+      return { path: join(path, briefKey(e.params.missingProperty)), message: 'required field is missing' };
     case 'additionalProperties':
       return {
-        path: join(path, e.params.additionalProperty),
+        path: join(path, briefKey(e.params.additionalProperty)),
         message: e.params.suggestion ? `unknown field (did you mean "${e.params.suggestion}"?)` : 'unknown field (check its spelling)',
       };
     case 'type':

@@ -8,6 +8,7 @@
 import { TERMS, uprightness, termContext, climbHeight } from './fitness/terms.js';
 import { terrainFor, checkTerrainSamples } from './terrain/model.js';
 import { ConfigError } from './errors.js';
+import { brief } from './brief.js';
 
 /**
  * @typedef {object} Task
@@ -62,7 +63,7 @@ export const TASK_NAMES = Object.freeze(Object.keys(TASKS));
  */
 export function resolveTask(name = 'distance', { file } = {}) {
   const t = Object.hasOwn(TASKS, name) ? TASKS[name] : undefined;
-  if (!t) throw new ConfigError(`expected one of ${TASK_NAMES.map((k) => JSON.stringify(k)).join(', ')}, found ${JSON.stringify(name)}`, { path: 'task', file });
+  if (!t) throw new ConfigError(`expected one of ${TASK_NAMES.map((k) => JSON.stringify(k)).join(', ')}, found ${brief(name)}`, { path: 'task', file });
   return t;
 }
 

@@ -1,6 +1,7 @@
 // Property-based and fuzz tests (fast-check): random valid creatures never
 // crash the simulation; random invalid documents are always rejected with
-// a validation error, never a crash.
+// a validation error, never a crash; and a share of `npm run fuzz`'s
+// documents of every kind (test/support/fuzz-documents.js) each get one line.
 import { describe, it, expect, beforeAll } from 'vitest';
 import fc from 'fast-check';
 import { validateSkeleton } from '../lib/skeleton.js';
@@ -11,8 +12,9 @@ import { parseEliteDocument, createEliteDocument } from '../lib/elite.js';
 import { resolveConfig } from '../lib/config.js';
 import { SkeletonError, SkelevoError } from '../lib/errors.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
+import { KINDS, baseDocuments, fuzzKind } from './support/fuzz-documents.js';
 
-export const FUZZ_RUNS = { creatures: 150, invalidSkeletons: 600, invalidElites: 300 };
+export const FUZZ_RUNS = { creatures: 150, invalidSkeletons: 600, invalidElites: 300, perKind: 400 };
 
 /** A random valid skeleton: a torso, children jointed at random points on random parents, lifted clear of the ground. */
 const skeletonArb = fc.record({
@@ -153,4 +155,19 @@ describe('fuzz: validation', () => {
     }), { numRuns: FUZZ_RUNS.invalidElites, seed: 13 });
     expect(rejected).toBeGreaterThan(FUZZ_RUNS.invalidElites * 0.7);
   });
+});
+
+// npm run fuzz runs 10^5 of each kind, watched for hangs; here a share of
+// them, with another seed each time the share is changed.
+describe('fuzz: documents of every kind skelevo reads', () => {
+  let bases;
+  beforeAll(async () => { bases = await baseDocuments(); }, 60_000);
+
+  it.each(KINDS)(`answers ${FUZZ_RUNS.perKind} broken %s documents with a value or one line of skelevo's, never a crash`, (kind) => {
+    const t = fuzzKind({ kind, bases: bases[kind], to: FUZZ_RUNS.perKind, seed: 2026 });
+    expect(t.crashes).toEqual([]);
+    expect(t.bad).toEqual([]);
+    expect(t.refused).toBeGreaterThan(FUZZ_RUNS.perKind * 0.5); // the generator really breaks documents
+    expect(t.accepted).toBeGreaterThan(0); // and reaches the checks behind the first
+  }, 60_000);
 });

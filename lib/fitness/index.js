@@ -10,6 +10,7 @@ import { composeProfile } from './compose.js';
 import { TERMS } from './terms.js';
 import { ConfigError } from '../errors.js';
 import { withTask } from '../tasks.js';
+import { brief } from '../brief.js';
 
 export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, composeProfile, TERMS };
 export { TASKS, TASK_NAMES, withTask } from '../tasks.js';
@@ -72,20 +73,20 @@ export function resolveProfile(spec = 'report', { file } = {}) {
   if (typeof spec === 'object' && spec !== null && composed.has(spec)) return composed.get(spec);
   if (typeof spec === 'string') {
     if (Object.hasOwn(PROFILES, spec)) return PROFILES[spec];
-    throw new ConfigError(`expected one of ${Object.keys(PROFILES).map((k) => JSON.stringify(k)).join(', ')} or a profile definition { name, terms }, found ${JSON.stringify(spec)}`, { path: 'fitness', file });
+    throw new ConfigError(`expected one of ${Object.keys(PROFILES).map((k) => JSON.stringify(k)).join(', ')} or a profile definition { name, terms }, found ${brief(spec)}`, { path: 'fitness', file });
   }
   if (spec === null || typeof spec !== 'object' || Array.isArray(spec)) {
-    throw new ConfigError(`expected a profile name or { name, terms }, found ${JSON.stringify(spec)}`, { path: 'fitness', file });
+    throw new ConfigError(`expected a profile name or { name, terms }, found ${brief(spec)}`, { path: 'fitness', file });
   }
   const { name, terms, endWhenFallen, ...rest } = /** @type {any} */ (spec);
   const extra = Object.keys(rest)[0];
   if (extra) throw new ConfigError('unknown field (known: name, terms, endWhenFallen)', { path: `fitness.${extra}`, file });
   if (typeof name !== 'string' || !name || Object.hasOwn(PROFILES, name)) {
-    throw new ConfigError(`expected a name of your own (not ${Object.keys(PROFILES).join(' or ')}), found ${JSON.stringify(name)}`, { path: 'fitness.name', file });
+    throw new ConfigError(`expected a name of your own (not ${Object.keys(PROFILES).join(' or ')}), found ${brief(name)}`, { path: 'fitness.name', file });
   }
   if (terms === null || typeof terms !== 'object' || Array.isArray(terms)) throw new ConfigError('expected { term: weight }', { path: 'fitness.terms', file });
   for (const [t, w] of Object.entries(terms)) {
-    if (!(typeof w === 'number' && Number.isFinite(w) && w >= 0)) throw new ConfigError(`expected a weight >= 0, found ${JSON.stringify(w)}`, { path: `fitness.terms.${t}`, file });
+    if (!(typeof w === 'number' && Number.isFinite(w) && w >= 0)) throw new ConfigError(`expected a weight >= 0, found ${brief(w)}`, { path: `fitness.terms.${t}`, file });
   }
   if (endWhenFallen !== undefined && typeof endWhenFallen !== 'boolean') throw new ConfigError('expected true or false', { path: 'fitness.endWhenFallen', file });
   try {

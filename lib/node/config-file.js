@@ -12,7 +12,17 @@ import { ConfigError } from '../errors.js';
  * @returns {Partial<import('../config.js').RunConfig>}
  */
 export function readConfigFile(file) {
-  const doc = /** @type {any} */ (readJsonFile(file));
+  return parseConfigDocument(readJsonFile(file), { file });
+}
+
+/**
+ * A settings document as readConfigFile checks it.
+ * @param {unknown} value
+ * @param {{ file?: string }} [where]
+ * @returns {Partial<import('../config.js').RunConfig>}
+ */
+export function parseConfigDocument(value, { file } = {}) {
+  const doc = /** @type {any} */ (value);
   if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) throw new ConfigError('expected a settings object', { file });
   const settings = 'config' in doc && typeof doc.config === 'object' ? doc.config : doc;
   checkDocument('config', settings, { file, ErrorClass: ConfigError });

@@ -52,7 +52,17 @@ export function readTextFile(file, { maxBytes = LIBRARY_LIMITS.documentBytes } =
  * @returns {unknown}
  */
 export function readJsonFile(file, { maxBytes } = {}) {
-  const text = readTextFile(file, { maxBytes });
+  return parseJson(readTextFile(file, { maxBytes }), { file });
+}
+
+/**
+ * JSON text as readJsonFile parses it, with the same one-line error naming
+ * where it breaks.
+ * @param {string} text
+ * @param {{ file?: string }} [where]
+ * @returns {unknown}
+ */
+export function parseJson(text, { file } = {}) {
   if (text.trim() === '') throw new FileFormatError('is empty, expected JSON', { file });
   try {
     return JSON.parse(text);

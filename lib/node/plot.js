@@ -10,6 +10,7 @@ import { resolveConfig } from '../config.js';
 import { resolveScoring, DEFAULT_FITNESS_WEIGHTS } from '../fitness/index.js';
 import { refuseUnknown } from '../options.js';
 import { FileFormatError } from '../errors.js';
+import { brief } from '../brief.js';
 
 /**
  * Reads generations.jsonl. A torn last line (a run killed mid-write) is
@@ -21,7 +22,7 @@ export function readGenerations(file) {
   const out = readJsonLines(file, { missing: 'error' }).values;
   out.forEach((g, i) => {
     for (const k of ['generation', 'best', 'mean', 'worst', 'elite']) {
-      if (typeof g?.[k] !== 'number') throw new FileFormatError(`line ${i + 1}: expected a number, found ${JSON.stringify(g?.[k])}`, { file, path: k });
+      if (typeof g?.[k] !== 'number') throw new FileFormatError(`line ${i + 1}: expected a number, found ${brief(g?.[k])}`, { file, path: k });
     }
   });
   if (out.length === 0) throw new FileFormatError('holds no generations', { file });

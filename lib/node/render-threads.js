@@ -13,6 +13,7 @@
 import { Piscina } from 'piscina';
 import { availableParallelism } from 'node:os';
 import { ConfigError } from '../errors.js';
+import { brief } from '../brief.js';
 
 const WORKER = new URL('./render-worker.js', import.meta.url).href;
 
@@ -39,7 +40,7 @@ export function renderThreads(threads, frames, width, height) {
   if (threads === undefined || threads === 'auto') {
     return frames * width * height < THREADS_FROM_PIXELS ? 1 : Math.max(1, Math.min(availableParallelism(), Math.floor(frames / MIN_CHUNK)));
   }
-  if (!Number.isInteger(threads) || threads < 1 || threads > 64) throw new ConfigError(`expected an integer in [1, 64] or "auto", found ${JSON.stringify(threads)}`, { path: 'threads' });
+  if (!Number.isInteger(threads) || threads < 1 || threads > 64) throw new ConfigError(`expected an integer in [1, 64] or "auto", found ${brief(threads)}`, { path: 'threads' });
   return threads;
 }
 

@@ -74,7 +74,18 @@ export function readCheckpoint(dir) {
   if (!existsSync(file)) {
     throw new SkelevoError(`no checkpoint.json: nothing to resume (was the run started by skelevo ${VERSION.split('.')[0]}.x, and did it finish a generation?)`, { file: dir });
   }
-  const doc = /** @type {any} */ (checkDocument('checkpoint', readJsonFile(file), { file }));
+  return parseCheckpoint(readJsonFile(file), { file });
+}
+
+/**
+ * Checks a checkpoint document as resume reads it: its schema and hash, its
+ * skeleton and config within the limits, its state against them and against
+ * itself, and the optimizer's restore of it.
+ * @param {unknown} value
+ * @param {{ file?: string }} [where]
+ */
+export function parseCheckpoint(value, { file } = {}) {
+  const doc = /** @type {any} */ (checkDocument('checkpoint', value, { file }));
   verifyCheckpointContent(doc, file);
   // Version 1 called the GA's score `fitness`; the numbers are the same.
   if (doc.version === 1) {

@@ -6,6 +6,7 @@
 // and multi-worker tests possible on small machines, hence the floor of 8.
 import { availableParallelism } from 'node:os';
 import { ConfigError } from '../errors.js';
+import { brief } from '../brief.js';
 
 export const WORKER_FLOOR = 8;
 
@@ -20,7 +21,7 @@ export function maxWorkers(cores = availableParallelism()) {
  * @returns {number}
  */
 export function checkWorkers(workers, path = 'workers') {
-  if (typeof workers !== 'number' || !Number.isInteger(workers) || workers < 1) throw new ConfigError(`expected an integer >= 1, found ${JSON.stringify(workers)}`, { path });
+  if (typeof workers !== 'number' || !Number.isInteger(workers) || workers < 1) throw new ConfigError(`expected an integer >= 1, found ${brief(workers)}`, { path });
   const cores = availableParallelism();
   if (workers > maxWorkers(cores)) {
     throw new ConfigError(`expected at most ${maxWorkers(cores)} worker threads on this machine (the larger of ${WORKER_FLOOR} and its ${cores} cores: `
@@ -37,7 +38,7 @@ export function checkWorkers(workers, path = 'workers') {
  */
 export function checkWorkersOption(workers, path = 'workers') {
   if (workers === undefined || workers === 'auto') return 'auto';
-  if (typeof workers === 'string') throw new ConfigError(`expected an integer >= 1 or "auto", found ${JSON.stringify(workers)}`, { path });
+  if (typeof workers === 'string') throw new ConfigError(`expected an integer >= 1 or "auto", found ${brief(workers)}`, { path });
   return checkWorkers(workers, path);
 }
 

@@ -59,9 +59,12 @@ export const CMAES_DEFAULTS = Object.freeze({
   elitist: false,
 });
 
+/** The largest population (λ) of a run or of a saved state. */
+const MAX_POPULATION = 100_000;
+
 /** Rules for the settings (shared with the run configuration). */
 export const CMAES_RULES = Object.freeze({
-  populationSize: integerIn(2, 100_000),
+  populationSize: integerIn(2, MAX_POPULATION),
   sigma0: numberIn(0, BOX, { openMin: true }),
   restarts: integerIn(0, 1000),
   populationGrowth: numberIn(1, 100),
@@ -184,16 +187,34 @@ export function resolveCmaesSettings(settings, { prefix = '', file } = {}) {
 const matrix = (v, n) => Array.isArray(v) && v.length === n && v.every((row) => Array.isArray(row) && row.length === n && row.every(Number.isFinite));
 const vector = (v, n) => Array.isArray(v) && v.length === n && v.every(Number.isFinite);
 
+/**
+ * Whether a finite n × n matrix can be a saved covariance: what the
+ * decomposition needs to be handed (a damaged one made ml-matrix's throw).
+ */
+function covariance(C, n) {
+  for (let i = 0; i < n; i++) {
+    if (!(C[i][i] > 0 && C[i][i] <= 1e100)) return false;
+    for (let j = 0; j < i; j++) {
+      // within rounding of symmetric, and of a correlation in [-1, 1]
+      const scale = Math.sqrt(C[i][i] * C[j][j]);
+      if (Math.abs(C[i][j] - C[j][i]) > 1e-9 * scale || Math.abs(C[i][j]) > scale * (1 + 1e-9)) return false;
+    }
+  }
+  return true;
+}
+
 /** Throws a ConfigError naming the first malformed field of a saved state. */
 function checkState(s, n) {
   const bad = (path, what) => { throw new ConfigError(`expected ${what}`, { path: `state.${path}` }); };
   for (const k of ['generation', 'evaluations', 'restart', 'runGeneration', 'runBestGeneration', 'flat']) {
     if (!Number.isInteger(s[k]) || s[k] < 0) bad(k, 'an integer >= 0');
   }
-  if (!Number.isInteger(s.lambda) || s.lambda < 2) bad('lambda', 'an integer >= 2');
+  // IPOP restarts grow λ past the first population's bound; the run's limits (lib/limits.js) bound it too
+  if (!Number.isInteger(s.lambda) || s.lambda < 2 || s.lambda > 100 * MAX_POPULATION) bad('lambda', `an integer in [2, ${100 * MAX_POPULATION}]`);
   for (const k of ['mean', 'pc', 'ps']) if (!vector(s[k], n)) bad(k, `${n} numbers`);
   if (!matrix(s.C, n)) bad('C', `a ${n} × ${n} matrix`);
-  if (!(s.sigma > 0 && Number.isFinite(s.sigma))) bad('sigma', 'a number > 0');
+  if (!covariance(s.C, n)) bad('C', 'a covariance matrix (symmetric, a positive diagonal, each |C[i][j]| at most √(C[i][i] C[j][j]), every entry at most 1e100)');
+  if (!(s.sigma > 0 && s.sigma <= 1e100)) bad('sigma', 'a number in (0, 1e100]');
   if (!Array.isArray(s.history) || !s.history.every(Number.isFinite)) bad('history', 'an array of numbers');
   if (s.runBest !== null && !Number.isFinite(s.runBest)) bad('runBest', 'a number or null');
   if (s.runBestX !== null && s.runBestX !== undefined && !vector(s.runBestX, n)) bad('runBestX', `null or ${n} numbers`);

@@ -13,6 +13,7 @@
 import { ConfigError } from '../errors.js';
 import { GENE, GENES_PER_JOINT } from '../genes.js';
 import { GAIT_MEASURES } from '../gait-descriptors.js';
+import { brief } from '../brief.js';
 
 /**
  * @typedef {object} Measure
@@ -89,17 +90,17 @@ export function resolveDescriptorSpec(spec, { prefix = 'descriptor', file } = {}
   if (!Array.isArray(names) || names.length === 0 || names.length > 8) fail('.names', 'expected 1 to 8 measure names');
   names.forEach((name, k) => {
     if (typeof name !== 'string' || !MEASURES[name]) {
-      fail(`.names[${k}]`, `unknown measure ${JSON.stringify(name)} (known: ${Object.keys(MEASURES).join(', ')})`);
+      fail(`.names[${k}]`, `unknown measure ${brief(name)} (known: ${Object.keys(MEASURES).join(', ')})`);
     }
   });
   const ranges = s.ranges ?? names.map((name) => MEASURES[name].range);
   if (!Array.isArray(ranges) || ranges.length !== names.length) fail('.ranges', `expected ${names.length} ranges, one per name`);
   ranges.forEach((r, k) => {
-    if (!Array.isArray(r) || r.length !== 2 || !r.every(Number.isFinite) || !(r[0] < r[1])) fail(`.ranges[${k}]`, `expected [low, high] with low < high, found ${JSON.stringify(r)}`);
+    if (!Array.isArray(r) || r.length !== 2 || !r.every(Number.isFinite) || !(r[0] < r[1])) fail(`.ranges[${k}]`, `expected [low, high] with low < high, found ${brief(r)}`);
   });
   const { bins } = s;
   if (!Array.isArray(bins) || bins.length !== names.length) fail('.bins', `expected ${names.length} bin counts, one per name`);
-  bins.forEach((b, k) => { if (!Number.isInteger(b) || b < 1 || b > 10_000) fail(`.bins[${k}]`, `expected an integer in [1, 10000], found ${JSON.stringify(b)}`); });
+  bins.forEach((b, k) => { if (!Number.isInteger(b) || b < 1 || b > 10_000) fail(`.bins[${k}]`, `expected an integer in [1, 10000], found ${brief(b)}`); });
   const cells = bins.reduce((a, b) => a * b, 1);
   if (cells > MAX_CELLS) fail('.bins', `expected at most ${MAX_CELLS} cells in all, found ${cells}`);
   return { names: names.slice(), ranges: ranges.map((r) => [r[0], r[1]]), bins: bins.slice() };

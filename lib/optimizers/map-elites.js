@@ -101,12 +101,17 @@ export function createMapElites(options) {
   const random = o.random ?? createRandom(o.seed);
   const describe = o.describe;
   const state = o.state;
+  const cells = settings.descriptor.bins.reduce((a, b) => a * b, 1);
   if (state) {
     if (!Number.isInteger(state.generation) || !Number.isInteger(state.evaluations) || !Array.isArray(state.archive?.cells) || !Array.isArray(state.best)) {
       throw new ConfigError('expected a MAP-Elites state { generation, evaluations, archive: { cells }, best }', { path: 'state' });
     }
     state.archive.cells.forEach((c, k) => {
-      if (!Array.isArray(c.genotype) || c.genotype.length !== n) throw new ConfigError(`expected ${n} numbers`, { path: `state.archive.cells[${k}].genotype` });
+      if (c === null || typeof c !== 'object') throw new ConfigError('expected a cell { index, genotype, … }', { path: `state.archive.cells[${k}]` });
+      if (!Array.isArray(c.genotype) || c.genotype.length !== n || !c.genotype.every(Number.isFinite)) throw new ConfigError(`expected ${n} numbers`, { path: `state.archive.cells[${k}].genotype` });
+      if (!Number.isInteger(c.index) || c.index < 0 || c.index >= cells) throw new ConfigError(`expected a cell index in [0, ${cells - 1}]`, { path: `state.archive.cells[${k}].index` });
+      if (typeof c.score !== 'number' || Number.isNaN(c.score)) throw new ConfigError('expected a number', { path: `state.archive.cells[${k}].score` });
+      if (!Array.isArray(c.chromosome) || !Array.isArray(c.descriptor)) throw new ConfigError('expected a cell { index, descriptor, chromosome, genotype, score, generation }', { path: `state.archive.cells[${k}]` });
     });
   }
   const archive = createGridArchive(settings.descriptor, { state: state?.archive });

@@ -4,6 +4,7 @@
 import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from './index.js';
 import { bodyLength, startOverlap, validateSkeleton } from '../skeleton.js';
 import { SkeletonError, ConfigError } from '../errors.js';
+import { brief } from '../brief.js';
 
 /** Seeds kept per model: a run uses a handful; replays on unseen seeds add one each. */
 const KEPT = 64;
@@ -84,7 +85,7 @@ export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
   const current = doc.world?.terrain ?? { kind: 'flat' };
   const k = kind ?? current.kind;
   if (!TERRAIN_KINDS.includes(k)) {
-    throw new ConfigError(`expected one of ${TERRAIN_KINDS.join(', ')}, found ${JSON.stringify(k)}`, { path: 'terrain' });
+    throw new ConfigError(`expected one of ${TERRAIN_KINDS.join(', ')}, found ${brief(k)}`, { path: 'terrain' });
   }
   if (k === 'polyline' && current.kind !== 'polyline') {
     throw new ConfigError('a polyline is the user\'s own points: give it in the skeleton\'s world.terrain ({ "kind": "polyline", "points": [[x, y], …] })', { path: 'terrain' });
@@ -93,7 +94,7 @@ export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
     throw new ConfigError(`${k === 'flat' ? 'flat ground' : 'a polyline'} has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
   }
   if (seed !== undefined && (!Number.isSafeInteger(seed) || seed < 0 || seed > 0xffffffff)) {
-    throw new ConfigError(`expected an integer in [0, 4294967295], found ${seed}`, { path: 'terrainSeed' });
+    throw new ConfigError(`expected an integer in [0, 4294967295], found ${brief(seed)}`, { path: 'terrainSeed' });
   }
   if (k === 'flat' && current.kind === 'flat') return model;
   const terrain = k === current.kind ? { ...current } : { kind: k };

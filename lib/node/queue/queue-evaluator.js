@@ -21,6 +21,7 @@ import { layoutFor } from '../result-packing.js';
 import { failedTerms } from '../../fitness/index.js';
 import { EngineError, ConfigError } from '../../errors.js';
 import { VERSION } from '../../version.js';
+import { brief } from '../../brief.js';
 
 export { QUEUE_DEFAULTS };
 
@@ -37,7 +38,7 @@ function checkTuning(tuning) {
     if (!Object.hasOwn(MIN, k)) throw new ConfigError(`unknown queue setting (known: ${Object.keys(MIN).join(', ')})`, { path: `queueTuning.${k}` });
     if (k === 'jobSize' && v === 'auto') { o[k] = v; continue; }
     if (!Number.isSafeInteger(v) || v < MIN[k]) {
-      throw new ConfigError(`expected an integer >= ${MIN[k]}${k === 'jobSize' ? ' or "auto"' : ''}, found ${JSON.stringify(v)}`, { path: `queueTuning.${k}` });
+      throw new ConfigError(`expected an integer >= ${MIN[k]}${k === 'jobSize' ? ' or "auto"' : ''}, found ${brief(v)}`, { path: `queueTuning.${k}` });
     }
     o[k] = v;
   }

@@ -24,6 +24,7 @@ import { checkRunSettings, checkJobChromosomes, QUEUE_LIMITS } from './run-setti
 import { createWorkerPool } from '../worker-pool.js';
 import { workerName } from './job-size.js';
 import { VERSION } from '../../version.js';
+import { brief } from '../../brief.js';
 
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
 const KEEP_RUNS = 4;
@@ -49,7 +50,7 @@ export async function startQueueWorker(options) {
     evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {},
   } = options;
   for (const [k, v] of /** @type {[string, number][]} */ ([['lockDuration', lockDuration], ['evaluationTimeout', evaluationTimeout]])) {
-    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${JSON.stringify(v)}`, { path: k });
+    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${brief(v)}`, { path: k });
   }
   // before connecting: a bad --engine is the operator's to fix, at once
   const engines = await workerEngines(allowed);

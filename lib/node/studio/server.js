@@ -10,9 +10,6 @@ import { readFileSync, statSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
-import { withTerrain } from '../../terrain/model.js';
-import { SEEDED_KINDS } from '../../terrain/index.js';
-import { checkRunGround } from '../../tasks.js';
 import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
@@ -22,8 +19,10 @@ import { LIBRARY_LIMITS } from '../../limits.js';
 import { refuseUnknown } from '../../options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
-import { studioSkeleton, studioConfig, checkStudioRun, parseStudioElite, STUDIO_LIMITS } from './limits.js';
+import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
+import { checkRunRequest } from './run-request.js';
 import { HttpError } from './http-error.js';
+import { brief } from '../../brief.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
@@ -80,31 +79,6 @@ async function readBody(req) {
 }
 
 /**
- * Run options from the page, checked as strictly as the CLI's. `terrain` and
- * `terrainSeed` are the CLI's --terrain and --terrain-seed: they set the
- * skeleton's ground (a seed only where the kind has one).
- */
-function runOptions(o) {
-  if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
-  const { workers, terrain, terrainSeed, ...config } = o;
-  if (workers !== undefined) {
-    throw new SkelevoError('the studio\'s runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own', { path: 'options.workers' });
-  }
-  return { config: studioConfig(config), terrain: terrain === '' ? undefined : terrain, terrainSeed };
-}
-
-/** The posted skeleton on the ground the options ask for. */
-function onTerrain(model, { terrain, terrainSeed }) {
-  const kind = terrain ?? model.world.terrain.kind;
-  try {
-    return withTerrain(model, { kind: terrain, seed: SEEDED_KINDS.includes(kind) ? terrainSeed : undefined }, { limits: STUDIO_LIMITS });
-  } catch (e) {
-    if (e instanceof SkelevoError && (e.path === 'terrain' || e.path === 'terrainSeed')) e.path = `options.${e.path}`;
-    throw e;
-  }
-}
-
-/**
  * @param {object} [options]
  * @param {number} [options.port]  0 picks a free port
  * @param {string} [options.runsDir]  where studio runs are written (ordinary run directories)
@@ -126,10 +100,10 @@ export async function startStudio(options = {}) {
   } = options;
   if (workers !== undefined) checkWorkers(workers, 'workers');
   if (maxRuns !== undefined && !(Number.isInteger(maxRuns) && maxRuns >= 1 && maxRuns <= maxWorkers())) {
-    throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${JSON.stringify(maxRuns)}`, { path: 'maxRuns' });
+    throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${brief(maxRuns)}`, { path: 'maxRuns' });
   }
   for (const [k, v] of /** @type {[string, number][]} */ ([['requestTimeout', requestTimeout], ['headersTimeout', headersTimeout]])) {
-    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${JSON.stringify(v)}`, { path: k });
+    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${brief(v)}`, { path: k });
   }
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
@@ -166,13 +140,8 @@ export async function startStudio(options = {}) {
     },
     'GET /api/runs': () => ({ runsDir, runs: runs.list() }),
     'POST /api/runs': async (req) => {
-      const body = await readBody(req);
-      const model = studioSkeleton(body?.skeleton);
-      const { config, ...ground } = runOptions(body?.options ?? {});
-      const onGround = onTerrain(model, ground);
-      checkRunGround(onGround, config);
-      checkStudioRun(onGround, config);
-      return runs.start(onGround, config);
+      const { model, config } = checkRunRequest(await readBody(req));
+      return runs.start(model, config);
     },
   };
 
