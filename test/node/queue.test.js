@@ -72,6 +72,42 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
   }
   const stop = async (children) => Promise.all(children.map((c) => new Promise((r) => { c.on('exit', r); c.kill('SIGTERM'); })));
 
+  /**
+   * What anyone who can write to Redis could do: store run settings of their
+   * own and queue a job for them. fn gets `crafted(settings, chromosomes)`,
+   * which resolves with null once a worker has evaluated the job, or with why
+   * it failed.
+   */
+  async function withCraftedRuns(fn) {
+    const redis = new IORedis(url);
+    const queue = new Queue(QUEUE_NAME, { connection: redis });
+    const eventsConnection = new IORedis(url, { maxRetriesPerRequest: null });
+    const events = new QueueEvents(QUEUE_NAME, { connection: eventsConnection });
+    await events.waitUntilReady();
+    const crafted = async (settings, chromosomes) => {
+      const runId = `crafted-${randomUUID()}`;
+      await redis.set(specKey(runId), JSON.stringify(settings), 'EX', 60);
+      const job = await queue.add(`${runId}-0-0`, { runId, chromosomes }, { attempts: 1 });
+      try {
+        await job.waitUntilFinished(events, 60_000);
+        return null;
+      } catch (e) {
+        return String(e.message);
+      } finally {
+        await redis.del(specKey(runId));
+        await job.remove().catch(() => {});
+      }
+    };
+    try {
+      return await fn(crafted);
+    } finally {
+      await events.close();
+      await queue.close();
+      eventsConnection.disconnect();
+      redis.disconnect();
+    }
+  }
+
   it.each([1, 3])('gives byte-identical results to an inline run with %i worker process(es)', async (n) => {
     const model = loadPreset('spider');
     const config = { seed: 3, generations: 6 };
@@ -180,33 +216,15 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const box2d = await loadEngine('box2d-wasm');
     const model = loadPreset('mudfish');
     const ws = [await startWorker()];
-    const redis = new IORedis(url);
-    const queue = new Queue(QUEUE_NAME, { connection: redis });
-    const eventsConnection = new IORedis(url, { maxRetriesPerRequest: null });
-    const events = new QueueEvents(QUEUE_NAME, { connection: eventsConnection });
-    await events.waitUntilReady();
-    const refusal = async (engine) => {
-      const runId = `evil-${randomUUID()}`;
-      await redis.set(specKey(runId), JSON.stringify({
-        skelevo: VERSION, engine: { name: box2d.name, version: box2d.version, build: box2d.build ?? null, ...engine },
-        skeleton: model.document, simulation: simulationOptions(resolveConfig({})),
-      }), 'EX', 60);
-      const job = await queue.add(`${runId}:0:0`, { runId, chromosomes: [randomChromosome(model.joints.length, createRandom(1))] }, { attempts: 1 });
-      try {
-        await job.waitUntilFinished(events, 30_000);
-        return null;
-      } catch (e) {
-        return String(e.message);
-      } finally {
-        await redis.del(specKey(runId));
-        await job.remove().catch(() => {});
-      }
-    };
+    const refusal = (crafted, engine) => crafted({
+      skelevo: VERSION, engine: { name: box2d.name, version: box2d.version, build: box2d.build ?? null, ...engine },
+      skeleton: model.document, simulation: simulationOptions(resolveConfig({})),
+    }, [randomChromosome(model.joints.length, createRandom(1))]);
     try {
       // by adapter name (as settings name engines now) and by the old `spec` field alike
       for (const engine of [{ adapter: dataUrl }, { spec: dataUrl }, { adapter: evilFile, spec: evilFile },
         { adapter: pathToFileURL(evilFile).href }, { adapter: 'http://example.invalid/adapter.js' }]) {
-        const why = await refusal(engine);
+        const why = await withCraftedRuns((crafted) => refusal(crafted, engine));
         expect(why, JSON.stringify(engine).slice(0, 80)).toMatch(/^incompatible: the run uses engine ".*", which this worker does not have \(it has box2d-wasm, planck;/);
         expect(why).not.toContain('\n');
       }
@@ -217,10 +235,6 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       await expect(run).rejects.toThrow(/^a queue worker refused the run: incompatible: the run uses engine "faulty", which this worker does not have \(it has box2d-wasm, planck; start it with --engine PATH to add an adapter\)$/);
       expect(ws[0].exitCode).toBeNull();
     } finally {
-      await events.close();
-      await queue.close();
-      eventsConnection.disconnect();
-      redis.disconnect();
       await stop(ws);
     }
   });
@@ -432,30 +446,12 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const model = loadPreset('mudfish');
     const box2d = await loadEngine('box2d-wasm');
     const ws = [await startWorker()];
-    const redis = new IORedis(url);
-    const queue = new Queue(QUEUE_NAME, { connection: redis });
-    const eventsConnection = new IORedis(url, { maxRetriesPerRequest: null });
-    const events = new QueueEvents(QUEUE_NAME, { connection: eventsConnection });
-    await events.waitUntilReady();
     const good = simulationOptions(resolveConfig({}));
     const chromosome = randomChromosome(model.joints.length, createRandom(1));
     /** A run written into Redis by hand, and one job of it: the worker's answer. */
-    const answer = async ({ simulation = good, skeleton = model.document, chromosomes = [chromosome] }) => {
-      const runId = `crafted-${randomUUID()}`;
-      await redis.set(specKey(runId), JSON.stringify({
-        skelevo: VERSION, engine: { adapter: 'box2d-wasm', name: box2d.name, version: box2d.version, build: box2d.build ?? null }, skeleton, simulation,
-      }), 'EX', 60);
-      const job = await queue.add(`${runId}-0-0`, { runId, chromosomes }, { attempts: 1 });
-      try {
-        await job.waitUntilFinished(events, 60_000);
-        return 'evaluated';
-      } catch (e) {
-        return String(e.message);
-      } finally {
-        await redis.del(specKey(runId));
-        await job.remove().catch(() => {});
-      }
-    };
+    const answer = async ({ simulation = good, skeleton = model.document, chromosomes = [chromosome] }) => (await withCraftedRuns((crafted) => crafted({
+      skelevo: VERSION, engine: { adapter: 'box2d-wasm', name: box2d.name, version: box2d.version, build: box2d.build ?? null }, skeleton, simulation,
+    }, chromosomes))) ?? 'evaluated';
     try {
       // the issue's: perturbTrain 1e9 through Redis hung both workers, and SIGTERM did not stop them
       expect(await answer({ simulation: { ...good, perturbTrain: { trials: 1e9, seed: 1 } } }))
@@ -474,10 +470,6 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       expect(await answer({})).toBe('evaluated');
       expect(ws[0].exitCode).toBeNull();
     } finally {
-      await events.close();
-      await queue.close();
-      eventsConnection.disconnect();
-      redis.disconnect();
       await stop(ws);
     }
   }, 60_000);

@@ -199,6 +199,15 @@ describe('studio server', () => {
       expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 individuals (the studio\'s limit), found 1001');
     });
 
+    it("answers the issue's 300-byte terrain that killed the server, at once, and keeps answering", async () => {
+      const doc = { ...loadPreset('mudfish').document, world: { terrain: { kind: 'hills', start: -1e308 } } };
+      const r = await post('/api/validate', { skeleton: doc });
+      expect(r.json()).toEqual({ ok: false, error: "skeleton: world.terrain.start: expected a number within ±1000 m (the studio's limit), found -1e308" });
+      expect(await refusal('/api/runs', { skeleton: { ...doc, world: { terrain: { kind: 'hills', start: -1e7 } } }, options: {} }))
+        .toBe("skeleton: world.terrain.start: expected a number within ±1000 m (the studio's limit), found -1e7");
+      expect((await call(studio.port, '/api/presets')).status).toBe(200);
+    });
+
     it('accepts a document at the limits', async () => {
       expect((await post('/api/validate', { skeleton: chainSkeleton(64) })).json()).toEqual({ ok: true, joints: 63, bones: 64 });
       const r = await post('/api/replay', { elite: { ...elite, config: { ...elite.config, maxSteps: 12000, timeStep: 1 / 60 } } });
