@@ -9,6 +9,8 @@ import { validateSkeleton } from '../lib/skeleton.js';
 import { resolveConfig } from '../lib/config.js';
 import { parseEliteDocument } from '../lib/elite.js';
 import { SkeletonError, ConfigError, SkelevoError } from '../lib/errors.js';
+import { readFileSync } from 'node:fs';
+import { limitsTable } from '../scripts/limits-table.js';
 
 const worm = () => ({
   name: 'w', head: { radius: 0.1 }, goal: { distance: 5 },
@@ -47,6 +49,10 @@ describe('the limits table', () => {
     }
     expect(limitsFor('studio').bones).toBe(64);
     expect(() => limitsFor(/** @type {any} */ ('cli'))).toThrow(/unknown limit profile/);
+  });
+
+  it("is the README's table, as scripts/limits-table.js prints it", () => {
+    expect(readFileSync(new URL('../README.md', import.meta.url), 'utf8')).toContain(limitsTable());
   });
 });
 
