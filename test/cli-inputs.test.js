@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 
 const BIN = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
 // A hang fails the test here (the process is killed), rather than holding the suite.
-const skelevo = (args, cwd) => spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8', timeout: 60_000 });
+const skelevo = (args, cwd) => spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8', timeout: 60_000, killSignal: 'SIGKILL' });
 const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-inputs-'));
 const worm = (o = {}) => ({
   name: 'w', head: { radius: 0.1 }, goal: { distance: 5 },
