@@ -90,10 +90,11 @@ describe('simulate', () => {
   });
 
   it('treats a head moving faster than any creature (over 1 m in a step) as a physics explosion', () => {
-    const model = worm({ world: { gravity: [1e6, 0], groundFriction: 0 }, goal: { distance: 1000 } });
+    // the largest gravity the limits allow, sideways: past 1 m a step (60 m/s) in a few steps
+    const model = worm({ world: { gravity: [1000, 0], groundFriction: 0 }, goal: { distance: 1000 } });
     const r = simulate(engine, model, resting, { maxSteps: 100 });
     expect(r.failed).toBe('physics-explosion');
-    expect(r.steps).toBeLessThan(5);
+    expect(r.steps).toBeLessThan(10);
   });
 
   it('scales motor torque with the creature’s mass and the driven bone’s length', () => {

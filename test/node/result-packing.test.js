@@ -20,8 +20,9 @@ describe('result packing', () => {
     expect(layout.unpack(out, 0)).toEqual(r);
   });
 
-  it('refuses a failure it has no code for, rather than losing its text', () => {
-    expect(() => resultLayout().pack({ fitness: { total: 0, distance: 0, backtrack: 0, headContact: 0, time: 0 }, steps: 0, goalReached: false, headTouched: false, failed: 'engine-error: boom' }, [], 0))
-      .toThrow(/unknown failure kind "engine-error: boom"/);
+  it('refuses a failure it has no code for, rather than losing its text: it throws that text (an engine\'s error as its own message)', () => {
+    const failing = (failed) => () => resultLayout().pack({ fitness: { total: 0, distance: 0, backtrack: 0, headContact: 0, time: 0 }, steps: 0, goalReached: false, headTouched: false, failed }, [], 0);
+    expect(failing('engine-error: boom')).toThrow(/^boom$/);
+    expect(failing('timeout: evaluation took longer than 5 ms')).toThrow(/^timeout: evaluation took longer than 5 ms$/);
   });
 });

@@ -29,6 +29,8 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     const natural = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--fitness', 'natural', '--generations', '1', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-natural')], { encoding: 'utf8' });
     expect(natural.status, natural.stderr).toBe(0);
     mkdirSync(join(runsDir, 'torn'));
+    // a run directory skelevo made (its marker), whose config.json was then damaged
+    writeFileSync(join(runsDir, 'torn', '.skelevo-run'), '{"kind": "skelevo-run", "version": 1}');
     writeFileSync(join(runsDir, 'torn', 'config.json'), '{"version": 1, "skel');
     mkdirSync(join(runsDir, 'notes'));
     writeFileSync(join(runsDir, 'notes', 'readme.txt'), 'not a run');

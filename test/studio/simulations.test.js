@@ -75,8 +75,9 @@ describe('studio simulations off the server thread', () => {
     expect(studio.simulations.aborted).toBe(abortedBefore + 1);
   }, 60_000);
 
-  it('evaluates a one-worker run off the server thread too', async () => {
-    const { id } = (await post('/api/runs', { skeleton: chainSkeleton(24), options: { workers: 1, populationSize: 4, generations: 3, maxSteps: 12000 } })).json();
+  it('evaluates a run on a one-thread pool off the server thread too', async () => {
+    // the studio's pool has one thread (workers: 1), which every run shares
+    const { id } = (await post('/api/runs', { skeleton: chainSkeleton(24), options: { populationSize: 4, generations: 3, maxSteps: 12000 } })).json();
     // On generation 0's event the run is evaluating generation 1: a request
     // sent then is answered before generation 1's event, unless the
     // evaluation holds the server's thread.
