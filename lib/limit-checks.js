@@ -25,6 +25,14 @@ export function rangeProblem(limits, key, v) {
 }
 
 /**
+ * Why a time limit (ms) is beyond the table's, or null: a Node timer of more
+ * than 2^31 - 1 ms fires at once, so a day is the most.
+ * @param {unknown} v
+ */
+export const timeoutProblem = (v) => (Number.isInteger(v) && /** @type {number} */ (v) >= LIMITS.timeoutMs.min && /** @type {number} */ (v) <= LIBRARY_LIMITS.timeoutMs
+  ? null : `expected an integer in [${LIMITS.timeoutMs.min}, ${LIBRARY_LIMITS.timeoutMs}] ms`);
+
+/**
  * Checks a schema-valid skeleton document's sizes and counts.
  * @param {any} d
  * @param {Limits} limits

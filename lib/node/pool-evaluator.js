@@ -25,7 +25,7 @@ import { prepareSpec, runItem } from './lane.js';
 import { DEFAULT_RETRIES, retriesProblem, failedResult } from '../evaluator.js';
 import { sameEngine, describeEngine } from '../engine-identity.js';
 import { ConfigError } from '../errors.js';
-import { LIBRARY_LIMITS } from '../limits.js';
+import { timeoutProblem } from '../limit-checks.js';
 
 export const POOL_DEFAULTS = Object.freeze({
   /** ms one evaluation may take, counted from when a worker starts it, before that worker is stopped */
@@ -39,13 +39,11 @@ export const POOL_DEFAULTS = Object.freeze({
 });
 
 const positiveInteger = (v) => (Number.isInteger(v) && v >= 1 ? null : 'expected an integer >= 1');
-// a timer of more than 2^31 - 1 ms would fire at once
-const timeout = (v) => (Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs ? null : `expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms`);
 const OPTION_RULES = {
-  evaluationTimeout: timeout,
+  evaluationTimeout: timeoutProblem,
   retries: retriesProblem,
   batchesPerWorker: positiveInteger,
-  startupTimeout: timeout,
+  startupTimeout: timeoutProblem,
   resourceLimits: (v) => (typeof v === 'object' && v !== null ? null : 'expected an object of worker_threads resource limits'),
   inlineUntilWarm: (v) => (typeof v === 'boolean' ? null : 'expected true or false'),
   pool: (v) => (v && typeof v.open === 'function' && typeof v.warm === 'function' ? null : 'expected a pool from createWorkerPool()'),

@@ -18,9 +18,9 @@ import { loadEngine } from '../engine-loader.js';
 import { refuseUnknown } from '../../options.js';
 import { sameEngine, describeEngine } from '../../engine-identity.js';
 import { SkelevoError } from '../../errors.js';
-import { LIBRARY_LIMITS } from '../../limits.js';
 import { createPoolEvaluator, POOL_DEFAULTS } from '../pool-evaluator.js';
 import { checkRunSettings, checkJobChromosomes, QUEUE_LIMITS } from './run-settings.js';
+import { timeoutProblem } from '../../limit-checks.js';
 import { createWorkerPool } from '../worker-pool.js';
 import { workerName } from './job-size.js';
 import { VERSION } from '../../version.js';
@@ -50,7 +50,8 @@ export async function startQueueWorker(options) {
     evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {},
   } = options;
   for (const [k, v] of /** @type {[string, number][]} */ ([['lockDuration', lockDuration], ['evaluationTimeout', evaluationTimeout]])) {
-    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${brief(v)}`, { path: k });
+    const problem = timeoutProblem(v);
+    if (problem) throw new SkelevoError(`${problem}, found ${brief(v)}`, { path: k });
   }
   // before connecting: a bad --engine is the operator's to fix, at once
   const engines = await workerEngines(allowed);

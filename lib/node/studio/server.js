@@ -15,7 +15,7 @@ import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
 import { checkWorkers, maxWorkers } from '../worker-count.js';
 import { slug } from '../slug.js';
-import { LIBRARY_LIMITS } from '../../limits.js';
+import { timeoutProblem } from '../../limit-checks.js';
 import { refuseUnknown } from '../../options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
@@ -103,7 +103,8 @@ export async function startStudio(options = {}) {
     throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${brief(maxRuns)}`, { path: 'maxRuns' });
   }
   for (const [k, v] of /** @type {[string, number][]} */ ([['requestTimeout', requestTimeout], ['headersTimeout', headersTimeout]])) {
-    if (!(Number.isInteger(v) && v >= 1 && v <= LIBRARY_LIMITS.timeoutMs)) throw new SkelevoError(`expected an integer in [1, ${LIBRARY_LIMITS.timeoutMs}] ms, found ${brief(v)}`, { path: k });
+    const problem = timeoutProblem(v);
+    if (problem) throw new SkelevoError(`${problem}, found ${brief(v)}`, { path: k });
   }
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
