@@ -4,6 +4,7 @@
 import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from './index.js';
 import { bodyLength, startOverlap, validateSkeleton } from '../skeleton.js';
 import { SkeletonError, ConfigError } from '../errors.js';
+import { brief } from '../brief.js';
 
 /** Seeds kept per model: a run uses a handful; replays on unseen seeds add one each. */
 const KEPT = 64;
@@ -74,15 +75,17 @@ export function checkTerrainSamples(model, samples) {
  * the model itself, so its document stays byte for byte what it was.
  * @param {import('../skeleton.js').SkeletonModel} model
  * @param {{ kind?: string, seed?: number }} [options]
+ * @param {{ limits?: import('../limits.js').Limits }} [where]  the limits the skeleton on its new
+ *   ground must keep (lib/limits.js; default the library's)
  * @returns {import('../skeleton.js').SkeletonModel}
  */
-export function withTerrain(model, { kind, seed } = {}) {
+export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
   if (kind === undefined && seed === undefined) return model;
   const doc = /** @type {any} */ (model.document);
   const current = doc.world?.terrain ?? { kind: 'flat' };
   const k = kind ?? current.kind;
   if (!TERRAIN_KINDS.includes(k)) {
-    throw new ConfigError(`expected one of ${TERRAIN_KINDS.join(', ')}, found ${JSON.stringify(k)}`, { path: 'terrain' });
+    throw new ConfigError(`expected one of ${TERRAIN_KINDS.join(', ')}, found ${brief(k)}`, { path: 'terrain' });
   }
   if (k === 'polyline' && current.kind !== 'polyline') {
     throw new ConfigError('a polyline is the user\'s own points: give it in the skeleton\'s world.terrain ({ "kind": "polyline", "points": [[x, y], …] })', { path: 'terrain' });
@@ -91,12 +94,12 @@ export function withTerrain(model, { kind, seed } = {}) {
     throw new ConfigError(`${k === 'flat' ? 'flat ground' : 'a polyline'} has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
   }
   if (seed !== undefined && (!Number.isSafeInteger(seed) || seed < 0 || seed > 0xffffffff)) {
-    throw new ConfigError(`expected an integer in [0, 4294967295], found ${seed}`, { path: 'terrainSeed' });
+    throw new ConfigError(`expected an integer in [0, 4294967295], found ${brief(seed)}`, { path: 'terrainSeed' });
   }
   if (k === 'flat' && current.kind === 'flat') return model;
   const terrain = k === current.kind ? { ...current } : { kind: k };
   if (seed !== undefined) terrain.seed = seed;
   const world = { ...(doc.world ?? {}), terrain };
   if (k === 'flat') delete world.terrain;
-  return validateSkeleton({ ...doc, world });
+  return validateSkeleton({ ...doc, world }, limits ? { limits } : {});
 }

@@ -62,14 +62,17 @@ describe('studio server', () => {
     const r2 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { mutationRate: 7 } } });
     expect(r2.status).toBe(400);
     expect(r2.json().error).toBe('mutationRate: expected a number in [0, 1], found 7');
-    const r3 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 0 } } });
-    expect(r3.json().error).toBe('options.workers: expected an integer >= 1, found 0');
-    const many = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 999 } } });
-    expect(many.status).toBe(400);
-    expect(many.json().error).toMatch(/^options\.workers: expected at most \d+ worker threads on this machine/);
+    // every run evaluates on the studio's one pool of threads
+    const r3 = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { workers: 999 } } });
+    expect(r3.status).toBe(400);
+    expect(r3.json().error).toBe("options.workers: the studio's runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own");
     const r4 = await call(studio.port, '/api/runs', { method: 'POST', body: '{"skeleton": ' });
     expect(r4.status).toBe(400);
     expect(r4.json().error).toBe('request body is not valid JSON');
+    // an option named like a property every object has is an unknown option, not a 500
+    const proto = await call(studio.port, '/api/runs', { method: 'POST', body: `{"skeleton": ${JSON.stringify(doc)}, "options": {"__proto__": {}}}` });
+    expect(proto.status).toBe(400);
+    expect(proto.json().error).toMatch(/^__proto__: unknown option \(known: seed, /);
   });
 
   it('keeps a run going when its page disconnects mid-run, and writes an ordinary run directory', async () => {
@@ -174,7 +177,7 @@ describe('studio server', () => {
 
     it('refuses an elite asking for more steps than the limit, before simulating it', async () => {
       const huge = { ...elite, config: { ...elite.config, maxSteps: 2 ** 53 } };
-      const message = 'elite: config.maxSteps: expected at most 12000 (the studio\'s limit), found 9007199254740992';
+      const message = 'elite: config.maxSteps: expected an integer in [1, 1000000], found 9007199254740992';
       expect(await refusal('/api/replay', { elite: huge })).toBe(message);
       expect(await refusal('/api/gif', { elite: huge })).toBe(message);
       expect(studio.simulations.running).toBe(0);
@@ -192,8 +195,17 @@ describe('studio server', () => {
       expect(await refusal('/api/gif', { elite: { ...elite, config: { ...elite.config, timeStep: 1 } } }))
         .toBe('elite: config.maxSteps: expected at most 200 s of simulated time, maxSteps × timeStep (the studio\'s limit), found 1200 × 1 s = 1200 s');
       const doc = loadPreset('mudfish').document;
-      expect(await refusal('/api/runs', { skeleton: doc, options: { maxSteps: 12001 } })).toBe('maxSteps: expected at most 12000 (the studio\'s limit), found 12001');
-      expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 (the studio\'s limit), found 1001');
+      expect(await refusal('/api/runs', { skeleton: doc, options: { maxSteps: 12001 } })).toBe('maxSteps: expected at most 12000 steps (the studio\'s limit), found 12001');
+      expect(await refusal('/api/runs', { skeleton: doc, options: { populationSize: 1001 } })).toBe('populationSize: expected at most 1000 individuals (the studio\'s limit), found 1001');
+    });
+
+    it("answers the issue's 300-byte terrain that killed the server, at once, and keeps answering", async () => {
+      const doc = { ...loadPreset('mudfish').document, world: { terrain: { kind: 'hills', start: -1e308 } } };
+      const r = await post('/api/validate', { skeleton: doc });
+      expect(r.json()).toEqual({ ok: false, error: "skeleton: world.terrain.start: expected a number within ±1000 m (the studio's limit), found -1e308" });
+      expect(await refusal('/api/runs', { skeleton: { ...doc, world: { terrain: { kind: 'hills', start: -1e7 } } }, options: {} }))
+        .toBe("skeleton: world.terrain.start: expected a number within ±1000 m (the studio's limit), found -1e7");
+      expect((await call(studio.port, '/api/presets')).status).toBe(200);
     });
 
     it('accepts a document at the limits', async () => {

@@ -10,20 +10,19 @@ import { readFileSync, statSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
-import { validateSkeleton } from '../../skeleton.js';
-import { resolveConfig } from '../../config.js';
-import { withTerrain } from '../../terrain/model.js';
-import { SEEDED_KINDS } from '../../terrain/index.js';
-import { checkRunGround } from '../../tasks.js';
 import { SkelevoError } from '../../errors.js';
 import { loadEngine } from '../engine-loader.js';
 import { listPresets, loadPreset } from '../presets.js';
-import { checkWorkers } from '../worker-count.js';
+import { checkWorkers, maxWorkers } from '../worker-count.js';
+import { slug } from '../slug.js';
+import { timeoutProblem } from '../../limit-checks.js';
 import { refuseUnknown } from '../../options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
-import { checkSkeletonSize, checkConfigLimits, parseStudioElite } from './limits.js';
+import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
+import { checkRunRequest } from './run-request.js';
 import { HttpError } from './http-error.js';
+import { brief } from '../../brief.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
@@ -31,7 +30,11 @@ const STATIC = {
   '/': join(ROOT, 'studio', 'index.html'),
 };
 const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
-const MAX_BODY = 2 * 1024 * 1024;
+const MAX_BODY = STUDIO_LIMITS.documentBytes;
+const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at most)`;
+
+/** ms a client may take to send a whole request, and its headers: then Node answers 408 and hangs up. */
+export const STUDIO_TIMEOUTS = Object.freeze({ requestTimeout: STUDIO_LIMITS.requestMs, headersTimeout: 10_000 });
 
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
@@ -59,11 +62,13 @@ function staticFile(pathname) {
 const isFile = (file) => statSync(file, { throwIfNoEntry: false })?.isFile() ?? false;
 
 async function readBody(req) {
+  // refused before a byte of it is read: a declared 1 GB would otherwise be waited for
+  if (Number(req.headers['content-length']) > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
   const chunks = [];
   let size = 0;
   for await (const c of req) {
     size += c.length;
-    if (size > MAX_BODY) throw new HttpError(413, 'request body too large (2 MiB at most)');
+    if (size > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
     chunks.push(c);
   }
   try {
@@ -74,52 +79,36 @@ async function readBody(req) {
 }
 
 /**
- * Run options from the page, checked as strictly as the CLI's. `terrain` and
- * `terrainSeed` are the CLI's --terrain and --terrain-seed: they set the
- * skeleton's ground (a seed only where the kind has one).
- */
-function runOptions(o) {
-  if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
-  const { workers, terrain, terrainSeed, ...config } = o;
-  if (workers !== undefined) checkWorkers(workers, 'options.workers');
-  checkConfigLimits(config, { run: true });
-  return { config: resolveConfig(config), workers, terrain: terrain === '' ? undefined : terrain, terrainSeed };
-}
-
-/** The posted skeleton on the ground the options ask for. */
-function onTerrain(model, { terrain, terrainSeed }) {
-  const kind = terrain ?? model.world.terrain.kind;
-  try {
-    return withTerrain(model, { kind: terrain, seed: SEEDED_KINDS.includes(kind) ? terrainSeed : undefined });
-  } catch (e) {
-    if (e instanceof SkelevoError && (e.path === 'terrain' || e.path === 'terrainSeed')) e.path = `options.${e.path}`;
-    throw e;
-  }
-}
-
-/** A posted skeleton, validated by the library within the studio's limits. */
-function studioSkeleton(doc) {
-  checkSkeletonSize(doc, { file: 'skeleton', path: 'bones' });
-  return validateSkeleton(doc, { file: 'skeleton' });
-}
-
-/**
  * @param {object} [options]
  * @param {number} [options.port]  0 picks a free port
  * @param {string} [options.runsDir]  where studio runs are written (ordinary run directories)
  * @param {string} [options.engine]
- * @param {number} [options.workers]  default for runs
+ * @param {number} [options.workers]  threads of the pool every run evaluates on (default: one per core)
+ * @param {number} [options.maxRuns]  runs going at once (default: one per core); one more gets a 503
+ * @param {number} [options.requestTimeout]  ms a client may take to send a whole request (STUDIO_TIMEOUTS)
+ * @param {number} [options.headersTimeout]  ms it may take to send the headers
  * @param {number} [options.keepFinishedRuns]  finished runs kept in memory (see runs.js)
  * @param {{ threads?: number, queue?: number }} [options.simulation]  the replay and GIF threads (see simulations.js)
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager>,
  *   simulations: { running: number, aborted: number } }>}
  */
 export async function startStudio(options = {}) {
-  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'keepFinishedRuns', 'simulation']);
-  const { port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, keepFinishedRuns, simulation = {} } = options;
+  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'simulation', 'requestTimeout', 'headersTimeout']);
+  const {
+    port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, maxRuns, keepFinishedRuns, simulation = {},
+    requestTimeout = STUDIO_TIMEOUTS.requestTimeout, headersTimeout = STUDIO_TIMEOUTS.headersTimeout,
+  } = options;
+  if (workers !== undefined) checkWorkers(workers, 'workers');
+  if (maxRuns !== undefined && !(Number.isInteger(maxRuns) && maxRuns >= 1 && maxRuns <= maxWorkers())) {
+    throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${brief(maxRuns)}`, { path: 'maxRuns' });
+  }
+  for (const [k, v] of /** @type {[string, number][]} */ ([['requestTimeout', requestTimeout], ['headersTimeout', headersTimeout]])) {
+    const problem = timeoutProblem(v);
+    if (problem) throw new SkelevoError(`${problem}, found ${brief(v)}`, { path: k });
+  }
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
-  const runs = createRunManager({ engine, runsDir, workers, keepFinished: keepFinishedRuns });
+  const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns });
   let origin = null;
 
   /**
@@ -152,17 +141,16 @@ export async function startStudio(options = {}) {
     },
     'GET /api/runs': () => ({ runsDir, runs: runs.list() }),
     'POST /api/runs': async (req) => {
-      const body = await readBody(req);
-      const model = studioSkeleton(body?.skeleton);
-      const { config, workers: w, ...ground } = runOptions(body?.options ?? {});
-      const onGround = onTerrain(model, ground);
-      checkRunGround(onGround, config);
-      return runs.start(onGround, config, w);
+      const { model, config } = checkRunRequest(await readBody(req));
+      return runs.start(model, config);
     },
   };
 
   async function handle(req, res) {
     const url = new URL(req.url, origin);
+    // One Host, as HTTP/1.1 requires (a proxy and this server could read two differently).
+    const hosts = req.rawHeaders.filter((h, i) => i % 2 === 0 && h.toLowerCase() === 'host').length;
+    if (hosts !== 1) throw new HttpError(400, `refused: a request has exactly one Host header, this one has ${hosts}`, { connection: 'close' });
     // Only this server's own pages may call it.
     const host = req.headers.host;
     if (host !== `127.0.0.1:${actualPort}` && host !== `localhost:${actualPort}`) throw new HttpError(403, `refused: Host "${host}" is not this studio`);
@@ -181,7 +169,7 @@ export async function startStudio(options = {}) {
       const { elite } = (await readBody(req)) ?? {};
       const parsed = parseStudioElite(elite);
       const gif = await simulate(res, { kind: 'gif', elite });
-      const name = `${parsed.model.name.replace(/[^\w-]+/g, '-')}-generation-${parsed.generation ?? 0}.gif`;
+      const name = `${slug(parsed.model.name)}-generation-${parsed.generation ?? 0}.gif`;
       return sendBytes(res, 'image/gif', gif, { 'content-disposition': `attachment; filename="${name}"` });
     }
 
@@ -220,11 +208,20 @@ export async function startStudio(options = {}) {
     throw new HttpError(404, `not found: ${req.method} ${url.pathname}`);
   }
 
-  const server = createServer((req, res) => {
+  // Node answers 408 and hangs up on a request not received in time; it looks every connectionsCheckingInterval.
+  const server = createServer({ requestTimeout, headersTimeout, connectionsCheckingInterval: Math.min(1000, headersTimeout) }, (req, res) => {
     handle(req, res).catch((e) => {
       if (res.headersSent) { res.end(); return; }
       if (res.destroyed) return; // the client hung up (and its simulation was stopped)
-      if (e instanceof HttpError) return sendJson(res, e.status, { error: e.message });
+      if (e instanceof HttpError) {
+        sendJson(res, e.status, { error: e.message }, e.headers);
+        // what is left of a refused body is never read: the connection goes
+        if (e.headers.connection === 'close') {
+          const { socket } = req;
+          res.on('finish', () => socket?.destroySoon());
+        }
+        return;
+      }
       // `path` lets the page show the message at the field it names, in the form's own words.
       if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e), ...(e.path ? { path: e.path } : {}) });
       // A bug: its details are for the terminal, not for the page.
@@ -263,9 +260,9 @@ function decodeId(raw) {
   }
 }
 
-function sendJson(res, status, value) {
+function sendJson(res, status, value, headers = {}) {
   const body = JSON.stringify(value);
-  res.writeHead(status, { 'content-type': 'application/json; charset=utf-8', 'content-length': Buffer.byteLength(body), 'cache-control': 'no-store' });
+  res.writeHead(status, { 'content-type': 'application/json; charset=utf-8', 'content-length': Buffer.byteLength(body), 'cache-control': 'no-store', ...headers });
   res.end(body);
 }
 
