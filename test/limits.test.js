@@ -113,7 +113,7 @@ describe('run configurations beyond the limits', () => {
   it('refuses an option named like a property every object has, as an unknown option', () => {
     expect(err(JSON.parse('{"__proto__": {}}'))).toMatch(/^c\.json: __proto__: unknown option \(known: seed, /);
     expect(err({ constructor: 1 })).toMatch(/^c\.json: constructor: unknown option/);
-    expect(err({ fitness: 'constructor' })).toMatch(/^c\.json: fitness: expected one of "report", "natural" or a profile definition/);
+    expect(err({ fitness: 'constructor' })).toMatch(/^c\.json: fitness: expected one of "report", "natural", "locomotion" or a profile definition/);
     expect(err({ fitness: { name: 'mine', terms: { toString: 1 } } })).toMatch(/fitness\.terms\.toString: unknown term/);
     expect(err({ task: 'hasOwnProperty' })).toMatch(/^c\.json: task: expected one of "distance"/);
   });
