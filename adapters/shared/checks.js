@@ -15,6 +15,32 @@ export function checkFinite(engine, what, values) {
 }
 
 /**
+ * checkFinite for the named fields of a def the caller built: no object is
+ * made per call, which counts where a creature is built thousands of times.
+ * @param {string} engine
+ * @param {string} what
+ * @param {Record<string, unknown>} def
+ * @param {readonly string[]} keys
+ */
+export function checkFields(engine, what, def, keys) {
+  for (let i = 0; i < keys.length; i++) {
+    const v = def[keys[i]];
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new RangeError(`${engine} ${what}: ${keys[i]} must be a finite number, got ${v}`);
+    }
+  }
+}
+
+/**
+ * The error for an id the world never gave out (or gave out before it was destroyed).
+ * @param {string} engine
+ * @param {string} what
+ * @param {'body' | 'joint'} kind
+ * @param {unknown} id
+ */
+export const unknownId = (engine, what, kind, id) => new RangeError(`${engine} ${what}: unknown ${kind} ${id}`);
+
+/**
  * Id → object lookups with a clear error for unknown ids.
  * @param {string} engine
  */
@@ -27,12 +53,12 @@ export function registry(engine) {
     joints,
     body(id, what) {
       const b = bodies[id];
-      if (b === undefined) throw new RangeError(`${engine} ${what}: unknown body ${id}`);
+      if (b === undefined) throw unknownId(engine, what, 'body', id);
       return b;
     },
     joint(id, what) {
       const j = joints[id];
-      if (j === undefined) throw new RangeError(`${engine} ${what}: unknown joint ${id}`);
+      if (j === undefined) throw unknownId(engine, what, 'joint', id);
       return j;
     },
     alive(what) {
