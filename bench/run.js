@@ -18,7 +18,7 @@ import { runQueueBench } from './queue.js';
 import { runBarrierBench } from './barrier.js';
 
 const { values } = parseArgs({ options: {
-  rounds: { type: 'string', default: '5' },
+  rounds: { type: 'string', default: '15' }, // of the overhead part
   individuals: { type: 'string', default: '40' },
   only: { type: 'string' }, // comma-separated: overhead, scaling, barrier, startup, render, engines, queue
 } });
@@ -39,8 +39,25 @@ console.log(`npm run bench: node ${process.version}, ${availableParallelism()} c
 if (wanted('overhead')) {
   const engine = await loadEngine();
   const b2 = await loadBox2D();
-  console.log(`\nadapter overhead: ${engine.name} ${engine.version} (${engine.build}); ${N} random individuals per preset, median of ${ROUNDS} interleaved rounds`);
-  console.log('preset   joints  evals/s  steps/s   bare steps/s  simulate / bare');
+  // CPU time, not wall time: on a machine whose cores other work shares,
+  // wall-clock ratios swing 0.5-1.5x with the neighbours, while the CPU time
+  // a piece of work takes moves far less. process.cpuUsage() counts every
+  // thread of this process, so the GC's helper threads bill each side for
+  // its own garbage (Node 20 has no per-thread clock; process.threadCpuUsage
+  // came in 23.9). What the neighbours still change (shared caches, the
+  // other hyperthread) they change for both sides alike if the two run
+  // close together: each individual runs on both sides back to back, which
+  // side goes first alternating. A round is every individual, repeated to
+  // at least MIN_ROUND_MS of CPU per side so that garbage collections
+  // average out; the ratio is the median over rounds, printed with the
+  // middle half of the rounds as its spread.
+  const MIN_ROUND_MS = 100;
+  const WARM_MS = 500; // the JIT's tiers settle well within this (the first preset read 2-3% low with less)
+  const cpuMs = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
+  const quantile = (xs, q) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(q * xs.length))];
+  const load = () => loadavg().map((l) => l.toFixed(2)).join(' ');
+  console.log(`\nadapter overhead: ${engine.name} ${engine.version} (${engine.build}); ${N} random individuals per preset, each run by both sides back to back; CPU time, median of ${ROUNDS} rounds of >= ${MIN_ROUND_MS} ms per side; load average ${load()}`);
+  console.log('preset   joints  evals/s  steps/s   bare steps/s  simulate / bare (CPU)  middle half     wall');
   let worst = Infinity;
   for (const name of listPresets()) {
     const model = loadPreset(name);
@@ -58,25 +75,45 @@ if (wanted('overhead')) {
     });
     if (!same) console.log(`${name}: WARNING the bare loop's physics differ from the adapter's; the ratio below is not comparable`);
     const totalSteps = steps.reduce((a, b) => a + b, 0);
-    const ratios = [];
-    const adapterTimes = [];
-    const bareTimes = [];
-    for (let round = -1; round < ROUNDS; round++) { // round -1 warms the JIT up and is not counted
-      let t = performance.now();
-      for (const c of chromosomes) simulate(engine, model, c, opts);
-      const adapterMs = performance.now() - t;
-      t = performance.now();
-      chromosomes.forEach((c, i) => bareEvaluate(b2, model, c, steps[i], opts));
-      const bareMs = performance.now() - t;
-      if (round >= 0) { adapterTimes.push(adapterMs); bareTimes.push(bareMs); ratios.push(bareMs / adapterMs); }
+    const adapterSide = (i) => simulate(engine, model, chromosomes[i], opts);
+    const bareSide = (i) => bareEvaluate(b2, model, chromosomes[i], steps[i], opts);
+    let fastest = Infinity;
+    for (const start = cpuMs(), passes = { n: 0 }; passes.n < 3 || cpuMs() - start < WARM_MS; passes.n++) {
+      for (const side of [adapterSide, bareSide]) {
+        const t = cpuMs();
+        for (let i = 0; i < N; i++) side(i);
+        fastest = Math.min(fastest, cpuMs() - t);
+      }
     }
-    const a = median(adapterTimes) / 1000;
-    const b = median(bareTimes) / 1000;
-    const ratio = median(ratios);
+    const repeats = Math.max(1, Math.ceil(MIN_ROUND_MS / Math.max(fastest, 0.1)));
+    const ratios = [], wallRatios = [], adapterMs = [], bareMs = [];
+    for (let round = 0; round < ROUNDS; round++) {
+      let a = 0, b = 0, aWall = 0, bWall = 0;
+      for (let k = 0; k < repeats; k++) {
+        for (let i = 0; i < N; i++) {
+          const adapterFirst = (i + k + round) % 2 === 0;
+          const w0 = performance.now(), c0 = cpuMs();
+          if (adapterFirst) adapterSide(i); else bareSide(i);
+          const w1 = performance.now(), c1 = cpuMs();
+          if (adapterFirst) bareSide(i); else adapterSide(i);
+          const w2 = performance.now(), c2 = cpuMs();
+          if (adapterFirst) { a += c1 - c0; b += c2 - c1; aWall += w1 - w0; bWall += w2 - w1; } else { b += c1 - c0; a += c2 - c1; bWall += w1 - w0; aWall += w2 - w1; }
+        }
+      }
+      ratios.push(b / a);
+      wallRatios.push(bWall / aWall);
+      adapterMs.push(a / repeats);
+      bareMs.push(b / repeats);
+    }
+    const a = quantile(adapterMs, 0.5) / 1000;
+    const b = quantile(bareMs, 0.5) / 1000;
+    const ratio = quantile(ratios, 0.5);
     worst = Math.min(worst, ratio);
-    console.log(`${name.padEnd(8)} ${String(model.joints.length).padStart(6)} ${(N / a).toFixed(0).padStart(8)} ${(totalSteps / a).toFixed(0).padStart(8)} ${(totalSteps / b).toFixed(0).padStart(14)}  ${ratio.toFixed(3).padStart(8)}×  (goal >= 0.93×)`);
+    const spread = `${quantile(ratios, 0.25).toFixed(3)}-${quantile(ratios, 0.75).toFixed(3)}`;
+    console.log(`${name.padEnd(8)} ${String(model.joints.length).padStart(6)} ${(N / a).toFixed(0).padStart(8)} ${(totalSteps / a).toFixed(0).padStart(8)} ${(totalSteps / b).toFixed(0).padStart(14)}  ${ratio.toFixed(3).padStart(20)}×  ${spread.padStart(11)}  ${quantile(wallRatios, 0.5).toFixed(3).padStart(6)}×  (goal >= 0.93×)`);
   }
-  goal('per core: simulate / bare box2d-wasm loop, worst preset', worst, 0.93);
+  console.log(`load average after: ${load()}`);
+  goal('per core: simulate / bare box2d-wasm loop (CPU time), worst preset', worst, 0.93);
 }
 
 if (wanted('scaling')) {
