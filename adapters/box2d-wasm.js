@@ -19,7 +19,9 @@
 // copied them. No wrapper is made, so none needs pruning.
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
-import { checkFinite as check, checkFields as checkDef, checkTerrainPoints, registry, unknownId } from './shared/checks.js';
+import {
+  checkFinite as check, checkFields, checkTerrainPoints, registry, unknownId, BOX_FIELDS, CIRCLE_FIELDS, JOINT_FIELDS,
+} from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
 
@@ -124,9 +126,6 @@ export async function createEngine() {
 }
 
 const checkFinite = (what, values) => check(name, what, values);
-const BOX = ['x', 'y', 'angle', 'halfLength', 'halfWidth', 'density', 'friction'];
-const CIRCLE = ['x', 'y', 'radius', 'density', 'friction'];
-const JOINT = ['x', 'y', 'lowerAngle', 'upperAngle', 'maxMotorTorque', 'motorSpeed'];
 
 /**
  * @param {any} box2d
@@ -274,21 +273,21 @@ function createWorld(box2d, scratch, def) {
 
     addBox(def) {
       alive('addBox');
-      checkDef(name, 'addBox', def, BOX);
+      checkFields(name, 'addBox', def, BOX_FIELDS);
       setAsBox(scratch.polygon, def.halfLength, def.halfWidth);
       return addDynamic(def.x, def.y, def.angle, scratch.polygon, def.density, def.friction);
     },
 
     addCircle(def) {
       alive('addCircle');
-      checkDef(name, 'addCircle', def, CIRCLE);
+      checkFields(name, 'addCircle', def, CIRCLE_FIELDS);
       setRadius(scratch.circle, def.radius);
       return addDynamic(def.x, def.y, 0, scratch.circle, def.density, def.friction);
     },
 
     addRevoluteJoint(def) {
       alive('addRevoluteJoint');
-      checkDef(name, 'addRevoluteJoint', def, JOINT);
+      checkFields(name, 'addRevoluteJoint', def, JOINT_FIELDS);
       const a = body(def.bodyA, 'addRevoluteJoint'), b = body(def.bodyB, 'addRevoluteJoint');
       const jd = scratch.jointDef;
       setVec(scratch.vecA, def.x, def.y);

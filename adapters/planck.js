@@ -4,7 +4,7 @@
 import { createRequire } from 'node:module';
 import { readFileSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { checkFinite as check, checkTerrainPoints, registry } from './shared/checks.js';
+import { checkFinite as check, checkFields, checkTerrainPoints, registry, BOX_FIELDS, CIRCLE_FIELDS, JOINT_FIELDS } from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
 
@@ -73,19 +73,22 @@ function createWorld(pl, def) {
       chain.setNextVertex(pl.Vec2(2 * v[n - 1].x - v[n - 2].x, 2 * v[n - 1].y - v[n - 2].y));
       body.createFixture(chain, { friction, density: 0 });
     },
-    addBox({ x, y, angle, halfLength, halfWidth, density, friction }) {
+    addBox(def) {
       alive('addBox');
-      checkFinite('addBox', { x, y, angle, halfLength, halfWidth, density, friction });
+      checkFields(name, 'addBox', def, BOX_FIELDS);
+      const { x, y, angle, halfLength, halfWidth, density, friction } = def;
       return addDynamic(x, y, angle, new pl.Box(halfLength, halfWidth), density, friction);
     },
-    addCircle({ x, y, radius, density, friction }) {
+    addCircle(def) {
       alive('addCircle');
-      checkFinite('addCircle', { x, y, radius, density, friction });
+      checkFields(name, 'addCircle', def, CIRCLE_FIELDS);
+      const { x, y, radius, density, friction } = def;
       return addDynamic(x, y, 0, new pl.Circle(radius), density, friction);
     },
-    addRevoluteJoint({ bodyA, bodyB, x, y, lowerAngle, upperAngle, enableMotor, maxMotorTorque, motorSpeed }) {
+    addRevoluteJoint(def) {
       alive('addRevoluteJoint');
-      checkFinite('addRevoluteJoint', { x, y, lowerAngle, upperAngle, maxMotorTorque, motorSpeed });
+      checkFields(name, 'addRevoluteJoint', def, JOINT_FIELDS);
+      const { bodyA, bodyB, x, y, lowerAngle, upperAngle, enableMotor, maxMotorTorque, motorSpeed } = def;
       const a = body(bodyA, 'addRevoluteJoint');
       const b = body(bodyB, 'addRevoluteJoint');
       const j = world.createJoint(new pl.RevoluteJoint({

@@ -31,6 +31,11 @@ export function checkFields(engine, what, def, keys) {
   }
 }
 
+/** The finite-number fields of each def (lib/physics-adapter.js), for checkFields. */
+export const BOX_FIELDS = Object.freeze(['x', 'y', 'angle', 'halfLength', 'halfWidth', 'density', 'friction']);
+export const CIRCLE_FIELDS = Object.freeze(['x', 'y', 'radius', 'density', 'friction']);
+export const JOINT_FIELDS = Object.freeze(['x', 'y', 'lowerAngle', 'upperAngle', 'maxMotorTorque', 'motorSpeed']);
+
 /**
  * The error for an id the world never gave out (or gave out before it was destroyed).
  * @param {string} engine
