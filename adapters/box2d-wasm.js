@@ -20,7 +20,7 @@
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
 import {
-  checkFinite as check, checkFields, checkTerrainPoints, registry, unknownId, BOX_FIELDS, CIRCLE_FIELDS, JOINT_FIELDS,
+  checkFinite as check, checkBox, checkCircle, checkJoint, checkTerrainPoints, registry, unknownId,
 } from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
@@ -273,21 +273,21 @@ function createWorld(box2d, scratch, def) {
 
     addBox(def) {
       alive('addBox');
-      checkFields(name, 'addBox', def, BOX_FIELDS);
+      checkBox(name, def);
       setAsBox(scratch.polygon, def.halfLength, def.halfWidth);
       return addDynamic(def.x, def.y, def.angle, scratch.polygon, def.density, def.friction);
     },
 
     addCircle(def) {
       alive('addCircle');
-      checkFields(name, 'addCircle', def, CIRCLE_FIELDS);
+      checkCircle(name, def);
       setRadius(scratch.circle, def.radius);
       return addDynamic(def.x, def.y, 0, scratch.circle, def.density, def.friction);
     },
 
     addRevoluteJoint(def) {
       alive('addRevoluteJoint');
-      checkFields(name, 'addRevoluteJoint', def, JOINT_FIELDS);
+      checkJoint(name, def);
       const a = body(def.bodyA, 'addRevoluteJoint'), b = body(def.bodyB, 'addRevoluteJoint');
       const jd = scratch.jointDef;
       setVec(scratch.vecA, def.x, def.y);

@@ -4,7 +4,7 @@
 import { createRequire } from 'node:module';
 import { readFileSync, existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { checkFinite as check, checkFields, checkTerrainPoints, registry, BOX_FIELDS, CIRCLE_FIELDS, JOINT_FIELDS } from './shared/checks.js';
+import { checkFinite as check, checkBox, checkCircle, checkJoint, checkTerrainPoints, registry } from './shared/checks.js';
 
 const require = createRequire(import.meta.url);
 
@@ -75,19 +75,19 @@ function createWorld(pl, def) {
     },
     addBox(def) {
       alive('addBox');
-      checkFields(name, 'addBox', def, BOX_FIELDS);
+      checkBox(name, def);
       const { x, y, angle, halfLength, halfWidth, density, friction } = def;
       return addDynamic(x, y, angle, new pl.Box(halfLength, halfWidth), density, friction);
     },
     addCircle(def) {
       alive('addCircle');
-      checkFields(name, 'addCircle', def, CIRCLE_FIELDS);
+      checkCircle(name, def);
       const { x, y, radius, density, friction } = def;
       return addDynamic(x, y, 0, new pl.Circle(radius), density, friction);
     },
     addRevoluteJoint(def) {
       alive('addRevoluteJoint');
-      checkFields(name, 'addRevoluteJoint', def, JOINT_FIELDS);
+      checkJoint(name, def);
       const { bodyA, bodyB, x, y, lowerAngle, upperAngle, enableMotor, maxMotorTorque, motorSpeed } = def;
       const a = body(bodyA, 'addRevoluteJoint');
       const b = body(bodyB, 'addRevoluteJoint');

@@ -15,26 +15,51 @@ export function checkFinite(engine, what, values) {
 }
 
 /**
- * checkFinite for the named fields of a def the caller built: no object is
- * made per call, which counts where a creature is built thousands of times.
+ * checkFinite for the named fields of a def the caller built, without
+ * making an object per call.
  * @param {string} engine
  * @param {string} what
  * @param {Record<string, unknown>} def
  * @param {readonly string[]} keys
  */
-export function checkFields(engine, what, def, keys) {
-  for (let i = 0; i < keys.length; i++) {
-    const v = def[keys[i]];
+function checkFields(engine, what, def, keys) {
+  for (const k of keys) {
+    const v = def[k];
     if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new RangeError(`${engine} ${what}: ${keys[i]} must be a finite number, got ${v}`);
+      throw new RangeError(`${engine} ${what}: ${k} must be a finite number, got ${v}`);
     }
   }
 }
 
-/** The finite-number fields of each def (lib/physics-adapter.js), for checkFields. */
-export const BOX_FIELDS = Object.freeze(['x', 'y', 'angle', 'halfLength', 'halfWidth', 'density', 'friction']);
-export const CIRCLE_FIELDS = Object.freeze(['x', 'y', 'radius', 'density', 'friction']);
-export const JOINT_FIELDS = Object.freeze(['x', 'y', 'lowerAngle', 'upperAngle', 'maxMotorTorque', 'motorSpeed']);
+// The checks of the defs a creature is built from, run thousands of times a
+// second: each field is read by name (a keyed read of changing names is a
+// slow, generic lookup), and only a def that fails goes through
+// checkFields to name the field. Number.isFinite is false for non-numbers.
+const finite = Number.isFinite;
+const BOX_FIELDS = Object.freeze(['x', 'y', 'angle', 'halfLength', 'halfWidth', 'density', 'friction']);
+const CIRCLE_FIELDS = Object.freeze(['x', 'y', 'radius', 'density', 'friction']);
+const JOINT_FIELDS = Object.freeze(['x', 'y', 'lowerAngle', 'upperAngle', 'maxMotorTorque', 'motorSpeed']);
+
+/** @param {string} engine @param {import('../../lib/physics-adapter.js').BoxDef} d */
+export function checkBox(engine, d) {
+  if (!(finite(d.x) && finite(d.y) && finite(d.angle) && finite(d.halfLength) && finite(d.halfWidth) && finite(d.density) && finite(d.friction))) {
+    checkFields(engine, 'addBox', /** @type {any} */ (d), BOX_FIELDS);
+  }
+}
+
+/** @param {string} engine @param {import('../../lib/physics-adapter.js').CircleDef} d */
+export function checkCircle(engine, d) {
+  if (!(finite(d.x) && finite(d.y) && finite(d.radius) && finite(d.density) && finite(d.friction))) {
+    checkFields(engine, 'addCircle', /** @type {any} */ (d), CIRCLE_FIELDS);
+  }
+}
+
+/** @param {string} engine @param {import('../../lib/physics-adapter.js').JointDef} d */
+export function checkJoint(engine, d) {
+  if (!(finite(d.x) && finite(d.y) && finite(d.lowerAngle) && finite(d.upperAngle) && finite(d.maxMotorTorque) && finite(d.motorSpeed))) {
+    checkFields(engine, 'addRevoluteJoint', /** @type {any} */ (d), JOINT_FIELDS);
+  }
+}
 
 /**
  * The error for an id the world never gave out (or gave out before it was destroyed).
