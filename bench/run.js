@@ -78,7 +78,8 @@ if (wanted('overhead')) {
     const adapterSide = (i) => simulate(engine, model, chromosomes[i], opts);
     const bareSide = (i) => bareEvaluate(b2, model, chromosomes[i], steps[i], opts);
     let fastest = Infinity;
-    for (const start = cpuMs(), passes = { n: 0 }; passes.n < 3 || cpuMs() - start < WARM_MS; passes.n++) {
+    const warmStart = cpuMs();
+    for (let pass = 0; pass < 3 || cpuMs() - warmStart < WARM_MS; pass++) {
       for (const side of [adapterSide, bareSide]) {
         const t = cpuMs();
         for (let i = 0; i < N; i++) side(i);
