@@ -32,22 +32,8 @@ export const name = 'box2d-wasm';
 // the last bits, and not every host has SIMD).
 const BUILD = 'Box2D.wasm';
 
-/** @type {Promise<{ box2d: any, scratch: Scratch }> | undefined} */
+/** @type {Promise<{ box2d: any, scratch: ReturnType<typeof makeScratch> }> | undefined} */
 let loading;
-
-/**
- * @typedef {object} Scratch  Pointers to objects reused by every world of one WASM instance.
- * @property {number} vecA
- * @property {number} vecB
- * @property {number} dynamicDef  b2BodyDef: dynamic, never sleeps; position and angle set per body
- * @property {number} staticDef   b2BodyDef left at its defaults (a static body at the origin)
- * @property {number} fixtureDef
- * @property {number} filter
- * @property {number} polygon
- * @property {number} circle
- * @property {number} edge
- * @property {number} jointDef
- */
 
 function loadBox2D() {
   if (!loading) {
@@ -72,7 +58,14 @@ function loadBox2D() {
   return loading;
 }
 
-/** Allocated once per WASM instance and never freed: a fixed few hundred bytes, not a leak. */
+/**
+ * Pointers to the objects every world of one WASM instance is built from:
+ * allocated once and never freed, a fixed few hundred bytes, not a leak.
+ * dynamicDef is a b2BodyDef for bones and heads (dynamic, never asleep; the
+ * position and angle set per body), staticDef one left at its defaults (a
+ * static body at the origin, for the ground and the obstacles).
+ * @param {any} box2d
+ */
 function makeScratch(box2d) {
   const b = box2d;
   const dynamicDef = b._emscripten_bind_b2BodyDef_b2BodyDef_0();
@@ -129,7 +122,7 @@ const checkFinite = (what, values) => check(name, what, values);
 
 /**
  * @param {any} box2d
- * @param {Scratch} scratch
+ * @param {ReturnType<typeof makeScratch>} scratch
  * @param {import('../lib/physics-adapter.js').WorldDef} def
  */
 function createWorld(box2d, scratch, def) {
