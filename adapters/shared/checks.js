@@ -15,6 +15,62 @@ export function checkFinite(engine, what, values) {
 }
 
 /**
+ * checkFinite for the named fields of a def the caller built, without
+ * making an object per call.
+ * @param {string} engine
+ * @param {string} what
+ * @param {Record<string, unknown>} def
+ * @param {readonly string[]} keys
+ */
+function checkFields(engine, what, def, keys) {
+  for (const k of keys) {
+    const v = def[k];
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new RangeError(`${engine} ${what}: ${k} must be a finite number, got ${v}`);
+    }
+  }
+}
+
+// The checks of the defs a creature is built from, run thousands of times a
+// second: each field is read by name (a keyed read of changing names is a
+// slow, generic lookup), and only a def that fails goes through
+// checkFields to name the field. Number.isFinite is false for non-numbers.
+const finite = Number.isFinite;
+const BOX_FIELDS = Object.freeze(['x', 'y', 'angle', 'halfLength', 'halfWidth', 'density', 'friction']);
+const CIRCLE_FIELDS = Object.freeze(['x', 'y', 'radius', 'density', 'friction']);
+const JOINT_FIELDS = Object.freeze(['x', 'y', 'lowerAngle', 'upperAngle', 'maxMotorTorque', 'motorSpeed']);
+
+/** @param {string} engine @param {import('../../lib/physics-adapter.js').BoxDef} d */
+export function checkBox(engine, d) {
+  if (!(finite(d.x) && finite(d.y) && finite(d.angle) && finite(d.halfLength) && finite(d.halfWidth) && finite(d.density) && finite(d.friction))) {
+    checkFields(engine, 'addBox', /** @type {any} */ (d), BOX_FIELDS);
+  }
+}
+
+/** @param {string} engine @param {import('../../lib/physics-adapter.js').CircleDef} d */
+export function checkCircle(engine, d) {
+  if (!(finite(d.x) && finite(d.y) && finite(d.radius) && finite(d.density) && finite(d.friction))) {
+    checkFields(engine, 'addCircle', /** @type {any} */ (d), CIRCLE_FIELDS);
+  }
+}
+
+/** @param {string} engine @param {import('../../lib/physics-adapter.js').JointDef} d */
+export function checkJoint(engine, d) {
+  if (!(finite(d.x) && finite(d.y) && finite(d.lowerAngle) && finite(d.upperAngle) && finite(d.maxMotorTorque) && finite(d.motorSpeed))) {
+    checkFields(engine, 'addRevoluteJoint', /** @type {any} */ (d), JOINT_FIELDS);
+  }
+}
+
+/**
+ * The error for an id the world never gave out (or gave out before it was destroyed).
+ * @param {string} engine
+ * @param {string} what
+ * @param {'body' | 'joint'} kind
+ * @param {unknown} id
+ */
+export const unknownId = (engine, what, kind, id) => new RangeError(`${engine} ${what}: unknown ${kind} ${id}`);
+
+/**
  * Id → object lookups with a clear error for unknown ids.
  * @param {string} engine
  */
@@ -27,12 +83,12 @@ export function registry(engine) {
     joints,
     body(id, what) {
       const b = bodies[id];
-      if (b === undefined) throw new RangeError(`${engine} ${what}: unknown body ${id}`);
+      if (b === undefined) throw unknownId(engine, what, 'body', id);
       return b;
     },
     joint(id, what) {
       const j = joints[id];
-      if (j === undefined) throw new RangeError(`${engine} ${what}: unknown joint ${id}`);
+      if (j === undefined) throw unknownId(engine, what, 'joint', id);
       return j;
     },
     alive(what) {
