@@ -145,8 +145,12 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
     afterStep(goal) {
       world.readPose(head, pose, 0);
       m.step += 1;
-      m.travel = Math.hypot(pose[0] - m.headX, pose[1] - lastY);
+      // sqrt, not Math.hypot, which guards against an overflow no step comes
+      // near and costs some 300 instructions more, every step. travel only
+      // feeds the explosion guard, so its last bit does not matter.
       m.dx = pose[0] - m.headX;
+      const dy = pose[1] - lastY;
+      m.travel = Math.sqrt(m.dx * m.dx + dy * dy);
       m.headX = pose[0];
       lastY = pose[1];
       m.headY = surface ? pose[1] - heightAt(surface, pose[0]) : pose[1];
