@@ -36,7 +36,7 @@ export const RUN_FIELDS = [
     title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
   { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: 'report',
     choices: [{ value: 'report', label: 'report (reach the goal)' }, { value: 'natural', label: 'natural (walk upright)' },
-      { value: 'locomotion', label: 'locomotion (walk as long as watched)' }],
+      { value: 'locomotion', label: 'locomotion (walk on)' }],
     title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
   { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: 20, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' },
     title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },

@@ -180,6 +180,26 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     await context.close();
   }, 120_000);
 
+  it("shows a profile's own settings only with that profile, and runs with them", async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    await page.selectOption('#preset', 'mudfish');
+    expect(await page.locator('#locomotion-seconds').isVisible()).toBe(false);
+    await page.selectOption('#fitness', 'locomotion');
+    expect(await page.locator('#locomotion-seconds').isVisible()).toBe(true);
+    await page.fill('#locomotion-seconds', '1');
+    await settings(page, { population: 4, generations: 1 });
+    await page.click('#start');
+    const id = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished · generation 1 of 1/)).split(':')[0];
+    const { config } = JSON.parse(readFileSync(join(runsDir, id, 'config.json'), 'utf8'));
+    expect(config.fitness).toBe('locomotion');
+    expect(config.locomotion.seconds).toBe(1);
+    await waitText(page, '#walk', /natural walk.*watched for 1 s with the goal out of reach/s);
+    await page.selectOption('#fitness', 'report');
+    expect(await page.locator('#locomotion-seconds').isVisible()).toBe(false);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 90_000);
+
   itWith(['canvas'], 'names downloads after the creature, run and generation, and renders one GIF at a time', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');
