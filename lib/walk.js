@@ -6,27 +6,12 @@
 // whole time (lib/replay.js, replayForWalk). docs/fitness.md defines each
 // field.
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './fitness/falls.js';
-import { findGaitLoop, LOOP_DEFAULTS } from './loop.js';
+import { findGaitLoop } from './loop.js';
 import { heightAt } from './terrain/geometry.js';
 import { ConfigError, NoGaitCycleError } from './errors.js';
 
-/** The bars a natural walk clears. */
-export const WALK_BARS = Object.freeze({
-  /** s: the start is a transient; speed, tilt and head are judged after it */
-  settle: 2,
-  /** Froude number of the torso's mean speed: slower is standing or shuffling, faster is running */
-  froudeMin: 0.03,
-  froudeMax: 0.6,
-  /** degrees: the torso's RMS rotation from its start */
-  tiltRms: 15,
-  /** the head's height range (95th − 5th percentile) over its start height */
-  headBob: 0.25,
-  /** the head's 5th-percentile height over its start height: a crouch is not a walk */
-  headLow: 0.75,
-  /** the loop's relative seam error: the gait repeats (lib/loop.js, its default tolerance) */
-  loopSeam: LOOP_DEFAULTS.tolerance,
-});
-
+export { WALK_BARS } from './walk-bars.js';
+import { WALK_BARS, quantile } from './walk-bars.js';
 export { FALL_HEAD, FALL_TILT };
 
 /**
@@ -49,14 +34,6 @@ const wrap = (d) => {
   const t = d % (2 * Math.PI);
   return t > Math.PI ? t - 2 * Math.PI : t <= -Math.PI ? t + 2 * Math.PI : t;
 };
-
-/** The q-quantile of sorted values (linear between neighbours). */
-function quantile(sorted, q) {
-  const i = q * (sorted.length - 1);
-  const lo = Math.floor(i);
-  const hi = Math.min(sorted.length - 1, lo + 1);
-  return sorted[lo] + (sorted[hi] - sorted[lo]) * (i - lo);
-}
 
 /**
  * Judges a motion. The trajectory must be recorded every step and last the

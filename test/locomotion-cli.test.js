@@ -25,7 +25,7 @@ describe('skelevo CLI: the locomotion profile', () => {
     expect(run.out).toMatch(/\nwalk over 4 s with the goal out of reach: (natural|not natural)\n/);
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
     expect(elite.config).toMatchObject({ fitness: 'locomotion', locomotion: { seconds: 4, froude: 0.3 }, maxSteps: 240, motorStrength: 1 });
-    expect(Object.keys(elite.fitness)).toEqual(['total', 'alive', 'speed', 'tilt']);
+    expect(Object.keys(elite.fitness)).toEqual(['total', 'alive', 'speed', 'tilt', 'form']);
     expect(elite.walk.seconds).toBe(4);
 
     const text = skelevo(['replay', 'run/elite.json'], dir);

@@ -21,6 +21,7 @@
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './falls.js';
 import { numberIn } from '../options.js';
 import { naturalTime, gravityOf } from '../controllers/scale.js';
+import { WALK_BARS, quantile, beyondBars } from '../walk-bars.js';
 
 /** The head counts as fully upright from this share of its starting height (a crouch is not upright). */
 export const UPRIGHT_HEAD = 0.85;
@@ -30,6 +31,14 @@ export const UPRIGHT_TILT = Math.PI / 4;
 export const TILT_SCALE = FALL_TILT;
 /** The speed the ramp rewards is smoothed over this many of the creature's natural times. */
 export const SPEED_SMOOTHING = 1;
+/**
+ * The form term's cost of missing any bar at all, on top of the misses' sum:
+ * without it a motion just past one bar costs next to nothing, and the search
+ * settles there (docs/fitness.md has what was measured).
+ */
+export const FORM_STEP = 0.25;
+/** The form term's worst: every bar missed by its whole width (beyondBars' 4), plus the step. */
+const FORM_WORST = 4 + FORM_STEP;
 
 /**
  * The actuation the profile runs with unless the user sets it: motors that
@@ -83,12 +92,13 @@ export const targetSpeed = (froude, gravity, height) => Math.sqrt(froude * gravi
 export const locomotionProfile = Object.freeze({
   name: 'locomotion',
   description: 'walk upright for a fixed time at a target speed (a Froude number); a fall ends the evaluation',
-  terms: Object.freeze(['total', 'alive', 'speed', 'tilt']),
-  weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000 }),
+  terms: Object.freeze(['total', 'alive', 'speed', 'tilt', 'form']),
+  weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000, form: 50000 }),
   descriptions: Object.freeze({
     alive: 'uprightness summed over the steps, over the whole time\'s steps: 1 for a creature that stands fully upright (head at 85% of its height or more, torso within 45°) the whole time',
     speed: 'uprightness × the torso\'s forward speed (smoothed over a natural time) over the target speed, capped at ±1, summed over the steps, over the whole time\'s steps: 1 at the target speed the whole time',
     tilt: 'minus the mean over the whole time of (torso rotation from its start / 60°)², each step\'s capped at 1',
+    form: 'minus how far the motion after its first 2 s misses a natural walk\'s bars (RMS tilt, fastest Froude number, head bob, head low point): each miss as a share of its bar, capped at 1, summed, plus 0.25 when any is missed; 0 when all are cleared',
   }),
   needs: Object.freeze({ torso: true }),
   /** Its elites get a walk verdict (lib/walk.js) on their replay of the whole time. */
@@ -110,6 +120,13 @@ export const locomotionProfile = Object.freeze({
     let lastX = 0;
     let v = 0;
     let alive = 0, speed = 0, tilt = 0;
+    // the walk verdict's measures (lib/walk.js) over the span after its settling time
+    const settle = Math.round(WALK_BARS.settle / timeStep);
+    const heights = new Float64Array(Math.max(0, n - settle + 1));
+    let span = 0;
+    let tiltSquares = 0;
+    let headY0 = 0, torsoY0 = 0;
+    let spanX0 = 0, spanX1 = 0;
     return {
       observe(m) {
         if (!started) {
@@ -118,6 +135,15 @@ export const locomotionProfile = Object.freeze({
           low = headRidesLow(m.headY0, model.head.radius);
           target = targetSpeed(settings.froude, g, m.torsoY0);
           lastX = m.torsoX0;
+          headY0 = m.headY0;
+          torsoY0 = m.torsoY0;
+        }
+        if (m.step >= settle && span < heights.length) {
+          if (span === 0) spanX0 = m.torsoX;
+          spanX1 = m.torsoX;
+          heights[span] = m.headY;
+          tiltSquares += m.tilt * m.tilt;
+          span += 1;
         }
         v += alpha * ((m.torsoX - lastX) / timeStep - v);
         lastX = m.torsoX;
@@ -130,16 +156,35 @@ export const locomotionProfile = Object.freeze({
         return hasFallen(m, low);
       },
       finish() {
-        const out = { total: 0, alive: 0 + (w.alive * alive) / n, speed: 0 + (w.speed * speed) / n, tilt: 0 - (w.tilt * tilt) / n };
-        out.total = out.alive + out.speed + out.tilt;
+        const e = span < 2 ? 4 : beyondBars(spanMeasures(heights.subarray(0, span), tiltSquares, (spanX1 - spanX0) / ((span - 1) * timeStep), { g, headY0, torsoY0 }), low);
+        const form = e > 0 ? FORM_STEP + e : 0;
+        const out = { total: 0, alive: 0 + (w.alive * alive) / n, speed: 0 + (w.speed * speed) / n, tilt: 0 - (w.tilt * tilt) / n, form: 0 - w.form * form };
+        out.total = out.alive + out.speed + out.tilt + out.form;
         return out;
       },
     };
   },
   failed(w) {
-    const out = { total: 0, alive: 0, speed: 0 - w.speed, tilt: 0 - w.tilt };
-    out.total = out.speed + out.tilt;
+    const out = { total: 0, alive: 0, speed: 0 - w.speed, tilt: 0 - w.tilt, form: 0 - w.form * FORM_WORST };
+    out.total = out.speed + out.tilt + out.form;
     return out;
   },
   goalLevel: (w) => w.alive + w.speed,
 });
+
+/**
+ * The walk verdict's span measures from what the scorer kept, computed as
+ * lib/walk.js computes them from a trajectory.
+ * @param {Float64Array} heights  the head's height each step of the span (sorted here, in place)
+ * @param {number} tiltSquares  the sum of the torso's squared tilt over the span, rad²
+ * @param {number} v  the torso's mean forward speed over the span, m/s
+ */
+function spanMeasures(heights, tiltSquares, v, { g, headY0, torsoY0 }) {
+  heights.sort();
+  return {
+    froude: torsoY0 > 0 ? (Math.sign(v) * v * v) / (g * torsoY0) : null,
+    tiltRms: (Math.sqrt(tiltSquares / heights.length) * 180) / Math.PI,
+    headBob: headY0 > 0 ? (quantile(heights, 0.95) - quantile(heights, 0.05)) / headY0 : null,
+    headLow: headY0 > 0 ? quantile(heights, 0.05) / headY0 : null,
+  };
+}

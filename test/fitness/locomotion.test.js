@@ -4,7 +4,9 @@
 // its settings resolved once into the run's config.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { resolveConfig, simulationOptions } from '../../lib/config.js';
-import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD } from '../../lib/fitness/locomotion.js';
+import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP } from '../../lib/fitness/locomotion.js';
+import { WALK_BARS, beyondBars } from '../../lib/walk-bars.js';
+import { createRandom } from '../../lib/random.js';
 import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/fitness/falls.js';
 import { walkVerdict } from '../../lib/walk.js';
 import { simulate } from '../../lib/simulate.js';
@@ -88,8 +90,26 @@ describe('the locomotion profile\'s scoring', () => {
 
   it('scores the failed fitness at or below anything a run can score', () => {
     const w = locomotionProfile.weights;
-    const worst = -w.speed - w.tilt;
+    const worst = -w.speed - w.tilt - w.form * (FORM_STEP + 4);
     expect(locomotionProfile.failed(w, { maxSteps: 1200 }).total).toBeLessThanOrEqual(worst);
+  });
+});
+
+describe('the form term: how far a motion misses a natural walk', () => {
+  const natural = { froude: 0.25, tiltRms: 5, headBob: 0.1, headLow: 0.85 };
+  it('is 0 for a motion that clears every bar, and counts each miss as a share of its bar, capped at 1', () => {
+    expect(beyondBars(natural, false)).toBe(0);
+    expect(beyondBars({ ...natural, tiltRms: 1.5 * WALK_BARS.tiltRms }, false)).toBeCloseTo(0.5, 12);
+    expect(beyondBars({ ...natural, froude: 2 * WALK_BARS.froudeMax }, false)).toBeCloseTo(1, 12);
+    expect(beyondBars({ ...natural, froude: 100 }, false)).toBe(1);
+    expect(beyondBars({ ...natural, headLow: 0.5 * WALK_BARS.headLow, headBob: 1.25 * WALK_BARS.headBob }, false)).toBeCloseTo(0.75, 12);
+    // a slow motion is the speed term's to answer, not this one's
+    expect(beyondBars({ ...natural, froude: 0 }, false)).toBe(0);
+  });
+
+  it('leaves a head that rides on the ground out, and counts what was not measured as a whole miss', () => {
+    expect(beyondBars({ ...natural, headBob: 9, headLow: 0 }, true)).toBe(0);
+    expect(beyondBars({ froude: null, tiltRms: null, headBob: null, headLow: null }, false)).toBe(4);
   });
 });
 
@@ -117,6 +137,23 @@ describe('the locomotion profile on real physics', () => {
     const w = walkVerdict(r.trajectory, { seconds: 20, gravity: 10 });
     expect(w.survived).toBeCloseTo(r.steps / 60, 12);
     expect(w.natural).toBe(false);
+  });
+
+  it('scores the form term from the same measures the walk verdict gives the replay', () => {
+    const model = loadPreset('mudfish');
+    const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg', locomotion: { seconds: 6 } });
+    const genes = controllerGenes(model, controllerSpec(config));
+    const random = createRandom(7);
+    let missed = 0;
+    for (let k = 0; k < 6; k++) {
+      const chromosome = genes.map((g) => g.min + random.next() * (g.max - g.min));
+      const r = simulate(engine, model, chromosome, { ...simulationOptions(config), recordEvery: 1 });
+      const v = walkVerdict(r.trajectory, { seconds: 6, gravity: 10 });
+      const e = v.froude === null ? 4 : beyondBars(v, v.headRidesLow);
+      if (e > 0) missed += 1;
+      expect(r.fitness.form / -locomotionProfile.weights.form).toBeCloseTo(e > 0 ? FORM_STEP + e : 0, 9);
+    }
+    expect(missed).toBeGreaterThan(0); // random gaits miss, so the term was tested on misses
   });
 
   it('treats the snake\'s and the chain\'s heads as riding on the ground, and the human\'s as not', () => {
