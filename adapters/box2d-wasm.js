@@ -1,5 +1,5 @@
 // Physics adapter on box2d-wasm (Box2D 2.4 compiled to WebAssembly).
-// Contract: lib/physics-adapter.js.
+// Contract: lib/simulation/physics-adapter.js.
 //
 // Every call goes through the binding's raw glue functions
 // (`_emscripten_bind_<class>_<method>_<arity>`), which take and return WASM
@@ -89,7 +89,7 @@ function makeScratch(box2d) {
 
 /**
  * Loads box2d-wasm once per process (later calls share the module).
- * @returns {Promise<import('../lib/physics-adapter.js').Engine>}
+ * @returns {Promise<import('../lib/simulation/physics-adapter.js').Engine>}
  */
 export async function createEngine() {
   const { box2d, scratch } = await loadBox2D();
@@ -123,7 +123,7 @@ const checkFinite = (what, values) => check(name, what, values);
 /**
  * @param {any} box2d
  * @param {ReturnType<typeof makeScratch>} scratch
- * @param {import('../lib/physics-adapter.js').WorldDef} def
+ * @param {import('../lib/simulation/physics-adapter.js').WorldDef} def
  */
 function createWorld(box2d, scratch, def) {
   // Looked up per world: each is a trampoline until its first call, which

@@ -1,5 +1,5 @@
 // Physics adapter on planck.js, a pure-JavaScript port of Box2D 2.x: no
-// WASM, so it runs anywhere JavaScript does. Contract: lib/physics-adapter.js.
+// WASM, so it runs anywhere JavaScript does. Contract: lib/simulation/physics-adapter.js.
 // planck is an optional dependency; this module says how to install it.
 import { createRequire } from 'node:module';
 import { readFileSync, existsSync } from 'node:fs';
@@ -16,7 +16,7 @@ let planck;
 let version;
 
 /**
- * @returns {Promise<import('../lib/physics-adapter.js').Engine>}
+ * @returns {Promise<import('../lib/simulation/physics-adapter.js').Engine>}
  */
 export async function createEngine() {
   if (!planck) {

@@ -1,11 +1,11 @@
 // The baseline for the adapter-overhead benchmark: the same creature, the
-// same controller and the same per-step work as lib/simulate.js, written
+// same controller and the same per-step work as lib/simulation/simulate.js, written
 // straight against box2d-wasm with no adapter in between. Kept deliberately
 // independent of adapters/box2d-wasm.js so that it measures that adapter.
 import { createRequire } from 'node:module';
 import { readFileSync } from 'node:fs';
-import { createController } from '../lib/controller.js';
-import { motorTorques } from '../lib/simulate.js';
+import { createController } from '../lib/controllers/open-loop/controller.js';
+import { motorTorques } from '../lib/simulation/simulate.js';
 
 const require = createRequire(import.meta.url);
 

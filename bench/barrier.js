@@ -7,8 +7,8 @@
 // the pool does, with no overhead and no sharing of cores: the best speed-up
 // the barrier allows, on a machine with W free cores.
 import { evolve, loadPreset, loadEngine, resolveConfig } from '../lib/index.js';
-import { simulationOptions } from '../lib/config.js';
-import { simulate } from '../lib/simulate.js';
+import { simulationOptions } from '../lib/run/config.js';
+import { simulate } from '../lib/simulation/simulate.js';
 
 /**
  * A world's set-up and tear-down, in steps' worth of time: one-step

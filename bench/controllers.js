@@ -2,9 +2,9 @@
 // npm run bench:controllers: creatures × controllers × seeds with CMA-ES and
 // the `natural` profile at one fixed budget of evaluations. For each run:
 // whether its elite reached the goal, whether it walks (goal, upright ≥ 0.9,
-// maxTilt ≤ 45°: lib/robustness.js, WALK), the evaluations to each (to the
+// maxTilt ≤ 45°: lib/run/robustness.js, WALK), the evaluations to each (to the
 // end of the generation whose elite first did it), and the share of
-// disturbed replays (lib/perturbation.js, the replay stream: never the draws
+// disturbed replays (lib/simulation/perturbation.js, the replay stream: never the draws
 // training used) that still reach the goal. A variant `KIND+ptK` breeds with
 // --perturb-train K. Then the evaluation speed of `neural` against
 // `open-loop`, measured in the same run: interleaved rounds over the same
@@ -21,7 +21,7 @@ import {
   evolve, loadPreset, loadEngine, createEliteDocument, measureRobustness, walks, simulate, randomGenes, createRandom,
   controllerGenes, controllerSpec, resolveConfig, simulationOptions,
 } from '../lib/index.js';
-import { buildCreature, motorTorques } from '../lib/simulate.js';
+import { buildCreature, motorTorques } from '../lib/simulation/simulate.js';
 import { createControllerFor } from '../lib/controllers/index.js';
 import { createSenses } from '../lib/controllers/senses.js';
 import { seedRange, median } from './support.js';

@@ -2,7 +2,7 @@
 // npm run bench:locomotion: do the creatures walk for as long as you watch?
 // Presets × seeds, each an evolution under the `locomotion` profile (CMA-ES
 // and the cpg controller by default, at most 6,000 evaluations), and for each
-// the final elite's walk verdict (lib/walk.js: survived, Froude number,
+// the final elite's walk verdict (lib/gait/walk.js: survived, Froude number,
 // torso tilt, head bob and low point, gait loop, natural), the evaluations
 // and wall seconds to the run's first natural elite, and the run's wall time.
 // Runs are independent: --jobs N runs N at once, each in a process of its own

@@ -11,7 +11,7 @@
 // the elite first reached it (generations.jsonl's `evaluations` summed to its
 // first line with goalReached). A median over seeds counts a seed that never
 // reached the goal as beyond the budget. The gait columns are the final
-// elite's gait metrics (lib/gait.js), medians over the seeds at the goal.
+// elite's gait metrics (lib/gait/metrics.js), medians over the seeds at the goal.
 import { parseArgs } from 'node:util';
 import { writeFileSync } from 'node:fs';
 import { evolve, listPresets, loadPreset, loadEngine } from '../lib/index.js';

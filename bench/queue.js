@@ -13,7 +13,7 @@ import { createServer } from 'node:net';
 import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { loadPreset, loadEngine, createPoolEvaluator, createInlineEvaluator, resolveConfig, QUEUE_DEFAULTS, evolve } from '../lib/index.js';
-import { simulationOptions } from '../lib/config.js';
+import { simulationOptions } from '../lib/run/config.js';
 import { createQueueEvaluator } from '../lib/node/queue/queue-evaluator.js';
 import { jobSizeFor } from '../lib/node/queue/job-size.js';
 

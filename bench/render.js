@@ -6,8 +6,8 @@ import { mkdtempSync, rmSync, readFileSync } from 'node:fs';
 import { tmpdir, availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { loadPreset, loadEngine, simulate, randomChromosome, createRandom, createEliteDocument, resolveConfig, replayElite } from '../lib/index.js';
-import { prepareReplay, renderGif, renderPngSequence } from '../lib/node/render.js';
-import { simulationOptions } from '../lib/config.js';
+import { prepareReplay, renderGif, renderPngSequence } from '../lib/node/render/render.js';
+import { simulationOptions } from '../lib/run/config.js';
 
 /** A moving mudfish that lasts the whole 20 s (1,200 steps): 601 frames at 30 fps. */
 function longElite(engine) {

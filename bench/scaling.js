@@ -9,7 +9,7 @@
 // measures end to end.
 import { availableParallelism } from 'node:os';
 import { evolve, loadPreset, loadEngine, createPoolEvaluator, resolveConfig } from '../lib/index.js';
-import { simulationOptions } from '../lib/config.js';
+import { simulationOptions } from '../lib/run/config.js';
 import { startCeiling } from './ceiling.js';
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];

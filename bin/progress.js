@@ -35,7 +35,7 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
 
 /**
  * What the elite has achieved: under a profile that judges walks, whether it
- * walks naturally (lib/walk.js); otherwise whether it reached the goal.
+ * walks naturally (lib/gait/walk.js); otherwise whether it reached the goal.
  * @param {{ goalReached: boolean, walk?: { natural: boolean } }} r
  */
 function verdict(r) {

@@ -17,7 +17,7 @@ import {
   findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
-import { checkWorkers, maxWorkers } from '../lib/node/worker-count.js';
+import { checkWorkers, maxWorkers } from '../lib/node/evaluation/worker-count.js';
 
 // A reader that stops reading (`skelevo replay … | head`) is not an error:
 // what it wanted has been written, and the rest has nowhere to go.
@@ -376,7 +376,7 @@ program.command('render')
       process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
         + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
     }
-    /** @type {import('../lib/node/render.js').DrawOptions} */
+    /** @type {import('../lib/node/render/render.js').DrawOptions} */
     const options = {
       fps: o.fps, width: o.width ?? RENDER_DEFAULTS.width, height: o.height ?? RENDER_DEFAULTS.height, holdEnd: o.hold,
       ...(o.transparent ? { style: SPRITE_STYLE } : {}),

@@ -18,7 +18,7 @@ const SCHEMAS = join(ROOT, 'schemas');
 export const GENERATED_DIR = join(ROOT, 'lib', 'generated');
 
 // allErrors, so that a misspelt field can be reported as such rather than as
-// the required field it was meant to be (see pickError in lib/documents.js).
+// the required field it was meant to be (see pickError in lib/support/documents.js).
 // Changing these changes which errors a document gets, and so the messages.
 export const AJV_OPTIONS = Object.freeze({ allErrors: true, strict: true });
 

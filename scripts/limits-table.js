@@ -1,8 +1,8 @@
 #!/usr/bin/env node
-// Prints the limits table of lib/limits.js as the README's Markdown table
+// Prints the limits table of lib/support/limits.js as the README's Markdown table
 // ("Limits"); test/limits.test.js checks that the README holds exactly this.
 import { fileURLToPath } from 'node:url';
-import { LIMITS, LIMIT_PROFILES } from '../lib/limits.js';
+import { LIMITS, LIMIT_PROFILES } from '../lib/support/limits.js';
 
 const MiB = 1024 * 1024;
 const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';

@@ -13,8 +13,8 @@ const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleStr
  * @typedef {object} Shown  the elite the replay shows
  * @property {{ total: number, distance: number, backtrack: number, headContact: number, time: number }} fitness  as replayed
  * @property {any} elite  its elite document
- * @property {import('../lib/gait.js').GaitMetrics | undefined} [gait]  measured on the replay
- * @property {import('../lib/walk.js').WalkVerdict | null | undefined} [walk]  judged on a replay of the whole time
+ * @property {import('../lib/gait/metrics.js').GaitMetrics | undefined} [gait]  measured on the replay
+ * @property {import('../lib/gait/walk.js').WalkVerdict | null | undefined} [walk]  judged on a replay of the whole time
  */
 
 /**
@@ -60,7 +60,7 @@ export const REPLAY_TABLES = [
   },
 ];
 
-/** The gait metrics of the replayed elite, each with its unit (lib/gait.js; the README defines them). */
+/** The gait metrics of the replayed elite, each with its unit (lib/gait/metrics.js; the README defines them). */
 REPLAY_TABLES.push({
   id: 'gait',
   caption: 'gait',
@@ -81,7 +81,7 @@ REPLAY_TABLES.push({
   },
 });
 
-/** The walk verdict of the replayed elite (lib/walk.js; docs/fitness.md defines it), each value against its bar. */
+/** The walk verdict of the replayed elite (lib/gait/walk.js; docs/fitness.md defines it), each value against its bar. */
 REPLAY_TABLES.push({
   id: 'walk',
   caption: 'walk',

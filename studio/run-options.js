@@ -134,7 +134,7 @@ export function readRunOptions(fields = RUN_FIELDS) {
     }
   }
   try {
-    // the studio's limits, as the server will hold them (lib/limits.js)
+    // the studio's limits, as the server will hold them (lib/support/limits.js)
     resolveConfig(config, { limits: STUDIO });
   } catch (e) {
     if (!(e instanceof SkelevoError)) throw e;

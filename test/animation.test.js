@@ -1,4 +1,4 @@
-// Bone keyframes (lib/animation.js): applied back to the skeleton, the keys
+// Bone keyframes (lib/animation/keyframes.js): applied back to the skeleton, the keys
 // re-create the replay's poses, exactly for every-frame keys and within the
 // tolerance for reduced ones; the Spine export is read by Spine's own
 // runtime (spine-core's SkeletonJson), and its animation, applied by that
@@ -6,13 +6,13 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { fileURLToPath } from 'node:url';
 import * as spine from '@esotericsoftware/spine-core';
-import { keyframeAnimation, spineAnimation, poseAt, reduceKeys } from '../lib/animation.js';
-import { findGaitLoop } from '../lib/loop.js';
-import { readEliteFile } from '../lib/node/elite-file.js';
-import { loadEngine } from '../lib/node/engine-loader.js';
-import { replayElite } from '../lib/replay.js';
-import { ConfigError } from '../lib/errors.js';
-import { checkDocument } from '../lib/documents.js';
+import { keyframeAnimation, spineAnimation, poseAt, reduceKeys } from '../lib/animation/keyframes.js';
+import { findGaitLoop } from '../lib/gait/loop.js';
+import { readEliteFile } from '../lib/node/runs/elite-file.js';
+import { loadEngine } from '../lib/node/engines/engine-loader.js';
+import { replayElite } from '../lib/run/replay.js';
+import { ConfigError } from '../lib/support/errors.js';
+import { checkDocument } from '../lib/support/documents.js';
 
 const fixture = (name) => fileURLToPath(new URL(`./fixtures/elites/${name}.json`, import.meta.url));
 

@@ -57,7 +57,7 @@ describe('the core (skelevo/core, lib/core.js) loads in a browser', () => {
 
 describe('layout', () => {
   it('fixtures/ holds only the creatures users get: every file there is a valid preset skeleton', async () => {
-    const { validateSkeleton } = await import('../lib/skeleton.js');
+    const { validateSkeleton } = await import('../lib/creature/skeleton.js');
     const dir = fileURLToPath(new URL('../fixtures/', import.meta.url));
     const entries = readdirSync(dir, { withFileTypes: true });
     expect(entries.filter((e) => !e.isFile() || !e.name.endsWith('.json')).map((e) => e.name)).toEqual([]);

@@ -15,12 +15,12 @@
 // Each problem is put in the optimizer's box with its optimum well inside,
 // where the bound transform is the identity.
 import { describe, it, expect } from 'vitest';
-import { createCmaes, cmaesParameters, integerStdLowerBound, defaultPopulationSize, CMAES_DEFAULTS } from '../lib/optimizers/cmaes.js';
+import { createCmaes, cmaesParameters, integerStdLowerBound, defaultPopulationSize, CMAES_DEFAULTS } from '../lib/optimizers/cmaes/cmaes.js';
 import { createBoundTransform } from '../lib/optimizers/bound-transform.js';
 import { createGeneSpace } from '../lib/optimizers/gene-space.js';
 import { normalQuantile } from '../lib/optimizers/normal.js';
-import { createRandom } from '../lib/random.js';
-import { symmetricEigen } from '../lib/node/eigen.js';
+import { createRandom } from '../lib/support/random.js';
+import { symmetricEigen } from '../lib/node/engines/eigen.js';
 import { genesFor } from '../lib/optimizers/index.js';
 
 const real = (min, max) => ({ name: 'x', min, max, kind: 'real', unit: '', description: '' });

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { resolveConfig, DEFAULT_CONFIG } from '../lib/config.js';
+import { resolveConfig, DEFAULT_CONFIG } from '../lib/run/config.js';
 
 describe('run configuration', () => {
   it("defaults to the report's numbers: population 20, mutation 0.35, one elite, 20 s at 60 Hz", () => {

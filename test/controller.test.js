@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { createController, LIMIT_TOLERANCE } from '../lib/controller.js';
+import { createController, LIMIT_TOLERANCE } from '../lib/controllers/open-loop/controller.js';
 
 // One joint's genes: [maxRotation, minRotation, rotationSpeed, activeTime, restTime, stuckTime, activeStart]
 const genes = (o = {}) => [o.max ?? 1, o.min ?? -1, o.speed ?? 2, o.active ?? 3, o.rest ?? 2, o.stuck ?? 5, o.start ?? 1];

@@ -15,11 +15,11 @@ import { createHash } from 'node:crypto';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { runEvolution } from '../lib/node/run.js';
-import { loadPreset } from '../lib/node/presets.js';
-import { loadEngine } from '../lib/node/engine-loader.js';
-import { replayElite } from '../lib/replay.js';
-import { trajectoryHash } from '../lib/trajectory.js';
+import { runEvolution } from '../lib/node/runs/run.js';
+import { loadPreset } from '../lib/node/runs/presets.js';
+import { loadEngine } from '../lib/node/engines/engine-loader.js';
+import { replayElite } from '../lib/run/replay.js';
+import { trajectoryHash } from '../lib/simulation/trajectory.js';
 
 const GOLDEN = fileURLToPath(new URL('./golden/determinism.json', import.meta.url));
 const RUN = { preset: 'spider', config: { seed: 3, generations: 15 } }; // its elite improves up to generation 13

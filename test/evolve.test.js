@@ -1,6 +1,6 @@
 import { describe, it, expect, beforeAll } from 'vitest';
-import { evolve, evolveGenerations, evolveGenerations as coreGenerations } from '../lib/evolve.js';
-import { loadPreset } from '../lib/node/presets.js';
+import { evolve, evolveGenerations, evolveGenerations as coreGenerations } from '../lib/run/evolve.js';
+import { loadPreset } from '../lib/node/runs/presets.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
 import * as exploding from './fixtures/exploding-adapter.js';
 

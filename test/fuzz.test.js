@@ -4,13 +4,13 @@
 // documents of every kind (test/support/fuzz-documents.js) each get one line.
 import { describe, it, expect, beforeAll } from 'vitest';
 import fc from 'fast-check';
-import { validateSkeleton } from '../lib/skeleton.js';
-import { simulate } from '../lib/simulate.js';
-import { randomChromosome } from '../lib/chromosome.js';
-import { createRandom } from '../lib/random.js';
-import { parseEliteDocument, createEliteDocument } from '../lib/elite.js';
-import { resolveConfig } from '../lib/config.js';
-import { SkeletonError, SkelevoError } from '../lib/errors.js';
+import { validateSkeleton } from '../lib/creature/skeleton.js';
+import { simulate } from '../lib/simulation/simulate.js';
+import { randomChromosome } from '../lib/controllers/genes.js';
+import { createRandom } from '../lib/support/random.js';
+import { parseEliteDocument, createEliteDocument } from '../lib/run/elite.js';
+import { resolveConfig } from '../lib/run/config.js';
+import { SkeletonError, SkelevoError } from '../lib/support/errors.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
 import { KINDS, baseDocuments, fuzzKind } from './support/fuzz-documents.js';
 

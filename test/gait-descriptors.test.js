@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
-import { GAIT_MEASURES, gaitDescriptor } from '../lib/gait-descriptors.js';
-import { simulate } from '../lib/simulate.js';
+import { GAIT_MEASURES, gaitDescriptor } from '../lib/gait/descriptors.js';
+import { simulate } from '../lib/simulation/simulate.js';
 import { loadPreset, loadEngine } from '../lib/index.js';
-import { resolveConfig, simulationOptions } from '../lib/config.js';
-import { randomChromosome } from '../lib/chromosome.js';
-import { createRandom } from '../lib/random.js';
+import { resolveConfig, simulationOptions } from '../lib/run/config.js';
+import { randomChromosome } from '../lib/controllers/genes.js';
+import { createRandom } from '../lib/support/random.js';
 
 const gait = { upright: 0.8, maxTilt: 540, speed: 1, stepsToGoal: null, costOfTransport: null, dutyFactors: { a: 0.5, b: 1 }, period: null };
 const model = /** @type {any} */ ({ bones: [{}, {}, {}, {}] });

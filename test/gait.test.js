@@ -1,7 +1,7 @@
 // Gait metrics on hand-made records whose answers are known.
 import { describe, it, expect } from 'vitest';
-import { gaitMetrics, upright, maxTilt, speed, stepsToGoal, costOfTransport, dutyFactors, period } from '../lib/gait.js';
-import { createRandom } from '../lib/random.js';
+import { gaitMetrics, upright, maxTilt, speed, stepsToGoal, costOfTransport, dutyFactors, period } from '../lib/gait/metrics.js';
+import { createRandom } from '../lib/support/random.js';
 
 const DT = 1 / 60;
 

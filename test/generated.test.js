@@ -11,8 +11,8 @@ import Ajv from 'ajv';
 import fc from 'fast-check';
 import { generatedFiles, loadSchemas, GENERATED_DIR } from '../scripts/build-validators.js';
 import * as generated from '../lib/generated/validators.js';
-import { VERSION } from '../lib/version.js';
-import { DEFAULT_CONFIG } from '../lib/config.js';
+import { VERSION } from '../lib/support/version.js';
+import { DEFAULT_CONFIG } from '../lib/run/config.js';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const read = (...p) => JSON.parse(readFileSync(join(ROOT, ...p), 'utf8'));
@@ -72,7 +72,7 @@ const broken = (doc) => fc.oneof(
 });
 
 describe('the generated validators', () => {
-  // the options lib/documents.js compiled with before the validators were generated
+  // the options lib/support/documents.js compiled with before the validators were generated
   const ajv = new Ajv({ allErrors: true, strict: true });
   const schemas = loadSchemas();
   for (const s of Object.values(schemas)) ajv.addSchema(s);

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { GENES, GENES_PER_JOINT, GENE, geneAt, sampleGene, isValidGene } from '../lib/genes.js';
-import { createRandom } from '../lib/random.js';
+import { GENES, GENES_PER_JOINT, GENE, geneAt, sampleGene, isValidGene } from '../lib/controllers/open-loop/genes.js';
+import { createRandom } from '../lib/support/random.js';
 
 describe('gene table', () => {
   it("has the report's seven genes, in the report's order and ranges", () => {

@@ -1,8 +1,8 @@
 import { describe, it, expect } from 'vitest';
-import { createGeneticAlgorithm } from '../lib/optimizers/genetic-algorithm.js';
-import { createRandom } from '../lib/random.js';
-import { validateChromosome, randomChromosome } from '../lib/chromosome.js';
-import { GA_DEFAULTS } from '../lib/optimizers/genetic-algorithm.js';
+import { createGeneticAlgorithm } from '../lib/optimizers/ga/genetic-algorithm.js';
+import { createRandom } from '../lib/support/random.js';
+import { validateChromosome, randomChromosome } from '../lib/controllers/genes.js';
+import { GA_DEFAULTS } from '../lib/optimizers/ga/genetic-algorithm.js';
 
 const ga = (o = {}) => createGeneticAlgorithm({
   jointCount: 3, populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1, random: createRandom(1), ...o,

@@ -1,14 +1,14 @@
-// The limits table (lib/limits.js): every number a document can give has a
+// The limits table (lib/support/limits.js): every number a document can give has a
 // bound, per profile, and a document beyond one is refused in one line that
 // names the field, the bound and whose limit it is, before any of it is
 // simulated or allocated.
 import { describe, it, expect } from 'vitest';
-import { LIMITS, LIMIT_PROFILES, limitsFor } from '../lib/limits.js';
-import { checkRunLimits } from '../lib/limit-checks.js';
-import { validateSkeleton } from '../lib/skeleton.js';
-import { resolveConfig } from '../lib/config.js';
-import { parseEliteDocument } from '../lib/elite.js';
-import { SkeletonError, ConfigError, SkelevoError } from '../lib/errors.js';
+import { LIMITS, LIMIT_PROFILES, limitsFor } from '../lib/support/limits.js';
+import { checkRunLimits } from '../lib/support/limit-checks.js';
+import { validateSkeleton } from '../lib/creature/skeleton.js';
+import { resolveConfig } from '../lib/run/config.js';
+import { parseEliteDocument } from '../lib/run/elite.js';
+import { SkeletonError, ConfigError, SkelevoError } from '../lib/support/errors.js';
 import { readFileSync } from 'node:fs';
 import { limitsTable } from '../scripts/limits-table.js';
 

@@ -1,15 +1,15 @@
-// Gait loops (lib/loop.js): a motion with a known period is cut at that
+// Gait loops (lib/gait/loop.js): a motion with a known period is cut at that
 // period with no seam; a motion that never repeats is refused; real elites
 // (fixtures bred with the natural profile, replayed exactly on box2d-wasm)
 // give a loop whose end pose matches its start within the tolerance, or a
 // one-line refusal for a creature that falls.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { fileURLToPath } from 'node:url';
-import { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from '../lib/loop.js';
-import { NoGaitCycleError, ConfigError } from '../lib/errors.js';
-import { readEliteFile } from '../lib/node/elite-file.js';
-import { loadEngine } from '../lib/node/engine-loader.js';
-import { replayElite } from '../lib/replay.js';
+import { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from '../lib/gait/loop.js';
+import { NoGaitCycleError, ConfigError } from '../lib/support/errors.js';
+import { readEliteFile } from '../lib/node/runs/elite-file.js';
+import { loadEngine } from '../lib/node/engines/engine-loader.js';
+import { replayElite } from '../lib/run/replay.js';
 
 const fixture = (name) => fileURLToPath(new URL(`./fixtures/elites/${name}.json`, import.meta.url));
 

@@ -2,14 +2,14 @@
 // coverage, QD-score), the iso+line emitter, the scheduler, the descriptor
 // spec and the descriptor hook, then the optimizer that joins them.
 import { describe, it, expect } from 'vitest';
-import { createGridArchive } from '../lib/optimizers/archive.js';
-import { createIsoLineEmitter, randomGenotypes } from '../lib/optimizers/emitters.js';
-import { createScheduler } from '../lib/optimizers/scheduler.js';
-import { resolveDescriptorSpec, createDescriber, MEASURES, DEFAULT_DESCRIPTOR } from '../lib/optimizers/descriptors.js';
-import { createMapElites, resolveMapElitesSettings } from '../lib/optimizers/map-elites.js';
+import { createGridArchive } from '../lib/optimizers/map-elites/archive.js';
+import { createIsoLineEmitter, randomGenotypes } from '../lib/optimizers/map-elites/emitters.js';
+import { createScheduler } from '../lib/optimizers/map-elites/scheduler.js';
+import { resolveDescriptorSpec, createDescriber, MEASURES, DEFAULT_DESCRIPTOR } from '../lib/optimizers/map-elites/descriptors.js';
+import { createMapElites, resolveMapElitesSettings } from '../lib/optimizers/map-elites/map-elites.js';
 import { genesFor } from '../lib/optimizers/index.js';
-import { createRandom } from '../lib/random.js';
-import { resolveConfig } from '../lib/config.js';
+import { createRandom } from '../lib/support/random.js';
+import { resolveConfig } from '../lib/run/config.js';
 
 const spec = { names: ['time', 'drive'], ranges: [[0, 1], [0, 1]], bins: [4, 5] };
 const entry = (descriptor, score, extra = {}) => ({ descriptor, score, chromosome: [0], genotype: [0], generation: 0, ...extra });

@@ -1,10 +1,10 @@
 import { describe, it, expect } from 'vitest';
 import fc from 'fast-check';
-import { mutateUniform } from '../lib/mutation.js';
-import { twoPointCrossover } from '../lib/crossover.js';
-import { rouletteWeights, rouletteSelect } from '../lib/roulette.js';
-import { randomChromosome, validateChromosome } from '../lib/chromosome.js';
-import { createRandom } from '../lib/random.js';
+import { mutateUniform } from '../lib/optimizers/ga/mutation.js';
+import { twoPointCrossover } from '../lib/optimizers/ga/crossover.js';
+import { rouletteWeights, rouletteSelect } from '../lib/optimizers/ga/roulette.js';
+import { randomChromosome, validateChromosome } from '../lib/controllers/genes.js';
+import { createRandom } from '../lib/support/random.js';
 
 const seedArb = fc.integer({ min: 0, max: 0xffffffff });
 

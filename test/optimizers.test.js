@@ -4,10 +4,10 @@
 // sphere in the gene space of a real creature's chromosome.
 import { describe, it, expect } from 'vitest';
 import { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer, genesFor } from '../lib/optimizers/index.js';
-import { resolveConfig } from '../lib/config.js';
-import { createRandom, fromState } from '../lib/random.js';
-import { validateChromosome } from '../lib/chromosome.js';
-import { symmetricEigen } from '../lib/node/eigen.js';
+import { resolveConfig } from '../lib/run/config.js';
+import { createRandom, fromState } from '../lib/support/random.js';
+import { validateChromosome } from '../lib/controllers/genes.js';
+import { symmetricEigen } from '../lib/node/engines/eigen.js';
 
 const JOINTS = 3;
 const genes = genesFor(JOINTS);

@@ -2,13 +2,13 @@
 // mass; a disturbed trial really is disturbed; and a score over K trials is
 // the worst of exactly those trials, so that it replays.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { drawPerturbations, PERTURBATION_DEFAULTS } from '../lib/perturbation.js';
+import { drawPerturbations, PERTURBATION_DEFAULTS } from '../lib/simulation/perturbation.js';
 import { creatureSize } from '../lib/controllers/scale.js';
-import { randomChromosome } from '../lib/chromosome.js';
-import { createRandom } from '../lib/random.js';
-import { simulate } from '../lib/simulate.js';
-import { loadPreset } from '../lib/node/presets.js';
-import { loadEngine } from '../lib/node/engine-loader.js';
+import { randomChromosome } from '../lib/controllers/genes.js';
+import { createRandom } from '../lib/support/random.js';
+import { simulate } from '../lib/simulation/simulate.js';
+import { loadPreset } from '../lib/node/runs/presets.js';
+import { loadEngine } from '../lib/node/engines/engine-loader.js';
 
 const human = loadPreset('human');
 const mudfish = loadPreset('mudfish');

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { listPresets, loadPreset } from '../lib/node/presets.js';
-import { bodyLength } from '../lib/skeleton.js';
+import { listPresets, loadPreset } from '../lib/node/runs/presets.js';
+import { bodyLength } from '../lib/creature/skeleton.js';
 
 describe('built-in creatures', () => {
   it("are the report's four and two harder ones for the optimizers (chain, strider)", () => {

@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { createRandom, fromState } from '../lib/random.js';
+import { createRandom, fromState } from '../lib/support/random.js';
 
 describe('random source', () => {
   it('gives the same stream for the same seed and different streams for nearby seeds', () => {

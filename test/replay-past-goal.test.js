@@ -2,7 +2,7 @@
 // goal line, for cutting gait loops. Its start must be the recorded motion.
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { replayElite, replayPastTheGoal } from '../lib/replay.js';
+import { replayElite, replayPastTheGoal } from '../lib/run/replay.js';
 import { loadEngine } from '../lib/index.js';
 
 const doc = JSON.parse(readFileSync(new URL('./fixtures/elites/mudfish-natural.json', import.meta.url), 'utf8'));

@@ -1,10 +1,10 @@
 import { describe, it, expect, beforeAll } from 'vitest';
-import { evolve } from '../lib/evolve.js';
-import { createEliteDocument, parseEliteDocument } from '../lib/elite.js';
-import { replayElite, assertReplayMatches } from '../lib/replay.js';
-import { loadPreset } from '../lib/node/presets.js';
+import { evolve } from '../lib/run/evolve.js';
+import { createEliteDocument, parseEliteDocument } from '../lib/run/elite.js';
+import { replayElite, assertReplayMatches } from '../lib/run/replay.js';
+import { loadPreset } from '../lib/node/runs/presets.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
-import { VERSION } from '../lib/version.js';
+import { VERSION } from '../lib/support/version.js';
 
 describe('elite documents and replay', () => {
   let engine;

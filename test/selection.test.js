@@ -1,9 +1,9 @@
 // Parent selection: roulette (the report's), linear ranking and tournaments.
 import { describe, it, expect } from 'vitest';
-import { rouletteWeights } from '../lib/roulette.js';
-import { rankWeights, rankSelect, tournamentSelect, RANK_PRESSURE, SELECTIONS } from '../lib/selection.js';
-import { createRandom } from '../lib/random.js';
-import { createGeneticAlgorithm } from '../lib/optimizers/genetic-algorithm.js';
+import { rouletteWeights } from '../lib/optimizers/ga/roulette.js';
+import { rankWeights, rankSelect, tournamentSelect, RANK_PRESSURE, SELECTIONS } from '../lib/optimizers/ga/selection.js';
+import { createRandom } from '../lib/support/random.js';
+import { createGeneticAlgorithm } from '../lib/optimizers/ga/genetic-algorithm.js';
 
 // A population after the goal: nineteen near 99,990, one that fell.
 const late = [...Array.from({ length: 19 }, (_, i) => 99990 + i * 0.4), -5000];

@@ -1,9 +1,9 @@
 import { describe, it, expect, beforeAll } from 'vitest';
-import { simulate, motorTorques } from '../lib/simulate.js';
-import { validateSkeleton } from '../lib/skeleton.js';
-import { randomChromosome } from '../lib/chromosome.js';
-import { createRandom } from '../lib/random.js';
-import { trajectoryHash } from '../lib/trajectory.js';
+import { simulate, motorTorques } from '../lib/simulation/simulate.js';
+import { validateSkeleton } from '../lib/creature/skeleton.js';
+import { randomChromosome } from '../lib/controllers/genes.js';
+import { createRandom } from '../lib/support/random.js';
+import { trajectoryHash } from '../lib/simulation/trajectory.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
 import * as exploding from './fixtures/exploding-adapter.js';
 

@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { validateSkeleton, bodyLength } from '../lib/skeleton.js';
-import { SkeletonError } from '../lib/errors.js';
+import { validateSkeleton, bodyLength } from '../lib/creature/skeleton.js';
+import { SkeletonError } from '../lib/support/errors.js';
 
 const base = () => ({
   version: 1,

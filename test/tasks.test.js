@@ -2,20 +2,20 @@
 // whichever fitness profile runs, reported on their own, and says when it is
 // done; the default (distance) adds nothing. Real physics, real presets.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { loadPreset } from '../lib/node/presets.js';
-import { loadEngine } from '../lib/node/engine-loader.js';
-import { simulate } from '../lib/simulate.js';
-import { evolve } from '../lib/evolve.js';
-import { createEliteDocument } from '../lib/elite.js';
-import { replayElite } from '../lib/replay.js';
-import { resolveConfig, simulationOptions } from '../lib/config.js';
+import { loadPreset } from '../lib/node/runs/presets.js';
+import { loadEngine } from '../lib/node/engines/engine-loader.js';
+import { simulate } from '../lib/simulation/simulate.js';
+import { evolve } from '../lib/run/evolve.js';
+import { createEliteDocument } from '../lib/run/elite.js';
+import { replayElite } from '../lib/run/replay.js';
+import { resolveConfig, simulationOptions } from '../lib/run/config.js';
 import { resolveScoring, reportProfile } from '../lib/fitness/index.js';
 import { withTerrain, terrainFor } from '../lib/terrain/model.js';
 import { climbHeight, JUMP_HEIGHT } from '../lib/fitness/terms.js';
-import { TASKS, TASK_NAMES, checkRunGround } from '../lib/tasks.js';
-import { randomChromosome } from '../lib/chromosome.js';
-import { validateSkeleton, creatureFrame } from '../lib/skeleton.js';
-import { createRandom } from '../lib/random.js';
+import { TASKS, TASK_NAMES, checkRunGround } from '../lib/fitness/tasks.js';
+import { randomChromosome } from '../lib/controllers/genes.js';
+import { validateSkeleton, creatureFrame } from '../lib/creature/skeleton.js';
+import { createRandom } from '../lib/support/random.js';
 
 const say = (f) => { try { f(); } catch (e) { return `${e.constructor.name}: ${String(e)}`; } return 'no error'; };
 const sum = (f) => Object.entries(f).filter(([k]) => k !== 'total').reduce((a, [, v]) => a + v, 0);

@@ -1,10 +1,10 @@
-// The walk verdict (lib/walk.js) on motions whose answer is known: a torso
+// The walk verdict (lib/gait/walk.js) on motions whose answer is known: a torso
 // gliding at a set speed with a leg swinging every 0.8 s, its height, tilt
 // and head contact chosen per test, so that each field's value is known in
 // closed form and each bar can be crossed on purpose.
 import { describe, it, expect } from 'vitest';
-import { walkVerdict, WALK_BARS } from '../lib/walk.js';
-import { ConfigError } from '../lib/errors.js';
+import { walkVerdict, WALK_BARS } from '../lib/gait/walk.js';
+import { ConfigError } from '../lib/support/errors.js';
 
 const torso = { kind: 'box', id: 'torso', parent: -1, halfLength: 0.5, halfWidth: 0.1 };
 const leg = { kind: 'box', id: 'leg', parent: 0, halfLength: 0.3, halfWidth: 0.06 };

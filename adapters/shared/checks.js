@@ -40,21 +40,21 @@ const BOX_FIELDS = Object.freeze(['x', 'y', 'angle', 'halfLength', 'halfWidth', 
 const CIRCLE_FIELDS = Object.freeze(['x', 'y', 'radius', 'density', 'friction']);
 const JOINT_FIELDS = Object.freeze(['x', 'y', 'lowerAngle', 'upperAngle', 'maxMotorTorque', 'motorSpeed']);
 
-/** @param {string} engine @param {import('../../lib/physics-adapter.js').BoxDef} d */
+/** @param {string} engine @param {import('../../lib/simulation/physics-adapter.js').BoxDef} d */
 export function checkBox(engine, d) {
   if (!(finite(d.x) && finite(d.y) && finite(d.angle) && finite(d.halfLength) && finite(d.halfWidth) && finite(d.density) && finite(d.friction))) {
     checkFields(engine, 'addBox', /** @type {any} */ (d), BOX_FIELDS);
   }
 }
 
-/** @param {string} engine @param {import('../../lib/physics-adapter.js').CircleDef} d */
+/** @param {string} engine @param {import('../../lib/simulation/physics-adapter.js').CircleDef} d */
 export function checkCircle(engine, d) {
   if (!(finite(d.x) && finite(d.y) && finite(d.radius) && finite(d.density) && finite(d.friction))) {
     checkFields(engine, 'addCircle', /** @type {any} */ (d), CIRCLE_FIELDS);
   }
 }
 
-/** @param {string} engine @param {import('../../lib/physics-adapter.js').JointDef} d */
+/** @param {string} engine @param {import('../../lib/simulation/physics-adapter.js').JointDef} d */
 export function checkJoint(engine, d) {
   if (!(finite(d.x) && finite(d.y) && finite(d.lowerAngle) && finite(d.upperAngle) && finite(d.maxMotorTorque) && finite(d.motorSpeed))) {
     checkFields(engine, 'addRevoluteJoint', /** @type {any} */ (d), JOINT_FIELDS);
@@ -106,7 +106,7 @@ export function registry(engine) {
 }
 
 /**
- * Checks a terrain piece's points (lib/physics-adapter.js, TerrainDef): at
+ * Checks a terrain piece's points (lib/simulation/physics-adapter.js, TerrainDef): at
  * least two points, finite, x never decreasing, consecutive points apart.
  * @param {string} engine
  * @param {ArrayLike<number>} points  x0, y0, x1, y1, …

@@ -10,8 +10,8 @@
 // Gaussian-smoothed square wave.
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
 import { naturalTime } from './scale.js';
-import { numberIn } from '../options.js';
-import { ConfigError } from '../errors.js';
+import { numberIn } from '../support/options.js';
+import { ConfigError } from '../support/errors.js';
 
 export const CPG_DEFAULTS = Object.freeze({
   ...SERVO_DEFAULTS,
@@ -29,7 +29,7 @@ export const CPG_RULES = {
 };
 
 /** The per-joint genes, in order. */
-/** @type {readonly import('../genes.js').Gene[]} */
+/** @type {readonly import('./open-loop/genes.js').Gene[]} */
 const JOINT_GENES = Object.freeze([
   { name: 'amplitude', min: 0, max: 1.5, kind: 'real', unit: 'rad', description: 'half the swing of the joint target' },
   { name: 'phase', min: 0, max: 1, kind: 'real', unit: 'periods', description: 'where in the shared period this joint starts its wave' },
@@ -41,7 +41,7 @@ const JOINT_GENES = Object.freeze([
 export const CPG_GENES_PER_JOINT = JOINT_GENES.length;
 
 /** The shared period gene, in units of the creature's natural time √(size/g) (lib/controllers/scale.js). */
-/** @type {Readonly<import('../genes.js').Gene>} */
+/** @type {Readonly<import('./open-loop/genes.js').Gene>} */
 export const PERIOD_GENE = Object.freeze({
   name: 'period', min: 1, max: 8, kind: 'real', unit: '√(size/g)', description: 'the shared period, in natural times of the creature',
 });
@@ -58,7 +58,7 @@ export function dutyWave(phi, duty) {
 
 /**
  * The bone index a reset bone id names, or -1.
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {string | null} id
  */
 export function resetBoneIndex(model, id) {
@@ -76,7 +76,7 @@ export const cpg = Object.freeze({
   rules: CPG_RULES,
   genes(model, settings) {
     resetBoneIndex(model, settings.resetBone);
-    /** @type {import('../genes.js').Gene[]} */
+    /** @type {import('./open-loop/genes.js').Gene[]} */
     const genes = [PERIOD_GENE];
     for (const j of model.joints) for (const g of JOINT_GENES) genes.push(Object.freeze({ ...g, name: `${j.name}.${g.name}` }));
     return genes;

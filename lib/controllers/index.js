@@ -7,9 +7,9 @@
 import { openLoop } from './open-loop.js';
 import { cpg } from './cpg.js';
 import { neural } from './neural.js';
-import { checkOptions } from '../options.js';
-import { validateChromosome, validateGenes } from '../chromosome.js';
-import { ConfigError } from '../errors.js';
+import { checkOptions } from '../support/options.js';
+import { validateChromosome, validateGenes } from './genes.js';
+import { ConfigError } from '../support/errors.js';
 
 /**
  * @typedef {object} ClosedLoopController
@@ -36,10 +36,10 @@ import { ConfigError } from '../errors.js';
  * @property {string} name
  * @property {string} description
  * @property {Readonly<Record<string, unknown>>} defaults  its settings' defaults
- * @property {Record<string, import('../options.js').Rule>} rules  and their rules
- * @property {(model: import('../skeleton.js').SkeletonModel, settings: any) => readonly import('../genes.js').Gene[]} genes
+ * @property {Record<string, import('../support/options.js').Rule>} rules  and their rules
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any) => readonly import('./open-loop/genes.js').Gene[]} genes
  *   the gene of each chromosome position, for this creature
- * @property {(model: import('../skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
  */
 
 /**
@@ -95,7 +95,7 @@ function kindOf(spec) {
 /**
  * The gene of each chromosome position, for a creature and a controller
  * (default: the report's).
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {ControllerSpec} [spec]
  */
 export function controllerGenes(model, spec) {
@@ -104,7 +104,7 @@ export function controllerGenes(model, spec) {
 
 /**
  * The controller for one chromosome (already validated against the genes).
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {ControllerSpec | undefined} spec
  * @param {ArrayLike<number>} chromosome
  * @returns {Controller}
@@ -142,7 +142,7 @@ export function resolveControllerConfig(config, options, { file } = {}) {
  * Throws a ChromosomeError naming the first gene that does not fit the
  * controller's table for this creature (the report's messages for open-loop).
  * @param {unknown} chromosome
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {ControllerSpec | undefined} spec
  * @param {{ file?: string, path?: string }} [where]
  * @returns {number[]}

@@ -12,7 +12,7 @@
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
 import { creatureSize, naturalTime } from './scale.js';
 import { PERIOD_GENE } from './cpg.js';
-import { integerIn, numberIn } from '../options.js';
+import { integerIn, numberIn } from '../support/options.js';
 
 export const NEURAL_DEFAULTS = Object.freeze({
   ...SERVO_DEFAULTS,
@@ -36,7 +36,7 @@ const WEIGHT = 3;
 
 /**
  * Inputs of the network for a creature (the bias included).
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  */
 export const inputCount = (model) => 2 * model.joints.length + model.bones.length + 2 + 3 + 2 + 1;
 
@@ -50,7 +50,7 @@ export const neural = Object.freeze({
     const inputs = inputCount(model);
     const n = model.joints.length;
     const h = settings.hidden;
-    /** @type {import('../genes.js').Gene[]} */
+    /** @type {import('./open-loop/genes.js').Gene[]} */
     const genes = [PERIOD_GENE];
     const weight = (name) => genes.push(Object.freeze({ name, min: -WEIGHT, max: WEIGHT, kind: 'real', unit: '', description: 'a weight of the network' }));
     if (h > 0) {

@@ -1,9 +1,9 @@
 // The report's controller as a registered kind: seven genes per joint (the
-// gene table of lib/genes.js), each joint its own timer, blind to the body.
-// Its state machine is lib/controller.js, unchanged; this module only
+// gene table of lib/controllers/open-loop/genes.js), each joint its own timer, blind to the body.
+// Its state machine is lib/controllers/open-loop/controller.js, unchanged; this module only
 // registers it, so that open-loop runs stay bit-identical to the report's.
-import { GENES, GENES_PER_JOINT } from '../genes.js';
-import { createController } from '../controller.js';
+import { GENES, GENES_PER_JOINT } from './open-loop/genes.js';
+import { createController } from './open-loop/controller.js';
 
 export const OPEN_LOOP_DEFAULTS = Object.freeze({});
 

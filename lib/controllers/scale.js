@@ -5,7 +5,7 @@
 /**
  * The creature's size: the larger side of the box around its drawn pose
  * (bones and head), m.
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  */
 export function creatureSize(model) {
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
@@ -29,7 +29,7 @@ export function gravityOf(model) {
 /**
  * The creature's natural time, √(size / g), s: a pendulum of its size swings
  * with a period of 2π of these.
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  */
 export function naturalTime(model) {
   return Math.sqrt(creatureSize(model) / gravityOf(model));

@@ -26,7 +26,7 @@
  */
 
 /**
- * @param {import('../physics-adapter.js').World} world
+ * @param {import('../simulation/physics-adapter.js').World} world
  * @param {{ bodies: number[], head: number }} creature  bones in model order, then the head
  * @param {SenseNeeds} needs
  * @param {{ bones: number, timeStep: number, angles: Float64Array, speeds: Float64Array }} context

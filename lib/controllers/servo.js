@@ -1,6 +1,6 @@
 // The servo every closed-loop controller drives its joints through: a joint
 // angle target becomes a motor speed proportional to the angle error, capped
-// by the joint's speed. The motor's torque limit (lib/simulate.js,
+// by the joint's speed. The motor's torque limit (lib/simulation/simulate.js,
 // motorTorques) then decides how fast the joint really turns.
 
 /**

@@ -3,7 +3,7 @@
 // how the `natural` profile is built, and how a user defines one in a config
 // file ({ "name": "…", "terms": { "progress": 100000, … } }).
 import { TERMS, uprightness, termContext } from './terms.js';
-import { ConfigError } from '../errors.js';
+import { ConfigError } from '../support/errors.js';
 
 /** Seconds a creature may stay fully fallen (uprightness 0) before its evaluation ends. */
 export const FALLEN_TIME = 0.5;

@@ -1,5 +1,5 @@
 // What a fall is, in one place: the locomotion profile ends an evaluation
-// at the first one, and the walk verdict (lib/walk.js) times a replay until
+// at the first one, and the walk verdict (lib/gait/walk.js) times a replay until
 // it. A creature has fallen when
 //   - its head touches the ground,
 //   - its head is below FALL_HEAD of its starting height (above the ground

@@ -9,31 +9,31 @@ import { naturalProfile } from './natural.js';
 import { composeProfile } from './compose.js';
 import { locomotionProfile } from './locomotion.js';
 import { TERMS } from './terms.js';
-import { ConfigError } from '../errors.js';
-import { withTask } from '../tasks.js';
-import { brief } from '../brief.js';
+import { ConfigError } from '../support/errors.js';
+import { withTask } from './tasks.js';
+import { brief } from '../support/brief.js';
 
 export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, locomotionProfile, composeProfile, TERMS };
-export { TASKS, TASK_NAMES, withTask } from '../tasks.js';
+export { TASKS, TASK_NAMES, withTask } from './tasks.js';
 
 /**
  * @typedef {object} FitnessProfile
  * @property {string} name
  * @property {string} [description]
  * @property {readonly string[]} terms  the terms it reports, `total` first (the packing order)
- * @property {string} [task]  the task whose terms it carries (lib/tasks.js), if any
+ * @property {string} [task]  the task whose terms it carries (lib/fitness/tasks.js), if any
  * @property {Readonly<Record<string, number>>} weights  default weights
- * @property {import('../probe.js').ProbeNeeds} needs  what it measures beyond the head
- * @property {(model: import('../skeleton.js').SkeletonModel, weights: Record<string, number>,
- *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null, settings?: any }) => { observe: (m: import('../probe.js').Measurements) => boolean, finish: (m: import('../probe.js').Measurements) => FitnessTerms }} createScorer
+ * @property {import('../simulation/probe.js').ProbeNeeds} needs  what it measures beyond the head
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, weights: Record<string, number>,
+ *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null, settings?: any }) => { observe: (m: import('../simulation/probe.js').Measurements) => boolean, finish: (m: import('../simulation/probe.js').Measurements) => FitnessTerms }} createScorer
  *   observe after every step (true: the evaluation ends now); finish gives the terms
  * @property {(weights: Record<string, number>, context: { maxSteps: number }) => FitnessTerms} failed
  *   the fitness of an evaluation that failed (an explosion, an engine error)
- * @property {{ key: string, defaults: Readonly<Record<string, any>>, rules: Record<string, import('../options.js').Rule> }} [settings]
+ * @property {{ key: string, defaults: Readonly<Record<string, any>>, rules: Record<string, import('../support/options.js').Rule> }} [settings]
  *   the profile's own settings, kept in a run's config under `key`
  * @property {Readonly<Record<string, string>>} [descriptions]  what each of its own terms measures (the
  *   term library's describe themselves)
- * @property {boolean} [judgesWalk]  its elites are judged as walks (lib/walk.js) on their replay
+ * @property {boolean} [judgesWalk]  its elites are judged as walks (lib/gait/walk.js) on their replay
  * @property {number} [budget]  the evaluations a run of it gets unless it sets a budget or a generation count
  * @property {(settings: any, config: { timeStep: number }) => Record<string, number>} [derive]
  *   run settings the profile sets unless the user gives them (its evaluation length, its motor strength)
@@ -59,7 +59,7 @@ export function failedTerms(simulation) {
 
 /**
  * What an evaluation is scored by: the profile a config names with its
- * task's terms added (lib/tasks.js). With the default task, the profile itself.
+ * task's terms added (lib/fitness/tasks.js). With the default task, the profile itself.
  * @param {Parameters<typeof resolveProfile>[0]} [spec]
  * @param {string} [task]
  * @param {{ file?: string }} [where]

@@ -19,9 +19,9 @@
 // steady head and a fall that ends the run (Wang, Fleet & Hertzmann 2009;
 // Geijtenbeek et al. 2013).
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './falls.js';
-import { numberIn } from '../options.js';
+import { numberIn } from '../support/options.js';
 import { naturalTime, gravityOf } from '../controllers/scale.js';
-import { WALK_BARS, quantile, beyondBars } from '../walk-bars.js';
+import { WALK_BARS, quantile, beyondBars } from '../gait/walk-bars.js';
 
 /** The head counts as fully upright from this share of its starting height (a crouch is not upright). */
 export const UPRIGHT_HEAD = 0.85;
@@ -71,7 +71,7 @@ const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
  * The creature's uprightness after a step, in [0, 1]: 1 with the head at
  * UPRIGHT_HEAD of its starting height or more and the torso within
  * UPRIGHT_TILT, 0 at a fall's bars, linear in between.
- * @param {import('../probe.js').Measurements} m
+ * @param {import('../simulation/probe.js').Measurements} m
  * @param {boolean} low  the head rides on the ground: only the torso counts
  */
 export function standing(m, low) {
@@ -101,7 +101,7 @@ export const locomotionProfile = Object.freeze({
     form: 'minus how far the motion after its first 2 s misses a natural walk\'s bars (RMS tilt, fastest Froude number, head bob, head low point): each miss as a share of its bar, capped at 1, summed, plus 0.25 when any is missed; 0 when all are cleared',
   }),
   needs: Object.freeze({ torso: true }),
-  /** Its elites get a walk verdict (lib/walk.js) on their replay of the whole time. */
+  /** Its elites get a walk verdict (lib/gait/walk.js) on their replay of the whole time. */
   judgesWalk: true,
   settings: Object.freeze({ key: 'locomotion', defaults: LOCOMOTION_DEFAULTS, rules: LOCOMOTION_RULES }),
   /** The evaluations a run gets unless it sets a budget or a generation count: what bench:locomotion measures. */
@@ -120,7 +120,7 @@ export const locomotionProfile = Object.freeze({
     let lastX = 0;
     let v = 0;
     let alive = 0, speed = 0, tilt = 0;
-    // the walk verdict's measures (lib/walk.js) over the span after its settling time
+    // the walk verdict's measures (lib/gait/walk.js) over the span after its settling time
     const settle = Math.round(WALK_BARS.settle / timeStep);
     const heights = new Float64Array(Math.max(0, n - settle + 1));
     let span = 0;
@@ -174,7 +174,7 @@ export const locomotionProfile = Object.freeze({
 
 /**
  * The walk verdict's span measures from what the scorer kept, computed as
- * lib/walk.js computes them from a trajectory.
+ * lib/gait/walk.js computes them from a trajectory.
  * @param {Float64Array} heights  the head's height each step of the span (sorted here, in place)
  * @param {number} tiltSquares  the sum of the torso's squared tilt over the span, rad²
  * @param {number} v  the torso's mean forward speed over the span, m/s

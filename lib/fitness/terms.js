@@ -1,12 +1,12 @@
 // The term library: each fitness term is one entry, computed from the
-// per-step measurements (lib/probe.js). A profile is a set of these with a
+// per-step measurements (lib/simulation/probe.js). A profile is a set of these with a
 // weight each; its total is the sum of weight × term. Every term is scaled
 // by the creature itself (its goal distance, its starting head height, its
 // weight), never by constants tuned to one creature, so that one set of
 // weights serves creatures of any size. Raw values are dimensionless.
 // The tasks' terms (jump, climb, obstacleContact) are here too, so that a
-// profile of one's own may use them; lib/tasks.js adds them to any profile.
-import { bodyLength } from '../skeleton.js';
+// profile of one's own may use them; lib/fitness/tasks.js adds them to any profile.
+import { bodyLength } from '../creature/skeleton.js';
 import { heightAt, highestOver } from '../terrain/geometry.js';
 
 /**
@@ -25,7 +25,7 @@ const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
 
 /**
  * (Without the torso measured, m.tilt stays 0 and only the head counts.)
- * @param {import('../probe.js').Measurements} m
+ * @param {import('../simulation/probe.js').Measurements} m
  */
 export function uprightness(m) {
   const h = m.headY0 > 0 ? clamp01((m.headY / m.headY0 - FALLEN_HEIGHT) / (UPRIGHT_HEIGHT - FALLEN_HEIGHT)) : 1;
@@ -51,7 +51,7 @@ export const JUMP_HEIGHT = 0.25;
 
 /**
  * The context terms are computed in, for one evaluation.
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {{ maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null }} run
  * @returns {TermContext}
  */
@@ -75,7 +75,7 @@ export function termContext(model, { maxSteps, timeStep, jointAngles, terrain = 
 /**
  * The highest ground between the creature's start (its head's x) and its
  * goal line, above the ground under its head at the start; 0 on level ground.
- * @param {import('../skeleton.js').SkeletonModel} model
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {import('../terrain/index.js').Terrain | null} terrain
  */
 export function climbHeight(model, terrain) {
@@ -87,10 +87,10 @@ export function climbHeight(model, terrain) {
 /**
  * @typedef {object} Term
  * @property {string} description  what it rewards, for docs and --help
- * @property {import('../probe.js').ProbeNeeds} needs
+ * @property {import('../simulation/probe.js').ProbeNeeds} needs
  * @property {() => any} init  per-evaluation state
- * @property {(s: any, m: import('../probe.js').Measurements, u: number, c: TermContext) => void} [observe]  after each step
- * @property {(s: any, m: import('../probe.js').Measurements, c: TermContext) => number} value  the raw term at the end
+ * @property {(s: any, m: import('../simulation/probe.js').Measurements, u: number, c: TermContext) => void} [observe]  after each step
+ * @property {(s: any, m: import('../simulation/probe.js').Measurements, c: TermContext) => number} value  the raw term at the end
  */
 
 /** @type {Readonly<Record<string, Term>>} */

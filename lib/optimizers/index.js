@@ -2,34 +2,34 @@
 // evosax's): ask() for chromosomes, tell() their scores (higher is better)
 // in the same order, getState() for plain data to continue from. The run
 // loop, workers, checkpoints and resume see nothing else.
-import { createGeneticAlgorithm } from './genetic-algorithm.js';
-import { createCmaes } from './cmaes.js';
-import { createMapElites } from './map-elites.js';
-import { createDescriber } from './descriptors.js';
-import { geneAt, GENES_PER_JOINT } from '../genes.js';
+import { createGeneticAlgorithm } from './ga/genetic-algorithm.js';
+import { createCmaes } from './cmaes/cmaes.js';
+import { createMapElites } from './map-elites/map-elites.js';
+import { createDescriber } from './map-elites/descriptors.js';
+import { geneAt, GENES_PER_JOINT } from '../controllers/open-loop/genes.js';
 import { failedTerms } from '../fitness/index.js';
-import { ConfigError } from '../errors.js';
+import { ConfigError } from '../support/errors.js';
 
 /**
  * @typedef {object} Optimizer
  * @property {string} name
  * @property {number} generation   the generation the next ask() is for (0-based)
  * @property {number} evaluations  individuals told so far
- * @property {import('./genetic-algorithm.js').Individual[]} elites  the run's best, best first (at least one once told)
+ * @property {import('./ga/genetic-algorithm.js').Individual[]} elites  the run's best, best first (at least one once told)
  * @property {() => number[][]} ask
  * @property {(scores: ArrayLike<number>, details?: unknown[]) => { generation: number,
- *   evaluated: import('./genetic-algorithm.js').Individual[], elite: import('./genetic-algorithm.js').Individual,
+ *   evaluated: import('./ga/genetic-algorithm.js').Individual[], elite: import('./ga/genetic-algorithm.js').Individual,
  *   report?: Record<string, number | string> }} tell  `report`: extra fields for this generation's line
  * @property {() => any} getState  plain, JSON-safe data
  */
 
 /**
  * @typedef {object} OptimizerProblem  what every optimizer is built from
- * @property {readonly import('../genes.js').Gene[]} genes  the gene of each chromosome position
- * @property {import('../random.js').Random} random
+ * @property {readonly import('../controllers/open-loop/genes.js').Gene[]} genes  the gene of each chromosome position
+ * @property {import('../support/random.js').Random} random
  * @property {any} [state]   a getState() to continue from (random rebuilt from state.random)
  * @property {any} [settings]  the optimizer's own settings
- * @property {import('./cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver
+ * @property {import('./cmaes/cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver
  * @property {(chromosome: number[], details: any) => number[]} [describe]  MAP-Elites' descriptor
  * @property {number} [batchSize]  MAP-Elites' individuals per generation
  * @property {number} [qdOffset]   MAP-Elites' QD-score offset
@@ -96,7 +96,7 @@ export const genesFor = (jointCount) => Array.from({ length: jointCount * GENES_
 /**
  * Individuals a saved state has been told (the GA's state does not count
  * them; its count follows from its generation).
- * @param {import('../config.js').RunConfig} config
+ * @param {import('../run/config.js').RunConfig} config
  * @param {any} state
  */
 export function stateEvaluations(config, state) {
@@ -105,8 +105,8 @@ export function stateEvaluations(config, state) {
 
 /**
  * The optimizer a run's configuration asks for, for a creature.
- * @param {{ config: import('../config.js').RunConfig, jointCount: number, random: import('../random.js').Random,
- *   state?: any, eigen?: import('./cmaes.js').SymmetricEigen, genes?: readonly import('../genes.js').Gene[] }} run
+ * @param {{ config: import('../run/config.js').RunConfig, jointCount: number, random: import('../support/random.js').Random,
+ *   state?: any, eigen?: import('./cmaes/cmaes.js').SymmetricEigen, genes?: readonly import('../controllers/open-loop/genes.js').Gene[] }} run
  *   genes: the controller's gene table (default: the report's, for jointCount joints)
  * @returns {Optimizer}
  */

@@ -5,7 +5,7 @@
 
 /**
  * Fills `out` with standard normal deviates.
- * @param {import('../random.js').Random} random
+ * @param {import('../support/random.js').Random} random
  * @param {number[] | Float64Array} out
  */
 export function fillNormal(random, out) {

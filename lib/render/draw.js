@@ -5,7 +5,7 @@ import { heightAt } from '../terrain/geometry.js';
 
 /**
  * @typedef {object} FrameState
- * @property {import('../trajectory.js').Trajectory} trajectory
+ * @property {import('../simulation/trajectory.js').Trajectory} trajectory
  * @property {number} frame        index of the recorded pose to draw
  * @property {number} cameraX      world x at the image's centre
  * @property {number} scale        pixels per metre

@@ -17,7 +17,7 @@ import { heightAt } from '../terrain/geometry.js';
 
 /**
  * The extent of the creature in its first recorded pose, m.
- * @param {import('../trajectory.js').Trajectory} t
+ * @param {import('../simulation/trajectory.js').Trajectory} t
  */
 function creatureSize(t) {
   let y1 = 0;
@@ -37,7 +37,7 @@ function creatureSize(t) {
 }
 
 /**
- * @param {import('../trajectory.js').Trajectory} t  recorded every step (every = 1) for smooth frames
+ * @param {import('../simulation/trajectory.js').Trajectory} t  recorded every step (every = 1) for smooth frames
  * @param {{ width: number, height: number, fps: number, holdEnd?: number, style: import('./style.js').RenderStyle }} o
  * @returns {FramePlan}
  */
@@ -63,12 +63,12 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
 }
 
 /**
- * The frames of one pass of a gait loop (lib/loop.js): its recorded frames
+ * The frames of one pass of a gait loop (lib/gait/loop.js): its recorded frames
  * resampled to whole output frames, the camera moving at the torso's mean
  * speed, and ground marks spaced so that a whole number of them passes in
  * one loop, so the last frame leads seamlessly into the first.
- * @param {import('../trajectory.js').Trajectory} t
- * @param {import('../loop.js').GaitLoop} loop
+ * @param {import('../simulation/trajectory.js').Trajectory} t
+ * @param {import('../gait/loop.js').GaitLoop} loop
  * @param {{ width: number, height: number, fps: number, style: import('./style.js').RenderStyle }} o
  * @returns {FramePlan & { cameraAt: (i: number) => number, marks: { origin: number, spacing: number } }}
  */

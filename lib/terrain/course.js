@@ -27,7 +27,7 @@ export const RAMP = Object.freeze({ start: 0.4, goal: 1 });
 /**
  * @param {{ difficulty: number }} params
  * @param {import('./index.js').Frame} frame
- * @param {import('../random.js').Random} random
+ * @param {import('../support/random.js').Random} random
  * @param {ReturnType<import('./path.js').createPath>} p
  */
 export function generate({ difficulty }, frame, random, p) {

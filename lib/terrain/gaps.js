@@ -10,7 +10,7 @@ export const DESCRIPTION = 'pits `width` wide and `depth` deep, 1–2 L apart';
 /**
  * @param {{ width: number, depth: number }} params
  * @param {import('./index.js').Frame} frame
- * @param {import('../random.js').Random} random
+ * @param {import('../support/random.js').Random} random
  * @param {ReturnType<import('./path.js').createPath>} p
  */
 export function generate({ width, depth }, frame, random, p) {

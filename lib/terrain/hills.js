@@ -16,7 +16,7 @@ const RESOLUTION = 1 / 8;
 /**
  * @param {{ amplitude: number, wavelength: number }} params  m
  * @param {import('./index.js').Frame} frame
- * @param {import('../random.js').Random} random
+ * @param {import('../support/random.js').Random} random
  * @param {ReturnType<import('./path.js').createPath>} path  a path at (start, 0)
  */
 export function generate({ amplitude, wavelength }, frame, random, path) {

@@ -1,7 +1,7 @@
 // Terrain: the ground a creature moves on, from the skeleton document's
 // `world.terrain`. One generator per kind (this folder), each a pure
 // function of its parameters, the creature's frame and its own seeded
-// random source (sfc32, lib/random.js; never Math.random), so the same seed
+// random source (sfc32, lib/support/random.js; never Math.random), so the same seed
 // gives the same ground on every machine and every thread.
 //
 // Sizes default to multiples of the creature's own size L = bodyLength(model)
@@ -9,7 +9,7 @@
 // far behind the creature to `start` (0.5 L ahead of its front by default),
 // so that no seed can put a creature inside a hill; features run from there
 // to END_MARGIN past the goal line, then the ground stays level.
-import { createRandom } from '../random.js';
+import { createRandom } from '../support/random.js';
 import { createPath } from './path.js';
 import { heightAt } from './geometry.js';
 import * as hills from './hills.js';
@@ -18,8 +18,8 @@ import * as gaps from './gaps.js';
 import * as stumps from './stumps.js';
 import * as course from './course.js';
 import * as polyline from './polyline.js';
-import { SkeletonError } from '../errors.js';
-import { LIBRARY_LIMITS } from '../limits.js';
+import { SkeletonError } from '../support/errors.js';
+import { LIBRARY_LIMITS } from '../support/limits.js';
 
 /** The generated kinds, by name; `flat` (the plane y = 0) has no generator. */
 export const GENERATORS = Object.freeze({ hills, stairs, gaps, stumps, course, polyline });

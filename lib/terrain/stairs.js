@@ -11,7 +11,7 @@ export const DESCRIPTION = 'flights of 3–5 steps up and down (`stepHeight` × 
 /**
  * @param {{ stepHeight: number, stepDepth: number }} params
  * @param {import('./index.js').Frame} frame
- * @param {import('../random.js').Random} random
+ * @param {import('../support/random.js').Random} random
  * @param {ReturnType<import('./path.js').createPath>} p
  */
 export function generate({ stepHeight, stepDepth }, frame, random, p) {

@@ -11,7 +11,7 @@ export const DESCRIPTION = 'stumps (obstacles) `height` tall and `width` wide, 1
 /**
  * @param {{ height: number, width: number }} params
  * @param {import('./index.js').Frame} frame
- * @param {import('../random.js').Random} random
+ * @param {import('../support/random.js').Random} random
  * @param {ReturnType<import('./path.js').createPath>} p
  */
 export function generate({ height, width }, frame, random, p) {

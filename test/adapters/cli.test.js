@@ -1,7 +1,7 @@
 // The adapter seam from the command line: a second built-in engine, a
 // user's adapter module, the conformance check, and cross-engine replay.
 import { describe, it, expect } from 'vitest';
-import { conformanceCases } from '../../lib/node/conformance.js';
+import { conformanceCases } from '../../lib/node/testing/conformance.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -1,11 +1,11 @@
-// Runs the shared adapter conformance suite (lib/node/conformance.js) under
+// Runs the shared adapter conformance suite (lib/node/testing/conformance.js) under
 // vitest, one test per case, for one adapter.
 import { describe, it, beforeAll } from 'vitest';
-import { conformanceCases, runCase } from '../../lib/node/conformance.js';
+import { conformanceCases, runCase } from '../../lib/node/testing/conformance.js';
 
 /**
  * @param {string} label
- * @param {() => Promise<import('../../lib/physics-adapter.js').Engine>} load
+ * @param {() => Promise<import('../../lib/simulation/physics-adapter.js').Engine>} load
  */
 export function describeAdapter(label, load) {
   describe(`physics adapter conformance: ${label}`, () => {

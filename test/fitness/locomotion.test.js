@@ -3,17 +3,17 @@
 // that ends the evaluation exactly where the walk verdict says it fell, and
 // its settings resolved once into the run's config.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { resolveConfig, simulationOptions } from '../../lib/config.js';
+import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
 import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP } from '../../lib/fitness/locomotion.js';
-import { WALK_BARS, beyondBars } from '../../lib/walk-bars.js';
-import { createRandom } from '../../lib/random.js';
+import { WALK_BARS, beyondBars } from '../../lib/gait/walk-bars.js';
+import { createRandom } from '../../lib/support/random.js';
 import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/fitness/falls.js';
-import { walkVerdict } from '../../lib/walk.js';
-import { simulate } from '../../lib/simulate.js';
+import { walkVerdict } from '../../lib/gait/walk.js';
+import { simulate } from '../../lib/simulation/simulate.js';
 import { controllerGenes, controllerSpec } from '../../lib/controllers/index.js';
-import { loadPreset } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { ConfigError } from '../../lib/errors.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { ConfigError } from '../../lib/support/errors.js';
 
 const derived = locomotionProfile.derive(LOCOMOTION_DEFAULTS, { timeStep: 1 / 60 });
 

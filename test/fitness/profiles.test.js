@@ -6,11 +6,11 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { uprightness, TERMS } from '../../lib/fitness/terms.js';
 import { resolveProfile, PROFILES, composeProfile } from '../../lib/fitness/index.js';
-import { resolveConfig } from '../../lib/config.js';
-import { simulate } from '../../lib/simulate.js';
-import { evolve } from '../../lib/evolve.js';
-import { runEvolution } from '../../lib/node/run.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { resolveConfig } from '../../lib/run/config.js';
+import { simulate } from '../../lib/simulation/simulate.js';
+import { evolve } from '../../lib/run/evolve.js';
+import { runEvolution } from '../../lib/node/runs/run.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 import { createEngine } from '../../adapters/box2d-wasm.js';
 
 const deg = (d) => (d * Math.PI) / 180;

@@ -4,7 +4,7 @@
 import { describe, it, expect } from 'vitest';
 import { pathToFileURL, fileURLToPath } from 'node:url';
 import { relative } from 'node:path';
-import { loadEngine, adapterSpecifier, BUILTIN_ADAPTERS } from '../../lib/node/engine-loader.js';
+import { loadEngine, adapterSpecifier, BUILTIN_ADAPTERS } from '../../lib/node/engines/engine-loader.js';
 
 const FAULTY = fileURLToPath(new URL('../fixtures/faulty-adapter.js', import.meta.url));
 

@@ -6,11 +6,11 @@ import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { evolve } from '../../lib/node/evolve.js';
-import { runEvolution } from '../../lib/node/run.js';
-import { loadPreset } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { maxWorkers } from '../../lib/node/worker-count.js';
+import { evolve } from '../../lib/node/evaluation/evolve.js';
+import { runEvolution } from '../../lib/node/runs/run.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { maxWorkers } from '../../lib/node/evaluation/worker-count.js';
 import { createEngine } from '../../adapters/box2d-wasm.js';
 
 const FAULTY = fileURLToPath(new URL('../fixtures/faulty-adapter.js', import.meta.url));

@@ -5,8 +5,8 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
-import { validateFile } from '../../lib/node/validate.js';
-import { SkelevoError } from '../../lib/errors.js';
+import { validateFile } from '../../lib/node/runs/validate.js';
+import { SkelevoError } from '../../lib/support/errors.js';
 
 const DIR = fileURLToPath(new URL('../fixtures/invalid/', import.meta.url));
 const EXPECTED = JSON.parse(readFileSync(join(DIR, 'expected-errors.json'), 'utf8'));

@@ -6,10 +6,10 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { runEvolution } from '../../lib/node/run.js';
-import { loadPreset } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { replayElite, judgeWalk } from '../../lib/replay.js';
+import { runEvolution } from '../../lib/node/runs/run.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { replayElite, judgeWalk } from '../../lib/run/replay.js';
 
 let engine;
 beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });

@@ -8,11 +8,11 @@ import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } fro
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { runEvolution, readCheckpoint } from '../../lib/node/run.js';
-import { loadPreset } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { replayElite } from '../../lib/replay.js';
-import { readArchiveFile, diverseCells } from '../../lib/node/archive-files.js';
+import { runEvolution, readCheckpoint } from '../../lib/node/runs/run.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { replayElite } from '../../lib/run/replay.js';
+import { readArchiveFile, diverseCells } from '../../lib/node/runs/archive-files.js';
 import { itWith } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));

@@ -8,8 +8,8 @@ import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { evolve } from '../../lib/node/evolve.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { evolve } from '../../lib/node/evaluation/evolve.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const RECORD = fileURLToPath(new URL('../fixtures/record-imports.js', import.meta.url));

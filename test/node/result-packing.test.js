@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { resultLayout } from '../../lib/node/result-packing.js';
+import { resultLayout } from '../../lib/node/evaluation/result-packing.js';
 
 describe('result packing', () => {
   it("round-trips a result through the report's layout, bit for bit", () => {

@@ -7,7 +7,7 @@ import { mkdtempSync, readFileSync, existsSync, appendFileSync, writeFileSync } 
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createRandom } from '../../lib/random.js';
+import { createRandom } from '../../lib/support/random.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const RUN = ['--preset', 'mudfish', '--generations', '60', '--seed', '5', '--quiet'];

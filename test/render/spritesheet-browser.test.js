@@ -10,12 +10,12 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
-import { loadCanvas } from '../../lib/node/canvas.js';
-import { prepareReplay } from '../../lib/node/render.js';
-import { renderSpriteSheet } from '../../lib/node/spritesheet.js';
-import { findGaitLoop } from '../../lib/loop.js';
-import { readEliteFile } from '../../lib/node/elite-file.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
+import { loadCanvas } from '../../lib/node/render/canvas.js';
+import { prepareReplay } from '../../lib/node/render/render.js';
+import { renderSpriteSheet } from '../../lib/node/render/spritesheet.js';
+import { findGaitLoop } from '../../lib/gait/loop.js';
+import { readEliteFile } from '../../lib/node/runs/elite-file.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 

@@ -1,16 +1,16 @@
 // Terrain in pictures: the ground is drawn where the terrain is, obstacles
 // on it, and the camera follows the ground's height as the creature climbs.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { loadCanvas } from '../../lib/node/canvas.js';
+import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { drawFrame } from '../../lib/render/draw.js';
 import { createCamera } from '../../lib/render/view.js';
 import { DEFAULT_STYLE } from '../../lib/render/style.js';
-import { prepareReplay, renderFrames } from '../../lib/node/render.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { prepareReplay, renderFrames } from '../../lib/node/render/render.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 import { withTerrain } from '../../lib/terrain/model.js';
-import { evolve } from '../../lib/evolve.js';
-import { createEliteDocument } from '../../lib/elite.js';
+import { evolve } from '../../lib/run/evolve.js';
+import { createEliteDocument } from '../../lib/run/elite.js';
 import { scene } from './scenes.js';
 import { describeWith } from '../support/requirements.js';
 

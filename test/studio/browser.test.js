@@ -11,7 +11,7 @@ import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
 import pixelmatch from 'pixelmatch';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { loadCanvas } from '../../lib/node/canvas.js';
+import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { describeWith, itWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { drag as dragTo, shownDoc } from './page.js';

@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { validateSkeleton } from '../../lib/skeleton.js';
+import { validateSkeleton } from '../../lib/creature/skeleton.js';
 import { moduleGraph } from '../support/module-graph.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';

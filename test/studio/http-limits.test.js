@@ -9,7 +9,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 import { call } from './http.js';
 
 /**

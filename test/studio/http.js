@@ -1,10 +1,10 @@
 // Real HTTP requests to a studio under test, and the documents they post.
 import { request } from 'node:http';
-import { validateSkeleton } from '../../lib/skeleton.js';
-import { randomChromosome } from '../../lib/chromosome.js';
-import { createRandom } from '../../lib/random.js';
-import { resolveConfig } from '../../lib/config.js';
-import { createEliteDocument } from '../../lib/elite.js';
+import { validateSkeleton } from '../../lib/creature/skeleton.js';
+import { randomChromosome } from '../../lib/controllers/genes.js';
+import { createRandom } from '../../lib/support/random.js';
+import { resolveConfig } from '../../lib/run/config.js';
+import { createEliteDocument } from '../../lib/run/elite.js';
 
 /** One request; resolves with the whole reply. */
 export function call(port, path, { method = 'GET', body, headers = {} } = {}) {

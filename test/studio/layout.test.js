@@ -11,7 +11,7 @@ import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, waitText, axeViolations, VIEWPORTS } from './page.js';
 import { call } from './http.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
 const MIN_TEXT_PX = 12;

@@ -12,11 +12,11 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 import { call, readEvents } from './http.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
-/** What skelevo writes into a directory it makes for a run (lib/node/run-files.js). */
+/** What skelevo writes into a directory it makes for a run (lib/node/runs/run-files.js). */
 const mark = (dir) => writeFileSync(join(dir, '.skelevo-run'), '{"kind": "skelevo-run", "version": 1}');
 const withoutClock = (text) => text.trim().split('\n').map((l) => { const { seconds, ...r } = JSON.parse(l); return r; });
 

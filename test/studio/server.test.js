@@ -8,8 +8,8 @@ import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { loadPreset } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { itWith } from '../support/requirements.js';
 import { call, peek, readEvents, chainSkeleton, eliteOf } from './http.js';
 

@@ -11,8 +11,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 import { call, chainSkeleton, eliteOf } from './http.js';
 import { itWith } from '../support/requirements.js';
 

@@ -12,16 +12,16 @@ import fc from 'fast-check';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { validateSkeleton } from '../../lib/skeleton.js';
-import { parseEliteDocument } from '../../lib/elite.js';
-import { limitsFor } from '../../lib/limits.js';
-import { parseConfigDocument } from '../../lib/node/config-file.js';
-import { runEvolution, parseCheckpoint } from '../../lib/node/run.js';
-import { parseJson, readJsonFile } from '../../lib/node/files.js';
-import { loadPreset, listPresets } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
+import { validateSkeleton } from '../../lib/creature/skeleton.js';
+import { parseEliteDocument } from '../../lib/run/elite.js';
+import { limitsFor } from '../../lib/support/limits.js';
+import { parseConfigDocument } from '../../lib/node/runs/config-file.js';
+import { runEvolution, parseCheckpoint } from '../../lib/node/runs/run.js';
+import { parseJson, readJsonFile } from '../../lib/node/runs/files.js';
+import { loadPreset, listPresets } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { checkRunRequest } from '../../lib/node/studio/run-request.js';
-import { SkelevoError } from '../../lib/errors.js';
+import { SkelevoError } from '../../lib/support/errors.js';
 
 export const KINDS = Object.freeze(['skeleton', 'elite', 'config', 'checkpoint', 'run options']);
 

@@ -7,16 +7,16 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { runEvolution } from '../../lib/node/run.js';
-import { loadPreset } from '../../lib/node/presets.js';
-import { loadEngine } from '../../lib/node/engine-loader.js';
-import { replayElite } from '../../lib/replay.js';
-import { simulate } from '../../lib/simulate.js';
+import { runEvolution } from '../../lib/node/runs/run.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { replayElite } from '../../lib/run/replay.js';
+import { simulate } from '../../lib/simulation/simulate.js';
 import { withTerrain, terrainFor, sampleSeeds } from '../../lib/terrain/model.js';
 import { buildTerrain } from '../../lib/terrain/index.js';
-import { bodyLength } from '../../lib/skeleton.js';
-import { randomChromosome } from '../../lib/chromosome.js';
-import { createRandom } from '../../lib/random.js';
+import { bodyLength } from '../../lib/creature/skeleton.js';
+import { randomChromosome } from '../../lib/controllers/genes.js';
+import { createRandom } from '../../lib/support/random.js';
 
 const say = (f) => { try { f(); } catch (e) { return `${e.constructor.name}: ${String(e)}`; } return "no error"; };
 

@@ -1,7 +1,7 @@
 // Redis connections for the queue, from a URL: redis://[:password@]host:port[/db]
 // or rediss:// for TLS. The password never appears in anything we print.
 import { Redis } from 'ioredis';
-import { ConfigError } from '../../errors.js';
+import { ConfigError } from '../../support/errors.js';
 import { redactUrl } from './redact.js';
 
 export { redactUrl };

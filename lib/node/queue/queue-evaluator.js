@@ -17,11 +17,11 @@ import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { QUEUE_DEFAULTS } from './defaults.js';
 import { jobSizeFor, connectedThreads } from './job-size.js';
-import { layoutFor } from '../result-packing.js';
+import { layoutFor } from '../evaluation/result-packing.js';
 import { failedTerms } from '../../fitness/index.js';
-import { EngineError, ConfigError } from '../../errors.js';
-import { VERSION } from '../../version.js';
-import { brief } from '../../brief.js';
+import { EngineError, ConfigError } from '../../support/errors.js';
+import { VERSION } from '../../support/version.js';
+import { brief } from '../../support/brief.js';
 
 export { QUEUE_DEFAULTS };
 
@@ -48,10 +48,10 @@ function checkTuning(tuning) {
 /**
  * @param {object} options
  * @param {string} options.url  redis://… or rediss://…
- * @param {import('../../physics-adapter.js').Engine & { adapter?: string }} options.engine
+ * @param {import('../../simulation/physics-adapter.js').Engine & { adapter?: string }} options.engine
  *   workers load the engine themselves, by its adapter's name (a built-in, or one
  *   they were started with `--engine`)
- * @param {import('../../skeleton.js').SkeletonModel} options.model
+ * @param {import('../../creature/skeleton.js').SkeletonModel} options.model
  * @param {object} options.simulation
  * @param {Partial<typeof QUEUE_DEFAULTS>} [options.tuning]
  * @param {(message: string) => void} [options.onNotice]  told when a generation's jobs wait with no worker

@@ -13,18 +13,18 @@ import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { workerEngines, describeEngines } from './worker-engines.js';
 import { createRunCache } from './run-cache.js';
-import { layoutFor } from '../result-packing.js';
-import { loadEngine } from '../engine-loader.js';
-import { refuseUnknown } from '../../options.js';
-import { sameEngine, describeEngine } from '../../engine-identity.js';
-import { SkelevoError } from '../../errors.js';
-import { createPoolEvaluator, POOL_DEFAULTS } from '../pool-evaluator.js';
+import { layoutFor } from '../evaluation/result-packing.js';
+import { loadEngine } from '../engines/engine-loader.js';
+import { refuseUnknown } from '../../support/options.js';
+import { sameEngine, describeEngine } from '../../simulation/engine-identity.js';
+import { SkelevoError } from '../../support/errors.js';
+import { createPoolEvaluator, POOL_DEFAULTS } from '../evaluation/pool-evaluator.js';
 import { checkRunSettings, checkJobChromosomes, QUEUE_LIMITS } from './run-settings.js';
-import { timeoutProblem } from '../../limit-checks.js';
-import { createWorkerPool } from '../worker-pool.js';
+import { timeoutProblem } from '../../support/limit-checks.js';
+import { createWorkerPool } from '../evaluation/worker-pool.js';
 import { workerName } from './job-size.js';
-import { VERSION } from '../../version.js';
-import { brief } from '../../brief.js';
+import { VERSION } from '../../support/version.js';
+import { brief } from '../../support/brief.js';
 
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
 const KEEP_RUNS = 4;

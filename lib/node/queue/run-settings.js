@@ -1,17 +1,17 @@
 // A run's settings as a queue worker reads them from Redis: written by
 // anyone who can reach that Redis, so checked as a document from outside
-// is, against a queue worker's column of the limits table (lib/limits.js,
+// is, against a queue worker's column of the limits table (lib/support/limits.js,
 // the studio's numbers). The simulation options must be exactly what a
 // valid run configuration implies (simulationOptions), so every number in
 // them is checked by the same rules as a run's config; the skeleton is
 // validated as a posted one is; and each job's chromosomes are the run's.
-import { validateSkeleton } from '../../skeleton.js';
-import { resolveConfig, simulationOptions } from '../../config.js';
-import { limitsFor, whose } from '../../limits.js';
-import { checkRunLimits } from '../../limit-checks.js';
+import { validateSkeleton } from '../../creature/skeleton.js';
+import { resolveConfig, simulationOptions } from '../../run/config.js';
+import { limitsFor, whose } from '../../support/limits.js';
+import { checkRunLimits } from '../../support/limit-checks.js';
 import { validateControllerChromosome } from '../../controllers/index.js';
-import { GAIT_MEASURES } from '../../gait-descriptors.js';
-import { ConfigError } from '../../errors.js';
+import { GAIT_MEASURES } from '../../gait/descriptors.js';
+import { ConfigError } from '../../support/errors.js';
 
 export const QUEUE_LIMITS = limitsFor('queue');
 
@@ -46,8 +46,8 @@ function configOf(sim) {
 
 /**
  * @param {any} spec  the run's settings, parsed
- * @returns {{ model: import('../../skeleton.js').SkeletonModel, simulation: object }}
- * @throws {import('../../errors.js').SkelevoError}  naming the field that is beyond a limit or wrong
+ * @returns {{ model: import('../../creature/skeleton.js').SkeletonModel, simulation: object }}
+ * @throws {import('../../support/errors.js').SkelevoError}  naming the field that is beyond a limit or wrong
  */
 export function checkRunSettings(spec) {
   const model = validateSkeleton(spec.skeleton, { path: 'skeleton', limits: QUEUE_LIMITS });
@@ -65,7 +65,7 @@ export function checkRunSettings(spec) {
  * A job's chromosomes, checked against its run: no more than a queue
  * worker evaluates in one job, each one the run's controller's genes.
  * @param {unknown} chromosomes
- * @param {{ model: import('../../skeleton.js').SkeletonModel, simulation: any }} run
+ * @param {{ model: import('../../creature/skeleton.js').SkeletonModel, simulation: any }} run
  */
 export function checkJobChromosomes(chromosomes, { model, simulation }) {
   if (!Array.isArray(chromosomes) || chromosomes.length === 0) throw new ConfigError('expected a list of chromosomes', { path: 'chromosomes' });

@@ -3,8 +3,8 @@
 // its engine by adapter name only, so whatever a worker imports was installed
 // on that worker by its operator, never sent through Redis.
 import { fileURLToPath } from 'node:url';
-import { BUILTIN_ADAPTERS, adapterSpecifier } from '../engine-loader.js';
-import { EngineError } from '../../errors.js';
+import { BUILTIN_ADAPTERS, adapterSpecifier } from '../engines/engine-loader.js';
+import { EngineError } from '../../support/errors.js';
 
 const firstLine = (text) => String(text).split('\n')[0];
 

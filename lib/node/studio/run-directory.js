@@ -7,14 +7,14 @@
 // others.
 import { readdirSync, statSync, existsSync } from 'node:fs';
 import { join, basename } from 'node:path';
-import { RUN_FILES, isMarkedRun } from '../run-files.js';
-import { readJsonFile } from '../files.js';
-import { readJsonLines } from '../jsonl.js';
-import { resolveConfig } from '../../config.js';
+import { RUN_FILES, isMarkedRun } from '../runs/run-files.js';
+import { readJsonFile } from '../runs/files.js';
+import { readJsonLines } from '../runs/jsonl.js';
+import { resolveConfig } from '../../run/config.js';
 import { goalLevel } from './goal-level.js';
-import { parseEliteDocument } from '../../elite.js';
-import { runIsComplete } from '../../evolve.js';
-import { SkelevoError } from '../../errors.js';
+import { parseEliteDocument } from '../../run/elite.js';
+import { runIsComplete } from '../../run/evolve.js';
+import { SkelevoError } from '../../support/errors.js';
 
 /**
  * @typedef {object} RunSummary  what GET /api/runs lists for each run

@@ -4,8 +4,8 @@
 // whole run would ask for.
 import { withTerrain } from '../../terrain/model.js';
 import { SEEDED_KINDS } from '../../terrain/index.js';
-import { checkRunGround } from '../../tasks.js';
-import { SkelevoError } from '../../errors.js';
+import { checkRunGround } from '../../fitness/tasks.js';
+import { SkelevoError } from '../../support/errors.js';
 import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './limits.js';
 
 /**
@@ -36,7 +36,7 @@ function onTerrain(model, { terrain, terrainSeed }) {
 
 /**
  * @param {unknown} body  the request's JSON
- * @returns {{ model: import('../../skeleton.js').SkeletonModel, config: import('../../config.js').RunConfig }}
+ * @returns {{ model: import('../../creature/skeleton.js').SkeletonModel, config: import('../../run/config.js').RunConfig }}
  * @throws {SkelevoError}  the one line the page shows, at the field its path names
  */
 export function checkRunRequest(body) {

@@ -10,17 +10,17 @@
 import { join } from 'node:path';
 import { existsSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
-import { runEvolution, readCheckpoint } from '../run.js';
-import { createPoolEvaluator } from '../pool-evaluator.js';
-import { createWorkerPool } from '../worker-pool.js';
-import { deleteRunDirectory, isMarkedRun } from '../run-files.js';
-import { slug } from '../slug.js';
-import { SkelevoError } from '../../errors.js';
-import { createEliteDocument } from '../../elite.js';
-import { simulationOptions } from '../../config.js';
+import { runEvolution, readCheckpoint } from '../runs/run.js';
+import { createPoolEvaluator } from '../evaluation/pool-evaluator.js';
+import { createWorkerPool } from '../evaluation/worker-pool.js';
+import { deleteRunDirectory, isMarkedRun } from '../runs/run-files.js';
+import { slug } from '../runs/slug.js';
+import { SkelevoError } from '../../support/errors.js';
+import { createEliteDocument } from '../../run/elite.js';
+import { simulationOptions } from '../../run/config.js';
 import { HttpError } from './http-error.js';
 import { goalLevel } from './goal-level.js';
-import { readArchiveFile } from '../archive-files.js';
+import { readArchiveFile } from '../runs/archive-files.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;

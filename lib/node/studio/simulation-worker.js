@@ -7,10 +7,10 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Piscina } from 'piscina';
-import { replayElite, judgeWalk } from '../../replay.js';
-import { renderGif } from '../render.js';
-import { SkelevoError } from '../../errors.js';
-import { CanvasMissingError } from '../canvas.js';
+import { replayElite, judgeWalk } from '../../run/replay.js';
+import { renderGif } from '../render/render.js';
+import { SkelevoError } from '../../support/errors.js';
+import { CanvasMissingError } from '../render/canvas.js';
 
 const { adapter, expectEngine } = workerData;
 

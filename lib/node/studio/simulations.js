@@ -4,9 +4,9 @@
 // document (limits.js), a fixed number of waiting tasks (more is a 503), and
 // a task whose client hangs up is stopped rather than finished for nobody.
 import { Piscina } from 'piscina';
-import { ConfigError, EngineError } from '../../errors.js';
+import { ConfigError, EngineError } from '../../support/errors.js';
 import { HttpError } from './http-error.js';
-import { loadCanvas } from '../canvas.js';
+import { loadCanvas } from '../render/canvas.js';
 
 const WORKER = new URL('./simulation-worker.js', import.meta.url).href;
 
@@ -19,7 +19,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
 
 /**
  * @param {object} options
- * @param {import('../../physics-adapter.js').Engine & { specifier?: string }} options.engine  loaded by name or path
+ * @param {import('../../simulation/physics-adapter.js').Engine & { specifier?: string }} options.engine  loaded by name or path
  * @param {number} [options.threads]
  * @param {number} [options.queue]
  */

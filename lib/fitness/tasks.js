@@ -1,0 +1,164 @@
+// Tasks: what a run asks the creature to do (config.task). The fitness
+// profile says how it should move (lib/fitness/); the task adds its own
+// terms from the term library to whichever profile runs, each reported on
+// its own, and says when the task is done (a result's goalReached).
+// `distance`, the default, adds nothing: its profile is the profile itself,
+// so runs without a task are bit-identical to those before tasks existed.
+// docs/tasks.md defines each task's fitness.
+import { TERMS, uprightness, termContext, climbHeight } from './terms.js';
+import { terrainFor, checkTerrainSamples } from '../terrain/model.js';
+import { ConfigError } from '../support/errors.js';
+import { brief } from '../support/brief.js';
+
+/**
+ * @typedef {object} Task
+ * @property {string} description
+ * @property {Readonly<Record<string, number>>} terms  library terms it adds, with their default weights
+ * @property {string | null} terrain  the terrain kind it is meant for (a check that refuses the
+ *   task on unsuitable ground names it); null: any
+ * @property {(m: import('../simulation/probe.js').Measurements, c: import('./terms.js').TermContext) => boolean} reached
+ *   whether the task is done, after the last step
+ * @property {number} goalTerm  the raw value of its terms' weighted sum when just done, per unit
+ *   weight of its first term (for the level plots mark)
+ */
+
+/** @type {Readonly<Record<string, Task>>} */
+export const TASKS = Object.freeze({
+  distance: {
+    description: 'reach the goal line (the report\'s task)',
+    terms: Object.freeze({}),
+    terrain: null,
+    reached: (m) => m.goalReached,
+    goalTerm: 0,
+  },
+  jump: {
+    description: 'jump: lift every body off the ground, as high as it goes (done at a clearance of a quarter of the creature\'s size)',
+    terms: Object.freeze({ jump: 100000 }),
+    terrain: 'flat',
+    reached: (m, c) => m.maxClearance >= c.jumpHeight,
+    goalTerm: 1,
+  },
+  climb: {
+    description: 'climb: stand as high as the highest ground before the goal line (the top of the stairs)',
+    terms: Object.freeze({ climb: 100000 }),
+    terrain: 'stairs',
+    reached: (m, c) => c.climbHeight > 0 && m.climbed >= c.climbHeight,
+    goalTerm: 1,
+  },
+  obstacles: {
+    description: 'cross the obstacle course to the goal line, touching the obstacles as little as possible',
+    terms: Object.freeze({ obstacleContact: 20000 }),
+    terrain: 'course',
+    reached: (m) => m.goalReached,
+    goalTerm: 0,
+  },
+});
+
+export const TASK_NAMES = Object.freeze(Object.keys(TASKS));
+
+/**
+ * @param {string} [name]
+ * @param {{ file?: string }} [where]
+ * @returns {Task}
+ */
+export function resolveTask(name = 'distance', { file } = {}) {
+  const t = Object.hasOwn(TASKS, name) ? TASKS[name] : undefined;
+  if (!t) throw new ConfigError(`expected one of ${TASK_NAMES.map((k) => JSON.stringify(k)).join(', ')}, found ${brief(name)}`, { path: 'task', file });
+  return t;
+}
+
+/** profile → task name → the profile with the task's terms */
+const withTasks = new WeakMap();
+
+/**
+ * A fitness profile with a task's terms added: its terms, then the task's
+ * (those it does not have already), the total their sum. The profile's own
+ * scoring is untouched, so its terms keep their values to the bit.
+ * @param {import('./index.js').FitnessProfile} profile
+ * @param {string} [taskName]
+ * @returns {import('./index.js').FitnessProfile}
+ */
+export function withTask(profile, taskName = 'distance') {
+  const task = resolveTask(taskName);
+  const added = Object.keys(task.terms).filter((t) => !profile.terms.includes(t));
+  if (added.length === 0) return profile;
+  let byTask = withTasks.get(profile);
+  if (!byTask) withTasks.set(profile, byTask = new Map());
+  if (byTask.has(taskName)) return byTask.get(taskName);
+  const needs = { ...profile.needs };
+  for (const t of added) Object.assign(needs, TERMS[t].needs);
+  const worst = (t) => (t === 'obstacleContact' ? -2 : 0);
+  /** @type {import('./index.js').FitnessProfile} */
+  const wrapped = Object.freeze({
+    name: profile.name,
+    description: profile.description,
+    task: taskName,
+    terms: Object.freeze([...profile.terms, ...added]),
+    weights: Object.freeze({ ...profile.weights, ...Object.fromEntries(added.map((t) => [t, task.terms[t]])) }),
+    needs: Object.freeze(needs),
+    createScorer(model, w, run) {
+      const base = profile.createScorer(model, w, run);
+      const c = termContext(model, run);
+      const states = added.map((t) => TERMS[t].init());
+      const observers = added.map((t, i) => [TERMS[t].observe, states[i]]).filter(([o]) => o);
+      return {
+        observe(m) {
+          if (observers.length) {
+            const u = uprightness(m);
+            for (const [o, s] of observers) o(s, m, u, c);
+          }
+          return base.observe(m);
+        },
+        finish(m) {
+          const out = base.finish(m);
+          let total = out.total;
+          added.forEach((t, i) => {
+            const v = 0 + w[t] * TERMS[t].value(states[i], m, c);
+            out[t] = v;
+            total += v;
+          });
+          out.total = total;
+          return out;
+        },
+      };
+    },
+    failed(w, context) {
+      const out = profile.failed(w, context);
+      let total = out.total;
+      for (const t of added) {
+        const v = 0 + w[t] * worst(t);
+        out[t] = v;
+        total += v;
+      }
+      out.total = total;
+      return out;
+    },
+    goalLevel: (w) => profile.goalLevel(w) + (added.length ? task.goalTerm * w[added[0]] : 0),
+  });
+  byTask.set(taskName, wrapped);
+  return wrapped;
+}
+
+/**
+ * Checks, before a run starts, that its task can be done on its ground:
+ * climbing needs ground that rises between the start and the goal line.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {string} taskName
+ */
+export function checkTaskGround(model, taskName) {
+  if (taskName === 'climb' && climbHeight(model, terrainFor(model)) <= 0) {
+    throw new ConfigError(`the climb task needs ground that rises between the creature and its goal line, and ${model.world.terrain.kind} ground does not (try the terrain "${TASKS.climb.terrain}")`, { path: 'task' });
+  }
+}
+
+/**
+ * Checks, before a run starts, that its ground suits its settings: the
+ * terrain can be sampled `terrainSamples` times with the creature clear of
+ * it on every seed, and the task can be done on it.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {{ task: string, terrainSamples: number }} config  resolved
+ */
+export function checkRunGround(model, config) {
+  checkTerrainSamples(model, config.terrainSamples);
+  checkTaskGround(model, config.task);
+}

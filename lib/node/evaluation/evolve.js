@@ -1,0 +1,107 @@
+// evolve() for Node: the core run loop plus what needs Node — engines named
+// by string, and evaluation on a worker-thread pool (`workers`: 'auto' by
+// default, see auto-evaluator.js and autoWorkers(); a count asks for that
+// many, never more than the population; 1 evaluates inline on the calling
+// thread).
+import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS } from '../../run/evolve.js';
+import { refuseUnknown } from '../../support/options.js';
+
+/** Every option Node's evolve() takes: the core's, and where to evaluate. */
+export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning', 'onNotice']);
+import { createInlineEvaluator } from '../../run/evaluator.js';
+import { ConfigError } from '../../support/errors.js';
+import { workersFor, checkWorkersOption } from './worker-count.js';
+import { resolveConfig, simulationOptions } from '../../run/config.js';
+import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
+import { createPoolEvaluator } from './pool-evaluator.js';
+import { createAutoEvaluator } from './auto-evaluator.js';
+import { createQueueEvaluator } from '../queue/lazy.js';
+import { symmetricEigen } from '../engines/eigen.js';
+
+/**
+ * @typedef {object} NodeEvolveOptions
+ * @property {import('../../creature/skeleton.js').SkeletonModel} model
+ * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default box2d-wasm)
+ * @property {Partial<import('../../run/config.js').RunConfig>} [config]
+ * @property {number | 'auto'} [workers]  worker threads: 'auto' (the default) starts one per core, never
+ *   more than the population, once the run is long enough for them to pay, and evaluates on the
+ *   calling thread until they are warm; an engine given as an object evaluates inline. A count (at
+ *   most the larger of 8 and the cores; more than the population starts only as many as the
+ *   population) evaluates every individual on a worker from the first; 1 runs inline
+ * @property {number} [evaluationTimeout]  ms one evaluation on a worker may take, from its start,
+ *   before it is stopped and counts as failed (workers only)
+ * @property {number} [retries]  re-runs of a failed individual after its first failure before it
+ *   is marked failed (default 2; 0: none)
+ * @property {string} [queue]  redis://… : evaluate on `skelevo worker` processes through BullMQ (overrides workers)
+ * @property {object} [queueTuning]  see QUEUE_DEFAULTS
+ * @property {(message: string) => void} [onNotice]  something the user should know that is not an error
+ *   (queue jobs waiting with no worker connected)
+ * @property {import('../../run/evaluator.js').Evaluator} [evaluator]  overrides workers and queue
+ * @property {AbortSignal} [signal]
+ * @property {any} [resume]  continue from a state a previous run yielded (`step.state`): the result is
+ *   that of the uninterrupted run
+ * @property {import('../../optimizers/cmaes/cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver (default ml-matrix's)
+ */
+
+/**
+ * @param {NodeEvolveOptions} evolveOptions
+ * @returns {AsyncGenerator<import('../../run/evolve.js').GenerationStep>}
+ */
+export async function* evolveGenerations(evolveOptions) {
+  refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);
+  const { engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, onNotice, ...options } = evolveOptions;
+  const loaded = await loadEngine(engine);
+  const config = resolveConfig(options.config);
+  const simulation = simulationOptions(config);
+  let own = null;
+  if (!evaluator && queue) {
+    own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning, onNotice });
+  } else if (!evaluator) {
+    own = localEvaluator({
+      engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize,
+      generations: config.generations - (options.resume?.generation ?? 0), evaluationTimeout, retries,
+    });
+  }
+  try {
+    // CMA-ES's eigendecomposition is ml-matrix's here (the core takes one in).
+    yield* coreGenerations({ ...options, eigen: options.eigen ?? symmetricEigen, engine: loaded, evaluator: evaluator ?? own ?? undefined });
+  } finally {
+    await own?.close();
+  }
+}
+
+/**
+ * How many threads a run evaluates on here: 1 is inline. Worker threads load
+ * the engine themselves, by name or module path, so an engine given as an
+ * object (no `specifier`) evaluates inline unless a count is asked for.
+ * With 'auto', this is the most it uses: it may end before it needs them.
+ * @param {{ specifier?: string }} engine  a loaded engine
+ * @param {number | 'auto' | undefined} workers
+ * @param {number} populationSize
+ */
+export function plannedThreads(engine, workers, populationSize) {
+  return checkWorkersOption(workers) === 'auto' && !engine.specifier ? 1 : workersFor(workers, populationSize);
+}
+
+/**
+ * Inline, on a pool, or 'auto' (see plannedThreads); worker threads asked
+ * for with an engine object are a mistake to name.
+ */
+function localEvaluator({ engine, model, simulation, workers, populationSize, generations, evaluationTimeout, retries }) {
+  const canThread = Boolean(engine.specifier);
+  const threads = plannedThreads(engine, workers, populationSize);
+  if (threads === 1) return createInlineEvaluator(engine, model, simulation, { retries });
+  if (!canThread) {
+    throw new ConfigError(`worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" (or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline`, { path: 'engine' });
+  }
+  if (checkWorkersOption(workers) === 'auto') return createAutoEvaluator({ engine, model, simulation, workers: threads, generations, evaluationTimeout, retries });
+  return createPoolEvaluator({ engine, model, simulation, workers: threads, evaluationTimeout, retries });
+}
+
+/**
+ * Runs a whole evolution; resolves once every worker thread has stopped.
+ * @param {NodeEvolveOptions & { onGeneration?: Function }} options
+ */
+export function evolve(options) {
+  return collectRun(evolveGenerations(options), options);
+}

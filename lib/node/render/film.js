@@ -1,0 +1,100 @@
+// The evolution film: every improved elite of a run, in the order the run
+// found them, each replayed for a few seconds and labelled with its
+// generation and fitness, in one GIF. A run's improved elites are in its
+// elites.jsonl (lib/node/runs/run.js writes one line per improvement); a run
+// from before that file has its last elite only (elite.json), and its film
+// is that one elite.
+import { existsSync } from 'node:fs';
+import { runFile } from '../runs/run-file.js';
+import { join, dirname } from 'node:path';
+import { readEliteFile } from '../runs/elite-file.js';
+import { parseEliteDocument } from '../../run/elite.js';
+import { prepareReplay } from './render.js';
+import { loadCanvas } from './canvas.js';
+import { encodeGifFrames, GIF_HEAD, GIF_TRAILER, RENDER_DEFAULTS } from './render-chunks.js';
+import { renderThreads, renderChunks } from './render-threads.js';
+import { clipTrajectory } from '../../simulation/trajectory.js';
+import { writeFileAtomic, ensureDirectory } from '../runs/files.js';
+import { readJsonLines } from '../runs/jsonl.js';
+import { ConfigError } from '../../support/errors.js';
+import { refuseUnknown } from '../../support/options.js';
+
+/** @type {Readonly<{ seconds: number, holdEnd: number, width: number, height: number, fps: number }>} s of each elite's replay, s of its last frame held */
+export const FILM_DEFAULTS = Object.freeze({ seconds: 2, holdEnd: 0.5, width: 480, height: 270, fps: 30 });
+
+/**
+ * Every improved elite of a run directory, in order, as parsed elites.
+ * @param {string} dir
+ * @returns {{ elites: import('../../run/elite.js').ParsedElite[], complete: boolean }}  complete: false for a run
+ *   from before elites.jsonl, which has its last elite only
+ */
+export function readRunElites(dir) {
+  const last = readEliteFile(runFile(dir, 'elite.json'));
+  const file = join(dir, 'elites.jsonl');
+  if (!existsSync(file)) return { elites: [last], complete: false };
+  const base = /** @type {any} */ (last.document);
+  const elites = readJsonLines(file).values.map((line, i) => {
+    // The run's skeleton, config and engine (elite.json's), with this elite's own parts.
+    const { gait: _gait, ...rest } = base;
+    return parseEliteDocument({ ...rest, ...line }, { file: `${file}:${i + 1}` });
+  });
+  if (elites.length === 0) return { elites: [last], complete: false };
+  return { elites, complete: true };
+}
+
+/**
+ * @typedef {object} FilmOptions
+ * @property {number} [seconds]   s of each elite's replay (2)
+ * @property {number} [holdEnd]   s each elite's last frame is held (0.5)
+ * @property {number} [width]
+ * @property {number} [height]
+ * @property {number} [fps]
+ * @property {number | 'auto'} [threads]  threads drawing (auto); the file is the same on any number
+ * @property {Partial<import('../../render/style.js').RenderStyle>} [style]
+ */
+
+/**
+ * Renders a run's film to a GIF, atomically. Each elite is re-simulated and
+ * checked against its recorded fitness first.
+ * @param {import('../../run/elite.js').ParsedElite[]} elites  readRunElites(dir).elites
+ * @param {import('../../simulation/physics-adapter.js').Engine} engine
+ * @param {string} file
+ * @param {FilmOptions} [options]
+ * @returns {Promise<{ frames: number, bytes: number, elites: number }>}
+ */
+export async function renderFilm(elites, engine, file, options = {}) {
+  refuseUnknown(options, ['seconds', 'holdEnd', 'width', 'height', 'fps', 'threads', 'style']);
+  const { threads, seconds, ...o } = { ...FILM_DEFAULTS, ...options };
+  if (!(seconds > 0 && seconds <= 3600)) throw new ConfigError(`expected seconds in (0, 3600], found ${seconds}`, { path: 'seconds' });
+  for (const k of ['width', 'height', 'fps']) {
+    if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
+  }
+  if (!(o.holdEnd >= 0 && o.holdEnd <= 60)) throw new ConfigError(`expected seconds in [0, 60], found ${o.holdEnd}`, { path: 'holdEnd' });
+  if (elites.length === 0) throw new ConfigError('a film needs at least one elite', { path: 'elites' });
+  const replays = elites.map((elite, k) => {
+    const r = prepareReplay(elite, engine, { file: elite.file });
+    return {
+      ...r,
+      trajectory: clipTrajectory(r.trajectory, seconds),
+      label: [`fitness ${r.fitness.total.toFixed(1)}`, `improvement ${k + 1} of ${elites.length}`],
+    };
+  });
+  const drawing = { ...RENDER_DEFAULTS, ...o };
+  const frames = replays.reduce((n, r) => n + Math.floor(r.trajectory.steps[r.trajectory.frameCount - 1] * r.trajectory.timeStep * o.fps + 1e-9) + 1 + Math.round(o.holdEnd * o.fps), 0);
+  const n = Math.min(renderThreads(threads, frames, o.width, o.height), replays.length);
+  const canvasLib = await loadCanvas();
+  /** @type {[number, number][]} */
+  const chunks = replays.map((_, k) => [k, k + 1]);
+  const parts = await renderChunks({
+    chunks, threads: n,
+    here: (k) => encodeGifFrames(canvasLib, replays[k], drawing, 0, Infinity, { opensFile: k === 0 }),
+    task: { kind: 'film', replay: replays, options: drawing },
+    fromWorker: (d) => d.bytes,
+  });
+  const bytes = new Uint8Array(GIF_HEAD.length + parts.reduce((m, p) => m + p.length, 0) + GIF_TRAILER.length);
+  let at = 0;
+  for (const part of [GIF_HEAD, ...parts, GIF_TRAILER]) { bytes.set(part, at); at += part.length; }
+  ensureDirectory(dirname(file));
+  writeFileAtomic(file, bytes);
+  return { frames, bytes: bytes.length, elites: replays.length };
+}

@@ -1,0 +1,129 @@
+// Fitness per generation as a PNG chart: elite, best, mean and worst, with
+// the goal level marked. Chart.js draws it on a node-canvas canvas, so the
+// axes, ticks and legend are a chart library's, not ours.
+import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { loadCanvas } from './canvas.js';
+import { writeFileAtomic, readJsonFile, ensureDirectory } from '../runs/files.js';
+import { readJsonLines } from '../runs/jsonl.js';
+import { resolveConfig } from '../../run/config.js';
+import { resolveScoring, DEFAULT_FITNESS_WEIGHTS } from '../../fitness/index.js';
+import { refuseUnknown } from '../../support/options.js';
+import { FileFormatError } from '../../support/errors.js';
+import { brief } from '../../support/brief.js';
+
+/**
+ * Reads generations.jsonl. A torn last line (a run killed mid-write) is
+ * dropped; any other bad line is an error naming its line number.
+ * @param {string} file
+ * @returns {import('../../run/evolve.js').GenerationReport[]}
+ */
+export function readGenerations(file) {
+  const out = readJsonLines(file, { missing: 'error' }).values;
+  out.forEach((g, i) => {
+    for (const k of ['generation', 'best', 'mean', 'worst', 'elite']) {
+      if (typeof g?.[k] !== 'number') throw new FileFormatError(`line ${i + 1}: expected a number, found ${brief(g?.[k])}`, { file, path: k });
+    }
+  });
+  if (out.length === 0) throw new FileFormatError('holds no generations', { file });
+  return out;
+}
+
+/**
+ * The goal level of the run whose generations.jsonl this is: its
+ * config.json's `fitnessWeights.goal` when the file sits in a run directory,
+ * else the default.
+ * @param {string} generationsFile
+ */
+export function goalLevelOf(generationsFile) {
+  const file = join(dirname(generationsFile), 'config.json');
+  if (!existsSync(file)) return DEFAULT_FITNESS_WEIGHTS.goal;
+  const doc = /** @type {any} */ (readJsonFile(file));
+  const config = resolveConfig(doc?.config, { file });
+  return resolveScoring(config.fitness, config.task).goalLevel(config.fitnessWeights);
+}
+
+let chartModule;
+
+/**
+ * Draws the fitness chart and writes it as a PNG, atomically.
+ * @param {import('../../run/evolve.js').GenerationReport[]} generations
+ * @param {string} file
+ * @param {{ width?: number, height?: number, title?: string, goal?: number }} [options]  `goal`: the
+ *   fitness of a creature on the goal line (goalLevelOf; default 100,000)
+ */
+export async function plotGenerations(generations, file, options = {}) {
+  refuseUnknown(options, ['width', 'height', 'title', 'goal']);
+  const withGait = generations.some((g) => g.gait);
+  const { width = 900, height = withGait ? 700 : 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal } = options;
+  const { createCanvas } = await loadCanvas();
+  chartModule ??= (await import('chart.js/auto')).default;
+  const Chart = chartModule;
+  // Runs that measured their elite's gait get a second panel below: how
+  // upright it stays and how far its torso turns, generation by generation.
+  const fitnessHeight = withGait ? Math.round(height * 0.62) : height;
+  const labels = generations.map((g) => g.generation);
+  const series = (values, label, colour, extra = {}) => ({
+    label, data: values, borderColor: colour, backgroundColor: colour, pointRadius: 0, borderWidth: 2, ...extra,
+  });
+  const of = (k) => generations.map((g) => g[k]);
+  const firstGoal = generations.find((g) => g.goalReached);
+  const out = createCanvas(width, height);
+  const ctx = out.getContext('2d');
+  drawChart(Chart, createCanvas(width, fitnessHeight), ctx, 0, {
+    labels,
+    datasets: [
+      series(of('elite'), 'elite (best of run)', '#1f3556', { borderWidth: 3 }),
+      series(of('best'), 'best of generation', '#4a90d9'),
+      series(of('mean'), 'mean', '#f0b429'),
+      series(of('worst'), 'worst', '#c9c9c9'),
+      { label: `goal (${goal.toLocaleString('en-US')})`, data: generations.map(() => goal), borderColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
+    ],
+  }, {
+    title: firstGoal ? `${title} (goal first reached in generation ${firstGoal.generation})` : title,
+    y: { title: { display: true, text: 'fitness' } },
+  });
+  if (withGait) {
+    const gait = (k, scale = 1) => generations.map((g) => (g.gait && g.gait[k] !== null ? g.gait[k] * scale : null));
+    drawChart(Chart, createCanvas(width, height - fitnessHeight), ctx, fitnessHeight, {
+      labels,
+      datasets: [
+        series(gait('upright', 100), 'elite upright (% of steps, head ≥ 60% of its height)', '#2e9e44', { yAxisID: 'y' }),
+        series(gait('maxTilt'), 'elite max torso tilt (°)', '#d64545', { yAxisID: 'tilt' }),
+      ],
+    }, {
+      title: 'gait of the elite',
+      y: { min: 0, max: 100, title: { display: true, text: 'upright, %' } },
+      tilt: { position: 'right', min: 0, title: { display: true, text: 'max tilt, °' }, grid: { drawOnChartArea: false } },
+    });
+  }
+  const png = out.toBuffer('image/png');
+  ensureDirectory(dirname(file));
+  writeFileAtomic(file, png);
+  return { bytes: png.length };
+}
+
+/**
+ * Draws one line chart on `canvas` (white behind it) and copies it onto
+ * `target` at row `y` (before the chart is destroyed: destroying clears it).
+ */
+function drawChart(Chart, canvas, target, y, data, { title, ...scales }) {
+  const chart = new Chart(canvas.getContext('2d'), {
+    type: 'line',
+    data,
+    options: {
+      responsive: false,
+      animation: false,
+      devicePixelRatio: 1,
+      plugins: { title: { display: true, text: title }, legend: { position: 'bottom' } },
+      scales: { x: { title: { display: true, text: 'generation' }, ticks: { maxTicksLimit: 12 } }, ...scales },
+    },
+    plugins: [{
+      id: 'background',
+      beforeDraw: (c) => { const x = c.ctx; x.save(); x.fillStyle = '#ffffff'; x.fillRect(0, 0, c.width, c.height); x.restore(); },
+    }],
+  });
+  chart.draw();
+  target.drawImage(canvas, 0, y);
+  chart.destroy();
+}

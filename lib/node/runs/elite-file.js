@@ -1,0 +1,48 @@
+// An elite file and the engine to replay it on: the one it records, unless
+// the caller names another (then the replay is a comparison, not a check).
+import { readJsonFile } from './files.js';
+import { parseEliteDocument } from '../../run/elite.js';
+import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-loader.js';
+import { replayElite, assertReplayMatches } from '../../run/replay.js';
+import { EngineError } from '../../support/errors.js';
+
+/**
+ * Reads and checks an elite file, ready to replay or render.
+ * @param {string} file
+ * @returns {import('../../run/elite.js').ParsedElite}
+ */
+export function readEliteFile(file) {
+  return parseEliteDocument(readJsonFile(file), { file });
+}
+
+/**
+ * The engine an elite replays on: `given` if any, else the one it records.
+ * @param {import('../../run/elite.js').ParsedElite} elite
+ * @param {string | object} [given]  name, module path, adapter module or engine
+ */
+export async function engineForElite(elite, given) {
+  if (given !== undefined) return loadEngine(given);
+  const name = elite.engine?.name ?? DEFAULT_ENGINE;
+  if (!BUILTIN_ADAPTERS[name]) {
+    throw new EngineError(`recorded with engine "${name}", which is not built in: give its adapter module (--engine PATH)`, { file: elite.file, path: 'engine' });
+  }
+  return loadEngine(name);
+}
+
+/**
+ * Replays an elite file. On the engine build that recorded it the replay is
+ * a check: any difference throws ReplayMismatchError. On another engine it is
+ * a comparison (engines do not reproduce each other's chaotic walks): the
+ * differences are returned, never thrown.
+ * On an unseen terrain seed (`terrainSeed`) there is nothing to check against: the
+ * result says how the elite did there.
+ * @param {string} file
+ * @param {{ engine?: string | object, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
+ */
+export async function replayEliteFile(file, { engine: given, recordEvery, gait, terrainSeed } = {}) {
+  const elite = readEliteFile(file);
+  const engine = await engineForElite(elite, given);
+  const r = replayElite(elite, engine, { recordEvery, gait, terrainSeed });
+  if (r.sameEngine && !r.unseen) assertReplayMatches(r, { file });
+  return { ...r, engine };
+}

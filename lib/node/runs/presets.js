@@ -1,0 +1,39 @@
+// The built-in creatures, shipped as skeleton files in fixtures/.
+import { readdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
+import { readJsonFile } from './files.js';
+import { validateSkeleton } from '../../creature/skeleton.js';
+import { SkelevoError } from '../../support/errors.js';
+
+const FIXTURES = fileURLToPath(new URL('../../../fixtures/', import.meta.url));
+
+/** Names of the built-in creatures, alphabetically. */
+export function listPresets() {
+  return readdirSync(FIXTURES).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5)).sort();
+}
+
+/** Path of a preset's skeleton file. */
+export function presetPath(name) {
+  return join(FIXTURES, `${name}.json`);
+}
+
+/**
+ * Loads and validates a built-in creature.
+ * @param {string} name
+ * @returns {import('../../creature/skeleton.js').SkeletonModel}
+ */
+export function loadPreset(name) {
+  const names = listPresets();
+  if (!names.includes(name)) throw new SkelevoError(`unknown preset "${name}" (presets: ${names.join(', ')})`, { path: 'preset' });
+  const file = presetPath(name);
+  return validateSkeleton(readJsonFile(file), { file });
+}
+
+/**
+ * Loads and validates a skeleton file.
+ * @param {string} file
+ */
+export function loadSkeletonFile(file) {
+  return validateSkeleton(readJsonFile(file), { file });
+}

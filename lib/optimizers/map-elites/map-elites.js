@@ -1,0 +1,178 @@
+// MAP-Elites (Mouret & Clune 2015, "Illuminating search spaces by mapping
+// elites") as an ask/tell strategy: a grid archive keeps the best individual
+// of each cell of a behaviour space, emitters propose children of archived
+// elites, a scheduler joins the two (pyribs' split). One run returns many
+// different good individuals, not one.
+//
+// It starts with `initialEvaluations` uniform random individuals, then asks
+// for batches of children. Every batch is one "generation" of the run loop.
+/** @typedef {import('./archive.js').GridArchive} GridArchive */
+/** @typedef {import('./archive.js').ArchiveEntry} ArchiveEntry */
+/** @typedef {import('./archive.js').ArchiveState} ArchiveState */
+/** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
+import { createRandom } from '../../support/random.js';
+import { checkOptions, integerIn, numberIn } from '../../support/options.js';
+import { ConfigError } from '../../support/errors.js';
+import { createGeneSpace } from '../gene-space.js';
+import { createGridArchive } from './archive.js';
+import { createIsoLineEmitter, randomGenotypes } from './emitters.js';
+import { createScheduler } from './scheduler.js';
+import { DEFAULT_DESCRIPTOR, resolveDescriptorSpec } from './descriptors.js';
+
+/**
+ * @typedef {object} MapElitesSettings  the run's `mapElites` settings (config.mapElites)
+ * @property {DescriptorSpec} descriptor  the behaviour space
+ * @property {number} initialEvaluations  uniform random individuals before any child
+ * @property {number} isoSigma   isotropic mutation, as a share of each gene's range
+ * @property {number} lineSigma  mutation along the line between two elites
+ */
+
+/** @type {Readonly<MapElitesSettings>} */
+export const MAP_ELITES_DEFAULTS = Object.freeze({
+  descriptor: DEFAULT_DESCRIPTOR,
+  // Five batches of the default 20: a spread of random gaits to breed from,
+  // and under 2 % of a 6,000-evaluation budget.
+  initialEvaluations: 100,
+  isoSigma: 0.05,
+  // Vassiliades & Mouret's σ_line.
+  lineSigma: 0.2,
+});
+
+/** Rules for the settings; the descriptor is checked by resolveDescriptorSpec. */
+export const MAP_ELITES_RULES = Object.freeze({
+  descriptor: (v) => (v && typeof v === 'object' ? null : 'expected { names, ranges, bins }'),
+  initialEvaluations: integerIn(1),
+  isoSigma: numberIn(0, 10),
+  lineSigma: numberIn(0, 10),
+});
+
+/**
+ * @param {object} [settings]
+ * @param {{ prefix?: string, file?: string }} [where]
+ * @returns {MapElitesSettings}
+ */
+export function resolveMapElitesSettings(settings, { prefix = '', file } = {}) {
+  const s = checkOptions(MAP_ELITES_RULES, MAP_ELITES_DEFAULTS, settings, { prefix, file });
+  s.descriptor = resolveDescriptorSpec(s.descriptor, { prefix: `${prefix}descriptor`, file });
+  return /** @type {MapElitesSettings} */ (s);
+}
+
+/**
+ * @typedef {object} MapElitesState  plain data, JSON-safe
+ * @property {'map-elites'} optimizer
+ * @property {number} generation
+ * @property {number} evaluations
+ * @property {ArchiveState} archive
+ * @property {import('../ga/genetic-algorithm.js').Individual[]} best  the best individual told (one)
+ * @property {number[]} random
+ */
+
+/**
+ * @typedef {object} MapElitesOptions
+ * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} genes  required
+ * @property {(chromosome: number[], details: any) => number[]} describe  an individual's descriptor; required
+ * @property {number} batchSize  individuals per generation; required
+ * @property {number} [qdOffset]  below every score (default 0); QD-score adds score − offset per cell
+ * @property {Partial<MapElitesSettings>} [settings]
+ * @property {import('../../support/random.js').Random} [random]
+ * @property {number} [seed]
+ * @property {MapElitesState} [state]
+ */
+
+const OPTION_RULES = {
+  genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
+  describe: (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
+  batchSize: integerIn(1, 1_000_000),
+  qdOffset: numberIn(-Number.MAX_VALUE, Number.MAX_VALUE),
+  settings: (v) => (v && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
+  seed: integerIn(0, 0xffffffff),
+  state: (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'map-elites' ? null : 'expected a MAP-Elites state from getState()'),
+};
+
+/**
+ * @param {MapElitesOptions} options
+ */
+export function createMapElites(options) {
+  const o = checkOptions(OPTION_RULES, { settings: {}, seed: 1, qdOffset: 0 }, options, { required: ['genes', 'describe', 'batchSize'] });
+  const settings = resolveMapElitesSettings(o.settings, { prefix: 'settings.' });
+  const space = createGeneSpace(o.genes);
+  const n = space.dimension;
+  const random = o.random ?? createRandom(o.seed);
+  const describe = o.describe;
+  const state = o.state;
+  const cells = settings.descriptor.bins.reduce((a, b) => a * b, 1);
+  if (state) {
+    if (!Number.isInteger(state.generation) || !Number.isInteger(state.evaluations) || !Array.isArray(state.archive?.cells) || !Array.isArray(state.best)) {
+      throw new ConfigError('expected a MAP-Elites state { generation, evaluations, archive: { cells }, best }', { path: 'state' });
+    }
+    state.archive.cells.forEach((c, k) => {
+      if (c === null || typeof c !== 'object') throw new ConfigError('expected a cell { index, genotype, … }', { path: `state.archive.cells[${k}]` });
+      if (!Array.isArray(c.genotype) || c.genotype.length !== n || !c.genotype.every(Number.isFinite)) throw new ConfigError(`expected ${n} numbers`, { path: `state.archive.cells[${k}].genotype` });
+      if (!Number.isInteger(c.index) || c.index < 0 || c.index >= cells) throw new ConfigError(`expected a cell index in [0, ${cells - 1}]`, { path: `state.archive.cells[${k}].index` });
+      if (typeof c.score !== 'number' || Number.isNaN(c.score)) throw new ConfigError('expected a number', { path: `state.archive.cells[${k}].score` });
+      if (!Array.isArray(c.chromosome) || !Array.isArray(c.descriptor)) throw new ConfigError('expected a cell { index, descriptor, chromosome, genotype, score, generation }', { path: `state.archive.cells[${k}]` });
+    });
+  }
+  const archive = createGridArchive(settings.descriptor, { state: state?.archive });
+  const scheduler = createScheduler({ archive, emitters: [createIsoLineEmitter({ dimension: n, isoSigma: settings.isoSigma, lineSigma: settings.lineSigma })] });
+  let generation = state?.generation ?? 0;
+  let evaluations = state?.evaluations ?? 0;
+  /** @type {import('../ga/genetic-algorithm.js').Individual[]} */
+  let best = state ? structuredClone(state.best) : [];
+  /** @type {{ genotypes: number[][], chromosomes: number[][] } | null} */
+  let pending = null;
+
+  const stats = () => ({ coverage: archive.coverage, qdScore: archive.qdScore(o.qdOffset), cells: archive.size });
+
+  return {
+    name: 'map-elites',
+    get generation() { return generation; },
+    get evaluations() { return evaluations; },
+    /** The best individual told (one). */
+    get elites() { return best.slice(); },
+    /** The archive (read it; add through tell). */
+    archive,
+    /** Coverage, QD-score and filled cells now. */
+    stats,
+
+    ask() {
+      if (pending) throw new Error('ask() called twice without tell()');
+      const random0 = Math.max(0, Math.min(o.batchSize, settings.initialEvaluations - evaluations));
+      const genotypes = random0 > 0
+        ? randomGenotypes(n, random0, random)
+        : scheduler.ask(o.batchSize, random).genotypes;
+      pending = { genotypes, chromosomes: genotypes.map((g) => space.toChromosome(g)) };
+      return pending.chromosomes.map((c) => c.slice());
+    },
+
+    /**
+     * @param {ArrayLike<number>} scores  higher is better
+     * @param {any[]} [details]  evaluation results: a failed one (`failed`) is never archived
+     */
+    tell(scores, details) {
+      if (!pending) throw new Error('tell() called without ask()');
+      if (scores.length !== pending.chromosomes.length) throw new RangeError(`tell() expected ${pending.chromosomes.length} scores, got ${scores.length}`);
+      const { genotypes, chromosomes } = pending;
+      pending = null;
+      const g = generation;
+      const evaluated = chromosomes.map((chromosome, k) => ({ chromosome, score: scores[k], generation: g, details: details?.[k] }));
+      const statuses = scheduler.tell(evaluated.map((ind, k) => {
+        if (ind.details?.failed) return null;
+        const descriptor = describe(ind.chromosome, ind.details);
+        return { descriptor, chromosome: ind.chromosome, genotype: genotypes[k], score: ind.score, generation: g, details: ind.details };
+      }));
+      for (const ind of evaluated) if (!best.length || ind.score > best[0].score) best = [ind];
+      generation += 1;
+      evaluations += chromosomes.length;
+      const added = statuses.filter((st) => st.status !== 'rejected').length;
+      return { generation: g, evaluated, elite: best[0], report: { ...stats(), added } };
+    },
+
+    /** @returns {MapElitesState} */
+    getState() {
+      if (pending) throw new Error('getState() between ask() and tell()');
+      return { optimizer: 'map-elites', generation, evaluations, archive: archive.getState(), best: structuredClone(best), random: random.getState() };
+    },
+  };
+}

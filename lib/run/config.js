@@ -1,0 +1,215 @@
+// Run configuration: one defaults object, one merge, one validation with
+// exact messages. Numbers are the reference report's where it gives them.
+import { ConfigError } from '../support/errors.js';
+import { SIMULATION_DEFAULTS } from '../simulation/simulate.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES } from '../fitness/index.js';
+import { TASK_NAMES, resolveTask } from '../fitness/tasks.js';
+import { GA_DEFAULTS } from '../optimizers/ga/genetic-algorithm.js';
+import { checkOptions, integerIn, numberIn, boolean, oneOf } from '../support/options.js';
+import { resolveCmaesSettings } from '../optimizers/cmaes/cmaes.js';
+import { resolveMapElitesSettings } from '../optimizers/map-elites/map-elites.js';
+import { GAIT_MEASURES } from '../gait/descriptors.js';
+import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
+import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
+import { checkConfigLimits } from '../support/limit-checks.js';
+
+/** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
+const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
+
+/**
+ * @typedef {object} RunConfig
+ * @property {number} seed            random seed, integer in [0, 2^32)
+ * @property {number} generations     generations to run (generation 0 is the random one)
+ * @property {number} populationSize  individuals per generation, elites included (20)
+ * @property {number} mutationRate    per-gene resampling probability (0.35)
+ * @property {number} elites          best-of-run individuals carried over unchanged (1)
+ * @property {number} crossoverRate   probability a selected pair is crossed (1)
+ * @property {'roulette' | 'rank' | 'tournament'} selection  how the GA picks parents ('roulette', the report's)
+ * @property {number} timeStep        s (1/60)
+ * @property {number} velocityIterations (8)
+ * @property {number} positionIterations (3)
+ * @property {number} maxSteps        steps per evaluation (1200 = 20 s)
+ * @property {number} motorStrength   motor torque scale (see motorTorques)
+ * @property {number} [jointSpeed]    the motors' top speed, radians per natural time √(size/g), whatever the
+ *   controller asks (absent or 0: the controller's own limits only; the locomotion profile sets one)
+ * @property {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} fitness
+ *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
+ * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
+ * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
+ * @property {'distance' | 'jump' | 'climb' | 'obstacles'} task  what the creature is asked to do ('distance',
+ *   the goal line); the task's terms are added to the profile's (lib/fitness/tasks.js, docs/tasks.md)
+ * @property {number} terrainSamples  terrain seeds each individual is scored over (1): the skeleton's
+ *   terrain seed and the ones after it, so that the search breeds for a kind of ground, not one track
+ * @property {'ga' | 'cmaes' | 'map-elites'} optimizer  the search (default: the report's GA)
+ * @property {number} [evaluations]  a budget of evaluations, for every optimizer: the run ends after the
+ *   first generation that brings the total to it (given without `generations`, only the budget binds)
+ * @property {import('../optimizers/cmaes/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
+ * @property {import('../optimizers/map-elites/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
+ *   optimizer map-elites)
+ * @property {'open-loop' | 'cpg' | 'neural'} controller  what drives the joints (default: the report's open loop;
+ *   lib/controllers/, docs/controllers.md)
+ * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
+ * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)
+ * @property {{ seconds: number, froude: number }} [locomotion]  the locomotion profile's settings (with fitness
+ *   locomotion; lib/fitness/locomotion.js)
+ * @property {number} [perturbTrain]  score each individual by the worst of this many disturbed trials
+ *   (lib/simulation/perturbation.js); absent or 0: one undisturbed trial, the report's
+ */
+
+/** @type {Readonly<RunConfig>} */
+export const DEFAULT_CONFIG = Object.freeze({
+  seed: GA_DEFAULTS.seed,
+  generations: 300,
+  populationSize: GA_DEFAULTS.populationSize,
+  mutationRate: GA_DEFAULTS.mutationRate,
+  elites: GA_DEFAULTS.elites,
+  crossoverRate: GA_DEFAULTS.crossoverRate,
+  selection: GA_DEFAULTS.selection,
+  timeStep: SIMULATION_DEFAULTS.timeStep,
+  velocityIterations: SIMULATION_DEFAULTS.velocityIterations,
+  positionIterations: SIMULATION_DEFAULTS.positionIterations,
+  maxSteps: SIMULATION_DEFAULTS.maxSteps,
+  motorStrength: SIMULATION_DEFAULTS.motorStrength,
+  fitness: 'report',
+  fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
+  stopAtGoal: false,
+  task: 'distance',
+  terrainSamples: SIMULATION_DEFAULTS.terrainSamples,
+  optimizer: 'ga',
+  controller: DEFAULT_CONTROLLER,
+});
+
+// The library's limits (lib/support/limits.js) are these ranges; a tighter profile
+// (the studio's, a queue worker's) is checked after them.
+const RULES = {
+  seed: integerIn(0, 0xffffffff),
+  generations: integerIn(1, LIB.generations),
+  populationSize: integerIn(2, LIB.populationSize),
+  mutationRate: numberIn(0, 1),
+  elites: integerIn(0, LIB.populationSize),
+  crossoverRate: numberIn(0, 1),
+  selection: oneOf(['roulette', 'rank', 'tournament']),
+  timeStep: numberIn(LIMITS.timeStep.min, LIB.timeStep),
+  velocityIterations: integerIn(1, LIB.iterations),
+  positionIterations: integerIn(1, LIB.iterations),
+  maxSteps: integerIn(1, LIB.maxSteps),
+  motorStrength: numberIn(0, 1e6, { openMin: true }),
+  jointSpeed: numberIn(0, 1e3),
+  stopAtGoal: boolean,
+  task: oneOf(TASK_NAMES),
+  terrainSamples: integerIn(1, LIB.terrainSamples),
+  fitness: () => null, // checked by resolveProfile, with its own messages
+  fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  optimizer: oneOf(OPTIMIZER_NAMES),
+  evaluations: integerIn(1, LIB.evaluations),
+  cmaes: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  mapElites: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  controller: oneOf(CONTROLLER_NAMES),
+  cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  perturbTrain: integerIn(0, LIB.perturbTrain),
+  locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+};
+
+/**
+ * Where each optimizer keeps its own settings in a config, and their resolver.
+ * @type {Readonly<Record<string, { key: 'cmaes' | 'mapElites', resolve: (s: any, where: { prefix: string, file?: string }) => object }>>}
+ */
+const SETTINGS = Object.freeze({
+  cmaes: { key: 'cmaes', resolve: resolveCmaesSettings },
+  'map-elites': { key: 'mapElites', resolve: resolveMapElitesSettings },
+});
+const REPORT_WEIGHT_RULES = {
+  goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
+};
+/** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0), and its task's. */
+const weightRules = (profile, task) => ({
+  ...(profile === reportProfile ? REPORT_WEIGHT_RULES : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)]))),
+  ...Object.fromEntries(Object.keys(task.terms).filter((t) => TERMS[t]).map((t) => [t, numberIn(0, 1e12)])),
+});
+
+/**
+ * Merges options over the defaults and validates the result. Options left
+ * undefined take their default; unknown options are refused.
+ * @param {Partial<RunConfig>} [options]
+ * @param {{ file?: string, limits?: import('../support/limits.js').Limits, run?: boolean }} [where]  limits: a
+ *   profile tighter than the library's (lib/support/limits.js) the config must keep too; run: false for the
+ *   config of one simulation (an elite's replay), whose population and generations are not run
+ * @returns {RunConfig}
+ */
+export function resolveConfig(options = {}, { file, limits = LIB, run = true } = {}) {
+  const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
+  const profile = resolveProfile(config.fitness, { file });
+  const task = resolveTask(config.task, { file });
+  resolveProfileSettings(config, options, profile, { file });
+  config.fitnessWeights = checkOptions(weightRules(profile, task), { ...profile.weights, ...Object.fromEntries(Object.entries(task.terms).filter(([t]) => !(t in profile.weights))) }, options.fitnessWeights, { prefix: 'fitnessWeights.', file });
+  // One nested object per optimizer beyond the GA, filled with its defaults
+  // so that the run records every setting it used; another optimizer's
+  // settings are refused, since the run would silently ignore them.
+  for (const [name, { key, resolve }] of Object.entries(SETTINGS)) {
+    if (config.optimizer === name) config[key] = resolve(options[key], { prefix: `${key}.`, file });
+    else if (options[key] !== undefined) {
+      throw new ConfigError(`settings of an optimizer this run does not use (its optimizer is "${config.optimizer}")`, { path: key, file });
+    }
+  }
+  resolveControllerConfig(config, options, { file });
+  // A profile's own budget, for a run that sets no limit of its own.
+  if (profile.budget && options.evaluations === undefined && options.generations === undefined) config.evaluations = profile.budget;
+  // A budget given alone is the only limit: no generation evaluates fewer
+  // than one individual, so the generation limit cannot bind before it.
+  if (config.evaluations !== undefined && options.generations === undefined) config.generations = config.evaluations;
+  if (config.elites >= config.populationSize) {
+    throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
+  }
+  if (limits !== LIB) checkConfigLimits(/** @type {RunConfig} */ (config), limits, { file, run });
+  return /** @type {RunConfig} */ (config);
+}
+
+/**
+ * Fills in the settings of a profile that has them (under its own key, e.g.
+ * `config.locomotion`), and what the profile derives from them unless the
+ * user gave it (its evaluation length, its motor strength); refuses the
+ * settings of a profile the run does not use.
+ * @param {Record<string, any>} config   the merged config, changed in place
+ * @param {Record<string, any>} options  as given
+ * @param {import('../fitness/index.js').FitnessProfile} profile
+ * @param {{ file?: string }} where
+ */
+function resolveProfileSettings(config, options, profile, { file }) {
+  for (const p of Object.values(PROFILES)) {
+    if (!p.settings || p === profile) continue;
+    if (options[p.settings.key] !== undefined) {
+      throw new ConfigError(`settings of a fitness profile this run does not use (its profile is "${profile.name}")`, { path: p.settings.key, file });
+    }
+  }
+  if (!profile.settings) return;
+  const { key, defaults, rules } = profile.settings;
+  config[key] = checkOptions(rules, defaults, options[key], { prefix: `${key}.`, file });
+  if (!profile.derive) return;
+  for (const [k, v] of Object.entries(profile.derive(config[key], /** @type {{ timeStep: number }} */ (config)))) {
+    if (options[k] === undefined) config[k] = v;
+    else if (k === 'maxSteps' && options[k] !== v) {
+      throw new ConfigError(`the ${profile.name} profile's evaluations last ${key}.seconds (${config[key].seconds} s = ${v} steps), found ${options[k]} steps: set the seconds instead`, { path: k, file });
+    }
+  }
+}
+
+/** The simulation options a config implies (the report's controller, one undisturbed trial, the distance task and one terrain sample add none). */
+export function simulationOptions(config) {
+  const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
+  /** @type {Record<string, any> & { timeStep: number }} */
+  const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
+  if (config.jointSpeed > 0) sim.jointSpeed = config.jointSpeed;
+  // the distance task on one track adds none either
+  if ((config.task ?? 'distance') !== 'distance') sim.task = config.task;
+  if ((config.terrainSamples ?? 1) !== 1) sim.terrainSamples = config.terrainSamples;
+  // MAP-Elites places individuals by behaviour measured where they are
+  // simulated: the names travel with the simulation settings to every worker.
+  const names = config.optimizer === 'map-elites' ? config.mapElites?.descriptor?.names : undefined;
+  if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n))) sim.descriptor = [...names];
+  if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
+  if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
+  const settingsKey = typeof config.fitness === 'string' ? PROFILES[config.fitness]?.settings?.key : undefined;
+  if (settingsKey) sim.fitnessSettings = config[settingsKey];
+  return sim;
+}

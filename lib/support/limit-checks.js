@@ -1,0 +1,201 @@
+// Checks of documents against one profile of the limits table
+// (lib/support/limits.js): a skeleton's sizes and counts, a run configuration's
+// numbers, and the products of both (steps × population × trials, ...).
+// Each check reads every value once, so it is linear in the document's size,
+// and each refusal is one line naming the field, the bound and whose it is.
+import { LIBRARY_LIMITS, LIMITS, whose, shown } from './limits.js';
+import { ConfigError } from './errors.js';
+import { controllerGenes, controllerSpec } from '../controllers/index.js';
+
+/** @typedef {import('./limits.js').Limits} Limits */
+
+const unit = (key) => (LIMITS[key].unit ? ` ${LIMITS[key].unit}` : '');
+
+/**
+ * Why `v` is beyond limit `key`, or null.
+ * @param {Limits} limits
+ * @param {string} key
+ * @param {number} v
+ */
+export function rangeProblem(limits, key, v) {
+  const { min } = LIMITS[key];
+  const max = limits[key];
+  if (min === undefined) return v <= max ? null : `expected at most ${shown(max)}${unit(key)} (${whose(limits)}), found ${shown(v)}`;
+  return v >= min && v <= max ? null : `expected a number in [${min}, ${shown(max)}]${unit(key)} (${whose(limits)}), found ${shown(v)}`;
+}
+
+/**
+ * Why a time limit (ms) is beyond the table's, or null: a Node timer of more
+ * than 2^31 - 1 ms fires at once, so a day is the most.
+ * @param {unknown} v
+ */
+export const timeoutProblem = (v) => (Number.isInteger(v) && /** @type {number} */ (v) >= LIMITS.timeoutMs.min && /** @type {number} */ (v) <= LIBRARY_LIMITS.timeoutMs
+  ? null : `expected an integer in [${LIMITS.timeoutMs.min}, ${LIBRARY_LIMITS.timeoutMs}] ms`);
+
+/**
+ * Checks a schema-valid skeleton document's sizes and counts.
+ * @param {any} d
+ * @param {Limits} limits
+ * @param {(message: string, path: string) => never} fail
+ */
+export function checkSkeletonLimits(d, limits = LIBRARY_LIMITS, fail) {
+  const check = (key, v, path) => {
+    const problem = rangeProblem(limits, key, v);
+    if (problem) fail(problem, path);
+  };
+  const text = (key, s, path) => {
+    if (typeof s === 'string' && s.length > limits[key]) fail(`expected at most ${limits[key]} characters (${whose(limits)}), found ${s.length}`, path);
+  };
+  const point = (p, path) => {
+    const c = limits.coordinate;
+    if (!(Math.abs(p[0]) <= c && Math.abs(p[1]) <= c)) fail(`expected two numbers within ±${c} m (${whose(limits)}), found [${p.map(shown).join(', ')}]`, path);
+  };
+  checkBoneCount(d, limits, fail);
+  text('nameLength', d.name, 'name');
+  text('textLength', d.description, 'description');
+  d.bones.forEach((b, i) => {
+    text('nameLength', b.id, `bones[${i}].id`);
+    text('nameLength', b.parent, `bones[${i}].parent`);
+    point(b.from, `bones[${i}].from`);
+    point(b.to, `bones[${i}].to`);
+    check('size', b.width, `bones[${i}].width`);
+    const length = Math.hypot(b.to[0] - b.from[0], b.to[1] - b.from[1]);
+    // a zero length has its own message (skeleton.js): "from equals to"
+    if (length > 0) {
+      const problem = rangeProblem(limits, 'size', length);
+      if (problem) fail(`its length ${problem.replace(/^expected/, 'is expected to be')}`, `bones[${i}].to`);
+    }
+    if (b.density !== undefined) check('density', b.density, `bones[${i}].density`);
+    if (b.friction !== undefined) check('friction', b.friction, `bones[${i}].friction`);
+  });
+  check('size', d.head.radius, 'head.radius');
+  if (d.head.density !== undefined) check('density', d.head.density, 'head.density');
+  if (d.head.friction !== undefined) check('friction', d.head.friction, 'head.friction');
+  check('goalDistance', d.goal.distance, 'goal.distance');
+  const w = d.world;
+  if (!w) return;
+  if (w.gravity && !(Math.abs(w.gravity[0]) <= limits.gravity && Math.abs(w.gravity[1]) <= limits.gravity)) {
+    fail(`expected two numbers within ±${limits.gravity} m/s² (${whose(limits)}), found [${w.gravity.map(shown).join(', ')}]`, 'world.gravity');
+  }
+  if (w.groundFriction !== undefined) check('friction', w.groundFriction, 'world.groundFriction');
+  const t = w.terrain;
+  if (!t) return;
+  if (t.start !== undefined && !(Math.abs(t.start) <= limits.coordinate)) {
+    fail(`expected a number within ±${limits.coordinate} m (${whose(limits)}), found ${shown(t.start)}`, 'world.terrain.start');
+  }
+  for (const k of ['amplitude', 'wavelength', 'stepHeight', 'stepDepth', 'width', 'depth', 'height']) {
+    if (t[k] !== undefined) check('terrainSize', t[k], `world.terrain.${k}`);
+  }
+  if (t.difficulty !== undefined) check('terrainDifficulty', t.difficulty, 'world.terrain.difficulty');
+  if (Array.isArray(t.points)) {
+    if (t.points.length > limits.terrainPoints) fail(`expected at most ${limits.terrainPoints} points (${whose(limits)}), found ${t.points.length}`, 'world.terrain.points');
+    t.points.forEach((p, i) => point(p, `world.terrain.points[${i}]`));
+  }
+}
+
+/**
+ * The bone count alone, before anything else is looked at (a huge skeleton is
+ * refused without the work of validating it).
+ * @param {any} d  as given
+ * @param {Limits} limits
+ * @param {(message: string, path: string) => never} fail
+ */
+export function checkBoneCount(d, limits, fail) {
+  const bones = d?.bones;
+  if (Array.isArray(bones) && bones.length > limits.bones) fail(`expected at most ${limits.bones} bones (${whose(limits)}), found ${bones.length}`, 'bones');
+}
+
+/**
+ * Checks a resolved config's single numbers against a profile tighter than
+ * the library's (whose bounds are the config's own ranges, in config.js).
+ * @param {import('../run/config.js').RunConfig} config
+ * @param {Limits} limits
+ * @param {{ file?: string, prefix?: string, run?: boolean }} [where]  run: also what only a run has
+ *   (population, generations, budget); false for an elite's config, which a replay reads for one simulation
+ */
+export function checkConfigLimits(config, limits, { file, prefix = '', run = true } = {}) {
+  const fail = (message, path) => { throw new ConfigError(message, { file, path: prefix + path }); };
+  const check = (key, v, path = key) => {
+    const problem = v === undefined ? null : rangeProblem(limits, key, v);
+    if (problem) fail(problem, path);
+  };
+  check('maxSteps', config.maxSteps);
+  check('iterations', config.velocityIterations, 'velocityIterations');
+  check('iterations', config.positionIterations, 'positionIterations');
+  check('perturbTrain', config.perturbTrain ?? 0, 'perturbTrain');
+  check('terrainSamples', config.terrainSamples);
+  const seconds = config.maxSteps * config.timeStep;
+  if (seconds > limits.simulatedSeconds * (1 + 1e-12)) {
+    fail(`expected at most ${limits.simulatedSeconds} s of simulated time, maxSteps × timeStep (${whose(limits)}), `
+      + `found ${config.maxSteps} × ${config.timeStep} s = ${+seconds.toFixed(3)} s`, 'maxSteps');
+  }
+  if (!run) return;
+  check('populationSize', config.populationSize);
+  check('populationSize', config.cmaes?.populationSize, 'cmaes.populationSize');
+  check('generations', config.generations);
+  check('evaluations', config.evaluations);
+}
+
+/** Steps of one evaluation: every trial on every terrain sample. */
+const stepsPerEvaluation = (config) => config.maxSteps * Math.max(1, config.perturbTrain ?? 0) * (config.terrainSamples ?? 1);
+
+/**
+ * The largest generation a run can have: the GA's and MAP-Elites' population,
+ * CMA-ES's first λ grown by every IPOP restart.
+ * @param {import('../run/config.js').RunConfig} config
+ * @param {number} genes  per individual
+ */
+export function largestPopulation(config, genes) {
+  if (config.optimizer !== 'cmaes') return { size: config.populationSize, path: 'populationSize' };
+  const s = /** @type {any} */ (config.cmaes ?? {});
+  const first = s.populationSize ?? 4 + Math.floor(3 * Math.log(genes));
+  return { size: Math.floor(first * (s.populationGrowth ?? 2) ** (s.restarts ?? 9)), path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize', first };
+}
+
+/**
+ * Checks the products a run's skeleton and config imply: the steps of one
+ * evaluation, of one generation and of the whole run, what one simulation
+ * records, and the genes of one generation.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('../run/config.js').RunConfig} config
+ * @param {object} [where]
+ * @param {Limits} [where.limits]
+ * @param {string} [where.file]
+ * @param {string} [where.prefix]
+ * @param {boolean} [where.run]  false: one simulation (an elite's replay), not a run
+ */
+export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, prefix = '', run = true } = {}) {
+  const fail = (message, path) => { throw new ConfigError(message, { file, path: prefix + path }); };
+  const of = `(${whose(limits)})`;
+  const trials = Math.max(1, config.perturbTrain ?? 0);
+  const samples = config.terrainSamples ?? 1;
+  const perEvaluation = stepsPerEvaluation(config);
+  if (perEvaluation > limits.stepsPerEvaluation) {
+    fail(`expected maxSteps × perturbTrain × terrainSamples at most ${shown(limits.stepsPerEvaluation)} steps an evaluation ${of}, `
+      + `found ${config.maxSteps} × ${trials} × ${samples} = ${shown(perEvaluation)}`, trials > 1 ? 'perturbTrain' : samples > 1 ? 'terrainSamples' : 'maxSteps');
+  }
+  const bodies = model.bones.length + 1;
+  if (config.maxSteps * bodies > limits.bodySteps) {
+    fail(`expected maxSteps × bodies at most ${shown(limits.bodySteps)} ${of}, found ${config.maxSteps} × ${bodies} = ${shown(config.maxSteps * bodies)} `
+      + '(a simulation records every body at every step)', 'maxSteps');
+  }
+  if (!run) return;
+  const genes = controllerGenes(model, controllerSpec(config)).length;
+  if (config.optimizer === 'cmaes' && genes > limits.cmaesDimension) {
+    fail(`expected at most ${limits.cmaesDimension} genes per individual with CMA-ES ${of}, found ${genes} (its covariance is ${genes} × ${genes}): use the GA or MAP-Elites`, 'optimizer');
+  }
+  const largest = largestPopulation(config, genes);
+  const perGeneration = perEvaluation * largest.size;
+  const grown = config.optimizer === 'cmaes' ? ` (CMA-ES's largest population, ${largest.first} × ${config.cmaes?.populationGrowth ?? 2}^${config.cmaes?.restarts ?? 9} after its restarts)` : '';
+  if (!(perGeneration <= limits.stepsPerGeneration)) {
+    fail(`expected steps a generation at most ${shown(limits.stepsPerGeneration)} ${of}, found ${shown(perEvaluation)} steps an evaluation × ${shown(largest.size)} individuals${grown} = ${shown(perGeneration)}`, largest.path);
+  }
+  if (!(largest.size * genes <= limits.populationGenes)) {
+    fail(`expected genes a generation at most ${shown(limits.populationGenes)} ${of}, found ${shown(largest.size)} individuals${grown} × ${genes} genes = ${shown(largest.size * genes)}`, largest.path);
+  }
+  const evaluations = Math.min(config.evaluations ?? Infinity, config.generations * largest.size);
+  if (!(evaluations * perEvaluation <= limits.stepsPerRun)) {
+    fail(`expected steps a run at most ${shown(limits.stepsPerRun)} ${of}, found ${shown(evaluations)} evaluations × ${shown(perEvaluation)} steps = ${shown(evaluations * perEvaluation)}`,
+      config.evaluations !== undefined && config.evaluations <= config.generations * largest.size ? 'evaluations' : 'generations');
+  }
+}
