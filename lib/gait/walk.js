@@ -1,7 +1,7 @@
 // The walk verdict: whether a motion is a walk a viewer would call natural,
 // judged as a viewer judges it, over a fixed time with the goal out of
 // reach. A pure function of a trajectory recorded every step, so it is
-// tested on trajectories whose answer is known (test/walk.test.js), and it
+// tested on trajectories whose answer is known (test/gait/walk.test.js), and it
 // judges an elite of any profile the same way once it is replayed for the
 // whole time (lib/run/replay.js, replayForWalk). docs/fitness.md defines each
 // field.

@@ -1,0 +1,142 @@
+// The command line end to end, as a user runs it: a real process, real files
+// in a temp directory, exit codes and what is printed.
+import { describe, it, expect } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+
+function skelevo(args, cwd) {
+  const r = spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8', env: { ...process.env, CI: 'true' } });
+  return { code: r.status, out: r.stdout, err: r.stderr };
+}
+const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-cli-'));
+
+describe('skelevo CLI', () => {
+  it('evolve writes elite.json, elites.jsonl, generations.jsonl and config.json, and replay reproduces the elite exactly', () => {
+    const dir = tmp();
+    const r = skelevo(['evolve', '--preset', 'mudfish', '--generations', '4', '--seed', '2', '--out', 'run'], dir);
+    expect(r.err).not.toMatch(/at .*\.js:\d+/); // no stack trace
+    expect(r.code).toBe(0);
+    expect(r.out).toMatch(/mudfish: elite fitness -?\d+\.\d+ from generation \d/);
+    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['.skelevo-run', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl']);
+
+    const lines = readFileSync(join(dir, 'run', 'generations.jsonl'), 'utf8').trim().split('\n').map(JSON.parse);
+    expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);
+    expect(Object.keys(lines[0]).sort()).toEqual(['best', 'elite', 'evaluations', 'gait', 'generation', 'goalReached', 'mean', 'seconds', 'worst']);
+    expect(Object.keys(lines[0].gait).sort()).toEqual(['costOfTransport', 'maxTilt', 'period', 'speed', 'stepsToGoal', 'upright']);
+    // plain progress lines when not on a terminal
+    expect(r.err).toMatch(/gen 4\/4 elite/);
+
+    const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
+    expect(elite).toMatchObject({ version: 2, seed: 2, engine: { name: 'box2d-wasm' }, controller: { kind: 'open-loop' }, config: { populationSize: 20, generations: 4 } });
+    expect(elite.fitness.total).toBe(lines.at(-1).elite);
+
+    const replay = skelevo(['replay', 'run/elite.json'], dir);
+    expect(replay.code).toBe(0);
+    expect(replay.out).toMatch(/fitness matches the recording exactly/);
+    expect(replay.out).toContain(elite.fitness.total.toFixed(4));
+    expect(replay.out).toMatch(/gait:\n {2}upright {5}\d\.\d{3}/);
+  });
+
+  it('replay --json prints the fitness terms and the gait block as one JSON object, for scripts', () => {
+    const dir = tmp();
+    expect(skelevo(['evolve', '--preset', 'spider', '--generations', '3', '--fitness', 'natural', '--out', 'run', '--workers', '1', '--quiet'], dir).code).toBe(0);
+    const r = skelevo(['replay', 'run/elite.json', '--json'], dir);
+    expect(r.code).toBe(0);
+    expect(r.out.trim().split('\n')).toHaveLength(1);
+    const j = JSON.parse(r.out);
+    const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
+    expect(j.fitness).toEqual(elite.fitness);
+    expect(Object.keys(j.fitness)).toEqual(['total', 'progress', 'survival', 'finish', 'tilt', 'energy']);
+    expect(Object.keys(j.gait)).toEqual(['upright', 'maxTilt', 'speed', 'stepsToGoal', 'costOfTransport', 'dutyFactors', 'period']);
+    expect(j.gait).toEqual(elite.gait); // the replay measures what the run recorded
+    expect(j).toMatchObject({ creature: 'spider', matches: true, engine: 'box2d-wasm' });
+  });
+
+  it('replay exits 1 and says which term differs when the recording does not match', () => {
+    const dir = tmp();
+    expect(skelevo(['evolve', '--generations', '2', '--out', 'run', '--quiet'], dir).code).toBe(0);
+    const file = join(dir, 'run', 'elite.json');
+    const elite = JSON.parse(readFileSync(file, 'utf8'));
+    elite.fitness.time += 1;
+    writeFileSync(file, JSON.stringify(elite));
+    const r = skelevo(['replay', file], dir);
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(/elite\.json: fitness differs from the recording: time recorded/);
+  });
+
+  it('refuses to write into an earlier run unless --force (or --resume)', () => {
+    const dir = tmp();
+    expect(skelevo(['evolve', '--generations', '1', '--out', 'run', '--quiet'], dir).code).toBe(0);
+    const before = readFileSync(join(dir, 'run', 'elite.json'), 'utf8');
+    const r = skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet'], dir);
+    expect(r.code).toBe(2);
+    expect(r.err).toBe('skelevo: run: already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out\n');
+    expect(readFileSync(join(dir, 'run', 'elite.json'), 'utf8')).toBe(before);
+    expect(skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet', '--force'], dir).code).toBe(0);
+  });
+
+  it('gives one line and exit code 2 for a bad skeleton, with no stack trace and no output files', () => {
+    const dir = tmp();
+    writeFileSync(join(dir, 'worm.json'), JSON.stringify({
+      name: 'worm', head: { radius: 0.1 }, goal: { distance: 5 },
+      bones: [{ id: 'torso', from: [0, 1], to: [1, 1], width: 0.1 }, { id: 'tail', parent: 'shin', from: [0, 1], to: [-1, 1], width: 0.1 }],
+    }));
+    const r = skelevo(['evolve', '--skeleton', 'worm.json', '--out', 'run'], dir);
+    expect(r.code).toBe(2);
+    expect(r.err).toBe('skelevo: worm.json: bones[1].parent: unknown bone "shin"\n');
+    expect(existsSync(join(dir, 'run'))).toBe(false);
+    const v = skelevo(['validate', 'worm.json'], dir);
+    expect(v.code).toBe(2);
+    expect(v.err).toBe('skelevo: worm.json: bones[1].parent: unknown bone "shin"\n');
+  });
+
+  it('gives exit code 2 for usage errors: bad numbers, unknown options, missing files, unknown presets', () => {
+    const dir = tmp();
+    const cases = [
+      [['evolve', '--generations', 'ten'], /argument 'ten' is invalid. expected an integer >= 1/],
+      [['evolve', '--mutation-rate', '1.5'], /expected a number in \[0, 1\]/],
+      [['evolve', '--populaton', '5'], /unknown option '--populaton'/],
+      [['evolve', '--preset', 'dragon'], /unknown preset "dragon" \(presets: chain, human, mudfish, snake, spider, strider\)/],
+      [['replay', 'missing.json'], /skelevo: missing\.json: no such file/],
+      [['frobnicate'], /unknown command 'frobnicate'/],
+      [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /cannot be used with option '--skeleton/],
+    ];
+    for (const [args, message] of cases) {
+      const r = skelevo(args, dir);
+      expect(r.code, args.join(' ')).toBe(2);
+      expect(r.err).toMatch(message);
+      expect(r.err).not.toMatch(/at .*\.js:\d+/);
+    }
+  });
+
+  it('lists presets, validates files, and documents every option with its default', () => {
+    const presets = skelevo(['presets']);
+    expect(presets.code).toBe(0);
+    expect(presets.out.trim().split('\n').map((l) => l.split(/\s+/)[0])).toEqual(['chain', 'human', 'mudfish', 'snake', 'spider', 'strider']);
+    const ok = skelevo(['validate', fileURLToPath(new URL('../../fixtures/human.json', import.meta.url))]);
+    expect(ok.code).toBe(0);
+    expect(ok.out).toMatch(/valid skeleton "human" \(12 bones, 11 joints, goal 8\.1 m\)/);
+    const help = skelevo(['evolve', '--help']);
+    expect(help.code).toBe(0);
+    for (const [flag, def] of [['--generations', '300'], ['--population', '20'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {
+      expect(help.out).toMatch(new RegExp(`${flag} <\\w+>[^(]*\\(default:\\s+${def.replace('.', '\\.')}\\)`));
+    }
+    expect(skelevo(['--version']).out.trim()).toMatch(/^\d+\.\d+\.\d+$/);
+  });
+});
+
+describe('skelevo CLI into a pipe that closes early', () => {
+  it('stops quietly with exit code 0 when its reader stops reading (`skelevo replay … | head -1`)', () => {
+    const elite = fileURLToPath(new URL('../fixtures/elites/mudfish-natural.json', import.meta.url));
+    const bin = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+    const r = spawnSync('bash', ['-c', `set -o pipefail; "${process.execPath}" "${bin}" replay "${elite}" | head -1`], { encoding: 'utf8' });
+    expect(r.stdout).toMatch(/^mudfish: \d+ steps/);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+  });
+});

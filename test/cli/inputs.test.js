@@ -1,0 +1,109 @@
+// Bad input from a careless or hostile user, at the command line: every one
+// gets one line, `skelevo: <file or flag>: <field>: <what was expected>`,
+// and exit code 2, in bounded time; never a stack trace, a hang, a file
+// written outside the run's folder, or a user's file overwritten.
+import { describe, it, expect } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync, readFileSync, existsSync, readdirSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+// A hang fails the test here (the process is killed), rather than holding the suite.
+const skelevo = (args, cwd) => spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8', timeout: 60_000, killSignal: 'SIGKILL' });
+const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-inputs-'));
+const worm = (o = {}) => ({
+  name: 'w', head: { radius: 0.1 }, goal: { distance: 5 },
+  bones: [{ id: 't', from: [0, 1], to: [1, 1], width: 0.2 }, { id: 'a', parent: 't', from: [0.5, 1], to: [0.5, 0.5], width: 0.1 }], ...o,
+});
+
+/** The answer must be exactly one line, skelevo's, with exit code 2 (and not a kill by the timeout). */
+function oneLine(r) {
+  expect(r.signal).toBe(null);
+  expect(r.stderr).not.toMatch(/\n\s+at /);
+  expect(r.stderr.split('\n').filter(Boolean)).toHaveLength(1);
+  expect(r.stderr).toMatch(/^skelevo: /);
+  expect(r.status).toBe(2);
+  return r.stderr.trim();
+}
+
+describe('numbers beyond the limits', () => {
+  it('refuses coordinates of 1e308 at validate, and evolve refuses them before the physics sees them', () => {
+    const cwd = tmp();
+    writeFileSync(join(cwd, 'far.json'), JSON.stringify(worm({ bones: [{ id: 't', from: [0, 1], to: [1e308, 1], width: 0.2 }, worm().bones[1]] })));
+    expect(oneLine(skelevo(['validate', 'far.json'], cwd))).toBe("skelevo: far.json: bones[0].to: expected two numbers within ±1000 m (skelevo's limit), found [1e308, 1]");
+    expect(oneLine(skelevo(['evolve', '--skeleton', 'far.json', '--out', 'run'], cwd))).toMatch(/^skelevo: far\.json: bones\[0\]\.to: expected two numbers within/);
+    expect(existsSync(join(cwd, 'run'))).toBe(false);
+  });
+
+  it('refuses --steps 9007199254740991, --population 1000000000, and an elite whose maxSteps is 2^53 - 1', () => {
+    const cwd = tmp();
+    expect(oneLine(skelevo(['evolve', '--steps', '9007199254740991', '--out', 'run'], cwd))).toBe('skelevo: --steps: expected an integer in [1, 1000000], found 9007199254740991');
+    expect(oneLine(skelevo(['evolve', '--population', '1000000000', '--out', 'run'], cwd))).toBe('skelevo: --population: expected an integer in [2, 100000], found 1000000000');
+    expect(skelevo(['evolve', '--generations', '1', '--population', '2', '--workers', '1', '--out', 'run', '--quiet'], cwd).status).toBe(0);
+    const elite = JSON.parse(readFileSync(join(cwd, 'run', 'elite.json'), 'utf8'));
+    elite.config.maxSteps = 2 ** 53 - 1;
+    writeFileSync(join(cwd, 'long.json'), JSON.stringify(elite));
+    expect(oneLine(skelevo(['replay', 'long.json'], cwd))).toBe('skelevo: long.json: maxSteps: expected an integer in [1, 1000000], found 9007199254740991');
+  });
+
+  it('refuses a width of 5e-324, a density of 1e300, a gravity of 1e308 and a goal 5e-324 m away, which each made every evaluation an explosion', () => {
+    const cwd = tmp();
+    const cases = [
+      [worm({ bones: [{ ...worm().bones[0], width: 5e-324 }, worm().bones[1]] }), 'bones[0].width'],
+      [worm({ bones: [worm().bones[0], { ...worm().bones[1], density: 1e300 }] }), 'bones[1].density'],
+      [worm({ world: { gravity: [0, 1e308] } }), 'world.gravity'],
+      [worm({ goal: { distance: 5e-324 } }), 'goal.distance'],
+    ];
+    for (const [doc, field] of cases) {
+      writeFileSync(join(cwd, 's.json'), JSON.stringify(doc));
+      expect(oneLine(skelevo(['evolve', '--skeleton', 's.json', '--out', 'run'], cwd))).toMatch(new RegExp(`^skelevo: s\\.json: ${field.replace(/[[\].]/g, '\\$&')}: expected .* \\(skelevo's limit\\), found`));
+    }
+  });
+});
+
+describe('paths that are not what they seem', () => {
+  it('refuses --out naming a file, or /dev/null, and leaves the file as it was', () => {
+    const cwd = tmp();
+    writeFileSync(join(cwd, 'notes.txt'), 'mine');
+    expect(oneLine(skelevo(['evolve', '--out', 'notes.txt'], cwd))).toBe('skelevo: notes.txt: is not a directory (a file of that name is in the way): choose another --out');
+    expect(readFileSync(join(cwd, 'notes.txt'), 'utf8')).toBe('mine');
+    expect(oneLine(skelevo(['evolve', '--out', '/dev/null'], cwd))).toBe('skelevo: /dev/null: is not a directory (a file of that name is in the way): choose another --out');
+    expect(oneLine(skelevo(['evolve', '--out', 'notes.txt/run'], cwd))).toMatch(/^skelevo: notes\.txt\/run: cannot be created: .*notes\.txt is not a directory$/);
+  });
+
+  it.runIf(existsSync('/proc/self'))('refuses --out /proc/x at once (a recursive mkdir there loops for ever)', () => {
+    expect(oneLine(skelevo(['evolve', '--out', '/proc/x', '--generations', '1', '--workers', '1'], tmp()))).toMatch(/^skelevo: \/proc\/x: cannot be created \(ENOENT\)$/);
+  });
+
+  it.runIf(existsSync('/dev/zero'))('refuses --skeleton /dev/zero once it has read more than any document can hold', () => {
+    expect(oneLine(skelevo(['evolve', '--skeleton', '/dev/zero'], tmp()))).toBe("skelevo: /dev/zero: is larger than 64 MiB (skelevo's limit for one file it reads)");
+  });
+
+  it("makes a skeleton's name a safe slug before it becomes a path: no ../, no NUL", () => {
+    const cwd = tmp();
+    writeFileSync(join(cwd, 'escape.json'), JSON.stringify(worm({ name: '../../escape-\u0000x' })));
+    const r = skelevo(['evolve', '--skeleton', 'escape.json', '--generations', '1', '--population', '2', '--workers', '1', '--quiet'], cwd);
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(readdirSync(join(cwd, 'runs'))).toEqual(['escape-x-seed1']);
+    expect(readdirSync(cwd).sort()).toEqual(['escape.json', 'runs']);
+    expect(statSync(join(cwd, 'runs', 'escape-x-seed1', 'elite.json')).isFile()).toBe(true);
+  });
+});
+
+describe('messages that say what happened', () => {
+  it('an evaluation time limit too short for anything says so, and does not blame the engine', () => {
+    const cwd = tmp();
+    const line = oneLine(skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--generations', '2', '--out', 'run', '--quiet'], cwd));
+    expect(line).toBe('skelevo: --eval-timeout: every evaluation of generation 0 ran out of time (timeout: evaluation took longer than 1 ms): raise the time limit of one evaluation');
+    expect(existsSync(join(cwd, 'run'))).toBe(false); // a run that failed before its first generation leaves nothing
+  });
+
+  it("a one-bone skeleton names its real fault before its bone count", () => {
+    const cwd = tmp();
+    writeFileSync(join(cwd, 'one.json'), JSON.stringify(worm({ bones: [{ id: 't', from: [0, 1], to: [1, 1], width: -0.2 }] })));
+    expect(oneLine(skelevo(['validate', 'one.json'], cwd))).toBe('skelevo: one.json: bones[0].width: expected a number > 0, found number -0.2');
+  });
+});

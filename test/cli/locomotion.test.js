@@ -1,0 +1,58 @@
+// The locomotion profile as a user runs it: evolve --fitness locomotion with
+// --seconds and --froude, the walk verdict in the summary, in elite.json and
+// in replay (text and --json), and one-line errors for its settings.
+import { describe, it, expect } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+const skelevo = (args, cwd) => {
+  const r = spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8' });
+  return { code: r.status, out: r.stdout, err: r.stderr };
+};
+
+describe('skelevo CLI: the locomotion profile', () => {
+  it('evolves for --seconds at a --froude target, records both, and replays with its walk verdict', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-loco-cli-'));
+    const run = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'locomotion', '--seconds', '4', '--froude', '0.3', '--optimizer', 'cmaes',
+      '--controller', 'cpg', '--evaluations', '40', '--workers', '1', '--out', 'run', '--quiet'], dir);
+    expect(run.err).toBe('');
+    expect(run.code).toBe(0);
+    expect(run.out).toMatch(/^mudfish: elite fitness -?[\d.]+ from generation \d+, (walks|does not walk) naturally/);
+    expect(run.out).toMatch(/\nwalk over 4 s with the goal out of reach: (natural|not natural)\n/);
+    const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
+    expect(elite.config).toMatchObject({ fitness: 'locomotion', locomotion: { seconds: 4, froude: 0.3 }, maxSteps: 240, motorStrength: 1 });
+    expect(Object.keys(elite.fitness)).toEqual(['total', 'alive', 'speed', 'tilt', 'form']);
+    expect(elite.walk.seconds).toBe(4);
+
+    const text = skelevo(['replay', 'run/elite.json'], dir);
+    expect(text.code).toBe(0);
+    expect(text.out).toMatch(/walk over 4 s with the goal out of reach: (natural|not natural)\n  survived +[\d.]+ s/);
+    const json = JSON.parse(skelevo(['replay', 'run/elite.json', '--json'], dir).out);
+    expect(json.walk).toEqual(elite.walk);
+  });
+
+  it('judges an elite of another profile over 20 s with its goal out of reach', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-loco-cli-'));
+    expect(skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', 'run', '--quiet'], dir).code).toBe(0);
+    const j = JSON.parse(skelevo(['replay', 'run/elite.json', '--json'], dir).out);
+    expect(j.walk.seconds).toBe(20);
+    expect(j.walk.survived).toBeLessThanOrEqual(20);
+  });
+
+  it('refuses its settings in one line that names the flag', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-loco-cli-'));
+    const bad = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'locomotion', '--seconds', '0.1', '--out', 'x'], dir);
+    expect(bad.code).toBe(2);
+    expect(bad.err).toBe('skelevo: --seconds: expected a number in [0.5, 3600], found 0.1\n');
+    const other = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'natural', '--froude', '0.3', '--out', 'x'], dir);
+    expect(other.code).toBe(2);
+    expect(other.err).toMatch(/^skelevo: locomotion: settings of a fitness profile this run does not use \(its profile is "natural"\)\n$/);
+    const steps = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'locomotion', '--steps', '100', '--out', 'x'], dir);
+    expect(steps.code).toBe(2);
+    expect(steps.err).toMatch(/^skelevo: --steps: the locomotion profile's evaluations last locomotion\.seconds/);
+  });
+});

@@ -1,0 +1,137 @@
+// A run directory is data, checked before it is trusted: resume refuses an
+// edited or damaged checkpoint or run file in one line, and rewrites nothing;
+// it never runs code a file names. (resume.test.js kills and resumes runs
+// for real; this file damages their directories.)
+import { describe, it, expect, beforeAll } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, readdirSync, cpSync, existsSync, appendFileSync, statSync } from 'node:fs';
+import { createHash } from 'node:crypto';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
+const skelevo = (args, cwd) => spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8' });
+
+/** Every file under dir with its hash: what "rewrites nothing" compares. */
+function snapshot(dir) {
+  const out = {};
+  const walk = (at, rel) => {
+    for (const d of readdirSync(at, { withFileTypes: true })) {
+      if (d.isDirectory()) walk(join(at, d.name), `${rel}${d.name}/`);
+      else out[`${rel}${d.name}`] = createHash('sha256').update(readFileSync(join(at, d.name))).digest('hex');
+    }
+  };
+  walk(dir, '');
+  return out;
+}
+
+const json = (file) => JSON.parse(readFileSync(file, 'utf8'));
+const edit = (file, fn) => { const d = json(file); fn(d); writeFileSync(file, JSON.stringify(d, null, 2)); };
+/** A checkpoint as skelevo wrote it before the integrity hash (version 2). */
+const unsealed = (cp) => { delete cp.integrity; cp.version = 2; };
+
+describe('resume checks a run directory before it writes anything', () => {
+  let cwd;
+  let full;
+  beforeAll(() => {
+    cwd = mkdtempSync(join(tmpdir(), 'skelevo-integrity-'));
+    const args = ['--preset', 'mudfish', '--population', '10', '--seed', '3', '--quiet', '--workers', '1'];
+    expect(skelevo(['evolve', ...args, '--generations', '8', '--out', 'full'], cwd).status).toBe(0);
+    expect(skelevo(['evolve', ...args, '--generations', '4', '--out', 'part'], cwd).status).toBe(0);
+    full = join(cwd, 'full');
+  });
+
+  /** A copy of the 4-generation run, damaged by `damage`, resumed to 8 generations. */
+  function resumeDamaged(name, damage) {
+    const dir = join(cwd, name);
+    cpSync(join(cwd, 'part'), dir, { recursive: true });
+    damage(dir);
+    const before = snapshot(dir);
+    const r = skelevo(['evolve', '--resume', name, '--generations', '8', '--quiet', '--workers', '1'], cwd);
+    return { ...r, before, after: snapshot(dir), dir };
+  }
+
+  const cp = (dir) => join(dir, 'checkpoint.json');
+  it.each([
+    ['an edited gene', (dir) => edit(cp(dir), (c) => { c.state.population[3].chromosome[2] = 1.5; }), /checkpoint\.json: integrity\.content: its content does not match its integrity hash/],
+    ['an edited score', (dir) => edit(cp(dir), (c) => { c.state.best[0].score += 1; }), /checkpoint\.json: integrity\.content: /],
+    ['an all-zero random state', (dir) => edit(cp(dir), (c) => { c.state.random = [0, 0, 0, 0]; }), /checkpoint\.json: integrity\.content: /],
+    ['a population of 2 instead of 10', (dir) => edit(cp(dir), (c) => { c.state.population = c.state.population.slice(0, 2); }), /checkpoint\.json: integrity\.content: /],
+    ['a generation of 10^15', (dir) => edit(cp(dir), (c) => { c.state.generation = 1e15; }), /checkpoint\.json: integrity\.content: /],
+    ['a truncated checkpoint', (dir) => writeFileSync(cp(dir), readFileSync(cp(dir), 'utf8').slice(0, 2000)), /checkpoint\.json: not valid JSON at line \d+/],
+    // the same edits in a checkpoint from before the hash, which the consistency checks catch
+    ['an all-zero random state (no hash)', (dir) => edit(cp(dir), (c) => { unsealed(c); c.state.random = [0, 0, 0, 0]; }), /checkpoint\.json: state\.random: expected a state the random generator can be in, found all zeros$/],
+    ['a population of 2 (no hash)', (dir) => edit(cp(dir), (c) => { unsealed(c); c.state.population = c.state.population.slice(0, 2); }), /checkpoint\.json: state\.population: expected the run's population of 10, found 2$/],
+    ['an empty population (no hash)', (dir) => edit(cp(dir), (c) => { unsealed(c); c.state.population = []; }), /checkpoint\.json: state\.population: expected the run's population of 10, found 0$/],
+    ['a generation of 10^15 (no hash)', (dir) => edit(cp(dir), (c) => { unsealed(c); c.state.generation = 1e15; }), /checkpoint\.json: state\.generation: expected at most the run's 4 generations, found 1000000000000000$/],
+    ['maxSteps of 2^53 (no hash)', (dir) => edit(cp(dir), (c) => { unsealed(c); c.config.maxSteps = 2 ** 53; }), /checkpoint\.json: maxSteps: expected an integer in \[1, 1000000\], found 9007199254740992$/],
+    // the run's files against the checkpoint's hashes of them
+    ['a bad line in the middle of elites.jsonl', (dir) => {
+      const lines = readFileSync(join(dir, 'elites.jsonl'), 'utf8').split('\n');
+      lines.splice(1, 0, '{"generation": 1, "fitn');
+      writeFileSync(join(dir, 'elites.jsonl'), lines.join('\n'));
+    }, /elites\.jsonl: line 2 is not valid JSON: only a last line can be cut short/],
+    ['an edited line of generations.jsonl', (dir) => {
+      const file = join(dir, 'generations.jsonl');
+      writeFileSync(file, readFileSync(file, 'utf8').replace('"generation":1,', '"generation":1,"note":1,'));
+    }, /generations\.jsonl: its first 4 lines do not match the checkpoint's hash of generations\.jsonl/],
+    ['a generations.jsonl cut short', (dir) => {
+      const file = join(dir, 'generations.jsonl');
+      writeFileSync(file, readFileSync(file, 'utf8').split('\n').slice(0, 2).join('\n'));
+    }, /generations\.jsonl: holds 1 complete lines, the checkpoint vouches for 4$/],
+    ['an edited elite.json', (dir) => edit(join(dir, 'elite.json'), (e) => { e.chromosome[0] = 0.25; }), /elite\.json: does not match the checkpoint's hash of it/],
+  ])('refuses %s in one line, and rewrites nothing', (name, damage, message) => {
+    const r = resumeDamaged(name.replace(/\W+/g, '-'), damage);
+    expect(r.stderr.trim()).toMatch(message);
+    expect(r.stderr.trim().split('\n')).toHaveLength(1);
+    expect(r.stderr).toMatch(/^skelevo: /);
+    expect(r.status).toBe(2);
+    expect(r.after).toEqual(r.before);
+  });
+
+  it('cuts a torn last line off and resumes to the uninterrupted result', () => {
+    const r = resumeDamaged('torn', (dir) => {
+      appendFileSync(join(dir, 'generations.jsonl'), '{"generation": 4, "be');
+      appendFileSync(join(dir, 'elites.jsonl'), '{"generation": 4, "fi');
+    });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
+    expect(readFileSync(join(r.dir, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(full, 'elites.jsonl'), 'utf8'));
+  });
+
+  it('resumes a checkpoint from before the hash, saying that it was checked for consistency only', () => {
+    const r = resumeDamaged('old', (dir) => edit(cp(dir), unsealed));
+    expect(r.stderr).toBe("note: old/checkpoint.json has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only\n");
+    expect(r.status).toBe(0);
+    expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
+    expect(json(cp(r.dir)).version).toBe(3); // sealed from here on
+  });
+});
+
+describe('code only from the command line', () => {
+  it("never imports the module a run directory's checkpoint names, and asks for --engine", () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-evil-'));
+    const adapter = fileURLToPath(new URL('../../fixtures/renamed-adapter.js', import.meta.url));
+    expect(skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--quiet', '--workers', '1', '--engine', adapter, '--out', 'run'], cwd).status).toBe(0);
+    // a crafted module that leaves a file behind if it is ever imported
+    const evil = join(cwd, 'evil.mjs');
+    const proof = join(cwd, 'imported');
+    writeFileSync(evil, `import { writeFileSync } from 'node:fs'; writeFileSync(${JSON.stringify(proof)}, 'x'); export const name = 'renamed'; export * from ${JSON.stringify(pathToFileURL(adapter).href)};`);
+    // a hash does not make a file trustworthy: reseal the checkpoint as an attacker would
+    const file = join(cwd, 'run', 'checkpoint.json');
+    edit(file, (c) => { c.engineModule = pathToFileURL(evil).href; unsealed(c); });
+    const before = snapshot(join(cwd, 'run'));
+    const r = skelevo(['evolve', '--resume', 'run', '--generations', '3', '--quiet', '--workers', '1'], cwd);
+    expect(r.stderr).toMatch(/^(note: .*\n)?skelevo: run\/checkpoint\.json: engine: the run used engine "renamed", which is not built in: give its adapter module \(--engine PATH\) \(the run recorded ".*evil\.mjs"; skelevo never loads code named in a file\)\n$/);
+    expect(r.status).toBe(2);
+    expect(existsSync(proof)).toBe(false);
+    expect(snapshot(join(cwd, 'run'))).toEqual(before);
+    // the user names the module: the run goes on
+    const ok = skelevo(['evolve', '--resume', 'run', '--generations', '3', '--quiet', '--workers', '1', '--engine', adapter], cwd);
+    expect(ok.status).toBe(0);
+    expect(existsSync(proof)).toBe(false);
+    expect(statSync(join(cwd, 'run', 'generations.jsonl')).size).toBeGreaterThan(0);
+  });
+});

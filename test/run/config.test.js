@@ -1,0 +1,48 @@
+import { describe, it, expect } from 'vitest';
+import { resolveConfig, DEFAULT_CONFIG } from '../../lib/run/config.js';
+
+describe('run configuration', () => {
+  it("defaults to the report's numbers: population 20, mutation 0.35, one elite, 20 s at 60 Hz", () => {
+    expect(DEFAULT_CONFIG).toMatchObject({
+      populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1,
+      timeStep: 1 / 60, velocityIterations: 8, positionIterations: 3, maxSteps: 1200,
+    });
+    expect(DEFAULT_CONFIG.fitnessWeights).toEqual({ goal: 100000, backtrack: 0.25, headContact: 5000, time: 0.01 });
+  });
+
+  it('merges options over the defaults, fitness weights one by one', () => {
+    const c = resolveConfig({ seed: 9, fitnessWeights: { time: 0 } });
+    expect(c.seed).toBe(9);
+    expect(c.populationSize).toBe(20);
+    expect(c.fitnessWeights).toEqual({ goal: 100000, backtrack: 0.25, headContact: 5000, time: 0 });
+  });
+
+  it('rejects each bad value with its field, what was expected and what was found', () => {
+    const err = (o) => { try { resolveConfig(o, { file: 'c.json' }); } catch (e) { return String(e); } return null; };
+    expect(err({ populationSize: 1 })).toBe('c.json: populationSize: expected an integer in [2, 100000], found 1');
+    expect(err({ mutationRate: -0.1 })).toBe('c.json: mutationRate: expected a number in [0, 1], found -0.1');
+    expect(err({ seed: 'x' })).toBe('c.json: seed: expected an integer in [0, 4294967295], found "x"');
+    expect(err({ fitnessWeights: { goal: 0 } })).toBe('c.json: fitnessWeights.goal: expected a number in (0, 1000000000000], found 0');
+    expect(err({ stopAtGoal: 'yes' })).toBe('c.json: stopAtGoal: expected true or false, found "yes"');
+    expect(err({ mutation: 0.3 })).toMatch(/^c\.json: mutation: unknown option \(known: seed, /);
+    expect(err({ populationSize: 5, elites: 5 })).toBe('c.json: elites: expected fewer elites than the population (5), found 5');
+  });
+});
+
+describe('run configuration: optimizers and the evaluation budget', () => {
+  it('records the optimizer (the GA by default) and fills the chosen one\'s settings, and only its', () => {
+    expect(resolveConfig({}).optimizer).toBe('ga');
+    expect(resolveConfig({}).cmaes).toBeUndefined();
+    const c = resolveConfig({ optimizer: 'cmaes', cmaes: { sigma0: 2 } });
+    expect(c.cmaes).toMatchObject({ sigma0: 2, restarts: 9, populationGrowth: 2, active: true });
+    expect(c.cmaes.populationSize).toBeUndefined(); // derived from the creature: 4 + ⌊3 ln n⌋
+    expect(resolveConfig(c)).toEqual(c); // a resolved config resolves to itself (elite.json, checkpoint.json)
+  });
+
+  it('takes a budget alone as the only limit, and keeps an explicit generation limit', () => {
+    expect(resolveConfig({ evaluations: 6000 })).toMatchObject({ evaluations: 6000, generations: 6000 });
+    expect(resolveConfig({ evaluations: 6000, generations: 50 })).toMatchObject({ evaluations: 6000, generations: 50 });
+    expect(resolveConfig({}).evaluations).toBeUndefined();
+    expect(() => resolveConfig({ evaluations: 0 })).toThrow(expect.objectContaining({ path: 'evaluations' }));
+  });
+});
