@@ -5,7 +5,6 @@
 // (resume rules, engines, files) lives in the library, not here.
 import { Command, InvalidArgumentError, Option, CommanderError } from 'commander';
 import { spawn } from 'node:child_process';
-import { redactUrl } from '../lib/node/queue/redact.js';
 import { availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import {
@@ -15,9 +14,9 @@ import {
   CONTROLLER_NAMES, measureRobustness, disturbedReplay,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
   findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
+  redactUrl, checkWorkers, maxWorkers,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
-import { checkWorkers, maxWorkers } from '../lib/node/evaluation/worker-count.js';
 
 // A reader that stops reading (`skelevo replay … | head`) is not an error:
 // what it wanted has been written, and the rest has nowhere to go.
@@ -464,7 +463,10 @@ program.command('studio')
   .action(async (o) => {
     let studio;
     try {
-      studio = await startStudio({ port: o.port, runsDir: o.runs, engine: o.engine, workers: o.workers, maxRuns: o.maxRuns });
+      studio = await startStudio({
+        port: o.port, runsDir: o.runs, engine: o.engine, workers: o.workers, maxRuns: o.maxRuns,
+        onError: (e, r) => process.stderr.write(`skelevo studio: ${r.method} ${r.url}: ${/** @type {any} */ (e)?.stack ?? e}\n`),
+      });
     } catch (e) {
       if (e instanceof SkelevoError && e.path === 'maxRuns') e.path = '--max-runs';
       throw e;

@@ -21,6 +21,10 @@ export { createWorkerPool, WORKER_POOL_DEFAULTS } from './node/evaluation/worker
 // Distributed evaluation (BullMQ and ioredis are loaded only when it is used).
 export { startQueueWorker } from './node/queue/lazy.js';
 export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
+// A Redis URL with its password hidden, for anything that shows one.
+export { redactUrl } from './node/queue/redact.js';
+// The thread counts a machine allows, checked as every pool checks them.
+export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';

@@ -21,6 +21,28 @@ describe('architecture', () => {
   it('no Math.random in lib/: every random draw comes from an explicit source', () => {
     for (const f of walk(LIB)) expect(readFileSync(f, 'utf8'), f).not.toMatch(/Math\.random\s*\(/);
   });
+
+  it('the library never prints: no console, no process.stdout or stderr under lib/ (the CLI prints what it reports)', () => {
+    for (const f of walk(LIB)) {
+      const code = withoutComments(readFileSync(f, 'utf8'));
+      expect(code, f).not.toMatch(/\bconsole\s*\.|process\s*\.\s*(stdout|stderr)|\bprocess\s*\[/);
+    }
+  });
+
+  it('the CLI uses the public entry only: every import of bin/ is lib/index.js, a package or a node: built-in', () => {
+    const BIN = fileURLToPath(new URL('../bin/', import.meta.url));
+    const files = walk(BIN);
+    expect(files.length).toBeGreaterThan(0);
+    for (const f of files) {
+      for (const spec of moduleGraph(f)[f] ?? []) {
+        if (!spec.startsWith('.')) continue;
+        const target = resolve(dirname(f), spec);
+        expect(target.startsWith(BIN) || target === join(LIB, 'index.js'), `${f} imports "${spec}"`).toBe(true);
+      }
+      // and no code loaded later from elsewhere in lib/
+      expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(/import\(\s*['"]\.\.\/lib\/(?!index\.js['"])/);
+    }
+  });
 });
 
 // What makes skelevo/core browser-safe: a browser resolves neither bare

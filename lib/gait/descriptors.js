@@ -34,7 +34,6 @@ export const GAIT_MEASURES = Object.freeze({
   },
 });
 
-export const GAIT_MEASURE_NAMES = Object.freeze(Object.keys(GAIT_MEASURES));
 
 /**
  * The descriptor of one evaluation: each name's gait measure, NaN for a name

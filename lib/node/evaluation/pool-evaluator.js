@@ -32,17 +32,13 @@ export const POOL_DEFAULTS = Object.freeze({
   evaluationTimeout: 30_000,
   /** re-runs of a failed individual after its first failure, alone, before it is marked failed (0: none) */
   retries: DEFAULT_RETRIES,
-  /** no longer used: individuals are handed out one at a time (kept so that callers that set it still work) */
-  batchesPerWorker: 3,
   /** ms all workers together may take to load the engine at start */
   startupTimeout: WORKER_POOL_DEFAULTS.startupTimeout,
 });
 
-const positiveInteger = (v) => (Number.isInteger(v) && v >= 1 ? null : 'expected an integer >= 1');
 const OPTION_RULES = {
   evaluationTimeout: timeoutProblem,
   retries: retriesProblem,
-  batchesPerWorker: positiveInteger,
   startupTimeout: timeoutProblem,
   resourceLimits: (v) => (typeof v === 'object' && v !== null ? null : 'expected an object of worker_threads resource limits'),
   inlineUntilWarm: (v) => (typeof v === 'boolean' ? null : 'expected true or false'),
@@ -64,7 +60,6 @@ const nextTurn = () => new Promise((resolve) => setImmediate(resolve));
  * @param {number} [options.workers]   default os.availableParallelism(); at most maxWorkers()
  * @param {number} [options.evaluationTimeout]
  * @param {number} [options.retries]
- * @param {number} [options.batchesPerWorker]  ignored (see POOL_DEFAULTS)
  * @param {number} [options.startupTimeout]
  * @param {object} [options.resourceLimits]  worker_threads resource limits
  * @param {boolean} [options.inlineUntilWarm]  evaluate on the calling thread too, with `engine`,

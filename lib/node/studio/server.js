@@ -89,15 +89,18 @@ async function readBody(req) {
  * @param {number} [options.headersTimeout]  ms it may take to send the headers
  * @param {number} [options.keepFinishedRuns]  finished runs kept in memory (see runs.js)
  * @param {{ threads?: number, queue?: number }} [options.simulation]  the replay and GIF threads (see simulations.js)
+ * @param {(error: unknown, request: { method: string, url: string }) => void} [options.onError]  told of a bug met while
+ *   answering a request (the page gets a 500 without its details); the library never prints, so the CLI writes it out
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager>,
  *   simulations: { running: number, aborted: number } }>}
  */
 export async function startStudio(options = {}) {
-  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'simulation', 'requestTimeout', 'headersTimeout']);
+  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'simulation', 'requestTimeout', 'headersTimeout', 'onError']);
   const {
     port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, maxRuns, keepFinishedRuns, simulation = {},
-    requestTimeout = STUDIO_TIMEOUTS.requestTimeout, headersTimeout = STUDIO_TIMEOUTS.headersTimeout,
+    requestTimeout = STUDIO_TIMEOUTS.requestTimeout, headersTimeout = STUDIO_TIMEOUTS.headersTimeout, onError = () => {},
   } = options;
+  if (typeof onError !== 'function') throw new SkelevoError(`expected a function, found ${brief(onError)}`, { path: 'onError' });
   if (workers !== undefined) checkWorkers(workers, 'workers');
   if (maxRuns !== undefined && !(Number.isInteger(maxRuns) && maxRuns >= 1 && maxRuns <= maxWorkers())) {
     throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${brief(maxRuns)}`, { path: 'maxRuns' });
@@ -224,8 +227,8 @@ export async function startStudio(options = {}) {
       }
       // `path` lets the page show the message at the field it names, in the form's own words.
       if (e instanceof SkelevoError) return sendJson(res, 400, { error: String(e), ...(e.path ? { path: e.path } : {}) });
-      // A bug: its details are for the terminal, not for the page.
-      process.stderr.write(`skelevo studio: ${req.method} ${req.url}: ${e?.stack ?? e}\n`);
+      // A bug: its details are for the terminal (onError), not for the page.
+      try { onError(e, { method: req.method ?? '', url: req.url ?? '' }); } catch { /* a failing listener must not take the answer with it */ }
       sendJson(res, 500, { error: 'internal error (details are in the studio\'s terminal)' });
     });
   });

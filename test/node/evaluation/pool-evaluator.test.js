@@ -68,7 +68,7 @@ describe('worker-pool evaluator', () => {
 
   it('marks an individual whose engine throws every time as failed, with its error, and evaluates the rest', async () => {
     const batch = [chromosomes[0], withGene(chromosomes[1], THROWS), chromosomes[2]];
-    await withPool({ engine: faulty, workers: 2, batchesPerWorker: 1 }, async (pool) => {
+    await withPool({ engine: faulty, workers: 2 }, async (pool) => {
       const [a, bad, c] = await pool.evaluate(batch);
       expect(a).toEqual(expected[0]);
       expect(c).toEqual(expected[2]);
@@ -199,7 +199,7 @@ describe('worker-pool evaluator', () => {
     // went idle between the generations has returned its thread, and the
     // next generation's thread is then a fresh start rather than a replacement.
     const message = /^(a worker thread failed outside any evaluation \(a replacement starting the engine\), so the pool cannot go on|worker threads could not start the engine): start-once adapter: the engine starts only once$/;
-    await withPool({ engine: startOnce, workers: 2, batchesPerWorker: 1 }, async (pool) => {
+    await withPool({ engine: startOnce, workers: 2 }, async (pool) => {
       expect(await pool.evaluate(chromosomes.slice(0, 2))).toEqual(expected.slice(0, 2));
       // Both workers trap at once and retire; both replacements fail to
       // start: two errors on the pool, the second long after the start.
@@ -219,7 +219,7 @@ describe('worker-pool evaluator', () => {
     const make = (o) => () => createPoolEvaluator({ engine, model, simulation: sim, workers: 1, ...o });
     expect(make({ retry: 1 })).toThrow(expect.objectContaining({
       name: 'ConfigError', path: 'retry',
-      message: 'unknown option (known: engine, model, simulation, workers, evaluationTimeout, retries, batchesPerWorker, startupTimeout, resourceLimits, inlineUntilWarm, pool)',
+      message: 'unknown option (known: engine, model, simulation, workers, evaluationTimeout, retries, startupTimeout, resourceLimits, inlineUntilWarm, pool)',
     }));
     expect(make({ retries: -1 })).toThrow(expect.objectContaining({ path: 'retries', message: 'expected an integer >= 0 (re-runs of a failed individual), found -1' }));
     expect(make({ evaluationTimeout: '300' })).toThrow(expect.objectContaining({ path: 'evaluationTimeout', message: 'expected an integer in [1, 86400000] ms, found "300"' }));
