@@ -106,7 +106,7 @@ const FLAGS = {
   seed: '--seed', generations: '--generations', populationSize: '--population', mutationRate: '--mutation-rate', elites: '--elites',
   maxSteps: '--steps', motorStrength: '--motor-strength', stopAtGoal: '--stop-at-goal', engine: '--engine', workers: '--workers',
   evaluationTimeout: '--eval-timeout', queue: '--queue', renderEvery: '--render-every', checkpointEvery: '--checkpoint-every',
-  optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
+  optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population', selection: '--selection', fitness: '--fitness',
   terrain: '--terrain', terrainSeed: '--terrain-seed', task: '--task', terrainSamples: '--terrain-samples',
   controller: '--controller', perturbTrain: '--perturb-train', lockDuration: '--lock-duration', 'locomotion.seconds': '--seconds', 'locomotion.froude': '--froude',
 };

@@ -27,8 +27,8 @@ const STUDIO = limitsFor('studio');
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
   { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: 20, min: 2, step: 1, title: 'individuals per generation' },
-  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: 0.35, min: 0, max: 1, step: 0.05, title: 'chance that each gene is drawn afresh in a child' },
-  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: 1, min: 0, step: 1, title: 'best individuals carried over unchanged' },
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: 0.35, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, title: 'chance that each gene is drawn afresh in a child' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: 1, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, title: 'best individuals carried over unchanged' },
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: 1, min: 0, step: 1, title: 'the same seed and settings give the same run' },
   { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, title: 'generations to run' },
   { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: 'ga',
@@ -45,7 +45,7 @@ export const RUN_FIELDS = [
   { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: 'open-loop',
     choices: [{ value: 'open-loop', label: 'open loop (the report\'s)' }, { value: 'cpg', label: 'cpg (shared clock, tilt feedback)' }, { value: 'neural', label: 'neural (senses the body)' }],
     title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, or a small neural network reading joints, contacts, torso and head (docs/controllers.md)" },
-  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: 'roulette',
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: 'roulette', when: { key: 'optimizer', value: 'ga' },
     choices: [{ value: 'roulette', label: 'roulette' }, { value: 'rank', label: 'rank' }, { value: 'tournament', label: 'tournament' }],
     title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
   { key: 'task', id: 'task', label: 'task', type: 'select', value: 'distance',

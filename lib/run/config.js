@@ -13,6 +13,9 @@ import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controll
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
 
+/** The GA's own settings, at the top level of a config. */
+const GA_SETTING_KEYS = Object.freeze(['mutationRate', 'elites', 'crossoverRate', 'selection']);
+
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
 const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
 
@@ -150,6 +153,17 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
     if (config.optimizer === name) config[key] = resolve(options[key], { prefix: `${key}.`, file });
     else if (options[key] !== undefined) {
       throw new ConfigError(`settings of an optimizer this run does not use (its optimizer is "${config.optimizer}")`, { path: key, file });
+    }
+  }
+  // The GA's settings sit at the top level, where the report put them, so a
+  // run of another optimizer would ignore them without a word: one other
+  // than the GA's default is refused. (Every config.json records the
+  // defaults, so a run of another optimizer still resolves from its file.)
+  if (config.optimizer !== 'ga') {
+    for (const k of GA_SETTING_KEYS) {
+      if (options[k] !== undefined && options[k] !== GA_DEFAULTS[k]) {
+        throw new ConfigError(`a setting of the GA, which this run does not use (its optimizer is "${config.optimizer}")`, { path: k, file });
+      }
     }
   }
   resolveControllerConfig(config, options, { file });

@@ -39,6 +39,17 @@ describe('run configuration: optimizers and the evaluation budget', () => {
     expect(resolveConfig(c)).toEqual(c); // a resolved config resolves to itself (elite.json, checkpoint.json)
   });
 
+  it("refuses the GA's settings for a run of another optimizer, as it refuses another optimizer's, and keeps the GA's defaults that every config.json records", () => {
+    for (const optimizer of ['cmaes', 'map-elites']) {
+      for (const [k, v] of [['mutationRate', 0.9], ['elites', 3], ['crossoverRate', 0.5], ['selection', 'tournament']]) {
+        expect(() => resolveConfig({ optimizer, [k]: v })).toThrow(expect.objectContaining({ path: k, message: expect.stringContaining(`a setting of the GA, which this run does not use (its optimizer is "${optimizer}")`) }));
+      }
+      const c = resolveConfig({ optimizer });
+      expect(resolveConfig(c)).toEqual(c);
+    }
+    expect(resolveConfig({ mutationRate: 0.9, selection: 'tournament' })).toMatchObject({ mutationRate: 0.9, selection: 'tournament' });
+  });
+
   it('takes a budget alone as the only limit, and keeps an explicit generation limit', () => {
     expect(resolveConfig({ evaluations: 6000 })).toMatchObject({ evaluations: 6000, generations: 6000 });
     expect(resolveConfig({ evaluations: 6000, generations: 50 })).toMatchObject({ evaluations: 6000, generations: 50 });
