@@ -10,6 +10,7 @@ import { neural } from './neural.js';
 import { checkOptions } from '../support/options.js';
 import { validateChromosome, validateGenes } from './genes.js';
 import { ConfigError } from '../support/errors.js';
+import { isResolvedConfig } from '../run/resolved.js';
 
 /**
  * @typedef {object} ClosedLoopController
@@ -77,6 +78,8 @@ export function resolveControllerSettings(kind, settings, { file } = {}) {
 export function controllerSpec(config) {
   const kind = config.controller ?? DEFAULT_CONTROLLER;
   const key = settingsKeyOf(kind);
+  // a resolved config's settings were checked when it was resolved
+  if (isResolvedConfig(config)) return { kind, settings: key ? config[key] : {} };
   return { kind, settings: key ? resolveControllerSettings(kind, config[key]) : {} };
 }
 

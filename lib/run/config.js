@@ -12,6 +12,7 @@ import { GAIT_MEASURES } from '../gait/descriptors.js';
 import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
+import { isResolvedConfig, markResolved } from './resolved.js';
 
 /** The GA's own settings, at the top level of a config. */
 const GA_SETTING_KEYS = Object.freeze(['mutationRate', 'elites', 'crossoverRate', 'selection']);
@@ -141,6 +142,12 @@ const weightRules = (profile, task) => ({
  * @returns {RunConfig}
  */
 export function resolveConfig(options = {}, { file, limits = LIB, run = true } = {}) {
+  // Resolved once, where the run is prepared: what comes back resolved is
+  // taken as it is (only a tighter profile of limits checks it again).
+  if (isResolvedConfig(options)) {
+    if (limits !== LIB) checkConfigLimits(/** @type {RunConfig} */ (options), limits, { file, run });
+    return /** @type {RunConfig} */ (options);
+  }
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
   const profile = resolveProfile(config.fitness, { file });
   const task = resolveTask(config.task, { file });
@@ -176,7 +183,7 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
     throw new ConfigError(`expected fewer elites than the population (${config.populationSize}), found ${config.elites}`, { path: 'elites', file });
   }
   if (limits !== LIB) checkConfigLimits(/** @type {RunConfig} */ (config), limits, { file, run });
-  return /** @type {RunConfig} */ (config);
+  return /** @type {RunConfig} */ (markResolved(config));
 }
 
 /**
