@@ -4,7 +4,7 @@
 // optimizers see only the table, the simulation only the controller it
 // makes. Nothing here is engine-specific: controllers read numbers the
 // simulation senses through the adapter contract (senses.js).
-import { openLoop } from './open-loop.js';
+import { openLoop } from './open-loop/index.js';
 import { cpg } from './cpg.js';
 import { neural } from './neural.js';
 import { checkOptions } from '../support/options.js';
