@@ -2,7 +2,7 @@
 // is Σ weight × term, and each weighted term is reported on its own. This is
 // how the `natural` profile is built, and how a user defines one in a config
 // file ({ "name": "…", "terms": { "progress": 100000, … } }).
-import { TERMS, uprightness, termContext } from './terms.js';
+import { TERMS, termContext, addTerms, watchTerms } from './terms.js';
 import { ConfigError } from '../support/errors.js';
 
 /** Seconds a creature may stay fully fallen (uprightness 0) before its evaluation ends. */
@@ -33,44 +33,24 @@ export function composeProfile({ name, weights, endWhenFallen = false, descripti
     createScorer(model, w, run) {
       const c = termContext(model, run);
       const { timeStep } = run;
-      const states = names.map((t) => TERMS[t].init());
-      const observers = names.map((t, i) => [TERMS[t].observe, states[i]]).filter(([o]) => o);
+      const terms = watchTerms(names, c);
       const fallenSteps = Math.max(1, Math.round(FALLEN_TIME / timeStep));
       let fallen = 0;
       return {
         observe(m) {
-          const u = uprightness(m);
-          for (const [o, s] of observers) o(s, m, u, c);
+          const u = terms.observe(m);
           fallen = u === 0 ? fallen + 1 : 0;
           return m.headTouched || m.goalReached || (endWhenFallen && fallen >= fallenSteps);
         },
         finish(m) {
-          const out = { total: 0 };
-          let total = 0;
-          names.forEach((t, i) => {
-            // 0 + x: a zero term is +0, never -0 (JSON would turn -0 into 0 and break exact replay)
-            const v = 0 + w[t] * TERMS[t].value(states[i], m, c);
-            out[t] = v;
-            total += v;
-          });
-          out.total = total;
-          return /** @type {any} */ (out);
+          return /** @type {any} */ (addTerms({ total: 0 }, names, w, (t, i) => TERMS[t].value(terms.states[i], m, c)));
         },
       };
     },
     failed(w) {
       // Below anything a run can score: every term at its worst reachable value,
       // with no progress. Finite, so that it survives JSON and roulette.
-      const out = { total: 0 };
-      let total = 0;
-      for (const t of names) {
-        const worst = t === 'progress' ? -2 : ['finish', 'upright', 'height', 'jump', 'climb'].includes(t) ? 0 : -2;
-        const v = 0 + w[t] * worst;
-        out[t] = v;
-        total += v;
-      }
-      out.total = total;
-      return /** @type {any} */ (out);
+      return /** @type {any} */ (addTerms({ total: 0 }, names, w, (t) => TERMS[t].worst));
     },
     goalLevel: (w) => w.progress ?? 0,
   });

@@ -5,7 +5,7 @@
 // `distance`, the default, adds nothing: its profile is the profile itself,
 // so runs without a task are bit-identical to those before tasks existed.
 // docs/tasks.md defines each task's fitness.
-import { TERMS, uprightness, termContext, climbHeight } from './terms.js';
+import { TERMS, termContext, climbHeight, addTerms, watchTerms } from './terms.js';
 import { terrainFor, checkTerrainSamples } from '../terrain/model.js';
 import { ConfigError } from '../support/errors.js';
 import { brief } from '../support/brief.js';
@@ -87,7 +87,6 @@ export function withTask(profile, taskName = 'distance') {
   if (byTask.has(taskName)) return byTask.get(taskName);
   const needs = { ...profile.needs };
   for (const t of added) Object.assign(needs, TERMS[t].needs);
-  const worst = (t) => (t === 'obstacleContact' ? -2 : 0);
   /** @type {import('./index.js').FitnessProfile} */
   const wrapped = Object.freeze({
     name: profile.name,
@@ -99,39 +98,19 @@ export function withTask(profile, taskName = 'distance') {
     createScorer(model, w, run) {
       const base = profile.createScorer(model, w, run);
       const c = termContext(model, run);
-      const states = added.map((t) => TERMS[t].init());
-      const observers = added.map((t, i) => [TERMS[t].observe, states[i]]).filter(([o]) => o);
+      const terms = watchTerms(added, c);
       return {
         observe(m) {
-          if (observers.length) {
-            const u = uprightness(m);
-            for (const [o, s] of observers) o(s, m, u, c);
-          }
+          if (terms.watching) terms.observe(m);
           return base.observe(m);
         },
         finish(m) {
-          const out = base.finish(m);
-          let total = out.total;
-          added.forEach((t, i) => {
-            const v = 0 + w[t] * TERMS[t].value(states[i], m, c);
-            out[t] = v;
-            total += v;
-          });
-          out.total = total;
-          return out;
+          return addTerms(base.finish(m), added, w, (t, i) => TERMS[t].value(terms.states[i], m, c));
         },
       };
     },
     failed(w, context) {
-      const out = profile.failed(w, context);
-      let total = out.total;
-      for (const t of added) {
-        const v = 0 + w[t] * worst(t);
-        out[t] = v;
-        total += v;
-      }
-      out.total = total;
-      return out;
+      return addTerms(profile.failed(w, context), added, w, (t) => TERMS[t].worst);
     },
     goalLevel: (w) => profile.goalLevel(w) + (added.length ? task.goalTerm * w[added[0]] : 0),
   });

@@ -88,15 +88,58 @@ export function climbHeight(model, terrain) {
  * @typedef {object} Term
  * @property {string} description  what it rewards, for docs and --help
  * @property {import('../simulation/probe.js').ProbeNeeds} needs
+ * @property {number} worst  the lowest value it can reach in a run: what a failed evaluation scores on it
  * @property {() => any} init  per-evaluation state
  * @property {(s: any, m: import('../simulation/probe.js').Measurements, u: number, c: TermContext) => void} [observe]  after each step
  * @property {(s: any, m: import('../simulation/probe.js').Measurements, c: TermContext) => number} value  the raw term at the end
  */
 
 /** @type {Readonly<Record<string, Term>>} */
+/**
+ * Adds each named term's weighted value to a fitness and to its total, in
+ * order (the order a total is summed in is part of its bits).
+ * @param {{ total: number } & Record<string, number>} out
+ * @param {readonly string[]} names
+ * @param {Record<string, number>} w  the weights
+ * @param {(term: string, i: number) => number} valueOf  a term's unweighted value
+ */
+export function addTerms(out, names, w, valueOf) {
+  let total = out.total;
+  names.forEach((t, i) => {
+    // 0 + x: a zero term is +0, never -0 (JSON would turn -0 into 0 and break exact replay)
+    const v = 0 + w[t] * valueOf(t, i);
+    out[t] = v;
+    total += v;
+  });
+  out.total = total;
+  return out;
+}
+
+/**
+ * What the named terms keep over an evaluation: their states, and one
+ * observe(m) that feeds every term that watches the steps.
+ * @param {readonly string[]} names
+ * @param {object} c  the term context (termContext)
+ */
+export function watchTerms(names, c) {
+  const states = names.map((t) => TERMS[t].init());
+  const observers = names.map((t, i) => [TERMS[t].observe, states[i]]).filter(([o]) => o);
+  return {
+    states,
+    watching: observers.length > 0,
+    /** @returns {number} the step's uprightness */
+    observe(m) {
+      const u = uprightness(m);
+      for (const [o, s] of observers) o(s, m, u, c);
+      return u;
+    },
+  };
+}
+
 export const TERMS = Object.freeze({
   progress: {
     description: 'head progress towards the goal counted while upright (each step\'s advance × uprightness), over the goal distance; 1 at the goal line',
+    worst: -2,
     needs: { torso: true },
     init: () => ({ sum: 0 }),
     observe: (s, m, u) => { s.sum += m.dx * u; },
@@ -104,6 +147,7 @@ export const TERMS = Object.freeze({
   },
   steadyProgress: {
     description: 'progress (as above) times survival: the share of the step limit the creature lasted before it first fell (1 once it reaches the goal), so that a lunge that falls early scores little',
+    worst: -2,
     needs: { torso: true },
     init: () => ({ sum: 0, run: 0, fellAt: -1 }),
     observe: (s, m, u, c) => {
@@ -118,6 +162,7 @@ export const TERMS = Object.freeze({
   },
   survival: {
     description: 'the share of the step limit the creature lasted before it first fell (head contact, or half a second fully fallen); 1 once it reaches the goal without falling',
+    worst: -2,
     needs: { torso: true },
     init: () => ({ run: 0, fellAt: -1 }),
     observe: (s, m, u, c) => {
@@ -128,12 +173,14 @@ export const TERMS = Object.freeze({
   },
   finish: {
     description: 'reaching the goal sooner: 1 − steps to the goal / step limit, 0 without the goal',
+    worst: 0,
     needs: {},
     init: () => null,
     value: (s, m, c) => (m.goalReached ? 1 - m.step / c.maxSteps : 0),
   },
   upright: {
     description: 'uprightness summed over the steps, over the step limit; the steps after reaching the goal count as upright, the steps after an early end as fallen',
+    worst: 0,
     needs: { torso: true },
     init: () => ({ sum: 0 }),
     observe: (s, m, u) => { s.sum += u; },
@@ -141,6 +188,7 @@ export const TERMS = Object.freeze({
   },
   fall: {
     description: 'minus 1 if the creature fell before the goal: its head touched the ground, or it was fully fallen (uprightness 0) for half a second',
+    worst: -2,
     needs: { torso: true },
     init: () => ({ run: 0, fell: false }),
     observe: (s, m, u, c) => {
@@ -151,6 +199,7 @@ export const TERMS = Object.freeze({
   },
   height: {
     description: 'the mean head height over its starting height, capped at 1',
+    worst: 0,
     needs: {},
     init: () => ({ sum: 0 }),
     observe: (s, m) => { s.sum += m.headY0 > 0 ? Math.min(1, m.headY / m.headY0) : 1; },
@@ -158,6 +207,7 @@ export const TERMS = Object.freeze({
   },
   tilt: {
     description: 'minus the mean |torso rotation from its start| over a right angle',
+    worst: -2,
     needs: { torso: true },
     init: () => ({ sum: 0 }),
     observe: (s, m) => { s.sum += Math.abs(m.tilt); },
@@ -165,12 +215,14 @@ export const TERMS = Object.freeze({
   },
   energy: {
     description: 'minus the motors\' work over the creature\'s weight × the goal distance (the cost of transport of a run that reaches the goal)',
+    worst: -2,
     needs: { work: true },
     init: () => null,
     value: (s, m, c) => 0 - m.work / (c.weight * c.goal),
   },
   crossing: {
     description: 'minus the mean, over steps and joints, of how far a joint turned beyond a right angle from its drawn pose (limbs swinging through the body)',
+    worst: -2,
     needs: {},
     init: () => ({ sum: 0 }),
     observe: (s, m, u, c) => {
@@ -184,30 +236,35 @@ export const TERMS = Object.freeze({
   },
   headContact: {
     description: 'minus 1 if the head touched the ground',
+    worst: -2,
     needs: {},
     init: () => null,
     value: (s, m) => (m.headTouched ? -1 : 0),
   },
   time: {
     description: 'minus the steps taken over the step limit',
+    worst: -2,
     needs: {},
     init: () => null,
     value: (s, m, c) => 0 - m.step / c.maxSteps,
   },
   jump: {
     description: 'the jump task: the highest clearance of the creature\'s lowest point above the ground under it (every body off the ground), after it first touched the ground, over the jump height (a quarter of its size)',
+    worst: 0,
     needs: { clearance: true },
     init: () => null,
     value: (s, m, c) => m.maxClearance / c.jumpHeight,
   },
   climb: {
     description: 'the climb task: the highest the creature\'s lowest point stood (touching the ground) above where it started, over the height of the highest ground before the goal line; capped at 1, 0 on level ground',
+    worst: 0,
     needs: { climb: true },
     init: () => null,
     value: (s, m, c) => (c.climbHeight > 0 ? Math.min(1, m.climbed / c.climbHeight) : 0),
   },
   obstacleContact: {
     description: 'the obstacles task: minus the share of the step limit during which some body touched an obstacle (a stump)',
+    worst: -2,
     needs: { obstacles: true },
     init: () => null,
     value: (s, m, c) => 0 - m.obstacleSteps / c.maxSteps,
