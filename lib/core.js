@@ -30,12 +30,12 @@ export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from './gait/lo
 export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation/keyframes.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulation/simulate.js';
 export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';
-export { terrainFor, withTerrain, sampleSeeds } from './terrain/model.js';
+export { terrainFor, withTerrain, sampleSeeds } from './creature/terrain.js';
 export { TASKS, TASK_NAMES, resolveTask } from './fitness/tasks.js';
 export { trajectoryHash } from './simulation/trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './run/config.js';
 export { LIMITS, LIMIT_PROFILES, limitsFor } from './support/limits.js';
-export { checkRunLimits } from './support/limit-checks.js';
+export { checkRunLimits } from './run/run-limits.js';
 export { createInlineEvaluator } from './run/evaluator.js';
 export { evolve, evolveGenerations } from './run/evolve.js';
 export { createEliteDocument, parseEliteDocument } from './run/elite.js';

@@ -3,7 +3,7 @@
 
 export * from './core.js';
 
-/** @typedef {import('./node/evaluation/evolve.js').NodeEvolveOptions} NodeEvolveOptions */
+/** @typedef {import('./node/runs/evolve.js').NodeEvolveOptions} NodeEvolveOptions */
 /** @typedef {import('./node/runs/run.js').RunOptions} RunOptions */
 /** @typedef {import('./node/render/render.js').Replay} Replay */
 export { listPresets, loadPreset, loadSkeletonFile } from './node/runs/presets.js';
@@ -14,7 +14,7 @@ export { symmetricEigen } from './node/engines/eigen.js';
 export { archiveDocument, readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/runs/archive-files.js';
 export { readEliteFile, replayEliteFile, engineForElite } from './node/runs/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
-export { evolve, evolveGenerations } from './node/evaluation/evolve.js';
+export { evolve, evolveGenerations } from './node/runs/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/evaluation/pool-evaluator.js';
 // Worker threads kept warm across runs (the studio, a queue worker, sweeps).
 export { createWorkerPool, WORKER_POOL_DEFAULTS } from './node/evaluation/worker-pool.js';
@@ -28,7 +28,7 @@ export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
-export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/render/film.js';
+export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
 export { runFile } from './node/runs/run-file.js';
 export { writeAnimationFiles } from './node/render/animation-files.js';
 export { plotGenerations, readGenerations, goalLevelOf } from './node/render/plot.js';

@@ -22,6 +22,39 @@ describe('architecture', () => {
     for (const f of walk(LIB)) expect(readFileSync(f, 'utf8'), f).not.toMatch(/Math\.random\s*\(/);
   });
 
+  it('the folders of lib/ depend on each other one way: no folder imports a folder that imports it, directly or not', () => {
+    // lib/x/… is folder x, lib/node/y/… folder node/y; the entries in lib/ itself may import anything
+    const folderOf = (f) => {
+      const parts = f.slice(LIB.length).split(sep);
+      return parts.length === 1 ? null : parts[0] === 'node' && parts.length > 2 ? `node/${parts[1]}` : parts[0];
+    };
+    const edges = new Map();
+    for (const f of walk(LIB)) {
+      const from = folderOf(f);
+      if (!from) continue;
+      const code = withoutComments(readFileSync(f, 'utf8'));
+      for (const [, a, b] of code.matchAll(/\b(?:import|export)\b[^;'"]*?\bfrom\s*['"](\.[^'"]+)['"]|\bimport\s*\(\s*['"](\.[^'"]+)['"]/g)) {
+        const spec = a ?? b;
+        const to = folderOf(resolve(dirname(f), spec));
+        if (to && to !== from) edges.set(from, new Set([...(edges.get(from) ?? []), to]));
+      }
+    }
+    expect(edges.size).toBeGreaterThan(10);
+    const cycle = (start) => {
+      const stack = [[start, [start]]];
+      const seen = new Set();
+      while (stack.length) {
+        const [at, path] = stack.pop();
+        for (const next of edges.get(at) ?? []) {
+          if (next === start) return [...path, next].join(' → ');
+          if (!seen.has(next)) { seen.add(next); stack.push([next, [...path, next]]); }
+        }
+      }
+      return null;
+    };
+    for (const folder of edges.keys()) expect(cycle(folder), folder).toBeNull();
+  });
+
   it('the library never prints: no console, no process.stdout or stderr under lib/ (the CLI prints what it reports)', () => {
     for (const f of walk(LIB)) {
       const code = withoutComments(readFileSync(f, 'utf8'));

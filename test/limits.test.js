@@ -4,7 +4,7 @@
 // simulated or allocated.
 import { describe, it, expect } from 'vitest';
 import { LIMITS, LIMIT_PROFILES, limitsFor } from '../lib/support/limits.js';
-import { checkRunLimits } from '../lib/support/limit-checks.js';
+import { checkRunLimits } from '../lib/run/run-limits.js';
 import { validateSkeleton } from '../lib/creature/skeleton.js';
 import { resolveConfig } from '../lib/run/config.js';
 import { parseEliteDocument } from '../lib/run/elite.js';

@@ -10,7 +10,7 @@ import { neural } from './neural.js';
 import { checkOptions } from '../support/options.js';
 import { validateChromosome, validateGenes } from './genes.js';
 import { ConfigError } from '../support/errors.js';
-import { isResolvedConfig } from '../run/resolved.js';
+import { isResolvedConfig } from '../support/resolved.js';
 
 /**
  * @typedef {object} ClosedLoopController

@@ -1,6 +1,6 @@
 // The `locomotion` profile: walk for as long as you are watched, at a
 // natural speed. An evaluation lasts a fixed time (its `seconds` setting),
-// ends early at the first fall (lib/fitness/falls.js), and the goal line is
+// ends early at the first fall (lib/gait/falls.js), and the goal line is
 // only a distance marker: it neither ends the run nor pays for arriving.
 // Each step scores uprightness × (alive + speed towards a target), and the
 // torso's tilt costs; every term is a mean over the whole time, so a fall
@@ -18,7 +18,7 @@
 // Humanoid), progress minus hull angle (BipedalWalker), a target speed, a
 // steady head and a fall that ends the run (Wang, Fleet & Hertzmann 2009;
 // Geijtenbeek et al. 2013).
-import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './falls.js';
+import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from '../gait/falls.js';
 import { numberIn } from '../support/options.js';
 import { naturalTime, gravityOf } from '../controllers/scale.js';
 import { WALK_BARS, quantile, beyondBars } from '../gait/walk-bars.js';

@@ -5,7 +5,7 @@
 // judges an elite of any profile the same way once it is replayed for the
 // whole time (lib/run/replay.js, replayForWalk). docs/fitness.md defines each
 // field.
-import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from '../fitness/falls.js';
+import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './falls.js';
 import { findGaitLoop } from './loop.js';
 import { heightAt } from '../terrain/geometry.js';
 import { ConfigError, NoGaitCycleError } from '../support/errors.js';

@@ -12,7 +12,7 @@ import { GAIT_MEASURES } from '../gait/descriptors.js';
 import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
-import { isResolvedConfig, markResolved } from './resolved.js';
+import { isResolvedConfig, markResolved } from '../support/resolved.js';
 
 /** The GA's own settings, at the top level of a config. */
 const GA_SETTING_KEYS = Object.freeze(['mutationRate', 'elites', 'crossoverRate', 'selection']);

@@ -5,7 +5,8 @@ import { controllerSpec, validateControllerChromosome } from '../controllers/ind
 import { resolveConfig } from './config.js';
 import { FileFormatError, SkeletonError, ConfigError } from '../support/errors.js';
 import { LIBRARY_LIMITS } from '../support/limits.js';
-import { checkBoneCount, checkRunLimits } from '../support/limit-checks.js';
+import { checkBoneCount } from '../support/limit-checks.js';
+import { checkRunLimits } from './run-limits.js';
 import { VERSION } from '../support/version.js';
 import { checkDocument } from '../support/documents.js';
 import { engineIdentity } from '../simulation/engine-identity.js';

@@ -9,7 +9,7 @@ import { refuseUnknown } from '../support/options.js';
 import { ConfigError, EngineError } from '../support/errors.js';
 import { simulate } from '../simulation/simulate.js';
 import { checkRunGround } from '../fitness/tasks.js';
-import { checkRunLimits } from '../support/limit-checks.js';
+import { checkRunLimits } from './run-limits.js';
 import { controllerGenes, controllerSpec } from '../controllers/index.js';
 import { resolveProfile } from '../fitness/index.js';
 import { walkVerdict } from '../gait/walk.js';

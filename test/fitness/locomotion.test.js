@@ -7,7 +7,7 @@ import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
 import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP } from '../../lib/fitness/locomotion.js';
 import { WALK_BARS, beyondBars } from '../../lib/gait/walk-bars.js';
 import { createRandom } from '../../lib/support/random.js';
-import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/fitness/falls.js';
+import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/gait/falls.js';
 import { walkVerdict } from '../../lib/gait/walk.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { controllerGenes, controllerSpec } from '../../lib/controllers/index.js';

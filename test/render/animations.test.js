@@ -15,7 +15,7 @@ import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { prepareReplay, renderGif, renderSvgSequence } from '../../lib/node/render/render.js';
 import { drawFrames } from '../../lib/node/render/render-chunks.js';
 import { renderSpriteSheet, SPRITE_STYLE } from '../../lib/node/render/spritesheet.js';
-import { readRunElites, renderFilm } from '../../lib/node/render/film.js';
+import { readRunElites, renderFilm } from '../../lib/node/runs/film.js';
 import { findGaitLoop } from '../../lib/gait/loop.js';
 import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';

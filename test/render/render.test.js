@@ -18,7 +18,7 @@ import { plotGenerations, readGenerations, goalLevelOf } from '../../lib/node/re
 import { runEvolution } from '../../lib/node/runs/run.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
-import { evolve } from '../../lib/node/evaluation/evolve.js';
+import { evolve } from '../../lib/node/runs/evolve.js';
 import { createEliteDocument } from '../../lib/run/elite.js';
 import { SCENES } from './scenes.js';
 import { describeWith } from '../support/requirements.js';

@@ -17,7 +17,7 @@ import { parseEliteDocument } from '../../lib/run/elite.js';
 import { limitsFor } from '../../lib/support/limits.js';
 import { parseConfigDocument } from '../../lib/node/runs/config-file.js';
 import { runEvolution, parseCheckpoint } from '../../lib/node/runs/run.js';
-import { parseJson, readJsonFile } from '../../lib/node/runs/files.js';
+import { parseJson, readJsonFile } from '../../lib/node/io/files.js';
 import { loadPreset, listPresets } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { checkRunRequest } from '../../lib/node/studio/run-request.js';

@@ -8,7 +8,7 @@
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { resolveConfig, simulationOptions } from '../../run/config.js';
 import { limitsFor, whose } from '../../support/limits.js';
-import { checkRunLimits } from '../../support/limit-checks.js';
+import { checkRunLimits } from '../../run/run-limits.js';
 import { validateControllerChromosome } from '../../controllers/index.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
 import { ConfigError } from '../../support/errors.js';

@@ -1,7 +1,7 @@
 // Bone keyframes to files: skelevo's animation JSON and Spine's, side by side.
 import { join } from 'node:path';
 import { keyframeAnimation, spineAnimation } from '../../animation/keyframes.js';
-import { writeJsonAtomic, ensureDirectory } from '../runs/files.js';
+import { writeJsonAtomic, ensureDirectory } from '../io/files.js';
 import { refuseUnknown } from '../../support/options.js';
 
 /**

@@ -4,8 +4,8 @@
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
-import { writeFileAtomic, readJsonFile, ensureDirectory } from '../runs/files.js';
-import { readJsonLines } from '../runs/jsonl.js';
+import { writeFileAtomic, readJsonFile, ensureDirectory } from '../io/files.js';
+import { readJsonLines } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
 import { resolveScoring, DEFAULT_FITNESS_WEIGHTS } from '../../fitness/index.js';
 import { refuseUnknown } from '../../support/options.js';

@@ -10,7 +10,7 @@ import { loadCanvas } from './canvas.js';
 import { replayElite, replayPastTheGoal, assertReplayMatches } from '../../run/replay.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
-import { writeFileAtomic, ensureDirectory } from '../runs/files.js';
+import { writeFileAtomic, ensureDirectory } from '../io/files.js';
 import {
   RENDER_DEFAULTS, pngFrameName, svgFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
 } from './render-chunks.js';

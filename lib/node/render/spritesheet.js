@@ -9,7 +9,7 @@
 import { basename, dirname, extname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { drawFrames, framePlan, RENDER_DEFAULTS } from './render-chunks.js';
-import { writeFileAtomic, writeJsonAtomic, ensureDirectory } from '../runs/files.js';
+import { writeFileAtomic, writeJsonAtomic, ensureDirectory } from '../io/files.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 import { VERSION } from '../../support/version.js';

@@ -12,7 +12,7 @@ import { VERSION } from '../../support/version.js';
 import { FileFormatError } from '../../support/errors.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { loadCanvas, CanvasMissingError } from '../render/canvas.js';
-import { readJsonFile, writeFileAtomic } from './files.js';
+import { readJsonFile, writeFileAtomic } from '../io/files.js';
 import { prepareReplay, renderFrames, gifPalette, quantize, colourCache } from '../render/render.js';
 
 const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;

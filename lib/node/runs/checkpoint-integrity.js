@@ -8,8 +8,8 @@
 import { createHash } from 'node:crypto';
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { readJsonLines } from './jsonl.js';
-import { readJsonFile } from './files.js';
+import { readJsonLines } from '../io/jsonl.js';
+import { readJsonFile } from '../io/files.js';
 import { FileFormatError } from '../../support/errors.js';
 
 const sha256 = (text) => createHash('sha256').update(text).digest('hex');

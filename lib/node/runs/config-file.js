@@ -1,6 +1,6 @@
 // Run settings from a file: a run's own config.json ({ "config": {…} }, so
 // that a run's settings can be reused as they are) or a bare settings object.
-import { readJsonFile } from './files.js';
+import { readJsonFile } from '../io/files.js';
 import { checkDocument } from '../../support/documents.js';
 import { resolveConfig } from '../../run/config.js';
 import { ConfigError } from '../../support/errors.js';

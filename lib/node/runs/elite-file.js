@@ -1,6 +1,6 @@
 // An elite file and the engine to replay it on: the one it records, unless
 // the caller names another (then the replay is a comparison, not a check).
-import { readJsonFile } from './files.js';
+import { readJsonFile } from '../io/files.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { replayElite, assertReplayMatches } from '../../run/replay.js';

@@ -2,7 +2,7 @@
 import { readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { readJsonFile } from './files.js';
+import { readJsonFile } from '../io/files.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { SkelevoError } from '../../support/errors.js';
 

@@ -7,7 +7,7 @@
 import { readdirSync, statSync, existsSync, rmSync, rmdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { ARCHIVE_FILES } from './archive-files.js';
-import { writeJsonAtomic, readJsonFile } from './files.js';
+import { writeJsonAtomic, readJsonFile } from '../io/files.js';
 import { SkelevoError } from '../../support/errors.js';
 import { VERSION } from '../../support/version.js';
 

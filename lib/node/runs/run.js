@@ -10,16 +10,16 @@
 // identically.
 import { mkdirSync, writeFileSync, existsSync, renameSync, truncateSync, rmSync, statSync } from 'node:fs';
 import { join } from 'node:path';
-import { evolveGenerations } from '../evaluation/evolve.js';
+import { evolveGenerations } from './evolve.js';
 import { collectRun, runIsComplete, budgetSpent } from '../../run/evolve.js';
 import { refuseUnknown } from '../../support/options.js';
-import { NODE_EVOLVE_OPTIONS, plannedThreads } from '../evaluation/evolve.js';
+import { NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { createEliteDocument } from '../../run/elite.js';
 import { resolveConfig } from '../../run/config.js';
 import { checkRunGround } from '../../fitness/tasks.js';
-import { checkRunLimits } from '../../support/limit-checks.js';
+import { checkRunLimits } from '../../run/run-limits.js';
 import { VERSION } from '../../support/version.js';
-import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, statOrNull } from './files.js';
+import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, statOrNull } from '../io/files.js';
 import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker } from './run-files.js';
 import { emptyChain, extendChain, eliteHash, sealCheckpoint, verifyCheckpointContent, verifyLines, verifyElite } from './checkpoint-integrity.js';
 import { slug } from './slug.js';

@@ -1,6 +1,6 @@
 // `skelevo validate FILE`: works out what kind of file it is and checks it
 // with the same code that reads it for real.
-import { readJsonFile } from './files.js';
+import { readJsonFile } from '../io/files.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { checkDocument } from '../../support/documents.js';

@@ -4,7 +4,7 @@
 // server whose replies wait on its simulations, so it holds tighter ones,
 // well above anything the defaults or the presets come near.
 import { limitsFor } from '../../support/limits.js';
-import { checkRunLimits } from '../../support/limit-checks.js';
+import { checkRunLimits } from '../../run/run-limits.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { resolveConfig } from '../../run/config.js';
 import { parseEliteDocument } from '../../run/elite.js';

@@ -8,8 +8,8 @@
 import { readdirSync, statSync, existsSync } from 'node:fs';
 import { join, basename } from 'node:path';
 import { RUN_FILES, isMarkedRun } from '../runs/run-files.js';
-import { readJsonFile } from '../runs/files.js';
-import { readJsonLines } from '../runs/jsonl.js';
+import { readJsonFile } from '../io/files.js';
+import { readJsonLines } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
 import { goalLevel } from './goal-level.js';
 import { parseEliteDocument } from '../../run/elite.js';

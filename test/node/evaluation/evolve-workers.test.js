@@ -6,7 +6,7 @@ import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { evolve } from '../../../lib/node/evaluation/evolve.js';
+import { evolve } from '../../../lib/node/runs/evolve.js';
 import { runEvolution } from '../../../lib/node/runs/run.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';

@@ -11,7 +11,7 @@ import { createPoolEvaluator } from '../../../lib/node/evaluation/pool-evaluator
 import { createAutoEvaluator } from '../../../lib/node/evaluation/auto-evaluator.js';
 import { autoWorkers, workersFor, checkWorkersOption } from '../../../lib/node/evaluation/worker-count.js';
 import { createInlineEvaluator } from '../../../lib/run/evaluator.js';
-import { evolve } from '../../../lib/node/evaluation/evolve.js';
+import { evolve } from '../../../lib/node/runs/evolve.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { randomChromosome } from '../../../lib/controllers/genes.js';

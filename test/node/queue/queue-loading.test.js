@@ -8,7 +8,7 @@ import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { evolve } from '../../../lib/node/evaluation/evolve.js';
+import { evolve } from '../../../lib/node/runs/evolve.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));

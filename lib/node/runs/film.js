@@ -5,17 +5,17 @@
 // from before that file has its last elite only (elite.json), and its film
 // is that one elite.
 import { existsSync } from 'node:fs';
-import { runFile } from '../runs/run-file.js';
+import { runFile } from './run-file.js';
 import { join, dirname } from 'node:path';
-import { readEliteFile } from '../runs/elite-file.js';
+import { readEliteFile } from './elite-file.js';
 import { parseEliteDocument } from '../../run/elite.js';
-import { prepareReplay } from './render.js';
-import { loadCanvas } from './canvas.js';
-import { encodeGifFrames, GIF_HEAD, GIF_TRAILER, RENDER_DEFAULTS } from './render-chunks.js';
-import { renderThreads, renderChunks } from './render-threads.js';
+import { prepareReplay } from '../render/render.js';
+import { loadCanvas } from '../render/canvas.js';
+import { encodeGifFrames, GIF_HEAD, GIF_TRAILER, RENDER_DEFAULTS } from '../render/render-chunks.js';
+import { renderThreads, renderChunks } from '../render/render-threads.js';
 import { clipTrajectory } from '../../simulation/trajectory.js';
-import { writeFileAtomic, ensureDirectory } from '../runs/files.js';
-import { readJsonLines } from '../runs/jsonl.js';
+import { writeFileAtomic, ensureDirectory } from '../io/files.js';
+import { readJsonLines } from '../io/jsonl.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 

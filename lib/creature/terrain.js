@@ -1,22 +1,22 @@
 // A creature's terrain for one seed: built once and kept (every evaluation
 // of a run asks for the same few), and checked, for a seed other than the
 // document's own, that the creature does not start inside it.
-import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from './index.js';
-import { bodyLength, startOverlap, validateSkeleton } from '../creature/skeleton.js';
+import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from '../terrain/index.js';
+import { bodyLength, startOverlap, validateSkeleton } from './skeleton.js';
 import { SkeletonError, ConfigError } from '../support/errors.js';
 import { brief } from '../support/brief.js';
 
 /** Seeds kept per model: a run uses a handful; replays on unseen seeds add one each. */
 const KEPT = 64;
 
-/** @type {WeakMap<object, Map<number | undefined, import('./index.js').Terrain | null>>} */
+/** @type {WeakMap<object, Map<number | undefined, import('../terrain/index.js').Terrain | null>>} */
 const built = new WeakMap();
 
 /**
  * The model's terrain with this seed (default: its own), or null on flat ground.
- * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./skeleton.js').SkeletonModel} model
  * @param {number} [seed]
- * @returns {import('./index.js').Terrain | null}
+ * @returns {import('../terrain/index.js').Terrain | null}
  */
 export function terrainFor(model, seed) {
   const spec = model.world.terrain;
@@ -38,7 +38,7 @@ export function terrainFor(model, seed) {
 /**
  * The seeds an individual is scored over: `samples` of them from `base`
  * (the terrain's own seed unless given), consecutively.
- * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./skeleton.js').SkeletonModel} model
  * @param {number} samples
  * @param {number} [base]
  * @returns {(number | undefined)[]}  undefined: the terrain has no seed
@@ -58,7 +58,7 @@ export function sampleSeeds(model, samples, base) {
 /**
  * Checks, before a run starts, that its terrain can be sampled this many
  * times and that the creature starts clear of the ground on every seed.
- * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./skeleton.js').SkeletonModel} model
  * @param {number} samples
  */
 export function checkTerrainSamples(model, samples) {
@@ -73,11 +73,11 @@ export function checkTerrainSamples(model, samples) {
  * refused. A kind the document already has keeps its sizes; another kind
  * starts from its defaults. Nothing given, or flat ground on flat ground:
  * the model itself, so its document stays byte for byte what it was.
- * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./skeleton.js').SkeletonModel} model
  * @param {{ kind?: string, seed?: number }} [options]
  * @param {{ limits?: import('../support/limits.js').Limits }} [where]  the limits the skeleton on its new
  *   ground must keep (lib/support/limits.js; default the library's)
- * @returns {import('../creature/skeleton.js').SkeletonModel}
+ * @returns {import('./skeleton.js').SkeletonModel}
  */
 export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
   if (kind === undefined && seed === undefined) return model;

@@ -10,11 +10,11 @@ import { refuseUnknown } from '../../support/options.js';
 export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning', 'onNotice']);
 import { createInlineEvaluator } from '../../run/evaluator.js';
 import { ConfigError } from '../../support/errors.js';
-import { workersFor, checkWorkersOption } from './worker-count.js';
+import { workersFor, checkWorkersOption } from '../evaluation/worker-count.js';
 import { resolveConfig, simulationOptions } from '../../run/config.js';
 import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
-import { createPoolEvaluator } from './pool-evaluator.js';
-import { createAutoEvaluator } from './auto-evaluator.js';
+import { createPoolEvaluator } from '../evaluation/pool-evaluator.js';
+import { createAutoEvaluator } from '../evaluation/auto-evaluator.js';
 import { createQueueEvaluator } from '../queue/lazy.js';
 import { symmetricEigen } from '../engines/eigen.js';
 

@@ -2,7 +2,7 @@ import { describe, it, expect } from 'vitest';
 import { mkdtempSync, writeFileSync, readdirSync, readFileSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { readJsonFile, writeJsonAtomic } from '../../../lib/node/runs/files.js';
+import { readJsonFile, writeJsonAtomic } from '../../../lib/node/io/files.js';
 import { FileFormatError } from '../../../lib/support/errors.js';
 
 const dir = () => mkdtempSync(join(tmpdir(), 'skelevo-files-'));

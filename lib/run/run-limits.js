@@ -1,0 +1,72 @@
+// Checks of a run's products against one profile of the limits table
+// (lib/support/limits.js): the steps of one evaluation, one generation and
+// the whole run, and the genes of a generation, which need the controller's
+// gene table (and so sit with the run, not with the limits).
+import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
+import { ConfigError } from '../support/errors.js';
+import { controllerGenes, controllerSpec } from '../controllers/index.js';
+
+/** @typedef {import('../support/limits.js').Limits} Limits */
+
+const stepsPerEvaluation = (config) => config.maxSteps * Math.max(1, config.perturbTrain ?? 0) * (config.terrainSamples ?? 1);
+
+/**
+ * The largest generation a run can have: the GA's and MAP-Elites' population,
+ * CMA-ES's first λ grown by every IPOP restart.
+ * @param {import('./config.js').RunConfig} config
+ * @param {number} genes  per individual
+ */
+export function largestPopulation(config, genes) {
+  if (config.optimizer !== 'cmaes') return { size: config.populationSize, path: 'populationSize' };
+  const s = /** @type {any} */ (config.cmaes ?? {});
+  const first = s.populationSize ?? 4 + Math.floor(3 * Math.log(genes));
+  return { size: Math.floor(first * (s.populationGrowth ?? 2) ** (s.restarts ?? 9)), path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize', first };
+}
+
+/**
+ * Checks the products a run's skeleton and config imply: the steps of one
+ * evaluation, of one generation and of the whole run, what one simulation
+ * records, and the genes of one generation.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./config.js').RunConfig} config
+ * @param {object} [where]
+ * @param {Limits} [where.limits]
+ * @param {string} [where.file]
+ * @param {string} [where.prefix]
+ * @param {boolean} [where.run]  false: one simulation (an elite's replay), not a run
+ */
+export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, prefix = '', run = true } = {}) {
+  const fail = (message, path) => { throw new ConfigError(message, { file, path: prefix + path }); };
+  const of = `(${whose(limits)})`;
+  const trials = Math.max(1, config.perturbTrain ?? 0);
+  const samples = config.terrainSamples ?? 1;
+  const perEvaluation = stepsPerEvaluation(config);
+  if (perEvaluation > limits.stepsPerEvaluation) {
+    fail(`expected maxSteps × perturbTrain × terrainSamples at most ${shown(limits.stepsPerEvaluation)} steps an evaluation ${of}, `
+      + `found ${config.maxSteps} × ${trials} × ${samples} = ${shown(perEvaluation)}`, trials > 1 ? 'perturbTrain' : samples > 1 ? 'terrainSamples' : 'maxSteps');
+  }
+  const bodies = model.bones.length + 1;
+  if (config.maxSteps * bodies > limits.bodySteps) {
+    fail(`expected maxSteps × bodies at most ${shown(limits.bodySteps)} ${of}, found ${config.maxSteps} × ${bodies} = ${shown(config.maxSteps * bodies)} `
+      + '(a simulation records every body at every step)', 'maxSteps');
+  }
+  if (!run) return;
+  const genes = controllerGenes(model, controllerSpec(config)).length;
+  if (config.optimizer === 'cmaes' && genes > limits.cmaesDimension) {
+    fail(`expected at most ${limits.cmaesDimension} genes per individual with CMA-ES ${of}, found ${genes} (its covariance is ${genes} × ${genes}): use the GA or MAP-Elites`, 'optimizer');
+  }
+  const largest = largestPopulation(config, genes);
+  const perGeneration = perEvaluation * largest.size;
+  const grown = config.optimizer === 'cmaes' ? ` (CMA-ES's largest population, ${largest.first} × ${config.cmaes?.populationGrowth ?? 2}^${config.cmaes?.restarts ?? 9} after its restarts)` : '';
+  if (!(perGeneration <= limits.stepsPerGeneration)) {
+    fail(`expected steps a generation at most ${shown(limits.stepsPerGeneration)} ${of}, found ${shown(perEvaluation)} steps an evaluation × ${shown(largest.size)} individuals${grown} = ${shown(perGeneration)}`, largest.path);
+  }
+  if (!(largest.size * genes <= limits.populationGenes)) {
+    fail(`expected genes a generation at most ${shown(limits.populationGenes)} ${of}, found ${shown(largest.size)} individuals${grown} × ${genes} genes = ${shown(largest.size * genes)}`, largest.path);
+  }
+  const evaluations = Math.min(config.evaluations ?? Infinity, config.generations * largest.size);
+  if (!(evaluations * perEvaluation <= limits.stepsPerRun)) {
+    fail(`expected steps a run at most ${shown(limits.stepsPerRun)} ${of}, found ${shown(evaluations)} evaluations × ${shown(perEvaluation)} steps = ${shown(evaluations * perEvaluation)}`,
+      config.evaluations !== undefined && config.evaluations <= config.generations * largest.size ? 'evaluations' : 'generations');
+  }
+}
