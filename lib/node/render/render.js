@@ -173,10 +173,21 @@ export async function renderGif(replay, file, options = {}) {
     task: { kind: 'gif', replay, options: drawing },
     fromWorker: (d) => d.bytes,
   });
+  return { frames, bytes: writeGifFile(file, parts) };
+}
+
+/**
+ * Writes a GIF whose frames were encoded in parts (by threads, or an elite
+ * each), between the file's head and trailer, atomically.
+ * @param {string} file
+ * @param {Uint8Array[]} parts
+ * @returns {number} the file's size in bytes
+ */
+export function writeGifFile(file, parts) {
   const bytes = new Uint8Array(GIF_HEAD.length + parts.reduce((n, p) => n + p.length, 0) + GIF_TRAILER.length);
   let at = 0;
   for (const part of [GIF_HEAD, ...parts, GIF_TRAILER]) { bytes.set(part, at); at += part.length; }
   ensureDirectory(dirname(file));
   writeFileAtomic(file, bytes);
-  return { frames, bytes: bytes.length };
+  return bytes.length;
 }

@@ -6,15 +6,14 @@
 // is that one elite.
 import { existsSync } from 'node:fs';
 import { runFile } from './run-file.js';
-import { join, dirname } from 'node:path';
+import { join } from 'node:path';
 import { readEliteFile } from './elite-file.js';
 import { parseEliteDocument } from '../../run/elite.js';
-import { prepareReplay } from '../render/render.js';
+import { prepareReplay, writeGifFile } from '../render/render.js';
 import { loadCanvas } from '../render/canvas.js';
-import { encodeGifFrames, GIF_HEAD, GIF_TRAILER, RENDER_DEFAULTS } from '../render/render-chunks.js';
+import { encodeGifFrames, RENDER_DEFAULTS } from '../render/render-chunks.js';
 import { renderThreads, renderChunks } from '../render/render-threads.js';
 import { clipTrajectory } from '../../simulation/trajectory.js';
-import { writeFileAtomic, ensureDirectory } from '../io/files.js';
 import { readJsonLines } from '../io/jsonl.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
@@ -91,10 +90,5 @@ export async function renderFilm(elites, engine, file, options = {}) {
     task: { kind: 'film', replay: replays, options: drawing },
     fromWorker: (d) => d.bytes,
   });
-  const bytes = new Uint8Array(GIF_HEAD.length + parts.reduce((m, p) => m + p.length, 0) + GIF_TRAILER.length);
-  let at = 0;
-  for (const part of [GIF_HEAD, ...parts, GIF_TRAILER]) { bytes.set(part, at); at += part.length; }
-  ensureDirectory(dirname(file));
-  writeFileAtomic(file, bytes);
-  return { frames, bytes: bytes.length, elites: replays.length };
+  return { frames, bytes: writeGifFile(file, parts), elites: replays.length };
 }
