@@ -14,7 +14,7 @@ import {
   CONTROLLER_NAMES, measureRobustness, disturbedReplay,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
   findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
-  redactUrl, checkWorkers, maxWorkers,
+  redactUrl, checkWorkers, maxWorkers, OPTIMIZER_NAMES, SELECTIONS,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 
@@ -129,7 +129,7 @@ program.command('evolve')
   .option('--elites <k>', 'best-of-run individuals carried over unchanged', integer(0), DEFAULT_CONFIG.elites)
   .option('--seed <s>', 'random seed, an integer', integer(0), DEFAULT_CONFIG.seed)
   .addOption(new Option('--optimizer <name>', 'the search: the report\'s genetic algorithm, CMA-ES, or MAP-Elites (an archive of many different gaits; see docs/optimizers.md)')
-    .choices(['ga', 'cmaes', 'map-elites']).default(DEFAULT_CONFIG.optimizer))
+    .choices(OPTIMIZER_NAMES).default(DEFAULT_CONFIG.optimizer))
   .addOption(new Option('--controller <kind>', 'what drives the joints: the report\'s open loop, a central pattern generator with tilt feedback, or a small neural network (see docs/controllers.md); settings go in --config')
     .choices(CONTROLLER_NAMES).default(DEFAULT_CONFIG.controller))
   .option('--perturb-train <k>', 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits', integer(0))
@@ -137,7 +137,7 @@ program.command('evolve')
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
   .option('--motor-strength <x>', 'motor torque scale (see README, "Motors")', positive, DEFAULT_CONFIG.motorStrength)
   .option('--stop-at-goal', 'stop at the first generation whose elite reaches the goal', false)
-  .addOption(new Option('--selection <kind>', 'how the GA picks parents (roulette is the report\'s; see docs/fitness.md)').choices(['roulette', 'rank', 'tournament']).default(DEFAULT_CONFIG.selection))
+  .addOption(new Option('--selection <kind>', 'how the GA picks parents (roulette is the report\'s; see docs/fitness.md)').choices(Object.keys(SELECTIONS)).default(DEFAULT_CONFIG.selection))
   .option('--fitness <profile>', `fitness profile: ${Object.keys(PROFILES).join(', ')} (see docs/fitness.md); a profile of your own goes in --config`, 'report')
   .option('--seconds <s>', `with --fitness locomotion: seconds every evaluation lasts, unless the creature falls first (default ${LOCOMOTION_DEFAULTS.seconds})`, positive)
   .option('--froude <F>', `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the torso's starting height; people walk near 0.25 (default ${LOCOMOTION_DEFAULTS.froude})`, positive)

@@ -2,9 +2,9 @@
 // evosax's): ask() for chromosomes, tell() their scores (higher is better)
 // in the same order, getState() for plain data to continue from. The run
 // loop, workers, checkpoints and resume see nothing else.
-import { createGeneticAlgorithm } from './ga/genetic-algorithm.js';
-import { createCmaes } from './cmaes/cmaes.js';
-import { createMapElites } from './map-elites/map-elites.js';
+import { createGeneticAlgorithm, GA_RUN_SETTINGS } from './ga/genetic-algorithm.js';
+import { createCmaes, resolveCmaesSettings } from './cmaes/cmaes.js';
+import { createMapElites, resolveMapElitesSettings } from './map-elites/map-elites.js';
 import { createDescriber } from './map-elites/descriptors.js';
 import { geneAt, GENES_PER_JOINT } from '../controllers/open-loop/genes.js';
 import { failedTerms } from '../fitness/index.js';
@@ -64,24 +64,26 @@ function createGa({ genes, random, state, settings = {} }) {
 }
 
 /**
- * The registered optimizers. `settingsKey`: where a run's config keeps its
- * settings (the GA's are the config's top-level keys, as in the report).
+ * The registered optimizers, each owning its settings: `settingsKey` is where
+ * a run's config keeps them, with `resolveSettings` to fill and check them;
+ * the GA's are the config's top-level keys, as in the report
+ * (`topLevelSettings`, their defaults and rules).
  */
 export const OPTIMIZERS = Object.freeze({
   ga: Object.freeze({
-    name: 'ga', settingsKey: null,
+    name: 'ga', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS,
     description: "the reference report's genetic algorithm: roulette (or rank, tournament) selection, two-point crossover, uniform resampling",
     /** @param {OptimizerProblem} problem */
     create: (problem) => createGa(problem),
   }),
   cmaes: Object.freeze({
-    name: 'cmaes', settingsKey: 'cmaes',
+    name: 'cmaes', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
     description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
     /** @param {OptimizerProblem} problem @returns {Optimizer} */
     create: ({ genes, random, state, settings, eigen }) => createCmaes({ genes, random, state, settings, eigen }),
   }),
   'map-elites': Object.freeze({
-    name: 'map-elites', settingsKey: 'mapElites',
+    name: 'map-elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
     description: 'MAP-Elites: an archive of the best individual in each cell of a behaviour space',
     /** @param {OptimizerProblem} problem @returns {Optimizer} */
     create: ({ genes, random, state, settings, describe, batchSize, qdOffset }) => createMapElites({ genes, random, state, settings, describe, batchSize, qdOffset }),

@@ -4,10 +4,9 @@ import { ConfigError } from '../support/errors.js';
 import { SIMULATION_DEFAULTS } from '../simulation/simulate.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES } from '../fitness/index.js';
 import { TASK_NAMES, resolveTask } from '../fitness/tasks.js';
-import { GA_DEFAULTS } from '../optimizers/ga/genetic-algorithm.js';
+import { GA_DEFAULTS, GA_RUN_SETTINGS } from '../optimizers/ga/genetic-algorithm.js';
+import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from '../support/options.js';
-import { resolveCmaesSettings } from '../optimizers/cmaes/cmaes.js';
-import { resolveMapElitesSettings } from '../optimizers/map-elites/map-elites.js';
 import { GAIT_MEASURES } from '../gait/descriptors.js';
 import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
@@ -15,10 +14,7 @@ import { checkConfigLimits } from '../support/limit-checks.js';
 import { isResolvedConfig, markResolved } from '../support/resolved.js';
 
 /** The GA's own settings, at the top level of a config. */
-const GA_SETTING_KEYS = Object.freeze(['mutationRate', 'elites', 'crossoverRate', 'selection']);
-
-/** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
-const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
+const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
 
 /**
  * @typedef {object} RunConfig
@@ -65,10 +61,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   seed: GA_DEFAULTS.seed,
   generations: 300,
   populationSize: GA_DEFAULTS.populationSize,
-  mutationRate: GA_DEFAULTS.mutationRate,
-  elites: GA_DEFAULTS.elites,
-  crossoverRate: GA_DEFAULTS.crossoverRate,
-  selection: GA_DEFAULTS.selection,
+  ...GA_RUN_SETTINGS.defaults,
   timeStep: SIMULATION_DEFAULTS.timeStep,
   velocityIterations: SIMULATION_DEFAULTS.velocityIterations,
   positionIterations: SIMULATION_DEFAULTS.positionIterations,
@@ -89,10 +82,8 @@ const RULES = {
   seed: integerIn(0, 0xffffffff),
   generations: integerIn(1, LIB.generations),
   populationSize: integerIn(2, LIB.populationSize),
-  mutationRate: numberIn(0, 1),
+  ...GA_RUN_SETTINGS.rules,
   elites: integerIn(0, LIB.populationSize),
-  crossoverRate: numberIn(0, 1),
-  selection: oneOf(['roulette', 'rank', 'tournament']),
   timeStep: numberIn(LIMITS.timeStep.min, LIB.timeStep),
   velocityIterations: integerIn(1, LIB.iterations),
   positionIterations: integerIn(1, LIB.iterations),
@@ -115,14 +106,9 @@ const RULES = {
   locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
 };
 
-/**
- * Where each optimizer keeps its own settings in a config, and their resolver.
- * @type {Readonly<Record<string, { key: 'cmaes' | 'mapElites', resolve: (s: any, where: { prefix: string, file?: string }) => object }>>}
- */
-const SETTINGS = Object.freeze({
-  cmaes: { key: 'cmaes', resolve: resolveCmaesSettings },
-  'map-elites': { key: 'mapElites', resolve: resolveMapElitesSettings },
-});
+/** Where each optimizer beyond the GA keeps its own settings in a config, and their resolver (the registry's). */
+const SETTINGS = Object.freeze(Object.fromEntries(Object.values(OPTIMIZERS).filter((o) => o.settingsKey)
+  .map((o) => [o.name, { key: /** @type {string} */ (o.settingsKey), resolve: /** @type {any} */ (o).resolveSettings }])));
 const REPORT_WEIGHT_RULES = {
   goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
 };
@@ -168,7 +154,7 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
   // defaults, so a run of another optimizer still resolves from its file.)
   if (config.optimizer !== 'ga') {
     for (const k of GA_SETTING_KEYS) {
-      if (options[k] !== undefined && options[k] !== GA_DEFAULTS[k]) {
+      if (options[k] !== undefined && options[k] !== GA_RUN_SETTINGS.defaults[k]) {
         throw new ConfigError(`a setting of the GA, which this run does not use (its optimizer is "${config.optimizer}")`, { path: k, file });
       }
     }

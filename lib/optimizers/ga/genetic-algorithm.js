@@ -53,14 +53,27 @@ export const GA_DEFAULTS = Object.freeze({
  * @property {number[]} random     the random source's state
  */
 
+/**
+ * The GA's settings in a run's config, where the report put them (the top
+ * level), with their rules: the config, the CLI and the studio take them
+ * from here. A run of another optimizer refuses any but the defaults.
+ */
+export const GA_RUN_SETTINGS = Object.freeze({
+  defaults: Object.freeze({ mutationRate: GA_DEFAULTS.mutationRate, elites: GA_DEFAULTS.elites, crossoverRate: GA_DEFAULTS.crossoverRate, selection: GA_DEFAULTS.selection }),
+  rules: Object.freeze({
+    mutationRate: numberIn(0, 1),
+    // at most the population, whose own bound the run's config sets
+    elites: integerIn(0),
+    crossoverRate: numberIn(0, 1),
+    selection: oneOf(Object.keys(SELECTIONS)),
+  }),
+});
+
 const RULES = {
   jointCount: integerIn(1, 10_000),
   genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
-  mutationRate: numberIn(0, 1),
-  elites: integerIn(0),
-  crossoverRate: numberIn(0, 1),
-  selection: oneOf(Object.keys(SELECTIONS)),
+  ...GA_RUN_SETTINGS.rules,
   seed: integerIn(0, 0xffffffff),
   random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
   state: (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
