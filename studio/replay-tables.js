@@ -22,7 +22,7 @@ const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleStr
  * @property {string} id
  * @property {string} caption
  * @property {string[]} columns
- * @property {(shown: Shown) => string[][]} rows
+ * @property {(shown: Shown) => (string | string[])[][]} rows  a cell that is a list of items wraps between them
  */
 
 /** @type {ReplayTable[]} */
@@ -68,7 +68,7 @@ REPLAY_TABLES.push({
   rows({ gait: g, elite }) {
     if (!g) return [['—', '—', 'not measured for this elite']];
     const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
-    const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${num(d * 100, 0)}%`).join(', ');
+    const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${num(d * 100, 0)}%`);
     return [
       ['upright', `${num(g.upright * 100, 0)}%`, 'steps with the head at 60% of its starting height or more'],
       ['max tilt', `${num(g.maxTilt, 0)}°`, 'the largest turn of the torso from its start (a cartwheel is 360°)'],
@@ -76,7 +76,7 @@ REPLAY_TABLES.push({
       ['steps to goal', g.stepsToGoal === null ? 'not reached' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`, 'when the head crossed the goal line'],
       ['cost of transport', g.costOfTransport === null ? '—' : num(g.costOfTransport), "the motors' work over weight × distance"],
       ['period', g.period === null ? 'not periodic' : `${num(g.period, 3)} s`, 'how often the joints repeat their motion'],
-      ['duty factors', duty || 'no bone touched the ground', 'share of steps each bone touches the ground'],
+      ['duty factors', duty.length ? duty : 'no bone touched the ground', 'share of steps each bone touches the ground'],
     ];
   },
 });
@@ -130,7 +130,11 @@ export function renderReplayTables(container, shown, caption) {
         cells.forEach((c, i) => {
           const cell = document.createElement(i === 0 ? 'th' : 'td');
           if (i === 0) /** @type {HTMLTableCellElement} */ (cell).scope = 'row';
-          cell.textContent = c;
+          if (Array.isArray(c)) {
+            // a list: its items are kept whole and the cell wraps between them
+            cell.className = 'list';
+            c.forEach((item, k) => { if (k) cell.append(', '); const span = document.createElement('span'); span.textContent = item; cell.append(span); });
+          } else cell.textContent = c;
           tr.append(cell);
         });
       }

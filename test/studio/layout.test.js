@@ -105,6 +105,26 @@ describeWith(['chromium'], 'studio layout and accessibility', () => {
     }, 60_000);
   }
 
+  it('keeps the page within 1280 px with a spider\'s and a human\'s gait tables, whose duty factors list every bone', async () => {
+    const { page, errors } = await at(VIEWPORTS.laptop, { withRun: false });
+    for (const creature of ['spider', 'human']) {
+      const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset(creature).document, options: { populationSize: 4, generations: 1 } } });
+      const id = r.json().id;
+      await studio.runs.get(id).done;
+      await page.locator(`#runs-body tr[data-id="${id}"]`).getByRole('button', { name: new RegExp(`^open ${id}`) }).click();
+      await waitText(page, '#replay-caption', new RegExp(`of run ${id}: fitness`));
+      await page.waitForFunction(() => window.studio.replay?.gait);
+      const duty = page.locator('#gait tbody tr', { hasText: 'duty factors' }).locator('td').first();
+      // the many-bone list is there, and wraps rather than widen the page
+      expect((await duty.textContent()).split(', ').length, creature).toBeGreaterThan(2);
+      expect(await page.evaluate(() => document.documentElement.scrollWidth), creature).toBeLessThanOrEqual(1280);
+      const b = await page.locator('#replay-tables').boundingBox();
+      expect(b.x + b.width, creature).toBeLessThanOrEqual(1280);
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  }, 120_000);
+
   it('gives the scrub bar, the canvases and every button a name, and the scrub bar a time label', async () => {
     const { page } = await at(VIEWPORTS.laptop);
     await page.click('#play'); // paused, so that the label holds still
