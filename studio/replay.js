@@ -107,12 +107,30 @@ export function createReplay() {
     }
   }
 
-  list.onchange = () => {
+  // "Follow the newest" lets go when the user picks an elite of their own
+  // (the next improvement must not take it away), and says so; a pick is
+  // about the run it was made in, so the next run shown is followed again.
+  // Only an untick by the user's own hand outlasts the run.
+  let letGo = false;
+  function followOff(why) {
+    if (!follow.checked) return; // unticked by the user already: it stays so
     follow.checked = false;
+    letGo = true;
+    $('follow-note').textContent = `off while ${why} plays: tick it to go back to the newest`;
+  }
+  function followOn() {
+    follow.checked = true;
+    letGo = false;
+    $('follow-note').textContent = '';
+  }
+  list.onchange = () => {
+    followOff('the elite you picked');
     const entry = entries.find((e) => e.key === list.value);
     if (entry) load(entry); else clear('pick an elite');
   };
   follow.onchange = () => {
+    letGo = false;
+    $('follow-note').textContent = '';
     const newest = entries.filter((e) => e.kind === 'run').at(-1);
     if (follow.checked && newest && shown?.entry !== newest) load(newest, { auto: true });
   };
@@ -219,7 +237,7 @@ export function createReplay() {
       imports += 1;
       const entry = { key: `import:${imports}`, kind: /** @type {const} */ ('import'), name: reply.name, generation: reply.generation ?? 0, fitness: reply.fitness, reply: { ...reply, elite } };
       entries.push(entry);
-      follow.checked = false; // the user asked to see this one: the next run elite must not take its place
+      followOff('the import');
       token += 1;
       show(entry, entry.reply);
       result(reply.matches ? 'imported: replays to its recorded fitness exactly'
@@ -258,8 +276,9 @@ export function createReplay() {
     setRun(r) {
       if (run?.id === r?.id) return;
       run = r;
+      if (letGo) followOn();
       entries = entries.filter((e) => e.kind === 'import');
-      if (!shown || shown.entry.kind === 'run') clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
+      if (!shown || shown.entry.kind === 'run' || follow.checked) clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
       else renderList(shown.entry.key);
     },
     /** Plays a cell of run `runId`'s archive (the run the page shows): the user picked it, so "follow the newest" lets go. */
@@ -271,7 +290,7 @@ export function createReplay() {
         entry = { key, kind: /** @type {const} */ ('cell'), runId, name: run.creature, generation: 0, cell: { index: cell.index, label: cell.label }, fitness: { total: cell.fitness }, goalReached: cell.goalReached };
         entries.push(entry);
       }
-      follow.checked = false;
+      followOff(`archive cell ${cell.index}`);
       load(entry);
     },
     /** A run's improved elite (its `elite` event). */

@@ -147,6 +147,36 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     await context.close();
   }, 180_000);
 
+  it('says when picking an elite lets go of "follow the newest", and follows the next run again', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '4');
+    const a = await run(page, { seed: 5, generations: 2 });
+    await waitText(page, '#replay-caption', new RegExp(`of run ${a}: fitness`));
+    // an older elite, picked from the list: following lets go, visibly
+    await pick(page, await page.locator('#elites-list optgroup option').first().textContent());
+    expect(await page.isChecked('#follow')).toBe(false);
+    expect(await page.textContent('#follow-note')).toMatch(/^off while the elite you picked plays/);
+    // the next run is followed: its newest elite plays, not run A's pick
+    const b = await run(page, { seed: 6, generations: 2 });
+    expect(await page.isChecked('#follow')).toBe(true);
+    expect(await page.textContent('#follow-note')).toBe('');
+    const newestB = await page.locator('#elites-list optgroup option').last().textContent();
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation ${/generation (\d+)/.exec(newestB)[1]} of run ${b}: fitness`));
+    // an import lets go too, and the next run takes over from it
+    await page.click('#export');
+    await page.click('#import');
+    await waitText(page, '#elite-result', /^imported/);
+    expect(await page.isChecked('#follow')).toBe(false);
+    expect(await page.textContent('#follow-note')).toMatch(/^off while the import plays/);
+    const c = await run(page, { seed: 7, generations: 2 });
+    expect(await page.isChecked('#follow')).toBe(true);
+    await waitText(page, '#replay-caption', new RegExp(`of run ${c}: fitness`));
+    expect(await page.locator('#elites-list optgroup').first().getAttribute('label')).toBe(`run ${c}`);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+
   it('labels the scrub bar with the time and the goal, ending at the moment the goal is reached; the terms say their units; the chart zooms on the elite', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');
