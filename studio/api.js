@@ -8,6 +8,21 @@ export class ApiError extends Error {
 }
 
 /**
+ * Whether the server answers, as the last request found it: the page greys
+ * its controls out while it does not, and says so (connection.js).
+ */
+export const connection = {
+  up: true,
+  /** @type {Set<(up: boolean) => void>} */
+  listeners: new Set(),
+  set(up) {
+    if (up === connection.up) return;
+    connection.up = up;
+    for (const f of connection.listeners) f(up);
+  },
+};
+
+/**
  * GET without a body, POST with one (or `method`).
  * @param {string} path
  * @param {unknown} [body]
@@ -19,8 +34,10 @@ export async function api(path, body, method) {
   try {
     res = await fetch(path, init);
   } catch {
+    connection.set(false);
     throw new ApiError('the studio server does not answer (was `skelevo studio` stopped?)');
   }
+  connection.set(true);
   const json = res.headers.get('content-type')?.includes('json');
   const data = json ? await res.json() : await res.blob();
   if (!res.ok) throw new ApiError(json && data.error ? data.error : `${res.status} ${res.statusText}`, { status: res.status, path: json ? data.path : undefined });

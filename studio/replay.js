@@ -6,7 +6,7 @@
 import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames, createCamera } from '/lib/render/view.js';
-import { api, runPath } from '/studio/api.js';
+import { api, runPath, connection } from '/studio/api.js';
 import { autoSize } from '/studio/canvas-size.js';
 import { renderReplayTables } from '/studio/replay-tables.js';
 import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
@@ -75,11 +75,18 @@ export function createReplay() {
     scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);
     scrub.value = '0';
     scrub.disabled = !shown;
-    for (const id of ['export', 'download-elite', 'download-gif']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown || (id === 'download-gif' && state.gifRendering);
+    buttons();
     window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
       terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
     drawNow();
   }
+  /** Export and the JSON download are the page's own; import and the GIF need the server. */
+  function buttons() {
+    for (const id of ['export', 'download-elite']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown;
+    /** @type {HTMLButtonElement} */ ($('download-gif')).disabled = !shown || state.gifRendering || !connection.up;
+    /** @type {HTMLButtonElement} */ ($('import')).disabled = !connection.up;
+  }
+  connection.listeners.add(() => buttons());
   function clear(text) {
     token += 1; // a reply on its way is for something no longer asked for
     placeholder = text;
@@ -265,7 +272,7 @@ export function createReplay() {
       state.gifRendering = false;
       button.textContent = 'download GIF';
       button.removeAttribute('aria-busy');
-      button.disabled = !shown;
+      buttons();
     }
   };
 

@@ -3,7 +3,7 @@
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
-import { api, runPath } from '/studio/api.js';
+import { api, runPath, connection } from '/studio/api.js';
 import { load, save } from '/studio/storage.js';
 import { readRunOptions, showProblem, describeProblem } from '/studio/run-options.js';
 
@@ -39,6 +39,11 @@ export function createRuns({ editor, chart, replay, archive }) {
     $('run-status').textContent = text ?? describe();
   }
   function describe() {
+    // what the page last heard is not news: without the server nothing moves on, and no time is left to count
+    if (!connection.up) {
+      const k = shown?.reports.length ?? 0;
+      return shown ? `${shown.id}: the studio server does not answer · last heard: ${shown.state}, generation ${k} of ${shown.planned}` : 'the studio server does not answer';
+    }
     if (!shown) return 'no run shown: draw or pick a creature, then start (or open a run from the list below)';
     const { id, reports, planned, state, firstGoal } = shown;
     const k = reports.length;
@@ -55,16 +60,18 @@ export function createRuns({ editor, chart, replay, archive }) {
   }
   function buttons() {
     const live = Boolean(shown && LIVE.has(shown.state));
+    const down = !connection.up;
     const start = /** @type {HTMLButtonElement} */ ($('start'));
-    start.disabled = starting || live;
-    start.title = live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
+    start.disabled = starting || live || down;
+    start.title = down ? 'the studio server does not answer' : live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
     $('start-another').hidden = !live;
-    /** @type {HTMLButtonElement} */ ($('start-another')).disabled = starting;
+    /** @type {HTMLButtonElement} */ ($('start-another')).disabled = starting || down;
     const pause = /** @type {HTMLButtonElement} */ ($('pause'));
     const canResume = shown?.state === 'paused' || (shown?.state === 'stopped' && shown.resumable);
-    pause.disabled = !(shown?.state === 'running' || canResume);
+    pause.disabled = down || !(shown?.state === 'running' || canResume);
     pause.textContent = canResume ? 'resume' : 'pause';
-    /** @type {HTMLButtonElement} */ ($('stop')).disabled = !live;
+    /** @type {HTMLButtonElement} */ ($('stop')).disabled = down || !live;
+    for (const b of /** @type {NodeListOf<HTMLButtonElement>} */ ($('runs-body').querySelectorAll('button'))) b.disabled = down;
   }
   const refresh = () => { status(); buttons(); };
 
@@ -104,6 +111,8 @@ export function createRuns({ editor, chart, replay, archive }) {
     if (s.state === 'unreadable') return;
     const source = new EventSource(runPath(s.id, '/events'));
     mine.source = source;
+    // a stream that breaks may be the server gone: ask at once rather than at the next listing
+    source.addEventListener('error', () => { if (shown === mine && connection.up) refreshList(); });
     const on = (type, f) => source.addEventListener(type, (e) => { if (shown === mine) f(JSON.parse(/** @type {MessageEvent} */ (e).data)); });
     on('generation', (g) => {
       if (mine.reports.length && g.generation <= mine.reports.at(-1).generation) return; // already had it
@@ -213,6 +222,7 @@ export function createRuns({ editor, chart, replay, archive }) {
           return b;
         }));
       }
+      for (const b of actions.querySelectorAll('button')) /** @type {HTMLButtonElement} */ (b).disabled = false;
       if (body.children[i] !== tr) body.insertBefore(tr, body.children[i] ?? null);
     });
     for (const [id, tr] of rows) if (!seen.has(id)) { tr.remove(); rows.delete(id); }
@@ -240,6 +250,15 @@ export function createRuns({ editor, chart, replay, archive }) {
     refreshList();
   });
   setInterval(() => { if (!document.hidden) refreshList(); }, LIST_EVERY_MS);
+
+  // The server gone: said over the page, every control that needs it off, until a request is answered again.
+  connection.listeners.add((up) => {
+    const banner = $('server-down');
+    banner.hidden = up;
+    banner.textContent = up ? '' : `The studio server does not answer (was \`skelevo studio\` stopped?): nothing can be started, paused or stopped until it is back. This page asks again every ${LIST_EVERY_MS / 1000} s.`;
+    refresh();
+    if (up) refreshList();
+  });
 
   refresh();
   return {
