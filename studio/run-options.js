@@ -154,3 +154,26 @@ export function showProblem(problem, fields = RUN_FIELDS) {
   for (const f of fields) $(f.id).setAttribute('aria-invalid', String(problem?.field === f));
   $('options-error').textContent = problem?.message ?? '';
 }
+
+const getPath = (obj, path) => path.split('.').reduce((o, k) => (o === null || typeof o !== 'object' ? undefined : o[k]), obj);
+
+/**
+ * Fills the form with a run's own settings (its resolved config, and the
+ * ground it runs on), so that what the form says is the run on screen and
+ * start runs it again. A setting the form has no field for stays as it is.
+ * @param {object} config
+ * @param {{ kind: string, seed?: number } | null} terrain
+ */
+export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
+  for (const f of fields) {
+    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    let value = getPath(config, f.key);
+    if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
+    if (f.key === 'terrainSeed') value = terrain?.seed;
+    if (value === undefined) continue;
+    if (f.type === 'checkbox') input.checked = Boolean(value);
+    else input.value = String(value);
+    input.dispatchEvent(new Event('change', { bubbles: true })); // a profile's own fields show with it
+  }
+  showProblem(null, fields);
+}

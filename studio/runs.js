@@ -5,7 +5,7 @@
 // to it, still live if it is still going.
 import { api, runPath, connection } from '/studio/api.js';
 import { load, save } from '/studio/storage.js';
-import { readRunOptions, showProblem, describeProblem } from '/studio/run-options.js';
+import { readRunOptions, showProblem, describeProblem, showRunOptions } from '/studio/run-options.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
@@ -20,6 +20,14 @@ function timeLeft(reports, planned) {
   const s = Math.round((recent.reduce((a, r) => a + (r.seconds ?? 0), 0) / recent.length) * left);
   const text = s < 1 ? 'under a second' : s < 60 ? `${s} s` : s < 3600 ? `${Math.floor(s / 60)} min ${s % 60} s` : `${Math.floor(s / 3600)} h ${Math.floor((s % 3600) / 60)} min`;
   return `about ${text} left`;
+}
+
+/** What tells runs of one creature apart in the list: "cmaes · neural · stairs 4 · climb". */
+function setupOf(s) {
+  if (!s.config) return '–';
+  const c = s.config;
+  const ground = s.terrain ? `${s.terrain.kind}${s.terrain.seed !== undefined ? ` ${s.terrain.seed}` : ''}` : '';
+  return [c.optimizer, c.controller, ground, c.task !== 'distance' && c.task, c.fitness !== 'report' && c.fitness].filter(Boolean).join(' · ');
 }
 
 /** The run's state as the list says it: "running: 12 of 40". */
@@ -94,8 +102,24 @@ export function createRuns({ editor, chart, replay, archive }) {
     refresh();
   }
 
-  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. */
-  async function show(id, summary) {
+  /**
+   * The form and the editor take the settings and the creature of run `s`,
+   * opened from the list or come back to on a reload: what they show is the
+   * run on screen, and start runs it again. (A run started here has them already.)
+   */
+  async function adopt(s) {
+    if (s.config) showRunOptions(s.config, s.terrain);
+    let doc;
+    try {
+      doc = await api(runPath(s.id, '/skeleton'));
+    } catch {
+      return; // a run whose skeleton is unreadable opens all the same: its chart and replay need none
+    }
+    if (shown?.id === s.id && JSON.stringify(doc) !== JSON.stringify(editor.doc)) editor.load(doc, `opened the creature of run ${s.id}`);
+  }
+
+  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. With `opened`, the form and editor take its settings. */
+  async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
     shown = { id: s.id, creature: s.creature, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
@@ -105,9 +129,12 @@ export function createRuns({ editor, chart, replay, archive }) {
     window.studio.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
     replay.setRun({ id: s.id, creature: s.creature ?? 'creature' });
-    if (LIVE.has(s.state)) archive.hide(); else archive.show(s.id);
+    // only MAP-Elites runs have an archive: asking of any other run is a 404 in the console
+    const hasArchive = s.config?.optimizer === 'map-elites';
+    if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id);
     refresh();
     markShown();
+    if (opened) adopt(s);
     if (s.state === 'unreadable') return;
     const source = new EventSource(runPath(s.id, '/events'));
     mine.source = source;
@@ -124,7 +151,7 @@ export function createRuns({ editor, chart, replay, archive }) {
     });
     on('elite', (e) => replay.addElite(mine.id, e));
     on('state', (d) => { mine.state = d.state; refresh(); });
-    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); archive.show(mine.id); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id); });
     on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
   }
 
@@ -200,11 +227,12 @@ export function createRuns({ editor, chart, replay, archive }) {
       if (!tr) {
         tr = document.createElement('tr');
         tr.dataset.id = s.id;
-        for (let c = 0; c < 5; c++) tr.append(document.createElement(c === 1 ? 'th' : 'td'));
+        for (let c = 0; c < 6; c++) tr.append(document.createElement(c === 1 ? 'th' : 'td'));
         tr.children[1].setAttribute('scope', 'row');
         rows.set(s.id, tr);
       }
-      const [creature, run, state, best, actions] = tr.children;
+      const [creature, run, state, best, setup, actions] = tr.children;
+      setup.textContent = setupOf(s);
       creature.textContent = s.creature ?? '?';
       run.textContent = s.id;
       state.textContent = progress(s);
@@ -235,8 +263,8 @@ export function createRuns({ editor, chart, replay, archive }) {
     const id = b.closest('tr').dataset.id;
     const act = b.dataset.action;
     try {
-      if (act === 'open') await show(id);
-      else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s); }
+      if (act === 'open') await show(id, undefined, { opened: true });
+      else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s, { opened: shown?.id !== id }); }
       else if (act === 'pause') await api(runPath(id, '/pause'), {});
       else if (act === 'stop') await api(runPath(id, '/stop'), {});
       else if (act === 'delete') {
@@ -268,7 +296,7 @@ export function createRuns({ editor, chart, replay, archive }) {
       await refreshList();
       const id = load('session', 'run');
       if (typeof id === 'string') {
-        try { await show(id); } catch { forget(); }
+        try { await show(id, undefined, { opened: true }); } catch { forget(); }
       }
     },
     get shown() { return shown; },

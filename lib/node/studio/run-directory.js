@@ -29,6 +29,8 @@ import { SkelevoError } from '../../errors.js';
  * @property {number | null} firstGoalGeneration
  * @property {number | null} goal   the run's goal level: the total of a head on the goal line, under its fitness profile
  * @property {number | null} seed
+ * @property {object | null} config  the run's resolved config: a page that opens the run shows its settings
+ * @property {{ kind: string, seed?: number } | null} terrain  the ground it runs on (its skeleton's world.terrain; flat without one)
  * @property {boolean} resumable   stopped with a checkpoint to continue from
  * @property {boolean} live        running or paused in this studio
  * @property {number} updated      ms since the epoch of its last write
@@ -73,7 +75,7 @@ export function readRunDirectory(dir) {
   const updated = Math.max(...RUN_FILES.map((f) => mtime(files[f])));
   const base = {
     id: basename(dir), dir, creature: null, generations: 0, planned: null, generation: null, bestFitness: null,
-    firstGoalGeneration: null, goal: null, seed: null, resumable: false, live: false, updated,
+    firstGoalGeneration: null, goal: null, seed: null, config: null, terrain: null, resumable: false, live: false, updated,
   };
   let value;
   try {
@@ -100,6 +102,8 @@ export function readRunDirectory(dir) {
         firstGoalGeneration: reports.find((r) => r.goalReached)?.generation ?? null,
         goal: goalLevel(config),
         seed: config.seed,
+        config,
+        terrain: terrainOf(skeletonOnDisk(dir)),
         resumable: !complete && checkpoint,
       },
     };
@@ -109,6 +113,31 @@ export function readRunDirectory(dir) {
   }
   cache.set(dir, { key, value });
   return value;
+}
+
+/** The ground a skeleton document stands on: its world.terrain, flat without one; null for no document. */
+export function terrainOf(doc) {
+  if (doc === null || typeof doc !== 'object') return null;
+  const t = doc.world?.terrain;
+  if (t === null || typeof t !== 'object' || typeof t.kind !== 'string') return { kind: 'flat' };
+  return Number.isInteger(t.seed) ? { kind: t.kind, seed: t.seed } : { kind: t.kind };
+}
+
+/**
+ * The skeleton document a run directory holds (its elite's, else its
+ * checkpoint's), or null. Read as JSON only: it is shown, not run.
+ * @param {string} dir
+ */
+export function skeletonOnDisk(dir) {
+  for (const f of ['elite.json', 'checkpoint.json']) {
+    try {
+      const doc = /** @type {any} */ (readJsonFile(join(dir, f)));
+      if (doc?.skeleton !== null && typeof doc?.skeleton === 'object') return doc.skeleton;
+    } catch (e) {
+      if (!(e instanceof SkelevoError)) throw e;
+    }
+  }
+  return null;
 }
 
 /**

@@ -21,7 +21,7 @@ import { simulationOptions } from '../../config.js';
 import { HttpError } from './http-error.js';
 import { goalLevel } from './goal-level.js';
 import { readArchiveFile } from '../archive-files.js';
-import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk } from './run-directory.js';
+import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk, skeletonOnDisk, terrainOf } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
@@ -163,9 +163,11 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       summary: () => ({
         id, dir: outDir, creature: model.name, state, generations, planned: config.generations,
         generation: last?.generation ?? null, bestFitness: last?.elite ?? null, firstGoalGeneration, goal, seed: config.seed,
+        config, terrain: terrainOf(model.document),
         resumable: state === 'stopped', live: run.live(), updated, ...(error ? { error } : {}),
       }),
       elite: (generation) => elites.get(generation),
+      skeleton: model.document,
       elites,
       subscribe(req, res) {
         res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
@@ -247,6 +249,12 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store' });
       for (const e of events) send(res, e);
       return res.end();
+    },
+    /** The skeleton document run `id` evolves, for a page that opens it; a 404 if no file has it. */
+    skeleton(id) {
+      const doc = runs.get(id)?.skeleton ?? skeletonOnDisk(dirOf(id));
+      if (!doc) throw new HttpError(404, `run "${id}" has no skeleton on disk (neither elite.json nor checkpoint.json can be read)`);
+      return doc;
     },
     elite(id, generation) {
       const doc = runs.get(id)?.elite(generation) ?? eliteOnDisk(dirOf(id), generation);

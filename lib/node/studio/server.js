@@ -178,6 +178,7 @@ export async function startStudio(options = {}) {
       const id = decodeId(m[1]);
       const [, , action, n] = m;
       if (req.method === 'GET' && action === undefined) return sendJson(res, 200, runs.summary(id));
+      if (req.method === 'GET' && action === 'skeleton' && n === undefined) return sendJson(res, 200, runs.skeleton(id));
       if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
       if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
