@@ -52,7 +52,11 @@ export function createArchiveView(replay) {
       b.setAttribute('aria-label', text);
       b.title = text;
       b.dataset.cell = String(c.index);
-      b.onclick = () => replay.play(runId, { index: c.index, label: label(c), fitness: c.fitness, goalReached: c.goalReached });
+      b.onclick = () => {
+        replay.play(runId, { index: c.index, label: label(c), fitness: c.fitness, goalReached: c.goalReached });
+        // the archive sits below the replay: without this the cell plays where the user cannot see it
+        $('replay').scrollIntoView({ block: 'center' });
+      };
       return b;
     };
     if (bins.length === 2) {
@@ -74,6 +78,17 @@ export function createArchiveView(replay) {
       grid.style.gridTemplateColumns = '';
       grid.replaceChildren(...[...doc.cells].sort((a, b) => b.fitness - a.fitness).map(button));
     }
+    const ticks = (el, [a, b], reverse) => {
+      const values = [a, (a + b) / 2, b].map((v) => String(Number(v.toFixed(2))));
+      el.replaceChildren(...(reverse ? values.reverse() : values).map((v) => Object.assign(document.createElement('span'), { textContent: v })));
+    };
+    if (bins.length === 2) {
+      ticks($('archive-x'), doc.descriptor.ranges[0], false);
+      ticks($('archive-y'), doc.descriptor.ranges[1], true);
+    } else { $('archive-x').replaceChildren(); $('archive-y').replaceChildren(); }
+    const ramp = Object.assign(document.createElement('span'), { className: 'ramp' });
+    ramp.setAttribute('aria-hidden', 'true');
+    $('archive-legend').replaceChildren(`colour: fitness ${fmt(lo)}`, ramp, `${fmt(hi)} · ◯ reaches the goal · grey: no elite`);
     $('archive-axes').textContent = bins.length === 2 ? `across: ${names[0]} (${doc.descriptor.ranges[0].join('–')}) · up: ${names[1]} (${doc.descriptor.ranges[1].join('–')})` : '';
     panel.hidden = false;
     window.studio.archive = { runId, cells: doc.cells.length, coverage: doc.coverage, atGoal };

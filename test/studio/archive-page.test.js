@@ -34,7 +34,8 @@ describeWith(['chromium', 'canvas'], 'studio: a MAP-Elites run and its archive',
   }
 
   it('shows the archive of a finished MAP-Elites run, and replays the cell the user picks', async () => {
-    const { page, errors, context } = await openPage(browser, studio);
+    // a short window: the archive is below the first screen, as it is on a laptop
+    const { page, errors, context } = await openPage(browser, studio, { width: 1280, height: 600 });
     const id = await run(page, { optimizer: 'map-elites', generations: 12 });
     await page.waitForFunction(() => window.studio.archive);
     const onDisk = readArchiveFile(join(runsDir, id, 'archive.json'));
@@ -46,8 +47,19 @@ describeWith(['chromium', 'canvas'], 'studio: a MAP-Elites run and its archive',
     // the best cell, picked by its name
     const best = [...onDisk.cells].sort((a, b) => b.elite.fitness.total - a.elite.fitness.total)[0];
     const name = `cell ${best.index}: upright ${best.descriptor[0].toFixed(2)}, tilt ${best.descriptor[1].toFixed(2)}`;
+    // the grid says how to read it: ticks on both axes, and what the colours and rings mean
+    const { ranges } = onDisk.descriptor;
+    const ticks = (sel) => page.locator(`${sel} span`).allTextContents();
+    expect(await ticks('#archive-x')).toEqual([ranges[0][0], (ranges[0][0] + ranges[0][1]) / 2, ranges[0][1]].map((v) => String(Number(v.toFixed(2)))));
+    expect(await ticks('#archive-y')).toEqual([ranges[1][1], (ranges[1][0] + ranges[1][1]) / 2, ranges[1][0]].map((v) => String(Number(v.toFixed(2)))));
+    expect(await page.textContent('#archive-legend')).toMatch(/^colour: fitness -?[\d.]+-?[\d.]+ · ◯ reaches the goal · grey: no elite$/);
     await page.getByRole('button', { name: new RegExp(`^${name}`) }).click();
     const caption = await waitText(page, '#replay-caption', new RegExp(`archive cell ${best.index} \\(upright [\\d.]+, tilt [\\d.]+\\) of run ${id}: fitness`));
+    // the replay is scrolled into view: the archive is below it, a screen away
+    const box = await page.locator('#replay').boundingBox();
+    const { height } = page.viewportSize();
+    expect(box.y).toBeGreaterThanOrEqual(0);
+    expect(box.y + box.height).toBeLessThanOrEqual(height);
     // the replay reproduces what the archive recorded, and the list says which cell it is
     expect(fitnessIn(caption).toFixed(1)).toBe(best.elite.fitness.total.toFixed(1));
     const replayed = await page.evaluate(() => window.studio.replay);
