@@ -3,6 +3,7 @@
 // one plays that cell's elite in the replay. Buttons rather than a canvas, so
 // that every cell has a name a screen reader and a keyboard can reach.
 import { api, runPath } from '/studio/api.js';
+import { goalWords } from '/studio/goal-words.js';
 
 const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 const fmt = (x) => (Math.abs(x) >= 1000 ? x.toFixed(0) : x.toFixed(1));
@@ -32,13 +33,14 @@ export function createArchiveView(replay) {
     window.studio.archive = null;
   }
 
-  function render(runId, doc) {
+  function render(runId, doc, task) {
+    const words = goalWords(task);
     const { names, bins } = doc.descriptor;
     const label = (c) => names.map((n, i) => `${n} ${c.descriptor[i].toFixed(2)}`).join(', ');
     const lo = Math.min(...doc.cells.map((c) => c.fitness));
     const hi = Math.max(...doc.cells.map((c) => c.fitness));
     const atGoal = doc.cells.filter((c) => c.goalReached).length;
-    $('archive-caption').textContent = `${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells filled (${(doc.coverage * 100).toFixed(0)} %), ${atGoal} reach the goal · `
+    $('archive-caption').textContent = `${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells filled (${(doc.coverage * 100).toFixed(0)} %) · ◯ ${words.ring}: ${atGoal} · `
       + `${names.join(' × ')} · pick a cell to replay its elite`;
     const button = (c) => {
       const b = document.createElement('button');
@@ -48,7 +50,7 @@ export function createArchiveView(replay) {
       b.style.background = css;
       if (dark) b.classList.add('dark');
       b.textContent = c.goalReached ? '◯' : '';
-      const text = `cell ${c.index}: ${label(c)}, fitness ${fmt(c.fitness)}${c.goalReached ? ' (goal)' : ''}`;
+      const text = `cell ${c.index}: ${label(c)}, fitness ${fmt(c.fitness)}${c.goalReached ? ` ${words.mark}` : ''}`;
       b.setAttribute('aria-label', text);
       b.title = text;
       b.dataset.cell = String(c.index);
@@ -88,7 +90,7 @@ export function createArchiveView(replay) {
     } else { $('archive-x').replaceChildren(); $('archive-y').replaceChildren(); }
     const ramp = Object.assign(document.createElement('span'), { className: 'ramp' });
     ramp.setAttribute('aria-hidden', 'true');
-    $('archive-legend').replaceChildren(`colour: fitness ${fmt(lo)}`, ramp, `${fmt(hi)} · ◯ reaches the goal · grey: no elite`);
+    $('archive-legend').replaceChildren(`colour: fitness ${fmt(lo)}`, ramp, `${fmt(hi)} · ◯ ${words.ring} · grey: no elite`);
     $('archive-axes').textContent = bins.length === 2 ? `across: ${names[0]} (${doc.descriptor.ranges[0].join('–')}) · up: ${names[1]} (${doc.descriptor.ranges[1].join('–')})` : '';
     panel.hidden = false;
     window.studio.archive = { runId, cells: doc.cells.length, coverage: doc.coverage, atGoal };
@@ -97,7 +99,7 @@ export function createArchiveView(replay) {
   return {
     hide,
     /** Shows run `id`'s archive if it has one (a MAP-Elites run that has ended); hides the panel otherwise. */
-    async show(id) {
+    async show(id, task) {
       const mine = ++token;
       let doc;
       try {
@@ -106,7 +108,7 @@ export function createArchiveView(replay) {
         if (mine === token) hide();
         return;
       }
-      if (mine === token) render(id, doc);
+      if (mine === token) render(id, doc, task);
     },
   };
 }

@@ -4,6 +4,10 @@
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
 import { DEFAULT_CONFIG, TERMS, WALK_BARS, resolveScoring, SkelevoError } from '/lib/core.js';
+import { goalWords } from '/studio/goal-words.js';
+
+/** A torso turned further than this from its start lies on its side or its back, whatever its head's height. */
+export const TIPPED_DEGREES = 90;
 
 const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
 // `|| 0`: a term of -0 points reads as 0, not "-0"
@@ -69,11 +73,21 @@ REPLAY_TABLES.push({
     if (!g) return [['—', '—', 'not measured for this elite']];
     const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
     const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${num(d * 100, 0)}%`);
+    const head = `${num(g.upright * 100, 0)}%`;
+    // the library's upright counts the head's height only: a creature on its side with its head up is not upright
+    const tipped = g.maxTilt > TIPPED_DEGREES;
+    const task = elite?.config?.task;
+    const words = goalWords(task);
     return [
-      ['upright', `${num(g.upright * 100, 0)}%`, 'steps with the head at 60% of its starting height or more'],
+      ['upright', tipped ? 'tipped over' : head, tipped
+        ? `its torso turned past ${TIPPED_DEGREES}° (its head was at 60% of its starting height or more on ${head} of steps)`
+        : 'steps with the head at 60% of its starting height or more'],
       ['max tilt', `${num(g.maxTilt, 0)}°`, 'the largest turn of the torso from its start (a cartwheel is 360°)'],
       ['speed', `${num(g.speed)} m/s`, 'head progress per simulated second'],
-      ['steps to goal', g.stepsToGoal === null ? 'not reached' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`, 'when the head crossed the goal line'],
+      words.line
+        ? ['steps to goal', g.stepsToGoal === null ? 'not reached' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`, 'when the head crossed the goal line']
+        : ['steps to the goal line', g.stepsToGoal === null ? 'not crossed' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`,
+          `when the head crossed the goal line, which is not the ${task} task's goal (${words.goal})`],
       ['cost of transport', g.costOfTransport === null ? '—' : num(g.costOfTransport), "the motors' work over weight × distance"],
       ['period', g.period === null ? 'not periodic' : `${num(g.period, 3)} s`, 'how often the joints repeat their motion'],
       ['duty factors', duty.length ? duty : 'no bone touched the ground', 'share of steps each bone touches the ground'],

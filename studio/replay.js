@@ -10,6 +10,7 @@ import { api, runPath, connection } from '/studio/api.js';
 import { autoSize } from '/studio/canvas-size.js';
 import { renderReplayTables } from '/studio/replay-tables.js';
 import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
+import { goalWords } from '/studio/goal-words.js';
 
 const FPS = 30;
 const HOLD_END = 0.5;
@@ -40,8 +41,8 @@ export function createReplay() {
 
   const plan = (t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
   const entryLabel = (e) => (e.kind === 'run'
-    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
-    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
+    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task).mark}` : ''}`
+    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task).mark}` : ''}`
       : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
   const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}`
     : e.kind === 'cell' ? `${e.name}, archive cell ${e.cell.index} (${e.cell.label}) of run ${e.runId}`
@@ -166,7 +167,9 @@ export function createReplay() {
     const now = t.steps[frame] * t.timeStep;
     // the simulation ends at the step the head crosses the goal line: the last frame is that moment
     const reached = frame === t.frameCount - 1 && headX >= t.goalX - 1e-4;
-    const where = reached ? `goal reached at ${end.toFixed(2)} s` : `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
+    // a climb or a jump is done elsewhere than at the goal line: the line is named as such
+    const line = goalWords(shown.elite?.config?.task).line ? 'goal' : 'goal line';
+    const where = reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
     return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
   }
   function drawPlaceholder() {
@@ -279,7 +282,7 @@ export function createReplay() {
   show(null, null);
   return {
     state,
-    /** The page now shows run `r` ({ id, creature }): the list offers its elites, and an elite of another run is no longer shown. */
+    /** The page now shows run `r` ({ id, creature, task }): the list offers its elites, and an elite of another run is no longer shown. */
     setRun(r) {
       if (run?.id === r?.id) return;
       run = r;

@@ -6,6 +6,7 @@
 import { api, runPath, connection } from '/studio/api.js';
 import { load, save } from '/studio/storage.js';
 import { readRunOptions, showProblem, describeProblem, showRunOptions } from '/studio/run-options.js';
+import { goalWords } from '/studio/goal-words.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
@@ -56,7 +57,7 @@ export function createRuns({ editor, chart, replay, archive }) {
     const { id, reports, planned, state, firstGoal } = shown;
     const k = reports.length;
     const elite = reports.length ? ` · elite ${fmt(reports.at(-1).elite)}` : '';
-    const goal = firstGoal !== null ? ` · goal reached in generation ${firstGoal}` : '';
+    const goal = firstGoal !== null ? ` · ${goalWords(shown.task).done} in generation ${firstGoal}` : '';
     switch (state) {
       case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${elite}${goal} · ${timeLeft(reports, planned)}`;
       case 'paused': return `${id}: paused after generation ${k} of ${planned}${elite} · resume goes on`;
@@ -122,16 +123,16 @@ export function createRuns({ editor, chart, replay, archive }) {
   async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
-    shown = { id: s.id, creature: s.creature, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
+    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
     const mine = shown;
     save('session', 'run', s.id);
     window.studio.run = { id: s.id };
     window.studio.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
-    replay.setRun({ id: s.id, creature: s.creature ?? 'creature' });
+    replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task });
     // only MAP-Elites runs have an archive: asking of any other run is a 404 in the console
     const hasArchive = s.config?.optimizer === 'map-elites';
-    if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id);
+    if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id, s.config?.task);
     refresh();
     markShown();
     if (opened) adopt(s);
@@ -151,7 +152,7 @@ export function createRuns({ editor, chart, replay, archive }) {
     });
     on('elite', (e) => replay.addElite(mine.id, e));
     on('state', (d) => { mine.state = d.state; refresh(); });
-    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id, mine.task); });
     on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
   }
 

@@ -59,7 +59,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(terms).toEqual(['progress', 'survival', 'finish', 'tilt', 'energy', 'total']);
     const gait = Object.fromEntries((await page.locator('#gait tbody tr').evaluateAll((rows) => rows.map((r) => [r.children[0].textContent, r.children[1].textContent]))));
     const replay = await page.evaluate(() => window.studio.replay.gait);
-    expect(gait.upright).toBe(`${Math.round(replay.upright * 100)}%`);
+    expect(gait.upright).toBe(replay.maxTilt > 90 ? 'tipped over' : `${Math.round(replay.upright * 100)}%`);
     expect(gait['max tilt']).toBe(`${Math.round(replay.maxTilt)}°`);
     expect(gait.speed).toMatch(/^-?[\d.]+ m\/s$/);
     expect(Object.keys(gait)).toEqual(['upright', 'max tilt', 'speed', 'steps to goal', 'cost of transport', 'period', 'duty factors']);
@@ -79,6 +79,13 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(await page.evaluate(() => window.studio.replay.terrain)).toEqual({ kind: 'stairs', seed: 4 });
     const terms = await page.locator('#terms tbody tr > :first-child').allTextContents();
     expect(terms).toEqual(['distance', 'backtrack', 'head contact', 'time', 'climb', 'total']);
+    // a climb is done at the top of the stairs: what the head's distance measures is named the goal line, everywhere
+    const gaitRows = await page.locator('#gait tbody tr > :first-child').allTextContents();
+    expect(gaitRows).toContain('steps to the goal line');
+    expect(gaitRows).not.toContain('steps to goal');
+    expect(await page.textContent('#replay-time')).toMatch(/ · (to goal line [\d.]+ m|goal line reached at [\d.]+ s)$/);
+    expect(await page.textContent('#run-status')).not.toMatch(/goal reached/);
+    for (const label of await page.locator('#elites-list option').allTextContents()) expect(label).not.toMatch(/\(goal\)/);
     // the form's name for a bad seed, checked in the page
     await page.fill('#terrain-seed', '-1');
     await page.click('#start');
@@ -146,6 +153,24 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(errors).toEqual([]);
     await context.close();
   }, 180_000);
+
+  it('calls a creature that tipped over not upright, however high its head, and names the goal line apart from a climb\'s goal', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    // the page's own module, in the page (the string keeps vitest from rewriting its import)
+    await page.evaluate("import('/studio/replay-tables.js').then((m) => { window.tables = m; })");
+    const rows = await page.evaluate(() => {
+      const { renderReplayTables } = /** @type {any} */ (window).tables;
+      const box = document.createElement('div');
+      const gait = { upright: 1, maxTilt: 95, speed: 0.2, stepsToGoal: null, costOfTransport: null, dutyFactors: {}, period: null };
+      renderReplayTables(box, { fitness: { total: 1 }, gait, elite: { config: { task: 'climb' } } }, 'x');
+      return Object.fromEntries([...box.querySelectorAll('#gait tbody tr')].map((tr) => [tr.children[0].textContent, [tr.children[1].textContent, tr.children[2].textContent]]));
+    });
+    expect(rows.upright).toEqual(['tipped over', 'its torso turned past 90° (its head was at 60% of its starting height or more on 100% of steps)']);
+    expect(rows['max tilt'][0]).toBe('95°');
+    expect(rows['steps to the goal line']).toEqual(['not crossed', "when the head crossed the goal line, which is not the climb task's goal (the top of the stairs)"]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 
   it('says when picking an elite lets go of "follow the newest", and follows the next run again', async () => {
     const { page, errors, context } = await openPage(browser, studio);
