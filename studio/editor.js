@@ -58,6 +58,12 @@ export function createEditor({ presets, onChange = () => {} }) {
         show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`, 'ok');
       } catch (e) {
         if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
+        // a torso alone is the next step of a drawing, not a mistake: say what to do, in the editor's words
+        if (e.path === 'bones' && isEditable(doc) && doc.bones.length === 1) {
+          show(false, `now draw a limb from the torso: start a drag on "${doc.bones[0].id}"`, 'hint');
+          $('validation-bone').textContent = '';
+          return;
+        }
         show(false, String(e), 'error');
         bad = boneOfPath(e.path);
         const b = isEditable(doc) ? doc.bones[bad] : undefined;
@@ -307,6 +313,7 @@ export function createEditor({ presets, onChange = () => {} }) {
   $('fit').onclick = () => fit();
   for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => { message(); draw(); };
   $('json').addEventListener('input', () => {
+    message(); // what the last gesture said (a preset loaded, say) is not about this text
     let value;
     try {
       value = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('json')).value);

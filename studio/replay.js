@@ -67,6 +67,8 @@ export function createReplay() {
 
   /** The one place the shown elite changes: list, caption, tables and canvas follow it. */
   function show(entry, reply) {
+    // what the last import, export or download said was about the elite that was on screen
+    if (shown?.entry !== entry && !state.gifRendering) result('');
     shown = entry && reply ? { entry, ...reply, plan: plan(reply.trajectory) } : null;
     clock = 0;
     const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;

@@ -291,8 +291,8 @@ export function createRuns({ editor, chart, replay, archive }) {
 
   refresh();
   return {
-    /** The editor's document changed: a start refused for its skeleton may no longer be. */
-    skeletonChanged(valid) { if (valid && $('start-error').textContent.startsWith('the skeleton')) startError(); },
+    /** The editor's document changed: why a start was refused for its skeleton is no longer what the validation says. */
+    skeletonChanged() { if ($('start-error').textContent.startsWith('the skeleton')) startError(); },
     async init() {
       await refreshList();
       const id = load('session', 'run');

@@ -137,6 +137,39 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  it('says to draw a limb after the torso, and drops a message once it is stale: a refused start, a preset beside a JSON error, an import once another elite plays', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.click('#start');
+    await waitText(page, '#start-error', 'the skeleton is not valid yet: draw a torso to start');
+    await drag(page, [0, 0.6], [1, 0.6]);
+    await waitText(page, '#validation', 'now draw a limb from the torso: start a drag on "torso"');
+    expect(await page.textContent('#validation-bone')).toBe('');
+    expect(await page.textContent('#start-error')).toBe('');
+    // the preset's message does not stay beside the parse error of what was typed after it
+    await page.selectOption('#preset', 'mudfish');
+    await waitText(page, '#editor-message', /^loaded the mudfish preset/);
+    await page.fill('#json', '{"version": 1, "bones": [');
+    await waitText(page, '#validation', /^the JSON does not parse: /);
+    expect(await page.textContent('#editor-message')).toBe('');
+    await page.click('#undo');
+    // an import's result is about the import: once a run's elite plays instead, it goes
+    await page.fill('#population', '4');
+    await page.fill('#generations', '1');
+    await page.click('#start');
+    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000);
+    await waitText(page, '#replay-caption', /of run mudfish-[\w-]+: fitness/);
+    await page.click('#export');
+    await page.click('#import');
+    await waitText(page, '#elite-result', 'imported: replays to its recorded fitness exactly');
+    await page.fill('#seed', '2');
+    await page.click('#start');
+    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000);
+    await waitText(page, '#replay-caption', /of run mudfish-[\w-]+: fitness/);
+    expect(await page.textContent('#elite-result')).toBe('');
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+
   it('shows the default goal, lets it be dragged, zooms with the wheel, pans by dragging, and fits creature and goal', async () => {
     const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
     const box = await page.locator('#editor').boundingBox();
