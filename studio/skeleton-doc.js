@@ -57,20 +57,51 @@ export function addBone(doc, from, to, parent, width) {
   return { ...doc, bones };
 }
 
-/** Removes a bone and every bone below it. */
-export function deleteBone(doc, index) {
-  const gone = new Set([doc.bones[index].id]);
+/** The ids of bone `id` and of every bone below it. */
+function subtree(bones, id) {
+  const ids = new Set([id]);
   let grew = true;
   while (grew) {
     grew = false;
-    for (const b of doc.bones) if (b.parent && gone.has(b.parent) && !gone.has(b.id)) { gone.add(b.id); grew = true; }
+    for (const b of bones) if (b.parent && ids.has(b.parent) && !ids.has(b.id)) { ids.add(b.id); grew = true; }
   }
+  return ids;
+}
+
+/** Removes a bone and every bone below it. */
+export function deleteBone(doc, index) {
+  const gone = subtree(doc.bones, doc.bones[index].id);
   return { ...doc, bones: doc.bones.filter((b) => !gone.has(b.id)) };
 }
 
-/** Moves one end ('from' or 'to') of a bone. */
+/**
+ * Moves one end ('from' or 'to') of a bone, and carries the bones jointed
+ * to it: a joint must stay inside its parent, so each child's joint keeps
+ * its place along the bone (and across it, in proportion) and the child,
+ * with every bone below it, moves with that point, keeping its shape.
+ */
 export function moveEnd(doc, index, end, p) {
-  const bones = doc.bones.map((b, i) => (i === index ? { ...b, [end]: pt(p) } : b));
+  const old = doc.bones[index];
+  const moved = { ...old, [end]: pt(p) };
+  const bones = doc.bones.map((b, i) => (i === index ? moved : b));
+  if (!hasEnds(old) || typeof old.id !== 'string') return { ...doc, bones };
+  // the similarity that takes the old bone onto the new one, as complex numbers: z' = A' + (z − A)(B' − A')/(B − A)
+  const [ax, ay] = old.from;
+  const ux = old.to[0] - ax, uy = old.to[1] - ay;
+  const vx = moved.to[0] - moved.from[0], vy = moved.to[1] - moved.from[1];
+  const n = ux * ux + uy * uy;
+  if (n === 0) return { ...doc, bones };
+  const rx = (vx * ux + vy * uy) / n, ry = (vy * ux - vx * uy) / n;
+  const map = ([x, y]) => [moved.from[0] + (x - ax) * rx - (y - ay) * ry, moved.from[1] + (x - ax) * ry + (y - ay) * rx];
+  for (const child of doc.bones) {
+    if (child === old || child.parent !== old.id || !hasEnds(child)) continue;
+    const [jx, jy] = map(child.from);
+    const dx = jx - child.from[0], dy = jy - child.from[1];
+    const carried = subtree(doc.bones, child.id);
+    bones.forEach((b, i) => {
+      if (carried.has(b.id) && hasEnds(b)) bones[i] = { ...b, from: pt([b.from[0] + dx, b.from[1] + dy]), to: pt([b.to[0] + dx, b.to[1] + dy]) };
+    });
+  }
   return { ...doc, bones };
 }
 

@@ -170,6 +170,25 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   }, 120_000);
 
+  it('carries the bones jointed to an end dragged in the move tool, so that the skeleton stays valid', async () => {
+    const { page, errors, context } = await withCreature();
+    await drag(page, [1, 0.05], [1.2, 0.05]); // a foot on the second leg's end
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    await page.click('input[value=move]');
+    // the torso's end, up and out: both legs' joints keep their place along it, and the foot comes along
+    await drag(page, [1, 0.6], [1.2, 0.9]);
+    const bones = (await shownDoc(page)).bones;
+    expect(bones.map((b) => [b.id, b.from, b.to])).toEqual([
+      ['torso', [0, 0.6], [1.2, 0.9]],
+      ['bone1', [0.24, 0.66], [0.04, 0.11]],
+      ['bone2', [0.96, 0.84], [1.16, 0.29]],
+      ['bone3', [1.16, 0.29], [1.36, 0.29]],
+    ]);
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('shows the default goal, lets it be dragged, zooms with the wheel, pans by dragging, and fits creature and goal', async () => {
     const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
     const box = await page.locator('#editor').boundingBox();
