@@ -38,6 +38,9 @@ export function createEditor({ presets, onChange = () => {} }) {
   let jsonError = null;
   let bad = -1;
   let valid = false;
+  // The width field shows the selected bone's width, but new bones take the
+  // width last set for them: selecting a fat bone must not make the next ones fat.
+  let newWidth = Number($('width').value) > 0 ? Number($('width').value) : 0.1;
   const size = autoSize(canvas, () => { if (view.auto) fit(); else draw(); });
   const view = createView(canvas, size, () => draw());
 
@@ -93,7 +96,7 @@ export function createEditor({ presets, onChange = () => {} }) {
     draw();
     const g = goalOf(doc);
     if (Number.isFinite(g)) $('goal').value = String(g);
-    if (selected >= 0 && Number.isFinite(doc.bones[selected].width)) $('width').value = String(doc.bones[selected].width);
+    $('width').value = String(selected >= 0 && Number.isFinite(doc.bones[selected].width) ? doc.bones[selected].width : newWidth);
     $('undo').disabled = history.length <= 1 && !jsonError;
     $('redo').disabled = future.length === 0;
     $('delete').disabled = selected < 0;
@@ -168,7 +171,7 @@ export function createEditor({ presets, onChange = () => {} }) {
     for (const [, , q] of ends(doc)) if (Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX) return [...q];
     return p.map((v) => Math.round(v / GRID) * GRID);
   }
-  const widthValue = () => { const w = Number($('width').value); return w > 0 ? w : 0.1; };
+  const widthValue = () => newWidth;
   const travelled = (e) => Math.hypot(e.clientX - drag.client[0], e.clientY - drag.client[1]);
 
   canvas.addEventListener('pointerdown', (e) => {
@@ -301,7 +304,10 @@ export function createEditor({ presets, onChange = () => {} }) {
     const w = Number($('width').value);
     $('width').setAttribute('aria-invalid', String(!(w > 0)));
     if (!(w > 0)) { message(`width: expected a number > 0 (m), found ${$('width').value || 'nothing'}`, 'error'); return; }
-    if (selected >= 0) { commit(setWidth(doc, selected, w)); message(`"${doc.bones[selected].id}" is ${w} m wide`); } else message(`new bones will be ${w} m wide`);
+    // in the draw tool the field is the pen's width too: the bone just drawn and the next ones
+    const pen = selected < 0 || mode() === 'draw';
+    if (pen) newWidth = w;
+    if (selected >= 0) { commit(setWidth(doc, selected, w)); message(`"${doc.bones[selected].id}" is ${w} m wide${pen ? ', as new bones will be' : ''}`); } else message(`new bones will be ${w} m wide`);
   };
   $('goal').onchange = () => {
     const g = Number($('goal').value);
@@ -311,7 +317,11 @@ export function createEditor({ presets, onChange = () => {} }) {
   };
   $('clear').onclick = () => replace(emptyDoc(Number.isFinite(goalOf(doc)) ? goalOf(doc) : 8), 'cleared');
   $('fit').onclick = () => fit();
-  for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => { message(); draw(); };
+  for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => {
+    message();
+    // back to drawing: the field goes back to the width new bones get, not the last selected bone's
+    if (mode() === 'draw' && selected >= 0) { selected = -1; refresh(); } else draw();
+  };
   $('json').addEventListener('input', () => {
     message(); // what the last gesture said (a preset loaded, say) is not about this text
     let value;

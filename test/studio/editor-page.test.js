@@ -189,6 +189,40 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  for (const viewport of [VIEWPORTS.laptop, VIEWPORTS.small]) {
+    it(`keeps the canvas where it is under the pointer as the preset menu's name changes (${viewport.width}×${viewport.height})`, async () => {
+      const { page, errors, context } = await openPage(browser, studio, viewport);
+      const top = async () => (await page.locator('#editor').boundingBox()).y;
+      const before = await top();
+      await drag(page, [0, 0.6], [1, 0.6]);
+      expect(await page.locator('#preset option:checked').textContent()).toBe('my-creature (your own)');
+      expect(await top()).toBe(before);
+      await page.selectOption('#preset', 'strider');
+      expect(await top()).toBe(before);
+      expect(errors).toEqual([]);
+      await context.close();
+    });
+  }
+
+  it('gives new bones the width set for them, not the width of the last bone selected', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'spider');
+    await page.click('input[value=select]');
+    const [x, y] = await screenOf(page, [0, 1]); // the torso, 0.2 m wide
+    await page.mouse.click(x, y);
+    expect(await page.inputValue('#width')).toBe('0.2');
+    await page.fill('#width', '0.3');
+    await page.press('#width', 'Enter');
+    expect((await shownDoc(page)).bones[0].width).toBe(0.3);
+    // back to drawing: the field says what new bones get, and they get it
+    await page.click('input[value=draw]');
+    expect(await page.inputValue('#width')).toBe('0.1');
+    await drag(page, [0, 1.1], [0.4, 1.3]);
+    expect((await shownDoc(page)).bones.at(-1).width).toBe(0.1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('shows the default goal, lets it be dragged, zooms with the wheel, pans by dragging, and fits creature and goal', async () => {
     const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
     const box = await page.locator('#editor').boundingBox();
