@@ -86,10 +86,21 @@ export function createReplay() {
   /** Export and the JSON download are the page's own; import and the GIF need the server. */
   function buttons() {
     for (const id of ['export', 'download-elite']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown;
-    /** @type {HTMLButtonElement} */ ($('download-gif')).disabled = !shown || state.gifRendering || !connection.up;
+    /** @type {HTMLButtonElement} */ ($('download-gif')).disabled = !shown || state.gifRendering || !connection.up || gif?.available === false;
     /** @type {HTMLButtonElement} */ ($('import')).disabled = !connection.up;
+    /** @type {HTMLInputElement} */ ($('import-file')).disabled = !connection.up;
   }
   connection.listeners.add(() => buttons());
+  /** what the server said of its GIF renderer: null until it has */
+  let gif = null;
+  api('/api/capabilities').then((c) => {
+    gif = c.gif;
+    if (!gif.available) {
+      $('gif-note').textContent = 'GIF: the server has no node-canvas';
+      $('download-gif').title = gif.reason;
+    }
+    buttons();
+  }, () => {}); // a server that does not answer is said by the banner
   function clear(text) {
     token += 1; // a reply on its way is for something no longer asked for
     placeholder = text;
@@ -235,12 +246,24 @@ export function createReplay() {
     /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = JSON.stringify(shown.elite, null, 2);
     result(`the elite of ${belongs(shown.entry)} is in the box below`);
   };
-  $('import').onclick = async () => {
+  // The largest decimals two numbers differ at, from 2 on: "91,705.85" against "91,705.84", not 17 digits of each.
+  const apart = (a, b) => {
+    let d = 2;
+    while (d < 12 && a.toFixed(d) === b.toFixed(d)) d += 1;
+    const f = (v) => v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
+    return [f(a), f(b)];
+  };
+  const describeDifference = (d) => {
+    if (typeof d.recorded !== 'number' || typeof d.replayed !== 'number') return `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`;
+    const [r, p] = apart(d.recorded, d.replayed);
+    return `${d.term} recorded ${r}, replayed ${p}`;
+  };
+  async function importText(text, from = '') {
     let elite;
     try {
-      elite = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
+      elite = JSON.parse(text);
     } catch (err) {
-      result(`import failed: not valid JSON: ${err.message}`, 'error');
+      result(`import failed: ${from}not valid JSON: ${err.message}`, 'error');
       return;
     }
     result('replaying the import…');
@@ -253,10 +276,21 @@ export function createReplay() {
       token += 1;
       show(entry, entry.reply);
       result(reply.matches ? 'imported: replays to its recorded fitness exactly'
-        : `imported, but it replays differently: ${reply.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ')}`, reply.matches ? 'ok' : 'error');
+        : `imported, but it replays differently: ${reply.differences.map(describeDifference).join('; ')}`, reply.matches ? 'ok' : 'error');
     } catch (err) {
-      result(`import failed: ${err.message}`, 'error');
+      result(`import failed: ${from}${err.message}`, 'error');
     }
+  }
+  $('import').onclick = () => importText(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
+  $('import-file').onchange = async (e) => {
+    const input = /** @type {HTMLInputElement} */ (e.target);
+    const f = input.files?.[0];
+    if (!f) return;
+    input.value = ''; // the same file can be imported again
+    const text = await f.text();
+    // the box shows what was imported, as after a paste
+    /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = text;
+    await importText(text, `${f.name}: `);
   };
   $('download-elite').onclick = () => { if (shown) download(jsonBlob(shown.elite), eliteFileName(names(), 'json')); };
   $('download-gif').onclick = async () => {

@@ -5,13 +5,16 @@
 // the time and where the goal is; the terms say their units; the chart has a
 // view in which gains after the goal show.
 import { it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, waitText, fitnessIn } from './page.js';
+import { eliteOf } from './http.js';
+import { loadPreset } from '../../lib/node/presets.js';
+import { loadEngine } from '../../lib/node/engine-loader.js';
 
 describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   let studio;
@@ -168,6 +171,27 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(rows.upright).toEqual(['tipped over', 'its torso turned past 90° (its head was at 60% of its starting height or more on 100% of steps)']);
     expect(rows['max tilt'][0]).toBe('95°');
     expect(rows['steps to the goal line']).toEqual(['not crossed', "when the head crossed the goal line, which is not the climb task's goal (the top of the stairs)"]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('imports an elite from a file, and says how a mismatched one differs in rounded numbers', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    // an elite whose recorded terms are all 0: its replay differs in every one that moved
+    const elite = eliteOf(loadPreset('mudfish').document, {}, await loadEngine('box2d-wasm'));
+    const file = join(mkdtempSync(join(tmpdir(), 'skelevo-studio-import-')), 'mudfish-elite.json');
+    writeFileSync(file, JSON.stringify(elite));
+    await page.setInputFiles('#import-file', file);
+    const text = await waitText(page, '#elite-result', /^imported, but it replays differently: /);
+    expect(text).toMatch(/total recorded 0\.00, replayed -?[\d,]+\.\d\d(;|$)/);
+    expect(text).not.toMatch(/\d\.\d{3,}/);
+    expect(JSON.parse(await page.inputValue('#elite-json'))).toEqual(elite);
+    await waitText(page, '#replay-caption', /^mudfish, generation 0, imported \(not from a run\): fitness/);
+    // a file that is not JSON says which file
+    const bad = join(mkdtempSync(join(tmpdir(), 'skelevo-studio-import-')), 'notes.json');
+    writeFileSync(bad, 'not json');
+    await page.setInputFiles('#import-file', bad);
+    await waitText(page, '#elite-result', /^import failed: notes\.json: not valid JSON: /);
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -23,6 +23,7 @@ import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
 import { checkRunRequest } from './run-request.js';
 import { HttpError } from './http-error.js';
 import { brief } from '../../brief.js';
+import { loadCanvas } from '../canvas.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
@@ -110,6 +111,12 @@ export async function startStudio(options = {}) {
   const simulations = await createSimulationPool({ engine, ...simulation });
   const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns });
   let origin = null;
+  // Asked once, by the first page: a page greys out what this server cannot do rather than fail after the click.
+  let canvas = null;
+  const capabilities = async () => {
+    canvas ??= loadCanvas().then(() => ({ available: true }), (e) => ({ available: false, reason: e.message }));
+    return { gif: await canvas };
+  };
 
   /**
    * A task on a simulation thread for this request; stopped if the client
@@ -128,6 +135,7 @@ export async function startStudio(options = {}) {
   }
 
   const api = {
+    'GET /api/capabilities': capabilities,
     'GET /api/presets': () => listPresets().map((name) => ({ name, skeleton: loadPreset(name).document })),
     'POST /api/validate': async (req) => {
       const body = await readBody(req);
