@@ -48,11 +48,12 @@ export function createFitnessChart(canvas, viewSelect) {
       const pad = Math.max(1, (hi - lo) * 0.08);
       y.min = lo - pad;
       y.max = hi + pad;
-      y.title.text = firstGoal === null ? 'fitness, zoomed' : `fitness from generation ${firstGoal}`;
+      // said along the x axis, which has the room: up the y axis of a 140 px chart the words were cut off
+      chart.options.scales.x.title.text = `generation · fitness zoomed on the elite${firstGoal === null ? '' : ` from generation ${firstGoal}`}`;
     } else {
       delete y.min;
       delete y.max;
-      y.title.text = 'fitness';
+      chart.options.scales.x.title.text = 'generation';
     }
     chart.update();
     canvas.setAttribute('aria-label', `fitness chart: ${describe()}`);

@@ -268,8 +268,20 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(await eliteSpan()).toBeLessThan(3);
     await page.selectOption('#chart-view', 'zoom');
     expect(await eliteSpan()).toBeGreaterThan(40);
-    expect(await page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).options.scales.y.title.text))
-      .toBe('fitness from generation 0');
+    expect(await page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).options.scales.x.title.text))
+      .toBe('generation · fitness zoomed on the elite from generation 0');
+    // at 800×600 the chart is 140 px high: each axis title fits along its axis, uncut
+    await page.setViewportSize({ width: 800, height: 600 });
+    await page.waitForFunction(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).height < 150);
+    const fits = await page.evaluate(() => {
+      const chart = /** @type {any} */ (window).Chart.getChart(document.getElementById('chart'));
+      chart.ctx.font = '12px system-ui, sans-serif';
+      return ['x', 'y'].map((k) => {
+        const s = chart.scales[k];
+        return { axis: k, text: chart.ctx.measureText(s.options.title.text).width, room: k === 'x' ? s.width : s.height };
+      });
+    });
+    for (const f of fits) expect(f.text, f.axis).toBeLessThanOrEqual(f.room);
     expect(errors).toEqual([]);
     await context.close();
   }, 120_000);
