@@ -37,6 +37,24 @@ describeWith(['chromium'], 'studio: a run opened from the list', () => {
     .map((k) => [k, /** @type {HTMLInputElement} */ (document.getElementById(k)).value])));
   const expected = { population: '4', generations: '1', seed: '9', controller: 'neural', selection: 'rank', task: 'climb', terrain: 'stairs', 'terrain-seed': '4' };
 
+  it('reaches start within 14 Tab stops however many runs are listed', async () => {
+    while ((await call(studio.port, '/api/runs')).json().runs.length < 6) {
+      const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { populationSize: 2, generations: 1 } } });
+      await studio.runs.get(r.json().id).done;
+    }
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.waitForFunction(() => document.querySelectorAll('#runs-body tr').length >= 6);
+    let stops = 0;
+    while (stops < 60 && !(await page.evaluate(() => document.activeElement?.id === 'start'))) {
+      await page.keyboard.press('Tab');
+      stops += 1;
+    }
+    // the editor's own controls come first (drawing is step 1), then start: the runs list's buttons after it
+    expect(stops).toBeLessThanOrEqual(14);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 60_000);
+
   it('shows the opened run\'s settings in the form and its creature in the editor, also after a reload', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     const consoleErrors = [];
