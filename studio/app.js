@@ -17,7 +17,12 @@ const studio = window.studio = { doc: null, valid: false, generations: [], repla
 renderRunOptions(document.getElementById('run-options-fields'));
 const presets = await api('/api/presets');
 let runs = null;
-const editor = createEditor({ presets, onChange: (doc, valid) => runs?.skeletonChanged(valid) });
+// the editor previews the ground the form's terrain asks for ("as drawn": the drawing's own)
+const field = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
+const ground = () => (field('terrain').value ? { kind: field('terrain').value, seed: Number(field('terrain-seed').value) } : null);
+const editor = createEditor({ presets, ground, onChange: (doc, valid) => runs?.skeletonChanged(valid) });
+for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('input', () => editor.redraw());
+for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('change', () => editor.redraw());
 const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getElementById('chart')), /** @type {HTMLSelectElement} */ (document.getElementById('chart-view')));
 chart.reset(null);
 const replay = createReplay();

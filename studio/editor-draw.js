@@ -5,10 +5,22 @@
 import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from '/studio/skeleton-doc.js';
-import { validateSkeleton, terrainFor } from '/lib/core.js';
+import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '/lib/core.js';
 
-/** The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0. */
-function groundOf(doc) {
+/**
+ * The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0.
+ * With `choice` (the run form's terrain), the ground the run will put it on, laid out as the server lays it (withTerrain).
+ */
+function groundOf(doc, choice) {
+  if (choice) {
+    try {
+      const model = withTerrain(validateSkeleton(doc), { kind: choice.kind, seed: SEEDED_KINDS.includes(choice.kind) ? choice.seed : undefined });
+      const t = terrainFor(model);
+      return t && { kind: t.kind, seed: t.seed, ground: t.ground, obstacles: t.obstacles };
+    } catch {
+      // not a skeleton yet, or a seed the form will refuse: the drawing's own ground, and the messages say why
+    }
+  }
   const kind = /** @type {any} */ (doc)?.world?.terrain?.kind;
   if (kind === undefined || kind === 'flat') return null;
   // a polyline is drawn from its points as they are, valid or not, so that a
@@ -62,10 +74,11 @@ function outline(ctx, view, b, colour, { dash = [], pad = 3 } = {}) {
  * @param {{ ctx: CanvasRenderingContext2D, width: number, height: number }} size
  * @param {ReturnType<typeof import('/studio/editor-view.js').createView>} view
  * @param {unknown} doc  any JSON value: what can be drawn of it is
- * @param {{ selected: number, bad: number, handles: boolean }} marks  bone indices (-1: none); handles: the draggable ends
+ * @param {{ selected: number, bad: number, handles: boolean, ground?: { kind: string, seed: number } | null }} marks  bone indices
+ *   (-1: none); handles: the draggable ends; ground: the terrain the run form asks for (null: the drawing's own)
  */
-export function drawEditor({ ctx, width: W, height: H }, view, doc, { selected, bad, handles }) {
-  const t = { ...poseOf(doc), terrain: groundOf(doc) };
+export function drawEditor({ ctx, width: W, height: H }, view, doc, { selected, bad, handles, ground = null }) {
+  const t = { ...poseOf(doc), terrain: groundOf(doc, ground) };
   drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
   const bones = isEditable(doc) ? /** @type {any} */ (doc).bones : [];
   if (selected >= 0 && hasEnds(bones[selected])) outline(ctx, view, bones[selected], SELECTED);

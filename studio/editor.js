@@ -24,9 +24,10 @@ const GRID = 0.05;
 const $ = (id) => document.getElementById(id);
 
 /**
- * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void }} o
+ * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
+ *   ground?: () => ({ kind: string, seed: number } | null) }} o  ground: the terrain the next run will put the creature on (null: its own)
  */
-export function createEditor({ presets, onChange = () => {} }) {
+export function createEditor({ presets, onChange = () => {}, ground = () => null }) {
   const canvas = /** @type {HTMLCanvasElement} */ ($('editor'));
   const stored = load('local', 'doc');
   let doc = stored !== undefined && stored !== null && typeof stored === 'object' ? stored : emptyDoc();
@@ -84,7 +85,7 @@ export function createEditor({ presets, onChange = () => {} }) {
   const fit = () => { fitView(poseOf(doc)); draw(); };
   const clientOf = (e) => [e.clientX, e.clientY];
   function draw(preview) {
-    drawEditor(size, view, preview ?? doc, { selected, bad: preview ? -1 : bad, handles: mode() === 'move' });
+    drawEditor(size, view, preview ?? doc, { selected, bad: preview ? -1 : bad, handles: mode() === 'move', ground: ground() });
   }
 
   // ---------- changes ----------
@@ -368,6 +369,8 @@ export function createEditor({ presets, onChange = () => {} }) {
   return {
     get doc() { return doc; },
     get valid() { return valid; },
+    /** Draws again: the ground the form asks for changed. */
+    redraw: () => draw(),
     /** Loads a skeleton from elsewhere (a run's creature). */
     load: (next, what) => replace(structuredClone(next), what),
   };

@@ -223,6 +223,33 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  it('previews in the editor the terrain the run form asks for, with its seed', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    const GROUND = hex('#c9b79c');
+    // ground above the drawing's own flat plane: the rows over y = 0
+    const above = async () => {
+      const [, y0] = await screenOf(page, [0, 0]);
+      const box = await page.locator('#editor').boundingBox();
+      return (await pixelsOf(page, '#editor', GROUND, { tolerance: 12, every: 2, region: [0, 0, box.width, y0 - box.y - 4] })).count;
+    };
+    expect(await above()).toBe(0);
+    await page.selectOption('#terrain', 'stairs');
+    const stairs = await above();
+    expect(stairs).toBeGreaterThan(200);
+    await page.fill('#terrain-seed', '7');
+    await page.selectOption('#terrain', 'hills');
+    const hills7 = await page.locator('#editor').screenshot();
+    await page.fill('#terrain-seed', '8');
+    expect((await page.locator('#editor').screenshot()).equals(hills7)).toBe(false);
+    // as drawn: the drawing's own ground again, and the drawing itself never changed
+    await page.selectOption('#terrain', '');
+    expect(await above()).toBe(0);
+    expect((await shownDoc(page)).world).toBeUndefined();
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('shows the default goal, lets it be dragged, zooms with the wheel, pans by dragging, and fits creature and goal', async () => {
     const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
     const box = await page.locator('#editor').boundingBox();
