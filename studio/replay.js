@@ -324,7 +324,8 @@ export function createReplay() {
       run = r;
       if (letGo) followOn();
       entries = entries.filter((e) => e.kind === 'import');
-      if (!shown || shown.entry.kind === 'run' || follow.checked) clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
+      // an import is the page's own and may stay; a run's elite or archive cell is of the run no longer shown
+      if (!shown || shown.entry.kind !== 'import' || follow.checked) clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
       else renderList(shown.entry.key);
     },
     /** Plays a cell of run `runId`'s archive (the run the page shows): the user picked it, so "follow the newest" lets go. */

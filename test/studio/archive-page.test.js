@@ -66,6 +66,14 @@ describeWith(['chromium', 'canvas'], 'studio: a MAP-Elites run and its archive',
     expect(replayed.fitness.total).toBe(best.elite.fitness.total);
     expect(await page.locator('#elites-list option:checked').textContent()).toMatch(new RegExp(`^archive cell ${best.index} `));
     expect(await page.isChecked('#follow')).toBe(false);
+    // follow the newest unticked by hand, a cell played, then another run: the old run's cell does not stay on screen
+    await page.check('#follow');
+    await page.uncheck('#follow');
+    await page.getByRole('button', { name: new RegExp(`^${name}`) }).click();
+    await waitText(page, '#replay-caption', new RegExp(`archive cell ${best.index} .* of run ${id}: fitness`));
+    const next = await run(page, { optimizer: 'ga', generations: 1 });
+    expect(await page.textContent('#replay-caption')).toBe(`pick an elite of run ${next} ("follow the newest" is off)`);
+    expect(await page.locator('#elites-list option:checked').textContent()).toBe('pick an elite');
     // a cell the archive does not have is a one-line 404
     const res = await fetch(`${studio.url}api/runs/${encodeURIComponent(id)}/cells/100000`);
     expect(res.status).toBe(404);
