@@ -137,7 +137,7 @@ export function createReplay() {
     if (!follow.checked) return; // unticked by the user already: it stays so
     follow.checked = false;
     letGo = true;
-    $('follow-note').textContent = `off while ${why} plays: tick it to go back to the newest`;
+    $('follow-note').textContent = `off: ${why} stays on screen`;
   }
   function followOn() {
     follow.checked = true;
@@ -145,7 +145,7 @@ export function createReplay() {
     $('follow-note').textContent = '';
   }
   list.onchange = () => {
-    followOff('the elite you picked');
+    followOff('your pick');
     const entry = entries.find((e) => e.key === list.value);
     if (entry) load(entry); else clear('pick an elite');
   };

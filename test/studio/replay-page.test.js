@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, waitText, fitnessIn } from './page.js';
+import { openPage, waitText, fitnessIn, VIEWPORTS } from './page.js';
 import { eliteOf } from './http.js';
 import { loadPreset } from '../../lib/node/presets.js';
 import { loadEngine } from '../../lib/node/engine-loader.js';
@@ -197,15 +197,19 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   });
 
   it('says when picking an elite lets go of "follow the newest", and follows the next run again', async () => {
-    const { page, errors, context } = await openPage(browser, studio);
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
     await page.selectOption('#preset', 'mudfish');
     await page.fill('#population', '4');
     const a = await run(page, { seed: 5, generations: 2 });
     await waitText(page, '#replay-caption', new RegExp(`of run ${a}: fitness`));
     // an older elite, picked from the list: following lets go, visibly
+    const replayTop = async () => (await page.locator('#replay').boundingBox()).y;
+    const top = await replayTop();
     await pick(page, await page.locator('#elites-list optgroup option').first().textContent());
     expect(await page.isChecked('#follow')).toBe(false);
-    expect(await page.textContent('#follow-note')).toMatch(/^off while the elite you picked plays/);
+    // the note takes what is left of the toolbar's line: the replay does not move down for it
+    expect(await replayTop()).toBe(top);
+    expect(await page.textContent('#follow-note')).toBe('off: your pick stays on screen');
     // the next run is followed: its newest elite plays, not run A's pick
     const b = await run(page, { seed: 6, generations: 2 });
     expect(await page.isChecked('#follow')).toBe(true);
@@ -217,7 +221,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     await page.click('#import');
     await waitText(page, '#elite-result', /^imported/);
     expect(await page.isChecked('#follow')).toBe(false);
-    expect(await page.textContent('#follow-note')).toMatch(/^off while the import plays/);
+    expect(await page.textContent('#follow-note')).toBe('off: the import stays on screen');
     const c = await run(page, { seed: 7, generations: 2 });
     expect(await page.isChecked('#follow')).toBe(true);
     await waitText(page, '#replay-caption', new RegExp(`of run ${c}: fitness`));
