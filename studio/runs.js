@@ -31,6 +31,14 @@ function setupOf(s) {
   return [c.optimizer, c.controller, ground, c.task !== 'distance' && c.task, c.fitness !== 'report' && c.fitness].filter(Boolean).join(' · ');
 }
 
+/** A skeleton document less its world.terrain (and a world left empty by that). */
+function withoutGround(d) {
+  if (d === null || typeof d !== 'object' || d.world === null || typeof d.world !== 'object' || !('terrain' in d.world)) return d;
+  const { terrain, ...world } = d.world;
+  const { world: _, ...rest } = d;
+  return Object.keys(world).length ? { ...rest, world } : rest;
+}
+
 /** The run's state as the list says it: "running: 12 of 40". */
 const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state}: ${s.generations} of ${s.planned ?? '?'}`);
 
@@ -116,7 +124,9 @@ export function createRuns({ editor, chart, replay, archive }) {
     } catch {
       return; // a run whose skeleton is unreadable opens all the same: its chart and replay need none
     }
-    if (shown?.id === s.id && JSON.stringify(doc) !== JSON.stringify(editor.doc)) editor.load(doc, `opened the creature of run ${s.id}`);
+    // the same creature on a ground the form's terrain now names is the drawing already: a reload of one's own run leaves it be
+    const kept = s.terrain && s.terrain.kind !== 'polyline' ? withoutGround : (d) => d;
+    if (shown?.id === s.id && JSON.stringify(kept(doc)) !== JSON.stringify(kept(editor.doc))) editor.load(doc, `opened the creature of run ${s.id}`);
   }
 
   /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. With `opened`, the form and editor take its settings. */

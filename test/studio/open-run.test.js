@@ -37,6 +37,24 @@ describeWith(['chromium'], 'studio: a run opened from the list', () => {
     .map((k) => [k, /** @type {HTMLInputElement} */ (document.getElementById(k)).value])));
   const expected = { population: '4', generations: '1', seed: '9', controller: 'neural', selection: 'rank', task: 'climb', terrain: 'stairs', 'terrain-seed': '4' };
 
+  it('leaves the drawing be on a reload of the page\'s own run on terrain: the form\'s terrain carries the ground', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '2');
+    await page.fill('#generations', '1');
+    await page.selectOption('#terrain', 'hills');
+    await page.click('#start');
+    const mine = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000)).split(':')[0];
+    await page.reload();
+    await page.waitForFunction(() => window.studio?.ready);
+    await waitText(page, '#replay-caption', new RegExp(`of run ${mine}: fitness`));
+    expect(await page.inputValue('#terrain')).toBe('hills');
+    expect((await shownDoc(page)).world).toBeUndefined();
+    expect(await page.textContent('#editor-message')).toBe('your drawing from last time (clear starts a new one)');
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 60_000);
+
   it('reaches start within 14 Tab stops however many runs are listed', async () => {
     while ((await call(studio.port, '/api/runs')).json().runs.length < 6) {
       const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { populationSize: 2, generations: 1 } } });
