@@ -58,7 +58,7 @@ export function validatorsSource() {
   // ajv's output is not written for the type checker: skip checking it, and
   // give each export the one type its callers need.
   const typed = inlineHelpers(standaloneCode(ajv, exports))
-    .replace(/^export const (\w+) = (\w+);$/gm, "/** @type {import('../schema-errors.js').Validator} */\nexport const $1 = $2;");
+    .replace(/^export const (\w+) = (\w+);$/gm, "/** @type {import('../support/schema-errors.js').Validator} */\nexport const $1 = $2;");
   return `// @ts-nocheck\n${header(`schemas/*.json with ajv ${version}`)}${typed}`;
 }
 

@@ -24,9 +24,10 @@ const GRID = 0.05;
 const $ = (id) => document.getElementById(id);
 
 /**
- * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void }} o
+ * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
+ *   ground?: () => ({ kind: string, seed: number } | null) }} o  ground: the terrain the next run will put the creature on (null: its own)
  */
-export function createEditor({ presets, onChange = () => {} }) {
+export function createEditor({ presets, onChange = () => {}, ground = () => null }) {
   const canvas = /** @type {HTMLCanvasElement} */ ($('editor'));
   const stored = load('local', 'doc');
   let doc = stored !== undefined && stored !== null && typeof stored === 'object' ? stored : emptyDoc();
@@ -38,6 +39,9 @@ export function createEditor({ presets, onChange = () => {} }) {
   let jsonError = null;
   let bad = -1;
   let valid = false;
+  // The width field shows the selected bone's width, but new bones take the
+  // width last set for them: selecting a fat bone must not make the next ones fat.
+  let newWidth = Number($('width').value) > 0 ? Number($('width').value) : 0.1;
   const size = autoSize(canvas, () => { if (view.auto) fit(); else draw(); });
   const view = createView(canvas, size, () => draw());
 
@@ -58,6 +62,12 @@ export function createEditor({ presets, onChange = () => {} }) {
         show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`, 'ok');
       } catch (e) {
         if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
+        // a torso alone is the next step of a drawing, not a mistake: say what to do, in the editor's words
+        if (e.path === 'bones' && isEditable(doc) && doc.bones.length === 1) {
+          show(false, `now draw a limb from the torso: start a drag on "${doc.bones[0].id}"`, 'hint');
+          $('validation-bone').textContent = '';
+          return;
+        }
         show(false, String(e), 'error');
         bad = boneOfPath(e.path);
         const b = isEditable(doc) ? doc.bones[bad] : undefined;
@@ -75,7 +85,7 @@ export function createEditor({ presets, onChange = () => {} }) {
   const fit = () => { fitView(poseOf(doc)); draw(); };
   const clientOf = (e) => [e.clientX, e.clientY];
   function draw(preview) {
-    drawEditor(size, view, preview ?? doc, { selected, bad: preview ? -1 : bad, handles: mode() === 'move' });
+    drawEditor(size, view, preview ?? doc, { selected, bad: preview ? -1 : bad, handles: mode() === 'move', ground: ground() });
   }
 
   // ---------- changes ----------
@@ -87,7 +97,7 @@ export function createEditor({ presets, onChange = () => {} }) {
     draw();
     const g = goalOf(doc);
     if (Number.isFinite(g)) $('goal').value = String(g);
-    if (selected >= 0 && Number.isFinite(doc.bones[selected].width)) $('width').value = String(doc.bones[selected].width);
+    $('width').value = String(selected >= 0 && Number.isFinite(doc.bones[selected].width) ? doc.bones[selected].width : newWidth);
     $('undo').disabled = history.length <= 1 && !jsonError;
     $('redo').disabled = future.length === 0;
     $('delete').disabled = selected < 0;
@@ -162,7 +172,7 @@ export function createEditor({ presets, onChange = () => {} }) {
     for (const [, , q] of ends(doc)) if (Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX) return [...q];
     return p.map((v) => Math.round(v / GRID) * GRID);
   }
-  const widthValue = () => { const w = Number($('width').value); return w > 0 ? w : 0.1; };
+  const widthValue = () => newWidth;
   const travelled = (e) => Math.hypot(e.clientX - drag.client[0], e.clientY - drag.client[1]);
 
   canvas.addEventListener('pointerdown', (e) => {
@@ -295,7 +305,10 @@ export function createEditor({ presets, onChange = () => {} }) {
     const w = Number($('width').value);
     $('width').setAttribute('aria-invalid', String(!(w > 0)));
     if (!(w > 0)) { message(`width: expected a number > 0 (m), found ${$('width').value || 'nothing'}`, 'error'); return; }
-    if (selected >= 0) { commit(setWidth(doc, selected, w)); message(`"${doc.bones[selected].id}" is ${w} m wide`); } else message(`new bones will be ${w} m wide`);
+    // in the draw tool the field is the pen's width too: the bone just drawn and the next ones
+    const pen = selected < 0 || mode() === 'draw';
+    if (pen) newWidth = w;
+    if (selected >= 0) { commit(setWidth(doc, selected, w)); message(`"${doc.bones[selected].id}" is ${w} m wide${pen ? ', as new bones will be' : ''}`); } else message(`new bones will be ${w} m wide`);
   };
   $('goal').onchange = () => {
     const g = Number($('goal').value);
@@ -305,8 +318,13 @@ export function createEditor({ presets, onChange = () => {} }) {
   };
   $('clear').onclick = () => replace(emptyDoc(Number.isFinite(goalOf(doc)) ? goalOf(doc) : 8), 'cleared');
   $('fit').onclick = () => fit();
-  for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => { message(); draw(); };
+  for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => {
+    message();
+    // back to drawing: the field goes back to the width new bones get, not the last selected bone's
+    if (mode() === 'draw' && selected >= 0) { selected = -1; refresh(); } else draw();
+  };
   $('json').addEventListener('input', () => {
+    message(); // what the last gesture said (a preset loaded, say) is not about this text
     let value;
     try {
       value = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('json')).value);
@@ -351,6 +369,8 @@ export function createEditor({ presets, onChange = () => {} }) {
   return {
     get doc() { return doc; },
     get valid() { return valid; },
+    /** Draws again: the ground the form asks for changed. */
+    redraw: () => draw(),
     /** Loads a skeleton from elsewhere (a run's creature). */
     load: (next, what) => replace(structuredClone(next), what),
   };

@@ -6,10 +6,11 @@
 import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames, createCamera } from '/lib/render/view.js';
-import { api, runPath } from '/studio/api.js';
+import { api, runPath, connection } from '/studio/api.js';
 import { autoSize } from '/studio/canvas-size.js';
 import { renderReplayTables } from '/studio/replay-tables.js';
 import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
+import { goalWords } from '/studio/goal-words.js';
 
 const FPS = 30;
 const HOLD_END = 0.5;
@@ -40,8 +41,8 @@ export function createReplay() {
 
   const plan = (t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
   const entryLabel = (e) => (e.kind === 'run'
-    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
-    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ' (goal)' : ''}`
+    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task).mark}` : ''}`
+    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task).mark}` : ''}`
       : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
   const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}`
     : e.kind === 'cell' ? `${e.name}, archive cell ${e.cell.index} (${e.cell.label}) of run ${e.runId}`
@@ -66,6 +67,8 @@ export function createReplay() {
 
   /** The one place the shown elite changes: list, caption, tables and canvas follow it. */
   function show(entry, reply) {
+    // what the last import, export or download said was about the elite that was on screen
+    if (shown?.entry !== entry && !state.gifRendering) result('');
     shown = entry && reply ? { entry, ...reply, plan: plan(reply.trajectory) } : null;
     clock = 0;
     const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
@@ -75,11 +78,29 @@ export function createReplay() {
     scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);
     scrub.value = '0';
     scrub.disabled = !shown;
-    for (const id of ['export', 'download-elite', 'download-gif']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown || (id === 'download-gif' && state.gifRendering);
+    buttons();
     window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
       terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
     drawNow();
   }
+  /** Export and the JSON download are the page's own; import and the GIF need the server. */
+  function buttons() {
+    for (const id of ['export', 'download-elite']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown;
+    /** @type {HTMLButtonElement} */ ($('download-gif')).disabled = !shown || state.gifRendering || !connection.up || gif?.available === false;
+    /** @type {HTMLButtonElement} */ ($('import')).disabled = !connection.up;
+    /** @type {HTMLInputElement} */ ($('import-file')).disabled = !connection.up;
+  }
+  connection.listeners.add(() => buttons());
+  /** what the server said of its GIF renderer: null until it has */
+  let gif = null;
+  api('/api/capabilities').then((c) => {
+    gif = c.gif;
+    if (!gif.available) {
+      $('gif-note').textContent = 'GIF: the server has no node-canvas';
+      $('download-gif').title = gif.reason;
+    }
+    buttons();
+  }, () => {}); // a server that does not answer is said by the banner
   function clear(text) {
     token += 1; // a reply on its way is for something no longer asked for
     placeholder = text;
@@ -107,12 +128,30 @@ export function createReplay() {
     }
   }
 
-  list.onchange = () => {
+  // "Follow the newest" lets go when the user picks an elite of their own
+  // (the next improvement must not take it away), and says so; a pick is
+  // about the run it was made in, so the next run shown is followed again.
+  // Only an untick by the user's own hand outlasts the run.
+  let letGo = false;
+  function followOff(why) {
+    if (!follow.checked) return; // unticked by the user already: it stays so
     follow.checked = false;
+    letGo = true;
+    $('follow-note').textContent = `off: ${why} stays on screen`;
+  }
+  function followOn() {
+    follow.checked = true;
+    letGo = false;
+    $('follow-note').textContent = '';
+  }
+  list.onchange = () => {
+    followOff('your pick');
     const entry = entries.find((e) => e.key === list.value);
     if (entry) load(entry); else clear('pick an elite');
   };
   follow.onchange = () => {
+    letGo = false;
+    $('follow-note').textContent = '';
     const newest = entries.filter((e) => e.kind === 'run').at(-1);
     if (follow.checked && newest && shown?.entry !== newest) load(newest, { auto: true });
   };
@@ -141,7 +180,9 @@ export function createReplay() {
     const now = t.steps[frame] * t.timeStep;
     // the simulation ends at the step the head crosses the goal line: the last frame is that moment
     const reached = frame === t.frameCount - 1 && headX >= t.goalX - 1e-4;
-    const where = reached ? `goal reached at ${end.toFixed(2)} s` : `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
+    // a climb or a jump is done elsewhere than at the goal line: the line is named as such
+    const line = goalWords(shown.elite?.config?.task).line ? 'goal' : 'goal line';
+    const where = reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
     return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
   }
   function drawPlaceholder() {
@@ -205,12 +246,24 @@ export function createReplay() {
     /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = JSON.stringify(shown.elite, null, 2);
     result(`the elite of ${belongs(shown.entry)} is in the box below`);
   };
-  $('import').onclick = async () => {
+  // The largest decimals two numbers differ at, from 2 on: "91,705.85" against "91,705.84", not 17 digits of each.
+  const apart = (a, b) => {
+    let d = 2;
+    while (d < 12 && a.toFixed(d) === b.toFixed(d)) d += 1;
+    const f = (v) => v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
+    return [f(a), f(b)];
+  };
+  const describeDifference = (d) => {
+    if (typeof d.recorded !== 'number' || typeof d.replayed !== 'number') return `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`;
+    const [r, p] = apart(d.recorded, d.replayed);
+    return `${d.term} recorded ${r}, replayed ${p}`;
+  };
+  async function importText(text, from = '') {
     let elite;
     try {
-      elite = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
+      elite = JSON.parse(text);
     } catch (err) {
-      result(`import failed: not valid JSON: ${err.message}`, 'error');
+      result(`import failed: ${from}not valid JSON: ${err.message}`, 'error');
       return;
     }
     result('replaying the import…');
@@ -219,14 +272,25 @@ export function createReplay() {
       imports += 1;
       const entry = { key: `import:${imports}`, kind: /** @type {const} */ ('import'), name: reply.name, generation: reply.generation ?? 0, fitness: reply.fitness, reply: { ...reply, elite } };
       entries.push(entry);
-      follow.checked = false; // the user asked to see this one: the next run elite must not take its place
+      followOff('the import');
       token += 1;
       show(entry, entry.reply);
       result(reply.matches ? 'imported: replays to its recorded fitness exactly'
-        : `imported, but it replays differently: ${reply.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ')}`, reply.matches ? 'ok' : 'error');
+        : `imported, but it replays differently: ${reply.differences.map(describeDifference).join('; ')}`, reply.matches ? 'ok' : 'error');
     } catch (err) {
-      result(`import failed: ${err.message}`, 'error');
+      result(`import failed: ${from}${err.message}`, 'error');
     }
+  }
+  $('import').onclick = () => importText(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
+  $('import-file').onchange = async (e) => {
+    const input = /** @type {HTMLInputElement} */ (e.target);
+    const f = input.files?.[0];
+    if (!f) return;
+    input.value = ''; // the same file can be imported again
+    const text = await f.text();
+    // the box shows what was imported, as after a paste
+    /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = text;
+    await importText(text, `${f.name}: `);
   };
   $('download-elite').onclick = () => { if (shown) download(jsonBlob(shown.elite), eliteFileName(names(), 'json')); };
   $('download-gif').onclick = async () => {
@@ -247,19 +311,21 @@ export function createReplay() {
       state.gifRendering = false;
       button.textContent = 'download GIF';
       button.removeAttribute('aria-busy');
-      button.disabled = !shown;
+      buttons();
     }
   };
 
   show(null, null);
   return {
     state,
-    /** The page now shows run `r` ({ id, creature }): the list offers its elites, and an elite of another run is no longer shown. */
+    /** The page now shows run `r` ({ id, creature, task }): the list offers its elites, and an elite of another run is no longer shown. */
     setRun(r) {
       if (run?.id === r?.id) return;
       run = r;
+      if (letGo) followOn();
       entries = entries.filter((e) => e.kind === 'import');
-      if (!shown || shown.entry.kind === 'run') clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
+      // an import is the page's own and may stay; a run's elite or archive cell is of the run no longer shown
+      if (!shown || shown.entry.kind !== 'import' || follow.checked) clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
       else renderList(shown.entry.key);
     },
     /** Plays a cell of run `runId`'s archive (the run the page shows): the user picked it, so "follow the newest" lets go. */
@@ -271,7 +337,7 @@ export function createReplay() {
         entry = { key, kind: /** @type {const} */ ('cell'), runId, name: run.creature, generation: 0, cell: { index: cell.index, label: cell.label }, fitness: { total: cell.fitness }, goalReached: cell.goalReached };
         entries.push(entry);
       }
-      follow.checked = false;
+      followOff(`archive cell ${cell.index}`);
       load(entry);
     },
     /** A run's improved elite (its `elite` event). */

@@ -3,9 +3,10 @@
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
-import { api, runPath } from '/studio/api.js';
+import { api, runPath, connection } from '/studio/api.js';
 import { load, save } from '/studio/storage.js';
-import { readRunOptions, showProblem, describeProblem } from '/studio/run-options.js';
+import { readRunOptions, showProblem, describeProblem, showRunOptions } from '/studio/run-options.js';
+import { goalWords } from '/studio/goal-words.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
@@ -20,6 +21,22 @@ function timeLeft(reports, planned) {
   const s = Math.round((recent.reduce((a, r) => a + (r.seconds ?? 0), 0) / recent.length) * left);
   const text = s < 1 ? 'under a second' : s < 60 ? `${s} s` : s < 3600 ? `${Math.floor(s / 60)} min ${s % 60} s` : `${Math.floor(s / 3600)} h ${Math.floor((s % 3600) / 60)} min`;
   return `about ${text} left`;
+}
+
+/** What tells runs of one creature apart in the list: "cmaes · neural · stairs 4 · climb". */
+function setupOf(s) {
+  if (!s.config) return '–';
+  const c = s.config;
+  const ground = s.terrain ? `${s.terrain.kind}${s.terrain.seed !== undefined ? ` ${s.terrain.seed}` : ''}` : '';
+  return [c.optimizer, c.controller, ground, c.task !== 'distance' && c.task, c.fitness !== 'report' && c.fitness].filter(Boolean).join(' · ');
+}
+
+/** A skeleton document less its world.terrain (and a world left empty by that). */
+function withoutGround(d) {
+  if (d === null || typeof d !== 'object' || d.world === null || typeof d.world !== 'object' || !('terrain' in d.world)) return d;
+  const { terrain, ...world } = d.world;
+  const { world: _, ...rest } = d;
+  return Object.keys(world).length ? { ...rest, world } : rest;
 }
 
 /** The run's state as the list says it: "running: 12 of 40". */
@@ -39,11 +56,16 @@ export function createRuns({ editor, chart, replay, archive }) {
     $('run-status').textContent = text ?? describe();
   }
   function describe() {
+    // what the page last heard is not news: without the server nothing moves on, and no time is left to count
+    if (!connection.up) {
+      const k = shown?.reports.length ?? 0;
+      return shown ? `${shown.id}: the studio server does not answer · last heard: ${shown.state}, generation ${k} of ${shown.planned}` : 'the studio server does not answer';
+    }
     if (!shown) return 'no run shown: draw or pick a creature, then start (or open a run from the list below)';
     const { id, reports, planned, state, firstGoal } = shown;
     const k = reports.length;
     const elite = reports.length ? ` · elite ${fmt(reports.at(-1).elite)}` : '';
-    const goal = firstGoal !== null ? ` · goal reached in generation ${firstGoal}` : '';
+    const goal = firstGoal !== null ? ` · ${goalWords(shown.task).done} in generation ${firstGoal}` : '';
     switch (state) {
       case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${elite}${goal} · ${timeLeft(reports, planned)}`;
       case 'paused': return `${id}: paused after generation ${k} of ${planned}${elite} · resume goes on`;
@@ -55,16 +77,18 @@ export function createRuns({ editor, chart, replay, archive }) {
   }
   function buttons() {
     const live = Boolean(shown && LIVE.has(shown.state));
+    const down = !connection.up;
     const start = /** @type {HTMLButtonElement} */ ($('start'));
-    start.disabled = starting || live;
-    start.title = live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
+    start.disabled = starting || live || down;
+    start.title = down ? 'the studio server does not answer' : live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
     $('start-another').hidden = !live;
-    /** @type {HTMLButtonElement} */ ($('start-another')).disabled = starting;
+    /** @type {HTMLButtonElement} */ ($('start-another')).disabled = starting || down;
     const pause = /** @type {HTMLButtonElement} */ ($('pause'));
     const canResume = shown?.state === 'paused' || (shown?.state === 'stopped' && shown.resumable);
-    pause.disabled = !(shown?.state === 'running' || canResume);
+    pause.disabled = down || !(shown?.state === 'running' || canResume);
     pause.textContent = canResume ? 'resume' : 'pause';
-    /** @type {HTMLButtonElement} */ ($('stop')).disabled = !live;
+    /** @type {HTMLButtonElement} */ ($('stop')).disabled = down || !live;
+    for (const b of /** @type {NodeListOf<HTMLButtonElement>} */ ($('runs-body').querySelectorAll('button'))) b.disabled = down;
   }
   const refresh = () => { status(); buttons(); };
 
@@ -87,23 +111,46 @@ export function createRuns({ editor, chart, replay, archive }) {
     refresh();
   }
 
-  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. */
-  async function show(id, summary) {
+  /**
+   * The form and the editor take the settings and the creature of run `s`,
+   * opened from the list or come back to on a reload: what they show is the
+   * run on screen, and start runs it again. (A run started here has them already.)
+   */
+  async function adopt(s) {
+    if (s.config) showRunOptions(s.config, s.terrain);
+    let doc;
+    try {
+      doc = await api(runPath(s.id, '/skeleton'));
+    } catch {
+      return; // a run whose skeleton is unreadable opens all the same: its chart and replay need none
+    }
+    // the same creature on a ground the form's terrain now names is the drawing already: a reload of one's own run leaves it be
+    const kept = s.terrain && s.terrain.kind !== 'polyline' ? withoutGround : (d) => d;
+    if (shown?.id === s.id && JSON.stringify(kept(doc)) !== JSON.stringify(kept(editor.doc))) editor.load(doc, `opened the creature of run ${s.id}`);
+  }
+
+  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. With `opened`, the form and editor take its settings. */
+  async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
-    shown = { id: s.id, creature: s.creature, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
+    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
     const mine = shown;
     save('session', 'run', s.id);
     window.studio.run = { id: s.id };
     window.studio.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
-    replay.setRun({ id: s.id, creature: s.creature ?? 'creature' });
-    if (LIVE.has(s.state)) archive.hide(); else archive.show(s.id);
+    replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task });
+    // only MAP-Elites runs have an archive: asking of any other run is a 404 in the console
+    const hasArchive = s.config?.optimizer === 'map-elites';
+    if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id, s.config?.task);
     refresh();
     markShown();
+    if (opened) adopt(s);
     if (s.state === 'unreadable') return;
     const source = new EventSource(runPath(s.id, '/events'));
     mine.source = source;
+    // a stream that breaks may be the server gone: ask at once rather than at the next listing
+    source.addEventListener('error', () => { if (shown === mine && connection.up) refreshList(); });
     const on = (type, f) => source.addEventListener(type, (e) => { if (shown === mine) f(JSON.parse(/** @type {MessageEvent} */ (e).data)); });
     on('generation', (g) => {
       if (mine.reports.length && g.generation <= mine.reports.at(-1).generation) return; // already had it
@@ -115,7 +162,7 @@ export function createRuns({ editor, chart, replay, archive }) {
     });
     on('elite', (e) => replay.addElite(mine.id, e));
     on('state', (d) => { mine.state = d.state; refresh(); });
-    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); archive.show(mine.id); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id, mine.task); });
     on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
   }
 
@@ -191,11 +238,12 @@ export function createRuns({ editor, chart, replay, archive }) {
       if (!tr) {
         tr = document.createElement('tr');
         tr.dataset.id = s.id;
-        for (let c = 0; c < 5; c++) tr.append(document.createElement(c === 1 ? 'th' : 'td'));
+        for (let c = 0; c < 6; c++) tr.append(document.createElement(c === 1 ? 'th' : 'td'));
         tr.children[1].setAttribute('scope', 'row');
         rows.set(s.id, tr);
       }
-      const [creature, run, state, best, actions] = tr.children;
+      const [creature, run, state, best, setup, actions] = tr.children;
+      setup.textContent = setupOf(s);
       creature.textContent = s.creature ?? '?';
       run.textContent = s.id;
       state.textContent = progress(s);
@@ -213,6 +261,7 @@ export function createRuns({ editor, chart, replay, archive }) {
           return b;
         }));
       }
+      for (const b of actions.querySelectorAll('button')) /** @type {HTMLButtonElement} */ (b).disabled = false;
       if (body.children[i] !== tr) body.insertBefore(tr, body.children[i] ?? null);
     });
     for (const [id, tr] of rows) if (!seen.has(id)) { tr.remove(); rows.delete(id); }
@@ -225,8 +274,8 @@ export function createRuns({ editor, chart, replay, archive }) {
     const id = b.closest('tr').dataset.id;
     const act = b.dataset.action;
     try {
-      if (act === 'open') await show(id);
-      else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s); }
+      if (act === 'open') await show(id, undefined, { opened: true });
+      else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s, { opened: shown?.id !== id }); }
       else if (act === 'pause') await api(runPath(id, '/pause'), {});
       else if (act === 'stop') await api(runPath(id, '/stop'), {});
       else if (act === 'delete') {
@@ -241,15 +290,24 @@ export function createRuns({ editor, chart, replay, archive }) {
   });
   setInterval(() => { if (!document.hidden) refreshList(); }, LIST_EVERY_MS);
 
+  // The server gone: said over the page, every control that needs it off, until a request is answered again.
+  connection.listeners.add((up) => {
+    const banner = $('server-down');
+    banner.hidden = up;
+    banner.textContent = up ? '' : `The studio server does not answer (was \`skelevo studio\` stopped?): nothing can be started, paused or stopped until it is back. This page asks again every ${LIST_EVERY_MS / 1000} s.`;
+    refresh();
+    if (up) refreshList();
+  });
+
   refresh();
   return {
-    /** The editor's document changed: a start refused for its skeleton may no longer be. */
-    skeletonChanged(valid) { if (valid && $('start-error').textContent.startsWith('the skeleton')) startError(); },
+    /** The editor's document changed: why a start was refused for its skeleton is no longer what the validation says. */
+    skeletonChanged() { if ($('start-error').textContent.startsWith('the skeleton')) startError(); },
     async init() {
       await refreshList();
       const id = load('session', 'run');
       if (typeof id === 'string') {
-        try { await show(id); } catch { forget(); }
+        try { await show(id, undefined, { opened: true }); } catch { forget(); }
       }
     },
     get shown() { return shown; },

@@ -137,6 +137,119 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  it('says to draw a limb after the torso, and drops a message once it is stale: a refused start, a preset beside a JSON error, an import once another elite plays', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.click('#start');
+    await waitText(page, '#start-error', 'the skeleton is not valid yet: draw a torso to start');
+    await drag(page, [0, 0.6], [1, 0.6]);
+    await waitText(page, '#validation', 'now draw a limb from the torso: start a drag on "torso"');
+    expect(await page.textContent('#validation-bone')).toBe('');
+    expect(await page.textContent('#start-error')).toBe('');
+    // the preset's message does not stay beside the parse error of what was typed after it
+    await page.selectOption('#preset', 'mudfish');
+    await waitText(page, '#editor-message', /^loaded the mudfish preset/);
+    await page.fill('#json', '{"version": 1, "bones": [');
+    await waitText(page, '#validation', /^the JSON does not parse: /);
+    expect(await page.textContent('#editor-message')).toBe('');
+    await page.click('#undo');
+    // an import's result is about the import: once a run's elite plays instead, it goes
+    await page.fill('#population', '4');
+    await page.fill('#generations', '1');
+    await page.click('#start');
+    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000);
+    await waitText(page, '#replay-caption', /of run mudfish-[\w-]+: fitness/);
+    await page.click('#export');
+    await page.click('#import');
+    await waitText(page, '#elite-result', 'imported: replays to its recorded fitness exactly');
+    await page.fill('#seed', '2');
+    await page.click('#start');
+    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000);
+    await waitText(page, '#replay-caption', /of run mudfish-[\w-]+: fitness/);
+    expect(await page.textContent('#elite-result')).toBe('');
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+
+  it('carries the bones jointed to an end dragged in the move tool, so that the skeleton stays valid', async () => {
+    const { page, errors, context } = await withCreature();
+    await drag(page, [1, 0.05], [1.2, 0.05]); // a foot on the second leg's end
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    await page.click('input[value=move]');
+    // the torso's end, up and out: both legs' joints keep their place along it, and the foot comes along
+    await drag(page, [1, 0.6], [1.2, 0.9]);
+    const bones = (await shownDoc(page)).bones;
+    expect(bones.map((b) => [b.id, b.from, b.to])).toEqual([
+      ['torso', [0, 0.6], [1.2, 0.9]],
+      ['bone1', [0.24, 0.66], [0.04, 0.11]],
+      ['bone2', [0.96, 0.84], [1.16, 0.29]],
+      ['bone3', [1.16, 0.29], [1.36, 0.29]],
+    ]);
+    await waitText(page, '#validation', 'valid: 4 bones, 3 joints');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  for (const viewport of [VIEWPORTS.laptop, VIEWPORTS.small]) {
+    it(`keeps the canvas where it is under the pointer as the preset menu's name changes (${viewport.width}×${viewport.height})`, async () => {
+      const { page, errors, context } = await openPage(browser, studio, viewport);
+      const top = async () => (await page.locator('#editor').boundingBox()).y;
+      const before = await top();
+      await drag(page, [0, 0.6], [1, 0.6]);
+      expect(await page.locator('#preset option:checked').textContent()).toBe('my-creature (your own)');
+      expect(await top()).toBe(before);
+      await page.selectOption('#preset', 'strider');
+      expect(await top()).toBe(before);
+      expect(errors).toEqual([]);
+      await context.close();
+    });
+  }
+
+  it('gives new bones the width set for them, not the width of the last bone selected', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'spider');
+    await page.click('input[value=select]');
+    const [x, y] = await screenOf(page, [0, 1]); // the torso, 0.2 m wide
+    await page.mouse.click(x, y);
+    expect(await page.inputValue('#width')).toBe('0.2');
+    await page.fill('#width', '0.3');
+    await page.press('#width', 'Enter');
+    expect((await shownDoc(page)).bones[0].width).toBe(0.3);
+    // back to drawing: the field says what new bones get, and they get it
+    await page.click('input[value=draw]');
+    expect(await page.inputValue('#width')).toBe('0.1');
+    await drag(page, [0, 1.1], [0.4, 1.3]);
+    expect((await shownDoc(page)).bones.at(-1).width).toBe(0.1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('previews in the editor the terrain the run form asks for, with its seed', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    const GROUND = hex('#c9b79c');
+    // ground above the drawing's own flat plane: the rows over y = 0
+    const above = async () => {
+      const [, y0] = await screenOf(page, [0, 0]);
+      const box = await page.locator('#editor').boundingBox();
+      return (await pixelsOf(page, '#editor', GROUND, { tolerance: 12, every: 2, region: [0, 0, box.width, y0 - box.y - 4] })).count;
+    };
+    expect(await above()).toBe(0);
+    await page.selectOption('#terrain', 'stairs');
+    const stairs = await above();
+    expect(stairs).toBeGreaterThan(200);
+    await page.fill('#terrain-seed', '7');
+    await page.selectOption('#terrain', 'hills');
+    const hills7 = await page.locator('#editor').screenshot();
+    await page.fill('#terrain-seed', '8');
+    expect((await page.locator('#editor').screenshot()).equals(hills7)).toBe(false);
+    // as drawn: the drawing's own ground again, and the drawing itself never changed
+    await page.selectOption('#terrain', '');
+    expect(await above()).toBe(0);
+    expect((await shownDoc(page)).world).toBeUndefined();
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('shows the default goal, lets it be dragged, zooms with the wheel, pans by dragging, and fits creature and goal', async () => {
     const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
     const box = await page.locator('#editor').boundingBox();

@@ -5,13 +5,16 @@
 // the time and where the goal is; the terms say their units; the chart has a
 // view in which gains after the goal show.
 import { it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, waitText, fitnessIn } from './page.js';
+import { openPage, waitText, fitnessIn, VIEWPORTS } from './page.js';
+import { eliteOf } from './http.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 
 describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   let studio;
@@ -59,7 +62,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(terms).toEqual(['progress', 'survival', 'finish', 'tilt', 'energy', 'total']);
     const gait = Object.fromEntries((await page.locator('#gait tbody tr').evaluateAll((rows) => rows.map((r) => [r.children[0].textContent, r.children[1].textContent]))));
     const replay = await page.evaluate(() => window.studio.replay.gait);
-    expect(gait.upright).toBe(`${Math.round(replay.upright * 100)}%`);
+    expect(gait.upright).toBe(replay.maxTilt > 90 ? 'tipped over' : `${Math.round(replay.upright * 100)}%`);
     expect(gait['max tilt']).toBe(`${Math.round(replay.maxTilt)}°`);
     expect(gait.speed).toMatch(/^-?[\d.]+ m\/s$/);
     expect(Object.keys(gait)).toEqual(['upright', 'max tilt', 'speed', 'steps to goal', 'cost of transport', 'period', 'duty factors']);
@@ -79,6 +82,13 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(await page.evaluate(() => window.studio.replay.terrain)).toEqual({ kind: 'stairs', seed: 4 });
     const terms = await page.locator('#terms tbody tr > :first-child').allTextContents();
     expect(terms).toEqual(['distance', 'backtrack', 'head contact', 'time', 'climb', 'total']);
+    // a climb is done at the top of the stairs: what the head's distance measures is named the goal line, everywhere
+    const gaitRows = await page.locator('#gait tbody tr > :first-child').allTextContents();
+    expect(gaitRows).toContain('steps to the goal line');
+    expect(gaitRows).not.toContain('steps to goal');
+    expect(await page.textContent('#replay-time')).toMatch(/ · (to goal line [\d.]+ m|goal line reached at [\d.]+ s)$/);
+    expect(await page.textContent('#run-status')).not.toMatch(/goal reached/);
+    for (const label of await page.locator('#elites-list option').allTextContents()) expect(label).not.toMatch(/\(goal\)/);
     // the form's name for a bad seed, checked in the page
     await page.fill('#terrain-seed', '-1');
     await page.click('#start');
@@ -147,6 +157,79 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     await context.close();
   }, 180_000);
 
+  it('calls a creature that tipped over not upright, however high its head, and names the goal line apart from a climb\'s goal', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    // the page's own module, in the page (the string keeps vitest from rewriting its import)
+    await page.evaluate("import('/studio/replay-tables.js').then((m) => { window.tables = m; })");
+    const rows = await page.evaluate(() => {
+      const { renderReplayTables } = /** @type {any} */ (window).tables;
+      const box = document.createElement('div');
+      const gait = { upright: 1, maxTilt: 95, speed: 0.2, stepsToGoal: null, costOfTransport: null, dutyFactors: {}, period: null };
+      renderReplayTables(box, { fitness: { total: 1 }, gait, elite: { config: { task: 'climb' } } }, 'x');
+      return Object.fromEntries([...box.querySelectorAll('#gait tbody tr')].map((tr) => [tr.children[0].textContent, [tr.children[1].textContent, tr.children[2].textContent]]));
+    });
+    expect(rows.upright).toEqual(['tipped over', 'its torso turned past 90° (its head was at 60% of its starting height or more on 100% of steps)']);
+    expect(rows['max tilt'][0]).toBe('95°');
+    expect(rows['steps to the goal line']).toEqual(['not crossed', "when the head crossed the goal line, which is not the climb task's goal (the top of the stairs)"]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('imports an elite from a file, and says how a mismatched one differs in rounded numbers', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    // an elite whose recorded terms are all 0: its replay differs in every one that moved
+    const elite = eliteOf(loadPreset('mudfish').document, {}, await loadEngine('box2d-wasm'));
+    const file = join(mkdtempSync(join(tmpdir(), 'skelevo-studio-import-')), 'mudfish-elite.json');
+    writeFileSync(file, JSON.stringify(elite));
+    await page.setInputFiles('#import-file', file);
+    const text = await waitText(page, '#elite-result', /^imported, but it replays differently: /);
+    expect(text).toMatch(/total recorded 0\.00, replayed -?[\d,]+\.\d\d(;|$)/);
+    expect(text).not.toMatch(/\d\.\d{3,}/);
+    expect(JSON.parse(await page.inputValue('#elite-json'))).toEqual(elite);
+    await waitText(page, '#replay-caption', /^mudfish, generation 0, imported \(not from a run\): fitness/);
+    // a file that is not JSON says which file
+    const bad = join(mkdtempSync(join(tmpdir(), 'skelevo-studio-import-')), 'notes.json');
+    writeFileSync(bad, 'not json');
+    await page.setInputFiles('#import-file', bad);
+    await waitText(page, '#elite-result', /^import failed: notes\.json: not valid JSON: /);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('says when picking an elite lets go of "follow the newest", and follows the next run again', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '4');
+    const a = await run(page, { seed: 5, generations: 2 });
+    await waitText(page, '#replay-caption', new RegExp(`of run ${a}: fitness`));
+    // an older elite, picked from the list: following lets go, visibly
+    const replayTop = async () => (await page.locator('#replay').boundingBox()).y;
+    const top = await replayTop();
+    await pick(page, await page.locator('#elites-list optgroup option').first().textContent());
+    expect(await page.isChecked('#follow')).toBe(false);
+    // the note takes what is left of the toolbar's line: the replay does not move down for it
+    expect(await replayTop()).toBe(top);
+    expect(await page.textContent('#follow-note')).toBe('off: your pick stays on screen');
+    // the next run is followed: its newest elite plays, not run A's pick
+    const b = await run(page, { seed: 6, generations: 2 });
+    expect(await page.isChecked('#follow')).toBe(true);
+    expect(await page.textContent('#follow-note')).toBe('');
+    const newestB = await page.locator('#elites-list optgroup option').last().textContent();
+    await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation ${/generation (\d+)/.exec(newestB)[1]} of run ${b}: fitness`));
+    // an import lets go too, and the next run takes over from it
+    await page.click('#export');
+    await page.click('#import');
+    await waitText(page, '#elite-result', /^imported/);
+    expect(await page.isChecked('#follow')).toBe(false);
+    expect(await page.textContent('#follow-note')).toBe('off: the import stays on screen');
+    const c = await run(page, { seed: 7, generations: 2 });
+    expect(await page.isChecked('#follow')).toBe(true);
+    await waitText(page, '#replay-caption', new RegExp(`of run ${c}: fitness`));
+    expect(await page.locator('#elites-list optgroup').first().getAttribute('label')).toBe(`run ${c}`);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+
   it('labels the scrub bar with the time and the goal, ending at the moment the goal is reached; the terms say their units; the chart zooms on the elite', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');
@@ -189,8 +272,20 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(await eliteSpan()).toBeLessThan(3);
     await page.selectOption('#chart-view', 'zoom');
     expect(await eliteSpan()).toBeGreaterThan(40);
-    expect(await page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).options.scales.y.title.text))
-      .toBe('fitness from generation 0');
+    expect(await page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).options.scales.x.title.text))
+      .toBe('generation · fitness zoomed on the elite from generation 0');
+    // at 800×600 the chart is 140 px high: each axis title fits along its axis, uncut
+    await page.setViewportSize({ width: 800, height: 600 });
+    await page.waitForFunction(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).height < 150);
+    const fits = await page.evaluate(() => {
+      const chart = /** @type {any} */ (window).Chart.getChart(document.getElementById('chart'));
+      chart.ctx.font = '12px system-ui, sans-serif';
+      return ['x', 'y'].map((k) => {
+        const s = chart.scales[k];
+        return { axis: k, text: chart.ctx.measureText(s.options.title.text).width, room: k === 'x' ? s.width : s.height };
+      });
+    });
+    for (const f of fits) expect(f.text, f.axis).toBeLessThanOrEqual(f.room);
     expect(errors).toEqual([]);
     await context.close();
   }, 120_000);

@@ -23,6 +23,7 @@ import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
 import { checkRunRequest } from './run-request.js';
 import { HttpError } from './http-error.js';
 import { brief } from '../../support/brief.js';
+import { loadCanvas } from '../render/canvas.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
@@ -113,6 +114,12 @@ export async function startStudio(options = {}) {
   const simulations = await createSimulationPool({ engine, ...simulation });
   const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns });
   let origin = null;
+  // Asked once, by the first page: a page greys out what this server cannot do rather than fail after the click.
+  let canvas = null;
+  const capabilities = async () => {
+    canvas ??= loadCanvas().then(() => ({ available: true }), (e) => ({ available: false, reason: e.message }));
+    return { gif: await canvas };
+  };
 
   /**
    * A task on a simulation thread for this request; stopped if the client
@@ -131,6 +138,7 @@ export async function startStudio(options = {}) {
   }
 
   const api = {
+    'GET /api/capabilities': capabilities,
     'GET /api/presets': () => listPresets().map((name) => ({ name, skeleton: loadPreset(name).document })),
     'POST /api/validate': async (req) => {
       const body = await readBody(req);
@@ -181,6 +189,7 @@ export async function startStudio(options = {}) {
       const id = decodeId(m[1]);
       const [, , action, n] = m;
       if (req.method === 'GET' && action === undefined) return sendJson(res, 200, runs.summary(id));
+      if (req.method === 'GET' && action === 'skeleton' && n === undefined) return sendJson(res, 200, runs.skeleton(id));
       if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
       if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
