@@ -21,6 +21,8 @@ export { createGeneSpace } from './optimizers/gene-space.js';
 export { createBoundTransform } from './optimizers/bound-transform.js';
 export { createController } from './controllers/open-loop/controller.js';
 export { CONTROLLERS, CONTROLLER_NAMES, DEFAULT_CONTROLLER, controllerGenes, controllerSpec, createControllerFor, validateControllerChromosome } from './controllers/index.js';
+export { BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, BODY_MEASURES, bodyPlan, bodySpec, bodySizes, drawnBodyValues } from './creature/body.js';
+export { chromosomeGenes, validateRunChromosome, splitChromosome } from './run/genes.js';
 export { randomGenes, validateGenes } from './controllers/genes.js';
 export { drawPerturbations, PERTURBATION_DEFAULTS } from './simulation/perturbation.js';
 export { measureRobustness, disturbedReplay, walks, WALK } from './run/robustness.js';

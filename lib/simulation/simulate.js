@@ -16,6 +16,7 @@ import { gaitMetrics } from '../gait/metrics.js';
 import { gaitDescriptor } from '../gait/descriptors.js';
 import { refuseUnknown } from '../support/options.js';
 import { naturalTime } from '../controllers/scale.js';
+import { bodyPlan, BODY_MEASURES } from '../creature/body.js';
 
 /**
  * @typedef {object} SimulationOptions
@@ -40,6 +41,8 @@ import { naturalTime } from '../controllers/scale.js';
  * @property {import('../controllers/index.js').ControllerSpec} [controller]  what drives the joints (absent: the report's open loop)
  * @property {import('./perturbation.js').Perturbation} [perturbation]  disturb this trial
  * @property {{ trials: number, seed: number }} [perturbTrain]  score the worst of this many disturbed trials
+ * @property {import('../creature/body.js').BodySpec} [body]  an evolving body: the chromosome ends with its genes
+ *   (lib/creature/body.js), and the creature simulated is the body they describe, built from the drawn one
  */
 
 export const SIMULATION_DEFAULTS = Object.freeze({
@@ -54,7 +57,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'fitnessSettings', 'jointSpeed', 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'fitnessSettings', 'jointSpeed', 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain', 'body']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -154,6 +157,7 @@ export function buildCreature(world, model, limits, torques, frictionScale = 1, 
  */
 export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
+  if (options.body) return simulateEvolvedBody(engine, model, chromosome, options);
   if (options.perturbTrain?.trials > 0) return worstTrial(engine, model, chromosome, options);
   const o = { ...SIMULATION_DEFAULTS, ...options };
   // Weights the caller left out (a task's terms, say) are the profile's own.
@@ -180,6 +184,29 @@ export function simulate(engine, model, chromosome, options = {}) {
   if (runs[0].trajectory) result.trajectory = runs[0].trajectory;
   if (runs[0].gait) result.gait = runs[0].gait;
   if (runs[0].descriptor) result.descriptor = runs[0].descriptor;
+  return result;
+}
+
+/**
+ * Simulates the body a chromosome's body genes describe, driven by its
+ * controller genes, exactly as if that body had been drawn: what follows the
+ * creature's size and mass (motor torques, speed caps, the natural time, the
+ * profile's scales) follows the evolved body's. Its body measures, if the
+ * descriptor names any, are filled in here, where both bodies are known.
+ * @param {import('./physics-adapter.js').Engine} engine
+ * @param {import('../creature/skeleton.js').SkeletonModel} drawn
+ * @param {ArrayLike<number>} chromosome
+ * @param {Partial<SimulationOptions>} options  with body
+ * @returns {SimulationResult}
+ */
+function simulateEvolvedBody(engine, drawn, chromosome, { body, ...rest }) {
+  const plan = bodyPlan(drawn, body);
+  const n = chromosome.length - plan.genes.length;
+  const evolved = plan.model(Array.prototype.slice.call(chromosome, n));
+  const result = simulate(engine, evolved, Array.prototype.slice.call(chromosome, 0, n), rest);
+  if (result.descriptor) {
+    result.descriptor = result.descriptor.map((v, k) => (Object.hasOwn(BODY_MEASURES, rest.descriptor[k]) ? BODY_MEASURES[rest.descriptor[k]].measure(evolved, drawn) : v));
+  }
   return result;
 }
 
