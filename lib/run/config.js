@@ -12,6 +12,7 @@ import { GAIT_MEASURES } from '../gait/descriptors.js';
 import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
+import { BODY_MODES, MAX_BODY_RANGE, DEFAULT_BODY_RANGE, BODY_MEASURES, bodySpec } from '../creature/body.js';
 
 /** The optimizers a run can use (lib/optimizers/index.js registers them; a test checks the two lists agree). */
 const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
@@ -54,6 +55,10 @@ const OPTIMIZER_NAMES = Object.freeze(['ga', 'cmaes', 'map-elites']);
  *   locomotion; lib/fitness/locomotion.js)
  * @property {number} [perturbTrain]  score each individual by the worst of this many disturbed trials
  *   (lib/simulation/perturbation.js); absent or 0: one undisturbed trial, the report's
+ * @property {'fixed' | 'proportions' | 'symmetric-proportions'} [body]  whether the body evolves with the
+ *   controller (lib/creature/body.js, docs/morphology.md); absent: 'fixed', the drawn body
+ * @property {number} [bodyRange]  how far an evolving body's sizes may stray from the drawn ones, as a share
+ *   (0.5: ±50%; filled in when the body evolves)
  */
 
 /** @type {Readonly<RunConfig>} */
@@ -109,6 +114,8 @@ const RULES = {
   neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   perturbTrain: integerIn(0, LIB.perturbTrain),
   locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  body: oneOf(BODY_MODES),
+  bodyRange: numberIn(0, MAX_BODY_RANGE, { openMin: true }),
 };
 
 /**
@@ -153,6 +160,7 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
     }
   }
   resolveControllerConfig(config, options, { file });
+  resolveBodyConfig(config, { file });
   // A profile's own budget, for a run that sets no limit of its own.
   if (profile.budget && options.evaluations === undefined && options.generations === undefined) config.evaluations = profile.budget;
   // A budget given alone is the only limit: no generation evaluates fewer
@@ -194,6 +202,31 @@ function resolveProfileSettings(config, options, profile, { file }) {
   }
 }
 
+/**
+ * Fills in an evolving body's range (so the run records it) and refuses
+ * what only an evolving body has on a run whose body is the drawn one, and
+ * what an evolving body would make mean something else.
+ * @param {Record<string, any>} config  changed in place
+ * @param {{ file?: string }} where
+ */
+function resolveBodyConfig(config, { file }) {
+  const evolving = (config.body ?? 'fixed') !== 'fixed';
+  if (evolving) config.bodyRange ??= DEFAULT_BODY_RANGE;
+  else if (config.bodyRange !== undefined) {
+    throw new ConfigError('a body range is for a body that evolves: set body to "proportions" or "symmetric-proportions"', { path: 'bodyRange', file });
+  }
+  const names = config.mapElites?.descriptor?.names;
+  if (!Array.isArray(names)) return;
+  const body = names.find((n) => Object.hasOwn(BODY_MEASURES, n));
+  if (body && !evolving) {
+    throw new ConfigError(`the "${body}" measure describes an evolving body, and this run's body is the drawn one: set body to "proportions" or "symmetric-proportions"`, { path: 'mapElites.descriptor.names', file });
+  }
+  // "drive" reads a chromosome of open-loop genes only
+  if (evolving && names.includes('drive')) {
+    throw new ConfigError('the "drive" measure reads open-loop genes only, and this run\'s chromosome also holds body genes: name other measures', { path: 'mapElites.descriptor.names', file });
+  }
+}
+
 /** The simulation options a config implies (the report's controller, one undisturbed trial, the distance task and one terrain sample add none). */
 export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
@@ -206,8 +239,10 @@ export function simulationOptions(config) {
   // MAP-Elites places individuals by behaviour measured where they are
   // simulated: the names travel with the simulation settings to every worker.
   const names = config.optimizer === 'map-elites' ? config.mapElites?.descriptor?.names : undefined;
-  if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n))) sim.descriptor = [...names];
+  if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n) || Object.hasOwn(BODY_MEASURES, n))) sim.descriptor = [...names];
   if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
+  const body = bodySpec(config);
+  if (body) sim.body = body;
   if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
   const settingsKey = typeof config.fitness === 'string' ? PROFILES[config.fitness]?.settings?.key : undefined;
   if (settingsKey) sim.fitnessSettings = config[settingsKey];

@@ -10,7 +10,7 @@ import { ConfigError, EngineError } from '../support/errors.js';
 import { simulate } from '../simulation/simulate.js';
 import { checkRunGround } from '../fitness/tasks.js';
 import { checkRunLimits } from '../support/limit-checks.js';
-import { controllerGenes, controllerSpec } from '../controllers/index.js';
+import { chromosomeGenes } from './genes.js';
 import { resolveProfile } from '../fitness/index.js';
 import { walkVerdict } from '../gait/walk.js';
 import { gravityOf } from '../controllers/scale.js';
@@ -151,7 +151,7 @@ export async function* evolveGenerations(evolveOptions) {
   checkRunLimits(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
-    config, jointCount: model.joints.length, eigen, genes: controllerGenes(model, controllerSpec(config)),
+    config, jointCount: model.joints.length, eigen, genes: chromosomeGenes(model, sim),
     random: resume ? fromState(resume.random) : createRandom(config.seed),
     state: resume,
   });

@@ -5,7 +5,9 @@
 // and each refusal is one line naming the field, the bound and whose it is.
 import { LIBRARY_LIMITS, LIMITS, whose, shown } from './limits.js';
 import { ConfigError } from './errors.js';
-import { controllerGenes, controllerSpec } from '../controllers/index.js';
+import { controllerSpec } from '../controllers/index.js';
+import { chromosomeGenes } from '../run/genes.js';
+import { bodySpec } from '../creature/body.js';
 
 /** @typedef {import('./limits.js').Limits} Limits */
 
@@ -180,7 +182,7 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
       + '(a simulation records every body at every step)', 'maxSteps');
   }
   if (!run) return;
-  const genes = controllerGenes(model, controllerSpec(config)).length;
+  const genes = chromosomeGenes(model, { controller: controllerSpec(config), body: bodySpec(config) }).length;
   if (config.optimizer === 'cmaes' && genes > limits.cmaesDimension) {
     fail(`expected at most ${limits.cmaesDimension} genes per individual with CMA-ES ${of}, found ${genes} (its covariance is ${genes} × ${genes}): use the GA or MAP-Elites`, 'optimizer');
   }

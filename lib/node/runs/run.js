@@ -28,7 +28,9 @@ import { loadCanvas } from '../render/canvas.js';
 import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { checkDocument } from '../../support/documents.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
-import { controllerGenes, controllerSpec, validateControllerChromosome } from '../../controllers/index.js';
+import { controllerSpec } from '../../controllers/index.js';
+import { chromosomeGenes, validateRunChromosome } from '../../run/genes.js';
+import { bodySpec } from '../../creature/body.js';
 import { engineIdentity, sameEngine, describeEngine } from '../../simulation/engine-identity.js';
 import { runtimeIdentity } from '../../support/runtime.js';
 import { SkelevoError, FileFormatError, ConfigError } from '../../support/errors.js';
@@ -99,15 +101,16 @@ export function parseCheckpoint(value, { file } = {}) {
     throw new FileFormatError(`expected the state of the run's optimizer "${config.optimizer}", found one of "${kind}"`, { file, path: 'state.optimizer' });
   }
   checkStateConsistency(doc, config, file);
+  const chromosomeSpec = { controller: controllerSpec(config), body: bodySpec(config) };
   for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
     list.forEach((ind, i) => {
-      validateControllerChromosome(ind.chromosome, model, controllerSpec(config), { file, path: `state.${k}[${i}].chromosome` });
+      validateRunChromosome(ind.chromosome, model, chromosomeSpec, { file, path: `state.${k}[${i}].chromosome` });
       if (typeof ind.score !== 'number' || Number.isNaN(ind.score)) throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
     });
   }
   // The optimizer checks the rest of its own state: restore it once, here.
   try {
-    createRunOptimizer({ config, jointCount: model.joints.length, genes: controllerGenes(model, controllerSpec(config)), random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
+    createRunOptimizer({ config, jointCount: model.joints.length, genes: chromosomeGenes(model, chromosomeSpec), random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
   } catch (e) {
     if (e instanceof ConfigError) throw new FileFormatError(e.message, { file, path: e.path });
     throw e;
@@ -425,7 +428,9 @@ export async function runEvolution(runOptions) {
  */
 export function eliteLine(doc) {
   const { generation, chromosome, fitness, goalReached, steps, gait } = doc;
-  return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome };
+  // an evolving body differs from elite to elite too: a film shows it change
+  const body = doc.body ? { skeleton: doc.skeleton, body: doc.body } : {};
+  return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome, ...body };
 }
 
 /** The Elite of a checkpointed individual. */

@@ -9,11 +9,14 @@
 // lib/node/evaluation/result-packing.js). Main-thread measures (time, progress, drive)
 // are computed here from what every result carries and the chromosome; they
 // describe outcome and controller rather than motion, and stay for runs that
-// want them.
+// want them. Body measures (lib/creature/body.js: legRatio, massRatio)
+// describe an evolving body; the simulation, which builds that body,
+// computes them too.
 import { ConfigError } from '../../support/errors.js';
 import { GENE, GENES_PER_JOINT } from '../../controllers/open-loop/genes.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
 import { brief } from '../../support/brief.js';
+import { BODY_MEASURES } from '../../creature/body.js';
 
 /**
  * @typedef {object} Measure
@@ -57,6 +60,7 @@ const MAIN_THREAD_MEASURES = Object.freeze({
 /** @type {Readonly<Record<string, Measure>>} */
 export const MEASURES = Object.freeze({
   ...Object.fromEntries(Object.entries(GAIT_MEASURES).map(([name, m]) => [name, { description: m.description, range: m.range, fromResult: true }])),
+  ...Object.fromEntries(Object.entries(BODY_MEASURES).map(([name, m]) => [name, { description: m.description, range: m.range, fromResult: true }])),
   ...MAIN_THREAD_MEASURES,
 });
 
