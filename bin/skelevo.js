@@ -12,7 +12,7 @@ import {
   DEFAULT_CONFIG, DEFAULT_ENGINE, BUILTIN_ADAPTERS, SkelevoError, VERSION, describeEngine,
   listPresets, loadPreset, loadSkeletonFile, loadEngine, runEvolution, readEliteFile, replayEliteFile, engineForElite,
   bodyLength, POOL_DEFAULTS, TERRAIN_KINDS, TASK_NAMES, withTerrain, startStudio, checkAdapter, startQueueWorker, PROFILES, readConfigFile,
-  CONTROLLER_NAMES, measureRobustness, disturbedReplay,
+  CONTROLLER_NAMES, measureRobustness, disturbedReplay, BODY_MODES, DEFAULT_BODY_RANGE, bodySizes,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
   findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
@@ -110,6 +110,7 @@ const FLAGS = {
   optimizer: '--optimizer', evaluations: '--evaluations', 'cmaes.populationSize': '--population',
   terrain: '--terrain', terrainSeed: '--terrain-seed', task: '--task', terrainSamples: '--terrain-samples',
   controller: '--controller', perturbTrain: '--perturb-train', lockDuration: '--lock-duration', 'locomotion.seconds': '--seconds', 'locomotion.froude': '--froude',
+  body: '--body', bodyRange: '--body-range',
 };
 
 const program = new Command()
@@ -133,6 +134,9 @@ program.command('evolve')
     .choices(['ga', 'cmaes', 'map-elites']).default(DEFAULT_CONFIG.optimizer))
   .addOption(new Option('--controller <kind>', 'what drives the joints: the report\'s open loop, a central pattern generator with tilt feedback, or a small neural network (see docs/controllers.md); settings go in --config')
     .choices(CONTROLLER_NAMES).default(DEFAULT_CONFIG.controller))
+  .addOption(new Option('--body <mode>', 'whether the body evolves too: the drawn body, each bone\'s length, width and joint place as genes, or those with mirrored limbs kept equal (see docs/morphology.md)')
+    .choices(BODY_MODES).default('fixed'))
+  .option('--body-range <r>', `with an evolving body: how far its sizes may stray from the drawn ones, as a share (default ${DEFAULT_BODY_RANGE}: ±${DEFAULT_BODY_RANGE * 100}%)`, real(0, 1))
   .option('--perturb-train <k>', 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits', integer(0))
   .option('--evaluations <n>', 'a budget of evaluations, for every optimizer: the run ends after the generation that reaches it (given alone, it is the only limit)', integer(1))
   .option('--steps <n>', 'physics steps per evaluation, 60 per simulated second', integer(1), DEFAULT_CONFIG.maxSteps)
@@ -173,7 +177,7 @@ program.command('evolve')
       ...pick([['seed', 'seed'], ['generations', 'generations'], ['population', 'populationSize'], ['mutationRate', 'mutationRate'],
         ['elites', 'elites'], ['steps', 'maxSteps'], ['motorStrength', 'motorStrength'], ['stopAtGoal', 'stopAtGoal'], ['fitness', 'fitness'], ['selection', 'selection'],
         ['task', 'task'], ['terrainSamples', 'terrainSamples'], ['optimizer', 'optimizer'], ['evaluations', 'evaluations'],
-        ['controller', 'controller'], ['perturbTrain', 'perturbTrain']]),
+        ['controller', 'controller'], ['perturbTrain', 'perturbTrain'], ['body', 'body'], ['bodyRange', 'bodyRange']]),
     };
     // The locomotion profile's own settings.
     if (given('seconds') || given('froude')) {
@@ -279,6 +283,7 @@ program.command('replay')
         fitness: r.result.fitness, gait: r.result.gait, walk, steps, goalReached, headTouched, maxDistance,
         matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
         ...(robustness ? { robustness } : {}),
+        ...(elite.drawnModel ? { body: { mode: elite.document.body.mode, range: elite.document.body.range, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model) } } : {}),
       })}\n`);
       return;
     }

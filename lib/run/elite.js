@@ -2,6 +2,7 @@
 // exactly, and the reference report's import/export format in spirit.
 import { validateSkeleton } from '../creature/skeleton.js';
 import { controllerSpec, validateControllerChromosome } from '../controllers/index.js';
+import { validateGenes } from '../controllers/genes.js';
 import { resolveConfig } from './config.js';
 import { FileFormatError, SkeletonError, ConfigError } from '../support/errors.js';
 import { LIBRARY_LIMITS } from '../support/limits.js';
@@ -11,6 +12,8 @@ import { checkDocument } from '../support/documents.js';
 import { engineIdentity } from '../simulation/engine-identity.js';
 import { runtimeIdentity } from '../support/runtime.js';
 import { resolveScoring } from '../fitness/index.js';
+import { bodySpec, bodyPlan } from '../creature/body.js';
+import { splitChromosome } from './genes.js';
 
 /** 2 adds `controller` (its kind and settings); version-1 elites (the report's open loop) still load and replay. */
 export const ELITE_FORMAT_VERSION = 2;
@@ -23,11 +26,17 @@ export const ELITE_FORMAT_VERSION = 2;
  * @param {import('../simulation/physics-adapter.js').Engine} args.engine
  */
 export function createEliteDocument({ model, elite, config, engine }) {
+  // An evolved body is recorded as the skeleton it is, so that whatever
+  // replays or draws an elite shows it with nothing new to know; the
+  // chromosome is then the controller's part, which drives that skeleton.
+  const spec = bodySpec(config);
+  const parts = spec ? splitChromosome(elite.chromosome, model, spec) : null;
   return {
     version: ELITE_FORMAT_VERSION,
-    skeleton: model.document,
+    skeleton: parts ? bodyPlan(model, spec).document(parts.body) : model.document,
+    ...(parts ? { drawnSkeleton: model.document, body: { mode: spec.mode, range: spec.range, genes: parts.body } } : {}),
     controller: controllerSpec(config),
-    chromosome: elite.chromosome,
+    chromosome: parts ? parts.controller : elite.chromosome,
     fitness: elite.fitness,
     goalReached: elite.goalReached,
     steps: elite.steps,
@@ -56,6 +65,8 @@ export function createEliteDocument({ model, elite, config, engine }) {
  * @property {import('../gait/walk.js').WalkVerdict} [walk]  as recorded
  * @property {object} document  the document as given
  * @property {string} [file]
+ * @property {import('../creature/skeleton.js').SkeletonModel} [drawnModel]  with an evolving body: the body as
+ *   drawn (model is the evolved one, and config's body is 'fixed', since its genes are already applied)
  */
 
 const parsed = new WeakSet();
@@ -86,6 +97,12 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
     if (limits && e instanceof ConfigError && e.path) e.path = `config.${e.path}`;
     throw e;
   }
+  const drawnModel = evolvedBody(d, config, file, limits);
+  // The skeleton is the evolved body: replaying it is replaying a drawn one.
+  if (drawnModel) {
+    const { bodyRange: _range, ...rest } = config;
+    config = /** @type {import('./config.js').RunConfig} */ ({ ...rest, body: 'fixed' });
+  }
   const controller = controllerSpec(config);
   // The controller a document names must be its config's (a hand edit of one alone would replay another).
   if (d.controller !== undefined && (d.controller.kind !== controller.kind || JSON.stringify(d.controller.settings) !== JSON.stringify(controller.settings))) {
@@ -100,8 +117,35 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
   if (stray) throw new FileFormatError(`unknown term: the "${profile.name}" fitness profile has ${profile.terms.join(', ')}`, { file, path: `fitness.${stray}` });
   const out = {
     model, chromosome: d.chromosome, controller, fitness: d.fitness, config, engine: d.engine, runtime: d.runtime,
-    generation: d.generation, gait: d.gait, walk: d.walk, document: d, file,
+    generation: d.generation, gait: d.gait, walk: d.walk, document: d, file, ...(drawnModel ? { drawnModel } : {}),
   };
   parsed.add(out);
   return out;
+}
+
+/**
+ * An elite's drawn body, checked against its evolved one, when the run
+ * evolved the body (null otherwise): the skeleton must be the body its
+ * genes build from the drawn one, since a hand edit of one alone would
+ * replay a body the run never evolved.
+ * @returns {import('../creature/skeleton.js').SkeletonModel | null}
+ */
+function evolvedBody(d, config, file, limits) {
+  const spec = bodySpec(config);
+  const parts = [d.drawnSkeleton, d.body].filter((x) => x !== undefined).length;
+  if (!spec) {
+    if (parts) throw new FileFormatError('a drawn skeleton and body genes belong to a run whose body evolves, and this config\'s body is fixed', { file, path: d.body ? 'body' : 'drawnSkeleton' });
+    return null;
+  }
+  if (parts < 2) throw new FileFormatError('required field is missing (the run evolved its body)', { file, path: d.drawnSkeleton === undefined ? 'drawnSkeleton' : 'body' });
+  const drawn = validateSkeleton(d.drawnSkeleton, { file, path: 'drawnSkeleton', ...(limits ? { limits } : {}) });
+  if (d.body.mode !== spec.mode || d.body.range !== spec.range) {
+    throw new FileFormatError(`the body (${d.body.mode}, range ${d.body.range}) differs from the one its config evolves (${spec.mode}, range ${spec.range})`, { file, path: 'body' });
+  }
+  const plan = bodyPlan(drawn, spec);
+  validateGenes(d.body.genes, plan.genes, { file, path: 'body.genes' });
+  if (JSON.stringify(plan.document(d.body.genes)) !== JSON.stringify(d.skeleton)) {
+    throw new FileFormatError('the skeleton is not the body its genes build from the drawn skeleton', { file, path: 'skeleton' });
+  }
+  return drawn;
 }
