@@ -9,13 +9,14 @@ import { validateSkeleton } from '../../creature/skeleton.js';
 import { resolveConfig, simulationOptions } from '../../run/config.js';
 import { limitsFor, whose } from '../../support/limits.js';
 import { checkRunLimits } from '../../support/limit-checks.js';
-import { validateControllerChromosome } from '../../controllers/index.js';
+import { validateRunChromosome } from '../../run/genes.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
+import { BODY_MEASURES } from '../../creature/body.js';
 import { ConfigError } from '../../support/errors.js';
 
 export const QUEUE_LIMITS = limitsFor('queue');
 
-const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain'];
+const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain', 'body'];
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
@@ -27,7 +28,12 @@ function configOf(sim) {
   if (!isObject(sim)) throw new ConfigError('expected an object', { path: 'simulation' });
   const stray = Object.keys(sim).find((k) => !SIMULATION_KEYS.includes(k));
   if (stray) throw new ConfigError(`unknown option (known: ${SIMULATION_KEYS.join(', ')})`, { path: `simulation.${stray}` });
-  const { descriptor, controller, perturbTrain, ...config } = sim;
+  const { descriptor, controller, perturbTrain, body, ...config } = sim;
+  if (body !== undefined) {
+    if (!isObject(body)) throw new ConfigError('expected { mode, range }', { path: 'simulation.body' });
+    config.body = body.mode;
+    config.bodyRange = body.range;
+  }
   if (controller !== undefined) {
     if (!isObject(controller) || typeof controller.kind !== 'string') throw new ConfigError('expected { kind, settings }', { path: 'simulation.controller' });
     config.controller = controller.kind;
@@ -38,8 +44,8 @@ function configOf(sim) {
     config.perturbTrain = perturbTrain.trials;
     config.seed = perturbTrain.seed;
   }
-  if (descriptor !== undefined && !(Array.isArray(descriptor) && descriptor.length <= 8 && descriptor.every((n) => typeof n === 'string' && Object.hasOwn(GAIT_MEASURES, n)))) {
-    throw new ConfigError('expected at most 8 names of gait measures', { path: 'simulation.descriptor' });
+  if (descriptor !== undefined && !(Array.isArray(descriptor) && descriptor.length <= 8 && descriptor.every((n) => typeof n === 'string' && (Object.hasOwn(GAIT_MEASURES, n) || Object.hasOwn(BODY_MEASURES, n))))) {
+    throw new ConfigError('expected at most 8 names of gait or body measures', { path: 'simulation.descriptor' });
   }
   return config;
 }
@@ -75,5 +81,5 @@ export function checkJobChromosomes(chromosomes, { model, simulation }) {
   if (steps > QUEUE_LIMITS.stepsPerGeneration) {
     throw new ConfigError(`expected at most ${QUEUE_LIMITS.stepsPerGeneration} steps in one job (${whose(QUEUE_LIMITS)}), found ${steps}`, { path: 'chromosomes' });
   }
-  chromosomes.forEach((c, i) => validateControllerChromosome(c, model, simulation.controller, { path: `chromosomes[${i}]` }));
+  chromosomes.forEach((c, i) => validateRunChromosome(c, model, simulation, { path: `chromosomes[${i}]` }));
 }

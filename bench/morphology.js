@@ -1,0 +1,131 @@
+#!/usr/bin/env node
+// npm run bench:morphology: does a body that evolves with its gait walk
+// better than the drawn one? Presets × seeds, each seed evolved twice under
+// the `locomotion` profile with the same evaluation budget (CMA-ES and the
+// cpg controller by default, 6,000 evaluations): once with the drawn body
+// (`fixed`) and once with `--body proportions` (or --body's mode). For each
+// creature: how many of each walk naturally (elite.walk.natural), on how
+// many seeds the evolving body scored higher, the fitness of the evolving
+// body as a ratio to the fixed body's of the same seed, and the evolved
+// proportions (each bone's length and width over the drawn ones, medians
+// over seeds), with the bones that look unlike an animal's flagged.
+// Runs go through bench/locomotion/run-one.js, one process each.
+//
+// Usage: node bench/morphology.js [--presets human,spider,strider] [--seeds 1-10] [--evaluations 6000]
+//   [--body proportions] [--body-range 0.5] [--jobs 2] [--json]
+import { parseArgs } from 'node:util';
+import { availableParallelism, loadavg, tmpdir } from 'node:os';
+import { execFile } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { loadPreset, validateSkeleton } from '../lib/index.js';
+import { seedRange, median } from './support.js';
+
+const { values } = parseArgs({
+  options: {
+    presets: { type: 'string', default: 'human,spider,strider' },
+    seeds: { type: 'string', default: '1-10' },
+    evaluations: { type: 'string', default: '6000' },
+    body: { type: 'string', default: 'proportions' },
+    'body-range': { type: 'string' },
+    jobs: { type: 'string', default: String(availableParallelism()) },
+    json: { type: 'boolean', default: false },
+  },
+});
+const creatures = values.presets.split(',');
+const seeds = seedRange(values.seeds);
+const jobs = Number(values.jobs);
+const RUN_ONE = fileURLToPath(new URL('./locomotion/run-one.js', import.meta.url));
+const elitesDir = mkdtempSync(join(tmpdir(), 'skelevo-bench-morphology-'));
+
+let running = 0;
+const waiting = [];
+const slot = () => (running < jobs ? (running += 1, Promise.resolve()) : new Promise((resolve) => waiting.push(resolve)));
+const release = () => { const next = waiting.shift(); if (next) next(); else running -= 1; };
+async function runInProcess(task) {
+  await slot();
+  try {
+    return await new Promise((resolve, reject) => {
+      execFile(process.execPath, [RUN_ONE, JSON.stringify(task)], { maxBuffer: 1 << 24 }, (err, stdout) => (err ? reject(err) : resolve(JSON.parse(stdout))));
+    });
+  } finally {
+    release();
+  }
+}
+
+const started = performance.now();
+const load0 = loadavg()[0];
+const MODES = ['fixed', values.body];
+const tasks = [];
+for (const creature of creatures) for (const seed of seeds) for (const body of MODES) {
+  const config = {
+    seed, optimizer: 'cmaes', controller: 'cpg', fitness: 'locomotion', evaluations: Number(values.evaluations),
+    ...(body === 'fixed' ? {} : { body, ...(values['body-range'] ? { bodyRange: Number(values['body-range']) } : {}) }),
+  };
+  tasks.push({ creature, seed, body, run: runInProcess({ creature, config, workers: 1, elitesDir: join(elitesDir, body) }) });
+}
+const rows = [];
+for (const t of tasks) {
+  const r = await t.run;
+  const elite = JSON.parse(readFileSync(join(elitesDir, t.body, `${t.creature}-seed${t.seed}.json`), 'utf8'));
+  rows.push({ creature: t.creature, seed: t.seed, body: t.body, natural: Boolean(r.walk?.natural), fitness: r.fitness.total, seconds: r.seconds, skeleton: elite.skeleton });
+  if (!values.json) process.stderr.write(`${t.creature} seed ${t.seed} ${t.body.padEnd(22)} ${r.walk?.natural ? 'natural' : 'no     '} fitness ${r.fitness.total.toFixed(1)}  wall ${r.seconds.toFixed(0)} s\n`);
+}
+
+const f = (x, d) => (x === null || x === undefined || Number.isNaN(x) ? '—' : x.toFixed(d));
+// What would look unlike an animal: a bone as wide as half its length or
+// more (a limb that is a block), or a limb bone under 5 cm on a creature
+// over a metre.
+function oddities(skeleton) {
+  const m = validateSkeleton(skeleton);
+  return m.bones.flatMap((b, i) => {
+    const l = 2 * b.halfLength;
+    if (i > 0 && b.width >= l / 2) return [`${b.id} ${(b.width * 100).toFixed(0)} cm wide, ${(l * 100).toFixed(0)} cm long`];
+    return [];
+  });
+}
+
+const summary = creatures.map((c) => {
+  const drawn = loadPreset(c);
+  const pairs = seeds.map((seed) => ({
+    fixed: rows.find((r) => r.creature === c && r.seed === seed && r.body === 'fixed'),
+    evolving: rows.find((r) => r.creature === c && r.seed === seed && r.body === values.body),
+  }));
+  const ratios = pairs.map((p) => p.evolving.fitness / p.fixed.fitness);
+  const proportions = Object.fromEntries(drawn.bones.map((b, i) => {
+    const evolved = pairs.map((p) => validateSkeleton(p.evolving.skeleton).bones[i]);
+    return [b.id, { length: median(evolved.map((e) => e.halfLength / b.halfLength)), width: median(evolved.map((e) => e.width / b.width)) }];
+  }));
+  return {
+    creature: c,
+    natural: { fixed: pairs.filter((p) => p.fixed.natural).length, evolving: pairs.filter((p) => p.evolving.natural).length },
+    wins: pairs.filter((p) => p.evolving.fitness > p.fixed.fitness).length,
+    // a ratio of two negative scores reads backwards: its sign says which side of zero each was
+    medianRatio: median(ratios),
+    fixedPositive: pairs.filter((p) => p.fixed.fitness > 0).length,
+    medianFitness: { fixed: median(pairs.map((p) => p.fixed.fitness)), evolving: median(pairs.map((p) => p.evolving.fitness)) },
+    proportions,
+    oddities: pairs.flatMap((p) => oddities(p.evolving.skeleton).map((o) => `seed ${p.evolving.seed}: ${o}`)),
+    seeds: pairs.length,
+  };
+});
+
+if (values.json) {
+  console.log(JSON.stringify({ rows: rows.map(({ skeleton, ...r }) => r), summary }));
+} else {
+  console.log(`bench:morphology: cmaes, cpg controller, locomotion, ${values.evaluations} evaluations each, seeds ${values.seeds}, body ${values.body}`
+    + `${values['body-range'] ? ` range ${values['body-range']}` : ''}; ${jobs} run(s) at once; load ${load0.toFixed(2)} at start, ${loadavg()[0].toFixed(2)} at end, `
+    + `${((performance.now() - started) / 60000).toFixed(1)} min`);
+  console.log(`| creature | natural, fixed | natural, ${values.body} | ${values.body} scored higher | fitness ratio (median, ${values.body} / fixed) | median fitness fixed | median fitness ${values.body} |`);
+  console.log('| --- | --- | --- | --- | --- | --- | --- |');
+  for (const s of summary) {
+    console.log(`| ${s.creature} | ${s.natural.fixed}/${s.seeds} | ${s.natural.evolving}/${s.seeds} | ${s.wins}/${s.seeds} | ${f(s.medianRatio, 3)}${s.fixedPositive < s.seeds ? ` (fixed below 0 on ${s.seeds - s.fixedPositive})` : ''} `
+      + `| ${f(s.medianFitness.fixed, 1)} | ${f(s.medianFitness.evolving, 1)} |`);
+  }
+  for (const s of summary) {
+    console.log(`\n${s.creature}: evolved length × and width × the drawn (medians over seeds)`);
+    console.log(Object.entries(s.proportions).map(([id, p]) => `  ${id.padEnd(16)} length ×${f(p.length, 2)}  width ×${f(p.width, 2)}`).join('\n'));
+    if (s.oddities.length) console.log(`  unlike an animal (a limb bone at least half as wide as it is long):\n    ${s.oddities.join('\n    ')}`);
+  }
+}
