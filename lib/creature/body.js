@@ -245,7 +245,8 @@ export function legChain(model) {
   model.bones.forEach((b, i) => {
     if (i === 0) return;
     const y = Math.min(...boneCorners(b).map((p) => p[1]));
-    if (y < lowY) { lowY = y; low = i; }
+    // of limbs drawn level (mirrored legs), the first
+    if (y < lowY - 1e-9) { lowY = y; low = i; }
   });
   const chain = [];
   for (let i = low; i > 0; i = model.bones[i].parent) chain.push(i);
