@@ -74,14 +74,14 @@ for (const t of tasks) {
 }
 
 const f = (x, d) => (x === null || x === undefined || Number.isNaN(x) ? '—' : x.toFixed(d));
-// What would look unlike an animal: a bone as wide as half its length or
-// more (a limb that is a block), or a limb bone under 5 cm on a creature
-// over a metre.
-function oddities(skeleton) {
+// What would look unlike an animal: a bone drawn slender that evolved at
+// least half as wide as it is long (a limb turned block; a bone drawn that
+// blocky, like the human's abdomen, is the drawing's).
+function oddities(skeleton, drawn) {
   const m = validateSkeleton(skeleton);
   return m.bones.flatMap((b, i) => {
-    const l = 2 * b.halfLength;
-    if (i > 0 && b.width >= l / 2) return [`${b.id} ${(b.width * 100).toFixed(0)} cm wide, ${(l * 100).toFixed(0)} cm long`];
+    const l = 2 * b.halfLength, d = drawn.bones[i];
+    if (b.width >= l / 2 && d.width < d.halfLength) return [`${b.id} ${(b.width * 100).toFixed(0)} cm wide, ${(l * 100).toFixed(0)} cm long (drawn ${(d.width * 100).toFixed(0)} by ${(d.halfLength * 200).toFixed(0)})`];
     return [];
   });
 }
@@ -106,7 +106,7 @@ const summary = creatures.map((c) => {
     fixedPositive: pairs.filter((p) => p.fixed.fitness > 0).length,
     medianFitness: { fixed: median(pairs.map((p) => p.fixed.fitness)), evolving: median(pairs.map((p) => p.evolving.fitness)) },
     proportions,
-    oddities: pairs.flatMap((p) => oddities(p.evolving.skeleton).map((o) => `seed ${p.evolving.seed}: ${o}`)),
+    oddities: pairs.flatMap((p) => oddities(p.evolving.skeleton, drawn).map((o) => `seed ${p.evolving.seed}: ${o}`)),
     seeds: pairs.length,
   };
 });
@@ -126,6 +126,6 @@ if (values.json) {
   for (const s of summary) {
     console.log(`\n${s.creature}: evolved length × and width × the drawn (medians over seeds)`);
     console.log(Object.entries(s.proportions).map(([id, p]) => `  ${id.padEnd(16)} length ×${f(p.length, 2)}  width ×${f(p.width, 2)}`).join('\n'));
-    if (s.oddities.length) console.log(`  unlike an animal (a limb bone at least half as wide as it is long):\n    ${s.oddities.join('\n    ')}`);
+    if (s.oddities.length) console.log(`  unlike an animal (a bone drawn slender, evolved at least half as wide as it is long):\n    ${s.oddities.join('\n    ')}`);
   }
 }
