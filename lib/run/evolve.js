@@ -151,7 +151,7 @@ export async function* evolveGenerations(evolveOptions) {
   checkRunLimits(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
-    config, jointCount: model.joints.length, eigen, genes: chromosomeGenes(model, sim),
+    config, jointCount: model.joints.length, eigen, genes: chromosomeGenes(model, { controller: sim.controller, body: sim.body }),
     random: resume ? fromState(resume.random) : createRandom(config.seed),
     state: resume,
   });
