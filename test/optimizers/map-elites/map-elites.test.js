@@ -95,7 +95,7 @@ describe('descriptor spec and hook', () => {
   it('fills ranges from the measures, and names the bad field', () => {
     expect(resolveDescriptorSpec({ names: ['time', 'progress'], bins: [3, 4] })).toEqual({ names: ['time', 'progress'], ranges: [[0, 1], [0, 1]], bins: [3, 4] });
     const err = (s) => { try { resolveDescriptorSpec(s, { prefix: 'mapElites.descriptor' }); } catch (e) { return String(e); } return null; };
-    expect(err({ names: ['speed'], bins: [3] })).toBe('mapElites.descriptor.names[0]: unknown measure "speed" (known: upright, contact, tilt, time, progress, drive)');
+    expect(err({ names: ['speed'], bins: [3] })).toBe('mapElites.descriptor.names[0]: unknown measure "speed" (known: upright, contact, tilt, legRatio, massRatio, time, progress, drive)');
     expect(err({ names: ['time'], bins: [3, 3] })).toBe('mapElites.descriptor.bins: expected 1 bin counts, one per name');
     expect(err({ names: ['time'], bins: [0] })).toBe('mapElites.descriptor.bins[0]: expected an integer in [1, 10000], found 0');
     expect(err({ names: ['time'], ranges: [[1, 0]], bins: [3] })).toBe('mapElites.descriptor.ranges[0]: expected [low, high] with low < high, found [1,0]');
