@@ -67,7 +67,13 @@ for (const creature of creatures) for (const seed of seeds) for (const body of M
 }
 const rows = [];
 for (const t of tasks) {
-  const r = await t.run;
+  // a run killed from outside (a shared machine's) is reported, and its seed left out of both columns
+  const r = await t.run.catch((e) => ({ error: String(e.signal ?? e.code ?? e.message) }));
+  if (r.error) {
+    rows.push({ creature: t.creature, seed: t.seed, body: t.body, error: r.error });
+    process.stderr.write(`${t.creature} seed ${t.seed} ${t.body.padEnd(22)} failed (${r.error})\n`);
+    continue;
+  }
   const elite = JSON.parse(readFileSync(join(elitesDir, t.body, `${t.creature}-seed${t.seed}.json`), 'utf8'));
   rows.push({ creature: t.creature, seed: t.seed, body: t.body, natural: Boolean(r.walk?.natural), fitness: r.fitness.total, seconds: r.seconds, skeleton: elite.skeleton });
   if (!values.json) process.stderr.write(`${t.creature} seed ${t.seed} ${t.body.padEnd(22)} ${r.walk?.natural ? 'natural' : 'no     '} fitness ${r.fitness.total.toFixed(1)}  wall ${r.seconds.toFixed(0)} s\n`);
@@ -91,7 +97,7 @@ const summary = creatures.map((c) => {
   const pairs = seeds.map((seed) => ({
     fixed: rows.find((r) => r.creature === c && r.seed === seed && r.body === 'fixed'),
     evolving: rows.find((r) => r.creature === c && r.seed === seed && r.body === values.body),
-  }));
+  })).filter((p) => !p.fixed.error && !p.evolving.error);
   const ratios = pairs.map((p) => p.evolving.fitness / p.fixed.fitness);
   const proportions = Object.fromEntries(drawn.bones.map((b, i) => {
     const evolved = pairs.map((p) => validateSkeleton(p.evolving.skeleton).bones[i]);
