@@ -57,6 +57,7 @@ describe.each(Object.entries(RUNS))('a run with an evolving body: %s', (label, c
     const { elites, complete } = readRunElites(one.outDir);
     expect(complete).toBe(true);
     for (const e of elites) expect(replayElite(e.document, engine).differences).toEqual([]);
+    expect(new Set(elites.map((e) => JSON.stringify(e.document.skeleton))).size).toBe(elites.length);
   }, 120_000);
 });
 
