@@ -4,7 +4,9 @@
 // gene table (and so sit with the run, not with the limits).
 import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
 import { ConfigError } from '../support/errors.js';
-import { controllerGenes, controllerSpec } from '../controllers/index.js';
+import { controllerSpec } from '../controllers/index.js';
+import { chromosomeGenes } from './genes.js';
+import { bodySpec } from '../creature/body.js';
 
 /** @typedef {import('../support/limits.js').Limits} Limits */
 
@@ -51,7 +53,7 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
       + '(a simulation records every body at every step)', 'maxSteps');
   }
   if (!run) return;
-  const genes = controllerGenes(model, controllerSpec(config)).length;
+  const genes = chromosomeGenes(model, { controller: controllerSpec(config), body: bodySpec(config) }).length;
   if (config.optimizer === 'cmaes' && genes > limits.cmaesDimension) {
     fail(`expected at most ${limits.cmaesDimension} genes per individual with CMA-ES ${of}, found ${genes} (its covariance is ${genes} × ${genes}): use the GA or MAP-Elites`, 'optimizer');
   }
