@@ -13,10 +13,11 @@ import { validateRunChromosome } from '../../run/genes.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
 import { BODY_MEASURES } from '../../creature/body.js';
 import { ConfigError } from '../../support/errors.js';
+import { PROFILES } from '../../fitness/index.js';
 
 export const QUEUE_LIMITS = limitsFor('queue');
 
-const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain', 'body'];
+const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain', 'body', 'jointSpeed', 'fitnessSettings'];
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
@@ -28,7 +29,13 @@ function configOf(sim) {
   if (!isObject(sim)) throw new ConfigError('expected an object', { path: 'simulation' });
   const stray = Object.keys(sim).find((k) => !SIMULATION_KEYS.includes(k));
   if (stray) throw new ConfigError(`unknown option (known: ${SIMULATION_KEYS.join(', ')})`, { path: `simulation.${stray}` });
-  const { descriptor, controller, perturbTrain, body, ...config } = sim;
+  const { descriptor, controller, perturbTrain, body, fitnessSettings, ...config } = sim;
+  // a profile's own settings (the locomotion profile's seconds and Froude number) go back under its key
+  if (fitnessSettings !== undefined) {
+    const key = typeof config.fitness === 'string' ? PROFILES[config.fitness]?.settings?.key : undefined;
+    if (!key) throw new ConfigError('settings of a profile that has none', { path: 'simulation.fitnessSettings' });
+    config[key] = fitnessSettings;
+  }
   if (body !== undefined) {
     if (!isObject(body)) throw new ConfigError('expected { mode, range }', { path: 'simulation.body' });
     config.body = body.mode;

@@ -32,3 +32,13 @@ describe('a queued run with an evolving body', () => {
     expect(String(error)).toBe('bodyRange: expected a number in (0, 0.9], found 2');
   });
 });
+
+describe('a queued run of a profile with settings of its own', () => {
+  it('carries the locomotion profile\'s seconds, Froude number and joint speed to the worker as the run resolved them', () => {
+    const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg', locomotion: { seconds: 3, froude: 0.2 } });
+    const simulation = simulationOptions(config);
+    const run = checkRunSettings({ skeleton: loadPreset('human').document, simulation });
+    expect(run.simulation).toEqual(simulation);
+    expect(run.simulation).toMatchObject({ maxSteps: 180, jointSpeed: 2.4, fitnessSettings: { seconds: 3, froude: 0.2 } });
+  });
+});
