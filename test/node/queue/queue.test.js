@@ -131,6 +131,18 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     await stop([w]);
   });
 
+  it('carries the locomotion profile\'s settings and an evolving body to its workers: the same results as inline', async () => {
+    const model = loadPreset('mudfish');
+    const config = { seed: 4, generations: 2, populationSize: 8, fitness: 'locomotion', locomotion: { seconds: 2 }, controller: 'cpg', body: 'proportions', bodyRange: 0.3 };
+    const inline = await evolve({ model, workers: 1, config });
+    const [w] = await Promise.all([startWorker()]);
+    const queued = await evolve({ model, queue: url, config });
+    expect(noTimes(queued.reports)).toEqual(noTimes(inline.reports));
+    expect(queued.elite).toEqual(inline.elite);
+    expect(queued.elite.walk.seconds).toBe(2);
+    await stop([w]);
+  });
+
   it('re-runs the jobs of a worker killed mid-job elsewhere (stalled-job detection), losing nothing', async () => {
     const model = loadPreset('mudfish');
     const config = { seed: 8, generations: 5 };
