@@ -1,4 +1,4 @@
-// What "the goal" is, in the words of a run's task (lib/tasks.js), so that
+// What "the goal" is, in the words of a run's task (lib/fitness/tasks.js), so that
 // one run never says "goal reached" in one place and "not reached" in
 // another: a climb is done at the top of the stairs and a jump at its
 // height, whatever the head's distance to the goal line, which the gait's
