@@ -14,8 +14,7 @@
 //   [--elites DIR] [--json] [--markdown]
 import { parseArgs } from 'node:util';
 import { availableParallelism, loadavg } from 'node:os';
-import { execFile } from 'node:child_process';
-import { fileURLToPath } from 'node:url';
+import { createRunner } from './locomotion/processes.js';
 import { listPresets } from '../lib/index.js';
 import { seedRange, median } from './support.js';
 
@@ -39,22 +38,7 @@ const seeds = seedRange(values.seeds);
 const extra = JSON.parse(values.config);
 const workers = values.workers === 'auto' ? 'auto' : Number(values.workers);
 const jobs = Number(values.jobs);
-const RUN_ONE = fileURLToPath(new URL('./locomotion/run-one.js', import.meta.url));
-// at most `jobs` runs at once, each a process
-let running = 0;
-const waiting = [];
-const slot = () => (running < jobs ? (running += 1, Promise.resolve()) : new Promise((resolve) => waiting.push(resolve)));
-const release = () => { const next = waiting.shift(); if (next) next(); else running -= 1; };
-async function runInProcess(task) {
-  await slot();
-  try {
-    return await new Promise((resolve, reject) => {
-      execFile(process.execPath, [RUN_ONE, JSON.stringify(task)], { maxBuffer: 1 << 24 }, (err, stdout) => (err ? reject(err) : resolve(JSON.parse(stdout))));
-    });
-  } finally {
-    release();
-  }
-}
+const runInProcess = createRunner(jobs);
 
 const started = performance.now();
 const load0 = loadavg()[0];

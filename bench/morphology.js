@@ -15,8 +15,7 @@
 //   [--body proportions] [--body-range 0.5] [--jobs 2] [--json]
 import { parseArgs } from 'node:util';
 import { availableParallelism, loadavg, tmpdir } from 'node:os';
-import { execFile } from 'node:child_process';
-import { fileURLToPath } from 'node:url';
+import { createRunner } from './locomotion/processes.js';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { loadPreset, validateSkeleton } from '../lib/index.js';
@@ -36,23 +35,8 @@ const { values } = parseArgs({
 const creatures = values.presets.split(',');
 const seeds = seedRange(values.seeds);
 const jobs = Number(values.jobs);
-const RUN_ONE = fileURLToPath(new URL('./locomotion/run-one.js', import.meta.url));
 const elitesDir = mkdtempSync(join(tmpdir(), 'skelevo-bench-morphology-'));
-
-let running = 0;
-const waiting = [];
-const slot = () => (running < jobs ? (running += 1, Promise.resolve()) : new Promise((resolve) => waiting.push(resolve)));
-const release = () => { const next = waiting.shift(); if (next) next(); else running -= 1; };
-async function runInProcess(task) {
-  await slot();
-  try {
-    return await new Promise((resolve, reject) => {
-      execFile(process.execPath, [RUN_ONE, JSON.stringify(task)], { maxBuffer: 1 << 24 }, (err, stdout) => (err ? reject(err) : resolve(JSON.parse(stdout))));
-    });
-  } finally {
-    release();
-  }
-}
+const runInProcess = createRunner(jobs);
 
 const started = performance.now();
 const load0 = loadavg()[0];
