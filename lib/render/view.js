@@ -13,6 +13,7 @@ import { heightAt } from '../terrain/geometry.js';
  * @property {number} width        px
  * @property {number} height       px
  * @property {number} fps
+ * @property {number} frameSeconds  how long each output frame shows, s (1/fps, or a loop's duration over its frames)
  */
 
 /**
@@ -59,7 +60,7 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
   };
   const metres = Math.max(style.viewHeight, creatureSize(t) * (style.creatureViews ?? 2.2));
   const scale = height / metres;
-  return { frameCount, recordedFrame, scale, groundY: height * (1 - style.groundShare), width, height, fps };
+  return { frameCount, recordedFrame, scale, groundY: height * (1 - style.groundShare), width, height, fps, frameSeconds: 1 / fps };
 }
 
 /**
@@ -83,6 +84,8 @@ export function planLoopFrames(t, loop, { width, height, fps, style }) {
   const metres = Math.max(style.viewHeight, creatureSize(t) * (style.creatureViews ?? 2.2));
   return {
     frameCount, recordedFrame, cameraAt, scale: height / metres, groundY: height * (1 - style.groundShare), width, height, fps,
+    // the loop's whole frames share its duration, so that one pass plays in exactly the loop's time
+    frameSeconds: loop.duration / frameCount,
     marks: { origin: loop.cameraStart, spacing },
   };
 }

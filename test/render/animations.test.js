@@ -36,7 +36,8 @@ function decodeGif(bytes) {
     reader.decodeAndBlitFrameRGBA(i, px);
     frames.push(px.slice());
   }
-  return { width: reader.width, height: reader.height, frames, delay: reader.frameInfo(0).delay };
+  const delays = frames.map((_, i) => reader.frameInfo(i).delay);
+  return { width: reader.width, height: reader.height, frames, delay: delays[0], delays };
 }
 
 describeWith(['canvas'], 'animation outputs', () => {
@@ -69,6 +70,8 @@ describeWith(['canvas'], 'animation outputs', () => {
       const gif = decodeGif(readFileSync(join(dir, 'loop.gif')));
       expect(gif.frames).toHaveLength(r.frames);
       expect([gif.width, gif.height]).toEqual([240, 135]);
+      // one pass plays in the loop's own time, to the centisecond (not frames × 3 cs)
+      expect(gif.delays.reduce((a, b) => a + b, 0)).toBe(Math.round(loop.duration * 100));
       const diff = (a, b) => pixelmatch(a, b, null, gif.width, gif.height, { threshold: 0.1 });
       const steps = gif.frames.slice(1).map((f, i) => diff(gif.frames[i], f));
       const seam = diff(gif.frames.at(-1), gif.frames[0]);

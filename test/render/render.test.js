@@ -130,6 +130,19 @@ describeWith(['canvas'], 'rendering', () => {
     expect(differing).toBeLessThan(200 * 112 * 0.02); // palette quantisation only
   });
 
+  it("stores GIF delays that add up to the motion's duration, the rounding spread across frames", async () => {
+    const dir = tmp();
+    const replay = prepareReplay(eliteDoc, engine);
+    const r = await renderGif(replay, join(dir, 'replay.gif'), { width: 64, height: 36, fps: 30, holdEnd: 0.5 });
+    const gif = new omggif.GifReader(readFileSync(join(dir, 'replay.gif')));
+    const delays = Array.from({ length: gif.numFrames() }, (_, i) => gif.frameInfo(i).delay); // centiseconds
+    expect(delays).toHaveLength(r.frames);
+    // 1/30 s is 3.33 cs: all 3s would play 10% fast
+    expect(delays.reduce((a, b) => a + b, 0)).toBe(Math.round((r.frames * 100) / 30));
+    let shown = 0;
+    delays.forEach((d, i) => { shown += d; expect(Math.abs(shown - ((i + 1) * 100) / 30)).toBeLessThanOrEqual(0.5); });
+  });
+
   it('writes the same GIF and PNG bytes on 1, 2 and 3 threads', async () => {
     const replay = prepareReplay(eliteDoc, engine);
     // 2 s held at the end: enough frames for several chunks per thread

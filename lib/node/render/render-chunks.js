@@ -33,6 +33,20 @@ export const pngFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.png`
 export const svgFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.svg`;
 
 /**
+ * Frame i's GIF delay, ms (a whole number of centiseconds, GIF's unit): the
+ * difference of the running time rounded to the centisecond, so that frames
+ * 0 … n − 1 last n × frameSeconds to within half a centisecond. Rounding each
+ * delay alone drifts: 1/30 s becomes 3 cs, and a 30 fps GIF plays 10% fast.
+ * A function of the frame's index alone, so ranges encoded apart agree.
+ * @param {number} i  output frame
+ * @param {number} frameSeconds  s
+ */
+export function gifDelay(i, frameSeconds) {
+  const cs = (k) => Math.round(k * frameSeconds * 100 + 1e-9);
+  return (cs(i + 1) - cs(i)) * 10;
+}
+
+/**
  * The frames of a replay with these options.
  * @param {import('./render.js').Replay} replay
  * @param {object} options  renderFrames' options
@@ -219,8 +233,7 @@ export function encodeGifFrames(canvasLib, replay, options, from, to, { opensFil
   const clear = colours.length;
   const palette = [...colours, [255, 0, 255]];
   const gif = GIFEncoder({ auto: false });
-  const fps = options.fps ?? RENDER_DEFAULTS.fps;
-  const delay = Math.round(1000 / fps);
+  const { frameSeconds } = framePlan(replay, options).plan;
   let previous = null;
   let index = null;
   const cache = colourCache();
@@ -229,6 +242,7 @@ export function encodeGifFrames(canvasLib, replay, options, from, to, { opensFil
     [previous, index] = [index, previous ?? new Uint8Array(canvas.width * canvas.height)];
     quantize(data, colours, cache, index);
     if (i < from) continue; // the frame before the range: only compared against
+    const delay = gifDelay(i, frameSeconds);
     if (i > 0 && previous) {
       const delta = new Uint8Array(index.length);
       for (let p = 0; p < index.length; p++) delta[p] = index[p] === previous[p] ? clear : index[p];

@@ -14,6 +14,7 @@ import { DEFAULT_STYLE } from '../../render/style.js';
 import { loadCanvas, CanvasMissingError } from '../render/canvas.js';
 import { readJsonFile, writeFileAtomic } from './files.js';
 import { prepareReplay, renderFrames, gifPalette, quantize, colourCache } from '../render/render.js';
+import { gifDelay } from '../render/render-chunks.js';
 
 const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 
@@ -212,7 +213,6 @@ export async function renderGallery(doc, engine, file, { count = 4, panelWidth =
   const palette = [...colours, [255, 0, 255]];
   const gif = GIFEncoder();
   const cache = colourCache();
-  const delay = Math.round(1000 / fps);
   let frames = 0;
   let previous = null;
   let index = null;
@@ -245,6 +245,7 @@ export async function renderGallery(doc, engine, file, { count = 4, panelWidth =
     const { data } = ctx.getImageData(0, 0, width, height);
     [previous, index] = [index, previous ?? new Uint8Array(width * height)];
     quantize(data, colours, cache, index);
+    const delay = gifDelay(frames, 1 / fps);
     if (previous) {
       const delta = new Uint8Array(index.length);
       for (let i = 0; i < index.length; i++) delta[i] = index[i] === previous[i] ? clear : index[i];
