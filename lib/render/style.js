@@ -25,6 +25,7 @@
  * @property {boolean} labels      draw the overlay and the distance labels
  * @property {number} [creatureViews]  the view is at least this many times the creature's size tall (2.2)
  * @property {boolean} [scenery]  draw sky, ground, marks and lines (true); false: the creature alone on the background colour (a sprite)
+ * @property {boolean} [fitMotion]  scale and place the view so that the creature is whole in every frame (sprite sheets)
  * @property {number} [textSize]   px of the distance labels (the overlay's is 15% larger); unset: from the image height
  */
 

@@ -91,6 +91,48 @@ export function planLoopFrames(t, loop, { width, height, fps, style }) {
 }
 
 /**
+ * The scale and ground row that hold the whole creature in every frame of a
+ * plan, each frame seen from its own camera: the motion's bounding box
+ * relative to the camera, over all frames, fitted to the image (centred
+ * across, its lowest point `margin` px above the foot). A sprite sheet needs
+ * this: a first pose's size misses a creature that stretches, rears up or
+ * runs ahead of a lagging camera (the mudfish was cut at 128 px in 62 of 218
+ * loop frames).
+ * @param {import('../simulation/trajectory.js').Trajectory} t
+ * @param {{ frameCount: number, recordedFrame: (i: number) => number }} plan
+ * @param {(i: number, frame: number) => { x: number, y: number }} cameraOf  the camera of output frame i, called in order
+ * @param {{ width: number, height: number, margin?: number }} o  margin px
+ * @returns {{ scale: number, groundY: number }}
+ */
+export function fitMotion(t, plan, cameraOf, { width, height, margin = 3 }) {
+  // what drawFrame paints beyond a body's own outline: a joint's disc (0.03 m) and half the outline
+  const pad = 0.04;
+  const n = t.bodies.length;
+  let across = 1e-6;
+  let top = -Infinity;
+  let bottom = Infinity;
+  for (let i = 0; i < plan.frameCount; i++) {
+    const frame = plan.recordedFrame(i);
+    const camera = cameraOf(i, frame);
+    const base = frame * n * 3;
+    for (let b = 0; b < n; b++) {
+      const body = t.bodies[b];
+      const x = t.poses[base + b * 3] - camera.x;
+      const y = t.poses[base + b * 3 + 1] - camera.y;
+      const a = t.poses[base + b * 3 + 2];
+      const [ex, ey] = body.kind === 'circle' ? [body.radius, body.radius]
+        : [Math.abs(Math.cos(a)) * body.halfLength + Math.abs(Math.sin(a)) * body.halfWidth,
+          Math.abs(Math.sin(a)) * body.halfLength + Math.abs(Math.cos(a)) * body.halfWidth];
+      across = Math.max(across, Math.abs(x - ex - pad), Math.abs(x + ex + pad));
+      top = Math.max(top, y + ey + pad);
+      bottom = Math.min(bottom, y - ey - pad);
+    }
+  }
+  const scale = Math.min((width / 2 - margin) / across, (height - 2 * margin) / Math.max(1e-6, top - bottom));
+  return { scale, groundY: height - margin + bottom * scale };
+}
+
+/**
  * A camera that follows the creature's centre of bodies smoothly: each
  * frame it closes the gap by 1 − e^(−Δt/lag). Call `next(poses, offset)` once
  * per output frame, in order; it returns the camera's x. Over terrain the

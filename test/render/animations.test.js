@@ -139,6 +139,34 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(Math.max(...png.data.filter((_, k) => k % 4 === 3))).toBe(255);
     });
 
+    it('holds the whole creature in every frame: no creature pixel touches a frame\'s edge', async () => {
+      // the whole replay at 128 px, which framing by the first pose cut in 10 of its 82 frames
+      const dir = tmp();
+      const side = 128;
+      await renderSpriteSheet(walker, join(dir, 'sheet.png'), { width: side, height: side, fps: 10 });
+      const atlas = JSON.parse(readFileSync(join(dir, 'sheet.json'), 'utf8'));
+      const png = await pngPixels(readFileSync(join(dir, 'sheet.png')));
+      const alpha = (x, y) => png.data[(y * png.width + x) * 4 + 3];
+      const touching = Object.values(atlas.frames).filter(({ frame: f }) => {
+        for (let k = 0; k < side; k++) {
+          if (alpha(f.x + k, f.y) || alpha(f.x + k, f.y + side - 1) || alpha(f.x, f.y + k) || alpha(f.x + side - 1, f.y + k)) return true;
+        }
+        return false;
+      });
+      expect(Object.keys(atlas.frames).length).toBeGreaterThan(10);
+      expect(touching).toEqual([]);
+      // and the fit is close: the creature spans most of the frame's width or height somewhere
+      let [x0, x1, y0, y1] = [side, -1, side, -1];
+      const { frame: f } = atlas.frames[Object.keys(atlas.frames)[0]];
+      for (const { frame: g } of Object.values(atlas.frames)) {
+        for (let y = 0; y < side; y++) for (let x = 0; x < side; x++) {
+          if (alpha(g.x + x, g.y + y)) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+        }
+      }
+      expect(f.w).toBe(side);
+      expect(Math.max(x1 - x0, y1 - y0)).toBeGreaterThan(side * 0.8);
+    });
+
     it('writes the same bytes every time; --opaque draws the scenery', async () => {
       const dir = tmp();
       const o = { width: 64, height: 48, fps: 10, loop };

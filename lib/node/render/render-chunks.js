@@ -15,7 +15,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as gifenc from 'gifenc';
 import { drawFrame } from '../../render/draw.js';
-import { planFrames, planLoopFrames, createCamera } from '../../render/view.js';
+import { planFrames, planLoopFrames, createCamera, fitMotion } from '../../render/view.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { heightAt } from '../../terrain/geometry.js';
 
@@ -54,8 +54,18 @@ export function gifDelay(i, frameSeconds) {
 export function framePlan(replay, options) {
   const o = { ...RENDER_DEFAULTS, ...options };
   const style = { ...DEFAULT_STYLE, ...options.style };
-  if (o.loop) return { o, style, plan: planLoopFrames(replay.trajectory, o.loop, { width: o.width, height: o.height, fps: o.fps, style }) };
-  return { o, style, plan: planFrames(replay.trajectory, { width: o.width, height: o.height, fps: o.fps, holdEnd: o.holdEnd, style }) };
+  const t = replay.trajectory;
+  /** @type {ReturnType<typeof planFrames> & Partial<ReturnType<typeof planLoopFrames>>} */
+  const plan = o.loop ? planLoopFrames(t, o.loop, { width: o.width, height: o.height, fps: o.fps, style })
+    : planFrames(t, { width: o.width, height: o.height, fps: o.fps, holdEnd: o.holdEnd, style });
+  if (!style.fitMotion) return { o, style, plan };
+  // the cameras drawFrames will use, frame by frame
+  const camera = createCamera(t.bodies.length, o.fps, style.cameraLag, t.terrain);
+  const cameraOf = (i, frame) => {
+    const x = plan.cameraAt ? plan.cameraAt(i) : camera.next(t.poses, frame * t.bodies.length * 3);
+    return { x, y: !t.terrain ? 0 : plan.cameraAt ? heightAt(t.terrain.ground, x) : camera.y };
+  };
+  return { o, style, plan: { ...plan, ...fitMotion(t, plan, cameraOf, { width: o.width, height: o.height }) } };
 }
 
 /**

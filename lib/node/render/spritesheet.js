@@ -19,10 +19,10 @@ export const MAX_ATLAS_SIDE = 8192;
 
 /**
  * The style of a transparent sprite: the creature alone, no scenery, no
- * text, framed closer than a replay (1.5 of its sizes tall, the ground near
- * the frame's foot).
+ * text, framed as close as holds the whole creature in every frame (the
+ * frame's foot just under its lowest point).
  */
-export const SPRITE_STYLE = Object.freeze({ scenery: false, background: 'rgba(0, 0, 0, 0)', labels: false, viewHeight: 0, creatureViews: 1.5, groundShare: 0.06 });
+export const SPRITE_STYLE = Object.freeze({ scenery: false, background: 'rgba(0, 0, 0, 0)', labels: false, viewHeight: 0, creatureViews: 1.5, groundShare: 0.06, fitMotion: true });
 
 /**
  * @typedef {import('./render.js').DrawOptions & { columns?: number, transparent?: boolean, animation?: string }} SpriteSheetOptions
@@ -41,7 +41,8 @@ export async function renderSpriteSheet(replay, file, options = {}) {
   refuseUnknown(options, ['width', 'height', 'fps', 'holdEnd', 'style', 'loop', 'columns', 'transparent', 'animation']);
   const { columns: givenColumns, transparent = true, animation = replay.name, ...drawing } = options;
   if (extname(file) !== '.png') throw new ConfigError(`expected a .png file name, found "${file}"`, { path: 'file' });
-  const style = { labels: false, ...(transparent ? SPRITE_STYLE : {}), ...drawing.style };
+  // an opaque sheet's frames must hold the whole creature too
+  const style = { labels: false, fitMotion: true, ...(transparent ? SPRITE_STYLE : {}), ...drawing.style };
   const o = { ...RENDER_DEFAULTS, ...drawing, style };
   for (const k of ['width', 'height', 'fps']) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > MAX_ATLAS_SIDE) throw new ConfigError(`expected an integer in [1, ${MAX_ATLAS_SIDE}], found ${o[k]}`, { path: k });
