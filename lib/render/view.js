@@ -47,9 +47,12 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
   const duration = lastStep * t.timeStep;
   const moving = Math.floor(duration * fps + 1e-9) + 1;
   const frameCount = moving + Math.round(holdEnd * fps);
-  // recorded frames are at known steps; pick the latest one not after the frame's time
+  // recorded frames are at known steps; pick the latest one not after the
+  // frame's time. The last moving frame and the held ones show the last
+  // recorded pose (within a frame's time of it): the motion's end, where the
+  // goal was reached, is otherwise never drawn.
   const recordedFrame = (i) => {
-    const step = Math.min(lastStep, Math.round(Math.min(i, moving - 1) / fps / t.timeStep));
+    const step = i >= moving - 1 ? lastStep : Math.min(lastStep, Math.round(i / fps / t.timeStep));
     let lo = 0;
     let hi = t.frameCount - 1;
     while (lo < hi) {

@@ -13,7 +13,7 @@ import pixelmatch from 'pixelmatch';
 import omggif from 'omggif';
 import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { prepareReplay, renderGif, renderSvgSequence } from '../../lib/node/render/render.js';
-import { drawFrames } from '../../lib/node/render/render-chunks.js';
+import { drawFrames, framePlan, overlayLines } from '../../lib/node/render/render-chunks.js';
 import { renderSpriteSheet, SPRITE_STYLE } from '../../lib/node/render/spritesheet.js';
 import { readRunElites, renderFilm } from '../../lib/node/render/film.js';
 import { findGaitLoop } from '../../lib/gait/loop.js';
@@ -182,6 +182,31 @@ describeWith(['canvas'], 'animation outputs', () => {
     it('refuses an atlas beyond 8192 px a side, naming what to change', async () => {
       await expect(renderSpriteSheet(walker, join(tmp(), 's.png'), { width: 1024, height: 1024, columns: 9, fps: 30 }))
         .rejects.toThrow(/over 8192 px a side/);
+    });
+  });
+
+  describe('replay overlay', () => {
+    it('says on the last frame that the goal was reached, and when', async () => {
+      const t = walker.trajectory;
+      const o = { width: 200, height: 112, fps: 10, holdEnd: 0.2, threads: 1 };
+      const { plan } = framePlan(walker, o);
+      // the last frame shows the last recorded pose: where the goal was reached
+      expect(plan.recordedFrame(plan.frameCount - 1)).toBe(t.frameCount - 1);
+      const at = (t.steps[t.frameCount - 1] * t.timeStep).toFixed(2);
+      const lines = overlayLines(walker, undefined, t.frameCount - 1);
+      expect(lines.at(-1)).toBe(`goal reached at ${at} s`);
+      expect(overlayLines(walker, undefined, 0).at(-1)).toMatch(/^to goal \d+\.\d\d m$/);
+      // and the GIF's last frame is drawn with it: the same pixels as a replay labelled so, unlike one labelled "to goal"
+      const dir = tmp();
+      const lastFrame = async (replay, name) => {
+        await renderGif(replay, join(dir, name), o);
+        return decodeGif(readFileSync(join(dir, name))).frames.at(-1);
+      };
+      const got = await lastFrame(walker, 'a.gif');
+      const said = await lastFrame({ ...walker, label: lines.slice(1) }, 'b.gif');
+      const short = await lastFrame({ ...walker, label: [...lines.slice(1, -1), 'to goal 0.03 m'] }, 'c.gif');
+      expect(pixelmatch(got, said, null, o.width, o.height, { threshold: 0 })).toBe(0);
+      expect(pixelmatch(got, short, null, o.width, o.height, { threshold: 0 })).toBeGreaterThan(20);
     });
   });
 

@@ -75,7 +75,7 @@ export function framePlan(replay, options) {
  * @param {import('../../gait/loop.js').GaitLoop | undefined} loop
  * @param {number} frame  recorded frame
  */
-function overlayLines(replay, loop, frame) {
+export function overlayLines(replay, loop, frame) {
   const t = replay.trajectory;
   const title = `${replay.name}${replay.generation === undefined ? '' : `, generation ${replay.generation}`}`;
   if (replay.label) return [title, ...replay.label];
@@ -83,13 +83,42 @@ function overlayLines(replay, loop, frame) {
     return [title, `fitness ${replay.fitness.total.toFixed(1)}`,
       `gait loop: ${loop.duration.toFixed(2)} s, ${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}`, `${(loop.speed).toFixed(2)} m/s`];
   }
-  const headX = t.poses[frame * t.bodies.length * 3 + (t.bodies.length - 1) * 3];
+  const reached = goalFrame(t);
   return [
     title,
     `fitness ${replay.fitness.total.toFixed(1)}`,
     `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
-    `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
+    reached !== -1 && frame >= reached ? `goal reached at ${(t.steps[reached] * t.timeStep).toFixed(2)} s`
+      : `to goal ${Math.max(0, toGoal(t, frame)).toFixed(2)} m`,
   ];
+}
+
+/**
+ * The head's distance still to go at a recorded frame, m, as the simulation
+ * measures it (the head's travel from its first pose against the goal
+ * distance), so that the overlay agrees with the run's "goal reached".
+ * @param {import('../../simulation/trajectory.js').Trajectory} t
+ * @param {number} frame
+ */
+function toGoal(t, frame) {
+  const head = (t.bodies.length - 1) * 3;
+  return (t.goalX - t.startX) - (t.poses[frame * t.bodies.length * 3 + head] - t.poses[head]);
+}
+
+/** @type {WeakMap<object, number>} */
+const goalFrames = new WeakMap();
+
+/**
+ * The first recorded frame at the goal, or −1: once per trajectory, as every frame's overlay asks.
+ * @param {import('../../simulation/trajectory.js').Trajectory} t
+ */
+export function goalFrame(t) {
+  if (!goalFrames.has(t)) {
+    let k = 0;
+    while (k < t.frameCount && toGoal(t, k) > 0) k += 1;
+    goalFrames.set(t, k < t.frameCount ? k : -1);
+  }
+  return /** @type {number} */ (goalFrames.get(t));
 }
 
 /**
