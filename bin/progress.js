@@ -1,5 +1,7 @@
 // Progress output for `evolve`: a bar on a terminal, plain lines otherwise
-// (CI logs and pipes get one readable line per generation).
+// (CI logs and pipes get one readable line per generation). Generations are
+// numbered from 0, as in every file a run writes, the summary and the plot;
+// the count done is shown beside the number.
 import cliProgress from 'cli-progress';
 
 /**
@@ -12,21 +14,21 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
   if (stream.isTTY) {
     const bar = new cliProgress.SingleBar({
       stream,
-      format: `${byEvaluations ? 'evals' : 'gen'} {value}/{total} [{bar}] elite {elite} mean {mean} {label} {goal} eta {eta_formatted}`,
+      format: `${byEvaluations ? 'evals {value}/{total} gen {generation}' : 'gen {generation} ({value}/{total})'} [{bar}] elite {elite} mean {mean} {label} {goal} eta {eta_formatted}`,
       hideCursor: true,
       clearOnComplete: false,
     }, cliProgress.Presets.shades_classic);
-    bar.start(total, 0, { elite: '-', mean: '-', label: 'goal', goal: 'no' });
+    bar.start(total, 0, { generation: '-', elite: '-', mean: '-', label: 'goal', goal: 'no' });
     return {
       update(r, evaluations) {
-        bar.update(byEvaluations ? Math.min(total, evaluations) : r.generation + 1, { elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), ...verdict(r) });
+        bar.update(byEvaluations ? Math.min(total, evaluations) : r.generation + 1, { generation: r.generation, elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), ...verdict(r) });
       },
       stop() { bar.stop(); },
     };
   }
   return {
     update(r, evaluations) {
-      stream.write(`${byEvaluations ? `evals ${evaluations}/${total} gen ${r.generation + 1}` : `gen ${r.generation + 1}/${total}`} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
+      stream.write(`${byEvaluations ? `evals ${evaluations}/${total} gen ${r.generation}` : `gen ${r.generation} (${r.generation + 1}/${total})`} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
         + `mean ${r.mean.toFixed(1)} worst ${r.worst.toFixed(1)} ${Object.values(verdict(r)).join(' ')} (${r.seconds.toFixed(2)} s)\n`);
     },
     stop() {},

@@ -28,12 +28,14 @@ describe('skelevo CLI', () => {
     expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);
     expect(Object.keys(lines[0]).sort()).toEqual(['best', 'elite', 'evaluations', 'gait', 'generation', 'goalReached', 'mean', 'seconds', 'worst']);
     expect(Object.keys(lines[0].gait).sort()).toEqual(['costOfTransport', 'maxTilt', 'period', 'speed', 'stepsToGoal', 'upright']);
-    // plain progress lines when not on a terminal
-    expect(r.err).toMatch(/gen 4\/4 elite/);
+    // plain progress lines when not on a terminal, numbering generations as the files do
+    expect(r.err).toMatch(/gen 3 \(4\/4\) elite/);
+    expect([...r.err.matchAll(/^gen (\d+) /gm)].map((m) => Number(m[1]))).toEqual(lines.map((l) => l.generation));
 
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
     expect(elite).toMatchObject({ version: 2, seed: 2, engine: { name: 'box2d-wasm' }, controller: { kind: 'open-loop' }, config: { populationSize: 20, generations: 4 } });
     expect(elite.fitness.total).toBe(lines.at(-1).elite);
+    expect(r.out).toContain(`from generation ${elite.generation}`);
 
     const replay = skelevo(['replay', 'run/elite.json'], dir);
     expect(replay.code).toBe(0);
