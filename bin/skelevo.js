@@ -17,6 +17,7 @@ import {
   findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
+import { checkEnvironment } from '../lib/node/doctor.js';
 import { checkWorkers, maxWorkers } from '../lib/node/evaluation/worker-count.js';
 
 // A reader that stops reading (`skelevo replay … | head`) is not an error:
@@ -519,6 +520,23 @@ program.command('worker')
     });
     log(`stopping: finishing the jobs under way (for at most ${o.evalTimeout} ms, --eval-timeout)`);
     await w.close();
+  });
+
+program.command('doctor')
+  .description('check what this machine can do with skelevo: Node and npm, the physics engine, node-canvas, Chromium and Redis, with the command that fixes each thing missing')
+  .option('--queue <url>', 'the Redis to try (default: redis://127.0.0.1:6379)')
+  .action(async (o) => {
+    const { checks, ok } = await checkEnvironment({ redisUrl: o.queue });
+    const width = Math.max(...checks.map((c) => c.name.length));
+    for (const c of checks) {
+      process.stdout.write(`${c.ok ? 'ok     ' : c.core ? 'FAIL   ' : 'missing'} ${c.name.padEnd(width)}  ${c.detail}\n`);
+      if (c.fix) process.stdout.write(`        ${' '.repeat(width)}  fix: ${c.fix}\n`);
+    }
+    const missing = checks.filter((c) => !c.ok);
+    process.stdout.write(ok
+      ? `skelevo works here${missing.length ? ` (without ${missing.map((c) => c.name).join(', ')})` : ', with everything'}\n`
+      : `skelevo cannot run here: fix ${missing.filter((c) => c.core).map((c) => c.name).join(', ')} first\n`);
+    if (!ok) process.exitCode = 1;
   });
 
 program.command('presets')

@@ -34,3 +34,4 @@ export { validateFile } from './node/runs/validate.js';
 export { readConfigFile } from './node/runs/config-file.js';
 export { startStudio } from './node/studio/server.js';
 export { checkAdapter } from './node/testing/conformance.js';
+export { checkEnvironment } from './node/doctor.js';

@@ -263,14 +263,14 @@ describeWith(['canvas'], 'rendering', () => {
 
 // Needs no node-canvas: it hides the package to see what a machine without it says.
 describe('rendering without node-canvas', () => {
-  it('says how to install node-canvas, in one line with exit code 1, when it is missing', async () => {
+  it('says how to install node-canvas, and to run skelevo doctor, in one line with exit code 1, when it is missing', async () => {
     const hook = fileURLToPath(new URL('../fixtures/hide-canvas.js', import.meta.url));
     const dir = tmp();
     writeFileSync(join(dir, 'elite.json'), JSON.stringify(await smallElite()));
     const r = spawnSync(process.execPath, ['--import', hook, BIN, 'render', 'elite.json', '--out', 'out'], { cwd: dir, encoding: 'utf8' });
     expect(r.status).toBe(1);
     expect(r.stderr.trim().split('\n')).toHaveLength(1);
-    expect(r.stderr).toMatch(/rendering needs node-canvas.*apt-get install libcairo2-dev libpango1\.0-dev libjpeg-dev libgif-dev librsvg2-dev.*npm install canvas/);
+    expect(r.stderr).toMatch(/rendering needs node-canvas.*apt-get install libcairo2-dev libpango1\.0-dev libjpeg-dev libgif-dev librsvg2-dev.*npm ci.*"skelevo doctor"/);
   });
 
   it('refuses evolve --render-every before generation 0, leaving no run behind', () => {

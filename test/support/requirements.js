@@ -22,7 +22,7 @@ const REQUIREMENTS = {
   canvas: {
     what: 'node-canvas',
     present: () => canLoad('canvas'),
-    install: 'sudo apt-get install libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev, then npm install canvas',
+    install: 'sudo apt-get install libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev, then npm ci (skelevo doctor says what else is missing)',
   },
   chromium: {
     what: `Chromium (${CHROMIUM})`,

@@ -37,7 +37,8 @@ export async function loadCanvas() {
       loaded = undefined;
       throw new CanvasMissingError(
         'rendering needs node-canvas, which is not installed or did not build: on Debian/Ubuntu run '
-        + '"sudo apt-get install libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev", then "npm install canvas"'
+        + '"sudo apt-get install libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev", then "npm ci" again (in your own project, "npm install"); '
+        + '"skelevo doctor" checks the rest of what skelevo uses'
         + ` (${String(e.message).split('\n')[0]})`, { path: 'canvas', cause: e });
     });
   }

@@ -1,0 +1,133 @@
+// What this machine can do with skelevo, and the exact command that fixes
+// what it cannot: `skelevo doctor`. npm ci cannot say it (an optional
+// dependency that does not build, such as node-canvas, is dropped without a
+// word), so the README's quick start and the first canvas error point here.
+// Everything is checked, nothing is changed; the CLI prints the result.
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { connect } from 'node:net';
+import { loadEngine, DEFAULT_ENGINE } from './engines/engine-loader.js';
+import { loadCanvas } from './render/canvas.js';
+
+/** The oldest Node skelevo runs on (package.json's engines). */
+export const NODE_MAJOR = 20;
+
+/**
+ * @typedef {object} Check
+ * @property {string} name   what is checked
+ * @property {boolean} ok
+ * @property {boolean} core  whether evolving and replaying need it (doctor fails without it)
+ * @property {string} detail what works, or what does not and what that costs
+ * @property {string} [fix]  the command that fixes it, when not ok
+ */
+
+const DEBIAN = () => existsSync('/usr/bin/apt-get');
+
+/** How to install system packages here, as one command. */
+function install(debian, brew) {
+  if (process.platform === 'darwin') return `brew install ${brew}`;
+  return DEBIAN() ? `sudo apt-get install -y ${debian}` : `install ${debian.split(' ').join(', ')} with your system's package manager`;
+}
+
+function checkNode() {
+  const v = process.versions.node;
+  const ok = Number(v.split('.')[0]) >= NODE_MAJOR;
+  return {
+    name: 'node', ok, core: true,
+    detail: ok ? `Node ${v} (skelevo needs ${NODE_MAJOR} or later)` : `Node ${v} is older than ${NODE_MAJOR}, which skelevo needs`,
+    ...(ok ? {} : { fix: `nvm install ${NODE_MAJOR} (or a Node ${NODE_MAJOR}+ from https://nodejs.org)` }),
+  };
+}
+
+function checkNpm() {
+  const r = spawnSync('npm', ['--version'], { encoding: 'utf8', shell: process.platform === 'win32' });
+  const v = r.status === 0 ? r.stdout.trim() : null;
+  if (!v) return { name: 'npm', ok: false, core: false, detail: 'npm is not on the PATH: npm ci cannot install skelevo\'s dependencies', fix: 'install the npm that comes with Node (https://nodejs.org)' };
+  const major = Number(v.split('.')[0]);
+  // npm 11 asks before running install scripts; node-canvas needs its own to build
+  const note = major >= 11 ? '; npm 11 warns about install scripts: node-canvas\'s must run (package.json allowScripts allows it), msgpackr-extract\'s need not' : '';
+  return { name: 'npm', ok: major >= 7, core: false, detail: `npm ${v}${note}`, ...(major >= 7 ? {} : { fix: 'npm install -g npm@10' }) };
+}
+
+async function checkPhysics() {
+  try {
+    const engine = await loadEngine(DEFAULT_ENGINE);
+    return { name: 'physics', ok: true, core: true, detail: `${engine.name} ${engine.version} loads: evolve, replay and the studio work` };
+  } catch (e) {
+    return { name: 'physics', ok: false, core: true, detail: `${DEFAULT_ENGINE} does not load (${String(e?.message ?? e).split('\n')[0]})`, fix: 'npm ci' };
+  }
+}
+
+async function checkCanvas() {
+  try {
+    await loadCanvas();
+    return { name: 'node-canvas', ok: true, core: false, detail: 'loads: render, plot and the archive images work' };
+  } catch (e) {
+    return {
+      name: 'node-canvas', ok: false, core: false,
+      detail: `does not load, so render, plot and the archive images do not work (${String(e?.cause?.message ?? e.message).split('\n')[0]})`,
+      fix: `${install('build-essential libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev', 'pkg-config cairo pango libpng jpeg giflib librsvg')} && npm ci`,
+    };
+  }
+}
+
+/** @param {NodeJS.ProcessEnv} env */
+function checkChromium(env) {
+  const candidates = env.CHROMIUM_PATH ? [env.CHROMIUM_PATH] : ['/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome'];
+  const found = candidates.find((p) => existsSync(p));
+  if (found) return { name: 'chromium', ok: true, core: false, detail: `${found}: the browser tests of npm run test:all run` };
+  return {
+    name: 'chromium', ok: false, core: false,
+    detail: `${env.CHROMIUM_PATH ? `CHROMIUM_PATH=${env.CHROMIUM_PATH} does not exist` : 'not found'}: only npm run test:all's browser tests need it (the studio runs in your own browser)`,
+    fix: env.CHROMIUM_PATH ? 'set CHROMIUM_PATH to a Chromium or Chrome executable' : `${install('chromium', '--cask chromium')} (or set CHROMIUM_PATH)`,
+  };
+}
+
+/**
+ * Whether a Redis server answers PING at host:port within `timeout` ms.
+ * @returns {Promise<boolean>}
+ */
+function pings(host, port, timeout = 1000) {
+  return new Promise((resolve) => {
+    const socket = connect({ host, port });
+    const done = (ok) => { socket.destroy(); resolve(ok); };
+    socket.setTimeout(timeout, () => done(false));
+    socket.on('error', () => done(false));
+    socket.on('connect', () => socket.write('PING\r\n'));
+    socket.on('data', (d) => done(d.toString().startsWith('+PONG')));
+  });
+}
+
+/**
+ * @param {NodeJS.ProcessEnv} env
+ * @param {string} [url]  the Redis to try (default redis://127.0.0.1:6379)
+ */
+async function checkRedis(env, url) {
+  const target = new URL(url ?? env.SKELEVO_TEST_REDIS_URL ?? 'redis://127.0.0.1:6379');
+  const where = `${target.hostname}:${target.port || 6379}`;
+  if (await pings(target.hostname, Number(target.port || 6379))) {
+    return { name: 'redis', ok: true, core: false, detail: `a Redis answers at ${where}: evolve --queue and skelevo worker work` };
+  }
+  const installed = spawnSync('redis-server', ['--version'], { encoding: 'utf8' }).status === 0;
+  if (installed) {
+    return {
+      name: 'redis', ok: true, core: false,
+      detail: `redis-server is installed (nothing answers at ${where}): the tests start their own; evolve --queue needs one running`,
+    };
+  }
+  return {
+    name: 'redis', ok: false, core: false,
+    detail: `no Redis at ${where} and no redis-server: only evolve --queue, skelevo worker and npm run test:all's queue tests need it`,
+    fix: install('redis-server', 'redis'),
+  };
+}
+
+/**
+ * Every check, in the order the CLI prints them.
+ * @param {{ env?: NodeJS.ProcessEnv, redisUrl?: string }} [options]
+ * @returns {Promise<{ checks: Check[], ok: boolean }>}  ok: every core check passed
+ */
+export async function checkEnvironment({ env = process.env, redisUrl } = {}) {
+  const checks = [checkNode(), checkNpm(), await checkPhysics(), await checkCanvas(), checkChromium(env), await checkRedis(env, redisUrl)];
+  return { checks, ok: checks.every((c) => c.ok || !c.core) };
+}
