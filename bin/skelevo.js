@@ -451,7 +451,8 @@ program.command('check-adapter')
     }
     const failed = results.filter((r) => !r.ok).length;
     process.stdout.write(`${engine.name} ${engine.version}: ${results.length - failed} passed, ${failed} failed\n`);
-    if (failed) process.exitCode = 1;
+    // the adapter is the user's input, as a skeleton file is: a failing one is exit 2, like any input skelevo refuses
+    if (failed) process.exitCode = EXIT_USAGE;
   });
 
 program.command('studio')

@@ -55,7 +55,7 @@ export function createEditor({ presets, onChange = () => {} }) {
     } else {
       try {
         const m = validateSkeleton(doc, { file: 'skeleton' });
-        show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`, 'ok');
+        show(true, `valid: ${m.bones.length} bone${m.bones.length === 1 ? '' : 's'}, ${m.joints.length} joint${m.joints.length === 1 ? '' : 's'}`, 'ok');
       } catch (e) {
         if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
         show(false, String(e), 'error');

@@ -65,7 +65,7 @@ export function validateChromosome(chromosome, jointCount, { file, path = 'chrom
   }
   if (chromosome.length !== jointCount * GENES_PER_JOINT) {
     throw new ChromosomeError(
-      `expected ${jointCount * GENES_PER_JOINT} genes (${GENES_PER_JOINT} for each of ${jointCount} joints), found ${chromosome.length}`,
+      `expected ${jointCount * GENES_PER_JOINT} genes (${GENES_PER_JOINT} for each of ${jointCount} joint${jointCount === 1 ? '' : 's'}), found ${chromosome.length}`,
       { file, path });
   }
   chromosome.forEach((v, i) => {

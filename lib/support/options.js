@@ -68,3 +68,31 @@ export function refuseUnknown(options, known, { prefix = '', ErrorClass = Config
     if (!known.includes(k)) throw new ErrorClass(`unknown option (known: ${known.join(', ')})`, { path: prefix + briefKey(k) });
   }
 }
+
+/**
+ * The known name closest to a misspelt one, or null when none is close (at
+ * most a third of its letters, and at least one, changed, added or removed):
+ * what a "did you mean" names.
+ * @param {string} name
+ * @param {readonly string[]} known
+ * @returns {string | null}
+ */
+export function closestName(name, known) {
+  const distance = (a, b) => {
+    let row = Array.from({ length: b.length + 1 }, (_, j) => j);
+    for (let i = 1; i <= a.length; i++) {
+      const next = [i];
+      for (let j = 1; j <= b.length; j++) next[j] = Math.min(row[j] + 1, next[j - 1] + 1, row[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+      row = next;
+    }
+    return row[b.length];
+  };
+  const lower = String(name).toLowerCase();
+  let best = null;
+  let bestDistance = Math.max(1, Math.floor(lower.length / 3));
+  for (const k of known) {
+    const d = distance(lower, k.toLowerCase());
+    if (d <= bestDistance && (best === null || d < bestDistance)) { best = k; bestDistance = d; }
+  }
+  return best;
+}

@@ -104,6 +104,7 @@ describe('skelevo CLI', () => {
       [['evolve', '--mutation-rate', '1.5'], /expected a number in \[0, 1\]/],
       [['evolve', '--populaton', '5'], /unknown option '--populaton'/],
       [['evolve', '--preset', 'dragon'], /unknown preset "dragon" \(presets: chain, human, mudfish, snake, spider, strider\)/],
+      [['evolve', '--preset', 'mudfsh'], /unknown preset "mudfsh" \(did you mean "mudfish"\? presets: chain, human/],
       [['replay', 'missing.json'], /skelevo: missing\.json: no such file/],
       [['frobnicate'], /unknown command 'frobnicate'/],
       [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /cannot be used with option '--skeleton/],
@@ -123,6 +124,12 @@ describe('skelevo CLI', () => {
     const ok = skelevo(['validate', fileURLToPath(new URL('../../fixtures/human.json', import.meta.url))]);
     expect(ok.code).toBe(0);
     expect(ok.out).toMatch(/valid skeleton "human" \(12 bones, 11 joints, goal 8\.1 m\)/);
+    const dir = tmp();
+    writeFileSync(join(dir, 'worm.json'), JSON.stringify({
+      name: 'worm', head: { radius: 0.1 }, goal: { distance: 5 },
+      bones: [{ id: 'torso', from: [0, 1], to: [1, 1], width: 0.2 }, { id: 'tail', parent: 'torso', from: [0, 1], to: [-1, 1], width: 0.1 }],
+    }));
+    expect(skelevo(['validate', 'worm.json'], dir).out).toBe('worm.json: valid skeleton "worm" (2 bones, 1 joint, goal 5 m)\n');
     const help = skelevo(['evolve', '--help']);
     expect(help.code).toBe(0);
     for (const [flag, def] of [['--generations', '300'], ['--population', '20'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {

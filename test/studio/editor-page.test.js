@@ -255,7 +255,7 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     const d = await shownDoc(page);
     const without = { ...d, bones: d.bones.slice(0, 2) };
     await page.fill('#json', JSON.stringify(without));
-    await waitText(page, '#validation', 'valid: 2 bones, 1 joints');
+    await waitText(page, '#validation', 'valid: 2 bones, 1 joint');
     const area = await boneArea();
     d.bones[2].width = -1;
     await page.fill('#json', JSON.stringify(d));

@@ -5,6 +5,7 @@ import { join } from 'node:path';
 import { readJsonFile } from './files.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { SkelevoError } from '../../support/errors.js';
+import { closestName } from '../../support/options.js';
 
 const FIXTURES = fileURLToPath(new URL('../../../fixtures/', import.meta.url));
 
@@ -25,7 +26,10 @@ export function presetPath(name) {
  */
 export function loadPreset(name) {
   const names = listPresets();
-  if (!names.includes(name)) throw new SkelevoError(`unknown preset "${name}" (presets: ${names.join(', ')})`, { path: 'preset' });
+  if (!names.includes(name)) {
+    const near = closestName(name, names);
+    throw new SkelevoError(`unknown preset "${name}" (${near ? `did you mean "${near}"? ` : ''}presets: ${names.join(', ')})`, { path: 'preset' });
+  }
   const file = presetPath(name);
   return validateSkeleton(readJsonFile(file), { file });
 }

@@ -6,6 +6,9 @@ import { validateSkeleton } from '../../creature/skeleton.js';
 import { checkDocument } from '../../support/documents.js';
 import { resolveConfig } from '../../run/config.js';
 
+/** "1 joint", "3 joints". */
+const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
+
 /**
  * @param {string} file
  * @returns {{ kind: 'skeleton' | 'elite' | 'checkpoint' | 'config', summary: string }}
@@ -22,7 +25,7 @@ export function validateFile(file) {
   }
   if (has('chromosome')) {
     const e = parseEliteDocument(doc, { file });
-    return { kind: 'elite', summary: `valid elite of "${e.model.name}" (${e.model.joints.length} joints, fitness ${e.fitness.total})` };
+    return { kind: 'elite', summary: `valid elite of "${e.model.name}" (${count(e.model.joints.length, 'joint')}, fitness ${e.fitness.total})` };
   }
   if (has('config') && !has('bones')) {
     checkDocument('config', doc.config, { file });
@@ -30,5 +33,5 @@ export function validateFile(file) {
     return { kind: 'config', summary: 'valid run configuration' };
   }
   const m = validateSkeleton(doc, { file });
-  return { kind: 'skeleton', summary: `valid skeleton "${m.name}" (${m.bones.length} bones, ${m.joints.length} joints, goal ${m.goal.distance} m)` };
+  return { kind: 'skeleton', summary: `valid skeleton "${m.name}" (${count(m.bones.length, 'bone')}, ${count(m.joints.length, 'joint')}, goal ${m.goal.distance} m)` };
 }
