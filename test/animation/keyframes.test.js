@@ -14,7 +14,7 @@ import { replayElite } from '../../lib/run/replay.js';
 import { ConfigError } from '../../lib/support/errors.js';
 import { checkDocument } from '../../lib/support/documents.js';
 
-const fixture = (name) => fileURLToPath(new URL(`./fixtures/elites/${name}.json`, import.meta.url));
+const fixture = (name) => fileURLToPath(new URL(`../fixtures/elites/${name}.json`, import.meta.url));
 
 /** Each body's centre and angle at recorded frame f, as the replay recorded them. */
 const recorded = (t, f, b) => ({ x: t.poses[(f * t.bodies.length + b) * 3], y: t.poses[(f * t.bodies.length + b) * 3 + 1], a: t.poses[(f * t.bodies.length + b) * 3 + 2] });

@@ -11,7 +11,7 @@ import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
 
-const fixture = (name) => fileURLToPath(new URL(`./fixtures/elites/${name}.json`, import.meta.url));
+const fixture = (name) => fileURLToPath(new URL(`../fixtures/elites/${name}.json`, import.meta.url));
 
 const torso = { kind: 'box', id: 'torso', parent: -1, halfLength: 0.5, halfWidth: 0.1 };
 const leg = { kind: 'box', id: 'leg', parent: 0, halfLength: 0.3, halfWidth: 0.06 };

@@ -26,7 +26,7 @@ const script = (code) => traced(['--input-type=module', '-e', code]);
 
 describe('loading the queue', () => {
   it('import "skelevo" loads neither bullmq nor ioredis, yet exports startQueueWorker and QUEUE_DEFAULTS', () => {
-    const r = script(`const s = await import('../lib/index.js');
+    const r = script(`const s = await import('./lib/index.js');
       console.log(typeof s.startQueueWorker, s.QUEUE_DEFAULTS.jobSize, typeof s.evolve);`);
     expect(r.stderr).toBe('');
     expect(r.stdout.trim()).toBe('function auto function');
@@ -41,7 +41,7 @@ describe('loading the queue', () => {
   });
 
   it('evolve({ queue }) loads them', () => {
-    const r = script(`const s = await import('../lib/index.js');
+    const r = script(`const s = await import('./lib/index.js');
       await s.evolve({ model: s.loadPreset('mudfish'), queue: 'redis://127.0.0.1:1', config: { generations: 1 } }).catch((e) => console.log(String(e)));`);
     expect(r.stdout.trim()).toMatch(/^queue: cannot reach Redis at redis:\/\/127\.0\.0\.1:1/);
     expect(r.queue.some((u) => u.includes('/bullmq/'))).toBe(true);
@@ -49,7 +49,7 @@ describe('loading the queue', () => {
   });
 
   it('startQueueWorker loads them, and checks its engines before it connects', () => {
-    const r = script(`const s = await import('../lib/index.js');
+    const r = script(`const s = await import('./lib/index.js');
       await s.startQueueWorker({ url: 'redis://127.0.0.1:1', engines: ['data:text/javascript,export const name = 1'] }).catch((e) => console.log(String(e)));`);
     expect(r.stdout.trim()).toBe('engine: refusing engine "data:text/javascript,export const name = 1": a data: URL is not a local file (give a built-in name, a file path or a file: URL)');
     expect(r.queue.some((u) => u.includes('/bullmq/'))).toBe(true);
