@@ -18,6 +18,9 @@ describe('the CI recipe', () => {
   it('is run by .ci/run, which still ends with its one summary line', () => {
     const ci = read('.ci/run');
     expect(ci).toMatch(/scripts\/ci-recipe\.sh/);
+    // every test, not npm test's quick project alone
+    expect(ci).toMatch(/^npm run test:all -- /m);
+    expect(JSON.parse(read('package.json')).scripts['test:all']).toBe('vitest run');
     expect(ci.trim().split('\n').at(-1)).toBe('exit "$status"');
     expect(ci).toMatch(/console\.log\(`tests: \$\{[^}]+\} passed, \$\{[^}]+\} failed`\)/);
   });

@@ -16,10 +16,11 @@ const skelevo = (args, cwd) => {
 };
 
 describe('engines from the command line', () => {
-  it('check-adapter passes the built-in engines and fails a broken adapter, naming the failed case', () => {
-    const ok = skelevo(['check-adapter', 'planck']);
+  // box2d-wasm, which runs the suite in seconds (test/adapters/planck.test.js runs it on planck, in npm run test:all)
+  it('check-adapter passes a built-in engine and fails a broken adapter, naming the failed case', () => {
+    const ok = skelevo(['check-adapter', 'box2d-wasm']);
     expect(ok.code).toBe(0);
-    expect(ok.out).toMatch(new RegExp(`planck \\d+\\.\\d+\\.\\d+: ${conformanceCases.length} passed, 0 failed`));
+    expect(ok.out).toMatch(new RegExp(`box2d-wasm \\d+\\.\\d+\\.\\d+: ${conformanceCases.length} passed, 0 failed`));
     const bad = skelevo(['check-adapter', fixture('broken-adapter.js')]);
     expect(bad.code).toBe(2); // a user's adapter that fails is bad input, as the README's exit codes say
     // its motor cannot be reversed, so the lower joint limit is never reached

@@ -1,99 +1,16 @@
-// Checkpoint and resume for real: a run in a child process is SIGKILLed at
-// random moments, several times, and resumed each time; its final files
-// must equal, byte for byte (timings aside), those of a run never stopped.
+// Resume's refusals and --force: what a user gets wrong, at once. The runs
+// SIGKILLed and resumed to their uninterrupted result are in
+// resume.long.test.js (npm run test:all).
 import { describe, it, expect } from 'vitest';
-import { spawn, spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, existsSync, appendFileSync, writeFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createRandom } from '../../../lib/support/random.js';
 
 const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
-const RUN = ['--preset', 'mudfish', '--generations', '60', '--seed', '5', '--quiet'];
-
-const lines = (dir) => (existsSync(join(dir, 'generations.jsonl'))
-  ? readFileSync(join(dir, 'generations.jsonl'), 'utf8').split('\n').filter(Boolean).length : 0);
-const withoutTimes = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n')
-  .map((l) => { const { seconds, ...g } = JSON.parse(l); return JSON.stringify(g); }).join('\n');
-
-/** Starts `skelevo evolve args`, SIGKILLs it once the run has `atLines` generations (or it ends). */
-async function runAndKill(args, cwd, dir, atLines) {
-  const child = spawn(process.execPath, [BIN, 'evolve', ...args], { cwd, stdio: 'ignore' });
-  const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal })));
-  let done = false;
-  exited.then(() => { done = true; });
-  while (!done && lines(dir) < atLines) await new Promise((r) => setTimeout(r, 2));
-  child.kill('SIGKILL');
-  return exited;
-}
 
 describe('checkpoint and resume', () => {
-  it('gives the uninterrupted result after several SIGKILLs at random generations', async () => {
-    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-'));
-    const full = spawnSync(process.execPath, [BIN, 'evolve', ...RUN, '--workers', '1', '--out', 'full'], { cwd, encoding: 'utf8' });
-    expect(full.status).toBe(0);
-
-    const dir = join(cwd, 'cut');
-    const random = createRandom(20261213);
-    const kills = [2 + random.int(15), 20 + random.int(15), 38 + random.int(15)];
-    const killed = [];
-    let r = await runAndKill([...RUN, '--workers', '1', '--out', 'cut'], cwd, dir, kills[0]);
-    killed.push(r.signal);
-    r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '2'], cwd, dir, kills[1]);
-    killed.push(r.signal);
-    // a kill can also tear the last line mid-write: simulate the worst case
-    appendFileSync(join(dir, 'generations.jsonl'), '{"generation": 99, "be');
-    appendFileSync(join(dir, 'elites.jsonl'), '{"generation": 99, "fi');
-    r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '1'], cwd, dir, kills[2]);
-    killed.push(r.signal);
-    expect(killed.filter((s) => s === 'SIGKILL').length).toBeGreaterThanOrEqual(2); // the run was really killed
-
-    const last = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '2'], { cwd, encoding: 'utf8' });
-    expect(last.stderr).not.toMatch(/Error|at .*\.js/);
-    expect(last.status).toBe(0);
-    expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
-    expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
-    expect(lines(dir)).toBe(60);
-    // every improved elite, once, as the uninterrupted run kept them (the evolution film's input)
-    expect(readFileSync(join(dir, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elites.jsonl'), 'utf8'));
-    expect(readFileSync(join(dir, 'elites.jsonl'), 'utf8').split('\n').filter(Boolean).length).toBeGreaterThan(1);
-  });
-
-  // Every optimizer beyond the GA, through the same kills, with a budget of
-  // evaluations instead of generations. MAP-Elites' archive.json must come
-  // out byte for byte too.
-  it.each([
-    ['cmaes', ['--preset', 'mudfish', '--optimizer', 'cmaes', '--evaluations', '520', '--seed', '4', '--quiet']],
-    ['map-elites', ['--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '700', '--seed', '4', '--quiet']],
-    // a closed-loop controller's own gene table through the same kills
-    ['cmaes', ['--preset', 'mudfish', '--optimizer', 'cmaes', '--controller', 'neural', '--steps', '300', '--evaluations', '400', '--seed', '4', '--quiet']],
-  ])('resumes a %s run to its uninterrupted result after SIGKILLs', async (optimizer, args) => {
-    // without node-canvas a MAP-Elites run says, in one line, that it skipped its pictures: that is all it may say
-    const said = (stderr) => stderr.split('\n').filter((l) => l && !/^note: skipped archive\.png and gallery\.gif: rendering needs node-canvas/.test(l)).join('\n');
-    const cwd = mkdtempSync(join(tmpdir(), `skelevo-resume-${optimizer}-`));
-    const full = spawnSync(process.execPath, [BIN, 'evolve', ...args, '--workers', '1', '--out', 'full'], { cwd, encoding: 'utf8' });
-    expect(said(full.stderr)).toBe('');
-    expect(full.status).toBe(0);
-    const total = lines(join(cwd, 'full'));
-    const dir = join(cwd, 'cut');
-    const killed = [];
-    let r = await runAndKill([...args, '--workers', '1', '--out', 'cut'], cwd, dir, Math.floor(total / 3));
-    killed.push(r.signal);
-    r = await runAndKill(['--resume', 'cut', '--quiet', '--workers', '2'], cwd, dir, Math.floor((2 * total) / 3));
-    killed.push(r.signal);
-    expect(killed.filter((sig) => sig === 'SIGKILL').length).toBeGreaterThanOrEqual(1);
-    const last = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
-    expect(said(last.stderr)).toBe('');
-    expect(last.status).toBe(0);
-    expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
-    expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
-    expect(JSON.parse(readFileSync(join(dir, 'elite.json'), 'utf8')).config.optimizer).toBe(optimizer);
-    if (optimizer === 'map-elites') {
-      expect(readFileSync(join(dir, 'archive.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'archive.json'), 'utf8'));
-    }
-  });
-
   it('refuses to resume a directory without a checkpoint, a damaged checkpoint, or on another engine', () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-bad-'));
     const none = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'nothing'], { cwd, encoding: 'utf8' });
@@ -124,21 +41,6 @@ describe('checkpoint and resume', () => {
     expect(r.status).toBe(0);
     expect(r.stderr).toMatch(/moved the earlier run's files to run\/replaced-1/);
     expect(readFileSync(join(cwd, 'run', 'replaced-1', 'elite.json'), 'utf8')).toBe(before);
-  });
-
-  it('resumes from the last checkpoint when checkpoints are written every k > 1 generations', async () => {
-    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-every-'));
-    const args = ['--preset', 'mudfish', '--generations', '30', '--seed', '8', '--quiet', '--workers', '1'];
-    expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--out', 'full'], { cwd }).status).toBe(0);
-    const dir = join(cwd, 'cut');
-    await runAndKill([...args, '--out', 'cut', '--checkpoint-every', '7'], cwd, dir, 17);
-    const cp = JSON.parse(readFileSync(join(dir, 'checkpoint.json'), 'utf8'));
-    expect(cp.state.generation % 7).toBe(0); // written only every 7th generation
-    expect(lines(dir)).toBeGreaterThan(cp.generationsWritten); // lines past it, to be recomputed
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'cut', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
-    expect(r.status).toBe(0);
-    expect(readFileSync(join(dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
-    expect(withoutTimes(dir)).toBe(withoutTimes(join(cwd, 'full')));
   });
 
   it('resumes a run made with a custom adapter module from the module the user names, never from the one the run recorded', () => {
