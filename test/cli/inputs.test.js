@@ -96,7 +96,7 @@ describe('paths that are not what they seem', () => {
 describe('messages that say what happened', () => {
   it('an evaluation time limit too short for anything says so, and does not blame the engine', () => {
     const cwd = tmp();
-    const line = oneLine(skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--generations', '2', '--out', 'run', '--quiet'], cwd));
+    const line = oneLine(skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--population', '4', '--generations', '2', '--out', 'run', '--quiet'], cwd));
     expect(line).toBe('skelevo: --eval-timeout: every evaluation of generation 0 ran out of time (timeout: evaluation took longer than 1 ms): raise the time limit of one evaluation');
     expect(existsSync(join(cwd, 'run'))).toBe(false); // a run that failed before its first generation leaves nothing
   });

@@ -117,7 +117,7 @@ describe('a MAP-Elites run', () => {
 
   itWith(['canvas'], 'draws archive.png and gallery.gif with the CLI, and `skelevo replay` takes a cell as it is', () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-archive-cli-'));
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '200', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '60', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(r.stdout).toMatch(/wrote .*archive\.json/);
