@@ -8,7 +8,7 @@
 // another skelevo or engine version.
 import { Worker, UnrecoverableError } from 'bullmq';
 import { availableParallelism } from 'node:os';
-import { connect } from './connection.js';
+import { connect, checkReachable } from './connection.js';
 import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
 import { workerEngines, describeEngines } from './worker-engines.js';
@@ -31,6 +31,36 @@ const KEEP_RUNS = 4;
 
 const oneLine = (text) => String(text).replace(/\s+/g, ' ').slice(0, 200);
 
+/** ms before the second attempt to reach Redis, and the most between two (the wait doubles). */
+export const REDIS_RETRY = Object.freeze({ first: 1000, max: 60_000 });
+
+/**
+ * Waits until Redis answers: a worker may start before its Redis does. It
+ * says once that Redis cannot be reached, then one line per attempt, at
+ * doubling intervals; left to ioredis, every connection logged each of its
+ * retries, two lines every 1.2 s for ever.
+ * @param {string} url
+ * @param {(line: string) => void} log
+ * @param {{ first: number, max: number }} retry  ms
+ */
+async function waitForRedis(url, log, { first, max }) {
+  for (let attempt = 1; ; attempt++) {
+    try {
+      await checkReachable(url);
+      if (attempt > 1) log(`reached Redis at ${redactUrl(url)} on attempt ${attempt}`);
+      return;
+    } catch (e) {
+      if (e instanceof SkelevoError) throw e; // a malformed URL does not get better with time
+      const wait = Math.min(max, first * 2 ** (attempt - 1));
+      const why = String(e.message).split('\n')[0];
+      log(attempt === 1
+        ? `cannot reach Redis at ${redactUrl(url)} (${why}): trying again in ${wait / 1000} s, then at growing intervals (Ctrl-C stops)`
+        : `attempt ${attempt}: still cannot reach Redis (${why}); next attempt in ${wait / 1000} s`);
+      await new Promise((resolve) => setTimeout(resolve, wait));
+    }
+  }
+}
+
 /**
  * @param {object} options
  * @param {string} options.url
@@ -42,12 +72,13 @@ const oneLine = (text) => String(text).replace(/\s+/g, ' ').slice(0, 200);
  * @param {number} [options.evaluationTimeout] ms one evaluation may take before it is stopped and counts as failed
  *   (POOL_DEFAULTS'); close() waits at most this long for the jobs under way
  * @param {(line: string) => void} [options.log]
+ * @param {{ first: number, max: number }} [options.retry]  ms between attempts to reach Redis at start (REDIS_RETRY)
  */
 export async function startQueueWorker(options) {
-  refuseUnknown(options, ['url', 'engines', 'concurrency', 'threads', 'lockDuration', 'evaluationTimeout', 'log']);
+  refuseUnknown(options, ['url', 'engines', 'concurrency', 'threads', 'lockDuration', 'evaluationTimeout', 'log', 'retry']);
   const {
     url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000,
-    evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {},
+    evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {}, retry = REDIS_RETRY,
   } = options;
   for (const [k, v] of /** @type {[string, number][]} */ ([['lockDuration', lockDuration], ['evaluationTimeout', evaluationTimeout]])) {
     const problem = timeoutProblem(v);
@@ -55,6 +86,7 @@ export async function startQueueWorker(options) {
   }
   // before connecting: a bad --engine is the operator's to fix, at once
   const engines = await workerEngines(allowed);
+  await waitForRedis(url, log, retry);
   const redis = connect(url);
   // One set of threads per engine, shared by every run on it: a new run
   // costs no thread start-up (each thread loads its engine once), and the
