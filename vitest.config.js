@@ -9,7 +9,8 @@ import { defineConfig } from 'vitest/config';
 //   the long runs (determinism across thread counts, SIGKILL and resume, the
 //   limits at scale, tsc over the whole tree). .ci/run runs it.
 // A test that takes minutes goes in a file named *.long.test.js beside the
-// quick ones of its module.
+// quick ones of its module; a slow test among quick ones is marked with
+// itLong (test/support/requirements.js), which npm test skips.
 const BROWSER = [
   'test/core-browser.test.js',
   'test/render/spritesheet-browser.test.js',

@@ -2,6 +2,7 @@
 // --seconds and --froude, the walk verdict in the summary, in elite.json and
 // in replay (text and --json), and one-line errors for its settings.
 import { describe, it, expect } from 'vitest';
+import { itLong } from '../support/requirements.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -35,7 +36,7 @@ describe('skelevo CLI: the locomotion profile', () => {
     expect(json.walk).toEqual(elite.walk);
   });
 
-  it('judges an elite of another profile over 20 s with its goal out of reach', () => {
+  itLong('judges an elite of another profile over 20 s with its goal out of reach', () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-loco-cli-'));
     expect(skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', 'run', '--quiet'], dir).code).toBe(0);
     const j = JSON.parse(skelevo(['replay', 'run/elite.json', '--json'], dir).out);

@@ -13,7 +13,7 @@ import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
 import { readArchiveFile, diverseCells } from '../../lib/node/runs/archive-files.js';
-import { itWith } from '../support/requirements.js';
+import { itWith, itLongEach } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const withoutTimes = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n')
@@ -34,7 +34,7 @@ describe.each([
 ])('%s runs', (name, config) => {
   const runs = {};
 
-  it.each([1, 2, 3])('give the same elite.json and generations.jsonl, byte for byte, on %i worker(s)', async (workers) => {
+  const sameOn = async (workers) => {
     runs[workers] = await run(config, workers);
     if (workers === 1) return;
     expect(runs[workers].elite).toBe(runs[1].elite);
@@ -42,7 +42,10 @@ describe.each([
     if (name === 'map-elites') {
       expect(readFileSync(join(runs[workers].outDir, 'archive.json'), 'utf8')).toBe(readFileSync(join(runs[1].outDir, 'archive.json'), 'utf8'));
     }
-  });
+  };
+  const title = 'give the same elite.json and generations.jsonl, byte for byte, on %i worker(s)';
+  it.each([1, 2])(title, sameOn);
+  itLongEach([3])(title, sameOn); // 2 threads already split a generation
 
   it('stops at the first generation that reaches the budget, and counts every evaluation', async () => {
     const { summary, outDir } = runs[1] ?? await run(config, 1);

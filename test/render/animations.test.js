@@ -21,7 +21,7 @@ import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
-import { describeWith } from '../support/requirements.js';
+import { describeWith, itLong } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const fixture = (name) => fileURLToPath(new URL(`../fixtures/elites/${name}.json`, import.meta.url));
@@ -310,7 +310,7 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(existsSync(join(dir, 'r', 'replay.gif'))).toBe(true);
     });
 
-    it('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', () => {
+    itLong('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', () => {
       const dir = tmp();
       const run = (out) => spawnSync(process.execPath, [BIN, 'export-animation', fixture('mudfish-natural'), '--loop', '--rotation-tolerance', '0.5', '--position-tolerance', '0.005', '--out', join(dir, out)], { encoding: 'utf8' });
       const r = run('a');

@@ -21,7 +21,7 @@ import { loadPreset } from '../../lib/node/runs/presets.js';
 import { evolve } from '../../lib/node/evaluation/evolve.js';
 import { createEliteDocument } from '../../lib/run/elite.js';
 import { SCENES } from './scenes.js';
-import { describeWith } from '../support/requirements.js';
+import { describeWith, itLong } from '../support/requirements.js';
 
 const GOLDEN = fileURLToPath(new URL('../golden/render/', import.meta.url));
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
@@ -244,7 +244,7 @@ describeWith(['canvas'], 'rendering', () => {
     expect(goalLevelOf(join(dir, 'loose.jsonl'))).toBe(100000); // no config.json beside it: the default
   });
 
-  it('renders GIFs during a run with --render-every, at most every k generations, and the final elite', () => {
+  itLong('renders GIFs during a run with --render-every, at most every k generations, and the final elite', () => {
     const dir = tmp();
     const ok = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '6', '--render-every', '3', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
     expect(ok.status).toBe(0);

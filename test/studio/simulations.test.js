@@ -14,7 +14,7 @@ import { startStudio } from '../../lib/node/studio/server.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { call, chainSkeleton, eliteOf } from './http.js';
-import { itWith } from '../support/requirements.js';
+import { itWith, itLong } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 
@@ -75,7 +75,7 @@ describe('studio simulations off the server thread', () => {
     expect(studio.simulations.aborted).toBe(abortedBefore + 1);
   }, 60_000);
 
-  it('evaluates a run on a one-thread pool off the server thread too', async () => {
+  itLong('evaluates a run on a one-thread pool off the server thread too', async () => {
     // the studio's pool has one thread (workers: 1), which every run shares
     const { id } = (await post('/api/runs', { skeleton: chainSkeleton(24), options: { populationSize: 4, generations: 3, maxSteps: 12000 } })).json();
     // On generation 0's event the run is evaluating generation 1: a request

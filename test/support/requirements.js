@@ -90,3 +90,22 @@ export function itWith(names, title, body, timeout) {
   skipping(title, why);
   return it.skip(title, body, timeout);
 }
+
+// `npm test` sets SKELEVO_TEST_SCOPE=quick: a test marked long (minutes of
+// runs, or the same run on 3 thread counts where 1 and 2 make the point)
+// is skipped there, and runs under `npm run test:all` and whenever a file is
+// run on its own (`npx vitest run test/…`).
+const QUICK = process.env.SKELEVO_TEST_SCOPE === 'quick';
+
+/**
+ * `it` for a test only `npm run test:all` runs.
+ * @param {string} title
+ * @param {() => unknown} body
+ * @param {number} [timeout]
+ */
+export function itLong(title, body, timeout) {
+  return (QUICK ? it.skip : it)(title, body, timeout);
+}
+
+/** `it.each` for tests only `npm run test:all` runs. */
+export const itLongEach = (table) => (QUICK ? it.skip : it).each(table);

@@ -1,6 +1,7 @@
 // evolve() on worker threads as a user runs it: faults mid-run, shutdown,
 // signals and the choice of evaluator, with real processes.
 import { describe, it, expect, afterEach } from 'vitest';
+import { itLong } from '../../support/requirements.js';
 import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -30,7 +31,7 @@ async function runFiles(workers, engine) {
 }
 
 describe('evolve on worker threads', () => {
-  it('loses no generation when a worker is killed mid-run: results equal the inline run', async () => {
+  itLong('loses no generation when a worker is killed mid-run: results equal the inline run', async () => {
     const model = loadPreset('human');
     const config = { seed: 4, generations: 6 };
     const inline = await evolve({ model, workers: 1, config });
