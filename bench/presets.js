@@ -20,6 +20,11 @@ const generations = Number(values.generations);
 const engine = await loadEngine();
 
 const rows = [];
+// one line per run as it ends, under a header: a full table takes minutes
+if (!values.markdown) {
+  console.log(`${presets.length} presets × seeds ${seeds.join(',')}, up to ${generations} generations each, stopping at the goal`);
+  console.log(['preset', 'seed', 'goalGeneration', 'elite', 'evaluations', 'seconds'].join('\t'));
+}
 for (const name of presets) {
   const model = loadPreset(name);
   for (const seed of seeds) {
