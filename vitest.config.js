@@ -16,7 +16,7 @@ const BROWSER = [
   'test/render/spritesheet-browser.test.js',
   'test/studio/{archive-page,browser,core-in-page,editor-page,layout,replay-page,runs-page}.test.js',
 ];
-const REDIS = ['test/node/queue/queue.test.js', 'test/node/queue/worker-start.test.js'];
+const REDIS = ['test/node/queue/queue.test.js', 'test/node/queue/worker-start.test.js', 'test/cli/doctor-redis.test.js'];
 const LONG = [
   'test/**/*.long.test.js',
   'test/package.test.js', // npm pack, then npm install into an empty project

@@ -1,6 +1,7 @@
 // The adapter seam from the command line: a second built-in engine, a
 // user's adapter module, the conformance check, and cross-engine replay.
 import { describe, it, expect } from 'vitest';
+import { itLong } from '../support/requirements.js';
 import { conformanceCases } from '../../lib/node/testing/conformance.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
@@ -28,7 +29,7 @@ describe('engines from the command line', () => {
     expect(bad.out).toMatch(/broken \d+\.\d+\.\d+: \d+ passed, [1-9]\d* failed/);
   });
 
-  it('evolves on planck in worker threads, records the engine, and replays exactly on it', () => {
+  itLong('evolves on planck in worker threads, records the engine, and replays exactly on it', () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-planck-'));
     const r = skelevo(['evolve', '--engine', 'planck', '--generations', '2', '--workers', '2', '--out', 'run', '--quiet'], dir);
     expect(r.code).toBe(0);

@@ -1,12 +1,12 @@
 // skelevo doctor: what this machine can do, and the command that fixes each
 // thing it cannot. Run as a user runs it, on this machine as it is and with
-// node-canvas, Chromium and Redis taken away.
+// node-canvas, Chromium and Redis taken away (doctor-redis.test.js, in
+// npm run test:all, starts a Redis for it to find).
 import { describe, it, expect } from 'vitest';
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'node:net';
-import { itWith, unmet } from '../support/requirements.js';
+import { unmet } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const HIDE_CANVAS = fileURLToPath(new URL('../fixtures/hide-canvas.js', import.meta.url));
@@ -18,7 +18,6 @@ function doctor(args = [], { env = process.env, node = [] } = {}) {
 }
 /** The status word of each check, by name. */
 const statuses = (out) => Object.fromEntries([...out.matchAll(/^(ok|missing|FAIL)\s+(\S+)\s/gm)].map((m) => [m[2], m[1]]));
-const freePort = () => new Promise((resolve) => { const s = createServer().listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); }); });
 
 describe('skelevo doctor', () => {
   it('checks Node, npm, the physics, node-canvas, Chromium and Redis, each on one line, and exits 0 when the core works', () => {
@@ -47,21 +46,5 @@ describe('skelevo doctor', () => {
     expect(fixOf('redis')).toMatch(/redis-server|redis/);
     expect(r.out).toMatch(/does not load, so render, plot and the archive images do not work/);
     expect(r.out.trim().split('\n').at(-1)).toMatch(/^skelevo works here \(without .*node-canvas, chromium, redis\)$/);
-  });
-
-  itWith(['redis'], 'says that a running Redis answers, at the URL given', async () => {
-    const port = await freePort();
-    const server = spawn('redis-server', ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
-    try {
-      let r;
-      for (let i = 0; i < 50; i++) {
-        await new Promise((resolve) => setTimeout(resolve, 100));
-        r = doctor(['--queue', `redis://127.0.0.1:${port}`]);
-        if (/a Redis answers/.test(r.out)) break;
-      }
-      expect(r.out).toMatch(new RegExp(`^ok +redis +a Redis answers at 127\\.0\\.0\\.1:${port}: evolve --queue and skelevo worker work$`, 'm'));
-    } finally {
-      server.kill();
-    }
   });
 });
