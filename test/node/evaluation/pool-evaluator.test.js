@@ -1,7 +1,6 @@
 // The worker-pool evaluator against the inline one, and its failure paths,
 // each caused for real by a deliberately faulty adapter in worker threads.
 import { describe, it, expect, beforeAll, afterEach } from 'vitest';
-import { itLong } from '../../support/requirements.js';
 import { mkdtempSync, existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -134,7 +133,7 @@ describe('worker-pool evaluator', () => {
       .rejects.toThrow('the engine trapped on individual 1 (RuntimeError: unreachable) and may be corrupt; the main thread cannot reload it: evaluate on worker threads (workers >= 2), which replace a trapped engine');
   });
 
-  itLong('re-runs the batch of a worker killed mid-batch on a fresh worker, losing nothing', async () => {
+  it('re-runs the batch of a worker killed mid-batch on a fresh worker, losing nothing', async () => {
     const token = mkdtempSync(join(tmpdir(), 'skelevo-crash-'));
     env({ FAULTY_CRASH_ONCE: token, FAULTY_CRASH_AFTER: '2' });
     await withPool({ engine: faulty, workers: 2 }, async (pool) => {
@@ -143,7 +142,7 @@ describe('worker-pool evaluator', () => {
     expect(existsSync(join(token, 'crashed'))).toBe(true); // a worker really died
   });
 
-  itLong('survives a worker that runs out of memory: that individual fails, the others do not', async () => {
+  it('survives a worker that runs out of memory: that individual fails, the others do not', async () => {
     const batch = [withGene(chromosomes[0], OUT_OF_MEMORY), chromosomes[1]];
     await withPool({ engine: faulty, workers: 1, retries: 0, resourceLimits: { maxOldGenerationSizeMb: 32 } }, async (pool) => {
       const [bad, ok] = await pool.evaluate(batch);
