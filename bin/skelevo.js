@@ -14,7 +14,7 @@ import {
   CONTROLLER_NAMES, measureRobustness, disturbedReplay, BODY_MODES, DEFAULT_BODY_RANGE, bodySizes,
   RENDER_DEFAULTS, prepareReplay, renderGif, renderPngSequence, readGenerations, plotGenerations, goalLevelOf, validateFile,
   findGaitLoop, LOOP_DEFAULTS, LOCOMOTION_DEFAULTS, judgeWalk, WALK_BARS, writeAnimationFiles, renderSvgSequence, renderSpriteSheet, SPRITE_STYLE, readRunElites, renderFilm, FILM_DEFAULTS, runFile,
-  redactUrl, checkWorkers, maxWorkers, OPTIMIZER_NAMES, SELECTIONS,
+  redactUrl, checkWorkers, maxWorkers, OPTIMIZER_NAMES, SELECTIONS, checkEnvironment,
 } from '../lib/index.js';
 import { createProgress } from './progress.js';
 
@@ -454,7 +454,8 @@ program.command('check-adapter')
     }
     const failed = results.filter((r) => !r.ok).length;
     process.stdout.write(`${engine.name} ${engine.version}: ${results.length - failed} passed, ${failed} failed\n`);
-    if (failed) process.exitCode = 1;
+    // the adapter is the user's input, as a skeleton file is: a failing one is exit 2, like any input skelevo refuses
+    if (failed) process.exitCode = EXIT_USAGE;
   });
 
 program.command('studio')
@@ -526,6 +527,23 @@ program.command('worker')
     });
     log(`stopping: finishing the jobs under way (for at most ${o.evalTimeout} ms, --eval-timeout)`);
     await w.close();
+  });
+
+program.command('doctor')
+  .description('check what this machine can do with skelevo: Node and npm, the physics engine, node-canvas, Chromium and Redis, with the command that fixes each thing missing')
+  .option('--queue <url>', 'the Redis to try (default: redis://127.0.0.1:6379)')
+  .action(async (o) => {
+    const { checks, ok } = await checkEnvironment({ redisUrl: o.queue });
+    const width = Math.max(...checks.map((c) => c.name.length));
+    for (const c of checks) {
+      process.stdout.write(`${c.ok ? 'ok     ' : c.core ? 'FAIL   ' : 'missing'} ${c.name.padEnd(width)}  ${c.detail}\n`);
+      if (c.fix) process.stdout.write(`        ${' '.repeat(width)}  fix: ${c.fix}\n`);
+    }
+    const missing = checks.filter((c) => !c.ok);
+    process.stdout.write(ok
+      ? `skelevo works here${missing.length ? ` (without ${missing.map((c) => c.name).join(', ')})` : ', with everything'}\n`
+      : `skelevo cannot run here: fix ${missing.filter((c) => c.core).map((c) => c.name).join(', ')} first\n`);
+    if (!ok) process.exitCode = 1;
   });
 
 program.command('presets')

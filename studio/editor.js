@@ -59,7 +59,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     } else {
       try {
         const m = validateSkeleton(doc, { file: 'skeleton' });
-        show(true, `valid: ${m.bones.length} bones, ${m.joints.length} joints`, 'ok');
+        show(true, `valid: ${m.bones.length} bone${m.bones.length === 1 ? '' : 's'}, ${m.joints.length} joint${m.joints.length === 1 ? '' : 's'}`, 'ok');
       } catch (e) {
         if (!(e instanceof SkelevoError)) throw e; // a bug, not a bad skeleton: let it surface
         // a torso alone is the next step of a drawing, not a mistake: say what to do, in the editor's words

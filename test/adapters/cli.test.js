@@ -1,6 +1,7 @@
 // The adapter seam from the command line: a second built-in engine, a
 // user's adapter module, the conformance check, and cross-engine replay.
 import { describe, it, expect } from 'vitest';
+import { itLong } from '../support/requirements.js';
 import { conformanceCases } from '../../lib/node/testing/conformance.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
@@ -16,18 +17,19 @@ const skelevo = (args, cwd) => {
 };
 
 describe('engines from the command line', () => {
-  it('check-adapter passes the built-in engines and fails a broken adapter, naming the failed case', () => {
-    const ok = skelevo(['check-adapter', 'planck']);
+  // box2d-wasm, which runs the suite in seconds (test/adapters/planck.test.js runs it on planck, in npm run test:all)
+  it('check-adapter passes a built-in engine and fails a broken adapter, naming the failed case', () => {
+    const ok = skelevo(['check-adapter', 'box2d-wasm']);
     expect(ok.code).toBe(0);
-    expect(ok.out).toMatch(new RegExp(`planck \\d+\\.\\d+\\.\\d+: ${conformanceCases.length} passed, 0 failed`));
+    expect(ok.out).toMatch(new RegExp(`box2d-wasm \\d+\\.\\d+\\.\\d+: ${conformanceCases.length} passed, 0 failed`));
     const bad = skelevo(['check-adapter', fixture('broken-adapter.js')]);
-    expect(bad.code).toBe(1);
+    expect(bad.code).toBe(2); // a user's adapter that fails is bad input, as the README's exit codes say
     // its motor cannot be reversed, so the lower joint limit is never reached
     expect(bad.out).toMatch(/FAIL holds joint limits under a motor pushing against them/);
     expect(bad.out).toMatch(/broken \d+\.\d+\.\d+: \d+ passed, [1-9]\d* failed/);
   });
 
-  it('evolves on planck in worker threads, records the engine, and replays exactly on it', () => {
+  itLong('evolves on planck in worker threads, records the engine, and replays exactly on it', () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-planck-'));
     const r = skelevo(['evolve', '--engine', 'planck', '--generations', '2', '--workers', '2', '--out', 'run', '--quiet'], dir);
     expect(r.code).toBe(0);

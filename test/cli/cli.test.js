@@ -28,12 +28,14 @@ describe('skelevo CLI', () => {
     expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);
     expect(Object.keys(lines[0]).sort()).toEqual(['best', 'elite', 'evaluations', 'gait', 'generation', 'goalReached', 'mean', 'seconds', 'worst']);
     expect(Object.keys(lines[0].gait).sort()).toEqual(['costOfTransport', 'maxTilt', 'period', 'speed', 'stepsToGoal', 'upright']);
-    // plain progress lines when not on a terminal
-    expect(r.err).toMatch(/gen 4\/4 elite/);
+    // plain progress lines when not on a terminal, numbering generations as the files do
+    expect(r.err).toMatch(/gen 3 \(4\/4\) elite/);
+    expect([...r.err.matchAll(/^gen (\d+) /gm)].map((m) => Number(m[1]))).toEqual(lines.map((l) => l.generation));
 
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
     expect(elite).toMatchObject({ version: 2, seed: 2, engine: { name: 'box2d-wasm' }, controller: { kind: 'open-loop' }, config: { populationSize: 20, generations: 4 } });
     expect(elite.fitness.total).toBe(lines.at(-1).elite);
+    expect(r.out).toContain(`from generation ${elite.generation}`);
 
     const replay = skelevo(['replay', 'run/elite.json'], dir);
     expect(replay.code).toBe(0);
@@ -102,6 +104,7 @@ describe('skelevo CLI', () => {
       [['evolve', '--mutation-rate', '1.5'], /expected a number in \[0, 1\]/],
       [['evolve', '--populaton', '5'], /unknown option '--populaton'/],
       [['evolve', '--preset', 'dragon'], /unknown preset "dragon" \(presets: chain, human, mudfish, snake, spider, strider\)/],
+      [['evolve', '--preset', 'mudfsh'], /unknown preset "mudfsh" \(did you mean "mudfish"\? presets: chain, human/],
       [['replay', 'missing.json'], /skelevo: missing\.json: no such file/],
       [['frobnicate'], /unknown command 'frobnicate'/],
       [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /cannot be used with option '--skeleton/],
@@ -121,6 +124,12 @@ describe('skelevo CLI', () => {
     const ok = skelevo(['validate', fileURLToPath(new URL('../../fixtures/human.json', import.meta.url))]);
     expect(ok.code).toBe(0);
     expect(ok.out).toMatch(/valid skeleton "human" \(12 bones, 11 joints, goal 8\.1 m\)/);
+    const dir = tmp();
+    writeFileSync(join(dir, 'worm.json'), JSON.stringify({
+      name: 'worm', head: { radius: 0.1 }, goal: { distance: 5 },
+      bones: [{ id: 'torso', from: [0, 1], to: [1, 1], width: 0.2 }, { id: 'tail', parent: 'torso', from: [0, 1], to: [-1, 1], width: 0.1 }],
+    }));
+    expect(skelevo(['validate', 'worm.json'], dir).out).toBe('worm.json: valid skeleton "worm" (2 bones, 1 joint, goal 5 m)\n');
     const help = skelevo(['evolve', '--help']);
     expect(help.code).toBe(0);
     for (const [flag, def] of [['--generations', '300'], ['--population', '20'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {

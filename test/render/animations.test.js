@@ -13,7 +13,7 @@ import pixelmatch from 'pixelmatch';
 import omggif from 'omggif';
 import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { prepareReplay, renderGif, renderSvgSequence } from '../../lib/node/render/render.js';
-import { drawFrames } from '../../lib/node/render/render-chunks.js';
+import { drawFrames, framePlan, overlayLines } from '../../lib/node/render/render-chunks.js';
 import { renderSpriteSheet, SPRITE_STYLE } from '../../lib/node/render/spritesheet.js';
 import { readRunElites, renderFilm } from '../../lib/node/runs/film.js';
 import { findGaitLoop } from '../../lib/gait/loop.js';
@@ -21,7 +21,7 @@ import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
-import { describeWith } from '../support/requirements.js';
+import { describeWith, itLong } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const fixture = (name) => fileURLToPath(new URL(`../fixtures/elites/${name}.json`, import.meta.url));
@@ -36,7 +36,8 @@ function decodeGif(bytes) {
     reader.decodeAndBlitFrameRGBA(i, px);
     frames.push(px.slice());
   }
-  return { width: reader.width, height: reader.height, frames, delay: reader.frameInfo(0).delay };
+  const delays = frames.map((_, i) => reader.frameInfo(i).delay);
+  return { width: reader.width, height: reader.height, frames, delay: delays[0], delays };
 }
 
 describeWith(['canvas'], 'animation outputs', () => {
@@ -69,6 +70,8 @@ describeWith(['canvas'], 'animation outputs', () => {
       const gif = decodeGif(readFileSync(join(dir, 'loop.gif')));
       expect(gif.frames).toHaveLength(r.frames);
       expect([gif.width, gif.height]).toEqual([240, 135]);
+      // one pass plays in the loop's own time, to the centisecond (not frames × 3 cs)
+      expect(gif.delays.reduce((a, b) => a + b, 0)).toBe(Math.round(loop.duration * 100));
       const diff = (a, b) => pixelmatch(a, b, null, gif.width, gif.height, { threshold: 0.1 });
       const steps = gif.frames.slice(1).map((f, i) => diff(gif.frames[i], f));
       const seam = diff(gif.frames.at(-1), gif.frames[0]);
@@ -136,6 +139,34 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(Math.max(...png.data.filter((_, k) => k % 4 === 3))).toBe(255);
     });
 
+    it('holds the whole creature in every frame: no creature pixel touches a frame\'s edge', async () => {
+      // the whole replay at 128 px, which framing by the first pose cut in 10 of its 82 frames
+      const dir = tmp();
+      const side = 128;
+      await renderSpriteSheet(walker, join(dir, 'sheet.png'), { width: side, height: side, fps: 10 });
+      const atlas = JSON.parse(readFileSync(join(dir, 'sheet.json'), 'utf8'));
+      const png = await pngPixels(readFileSync(join(dir, 'sheet.png')));
+      const alpha = (x, y) => png.data[(y * png.width + x) * 4 + 3];
+      const touching = Object.values(atlas.frames).filter(({ frame: f }) => {
+        for (let k = 0; k < side; k++) {
+          if (alpha(f.x + k, f.y) || alpha(f.x + k, f.y + side - 1) || alpha(f.x, f.y + k) || alpha(f.x + side - 1, f.y + k)) return true;
+        }
+        return false;
+      });
+      expect(Object.keys(atlas.frames).length).toBeGreaterThan(10);
+      expect(touching).toEqual([]);
+      // and the fit is close: the creature spans most of the frame's width or height somewhere
+      let [x0, x1, y0, y1] = [side, -1, side, -1];
+      const { frame: f } = atlas.frames[Object.keys(atlas.frames)[0]];
+      for (const { frame: g } of Object.values(atlas.frames)) {
+        for (let y = 0; y < side; y++) for (let x = 0; x < side; x++) {
+          if (alpha(g.x + x, g.y + y)) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+        }
+      }
+      expect(f.w).toBe(side);
+      expect(Math.max(x1 - x0, y1 - y0)).toBeGreaterThan(side * 0.8);
+    });
+
     it('writes the same bytes every time; --opaque draws the scenery', async () => {
       const dir = tmp();
       const o = { width: 64, height: 48, fps: 10, loop };
@@ -151,6 +182,31 @@ describeWith(['canvas'], 'animation outputs', () => {
     it('refuses an atlas beyond 8192 px a side, naming what to change', async () => {
       await expect(renderSpriteSheet(walker, join(tmp(), 's.png'), { width: 1024, height: 1024, columns: 9, fps: 30 }))
         .rejects.toThrow(/over 8192 px a side/);
+    });
+  });
+
+  describe('replay overlay', () => {
+    it('says on the last frame that the goal was reached, and when', async () => {
+      const t = walker.trajectory;
+      const o = { width: 200, height: 112, fps: 10, holdEnd: 0.2, threads: 1 };
+      const { plan } = framePlan(walker, o);
+      // the last frame shows the last recorded pose: where the goal was reached
+      expect(plan.recordedFrame(plan.frameCount - 1)).toBe(t.frameCount - 1);
+      const at = (t.steps[t.frameCount - 1] * t.timeStep).toFixed(2);
+      const lines = overlayLines(walker, undefined, t.frameCount - 1);
+      expect(lines.at(-1)).toBe(`goal reached at ${at} s`);
+      expect(overlayLines(walker, undefined, 0).at(-1)).toMatch(/^to goal \d+\.\d\d m$/);
+      // and the GIF's last frame is drawn with it: the same pixels as a replay labelled so, unlike one labelled "to goal"
+      const dir = tmp();
+      const lastFrame = async (replay, name) => {
+        await renderGif(replay, join(dir, name), o);
+        return decodeGif(readFileSync(join(dir, name))).frames.at(-1);
+      };
+      const got = await lastFrame(walker, 'a.gif');
+      const said = await lastFrame({ ...walker, label: lines.slice(1) }, 'b.gif');
+      const short = await lastFrame({ ...walker, label: [...lines.slice(1, -1), 'to goal 0.03 m'] }, 'c.gif');
+      expect(pixelmatch(got, said, null, o.width, o.height, { threshold: 0 })).toBe(0);
+      expect(pixelmatch(got, short, null, o.width, o.height, { threshold: 0 })).toBeGreaterThan(20);
     });
   });
 
@@ -254,7 +310,7 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(existsSync(join(dir, 'r', 'replay.gif'))).toBe(true);
     });
 
-    it('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', () => {
+    itLong('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', () => {
       const dir = tmp();
       const run = (out) => spawnSync(process.execPath, [BIN, 'export-animation', fixture('mudfish-natural'), '--loop', '--rotation-tolerance', '0.5', '--position-tolerance', '0.005', '--out', join(dir, out)], { encoding: 'utf8' });
       const r = run('a');

@@ -21,7 +21,7 @@ import { loadPreset } from '../../lib/node/runs/presets.js';
 import { evolve } from '../../lib/node/runs/evolve.js';
 import { createEliteDocument } from '../../lib/run/elite.js';
 import { SCENES } from './scenes.js';
-import { describeWith } from '../support/requirements.js';
+import { describeWith, itLong } from '../support/requirements.js';
 
 const GOLDEN = fileURLToPath(new URL('../golden/render/', import.meta.url));
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
@@ -130,6 +130,19 @@ describeWith(['canvas'], 'rendering', () => {
     expect(differing).toBeLessThan(200 * 112 * 0.02); // palette quantisation only
   });
 
+  it("stores GIF delays that add up to the motion's duration, the rounding spread across frames", async () => {
+    const dir = tmp();
+    const replay = prepareReplay(eliteDoc, engine);
+    const r = await renderGif(replay, join(dir, 'replay.gif'), { width: 64, height: 36, fps: 30, holdEnd: 0.5 });
+    const gif = new omggif.GifReader(readFileSync(join(dir, 'replay.gif')));
+    const delays = Array.from({ length: gif.numFrames() }, (_, i) => gif.frameInfo(i).delay); // centiseconds
+    expect(delays).toHaveLength(r.frames);
+    // 1/30 s is 3.33 cs: all 3s would play 10% fast
+    expect(delays.reduce((a, b) => a + b, 0)).toBe(Math.round((r.frames * 100) / 30));
+    let shown = 0;
+    delays.forEach((d, i) => { shown += d; expect(Math.abs(shown - ((i + 1) * 100) / 30)).toBeLessThanOrEqual(0.5); });
+  });
+
   it('writes the same GIF and PNG bytes on 1, 2 and 3 threads', async () => {
     const replay = prepareReplay(eliteDoc, engine);
     // 2 s held at the end: enough frames for several chunks per thread
@@ -231,7 +244,7 @@ describeWith(['canvas'], 'rendering', () => {
     expect(goalLevelOf(join(dir, 'loose.jsonl'))).toBe(100000); // no config.json beside it: the default
   });
 
-  it('renders GIFs during a run with --render-every, at most every k generations, and the final elite', () => {
+  itLong('renders GIFs during a run with --render-every, at most every k generations, and the final elite', () => {
     const dir = tmp();
     const ok = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '6', '--render-every', '3', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
     expect(ok.status).toBe(0);
@@ -250,14 +263,14 @@ describeWith(['canvas'], 'rendering', () => {
 
 // Needs no node-canvas: it hides the package to see what a machine without it says.
 describe('rendering without node-canvas', () => {
-  it('says how to install node-canvas, in one line with exit code 1, when it is missing', async () => {
+  it('says how to install node-canvas, and to run skelevo doctor, in one line with exit code 1, when it is missing', async () => {
     const hook = fileURLToPath(new URL('../fixtures/hide-canvas.js', import.meta.url));
     const dir = tmp();
     writeFileSync(join(dir, 'elite.json'), JSON.stringify(await smallElite()));
     const r = spawnSync(process.execPath, ['--import', hook, BIN, 'render', 'elite.json', '--out', 'out'], { cwd: dir, encoding: 'utf8' });
     expect(r.status).toBe(1);
     expect(r.stderr.trim().split('\n')).toHaveLength(1);
-    expect(r.stderr).toMatch(/rendering needs node-canvas.*apt-get install libcairo2-dev libpango1\.0-dev libjpeg-dev libgif-dev librsvg2-dev.*npm install canvas/);
+    expect(r.stderr).toMatch(/rendering needs node-canvas.*apt-get install libcairo2-dev libpango1\.0-dev libjpeg-dev libgif-dev librsvg2-dev.*npm ci.*"skelevo doctor"/);
   });
 
   it('refuses evolve --render-every before generation 0, leaving no run behind', () => {

@@ -15,7 +15,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as gifenc from 'gifenc';
 import { drawFrame } from '../../render/draw.js';
-import { planFrames, planLoopFrames, createCamera } from '../../render/view.js';
+import { planFrames, planLoopFrames, createCamera, fitMotion } from '../../render/view.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { heightAt } from '../../terrain/geometry.js';
 
@@ -33,6 +33,20 @@ export const pngFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.png`
 export const svgFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.svg`;
 
 /**
+ * Frame i's GIF delay, ms (a whole number of centiseconds, GIF's unit): the
+ * difference of the running time rounded to the centisecond, so that frames
+ * 0 … n − 1 last n × frameSeconds to within half a centisecond. Rounding each
+ * delay alone drifts: 1/30 s becomes 3 cs, and a 30 fps GIF plays 10% fast.
+ * A function of the frame's index alone, so ranges encoded apart agree.
+ * @param {number} i  output frame
+ * @param {number} frameSeconds  s
+ */
+export function gifDelay(i, frameSeconds) {
+  const cs = (k) => Math.round(k * frameSeconds * 100 + 1e-9);
+  return (cs(i + 1) - cs(i)) * 10;
+}
+
+/**
  * The frames of a replay with these options.
  * @param {import('./render.js').Replay} replay
  * @param {object} options  renderFrames' options
@@ -40,8 +54,18 @@ export const svgFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.svg`
 export function framePlan(replay, options) {
   const o = { ...RENDER_DEFAULTS, ...options };
   const style = { ...DEFAULT_STYLE, ...options.style };
-  if (o.loop) return { o, style, plan: planLoopFrames(replay.trajectory, o.loop, { width: o.width, height: o.height, fps: o.fps, style }) };
-  return { o, style, plan: planFrames(replay.trajectory, { width: o.width, height: o.height, fps: o.fps, holdEnd: o.holdEnd, style }) };
+  const t = replay.trajectory;
+  /** @type {ReturnType<typeof planFrames> & Partial<ReturnType<typeof planLoopFrames>>} */
+  const plan = o.loop ? planLoopFrames(t, o.loop, { width: o.width, height: o.height, fps: o.fps, style })
+    : planFrames(t, { width: o.width, height: o.height, fps: o.fps, holdEnd: o.holdEnd, style });
+  if (!style.fitMotion) return { o, style, plan };
+  // the cameras drawFrames will use, frame by frame
+  const camera = createCamera(t.bodies.length, o.fps, style.cameraLag, t.terrain);
+  const cameraOf = (i, frame) => {
+    const x = plan.cameraAt ? plan.cameraAt(i) : camera.next(t.poses, frame * t.bodies.length * 3);
+    return { x, y: !t.terrain ? 0 : plan.cameraAt ? heightAt(t.terrain.ground, x) : camera.y };
+  };
+  return { o, style, plan: { ...plan, ...fitMotion(t, plan, cameraOf, { width: o.width, height: o.height }) } };
 }
 
 /**
@@ -51,7 +75,7 @@ export function framePlan(replay, options) {
  * @param {import('../../gait/loop.js').GaitLoop | undefined} loop
  * @param {number} frame  recorded frame
  */
-function overlayLines(replay, loop, frame) {
+export function overlayLines(replay, loop, frame) {
   const t = replay.trajectory;
   const title = `${replay.name}${replay.generation === undefined ? '' : `, generation ${replay.generation}`}`;
   if (replay.label) return [title, ...replay.label];
@@ -59,13 +83,42 @@ function overlayLines(replay, loop, frame) {
     return [title, `fitness ${replay.fitness.total.toFixed(1)}`,
       `gait loop: ${loop.duration.toFixed(2)} s, ${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}`, `${(loop.speed).toFixed(2)} m/s`];
   }
-  const headX = t.poses[frame * t.bodies.length * 3 + (t.bodies.length - 1) * 3];
+  const reached = goalFrame(t);
   return [
     title,
     `fitness ${replay.fitness.total.toFixed(1)}`,
     `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
-    `to goal ${Math.max(0, t.goalX - headX).toFixed(2)} m`,
+    reached !== -1 && frame >= reached ? `goal reached at ${(t.steps[reached] * t.timeStep).toFixed(2)} s`
+      : `to goal ${Math.max(0, toGoal(t, frame)).toFixed(2)} m`,
   ];
+}
+
+/**
+ * The head's distance still to go at a recorded frame, m, as the simulation
+ * measures it (the head's travel from its first pose against the goal
+ * distance), so that the overlay agrees with the run's "goal reached".
+ * @param {import('../../simulation/trajectory.js').Trajectory} t
+ * @param {number} frame
+ */
+function toGoal(t, frame) {
+  const head = (t.bodies.length - 1) * 3;
+  return (t.goalX - t.startX) - (t.poses[frame * t.bodies.length * 3 + head] - t.poses[head]);
+}
+
+/** @type {WeakMap<object, number>} */
+const goalFrames = new WeakMap();
+
+/**
+ * The first recorded frame at the goal, or −1: once per trajectory, as every frame's overlay asks.
+ * @param {import('../../simulation/trajectory.js').Trajectory} t
+ */
+export function goalFrame(t) {
+  if (!goalFrames.has(t)) {
+    let k = 0;
+    while (k < t.frameCount && toGoal(t, k) > 0) k += 1;
+    goalFrames.set(t, k < t.frameCount ? k : -1);
+  }
+  return /** @type {number} */ (goalFrames.get(t));
 }
 
 /**
@@ -219,8 +272,7 @@ export function encodeGifFrames(canvasLib, replay, options, from, to, { opensFil
   const clear = colours.length;
   const palette = [...colours, [255, 0, 255]];
   const gif = GIFEncoder({ auto: false });
-  const fps = options.fps ?? RENDER_DEFAULTS.fps;
-  const delay = Math.round(1000 / fps);
+  const { frameSeconds } = framePlan(replay, options).plan;
   let previous = null;
   let index = null;
   const cache = colourCache();
@@ -229,6 +281,7 @@ export function encodeGifFrames(canvasLib, replay, options, from, to, { opensFil
     [previous, index] = [index, previous ?? new Uint8Array(canvas.width * canvas.height)];
     quantize(data, colours, cache, index);
     if (i < from) continue; // the frame before the range: only compared against
+    const delay = gifDelay(i, frameSeconds);
     if (i > 0 && previous) {
       const delta = new Uint8Array(index.length);
       for (let p = 0; p < index.length; p++) delta[p] = index[p] === previous[p] ? clear : index[p];
