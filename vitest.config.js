@@ -14,7 +14,7 @@ import { defineConfig } from 'vitest/config';
 const BROWSER = [
   'test/core-browser.test.js',
   'test/render/spritesheet-browser.test.js',
-  'test/studio/{archive-page,browser,core-in-page,editor-page,layout,replay-page,runs-page}.test.js',
+  'test/studio/{archive-page,browser,core-in-page,editor-page,layout,no-canvas,open-run,replay-page,runs-page,server-down}.test.js',
 ];
 const REDIS = ['test/node/queue/queue.test.js', 'test/node/queue/worker-start.test.js', 'test/cli/doctor-redis.test.js'];
 const LONG = [
