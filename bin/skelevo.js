@@ -255,13 +255,15 @@ program.command('evolve')
 
 program.command('replay')
   .description('re-simulate an elite, print its fitness terms, and fail if they differ from the recorded ones')
-  .argument('<file>', 'elite.json')
+  .argument('<file>', 'elite.json, or a run directory (its elite.json)')
   .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
   .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
   .option('--terrain-seed <s>', 'replay on the elite\'s kind of terrain with this seed, an unseen track: says how it does there (no check against the recording)', integer(0))
   .option('--perturb <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal', integer(1))
   .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
-  .action(async (file, o) => {
+  .action(async (path, o) => {
+    // a run directory stands for its elite, as in render and plot
+    const file = runFile(path, 'elite.json');
     let r;
     try {
       r = await replayEliteFile(file, { engine: o.engine, gait: true, terrainSeed: o.terrainSeed });

@@ -42,6 +42,8 @@ describe('skelevo CLI', () => {
     expect(replay.out).toMatch(/fitness matches the recording exactly/);
     expect(replay.out).toContain(elite.fitness.total.toFixed(4));
     expect(replay.out).toMatch(/gait:\n {2}upright {5}\d\.\d{3}/);
+    // the run directory stands for its elite, as in render and plot
+    expect(skelevo(['replay', 'run'], dir).out).toBe(replay.out);
   });
 
   it('replay --json prints the fitness terms and the gait block as one JSON object, for scripts', () => {
