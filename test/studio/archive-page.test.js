@@ -10,7 +10,7 @@ import { startStudio } from '../../lib/node/studio/server.js';
 import { readArchiveFile } from '../../lib/node/runs/archive-files.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, waitText, fitnessIn } from './page.js';
+import { openPage, startRun, waitText, fitnessIn } from './page.js';
 
 describeWith(['chromium', 'canvas'], 'studio: a MAP-Elites run and its archive', () => {
   let studio;
@@ -28,9 +28,7 @@ describeWith(['chromium', 'canvas'], 'studio: a MAP-Elites run and its archive',
     await page.fill('#population', '10');
     await page.fill('#generations', String(generations));
     await page.selectOption('#optimizer', optimizer);
-    await page.click('#start');
-    const status = await waitText(page, '#run-status', new RegExp(`^mudfish-[\\w-]+: finished · generation ${generations} of ${generations}`), 90_000);
-    return status.split(':')[0];
+    return startRun(page, ` · generation ${generations} of ${generations}`, 90_000);
   }
 
   it('shows the archive of a finished MAP-Elites run, and replays the cell the user picks', async () => {

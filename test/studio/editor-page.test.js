@@ -14,7 +14,7 @@ import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, drag, dragPixels, screenOf, shownDoc, waitText, pixelsOf, hex, VIEWPORTS } from './page.js';
+import { openPage, startRun, drag, dragPixels, screenOf, shownDoc, waitText, pixelsOf, hex, VIEWPORTS } from './page.js';
 import { eliteOf } from './http.js';
 
 const BONE = hex('#4a6fa5');
@@ -155,15 +155,13 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     // an import's result is about the import: once a run's elite plays instead, it goes
     await page.fill('#population', '4');
     await page.fill('#generations', '1');
-    await page.click('#start');
-    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000);
+    await startRun(page);
     await waitText(page, '#replay-caption', /of run mudfish-[\w-]+: fitness/);
     await page.click('#export');
     await page.click('#import');
     await waitText(page, '#elite-result', 'imported: replays to its recorded fitness exactly');
     await page.fill('#seed', '2');
-    await page.click('#start');
-    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000);
+    await startRun(page);
     await waitText(page, '#replay-caption', /of run mudfish-[\w-]+: fitness/);
     expect(await page.textContent('#elite-result')).toBe('');
     expect(errors).toEqual([]);

@@ -11,7 +11,7 @@ import { startStudio } from '../../lib/node/studio/server.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, waitText, shownDoc } from './page.js';
+import { openPage, startRun, waitText, shownDoc } from './page.js';
 import { call } from './http.js';
 
 describeWith(['chromium'], 'studio: a run opened from the list', () => {
@@ -43,8 +43,7 @@ describeWith(['chromium'], 'studio: a run opened from the list', () => {
     await page.fill('#population', '2');
     await page.fill('#generations', '1');
     await page.selectOption('#terrain', 'hills');
-    await page.click('#start');
-    const mine = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000)).split(':')[0];
+    const mine = await startRun(page);
     await page.reload();
     await page.waitForFunction(() => window.studio?.ready);
     await waitText(page, '#replay-caption', new RegExp(`of run ${mine}: fitness`));
@@ -95,8 +94,7 @@ describeWith(['chromium'], 'studio: a run opened from the list', () => {
     expect(await form(page)).toEqual(expected);
     expect((await shownDoc(page)).name).toBe('mudfish');
     // start runs what the form and editor show: the same setup again
-    await page.click('#start');
-    const again = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000)).split(':')[0];
+    const again = await startRun(page);
     expect(again).not.toBe(id);
     const s = (await call(studio.port, `/api/runs/${encodeURIComponent(again)}`)).json();
     expect([s.config.controller, s.config.task, s.config.seed, s.terrain]).toEqual(['neural', 'climb', 9, { kind: 'stairs', seed: 4 }]);

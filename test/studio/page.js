@@ -62,6 +62,22 @@ export async function waitText(page, selector, test, timeout = 30_000) {
 }
 
 /**
+ * Clicks start and waits until the run it started has finished, `tail`
+ * matching the rest of its status line; its id. The run shown before may
+ * still say "finished" when start is clicked, so only a run not shown
+ * before counts.
+ * @returns {Promise<string>}
+ */
+export async function startRun(page, tail = '', timeout = 60_000) {
+  const before = await page.evaluate(() => window.studio.run?.id ?? null);
+  await page.click('#start');
+  await page.waitForFunction((old) => { const id = window.studio.run?.id; return Boolean(id) && id !== old; }, before, { timeout });
+  const id = await page.evaluate(() => window.studio.run.id);
+  await waitText(page, '#run-status', new RegExp(`^${id}: finished${tail}`), timeout);
+  return id;
+}
+
+/**
  * Pixels of a canvas within `tolerance` of an RGB colour, as drawn.
  * @returns {Promise<{ count: number, xs: number[], ys: number[] }>}  CSS px of each match (sampled every `every` px)
  */

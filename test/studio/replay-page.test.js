@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, waitText, fitnessIn, VIEWPORTS } from './page.js';
+import { openPage, startRun, waitText, fitnessIn, VIEWPORTS } from './page.js';
 import { eliteOf } from './http.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
@@ -28,9 +28,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   async function run(page, { seed, generations = 3 }) {
     await page.fill('#seed', String(seed));
     await page.fill('#generations', String(generations));
-    await page.click('#start');
-    const status = await waitText(page, '#run-status', new RegExp(`^mudfish-[\\w-]+: finished · generation ${generations} of ${generations}`), 60_000);
-    return status.split(':')[0];
+    return startRun(page, ` · generation ${generations} of ${generations}`);
   }
   /** What the user sees of the replay: the list's choice, the caption, the total in the terms. */
   const seen = (page) => page.evaluate(() => {

@@ -13,7 +13,7 @@ import { spawnSync } from 'node:child_process';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith, itWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, drag, waitText, VIEWPORTS } from './page.js';
+import { openPage, startRun, drag, waitText, VIEWPORTS } from './page.js';
 import { call } from './http.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
@@ -188,8 +188,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     expect(await page.locator('#locomotion-seconds').isVisible()).toBe(true);
     await page.fill('#locomotion-seconds', '1');
     await settings(page, { population: 4, generations: 1 });
-    await page.click('#start');
-    const id = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished · generation 1 of 1/)).split(':')[0];
+    const id = await startRun(page, ' · generation 1 of 1');
     const { config } = JSON.parse(readFileSync(join(runsDir, id, 'config.json'), 'utf8'));
     expect(config.fitness).toBe('locomotion');
     expect(config.locomotion.seconds).toBe(1);
@@ -204,8 +203,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');
     await settings(page, { generations: 2 });
-    await page.click('#start');
-    const id = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished · generation 2 of 2/)).split(':')[0];
+    const id = await startRun(page, ' · generation 2 of 2');
     const caption = await waitText(page, '#replay-caption', new RegExp(`^mudfish, generation \\d+ of run ${id}: fitness`));
     const generation = /generation (\d+)/.exec(caption)[1];
     const [json] = await Promise.all([page.waitForEvent('download'), page.click('#download-elite')]);

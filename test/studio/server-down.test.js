@@ -9,7 +9,7 @@ import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, waitText } from './page.js';
+import { openPage, startRun, waitText } from './page.js';
 
 describeWith(['chromium'], 'studio: the server goes away and comes back', () => {
   let studio;
@@ -27,8 +27,7 @@ describeWith(['chromium'], 'studio: the server goes away and comes back', () => 
     await page.selectOption('#preset', 'mudfish');
     await page.fill('#population', '4');
     await page.fill('#generations', '2');
-    await page.click('#start');
-    const id = (await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 60_000)).split(':')[0];
+    const id = await startRun(page);
     await waitText(page, '#replay-caption', new RegExp(`of run ${id}: fitness`));
     expect(await page.isHidden('#server-down')).toBe(true);
     const { port } = studio;
