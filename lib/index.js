@@ -6,9 +6,11 @@ export * from './core.js';
 /** @typedef {import('./node/runs/evolve.js').NodeEvolveOptions} NodeEvolveOptions */
 /** @typedef {import('./node/runs/run.js').RunOptions} RunOptions */
 /** @typedef {import('./node/render/render.js').Replay} Replay */
-export { listPresets, loadPreset, loadSkeletonFile } from './node/runs/presets.js';
+export { listPresets, loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './node/runs/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engines/engine-loader.js';
-export { runEvolution, readCheckpoint, defaultRunDir } from './node/runs/run.js';
+export { runEvolution, readCheckpoint } from './node/runs/run.js';
+// A run as a user asks for it, checked once and frozen: what runEvolution(), the CLI and the studio start.
+export { prepareRun, isPreparedRun, defaultRunDir } from './node/runs/prepare.js';
 // CMA-ES's eigendecomposition (ml-matrix), which the core takes as an option.
 export { symmetricEigen } from './node/engines/eigen.js';
 export { archiveDocument, readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/runs/archive-files.js';
@@ -27,7 +29,7 @@ export { redactUrl } from './node/queue/redact.js';
 export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render/render.js';
-export { renderSpriteSheet, SPRITE_STYLE, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
+export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
 export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
 export { runFile } from './node/runs/run-file.js';
 export { writeAnimationFiles } from './node/render/animation-files.js';

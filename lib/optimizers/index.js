@@ -72,18 +72,22 @@ function createGa({ genes, random, state, settings = {} }) {
 export const OPTIMIZERS = Object.freeze({
   ga: Object.freeze({
     name: 'ga', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS,
+    // what "the population" a user asks for is, and where the config keeps it
+    population: 'the population, elites included', populationKey: 'populationSize',
     description: "the reference report's genetic algorithm: roulette (or rank, tournament) selection, two-point crossover, uniform resampling",
     /** @param {OptimizerProblem} problem */
     create: (problem) => createGa(problem),
   }),
   cmaes: Object.freeze({
     name: 'cmaes', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
+    population: 'λ of its first run (default 4 + ⌊3 ln n⌋, n the genes; IPOP doubles it on each restart)', populationKey: 'cmaes.populationSize',
     description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
     /** @param {OptimizerProblem} problem @returns {Optimizer} */
     create: ({ genes, random, state, settings, eigen }) => createCmaes({ genes, random, state, settings, eigen }),
   }),
   'map-elites': Object.freeze({
     name: 'map-elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
+    population: 'its batch of new individuals per generation', populationKey: 'populationSize',
     description: 'MAP-Elites: an archive of the best individual in each cell of a behaviour space',
     /** @param {OptimizerProblem} problem @returns {Optimizer} */
     create: ({ genes, random, state, settings, describe, batchSize, qdOffset }) => createMapElites({ genes, random, state, settings, describe, batchSize, qdOffset }),

@@ -8,8 +8,7 @@ import { resolveConfig, simulationOptions } from './config.js';
 import { refuseUnknown } from '../support/options.js';
 import { ConfigError, EngineError } from '../support/errors.js';
 import { simulate } from '../simulation/simulate.js';
-import { checkRunGround } from '../fitness/tasks.js';
-import { checkRunLimits } from './run-limits.js';
+import { checkRun } from './check-run.js';
 import { chromosomeGenes } from './genes.js';
 import { resolveProfile } from '../fitness/index.js';
 import { walkVerdict } from '../gait/walk.js';
@@ -147,8 +146,7 @@ export async function* evolveGenerations(evolveOptions) {
   if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
   const config = resolveConfig(options);
   const sim = simulationOptions(config);
-  checkRunGround(model, config);
-  checkRunLimits(model, config);
+  checkRun(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
     config, jointCount: model.joints.length, eigen, genes: chromosomeGenes(model, { controller: sim.controller, body: sim.body }),

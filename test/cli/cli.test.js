@@ -102,14 +102,14 @@ describe('skelevo CLI', () => {
   it('gives exit code 2 for usage errors: bad numbers, unknown options, missing files, unknown presets', () => {
     const dir = tmp();
     const cases = [
-      [['evolve', '--generations', 'ten'], /argument 'ten' is invalid. expected an integer >= 1/],
+      [['evolve', '--generations', 'ten'], /^skelevo: --generations: expected an integer, found "ten"\n/],
       [['evolve', '--mutation-rate', '1.5'], /expected a number in \[0, 1\]/],
-      [['evolve', '--populaton', '5'], /unknown option '--populaton'/],
+      [['evolve', '--populaton', '5'], /^skelevo: --populaton: unknown option \(did you mean --population\?\)\n/],
       [['evolve', '--preset', 'dragon'], /unknown preset "dragon" \(presets: chain, human, mudfish, snake, spider, strider\)/],
       [['evolve', '--preset', 'mudfsh'], /unknown preset "mudfsh" \(did you mean "mudfish"\? presets: chain, human/],
       [['replay', 'missing.json'], /skelevo: missing\.json: no such file/],
-      [['frobnicate'], /unknown command 'frobnicate'/],
-      [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /cannot be used with option '--skeleton/],
+      [['frobnicate'], /^skelevo: frobnicate: unknown command\n/],
+      [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /^skelevo: --preset: cannot be combined with --skeleton\n/],
     ];
     for (const [args, message] of cases) {
       const r = skelevo(args, dir);
@@ -135,7 +135,9 @@ describe('skelevo CLI', () => {
     const help = skelevo(['evolve', '--help']);
     expect(help.code).toBe(0);
     for (const [flag, def] of [['--generations', '300'], ['--population', '20'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {
-      expect(help.out).toMatch(new RegExp(`${flag} <\\w+>[^(]*\\(default:\\s+${def.replace('.', '\\.')}\\)`));
+      // each flag's own entry, up to the next flag's
+      const entry = help.out.split(/\n(?= {2}--)/).find((b) => b.trimStart().startsWith(`${flag} `));
+      expect(entry).toMatch(new RegExp(`\\(default:\\s+${def.replace('.', '\\.')}\\)`));
     }
     expect(skelevo(['--version']).out.trim()).toMatch(/^\d+\.\d+\.\d+$/);
   });

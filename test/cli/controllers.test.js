@@ -57,7 +57,7 @@ describe('skelevo CLI: controllers and robustness', () => {
     for (const args of [['evolve', '--controller', 'pid'], ['evolve', '--perturb-train', '-1'], ['replay', 'x.json', '--perturb', '0']]) {
       const r = skelevo(args, dir);
       expect(r.code).toBe(2);
-      expect(r.err.split('\n')[0]).toMatch(/^error: /);
+      expect(r.err.split('\n')[0]).toMatch(/^skelevo: --[\w-]+: /);
       expect(r.err).not.toMatch(/at .*\.js:\d+/);
     }
     writeFileSync(join(dir, 'c.json'), JSON.stringify({ controller: 'cpg', cpg: { servoGain: -1 } }));

@@ -151,7 +151,7 @@ describe('the CLI', () => {
     expect(config.cmaes.populationSize).toBe(6);
     const bad = cli(['--preset', 'mudfish', '--optimizer', 'pso']);
     expect(bad.status).toBe(2);
-    expect(bad.stderr).toMatch(/option '--optimizer <name>' argument 'pso' is invalid\. Allowed choices are ga, cmaes, map-elites/);
+    expect(bad.stderr).toMatch(/^skelevo: --optimizer: expected one of ga, cmaes, map-elites, found "pso"\n/);
     const small = cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--population', '1']);
     expect(small.status).toBe(2);
     // resume may raise the budget, and the run continues to it

@@ -223,7 +223,7 @@ describeWith(['canvas'], 'rendering', () => {
 
     const usage = spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', 'o', '--format', 'jpeg'], { cwd: dir, encoding: 'utf8' });
     expect(usage.status).toBe(2);
-    expect(usage.stderr).toMatch(/Allowed choices are png, gif, both/);
+    expect(usage.stderr).toMatch(/^skelevo: --format: expected one of png, gif, both, svg, spritesheet, found /);
 
     const run = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '4', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
     expect(run.status).toBe(0);

@@ -22,6 +22,9 @@ export const MAX_ATLAS_SIDE = 8192;
  * text, framed as close as holds the whole creature in every frame (the
  * frame's foot just under its lowest point).
  */
+/** A sprite's frame unless told otherwise: square, as game engines' atlases want, and small. */
+export const SPRITE_FRAME = Object.freeze({ width: 256, height: 256 });
+
 export const SPRITE_STYLE = Object.freeze({ scenery: false, background: 'rgba(0, 0, 0, 0)', labels: false, viewHeight: 0, creatureViews: 1.5, groundShare: 0.06, fitMotion: true });
 
 /**
@@ -43,7 +46,7 @@ export async function renderSpriteSheet(replay, file, options = {}) {
   if (extname(file) !== '.png') throw new ConfigError(`expected a .png file name, found "${file}"`, { path: 'file' });
   // an opaque sheet's frames must hold the whole creature too
   const style = { labels: false, fitMotion: true, ...(transparent ? SPRITE_STYLE : {}), ...drawing.style };
-  const o = { ...RENDER_DEFAULTS, ...drawing, style };
+  const o = { ...RENDER_DEFAULTS, ...SPRITE_FRAME, ...drawing, style };
   for (const k of ['width', 'height', 'fps']) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > MAX_ATLAS_SIDE) throw new ConfigError(`expected an integer in [1, ${MAX_ATLAS_SIDE}], found ${o[k]}`, { path: k });
   }

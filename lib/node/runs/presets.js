@@ -9,6 +9,9 @@ import { closestName } from '../../support/options.js';
 
 const FIXTURES = fileURLToPath(new URL('../../../fixtures/', import.meta.url));
 
+/** The creature a run evolves when none is named: the smallest, quickest to see move. */
+export const DEFAULT_PRESET = 'mudfish';
+
 /** Names of the built-in creatures, alphabetically. */
 export function listPresets() {
   return readdirSync(FIXTURES).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5)).sort();

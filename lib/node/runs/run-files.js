@@ -17,6 +17,22 @@ export const RUN_MARKER = '.skelevo-run';
 /** The files of a run, beside its marker. */
 export const RUN_FILES = Object.freeze(['config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES]);
 
+/**
+ * The files of the run in `dir`.
+ * @param {string} dir
+ * @param {{ optimizer: string }} [config]  with MAP-Elites, its archive too
+ */
+export function runFilesOf(dir, config) {
+  return {
+    config: join(dir, 'config.json'),
+    elite: join(dir, 'elite.json'),
+    elites: join(dir, 'elites.jsonl'),
+    generations: join(dir, 'generations.jsonl'),
+    checkpoint: join(dir, 'checkpoint.json'),
+    ...(config?.optimizer === 'map-elites' ? { archive: join(dir, 'archive.json') } : {}),
+  };
+}
+
 /** Folders a run writes: its renders (evolve --render-every), and the runs --force moved aside. */
 const RENDER = /^generation-\d{5,}\.gif$/;
 const REPLACED = /^replaced-\d+$/;

@@ -10,45 +10,37 @@
 // identically.
 import { mkdirSync, writeFileSync, existsSync, renameSync, truncateSync, rmSync, statSync } from 'node:fs';
 import { join } from 'node:path';
-import { evolveGenerations } from './evolve.js';
+import { evolveGenerations, NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { collectRun, runIsComplete, budgetSpent } from '../../run/evolve.js';
 import { refuseUnknown } from '../../support/options.js';
-import { NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { createEliteDocument } from '../../run/elite.js';
-import { resolveConfig } from '../../run/config.js';
-import { checkRunGround } from '../../fitness/tasks.js';
-import { checkRunLimits } from '../../run/run-limits.js';
 import { VERSION } from '../../support/version.js';
-import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, statOrNull } from '../io/files.js';
-import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker } from './run-files.js';
-import { emptyChain, extendChain, eliteHash, sealCheckpoint, verifyCheckpointContent, verifyLines, verifyElite } from './checkpoint-integrity.js';
-import { slug } from './slug.js';
+import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory } from '../io/files.js';
+import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker, runFilesOf } from './run-files.js';
+import { emptyChain, extendChain, eliteHash, sealCheckpoint } from './checkpoint-integrity.js';
+import { prepareRun, isPreparedRun, defaultRunDir } from './prepare.js';
 import { prepareReplay, renderGif } from '../render/render.js';
 import { loadCanvas } from '../render/canvas.js';
-import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-loader.js';
-import { checkDocument } from '../../support/documents.js';
-import { validateSkeleton } from '../../creature/skeleton.js';
-import { controllerSpec } from '../../controllers/index.js';
-import { chromosomeGenes, validateRunChromosome } from '../../run/genes.js';
-import { bodySpec } from '../../creature/body.js';
-import { engineIdentity, sameEngine, describeEngine } from '../../simulation/engine-identity.js';
+import { BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
+import { engineIdentity } from '../../simulation/engine-identity.js';
 import { runtimeIdentity } from '../../support/runtime.js';
-import { SkelevoError, FileFormatError, ConfigError } from '../../support/errors.js';
-import { createRunOptimizer, stateEvaluations } from '../../optimizers/index.js';
-import { fromState } from '../../support/random.js';
-import { symmetricEigen } from '../engines/eigen.js';
+import { ConfigError } from '../../support/errors.js';
+import { stateEvaluations } from '../../optimizers/index.js';
 import { archiveDocument, writeArchiveMedia } from './archive-files.js';
+export { readCheckpoint, parseCheckpoint } from './checkpoint-file.js';
 
 export { RUN_FILES };
+
+/** The size of the GIFs renderEvery draws while a run goes: smaller than a render's, to cost the run little. */
+export const PROGRESS_RENDER = Object.freeze({ width: 480, height: 270 });
 
 /** 3 adds `integrity` (checkpoint-integrity.js); versions 1 and 2, which have none, still resume, with a notice. */
 export const CHECKPOINT_FORMAT_VERSION = 3;
 
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
-const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia']);
+const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'run']);
 
-/** Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js). */
-export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-seed${seed}`);
+export { defaultRunDir };
 
 /**
  * Moves an earlier run's files out of the way, into DIR/replaced-N/, so that
@@ -66,155 +58,15 @@ function archiveRun(dir) {
   return to;
 }
 
-/**
- * Reads and checks a run directory's checkpoint (once: resume passes the
- * result along rather than reading it again).
- * @param {string} dir
- */
-export function readCheckpoint(dir) {
-  const file = join(dir, 'checkpoint.json');
-  if (!existsSync(file)) {
-    throw new SkelevoError(`no checkpoint.json: nothing to resume (was the run started by skelevo ${VERSION.split('.')[0]}.x, and did it finish a generation?)`, { file: dir });
-  }
-  return parseCheckpoint(readJsonFile(file), { file });
-}
-
-/**
- * Checks a checkpoint document as resume reads it: its schema and hash, its
- * skeleton and config within the limits, its state against them and against
- * itself, and the optimizer's restore of it.
- * @param {unknown} value
- * @param {{ file?: string }} [where]
- */
-export function parseCheckpoint(value, { file } = {}) {
-  const doc = /** @type {any} */ (checkDocument('checkpoint', value, { file }));
-  verifyCheckpointContent(doc, file);
-  // Version 1 called the GA's score `fitness`; the numbers are the same.
-  if (doc.version === 1) {
-    for (const list of [doc.state.population, doc.state.best]) for (const ind of list) if (ind.score === undefined) ind.score = ind.fitness;
-  }
-  const model = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
-  const config = resolveConfig(doc.config, { file });
-  checkRunLimits(model, config, { file });
-  const kind = doc.state.optimizer ?? 'ga';
-  if (kind !== config.optimizer) {
-    throw new FileFormatError(`expected the state of the run's optimizer "${config.optimizer}", found one of "${kind}"`, { file, path: 'state.optimizer' });
-  }
-  checkStateConsistency(doc, config, file);
-  const chromosomeSpec = { controller: controllerSpec(config), body: bodySpec(config) };
-  for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
-    list.forEach((ind, i) => {
-      validateRunChromosome(ind.chromosome, model, chromosomeSpec, { file, path: `state.${k}[${i}].chromosome` });
-      if (typeof ind.score !== 'number' || Number.isNaN(ind.score)) throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
-    });
-  }
-  // The optimizer checks the rest of its own state: restore it once, here.
-  try {
-    createRunOptimizer({ config, jointCount: model.joints.length, genes: chromosomeGenes(model, chromosomeSpec), random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
-  } catch (e) {
-    if (e instanceof ConfigError) throw new FileFormatError(e.message, { file, path: e.path });
-    throw e;
-  }
-  return { file, doc, model, config, sealed: Boolean(doc.integrity) };
-}
-
-/**
- * What any checkpoint must agree with, hash or no hash (a checkpoint from
- * before the integrity hash is checked this far only): its generation count
- * within the run's and the lines it vouches for, a random state the generator
- * can leave (sfc32's is never all zero), and a GA population of the run's size.
- * @param {any} doc
- * @param {import('../../run/config.js').RunConfig} config
- * @param {string} file
- */
-function checkStateConsistency(doc, config, file) {
-  const { state } = doc;
-  if (state.generation > config.generations) {
-    throw new FileFormatError(`expected at most the run's ${config.generations} generations, found ${state.generation}`, { file, path: 'state.generation' });
-  }
-  if (doc.generationsWritten !== state.generation) {
-    throw new FileFormatError(`expected the ${state.generation} lines of its ${state.generation} generations, found ${doc.generationsWritten}`, { file, path: 'generationsWritten' });
-  }
-  if (state.random.every((w) => w === 0)) throw new FileFormatError('expected a state the random generator can be in, found all zeros', { file, path: 'state.random' });
-  if (config.optimizer === 'ga' && state.population.length !== config.populationSize) {
-    throw new FileFormatError(`expected the run's population of ${config.populationSize}, found ${state.population.length}`, { file, path: 'state.population' });
-  }
-  if (state.generation > 0 && !state.best.length) throw new FileFormatError('expected the run-best individual of its generations, found none', { file, path: 'state.best' });
-}
-
-/**
- * The run files a checkpoint vouches for, checked against it before
- * anything is written: the lines of generations.jsonl and elites.jsonl up to
- * the checkpoint (against its hash chains, or line by line for a checkpoint
- * without them), and elite.json. Returns each file's chain as far as the
- * checkpoint goes, which resume cuts the file back to and continues from.
- * @param {{ file: string, doc: any }} cp
- * @param {{ generations: string, elites: string }} files
- */
-function verifyRunFiles(cp, files, dir) {
-  const recorded = cp.doc.integrity?.files ?? {};
-  const keep = cp.doc.generationsWritten;
-  const generations = verifyLines(files.generations, {
-    lines: keep, recorded: recorded['generations.jsonl'], keep: (v, k) => v?.generation === k, name: 'generations.jsonl',
-  });
-  // a run from before elites.jsonl has none, and gets none
-  const elites = existsSync(files.elites)
-    ? verifyLines(files.elites, { recorded: recorded['elites.jsonl'], keep: (v) => Number.isInteger(v?.generation) && v.generation < keep, name: 'elites.jsonl' })
-    : null;
-  verifyElite(dir, cp.doc);
-  return { generations, elites };
-}
-
-/**
- * The files of the run in `dir`.
- * @param {string} dir
- * @param {{ optimizer: string }} [config]  with MAP-Elites, its archive too
- */
-function runFilesOf(dir, config) {
-  return {
-    config: join(dir, 'config.json'),
-    elite: join(dir, 'elite.json'),
-    elites: join(dir, 'elites.jsonl'),
-    generations: join(dir, 'generations.jsonl'),
-    checkpoint: join(dir, 'checkpoint.json'),
-    ...(config?.optimizer === 'map-elites' ? { archive: join(dir, 'archive.json') } : {}),
-  };
-}
-
 /** Cuts a JSON-lines file back to the lines a checkpoint vouches for, dropping any written after it (and a torn last line). */
 function cutBack(file, chain) {
   if (chain && (statSync(file, { throwIfNoEntry: false })?.size ?? 0) > chain.bytes) truncateSync(file, chain.bytes);
 }
 
 /**
- * The engine a resumed run must use: the one its checkpoint records. A
- * built-in engine is loaded by name; a custom adapter only from `given`, the
- * module the user names (it must be that build).
- */
-async function resumeEngine(cp, given) {
-  const rec = cp.doc.engine;
-  let spec = given;
-  if (spec === undefined) {
-    // Code is loaded only from what the user names: the module a checkpoint
-    // records is a hint to them, never imported (a run directory is data).
-    if (Object.hasOwn(BUILTIN_ADAPTERS, rec.name)) spec = rec.name;
-    else {
-      const hint = typeof cp.doc.engineModule === 'string' ? ` (the run recorded ${JSON.stringify(cp.doc.engineModule.replace(/\s+/g, ' ').slice(0, 200))}; skelevo never loads code named in a file)` : '';
-      throw new ConfigError(`the run used engine "${rec.name}", which is not built in: give its adapter module (--engine PATH)${hint}`, { file: cp.file, path: 'engine' });
-    }
-  }
-  const engine = await loadEngine(spec);
-  if (!sameEngine(rec, engine)) {
-    throw new SkelevoError(`the run used engine ${describeEngine(rec)}, not ${describeEngine(engine)}: resuming on another engine would not give the run's result`, { file: cp.file, path: 'engine' });
-  }
-  return engine;
-}
-
-/** The options a resumed run may change: the rest would change its result. */
-const RESUMABLE = ['generations', 'evaluations'];
-
-/**
  * @typedef {object} RunOptions
+ * @property {import('./prepare.js').PreparedRun} [run]  the run, as prepareRun() made it; or, for runEvolution
+ *   to prepare it, the parts of a run request (model, engine, config, outDir, resume, force; see prepareRun)
  * @property {import('../../creature/skeleton.js').SkeletonModel} [model]  required for a new run; a resumed run keeps its own
  * @property {string | object} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
  *   resume, the run's own)
@@ -227,7 +79,7 @@ const RESUMABLE = ['generations', 'evaluations'];
  * @property {number} [checkpointEvery]  generations between checkpoints (1)
  * @property {number} [renderEvery]  render the elite to renders/generation-NNNNN.gif when it improves, at
  *   most every this many generations, and the final elite at the end (0: never; needs node-canvas)
- * @property {object} [render]  renderGif options for those GIFs
+ * @property {object} [render]  renderGif options for those GIFs (default PROGRESS_RENDER)
  * @property {(file: string) => void} [onRender]
  * @property {boolean} [archiveMedia]  with MAP-Elites, draw archive.png and gallery.gif at the end (true; needs
  *   node-canvas, and is skipped with a notice without it)
@@ -256,58 +108,20 @@ const RESUMABLE = ['generations', 'evaluations'];
 export async function runEvolution(runOptions) {
   refuseUnknown(runOptions, RUN_OPTIONS);
   const {
-    model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
-    renderEvery = 0, render = {}, onRender, resume = false, force = false, checkpointEvery = 1,
+    run: given, model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
+    renderEvery = 0, render = PROGRESS_RENDER, onRender, resume, force, checkpointEvery = 1,
     archiveMedia = true, onNotice, ...evaluation
   } = runOptions;
-  let cp = null;
-  let chains = null;
-  let model = givenModel;
-  let engine;
-  let config;
-  let outDir = givenDir;
-  if (resume) {
-    if (!outDir) throw new ConfigError('give the directory of the run to resume', { path: 'outDir' });
-    if (model) throw new ConfigError('a resumed run keeps its own skeleton: give no model', { path: 'model' });
-    if (force) throw new ConfigError('cannot be combined with resume: force starts over, resume continues', { path: 'force' });
-    const changed = Object.keys(options ?? {}).find((k) => options[k] !== undefined && !RESUMABLE.includes(k));
-    if (changed) {
-      throw new ConfigError(`cannot be changed on resume: a resumed run keeps its own settings (only ${RESUMABLE.join(', ')} may change)`, { path: changed });
-    }
-    cp = readCheckpoint(outDir);
-    model = cp.model;
-    chains = verifyRunFiles(cp, runFilesOf(outDir), outDir);
-    engine = await resumeEngine(cp, engineSpec);
-    if (!cp.sealed) {
-      onNotice?.(`${cp.file} has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only`);
-    }
-    // Only the limits may change on resume; everything else would make the
-    // result differ from the uninterrupted run. A generation limit that was
-    // set from the budget alone follows a new budget.
-    const limits = {};
-    if (options?.generations) limits.generations = options.generations;
-    if (options?.evaluations) {
-      limits.evaluations = options.evaluations;
-      if (!options.generations && cp.config.generations === cp.config.evaluations) limits.generations = options.evaluations;
-    }
-    config = resolveConfig({ ...cp.config, ...limits });
-  } else {
-    if (!model) throw new ConfigError('required option is missing', { path: 'model' });
-    config = resolveConfig(options);
-    checkRunGround(model, config);
-    checkRunLimits(model, config);
-    outDir ??= defaultRunDir(model, config.seed);
-    if (statOrNull(outDir)?.isDirectory() === false) {
-      throw new SkelevoError('is not a directory (a file of that name is in the way): choose another --out', { file: outDir });
-    }
-    if (existsSync(outDir) && holdsRun(outDir) && !force) {
-      throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: outDir });
-    }
-    engine = await loadEngine(engineSpec ?? DEFAULT_ENGINE);
+  const run = await preparedRun(given, { model: givenModel, engine: engineSpec, config: options, outDir: givenDir, resume, force });
+  const { model, config, engine, outDir } = run;
+  const cp = run.resume?.checkpoint ?? null;
+  const chains = run.resume?.chains ?? null;
+  if (cp && !cp.sealed) {
+    onNotice?.(`${cp.file} has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only`);
   }
   // Rendering needs node-canvas: find out now, not after hours of evolution.
   if (renderEvery > 0) await loadCanvas();
-  const archived = !resume && force ? archiveRun(outDir) : null;
+  const archived = run.force ? archiveRun(outDir) : null;
   const files = runFilesOf(outDir, config);
   const identity = engineIdentity(engine);
   const writeConfig = () => writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: identity, runtime: runtimeIdentity() });
@@ -419,6 +233,18 @@ export async function runEvolution(runOptions) {
     for (const f of written) onRender?.(f);
   }
   return { ...summary, evaluations, elite, firstGoalGeneration, stopped, files, outDir };
+}
+
+/**
+ * The prepared run given, or one prepared from the request's parts (a run
+ * given whole takes none of them: they are in it).
+ */
+async function preparedRun(given, request) {
+  if (given === undefined) return prepareRun(request);
+  if (!isPreparedRun(given)) throw new ConfigError('expected a run from prepareRun()', { path: 'run' });
+  const extra = Object.keys(request).find((k) => request[k] !== undefined);
+  if (extra) throw new ConfigError('is part of the prepared run: give it to prepareRun(), not beside the run', { path: extra });
+  return given;
 }
 
 /**

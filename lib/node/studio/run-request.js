@@ -4,7 +4,7 @@
 // whole run would ask for.
 import { withTerrain } from '../../creature/terrain.js';
 import { SEEDED_KINDS } from '../../terrain/index.js';
-import { checkRunGround } from '../../fitness/tasks.js';
+import { checkRun } from '../../run/check-run.js';
 import { SkelevoError } from '../../support/errors.js';
 import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './limits.js';
 
@@ -44,7 +44,8 @@ export function checkRunRequest(body) {
   const model = studioSkeleton(b?.skeleton);
   const { config, ...ground } = runOptions(b?.options ?? {});
   const onGround = onTerrain(model, ground);
-  checkRunGround(onGround, config);
+  // the library's checks, once (the run that starts takes the pair as checked), then the studio's tighter limits
+  checkRun(onGround, config);
   checkStudioRun(onGround, config);
   return { model: onGround, config };
 }

@@ -1,0 +1,28 @@
+// skelevo export-animation: an elite's bones as keyframes, in skelevo's
+// format and Spine's.
+import { readEliteFile, engineForElite, prepareReplay, writeAnimationFiles, runFile, LOOP_DEFAULTS } from '../../lib/index.js';
+import { real, positive } from '../parse.js';
+import { gaitLoopOf } from '../print.js';
+
+/** @param {import('commander').Command} program */
+export function register(program) {
+  program.command('export-animation')
+    .description('re-simulate an elite, check its fitness, and write its bones\' keyframes: animation.json (skelevo\'s format, docs/animation.md) and animation.spine.json (Spine JSON)')
+    .argument('<path>', 'elite.json, or a run directory (its elite.json)')
+    .requiredOption('--out <dir>', 'output directory (required)')
+    .option('--loop', 'one seamless gait cycle, in place (as render --loop cuts it); refused when the motion has no cycle', false)
+    .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', real(0.0001, 1), LOOP_DEFAULTS.tolerance)
+    .option('--position-tolerance <m>', 'keep only the keys needed to re-create every frame within this many metres (0: every frame)', real(0, 10), 0)
+    .option('--rotation-tolerance <deg>', 'and within this many degrees (0: every frame)', real(0, 180), 0)
+    .option('--scale <px>', 'Spine units per metre', positive, 100)
+    .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+    .action(async (path, o) => {
+      const file = runFile(path, 'elite.json');
+      const elite = readEliteFile(file);
+      const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file, pastTheGoal: o.loop });
+      const loop = o.loop ? gaitLoopOf(replay, file, o.seamTolerance) : null;
+      const r = writeAnimationFiles(replay, o.out, { loop, position: o.positionTolerance, rotation: (o.rotationTolerance * Math.PI) / 180, scale: o.scale });
+      process.stdout.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `
+        + `${r.keys} keys, ${r.spineKeys} Spine keys)\n`);
+    });
+}

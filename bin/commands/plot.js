@@ -1,0 +1,20 @@
+// skelevo plot: a run's fitness per generation, and its elite's gait, as a PNG.
+import { readGenerations, plotGenerations, goalLevelOf, runFile } from '../../lib/index.js';
+import { integer } from '../parse.js';
+
+/** @param {import('commander').Command} program */
+export function register(program) {
+  program.command('plot')
+    .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
+    .argument('<path>', 'generations.jsonl, or a run directory (its generations.jsonl)')
+    .requiredOption('--out <file>', 'PNG file to write (required)')
+    .option('--width <px>', 'image width', integer(100), 900)
+    .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
+    .option('--title <text>', 'chart title', 'fitness per generation')
+    .action(async (path, o) => {
+      const file = runFile(path, 'generations.jsonl');
+      const generations = readGenerations(file);
+      await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file) });
+      process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);
+    });
+}

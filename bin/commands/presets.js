@@ -1,0 +1,16 @@
+// skelevo presets: the built-in creatures, one line each.
+import { listPresets, loadPreset, bodyLength } from '../../lib/index.js';
+import { fmt } from '../print.js';
+
+/** @param {import('commander').Command} program */
+export function register(program) {
+  program.command('presets')
+    .description('list the built-in creatures')
+    .action(() => {
+      for (const name of listPresets()) {
+        const m = loadPreset(name);
+        process.stdout.write(`${name.padEnd(10)} ${String(m.joints.length).padStart(2)} joints, ${m.bones.length} bones, `
+          + `body ${fmt(bodyLength(m))} m, goal ${m.goal.distance} m  ${m.document.description ?? ''}\n`);
+      }
+    });
+}

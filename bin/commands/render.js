@@ -1,0 +1,99 @@
+// skelevo render: an elite re-simulated, checked and drawn — frames, a GIF,
+// a sprite sheet, one gait cycle (--loop), a disturbed trial, or a run's
+// every improved elite (--film).
+import { join } from 'node:path';
+import { Option } from 'commander';
+import {
+  SkelevoError, RENDER_DEFAULTS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
+  disturbedReplay, renderGif, renderPngSequence, renderSvgSequence, renderSpriteSheet, readRunElites, renderFilm, runFile,
+} from '../../lib/index.js';
+import { integer, real, positive, threadsOrAuto } from '../parse.js';
+import { gaitLoopOf } from '../print.js';
+
+/** @param {import('commander').Command} program */
+export function register(program) {
+  program.command('render')
+    .description('re-simulate an elite, check its fitness, and render it: PNG or SVG frames, an animated GIF, or a sprite sheet; '
+      + 'with --loop one seamless gait cycle in place; with --film every improved elite of a run')
+    .argument('<path>', 'elite.json, or a run directory (its elite.json)')
+    .requiredOption('--out <dir>', 'output directory (required)')
+    .addOption(new Option('--format <format>', 'what to write: PNG frames, a GIF, both, SVG frames, or a sprite sheet (PNG atlas + TexturePacker JSON hash)')
+      .choices(['png', 'gif', 'both', 'svg', 'spritesheet']).default('gif'))
+    .option('--loop', 'one seamless gait cycle (or a few) in place, camera moving with the torso; refused when the motion has no cycle', false)
+    .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', real(0.0001, 1), LOOP_DEFAULTS.tolerance)
+    .option('--film', 'every improved elite of the run directory, in order, labelled with generation and fitness, into film.gif', false)
+    .option('--film-seconds <s>', 'with --film: seconds of each elite\'s replay', positive, FILM_DEFAULTS.seconds)
+    .option('--fps <n>', 'frames per second of simulated time', integer(1), RENDER_DEFAULTS.fps)
+    .option('--width <px>', `image (or sprite frame) width (default ${RENDER_DEFAULTS.width}; a sprite's ${SPRITE_FRAME.width}; a film's ${FILM_DEFAULTS.width})`, integer(16))
+    .option('--height <px>', `image (or sprite frame) height (default ${RENDER_DEFAULTS.height}; a sprite's ${SPRITE_FRAME.height}; a film's ${FILM_DEFAULTS.height})`, integer(16))
+    .option('--columns <n>', 'sprite sheet: frames per row (default: a near-square atlas)', integer(1))
+    .addOption(new Option('--opaque', 'sprite sheet: draw the sky and ground behind each frame (default: the creature alone, on transparency)').default(false))
+    .option('--transparent', 'PNG and SVG frames: the creature alone, on transparency (a sprite sheet is, unless --opaque)', false)
+    .option('--hold <s>', 'seconds to hold the last frame', real(0, 60), RENDER_DEFAULTS.holdEnd)
+    .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+    .addOption(new Option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number')
+      .argParser(threadsOrAuto()).default('auto'))
+    .addOption(new Option('--workers <n|auto>', 'the same as --threads (the word evolve uses)').argParser(threadsOrAuto()).conflicts('threads'))
+    .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb`, after checking the undisturbed one', integer(1))
+    .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
+    .action(render);
+}
+
+async function render(path, o, cmd) {
+  const given = (k) => cmd.getOptionValueSource(k) === 'cli';
+  const threads = o.workers ?? o.threads;
+  if (o.film) return film(path, o, given, threads);
+  // flags that do not go together, before any simulating
+  if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
+  if (o.format !== 'spritesheet' && (o.columns || o.opaque)) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
+  const file = runFile(path, 'elite.json');
+  const elite = readEliteFile(file);
+  const engine = await engineForElite(elite, o.engine);
+  let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial });
+  if (o.perturbTrial) {
+    const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
+    replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
+    process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
+      + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
+  }
+  const size = { ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}) };
+  /** @type {Record<string, any>} */
+  const options = { fps: o.fps, holdEnd: o.hold, ...size, ...(o.transparent ? { style: SPRITE_STYLE } : {}) };
+  if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
+  const out = process.stdout;
+  if (o.format === 'spritesheet') {
+    const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, columns: o.columns, transparent: !o.opaque });
+    const frame = { width: o.width ?? SPRITE_FRAME.width, height: o.height ?? SPRITE_FRAME.height };
+    out.write(`wrote ${r.image} (${r.frames} frames of ${frame.width}×${frame.height} px in ${r.columns} columns, ${r.size.w}×${r.size.h} px) and ${r.atlas}\n`);
+    return;
+  }
+  if (o.format === 'svg') {
+    const r = await renderSvgSequence(replay, o.out, options);
+    out.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.svg')} …\n`);
+    return;
+  }
+  const fileOptions = { ...options, threads };
+  if (o.format !== 'gif') {
+    const r = await renderPngSequence(replay, o.out, fileOptions);
+    out.write(`wrote ${r.frames} frames to ${join(o.out, 'frame-00001.png')} …\n`);
+  }
+  if (o.format !== 'png') {
+    const gif = join(o.out, o.loop ? 'loop.gif' : 'replay.gif');
+    const r = await renderGif(replay, gif, fileOptions);
+    out.write(`wrote ${gif} (${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+  }
+}
+
+async function film(path, o, given, threads) {
+  for (const flag of ['loop', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag]) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
+  if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
+  const { elites, complete } = readRunElites(path);
+  if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
+  const engine = await engineForElite(elites.at(-1), o.engine);
+  const file = join(o.out, 'film.gif');
+  const r = await renderFilm(elites, engine, file, {
+    seconds: o.filmSeconds, fps: o.fps, threads, ...(given('hold') ? { holdEnd: o.hold } : {}),
+    ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}),
+  });
+  process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+}

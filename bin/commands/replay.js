@@ -1,0 +1,82 @@
+// skelevo replay: re-simulate an elite and say whether it scores what it
+// recorded; on an unseen track, how it does there; under disturbances, how
+// often it still gets there.
+import {
+  SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile,
+} from '../../lib/index.js';
+import { integer } from '../parse.js';
+import { printFitness, printGait, printWalk, termsOf } from '../print.js';
+import { namingFlags } from '../exits.js';
+
+/** @param {import('commander').Command} program */
+export function register(program) {
+  program.command('replay')
+    .description('re-simulate an elite, print its fitness terms, and fail if they differ from the recorded ones')
+    .argument('<file>', 'elite.json, or a run directory (its elite.json)')
+    .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
+    .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
+    .option('--terrain-seed <s>', 'replay on the elite\'s kind of terrain with this seed, an unseen track: says how it does there (no check against the recording)', integer(0))
+    .option('--perturb <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal', integer(1))
+    .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
+    .action(replay);
+}
+
+async function replay(path, o) {
+  // a run directory stands for its elite, as in render and plot
+  const file = runFile(path, 'elite.json');
+  const r = await namingFlags(() => replayEliteFile(file, { engine: o.engine, gait: true, terrainSeed: o.terrainSeed }));
+  const { engine, elite } = r;
+  const spec = elite.model.world.terrain;
+  const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };
+  const robustness = o.perturb ? measureRobustness(elite, engine, { trials: o.perturb, seed: o.perturbSeed }) : null;
+  // judged as a viewer would: for the whole time, with the goal out of reach (not on an unseen track)
+  const walk = r.unseen ? null : judgeWalk(elite, engine);
+  const out = process.stdout;
+  if (o.json) {
+    const { steps, goalReached, headTouched, maxDistance } = r.result;
+    out.write(`${JSON.stringify({
+      creature: elite.model.name, controller: elite.controller.kind, task: elite.config.task, terrain, unseen: r.unseen,
+      fitness: r.result.fitness, gait: r.result.gait, walk, steps, goalReached, headTouched, maxDistance,
+      matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
+      ...(robustness ? { robustness } : {}),
+      ...(elite.drawnModel ? { body: { mode: elite.document.body.mode ?? elite.document.config.body, range: elite.document.body.range ?? elite.document.config.bodyRange, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model) } } : {}),
+    })}\n`);
+    return;
+  }
+  const task = elite.config.task === 'distance' ? 'goal' : `task ${elite.config.task}`;
+  if (r.unseen) {
+    out.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
+      + `${task} ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+    printFitness(out, r.result.fitness);
+    printGait(out, r.result.gait);
+    printRobustness(robustness);
+    return;
+  }
+  const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
+  if (!r.sameEngine) process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
+  out.write(`${elite.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
+    + `${task} ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+  if (!r.sameEngine) {
+    // Another engine is expected to differ: report how (the library did not fail it).
+    out.write(`  ${'term'.padEnd(12)}${`recorded (${rec.name})`.padStart(22)}${`replayed (${engine.name})`.padStart(22)}${'difference'.padStart(14)}\n`);
+    for (const k of termsOf(r.recorded)) {
+      out.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
+    }
+    out.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
+    printRobustness(robustness);
+    return;
+  }
+  printFitness(out, r.result.fitness);
+  printGait(out, r.result.gait);
+  printWalk(out, walk);
+  out.write('fitness matches the recording exactly\n');
+  printRobustness(robustness);
+}
+
+function printRobustness(robustness) {
+  if (!robustness) return;
+  const { trials, reached, walked, seed, gait: g } = robustness;
+  process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays reached the goal (${((100 * reached) / trials).toFixed(0)}%), `
+    + `${walked} walking upright (seed ${seed})\n`);
+  process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
+}

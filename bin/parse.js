@@ -1,0 +1,85 @@
+// Turning what was typed into values: numbers and names only. Whether a value
+// is allowed is the library's to say (its errors name the flag typed, through
+// flagForPath); the bounds checked here are those of flags the library has
+// no setting for (a plot's size, a port).
+import { InvalidArgumentError, Option } from 'commander';
+import { RUN_FLAGS } from '../lib/index.js';
+
+const isInteger = (value) => /^\s*-?\d+\s*$/.test(value) && Number.isSafeInteger(Number(value));
+
+/** An integer, any: its range is the library's to check. */
+export const anyInteger = (value) => {
+  if (!isInteger(value)) throw new InvalidArgumentError(`expected an integer, found "${value}"`);
+  return Number(value);
+};
+
+/** A finite number, any: its range is the library's to check. */
+export const anyNumber = (value) => {
+  const n = Number(value);
+  if (value.trim() === '' || !Number.isFinite(n)) throw new InvalidArgumentError(`expected a number, found "${value}"`);
+  return n;
+};
+
+/** An integer of at least `min`. */
+export const integer = (min) => (value) => {
+  const n = anyInteger(value);
+  if (n < min) throw new InvalidArgumentError(`expected an integer >= ${min}, found "${value}"`);
+  return n;
+};
+
+/** A number in [min, max]. */
+export const real = (min, max) => (value) => {
+  const n = anyNumber(value);
+  if (n < min || n > max) throw new InvalidArgumentError(`expected a number in [${min}, ${max}], found "${value}"`);
+  return n;
+};
+
+/** A number > 0. */
+export const positive = (value) => {
+  const n = anyNumber(value);
+  if (n <= 0) throw new InvalidArgumentError(`expected a number > 0, found "${value}"`);
+  return n;
+};
+
+/** A thread count or "auto", checked by `check` (the library's). */
+export const threadsOrAuto = (check = (n) => n) => (value) => {
+  if (value.trim() === 'auto') return 'auto';
+  if (!/^\s*\d+\s*$/.test(value)) throw new InvalidArgumentError(`expected an integer >= 1 or "auto", found "${value}"`);
+  return check(integer(1)(value));
+};
+
+/** The camelCase name commander keeps a flag's value under. */
+export const attributeOf = (flag) => flag.replace(/-([a-z])/g, (_, c) => c.toUpperCase());
+
+/**
+ * The run flags (the library's table, lib/run/run-flags.js) as commander
+ * options: a default shown in help is never applied, since only what the
+ * user typed reaches the library.
+ * @returns {Option[]}
+ */
+export function runFlagOptions() {
+  return RUN_FLAGS.map((row) => {
+    const option = new Option(row.value ? `--${row.flag} <${row.value}>` : `--${row.flag}`, row.help);
+    // a ground's kind is the creature's, checked (and named) where the terrain is built
+    if (row.type === 'choice' && row.key) option.choices(/** @type {string[]} */ ([...(row.choices ?? [])]));
+    else if (row.type === 'integer') option.argParser(anyInteger);
+    else if (row.type === 'number') option.argParser(anyNumber);
+    if (row.default !== undefined) option.default(row.default);
+    return option;
+  });
+}
+
+/**
+ * The run flags the user typed, by flag name (RUN_FLAGS' `flag`): what
+ * configFromFlags() lays over a --config file.
+ * @param {import('commander').Command} cmd
+ * @param {Record<string, any>} values
+ */
+export function givenRunFlags(cmd, values) {
+  const given = {};
+  for (const { flag } of RUN_FLAGS) {
+    const key = attributeOf(flag);
+    if (cmd.getOptionValueSource(key) === 'cli') given[flag] = values[key];
+  }
+  return given;
+}

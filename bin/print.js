@@ -1,0 +1,56 @@
+// What the commands print about fitness, gaits, walks and loops, in one
+// place, so that replay, render and evolve say it alike.
+import { SkelevoError, WALK_BARS, findGaitLoop } from '../lib/index.js';
+
+export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
+
+/** A fitness's terms in print order: the profile's, then the total. */
+export const termsOf = (f) => [...Object.keys(f).filter((k) => k !== 'total'), 'total'];
+
+export function printFitness(out, f) {
+  for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
+}
+
+/** The gait metrics, one per line, in their units. */
+export function printGait(out, g) {
+  const n = (x, d) => (x === null ? '—' : x.toFixed(d));
+  out.write('gait:\n');
+  out.write(`  upright     ${n(g.upright, 3)}  (share of steps with the head at 60% of its height or more)\n`);
+  out.write(`  maxTilt     ${n(g.maxTilt, 1)}°  (largest torso rotation)\n`);
+  out.write(`  speed       ${n(g.speed, 3)} m/s\n`);
+  out.write(`  stepsToGoal ${g.stepsToGoal ?? '— (not reached)'}\n`);
+  out.write(`  costOfTransport ${n(g.costOfTransport, 3)}\n`);
+  out.write(`  period      ${g.period === null ? '— (not periodic)' : `${g.period.toFixed(3)} s`}\n`);
+  const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${d.toFixed(2)}`).join(', ');
+  out.write(`  dutyFactors ${duty || '— (no bone touched the ground)'}\n`);
+}
+
+/** The walk verdict, each field against its bar. */
+export function printWalk(out, w) {
+  if (!w) return;
+  const n = (x, d) => (x === null ? '—' : x.toFixed(d));
+  const b = WALK_BARS;
+  out.write(`walk over ${w.seconds} s with the goal out of reach: ${w.natural ? 'natural' : 'not natural'}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
+  out.write(`  survived    ${n(w.survived, 2)} s  (of ${w.seconds})\n`);
+  out.write(`  froude      ${n(w.froude, 3)}  (${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed after ${b.settle} s)\n`);
+  out.write(`  tiltRms     ${w.tiltRms === null ? '—' : `${n(w.tiltRms, 1)}°`}  (at most ${b.tiltRms}°)\n`);
+  out.write(`  headBob     ${n(w.headBob, 3)}  (at most ${b.headBob} of the head's starting height)\n`);
+  out.write(`  headLow     ${n(w.headLow, 3)}  (at least ${b.headLow})\n`);
+  out.write(`  loopSeam    ${w.loopSeam === null ? '— (no gait cycle)' : `${(w.loopSeam * 100).toFixed(2)}%`}  (at most ${b.loopSeam * 100}% of its size)\n`);
+}
+
+/** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
+export function gaitLoopOf(replay, file, tolerance) {
+  let loop;
+  try {
+    loop = findGaitLoop(replay.trajectory, { tolerance });
+  } catch (e) {
+    if (e instanceof SkelevoError) e.file ??= file;
+    throw e;
+  }
+  process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
+    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
+    + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${((loop.seamError / loop.size) * 100).toFixed(2)}% of the creature's size `
+    + `(${(loop.relativeSeamError * 100).toFixed(2)}% with the motion through the seam, tolerance ${(tolerance * 100).toFixed(1)}%)\n`);
+  return loop;
+}
