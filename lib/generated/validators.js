@@ -8172,7 +8172,7 @@ return errors === 0;
 
 /** @type {import('../support/schema-errors.js').Validator} */
 export const elite = validate15;
-const schema35 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2],"description":"2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"drawnSkeleton":{"$ref":"skeleton.schema.json","description":"with an evolving body (config.body): the body as drawn; skeleton is then the evolved body, built from this one by body.genes"},"body":{"type":"object","description":"with an evolving body: its mode, range and gene values (lib/creature/body.js); chromosome is then the controller's genes only","required":["mode","range","genes"],"additionalProperties":false,"properties":{"mode":{"enum":["proportions","symmetric-proportions"]},"range":{"type":"number","exclusiveMinimum":0,"maximum":0.9},"genes":{"type":"array","items":{"type":"number"}}}},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"walk":{"type":"object","description":"the walk verdict (lib/gait/walk.js, docs/fitness.md): measured on its replay of the whole time with the goal out of reach","required":["seconds","survived","froude","tiltRms","headBob","headLow","loopSeam","headRidesLow","natural"],"additionalProperties":false,"properties":{"seconds":{"type":"number","exclusiveMinimum":0},"survived":{"type":"number","minimum":0},"froude":{"type":["number","null"]},"tiltRms":{"type":["number","null"],"minimum":0},"headBob":{"type":["number","null"]},"headLow":{"type":["number","null"]},"loopSeam":{"type":["number","null"],"minimum":0},"headRidesLow":{"type":"boolean"},"natural":{"type":"boolean"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema35 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2,3],"description":"3 keeps each fact once (the controller, the seed and an evolving body's mode and range are the config's); 2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"drawnSkeleton":{"$ref":"skeleton.schema.json","description":"with an evolving body (config.body): the body as drawn; skeleton is then the evolved body, built from this one by body.genes"},"body":{"type":"object","description":"with an evolving body: its mode, range and gene values (lib/creature/body.js); chromosome is then the controller's genes only","required":["genes"],"additionalProperties":false,"properties":{"mode":{"enum":["proportions","symmetric-proportions"]},"range":{"type":"number","exclusiveMinimum":0,"maximum":0.9},"genes":{"type":"array","items":{"type":"number"}}}},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the README's gait metrics): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"walk":{"type":"object","description":"the walk verdict (lib/gait/walk.js, docs/fitness.md): measured on its replay of the whole time with the goal out of reach","required":["seconds","survived","froude","tiltRms","headBob","headLow","loopSeam","headRidesLow","natural"],"additionalProperties":false,"properties":{"seconds":{"type":"number","exclusiveMinimum":0},"survived":{"type":"number","minimum":0},"froude":{"type":["number","null"]},"tiltRms":{"type":["number","null"],"minimum":0},"headBob":{"type":["number","null"]},"headLow":{"type":["number","null"]},"loopSeam":{"type":["number","null"],"minimum":0},"headRidesLow":{"type":"boolean"},"natural":{"type":"boolean"}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate15(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -8231,7 +8231,7 @@ errors++;
 }
 if(data.version !== undefined){
 let data0 = data.version;
-if(!((data0 === 1) || (data0 === 2))){
+if(!(((data0 === 1) || (data0 === 2)) || (data0 === 3))){
 const err5 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/enum",keyword:"enum",params:{allowedValues: schema35.properties.version.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err5];
@@ -8330,8 +8330,8 @@ errors = vErrors.length;
 if(data.body !== undefined){
 let data6 = data.body;
 if(data6 && typeof data6 == "object" && !Array.isArray(data6)){
-if(data6.mode === undefined){
-const err12 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/required",keyword:"required",params:{missingProperty: "mode"},message:"must have required property '"+"mode"+"'"};
+if(data6.genes === undefined){
+const err12 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/required",keyword:"required",params:{missingProperty: "genes"},message:"must have required property '"+"genes"+"'"};
 if(vErrors === null){
 vErrors = [err12];
 }
@@ -8340,8 +8340,9 @@ vErrors.push(err12);
 }
 errors++;
 }
-if(data6.range === undefined){
-const err13 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/required",keyword:"required",params:{missingProperty: "range"},message:"must have required property '"+"range"+"'"};
+for(const key1 in data6){
+if(!(((key1 === "mode") || (key1 === "range")) || (key1 === "genes"))){
+const err13 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err13];
 }
@@ -8350,8 +8351,11 @@ vErrors.push(err13);
 }
 errors++;
 }
-if(data6.genes === undefined){
-const err14 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/required",keyword:"required",params:{missingProperty: "genes"},message:"must have required property '"+"genes"+"'"};
+}
+if(data6.mode !== undefined){
+let data7 = data6.mode;
+if(!((data7 === "proportions") || (data7 === "symmetric-proportions"))){
+const err14 = {instancePath:instancePath+"/body/mode",schemaPath:"#/properties/body/properties/mode/enum",keyword:"enum",params:{allowedValues: schema35.properties.body.properties.mode.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -8360,9 +8364,12 @@ vErrors.push(err14);
 }
 errors++;
 }
-for(const key1 in data6){
-if(!(((key1 === "mode") || (key1 === "range")) || (key1 === "genes"))){
-const err15 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+}
+if(data6.range !== undefined){
+let data8 = data6.range;
+if((typeof data8 == "number") && (isFinite(data8))){
+if(data8 > 0.9 || isNaN(data8)){
+const err15 = {instancePath:instancePath+"/body/range",schemaPath:"#/properties/body/properties/range/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err15];
 }
@@ -8371,11 +8378,8 @@ vErrors.push(err15);
 }
 errors++;
 }
-}
-if(data6.mode !== undefined){
-let data7 = data6.mode;
-if(!((data7 === "proportions") || (data7 === "symmetric-proportions"))){
-const err16 = {instancePath:instancePath+"/body/mode",schemaPath:"#/properties/body/properties/mode/enum",keyword:"enum",params:{allowedValues: schema35.properties.body.properties.mode.enum},message:"must be equal to one of the allowed values"};
+if(data8 <= 0 || isNaN(data8)){
+const err16 = {instancePath:instancePath+"/body/range",schemaPath:"#/properties/body/properties/range/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -8385,37 +8389,13 @@ vErrors.push(err16);
 errors++;
 }
 }
-if(data6.range !== undefined){
-let data8 = data6.range;
-if((typeof data8 == "number") && (isFinite(data8))){
-if(data8 > 0.9 || isNaN(data8)){
-const err17 = {instancePath:instancePath+"/body/range",schemaPath:"#/properties/body/properties/range/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+else {
+const err17 = {instancePath:instancePath+"/body/range",schemaPath:"#/properties/body/properties/range/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err17];
 }
 else {
 vErrors.push(err17);
-}
-errors++;
-}
-if(data8 <= 0 || isNaN(data8)){
-const err18 = {instancePath:instancePath+"/body/range",schemaPath:"#/properties/body/properties/range/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
-if(vErrors === null){
-vErrors = [err18];
-}
-else {
-vErrors.push(err18);
-}
-errors++;
-}
-}
-else {
-const err19 = {instancePath:instancePath+"/body/range",schemaPath:"#/properties/body/properties/range/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err19];
-}
-else {
-vErrors.push(err19);
 }
 errors++;
 }
@@ -8427,36 +8407,36 @@ const len0 = data9.length;
 for(let i0=0; i0<len0; i0++){
 let data10 = data9[i0];
 if(!((typeof data10 == "number") && (isFinite(data10)))){
-const err20 = {instancePath:instancePath+"/body/genes/" + i0,schemaPath:"#/properties/body/properties/genes/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err18 = {instancePath:instancePath+"/body/genes/" + i0,schemaPath:"#/properties/body/properties/genes/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err18];
+}
+else {
+vErrors.push(err18);
+}
+errors++;
+}
+}
+}
+else {
+const err19 = {instancePath:instancePath+"/body/genes",schemaPath:"#/properties/body/properties/genes/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err19];
+}
+else {
+vErrors.push(err19);
+}
+errors++;
+}
+}
+}
+else {
+const err20 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err20];
 }
 else {
 vErrors.push(err20);
-}
-errors++;
-}
-}
-}
-else {
-const err21 = {instancePath:instancePath+"/body/genes",schemaPath:"#/properties/body/properties/genes/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err21];
-}
-else {
-vErrors.push(err21);
-}
-errors++;
-}
-}
-}
-else {
-const err22 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err22];
-}
-else {
-vErrors.push(err22);
 }
 errors++;
 }
@@ -8468,7 +8448,33 @@ const len1 = data11.length;
 for(let i1=0; i1<len1; i1++){
 let data12 = data11[i1];
 if(!((typeof data12 == "number") && (isFinite(data12)))){
-const err23 = {instancePath:instancePath+"/chromosome/" + i1,schemaPath:"#/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err21 = {instancePath:instancePath+"/chromosome/" + i1,schemaPath:"#/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err21];
+}
+else {
+vErrors.push(err21);
+}
+errors++;
+}
+}
+}
+else {
+const err22 = {instancePath:instancePath+"/chromosome",schemaPath:"#/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err22];
+}
+else {
+vErrors.push(err22);
+}
+errors++;
+}
+}
+if(data.fitness !== undefined){
+let data13 = data.fitness;
+if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
+if(data13.total === undefined){
+const err23 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "total"},message:"must have required property '"+"total"+"'"};
 if(vErrors === null){
 vErrors = [err23];
 }
@@ -8477,10 +8483,11 @@ vErrors.push(err23);
 }
 errors++;
 }
-}
-}
-else {
-const err24 = {instancePath:instancePath+"/chromosome",schemaPath:"#/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+for(const key2 in data13){
+if(!(key2 === "total")){
+let data14 = data13[key2];
+if(!((typeof data14 == "number") && (isFinite(data14)))){
+const err24 = {instancePath:instancePath+"/fitness/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err24];
 }
@@ -8490,11 +8497,11 @@ vErrors.push(err24);
 errors++;
 }
 }
-if(data.fitness !== undefined){
-let data13 = data.fitness;
-if(data13 && typeof data13 == "object" && !Array.isArray(data13)){
-if(data13.total === undefined){
-const err25 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/required",keyword:"required",params:{missingProperty: "total"},message:"must have required property '"+"total"+"'"};
+}
+if(data13.total !== undefined){
+let data15 = data13.total;
+if(!((typeof data15 == "number") && (isFinite(data15)))){
+const err25 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err25];
 }
@@ -8503,11 +8510,10 @@ vErrors.push(err25);
 }
 errors++;
 }
-for(const key2 in data13){
-if(!(key2 === "total")){
-let data14 = data13[key2];
-if(!((typeof data14 == "number") && (isFinite(data14)))){
-const err26 = {instancePath:instancePath+"/fitness/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err26 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err26];
 }
@@ -8517,11 +8523,11 @@ vErrors.push(err26);
 errors++;
 }
 }
-}
-if(data13.total !== undefined){
-let data15 = data13.total;
-if(!((typeof data15 == "number") && (isFinite(data15)))){
-const err27 = {instancePath:instancePath+"/fitness/total",schemaPath:"#/properties/fitness/properties/total/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.gait !== undefined){
+let data16 = data.gait;
+if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
+if(data16.upright === undefined){
+const err27 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "upright"},message:"must have required property '"+"upright"+"'"};
 if(vErrors === null){
 vErrors = [err27];
 }
@@ -8530,10 +8536,8 @@ vErrors.push(err27);
 }
 errors++;
 }
-}
-}
-else {
-const err28 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data16.maxTilt === undefined){
+const err28 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "maxTilt"},message:"must have required property '"+"maxTilt"+"'"};
 if(vErrors === null){
 vErrors = [err28];
 }
@@ -8542,12 +8546,8 @@ vErrors.push(err28);
 }
 errors++;
 }
-}
-if(data.gait !== undefined){
-let data16 = data.gait;
-if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
-if(data16.upright === undefined){
-const err29 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "upright"},message:"must have required property '"+"upright"+"'"};
+if(data16.speed === undefined){
+const err29 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "speed"},message:"must have required property '"+"speed"+"'"};
 if(vErrors === null){
 vErrors = [err29];
 }
@@ -8556,8 +8556,8 @@ vErrors.push(err29);
 }
 errors++;
 }
-if(data16.maxTilt === undefined){
-const err30 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "maxTilt"},message:"must have required property '"+"maxTilt"+"'"};
+if(data16.stepsToGoal === undefined){
+const err30 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "stepsToGoal"},message:"must have required property '"+"stepsToGoal"+"'"};
 if(vErrors === null){
 vErrors = [err30];
 }
@@ -8566,8 +8566,8 @@ vErrors.push(err30);
 }
 errors++;
 }
-if(data16.speed === undefined){
-const err31 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "speed"},message:"must have required property '"+"speed"+"'"};
+if(data16.costOfTransport === undefined){
+const err31 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "costOfTransport"},message:"must have required property '"+"costOfTransport"+"'"};
 if(vErrors === null){
 vErrors = [err31];
 }
@@ -8576,8 +8576,8 @@ vErrors.push(err31);
 }
 errors++;
 }
-if(data16.stepsToGoal === undefined){
-const err32 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "stepsToGoal"},message:"must have required property '"+"stepsToGoal"+"'"};
+if(data16.dutyFactors === undefined){
+const err32 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "dutyFactors"},message:"must have required property '"+"dutyFactors"+"'"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -8586,8 +8586,8 @@ vErrors.push(err32);
 }
 errors++;
 }
-if(data16.costOfTransport === undefined){
-const err33 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "costOfTransport"},message:"must have required property '"+"costOfTransport"+"'"};
+if(data16.period === undefined){
+const err33 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "period"},message:"must have required property '"+"period"+"'"};
 if(vErrors === null){
 vErrors = [err33];
 }
@@ -8596,8 +8596,11 @@ vErrors.push(err33);
 }
 errors++;
 }
-if(data16.dutyFactors === undefined){
-const err34 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "dutyFactors"},message:"must have required property '"+"dutyFactors"+"'"};
+if(data16.upright !== undefined){
+let data17 = data16.upright;
+if((typeof data17 == "number") && (isFinite(data17))){
+if(data17 > 1 || isNaN(data17)){
+const err34 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err34];
 }
@@ -8606,8 +8609,8 @@ vErrors.push(err34);
 }
 errors++;
 }
-if(data16.period === undefined){
-const err35 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/required",keyword:"required",params:{missingProperty: "period"},message:"must have required property '"+"period"+"'"};
+if(data17 < 0 || isNaN(data17)){
+const err35 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err35];
 }
@@ -8616,11 +8619,9 @@ vErrors.push(err35);
 }
 errors++;
 }
-if(data16.upright !== undefined){
-let data17 = data16.upright;
-if((typeof data17 == "number") && (isFinite(data17))){
-if(data17 > 1 || isNaN(data17)){
-const err36 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+}
+else {
+const err36 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -8629,8 +8630,12 @@ vErrors.push(err36);
 }
 errors++;
 }
-if(data17 < 0 || isNaN(data17)){
-const err37 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data16.maxTilt !== undefined){
+let data18 = data16.maxTilt;
+if((typeof data18 == "number") && (isFinite(data18))){
+if(data18 < 0 || isNaN(data18)){
+const err37 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -8641,7 +8646,7 @@ errors++;
 }
 }
 else {
-const err38 = {instancePath:instancePath+"/gait/upright",schemaPath:"#/properties/gait/properties/upright/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err38 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -8651,11 +8656,10 @@ vErrors.push(err38);
 errors++;
 }
 }
-if(data16.maxTilt !== undefined){
-let data18 = data16.maxTilt;
-if((typeof data18 == "number") && (isFinite(data18))){
-if(data18 < 0 || isNaN(data18)){
-const err39 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data16.speed !== undefined){
+let data19 = data16.speed;
+if(!((typeof data19 == "number") && (isFinite(data19)))){
+const err39 = {instancePath:instancePath+"/gait/speed",schemaPath:"#/properties/gait/properties/speed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -8665,8 +8669,10 @@ vErrors.push(err39);
 errors++;
 }
 }
-else {
-const err40 = {instancePath:instancePath+"/gait/maxTilt",schemaPath:"#/properties/gait/properties/maxTilt/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data16.stepsToGoal !== undefined){
+let data20 = data16.stepsToGoal;
+if((!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))) && (data20 !== null)){
+const err40 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema35.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -8675,11 +8681,9 @@ vErrors.push(err40);
 }
 errors++;
 }
-}
-if(data16.speed !== undefined){
-let data19 = data16.speed;
-if(!((typeof data19 == "number") && (isFinite(data19)))){
-const err41 = {instancePath:instancePath+"/gait/speed",schemaPath:"#/properties/gait/properties/speed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data20 == "number") && (isFinite(data20))){
+if(data20 < 1 || isNaN(data20)){
+const err41 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -8689,10 +8693,11 @@ vErrors.push(err41);
 errors++;
 }
 }
-if(data16.stepsToGoal !== undefined){
-let data20 = data16.stepsToGoal;
-if((!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))) && (data20 !== null)){
-const err42 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema35.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
+}
+if(data16.costOfTransport !== undefined){
+let data21 = data16.costOfTransport;
+if((!((typeof data21 == "number") && (isFinite(data21)))) && (data21 !== null)){
+const err42 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema35.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -8701,39 +8706,14 @@ vErrors.push(err42);
 }
 errors++;
 }
-if((typeof data20 == "number") && (isFinite(data20))){
-if(data20 < 1 || isNaN(data20)){
-const err43 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err43 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err43];
 }
 else {
 vErrors.push(err43);
-}
-errors++;
-}
-}
-}
-if(data16.costOfTransport !== undefined){
-let data21 = data16.costOfTransport;
-if((!((typeof data21 == "number") && (isFinite(data21)))) && (data21 !== null)){
-const err44 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema35.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
-if(vErrors === null){
-vErrors = [err44];
-}
-else {
-vErrors.push(err44);
-}
-errors++;
-}
-if((typeof data21 == "number") && (isFinite(data21))){
-if(data21 < 0 || isNaN(data21)){
-const err45 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err45];
-}
-else {
-vErrors.push(err45);
 }
 errors++;
 }
@@ -8746,7 +8726,28 @@ for(const key3 in data22){
 let data23 = data22[key3];
 if((typeof data23 == "number") && (isFinite(data23))){
 if(data23 > 1 || isNaN(data23)){
-const err46 = {instancePath:instancePath+"/gait/dutyFactors/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+const err44 = {instancePath:instancePath+"/gait/dutyFactors/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if(vErrors === null){
+vErrors = [err44];
+}
+else {
+vErrors.push(err44);
+}
+errors++;
+}
+if(data23 < 0 || isNaN(data23)){
+const err45 = {instancePath:instancePath+"/gait/dutyFactors/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err45];
+}
+else {
+vErrors.push(err45);
+}
+errors++;
+}
+}
+else {
+const err46 = {instancePath:instancePath+"/gait/dutyFactors/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -8755,8 +8756,10 @@ vErrors.push(err46);
 }
 errors++;
 }
-if(data23 < 0 || isNaN(data23)){
-const err47 = {instancePath:instancePath+"/gait/dutyFactors/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err47 = {instancePath:instancePath+"/gait/dutyFactors",schemaPath:"#/properties/gait/properties/dutyFactors/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -8766,8 +8769,10 @@ vErrors.push(err47);
 errors++;
 }
 }
-else {
-const err48 = {instancePath:instancePath+"/gait/dutyFactors/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/gait/properties/dutyFactors/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data16.period !== undefined){
+let data24 = data16.period;
+if((!((typeof data24 == "number") && (isFinite(data24)))) && (data24 !== null)){
+const err48 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema35.properties.gait.properties.period.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -8776,10 +8781,9 @@ vErrors.push(err48);
 }
 errors++;
 }
-}
-}
-else {
-const err49 = {instancePath:instancePath+"/gait/dutyFactors",schemaPath:"#/properties/gait/properties/dutyFactors/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data24 == "number") && (isFinite(data24))){
+if(data24 <= 0 || isNaN(data24)){
+const err49 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err49];
 }
@@ -8789,10 +8793,10 @@ vErrors.push(err49);
 errors++;
 }
 }
-if(data16.period !== undefined){
-let data24 = data16.period;
-if((!((typeof data24 == "number") && (isFinite(data24)))) && (data24 !== null)){
-const err50 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema35.properties.gait.properties.period.type},message:"must be number,null"};
+}
+}
+else {
+const err50 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -8801,9 +8805,12 @@ vErrors.push(err50);
 }
 errors++;
 }
-if((typeof data24 == "number") && (isFinite(data24))){
-if(data24 <= 0 || isNaN(data24)){
-const err51 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data.walk !== undefined){
+let data25 = data.walk;
+if(data25 && typeof data25 == "object" && !Array.isArray(data25)){
+if(data25.seconds === undefined){
+const err51 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "seconds"},message:"must have required property '"+"seconds"+"'"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -8812,11 +8819,8 @@ vErrors.push(err51);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err52 = {instancePath:instancePath+"/gait",schemaPath:"#/properties/gait/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data25.survived === undefined){
+const err52 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "survived"},message:"must have required property '"+"survived"+"'"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -8825,12 +8829,8 @@ vErrors.push(err52);
 }
 errors++;
 }
-}
-if(data.walk !== undefined){
-let data25 = data.walk;
-if(data25 && typeof data25 == "object" && !Array.isArray(data25)){
-if(data25.seconds === undefined){
-const err53 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "seconds"},message:"must have required property '"+"seconds"+"'"};
+if(data25.froude === undefined){
+const err53 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "froude"},message:"must have required property '"+"froude"+"'"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -8839,8 +8839,8 @@ vErrors.push(err53);
 }
 errors++;
 }
-if(data25.survived === undefined){
-const err54 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "survived"},message:"must have required property '"+"survived"+"'"};
+if(data25.tiltRms === undefined){
+const err54 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "tiltRms"},message:"must have required property '"+"tiltRms"+"'"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -8849,8 +8849,8 @@ vErrors.push(err54);
 }
 errors++;
 }
-if(data25.froude === undefined){
-const err55 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "froude"},message:"must have required property '"+"froude"+"'"};
+if(data25.headBob === undefined){
+const err55 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headBob"},message:"must have required property '"+"headBob"+"'"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -8859,8 +8859,8 @@ vErrors.push(err55);
 }
 errors++;
 }
-if(data25.tiltRms === undefined){
-const err56 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "tiltRms"},message:"must have required property '"+"tiltRms"+"'"};
+if(data25.headLow === undefined){
+const err56 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headLow"},message:"must have required property '"+"headLow"+"'"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -8869,8 +8869,8 @@ vErrors.push(err56);
 }
 errors++;
 }
-if(data25.headBob === undefined){
-const err57 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headBob"},message:"must have required property '"+"headBob"+"'"};
+if(data25.loopSeam === undefined){
+const err57 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "loopSeam"},message:"must have required property '"+"loopSeam"+"'"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -8879,8 +8879,8 @@ vErrors.push(err57);
 }
 errors++;
 }
-if(data25.headLow === undefined){
-const err58 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headLow"},message:"must have required property '"+"headLow"+"'"};
+if(data25.headRidesLow === undefined){
+const err58 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headRidesLow"},message:"must have required property '"+"headRidesLow"+"'"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -8889,8 +8889,8 @@ vErrors.push(err58);
 }
 errors++;
 }
-if(data25.loopSeam === undefined){
-const err59 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "loopSeam"},message:"must have required property '"+"loopSeam"+"'"};
+if(data25.natural === undefined){
+const err59 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "natural"},message:"must have required property '"+"natural"+"'"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -8899,8 +8899,9 @@ vErrors.push(err59);
 }
 errors++;
 }
-if(data25.headRidesLow === undefined){
-const err60 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "headRidesLow"},message:"must have required property '"+"headRidesLow"+"'"};
+for(const key4 in data25){
+if(!(func8.call(schema35.properties.walk.properties, key4))){
+const err60 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -8909,8 +8910,12 @@ vErrors.push(err60);
 }
 errors++;
 }
-if(data25.natural === undefined){
-const err61 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/required",keyword:"required",params:{missingProperty: "natural"},message:"must have required property '"+"natural"+"'"};
+}
+if(data25.seconds !== undefined){
+let data26 = data25.seconds;
+if((typeof data26 == "number") && (isFinite(data26))){
+if(data26 <= 0 || isNaN(data26)){
+const err61 = {instancePath:instancePath+"/walk/seconds",schemaPath:"#/properties/walk/properties/seconds/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -8919,9 +8924,9 @@ vErrors.push(err61);
 }
 errors++;
 }
-for(const key4 in data25){
-if(!(func8.call(schema35.properties.walk.properties, key4))){
-const err62 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+}
+else {
+const err62 = {instancePath:instancePath+"/walk/seconds",schemaPath:"#/properties/walk/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -8931,11 +8936,11 @@ vErrors.push(err62);
 errors++;
 }
 }
-if(data25.seconds !== undefined){
-let data26 = data25.seconds;
-if((typeof data26 == "number") && (isFinite(data26))){
-if(data26 <= 0 || isNaN(data26)){
-const err63 = {instancePath:instancePath+"/walk/seconds",schemaPath:"#/properties/walk/properties/seconds/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data25.survived !== undefined){
+let data27 = data25.survived;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 < 0 || isNaN(data27)){
+const err63 = {instancePath:instancePath+"/walk/survived",schemaPath:"#/properties/walk/properties/survived/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -8946,7 +8951,7 @@ errors++;
 }
 }
 else {
-const err64 = {instancePath:instancePath+"/walk/seconds",schemaPath:"#/properties/walk/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err64 = {instancePath:instancePath+"/walk/survived",schemaPath:"#/properties/walk/properties/survived/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -8956,11 +8961,10 @@ vErrors.push(err64);
 errors++;
 }
 }
-if(data25.survived !== undefined){
-let data27 = data25.survived;
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 < 0 || isNaN(data27)){
-const err65 = {instancePath:instancePath+"/walk/survived",schemaPath:"#/properties/walk/properties/survived/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data25.froude !== undefined){
+let data28 = data25.froude;
+if((!((typeof data28 == "number") && (isFinite(data28)))) && (data28 !== null)){
+const err65 = {instancePath:instancePath+"/walk/froude",schemaPath:"#/properties/walk/properties/froude/type",keyword:"type",params:{type: schema35.properties.walk.properties.froude.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -8970,8 +8974,10 @@ vErrors.push(err65);
 errors++;
 }
 }
-else {
-const err66 = {instancePath:instancePath+"/walk/survived",schemaPath:"#/properties/walk/properties/survived/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data25.tiltRms !== undefined){
+let data29 = data25.tiltRms;
+if((!((typeof data29 == "number") && (isFinite(data29)))) && (data29 !== null)){
+const err66 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/type",keyword:"type",params:{type: schema35.properties.walk.properties.tiltRms.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -8980,11 +8986,9 @@ vErrors.push(err66);
 }
 errors++;
 }
-}
-if(data25.froude !== undefined){
-let data28 = data25.froude;
-if((!((typeof data28 == "number") && (isFinite(data28)))) && (data28 !== null)){
-const err67 = {instancePath:instancePath+"/walk/froude",schemaPath:"#/properties/walk/properties/froude/type",keyword:"type",params:{type: schema35.properties.walk.properties.froude.type},message:"must be number,null"};
+if((typeof data29 == "number") && (isFinite(data29))){
+if(data29 < 0 || isNaN(data29)){
+const err67 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -8994,10 +8998,11 @@ vErrors.push(err67);
 errors++;
 }
 }
-if(data25.tiltRms !== undefined){
-let data29 = data25.tiltRms;
-if((!((typeof data29 == "number") && (isFinite(data29)))) && (data29 !== null)){
-const err68 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/type",keyword:"type",params:{type: schema35.properties.walk.properties.tiltRms.type},message:"must be number,null"};
+}
+if(data25.headBob !== undefined){
+let data30 = data25.headBob;
+if((!((typeof data30 == "number") && (isFinite(data30)))) && (data30 !== null)){
+const err68 = {instancePath:instancePath+"/walk/headBob",schemaPath:"#/properties/walk/properties/headBob/type",keyword:"type",params:{type: schema35.properties.walk.properties.headBob.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -9006,9 +9011,11 @@ vErrors.push(err68);
 }
 errors++;
 }
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 0 || isNaN(data29)){
-const err69 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data25.headLow !== undefined){
+let data31 = data25.headLow;
+if((!((typeof data31 == "number") && (isFinite(data31)))) && (data31 !== null)){
+const err69 = {instancePath:instancePath+"/walk/headLow",schemaPath:"#/properties/walk/properties/headLow/type",keyword:"type",params:{type: schema35.properties.walk.properties.headLow.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -9018,11 +9025,10 @@ vErrors.push(err69);
 errors++;
 }
 }
-}
-if(data25.headBob !== undefined){
-let data30 = data25.headBob;
-if((!((typeof data30 == "number") && (isFinite(data30)))) && (data30 !== null)){
-const err70 = {instancePath:instancePath+"/walk/headBob",schemaPath:"#/properties/walk/properties/headBob/type",keyword:"type",params:{type: schema35.properties.walk.properties.headBob.type},message:"must be number,null"};
+if(data25.loopSeam !== undefined){
+let data32 = data25.loopSeam;
+if((!((typeof data32 == "number") && (isFinite(data32)))) && (data32 !== null)){
+const err70 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/type",keyword:"type",params:{type: schema35.properties.walk.properties.loopSeam.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -9031,11 +9037,9 @@ vErrors.push(err70);
 }
 errors++;
 }
-}
-if(data25.headLow !== undefined){
-let data31 = data25.headLow;
-if((!((typeof data31 == "number") && (isFinite(data31)))) && (data31 !== null)){
-const err71 = {instancePath:instancePath+"/walk/headLow",schemaPath:"#/properties/walk/properties/headLow/type",keyword:"type",params:{type: schema35.properties.walk.properties.headLow.type},message:"must be number,null"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 0 || isNaN(data32)){
+const err71 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -9045,10 +9049,10 @@ vErrors.push(err71);
 errors++;
 }
 }
-if(data25.loopSeam !== undefined){
-let data32 = data25.loopSeam;
-if((!((typeof data32 == "number") && (isFinite(data32)))) && (data32 !== null)){
-const err72 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/type",keyword:"type",params:{type: schema35.properties.walk.properties.loopSeam.type},message:"must be number,null"};
+}
+if(data25.headRidesLow !== undefined){
+if(typeof data25.headRidesLow !== "boolean"){
+const err72 = {instancePath:instancePath+"/walk/headRidesLow",schemaPath:"#/properties/walk/properties/headRidesLow/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -9057,9 +9061,10 @@ vErrors.push(err72);
 }
 errors++;
 }
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 0 || isNaN(data32)){
-const err73 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data25.natural !== undefined){
+if(typeof data25.natural !== "boolean"){
+const err73 = {instancePath:instancePath+"/walk/natural",schemaPath:"#/properties/walk/properties/natural/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -9070,9 +9075,8 @@ errors++;
 }
 }
 }
-if(data25.headRidesLow !== undefined){
-if(typeof data25.headRidesLow !== "boolean"){
-const err74 = {instancePath:instancePath+"/walk/headRidesLow",schemaPath:"#/properties/walk/properties/headRidesLow/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err74 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -9082,9 +9086,9 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data25.natural !== undefined){
-if(typeof data25.natural !== "boolean"){
-const err75 = {instancePath:instancePath+"/walk/natural",schemaPath:"#/properties/walk/properties/natural/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data.goalReached !== undefined){
+if(typeof data.goalReached !== "boolean"){
+const err75 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -9094,9 +9098,10 @@ vErrors.push(err75);
 errors++;
 }
 }
-}
-else {
-const err76 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.steps !== undefined){
+let data36 = data.steps;
+if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
+const err76 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -9105,10 +9110,9 @@ vErrors.push(err76);
 }
 errors++;
 }
-}
-if(data.goalReached !== undefined){
-if(typeof data.goalReached !== "boolean"){
-const err77 = {instancePath:instancePath+"/goalReached",schemaPath:"#/properties/goalReached/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 0 || isNaN(data36)){
+const err77 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -9118,10 +9122,11 @@ vErrors.push(err77);
 errors++;
 }
 }
-if(data.steps !== undefined){
-let data36 = data.steps;
-if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
-const err78 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data.generation !== undefined){
+let data37 = data.generation;
+if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
+const err78 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -9130,9 +9135,9 @@ vErrors.push(err78);
 }
 errors++;
 }
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 0 || isNaN(data36)){
-const err79 = {instancePath:instancePath+"/steps",schemaPath:"#/properties/steps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 < 0 || isNaN(data37)){
+const err79 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -9143,10 +9148,10 @@ errors++;
 }
 }
 }
-if(data.generation !== undefined){
-let data37 = data.generation;
-if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
-const err80 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.seed !== undefined){
+let data38 = data.seed;
+if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
+const err80 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -9155,9 +9160,9 @@ vErrors.push(err80);
 }
 errors++;
 }
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 0 || isNaN(data37)){
-const err81 = {instancePath:instancePath+"/generation",schemaPath:"#/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 < 0 || isNaN(data38)){
+const err81 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -9168,10 +9173,12 @@ errors++;
 }
 }
 }
-if(data.seed !== undefined){
-let data38 = data.seed;
-if(!(((typeof data38 == "number") && (!(data38 % 1) && !isNaN(data38))) && (isFinite(data38)))){
-const err82 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.config !== undefined){
+let data39 = data.config;
+if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
+for(const key5 in data39){
+if(!(func8.call(schema31.properties, key5))){
+const err82 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -9180,9 +9187,11 @@ vErrors.push(err82);
 }
 errors++;
 }
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 < 0 || isNaN(data38)){
-const err83 = {instancePath:instancePath+"/seed",schemaPath:"#/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data39.seed !== undefined){
+let data40 = data39.seed;
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err83 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -9191,14 +9200,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-}
-}
-if(data.config !== undefined){
-let data39 = data.config;
-if(data39 && typeof data39 == "object" && !Array.isArray(data39)){
-for(const key5 in data39){
-if(!(func8.call(schema31.properties, key5))){
-const err84 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 > 4294967295 || isNaN(data40)){
+const err84 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -9207,11 +9211,8 @@ vErrors.push(err84);
 }
 errors++;
 }
-}
-if(data39.seed !== undefined){
-let data40 = data39.seed;
-if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
-const err85 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data40 < 0 || isNaN(data40)){
+const err85 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -9220,9 +9221,12 @@ vErrors.push(err85);
 }
 errors++;
 }
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 > 4294967295 || isNaN(data40)){
-const err86 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+if(data39.generations !== undefined){
+let data41 = data39.generations;
+if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
+const err86 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -9231,8 +9235,9 @@ vErrors.push(err86);
 }
 errors++;
 }
-if(data40 < 0 || isNaN(data40)){
-const err87 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 1 || isNaN(data41)){
+const err87 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -9243,10 +9248,10 @@ errors++;
 }
 }
 }
-if(data39.generations !== undefined){
-let data41 = data39.generations;
-if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
-const err88 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data39.populationSize !== undefined){
+let data42 = data39.populationSize;
+if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
+const err88 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -9255,9 +9260,9 @@ vErrors.push(err88);
 }
 errors++;
 }
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 1 || isNaN(data41)){
-const err89 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 < 2 || isNaN(data42)){
+const err89 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -9268,10 +9273,11 @@ errors++;
 }
 }
 }
-if(data39.populationSize !== undefined){
-let data42 = data39.populationSize;
-if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
-const err90 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data39.mutationRate !== undefined){
+let data43 = data39.mutationRate;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 > 1 || isNaN(data43)){
+const err90 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -9280,9 +9286,8 @@ vErrors.push(err90);
 }
 errors++;
 }
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 < 2 || isNaN(data42)){
-const err91 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(data43 < 0 || isNaN(data43)){
+const err91 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -9292,12 +9297,8 @@ vErrors.push(err91);
 errors++;
 }
 }
-}
-if(data39.mutationRate !== undefined){
-let data43 = data39.mutationRate;
-if((typeof data43 == "number") && (isFinite(data43))){
-if(data43 > 1 || isNaN(data43)){
-const err92 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err92 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -9306,8 +9307,11 @@ vErrors.push(err92);
 }
 errors++;
 }
-if(data43 < 0 || isNaN(data43)){
-const err93 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data39.elites !== undefined){
+let data44 = data39.elites;
+if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
+const err93 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -9316,9 +9320,9 @@ vErrors.push(err93);
 }
 errors++;
 }
-}
-else {
-const err94 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data44 == "number") && (isFinite(data44))){
+if(data44 < 0 || isNaN(data44)){
+const err94 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -9328,10 +9332,12 @@ vErrors.push(err94);
 errors++;
 }
 }
-if(data39.elites !== undefined){
-let data44 = data39.elites;
-if(!(((typeof data44 == "number") && (!(data44 % 1) && !isNaN(data44))) && (isFinite(data44)))){
-const err95 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data39.crossoverRate !== undefined){
+let data45 = data39.crossoverRate;
+if((typeof data45 == "number") && (isFinite(data45))){
+if(data45 > 1 || isNaN(data45)){
+const err95 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -9340,9 +9346,8 @@ vErrors.push(err95);
 }
 errors++;
 }
-if((typeof data44 == "number") && (isFinite(data44))){
-if(data44 < 0 || isNaN(data44)){
-const err96 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data45 < 0 || isNaN(data45)){
+const err96 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -9352,12 +9357,8 @@ vErrors.push(err96);
 errors++;
 }
 }
-}
-if(data39.crossoverRate !== undefined){
-let data45 = data39.crossoverRate;
-if((typeof data45 == "number") && (isFinite(data45))){
-if(data45 > 1 || isNaN(data45)){
-const err97 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err97 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -9366,8 +9367,11 @@ vErrors.push(err97);
 }
 errors++;
 }
-if(data45 < 0 || isNaN(data45)){
-const err98 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data39.selection !== undefined){
+let data46 = data39.selection;
+if(!(((data46 === "roulette") || (data46 === "rank")) || (data46 === "tournament"))){
+const err98 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema31.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -9377,8 +9381,11 @@ vErrors.push(err98);
 errors++;
 }
 }
-else {
-const err99 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.timeStep !== undefined){
+let data47 = data39.timeStep;
+if((typeof data47 == "number") && (isFinite(data47))){
+if(data47 > 1 || isNaN(data47)){
+const err99 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -9387,11 +9394,8 @@ vErrors.push(err99);
 }
 errors++;
 }
-}
-if(data39.selection !== undefined){
-let data46 = data39.selection;
-if(!(((data46 === "roulette") || (data46 === "rank")) || (data46 === "tournament"))){
-const err100 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema31.properties.selection.enum},message:"must be equal to one of the allowed values"};
+if(data47 <= 0 || isNaN(data47)){
+const err100 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -9401,11 +9405,8 @@ vErrors.push(err100);
 errors++;
 }
 }
-if(data39.timeStep !== undefined){
-let data47 = data39.timeStep;
-if((typeof data47 == "number") && (isFinite(data47))){
-if(data47 > 1 || isNaN(data47)){
-const err101 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err101 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -9414,8 +9415,11 @@ vErrors.push(err101);
 }
 errors++;
 }
-if(data47 <= 0 || isNaN(data47)){
-const err102 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data39.velocityIterations !== undefined){
+let data48 = data39.velocityIterations;
+if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
+const err102 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -9424,9 +9428,9 @@ vErrors.push(err102);
 }
 errors++;
 }
-}
-else {
-const err103 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 1 || isNaN(data48)){
+const err103 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -9436,10 +9440,11 @@ vErrors.push(err103);
 errors++;
 }
 }
-if(data39.velocityIterations !== undefined){
-let data48 = data39.velocityIterations;
-if(!(((typeof data48 == "number") && (!(data48 % 1) && !isNaN(data48))) && (isFinite(data48)))){
-const err104 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data39.positionIterations !== undefined){
+let data49 = data39.positionIterations;
+if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
+const err104 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -9448,9 +9453,9 @@ vErrors.push(err104);
 }
 errors++;
 }
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 1 || isNaN(data48)){
-const err105 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data49 == "number") && (isFinite(data49))){
+if(data49 < 1 || isNaN(data49)){
+const err105 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -9461,10 +9466,10 @@ errors++;
 }
 }
 }
-if(data39.positionIterations !== undefined){
-let data49 = data39.positionIterations;
-if(!(((typeof data49 == "number") && (!(data49 % 1) && !isNaN(data49))) && (isFinite(data49)))){
-const err106 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data39.maxSteps !== undefined){
+let data50 = data39.maxSteps;
+if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
+const err106 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -9473,9 +9478,9 @@ vErrors.push(err106);
 }
 errors++;
 }
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 < 1 || isNaN(data49)){
-const err107 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data50 == "number") && (isFinite(data50))){
+if(data50 < 1 || isNaN(data50)){
+const err107 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -9486,10 +9491,11 @@ errors++;
 }
 }
 }
-if(data39.maxSteps !== undefined){
-let data50 = data39.maxSteps;
-if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
-const err108 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data39.motorStrength !== undefined){
+let data51 = data39.motorStrength;
+if((typeof data51 == "number") && (isFinite(data51))){
+if(data51 <= 0 || isNaN(data51)){
+const err108 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -9498,9 +9504,9 @@ vErrors.push(err108);
 }
 errors++;
 }
-if((typeof data50 == "number") && (isFinite(data50))){
-if(data50 < 1 || isNaN(data50)){
-const err109 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err109 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -9510,12 +9516,11 @@ vErrors.push(err109);
 errors++;
 }
 }
-}
-if(data39.motorStrength !== undefined){
-let data51 = data39.motorStrength;
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 <= 0 || isNaN(data51)){
-const err110 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data39.jointSpeed !== undefined){
+let data52 = data39.jointSpeed;
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 > 1000 || isNaN(data52)){
+const err110 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -9524,9 +9529,8 @@ vErrors.push(err110);
 }
 errors++;
 }
-}
-else {
-const err111 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52 < 0 || isNaN(data52)){
+const err111 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -9536,11 +9540,8 @@ vErrors.push(err111);
 errors++;
 }
 }
-if(data39.jointSpeed !== undefined){
-let data52 = data39.jointSpeed;
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 > 1000 || isNaN(data52)){
-const err112 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+else {
+const err112 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -9549,8 +9550,10 @@ vErrors.push(err112);
 }
 errors++;
 }
-if(data52 < 0 || isNaN(data52)){
-const err113 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data39.stopAtGoal !== undefined){
+if(typeof data39.stopAtGoal !== "boolean"){
+const err113 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -9560,8 +9563,10 @@ vErrors.push(err113);
 errors++;
 }
 }
-else {
-const err114 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.task !== undefined){
+let data54 = data39.task;
+if(!((((data54 === "distance") || (data54 === "jump")) || (data54 === "climb")) || (data54 === "obstacles"))){
+const err114 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema31.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -9571,9 +9576,10 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data39.stopAtGoal !== undefined){
-if(typeof data39.stopAtGoal !== "boolean"){
-const err115 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data39.terrainSamples !== undefined){
+let data55 = data39.terrainSamples;
+if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
+const err115 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -9582,11 +9588,9 @@ vErrors.push(err115);
 }
 errors++;
 }
-}
-if(data39.task !== undefined){
-let data54 = data39.task;
-if(!((((data54 === "distance") || (data54 === "jump")) || (data54 === "climb")) || (data54 === "obstacles"))){
-const err116 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema31.properties.task.enum},message:"must be equal to one of the allowed values"};
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 > 64 || isNaN(data55)){
+const err116 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -9595,37 +9599,13 @@ vErrors.push(err116);
 }
 errors++;
 }
-}
-if(data39.terrainSamples !== undefined){
-let data55 = data39.terrainSamples;
-if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
-const err117 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data55 < 1 || isNaN(data55)){
+const err117 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err117];
 }
 else {
 vErrors.push(err117);
-}
-errors++;
-}
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 > 64 || isNaN(data55)){
-const err118 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
-if(vErrors === null){
-vErrors = [err118];
-}
-else {
-vErrors.push(err118);
-}
-errors++;
-}
-if(data55 < 1 || isNaN(data55)){
-const err119 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err119];
-}
-else {
-vErrors.push(err119);
 }
 errors++;
 }
@@ -9638,22 +9618,22 @@ let valid14 = false;
 let passing0 = null;
 const _errs115 = errors;
 if(typeof data56 !== "string"){
-const err120 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err118 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
-vErrors = [err120];
+vErrors = [err118];
 }
 else {
-vErrors.push(err120);
+vErrors.push(err118);
 }
 errors++;
 }
 if(!(((data56 === "report") || (data56 === "natural")) || (data56 === "locomotion"))){
-const err121 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+const err119 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
-vErrors = [err121];
+vErrors = [err119];
 }
 else {
-vErrors.push(err121);
+vErrors.push(err119);
 }
 errors++;
 }
@@ -9665,7 +9645,28 @@ passing0 = 0;
 const _errs117 = errors;
 if(data56 && typeof data56 == "object" && !Array.isArray(data56)){
 if(data56.name === undefined){
-const err122 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+const err120 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(vErrors === null){
+vErrors = [err120];
+}
+else {
+vErrors.push(err120);
+}
+errors++;
+}
+if(data56.terms === undefined){
+const err121 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+if(vErrors === null){
+vErrors = [err121];
+}
+else {
+vErrors.push(err121);
+}
+errors++;
+}
+for(const key6 in data56){
+if(!(((key6 === "name") || (key6 === "terms")) || (key6 === "endWhenFallen"))){
+const err122 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -9674,8 +9675,12 @@ vErrors.push(err122);
 }
 errors++;
 }
-if(data56.terms === undefined){
-const err123 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+if(data56.name !== undefined){
+let data57 = data56.name;
+if(typeof data57 === "string"){
+if(func2(data57) < 1){
+const err123 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -9684,39 +9689,14 @@ vErrors.push(err123);
 }
 errors++;
 }
-for(const key6 in data56){
-if(!(((key6 === "name") || (key6 === "terms")) || (key6 === "endWhenFallen"))){
-const err124 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+}
+else {
+const err124 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err124];
 }
 else {
 vErrors.push(err124);
-}
-errors++;
-}
-}
-if(data56.name !== undefined){
-let data57 = data56.name;
-if(typeof data57 === "string"){
-if(func2(data57) < 1){
-const err125 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
-if(vErrors === null){
-vErrors = [err125];
-}
-else {
-vErrors.push(err125);
-}
-errors++;
-}
-}
-else {
-const err126 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err126];
-}
-else {
-vErrors.push(err126);
 }
 errors++;
 }
@@ -9728,7 +9708,30 @@ for(const key7 in data58){
 let data59 = data58[key7];
 if((typeof data59 == "number") && (isFinite(data59))){
 if(data59 < 0 || isNaN(data59)){
-const err127 = {instancePath:instancePath+"/config/fitness/terms/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err125 = {instancePath:instancePath+"/config/fitness/terms/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err125];
+}
+else {
+vErrors.push(err125);
+}
+errors++;
+}
+}
+else {
+const err126 = {instancePath:instancePath+"/config/fitness/terms/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err126];
+}
+else {
+vErrors.push(err126);
+}
+errors++;
+}
+}
+}
+else {
+const err127 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -9738,8 +9741,9 @@ vErrors.push(err127);
 errors++;
 }
 }
-else {
-const err128 = {instancePath:instancePath+"/config/fitness/terms/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data56.endWhenFallen !== undefined){
+if(typeof data56.endWhenFallen !== "boolean"){
+const err128 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -9751,36 +9755,12 @@ errors++;
 }
 }
 else {
-const err129 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err129 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err129];
 }
 else {
 vErrors.push(err129);
-}
-errors++;
-}
-}
-if(data56.endWhenFallen !== undefined){
-if(typeof data56.endWhenFallen !== "boolean"){
-const err130 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
-if(vErrors === null){
-vErrors = [err130];
-}
-else {
-vErrors.push(err130);
-}
-errors++;
-}
-}
-}
-else {
-const err131 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err131];
-}
-else {
-vErrors.push(err131);
 }
 errors++;
 }
@@ -9796,12 +9776,12 @@ passing0 = 1;
 }
 }
 if(!valid14){
-const err132 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
+const err130 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err132];
+vErrors = [err130];
 }
 else {
-vErrors.push(err132);
+vErrors.push(err130);
 }
 errors++;
 }
@@ -9825,7 +9805,33 @@ if(!((((key8 === "goal") || (key8 === "backtrack")) || (key8 === "headContact"))
 let data62 = data61[key8];
 if((typeof data62 == "number") && (isFinite(data62))){
 if(data62 < 0 || isNaN(data62)){
-const err133 = {instancePath:instancePath+"/config/fitnessWeights/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err131 = {instancePath:instancePath+"/config/fitnessWeights/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err131];
+}
+else {
+vErrors.push(err131);
+}
+errors++;
+}
+}
+else {
+const err132 = {instancePath:instancePath+"/config/fitnessWeights/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err132];
+}
+else {
+vErrors.push(err132);
+}
+errors++;
+}
+}
+}
+if(data61.goal !== undefined){
+let data63 = data61.goal;
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 <= 0 || isNaN(data63)){
+const err133 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -9836,7 +9842,7 @@ errors++;
 }
 }
 else {
-const err134 = {instancePath:instancePath+"/config/fitnessWeights/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err134 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -9846,12 +9852,11 @@ vErrors.push(err134);
 errors++;
 }
 }
-}
-if(data61.goal !== undefined){
-let data63 = data61.goal;
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 <= 0 || isNaN(data63)){
-const err135 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data61.backtrack !== undefined){
+let data64 = data61.backtrack;
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 < 0 || isNaN(data64)){
+const err135 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -9862,7 +9867,7 @@ errors++;
 }
 }
 else {
-const err136 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err136 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -9872,11 +9877,11 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data61.backtrack !== undefined){
-let data64 = data61.backtrack;
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 < 0 || isNaN(data64)){
-const err137 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data61.headContact !== undefined){
+let data65 = data61.headContact;
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 < 0 || isNaN(data65)){
+const err137 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -9887,7 +9892,7 @@ errors++;
 }
 }
 else {
-const err138 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err138 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -9897,11 +9902,11 @@ vErrors.push(err138);
 errors++;
 }
 }
-if(data61.headContact !== undefined){
-let data65 = data61.headContact;
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 < 0 || isNaN(data65)){
-const err139 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data61.time !== undefined){
+let data66 = data61.time;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 < 0 || isNaN(data66)){
+const err139 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -9912,7 +9917,7 @@ errors++;
 }
 }
 else {
-const err140 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err140 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -9922,11 +9927,9 @@ vErrors.push(err140);
 errors++;
 }
 }
-if(data61.time !== undefined){
-let data66 = data61.time;
-if((typeof data66 == "number") && (isFinite(data66))){
-if(data66 < 0 || isNaN(data66)){
-const err141 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err141 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -9936,8 +9939,10 @@ vErrors.push(err141);
 errors++;
 }
 }
-else {
-const err142 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.optimizer !== undefined){
+let data67 = data39.optimizer;
+if(!(((data67 === "ga") || (data67 === "cmaes")) || (data67 === "map-elites"))){
+const err142 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -9947,9 +9952,10 @@ vErrors.push(err142);
 errors++;
 }
 }
-}
-else {
-const err143 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data39.evaluations !== undefined){
+let data68 = data39.evaluations;
+if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
+const err143 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -9958,40 +9964,14 @@ vErrors.push(err143);
 }
 errors++;
 }
-}
-if(data39.optimizer !== undefined){
-let data67 = data39.optimizer;
-if(!(((data67 === "ga") || (data67 === "cmaes")) || (data67 === "map-elites"))){
-const err144 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 < 1 || isNaN(data68)){
+const err144 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err144];
 }
 else {
 vErrors.push(err144);
-}
-errors++;
-}
-}
-if(data39.evaluations !== undefined){
-let data68 = data39.evaluations;
-if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
-const err145 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err145];
-}
-else {
-vErrors.push(err145);
-}
-errors++;
-}
-if((typeof data68 == "number") && (isFinite(data68))){
-if(data68 < 1 || isNaN(data68)){
-const err146 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err146];
-}
-else {
-vErrors.push(err146);
 }
 errors++;
 }
@@ -10002,7 +9982,31 @@ let data69 = data39.cmaes;
 if(data69 && typeof data69 == "object" && !Array.isArray(data69)){
 for(const key9 in data69){
 if(!(func8.call(schema31.properties.cmaes.properties, key9))){
-const err147 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+const err145 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err145];
+}
+else {
+vErrors.push(err145);
+}
+errors++;
+}
+}
+if(data69.populationSize !== undefined){
+let data70 = data69.populationSize;
+if(!(((typeof data70 == "number") && (!(data70 % 1) && !isNaN(data70))) && (isFinite(data70)))){
+const err146 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err146];
+}
+else {
+vErrors.push(err146);
+}
+errors++;
+}
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 < 2 || isNaN(data70)){
+const err147 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -10012,10 +10016,12 @@ vErrors.push(err147);
 errors++;
 }
 }
-if(data69.populationSize !== undefined){
-let data70 = data69.populationSize;
-if(!(((typeof data70 == "number") && (!(data70 % 1) && !isNaN(data70))) && (isFinite(data70)))){
-const err148 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data69.sigma0 !== undefined){
+let data71 = data69.sigma0;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 > 10 || isNaN(data71)){
+const err148 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -10024,9 +10030,8 @@ vErrors.push(err148);
 }
 errors++;
 }
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 < 2 || isNaN(data70)){
-const err149 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(data71 <= 0 || isNaN(data71)){
+const err149 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -10036,12 +10041,8 @@ vErrors.push(err149);
 errors++;
 }
 }
-}
-if(data69.sigma0 !== undefined){
-let data71 = data69.sigma0;
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 > 10 || isNaN(data71)){
-const err150 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+else {
+const err150 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -10050,8 +10051,11 @@ vErrors.push(err150);
 }
 errors++;
 }
-if(data71 <= 0 || isNaN(data71)){
-const err151 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data69.restarts !== undefined){
+let data72 = data69.restarts;
+if(!(((typeof data72 == "number") && (!(data72 % 1) && !isNaN(data72))) && (isFinite(data72)))){
+const err151 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -10060,9 +10064,9 @@ vErrors.push(err151);
 }
 errors++;
 }
-}
-else {
-const err152 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 < 0 || isNaN(data72)){
+const err152 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -10072,10 +10076,12 @@ vErrors.push(err152);
 errors++;
 }
 }
-if(data69.restarts !== undefined){
-let data72 = data69.restarts;
-if(!(((typeof data72 == "number") && (!(data72 % 1) && !isNaN(data72))) && (isFinite(data72)))){
-const err153 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data69.populationGrowth !== undefined){
+let data73 = data69.populationGrowth;
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 < 1 || isNaN(data73)){
+const err153 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -10084,9 +10090,9 @@ vErrors.push(err153);
 }
 errors++;
 }
-if((typeof data72 == "number") && (isFinite(data72))){
-if(data72 < 0 || isNaN(data72)){
-const err154 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err154 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -10096,12 +10102,10 @@ vErrors.push(err154);
 errors++;
 }
 }
-}
-if(data69.populationGrowth !== undefined){
-let data73 = data69.populationGrowth;
-if((typeof data73 == "number") && (isFinite(data73))){
-if(data73 < 1 || isNaN(data73)){
-const err155 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data69.stallGenerations !== undefined){
+let data74 = data69.stallGenerations;
+if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
+const err155 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -10110,9 +10114,9 @@ vErrors.push(err155);
 }
 errors++;
 }
-}
-else {
-const err156 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 < 1 || isNaN(data74)){
+const err156 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -10122,10 +10126,12 @@ vErrors.push(err156);
 errors++;
 }
 }
-if(data69.stallGenerations !== undefined){
-let data74 = data69.stallGenerations;
-if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
-const err157 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data69.tolFun !== undefined){
+let data75 = data69.tolFun;
+if((typeof data75 == "number") && (isFinite(data75))){
+if(data75 < 0 || isNaN(data75)){
+const err157 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -10134,9 +10140,9 @@ vErrors.push(err157);
 }
 errors++;
 }
-if((typeof data74 == "number") && (isFinite(data74))){
-if(data74 < 1 || isNaN(data74)){
-const err158 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err158 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -10146,12 +10152,11 @@ vErrors.push(err158);
 errors++;
 }
 }
-}
-if(data69.tolFun !== undefined){
-let data75 = data69.tolFun;
-if((typeof data75 == "number") && (isFinite(data75))){
-if(data75 < 0 || isNaN(data75)){
-const err159 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data69.tolFunHist !== undefined){
+let data76 = data69.tolFunHist;
+if((typeof data76 == "number") && (isFinite(data76))){
+if(data76 < 0 || isNaN(data76)){
+const err159 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -10162,7 +10167,7 @@ errors++;
 }
 }
 else {
-const err160 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err160 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -10172,11 +10177,11 @@ vErrors.push(err160);
 errors++;
 }
 }
-if(data69.tolFunHist !== undefined){
-let data76 = data69.tolFunHist;
-if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 < 0 || isNaN(data76)){
-const err161 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data69.tolX !== undefined){
+let data77 = data69.tolX;
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 < 0 || isNaN(data77)){
+const err161 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -10187,7 +10192,7 @@ errors++;
 }
 }
 else {
-const err162 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err162 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -10197,11 +10202,11 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data69.tolX !== undefined){
-let data77 = data69.tolX;
-if((typeof data77 == "number") && (isFinite(data77))){
-if(data77 < 0 || isNaN(data77)){
-const err163 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data69.tolConditionCov !== undefined){
+let data78 = data69.tolConditionCov;
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 < 1 || isNaN(data78)){
+const err163 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -10212,7 +10217,7 @@ errors++;
 }
 }
 else {
-const err164 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err164 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -10222,11 +10227,10 @@ vErrors.push(err164);
 errors++;
 }
 }
-if(data69.tolConditionCov !== undefined){
-let data78 = data69.tolConditionCov;
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 < 1 || isNaN(data78)){
-const err165 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data69.tolFlatFitness !== undefined){
+let data79 = data69.tolFlatFitness;
+if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
+const err165 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -10235,9 +10239,9 @@ vErrors.push(err165);
 }
 errors++;
 }
-}
-else {
-const err166 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 < 1 || isNaN(data79)){
+const err166 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -10247,10 +10251,10 @@ vErrors.push(err166);
 errors++;
 }
 }
-if(data69.tolFlatFitness !== undefined){
-let data79 = data69.tolFlatFitness;
-if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
-const err167 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data69.active !== undefined){
+if(typeof data69.active !== "boolean"){
+const err167 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -10259,9 +10263,10 @@ vErrors.push(err167);
 }
 errors++;
 }
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 < 1 || isNaN(data79)){
-const err168 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data69.elitist !== undefined){
+if(typeof data69.elitist !== "boolean"){
+const err168 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -10272,9 +10277,8 @@ errors++;
 }
 }
 }
-if(data69.active !== undefined){
-if(typeof data69.active !== "boolean"){
-const err169 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err169 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -10284,9 +10288,12 @@ vErrors.push(err169);
 errors++;
 }
 }
-if(data69.elitist !== undefined){
-if(typeof data69.elitist !== "boolean"){
-const err170 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data39.mapElites !== undefined){
+let data82 = data39.mapElites;
+if(data82 && typeof data82 == "object" && !Array.isArray(data82)){
+for(const key10 in data82){
+if(!((((key10 === "descriptor") || (key10 === "initialEvaluations")) || (key10 === "isoSigma")) || (key10 === "lineSigma"))){
+const err170 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -10296,9 +10303,11 @@ vErrors.push(err170);
 errors++;
 }
 }
-}
-else {
-const err171 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data82.descriptor !== undefined){
+let data83 = data82.descriptor;
+if(data83 && typeof data83 == "object" && !Array.isArray(data83)){
+if(data83.names === undefined){
+const err171 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -10307,13 +10316,8 @@ vErrors.push(err171);
 }
 errors++;
 }
-}
-if(data39.mapElites !== undefined){
-let data82 = data39.mapElites;
-if(data82 && typeof data82 == "object" && !Array.isArray(data82)){
-for(const key10 in data82){
-if(!((((key10 === "descriptor") || (key10 === "initialEvaluations")) || (key10 === "isoSigma")) || (key10 === "lineSigma"))){
-const err172 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(data83.bins === undefined){
+const err172 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -10322,12 +10326,9 @@ vErrors.push(err172);
 }
 errors++;
 }
-}
-if(data82.descriptor !== undefined){
-let data83 = data82.descriptor;
-if(data83 && typeof data83 == "object" && !Array.isArray(data83)){
-if(data83.names === undefined){
-const err173 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+for(const key11 in data83){
+if(!(((key11 === "names") || (key11 === "ranges")) || (key11 === "bins"))){
+const err173 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -10336,8 +10337,12 @@ vErrors.push(err173);
 }
 errors++;
 }
-if(data83.bins === undefined){
-const err174 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data83.names !== undefined){
+let data84 = data83.names;
+if(Array.isArray(data84)){
+if(data84.length > 8){
+const err174 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -10346,9 +10351,8 @@ vErrors.push(err174);
 }
 errors++;
 }
-for(const key11 in data83){
-if(!(((key11 === "names") || (key11 === "ranges")) || (key11 === "bins"))){
-const err175 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if(data84.length < 1){
+const err175 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -10357,12 +10361,10 @@ vErrors.push(err175);
 }
 errors++;
 }
-}
-if(data83.names !== undefined){
-let data84 = data83.names;
-if(Array.isArray(data84)){
-if(data84.length > 8){
-const err176 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+const len2 = data84.length;
+for(let i2=0; i2<len2; i2++){
+if(typeof data84[i2] !== "string"){
+const err176 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -10371,37 +10373,15 @@ vErrors.push(err176);
 }
 errors++;
 }
-if(data84.length < 1){
-const err177 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+else {
+const err177 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err177];
 }
 else {
 vErrors.push(err177);
-}
-errors++;
-}
-const len2 = data84.length;
-for(let i2=0; i2<len2; i2++){
-if(typeof data84[i2] !== "string"){
-const err178 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err178];
-}
-else {
-vErrors.push(err178);
-}
-errors++;
-}
-}
-}
-else {
-const err179 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err179];
-}
-else {
-vErrors.push(err179);
 }
 errors++;
 }
@@ -10414,7 +10394,30 @@ for(let i3=0; i3<len3; i3++){
 let data87 = data86[i3];
 if(Array.isArray(data87)){
 if(data87.length > 2){
-const err180 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+const err178 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(vErrors === null){
+vErrors = [err178];
+}
+else {
+vErrors.push(err178);
+}
+errors++;
+}
+if(data87.length < 2){
+const err179 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(vErrors === null){
+vErrors = [err179];
+}
+else {
+vErrors.push(err179);
+}
+errors++;
+}
+const len4 = data87.length;
+for(let i4=0; i4<len4; i4++){
+let data88 = data87[i4];
+if(!((typeof data88 == "number") && (isFinite(data88)))){
+const err180 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3+"/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -10423,8 +10426,10 @@ vErrors.push(err180);
 }
 errors++;
 }
-if(data87.length < 2){
-const err181 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+}
+else {
+const err181 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -10433,40 +10438,15 @@ vErrors.push(err181);
 }
 errors++;
 }
-const len4 = data87.length;
-for(let i4=0; i4<len4; i4++){
-let data88 = data87[i4];
-if(!((typeof data88 == "number") && (isFinite(data88)))){
-const err182 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3+"/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err182 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err182];
 }
 else {
 vErrors.push(err182);
-}
-errors++;
-}
-}
-}
-else {
-const err183 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err183];
-}
-else {
-vErrors.push(err183);
-}
-errors++;
-}
-}
-}
-else {
-const err184 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err184];
-}
-else {
-vErrors.push(err184);
 }
 errors++;
 }
@@ -10478,7 +10458,31 @@ const len5 = data89.length;
 for(let i5=0; i5<len5; i5++){
 let data90 = data89[i5];
 if(!(((typeof data90 == "number") && (!(data90 % 1) && !isNaN(data90))) && (isFinite(data90)))){
-const err185 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err183 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err183];
+}
+else {
+vErrors.push(err183);
+}
+errors++;
+}
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 < 1 || isNaN(data90)){
+const err184 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(vErrors === null){
+vErrors = [err184];
+}
+else {
+vErrors.push(err184);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err185 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -10487,9 +10491,10 @@ vErrors.push(err185);
 }
 errors++;
 }
-if((typeof data90 == "number") && (isFinite(data90))){
-if(data90 < 1 || isNaN(data90)){
-const err186 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err186 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -10499,10 +10504,10 @@ vErrors.push(err186);
 errors++;
 }
 }
-}
-}
-else {
-const err187 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data82.initialEvaluations !== undefined){
+let data91 = data82.initialEvaluations;
+if(!(((typeof data91 == "number") && (!(data91 % 1) && !isNaN(data91))) && (isFinite(data91)))){
+const err187 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -10511,10 +10516,9 @@ vErrors.push(err187);
 }
 errors++;
 }
-}
-}
-else {
-const err188 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 < 1 || isNaN(data91)){
+const err188 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -10524,10 +10528,12 @@ vErrors.push(err188);
 errors++;
 }
 }
-if(data82.initialEvaluations !== undefined){
-let data91 = data82.initialEvaluations;
-if(!(((typeof data91 == "number") && (!(data91 % 1) && !isNaN(data91))) && (isFinite(data91)))){
-const err189 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data82.isoSigma !== undefined){
+let data92 = data82.isoSigma;
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 < 0 || isNaN(data92)){
+const err189 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -10536,9 +10542,9 @@ vErrors.push(err189);
 }
 errors++;
 }
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 < 1 || isNaN(data91)){
-const err190 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err190 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -10548,12 +10554,11 @@ vErrors.push(err190);
 errors++;
 }
 }
-}
-if(data82.isoSigma !== undefined){
-let data92 = data82.isoSigma;
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 < 0 || isNaN(data92)){
-const err191 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data82.lineSigma !== undefined){
+let data93 = data82.lineSigma;
+if((typeof data93 == "number") && (isFinite(data93))){
+if(data93 < 0 || isNaN(data93)){
+const err191 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -10564,7 +10569,7 @@ errors++;
 }
 }
 else {
-const err192 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err192 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -10574,11 +10579,9 @@ vErrors.push(err192);
 errors++;
 }
 }
-if(data82.lineSigma !== undefined){
-let data93 = data82.lineSigma;
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 < 0 || isNaN(data93)){
-const err193 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err193 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -10588,8 +10591,10 @@ vErrors.push(err193);
 errors++;
 }
 }
-else {
-const err194 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.controller !== undefined){
+let data94 = data39.controller;
+if(!(((data94 === "open-loop") || (data94 === "cpg")) || (data94 === "neural"))){
+const err194 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -10599,9 +10604,12 @@ vErrors.push(err194);
 errors++;
 }
 }
-}
-else {
-const err195 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data39.cpg !== undefined){
+let data95 = data39.cpg;
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+for(const key12 in data95){
+if(!((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "limitMargin")) || (key12 === "resetBone"))){
+const err195 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -10611,10 +10619,11 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data39.controller !== undefined){
-let data94 = data39.controller;
-if(!(((data94 === "open-loop") || (data94 === "cpg")) || (data94 === "neural"))){
-const err196 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if(data95.servoGain !== undefined){
+let data96 = data95.servoGain;
+if((typeof data96 == "number") && (isFinite(data96))){
+if(data96 <= 0 || isNaN(data96)){
+const err196 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -10624,12 +10633,8 @@ vErrors.push(err196);
 errors++;
 }
 }
-if(data39.cpg !== undefined){
-let data95 = data39.cpg;
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-for(const key12 in data95){
-if(!((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "limitMargin")) || (key12 === "resetBone"))){
-const err197 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+else {
+const err197 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -10639,11 +10644,11 @@ vErrors.push(err197);
 errors++;
 }
 }
-if(data95.servoGain !== undefined){
-let data96 = data95.servoGain;
-if((typeof data96 == "number") && (isFinite(data96))){
-if(data96 <= 0 || isNaN(data96)){
-const err198 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data95.maxSpeed !== undefined){
+let data97 = data95.maxSpeed;
+if((typeof data97 == "number") && (isFinite(data97))){
+if(data97 <= 0 || isNaN(data97)){
+const err198 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -10654,7 +10659,7 @@ errors++;
 }
 }
 else {
-const err199 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err199 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -10664,11 +10669,11 @@ vErrors.push(err199);
 errors++;
 }
 }
-if(data95.maxSpeed !== undefined){
-let data97 = data95.maxSpeed;
-if((typeof data97 == "number") && (isFinite(data97))){
-if(data97 <= 0 || isNaN(data97)){
-const err200 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data95.limitMargin !== undefined){
+let data98 = data95.limitMargin;
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 > 3 || isNaN(data98)){
+const err200 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -10677,9 +10682,8 @@ vErrors.push(err200);
 }
 errors++;
 }
-}
-else {
-const err201 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data98 < 0 || isNaN(data98)){
+const err201 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -10689,11 +10693,8 @@ vErrors.push(err201);
 errors++;
 }
 }
-if(data95.limitMargin !== undefined){
-let data98 = data95.limitMargin;
-if((typeof data98 == "number") && (isFinite(data98))){
-if(data98 > 3 || isNaN(data98)){
-const err202 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err202 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -10702,8 +10703,11 @@ vErrors.push(err202);
 }
 errors++;
 }
-if(data98 < 0 || isNaN(data98)){
-const err203 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data95.resetBone !== undefined){
+let data99 = data95.resetBone;
+if((typeof data99 !== "string") && (data99 !== null)){
+const err203 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -10713,8 +10717,9 @@ vErrors.push(err203);
 errors++;
 }
 }
+}
 else {
-const err204 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err204 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -10724,10 +10729,12 @@ vErrors.push(err204);
 errors++;
 }
 }
-if(data95.resetBone !== undefined){
-let data99 = data95.resetBone;
-if((typeof data99 !== "string") && (data99 !== null)){
-const err205 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(data39.neural !== undefined){
+let data100 = data39.neural;
+if(data100 && typeof data100 == "object" && !Array.isArray(data100)){
+for(const key13 in data100){
+if(!(((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "hidden")) || (key13 === "outputRange")) || (key13 === "limitMargin"))){
+const err205 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -10737,9 +10744,11 @@ vErrors.push(err205);
 errors++;
 }
 }
-}
-else {
-const err206 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data100.servoGain !== undefined){
+let data101 = data100.servoGain;
+if((typeof data101 == "number") && (isFinite(data101))){
+if(data101 <= 0 || isNaN(data101)){
+const err206 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -10749,12 +10758,8 @@ vErrors.push(err206);
 errors++;
 }
 }
-if(data39.neural !== undefined){
-let data100 = data39.neural;
-if(data100 && typeof data100 == "object" && !Array.isArray(data100)){
-for(const key13 in data100){
-if(!(((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "hidden")) || (key13 === "outputRange")) || (key13 === "limitMargin"))){
-const err207 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+else {
+const err207 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -10764,11 +10769,11 @@ vErrors.push(err207);
 errors++;
 }
 }
-if(data100.servoGain !== undefined){
-let data101 = data100.servoGain;
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 <= 0 || isNaN(data101)){
-const err208 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data100.maxSpeed !== undefined){
+let data102 = data100.maxSpeed;
+if((typeof data102 == "number") && (isFinite(data102))){
+if(data102 <= 0 || isNaN(data102)){
+const err208 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -10779,7 +10784,7 @@ errors++;
 }
 }
 else {
-const err209 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err209 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -10789,11 +10794,10 @@ vErrors.push(err209);
 errors++;
 }
 }
-if(data100.maxSpeed !== undefined){
-let data102 = data100.maxSpeed;
-if((typeof data102 == "number") && (isFinite(data102))){
-if(data102 <= 0 || isNaN(data102)){
-const err210 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data100.hidden !== undefined){
+let data103 = data100.hidden;
+if(!(((typeof data103 == "number") && (!(data103 % 1) && !isNaN(data103))) && (isFinite(data103)))){
+const err210 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -10802,9 +10806,9 @@ vErrors.push(err210);
 }
 errors++;
 }
-}
-else {
-const err211 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data103 == "number") && (isFinite(data103))){
+if(data103 > 64 || isNaN(data103)){
+const err211 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -10813,37 +10817,13 @@ vErrors.push(err211);
 }
 errors++;
 }
-}
-if(data100.hidden !== undefined){
-let data103 = data100.hidden;
-if(!(((typeof data103 == "number") && (!(data103 % 1) && !isNaN(data103))) && (isFinite(data103)))){
-const err212 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data103 < 0 || isNaN(data103)){
+const err212 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err212];
 }
 else {
 vErrors.push(err212);
-}
-errors++;
-}
-if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 > 64 || isNaN(data103)){
-const err213 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
-if(vErrors === null){
-vErrors = [err213];
-}
-else {
-vErrors.push(err213);
-}
-errors++;
-}
-if(data103 < 0 || isNaN(data103)){
-const err214 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err214];
-}
-else {
-vErrors.push(err214);
 }
 errors++;
 }
@@ -10853,7 +10833,28 @@ if(data100.outputRange !== undefined){
 let data104 = data100.outputRange;
 if((typeof data104 == "number") && (isFinite(data104))){
 if(data104 > 3 || isNaN(data104)){
-const err215 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+const err213 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(vErrors === null){
+vErrors = [err213];
+}
+else {
+vErrors.push(err213);
+}
+errors++;
+}
+if(data104 <= 0 || isNaN(data104)){
+const err214 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err214];
+}
+else {
+vErrors.push(err214);
+}
+errors++;
+}
+}
+else {
+const err215 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -10862,8 +10863,12 @@ vErrors.push(err215);
 }
 errors++;
 }
-if(data104 <= 0 || isNaN(data104)){
-const err216 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data100.limitMargin !== undefined){
+let data105 = data100.limitMargin;
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 > 3 || isNaN(data105)){
+const err216 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -10872,9 +10877,8 @@ vErrors.push(err216);
 }
 errors++;
 }
-}
-else {
-const err217 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data105 < 0 || isNaN(data105)){
+const err217 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -10884,11 +10888,8 @@ vErrors.push(err217);
 errors++;
 }
 }
-if(data100.limitMargin !== undefined){
-let data105 = data100.limitMargin;
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 > 3 || isNaN(data105)){
-const err218 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err218 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -10897,8 +10898,10 @@ vErrors.push(err218);
 }
 errors++;
 }
-if(data105 < 0 || isNaN(data105)){
-const err219 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err219 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -10908,8 +10911,10 @@ vErrors.push(err219);
 errors++;
 }
 }
-else {
-const err220 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data39.perturbTrain !== undefined){
+let data106 = data39.perturbTrain;
+if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
+const err220 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -10918,10 +10923,9 @@ vErrors.push(err220);
 }
 errors++;
 }
-}
-}
-else {
-const err221 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 > 1000 || isNaN(data106)){
+const err221 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -10930,11 +10934,8 @@ vErrors.push(err221);
 }
 errors++;
 }
-}
-if(data39.perturbTrain !== undefined){
-let data106 = data39.perturbTrain;
-if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
-const err222 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data106 < 0 || isNaN(data106)){
+const err222 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -10943,9 +10944,12 @@ vErrors.push(err222);
 }
 errors++;
 }
-if((typeof data106 == "number") && (isFinite(data106))){
-if(data106 > 1000 || isNaN(data106)){
-const err223 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+}
+if(data39.body !== undefined){
+let data107 = data39.body;
+if(!(((data107 === "fixed") || (data107 === "proportions")) || (data107 === "symmetric-proportions"))){
+const err223 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -10954,8 +10958,12 @@ vErrors.push(err223);
 }
 errors++;
 }
-if(data106 < 0 || isNaN(data106)){
-const err224 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data39.bodyRange !== undefined){
+let data108 = data39.bodyRange;
+if((typeof data108 == "number") && (isFinite(data108))){
+if(data108 > 0.9 || isNaN(data108)){
+const err224 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -10964,12 +10972,8 @@ vErrors.push(err224);
 }
 errors++;
 }
-}
-}
-if(data39.body !== undefined){
-let data107 = data39.body;
-if(!(((data107 === "fixed") || (data107 === "proportions")) || (data107 === "symmetric-proportions"))){
-const err225 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data108 <= 0 || isNaN(data108)){
+const err225 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -10979,37 +10983,13 @@ vErrors.push(err225);
 errors++;
 }
 }
-if(data39.bodyRange !== undefined){
-let data108 = data39.bodyRange;
-if((typeof data108 == "number") && (isFinite(data108))){
-if(data108 > 0.9 || isNaN(data108)){
-const err226 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+else {
+const err226 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err226];
 }
 else {
 vErrors.push(err226);
-}
-errors++;
-}
-if(data108 <= 0 || isNaN(data108)){
-const err227 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
-if(vErrors === null){
-vErrors = [err227];
-}
-else {
-vErrors.push(err227);
-}
-errors++;
-}
-}
-else {
-const err228 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err228];
-}
-else {
-vErrors.push(err228);
 }
 errors++;
 }
@@ -11019,7 +10999,31 @@ let data109 = data39.locomotion;
 if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
 for(const key14 in data109){
 if(!((key14 === "seconds") || (key14 === "froude"))){
-const err229 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+const err227 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err227];
+}
+else {
+vErrors.push(err227);
+}
+errors++;
+}
+}
+if(data109.seconds !== undefined){
+let data110 = data109.seconds;
+if((typeof data110 == "number") && (isFinite(data110))){
+if(data110 > 3600 || isNaN(data110)){
+const err228 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(vErrors === null){
+vErrors = [err228];
+}
+else {
+vErrors.push(err228);
+}
+errors++;
+}
+if(data110 < 0.5 || isNaN(data110)){
+const err229 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -11029,11 +11033,8 @@ vErrors.push(err229);
 errors++;
 }
 }
-if(data109.seconds !== undefined){
-let data110 = data109.seconds;
-if((typeof data110 == "number") && (isFinite(data110))){
-if(data110 > 3600 || isNaN(data110)){
-const err230 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+else {
+const err230 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -11042,8 +11043,12 @@ vErrors.push(err230);
 }
 errors++;
 }
-if(data110 < 0.5 || isNaN(data110)){
-const err231 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+}
+if(data109.froude !== undefined){
+let data111 = data109.froude;
+if((typeof data111 == "number") && (isFinite(data111))){
+if(data111 > 10 || isNaN(data111)){
+const err231 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -11052,9 +11057,8 @@ vErrors.push(err231);
 }
 errors++;
 }
-}
-else {
-const err232 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data111 <= 0 || isNaN(data111)){
+const err232 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -11064,11 +11068,8 @@ vErrors.push(err232);
 errors++;
 }
 }
-if(data109.froude !== undefined){
-let data111 = data109.froude;
-if((typeof data111 == "number") && (isFinite(data111))){
-if(data111 > 10 || isNaN(data111)){
-const err233 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+else {
+const err233 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -11077,8 +11078,10 @@ vErrors.push(err233);
 }
 errors++;
 }
-if(data111 <= 0 || isNaN(data111)){
-const err234 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+else {
+const err234 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -11088,8 +11091,9 @@ vErrors.push(err234);
 errors++;
 }
 }
+}
 else {
-const err235 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err235 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -11099,9 +11103,11 @@ vErrors.push(err235);
 errors++;
 }
 }
-}
-else {
-const err236 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.engine !== undefined){
+let data112 = data.engine;
+if(data112 && typeof data112 == "object" && !Array.isArray(data112)){
+if(data112.name === undefined){
+const err236 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -11110,10 +11116,8 @@ vErrors.push(err236);
 }
 errors++;
 }
-}
-}
-else {
-const err237 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data112.version === undefined){
+const err237 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -11122,12 +11126,11 @@ vErrors.push(err237);
 }
 errors++;
 }
-}
-if(data.engine !== undefined){
-let data112 = data.engine;
-if(data112 && typeof data112 == "object" && !Array.isArray(data112)){
-if(data112.name === undefined){
-const err238 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(data112.name !== undefined){
+let data113 = data112.name;
+if(typeof data113 === "string"){
+if(func2(data113) < 1){
+const err238 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -11136,8 +11139,9 @@ vErrors.push(err238);
 }
 errors++;
 }
-if(data112.version === undefined){
-const err239 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+else {
+const err239 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -11146,11 +11150,12 @@ vErrors.push(err239);
 }
 errors++;
 }
-if(data112.name !== undefined){
-let data113 = data112.name;
-if(typeof data113 === "string"){
-if(func2(data113) < 1){
-const err240 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+if(data112.version !== undefined){
+let data114 = data112.version;
+if(typeof data114 === "string"){
+if(func2(data114) < 1){
+const err240 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -11161,7 +11166,7 @@ errors++;
 }
 }
 else {
-const err241 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err241 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -11171,11 +11176,9 @@ vErrors.push(err241);
 errors++;
 }
 }
-if(data112.version !== undefined){
-let data114 = data112.version;
-if(typeof data114 === "string"){
-if(func2(data114) < 1){
-const err242 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data112.build !== undefined){
+if(typeof data112.build !== "string"){
+const err242 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -11185,8 +11188,9 @@ vErrors.push(err242);
 errors++;
 }
 }
+}
 else {
-const err243 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err243 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -11196,9 +11200,12 @@ vErrors.push(err243);
 errors++;
 }
 }
-if(data112.build !== undefined){
-if(typeof data112.build !== "string"){
-const err244 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.runtime !== undefined){
+let data116 = data.runtime;
+if(data116 && typeof data116 == "object" && !Array.isArray(data116)){
+if(data116.node !== undefined){
+if(typeof data116.node !== "string"){
+const err244 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -11208,9 +11215,9 @@ vErrors.push(err244);
 errors++;
 }
 }
-}
-else {
-const err245 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data116.v8 !== undefined){
+if(typeof data116.v8 !== "string"){
+const err245 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -11220,12 +11227,9 @@ vErrors.push(err245);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data116 = data.runtime;
-if(data116 && typeof data116 == "object" && !Array.isArray(data116)){
-if(data116.node !== undefined){
-if(typeof data116.node !== "string"){
-const err246 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data116.userAgent !== undefined){
+if(typeof data116.userAgent !== "string"){
+const err246 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -11235,9 +11239,9 @@ vErrors.push(err246);
 errors++;
 }
 }
-if(data116.v8 !== undefined){
-if(typeof data116.v8 !== "string"){
-const err247 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err247 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -11247,9 +11251,9 @@ vErrors.push(err247);
 errors++;
 }
 }
-if(data116.userAgent !== undefined){
-if(typeof data116.userAgent !== "string"){
-const err248 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err248 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -11261,36 +11265,12 @@ errors++;
 }
 }
 else {
-const err249 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err249 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err249];
 }
 else {
 vErrors.push(err249);
-}
-errors++;
-}
-}
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err250 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err250];
-}
-else {
-vErrors.push(err250);
-}
-errors++;
-}
-}
-}
-else {
-const err251 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err251];
-}
-else {
-vErrors.push(err251);
 }
 errors++;
 }

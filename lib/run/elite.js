@@ -16,8 +16,14 @@ import { resolveScoring } from '../fitness/index.js';
 import { bodySpec, bodyPlan } from '../creature/body.js';
 import { splitChromosome } from './genes.js';
 
-/** 2 adds `controller` (its kind and settings); version-1 elites (the report's open loop) still load and replay. */
-export const ELITE_FORMAT_VERSION = 2;
+/**
+ * 3 keeps each fact in one place: the controller, the seed and an evolving
+ * body's mode and range are the config's, and no longer repeated beside it
+ * (`body` holds the genes only). 2 added `controller`; 1 is the report's open
+ * loop. Every version loads and replays: an older one's copies are checked
+ * against its config, as they always were.
+ */
+export const ELITE_FORMAT_VERSION = 3;
 
 /**
  * @param {object} args
@@ -35,8 +41,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
   return {
     version: ELITE_FORMAT_VERSION,
     skeleton: parts ? bodyPlan(model, spec).document(parts.body) : model.document,
-    ...(parts ? { drawnSkeleton: model.document, body: { mode: spec.mode, range: spec.range, genes: parts.body } } : {}),
-    controller: controllerSpec(config),
+    ...(parts ? { drawnSkeleton: model.document, body: { genes: parts.body } } : {}),
     chromosome: parts ? parts.controller : elite.chromosome,
     fitness: elite.fitness,
     goalReached: elite.goalReached,
@@ -44,7 +49,6 @@ export function createEliteDocument({ model, elite, config, engine }) {
     generation: elite.generation,
     ...(elite.gait ? { gait: elite.gait } : {}),
     ...(elite.walk ? { walk: elite.walk } : {}),
-    seed: config.seed,
     config,
     engine: engineIdentity(engine),
     runtime: runtimeIdentity(),
@@ -105,7 +109,7 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
     config = /** @type {import('./config.js').RunConfig} */ ({ ...rest, body: 'fixed' });
   }
   const controller = controllerSpec(config);
-  // The controller a document names must be its config's (a hand edit of one alone would replay another).
+  // The controller an older document names must be its config's (a hand edit of one alone would replay another).
   if (d.controller !== undefined && (d.controller.kind !== controller.kind || JSON.stringify(d.controller.settings) !== JSON.stringify(controller.settings))) {
     throw new FileFormatError(`the controller (${d.controller.kind}) differs from the one its config runs (${controller.kind}, ${JSON.stringify(controller.settings)})`, { file, path: 'controller' });
   }
@@ -140,7 +144,8 @@ function evolvedBody(d, config, file, limits) {
   }
   if (parts < 2) throw new FileFormatError('required field is missing (the run evolved its body)', { file, path: d.drawnSkeleton === undefined ? 'drawnSkeleton' : 'body' });
   const drawn = validateSkeleton(d.drawnSkeleton, { file, path: 'drawnSkeleton', ...(limits ? { limits } : {}) });
-  if (d.body.mode !== spec.mode || d.body.range !== spec.range) {
+  // (before version 3 the body repeated its config's mode and range)
+  if ((d.body.mode !== undefined || d.body.range !== undefined) && (d.body.mode !== spec.mode || d.body.range !== spec.range)) {
     throw new FileFormatError(`the body (${d.body.mode}, range ${d.body.range}) differs from the one its config evolves (${spec.mode}, range ${spec.range})`, { file, path: 'body' });
   }
   const plan = bodyPlan(drawn, spec);

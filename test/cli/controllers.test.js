@@ -23,7 +23,7 @@ describe('skelevo CLI: controllers and robustness', () => {
     expect(run.err).not.toMatch(/at .*\.js:\d+/);
     expect(run.code).toBe(0);
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
-    expect(elite.controller).toEqual({ kind: 'cpg', settings: elite.config.cpg });
+    expect(elite).not.toHaveProperty('controller'); // the config's, once
     expect(elite.config).toMatchObject({ controller: 'cpg', perturbTrain: 2 });
 
     const plain = skelevo(['replay', 'run/elite.json', '--perturb', '4'], dir);

@@ -34,9 +34,11 @@ describe.each(Object.entries(RUNS))('a run of %s', (label, config) => {
     const two = await eliteOf(config, 2);
     expect(two).toBe(one);
     const doc = JSON.parse(one);
-    expect(doc.version).toBe(2);
-    expect(doc.controller.kind).toBe(config.controller);
-    expect(doc.controller.settings).toEqual(doc.config[config.controller]);
+    expect(doc.version).toBe(3);
+    // the controller is recorded once, in the config
+    expect(doc).not.toHaveProperty('controller');
+    expect(doc.config.controller).toBe(config.controller);
+    expect(parseEliteDocument(doc).controller).toEqual({ kind: config.controller, settings: doc.config[config.controller] });
     const r = replayElite(doc, engine);
     expect(r.differences).toEqual([]);
     expect(r.matches).toBe(true);

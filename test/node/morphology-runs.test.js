@@ -45,7 +45,9 @@ describe.each(Object.entries(RUNS))('a run with an evolving body: %s', (label, c
     expect(doc.drawnSkeleton).toEqual(human.document);
     expect(doc.skeleton).not.toEqual(human.document);
     expect(doc.skeleton.bones.map((b) => b.id)).toEqual(human.document.bones.map((b) => b.id));
-    expect(doc.body.mode).toBe(config.body);
+    // the body's mode and range are the config's; the elite keeps its genes
+    expect(doc.config.body).toBe(config.body);
+    expect(Object.keys(doc.body)).toEqual(['genes']);
     const parsed = parseEliteDocument(doc);
     expect(doc.chromosome).toHaveLength(parsed.chromosome.length);
     expect(parsed.drawnModel.mass).toBe(human.mass);

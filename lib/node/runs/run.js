@@ -34,6 +34,12 @@ export { RUN_FILES };
 /** The size of the GIFs renderEvery draws while a run goes: smaller than a render's, to cost the run little. */
 export const PROGRESS_RENDER = Object.freeze({ width: 480, height: 270 });
 
+/**
+ * config.json's version: 2 names the creature `creature` (1 called it
+ * `skeleton`, the word elites and checkpoints use for the whole document).
+ */
+export const CONFIG_FILE_VERSION = 2;
+
 /** 3 adds `integrity` (checkpoint-integrity.js); versions 1 and 2, which have none, still resume, with a notice. */
 export const CHECKPOINT_FORMAT_VERSION = 3;
 
@@ -124,7 +130,7 @@ export async function runEvolution(runOptions) {
   const archived = run.force ? archiveRun(outDir) : null;
   const files = runFilesOf(outDir, config);
   const identity = engineIdentity(engine);
-  const writeConfig = () => writeJsonAtomic(files.config, { version: 1, skelevo: VERSION, skeleton: model.name, config, engine: identity, runtime: runtimeIdentity() });
+  const writeConfig = () => writeJsonAtomic(files.config, { version: CONFIG_FILE_VERSION, skelevo: VERSION, creature: model.name, config, engine: identity, runtime: runtimeIdentity() });
   let createdDir = false;
   let generationsWritten = 0;
   let state;

@@ -80,8 +80,10 @@ export function readRunDirectory(dir) {
   let value;
   try {
     const doc = /** @type {any} */ (readJsonFile(files['config.json']));
-    if (doc === null || typeof doc !== 'object' || typeof doc.skeleton !== 'string') {
-      throw new SkelevoError('expected a run\'s config.json (with "skeleton" and "config")', { file: files['config.json'] });
+    // version 1 named the creature `skeleton`
+    const creature = doc?.creature ?? doc?.skeleton;
+    if (doc === null || typeof doc !== 'object' || typeof creature !== 'string') {
+      throw new SkelevoError('expected a run\'s config.json (with "creature" and "config")', { file: files['config.json'] });
     }
     const config = resolveConfig(doc.config, { file: files['config.json'] });
     const reports = readReports(files['generations.jsonl']);
@@ -93,7 +95,7 @@ export function readRunDirectory(dir) {
       reports,
       summary: {
         ...base,
-        creature: doc.skeleton,
+        creature,
         state: complete ? 'finished' : 'stopped',
         generations: reports.length,
         planned: config.generations,
