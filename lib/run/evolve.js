@@ -18,6 +18,18 @@ import { gravityOf } from '../controllers/scale.js';
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
 
 /**
+ * What Node's evolve() (lib/node/runs/evolve.js, the package's main entry)
+ * takes beyond these: one contract, of which the core's is the part a
+ * browser can run. Given here, they are refused with where to find them.
+ */
+export const NODE_ONLY = Object.freeze(['workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning', 'onNotice']);
+
+function refuseNodeOnly(options) {
+  const k = NODE_ONLY.find((n) => options && Object.hasOwn(options, n));
+  if (k) throw new ConfigError('needs Node: import evolve from "skelevo" (the main entry) rather than "skelevo/core", which evaluates inline or on an evaluator you give', { path: k });
+}
+
+/**
  * @typedef {object} GenerationReport  one line of generations.jsonl
  * @property {number} generation
  * @property {number} best      best fitness among this generation's evaluated individuals
@@ -140,6 +152,7 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * @returns {AsyncGenerator<GenerationStep>}
  */
 export async function* evolveGenerations(evolveOptions) {
+  refuseNodeOnly(evolveOptions);
   refuseUnknown(evolveOptions, EVOLVE_OPTIONS);
   const { model, engine, config: options, evaluator, signal, resume, eigen } = evolveOptions;
   if (!model) throw new ConfigError('required option is missing', { path: 'model' });

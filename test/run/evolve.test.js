@@ -129,4 +129,13 @@ describe('evolve', () => {
     await expect(evolve({ model: mudfish, engine, generations: 5 })).rejects.toThrow(/^unknown option \(known: model, engine, config/);
     await expect(evolve({ engine })).rejects.toMatchObject({ path: 'model', message: 'required option is missing' });
   });
+
+  it('is the browser-safe part of Node\'s evolve(): the same options give the same elite, and what needs Node says where it is', async () => {
+    const { evolve: nodeEvolve } = await import('../../lib/node/runs/evolve.js');
+    const options = { model: mudfish, engine, config: { seed: 4, generations: 3, populationSize: 6, maxSteps: 120 } };
+    const core = await evolve(options);
+    const node = await nodeEvolve({ ...options, workers: 1 });
+    expect(node.elite).toEqual(core.elite);
+    await expect(evolve({ ...options, workers: 2 })).rejects.toMatchObject({ path: 'workers', message: expect.stringMatching(/^needs Node: import evolve from "skelevo"/) });
+  });
 });

@@ -3,11 +3,11 @@
 // default, see auto-evaluator.js and autoWorkers(); a count asks for that
 // many, never more than the population; 1 evaluates inline on the calling
 // thread).
-import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS } from '../../run/evolve.js';
+import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS, NODE_ONLY } from '../../run/evolve.js';
 import { refuseUnknown } from '../../support/options.js';
 
 /** Every option Node's evolve() takes: the core's, and where to evaluate. */
-export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, 'workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning', 'onNotice']);
+export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, ...NODE_ONLY]);
 import { createInlineEvaluator } from '../../run/evaluator.js';
 import { ConfigError } from '../../support/errors.js';
 import { workersFor, checkWorkersOption } from '../evaluation/worker-count.js';
