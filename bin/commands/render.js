@@ -27,9 +27,9 @@ export function register(program) {
     .option('--width <px>', `image (or sprite frame) width (default ${RENDER_DEFAULTS.width}; a sprite's ${SPRITE_FRAME.width}; a film's ${FILM_DEFAULTS.width})`, integer(16))
     .option('--height <px>', `image (or sprite frame) height (default ${RENDER_DEFAULTS.height}; a sprite's ${SPRITE_FRAME.height}; a film's ${FILM_DEFAULTS.height})`, integer(16))
     .option('--columns <n>', 'sprite sheet: frames per row (default: a near-square atlas)', integer(1))
-    .addOption(new Option('--opaque', 'sprite sheet: draw the sky and ground behind each frame (default: the creature alone, on transparency)').default(false))
-    .option('--transparent', 'PNG and SVG frames: the creature alone, on transparency (a sprite sheet is, unless --opaque)', false)
-    .option('--hold <s>', 'seconds to hold the last frame', real(0, 60), RENDER_DEFAULTS.holdEnd)
+    .addOption(new Option('--transparent', 'the creature alone, on transparency (default for a sprite sheet; PNG and SVG frames take it too; a GIF cannot be)').conflicts('opaque'))
+    .option('--opaque', 'the sky and ground behind the creature (default for PNG and SVG frames and GIFs; a sprite sheet takes it too)')
+    .option('--hold <s>', `seconds to hold the last frame (default ${RENDER_DEFAULTS.holdEnd}; a film's ${FILM_DEFAULTS.holdEnd})`, real(0, 60))
     .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
     .addOption(new Option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number')
       .argParser(threadsOrAuto()).default('auto'))
@@ -44,8 +44,10 @@ async function render(path, o, cmd) {
   const threads = o.workers ?? o.threads;
   if (o.film) return film(path, o, given, threads);
   // flags that do not go together, before any simulating
-  if (o.transparent && !['png', 'svg'].includes(o.format)) throw new SkelevoError('is for PNG and SVG frames (a sprite sheet is transparent unless --opaque; a GIF cannot be)', { path: '--transparent' });
-  if (o.format !== 'spritesheet' && (o.columns || o.opaque)) throw new SkelevoError('is for --format spritesheet', { path: o.columns ? '--columns' : '--opaque' });
+  if (o.transparent && ['gif', 'both'].includes(o.format)) throw new SkelevoError('a GIF cannot be transparent: give --format png, svg or spritesheet', { path: '--transparent' });
+  if (o.format !== 'spritesheet' && o.columns) throw new SkelevoError('is for --format spritesheet', { path: '--columns' });
+  // one meaning for both words, whatever the format: which one is the default is the format's
+  const transparent = o.transparent ?? (o.opaque ? false : o.format === 'spritesheet');
   const file = runFile(path, 'elite.json');
   const elite = readEliteFile(file);
   const engine = await engineForElite(elite, o.engine);
@@ -58,11 +60,11 @@ async function render(path, o, cmd) {
   }
   const size = { ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}) };
   /** @type {Record<string, any>} */
-  const options = { fps: o.fps, holdEnd: o.hold, ...size, ...(o.transparent ? { style: SPRITE_STYLE } : {}) };
+  const options = { fps: o.fps, ...(o.hold !== undefined ? { holdEnd: o.hold } : {}), ...size, ...(transparent && o.format !== 'spritesheet' ? { style: SPRITE_STYLE } : {}) };
   if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
   const out = process.stdout;
   if (o.format === 'spritesheet') {
-    const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, columns: o.columns, transparent: !o.opaque });
+    const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, columns: o.columns, transparent });
     const frame = { width: o.width ?? SPRITE_FRAME.width, height: o.height ?? SPRITE_FRAME.height };
     out.write(`wrote ${r.image} (${r.frames} frames of ${frame.width}×${frame.height} px in ${r.columns} columns, ${r.size.w}×${r.size.h} px) and ${r.atlas}\n`);
     return;
@@ -85,14 +87,14 @@ async function render(path, o, cmd) {
 }
 
 async function film(path, o, given, threads) {
-  for (const flag of ['loop', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag]) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
+  for (const flag of ['loop', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag] !== undefined && o[flag] !== false) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
   if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
   const { elites, complete } = readRunElites(path);
   if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
   const engine = await engineForElite(elites.at(-1), o.engine);
   const file = join(o.out, 'film.gif');
   const r = await renderFilm(elites, engine, file, {
-    seconds: o.filmSeconds, fps: o.fps, threads, ...(given('hold') ? { holdEnd: o.hold } : {}),
+    seconds: o.filmSeconds, fps: o.fps, threads, ...(o.hold !== undefined ? { holdEnd: o.hold } : {}),
     ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}),
   });
   process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);

@@ -4,6 +4,7 @@
 import {
   SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile,
 } from '../../lib/index.js';
+import { Option } from 'commander';
 import { integer } from '../parse.js';
 import { printFitness, printGait, printWalk, termsOf } from '../print.js';
 import { namingFlags } from '../exits.js';
@@ -16,7 +17,8 @@ export function register(program) {
     .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
     .option('--json', 'print one JSON object: the replay\'s fitness terms, gait metrics and outcome, for scripts and CI', false)
     .option('--terrain-seed <s>', 'replay on the elite\'s kind of terrain with this seed, an unseen track: says how it does there (no check against the recording)', integer(0))
-    .option('--perturb <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal', integer(1))
+    .option('--perturb-trials <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal; render --perturb-trial k draws trial k', integer(1))
+    .addOption(new Option('--perturb <n>', 'the same as --perturb-trials (its name before 0.2)').argParser(integer(1)).conflicts('perturbTrials').hideHelp())
     .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
     .action(replay);
 }
@@ -28,7 +30,8 @@ async function replay(path, o) {
   const { engine, elite } = r;
   const spec = elite.model.world.terrain;
   const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };
-  const robustness = o.perturb ? measureRobustness(elite, engine, { trials: o.perturb, seed: o.perturbSeed }) : null;
+  const trials = o.perturbTrials ?? o.perturb;
+  const robustness = trials ? measureRobustness(elite, engine, { trials, seed: o.perturbSeed }) : null;
   // judged as a viewer would: for the whole time, with the goal out of reach (not on an unseen track)
   const walk = r.unseen ? null : judgeWalk(elite, engine);
   const out = process.stdout;

@@ -52,8 +52,8 @@ export const RUN_FLAGS = Object.freeze([
   { flag: 'froude', value: 'F', type: 'number', key: 'locomotion.froude', help: `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the torso's starting height; people walk near 0.25 (default ${LOCOMOTION_DEFAULTS.froude})` },
   { flag: 'task', value: 'kind', type: 'choice', choices: TASK_NAMES, key: 'task', default: DEFAULT_CONFIG.task, help: 'what the creature is asked to do (see docs/tasks.md)' },
   { flag: 'terrain-samples', value: 'k', type: 'integer', key: 'terrainSamples', default: DEFAULT_CONFIG.terrainSamples, help: 'score each individual over k terrain seeds (the terrain\'s seed and the ones after it), to breed for a kind of ground rather than one track' },
-  { flag: 'terrain', value: 'kind', type: 'choice', choices: kinds, option: 'terrain', help: 'the ground, over the skeleton\'s own (sizes in the creature\'s body lengths; a polyline goes in the skeleton, see docs/terrain.md)' },
-  { flag: 'terrain-seed', value: 's', type: 'integer', option: 'terrainSeed', help: `the seed of a seeded terrain (${SEEDED_KINDS.join(', ')})` },
+  { flag: 'terrain', value: 'kind', type: 'choice', choices: kinds, option: 'terrain', help: `the ground, over the skeleton's own: ${kinds.join(', ')} (default: the skeleton's own, flat without one; sizes in the creature's body lengths; a polyline goes in the skeleton, see docs/terrain.md)` },
+  { flag: 'terrain-seed', value: 's', type: 'integer', option: 'terrainSeed', help: `the seed of a seeded terrain (${SEEDED_KINDS.join(', ')}; default: the skeleton's, else 1)` },
 ]);
 
 /** The run options (not config keys) whose errors name a flag of their own. */

@@ -26,11 +26,11 @@ describe('skelevo CLI: controllers and robustness', () => {
     expect(elite).not.toHaveProperty('controller'); // the config's, once
     expect(elite.config).toMatchObject({ controller: 'cpg', perturbTrain: 2 });
 
-    const plain = skelevo(['replay', 'run/elite.json', '--perturb', '4'], dir);
+    const plain = skelevo(['replay', 'run/elite.json', '--perturb-trials', '4'], dir);
     expect(plain.code).toBe(0);
     expect(plain.out).toMatch(/fitness matches the recording exactly\nrobustness: [0-4] of 4 disturbed replays reached the goal \(\d+%\), [0-4] walking upright \(seed 1\)\n/);
 
-    const json = skelevo(['replay', 'run/elite.json', '--perturb', '4', '--perturb-seed', '9', '--json'], dir);
+    const json = skelevo(['replay', 'run/elite.json', '--perturb-trials', '4', '--perturb-seed', '9', '--json'], dir);
     expect(json.code).toBe(0);
     const j = JSON.parse(json.out);
     expect(j).toMatchObject({ controller: 'cpg', matches: true, robustness: { trials: 4, seed: 9 } });
@@ -49,6 +49,7 @@ describe('skelevo CLI: controllers and robustness', () => {
       expect(existsSync(join(dir, 'gif', 'replay.gif'))).toBe(true);
     }
     // the same disturbances every time
+    // the old name, kept as an alias for a release
     expect(JSON.parse(skelevo(['replay', 'run/elite.json', '--perturb', '4', '--perturb-seed', '9', '--json'], dir).out).robustness).toEqual(j.robustness);
   });
 

@@ -338,7 +338,16 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(readdirSync(join(dir, 'svg')).every((f) => /^frame-\d{5}\.svg$/.test(f))).toBe(true);
       const gif = spawnSync(process.execPath, args('gif', 'gif', '--transparent'), { encoding: 'utf8' });
       expect(gif.status).toBe(2);
-      expect(gif.stderr).toMatch(/^skelevo: --transparent: is for PNG and SVG frames/);
+      expect(gif.stderr).toMatch(/^skelevo: --transparent: a GIF cannot be transparent/);
+      // the two words mean the same for every format; only which is the default is the format's
+      const opaque = spawnSync(process.execPath, args('png', 'opaque', '--opaque'), { encoding: 'utf8' });
+      expect(opaque.status).toBe(0);
+      expect((await pngPixels(readFileSync(join(dir, 'opaque', 'frame-00001.png')))).data[3]).toBe(255); // the sky
+      const sheet = spawnSync(process.execPath, args('spritesheet', 'sheet', '--transparent'), { encoding: 'utf8' });
+      expect(sheet.status).toBe(0);
+      expect((await pngPixels(readFileSync(join(dir, 'sheet', 'spritesheet.png')))).data[3]).toBe(0);
+      const both = spawnSync(process.execPath, args('png', 'both', '--transparent', '--opaque'), { encoding: 'utf8' });
+      expect([both.status, both.stderr.split('\n')[0]]).toEqual([2, 'skelevo: --transparent: cannot be combined with --opaque']);
     });
 
     it('render --loop of a creature that falls exits 2 with one line naming the file, and writes nothing', () => {

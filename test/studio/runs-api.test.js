@@ -145,7 +145,8 @@ describe('studio runs on disk', () => {
     const run = await start({ generations: 2, seed: 3, controller: 'cpg', maxSteps: 240 });
     await studio.runs.get(run.id).done;
     const elite = JSON.parse(readFileSync(join(runsDir, run.id, 'elite.json'), 'utf8'));
-    expect(elite.controller.kind).toBe('cpg');
+    expect(elite.config.controller).toBe('cpg');
+    expect(elite).not.toHaveProperty('controller'); // the config's, recorded once
     const replay = await call(studio.port, `/api/runs/${run.id}/elites/${elite.generation}`);
     expect(replay.status).toBe(200);
     expect(replay.json().fitness).toEqual(elite.fitness);
