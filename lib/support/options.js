@@ -40,7 +40,7 @@ export function checkOptions(rules, defaults, options, { required = [], prefix =
   for (const [k, v] of Object.entries(options ?? {})) {
     // own keys only: a document's "__proto__" or "constructor" is an unknown option, not Object's
     const rule = Object.hasOwn(rules, k) ? rules[k] : undefined;
-    if (!rule) throw new ErrorClass(`unknown option (known: ${Object.keys(rules).join(', ')})`, { path: prefix + briefKey(k), file });
+    if (!rule) throw new ErrorClass(unknownOption(k, Object.keys(rules)), { path: prefix + briefKey(k), file });
     if (v === undefined) continue;
     const err = rule(v);
     if (err) throw new ErrorClass(`${err}, found ${brief(v)}`, { path: prefix + briefKey(k), file });
@@ -65,8 +65,14 @@ export function refuseUnknown(options, known, { prefix = '', ErrorClass = Config
     throw new ErrorClass(`expected an options object, found ${options === null ? 'null' : Array.isArray(options) ? 'an array' : typeof options}`, { path: prefix.replace(/\.$/, '') || 'options' });
   }
   for (const k of Object.keys(options)) {
-    if (!known.includes(k)) throw new ErrorClass(`unknown option (known: ${known.join(', ')})`, { path: prefix + briefKey(k) });
+    if (!known.includes(k)) throw new ErrorClass(unknownOption(k, known), { path: prefix + briefKey(k) });
   }
+}
+
+/** An unknown key's message: the known ones, and the one it was likely meant to be. */
+function unknownOption(key, known) {
+  const near = closestName(key, known);
+  return `unknown option (known: ${known.join(', ')}${near ? `; did you mean "${near}"?` : ''})`;
 }
 
 /**
@@ -87,6 +93,8 @@ export function closestName(name, known) {
     }
     return row[b.length];
   };
+  // a name far longer than any known one is no misspelling (and would cost its length squared)
+  if (String(name).length > 2 * Math.max(0, ...known.map((k) => k.length)) + 3) return null;
   const lower = String(name).toLowerCase();
   let best = null;
   let bestDistance = Math.max(1, Math.floor(lower.length / 3));

@@ -57,3 +57,14 @@ describe('run configuration: optimizers and the evaluation budget', () => {
     expect(() => resolveConfig({ evaluations: 0 })).toThrow(expect.objectContaining({ path: 'evaluations' }));
   });
 });
+
+describe('run configuration: a misspelt key', () => {
+  it('is refused with the known keys and the one it was likely meant to be, nested ones too', () => {
+    const message = (o) => { try { resolveConfig(o); } catch (e) { return e.message; } return 'no error'; };
+    expect(message({ mutationrate: 0.2 })).toMatch(/^unknown option \(known: seed, .*; did you mean "mutationRate"\?\)$/);
+    expect(message({ controller: 'cpg', cpg: { servogain: 1 } })).toMatch(/; did you mean "servoGain"\?\)$/);
+    // nothing near: no guess; a huge key: no guess, and no time spent on one
+    expect(message({ zzzzzz: 1 })).toMatch(/^unknown option \(known: [^;]*\)$/);
+    expect(message({ [`m${'u'.repeat(200000)}`]: 1 })).toMatch(/^unknown option \(known: [^;]*\)$/);
+  });
+});
