@@ -76,6 +76,7 @@ export function runFlagOptions() {
  * @param {Record<string, any>} values
  */
 export function givenRunFlags(cmd, values) {
+  /** @type {Record<string, unknown>} */
   const given = {};
   for (const { flag } of RUN_FLAGS) {
     const key = attributeOf(flag);

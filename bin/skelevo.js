@@ -37,6 +37,7 @@ export function usageLine(text) {
   const m = /^error: (.*)$/.exec(first);
   if (!m) return text;
   const body = m[1];
+  /** @type {[RegExp, (...parts: string[]) => string][]} */
   const patterns = [
     [/^option '(--[\w-]+)[^']*' argument '(.*)' is invalid\. (.*)$/s, (flag, _v, why) => `${flag}: ${why.replace(/^Allowed choices are (.*)\.$/, 'expected one of $1')}${why.startsWith('Allowed') ? `, found "${_v}"` : ''}`],
     [/^unknown option '(.*)'$/, (flag) => `${flag}: unknown option`],
@@ -51,7 +52,7 @@ export function usageLine(text) {
     const hit = re.exec(body);
     if (hit) {
       const hint = rest.filter((l) => l.trim()).map((l) => l.replace(/^\((.*)\)$/, '$1').replace(/^Did you mean/, 'did you mean')).join(' ');
-      return `skelevo: ${/** @type {any} */ (say)(...hit.slice(1))}${hint ? ` (${hint})` : ''}\n`;
+      return `skelevo: ${say(...hit.slice(1))}${hint ? ` (${hint})` : ''}\n`;
     }
   }
   return `skelevo: ${body}${rest.length ? `\n${rest.join('\n')}` : ''}\n`;

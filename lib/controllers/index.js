@@ -13,7 +13,7 @@ import { ConfigError } from '../support/errors.js';
 import { isResolvedConfig } from '../support/resolved.js';
 
 /**
- * @typedef {object} ClosedLoopController
+ * @typedef {object} Controller  what every kind's create() makes: the simulation knows no other shape
  * @property {number} jointCount
  * @property {Float64Array} lower  per joint limits, rad
  * @property {Float64Array} upper
@@ -22,15 +22,6 @@ import { isResolvedConfig } from '../support/resolved.js';
  *   writes each joint's motor speed (rad/s) for the next step
  */
 
-/**
- * @typedef {object} OpenLoopController  the report's, called per joint
- * @property {number} jointCount
- * @property {Float64Array} lower
- * @property {Float64Array} upper
- * @property {(joint: number, angle: number, speed: number) => number} update
- */
-
-/** @typedef {ClosedLoopController | OpenLoopController} Controller */
 
 /**
  * @typedef {object} ControllerKind
@@ -41,6 +32,8 @@ import { isResolvedConfig } from '../support/resolved.js';
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any) => readonly import('./open-loop/genes.js').Gene[]} genes
  *   the gene of each chromosome position, for this creature
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
+ * @property {Readonly<Record<string, { description: string, range: [number, number], measure: (chromosome: ArrayLike<number>) => number }>>} [measures]
+ *   what its genes say about a chromosome, as MAP-Elites measures (only its own runs may name them)
  */
 
 /**
@@ -52,6 +45,10 @@ import { isResolvedConfig } from '../support/resolved.js';
 /** @type {Readonly<Record<string, ControllerKind>>} */
 export const CONTROLLERS = Object.freeze({ 'open-loop': openLoop, cpg, neural });
 export const CONTROLLER_NAMES = Object.freeze(Object.keys(CONTROLLERS));
+
+/** Every kind's own MAP-Elites measures, by name, each with the kind that owns it. */
+export const CONTROLLER_MEASURES = Object.freeze(Object.fromEntries(Object.values(CONTROLLERS)
+  .flatMap((k) => Object.entries(k.measures ?? {}).map(([name, m]) => [name, Object.freeze({ ...m, kind: k.name })]))));
 /** The report's controller, and the default. */
 export const DEFAULT_CONTROLLER = 'open-loop';
 
@@ -133,10 +130,11 @@ export function resolveControllerConfig(config, options, { file } = {}) {
       throw new ConfigError(`settings of a controller this run does not use (its controller is "${config.controller}")`, { path: key, file });
     }
   }
-  // MAP-Elites' provisional "drive" measure reads the report's genes.
+  // A controller's own measure reads its genes: only its runs may name it.
   const names = config.mapElites?.descriptor?.names;
-  if (config.controller !== DEFAULT_CONTROLLER && Array.isArray(names) && names.includes('drive')) {
-    throw new ConfigError(`the "drive" measure reads open-loop genes, and this run's controller is "${config.controller}": name other measures (e.g. ["time", "progress"])`,
+  const foreign = Array.isArray(names) ? names.find((n) => Object.hasOwn(CONTROLLER_MEASURES, n) && CONTROLLER_MEASURES[n].kind !== config.controller) : undefined;
+  if (foreign) {
+    throw new ConfigError(`the "${foreign}" measure reads ${CONTROLLER_MEASURES[foreign].kind} genes, and this run's controller is "${config.controller}": name other measures (e.g. ["time", "progress"])`,
       { path: 'mapElites.descriptor.names', file });
   }
 }

@@ -8,7 +8,7 @@ import { GA_DEFAULTS, GA_RUN_SETTINGS } from '../optimizers/ga/genetic-algorithm
 import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf } from '../support/options.js';
 import { GAIT_MEASURES } from '../gait/descriptors.js';
-import { CONTROLLER_NAMES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
+import { CONTROLLER_NAMES, CONTROLLER_MEASURES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
 import { isResolvedConfig, markResolved } from '../support/resolved.js';
@@ -228,9 +228,10 @@ function resolveBodyConfig(config, { file }) {
   if (body && !evolving) {
     throw new ConfigError(`the "${body}" measure describes an evolving body, and this run's body is the drawn one: set body to "proportions" or "symmetric-proportions"`, { path: 'mapElites.descriptor.names', file });
   }
-  // "drive" reads a chromosome of open-loop genes only
-  if (evolving && names.includes('drive')) {
-    throw new ConfigError('the "drive" measure reads open-loop genes only, and this run\'s chromosome also holds body genes: name other measures', { path: 'mapElites.descriptor.names', file });
+  // a controller's measure reads a chromosome of its genes only
+  const own = names.find((n) => Object.hasOwn(CONTROLLER_MEASURES, n));
+  if (evolving && own) {
+    throw new ConfigError(`the "${own}" measure reads ${CONTROLLER_MEASURES[own].kind} genes only, and this run's chromosome also holds body genes: name other measures`, { path: 'mapElites.descriptor.names', file });
   }
 }
 

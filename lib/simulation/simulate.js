@@ -253,11 +253,8 @@ function simulateOn(engine, model, chromosome, o, seed) {
     };
     const goal = model.goal.distance;
     let failed;
-    // A closed-loop controller senses the world before each step and writes
-    // every motor's speed; the report's is called per joint, as it always was.
-    const closed = 'drive' in controller ? controller : null;
-    const open = /** @type {import('../controllers/index.js').OpenLoopController} */ (controller);
-    const senses = closed && createSenses(world, creature, closed.needs, { bones: model.bones.length, timeStep: o.timeStep, angles, speeds });
+    // The controller senses what it asked for before each step and writes every motor's speed.
+    const senses = createSenses(world, creature, controller.needs, { bones: model.bones.length, timeStep: o.timeStep, angles, speeds });
     const motors = new Float64Array(joints.length);
     const pushStep = o.perturbation ? o.perturbation.pushStep : -1;
     const cap = o.jointSpeed > 0 ? o.jointSpeed / naturalTime(model) : 0;
@@ -266,15 +263,10 @@ function simulateOn(engine, model, chromosome, o, seed) {
     recorder?.capture(world, creature.bodies, 0, false);
 
     while (m.step < o.maxSteps) {
-      if (closed === null) {
-        if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], open.update(j, angles[j], speeds[j]));
-        else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(open.update(j, angles[j], speeds[j]), cap));
-      } else {
-        senses.read();
-        closed.drive(senses, motors);
-        if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
-        else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(motors[j], cap));
-      }
+      senses.read();
+      controller.drive(senses, motors);
+      if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
+      else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(motors[j], cap));
       if (m.step === pushStep) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);
       world.step();
       readJoints();

@@ -206,3 +206,15 @@ describe('neural', () => {
     for (const v of out) expect(Math.abs(v)).toBeLessThanOrEqual(1.2);
   });
 });
+
+describe('a controller\'s own measures', () => {
+  it('belong to the kind whose genes they read: the open loop\'s drive is refused for another controller and for an evolving body', async () => {
+    const { resolveConfig } = await import('../../lib/run/config.js');
+    const { CONTROLLER_MEASURES } = await import('../../lib/controllers/index.js');
+    expect(CONTROLLER_MEASURES.drive.kind).toBe('open-loop');
+    const me = (o) => ({ optimizer: 'map-elites', mapElites: { descriptor: { names: ['time', 'drive'], bins: [4, 4] } }, ...o });
+    expect(resolveConfig(me({})).mapElites.descriptor.names).toEqual(['time', 'drive']);
+    expect(() => resolveConfig(me({ controller: 'cpg' }))).toThrow(expect.objectContaining({ path: 'mapElites.descriptor.names', message: expect.stringMatching(/^the "drive" measure reads open-loop genes, and this run's controller is "cpg"/) }));
+    expect(() => resolveConfig(me({ body: 'proportions' }))).toThrow(expect.objectContaining({ message: expect.stringMatching(/^the "drive" measure reads open-loop genes only, and this run's chromosome also holds body genes/) }));
+  });
+});

@@ -2,7 +2,7 @@
 // gene table of lib/controllers/open-loop/genes.js), each joint its own timer, blind to the body.
 // Its state machine is lib/controllers/open-loop/controller.js, unchanged; this module only
 // registers it, so that open-loop runs stay bit-identical to the report's.
-import { GENES, GENES_PER_JOINT } from './genes.js';
+import { GENES, GENES_PER_JOINT, GENE } from './genes.js';
 import { createController } from './controller.js';
 
 export const OPEN_LOOP_DEFAULTS = Object.freeze({});
@@ -13,7 +13,37 @@ export const openLoop = Object.freeze({
   description: "the reference report's: per joint limits, a speed, and active/rest/stuck timers; no senses",
   defaults: OPEN_LOOP_DEFAULTS,
   rules: {},
+  // What its genes say about a chromosome, for MAP-Elites (it reads this kind's genes, so only its runs may name it).
+  measures: Object.freeze({
+    drive: Object.freeze({
+      description: "mean over joints of activeTime / (activeTime + restTime): the share of the time the motors drive (a controller measure, not a behaviour)",
+      range: /** @type {[number, number]} */ ([0, 1]),
+      /** @param {ArrayLike<number>} c */
+      measure: (c) => {
+        let sum = 0;
+        const joints = c.length / GENES_PER_JOINT;
+        for (let j = 0; j < joints; j++) {
+          const active = c[j * GENES_PER_JOINT + GENE.activeTime];
+          const rest = c[j * GENES_PER_JOINT + GENE.restTime];
+          sum += active + rest > 0 ? active / (active + rest) : 0.5;
+        }
+        return sum / joints;
+      },
+    }),
+  }),
   genes: (model) => Array.from({ length: model.joints.length * GENES_PER_JOINT }, (_, i) => GENES[i % GENES_PER_JOINT]),
-  // The simulation's hot loop calls update() per joint, as it always has.
-  create: (model, settings, chromosome) => createController(chromosome),
+  // Behind the one controller shape: each joint's update, in joint order, as
+  // the report called it (update reads only its own joint, so writing every
+  // motor after computing them all sets the same speeds).
+  create: (model, settings, chromosome) => {
+    const machine = createController(chromosome);
+    const { jointCount } = machine;
+    return {
+      jointCount, lower: machine.lower, upper: machine.upper, needs: BLIND,
+      drive(senses, out) { for (let j = 0; j < jointCount; j++) out[j] = machine.update(j, senses.angles[j], senses.speeds[j]); },
+    };
+  },
 });
+
+/** The report's controller senses nothing but its own joints. */
+const BLIND = Object.freeze({});

@@ -6,14 +6,15 @@
 // contact, tilt) are behaviour: they are computed during the simulation,
 // wherever it runs, from the gait metrics of lib/gait/metrics.js, and travel back in
 // the result's `descriptor` (worker threads and Redis workers carry it:
-// lib/node/evaluation/result-packing.js). Main-thread measures (time, progress, drive)
-// are computed here from what every result carries and the chromosome; they
-// describe outcome and controller rather than motion, and stay for runs that
-// want them. Body measures (lib/creature/body.js: legRatio, massRatio)
+// lib/node/evaluation/result-packing.js). Main-thread measures (time,
+// progress) are computed here from what every result carries; a controller's
+// own (the open loop's drive) from its genes, by the kind that owns them
+// (lib/controllers/). They describe outcome and controller rather than
+// motion, and stay for runs that want them. Body measures (lib/creature/body.js: legRatio, massRatio)
 // describe an evolving body; the simulation, which builds that body,
 // computes them too.
 import { ConfigError } from '../../support/errors.js';
-import { GENE, GENES_PER_JOINT } from '../../controllers/open-loop/genes.js';
+import { CONTROLLER_MEASURES } from '../../controllers/index.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
 import { brief } from '../../support/brief.js';
 import { BODY_MEASURES } from '../../creature/body.js';
@@ -40,20 +41,6 @@ const MAIN_THREAD_MEASURES = Object.freeze({
     range: [0, 1],
     measure: (c, r, ctx) => (typeof r.fitness.distance === 'number' && ctx.fitnessWeights.goal > 0 ? r.fitness.distance / ctx.fitnessWeights.goal : NaN),
   },
-  drive: {
-    description: "mean over joints of activeTime / (activeTime + restTime): the share of the time the motors drive (a controller measure, not a behaviour)",
-    range: [0, 1],
-    measure: (c) => {
-      let sum = 0;
-      const joints = c.length / GENES_PER_JOINT;
-      for (let j = 0; j < joints; j++) {
-        const active = c[j * GENES_PER_JOINT + GENE.activeTime];
-        const rest = c[j * GENES_PER_JOINT + GENE.restTime];
-        sum += active + rest > 0 ? active / (active + rest) : 0.5;
-      }
-      return sum / joints;
-    },
-  },
 });
 
 /** Every measure a spec may name. */
@@ -62,6 +49,7 @@ export const MEASURES = Object.freeze({
   ...Object.fromEntries(Object.entries(GAIT_MEASURES).map(([name, m]) => [name, { description: m.description, range: m.range, fromResult: true }])),
   ...Object.fromEntries(Object.entries(BODY_MEASURES).map(([name, m]) => [name, { description: m.description, range: m.range, fromResult: true }])),
   ...MAIN_THREAD_MEASURES,
+  ...Object.fromEntries(Object.entries(CONTROLLER_MEASURES).map(([name, m]) => [name, { description: m.description, range: m.range, measure: m.measure }])),
 });
 
 /**
