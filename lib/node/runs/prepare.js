@@ -1,0 +1,117 @@
+// One prepared run: what a user gives — a preset's name or a skeleton file or
+// a creature, a ground over it, settings, an engine, a directory, or a run to
+// resume — turned into one frozen description, each part checked once, here,
+// with the library's one-line errors. The command line, the studio and
+// runEvolution() all go through it; everything downstream takes it as it is.
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './presets.js';
+import { withTerrain } from '../../creature/terrain.js';
+import { resolveConfig } from '../../run/config.js';
+import { checkRun } from '../../run/check-run.js';
+import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
+import { readCheckpoint, verifyRunFiles, resumeEngine } from './checkpoint-file.js';
+import { runFilesOf, holdsRun } from './run-files.js';
+import { statOrNull } from '../io/files.js';
+import { refuseUnknown } from '../../support/options.js';
+import { slug } from './slug.js';
+import { SkelevoError, ConfigError } from '../../support/errors.js';
+
+/** Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js). */
+export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-seed${seed}`);
+
+/** The options a resumed run may change: the rest would change its result. */
+const RESUMABLE = Object.freeze(['generations', 'evaluations']);
+
+/** Every part of a run request. */
+export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrain', 'config', 'engine', 'outDir', 'resume', 'force']);
+
+/**
+ * @typedef {object} RunRequest  a run as a user asks for it
+ * @property {string} [preset]    a built-in creature (listPresets()); the default when no creature is given
+ * @property {string} [skeleton]  or a skeleton file
+ * @property {import('../../creature/skeleton.js').SkeletonModel} [model]  or a creature already read
+ * @property {{ kind?: string, seed?: number }} [terrain]  the ground, over the creature's own
+ * @property {Partial<import('../../run/config.js').RunConfig>} [config]  a new run's settings; on resume only
+ *   `generations` and `evaluations` (to run longer)
+ * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default
+ *   box2d-wasm; on resume, the run's own, by name, or the module given here)
+ * @property {string} [outDir]  default runs/<creature>-seed<seed>; with resume, the run's directory
+ * @property {boolean} [resume]  continue the run in outDir from its checkpoint
+ * @property {boolean} [force]  start over in a directory that holds a run (its files move to replaced-N/)
+ */
+
+/**
+ * @typedef {object} PreparedRun
+ * @property {import('../../creature/skeleton.js').SkeletonModel} model  on its ground
+ * @property {import('../../run/config.js').RunConfig} config  resolved (frozen)
+ * @property {import('../../simulation/physics-adapter.js').Engine} engine  loaded
+ * @property {string} outDir
+ * @property {boolean} force
+ * @property {null | { checkpoint: ReturnType<typeof readCheckpoint>, chains: ReturnType<typeof verifyRunFiles> }} resume
+ *   the checkpoint it continues from, and the run files as far as it vouches for them
+ */
+
+const PREPARED = new WeakSet();
+
+/** Whether `run` is prepareRun()'s (and so checked, whole and frozen). */
+export const isPreparedRun = (run) => typeof run === 'object' && run !== null && PREPARED.has(run);
+
+/**
+ * @param {RunRequest} request
+ * @returns {Promise<Readonly<PreparedRun>>}
+ */
+export async function prepareRun(request) {
+  refuseUnknown(request, RUN_REQUEST);
+  const { outDir, resume = false, force = false } = request;
+  const prepared = resume ? await prepareResume(request) : await prepareNew(request);
+  const run = Object.freeze({ ...prepared, force: Boolean(force) && !resume, outDir: prepared.outDir ?? outDir });
+  PREPARED.add(run);
+  return run;
+}
+
+/** @param {RunRequest} request */
+async function prepareNew({ preset, skeleton, model: given, terrain, config: options, engine: spec, outDir, force }) {
+  const named = Object.entries({ preset, skeleton, model: given }).filter(([, v]) => v !== undefined).map(([k]) => k);
+  if (named.length > 1) throw new ConfigError(`give one creature: ${named.join(' and ')} were both given`, { path: named[1] });
+  const drawn = given ?? (skeleton !== undefined ? loadSkeletonFile(skeleton) : loadPreset(preset ?? DEFAULT_PRESET));
+  const model = terrain ? withTerrain(drawn, terrain) : drawn;
+  const config = resolveConfig(options);
+  checkRun(model, config);
+  const dir = outDir ?? defaultRunDir(model, config.seed);
+  if (statOrNull(dir)?.isDirectory() === false) {
+    throw new SkelevoError('is not a directory (a file of that name is in the way): choose another --out', { file: dir });
+  }
+  if (existsSync(dir) && holdsRun(dir) && !force) {
+    throw new SkelevoError('already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out', { file: dir });
+  }
+  const engine = await loadEngine(spec ?? DEFAULT_ENGINE);
+  return { model, config, engine, outDir: dir, resume: null };
+}
+
+/** @param {RunRequest} request */
+async function prepareResume({ preset, skeleton, model, terrain, config: options, engine: spec, outDir, force }) {
+  if (!outDir) throw new ConfigError('give the directory of the run to resume', { path: 'outDir' });
+  const creature = Object.entries({ model, preset, skeleton, terrain }).find(([, v]) => v !== undefined)?.[0];
+  if (creature) throw new ConfigError('a resumed run keeps its own skeleton and terrain: give none', { path: creature });
+  if (force) throw new ConfigError('cannot be combined with resume: force starts over, resume continues', { path: 'force' });
+  const changed = Object.keys(options ?? {}).find((k) => options[k] !== undefined && !RESUMABLE.includes(k));
+  if (changed) {
+    throw new ConfigError(`cannot be changed on resume: a resumed run keeps its own settings (only ${RESUMABLE.join(', ')} may change)`, { path: changed });
+  }
+  const checkpoint = readCheckpoint(outDir);
+  const chains = verifyRunFiles(checkpoint, runFilesOf(outDir), outDir);
+  const engine = await resumeEngine(checkpoint, spec);
+  // Only the limits may change on resume; everything else would make the
+  // result differ from the uninterrupted run. A generation limit that was
+  // set from the budget alone follows a new budget.
+  const limits = {};
+  if (options?.generations) limits.generations = options.generations;
+  if (options?.evaluations) {
+    limits.evaluations = options.evaluations;
+    if (!options.generations && checkpoint.config.generations === checkpoint.config.evaluations) limits.generations = options.evaluations;
+  }
+  const config = resolveConfig({ ...checkpoint.config, ...limits });
+  checkRun(checkpoint.model, config);
+  return { model: checkpoint.model, config, engine, outDir, resume: { checkpoint, chains } };
+}
