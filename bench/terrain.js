@@ -14,7 +14,7 @@
 //   [--stop-at-goal] [--fitness report] [--samples 4] [--unseen 20] [--breed-seeds 1-5] [--jobs N] [--json]
 // The optimizer defaults to CMA-ES at 6,000 evaluations, the best of issue 14 (docs/optimizers.md);
 // --optimizer ga runs the report's GA (--generations, --population).
-// SKELEVO_BENCH_ELITES=DIR also writes every elite there (for the README's GIFs).
+// SKELEVO_BENCH_ELITES=DIR also writes every elite there (for docs/terrain.md's GIFs).
 import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { Piscina } from 'piscina';

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// Regenerates the README's animation pictures: the natural mudfish's and
-// snake's gait loops (seed 1, 300 generations, as in the README's table) as
+// Regenerates docs/rendering.md's animation pictures: the natural mudfish's and
+// snake's gait loops (seed 1, 300 generations, as in docs/how-it-works.md's gaits table) as
 // GIFs walking in place, and the mudfish loop's sprite sheet with its atlas,
 // into docs/media/. Deterministic, like scripts/readme-media.js (the pixels
 // can differ slightly with the fonts installed).

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// Prints the limits table of lib/support/limits.js as the README's Markdown table
-// ("Limits"); test/limits.test.js checks that the README holds exactly this.
+// Prints the limits table of lib/support/limits.js as docs/limits.md's Markdown
+// table; test/limits.test.js checks that the page holds exactly this.
 import { fileURLToPath } from 'node:url';
 import { LIMITS, LIMIT_PROFILES } from '../lib/support/limits.js';
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Takes the README's screenshot of the studio (docs/media/studio.png) at
+// Takes docs/studio.md's screenshot of the studio (docs/media/studio.png) at
 // 1280×720, a laptop's screen, with what a first-time user needs on it: the
 // spider preset in the editor, the settings and start, 30 generations on the
 // chart, the elite replaying mid-walk with its terms, and export. Needs

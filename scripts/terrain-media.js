@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Renders the README's terrain and task GIFs into docs/media/ from elites
+// Renders docs/terrain.md's terrain and task GIFs into docs/media/ from elites
 // that `npm run bench:terrain` wrote (SKELEVO_BENCH_ELITES=DIR), so that the
 // pictures are of the very elites the tables measure. Each elite is replayed
 // and checked against its recorded fitness before it is drawn.

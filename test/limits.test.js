@@ -51,8 +51,8 @@ describe('the limits table', () => {
     expect(() => limitsFor(/** @type {any} */ ('cli'))).toThrow(/unknown limit profile/);
   });
 
-  it("is the README's table, as scripts/limits-table.js prints it", () => {
-    expect(readFileSync(new URL('../README.md', import.meta.url), 'utf8')).toContain(limitsTable());
+  it("is docs/limits.md's table, as scripts/limits-table.js prints it", () => {
+    expect(readFileSync(new URL('../docs/limits.md', import.meta.url), 'utf8')).toContain(limitsTable());
   });
 });
 

@@ -2,7 +2,7 @@
 // tumble. They are computed from a per-step record of one evaluation (what
 // the simulation measured after every step), so they are pure functions of
 // that record and are tested on hand-made records whose answers are known.
-// Definitions (also in the README, with the formulas):
+// Definitions (also in docs/how-it-works.md, with the formulas):
 //   upright          share of steps whose head centre is at least 60% of its starting height
 //   maxTilt          largest rotation of the torso from its starting angle, unwrapped, degrees
 //   speed            head progress per simulated second, m/s

@@ -27,7 +27,7 @@ const MiB = 1024 * 1024;
 
 /**
  * @typedef {object} Limit
- * @property {string} what   what is bounded, as the README's table says it
+ * @property {string} what   what is bounded, as docs/limits.md's table says it
  * @property {string} [unit]  of the bound, in messages ("m", "steps")
  * @property {number} [min]   the smallest value allowed, every profile
  * @property {number | null} library

@@ -23,7 +23,7 @@ describe('engines from the command line', () => {
     expect(ok.code).toBe(0);
     expect(ok.out).toMatch(new RegExp(`box2d-wasm \\d+\\.\\d+\\.\\d+: ${conformanceCases.length} passed, 0 failed`));
     const bad = skelevo(['check-adapter', fixture('broken-adapter.js')]);
-    expect(bad.code).toBe(2); // a user's adapter that fails is bad input, as the README's exit codes say
+    expect(bad.code).toBe(2); // a user's adapter that fails is bad input, as docs/cli.md's exit codes say
     // its motor cannot be reversed, so the lower joint limit is never reached
     expect(bad.out).toMatch(/FAIL holds joint limits under a motor pushing against them/);
     expect(bad.out).toMatch(/broken \d+\.\d+\.\d+: \d+ passed, [1-9]\d* failed/);

@@ -125,7 +125,7 @@ export function createPoolEvaluator(options) {
       // individual (at most one per stop, one stop per timeout).
       const capacity = 2 * n * tries + 2 * workers + 8;
       const block = createWorkBlock(chromosomes, { capacity, lanes: workers + 1, layout, tries });
-      // in index order: see the README's "Measured, not adopted" for longest first
+      // in index order: see docs/runs.md's "Measured, not adopted" for longest first
       for (let i = 0; i < n; i++) block.post(i);
       const results = new Array(n);
       const done = new Uint8Array(capacity); // items this thread has dealt with

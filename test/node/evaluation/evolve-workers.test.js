@@ -60,7 +60,7 @@ describe('evolve on worker threads', () => {
     expect(pooled.elite).toBe(inline.elite);
   });
 
-  it('evaluates inline an engine given as an object, as the README shows, on any number of cores', async () => {
+  it('evaluates inline an engine given as an object, as docs/library.md shows, on any number of cores', async () => {
     const model = loadPreset('mudfish');
     const config = { seed: 2, generations: 3 };
     const run = await evolve({ model, engine: await createEngine(), config });
