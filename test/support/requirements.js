@@ -107,5 +107,16 @@ export function itLong(title, body, timeout) {
   return (QUICK ? it.skip : it)(title, body, timeout);
 }
 
+/**
+ * `itWith` for a test only `npm run test:all` runs.
+ * @param {string[]} names
+ * @param {string} title
+ * @param {() => unknown} body
+ * @param {number} [timeout]
+ */
+export function itLongWith(names, title, body, timeout) {
+  return QUICK ? it.skip(title, body, timeout) : itWith(names, title, body, timeout);
+}
+
 /** `it.each` for tests only `npm run test:all` runs. */
 export const itLongEach = (table) => (QUICK ? it.skip : it).each(table);
