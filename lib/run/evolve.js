@@ -231,8 +231,27 @@ export function budgetSpent(config, evaluations) {
 }
 
 /**
- * Runs a whole evolution.
- * @param {EvolveOptions & { onGeneration?: (g: { report: GenerationReport, elite: Elite, improved: boolean }) => void | Promise<void> }} options
+ * Called after each generation, before the next starts; a promise it returns
+ * is awaited, so a slow consumer holds the run rather than falling behind.
+ * @typedef {(step: GenerationStep) => unknown} OnGeneration
+ */
+
+/**
+ * Runs a whole evolution. Without a signal or a resume state it always runs
+ * its first generation (config.generations is at least 1), so its summary has
+ * an elite; with either it may run none (aborted before the first generation
+ * ended, or resumed where the run was already over), and `elite` is then null.
+ * @overload
+ * @param {EvolveOptions & { signal?: undefined, resume?: undefined, onGeneration?: OnGeneration }} options
+ * @returns {Promise<CompleteRunSummary>}
+ */
+/**
+ * @overload
+ * @param {EvolveOptions & { onGeneration?: OnGeneration }} options
+ * @returns {Promise<RunSummary>}
+ */
+/**
+ * @param {EvolveOptions & { onGeneration?: OnGeneration }} options
  * @returns {Promise<RunSummary>}
  */
 export function evolve(options) {
@@ -241,7 +260,8 @@ export function evolve(options) {
 
 /**
  * @typedef {object} RunSummary
- * @property {Elite | null} elite   the best individual of the run
+ * @property {Elite | null} elite   the best individual of the run; null only when this call ran no
+ *   generation: its signal stopped it before the first one ended, or it resumed a run that was over
  * @property {GenerationReport[]} reports  one per generation this call ran (a resumed run's earlier
  *   generations are in its generations.jsonl)
  * @property {number} generations   generations the run has completed, counting any before a resume
@@ -254,6 +274,12 @@ export function evolve(options) {
  * @property {number} evaluations  individuals evaluated since the run began (0 when this call ran none)
  * @property {boolean} stopped  true when the signal ended the run before its end (the generation
  *   limit, the evaluation budget, or the goal with stopAtGoal); false when it ran to its end
+ */
+
+/**
+ * A summary with an elite: what evolve() gives when neither a signal nor a
+ * resume state could have kept it from running a generation.
+ * @typedef {RunSummary & { elite: Elite }} CompleteRunSummary
  */
 
 /**
@@ -270,8 +296,8 @@ export function runIsComplete(config, generations, elite, evaluations = 0) {
 
 /**
  * Drains a run's generations into a summary, calling onGeneration for each.
- * @param {AsyncIterable<{ report: GenerationReport, elite: Elite, improved: boolean, config: import('./config.js').RunConfig, evaluations?: number }>} steps
- * @param {{ config?: object, resume?: { generation: number, evaluations?: number }, onGeneration?: Function }} options
+ * @param {AsyncIterable<GenerationStep>} steps
+ * @param {{ config?: object, resume?: { generation: number, evaluations?: number }, onGeneration?: OnGeneration }} options
  * @returns {Promise<RunSummary>}
  */
 export async function collectRun(steps, { config: options, resume, onGeneration }) {

@@ -21,7 +21,8 @@ import { symmetricEigen } from '../engines/eigen.js';
 /**
  * @typedef {object} NodeEvolveOptions
  * @property {import('../../creature/skeleton.js').SkeletonModel} model
- * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default box2d-wasm)
+ * @property {string | import('../../simulation/physics-adapter.js').AdapterModule | import('../../simulation/physics-adapter.js').Engine} [engine]
+ *   name ('box2d-wasm', 'planck'), module path ('./my-adapter.js'), adapter module or loaded engine (default box2d-wasm)
  * @property {Partial<import('../../run/config.js').RunConfig>} [config]
  * @property {number | 'auto'} [workers]  worker threads: 'auto' (the default) starts one per core, never
  *   more than the population, once the run is long enough for them to pay, and evaluates on the
@@ -100,7 +101,21 @@ function localEvaluator({ engine, model, simulation, workers, populationSize, ge
 
 /**
  * Runs a whole evolution; resolves once every worker thread has stopped.
- * @param {NodeEvolveOptions & { onGeneration?: Function }} options
+ * Without a signal or a resume state it always runs its first generation, so
+ * its summary has an elite; with either it may run none, and `elite` is then
+ * null (RunSummary says when).
+ * @overload
+ * @param {NodeEvolveOptions & { signal?: undefined, resume?: undefined, onGeneration?: import('../../run/evolve.js').OnGeneration }} options
+ * @returns {Promise<import('../../run/evolve.js').CompleteRunSummary>}
+ */
+/**
+ * @overload
+ * @param {NodeEvolveOptions & { onGeneration?: import('../../run/evolve.js').OnGeneration }} options
+ * @returns {Promise<import('../../run/evolve.js').RunSummary>}
+ */
+/**
+ * @param {NodeEvolveOptions & { onGeneration?: import('../../run/evolve.js').OnGeneration }} options
+ * @returns {Promise<import('../../run/evolve.js').RunSummary>}
  */
 export function evolve(options) {
   return collectRun(evolveGenerations(options), options);

@@ -237,7 +237,7 @@ const RESUMABLE = ['generations', 'evaluations'];
  *   config: import('../../run/config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null, threads: number | null }) => void} [onStart]
  *   called once everything is checked, before generation 0 (or the first resumed one); `threads`:
  *   the worker threads evaluating here (1: inline; null: a queue or a given evaluator)
- * @property {(g: { report: import('../../run/evolve.js').GenerationReport, elite: import('../../run/evolve.js').Elite, improved: boolean, evaluations: number }) => unknown} [onGeneration]
+ * @property {import('../../run/evolve.js').OnGeneration} [onGeneration]  after each generation's files are written; its promise is
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
  * @property {number | 'auto'} [workers]  see evolve()
