@@ -20,14 +20,24 @@ import { ConfigError } from '../support/errors.js';
  * @property {(scores: ArrayLike<number>, details?: unknown[]) => { generation: number,
  *   evaluated: import('./ga/genetic-algorithm.js').Individual[], elite: import('./ga/genetic-algorithm.js').Individual,
  *   report?: Record<string, number | string> }} tell  `report`: extra fields for this generation's line
- * @property {() => any} getState  plain, JSON-safe data
+ * @property {() => OptimizerState} getState  plain, JSON-safe data
+ */
+
+/**
+ * What an optimizer's getState() gives and a run resumes from (a checkpoint's
+ * `state`): each kind's own, all with the best individual told and the random
+ * source's state.
+ * @typedef {import('./ga/genetic-algorithm.js').GeneticAlgorithmState
+ *   | import('./cmaes/cmaes.js').CmaesState
+ *   | import('./map-elites/map-elites.js').MapElitesState} OptimizerState
  */
 
 /**
  * @typedef {object} OptimizerProblem  what every optimizer is built from
  * @property {readonly import('../controllers/open-loop/genes.js').Gene[]} genes  the gene of each chromosome position
  * @property {import('../support/random.js').Random} random
- * @property {any} [state]   a getState() to continue from (random rebuilt from state.random)
+ * @property {any} [state]   a getState() to continue from (random rebuilt from state.random); each
+ *   optimizer checks it is its own kind, so it is any here rather than the OptimizerState union
  * @property {any} [settings]  the optimizer's own settings
  * @property {import('./cmaes/cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver
  * @property {(chromosome: number[], details: any) => number[]} [describe]  MAP-Elites' descriptor

@@ -60,7 +60,7 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {Elite} elite      the best individual of the run so far
  * @property {boolean} improved  whether this generation improved the elite
  * @property {import('./config.js').RunConfig} config
- * @property {any} state  the optimizer's state, to resume from (the GA's is a GeneticAlgorithmState)
+ * @property {import('../optimizers/index.js').OptimizerState} state  the optimizer's state, to resume from
  * @property {number} evaluations  individuals evaluated since the run began, this generation's included
  */
 
@@ -71,7 +71,7 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  * @property {Partial<import('./config.js').RunConfig>} [config]
  * @property {import('./evaluator.js').Evaluator} [evaluator]  default: inline on `engine`
  * @property {AbortSignal} [signal]  stops the run after the generation under way
- * @property {any} [resume]  continue from a state a previous run yielded (`step.state`): the result is
+ * @property {import('../optimizers/index.js').OptimizerState} [resume]  continue from a state a previous run yielded (`step.state`): the result is
  *   that of the uninterrupted run
  * @property {import('../optimizers/cmaes/cmaes.js').SymmetricEigen} [eigen]  the eigensolver CMA-ES needs (the core
  *   has none of its own; skelevo's Node entry passes ml-matrix's)

@@ -114,6 +114,12 @@
  */
 
 /**
+ * An engine as a caller may name it: a built-in name ('box2d-wasm', 'planck'),
+ * a module path ('./my-adapter.js'), an adapter module, or a loaded Engine.
+ * @typedef {string | AdapterModule | Engine} EngineSpec
+ */
+
+/**
  * @typedef {object} AdapterModule
  * @property {string} name
  * @property {(options?: object) => Promise<Engine>} createEngine

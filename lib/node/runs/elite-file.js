@@ -18,7 +18,7 @@ export function readEliteFile(file) {
 /**
  * The engine an elite replays on: `given` if any, else the one it records.
  * @param {import('../../run/elite.js').ParsedElite} elite
- * @param {string | object} [given]  name, module path, adapter module or engine
+ * @param {import('../../simulation/physics-adapter.js').EngineSpec} [given]  name, module path, adapter module or engine
  */
 export async function engineForElite(elite, given) {
   if (given !== undefined) return loadEngine(given);
@@ -37,7 +37,7 @@ export async function engineForElite(elite, given) {
  * On an unseen terrain seed (`terrainSeed`) there is nothing to check against: the
  * result says how the elite did there.
  * @param {string} file
- * @param {{ engine?: string | object, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
+ * @param {{ engine?: import('../../simulation/physics-adapter.js').EngineSpec, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
  */
 export async function replayEliteFile(file, { engine: given, recordEvery, gait, terrainSeed } = {}) {
   const elite = readEliteFile(file);

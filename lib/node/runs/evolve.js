@@ -21,7 +21,7 @@ import { symmetricEigen } from '../engines/eigen.js';
 /**
  * @typedef {object} NodeEvolveOptions
  * @property {import('../../creature/skeleton.js').SkeletonModel} model
- * @property {string | import('../../simulation/physics-adapter.js').AdapterModule | import('../../simulation/physics-adapter.js').Engine} [engine]
+ * @property {import('../../simulation/physics-adapter.js').EngineSpec} [engine]
  *   name ('box2d-wasm', 'planck'), module path ('./my-adapter.js'), adapter module or loaded engine (default box2d-wasm)
  * @property {Partial<import('../../run/config.js').RunConfig>} [config]
  * @property {number | 'auto'} [workers]  worker threads: 'auto' (the default) starts one per core, never
@@ -39,7 +39,7 @@ import { symmetricEigen } from '../engines/eigen.js';
  *   (queue jobs waiting with no worker connected)
  * @property {import('../../run/evaluator.js').Evaluator} [evaluator]  overrides workers and queue
  * @property {AbortSignal} [signal]
- * @property {any} [resume]  continue from a state a previous run yielded (`step.state`): the result is
+ * @property {import('../../optimizers/index.js').OptimizerState} [resume]  continue from a state a previous run yielded (`step.state`): the result is
  *   that of the uninterrupted run
  * @property {import('../../optimizers/cmaes/cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver (default ml-matrix's)
  */

@@ -216,7 +216,7 @@ const RESUMABLE = ['generations', 'evaluations'];
 /**
  * @typedef {object} RunOptions
  * @property {import('../../creature/skeleton.js').SkeletonModel} [model]  required for a new run; a resumed run keeps its own
- * @property {string | object} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
+ * @property {import('../../simulation/physics-adapter.js').EngineSpec} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
  *   resume, the run's own)
  * @property {Partial<import('../../run/config.js').RunConfig>} [config]  a new run's settings; on resume only
  *   `generations` and `evaluations` may be given (to run longer)
