@@ -38,7 +38,11 @@ export { TASKS, TASK_NAMES, withTask } from './tasks.js';
  * @property {(settings: any, config: { timeStep: number }) => Record<string, number>} [derive]
  *   run settings the profile sets unless the user gives them (its evaluation length, its motor strength)
  * @property {(weights: Record<string, number>) => number} goalLevel  the total of a creature that just
- *   reaches the goal line upright (the level plots mark)
+ *   reaches the goal line upright
+ * @property {boolean} [goalIsLevel]  whether goalLevel is where its elites settle once they reach the
+ *   goal, so that a plot's goal line means something: the report's, whose score is reaching the goal.
+ *   A profile that also pays for how a creature moves (natural's survival, locomotion's speed over
+ *   a fixed time) scores past it, and a plot marks no goal level for it
  */
 
 /** @typedef {{ total: number } & Record<string, number>} FitnessTerms */

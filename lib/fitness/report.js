@@ -83,4 +83,5 @@ export const reportProfile = Object.freeze({
   },
   failed: (w, { maxSteps }) => failedFitness(maxSteps, /** @type {FitnessWeights} */ (/** @type {unknown} */ (w))),
   goalLevel: (weights) => weights.goal,
+  goalIsLevel: true,
 });

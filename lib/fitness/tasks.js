@@ -113,6 +113,7 @@ export function withTask(profile, taskName = 'distance') {
       return addTerms(profile.failed(w, context), added, w, (t) => TERMS[t].worst);
     },
     goalLevel: (w) => profile.goalLevel(w) + (added.length ? task.goalTerm * w[added[0]] : 0),
+    goalIsLevel: profile.goalIsLevel,
   });
   byTask.set(taskName, wrapped);
   return wrapped;

@@ -30,17 +30,21 @@ export function readGenerations(file) {
 }
 
 /**
- * The goal level of the run whose generations.jsonl this is: its
- * config.json's `fitnessWeights.goal` when the file sits in a run directory,
- * else the default.
+ * The goal level of the run whose generations.jsonl this is, from the
+ * config.json beside it (the default's without one): the fitness its elites
+ * settle at once they reach the goal, or null under a profile whose scores go
+ * on past it (natural, locomotion, one of a config file's), where a goal line
+ * on the plot would mean nothing.
  * @param {string} generationsFile
+ * @returns {number | null}
  */
 export function goalLevelOf(generationsFile) {
   const file = join(dirname(generationsFile), 'config.json');
   if (!existsSync(file)) return DEFAULT_FITNESS_WEIGHTS.goal;
   const doc = /** @type {any} */ (readJsonFile(file));
   const config = resolveConfig(doc?.config, { file });
-  return resolveScoring(config.fitness, config.task).goalLevel(config.fitnessWeights);
+  const profile = resolveScoring(config.fitness, config.task);
+  return profile.goalIsLevel ? profile.goalLevel(config.fitnessWeights) : null;
 }
 
 let chartModule;
@@ -49,8 +53,8 @@ let chartModule;
  * Draws the fitness chart and writes it as a PNG, atomically.
  * @param {import('../../run/evolve.js').GenerationReport[]} generations
  * @param {string} file
- * @param {{ width?: number, height?: number, title?: string, goal?: number }} [options]  `goal`: the
- *   fitness of a creature on the goal line (goalLevelOf; default 100,000)
+ * @param {{ width?: number, height?: number, title?: string, goal?: number | null }} [options]  `goal`: the
+ *   fitness of a creature on the goal line (goalLevelOf; default 100,000), null for none
  */
 export async function plotGenerations(generations, file, options = {}) {
   refuseUnknown(options, ['width', 'height', 'title', 'goal']);
@@ -77,11 +81,14 @@ export async function plotGenerations(generations, file, options = {}) {
       series(of('best'), 'best of generation', '#4a90d9'),
       series(of('mean'), 'mean', '#f0b429'),
       series(of('worst'), 'worst', '#c9c9c9'),
-      { label: `goal (${goal.toLocaleString('en-US')})`, data: generations.map(() => goal), borderColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
+      // drawn over the others (a lower order is drawn later): an elite at the goal would hide it
+      ...(goal === null ? [] : [{ label: `goal (${goal.toLocaleString('en-US')})`, data: generations.map(() => goal), borderColor: '#2e9e44', backgroundColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2, order: -1 }]),
     ],
   }, {
     title: firstGoal ? `${title} (goal first reached in generation ${firstGoal.generation})` : title,
-    y: { title: { display: true, text: 'fitness' } },
+    y: { title: { display: true, text: 'fitness' }, afterFit: axisWidth(LEFT_AXIS) },
+    // the gait panel's right axis takes this much: the same here keeps the generations aligned
+    ...(withGait ? { right: { position: 'right', display: true, grid: { display: false }, ticks: { display: false }, afterFit: axisWidth(RIGHT_AXIS) } } : {}),
   });
   if (withGait) {
     const gait = (k, scale = 1) => generations.map((g) => (g.gait && g.gait[k] !== null ? g.gait[k] * scale : null));
@@ -93,8 +100,8 @@ export async function plotGenerations(generations, file, options = {}) {
       ],
     }, {
       title: 'gait of the elite',
-      y: { min: 0, max: 100, title: { display: true, text: 'upright, %' } },
-      tilt: { position: 'right', min: 0, title: { display: true, text: 'max tilt, °' }, grid: { drawOnChartArea: false } },
+      y: { min: 0, max: 100, title: { display: true, text: 'upright, %' }, afterFit: axisWidth(LEFT_AXIS) },
+      tilt: { position: 'right', min: 0, title: { display: true, text: 'max tilt, °' }, grid: { drawOnChartArea: false }, afterFit: axisWidth(RIGHT_AXIS) },
     });
   }
   const png = out.toBuffer('image/png');
@@ -102,6 +109,12 @@ export async function plotGenerations(generations, file, options = {}) {
   writeFileAtomic(file, png);
   return { bytes: png.length };
 }
+
+// Each panel's axes take the same width, whatever their labels ("100,000"
+// above, "100" below), so that the panels' generations line up.
+const LEFT_AXIS = 80;
+const RIGHT_AXIS = 60;
+const axisWidth = (px) => (scale) => { scale.width = px; };
 
 /**
  * Draws one line chart on `canvas` (white behind it) and copies it onto
@@ -115,7 +128,8 @@ function drawChart(Chart, canvas, target, y, data, { title, ...scales }) {
       responsive: false,
       animation: false,
       devicePixelRatio: 1,
-      plugins: { title: { display: true, text: title }, legend: { position: 'bottom' } },
+      // the legend in the datasets' order, whatever order they are drawn in
+      plugins: { title: { display: true, text: title }, legend: { position: 'bottom', labels: { sort: (a, b) => a.datasetIndex - b.datasetIndex } } },
       scales: { x: { title: { display: true, text: 'generation' }, ticks: { maxTicksLimit: 12 } }, ...scales },
     },
     plugins: [{
