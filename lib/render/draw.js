@@ -148,7 +148,12 @@ function drawScenery(ctx, f, style, sx, sy, worldLeft, worldRight) {
     ctx.moveTo(x, gy);
     ctx.lineTo(x, gy + (long ? 10 : 5));
     ctx.stroke();
-    if (long && style.labels) ctx.fillText(`${m} m`, x, gy + 12);
+    if (long && style.labels) {
+      // kept inside the image: a label centred on a mark at the edge was cut in half
+      const label = `${m} m`;
+      const half = ctx.measureText(label).width / 2 + 3;
+      ctx.fillText(label, Math.min(Math.max(x, half), width - half), gy + 12);
+    }
   }
   if (!t.terrain) {
     ctx.strokeStyle = style.groundLine;

@@ -196,16 +196,34 @@ export function gifPalette(style) {
   const seen = new Set();
   const add = (c) => { const k = c.join(','); if (!seen.has(k) && palette.length < 256) { seen.add(k); palette.push(c); } };
   colours.forEach(add);
+  // The overlay box as drawn over the sky, before the ramps fill the palette:
+  // left to them it came too late, and the box quantised to the sky it sits on.
+  const overlay = overlayOverSky(style.overlay, bg[0]);
+  if (overlay) add(overlay);
   // Ramps: each colour blended towards the two large backgrounds, and
   // towards each other for edges between touching shapes.
   const blends = [0.2, 0.4, 0.6, 0.8];
   for (const c of colours) for (const b of [...bg, ...colours]) for (const t of blends) {
     add(c.map((v, i) => Math.round(v + (b[i] - v) * t)));
   }
-  // the overlay box: white blended over the background
   add([255, 255, 255]);
   for (let g = 0; g < 256 && palette.length < 256; g += 17) add([g, g, g]);
   return palette;
+}
+
+/**
+ * The colour an `rgba(r, g, b, a)` (or `#rrggbb`) overlay gives over the sky.
+ * @param {string} colour
+ * @param {number[]} sky
+ * @returns {number[] | null}  null for a colour written any other way
+ */
+function overlayOverSky(colour, sky) {
+  const hex = /^#([0-9a-f]{6})$/i.exec(colour);
+  if (hex) { const n = parseInt(hex[1], 16); return [(n >> 16) & 255, (n >> 8) & 255, n & 255]; }
+  const m = /^rgba?\(\s*([\d.]+)\s*,\s*([\d.]+)\s*,\s*([\d.]+)\s*(?:,\s*([\d.]+)\s*)?\)$/.exec(colour);
+  if (!m) return null;
+  const alpha = m[4] === undefined ? 1 : Number(m[4]);
+  return [1, 2, 3].map((i) => Math.round(Number(m[i]) * alpha + sky[i - 1] * (1 - alpha)));
 }
 
 /**
