@@ -40,7 +40,7 @@ function close(a, b) {
 /**
  * Throws `ErrorClass` (default FileFormatError) naming the first field that
  * breaks the schema of `kind`.
- * @param {'skeleton' | 'config' | 'elite' | 'checkpoint'} kind
+ * @param {'skeleton' | 'config' | 'elite' | 'checkpoint' | 'animation'} kind
  * @param {unknown} doc
  * @param {{ file?: string, ErrorClass?: typeof FileFormatError }} [options]
  * @returns {unknown} the document
@@ -54,7 +54,7 @@ export function checkDocument(kind, doc, { file, ErrorClass = FileFormatError } 
  * checkDocument, except for the errors `defer` picks: the caller reports those
  * itself, after checks of its own, so that they do not hide a fault it would
  * find first. When only such errors break the schema, the first is returned.
- * @param {'skeleton' | 'config' | 'elite' | 'checkpoint'} kind
+ * @param {'skeleton' | 'config' | 'elite' | 'checkpoint' | 'animation'} kind
  * @param {unknown} doc
  * @param {{ file?: string, ErrorClass?: typeof FileFormatError, defer: (e: import('./schema-errors.js').SchemaError) => boolean }} options
  * @returns {{ path: string, message: string } | null}  the deferred error, or null for a valid document

@@ -56,9 +56,26 @@ export function archiveDocument({ model, config, engine, state }) {
  * @param {string} file
  */
 export function readArchiveFile(file) {
-  const doc = /** @type {any} */ (readJsonFile(file));
+  return checkArchiveShape(readJsonFile(file), file);
+}
+
+/**
+ * An archive.json's own fields: its kind, version and a list of cells, each
+ * with its place in the grid and an elite document.
+ * @param {unknown} value
+ * @param {string} [file]
+ * @returns {any}
+ */
+export function checkArchiveShape(value, file) {
+  const doc = /** @type {any} */ (value);
   if (doc?.kind !== 'skelevo-archive') throw new FileFormatError('expected a skelevo archive (kind "skelevo-archive")', { file, path: 'kind' });
+  if (doc.version !== ARCHIVE_FORMAT_VERSION) throw new FileFormatError(`expected version ${ARCHIVE_FORMAT_VERSION}, found ${JSON.stringify(doc.version) ?? 'none'}`, { file, path: 'version' });
   if (!Array.isArray(doc.cells)) throw new FileFormatError('expected an array of cells', { file, path: 'cells' });
+  doc.cells.forEach((cell, i) => {
+    if (cell === null || typeof cell !== 'object' || Array.isArray(cell)) throw new FileFormatError('expected a cell: { index, bin, descriptor, elite }', { file, path: `cells[${i}]` });
+    if (!Number.isInteger(cell.index) || cell.index < 0) throw new FileFormatError(`expected the cell's index in the grid, an integer ≥ 0, found ${JSON.stringify(cell.index) ?? 'none'}`, { file, path: `cells[${i}].index` });
+    if (cell.elite === null || typeof cell.elite !== 'object') throw new FileFormatError('expected the cell\'s elite document', { file, path: `cells[${i}].elite` });
+  });
   return doc;
 }
 

@@ -5,13 +5,15 @@ import { parseEliteDocument } from '../../run/elite.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { checkDocument } from '../../support/documents.js';
 import { resolveConfig } from '../../run/config.js';
+import { SkelevoError } from '../../support/errors.js';
+import { checkArchiveShape } from './archive-files.js';
 
 /** "1 joint", "3 joints". */
 const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
 
 /**
  * @param {string} file
- * @returns {{ kind: 'skeleton' | 'elite' | 'checkpoint' | 'config', summary: string }}
+ * @returns {{ kind: 'skeleton' | 'elite' | 'checkpoint' | 'config' | 'animation' | 'archive', summary: string }}
  * @throws {import('../../support/errors.js').SkelevoError} naming the file, field and problem
  */
 export function validateFile(file) {
@@ -22,6 +24,27 @@ export function validateFile(file) {
     const m = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
     resolveConfig(doc.config, { file });
     return { kind: 'checkpoint', summary: `valid checkpoint of "${m.name}" after ${doc.state.generation} generations` };
+  }
+  // export-animation's keyframes (its `format` would be an unknown field of a skeleton)
+  if (has('format') && !has('head')) {
+    checkDocument('animation', doc, { file });
+    const loop = doc.loop ? `, a loop of ${count(doc.loop.cycles, 'cycle')}` : '';
+    return { kind: 'animation', summary: `valid animation of "${doc.creature}" (${count(doc.bones.length, 'bone')}, ${count(doc.frames, 'frame')}, ${doc.duration.toFixed(2)} s${loop})` };
+  }
+  // a MAP-Elites run's archive: every cell's elite is checked as an elite file is
+  if (has('kind') && doc.kind === 'skelevo-archive') {
+    checkArchiveShape(doc, file);
+    doc.cells.forEach((cell, i) => {
+      try {
+        parseEliteDocument(cell.elite, { file });
+      } catch (e) {
+        if (!(e instanceof SkelevoError)) throw e;
+        const Class = /** @type {typeof SkelevoError} */ (e.constructor);
+        throw new Class(e.message, { file, path: e.path ? `cells[${i}].elite.${e.path}` : `cells[${i}].elite` });
+      }
+    });
+    const creature = doc.cells[0]?.elite?.skeleton?.name;
+    return { kind: 'archive', summary: `valid archive${creature ? ` of "${creature}"` : ''} (${count(doc.cells.length, 'cell')} filled, coverage ${Math.round((doc.coverage ?? 0) * 100)}%)` };
   }
   if (has('chromosome')) {
     const e = parseEliteDocument(doc, { file });

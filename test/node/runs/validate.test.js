@@ -1,0 +1,83 @@
+// `skelevo validate` knows every file a run and its exports write: beside the
+// skeleton, elite, config and checkpoint (test/node/runs/invalid-files.test.js),
+// an export's animation.json and a MAP-Elites run's archive.json, each checked
+// by the code that reads it, each fault one line naming the file and field.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { spawnSync } from 'node:child_process';
+import { validateFile } from '../../../lib/node/runs/validate.js';
+import { runEvolution } from '../../../lib/node/runs/run.js';
+import { loadPreset } from '../../../lib/node/runs/presets.js';
+import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
+import { prepareReplay } from '../../../lib/node/render/render.js';
+import { keyframeAnimation } from '../../../lib/animation/keyframes.js';
+
+const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
+const dir = mkdtempSync(join(tmpdir(), 'skelevo-validate-'));
+const write = (name, doc) => { const f = join(dir, name); writeFileSync(f, JSON.stringify(doc)); return f; };
+/** The one line validate's error gives. */
+const errorOf = (file) => { try { validateFile(file); } catch (e) { return String(e); } return null; };
+
+describe('validate: animation.json and archive.json', () => {
+  let animation;
+  let archive;
+  beforeAll(async () => {
+    const run = await runEvolution({
+      model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'run'), workers: 1,
+      config: { optimizer: 'map-elites', evaluations: 40, seed: 1 },
+    });
+    archive = JSON.parse(readFileSync(join(run.outDir, 'archive.json'), 'utf8'));
+    const replay = prepareReplay(JSON.parse(readFileSync(run.files.elite, 'utf8')), await loadEngine('box2d-wasm'));
+    animation = JSON.parse(JSON.stringify(keyframeAnimation(replay)));
+  });
+
+  it('says what a valid animation.json holds', () => {
+    const file = write('animation.json', animation);
+    expect(validateFile(file)).toEqual({
+      kind: 'animation',
+      summary: `valid animation of "mudfish" (${animation.bones.length} bones, ${animation.frames} frames, ${animation.duration.toFixed(2)} s)`,
+    });
+  });
+
+  it("names the file and the field of a broken animation.json, as its schema's", () => {
+    const bones = animation.bones.map((b, i) => (i === 1 ? { ...b, kind: 'triangle' } : b));
+    expect(errorOf(write('bad-kind.json', { ...animation, bones }))).toBe(`${dir}/bad-kind.json: bones[1].kind: expected one of "box", "circle", found string "triangle"`);
+    // it used to say "format: unknown field", as of a skeleton
+    expect(errorOf(write('bad-format.json', { ...animation, format: 'skelevo-animaton' })))
+      .toBe(`${dir}/bad-format.json: format: expected "skelevo-animation", found string "skelevo-animaton"`);
+    const { timeStep, ...noStep } = animation;
+    expect(errorOf(write('no-step.json', noStep))).toBe(`${dir}/no-step.json: timeStep: required field is missing`);
+  });
+
+  it('says what a valid archive.json holds', () => {
+    const file = write('archive.json', archive);
+    expect(validateFile(file)).toEqual({
+      kind: 'archive',
+      summary: `valid archive of "mudfish" (${archive.cells.length} ${archive.cells.length === 1 ? 'cell' : 'cells'} filled, coverage ${Math.round(archive.coverage * 100)}%)`,
+    });
+  });
+
+  it("names the cell and field of a broken archive.json, each cell's elite checked as an elite file is", () => {
+    expect(archive.cells.length).toBeGreaterThan(1);
+    const cells = structuredClone(archive.cells);
+    cells[1].elite.chromosome = cells[1].elite.chromosome.slice(1);
+    expect(errorOf(write('short.json', { ...archive, cells }))).toBe(`${dir}/short.json: cells[1].elite.chromosome: expected 21 genes (7 for each of 3 joints), found 20`);
+    expect(errorOf(write('no-cells.json', { ...archive, cells: {} }))).toBe(`${dir}/no-cells.json: cells: expected an array of cells`);
+    expect(errorOf(write('no-index.json', { ...archive, cells: [{ ...archive.cells[0], index: -1 }] })))
+      .toBe(`${dir}/no-index.json: cells[0].index: expected the cell's index in the grid, an integer ≥ 0, found -1`);
+    expect(errorOf(write('version.json', { ...archive, version: 9 }))).toBe(`${dir}/version.json: version: expected version 1, found 9`);
+  });
+
+  it('skelevo validate prints one line for each, and exits 0, or 2 for a broken one', () => {
+    const ok = spawnSync(process.execPath, [BIN, 'validate', write('archive.json', archive)], { encoding: 'utf8' });
+    expect(ok.status).toBe(0);
+    expect(ok.stdout).toMatch(/archive\.json: valid archive of "mudfish"/);
+    const bad = spawnSync(process.execPath, [BIN, 'validate', join(dir, 'bad-kind.json')], { encoding: 'utf8' });
+    expect(bad.status).toBe(2);
+    expect(bad.stderr.trim().split('\n')).toHaveLength(1);
+    expect(bad.stderr).toMatch(/bad-kind\.json: bones\[1\]\.kind: /);
+  });
+});
