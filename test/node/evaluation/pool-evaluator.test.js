@@ -151,20 +151,28 @@ describe('worker-pool evaluator', () => {
     });
   });
 
-  // On 2 workers, six batches of one, four of them queued behind the first
-  // two; on 1 worker, one batch of six, one after another.
-  it.each([2, 1])('counts the time limit from when an evaluation starts: six 200 ms evaluations, a 300 ms limit, %i worker(s): none times out', async (workers) => {
-    const slowSim = { ...sim, maxSteps: 20 }; // the 200 ms sleep is nearly all of each evaluation
-    const slow = chromosomes.slice(0, 6).map((c) => withGene(c, SLOW));
+  // Eight 150 ms evaluations under a 400 ms limit: counted from when the
+  // generation was posted, the last ones would time out (on 2 workers they
+  // end at 600 ms, on 1 at 1,200 ms); counted from each one's start, none
+  // does. The 250 ms to spare is for a fresh worker's first evaluation,
+  // which also compiles box2d-wasm's functions and warms the JIT (20-46 ms
+  // here at load 5, measured on a new thread against 1-4 ms warm, and more
+  // under heavier load): with 200 ms in a 300 ms limit, a slow evaluation on
+  // the worker that replaced the runaway's timed out in two npm test runs.
+  // So the runaway comes last, and no slow evaluation runs on its replacement.
+  it.each([2, 1])('counts the time limit from when an evaluation starts: eight 150 ms evaluations, a 400 ms limit, %i worker(s): none times out', async (workers) => {
+    env({ FAULTY_SLOW_MS: '150' });
+    const slowSim = { ...sim, maxSteps: 20 }; // the sleep is nearly all of each evaluation
+    const slow = chromosomes.slice(0, 8).map((c) => withGene(c, SLOW));
     const inline = await createInlineEvaluator(faulty, model, slowSim).evaluate(slow);
-    const pool = createPoolEvaluator({ engine: faulty, model, simulation: slowSim, workers, evaluationTimeout: 300, retries: 0 });
+    const pool = createPoolEvaluator({ engine: faulty, model, simulation: slowSim, workers, evaluationTimeout: 400, retries: 0 });
     try {
       const results = await pool.evaluate(slow);
       expect(results.map((r) => r.failed)).toEqual(slow.map(() => undefined));
       expect(results).toEqual(inline);
-      // and a runaway one among them still is stopped at its limit
-      const [a, runaway, b] = await pool.evaluate([slow[0], withGene(chromosomes[6], RUNAWAY), slow[1]]);
-      expect(runaway.failed).toBe('timeout: evaluation took longer than 300 ms');
+      // and a runaway after them is still stopped at its limit
+      const [a, b, runaway] = await pool.evaluate([slow[0], slow[1], withGene(chromosomes[8], RUNAWAY)]);
+      expect(runaway.failed).toBe('timeout: evaluation took longer than 400 ms');
       expect([a, b]).toEqual([inline[0], inline[1]]);
     } finally {
       await pool.close();
