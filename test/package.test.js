@@ -11,6 +11,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { request } from 'node:http';
 import { unmet } from './support/requirements.js';
+import { readRunnableBlocks, scriptForTest } from './support/runnable-docs.js';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const NPM = process.platform === 'win32' ? 'npm.cmd' : 'npm';
@@ -68,18 +69,14 @@ describe('the published package, installed into an empty project', () => {
   });
 
   it("runs the README's library example from the installed package", () => {
-    writeFileSync(join(project, 'example.js'), `
-      import { loadPreset, evolve, simulate } from 'skelevo';
-      import { createEngine } from 'skelevo/adapters/box2d-wasm';
-      const model = loadPreset('spider');
-      const engine = await createEngine();
-      const run = await evolve({ model, engine, config: { seed: 7, generations: 3 } });
-      const again = simulate(engine, model, run.elite.chromosome);
-      console.log(JSON.stringify({ generations: run.generations, same: again.fitness.total === run.elite.fitness.total }));
-    `);
+    // the README's own block (test/docs.test.js runs it against the checkout), at the docs' budget
+    const example = readRunnableBlocks(new URL('../', import.meta.url), 'README.md').find((b) => b.lang === 'js' && /from 'skelevo'/.test(b.body.join('\n')));
+    writeFileSync(join(project, 'example.js'), scriptForTest(example.body.join('\n'), 3));
     const r = spawnSync(process.execPath, ['example.js'], { cwd: project, encoding: 'utf8' });
     expect(r.stderr).toBe('');
-    expect(JSON.parse(r.stdout)).toEqual({ generations: 3, same: true });
+    const lines = r.stdout.trim().split('\n');
+    expect(lines.slice(0, -1)).toEqual([0, 1, 2].map((g) => expect.stringMatching(new RegExp(`^generation ${g}: elite -?\\d+\\.\\d$`))));
+    expect(lines.at(-1)).toBe('true'); // the replay of the elite scored what the run recorded
   });
 
   it('has TypeScript declarations: a --strict consumer compiles, and a wrong call is a type error', () => {
