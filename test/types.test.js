@@ -8,6 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
 import { copyFileSync, mkdirSync, mkdtempSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
+import { createRequire } from 'node:module';
 import { readRunnableBlocks } from './support/runnable-docs.js';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
@@ -70,5 +71,62 @@ describe('types', () => {
     `);
     const r = tsc([...STRICT, 'signal.ts'], project);
     expect(r.stdout).toMatch(/signal\.ts\(4,19\): error TS18047: 'run\.elite' is possibly 'null'/);
+  });
+
+  // A consumer meets `any` only where it says why. Each export of the public
+  // entries whose declared type still holds one is listed here with its
+  // reason; a new one fails until it is typed or explained.
+  const EXPLAINED = {
+    startQueueWorker: "BullMQ's Worker<any, any>: job data is checked at run time (run-settings.js), not typed",
+    startStudio: "the studio server's run registry (lib/node/studio/, typed separately): JSON over HTTP, checked per request",
+    readCheckpoint: 'a checkpoint document as read: checked by schemas/checkpoint.schema.json and its integrity hash, not by a type',
+    archiveDocument: "an archive.json's cells hold whole elite documents (drawnSkeleton as read)",
+    readArchiveFile: 'an archive.json as read: checkArchiveShape checks its shape, and each cell is parsed when it is replayed',
+    renderArchiveHeatmap: 'takes an archive.json as readArchiveFile gives it',
+    renderGallery: 'takes an archive.json as readArchiveFile gives it, and gives back the cells it drew',
+    FitnessProfile: "a profile's settings and failed terms are its own, checked by its rules (lib/fitness/)",
+    OPTIMIZERS: "the GA's settingsKey is null (its settings are the config's top level), the others' a key of the config",
+    createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/optimizers/map-elites/descriptors.js)",
+    controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
+    drawnBodyValues: 'a drawn skeleton document and a body spec, as lib/creature/body.js builds them',
+    TERMS: "each term's running state is its own (init() makes it), read back only by that term",
+    resolveProfile: 'gives a FitnessProfile (see there)',
+    resolveScoring: 'gives a FitnessProfile (see there)',
+    composeProfile: 'gives a FitnessProfile (see there)',
+    spineAnimation: "Spine's JSON: bone and slot names as the animation document has them",
+    buildTerrain: "each terrain kind's parameters are its own, checked by its generator",
+    simulationOptions: 'the options an evaluation reads, as plain data that crosses to workers and Redis',
+    createEliteDocument: 'drawnSkeleton is the skeleton document as drawn, checked by validateSkeleton when read',
+  };
+  const publicAnys = () => {
+    const ts = createRequire(import.meta.url)('typescript');
+    const types = join(consumerProject(), 'node_modules', 'skelevo', 'types');
+    const entries = ['lib/index.d.ts', 'lib/core.d.ts'].map((e) => join(types, e));
+    const program = ts.createProgram(entries, { module: ts.ModuleKind.NodeNext, moduleResolution: ts.ModuleResolutionKind.NodeNext, target: ts.ScriptTarget.ES2022, types: ['node'], typeRoots: [join(ROOT, 'node_modules', '@types')] });
+    const checker = program.getTypeChecker();
+    const flags = ts.TypeFormatFlags.NoTruncation | ts.TypeFormatFlags.InTypeAlias;
+    const found = new Set();
+    for (const entry of entries) {
+      for (const exported of checker.getExportsOfModule(checker.getSymbolAtLocation(program.getSourceFile(entry)))) {
+        const s = exported.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(exported) : exported;
+        const decl = s.declarations?.[0];
+        if (!decl) continue;
+        const type = s.flags & ts.SymbolFlags.TypeAlias ? checker.getDeclaredTypeOfSymbol(s) : checker.getTypeOfSymbolAtLocation(s, decl);
+        const texts = [checker.typeToString(type, undefined, flags)];
+        for (const sig of type.getCallSignatures()) {
+          for (const p of sig.getParameters()) texts.push(checker.typeToString(checker.getTypeOfSymbolAtLocation(p, decl), undefined, flags));
+          texts.push(checker.typeToString(sig.getReturnType(), undefined, flags));
+        }
+        if (texts.some((x) => /\bany\b/.test(x))) found.add(exported.name);
+      }
+    }
+    return found;
+  };
+
+  it("has no any in the public entries' types without a reason", () => {
+    const found = publicAnys();
+    expect([...found].filter((name) => !(name in EXPLAINED))).toEqual([]);
+    // and every reason still has its any: a typed export leaves the list
+    expect(Object.keys(EXPLAINED).filter((name) => !found.has(name))).toEqual([]);
   });
 });

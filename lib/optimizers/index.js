@@ -118,7 +118,7 @@ export function stateEvaluations(config, state) {
 /**
  * The optimizer a run's configuration asks for, for a creature.
  * @param {{ config: import('../run/config.js').RunConfig, jointCount: number, random: import('../support/random.js').Random,
- *   state?: any, eigen?: import('./cmaes/cmaes.js').SymmetricEigen, genes?: readonly import('../controllers/open-loop/genes.js').Gene[] }} run
+ *   state?: OptimizerState, eigen?: import('./cmaes/cmaes.js').SymmetricEigen, genes?: readonly import('../controllers/open-loop/genes.js').Gene[] }} run
  *   genes: the controller's gene table (default: the report's, for jointCount joints)
  * @returns {Optimizer}
  */

@@ -152,6 +152,11 @@ export function createCamera(bodyCount, fps, lag, terrain = null) {
   let x = null;
   let y = 0;
   return {
+    /**
+     * @param {ArrayLike<number>} poses  a trajectory's poses: x, y, angle of every body, frame after frame
+     * @param {number} offset  where this frame's begin
+     * @returns {number}  the camera's x
+     */
     next(poses, offset) {
       let sum = 0;
       for (let b = 0; b < bodyCount; b++) sum += poses[offset + b * 3];

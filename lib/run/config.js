@@ -234,7 +234,10 @@ function resolveBodyConfig(config, { file }) {
   }
 }
 
-/** The simulation options a config implies (the report's controller, one undisturbed trial, the distance task and one terrain sample add none). */
+/**
+ * The simulation options a config implies (the report's controller, one undisturbed trial, the distance task and one terrain sample add none).
+ * @param {RunConfig} config
+ */
 export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
   /** @type {Record<string, any> & { timeStep: number }} */

@@ -138,7 +138,7 @@ const now = () => (typeof performance !== 'undefined' ? performance.now() : Date
  * Runs the evolution, yielding after every generation. Breaking out of the
  * loop, or aborting the signal, stops it cleanly.
  * @param {EvolveOptions} evolveOptions
- * @returns {AsyncGenerator<GenerationStep>}
+ * @returns {AsyncGenerator<GenerationStep, void, undefined>}
  */
 export async function* evolveGenerations(evolveOptions) {
   refuseUnknown(evolveOptions, EVOLVE_OPTIONS);

@@ -9,7 +9,10 @@ import { drawPerturbations } from '../simulation/perturbation.js';
 /** A natural gait: the goal reached with the head up ≥ 90% of the steps and the torso never past 45°. */
 export const WALK = Object.freeze({ upright: 0.9, maxTilt: 45 });
 
-/** Whether a result's gait is a natural walk to the goal. */
+/**
+ * Whether a result's gait is a natural walk to the goal.
+ * @type {(r: { goalReached: boolean, gait?: { upright: number, maxTilt: number } | null }) => boolean}
+ */
 export const walks = (r) => Boolean(r.goalReached && r.gait && r.gait.upright >= WALK.upright && r.gait.maxTilt <= WALK.maxTilt);
 
 /**

@@ -26,7 +26,11 @@ export function sameEngine(a, b) {
   return a.name === b.name && a.version === b.version && (a.build || null) === (b.build || null);
 }
 
-/** `box2d-wasm 7.0.0 (Box2D.wasm)`, for messages. */
+/**
+ * `box2d-wasm 7.0.0 (Box2D.wasm)`, for messages.
+ * @param {{ name: string, version: string, build?: string }} e
+ * @returns {string}
+ */
 export function describeEngine(e) {
   return `${e.name} ${e.version}${e.build ? ` (${e.build})` : ''}`;
 }

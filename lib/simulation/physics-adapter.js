@@ -131,15 +131,16 @@ const WORLD_METHODS = ['addGround', 'addTerrain', 'addBox', 'addCircle', 'addRev
 /**
  * Checks that an object has the adapter module's shape, so that a broken
  * third-party adapter fails at load with a message instead of mid-run.
- * @param {any} mod
+ * @param {unknown} mod  whatever the module exported: this is the check
  * @param {string} where  how to name it in the error
  * @returns {AdapterModule}
  */
 export function checkAdapterModule(mod, where) {
-  if (!mod || typeof mod.createEngine !== 'function' || typeof mod.name !== 'string') {
+  const m = /** @type {Partial<AdapterModule> | null | undefined} */ (mod);
+  if (!m || typeof m.createEngine !== 'function' || typeof m.name !== 'string') {
     throw new TypeError(`${where}: a physics adapter must export "name" (string) and "createEngine" (function)`);
   }
-  return mod;
+  return /** @type {AdapterModule} */ (m);
 }
 
 /**

@@ -69,6 +69,7 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
   /** @type {EngineError | null} */
   let broken = null;
   let reportBroken;
+  /** @type {Promise<never>} it only ever rejects */
   const whenBroken = new Promise((_, reject) => { reportBroken = reject; });
   whenBroken.catch(() => {});
   const breakWith = (e) => {

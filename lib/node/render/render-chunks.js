@@ -27,9 +27,11 @@ const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30, holdEnd: 1 });
 
 /** File name of PNG frame i (0-based): frame-00001.png, sortable. */
+/** @type {(i: number) => string} */
 export const pngFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.png`;
 
 /** File name of SVG frame i (0-based): frame-00001.svg. */
+/** @type {(i: number) => string} */
 export const svgFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.svg`;
 
 /**
@@ -192,6 +194,7 @@ export function gifPalette(style) {
   const keys = ['background', 'ground', 'groundLine', 'marks', 'startLine', 'goal', 'bone', 'boneOutline', 'joint', 'jointOutline', 'head', 'headContact', 'headOutline', 'text'];
   const colours = keys.map((k) => parse(style[k])).filter(Boolean);
   const bg = [parse(style.background) ?? [255, 255, 255], parse(style.ground) ?? [200, 200, 200]];
+  /** @type {number[][]} [r, g, b] each */
   const palette = [];
   const seen = new Set();
   const add = (c) => { const k = c.join(','); if (!seen.has(k) && palette.length < 256) { seen.add(k); palette.push(c); } };

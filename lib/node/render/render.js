@@ -57,7 +57,7 @@ function checkOptions(o) {
  * Draws every frame of a replay, in order, on one reused canvas.
  * @param {Replay} replay
  * @param {DrawOptions} [options]
- * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('./canvas.js').Canvas, ctx: any }>}  `ctx`: the canvas's CanvasRenderingContext2D
+ * @returns {AsyncGenerator<{ index: number, frameCount: number, canvas: import('./canvas.js').Canvas, ctx: CanvasRenderingContext2D }, void, undefined>}  `ctx`: the canvas's 2D context
  */
 export async function* renderFrames(replay, options = {}) {
   checkOptions({ ...RENDER_DEFAULTS, ...options });

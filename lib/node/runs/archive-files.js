@@ -239,7 +239,7 @@ export async function renderGallery(doc, engine, file, { count = 4, panelWidth =
       if (p.done) continue;
       const r = await p.frames.next();
       if (r.done) p.done = true;
-      else { p.canvas = r.value.canvas; any = true; }
+      else if (r.value) { p.canvas = r.value.canvas; any = true; }
     }
     if (!any) break;
     ctx.fillStyle = style.background;

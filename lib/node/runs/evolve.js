@@ -46,7 +46,7 @@ import { symmetricEigen } from '../engines/eigen.js';
 
 /**
  * @param {NodeEvolveOptions} evolveOptions
- * @returns {AsyncGenerator<import('../../run/evolve.js').GenerationStep>}
+ * @returns {AsyncGenerator<import('../../run/evolve.js').GenerationStep, void, undefined>}
  */
 export async function* evolveGenerations(evolveOptions) {
   refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);

@@ -47,7 +47,10 @@ export const CHECKPOINT_FORMAT_VERSION = 3;
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
 const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia']);
 
-/** Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js). */
+/**
+ * Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js).
+ * @type {(model: { name: string }, seed: number) => string}
+ */
 export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-seed${seed}`);
 
 /**

@@ -367,6 +367,7 @@ export function createCmaes(options) {
       pending = null;
       pendingChromosomes = null;
       const generation = s.generation;
+      /** @type {import('../ga/genetic-algorithm.js').Individual[]} */
       const evaluated = chromosomes.map((chromosome, k) => ({ chromosome, score: scores[k], generation, details: details?.[k] }));
       // Best first; among equals the earlier sample, so ties break the same way every run.
       const order = evaluated.map((_, k) => k).sort((a, b) => scores[b] - scores[a] || a - b);

@@ -20,6 +20,7 @@ export const TOURNAMENT_SIZE = 3;
  * in which they stand, which is stable, so results are deterministic.
  * @param {ArrayLike<number>} scores
  * @param {number} [pressure]  s in [1, 2]
+ * @returns {number[]}
  */
 export function rankWeights(scores, pressure = RANK_PRESSURE) {
   const n = scores.length;
@@ -48,6 +49,7 @@ export function rankSelect(scores, count, random) {
  * @param {number} count
  * @param {import('../../support/random.js').Random} random
  * @param {number} [size]
+ * @returns {number[]}  the picked indices
  */
 export function tournamentSelect(scores, count, random, size = TOURNAMENT_SIZE) {
   const n = scores.length;

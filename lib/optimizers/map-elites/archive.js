@@ -57,7 +57,11 @@ export function createGridArchive(spec, { state } = {}) {
     return index;
   }
 
-  /** The grid coordinates of a cell. */
+  /**
+   * The grid coordinates of a cell.
+   * @param {number} index
+   * @returns {number[]}
+   */
   function binsOf(index) {
     const out = new Array(dims);
     for (let k = dims - 1; k >= 0; k--) { out[k] = index % bins[k]; index = Math.floor(index / bins[k]); }

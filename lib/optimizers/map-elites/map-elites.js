@@ -116,7 +116,9 @@ export function createMapElites(options) {
   }
   const archive = createGridArchive(settings.descriptor, { state: state?.archive });
   const scheduler = createScheduler({ archive, emitters: [createIsoLineEmitter({ dimension: n, isoSigma: settings.isoSigma, lineSigma: settings.lineSigma })] });
+  /** @type {number} */
   let generation = state?.generation ?? 0;
+  /** @type {number} */
   let evaluations = state?.evaluations ?? 0;
   /** @type {import('../ga/genetic-algorithm.js').Individual[]} */
   let best = state ? structuredClone(state.best) : [];
