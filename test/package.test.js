@@ -114,7 +114,9 @@ describe('the published package, installed into an empty project', () => {
     expect(declarations.stdout).toBe('');
     const bad = spawnSync(process.execPath, [tsc, ...options, 'bad.ts'], { cwd: project, encoding: 'utf8' });
     expect(bad.status).not.toBe(0);
-    expect(bad.stdout).toMatch(/bad\.ts\(3,\d+\): error TS2322: Type 'string' is not assignable to type 'number'/);
+    // evolve() has two overloads (an elite or not: see RunSummary), so the error is that neither matches, and why
+    expect(bad.stdout).toMatch(/^bad\.ts\(3,\d+\): error TS2769: No overload matches this call\./m);
+    expect(bad.stdout).toMatch(/^ +Type 'string' is not assignable to type 'number'\.$/m);
   });
 
   it('serves the studio page, its scripts and its API', async () => {
