@@ -2,17 +2,131 @@
 // adapters/ and bin/ (tsconfig.json) must find nothing. The declarations
 // users get are built from the same comments (npm run build:types, run by
 // npm pack); test/package.test.js compiles a --strict consumer against them.
-import { describe, it, expect } from 'vitest';
+import { describe, it, expect, afterAll } from 'vitest';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
+import { copyFileSync, mkdirSync, mkdtempSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { createRequire } from 'node:module';
+import { readRunnableBlocks } from './support/runnable-docs.js';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
+const TSC = join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc');
+const tsc = (args, cwd = ROOT) => spawnSync(process.execPath, [TSC, ...args], { cwd, encoding: 'utf8' });
+
+const dirs = [];
+afterAll(() => { for (const d of dirs) rmSync(d, { recursive: true, force: true }); });
+
+/**
+ * A consumer's project where `skelevo` is this checkout as npm would install
+ * it: its package.json (whose exports name the declarations) and freshly
+ * built declarations, with the checkout's dependencies one folder up, where
+ * Node and tsc look for them.
+ */
+let project;
+function consumerProject() {
+  if (project) return project;
+  const dir = mkdtempSync(join(tmpdir(), 'skelevo-types-'));
+  dirs.push(dir);
+  symlinkSync(join(ROOT, 'node_modules'), join(dir, 'node_modules'), 'dir');
+  const pkg = join(dir, 'project', 'node_modules', 'skelevo');
+  mkdirSync(pkg, { recursive: true });
+  copyFileSync(join(ROOT, 'package.json'), join(pkg, 'package.json'));
+  for (const d of ['lib', 'adapters']) symlinkSync(join(ROOT, d), join(pkg, d), 'dir');
+  const built = tsc(['-p', join(ROOT, 'tsconfig.types.json'), '--outDir', join(pkg, 'types')]);
+  expect(built.stdout + built.stderr).toBe('');
+  writeFileSync(join(dir, 'project', 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
+  project = join(dir, 'project');
+  return project;
+}
+
+// as a strict user compiles: test/package.test.js's options, on the installed tarball
+const STRICT = ['--strict', '--noEmit', '--target', 'es2022', '--module', 'nodenext', '--moduleResolution', 'nodenext',
+  '--types', 'node', '--typeRoots', join(ROOT, 'node_modules', '@types')];
 
 describe('types', () => {
   it('type-checks the JavaScript with tsc --checkJs, with no errors', () => {
     const r = spawnSync(process.execPath, [join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', join(ROOT, 'tsconfig.json')], { cwd: ROOT, encoding: 'utf8' });
     expect(r.stdout + r.stderr).toBe('');
     expect(r.status).toBe(0);
+  });
+
+  it("compiles the README's library example under --strict: a typed onGeneration step, an elite without a non-null assertion", () => {
+    const project = consumerProject();
+    const example = readRunnableBlocks(new URL('../', import.meta.url), 'README.md').find((b) => b.lang === 'js' && /from 'skelevo'/.test(b.body.join('\n')));
+    writeFileSync(join(project, 'example.ts'), `${example.body.join('\n')}\nexport {};\n`);
+    const r = tsc([...STRICT, 'example.ts'], project);
+    expect(r.stdout + r.stderr).toBe('');
+    expect(r.status).toBe(0);
+  });
+
+  it('makes a strict consumer narrow the elite of a run that a signal could stop before its first generation', () => {
+    const project = consumerProject();
+    writeFileSync(join(project, 'signal.ts'), `
+      import { loadPreset, evolve } from 'skelevo';
+      const run = await evolve({ model: loadPreset('mudfish'), signal: new AbortController().signal, config: { generations: 2 } });
+      console.log(run.elite.fitness.total);
+      export {};
+    `);
+    const r = tsc([...STRICT, 'signal.ts'], project);
+    expect(r.stdout).toMatch(/signal\.ts\(4,19\): error TS18047: 'run\.elite' is possibly 'null'/);
+  });
+
+  // A consumer meets `any` only where it says why. Each export of the public
+  // entries whose declared type still holds one is listed here with its
+  // reason; a new one fails until it is typed or explained.
+  const EXPLAINED = {
+    startQueueWorker: "BullMQ's Worker<any, any>: job data is checked at run time (run-settings.js), not typed",
+    startStudio: "the studio server's run registry (lib/node/studio/, typed separately): JSON over HTTP, checked per request",
+    readCheckpoint: 'a checkpoint document as read: checked by schemas/checkpoint.schema.json and its integrity hash, not by a type',
+    archiveDocument: "an archive.json's cells hold whole elite documents (drawnSkeleton as read)",
+    readArchiveFile: 'an archive.json as read: checkArchiveShape checks its shape, and each cell is parsed when it is replayed',
+    renderArchiveHeatmap: 'takes an archive.json as readArchiveFile gives it',
+    renderGallery: 'takes an archive.json as readArchiveFile gives it, and gives back the cells it drew',
+    FitnessProfile: "a profile's settings and failed terms are its own, checked by its rules (lib/fitness/)",
+    OPTIMIZERS: "the GA's settingsKey is null (its settings are the config's top level), the others' a key of the config",
+    createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/optimizers/map-elites/descriptors.js)",
+    controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
+    drawnBodyValues: 'a drawn skeleton document and a body spec, as lib/creature/body.js builds them',
+    TERMS: "each term's running state is its own (init() makes it), read back only by that term",
+    resolveProfile: 'gives a FitnessProfile (see there)',
+    resolveScoring: 'gives a FitnessProfile (see there)',
+    composeProfile: 'gives a FitnessProfile (see there)',
+    spineAnimation: "Spine's JSON: bone and slot names as the animation document has them",
+    buildTerrain: "each terrain kind's parameters are its own, checked by its generator",
+    simulationOptions: 'the options an evaluation reads, as plain data that crosses to workers and Redis',
+    createEliteDocument: 'drawnSkeleton is the skeleton document as drawn, checked by validateSkeleton when read',
+  };
+  const publicAnys = () => {
+    const ts = createRequire(import.meta.url)('typescript');
+    const types = join(consumerProject(), 'node_modules', 'skelevo', 'types');
+    const entries = ['lib/index.d.ts', 'lib/core.d.ts'].map((e) => join(types, e));
+    const program = ts.createProgram(entries, { module: ts.ModuleKind.NodeNext, moduleResolution: ts.ModuleResolutionKind.NodeNext, target: ts.ScriptTarget.ES2022, types: ['node'], typeRoots: [join(ROOT, 'node_modules', '@types')] });
+    const checker = program.getTypeChecker();
+    const flags = ts.TypeFormatFlags.NoTruncation | ts.TypeFormatFlags.InTypeAlias;
+    const found = new Set();
+    for (const entry of entries) {
+      for (const exported of checker.getExportsOfModule(checker.getSymbolAtLocation(program.getSourceFile(entry)))) {
+        const s = exported.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(exported) : exported;
+        const decl = s.declarations?.[0];
+        if (!decl) continue;
+        const type = s.flags & ts.SymbolFlags.TypeAlias ? checker.getDeclaredTypeOfSymbol(s) : checker.getTypeOfSymbolAtLocation(s, decl);
+        const texts = [checker.typeToString(type, undefined, flags)];
+        for (const sig of type.getCallSignatures()) {
+          for (const p of sig.getParameters()) texts.push(checker.typeToString(checker.getTypeOfSymbolAtLocation(p, decl), undefined, flags));
+          texts.push(checker.typeToString(sig.getReturnType(), undefined, flags));
+        }
+        if (texts.some((x) => /\bany\b/.test(x))) found.add(exported.name);
+      }
+    }
+    return found;
+  };
+
+  it("has no any in the public entries' types without a reason", () => {
+    const found = publicAnys();
+    expect([...found].filter((name) => !(name in EXPLAINED))).toEqual([]);
+    // and every reason still has its any: a typed export leaves the list
+    expect(Object.keys(EXPLAINED).filter((name) => !found.has(name))).toEqual([]);
   });
 });

@@ -17,7 +17,10 @@ import { refuseUnknown } from '../../support/options.js';
 import { slug } from './slug.js';
 import { SkelevoError, ConfigError } from '../../support/errors.js';
 
-/** Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js). */
+/**
+ * Where a new run of `model` with `seed` goes unless told otherwise: its name made safe as a path (slug.js).
+ * @type {(model: { name: string }, seed: number) => string}
+ */
 export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-seed${seed}`);
 
 /** The options a resumed run may change: the rest would change its result. */
@@ -34,7 +37,7 @@ export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrai
  * @property {{ kind?: string, seed?: number }} [terrain]  the ground, over the creature's own
  * @property {Partial<import('../../run/config.js').RunConfig>} [config]  a new run's settings; on resume only
  *   `generations` and `evaluations` (to run longer)
- * @property {string | object} [engine]  name, module path, adapter module or loaded engine (default
+ * @property {import('../../simulation/physics-adapter.js').EngineSpec} [engine]  name, module path, adapter module or loaded engine (default
  *   box2d-wasm; on resume, the run's own, by name, or the module given here)
  * @property {string} [outDir]  default runs/<creature>-seed<seed>; with resume, the run's directory
  * @property {boolean} [resume]  continue the run in outDir from its checkpoint

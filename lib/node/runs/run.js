@@ -74,7 +74,7 @@ function cutBack(file, chain) {
  * @property {import('./prepare.js').PreparedRun} [run]  the run, as prepareRun() made it; or, for runEvolution
  *   to prepare it, the parts of a run request (model, engine, config, outDir, resume, force; see prepareRun)
  * @property {import('../../creature/skeleton.js').SkeletonModel} [model]  required for a new run; a resumed run keeps its own
- * @property {string | object} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
+ * @property {import('../../simulation/physics-adapter.js').EngineSpec} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
  *   resume, the run's own)
  * @property {Partial<import('../../run/config.js').RunConfig>} [config]  a new run's settings; on resume only
  *   `generations` and `evaluations` may be given (to run longer)
@@ -95,7 +95,7 @@ function cutBack(file, chain) {
  *   config: import('../../run/config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null, threads: number | null }) => void} [onStart]
  *   called once everything is checked, before generation 0 (or the first resumed one); `threads`:
  *   the worker threads evaluating here (1: inline; null: a queue or a given evaluator)
- * @property {(g: { report: import('../../run/evolve.js').GenerationReport, elite: import('../../run/evolve.js').Elite, improved: boolean, evaluations: number }) => unknown} [onGeneration]
+ * @property {import('../../run/evolve.js').OnGeneration} [onGeneration]  after each generation's files are written; its promise is
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
  * @property {number | 'auto'} [workers]  see evolve()
