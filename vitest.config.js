@@ -13,6 +13,7 @@ import { defineConfig } from 'vitest/config';
 // itLong (test/support/requirements.js), which npm test skips.
 const BROWSER = [
   'test/core-browser.test.js',
+  'test/adapters/box2d-wasm-browser.test.js',
   'test/render/spritesheet-browser.test.js',
   'test/studio/{archive-page,browser,core-in-page,editor-page,layout,no-canvas,open-run,replay-page,runs-page,server-down}.test.js',
 ];

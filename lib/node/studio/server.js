@@ -30,7 +30,24 @@ const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
 const STATIC = {
   '/': join(ROOT, 'studio', 'index.html'),
 };
-const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm', '.json': 'application/json; charset=utf-8',
+};
+// The page simulates with the engine the server evaluates on (the live
+// population view): box2d-wasm's ES glue, its non-SIMD WASM (the build Node
+// loads, so that both score the same bits) and its version, under fixed URLs.
+// These three files and the adapter's browser modules, nothing else of
+// node_modules or adapters/.
+const BOX2D = dirname(require.resolve('box2d-wasm/package.json'));
+const VENDOR = {
+  '/vendor/box2d-wasm/Box2D.js': join(BOX2D, 'dist', 'es', 'Box2D.js'),
+  '/vendor/box2d-wasm/Box2D.wasm': join(BOX2D, 'dist', 'es', 'Box2D.wasm'),
+  '/vendor/box2d-wasm/package.json': join(BOX2D, 'package.json'),
+  '/adapters/box2d-wasm-browser.js': join(ROOT, 'adapters', 'box2d-wasm-browser.js'),
+  '/adapters/shared/box2d-engine.js': join(ROOT, 'adapters', 'shared', 'box2d-engine.js'),
+  '/adapters/shared/checks.js': join(ROOT, 'adapters', 'shared', 'checks.js'),
+};
 const MAX_BODY = STUDIO_LIMITS.documentBytes;
 const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at most)`;
 
@@ -40,6 +57,7 @@ export const STUDIO_TIMEOUTS = Object.freeze({ requestTimeout: STUDIO_LIMITS.req
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
   if (STATIC[pathname]) return STATIC[pathname];
+  if (Object.hasOwn(VENDOR, pathname)) return VENDOR[pathname];
   // The page imports skelevo's core to validate edits itself: lib/core.js and
   // every module it reaches, which is lib/ less lib/node/ and lib/index.js
   // (test/architecture.test.js keeps it so). The Node side is never served.
