@@ -21,6 +21,7 @@ import { simulationOptions } from '../../run/config.js';
 import { HttpError } from './http-error.js';
 import { goalLevel } from './goal-level.js';
 import { readArchiveFile } from '../runs/archive-files.js';
+import { createPopulationFeed } from './population-feed.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk, skeletonOnDisk, terrainOf } from './run-directory.js';
 
 export const KEEP_FINISHED_RUNS = 20;
@@ -117,7 +118,17 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       for (const res of clients) send(res, e);
     };
     // Off the server's thread, always: inline evaluations would hold every request.
-    const evaluator = createPoolEvaluator({ model, simulation: simulationOptions(config), pool: sharedPool() });
+    const pooled = createPoolEvaluator({ model, simulation: simulationOptions(config), pool: sharedPool() });
+    // The population view's feed sees what each generation evaluated: the
+    // evaluator is the one place that has the chromosomes with their results.
+    const population = createPopulationFeed();
+    let evaluated = null;
+    const evaluator = Object.create(pooled);
+    evaluator.evaluate = async (chromosomes, options) => {
+      const results = await pooled.evaluate(chromosomes, options);
+      evaluated = { chromosomes, results };
+      return results;
+    };
     const done = runEvolution({
       ...(resume ? { resume: true, engine } : { model, engine, config }),
       outDir, signal: controller.signal, evaluator,
@@ -133,6 +144,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       },
       onGeneration: async (step) => {
         emit('generation', step.report);
+        if (evaluated) population.add({ generation: step.report.generation, ...evaluated, elite: step.elite });
+        evaluated = null;
         if (step.improved) {
           const doc = createEliteDocument({ model, elite: step.elite, config, engine });
           elites.set(step.elite.generation, doc);
@@ -148,7 +161,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       error = String(e);
       emit('failed', { error });
     }).finally(async () => {
-      await evaluator.close();
+      population.end(state);
+      await pooled.close();
       retire(run);
       releasePool();
     });
@@ -169,6 +183,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       elite: (generation) => elites.get(generation),
       skeleton: model.document,
       elites,
+      population,
       subscribe(req, res) {
         res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
         // A reconnecting EventSource sends the last id it saw; anything but
@@ -249,6 +264,18 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store' });
       for (const e of events) send(res, e);
       return res.end();
+    },
+    /**
+     * The live population view's feed of run `id` (population-feed.js): a
+     * run in memory only, since no run directory keeps its generations' genomes.
+     */
+    population(id, req, res) {
+      const run = runs.get(id);
+      if (!run) {
+        dirOf(id); // a 404 of its own for a run that does not exist at all
+        throw new HttpError(404, `run "${id}" is not in this studio's memory: only a run it is running (or has just run) has a population to show`);
+      }
+      return run.population.subscribe(req, res);
     },
     /** The skeleton document run `id` evolves, for a page that opens it; a 404 if no file has it. */
     skeleton(id) {

@@ -210,6 +210,7 @@ export async function startStudio(options = {}) {
       if (req.method === 'GET' && action === 'skeleton' && n === undefined) return sendJson(res, 200, runs.skeleton(id));
       if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
       if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
+      if (req.method === 'GET' && action === 'population' && n === undefined) return runs.population(id, req, res);
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents: a page wants the map, then one cell at a time
