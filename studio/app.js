@@ -10,6 +10,7 @@ import { createFitnessChart } from '/studio/fitness-chart.js';
 import { createReplay } from '/studio/replay.js';
 import { createRuns } from '/studio/runs.js';
 import { createArchiveView } from '/studio/archive-view.js';
+import { createPopulationView } from '/studio/population-view.js';
 
 // state shared with the browser tests
 const studio = window.studio = { doc: null, valid: false, generations: [], replay: null, framesDrawn: 0, run: null, archive: null };
@@ -27,7 +28,8 @@ const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getE
 chart.reset(null);
 const replay = createReplay();
 const archive = createArchiveView(replay);
-runs = createRuns({ editor, chart, replay, archive });
+const population = createPopulationView();
+runs = createRuns({ editor, chart, replay, archive, population });
 
 // Nothing is lost by leaving: the drawing is kept and runs go on without the
 // page. Leaving asks first only when something would be: a drawing the

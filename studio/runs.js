@@ -44,9 +44,9 @@ const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state}: 
 
 /**
  * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('/studio/fitness-chart.js').createFitnessChart>,
- *   replay: ReturnType<typeof import('/studio/replay.js').createReplay> }} o
+ *   replay: ReturnType<typeof import('/studio/replay.js').createReplay>, population: ReturnType<typeof import('/studio/population-view.js').createPopulationView> }} o
  */
-export function createRuns({ editor, chart, replay, archive }) {
+export function createRuns({ editor, chart, replay, archive, population }) {
   /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
   let shown = null;
   let starting = false;
@@ -107,6 +107,7 @@ export function createRuns({ editor, chart, replay, archive }) {
     window.studio.run = null;
     chart.reset(null);
     replay.setRun(null);
+    population.setRun(null);
     archive.hide();
     refresh();
   }
@@ -140,6 +141,7 @@ export function createRuns({ editor, chart, replay, archive }) {
     window.studio.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
     replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task });
+    population.setRun(s);
     // only MAP-Elites runs have an archive: asking of any other run is a 404 in the console
     const hasArchive = s.config?.optimizer === 'map-elites';
     if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id, s.config?.task);

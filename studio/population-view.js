@@ -1,0 +1,299 @@
+// The population panel: the latest generation of the run on screen, every
+// creature moving at once on one ground, simulated in this page from the
+// genomes the server streams (population-stream.js, population-sim.js) and
+// drawn overlaid (population-draw.js). Evolution never waits for it: while
+// one generation plays, the newest one received is simulated, and it is
+// shown when the playing one ends (at "max", as soon as it is ready);
+// generations that came in meanwhile are skipped, and the panel says so.
+import { DEFAULT_STYLE } from '/lib/render/style.js';
+import { planFrames } from '/lib/render/view.js';
+import { heightAt } from '/lib/terrain/geometry.js';
+import { api, runPath } from '/studio/api.js';
+import { autoSize } from '/studio/canvas-size.js';
+import { createPopulationStream } from '/studio/population-stream.js';
+import { createGenerationSimulation } from '/studio/population-sim.js';
+import { drawPopulation } from '/studio/population-draw.js';
+
+const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
+/** ms of each animation frame spent simulating the next generation: the rest draws, and answers the user */
+const BUDGET_MS = 8;
+/** s the end of a generation is held before the next one (or the same again) */
+const HOLD_END = 0.6;
+const SPEEDS = ['1', '2', '4', '16', 'max'];
+const $ = (id) => document.getElementById(id);
+const metres = (v) => `${v.toFixed(2)} m`;
+
+export function createPopulationView() {
+  const canvas = /** @type {HTMLCanvasElement} */ ($('population-view'));
+  const watch = /** @type {HTMLInputElement} */ ($('population-watch'));
+  const speedBox = /** @type {HTMLSelectElement} */ ($('population-speed'));
+  const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
+  const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
+  const exposed = window.studio.population = {
+    generation: null, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
+    fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
+  };
+
+  /** the run on screen: its id, config and skeleton (fetched once) */
+  let run = null;
+  let token = 0;
+  /** the newest population event not yet begun */
+  let latest = null;
+  /** the generation being simulated, or 'loading' while the engine loads */
+  let simulating = null;
+  /** a generation simulated, waiting for the one playing to end */
+  let ready = null;
+  let skipNow = false;
+  /** the generation playing: its simulation, frame plan, clock and camera */
+  let shown = null;
+  let paused = false;
+  let inView = false;
+  let problem = '';
+  let feed = 'closed';
+
+  const planOf = (sim) => planFrames(sim.creatures[0].trajectory, { width: size.width, height: size.height, fps: 30, style: STYLE });
+
+  // ---------- what arrives ----------
+  const stream = createPopulationStream((g) => {
+    exposed.runGeneration = g.generation;
+    if (latest) exposed.skipped += 1; // never begun: a newer one came first
+    latest = g;
+    begin();
+    status();
+  }, (state) => { feed = state; status(); });
+
+  async function begin() {
+    if (simulating || !latest || !run?.skeleton) return;
+    const g = latest;
+    latest = null;
+    const mine = token;
+    simulating = 'loading';
+    try {
+      const sim = await createGenerationSimulation(run, g);
+      if (mine !== token) return;
+      simulating = sim;
+    } catch (e) {
+      if (mine !== token) return;
+      simulating = null;
+      problem = `could not simulate in this page: ${e.message}`;
+      status();
+    }
+  }
+
+  function show(sim) {
+    const individuals = sim.creatures.filter((c) => c.kind === 'individual');
+    shown = {
+      sim, individuals, best: sim.creatures.find((c) => c.kind === 'elite'), plan: planOf(sim), clock: 0,
+      duration: Math.max(...sim.creatures.map((c) => c.duration)), camera: null,
+    };
+    exposed.generation = sim.generation;
+    exposed.creatures = individuals.length;
+    exposed.exact = sim.creatures.filter((c) => c.exact).length;
+    exposed.scored = sim.creatures.length;
+    exposed.simulateMs = sim.spent;
+    status();
+  }
+
+  // ---------- what the panel says ----------
+  function status() {
+    let text;
+    if (!run) text = 'no run shown: start one, or open a live run from the list';
+    else if (problem) text = problem;
+    else if (feed === 'unavailable' && !shown) text = `run ${run.id} is not in this studio's memory, so its generations' genomes were not kept: the view shows a run this studio is running or has just run`;
+    else if (!watch.checked && !shown) text = 'not watching: tick "watch live" to see each generation';
+    else if (!shown) text = simulating || latest ? `simulating generation ${simulating?.generation ?? latest?.generation} in this page…` : `waiting for the first generation of run ${run.id}`;
+    else {
+      const s = shown.sim;
+      const behind = exposed.runGeneration !== null && exposed.runGeneration > s.generation ? ` · the run is at generation ${exposed.runGeneration}: the view shows the latest it has simulated` : '';
+      const failed = s.failed ? ` (${s.failed} failed on the server, not drawn)` : '';
+      const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on the server` : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
+      text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${behind}`;
+    }
+    if ($('population-status').textContent !== text) $('population-status').textContent = text;
+  }
+
+  let lastRate = 0;
+  const gaps = [];
+  function rate(now) {
+    if (now - lastRate < 500) return;
+    lastRate = now;
+    const mean = gaps.length ? gaps.reduce((a, b) => a + b, 0) / gaps.length : 0;
+    exposed.msPerFrame = mean;
+    exposed.fps = mean ? 1000 / mean : 0;
+    exposed.worstFrameMs = gaps.length ? Math.max(...gaps) : 0;
+    const sim = typeof simulating === 'object' && simulating ? ` · simulating generation ${simulating.generation}: ${simulating.done} of ${simulating.total}` : '';
+    $('population-rate').textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
+  }
+
+  let lastLabel = 0;
+  function describe(now, leaderDistance) {
+    if (now - lastLabel < 500) return;
+    lastLabel = now;
+    let text = 'population view: nothing shown yet';
+    if (shown) {
+      const b = shown.best;
+      const bestAt = b ? `, best so far (generation ${b.generation}) ${metres(distanceOf(b, frameOf(b)))}` : '';
+      text = `population of generation ${shown.sim.generation}: ${shown.individuals.length} creatures, leader ${metres(leaderDistance)} from the start${bestAt}${paused ? ', paused' : ''}`;
+    }
+    if (canvas.getAttribute('aria-label') !== text) canvas.setAttribute('aria-label', text);
+    exposed.label = text;
+  }
+
+  // ---------- playing ----------
+  const frameOf = (c) => {
+    const t = c.trajectory;
+    return Math.min(t.frameCount - 1, Math.floor(shown.clock / (t.timeStep * t.every)));
+  };
+  const headOf = (c, f) => c.trajectory.poses[(f * c.trajectory.bodies.length + c.trajectory.bodies.length - 1) * 3];
+  const distanceOf = (c, f) => headOf(c, f) - c.trajectory.startX;
+  const speedValue = () => speedBox.value;
+
+  function drawPlaceholder(text) {
+    const { ctx, width: W, height: H } = size;
+    ctx.fillStyle = STYLE.background;
+    ctx.fillRect(0, 0, W, H);
+    ctx.fillStyle = '#44505e';
+    ctx.font = `14px ${STYLE.font}`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(text.length > 90 ? `${text.slice(0, 87)}…` : text, W / 2, H / 2, W - 20);
+  }
+
+  function draw(now, dt) {
+    if (!shown) {
+      drawPlaceholder($('population-status').textContent);
+      describe(now, 0);
+      return;
+    }
+    const frames = shown.individuals.map((c) => frameOf(c));
+    let lead = 0;
+    for (let i = 1; i < frames.length; i++) if (headOf(shown.individuals[i], frames[i]) > headOf(shown.individuals[lead], frames[lead])) lead = i;
+    const leader = shown.individuals[lead] ?? shown.best;
+    const leaderFrame = frames[lead] ?? frameOf(shown.best);
+    // the camera follows the leader's middle, catching up over the style's lag (in simulated time)
+    const t = leader.trajectory;
+    const n = t.bodies.length;
+    let sum = 0;
+    for (let b = 0; b < n; b++) sum += t.poses[(leaderFrame * n + b) * 3];
+    const target = sum / n;
+    const targetY = t.terrain ? heightAt(t.terrain.ground, target) : 0;
+    const k = shown.camera ? 1 - Math.exp(-dt / STYLE.cameraLag) : 1;
+    shown.camera = shown.camera ? { x: shown.camera.x + (target - shown.camera.x) * k, y: shown.camera.y + (targetY - shown.camera.y) * k } : { x: target, y: targetY };
+    const dist = distanceOf(leader, leaderFrame);
+    const best = shown.best ? { trajectory: shown.best.trajectory, frame: frameOf(shown.best), label: `best so far · generation ${shown.best.generation}` } : null;
+    const speed = speedValue() === 'max' ? 'max' : `${speedValue()}×`;
+    drawPopulation(size.ctx, {
+      ghosts: shown.individuals.flatMap((c, i) => (i === lead ? [] : [{ trajectory: c.trajectory, frame: frames[i] }])),
+      leader: { trajectory: t, frame: leaderFrame, label: `leader · ${metres(dist)}` }, best,
+      cameraX: shown.camera.x, cameraY: shown.camera.y, scale: shown.plan.scale, groundY: shown.plan.groundY, width: size.width, height: size.height,
+      overlay: [`generation ${shown.sim.generation} · ${shown.individuals.length} creatures`, `t = ${Math.min(shown.clock, shown.duration).toFixed(1)} s · ${paused ? 'paused' : speed}`],
+    }, STYLE);
+    exposed.leaderDistance = dist;
+    describe(now, dist);
+  }
+
+  let last = performance.now();
+  function tick(now) {
+    const dt = Math.min(0.25, (now - last) / 1000);
+    gaps.push(now - last);
+    if (gaps.length > 120) gaps.shift();
+    last = now;
+    if (simulating && simulating !== 'loading') {
+      try {
+        simulating.work(now + BUDGET_MS);
+      } catch (e) {
+        problem = `could not simulate generation ${simulating.generation} in this page: ${e.message}`;
+        simulating = null;
+        status();
+      }
+      if (simulating?.finished) {
+        ready = simulating;
+        simulating = null;
+        begin();
+      }
+    }
+    const max = speedValue() === 'max';
+    const step = paused ? 0 : dt * (max ? 16 : Number(speedValue()));
+    if (shown) shown.clock += step;
+    const over = shown && shown.clock > shown.duration + HOLD_END;
+    if (ready && (!shown || max || over || skipNow)) {
+      show(ready);
+      ready = null;
+      skipNow = false;
+    } else if (over) shown.clock = 0; // nothing newer yet: the same generation again
+    exposed.clock = shown?.clock ?? 0;
+    // nobody sees a canvas off screen: it is not drawn
+    if (inView) draw(now, step);
+    rate(now);
+    requestAnimationFrame(tick);
+  }
+  requestAnimationFrame(tick);
+
+  // ---------- controls ----------
+  function wanted() {
+    const on = Boolean(run) && watch.checked && inView && document.visibilityState === 'visible';
+    exposed.watching = on;
+    stream.want(on);
+    status();
+  }
+  new IntersectionObserver(([e]) => { inView = e.isIntersecting; wanted(); }).observe(canvas);
+  document.addEventListener('visibilitychange', wanted);
+  watch.onchange = wanted;
+  const setPaused = (on) => {
+    paused = on;
+    exposed.paused = on;
+    pauseButton.textContent = on ? 'play' : 'pause';
+    pauseButton.setAttribute('aria-pressed', String(on));
+    lastLabel = 0;
+  };
+  pauseButton.onclick = () => setPaused(!paused);
+  speedBox.onchange = () => { exposed.speed = speedBox.value; };
+  const skip = () => {
+    if (ready) { show(ready); ready = null; } else skipNow = true;
+  };
+  $('population-latest').onclick = skip;
+  canvas.addEventListener('keydown', (e) => {
+    const i = SPEEDS.indexOf(speedBox.value);
+    if (e.key === ' ') setPaused(!paused);
+    else if (e.key === '+' || e.key === '=') speedBox.value = SPEEDS[Math.min(SPEEDS.length - 1, i + 1)];
+    else if (e.key === '-') speedBox.value = SPEEDS[Math.max(0, i - 1)];
+    else if (e.key === 'End') skip();
+    else return;
+    exposed.speed = speedBox.value;
+    e.preventDefault();
+  });
+
+  return {
+    /** The page now shows run `s` (a run summary), or none. */
+    async setRun(s) {
+      if (run?.id === (s?.id ?? null)) {
+        if (s?.live) stream.revive(); // resumed: a new feed of the same run
+        return;
+      }
+      token += 1;
+      const mine = token;
+      run = s ? { id: s.id, config: s.config, skeleton: null } : null;
+      latest = null;
+      simulating = null;
+      ready = null;
+      shown = null;
+      problem = '';
+      feed = 'closed';
+      Object.assign(exposed, { generation: null, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0 });
+      stream.setRun(run?.id ?? null);
+      wanted();
+      if (!run) return;
+      if (!run.config) { problem = `the settings of run ${run.id} cannot be read: its population cannot be simulated`; status(); return; }
+      try {
+        const skeleton = await api(runPath(run.id, '/skeleton'));
+        if (mine !== token) return;
+        run.skeleton = skeleton;
+        begin();
+      } catch (e) {
+        if (mine !== token) return;
+        problem = `could not read the creature of run ${run.id}: ${e.message}`;
+        status();
+      }
+    },
+  };
+}
