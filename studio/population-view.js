@@ -30,7 +30,7 @@ export function createPopulationView() {
   const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   const exposed = window.studio.population = {
-    generation: null, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
+    generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
     fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
   };
 
@@ -87,6 +87,7 @@ export function createPopulationView() {
       duration: Math.max(...sim.creatures.map((c) => c.duration)), camera: null,
     };
     exposed.generation = sim.generation;
+    exposed.size = sim.size;
     exposed.creatures = individuals.length;
     exposed.exact = sim.creatures.filter((c) => c.exact).length;
     exposed.scored = sim.creatures.length;
