@@ -50,11 +50,8 @@ export function createPopulationStream(onGeneration, onState) {
       wanted = on;
       if (on) open(); else close();
     },
-    /** The same run again, going once more (resumed after a stop): its new feed is listened to. */
-    revive() {
-      over = false;
-      if (wanted) open();
-    },
+    /** Whether the run said it is over (a resumed run has a new feed to open). */
+    get over() { return over; },
     get open() { return source !== null; },
   };
 }

@@ -36,6 +36,7 @@ export function createPopulationView() {
 
   /** the run on screen: its id, config and skeleton (fetched once) */
   let run = null;
+  let runKey = null;
   let token = 0;
   /** the newest population event not yet begun */
   let latest = null;
@@ -108,7 +109,8 @@ export function createPopulationView() {
       const behind = exposed.runGeneration !== null && exposed.runGeneration > s.generation ? ` · the run is at generation ${exposed.runGeneration}: the view shows the latest it has simulated` : '';
       const failed = s.failed ? ` (${s.failed} failed on the server, not drawn)` : '';
       const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on the server` : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
-      text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${behind}`;
+      const over = feed === 'done' && !latest && !simulating && !ready ? ' · the run is over: this is its last generation' : '';
+      text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${behind}${over}`;
     }
     if ($('population-status').textContent !== text) $('population-status').textContent = text;
   }
@@ -267,10 +269,10 @@ export function createPopulationView() {
   return {
     /** The page now shows run `s` (a run summary), or none. */
     async setRun(s) {
-      if (run?.id === (s?.id ?? null)) {
-        if (s?.live) stream.revive(); // resumed: a new feed of the same run
-        return;
-      }
+      // the same run, still going: nothing new, unless it stopped since and has been resumed (a new feed)
+      const key = s ? `${s.id} ${Boolean(s.live)}` : null;
+      if (key === runKey && !(s?.live && stream.over)) return;
+      runKey = key;
       token += 1;
       const mine = token;
       run = s ? { id: s.id, config: s.config, skeleton: null } : null;
@@ -281,9 +283,12 @@ export function createPopulationView() {
       problem = '';
       feed = 'closed';
       Object.assign(exposed, { generation: null, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0 });
-      stream.setRun(run?.id ?? null);
+      // a run that is over has no feed to ask for (a run read from its directory never had one): no 404 in the console
+      stream.setRun(null);
+      stream.setRun(s?.live ? s.id : null);
       wanted();
       if (!run) return;
+      if (!s.live) { problem = `run ${run.id} is ${s.state}: the view shows a run's generations while it evolves (start one, or resume this one)`; status(); return; }
       if (!run.config) { problem = `the settings of run ${run.id} cannot be read: its population cannot be simulated`; status(); return; }
       try {
         const skeleton = await api(runPath(run.id, '/skeleton'));
