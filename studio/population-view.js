@@ -31,7 +31,7 @@ export function createPopulationView() {
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   const exposed = window.studio.population = {
     generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
-    fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
+    drawn: 0, fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
   };
 
   /** the run on screen: its id, config and skeleton (fetched once) */
@@ -201,7 +201,9 @@ export function createPopulationView() {
     gaps.push(now - last);
     if (gaps.length > 120) gaps.shift();
     last = now;
-    if (simulating && simulating !== 'loading') {
+    // off screen nothing is simulated or drawn: the feed stays open (it only keeps the latest
+    // generation), so that a layout that moves the panel does not cost the page its run
+    if (inView && simulating && simulating !== 'loading') {
       try {
         simulating.work(now + BUDGET_MS);
       } catch (e) {
@@ -216,7 +218,7 @@ export function createPopulationView() {
       }
     }
     const max = speedValue() === 'max';
-    const step = paused ? 0 : dt * (max ? 16 : Number(speedValue()));
+    const step = paused || !inView ? 0 : dt * (max ? 16 : Number(speedValue()));
     if (shown) shown.clock += step;
     const over = shown && shown.clock > shown.duration + HOLD_END;
     if (ready && (!shown || max || over || skipNow)) {
@@ -226,7 +228,7 @@ export function createPopulationView() {
     } else if (over) shown.clock = 0; // nothing newer yet: the same generation again
     exposed.clock = shown?.clock ?? 0;
     // nobody sees a canvas off screen: it is not drawn
-    if (inView) draw(now, step);
+    if (inView) { draw(now, step); exposed.drawn += 1; }
     rate(now);
     requestAnimationFrame(tick);
   }
@@ -234,7 +236,7 @@ export function createPopulationView() {
 
   // ---------- controls ----------
   function wanted() {
-    const on = Boolean(run) && watch.checked && inView && document.visibilityState === 'visible';
+    const on = Boolean(run) && watch.checked && document.visibilityState === 'visible';
     exposed.watching = on;
     stream.want(on);
     status();

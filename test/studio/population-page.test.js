@@ -3,7 +3,8 @@
 // page from the streamed genomes to the server's exact fitness, drawn over
 // one ground with the leader and the best so far, at the speed the user
 // picks (by mouse or keyboard), paused, skipped ahead; a reload mid-run
-// comes back to it; a page that does not watch is not fed; the frame rate
+// comes back to it; a page that does not watch is not fed, one that has
+// scrolled the view away neither simulates nor draws it; the frame rate
 // for a population of 100 stays usable, and the panel is axe-clean.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
@@ -113,17 +114,20 @@ describeWith(['chromium'], 'the live population view', () => {
     await page.selectOption('#population-speed', '1');
   });
 
-  it('feeds only a page that watches: unticked, or off screen, the server stops sending', async () => {
+  it('feeds only a page that watches, and off screen neither simulates nor draws', async () => {
     await page.uncheck('#population-watch');
     await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(0);
     await page.check('#population-watch');
     await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(1);
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.setViewportSize({ width: 1520, height: 500 });
-    await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(0);
+    await page.waitForTimeout(200);
+    const drawn = (await view()).drawn;
+    await page.waitForTimeout(500);
+    expect((await view()).drawn).toBe(drawn);
     await page.setViewportSize(VIEWPORTS.wide);
     await page.locator('#population-view').scrollIntoViewIfNeeded();
-    await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(1);
+    await shown((n) => window.studio.population.drawn > n, drawn, 5000);
   });
 
   it('comes back to the run’s population after a reload mid-run', async () => {
