@@ -1,7 +1,8 @@
 // The live population view's feed (lib/node/studio/population-feed.js): a
 // real run's genomes, every individual of each generation best first with
 // its fitness, that Node re-simulates to the same fitness; nothing encoded
-// while nobody watches; the bounds on one event; one-line refusals.
+// while nobody watches; the bounds on one event and on the pages fed;
+// one-line refusals.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { request } from 'node:http';
 import { mkdtempSync } from 'node:fs';
@@ -101,7 +102,34 @@ describe('the population feed', () => {
     expect(JSON.parse(wide).shown).toBeLessThan(100);
   });
 
-  it('answers a run it does not know, or one only on disk, with a one-line 404', async () => {
+  it('feeds 8 pages a run at once, and refuses a ninth with a one-line 503 until one goes', async () => {
+    const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { generations: 100_000, seed: 1, populationSize: 4 } } })).json();
+    const open = [];
+    const connect = () => new Promise((resolve, reject) => {
+      const req = request({ host: '127.0.0.1', port: studio.port, path: `/api/runs/${encodeURIComponent(id)}/population` }, (res) => {
+        if (res.statusCode === 200) { open.push(req); res.once('data', () => resolve(200)); return; }
+        let text = '';
+        res.on('data', (c) => { text += c; });
+        res.on('end', () => resolve({ status: res.statusCode, error: JSON.parse(text).error }));
+      });
+      req.on('error', reject);
+      req.end();
+    });
+    try {
+      for (let k = 0; k < POPULATION_FEED.watchers; k++) expect(await connect()).toBe(200);
+      expect(studio.runs.get(id).population.watching).toBe(POPULATION_FEED.watchers);
+      expect(await connect()).toEqual({ status: 503, error: '8 pages are watching this run\'s population, as many as the studio feeds at once: close one' });
+      open.shift().destroy();
+      await expect.poll(() => studio.runs.get(id).population.watching).toBe(POPULATION_FEED.watchers - 1);
+      expect(await connect()).toBe(200);
+    } finally {
+      for (const req of open) req.destroy();
+      studio.runs.stop(id);
+      await studio.runs.get(id).done;
+    }
+  });
+
+  it('answers a run it does not know with a one-line 404', async () => {
     const r = await call(studio.port, '/api/runs/nobody/population');
     expect(r.status).toBe(404);
     expect(r.json().error).toMatch(/^no run "nobody"/);
