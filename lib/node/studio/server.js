@@ -240,10 +240,17 @@ export async function startStudio(options = {}) {
   }
 
   // Node answers 408 and hangs up on a request not received in time; it looks every connectionsCheckingInterval.
+  // Set by close(): what fails from then on (a replay whose thread is
+  // terminated, say) fails because the studio is going, not because of a bug.
+  let closing = false;
   const server = createServer({ requestTimeout, headersTimeout, connectionsCheckingInterval: Math.min(1000, headersTimeout) }, (req, res) => {
     handle(req, res).catch((e) => {
       if (res.headersSent) { res.end(); return; }
       if (res.destroyed) return; // the client hung up (and its simulation was stopped)
+      if (closing && !(e instanceof HttpError)) {
+        sendJson(res, 503, { error: 'the studio is shutting down: this request was not finished' }, { connection: 'close' });
+        return;
+      }
       if (e instanceof HttpError) {
         sendJson(res, e.status, { error: e.message }, e.headers);
         // what is left of a refused body is never read: the connection goes
@@ -274,6 +281,7 @@ export async function startStudio(options = {}) {
     runs,
     simulations: simulations.stats,
     async close() {
+      closing = true;
       await runs.stopAll();
       server.closeAllConnections?.();
       await new Promise((resolve) => server.close(() => resolve()));
