@@ -55,7 +55,11 @@ export function createReplay() {
       if (!items.length) return;
       const g = document.createElement('optgroup');
       g.label = label;
-      for (const e of items) g.append(new Option(entryLabel(e), e.key));
+      for (const e of items) {
+        const o = new Option(entryLabel(e), e.key);
+        o.title = o.text;
+        g.append(o);
+      }
       options.push(g);
     };
     group(run ? `run ${run.id}` : 'run', entries.filter((e) => e.kind === 'run'));
@@ -63,6 +67,8 @@ export function createReplay() {
     group('imported', entries.filter((e) => e.kind === 'import'));
     list.replaceChildren(...options);
     list.value = value;
+    // the menu has a fixed width (style.css): a long name is cut there, and whole here
+    list.title = list.selectedOptions[0]?.textContent ?? '';
   }
 
   /** The one place the shown elite changes: list, caption, tables and canvas follow it. */
