@@ -103,14 +103,13 @@ export function createPopulationView() {
     else if (problem) text = problem;
     else if (feed === 'unavailable' && !shown) text = `run ${run.id} is not in this studio's memory, so its generations' genomes were not kept: the view shows a run this studio is running or has just run`;
     else if (!watch.checked && !shown) text = 'not watching: tick "watch live" to see each generation';
-    else if (!shown) text = simulating || latest ? `simulating generation ${simulating?.generation ?? latest?.generation} in this page…` : `waiting for the first generation of run ${run.id}`;
+    else if (!shown) text = simulating || latest ? 'simulating the latest generation in this page…' : `waiting for the first generation of run ${run.id}`;
     else {
       const s = shown.sim;
-      const behind = exposed.runGeneration !== null && exposed.runGeneration > s.generation ? ` · the run is at generation ${exposed.runGeneration}: the view shows the latest it has simulated` : '';
       const failed = s.failed ? ` (${s.failed} failed on the server, not drawn)` : '';
       const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on the server` : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
       const over = feed === 'done' && !latest && !simulating && !ready ? ' · the run is over: this is its last generation' : '';
-      text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${behind}${over}`;
+      text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${over}`;
     }
     if ($('population-status').textContent !== text) $('population-status').textContent = text;
   }
@@ -125,7 +124,9 @@ export function createPopulationView() {
     exposed.fps = mean ? 1000 / mean : 0;
     exposed.worstFrameMs = gaps.length ? Math.max(...gaps) : 0;
     const sim = typeof simulating === 'object' && simulating ? ` · simulating generation ${simulating.generation}: ${simulating.done} of ${simulating.total}` : '';
-    $('population-rate').textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
+    // here, not in the status line: it changes with every generation, and a live region that did would chatter
+    const behind = shown && exposed.runGeneration !== null && exposed.runGeneration > shown.sim.generation ? ` · the run is at generation ${exposed.runGeneration}` : '';
+    $('population-rate').textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${behind}${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
   }
 
   let lastLabel = 0;
