@@ -64,7 +64,8 @@ export function createPopulationView() {
   }, (state) => { feed = state; status(); });
 
   async function begin() {
-    if (simulating || !latest || !run?.skeleton) return;
+    // one generation ahead at most: simulating more while one waits its turn would be work thrown away
+    if (simulating || ready || !latest || !run?.skeleton) return;
     const g = latest;
     latest = null;
     const mine = token;
@@ -93,7 +94,9 @@ export function createPopulationView() {
     exposed.exact = sim.creatures.filter((c) => c.exact).length;
     exposed.scored = sim.creatures.length;
     exposed.simulateMs = sim.spent;
+    problem = '';
     status();
+    begin();
   }
 
   // ---------- what the panel says ----------
@@ -215,7 +218,6 @@ export function createPopulationView() {
       if (simulating?.finished) {
         ready = simulating;
         simulating = null;
-        begin();
       }
     }
     const max = speedValue() === 'max';
@@ -223,9 +225,10 @@ export function createPopulationView() {
     if (shown) shown.clock += step;
     const over = shown && shown.clock > shown.duration + HOLD_END;
     if (ready && (!shown || max || over || skipNow)) {
-      show(ready);
+      const next = ready;
       ready = null;
       skipNow = false;
+      show(next);
     } else if (over) shown.clock = 0; // nothing newer yet: the same generation again
     exposed.clock = shown?.clock ?? 0;
     // nobody sees a canvas off screen: it is not drawn
@@ -255,7 +258,7 @@ export function createPopulationView() {
   pauseButton.onclick = () => setPaused(!paused);
   speedBox.onchange = () => { exposed.speed = speedBox.value; };
   const skip = () => {
-    if (ready) { show(ready); ready = null; } else skipNow = true;
+    if (ready) { const next = ready; ready = null; show(next); } else skipNow = true;
   };
   $('population-latest').onclick = skip;
   canvas.addEventListener('keydown', (e) => {
