@@ -30,7 +30,24 @@ const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
 const STATIC = {
   '/': join(ROOT, 'studio', 'index.html'),
 };
-const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8' };
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm', '.json': 'application/json; charset=utf-8',
+};
+// The page simulates with the engine the server evaluates on (the live
+// population view): box2d-wasm's ES glue, its non-SIMD WASM (the build Node
+// loads, so that both score the same bits) and its version, under fixed URLs.
+// These three files and the adapter's browser modules, nothing else of
+// node_modules or adapters/.
+const BOX2D = dirname(require.resolve('box2d-wasm/package.json'));
+const VENDOR = {
+  '/vendor/box2d-wasm/Box2D.js': join(BOX2D, 'dist', 'es', 'Box2D.js'),
+  '/vendor/box2d-wasm/Box2D.wasm': join(BOX2D, 'dist', 'es', 'Box2D.wasm'),
+  '/vendor/box2d-wasm/package.json': join(BOX2D, 'package.json'),
+  '/adapters/box2d-wasm-browser.js': join(ROOT, 'adapters', 'box2d-wasm-browser.js'),
+  '/adapters/shared/box2d-engine.js': join(ROOT, 'adapters', 'shared', 'box2d-engine.js'),
+  '/adapters/shared/checks.js': join(ROOT, 'adapters', 'shared', 'checks.js'),
+};
 const MAX_BODY = STUDIO_LIMITS.documentBytes;
 const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at most)`;
 
@@ -40,6 +57,7 @@ export const STUDIO_TIMEOUTS = Object.freeze({ requestTimeout: STUDIO_LIMITS.req
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
   if (STATIC[pathname]) return STATIC[pathname];
+  if (Object.hasOwn(VENDOR, pathname)) return VENDOR[pathname];
   // The page imports skelevo's core to validate edits itself: lib/core.js and
   // every module it reaches, which is lib/ less lib/node/ and lib/index.js
   // (test/architecture.test.js keeps it so). The Node side is never served.
@@ -192,6 +210,7 @@ export async function startStudio(options = {}) {
       if (req.method === 'GET' && action === 'skeleton' && n === undefined) return sendJson(res, 200, runs.skeleton(id));
       if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
       if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
+      if (req.method === 'GET' && action === 'population' && n === undefined) return runs.population(id, req, res);
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents: a page wants the map, then one cell at a time
@@ -221,10 +240,17 @@ export async function startStudio(options = {}) {
   }
 
   // Node answers 408 and hangs up on a request not received in time; it looks every connectionsCheckingInterval.
+  // Set by close(): what fails from then on (a replay whose thread is
+  // terminated, say) fails because the studio is going, not because of a bug.
+  let closing = false;
   const server = createServer({ requestTimeout, headersTimeout, connectionsCheckingInterval: Math.min(1000, headersTimeout) }, (req, res) => {
     handle(req, res).catch((e) => {
       if (res.headersSent) { res.end(); return; }
       if (res.destroyed) return; // the client hung up (and its simulation was stopped)
+      if (closing && !(e instanceof HttpError)) {
+        sendJson(res, 503, { error: 'the studio is shutting down: this request was not finished' }, { connection: 'close' });
+        return;
+      }
       if (e instanceof HttpError) {
         sendJson(res, e.status, { error: e.message }, e.headers);
         // what is left of a refused body is never read: the connection goes
@@ -255,6 +281,7 @@ export async function startStudio(options = {}) {
     runs,
     simulations: simulations.stats,
     async close() {
+      closing = true;
       await runs.stopAll();
       server.closeAllConnections?.();
       await new Promise((resolve) => server.close(() => resolve()));
