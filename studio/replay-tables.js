@@ -95,6 +95,30 @@ REPLAY_TABLES.push({
   },
 });
 
+/**
+ * An evolved body against the body as drawn, bone by bone (lib/creature/body.js;
+ * docs/morphology.md): each bone's length and width, drawn → evolved, and the change.
+ */
+REPLAY_TABLES.push({
+  id: 'body',
+  caption: 'body',
+  columns: ['bone', 'length', 'width', 'mass'],
+  rows({ body }) {
+    if (!body) return [['—', 'as drawn', 'as drawn', 'the run evolved the controller only (body: fixed)']];
+    const change = (a, b) => `${b >= a ? '+' : '−'}${num(Math.abs(b / a - 1) * 100, 0)}%`;
+    const cm = (x) => `${num(x * 100, 0)} cm`;
+    const side = (a, b, unit) => `${unit(a)} → ${unit(b)} (${change(a, b)})`;
+    const { drawn, evolved } = body;
+    return [
+      ...Object.keys(drawn.bones).map((id) => {
+        const d = drawn.bones[id], e = evolved.bones[id];
+        return [id, side(d.length, e.length, cm), side(d.width, e.width, cm), side(d.mass, e.mass, (x) => `${num(x, 2)} kg`)];
+      }),
+      ['whole body', side(drawn.size, evolved.size, cm), `${body.mode}, ±${num(body.range * 100, 0)}%`, side(drawn.mass, evolved.mass, (x) => `${num(x, 1)} kg`)],
+    ];
+  },
+});
+
 /** The walk verdict of the replayed elite (lib/gait/walk.js; docs/fitness.md defines it), each value against its bar. */
 REPLAY_TABLES.push({
   id: 'walk',

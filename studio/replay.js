@@ -9,6 +9,7 @@ import { planFrames, createCamera } from '/lib/render/view.js';
 import { api, runPath, connection } from '/studio/api.js';
 import { autoSize } from '/studio/canvas-size.js';
 import { renderReplayTables } from '/studio/replay-tables.js';
+import { drawBodies } from '/studio/body-view.js';
 import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
 import { goalWords } from '/studio/goal-words.js';
 
@@ -80,6 +81,7 @@ export function createReplay() {
     const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
     $('replay-caption').textContent = caption;
     renderReplayTables($('replay-tables'), shown, caption);
+    drawBodies(/** @type {HTMLCanvasElement} */ ($('body-view')), shown?.body?.documents);
     renderList(shown ? entry.key : '');
     scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);
     scrub.value = '0';

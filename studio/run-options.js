@@ -3,9 +3,26 @@
 // terrain) is one more entry. `key` is the run option (a dotted path for a
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
-import { resolveConfig, SkelevoError, limitsFor } from '/lib/core.js';
+import {
+  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
+  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE,
+} from '/lib/core.js';
 
 const STUDIO = limitsFor('studio');
+
+// The choices are the registries' (a new optimizer, controller, profile or
+// task appears here by itself, under its own name); these are the page's
+// words for the built-in ones.
+const LABELS = {
+  optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
+  fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
+  controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)' },
+  body: { fixed: 'fixed (as drawn)', proportions: 'proportions evolve', 'symmetric-proportions': 'proportions, limbs mirrored' },
+};
+/** @param {string} key @param {readonly string[]} names */
+const choicesOf = (key, names) => names.map((k) => ({ value: k, label: LABELS[key]?.[k] ?? k }));
+/** An evolving body's modes: every mode but the drawn body. */
+const EVOLVING = BODY_MODES.filter((m) => m !== 'fixed');
 
 /**
  * @typedef {object} RunField
@@ -20,39 +37,44 @@ const STUDIO = limitsFor('studio');
  * @property {number} [step]
  * @property {{ value: string, label: string }[]} [choices]  for a select
  * @property {boolean} [config]  false: not part of the run's config (checked by the server alone)
- * @property {{ key: string, value: string }} [when]  only with this choice of another field (e.g. a profile's
- *   own settings): hidden and left out of the options otherwise
+ * @property {{ key: string, value: string | readonly string[] }} [when]  only with this choice (or one of these) of another
+ *   field (e.g. a profile's own settings): hidden and left out of the options otherwise
+ * @property {string} [omit]  a choice that stands for the option left out (the body as drawn is a config without `body`)
  */
 
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
-  { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: 20, min: 2, step: 1, title: 'individuals per generation' },
-  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: 0.35, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, title: 'chance that each gene is drawn afresh in a child' },
-  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: 1, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, title: 'best individuals carried over unchanged' },
-  { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: 1, min: 0, step: 1, title: 'the same seed and settings give the same run' },
+  { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, title: 'individuals per generation' },
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, title: 'chance that each gene is drawn afresh in a child' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, title: 'best individuals carried over unchanged' },
+  { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, title: 'the same seed and settings give the same run' },
+  // fewer than a CLI run's 300: a page's run is one to watch
   { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, title: 'generations to run' },
-  { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: 'ga',
-    choices: [{ value: 'ga', label: "GA (the report's)" }, { value: 'cmaes', label: 'CMA-ES' }, { value: 'map-elites', label: 'MAP-Elites (many gaits)' }],
+  { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: DEFAULT_CONFIG.optimizer,
+    choices: choicesOf('optimizer', OPTIMIZER_NAMES),
     title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
-  { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: 'report',
-    choices: [{ value: 'report', label: 'report (reach the goal)' }, { value: 'natural', label: 'natural (walk upright)' },
-      { value: 'locomotion', label: 'locomotion (walk on)' }],
+  { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: /** @type {string} */ (DEFAULT_CONFIG.fitness),
+    choices: choicesOf('fitness', Object.keys(PROFILES)),
     title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
-  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: 20, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' },
+  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' },
     title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
-  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: 0.25, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' },
+  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' },
     title: "the target speed as a Froude number v²/(g h), h the torso's starting height: people walk near 0.25 and start to run near 0.5, whatever their size" },
-  { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: 'open-loop',
-    choices: [{ value: 'open-loop', label: 'open loop (the report\'s)' }, { value: 'cpg', label: 'cpg (shared clock, tilt feedback)' }, { value: 'neural', label: 'neural (senses the body)' }],
+  { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: DEFAULT_CONFIG.controller,
+    choices: choicesOf('controller', CONTROLLER_NAMES),
     title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, or a small neural network reading joints, contacts, torso and head (docs/controllers.md)" },
-  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: 'roulette', when: { key: 'optimizer', value: 'ga' },
-    choices: [{ value: 'roulette', label: 'roulette' }, { value: 'rank', label: 'rank' }, { value: 'tournament', label: 'tournament' }],
+  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: choicesOf('body', BODY_MODES), omit: 'fixed',
+    title: "whether the body evolves with the gait: as drawn, each bone's length, width and joint place within a range of the drawing, or those with mirrored limbs kept equal (docs/morphology.md; flat ground only)" },
+  { key: 'bodyRange', id: 'body-range', label: 'body range', type: 'number', value: DEFAULT_BODY_RANGE, min: 0.05, max: MAX_BODY_RANGE, step: 0.05, when: { key: 'body', value: EVOLVING },
+    title: 'how far each size may stray from the drawn one, as a share (0.5: ±50%)' },
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, when: { key: 'optimizer', value: 'ga' },
+    choices: choicesOf('selection', Object.keys(SELECTIONS)),
     title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
-  { key: 'task', id: 'task', label: 'task', type: 'select', value: 'distance',
-    choices: ['distance', 'jump', 'climb', 'obstacles'].map((k) => ({ value: k, label: k })),
+  { key: 'task', id: 'task', label: 'task', type: 'select', value: DEFAULT_CONFIG.task,
+    choices: choicesOf('task', TASK_NAMES),
     title: 'what the creature is asked to do: reach the goal line (distance), jump, climb stairs, or cross obstacles; its terms are added to the fitness (docs/tasks.md)' },
   { key: 'terrain', id: 'terrain', label: 'terrain', type: 'select', value: '',
-    choices: [{ value: '', label: 'as drawn' }, ...['flat', 'hills', 'stairs', 'gaps', 'stumps', 'course'].map((k) => ({ value: k, label: k }))],
+    choices: [{ value: '', label: 'as drawn' }, ...choicesOf('terrain', TERRAIN_KINDS.filter((k) => k !== 'polyline'))],
     title: "the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", config: false },
   { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
   { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
@@ -96,7 +118,8 @@ export function renderRunOptions(form, fields = RUN_FIELDS) {
 function applies(f, fields) {
   if (!f.when) return true;
   const owner = fields.find((o) => o.key === f.when?.key);
-  return Boolean(owner) && /** @type {HTMLSelectElement} */ ($(owner.id)).value === f.when.value;
+  const chosen = /** @type {HTMLSelectElement} */ ($(owner?.id ?? '')).value;
+  return Boolean(owner) && (Array.isArray(f.when.value) ? f.when.value.includes(chosen) : chosen === f.when.value);
 }
 
 const setPath = (obj, path, value) => {
@@ -127,6 +150,7 @@ export function readRunOptions(fields = RUN_FIELDS) {
       if (input.value.trim() === '') return { options: null, problem: { field: f, message: `${f.label}: enter a number` } };
       value = Number(input.value);
     }
+    if (f.omit !== undefined && value === f.omit) continue;
     setPath(options, f.key, value);
     if (f.config !== false) setPath(config, f.key, value);
     if (f.key === 'terrainSeed' && !(Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
@@ -170,6 +194,7 @@ export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
     let value = getPath(config, f.key);
     if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
     if (f.key === 'terrainSeed') value = terrain?.seed;
+    if (value === undefined && f.omit !== undefined) value = f.omit;
     if (value === undefined) continue;
     if (f.type === 'checkbox') input.checked = Boolean(value);
     else input.value = String(value);

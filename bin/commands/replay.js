@@ -42,7 +42,7 @@ async function replay(path, o) {
       fitness: r.result.fitness, gait: r.result.gait, walk, steps, goalReached, headTouched, maxDistance,
       matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
       ...(robustness ? { robustness } : {}),
-      ...(elite.drawnModel ? { body: { mode: elite.document.body.mode ?? elite.document.config.body, range: elite.document.body.range ?? elite.document.config.bodyRange, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model) } } : {}),
+      ...(elite.drawnModel ? { body: { mode: elite.document.config.body, range: elite.document.config.bodyRange, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model) } } : {}),
     })}\n`);
     return;
   }

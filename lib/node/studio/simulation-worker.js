@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Piscina } from 'piscina';
 import { replayElite, judgeWalk } from '../../run/replay.js';
+import { bodySizes } from '../../creature/body.js';
 import { renderGif } from '../render/render.js';
 import { SkelevoError } from '../../support/errors.js';
 import { CanvasMissingError } from '../render/canvas.js';
@@ -40,6 +41,9 @@ function replayReply(doc, echo) {
     // judged as the CLI judges it: for the whole time, with the goal out of reach
     walk: judgeWalk(r.elite, engine),
     name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(r.result.trajectory),
+    // an evolved body beside the body as drawn, as replay --json gives them
+    ...(r.elite.drawnModel ? { body: { mode: r.elite.document.config.body, range: r.elite.document.config.bodyRange, drawn: bodySizes(r.elite.drawnModel), evolved: bodySizes(r.elite.model),
+      documents: { drawn: r.elite.document.drawnSkeleton, evolved: r.elite.document.skeleton } } } : {}),
   };
   return new TextEncoder().encode(JSON.stringify(reply));
 }
