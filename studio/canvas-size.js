@@ -31,3 +31,20 @@ export function autoSize(canvas, onResize) {
   apply(false);
   return size;
 }
+
+/**
+ * Fills a canvas with the replay's sky and says `text` in its middle: what a
+ * canvas shows while it has nothing to draw.
+ * @param {{ ctx: CanvasRenderingContext2D, width: number, height: number }} size
+ * @param {string} text
+ * @param {{ background: string, font: string }} style
+ */
+export function drawPlaceholder({ ctx, width: W, height: H }, text, style) {
+  ctx.fillStyle = style.background;
+  ctx.fillRect(0, 0, W, H);
+  ctx.fillStyle = '#44505e';
+  ctx.font = `14px ${style.font}`;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text.length > 90 ? `${text.slice(0, 87)}…` : text, W / 2, H / 2, W - 20);
+}

@@ -9,7 +9,7 @@ import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames } from '/lib/render/view.js';
 import { heightAt } from '/lib/terrain/geometry.js';
 import { api, runPath } from '/studio/api.js';
-import { autoSize } from '/studio/canvas-size.js';
+import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
 import { createPopulationStream } from '/studio/population-stream.js';
 import { createGenerationSimulation } from '/studio/population-sim.js';
 import { drawPopulation } from '/studio/population-draw.js';
@@ -155,20 +155,10 @@ export function createPopulationView() {
   const distanceOf = (c, f) => headOf(c, f) - c.trajectory.startX;
   const speedValue = () => speedBox.value;
 
-  function drawPlaceholder(text) {
-    const { ctx, width: W, height: H } = size;
-    ctx.fillStyle = STYLE.background;
-    ctx.fillRect(0, 0, W, H);
-    ctx.fillStyle = '#44505e';
-    ctx.font = `14px ${STYLE.font}`;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(text.length > 90 ? `${text.slice(0, 87)}…` : text, W / 2, H / 2, W - 20);
-  }
 
   function draw(now, dt) {
     if (!shown) {
-      drawPlaceholder($('population-status').textContent);
+      drawPlaceholder(size, $('population-status').textContent, STYLE);
       describe(now, 0);
       return;
     }

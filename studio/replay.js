@@ -7,7 +7,7 @@ import { drawFrame } from '/lib/render/draw.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames, createCamera } from '/lib/render/view.js';
 import { api, runPath, connection } from '/studio/api.js';
-import { autoSize } from '/studio/canvas-size.js';
+import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
 import { renderReplayTables } from '/studio/replay-tables.js';
 import { drawBodies } from '/studio/body-view.js';
 import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
@@ -193,16 +193,6 @@ export function createReplay() {
     const where = reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
     return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
   }
-  function drawPlaceholder() {
-    const { ctx, width: W, height: H } = size;
-    ctx.fillStyle = STYLE.background;
-    ctx.fillRect(0, 0, W, H);
-    ctx.fillStyle = '#44505e';
-    ctx.font = `14px ${STYLE.font}`;
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(placeholder.length > 90 ? `${placeholder.slice(0, 87)}…` : placeholder, W / 2, H / 2, W - 20);
-  }
   let drawnIndex = -1;
   function drawAt(i) {
     const r = shown;
@@ -226,7 +216,7 @@ export function createReplay() {
     drawnIndex = -1;
     if (shown) drawAt(Math.min(shown.plan.frameCount - 1, Math.floor(clock * FPS)));
     else {
-      drawPlaceholder();
+      drawPlaceholder(size, placeholder, STYLE);
       $('replay-time').textContent = 't = –';
       scrub.setAttribute('aria-valuetext', 'no elite shown');
     }

@@ -17,7 +17,7 @@ const LABELS = {
   optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
   fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
   controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)' },
-  body: { fixed: 'fixed (as drawn)', proportions: 'proportions evolve', 'symmetric-proportions': 'proportions, limbs mirrored' },
+  body: { fixed: 'as drawn', proportions: 'proportions', 'symmetric-proportions': 'mirrored' },
 };
 /** @param {string} key @param {readonly string[]} names */
 const choicesOf = (key, names) => names.map((k) => ({ value: k, label: LABELS[key]?.[k] ?? k }));

@@ -83,10 +83,11 @@ export function flagForPath(path) {
  * settings merged into the base's, and the population to the optimizer's
  * own (CMA-ES sizes its first run from it; see each optimizer's `population`).
  * @param {Record<string, unknown>} given  flag name → value, only what was given
- * @param {Record<string, any>} [base]
- * @returns {Record<string, any>}
+ * @param {Partial<import('./config.js').RunConfig>} [base]
+ * @returns {Partial<import('./config.js').RunConfig>}
  */
 export function configFromFlags(given, base = {}) {
+  /** @type {Record<string, any>} */
   const config = { ...base };
   for (const row of RUN_FLAGS) {
     if (!row.key || !Object.hasOwn(given, row.flag) || given[row.flag] === undefined) continue;

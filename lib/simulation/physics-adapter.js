@@ -111,6 +111,8 @@
  *   optional, for leak tests: native memory reserved by the engine (WASM
  *   memory only grows), the address where a large allocation would land
  *   (rises when anything leaks), and live binding wrappers
+ * @property {string} [specifier]  set by loadEngine: the module worker threads import to load it again
+ * @property {string} [adapter]    set by loadEngine: the adapter's name, by which queue workers find it
  */
 
 /**

@@ -134,7 +134,7 @@ describeWith(['chromium'], 'box2d-wasm in Chromium', () => {
     });
     // the elites ran long enough to mean something: not a fall in the first steps
     expect(elites.every((e) => e.node.result.steps > 100)).toBe(true);
-    expect(new Set(elites.map((e) => e.doc.controller?.name ?? e.doc.controller ?? 'open-loop')).size).toBe(3);
+    expect(new Set(elites.map((e) => e.doc.config.controller)).size).toBe(3);
     expect(created).toBeGreaterThanOrEqual(RUNS.length);
     expect(destroyed).toBe(created);
     expect(heapGrew).toBe(0);

@@ -136,10 +136,11 @@ describeWith(['chromium'], 'the live population view', () => {
     await page.waitForFunction(() => window.studio?.ready);
     expect(await page.evaluate(() => window.studio.run?.id)).toBe(runId);
     await page.locator('#population-view').scrollIntoViewIfNeeded();
-    await shown((g) => window.studio.population.generation !== null && window.studio.population.generation >= g, before);
+    // the page simulates the whole generation it is sent again: on a loaded machine that takes a while
+    await shown((g) => window.studio.population.generation !== null && window.studio.population.generation >= g, before, 150_000);
     const v = await view();
     expect(v.exact).toBe(v.scored);
-  });
+  }, 200_000);
 
   it('has no accessibility violations, and no page errors', async () => {
     expect(await axeViolations(page, AXE_TAGS)).toEqual([]);

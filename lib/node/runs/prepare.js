@@ -57,7 +57,11 @@ export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrai
 
 const PREPARED = new WeakSet();
 
-/** Whether `run` is prepareRun()'s (and so checked, whole and frozen). */
+/**
+ * Whether `run` is prepareRun()'s (and so checked, whole and frozen).
+ * @param {unknown} run
+ * @returns {run is Readonly<PreparedRun>}
+ */
 export const isPreparedRun = (run) => typeof run === 'object' && run !== null && PREPARED.has(run);
 
 /**
