@@ -13,7 +13,7 @@ import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { openPage, axeViolations, pixelsOf, hex, VIEWPORTS } from './page.js';
+import { openPage, axeViolations, pixelsOf, hex, waitText, VIEWPORTS } from './page.js';
 
 const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
 const LABEL = /^population of generation (\d+): (\d+) creatures, leader -?\d+\.\d\d m from the start, best so far \(generation \d+\) -?\d+\.\d\d m(, paused)?$/;
@@ -135,6 +135,10 @@ describeWith(['chromium'], 'the live population view', () => {
     await page.reload();
     await page.waitForFunction(() => window.studio?.ready);
     expect(await page.evaluate(() => window.studio.run?.id)).toBe(runId);
+    // the replay above fills in its elite and tables first, which moves the view down: scroll to it after that
+    // (off screen it keeps its feed but neither simulates nor draws)
+    await waitText(page, '#replay-caption', new RegExp(`of run ${runId}: fitness`), 60_000);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     await page.locator('#population-view').scrollIntoViewIfNeeded();
     // the page simulates the whole generation it is sent again: on a loaded machine that takes a while
     await shown((g) => window.studio.population.generation !== null && window.studio.population.generation >= g, before, 150_000);
