@@ -73,6 +73,19 @@ export function resolveScoring(spec, task, { file } = {}) {
   return withTask(resolveProfile(spec, { file }), task);
 }
 
+/**
+ * The goal level a chart or plot of a run marks: where its elites settle
+ * once they reach the goal, or null under a profile that scores past it
+ * (natural, locomotion, one of a config file's), where a goal line would
+ * mean nothing.
+ * @param {{ fitness: Parameters<typeof resolveProfile>[0], task?: string, fitnessWeights: Record<string, number> }} config  resolved
+ * @returns {number | null}
+ */
+export function goalLevelFor(config) {
+  const profile = resolveScoring(config.fitness, config.task);
+  return profile.goalIsLevel ? profile.goalLevel(config.fitnessWeights) : null;
+}
+
 /** The built-in profiles by name. */
 export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalProfile, locomotion: locomotionProfile });
 

@@ -64,9 +64,9 @@ describe('studio runs on disk', () => {
     const byId = Object.fromEntries(runs.map((r) => [r.id, r]));
     expect(Object.keys(byId).sort()).toEqual(['annotated', 'mudfish-cli', 'mudfish-natural', 'odd', 'torn', 'twice']);
     expect(byId.odd).toMatchObject({ state: 'unreadable', error: `${join(runsDir, 'odd', 'generations.jsonl')}: line 1 is not a generation's report` });
-    // each run's goal level is its own profile's: the report's goal weight, the natural one's progress weight
+    // each run's goal level is its own profile's: the report's goal weight; none under natural, whose scores go past it
     expect(byId['mudfish-cli'].goal).toBe(100000);
-    expect(byId['mudfish-natural']).toMatchObject({ state: 'finished', goal: 100000, generations: 1 });
+    expect(byId['mudfish-natural']).toMatchObject({ state: 'finished', goal: null, generations: 1 });
     expect(byId['mudfish-cli']).toMatchObject({ creature: 'mudfish', state: 'finished', generations: 2, planned: 2, generation: 1, live: false, resumable: false });
     expect(typeof byId['mudfish-cli'].bestFitness).toBe('number');
     expect(byId.torn.state).toBe('unreadable');

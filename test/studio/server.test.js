@@ -243,7 +243,7 @@ describe('studio server', () => {
     });
   });
 
-  it('reports the run’s goal level (fitnessWeights.goal), which the page’s chart draws', async () => {
+  it('reports the run’s goal level (fitnessWeights.goal, or none where the profile scores past it), which the page’s chart draws', async () => {
     const doc = loadPreset('mudfish').document;
     const own = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 1, fitnessWeights: { goal: 5000 } } } })).json();
     expect(own.goal).toBe(5000);
@@ -251,6 +251,10 @@ describe('studio server', () => {
     expect(usual.goal).toBe(100000);
     await Promise.all([own, usual].map((r) => studio.runs.get(r.id).done));
     expect((await call(studio.port, `/api/runs/${own.id}`)).json().goal).toBe(5000);
+    // a profile that scores past the goal line (natural pays for surviving) has no level to draw
+    const natural = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 1, fitness: 'natural' } } })).json();
+    expect(natural).toMatchObject({ state: 'running', goal: null });
+    await studio.runs.get(natural.id).done;
   });
 
   it(`keeps running runs and the last ${KEEP_FINISHED} finished ones in memory; older ones are read from their directories`, async () => {

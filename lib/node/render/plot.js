@@ -7,7 +7,7 @@ import { loadCanvas } from './canvas.js';
 import { writeFileAtomic, readJsonFile, ensureDirectory } from '../io/files.js';
 import { readJsonLines } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
-import { resolveScoring, DEFAULT_FITNESS_WEIGHTS } from '../../fitness/index.js';
+import { goalLevelFor, DEFAULT_FITNESS_WEIGHTS } from '../../fitness/index.js';
 import { refuseUnknown } from '../../support/options.js';
 import { FileFormatError } from '../../support/errors.js';
 import { brief } from '../../support/brief.js';
@@ -42,9 +42,7 @@ export function goalLevelOf(generationsFile) {
   const file = join(dirname(generationsFile), 'config.json');
   if (!existsSync(file)) return DEFAULT_FITNESS_WEIGHTS.goal;
   const doc = /** @type {any} */ (readJsonFile(file));
-  const config = resolveConfig(doc?.config, { file });
-  const profile = resolveScoring(config.fitness, config.task);
-  return profile.goalIsLevel ? profile.goalLevel(config.fitnessWeights) : null;
+  return goalLevelFor(resolveConfig(doc?.config, { file }));
 }
 
 let chartModule;

@@ -11,7 +11,7 @@ import { RUN_FILES, isMarkedRun } from '../runs/run-files.js';
 import { readJsonFile } from '../io/files.js';
 import { readJsonLines } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
-import { goalLevel } from './goal-level.js';
+import { goalLevelFor } from '../../fitness/index.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { runIsComplete } from '../../run/evolve.js';
 import { SkelevoError } from '../../support/errors.js';
@@ -102,7 +102,7 @@ export function readRunDirectory(dir) {
         generation: last?.generation ?? null,
         bestFitness: last?.elite ?? null,
         firstGoalGeneration: reports.find((r) => r.goalReached)?.generation ?? null,
-        goal: goalLevel(config),
+        goal: goalLevelFor(config),
         seed: config.seed,
         config,
         terrain: terrainOf(skeletonOnDisk(dir)),

@@ -19,7 +19,7 @@ import { SkelevoError } from '../../support/errors.js';
 import { createEliteDocument } from '../../run/elite.js';
 import { simulationOptions } from '../../run/config.js';
 import { HttpError } from './http-error.js';
-import { goalLevel } from './goal-level.js';
+import { goalLevelFor } from '../../fitness/index.js';
 import { readArchiveFile } from '../runs/archive-files.js';
 import { createPopulationFeed } from './population-feed.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk, skeletonOnDisk, terrainOf } from './run-directory.js';
@@ -167,7 +167,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       releasePool();
     });
     // The page draws the goal level on its chart; it is the run's, not a constant.
-    const goal = goalLevel(config);
+    const goal = goalLevelFor(config);
     const run = {
       id,
       dir: outDir,
