@@ -52,6 +52,11 @@ describe('the published package, installed into an empty project', () => {
       expect(files, f).toContain(f);
     }
     expect(files.filter((f) => /^(test|bench|scripts|docs\/media|\.ci)\//.test(f))).toEqual([]);
+    // the page's engine is the package's too: a user's page imports it by name, as the studio's does by path
+    const inPage = spawnSync(process.execPath, ['--input-type=module', '-e',
+      "const m = await import('skelevo/adapters/box2d-wasm-browser'); console.log(m.name, typeof m.createEngine)"], { cwd: project, encoding: 'utf8' });
+    expect(inPage.stderr).toBe('');
+    expect(inPage.stdout.trim()).toBe('box2d-wasm function');
   });
 
   it('evolves, replays exactly and renders from the installed package', () => {
@@ -86,7 +91,9 @@ describe('the published package, installed into an empty project', () => {
     writeFileSync(join(project, 'good.ts'), `
       import { evolve, simulate, validateSkeleton, loadPreset, runEvolution, SkeletonError, type SkeletonModel } from 'skelevo';
       import { createEngine } from 'skelevo/adapters/box2d-wasm';
+      import { createEngine as createBrowserEngine } from 'skelevo/adapters/box2d-wasm-browser';
       import { createGeneticAlgorithm, createRandom } from 'skelevo/core';
+      const inPage: (options?: { base?: string | URL }) => Promise<unknown> = createBrowserEngine;
       const model: SkeletonModel = validateSkeleton(loadPreset('mudfish').document, { file: 'm.json' });
       const engine = await createEngine();
       const run = await evolve({ model, engine, config: { seed: 2, generations: 3 } });
@@ -99,7 +106,7 @@ describe('the published package, installed into an empty project', () => {
       const ga = createGeneticAlgorithm({ jointCount: model.joints.length, random: createRandom(3) });
       ga.tell(ga.ask().map(() => 0));
       try { validateSkeleton({}); } catch (e) { if (e instanceof SkeletonError) console.log(e.path, e.exitCode); }
-      console.log(completed, best, steps, file);
+      console.log(completed, best, steps, file, inPage);
     `);
     const good = spawnSync(process.execPath, [tsc, ...options, 'good.ts'], { cwd: project, encoding: 'utf8' });
     expect(good.stdout + good.stderr).toBe('');
