@@ -88,7 +88,6 @@ describe('types', () => {
     OPTIMIZERS: "the GA's settingsKey is null (its settings are the config's top level), the others' a key of the config",
     createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/optimizers/map-elites/descriptors.js)",
     controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
-    drawnBodyValues: 'a drawn skeleton document and a body spec, as lib/creature/body.js builds them',
     TERMS: "each term's running state is its own (init() makes it), read back only by that term",
     resolveProfile: 'gives a FitnessProfile (see there)',
     resolveScoring: 'gives a FitnessProfile (see there)',

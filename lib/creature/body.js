@@ -146,11 +146,11 @@ function makePlan(drawn, { mode, range }) {
     const shortest = Math.min(length, MIN_BONE_SHARE * size);
     const thinnest = Math.min(b.width, MIN_WIDTH_SHARE * size);
     at[i].length = genes.push(Object.freeze({
-      name: `body.${b.id}.length`, min: Math.max(length * (1 - range), shortest), max: length * (1 + range), kind: 'real', unit: 'm',
+      name: `body.${b.id}.length`, min: Math.max(length * (1 - range), shortest), max: length * (1 + range), initial: length, kind: 'real', unit: 'm',
       description: `length of bone "${b.id}", drawn ${shown(length)} m${sharing(i)}`,
     })) - 1;
     at[i].width = genes.push(Object.freeze({
-      name: `body.${b.id}.width`, min: Math.max(b.width * (1 - range), thinnest), max: b.width * (1 + range), kind: 'real', unit: 'm',
+      name: `body.${b.id}.width`, min: Math.max(b.width * (1 - range), thinnest), max: b.width * (1 + range), initial: b.width, kind: 'real', unit: 'm',
       description: `width of bone "${b.id}", drawn ${shown(b.width)} m${sharing(i)}`,
     })) - 1;
     // A joint drawn at its parent's end stays there (a knee at the end of
@@ -159,7 +159,7 @@ function makePlan(drawn, { mode, range }) {
     const e = places[i]?.fromEnd ?? 0;
     if (e > 0) {
       at[i].joint = genes.push(Object.freeze({
-        name: `body.${b.id}.joint`, min: e * (1 - range), max: Math.min(1, e * (1 + range)), kind: 'real', unit: "share of the parent's half length",
+        name: `body.${b.id}.joint`, min: e * (1 - range), max: Math.min(1, e * (1 + range)), initial: e, kind: 'real', unit: "share of the parent's half length",
         description: `distance of the joint of "${b.id}" from the nearer end of its parent "${bones[b.parent].id}", drawn ${shown(e)}${sharing(i)}`,
       })) - 1;
     }
@@ -208,17 +208,14 @@ function makePlan(drawn, { mode, range }) {
   });
 }
 
-/** The gene values of the drawn body itself (every bone as drawn). */
+/**
+ * The gene values of the drawn body itself (every bone as drawn): each gene's
+ * `initial`, where CMA-ES starts its search.
+ * @param {import('./skeleton.js').SkeletonModel} drawn
+ * @param {BodySpec} spec
+ */
 export function drawnBodyValues(drawn, spec) {
-  const plan = bodyPlan(drawn, spec);
-  return plan.genes.map((g) => {
-    const [, id, what] = /^body\.(.*)\.(length|width|joint)$/.exec(g.name);
-    const i = drawn.bones.findIndex((b) => b.id === id);
-    const b = drawn.bones[i];
-    if (what === 'length') return 2 * b.halfLength;
-    if (what === 'width') return b.width;
-    return jointPlace(b, drawn.bones[b.parent]).fromEnd;
-  });
+  return bodyPlan(drawn, spec).genes.map((g) => /** @type {number} */ (g.initial));
 }
 
 /**

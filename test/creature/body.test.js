@@ -33,7 +33,14 @@ describe('the body genes of a drawn skeleton', () => {
     expect(thigh.min).toBeCloseTo(drawn * 0.5, 12);
     expect(thigh.max).toBeCloseTo(drawn * 1.5, 12);
     expect(thigh.unit).toBe('m');
-    for (const g of genes) expect(g.min).toBeLessThan(g.max);
+    // where a search that starts from one point (CMA-ES) starts: the drawn body
+    expect(thigh.initial).toBeCloseTo(drawn, 12);
+    expect(genes.find((g) => g.name === 'body.left-foot.joint').initial).toBeGreaterThan(0);
+    for (const g of genes) {
+      expect(g.min).toBeLessThan(g.max);
+      expect(g.initial).toBeGreaterThanOrEqual(g.min);
+      expect(g.initial).toBeLessThanOrEqual(g.max);
+    }
   });
 
   it('rebuild the drawn body from the drawn values', () => {

@@ -10,6 +10,10 @@
  * @property {'real' | 'integer' | 'boolean'} kind
  * @property {string} unit
  * @property {string} description
+ * @property {number} [initial]  where a search that starts from one point
+ *   starts this gene (CMA-ES's first mean): a body gene's drawn value, so
+ *   that the search begins at the body the user drew. Without it the start
+ *   is drawn uniformly over the range.
  */
 
 /** @type {readonly Readonly<Gene>[]} */

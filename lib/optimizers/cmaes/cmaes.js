@@ -242,7 +242,16 @@ export function createCmaes(options) {
     C: Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? 1 : 0))),
     pc: new Array(n).fill(0), ps: new Array(n).fill(0), history: [], runBest: null, runBestGeneration: 0, runBestX: null, flat: 0,
   });
-  const uniformMean = () => Array.from({ length: n }, () => random.uniform(0, BOX));
+  // A gene with an initial value (a body's drawn size) starts there, every
+  // run: the drawn body is the user's own prior, and a random body within
+  // its range would make the first generations search a different creature
+  // each sample. The draw is taken either way, so the other genes' starts
+  // do not depend on which genes have one.
+  const initial = space.toBox(o.genes.map((g) => g.initial ?? g.min));
+  const uniformMean = () => Array.from({ length: n }, (_, i) => {
+    const u = random.uniform(0, BOX);
+    return o.genes[i].initial === undefined ? u : initial[i];
+  });
   if (o.state) {
     checkState(o.state, n);
     s = structuredClone(o.state);

@@ -175,6 +175,24 @@ describe('CMA-ES settings', () => {
     expect(es.elites[0].generation).toBe(0);
   });
 
+  it("starts a gene that has an initial value (a body's drawn size) there, on every restart, and the others where they started without one", () => {
+    const genes = [real(0, 4), { ...real(1, 3), initial: 1.5 }, real(-1, 1), int(0, 9)];
+    const plain = createCmaes({ genes: genes.map(({ initial, ...g }) => g), eigen: symmetricEigen, seed: 4 });
+    const primed = createCmaes({ genes, eigen: symmetricEigen, seed: 4 });
+    const before = plain.getState().mean, mean = primed.getState().mean;
+    expect(mean[1]).toBe(2.5); // 1.5 in [1, 3] is a quarter of the box's 10
+    expect([mean[0], mean[2], mean[3]]).toEqual([before[0], before[2], before[3]]);
+    // a flat fitness restarts (IPOP): each restart's mean is drawn anew, but not the primed gene's
+    const restarts = [];
+    for (let g = 0; g < 200 && restarts.length < 2; g++) {
+      const r = primed.tell(primed.ask().map(() => 0));
+      if (r.report.restartedOn) restarts.push(primed.getState().mean);
+    }
+    expect(restarts).toHaveLength(2);
+    for (const m of restarts) expect(m[1]).toBe(2.5);
+    expect(restarts[0][0]).not.toBe(restarts[1][0]);
+  });
+
   it("with pycma's elitist option, lets the run's best so far join each ranking, at no evaluation", () => {
     const genes = Array.from({ length: 4 }, () => real(-5, 5));
     const run = (elitist) => {
