@@ -7,17 +7,24 @@ export const EXIT_STOPPED = 130;
 
 /**
  * Runs `f`; an option's error then names the flag the user typed (a file's
- * error keeps its field), `names` covering paths of the command's own.
+ * error keeps its field), `names` covering paths of the command's own. A
+ * setting with no flag of its own came from the settings file, if one was
+ * given, and its error names that file.
  * @template T
  * @param {() => T | Promise<T>} f
  * @param {Record<string, string>} [names]  path → flag
+ * @param {string} [settingsFile]  the --config file the settings came from
  * @returns {Promise<T>}
  */
-export async function namingFlags(f, names = {}) {
+export async function namingFlags(f, names = {}, settingsFile) {
   try {
     return await f();
   } catch (e) {
-    if (e instanceof SkelevoError && !e.file && e.path) e.path = names[e.path] ?? flagForPath(e.path) ?? e.path;
+    if (e instanceof SkelevoError && !e.file && e.path) {
+      const flag = names[e.path] ?? flagForPath(e.path);
+      if (flag) e.path = flag;
+      else if (settingsFile) e.file = settingsFile;
+    }
     throw e;
   }
 }

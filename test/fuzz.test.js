@@ -13,8 +13,14 @@ import { resolveConfig } from '../lib/run/config.js';
 import { SkeletonError, SkelevoError } from '../lib/support/errors.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
 import { KINDS, baseDocuments, fuzzKind } from './support/fuzz-documents.js';
+import { bodyPlan, MIN_BONE_SHARE, MAX_BODY_RANGE } from '../lib/creature/body.js';
+import { boneCorners } from '../lib/creature/skeleton.js';
+import { creatureSize } from '../lib/controllers/scale.js';
+import { randomGenes } from '../lib/controllers/genes.js';
+import { resolveConfig, simulationOptions } from '../lib/run/config.js';
+import { chromosomeGenes } from '../lib/run/genes.js';
 
-export const FUZZ_RUNS = { creatures: 150, invalidSkeletons: 600, invalidElites: 300, perKind: 400 };
+export const FUZZ_RUNS = { creatures: 150, bodies: 120, invalidSkeletons: 600, invalidElites: 300, perKind: 400 };
 
 /** A random valid skeleton: a torso, children jointed at random points on random parents, lifted clear of the ground. */
 const skeletonArb = fc.record({
@@ -103,6 +109,33 @@ describe('fuzz: the simulation', () => {
       for (const v of Object.values(r.fitness)) expect(Number.isFinite(v)).toBe(true);
       expect(r.steps).toBeLessThanOrEqual(120);
     }), { numRuns: FUZZ_RUNS.creatures, seed: 7 });
+  });
+});
+
+describe('fuzz: evolving bodies of creatures not in this repository', () => {
+  let engine;
+  beforeAll(async () => { engine = await createEngine(); });
+
+  it(`build a sound body from any genes in the table, and simulate it, on ${FUZZ_RUNS.bodies} random drawn creatures`, () => {
+    const lowest = (m) => Math.min(m.head.y - m.head.radius, ...m.bones.map((b) => Math.min(...boneCorners(b).map((p) => p[1]))));
+    fc.assert(fc.property(skeletonArb, fc.constantFrom('proportions', 'symmetric-proportions'), fc.double({ min: 0.01, max: MAX_BODY_RANGE, noNaN: true }),
+      fc.integer({ min: 0, max: 0xffffffff }), fc.constantFrom('open-loop', 'cpg', 'neural'), (doc, mode, range, seed, controller) => {
+        const drawn = validateSkeleton(doc);
+        const sim = simulationOptions(resolveConfig({ body: mode, bodyRange: range, controller }));
+        const chromosome = randomGenes(chromosomeGenes(drawn, sim), createRandom(seed));
+        const plan = bodyPlan(drawn, sim.body);
+        const values = chromosome.slice(-plan.genes.length);
+        const evolved = plan.model(values); // checked by validateSkeleton: every joint on its parent
+        const size = creatureSize(drawn);
+        evolved.bones.forEach((b, i) => {
+          const d = drawn.bones[i];
+          expect(2 * b.halfLength).toBeGreaterThanOrEqual(Math.min(2 * d.halfLength, MIN_BONE_SHARE * size) * (1 - 1e-12));
+        });
+        // stood where the drawn body stands: not in the ground
+        expect(lowest(evolved)).toBeGreaterThan(-1e-9);
+        const r = simulate(engine, drawn, chromosome, { ...sim, maxSteps: 60 });
+        for (const v of Object.values(r.fitness)) expect(Number.isFinite(v)).toBe(true);
+      }), { numRuns: FUZZ_RUNS.bodies, seed: 9 });
   });
 });
 

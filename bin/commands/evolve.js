@@ -53,7 +53,7 @@ async function evolve(o, cmd) {
       ...(o.resume ? { resume: true, outDir: o.resume, config } : { preset: o.preset, skeleton: o.skeleton, terrain, config, outDir: o.out, force: o.force }),
       engine: given('engine') || !o.resume ? o.engine : undefined,
     });
-  }, { preset: '--preset' });
+  }, { preset: '--preset' }, o.config);
   const controller = new AbortController();
   const onSignal = () => {
     if (controller.signal.aborted) process.exit(EXIT_STOPPED);

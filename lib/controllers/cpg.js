@@ -12,6 +12,7 @@ import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
 import { naturalTime } from './scale.js';
 import { numberIn } from '../support/options.js';
 import { ConfigError } from '../support/errors.js';
+import { brief, briefKey } from '../support/brief.js';
 
 export const CPG_DEFAULTS = Object.freeze({
   ...SERVO_DEFAULTS,
@@ -64,7 +65,8 @@ export function dutyWave(phi, duty) {
 export function resetBoneIndex(model, id) {
   if (id === null) return -1;
   const i = model.bones.findIndex((b) => b.id === id);
-  if (i < 0) throw new ConfigError(`unknown bone "${id}" (bones: ${model.bones.map((b) => b.id).join(', ')})`, { path: 'cpg.resetBone' });
+  // both cut short: the id is a config's, of any length, and a creature may have many bones
+  if (i < 0) throw new ConfigError(`unknown bone ${brief(id)} (bones: ${briefKey(model.bones.map((b) => b.id).join(', '), 400)})`, { path: 'cpg.resetBone' });
   return i;
 }
 

@@ -53,7 +53,14 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
       + '(a simulation records every body at every step)', 'maxSteps');
   }
   if (!run) return;
-  const genes = chromosomeGenes(model, { controller: controllerSpec(config), body: bodySpec(config) }).length;
+  let genes;
+  try {
+    genes = chromosomeGenes(model, { controller: controllerSpec(config), body: bodySpec(config) }).length;
+  } catch (e) {
+    // the config against this creature (a cpg's reset bone must be one of its bones): the config's file's error
+    if (e instanceof ConfigError && !e.file) fail(e.message, e.path);
+    throw e;
+  }
   if (config.optimizer === 'cmaes' && genes > limits.cmaesDimension) {
     fail(`expected at most ${limits.cmaesDimension} genes per individual with CMA-ES ${of}, found ${genes} (its covariance is ${genes} × ${genes}): use the GA or MAP-Elites`, 'optimizer');
   }

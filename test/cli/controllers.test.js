@@ -67,5 +67,13 @@ describe('skelevo CLI: controllers and robustness', () => {
     expect(r.err.trim().split('\n')).toHaveLength(1);
     expect(r.err).toMatch(/c\.json.*cpg\.servoGain/);
     expect(existsSync(join(dir, 'bad'))).toBe(false);
+    // a setting sound on its own but not for this creature is still the file's, and the line stays short
+    writeFileSync(join(dir, 'r.json'), JSON.stringify({ controller: 'cpg', cpg: { resetBone: 'x'.repeat(100000) } }));
+    const wrong = skelevo(['evolve', '--preset', 'human', '--config', 'r.json', '--out', 'bad'], dir);
+    expect(wrong.code).toBe(2);
+    expect(wrong.err.trim().split('\n')).toHaveLength(1);
+    expect(wrong.err).toMatch(/^skelevo: r\.json: cpg\.resetBone: unknown bone "x+… \(bones: chest, abdomen, /);
+    expect(wrong.err.length).toBeLessThan(400);
+    expect(existsSync(join(dir, 'bad'))).toBe(false);
   });
 });

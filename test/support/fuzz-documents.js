@@ -56,6 +56,8 @@ export async function baseDocuments() {
   const runs = [
     { optimizer: 'ga' }, { optimizer: 'cmaes', evaluations: 30 }, { optimizer: 'map-elites', evaluations: 30 },
     { controller: 'cpg' }, { controller: 'neural', fitness: 'natural' }, { perturbTrain: 2, task: 'jump' },
+    // an evolving body: its elite carries drawnSkeleton and body genes, its checkpoint and config the mode and range
+    { body: 'proportions' }, { optimizer: 'cmaes', evaluations: 30, controller: 'cpg', body: 'symmetric-proportions', bodyRange: 0.3 },
   ];
   const elites = [];
   const checkpoints = [];
@@ -73,6 +75,7 @@ export async function baseDocuments() {
     configs.push(readJsonFile(join(outDir, 'config.json')), config);
   }
   const requests = skeletons.map((skeleton, i) => ({ skeleton, options: [{}, { generations: 10, seed: 4 }, { terrain: 'stairs', terrainSeed: 7 }, { optimizer: 'cmaes' }, { controller: 'neural', task: 'climb', terrain: 'stairs' }][i % 5] }));
+  requests.push({ skeleton: worm, options: { body: 'proportions', bodyRange: 0.2, optimizer: 'cmaes' } });
   return { skeleton: skeletons, elite: elites, config: configs, checkpoint: checkpoints, 'run options': requests };
 }
 

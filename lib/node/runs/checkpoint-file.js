@@ -56,6 +56,7 @@ export function parseCheckpoint(value, { file } = {}) {
   }
   checkStateConsistency(doc, config, file);
   const chromosomeSpec = { controller: controllerSpec(config), body: bodySpec(config) };
+  const genes = chromosomeGenes(model, chromosomeSpec);
   for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
     list.forEach((ind, i) => {
       validateRunChromosome(ind.chromosome, model, chromosomeSpec, { file, path: `state.${k}[${i}].chromosome` });
@@ -63,13 +64,25 @@ export function parseCheckpoint(value, { file } = {}) {
     });
   }
   // The optimizer checks the rest of its own state: restore it once, here.
+  asFileError(file, () => createRunOptimizer({ config, jointCount: model.joints.length, genes, random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen }));
+  return { file, doc, model, config, sealed: Boolean(doc.integrity) };
+}
+
+/**
+ * What `f` gives, with a ConfigError it throws turned into the checkpoint
+ * file's error: the settings it names are the file's.
+ * @template T
+ * @param {string | undefined} file
+ * @param {() => T} f
+ * @returns {T}
+ */
+function asFileError(file, f) {
   try {
-    createRunOptimizer({ config, jointCount: model.joints.length, genes: chromosomeGenes(model, chromosomeSpec), random: fromState(doc.state.random), state: doc.state, eigen: symmetricEigen });
+    return f();
   } catch (e) {
     if (e instanceof ConfigError) throw new FileFormatError(e.message, { file, path: e.path });
     throw e;
   }
-  return { file, doc, model, config, sealed: Boolean(doc.integrity) };
 }
 
 /**
