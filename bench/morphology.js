@@ -8,7 +8,8 @@
 // many seeds the evolving body scored higher, the fitness of the evolving
 // body as a ratio to the fixed body's of the same seed, and the evolved
 // proportions (each bone's length and width over the drawn ones, medians
-// over seeds), with the bones that look unlike an animal's flagged.
+// over seeds), with the bones that look unlike an animal's flagged. The
+// sign test says how often that many wins would come by chance alone.
 // Runs go through bench/locomotion/run-one.js, one process each.
 //
 // Usage: node bench/morphology.js [--presets human,spider,strider] [--seeds 1-10] [--evaluations 6000]
@@ -64,6 +65,18 @@ for (const t of tasks) {
 }
 
 const f = (x, d) => (x === null || x === undefined || Number.isNaN(x) ? '—' : x.toFixed(d));
+// The sign test: the chance of at least `wins` of `n` paired seeds going to
+// the evolving body if the body made no difference (each seed then a coin
+// flip). 8 of 10 is 0.055; 5 of 10, 0.62.
+function signTest(wins, n) {
+  let p = 0;
+  let c = 1; // C(n, 0)
+  for (let k = 0; k <= n; k++) {
+    if (k >= wins) p += c;
+    c = (c * (n - k)) / (k + 1);
+  }
+  return p / 2 ** n;
+}
 // What would look unlike an animal: a bone drawn slender that evolved at
 // least half as wide as it is long (a limb turned block; a bone drawn that
 // blocky, like the human's abdomen, is the drawing's).
@@ -91,6 +104,7 @@ const summary = creatures.map((c) => {
     creature: c,
     natural: { fixed: pairs.filter((p) => p.fixed.natural).length, evolving: pairs.filter((p) => p.evolving.natural).length },
     wins: pairs.filter((p) => p.evolving.fitness > p.fixed.fitness).length,
+    signTest: signTest(pairs.filter((p) => p.evolving.fitness > p.fixed.fitness).length, pairs.length),
     // a ratio of two negative scores reads backwards: its sign says which side of zero each was
     medianRatio: median(ratios),
     fixedPositive: pairs.filter((p) => p.fixed.fitness > 0).length,
@@ -107,10 +121,10 @@ if (values.json) {
   console.log(`bench:morphology: cmaes, cpg controller, locomotion, ${values.evaluations} evaluations each, seeds ${values.seeds}, body ${values.body}`
     + `${values['body-range'] ? ` range ${values['body-range']}` : ''}; ${jobs} run(s) at once; load ${load0.toFixed(2)} at start, ${loadavg()[0].toFixed(2)} at end, `
     + `${((performance.now() - started) / 60000).toFixed(1)} min`);
-  console.log(`| creature | natural, fixed | natural, ${values.body} | ${values.body} scored higher | fitness ratio (median, ${values.body} / fixed) | median fitness fixed | median fitness ${values.body} |`);
-  console.log('| --- | --- | --- | --- | --- | --- | --- |');
+  console.log(`| creature | natural, fixed | natural, ${values.body} | ${values.body} scored higher | sign test p | fitness ratio (median, ${values.body} / fixed) | median fitness fixed | median fitness ${values.body} |`);
+  console.log('| --- | --- | --- | --- | --- | --- | --- | --- |');
   for (const s of summary) {
-    console.log(`| ${s.creature} | ${s.natural.fixed}/${s.seeds} | ${s.natural.evolving}/${s.seeds} | ${s.wins}/${s.seeds} | ${f(s.medianRatio, 3)}${s.fixedPositive < s.seeds ? ` (fixed below 0 on ${s.seeds - s.fixedPositive})` : ''} `
+    console.log(`| ${s.creature} | ${s.natural.fixed}/${s.seeds} | ${s.natural.evolving}/${s.seeds} | ${s.wins}/${s.seeds} | ${f(s.signTest, 3)} | ${f(s.medianRatio, 3)}${s.fixedPositive < s.seeds ? ` (fixed below 0 on ${s.seeds - s.fixedPositive})` : ''} `
       + `| ${f(s.medianFitness.fixed, 1)} | ${f(s.medianFitness.evolving, 1)} |`);
   }
   for (const s of summary) {

@@ -54,7 +54,13 @@ const change = (k) => `${((grown[k] / drawn[k] - 1) * 100).toFixed(0).replace(/^
 // the bone that changed most, by length, to name beside the totals
 const most = Object.keys(drawn.bones).map((id) => ({ id, r: grown.bones[id].length / drawn.bones[id].length }))
   .sort((a, b) => Math.abs(b.r - 1) - Math.abs(a.r - 1))[0];
-const label = (text, x) => { ctx.fillStyle = '#1b1b1b'; ctx.font = '14px DejaVu Sans, sans-serif'; ctx.fillText(text, x + 8, height + 22); };
+// a caption that would run past its half is set smaller, down to 10 px, rather than cut
+const label = (text, x) => {
+  ctx.fillStyle = '#1b1b1b';
+  let px = 14;
+  do ctx.font = `${px}px DejaVu Sans, sans-serif`; while (ctx.measureText(text).width > width - 16 && --px > 10);
+  ctx.fillText(text, x + 8, height + 22, width - 16);
+};
 const gif = GIFEncoder();
 let palette = null;
 for (let i = 0; i < n; i++) {
