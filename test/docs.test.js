@@ -112,6 +112,21 @@ describe('the docs, run as written', () => {
   }
 });
 
+describe('the elites the docs show (docs/media/elites/)', () => {
+  const ELITES = join(ROOT, 'docs', 'media', 'elites');
+  const files = readdirSync(ELITES).filter((f) => f.endsWith('.json')).sort();
+  it.each(files)('%s replays to its recorded fitness exactly, and the fitness the docs quote is its own', (name) => {
+    const r = spawnSync(process.execPath, [BIN, 'replay', join(ELITES, name), '--json'], { encoding: 'utf8' });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
+    const replay = JSON.parse(r.stdout);
+    expect(replay.matches).toBe(true);
+    // the README and docs/morphology.md quote each elite's total, rounded
+    const quoted = Math.round(replay.fitness.total).toLocaleString('en-US');
+    expect(['README.md', 'docs/morphology.md'].some((f) => readFileSync(join(ROOT, f), 'utf8').includes(quoted)), `${quoted} quoted`).toBe(true);
+  });
+});
+
 describe('links', () => {
   const slug = (heading) => heading.trim().toLowerCase().replace(/[^\p{L}\p{N}_\- ]/gu, '').replace(/ /g, '-');
   it.each(DOCS)('%s: every relative link and image resolves, anchors included', (file) => {
