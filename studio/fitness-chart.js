@@ -13,6 +13,8 @@ const fmt = (v) => v.toLocaleString('en-US', { maximumFractionDigits: 1 });
  */
 export function createFitnessChart(canvas, viewSelect) {
   const Chart = /** @type {any} */ (window).Chart;
+  // the run's goal level, or null under a profile whose scores go past the goal (no line, no legend entry)
+  let goal = null;
   const chart = new Chart(canvas.getContext('2d'), {
     type: 'line',
     data: { labels: [], datasets: [
@@ -25,14 +27,13 @@ export function createFitnessChart(canvas, viewSelect) {
     options: {
       animation: false, responsive: true, maintainAspectRatio: false,
       font: { size: 12 },
-      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 } } } },
+      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 }, filter: (item) => item.datasetIndex !== 4 || goal !== null } } },
       scales: {
         x: { title: { display: true, text: 'generation', font: { size: 12 } }, ticks: { font: { size: 12 } } },
         y: { title: { display: true, text: 'fitness', font: { size: 12 } }, ticks: { font: { size: 12 } } },
       },
     },
   });
-  let goal = null;
   let firstGoal = null;
   let describe = () => 'no run yet';
 

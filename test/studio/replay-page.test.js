@@ -46,6 +46,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(Number(s.total.replace(/,/g, '')).toFixed(1)).toBe(fitnessIn(s.caption).toFixed(1));
   }
   const pick = (page, label) => page.selectOption('#elites-list', { label });
+  const legendOf = (page) => page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).legend.legendItems.map((i) => i.text));
 
   it('runs with the fitness profile picked in the form, and shows the replayed elite\'s gait with its units', async () => {
     const { page, errors, context } = await openPage(browser, studio);
@@ -64,6 +65,8 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(gait['max tilt']).toBe(`${Math.round(replay.maxTilt)}°`);
     expect(gait.speed).toMatch(/^-?[\d.]+ m\/s$/);
     expect(Object.keys(gait)).toEqual(['upright', 'max tilt', 'speed', 'steps to goal', 'cost of transport', 'period', 'duty factors']);
+    // natural scores go on past the goal: the chart marks no goal level, in its lines or its legend
+    expect(await legendOf(page)).toEqual(['elite', 'best', 'mean', 'worst']);
     expect(errors).toEqual([]);
     await context.close();
   });
@@ -268,6 +271,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
       return Math.max(...ys) - Math.min(...ys);
     });
     expect(await eliteSpan()).toBeLessThan(3);
+    expect(await legendOf(page)).toEqual(['elite', 'best', 'mean', 'worst', 'goal (100,000)']);
     await page.selectOption('#chart-view', 'zoom');
     expect(await eliteSpan()).toBeGreaterThan(40);
     expect(await page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).options.scales.x.title.text))
