@@ -98,6 +98,11 @@ function createWorld(pl, def) {
       return joints.length - 1;
     },
     setMotorSpeed(id, speed) { joint(id, 'setMotorSpeed').setMotorSpeed(speed); },
+    setMaxMotorTorque(id, torque) {
+      const j = joint(id, 'setMaxMotorTorque');
+      if (!(torque >= 0 && torque < Infinity)) throw new RangeError(`${name} setMaxMotorTorque: torque must be a finite number >= 0, got ${torque}`);
+      j.setMaxMotorTorque(torque);
+    },
     getJointAngle(id) { return joint(id, 'getJointAngle').getJointAngle(); },
     getJointSpeed(id) { return joint(id, 'getJointSpeed').getJointSpeed(); },
     readPose(id, out, offset) {
@@ -132,6 +137,18 @@ function createWorld(pl, def) {
         if (ce.contact.isTouching() && ce.other === obstacles) return true;
       }
       return false;
+    },
+    readGroundContacts(id, out) {
+      const b = body(id, 'readGroundContacts');
+      const cap = out.length >> 1;
+      let k = 0;
+      for (let ce = b.getContactList(); ce && k < cap; ce = ce.next) {
+        if (!ce.contact.isTouching() || (ce.other !== ground && (!obstacles || ce.other !== obstacles))) continue;
+        const count = ce.contact.getManifold().pointCount;
+        const wm = ce.contact.getWorldManifold(null);
+        for (let i = 0; i < count && k < cap; i++, k++) { out[2 * k] = wm.points[i].x; out[2 * k + 1] = wm.points[i].y; }
+      }
+      return k;
     },
     applyImpulse(id, ix, iy) {
       const b = body(id, 'applyImpulse');

@@ -1,6 +1,6 @@
 // What the commands print about fitness, gaits, walks and loops, in one
 // place, so that replay, render and evolve say it alike.
-import { SkelevoError, WALK_BARS, findGaitLoop } from '../lib/index.js';
+import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop } from '../lib/index.js';
 
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
@@ -30,13 +30,32 @@ export function printWalk(out, w) {
   if (!w) return;
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   const b = WALK_BARS;
-  out.write(`walk over ${w.seconds} s with the goal out of reach: ${w.natural ? 'natural' : 'not natural'}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
+  const legged = Array.isArray(w.feet) && w.feet.length > 0;
+  out.write(`walk over ${w.seconds} s with the goal out of reach: ${w.natural ? 'natural' : 'not natural'}${w.gait ? ` (a ${w.gait})` : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
   out.write(`  survived    ${n(w.survived, 2)} s  (of ${w.seconds})\n`);
-  out.write(`  froude      ${n(w.froude, 3)}  (${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed after ${b.settle} s)\n`);
+  out.write(legged
+    ? `  froude      ${n(w.froude, 3)}  (at least ${b.froudeMin}: v²/(g h) of the torso's mean speed after ${b.settle} s, h the leg length; below ${b.runFroude} a walk, from it a walk or a run)\n`
+    : `  froude      ${n(w.froude, 3)}  (${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed after ${b.settle} s${w.gait !== undefined ? ", h the torso's height: it has no legs" : ''})\n`);
+  if (legged) printFeet(out, w);
   out.write(`  tiltRms     ${w.tiltRms === null ? '—' : `${n(w.tiltRms, 1)}°`}  (at most ${b.tiltRms}°)\n`);
   out.write(`  headBob     ${n(w.headBob, 3)}  (at most ${b.headBob} of the head's starting height)\n`);
   out.write(`  headLow     ${n(w.headLow, 3)}  (at least ${b.headLow})\n`);
   out.write(`  loopSeam    ${w.loopSeam === null ? '— (no gait cycle)' : `${(w.loopSeam * 100).toFixed(2)}%`}  (at most ${b.loopSeam * 100}% of its size)\n`);
+}
+
+/** What the feet did, each measure against what a walk does. */
+function printFeet(out, w) {
+  const pc = (x) => (x === null || x === undefined ? '—' : `${(x * 100).toFixed(0)}%`);
+  const n = (x, d) => (x === null || x === undefined ? '—' : x.toFixed(d));
+  const g = GAIT_BARS;
+  out.write(`  gait        ${w.gait ?? '—'}  (walk, run, hop, skip, crawl or none, from the feet below)\n`);
+  out.write(`  feet        ${w.feet.map((f) => `${f.id} ${f.duty.toFixed(2)}`).join(', ')}  (each foot's share of the time on the ground; a walk's are ${g.walkDuty} or more)\n`);
+  out.write(`  flight      ${pc(w.flight)}  (no foot on the ground; a walk's is ${g.walkFlight * 100}% at most)\n`);
+  const phase = w.phase && w.phase.length > 1 ? w.phase.slice(1).map((p) => n(p, 2)).join(', ') : '—';
+  out.write(`  phase       ${phase}  (where in the first foot's stride each other foot lands; a walk's footfalls are evenly spaced)\n`);
+  if (w.passes !== null && w.passes !== undefined) out.write(`  passes      ${n(w.passes, 2)} a stride  (the feet passing each other; a walk's pass twice a stride)\n`);
+  out.write(`  stride      ${n(w.strideLength, 2)} leg lengths at ${n(w.strideFrequency, 2)} Hz  (Alexander's 2.3 Fr^0.3: ${n(w.strideLengthExpected, 2)})\n`);
+  out.write(`  other       ${pc(w.otherContact)}  (something other than a foot on the ground; a walk's is ${g.walkOther * 100}% at most)\n`);
 }
 
 /** A replay's gait loop, reported on stdout; a refusal names the elite's file. */

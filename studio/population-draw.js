@@ -5,8 +5,8 @@
 // poses and numbers.
 import { drawFrame } from '/lib/render/draw.js';
 
-const GHOST = { alpha: 0.22, bone: '#5b6b80', outline: '#33404f', head: '#c9a24a' };
-const BEST = { alpha: 0.7, bone: '#e0a100', outline: '#7a4d00', head: '#f0b429' };
+const GHOST = { alpha: 0.22, bone: '#5b6b80', far: '#3c4a5c', outline: '#33404f', head: '#c9a24a' };
+const BEST = { alpha: 0.7, bone: '#e0a100', far: '#a87400', outline: '#7a4d00', head: '#f0b429' };
 
 /**
  * One creature's bones and head, in one colour (a ghost).
@@ -16,18 +16,20 @@ const BEST = { alpha: 0.7, bone: '#e0a100', outline: '#7a4d00', head: '#f0b429' 
  * @param {(x: number) => number} sx
  * @param {(y: number) => number} sy
  * @param {number} scale
- * @param {{ alpha: number, bone: string, outline: string, head: string }} look
+ * @param {{ alpha: number, bone: string, far: string, outline: string, head: string }} look  far: the far limb of a mirrored pair
  */
 function drawGhost(ctx, t, frame, sx, sy, scale, look) {
   const n = t.bodies.length;
   const base = frame * n * 3;
   const p = t.poses;
   ctx.globalAlpha = look.alpha;
-  ctx.fillStyle = look.bone;
   ctx.strokeStyle = look.outline;
   ctx.lineWidth = 1;
-  for (let b = 0; b < n; b++) {
+  // the far limbs of mirrored pairs first, darker, behind the body
+  const order = [...t.bodies.keys()].sort((a, b) => (t.bodies[b].side === 'far') - (t.bodies[a].side === 'far'));
+  for (const b of order) {
     const body = t.bodies[b];
+    ctx.fillStyle = body.side === 'far' ? look.far : look.bone;
     if (body.kind === 'box') {
       ctx.save();
       ctx.translate(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]));
@@ -43,7 +45,6 @@ function drawGhost(ctx, t, frame, sx, sy, scale, look) {
       ctx.arc(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]), body.radius * scale, 0, 2 * Math.PI);
       ctx.fill();
       ctx.stroke();
-      ctx.fillStyle = look.bone;
     }
   }
   ctx.globalAlpha = 1;
@@ -89,7 +90,7 @@ export function drawPopulation(ctx, f, style) {
   for (const g of f.ghosts) drawGhost(ctx, g.trajectory, g.frame, sx, sy, scale, GHOST);
   if (f.best) drawGhost(ctx, f.best.trajectory, f.best.frame, sx, sy, scale, BEST);
   // the leader again, over the ghosts: the one creature drawn solid
-  drawGhost(ctx, f.leader.trajectory, f.leader.frame, sx, sy, scale, { alpha: 1, bone: style.bone, outline: style.boneOutline, head: style.head });
+  drawGhost(ctx, f.leader.trajectory, f.leader.frame, sx, sy, scale, { alpha: 1, bone: style.bone, far: style.boneFar ?? style.bone, outline: style.boneOutline, head: style.head });
   const [lx, ly] = headTop(f.leader.trajectory, f.leader.frame, sx, sy, scale);
   if (f.best) {
     const [bx, by] = headTop(f.best.trajectory, f.best.frame, sx, sy, scale);

@@ -16,7 +16,7 @@ const STUDIO = limitsFor('studio');
 const LABELS = {
   optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
   fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
-  controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)' },
+  controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)', simbicon: 'simbicon (walks on its legs)' },
   body: { fixed: 'as drawn', proportions: 'proportions', 'symmetric-proportions': 'mirrored' },
 };
 /** @param {string} key @param {readonly string[]} names */
@@ -59,10 +59,10 @@ export const RUN_FIELDS = [
   { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' },
     title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
   { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' },
-    title: "the target speed as a Froude number v²/(g h), h the torso's starting height: people walk near 0.25 and start to run near 0.5, whatever their size" },
+    title: "the target speed as a Froude number v²/(g h), h the leg length (the hips' height as drawn; a creature without legs, the torso's): people walk near 0.25 and start to run near 0.5, whatever their size" },
   { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: DEFAULT_CONFIG.controller,
     choices: choicesOf('controller', CONTROLLER_NAMES),
-    title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, or a small neural network reading joints, contacts, torso and head (docs/controllers.md)" },
+    title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, a small neural network reading joints, contacts, torso and head, or a walking state machine for a creature with two or more legs that steps when its feet land (docs/controllers.md)" },
   { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: choicesOf('body', BODY_MODES), omit: 'fixed',
     title: "whether the body evolves with the gait: as drawn, each bone's length, width and joint place within a range of the drawing, or those with mirrored limbs kept equal (docs/morphology.md; flat ground only)" },
   { key: 'bodyRange', id: 'body-range', label: 'body range', type: 'number', value: DEFAULT_BODY_RANGE, min: 0.05, max: MAX_BODY_RANGE, step: 0.05, when: { key: 'body', value: EVOLVING },

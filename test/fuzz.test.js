@@ -15,7 +15,7 @@ import { createEngine } from '../adapters/box2d-wasm.js';
 import { KINDS, baseDocuments, fuzzKind } from './support/fuzz-documents.js';
 import { bodyPlan, MIN_BONE_SHARE, MAX_BODY_RANGE } from '../lib/creature/body.js';
 import { boneCorners } from '../lib/creature/skeleton.js';
-import { creatureSize } from '../lib/controllers/scale.js';
+import { creatureSize } from '../lib/creature/scale.js';
 import { randomGenes } from '../lib/controllers/genes.js';
 import { resolveConfig, simulationOptions } from '../lib/run/config.js';
 import { chromosomeGenes } from '../lib/run/genes.js';

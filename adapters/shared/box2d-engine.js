@@ -57,6 +57,7 @@ function makeScratch(box2d) {
     circle: b._emscripten_bind_b2CircleShape_b2CircleShape_0(),
     edge: b._emscripten_bind_b2EdgeShape_b2EdgeShape_0(),
     jointDef: b._emscripten_bind_b2RevoluteJointDef_b2RevoluteJointDef_0(),
+    worldManifold: b._emscripten_bind_b2WorldManifold_b2WorldManifold_0(),
   };
 }
 
@@ -128,10 +129,13 @@ function createWorld(box2d, scratch, def) {
     _emscripten_bind_b2RevoluteJointDef_set_enableMotor_1: jdEnableMotor, _emscripten_bind_b2RevoluteJointDef_set_maxMotorTorque_1: jdMaxTorque,
     _emscripten_bind_b2RevoluteJointDef_set_motorSpeed_1: jdMotorSpeed,
     _emscripten_bind_b2RevoluteJoint_SetMotorSpeed_1: rawSetMotorSpeed, _emscripten_bind_b2RevoluteJoint_GetJointAngle_0: rawJointAngle,
+    _emscripten_bind_b2RevoluteJoint_SetMaxMotorTorque_1: rawSetMaxMotorTorque,
     _emscripten_bind_b2RevoluteJoint_GetJointSpeed_0: rawJointSpeed, _emscripten_bind_b2RevoluteJoint_GetMotorTorque_1: rawMotorTorque,
     _emscripten_bind_b2Body_GetContactList_0: rawContactList, _emscripten_bind_b2ContactEdge_get_next_0: rawEdgeNext,
     _emscripten_bind_b2ContactEdge_get_other_0: rawEdgeOther, _emscripten_bind_b2ContactEdge_get_contact_0: rawEdgeContact,
     _emscripten_bind_b2Contact_IsTouching_0: rawIsTouching,
+    _emscripten_bind_b2Contact_GetManifold_0: rawManifold, _emscripten_bind_b2Manifold_get_pointCount_0: rawPointCount,
+    _emscripten_bind_b2Contact_GetWorldManifold_1: rawWorldManifold, _emscripten_bind_b2WorldManifold_get_points_1: rawManifoldPoint,
   } = box2d;
   checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
   const { timeStep, velocityIterations, positionIterations } = def;
@@ -201,6 +205,29 @@ function createWorld(box2d, scratch, def) {
       if ((other === obstacles || (!obstaclesOnly && other === ground)) && rawIsTouching(rawEdgeContact(edge))) return true;
     }
     return false;
+  }
+
+  // The points where a body touches the ground or an obstacle: each touching
+  // contact's world manifold (its points, in the engine's float32), as many
+  // as fit in out.
+  function contactPoints(b, out) {
+    let k = 0;
+    const cap = out.length >> 1;
+    for (let edge = rawContactList(b); edge !== 0 && k < cap; edge = rawEdgeNext(edge)) {
+      const other = rawEdgeOther(edge);
+      const contact = rawEdgeContact(edge);
+      if ((other !== ground && other !== obstacles) || !rawIsTouching(contact)) continue;
+      const count = rawPointCount(rawManifold(contact));
+      rawWorldManifold(contact, scratch.worldManifold);
+      for (let i = 0; i < count && k < cap; i++, k++) {
+        const p = rawManifoldPoint(scratch.worldManifold, i) >> 2;
+        let x = heap[p];
+        if (x === undefined) { heap = box2d.HEAPF32; x = heap[p]; }
+        out[2 * k] = x;
+        out[2 * k + 1] = heap[p + 1];
+      }
+    }
+    return k;
   }
 
   return {
@@ -278,6 +305,11 @@ function createWorld(box2d, scratch, def) {
     setMotorSpeed(id, speed) {
       rawSetMotorSpeed(joint(id, 'setMotorSpeed'), speed);
     },
+    setMaxMotorTorque(id, torque) {
+      const j = joint(id, 'setMaxMotorTorque');
+      if (!(torque >= 0 && torque < Infinity)) throw new RangeError(`${name} setMaxMotorTorque: torque must be a finite number >= 0, got ${torque}`);
+      rawSetMaxMotorTorque(j, torque);
+    },
     getJointAngle(id) {
       return rawJointAngle(joint(id, 'getJointAngle'));
     },
@@ -316,6 +348,10 @@ function createWorld(box2d, scratch, def) {
 
     isTouchingObstacle(id) {
       return touching(body(id, 'isTouchingObstacle'), true);
+    },
+
+    readGroundContacts(id, out) {
+      return contactPoints(body(id, 'readGroundContacts'), out);
     },
 
     applyImpulse(id, ix, iy) {

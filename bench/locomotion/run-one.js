@@ -1,7 +1,7 @@
 // One evolution of the locomotion benchmark, in a process of its own
 // (bench/locomotion.js runs several at once, so that each run's wall time is
 // its own): the final elite's walk verdict, and when the run first had a
-// natural elite. Run as a script, it takes its task as JSON in argv[2] and
+// walking elite (a walk by its feet, and natural) and a natural one. Run as a script, it takes its task as JSON in argv[2] and
 // prints its result as JSON.
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -17,12 +17,14 @@ export default async function runOne({ creature, config, workers = 1, elitesDir 
   const model = creature.endsWith('.json') ? loadSkeletonFile(creature) : loadPreset(creature);
   const t0 = performance.now();
   let first = null;
+  let firstWalk = null;
   let last = null;
   let evaluations = 0;
   for await (const step of evolveGenerations({ model, engine: workers === 1 ? engine : 'box2d-wasm', workers, config })) {
     evaluations = step.evaluations;
     last = step;
     if (!first && step.elite.walk?.natural) first = { evaluations, seconds: (performance.now() - t0) / 1000, generation: step.report.generation };
+    if (!firstWalk && step.elite.walk?.natural && step.elite.walk.gait === 'walk') firstWalk = { evaluations, seconds: (performance.now() - t0) / 1000 };
   }
   const seconds = (performance.now() - t0) / 1000;
   const { elite } = last;
@@ -34,6 +36,7 @@ export default async function runOne({ creature, config, workers = 1, elitesDir 
     walk: elite.walk ?? null, fitness: elite.fitness, speed: elite.gait?.speed ?? null, steps: elite.steps,
     eliteGeneration: elite.generation, evaluations, seconds,
     firstNaturalEvaluations: first?.evaluations ?? null, firstNaturalSeconds: first?.seconds ?? null,
+    firstWalkEvaluations: firstWalk?.evaluations ?? null, firstWalkSeconds: firstWalk?.seconds ?? null,
   };
 }
 

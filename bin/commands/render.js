@@ -20,6 +20,7 @@ export function register(program) {
     .addOption(new Option('--format <format>', 'what to write: PNG frames, a GIF, both, SVG frames, or a sprite sheet (PNG atlas + TexturePacker JSON hash)')
       .choices(['png', 'gif', 'both', 'svg', 'spritesheet']).default('gif'))
     .option('--loop', 'one seamless gait cycle (or a few) in place, camera moving with the torso; refused when the motion has no cycle', false)
+    .option('--footfalls', 'draw the footfall diagram under the creature: a bar per foot, solid while it is on the ground, a cursor at the frame shown (a creature with legs; GIF and PNG frames)', false)
     .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', real(0.0001, 1), LOOP_DEFAULTS.tolerance)
     .option('--film', 'every improved elite of the run directory, in order, labelled with generation and fitness, into film.gif', false)
     .option('--film-seconds <s>', 'with --film: seconds of each elite\'s replay', positive, FILM_DEFAULTS.seconds)
@@ -46,8 +47,8 @@ async function render(path, o, cmd) {
   // flags that do not go together, before any simulating
   if (o.transparent && ['gif', 'both'].includes(o.format)) throw new SkelevoError('a GIF cannot be transparent: give --format png, svg or spritesheet', { path: '--transparent' });
   if (o.format !== 'spritesheet' && o.columns) throw new SkelevoError('is for --format spritesheet', { path: '--columns' });
-  // one meaning for both words, whatever the format: which one is the default is the format's
-  const transparent = o.transparent ?? (o.opaque ? false : o.format === 'spritesheet');
+  if (o.footfalls && (o.format === 'spritesheet' || transparentOf(o))) throw new SkelevoError('the diagram is drawn in the ground: give --format gif, png or both, without --transparent', { path: '--footfalls' });
+  const transparent = transparentOf(o);
   const file = runFile(path, 'elite.json');
   const elite = readEliteFile(file);
   const engine = await engineForElite(elite, o.engine);
@@ -62,6 +63,10 @@ async function render(path, o, cmd) {
   /** @type {Record<string, any>} */
   const options = { fps: o.fps, ...(o.hold !== undefined ? { holdEnd: o.hold } : {}), ...size, ...(transparent && o.format !== 'spritesheet' ? { style: SPRITE_STYLE } : {}) };
   if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
+  if (o.footfalls) {
+    if (!replay.trajectory.legs?.length) throw new SkelevoError(`${replay.name} has no legs (chains of bones that reach the ground from a branching bone): it has no footfalls to draw`, { path: '--footfalls' });
+    options.footfalls = true;
+  }
   const out = process.stdout;
   if (o.format === 'spritesheet') {
     const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, columns: o.columns, transparent });
@@ -86,8 +91,11 @@ async function render(path, o, cmd) {
   }
 }
 
+/** One meaning for both words, whatever the format: which one is the default is the format's. */
+const transparentOf = (o) => o.transparent ?? (o.opaque ? false : o.format === 'spritesheet');
+
 async function film(path, o, given, threads) {
-  for (const flag of ['loop', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag] !== undefined && o[flag] !== false) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
+  for (const flag of ['loop', 'footfalls', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag] !== undefined && o[flag] !== false) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
   if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
   const { elites, complete } = readRunElites(path);
   if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);

@@ -9,7 +9,7 @@
 // hexapod controller (2015), with a smooth duty-cycle wave in place of their
 // Gaussian-smoothed square wave.
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
-import { naturalTime } from './scale.js';
+import { naturalTime } from '../creature/scale.js';
 import { numberIn } from '../support/options.js';
 import { ConfigError } from '../support/errors.js';
 import { brief, briefKey } from '../support/brief.js';
@@ -41,7 +41,7 @@ const JOINT_GENES = Object.freeze([
 ]);
 export const CPG_GENES_PER_JOINT = JOINT_GENES.length;
 
-/** The shared period gene, in units of the creature's natural time √(size/g) (lib/controllers/scale.js). */
+/** The shared period gene, in units of the creature's natural time √(size/g) (lib/creature/scale.js). */
 /** @type {Readonly<import('./open-loop/genes.js').Gene>} */
 export const PERIOD_GENE = Object.freeze({
   name: 'period', min: 1, max: 8, kind: 'real', unit: '√(size/g)', description: 'the shared period, in natural times of the creature',

@@ -7,6 +7,7 @@
 import { openLoop } from './open-loop/index.js';
 import { cpg } from './cpg.js';
 import { neural } from './neural.js';
+import { simbicon } from './simbicon/index.js';
 import { checkOptions } from '../support/options.js';
 import { validateChromosome, validateGenes } from './genes.js';
 import { ConfigError } from '../support/errors.js';
@@ -18,8 +19,11 @@ import { isResolvedConfig } from '../support/resolved.js';
  * @property {Float64Array} lower  per joint limits, rad
  * @property {Float64Array} upper
  * @property {import('./senses.js').SenseNeeds} needs  what drive() reads
- * @property {(senses: import('./senses.js').Senses, out: Float64Array) => void} drive
- *   writes each joint's motor speed (rad/s) for the next step
+ * @property {(senses: import('./senses.js').Senses, out: Float64Array, limits: Float64Array | null) => void} drive
+ *   writes each joint's motor speed (rad/s) for the next step, and with limitsTorque each motor's torque
+ *   limit (N·m, >= 0; the motor's own most where it is larger) in `limits`
+ * @property {boolean} [limitsTorque]  it sets its motors' torque limits too: with a speed the joint cannot
+ *   reach, a limit is the torque the motor applies (a torque-driven joint)
  */
 
 
@@ -43,7 +47,7 @@ import { isResolvedConfig } from '../support/resolved.js';
  */
 
 /** @type {Readonly<Record<string, ControllerKind>>} */
-export const CONTROLLERS = Object.freeze({ 'open-loop': openLoop, cpg, neural });
+export const CONTROLLERS = Object.freeze({ 'open-loop': openLoop, cpg, neural, simbicon });
 export const CONTROLLER_NAMES = Object.freeze(Object.keys(CONTROLLERS));
 
 /** Every kind's own MAP-Elites measures, by name, each with the kind that owns it. */

@@ -10,7 +10,7 @@
 // Each layer divides its sums by √(its inputs), so that weights drawn over
 // the genes' range neither saturate nor vanish however many inputs there are.
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
-import { creatureSize, naturalTime } from './scale.js';
+import { creatureSize, naturalTime } from '../creature/scale.js';
 import { PERIOD_GENE } from './cpg.js';
 import { integerIn, numberIn } from '../support/options.js';
 

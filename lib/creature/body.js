@@ -7,7 +7,7 @@
 // torques, servo speeds, the natural time scale, replay, render) reads it as
 // if it had been drawn that way.
 import { validateSkeleton, boneCorners } from './skeleton.js';
-import { creatureSize } from '../controllers/scale.js';
+import { creatureSize } from './scale.js';
 import { ConfigError } from '../support/errors.js';
 
 export const BODY_MODES = Object.freeze(['fixed', 'proportions', 'symmetric-proportions']);

@@ -8,6 +8,7 @@ import { reportProfile, computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS }
 import { naturalProfile } from './natural.js';
 import { composeProfile } from './compose.js';
 import { locomotionProfile } from './locomotion.js';
+import { locomotionV1Profile } from './locomotion-v1.js';
 import { TERMS } from './terms.js';
 import { ConfigError } from '../support/errors.js';
 import { withTask } from './tasks.js';
@@ -25,8 +26,9 @@ export { TASKS, TASK_NAMES, withTask } from './tasks.js';
  * @property {Readonly<Record<string, number>>} weights  default weights
  * @property {import('../simulation/probe.js').ProbeNeeds} needs  what it measures beyond the head
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, weights: Record<string, number>,
- *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null, settings?: any }) => { observe: (m: import('../simulation/probe.js').Measurements) => boolean, finish: (m: import('../simulation/probe.js').Measurements) => FitnessTerms }} createScorer
- *   observe after every step (true: the evaluation ends now); finish gives the terms
+ *   context: { maxSteps: number, timeStep: number, jointAngles: Float64Array, terrain?: import('../terrain/index.js').Terrain | null, settings?: any }) => { observe: (m: import('../simulation/probe.js').Measurements) => boolean, finish: (m: import('../simulation/probe.js').Measurements) => FitnessTerms, targetSpeed?: number | ((step: number) => number) }} createScorer
+ *   observe after every step (true: the evaluation ends now); finish gives the terms; targetSpeed: the forward
+ *   speed it asks for, m/s (or per step, a function of the step), which a controller may steer by
  * @property {(weights: Record<string, number>, context: { maxSteps: number }) => FitnessTerms} failed
  *   the fitness of an evaluation that failed (an explosion, an engine error)
  * @property {{ key: string, defaults: Readonly<Record<string, any>>, rules: Record<string, import('../support/options.js').Rule> }} [settings]
@@ -90,6 +92,12 @@ export function goalLevelFor(config) {
 export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalProfile, locomotion: locomotionProfile });
 
 /**
+ * Profiles kept so that the files that recorded them replay to the bit
+ * (lib/run/versions.js): a run may name one, but none is offered.
+ */
+export const LEGACY_PROFILES = Object.freeze({ 'locomotion-v1': locomotionV1Profile });
+
+/**
  * The profile a config names: a built-in's name, or a user's own definition.
  * @param {string | { name: string, terms: Record<string, number>, endWhenFallen?: boolean }} spec
  * @param {{ file?: string }} [where]
@@ -99,6 +107,7 @@ export function resolveProfile(spec = 'report', { file } = {}) {
   if (typeof spec === 'object' && spec !== null && composed.has(spec)) return composed.get(spec);
   if (typeof spec === 'string') {
     if (Object.hasOwn(PROFILES, spec)) return PROFILES[spec];
+    if (Object.hasOwn(LEGACY_PROFILES, spec)) return LEGACY_PROFILES[spec];
     throw new ConfigError(`expected one of ${Object.keys(PROFILES).map((k) => JSON.stringify(k)).join(', ')} or a profile definition { name, terms }, found ${brief(spec)}`, { path: 'fitness', file });
   }
   if (spec === null || typeof spec !== 'object' || Array.isArray(spec)) {
@@ -107,7 +116,7 @@ export function resolveProfile(spec = 'report', { file } = {}) {
   const { name, terms, endWhenFallen, ...rest } = /** @type {any} */ (spec);
   const extra = Object.keys(rest)[0];
   if (extra) throw new ConfigError('unknown field (known: name, terms, endWhenFallen)', { path: `fitness.${extra}`, file });
-  if (typeof name !== 'string' || !name || Object.hasOwn(PROFILES, name)) {
+  if (typeof name !== 'string' || !name || Object.hasOwn(PROFILES, name) || Object.hasOwn(LEGACY_PROFILES, name)) {
     throw new ConfigError(`expected a name of your own (not ${Object.keys(PROFILES).join(' or ')}), found ${brief(name)}`, { path: 'fitness.name', file });
   }
   if (terms === null || typeof terms !== 'object' || Array.isArray(terms)) throw new ConfigError('expected { term: weight }', { path: 'fitness.terms', file });

@@ -20,8 +20,10 @@
 // Geijtenbeek et al. 2013).
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from '../gait/falls.js';
 import { numberIn } from '../support/options.js';
-import { naturalTime, gravityOf } from '../controllers/scale.js';
-import { WALK_BARS, quantile, beyondBars } from '../gait/walk-bars.js';
+import { naturalTime, gravityOf } from '../creature/scale.js';
+import { WALK_BARS, quantile } from '../gait/walk-bars.js';
+import { findLegs } from '../creature/legs.js';
+import { heightAt } from '../terrain/geometry.js';
 
 /** The head counts as fully upright from this share of its starting height (a crouch is not upright). */
 export const UPRIGHT_HEAD = 0.85;
@@ -31,14 +33,36 @@ export const UPRIGHT_TILT = Math.PI / 4;
 export const TILT_SCALE = FALL_TILT;
 /** The speed the ramp rewards is smoothed over this many of the creature's natural times. */
 export const SPEED_SMOOTHING = 1;
+/** The bars the form term scores against (lib/gait/walk-bars.js): the torso's tilt, the head's bob and low point. */
+const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
+
+/**
+ * How far a motion's span measures are past a natural walk's bars, in [0, 3]:
+ * for each of the torso's RMS tilt, the head's bob and its low point (these
+ * two not where the head rides low), the miss as a share of its bar, capped
+ * at 1, summed; 0 when all are cleared. How fast it moves is the speed
+ * term's, and how its feet move is the search's: the profile names no gait.
+ * @param {{ tiltRms: number | null, headBob: number | null, headLow: number | null }} m
+ * @param {boolean} low  the head rides low
+ */
+export function beyondBars(m, low) {
+  const b = WALK_BARS;
+  let e = m.tiltRms === null ? 1 : share((m.tiltRms - b.tiltRms) / b.tiltRms);
+  if (!low) {
+    e += m.headBob === null ? 1 : share((m.headBob - b.headBob) / b.headBob);
+    e += m.headLow === null ? 1 : share((b.headLow - m.headLow) / b.headLow);
+  }
+  return e;
+}
+
 /**
  * The form term's cost of missing any bar at all, on top of the misses' sum:
  * without it a motion just past one bar costs next to nothing, and the search
  * settles there (docs/fitness.md has what was measured).
  */
 export const FORM_STEP = 0.25;
-/** The form term's worst: every bar missed by its whole width (beyondBars' 4), plus the step. */
-const FORM_WORST = 4 + FORM_STEP;
+/** The form term's worst: every bar missed by its whole width (beyondBars' 3), plus the step. */
+const FORM_WORST = 3 + FORM_STEP;
 
 /**
  * The actuation the profile runs with unless the user sets it: motors that
@@ -56,7 +80,7 @@ export const LOCOMOTION_ACTUATION = Object.freeze({
 export const LOCOMOTION_DEFAULTS = Object.freeze({
   /** s: how long every evaluation lasts (unless the creature falls first) */
   seconds: 20,
-  /** the target speed as a Froude number v²/(g h), h the torso's starting height */
+  /** the target speed as a Froude number v²/(g h), h the leg length (the hips' drawn height) */
   froude: 0.25,
 });
 
@@ -84,23 +108,39 @@ export function standing(m, low) {
  * The target speed for a creature, m/s: √(froude × g × h).
  * @param {number} froude
  * @param {number} gravity  |g|, m/s² (10 where there is none)
- * @param {number} height   the torso's starting height above the ground, m
+ * @param {number} height   h: the leg length, m (froudeHeight)
  */
 export const targetSpeed = (froude, gravity, height) => Math.sqrt(froude * gravity * Math.max(height, 0));
+
+/**
+ * The h of a creature's Froude number, m: its leg length (the hips' height
+ * above the legs' lowest point in the drawn pose), or for a creature without
+ * legs the torso's drawn height above the ground under it.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('../terrain/index.js').Terrain | null} [terrain]
+ */
+export function froudeHeight(model, terrain = null) {
+  const legs = findLegs(model);
+  if (legs.legs.length) return legs.hipHeight;
+  const t = model.bones[0];
+  return t.y - (terrain?.surface ? heightAt(terrain.surface, t.x) : 0);
+}
 
 /** @type {import('./index.js').FitnessProfile} */
 export const locomotionProfile = Object.freeze({
   name: 'locomotion',
   description: 'walk upright for a fixed time at a target speed (a Froude number); a fall ends the evaluation',
-  terms: Object.freeze(['total', 'alive', 'speed', 'tilt', 'form']),
-  weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000, form: 50000 }),
+  terms: Object.freeze(['total', 'alive', 'speed', 'tilt', 'form', 'effort', 'head']),
+  weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000, form: 50000, effort: 50000, head: 50000 }),
   descriptions: Object.freeze({
     alive: 'uprightness summed over the steps, over the whole time\'s steps: 1 for a creature that stands fully upright (head at 85% of its height or more, torso within 45°) the whole time',
     speed: 'uprightness × the torso\'s forward speed (smoothed over a natural time) over the target speed, capped at ±1, summed over the steps, over the whole time\'s steps: 1 at the target speed the whole time',
     tilt: 'minus the mean over the whole time of (torso rotation from its start / 60°)², each step\'s capped at 1',
-    form: 'minus how far the motion after its first 2 s misses a natural walk\'s bars (RMS tilt, fastest Froude number, head bob, head low point): each miss as a share of its bar, capped at 1, summed, plus 0.25 when any is missed; 0 when all are cleared',
+    form: 'minus how far the motion after its first 2 s misses a natural walk\'s bars (RMS tilt, head bob, head low point): each miss as a share of its bar, capped at 1, summed, plus 0.25 when any is missed; 0 when all are cleared',
+    effort: 'minus the mean over the steps taken of the mean over joints of (motor torque / (weight × the driven bone\'s length))²',
+    head: 'minus the mean over the steps taken of (the head\'s vertical acceleration / g)², each step\'s capped at 1: a steady head (Wang, Fleet & Hertzmann 2009)',
   }),
-  needs: Object.freeze({ torso: true }),
+  needs: Object.freeze({ torso: true, effort: true }),
   /** Its elites get a walk verdict (lib/gait/walk.js) on their replay of the whole time. */
   judgesWalk: true,
   settings: Object.freeze({ key: 'locomotion', defaults: LOCOMOTION_DEFAULTS, rules: LOCOMOTION_RULES }),
@@ -111,36 +151,36 @@ export const locomotionProfile = Object.freeze({
   createScorer(model, w, run) {
     const settings = { ...LOCOMOTION_DEFAULTS, ...run.settings };
     const g = gravityOf(model);
+    const h = froudeHeight(model, run.terrain);
+    const target = targetSpeed(settings.froude, g, h);
     const { timeStep, maxSteps: n } = run;
     // the torso's forward speed, smoothed exponentially over ~ a natural time
     const alpha = Math.min(1, timeStep / (SPEED_SMOOTHING * naturalTime(model)));
     let started = false;
     let low = false;
-    let target = 0;
     let lastX = 0;
     let v = 0;
     let alive = 0, speed = 0, tilt = 0;
+    // the head's vertical acceleration, from its last three heights
+    let y1 = NaN, y2 = NaN, head = 0;
+    const accel = 1 / (timeStep * timeStep * g);
     // the walk verdict's measures (lib/gait/walk.js) over the span after its settling time
     const settle = Math.round(WALK_BARS.settle / timeStep);
     const heights = new Float64Array(Math.max(0, n - settle + 1));
     let span = 0;
     let tiltSquares = 0;
-    let headY0 = 0, torsoY0 = 0;
-    let spanX0 = 0, spanX1 = 0;
+    let headY0 = 0;
     return {
+      targetSpeed: target,
       observe(m) {
         if (!started) {
           // from the engine's own starting pose, as the walk verdict reads it
           started = true;
           low = headRidesLow(m.headY0, model.head.radius);
-          target = targetSpeed(settings.froude, g, m.torsoY0);
           lastX = m.torsoX0;
           headY0 = m.headY0;
-          torsoY0 = m.torsoY0;
         }
         if (m.step >= settle && span < heights.length) {
-          if (span === 0) spanX0 = m.torsoX;
-          spanX1 = m.torsoX;
           heights[span] = m.headY;
           tiltSquares += m.tilt * m.tilt;
           span += 1;
@@ -153,20 +193,23 @@ export const locomotionProfile = Object.freeze({
         speed += u * (r > 1 ? 1 : r < -1 ? -1 : r);
         const q = m.tilt / TILT_SCALE;
         tilt += q * q > 1 ? 1 : q * q;
+        if (y2 === y2) { const a = (m.headY - 2 * y1 + y2) * accel; head += a * a > 1 ? 1 : a * a; }
+        y2 = y1; y1 = m.headY;
         return hasFallen(m, low);
       },
-      finish() {
-        const e = span < 2 ? 4 : beyondBars(spanMeasures(heights.subarray(0, span), tiltSquares, (spanX1 - spanX0) / ((span - 1) * timeStep), { g, headY0, torsoY0 }), low);
+      finish(m) {
+        const e = span < 2 ? 3 : beyondBars(spanMeasures(heights.subarray(0, span), tiltSquares, { headY0 }), low);
         const form = e > 0 ? FORM_STEP + e : 0;
-        const out = { total: 0, alive: 0 + (w.alive * alive) / n, speed: 0 + (w.speed * speed) / n, tilt: 0 - (w.tilt * tilt) / n, form: 0 - w.form * form };
-        out.total = out.alive + out.speed + out.tilt + out.form;
+        const out = { total: 0, alive: 0 + (w.alive * alive) / n, speed: 0 + (w.speed * speed) / n, tilt: 0 - (w.tilt * tilt) / n, form: 0 - w.form * form,
+          effort: 0 - (w.effort * m.effort) / Math.max(1, m.step), head: 0 - (w.head * head) / Math.max(1, m.step) };
+        out.total = out.alive + out.speed + out.tilt + out.form + out.effort + out.head;
         return out;
       },
     };
   },
   failed(w) {
-    const out = { total: 0, alive: 0, speed: 0 - w.speed, tilt: 0 - w.tilt, form: 0 - w.form * FORM_WORST };
-    out.total = out.speed + out.tilt + out.form;
+    const out = { total: 0, alive: 0, speed: 0 - w.speed, tilt: 0 - w.tilt, form: 0 - w.form * FORM_WORST, effort: 0 - w.effort, head: 0 - w.head };
+    out.total = out.speed + out.tilt + out.form + out.effort + out.head;
     return out;
   },
   goalLevel: (w) => w.alive + w.speed,
@@ -177,12 +220,10 @@ export const locomotionProfile = Object.freeze({
  * lib/gait/walk.js computes them from a trajectory.
  * @param {Float64Array} heights  the head's height each step of the span (sorted here, in place)
  * @param {number} tiltSquares  the sum of the torso's squared tilt over the span, rad²
- * @param {number} v  the torso's mean forward speed over the span, m/s
  */
-function spanMeasures(heights, tiltSquares, v, { g, headY0, torsoY0 }) {
+function spanMeasures(heights, tiltSquares, { headY0 }) {
   heights.sort();
   return {
-    froude: torsoY0 > 0 ? (Math.sign(v) * v * v) / (g * torsoY0) : null,
     tiltRms: (Math.sqrt(tiltSquares / heights.length) * 180) / Math.PI,
     headBob: headY0 > 0 ? (quantile(heights, 0.95) - quantile(heights, 0.05)) / headY0 : null,
     headLow: headY0 > 0 ? quantile(heights, 0.05) / headY0 : null,

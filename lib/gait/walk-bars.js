@@ -6,9 +6,12 @@ import { LOOP_DEFAULTS } from './loop.js';
 export const WALK_BARS = Object.freeze({
   /** s: the start is a transient; speed, tilt and head are judged after it */
   settle: 2,
-  /** Froude number of the torso's mean speed: slower is standing or shuffling, faster is running */
+  /** Froude number of the torso's mean speed (h the leg length): slower is standing or shuffling */
   froudeMin: 0.03,
+  /** a creature without legs (h its torso's height): faster is flinging itself, not crawling */
   froudeMax: 0.6,
+  /** the walk–run transition (Alexander 1989): below it a creature with legs must walk; from it, walk or run */
+  runFroude: 0.5,
   /** degrees: the torso's RMS rotation from its start */
   tiltRms: 15,
   /** the head's height range (95th − 5th percentile) over its start height */

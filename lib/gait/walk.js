@@ -7,6 +7,7 @@
 // field.
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from './falls.js';
 import { findGaitLoop } from './loop.js';
+import { readFeet } from './feet.js';
 import { heightAt } from '../terrain/geometry.js';
 import { ConfigError, NoGaitCycleError } from '../support/errors.js';
 
@@ -19,7 +20,8 @@ export { FALL_HEAD, FALL_TILT };
  * @property {number} seconds     s the motion was watched for
  * @property {number} survived    s before the first fall (the whole time if none)
  * @property {number | null} froude  the torso's mean speed after the settling time as v²/(g h), signed
- *   (negative backwards); h the torso's starting height; null when it fell before the settling time ended
+ *   (negative backwards); h the leg length (the hips' drawn height), or for a creature without legs the
+ *   torso's starting height; null when it fell before the settling time ended
  * @property {number | null} tiltRms  degrees: the torso's RMS rotation from its start over that span
  * @property {number | null} headBob  (95th − 5th percentile of head height) / starting head height, over that span
  * @property {number | null} headLow  5th percentile of head height / starting head height, over that span
@@ -27,8 +29,25 @@ export { FALL_HEAD, FALL_TILT };
  *   when the pose has no period (or too little was left before the fall to look for one)
  * @property {boolean} headRidesLow  the head starts within one radius of the ground: its contact is the
  *   creature's gait, not a fall, and its height is reported but not judged
- * @property {boolean} natural   survived the whole time, and every bar of WALK_BARS cleared
+ * @property {'walk' | 'run' | 'hop' | 'skip' | 'crawl' | 'none' | null} [gait]  what the feet did over that span
+ *   (lib/gait/feet.js); null when it fell before the settling time ended. Absent where the trajectory recorded
+ *   no contacts (an elite judged before feet were measured)
+ * @property {{ id: string, duty: number }[]} [feet]  each leg's duty factor over that span
+ * @property {number | null} [flight]  the share of that span with no foot on the ground
+ * @property {number[] | null} [phase]  each leg's footfall after the first leg's, as a share of its stride
+ * @property {number | null} [strideLength]  torso progress per stride over the leg length
+ * @property {number | null} [strideLengthExpected]  Alexander's 2.3 Fr^0.3 at that Froude number
+ * @property {number | null} [strideFrequency]  Hz
+ * @property {number | null} [passes]  a biped's feet passing each other, per stride
+ * @property {number | null} [otherContact]  the share of that span with something other than a foot on the ground
+ * @property {boolean} natural   survived the whole time, every bar of WALK_BARS cleared, and for a creature with
+ *   legs, a walk below the walk–run transition (a walk or a run from it)
  */
+
+/** The feet's fields of a motion that fell before its span began. */
+const NO_FEET = Object.freeze({
+  gait: null, feet: [], flight: null, phase: null, strideLength: null, strideLengthExpected: null, strideFrequency: null, passes: null, otherContact: null,
+});
 
 const wrap = (d) => {
   const t = d % (2 * Math.PI);
@@ -55,6 +74,9 @@ export function walkVerdict(t, { seconds, gravity }) {
   const headY = (f) => at(f, head, 1) - ground(at(f, head, 0));
   const headY0 = headY(0);
   const torsoY0 = at(0, 0, 1) - ground(at(0, 0, 0));
+  // the Froude number's h: the leg length, or the torso's height for a creature without legs
+  const legs = t.legs ?? [];
+  const h = legs.length ? legs.reduce((a, l) => a + l.hipHeight, 0) / legs.length : torsoY0;
   const low = headRidesLow(headY0, /** @type {number} */ (t.bodies[head].radius));
   const g = gravity > 0 ? gravity : 10;
   const dt = t.timeStep;
@@ -81,9 +103,18 @@ export function walkVerdict(t, { seconds, gravity }) {
   const out = {
     seconds, survived, froude: null, tiltRms: null, headBob: null, headLow: null, loopSeam: null, headRidesLow: low, natural: false,
   };
+  const withFeet = Boolean(t.contacts);
+  if (withFeet) Object.assign(out, NO_FEET);
   if (end - from >= 1) {
     const v = (at(end, 0, 0) - at(from, 0, 0)) / ((t.steps[end] - t.steps[from]) * dt);
-    out.froude = torsoY0 > 0 ? (Math.sign(v) * v * v) / (g * torsoY0) : null;
+    out.froude = h > 0 ? (Math.sign(v) * v * v) / (g * h) : null;
+    if (withFeet) {
+      const f = readFeet(t, { from, end, gravity: g, froude: out.froude });
+      Object.assign(out, {
+        gait: f.gait, feet: f.feet, flight: f.flight, phase: f.phase, strideLength: f.strideLength, strideLengthExpected: f.strideLengthExpected,
+        strideFrequency: f.strideFrequency, passes: f.passes, otherContact: f.otherContact,
+      });
+    }
     let s = 0;
     const heights = new Float64Array(end - from + 1);
     for (let f = from; f <= end; f++) { s += tilt[f] * tilt[f]; heights[f - from] = headY(f); }
@@ -106,7 +137,10 @@ export function walkVerdict(t, { seconds, gravity }) {
     }
   }
   const b = WALK_BARS;
-  out.natural = whole && out.froude !== null && out.froude >= b.froudeMin && out.froude <= b.froudeMax
+  // a creature with legs is judged by its feet; one without, by its speed
+  const gaitFits = legs.length ? (out.gait === 'walk' || (out.gait === 'run' && out.froude !== null && out.froude >= b.runFroude))
+    : out.froude !== null && out.froude <= b.froudeMax;
+  out.natural = whole && out.froude !== null && out.froude >= b.froudeMin && gaitFits
     && out.tiltRms !== null && out.tiltRms <= b.tiltRms
     && (low || (out.headBob !== null && out.headBob <= b.headBob && out.headLow !== null && out.headLow >= b.headLow))
     && out.loopSeam !== null && out.loopSeam <= b.loopSeam;

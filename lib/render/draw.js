@@ -2,6 +2,7 @@
 // PNG and GIF files, a browser's for the studio. Pure drawing: it is given
 // poses and numbers, never touches physics.
 import { heightAt } from '../terrain/geometry.js';
+import { drawFootfalls } from './footfalls.js';
 
 /**
  * @typedef {object} FrameState
@@ -17,6 +18,8 @@ import { heightAt } from '../terrain/geometry.js';
  * @property {{ origin: number, spacing: number }} [marks]  ground marks at origin + k × spacing, m, unlabelled
  *   (default: every metre from the start, labelled every five); a loop's marks repeat with its progress
  * @property {boolean} [lines]  draw the start and goal lines (true)
+ * @property {import('./footfalls.js').FootfallDiagram | null} [footfalls]  draw this footfall diagram in the ground
+ *   below the creature, its cursor at this frame
  */
 
 /**
@@ -45,24 +48,26 @@ export function drawFrame(ctx, f, style) {
   const n = t.bodies.length;
   const base = frame * n * 3;
   const p = t.poses;
-  // bones
+  // bones: the far limbs of mirrored pairs first, darker, behind the body
   ctx.lineWidth = Math.max(1, scale * 0.012);
-  for (let b = 0; b < n; b++) {
-    const body = t.bodies[b];
-    if (body.kind !== 'box') continue;
-    const x = p[base + b * 3];
-    const y = p[base + b * 3 + 1];
-    const a = p[base + b * 3 + 2];
-    ctx.save();
-    ctx.translate(sx(x), sy(y));
-    ctx.rotate(-a);
-    ctx.fillStyle = style.bone;
-    ctx.strokeStyle = style.boneOutline;
-    const w = body.halfLength * scale;
-    const h = body.halfWidth * scale;
-    ctx.fillRect(-w, -h, 2 * w, 2 * h);
-    ctx.strokeRect(-w, -h, 2 * w, 2 * h);
-    ctx.restore();
+  for (const far of [true, false]) {
+    for (let b = 0; b < n; b++) {
+      const body = t.bodies[b];
+      if (body.kind !== 'box' || (body.side === 'far') !== far) continue;
+      const x = p[base + b * 3];
+      const y = p[base + b * 3 + 1];
+      const a = p[base + b * 3 + 2];
+      ctx.save();
+      ctx.translate(sx(x), sy(y));
+      ctx.rotate(-a);
+      ctx.fillStyle = far ? style.boneFar ?? style.bone : style.bone;
+      ctx.strokeStyle = style.boneOutline;
+      const w = body.halfLength * scale;
+      const h = body.halfWidth * scale;
+      ctx.fillRect(-w, -h, 2 * w, 2 * h);
+      ctx.strokeRect(-w, -h, 2 * w, 2 * h);
+      ctx.restore();
+    }
   }
   // joints, at each child bone's `from` end
   const jr = Math.max(2, scale * 0.03);
@@ -89,6 +94,13 @@ export function drawFrame(ctx, f, style) {
     ctx.arc(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]), body.radius * scale, 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
+  }
+
+  if (f.footfalls && style.scenery !== false) {
+    const pad = 4;
+    const top = Math.min(height - pad, groundY + Math.max(14, (height - groundY) * 0.35));
+    const rows = Math.min(height - pad - top, f.footfalls.feet.length * 12);
+    drawFootfalls(ctx, f.footfalls, frame, { x: pad, y: top, width: width - 2 * pad, height: rows }, style, { labels: style.labels });
   }
 
   if (style.labels && f.overlay?.length) {

@@ -11,6 +11,7 @@
  * @property {string} goal
  * @property {string} bone
  * @property {string} boneOutline
+ * @property {string} [boneFar]     the far limb of a mirrored pair (drawn behind the body, darker)
  * @property {string} joint
  * @property {string} jointOutline
  * @property {string} head
@@ -40,6 +41,7 @@ export const DEFAULT_STYLE = Object.freeze({
   goal: '#2e9e44',
   bone: '#4a6fa5',
   boneOutline: '#1f3556',
+  boneFar: '#2c4a78',
   joint: '#f2f5f9',
   jointOutline: '#1f3556',
   head: '#f0b429',

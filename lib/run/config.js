@@ -47,7 +47,7 @@ const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
  * @property {import('../optimizers/cmaes/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
  * @property {import('../optimizers/map-elites/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
  *   optimizer map-elites)
- * @property {'open-loop' | 'cpg' | 'neural'} controller  what drives the joints (default: the report's open loop;
+ * @property {'open-loop' | 'cpg' | 'neural' | 'simbicon'} controller  what drives the joints (default: the report's open loop;
  *   lib/controllers/, docs/controllers.md)
  * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
  * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)
@@ -107,6 +107,7 @@ const RULES = {
   controller: oneOf(CONTROLLER_NAMES),
   cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  simbicon: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   perturbTrain: integerIn(0, LIB.perturbTrain),
   locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   body: oneOf(BODY_MODES),
@@ -192,7 +193,7 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
  */
 function resolveProfileSettings(config, options, profile, { file }) {
   for (const p of Object.values(PROFILES)) {
-    if (!p.settings || p === profile) continue;
+    if (!p.settings || p === profile || p.settings.key === profile.settings?.key) continue;
     if (options[p.settings.key] !== undefined) {
       throw new ConfigError(`settings of a fitness profile this run does not use (its profile is "${profile.name}")`, { path: p.settings.key, file });
     }
@@ -255,7 +256,7 @@ export function simulationOptions(config) {
   const body = bodySpec(config);
   if (body) sim.body = body;
   if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
-  const settingsKey = typeof config.fitness === 'string' ? PROFILES[config.fitness]?.settings?.key : undefined;
+  const settingsKey = typeof config.fitness === 'string' ? resolveProfile(config.fitness).settings?.key : undefined;
   if (settingsKey) sim.fitnessSettings = config[settingsKey];
   return sim;
 }

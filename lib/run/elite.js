@@ -15,15 +15,19 @@ import { runtimeIdentity } from '../support/runtime.js';
 import { resolveScoring } from '../fitness/index.js';
 import { bodySpec, bodyPlan } from '../creature/body.js';
 import { splitChromosome } from './genes.js';
+import { recordedConfig } from './versions.js';
 
 /**
- * 3 keeps each fact in one place: the controller, the seed and an evolving
- * body's mode and range are the config's, and no longer repeated beside it
- * (`body` holds the genes only). 2 added `controller`; 1 is the report's open
- * loop. Every version loads and replays: an older one's copies are checked
- * against its config, as they always were.
+ * 4 measures the feet: its "locomotion" is the profile with the leg length
+ * and effort, and its walk verdict has the feet's fields (an older file's
+ * "locomotion" is read as "locomotion-v1": lib/run/versions.js). 3 keeps each
+ * fact in one place: the controller, the seed and an evolving body's mode and
+ * range are the config's, and no longer repeated beside it (`body` holds the
+ * genes only). 2 added `controller`; 1 is the report's open loop. Every
+ * version loads and replays: an older one's copies are checked against its
+ * config, as they always were.
  */
-export const ELITE_FORMAT_VERSION = 3;
+export const ELITE_FORMAT_VERSION = 4;
 
 /**
  * @param {object} args
@@ -96,7 +100,7 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
   const model = validateSkeleton(d.skeleton, { file, path: 'skeleton', ...(limits ? { limits } : {}) });
   let config;
   try {
-    config = resolveConfig(d.config, { file, run: false, ...(limits ? { limits } : {}) });
+    config = resolveConfig(recordedConfig(d.config, 'elite', d.version), { file, run: false, ...(limits ? { limits } : {}) });
     checkRunLimits(model, config, { file, run: false, ...(limits ? { limits } : {}) });
   } catch (e) {
     if (limits && e instanceof ConfigError && e.path) e.path = `config.${e.path}`;

@@ -12,7 +12,7 @@ import { checkRun } from './check-run.js';
 import { chromosomeGenes } from './genes.js';
 import { resolveProfile } from '../fitness/index.js';
 import { walkVerdict } from '../gait/walk.js';
-import { gravityOf } from '../controllers/scale.js';
+import { gravityOf } from '../creature/scale.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
@@ -103,7 +103,7 @@ function measureGait(engine, model, elite, sim, details, judge) {
     throw new EngineError(`the elite of generation ${elite.generation} scored ${elite.fitness.total}, which is not a fitness: its simulation went wrong `
       + '(please report it, with the skeleton and settings)', { path: 'engine' });
   }
-  const replay = simulate(engine, model, elite.chromosome, { ...sim, gait: true, ...(judge ? { recordEvery: 1 } : {}) });
+  const replay = simulate(engine, model, elite.chromosome, { ...sim, gait: true, ...(judge ? { recordEvery: 1, contacts: true } : {}) });
   if (replay.fitness.total !== elite.fitness.total) {
     throw new EngineError(`the elite of generation ${elite.generation} scored ${elite.fitness.total} where it was evaluated and ${replay.fitness.total} `
       + 'replayed here: its evaluators run another engine build or JavaScript runtime, so the run would not replay', { path: 'engine' });

@@ -8,7 +8,7 @@ import { reportProfile } from '../fitness/index.js';
 import { sameEngine, describeEngine } from '../simulation/engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from '../support/runtime.js';
 import { walkVerdict } from '../gait/walk.js';
-import { gravityOf } from '../controllers/scale.js';
+import { gravityOf } from '../creature/scale.js';
 import { LOCOMOTION_DEFAULTS } from '../fitness/locomotion.js';
 
 /** The report profile's terms (every profile's list is its `terms`). */
@@ -29,12 +29,13 @@ export const FITNESS_TERMS = reportProfile.terms;
 /**
  * @param {unknown} doc  an elite document, or what parseEliteDocument returned
  * @param {import('../simulation/physics-adapter.js').Engine} engine
- * @param {{ file?: string, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
+ * @param {{ file?: string, recordEvery?: number, contacts?: boolean, gait?: boolean, terrainSeed?: number }} [options]
+ *   contacts: record the feet's contacts with the trajectory;
  *   gait: measure the gait metrics too; terrainSeed: replay on the elite's kind of terrain with this
  *   seed, once (an unseen track: `matches` then says nothing, and `unseen` is true)
  * @returns {ReplayResult}
  */
-export function replayElite(doc, engine, { file, recordEvery, gait, terrainSeed } = {}) {
+export function replayElite(doc, engine, { file, recordEvery, contacts, gait, terrainSeed } = {}) {
   const elite = parseEliteDocument(doc, { file });
   const unseen = terrainSeed !== undefined;
   if (unseen) {
@@ -46,7 +47,7 @@ export function replayElite(doc, engine, { file, recordEvery, gait, terrainSeed 
       throw new ConfigError(`expected an integer in [0, 4294967295], found ${terrainSeed}`, { path: 'terrainSeed' });
     }
   }
-  const sim = { ...simulationOptions(elite.config), recordEvery, gait };
+  const sim = { ...simulationOptions(elite.config), recordEvery, contacts, gait };
   const result = simulate(engine, elite.model, elite.chromosome, unseen ? { ...sim, terrainSeed, terrainSamples: 1 } : sim);
   // Exact comparison on purpose: the same engine build, chromosome and config
   // must give the same bits; any difference is a determinism bug to report.
@@ -103,7 +104,7 @@ export function replayPastTheGoal(doc, engine, recorded, { file } = {}) {
   const terrain = /** @type {any} */ (elite.model.world).terrain;
   if (terrain && terrain.kind !== 'flat') return null;
   const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
-  const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery: 1 });
+  const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery: 1, contacts: Boolean(recorded.contacts) });
   if (!t || recorded.every !== 1 || t.bodies.length !== recorded.bodies.length || t.frameCount < recorded.frameCount) return null;
   const n = recorded.frameCount;
   for (let f = 0; f < n; f++) if (t.steps[f] !== recorded.steps[f]) return null;
@@ -134,13 +135,13 @@ export function judgeWalk(doc, engine, { file, seconds = LOCOMOTION_DEFAULTS.sec
   const sim = simulationOptions(elite.config);
   const own = typeof elite.config.fitness === 'string' && elite.config.fitness === 'locomotion';
   if (own) {
-    const t = trajectory?.every === 1 ? trajectory : simulate(engine, elite.model, elite.chromosome, { ...sim, recordEvery: 1 }).trajectory;
+    const t = trajectory?.every === 1 && trajectory.contacts ? trajectory : simulate(engine, elite.model, elite.chromosome, { ...sim, recordEvery: 1, contacts: true }).trajectory;
     return walkVerdict(/** @type {any} */ (t), { seconds: elite.config.maxSteps * elite.config.timeStep, gravity });
   }
   const terrain = /** @type {any} */ (elite.model.world).terrain;
   if (terrain && terrain.kind !== 'flat') return null;
   const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
   const maxSteps = Math.max(1, Math.round(seconds / elite.config.timeStep));
-  const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...sim, maxSteps, recordEvery: 1 });
+  const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...sim, maxSteps, recordEvery: 1, contacts: true });
   return walkVerdict(/** @type {any} */ (t), { seconds, gravity });
 }

@@ -7,7 +7,7 @@
 // its errors name the flag through flagForPath.
 import { DEFAULT_CONFIG } from './config.js';
 import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
-import { CONTROLLER_NAMES } from '../controllers/index.js';
+import { CONTROLLERS, CONTROLLER_NAMES } from '../controllers/index.js';
 import { PROFILES } from '../fitness/index.js';
 import { TASK_NAMES } from '../fitness/tasks.js';
 import { SELECTIONS } from '../optimizers/ga/selection.js';
@@ -39,7 +39,7 @@ export const RUN_FLAGS = Object.freeze([
   { flag: 'selection', value: 'kind', type: 'choice', choices: Object.keys(SELECTIONS), key: 'selection', default: DEFAULT_CONFIG.selection, help: 'GA: how parents are picked (roulette is the report\'s; see docs/fitness.md)' },
   { flag: 'seed', value: 's', type: 'integer', key: 'seed', default: DEFAULT_CONFIG.seed, help: 'random seed, an integer' },
   { flag: 'optimizer', value: 'name', type: 'choice', choices: OPTIMIZER_NAMES, key: 'optimizer', default: DEFAULT_CONFIG.optimizer, help: `the search: ${Object.values(OPTIMIZERS).map((o) => `${o.name}, ${o.description}`).join('; ')} (see docs/optimizers.md)` },
-  { flag: 'controller', value: 'kind', type: 'choice', choices: CONTROLLER_NAMES, key: 'controller', default: DEFAULT_CONFIG.controller, help: 'what drives the joints: the report\'s open loop, a central pattern generator with tilt feedback, or a small neural network (see docs/controllers.md); its settings go in --config' },
+  { flag: 'controller', value: 'kind', type: 'choice', choices: CONTROLLER_NAMES, key: 'controller', default: DEFAULT_CONFIG.controller, help: `what drives the joints: ${Object.values(CONTROLLERS).map((k) => `${k.name}, ${k.description}`).join('; ')} (see docs/controllers.md); its settings go in --config` },
   { flag: 'body', value: 'mode', type: 'choice', choices: BODY_MODES, key: 'body', default: 'fixed', help: 'whether the body evolves too: the drawn body, each bone\'s length, width and joint place as genes, or those with mirrored limbs kept equal (see docs/morphology.md)' },
   { flag: 'body-range', value: 'r', type: 'number', key: 'bodyRange', help: `with an evolving body: how far its sizes may stray from the drawn ones, as a share (default ${DEFAULT_BODY_RANGE}: ±${DEFAULT_BODY_RANGE * 100}%)` },
   { flag: 'perturb-train', value: 'k', type: 'integer', key: 'perturbTrain', help: 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits' },
@@ -49,7 +49,7 @@ export const RUN_FLAGS = Object.freeze([
   { flag: 'stop-at-goal', type: 'switch', key: 'stopAtGoal', help: 'stop at the first generation whose elite reaches the goal' },
   { flag: 'fitness', value: 'profile', type: 'choice', choices: Object.keys(PROFILES), key: 'fitness', default: DEFAULT_CONFIG.fitness, help: `fitness profile: ${Object.values(PROFILES).map((p) => `${p.name}, ${p.description ?? 'the reference report\'s'}`).join('; ')} (see docs/fitness.md); a profile of your own goes in --config` },
   { flag: 'seconds', value: 's', type: 'number', key: 'locomotion.seconds', help: `with --fitness locomotion: seconds every evaluation lasts, unless the creature falls first (default ${LOCOMOTION_DEFAULTS.seconds})` },
-  { flag: 'froude', value: 'F', type: 'number', key: 'locomotion.froude', help: `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the torso's starting height; people walk near 0.25 (default ${LOCOMOTION_DEFAULTS.froude})` },
+  { flag: 'froude', value: 'F', type: 'number', key: 'locomotion.froude', help: `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the leg length (the hips' height in the drawn pose; for a creature without legs, the torso's); people walk near 0.25 and run from 0.5 (default ${LOCOMOTION_DEFAULTS.froude})` },
   { flag: 'task', value: 'kind', type: 'choice', choices: TASK_NAMES, key: 'task', default: DEFAULT_CONFIG.task, help: 'what the creature is asked to do (see docs/tasks.md)' },
   { flag: 'terrain-samples', value: 'k', type: 'integer', key: 'terrainSamples', default: DEFAULT_CONFIG.terrainSamples, help: 'score each individual over k terrain seeds (the terrain\'s seed and the ones after it), to breed for a kind of ground rather than one track' },
   { flag: 'terrain', value: 'kind', type: 'choice', choices: kinds, option: 'terrain', help: `the ground, over the skeleton's own: ${kinds.join(', ')} (default: the skeleton's own, flat without one; sizes in the creature's body lengths; a polyline goes in the skeleton, see docs/terrain.md)` },

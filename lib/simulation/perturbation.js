@@ -11,7 +11,7 @@
 //   contact's friction then changes by the factor itself.
 // Unevenness of the ground is left to the terrain work (issue 16).
 import { createRandom } from '../support/random.js';
-import { creatureSize, gravityOf } from '../controllers/scale.js';
+import { creatureSize, gravityOf } from '../creature/scale.js';
 
 /**
  * @typedef {object} Perturbation  one trial's disturbances (plain data)

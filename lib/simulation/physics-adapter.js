@@ -80,6 +80,9 @@
  * @property {(def: CircleDef) => number} addCircle
  * @property {(def: JointDef) => number} addRevoluteJoint
  * @property {(joint: number, speed: number) => void} setMotorSpeed rad/s
+ * @property {(joint: number, torque: number) => void} setMaxMotorTorque  N·m, >= 0: the most torque the joint's
+ *   motor may apply from the next step on (it was made with maxMotorTorque). With a speed the joint cannot
+ *   reach, the motor then applies exactly this torque: a torque-driven joint
  * @property {(joint: number) => number} getJointAngle  rad, 0 at creation
  * @property {(joint: number) => number} getJointSpeed  rad/s
  * @property {(body: number, out: Float64Array, offset: number) => void} readPose
@@ -88,6 +91,10 @@
  *   shape is in contact with the ground, or any terrain piece, after the last step
  * @property {(body: number) => boolean} isTouchingObstacle  true once it is in contact
  *   with a piece added with `obstacle: true` after the last step
+ * @property {(body: number, out: Float64Array) => number} readGroundContacts  writes the world points (x, y
+ *   pairs, m) where the body touches the ground or any terrain piece after the last step, as the engine's
+ *   contact manifolds give them, into out (at most out.length / 2 of them), and returns how many it wrote:
+ *   0 when it touches nothing. A box resting flat has two, a box on its corner one
  * @property {(body: number, out: Float64Array, offset: number) => void} readVelocity
  *   writes vx, vy (m/s, of the body's origin, its centre) and ω (rad/s, counter-clockwise)
  *   at out[offset..offset+2]
@@ -127,8 +134,8 @@
  * @property {(options?: object) => Promise<Engine>} createEngine
  */
 
-const WORLD_METHODS = ['addGround', 'addTerrain', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed',
-  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'isTouchingObstacle', 'applyImpulse', 'step', 'destroy'];
+const WORLD_METHODS = ['addGround', 'addTerrain', 'addBox', 'addCircle', 'addRevoluteJoint', 'setMotorSpeed', 'setMaxMotorTorque',
+  'getJointAngle', 'getJointSpeed', 'readPose', 'readVelocity', 'getMotorTorque', 'isTouchingGround', 'isTouchingObstacle', 'readGroundContacts', 'applyImpulse', 'step', 'destroy'];
 
 /**
  * Checks that an object has the adapter module's shape, so that a broken

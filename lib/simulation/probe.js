@@ -23,6 +23,7 @@ import { heightAt } from '../terrain/geometry.js';
  * @property {boolean} [clearance]  the lowest point's clearance above the ground (the jump task)
  * @property {boolean} [climb]  the highest the creature has stood (the climb task)
  * @property {boolean} [obstacles]  steps with a body touching an obstacle (the obstacles task)
+ * @property {boolean} [effort]  the motors' squared torques, each over the creature's weight times its bone's length
  */
 
 /**
@@ -48,6 +49,8 @@ import { heightAt } from '../terrain/geometry.js';
  * @property {number} climbed      m: the highest its lowest point has stood, touching the ground, above
  *   the ground under its head at the start (with needs.climb)
  * @property {number} obstacleSteps  steps after which some body touched an obstacle (with needs.obstacles)
+ * @property {number} effort       Σ over steps of the mean over joints of (τ / (m g ℓ))², τ a joint's motor torque,
+ *   m g the creature's weight, ℓ the length of the bone it drives, each step's capped at 1 (with needs.effort)
  */
 
 /**
@@ -67,6 +70,9 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
   const clearance = Boolean(needs.clearance);
   const climb = Boolean(needs.climb);
   const obstacles = Boolean(needs.obstacles) && Boolean(terrain?.obstacles.length);
+  const effort = Boolean(needs.effort);
+  const gravity = Math.hypot(model.world.gravity[0], model.world.gravity[1]) || 10;
+  const torqueScale = model.joints.map((j) => 1 / (model.mass * gravity * 2 * model.bones[j.child].halfLength));
   const surface = terrain?.surface ?? null;
   const pose = new Float64Array(3);
   const { head, joints, bodies } = creature;
@@ -76,7 +82,7 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
   const m = {
     step: 0, x0: 0, headY0: 0, headX: 0, headY: 0, dx: 0, distance: 0, maxDistance: 0, travel: 0,
     headTouched: false, goalReached: false, tilt: 0, torsoX: 0, torsoX0: 0, torsoY0: 0, work: 0,
-    clearance: 0, maxClearance: 0, climbed: 0, obstacleSteps: 0,
+    clearance: 0, maxClearance: 0, climbed: 0, obstacleSteps: 0, effort: 0,
   };
   // the head's y as the engine reports it, for its travel over a step
   let lastY = 0;
@@ -185,6 +191,12 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
         for (let b = 0; b < bodies.length; b++) {
           if (world.isTouchingObstacle(bodies[b])) { m.obstacleSteps += 1; break; }
         }
+      }
+      if (effort) {
+        let e = 0;
+        for (let j = 0; j < nJoints; j++) { const q = world.getMotorTorque(joints[j]) * torqueScale[j]; e += q * q; }
+        // each step's mean capped at 1: a motor at the creature's weight times its bone's length
+        if (nJoints > 0) m.effort += e > nJoints ? 1 : e / nJoints;
       }
       if (work) {
         let w = 0;

@@ -15,7 +15,7 @@ import { createProbe } from './probe.js';
 import { gaitMetrics } from '../gait/metrics.js';
 import { gaitDescriptor } from '../gait/descriptors.js';
 import { refuseUnknown } from '../support/options.js';
-import { naturalTime } from '../controllers/scale.js';
+import { naturalTime } from '../creature/scale.js';
 import { bodyPlan, BODY_MEASURES } from '../creature/body.js';
 
 /**
@@ -26,7 +26,7 @@ import { bodyPlan, BODY_MEASURES } from '../creature/body.js';
  * @property {number} maxSteps            evaluation length limit (1200 = 20 s)
  * @property {number} motorStrength       motor torque scale, see motorTorques()
  * @property {number} [jointSpeed]        the motors' top speed in radians per natural time √(size/g)
- *   (lib/controllers/scale.js), whatever the controller asks; absent: the controller's own limits only
+ *   (lib/creature/scale.js), whatever the controller asks; absent: the controller's own limits only
  * @property {string | object} fitness  the fitness profile: a built-in name or a definition (see lib/fitness/)
  * @property {Record<string, number>} fitnessWeights  the profile's weights
  * @property {Record<string, unknown>} [fitnessSettings]  the profile's own settings, for a profile that has them
@@ -35,6 +35,8 @@ import { bodyPlan, BODY_MEASURES } from '../creature/body.js';
  *   ones after it (1): the fitness is the mean over them, the goal reached only if it is on every one
  * @property {number} [terrainSeed]       the first seed instead of the terrain's own (an unseen track)
  * @property {number} [recordEvery]       record a pose every k steps (0/absent: no trajectory)
+ * @property {boolean} [contacts]         with recordEvery: also record where each bone touches the ground, and the
+ *   legs (the trajectory's `contacts` and `legs`), for the feet (lib/gait/feet.js)
  * @property {boolean} [gait]             also measure the gait metrics (result.gait)
  * @property {string[]} [descriptor]     behaviour measures to compute from the gait (result.descriptor;
  *   lib/gait/descriptors.js), for MAP-Elites
@@ -57,7 +59,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   terrainSamples: 1,
 });
 
-const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'fitnessSettings', 'jointSpeed', 'terrainSeed', 'recordEvery', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain', 'body']);
+const SIMULATION_OPTIONS = Object.freeze([...Object.keys(SIMULATION_DEFAULTS), 'fitnessSettings', 'jointSpeed', 'terrainSeed', 'recordEvery', 'contacts', 'gait', 'descriptor', 'controller', 'perturbation', 'perturbTrain', 'body']);
 
 // Physics guards. A solver that has blown up shows NaN or infinite
 // coordinates, positions far beyond any walk, or a head moving faster than
@@ -165,7 +167,7 @@ export function simulate(engine, model, chromosome, options = {}) {
   if (scoring.terms.some((t) => t !== 'total' && !(t in o.fitnessWeights))) o.fitnessWeights = { ...scoring.weights, ...o.fitnessWeights };
   const seeds = sampleSeeds(model, o.terrainSamples, o.terrainSeed);
   if (seeds.length === 1) return simulateOn(engine, model, chromosome, o, seeds[0]);
-  const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, gait: false, descriptor: undefined }, seed));
+  const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, contacts: false, gait: false, descriptor: undefined }, seed));
   const failed = runs.find((r) => r.failed);
   const mean = (f) => runs.reduce((a, r) => a + f(r), 0) / runs.length;
   const fitness = failed ? failed.fitness : /** @type {import('../fitness/index.js').FitnessTerms} */ (
@@ -229,9 +231,10 @@ function simulateOn(engine, model, chromosome, o, seed) {
     velocityIterations: o.velocityIterations, positionIterations: o.positionIterations,
   });
   try {
-    const creature = buildCreature(world, model, controller, motorTorques(model, o.motorStrength), o.perturbation?.frictionScale, terrain);
+    const torques = motorTorques(model, o.motorStrength);
+    const creature = buildCreature(world, model, controller, torques, o.perturbation?.frictionScale, terrain);
     const { joints } = creature;
-    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain) : null;
+    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain, { contacts: Boolean(o.contacts) }) : null;
     // Each joint's angle and speed after the last step: what the controller
     // reads next, and what the probe's work and the gait record use.
     const angles = new Float64Array(joints.length);
@@ -255,7 +258,15 @@ function simulateOn(engine, model, chromosome, o, seed) {
     let failed;
     // The controller senses what it asked for before each step and writes every motor's speed.
     const senses = createSenses(world, creature, controller.needs, { bones: model.bones.length, timeStep: o.timeStep, angles, speeds });
+    // the speed the profile asks for, if it asks for one: a controller may steer by it
+    const asked = scorer.targetSpeed;
+    const command = typeof asked === 'function' ? asked : null;
+    senses.targetSpeed = command ? command(0) : typeof asked === 'number' ? asked : NaN;
     const motors = new Float64Array(joints.length);
+    // A controller that also sets each motor's torque limit writes them (N·m,
+    // each capped at the motor's most); the engine is told only of a change.
+    const limits = controller.limitsTorque ? Float64Array.from(torques) : null;
+    const lastLimits = limits ? Float64Array.from(torques) : null;
     const pushStep = o.perturbation ? o.perturbation.pushStep : -1;
     const cap = o.jointSpeed > 0 ? o.jointSpeed / naturalTime(model) : 0;
     probe.start();
@@ -264,7 +275,14 @@ function simulateOn(engine, model, chromosome, o, seed) {
 
     while (m.step < o.maxSteps) {
       senses.read();
-      controller.drive(senses, motors);
+      if (command) senses.targetSpeed = command(m.step);
+      controller.drive(senses, motors, limits);
+      if (limits) {
+        for (let j = 0; j < joints.length; j++) {
+          const limit = limits[j] >= 0 && limits[j] < torques[j] ? limits[j] : limits[j] >= 0 ? torques[j] : 0;
+          if (limit !== lastLimits[j]) { world.setMaxMotorTorque(joints[j], limit); lastLimits[j] = limit; }
+        }
+      }
       if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
       else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(motors[j], cap));
       if (m.step === pushStep) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);

@@ -1,14 +1,18 @@
 // Recorded trajectories: the poses of every body at chosen steps, plus what a
 // renderer needs to draw them (shapes, goal, head contact), and nothing that
-// needs the physics engine to read back.
+// needs the physics engine to read back. On request, also where each bone
+// touches the ground and the creature's legs (lib/creature/legs.js), so that
+// its feet can be read from the trajectory alone (lib/gait/feet.js).
+import { findLegs, alongBone, limbSides } from '../creature/legs.js';
 
 /**
  * @typedef {object} Trajectory
  * @property {number} timeStep   s per physics step
  * @property {number} every      steps between recorded frames (the last frame may be closer)
- * @property {{ kind: 'box' | 'circle', id: string, parent: number, halfLength?: number, halfWidth?: number, radius?: number }[]} bodies
+ * @property {{ kind: 'box' | 'circle', id: string, parent: number, halfLength?: number, halfWidth?: number, radius?: number, side?: 'near' | 'far' }[]} bodies
  *   bones in skeleton order, then the head; `parent` is the index of the body
- *   it is jointed to (-1 for the torso), the joint sitting at a bone's `from` end
+ *   it is jointed to (-1 for the torso), the joint sitting at a bone's `from` end; `side`: of a pair of
+ *   mirrored limbs, the near or the far one (lib/creature/legs.js limbSides), which renderers shade apart
  * @property {number} goalX      world x of the goal line
  * @property {number} startX     world x of the head at the start
  * @property {number} frameCount
@@ -17,7 +21,25 @@
  * @property {Uint8Array} headContact  1 where the head touched the ground
  * @property {{ kind: string, seed: number | null, ground: Float64Array, obstacles: Float64Array[], surface?: Float64Array } | null} terrain
  *   the ground the creature moved on (lib/terrain/), or null for the plane y = 0
+ * @property {Float32Array} [contacts]  with contacts recorded: frameCount × bones × 2, where along each bone its
+ *   contact points with the ground lie at that frame (the least and the greatest, in units of the bone's half
+ *   length from its centre: −1 its `from` end, +1 its `to` end), NaN for a bone that touches nothing
+ * @property {TrajectoryLeg[]} [legs]  with contacts recorded: the creature's legs
  */
+
+/**
+ * @typedef {object} TrajectoryLeg  a leg as the gait measures read it (lib/creature/legs.js has the rest)
+ * @property {string} id
+ * @property {number[]} bones   body indices from the hip down; the last is the foot
+ * @property {number} girdle
+ * @property {{ bone: number, from: number, to: number }[]} soles  the leg's foot: the parts of its bones that touch
+ *   the ground standing as drawn, in the units of `contacts`
+ * @property {number} footPoint  the middle of the foot bone's sole, in the units of `contacts`
+ * @property {number} hipHeight  m
+ */
+
+/** A bone touches the ground at no more points than this in one frame (recorded). */
+const MAX_POINTS = 8;
 
 /**
  * @param {import('../creature/skeleton.js').SkeletonModel} model
@@ -25,23 +47,44 @@
  * @param {number} every
  * @param {number} timeStep
  * @param {import('../terrain/index.js').Terrain | null} [terrain]
+ * @param {{ contacts?: boolean }} [options]  contacts: record where each bone touches the ground, and the legs
  */
-export function createRecorder(model, bodyCount, every, timeStep, terrain = null) {
+export function createRecorder(model, bodyCount, every, timeStep, terrain = null, { contacts: withContacts = false } = {}) {
+  const sides = limbSides(model);
   /** @type {import('./trajectory.js').Trajectory['bodies']} */
   const bodies = [
-    ...model.bones.map((b) => ({ kind: /** @type {const} */ ('box'), id: b.id, parent: b.parent, halfLength: b.halfLength, halfWidth: b.halfWidth })),
+    ...model.bones.map((b, i) => ({
+      kind: /** @type {const} */ ('box'), id: b.id, parent: b.parent, halfLength: b.halfLength, halfWidth: b.halfWidth,
+      ...(sides[i] ? { side: /** @type {'near' | 'far'} */ (sides[i] === 2 ? 'far' : 'near') } : {}),
+    })),
     { kind: 'circle', id: 'head', parent: 0, radius: model.head.radius },
   ];
   const poses = [];
   const steps = [];
   const contact = [];
   const buf = new Float64Array(bodyCount * 3);
+  const nBones = model.bones.length;
+  const points = new Float64Array(2 * MAX_POINTS);
+  /** @type {number[]} */
+  const along = [];
   return {
     capture(world, ids, step, headContact) {
       for (let i = 0; i < ids.length; i++) world.readPose(ids[i], buf, i * 3);
       for (let i = 0; i < buf.length; i++) poses.push(buf[i]);
       steps.push(step);
       contact.push(headContact ? 1 : 0);
+      if (withContacts) {
+        for (let b = 0; b < nBones; b++) {
+          const k = world.readGroundContacts(ids[b], points);
+          let lo = NaN, hi = NaN;
+          for (let i = 0; i < k; i++) {
+            const u = alongBone(points[2 * i], points[2 * i + 1], buf[3 * b], buf[3 * b + 1], buf[3 * b + 2], model.bones[b].halfLength);
+            if (!(u >= lo)) lo = u;
+            if (!(u <= hi)) hi = u;
+          }
+          along.push(lo, hi);
+        }
+      }
     },
     /** @returns {Trajectory} */
     finish() {
@@ -50,9 +93,19 @@ export function createRecorder(model, bodyCount, every, timeStep, terrain = null
         frameCount: steps.length,
         steps: Int32Array.from(steps), poses: Float64Array.from(poses), headContact: Uint8Array.from(contact),
         terrain: terrain && { kind: terrain.kind, seed: terrain.seed, ground: terrain.ground, obstacles: terrain.obstacles, surface: terrain.surface },
+        ...(withContacts ? { contacts: Float32Array.from(along), legs: trajectoryLegs(model) } : {}),
       };
     },
   };
+}
+
+/**
+ * The legs of a creature as a trajectory carries them.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @returns {TrajectoryLeg[]}
+ */
+export function trajectoryLegs(model) {
+  return findLegs(model).legs.map((l) => ({ id: l.id, bones: [...l.bones], girdle: l.girdle, soles: l.soles.map((x) => ({ ...x })), footPoint: l.footPoint, hipHeight: l.hipHeight }));
 }
 
 /**
@@ -84,5 +137,9 @@ export function clipTrajectory(t, seconds) {
   n = Math.max(1, n);
   if (n === t.frameCount) return t;
   const per = t.bodies.length * 3;
-  return { ...t, frameCount: n, steps: t.steps.slice(0, n), poses: t.poses.slice(0, n * per), headContact: t.headContact.slice(0, n) };
+  const bones = t.bodies.length - 1;
+  return {
+    ...t, frameCount: n, steps: t.steps.slice(0, n), poses: t.poses.slice(0, n * per), headContact: t.headContact.slice(0, n),
+    ...(t.contacts ? { contacts: t.contacts.slice(0, n * bones * 2) } : {}),
+  };
 }

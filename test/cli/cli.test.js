@@ -33,7 +33,7 @@ describe('skelevo CLI', () => {
     expect([...r.err.matchAll(/^gen (\d+) /gm)].map((m) => Number(m[1]))).toEqual(lines.map((l) => l.generation));
 
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
-    expect(elite).toMatchObject({ version: 3, engine: { name: 'box2d-wasm' }, config: { seed: 2, controller: 'open-loop', populationSize: 20, generations: 4 } });
+    expect(elite).toMatchObject({ version: 4, engine: { name: 'box2d-wasm' }, config: { seed: 2, controller: 'open-loop', populationSize: 20, generations: 4 } });
     // each fact once: the seed and the controller are the config's
     expect(elite).not.toHaveProperty('seed');
     expect(elite).not.toHaveProperty('controller');

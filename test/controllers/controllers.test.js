@@ -9,7 +9,7 @@ import { CONTROLLERS, CONTROLLER_NAMES, controllerGenes, controllerSpec, createC
 import { dutyWave, CPG_GENES_PER_JOINT } from '../../lib/controllers/cpg.js';
 import { inputCount } from '../../lib/controllers/neural.js';
 import { servoSpeed } from '../../lib/controllers/servo.js';
-import { naturalTime } from '../../lib/controllers/scale.js';
+import { naturalTime } from '../../lib/creature/scale.js';
 import { randomGenes, randomChromosome } from '../../lib/controllers/genes.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
 import { createRunOptimizer } from '../../lib/optimizers/index.js';
@@ -27,10 +27,10 @@ beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
 const specOf = (kind, settings) => controllerSpec(resolveConfig({ controller: kind, ...(settings ? { [kind]: settings } : {}) }));
 
 describe('the controller registry', () => {
-  it('registers open-loop (the default), cpg and neural, and the run configuration accepts exactly these', () => {
-    expect(CONTROLLER_NAMES).toEqual(['open-loop', 'cpg', 'neural']);
+  it('registers open-loop (the default), cpg, neural and simbicon, and the run configuration accepts exactly these', () => {
+    expect(CONTROLLER_NAMES).toEqual(['open-loop', 'cpg', 'neural', 'simbicon']);
     expect(resolveConfig({}).controller).toBe('open-loop');
-    expect(() => resolveConfig({ controller: 'pid' })).toThrow(expect.objectContaining({ path: 'controller', message: 'expected one of "open-loop", "cpg", "neural", found "pid"' }));
+    expect(() => resolveConfig({ controller: 'pid' })).toThrow(expect.objectContaining({ path: 'controller', message: 'expected one of "open-loop", "cpg", "neural", "simbicon", found "pid"' }));
   });
 
   it('fills in the settings of the run\'s kind and refuses another kind\'s, or a bad one, naming the field', () => {

@@ -7,7 +7,7 @@ import { loadPreset, listPresets } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { bodyPlan, drawnBodyValues, BODY_MEASURES, MIN_BONE_SHARE, legChain } from '../../lib/creature/body.js';
 import { boneCorners, validateSkeleton } from '../../lib/creature/skeleton.js';
-import { creatureSize } from '../../lib/controllers/scale.js';
+import { creatureSize } from '../../lib/creature/scale.js';
 import { createRandom } from '../../lib/support/random.js';
 import { randomGenes } from '../../lib/controllers/genes.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';

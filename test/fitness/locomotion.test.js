@@ -1,11 +1,14 @@
 // The locomotion profile (lib/fitness/locomotion.js): a fixed time, the goal
-// line only a marker, a target speed from the creature's own height, a fall
-// that ends the evaluation exactly where the walk verdict says it fell, and
-// its settings resolved once into the run's config.
+// line only a marker, a target speed from the creature's own leg length, an
+// effort and a steady head, a fall that ends the evaluation exactly where the
+// walk verdict says it fell, and its settings resolved once into the run's
+// config; and locomotion-v1, the profile as it was, which older files replay with.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
-import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP } from '../../lib/fitness/locomotion.js';
-import { WALK_BARS, beyondBars } from '../../lib/gait/walk-bars.js';
+import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP, beyondBars, froudeHeight } from '../../lib/fitness/locomotion.js';
+import { locomotionV1Profile } from '../../lib/fitness/locomotion-v1.js';
+import { WALK_BARS } from '../../lib/gait/walk-bars.js';
+import { findLegs } from '../../lib/creature/legs.js';
 import { createRandom } from '../../lib/support/random.js';
 import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/gait/falls.js';
 import { walkVerdict } from '../../lib/gait/walk.js';
@@ -63,8 +66,19 @@ describe('the locomotion profile in a run config', () => {
 });
 
 describe('the locomotion profile\'s scoring', () => {
-  it('targets the speed of its Froude number at the torso\'s height: 1.77 m/s for the human\'s 1.25 m at 0.25', () => {
-    expect(targetSpeed(0.25, 10, 1.25)).toBeCloseTo(1.7678, 4);
+  it('targets the speed of its Froude number at the leg length: 1.36 m/s for the human\'s hips at 0.74 m at 0.25, a person\'s walking speed', () => {
+    const human = loadPreset('human');
+    expect(froudeHeight(human)).toBe(findLegs(human).hipHeight);
+    expect(targetSpeed(0.25, 10, froudeHeight(human))).toBeCloseTo(1.357, 3);
+    const scorer = locomotionProfile.createScorer(human, locomotionProfile.weights, { maxSteps: 100, timeStep: 1 / 60, jointAngles: new Float64Array(11), settings: LOCOMOTION_DEFAULTS });
+    // what a controller that steers by speed is told
+    expect(scorer.targetSpeed).toBe(targetSpeed(0.25, 10, froudeHeight(human)));
+  });
+
+  it("takes h as the torso's drawn height for a creature without legs", () => {
+    const snake = loadPreset('snake');
+    expect(findLegs(snake).legs).toEqual([]);
+    expect(froudeHeight(snake)).toBe(snake.bones[0].y);
     expect(targetSpeed(0.25, 10, 0.11)).toBeCloseTo(Math.sqrt(0.275), 12);
   });
 
@@ -90,26 +104,23 @@ describe('the locomotion profile\'s scoring', () => {
 
   it('scores the failed fitness at or below anything a run can score', () => {
     const w = locomotionProfile.weights;
-    const worst = -w.speed - w.tilt - w.form * (FORM_STEP + 4);
+    const worst = -w.speed - w.tilt - w.form * (FORM_STEP + 3) - w.effort - w.head;
     expect(locomotionProfile.failed(w, { maxSteps: 1200 }).total).toBeLessThanOrEqual(worst);
   });
 });
 
 describe('the form term: how far a motion misses a natural walk', () => {
-  const natural = { froude: 0.25, tiltRms: 5, headBob: 0.1, headLow: 0.85 };
+  const natural = { tiltRms: 5, headBob: 0.1, headLow: 0.85 };
   it('is 0 for a motion that clears every bar, and counts each miss as a share of its bar, capped at 1', () => {
     expect(beyondBars(natural, false)).toBe(0);
     expect(beyondBars({ ...natural, tiltRms: 1.5 * WALK_BARS.tiltRms }, false)).toBeCloseTo(0.5, 12);
-    expect(beyondBars({ ...natural, froude: 2 * WALK_BARS.froudeMax }, false)).toBeCloseTo(1, 12);
-    expect(beyondBars({ ...natural, froude: 100 }, false)).toBe(1);
+    expect(beyondBars({ ...natural, tiltRms: 100 }, false)).toBe(1);
     expect(beyondBars({ ...natural, headLow: 0.5 * WALK_BARS.headLow, headBob: 1.25 * WALK_BARS.headBob }, false)).toBeCloseTo(0.75, 12);
-    // a slow motion is the speed term's to answer, not this one's
-    expect(beyondBars({ ...natural, froude: 0 }, false)).toBe(0);
   });
 
   it('leaves a head that rides on the ground out, and counts what was not measured as a whole miss', () => {
     expect(beyondBars({ ...natural, headBob: 9, headLow: 0 }, true)).toBe(0);
-    expect(beyondBars({ froude: null, tiltRms: null, headBob: null, headLow: null }, false)).toBe(4);
+    expect(beyondBars({ tiltRms: null, headBob: null, headLow: null }, false)).toBe(3);
   });
 });
 
@@ -149,7 +160,7 @@ describe('the locomotion profile on real physics', () => {
       const chromosome = genes.map((g) => g.min + random.next() * (g.max - g.min));
       const r = simulate(engine, model, chromosome, { ...simulationOptions(config), recordEvery: 1 });
       const v = walkVerdict(r.trajectory, { seconds: 6, gravity: 10 });
-      const e = v.froude === null ? 4 : beyondBars(v, v.headRidesLow);
+      const e = v.froude === null ? 3 : beyondBars(v, v.headRidesLow);
       if (e > 0) missed += 1;
       expect(r.fitness.form / -locomotionProfile.weights.form).toBeCloseTo(e > 0 ? FORM_STEP + e : 0, 9);
     }
@@ -166,5 +177,35 @@ describe('the locomotion profile on real physics', () => {
     expect(headRidesLow(0.1 + 1e-4, 0.05)).toBe(false);
     expect(hasFallen({ headY: 0.07, headY0: 0.11, headTouched: true, tilt: 0 }, true)).toBe(false);
     expect(hasFallen({ headY: 0.07, headY0: 0.11, headTouched: true, tilt: 0 }, false)).toBe(true);
+  });
+});
+
+describe('effort and a steady head', () => {
+  let engine;
+  beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
+
+  it('cost nothing for a creature whose motors hold still in the air, and more the harder its motors and head work', () => {
+    const model = loadPreset('mudfish');
+    const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg', locomotion: { seconds: 4 } });
+    const genes = controllerGenes(model, controllerSpec(config));
+    const at = (amplitude) => genes.map((g) => (g.name === 'period' ? 2 : g.name.endsWith('duty') ? 0.5 : g.name.endsWith('amplitude') ? amplitude : 0));
+    const still = simulate(engine, model, at(0), simulationOptions(config));
+    const busy = simulate(engine, model, at(1.2), simulationOptions(config));
+    expect(still.fitness.effort).toBeLessThanOrEqual(0);
+    expect(busy.fitness.effort).toBeLessThan(still.fitness.effort);
+    expect(busy.fitness.head).toBeLessThan(still.fitness.head);
+    // each a mean of per-step values capped at 1: never past its weight
+    expect(busy.fitness.effort).toBeGreaterThanOrEqual(-locomotionProfile.weights.effort);
+    expect(busy.fitness.head).toBeGreaterThanOrEqual(-locomotionProfile.weights.head);
+  });
+});
+
+describe('locomotion-v1: the profile older files recorded', () => {
+  it("keeps the torso's height for h, no effort and its own bars, so that what it scored then it scores now", () => {
+    expect(locomotionV1Profile.terms).toEqual(['total', 'alive', 'speed', 'tilt', 'form']);
+    expect(locomotionV1Profile.settings.key).toBe('locomotion');
+    const c = resolveConfig({ fitness: 'locomotion-v1' });
+    expect(c.fitnessWeights).toEqual({ alive: 20000, speed: 100000, tilt: 20000, form: 50000 });
+    expect(c.locomotion).toEqual({ seconds: 20, froude: 0.25 });
   });
 });

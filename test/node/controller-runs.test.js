@@ -34,7 +34,7 @@ describe.each(Object.entries(RUNS))('a run of %s', (label, config) => {
     const two = await eliteOf(config, 2);
     expect(two).toBe(one);
     const doc = JSON.parse(one);
-    expect(doc.version).toBe(3);
+    expect(doc.version).toBe(4);
     // the controller is recorded once, in the config
     expect(doc).not.toHaveProperty('controller');
     expect(doc.config.controller).toBe(config.controller);

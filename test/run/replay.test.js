@@ -19,7 +19,7 @@ describe('elite documents and replay', () => {
 
   it('holds everything needed to replay: skeleton, chromosome, fitness terms, config, engine, versions', () => {
     expect(doc).toMatchObject({
-      version: 3, skelevo: VERSION, config: { seed: 5, controller: 'open-loop' },
+      version: 4, skelevo: VERSION, config: { seed: 5, controller: 'open-loop' },
       engine: { name: 'box2d-wasm', version: expect.any(String), build: 'Box2D.wasm' },
       runtime: { node: process.versions.node, v8: process.versions.v8 },
       skeleton: { name: 'spider' },
@@ -48,7 +48,7 @@ describe('elite documents and replay', () => {
     };
     expect(bad({ chromosome: doc.chromosome.slice(1) })).toBe('e.json: chromosome: expected 70 genes (7 for each of 10 joints), found 69');
     expect(bad({ chromosome: [9, ...doc.chromosome.slice(1)] })).toBe('e.json: chromosome[0]: joint 0 maxRotation: expected a number in [0, 3], found 9');
-    expect(bad({ version: 7 })).toBe('e.json: version: expected one of 1, 2, 3, found number 7');
+    expect(bad({ version: 7 })).toBe('e.json: version: expected one of 1, 2, 3, 4, found number 7');
     // a version-2 elite repeated its config's controller and seed: it loads, its copy checked against the config
     expect(bad({ version: 2, seed: 5, controller: { kind: 'open-loop', settings: {} } })).toBe('no error');
     expect(bad({ version: 2, seed: 5, controller: { kind: 'cpg', settings: {} } })).toMatch(/^e\.json: controller: the controller \(cpg\) differs from the one its config runs/);

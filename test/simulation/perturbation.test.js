@@ -3,7 +3,7 @@
 // the worst of exactly those trials, so that it replays.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { drawPerturbations, PERTURBATION_DEFAULTS } from '../../lib/simulation/perturbation.js';
-import { creatureSize } from '../../lib/controllers/scale.js';
+import { creatureSize } from '../../lib/creature/scale.js';
 import { randomChromosome } from '../../lib/controllers/genes.js';
 import { createRandom } from '../../lib/support/random.js';
 import { simulate } from '../../lib/simulation/simulate.js';

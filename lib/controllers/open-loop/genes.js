@@ -14,6 +14,8 @@
  *   starts this gene (CMA-ES's first mean): a body gene's drawn value, so
  *   that the search begins at the body the user drew. Without it the start
  *   is drawn uniformly over the range.
+ * @property {number} [spread]  how far such a search first looks from the start, as a share of the range
+ *   (CMA-ES's initial std of this gene, pycma's CMA_stds); absent: the optimizer's own first step
  */
 
 /** @type {readonly Readonly<Gene>[]} */

@@ -13,7 +13,7 @@ import { validateRunChromosome } from '../../run/genes.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
 import { BODY_MEASURES } from '../../creature/body.js';
 import { ConfigError } from '../../support/errors.js';
-import { PROFILES } from '../../fitness/index.js';
+import { PROFILES, LEGACY_PROFILES } from '../../fitness/index.js';
 
 export const QUEUE_LIMITS = limitsFor('queue');
 
@@ -32,7 +32,7 @@ function configOf(sim) {
   const { descriptor, controller, perturbTrain, body, fitnessSettings, ...config } = sim;
   // a profile's own settings (the locomotion profile's seconds and Froude number) go back under its key
   if (fitnessSettings !== undefined) {
-    const key = typeof config.fitness === 'string' ? PROFILES[config.fitness]?.settings?.key : undefined;
+    const key = typeof config.fitness === 'string' ? (PROFILES[config.fitness] ?? LEGACY_PROFILES[config.fitness])?.settings?.key : undefined;
     if (!key) throw new ConfigError('settings of a profile that has none', { path: 'simulation.fitnessSettings' });
     config[key] = fitnessSettings;
   }

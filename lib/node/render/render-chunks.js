@@ -17,6 +17,7 @@ import * as gifenc from 'gifenc';
 import { drawFrame } from '../../render/draw.js';
 import { planFrames, planLoopFrames, createCamera, fitMotion } from '../../render/view.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
+import { footfallDiagram } from '../../render/footfalls.js';
 import { heightAt } from '../../terrain/geometry.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
@@ -137,6 +138,8 @@ export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity)
   const t = replay.trajectory;
   const camera = createCamera(t.bodies.length, o.fps, style.cameraLag, t.terrain);
   const looped = /** @type {ReturnType<typeof planLoopFrames>} */ (o.loop ? plan : null);
+  // read once: the footfalls of every frame (a trajectory without legs or contacts has none to draw)
+  const footfalls = o.footfalls ? footfallDiagram(t, replay.gravity ?? 10) : null;
   // An SVG surface keeps every drawing operation ever made on it, so each SVG frame gets its own.
   const svg = o.surface === 'svg';
   let canvas = canvasLib.createCanvas(o.width, o.height, svg ? 'svg' : undefined);
@@ -154,7 +157,7 @@ export function* drawFrames(canvasLib, replay, options, from = 0, to = Infinity)
     // node-canvas's context has the DOM's 2D API that drawFrame uses
     // over terrain the camera follows the ground's height too (a loop's, the height under it)
     const cameraY = !t.terrain ? 0 : looped ? heightAt(t.terrain.ground, cameraX) : camera.y;
-    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, cameraY, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay, ...view }, style);
+    drawFrame(/** @type {any} */ (ctx), { trajectory: t, frame, cameraX, cameraY, scale: plan.scale, groundY: plan.groundY, width: o.width, height: o.height, overlay, footfalls, ...view }, style);
     yield { index: i, frameCount: plan.frameCount, canvas, ctx };
   }
 }
@@ -191,7 +194,7 @@ export function gifPalette(style) {
     const n = parseInt(m[1], 16);
     return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
   };
-  const keys = ['background', 'ground', 'groundLine', 'marks', 'startLine', 'goal', 'bone', 'boneOutline', 'joint', 'jointOutline', 'head', 'headContact', 'headOutline', 'text'];
+  const keys = ['background', 'ground', 'groundLine', 'marks', 'startLine', 'goal', 'bone', 'boneFar', 'boneOutline', 'joint', 'jointOutline', 'head', 'headContact', 'headOutline', 'text'];
   const colours = keys.map((k) => parse(style[k])).filter(Boolean);
   const bg = [parse(style.background) ?? [255, 255, 255], parse(style.ground) ?? [200, 200, 200]];
   /** @type {number[][]} [r, g, b] each */

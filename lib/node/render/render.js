@@ -8,6 +8,7 @@ import { mkdirSync, renameSync, rmSync, readdirSync, writeFileSync } from 'node:
 import { join, dirname } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { replayElite, replayPastTheGoal, assertReplayMatches } from '../../run/replay.js';
+import { gravityOf } from '../../creature/scale.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 import { writeFileAtomic, ensureDirectory } from '../io/files.js';
@@ -25,6 +26,7 @@ export { RENDER_DEFAULTS, pngFrameName, svgFrameName, gifPalette, quantize, colo
  * @property {number} [generation]
  * @property {import('../../fitness/index.js').FitnessTerms} fitness  the replay's terms
  * @property {string[]} [label]  the overlay's lines after the name, instead of fitness, time and distance (a film's)
+ * @property {number} [gravity]  |g| of its world, m/s² (10 unless given), for the footfall diagram's feet
  */
 
 /**
@@ -37,16 +39,17 @@ export { RENDER_DEFAULTS, pngFrameName, svgFrameName, gifPalette, quantize, colo
  * @returns {Replay}
  */
 export function prepareReplay(doc, engine, { file, allowMismatch = false, pastTheGoal = false } = {}) {
-  const r = replayElite(doc, engine, { file, recordEvery: 1 });
+  const r = replayElite(doc, engine, { file, recordEvery: 1, contacts: true });
   if (!allowMismatch) assertReplayMatches(r, { file, doing: 'not rendering' });
   // a gait loop is cut from the walk as it would go on past the goal line
   // (lib/run/replay.js replayPastTheGoal); the recorded motion if that differs
   const trajectory = (pastTheGoal && replayPastTheGoal(r.elite, engine, r.result.trajectory, { file })) || r.result.trajectory;
-  return { trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness };
+  return { trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness, gravity: gravityOf(r.elite.model) };
 }
 
 function checkOptions(o) {
-  refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style', 'loop']);
+  refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style', 'loop', 'footfalls']);
+  if (o.footfalls !== undefined && typeof o.footfalls !== 'boolean') throw new ConfigError(`expected true or false, found ${o.footfalls}`, { path: 'footfalls' });
   for (const k of ['width', 'height', 'fps']) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
   }
@@ -65,8 +68,9 @@ export async function* renderFrames(replay, options = {}) {
 }
 
 /**
- * @typedef {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../../render/style.js').RenderStyle>, loop?: import('../../gait/loop.js').GaitLoop }} DrawOptions
- *   loop: draw one pass of this gait loop (findGaitLoop) in place, instead of the whole replay
+ * @typedef {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('../../render/style.js').RenderStyle>, loop?: import('../../gait/loop.js').GaitLoop, footfalls?: boolean }} DrawOptions
+ *   loop: draw one pass of this gait loop (findGaitLoop) in place, instead of the whole replay; footfalls: draw
+ *   the feet's footfall diagram in the ground under the creature (a creature with legs)
  */
 
 /**

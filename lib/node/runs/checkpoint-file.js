@@ -19,6 +19,7 @@ import { sameEngine, describeEngine } from '../../simulation/engine-identity.js'
 import { VERSION } from '../../support/version.js';
 import { SkelevoError, FileFormatError, ConfigError } from '../../support/errors.js';
 import { verifyCheckpointContent, verifyLines, verifyElite } from './checkpoint-integrity.js';
+import { recordedConfig } from '../../run/versions.js';
 
 /**
  * Reads and checks a run directory's checkpoint (once: resume passes the
@@ -48,7 +49,7 @@ export function parseCheckpoint(value, { file } = {}) {
     for (const list of [doc.state.population, doc.state.best]) for (const ind of list) if (ind.score === undefined) ind.score = ind.fitness;
   }
   const model = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
-  const config = resolveConfig(doc.config, { file });
+  const config = resolveConfig(recordedConfig(doc.config, 'checkpoint', doc.version), { file });
   checkRunLimits(model, config, { file });
   const kind = doc.state.optimizer ?? 'ga';
   if (kind !== config.optimizer) {

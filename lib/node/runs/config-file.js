@@ -4,6 +4,7 @@ import { readJsonFile } from '../io/files.js';
 import { checkDocument } from '../../support/documents.js';
 import { resolveConfig } from '../../run/config.js';
 import { ConfigError } from '../../support/errors.js';
+import { recordedConfig } from '../../run/versions.js';
 
 /**
  * Reads and checks a settings file; returns the settings as written (not
@@ -24,7 +25,8 @@ export function readConfigFile(file) {
 export function parseConfigDocument(value, { file } = {}) {
   const doc = /** @type {any} */ (value);
   if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) throw new ConfigError('expected a settings object', { file });
-  const settings = 'config' in doc && typeof doc.config === 'object' ? doc.config : doc;
+  // a run's own config.json names its profiles as its version did (lib/run/versions.js)
+  const settings = 'config' in doc && typeof doc.config === 'object' ? recordedConfig(doc.config, 'config', doc.version) : doc;
   checkDocument('config', settings, { file, ErrorClass: ConfigError });
   resolveConfig(settings, { file });
   return settings;

@@ -35,13 +35,18 @@ export { RUN_FILES };
 export const PROGRESS_RENDER = Object.freeze({ width: 480, height: 270 });
 
 /**
- * config.json's version: 2 names the creature `creature` (1 called it
+ * config.json's version: 3 measures the feet (its "locomotion" is today's:
+ * lib/run/versions.js); 2 names the creature `creature` (1 called it
  * `skeleton`, the word elites and checkpoints use for the whole document).
  */
-export const CONFIG_FILE_VERSION = 2;
+export const CONFIG_FILE_VERSION = 3;
 
-/** 3 adds `integrity` (checkpoint-integrity.js); versions 1 and 2, which have none, still resume, with a notice. */
-export const CHECKPOINT_FORMAT_VERSION = 3;
+/**
+ * 4 measures the feet (its "locomotion" is today's: lib/run/versions.js); 3
+ * adds `integrity` (checkpoint-integrity.js); versions 1 and 2, which have
+ * none, still resume, with a notice.
+ */
+export const CHECKPOINT_FORMAT_VERSION = 4;
 
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
 const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'run']);

@@ -11,6 +11,7 @@ import { RUN_FILES, isMarkedRun } from '../runs/run-files.js';
 import { readJsonFile } from '../io/files.js';
 import { readJsonLines } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
+import { recordedConfig } from '../../run/versions.js';
 import { goalLevelFor } from '../../fitness/index.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { runIsComplete } from '../../run/evolve.js';
@@ -85,7 +86,7 @@ export function readRunDirectory(dir) {
     if (doc === null || typeof doc !== 'object' || typeof creature !== 'string') {
       throw new SkelevoError('expected a run\'s config.json (with "creature" and "config")', { file: files['config.json'] });
     }
-    const config = resolveConfig(doc.config, { file: files['config.json'] });
+    const config = resolveConfig(recordedConfig(doc.config, 'config', doc.version), { file: files['config.json'] });
     const reports = readReports(files['generations.jsonl']);
     const last = reports.at(-1);
     const eliteReached = Boolean(last?.goalReached);

@@ -204,6 +204,56 @@ export const conformanceCases = [
     },
   },
   {
+    name: 'applies exactly the torque limit it is given once the motor cannot reach its speed: α = τ / I for a bar spun about its end (within 1%)',
+    run(engine, world) {
+      // No gravity: a bar of mass m and length L on a heavy hub, its motor asked for a speed it never
+      // reaches, its limit lowered to τ: the bar turns with α = τ / I, I = m L² / 3 about the joint.
+      const w = world({ gravity: [0, 0] });
+      const hub = w.addBox({ ...BOX, x: 0, y: 0, halfLength: 0.2, halfWidth: 0.2, density: 1e6 });
+      const L = 1;
+      const bar = w.addBox({ ...BOX, x: L / 2, y: 0, halfLength: L / 2, halfWidth: 0.02, density: 1 });
+      const j = w.addRevoluteJoint({ bodyA: hub, bodyB: bar, x: 0, y: 0, lowerAngle: -3, upperAngle: 3,
+        enableMotor: true, maxMotorTorque: 100, motorSpeed: 0 });
+      const tau = 0.002;
+      w.setMaxMotorTorque(j, tau);
+      w.setMotorSpeed(j, 1e3);
+      const n = 30;
+      for (let i = 0; i < n; i++) w.step();
+      const m = 1 * L * 0.04;
+      // boxes of finite width: I about the end = m (L² + w²) / 3
+      const I = (m * (L * L + 0.04 * 0.04)) / 3;
+      near(w.getJointSpeed(j), (tau / I) * n * DT, 0.01 * (tau / I) * n * DT, 'joint speed after 0.5 s (rad/s)');
+      near(w.getMotorTorque(j), tau, 1e-3 * tau, 'the motor\'s torque (N·m)');
+      assert.throws(() => w.setMaxMotorTorque(j, -1), /torque must be a finite number >= 0/);
+      assert.throws(() => w.setMaxMotorTorque(9, 1), /unknown joint 9/);
+    },
+  },
+  {
+    name: 'reports where a body touches the ground: a box resting flat at its two lower corners, a tilted one at one, none in the air',
+    run(engine, world) {
+      const w = world();
+      w.addGround({ friction: 0.8 });
+      const flat = w.addBox({ ...BOX, x: 0, y: BOX.halfWidth });
+      // a box standing on its corner, leaning on nothing: read it on the first step, before it falls flat
+      const corner = w.addBox({ ...BOX, x: 3, y: 0.5 * Math.SQRT1_2 + 0.1 * Math.SQRT1_2, angle: Math.PI / 4 });
+      const high = w.addBox({ ...BOX, x: 6, y: 5 });
+      w.step();
+      const pts = new Float64Array(16);
+      const k = w.readGroundContacts(flat, pts);
+      assert.equal(k, 2, 'a box resting flat touches at two points');
+      const xs = [pts[0], pts[2]].sort((a, b) => a - b);
+      near(xs[0], -BOX.halfLength, 0.02, 'the left corner (x)');
+      near(xs[1], BOX.halfLength, 0.02, 'the right corner (x)');
+      for (const y of [pts[1], pts[3]]) near(y, 0, 0.02, 'on the ground (y)');
+      const c = w.readGroundContacts(corner, pts);
+      assert.equal(c, 1, 'a box on its corner touches at one point');
+      near(pts[0], 3 - 0.4 * Math.SQRT1_2, 0.02, 'at its lowest corner (x)');
+      assert.equal(w.readGroundContacts(high, pts), 0, 'a body in the air touches nothing');
+      assert.equal(w.readGroundContacts(flat, new Float64Array(2)), 1, 'no more points than fit in out');
+      assert.throws(() => w.readGroundContacts(42, pts), /unknown body 42/);
+    },
+  },
+  {
     name: 'applies an impulse at the centre: Δv = J / m at once, no spin; a pushed box slides v²/(2 μ g) (within 10%)',
     run(engine, world) {
       const w = world();

@@ -237,9 +237,12 @@ export function createCmaes(options) {
 
   /** @type {CmaesState} */
   let s;
+  // A gene with a spread of its own starts with that std (a share of its range; pycma's CMA_stds): a
+  // controller whose genes start at a known gait searches near it rather than a third of the box away.
+  const variance = o.genes.map((g) => (g.spread === undefined ? 1 : ((g.spread * BOX) / settings.sigma0) ** 2));
   const freshRun = (restart, lambda, mean) => ({
     restart, lambda, runGeneration: 0, mean, sigma: settings.sigma0,
-    C: Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? 1 : 0))),
+    C: Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? variance[i] : 0))),
     pc: new Array(n).fill(0), ps: new Array(n).fill(0), history: [], runBest: null, runBestGeneration: 0, runBestX: null, flat: 0,
   });
   // A gene with an initial value (a body's drawn size) starts there, every

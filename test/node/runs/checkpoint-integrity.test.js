@@ -106,7 +106,7 @@ describe('resume checks a run directory before it writes anything', () => {
     expect(r.stderr).toBe("note: old/checkpoint.json has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only\n");
     expect(r.status).toBe(0);
     expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
-    expect(json(cp(r.dir)).version).toBe(3); // sealed from here on
+    expect(json(cp(r.dir)).version).toBe(4); // sealed from here on
   });
 });
 

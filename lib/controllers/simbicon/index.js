@@ -1,0 +1,199 @@
+// A walking controller after SIMBICON (Yin, Loken & van de Panne 2007), for
+// any creature with two or more legs (lib/creature/legs.js); its gene table
+// is the plan's (plan.js). One stride clock drives every leg; a girdle's legs
+// run one program half a stride apart (three legs a third apart), so that
+// mirrored legs can only alternate (SIMBICON's and Geijtenbeek et al. 2013's
+// symmetry), and each girdle after the first lags the first by a gene. A leg
+// is in stance for the first `duty` of its stride and swings for the rest:
+//   - A swing foot that lands late in its swing starts its stance then and
+//     there, moving the clock with it; the clock waits (up to half a stride)
+//     for one that has not landed by the end of its swing. The rhythm follows
+//     the feet, and no leg lifts before the one swinging ahead of it is down.
+//   - A planted stance hip holds the torso at its lean in world coordinates:
+//     the planted hips between them put a PD torque on the torso's tilt and
+//     take up what the swing hips put on it (SIMBICON's τ_stance = −τ_torso −
+//     τ_swing), their motors driven by torque. With several girdles the torso
+//     rests on them all, and each stance leg instead sweeps back from where
+//     it landed, its target turned by the torso's tilt.
+//   - A swing hip holds its thigh at a world angle from straight down,
+//     early then late in the swing, plus the balance feedback c_d·d + c_v·v:
+//     d the centre of mass's distance ahead of the planted feet, v its speed
+//     over the speed the fitness asks for (the speed itself where none is
+//     asked), so that a creature that falls ahead or lags steps to match.
+//   - Every other joint of a leg holds an angle between its bones in stance
+//     and two in the swing; the joints outside the legs swing with the stride.
+// Gains and times are in the creature's own units (its leg length and
+// √(leg / g)), so that one gene table means the same on every creature.
+import { servoSpeed } from '../servo.js';
+import { gravityOf } from '../../creature/scale.js';
+import { numberIn } from '../../support/options.js';
+import { planOf, wrap, frac, KNEE_SPAN, LIMB_SPAN } from './plan.js';
+
+export const SIMBICON_DEFAULTS = Object.freeze({
+  /** the servos' gain, per leg time √(leg/g): 3 is 11 /s on the human */
+  stiffness: 3,
+  /** rad per leg time: the servos' top speed (a torque-driven hip's speed it never reaches) */
+  maxSpeed: 25,
+  /** rad: each joint's limits lie this far beyond the range its genes can ask */
+  limitMargin: 0.3,
+  /** share of a swing after which a swing foot that touches the ground has landed */
+  minSwing: 0.7,
+});
+
+export const SIMBICON_RULES = {
+  stiffness: numberIn(0, 1e3, { openMin: true }),
+  maxSpeed: numberIn(0, 1e4, { openMin: true }),
+  limitMargin: numberIn(0, 3),
+  minSwing: numberIn(0, 1),
+};
+
+/** The longest the clock waits for a swing foot to land, strides. */
+const MAX_WAIT = 0.5;
+const SWING = 0, PLANTED = 1, REACHING = 2;
+
+/** 0 before `from`, 1 after `to`, a half cosine between. */
+const ramp = (x, from, to) => (x <= from ? 0 : x >= to ? 1 : 0.5 - 0.5 * Math.cos((Math.PI * (x - from)) / (to - from)));
+
+/** @type {import('../index.js').ControllerKind} */
+export const simbicon = Object.freeze({
+  name: 'simbicon',
+  description: 'a stride state machine after SIMBICON for a creature with two or more legs: a girdle\'s legs half a stride apart, stepping when their feet land; stance hips hold the torso, swing hips place the foot with balance feedback',
+  defaults: SIMBICON_DEFAULTS,
+  rules: SIMBICON_RULES,
+  genes: (model) => planOf(model).genes,
+  create(model, settings, c) {
+    const plan = planOf(model);
+    const { legs, programs, legProgram, limbs, drawnRel } = plan;
+    const bones = model.bones;
+    const n = model.joints.length;
+    const L = plan.hipHeight;
+    const tL = Math.sqrt(L / gravityOf(model));
+    const vL = L / tL;
+    const period = c[0] * tL;
+    const duty = c[1], lean = c[2], torsoK = c[3] * plan.upperWeight, damping = c[4] * tL, cd = c[5], cv = c[6];
+    // with several girdles, radians of a stance leg's target per radian of tilt
+    const torsoGain = c[3] / 5;
+    const gain = settings.stiffness / tL;
+    const maxSpeed = settings.maxSpeed / tL;
+    const { minSwing } = settings;
+    const psi = legs.map((l) => plan.legOffset[l.index] + (plan.lag[l.girdle] >= 0 ? c[plan.lag[l.girdle]] : 0));
+    const { lower, upper } = jointLimits(plan, n, settings.limitMargin);
+    const mass = [...bones.map((b) => b.mass), model.head.mass];
+    const totalMass = mass.reduce((a, b) => a + b, 0);
+    const soleBones = legs.map((l) => [...new Set(l.soles.map((x) => x.bone))]);
+    const down = (s, l) => { for (const b of soleBones[l.index]) if (s.contacts[b]) return true; return false; };
+    const thighAngle = (P, l) => wrap(P[3 * l.bones[0] + 2] + Math.PI / 2);
+    /** The hip's target joint angle for the thigh at θ from straight down, given its parent's angle now. */
+    const hipTarget = (P, l, theta) => wrap(-Math.PI / 2 + theta - bones[l.bones[0]].angle) - (P[3 * l.parent + 2] - bones[l.parent].angle);
+    const state = new Uint8Array(legs.length);
+    // whether each leg has landed since its last swing (every leg stands at the start)
+    const landed = new Uint8Array(legs.length).fill(1);
+    // each leg's thigh angle from straight down when it last landed (as drawn at the start): where its sweep begins
+    const touch = Float64Array.from(legs, (l) => wrap(bones[l.bones[0]].angle + Math.PI / 2));
+    let clock = c[plan.start];
+    let lastTime = 0;
+    let waited = 0;
+    const land = (s, l) => { landed[l.index] = 1; touch[l.index] = thighAngle(s.poses, l); };
+
+    /** The clock's advance this step, waiting for a swing foot still in the air, then moved on by a landing. */
+    function tick(s) {
+      const dt = (s.time - lastTime) / period;
+      lastTime = s.time;
+      let reaching = false;
+      for (const l of legs) {
+        if (frac(clock + psi[l.index]) >= duty) landed[l.index] = 0;
+        else if (!landed[l.index]) { if (down(s, l)) land(s, l); else reaching = true; }
+      }
+      if (reaching && waited < MAX_WAIT) waited += dt; else { clock += dt; waited = 0; }
+      for (const l of legs) {
+        const phi = frac(clock + psi[l.index]);
+        if (phi >= duty && (phi - duty) / (1 - duty) >= minSwing && down(s, l)) { clock += 1 - phi; land(s, l); break; }
+      }
+    }
+
+    return {
+      jointCount: n, lower, upper,
+      needs: { torso: true, contacts: true, bodies: true, torques: true },
+      limitsTorque: true,
+      drive(s, out, limits) {
+        tick(s);
+        // the centre of mass, and the planted feet's mean x (every foot's when none is planted)
+        const P = s.poses, V = s.velocities;
+        let cx = 0, cvx = 0;
+        for (let b = 0; b < mass.length; b++) { cx += mass[b] * P[3 * b]; cvx += mass[b] * V[3 * b]; }
+        cx /= totalMass; cvx /= totalMass;
+        let fx = 0, planted = 0, swingTorque = 0;
+        for (const l of legs) {
+          const swinging = frac(clock + psi[l.index]) >= duty;
+          state[l.index] = swinging ? SWING : down(s, l) ? PLANTED : REACHING;
+          if (state[l.index] === PLANTED) { fx += footX(P, l, bones); planted += 1; }
+          if (swinging) swingTorque += s.torques[l.joints[0]];
+        }
+        if (planted === 0) { for (const l of legs) fx += footX(P, l, bones); fx /= legs.length; } else fx /= planted;
+        const d = (cx - fx) / L;
+        const v = (cvx - (s.targetSpeed >= 0 ? s.targetSpeed : 0)) / vL;
+        const stanceTorque = (-torsoK * (lean - s.tilt - damping * s.torsoSpeed) - swingTorque) / (planted || 1);
+        for (const l of legs) {
+          const p = programs[legProgram[l.index]];
+          const hip = l.joints[0];
+          const phi = frac(clock + psi[l.index]);
+          const sw = state[l.index] === SWING ? (phi - duty) / (1 - duty) : 1;
+          limits[hip] = Infinity;
+          if (state[l.index] === PLANTED && plan.sweep) {
+            const ps = phi / duty;
+            const theta = touch[l.index] + (c[p.hipStanceEnd] - touch[l.index]) * (ps > 1 ? 1 : ps);
+            out[hip] = servoSpeed(hipTarget(P, l, theta) + torsoGain * (s.tilt - lean + damping * s.torsoSpeed), s.angles[hip], gain, maxSpeed);
+          } else if (state[l.index] === PLANTED) {
+            // a speed it never reaches: the motor applies its limit, the torque
+            out[hip] = stanceTorque > 0 ? maxSpeed : -maxSpeed;
+            limits[hip] = Math.abs(stanceTorque);
+          } else {
+            // swinging: from the early target to the late one with the feedback; reaching: the late one
+            const w = ramp(sw, 0.45, 0.55);
+            out[hip] = servoSpeed(hipTarget(P, l, (1 - w) * c[p.hipEarly] + w * c[p.hipLate] + cd * d + cv * v), s.angles[hip], gain, maxSpeed);
+          }
+          const w = ramp(sw, 0.45, 0.55);
+          const u = ramp(sw, 0, 0.1);
+          p.joints.forEach((pj, k) => {
+            const j = l.joints[k + 1];
+            const a = state[l.index] === PLANTED ? c[pj.stance] : (1 - w) * ((1 - u) * c[pj.stance] + u * c[pj.early]) + w * c[pj.late];
+            out[j] = servoSpeed(wrap(a - drawnRel[j + 1]), s.angles[j], gain, maxSpeed);
+            limits[j] = Infinity;
+          });
+        }
+        for (const o of limbs) {
+          const p = o.program;
+          const a = p.centre + c[p.offset] + c[p.amplitude] * Math.cos(2 * Math.PI * (clock + c[p.phase] + o.shift));
+          out[o.joint] = servoSpeed(wrap(a - drawnRel[o.joint + 1]), s.angles[o.joint], gain, maxSpeed);
+        }
+      },
+    };
+  },
+});
+
+/**
+ * Each joint's limits, around its drawn pose (0): wide enough for any target
+ * its genes can ask, plus the margin; a hip's a half turn either way.
+ * @param {import('./plan.js').Plan} plan
+ * @param {number} n  joints
+ * @param {number} margin  rad
+ */
+function jointLimits(plan, n, margin) {
+  const lower = new Float64Array(n).fill(-Math.PI), upper = new Float64Array(n).fill(Math.PI);
+  const set = (joint, centre, span) => {
+    const d = wrap(centre - plan.drawnRel[joint + 1]);
+    lower[joint] = Math.min(0, d - span) - margin;
+    upper[joint] = Math.max(0, d + span) + margin;
+  };
+  for (const l of plan.legs) plan.programs[plan.legProgram[l.index]].joints.forEach((pj, k) => set(l.joints[k + 1], pj.centre, pj.span));
+  for (const o of plan.limbs) set(o.joint, o.program.centre, LIMB_SPAN);
+  return { lower, upper };
+}
+
+/** A leg's foot point's world x: the middle of its sole on the foot bone. */
+function footX(P, leg, bones) {
+  const b = leg.foot;
+  return P[3 * b] + Math.cos(P[3 * b + 2]) * leg.footPoint * bones[b].halfLength;
+}
+
+export { KNEE_SPAN };
