@@ -104,7 +104,9 @@ export const simbicon = Object.freeze({
         if (frac(clock + psi[l.index]) >= duty) landed[l.index] = 0;
         else if (!landed[l.index]) { if (down(s, l)) land(s, l); else reaching = true; }
       }
-      if (reaching && waited < MAX_WAIT) waited += dt; else { clock += dt; waited = 0; }
+      // (once past the longest wait, the clock goes on until every foot is down again)
+      if (!reaching) waited = 0;
+      if (reaching && waited < MAX_WAIT) waited += dt; else clock += dt;
       for (const l of legs) {
         const phi = frac(clock + psi[l.index]);
         if (phi >= duty && (phi - duty) / (1 - duty) >= minSwing && down(s, l)) { clock += 1 - phi; land(s, l); break; }
