@@ -157,3 +157,80 @@ describe('walkVerdict: its input', () => {
     expect(w.natural).toBe(false);
   });
 });
+
+/**
+ * A biped at 60 Hz whose two legs (bones hanging from the torso, each its own foot at its tip) step on a
+ * schedule: down for `duty` of every `period` s, the second `second` of a stride after the first, each foot
+ * sweeping back while down and forward while up, with the contacts and legs a recorded replay carries.
+ */
+function biped({ seconds = 20, speed = 1, period = 0.8, duty = 0.6, second = 0.5, hip = 0.5, other = () => false } = {}) {
+  const dt = 1 / 60;
+  const frames = Math.round(seconds / dt) + 1;
+  const bodies = [torso, { ...leg, id: 'a', side: 'near' }, { ...leg, id: 'b', side: 'far' }, head];
+  const nb = bodies.length;
+  const poses = new Float64Array(frames * nb * 3);
+  const contacts = new Float32Array(frames * (nb - 1) * 2).fill(NaN);
+  for (let f = 0; f < frames; f++) {
+    const t = f * dt;
+    const x = speed * t;
+    poses.set([x, 0.8, 0], f * nb * 3);
+    [0, second].forEach((phase, k) => {
+      const p = ((t / period + 1 - phase) % 1);
+      const down = p < duty;
+      const s = down ? 1 - (2 * p) / duty : -1 + (2 * (p - duty)) / (1 - duty);
+      poses.set([x + 0.3 * s, 0.5, -Math.PI / 2], (f * nb + 1 + k) * 3);
+      if (down) contacts.set([1, 1], (f * (nb - 1) + 1 + k) * 2);
+    });
+    if (other(t)) contacts.set([-1, -1], (f * (nb - 1)) * 2);
+    poses.set([x + 0.5, 0.8, 0], (f * nb + 3) * 3);
+  }
+  return {
+    timeStep: dt, every: 1, bodies, goalX: 1e6, startX: 0.5, frameCount: frames,
+    steps: Int32Array.from({ length: frames }, (_, f) => f), poses, headContact: new Uint8Array(frames), terrain: null, contacts,
+    legs: [1, 2].map((b, k) => ({ id: k ? 'b' : 'a', bones: [b], girdle: 0, soles: [{ bone: b, from: 0.8, to: 1 }], footPoint: 0.9, hipHeight: hip })),
+  };
+}
+
+describe('walkVerdict: the feet of a creature with legs', () => {
+  it('is natural walking: the gait a walk, its Froude number over the leg length, every foot measure in the verdict', () => {
+    const w = judge(biped());
+    expect(w.gait).toBe('walk');
+    expect(w.froude).toBeCloseTo(1 / (G * 0.5), 12);
+    expect(w.feet.map((f) => f.id)).toEqual(['a', 'b']);
+    expect(w.feet[0].duty).toBeCloseTo(0.6, 1);
+    expect(w.flight).toBe(0);
+    expect(w.phase[1]).toBeCloseTo(0.5, 2);
+    expect(w.passes).toBeCloseTo(2, 1);
+    expect(w.strideLength).toBeCloseTo(0.8 / 0.5, 2);
+    expect(w.strideFrequency).toBeCloseTo(1.25, 2);
+    expect(w.otherContact).toBe(0);
+    expect(w.natural).toBe(true);
+  });
+
+  it('is not natural hopping, skipping or with a knee down, however upright and steady', () => {
+    for (const [o, gait] of [[{ second: 0.02 }, 'hop'], [{ second: 0.3 }, 'skip'], [{ other: (t) => t % 1 < 0.3 }, 'skip']]) {
+      const w = judge(biped(o));
+      expect(w.gait).toBe(gait);
+      expect(w.tiltRms).toBe(0);
+      expect(w.natural).toBe(false);
+    }
+  });
+
+  it('takes a run as natural from the walk–run transition on, not below it', () => {
+    // each foot down 35% of the stride: a flight between steps
+    const at = (froude) => judge(biped({ duty: 0.35, speed: Math.sqrt(froude * G * 0.5), period: 0.6 }));
+    expect(at(0.9).gait).toBe('run');
+    expect(at(0.9).natural).toBe(true);
+    expect(at(0.3).gait).toBe('run');
+    expect(at(0.3).natural).toBe(false);
+    // and a walk at any speed from the slowest
+    expect(judge(biped({ speed: Math.sqrt(0.8 * G * 0.5) })).natural).toBe(true);
+  });
+
+  it('keeps the torso-height Froude number and its fastest bar for a trajectory that recorded no feet', () => {
+    const w = judge(motion({ speed: 1 }));
+    expect(w.gait).toBeUndefined();
+    expect(w.froude).toBeCloseTo(1 / (G * 0.8), 12);
+    expect(judge(motion({ speed: 2.5 })).natural).toBe(false);
+  });
+});
