@@ -46,6 +46,7 @@ export { createEliteDocument, parseEliteDocument } from './run/elite.js';
 export { replayElite, assertReplayMatches, judgeWalk, FITNESS_TERMS } from './run/replay.js';
 export { walkVerdict, WALK_BARS } from './gait/walk.js';
 export { readFeet, GAIT_BARS } from './gait/feet.js';
+export { recordedConfig } from './run/versions.js';
 export { findLegs, legLength } from './creature/legs.js';
 export { LOCOMOTION_DEFAULTS, targetSpeed, froudeHeight } from './fitness/locomotion.js';
 export { engineIdentity, sameEngine, describeEngine } from './simulation/engine-identity.js';

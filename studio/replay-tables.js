@@ -3,7 +3,7 @@
 // Each gets the elite being replayed and returns its rows; every value says
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
-import { DEFAULT_CONFIG, TERMS, WALK_BARS, resolveScoring, SkelevoError } from '/lib/core.js';
+import { DEFAULT_CONFIG, TERMS, WALK_BARS, GAIT_BARS, resolveScoring, recordedConfig, SkelevoError } from '/lib/core.js';
 import { goalWords } from '/studio/goal-words.js';
 
 /** A torso turned further than this from its start lies on its side or its back, whatever its head's height. */
@@ -38,7 +38,8 @@ export const REPLAY_TABLES = [
     rows({ fitness: f, elite }) {
       let profile;
       try {
-        profile = resolveScoring(elite?.config?.fitness, elite?.config?.task);
+        // the profile the file recorded, by its version's names (an older elite's "locomotion" is locomotion-v1)
+        profile = resolveScoring(recordedConfig(elite?.config, 'elite', elite?.version)?.fitness, elite?.config?.task);
       } catch (e) {
         if (!(e instanceof SkelevoError)) throw e;
         return Object.entries(f).map(([t, v]) => [t, pts(v), '']);
@@ -127,12 +128,26 @@ REPLAY_TABLES.push({
   rows({ walk: w }) {
     if (!w) return [['—', '—', 'not judged (terrain is laid out only to the goal line)']];
     const b = WALK_BARS;
-    const or = (x, f) => (x === null ? '—' : f(x));
+    const g = GAIT_BARS;
+    const or = (x, f) => (x === null || x === undefined ? '—' : f(x));
     const head = w.headRidesLow ? 'not judged: its head rides on the ground' : null;
+    const legged = Array.isArray(w.feet) && w.feet.length > 0;
+    const pc = (x) => `${num(x * 100, 0)}%`;
+    const feet = legged ? [
+      ['gait', w.gait ?? '—', `a walk (below ${b.runFroude} Froude; a walk or a run from it), from the feet below`],
+      ['feet down', w.feet.map((f) => `${f.id} ${pc(f.duty)}`), `each foot at least ${pc(g.walkDuty)} of the time`],
+      ['airborne', or(w.flight, pc), `at most ${pc(g.walkFlight)}: no foot on the ground`],
+      ['footfalls', w.phase && w.phase.length > 1 ? w.phase.slice(1).map((p) => (p === null ? '—' : num(p, 2))) : '—', 'evenly spaced: the second of two feet half a stride after the first'],
+      ...(w.passes === null || w.passes === undefined ? [] : [['feet passing', `${num(w.passes, 1)} a stride`, 'twice a stride: each foot leads in turn']]),
+      ['stride', or(w.strideLength, (x) => `${num(x, 2)} leg lengths`), `Alexander's 2.3 Fr^0.3: ${or(w.strideLengthExpected, (x) => num(x, 2))}`],
+      ['other contact', or(w.otherContact, pc), `at most ${pc(g.walkOther)}: nothing but feet on the ground`],
+    ] : [];
     return [
       ['verdict', w.natural ? 'natural' : 'not natural', `watched for ${num(w.seconds, 1)} s with the goal out of reach`],
       ['survived', `${num(w.survived, 1)} s`, `the whole ${num(w.seconds, 1)} s without a fall`],
-      ['Froude number', or(w.froude, (x) => num(x, 3)), `${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed`],
+      ['Froude number', or(w.froude, (x) => num(x, 3)), legged ? `at least ${b.froudeMin}: v²/(g h) of the torso's mean speed, h the leg length`
+        : `${b.froudeMin} to ${b.froudeMax}: v²/(g h) of the torso's mean speed`],
+      ...feet,
       ['torso tilt', or(w.tiltRms, (x) => `${num(x, 1)}° RMS`), `at most ${b.tiltRms}°`],
       ['head bob', or(w.headBob, (x) => `${num(x * 100, 0)}%`), head ?? `at most ${num(b.headBob * 100, 0)}% of its height`],
       ['head low point', or(w.headLow, (x) => `${num(x * 100, 0)}%`), head ?? `at least ${num(b.headLow * 100, 0)}% of its height`],

@@ -4,6 +4,7 @@
 // says which run it belongs to. A reply that arrives after the user picked
 // something else is dropped, never drawn.
 import { drawFrame } from '/lib/render/draw.js';
+import { drawFootfalls, diagramFromRuns } from '/lib/render/footfalls.js';
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames, createCamera } from '/lib/render/view.js';
 import { api, runPath, connection } from '/studio/api.js';
@@ -25,6 +26,8 @@ export function createReplay() {
   const follow = /** @type {HTMLInputElement} */ ($('follow'));
   const scrub = /** @type {HTMLInputElement} */ ($('scrub'));
   const size = autoSize(canvas, () => { if (shown) shown.plan = plan(shown.trajectory); drawNow(); });
+  const feetCanvas = /** @type {HTMLCanvasElement} */ ($('footfalls'));
+  const feetSize = autoSize(feetCanvas, () => drawNow());
   /** the run whose elites the list offers */
   let run = null;
   /** @type {{ key: string, kind: 'run' | 'import' | 'cell', generation: number, fitness: any, goalReached?: boolean, name: string, runId?: string, cell?: { index: number, label: string }, reply?: any }[]} */
@@ -76,7 +79,12 @@ export function createReplay() {
   function show(entry, reply) {
     // what the last import, export or download said was about the elite that was on screen
     if (shown?.entry !== entry && !state.gifRendering) result('');
-    shown = entry && reply ? { entry, ...reply, plan: plan(reply.trajectory) } : null;
+    shown = entry && reply ? { entry, ...reply, plan: plan(reply.trajectory), diagram: reply.footfalls ? diagramFromRuns(reply.footfalls) : null } : null;
+    feetCanvas.hidden = !shown?.diagram;
+    if (shown?.diagram) {
+      feetCanvas.style.height = `${8 + 12 * shown.diagram.feet.length}px`;
+      feetCanvas.setAttribute('aria-label', `footfall diagram: ${shown.diagram.feet.map((f) => f.id).join(', ')}, each solid while its foot is on the ground`);
+    }
     clock = 0;
     const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
     $('replay-caption').textContent = caption;
@@ -203,6 +211,8 @@ export function createReplay() {
       trajectory: t, frame: m.frame, cameraX: cam.x, cameraY: cam.y, scale: r.plan.scale, groundY: r.plan.groundY, width: size.width, height: size.height,
       overlay: [`${r.entry.name}, ${r.entry.kind === 'cell' ? `archive cell ${r.entry.cell.index}, ` : ''}generation ${r.entry.generation}${r.entry.kind === 'import' ? ' (imported)' : ''}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
     }, STYLE);
+    // the footfall diagram, its cursor at the step this frame shows
+    if (r.diagram && feetSize.width > 1) drawFootfalls(feetSize.ctx, r.diagram, t.steps[m.frame], { x: 0, y: 0, width: feetSize.width, height: feetSize.height }, STYLE, { seconds: 4 });
     window.studio.framesDrawn += 1;
     if (i !== drawnIndex) {
       drawnIndex = i;

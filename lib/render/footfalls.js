@@ -78,3 +78,37 @@ export function drawFootfalls(ctx, d, frame, rect, style, { seconds = 3, labels 
   ctx.stroke();
   ctx.restore();
 }
+
+/**
+ * A diagram as runs of frames, [from, to) per foot, for sending over the
+ * wire (a page draws it with diagramFromRuns): a bar per run.
+ * @param {FootfallDiagram} d
+ */
+export function footfallRuns(d) {
+  const runs = (down) => {
+    const out = [];
+    for (let i = 0; i < down.length; i++) {
+      if (!down[i]) continue;
+      let j = i;
+      while (j < down.length && down[j]) j += 1;
+      out.push([i, j]);
+      i = j;
+    }
+    return out;
+  };
+  return { timeStep: d.timeStep, frames: d.other.length, feet: d.feet.map((f) => ({ id: f.id, far: f.far, runs: runs(f.down) })), other: runs(d.other) };
+}
+
+/**
+ * The diagram that footfallRuns sent.
+ * @param {ReturnType<typeof footfallRuns>} r
+ * @returns {FootfallDiagram}
+ */
+export function diagramFromRuns(r) {
+  const fill = (runs) => {
+    const a = new Uint8Array(r.frames);
+    for (const [from, to] of runs) a.fill(1, Math.max(0, from), Math.min(r.frames, to));
+    return a;
+  };
+  return { timeStep: r.timeStep, feet: r.feet.map((f) => ({ id: f.id, far: f.far, down: fill(f.runs) })), other: fill(r.other) };
+}
