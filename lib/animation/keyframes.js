@@ -14,6 +14,9 @@ import { VERSION } from '../support/version.js';
 
 export const ANIMATION_FORMAT_VERSION = 1;
 
+/** The tint of a far limb's slot (RRGGBBAA): about the shade the renderer draws far limbs in, over its bones' colour. */
+const FAR_TINT = 'a0a0b4ff';
+
 /** The Spine JSON version written: read by Spine 4.2 and later (tested with spine-core 4.3's SkeletonJson). */
 export const SPINE_VERSION = '4.2.00';
 
@@ -35,6 +38,7 @@ export const KEYFRAME_DEFAULTS = Object.freeze({ loop: null, position: 0, rotati
  * @property {number} [length]  m, a box's from-to length
  * @property {number} [width]   m, a box's width
  * @property {number} [radius]  m, the head's
+ * @property {'near' | 'far'} [side]  of a pair of mirrored limbs, the near or the far one
  * @property {{ time: number[], x: number[], y: number[], rotation: number[] }} keys  s, m, m, rad (unwrapped)
  */
 
@@ -142,6 +146,8 @@ export function keyframeAnimation(replay, options = {}) {
     const shape = body.kind === 'box' ? { length: 2 * body.halfLength, width: 2 * body.halfWidth } : { radius: body.radius };
     return {
       id: body.id, parent: body.parent >= 0 ? t.bodies[body.parent].id : null, kind: body.kind, ...shape,
+      // of a pair of mirrored limbs, the near or the far one: a renderer draws the far one behind, darker
+      ...(body.side ? { side: body.side } : {}),
       keys: { time: keep.map(time), x: keep.map((i) => p.x[i]), y: keep.map((i) => p.y[i]), rotation: keep.map((i) => p.rotation[i]) },
     };
   });
@@ -240,7 +246,10 @@ export function spineAnimation(doc, options = {}) {
     ...(b.kind === 'box' ? { length: round(b.length * scale) } : {}),
     x: round(local[k].x[0]), y: round(local[k].y[0]), rotation: round(local[k].r[0]),
   }))];
-  const slots = doc.bones.map((b) => ({ name: names.get(b.id), bone: names.get(b.id), attachment: names.get(b.id) }));
+  // Slots are Spine's draw order: the far limbs of mirrored pairs first (behind the body), tinted darker
+  // (FAR_TINT), so that attachments a user adds show which limb leads, as skelevo's own frames do.
+  const slots = [...doc.bones.filter((b) => b.side === 'far'), ...doc.bones.filter((b) => b.side !== 'far')]
+    .map((b) => ({ name: names.get(b.id), bone: names.get(b.id), attachment: names.get(b.id), ...(b.side === 'far' ? { color: FAR_TINT } : {}) }));
   const attachments = {};
   for (const b of doc.bones) {
     let vertices;

@@ -4,7 +4,7 @@
 "use strict";
 /** @type {import('../support/schema-errors.js').Validator} */
 export const animation = validate10;
-const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/animation.schema.json","title":"skelevo bone keyframes (skelevo export-animation's animation.json; see docs/animation.md)","type":"object","required":["format","version","creature","units","timeStep","frames","duration","tolerance","loop","bones"],"properties":{"format":{"const":"skelevo-animation"},"version":{"const":1},"creature":{"type":"string"},"generation":{"type":["integer","null"],"minimum":0},"units":{"type":"object","required":["position","rotation","time"],"properties":{"position":{"const":"m"},"rotation":{"const":"rad"},"time":{"const":"s"}}},"timeStep":{"type":"number","exclusiveMinimum":0},"frames":{"type":"integer","minimum":1},"duration":{"type":"number","minimum":0},"tolerance":{"type":"object","required":["position","rotation"],"properties":{"position":{"type":"number","minimum":0},"rotation":{"type":"number","minimum":0}}},"loop":{"oneOf":[{"type":"null"},{"type":"object","required":["cycles","period","seamError","start","progress"],"properties":{"cycles":{"type":"integer","minimum":1},"period":{"type":"number","exclusiveMinimum":0},"seamError":{"type":"number","minimum":0},"start":{"type":"number","minimum":0},"progress":{"type":"number"}}}]},"bones":{"type":"array","minItems":1,"items":{"type":"object","required":["id","parent","kind","keys"],"properties":{"id":{"type":"string","minLength":1},"parent":{"type":["string","null"]},"kind":{"enum":["box","circle"]},"length":{"type":"number","minimum":0},"width":{"type":"number","minimum":0},"radius":{"type":"number","minimum":0},"keys":{"type":"object","required":["time","x","y","rotation"],"properties":{"time":{"type":"array","minItems":1,"items":{"type":"number","minimum":0}},"x":{"type":"array","minItems":1,"items":{"type":"number"}},"y":{"type":"array","minItems":1,"items":{"type":"number"}},"rotation":{"type":"array","minItems":1,"items":{"type":"number"}}}}}}},"skelevo":{"type":"string"}}};
+const schema11 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/animation.schema.json","title":"skelevo bone keyframes (skelevo export-animation's animation.json; see docs/animation.md)","type":"object","required":["format","version","creature","units","timeStep","frames","duration","tolerance","loop","bones"],"properties":{"format":{"const":"skelevo-animation"},"version":{"const":1},"creature":{"type":"string"},"generation":{"type":["integer","null"],"minimum":0},"units":{"type":"object","required":["position","rotation","time"],"properties":{"position":{"const":"m"},"rotation":{"const":"rad"},"time":{"const":"s"}}},"timeStep":{"type":"number","exclusiveMinimum":0},"frames":{"type":"integer","minimum":1},"duration":{"type":"number","minimum":0},"tolerance":{"type":"object","required":["position","rotation"],"properties":{"position":{"type":"number","minimum":0},"rotation":{"type":"number","minimum":0}}},"loop":{"oneOf":[{"type":"null"},{"type":"object","required":["cycles","period","seamError","start","progress"],"properties":{"cycles":{"type":"integer","minimum":1},"period":{"type":"number","exclusiveMinimum":0},"seamError":{"type":"number","minimum":0},"start":{"type":"number","minimum":0},"progress":{"type":"number"}}}]},"bones":{"type":"array","minItems":1,"items":{"type":"object","required":["id","parent","kind","keys"],"properties":{"id":{"type":"string","minLength":1},"parent":{"type":["string","null"]},"kind":{"enum":["box","circle"]},"length":{"type":"number","minimum":0},"width":{"type":"number","minimum":0},"radius":{"type":"number","minimum":0},"side":{"enum":["near","far"],"description":"of a pair of mirrored limbs, the near or the far one (a renderer draws the far one behind the body, darker)"},"keys":{"type":"object","required":["time","x","y","rotation"],"properties":{"time":{"type":"array","minItems":1,"items":{"type":"number","minimum":0}},"x":{"type":"array","minItems":1,"items":{"type":"number"}},"y":{"type":"array","minItems":1,"items":{"type":"number"}},"rotation":{"type":"array","minItems":1,"items":{"type":"number"}}}}}}},"skelevo":{"type":"string"}}};
 const func2 = (function ucs2length(str) {
     const len = str.length;
     let length = 0;
@@ -843,11 +843,10 @@ vErrors.push(err66);
 errors++;
 }
 }
-if(data21.keys !== undefined){
-let data28 = data21.keys;
-if(data28 && typeof data28 == "object" && !Array.isArray(data28)){
-if(data28.time === undefined){
-const err67 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "time"},message:"must have required property '"+"time"+"'"};
+if(data21.side !== undefined){
+let data28 = data21.side;
+if(!((data28 === "near") || (data28 === "far"))){
+const err67 = {instancePath:instancePath+"/bones/" + i0+"/side",schemaPath:"#/properties/bones/items/properties/side/enum",keyword:"enum",params:{allowedValues: schema11.properties.bones.items.properties.side.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -856,8 +855,12 @@ vErrors.push(err67);
 }
 errors++;
 }
-if(data28.x === undefined){
-const err68 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "x"},message:"must have required property '"+"x"+"'"};
+}
+if(data21.keys !== undefined){
+let data29 = data21.keys;
+if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
+if(data29.time === undefined){
+const err68 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "time"},message:"must have required property '"+"time"+"'"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -866,8 +869,8 @@ vErrors.push(err68);
 }
 errors++;
 }
-if(data28.y === undefined){
-const err69 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "y"},message:"must have required property '"+"y"+"'"};
+if(data29.x === undefined){
+const err69 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "x"},message:"must have required property '"+"x"+"'"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -876,8 +879,8 @@ vErrors.push(err69);
 }
 errors++;
 }
-if(data28.rotation === undefined){
-const err70 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "rotation"},message:"must have required property '"+"rotation"+"'"};
+if(data29.y === undefined){
+const err70 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "y"},message:"must have required property '"+"y"+"'"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -886,11 +889,8 @@ vErrors.push(err70);
 }
 errors++;
 }
-if(data28.time !== undefined){
-let data29 = data28.time;
-if(Array.isArray(data29)){
-if(data29.length < 1){
-const err71 = {instancePath:instancePath+"/bones/" + i0+"/keys/time",schemaPath:"#/properties/bones/items/properties/keys/properties/time/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(data29.rotation === undefined){
+const err71 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/required",keyword:"required",params:{missingProperty: "rotation"},message:"must have required property '"+"rotation"+"'"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -899,12 +899,11 @@ vErrors.push(err71);
 }
 errors++;
 }
-const len1 = data29.length;
-for(let i1=0; i1<len1; i1++){
-let data30 = data29[i1];
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 0 || isNaN(data30)){
-const err72 = {instancePath:instancePath+"/bones/" + i0+"/keys/time/" + i1,schemaPath:"#/properties/bones/items/properties/keys/properties/time/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data29.time !== undefined){
+let data30 = data29.time;
+if(Array.isArray(data30)){
+if(data30.length < 1){
+const err72 = {instancePath:instancePath+"/bones/" + i0+"/keys/time",schemaPath:"#/properties/bones/items/properties/keys/properties/time/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -913,9 +912,12 @@ vErrors.push(err72);
 }
 errors++;
 }
-}
-else {
-const err73 = {instancePath:instancePath+"/bones/" + i0+"/keys/time/" + i1,schemaPath:"#/properties/bones/items/properties/keys/properties/time/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len1 = data30.length;
+for(let i1=0; i1<len1; i1++){
+let data31 = data30[i1];
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 < 0 || isNaN(data31)){
+const err73 = {instancePath:instancePath+"/bones/" + i0+"/keys/time/" + i1,schemaPath:"#/properties/bones/items/properties/keys/properties/time/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -925,9 +927,8 @@ vErrors.push(err73);
 errors++;
 }
 }
-}
 else {
-const err74 = {instancePath:instancePath+"/bones/" + i0+"/keys/time",schemaPath:"#/properties/bones/items/properties/keys/properties/time/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err74 = {instancePath:instancePath+"/bones/" + i0+"/keys/time/" + i1,schemaPath:"#/properties/bones/items/properties/keys/properties/time/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -937,11 +938,9 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data28.x !== undefined){
-let data31 = data28.x;
-if(Array.isArray(data31)){
-if(data31.length < 1){
-const err75 = {instancePath:instancePath+"/bones/" + i0+"/keys/x",schemaPath:"#/properties/bones/items/properties/keys/properties/x/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+else {
+const err75 = {instancePath:instancePath+"/bones/" + i0+"/keys/time",schemaPath:"#/properties/bones/items/properties/keys/properties/time/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -950,11 +949,12 @@ vErrors.push(err75);
 }
 errors++;
 }
-const len2 = data31.length;
-for(let i2=0; i2<len2; i2++){
-let data32 = data31[i2];
-if(!((typeof data32 == "number") && (isFinite(data32)))){
-const err76 = {instancePath:instancePath+"/bones/" + i0+"/keys/x/" + i2,schemaPath:"#/properties/bones/items/properties/keys/properties/x/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data29.x !== undefined){
+let data32 = data29.x;
+if(Array.isArray(data32)){
+if(data32.length < 1){
+const err76 = {instancePath:instancePath+"/bones/" + i0+"/keys/x",schemaPath:"#/properties/bones/items/properties/keys/properties/x/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -963,10 +963,11 @@ vErrors.push(err76);
 }
 errors++;
 }
-}
-}
-else {
-const err77 = {instancePath:instancePath+"/bones/" + i0+"/keys/x",schemaPath:"#/properties/bones/items/properties/keys/properties/x/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len2 = data32.length;
+for(let i2=0; i2<len2; i2++){
+let data33 = data32[i2];
+if(!((typeof data33 == "number") && (isFinite(data33)))){
+const err77 = {instancePath:instancePath+"/bones/" + i0+"/keys/x/" + i2,schemaPath:"#/properties/bones/items/properties/keys/properties/x/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -976,11 +977,9 @@ vErrors.push(err77);
 errors++;
 }
 }
-if(data28.y !== undefined){
-let data33 = data28.y;
-if(Array.isArray(data33)){
-if(data33.length < 1){
-const err78 = {instancePath:instancePath+"/bones/" + i0+"/keys/y",schemaPath:"#/properties/bones/items/properties/keys/properties/y/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+else {
+const err78 = {instancePath:instancePath+"/bones/" + i0+"/keys/x",schemaPath:"#/properties/bones/items/properties/keys/properties/x/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -989,11 +988,12 @@ vErrors.push(err78);
 }
 errors++;
 }
-const len3 = data33.length;
-for(let i3=0; i3<len3; i3++){
-let data34 = data33[i3];
-if(!((typeof data34 == "number") && (isFinite(data34)))){
-const err79 = {instancePath:instancePath+"/bones/" + i0+"/keys/y/" + i3,schemaPath:"#/properties/bones/items/properties/keys/properties/y/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data29.y !== undefined){
+let data34 = data29.y;
+if(Array.isArray(data34)){
+if(data34.length < 1){
+const err79 = {instancePath:instancePath+"/bones/" + i0+"/keys/y",schemaPath:"#/properties/bones/items/properties/keys/properties/y/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -1002,10 +1002,11 @@ vErrors.push(err79);
 }
 errors++;
 }
-}
-}
-else {
-const err80 = {instancePath:instancePath+"/bones/" + i0+"/keys/y",schemaPath:"#/properties/bones/items/properties/keys/properties/y/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len3 = data34.length;
+for(let i3=0; i3<len3; i3++){
+let data35 = data34[i3];
+if(!((typeof data35 == "number") && (isFinite(data35)))){
+const err80 = {instancePath:instancePath+"/bones/" + i0+"/keys/y/" + i3,schemaPath:"#/properties/bones/items/properties/keys/properties/y/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -1015,11 +1016,9 @@ vErrors.push(err80);
 errors++;
 }
 }
-if(data28.rotation !== undefined){
-let data35 = data28.rotation;
-if(Array.isArray(data35)){
-if(data35.length < 1){
-const err81 = {instancePath:instancePath+"/bones/" + i0+"/keys/rotation",schemaPath:"#/properties/bones/items/properties/keys/properties/rotation/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+else {
+const err81 = {instancePath:instancePath+"/bones/" + i0+"/keys/y",schemaPath:"#/properties/bones/items/properties/keys/properties/y/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -1028,11 +1027,12 @@ vErrors.push(err81);
 }
 errors++;
 }
-const len4 = data35.length;
-for(let i4=0; i4<len4; i4++){
-let data36 = data35[i4];
-if(!((typeof data36 == "number") && (isFinite(data36)))){
-const err82 = {instancePath:instancePath+"/bones/" + i0+"/keys/rotation/" + i4,schemaPath:"#/properties/bones/items/properties/keys/properties/rotation/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data29.rotation !== undefined){
+let data36 = data29.rotation;
+if(Array.isArray(data36)){
+if(data36.length < 1){
+const err82 = {instancePath:instancePath+"/bones/" + i0+"/keys/rotation",schemaPath:"#/properties/bones/items/properties/keys/properties/rotation/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -1041,10 +1041,11 @@ vErrors.push(err82);
 }
 errors++;
 }
-}
-}
-else {
-const err83 = {instancePath:instancePath+"/bones/" + i0+"/keys/rotation",schemaPath:"#/properties/bones/items/properties/keys/properties/rotation/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len4 = data36.length;
+for(let i4=0; i4<len4; i4++){
+let data37 = data36[i4];
+if(!((typeof data37 == "number") && (isFinite(data37)))){
+const err83 = {instancePath:instancePath+"/bones/" + i0+"/keys/rotation/" + i4,schemaPath:"#/properties/bones/items/properties/keys/properties/rotation/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -1056,7 +1057,7 @@ errors++;
 }
 }
 else {
-const err84 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err84 = {instancePath:instancePath+"/bones/" + i0+"/keys/rotation",schemaPath:"#/properties/bones/items/properties/keys/properties/rotation/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -1068,7 +1069,7 @@ errors++;
 }
 }
 else {
-const err85 = {instancePath:instancePath+"/bones/" + i0,schemaPath:"#/properties/bones/items/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err85 = {instancePath:instancePath+"/bones/" + i0+"/keys",schemaPath:"#/properties/bones/items/properties/keys/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -1080,7 +1081,7 @@ errors++;
 }
 }
 else {
-const err86 = {instancePath:instancePath+"/bones",schemaPath:"#/properties/bones/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err86 = {instancePath:instancePath+"/bones/" + i0,schemaPath:"#/properties/bones/items/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -1090,9 +1091,9 @@ vErrors.push(err86);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err87 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err87 = {instancePath:instancePath+"/bones",schemaPath:"#/properties/bones/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -1102,14 +1103,26 @@ vErrors.push(err87);
 errors++;
 }
 }
-}
-else {
-const err88 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err88 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err88];
 }
 else {
 vErrors.push(err88);
+}
+errors++;
+}
+}
+}
+else {
+const err89 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err89];
+}
+else {
+vErrors.push(err89);
 }
 errors++;
 }

@@ -145,6 +145,21 @@ describe('bone keyframes of a replay', () => {
       expect(animation.duration).toBeCloseTo(loop.duration, 5);
     });
 
+    it('draws the far limb of each mirrored pair first, behind the body, and tints it darker, as skelevo\'s frames do', async () => {
+      const engine = await loadEngine('box2d-wasm');
+      const r = replayElite(readEliteFile(fixture('human-natural')), engine, { recordEvery: 1 });
+      const doc = keyframeAnimation({ trajectory: r.result.trajectory, name: 'human' });
+      expect(doc.bones.filter((b) => b.side === 'far').map((b) => b.id).sort()).toEqual(['right-foot', 'right-forearm', 'right-shin', 'right-thigh', 'right-upper-arm']);
+      expect(doc.bones.find((b) => b.id === 'left-thigh').side).toBe('near');
+      expect(doc.bones.find((b) => b.id === 'chest').side).toBeUndefined();
+      const { data } = play(doc, spineAnimation(doc, { animation: 'walk', scale: SCALE }), 'walk');
+      const far = data.slots.slice(0, 5);
+      expect(far.every((slot) => slot.name.startsWith('right-'))).toBe(true);
+      // spine-core 4.3 keeps a slot's setup colour on its setup pose
+      expect(far.every((slot) => slot.setupPose.color.r < 1)).toBe(true);
+      expect(data.slots.slice(5).every((slot) => slot.setupPose.color.r === 1)).toBe(true);
+    });
+
     it('puts every bone, at every frame, within 1 mm and 0.001 rad of the replay (its timelines hold 32-bit floats)', () => {
       const doc = keyframeAnimation(replay, { loop });
       const e = play(doc, spineAnimation(doc, { animation: 'walk', scale: SCALE }), 'walk');
