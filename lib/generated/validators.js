@@ -1135,7 +1135,7 @@ export const checkpoint = validate11;
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile; before 4, locomotion-v1); 3 adds `integrity`; 2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`. Versions 1 and 2 still resume, checked for consistency only"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from: a hint for the user, who gives it to resume with --engine (resume never loads a module named in a file)"},"integrity":{"type":"object","description":"SHA-256 over the checkpoint's content (everything but this block, as JSON.stringify writes it) and over the run files it vouches for: resume refuses a checkpoint or run file that does not match","required":["algorithm","content","files"],"additionalProperties":false,"properties":{"algorithm":{"const":"sha256"},"content":{"type":"string","pattern":"^[0-9a-f]{64}$"},"files":{"type":"object","additionalProperties":false,"properties":{"generations.jsonl":{"$ref":"#/definitions/lineChain"},"elites.jsonl":{"$ref":"#/definitions/lineChain"},"elite.json":{"type":"string","pattern":"^[0-9a-f]{64}$","description":"of elite.json's JSON without its config (which a resume with a new limit rewrites)"}}}}},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"lineChain":{"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}},"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
 const schema14 = {"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}};
-const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"type":"number","exclusiveMinimum":0,"maximum":10,"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height)"}}}}};
+const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"type":"number","exclusiveMinimum":0,"maximum":10,"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height)"}}}}};
 const schema32 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func8 = Object.prototype.hasOwnProperty;
 const pattern0 = new RegExp("^[0-9a-f]{64}$", "u");
@@ -5431,7 +5431,7 @@ if(data26.simbicon !== undefined){
 let data93 = data26.simbicon;
 if(data93 && typeof data93 == "object" && !Array.isArray(data93)){
 for(const key13 in data93){
-if(!((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing"))){
+if(!(((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing")) || (key13 === "maxWait"))){
 const err196 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err196];
@@ -5582,9 +5582,11 @@ vErrors.push(err208);
 errors++;
 }
 }
-}
-else {
-const err209 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data93.maxWait !== undefined){
+let data98 = data93.maxWait;
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 > 100 || isNaN(data98)){
+const err209 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -5593,11 +5595,8 @@ vErrors.push(err209);
 }
 errors++;
 }
-}
-if(data26.perturbTrain !== undefined){
-let data98 = data26.perturbTrain;
-if(!(((typeof data98 == "number") && (!(data98 % 1) && !isNaN(data98))) && (isFinite(data98)))){
-const err210 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data98 < 0 || isNaN(data98)){
+const err210 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -5606,9 +5605,9 @@ vErrors.push(err210);
 }
 errors++;
 }
-if((typeof data98 == "number") && (isFinite(data98))){
-if(data98 > 1000 || isNaN(data98)){
-const err211 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err211 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -5617,8 +5616,10 @@ vErrors.push(err211);
 }
 errors++;
 }
-if(data98 < 0 || isNaN(data98)){
-const err212 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err212 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -5628,11 +5629,10 @@ vErrors.push(err212);
 errors++;
 }
 }
-}
-if(data26.body !== undefined){
-let data99 = data26.body;
-if(!(((data99 === "fixed") || (data99 === "proportions")) || (data99 === "symmetric-proportions"))){
-const err213 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data26.perturbTrain !== undefined){
+let data99 = data26.perturbTrain;
+if(!(((typeof data99 == "number") && (!(data99 % 1) && !isNaN(data99))) && (isFinite(data99)))){
+const err213 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -5641,12 +5641,9 @@ vErrors.push(err213);
 }
 errors++;
 }
-}
-if(data26.bodyRange !== undefined){
-let data100 = data26.bodyRange;
-if((typeof data100 == "number") && (isFinite(data100))){
-if(data100 > 0.9 || isNaN(data100)){
-const err214 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if((typeof data99 == "number") && (isFinite(data99))){
+if(data99 > 1000 || isNaN(data99)){
+const err214 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -5655,8 +5652,8 @@ vErrors.push(err214);
 }
 errors++;
 }
-if(data100 <= 0 || isNaN(data100)){
-const err215 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data99 < 0 || isNaN(data99)){
+const err215 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -5666,8 +5663,11 @@ vErrors.push(err215);
 errors++;
 }
 }
-else {
-const err216 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data26.body !== undefined){
+let data100 = data26.body;
+if(!(((data100 === "fixed") || (data100 === "proportions")) || (data100 === "symmetric-proportions"))){
+const err216 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -5677,12 +5677,11 @@ vErrors.push(err216);
 errors++;
 }
 }
-if(data26.locomotion !== undefined){
-let data101 = data26.locomotion;
-if(data101 && typeof data101 == "object" && !Array.isArray(data101)){
-for(const key14 in data101){
-if(!((key14 === "seconds") || (key14 === "froude"))){
-const err217 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(data26.bodyRange !== undefined){
+let data101 = data26.bodyRange;
+if((typeof data101 == "number") && (isFinite(data101))){
+if(data101 > 0.9 || isNaN(data101)){
+const err217 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -5691,12 +5690,8 @@ vErrors.push(err217);
 }
 errors++;
 }
-}
-if(data101.seconds !== undefined){
-let data102 = data101.seconds;
-if((typeof data102 == "number") && (isFinite(data102))){
-if(data102 > 3600 || isNaN(data102)){
-const err218 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data101 <= 0 || isNaN(data101)){
+const err218 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -5705,8 +5700,9 @@ vErrors.push(err218);
 }
 errors++;
 }
-if(data102 < 0.5 || isNaN(data102)){
-const err219 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+}
+else {
+const err219 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -5716,8 +5712,12 @@ vErrors.push(err219);
 errors++;
 }
 }
-else {
-const err220 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.locomotion !== undefined){
+let data102 = data26.locomotion;
+if(data102 && typeof data102 == "object" && !Array.isArray(data102)){
+for(const key14 in data102){
+if(!((key14 === "seconds") || (key14 === "froude"))){
+const err220 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -5727,11 +5727,11 @@ vErrors.push(err220);
 errors++;
 }
 }
-if(data101.froude !== undefined){
-let data103 = data101.froude;
+if(data102.seconds !== undefined){
+let data103 = data102.seconds;
 if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 > 10 || isNaN(data103)){
-const err221 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data103 > 3600 || isNaN(data103)){
+const err221 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -5740,8 +5740,8 @@ vErrors.push(err221);
 }
 errors++;
 }
-if(data103 <= 0 || isNaN(data103)){
-const err222 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data103 < 0.5 || isNaN(data103)){
+const err222 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -5752,7 +5752,7 @@ errors++;
 }
 }
 else {
-const err223 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err223 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -5762,9 +5762,11 @@ vErrors.push(err223);
 errors++;
 }
 }
-}
-else {
-const err224 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data102.froude !== undefined){
+let data104 = data102.froude;
+if((typeof data104 == "number") && (isFinite(data104))){
+if(data104 > 10 || isNaN(data104)){
+const err224 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -5773,10 +5775,8 @@ vErrors.push(err224);
 }
 errors++;
 }
-}
-}
-else {
-const err225 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data104 <= 0 || isNaN(data104)){
+const err225 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -5786,10 +5786,8 @@ vErrors.push(err225);
 errors++;
 }
 }
-if(data.generationsWritten !== undefined){
-let data104 = data.generationsWritten;
-if(!(((typeof data104 == "number") && (!(data104 % 1) && !isNaN(data104))) && (isFinite(data104)))){
-const err226 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err226 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -5798,9 +5796,10 @@ vErrors.push(err226);
 }
 errors++;
 }
-if((typeof data104 == "number") && (isFinite(data104))){
-if(data104 < 0 || isNaN(data104)){
-const err227 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err227 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -5811,16 +5810,8 @@ errors++;
 }
 }
 }
-if(data.state !== undefined){
-let data105 = data.state;
-const _errs227 = errors;
-let valid32 = true;
-const _errs228 = errors;
-if(errors === _errs228){
-if(data105 && typeof data105 == "object" && !Array.isArray(data105)){
-let missing0;
-if((data105.optimizer === undefined) && (missing0 = "optimizer")){
-const err228 = {};
+else {
+const err228 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -5829,10 +5820,11 @@ vErrors.push(err228);
 }
 errors++;
 }
-else {
-if(data105.optimizer !== undefined){
-if(typeof data105.optimizer !== "string"){
-const err229 = {};
+}
+if(data.generationsWritten !== undefined){
+let data105 = data.generationsWritten;
+if(!(((typeof data105 == "number") && (!(data105 % 1) && !isNaN(data105))) && (isFinite(data105)))){
+const err229 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -5841,11 +5833,9 @@ vErrors.push(err229);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err230 = {};
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 < 0 || isNaN(data105)){
+const err230 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -5855,21 +5845,17 @@ vErrors.push(err230);
 errors++;
 }
 }
-var _valid1 = _errs228 === errors;
-errors = _errs227;
-if(vErrors !== null){
-if(_errs227){
-vErrors.length = _errs227;
 }
-else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid1){
-const _errs232 = errors;
-if(!(data105 && typeof data105 == "object" && !Array.isArray(data105))){
-const err231 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.state !== undefined){
+let data106 = data.state;
+const _errs229 = errors;
+let valid32 = true;
+const _errs230 = errors;
+if(errors === _errs230){
+if(data106 && typeof data106 == "object" && !Array.isArray(data106)){
+let missing0;
+if((data106.optimizer === undefined) && (missing0 = "optimizer")){
+const err231 = {};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -5878,15 +5864,10 @@ vErrors.push(err231);
 }
 errors++;
 }
-var _valid1 = _errs232 === errors;
-valid32 = _valid1;
-ifClause0 = "then";
-}
 else {
-const _errs234 = errors;
-if(data105 && typeof data105 == "object" && !Array.isArray(data105)){
-if(data105.population === undefined){
-const err232 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+if(data106.optimizer !== undefined){
+if(typeof data106.optimizer !== "string"){
+const err232 = {};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -5895,9 +5876,11 @@ vErrors.push(err232);
 }
 errors++;
 }
-if(data105.population !== undefined){
-if(!(Array.isArray(data105.population))){
-const err233 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+}
+}
+}
+else {
+const err233 = {};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -5907,9 +5890,21 @@ vErrors.push(err233);
 errors++;
 }
 }
+var _valid1 = _errs230 === errors;
+errors = _errs229;
+if(vErrors !== null){
+if(_errs229){
+vErrors.length = _errs229;
 }
 else {
-const err234 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid1){
+const _errs234 = errors;
+if(!(data106 && typeof data106 == "object" && !Array.isArray(data106))){
+const err234 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -5920,10 +5915,13 @@ errors++;
 }
 var _valid1 = _errs234 === errors;
 valid32 = _valid1;
-ifClause0 = "else";
+ifClause0 = "then";
 }
-if(!valid32){
-const err235 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+else {
+const _errs236 = errors;
+if(data106 && typeof data106 == "object" && !Array.isArray(data106)){
+if(data106.population === undefined){
+const err235 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -5932,9 +5930,9 @@ vErrors.push(err235);
 }
 errors++;
 }
-if(data105 && typeof data105 == "object" && !Array.isArray(data105)){
-if(data105.generation === undefined){
-const err236 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data106.population !== undefined){
+if(!(Array.isArray(data106.population))){
+const err236 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -5943,8 +5941,10 @@ vErrors.push(err236);
 }
 errors++;
 }
-if(data105.best === undefined){
-const err237 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+}
+else {
+const err237 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -5953,8 +5953,12 @@ vErrors.push(err237);
 }
 errors++;
 }
-if(data105.random === undefined){
-const err238 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+var _valid1 = _errs236 === errors;
+valid32 = _valid1;
+ifClause0 = "else";
+}
+if(!valid32){
+const err238 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -5963,10 +5967,9 @@ vErrors.push(err238);
 }
 errors++;
 }
-if(data105.optimizer !== undefined){
-let data108 = data105.optimizer;
-if(!((data108 === "cmaes") || (data108 === "map-elites"))){
-const err239 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+if(data106 && typeof data106 == "object" && !Array.isArray(data106)){
+if(data106.generation === undefined){
+const err239 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -5975,11 +5978,8 @@ vErrors.push(err239);
 }
 errors++;
 }
-}
-if(data105.evaluations !== undefined){
-let data109 = data105.evaluations;
-if(!(((typeof data109 == "number") && (!(data109 % 1) && !isNaN(data109))) && (isFinite(data109)))){
-const err240 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data106.best === undefined){
+const err240 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -5988,9 +5988,8 @@ vErrors.push(err240);
 }
 errors++;
 }
-if((typeof data109 == "number") && (isFinite(data109))){
-if(data109 < 0 || isNaN(data109)){
-const err241 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data106.random === undefined){
+const err241 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -5999,12 +5998,10 @@ vErrors.push(err241);
 }
 errors++;
 }
-}
-}
-if(data105.generation !== undefined){
-let data110 = data105.generation;
-if(!(((typeof data110 == "number") && (!(data110 % 1) && !isNaN(data110))) && (isFinite(data110)))){
-const err242 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data106.optimizer !== undefined){
+let data109 = data106.optimizer;
+if(!((data109 === "cmaes") || (data109 === "map-elites"))){
+const err242 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -6013,9 +6010,11 @@ vErrors.push(err242);
 }
 errors++;
 }
-if((typeof data110 == "number") && (isFinite(data110))){
-if(data110 < 0 || isNaN(data110)){
-const err243 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data106.evaluations !== undefined){
+let data110 = data106.evaluations;
+if(!(((typeof data110 == "number") && (!(data110 % 1) && !isNaN(data110))) && (isFinite(data110)))){
+const err243 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -6024,17 +6023,9 @@ vErrors.push(err243);
 }
 errors++;
 }
-}
-}
-if(data105.population !== undefined){
-let data111 = data105.population;
-if(Array.isArray(data111)){
-const len4 = data111.length;
-for(let i4=0; i4<len4; i4++){
-let data112 = data111[i4];
-if(data112 && typeof data112 == "object" && !Array.isArray(data112)){
-if(data112.chromosome === undefined){
-const err244 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if((typeof data110 == "number") && (isFinite(data110))){
+if(data110 < 0 || isNaN(data110)){
+const err244 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -6043,8 +6034,12 @@ vErrors.push(err244);
 }
 errors++;
 }
-if(data112.generation === undefined){
-const err245 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data106.generation !== undefined){
+let data111 = data106.generation;
+if(!(((typeof data111 == "number") && (!(data111 % 1) && !isNaN(data111))) && (isFinite(data111)))){
+const err245 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -6053,14 +6048,9 @@ vErrors.push(err245);
 }
 errors++;
 }
-if(data112.chromosome !== undefined){
-let data113 = data112.chromosome;
-if(Array.isArray(data113)){
-const len5 = data113.length;
-for(let i5=0; i5<len5; i5++){
-let data114 = data113[i5];
-if(!((typeof data114 == "number") && (isFinite(data114)))){
-const err246 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data111 == "number") && (isFinite(data111))){
+if(data111 < 0 || isNaN(data111)){
+const err246 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -6071,8 +6061,15 @@ errors++;
 }
 }
 }
-else {
-const err247 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data106.population !== undefined){
+let data112 = data106.population;
+if(Array.isArray(data112)){
+const len4 = data112.length;
+for(let i4=0; i4<len4; i4++){
+let data113 = data112[i4];
+if(data113 && typeof data113 == "object" && !Array.isArray(data113)){
+if(data113.chromosome === undefined){
+const err247 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -6081,11 +6078,8 @@ vErrors.push(err247);
 }
 errors++;
 }
-}
-if(data112.score !== undefined){
-let data115 = data112.score;
-if(!((typeof data115 == "number") && (isFinite(data115)))){
-const err248 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data113.generation === undefined){
+const err248 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -6094,11 +6088,14 @@ vErrors.push(err248);
 }
 errors++;
 }
-}
-if(data112.fitness !== undefined){
-let data116 = data112.fitness;
-if(!((typeof data116 == "number") && (isFinite(data116)))){
-const err249 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data113.chromosome !== undefined){
+let data114 = data113.chromosome;
+if(Array.isArray(data114)){
+const len5 = data114.length;
+for(let i5=0; i5<len5; i5++){
+let data115 = data114[i5];
+if(!((typeof data115 == "number") && (isFinite(data115)))){
+const err249 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -6108,10 +6105,9 @@ vErrors.push(err249);
 errors++;
 }
 }
-if(data112.generation !== undefined){
-let data117 = data112.generation;
-if(!(((typeof data117 == "number") && (!(data117 % 1) && !isNaN(data117))) && (isFinite(data117)))){
-const err250 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err250 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -6120,9 +6116,11 @@ vErrors.push(err250);
 }
 errors++;
 }
-if((typeof data117 == "number") && (isFinite(data117))){
-if(data117 < 0 || isNaN(data117)){
-const err251 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data113.score !== undefined){
+let data116 = data113.score;
+if(!((typeof data116 == "number") && (isFinite(data116)))){
+const err251 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -6132,11 +6130,10 @@ vErrors.push(err251);
 errors++;
 }
 }
-}
-if(data112.details !== undefined){
-let data118 = data112.details;
-if(!(data118 && typeof data118 == "object" && !Array.isArray(data118))){
-const err252 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data113.fitness !== undefined){
+let data117 = data113.fitness;
+if(!((typeof data117 == "number") && (isFinite(data117)))){
+const err252 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -6146,9 +6143,10 @@ vErrors.push(err252);
 errors++;
 }
 }
-}
-else {
-const err253 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data113.generation !== undefined){
+let data118 = data113.generation;
+if(!(((typeof data118 == "number") && (!(data118 % 1) && !isNaN(data118))) && (isFinite(data118)))){
+const err253 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -6157,10 +6155,9 @@ vErrors.push(err253);
 }
 errors++;
 }
-}
-}
-else {
-const err254 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data118 == "number") && (isFinite(data118))){
+if(data118 < 0 || isNaN(data118)){
+const err254 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -6170,15 +6167,11 @@ vErrors.push(err254);
 errors++;
 }
 }
-if(data105.best !== undefined){
-let data119 = data105.best;
-if(Array.isArray(data119)){
-const len6 = data119.length;
-for(let i6=0; i6<len6; i6++){
-let data120 = data119[i6];
-if(data120 && typeof data120 == "object" && !Array.isArray(data120)){
-if(data120.chromosome === undefined){
-const err255 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+}
+if(data113.details !== undefined){
+let data119 = data113.details;
+if(!(data119 && typeof data119 == "object" && !Array.isArray(data119))){
+const err255 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -6187,8 +6180,10 @@ vErrors.push(err255);
 }
 errors++;
 }
-if(data120.generation === undefined){
-const err256 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+else {
+const err256 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -6197,14 +6192,10 @@ vErrors.push(err256);
 }
 errors++;
 }
-if(data120.chromosome !== undefined){
-let data121 = data120.chromosome;
-if(Array.isArray(data121)){
-const len7 = data121.length;
-for(let i7=0; i7<len7; i7++){
-let data122 = data121[i7];
-if(!((typeof data122 == "number") && (isFinite(data122)))){
-const err257 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err257 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -6214,9 +6205,15 @@ vErrors.push(err257);
 errors++;
 }
 }
-}
-else {
-const err258 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data106.best !== undefined){
+let data120 = data106.best;
+if(Array.isArray(data120)){
+const len6 = data120.length;
+for(let i6=0; i6<len6; i6++){
+let data121 = data120[i6];
+if(data121 && typeof data121 == "object" && !Array.isArray(data121)){
+if(data121.chromosome === undefined){
+const err258 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -6225,11 +6222,8 @@ vErrors.push(err258);
 }
 errors++;
 }
-}
-if(data120.score !== undefined){
-let data123 = data120.score;
-if(!((typeof data123 == "number") && (isFinite(data123)))){
-const err259 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data121.generation === undefined){
+const err259 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -6238,11 +6232,14 @@ vErrors.push(err259);
 }
 errors++;
 }
-}
-if(data120.fitness !== undefined){
-let data124 = data120.fitness;
-if(!((typeof data124 == "number") && (isFinite(data124)))){
-const err260 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data121.chromosome !== undefined){
+let data122 = data121.chromosome;
+if(Array.isArray(data122)){
+const len7 = data122.length;
+for(let i7=0; i7<len7; i7++){
+let data123 = data122[i7];
+if(!((typeof data123 == "number") && (isFinite(data123)))){
+const err260 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -6252,10 +6249,9 @@ vErrors.push(err260);
 errors++;
 }
 }
-if(data120.generation !== undefined){
-let data125 = data120.generation;
-if(!(((typeof data125 == "number") && (!(data125 % 1) && !isNaN(data125))) && (isFinite(data125)))){
-const err261 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err261 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -6264,9 +6260,11 @@ vErrors.push(err261);
 }
 errors++;
 }
-if((typeof data125 == "number") && (isFinite(data125))){
-if(data125 < 0 || isNaN(data125)){
-const err262 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data121.score !== undefined){
+let data124 = data121.score;
+if(!((typeof data124 == "number") && (isFinite(data124)))){
+const err262 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -6276,11 +6274,10 @@ vErrors.push(err262);
 errors++;
 }
 }
-}
-if(data120.details !== undefined){
-let data126 = data120.details;
-if(!(data126 && typeof data126 == "object" && !Array.isArray(data126))){
-const err263 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data121.fitness !== undefined){
+let data125 = data121.fitness;
+if(!((typeof data125 == "number") && (isFinite(data125)))){
+const err263 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -6290,9 +6287,10 @@ vErrors.push(err263);
 errors++;
 }
 }
-}
-else {
-const err264 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data121.generation !== undefined){
+let data126 = data121.generation;
+if(!(((typeof data126 == "number") && (!(data126 % 1) && !isNaN(data126))) && (isFinite(data126)))){
+const err264 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -6301,10 +6299,9 @@ vErrors.push(err264);
 }
 errors++;
 }
-}
-}
-else {
-const err265 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data126 == "number") && (isFinite(data126))){
+if(data126 < 0 || isNaN(data126)){
+const err265 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -6314,11 +6311,11 @@ vErrors.push(err265);
 errors++;
 }
 }
-if(data105.random !== undefined){
-let data127 = data105.random;
-if(Array.isArray(data127)){
-if(data127.length > 4){
-const err266 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+}
+if(data121.details !== undefined){
+let data127 = data121.details;
+if(!(data127 && typeof data127 == "object" && !Array.isArray(data127))){
+const err266 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -6327,8 +6324,10 @@ vErrors.push(err266);
 }
 errors++;
 }
-if(data127.length < 4){
-const err267 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+}
+else {
+const err267 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -6337,11 +6336,10 @@ vErrors.push(err267);
 }
 errors++;
 }
-const len8 = data127.length;
-for(let i8=0; i8<len8; i8++){
-let data128 = data127[i8];
-if(!(((typeof data128 == "number") && (!(data128 % 1) && !isNaN(data128))) && (isFinite(data128)))){
-const err268 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+}
+else {
+const err268 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -6350,9 +6348,12 @@ vErrors.push(err268);
 }
 errors++;
 }
-if((typeof data128 == "number") && (isFinite(data128))){
-if(data128 > 4294967295 || isNaN(data128)){
-const err269 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+if(data106.random !== undefined){
+let data128 = data106.random;
+if(Array.isArray(data128)){
+if(data128.length > 4){
+const err269 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -6361,8 +6362,8 @@ vErrors.push(err269);
 }
 errors++;
 }
-if(data128 < 0 || isNaN(data128)){
-const err270 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data128.length < 4){
+const err270 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -6371,11 +6372,11 @@ vErrors.push(err270);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err271 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const len8 = data128.length;
+for(let i8=0; i8<len8; i8++){
+let data129 = data128[i8];
+if(!(((typeof data129 == "number") && (!(data129 % 1) && !isNaN(data129))) && (isFinite(data129)))){
+const err271 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -6384,10 +6385,9 @@ vErrors.push(err271);
 }
 errors++;
 }
-}
-}
-else {
-const err272 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data129 == "number") && (isFinite(data129))){
+if(data129 > 4294967295 || isNaN(data129)){
+const err272 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -6396,15 +6396,50 @@ vErrors.push(err272);
 }
 errors++;
 }
-}
-}
-else {
-const err273 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data129 < 0 || isNaN(data129)){
+const err273 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err273];
 }
 else {
 vErrors.push(err273);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err274 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err274];
+}
+else {
+vErrors.push(err274);
+}
+errors++;
+}
+}
+}
+else {
+const err275 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err275];
+}
+else {
+vErrors.push(err275);
+}
+errors++;
+}
+}
+}
+else {
+const err276 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err276];
+}
+else {
+vErrors.push(err276);
 }
 errors++;
 }
@@ -8159,7 +8194,7 @@ if(data.simbicon !== undefined){
 let data66 = data.simbicon;
 if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
 for(const key9 in data66){
-if(!((((key9 === "stiffness") || (key9 === "maxSpeed")) || (key9 === "limitMargin")) || (key9 === "minSwing"))){
+if(!(((((key9 === "stiffness") || (key9 === "maxSpeed")) || (key9 === "limitMargin")) || (key9 === "minSwing")) || (key9 === "maxWait"))){
 const err138 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err138];
@@ -8310,9 +8345,11 @@ vErrors.push(err150);
 errors++;
 }
 }
-}
-else {
-const err151 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data66.maxWait !== undefined){
+let data71 = data66.maxWait;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 > 100 || isNaN(data71)){
+const err151 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -8321,11 +8358,8 @@ vErrors.push(err151);
 }
 errors++;
 }
-}
-if(data.perturbTrain !== undefined){
-let data71 = data.perturbTrain;
-if(!(((typeof data71 == "number") && (!(data71 % 1) && !isNaN(data71))) && (isFinite(data71)))){
-const err152 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data71 < 0 || isNaN(data71)){
+const err152 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -8334,9 +8368,9 @@ vErrors.push(err152);
 }
 errors++;
 }
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 > 1000 || isNaN(data71)){
-const err153 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err153 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -8345,8 +8379,10 @@ vErrors.push(err153);
 }
 errors++;
 }
-if(data71 < 0 || isNaN(data71)){
-const err154 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err154 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -8356,11 +8392,10 @@ vErrors.push(err154);
 errors++;
 }
 }
-}
-if(data.body !== undefined){
-let data72 = data.body;
-if(!(((data72 === "fixed") || (data72 === "proportions")) || (data72 === "symmetric-proportions"))){
-const err155 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data.perturbTrain !== undefined){
+let data72 = data.perturbTrain;
+if(!(((typeof data72 == "number") && (!(data72 % 1) && !isNaN(data72))) && (isFinite(data72)))){
+const err155 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -8369,12 +8404,9 @@ vErrors.push(err155);
 }
 errors++;
 }
-}
-if(data.bodyRange !== undefined){
-let data73 = data.bodyRange;
-if((typeof data73 == "number") && (isFinite(data73))){
-if(data73 > 0.9 || isNaN(data73)){
-const err156 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 > 1000 || isNaN(data72)){
+const err156 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -8383,8 +8415,8 @@ vErrors.push(err156);
 }
 errors++;
 }
-if(data73 <= 0 || isNaN(data73)){
-const err157 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data72 < 0 || isNaN(data72)){
+const err157 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -8394,8 +8426,11 @@ vErrors.push(err157);
 errors++;
 }
 }
-else {
-const err158 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data.body !== undefined){
+let data73 = data.body;
+if(!(((data73 === "fixed") || (data73 === "proportions")) || (data73 === "symmetric-proportions"))){
+const err158 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -8405,12 +8440,11 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data.locomotion !== undefined){
-let data74 = data.locomotion;
-if(data74 && typeof data74 == "object" && !Array.isArray(data74)){
-for(const key10 in data74){
-if(!((key10 === "seconds") || (key10 === "froude"))){
-const err159 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(data.bodyRange !== undefined){
+let data74 = data.bodyRange;
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 > 0.9 || isNaN(data74)){
+const err159 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -8419,12 +8453,8 @@ vErrors.push(err159);
 }
 errors++;
 }
-}
-if(data74.seconds !== undefined){
-let data75 = data74.seconds;
-if((typeof data75 == "number") && (isFinite(data75))){
-if(data75 > 3600 || isNaN(data75)){
-const err160 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data74 <= 0 || isNaN(data74)){
+const err160 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -8433,8 +8463,9 @@ vErrors.push(err160);
 }
 errors++;
 }
-if(data75 < 0.5 || isNaN(data75)){
-const err161 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+}
+else {
+const err161 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -8444,8 +8475,12 @@ vErrors.push(err161);
 errors++;
 }
 }
-else {
-const err162 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.locomotion !== undefined){
+let data75 = data.locomotion;
+if(data75 && typeof data75 == "object" && !Array.isArray(data75)){
+for(const key10 in data75){
+if(!((key10 === "seconds") || (key10 === "froude"))){
+const err162 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -8455,11 +8490,11 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data74.froude !== undefined){
-let data76 = data74.froude;
+if(data75.seconds !== undefined){
+let data76 = data75.seconds;
 if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 > 10 || isNaN(data76)){
-const err163 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data76 > 3600 || isNaN(data76)){
+const err163 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -8468,8 +8503,8 @@ vErrors.push(err163);
 }
 errors++;
 }
-if(data76 <= 0 || isNaN(data76)){
-const err164 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data76 < 0.5 || isNaN(data76)){
+const err164 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -8480,7 +8515,7 @@ errors++;
 }
 }
 else {
-const err165 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err165 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -8490,9 +8525,11 @@ vErrors.push(err165);
 errors++;
 }
 }
-}
-else {
-const err166 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data75.froude !== undefined){
+let data77 = data75.froude;
+if((typeof data77 == "number") && (isFinite(data77))){
+if(data77 > 10 || isNaN(data77)){
+const err166 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -8501,15 +8538,48 @@ vErrors.push(err166);
 }
 errors++;
 }
-}
-}
-else {
-const err167 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data77 <= 0 || isNaN(data77)){
+const err167 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err167];
 }
 else {
 vErrors.push(err167);
+}
+errors++;
+}
+}
+else {
+const err168 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err168];
+}
+else {
+vErrors.push(err168);
+}
+errors++;
+}
+}
+}
+else {
+const err169 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err169];
+}
+else {
+vErrors.push(err169);
+}
+errors++;
+}
+}
+}
+else {
+const err170 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err170];
+}
+else {
+vErrors.push(err170);
 }
 errors++;
 }
@@ -11536,7 +11606,7 @@ if(data52.simbicon !== undefined){
 let data119 = data52.simbicon;
 if(data119 && typeof data119 == "object" && !Array.isArray(data119)){
 for(const key15 in data119){
-if(!((((key15 === "stiffness") || (key15 === "maxSpeed")) || (key15 === "limitMargin")) || (key15 === "minSwing"))){
+if(!(((((key15 === "stiffness") || (key15 === "maxSpeed")) || (key15 === "limitMargin")) || (key15 === "minSwing")) || (key15 === "maxWait"))){
 const err242 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err242];
@@ -11687,9 +11757,11 @@ vErrors.push(err254);
 errors++;
 }
 }
-}
-else {
-const err255 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data119.maxWait !== undefined){
+let data124 = data119.maxWait;
+if((typeof data124 == "number") && (isFinite(data124))){
+if(data124 > 100 || isNaN(data124)){
+const err255 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -11698,11 +11770,8 @@ vErrors.push(err255);
 }
 errors++;
 }
-}
-if(data52.perturbTrain !== undefined){
-let data124 = data52.perturbTrain;
-if(!(((typeof data124 == "number") && (!(data124 % 1) && !isNaN(data124))) && (isFinite(data124)))){
-const err256 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data124 < 0 || isNaN(data124)){
+const err256 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -11711,9 +11780,9 @@ vErrors.push(err256);
 }
 errors++;
 }
-if((typeof data124 == "number") && (isFinite(data124))){
-if(data124 > 1000 || isNaN(data124)){
-const err257 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err257 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -11722,8 +11791,10 @@ vErrors.push(err257);
 }
 errors++;
 }
-if(data124 < 0 || isNaN(data124)){
-const err258 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err258 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -11733,11 +11804,10 @@ vErrors.push(err258);
 errors++;
 }
 }
-}
-if(data52.body !== undefined){
-let data125 = data52.body;
-if(!(((data125 === "fixed") || (data125 === "proportions")) || (data125 === "symmetric-proportions"))){
-const err259 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data52.perturbTrain !== undefined){
+let data125 = data52.perturbTrain;
+if(!(((typeof data125 == "number") && (!(data125 % 1) && !isNaN(data125))) && (isFinite(data125)))){
+const err259 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -11746,12 +11816,9 @@ vErrors.push(err259);
 }
 errors++;
 }
-}
-if(data52.bodyRange !== undefined){
-let data126 = data52.bodyRange;
-if((typeof data126 == "number") && (isFinite(data126))){
-if(data126 > 0.9 || isNaN(data126)){
-const err260 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if((typeof data125 == "number") && (isFinite(data125))){
+if(data125 > 1000 || isNaN(data125)){
+const err260 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -11760,8 +11827,8 @@ vErrors.push(err260);
 }
 errors++;
 }
-if(data126 <= 0 || isNaN(data126)){
-const err261 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data125 < 0 || isNaN(data125)){
+const err261 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -11771,8 +11838,11 @@ vErrors.push(err261);
 errors++;
 }
 }
-else {
-const err262 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data52.body !== undefined){
+let data126 = data52.body;
+if(!(((data126 === "fixed") || (data126 === "proportions")) || (data126 === "symmetric-proportions"))){
+const err262 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -11782,12 +11852,11 @@ vErrors.push(err262);
 errors++;
 }
 }
-if(data52.locomotion !== undefined){
-let data127 = data52.locomotion;
-if(data127 && typeof data127 == "object" && !Array.isArray(data127)){
-for(const key16 in data127){
-if(!((key16 === "seconds") || (key16 === "froude"))){
-const err263 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
+if(data52.bodyRange !== undefined){
+let data127 = data52.bodyRange;
+if((typeof data127 == "number") && (isFinite(data127))){
+if(data127 > 0.9 || isNaN(data127)){
+const err263 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -11796,12 +11865,8 @@ vErrors.push(err263);
 }
 errors++;
 }
-}
-if(data127.seconds !== undefined){
-let data128 = data127.seconds;
-if((typeof data128 == "number") && (isFinite(data128))){
-if(data128 > 3600 || isNaN(data128)){
-const err264 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data127 <= 0 || isNaN(data127)){
+const err264 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -11810,8 +11875,9 @@ vErrors.push(err264);
 }
 errors++;
 }
-if(data128 < 0.5 || isNaN(data128)){
-const err265 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+}
+else {
+const err265 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -11821,8 +11887,12 @@ vErrors.push(err265);
 errors++;
 }
 }
-else {
-const err266 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.locomotion !== undefined){
+let data128 = data52.locomotion;
+if(data128 && typeof data128 == "object" && !Array.isArray(data128)){
+for(const key16 in data128){
+if(!((key16 === "seconds") || (key16 === "froude"))){
+const err266 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -11832,11 +11902,11 @@ vErrors.push(err266);
 errors++;
 }
 }
-if(data127.froude !== undefined){
-let data129 = data127.froude;
+if(data128.seconds !== undefined){
+let data129 = data128.seconds;
 if((typeof data129 == "number") && (isFinite(data129))){
-if(data129 > 10 || isNaN(data129)){
-const err267 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data129 > 3600 || isNaN(data129)){
+const err267 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -11845,8 +11915,8 @@ vErrors.push(err267);
 }
 errors++;
 }
-if(data129 <= 0 || isNaN(data129)){
-const err268 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data129 < 0.5 || isNaN(data129)){
+const err268 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -11857,7 +11927,7 @@ errors++;
 }
 }
 else {
-const err269 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err269 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -11867,9 +11937,11 @@ vErrors.push(err269);
 errors++;
 }
 }
-}
-else {
-const err270 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data128.froude !== undefined){
+let data130 = data128.froude;
+if((typeof data130 == "number") && (isFinite(data130))){
+if(data130 > 10 || isNaN(data130)){
+const err270 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -11878,10 +11950,8 @@ vErrors.push(err270);
 }
 errors++;
 }
-}
-}
-else {
-const err271 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data130 <= 0 || isNaN(data130)){
+const err271 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -11891,11 +11961,8 @@ vErrors.push(err271);
 errors++;
 }
 }
-if(data.engine !== undefined){
-let data130 = data.engine;
-if(data130 && typeof data130 == "object" && !Array.isArray(data130)){
-if(data130.name === undefined){
-const err272 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+else {
+const err272 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -11904,8 +11971,10 @@ vErrors.push(err272);
 }
 errors++;
 }
-if(data130.version === undefined){
-const err273 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+}
+}
+else {
+const err273 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -11914,11 +11983,10 @@ vErrors.push(err273);
 }
 errors++;
 }
-if(data130.name !== undefined){
-let data131 = data130.name;
-if(typeof data131 === "string"){
-if(func2(data131) < 1){
-const err274 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+}
+else {
+const err274 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -11928,8 +11996,11 @@ vErrors.push(err274);
 errors++;
 }
 }
-else {
-const err275 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.engine !== undefined){
+let data131 = data.engine;
+if(data131 && typeof data131 == "object" && !Array.isArray(data131)){
+if(data131.name === undefined){
+const err275 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -11938,12 +12009,8 @@ vErrors.push(err275);
 }
 errors++;
 }
-}
-if(data130.version !== undefined){
-let data132 = data130.version;
-if(typeof data132 === "string"){
-if(func2(data132) < 1){
-const err276 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data131.version === undefined){
+const err276 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -11952,9 +12019,11 @@ vErrors.push(err276);
 }
 errors++;
 }
-}
-else {
-const err277 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data131.name !== undefined){
+let data132 = data131.name;
+if(typeof data132 === "string"){
+if(func2(data132) < 1){
+const err277 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -11964,9 +12033,8 @@ vErrors.push(err277);
 errors++;
 }
 }
-if(data130.build !== undefined){
-if(typeof data130.build !== "string"){
-const err278 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err278 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -11976,9 +12044,11 @@ vErrors.push(err278);
 errors++;
 }
 }
-}
-else {
-const err279 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data131.version !== undefined){
+let data133 = data131.version;
+if(typeof data133 === "string"){
+if(func2(data133) < 1){
+const err279 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err279];
 }
@@ -11988,12 +12058,8 @@ vErrors.push(err279);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data134 = data.runtime;
-if(data134 && typeof data134 == "object" && !Array.isArray(data134)){
-if(data134.node !== undefined){
-if(typeof data134.node !== "string"){
-const err280 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err280 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err280];
 }
@@ -12003,9 +12069,9 @@ vErrors.push(err280);
 errors++;
 }
 }
-if(data134.v8 !== undefined){
-if(typeof data134.v8 !== "string"){
-const err281 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data131.build !== undefined){
+if(typeof data131.build !== "string"){
+const err281 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err281];
 }
@@ -12015,9 +12081,9 @@ vErrors.push(err281);
 errors++;
 }
 }
-if(data134.userAgent !== undefined){
-if(typeof data134.userAgent !== "string"){
-const err282 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err282 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err282];
 }
@@ -12027,9 +12093,12 @@ vErrors.push(err282);
 errors++;
 }
 }
-}
-else {
-const err283 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.runtime !== undefined){
+let data135 = data.runtime;
+if(data135 && typeof data135 == "object" && !Array.isArray(data135)){
+if(data135.node !== undefined){
+if(typeof data135.node !== "string"){
+const err283 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err283];
 }
@@ -12039,9 +12108,9 @@ vErrors.push(err283);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err284 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data135.v8 !== undefined){
+if(typeof data135.v8 !== "string"){
+const err284 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err284];
 }
@@ -12051,14 +12120,50 @@ vErrors.push(err284);
 errors++;
 }
 }
-}
-else {
-const err285 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data135.userAgent !== undefined){
+if(typeof data135.userAgent !== "string"){
+const err285 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err285];
 }
 else {
 vErrors.push(err285);
+}
+errors++;
+}
+}
+}
+else {
+const err286 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err286];
+}
+else {
+vErrors.push(err286);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err287 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err287];
+}
+else {
+vErrors.push(err287);
+}
+errors++;
+}
+}
+}
+else {
+const err288 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err288];
+}
+else {
+vErrors.push(err288);
 }
 errors++;
 }

@@ -7,6 +7,7 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { simbicon, SIMBICON_DEFAULTS } from '../../lib/controllers/simbicon/index.js';
 import { planOf, SPREAD } from '../../lib/controllers/simbicon/plan.js';
+import { stridePeriod, dutyFactor, DEFAULT_FROUDE } from '../../lib/controllers/simbicon/gait.js';
 import { findLegs } from '../../lib/creature/legs.js';
 import { validateSkeleton } from '../../lib/creature/skeleton.js';
 import { gravityOf } from '../../lib/creature/scale.js';
@@ -22,7 +23,7 @@ const human = loadPreset('human');
 describe('the simbicon gene table', () => {
   it("is the stride's, the torso's and the balance feedback's genes, one program for the human's two legs, and one for its two arms", () => {
     const names = simbicon.genes(human, SIMBICON_DEFAULTS).map((g) => g.name);
-    expect(names.slice(0, 8)).toEqual(['period', 'duty', 'lean', 'torsoStiffness', 'torsoDamping', 'balanceDistance', 'balanceSpeed', 'start']);
+    expect(names.slice(0, 8)).toEqual(['stride', 'duty', 'lean', 'torsoStiffness', 'torsoDamping', 'balanceDistance', 'balanceSpeed', 'start']);
     expect(names.filter((n) => n.startsWith('girdle0.'))).toEqual([
       'girdle0.hip.swingEarly', 'girdle0.hip.swingLate',
       'girdle0.shin.stance', 'girdle0.shin.swingEarly', 'girdle0.shin.swingLate',
@@ -120,8 +121,8 @@ describe('the simbicon state machine', () => {
   });
 
   it('puts the torque on the torso that the lean asks for, split between the planted hips, and takes up a swing hip\'s', () => {
-    const c = chromosome({ lean: -0.2, torsoDamping: 0, 'start': 0 });
-    // start 0: both legs in stance (the left at 0, the right at 0.5, the duty 0.55)
+    // the clock started at the left leg's stance: both legs in stance (the left at 0, the right at 0.5, the duty 0.58)
+    const c = chromosome({ lean: -0.2, torsoDamping: 0, start: -dutyFactor(DEFAULT_FROUDE) });
     const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, c);
     const s = senses(human);
     foot(s, left, true); foot(s, right, true);
@@ -137,9 +138,9 @@ describe('the simbicon state machine', () => {
     const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome());
     const s = senses(human);
     foot(s, right, true);
-    // the left foot swings and never comes down: its swing ends at 0.43 of a stride, and the right leg stays
+    // the left foot swings and never comes down: its swing ends at 0.4 of a stride, and the right leg stays
     // in stance while the clock waits half a stride more
-    const period = chromosome()[at('period')] * tL;
+    const period = stridePeriod(DEFAULT_FROUDE) * tL;
     let swingsTogether = 0;
     for (let k = 0; k < Math.round(0.9 * period * 60); k++) {
       const r = drive(ctrl, s);
@@ -156,8 +157,8 @@ describe('the simbicon state machine', () => {
     const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome());
     const s = senses(human);
     foot(s, right, true);
-    const period = chromosome()[at('period')] * tL;
-    const duty = chromosome()[at('duty')];
+    const period = stridePeriod(DEFAULT_FROUDE) * tL;
+    const duty = dutyFactor(DEFAULT_FROUDE);
     // the left leg's swing lasts (1 − duty) of the stride: let it pass 80% of that in the air, then land it
     for (let k = 0; k < Math.floor(0.8 * (1 - duty) * period * 60) - 1; k++) expect(stance(drive(ctrl, s), left)).toBe(false);
     foot(s, left, true);
@@ -170,7 +171,7 @@ describe('the simbicon state machine', () => {
 
   it('steps further ahead the further the centre of mass is ahead of the planted feet (c_d) and the faster than asked it goes (c_v)', () => {
     const hipTarget = (set, move) => {
-      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, stiffness: 1 }, chromosome({ ...set, start: 0.57 }));
+      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, stiffness: 1 }, chromosome(set));
       const s = senses(human);
       foot(s, right, true);
       move(s);
@@ -200,5 +201,42 @@ describe('simbicon on real physics', () => {
     // another target speed steers it otherwise
     const faster = resolveConfig({ controller: 'simbicon', fitness: 'locomotion', locomotion: { seconds: 3, froude: 1 } });
     expect(simulate(engine, human, c, { ...simulationOptions(faster), recordEvery: 10 }).trajectory.poses).not.toEqual(a.trajectory.poses);
+  });
+});
+
+describe('the stride at the speed asked for', () => {
+  it("takes animals' stride period (Alexander's 2.3 Fr^0.3 leg lengths at √(Fr g h)) and a walk's duty below the walk–run transition, a run's from it", () => {
+    expect(stridePeriod(0.25)).toBeCloseTo(2.3 * 0.25 ** -0.2, 12);
+    expect(stridePeriod(1)).toBeCloseTo(2.3, 12);
+    for (const f of [0.05, 0.1, 0.25, 0.4, 0.49]) expect(dutyFactor(f)).toBeGreaterThan(0.5);
+    for (const f of [0.5, 1, 2, 4]) expect(dutyFactor(f)).toBeLessThan(0.5);
+  });
+
+  it('walks with both feet down between steps when asked for a walking speed, and runs with both up when asked for a run', () => {
+    const genes = simbicon.genes(human, SIMBICON_DEFAULTS);
+    const [left, right] = findLegs(human).legs;
+    const h = findLegs(human).hipHeight;
+    const phases = (froude) => {
+      // no early landing (minSwing 1), every foot on the ground when in stance: the clock runs free, its schedule seen whole
+      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, minSwing: 1 }, genes.map((g) => g.initial));
+      const s = senses(human);
+      s.targetSpeed = Math.sqrt(froude * gravityOf(human) * h);
+      for (const x of [...left.soles, ...right.soles]) s.contacts[x.bone] = 1;
+      const counts = { both: 0, none: 0 };
+      for (let k = 0; k < 600; k++) {
+        const out = new Float64Array(human.joints.length), limits = new Float64Array(human.joints.length);
+        ctrl.drive(s, out, limits);
+        const l = Number.isFinite(limits[left.joints[0]]), r = Number.isFinite(limits[right.joints[0]]);
+        if (l && r) counts.both += 1;
+        if (!l && !r) counts.none += 1;
+        s.step += 1; s.time = s.step / 60;
+      }
+      return counts;
+    };
+    const walk = phases(0.25), run = phases(1);
+    expect(walk.both).toBeGreaterThan(0);
+    expect(walk.none).toBe(0);
+    expect(run.none).toBeGreaterThan(0);
+    expect(run.both).toBe(0);
   });
 });

@@ -28,6 +28,7 @@ import { servoSpeed } from '../servo.js';
 import { gravityOf } from '../../creature/scale.js';
 import { numberIn } from '../../support/options.js';
 import { planOf, wrap, frac, KNEE_SPAN, LIMB_SPAN } from './plan.js';
+import { stridePeriod, dutyFactor, DEFAULT_FROUDE } from './gait.js';
 
 export const SIMBICON_DEFAULTS = Object.freeze({
   /** the servos' gain, per leg time √(leg/g): 3 is 11 /s on the human */
@@ -38,6 +39,8 @@ export const SIMBICON_DEFAULTS = Object.freeze({
   limitMargin: 0.3,
   /** share of a swing after which a swing foot that touches the ground has landed */
   minSwing: 0.7,
+  /** strides the clock waits, at most, for a swing foot that has not landed by the end of its swing */
+  maxWait: 0.5,
 });
 
 export const SIMBICON_RULES = {
@@ -45,10 +48,9 @@ export const SIMBICON_RULES = {
   maxSpeed: numberIn(0, 1e4, { openMin: true }),
   limitMargin: numberIn(0, 3),
   minSwing: numberIn(0, 1),
+  maxWait: numberIn(0, 100),
 };
 
-/** The longest the clock waits for a swing foot to land, strides. */
-const MAX_WAIT = 0.5;
 const SWING = 0, PLANTED = 1, REACHING = 2;
 
 /** 0 before `from`, 1 after `to`, a half cosine between. */
@@ -69,13 +71,23 @@ export const simbicon = Object.freeze({
     const L = plan.hipHeight;
     const tL = Math.sqrt(L / gravityOf(model));
     const vL = L / tL;
-    const period = c[0] * tL;
-    const duty = c[1], lean = c[2], torsoK = c[3] * plan.upperWeight, damping = c[4] * tL, cd = c[5], cv = c[6];
+    const g = gravityOf(model);
+    const strideShare = c[0], dutyShift = c[1];
+    const lean = c[2], torsoK = c[3] * plan.upperWeight, damping = c[4] * tL, cd = c[5], cv = c[6];
+    // the stride at the speed asked for: its period and duty follow what animals do at that speed
+    let period = 0, duty = 0, asked = NaN;
+    const stride = (speed) => {
+      asked = speed;
+      const froude = speed >= 0 ? (speed * speed) / (g * L) : DEFAULT_FROUDE;
+      period = strideShare * stridePeriod(froude) * tL;
+      duty = Math.min(0.85, Math.max(0.2, dutyFactor(froude) + dutyShift));
+    };
+    stride(NaN);
     // with several girdles, radians of a stance leg's target per radian of tilt
     const torsoGain = c[3] / 5;
     const gain = settings.stiffness / tL;
     const maxSpeed = settings.maxSpeed / tL;
-    const { minSwing } = settings;
+    const { minSwing, maxWait } = settings;
     const psi = legs.map((l) => plan.legOffset[l.index] + (plan.lag[l.girdle] >= 0 ? c[plan.lag[l.girdle]] : 0));
     const { lower, upper } = jointLimits(plan, n, settings.limitMargin);
     const mass = [...bones.map((b) => b.mass), model.head.mass];
@@ -90,13 +102,16 @@ export const simbicon = Object.freeze({
     const landed = new Uint8Array(legs.length).fill(1);
     // each leg's thigh angle from straight down when it last landed (as drawn at the start): where its sweep begins
     const touch = Float64Array.from(legs, (l) => wrap(bones[l.bones[0]].angle + Math.PI / 2));
-    let clock = c[plan.start];
+    // set at the first step, once the stride's duty at the speed asked for is known
+    let clock = NaN;
     let lastTime = 0;
     let waited = 0;
     const land = (s, l) => { landed[l.index] = 1; touch[l.index] = thighAngle(s.poses, l); };
 
     /** The clock's advance this step, waiting for a swing foot still in the air, then moved on by a landing. */
     function tick(s) {
+      if (s.targetSpeed !== asked && !(Number.isNaN(s.targetSpeed) && Number.isNaN(asked))) stride(s.targetSpeed);
+      if (Number.isNaN(clock)) clock = frac(duty - plan.frontOffset + c[plan.start]);
       const dt = (s.time - lastTime) / period;
       lastTime = s.time;
       let reaching = false;
@@ -106,7 +121,7 @@ export const simbicon = Object.freeze({
       }
       // (once past the longest wait, the clock goes on until every foot is down again)
       if (!reaching) waited = 0;
-      if (reaching && waited < MAX_WAIT) waited += dt; else clock += dt;
+      if (reaching && waited < maxWait) waited += dt; else clock += dt;
       for (const l of legs) {
         const phi = frac(clock + psi[l.index]);
         if (phi >= duty && (phi - duty) / (1 - duty) >= minSwing && down(s, l)) { clock += 1 - phi; land(s, l); break; }

@@ -4,7 +4,8 @@
 // drawn pose, by shape, never by name.
 //
 // Genes, in chromosome order:
-//   - the stride: period and duty; the torso: its lean, and the stance hips'
+//   - the stride: its period and duty, each against what animals take at the
+//     speed asked for (gait.js); the torso: its lean, and the stance hips'
 //     stiffness and damping on it; SIMBICON's balance feedback c_d and c_v;
 //     where the stride clock starts;
 //   - each girdle after the first: its lag behind the first;
@@ -67,6 +68,7 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @property {number} hipHeight  m, the mean leg length
  * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} genes
  * @property {number} start  gene index of where the clock starts
+ * @property {number} frontOffset  the frontmost foot's leg's place in the stride (the clock starts at its swing)
  * @property {number[]} lag  per girdle, its lag's gene index (−1 for the first)
  * @property {LegProgram[]} programs
  * @property {number[]} legProgram  per leg, its program
@@ -100,8 +102,8 @@ function makePlan(model) {
   const rel = (child) => wrap(bones[child].angle - bones[bones[child].parent].angle);
   /** @type {import('../../controllers/open-loop/genes.js').Gene[]} */
   const genes = [
-    gene('period', 1.5, 8, '√(leg/g)', 'the stride period, in leg times', 3),
-    gene('duty', 0.25, 0.8, '', 'the share of its stride a leg spends in stance', 0.55),
+    gene('stride', 0.5, 2, '', "the stride period, as a share of the period animals take at the speed asked for (Alexander's stride length over the speed)", 1),
+    gene('duty', -0.25, 0.25, '', 'the share of its stride a leg spends in stance, over the share animals take at the speed asked for', 0),
     gene('lean', -0.6, 0.1, 'rad', "the torso's target tilt from its drawn angle (counter-clockwise; negative leans forward)", 0),
     gene('torsoStiffness', 0.5, 12, 'per rad', "the stance hips' torque on the torso per radian of tilt from the lean, in units of the upper body's weight times its height over the hips", 5),
     gene('torsoDamping', 0, 1.5, 'leg times', "the stance hips' damping of the torso's turning", 0.3),
@@ -113,7 +115,7 @@ function makePlan(model) {
   // swing, so that the body first falls forward over the feet behind it.
   const offsetOf = (l) => girdles[l.girdle].legs.indexOf(l.index) / girdles[l.girdle].legs.length;
   const front = legs.reduce((a, l) => (footDrawnX(bones, l) > footDrawnX(bones, a) ? l : a), legs[0]);
-  const start = at(gene('start', 0, 1, 'strides', 'where the stride clock starts', frac(genes[1].initial - offsetOf(front) + 0.02)));
+  const start = at(gene('start', -0.5, 0.5, 'strides', "where the stride clock starts, after the frontmost foot's leg begins its swing", 0.02));
   const lag = girdles.map((g, i) => (i === 0 ? -1 : at(gene(`girdle${i}.lag`, 0, 1, 'strides', 'how far this girdle\'s stride lags the first girdle\'s (a quarter: a walk\'s footfalls, hind then fore)', 0.25))));
   const programs = [];
   const legProgram = new Array(legs.length);
@@ -126,7 +128,7 @@ function makePlan(model) {
   });
   const limbs = limbJoints(model, { rel, at });
   return {
-    legs, hipHeight, genes: Object.freeze(genes), start, lag, programs, legProgram, legOffset,
+    legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), lag, programs, legProgram, legOffset,
     limbs, sweep: girdles.length > 1, upperWeight: upperWeight(model, legs, hipHeight),
     drawnRel: bones.map((b, i) => (i > 0 ? rel(i) : 0)),
   };
