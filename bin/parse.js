@@ -20,6 +20,9 @@ export const anyNumber = (value) => {
   return n;
 };
 
+/** One number, or several separated by commas (a list): their ranges are the library's to check. */
+export const numberOrList = (value) => (value.includes(',') ? value.split(',').map(anyNumber) : anyNumber(value));
+
 /** An integer of at least `min`. */
 export const integer = (min) => (value) => {
   const n = anyInteger(value);
@@ -64,6 +67,7 @@ export function runFlagOptions() {
     if (row.type === 'choice' && row.key) option.choices(/** @type {string[]} */ ([...(row.choices ?? [])]));
     else if (row.type === 'integer') option.argParser(anyInteger);
     else if (row.type === 'number') option.argParser(anyNumber);
+    else if (row.type === 'numbers') option.argParser(numberOrList);
     if (row.default !== undefined) option.default(row.default);
     return option;
   });

@@ -80,14 +80,35 @@ export const LOCOMOTION_ACTUATION = Object.freeze({
 export const LOCOMOTION_DEFAULTS = Object.freeze({
   /** s: how long every evaluation lasts (unless the creature falls first) */
   seconds: 20,
-  /** the target speed as a Froude number v²/(g h), h the leg length (the hips' drawn height) */
-  froude: 0.25,
+  /** the target speed as a Froude number v²/(g h), h the leg length (the hips' drawn height); or several, asked
+   * for in turn over equal shares of the time */
+  froude: /** @type {number | number[]} */ (0.25),
 });
 
+/** The most speeds one evaluation asks for in turn. */
+export const MAX_SPEEDS = 8;
+
+const oneFroude = numberIn(0, 10, { openMin: true });
 export const LOCOMOTION_RULES = {
   seconds: numberIn(0.5, 3600),
-  froude: numberIn(0, 10, { openMin: true }),
+  // one speed, or several asked for in turn over equal shares of the time
+  froude: (v) => (Array.isArray(v)
+    ? (v.length >= 1 && v.length <= MAX_SPEEDS && v.every((x) => oneFroude(x) === null) ? null : `expected 1 to ${MAX_SPEEDS} numbers in (0, 10]`)
+    : oneFroude(v)),
 };
+
+/**
+ * The Froude number asked for at each step of an evaluation of n steps: one
+ * speed the whole time, or several, each for an equal share of it in turn.
+ * @param {number | number[]} froude
+ * @param {number} n  steps
+ * @returns {(step: number) => number}
+ */
+export function froudeSchedule(froude, n) {
+  if (!Array.isArray(froude)) return () => froude;
+  const k = froude.length;
+  return (step) => froude[Math.min(k - 1, Math.floor((step * k) / Math.max(1, n)))];
+}
 
 const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
 
@@ -152,8 +173,13 @@ export const locomotionProfile = Object.freeze({
     const settings = { ...LOCOMOTION_DEFAULTS, ...run.settings };
     const g = gravityOf(model);
     const h = froudeHeight(model, run.terrain);
-    const target = targetSpeed(settings.froude, g, h);
     const { timeStep, maxSteps: n } = run;
+    // With several speeds, the one asked for at each step, and going faster than asked costs as going
+    // slower does (a tent, not a ramp): else one fast gait would earn every share of the time.
+    const several = Array.isArray(settings.froude) && settings.froude.length > 1;
+    const schedule = froudeSchedule(settings.froude, n);
+    const speedAt = (step) => targetSpeed(schedule(step), g, h);
+    let target = speedAt(0);
     // the torso's forward speed, smoothed exponentially over ~ a natural time
     const alpha = Math.min(1, timeStep / (SPEED_SMOOTHING * naturalTime(model)));
     let started = false;
@@ -171,7 +197,7 @@ export const locomotionProfile = Object.freeze({
     let tiltSquares = 0;
     let headY0 = 0;
     return {
-      targetSpeed: target,
+      targetSpeed: several ? speedAt : target,
       observe(m) {
         if (!started) {
           // from the engine's own starting pose, as the walk verdict reads it
@@ -187,10 +213,11 @@ export const locomotionProfile = Object.freeze({
         }
         v += alpha * ((m.torsoX - lastX) / timeStep - v);
         lastX = m.torsoX;
+        if (several) target = speedAt(m.step - 1);
         const u = standing(m, low);
         const r = target > 0 ? v / target : 0;
         alive += u;
-        speed += u * (r > 1 ? 1 : r < -1 ? -1 : r);
+        speed += u * (r > 1 ? (several ? Math.max(-1, 2 - r) : 1) : r < -1 ? -1 : r);
         const q = m.tilt / TILT_SCALE;
         tilt += q * q > 1 ? 1 : q * q;
         if (y2 === y2) { const a = (m.headY - 2 * y1 + y2) * accel; head += a * a > 1 ? 1 : a * a; }

@@ -1135,7 +1135,7 @@ export const checkpoint = validate11;
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile; before 4, locomotion-v1); 3 adds `integrity`; 2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`. Versions 1 and 2 still resume, checked for consistency only"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from: a hint for the user, who gives it to resume with --engine (resume never loads a module named in a file)"},"integrity":{"type":"object","description":"SHA-256 over the checkpoint's content (everything but this block, as JSON.stringify writes it) and over the run files it vouches for: resume refuses a checkpoint or run file that does not match","required":["algorithm","content","files"],"additionalProperties":false,"properties":{"algorithm":{"const":"sha256"},"content":{"type":"string","pattern":"^[0-9a-f]{64}$"},"files":{"type":"object","additionalProperties":false,"properties":{"generations.jsonl":{"$ref":"#/definitions/lineChain"},"elites.jsonl":{"$ref":"#/definitions/lineChain"},"elite.json":{"type":"string","pattern":"^[0-9a-f]{64}$","description":"of elite.json's JSON without its config (which a resume with a new limit rewrites)"}}}}},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"lineChain":{"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}},"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
 const schema14 = {"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}};
-const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"type":"number","exclusiveMinimum":0,"maximum":10,"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height)"}}}}};
+const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}]}}}}};
 const schema32 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func8 = Object.prototype.hasOwnProperty;
 const pattern0 = new RegExp("^[0-9a-f]{64}$", "u");
@@ -5764,9 +5764,13 @@ errors++;
 }
 if(data102.froude !== undefined){
 let data104 = data102.froude;
+const _errs224 = errors;
+let valid32 = false;
+let passing1 = null;
+const _errs225 = errors;
 if((typeof data104 == "number") && (isFinite(data104))){
 if(data104 > 10 || isNaN(data104)){
-const err224 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err224 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -5776,7 +5780,7 @@ vErrors.push(err224);
 errors++;
 }
 if(data104 <= 0 || isNaN(data104)){
-const err225 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err225 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -5787,7 +5791,7 @@ errors++;
 }
 }
 else {
-const err226 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err226 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -5796,10 +5800,15 @@ vErrors.push(err226);
 }
 errors++;
 }
+var _valid1 = _errs225 === errors;
+if(_valid1){
+valid32 = true;
+passing1 = 0;
 }
-}
-else {
-const err227 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const _errs227 = errors;
+if(Array.isArray(data104)){
+if(data104.length > 8){
+const err227 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -5808,10 +5817,8 @@ vErrors.push(err227);
 }
 errors++;
 }
-}
-}
-else {
-const err228 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data104.length < 1){
+const err228 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -5820,11 +5827,12 @@ vErrors.push(err228);
 }
 errors++;
 }
-}
-if(data.generationsWritten !== undefined){
-let data105 = data.generationsWritten;
-if(!(((typeof data105 == "number") && (!(data105 % 1) && !isNaN(data105))) && (isFinite(data105)))){
-const err229 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const len4 = data104.length;
+for(let i4=0; i4<len4; i4++){
+let data105 = data104[i4];
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 > 10 || isNaN(data105)){
+const err229 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -5833,9 +5841,8 @@ vErrors.push(err229);
 }
 errors++;
 }
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 < 0 || isNaN(data105)){
-const err230 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data105 <= 0 || isNaN(data105)){
+const err230 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -5845,17 +5852,8 @@ vErrors.push(err230);
 errors++;
 }
 }
-}
-if(data.state !== undefined){
-let data106 = data.state;
-const _errs229 = errors;
-let valid32 = true;
-const _errs230 = errors;
-if(errors === _errs230){
-if(data106 && typeof data106 == "object" && !Array.isArray(data106)){
-let missing0;
-if((data106.optimizer === undefined) && (missing0 = "optimizer")){
-const err231 = {};
+else {
+const err231 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -5864,10 +5862,10 @@ vErrors.push(err231);
 }
 errors++;
 }
+}
+}
 else {
-if(data106.optimizer !== undefined){
-if(typeof data106.optimizer !== "string"){
-const err232 = {};
+const err232 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -5876,11 +5874,19 @@ vErrors.push(err232);
 }
 errors++;
 }
-}
-}
+var _valid1 = _errs227 === errors;
+if(_valid1 && valid32){
+valid32 = false;
+passing1 = [passing1, 1];
 }
 else {
-const err233 = {};
+if(_valid1){
+valid32 = true;
+passing1 = 1;
+}
+}
+if(!valid32){
+const err233 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -5889,22 +5895,21 @@ vErrors.push(err233);
 }
 errors++;
 }
-}
-var _valid1 = _errs230 === errors;
-errors = _errs229;
+else {
+errors = _errs224;
 if(vErrors !== null){
-if(_errs229){
-vErrors.length = _errs229;
+if(_errs224){
+vErrors.length = _errs224;
 }
 else {
 vErrors = null;
 }
 }
-let ifClause0;
-if(_valid1){
-const _errs234 = errors;
-if(!(data106 && typeof data106 == "object" && !Array.isArray(data106))){
-const err234 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+}
+}
+}
+else {
+const err234 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -5913,15 +5918,10 @@ vErrors.push(err234);
 }
 errors++;
 }
-var _valid1 = _errs234 === errors;
-valid32 = _valid1;
-ifClause0 = "then";
+}
 }
 else {
-const _errs236 = errors;
-if(data106 && typeof data106 == "object" && !Array.isArray(data106)){
-if(data106.population === undefined){
-const err235 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+const err235 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -5930,9 +5930,11 @@ vErrors.push(err235);
 }
 errors++;
 }
-if(data106.population !== undefined){
-if(!(Array.isArray(data106.population))){
-const err236 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+}
+if(data.generationsWritten !== undefined){
+let data106 = data.generationsWritten;
+if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
+const err236 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -5941,10 +5943,9 @@ vErrors.push(err236);
 }
 errors++;
 }
-}
-}
-else {
-const err237 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 < 0 || isNaN(data106)){
+const err237 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -5953,12 +5954,18 @@ vErrors.push(err237);
 }
 errors++;
 }
-var _valid1 = _errs236 === errors;
-valid32 = _valid1;
-ifClause0 = "else";
 }
-if(!valid32){
-const err238 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+}
+if(data.state !== undefined){
+let data107 = data.state;
+const _errs235 = errors;
+let valid35 = true;
+const _errs236 = errors;
+if(errors === _errs236){
+if(data107 && typeof data107 == "object" && !Array.isArray(data107)){
+let missing0;
+if((data107.optimizer === undefined) && (missing0 = "optimizer")){
+const err238 = {};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -5967,9 +5974,10 @@ vErrors.push(err238);
 }
 errors++;
 }
-if(data106 && typeof data106 == "object" && !Array.isArray(data106)){
-if(data106.generation === undefined){
-const err239 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+else {
+if(data107.optimizer !== undefined){
+if(typeof data107.optimizer !== "string"){
+const err239 = {};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -5978,8 +5986,11 @@ vErrors.push(err239);
 }
 errors++;
 }
-if(data106.best === undefined){
-const err240 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+}
+}
+else {
+const err240 = {};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -5988,8 +5999,22 @@ vErrors.push(err240);
 }
 errors++;
 }
-if(data106.random === undefined){
-const err241 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+var _valid2 = _errs236 === errors;
+errors = _errs235;
+if(vErrors !== null){
+if(_errs235){
+vErrors.length = _errs235;
+}
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid2){
+const _errs240 = errors;
+if(!(data107 && typeof data107 == "object" && !Array.isArray(data107))){
+const err241 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -5998,10 +6023,15 @@ vErrors.push(err241);
 }
 errors++;
 }
-if(data106.optimizer !== undefined){
-let data109 = data106.optimizer;
-if(!((data109 === "cmaes") || (data109 === "map-elites"))){
-const err242 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+var _valid2 = _errs240 === errors;
+valid35 = _valid2;
+ifClause0 = "then";
+}
+else {
+const _errs242 = errors;
+if(data107 && typeof data107 == "object" && !Array.isArray(data107)){
+if(data107.population === undefined){
+const err242 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -6010,11 +6040,9 @@ vErrors.push(err242);
 }
 errors++;
 }
-}
-if(data106.evaluations !== undefined){
-let data110 = data106.evaluations;
-if(!(((typeof data110 == "number") && (!(data110 % 1) && !isNaN(data110))) && (isFinite(data110)))){
-const err243 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data107.population !== undefined){
+if(!(Array.isArray(data107.population))){
+const err243 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -6023,9 +6051,10 @@ vErrors.push(err243);
 }
 errors++;
 }
-if((typeof data110 == "number") && (isFinite(data110))){
-if(data110 < 0 || isNaN(data110)){
-const err244 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err244 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -6034,12 +6063,12 @@ vErrors.push(err244);
 }
 errors++;
 }
+var _valid2 = _errs242 === errors;
+valid35 = _valid2;
+ifClause0 = "else";
 }
-}
-if(data106.generation !== undefined){
-let data111 = data106.generation;
-if(!(((typeof data111 == "number") && (!(data111 % 1) && !isNaN(data111))) && (isFinite(data111)))){
-const err245 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(!valid35){
+const err245 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -6048,9 +6077,9 @@ vErrors.push(err245);
 }
 errors++;
 }
-if((typeof data111 == "number") && (isFinite(data111))){
-if(data111 < 0 || isNaN(data111)){
-const err246 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data107 && typeof data107 == "object" && !Array.isArray(data107)){
+if(data107.generation === undefined){
+const err246 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -6059,17 +6088,8 @@ vErrors.push(err246);
 }
 errors++;
 }
-}
-}
-if(data106.population !== undefined){
-let data112 = data106.population;
-if(Array.isArray(data112)){
-const len4 = data112.length;
-for(let i4=0; i4<len4; i4++){
-let data113 = data112[i4];
-if(data113 && typeof data113 == "object" && !Array.isArray(data113)){
-if(data113.chromosome === undefined){
-const err247 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data107.best === undefined){
+const err247 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -6078,8 +6098,8 @@ vErrors.push(err247);
 }
 errors++;
 }
-if(data113.generation === undefined){
-const err248 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data107.random === undefined){
+const err248 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -6088,14 +6108,10 @@ vErrors.push(err248);
 }
 errors++;
 }
-if(data113.chromosome !== undefined){
-let data114 = data113.chromosome;
-if(Array.isArray(data114)){
-const len5 = data114.length;
-for(let i5=0; i5<len5; i5++){
-let data115 = data114[i5];
-if(!((typeof data115 == "number") && (isFinite(data115)))){
-const err249 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome/" + i5,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data107.optimizer !== undefined){
+let data110 = data107.optimizer;
+if(!((data110 === "cmaes") || (data110 === "map-elites"))){
+const err249 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -6105,9 +6121,10 @@ vErrors.push(err249);
 errors++;
 }
 }
-}
-else {
-const err250 = {instancePath:instancePath+"/state/population/" + i4+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data107.evaluations !== undefined){
+let data111 = data107.evaluations;
+if(!(((typeof data111 == "number") && (!(data111 % 1) && !isNaN(data111))) && (isFinite(data111)))){
+const err250 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -6116,11 +6133,9 @@ vErrors.push(err250);
 }
 errors++;
 }
-}
-if(data113.score !== undefined){
-let data116 = data113.score;
-if(!((typeof data116 == "number") && (isFinite(data116)))){
-const err251 = {instancePath:instancePath+"/state/population/" + i4+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data111 == "number") && (isFinite(data111))){
+if(data111 < 0 || isNaN(data111)){
+const err251 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -6130,10 +6145,11 @@ vErrors.push(err251);
 errors++;
 }
 }
-if(data113.fitness !== undefined){
-let data117 = data113.fitness;
-if(!((typeof data117 == "number") && (isFinite(data117)))){
-const err252 = {instancePath:instancePath+"/state/population/" + i4+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data107.generation !== undefined){
+let data112 = data107.generation;
+if(!(((typeof data112 == "number") && (!(data112 % 1) && !isNaN(data112))) && (isFinite(data112)))){
+const err252 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -6142,11 +6158,9 @@ vErrors.push(err252);
 }
 errors++;
 }
-}
-if(data113.generation !== undefined){
-let data118 = data113.generation;
-if(!(((typeof data118 == "number") && (!(data118 % 1) && !isNaN(data118))) && (isFinite(data118)))){
-const err253 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data112 == "number") && (isFinite(data112))){
+if(data112 < 0 || isNaN(data112)){
+const err253 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -6155,9 +6169,17 @@ vErrors.push(err253);
 }
 errors++;
 }
-if((typeof data118 == "number") && (isFinite(data118))){
-if(data118 < 0 || isNaN(data118)){
-const err254 = {instancePath:instancePath+"/state/population/" + i4+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data107.population !== undefined){
+let data113 = data107.population;
+if(Array.isArray(data113)){
+const len5 = data113.length;
+for(let i5=0; i5<len5; i5++){
+let data114 = data113[i5];
+if(data114 && typeof data114 == "object" && !Array.isArray(data114)){
+if(data114.chromosome === undefined){
+const err254 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -6166,12 +6188,8 @@ vErrors.push(err254);
 }
 errors++;
 }
-}
-}
-if(data113.details !== undefined){
-let data119 = data113.details;
-if(!(data119 && typeof data119 == "object" && !Array.isArray(data119))){
-const err255 = {instancePath:instancePath+"/state/population/" + i4+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data114.generation === undefined){
+const err255 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -6180,10 +6198,14 @@ vErrors.push(err255);
 }
 errors++;
 }
-}
-}
-else {
-const err256 = {instancePath:instancePath+"/state/population/" + i4,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data114.chromosome !== undefined){
+let data115 = data114.chromosome;
+if(Array.isArray(data115)){
+const len6 = data115.length;
+for(let i6=0; i6<len6; i6++){
+let data116 = data115[i6];
+if(!((typeof data116 == "number") && (isFinite(data116)))){
+const err256 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -6195,7 +6217,7 @@ errors++;
 }
 }
 else {
-const err257 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err257 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -6205,15 +6227,10 @@ vErrors.push(err257);
 errors++;
 }
 }
-if(data106.best !== undefined){
-let data120 = data106.best;
-if(Array.isArray(data120)){
-const len6 = data120.length;
-for(let i6=0; i6<len6; i6++){
-let data121 = data120[i6];
-if(data121 && typeof data121 == "object" && !Array.isArray(data121)){
-if(data121.chromosome === undefined){
-const err258 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data114.score !== undefined){
+let data117 = data114.score;
+if(!((typeof data117 == "number") && (isFinite(data117)))){
+const err258 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -6222,8 +6239,11 @@ vErrors.push(err258);
 }
 errors++;
 }
-if(data121.generation === undefined){
-const err259 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+if(data114.fitness !== undefined){
+let data118 = data114.fitness;
+if(!((typeof data118 == "number") && (isFinite(data118)))){
+const err259 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -6232,14 +6252,11 @@ vErrors.push(err259);
 }
 errors++;
 }
-if(data121.chromosome !== undefined){
-let data122 = data121.chromosome;
-if(Array.isArray(data122)){
-const len7 = data122.length;
-for(let i7=0; i7<len7; i7++){
-let data123 = data122[i7];
-if(!((typeof data123 == "number") && (isFinite(data123)))){
-const err260 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome/" + i7,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data114.generation !== undefined){
+let data119 = data114.generation;
+if(!(((typeof data119 == "number") && (!(data119 % 1) && !isNaN(data119))) && (isFinite(data119)))){
+const err260 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -6248,10 +6265,9 @@ vErrors.push(err260);
 }
 errors++;
 }
-}
-}
-else {
-const err261 = {instancePath:instancePath+"/state/best/" + i6+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data119 == "number") && (isFinite(data119))){
+if(data119 < 0 || isNaN(data119)){
+const err261 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -6261,10 +6277,11 @@ vErrors.push(err261);
 errors++;
 }
 }
-if(data121.score !== undefined){
-let data124 = data121.score;
-if(!((typeof data124 == "number") && (isFinite(data124)))){
-const err262 = {instancePath:instancePath+"/state/best/" + i6+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data114.details !== undefined){
+let data120 = data114.details;
+if(!(data120 && typeof data120 == "object" && !Array.isArray(data120))){
+const err262 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -6274,10 +6291,9 @@ vErrors.push(err262);
 errors++;
 }
 }
-if(data121.fitness !== undefined){
-let data125 = data121.fitness;
-if(!((typeof data125 == "number") && (isFinite(data125)))){
-const err263 = {instancePath:instancePath+"/state/best/" + i6+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+else {
+const err263 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -6287,10 +6303,9 @@ vErrors.push(err263);
 errors++;
 }
 }
-if(data121.generation !== undefined){
-let data126 = data121.generation;
-if(!(((typeof data126 == "number") && (!(data126 % 1) && !isNaN(data126))) && (isFinite(data126)))){
-const err264 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+else {
+const err264 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -6299,9 +6314,16 @@ vErrors.push(err264);
 }
 errors++;
 }
-if((typeof data126 == "number") && (isFinite(data126))){
-if(data126 < 0 || isNaN(data126)){
-const err265 = {instancePath:instancePath+"/state/best/" + i6+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data107.best !== undefined){
+let data121 = data107.best;
+if(Array.isArray(data121)){
+const len7 = data121.length;
+for(let i7=0; i7<len7; i7++){
+let data122 = data121[i7];
+if(data122 && typeof data122 == "object" && !Array.isArray(data122)){
+if(data122.chromosome === undefined){
+const err265 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -6310,12 +6332,8 @@ vErrors.push(err265);
 }
 errors++;
 }
-}
-}
-if(data121.details !== undefined){
-let data127 = data121.details;
-if(!(data127 && typeof data127 == "object" && !Array.isArray(data127))){
-const err266 = {instancePath:instancePath+"/state/best/" + i6+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data122.generation === undefined){
+const err266 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -6324,10 +6342,14 @@ vErrors.push(err266);
 }
 errors++;
 }
-}
-}
-else {
-const err267 = {instancePath:instancePath+"/state/best/" + i6,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data122.chromosome !== undefined){
+let data123 = data122.chromosome;
+if(Array.isArray(data123)){
+const len8 = data123.length;
+for(let i8=0; i8<len8; i8++){
+let data124 = data123[i8];
+if(!((typeof data124 == "number") && (isFinite(data124)))){
+const err267 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -6339,7 +6361,7 @@ errors++;
 }
 }
 else {
-const err268 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err268 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -6349,11 +6371,10 @@ vErrors.push(err268);
 errors++;
 }
 }
-if(data106.random !== undefined){
-let data128 = data106.random;
-if(Array.isArray(data128)){
-if(data128.length > 4){
-const err269 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data122.score !== undefined){
+let data125 = data122.score;
+if(!((typeof data125 == "number") && (isFinite(data125)))){
+const err269 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -6362,8 +6383,11 @@ vErrors.push(err269);
 }
 errors++;
 }
-if(data128.length < 4){
-const err270 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+if(data122.fitness !== undefined){
+let data126 = data122.fitness;
+if(!((typeof data126 == "number") && (isFinite(data126)))){
+const err270 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -6372,11 +6396,11 @@ vErrors.push(err270);
 }
 errors++;
 }
-const len8 = data128.length;
-for(let i8=0; i8<len8; i8++){
-let data129 = data128[i8];
-if(!(((typeof data129 == "number") && (!(data129 % 1) && !isNaN(data129))) && (isFinite(data129)))){
-const err271 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data122.generation !== undefined){
+let data127 = data122.generation;
+if(!(((typeof data127 == "number") && (!(data127 % 1) && !isNaN(data127))) && (isFinite(data127)))){
+const err271 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -6385,9 +6409,9 @@ vErrors.push(err271);
 }
 errors++;
 }
-if((typeof data129 == "number") && (isFinite(data129))){
-if(data129 > 4294967295 || isNaN(data129)){
-const err272 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if((typeof data127 == "number") && (isFinite(data127))){
+if(data127 < 0 || isNaN(data127)){
+const err272 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -6396,8 +6420,12 @@ vErrors.push(err272);
 }
 errors++;
 }
-if(data129 < 0 || isNaN(data129)){
-const err273 = {instancePath:instancePath+"/state/random/" + i8,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data122.details !== undefined){
+let data128 = data122.details;
+if(!(data128 && typeof data128 == "object" && !Array.isArray(data128))){
+const err273 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -6408,9 +6436,8 @@ errors++;
 }
 }
 }
-}
 else {
-const err274 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err274 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -6422,7 +6449,7 @@ errors++;
 }
 }
 else {
-const err275 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err275 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -6432,14 +6459,97 @@ vErrors.push(err275);
 errors++;
 }
 }
-}
-else {
-const err276 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data107.random !== undefined){
+let data129 = data107.random;
+if(Array.isArray(data129)){
+if(data129.length > 4){
+const err276 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err276];
 }
 else {
 vErrors.push(err276);
+}
+errors++;
+}
+if(data129.length < 4){
+const err277 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err277];
+}
+else {
+vErrors.push(err277);
+}
+errors++;
+}
+const len9 = data129.length;
+for(let i9=0; i9<len9; i9++){
+let data130 = data129[i9];
+if(!(((typeof data130 == "number") && (!(data130 % 1) && !isNaN(data130))) && (isFinite(data130)))){
+const err278 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err278];
+}
+else {
+vErrors.push(err278);
+}
+errors++;
+}
+if((typeof data130 == "number") && (isFinite(data130))){
+if(data130 > 4294967295 || isNaN(data130)){
+const err279 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err279];
+}
+else {
+vErrors.push(err279);
+}
+errors++;
+}
+if(data130 < 0 || isNaN(data130)){
+const err280 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err280];
+}
+else {
+vErrors.push(err280);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err281 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err281];
+}
+else {
+vErrors.push(err281);
+}
+errors++;
+}
+}
+}
+else {
+const err282 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err282];
+}
+else {
+vErrors.push(err282);
+}
+errors++;
+}
+}
+}
+else {
+const err283 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err283];
+}
+else {
+vErrors.push(err283);
 }
 errors++;
 }
@@ -8527,9 +8637,13 @@ errors++;
 }
 if(data75.froude !== undefined){
 let data77 = data75.froude;
+const _errs166 = errors;
+let valid21 = false;
+let passing1 = null;
+const _errs167 = errors;
 if((typeof data77 == "number") && (isFinite(data77))){
 if(data77 > 10 || isNaN(data77)){
-const err166 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err166 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -8539,7 +8653,7 @@ vErrors.push(err166);
 errors++;
 }
 if(data77 <= 0 || isNaN(data77)){
-const err167 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err167 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -8550,7 +8664,7 @@ errors++;
 }
 }
 else {
-const err168 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err168 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -8559,10 +8673,15 @@ vErrors.push(err168);
 }
 errors++;
 }
+var _valid1 = _errs167 === errors;
+if(_valid1){
+valid21 = true;
+passing1 = 0;
 }
-}
-else {
-const err169 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const _errs169 = errors;
+if(Array.isArray(data77)){
+if(data77.length > 8){
+const err169 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -8571,15 +8690,116 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-}
-else {
-const err170 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data77.length < 1){
+const err170 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err170];
 }
 else {
 vErrors.push(err170);
+}
+errors++;
+}
+const len4 = data77.length;
+for(let i4=0; i4<len4; i4++){
+let data78 = data77[i4];
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 > 10 || isNaN(data78)){
+const err171 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err171];
+}
+else {
+vErrors.push(err171);
+}
+errors++;
+}
+if(data78 <= 0 || isNaN(data78)){
+const err172 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err172];
+}
+else {
+vErrors.push(err172);
+}
+errors++;
+}
+}
+else {
+const err173 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err173];
+}
+else {
+vErrors.push(err173);
+}
+errors++;
+}
+}
+}
+else {
+const err174 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err174];
+}
+else {
+vErrors.push(err174);
+}
+errors++;
+}
+var _valid1 = _errs169 === errors;
+if(_valid1 && valid21){
+valid21 = false;
+passing1 = [passing1, 1];
+}
+else {
+if(_valid1){
+valid21 = true;
+passing1 = 1;
+}
+}
+if(!valid21){
+const err175 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+if(vErrors === null){
+vErrors = [err175];
+}
+else {
+vErrors.push(err175);
+}
+errors++;
+}
+else {
+errors = _errs166;
+if(vErrors !== null){
+if(_errs166){
+vErrors.length = _errs166;
+}
+else {
+vErrors = null;
+}
+}
+}
+}
+}
+else {
+const err176 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err176];
+}
+else {
+vErrors.push(err176);
+}
+errors++;
+}
+}
+}
+else {
+const err177 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err177];
+}
+else {
+vErrors.push(err177);
 }
 errors++;
 }
@@ -11939,9 +12159,13 @@ errors++;
 }
 if(data128.froude !== undefined){
 let data130 = data128.froude;
+const _errs273 = errors;
+let valid39 = false;
+let passing1 = null;
+const _errs274 = errors;
 if((typeof data130 == "number") && (isFinite(data130))){
 if(data130 > 10 || isNaN(data130)){
-const err270 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err270 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -11951,7 +12175,7 @@ vErrors.push(err270);
 errors++;
 }
 if(data130 <= 0 || isNaN(data130)){
-const err271 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err271 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -11962,7 +12186,7 @@ errors++;
 }
 }
 else {
-const err272 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err272 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -11971,10 +12195,15 @@ vErrors.push(err272);
 }
 errors++;
 }
+var _valid1 = _errs274 === errors;
+if(_valid1){
+valid39 = true;
+passing1 = 0;
 }
-}
-else {
-const err273 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const _errs276 = errors;
+if(Array.isArray(data130)){
+if(data130.length > 8){
+const err273 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -11983,10 +12212,8 @@ vErrors.push(err273);
 }
 errors++;
 }
-}
-}
-else {
-const err274 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data130.length < 1){
+const err274 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -11995,12 +12222,12 @@ vErrors.push(err274);
 }
 errors++;
 }
-}
-if(data.engine !== undefined){
-let data131 = data.engine;
-if(data131 && typeof data131 == "object" && !Array.isArray(data131)){
-if(data131.name === undefined){
-const err275 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+const len8 = data130.length;
+for(let i8=0; i8<len8; i8++){
+let data131 = data130[i8];
+if((typeof data131 == "number") && (isFinite(data131))){
+if(data131 > 10 || isNaN(data131)){
+const err275 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -12009,8 +12236,8 @@ vErrors.push(err275);
 }
 errors++;
 }
-if(data131.version === undefined){
-const err276 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
+if(data131 <= 0 || isNaN(data131)){
+const err276 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -12019,11 +12246,9 @@ vErrors.push(err276);
 }
 errors++;
 }
-if(data131.name !== undefined){
-let data132 = data131.name;
-if(typeof data132 === "string"){
-if(func2(data132) < 1){
-const err277 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+else {
+const err277 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -12033,8 +12258,9 @@ vErrors.push(err277);
 errors++;
 }
 }
+}
 else {
-const err278 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err278 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -12043,12 +12269,19 @@ vErrors.push(err278);
 }
 errors++;
 }
+var _valid1 = _errs276 === errors;
+if(_valid1 && valid39){
+valid39 = false;
+passing1 = [passing1, 1];
 }
-if(data131.version !== undefined){
-let data133 = data131.version;
-if(typeof data133 === "string"){
-if(func2(data133) < 1){
-const err279 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+else {
+if(_valid1){
+valid39 = true;
+passing1 = 1;
+}
+}
+if(!valid39){
+const err279 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err279];
 }
@@ -12057,9 +12290,21 @@ vErrors.push(err279);
 }
 errors++;
 }
+else {
+errors = _errs273;
+if(vErrors !== null){
+if(_errs273){
+vErrors.length = _errs273;
 }
 else {
-const err280 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+vErrors = null;
+}
+}
+}
+}
+}
+else {
+const err280 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err280];
 }
@@ -12069,9 +12314,9 @@ vErrors.push(err280);
 errors++;
 }
 }
-if(data131.build !== undefined){
-if(typeof data131.build !== "string"){
-const err281 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+else {
+const err281 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err281];
 }
@@ -12081,9 +12326,11 @@ vErrors.push(err281);
 errors++;
 }
 }
-}
-else {
-const err282 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data.engine !== undefined){
+let data132 = data.engine;
+if(data132 && typeof data132 == "object" && !Array.isArray(data132)){
+if(data132.name === undefined){
+const err282 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err282];
 }
@@ -12092,13 +12339,8 @@ vErrors.push(err282);
 }
 errors++;
 }
-}
-if(data.runtime !== undefined){
-let data135 = data.runtime;
-if(data135 && typeof data135 == "object" && !Array.isArray(data135)){
-if(data135.node !== undefined){
-if(typeof data135.node !== "string"){
-const err283 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data132.version === undefined){
+const err283 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err283];
 }
@@ -12107,10 +12349,11 @@ vErrors.push(err283);
 }
 errors++;
 }
-}
-if(data135.v8 !== undefined){
-if(typeof data135.v8 !== "string"){
-const err284 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data132.name !== undefined){
+let data133 = data132.name;
+if(typeof data133 === "string"){
+if(func2(data133) < 1){
+const err284 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err284];
 }
@@ -12120,9 +12363,8 @@ vErrors.push(err284);
 errors++;
 }
 }
-if(data135.userAgent !== undefined){
-if(typeof data135.userAgent !== "string"){
-const err285 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err285 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err285];
 }
@@ -12132,9 +12374,11 @@ vErrors.push(err285);
 errors++;
 }
 }
-}
-else {
-const err286 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data132.version !== undefined){
+let data134 = data132.version;
+if(typeof data134 === "string"){
+if(func2(data134) < 1){
+const err286 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err286];
 }
@@ -12144,9 +12388,8 @@ vErrors.push(err286);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err287 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err287 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err287];
 }
@@ -12156,14 +12399,101 @@ vErrors.push(err287);
 errors++;
 }
 }
-}
-else {
-const err288 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data132.build !== undefined){
+if(typeof data132.build !== "string"){
+const err288 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err288];
 }
 else {
 vErrors.push(err288);
+}
+errors++;
+}
+}
+}
+else {
+const err289 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err289];
+}
+else {
+vErrors.push(err289);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data136 = data.runtime;
+if(data136 && typeof data136 == "object" && !Array.isArray(data136)){
+if(data136.node !== undefined){
+if(typeof data136.node !== "string"){
+const err290 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err290];
+}
+else {
+vErrors.push(err290);
+}
+errors++;
+}
+}
+if(data136.v8 !== undefined){
+if(typeof data136.v8 !== "string"){
+const err291 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err291];
+}
+else {
+vErrors.push(err291);
+}
+errors++;
+}
+}
+if(data136.userAgent !== undefined){
+if(typeof data136.userAgent !== "string"){
+const err292 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err292];
+}
+else {
+vErrors.push(err292);
+}
+errors++;
+}
+}
+}
+else {
+const err293 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err293];
+}
+else {
+vErrors.push(err293);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err294 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err294];
+}
+else {
+vErrors.push(err294);
+}
+errors++;
+}
+}
+}
+else {
+const err295 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err295];
+}
+else {
+vErrors.push(err295);
 }
 errors++;
 }

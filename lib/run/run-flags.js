@@ -19,7 +19,7 @@ import { LOCOMOTION_DEFAULTS } from '../fitness/locomotion.js';
  * @typedef {object} RunFlag
  * @property {string} flag    its name on the command line, without the dashes
  * @property {string} [value] the placeholder of its value (none: a switch)
- * @property {'integer' | 'number' | 'choice' | 'switch'} type
+ * @property {'integer' | 'number' | 'numbers' | 'choice' | 'switch'} type  numbers: one, or several separated by commas
  * @property {readonly string[]} [choices]
  * @property {string} [key]     the config key it sets (a dotted path for a nested setting)
  * @property {string} [option]  or the run option (runEvolution's, or the creature's ground)
@@ -49,7 +49,7 @@ export const RUN_FLAGS = Object.freeze([
   { flag: 'stop-at-goal', type: 'switch', key: 'stopAtGoal', help: 'stop at the first generation whose elite reaches the goal' },
   { flag: 'fitness', value: 'profile', type: 'choice', choices: Object.keys(PROFILES), key: 'fitness', default: DEFAULT_CONFIG.fitness, help: `fitness profile: ${Object.values(PROFILES).map((p) => `${p.name}, ${p.description ?? 'the reference report\'s'}`).join('; ')} (see docs/fitness.md); a profile of your own goes in --config` },
   { flag: 'seconds', value: 's', type: 'number', key: 'locomotion.seconds', help: `with --fitness locomotion: seconds every evaluation lasts, unless the creature falls first (default ${LOCOMOTION_DEFAULTS.seconds})` },
-  { flag: 'froude', value: 'F', type: 'number', key: 'locomotion.froude', help: `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the leg length (the hips' height in the drawn pose; for a creature without legs, the torso's); people walk near 0.25 and run from 0.5 (default ${LOCOMOTION_DEFAULTS.froude})` },
+  { flag: 'froude', value: 'F[,F…]', type: 'numbers', key: 'locomotion.froude', help: `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the leg length (the hips' height in the drawn pose; for a creature without legs, the torso's); people walk near 0.25 and run from 0.5 (default ${LOCOMOTION_DEFAULTS.froude}); several, comma-separated, are asked for in turn over equal shares of the time, going faster than asked then costing as going slower does` },
   { flag: 'task', value: 'kind', type: 'choice', choices: TASK_NAMES, key: 'task', default: DEFAULT_CONFIG.task, help: 'what the creature is asked to do (see docs/tasks.md)' },
   { flag: 'terrain-samples', value: 'k', type: 'integer', key: 'terrainSamples', default: DEFAULT_CONFIG.terrainSamples, help: 'score each individual over k terrain seeds (the terrain\'s seed and the ones after it), to breed for a kind of ground rather than one track' },
   { flag: 'terrain', value: 'kind', type: 'choice', choices: kinds, option: 'terrain', help: `the ground, over the skeleton's own: ${kinds.join(', ')} (default: the skeleton's own, flat without one; sizes in the creature's body lengths; a polyline goes in the skeleton, see docs/terrain.md)` },

@@ -55,5 +55,16 @@ describe('skelevo CLI: the locomotion profile', () => {
     const steps = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'locomotion', '--steps', '100', '--out', 'x'], dir);
     expect(steps.code).toBe(2);
     expect(steps.err).toMatch(/^skelevo: --steps: the locomotion profile's evaluations last locomotion\.seconds/);
+    const speeds = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'locomotion', '--froude', '0.1,-1', '--out', 'x'], dir);
+    expect(speeds.code).toBe(2);
+    expect(speeds.err).toBe('skelevo: --froude: expected 1 to 8 numbers in (0, 10], found [0.1,-1]\n');
+  });
+
+  it('takes several speeds, comma-separated, asked for in turn', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-loco-cli-'));
+    const run = skelevo(['evolve', '--preset', 'human', '--fitness', 'locomotion', '--froude', '0.1,1', '--controller', 'simbicon', '--optimizer', 'cmaes',
+      '--evaluations', '20', '--seconds', '2', '--workers', '1', '--out', 'run', '--quiet'], dir);
+    expect(run.code).toBe(0);
+    expect(JSON.parse(readFileSync(join(dir, 'run', 'config.json'), 'utf8')).config.locomotion).toEqual({ seconds: 2, froude: [0.1, 1] });
   });
 });

@@ -5,7 +5,7 @@
 // config; and locomotion-v1, the profile as it was, which older files replay with.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
-import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP, beyondBars, froudeHeight } from '../../lib/fitness/locomotion.js';
+import { locomotionProfile, LOCOMOTION_DEFAULTS, targetSpeed, standing, UPRIGHT_HEAD, FORM_STEP, beyondBars, froudeHeight, froudeSchedule } from '../../lib/fitness/locomotion.js';
 import { locomotionV1Profile } from '../../lib/fitness/locomotion-v1.js';
 import { WALK_BARS } from '../../lib/gait/walk-bars.js';
 import { findLegs } from '../../lib/creature/legs.js';
@@ -207,5 +207,44 @@ describe('locomotion-v1: the profile older files recorded', () => {
     const c = resolveConfig({ fitness: 'locomotion-v1' });
     expect(c.fitnessWeights).toEqual({ alive: 20000, speed: 100000, tilt: 20000, form: 50000 });
     expect(c.locomotion).toEqual({ seconds: 20, froude: 0.25 });
+  });
+});
+
+describe('several speeds in one evaluation', () => {
+  it('asks for each in turn over an equal share of the time, and tells a controller the speed of the step', () => {
+    const at = froudeSchedule([0.1, 0.25, 1], 1200);
+    expect([0, 399, 400, 799, 800, 1199].map(at)).toEqual([0.1, 0.1, 0.25, 0.25, 1, 1]);
+    expect(froudeSchedule(0.3, 1200)(700)).toBe(0.3);
+    const human = loadPreset('human');
+    const settings = { seconds: 20, froude: [0.1, 1] };
+    const scorer = locomotionProfile.createScorer(human, locomotionProfile.weights, { maxSteps: 1200, timeStep: 1 / 60, jointAngles: new Float64Array(11), settings });
+    const h = froudeHeight(human);
+    expect(scorer.targetSpeed(0)).toBeCloseTo(targetSpeed(0.1, 10, h), 12);
+    expect(scorer.targetSpeed(900)).toBeCloseTo(targetSpeed(1, 10, h), 12);
+  });
+
+  it('costs going faster than asked as going slower does, where one speed alone does not', () => {
+    const human = loadPreset('human');
+    // a torso gliding upright at a constant speed, from its drawn pose
+    const score = (froude, speed) => {
+      const n = 600;
+      const scorer = locomotionProfile.createScorer(human, { ...locomotionProfile.weights }, { maxSteps: n, timeStep: 1 / 60, jointAngles: new Float64Array(11), settings: { seconds: 10, froude } });
+      const m = { step: 0, headY: 1.6, headY0: 1.6, headTouched: false, tilt: 0, torsoX: 0, torsoX0: 0, torsoY0: 1.25, effort: 0 };
+      for (let k = 1; k <= n; k++) { m.step = k; m.torsoX = (speed * k) / 60; scorer.observe(m); }
+      return scorer.finish(m).speed;
+    };
+    const h = froudeHeight(human);
+    const slow = targetSpeed(0.1, 10, h);
+    expect(score(0.1, 2 * slow)).toBeGreaterThan(0.95 * locomotionProfile.weights.speed);
+    expect(score([0.1, 0.1], 2 * slow)).toBeLessThan(0.1 * locomotionProfile.weights.speed);
+    expect(score([0.1, 0.1], slow)).toBeGreaterThan(0.95 * locomotionProfile.weights.speed);
+  });
+
+  it('is refused past its bounds, naming the setting', () => {
+    expect(resolveConfig({ fitness: 'locomotion', locomotion: { froude: [0.1, 1] } }).locomotion.froude).toEqual([0.1, 1]);
+    for (const froude of [[], new Array(9).fill(0.2), [0.1, -1], [0.1, 'x']]) {
+      expect(() => resolveConfig({ fitness: 'locomotion', locomotion: { froude } })).toThrow(expect.objectContaining({ path: 'locomotion.froude', message: expect.stringMatching(/expected 1 to 8 numbers in \(0, 10\]/) }));
+    }
+    expect(() => resolveConfig({ fitness: 'locomotion-v1', locomotion: { froude: [0.1, 1] } })).toThrow(expect.objectContaining({ path: 'locomotion.froude' }));
   });
 });
