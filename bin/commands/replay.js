@@ -82,4 +82,9 @@ function printRobustness(robustness) {
   process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays reached the goal (${((100 * reached) / trials).toFixed(0)}%), `
     + `${walked} walking upright (seed ${seed})\n`);
   process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
+  const w = robustness.walk;
+  if (w) {
+    const gaits = Object.entries(w.gaits).map(([k, n]) => `${k} ${n}`).join(', ');
+    process.stdout.write(`  ${w.stayedUp} of ${trials} stayed up the whole time (${((100 * w.stayedUp) / trials).toFixed(0)}%), ${w.walking} still walking naturally (${((100 * w.walking) / trials).toFixed(0)}%); gaits: ${gaits}\n`);
+  }
 }

@@ -5,6 +5,9 @@ import { parseEliteDocument } from './elite.js';
 import { simulate } from '../simulation/simulate.js';
 import { simulationOptions } from './config.js';
 import { drawPerturbations } from '../simulation/perturbation.js';
+import { resolveScoring } from '../fitness/index.js';
+import { walkVerdict } from '../gait/walk.js';
+import { gravityOf } from '../creature/scale.js';
 
 /** A natural gait: the goal reached with the head up ≥ 90% of the steps and the torso never past 45°. */
 export const WALK = Object.freeze({ upright: 0.9, maxTilt: 45 });
@@ -22,6 +25,9 @@ export const walks = (r) => Boolean(r.goalReached && r.gait && r.gait.upright >=
  * @property {number} walked    trials that reached it with a natural gait (WALK)
  * @property {number} seed      the disturbances' seed
  * @property {{ upright: number, maxTilt: number, speed: number }} gait  means over the trials (maxTilt: the largest)
+ * @property {{ stayedUp: number, walking: number, gaits: Record<string, number> }} [walk]  under a profile that
+ *   judges walks (locomotion): the trials that stayed up the whole time without a fall, those still walking
+ *   (the walk verdict natural, its gait a walk or a run), and each trial's gait by name
  */
 
 /** One trial each, disturbed by the replay's draws (not the training's worst-of-K). */
@@ -55,15 +61,26 @@ export function measureRobustness(doc, engine, { trials, seed = 1 }) {
   const elite = parseEliteDocument(doc);
   const sim = trialOptions(elite);
   const draws = drawPerturbations(elite.model, { trials, seed, timeStep: sim.timeStep, stream: 'replay' });
+  // a profile that judges walks (its evaluations last a fixed time) is asked whether each trial still walks
+  const judged = Boolean(resolveScoring(elite.config.fitness, elite.config.task).judgesWalk);
+  const seconds = elite.config.maxSteps * elite.config.timeStep;
   let reached = 0, walked = 0, upright = 0, speed = 0, maxTilt = 0;
+  const walk = { stayedUp: 0, walking: 0, gaits: /** @type {Record<string, number>} */ ({}) };
   for (const perturbation of draws) {
-    const r = simulate(engine, elite.model, elite.chromosome, { ...sim, perturbation, gait: true });
+    const r = simulate(engine, elite.model, elite.chromosome, { ...sim, perturbation, gait: true, ...(judged ? { recordEvery: 1, contacts: true } : {}) });
     if (r.goalReached) reached += 1;
     if (walks(r)) walked += 1;
     upright += r.gait.upright;
     speed += r.gait.speed;
     maxTilt = Math.max(maxTilt, r.gait.maxTilt);
+    if (judged) {
+      const v = walkVerdict(/** @type {any} */ (r.trajectory), { seconds, gravity: gravityOf(elite.model) });
+      if (v.survived >= seconds - elite.config.timeStep / 2) walk.stayedUp += 1;
+      if (v.natural && (v.gait === 'walk' || v.gait === 'run' || v.gait === undefined)) walk.walking += 1;
+      const name = v.gait ?? 'none';
+      walk.gaits[name] = (walk.gaits[name] ?? 0) + 1;
+    }
   }
   const n = Math.max(1, trials);
-  return { trials, reached, walked, seed, gait: { upright: upright / n, maxTilt, speed: speed / n } };
+  return { trials, reached, walked, seed, gait: { upright: upright / n, maxTilt, speed: speed / n }, ...(judged ? { walk } : {}) };
 }
