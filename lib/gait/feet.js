@@ -43,7 +43,7 @@ export const GAIT_BARS = Object.freeze({
 /**
  * @typedef {object} Feet
  * @property {{ id: string, duty: number }[]} feet
- * @property {number} flight
+ * @property {number | null} flight  null for a creature without legs
  * @property {(number | null)[] | null} phase  per leg, in [0, 1); the first leg's is 0; a leg that never landed
  *   within one of the first leg's strides has null; the whole is null with fewer than two strides
  * @property {number} strides
@@ -137,6 +137,7 @@ export function readFeet(t, { from, end, gravity, froude }) {
     passes: null, otherContact: share(others), otherBones, gait: 'none',
   };
   if (legs.length === 0) {
+    out.flight = null;
     out.gait = frames > 1 && froude !== null && froude > 0 ? 'crawl' : 'none';
     return out;
   }

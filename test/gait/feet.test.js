@@ -165,5 +165,6 @@ describe('readFeet: no legs', () => {
     expect(readFeet(t, { from: 120, end: t.frameCount - 1, gravity: G, froude: 0.1 }).gait).toBe('crawl');
     expect(readFeet(t, { from: 120, end: t.frameCount - 1, gravity: G, froude: 0 }).gait).toBe('none');
     expect(readFeet(t, { from: 120, end: t.frameCount - 1, gravity: G, froude: 0.1 }).feet).toEqual([]);
+    expect(readFeet(t, { from: 120, end: t.frameCount - 1, gravity: G, froude: 0.1 }).flight).toBe(null);
   });
 });
