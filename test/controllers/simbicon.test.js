@@ -26,14 +26,14 @@ describe('the simbicon gene table', () => {
     expect(names.slice(0, 8)).toEqual(['stride', 'duty', 'lean', 'torsoStiffness', 'torsoDamping', 'balanceDistance', 'balanceSpeed', 'start']);
     expect(names.filter((n) => n.startsWith('girdle0.'))).toEqual([
       'girdle0.hip.swingEarly', 'girdle0.hip.swingLate',
-      'girdle0.shin.stance', 'girdle0.shin.swingEarly', 'girdle0.shin.swingLate',
-      'girdle0.foot.stance', 'girdle0.foot.swingEarly', 'girdle0.foot.swingLate',
+      'girdle0.shin.stance', 'girdle0.shin.push', 'girdle0.shin.swingEarly', 'girdle0.shin.swingLate',
+      'girdle0.foot.stance', 'girdle0.foot.push', 'girdle0.foot.swingEarly', 'girdle0.foot.swingLate',
     ]);
     // the waist on its own; the arms' two joints each shared by both arms
-    expect(names.slice(16)).toEqual(['abdomen.offset', 'abdomen.amplitude', 'abdomen.phase', 'upper-arm.offset', 'upper-arm.amplitude', 'upper-arm.phase',
+    expect(names.slice(18)).toEqual(['abdomen.offset', 'abdomen.amplitude', 'abdomen.phase', 'upper-arm.offset', 'upper-arm.amplitude', 'upper-arm.phase',
       'forearm.offset', 'forearm.amplitude', 'forearm.phase']);
-    // 25 genes where the cpg has 67
-    expect(names).toHaveLength(25);
+    // 27 genes where the cpg has 67
+    expect(names).toHaveLength(27);
   });
 
   it('starts each gene inside its range at SIMBICON\'s walk, with a search\'s first step a share of the range', () => {

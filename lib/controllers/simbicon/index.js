@@ -20,8 +20,9 @@
 //     d the centre of mass's distance ahead of the planted feet, v its speed
 //     over the speed the fitness asks for (the speed itself where none is
 //     asked), so that a creature that falls ahead or lags steps to match.
-//   - Every other joint of a leg holds an angle between its bones in stance
-//     and two in the swing; the joints outside the legs swing with the stride.
+//   - Every other joint of a leg holds an angle between its bones in stance,
+//     turns to another for the push-off that ends it, and holds two in the
+//     swing; the joints outside the legs swing with the stride.
 // Gains and times are in the creature's own units (its leg length and
 // √(leg / g)), so that one gene table means the same on every creature.
 import { servoSpeed } from '../servo.js';
@@ -171,9 +172,12 @@ export const simbicon = Object.freeze({
           }
           const w = ramp(sw, 0.45, 0.55);
           const u = ramp(sw, 0, 0.1);
+          // in stance from its angle there to the push-off over the stance's last 40%; in the swing from there on
+          const push = state[l.index] === SWING ? 1 : ramp(phi / duty, 0.6, 1);
           p.joints.forEach((pj, k) => {
             const j = l.joints[k + 1];
-            const a = state[l.index] === PLANTED ? c[pj.stance] : (1 - w) * ((1 - u) * c[pj.stance] + u * c[pj.early]) + w * c[pj.late];
+            const held = (1 - push) * c[pj.stance] + push * c[pj.push];
+            const a = state[l.index] === PLANTED ? held : (1 - w) * ((1 - u) * held + u * c[pj.early]) + w * c[pj.late];
             out[j] = servoSpeed(wrap(a - drawnRel[j + 1]), s.angles[j], gain, maxSpeed);
             limits[j] = Infinity;
           });

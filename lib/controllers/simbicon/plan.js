@@ -12,7 +12,7 @@
 //   - each leg program (a girdle's legs of one shape share one): the swing
 //     thigh's angle early and late in the swing (and with several girdles,
 //     the stance thigh's where it lifts); each further joint's angle in
-//     stance, early and late in the swing;
+//     stance, at the push-off that ends it, early and late in the swing;
 //   - each joint outside the legs (a pair of mirrored limbs shares one): the
 //     angle it swings around, how far, and where in the stride.
 // Each gene starts (CMA-ES's first mean) at SIMBICON's walk (Yin et al. 2007,
@@ -43,6 +43,7 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @property {number} centre  rad: the mean of its legs' drawn angles between the bone and its parent
  * @property {number} span    rad either side of the centre its genes range over
  * @property {number} stance  gene indices
+ * @property {number} push    at the end of the stance
  * @property {number} early
  * @property {number} late
  */
@@ -167,6 +168,8 @@ function legProgramOf(group, name, sweep, { bones, rel, at }) {
       return {
         centre, span,
         stance: angle('stance', knee ? 0.05 : 0, 'the angle between the bone and its parent in stance'),
+        // the push-off at the end of the stance: as in stance to start with
+        push: angle('push', knee ? 0.05 : 0, 'the angle between the bone and its parent at the end of the stance (the push-off)'),
         early: angle('swingEarly', knee ? 1.1 : 0.6, 'the angle between the bone and its parent early in the swing'),
         late: angle('swingLate', knee ? 0.05 : 0.15, 'the angle between the bone and its parent late in the swing'),
       };
