@@ -66,7 +66,7 @@ export const simbicon = Object.freeze({
   genes: (model) => planOf(model).genes,
   create(model, settings, c) {
     const plan = planOf(model);
-    const { legs, programs, legProgram, limbs, drawnRel } = plan;
+    const { legs, programs, legProgram, legTurns, limbs, drawnRel } = plan;
     const bones = model.bones;
     const n = model.joints.length;
     const L = plan.hipHeight;
@@ -153,13 +153,14 @@ export const simbicon = Object.freeze({
         const stanceTorque = (-torsoK * (lean - s.tilt - damping * s.torsoSpeed) - swingTorque) / (planted || 1);
         for (const l of legs) {
           const p = programs[legProgram[l.index]];
+          const turn = legTurns[l.index];
           const hip = l.joints[0];
           const phi = frac(clock + psi[l.index]);
           const sw = state[l.index] === SWING ? (phi - duty) / (1 - duty) : 1;
           limits[hip] = Infinity;
           if (state[l.index] === PLANTED && plan.sweep) {
             const ps = phi / duty;
-            const theta = touch[l.index] + (c[p.hipStanceEnd] - touch[l.index]) * (ps > 1 ? 1 : ps);
+            const theta = touch[l.index] + (c[p.hipStanceEnd] + turn.hip - touch[l.index]) * (ps > 1 ? 1 : ps);
             out[hip] = servoSpeed(hipTarget(P, l, theta) + torsoGain * (s.tilt - lean + damping * s.torsoSpeed), s.angles[hip], gain, maxSpeed);
           } else if (state[l.index] === PLANTED) {
             // a speed it never reaches: the motor applies its limit, the torque
@@ -168,7 +169,7 @@ export const simbicon = Object.freeze({
           } else {
             // swinging: from the early target to the late one with the feedback; reaching: the late one
             const w = ramp(sw, 0.45, 0.55);
-            out[hip] = servoSpeed(hipTarget(P, l, (1 - w) * c[p.hipEarly] + w * c[p.hipLate] + cd * d + cv * v), s.angles[hip], gain, maxSpeed);
+            out[hip] = servoSpeed(hipTarget(P, l, (1 - w) * c[p.hipEarly] + w * c[p.hipLate] + turn.hip + cd * d + cv * v), s.angles[hip], gain, maxSpeed);
           }
           const w = ramp(sw, 0.45, 0.55);
           const u = ramp(sw, 0, 0.1);
@@ -177,7 +178,7 @@ export const simbicon = Object.freeze({
           p.joints.forEach((pj, k) => {
             const j = l.joints[k + 1];
             const held = (1 - push) * c[pj.stance] + push * c[pj.push];
-            const a = state[l.index] === PLANTED ? held : (1 - w) * ((1 - u) * held + u * c[pj.early]) + w * c[pj.late];
+            const a = turn.joints[k] + (state[l.index] === PLANTED ? held : (1 - w) * ((1 - u) * held + u * c[pj.early]) + w * c[pj.late]);
             out[j] = servoSpeed(wrap(a - drawnRel[j + 1]), s.angles[j], gain, maxSpeed);
             limits[j] = Infinity;
           });
@@ -206,7 +207,7 @@ function jointLimits(plan, n, margin) {
     lower[joint] = Math.min(0, d - span) - margin;
     upper[joint] = Math.max(0, d + span) + margin;
   };
-  for (const l of plan.legs) plan.programs[plan.legProgram[l.index]].joints.forEach((pj, k) => set(l.joints[k + 1], pj.centre, pj.span));
+  for (const l of plan.legs) plan.programs[plan.legProgram[l.index]].joints.forEach((pj, k) => set(l.joints[k + 1], pj.centre + plan.legTurns[l.index].joints[k], pj.span));
   for (const o of plan.limbs) set(o.joint, o.program.centre, LIMB_SPAN);
   return { lower, upper };
 }

@@ -54,6 +54,7 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @property {number} hipLate
  * @property {number} hipStanceEnd  the stance thigh's where it lifts (−1 with one girdle: the stance hip holds the torso)
  * @property {JointProgram[]} joints
+ * @property {number} drawnHip  rad: the mean of its legs' drawn thigh angles from straight down
  */
 
 /**
@@ -73,6 +74,8 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @property {number[]} lag  per girdle, its lag's gene index (−1 for the first)
  * @property {LegProgram[]} programs
  * @property {number[]} legProgram  per leg, its program
+ * @property {{ hip: number, joints: number[] }[]} legTurns  per leg, rad added to its program's angles: 0 for legs
+ *   of one shape, for legs of different shapes its own drawn angles less the program's means
  * @property {number[]} legOffset  per leg, its place in its girdle's stride (k / legs in the girdle)
  * @property {LimbJoint[]} limbs
  * @property {boolean} sweep  several girdles: the torso rests on them all, and each stance leg sweeps back
@@ -121,26 +124,37 @@ function makePlan(model) {
   const programs = [];
   const legProgram = new Array(legs.length);
   const legOffset = legs.map(offsetOf);
+  const legTurns = new Array(legs.length);
   girdles.forEach((g, gi) => {
-    for (const group of byShape(g.legs, legs, bones)) {
-      for (const l of group) legProgram[l] = programs.length;
-      programs.push(legProgramOf(group.map((l) => legs[l]), group.length > 1 ? `girdle${gi}` : legs[group[0]].id, girdles.length > 1, { bones, rel, at }));
+    for (const group of programGroups(g.legs, legs, bones)) {
+      const members = group.map((l) => legs[l]);
+      const p = legProgramOf(members, group.length > 1 ? `girdle${gi}` : legs[group[0]].id, girdles.length > 1, { bones, rel, at });
+      // Legs of one shape take the program's angles as they are (mirrored legs, drawn either way, move alike);
+      // legs of different shapes turn from their own drawn pose by the program's turns.
+      const alike = sameShape(members, bones);
+      for (const l of members) {
+        legProgram[l.index] = programs.length;
+        legTurns[l.index] = alike ? { hip: 0, joints: p.joints.map(() => 0) }
+          : { hip: wrap(bones[l.bones[0]].angle + Math.PI / 2 - p.drawnHip), joints: p.joints.map((pj, k) => wrap(rel(l.bones[k + 1]) - pj.centre)) };
+      }
+      programs.push(p);
     }
   });
   const limbs = limbJoints(model, { rel, at });
   return {
-    legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), lag, programs, legProgram, legOffset,
+    legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), lag, programs, legProgram, legTurns, legOffset,
     limbs, sweep: girdles.length > 1, upperWeight: upperWeight(model, legs, hipHeight),
     drawnRel: bones.map((b, i) => (i > 0 ? rel(i) : 0)),
   };
 }
 
-/** A girdle's legs grouped by shape: bone for bone as long and as wide (mirrored legs) share a program. */
-function byShape(girdleLegs, legs, bones) {
-  const shape = (l) => legs[l].bones.map((b) => `${(2 * bones[b].halfLength).toPrecision(6)}x${bones[b].width.toPrecision(6)}`).join(',');
-  const groups = new Map();
-  for (const l of girdleLegs) groups.set(shape(l), [...(groups.get(shape(l)) ?? []), l]);
-  return [...groups.values()];
+/** A leg's shape: its bones' lengths and widths. */
+const shapeOf = (l, bones) => l.bones.map((b) => `${(2 * bones[b].halfLength).toPrecision(6)}x${bones[b].width.toPrecision(6)}`).join(',');
+const sameShape = (members, bones) => members.every((l) => shapeOf(l, bones) === shapeOf(members[0], bones));
+
+/** A girdle's legs that share a program: all of them when they have as many bones, else each its own. */
+function programGroups(girdleLegs, legs) {
+  return girdleLegs.every((l) => legs[l].bones.length === legs[girdleLegs[0]].bones.length) ? [girdleLegs] : girdleLegs.map((l) => [l]);
 }
 
 /**
@@ -153,6 +167,7 @@ function legProgramOf(group, name, sweep, { bones, rel, at }) {
   const drawn = meanAngle(group.map((l) => bones[l.bones[0]].angle + Math.PI / 2));
   const hipGene = (key, lo, hi, initial, description) => at(gene(`${name}.hip.${key}`, drawn + lo, drawn + hi, 'rad', description, drawn + initial));
   return {
+    drawnHip: drawn,
     hipEarly: hipGene('swingEarly', -0.6, 1.5, 0.5, 'the swing thigh\'s angle from straight down (forward positive) early in the swing'),
     hipLate: hipGene('swingLate', -0.6, 1.2, -0.1, 'the swing thigh\'s angle from straight down where it reaches for the ground'),
     hipStanceEnd: sweep ? hipGene('stanceEnd', -1.2, 0.6, -0.3, 'the stance thigh\'s angle from straight down where it lifts (its sweep back from where it landed)') : -1,
