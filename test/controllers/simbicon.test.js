@@ -6,7 +6,7 @@
 // swing hips placed by the balance feedback.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { simbicon, SIMBICON_DEFAULTS } from '../../lib/controllers/simbicon/index.js';
-import { planOf, SPREAD } from '../../lib/controllers/simbicon/plan.js';
+import { planOf, SPREAD, LAG_NUDGE } from '../../lib/controllers/simbicon/plan.js';
 import { stridePeriod, dutyFactor, DEFAULT_FROUDE } from '../../lib/controllers/simbicon/gait.js';
 import { findLegs } from '../../lib/creature/legs.js';
 import { validateSkeleton } from '../../lib/creature/skeleton.js';
@@ -63,7 +63,10 @@ describe('the simbicon gene table', () => {
     expect(planOf(human).legTurns.every((t) => t.hip === 0 && t.joints.every((x) => x === 0))).toBe(true);
     expect(planOf(strider).sweep).toBe(true);
     expect(planOf(human).sweep).toBe(false);
-    expect(Object.fromEntries(simbicon.genes(strider, SIMBICON_DEFAULTS).map((x) => [x.name, x]))['girdle1.lag'].initial).toBe(0.25);
+    // a walk's footfall order is built in (the fore girdle a quarter stride behind the hind); the gene only nudges it
+    expect(planOf(strider).walkLag).toEqual([0, 0.25]);
+    const lag = Object.fromEntries(simbicon.genes(strider, SIMBICON_DEFAULTS).map((x) => [x.name, x]))['girdle1.lag'];
+    expect([lag.min, lag.initial, lag.max]).toEqual([-LAG_NUDGE, 0, LAG_NUDGE]);
   });
 
   it('reads shapes, not names: a human with renamed bones gets the same table, bone for bone', () => {

@@ -3,7 +3,8 @@
 // is the plan's (plan.js). One stride clock drives every leg; a girdle's legs
 // run one program half a stride apart (three legs a third apart), so that
 // mirrored legs can only alternate (SIMBICON's and Geijtenbeek et al. 2013's
-// symmetry), and each girdle after the first lags the first by a gene. A leg
+// symmetry), and each girdle after the first lags the first in a walk's
+// footfall order, nudged by a gene. A leg
 // is in stance for the first `duty` of its stride and swings for the rest:
 //   - A swing foot that lands late in its swing starts its stance then and
 //     there, moving the clock with it; the clock waits (up to half a stride)
@@ -89,7 +90,7 @@ export const simbicon = Object.freeze({
     const gain = settings.stiffness / tL;
     const maxSpeed = settings.maxSpeed / tL;
     const { minSwing, maxWait } = settings;
-    const psi = legs.map((l) => plan.legOffset[l.index] + (plan.lag[l.girdle] >= 0 ? c[plan.lag[l.girdle]] : 0));
+    const psi = legs.map((l) => plan.legOffset[l.index] + plan.walkLag[l.girdle] + (plan.lag[l.girdle] >= 0 ? c[plan.lag[l.girdle]] : 0));
     const { lower, upper } = jointLimits(plan, n, settings.limitMargin);
     const mass = [...bones.map((b) => b.mass), model.head.mass];
     const totalMass = mass.reduce((a, b) => a + b, 0);

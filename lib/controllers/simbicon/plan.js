@@ -8,7 +8,7 @@
 //     speed asked for (gait.js); the torso: its lean, and the stance hips'
 //     stiffness and damping on it; SIMBICON's balance feedback c_d and c_v;
 //     where the stride clock starts;
-//   - each girdle after the first: its lag behind the first;
+//   - each girdle after the first: its lag behind the first, beyond a walk's footfall order;
 //   - each leg program (a girdle's legs of one shape share one): the swing
 //     thigh's angle early and late in the swing (and with several girdles,
 //     the stance thigh's where it lifts); each further joint's angle in
@@ -27,6 +27,8 @@ export const SPREAD = 0.15;
 /** rad either side of a knee's centre its genes range over; a joint further down, FOOT_SPAN. */
 export const KNEE_SPAN = 1.5;
 export const FOOT_SPAN = 0.8;
+/** strides a girdle's lag may stray from a walk's footfall order: within the gait verdict's even-spacing slack */
+export const LAG_NUDGE = 0.08;
 /** rad either side of its centre a joint outside the legs swings at most (offset plus amplitude). */
 export const LIMB_SPAN = 2;
 
@@ -71,6 +73,7 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} genes
  * @property {number} start  gene index of where the clock starts
  * @property {number} frontOffset  the frontmost foot's leg's place in the stride (the clock starts at its swing)
+ * @property {number[]} walkLag  per girdle, strides it lags the first in a walk's footfall order
  * @property {number[]} lag  per girdle, its lag's gene index (−1 for the first)
  * @property {LegProgram[]} programs
  * @property {number[]} legProgram  per leg, its program
@@ -120,7 +123,12 @@ function makePlan(model) {
   const offsetOf = (l) => girdles[l.girdle].legs.indexOf(l.index) / girdles[l.girdle].legs.length;
   const front = legs.reduce((a, l) => (footDrawnX(bones, l) > footDrawnX(bones, a) ? l : a), legs[0]);
   const start = at(gene('start', -0.5, 0.5, 'strides', "where the stride clock starts, after the frontmost foot's leg begins its swing", 0.02));
-  const lag = girdles.map((g, i) => (i === 0 ? -1 : at(gene(`girdle${i}.lag`, 0, 1, 'strides', 'how far this girdle\'s stride lags the first girdle\'s (a quarter: a walk\'s footfalls, hind then fore)', 0.25))));
+  // A walk's footfall order is structure, as the mirrored legs' half stride is: girdle i lags the first by
+  // i / legs, so that the feet land one at a time, evenly, each after one of another girdle (for four legs
+  // a quarter stride: hind, fore, hind, fore, Hildebrand's lateral-sequence walk). The gene only nudges it,
+  // less than the verdict's slack, so that no search can drift to a trot, a pace or a bound.
+  const walkLag = girdles.map((g, i) => i / legs.length);
+  const lag = girdles.map((g, i) => (i === 0 ? -1 : at(gene(`girdle${i}.lag`, -LAG_NUDGE, LAG_NUDGE, 'strides', 'how far this girdle\'s stride lags the first girdle\'s beyond a walk\'s footfall order (its i / legs of a stride)', 0))));
   const programs = [];
   const legProgram = new Array(legs.length);
   const legOffset = legs.map(offsetOf);
@@ -142,7 +150,7 @@ function makePlan(model) {
   });
   const limbs = limbJoints(model, { rel, at });
   return {
-    legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), lag, programs, legProgram, legTurns, legOffset,
+    legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), walkLag, lag, programs, legProgram, legTurns, legOffset,
     limbs, sweep: girdles.length > 1, upperWeight: upperWeight(model, legs, hipHeight),
     drawnRel: bones.map((b, i) => (i > 0 ? rel(i) : 0)),
   };
