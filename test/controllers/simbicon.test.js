@@ -51,18 +51,14 @@ describe('the simbicon gene table', () => {
     expect(g['girdle0.foot.swingEarly'].initial).toBeGreaterThan(g['girdle0.foot.stance'].initial);
   });
 
-  it('gives a quadruped a lag for its second girdle and a program for each girdle, whose stance legs sweep', () => {
+  it('gives a quadruped a lag for its second girdle and one program per girdle, each leg turned from its own drawn pose', () => {
     const strider = loadPreset('strider');
     const names = simbicon.genes(strider, SIMBICON_DEFAULTS).map((x) => x.name);
     expect(names).toContain('girdle1.lag');
-    // the strider's girdles each hold two legs of two bones (of different shapes): one program per girdle,
-    // each with its stance sweep, and each leg turns from its own drawn pose
-    expect(names.filter((n) => n.endsWith('.hip.stanceEnd'))).toHaveLength(2);
-    const turns = planOf(strider).legTurns;
-    expect(turns.some((t) => t.hip !== 0)).toBe(true);
+    // the strider's girdles each hold two legs of two bones (of different shapes): one program per girdle
+    expect(names.filter((n) => n.endsWith('.hip.swingEarly'))).toEqual(['girdle0.hip.swingEarly', 'girdle1.hip.swingEarly']);
+    expect(planOf(strider).legTurns.some((t) => t.hip !== 0)).toBe(true);
     expect(planOf(human).legTurns.every((t) => t.hip === 0 && t.joints.every((x) => x === 0))).toBe(true);
-    expect(planOf(strider).sweep).toBe(true);
-    expect(planOf(human).sweep).toBe(false);
     // a walk's footfall order is built in (the fore girdle a quarter stride behind the hind); the gene only nudges it
     expect(planOf(strider).walkLag).toEqual([0, 0.25]);
     const lag = Object.fromEntries(simbicon.genes(strider, SIMBICON_DEFAULTS).map((x) => [x.name, x]))['girdle1.lag'];

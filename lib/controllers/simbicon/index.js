@@ -11,11 +11,11 @@
 //     for one that has not landed by the end of its swing. The rhythm follows
 //     the feet, and no leg lifts before the one swinging ahead of it is down.
 //   - A planted stance hip holds the torso at its lean in world coordinates:
-//     the planted hips between them put a PD torque on the torso's tilt and
-//     take up what the swing hips put on it (SIMBICON's τ_stance = −τ_torso −
-//     τ_swing), their motors driven by torque. With several girdles the torso
-//     rests on them all, and each stance leg instead sweeps back from where
-//     it landed, its target turned by the torso's tilt.
+//     the planted hips between them (of every girdle) put a PD torque on the
+//     torso's tilt and take up what the swing hips put on it (SIMBICON's
+//     τ_stance = −τ_torso − τ_swing), their motors driven by torque. (Stance
+//     legs that swept back to a target angle instead, on a creature with
+//     several girdles, fought each other: only the longest reached the ground.)
 //   - A swing hip holds its thigh at a world angle from straight down,
 //     early then late in the swing, plus the balance feedback c_d·d + c_v·v:
 //     d the centre of mass's distance ahead of the planted feet, v its speed
@@ -85,8 +85,6 @@ export const simbicon = Object.freeze({
       duty = Math.min(0.85, Math.max(0.2, dutyFactor(froude) + dutyShift));
     };
     stride(NaN);
-    // with several girdles, radians of a stance leg's target per radian of tilt
-    const torsoGain = c[3] / 5;
     const gain = settings.stiffness / tL;
     const maxSpeed = settings.maxSpeed / tL;
     const { minSwing, maxWait } = settings;
@@ -96,19 +94,16 @@ export const simbicon = Object.freeze({
     const totalMass = mass.reduce((a, b) => a + b, 0);
     const soleBones = legs.map((l) => [...new Set(l.soles.map((x) => x.bone))]);
     const down = (s, l) => { for (const b of soleBones[l.index]) if (s.contacts[b]) return true; return false; };
-    const thighAngle = (P, l) => wrap(P[3 * l.bones[0] + 2] + Math.PI / 2);
     /** The hip's target joint angle for the thigh at θ from straight down, given its parent's angle now. */
     const hipTarget = (P, l, theta) => wrap(-Math.PI / 2 + theta - bones[l.bones[0]].angle) - (P[3 * l.parent + 2] - bones[l.parent].angle);
     const state = new Uint8Array(legs.length);
     // whether each leg has landed since its last swing (every leg stands at the start)
     const landed = new Uint8Array(legs.length).fill(1);
-    // each leg's thigh angle from straight down when it last landed (as drawn at the start): where its sweep begins
-    const touch = Float64Array.from(legs, (l) => wrap(bones[l.bones[0]].angle + Math.PI / 2));
     // set at the first step, once the stride's duty at the speed asked for is known
     let clock = NaN;
     let lastTime = 0;
     let waited = 0;
-    const land = (s, l) => { landed[l.index] = 1; touch[l.index] = thighAngle(s.poses, l); };
+    const land = (l) => { landed[l.index] = 1; };
 
     /** The clock's advance this step, waiting for a swing foot still in the air, then moved on by a landing. */
     function tick(s) {
@@ -119,14 +114,14 @@ export const simbicon = Object.freeze({
       let reaching = false;
       for (const l of legs) {
         if (frac(clock + psi[l.index]) >= duty) landed[l.index] = 0;
-        else if (!landed[l.index]) { if (down(s, l)) land(s, l); else reaching = true; }
+        else if (!landed[l.index]) { if (down(s, l)) land(l); else reaching = true; }
       }
       // (once past the longest wait, the clock goes on until every foot is down again)
       if (!reaching) waited = 0;
       if (reaching && waited < maxWait) waited += dt; else clock += dt;
       for (const l of legs) {
         const phi = frac(clock + psi[l.index]);
-        if (phi >= duty && (phi - duty) / (1 - duty) >= minSwing && down(s, l)) { clock += 1 - phi; land(s, l); break; }
+        if (phi >= duty && (phi - duty) / (1 - duty) >= minSwing && down(s, l)) { clock += 1 - phi; land(l); break; }
       }
     }
 
@@ -159,11 +154,7 @@ export const simbicon = Object.freeze({
           const phi = frac(clock + psi[l.index]);
           const sw = state[l.index] === SWING ? (phi - duty) / (1 - duty) : 1;
           limits[hip] = Infinity;
-          if (state[l.index] === PLANTED && plan.sweep) {
-            const ps = phi / duty;
-            const theta = touch[l.index] + (c[p.hipStanceEnd] + turn.hip - touch[l.index]) * (ps > 1 ? 1 : ps);
-            out[hip] = servoSpeed(hipTarget(P, l, theta) + torsoGain * (s.tilt - lean + damping * s.torsoSpeed), s.angles[hip], gain, maxSpeed);
-          } else if (state[l.index] === PLANTED) {
+          if (state[l.index] === PLANTED) {
             // a speed it never reaches: the motor applies its limit, the torque
             out[hip] = stanceTorque > 0 ? maxSpeed : -maxSpeed;
             limits[hip] = Math.abs(stanceTorque);

@@ -54,7 +54,6 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @typedef {object} LegProgram
  * @property {number} hipEarly  gene indices: the swing thigh's angle from straight down, early and late in the swing
  * @property {number} hipLate
- * @property {number} hipStanceEnd  the stance thigh's where it lifts (−1 with one girdle: the stance hip holds the torso)
  * @property {JointProgram[]} joints
  * @property {number} drawnHip  rad: the mean of its legs' drawn thigh angles from straight down
  */
@@ -81,7 +80,6 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  *   of one shape, for legs of different shapes its own drawn angles less the program's means
  * @property {number[]} legOffset  per leg, its place in its girdle's stride (k / legs in the girdle)
  * @property {LimbJoint[]} limbs
- * @property {boolean} sweep  several girdles: the torso rests on them all, and each stance leg sweeps back
  * @property {number} upperWeight  N·m: the upper body's weight times its centre's distance from the hips
  * @property {number[]} drawnRel  per bone, its drawn angle from its parent's (0 for the torso)
  */
@@ -134,9 +132,9 @@ function makePlan(model) {
   const legOffset = legs.map(offsetOf);
   const legTurns = new Array(legs.length);
   girdles.forEach((g, gi) => {
-    for (const group of programGroups(g.legs, legs, bones)) {
+    for (const group of programGroups(g.legs, legs)) {
       const members = group.map((l) => legs[l]);
-      const p = legProgramOf(members, group.length > 1 ? `girdle${gi}` : legs[group[0]].id, girdles.length > 1, { bones, rel, at });
+      const p = legProgramOf(members, group.length > 1 ? `girdle${gi}` : legs[group[0]].id, { bones, rel, at });
       // Legs of one shape take the program's angles as they are (mirrored legs, drawn either way, move alike);
       // legs of different shapes turn from their own drawn pose by the program's turns.
       const alike = sameShape(members, bones);
@@ -151,7 +149,7 @@ function makePlan(model) {
   const limbs = limbJoints(model, { rel, at });
   return {
     legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), walkLag, lag, programs, legProgram, legTurns, legOffset,
-    limbs, sweep: girdles.length > 1, upperWeight: upperWeight(model, legs, hipHeight),
+    limbs, upperWeight: upperWeight(model, legs, hipHeight),
     drawnRel: bones.map((b, i) => (i > 0 ? rel(i) : 0)),
   };
 }
@@ -169,7 +167,7 @@ function programGroups(girdleLegs, legs) {
  * One leg program's genes, for legs of one shape.
  * @returns {LegProgram}
  */
-function legProgramOf(group, name, sweep, { bones, rel, at }) {
+function legProgramOf(group, name, { bones, rel, at }) {
   const first = group[0];
   // the hip's angles are the thigh's from straight down (forward positive), around the mean of its drawn ones
   const drawn = meanAngle(group.map((l) => bones[l.bones[0]].angle + Math.PI / 2));
@@ -178,7 +176,6 @@ function legProgramOf(group, name, sweep, { bones, rel, at }) {
     drawnHip: drawn,
     hipEarly: hipGene('swingEarly', -0.6, 1.5, 0.5, 'the swing thigh\'s angle from straight down (forward positive) early in the swing'),
     hipLate: hipGene('swingLate', -0.6, 1.2, -0.1, 'the swing thigh\'s angle from straight down where it reaches for the ground'),
-    hipStanceEnd: sweep ? hipGene('stanceEnd', -1.2, 0.6, -0.3, 'the stance thigh\'s angle from straight down where it lifts (its sweep back from where it landed)') : -1,
     joints: first.bones.slice(1).map((bone, k) => {
       const centre = meanAngle(group.map((l) => rel(l.bones[k + 1])));
       // a knee bent a little in stance, much early in the swing, a little late; an ankle level in stance,
