@@ -212,7 +212,7 @@ export function createReplay() {
       overlay: [`${r.entry.name}, ${r.entry.kind === 'cell' ? `archive cell ${r.entry.cell.index}, ` : ''}generation ${r.entry.generation}${r.entry.kind === 'import' ? ' (imported)' : ''}`, `fitness ${fmt(r.fitness.total)}`, m.time, m.where],
     }, STYLE);
     // the footfall diagram, its cursor at the step this frame shows
-    if (r.diagram && feetSize.width > 1) drawFootfalls(feetSize.ctx, r.diagram, t.steps[m.frame], { x: 0, y: 0, width: feetSize.width, height: feetSize.height }, STYLE, { seconds: 4 });
+    if (r.diagram && feetSize.width > 1) drawFootfalls(feetSize.ctx, r.diagram, t.steps[m.frame], { x: 0, y: 0, width: feetSize.width, height: feetSize.height }, STYLE, { seconds: 4, fontPx: 12 });
     window.studio.framesDrawn += 1;
     if (i !== drawnIndex) {
       drawnIndex = i;

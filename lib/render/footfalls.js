@@ -35,15 +35,16 @@ export function footfallDiagram(t, gravity) {
  * @param {number} frame  the frame the cursor marks
  * @param {{ x: number, y: number, width: number, height: number }} rect  px
  * @param {import('./style.js').RenderStyle} style
- * @param {{ seconds?: number, labels?: boolean }} [options]  seconds: the span shown (3)
+ * @param {{ seconds?: number, labels?: boolean, fontPx?: number }} [options]  seconds: the span shown (3); fontPx: the labels' size, else fitted to the rows
  */
-export function drawFootfalls(ctx, d, frame, rect, style, { seconds = 3, labels = true } = {}) {
+export function drawFootfalls(ctx, d, frame, rect, style, { seconds = 3, labels = true, fontPx = 0 } = {}) {
   const n = d.feet.length;
   if (n === 0 || rect.height < 2 * n) return;
   const span = Math.max(1, Math.round(seconds / d.timeStep));
   const first = frame - Math.floor(span / 2);
   const rowH = rect.height / n;
-  const size = Math.max(7, Math.min(11, Math.floor(rowH * 0.8)));
+  // a page asks for legible labels (fontPx); an image fits them to its rows
+  const size = fontPx || Math.max(7, Math.min(11, Math.floor(rowH * 0.8)));
   ctx.save();
   ctx.font = `${size}px ${style.font}`;
   ctx.textBaseline = 'middle';

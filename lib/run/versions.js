@@ -12,7 +12,7 @@ export const FEET_FORMAT = Object.freeze({ elite: 4, checkpoint: 4, config: 3 })
 
 /**
  * The config a file of this kind and version recorded, in today's names.
- * @template {Record<string, any> | undefined} C
+ * @template {Record<string, unknown> | undefined} C
  * @param {C} config  as the file holds it (not changed)
  * @param {keyof typeof FEET_FORMAT} kind
  * @param {unknown} version  the file's format version

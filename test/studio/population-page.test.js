@@ -47,6 +47,8 @@ describeWith(['chromium'], 'the live population view', () => {
     await page.click('#start');
     await shown((old) => window.studio.run?.id && window.studio.run.id !== old, before);
     runId = await page.evaluate(() => window.studio.run.id);
+    // the elite's replay tables fill above the view as the first elite arrives: scroll once they have
+    await shown(() => document.querySelectorAll('#terms tr').length > 1);
     await page.locator('#population-view').scrollIntoViewIfNeeded();
     await shown(() => window.studio.population.generation !== null);
   }
