@@ -7,6 +7,7 @@ import { resolveTerrainSpec, buildTerrain, GENERATORS, RUNWAY as RUNWAY_SHARE } 
 import { boxOverlap, circleOverlaps } from '../terrain/geometry.js';
 import { LIBRARY_LIMITS, whose } from '../support/limits.js';
 import { checkBoneCount, checkSkeletonLimits } from '../support/limit-checks.js';
+import { worldCost, worldCostProblem } from './world-cost.js';
 
 export const SKELETON_DEFAULTS = Object.freeze({
   density: 1,          // kg/m², for bones and head alike
@@ -201,7 +202,7 @@ function buildModel(doc, file, fail, limits) {
     model.world.terrain = resolveTerrainSpec(terrainDoc, { L, front });
     let overlap;
     try {
-      overlap = startOverlap(model, undefined, { maxPoints: limits.terrainPoints });
+      overlap = startOverlap(model, undefined, { maxPoints: limits.terrainPoints, limits });
     } catch (e) {
       if (!(e instanceof SkeletonError) || e.file) throw e;
       fail(`${e.message} (${whose(limits)})`, e.path);
@@ -231,21 +232,33 @@ export function boneCorners(b) {
 }
 
 /**
+ * What a world may cost the physics when no profile's limits are given (a
+ * terrain seed other than the document's, built for a run or a replay):
+ * twice the library's, as for its points (lib/terrain/index.js), since
+ * another seed's features differ in size by a quarter at most.
+ */
+const BUILD_COST = Object.freeze({ groundDensity: 2 * LIBRARY_LIMITS.groundDensity, worldPairs: 2 * LIBRARY_LIMITS.worldPairs });
+
+/**
  * Why the creature cannot start on its terrain (with this seed), or null:
- * a bone or the head inside the ground or an obstacle, or the head touching
- * it. The message names the bone, where, and what to change.
+ * a world that would cost the physics more than the limits allow
+ * (world-cost.js), a bone or the head inside the ground or an obstacle, or
+ * the head touching it. The message names the bone, where, and what to change.
  * @param {SkeletonModel} model
  * @param {number} [seed]  default: the terrain's own
- * @param {{ maxPoints?: number }} [limit]  refuse a terrain that needs more points than this
+ * @param {{ maxPoints?: number, limits?: { groundDensity: number, worldPairs: number, profile?: string } }} [limit]
+ *   refuse a terrain that needs more points than maxPoints, or costs more than the limits
  * @returns {{ message: string, path: string } | null}
  */
-export function startOverlap(model, seed, { maxPoints } = {}) {
+export function startOverlap(model, seed, { maxPoints, limits = BUILD_COST } = {}) {
   const spec = model.world.terrain;
   if (spec.kind === 'flat') return null;
-  const terrain = buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model), maxPoints }, seed);
-  const surface = /** @type {import('../terrain/index.js').Terrain} */ (terrain).surface;
+  const terrain = /** @type {import('../terrain/index.js').Terrain} */ (buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model), maxPoints }, seed));
+  const surface = terrain.surface;
   const user = spec.kind === 'polyline';
-  const what = user ? 'the ground' : `the ${spec.kind} (seed ${terrain?.seed})`;
+  const what = user ? 'the ground' : `the ${spec.kind} (seed ${terrain.seed})`;
+  const costly = worldCostProblem(worldCost(model, terrain), limits, { what, path: user ? 'world.terrain.points' : 'world.terrain', user });
+  if (costly) return costly;
   const fix = user ? 'lower the points under it' : `begin the terrain ahead of the creature's front (leave "start" out for ${fmt(RUNWAY_SHARE)} body lengths ahead)`;
   const path = user ? 'world.terrain.points' : 'world.terrain.start';
   for (const b of model.bones) {

@@ -3,14 +3,43 @@
 // the whole run, and the genes of a generation, which need the controller's
 // gene table (and so sit with the run, not with the limits).
 import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
-import { ConfigError } from '../support/errors.js';
+import { ConfigError, SkelevoError } from '../support/errors.js';
+import { SEEDED_KINDS } from '../terrain/index.js';
 import { controllerSpec } from '../controllers/index.js';
 import { chromosomeGenes } from './genes.js';
 import { bodySpec } from '../creature/body.js';
+import { sampleSeeds, terrainFor } from '../creature/terrain.js';
+import { worldCost } from '../creature/world-cost.js';
 
 /** @typedef {import('../support/limits.js').Limits} Limits */
 
 const stepsPerEvaluation = (config) => config.maxSteps * Math.max(1, config.perturbTrain ?? 0) * (config.terrainSamples ?? 1);
+
+/**
+ * The ground of every terrain seed an evaluation samples, against what a
+ * world may cost the physics (lib/creature/world-cost.js): the skeleton's
+ * validation held its own seed to the limits, and another seed's features
+ * are drawn anew.
+ */
+function checkSampledGround(model, config, limits, fail) {
+  const { kind, seed: own } = model.world.terrain;
+  // flat ground and a polyline have one ground, which the skeleton's own checks held
+  if (!SEEDED_KINDS.includes(kind)) return;
+  for (const seed of sampleSeeds(model, config.terrainSamples ?? 1)) {
+    if (seed === own) continue;
+    let terrain;
+    try {
+      terrain = /** @type {import('../terrain/index.js').Terrain} */ (terrainFor(model, seed));
+    } catch (e) {
+      if (e instanceof SkelevoError && !e.file) fail(e.message, 'terrainSamples');
+      throw e;
+    }
+    const cost = worldCost(model, terrain);
+    const [what, bound, found] = cost.deepest > limits.groundDensity ? ['segments of ground within 0.1 m of one x', limits.groundDensity, cost.deepest]
+      : cost.pairs > limits.worldPairs ? ['pairs of shapes whose boxes overlap in x as the world is built', limits.worldPairs, cost.pairs] : [];
+    if (what) fail(`expected at most ${shown(bound)} ${what} on every terrain sample (${whose(limits)}), found ${shown(found)} on seed ${seed}: sample fewer seeds, or make the terrain's features larger`, 'terrainSamples');
+  }
+}
 
 /**
  * The largest generation a run can have: the GA's and MAP-Elites' population,
@@ -47,6 +76,7 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
     fail(`expected maxSteps × perturbTrain × terrainSamples at most ${shown(limits.stepsPerEvaluation)} steps an evaluation ${of}, `
       + `found ${config.maxSteps} × ${trials} × ${samples} = ${shown(perEvaluation)}`, trials > 1 ? 'perturbTrain' : samples > 1 ? 'terrainSamples' : 'maxSteps');
   }
+  checkSampledGround(model, config, limits, fail);
   const bodies = model.bones.length + 1;
   if (config.maxSteps * bodies > limits.bodySteps) {
     fail(`expected maxSteps × bodies at most ${shown(limits.bodySteps)} ${of}, found ${config.maxSteps} × ${bodies} = ${shown(config.maxSteps * bodies)} `

@@ -51,6 +51,8 @@ export const LIMITS = Object.freeze({
   terrainSize: { what: 'the sizes of generated terrain (amplitude, wavelength, step height and depth, pit and stump sizes)', unit: 'm', min: 0.001, library: 100, studio: 100, queue: 100 },
   terrainDifficulty: { what: 'a course\'s difficulty', min: 0.001, library: 100, studio: 100, queue: 100 },
   terrainPoints: { what: 'points of the ground: a polyline\'s, or those a generated terrain needs from its start to past the goal', unit: 'points', library: 200_000, studio: 20_000, queue: 20_000 },
+  groundDensity: { what: 'segments of the ground and its obstacles within 0.1 m of one x (the engines fatten every box by 0.1 m): the most a body there meets every step', unit: 'segments', library: 1000, studio: 50, queue: 50 },
+  worldPairs: { what: 'pairs of shapes (ground segments, obstacles, the creature\'s bodies) whose fattened boxes overlap in x: what the physics pairs as it builds a world', unit: 'pairs', library: 10_000_000, studio: 1_000_000, queue: 1_000_000 },
   timeStep: { what: 'timeStep', unit: 's', min: 1e-4, library: 1, studio: 1, queue: 1 },
   maxSteps: { what: 'maxSteps, the steps of one simulation', unit: 'steps', library: 1_000_000, studio: 12_000, queue: 12_000 },
   simulatedSeconds: { what: 'maxSteps × timeStep, the simulated time of one simulation (a GIF has a frame for every 1/20 s of it)', unit: 's', library: 1_000_000, studio: 200, queue: 200 },

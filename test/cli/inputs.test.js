@@ -63,6 +63,18 @@ describe('numbers beyond the limits', () => {
   });
 });
 
+describe('a ground that would poison the engine', () => {
+  it('refuses walls stacked at one x at validate and at evolve, before an engine builds them', () => {
+    const cwd = tmp();
+    writeFileSync(join(cwd, 'walls.json'), JSON.stringify(worm({ world: { terrain: { kind: 'polyline', points: Array.from({ length: 19_999 }, (_, i) => [5, i % 2 ? 1000 : 0]) } } })));
+    const line = "skelevo: walls.json: world.terrain.points: expected at most 1000 segments of ground within 0.1 m of one x (skelevo's limit): a body there meets each of them every step, "
+      + 'found 20000 at x = 5 in the ground; spread its points out in x, or stack fewer walls at one x';
+    expect(oneLine(skelevo(['validate', 'walls.json'], cwd))).toBe(line);
+    expect(oneLine(skelevo(['evolve', '--skeleton', 'walls.json', '--out', 'run', '--workers', '1'], cwd))).toBe(line);
+    expect(existsSync(join(cwd, 'run'))).toBe(false);
+  });
+});
+
 describe('paths that are not what they seem', () => {
   it('refuses --out naming a file, or /dev/null, and leaves the file as it was', () => {
     const cwd = tmp();

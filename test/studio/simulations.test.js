@@ -6,7 +6,7 @@
 import { describe, it, expect, beforeAll, afterAll, vi } from 'vitest';
 import { request } from 'node:http';
 import { spawn } from 'node:child_process';
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -15,6 +15,7 @@ import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { call, chainSkeleton, eliteOf } from './http.js';
 import { itWith, itLong } from '../support/requirements.js';
+import { TRAPS } from '../fixtures/faulty-adapter.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 
@@ -75,6 +76,19 @@ describe('studio simulations off the server thread', () => {
     expect(studio.simulations.aborted).toBe(abortedBefore + 1);
   }, 60_000);
 
+  it('refuses a replay, a GIF and a run on walls stacked at one x before any thread builds them, in one line', async () => {
+    const walls = { ...short.skeleton, world: { terrain: { kind: 'polyline', points: Array.from({ length: 19_999 }, (_, i) => [5, i % 2 ? 1000 : 0]) } } };
+    const elite = { ...short, skeleton: walls };
+    const ran = studio.simulations.running;
+    for (const [path, body] of [['/api/replay', { elite }], ['/api/gif', { elite }], ['/api/runs', { skeleton: walls, options: {} }]]) {
+      const r = await post(path, body);
+      expect(r.status, path).toBe(400);
+      expect(r.json().error, path).toMatch(/^(elite: skeleton\.|skeleton: )world\.terrain\.points: expected at most 50 segments of ground within 0\.1 m of one x \(the studio's limit\): a body there meets each of them every step, found 20000 at x = 5 in the ground; spread its points out in x, or stack fewer walls at one x$/);
+    }
+    expect(studio.simulations.running).toBe(ran);
+    expect((await post('/api/replay', { elite: short })).status).toBe(200);
+  }, 60_000);
+
   itLong('evaluates a run on a one-thread pool off the server thread too', async () => {
     // the studio's pool has one thread (workers: 1), which every run shares
     const { id } = (await post('/api/runs', { skeleton: chainSkeleton(24), options: { populationSize: 4, generations: 3, maxSteps: 12000 } })).json();
@@ -120,5 +134,46 @@ describe('studio simulations off the server thread', () => {
     expect(gif.raw.subarray(0, 6).toString('latin1')).toBe('GIF89a');
     child.kill('SIGINT');
     expect({ ...(await exited), stderr }).toEqual({ code: 0, signal: null, stderr: '' });
+  }, 60_000);
+});
+
+// The faulty adapter (test/fixtures/faulty-adapter.js) is box2d-wasm that
+// traps, with a real WebAssembly `unreachable`, on an individual whose first
+// gene is TRAPS; FAULTY_LOG counts the engines its threads start.
+describe('a studio simulation thread whose engine traps', () => {
+  const FAULTY = fileURLToPath(new URL('../fixtures/faulty-adapter.js', import.meta.url));
+  let studio;
+  let log;
+  let good;
+  let trapping;
+  beforeAll(async () => {
+    log = join(mkdtempSync(join(tmpdir(), 'skelevo-studio-trap-')), 'engines.log');
+    process.env.FAULTY_LOG = log;
+    const engine = await loadEngine(FAULTY);
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-trap-runs-')), engine: FAULTY, workers: 1, simulation: { threads: 1, queue: 4 } });
+    good = eliteOf(loadPreset('mudfish').document, {}, engine);
+    trapping = { ...good, chromosome: [TRAPS, ...good.chromosome.slice(1)] };
+  });
+  afterAll(async () => {
+    await studio?.close();
+    delete process.env.FAULTY_LOG;
+  });
+  const starts = () => readFileSync(log, 'utf8').split('\n').filter((l) => l === 'start').length;
+
+  it('is replaced before its next task: the trap answers 500 in one line, and the replays after it run on a fresh engine', async () => {
+    const before = starts();
+    // queued behind the trap on the one thread: none of them may run on the trapped engine
+    const [trapped, ...after] = await Promise.all([
+      call(studio.port, '/api/replay', { method: 'POST', body: { elite: trapping } }),
+      ...[1, 2, 3].map(() => call(studio.port, '/api/replay', { method: 'POST', body: { elite: good } })),
+    ]);
+    expect(trapped.status).toBe(500);
+    expect(trapped.json().error).toBe('the physics engine trapped while simulating this elite (its memory may be corrupt): the thread was replaced, and no other request ran on it');
+    for (const r of after) {
+      expect(r.status).toBe(200);
+      expect(r.json().trajectory.steps.length).toBeGreaterThan(1);
+    }
+    expect(studio.simulations.trapped).toBe(1);
+    expect(starts()).toBe(before + 1);
   }, 60_000);
 });

@@ -111,7 +111,7 @@ async function readBody(req) {
  * @param {(error: unknown, request: { method: string, url: string }) => void} [options.onError]  told of a bug met while
  *   answering a request (the page gets a 500 without its details); the library never prints, so the CLI writes it out
  * @returns {Promise<{ url: string, port: number, close: () => Promise<void>, runs: ReturnType<typeof createRunManager>,
- *   simulations: { running: number, aborted: number } }>}
+ *   simulations: { running: number, aborted: number, trapped: number } }>}
  */
 export async function startStudio(options = {}) {
   refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'simulation', 'requestTimeout', 'headersTimeout', 'onError']);

@@ -12,6 +12,8 @@ import { bodySizes } from '../../creature/body.js';
 import { renderGif } from '../render/render.js';
 import { SkelevoError } from '../../support/errors.js';
 import { CanvasMissingError } from '../render/canvas.js';
+import { isEngineTrap } from '../../run/evaluator.js';
+import { TRAPPED_EXIT } from './simulations.js';
 
 const { adapter, expectEngine } = workerData;
 
@@ -75,6 +77,11 @@ export default async function simulate(task) {
     // which errors are the request's (or a missing renderer) and not a bug.
     if (e instanceof CanvasMissingError) return { error: String(e), status: 501 };
     if (e instanceof SkelevoError) return { error: String(e), status: 400 };
+    // A trap leaves the engine's memory as it was mid-call, perhaps corrupt
+    // (the next simulation on it may never return): this thread takes no
+    // other task. It ends inside the task, so that piscina fails this one
+    // task and starts a fresh thread, as the run pool's lanes do.
+    if (isEngineTrap(e)) process.exit(TRAPPED_EXIT);
     throw e;
   }
 }

@@ -10,6 +10,12 @@ import { loadCanvas } from '../render/canvas.js';
 
 const WORKER = new URL('./simulation-worker.js', import.meta.url).href;
 
+/** How a simulation thread ends when its engine trapped (simulation-worker.js): its task fails with this code. */
+export const TRAPPED_EXIT = 70;
+
+/** The reply to a task whose engine trapped. */
+const TRAPPED = `the physics engine trapped while simulating this elite (its memory may be corrupt): the thread was replaced, and no other request ran on it`;
+
 export const SIMULATION_DEFAULTS = Object.freeze({
   /** threads: one replay can wait while a GIF renders */
   threads: 2,
@@ -52,7 +58,7 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
   startFailure.catch(() => {});
 
   /** what the pool is doing, for tests and diagnostics */
-  const stats = { running: 0, aborted: 0 };
+  const stats = { running: 0, aborted: 0, trapped: 0 };
 
   return {
     stats,
@@ -73,6 +79,10 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
         return out;
       } catch (e) {
         if (signal?.aborted) stats.aborted += 1;
+        if (String(e?.message).endsWith(`worker exited with code: ${TRAPPED_EXIT}`)) {
+          stats.trapped += 1;
+          throw new HttpError(500, TRAPPED);
+        }
         throw e;
       } finally {
         stats.running -= 1;
