@@ -6,7 +6,16 @@
  * @param {number} [max]  characters at most
  */
 export function brief(value, max = 80) {
-  const text = value === undefined ? 'undefined' : JSON.stringify(value) ?? String(value);
+  let text;
+  // JSON has no Infinity (it would show as null): a number past the largest, such as 1e999, parses as one
+  if (typeof value === 'number' && !Number.isFinite(value)) text = String(value);
+  else {
+    try {
+      text = value === undefined ? 'undefined' : JSON.stringify(value) ?? String(value);
+    } catch {
+      text = Array.isArray(value) ? '[…]' : '{…}'; // nested too deep to write out
+    }
+  }
   return text.length > max ? `${text.slice(0, max - 1)}…` : text;
 }
 

@@ -7,6 +7,18 @@
 import * as validators from '../generated/validators.js';
 import { FileFormatError } from './errors.js';
 import { describeSchemaError } from './schema-errors.js';
+import { depthProblem } from './json-depth.js';
+import { LIBRARY_LIMITS } from './limits.js';
+
+/**
+ * Why a value nests too deep for the walks after its parse, or null
+ * (json-depth.js): the message and the path of the first value too deep.
+ * @param {unknown} value
+ */
+export function nestingProblem(value) {
+  const deep = depthProblem(value, LIBRARY_LIMITS.jsonDepth);
+  return deep && { path: deep.path, message: `nests arrays and objects more than ${LIBRARY_LIMITS.jsonDepth} deep (skelevo's limit): skelevo writes none so deep` };
+}
 
 /**
  * The error a user can act on first: an unknown field, when there is one, in
@@ -60,6 +72,8 @@ export function checkDocument(kind, doc, { file, ErrorClass = FileFormatError } 
  * @returns {{ path: string, message: string } | null}  the deferred error, or null for a valid document
  */
 export function checkDocumentDeferring(kind, doc, { file, ErrorClass = FileFormatError, defer }) {
+  const deep = nestingProblem(doc);
+  if (deep) throw new ErrorClass(deep.message, { file, path: deep.path });
   const validate = validators[kind];
   if (validate(doc)) return null;
   const errors = /** @type {import('./schema-errors.js').SchemaError[]} */ (validate.errors);

@@ -27,11 +27,13 @@ export class SkelevoError extends Error {
   /**
    * `file: path: message`, the one line a user sees. A path is a document's
    * field names, which may be of any length: the line shows its first 120
-   * characters.
+   * characters, and of a file name its first and last 100.
    */
   toString() {
     const path = this.path && this.path.length > 120 ? `${this.path.slice(0, 119)}…` : this.path;
-    return [this.file, path, this.message].filter(Boolean).join(': ');
+    // a file's name is the user's, and may be as long as the system allows (4,096 bytes)
+    const file = this.file && this.file.length > 200 ? `${this.file.slice(0, 99)}…${this.file.slice(-100)}` : this.file;
+    return [file, path, this.message].filter(Boolean).join(': ');
   }
 }
 
@@ -46,6 +48,14 @@ export class ConfigError extends SkelevoError {}
 
 /** A file could not be read or parsed, or is not the kind expected. */
 export class FileFormatError extends SkelevoError {}
+
+/**
+ * A file could not be written, or a directory made: a full disk, a read-only
+ * one, a permission, a link in the way. The machine's problem (exit 1).
+ */
+export class FileSystemError extends SkelevoError {
+  static exitCode = 1;
+}
 
 /** A replay did not reproduce the recorded fitness: a runtime failure (exit 1), not bad input. */
 export class ReplayMismatchError extends SkelevoError {

@@ -39,6 +39,7 @@ const MiB = 1024 * 1024;
 export const LIMITS = Object.freeze({
   documentBytes: { what: 'bytes of one JSON document: a skeleton, elite, config or checkpoint file, a request body, a run\'s settings in Redis', unit: 'bytes', library: 64 * MiB, studio: 2 * MiB, queue: 2 * MiB },
   linesBytes: { what: 'bytes of a run\'s generations.jsonl or elites.jsonl', unit: 'bytes', library: 1024 * MiB, studio: 1024 * MiB, queue: null },
+  jsonDepth: { what: 'levels of arrays and objects nested in one JSON document or line (the deepest skelevo writes has 8)', unit: 'levels', library: 64, studio: 64, queue: 64 },
   nameLength: { what: 'characters of a skeleton\'s name or a bone\'s id', unit: 'characters', library: 1000, studio: 200, queue: 200 },
   textLength: { what: 'characters of a skeleton\'s description', unit: 'characters', library: 100_000, studio: 10_000, queue: 10_000 },
   bones: { what: 'bones of a skeleton (the bodies are the bones and the head)', unit: 'bones', library: 1000, studio: 64, queue: 64 },

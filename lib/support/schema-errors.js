@@ -56,6 +56,9 @@ export function describeSchemaError(e, doc) {
         message: e.params.suggestion ? `unknown field (did you mean "${e.params.suggestion}"?)` : 'unknown field (check its spelling)',
       };
     case 'type':
+      if (typeof v === 'number' && !Number.isFinite(v)) {
+        return { path, message: `expected ${e.params.type}, found ${v} (a number too large for a double, such as 1e999)` };
+      }
       return { path, message: `expected ${e.params.type}, found ${found(v)}` };
     case 'const':
       return { path, message: `expected ${JSON.stringify(e.params.allowedValue)}, found ${found(v)}` };

@@ -86,11 +86,11 @@ describe('paths that are not what they seem', () => {
   });
 
   it.runIf(existsSync('/proc/self'))('refuses --out /proc/x at once (a recursive mkdir there loops for ever)', () => {
-    expect(oneLine(skelevo(['evolve', '--out', '/proc/x', '--generations', '1', '--workers', '1'], tmp()))).toMatch(/^skelevo: \/proc\/x: cannot be created \(ENOENT\)$/);
+    expect(oneLine(skelevo(['evolve', '--out', '/proc/x', '--generations', '1', '--workers', '1'], tmp()))).toMatch(/^skelevo: \/proc\/x: cannot be created \(no such file or directory\)$/);
   });
 
-  it.runIf(existsSync('/dev/zero'))('refuses --skeleton /dev/zero once it has read more than any document can hold', () => {
-    expect(oneLine(skelevo(['evolve', '--skeleton', '/dev/zero'], tmp()))).toBe("skelevo: /dev/zero: is larger than 64 MiB (skelevo's limit for one file it reads)");
+  it.runIf(existsSync('/dev/zero'))('refuses --skeleton /dev/zero before reading a byte of it: it is no file', () => {
+    expect(oneLine(skelevo(['evolve', '--skeleton', '/dev/zero'], tmp()))).toBe('skelevo: /dev/zero: is a device, expected a regular file');
   });
 
   it("makes a skeleton's name a safe slug before it becomes a path: no ../, no NUL", () => {

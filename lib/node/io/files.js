@@ -1,29 +1,89 @@
 // File I/O with user-facing errors: reading JSON names the file and where it
 // broke; writing is atomic (temp file, fsync, rename) so that a crash or a
-// kill leaves either the old file or the new one, never half of one.
-import { writeFileSync, openSync, fsyncSync, closeSync, renameSync, rmSync, appendFileSync, readSync, statSync, mkdirSync } from 'node:fs';
+// kill leaves either the old file or the new one, never half of one. Only
+// regular files are read (a FIFO would block the thread until someone wrote
+// to it, a device never end), and what skelevo writes never goes through a
+// link planted in its place: temp files have names no one can guess and are
+// created exclusively, and the files a run appends to are opened without
+// following a link.
+import {
+  openSync, fsyncSync, closeSync, renameSync, rmSync, readSync, writeSync, fstatSync, ftruncateSync, statSync, mkdirSync, constants,
+} from 'node:fs';
+import { randomBytes } from 'node:crypto';
 import { dirname, basename, join, resolve } from 'node:path';
-import { FileFormatError, SkelevoError } from '../../support/errors.js';
+import { FileFormatError, FileSystemError, SkelevoError } from '../../support/errors.js';
 import { LIBRARY_LIMITS } from '../../support/limits.js';
+import { nestingProblem } from '../../support/documents.js';
 
 const MiB = 1024 * 1024;
 const sizeOf = (bytes) => (bytes % MiB === 0 ? `${bytes / MiB} MiB` : `${bytes} bytes`);
+// Where a platform has no such flag (O_NOFOLLOW and O_NONBLOCK on Windows), it is 0: open as usual.
+const { O_RDONLY, O_WRONLY, O_RDWR, O_CREAT, O_EXCL, O_TRUNC, O_APPEND } = constants;
+const O_NOFOLLOW = constants.O_NOFOLLOW ?? 0;
+const O_NONBLOCK = constants.O_NONBLOCK ?? 0;
+
+/** What a file system error means, in the words of a one-line message. */
+const REASONS = Object.freeze({
+  ENOENT: 'no such file or directory', EACCES: 'permission denied', EPERM: 'not permitted', EROFS: 'a read-only file system',
+  ENOSPC: 'no space left on the device', EDQUOT: 'the disk quota is used up', ELOOP: 'a loop of symbolic links, or a link where none may be',
+  ENAMETOOLONG: 'the name is too long', ENOTDIR: 'a part of the path is not a directory', EISDIR: 'is a directory', EEXIST: 'already exists',
+  EMFILE: 'too many open files', ENFILE: 'too many open files', EIO: 'an input/output error', EBUSY: 'busy', ETXTBSY: 'busy',
+});
 
 /**
- * A file's text, read up to a limit: a device that never ends (/dev/zero)
- * or a file far larger than any document is refused once the limit is
- * passed, not read into memory until it runs out.
- * @param {string} file
- * @param {{ maxBytes?: number }} [options]  default: the library's limit on one document
- * @returns {string}
+ * An error of the file system in words (its code where it has no words here).
+ * @param {any} e
  */
-export function readTextFile(file, { maxBytes = LIBRARY_LIMITS.documentBytes } = {}) {
+export function fsReason(e) {
+  return REASONS[e?.code] ?? e?.code ?? String(e?.message ?? e);
+}
+
+/** What kind of thing a stat is, for a refusal: "a FIFO", "a directory". */
+function kindOf(st) {
+  if (st.isDirectory()) return 'a directory';
+  if (st.isFIFO()) return 'a FIFO (a named pipe)';
+  if (st.isCharacterDevice() || st.isBlockDevice()) return 'a device';
+  if (st.isSocket()) return 'a socket';
+  if (st.isSymbolicLink()) return 'a symbolic link';
+  return 'not a regular file';
+}
+
+/**
+ * Opens a file for reading, only if it is a regular file: opened without
+ * blocking (a FIFO opens at once, and is then refused), and without
+ * following a last symbolic link when `links` is "refuse".
+ * @param {string} file
+ * @param {{ links?: 'follow' | 'refuse' }} [options]
+ * @returns {number} the descriptor
+ */
+function openRegular(file, { links = 'follow' } = {}) {
   let fd;
   try {
-    fd = openSync(file, 'r');
+    fd = openSync(file, O_RDONLY | O_NONBLOCK | (links === 'refuse' ? O_NOFOLLOW : 0));
   } catch (e) {
-    throw new FileFormatError(e.code === 'ENOENT' ? 'no such file' : `cannot be read (${e.code ?? e.message})`, { file });
+    if (e.code === 'ENOENT') throw new FileFormatError('no such file', { file });
+    if (e.code === 'ELOOP' && links === 'refuse') throw new FileFormatError('is a symbolic link: a run\'s files are read only as skelevo wrote them, never through a link', { file });
+    throw new FileFormatError(`cannot be read (${fsReason(e)})`, { file });
   }
+  const st = fstatSync(fd);
+  if (!st.isFile()) {
+    closeSync(fd);
+    throw new FileFormatError(`is ${kindOf(st)}, expected a regular file`, { file });
+  }
+  return fd;
+}
+
+/**
+ * A file's text, read up to a limit: a file far larger than any document
+ * is refused once the limit is passed, not read into memory until it runs
+ * out; anything but a regular file (a FIFO, /dev/zero) before a byte is read.
+ * @param {string} file
+ * @param {{ maxBytes?: number, links?: 'follow' | 'refuse' }} [options]  maxBytes: default the library's limit on one
+ *   document; links: "refuse" for a file that skelevo wrote itself (a run's), which is never a link
+ * @returns {string}
+ */
+export function readTextFile(file, { maxBytes = LIBRARY_LIMITS.documentBytes, links } = {}) {
+  const fd = openRegular(file, { links });
   try {
     const chunks = [];
     let size = 0;
@@ -33,7 +93,7 @@ export function readTextFile(file, { maxBytes = LIBRARY_LIMITS.documentBytes } =
       try {
         n = readSync(fd, chunk, 0, chunk.length, null);
       } catch (e) {
-        throw new FileFormatError(e.code === 'EISDIR' ? 'is a directory, expected a JSON file' : `cannot be read (${e.code ?? e.message})`, { file });
+        throw new FileFormatError(`cannot be read (${fsReason(e)})`, { file });
       }
       if (n === 0) break;
       size += n;
@@ -47,12 +107,77 @@ export function readTextFile(file, { maxBytes = LIBRARY_LIMITS.documentBytes } =
 }
 
 /**
+ * The bytes of a regular file from `offset`: `length` of them, fewer at its end.
  * @param {string} file
- * @param {{ maxBytes?: number }} [options]  default: the library's limit on one document
+ * @param {number} offset
+ * @param {number} length
+ * @param {{ links?: 'follow' | 'refuse' }} [options]
+ * @returns {Buffer}
+ */
+export function bytesAt(file, offset, length, { links } = {}) {
+  const fd = openRegular(file, { links });
+  try {
+    const b = Buffer.alloc(length);
+    let n = 0;
+    for (let k; n < length && (k = readSync(fd, b, n, length - n, offset + n)) > 0;) n += k;
+    return b.subarray(0, n);
+  } finally {
+    closeSync(fd);
+  }
+}
+
+/**
+ * The lines of a file, one at a time, each with its newline, read in
+ * chunks: a file of any size is read in the memory of its longest line.
+ * A last line without its newline comes last, as it is.
+ * @param {string} file
+ * @param {{ maxLineBytes: number, links?: 'follow' | 'refuse', start?: number, chunkBytes?: number }} options  a longer
+ *   line is refused; start: the byte to begin at (a line's first)
+ * @returns {Generator<string>}
+ */
+export function* fileLines(file, { maxLineBytes, links, start = 0, chunkBytes = MiB }) {
+  const fd = openRegular(file, { links });
+  try {
+    const chunk = Buffer.allocUnsafe(chunkBytes);
+    let pending = [];
+    let pendingBytes = 0;
+    let position = start;
+    for (;;) {
+      let n;
+      try {
+        n = readSync(fd, chunk, 0, chunk.length, position);
+        position += n;
+      } catch (e) {
+        throw new FileFormatError(`cannot be read (${fsReason(e)})`, { file });
+      }
+      if (n === 0) break;
+      let from = 0;
+      for (let nl = chunk.indexOf(10, 0); nl >= 0 && nl < n; nl = chunk.indexOf(10, from)) {
+        pending.push(Buffer.from(chunk.subarray(from, nl + 1)));
+        yield Buffer.concat(pending).toString('utf8');
+        pending = [];
+        pendingBytes = 0;
+        from = nl + 1;
+      }
+      if (from < n) {
+        pending.push(Buffer.from(chunk.subarray(from, n)));
+        pendingBytes += n - from;
+        if (pendingBytes > maxLineBytes) throw new FileFormatError(`holds a line longer than ${sizeOf(maxLineBytes)} (skelevo's limit for one line it reads)`, { file });
+      }
+    }
+    if (pending.length) yield Buffer.concat(pending).toString('utf8');
+  } finally {
+    closeSync(fd);
+  }
+}
+
+/**
+ * @param {string} file
+ * @param {{ maxBytes?: number, links?: 'follow' | 'refuse' }} [options]  as readTextFile's
  * @returns {unknown}
  */
-export function readJsonFile(file, { maxBytes } = {}) {
-  return parseJson(readTextFile(file, { maxBytes }), { file });
+export function readJsonFile(file, { maxBytes, links } = {}) {
+  return parseJson(readTextFile(file, { maxBytes, links }), { file });
 }
 
 /**
@@ -63,9 +188,12 @@ export function readJsonFile(file, { maxBytes } = {}) {
  * @returns {unknown}
  */
 export function parseJson(text, { file } = {}) {
+  // A byte-order mark is no part of JSON, but some editors write one.
+  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   if (text.trim() === '') throw new FileFormatError('is empty, expected JSON', { file });
+  let value;
   try {
-    return JSON.parse(text);
+    value = JSON.parse(text);
   } catch (e) {
     const offset = jsonErrorOffset(text);
     const before = text.slice(0, offset);
@@ -74,6 +202,9 @@ export function parseJson(text, { file } = {}) {
     const near = JSON.stringify(text.slice(Math.max(0, offset - 12), offset + 8));
     throw new FileFormatError(`not valid JSON at line ${line}, column ${column} (near ${near})`, { file });
   }
+  const deep = nestingProblem(value);
+  if (deep) throw new FileFormatError(deep.message, { file, path: deep.path });
+  return value;
 }
 
 /**
@@ -105,27 +236,42 @@ export function jsonErrorOffset(text) {
   return lo;
 }
 
-function fsyncPath(path, flags) {
-  const fd = openSync(path, flags);
-  try { fsyncSync(fd); } finally { closeSync(fd); }
+/** Writes all of `data` to a descriptor (a write may take less than it is given). */
+function writeAll(fd, data) {
+  const bytes = typeof data === 'string' ? Buffer.from(data) : data;
+  for (let at = 0; at < bytes.length;) at += writeSync(fd, bytes, at, bytes.length - at);
 }
 
+/** A write that failed, as the one line that says why. */
+const writeError = (e, file) => (e instanceof SkelevoError ? e : new FileSystemError(`cannot be written (${fsReason(e)})`, { file, cause: e }));
+
 /**
- * Replaces `file` with `text` atomically.
+ * Replaces `file` with `text` atomically: a temp file beside it, with a name
+ * no one can guess, created exclusively (a link planted under any name is
+ * never written through), fsynced, then renamed over the file (which
+ * replaces a link there rather than following it).
  * @param {string} file
  * @param {string | Uint8Array} text
  */
 export function writeFileAtomic(file, text) {
-  const tmp = join(dirname(file), `.${basename(file)}.${process.pid}.tmp`);
+  const tmp = join(dirname(file), `.${basename(file)}.${randomBytes(8).toString('hex')}.tmp`);
+  let fd;
   try {
-    writeFileSync(tmp, text);
-    fsyncPath(tmp, 'r+');
+    fd = openSync(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0o666);
+    writeAll(fd, text);
+    fsyncSync(fd);
+    closeSync(fd);
+    fd = undefined;
     renameSync(tmp, file);
   } catch (e) {
+    if (fd !== undefined) closeSync(fd);
     rmSync(tmp, { force: true });
-    throw e;
+    throw writeError(e, file);
   }
-  try { fsyncPath(dirname(file), 'r'); } catch { /* some filesystems cannot fsync a directory */ }
+  try {
+    const dir = openSync(dirname(file), O_RDONLY);
+    try { fsyncSync(dir); } finally { closeSync(dir); }
+  } catch { /* some filesystems cannot fsync a directory */ }
 }
 
 /** Writes a value as pretty JSON, atomically. */
@@ -134,13 +280,60 @@ export function writeJsonAtomic(file, value) {
 }
 
 /**
+ * Opens one of a run's own files for writing, never through a link.
+ * @param {string} file
+ * @param {number} flags
+ */
+function openOwn(file, flags) {
+  try {
+    return openSync(file, O_WRONLY | O_NOFOLLOW | flags, 0o666);
+  } catch (e) {
+    if (e.code === 'ELOOP') throw new FileSystemError('is a symbolic link: skelevo writes a run\'s files only as files of their own, never through a link', { file, cause: e });
+    throw writeError(e, file);
+  }
+}
+
+/**
  * Appends one JSON line.
  * @returns {string} the line, with its newline
  */
 export function appendJsonLine(file, value) {
   const line = `${JSON.stringify(value)}\n`;
-  appendFileSync(file, line);
+  const fd = openOwn(file, O_CREAT | O_APPEND);
+  try {
+    writeAll(fd, line);
+  } catch (e) {
+    throw writeError(e, file);
+  } finally {
+    closeSync(fd);
+  }
   return line;
+}
+
+/**
+ * Makes `file` an empty file (creating it, or cutting it to nothing).
+ * @param {string} file
+ */
+export function createEmptyFile(file) {
+  closeSync(openOwn(file, O_CREAT | O_TRUNC));
+}
+
+/**
+ * Cuts `file` back to its first `bytes` bytes.
+ * @param {string} file
+ * @param {number} bytes
+ */
+export function truncateFile(file, bytes) {
+  const fd = openOwn(file, 0);
+  try {
+    const st = fstatSync(fd);
+    if (!st.isFile()) throw new FileSystemError(`is ${kindOf(st)}, expected a regular file`, { file });
+    if (st.size > bytes) ftruncateSync(fd, bytes);
+  } catch (e) {
+    throw writeError(e, file);
+  } finally {
+    closeSync(fd);
+  }
 }
 
 /**
@@ -172,7 +365,7 @@ export function ensureDirectory(dir) {
       mkdirSync(d);
     } catch (e) {
       if (e.code === 'EEXIST' && statOrNull(d)?.isDirectory()) continue;
-      throw new SkelevoError(`cannot be created (${e.code ?? e.message}${d === resolve(dir) ? '' : ` at ${d}`})`, { file: dir });
+      throw new SkelevoError(`cannot be created (${fsReason(e)}${d === resolve(dir) ? '' : ` at ${d}`})`, { file: dir });
     }
   }
   return missing.length > 0;
@@ -180,7 +373,9 @@ export function ensureDirectory(dir) {
 
 /**
  * A path's stat, or null where there is nothing: no entry, or a parent that
- * is a file (ENOTDIR, which statSync's throwIfNoEntry does not cover).
+ * is a file (ENOTDIR, which statSync's throwIfNoEntry does not cover). A
+ * path that cannot be looked at (a loop of links, a name too long, no
+ * permission) is refused in one line naming it.
  * @param {string} path
  */
 export function statOrNull(path) {
@@ -188,6 +383,6 @@ export function statOrNull(path) {
     return statSync(path, { throwIfNoEntry: false }) ?? null;
   } catch (e) {
     if (e.code === 'ENOTDIR') return null;
-    throw e;
+    throw new SkelevoError(`cannot be looked at (${fsReason(e)})`, { file: path, cause: e });
   }
 }
