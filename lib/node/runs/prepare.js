@@ -11,7 +11,7 @@ import { resolveConfig } from '../../run/config.js';
 import { checkRun } from '../../run/check-run.js';
 import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { readCheckpoint, verifyRunFiles, resumeEngine } from './checkpoint-file.js';
-import { runFilesOf, holdsRun } from './run-files.js';
+import { runFilesOf, holdsRun, runFilesState } from './run-files.js';
 import { statOrNull } from '../io/files.js';
 import { refuseUnknown } from '../../support/options.js';
 import { slug } from './slug.js';
@@ -51,8 +51,9 @@ export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrai
  * @property {import('../../simulation/physics-adapter.js').Engine} engine  loaded
  * @property {string} outDir
  * @property {boolean} force
- * @property {null | { checkpoint: ReturnType<typeof readCheckpoint>, chains: ReturnType<typeof verifyRunFiles> }} resume
- *   the checkpoint it continues from, and the run files as far as it vouches for them
+ * @property {null | { checkpoint: ReturnType<typeof readCheckpoint>, chains: ReturnType<typeof verifyRunFiles>, state: string }} resume
+ *   the checkpoint it continues from, the run files as far as it vouches for them, and their state
+ *   when they were checked (runFilesState)
  */
 
 const PREPARED = new WeakSet();
@@ -106,6 +107,8 @@ async function prepareResume({ preset, skeleton, model, terrain, config: options
   if (changed) {
     throw new ConfigError(`cannot be changed on resume: a resumed run keeps its own settings (only ${RESUMABLE.join(', ')} may change)`, { path: changed });
   }
+  // what the checks below read: the run refuses to start if it changed before it took the lock
+  const state = runFilesState(outDir);
   const checkpoint = readCheckpoint(outDir);
   const chains = verifyRunFiles(checkpoint, runFilesOf(outDir), outDir);
   const engine = await resumeEngine(checkpoint, spec);
@@ -120,5 +123,5 @@ async function prepareResume({ preset, skeleton, model, terrain, config: options
   }
   const config = resolveConfig({ ...checkpoint.config, ...limits });
   checkRun(checkpoint.model, config);
-  return { model: checkpoint.model, config, engine, outDir, resume: { checkpoint, chains } };
+  return { model: checkpoint.model, config, engine, outDir, resume: { checkpoint, chains, state } };
 }

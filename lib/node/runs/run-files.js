@@ -4,11 +4,13 @@
 // lists, resumes and deletes marked directories only, and deletes only the
 // files a run writes: a directory that also holds anything else is refused
 // whole, so that nothing of the user's is ever removed with it.
-import { readdirSync, statSync, existsSync, rmSync, rmdirSync } from 'node:fs';
-import { join } from 'node:path';
+import { readdirSync, lstatSync, existsSync, rmSync, rmdirSync, renameSync } from 'node:fs';
+import { randomBytes } from 'node:crypto';
+import { join, dirname, basename } from 'node:path';
 import { ARCHIVE_FILES } from './archive-files.js';
-import { writeJsonAtomic, readJsonFile } from '../io/files.js';
-import { SkelevoError } from '../../support/errors.js';
+import { writeJsonAtomic, readJsonFile, fsReason } from '../io/files.js';
+import { lockRun, isLockFile } from './run-lock.js';
+import { SkelevoError, FileSystemError } from '../../support/errors.js';
 import { VERSION } from '../../support/version.js';
 
 /** The marker: a directory with this file was made by skelevo for a run. */
@@ -36,8 +38,8 @@ export function runFilesOf(dir, config) {
 /** Folders a run writes: its renders (evolve --render-every), and the runs --force moved aside. */
 const RENDER = /^generation-\d{5,}\.gif$/;
 const REPLACED = /^replaced-\d+$/;
-/** A file being written atomically when a kill came (files.js: `.NAME.PID.tmp`). */
-const TEMPORARY = (name) => new RegExp(`^\\.${name.replace(/\./g, '\\.')}\\.\\d+\\.tmp$`);
+/** A file being written atomically when a kill came (files.js: `.NAME.RANDOM.tmp`; before, `.NAME.PID.tmp`). */
+const TEMPORARY = (name) => new RegExp(`^\\.${name.replace(/\./g, '\\.')}\\.(\\d+|[0-9a-f]{16})\\.tmp$`);
 const TEMPORARIES = [...RUN_FILES, RUN_MARKER].map(TEMPORARY);
 
 /**
@@ -55,13 +57,41 @@ export function writeRunMarker(dir) {
  * @param {string} dir
  */
 export function isMarkedRun(dir) {
-  const file = join(dir, RUN_MARKER);
-  if (!statSync(file, { throwIfNoEntry: false })?.isFile()) return false;
   try {
-    return /** @type {any} */ (readJsonFile(file))?.kind === 'skelevo-run';
+    if (!lstatSync(join(dir, RUN_MARKER), { throwIfNoEntry: false })?.isFile()) return false;
+    return /** @type {any} */ (readJsonFile(join(dir, RUN_MARKER), { links: 'refuse' }))?.kind === 'skelevo-run';
   } catch {
     return false;
   }
+}
+
+/**
+ * Whether `dir` is a run's own directory: a directory itself, not a link to
+ * one (whose target, wherever it is, is no run of this folder's), that
+ * holds skelevo's marker.
+ * @param {string} dir
+ */
+export function isRunDirectory(dir) {
+  let st;
+  try {
+    st = lstatSync(dir, { throwIfNoEntry: false });
+  } catch {
+    return false;
+  }
+  return Boolean(st?.isDirectory()) && isMarkedRun(dir);
+}
+
+/**
+ * The state of a run's files, as one string: each file's size, time and
+ * inode. Two reads of it differ if anything was written between them (an
+ * append changes the size, an atomic replace the inode).
+ * @param {string} dir
+ */
+export function runFilesState(dir) {
+  return [...RUN_FILES, RUN_MARKER].map((f) => {
+    const st = lstatSync(join(dir, f), { throwIfNoEntry: false, bigint: true });
+    return st ? `${f}:${st.size}:${st.mtimeNs}:${st.ino}` : `${f}:-`;
+  }).join('|');
 }
 
 /** Whether a directory holds (part of) a run, as the CLI decides it: one of its files, marked or not. */
@@ -77,7 +107,7 @@ export function foreignEntries(dir) {
   const visit = (at, rel, top) => {
     for (const d of readdirSync(at, { withFileTypes: true })) {
       const name = `${rel}${d.name}`;
-      if (d.isFile() && (RUN_FILES.includes(d.name) || (top && d.name === RUN_MARKER) || TEMPORARIES.some((t) => t.test(d.name)))) continue;
+      if (d.isFile() && (RUN_FILES.includes(d.name) || (top && (d.name === RUN_MARKER || isLockFile(d.name))) || TEMPORARIES.some((t) => t.test(d.name)))) continue;
       if (d.isDirectory() && d.name === 'renders') {
         for (const r of readdirSync(join(at, d.name), { withFileTypes: true })) {
           if (!(r.isFile() && RENDER.test(r.name))) foreign.push(`${name}/${r.name}`);
@@ -96,34 +126,52 @@ export function foreignEntries(dir) {
 }
 
 /**
- * Deletes a marked run directory: the files a run writes, then the
- * folders, one by one. A directory that holds anything else is refused with
- * what it holds, and nothing is deleted.
+ * Deletes a marked run directory, and nothing else: only a directory itself
+ * (never through a link), that holds nothing but what a run writes, and
+ * that no run is writing (the deleter holds its lock meanwhile). It is
+ * first renamed out of sight, in one step, and then emptied: a refusal, or
+ * a failure of that rename, deletes nothing.
  * @param {string} dir
  */
 export function deleteRunDirectory(dir) {
-  if (!isMarkedRun(dir)) throw new SkelevoError(`holds no ${RUN_MARKER} marker: skelevo deletes only the directories of its own runs`, { file: dir });
-  const foreign = foreignEntries(dir);
-  if (foreign.length) {
-    const shown = foreign.slice(0, 3).map((f) => JSON.stringify(f)).join(', ');
-    throw new SkelevoError(`holds ${foreign.length === 1 ? 'a file' : `${foreign.length} files`} that no run writes (${shown}${foreign.length > 3 ? ', …' : ''}): `
-      + 'delete it by hand, or move those out first', { file: dir });
+  if (lstatSync(dir, { throwIfNoEntry: false })?.isSymbolicLink()) {
+    throw new SkelevoError('is a symbolic link: skelevo deletes only the directories of its own runs, never what a link points to', { file: dir });
   }
+  if (!isRunDirectory(dir)) throw new SkelevoError(`holds no ${RUN_MARKER} marker: skelevo deletes only the directories of its own runs`, { file: dir });
+  const lock = lockRun(dir, 'delete');
+  let away;
+  try {
+    const foreign = foreignEntries(dir);
+    if (foreign.length) {
+      const shown = foreign.slice(0, 3).map((f) => JSON.stringify(f)).join(', ');
+      throw new SkelevoError(`holds ${foreign.length === 1 ? 'a file' : `${foreign.length} files`} that no run writes (${shown}${foreign.length > 3 ? ', …' : ''}): `
+        + 'delete it by hand, or move those out first', { file: dir });
+    }
+    away = join(dirname(dir), `.${basename(dir)}.deleting-${randomBytes(6).toString('hex')}`);
+    try {
+      renameSync(dir, away);
+    } catch (e) {
+      throw new SkelevoError(`could not be deleted (${fsReason(e)}): nothing was deleted`, { file: dir });
+    }
+  } catch (e) {
+    lock.release();
+    throw e;
+  }
+  // Out of sight, and empty of anything but a run's files: emptied file by file.
   const removeFiles = (at) => {
     for (const d of readdirSync(at, { withFileTypes: true })) {
       if (d.isDirectory()) {
         removeFiles(join(at, d.name));
         rmdirSync(join(at, d.name));
-      } else if (d.name !== RUN_MARKER || at !== dir) rmSync(join(at, d.name));
+      } else rmSync(join(at, d.name));
     }
   };
   try {
-    removeFiles(dir);
-    // the marker last: a delete cut short leaves a directory that is still known as a run's
-    rmSync(join(dir, RUN_MARKER));
-    rmdirSync(dir);
+    removeFiles(away);
+    rmdirSync(away);
   } catch (e) {
-    // a file that appeared meanwhile stays, and so does the directory around it
-    throw new SkelevoError(`could not be deleted completely (${e.code ?? e.message})`, { file: dir });
+    throw new FileSystemError(`was moved to ${away} to be deleted, and could not be emptied (${fsReason(e)}): delete that by hand`, { file: dir });
+  } finally {
+    lock.release(); // its file went with the directory
   }
 }

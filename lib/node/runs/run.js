@@ -8,15 +8,16 @@
 // A kill at any instant therefore leaves a checkpoint and at most one line
 // (perhaps torn) past it in each file, which resume cuts off and recomputes
 // identically.
-import { mkdirSync, writeFileSync, existsSync, renameSync, truncateSync, rmSync, statSync } from 'node:fs';
+import { mkdirSync, existsSync, renameSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations, NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { collectRun, runIsComplete, budgetSpent } from '../../run/evolve.js';
 import { refuseUnknown } from '../../support/options.js';
 import { createEliteDocument } from '../../run/elite.js';
 import { VERSION } from '../../support/version.js';
-import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory } from '../io/files.js';
-import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker, runFilesOf } from './run-files.js';
+import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, createEmptyFile, truncateFile } from '../io/files.js';
+import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker, runFilesOf, runFilesState } from './run-files.js';
+import { lockRun } from './run-lock.js';
 import { emptyChain, extendChain, eliteHash, sealCheckpoint } from './checkpoint-integrity.js';
 import { prepareRun, isPreparedRun, defaultRunDir } from './prepare.js';
 import { prepareReplay, renderGif } from '../render/render.js';
@@ -24,7 +25,7 @@ import { loadCanvas } from '../render/canvas.js';
 import { BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
 import { engineIdentity } from '../../simulation/engine-identity.js';
 import { runtimeIdentity } from '../../support/runtime.js';
-import { ConfigError } from '../../support/errors.js';
+import { ConfigError, SkelevoError } from '../../support/errors.js';
 import { stateEvaluations } from '../../optimizers/index.js';
 import { archiveDocument, writeArchiveMedia } from './archive-files.js';
 export { readCheckpoint, parseCheckpoint } from './checkpoint-file.js';
@@ -66,7 +67,7 @@ function archiveRun(dir) {
 
 /** Cuts a JSON-lines file back to the lines a checkpoint vouches for, dropping any written after it (and a torn last line). */
 function cutBack(file, chain) {
-  if (chain && (statSync(file, { throwIfNoEntry: false })?.size ?? 0) > chain.bytes) truncateSync(file, chain.bytes);
+  if (chain && existsSync(file)) truncateFile(file, chain.bytes);
 }
 
 /**
@@ -119,19 +120,63 @@ export async function runEvolution(runOptions) {
     archiveMedia = true, onNotice, ...evaluation
   } = runOptions;
   const run = await preparedRun(given, { model: givenModel, engine: engineSpec, config: options, outDir: givenDir, resume, force });
+  // Rendering needs node-canvas: find out now, not after hours of evolution.
+  if (renderEvery > 0) await loadCanvas();
+  const createdDir = run.resume ? false : ensureDirectory(run.outDir);
+  let lock;
+  try {
+    lock = lockRun(run.outDir, run.resume ? 'resume' : 'evolve');
+  } catch (e) {
+    if (createdDir) rmSync(run.outDir, { recursive: true, force: true });
+    throw e;
+  }
+  try {
+    refuseChangedSince(run);
+    return await writeRun(run, {
+      createdDir, signal, onGeneration, onStart, renderEvery, render, onRender, checkpointEvery, archiveMedia, onNotice, evaluation,
+    });
+  } finally {
+    lock.release();
+  }
+}
+
+/**
+ * What another writer may have done between the run's checks and its lock:
+ * started a run in the directory, or added a generation to the one resumed.
+ * @param {Readonly<import('./prepare.js').PreparedRun>} run
+ */
+function refuseChangedSince(run) {
+  if (run.resume) {
+    if (runFilesState(run.outDir) !== run.resume.state) {
+      throw new SkelevoError('changed after it was checked for resume (another writer was at work): resume it again', { file: run.outDir });
+    }
+  } else if (!run.force && holdsRun(run.outDir)) {
+    throw new SkelevoError('already holds a run (started after this one was checked): pass --resume to continue it, --force to start over, or choose another --out', { file: run.outDir });
+  }
+}
+
+/**
+ * The run, its lock held.
+ * @param {Readonly<import('./prepare.js').PreparedRun>} run
+ */
+async function writeRun(run, { createdDir, signal, onGeneration, onStart, renderEvery, render, onRender, checkpointEvery, archiveMedia, onNotice, evaluation }) {
   const { model, config, engine, outDir } = run;
   const cp = run.resume?.checkpoint ?? null;
   const chains = run.resume?.chains ?? null;
   if (cp && !cp.sealed) {
     onNotice?.(`${cp.file} has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only`);
   }
-  // Rendering needs node-canvas: find out now, not after hours of evolution.
-  if (renderEvery > 0) await loadCanvas();
   const archived = run.force ? archiveRun(outDir) : null;
   const files = runFilesOf(outDir, config);
   const identity = engineIdentity(engine);
   const writeConfig = () => writeJsonAtomic(files.config, { version: CONFIG_FILE_VERSION, skelevo: VERSION, creature: model.name, config, engine: identity, runtime: runtimeIdentity() });
-  let createdDir = false;
+  // A new run that fails before its first generation (a full disk, no
+  // Redis, an engine that will not start) leaves nothing behind, so that it
+  // can simply be run again; a run with results keeps them.
+  const forgetNewRun = () => {
+    for (const f of [files.config, files.generations, files.elites, join(outDir, RUN_MARKER)]) rmSync(f, { force: true });
+    if (createdDir) rmSync(outDir, { recursive: true, force: true });
+  };
   let generationsWritten = 0;
   let state;
   // what the next checkpoint vouches for: the JSON-lines files as far as they
@@ -146,23 +191,27 @@ export async function runEvolution(runOptions) {
     ({ generations: generationsChain, elites: elitesChain } = chains);
     cutBack(files.generations, generationsChain);
     cutBack(files.elites, elitesChain);
-    if (existsSync(files.elite)) eliteFileHash = eliteHash(readJsonFile(files.elite));
+    if (existsSync(files.elite)) eliteFileHash = eliteHash(readJsonFile(files.elite, { links: 'refuse' }));
     if (!isMarkedRun(outDir)) writeRunMarker(outDir); // a run from before the marker
     if (config.generations !== cp.config.generations || config.evaluations !== cp.config.evaluations) {
       writeConfig();
       // The elite on disk names the run's settings too: with the new limit, it
       // is what the uninterrupted run with that limit would have written.
       if (existsSync(files.elite)) {
-        const doc = /** @type {any} */ (readJsonFile(files.elite));
+        const doc = /** @type {any} */ (readJsonFile(files.elite, { links: 'refuse' }));
         if (doc && typeof doc === 'object' && doc.config) writeJsonAtomic(files.elite, { ...doc, config });
       }
     }
   } else {
-    createdDir = ensureDirectory(outDir);
-    writeRunMarker(outDir);
-    writeConfig();
-    writeFileSync(files.generations, '');
-    writeFileSync(files.elites, '');
+    try {
+      writeRunMarker(outDir);
+      writeConfig();
+      createEmptyFile(files.generations);
+      createEmptyFile(files.elites);
+    } catch (e) {
+      forgetNewRun();
+      throw e;
+    }
   }
   // A custom adapter's module is recorded as a hint for the user who resumes
   // the run (resume never loads it: --engine PATH names it).
@@ -221,13 +270,7 @@ export async function runEvolution(runOptions) {
     summary = await collectRun(withFiles(evolveGenerations({ model, engine, config, signal, resume: state, onNotice, ...evaluation })),
       { config, resume: state, onGeneration });
   } catch (e) {
-    // A new run that fails before its first generation (no Redis, an engine
-    // that will not start) leaves nothing behind, so that it can simply be
-    // run again; a run with results keeps them.
-    if (!cp && ran === 0) {
-      for (const f of [files.config, files.generations, files.elites, join(outDir, RUN_MARKER)]) rmSync(f, { force: true });
-      if (createdDir) rmSync(outDir, { recursive: true, force: true });
-    }
+    if (!cp && ran === 0) forgetNewRun();
     throw e;
   }
   if (unrendered) await renderElite(unrendered);
