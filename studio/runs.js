@@ -39,15 +39,15 @@ function withoutGround(d) {
   return Object.keys(world).length ? { ...rest, world } : rest;
 }
 
-/** The run's state as the list says it: "running: 12 of 40". */
-const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state}: ${s.generations} of ${s.planned ?? '?'}`);
+/** The run's state as the list says it: "running: 12 of 40", "running elsewhere: 12 of 40" for a run another process writes. */
+const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state === 'elsewhere' ? 'running elsewhere' : s.state}: ${s.generations} of ${s.planned ?? '?'}`);
 
 /**
  * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('/studio/fitness-chart.js').createFitnessChart>,
  *   replay: ReturnType<typeof import('/studio/replay.js').createReplay>, population: ReturnType<typeof import('/studio/population-view.js').createPopulationView> }} o
  */
 export function createRuns({ editor, chart, replay, archive, population }) {
-  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
+  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
   let shown = null;
   let starting = false;
 
@@ -72,6 +72,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       case 'finished': return `${id}: finished · generation ${k} of ${planned}${elite}${goal}`;
       case 'stopped': return `${id}: stopped after generation ${k} of ${planned}${elite}${shown.resumable ? ' · resume continues it' : ''}`;
       case 'failed': return `${id} failed: ${shown.error}`;
+      case 'elsewhere': return `${id}: running elsewhere (${shown.writer}) · generation ${k} of ${planned}${elite} · this page follows it, and cannot resume or delete it`;
       default: return `${id} cannot be read: ${shown.error}`;
     }
   }
@@ -134,7 +135,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
-    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, reports: [], firstGoal: null, source: null };
+    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
     const mine = shown;
     save('session', 'run', s.id);
     window.studio.run = { id: s.id };
@@ -219,7 +220,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       (s.resumable || s.state === 'paused') && ['resume', `resume ${s.id}`],
       s.state === 'running' && ['pause', `pause ${s.id}`],
       s.live && ['stop', `stop ${s.id}`],
-      !s.live && ['delete', `delete ${s.id} and its directory`],
+      !s.live && s.state !== 'elsewhere' && ['delete', `delete ${s.id} and its directory`],
     ].filter(Boolean);
   }
   async function refreshList() {
@@ -249,7 +250,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       creature.textContent = s.creature ?? '?';
       run.textContent = s.id;
       state.textContent = progress(s);
-      state.title = s.error ?? s.dir;
+      state.title = s.error ?? s.writer ?? s.dir;
       best.textContent = fmt(s.bestFitness);
       const wanted = actionsOf(s);
       if (actions.dataset.actions !== wanted.map(([a]) => a).join()) {

@@ -44,19 +44,30 @@ export function peek(port, path, { headers = {} } = {}) {
  */
 export function readEvents(port, id, { headers = {}, until = 'done' } = {}) {
   return new Promise((resolve, reject) => {
-    let text = '';
-    const parse = () => text.split('\n\n').filter(Boolean).map((block) => {
-      const f = Object.fromEntries(block.split('\n').map((l) => [l.slice(0, l.indexOf(':')), l.slice(l.indexOf(':') + 2)]));
-      return { id: Number(f.id), type: f.event, data: JSON.parse(f.data) };
-    });
+    let rest = '';
+    const events = [];
+    // each block as it completes: a long history is many megabytes of them
+    const take = (text) => {
+      rest += text;
+      const blocks = rest.split('\n\n');
+      rest = blocks.pop();
+      for (const block of blocks.filter(Boolean)) {
+        const f = Object.fromEntries(block.split('\n').map((l) => [l.slice(0, l.indexOf(':')), l.slice(l.indexOf(':') + 2)]));
+        events.push({ id: f.id, type: f.event, data: JSON.parse(f.data) });
+      }
+    };
     const req = request({ host: '127.0.0.1', port, path: `/api/runs/${id}/events`, headers }, (res) => {
       if (res.statusCode !== 200) { reject(new Error(`events: HTTP ${res.statusCode}`)); res.resume(); return; }
+      res.setEncoding('utf8');
       res.on('data', (c) => {
-        text += c;
-        if (text.endsWith('\n\n') && parse().some((e) => e.type === until)) { req.destroy(); resolve(parse()); }
+        const had = events.length;
+        take(c);
+        if (events.slice(had).some((e) => e.type === until)) { req.destroy(); resolve(events); }
       });
+      // a stream that ends without that event: everything it sent
+      res.on('end', () => resolve(events));
     });
-    req.on('error', (e) => (e.code === 'ECONNRESET' ? resolve(parse()) : reject(e)));
+    req.on('error', (e) => (e.code === 'ECONNRESET' ? resolve(events) : reject(e)));
     req.end();
   });
 }

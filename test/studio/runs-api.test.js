@@ -132,7 +132,7 @@ describe('studio runs on disk', () => {
     expect((await call(studio.port, '/api/runs/proj')).status).toBe(404);
     const annotated = await call(studio.port, '/api/runs/annotated', { method: 'DELETE' });
     expect(annotated.status).toBe(409);
-    expect(annotated.json().error).toBe(`${join(runsDir, 'annotated')}: holds a file that no run writes ("notes.md"): delete it by hand, or move those out first`);
+    expect(annotated.json().error).toBe(`${join(runsDir, 'annotated')}: holds a file that no run writes ("notes.md"): delete it by hand, or move those out first; nothing was deleted`);
     expect(existsSync(join(runsDir, 'annotated', 'notes.md'))).toBe(true);
     expect(existsSync(join(runsDir, 'annotated', 'elite.json'))).toBe(true);
     // what --force moved aside is the run's too

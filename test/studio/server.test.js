@@ -82,7 +82,7 @@ describe('studio server', () => {
     await new Promise((resolve, reject) => {
       const req = request({ host: '127.0.0.1', port: studio.port, path: `/api/runs/${id}/events` }, (res) => {
         expect(res.headers['content-type']).toBe('text/event-stream');
-        res.once('data', (chunk) => { expect(String(chunk)).toMatch(/^id: 0\nevent: generation\n/); req.destroy(); resolve(); });
+        res.once('data', (chunk) => { expect(String(chunk)).toMatch(/^id: 0\.\d+\.0\nevent: generation\n/); req.destroy(); resolve(); });
       });
       req.on('error', (e) => (e.code === 'ECONNRESET' ? resolve() : reject(e)));
       req.end();
@@ -233,13 +233,16 @@ describe('studio server', () => {
       expect([own.status, own.type]).toEqual([200, 'text/event-stream']);
     });
 
-    it('sends a reconnecting page (Last-Event-ID) only the events after that id', async () => {
-      expect(all.map((e) => e.id)).toEqual(all.map((_, i) => i));
+    it('names each event by its cursor, and sends a reconnecting page (Last-Event-ID) only the events after it', async () => {
+      // GENERATION.BYTES.BYTES: the generation, and how far into generations.jsonl and elites.jsonl it is
+      const ids = all.filter((e) => e.id !== undefined).map((e) => e.id);
+      for (const id of ids) expect(id).toMatch(/^\d+\.\d+\.\d+$/);
+      expect(new Set(ids).size).toBe(ids.length);
       expect(all.at(-1).type).toBe('done');
-      const after = await readEvents(studio.port, id, { headers: { 'last-event-id': '2' } });
+      const after = await readEvents(studio.port, id, { headers: { 'last-event-id': all[2].id } });
       expect(after).toEqual(all.slice(3));
-      // anything but an event id is a first connection: the whole run
-      for (const bad of ['-3', 'x', '']) expect(await readEvents(studio.port, id, { headers: { 'last-event-id': bad } })).toEqual(all);
+      // anything but a cursor into this run's files is a first connection: the whole run
+      for (const bad of ['-3', 'x', '', '2', '0.7.0', '999.0.0.0', `0.${10 ** 12}.0`]) expect(await readEvents(studio.port, id, { headers: { 'last-event-id': bad } })).toEqual(all);
     });
   });
 

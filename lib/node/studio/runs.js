@@ -1,28 +1,32 @@
 // Runs in the studio: ordinary run directories written by runEvolution (so
-// the CLI can resume, replay or render them), plus the event log each page
-// subscribes to over Server-Sent Events. A page that goes away never stops
-// or corrupts its run. Running and paused runs stay in memory; of the
-// finished ones only the last few do (each holds every event and improved
-// elite), the rest are read from their directories (run-directory.js), as
-// are the CLI's runs in the same folder. Every run evaluates on one pool of
+// the CLI can resume, replay or render them), whose events each page reads
+// over Server-Sent Events (event-streams.js): the history from the run's
+// files, then what is announced live. A page that goes away never stops or
+// corrupts its run. Running and paused runs stay in memory; of the finished
+// ones only the last few do (each holds its summary and its population
+// view's last generation, never its history), the rest are read from their
+// directories (run-directory.js), as are the CLI's runs in the same folder.
+// A run another process writes (its lock: run-lock.js) is listed as running
+// elsewhere, and is neither resumed nor deleted here. Every run evaluates on one pool of
 // worker threads that the studio shares out (the lanes take whichever run's
 // individuals are waiting), and at most `maxRuns` go at once.
 import { join } from 'node:path';
-import { existsSync } from 'node:fs';
+import { existsSync, statSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { runEvolution, readCheckpoint } from '../runs/run.js';
 import { createPoolEvaluator } from '../evaluation/pool-evaluator.js';
 import { createWorkerPool } from '../evaluation/worker-pool.js';
-import { deleteRunDirectory, isMarkedRun } from '../runs/run-files.js';
+import { deleteRunDirectory, isRunDirectory, runFilesOf } from '../runs/run-files.js';
+import { runLockHolder, describeHolder } from '../runs/run-lock.js';
 import { slug } from '../runs/slug.js';
-import { SkelevoError } from '../../support/errors.js';
-import { createEliteDocument } from '../../run/elite.js';
+import { SkelevoError, FileSystemError } from '../../support/errors.js';
 import { simulationOptions } from '../../run/config.js';
 import { HttpError } from './http-error.js';
 import { goalLevelFor } from '../../fitness/index.js';
 import { readArchiveFile } from '../runs/archive-files.js';
 import { createPopulationFeed } from './population-feed.js';
-import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, eventsOnDisk, skeletonOnDisk, terrainOf } from './run-directory.js';
+import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';
+import { createEventStreams } from './event-streams.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
@@ -30,13 +34,15 @@ const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) =>
   + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
 
 /**
- * @param {{ engine: any, runsDir: string, workers?: number, maxRuns?: number, keepFinished?: number }} options
+ * @param {{ engine: any, runsDir: string, workers?: number, maxRuns?: number, keepFinished?: number,
+ *   streams?: Partial<typeof import('./event-streams.js').EVENT_STREAMS> }} options
  *   workers: threads of the pool every run evaluates on (default: one per core); maxRuns: runs going at
  *   once (default: one per core; one more gets a 503); keepFinished: finished runs kept in memory (older
- *   ones are dropped, their files stay)
+ *   ones are dropped, their files stay); streams: the bounds of the event streams (event-streams.js)
  */
-export function createRunManager({ engine, runsDir, workers = availableParallelism(), maxRuns = availableParallelism(), keepFinished = KEEP_FINISHED_RUNS }) {
+export function createRunManager({ engine, runsDir, workers = availableParallelism(), maxRuns = availableParallelism(), keepFinished = KEEP_FINISHED_RUNS, streams: streamBounds }) {
   const runs = new Map();
+  const streams = createEventStreams(streamBounds);
   const finished = [];
   // Started with the first run, kept for the studio's life (its threads hold
   // their engines); a pool whose threads cannot start the engine is replaced.
@@ -73,7 +79,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       const old = runs.get(finished.shift());
       if (!old || old.live()) continue; // resumed since, or deleted
       runs.delete(old.id);
-      old.disconnect();
+      streams.disconnect(old.id);
     }
   }
 
@@ -86,36 +92,35 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
   }
 
   /**
-   * Starts runEvolution for a new run or a resumed one, with its event log.
+   * Starts runEvolution for a new run or a resumed one. Its history is its
+   * files (run-directory.js); what the page learns live is announced to its
+   * event streams as each generation's lines are written.
    * @param {object} o
    * @param {string} o.id
    * @param {any} o.model
    * @param {any} o.config
    * @param {boolean} [o.resume]
-   * @param {Map<number, object>} [o.elites]  elites of the run's earlier part, for a resumed run
    */
-  function launch({ id, model, config, resume = false, elites = new Map() }) {
+  function launch({ id, model, config, resume = false }) {
     const outDir = join(runsDir, id);
+    const files = runFilesOf(outDir);
     const controller = new AbortController();
-    const events = [];
-    const clients = new Set();
     let paused = null;
     let state = 'running';
     let error;
     let last = null;
     let firstGoalGeneration = null;
     let generations = 0;
+    // the last generation whose lines are on disk and announced: a stream reads its history up to it
+    let announced = -1;
+    // elites.jsonl's size before the last generation's elite, if it improved: the generation's
+    // event is before its elite's, so that a page that reconnects between them gets the elite
+    let elitesBytes = 0;
     let updated = Date.now();
-    const emit = (type, data) => {
-      const e = { id: events.length, type, data };
-      events.push(e);
+    const sizeOf = (file) => statSync(file, { throwIfNoEntry: false })?.size ?? 0;
+    const announce = (e) => {
       updated = Date.now();
-      if (type === 'generation') {
-        generations += 1;
-        last = data;
-        if (firstGoalGeneration === null && data.goalReached) firstGoalGeneration = data.generation;
-      }
-      for (const res of clients) send(res, e);
+      streams.announce(id, e.cursor ? { ...e, id: cursorId(e.cursor) } : e);
     };
     // Off the server's thread, always: inline evaluations would hold every request.
     const pooled = createPoolEvaluator({ model, simulation: simulationOptions(config), pool: sharedPool() });
@@ -133,39 +138,47 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       ...(resume ? { resume: true, engine } : { model, engine, config }),
       outDir, signal: controller.signal, evaluator,
       // A resumed run's page sees the whole run: the generations before the
-      // stop are read back once resume has cut generations.jsonl to its checkpoint.
+      // stop are on disk, as far as resume cut them back.
       onStart: () => {
         if (!resume) return;
-        for (const r of readRunDirectory(outDir)?.reports ?? []) {
-          emit('generation', r);
-          const e = elites.get(r.generation);
-          if (e) emit('elite', { generation: e.generation, fitness: e.fitness, goalReached: e.goalReached });
-        }
+        const read = readRunDirectory(outDir)?.summary;
+        generations = read?.generations ?? 0;
+        announced = generations - 1;
+        elitesBytes = sizeOf(files.elites);
+        firstGoalGeneration = read?.firstGoalGeneration ?? null;
+        if (read?.generation !== null && read?.generation !== undefined) last = { generation: read.generation, elite: read.bestFitness };
       },
       onGeneration: async (step) => {
-        emit('generation', step.report);
-        if (evaluated) population.add({ generation: step.report.generation, ...evaluated, elite: step.elite });
+        const g = step.report.generation;
+        generations += 1;
+        last = step.report;
+        if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = g;
+        if (evaluated) population.add({ generation: g, ...evaluated, elite: step.elite });
         evaluated = null;
+        announced = g;
+        const cursor = { generation: g, lines: sizeOf(files.generations), elites: elitesBytes };
+        announce({ type: 'generation', data: step.report, cursor });
         if (step.improved) {
-          const doc = createEliteDocument({ model, elite: step.elite, config, engine });
-          elites.set(step.elite.generation, doc);
-          emit('elite', { generation: step.elite.generation, fitness: step.elite.fitness, goalReached: step.elite.goalReached });
+          elitesBytes = sizeOf(files.elites);
+          announce({ type: 'elite', data: { generation: step.elite.generation, fitness: step.elite.fitness, goalReached: step.elite.goalReached }, cursor: { ...cursor, elites: elitesBytes } });
         }
         if (paused) await paused.promise;
       },
     }).then((r) => {
       state = r.stopped ? 'stopped' : 'finished';
-      emit('done', { state, generations: r.generations, firstGoalGeneration: r.firstGoalGeneration, dir: outDir });
     }, (e) => {
       state = 'failed';
       error = String(e);
-      emit('failed', { error });
     }).finally(async () => {
+      updated = Date.now();
+      streams.finish(id, endEvent());
       population.end(state);
       await pooled.close();
       retire(run);
       releasePool();
     });
+    const endEvent = () => (state === 'failed' ? { type: 'failed', data: { error } }
+      : { type: 'done', data: { state, generations, firstGoalGeneration, dir: outDir } });
     // The page draws the goal level on its chart; it is the run's, not a constant.
     const goal = goalLevelFor(config);
     const run = {
@@ -180,31 +193,20 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
         config, terrain: terrainOf(model.document),
         resumable: state === 'stopped', live: run.live(), updated, ...(error ? { error } : {}),
       }),
-      elite: (generation) => elites.get(generation),
+      /** An improved elite of this run, from its files (none is kept in memory). */
+      elite: (generation) => eliteOnDisk(outDir, generation),
       skeleton: model.document,
-      elites,
       population,
-      subscribe(req, res) {
-        res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
-        // A reconnecting EventSource sends the last id it saw; anything but
-        // an event id (a page's first connection) gets the whole run.
-        const lastId = req.headers['last-event-id'];
-        const from = /^\d+$/.test(lastId ?? '') ? Number(lastId) + 1 : 0;
-        for (const e of events.slice(from)) send(res, e);
-        clients.add(res);
-        req.on('close', () => clients.delete(res));
-      },
-      /** Ends the event streams of a run dropped from memory: a reconnect then reads its directory. */
-      disconnect() {
-        for (const res of clients) res.end();
-        clients.clear();
+      /** What its event streams read. */
+      source: {
+        id, dir: outDir, announced: () => announced, live: () => run.live(), end: () => endEvent(),
       },
       pause() {
         if (state === 'running' && !paused) {
           let resolve;
           paused = { promise: new Promise((r) => { resolve = r; }), resolve };
           state = 'paused';
-          emit('state', { state });
+          announce({ type: 'state', data: { state } });
         }
         return run.summary();
       },
@@ -213,7 +215,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
           paused.resolve();
           paused = null;
           state = 'running';
-          emit('state', { state });
+          announce({ type: 'state', data: { state } });
         }
         return run.summary();
       },
@@ -227,7 +229,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     return run;
   }
 
-  /** The directory of a run this studio can see (a marked one: run-files.js), or a 404. */
+  /** The directory of a run this studio can see (a marked one, and no link: run-files.js), or a 404. */
   function dirOf(id) {
     const dir = runDirOf(runsDir, id);
     if (!dir || !readRunDirectory(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
@@ -236,18 +238,26 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
 
   const summary = (id) => runs.get(id)?.summary() ?? readRunDirectory(dirOf(id)).summary;
 
+  /** Refuses to act on a run another process is writing (a `skelevo evolve` of it, another studio). */
+  function refuseElsewhere(dir, id, what) {
+    const writer = runLockHolder(dir);
+    if (writer && !writer.self) throw new HttpError(409, `run "${id}" is running elsewhere (${describeHolder(writer)}): it cannot be ${what} until that ends; nothing was changed`);
+  }
+
   return {
     keepFinished,
     runsDir,
     /** threads of the shared pool now (0 while no run is going) */
     get threads() { return pool ? workers : 0; },
+    /** event streams open now */
+    get streams() { return streams.count; },
     summary,
     /** @returns {import('./run-directory.js').RunSummary} */
     start(model, config) {
       checkCapacity();
       return launch({ id: newRunId(model), model, config }).summary();
     },
-    /** A run in memory (live, or recently finished): its events and every improved elite. */
+    /** A run in memory (live, or recently finished). */
     get: (id) => runs.get(id),
     /** Every run: this studio's in memory, and every run directory on disk. */
     list() {
@@ -256,14 +266,22 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       const all = [...mine, ...listRunDirectories(runsDir).filter((s) => !seen.has(s.id))];
       return all.sort((a, b) => Number(b.live) - Number(a.live) || b.updated - a.updated);
     },
+    /** The run's events: its history from the page's cursor, then live (event-streams.js). */
     subscribe(id, req, res) {
       const run = runs.get(id);
-      if (run) return run.subscribe(req, res);
-      // A run on disk is over: its whole story at once, then the end.
-      const events = eventsOnDisk(dirOf(id));
-      res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store' });
-      for (const e of events) send(res, e);
-      return res.end();
+      if (run) return streams.open(run.source, req, res);
+      const dir = dirOf(id);
+      // A run on disk is over, unless another process writes it: then the stream ends where
+      // its files do, and the page's reconnect reads on from there.
+      return streams.open({
+        id, dir, announced: () => Infinity, live: () => false,
+        end: () => {
+          const s = readRunDirectory(dir)?.summary;
+          if (!s || s.state === 'elsewhere') return null;
+          if (s.state === 'unreadable') return { type: 'failed', data: { error: s.error } };
+          return { type: 'done', data: { state: s.state, generations: s.generations, firstGoalGeneration: s.firstGoalGeneration, dir } };
+        },
+      }, req, res);
     },
     /**
      * The live population view's feed of run `id` (population-feed.js): a
@@ -283,9 +301,10 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       if (!doc) throw new HttpError(404, `run "${id}" has no skeleton on disk (neither elite.json nor checkpoint.json can be read)`);
       return doc;
     },
+    /** An improved elite of run `id`, from its files: elite.json, or its generation's line of elites.jsonl. */
     elite(id, generation) {
-      const doc = runs.get(id)?.elite(generation) ?? eliteOnDisk(dirOf(id), generation);
-      if (!doc) throw new HttpError(404, `run "${id}" has no elite from generation ${generation} (a run on disk keeps its best one only)`);
+      const doc = eliteOnDisk(runs.get(id)?.dir ?? dirOf(id), generation);
+      if (!doc) throw new HttpError(404, `run "${id}" has no elite from generation ${generation}`);
       return doc;
     },
     /**
@@ -318,29 +337,30 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       if (run?.live()) return run.unpause();
       checkCapacity();
       const dir = dirOf(id);
+      refuseElsewhere(dir, id, 'resumed');
       const s = readRunDirectory(dir).summary;
       if (s.state === 'finished') throw new HttpError(409, `run "${id}" has finished all ${s.planned} generations: nothing to resume`);
       if (!s.resumable) throw new HttpError(409, `run "${id}" cannot be resumed: ${s.error ?? 'it has no checkpoint (it stopped before finishing a generation)'}`);
       const cp = readCheckpoint(dir);
-      const elites = run?.elites ?? new Map();
-      const onDisk = eliteOnDisk(dir);
-      if (onDisk && !elites.has(onDisk.generation)) elites.set(onDisk.generation, onDisk);
-      return launch({ id, model: cp.model, config: cp.config, resume: true, elites }).summary();
+      return launch({ id, model: cp.model, config: cp.config, resume: true }).summary();
     },
     /**
-     * Deletes a run's directory, file by file: only a marked one, and only
-     * when it holds nothing but what a run writes (run-files.js). A live run
-     * must be stopped first.
+     * Deletes a run's directory: only a marked one, no link, that no run is
+     * writing, and only when it holds nothing but what a run writes
+     * (run-files.js). A live run must be stopped first. A refusal (409)
+     * deletes nothing.
      */
     remove(id) {
       const run = runs.get(id);
       if (run?.live()) throw new HttpError(409, `run "${id}" is ${run.summary().state}: stop it before deleting it`);
       const dir = runDirOf(runsDir, id);
-      if (!dir || !isMarkedRun(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
+      if (!dir || !isRunDirectory(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
+      refuseElsewhere(dir, id, 'deleted');
       try {
         deleteRunDirectory(dir);
       } catch (e) {
-        if (e instanceof SkelevoError) throw new HttpError(409, String(e));
+        if (e instanceof FileSystemError) throw new HttpError(500, String(e));
+        if (e instanceof SkelevoError) throw new HttpError(409, `${e}; nothing was deleted`);
         throw e;
       }
       runs.delete(id);
@@ -354,8 +374,4 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       pool = null;
     },
   };
-}
-
-function send(res, e) {
-  res.write(`id: ${e.id}\nevent: ${e.type}\ndata: ${JSON.stringify(e.data)}\n\n`);
 }

@@ -107,6 +107,7 @@ async function readBody(req) {
  * @param {number} [options.requestTimeout]  ms a client may take to send a whole request (STUDIO_TIMEOUTS)
  * @param {number} [options.headersTimeout]  ms it may take to send the headers
  * @param {number} [options.keepFinishedRuns]  finished runs kept in memory (see runs.js)
+ * @param {Partial<typeof import('./event-streams.js').EVENT_STREAMS>} [options.streams]  the event streams' bounds (event-streams.js)
  * @param {{ threads?: number, queue?: number }} [options.simulation]  the replay and GIF threads (see simulations.js)
  * @param {(error: unknown, request: { method: string, url: string }) => void} [options.onError]  told of a bug met while
  *   answering a request (the page gets a 500 without its details); the library never prints, so the CLI writes it out
@@ -114,9 +115,9 @@ async function readBody(req) {
  *   simulations: { running: number, aborted: number, trapped: number } }>}
  */
 export async function startStudio(options = {}) {
-  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'simulation', 'requestTimeout', 'headersTimeout', 'onError']);
+  refuseUnknown(options, ['port', 'runsDir', 'engine', 'workers', 'maxRuns', 'keepFinishedRuns', 'streams', 'simulation', 'requestTimeout', 'headersTimeout', 'onError']);
   const {
-    port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, maxRuns, keepFinishedRuns, simulation = {},
+    port = 0, runsDir = 'runs', engine: engineSpec = 'box2d-wasm', workers, maxRuns, keepFinishedRuns, streams, simulation = {},
     requestTimeout = STUDIO_TIMEOUTS.requestTimeout, headersTimeout = STUDIO_TIMEOUTS.headersTimeout, onError = () => {},
   } = options;
   if (typeof onError !== 'function') throw new SkelevoError(`expected a function, found ${brief(onError)}`, { path: 'onError' });
@@ -130,7 +131,7 @@ export async function startStudio(options = {}) {
   }
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
-  const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns });
+  const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns, streams });
   let origin = null;
   // Asked once, by the first page: a page greys out what this server cannot do rather than fail after the click.
   let canvas = null;
