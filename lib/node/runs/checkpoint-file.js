@@ -17,6 +17,7 @@ import { symmetricEigen } from '../engines/eigen.js';
 import { loadEngine, BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
 import { sameEngine, describeEngine } from '../../simulation/engine-identity.js';
 import { VERSION } from '../../support/version.js';
+import { createEliteDocument } from '../../run/elite.js';
 import { SkelevoError, FileFormatError, ConfigError } from '../../support/errors.js';
 import { verifyCheckpointContent, verifyLines, verifyElite } from './checkpoint-integrity.js';
 
@@ -30,7 +31,7 @@ export function readCheckpoint(dir) {
   if (!existsSync(file)) {
     throw new SkelevoError(`no checkpoint.json: nothing to resume (was the run started by skelevo ${VERSION.split('.')[0]}.x, and did it finish a generation?)`, { file: dir });
   }
-  return parseCheckpoint(readJsonFile(file), { file });
+  return parseCheckpoint(readJsonFile(file, { links: 'refuse' }), { file });
 }
 
 /**
@@ -110,13 +111,32 @@ function checkStateConsistency(doc, config, file) {
 }
 
 /**
+ * The elite document of one of a checkpoint's best individuals, as the run
+ * wrote it when it found that individual.
+ * @param {{ doc: any, model: any, config: any }} cp
+ * @param {any} ind  one of cp.doc.state.best
+ * @param {any} [config]  the run's config now (a resume may have raised its limits)
+ */
+export function eliteOfIndividual(cp, ind, config = cp.config) {
+  const d = ind.details ?? {};
+  const elite = {
+    chromosome: ind.chromosome, fitness: d.fitness, generation: ind.generation, steps: d.steps, goalReached: d.goalReached,
+    ...(d.gait ? { gait: d.gait } : {}), ...(d.walk ? { walk: d.walk } : {}),
+  };
+  return createEliteDocument({ model: cp.model, elite, config, engine: cp.doc.engine });
+}
+
+/**
  * The run files a checkpoint vouches for, checked against it before
  * anything is written: the lines of generations.jsonl and elites.jsonl up to
  * the checkpoint (against its hash chains, or line by line for a checkpoint
- * without them), and elite.json. Returns each file's chain as far as the
- * checkpoint goes, which resume cuts the file back to and continues from.
- * @param {{ file: string, doc: any }} cp
+ * without them), and elite.json (checkpoint-integrity.js: the run's own, or
+ * one found after the checkpoint, which resume replaces). Returns each
+ * file's chain as far as the checkpoint goes, which resume cuts the file
+ * back to and continues from, and what to do with elite.json.
+ * @param {{ file: string, doc: any, model: any, config: any }} cp
  * @param {{ generations: string, elites: string }} files
+ * @param {string} dir
  */
 export function verifyRunFiles(cp, files, dir) {
   const recorded = cp.doc.integrity?.files ?? {};
@@ -125,11 +145,15 @@ export function verifyRunFiles(cp, files, dir) {
     lines: keep, recorded: recorded['generations.jsonl'], keep: (v, k) => v?.generation === k, name: 'generations.jsonl',
   });
   // a run from before elites.jsonl has none, and gets none
-  const elites = existsSync(files.elites)
+  const hasElites = existsSync(files.elites);
+  if (hasElites && cp.doc.integrity && !recorded['elites.jsonl'] && keep > 0) {
+    throw new FileFormatError("its integrity block vouches for no elites.jsonl, which its run has written: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)", { file: cp.file, path: 'integrity.files' });
+  }
+  const elites = hasElites
     ? verifyLines(files.elites, { recorded: recorded['elites.jsonl'], keep: (v) => Number.isInteger(v?.generation) && v.generation < keep, name: 'elites.jsonl' })
     : null;
-  verifyElite(dir, cp.doc);
-  return { generations, elites };
+  const elite = verifyElite(dir, cp.doc, cp.doc.state.best.map((ind) => eliteOfIndividual(cp, ind)));
+  return { generations, elites, elite };
 }
 
 /**

@@ -29,6 +29,7 @@ import { ConfigError, SkelevoError } from '../../support/errors.js';
 import { stateEvaluations } from '../../optimizers/index.js';
 import { archiveDocument, writeArchiveMedia } from './archive-files.js';
 export { readCheckpoint, parseCheckpoint } from './checkpoint-file.js';
+import { eliteOfIndividual } from './checkpoint-file.js';
 
 export { RUN_FILES };
 
@@ -41,8 +42,12 @@ export const PROGRESS_RENDER = Object.freeze({ width: 480, height: 270 });
  */
 export const CONFIG_FILE_VERSION = 2;
 
-/** 3 adds `integrity` (checkpoint-integrity.js); versions 1 and 2, which have none, still resume, with a notice. */
-export const CHECKPOINT_FORMAT_VERSION = 3;
+/**
+ * 4 hashes `integrity`'s list of files with the content; 3 added `integrity`
+ * (checkpoint-integrity.js); versions 1 and 2, which have none, still resume,
+ * with a notice.
+ */
+export const CHECKPOINT_FORMAT_VERSION = 4;
 
 /** Every option runEvolution() takes: evolve()'s, and the run directory's. */
 const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'run']);
@@ -191,6 +196,13 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
     ({ generations: generationsChain, elites: elitesChain } = chains);
     cutBack(files.generations, generationsChain);
     cutBack(files.elites, elitesChain);
+    if (chains.elite === 'after') {
+      // found after the checkpoint, and found again by the generations resume recomputes:
+      // until then, elite.json is the checkpoint's own
+      const best = cp.doc.state.best[0];
+      if (best) writeJsonAtomic(files.elite, eliteOfIndividual(cp, best, config));
+      else rmSync(files.elite, { force: true });
+    }
     if (existsSync(files.elite)) eliteFileHash = eliteHash(readJsonFile(files.elite, { links: 'refuse' }));
     if (!isMarkedRun(outDir)) writeRunMarker(outDir); // a run from before the marker
     if (config.generations !== cp.config.generations || config.evaluations !== cp.config.evaluations) {

@@ -1,9 +1,13 @@
 // `skelevo validate FILE`: works out what kind of file it is and checks it
 // with the same code that reads it for real.
+import { existsSync } from 'node:fs';
+import { dirname, basename, join } from 'node:path';
 import { readJsonFile } from '../io/files.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { checkDocument } from '../../support/documents.js';
+import { parseCheckpoint, verifyRunFiles } from './checkpoint-file.js';
+import { runFilesOf } from './run-files.js';
 import { resolveConfig } from '../../run/config.js';
 import { SkelevoError } from '../../support/errors.js';
 import { checkArchiveShape } from './archive-files.js';
@@ -20,10 +24,15 @@ export function validateFile(file) {
   const doc = /** @type {any} */ (readJsonFile(file));
   const has = (k) => doc !== null && typeof doc === 'object' && !Array.isArray(doc) && k in doc;
   if (has('kind') && doc.kind === 'skelevo-checkpoint') {
-    checkDocument('checkpoint', doc, { file });
-    const m = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
-    resolveConfig(doc.config, { file });
-    return { kind: 'checkpoint', summary: `valid checkpoint of "${m.name}" after ${doc.state.generation} generations` };
+    // what resume checks: the document, its hash, its state; and, in a run's directory, the run's files against it
+    const cp = parseCheckpoint(doc, { file });
+    const dir = dirname(file);
+    const beside = basename(file) === 'checkpoint.json' && existsSync(join(dir, 'generations.jsonl'));
+    if (beside) verifyRunFiles(cp, runFilesOf(dir), dir);
+    return {
+      kind: 'checkpoint',
+      summary: `valid checkpoint of "${cp.model.name}" after ${doc.state.generation} generations${beside ? ', and the run files beside it agree with it' : ''}`,
+    };
   }
   // export-animation's keyframes (its `format` would be an unknown field of a skeleton)
   if (has('format') && !has('head')) {

@@ -30,6 +30,12 @@ const json = (file) => JSON.parse(readFileSync(file, 'utf8'));
 const edit = (file, fn) => { const d = json(file); fn(d); writeFileSync(file, JSON.stringify(d, null, 2)); };
 /** A checkpoint as skelevo wrote it before the integrity hash (version 2). */
 const unsealed = (cp) => { delete cp.integrity; cp.version = 2; };
+/** A checkpoint as skelevo 0.x wrote version 3: its content hashed without its list of files. */
+const asVersion3 = (cp) => {
+  const { integrity, ...rest } = cp;
+  rest.version = 3;
+  Object.assign(cp, rest, { integrity: { ...integrity, content: createHash('sha256').update(JSON.stringify(rest)).digest('hex') } });
+};
 
 describe('resume checks a run directory before it writes anything', () => {
   let cwd;
@@ -39,6 +45,7 @@ describe('resume checks a run directory before it writes anything', () => {
     const args = ['--preset', 'mudfish', '--population', '10', '--seed', '3', '--quiet', '--workers', '1'];
     expect(skelevo(['evolve', ...args, '--generations', '8', '--out', 'full'], cwd).status).toBe(0);
     expect(skelevo(['evolve', ...args, '--generations', '4', '--out', 'part'], cwd).status).toBe(0);
+    expect(skelevo(['evolve', ...args, '--seed', '4', '--generations', '9', '--out', 'other'], cwd).status).toBe(0);
     full = join(cwd, 'full');
   });
 
@@ -81,6 +88,33 @@ describe('resume checks a run directory before it writes anything', () => {
       writeFileSync(file, readFileSync(file, 'utf8').split('\n').slice(0, 2).join('\n'));
     }, /generations\.jsonl: holds 1 complete lines, the checkpoint vouches for 4$/],
     ['an edited elite.json', (dir) => edit(join(dir, 'elite.json'), (e) => { e.chromosome[0] = 0.25; }), /elite\.json: does not match the checkpoint's hash of it/],
+    // an integrity block switched off, without recomputing a hash
+    ['a checkpoint without its integrity block', (dir) => edit(cp(dir), (c) => { delete c.integrity; }),
+      /checkpoint\.json: integrity: has no integrity block, which every version-4 checkpoint has: was it edited by hand, or damaged\?/],
+    ['an entry taken out of its list of files', (dir) => edit(cp(dir), (c) => { delete c.integrity.files['elite.json']; }), /checkpoint\.json: integrity\.content: its content does not match its integrity hash/],
+    ['a version-3 checkpoint without its integrity block', (dir) => edit(cp(dir), (c) => { asVersion3(c); delete c.integrity; }),
+      /checkpoint\.json: integrity: has no integrity block, which every version-3 checkpoint has/],
+    ['an entry taken out of a version-3 checkpoint\'s list, which its hash does not cover', (dir) => edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['elite.json']; }),
+      /checkpoint\.json: integrity\.files: its integrity block vouches for no elite\.json, which its run has written/],
+    ["an edited line of generations.jsonl, and the file's entry taken out of the list", (dir) => {
+      const file = join(dir, 'generations.jsonl');
+      writeFileSync(file, readFileSync(file, 'utf8').replace('"generation":1,', '"generation":1,"note":1,'));
+      edit(cp(dir), (c) => { delete c.integrity.files['generations.jsonl']; });
+    }, /checkpoint\.json: integrity\.content: its content does not match its integrity hash/],
+    ["the same in a version-3 checkpoint, whose hash does not cover its list", (dir) => {
+      const file = join(dir, 'generations.jsonl');
+      writeFileSync(file, readFileSync(file, 'utf8').replace('"generation":1,', '"generation":1,"note":1,'));
+      edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['generations.jsonl']; });
+    }, /checkpoint\.json: integrity\.files: its integrity block vouches for no generations\.jsonl, which its run has written/],
+    ['elites.jsonl taken out of the list', (dir) => edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['elites.jsonl']; }),
+      /checkpoint\.json: integrity\.files: its integrity block vouches for no elites\.jsonl, which its run has written/],
+    // elite.json is parsed as an elite, and must be the run's own
+    ['an elite.json that is only {"generation": 1005}', (dir) => writeFileSync(join(dir, 'elite.json'), '{"generation": 1005}'),
+      /elite\.json: is not an elite \(skeleton: required field is missing \(is this an elite file\?\)\): was it edited by hand, or damaged\?/],
+    ["another run's elite.json, of a later generation", (dir) => writeFileSync(join(dir, 'elite.json'), readFileSync(join(cwd, 'other', 'elite.json'))),
+      /elite\.json: does not match the checkpoint's hash of it, nor is it an elite its run found after the checkpoint/],
+    ["an elite.json of the run's own from an earlier generation, not the one vouched for", (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 0; }),
+      /elite\.json: does not match the checkpoint's hash of it, nor is it an elite its run found after the checkpoint/],
   ])('refuses %s in one line, and rewrites nothing', (name, damage, message) => {
     const r = resumeDamaged(name.replace(/\W+/g, '-'), damage);
     expect(r.stderr.trim()).toMatch(message);
@@ -106,7 +140,34 @@ describe('resume checks a run directory before it writes anything', () => {
     expect(r.stderr).toBe("note: old/checkpoint.json has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only\n");
     expect(r.status).toBe(0);
     expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
-    expect(json(cp(r.dir)).version).toBe(3); // sealed from here on
+    expect(json(cp(r.dir)).version).toBe(4); // sealed from here on
+  });
+
+  it('resumes a version-3 checkpoint (its content hashed without its list) to the uninterrupted result', () => {
+    const r = resumeDamaged('v3', (dir) => edit(cp(dir), asVersion3));
+    expect([r.stderr, r.status]).toEqual(['', 0]);
+    expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
+  });
+
+  it("replaces a forged elite of a generation past the checkpoint with the checkpoint's own, and resumes to the uninterrupted result", () => {
+    // the run's own skeleton, settings and engine, of a generation the checkpoint has not reached: it
+    // would be the elite a kill left between writing elite.json and its checkpoint, which resume finds again
+    const r = resumeDamaged('forged', (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; }));
+    expect([r.stderr, r.status]).toEqual(['', 0]);
+    expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
+  });
+
+  it("stops a resume that is stopped before it finds the elite again with the checkpoint's own elite, not the forged one", () => {
+    const r = resumeDamaged('forged-short', (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; }));
+    expect(r.status).toBe(0);
+    const dir = join(cwd, 'forged-none');
+    cpSync(join(cwd, 'part'), dir, { recursive: true });
+    const vouched = readFileSync(join(dir, 'elite.json'), 'utf8');
+    edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; });
+    // resumed without a generation more: what it leaves is the checkpoint's elite
+    expect(skelevo(['evolve', '--resume', 'forged-none', '--generations', '4', '--quiet', '--workers', '1'], cwd).status).toBe(0);
+    expect(json(join(dir, 'elite.json')).fitness.total).toBe(JSON.parse(vouched).fitness.total);
+    expect(skelevo(['replay', join(dir, 'elite.json')], cwd).status).toBe(0);
   });
 });
 

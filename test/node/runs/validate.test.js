@@ -3,7 +3,7 @@
 // an export's animation.json and a MAP-Elites run's archive.json, each checked
 // by the code that reads it, each fault one line naming the file and field.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, cpSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -79,5 +79,39 @@ describe('validate: animation.json and archive.json', () => {
     expect(bad.status).toBe(2);
     expect(bad.stderr.trim().split('\n')).toHaveLength(1);
     expect(bad.stderr).toMatch(/bad-kind\.json: bones\[1\]\.kind: /);
+  });
+});
+
+describe('validate: a checkpoint, as resume reads it', () => {
+  let run;
+  beforeAll(async () => {
+    run = await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'cp-run'), workers: 1, config: { generations: 3, populationSize: 6, seed: 2 } });
+  });
+  const copy = (name) => {
+    const to = join(dir, name);
+    cpSync(run.outDir, to, { recursive: true });
+    return to;
+  };
+
+  it('says a checkpoint is valid, and that the run files beside it agree with it', () => {
+    expect(validateFile(run.files.checkpoint)).toEqual({ kind: 'checkpoint', summary: 'valid checkpoint of "mudfish" after 3 generations, and the run files beside it agree with it' });
+    // away from its run, the document alone
+    const alone = write('alone-checkpoint.json', JSON.parse(readFileSync(run.files.checkpoint, 'utf8')));
+    expect(validateFile(alone)).toEqual({ kind: 'checkpoint', summary: 'valid checkpoint of "mudfish" after 3 generations' });
+  });
+
+  it('refuses a checkpoint whose content does not match its hash, as resume does', () => {
+    const cp = JSON.parse(readFileSync(run.files.checkpoint, 'utf8'));
+    cp.state.best[0].score += 1;
+    expect(errorOf(write('edited-checkpoint.json', cp))).toMatch(/edited-checkpoint\.json: integrity\.content: its content does not match its integrity hash/);
+  });
+
+  it('refuses a checkpoint whose run files beside it were edited, as resume does', () => {
+    const to = copy('cp-edited');
+    const file = join(to, 'generations.jsonl');
+    writeFileSync(file, readFileSync(file, 'utf8').replace('"generation":1,', '"generation":1,"note":1,'));
+    expect(errorOf(join(to, 'checkpoint.json'))).toBe(`${file}: its first 3 lines do not match the checkpoint's hash of generations.jsonl: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)`);
+    const cli = spawnSync(process.execPath, [BIN, 'validate', join(to, 'checkpoint.json')], { encoding: 'utf8' });
+    expect([cli.status, cli.stderr.trim().split('\n').length]).toEqual([2, 1]);
   });
 });
