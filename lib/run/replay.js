@@ -5,7 +5,7 @@ import { simulationOptions } from './config.js';
 import { ReplayMismatchError, ConfigError } from '../support/errors.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
 import { reportProfile } from '../fitness/index.js';
-import { sameEngine, describeEngine } from '../simulation/engine-identity.js';
+import { sameEngine, describeEngine, engineIdentity } from '../simulation/engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from '../support/runtime.js';
 import { walkVerdict } from '../gait/walk.js';
 import { gravityOf } from '../controllers/scale.js';
@@ -21,6 +21,7 @@ export const FITNESS_TERMS = reportProfile.terms;
  * @property {boolean} matches  every term reproduced to the bit
  * @property {{ term: string, recorded: number, replayed: number }[]} differences
  * @property {boolean} sameEngine   replayed on the engine build that recorded it
+ * @property {import('../simulation/engine-identity.js').EngineIdentity} replayedOn  the engine it was replayed on
  * @property {boolean} sameRuntime  replayed on the JavaScript runtime (V8) that recorded it
  * @property {import('./elite.js').ParsedElite} elite
  * @property {boolean} unseen  replayed on a terrain seed of the caller's (not compared with the recording)
@@ -55,9 +56,14 @@ export function replayElite(doc, engine, { file, recordEvery, gait, terrainSeed 
   const terms = [...new Set([...Object.keys(elite.fitness), ...Object.keys(result.fitness)])];
   const differences = terms.filter((t) => result.fitness[t] !== elite.fitness[t])
     .map((term) => ({ term, recorded: elite.fitness[term], replayed: result.fitness[term] }));
+  // and how it ended, which a forged elite could claim apart from its score
+  const recorded = /** @type {any} */ (elite.document);
+  for (const [term, replayed] of /** @type {[string, unknown][]} */ ([['steps', result.steps], ['goalReached', result.goalReached]])) {
+    if (recorded?.[term] !== undefined && recorded[term] !== replayed) differences.push({ term, recorded: recorded[term], replayed: /** @type {any} */ (replayed) });
+  }
   return {
     result, recorded: elite.fitness, matches: differences.length === 0, differences, elite, unseen,
-    sameEngine: sameEngine(elite.engine, engine),
+    sameEngine: sameEngine(elite.engine, engine), replayedOn: engineIdentity(engine),
     sameRuntime: !elite.runtime || sameRuntime(elite.runtime, runtimeIdentity()),
   };
 }
@@ -73,11 +79,15 @@ export function assertReplayMatches(r, { file, doing } = {}) {
   if (r.matches) return;
   const diff = r.differences.map((d) => `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`).join('; ');
   const why = [];
-  if (!r.sameEngine && r.elite.engine) why.push(`it was recorded with ${describeEngine(r.elite.engine)}`);
+  if (!r.sameEngine) {
+    why.push(r.elite.engine ? `it was recorded with ${describeEngine(r.elite.engine)}, and replayed with ${describeEngine(r.replayedOn)}` : 'it records no engine');
+    why.push('to compare it with another engine, name one with --engine');
+  }
   if (!r.sameRuntime) {
     why.push(`it was recorded on ${describeRuntime(r.elite.runtime)} and replayed on ${describeRuntime(runtimeIdentity())}, whose Math functions may round differently`);
   }
-  throw new ReplayMismatchError(`fitness differs from the recording${doing ? `, ${doing}` : ''}: ${diff}${why.length ? ` (${why.join('; ')})` : ''}`, { file: file ?? r.elite.file });
+  const what = r.differences.some((d) => d.term === 'steps' || d.term === 'goalReached') ? 'the replay differs' : 'fitness differs';
+  throw new ReplayMismatchError(`${what} from the recording${doing ? `, ${doing}` : ''}: ${diff}${why.length ? ` (${why.join('; ')})` : ''}`, { file: file ?? r.elite.file });
 }
 
 /**

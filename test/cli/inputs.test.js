@@ -63,6 +63,29 @@ describe('numbers beyond the limits', () => {
   });
 });
 
+describe('elites that claim what they did not do', () => {
+  it('fails a replay of a forged fitness whose engine was deleted or changed, and of a forged end, unless another engine is asked for', () => {
+    const cwd = tmp();
+    expect(skelevo(['evolve', '--generations', '1', '--population', '2', '--workers', '1', '--out', 'run', '--quiet'], cwd).status).toBe(0);
+    const elite = JSON.parse(readFileSync(join(cwd, 'run', 'elite.json'), 'utf8'));
+    const forge = (name, change) => { const d = structuredClone(elite); change(d); writeFileSync(join(cwd, name), JSON.stringify(d)); return name; };
+    const rich = (d) => { d.fitness.total = 99_999_999; };
+    const line = (r) => { expect(r.stderr.trim().split('\n')).toHaveLength(1); return r.stderr.trim(); };
+    const noEngine = skelevo(['replay', forge('no-engine.json', (d) => { rich(d); delete d.engine; })], cwd);
+    expect(noEngine.status).toBe(1);
+    expect(line(noEngine)).toMatch(/^skelevo: no-engine\.json: fitness differs from the recording: total recorded 99999999, replayed [-\d.e+]+ \(it records no engine; to compare it with another engine, name one with --engine\)$/);
+    const otherVersion = skelevo(['replay', forge('old.json', (d) => { rich(d); d.engine.version = '0.0.1'; })], cwd);
+    expect(otherVersion.status).toBe(1);
+    expect(line(otherVersion)).toMatch(/\(it was recorded with box2d-wasm 0\.0\.1 \(Box2D\.wasm\), and replayed with box2d-wasm [\d.]+ \(Box2D\.wasm\); to compare it with another engine, name one with --engine\)$/);
+    // a comparison asked for by name is one: it says how the two differ
+    expect(skelevo(['replay', 'old.json', '--engine', 'box2d-wasm'], cwd).status).toBe(0);
+    const steps = skelevo(['replay', forge('steps.json', (d) => { d.steps += 1000; })], cwd);
+    expect([steps.status, line(steps)]).toEqual([1, expect.stringMatching(/^skelevo: steps\.json: the replay differs from the recording: steps recorded \d+, replayed \d+$/)]);
+    const goal = skelevo(['replay', forge('goal.json', (d) => { d.goalReached = !d.goalReached; })], cwd);
+    expect([goal.status, line(goal)]).toEqual([1, expect.stringMatching(/goalReached recorded (true|false), replayed (true|false)$/)]);
+  });
+});
+
 describe('a ground that would poison the engine', () => {
   it('refuses walls stacked at one x at validate and at evolve, before an engine builds them', () => {
     const cwd = tmp();

@@ -43,6 +43,10 @@ export async function replayEliteFile(file, { engine: given, recordEvery, gait, 
   const elite = readEliteFile(file);
   const engine = await engineForElite(elite, given);
   const r = replayElite(elite, engine, { recordEvery, gait, terrainSeed });
-  if (r.sameEngine && !r.unseen) assertReplayMatches(r, { file });
+  // A comparison is what the user asks for with an engine of their own; an
+  // elite that names no engine, or another build, replayed on the one it
+  // names is a check all the same, or deleting its engine field would pass
+  // any fitness it claims.
+  if (!r.unseen && (r.sameEngine || given === undefined)) assertReplayMatches(r, { file });
   return { ...r, engine };
 }
