@@ -11,7 +11,8 @@ import { locomotionProfile } from './locomotion.js';
 import { TERMS } from './terms.js';
 import { ConfigError } from '../support/errors.js';
 import { withTask } from './tasks.js';
-import { brief } from '../support/brief.js';
+import { brief, briefKey } from '../support/brief.js';
+import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
 
 export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, naturalProfile, locomotionProfile, composeProfile, TERMS };
 export { TASKS, TASK_NAMES, withTask } from './tasks.js';
@@ -110,9 +111,14 @@ export function resolveProfile(spec = 'report', { file } = {}) {
   if (typeof name !== 'string' || !name || Object.hasOwn(PROFILES, name)) {
     throw new ConfigError(`expected a name of your own (not ${Object.keys(PROFILES).join(' or ')}), found ${brief(name)}`, { path: 'fitness.name', file });
   }
+  if (name.length > LIBRARY_LIMITS.nameLength) {
+    throw new ConfigError(`expected at most ${LIBRARY_LIMITS.nameLength} characters (${whose(LIBRARY_LIMITS)}), found ${name.length}`, { path: 'fitness.name', file });
+  }
   if (terms === null || typeof terms !== 'object' || Array.isArray(terms)) throw new ConfigError('expected { term: weight }', { path: 'fitness.terms', file });
+  const most = LIBRARY_LIMITS.fitnessWeight;
   for (const [t, w] of Object.entries(terms)) {
-    if (!(typeof w === 'number' && Number.isFinite(w) && w >= 0)) throw new ConfigError(`expected a weight >= 0, found ${brief(w)}`, { path: `fitness.terms.${t}`, file });
+    // past it, a term's value times its weight, summed, leaves the doubles: a run whose own files are refused
+    if (!(typeof w === 'number' && w >= 0 && w <= most)) throw new ConfigError(`expected a weight in [0, ${shown(most)}] (${whose(LIBRARY_LIMITS)}), found ${typeof w === 'number' ? shown(w) : brief(w)}`, { path: `fitness.terms.${briefKey(t)}`, file });
   }
   if (endWhenFallen !== undefined && typeof endWhenFallen !== 'boolean') throw new ConfigError('expected true or false', { path: 'fitness.endWhenFallen', file });
   try {

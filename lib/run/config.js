@@ -116,13 +116,14 @@ const RULES = {
 /** Where each optimizer beyond the GA keeps its own settings in a config, and their resolver (the registry's). */
 const SETTINGS = Object.freeze(Object.fromEntries(Object.values(OPTIMIZERS).filter((o) => o.settingsKey)
   .map((o) => [o.name, { key: /** @type {string} */ (o.settingsKey), resolve: /** @type {any} */ (o).resolveSettings }])));
+const WEIGHT = numberIn(0, LIB.fitnessWeight);
 const REPORT_WEIGHT_RULES = {
-  goal: numberIn(0, 1e12, { openMin: true }), backtrack: numberIn(0, 1e12), headContact: numberIn(0, 1e12), time: numberIn(0, 1e12),
+  goal: numberIn(0, LIB.fitnessWeight, { openMin: true }), backtrack: WEIGHT, headContact: WEIGHT, time: WEIGHT,
 };
 /** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0), and its task's. */
 const weightRules = (profile, task) => ({
-  ...(profile === reportProfile ? REPORT_WEIGHT_RULES : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, numberIn(0, 1e12)]))),
-  ...Object.fromEntries(Object.keys(task.terms).filter((t) => TERMS[t]).map((t) => [t, numberIn(0, 1e12)])),
+  ...(profile === reportProfile ? REPORT_WEIGHT_RULES : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, WEIGHT]))),
+  ...Object.fromEntries(Object.keys(task.terms).filter((t) => TERMS[t]).map((t) => [t, WEIGHT])),
 });
 
 /**

@@ -12,6 +12,9 @@
 // Unevenness of the ground is left to the terrain work (issue 16).
 import { createRandom } from '../support/random.js';
 import { creatureSize, gravityOf } from '../controllers/scale.js';
+import { ConfigError } from '../support/errors.js';
+import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
+import { brief } from '../support/brief.js';
 
 /**
  * @typedef {object} Perturbation  one trial's disturbances (plain data)
@@ -40,6 +43,11 @@ const STREAMS = Object.freeze({ train: 0x7a1e5eed, replay: 0x0bad5eed });
  * @returns {Perturbation[]}
  */
 export function drawPerturbations(model, { trials, seed, timeStep, stream = 'train' }) {
+  // every entry point but simulate()'s own options held this, and a billion trials is a billion objects
+  const most = LIBRARY_LIMITS.perturbTrain;
+  if (!(Number.isInteger(trials) && trials >= 0 && trials <= most)) {
+    throw new ConfigError(`expected an integer in [0, ${shown(most)}] trials (${whose(LIBRARY_LIMITS)}), found ${brief(trials)}`, { path: stream === 'train' ? 'perturbTrain.trials' : 'trials' });
+  }
   const random = createRandom((seed ^ STREAMS[stream]) >>> 0);
   const { pushFrom, pushTo, push, friction } = PERTURBATION_DEFAULTS;
   const dv = push * Math.sqrt(gravityOf(model) * creatureSize(model));

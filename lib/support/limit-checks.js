@@ -119,6 +119,10 @@ export function checkConfigLimits(config, limits, { file, prefix = '', run = tru
     if (problem) fail(problem, path);
   };
   check('maxSteps', config.maxSteps);
+  const profileName = /** @type {any} */ (config.fitness)?.name;
+  if (typeof profileName === 'string' && profileName.length > limits.nameLength) {
+    fail(`expected at most ${limits.nameLength} characters (${whose(limits)}), found ${profileName.length}`, 'fitness.name');
+  }
   check('iterations', config.velocityIterations, 'velocityIterations');
   check('iterations', config.positionIterations, 'positionIterations');
   check('perturbTrain', config.perturbTrain ?? 0, 'perturbTrain');

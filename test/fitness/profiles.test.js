@@ -79,7 +79,7 @@ describe('profiles from a config', () => {
     expect(err('walky')).toMatch(/^c\.json: fitness: expected one of "report", "natural", "locomotion" or a profile definition/);
     expect(err({ name: 'mine', terms: { progres: 1 } })).toMatch(/^c\.json: fitness\.terms\.progres: unknown term \(known: progress, /);
     expect(err({ name: 'natural', terms: { progress: 1 } })).toMatch(/^c\.json: fitness\.name: expected a name of your own/);
-    expect(err({ name: 'mine', terms: { progress: -1 } })).toBe('c.json: fitness.terms.progress: expected a weight >= 0, found -1');
+    expect(err({ name: 'mine', terms: { progress: -1 } })).toBe("c.json: fitness.terms.progress: expected a weight in [0, 1e12] (skelevo's limit), found -1");
     expect(err({ name: 'mine', terms: { progress: 1 }, colour: 'red' })).toMatch(/^c\.json: fitness\.colour: unknown field/);
     const spec = { name: 'mine', terms: { progress: 1000, energy: 10 } };
     expect(resolveProfile(spec)).toBe(resolveProfile(spec)); // composed once

@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { resolveConfig, DEFAULT_CONFIG } from '../../lib/run/config.js';
+import { limitsFor } from '../../lib/support/limits.js';
 
 describe('run configuration', () => {
   it("defaults to the report's numbers: population 20, mutation 0.35, one elite, 20 s at 60 Hz", () => {
@@ -66,5 +67,16 @@ describe('run configuration: a misspelt key', () => {
     // nothing near: no guess; a huge key: no guess, and no time spent on one
     expect(message({ zzzzzz: 1 })).toMatch(/^unknown option \(known: [^;]*\)$/);
     expect(message({ [`m${'u'.repeat(200000)}`]: 1 })).toMatch(/^unknown option \(known: [^;]*\)$/);
+  });
+});
+
+describe("run configuration: a fitness profile of one's own", () => {
+  const refusal = (options, where) => { try { resolveConfig(options, { file: 'c.json', ...where }); } catch (e) { return String(e); } return null; };
+  it('refuses weights past the limit, which made a run whose own files its resume refused, and a name longer than a name may be', () => {
+    expect(refusal({ fitness: { name: 'mine', terms: { progress: 1e308 } } })).toBe("c.json: fitness.terms.progress: expected a weight in [0, 1e12] (skelevo's limit), found 1e308");
+    expect(refusal({ fitness: { name: 'mine', terms: { progress: 1.7e308, goal: 1 } } })).toBe("c.json: fitness.terms.progress: expected a weight in [0, 1e12] (skelevo's limit), found 1.7e308");
+    expect(refusal({ fitness: { name: 'x'.repeat(5_000_000), terms: { progress: 1 } } })).toBe("c.json: fitness.name: expected at most 1000 characters (skelevo's limit), found 5000000");
+    expect(refusal({ fitness: { name: 'x'.repeat(201), terms: { progress: 1 } } }, { limits: limitsFor('studio') })).toBe("c.json: fitness.name: expected at most 200 characters (the studio's limit), found 201");
+    expect(resolveConfig({ fitness: { name: 'mine', terms: { progress: 1e12 } } }).fitness).toMatchObject({ name: 'mine' });
   });
 });

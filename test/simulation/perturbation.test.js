@@ -53,6 +53,14 @@ describe('disturbed simulation', () => {
     expect(simulate(engine, mudfish, c, { ...opts, perturbation: { ...calm, frictionScale: 0.7 } }).finalDistance).not.toBe(base.finalDistance);
   });
 
+  it('refuses more trials than the limit in simulate() itself, which every other entry point already held', () => {
+    // a billion trials was a billion objects, and the process aborted
+    const refusal = (f) => { try { f(); } catch (e) { return String(e); } return null; };
+    expect(refusal(() => simulate(engine, mudfish, c, { ...opts, perturbTrain: { trials: 1e9, seed: 1 } })))
+      .toBe("perturbTrain.trials: expected an integer in [0, 1000] trials (skelevo's limit), found 1000000000");
+    expect(refusal(() => drawPerturbations(mudfish, { trials: 2.5, seed: 1, timeStep: DT, stream: 'replay' }))).toBe("trials: expected an integer in [0, 1000] trials (skelevo's limit), found 2.5");
+  });
+
   it('scores perturbTrain K by the worst of the K trials drawn from the seed', () => {
     const trials = drawPerturbations(mudfish, { trials: 3, seed: 8, timeStep: DT }).map((perturbation) => simulate(engine, mudfish, c, { ...opts, perturbation }));
     const worst = trials.reduce((w, r) => (r.fitness.total < w.fitness.total ? r : w));
