@@ -41,6 +41,42 @@ function checkSampledGround(model, config, limits, fail) {
   }
 }
 
+const MiB = 1024 * 1024;
+/** Bytes of one number as JSON writes it, at most (-1.2345678901234567e-300, and its comma). */
+const NUMBER = 25;
+/**
+ * Bytes of one individual's evaluation details, at most: its fitness terms,
+ * gait metrics, behaviour descriptor and failure, as a checkpoint holds them
+ * (the largest seen, with the gait, is about 500).
+ */
+const DETAILS = 1024;
+
+/**
+ * What a run's saved state could grow to: its checkpoint (the GA's
+ * population and its elites, CMA-ES's covariance, MAP-Elites' archive) and a
+ * MAP-Elites run's archive.json (every cell an elite document), each bounded
+ * from above, so that a run within the limits never writes a file its resume
+ * refuses.
+ * @returns {{ bytes: number, file: string, why: string, path: string }}
+ */
+function savedStateBytes(model, config, genes, largest, evaluations) {
+  const individual = genes * NUMBER + DETAILS;
+  if (config.optimizer === 'cmaes') {
+    return { bytes: genes * genes * NUMBER + 16 * genes * NUMBER + 4 * individual, file: 'checkpoint.json', why: `its covariance, ${genes} × ${genes} numbers`, path: 'optimizer' };
+  }
+  if (config.optimizer === 'map-elites') {
+    const cells = Math.min(evaluations, /** @type {any} */ (config.mapElites)?.descriptor?.bins?.reduce((a, b) => a * b, 1) ?? 100);
+    // archive.json: each cell an elite document, with the skeleton (written with indents: twice its JSON at most)
+    const elite = 2 * (JSON.stringify(model.document).length + genes * NUMBER + DETAILS) + 4096;
+    const checkpoint = cells * (2 * genes * NUMBER + DETAILS + 256);
+    return elite * cells > checkpoint
+      ? { bytes: elite * cells, file: 'archive.json', why: `${shown(cells)} cells, each an elite document`, path: 'mapElites.descriptor.bins' }
+      : { bytes: checkpoint, file: 'checkpoint.json', why: `${shown(cells)} cells of ${genes} genes`, path: 'mapElites.descriptor.bins' };
+  }
+  const kept = largest + Math.min(config.elites ?? 1, largest);
+  return { bytes: kept * individual, file: 'checkpoint.json', why: `${shown(kept)} individuals of ${genes} genes`, path: 'populationSize' };
+}
+
 /**
  * The largest generation a run can have: the GA's and MAP-Elites' population,
  * CMA-ES's first λ grown by every IPOP restart.
@@ -104,6 +140,11 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
     fail(`expected genes a generation at most ${shown(limits.populationGenes)} ${of}, found ${shown(largest.size)} individuals${grown} × ${genes} genes = ${shown(largest.size * genes)}`, largest.path);
   }
   const evaluations = Math.min(config.evaluations ?? Infinity, config.generations * largest.size);
+  const saved = savedStateBytes(model, config, genes, largest.size, evaluations);
+  if (saved.bytes > limits.checkpointBytes) {
+    fail(`expected what a run saves to resume from at most ${shown(limits.checkpointBytes / MiB)} MiB, what resume reads ${of}: this run's ${saved.file} could reach `
+      + `${shown(Math.ceil(saved.bytes / MiB))} MiB (${saved.why}): lower the population, or the genes per individual`, saved.path);
+  }
   if (!(evaluations * perEvaluation <= limits.stepsPerRun)) {
     fail(`expected steps a run at most ${shown(limits.stepsPerRun)} ${of}, found ${shown(evaluations)} evaluations × ${shown(perEvaluation)} steps = ${shown(evaluations * perEvaluation)}`,
       config.evaluations !== undefined && config.evaluations <= config.generations * largest.size ? 'evaluations' : 'generations');

@@ -38,7 +38,8 @@ const MiB = 1024 * 1024;
 /** @type {Readonly<Record<string, Readonly<Limit>>>} */
 export const LIMITS = Object.freeze({
   documentBytes: { what: 'bytes of one JSON document: a skeleton, elite, config or checkpoint file, a request body, a run\'s settings in Redis', unit: 'bytes', library: 64 * MiB, studio: 2 * MiB, queue: 2 * MiB },
-  linesBytes: { what: 'bytes of a run\'s generations.jsonl or elites.jsonl', unit: 'bytes', library: 1024 * MiB, studio: 1024 * MiB, queue: null },
+  checkpointBytes: { what: 'bytes of what a run saves to resume from (checkpoint.json, a MAP-Elites run\'s archive.json), read whole: a run that could save more is refused before it starts', unit: 'bytes', library: 256 * MiB, studio: 256 * MiB, queue: null },
+  linesBytes: { what: 'bytes of a run\'s generations.jsonl or elites.jsonl read whole (a film\'s elites); resume, plot and the studio read any length a line at a time', unit: 'bytes', library: 256 * MiB, studio: 256 * MiB, queue: null },
   jsonDepth: { what: 'levels of arrays and objects nested in one JSON document or line (the deepest skelevo writes has 8)', unit: 'levels', library: 64, studio: 64, queue: 64 },
   nameLength: { what: 'characters of a skeleton\'s name or a bone\'s id', unit: 'characters', library: 1000, studio: 200, queue: 200 },
   fitnessWeight: { what: 'a fitness term\'s weight, in a profile of one\'s own or in fitnessWeights (a term times it stays a finite double, summed)', library: 1e12, studio: 1e12, queue: 1e12 },

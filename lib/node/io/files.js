@@ -274,9 +274,16 @@ export function writeFileAtomic(file, text) {
   } catch { /* some filesystems cannot fsync a directory */ }
 }
 
-/** Writes a value as pretty JSON, atomically. */
-export function writeJsonAtomic(file, value) {
-  writeFileAtomic(file, `${JSON.stringify(value, null, 2)}\n`);
+/**
+ * Writes a value as JSON, atomically: pretty, for a person to read, unless
+ * `compact` (a run's checkpoint, read by resume alone, whose size the limits
+ * bound number by number).
+ * @param {string} file
+ * @param {unknown} value
+ * @param {{ compact?: boolean }} [options]
+ */
+export function writeJsonAtomic(file, value, { compact = false } = {}) {
+  writeFileAtomic(file, `${compact ? JSON.stringify(value) : JSON.stringify(value, null, 2)}\n`);
 }
 
 /**

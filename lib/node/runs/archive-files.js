@@ -10,6 +10,7 @@ import { createEliteDocument } from '../../run/elite.js';
 import { failedTerms } from '../../fitness/index.js';
 import { VERSION } from '../../support/version.js';
 import { FileFormatError } from '../../support/errors.js';
+import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { loadCanvas, CanvasMissingError } from '../render/canvas.js';
 import { readJsonFile, writeFileAtomic } from '../io/files.js';
@@ -56,7 +57,7 @@ export function archiveDocument({ model, config, engine, state }) {
  * @param {string} file
  */
 export function readArchiveFile(file) {
-  return checkArchiveShape(readJsonFile(file), file);
+  return checkArchiveShape(readJsonFile(file, { maxBytes: LIBRARY_LIMITS.checkpointBytes }), file);
 }
 
 /**

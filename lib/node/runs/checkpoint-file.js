@@ -17,6 +17,7 @@ import { symmetricEigen } from '../engines/eigen.js';
 import { loadEngine, BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
 import { sameEngine, describeEngine } from '../../simulation/engine-identity.js';
 import { VERSION } from '../../support/version.js';
+import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { createEliteDocument } from '../../run/elite.js';
 import { SkelevoError, FileFormatError, ConfigError } from '../../support/errors.js';
 import { verifyCheckpointContent, verifyLines, verifyElite } from './checkpoint-integrity.js';
@@ -31,7 +32,7 @@ export function readCheckpoint(dir) {
   if (!existsSync(file)) {
     throw new SkelevoError(`no checkpoint.json: nothing to resume (was the run started by skelevo ${VERSION.split('.')[0]}.x, and did it finish a generation?)`, { file: dir });
   }
-  return parseCheckpoint(readJsonFile(file, { links: 'refuse' }), { file });
+  return parseCheckpoint(readJsonFile(file, { links: 'refuse', maxBytes: LIBRARY_LIMITS.checkpointBytes }), { file });
 }
 
 /**

@@ -270,7 +270,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
           version: CHECKPOINT_FORMAT_VERSION, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: identity,
           ...(engineModule ? { engineModule } : {}), runtime: runtimeIdentity(),
           skeleton: model.document, config, generationsWritten, firstGoalGeneration, state: step.state,
-        }, { generations: generationsChain, elites: elitesChain, elite: eliteFileHash }));
+        }, { generations: generationsChain, elites: elitesChain, elite: eliteFileHash }), { compact: true });
       }
       if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
       yield step;

@@ -3,6 +3,7 @@
 import { existsSync } from 'node:fs';
 import { dirname, basename, join } from 'node:path';
 import { readJsonFile } from '../io/files.js';
+import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { checkDocument } from '../../support/documents.js';
@@ -21,7 +22,8 @@ const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
  * @throws {import('../../support/errors.js').SkelevoError} naming the file, field and problem
  */
 export function validateFile(file) {
-  const doc = /** @type {any} */ (readJsonFile(file));
+  // the largest file skelevo writes whole is a checkpoint (the limits table's checkpointBytes)
+  const doc = /** @type {any} */ (readJsonFile(file, { maxBytes: LIBRARY_LIMITS.checkpointBytes }));
   const has = (k) => doc !== null && typeof doc === 'object' && !Array.isArray(doc) && k in doc;
   if (has('kind') && doc.kind === 'skelevo-checkpoint') {
     // what resume checks: the document, its hash, its state; and, in a run's directory, the run's files against it

@@ -1,0 +1,55 @@
+// Limits that agree with each other: what a run within the limits saves to
+// resume from is a file its resume reads (checkpoint.json and a MAP-Elites
+// run's archive.json, bounded before the run starts, from above), and no
+// file skelevo reads whole may be larger than one string can hold.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { mkdtempSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { checkRunLimits } from '../../lib/run/run-limits.js';
+import { resolveConfig } from '../../lib/run/config.js';
+import { LIMITS, LIMIT_PROFILES, LIBRARY_LIMITS } from '../../lib/support/limits.js';
+import { runEvolution } from '../../lib/node/runs/run.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
+import { loadEngine } from '../../lib/node/engines/engine-loader.js';
+import { ConfigError } from '../../lib/support/errors.js';
+
+/** V8's longest string: a text limit above it is one the reader cannot hold. */
+const V8_STRING = 2 ** 29 - 24;
+
+describe('limits that agree', () => {
+  let engine;
+  beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
+
+  it("keeps every bound on bytes read whole under V8's longest string", () => {
+    for (const [name, l] of Object.entries(LIMITS)) {
+      if (l.unit !== 'bytes') continue;
+      for (const p of LIMIT_PROFILES) if (typeof l[p] === 'number') expect(l[p], `${name}: ${p}`).toBeLessThan(V8_STRING);
+    }
+  });
+
+  it.each([
+    ['the GA', 'spider', { populationSize: 40, generations: 2, elites: 3, fitness: 'natural' }],
+    ['CMA-ES', 'spider', { optimizer: 'cmaes', evaluations: 40 }],
+    ['MAP-Elites', 'mudfish', { optimizer: 'map-elites', evaluations: 300 }],
+  ])('bounds what %s saves from above, before the run starts', async (_, preset, options) => {
+    const model = loadPreset(preset);
+    const config = resolveConfig({ seed: 2, maxSteps: 120, ...options });
+    const outDir = join(mkdtempSync(join(tmpdir(), 'skelevo-saved-')), 'run');
+    await runEvolution({ model, engine, config, outDir, workers: 1, archiveMedia: false });
+    const files = ['checkpoint.json', ...(options.optimizer === 'map-elites' ? ['archive.json'] : [])];
+    const written = Math.max(...files.map((f) => statSync(join(outDir, f)).size));
+    // the bound refuses a limit just under what the run wrote: it is at least that
+    expect(() => checkRunLimits(model, config, { limits: { ...LIBRARY_LIMITS, checkpointBytes: written - 1 } })).toThrow(ConfigError);
+    expect(() => checkRunLimits(model, config)).not.toThrow();
+  }, 60_000);
+
+  it('refuses, before it starts, a run whose checkpoint its resume would refuse, naming what makes it large', () => {
+    const model = loadPreset('spider');
+    let error;
+    try { checkRunLimits(model, resolveConfig({ populationSize: 100_000, elites: 99_999 }), { file: 'c.json' }); } catch (e) { error = String(e); }
+    expect(error).toMatch(/^c\.json: populationSize: expected what a run saves to resume from at most 256 MiB, what resume reads \(skelevo's limit\): this run's checkpoint\.json could reach \d+ MiB \(199999 individuals of 70 genes\): lower the population, or the genes per individual$/);
+    // the population limit itself, with the genes of the smallest preset, is a run its resume reads
+    expect(() => checkRunLimits(loadPreset('mudfish'), resolveConfig({ populationSize: LIBRARY_LIMITS.populationSize }))).not.toThrow();
+  });
+});
