@@ -6,22 +6,25 @@
 // keeps drawing and answering meanwhile.
 import { simulate, simulationOptions, validateSkeleton } from '/lib/core.js';
 import { createEngine } from '/adapters/box2d-wasm-browser.js';
+import { createPageEngines, isTrap } from '/studio/page-engine.js';
 
 /** Recorded poses every this many physics steps: 30 a second at the default 1/60 s, as the replay panel records. */
 const RECORD_EVERY = 2;
 
-/** @type {Promise<any> | null} */
-let engine = null;
-const engineOnce = () => (engine ??= createEngine().catch((e) => { engine = null; throw e; }));
+// Each instance its own WASM: the adapter loads one per base URL, and a query of its own
+// makes a new base for the same files.
+const PAGE_ENGINES = createPageEngines((n) => createEngine(n === 0 ? {} : { base: `/vendor/box2d-wasm/?instance=${n}` }));
 
 /**
  * The simulation of one generation of a run.
  * @param {{ skeleton: unknown, config: any }} run  the run's skeleton document and resolved config
  * @param {{ generation: number, size: number, shown: number, elite: { generation: number, fitness: number, chromosome: number[] },
  *   individuals: { index: number, fitness: number, failed?: string, chromosome: number[] }[] }} g  a population event
+ * @param {{ engines?: ReturnType<typeof createPageEngines> }} [options]  where its engine comes from (the page's)
  */
-export async function createGenerationSimulation(run, g) {
-  const e = await engineOnce();
+export async function createGenerationSimulation(run, g, { engines = PAGE_ENGINES } = {}) {
+  const held = engines.acquire();
+  const e = await held;
   const model = validateSkeleton(run.skeleton);
   const sim = { ...simulationOptions(run.config), recordEvery: RECORD_EVERY };
   // what failed on the server (an explosion, a time limit) is not drawn: counted, not waited for
@@ -50,7 +53,15 @@ export async function createGenerationSimulation(run, g) {
       do {
         const t0 = performance.now();
         const c = todo[creatures.length];
-        const r = simulate(e, model, c.chromosome, sim);
+        let r;
+        try {
+          r = simulate(e, model, c.chromosome, sim);
+        } catch (err) {
+          if (!isTrap(err)) throw err;
+          // this engine runs nothing more: the next generation gets a fresh one
+          engines.retire(held);
+          throw new Error(`the physics engine trapped on ${c.kind === 'elite' ? 'the best so far' : `creature ${c.index}`} (${err.message}); the next generation is simulated on a fresh engine`);
+        }
         const t = r.trajectory;
         creatures.push({
           kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total,

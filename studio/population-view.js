@@ -204,6 +204,7 @@ export function createPopulationView() {
         problem = `could not simulate generation ${simulating.generation} in this page: ${e.message}`;
         simulating = null;
         status();
+        begin(); // the next generation, if one has come, on an engine that is sound
       }
       if (simulating?.finished) {
         ready = simulating;
