@@ -19,7 +19,7 @@ export function register(program) {
       const studio = await namingFlags(() => startStudio({
         port: o.port, runsDir: o.runs, engine: o.engine, workers: o.workers, maxRuns: o.maxRuns,
         onError: (e, r) => process.stderr.write(`skelevo studio: ${r.method} ${r.url}: ${/** @type {any} */ (e)?.stack ?? e}\n`),
-      }));
+      }), { port: '--port', workers: '--workers', maxRuns: '--max-runs', engine: '--engine', runsDir: '--runs' });
       process.stdout.write(`skelevo studio on ${studio.url} (loopback only; Ctrl-C to stop)\n`);
       if (o.open) openBrowser(studio.url);
       await untilSignal();

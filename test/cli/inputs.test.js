@@ -4,7 +4,7 @@
 // written outside the run's folder, or a user's file overwritten.
 import { describe, it, expect } from 'vitest';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync, readFileSync, existsSync, readdirSync, statSync } from 'node:fs';
+import { mkdtempSync, writeFileSync, readFileSync, existsSync, readdirSync, statSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -129,6 +129,31 @@ describe('paths that are not what they seem', () => {
 });
 
 describe('messages that say what happened', () => {
+  it('a name as long as the system allows, a loop of links, 1e999, a byte-order mark, an engine named like a property of every object: one line each', () => {
+    const cwd = tmp();
+    const long = `${'a'.repeat(5000)}.json`;
+    const tooLong = oneLine(skelevo(['validate', long], cwd));
+    expect(tooLong.length).toBeLessThan(300);
+    expect(tooLong).toMatch(/^skelevo: a{99}…a{95}\.json: cannot be read \(the name is too long\)$/);
+    symlinkSync(join(cwd, 'b'), join(cwd, 'a'));
+    symlinkSync(join(cwd, 'a'), join(cwd, 'b'));
+    expect(oneLine(skelevo(['validate', 'a'], cwd))).toBe('skelevo: a: cannot be read (a loop of symbolic links)');
+    expect(oneLine(skelevo(['evolve', '--out', 'a/run', '--generations', '1', '--workers', '1'], cwd))).toBe('skelevo: a/run: cannot be looked at (a loop of symbolic links)');
+    writeFileSync(join(cwd, 'huge.json'), JSON.stringify(worm()).replace('"radius":0.1', '"radius":1e999'));
+    expect(oneLine(skelevo(['validate', 'huge.json'], cwd))).toBe('skelevo: huge.json: head.radius: expected number, found Infinity (a number too large for a double, such as 1e999)');
+    writeFileSync(join(cwd, 'bom.json'), `\ufeff${JSON.stringify(worm())}`);
+    expect(skelevo(['validate', 'bom.json'], cwd).status).toBe(0);
+    expect(skelevo(['evolve', '--generations', '1', '--population', '2', '--workers', '1', '--out', 'run', '--quiet'], cwd).status).toBe(0);
+    for (const name of ['constructor', '__proto__', 'toString']) {
+      const elite = JSON.parse(readFileSync(join(cwd, 'run', 'elite.json'), 'utf8'));
+      elite.engine.name = name;
+      writeFileSync(join(cwd, 'e.json'), JSON.stringify(elite));
+      const r = skelevo(['replay', 'e.json'], cwd);
+      expect(r.status).toBe(1);
+      expect(r.stderr).toBe(`skelevo: e.json: engine: recorded with engine "${name}", which is not built in: give its adapter module (--engine PATH)\n`);
+    }
+  });
+
   it('an evaluation time limit too short for anything says so, and does not blame the engine', () => {
     const cwd = tmp();
     const line = oneLine(skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--population', '4', '--generations', '2', '--out', 'run', '--quiet'], cwd));

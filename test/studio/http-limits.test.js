@@ -67,9 +67,28 @@ describe('HTTP hygiene', () => {
     expect((await call(studio.port, '/api/presets')).status).toBe(200);
   });
 
-  it('refuses its own options out of range', async () => {
+  it('refuses its own options out of range, and a port it cannot listen on, in one line', async () => {
     await expect(startStudio({ port: 0, maxRuns: 0 })).rejects.toThrow(/^expected an integer in \[1, \d+\]/);
     await expect(startStudio({ port: 0, requestTimeout: 2 ** 31 })).rejects.toThrow('expected an integer in [1, 86400000] ms, found 2147483648');
+    await expect(startStudio({ port: 99999 })).rejects.toThrow('expected a port in [0, 65535] (0: any free one), found 99999');
+    const taken = await startStudio({ port: studio.port }).catch((e) => e);
+    expect(String(taken)).toBe(`port: cannot listen on port ${studio.port} of 127.0.0.1: another program listens on it; choose another, or 0 for any free one`);
+  });
+
+  it('answers a malformed request in one line of JSON, as every other refusal: a method, a target, a body nested too deep', async () => {
+    const error = (text) => JSON.parse(text.slice(text.indexOf('\r\n\r\n') + 4)).error;
+    const brew = await raw(studio.port, [`BREW / HTTP/1.1\r\nHost: ${host}\r\n\r\n`]);
+    expect([status(brew), error(brew)]).toEqual([400, 'malformed request: not a method this server knows']);
+    const chunk = await raw(studio.port, [`POST /api/validate HTTP/1.1\r\nHost: ${host}\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n`]);
+    expect([status(chunk), error(chunk)]).toEqual([400, 'malformed request: a chunk of its body has no valid size']);
+    // an absolute URL names a host: not this studio's, whatever the Host header says
+    const absolute = await raw(studio.port, [`GET http://evil.example/ HTTP/1.1\r\nHost: ${host}\r\nConnection: close\r\n\r\n`]);
+    expect([status(absolute), error(absolute)]).toEqual([400, 'refused: a request names a path on this studio, such as /api/runs']);
+    const deep = `{"elite": ${'['.repeat(100_000)}${']'.repeat(100_000)}}`;
+    const nested = await call(studio.port, '/api/replay', { method: 'POST', body: deep });
+    expect([nested.status, nested.json().error]).toEqual([400, "request body: nests arrays and objects more than 64 deep (skelevo's limit): skelevo writes none so deep"]);
+    const bom = await call(studio.port, '/api/validate', { method: 'POST', body: `\ufeff${JSON.stringify({ skeleton: loadPreset('mudfish').document })}` });
+    expect(bom.json()).toMatchObject({ ok: true });
   });
 });
 

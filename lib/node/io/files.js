@@ -25,7 +25,7 @@ const O_NONBLOCK = constants.O_NONBLOCK ?? 0;
 /** What a file system error means, in the words of a one-line message. */
 const REASONS = Object.freeze({
   ENOENT: 'no such file or directory', EACCES: 'permission denied', EPERM: 'not permitted', EROFS: 'a read-only file system',
-  ENOSPC: 'no space left on the device', EDQUOT: 'the disk quota is used up', ELOOP: 'a loop of symbolic links, or a link where none may be',
+  ENOSPC: 'no space left on the device', EDQUOT: 'the disk quota is used up', ELOOP: 'a loop of symbolic links',
   ENAMETOOLONG: 'the name is too long', ENOTDIR: 'a part of the path is not a directory', EISDIR: 'is a directory', EEXIST: 'already exists',
   EMFILE: 'too many open files', ENFILE: 'too many open files', EIO: 'an input/output error', EBUSY: 'busy', ETXTBSY: 'busy',
 });

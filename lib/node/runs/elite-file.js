@@ -5,6 +5,7 @@ import { parseEliteDocument } from '../../run/elite.js';
 import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { replayElite, assertReplayMatches } from '../../run/replay.js';
 import { EngineError } from '../../support/errors.js';
+import { brief } from '../../support/brief.js';
 
 /**
  * Reads and checks an elite file, ready to replay or render.
@@ -23,8 +24,8 @@ export function readEliteFile(file) {
 export async function engineForElite(elite, given) {
   if (given !== undefined) return loadEngine(given);
   const name = elite.engine?.name ?? DEFAULT_ENGINE;
-  if (!BUILTIN_ADAPTERS[name]) {
-    throw new EngineError(`recorded with engine "${name}", which is not built in: give its adapter module (--engine PATH)`, { file: elite.file, path: 'engine' });
+  if (!Object.hasOwn(BUILTIN_ADAPTERS, name)) {
+    throw new EngineError(`recorded with engine ${brief(name)}, which is not built in: give its adapter module (--engine PATH)`, { file: elite.file, path: 'engine' });
   }
   return loadEngine(name);
 }

@@ -23,6 +23,7 @@ import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
 import { checkRunRequest } from './run-request.js';
 import { HttpError } from './http-error.js';
 import { brief } from '../../support/brief.js';
+import { nestingProblem } from '../../support/documents.js';
 import { loadCanvas } from '../render/canvas.js';
 
 const require = createRequire(import.meta.url);
@@ -90,12 +91,24 @@ async function readBody(req) {
     if (size > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
     chunks.push(c);
   }
+  let value;
   try {
-    return JSON.parse(Buffer.concat(chunks).toString('utf8') || 'null');
+    // a byte-order mark is no part of JSON, as in a file (files.js)
+    value = JSON.parse(Buffer.concat(chunks).toString('utf8').replace(/^\ufeff/, '') || 'null');
   } catch {
     throw new HttpError(400, 'request body is not valid JSON');
   }
+  const deep = nestingProblem(value);
+  if (deep) throw new HttpError(400, `request body: ${deep.message}`);
+  return value;
 }
+
+/** What Node's parser refused in a request, in words (its codes name the parser's states). */
+const MALFORMED = Object.freeze({
+  HPE_INVALID_METHOD: 'not a method this server knows', HPE_INVALID_URL: 'not a valid request target', HPE_HEADER_OVERFLOW: 'headers too large',
+  HPE_INVALID_CHUNK_SIZE: 'a chunk of its body has no valid size', HPE_INVALID_CONTENT_LENGTH: 'its Content-Length is not a number',
+  HPE_UNEXPECTED_CONTENT_LENGTH: 'both Content-Length and Transfer-Encoding', HPE_INVALID_HEADER_TOKEN: 'a header that is not one', HPE_INVALID_VERSION: 'not HTTP/1.x',
+});
 
 /**
  * @param {object} [options]
@@ -121,6 +134,7 @@ export async function startStudio(options = {}) {
     requestTimeout = STUDIO_TIMEOUTS.requestTimeout, headersTimeout = STUDIO_TIMEOUTS.headersTimeout, onError = () => {},
   } = options;
   if (typeof onError !== 'function') throw new SkelevoError(`expected a function, found ${brief(onError)}`, { path: 'onError' });
+  if (!(Number.isInteger(port) && port >= 0 && port <= 65535)) throw new SkelevoError(`expected a port in [0, 65535] (0: any free one), found ${brief(port)}`, { path: 'port' });
   if (workers !== undefined) checkWorkers(workers, 'workers');
   if (maxRuns !== undefined && !(Number.isInteger(maxRuns) && maxRuns >= 1 && maxRuns <= maxWorkers())) {
     throw new SkelevoError(`expected an integer in [1, ${maxWorkers()}] (no more runs at once than the threads this machine allows), found ${brief(maxRuns)}`, { path: 'maxRuns' });
@@ -177,6 +191,8 @@ export async function startStudio(options = {}) {
   };
 
   async function handle(req, res) {
+    // a path, as a browser sends it: an absolute URL names another host than this one
+    if (!req.url?.startsWith('/') || req.url.startsWith('//')) throw new HttpError(400, 'refused: a request names a path on this studio, such as /api/runs', { connection: 'close' });
     const url = new URL(req.url, origin);
     // One Host, as HTTP/1.1 requires (a proxy and this server could read two differently).
     const hosts = req.rawHeaders.filter((h, i) => i % 2 === 0 && h.toLowerCase() === 'host').length;
@@ -268,10 +284,20 @@ export async function startStudio(options = {}) {
       sendJson(res, 500, { error: 'internal error (details are in the studio\'s terminal)' });
     });
   });
+  // A request Node's parser refuses gets the studio's one line too, not a bare status.
+  server.on('clientError', (e, socket) => {
+    if (!socket.writable || /** @type {any} */ (e).code === 'ECONNRESET') { socket.destroy(); return; }
+    const code = /** @type {any} */ (e).code;
+    const [status, reason] = code === 'ERR_HTTP_REQUEST_TIMEOUT' ? [408, 'Request Timeout'] : code === 'HPE_HEADER_OVERFLOW' ? [431, 'Request Header Fields Too Large'] : [400, 'Bad Request'];
+    const body = JSON.stringify({ error: status === 408 ? 'the request took too long to arrive' : `malformed request: ${MALFORMED[code] ?? 'not HTTP this server reads'}` });
+    socket.end(`HTTP/1.1 ${status} ${reason}\r\ncontent-type: application/json; charset=utf-8\r\ncontent-length: ${Buffer.byteLength(body)}\r\nconnection: close\r\n\r\n${body}`);
+  });
   try {
     await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', () => resolve(undefined)); });
   } catch (e) {
     await simulations.close(); // its threads would keep the process alive
+    const why = { EADDRINUSE: 'another program listens on it', EACCES: 'this user may not listen on it (below 1024, it takes privileges)' }[/** @type {any} */ (e).code];
+    if (why) throw new SkelevoError(`cannot listen on port ${port} of 127.0.0.1: ${why}; choose another, or 0 for any free one`, { path: 'port', cause: e });
     throw e;
   }
   const actualPort = /** @type {import('node:net').AddressInfo} */ (server.address()).port;

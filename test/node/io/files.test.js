@@ -97,7 +97,7 @@ describe('files that are not what they seem', () => {
     const d = dir();
     symlinkSync(join(d, 'b'), join(d, 'a'));
     symlinkSync(join(d, 'a'), join(d, 'b'));
-    expect(String(catchErr(() => ensureDirectory(join(d, 'a', 'run'))))).toBe(`${join(d, 'a', 'run')}: cannot be looked at (a loop of symbolic links, or a link where none may be)`);
+    expect(String(catchErr(() => ensureDirectory(join(d, 'a', 'run'))))).toBe(`${join(d, 'a', 'run')}: cannot be looked at (a loop of symbolic links)`);
   });
 });
 

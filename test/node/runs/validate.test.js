@@ -67,8 +67,22 @@ describe('validate: animation.json and archive.json', () => {
     expect(errorOf(write('short.json', { ...archive, cells }))).toBe(`${dir}/short.json: cells[1].elite.chromosome: expected 21 genes (7 for each of 3 joints), found 20`);
     expect(errorOf(write('no-cells.json', { ...archive, cells: {} }))).toBe(`${dir}/no-cells.json: cells: expected an array of cells`);
     expect(errorOf(write('no-index.json', { ...archive, cells: [{ ...archive.cells[0], index: -1 }] })))
-      .toBe(`${dir}/no-index.json: cells[0].index: expected the cell's index in the grid, an integer ≥ 0, found -1`);
+      .toBe(`${dir}/no-index.json: cells[0].index: expected the cell's index in the grid, an integer in [0, 99], found -1`);
     expect(errorOf(write('version.json', { ...archive, version: 9 }))).toBe(`${dir}/version.json: version: expected version 1, found 9`);
+  });
+
+  it('checks each field an archive is read by: its descriptor, its numbers, each cell once in its own place, each elite with a score', () => {
+    const cell = archive.cells[0];
+    const cases = [
+      [{ descriptor: { names: ['upright'], bins: [0] } }, /descriptor\.ranges: expected 1 ranges|descriptor\.bins\[0\]: expected an integer in \[1, 10000\], found 0/],
+      [{ coverage: '1' }, /coverage: expected a number, found "1"$/],
+      [{ cells: [cell, cell] }, new RegExp(`cells\\[1\\]\\.index: expected each cell once, found index ${cell.index} again$`)],
+      [{ cells: [{ ...cell, bin: [99, 99] }] }, /cells\[0\]\.bin: expected the bins of index \d+, \[\d+,\d+\], found \[99,99\]$/],
+      [{ cells: [{ ...cell, descriptor: [0.5] }] }, /cells\[0\]\.descriptor: expected 2 numbers, one per measure, found \[0\.5\]$/],
+      [{ cells: [{ ...cell, elite: { ...cell.elite, fitness: {} } }] }, /cells\[0\]\.elite\.fitness: expected the elite's fitness terms, with a total, found \{\}$/],
+      [{ cells: Array.from({ length: 101 }, (_, i) => ({ ...cell, index: i })) }, /cells: expected at most the grid's 100 cells, found 101$/],
+    ];
+    for (const [change, message] of cases) expect(errorOf(write('broken-archive.json', { ...archive, ...change })), JSON.stringify(change).slice(0, 80)).toMatch(message);
   });
 
   it('skelevo validate prints one line for each, and exits 0, or 2 for a broken one', () => {
