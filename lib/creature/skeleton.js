@@ -205,7 +205,7 @@ function buildModel(doc, file, fail, limits) {
       overlap = startOverlap(model, undefined, { maxPoints: limits.terrainPoints, limits });
     } catch (e) {
       if (!(e instanceof SkeletonError) || e.file) throw e;
-      fail(`${e.message} (${whose(limits)})`, e.path);
+      fail(/** @type {any} */ (e).limit ? `${e.message} (${whose(limits)})` : e.message, e.path);
     }
     if (overlap) fail(overlap.message, overlap.path);
   }

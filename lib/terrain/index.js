@@ -10,7 +10,7 @@
 // so that no seed can put a creature inside a hill; features run from there
 // to END_MARGIN past the goal line, then the ground stays level.
 import { createRandom } from '../support/random.js';
-import { createPath } from './path.js';
+import { createPath, MIN_SEGMENT } from './path.js';
 import { heightAt } from './geometry.js';
 import * as hills from './hills.js';
 import * as stairs from './stairs.js';
@@ -102,14 +102,26 @@ export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed 
   } else {
     const frame = { start: spec.start, end: Math.max(goalX, spec.start) + END_MARGIN * L, goalX: Math.max(goalX, spec.start + L), L };
     const tooMany = () => {
-      throw new SkeletonError(`the ${spec.kind} would need more than ${maxPoints} points of ground from x = ${+spec.start.toFixed(3)} to ${+frame.end.toFixed(3)} m: `
+      const e = new SkeletonError(`the ${spec.kind} would need more than ${maxPoints} points of ground from x = ${+spec.start.toFixed(3)} to ${+frame.end.toFixed(3)} m: `
         + 'begin it nearer the creature (start), bring the goal nearer, or make its features larger', { path: 'world.terrain' });
+      throw Object.assign(e, { limit: 'terrainPoints' });
     };
     const path = createPath(spec.start, 0, { maxPoints, tooMany });
     ({ obstacles } = gen.generate(spec.params, frame, createRandom(seed), path));
     ground = path.points();
   }
   const far = [-FAR, ground[1], ...ground, FAR, ground[ground.length - 1]];
+  // what the engine is handed must pass its own checks (adapters/shared/checks.js): an obstacle of the
+  // smallest sizes (a stump 1 mm tall, or a course's at a small difficulty) had an edge no engine builds
+  for (const [k, o] of obstacles.entries()) {
+    for (let i = 2; i < o.length; i += 2) {
+      const edge = Math.hypot(o[i] - o[i - 2], o[i + 1] - o[i - 1]);
+      if (edge < MIN_SEGMENT) {
+        throw new SkeletonError(`the ${spec.kind} terrain's obstacle ${k + 1} would have an edge of ${+(edge * 1000).toPrecision(6)} mm, shorter than the ${MIN_SEGMENT * 1000} mm a segment of ground needs: `
+          + 'make its features larger', { path: 'world.terrain' });
+      }
+    }
+  }
   return {
     kind: spec.kind,
     seed: spec.kind === 'polyline' ? null : seed,

@@ -83,3 +83,13 @@ describe('terrain generators', () => {
     expect(late).toBeLessThanOrEqual(0.25 * L + 1e-12); // the largest feature at full size, a pit's depth
   });
 });
+
+describe('terrain the engine can build', () => {
+  it("refuses obstacles with an edge shorter than a segment of ground, which the engine's own check refused mid-simulation", () => {
+    // a stump of the smallest size, and a course's stumps at the smallest difficulty
+    for (const doc of [{ kind: 'stumps', height: 0.001 }, { kind: 'course', difficulty: 0.001 }]) {
+      expect(() => build(doc, 1)).toThrow(/^the (stumps|course) terrain's obstacle 1 would have an edge of [\d.]+ mm, shorter than the 5 mm a segment of ground needs: make its features larger$/);
+    }
+    expect(build({ kind: 'stumps', height: 0.01, width: 0.01 }, 1).obstacles.length).toBeGreaterThan(0);
+  });
+});
