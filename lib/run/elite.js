@@ -113,7 +113,13 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
   if (d.controller !== undefined && (d.controller.kind !== controller.kind || JSON.stringify(d.controller.settings) !== JSON.stringify(controller.settings))) {
     throw new FileFormatError(`the controller (${d.controller.kind}) differs from the one its config runs (${controller.kind}, ${JSON.stringify(controller.settings)})`, { file, path: 'controller' });
   }
-  validateControllerChromosome(d.chromosome, model, controller, { file });
+  try {
+    validateControllerChromosome(d.chromosome, model, controller, { file });
+  } catch (e) {
+    // the config against this skeleton (a cpg's reset bone must be one of its bones): the config's field, in this file
+    if (e instanceof ConfigError && !e.file) throw new ConfigError(e.message, { file, path: `config.${e.path}` });
+    throw e;
+  }
   const profile = resolveScoring(config.fitness, config.task, { file });
   for (const t of profile.terms) {
     if (typeof d.fitness[t] !== 'number') throw new FileFormatError(`required field is missing (a term of the "${profile.name}" fitness profile)`, { file, path: `fitness.${t}` });
