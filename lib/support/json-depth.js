@@ -31,3 +31,29 @@ export function depthProblem(value, max) {
   }
   return null;
 }
+
+/**
+ * Where JSON text first nests deeper than `max` (the offset of the bracket
+ * too many), or -1: found before the parse, which would otherwise build
+ * every level first (a document of many values a hundred thousand deep
+ * took gigabytes to parse). One pass; brackets inside strings do not count.
+ * @param {string} text
+ * @param {number} max
+ */
+export function textDepthBeyond(text, max) {
+  let depth = 0;
+  const n = text.length;
+  for (let i = 0; i < n; i++) {
+    const c = text.charCodeAt(i);
+    if (c === 34) { // a string: to its closing quote, past escapes
+      for (i++; i < n; i++) {
+        const d = text.charCodeAt(i);
+        if (d === 92) i++;
+        else if (d === 34) break;
+      }
+    } else if (c === 91 || c === 123) {
+      if (++depth > max) return i;
+    } else if (c === 93 || c === 125) depth--;
+  }
+  return -1;
+}

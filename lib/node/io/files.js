@@ -13,7 +13,7 @@ import { randomBytes } from 'node:crypto';
 import { dirname, basename, join, resolve } from 'node:path';
 import { FileFormatError, FileSystemError, SkelevoError } from '../../support/errors.js';
 import { LIBRARY_LIMITS } from '../../support/limits.js';
-import { nestingProblem } from '../../support/documents.js';
+import { textDepthBeyond } from '../../support/json-depth.js';
 
 const MiB = 1024 * 1024;
 const sizeOf = (bytes) => (bytes % MiB === 0 ? `${bytes / MiB} MiB` : `${bytes} bytes`);
@@ -191,9 +191,14 @@ export function parseJson(text, { file } = {}) {
   // A byte-order mark is no part of JSON, but some editors write one.
   if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   if (text.trim() === '') throw new FileFormatError('is empty, expected JSON', { file });
-  let value;
+  const tooDeep = textDepthBeyond(text, LIBRARY_LIMITS.jsonDepth);
+  if (tooDeep >= 0) {
+    const before = text.slice(0, tooDeep);
+    const line = before.split('\n').length;
+    throw new FileFormatError(`nests arrays and objects more than ${LIBRARY_LIMITS.jsonDepth} deep at line ${line}, column ${tooDeep - before.lastIndexOf('\n')} (skelevo's limit): skelevo writes none so deep`, { file });
+  }
   try {
-    value = JSON.parse(text);
+    return JSON.parse(text);
   } catch (e) {
     const offset = jsonErrorOffset(text);
     const before = text.slice(0, offset);
@@ -202,9 +207,6 @@ export function parseJson(text, { file } = {}) {
     const near = JSON.stringify(text.slice(Math.max(0, offset - 12), offset + 8));
     throw new FileFormatError(`not valid JSON at line ${line}, column ${column} (near ${near})`, { file });
   }
-  const deep = nestingProblem(value);
-  if (deep) throw new FileFormatError(deep.message, { file, path: deep.path });
-  return value;
 }
 
 /**

@@ -11,7 +11,7 @@
 // the limit on lines read whole.
 import { existsSync } from 'node:fs';
 import { fileLines } from './files.js';
-import { depthProblem } from '../../support/json-depth.js';
+import { textDepthBeyond } from '../../support/json-depth.js';
 import { FileFormatError } from '../../support/errors.js';
 import { LIBRARY_LIMITS } from '../../support/limits.js';
 
@@ -48,15 +48,15 @@ export function eachJsonLine(file, each, { check, links, start = 0, first = 0 } 
   for (const line of fileLines(file, { maxLineBytes: LIBRARY_LIMITS.documentBytes, links, start, chunkBytes: start ? 64 * 1024 : undefined })) {
     if (!line.endsWith('\n')) { torn = true; break; }
     const number = first + lines + 1;
+    if (textDepthBeyond(line, LIBRARY_LIMITS.jsonDepth) >= 0) {
+      throw new FileFormatError(`line ${number} nests arrays and objects more than ${LIBRARY_LIMITS.jsonDepth} deep (skelevo's limit): skelevo writes none so deep`, { file });
+    }
     let value;
     try {
       value = JSON.parse(line);
     } catch {
       throw new FileFormatError(`line ${number} is not valid JSON: only a last line can be cut short (by a kill as it was written), `
         + 'so this file was damaged or edited', { file });
-    }
-    if (depthProblem(value, LIBRARY_LIMITS.jsonDepth)) {
-      throw new FileFormatError(`line ${number} nests arrays and objects more than ${LIBRARY_LIMITS.jsonDepth} deep (skelevo's limit): skelevo writes none so deep`, { file });
     }
     const problem = check?.(value);
     if (problem) throw new FileFormatError(`line ${number} ${problem}`, { file });

@@ -23,7 +23,8 @@ import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
 import { checkRunRequest } from './run-request.js';
 import { HttpError } from './http-error.js';
 import { brief } from '../../support/brief.js';
-import { nestingProblem } from '../../support/documents.js';
+import { textDepthBeyond } from '../../support/json-depth.js';
+import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { loadCanvas } from '../render/canvas.js';
 
 const require = createRequire(import.meta.url);
@@ -91,16 +92,15 @@ async function readBody(req) {
     if (size > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
     chunks.push(c);
   }
-  let value;
+  // a byte-order mark is no part of JSON, as in a file (files.js)
+  const text = Buffer.concat(chunks).toString('utf8').replace(/^\ufeff/, '');
+  const deep = `request body: nests arrays and objects more than ${LIBRARY_LIMITS.jsonDepth} deep (skelevo's limit): skelevo writes none so deep`;
+  if (textDepthBeyond(text, LIBRARY_LIMITS.jsonDepth) >= 0) throw new HttpError(400, deep);
   try {
-    // a byte-order mark is no part of JSON, as in a file (files.js)
-    value = JSON.parse(Buffer.concat(chunks).toString('utf8').replace(/^\ufeff/, '') || 'null');
+    return JSON.parse(text || 'null');
   } catch {
     throw new HttpError(400, 'request body is not valid JSON');
   }
-  const deep = nestingProblem(value);
-  if (deep) throw new HttpError(400, `request body: ${deep.message}`);
-  return value;
 }
 
 /** What Node's parser refused in a request, in words (its codes name the parser's states). */

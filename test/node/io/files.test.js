@@ -108,7 +108,9 @@ describe('JSON as skelevo reads it', () => {
 
   it('refuses a value nested deeper than any document skelevo writes, in one line, before a walk over it overflows', () => {
     const deep = `{"a": ${'['.repeat(100_000)}${']'.repeat(100_000)}}`;
-    expect(String(catchErr(() => parseJson(deep, { file: 'f.json' })))).toMatch(/^f\.json: a[[\]0]+…: nests arrays and objects more than 64 deep \(skelevo's limit\): skelevo writes none so deep$/);
+    expect(String(catchErr(() => parseJson(deep, { file: 'f.json' })))).toBe("f.json: nests arrays and objects more than 64 deep at line 1, column 70 (skelevo's limit): skelevo writes none so deep");
+    // brackets in a string are text
+    expect(parseJson(`{"a": "${'['.repeat(100)}\\"${'{'.repeat(100)}"}`)).toEqual({ a: `${'['.repeat(100)}"${'{'.repeat(100)}` });
     const d = dir();
     writeFileSync(join(d, 'g.jsonl'), `{"generation": 0}\n{"generation": 1, "x": ${deep}}\n`);
     expect(String(catchErr(() => eachJsonLine(join(d, 'g.jsonl'), () => {})))).toBe(`${join(d, 'g.jsonl')}: line 2 nests arrays and objects more than 64 deep (skelevo's limit): skelevo writes none so deep`);
