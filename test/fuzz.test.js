@@ -12,7 +12,7 @@ import { parseEliteDocument, createEliteDocument } from '../lib/run/elite.js';
 import { resolveConfig } from '../lib/run/config.js';
 import { SkeletonError, SkelevoError } from '../lib/support/errors.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
-import { KINDS, baseDocuments, fuzzKind } from './support/fuzz-documents.js';
+import { KINDS, baseDocuments, answerContext, fuzzKind } from './support/fuzz-documents.js';
 import { bodyPlan, MIN_BONE_SHARE, MAX_BODY_RANGE } from '../lib/creature/body.js';
 import { boneCorners } from '../lib/creature/skeleton.js';
 import { creatureSize } from '../lib/controllers/scale.js';
@@ -190,17 +190,35 @@ describe('fuzz: validation', () => {
   });
 });
 
-// npm run fuzz runs 10^5 of each kind, watched for hangs; here a share of
-// them, with another seed each time the share is changed.
+// npm run fuzz runs 10^6 in all, watched for hangs; here a share of them,
+// with another seed each time the share is changed.
 describe('fuzz: documents of every kind skelevo reads', () => {
   let bases;
-  beforeAll(async () => { bases = await baseDocuments(); }, 60_000);
+  let context;
+  beforeAll(async () => {
+    bases = await baseDocuments();
+    context = answerContext(bases);
+  }, 60_000);
 
-  it.each(KINDS)(`answers ${FUZZ_RUNS.perKind} broken %s documents with a value or one line of skelevo's, never a crash`, (kind) => {
-    const t = fuzzKind({ kind, bases: bases[kind], to: FUZZ_RUNS.perKind, seed: 2026 });
+  it.each(KINDS)(`answers ${FUZZ_RUNS.perKind} broken %s documents with a value or one line of skelevo's, never a crash or a trap`, (kind) => {
+    const t = fuzzKind({ kind, bases: bases[kind], context, to: FUZZ_RUNS.perKind, seed: 2032 });
     expect(t.crashes).toEqual([]);
+    expect(t.traps).toEqual([]);
     expect(t.bad).toEqual([]);
     expect(t.refused).toBeGreaterThan(FUZZ_RUNS.perKind * 0.5); // the generator really breaks documents
     expect(t.accepted).toBeGreaterThan(0); // and reaches the checks behind the first
-  }, 60_000);
+  }, 120_000);
+});
+
+describe('fuzz: what the fuzzer found', () => {
+  it("names the elite file and the config's field of a cpg reset bone that is none of its skeleton's", async () => {
+    const engine = await createEngine();
+    const model = validateSkeleton(valid());
+    const config = resolveConfig({ controller: 'cpg' });
+    const chromosome = randomGenes(chromosomeGenes(model, simulationOptions(config)), createRandom(1));
+    const r = simulate(engine, model, chromosome, simulationOptions(config));
+    const doc = JSON.parse(JSON.stringify(createEliteDocument({ model, elite: { chromosome, fitness: r.fitness, generation: 0, steps: r.steps, goalReached: r.goalReached }, config, engine })));
+    doc.config.cpg = { ...doc.config.cpg, resetBone: 'constructor' };
+    expect(() => parseEliteDocument(doc, { file: 'e.json' })).toThrow(expect.objectContaining({ file: 'e.json', path: 'config.cpg.resetBone' }));
+  });
 });
