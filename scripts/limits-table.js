@@ -27,8 +27,8 @@ function cell(l, p) {
 
 /** @returns {string} the Markdown table */
 export function limitsTable() {
-  const rows = Object.entries(LIMITS).map(([name, l]) => `| \`${name}\` | ${l.what} | ${LIMIT_PROFILES.map((p) => cell(l, p)).join(' | ')} |`);
-  return ['| limit | what it bounds | library and CLI | studio | queue worker |', '|---|---|---|---|---|', ...rows].join('\n');
+  const rows = Object.entries(LIMITS).map(([name, l]) => `| \`${name}\` | ${l.what} | ${LIMIT_PROFILES.map((p) => cell(l, p)).join(' | ')} | ${l.why} |`);
+  return ['| limit | what it bounds | library and CLI | studio | queue worker | why |', '|---|---|---|---|---|---|', ...rows].join('\n');
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) process.stdout.write(`${limitsTable()}\n`);

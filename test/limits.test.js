@@ -41,6 +41,7 @@ describe('the limits table', () => {
   it('bounds every limit for every profile that has it, the studio and queue workers never above the library', () => {
     for (const [name, l] of Object.entries(LIMITS)) {
       expect(l.what, name).toBeTruthy();
+      expect(l.why, name).toBeTruthy();
       for (const p of LIMIT_PROFILES) {
         if (typeof l[p] !== 'number' || typeof l.library !== 'number') continue;
         expect(l[p], `${name}: ${p}`).toBeLessThanOrEqual(l.library);
