@@ -222,3 +222,16 @@ describe('fuzz: what the fuzzer found', () => {
     expect(() => parseEliteDocument(doc, { file: 'e.json' })).toThrow(expect.objectContaining({ file: 'e.json', path: 'config.cpg.resetBone' }));
   });
 });
+
+describe('fuzz: what the fuzzer found, at 10^6', () => {
+  it('names the elite file of terrain samples on flat ground, which has no seed to sample', async () => {
+    const engine = await createEngine();
+    const model = validateSkeleton(valid());
+    const config = resolveConfig({});
+    const chromosome = randomChromosome(model.joints.length, createRandom(1));
+    const r = simulate(engine, model, chromosome, simulationOptions(config));
+    const doc = JSON.parse(JSON.stringify(createEliteDocument({ model, elite: { chromosome, fitness: r.fitness, generation: 0, steps: r.steps, goalReached: r.goalReached }, config, engine })));
+    doc.config.terrainSamples = 2;
+    expect(() => parseEliteDocument(doc, { file: 'e.json' })).toThrow(expect.objectContaining({ file: 'e.json', path: 'terrainSamples' }));
+  });
+});

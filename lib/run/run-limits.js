@@ -23,8 +23,16 @@ const stepsPerEvaluation = (config) => config.maxSteps * Math.max(1, config.pert
  */
 function checkSampledGround(model, config, limits, fail) {
   const { kind, seed: own } = model.world.terrain;
-  // flat ground and a polyline have one ground, which the skeleton's own checks held
-  if (!SEEDED_KINDS.includes(kind)) return;
+  // flat ground and a polyline have one ground, which the skeleton's own checks held, and no seeds to sample
+  if (!SEEDED_KINDS.includes(kind)) {
+    try {
+      sampleSeeds(model, config.terrainSamples ?? 1);
+    } catch (e) {
+      if (e instanceof ConfigError) fail(e.message, 'terrainSamples');
+      throw e;
+    }
+    return;
+  }
   for (const seed of sampleSeeds(model, config.terrainSamples ?? 1)) {
     if (seed === own) continue;
     let terrain;
