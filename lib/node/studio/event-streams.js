@@ -15,9 +15,9 @@ import { historyPage, cursorOf } from './run-directory.js';
 /** The streams' bounds (docs/studio.md says them to users). */
 export const EVENT_STREAMS = Object.freeze({
   /** streams of one run at once: a page watches one, a few tabs a few */
-  perRun: 16,
-  /** streams in all */
-  total: 256,
+  perRun: 8,
+  /** streams in all (each may have a socket's send buffer of history in the kernel: a few MB) */
+  total: 64,
   /** lines of generations.jsonl read and written at a time */
   pageLines: 256,
   /** ms a client has to take a page of history before it is dropped */
@@ -90,6 +90,8 @@ export function createEventStreams(given = {}) {
       const behind = page.more || (Number.isFinite(upTo) && s.cursor.generation < upTo);
       if (behind) {
         if (!(await drained(s))) return;
+        // between pages, the other requests: a socket's buffers take megabytes before a write waits
+        await new Promise((resolve) => setImmediate(resolve));
         continue;
       }
       // caught up, and nothing can come in between: the run announces on this thread
