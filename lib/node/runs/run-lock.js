@@ -195,6 +195,11 @@ function placeAt(dir, name, holder) {
   }
   try {
     linkSync(tmp, join(dir, name));
+  } catch (e) {
+    if (!['EPERM', 'ENOTSUP', 'EOPNOTSUPP', 'ENOSYS'].includes(e.code)) throw e;
+    // a file system without hard links: created exclusively instead (its holder written just after)
+    const lock = openSync(join(dir, name), constants.O_WRONLY | constants.O_CREAT | constants.O_EXCL | (constants.O_NOFOLLOW ?? 0), 0o644);
+    try { writeSync(lock, `${JSON.stringify(holder)}\n`); } finally { closeSync(lock); }
   } finally {
     unlinkSync(tmp);
   }
