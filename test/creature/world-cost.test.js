@@ -35,7 +35,7 @@ describe('the cost of a world to the physics', () => {
     expect(doc.world.terrain.points.length).toBeLessThanOrEqual(STUDIO.terrainPoints);
     expect(refusal(doc)).toBe("w.json: world.terrain.points: expected at most 1000 segments of ground within 0.1 m of one x (skelevo's limit): a body there meets each of them every step, "
       + 'found 20000 at x = 5 in the ground; spread its points out in x, or stack fewer walls at one x');
-    expect(refusal(doc, STUDIO)).toMatch(/^w\.json: world\.terrain\.points: expected at most 50 segments of ground within 0\.1 m of one x \(the studio's limit\)/);
+    expect(refusal(doc, STUDIO)).toMatch(/^w\.json: world\.terrain\.points: expected at most 16 segments of ground within 0\.1 m of one x \(the studio's limit\)/);
   });
 
   it('refuses hills of the largest amplitude and the smallest wavelength, inside the points limit', () => {
@@ -44,8 +44,8 @@ describe('the cost of a world to the physics', () => {
   });
 
   it('refuses more pairs of boxes than a world may build, with every stack within the density limit', () => {
-    // 40 walls, a segment's width apart: no more than 41 of them over one x, 2,400 pairs in all
-    const points = Array.from({ length: 3000 }, (_, i) => [Math.floor(i / 40) * 0.3 - 10, i % 2 ? -0.5 : -1.5]);
+    // stacks of 14 walls, a segment's width apart: no more than 16 segments near one x
+    const points = Array.from({ length: 3000 }, (_, i) => [Math.floor(i / 14) * 0.3 - 10, i % 2 ? -0.5 : -1.5]);
     const doc = on({ kind: 'polyline', points });
     const cost = worldCost(validateSkeleton(doc), terrainFor(validateSkeleton(doc)));
     expect(cost.deepest).toBeLessThanOrEqual(STUDIO.groundDensity);
@@ -59,10 +59,11 @@ describe('the cost of a world to the physics', () => {
     for (const name of listPresets()) {
       for (const kind of SEEDED_KINDS) expect(withTerrain(loadPreset(name), { kind }, { limits: STUDIO }).world.terrain.kind).toBe(kind);
     }
-    // a point every 5 mm (the closest two may be): 41 segments over each x
-    const fine = (n) => on({ kind: 'polyline', points: Array.from({ length: n }, (_, i) => [-99 + i * 0.00501, (i % 2) * 0.001 - 0.5]) });
-    expect(validateSkeleton(fine(STUDIO.terrainPoints), { limits: STUDIO }).name).toBe('mudfish');
-    expect(validateSkeleton(fine(LIBRARY_LIMITS.terrainPoints)).name).toBe('mudfish');
+    // the library: a point every 5 mm (the closest two may be), 41 segments near each x; the studio: every 14.5 mm, 16
+    const fine = (n, dx) => on({ kind: 'polyline', points: Array.from({ length: n }, (_, i) => [-99 + i * dx, (i % 2) * 0.001 - 0.5]) });
+    expect(validateSkeleton(fine(LIBRARY_LIMITS.terrainPoints, 0.00501)).name).toBe('mudfish');
+    expect(validateSkeleton(fine(STUDIO.terrainPoints, 0.0145), { limits: STUDIO }).name).toBe('mudfish');
+    expect(() => validateSkeleton(fine(STUDIO.terrainPoints, 0.00501), { limits: STUDIO })).toThrow(/expected at most 16 segments of ground within 0\.1 m of one x \(the studio's limit\)/);
   });
 
   it("holds a run's every terrain sample to the limits, not only the document's seed", () => {

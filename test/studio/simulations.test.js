@@ -83,7 +83,7 @@ describe('studio simulations off the server thread', () => {
     for (const [path, body] of [['/api/replay', { elite }], ['/api/gif', { elite }], ['/api/runs', { skeleton: walls, options: {} }]]) {
       const r = await post(path, body);
       expect(r.status, path).toBe(400);
-      expect(r.json().error, path).toMatch(/^(elite: skeleton\.|skeleton: )world\.terrain\.points: expected at most 50 segments of ground within 0\.1 m of one x \(the studio's limit\): a body there meets each of them every step, found 20000 at x = 5 in the ground; spread its points out in x, or stack fewer walls at one x$/);
+      expect(r.json().error, path).toMatch(/^(elite: skeleton\.|skeleton: )world\.terrain\.points: expected at most 16 segments of ground within 0\.1 m of one x \(the studio's limit\): a body there meets each of them every step, found 20000 at x = 5 in the ground; spread its points out in x, or stack fewer walls at one x$/);
     }
     expect(studio.simulations.running).toBe(ran);
     expect((await post('/api/replay', { elite: short })).status).toBe(200);
