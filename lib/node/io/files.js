@@ -351,7 +351,7 @@ export function truncateFile(file, bytes) {
  * ever where a parent exists but refuses children (/proc). A path that is a
  * file, or that cannot be created, is refused in one line naming it.
  * @param {string} dir
- * @returns {boolean} whether it was created
+ * @returns {boolean} whether this call created it (not another process meanwhile)
  */
 export function ensureDirectory(dir) {
   const missing = [];
@@ -369,15 +369,18 @@ export function ensureDirectory(dir) {
     if (up === at) break;
     at = up;
   }
+  let made = false;
   for (const d of missing) {
     try {
       mkdirSync(d);
+      made = d === resolve(dir);
     } catch (e) {
+      // made meanwhile by another process: there, and not this one's
       if (e.code === 'EEXIST' && statOrNull(d)?.isDirectory()) continue;
       throw new SkelevoError(`cannot be created (${fsReason(e)}${d === resolve(dir) ? '' : ` at ${d}`})`, { file: dir });
     }
   }
-  return missing.length > 0;
+  return made;
 }
 
 /**

@@ -8,7 +8,7 @@
 // A kill at any instant therefore leaves a checkpoint and at most one line
 // (perhaps torn) past it in each file, which resume cuts off and recomputes
 // identically.
-import { mkdirSync, existsSync, renameSync, rmSync } from 'node:fs';
+import { mkdirSync, existsSync, renameSync, rmSync, rmdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations, NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { collectRun, runIsComplete, budgetSpent } from '../../run/evolve.js';
@@ -132,7 +132,8 @@ export async function runEvolution(runOptions) {
   try {
     lock = lockRun(run.outDir, run.resume ? 'resume' : 'evolve');
   } catch (e) {
-    if (createdDir) rmSync(run.outDir, { recursive: true, force: true });
+    // the directory it made, if it is still empty: a writer that holds it now has put its lock there
+    if (createdDir) try { rmdirSync(run.outDir); } catch { /* not empty: another run's */ }
     throw e;
   }
   try {

@@ -39,4 +39,17 @@ describe('one writer per run directory, across processes', () => {
       expect(existsSync(join(cwd, dir, '.skelevo-lock'))).toBe(false);
     }
   }, 600_000);
+
+  it('races two new runs into one directory 20 times: one writes it whole, the other is refused and removes nothing of it', async () => {
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-lock-race-new-'));
+    const flags = ['--preset', 'spider', '--seed', '4', '--population', '16', '--steps', '600', '--workers', '1', '--quiet', '--generations', '4'];
+    for (let race = 0; race < 20; race++) {
+      const dir = `new-${race}`;
+      const both = await Promise.all([run(['evolve', ...flags, '--out', dir], cwd), run(['evolve', ...flags, '--out', dir], cwd)]);
+      const [won, lost] = both[0].status === 0 ? both : [both[1], both[0]];
+      expect([won.status, lost.status], `race ${race}: ${lost.stderr}`).toEqual([0, 2]);
+      expect(lost.stderr, `race ${race}`).toMatch(new RegExp(`^skelevo: ${dir}: (is being written by another run|already holds a run)`));
+      expect(readFileSync(join(cwd, dir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l).generation), `race ${race}`).toEqual([0, 1, 2, 3]);
+    }
+  }, 600_000);
 });
