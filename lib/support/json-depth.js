@@ -8,28 +8,57 @@
 // value once.
 
 /**
- * Where `value` nests deeper than `max`, or null.
+ * Where `value` nests deeper than `max`, or null. A first walk only counts
+ * (a document of 200,000 points is 200,000 arrays: naming each one's path
+ * would cost more than the rest of its checks); the path of the first value
+ * too deep is found by a second walk, once there is one to name.
  * @param {unknown} value
  * @param {number} max
  * @returns {{ path: string, depth: number } | null}  path: the first value past the limit
  */
 export function depthProblem(value, max) {
+  if (!beyond(value, max)) return null;
   /** @type {[unknown, number, string][]} */
   const stack = [[value, 0, '']];
   while (stack.length) {
     const [v, depth, path] = /** @type {[unknown, number, string]} */ (stack.pop());
-    if (v === null || typeof v !== 'object') continue;
     if (depth >= max) return { path, depth: depth + 1 };
+    // only the way down to the first value too deep is walked here: the rest was counted
+    const deep = (c) => c !== null && typeof c === 'object' && beyond(c, max - depth - 1);
     if (Array.isArray(v)) {
-      for (let i = v.length - 1; i >= 0; i--) if (v[i] !== null && typeof v[i] === 'object') stack.push([v[i], depth + 1, `${path}[${i}]`]);
+      const i = v.findIndex(deep);
+      stack.push([v[i], depth + 1, `${path}[${i}]`]);
     } else {
-      for (const k of Object.keys(v)) {
-        const c = /** @type {any} */ (v)[k];
-        if (c !== null && typeof c === 'object') stack.push([c, depth + 1, path ? `${path}.${k}` : k]);
-      }
+      const k = Object.keys(/** @type {object} */ (v)).find((key) => deep(/** @type {any} */ (v)[key]));
+      stack.push([/** @type {any} */ (v)[/** @type {string} */ (k)], depth + 1, path ? `${path}.${k}` : /** @type {string} */ (k)]);
     }
   }
   return null;
+}
+
+/** Whether `value` has a value nested past `max` levels, counted with a stack of its own. */
+function beyond(value, max) {
+  if (value === null || typeof value !== 'object') return false;
+  const values = [value];
+  const depths = [0];
+  while (values.length) {
+    const v = /** @type {any} */ (values.pop());
+    const depth = /** @type {number} */ (depths.pop());
+    if (depth >= max) return true;
+    if (Array.isArray(v)) {
+      for (let i = 0; i < v.length; i++) {
+        const c = v[i];
+        if (c !== null && typeof c === 'object') { values.push(c); depths.push(depth + 1); }
+      }
+    } else {
+      for (const k in v) {
+        if (!Object.hasOwn(v, k)) continue;
+        const c = v[k];
+        if (c !== null && typeof c === 'object') { values.push(c); depths.push(depth + 1); }
+      }
+    }
+  }
+  return false;
 }
 
 /**
