@@ -3,14 +3,87 @@
 // the whole run, and the genes of a generation, which need the controller's
 // gene table (and so sit with the run, not with the limits).
 import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
-import { ConfigError } from '../support/errors.js';
+import { ConfigError, SkelevoError } from '../support/errors.js';
+import { SEEDED_KINDS } from '../terrain/index.js';
 import { controllerSpec } from '../controllers/index.js';
 import { chromosomeGenes } from './genes.js';
 import { bodySpec } from '../creature/body.js';
+import { sampleSeeds, terrainFor } from '../creature/terrain.js';
+import { worldCost } from '../creature/world-cost.js';
 
 /** @typedef {import('../support/limits.js').Limits} Limits */
 
 const stepsPerEvaluation = (config) => config.maxSteps * Math.max(1, config.perturbTrain ?? 0) * (config.terrainSamples ?? 1);
+
+/**
+ * The ground of every terrain seed an evaluation samples, against what a
+ * world may cost the physics (lib/creature/world-cost.js): the skeleton's
+ * validation held its own seed to the limits, and another seed's features
+ * are drawn anew.
+ */
+function checkSampledGround(model, config, limits, fail) {
+  const { kind, seed: own } = model.world.terrain;
+  // flat ground and a polyline have one ground, which the skeleton's own checks held, and no seeds to sample
+  if (!SEEDED_KINDS.includes(kind)) {
+    try {
+      sampleSeeds(model, config.terrainSamples ?? 1);
+    } catch (e) {
+      if (e instanceof ConfigError) fail(e.message, 'terrainSamples');
+      throw e;
+    }
+    return;
+  }
+  for (const seed of sampleSeeds(model, config.terrainSamples ?? 1)) {
+    if (seed === own) continue;
+    let terrain;
+    try {
+      terrain = /** @type {import('../terrain/index.js').Terrain} */ (terrainFor(model, seed));
+    } catch (e) {
+      if (e instanceof SkelevoError && !e.file) fail(e.message, 'terrainSamples');
+      throw e;
+    }
+    const cost = worldCost(model, terrain);
+    const [what, bound, found] = cost.deepest > limits.groundDensity ? ['segments of ground within 0.1 m of one x', limits.groundDensity, cost.deepest]
+      : cost.pairs > limits.worldPairs ? ['pairs of shapes whose boxes overlap in x as the world is built', limits.worldPairs, cost.pairs] : [];
+    if (what) fail(`expected at most ${shown(bound)} ${what} on every terrain sample (${whose(limits)}), found ${shown(found)} on seed ${seed}: sample fewer seeds, or make the terrain's features larger`, 'terrainSamples');
+  }
+}
+
+const MiB = 1024 * 1024;
+/** Bytes of one number as JSON writes it, at most (-1.2345678901234567e-300, and its comma). */
+const NUMBER = 25;
+/**
+ * Bytes of one individual's evaluation details, at most: its fitness terms,
+ * gait metrics, behaviour descriptor and failure, as a checkpoint holds them
+ * (the largest seen, with the gait, is about 500).
+ */
+const DETAILS = 1024;
+
+/**
+ * What a run's saved state could grow to: its checkpoint (the GA's
+ * population and its elites, CMA-ES's covariance, MAP-Elites' archive) and a
+ * MAP-Elites run's archive.json (every cell an elite document), each bounded
+ * from above, so that a run within the limits never writes a file its resume
+ * refuses.
+ * @returns {{ bytes: number, file: string, why: string, path: string }}
+ */
+function savedStateBytes(model, config, genes, largest, evaluations) {
+  const individual = genes * NUMBER + DETAILS;
+  if (config.optimizer === 'cmaes') {
+    return { bytes: genes * genes * NUMBER + 16 * genes * NUMBER + 4 * individual, file: 'checkpoint.json', why: `its covariance, ${genes} × ${genes} numbers`, path: 'optimizer' };
+  }
+  if (config.optimizer === 'map-elites') {
+    const cells = Math.min(evaluations, /** @type {any} */ (config.mapElites)?.descriptor?.bins?.reduce((a, b) => a * b, 1) ?? 100);
+    // archive.json: each cell an elite document, with the skeleton (written with indents: twice its JSON at most)
+    const elite = 2 * (JSON.stringify(model.document).length + genes * NUMBER + DETAILS) + 4096;
+    const checkpoint = cells * (2 * genes * NUMBER + DETAILS + 256);
+    return elite * cells > checkpoint
+      ? { bytes: elite * cells, file: 'archive.json', why: `${shown(cells)} cells, each an elite document`, path: 'mapElites.descriptor.bins' }
+      : { bytes: checkpoint, file: 'checkpoint.json', why: `${shown(cells)} cells of ${genes} genes`, path: 'mapElites.descriptor.bins' };
+  }
+  const kept = largest + Math.min(config.elites ?? 1, largest);
+  return { bytes: kept * individual, file: 'checkpoint.json', why: `${shown(kept)} individuals of ${genes} genes`, path: 'populationSize' };
+}
 
 /**
  * The largest generation a run can have: the GA's and MAP-Elites' population,
@@ -47,6 +120,7 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
     fail(`expected maxSteps × perturbTrain × terrainSamples at most ${shown(limits.stepsPerEvaluation)} steps an evaluation ${of}, `
       + `found ${config.maxSteps} × ${trials} × ${samples} = ${shown(perEvaluation)}`, trials > 1 ? 'perturbTrain' : samples > 1 ? 'terrainSamples' : 'maxSteps');
   }
+  checkSampledGround(model, config, limits, fail);
   const bodies = model.bones.length + 1;
   if (config.maxSteps * bodies > limits.bodySteps) {
     fail(`expected maxSteps × bodies at most ${shown(limits.bodySteps)} ${of}, found ${config.maxSteps} × ${bodies} = ${shown(config.maxSteps * bodies)} `
@@ -74,6 +148,11 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
     fail(`expected genes a generation at most ${shown(limits.populationGenes)} ${of}, found ${shown(largest.size)} individuals${grown} × ${genes} genes = ${shown(largest.size * genes)}`, largest.path);
   }
   const evaluations = Math.min(config.evaluations ?? Infinity, config.generations * largest.size);
+  const saved = savedStateBytes(model, config, genes, largest.size, evaluations);
+  if (saved.bytes > limits.checkpointBytes) {
+    fail(`expected what a run saves to resume from at most ${shown(limits.checkpointBytes / MiB)} MiB, what resume reads ${of}: this run's ${saved.file} could reach `
+      + `${shown(Math.ceil(saved.bytes / MiB))} MiB (${saved.why}): lower the population, or the genes per individual`, saved.path);
+  }
   if (!(evaluations * perEvaluation <= limits.stepsPerRun)) {
     fail(`expected steps a run at most ${shown(limits.stepsPerRun)} ${of}, found ${shown(evaluations)} evaluations × ${shown(perEvaluation)} steps = ${shown(evaluations * perEvaluation)}`,
       config.evaluations !== undefined && config.evaluations <= config.generations * largest.size ? 'evaluations' : 'generations');

@@ -4,7 +4,7 @@
 // written outside the run's folder, or a user's file overwritten.
 import { describe, it, expect } from 'vitest';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync, readFileSync, existsSync, readdirSync, statSync } from 'node:fs';
+import { mkdtempSync, writeFileSync, readFileSync, existsSync, readdirSync, statSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -63,6 +63,41 @@ describe('numbers beyond the limits', () => {
   });
 });
 
+describe('elites that claim what they did not do', () => {
+  it('fails a replay of a forged fitness whose engine was deleted or changed, and of a forged end, unless another engine is asked for', () => {
+    const cwd = tmp();
+    expect(skelevo(['evolve', '--generations', '1', '--population', '2', '--workers', '1', '--out', 'run', '--quiet'], cwd).status).toBe(0);
+    const elite = JSON.parse(readFileSync(join(cwd, 'run', 'elite.json'), 'utf8'));
+    const forge = (name, change) => { const d = structuredClone(elite); change(d); writeFileSync(join(cwd, name), JSON.stringify(d)); return name; };
+    const rich = (d) => { d.fitness.total = 99_999_999; };
+    const line = (r) => { expect(r.stderr.trim().split('\n')).toHaveLength(1); return r.stderr.trim(); };
+    const noEngine = skelevo(['replay', forge('no-engine.json', (d) => { rich(d); delete d.engine; })], cwd);
+    expect(noEngine.status).toBe(1);
+    expect(line(noEngine)).toMatch(/^skelevo: no-engine\.json: fitness differs from the recording: total recorded 99999999, replayed [-\d.e+]+ \(it records no engine; to compare it with another engine, name one with --engine\)$/);
+    const otherVersion = skelevo(['replay', forge('old.json', (d) => { rich(d); d.engine.version = '0.0.1'; })], cwd);
+    expect(otherVersion.status).toBe(1);
+    expect(line(otherVersion)).toMatch(/\(it was recorded with box2d-wasm 0\.0\.1 \(Box2D\.wasm\), and replayed with box2d-wasm [\d.]+ \(Box2D\.wasm\); to compare it with another engine, name one with --engine\)$/);
+    // a comparison asked for by name is one: it says how the two differ
+    expect(skelevo(['replay', 'old.json', '--engine', 'box2d-wasm'], cwd).status).toBe(0);
+    const steps = skelevo(['replay', forge('steps.json', (d) => { d.steps += 1000; })], cwd);
+    expect([steps.status, line(steps)]).toEqual([1, expect.stringMatching(/^skelevo: steps\.json: the replay differs from the recording: steps recorded \d+, replayed \d+$/)]);
+    const goal = skelevo(['replay', forge('goal.json', (d) => { d.goalReached = !d.goalReached; })], cwd);
+    expect([goal.status, line(goal)]).toEqual([1, expect.stringMatching(/goalReached recorded (true|false), replayed (true|false)$/)]);
+  });
+});
+
+describe('a ground that would poison the engine', () => {
+  it('refuses walls stacked at one x at validate and at evolve, before an engine builds them', () => {
+    const cwd = tmp();
+    writeFileSync(join(cwd, 'walls.json'), JSON.stringify(worm({ world: { terrain: { kind: 'polyline', points: Array.from({ length: 19_999 }, (_, i) => [5, i % 2 ? 1000 : 0]) } } })));
+    const line = "skelevo: walls.json: world.terrain.points: expected at most 1000 segments of ground within 0.1 m of one x (skelevo's limit): a body there meets each of them every step, "
+      + 'found 20000 at x = 5 in the ground; spread its points out in x, or stack fewer walls at one x';
+    expect(oneLine(skelevo(['validate', 'walls.json'], cwd))).toBe(line);
+    expect(oneLine(skelevo(['evolve', '--skeleton', 'walls.json', '--out', 'run', '--workers', '1'], cwd))).toBe(line);
+    expect(existsSync(join(cwd, 'run'))).toBe(false);
+  });
+});
+
 describe('paths that are not what they seem', () => {
   it('refuses --out naming a file, or /dev/null, and leaves the file as it was', () => {
     const cwd = tmp();
@@ -74,11 +109,11 @@ describe('paths that are not what they seem', () => {
   });
 
   it.runIf(existsSync('/proc/self'))('refuses --out /proc/x at once (a recursive mkdir there loops for ever)', () => {
-    expect(oneLine(skelevo(['evolve', '--out', '/proc/x', '--generations', '1', '--workers', '1'], tmp()))).toMatch(/^skelevo: \/proc\/x: cannot be created \(ENOENT\)$/);
+    expect(oneLine(skelevo(['evolve', '--out', '/proc/x', '--generations', '1', '--workers', '1'], tmp()))).toMatch(/^skelevo: \/proc\/x: cannot be created \(no such file or directory\)$/);
   });
 
-  it.runIf(existsSync('/dev/zero'))('refuses --skeleton /dev/zero once it has read more than any document can hold', () => {
-    expect(oneLine(skelevo(['evolve', '--skeleton', '/dev/zero'], tmp()))).toBe("skelevo: /dev/zero: is larger than 64 MiB (skelevo's limit for one file it reads)");
+  it.runIf(existsSync('/dev/zero'))('refuses --skeleton /dev/zero before reading a byte of it: it is no file', () => {
+    expect(oneLine(skelevo(['evolve', '--skeleton', '/dev/zero'], tmp()))).toBe('skelevo: /dev/zero: is a device, expected a regular file');
   });
 
   it("makes a skeleton's name a safe slug before it becomes a path: no ../, no NUL", () => {
@@ -94,6 +129,31 @@ describe('paths that are not what they seem', () => {
 });
 
 describe('messages that say what happened', () => {
+  it('a name as long as the system allows, a loop of links, 1e999, a byte-order mark, an engine named like a property of every object: one line each', () => {
+    const cwd = tmp();
+    const long = `${'a'.repeat(5000)}.json`;
+    const tooLong = oneLine(skelevo(['validate', long], cwd));
+    expect(tooLong.length).toBeLessThan(300);
+    expect(tooLong).toMatch(/^skelevo: a{99}…a{95}\.json: cannot be read \(the name is too long\)$/);
+    symlinkSync(join(cwd, 'b'), join(cwd, 'a'));
+    symlinkSync(join(cwd, 'a'), join(cwd, 'b'));
+    expect(oneLine(skelevo(['validate', 'a'], cwd))).toBe('skelevo: a: cannot be read (a loop of symbolic links)');
+    expect(oneLine(skelevo(['evolve', '--out', 'a/run', '--generations', '1', '--workers', '1'], cwd))).toBe('skelevo: a/run: cannot be looked at (a loop of symbolic links)');
+    writeFileSync(join(cwd, 'huge.json'), JSON.stringify(worm()).replace('"radius":0.1', '"radius":1e999'));
+    expect(oneLine(skelevo(['validate', 'huge.json'], cwd))).toBe('skelevo: huge.json: head.radius: expected number, found Infinity (a number too large for a double, such as 1e999)');
+    writeFileSync(join(cwd, 'bom.json'), `\ufeff${JSON.stringify(worm())}`);
+    expect(skelevo(['validate', 'bom.json'], cwd).status).toBe(0);
+    expect(skelevo(['evolve', '--generations', '1', '--population', '2', '--workers', '1', '--out', 'run', '--quiet'], cwd).status).toBe(0);
+    for (const name of ['constructor', '__proto__', 'toString']) {
+      const elite = JSON.parse(readFileSync(join(cwd, 'run', 'elite.json'), 'utf8'));
+      elite.engine.name = name;
+      writeFileSync(join(cwd, 'e.json'), JSON.stringify(elite));
+      const r = skelevo(['replay', 'e.json'], cwd);
+      expect(r.status).toBe(1);
+      expect(r.stderr).toBe(`skelevo: e.json: engine: recorded with engine "${name}", which is not built in: give its adapter module (--engine PATH)\n`);
+    }
+  });
+
   it('an evaluation time limit too short for anything says so, and does not blame the engine', () => {
     const cwd = tmp();
     const line = oneLine(skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--population', '4', '--generations', '2', '--out', 'run', '--quiet'], cwd));
