@@ -1135,7 +1135,7 @@ export const checkpoint = validate11;
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile; before 4, locomotion-v1) and hashes `integrity`'s list of files with the content; 3 adds `integrity`; 2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`. Versions 1 and 2 still resume, checked for consistency only"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from: a hint for the user, who gives it to resume with --engine (resume never loads a module named in a file)"},"integrity":{"type":"object","description":"SHA-256 over the checkpoint's content (version 4: everything but `content` itself, the list of files included; version 3: everything but this block, as JSON.stringify writes it) and over the run files it vouches for: resume refuses a checkpoint or run file that does not match, and a checkpoint of version 3 or later without this block","required":["algorithm","content","files"],"additionalProperties":false,"properties":{"algorithm":{"const":"sha256"},"content":{"type":"string","pattern":"^[0-9a-f]{64}$"},"files":{"type":"object","additionalProperties":false,"properties":{"generations.jsonl":{"$ref":"#/definitions/lineChain"},"elites.jsonl":{"$ref":"#/definitions/lineChain"},"elite.json":{"type":"string","pattern":"^[0-9a-f]{64}$","description":"of elite.json's JSON without its config (which a resume with a new limit rewrites)"}}}}},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"lineChain":{"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}},"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
 const schema14 = {"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}};
-const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}]}}}}};
+const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"recipe":{"type":"string","description":"a settings file's recipe (lib/recipes/: walk, reach, explore, jump, climb): its settings fill those the file leaves out; a run's config records it as fromRecipe"},"fromRecipe":{"type":"string","minLength":1,"maxLength":1000,"description":"the recipe a run's settings came from: information only, never applied again (its settings are all in this config)"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}]}}}}};
 const schema32 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func8 = Object.prototype.hasOwnProperty;
 const pattern0 = new RegExp("^[0-9a-f]{64}$", "u");
@@ -4127,14 +4127,9 @@ errors++;
 }
 }
 }
-if(data26.fitness !== undefined){
-let data43 = data26.fitness;
-const _errs91 = errors;
-let valid12 = false;
-let passing0 = null;
-const _errs92 = errors;
-if(typeof data43 !== "string"){
-const err94 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data26.recipe !== undefined){
+if(typeof data26.recipe !== "string"){
+const err94 = {instancePath:instancePath+"/config/recipe",schemaPath:"config.schema.json/properties/recipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -4143,8 +4138,12 @@ vErrors.push(err94);
 }
 errors++;
 }
-if(!((((data43 === "report") || (data43 === "natural")) || (data43 === "locomotion")) || (data43 === "locomotion-v1"))){
-const err95 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+if(data26.fromRecipe !== undefined){
+let data44 = data26.fromRecipe;
+if(typeof data44 === "string"){
+if(func2(data44) > 1000){
+const err95 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/maxLength",keyword:"maxLength",params:{limit: 1000},message:"must NOT have more than 1000 characters"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -4153,15 +4152,8 @@ vErrors.push(err95);
 }
 errors++;
 }
-var _valid0 = _errs92 === errors;
-if(_valid0){
-valid12 = true;
-passing0 = 0;
-}
-const _errs94 = errors;
-if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
-if(data43.name === undefined){
-const err96 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(func2(data44) < 1){
+const err96 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -4170,8 +4162,9 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data43.terms === undefined){
-const err97 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+else {
+const err97 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -4180,9 +4173,15 @@ vErrors.push(err97);
 }
 errors++;
 }
-for(const key5 in data43){
-if(!(((key5 === "name") || (key5 === "terms")) || (key5 === "endWhenFallen"))){
-const err98 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+}
+if(data26.fitness !== undefined){
+let data45 = data26.fitness;
+const _errs95 = errors;
+let valid12 = false;
+let passing0 = null;
+const _errs96 = errors;
+if(typeof data45 !== "string"){
+const err98 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -4191,12 +4190,8 @@ vErrors.push(err98);
 }
 errors++;
 }
-}
-if(data43.name !== undefined){
-let data44 = data43.name;
-if(typeof data44 === "string"){
-if(func2(data44) < 1){
-const err99 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(!((((data45 === "report") || (data45 === "natural")) || (data45 === "locomotion")) || (data45 === "locomotion-v1"))){
+const err99 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -4205,9 +4200,15 @@ vErrors.push(err99);
 }
 errors++;
 }
+var _valid0 = _errs96 === errors;
+if(_valid0){
+valid12 = true;
+passing0 = 0;
 }
-else {
-const err100 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const _errs98 = errors;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+if(data45.name === undefined){
+const err100 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -4216,15 +4217,8 @@ vErrors.push(err100);
 }
 errors++;
 }
-}
-if(data43.terms !== undefined){
-let data45 = data43.terms;
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-for(const key6 in data45){
-let data46 = data45[key6];
-if((typeof data46 == "number") && (isFinite(data46))){
-if(data46 < 0 || isNaN(data46)){
-const err101 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data45.terms === undefined){
+const err101 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -4233,9 +4227,9 @@ vErrors.push(err101);
 }
 errors++;
 }
-}
-else {
-const err102 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key5 in data45){
+if(!(((key5 === "name") || (key5 === "terms")) || (key5 === "endWhenFallen"))){
+const err102 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -4245,9 +4239,11 @@ vErrors.push(err102);
 errors++;
 }
 }
-}
-else {
-const err103 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data45.name !== undefined){
+let data46 = data45.name;
+if(typeof data46 === "string"){
+if(func2(data46) < 1){
+const err103 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -4257,9 +4253,8 @@ vErrors.push(err103);
 errors++;
 }
 }
-if(data43.endWhenFallen !== undefined){
-if(typeof data43.endWhenFallen !== "boolean"){
-const err104 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err104 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -4269,9 +4264,14 @@ vErrors.push(err104);
 errors++;
 }
 }
-}
-else {
-const err105 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data45.terms !== undefined){
+let data47 = data45.terms;
+if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
+for(const key6 in data47){
+let data48 = data47[key6];
+if((typeof data48 == "number") && (isFinite(data48))){
+if(data48 < 0 || isNaN(data48)){
+const err105 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -4280,7 +4280,54 @@ vErrors.push(err105);
 }
 errors++;
 }
-var _valid0 = _errs94 === errors;
+}
+else {
+const err106 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err106];
+}
+else {
+vErrors.push(err106);
+}
+errors++;
+}
+}
+}
+else {
+const err107 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err107];
+}
+else {
+vErrors.push(err107);
+}
+errors++;
+}
+}
+if(data45.endWhenFallen !== undefined){
+if(typeof data45.endWhenFallen !== "boolean"){
+const err108 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err108];
+}
+else {
+vErrors.push(err108);
+}
+errors++;
+}
+}
+}
+else {
+const err109 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err109];
+}
+else {
+vErrors.push(err109);
+}
+errors++;
+}
+var _valid0 = _errs98 === errors;
 if(_valid0 && valid12){
 valid12 = false;
 passing0 = [passing0, 1];
@@ -4292,73 +4339,7 @@ passing0 = 1;
 }
 }
 if(!valid12){
-const err106 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err106];
-}
-else {
-vErrors.push(err106);
-}
-errors++;
-}
-else {
-errors = _errs91;
-if(vErrors !== null){
-if(_errs91){
-vErrors.length = _errs91;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data26.fitnessWeights !== undefined){
-let data48 = data26.fitnessWeights;
-if(data48 && typeof data48 == "object" && !Array.isArray(data48)){
-for(const key7 in data48){
-if(!((((key7 === "goal") || (key7 === "backtrack")) || (key7 === "headContact")) || (key7 === "time"))){
-let data49 = data48[key7];
-if((typeof data49 == "number") && (isFinite(data49))){
-if(data49 < 0 || isNaN(data49)){
-const err107 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err107];
-}
-else {
-vErrors.push(err107);
-}
-errors++;
-}
-}
-else {
-const err108 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err108];
-}
-else {
-vErrors.push(err108);
-}
-errors++;
-}
-}
-}
-if(data48.goal !== undefined){
-let data50 = data48.goal;
-if((typeof data50 == "number") && (isFinite(data50))){
-if(data50 <= 0 || isNaN(data50)){
-const err109 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
-if(vErrors === null){
-vErrors = [err109];
-}
-else {
-vErrors.push(err109);
-}
-errors++;
-}
-}
-else {
-const err110 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err110 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -4367,12 +4348,27 @@ vErrors.push(err110);
 }
 errors++;
 }
+else {
+errors = _errs95;
+if(vErrors !== null){
+if(_errs95){
+vErrors.length = _errs95;
 }
-if(data48.backtrack !== undefined){
-let data51 = data48.backtrack;
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data26.fitnessWeights !== undefined){
+let data50 = data26.fitnessWeights;
+if(data50 && typeof data50 == "object" && !Array.isArray(data50)){
+for(const key7 in data50){
+if(!((((key7 === "goal") || (key7 === "backtrack")) || (key7 === "headContact")) || (key7 === "time"))){
+let data51 = data50[key7];
 if((typeof data51 == "number") && (isFinite(data51))){
 if(data51 < 0 || isNaN(data51)){
-const err111 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err111 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -4383,7 +4379,7 @@ errors++;
 }
 }
 else {
-const err112 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err112 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -4393,11 +4389,12 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data48.headContact !== undefined){
-let data52 = data48.headContact;
+}
+if(data50.goal !== undefined){
+let data52 = data50.goal;
 if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 < 0 || isNaN(data52)){
-const err113 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data52 <= 0 || isNaN(data52)){
+const err113 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -4408,7 +4405,7 @@ errors++;
 }
 }
 else {
-const err114 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err114 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -4418,11 +4415,11 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data48.time !== undefined){
-let data53 = data48.time;
+if(data50.backtrack !== undefined){
+let data53 = data50.backtrack;
 if((typeof data53 == "number") && (isFinite(data53))){
 if(data53 < 0 || isNaN(data53)){
-const err115 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err115 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -4433,7 +4430,7 @@ errors++;
 }
 }
 else {
-const err116 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err116 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -4443,9 +4440,11 @@ vErrors.push(err116);
 errors++;
 }
 }
-}
-else {
-const err117 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data50.headContact !== undefined){
+let data54 = data50.headContact;
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 0 || isNaN(data54)){
+const err117 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -4455,10 +4454,8 @@ vErrors.push(err117);
 errors++;
 }
 }
-if(data26.optimizer !== undefined){
-let data54 = data26.optimizer;
-if(!(((data54 === "ga") || (data54 === "cmaes")) || (data54 === "map-elites"))){
-const err118 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+else {
+const err118 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -4468,10 +4465,11 @@ vErrors.push(err118);
 errors++;
 }
 }
-if(data26.evaluations !== undefined){
-let data55 = data26.evaluations;
-if(!(((typeof data55 == "number") && (!(data55 % 1) && !isNaN(data55))) && (isFinite(data55)))){
-const err119 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data50.time !== undefined){
+let data55 = data50.time;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 0 || isNaN(data55)){
+const err119 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -4480,9 +4478,9 @@ vErrors.push(err119);
 }
 errors++;
 }
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 1 || isNaN(data55)){
-const err120 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err120 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -4493,12 +4491,8 @@ errors++;
 }
 }
 }
-if(data26.cmaes !== undefined){
-let data56 = data26.cmaes;
-if(data56 && typeof data56 == "object" && !Array.isArray(data56)){
-for(const key8 in data56){
-if(!(func8.call(schema31.properties.cmaes.properties, key8))){
-const err121 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+else {
+const err121 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -4508,10 +4502,10 @@ vErrors.push(err121);
 errors++;
 }
 }
-if(data56.populationSize !== undefined){
-let data57 = data56.populationSize;
-if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
-const err122 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data26.optimizer !== undefined){
+let data56 = data26.optimizer;
+if(!(((data56 === "ga") || (data56 === "cmaes")) || (data56 === "map-elites"))){
+const err122 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -4520,9 +4514,11 @@ vErrors.push(err122);
 }
 errors++;
 }
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 2 || isNaN(data57)){
-const err123 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data26.evaluations !== undefined){
+let data57 = data26.evaluations;
+if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
+const err123 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -4531,13 +4527,9 @@ vErrors.push(err123);
 }
 errors++;
 }
-}
-}
-if(data56.sigma0 !== undefined){
-let data58 = data56.sigma0;
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 > 10 || isNaN(data58)){
-const err124 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 1 || isNaN(data57)){
+const err124 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -4546,8 +4538,14 @@ vErrors.push(err124);
 }
 errors++;
 }
-if(data58 <= 0 || isNaN(data58)){
-const err125 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data26.cmaes !== undefined){
+let data58 = data26.cmaes;
+if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
+for(const key8 in data58){
+if(!(func8.call(schema31.properties.cmaes.properties, key8))){
+const err125 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -4557,8 +4555,10 @@ vErrors.push(err125);
 errors++;
 }
 }
-else {
-const err126 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data58.populationSize !== undefined){
+let data59 = data58.populationSize;
+if(!(((typeof data59 == "number") && (!(data59 % 1) && !isNaN(data59))) && (isFinite(data59)))){
+const err126 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -4567,11 +4567,9 @@ vErrors.push(err126);
 }
 errors++;
 }
-}
-if(data56.restarts !== undefined){
-let data59 = data56.restarts;
-if(!(((typeof data59 == "number") && (!(data59 % 1) && !isNaN(data59))) && (isFinite(data59)))){
-const err127 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 < 2 || isNaN(data59)){
+const err127 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -4580,9 +4578,13 @@ vErrors.push(err127);
 }
 errors++;
 }
-if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 < 0 || isNaN(data59)){
-const err128 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data58.sigma0 !== undefined){
+let data60 = data58.sigma0;
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 > 10 || isNaN(data60)){
+const err128 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -4591,13 +4593,8 @@ vErrors.push(err128);
 }
 errors++;
 }
-}
-}
-if(data56.populationGrowth !== undefined){
-let data60 = data56.populationGrowth;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 < 1 || isNaN(data60)){
-const err129 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data60 <= 0 || isNaN(data60)){
+const err129 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -4608,7 +4605,7 @@ errors++;
 }
 }
 else {
-const err130 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err130 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -4618,10 +4615,10 @@ vErrors.push(err130);
 errors++;
 }
 }
-if(data56.stallGenerations !== undefined){
-let data61 = data56.stallGenerations;
+if(data58.restarts !== undefined){
+let data61 = data58.restarts;
 if(!(((typeof data61 == "number") && (!(data61 % 1) && !isNaN(data61))) && (isFinite(data61)))){
-const err131 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err131 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -4631,8 +4628,8 @@ vErrors.push(err131);
 errors++;
 }
 if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 < 1 || isNaN(data61)){
-const err132 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data61 < 0 || isNaN(data61)){
+const err132 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -4643,11 +4640,11 @@ errors++;
 }
 }
 }
-if(data56.tolFun !== undefined){
-let data62 = data56.tolFun;
+if(data58.populationGrowth !== undefined){
+let data62 = data58.populationGrowth;
 if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 < 0 || isNaN(data62)){
-const err133 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data62 < 1 || isNaN(data62)){
+const err133 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -4658,7 +4655,7 @@ errors++;
 }
 }
 else {
-const err134 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err134 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -4668,11 +4665,10 @@ vErrors.push(err134);
 errors++;
 }
 }
-if(data56.tolFunHist !== undefined){
-let data63 = data56.tolFunHist;
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 < 0 || isNaN(data63)){
-const err135 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data58.stallGenerations !== undefined){
+let data63 = data58.stallGenerations;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err135 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -4681,9 +4677,9 @@ vErrors.push(err135);
 }
 errors++;
 }
-}
-else {
-const err136 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 < 1 || isNaN(data63)){
+const err136 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -4693,11 +4689,12 @@ vErrors.push(err136);
 errors++;
 }
 }
-if(data56.tolX !== undefined){
-let data64 = data56.tolX;
+}
+if(data58.tolFun !== undefined){
+let data64 = data58.tolFun;
 if((typeof data64 == "number") && (isFinite(data64))){
 if(data64 < 0 || isNaN(data64)){
-const err137 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err137 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -4708,7 +4705,7 @@ errors++;
 }
 }
 else {
-const err138 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err138 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -4718,11 +4715,11 @@ vErrors.push(err138);
 errors++;
 }
 }
-if(data56.tolConditionCov !== undefined){
-let data65 = data56.tolConditionCov;
+if(data58.tolFunHist !== undefined){
+let data65 = data58.tolFunHist;
 if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 < 1 || isNaN(data65)){
-const err139 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data65 < 0 || isNaN(data65)){
+const err139 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -4733,7 +4730,7 @@ errors++;
 }
 }
 else {
-const err140 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err140 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -4743,10 +4740,11 @@ vErrors.push(err140);
 errors++;
 }
 }
-if(data56.tolFlatFitness !== undefined){
-let data66 = data56.tolFlatFitness;
-if(!(((typeof data66 == "number") && (!(data66 % 1) && !isNaN(data66))) && (isFinite(data66)))){
-const err141 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data58.tolX !== undefined){
+let data66 = data58.tolX;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 < 0 || isNaN(data66)){
+const err141 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -4755,9 +4753,9 @@ vErrors.push(err141);
 }
 errors++;
 }
-if((typeof data66 == "number") && (isFinite(data66))){
-if(data66 < 1 || isNaN(data66)){
-const err142 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err142 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -4767,10 +4765,11 @@ vErrors.push(err142);
 errors++;
 }
 }
-}
-if(data56.active !== undefined){
-if(typeof data56.active !== "boolean"){
-const err143 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data58.tolConditionCov !== undefined){
+let data67 = data58.tolConditionCov;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 < 1 || isNaN(data67)){
+const err143 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -4780,9 +4779,8 @@ vErrors.push(err143);
 errors++;
 }
 }
-if(data56.elitist !== undefined){
-if(typeof data56.elitist !== "boolean"){
-const err144 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err144 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -4792,9 +4790,10 @@ vErrors.push(err144);
 errors++;
 }
 }
-}
-else {
-const err145 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data58.tolFlatFitness !== undefined){
+let data68 = data58.tolFlatFitness;
+if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
+const err145 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -4803,13 +4802,9 @@ vErrors.push(err145);
 }
 errors++;
 }
-}
-if(data26.mapElites !== undefined){
-let data69 = data26.mapElites;
-if(data69 && typeof data69 == "object" && !Array.isArray(data69)){
-for(const key9 in data69){
-if(!((((key9 === "descriptor") || (key9 === "initialEvaluations")) || (key9 === "isoSigma")) || (key9 === "lineSigma"))){
-const err146 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 < 1 || isNaN(data68)){
+const err146 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -4819,11 +4814,10 @@ vErrors.push(err146);
 errors++;
 }
 }
-if(data69.descriptor !== undefined){
-let data70 = data69.descriptor;
-if(data70 && typeof data70 == "object" && !Array.isArray(data70)){
-if(data70.names === undefined){
-const err147 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+}
+if(data58.active !== undefined){
+if(typeof data58.active !== "boolean"){
+const err147 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -4832,8 +4826,10 @@ vErrors.push(err147);
 }
 errors++;
 }
-if(data70.bins === undefined){
-const err148 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data58.elitist !== undefined){
+if(typeof data58.elitist !== "boolean"){
+const err148 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -4842,9 +4838,10 @@ vErrors.push(err148);
 }
 errors++;
 }
-for(const key10 in data70){
-if(!(((key10 === "names") || (key10 === "ranges")) || (key10 === "bins"))){
-const err149 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+}
+}
+else {
+const err149 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -4854,11 +4851,12 @@ vErrors.push(err149);
 errors++;
 }
 }
-if(data70.names !== undefined){
-let data71 = data70.names;
-if(Array.isArray(data71)){
-if(data71.length > 8){
-const err150 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data26.mapElites !== undefined){
+let data71 = data26.mapElites;
+if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
+for(const key9 in data71){
+if(!((((key9 === "descriptor") || (key9 === "initialEvaluations")) || (key9 === "isoSigma")) || (key9 === "lineSigma"))){
+const err150 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -4867,8 +4865,12 @@ vErrors.push(err150);
 }
 errors++;
 }
-if(data71.length < 1){
-const err151 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data71.descriptor !== undefined){
+let data72 = data71.descriptor;
+if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
+if(data72.names === undefined){
+const err151 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -4877,10 +4879,8 @@ vErrors.push(err151);
 }
 errors++;
 }
-const len0 = data71.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data71[i0] !== "string"){
-const err152 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data72.bins === undefined){
+const err152 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -4889,10 +4889,9 @@ vErrors.push(err152);
 }
 errors++;
 }
-}
-}
-else {
-const err153 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+for(const key10 in data72){
+if(!(((key10 === "names") || (key10 === "ranges")) || (key10 === "bins"))){
+const err153 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -4902,15 +4901,11 @@ vErrors.push(err153);
 errors++;
 }
 }
-if(data70.ranges !== undefined){
-let data73 = data70.ranges;
+if(data72.names !== undefined){
+let data73 = data72.names;
 if(Array.isArray(data73)){
-const len1 = data73.length;
-for(let i1=0; i1<len1; i1++){
-let data74 = data73[i1];
-if(Array.isArray(data74)){
-if(data74.length > 2){
-const err154 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data73.length > 8){
+const err154 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -4919,8 +4914,8 @@ vErrors.push(err154);
 }
 errors++;
 }
-if(data74.length < 2){
-const err155 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(data73.length < 1){
+const err155 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -4929,11 +4924,10 @@ vErrors.push(err155);
 }
 errors++;
 }
-const len2 = data74.length;
-for(let i2=0; i2<len2; i2++){
-let data75 = data74[i2];
-if(!((typeof data75 == "number") && (isFinite(data75)))){
-const err156 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len0 = data73.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data73[i0] !== "string"){
+const err156 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -4945,7 +4939,7 @@ errors++;
 }
 }
 else {
-const err157 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err157 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -4955,9 +4949,15 @@ vErrors.push(err157);
 errors++;
 }
 }
-}
-else {
-const err158 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data72.ranges !== undefined){
+let data75 = data72.ranges;
+if(Array.isArray(data75)){
+const len1 = data75.length;
+for(let i1=0; i1<len1; i1++){
+let data76 = data75[i1];
+if(Array.isArray(data76)){
+if(data76.length > 2){
+const err158 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -4966,15 +4966,8 @@ vErrors.push(err158);
 }
 errors++;
 }
-}
-if(data70.bins !== undefined){
-let data76 = data70.bins;
-if(Array.isArray(data76)){
-const len3 = data76.length;
-for(let i3=0; i3<len3; i3++){
-let data77 = data76[i3];
-if(!(((typeof data77 == "number") && (!(data77 % 1) && !isNaN(data77))) && (isFinite(data77)))){
-const err159 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data76.length < 2){
+const err159 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -4983,9 +4976,11 @@ vErrors.push(err159);
 }
 errors++;
 }
-if((typeof data77 == "number") && (isFinite(data77))){
-if(data77 < 1 || isNaN(data77)){
-const err160 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const len2 = data76.length;
+for(let i2=0; i2<len2; i2++){
+let data77 = data76[i2];
+if(!((typeof data77 == "number") && (isFinite(data77)))){
+const err160 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -4996,9 +4991,8 @@ errors++;
 }
 }
 }
-}
 else {
-const err161 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err161 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -5010,7 +5004,7 @@ errors++;
 }
 }
 else {
-const err162 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err162 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -5020,10 +5014,14 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data69.initialEvaluations !== undefined){
-let data78 = data69.initialEvaluations;
-if(!(((typeof data78 == "number") && (!(data78 % 1) && !isNaN(data78))) && (isFinite(data78)))){
-const err163 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data72.bins !== undefined){
+let data78 = data72.bins;
+if(Array.isArray(data78)){
+const len3 = data78.length;
+for(let i3=0; i3<len3; i3++){
+let data79 = data78[i3];
+if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
+const err163 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -5032,9 +5030,9 @@ vErrors.push(err163);
 }
 errors++;
 }
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 < 1 || isNaN(data78)){
-const err164 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 < 1 || isNaN(data79)){
+const err164 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -5045,11 +5043,9 @@ errors++;
 }
 }
 }
-if(data69.isoSigma !== undefined){
-let data79 = data69.isoSigma;
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 < 0 || isNaN(data79)){
-const err165 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err165 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -5059,8 +5055,9 @@ vErrors.push(err165);
 errors++;
 }
 }
+}
 else {
-const err166 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err166 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -5070,11 +5067,10 @@ vErrors.push(err166);
 errors++;
 }
 }
-if(data69.lineSigma !== undefined){
-let data80 = data69.lineSigma;
-if((typeof data80 == "number") && (isFinite(data80))){
-if(data80 < 0 || isNaN(data80)){
-const err167 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data71.initialEvaluations !== undefined){
+let data80 = data71.initialEvaluations;
+if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
+const err167 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -5083,9 +5079,9 @@ vErrors.push(err167);
 }
 errors++;
 }
-}
-else {
-const err168 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data80 == "number") && (isFinite(data80))){
+if(data80 < 1 || isNaN(data80)){
+const err168 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -5096,8 +5092,11 @@ errors++;
 }
 }
 }
-else {
-const err169 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data71.isoSigma !== undefined){
+let data81 = data71.isoSigma;
+if((typeof data81 == "number") && (isFinite(data81))){
+if(data81 < 0 || isNaN(data81)){
+const err169 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -5107,10 +5106,8 @@ vErrors.push(err169);
 errors++;
 }
 }
-if(data26.controller !== undefined){
-let data81 = data26.controller;
-if(!((((data81 === "open-loop") || (data81 === "cpg")) || (data81 === "neural")) || (data81 === "simbicon"))){
-const err170 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+else {
+const err170 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -5120,12 +5117,11 @@ vErrors.push(err170);
 errors++;
 }
 }
-if(data26.cpg !== undefined){
-let data82 = data26.cpg;
-if(data82 && typeof data82 == "object" && !Array.isArray(data82)){
-for(const key11 in data82){
-if(!((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "limitMargin")) || (key11 === "resetBone"))){
-const err171 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if(data71.lineSigma !== undefined){
+let data82 = data71.lineSigma;
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 < 0 || isNaN(data82)){
+const err171 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -5135,11 +5131,8 @@ vErrors.push(err171);
 errors++;
 }
 }
-if(data82.servoGain !== undefined){
-let data83 = data82.servoGain;
-if((typeof data83 == "number") && (isFinite(data83))){
-if(data83 <= 0 || isNaN(data83)){
-const err172 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err172 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -5149,8 +5142,9 @@ vErrors.push(err172);
 errors++;
 }
 }
+}
 else {
-const err173 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err173 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -5160,11 +5154,10 @@ vErrors.push(err173);
 errors++;
 }
 }
-if(data82.maxSpeed !== undefined){
-let data84 = data82.maxSpeed;
-if((typeof data84 == "number") && (isFinite(data84))){
-if(data84 <= 0 || isNaN(data84)){
-const err174 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data26.controller !== undefined){
+let data83 = data26.controller;
+if(!((((data83 === "open-loop") || (data83 === "cpg")) || (data83 === "neural")) || (data83 === "simbicon"))){
+const err174 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -5174,8 +5167,12 @@ vErrors.push(err174);
 errors++;
 }
 }
-else {
-const err175 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.cpg !== undefined){
+let data84 = data26.cpg;
+if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
+for(const key11 in data84){
+if(!((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "limitMargin")) || (key11 === "resetBone"))){
+const err175 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -5185,11 +5182,11 @@ vErrors.push(err175);
 errors++;
 }
 }
-if(data82.limitMargin !== undefined){
-let data85 = data82.limitMargin;
+if(data84.servoGain !== undefined){
+let data85 = data84.servoGain;
 if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 > 3 || isNaN(data85)){
-const err176 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data85 <= 0 || isNaN(data85)){
+const err176 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -5198,8 +5195,9 @@ vErrors.push(err176);
 }
 errors++;
 }
-if(data85 < 0 || isNaN(data85)){
-const err177 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err177 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -5209,8 +5207,11 @@ vErrors.push(err177);
 errors++;
 }
 }
-else {
-const err178 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data84.maxSpeed !== undefined){
+let data86 = data84.maxSpeed;
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 <= 0 || isNaN(data86)){
+const err178 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -5220,10 +5221,8 @@ vErrors.push(err178);
 errors++;
 }
 }
-if(data82.resetBone !== undefined){
-let data86 = data82.resetBone;
-if((typeof data86 !== "string") && (data86 !== null)){
-const err179 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+else {
+const err179 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -5233,9 +5232,11 @@ vErrors.push(err179);
 errors++;
 }
 }
-}
-else {
-const err180 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data84.limitMargin !== undefined){
+let data87 = data84.limitMargin;
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 > 3 || isNaN(data87)){
+const err180 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -5244,13 +5245,8 @@ vErrors.push(err180);
 }
 errors++;
 }
-}
-if(data26.neural !== undefined){
-let data87 = data26.neural;
-if(data87 && typeof data87 == "object" && !Array.isArray(data87)){
-for(const key12 in data87){
-if(!(((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "hidden")) || (key12 === "outputRange")) || (key12 === "limitMargin"))){
-const err181 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+if(data87 < 0 || isNaN(data87)){
+const err181 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -5260,11 +5256,8 @@ vErrors.push(err181);
 errors++;
 }
 }
-if(data87.servoGain !== undefined){
-let data88 = data87.servoGain;
-if((typeof data88 == "number") && (isFinite(data88))){
-if(data88 <= 0 || isNaN(data88)){
-const err182 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err182 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -5274,8 +5267,10 @@ vErrors.push(err182);
 errors++;
 }
 }
-else {
-const err183 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data84.resetBone !== undefined){
+let data88 = data84.resetBone;
+if((typeof data88 !== "string") && (data88 !== null)){
+const err183 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -5285,11 +5280,9 @@ vErrors.push(err183);
 errors++;
 }
 }
-if(data87.maxSpeed !== undefined){
-let data89 = data87.maxSpeed;
-if((typeof data89 == "number") && (isFinite(data89))){
-if(data89 <= 0 || isNaN(data89)){
-const err184 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err184 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -5299,8 +5292,12 @@ vErrors.push(err184);
 errors++;
 }
 }
-else {
-const err185 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.neural !== undefined){
+let data89 = data26.neural;
+if(data89 && typeof data89 == "object" && !Array.isArray(data89)){
+for(const key12 in data89){
+if(!(((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "hidden")) || (key12 === "outputRange")) || (key12 === "limitMargin"))){
+const err185 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -5310,10 +5307,11 @@ vErrors.push(err185);
 errors++;
 }
 }
-if(data87.hidden !== undefined){
-let data90 = data87.hidden;
-if(!(((typeof data90 == "number") && (!(data90 % 1) && !isNaN(data90))) && (isFinite(data90)))){
-const err186 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data89.servoGain !== undefined){
+let data90 = data89.servoGain;
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 <= 0 || isNaN(data90)){
+const err186 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -5322,9 +5320,9 @@ vErrors.push(err186);
 }
 errors++;
 }
-if((typeof data90 == "number") && (isFinite(data90))){
-if(data90 > 64 || isNaN(data90)){
-const err187 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+else {
+const err187 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -5333,8 +5331,12 @@ vErrors.push(err187);
 }
 errors++;
 }
-if(data90 < 0 || isNaN(data90)){
-const err188 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data89.maxSpeed !== undefined){
+let data91 = data89.maxSpeed;
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 <= 0 || isNaN(data91)){
+const err188 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -5344,12 +5346,8 @@ vErrors.push(err188);
 errors++;
 }
 }
-}
-if(data87.outputRange !== undefined){
-let data91 = data87.outputRange;
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 > 3 || isNaN(data91)){
-const err189 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err189 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -5358,8 +5356,11 @@ vErrors.push(err189);
 }
 errors++;
 }
-if(data91 <= 0 || isNaN(data91)){
-const err190 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data89.hidden !== undefined){
+let data92 = data89.hidden;
+if(!(((typeof data92 == "number") && (!(data92 % 1) && !isNaN(data92))) && (isFinite(data92)))){
+const err190 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -5368,9 +5369,9 @@ vErrors.push(err190);
 }
 errors++;
 }
-}
-else {
-const err191 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 > 64 || isNaN(data92)){
+const err191 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -5379,12 +5380,8 @@ vErrors.push(err191);
 }
 errors++;
 }
-}
-if(data87.limitMargin !== undefined){
-let data92 = data87.limitMargin;
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 > 3 || isNaN(data92)){
-const err192 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data92 < 0 || isNaN(data92)){
+const err192 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -5393,8 +5390,13 @@ vErrors.push(err192);
 }
 errors++;
 }
-if(data92 < 0 || isNaN(data92)){
-const err193 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data89.outputRange !== undefined){
+let data93 = data89.outputRange;
+if((typeof data93 == "number") && (isFinite(data93))){
+if(data93 > 3 || isNaN(data93)){
+const err193 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -5403,9 +5405,8 @@ vErrors.push(err193);
 }
 errors++;
 }
-}
-else {
-const err194 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data93 <= 0 || isNaN(data93)){
+const err194 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -5415,9 +5416,8 @@ vErrors.push(err194);
 errors++;
 }
 }
-}
 else {
-const err195 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err195 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -5427,12 +5427,11 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data26.simbicon !== undefined){
-let data93 = data26.simbicon;
-if(data93 && typeof data93 == "object" && !Array.isArray(data93)){
-for(const key13 in data93){
-if(!(((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing")) || (key13 === "maxWait"))){
-const err196 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+if(data89.limitMargin !== undefined){
+let data94 = data89.limitMargin;
+if((typeof data94 == "number") && (isFinite(data94))){
+if(data94 > 3 || isNaN(data94)){
+const err196 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -5441,12 +5440,8 @@ vErrors.push(err196);
 }
 errors++;
 }
-}
-if(data93.stiffness !== undefined){
-let data94 = data93.stiffness;
-if((typeof data94 == "number") && (isFinite(data94))){
-if(data94 > 1000 || isNaN(data94)){
-const err197 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data94 < 0 || isNaN(data94)){
+const err197 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -5455,8 +5450,9 @@ vErrors.push(err197);
 }
 errors++;
 }
-if(data94 <= 0 || isNaN(data94)){
-const err198 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err198 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -5466,8 +5462,9 @@ vErrors.push(err198);
 errors++;
 }
 }
+}
 else {
-const err199 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err199 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -5477,11 +5474,12 @@ vErrors.push(err199);
 errors++;
 }
 }
-if(data93.maxSpeed !== undefined){
-let data95 = data93.maxSpeed;
-if((typeof data95 == "number") && (isFinite(data95))){
-if(data95 > 10000 || isNaN(data95)){
-const err200 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data26.simbicon !== undefined){
+let data95 = data26.simbicon;
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+for(const key13 in data95){
+if(!(((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing")) || (key13 === "maxWait"))){
+const err200 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -5490,8 +5488,12 @@ vErrors.push(err200);
 }
 errors++;
 }
-if(data95 <= 0 || isNaN(data95)){
-const err201 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data95.stiffness !== undefined){
+let data96 = data95.stiffness;
+if((typeof data96 == "number") && (isFinite(data96))){
+if(data96 > 1000 || isNaN(data96)){
+const err201 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -5500,9 +5502,8 @@ vErrors.push(err201);
 }
 errors++;
 }
-}
-else {
-const err202 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data96 <= 0 || isNaN(data96)){
+const err202 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -5512,11 +5513,8 @@ vErrors.push(err202);
 errors++;
 }
 }
-if(data93.limitMargin !== undefined){
-let data96 = data93.limitMargin;
-if((typeof data96 == "number") && (isFinite(data96))){
-if(data96 > 3 || isNaN(data96)){
-const err203 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err203 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -5525,8 +5523,12 @@ vErrors.push(err203);
 }
 errors++;
 }
-if(data96 < 0 || isNaN(data96)){
-const err204 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data95.maxSpeed !== undefined){
+let data97 = data95.maxSpeed;
+if((typeof data97 == "number") && (isFinite(data97))){
+if(data97 > 10000 || isNaN(data97)){
+const err204 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -5535,9 +5537,8 @@ vErrors.push(err204);
 }
 errors++;
 }
-}
-else {
-const err205 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data97 <= 0 || isNaN(data97)){
+const err205 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -5547,11 +5548,8 @@ vErrors.push(err205);
 errors++;
 }
 }
-if(data93.minSwing !== undefined){
-let data97 = data93.minSwing;
-if((typeof data97 == "number") && (isFinite(data97))){
-if(data97 > 1 || isNaN(data97)){
-const err206 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err206 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -5560,8 +5558,12 @@ vErrors.push(err206);
 }
 errors++;
 }
-if(data97 < 0 || isNaN(data97)){
-const err207 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data95.limitMargin !== undefined){
+let data98 = data95.limitMargin;
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 > 3 || isNaN(data98)){
+const err207 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -5570,9 +5572,8 @@ vErrors.push(err207);
 }
 errors++;
 }
-}
-else {
-const err208 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data98 < 0 || isNaN(data98)){
+const err208 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -5582,11 +5583,8 @@ vErrors.push(err208);
 errors++;
 }
 }
-if(data93.maxWait !== undefined){
-let data98 = data93.maxWait;
-if((typeof data98 == "number") && (isFinite(data98))){
-if(data98 > 100 || isNaN(data98)){
-const err209 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+else {
+const err209 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -5595,8 +5593,12 @@ vErrors.push(err209);
 }
 errors++;
 }
-if(data98 < 0 || isNaN(data98)){
-const err210 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data95.minSwing !== undefined){
+let data99 = data95.minSwing;
+if((typeof data99 == "number") && (isFinite(data99))){
+if(data99 > 1 || isNaN(data99)){
+const err210 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -5605,9 +5607,8 @@ vErrors.push(err210);
 }
 errors++;
 }
-}
-else {
-const err211 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99 < 0 || isNaN(data99)){
+const err211 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -5617,9 +5618,8 @@ vErrors.push(err211);
 errors++;
 }
 }
-}
 else {
-const err212 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err212 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -5629,10 +5629,11 @@ vErrors.push(err212);
 errors++;
 }
 }
-if(data26.perturbTrain !== undefined){
-let data99 = data26.perturbTrain;
-if(!(((typeof data99 == "number") && (!(data99 % 1) && !isNaN(data99))) && (isFinite(data99)))){
-const err213 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data95.maxWait !== undefined){
+let data100 = data95.maxWait;
+if((typeof data100 == "number") && (isFinite(data100))){
+if(data100 > 100 || isNaN(data100)){
+const err213 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -5641,9 +5642,8 @@ vErrors.push(err213);
 }
 errors++;
 }
-if((typeof data99 == "number") && (isFinite(data99))){
-if(data99 > 1000 || isNaN(data99)){
-const err214 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data100 < 0 || isNaN(data100)){
+const err214 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -5652,8 +5652,9 @@ vErrors.push(err214);
 }
 errors++;
 }
-if(data99 < 0 || isNaN(data99)){
-const err215 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err215 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -5664,10 +5665,8 @@ errors++;
 }
 }
 }
-if(data26.body !== undefined){
-let data100 = data26.body;
-if(!(((data100 === "fixed") || (data100 === "proportions")) || (data100 === "symmetric-proportions"))){
-const err216 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+else {
+const err216 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -5677,11 +5676,10 @@ vErrors.push(err216);
 errors++;
 }
 }
-if(data26.bodyRange !== undefined){
-let data101 = data26.bodyRange;
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 > 0.9 || isNaN(data101)){
-const err217 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(data26.perturbTrain !== undefined){
+let data101 = data26.perturbTrain;
+if(!(((typeof data101 == "number") && (!(data101 % 1) && !isNaN(data101))) && (isFinite(data101)))){
+const err217 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -5690,8 +5688,9 @@ vErrors.push(err217);
 }
 errors++;
 }
-if(data101 <= 0 || isNaN(data101)){
-const err218 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data101 == "number") && (isFinite(data101))){
+if(data101 > 1000 || isNaN(data101)){
+const err218 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -5700,9 +5699,8 @@ vErrors.push(err218);
 }
 errors++;
 }
-}
-else {
-const err219 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data101 < 0 || isNaN(data101)){
+const err219 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -5712,12 +5710,11 @@ vErrors.push(err219);
 errors++;
 }
 }
-if(data26.locomotion !== undefined){
-let data102 = data26.locomotion;
-if(data102 && typeof data102 == "object" && !Array.isArray(data102)){
-for(const key14 in data102){
-if(!((key14 === "seconds") || (key14 === "froude"))){
-const err220 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+}
+if(data26.body !== undefined){
+let data102 = data26.body;
+if(!(((data102 === "fixed") || (data102 === "proportions")) || (data102 === "symmetric-proportions"))){
+const err220 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -5727,11 +5724,11 @@ vErrors.push(err220);
 errors++;
 }
 }
-if(data102.seconds !== undefined){
-let data103 = data102.seconds;
+if(data26.bodyRange !== undefined){
+let data103 = data26.bodyRange;
 if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 > 3600 || isNaN(data103)){
-const err221 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data103 > 0.9 || isNaN(data103)){
+const err221 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -5740,8 +5737,8 @@ vErrors.push(err221);
 }
 errors++;
 }
-if(data103 < 0.5 || isNaN(data103)){
-const err222 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(data103 <= 0 || isNaN(data103)){
+const err222 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -5752,7 +5749,7 @@ errors++;
 }
 }
 else {
-const err223 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err223 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -5762,15 +5759,12 @@ vErrors.push(err223);
 errors++;
 }
 }
-if(data102.froude !== undefined){
-let data104 = data102.froude;
-const _errs224 = errors;
-let valid32 = false;
-let passing1 = null;
-const _errs225 = errors;
-if((typeof data104 == "number") && (isFinite(data104))){
-if(data104 > 10 || isNaN(data104)){
-const err224 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data26.locomotion !== undefined){
+let data104 = data26.locomotion;
+if(data104 && typeof data104 == "object" && !Array.isArray(data104)){
+for(const key14 in data104){
+if(!((key14 === "seconds") || (key14 === "froude"))){
+const err224 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -5779,8 +5773,12 @@ vErrors.push(err224);
 }
 errors++;
 }
-if(data104 <= 0 || isNaN(data104)){
-const err225 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data104.seconds !== undefined){
+let data105 = data104.seconds;
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 > 3600 || isNaN(data105)){
+const err225 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -5789,9 +5787,8 @@ vErrors.push(err225);
 }
 errors++;
 }
-}
-else {
-const err226 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data105 < 0.5 || isNaN(data105)){
+const err226 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -5800,15 +5797,9 @@ vErrors.push(err226);
 }
 errors++;
 }
-var _valid1 = _errs225 === errors;
-if(_valid1){
-valid32 = true;
-passing1 = 0;
 }
-const _errs227 = errors;
-if(Array.isArray(data104)){
-if(data104.length > 8){
-const err227 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+else {
+const err227 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -5817,8 +5808,16 @@ vErrors.push(err227);
 }
 errors++;
 }
-if(data104.length < 1){
-const err228 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data104.froude !== undefined){
+let data106 = data104.froude;
+const _errs228 = errors;
+let valid32 = false;
+let passing1 = null;
+const _errs229 = errors;
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 > 10 || isNaN(data106)){
+const err228 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -5827,12 +5826,8 @@ vErrors.push(err228);
 }
 errors++;
 }
-const len4 = data104.length;
-for(let i4=0; i4<len4; i4++){
-let data105 = data104[i4];
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 > 10 || isNaN(data105)){
-const err229 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data106 <= 0 || isNaN(data106)){
+const err229 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -5841,8 +5836,9 @@ vErrors.push(err229);
 }
 errors++;
 }
-if(data105 <= 0 || isNaN(data105)){
-const err230 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err230 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -5851,9 +5847,15 @@ vErrors.push(err230);
 }
 errors++;
 }
+var _valid1 = _errs229 === errors;
+if(_valid1){
+valid32 = true;
+passing1 = 0;
 }
-else {
-const err231 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs231 = errors;
+if(Array.isArray(data106)){
+if(data106.length > 8){
+const err231 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -5862,10 +5864,8 @@ vErrors.push(err231);
 }
 errors++;
 }
-}
-}
-else {
-const err232 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data106.length < 1){
+const err232 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -5874,7 +5874,54 @@ vErrors.push(err232);
 }
 errors++;
 }
-var _valid1 = _errs227 === errors;
+const len4 = data106.length;
+for(let i4=0; i4<len4; i4++){
+let data107 = data106[i4];
+if((typeof data107 == "number") && (isFinite(data107))){
+if(data107 > 10 || isNaN(data107)){
+const err233 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err233];
+}
+else {
+vErrors.push(err233);
+}
+errors++;
+}
+if(data107 <= 0 || isNaN(data107)){
+const err234 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err234];
+}
+else {
+vErrors.push(err234);
+}
+errors++;
+}
+}
+else {
+const err235 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err235];
+}
+else {
+vErrors.push(err235);
+}
+errors++;
+}
+}
+}
+else {
+const err236 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err236];
+}
+else {
+vErrors.push(err236);
+}
+errors++;
+}
+var _valid1 = _errs231 === errors;
 if(_valid1 && valid32){
 valid32 = false;
 passing1 = [passing1, 1];
@@ -5886,20 +5933,20 @@ passing1 = 1;
 }
 }
 if(!valid32){
-const err233 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+const err237 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err233];
+vErrors = [err237];
 }
 else {
-vErrors.push(err233);
+vErrors.push(err237);
 }
 errors++;
 }
 else {
-errors = _errs224;
+errors = _errs228;
 if(vErrors !== null){
-if(_errs224){
-vErrors.length = _errs224;
+if(_errs228){
+vErrors.length = _errs228;
 }
 else {
 vErrors = null;
@@ -5909,63 +5956,7 @@ vErrors = null;
 }
 }
 else {
-const err234 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err234];
-}
-else {
-vErrors.push(err234);
-}
-errors++;
-}
-}
-}
-else {
-const err235 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err235];
-}
-else {
-vErrors.push(err235);
-}
-errors++;
-}
-}
-if(data.generationsWritten !== undefined){
-let data106 = data.generationsWritten;
-if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
-const err236 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err236];
-}
-else {
-vErrors.push(err236);
-}
-errors++;
-}
-if((typeof data106 == "number") && (isFinite(data106))){
-if(data106 < 0 || isNaN(data106)){
-const err237 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err237];
-}
-else {
-vErrors.push(err237);
-}
-errors++;
-}
-}
-}
-if(data.state !== undefined){
-let data107 = data.state;
-const _errs235 = errors;
-let valid35 = true;
-const _errs236 = errors;
-if(errors === _errs236){
-if(data107 && typeof data107 == "object" && !Array.isArray(data107)){
-let missing0;
-if((data107.optimizer === undefined) && (missing0 = "optimizer")){
-const err238 = {};
+const err238 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -5974,10 +5965,10 @@ vErrors.push(err238);
 }
 errors++;
 }
+}
+}
 else {
-if(data107.optimizer !== undefined){
-if(typeof data107.optimizer !== "string"){
-const err239 = {};
+const err239 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -5987,10 +5978,10 @@ vErrors.push(err239);
 errors++;
 }
 }
-}
-}
-else {
-const err240 = {};
+if(data.generationsWritten !== undefined){
+let data108 = data.generationsWritten;
+if(!(((typeof data108 == "number") && (!(data108 % 1) && !isNaN(data108))) && (isFinite(data108)))){
+const err240 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -5999,22 +5990,9 @@ vErrors.push(err240);
 }
 errors++;
 }
-}
-var _valid2 = _errs236 === errors;
-errors = _errs235;
-if(vErrors !== null){
-if(_errs235){
-vErrors.length = _errs235;
-}
-else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid2){
-const _errs240 = errors;
-if(!(data107 && typeof data107 == "object" && !Array.isArray(data107))){
-const err241 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data108 == "number") && (isFinite(data108))){
+if(data108 < 0 || isNaN(data108)){
+const err241 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -6023,15 +6001,18 @@ vErrors.push(err241);
 }
 errors++;
 }
-var _valid2 = _errs240 === errors;
-valid35 = _valid2;
-ifClause0 = "then";
 }
-else {
-const _errs242 = errors;
-if(data107 && typeof data107 == "object" && !Array.isArray(data107)){
-if(data107.population === undefined){
-const err242 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+}
+if(data.state !== undefined){
+let data109 = data.state;
+const _errs239 = errors;
+let valid35 = true;
+const _errs240 = errors;
+if(errors === _errs240){
+if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
+let missing0;
+if((data109.optimizer === undefined) && (missing0 = "optimizer")){
+const err242 = {};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -6040,9 +6021,10 @@ vErrors.push(err242);
 }
 errors++;
 }
-if(data107.population !== undefined){
-if(!(Array.isArray(data107.population))){
-const err243 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+else {
+if(data109.optimizer !== undefined){
+if(typeof data109.optimizer !== "string"){
+const err243 = {};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -6053,8 +6035,9 @@ errors++;
 }
 }
 }
+}
 else {
-const err244 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err244 = {};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -6063,12 +6046,22 @@ vErrors.push(err244);
 }
 errors++;
 }
-var _valid2 = _errs242 === errors;
-valid35 = _valid2;
-ifClause0 = "else";
 }
-if(!valid35){
-const err245 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+var _valid2 = _errs240 === errors;
+errors = _errs239;
+if(vErrors !== null){
+if(_errs239){
+vErrors.length = _errs239;
+}
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid2){
+const _errs244 = errors;
+if(!(data109 && typeof data109 == "object" && !Array.isArray(data109))){
+const err245 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -6077,9 +6070,15 @@ vErrors.push(err245);
 }
 errors++;
 }
-if(data107 && typeof data107 == "object" && !Array.isArray(data107)){
-if(data107.generation === undefined){
-const err246 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+var _valid2 = _errs244 === errors;
+valid35 = _valid2;
+ifClause0 = "then";
+}
+else {
+const _errs246 = errors;
+if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
+if(data109.population === undefined){
+const err246 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -6088,8 +6087,9 @@ vErrors.push(err246);
 }
 errors++;
 }
-if(data107.best === undefined){
-const err247 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+if(data109.population !== undefined){
+if(!(Array.isArray(data109.population))){
+const err247 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -6098,8 +6098,10 @@ vErrors.push(err247);
 }
 errors++;
 }
-if(data107.random === undefined){
-const err248 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+}
+}
+else {
+const err248 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -6108,10 +6110,12 @@ vErrors.push(err248);
 }
 errors++;
 }
-if(data107.optimizer !== undefined){
-let data110 = data107.optimizer;
-if(!((data110 === "cmaes") || (data110 === "map-elites"))){
-const err249 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+var _valid2 = _errs246 === errors;
+valid35 = _valid2;
+ifClause0 = "else";
+}
+if(!valid35){
+const err249 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -6120,11 +6124,9 @@ vErrors.push(err249);
 }
 errors++;
 }
-}
-if(data107.evaluations !== undefined){
-let data111 = data107.evaluations;
-if(!(((typeof data111 == "number") && (!(data111 % 1) && !isNaN(data111))) && (isFinite(data111)))){
-const err250 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
+if(data109.generation === undefined){
+const err250 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -6133,9 +6135,8 @@ vErrors.push(err250);
 }
 errors++;
 }
-if((typeof data111 == "number") && (isFinite(data111))){
-if(data111 < 0 || isNaN(data111)){
-const err251 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data109.best === undefined){
+const err251 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -6144,12 +6145,8 @@ vErrors.push(err251);
 }
 errors++;
 }
-}
-}
-if(data107.generation !== undefined){
-let data112 = data107.generation;
-if(!(((typeof data112 == "number") && (!(data112 % 1) && !isNaN(data112))) && (isFinite(data112)))){
-const err252 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data109.random === undefined){
+const err252 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -6158,9 +6155,10 @@ vErrors.push(err252);
 }
 errors++;
 }
-if((typeof data112 == "number") && (isFinite(data112))){
-if(data112 < 0 || isNaN(data112)){
-const err253 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data109.optimizer !== undefined){
+let data112 = data109.optimizer;
+if(!((data112 === "cmaes") || (data112 === "map-elites"))){
+const err253 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -6170,16 +6168,10 @@ vErrors.push(err253);
 errors++;
 }
 }
-}
-if(data107.population !== undefined){
-let data113 = data107.population;
-if(Array.isArray(data113)){
-const len5 = data113.length;
-for(let i5=0; i5<len5; i5++){
-let data114 = data113[i5];
-if(data114 && typeof data114 == "object" && !Array.isArray(data114)){
-if(data114.chromosome === undefined){
-const err254 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data109.evaluations !== undefined){
+let data113 = data109.evaluations;
+if(!(((typeof data113 == "number") && (!(data113 % 1) && !isNaN(data113))) && (isFinite(data113)))){
+const err254 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -6188,8 +6180,9 @@ vErrors.push(err254);
 }
 errors++;
 }
-if(data114.generation === undefined){
-const err255 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if((typeof data113 == "number") && (isFinite(data113))){
+if(data113 < 0 || isNaN(data113)){
+const err255 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -6198,14 +6191,12 @@ vErrors.push(err255);
 }
 errors++;
 }
-if(data114.chromosome !== undefined){
-let data115 = data114.chromosome;
-if(Array.isArray(data115)){
-const len6 = data115.length;
-for(let i6=0; i6<len6; i6++){
-let data116 = data115[i6];
-if(!((typeof data116 == "number") && (isFinite(data116)))){
-const err256 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+if(data109.generation !== undefined){
+let data114 = data109.generation;
+if(!(((typeof data114 == "number") && (!(data114 % 1) && !isNaN(data114))) && (isFinite(data114)))){
+const err256 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -6214,10 +6205,9 @@ vErrors.push(err256);
 }
 errors++;
 }
-}
-}
-else {
-const err257 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data114 == "number") && (isFinite(data114))){
+if(data114 < 0 || isNaN(data114)){
+const err257 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -6227,10 +6217,16 @@ vErrors.push(err257);
 errors++;
 }
 }
-if(data114.score !== undefined){
-let data117 = data114.score;
-if(!((typeof data117 == "number") && (isFinite(data117)))){
-const err258 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data109.population !== undefined){
+let data115 = data109.population;
+if(Array.isArray(data115)){
+const len5 = data115.length;
+for(let i5=0; i5<len5; i5++){
+let data116 = data115[i5];
+if(data116 && typeof data116 == "object" && !Array.isArray(data116)){
+if(data116.chromosome === undefined){
+const err258 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -6239,11 +6235,8 @@ vErrors.push(err258);
 }
 errors++;
 }
-}
-if(data114.fitness !== undefined){
-let data118 = data114.fitness;
-if(!((typeof data118 == "number") && (isFinite(data118)))){
-const err259 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data116.generation === undefined){
+const err259 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -6252,11 +6245,14 @@ vErrors.push(err259);
 }
 errors++;
 }
-}
-if(data114.generation !== undefined){
-let data119 = data114.generation;
-if(!(((typeof data119 == "number") && (!(data119 % 1) && !isNaN(data119))) && (isFinite(data119)))){
-const err260 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data116.chromosome !== undefined){
+let data117 = data116.chromosome;
+if(Array.isArray(data117)){
+const len6 = data117.length;
+for(let i6=0; i6<len6; i6++){
+let data118 = data117[i6];
+if(!((typeof data118 == "number") && (isFinite(data118)))){
+const err260 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -6265,9 +6261,10 @@ vErrors.push(err260);
 }
 errors++;
 }
-if((typeof data119 == "number") && (isFinite(data119))){
-if(data119 < 0 || isNaN(data119)){
-const err261 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err261 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -6277,11 +6274,10 @@ vErrors.push(err261);
 errors++;
 }
 }
-}
-if(data114.details !== undefined){
-let data120 = data114.details;
-if(!(data120 && typeof data120 == "object" && !Array.isArray(data120))){
-const err262 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data116.score !== undefined){
+let data119 = data116.score;
+if(!((typeof data119 == "number") && (isFinite(data119)))){
+const err262 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -6291,9 +6287,10 @@ vErrors.push(err262);
 errors++;
 }
 }
-}
-else {
-const err263 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data116.fitness !== undefined){
+let data120 = data116.fitness;
+if(!((typeof data120 == "number") && (isFinite(data120)))){
+const err263 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -6303,9 +6300,10 @@ vErrors.push(err263);
 errors++;
 }
 }
-}
-else {
-const err264 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data116.generation !== undefined){
+let data121 = data116.generation;
+if(!(((typeof data121 == "number") && (!(data121 % 1) && !isNaN(data121))) && (isFinite(data121)))){
+const err264 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -6314,16 +6312,9 @@ vErrors.push(err264);
 }
 errors++;
 }
-}
-if(data107.best !== undefined){
-let data121 = data107.best;
-if(Array.isArray(data121)){
-const len7 = data121.length;
-for(let i7=0; i7<len7; i7++){
-let data122 = data121[i7];
-if(data122 && typeof data122 == "object" && !Array.isArray(data122)){
-if(data122.chromosome === undefined){
-const err265 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if((typeof data121 == "number") && (isFinite(data121))){
+if(data121 < 0 || isNaN(data121)){
+const err265 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -6332,8 +6323,12 @@ vErrors.push(err265);
 }
 errors++;
 }
-if(data122.generation === undefined){
-const err266 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+if(data116.details !== undefined){
+let data122 = data116.details;
+if(!(data122 && typeof data122 == "object" && !Array.isArray(data122))){
+const err266 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -6342,14 +6337,10 @@ vErrors.push(err266);
 }
 errors++;
 }
-if(data122.chromosome !== undefined){
-let data123 = data122.chromosome;
-if(Array.isArray(data123)){
-const len8 = data123.length;
-for(let i8=0; i8<len8; i8++){
-let data124 = data123[i8];
-if(!((typeof data124 == "number") && (isFinite(data124)))){
-const err267 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err267 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -6361,7 +6352,7 @@ errors++;
 }
 }
 else {
-const err268 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err268 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -6371,10 +6362,15 @@ vErrors.push(err268);
 errors++;
 }
 }
-if(data122.score !== undefined){
-let data125 = data122.score;
-if(!((typeof data125 == "number") && (isFinite(data125)))){
-const err269 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data109.best !== undefined){
+let data123 = data109.best;
+if(Array.isArray(data123)){
+const len7 = data123.length;
+for(let i7=0; i7<len7; i7++){
+let data124 = data123[i7];
+if(data124 && typeof data124 == "object" && !Array.isArray(data124)){
+if(data124.chromosome === undefined){
+const err269 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -6383,11 +6379,8 @@ vErrors.push(err269);
 }
 errors++;
 }
-}
-if(data122.fitness !== undefined){
-let data126 = data122.fitness;
-if(!((typeof data126 == "number") && (isFinite(data126)))){
-const err270 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data124.generation === undefined){
+const err270 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -6396,11 +6389,14 @@ vErrors.push(err270);
 }
 errors++;
 }
-}
-if(data122.generation !== undefined){
-let data127 = data122.generation;
-if(!(((typeof data127 == "number") && (!(data127 % 1) && !isNaN(data127))) && (isFinite(data127)))){
-const err271 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data124.chromosome !== undefined){
+let data125 = data124.chromosome;
+if(Array.isArray(data125)){
+const len8 = data125.length;
+for(let i8=0; i8<len8; i8++){
+let data126 = data125[i8];
+if(!((typeof data126 == "number") && (isFinite(data126)))){
+const err271 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -6409,9 +6405,10 @@ vErrors.push(err271);
 }
 errors++;
 }
-if((typeof data127 == "number") && (isFinite(data127))){
-if(data127 < 0 || isNaN(data127)){
-const err272 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err272 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -6421,11 +6418,10 @@ vErrors.push(err272);
 errors++;
 }
 }
-}
-if(data122.details !== undefined){
-let data128 = data122.details;
-if(!(data128 && typeof data128 == "object" && !Array.isArray(data128))){
-const err273 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data124.score !== undefined){
+let data127 = data124.score;
+if(!((typeof data127 == "number") && (isFinite(data127)))){
+const err273 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -6435,9 +6431,10 @@ vErrors.push(err273);
 errors++;
 }
 }
-}
-else {
-const err274 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data124.fitness !== undefined){
+let data128 = data124.fitness;
+if(!((typeof data128 == "number") && (isFinite(data128)))){
+const err274 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -6447,9 +6444,10 @@ vErrors.push(err274);
 errors++;
 }
 }
-}
-else {
-const err275 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data124.generation !== undefined){
+let data129 = data124.generation;
+if(!(((typeof data129 == "number") && (!(data129 % 1) && !isNaN(data129))) && (isFinite(data129)))){
+const err275 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -6458,12 +6456,9 @@ vErrors.push(err275);
 }
 errors++;
 }
-}
-if(data107.random !== undefined){
-let data129 = data107.random;
-if(Array.isArray(data129)){
-if(data129.length > 4){
-const err276 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if((typeof data129 == "number") && (isFinite(data129))){
+if(data129 < 0 || isNaN(data129)){
+const err276 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -6472,8 +6467,12 @@ vErrors.push(err276);
 }
 errors++;
 }
-if(data129.length < 4){
-const err277 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+}
+}
+if(data124.details !== undefined){
+let data130 = data124.details;
+if(!(data130 && typeof data130 == "object" && !Array.isArray(data130))){
+const err277 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -6482,11 +6481,10 @@ vErrors.push(err277);
 }
 errors++;
 }
-const len9 = data129.length;
-for(let i9=0; i9<len9; i9++){
-let data130 = data129[i9];
-if(!(((typeof data130 == "number") && (!(data130 % 1) && !isNaN(data130))) && (isFinite(data130)))){
-const err278 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+}
+else {
+const err278 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -6495,9 +6493,10 @@ vErrors.push(err278);
 }
 errors++;
 }
-if((typeof data130 == "number") && (isFinite(data130))){
-if(data130 > 4294967295 || isNaN(data130)){
-const err279 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+else {
+const err279 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err279];
 }
@@ -6506,8 +6505,12 @@ vErrors.push(err279);
 }
 errors++;
 }
-if(data130 < 0 || isNaN(data130)){
-const err280 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data109.random !== undefined){
+let data131 = data109.random;
+if(Array.isArray(data131)){
+if(data131.length > 4){
+const err280 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
 if(vErrors === null){
 vErrors = [err280];
 }
@@ -6516,11 +6519,8 @@ vErrors.push(err280);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err281 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data131.length < 4){
+const err281 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
 if(vErrors === null){
 vErrors = [err281];
 }
@@ -6529,10 +6529,11 @@ vErrors.push(err281);
 }
 errors++;
 }
-}
-}
-else {
-const err282 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const len9 = data131.length;
+for(let i9=0; i9<len9; i9++){
+let data132 = data131[i9];
+if(!(((typeof data132 == "number") && (!(data132 % 1) && !isNaN(data132))) && (isFinite(data132)))){
+const err282 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err282];
 }
@@ -6541,15 +6542,61 @@ vErrors.push(err282);
 }
 errors++;
 }
-}
-}
-else {
-const err283 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data132 == "number") && (isFinite(data132))){
+if(data132 > 4294967295 || isNaN(data132)){
+const err283 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err283];
 }
 else {
 vErrors.push(err283);
+}
+errors++;
+}
+if(data132 < 0 || isNaN(data132)){
+const err284 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err284];
+}
+else {
+vErrors.push(err284);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err285 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err285];
+}
+else {
+vErrors.push(err285);
+}
+errors++;
+}
+}
+}
+else {
+const err286 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err286];
+}
+else {
+vErrors.push(err286);
+}
+errors++;
+}
+}
+}
+else {
+const err287 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err287];
+}
+else {
+vErrors.push(err287);
 }
 errors++;
 }
@@ -7000,14 +7047,9 @@ errors++;
 }
 }
 }
-if(data.fitness !== undefined){
-let data16 = data.fitness;
-const _errs33 = errors;
-let valid1 = false;
-let passing0 = null;
-const _errs34 = errors;
-if(typeof data16 !== "string"){
-const err36 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.recipe !== undefined){
+if(typeof data.recipe !== "string"){
+const err36 = {instancePath:instancePath+"/recipe",schemaPath:"#/properties/recipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err36];
 }
@@ -7016,8 +7058,12 @@ vErrors.push(err36);
 }
 errors++;
 }
-if(!((((data16 === "report") || (data16 === "natural")) || (data16 === "locomotion")) || (data16 === "locomotion-v1"))){
-const err37 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+if(data.fromRecipe !== undefined){
+let data17 = data.fromRecipe;
+if(typeof data17 === "string"){
+if(func2(data17) > 1000){
+const err37 = {instancePath:instancePath+"/fromRecipe",schemaPath:"#/properties/fromRecipe/maxLength",keyword:"maxLength",params:{limit: 1000},message:"must NOT have more than 1000 characters"};
 if(vErrors === null){
 vErrors = [err37];
 }
@@ -7026,15 +7072,8 @@ vErrors.push(err37);
 }
 errors++;
 }
-var _valid0 = _errs34 === errors;
-if(_valid0){
-valid1 = true;
-passing0 = 0;
-}
-const _errs36 = errors;
-if(data16 && typeof data16 == "object" && !Array.isArray(data16)){
-if(data16.name === undefined){
-const err38 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(func2(data17) < 1){
+const err38 = {instancePath:instancePath+"/fromRecipe",schemaPath:"#/properties/fromRecipe/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err38];
 }
@@ -7043,8 +7082,9 @@ vErrors.push(err38);
 }
 errors++;
 }
-if(data16.terms === undefined){
-const err39 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+else {
+const err39 = {instancePath:instancePath+"/fromRecipe",schemaPath:"#/properties/fromRecipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err39];
 }
@@ -7053,9 +7093,15 @@ vErrors.push(err39);
 }
 errors++;
 }
-for(const key1 in data16){
-if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
-const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
+}
+if(data.fitness !== undefined){
+let data18 = data.fitness;
+const _errs37 = errors;
+let valid1 = false;
+let passing0 = null;
+const _errs38 = errors;
+if(typeof data18 !== "string"){
+const err40 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -7064,12 +7110,8 @@ vErrors.push(err40);
 }
 errors++;
 }
-}
-if(data16.name !== undefined){
-let data17 = data16.name;
-if(typeof data17 === "string"){
-if(func2(data17) < 1){
-const err41 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(!((((data18 === "report") || (data18 === "natural")) || (data18 === "locomotion")) || (data18 === "locomotion-v1"))){
+const err41 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -7078,9 +7120,15 @@ vErrors.push(err41);
 }
 errors++;
 }
+var _valid0 = _errs38 === errors;
+if(_valid0){
+valid1 = true;
+passing0 = 0;
 }
-else {
-const err42 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const _errs40 = errors;
+if(data18 && typeof data18 == "object" && !Array.isArray(data18)){
+if(data18.name === undefined){
+const err42 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -7089,15 +7137,8 @@ vErrors.push(err42);
 }
 errors++;
 }
-}
-if(data16.terms !== undefined){
-let data18 = data16.terms;
-if(data18 && typeof data18 == "object" && !Array.isArray(data18)){
-for(const key2 in data18){
-let data19 = data18[key2];
-if((typeof data19 == "number") && (isFinite(data19))){
-if(data19 < 0 || isNaN(data19)){
-const err43 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data18.terms === undefined){
+const err43 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err43];
 }
@@ -7106,9 +7147,9 @@ vErrors.push(err43);
 }
 errors++;
 }
-}
-else {
-const err44 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key1 in data18){
+if(!(((key1 === "name") || (key1 === "terms")) || (key1 === "endWhenFallen"))){
+const err44 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err44];
 }
@@ -7118,9 +7159,11 @@ vErrors.push(err44);
 errors++;
 }
 }
-}
-else {
-const err45 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data18.name !== undefined){
+let data19 = data18.name;
+if(typeof data19 === "string"){
+if(func2(data19) < 1){
+const err45 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err45];
 }
@@ -7130,9 +7173,8 @@ vErrors.push(err45);
 errors++;
 }
 }
-if(data16.endWhenFallen !== undefined){
-if(typeof data16.endWhenFallen !== "boolean"){
-const err46 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err46 = {instancePath:instancePath+"/fitness/name",schemaPath:"#/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err46];
 }
@@ -7142,9 +7184,14 @@ vErrors.push(err46);
 errors++;
 }
 }
-}
-else {
-const err47 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data18.terms !== undefined){
+let data20 = data18.terms;
+if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
+for(const key2 in data20){
+let data21 = data20[key2];
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err47 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err47];
 }
@@ -7153,7 +7200,54 @@ vErrors.push(err47);
 }
 errors++;
 }
-var _valid0 = _errs36 === errors;
+}
+else {
+const err48 = {instancePath:instancePath+"/fitness/terms/" + key2.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err48];
+}
+else {
+vErrors.push(err48);
+}
+errors++;
+}
+}
+}
+else {
+const err49 = {instancePath:instancePath+"/fitness/terms",schemaPath:"#/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err49];
+}
+else {
+vErrors.push(err49);
+}
+errors++;
+}
+}
+if(data18.endWhenFallen !== undefined){
+if(typeof data18.endWhenFallen !== "boolean"){
+const err50 = {instancePath:instancePath+"/fitness/endWhenFallen",schemaPath:"#/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err50];
+}
+else {
+vErrors.push(err50);
+}
+errors++;
+}
+}
+}
+else {
+const err51 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err51];
+}
+else {
+vErrors.push(err51);
+}
+errors++;
+}
+var _valid0 = _errs40 === errors;
 if(_valid0 && valid1){
 valid1 = false;
 passing0 = [passing0, 1];
@@ -7165,73 +7259,7 @@ passing0 = 1;
 }
 }
 if(!valid1){
-const err48 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err48];
-}
-else {
-vErrors.push(err48);
-}
-errors++;
-}
-else {
-errors = _errs33;
-if(vErrors !== null){
-if(_errs33){
-vErrors.length = _errs33;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data.fitnessWeights !== undefined){
-let data21 = data.fitnessWeights;
-if(data21 && typeof data21 == "object" && !Array.isArray(data21)){
-for(const key3 in data21){
-if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
-let data22 = data21[key3];
-if((typeof data22 == "number") && (isFinite(data22))){
-if(data22 < 0 || isNaN(data22)){
-const err49 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err49];
-}
-else {
-vErrors.push(err49);
-}
-errors++;
-}
-}
-else {
-const err50 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err50];
-}
-else {
-vErrors.push(err50);
-}
-errors++;
-}
-}
-}
-if(data21.goal !== undefined){
-let data23 = data21.goal;
-if((typeof data23 == "number") && (isFinite(data23))){
-if(data23 <= 0 || isNaN(data23)){
-const err51 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
-if(vErrors === null){
-vErrors = [err51];
-}
-else {
-vErrors.push(err51);
-}
-errors++;
-}
-}
-else {
-const err52 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err52 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -7240,12 +7268,27 @@ vErrors.push(err52);
 }
 errors++;
 }
+else {
+errors = _errs37;
+if(vErrors !== null){
+if(_errs37){
+vErrors.length = _errs37;
 }
-if(data21.backtrack !== undefined){
-let data24 = data21.backtrack;
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data.fitnessWeights !== undefined){
+let data23 = data.fitnessWeights;
+if(data23 && typeof data23 == "object" && !Array.isArray(data23)){
+for(const key3 in data23){
+if(!((((key3 === "goal") || (key3 === "backtrack")) || (key3 === "headContact")) || (key3 === "time"))){
+let data24 = data23[key3];
 if((typeof data24 == "number") && (isFinite(data24))){
 if(data24 < 0 || isNaN(data24)){
-const err53 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err53 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -7256,7 +7299,7 @@ errors++;
 }
 }
 else {
-const err54 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err54 = {instancePath:instancePath+"/fitnessWeights/" + key3.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"#/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -7266,11 +7309,12 @@ vErrors.push(err54);
 errors++;
 }
 }
-if(data21.headContact !== undefined){
-let data25 = data21.headContact;
+}
+if(data23.goal !== undefined){
+let data25 = data23.goal;
 if((typeof data25 == "number") && (isFinite(data25))){
-if(data25 < 0 || isNaN(data25)){
-const err55 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data25 <= 0 || isNaN(data25)){
+const err55 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -7281,7 +7325,7 @@ errors++;
 }
 }
 else {
-const err56 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err56 = {instancePath:instancePath+"/fitnessWeights/goal",schemaPath:"#/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -7291,11 +7335,11 @@ vErrors.push(err56);
 errors++;
 }
 }
-if(data21.time !== undefined){
-let data26 = data21.time;
+if(data23.backtrack !== undefined){
+let data26 = data23.backtrack;
 if((typeof data26 == "number") && (isFinite(data26))){
 if(data26 < 0 || isNaN(data26)){
-const err57 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err57 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err57];
 }
@@ -7306,7 +7350,7 @@ errors++;
 }
 }
 else {
-const err58 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err58 = {instancePath:instancePath+"/fitnessWeights/backtrack",schemaPath:"#/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err58];
 }
@@ -7316,9 +7360,11 @@ vErrors.push(err58);
 errors++;
 }
 }
-}
-else {
-const err59 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data23.headContact !== undefined){
+let data27 = data23.headContact;
+if((typeof data27 == "number") && (isFinite(data27))){
+if(data27 < 0 || isNaN(data27)){
+const err59 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err59];
 }
@@ -7328,10 +7374,8 @@ vErrors.push(err59);
 errors++;
 }
 }
-if(data.optimizer !== undefined){
-let data27 = data.optimizer;
-if(!(((data27 === "ga") || (data27 === "cmaes")) || (data27 === "map-elites"))){
-const err60 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+else {
+const err60 = {instancePath:instancePath+"/fitnessWeights/headContact",schemaPath:"#/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err60];
 }
@@ -7341,10 +7385,11 @@ vErrors.push(err60);
 errors++;
 }
 }
-if(data.evaluations !== undefined){
-let data28 = data.evaluations;
-if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
-const err61 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data23.time !== undefined){
+let data28 = data23.time;
+if((typeof data28 == "number") && (isFinite(data28))){
+if(data28 < 0 || isNaN(data28)){
+const err61 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err61];
 }
@@ -7353,9 +7398,9 @@ vErrors.push(err61);
 }
 errors++;
 }
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 1 || isNaN(data28)){
-const err62 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err62 = {instancePath:instancePath+"/fitnessWeights/time",schemaPath:"#/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err62];
 }
@@ -7366,12 +7411,8 @@ errors++;
 }
 }
 }
-if(data.cmaes !== undefined){
-let data29 = data.cmaes;
-if(data29 && typeof data29 == "object" && !Array.isArray(data29)){
-for(const key4 in data29){
-if(!(func8.call(schema31.properties.cmaes.properties, key4))){
-const err63 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
+else {
+const err63 = {instancePath:instancePath+"/fitnessWeights",schemaPath:"#/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err63];
 }
@@ -7381,10 +7422,10 @@ vErrors.push(err63);
 errors++;
 }
 }
-if(data29.populationSize !== undefined){
-let data30 = data29.populationSize;
-if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
-const err64 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data.optimizer !== undefined){
+let data29 = data.optimizer;
+if(!(((data29 === "ga") || (data29 === "cmaes")) || (data29 === "map-elites"))){
+const err64 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -7393,9 +7434,11 @@ vErrors.push(err64);
 }
 errors++;
 }
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 < 2 || isNaN(data30)){
-const err65 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data.evaluations !== undefined){
+let data30 = data.evaluations;
+if(!(((typeof data30 == "number") && (!(data30 % 1) && !isNaN(data30))) && (isFinite(data30)))){
+const err65 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -7404,13 +7447,9 @@ vErrors.push(err65);
 }
 errors++;
 }
-}
-}
-if(data29.sigma0 !== undefined){
-let data31 = data29.sigma0;
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 > 10 || isNaN(data31)){
-const err66 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if((typeof data30 == "number") && (isFinite(data30))){
+if(data30 < 1 || isNaN(data30)){
+const err66 = {instancePath:instancePath+"/evaluations",schemaPath:"#/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -7419,8 +7458,14 @@ vErrors.push(err66);
 }
 errors++;
 }
-if(data31 <= 0 || isNaN(data31)){
-const err67 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data.cmaes !== undefined){
+let data31 = data.cmaes;
+if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
+for(const key4 in data31){
+if(!(func8.call(schema31.properties.cmaes.properties, key4))){
+const err67 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err67];
 }
@@ -7430,8 +7475,10 @@ vErrors.push(err67);
 errors++;
 }
 }
-else {
-const err68 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data31.populationSize !== undefined){
+let data32 = data31.populationSize;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err68 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -7440,11 +7487,9 @@ vErrors.push(err68);
 }
 errors++;
 }
-}
-if(data29.restarts !== undefined){
-let data32 = data29.restarts;
-if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
-const err69 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 2 || isNaN(data32)){
+const err69 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -7453,9 +7498,13 @@ vErrors.push(err69);
 }
 errors++;
 }
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 0 || isNaN(data32)){
-const err70 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data31.sigma0 !== undefined){
+let data33 = data31.sigma0;
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 > 10 || isNaN(data33)){
+const err70 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -7464,13 +7513,8 @@ vErrors.push(err70);
 }
 errors++;
 }
-}
-}
-if(data29.populationGrowth !== undefined){
-let data33 = data29.populationGrowth;
-if((typeof data33 == "number") && (isFinite(data33))){
-if(data33 < 1 || isNaN(data33)){
-const err71 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data33 <= 0 || isNaN(data33)){
+const err71 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -7481,7 +7525,7 @@ errors++;
 }
 }
 else {
-const err72 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err72 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -7491,10 +7535,10 @@ vErrors.push(err72);
 errors++;
 }
 }
-if(data29.stallGenerations !== undefined){
-let data34 = data29.stallGenerations;
+if(data31.restarts !== undefined){
+let data34 = data31.restarts;
 if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
-const err73 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err73 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -7504,8 +7548,8 @@ vErrors.push(err73);
 errors++;
 }
 if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 1 || isNaN(data34)){
-const err74 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data34 < 0 || isNaN(data34)){
+const err74 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -7516,11 +7560,11 @@ errors++;
 }
 }
 }
-if(data29.tolFun !== undefined){
-let data35 = data29.tolFun;
+if(data31.populationGrowth !== undefined){
+let data35 = data31.populationGrowth;
 if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 0 || isNaN(data35)){
-const err75 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data35 < 1 || isNaN(data35)){
+const err75 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -7531,7 +7575,7 @@ errors++;
 }
 }
 else {
-const err76 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err76 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -7541,11 +7585,10 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data29.tolFunHist !== undefined){
-let data36 = data29.tolFunHist;
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 0 || isNaN(data36)){
-const err77 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data31.stallGenerations !== undefined){
+let data36 = data31.stallGenerations;
+if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
+const err77 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -7554,9 +7597,9 @@ vErrors.push(err77);
 }
 errors++;
 }
-}
-else {
-const err78 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 1 || isNaN(data36)){
+const err78 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -7566,11 +7609,12 @@ vErrors.push(err78);
 errors++;
 }
 }
-if(data29.tolX !== undefined){
-let data37 = data29.tolX;
+}
+if(data31.tolFun !== undefined){
+let data37 = data31.tolFun;
 if((typeof data37 == "number") && (isFinite(data37))){
 if(data37 < 0 || isNaN(data37)){
-const err79 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err79 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -7581,7 +7625,7 @@ errors++;
 }
 }
 else {
-const err80 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err80 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -7591,11 +7635,11 @@ vErrors.push(err80);
 errors++;
 }
 }
-if(data29.tolConditionCov !== undefined){
-let data38 = data29.tolConditionCov;
+if(data31.tolFunHist !== undefined){
+let data38 = data31.tolFunHist;
 if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 < 1 || isNaN(data38)){
-const err81 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data38 < 0 || isNaN(data38)){
+const err81 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -7606,7 +7650,7 @@ errors++;
 }
 }
 else {
-const err82 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err82 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -7616,10 +7660,11 @@ vErrors.push(err82);
 errors++;
 }
 }
-if(data29.tolFlatFitness !== undefined){
-let data39 = data29.tolFlatFitness;
-if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
-const err83 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data31.tolX !== undefined){
+let data39 = data31.tolX;
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 0 || isNaN(data39)){
+const err83 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -7628,9 +7673,9 @@ vErrors.push(err83);
 }
 errors++;
 }
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 1 || isNaN(data39)){
-const err84 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err84 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -7640,10 +7685,11 @@ vErrors.push(err84);
 errors++;
 }
 }
-}
-if(data29.active !== undefined){
-if(typeof data29.active !== "boolean"){
-const err85 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data31.tolConditionCov !== undefined){
+let data40 = data31.tolConditionCov;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 1 || isNaN(data40)){
+const err85 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -7653,9 +7699,8 @@ vErrors.push(err85);
 errors++;
 }
 }
-if(data29.elitist !== undefined){
-if(typeof data29.elitist !== "boolean"){
-const err86 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err86 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -7665,9 +7710,10 @@ vErrors.push(err86);
 errors++;
 }
 }
-}
-else {
-const err87 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data31.tolFlatFitness !== undefined){
+let data41 = data31.tolFlatFitness;
+if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
+const err87 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -7676,13 +7722,9 @@ vErrors.push(err87);
 }
 errors++;
 }
-}
-if(data.mapElites !== undefined){
-let data42 = data.mapElites;
-if(data42 && typeof data42 == "object" && !Array.isArray(data42)){
-for(const key5 in data42){
-if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
-const err88 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 1 || isNaN(data41)){
+const err88 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -7692,11 +7734,10 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data42.descriptor !== undefined){
-let data43 = data42.descriptor;
-if(data43 && typeof data43 == "object" && !Array.isArray(data43)){
-if(data43.names === undefined){
-const err89 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+}
+if(data31.active !== undefined){
+if(typeof data31.active !== "boolean"){
+const err89 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -7705,8 +7746,10 @@ vErrors.push(err89);
 }
 errors++;
 }
-if(data43.bins === undefined){
-const err90 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data31.elitist !== undefined){
+if(typeof data31.elitist !== "boolean"){
+const err90 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -7715,9 +7758,10 @@ vErrors.push(err90);
 }
 errors++;
 }
-for(const key6 in data43){
-if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
-const err91 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+}
+}
+else {
+const err91 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -7727,11 +7771,12 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data43.names !== undefined){
-let data44 = data43.names;
-if(Array.isArray(data44)){
-if(data44.length > 8){
-const err92 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data.mapElites !== undefined){
+let data44 = data.mapElites;
+if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
+for(const key5 in data44){
+if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
+const err92 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -7740,8 +7785,12 @@ vErrors.push(err92);
 }
 errors++;
 }
-if(data44.length < 1){
-const err93 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data44.descriptor !== undefined){
+let data45 = data44.descriptor;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+if(data45.names === undefined){
+const err93 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -7750,10 +7799,8 @@ vErrors.push(err93);
 }
 errors++;
 }
-const len0 = data44.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data44[i0] !== "string"){
-const err94 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data45.bins === undefined){
+const err94 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -7762,10 +7809,9 @@ vErrors.push(err94);
 }
 errors++;
 }
-}
-}
-else {
-const err95 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+for(const key6 in data45){
+if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
+const err95 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -7775,15 +7821,11 @@ vErrors.push(err95);
 errors++;
 }
 }
-if(data43.ranges !== undefined){
-let data46 = data43.ranges;
+if(data45.names !== undefined){
+let data46 = data45.names;
 if(Array.isArray(data46)){
-const len1 = data46.length;
-for(let i1=0; i1<len1; i1++){
-let data47 = data46[i1];
-if(Array.isArray(data47)){
-if(data47.length > 2){
-const err96 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data46.length > 8){
+const err96 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -7792,8 +7834,8 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data47.length < 2){
-const err97 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(data46.length < 1){
+const err97 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -7802,11 +7844,10 @@ vErrors.push(err97);
 }
 errors++;
 }
-const len2 = data47.length;
-for(let i2=0; i2<len2; i2++){
-let data48 = data47[i2];
-if(!((typeof data48 == "number") && (isFinite(data48)))){
-const err98 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len0 = data46.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data46[i0] !== "string"){
+const err98 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -7818,7 +7859,7 @@ errors++;
 }
 }
 else {
-const err99 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err99 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -7828,9 +7869,15 @@ vErrors.push(err99);
 errors++;
 }
 }
-}
-else {
-const err100 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data45.ranges !== undefined){
+let data48 = data45.ranges;
+if(Array.isArray(data48)){
+const len1 = data48.length;
+for(let i1=0; i1<len1; i1++){
+let data49 = data48[i1];
+if(Array.isArray(data49)){
+if(data49.length > 2){
+const err100 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -7839,15 +7886,8 @@ vErrors.push(err100);
 }
 errors++;
 }
-}
-if(data43.bins !== undefined){
-let data49 = data43.bins;
-if(Array.isArray(data49)){
-const len3 = data49.length;
-for(let i3=0; i3<len3; i3++){
-let data50 = data49[i3];
-if(!(((typeof data50 == "number") && (!(data50 % 1) && !isNaN(data50))) && (isFinite(data50)))){
-const err101 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data49.length < 2){
+const err101 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -7856,9 +7896,11 @@ vErrors.push(err101);
 }
 errors++;
 }
-if((typeof data50 == "number") && (isFinite(data50))){
-if(data50 < 1 || isNaN(data50)){
-const err102 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const len2 = data49.length;
+for(let i2=0; i2<len2; i2++){
+let data50 = data49[i2];
+if(!((typeof data50 == "number") && (isFinite(data50)))){
+const err102 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -7869,9 +7911,8 @@ errors++;
 }
 }
 }
-}
 else {
-const err103 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err103 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -7883,7 +7924,7 @@ errors++;
 }
 }
 else {
-const err104 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err104 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -7893,10 +7934,14 @@ vErrors.push(err104);
 errors++;
 }
 }
-if(data42.initialEvaluations !== undefined){
-let data51 = data42.initialEvaluations;
-if(!(((typeof data51 == "number") && (!(data51 % 1) && !isNaN(data51))) && (isFinite(data51)))){
-const err105 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data45.bins !== undefined){
+let data51 = data45.bins;
+if(Array.isArray(data51)){
+const len3 = data51.length;
+for(let i3=0; i3<len3; i3++){
+let data52 = data51[i3];
+if(!(((typeof data52 == "number") && (!(data52 % 1) && !isNaN(data52))) && (isFinite(data52)))){
+const err105 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -7905,9 +7950,9 @@ vErrors.push(err105);
 }
 errors++;
 }
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 < 1 || isNaN(data51)){
-const err106 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 < 1 || isNaN(data52)){
+const err106 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -7918,11 +7963,9 @@ errors++;
 }
 }
 }
-if(data42.isoSigma !== undefined){
-let data52 = data42.isoSigma;
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 < 0 || isNaN(data52)){
-const err107 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err107 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -7932,8 +7975,9 @@ vErrors.push(err107);
 errors++;
 }
 }
+}
 else {
-const err108 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err108 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -7943,11 +7987,10 @@ vErrors.push(err108);
 errors++;
 }
 }
-if(data42.lineSigma !== undefined){
-let data53 = data42.lineSigma;
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 < 0 || isNaN(data53)){
-const err109 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data44.initialEvaluations !== undefined){
+let data53 = data44.initialEvaluations;
+if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
+const err109 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -7956,9 +7999,9 @@ vErrors.push(err109);
 }
 errors++;
 }
-}
-else {
-const err110 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 1 || isNaN(data53)){
+const err110 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -7969,8 +8012,11 @@ errors++;
 }
 }
 }
-else {
-const err111 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data44.isoSigma !== undefined){
+let data54 = data44.isoSigma;
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 < 0 || isNaN(data54)){
+const err111 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -7980,10 +8026,8 @@ vErrors.push(err111);
 errors++;
 }
 }
-if(data.controller !== undefined){
-let data54 = data.controller;
-if(!((((data54 === "open-loop") || (data54 === "cpg")) || (data54 === "neural")) || (data54 === "simbicon"))){
-const err112 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+else {
+const err112 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -7993,12 +8037,11 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data.cpg !== undefined){
-let data55 = data.cpg;
-if(data55 && typeof data55 == "object" && !Array.isArray(data55)){
-for(const key7 in data55){
-if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
-const err113 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+if(data44.lineSigma !== undefined){
+let data55 = data44.lineSigma;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 0 || isNaN(data55)){
+const err113 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -8008,11 +8051,8 @@ vErrors.push(err113);
 errors++;
 }
 }
-if(data55.servoGain !== undefined){
-let data56 = data55.servoGain;
-if((typeof data56 == "number") && (isFinite(data56))){
-if(data56 <= 0 || isNaN(data56)){
-const err114 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err114 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -8022,8 +8062,9 @@ vErrors.push(err114);
 errors++;
 }
 }
+}
 else {
-const err115 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err115 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -8033,11 +8074,10 @@ vErrors.push(err115);
 errors++;
 }
 }
-if(data55.maxSpeed !== undefined){
-let data57 = data55.maxSpeed;
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 <= 0 || isNaN(data57)){
-const err116 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data.controller !== undefined){
+let data56 = data.controller;
+if(!((((data56 === "open-loop") || (data56 === "cpg")) || (data56 === "neural")) || (data56 === "simbicon"))){
+const err116 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -8047,8 +8087,12 @@ vErrors.push(err116);
 errors++;
 }
 }
-else {
-const err117 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.cpg !== undefined){
+let data57 = data.cpg;
+if(data57 && typeof data57 == "object" && !Array.isArray(data57)){
+for(const key7 in data57){
+if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
+const err117 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -8058,11 +8102,11 @@ vErrors.push(err117);
 errors++;
 }
 }
-if(data55.limitMargin !== undefined){
-let data58 = data55.limitMargin;
+if(data57.servoGain !== undefined){
+let data58 = data57.servoGain;
 if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 > 3 || isNaN(data58)){
-const err118 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data58 <= 0 || isNaN(data58)){
+const err118 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -8071,8 +8115,9 @@ vErrors.push(err118);
 }
 errors++;
 }
-if(data58 < 0 || isNaN(data58)){
-const err119 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err119 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -8082,8 +8127,11 @@ vErrors.push(err119);
 errors++;
 }
 }
-else {
-const err120 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data57.maxSpeed !== undefined){
+let data59 = data57.maxSpeed;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 <= 0 || isNaN(data59)){
+const err120 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -8093,10 +8141,8 @@ vErrors.push(err120);
 errors++;
 }
 }
-if(data55.resetBone !== undefined){
-let data59 = data55.resetBone;
-if((typeof data59 !== "string") && (data59 !== null)){
-const err121 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+else {
+const err121 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -8106,9 +8152,11 @@ vErrors.push(err121);
 errors++;
 }
 }
-}
-else {
-const err122 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data57.limitMargin !== undefined){
+let data60 = data57.limitMargin;
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 > 3 || isNaN(data60)){
+const err122 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -8117,13 +8165,8 @@ vErrors.push(err122);
 }
 errors++;
 }
-}
-if(data.neural !== undefined){
-let data60 = data.neural;
-if(data60 && typeof data60 == "object" && !Array.isArray(data60)){
-for(const key8 in data60){
-if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
-const err123 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+if(data60 < 0 || isNaN(data60)){
+const err123 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -8133,11 +8176,8 @@ vErrors.push(err123);
 errors++;
 }
 }
-if(data60.servoGain !== undefined){
-let data61 = data60.servoGain;
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 <= 0 || isNaN(data61)){
-const err124 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err124 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -8147,8 +8187,10 @@ vErrors.push(err124);
 errors++;
 }
 }
-else {
-const err125 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data57.resetBone !== undefined){
+let data61 = data57.resetBone;
+if((typeof data61 !== "string") && (data61 !== null)){
+const err125 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -8158,11 +8200,9 @@ vErrors.push(err125);
 errors++;
 }
 }
-if(data60.maxSpeed !== undefined){
-let data62 = data60.maxSpeed;
-if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 <= 0 || isNaN(data62)){
-const err126 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err126 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -8172,8 +8212,12 @@ vErrors.push(err126);
 errors++;
 }
 }
-else {
-const err127 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.neural !== undefined){
+let data62 = data.neural;
+if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
+for(const key8 in data62){
+if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
+const err127 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -8183,10 +8227,11 @@ vErrors.push(err127);
 errors++;
 }
 }
-if(data60.hidden !== undefined){
-let data63 = data60.hidden;
-if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
-const err128 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data62.servoGain !== undefined){
+let data63 = data62.servoGain;
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 <= 0 || isNaN(data63)){
+const err128 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -8195,9 +8240,9 @@ vErrors.push(err128);
 }
 errors++;
 }
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 > 64 || isNaN(data63)){
-const err129 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+else {
+const err129 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -8206,8 +8251,12 @@ vErrors.push(err129);
 }
 errors++;
 }
-if(data63 < 0 || isNaN(data63)){
-const err130 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data62.maxSpeed !== undefined){
+let data64 = data62.maxSpeed;
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 <= 0 || isNaN(data64)){
+const err130 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -8217,12 +8266,8 @@ vErrors.push(err130);
 errors++;
 }
 }
-}
-if(data60.outputRange !== undefined){
-let data64 = data60.outputRange;
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 > 3 || isNaN(data64)){
-const err131 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err131 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -8231,8 +8276,11 @@ vErrors.push(err131);
 }
 errors++;
 }
-if(data64 <= 0 || isNaN(data64)){
-const err132 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data62.hidden !== undefined){
+let data65 = data62.hidden;
+if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
+const err132 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -8241,9 +8289,9 @@ vErrors.push(err132);
 }
 errors++;
 }
-}
-else {
-const err133 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 > 64 || isNaN(data65)){
+const err133 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -8252,12 +8300,8 @@ vErrors.push(err133);
 }
 errors++;
 }
-}
-if(data60.limitMargin !== undefined){
-let data65 = data60.limitMargin;
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 > 3 || isNaN(data65)){
-const err134 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data65 < 0 || isNaN(data65)){
+const err134 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -8266,8 +8310,13 @@ vErrors.push(err134);
 }
 errors++;
 }
-if(data65 < 0 || isNaN(data65)){
-const err135 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data62.outputRange !== undefined){
+let data66 = data62.outputRange;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 > 3 || isNaN(data66)){
+const err135 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -8276,9 +8325,8 @@ vErrors.push(err135);
 }
 errors++;
 }
-}
-else {
-const err136 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data66 <= 0 || isNaN(data66)){
+const err136 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -8288,9 +8336,8 @@ vErrors.push(err136);
 errors++;
 }
 }
-}
 else {
-const err137 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err137 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -8300,12 +8347,11 @@ vErrors.push(err137);
 errors++;
 }
 }
-if(data.simbicon !== undefined){
-let data66 = data.simbicon;
-if(data66 && typeof data66 == "object" && !Array.isArray(data66)){
-for(const key9 in data66){
-if(!(((((key9 === "stiffness") || (key9 === "maxSpeed")) || (key9 === "limitMargin")) || (key9 === "minSwing")) || (key9 === "maxWait"))){
-const err138 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(data62.limitMargin !== undefined){
+let data67 = data62.limitMargin;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 > 3 || isNaN(data67)){
+const err138 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -8314,12 +8360,8 @@ vErrors.push(err138);
 }
 errors++;
 }
-}
-if(data66.stiffness !== undefined){
-let data67 = data66.stiffness;
-if((typeof data67 == "number") && (isFinite(data67))){
-if(data67 > 1000 || isNaN(data67)){
-const err139 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data67 < 0 || isNaN(data67)){
+const err139 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -8328,8 +8370,9 @@ vErrors.push(err139);
 }
 errors++;
 }
-if(data67 <= 0 || isNaN(data67)){
-const err140 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err140 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -8339,8 +8382,9 @@ vErrors.push(err140);
 errors++;
 }
 }
+}
 else {
-const err141 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err141 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -8350,11 +8394,12 @@ vErrors.push(err141);
 errors++;
 }
 }
-if(data66.maxSpeed !== undefined){
-let data68 = data66.maxSpeed;
-if((typeof data68 == "number") && (isFinite(data68))){
-if(data68 > 10000 || isNaN(data68)){
-const err142 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data.simbicon !== undefined){
+let data68 = data.simbicon;
+if(data68 && typeof data68 == "object" && !Array.isArray(data68)){
+for(const key9 in data68){
+if(!(((((key9 === "stiffness") || (key9 === "maxSpeed")) || (key9 === "limitMargin")) || (key9 === "minSwing")) || (key9 === "maxWait"))){
+const err142 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -8363,8 +8408,12 @@ vErrors.push(err142);
 }
 errors++;
 }
-if(data68 <= 0 || isNaN(data68)){
-const err143 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data68.stiffness !== undefined){
+let data69 = data68.stiffness;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 > 1000 || isNaN(data69)){
+const err143 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -8373,9 +8422,8 @@ vErrors.push(err143);
 }
 errors++;
 }
-}
-else {
-const err144 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data69 <= 0 || isNaN(data69)){
+const err144 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -8385,11 +8433,8 @@ vErrors.push(err144);
 errors++;
 }
 }
-if(data66.limitMargin !== undefined){
-let data69 = data66.limitMargin;
-if((typeof data69 == "number") && (isFinite(data69))){
-if(data69 > 3 || isNaN(data69)){
-const err145 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err145 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -8398,8 +8443,12 @@ vErrors.push(err145);
 }
 errors++;
 }
-if(data69 < 0 || isNaN(data69)){
-const err146 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data68.maxSpeed !== undefined){
+let data70 = data68.maxSpeed;
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 > 10000 || isNaN(data70)){
+const err146 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -8408,9 +8457,8 @@ vErrors.push(err146);
 }
 errors++;
 }
-}
-else {
-const err147 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data70 <= 0 || isNaN(data70)){
+const err147 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -8420,11 +8468,8 @@ vErrors.push(err147);
 errors++;
 }
 }
-if(data66.minSwing !== undefined){
-let data70 = data66.minSwing;
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 > 1 || isNaN(data70)){
-const err148 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err148 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -8433,8 +8478,12 @@ vErrors.push(err148);
 }
 errors++;
 }
-if(data70 < 0 || isNaN(data70)){
-const err149 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data68.limitMargin !== undefined){
+let data71 = data68.limitMargin;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 > 3 || isNaN(data71)){
+const err149 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -8443,9 +8492,8 @@ vErrors.push(err149);
 }
 errors++;
 }
-}
-else {
-const err150 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data71 < 0 || isNaN(data71)){
+const err150 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -8455,11 +8503,8 @@ vErrors.push(err150);
 errors++;
 }
 }
-if(data66.maxWait !== undefined){
-let data71 = data66.maxWait;
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 > 100 || isNaN(data71)){
-const err151 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+else {
+const err151 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -8468,8 +8513,12 @@ vErrors.push(err151);
 }
 errors++;
 }
-if(data71 < 0 || isNaN(data71)){
-const err152 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data68.minSwing !== undefined){
+let data72 = data68.minSwing;
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 > 1 || isNaN(data72)){
+const err152 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -8478,9 +8527,8 @@ vErrors.push(err152);
 }
 errors++;
 }
-}
-else {
-const err153 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72 < 0 || isNaN(data72)){
+const err153 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -8490,9 +8538,8 @@ vErrors.push(err153);
 errors++;
 }
 }
-}
 else {
-const err154 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err154 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -8502,10 +8549,11 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data.perturbTrain !== undefined){
-let data72 = data.perturbTrain;
-if(!(((typeof data72 == "number") && (!(data72 % 1) && !isNaN(data72))) && (isFinite(data72)))){
-const err155 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data68.maxWait !== undefined){
+let data73 = data68.maxWait;
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 > 100 || isNaN(data73)){
+const err155 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -8514,9 +8562,8 @@ vErrors.push(err155);
 }
 errors++;
 }
-if((typeof data72 == "number") && (isFinite(data72))){
-if(data72 > 1000 || isNaN(data72)){
-const err156 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data73 < 0 || isNaN(data73)){
+const err156 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -8525,8 +8572,9 @@ vErrors.push(err156);
 }
 errors++;
 }
-if(data72 < 0 || isNaN(data72)){
-const err157 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err157 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -8537,10 +8585,8 @@ errors++;
 }
 }
 }
-if(data.body !== undefined){
-let data73 = data.body;
-if(!(((data73 === "fixed") || (data73 === "proportions")) || (data73 === "symmetric-proportions"))){
-const err158 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+else {
+const err158 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -8550,11 +8596,10 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data.bodyRange !== undefined){
-let data74 = data.bodyRange;
-if((typeof data74 == "number") && (isFinite(data74))){
-if(data74 > 0.9 || isNaN(data74)){
-const err159 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(data.perturbTrain !== undefined){
+let data74 = data.perturbTrain;
+if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
+const err159 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -8563,8 +8608,9 @@ vErrors.push(err159);
 }
 errors++;
 }
-if(data74 <= 0 || isNaN(data74)){
-const err160 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 > 1000 || isNaN(data74)){
+const err160 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -8573,9 +8619,8 @@ vErrors.push(err160);
 }
 errors++;
 }
-}
-else {
-const err161 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data74 < 0 || isNaN(data74)){
+const err161 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -8585,12 +8630,11 @@ vErrors.push(err161);
 errors++;
 }
 }
-if(data.locomotion !== undefined){
-let data75 = data.locomotion;
-if(data75 && typeof data75 == "object" && !Array.isArray(data75)){
-for(const key10 in data75){
-if(!((key10 === "seconds") || (key10 === "froude"))){
-const err162 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+}
+if(data.body !== undefined){
+let data75 = data.body;
+if(!(((data75 === "fixed") || (data75 === "proportions")) || (data75 === "symmetric-proportions"))){
+const err162 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -8600,11 +8644,11 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data75.seconds !== undefined){
-let data76 = data75.seconds;
+if(data.bodyRange !== undefined){
+let data76 = data.bodyRange;
 if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 > 3600 || isNaN(data76)){
-const err163 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data76 > 0.9 || isNaN(data76)){
+const err163 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -8613,8 +8657,8 @@ vErrors.push(err163);
 }
 errors++;
 }
-if(data76 < 0.5 || isNaN(data76)){
-const err164 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(data76 <= 0 || isNaN(data76)){
+const err164 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -8625,7 +8669,7 @@ errors++;
 }
 }
 else {
-const err165 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err165 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -8635,15 +8679,12 @@ vErrors.push(err165);
 errors++;
 }
 }
-if(data75.froude !== undefined){
-let data77 = data75.froude;
-const _errs166 = errors;
-let valid21 = false;
-let passing1 = null;
-const _errs167 = errors;
-if((typeof data77 == "number") && (isFinite(data77))){
-if(data77 > 10 || isNaN(data77)){
-const err166 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data.locomotion !== undefined){
+let data77 = data.locomotion;
+if(data77 && typeof data77 == "object" && !Array.isArray(data77)){
+for(const key10 in data77){
+if(!((key10 === "seconds") || (key10 === "froude"))){
+const err166 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -8652,8 +8693,12 @@ vErrors.push(err166);
 }
 errors++;
 }
-if(data77 <= 0 || isNaN(data77)){
-const err167 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data77.seconds !== undefined){
+let data78 = data77.seconds;
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 > 3600 || isNaN(data78)){
+const err167 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -8662,9 +8707,8 @@ vErrors.push(err167);
 }
 errors++;
 }
-}
-else {
-const err168 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data78 < 0.5 || isNaN(data78)){
+const err168 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -8673,15 +8717,9 @@ vErrors.push(err168);
 }
 errors++;
 }
-var _valid1 = _errs167 === errors;
-if(_valid1){
-valid21 = true;
-passing1 = 0;
 }
-const _errs169 = errors;
-if(Array.isArray(data77)){
-if(data77.length > 8){
-const err169 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+else {
+const err169 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -8690,8 +8728,16 @@ vErrors.push(err169);
 }
 errors++;
 }
-if(data77.length < 1){
-const err170 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data77.froude !== undefined){
+let data79 = data77.froude;
+const _errs170 = errors;
+let valid21 = false;
+let passing1 = null;
+const _errs171 = errors;
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 > 10 || isNaN(data79)){
+const err170 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -8700,12 +8746,8 @@ vErrors.push(err170);
 }
 errors++;
 }
-const len4 = data77.length;
-for(let i4=0; i4<len4; i4++){
-let data78 = data77[i4];
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 > 10 || isNaN(data78)){
-const err171 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data79 <= 0 || isNaN(data79)){
+const err171 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -8714,8 +8756,9 @@ vErrors.push(err171);
 }
 errors++;
 }
-if(data78 <= 0 || isNaN(data78)){
-const err172 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err172 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -8724,9 +8767,15 @@ vErrors.push(err172);
 }
 errors++;
 }
+var _valid1 = _errs171 === errors;
+if(_valid1){
+valid21 = true;
+passing1 = 0;
 }
-else {
-const err173 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs173 = errors;
+if(Array.isArray(data79)){
+if(data79.length > 8){
+const err173 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -8735,10 +8784,8 @@ vErrors.push(err173);
 }
 errors++;
 }
-}
-}
-else {
-const err174 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data79.length < 1){
+const err174 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -8747,7 +8794,54 @@ vErrors.push(err174);
 }
 errors++;
 }
-var _valid1 = _errs169 === errors;
+const len4 = data79.length;
+for(let i4=0; i4<len4; i4++){
+let data80 = data79[i4];
+if((typeof data80 == "number") && (isFinite(data80))){
+if(data80 > 10 || isNaN(data80)){
+const err175 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err175];
+}
+else {
+vErrors.push(err175);
+}
+errors++;
+}
+if(data80 <= 0 || isNaN(data80)){
+const err176 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err176];
+}
+else {
+vErrors.push(err176);
+}
+errors++;
+}
+}
+else {
+const err177 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err177];
+}
+else {
+vErrors.push(err177);
+}
+errors++;
+}
+}
+}
+else {
+const err178 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err178];
+}
+else {
+vErrors.push(err178);
+}
+errors++;
+}
+var _valid1 = _errs173 === errors;
 if(_valid1 && valid21){
 valid21 = false;
 passing1 = [passing1, 1];
@@ -8759,20 +8853,20 @@ passing1 = 1;
 }
 }
 if(!valid21){
-const err175 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+const err179 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err175];
+vErrors = [err179];
 }
 else {
-vErrors.push(err175);
+vErrors.push(err179);
 }
 errors++;
 }
 else {
-errors = _errs166;
+errors = _errs170;
 if(vErrors !== null){
-if(_errs166){
-vErrors.length = _errs166;
+if(_errs170){
+vErrors.length = _errs170;
 }
 else {
 vErrors = null;
@@ -8782,24 +8876,24 @@ vErrors = null;
 }
 }
 else {
-const err176 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err180 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err176];
+vErrors = [err180];
 }
 else {
-vErrors.push(err176);
+vErrors.push(err180);
 }
 errors++;
 }
 }
 }
 else {
-const err177 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err181 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err177];
+vErrors = [err181];
 }
 else {
-vErrors.push(err177);
+vErrors.push(err181);
 }
 errors++;
 }
@@ -10522,14 +10616,9 @@ errors++;
 }
 }
 }
-if(data52.fitness !== undefined){
-let data69 = data52.fitness;
-const _errs140 = errors;
-let valid19 = false;
-let passing0 = null;
-const _errs141 = errors;
-if(typeof data69 !== "string"){
-const err140 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data52.recipe !== undefined){
+if(typeof data52.recipe !== "string"){
+const err140 = {instancePath:instancePath+"/config/recipe",schemaPath:"config.schema.json/properties/recipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -10538,8 +10627,12 @@ vErrors.push(err140);
 }
 errors++;
 }
-if(!((((data69 === "report") || (data69 === "natural")) || (data69 === "locomotion")) || (data69 === "locomotion-v1"))){
-const err141 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+if(data52.fromRecipe !== undefined){
+let data70 = data52.fromRecipe;
+if(typeof data70 === "string"){
+if(func2(data70) > 1000){
+const err141 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/maxLength",keyword:"maxLength",params:{limit: 1000},message:"must NOT have more than 1000 characters"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -10548,15 +10641,8 @@ vErrors.push(err141);
 }
 errors++;
 }
-var _valid0 = _errs141 === errors;
-if(_valid0){
-valid19 = true;
-passing0 = 0;
-}
-const _errs143 = errors;
-if(data69 && typeof data69 == "object" && !Array.isArray(data69)){
-if(data69.name === undefined){
-const err142 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(func2(data70) < 1){
+const err142 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -10565,8 +10651,9 @@ vErrors.push(err142);
 }
 errors++;
 }
-if(data69.terms === undefined){
-const err143 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+else {
+const err143 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -10575,9 +10662,15 @@ vErrors.push(err143);
 }
 errors++;
 }
-for(const key7 in data69){
-if(!(((key7 === "name") || (key7 === "terms")) || (key7 === "endWhenFallen"))){
-const err144 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+}
+if(data52.fitness !== undefined){
+let data71 = data52.fitness;
+const _errs144 = errors;
+let valid19 = false;
+let passing0 = null;
+const _errs145 = errors;
+if(typeof data71 !== "string"){
+const err144 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -10586,12 +10679,8 @@ vErrors.push(err144);
 }
 errors++;
 }
-}
-if(data69.name !== undefined){
-let data70 = data69.name;
-if(typeof data70 === "string"){
-if(func2(data70) < 1){
-const err145 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(!((((data71 === "report") || (data71 === "natural")) || (data71 === "locomotion")) || (data71 === "locomotion-v1"))){
+const err145 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -10600,9 +10689,15 @@ vErrors.push(err145);
 }
 errors++;
 }
+var _valid0 = _errs145 === errors;
+if(_valid0){
+valid19 = true;
+passing0 = 0;
 }
-else {
-const err146 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const _errs147 = errors;
+if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
+if(data71.name === undefined){
+const err146 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -10611,15 +10706,8 @@ vErrors.push(err146);
 }
 errors++;
 }
-}
-if(data69.terms !== undefined){
-let data71 = data69.terms;
-if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
-for(const key8 in data71){
-let data72 = data71[key8];
-if((typeof data72 == "number") && (isFinite(data72))){
-if(data72 < 0 || isNaN(data72)){
-const err147 = {instancePath:instancePath+"/config/fitness/terms/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data71.terms === undefined){
+const err147 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -10628,9 +10716,9 @@ vErrors.push(err147);
 }
 errors++;
 }
-}
-else {
-const err148 = {instancePath:instancePath+"/config/fitness/terms/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+for(const key7 in data71){
+if(!(((key7 === "name") || (key7 === "terms")) || (key7 === "endWhenFallen"))){
+const err148 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -10640,9 +10728,11 @@ vErrors.push(err148);
 errors++;
 }
 }
-}
-else {
-const err149 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data71.name !== undefined){
+let data72 = data71.name;
+if(typeof data72 === "string"){
+if(func2(data72) < 1){
+const err149 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -10652,9 +10742,8 @@ vErrors.push(err149);
 errors++;
 }
 }
-if(data69.endWhenFallen !== undefined){
-if(typeof data69.endWhenFallen !== "boolean"){
-const err150 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err150 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -10664,9 +10753,14 @@ vErrors.push(err150);
 errors++;
 }
 }
-}
-else {
-const err151 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data71.terms !== undefined){
+let data73 = data71.terms;
+if(data73 && typeof data73 == "object" && !Array.isArray(data73)){
+for(const key8 in data73){
+let data74 = data73[key8];
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 < 0 || isNaN(data74)){
+const err151 = {instancePath:instancePath+"/config/fitness/terms/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -10675,7 +10769,54 @@ vErrors.push(err151);
 }
 errors++;
 }
-var _valid0 = _errs143 === errors;
+}
+else {
+const err152 = {instancePath:instancePath+"/config/fitness/terms/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err152];
+}
+else {
+vErrors.push(err152);
+}
+errors++;
+}
+}
+}
+else {
+const err153 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err153];
+}
+else {
+vErrors.push(err153);
+}
+errors++;
+}
+}
+if(data71.endWhenFallen !== undefined){
+if(typeof data71.endWhenFallen !== "boolean"){
+const err154 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(vErrors === null){
+vErrors = [err154];
+}
+else {
+vErrors.push(err154);
+}
+errors++;
+}
+}
+}
+else {
+const err155 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err155];
+}
+else {
+vErrors.push(err155);
+}
+errors++;
+}
+var _valid0 = _errs147 === errors;
 if(_valid0 && valid19){
 valid19 = false;
 passing0 = [passing0, 1];
@@ -10687,73 +10828,7 @@ passing0 = 1;
 }
 }
 if(!valid19){
-const err152 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
-if(vErrors === null){
-vErrors = [err152];
-}
-else {
-vErrors.push(err152);
-}
-errors++;
-}
-else {
-errors = _errs140;
-if(vErrors !== null){
-if(_errs140){
-vErrors.length = _errs140;
-}
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data52.fitnessWeights !== undefined){
-let data74 = data52.fitnessWeights;
-if(data74 && typeof data74 == "object" && !Array.isArray(data74)){
-for(const key9 in data74){
-if(!((((key9 === "goal") || (key9 === "backtrack")) || (key9 === "headContact")) || (key9 === "time"))){
-let data75 = data74[key9];
-if((typeof data75 == "number") && (isFinite(data75))){
-if(data75 < 0 || isNaN(data75)){
-const err153 = {instancePath:instancePath+"/config/fitnessWeights/" + key9.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err153];
-}
-else {
-vErrors.push(err153);
-}
-errors++;
-}
-}
-else {
-const err154 = {instancePath:instancePath+"/config/fitnessWeights/" + key9.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err154];
-}
-else {
-vErrors.push(err154);
-}
-errors++;
-}
-}
-}
-if(data74.goal !== undefined){
-let data76 = data74.goal;
-if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 <= 0 || isNaN(data76)){
-const err155 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
-if(vErrors === null){
-vErrors = [err155];
-}
-else {
-vErrors.push(err155);
-}
-errors++;
-}
-}
-else {
-const err156 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err156 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -10762,12 +10837,27 @@ vErrors.push(err156);
 }
 errors++;
 }
+else {
+errors = _errs144;
+if(vErrors !== null){
+if(_errs144){
+vErrors.length = _errs144;
 }
-if(data74.backtrack !== undefined){
-let data77 = data74.backtrack;
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data52.fitnessWeights !== undefined){
+let data76 = data52.fitnessWeights;
+if(data76 && typeof data76 == "object" && !Array.isArray(data76)){
+for(const key9 in data76){
+if(!((((key9 === "goal") || (key9 === "backtrack")) || (key9 === "headContact")) || (key9 === "time"))){
+let data77 = data76[key9];
 if((typeof data77 == "number") && (isFinite(data77))){
 if(data77 < 0 || isNaN(data77)){
-const err157 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err157 = {instancePath:instancePath+"/config/fitnessWeights/" + key9.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -10778,7 +10868,7 @@ errors++;
 }
 }
 else {
-const err158 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err158 = {instancePath:instancePath+"/config/fitnessWeights/" + key9.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -10788,11 +10878,12 @@ vErrors.push(err158);
 errors++;
 }
 }
-if(data74.headContact !== undefined){
-let data78 = data74.headContact;
+}
+if(data76.goal !== undefined){
+let data78 = data76.goal;
 if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 < 0 || isNaN(data78)){
-const err159 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data78 <= 0 || isNaN(data78)){
+const err159 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -10803,7 +10894,7 @@ errors++;
 }
 }
 else {
-const err160 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err160 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -10813,11 +10904,11 @@ vErrors.push(err160);
 errors++;
 }
 }
-if(data74.time !== undefined){
-let data79 = data74.time;
+if(data76.backtrack !== undefined){
+let data79 = data76.backtrack;
 if((typeof data79 == "number") && (isFinite(data79))){
 if(data79 < 0 || isNaN(data79)){
-const err161 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err161 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -10828,7 +10919,7 @@ errors++;
 }
 }
 else {
-const err162 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err162 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -10838,9 +10929,11 @@ vErrors.push(err162);
 errors++;
 }
 }
-}
-else {
-const err163 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data76.headContact !== undefined){
+let data80 = data76.headContact;
+if((typeof data80 == "number") && (isFinite(data80))){
+if(data80 < 0 || isNaN(data80)){
+const err163 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -10850,10 +10943,8 @@ vErrors.push(err163);
 errors++;
 }
 }
-if(data52.optimizer !== undefined){
-let data80 = data52.optimizer;
-if(!(((data80 === "ga") || (data80 === "cmaes")) || (data80 === "map-elites"))){
-const err164 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+else {
+const err164 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -10863,10 +10954,11 @@ vErrors.push(err164);
 errors++;
 }
 }
-if(data52.evaluations !== undefined){
-let data81 = data52.evaluations;
-if(!(((typeof data81 == "number") && (!(data81 % 1) && !isNaN(data81))) && (isFinite(data81)))){
-const err165 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data76.time !== undefined){
+let data81 = data76.time;
+if((typeof data81 == "number") && (isFinite(data81))){
+if(data81 < 0 || isNaN(data81)){
+const err165 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -10875,9 +10967,9 @@ vErrors.push(err165);
 }
 errors++;
 }
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 < 1 || isNaN(data81)){
-const err166 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err166 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -10888,12 +10980,8 @@ errors++;
 }
 }
 }
-if(data52.cmaes !== undefined){
-let data82 = data52.cmaes;
-if(data82 && typeof data82 == "object" && !Array.isArray(data82)){
-for(const key10 in data82){
-if(!(func8.call(schema31.properties.cmaes.properties, key10))){
-const err167 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+else {
+const err167 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -10903,10 +10991,10 @@ vErrors.push(err167);
 errors++;
 }
 }
-if(data82.populationSize !== undefined){
-let data83 = data82.populationSize;
-if(!(((typeof data83 == "number") && (!(data83 % 1) && !isNaN(data83))) && (isFinite(data83)))){
-const err168 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data52.optimizer !== undefined){
+let data82 = data52.optimizer;
+if(!(((data82 === "ga") || (data82 === "cmaes")) || (data82 === "map-elites"))){
+const err168 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -10915,9 +11003,11 @@ vErrors.push(err168);
 }
 errors++;
 }
-if((typeof data83 == "number") && (isFinite(data83))){
-if(data83 < 2 || isNaN(data83)){
-const err169 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+if(data52.evaluations !== undefined){
+let data83 = data52.evaluations;
+if(!(((typeof data83 == "number") && (!(data83 % 1) && !isNaN(data83))) && (isFinite(data83)))){
+const err169 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -10926,13 +11016,9 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-}
-if(data82.sigma0 !== undefined){
-let data84 = data82.sigma0;
-if((typeof data84 == "number") && (isFinite(data84))){
-if(data84 > 10 || isNaN(data84)){
-const err170 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if((typeof data83 == "number") && (isFinite(data83))){
+if(data83 < 1 || isNaN(data83)){
+const err170 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -10941,8 +11027,14 @@ vErrors.push(err170);
 }
 errors++;
 }
-if(data84 <= 0 || isNaN(data84)){
-const err171 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data52.cmaes !== undefined){
+let data84 = data52.cmaes;
+if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
+for(const key10 in data84){
+if(!(func8.call(schema31.properties.cmaes.properties, key10))){
+const err171 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -10952,8 +11044,10 @@ vErrors.push(err171);
 errors++;
 }
 }
-else {
-const err172 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data84.populationSize !== undefined){
+let data85 = data84.populationSize;
+if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
+const err172 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -10962,11 +11056,9 @@ vErrors.push(err172);
 }
 errors++;
 }
-}
-if(data82.restarts !== undefined){
-let data85 = data82.restarts;
-if(!(((typeof data85 == "number") && (!(data85 % 1) && !isNaN(data85))) && (isFinite(data85)))){
-const err173 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 < 2 || isNaN(data85)){
+const err173 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -10975,9 +11067,13 @@ vErrors.push(err173);
 }
 errors++;
 }
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 < 0 || isNaN(data85)){
-const err174 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data84.sigma0 !== undefined){
+let data86 = data84.sigma0;
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 > 10 || isNaN(data86)){
+const err174 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -10986,13 +11082,8 @@ vErrors.push(err174);
 }
 errors++;
 }
-}
-}
-if(data82.populationGrowth !== undefined){
-let data86 = data82.populationGrowth;
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 < 1 || isNaN(data86)){
-const err175 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data86 <= 0 || isNaN(data86)){
+const err175 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -11003,7 +11094,7 @@ errors++;
 }
 }
 else {
-const err176 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err176 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -11013,10 +11104,10 @@ vErrors.push(err176);
 errors++;
 }
 }
-if(data82.stallGenerations !== undefined){
-let data87 = data82.stallGenerations;
+if(data84.restarts !== undefined){
+let data87 = data84.restarts;
 if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
-const err177 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err177 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -11026,8 +11117,8 @@ vErrors.push(err177);
 errors++;
 }
 if((typeof data87 == "number") && (isFinite(data87))){
-if(data87 < 1 || isNaN(data87)){
-const err178 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data87 < 0 || isNaN(data87)){
+const err178 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -11038,11 +11129,11 @@ errors++;
 }
 }
 }
-if(data82.tolFun !== undefined){
-let data88 = data82.tolFun;
+if(data84.populationGrowth !== undefined){
+let data88 = data84.populationGrowth;
 if((typeof data88 == "number") && (isFinite(data88))){
-if(data88 < 0 || isNaN(data88)){
-const err179 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data88 < 1 || isNaN(data88)){
+const err179 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -11053,7 +11144,7 @@ errors++;
 }
 }
 else {
-const err180 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err180 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -11063,11 +11154,10 @@ vErrors.push(err180);
 errors++;
 }
 }
-if(data82.tolFunHist !== undefined){
-let data89 = data82.tolFunHist;
-if((typeof data89 == "number") && (isFinite(data89))){
-if(data89 < 0 || isNaN(data89)){
-const err181 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data84.stallGenerations !== undefined){
+let data89 = data84.stallGenerations;
+if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
+const err181 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -11076,9 +11166,9 @@ vErrors.push(err181);
 }
 errors++;
 }
-}
-else {
-const err182 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data89 == "number") && (isFinite(data89))){
+if(data89 < 1 || isNaN(data89)){
+const err182 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -11088,11 +11178,12 @@ vErrors.push(err182);
 errors++;
 }
 }
-if(data82.tolX !== undefined){
-let data90 = data82.tolX;
+}
+if(data84.tolFun !== undefined){
+let data90 = data84.tolFun;
 if((typeof data90 == "number") && (isFinite(data90))){
 if(data90 < 0 || isNaN(data90)){
-const err183 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err183 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -11103,7 +11194,7 @@ errors++;
 }
 }
 else {
-const err184 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err184 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -11113,11 +11204,11 @@ vErrors.push(err184);
 errors++;
 }
 }
-if(data82.tolConditionCov !== undefined){
-let data91 = data82.tolConditionCov;
+if(data84.tolFunHist !== undefined){
+let data91 = data84.tolFunHist;
 if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 < 1 || isNaN(data91)){
-const err185 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data91 < 0 || isNaN(data91)){
+const err185 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -11128,7 +11219,7 @@ errors++;
 }
 }
 else {
-const err186 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err186 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -11138,10 +11229,11 @@ vErrors.push(err186);
 errors++;
 }
 }
-if(data82.tolFlatFitness !== undefined){
-let data92 = data82.tolFlatFitness;
-if(!(((typeof data92 == "number") && (!(data92 % 1) && !isNaN(data92))) && (isFinite(data92)))){
-const err187 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data84.tolX !== undefined){
+let data92 = data84.tolX;
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 < 0 || isNaN(data92)){
+const err187 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -11150,9 +11242,9 @@ vErrors.push(err187);
 }
 errors++;
 }
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 < 1 || isNaN(data92)){
-const err188 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err188 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -11162,10 +11254,11 @@ vErrors.push(err188);
 errors++;
 }
 }
-}
-if(data82.active !== undefined){
-if(typeof data82.active !== "boolean"){
-const err189 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data84.tolConditionCov !== undefined){
+let data93 = data84.tolConditionCov;
+if((typeof data93 == "number") && (isFinite(data93))){
+if(data93 < 1 || isNaN(data93)){
+const err189 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -11175,9 +11268,8 @@ vErrors.push(err189);
 errors++;
 }
 }
-if(data82.elitist !== undefined){
-if(typeof data82.elitist !== "boolean"){
-const err190 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err190 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -11187,9 +11279,10 @@ vErrors.push(err190);
 errors++;
 }
 }
-}
-else {
-const err191 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data84.tolFlatFitness !== undefined){
+let data94 = data84.tolFlatFitness;
+if(!(((typeof data94 == "number") && (!(data94 % 1) && !isNaN(data94))) && (isFinite(data94)))){
+const err191 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -11198,13 +11291,9 @@ vErrors.push(err191);
 }
 errors++;
 }
-}
-if(data52.mapElites !== undefined){
-let data95 = data52.mapElites;
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-for(const key11 in data95){
-if(!((((key11 === "descriptor") || (key11 === "initialEvaluations")) || (key11 === "isoSigma")) || (key11 === "lineSigma"))){
-const err192 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if((typeof data94 == "number") && (isFinite(data94))){
+if(data94 < 1 || isNaN(data94)){
+const err192 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -11214,11 +11303,10 @@ vErrors.push(err192);
 errors++;
 }
 }
-if(data95.descriptor !== undefined){
-let data96 = data95.descriptor;
-if(data96 && typeof data96 == "object" && !Array.isArray(data96)){
-if(data96.names === undefined){
-const err193 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+}
+if(data84.active !== undefined){
+if(typeof data84.active !== "boolean"){
+const err193 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -11227,8 +11315,10 @@ vErrors.push(err193);
 }
 errors++;
 }
-if(data96.bins === undefined){
-const err194 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data84.elitist !== undefined){
+if(typeof data84.elitist !== "boolean"){
+const err194 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -11237,9 +11327,10 @@ vErrors.push(err194);
 }
 errors++;
 }
-for(const key12 in data96){
-if(!(((key12 === "names") || (key12 === "ranges")) || (key12 === "bins"))){
-const err195 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+}
+}
+else {
+const err195 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -11249,11 +11340,12 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data96.names !== undefined){
-let data97 = data96.names;
-if(Array.isArray(data97)){
-if(data97.length > 8){
-const err196 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data52.mapElites !== undefined){
+let data97 = data52.mapElites;
+if(data97 && typeof data97 == "object" && !Array.isArray(data97)){
+for(const key11 in data97){
+if(!((((key11 === "descriptor") || (key11 === "initialEvaluations")) || (key11 === "isoSigma")) || (key11 === "lineSigma"))){
+const err196 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -11262,8 +11354,12 @@ vErrors.push(err196);
 }
 errors++;
 }
-if(data97.length < 1){
-const err197 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data97.descriptor !== undefined){
+let data98 = data97.descriptor;
+if(data98 && typeof data98 == "object" && !Array.isArray(data98)){
+if(data98.names === undefined){
+const err197 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -11272,10 +11368,8 @@ vErrors.push(err197);
 }
 errors++;
 }
-const len4 = data97.length;
-for(let i4=0; i4<len4; i4++){
-if(typeof data97[i4] !== "string"){
-const err198 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data98.bins === undefined){
+const err198 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -11284,10 +11378,9 @@ vErrors.push(err198);
 }
 errors++;
 }
-}
-}
-else {
-const err199 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+for(const key12 in data98){
+if(!(((key12 === "names") || (key12 === "ranges")) || (key12 === "bins"))){
+const err199 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -11297,15 +11390,11 @@ vErrors.push(err199);
 errors++;
 }
 }
-if(data96.ranges !== undefined){
-let data99 = data96.ranges;
+if(data98.names !== undefined){
+let data99 = data98.names;
 if(Array.isArray(data99)){
-const len5 = data99.length;
-for(let i5=0; i5<len5; i5++){
-let data100 = data99[i5];
-if(Array.isArray(data100)){
-if(data100.length > 2){
-const err200 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+if(data99.length > 8){
+const err200 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -11314,8 +11403,8 @@ vErrors.push(err200);
 }
 errors++;
 }
-if(data100.length < 2){
-const err201 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+if(data99.length < 1){
+const err201 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -11324,11 +11413,10 @@ vErrors.push(err201);
 }
 errors++;
 }
-const len6 = data100.length;
-for(let i6=0; i6<len6; i6++){
-let data101 = data100[i6];
-if(!((typeof data101 == "number") && (isFinite(data101)))){
-const err202 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5+"/" + i6,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const len4 = data99.length;
+for(let i4=0; i4<len4; i4++){
+if(typeof data99[i4] !== "string"){
+const err202 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -11340,7 +11428,7 @@ errors++;
 }
 }
 else {
-const err203 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err203 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -11350,9 +11438,15 @@ vErrors.push(err203);
 errors++;
 }
 }
-}
-else {
-const err204 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data98.ranges !== undefined){
+let data101 = data98.ranges;
+if(Array.isArray(data101)){
+const len5 = data101.length;
+for(let i5=0; i5<len5; i5++){
+let data102 = data101[i5];
+if(Array.isArray(data102)){
+if(data102.length > 2){
+const err204 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -11361,15 +11455,8 @@ vErrors.push(err204);
 }
 errors++;
 }
-}
-if(data96.bins !== undefined){
-let data102 = data96.bins;
-if(Array.isArray(data102)){
-const len7 = data102.length;
-for(let i7=0; i7<len7; i7++){
-let data103 = data102[i7];
-if(!(((typeof data103 == "number") && (!(data103 % 1) && !isNaN(data103))) && (isFinite(data103)))){
-const err205 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data102.length < 2){
+const err205 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -11378,9 +11465,11 @@ vErrors.push(err205);
 }
 errors++;
 }
-if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 < 1 || isNaN(data103)){
-const err206 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+const len6 = data102.length;
+for(let i6=0; i6<len6; i6++){
+let data103 = data102[i6];
+if(!((typeof data103 == "number") && (isFinite(data103)))){
+const err206 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5+"/" + i6,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -11391,9 +11480,8 @@ errors++;
 }
 }
 }
-}
 else {
-const err207 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err207 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -11405,7 +11493,7 @@ errors++;
 }
 }
 else {
-const err208 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err208 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -11415,10 +11503,14 @@ vErrors.push(err208);
 errors++;
 }
 }
-if(data95.initialEvaluations !== undefined){
-let data104 = data95.initialEvaluations;
-if(!(((typeof data104 == "number") && (!(data104 % 1) && !isNaN(data104))) && (isFinite(data104)))){
-const err209 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data98.bins !== undefined){
+let data104 = data98.bins;
+if(Array.isArray(data104)){
+const len7 = data104.length;
+for(let i7=0; i7<len7; i7++){
+let data105 = data104[i7];
+if(!(((typeof data105 == "number") && (!(data105 % 1) && !isNaN(data105))) && (isFinite(data105)))){
+const err209 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -11427,9 +11519,9 @@ vErrors.push(err209);
 }
 errors++;
 }
-if((typeof data104 == "number") && (isFinite(data104))){
-if(data104 < 1 || isNaN(data104)){
-const err210 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 < 1 || isNaN(data105)){
+const err210 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -11440,11 +11532,9 @@ errors++;
 }
 }
 }
-if(data95.isoSigma !== undefined){
-let data105 = data95.isoSigma;
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 < 0 || isNaN(data105)){
-const err211 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err211 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -11454,8 +11544,9 @@ vErrors.push(err211);
 errors++;
 }
 }
+}
 else {
-const err212 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err212 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -11465,11 +11556,10 @@ vErrors.push(err212);
 errors++;
 }
 }
-if(data95.lineSigma !== undefined){
-let data106 = data95.lineSigma;
-if((typeof data106 == "number") && (isFinite(data106))){
-if(data106 < 0 || isNaN(data106)){
-const err213 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data97.initialEvaluations !== undefined){
+let data106 = data97.initialEvaluations;
+if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
+const err213 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -11478,9 +11568,9 @@ vErrors.push(err213);
 }
 errors++;
 }
-}
-else {
-const err214 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 < 1 || isNaN(data106)){
+const err214 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -11491,8 +11581,11 @@ errors++;
 }
 }
 }
-else {
-const err215 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data97.isoSigma !== undefined){
+let data107 = data97.isoSigma;
+if((typeof data107 == "number") && (isFinite(data107))){
+if(data107 < 0 || isNaN(data107)){
+const err215 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -11502,10 +11595,8 @@ vErrors.push(err215);
 errors++;
 }
 }
-if(data52.controller !== undefined){
-let data107 = data52.controller;
-if(!((((data107 === "open-loop") || (data107 === "cpg")) || (data107 === "neural")) || (data107 === "simbicon"))){
-const err216 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+else {
+const err216 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -11515,12 +11606,11 @@ vErrors.push(err216);
 errors++;
 }
 }
-if(data52.cpg !== undefined){
-let data108 = data52.cpg;
-if(data108 && typeof data108 == "object" && !Array.isArray(data108)){
-for(const key13 in data108){
-if(!((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "resetBone"))){
-const err217 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+if(data97.lineSigma !== undefined){
+let data108 = data97.lineSigma;
+if((typeof data108 == "number") && (isFinite(data108))){
+if(data108 < 0 || isNaN(data108)){
+const err217 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -11530,11 +11620,8 @@ vErrors.push(err217);
 errors++;
 }
 }
-if(data108.servoGain !== undefined){
-let data109 = data108.servoGain;
-if((typeof data109 == "number") && (isFinite(data109))){
-if(data109 <= 0 || isNaN(data109)){
-const err218 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err218 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -11544,8 +11631,9 @@ vErrors.push(err218);
 errors++;
 }
 }
+}
 else {
-const err219 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err219 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -11555,11 +11643,10 @@ vErrors.push(err219);
 errors++;
 }
 }
-if(data108.maxSpeed !== undefined){
-let data110 = data108.maxSpeed;
-if((typeof data110 == "number") && (isFinite(data110))){
-if(data110 <= 0 || isNaN(data110)){
-const err220 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data52.controller !== undefined){
+let data109 = data52.controller;
+if(!((((data109 === "open-loop") || (data109 === "cpg")) || (data109 === "neural")) || (data109 === "simbicon"))){
+const err220 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -11569,8 +11656,12 @@ vErrors.push(err220);
 errors++;
 }
 }
-else {
-const err221 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.cpg !== undefined){
+let data110 = data52.cpg;
+if(data110 && typeof data110 == "object" && !Array.isArray(data110)){
+for(const key13 in data110){
+if(!((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "resetBone"))){
+const err221 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -11580,11 +11671,11 @@ vErrors.push(err221);
 errors++;
 }
 }
-if(data108.limitMargin !== undefined){
-let data111 = data108.limitMargin;
+if(data110.servoGain !== undefined){
+let data111 = data110.servoGain;
 if((typeof data111 == "number") && (isFinite(data111))){
-if(data111 > 3 || isNaN(data111)){
-const err222 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data111 <= 0 || isNaN(data111)){
+const err222 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -11593,8 +11684,9 @@ vErrors.push(err222);
 }
 errors++;
 }
-if(data111 < 0 || isNaN(data111)){
-const err223 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err223 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -11604,8 +11696,11 @@ vErrors.push(err223);
 errors++;
 }
 }
-else {
-const err224 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data110.maxSpeed !== undefined){
+let data112 = data110.maxSpeed;
+if((typeof data112 == "number") && (isFinite(data112))){
+if(data112 <= 0 || isNaN(data112)){
+const err224 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -11615,10 +11710,8 @@ vErrors.push(err224);
 errors++;
 }
 }
-if(data108.resetBone !== undefined){
-let data112 = data108.resetBone;
-if((typeof data112 !== "string") && (data112 !== null)){
-const err225 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+else {
+const err225 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -11628,9 +11721,11 @@ vErrors.push(err225);
 errors++;
 }
 }
-}
-else {
-const err226 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data110.limitMargin !== undefined){
+let data113 = data110.limitMargin;
+if((typeof data113 == "number") && (isFinite(data113))){
+if(data113 > 3 || isNaN(data113)){
+const err226 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -11639,13 +11734,8 @@ vErrors.push(err226);
 }
 errors++;
 }
-}
-if(data52.neural !== undefined){
-let data113 = data52.neural;
-if(data113 && typeof data113 == "object" && !Array.isArray(data113)){
-for(const key14 in data113){
-if(!(((((key14 === "servoGain") || (key14 === "maxSpeed")) || (key14 === "hidden")) || (key14 === "outputRange")) || (key14 === "limitMargin"))){
-const err227 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(data113 < 0 || isNaN(data113)){
+const err227 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -11655,11 +11745,8 @@ vErrors.push(err227);
 errors++;
 }
 }
-if(data113.servoGain !== undefined){
-let data114 = data113.servoGain;
-if((typeof data114 == "number") && (isFinite(data114))){
-if(data114 <= 0 || isNaN(data114)){
-const err228 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err228 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -11669,8 +11756,10 @@ vErrors.push(err228);
 errors++;
 }
 }
-else {
-const err229 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data110.resetBone !== undefined){
+let data114 = data110.resetBone;
+if((typeof data114 !== "string") && (data114 !== null)){
+const err229 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -11680,11 +11769,9 @@ vErrors.push(err229);
 errors++;
 }
 }
-if(data113.maxSpeed !== undefined){
-let data115 = data113.maxSpeed;
-if((typeof data115 == "number") && (isFinite(data115))){
-if(data115 <= 0 || isNaN(data115)){
-const err230 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err230 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -11694,8 +11781,12 @@ vErrors.push(err230);
 errors++;
 }
 }
-else {
-const err231 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.neural !== undefined){
+let data115 = data52.neural;
+if(data115 && typeof data115 == "object" && !Array.isArray(data115)){
+for(const key14 in data115){
+if(!(((((key14 === "servoGain") || (key14 === "maxSpeed")) || (key14 === "hidden")) || (key14 === "outputRange")) || (key14 === "limitMargin"))){
+const err231 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -11705,10 +11796,11 @@ vErrors.push(err231);
 errors++;
 }
 }
-if(data113.hidden !== undefined){
-let data116 = data113.hidden;
-if(!(((typeof data116 == "number") && (!(data116 % 1) && !isNaN(data116))) && (isFinite(data116)))){
-const err232 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data115.servoGain !== undefined){
+let data116 = data115.servoGain;
+if((typeof data116 == "number") && (isFinite(data116))){
+if(data116 <= 0 || isNaN(data116)){
+const err232 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -11717,9 +11809,9 @@ vErrors.push(err232);
 }
 errors++;
 }
-if((typeof data116 == "number") && (isFinite(data116))){
-if(data116 > 64 || isNaN(data116)){
-const err233 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+else {
+const err233 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -11728,8 +11820,12 @@ vErrors.push(err233);
 }
 errors++;
 }
-if(data116 < 0 || isNaN(data116)){
-const err234 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data115.maxSpeed !== undefined){
+let data117 = data115.maxSpeed;
+if((typeof data117 == "number") && (isFinite(data117))){
+if(data117 <= 0 || isNaN(data117)){
+const err234 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -11739,12 +11835,8 @@ vErrors.push(err234);
 errors++;
 }
 }
-}
-if(data113.outputRange !== undefined){
-let data117 = data113.outputRange;
-if((typeof data117 == "number") && (isFinite(data117))){
-if(data117 > 3 || isNaN(data117)){
-const err235 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err235 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -11753,8 +11845,11 @@ vErrors.push(err235);
 }
 errors++;
 }
-if(data117 <= 0 || isNaN(data117)){
-const err236 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data115.hidden !== undefined){
+let data118 = data115.hidden;
+if(!(((typeof data118 == "number") && (!(data118 % 1) && !isNaN(data118))) && (isFinite(data118)))){
+const err236 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -11763,9 +11858,9 @@ vErrors.push(err236);
 }
 errors++;
 }
-}
-else {
-const err237 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data118 == "number") && (isFinite(data118))){
+if(data118 > 64 || isNaN(data118)){
+const err237 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -11774,12 +11869,8 @@ vErrors.push(err237);
 }
 errors++;
 }
-}
-if(data113.limitMargin !== undefined){
-let data118 = data113.limitMargin;
-if((typeof data118 == "number") && (isFinite(data118))){
-if(data118 > 3 || isNaN(data118)){
-const err238 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data118 < 0 || isNaN(data118)){
+const err238 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -11788,8 +11879,13 @@ vErrors.push(err238);
 }
 errors++;
 }
-if(data118 < 0 || isNaN(data118)){
-const err239 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+if(data115.outputRange !== undefined){
+let data119 = data115.outputRange;
+if((typeof data119 == "number") && (isFinite(data119))){
+if(data119 > 3 || isNaN(data119)){
+const err239 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -11798,9 +11894,8 @@ vErrors.push(err239);
 }
 errors++;
 }
-}
-else {
-const err240 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data119 <= 0 || isNaN(data119)){
+const err240 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -11810,9 +11905,8 @@ vErrors.push(err240);
 errors++;
 }
 }
-}
 else {
-const err241 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err241 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -11822,12 +11916,11 @@ vErrors.push(err241);
 errors++;
 }
 }
-if(data52.simbicon !== undefined){
-let data119 = data52.simbicon;
-if(data119 && typeof data119 == "object" && !Array.isArray(data119)){
-for(const key15 in data119){
-if(!(((((key15 === "stiffness") || (key15 === "maxSpeed")) || (key15 === "limitMargin")) || (key15 === "minSwing")) || (key15 === "maxWait"))){
-const err242 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
+if(data115.limitMargin !== undefined){
+let data120 = data115.limitMargin;
+if((typeof data120 == "number") && (isFinite(data120))){
+if(data120 > 3 || isNaN(data120)){
+const err242 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -11836,12 +11929,8 @@ vErrors.push(err242);
 }
 errors++;
 }
-}
-if(data119.stiffness !== undefined){
-let data120 = data119.stiffness;
-if((typeof data120 == "number") && (isFinite(data120))){
-if(data120 > 1000 || isNaN(data120)){
-const err243 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data120 < 0 || isNaN(data120)){
+const err243 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -11850,8 +11939,9 @@ vErrors.push(err243);
 }
 errors++;
 }
-if(data120 <= 0 || isNaN(data120)){
-const err244 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err244 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -11861,8 +11951,9 @@ vErrors.push(err244);
 errors++;
 }
 }
+}
 else {
-const err245 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err245 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -11872,11 +11963,12 @@ vErrors.push(err245);
 errors++;
 }
 }
-if(data119.maxSpeed !== undefined){
-let data121 = data119.maxSpeed;
-if((typeof data121 == "number") && (isFinite(data121))){
-if(data121 > 10000 || isNaN(data121)){
-const err246 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data52.simbicon !== undefined){
+let data121 = data52.simbicon;
+if(data121 && typeof data121 == "object" && !Array.isArray(data121)){
+for(const key15 in data121){
+if(!(((((key15 === "stiffness") || (key15 === "maxSpeed")) || (key15 === "limitMargin")) || (key15 === "minSwing")) || (key15 === "maxWait"))){
+const err246 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -11885,8 +11977,12 @@ vErrors.push(err246);
 }
 errors++;
 }
-if(data121 <= 0 || isNaN(data121)){
-const err247 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data121.stiffness !== undefined){
+let data122 = data121.stiffness;
+if((typeof data122 == "number") && (isFinite(data122))){
+if(data122 > 1000 || isNaN(data122)){
+const err247 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -11895,9 +11991,8 @@ vErrors.push(err247);
 }
 errors++;
 }
-}
-else {
-const err248 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data122 <= 0 || isNaN(data122)){
+const err248 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -11907,11 +12002,8 @@ vErrors.push(err248);
 errors++;
 }
 }
-if(data119.limitMargin !== undefined){
-let data122 = data119.limitMargin;
-if((typeof data122 == "number") && (isFinite(data122))){
-if(data122 > 3 || isNaN(data122)){
-const err249 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err249 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -11920,8 +12012,12 @@ vErrors.push(err249);
 }
 errors++;
 }
-if(data122 < 0 || isNaN(data122)){
-const err250 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data121.maxSpeed !== undefined){
+let data123 = data121.maxSpeed;
+if((typeof data123 == "number") && (isFinite(data123))){
+if(data123 > 10000 || isNaN(data123)){
+const err250 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -11930,9 +12026,8 @@ vErrors.push(err250);
 }
 errors++;
 }
-}
-else {
-const err251 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data123 <= 0 || isNaN(data123)){
+const err251 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -11942,11 +12037,8 @@ vErrors.push(err251);
 errors++;
 }
 }
-if(data119.minSwing !== undefined){
-let data123 = data119.minSwing;
-if((typeof data123 == "number") && (isFinite(data123))){
-if(data123 > 1 || isNaN(data123)){
-const err252 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err252 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -11955,8 +12047,12 @@ vErrors.push(err252);
 }
 errors++;
 }
-if(data123 < 0 || isNaN(data123)){
-const err253 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data121.limitMargin !== undefined){
+let data124 = data121.limitMargin;
+if((typeof data124 == "number") && (isFinite(data124))){
+if(data124 > 3 || isNaN(data124)){
+const err253 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -11965,9 +12061,8 @@ vErrors.push(err253);
 }
 errors++;
 }
-}
-else {
-const err254 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data124 < 0 || isNaN(data124)){
+const err254 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -11977,11 +12072,8 @@ vErrors.push(err254);
 errors++;
 }
 }
-if(data119.maxWait !== undefined){
-let data124 = data119.maxWait;
-if((typeof data124 == "number") && (isFinite(data124))){
-if(data124 > 100 || isNaN(data124)){
-const err255 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+else {
+const err255 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -11990,8 +12082,12 @@ vErrors.push(err255);
 }
 errors++;
 }
-if(data124 < 0 || isNaN(data124)){
-const err256 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data121.minSwing !== undefined){
+let data125 = data121.minSwing;
+if((typeof data125 == "number") && (isFinite(data125))){
+if(data125 > 1 || isNaN(data125)){
+const err256 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -12000,9 +12096,8 @@ vErrors.push(err256);
 }
 errors++;
 }
-}
-else {
-const err257 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data125 < 0 || isNaN(data125)){
+const err257 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -12012,9 +12107,8 @@ vErrors.push(err257);
 errors++;
 }
 }
-}
 else {
-const err258 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err258 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -12024,10 +12118,11 @@ vErrors.push(err258);
 errors++;
 }
 }
-if(data52.perturbTrain !== undefined){
-let data125 = data52.perturbTrain;
-if(!(((typeof data125 == "number") && (!(data125 % 1) && !isNaN(data125))) && (isFinite(data125)))){
-const err259 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data121.maxWait !== undefined){
+let data126 = data121.maxWait;
+if((typeof data126 == "number") && (isFinite(data126))){
+if(data126 > 100 || isNaN(data126)){
+const err259 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -12036,9 +12131,8 @@ vErrors.push(err259);
 }
 errors++;
 }
-if((typeof data125 == "number") && (isFinite(data125))){
-if(data125 > 1000 || isNaN(data125)){
-const err260 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data126 < 0 || isNaN(data126)){
+const err260 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -12047,8 +12141,9 @@ vErrors.push(err260);
 }
 errors++;
 }
-if(data125 < 0 || isNaN(data125)){
-const err261 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err261 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -12059,10 +12154,8 @@ errors++;
 }
 }
 }
-if(data52.body !== undefined){
-let data126 = data52.body;
-if(!(((data126 === "fixed") || (data126 === "proportions")) || (data126 === "symmetric-proportions"))){
-const err262 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+else {
+const err262 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -12072,11 +12165,10 @@ vErrors.push(err262);
 errors++;
 }
 }
-if(data52.bodyRange !== undefined){
-let data127 = data52.bodyRange;
-if((typeof data127 == "number") && (isFinite(data127))){
-if(data127 > 0.9 || isNaN(data127)){
-const err263 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(data52.perturbTrain !== undefined){
+let data127 = data52.perturbTrain;
+if(!(((typeof data127 == "number") && (!(data127 % 1) && !isNaN(data127))) && (isFinite(data127)))){
+const err263 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -12085,8 +12177,9 @@ vErrors.push(err263);
 }
 errors++;
 }
-if(data127 <= 0 || isNaN(data127)){
-const err264 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data127 == "number") && (isFinite(data127))){
+if(data127 > 1000 || isNaN(data127)){
+const err264 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -12095,9 +12188,8 @@ vErrors.push(err264);
 }
 errors++;
 }
-}
-else {
-const err265 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data127 < 0 || isNaN(data127)){
+const err265 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -12107,12 +12199,11 @@ vErrors.push(err265);
 errors++;
 }
 }
-if(data52.locomotion !== undefined){
-let data128 = data52.locomotion;
-if(data128 && typeof data128 == "object" && !Array.isArray(data128)){
-for(const key16 in data128){
-if(!((key16 === "seconds") || (key16 === "froude"))){
-const err266 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
+}
+if(data52.body !== undefined){
+let data128 = data52.body;
+if(!(((data128 === "fixed") || (data128 === "proportions")) || (data128 === "symmetric-proportions"))){
+const err266 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -12122,11 +12213,11 @@ vErrors.push(err266);
 errors++;
 }
 }
-if(data128.seconds !== undefined){
-let data129 = data128.seconds;
+if(data52.bodyRange !== undefined){
+let data129 = data52.bodyRange;
 if((typeof data129 == "number") && (isFinite(data129))){
-if(data129 > 3600 || isNaN(data129)){
-const err267 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data129 > 0.9 || isNaN(data129)){
+const err267 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -12135,8 +12226,8 @@ vErrors.push(err267);
 }
 errors++;
 }
-if(data129 < 0.5 || isNaN(data129)){
-const err268 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(data129 <= 0 || isNaN(data129)){
+const err268 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -12147,7 +12238,7 @@ errors++;
 }
 }
 else {
-const err269 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err269 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -12157,15 +12248,12 @@ vErrors.push(err269);
 errors++;
 }
 }
-if(data128.froude !== undefined){
-let data130 = data128.froude;
-const _errs273 = errors;
-let valid39 = false;
-let passing1 = null;
-const _errs274 = errors;
-if((typeof data130 == "number") && (isFinite(data130))){
-if(data130 > 10 || isNaN(data130)){
-const err270 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data52.locomotion !== undefined){
+let data130 = data52.locomotion;
+if(data130 && typeof data130 == "object" && !Array.isArray(data130)){
+for(const key16 in data130){
+if(!((key16 === "seconds") || (key16 === "froude"))){
+const err270 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -12174,8 +12262,12 @@ vErrors.push(err270);
 }
 errors++;
 }
-if(data130 <= 0 || isNaN(data130)){
-const err271 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data130.seconds !== undefined){
+let data131 = data130.seconds;
+if((typeof data131 == "number") && (isFinite(data131))){
+if(data131 > 3600 || isNaN(data131)){
+const err271 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -12184,9 +12276,8 @@ vErrors.push(err271);
 }
 errors++;
 }
-}
-else {
-const err272 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data131 < 0.5 || isNaN(data131)){
+const err272 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -12195,15 +12286,9 @@ vErrors.push(err272);
 }
 errors++;
 }
-var _valid1 = _errs274 === errors;
-if(_valid1){
-valid39 = true;
-passing1 = 0;
 }
-const _errs276 = errors;
-if(Array.isArray(data130)){
-if(data130.length > 8){
-const err273 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+else {
+const err273 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -12212,8 +12297,16 @@ vErrors.push(err273);
 }
 errors++;
 }
-if(data130.length < 1){
-const err274 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data130.froude !== undefined){
+let data132 = data130.froude;
+const _errs277 = errors;
+let valid39 = false;
+let passing1 = null;
+const _errs278 = errors;
+if((typeof data132 == "number") && (isFinite(data132))){
+if(data132 > 10 || isNaN(data132)){
+const err274 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -12222,12 +12315,8 @@ vErrors.push(err274);
 }
 errors++;
 }
-const len8 = data130.length;
-for(let i8=0; i8<len8; i8++){
-let data131 = data130[i8];
-if((typeof data131 == "number") && (isFinite(data131))){
-if(data131 > 10 || isNaN(data131)){
-const err275 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data132 <= 0 || isNaN(data132)){
+const err275 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -12236,8 +12325,9 @@ vErrors.push(err275);
 }
 errors++;
 }
-if(data131 <= 0 || isNaN(data131)){
-const err276 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err276 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -12246,9 +12336,15 @@ vErrors.push(err276);
 }
 errors++;
 }
+var _valid1 = _errs278 === errors;
+if(_valid1){
+valid39 = true;
+passing1 = 0;
 }
-else {
-const err277 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const _errs280 = errors;
+if(Array.isArray(data132)){
+if(data132.length > 8){
+const err277 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -12257,10 +12353,8 @@ vErrors.push(err277);
 }
 errors++;
 }
-}
-}
-else {
-const err278 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data132.length < 1){
+const err278 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -12269,7 +12363,54 @@ vErrors.push(err278);
 }
 errors++;
 }
-var _valid1 = _errs276 === errors;
+const len8 = data132.length;
+for(let i8=0; i8<len8; i8++){
+let data133 = data132[i8];
+if((typeof data133 == "number") && (isFinite(data133))){
+if(data133 > 10 || isNaN(data133)){
+const err279 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(vErrors === null){
+vErrors = [err279];
+}
+else {
+vErrors.push(err279);
+}
+errors++;
+}
+if(data133 <= 0 || isNaN(data133)){
+const err280 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err280];
+}
+else {
+vErrors.push(err280);
+}
+errors++;
+}
+}
+else {
+const err281 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err281];
+}
+else {
+vErrors.push(err281);
+}
+errors++;
+}
+}
+}
+else {
+const err282 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err282];
+}
+else {
+vErrors.push(err282);
+}
+errors++;
+}
+var _valid1 = _errs280 === errors;
 if(_valid1 && valid39){
 valid39 = false;
 passing1 = [passing1, 1];
@@ -12281,20 +12422,20 @@ passing1 = 1;
 }
 }
 if(!valid39){
-const err279 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+const err283 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err279];
+vErrors = [err283];
 }
 else {
-vErrors.push(err279);
+vErrors.push(err283);
 }
 errors++;
 }
 else {
-errors = _errs273;
+errors = _errs277;
 if(vErrors !== null){
-if(_errs273){
-vErrors.length = _errs273;
+if(_errs277){
+vErrors.length = _errs277;
 }
 else {
 vErrors = null;
@@ -12304,56 +12445,7 @@ vErrors = null;
 }
 }
 else {
-const err280 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err280];
-}
-else {
-vErrors.push(err280);
-}
-errors++;
-}
-}
-}
-else {
-const err281 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err281];
-}
-else {
-vErrors.push(err281);
-}
-errors++;
-}
-}
-if(data.engine !== undefined){
-let data132 = data.engine;
-if(data132 && typeof data132 == "object" && !Array.isArray(data132)){
-if(data132.name === undefined){
-const err282 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
-if(vErrors === null){
-vErrors = [err282];
-}
-else {
-vErrors.push(err282);
-}
-errors++;
-}
-if(data132.version === undefined){
-const err283 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
-if(vErrors === null){
-vErrors = [err283];
-}
-else {
-vErrors.push(err283);
-}
-errors++;
-}
-if(data132.name !== undefined){
-let data133 = data132.name;
-if(typeof data133 === "string"){
-if(func2(data133) < 1){
-const err284 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+const err284 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err284];
 }
@@ -12363,8 +12455,9 @@ vErrors.push(err284);
 errors++;
 }
 }
+}
 else {
-const err285 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err285 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err285];
 }
@@ -12374,11 +12467,11 @@ vErrors.push(err285);
 errors++;
 }
 }
-if(data132.version !== undefined){
-let data134 = data132.version;
-if(typeof data134 === "string"){
-if(func2(data134) < 1){
-const err286 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(data.engine !== undefined){
+let data134 = data.engine;
+if(data134 && typeof data134 == "object" && !Array.isArray(data134)){
+if(data134.name === undefined){
+const err286 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err286];
 }
@@ -12387,9 +12480,8 @@ vErrors.push(err286);
 }
 errors++;
 }
-}
-else {
-const err287 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data134.version === undefined){
+const err287 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err287];
 }
@@ -12398,10 +12490,11 @@ vErrors.push(err287);
 }
 errors++;
 }
-}
-if(data132.build !== undefined){
-if(typeof data132.build !== "string"){
-const err288 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data134.name !== undefined){
+let data135 = data134.name;
+if(typeof data135 === "string"){
+if(func2(data135) < 1){
+const err288 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err288];
 }
@@ -12411,9 +12504,8 @@ vErrors.push(err288);
 errors++;
 }
 }
-}
 else {
-const err289 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err289 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err289];
 }
@@ -12423,12 +12515,11 @@ vErrors.push(err289);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data136 = data.runtime;
-if(data136 && typeof data136 == "object" && !Array.isArray(data136)){
-if(data136.node !== undefined){
-if(typeof data136.node !== "string"){
-const err290 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data134.version !== undefined){
+let data136 = data134.version;
+if(typeof data136 === "string"){
+if(func2(data136) < 1){
+const err290 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err290];
 }
@@ -12438,9 +12529,8 @@ vErrors.push(err290);
 errors++;
 }
 }
-if(data136.v8 !== undefined){
-if(typeof data136.v8 !== "string"){
-const err291 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+else {
+const err291 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err291];
 }
@@ -12450,9 +12540,9 @@ vErrors.push(err291);
 errors++;
 }
 }
-if(data136.userAgent !== undefined){
-if(typeof data136.userAgent !== "string"){
-const err292 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data134.build !== undefined){
+if(typeof data134.build !== "string"){
+const err292 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err292];
 }
@@ -12464,7 +12554,7 @@ errors++;
 }
 }
 else {
-const err293 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err293 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err293];
 }
@@ -12474,9 +12564,12 @@ vErrors.push(err293);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err294 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.runtime !== undefined){
+let data138 = data.runtime;
+if(data138 && typeof data138 == "object" && !Array.isArray(data138)){
+if(data138.node !== undefined){
+if(typeof data138.node !== "string"){
+const err294 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err294];
 }
@@ -12486,14 +12579,62 @@ vErrors.push(err294);
 errors++;
 }
 }
-}
-else {
-const err295 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data138.v8 !== undefined){
+if(typeof data138.v8 !== "string"){
+const err295 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err295];
 }
 else {
 vErrors.push(err295);
+}
+errors++;
+}
+}
+if(data138.userAgent !== undefined){
+if(typeof data138.userAgent !== "string"){
+const err296 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err296];
+}
+else {
+vErrors.push(err296);
+}
+errors++;
+}
+}
+}
+else {
+const err297 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err297];
+}
+else {
+vErrors.push(err297);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err298 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err298];
+}
+else {
+vErrors.push(err298);
+}
+errors++;
+}
+}
+}
+else {
+const err299 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err299];
+}
+else {
+vErrors.push(err299);
 }
 errors++;
 }

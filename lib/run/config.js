@@ -13,6 +13,7 @@ import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
 import { isResolvedConfig, markResolved } from '../support/resolved.js';
 import { BODY_MODES, MAX_BODY_RANGE, DEFAULT_BODY_RANGE, BODY_MEASURES, bodySpec } from '../creature/body.js';
+import { applyRecipe } from '../recipes/index.js';
 
 /** The GA's own settings, at the top level of a config. */
 const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
@@ -59,6 +60,10 @@ const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
  *   controller (lib/creature/body.js, docs/morphology.md); absent: 'fixed', the drawn body
  * @property {number} [bodyRange]  how far an evolving body's sizes may stray from the drawn ones, as a share
  *   (0.5: ±50%; filled in when the body evolves)
+ * @property {string} [recipe]  a recipe's name (lib/recipes/): its settings fill those the options leave out;
+ *   options only, a resolved config records it as fromRecipe
+ * @property {string} [fromRecipe]  the recipe the settings came from, information only: resolving the config
+ *   again applies nothing from it
  */
 
 /** @type {Readonly<RunConfig>} */
@@ -112,6 +117,8 @@ const RULES = {
   locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
   body: oneOf(BODY_MODES),
   bodyRange: numberIn(0, MAX_BODY_RANGE, { openMin: true }),
+  // a recipe's name as recorded; any name, so that a file keeps validating after its recipe is gone
+  fromRecipe: (v) => (typeof v === 'string' && v.length > 0 && v.length <= LIB.nameLength ? null : `expected a recipe's name (at most ${LIB.nameLength} characters)`),
 };
 
 /** Where each optimizer beyond the GA keeps its own settings in a config, and their resolver (the registry's). */
@@ -130,19 +137,25 @@ const weightRules = (profile, task) => ({
 /**
  * Merges options over the defaults and validates the result. Options left
  * undefined take their default; unknown options are refused.
- * @param {Partial<RunConfig>} [options]
- * @param {{ file?: string, limits?: import('../support/limits.js').Limits, run?: boolean }} [where]  limits: a
+ * A recipe (`options.recipe`) fills the settings the options leave out,
+ * before anything else is resolved, so that the user's own always win.
+ * @param {Partial<RunConfig>} [given]  the options
+ * @param {{ file?: string, limits?: import('../support/limits.js').Limits, run?: boolean,
+ *   model?: import('../creature/skeleton.js').SkeletonModel | null }} [where]  limits: a
  *   profile tighter than the library's (lib/support/limits.js) the config must keep too; run: false for the
- *   config of one simulation (an elite's replay), whose population and generations are not run
+ *   config of one simulation (an elite's replay), whose population and generations are not run; model: the
+ *   creature, for a recipe that picks a setting from it (walk, its controller); null: not known yet, and
+ *   what the recipe picks from it is left to the defaults (a settings file checked on its own)
  * @returns {RunConfig}
  */
-export function resolveConfig(options = {}, { file, limits = LIB, run = true } = {}) {
+export function resolveConfig(given = {}, { file, limits = LIB, run = true, model } = {}) {
   // Resolved once, where the run is prepared: what comes back resolved is
   // taken as it is (only a tighter profile of limits checks it again).
-  if (isResolvedConfig(options)) {
-    if (limits !== LIB) checkConfigLimits(/** @type {RunConfig} */ (options), limits, { file, run });
-    return /** @type {RunConfig} */ (options);
+  if (isResolvedConfig(given)) {
+    if (limits !== LIB) checkConfigLimits(/** @type {RunConfig} */ (given), limits, { file, run });
+    return /** @type {RunConfig} */ (given);
   }
+  const options = applyRecipe(given, { model, file });
   const config = checkOptions(RULES, DEFAULT_CONFIG, options, { file });
   const profile = resolveProfile(config.fitness, { file });
   const task = resolveTask(config.task, { file });

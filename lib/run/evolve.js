@@ -157,7 +157,7 @@ export async function* evolveGenerations(evolveOptions) {
   const { model, engine, config: options, evaluator, signal, resume, eigen } = evolveOptions;
   if (!model) throw new ConfigError('required option is missing', { path: 'model' });
   if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
-  const config = resolveConfig(options);
+  const config = resolveConfig(options, { model });
   const sim = simulationOptions(config);
   checkRun(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
@@ -308,13 +308,13 @@ export function runIsComplete(config, generations, elite, evaluations = 0) {
 /**
  * Drains a run's generations into a summary, calling onGeneration for each.
  * @param {AsyncIterable<GenerationStep>} steps
- * @param {{ config?: object, resume?: { generation: number, evaluations?: number }, onGeneration?: OnGeneration }} options
+ * @param {{ config?: object, model?: import('../creature/skeleton.js').SkeletonModel, resume?: { generation: number, evaluations?: number }, onGeneration?: OnGeneration }} options
  * @returns {Promise<RunSummary>}
  */
-export async function collectRun(steps, { config: options, resume, onGeneration }) {
+export async function collectRun(steps, { config: options, model, resume, onGeneration }) {
   const reports = [];
   let elite = null;
-  let config = resolveConfig(options);
+  let config = resolveConfig(options, { model });
   let firstGoalGeneration = null;
   let firstGoalEvaluations = null;
   let firstNaturalGeneration = null;

@@ -14,12 +14,14 @@ import { SELECTIONS } from '../optimizers/ga/selection.js';
 import { BODY_MODES, DEFAULT_BODY_RANGE } from '../creature/body.js';
 import { TERRAIN_KINDS, SEEDED_KINDS } from '../terrain/index.js';
 import { LOCOMOTION_DEFAULTS } from '../fitness/locomotion.js';
+import { RECIPES } from '../recipes/index.js';
 
 /**
  * @typedef {object} RunFlag
  * @property {string} flag    its name on the command line, without the dashes
  * @property {string} [value] the placeholder of its value (none: a switch)
- * @property {'integer' | 'number' | 'numbers' | 'choice' | 'switch'} type  numbers: one, or several separated by commas
+ * @property {'integer' | 'number' | 'numbers' | 'choice' | 'name' | 'switch'} type  numbers: one, or several separated by
+ *   commas; name: a registry's name the library checks (with a "did you mean")
  * @property {readonly string[]} [choices]
  * @property {string} [key]     the config key it sets (a dotted path for a nested setting)
  * @property {string} [option]  or the run option (runEvolution's, or the creature's ground)
@@ -32,6 +34,8 @@ const populations = Object.values(OPTIMIZERS).map((o) => `${o.name}: ${o.populat
 
 /** @type {readonly RunFlag[]} */
 export const RUN_FLAGS = Object.freeze([
+  { flag: 'recipe', value: 'name', type: 'name', choices: Object.keys(RECIPES), key: 'recipe',
+    help: `settings known to work, by goal, which the flags and --config given with it override (docs/recipes.md): ${Object.values(RECIPES).map((r) => `${r.name}: ${r.description}`).join('; ')}` },
   { flag: 'generations', value: 'n', type: 'integer', key: 'generations', default: DEFAULT_CONFIG.generations, help: 'generations to run' },
   { flag: 'population', value: 'n', type: 'integer', key: 'populationSize', default: DEFAULT_CONFIG.populationSize, help: `individuals per generation (${populations})` },
   { flag: 'mutation-rate', value: 'r', type: 'number', key: 'mutationRate', default: DEFAULT_CONFIG.mutationRate, help: 'GA: per-gene probability of resampling' },

@@ -28,6 +28,7 @@ export function parseConfigDocument(value, { file } = {}) {
   // a run's own config.json names its profiles as its version did (lib/run/versions.js)
   const settings = 'config' in doc && typeof doc.config === 'object' ? recordedConfig(doc.config, 'config', doc.version) : doc;
   checkDocument('config', settings, { file, ErrorClass: ConfigError });
-  resolveConfig(settings, { file });
+  // the creature comes later: what a recipe picks from it is checked when the run is prepared
+  resolveConfig(settings, { file, model: null });
   return settings;
 }

@@ -52,7 +52,7 @@ export async function* evolveGenerations(evolveOptions) {
   refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);
   const { engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, onNotice, ...options } = evolveOptions;
   const loaded = await loadEngine(engine);
-  const config = resolveConfig(options.config);
+  const config = resolveConfig(options.config, { model: options.model });
   const simulation = simulationOptions(config);
   let own = null;
   if (!evaluator && queue) {

@@ -8,6 +8,7 @@ import { join } from 'node:path';
 import { loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './presets.js';
 import { withTerrain } from '../../creature/terrain.js';
 import { resolveConfig } from '../../run/config.js';
+import { resolveRecipe } from '../../recipes/index.js';
 import { checkRun } from '../../run/check-run.js';
 import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { readCheckpoint, verifyRunFiles, resumeEngine } from './checkpoint-file.js';
@@ -78,13 +79,30 @@ export async function prepareRun(request) {
   return run;
 }
 
+/**
+ * The ground a run goes on: what it asks for, with the kind its recipe is
+ * meant for (climb: stairs) when it names no kind and the creature was drawn
+ * on flat ground (a ground the user drew or named is theirs).
+ * @param {RunRequest['config']} options
+ * @param {import('../../creature/skeleton.js').SkeletonModel} drawn
+ * @param {RunRequest['terrain']} terrain
+ * @returns {RunRequest['terrain']}
+ */
+function recipeGround(options, drawn, terrain) {
+  const name = /** @type {any} */ (options)?.recipe;
+  if (name === undefined || terrain?.kind !== undefined || drawn.world.terrain.kind !== 'flat') return terrain;
+  const kind = resolveRecipe(name).terrain;
+  return kind ? { ...terrain, kind } : terrain;
+}
+
 /** @param {RunRequest} request */
 async function prepareNew({ preset, skeleton, model: given, terrain, config: options, engine: spec, outDir, force }) {
   const named = Object.entries({ preset, skeleton, model: given }).filter(([, v]) => v !== undefined).map(([k]) => k);
   if (named.length > 1) throw new ConfigError(`give one creature: ${named.join(' and ')} were both given`, { path: named[1] });
   const drawn = given ?? (skeleton !== undefined ? loadSkeletonFile(skeleton) : loadPreset(preset ?? DEFAULT_PRESET));
-  const model = terrain ? withTerrain(drawn, terrain) : drawn;
-  const config = resolveConfig(options);
+  const ground = recipeGround(options, drawn, terrain);
+  const model = ground ? withTerrain(drawn, ground) : drawn;
+  const config = resolveConfig(options, { model });
   checkRun(model, config);
   const dir = outDir ?? defaultRunDir(model, config.seed);
   if (statOrNull(dir)?.isDirectory() === false) {
