@@ -75,8 +75,7 @@ const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v)
 
 /**
  * A run's options with its recipe's settings under them: each setting the
- * options leave out taken from the recipe (a nested one, such as
- * `locomotion`, merged key by key), `recipe` replaced by `fromRecipe`.
+ * options leave out taken from the recipe, `recipe` replaced by `fromRecipe`.
  * Options without a recipe come back as they are.
  * @param {Record<string, any>} options
  * @param {{ model?: import('../creature/skeleton.js').SkeletonModel | null, file?: string }} [where]  model: the
@@ -93,10 +92,8 @@ export function applyRecipe(options, { model, file } = {}) {
   }
   /** @type {Record<string, any>} */
   const out = { ...given };
-  for (const [k, v] of Object.entries(recipe.settings)) {
-    if (out[k] === undefined) out[k] = v;
-    else if (isObject(v) && isObject(out[k])) out[k] = { .../** @type {object} */ (v), ...out[k] };
-  }
+  // a recipe sets whole settings (none nested): one the user gives is theirs, all of it
+  for (const [k, v] of Object.entries(recipe.settings)) if (out[k] === undefined) out[k] = v;
   for (const [k, { choose, rule }] of Object.entries(recipe.byCreature ?? {})) {
     if (out[k] !== undefined || model === null) continue;
     if (!model) throw new ConfigError(`the ${recipe.name} recipe picks the ${k} from the creature (${rule}): give the creature, or the ${k}`, { path: 'recipe', file });

@@ -48,14 +48,15 @@ describe('the recipes', () => {
     expect(recipeSettings('walk')).not.toHaveProperty('controller');
   });
 
-  it("is defaults only: the user's settings win, a nested one merged key by key", () => {
+  it("is defaults only: the user's settings win", () => {
     const c = resolveConfig({ recipe: 'walk', controller: 'cpg', evaluations: 40, locomotion: { seconds: 4 } }, { model: human });
     expect(c).toMatchObject({ fitness: 'locomotion', optimizer: 'cmaes', controller: 'cpg', evaluations: 40, generations: 40, locomotion: { seconds: 4 } });
     // a generation limit given with the recipe's budget: both bind
     expect(resolveConfig({ recipe: 'walk', generations: 3 }, { model: human })).toMatchObject({ evaluations: 6000, generations: 3 });
-    // a nested setting of the recipe's, under the user's own keys
-    const nested = applyRecipe({ recipe: 'walk', fitness: 'natural', controller: 'cpg' });
-    expect(nested.fitness).toBe('natural');
+    expect(applyRecipe({ recipe: 'walk', fitness: 'natural', controller: 'cpg' })).toEqual({ fitness: 'natural', controller: 'cpg', optimizer: 'cmaes', evaluations: 6000, fromRecipe: 'walk' });
+    // options without a recipe are taken as they are
+    const plain = { seed: 1 };
+    expect(applyRecipe(plain)).toBe(plain);
   });
 
   it('records its name as fromRecipe, which a resolved config read back from a file never applies again', () => {
