@@ -5,7 +5,7 @@
 import { api } from '/studio/api.js';
 import { kept } from '/studio/storage.js';
 import { createEditor } from '/studio/editor.js';
-import { renderRunOptions } from '/studio/run-options.js';
+import { renderRunOptions, fillFromRecipe } from '/studio/run-options.js';
 import { createFitnessChart } from '/studio/fitness-chart.js';
 import { createReplay } from '/studio/replay.js';
 import { createRuns } from '/studio/runs.js';
@@ -15,13 +15,20 @@ import { createPopulationView } from '/studio/population-view.js';
 // state shared with the browser tests
 const studio = window.studio = { doc: null, valid: false, generations: [], replay: null, framesDrawn: 0, run: null, archive: null };
 
-renderRunOptions(document.getElementById('run-options-fields'));
+renderRunOptions(document.getElementById('run-options-fields'), undefined, { creature: () => studio.doc });
 const presets = await api('/api/presets');
 let runs = null;
 // the editor previews the ground the form's terrain asks for ("as drawn": the drawing's own)
 const field = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 const ground = () => (field('terrain').value ? { kind: field('terrain').value, seed: Number(field('terrain-seed').value) } : null);
-const editor = createEditor({ presets, ground, onChange: (doc, valid) => runs?.skeletonChanged(valid) });
+const editor = createEditor({
+  presets, ground,
+  onChange: (doc, valid) => {
+    runs?.skeletonChanged(valid);
+    // the goal's picks follow the creature (walk: simbicon on two or more legs, else cpg)
+    if (valid) fillFromRecipe(undefined, doc, { only: 'picked' });
+  },
+});
 for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('input', () => editor.redraw());
 for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('change', () => editor.redraw());
 const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getElementById('chart')), /** @type {HTMLSelectElement} */ (document.getElementById('chart-view')));

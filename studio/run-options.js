@@ -5,7 +5,7 @@
 // that path are shown under the field's own label, never the option's name.
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
-  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE,
+  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton,
 } from '/lib/core.js';
 
 const STUDIO = limitsFor('studio');
@@ -14,6 +14,7 @@ const STUDIO = limitsFor('studio');
 // task appears here by itself, under its own name); these are the page's
 // words for the built-in ones.
 const LABELS = {
+  recipe: { walk: 'walk', reach: "reach the goal (the report's)", explore: 'explore (many gaits)', jump: 'jump', climb: 'climb stairs' },
   optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
   fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
   controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)', simbicon: 'simbicon (walks on its legs)' },
@@ -23,6 +24,11 @@ const LABELS = {
 const choicesOf = (key, names) => names.map((k) => ({ value: k, label: LABELS[key]?.[k] ?? k }));
 /** An evolving body's modes: every mode but the drawn body. */
 const EVOLVING = BODY_MODES.filter((m) => m !== 'fixed');
+/** The recipe that stands for none: the defaults (the form's own). */
+const NO_RECIPE = 'reach';
+// A recipe with a budget of evaluations runs to it; the others to a number of generations.
+const BUDGETED = RECIPE_NAMES.filter((n) => RECIPES[n].settings.evaluations !== undefined);
+const UNBUDGETED = RECIPE_NAMES.filter((n) => !BUDGETED.includes(n));
 
 /**
  * @typedef {object} RunField
@@ -44,12 +50,17 @@ const EVOLVING = BODY_MODES.filter((m) => m !== 'fixed');
 
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
+  // first: it fills the fields below it, which the user may still change
+  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: choicesOf('recipe', RECIPE_NAMES), omit: NO_RECIPE,
+    title: `settings known to work, by goal; choosing one fills the fields below (docs/recipes.md): ${Object.values(RECIPES).map((r) => `${r.name}: ${r.description}`).join('; ')}` },
   { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, title: 'individuals per generation' },
   { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, title: 'chance that each gene is drawn afresh in a child' },
   { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, title: 'best individuals carried over unchanged' },
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, title: 'the same seed and settings give the same run' },
   // fewer than a CLI run's 300: a page's run is one to watch
-  { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, title: 'generations to run' },
+  { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, when: { key: 'recipe', value: UNBUDGETED }, title: 'generations to run' },
+  { key: 'evaluations', id: 'evaluations', label: 'evaluations', type: 'number', value: 6000, min: 1, step: 1, when: { key: 'recipe', value: BUDGETED },
+    title: "the run's budget: it ends after the generation that brings its evaluations to this" },
   { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: DEFAULT_CONFIG.optimizer,
     choices: choicesOf('optimizer', OPTIMIZER_NAMES),
     title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
@@ -82,8 +93,56 @@ export const RUN_FIELDS = [
 
 const $ = (id) => document.getElementById(id);
 
-/** Renders the fields into `form`. */
-export function renderRunOptions(form, fields = RUN_FIELDS) {
+/** The fields a recipe may fill: every recipe's settings, those it picks from the creature, and the ground. */
+const RECIPE_KEYS = new Set([...Object.values(RECIPES).flatMap((r) => [...Object.keys(r.settings), ...Object.keys(r.byCreature ?? {})]), 'terrain']);
+
+/** The creature a skeleton document draws, or undefined while it is not valid. */
+function modelOf(doc) {
+  try {
+    return doc ? validateSkeleton(doc) : undefined;
+  } catch (e) {
+    if (e instanceof SkelevoError) return undefined;
+    throw e;
+  }
+}
+
+/**
+ * Fills the fields the chosen recipe sets, and sets every other field a
+ * recipe may set back to its default, so that the form is the recipe's
+ * settings (the user may change any of them after). `only`: just the fields
+ * it picks from the creature (the drawing changed).
+ * @param {RunField[]} fields
+ * @param {unknown} doc  the skeleton document drawn
+ * @param {{ only?: 'picked' }} [which]
+ */
+export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = {}) {
+  const field = fields.find((f) => f.key === 'recipe');
+  if (!field) return;
+  const recipe = RECIPES[/** @type {HTMLSelectElement} */ ($(field.id)).value];
+  if (!recipe) return;
+  const model = modelOf(doc);
+  const settings = recipeSettings(recipe.name, model);
+  const picked = Object.keys(recipe.byCreature ?? {});
+  for (const f of fields) {
+    if (!RECIPE_KEYS.has(f.key) || (only === 'picked' && !picked.includes(f.key))) continue;
+    // what it picks from a drawing that is not valid yet stays as it is
+    if (picked.includes(f.key) && !model) continue;
+    const value = f.key === 'terrain' ? recipe.terrain ?? '' : settings[f.key] ?? f.value;
+    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    if (input.value === String(value)) continue;
+    input.value = String(value);
+    input.dispatchEvent(new Event('change', { bubbles: true })); // a profile's own fields show with it
+  }
+}
+
+/**
+ * Renders the fields into `form`.
+ * @param {HTMLElement} form
+ * @param {RunField[]} [fields]
+ * @param {{ creature?: () => unknown }} [page]  creature: the skeleton document drawn, for a recipe that
+ *   picks a setting from it (walk, its controller)
+ */
+export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
   for (const f of fields) {
     const label = document.createElement('label');
     label.className = `field field-${f.type}`;
@@ -112,6 +171,7 @@ export function renderRunOptions(form, fields = RUN_FIELDS) {
     select?.addEventListener('change', sync);
     sync();
   }
+  $('recipe')?.addEventListener('change', () => fillFromRecipe(fields, creature?.()));
 }
 
 /** Whether a field applies with the form's other choices as they are. */
@@ -194,6 +254,8 @@ export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
     let value = getPath(config, f.key);
     if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
     if (f.key === 'terrainSeed') value = terrain?.seed;
+    // a run records the recipe it came from; the goal shows it, before the settings it fills are set from the run's own
+    if (f.key === 'recipe') value = f.choices?.some((c) => c.value === /** @type {any} */ (config).fromRecipe) ? /** @type {any} */ (config).fromRecipe : f.omit;
     if (value === undefined && f.omit !== undefined) value = f.omit;
     if (value === undefined) continue;
     if (f.type === 'checkbox') input.checked = Boolean(value);

@@ -22,9 +22,10 @@ export function studioSkeleton(doc) {
 /**
  * A run's settings as posted, resolved within the studio's limits.
  * @param {object} options
+ * @param {import('../../creature/skeleton.js').SkeletonModel} [model]  the creature, for a recipe that picks from it
  */
-export function studioConfig(options) {
-  return resolveConfig(options, { limits: STUDIO_LIMITS });
+export function studioConfig(options, model) {
+  return resolveConfig(options, { limits: STUDIO_LIMITS, model });
 }
 
 /**

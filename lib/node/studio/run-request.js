@@ -13,14 +13,15 @@ import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './l
  * --terrain and --terrain-seed: they set the skeleton's ground (a seed only
  * where the kind has one).
  * @param {unknown} o
+ * @param {import('../../creature/skeleton.js').SkeletonModel} model  the posted creature, for a recipe that picks from it
  */
-function runOptions(o) {
+function runOptions(o, model) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
   const { workers, terrain, terrainSeed, ...config } = /** @type {any} */ (o);
   if (workers !== undefined) {
     throw new SkelevoError('the studio\'s runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own', { path: 'options.workers' });
   }
-  return { config: studioConfig(config), terrain: terrain === '' ? undefined : terrain, terrainSeed };
+  return { config: studioConfig(config, model), terrain: terrain === '' ? undefined : terrain, terrainSeed };
 }
 
 /** The posted skeleton on the ground the options ask for. */
@@ -42,7 +43,7 @@ function onTerrain(model, { terrain, terrainSeed }) {
 export function checkRunRequest(body) {
   const b = /** @type {any} */ (body);
   const model = studioSkeleton(b?.skeleton);
-  const { config, ...ground } = runOptions(b?.options ?? {});
+  const { config, ...ground } = runOptions(b?.options ?? {}, model);
   const onGround = onTerrain(model, ground);
   // the library's checks, once (the run that starts takes the pair as checked), then the studio's tighter limits
   checkRun(onGround, config);
