@@ -10,7 +10,7 @@ cd "${1:-.}"
 skelevo() { ${SKELEVO:-npx skelevo} "$@"; }
 
 # recipe:begin
-skelevo evolve --preset mudfish --fitness natural --generations 30 --seed 1 --out runs/walker --force --quiet
+skelevo evolve --recipe walk --preset human --seed 1 --out runs/walker --force --quiet
 skelevo replay runs/walker/elite.json
 skelevo render runs/walker --loop --out artifacts/loop
 skelevo render runs/walker --loop --format spritesheet --width 128 --height 128 --out artifacts/spritesheet
