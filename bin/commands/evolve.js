@@ -94,7 +94,8 @@ function startLine(r, queue, workers) {
   const controller = r.config.controller !== 'open-loop' ? ` and the ${r.config.controller} controller` : '';
   const where = queue ? `queue workers via ${redactUrl(queue)}` : r.threads === 1 ? 'the main thread'
     : workers === 'auto' ? `up to ${r.threads} worker threads (auto: the main thread until they pay)` : `${r.threads} worker threads`;
-  return `evolving ${r.model.name} (${r.model.joints.length} joints, goal ${r.model.goal.distance} m) with ${r.config.optimizer}${controller} `
+  const recipe = r.config.fromRecipe ? `, recipe ${r.config.fromRecipe},` : '';
+  return `evolving ${r.model.name} (${r.model.joints.length} joints, goal ${r.model.goal.distance} m)${recipe} with ${r.config.optimizer}${controller} `
     + `with ${r.engine.name} ${r.engine.version} on ${where}, `
     + `${r.resumed ? `resuming from its checkpoint in ${r.outDir}` : `seed ${r.config.seed}, into ${r.outDir}`}`;
 }

@@ -37,7 +37,7 @@ describe('skelevo evolve --recipe', () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-recipe-cli-'));
     const r = skelevo(['evolve', '--recipe', 'walk', '--preset', 'human', '--evaluations', '24', '--seconds', '2', '--workers', '1', '--out', 'run'], dir);
     expect(r.code).toBe(0);
-    expect(r.err).toMatch(/^evolving human \(\d+ joints, goal [\d.]+ m\) with cmaes and the simbicon controller /);
+    expect(r.err).toMatch(/^evolving human \(\d+ joints, goal [\d.]+ m\), recipe walk, with cmaes and the simbicon controller /);
     const { config } = JSON.parse(readFileSync(join(dir, 'run', 'config.json'), 'utf8'));
     expect(config).toMatchObject({ fromRecipe: 'walk', fitness: 'locomotion', optimizer: 'cmaes', controller: 'simbicon', evaluations: 24, locomotion: { seconds: 2 } });
     expect(config).not.toHaveProperty('recipe');
