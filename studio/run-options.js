@@ -46,12 +46,13 @@ const UNBUDGETED = RECIPE_NAMES.filter((n) => !BUDGETED.includes(n));
  * @property {{ key: string, value: string | readonly string[] }} [when]  only with this choice (or one of these) of another
  *   field (e.g. a profile's own settings): hidden and left out of the options otherwise
  * @property {string} [omit]  a choice that stands for the option left out (the body as drawn is a config without `body`)
+ * @property {boolean} [toolbar]  shown in the form's toolbar, beside its title, rather than among the fields
  */
 
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
   // first: it fills the fields below it, which the user may still change
-  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: choicesOf('recipe', RECIPE_NAMES), omit: NO_RECIPE,
+  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: choicesOf('recipe', RECIPE_NAMES), omit: NO_RECIPE, toolbar: true,
     title: `settings known to work, by goal; choosing one fills the fields below (docs/recipes.md): ${Object.values(RECIPES).map((r) => `${r.name}: ${r.description}`).join('; ')}` },
   { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, title: 'individuals per generation' },
   { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, title: 'chance that each gene is drawn afresh in a child' },
@@ -145,7 +146,7 @@ export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = 
 export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
   for (const f of fields) {
     const label = document.createElement('label');
-    label.className = `field field-${f.type}`;
+    label.className = f.toolbar ? 'toolbar-field' : `field field-${f.type}`;
     label.title = f.title;
     const input = f.type === 'select' ? document.createElement('select') : document.createElement('input');
     input.id = f.id;
@@ -159,7 +160,10 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     const text = document.createElement('span');
     text.textContent = f.label;
     label.append(text, input);
-    form.append(label);
+    // beside the form's title, where it takes no row of its own (the replay stays on a laptop's first screen)
+    const toolbar = f.toolbar ? form.closest('form')?.querySelector('.toolbar h2') : null;
+    if (toolbar) toolbar.after(label);
+    else form.append(label);
   }
   // A field that belongs to one choice of another shows only with it.
   for (const f of fields) {
