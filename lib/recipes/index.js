@@ -5,8 +5,8 @@
 // records its name as `fromRecipe`, information only: a resolved config
 // already holds every setting, so a file that records a recipe replays and
 // resumes from its own settings, never from what the recipe says today.
-// Each recipe here was measured (docs/recipes.md has the runs and their
-// commands); a goal no setting reaches yet (running) is not offered.
+// Each recipe here was measured (docs/benchmarks.md, "Recipes", has the runs
+// and their commands); a goal no setting reaches yet (running) is not offered.
 import { findLegs } from '../creature/legs.js';
 import { ConfigError } from '../support/errors.js';
 import { closestName } from '../support/options.js';

@@ -99,7 +99,10 @@ export function configFromFlags(given, base = {}) {
     if (tail) config[head] = { ...config[head], [tail]: given[row.flag] };
     else config[head] = given[row.flag];
   }
-  const key = OPTIMIZERS[config.optimizer ?? DEFAULT_CONFIG.optimizer]?.populationKey;
+  // the optimizer the run will have: its own, else its recipe's (walk's CMA-ES sizes its first run from it)
+  const recipe = typeof config.recipe === 'string' && Object.hasOwn(RECIPES, config.recipe) ? RECIPES[config.recipe] : undefined;
+  const optimizer = config.optimizer ?? /** @type {string | undefined} */ (recipe?.settings.optimizer) ?? DEFAULT_CONFIG.optimizer;
+  const key = OPTIMIZERS[optimizer]?.populationKey;
   if (Object.hasOwn(given, 'population') && key && key !== 'populationSize') {
     const [head, tail] = key.split('.');
     config[head] = { ...config[head], [tail]: config.populationSize };

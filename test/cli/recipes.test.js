@@ -7,7 +7,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { RECIPES } from '../../lib/index.js';
+import { RECIPES, configFromFlags } from '../../lib/index.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const skelevo = (args, cwd) => {
@@ -41,6 +41,10 @@ describe('skelevo evolve --recipe', () => {
     const { config } = JSON.parse(readFileSync(join(dir, 'run', 'config.json'), 'utf8'));
     expect(config).toMatchObject({ fromRecipe: 'walk', fitness: 'locomotion', optimizer: 'cmaes', controller: 'simbicon', evaluations: 24, locomotion: { seconds: 2 } });
     expect(config).not.toHaveProperty('recipe');
+    // --population sizes the recipe's optimizer, CMA-ES, as it would with --optimizer cmaes
+    expect(configFromFlags({ recipe: 'walk', population: 30 })).toEqual({ recipe: 'walk', cmaes: { populationSize: 30 } });
+    expect(configFromFlags({ population: 30 }, { recipe: 'walk' })).toEqual({ recipe: 'walk', cmaes: { populationSize: 30 } });
+    expect(configFromFlags({ population: 30 }, { recipe: 'walk', optimizer: 'ga' })).toEqual({ recipe: 'walk', optimizer: 'ga', populationSize: 30 });
     // the file's settings over the recipe's, the flags over the file's
     writeFileSync(join(dir, 's.json'), JSON.stringify({ recipe: 'walk', controller: 'cpg', evaluations: 100 }));
     const f = skelevo(['evolve', '--config', 's.json', '--preset', 'human', '--evaluations', '12', '--seconds', '1', '--workers', '1', '--out', 'file', '--quiet'], dir);
