@@ -123,5 +123,9 @@ describe('the recipes', () => {
     expect(replay.matches).toBe(true);
     expect(replay.result.fitness.total).toBe(result.elite.fitness.total);
     expect(DEFAULT_CONFIG).not.toHaveProperty('fromRecipe');
+    // a resume keeps the run's own settings, its recorded recipe among them, and takes no recipe
+    const resumed = await prepareRun({ resume: true, outDir: dir, config: { evaluations: 48 } });
+    expect(resumed.config).toMatchObject({ fromRecipe: 'walk', controller: 'simbicon', evaluations: 48 });
+    await expect(prepareRun({ resume: true, outDir: dir, config: { recipe: 'jump' } })).rejects.toThrow(/^cannot be changed on resume/);
   });
 });
