@@ -1,6 +1,6 @@
 // What the commands print about fitness, gaits, walks and loops, in one
 // place, so that replay, render and evolve say it alike.
-import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop } from '../lib/index.js';
+import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds } from '../lib/index.js';
 
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
@@ -58,6 +58,13 @@ function printFeet(out, w) {
   out.write(`  other       ${pc(w.otherContact)}  (something other than a foot on the ground; a walk's is ${g.walkOther * 100}% at most)\n`);
 }
 
+/**
+ * Where `--loop` cuts its loop from: the motion as it goes on past the goal
+ * (prepareReplay's pastTheGoal; a fast walker reaches the goal barely past
+ * its settling time), or the recorded replay, which ends at the goal.
+ */
+export const LOOP_CUTS = ['past-goal', 'before-goal'];
+
 /** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
 export function gaitLoopOf(replay, file, tolerance) {
   let loop;
@@ -67,8 +74,12 @@ export function gaitLoopOf(replay, file, tolerance) {
     if (e instanceof SkelevoError) e.file ??= file;
     throw e;
   }
+  // One length, the one every output plays (loopPlaySeconds), and where it comes from: the recorded
+  // steps' own length is rarely whole centiseconds, and the pose's period is not the cut's length.
+  const played = loopPlaySeconds(loop);
+  const steps = Math.abs(played - loop.duration) > 1e-9 ? `its ${loop.length} steps last ${loop.duration.toFixed(3)} s: rounded to whole centiseconds` : `${loop.length} steps`;
   process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
-    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
+    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}, one pass ${played.toFixed(2)} s in every output (${steps}), ${loop.speed.toFixed(3)} m/s; `
     + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${((loop.seamError / loop.size) * 100).toFixed(2)}% of the creature's size `
     + `(${(loop.relativeSeamError * 100).toFixed(2)}% with the motion through the seam, tolerance ${(tolerance * 100).toFixed(1)}%)\n`);
   return loop;

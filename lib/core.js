@@ -28,7 +28,7 @@ export { drawPerturbations, PERTURBATION_DEFAULTS } from './simulation/perturbat
 export { measureRobustness, disturbedReplay, walks, WALK } from './run/robustness.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
 export { gaitMetrics } from './gait/metrics.js';
-export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from './gait/loop.js';
+export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS, loopCentiseconds, loopPlaySeconds } from './gait/loop.js';
 export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation/keyframes.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulation/simulate.js';
 export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';

@@ -28,7 +28,7 @@ export { redactUrl } from './node/queue/redact.js';
 // The thread counts a machine allows, checked as every pool checks them.
 export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
-export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render/render.js';
+export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS, GIF_MAX_FPS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
 export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
 export { runFile } from './node/runs/run-file.js';

@@ -2,7 +2,8 @@
 // format and Spine's.
 import { readEliteFile, engineForElite, prepareReplay, writeAnimationFiles, runFile, LOOP_DEFAULTS } from '../../lib/index.js';
 import { real, positive } from '../parse.js';
-import { gaitLoopOf } from '../print.js';
+import { Option } from 'commander';
+import { gaitLoopOf, LOOP_CUTS } from '../print.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {
@@ -11,6 +12,8 @@ export function register(program) {
     .argument('<path>', 'elite.json, or a run directory (its elite.json)')
     .requiredOption('--out <dir>', 'output directory (required)')
     .option('--loop', 'one seamless gait cycle, in place (as render --loop cuts it); refused when the motion has no cycle', false)
+    .addOption(new Option('--loop-cut <where>', 'with --loop: cut the loop from the motion past the goal (the simulation run on with the goal out of reach) or from the recorded replay, before the goal')
+      .choices(LOOP_CUTS).default('past-goal'))
     .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', real(0.0001, 1), LOOP_DEFAULTS.tolerance)
     .option('--position-tolerance <m>', 'keep only the keys needed to re-create every frame within this many metres (0: every frame)', real(0, 10), 0)
     .option('--rotation-tolerance <deg>', 'and within this many degrees (0: every frame)', real(0, 180), 0)
@@ -19,7 +22,7 @@ export function register(program) {
     .action(async (path, o) => {
       const file = runFile(path, 'elite.json');
       const elite = readEliteFile(file);
-      const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file, pastTheGoal: o.loop });
+      const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file, pastTheGoal: o.loop && o.loopCut === 'past-goal' });
       const loop = o.loop ? gaitLoopOf(replay, file, o.seamTolerance) : null;
       const r = writeAnimationFiles(replay, o.out, { loop, position: o.positionTolerance, rotation: (o.rotationTolerance * Math.PI) / 180, scale: o.scale });
       process.stdout.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `

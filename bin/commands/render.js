@@ -4,11 +4,11 @@
 import { join } from 'node:path';
 import { Option } from 'commander';
 import {
-  SkelevoError, RENDER_DEFAULTS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
+  SkelevoError, RENDER_DEFAULTS, GIF_MAX_FPS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
   disturbedReplay, renderGif, renderPngSequence, renderSvgSequence, renderSpriteSheet, readRunElites, renderFilm, runFile,
 } from '../../lib/index.js';
 import { integer, real, positive, threadsOrAuto } from '../parse.js';
-import { gaitLoopOf } from '../print.js';
+import { gaitLoopOf, LOOP_CUTS } from '../print.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {
@@ -21,6 +21,8 @@ export function register(program) {
       .choices(['png', 'gif', 'both', 'svg', 'spritesheet']).default('gif'))
     .option('--loop', 'one seamless gait cycle (or a few) in place, camera moving with the torso; refused when the motion has no cycle', false)
     .option('--footfalls', 'draw the footfall diagram under the creature: a bar per foot, solid while it is on the ground, a cursor at the frame shown (a creature with legs; GIF and PNG frames)', false)
+    .addOption(new Option('--loop-cut <where>', 'with --loop: cut the loop from the motion past the goal (the simulation run on with the goal out of reach) or from the recorded replay, before the goal')
+      .choices(LOOP_CUTS).default('past-goal'))
     .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', real(0.0001, 1), LOOP_DEFAULTS.tolerance)
     .option('--film', 'every improved elite of the run directory, in order, labelled with generation and fitness, into film.gif', false)
     .option('--film-seconds <s>', 'with --film: seconds of each elite\'s replay', positive, FILM_DEFAULTS.seconds)
@@ -43,6 +45,14 @@ export function register(program) {
 async function render(path, o, cmd) {
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
   const threads = o.workers ?? o.threads;
+  // a flag that would do nothing in this combination is refused, not ignored
+  if (given('filmSeconds') && !o.film) throw new SkelevoError('is for --film (the seconds of each elite\'s replay in a run\'s film): give --film, or leave it out', { path: '--film-seconds' });
+  for (const [key, flag] of [['seamTolerance', '--seam-tolerance'], ['loopCut', '--loop-cut']]) {
+    if (given(key) && !o.loop) throw new SkelevoError('is for --loop (a gait loop): give --loop, or leave it out', { path: flag });
+  }
+  if ((o.film || ['gif', 'both'].includes(o.format)) && o.fps > GIF_MAX_FPS) {
+    throw new SkelevoError(`a GIF plays at most ${GIF_MAX_FPS} frames a second (its delays are whole centiseconds, and browsers play one under 2 cs as 10 cs): give --fps ${GIF_MAX_FPS} or less, or --format png`, { path: '--fps' });
+  }
   if (o.film) return film(path, o, given, threads);
   // flags that do not go together, before any simulating
   if (o.transparent && ['gif', 'both'].includes(o.format)) throw new SkelevoError('a GIF cannot be transparent: give --format png, svg or spritesheet', { path: '--transparent' });
@@ -52,7 +62,7 @@ async function render(path, o, cmd) {
   const file = runFile(path, 'elite.json');
   const elite = readEliteFile(file);
   const engine = await engineForElite(elite, o.engine);
-  let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial });
+  let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial && o.loopCut === 'past-goal' });
   if (o.perturbTrial) {
     const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
     replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };

@@ -11,6 +11,7 @@
 import { ConfigError } from '../support/errors.js';
 import { refuseUnknown } from '../support/options.js';
 import { VERSION } from '../support/version.js';
+import { loopCentiseconds } from '../gait/loop.js';
 
 export const ANIMATION_FORMAT_VERSION = 1;
 
@@ -82,6 +83,10 @@ function sampledPoses(t, loop) {
       o.rotation[i] = i === 0 ? a : o.rotation[i - 1] + wrap(a - o.rotation[i - 1]);
     }
   }
+  // A loop's keys are timed over its played length (whole centiseconds, as
+  // its GIF and sprite atlas play it): the recorded steps spaced evenly over
+  // it, so that the animation lasts what every other output says.
+  if (loop) return { first, count, poses: out, time: (i) => (i * loopCentiseconds(loop)) / (100 * loop.length) };
   return { first, count, poses: out, time: (i) => (t.steps[first + i] - t.steps[first]) * t.timeStep };
 }
 

@@ -29,6 +29,27 @@ import { refuseUnknown } from '../support/options.js';
 /** @type {Readonly<LoopOptions>} */
 export const LOOP_DEFAULTS = Object.freeze({ tolerance: 0.05, maxCycles: 4, settlingTime: SETTLING_TIME });
 
+/**
+ * How long one pass of a loop plays, in whole centiseconds: its recorded
+ * length (steps × time step, rarely a round number: 43 steps are 0.7167 s)
+ * rounded to the nearest 0.01 s, at least 0.01 s. Every output plays the
+ * loop in this time (the GIF, whose delays are centiseconds; the sprite
+ * atlas's millisecond durations; the Spine and keyframe files' key times;
+ * the CLI's report), so that all of them state the same length exactly. The
+ * motion is slowed or sped by at most half a centisecond over the pass.
+ * @param {{ duration: number }} loop
+ * @returns {number} centiseconds
+ */
+export function loopCentiseconds(loop) {
+  return Math.max(1, Math.round(loop.duration * 100 + 1e-9));
+}
+
+/**
+ * The same in seconds.
+ * @param {{ duration: number }} loop
+ */
+export const loopPlaySeconds = (loop) => loopCentiseconds(loop) / 100;
+
 /** Cycle lengths are searched within this share of k periods. */
 const LENGTH_SLACK = 0.15;
 

@@ -3,6 +3,7 @@
 // no engine here; the camera is computed frame by frame so that frames can
 // be streamed.
 import { heightAt } from '../terrain/geometry.js';
+import { loopPlaySeconds } from '../gait/loop.js';
 
 /**
  * @typedef {object} FramePlan
@@ -68,7 +69,8 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
 
 /**
  * The frames of one pass of a gait loop (lib/gait/loop.js): its recorded frames
- * resampled to whole output frames, the camera moving at the torso's mean
+ * resampled to floor(played length × fps) output frames (the played length
+ * in whole centiseconds, loopPlaySeconds), the camera moving at the torso's mean
  * speed, and ground marks spaced so that a whole number of them passes in
  * one loop, so the last frame leads seamlessly into the first.
  * @param {import('../simulation/trajectory.js').Trajectory} t
@@ -77,7 +79,12 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
  * @returns {FramePlan & { cameraAt: (i: number) => number, marks: { origin: number, spacing: number } }}
  */
 export function planLoopFrames(t, loop, { width, height, fps, style }) {
-  const frameCount = Math.max(1, Math.round(loop.duration * fps));
+  // One pass plays in whole centiseconds (loopCentiseconds), the length every
+  // output states; its frames are spaced evenly over it, each showing the
+  // recorded step nearest its time in the motion.
+  const seconds = loopPlaySeconds(loop);
+  // rounded down, so that no frame is shorter than 1/fps: at a GIF's 50 fps or less every delay is then 2 cs or more
+  const frameCount = Math.max(1, Math.floor(seconds * fps + 1e-9));
   const offset = (i) => Math.round((i * loop.length) / frameCount);
   const recordedFrame = (i) => loop.startFrame + offset(i);
   const cameraAt = (i) => loop.cameraStart + (loop.progress * offset(i)) / loop.length;
@@ -87,8 +94,8 @@ export function planLoopFrames(t, loop, { width, height, fps, style }) {
   const metres = Math.max(style.viewHeight, creatureSize(t) * (style.creatureViews ?? 2.2));
   return {
     frameCount, recordedFrame, cameraAt, scale: height / metres, groundY: height * (1 - style.groundShare), width, height, fps,
-    // the loop's whole frames share its duration, so that one pass plays in exactly the loop's time
-    frameSeconds: loop.duration / frameCount,
+    // the loop's whole frames share its played length, so that one pass plays in exactly that time
+    frameSeconds: seconds / frameCount,
     marks: { origin: loop.cameraStart, spacing },
   };
 }

@@ -7,7 +7,7 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { fileURLToPath } from 'node:url';
 import * as spine from '@esotericsoftware/spine-core';
 import { keyframeAnimation, spineAnimation, poseAt, reduceKeys } from '../../lib/animation/keyframes.js';
-import { findGaitLoop } from '../../lib/gait/loop.js';
+import { findGaitLoop, loopCentiseconds } from '../../lib/gait/loop.js';
 import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
@@ -37,12 +37,13 @@ describe('bone keyframes of a replay', () => {
   });
 
   /** Largest distance and angle between the replay's bodies and what the keys re-create, over every frame. */
-  function worstError(doc, { first = 0, shift = () => 0 } = {}) {
+  function worstError(doc, { first = 0, shift = () => 0, played = null } = {}) {
     const t = replay.trajectory;
     let distance = 0;
     let angle = 0;
     for (let i = 0; i < doc.frames; i++) {
-      const time = (t.steps[first + i] - t.steps[first]) * t.timeStep;
+      // a loop's frames are spaced evenly over its played length (whole centiseconds)
+      const time = played ? (i * played) / (doc.frames - 1) : (t.steps[first + i] - t.steps[first]) * t.timeStep;
       doc.bones.forEach((bone) => {
         const b = t.bodies.findIndex((body) => body.id === bone.id);
         const pose = poseAt(bone, time);
@@ -68,9 +69,11 @@ describe('bone keyframes of a replay', () => {
   it('keys one pass of a gait loop in place: the torso\'s mean progress taken out, the last key one whole pass after the first', () => {
     const doc = keyframeAnimation(replay, { loop });
     expect(doc.frames).toBe(loop.length + 1);
-    expect(doc.duration).toBeCloseTo(loop.duration, 12);
+    // one pass lasts the loop's played length, as its GIF and sprite atlas play it
+    expect(doc.duration).toBe(loopCentiseconds(loop) / 100);
+    expect(Math.abs(doc.duration - loop.duration)).toBeLessThanOrEqual(0.005);
     expect(doc.loop).toMatchObject({ cycles: loop.cycles, seamError: loop.seamError });
-    const e = worstError(doc, { first: loop.startFrame, shift: (i) => loop.cameraStart + (loop.progress * i) / loop.length });
+    const e = worstError(doc, { first: loop.startFrame, shift: (i) => loop.cameraStart + (loop.progress * i) / loop.length, played: doc.duration });
     expect(e.distance).toBeLessThan(1e-12);
     // in place: the torso starts and ends within the seam error of where it began
     const torso = doc.bones[0].keys;
@@ -142,7 +145,7 @@ describe('bone keyframes of a replay', () => {
       expect(data.bones.slice(1).map((b) => b.parent.name)).toEqual(doc.bones.map((b) => b.parent ?? 'root'));
       expect(data.slots).toHaveLength(doc.bones.length);
       expect(data.defaultSkin.getAttachment(0, doc.bones[0].id)).toBeInstanceOf(spine.BoundingBoxAttachment);
-      expect(animation.duration).toBeCloseTo(loop.duration, 5);
+      expect(animation.duration).toBeCloseTo(loopCentiseconds(loop) / 100, 6);
     });
 
     it('draws the far limb of each mirrored pair first, behind the body, and tints it darker, as skelevo\'s frames do', async () => {

@@ -16,7 +16,7 @@ import { prepareReplay, renderGif, renderSvgSequence } from '../../lib/node/rend
 import { drawFrames, framePlan, overlayLines } from '../../lib/node/render/render-chunks.js';
 import { renderSpriteSheet, SPRITE_STYLE } from '../../lib/node/render/spritesheet.js';
 import { readRunElites, renderFilm } from '../../lib/node/runs/film.js';
-import { findGaitLoop } from '../../lib/gait/loop.js';
+import { findGaitLoop, loopCentiseconds } from '../../lib/gait/loop.js';
 import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
@@ -66,12 +66,13 @@ describeWith(['canvas'], 'animation outputs', () => {
     it('writes one pass of the loop as a GIF whose last frame leads into its first as well as any two frames follow each other', async () => {
       const dir = tmp();
       const r = await renderGif(walker, join(dir, 'loop.gif'), { ...options, loop, threads: 1 });
-      expect(r.frames).toBe(Math.round(loop.duration * 30));
+      // floor: no frame shorter than 1/fps, over the loop's played length (whole centiseconds)
+      expect(r.frames).toBe(Math.floor((loopCentiseconds(loop) * 30) / 100));
       const gif = decodeGif(readFileSync(join(dir, 'loop.gif')));
       expect(gif.frames).toHaveLength(r.frames);
       expect([gif.width, gif.height]).toEqual([240, 135]);
       // one pass plays in the loop's own time, to the centisecond (not frames × 3 cs)
-      expect(gif.delays.reduce((a, b) => a + b, 0)).toBe(Math.round(loop.duration * 100));
+      expect(gif.delays.reduce((a, b) => a + b, 0)).toBe(loopCentiseconds(loop));
       const diff = (a, b) => pixelmatch(a, b, null, gif.width, gif.height, { threshold: 0.1 });
       const steps = gif.frames.slice(1).map((f, i) => diff(gif.frames[i], f));
       const seam = diff(gif.frames.at(-1), gif.frames[0]);
@@ -106,7 +107,7 @@ describeWith(['canvas'], 'animation outputs', () => {
       const r = await renderSpriteSheet(walker, join(dir, 'walk.png'), { width: 96, height: 64, fps: 15, loop, columns: 4 });
       const atlas = JSON.parse(readFileSync(join(dir, 'walk.json'), 'utf8'));
       const names = Object.keys(atlas.frames);
-      expect(names).toHaveLength(Math.round(loop.duration * 15));
+      expect(names).toHaveLength(Math.floor((loopCentiseconds(loop) * 15) / 100));
       expect(r.frames).toBe(names.length);
       expect(atlas.meta.image).toBe('walk.png');
       expect(atlas.meta.size).toEqual({ w: 4 * 96, h: Math.ceil(names.length / 4) * 64 });
@@ -114,9 +115,13 @@ describeWith(['canvas'], 'animation outputs', () => {
       names.forEach((name, i) => {
         expect(atlas.frames[name]).toEqual({
           frame: { x: (i % 4) * 96, y: Math.floor(i / 4) * 64, w: 96, h: 64 }, rotated: false, trimmed: false,
-          spriteSourceSize: { x: 0, y: 0, w: 96, h: 64 }, sourceSize: { w: 96, h: 64 }, duration: 67,
+          spriteSourceSize: { x: 0, y: 0, w: 96, h: 64 }, sourceSize: { w: 96, h: 64 }, duration: expect.any(Number),
         });
       });
+      // whole ms, evenly spread, adding up to the loop's played length
+      const ms = names.map((name) => atlas.frames[name].duration);
+      expect(ms.reduce((a, b) => a + b, 0)).toBe(loopCentiseconds(loop) * 10);
+      expect(Math.max(...ms) - Math.min(...ms)).toBeLessThanOrEqual(1);
       const png = await pngPixels(readFileSync(join(dir, 'walk.png')));
       expect([png.width, png.height]).toEqual([atlas.meta.size.w, atlas.meta.size.h]);
       // each rectangle holds that frame as drawn alone (the creature on transparency)
@@ -216,7 +221,7 @@ describeWith(['canvas'], 'animation outputs', () => {
       const o = { width: 200, height: 120, fps: 10, loop };
       const r = await renderSvgSequence(walker, a, o);
       await renderSvgSequence(walker, b, o);
-      expect(r.frames).toBe(Math.round(loop.duration * 10));
+      expect(r.frames).toBe(Math.floor((loopCentiseconds(loop) * 10) / 100));
       expect(readdirSync(a)).toEqual(r.files.map((f) => f.slice(a.length + 1)));
       for (const f of readdirSync(a)) expect(readFileSync(join(b, f)).equals(readFileSync(join(a, f)))).toBe(true);
       const text = readFileSync(r.files[0], 'utf8');

@@ -19,6 +19,8 @@ import { planFrames, planLoopFrames, createCamera, fitMotion } from '../../rende
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { footfallDiagram } from '../../render/footfalls.js';
 import { heightAt } from '../../terrain/geometry.js';
+import { loopPlaySeconds } from '../../gait/loop.js';
+import { ConfigError } from '../../support/errors.js';
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
 // build (which bundlers and vitest pick, with named exports): take either.
@@ -26,6 +28,24 @@ const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 
 /** @type {Readonly<{ width: number, height: number, fps: number, holdEnd: number }>} px, px, frames per simulated second, s */
 export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30, holdEnd: 1 });
+
+/**
+ * The most frames a second a GIF plays as written: its delays are whole
+ * centiseconds, and browsers play a delay under 2 cs as 10 cs (so 60 fps,
+ * the physics rate, played at about a third of its speed). At 50 fps or less
+ * every delay gifDelay gives is 2 cs or more.
+ */
+export const GIF_MAX_FPS = 50;
+
+/**
+ * Refuses a GIF frame rate browsers would not honour.
+ * @param {number} fps
+ */
+export function checkGifFps(fps) {
+  if (fps > GIF_MAX_FPS) {
+    throw new ConfigError(`expected at most ${GIF_MAX_FPS} frames a second for a GIF (its delays are whole centiseconds, and browsers play a delay under 2 cs as 10 cs), found ${fps}`, { path: 'fps' });
+  }
+}
 
 /** File name of PNG frame i (0-based): frame-00001.png, sortable. */
 /** @type {(i: number) => string} */
@@ -45,8 +65,22 @@ export const svgFrameName = (i) => `frame-${String(i + 1).padStart(5, '0')}.svg`
  * @param {number} frameSeconds  s
  */
 export function gifDelay(i, frameSeconds) {
-  const cs = (k) => Math.round(k * frameSeconds * 100 + 1e-9);
-  return (cs(i + 1) - cs(i)) * 10;
+  return frameDuration(i, frameSeconds, 100) * 10;
+}
+
+/**
+ * Frame i's duration in whole units of 1/perSecond s (centiseconds for a GIF,
+ * milliseconds for a sprite atlas): the difference of the running time
+ * rounded to the unit, so that frames 0 … n − 1 add up to n × frameSeconds
+ * rounded to the unit. A loop's n × frameSeconds is a whole number of
+ * centiseconds, so its GIF and its atlas add up to the same length exactly.
+ * @param {number} i  output frame
+ * @param {number} frameSeconds  s
+ * @param {number} perSecond  units a second
+ */
+export function frameDuration(i, frameSeconds, perSecond) {
+  const at = (k) => Math.round(k * frameSeconds * perSecond + 1e-9);
+  return at(i + 1) - at(i);
 }
 
 /**
@@ -84,7 +118,7 @@ export function overlayLines(replay, loop, frame) {
   if (replay.label) return [title, ...replay.label];
   if (loop) {
     return [title, `fitness ${replay.fitness.total.toFixed(1)}`,
-      `gait loop: ${loop.duration.toFixed(2)} s, ${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}`, `${(loop.speed).toFixed(2)} m/s`];
+      `gait loop: ${loopPlaySeconds(loop).toFixed(2)} s, ${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}`, `${(loop.speed).toFixed(2)} m/s`];
   }
   const reached = goalFrame(t);
   return [

@@ -13,11 +13,11 @@ import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 import { writeFileAtomic, ensureDirectory } from '../io/files.js';
 import {
-  RENDER_DEFAULTS, pngFrameName, svgFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
+  RENDER_DEFAULTS, GIF_MAX_FPS, checkGifFps, pngFrameName, svgFrameName, framePlan, drawFrames, writePngFrames, encodeGifFrames, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER,
 } from './render-chunks.js';
 import { renderThreads, frameChunks, renderChunks } from './render-threads.js';
 
-export { RENDER_DEFAULTS, pngFrameName, svgFrameName, gifPalette, quantize, colourCache };
+export { RENDER_DEFAULTS, GIF_MAX_FPS, pngFrameName, svgFrameName, gifPalette, quantize, colourCache };
 
 /**
  * @typedef {object} Replay  what a renderer needs: a trajectory and its labels
@@ -170,6 +170,7 @@ export async function renderSvgSequence(replay, outDir, options = {}) {
  */
 export async function renderGif(replay, file, options = {}) {
   const { drawing, frames, threads, chunks } = split(replay, options);
+  checkGifFps(drawing.fps ?? RENDER_DEFAULTS.fps);
   const canvasLib = await loadCanvas();
   const parts = await renderChunks({
     chunks, threads,

@@ -8,7 +8,8 @@
 // rotated, so a frame's rectangle is its whole image.
 import { basename, dirname, extname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
-import { drawFrames, framePlan, RENDER_DEFAULTS } from './render-chunks.js';
+import { drawFrames, framePlan, frameDuration, RENDER_DEFAULTS } from './render-chunks.js';
+import { loopPlaySeconds } from '../../gait/loop.js';
 import { writeFileAtomic, writeJsonAtomic, ensureDirectory } from '../io/files.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
@@ -67,14 +68,15 @@ export async function renderSpriteSheet(replay, file, options = {}) {
   const name = (i) => `${animation}-${String(i).padStart(String(n - 1).length, '0')}`;
   /** @type {Record<string, object>} */
   const frames = {};
-  const duration = Math.round(1000 / o.fps);
   for (const { index, canvas } of drawFrames(canvasLib, replay, o)) {
     const x = (index % columns) * o.width;
     const y = Math.floor(index / columns) * o.height;
     actx.drawImage(canvas, x, y);
     frames[name(index)] = {
       frame: { x, y, w: o.width, h: o.height }, rotated: false, trimmed: false,
-      spriteSourceSize: { x: 0, y: 0, w: o.width, h: o.height }, sourceSize: { w: o.width, h: o.height }, duration,
+      spriteSourceSize: { x: 0, y: 0, w: o.width, h: o.height }, sourceSize: { w: o.width, h: o.height },
+      // whole ms adding up to the animation's length (a loop's: its played length, as its GIF's centiseconds)
+      duration: frameDuration(index, plan.frameSeconds, 1000),
     };
   }
   const doc = {
@@ -82,7 +84,7 @@ export async function renderSpriteSheet(replay, file, options = {}) {
     animations: { [animation]: Object.keys(frames) },
     meta: {
       app: 'skelevo', version: VERSION, image, format: 'RGBA8888', size, scale: '1',
-      fps: o.fps, loop: o.loop ? { cycles: o.loop.cycles, seamError: o.loop.seamError, duration: o.loop.duration } : null,
+      fps: o.fps, loop: o.loop ? { cycles: o.loop.cycles, seamError: o.loop.seamError, duration: loopPlaySeconds(o.loop) } : null,
     },
   };
   ensureDirectory(dirname(file) || '.');

@@ -11,7 +11,7 @@ import { readEliteFile } from './elite-file.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { prepareReplay, writeGifFile } from '../render/render.js';
 import { loadCanvas } from '../render/canvas.js';
-import { encodeGifFrames, RENDER_DEFAULTS } from '../render/render-chunks.js';
+import { encodeGifFrames, checkGifFps, RENDER_DEFAULTS } from '../render/render-chunks.js';
 import { renderThreads, renderChunks } from '../render/render-threads.js';
 import { clipTrajectory } from '../../simulation/trajectory.js';
 import { readJsonLines } from '../io/jsonl.js';
@@ -69,6 +69,7 @@ export async function renderFilm(elites, engine, file, options = {}) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
   }
   if (!(o.holdEnd >= 0 && o.holdEnd <= 60)) throw new ConfigError(`expected seconds in [0, 60], found ${o.holdEnd}`, { path: 'holdEnd' });
+  checkGifFps(o.fps);
   if (elites.length === 0) throw new ConfigError('a film needs at least one elite', { path: 'elites' });
   const replays = elites.map((elite, k) => {
     const r = prepareReplay(elite, engine, { file: elite.file });
