@@ -1,5 +1,6 @@
 // skelevo plot: a run's fitness per generation, and its elite's gait, as a PNG.
-import { readGenerations, plotGenerations, goalLevelOf, runFile } from '../../lib/index.js';
+import { basename, extname } from 'node:path';
+import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, runFile } from '../../lib/index.js';
 import { integer } from '../parse.js';
 
 /** @param {import('commander').Command} program */
@@ -12,6 +13,8 @@ export function register(program) {
     .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
     .option('--title <text>', 'chart title', 'fitness per generation')
     .action(async (path, o) => {
+      // before reading the run: the plot is PNG bytes, and a .jpg holding them would lie
+      if (extname(o.out).toLowerCase() !== '.png') throw new SkelevoError(`expected a .png file name (the plot is a PNG), found "${basename(o.out)}"`, { path: '--out' });
       const file = runFile(path, 'generations.jsonl');
       const generations = readGenerations(file);
       await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file) });

@@ -3,13 +3,18 @@
 // the fitness panel's, and a profile whose scores go past the goal gets no
 // goal line that means nothing.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { mkdtempSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, readdirSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { plotGenerations, goalLevelOf } from '../../lib/node/render/plot.js';
 import { resolveConfig } from '../../lib/run/config.js';
 import { describeWith } from '../support/requirements.js';
+import { ConfigError } from '../../lib/support/errors.js';
+
+const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 
 const W = 900;
 const H = 700; // with the gait panel: the fitness panel is the top 62%
@@ -94,5 +99,20 @@ describeWith(['canvas'], 'the fitness plot', () => {
   it('draws no goal line when there is no goal level', async () => {
     const data = await plot(generations(137_000), { goal: null });
     expect(green(data, 30, TOP - 80)).toBe(0);
+  });
+
+  it('writes PNG only: a file named .jpg (or anything but .png) is refused, naming the file, and nothing is written', async () => {
+    const dir = tmp();
+    for (const name of ['fitness.jpg', 'fitness.jpeg', 'fitness']) {
+      const e = await plotGenerations(generations(1000), join(dir, name)).catch((x) => x);
+      expect(e).toBeInstanceOf(ConfigError);
+      expect([e.path, e.message]).toEqual(['file', `expected a .png file name (the plot is a PNG), found "${name}"`]);
+    }
+    expect(readdirSync(dir)).toEqual([]);
+    const r = spawnSync(process.execPath, [BIN, 'plot', join(dir, 'no-run'), '--out', join(dir, 'x.jpg')], { encoding: 'utf8' });
+    expect([r.status, r.stdout, r.stderr]).toEqual([2, '', 'skelevo: --out: expected a .png file name (the plot is a PNG), found "x.jpg"\n']);
+    // the extension's case is not the format
+    await plotGenerations(generations(1000), join(dir, 'FITNESS.PNG'));
+    expect(readFileSync(join(dir, 'FITNESS.PNG')).subarray(1, 4).toString()).toBe('PNG');
   });
 });

@@ -2,14 +2,14 @@
 // the goal level marked. Chart.js draws it on a node-canvas canvas, so the
 // axes, ticks and legend are a chart library's, not ours.
 import { existsSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+import { basename, dirname, extname, join } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { writeFileAtomic, readJsonFile, ensureDirectory } from '../io/files.js';
 import { eachJsonLine } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
 import { goalLevelFor, DEFAULT_FITNESS_WEIGHTS } from '../../fitness/index.js';
 import { refuseUnknown } from '../../support/options.js';
-import { FileFormatError } from '../../support/errors.js';
+import { FileFormatError, ConfigError } from '../../support/errors.js';
 import { brief } from '../../support/brief.js';
 
 /** Reports a plot keeps at most: far more than a chart has pixels across, and a bounded memory for any run. */
@@ -73,6 +73,8 @@ let chartModule;
  */
 export async function plotGenerations(generations, file, options = {}) {
   refuseUnknown(options, ['width', 'height', 'title', 'goal']);
+  // the bytes are PNG's: a file named otherwise would say one thing and hold another
+  if (extname(file).toLowerCase() !== '.png') throw new ConfigError(`expected a .png file name (the plot is a PNG), found "${basename(file)}"`, { path: 'file' });
   const withGait = generations.some((g) => g.gait);
   const { width = 900, height = withGait ? 700 : 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal } = options;
   const { createCanvas } = await loadCanvas();
