@@ -36,7 +36,7 @@ export { writeAnimationFiles } from './node/render/animation-files.js';
 export { plotGenerations, readGenerations, goalLevelOf } from './node/render/plot.js';
 export { CanvasMissingError } from './node/render/canvas.js';
 export { checkDocument } from './support/documents.js';
-export { validateFile } from './node/runs/validate.js';
+export { validateFile, FILE_KINDS } from './node/runs/validate.js';
 export { readConfigFile } from './node/runs/config-file.js';
 export { startStudio } from './node/studio/server.js';
 export { checkAdapter } from './node/testing/conformance.js';

@@ -1,12 +1,16 @@
-// skelevo validate: whether a file skelevo reads is one it would accept.
-import { validateFile } from '../../lib/index.js';
+// skelevo validate: whether a file skelevo reads or writes is one it would
+// accept, its kind worked out from what it holds (or forced with --kind).
+import { Option } from 'commander';
+import { validateFile, FILE_KINDS } from '../../lib/index.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {
   program.command('validate')
-    .description('check a file skelevo reads or writes: a skeleton, elite, config, checkpoint, animation.json or archive.json')
-    .argument('<file>', 'a JSON file skelevo reads')
-    .action((file) => {
-      process.stdout.write(`${file}: ${validateFile(file).summary}\n`);
+    .description('check a file skelevo reads or writes, its kind found from what it holds: a skeleton, elite.json, settings file, '
+      + 'config.json, checkpoint.json, archive.json, animation.json, a sprite sheet\'s atlas, a Spine file, generations.jsonl, elites.jsonl or .skelevo-run')
+    .argument('<file>', 'a file skelevo reads or writes')
+    .addOption(new Option('--kind <kind>', 'check it as this kind, whatever it holds').choices(FILE_KINDS))
+    .action((file, o) => {
+      process.stdout.write(`${file}: ${validateFile(file, { kind: o.kind }).summary}\n`);
     });
 }

@@ -14,6 +14,7 @@ import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { prepareReplay } from '../../../lib/node/render/render.js';
 import { keyframeAnimation } from '../../../lib/animation/keyframes.js';
+import { writeAnimationFiles } from '../../../lib/node/render/animation-files.js';
 
 const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'skelevo-validate-'));
@@ -127,5 +128,78 @@ describe('validate: a checkpoint, as resume reads it', () => {
     expect(errorOf(join(to, 'checkpoint.json'))).toBe(`${file}: its first 3 lines do not match the checkpoint's hash of generations.jsonl: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)`);
     const cli = spawnSync(process.execPath, [BIN, 'validate', join(to, 'checkpoint.json')], { encoding: 'utf8' });
     expect([cli.status, cli.stderr.trim().split('\n').length]).toEqual([2, 1]);
+  });
+});
+
+describe('validate: every kind of file skelevo reads or writes, known by what it holds', () => {
+  let run;
+  let out;
+  beforeAll(async () => {
+    run = await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'kinds-run'), workers: 1, config: { generations: 3, populationSize: 6, seed: 3 } });
+    out = join(dir, 'kinds-out');
+    const elite = JSON.parse(readFileSync(run.files.elite, 'utf8'));
+    const replay = prepareReplay(elite, await loadEngine('box2d-wasm'));
+    writeAnimationFiles(replay, out);
+  });
+  const kind = (file, options) => validateFile(file, options).kind;
+
+  it("takes docs/fitness.md's settings file and a bare settings object as settings, not as a skeleton with unknown fields", () => {
+    const docs = readFileSync(fileURLToPath(new URL('../../../docs/fitness.md', import.meta.url)), 'utf8');
+    const mine = /cat > my-settings\.json <<'EOF'\n([\s\S]*?)\nEOF/.exec(docs)[1];
+    const file = join(dir, 'my-settings.json');
+    writeFileSync(file, mine);
+    expect(validateFile(file)).toEqual({ kind: 'settings', summary: 'valid settings file (2 settings: fitness, selection)' });
+    expect(validateFile(write('short.json', { generations: 10, mutationRate: 0.2 }))).toEqual({ kind: 'settings', summary: 'valid settings file (2 settings: generations, mutationRate)' });
+    expect(validateFile(write('nothing.json', {}))).toEqual({ kind: 'settings', summary: 'valid settings file (every setting its default)' });
+    // a bad setting is named as a setting
+    expect(errorOf(write('bad-rate.json', { generations: 10, mutationRate: 3 }))).toBe(`${dir}/bad-rate.json: mutationRate: expected a number <= 1, found number 3`);
+  });
+
+  it("knows each of a run's files: config.json, elite.json, checkpoint.json, generations.jsonl, elites.jsonl and its marker", () => {
+    const d = run.outDir;
+    expect(kind(join(d, 'config.json'))).toBe('config');
+    expect(kind(join(d, 'elite.json'))).toBe('elite');
+    expect(kind(join(d, 'checkpoint.json'))).toBe('checkpoint');
+    expect(validateFile(join(d, 'generations.jsonl'))).toEqual({ kind: 'generations', summary: 'valid generation log (3 generations, 0 to 2)' });
+    expect(validateFile(join(d, 'elites.jsonl')).summary).toMatch(/^valid improved elites of "mudfish" \(\d+ elites?, each checked as an elite file is\)$/);
+    expect(kind(join(d, '.skelevo-run'))).toBe('run-marker');
+    // a generation line with a broken number is named by its line, as plot reads it
+    const broken = join(dir, 'broken-generations.jsonl');
+    writeFileSync(broken, readFileSync(join(d, 'generations.jsonl'), 'utf8').replace('"generation":1,', '"generation":"one",'));
+    expect(errorOf(broken)).toBe(`${broken}: generation: line 2: expected a number, found "one"`);
+  });
+
+  it("knows export-animation's Spine file and a sprite sheet's atlas, and checks what their readers rely on", async () => {
+    expect(validateFile(join(out, 'animation.spine.json')).summary).toMatch(/^valid Spine file \(Spine 4\.2\.00; 6 bones; 1 animation: "mudfish" of [\d.]+ s\)$/);
+    expect(kind(join(out, 'animation.json'))).toBe('animation');
+    const spine = JSON.parse(readFileSync(join(out, 'animation.spine.json'), 'utf8'));
+    spine.bones[2].parent = 'fin';
+    expect(errorOf(write('spine-bad.json', spine))).toBe(`${dir}/spine-bad.json: bones[2].parent: expected a bone listed before it, found "fin"`);
+    const atlas = {
+      frames: { 'a-0': { frame: { x: 0, y: 0, w: 8, h: 8 }, duration: 33 }, 'a-1': { frame: { x: 8, y: 0, w: 8, h: 8 }, duration: 34 } },
+      animations: { a: ['a-0', 'a-1'] }, meta: { app: 'skelevo', image: 'a.png', size: { w: 16, h: 8 } },
+    };
+    expect(validateFile(write('atlas.json', atlas))).toEqual({ kind: 'spritesheet', summary: 'valid sprite sheet atlas (2 frames of 8×8 px in a.png, 16×8 px, 0.07 s)' });
+    expect(errorOf(write('atlas-out.json', { ...atlas, meta: { ...atlas.meta, size: { w: 12, h: 8 } } })))
+      .toBe(`${dir}/atlas-out.json: frames.a-1.frame: expected a rectangle inside the 12×8 px image, found {"x":8,"y":0,"w":8,"h":8}`);
+    expect(errorOf(write('atlas-name.json', { ...atlas, animations: { a: ['a-0', 'a-2'] } })))
+      .toBe(`${dir}/atlas-name.json: animations.a[1]: expected a frame's name, found "a-2", which frames does not have`);
+  });
+
+  it('says "not a file skelevo reads" of anything else, in one line, exit 2; --kind checks a file as the kind given', () => {
+    expect(errorOf(write('other.json', { hello: 1 }))).toBe(`${dir}/other.json: this is not a file skelevo reads or writes: none of its kinds has the fields "hello" `
+      + '(give --kind skeleton|elite|settings|config|checkpoint|archive|animation|spritesheet|spine|generations|elites|run-marker to check it as one)');
+    const gif = join(dir, 'picture.gif');
+    writeFileSync(gif, Buffer.from([0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 0x01, 0x00, 0xff]));
+    expect(errorOf(gif)).toBe(`${gif}: this is not a file skelevo reads or writes: they are JSON or JSON lines, and this is not JSON (it starts with "GIF89a")`);
+    const settings = write('as-skeleton.json', { generations: 10 });
+    expect(errorOf(settings)).toBeNull();
+    const cli = spawnSync(process.execPath, [BIN, 'validate', '--kind', 'skeleton', settings], { encoding: 'utf8' });
+    expect([cli.status, cli.stdout, cli.stderr]).toEqual([2, '', `skelevo: ${settings}: generations: unknown field (check its spelling)\n`]);
+    const other = spawnSync(process.execPath, [BIN, 'validate', join(dir, 'other.json')], { encoding: 'utf8' });
+    expect([other.status, other.stderr.trim().split('\n').length]).toEqual([2, 1]);
+    const wrong = spawnSync(process.execPath, [BIN, 'validate', '--kind', 'picture', settings], { encoding: 'utf8' });
+    expect(wrong.status).toBe(2);
+    expect(wrong.stderr.split('\n')[0]).toMatch(/--kind/);
   });
 });
