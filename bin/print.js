@@ -1,6 +1,6 @@
 // What the commands print about fitness, gaits, walks and loops, in one
 // place, so that replay, render and evolve say it alike.
-import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds } from '../lib/index.js';
+import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords } from '../lib/index.js';
 
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
@@ -12,13 +12,15 @@ export function printFitness(out, f) {
 }
 
 /** The gait metrics, one per line, in their units. */
-export function printGait(out, g) {
+export function printGait(out, g, words = goalWords()) {
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   out.write('gait:\n');
   out.write(`  upright     ${n(g.upright, 3)}  (share of steps with the head at 60% of its height or more)\n`);
   out.write(`  maxTilt     ${n(g.maxTilt, 1)}°  (largest torso rotation)\n`);
   out.write(`  speed       ${n(g.speed, 3)} m/s\n`);
-  out.write(`  stepsToGoal ${g.stepsToGoal ?? '— (not reached)'}\n`);
+  // the field's name is the file's; under locomotion the line it counts to is a marker, and says so
+  const marker = words.lineName === 'marker';
+  out.write(`  stepsToGoal ${g.stepsToGoal ?? `— (not ${marker ? 'passed' : 'reached'})`}${marker && g.stepsToGoal !== null ? '  (steps until the head passed the distance marker)' : ''}\n`);
   out.write(`  costOfTransport ${n(g.costOfTransport, 3)}\n`);
   out.write(`  period      ${g.period === null ? '— (not periodic)' : `${g.period.toFixed(3)} s`}\n`);
   const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${d.toFixed(2)}`).join(', ');
@@ -26,12 +28,13 @@ export function printGait(out, g) {
 }
 
 /** The walk verdict, each field against its bar. */
-export function printWalk(out, w) {
+export function printWalk(out, w, words = goalWords()) {
   if (!w) return;
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   const b = WALK_BARS;
   const legged = Array.isArray(w.feet) && w.feet.length > 0;
-  out.write(`walk over ${w.seconds} s with the goal out of reach: ${w.natural ? 'natural' : 'not natural'}${w.gait ? ` (a ${w.gait})` : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
+  // under locomotion nothing ends at the marker: the walk is the run's own; otherwise the goal is moved out of reach
+  out.write(`walk over ${w.seconds} s${words.lineName === 'marker' ? '' : ' with the goal out of reach'}: ${w.natural ? 'natural' : 'not natural'}${w.gait ? ` (a ${w.gait})` : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
   out.write(`  survived    ${n(w.survived, 2)} s  (of ${w.seconds})\n`);
   out.write(legged
     ? `  froude      ${n(w.froude, 3)}  (at least ${b.froudeMin}: v²/(g h) of the torso's mean speed after ${b.settle} s, h the leg length; below ${b.runFroude} a walk, from it a walk or a run)\n`

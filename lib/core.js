@@ -27,6 +27,7 @@ export { randomGenes, validateGenes } from './controllers/genes.js';
 export { drawPerturbations, PERTURBATION_DEFAULTS } from './simulation/perturbation.js';
 export { measureRobustness, disturbedReplay, walks, WALK } from './run/robustness.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
+export { goalWords } from './fitness/goal-words.js';
 export { gaitMetrics } from './gait/metrics.js';
 export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS, loopCentiseconds, loopPlaySeconds } from './gait/loop.js';
 export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation/keyframes.js';

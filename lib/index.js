@@ -33,7 +33,7 @@ export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from '.
 export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
 export { runFile } from './node/runs/run-file.js';
 export { writeAnimationFiles } from './node/render/animation-files.js';
-export { plotGenerations, readGenerations, goalLevelOf } from './node/render/plot.js';
+export { plotGenerations, readGenerations, goalLevelOf, goalWordsOf, plotTitle } from './node/render/plot.js';
 export { CanvasMissingError } from './node/render/canvas.js';
 export { checkDocument } from './support/documents.js';
 export { validateFile, FILE_KINDS } from './node/runs/validate.js';

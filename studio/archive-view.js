@@ -33,8 +33,8 @@ export function createArchiveView(replay) {
     window.studio.archive = null;
   }
 
-  function render(runId, doc, task) {
-    const words = goalWords(task);
+  function render(runId, doc, task, fitness) {
+    const words = goalWords(task, fitness);
     const { names, bins } = doc.descriptor;
     const label = (c) => names.map((n, i) => `${n} ${c.descriptor[i].toFixed(2)}`).join(', ');
     const lo = Math.min(...doc.cells.map((c) => c.fitness));
@@ -99,7 +99,7 @@ export function createArchiveView(replay) {
   return {
     hide,
     /** Shows run `id`'s archive if it has one (a MAP-Elites run that has ended); hides the panel otherwise. */
-    async show(id, task) {
+    async show(id, task, fitness) {
       const mine = ++token;
       let doc;
       try {
@@ -108,7 +108,7 @@ export function createArchiveView(replay) {
         if (mine === token) hide();
         return;
       }
-      if (mine === token) render(id, doc, task);
+      if (mine === token) render(id, doc, task, fitness);
     },
   };
 }

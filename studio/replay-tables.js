@@ -78,7 +78,7 @@ REPLAY_TABLES.push({
     // the library's upright counts the head's height only: a creature on its side with its head up is not upright
     const tipped = g.maxTilt > TIPPED_DEGREES;
     const task = elite?.config?.task;
-    const words = goalWords(task);
+    const words = goalWords(task, elite?.config?.fitness);
     return [
       ['upright', tipped ? 'tipped over' : head, tipped
         ? `its torso turned past ${TIPPED_DEGREES}° (its head was at 60% of its starting height or more on ${head} of steps)`
@@ -87,8 +87,11 @@ REPLAY_TABLES.push({
       ['speed', `${num(g.speed)} m/s`, 'head progress per simulated second'],
       words.line
         ? ['steps to goal', g.stepsToGoal === null ? 'not reached' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`, 'when the head crossed the goal line']
-        : ['steps to the goal line', g.stepsToGoal === null ? 'not crossed' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`,
-          `when the head crossed the goal line, which is not the ${task} task's goal (${words.goal})`],
+        : words.lineName === 'marker'
+          ? ['steps to the marker', g.stepsToGoal === null ? 'not passed' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`,
+            'when the head passed the distance marker: no goal of the locomotion profile, whose walk goes on for its seconds']
+          : ['steps to the goal line', g.stepsToGoal === null ? 'not crossed' : `${g.stepsToGoal} = ${num(g.stepsToGoal * dt)} s`,
+            `when the head crossed the goal line, which is not the ${task} task's goal (${words.goal})`],
       ['cost of transport', g.costOfTransport === null ? '—' : num(g.costOfTransport), "the motors' work over weight × distance"],
       ['period', g.period === null ? 'not periodic' : `${num(g.period, 3)} s`, 'how often the joints repeat their motion'],
       ['duty factors', duty.length ? duty : 'no bone touched the ground', 'share of steps each bone touches the ground'],

@@ -45,8 +45,8 @@ export function createReplay() {
 
   const plan = (t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
   const entryLabel = (e) => (e.kind === 'run'
-    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task).mark}` : ''}`
-    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task).mark}` : ''}`
+    ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task, run?.fitness).mark}` : ''}`
+    : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task, run?.fitness).mark}` : ''}`
       : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
   const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}`
     : e.kind === 'cell' ? `${e.name}, archive cell ${e.cell.index} (${e.cell.label}) of run ${e.runId}`
@@ -196,8 +196,8 @@ export function createReplay() {
     const now = t.steps[frame] * t.timeStep;
     // the simulation ends at the step the head crosses the goal line: the last frame is that moment
     const reached = frame === t.frameCount - 1 && headX >= t.goalX - 1e-4;
-    // a climb or a jump is done elsewhere than at the goal line: the line is named as such
-    const line = goalWords(shown.elite?.config?.task).line ? 'goal' : 'goal line';
+    // a climb or a jump is done elsewhere than at the goal line, and under locomotion the line is a marker: named as such
+    const line = goalWords(shown.elite?.config?.task, shown.elite?.config?.fitness).lineName;
     const where = reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
     return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
   }

@@ -65,7 +65,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     const { id, reports, planned, state, firstGoal } = shown;
     const k = reports.length;
     const elite = reports.length ? ` · elite ${fmt(reports.at(-1).elite)}` : '';
-    const goal = firstGoal !== null ? ` · ${goalWords(shown.task).done} in generation ${firstGoal}` : '';
+    const goal = firstGoal !== null ? ` · ${goalWords(shown.task, shown.fitness).done} in generation ${firstGoal}` : '';
     switch (state) {
       case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${elite}${goal} · ${timeLeft(reports, planned)}`;
       case 'paused': return `${id}: paused after generation ${k} of ${planned}${elite} · resume goes on`;
@@ -135,17 +135,17 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
-    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
+    shown = { id: s.id, creature: s.creature, task: s.config?.task, fitness: s.config?.fitness, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
     const mine = shown;
     save('session', 'run', s.id);
     window.studio.run = { id: s.id };
     window.studio.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
-    replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task });
+    replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task, fitness: s.config?.fitness });
     population.setRun(s);
     // only MAP-Elites runs have an archive: asking of any other run is a 404 in the console
     const hasArchive = s.config?.optimizer === 'map-elites';
-    if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id, s.config?.task);
+    if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id, s.config?.task, s.config?.fitness);
     refresh();
     markShown();
     if (opened) adopt(s);
@@ -165,7 +165,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     });
     on('elite', (e) => replay.addElite(mine.id, e));
     on('state', (d) => { mine.state = d.state; refresh(); });
-    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id, mine.task); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id, mine.task, mine.fitness); });
     on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
   }
 

@@ -5,7 +5,7 @@ import { availableParallelism } from 'node:os';
 import { Option } from 'commander';
 import {
   DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, SkelevoError, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
-  redactUrl, checkWorkers, maxWorkers,
+  redactUrl, checkWorkers, maxWorkers, goalWords,
 } from '../../lib/index.js';
 import { integer, threadsOrAuto, runFlagOptions, givenRunFlags } from '../parse.js';
 import { printFitness, printWalk } from '../print.js';
@@ -82,7 +82,7 @@ async function evolve(o, cmd) {
     process.off('SIGINT', onSignal);
     process.off('SIGTERM', onSignal);
   }
-  printSummary(run.model.name, result);
+  printSummary(run.model.name, result, run.config);
   if (result.stopped) {
     process.stderr.write(`stopped after ${result.generations} completed generations\n`);
     process.exitCode = EXIT_STOPPED;
@@ -99,15 +99,17 @@ function startLine(r, queue, workers) {
     + `${r.resumed ? `resuming from its checkpoint in ${r.outDir}` : `seed ${r.config.seed}, into ${r.outDir}`}`;
 }
 
-function printSummary(name, result) {
+function printSummary(name, result, config) {
   const e = result.elite;
   if (!e) return;
   const out = process.stdout;
+  // what reaching means is the task's (a jump's height, a climb's top), and under locomotion the line is a marker
+  const words = goalWords(config.task, config.fitness);
   out.write(`${name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`
     + (e.walk ? `, ${e.walk.natural ? 'walks naturally' : 'does not walk naturally'}${result.firstNaturalGeneration === null ? '' : ` (the first natural elite came in generation ${result.firstNaturalGeneration})`}`
-      : `, goal ${result.firstGoalGeneration === null ? 'not reached' : `first reached in generation ${result.firstGoalGeneration}`}`)
+      : `, ${result.firstGoalGeneration === null ? words.notDone : `${words.first} in generation ${result.firstGoalGeneration}`}`)
     + ` (${result.generations} generations, ${result.evaluations} evaluations)\n`);
   printFitness(out, e.fitness);
-  printWalk(out, e.walk);
+  printWalk(out, e.walk, words);
   out.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}${result.files.archive ? `, ${result.files.archive}` : ''}\n`);
 }

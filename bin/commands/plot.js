@@ -1,6 +1,6 @@
 // skelevo plot: a run's fitness per generation, and its elite's gait, as a PNG.
 import { basename, extname } from 'node:path';
-import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, runFile } from '../../lib/index.js';
+import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, goalWordsOf, runFile } from '../../lib/index.js';
 import { integer } from '../parse.js';
 
 /** @param {import('commander').Command} program */
@@ -17,7 +17,7 @@ export function register(program) {
       if (extname(o.out).toLowerCase() !== '.png') throw new SkelevoError(`expected a .png file name (the plot is a PNG), found "${basename(o.out)}"`, { path: '--out' });
       const file = runFile(path, 'generations.jsonl');
       const generations = readGenerations(file);
-      await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file) });
+      await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file), words: goalWordsOf(file) });
       process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);
     });
 }

@@ -2,7 +2,7 @@
 // recorded; on an unseen track, how it does there; under disturbances, how
 // often it still gets there.
 import {
-  SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile,
+  SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile, goalWords,
 } from '../../lib/index.js';
 import { Option } from 'commander';
 import { integer } from '../parse.js';
@@ -46,19 +46,21 @@ async function replay(path, o) {
     })}\n`);
     return;
   }
-  const task = elite.config.task === 'distance' ? 'goal' : `task ${elite.config.task}`;
+  // "goal" means one thing: a climb's and a jump's are the task's; under locomotion the goal distance is a marker
+  const words = goalWords(elite.config.task, elite.config.fitness);
+  const reached = (ok) => (elite.config.task === 'distance' ? (ok ? words.done : words.notDone) : `task ${elite.config.task} ${ok ? 'reached' : 'not reached'}`);
   if (r.unseen) {
     out.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
-      + `${task} ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+      + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
     printFitness(out, r.result.fitness);
-    printGait(out, r.result.gait);
-    printRobustness(robustness);
+    printGait(out, r.result.gait, words);
+    printRobustness(robustness, words);
     return;
   }
   const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
   if (!r.sameEngine) process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
   out.write(`${elite.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
-    + `${task} ${r.result.goalReached ? 'reached' : 'not reached'}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+    + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
   if (!r.sameEngine) {
     // Another engine is expected to differ: report how (the library did not fail it).
     out.write(`  ${'term'.padEnd(12)}${`recorded (${rec.name})`.padStart(22)}${`replayed (${engine.name})`.padStart(22)}${'difference'.padStart(14)}\n`);
@@ -66,20 +68,20 @@ async function replay(path, o) {
       out.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
     }
     out.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
-    printRobustness(robustness);
+    printRobustness(robustness, words);
     return;
   }
   printFitness(out, r.result.fitness);
-  printGait(out, r.result.gait);
-  printWalk(out, walk);
+  printGait(out, r.result.gait, words);
+  printWalk(out, walk, words);
   out.write('fitness matches the recording exactly\n');
-  printRobustness(robustness);
+  printRobustness(robustness, words);
 }
 
-function printRobustness(robustness) {
+function printRobustness(robustness, words) {
   if (!robustness) return;
   const { trials, reached, walked, seed, gait: g } = robustness;
-  process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays reached the goal (${((100 * reached) / trials).toFixed(0)}%), `
+  process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays ${words.lineName === 'marker' ? 'passed the marker' : 'reached the goal'} (${((100 * reached) / trials).toFixed(0)}%), `
     + `${walked} walking upright (seed ${seed})\n`);
   process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
   const w = robustness.walk;

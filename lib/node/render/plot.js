@@ -8,6 +8,7 @@ import { writeFileAtomic, readJsonFile, ensureDirectory } from '../io/files.js';
 import { eachJsonLine } from '../io/jsonl.js';
 import { resolveConfig } from '../../run/config.js';
 import { goalLevelFor, DEFAULT_FITNESS_WEIGHTS } from '../../fitness/index.js';
+import { goalWords } from '../../fitness/goal-words.js';
 import { refuseUnknown } from '../../support/options.js';
 import { FileFormatError, ConfigError } from '../../support/errors.js';
 import { brief } from '../../support/brief.js';
@@ -62,21 +63,50 @@ export function goalLevelOf(generationsFile) {
   return goalLevelFor(resolveConfig(doc?.config, { file }));
 }
 
+/**
+ * What reaching the goal is called in the run whose generations.jsonl this
+ * is (lib/fitness/goal-words.js), from the config.json beside it: a jump's
+ * height, a climb's top, locomotion's marker, or the goal.
+ * @param {string} generationsFile
+ * @returns {import('../../fitness/goal-words.js').GoalWords}
+ */
+export function goalWordsOf(generationsFile) {
+  const file = join(dirname(generationsFile), 'config.json');
+  if (!existsSync(file)) return goalWords();
+  const doc = /** @type {any} */ (readJsonFile(file));
+  const config = resolveConfig(doc?.config, { file });
+  return goalWords(config.task, doc?.config?.fitness ?? config.fitness);
+}
+
+/**
+ * The fitness panel's title: the chart's, and when the goal was first
+ * reached, in the run's words ("jump height first reached", "marker first
+ * passed in generation 15").
+ * @param {string} title
+ * @param {{ generation: number, goalReached?: boolean }[]} generations
+ * @param {import('../../fitness/goal-words.js').GoalWords} [words]
+ */
+export function plotTitle(title, generations, words = goalWords()) {
+  const firstGoal = generations.find((g) => g.goalReached);
+  return firstGoal ? `${title} (${words.first} in generation ${firstGoal.generation})` : title;
+}
+
 let chartModule;
 
 /**
  * Draws the fitness chart and writes it as a PNG, atomically.
  * @param {import('../../run/evolve.js').GenerationReport[]} generations
  * @param {string} file
- * @param {{ width?: number, height?: number, title?: string, goal?: number | null }} [options]  `goal`: the
- *   fitness of a creature on the goal line (goalLevelOf; default 100,000), null for none
+ * @param {{ width?: number, height?: number, title?: string, goal?: number | null, words?: import('../../fitness/goal-words.js').GoalWords }} [options]
+ *   `goal`: the fitness of a creature on the goal line (goalLevelOf; default 100,000), null for none; `words`: what
+ *   reaching it is called in the caption (goalWordsOf; default the goal's)
  */
 export async function plotGenerations(generations, file, options = {}) {
-  refuseUnknown(options, ['width', 'height', 'title', 'goal']);
+  refuseUnknown(options, ['width', 'height', 'title', 'goal', 'words']);
   // the bytes are PNG's: a file named otherwise would say one thing and hold another
   if (extname(file).toLowerCase() !== '.png') throw new ConfigError(`expected a .png file name (the plot is a PNG), found "${basename(file)}"`, { path: 'file' });
   const withGait = generations.some((g) => g.gait);
-  const { width = 900, height = withGait ? 700 : 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal } = options;
+  const { width = 900, height = withGait ? 700 : 500, title = 'fitness per generation', goal = DEFAULT_FITNESS_WEIGHTS.goal, words = goalWords() } = options;
   const { createCanvas } = await loadCanvas();
   chartModule ??= (await import('chart.js/auto')).default;
   const Chart = chartModule;
@@ -88,7 +118,6 @@ export async function plotGenerations(generations, file, options = {}) {
     label, data: values, borderColor: colour, backgroundColor: colour, pointRadius: 0, borderWidth: 2, ...extra,
   });
   const of = (k) => generations.map((g) => g[k]);
-  const firstGoal = generations.find((g) => g.goalReached);
   const out = createCanvas(width, height);
   const ctx = out.getContext('2d');
   drawChart(Chart, createCanvas(width, fitnessHeight), ctx, 0, {
@@ -102,7 +131,7 @@ export async function plotGenerations(generations, file, options = {}) {
       ...(goal === null ? [] : [{ label: `goal (${goal.toLocaleString('en-US')})`, data: generations.map(() => goal), borderColor: '#2e9e44', backgroundColor: '#2e9e44', borderDash: [6, 4], pointRadius: 0, borderWidth: 2, order: -1 }]),
     ],
   }, {
-    title: firstGoal ? `${title} (goal first reached in generation ${firstGoal.generation})` : title,
+    title: plotTitle(title, generations, words),
     y: { title: { display: true, text: 'fitness' }, afterFit: axisWidth(LEFT_AXIS) },
     // the gait panel's right axis takes this much: the same here keeps the generations aligned
     ...(withGait ? { right: { position: 'right', display: true, grid: { display: false }, ticks: { display: false }, afterFit: axisWidth(RIGHT_AXIS) } } : {}),

@@ -121,12 +121,14 @@ export function overlayLines(replay, loop, frame) {
       `gait loop: ${loopPlaySeconds(loop).toFixed(2)} s, ${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}`, `${(loop.speed).toFixed(2)} m/s`];
   }
   const reached = goalFrame(t);
+  // the line at the goal distance, named as the run's task and profile name it: a marker is passed, a goal reached
+  const line = replay.lineName ?? 'goal';
   return [
     title,
     `fitness ${replay.fitness.total.toFixed(1)}`,
     `t = ${(t.steps[frame] * t.timeStep).toFixed(2)} s`,
-    reached !== -1 && frame >= reached ? `goal reached at ${(t.steps[reached] * t.timeStep).toFixed(2)} s`
-      : `to goal ${Math.max(0, toGoal(t, frame)).toFixed(2)} m`,
+    reached !== -1 && frame >= reached ? `${line} ${line === 'marker' ? 'passed' : 'reached'} at ${(t.steps[reached] * t.timeStep).toFixed(2)} s`
+      : `to ${line} ${Math.max(0, toGoal(t, frame)).toFixed(2)} m`,
   ];
 }
 

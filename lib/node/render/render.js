@@ -9,6 +9,7 @@ import { join, dirname } from 'node:path';
 import { loadCanvas } from './canvas.js';
 import { replayElite, replayPastTheGoal, assertReplayMatches } from '../../run/replay.js';
 import { gravityOf } from '../../creature/scale.js';
+import { goalWords } from '../../fitness/goal-words.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 import { writeFileAtomic, ensureDirectory } from '../io/files.js';
@@ -27,6 +28,8 @@ export { RENDER_DEFAULTS, GIF_MAX_FPS, pngFrameName, svgFrameName, gifPalette, q
  * @property {import('../../fitness/index.js').FitnessTerms} fitness  the replay's terms
  * @property {string[]} [label]  the overlay's lines after the name, instead of fitness, time and distance (a film's)
  * @property {number} [gravity]  |g| of its world, m/s² (10 unless given), for the footfall diagram's feet
+ * @property {string} [lineName]  what the overlay calls the line at the goal distance: "goal" unless given, "marker"
+ *   under the locomotion profile, "goal line" for a climb or a jump (lib/fitness/goal-words.js)
  */
 
 /**
@@ -44,7 +47,10 @@ export function prepareReplay(doc, engine, { file, allowMismatch = false, pastTh
   // a gait loop is cut from the walk as it would go on past the goal line
   // (lib/run/replay.js replayPastTheGoal); the recorded motion if that differs
   const trajectory = (pastTheGoal && replayPastTheGoal(r.elite, engine, r.result.trajectory, { file })) || r.result.trajectory;
-  return { trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness, gravity: gravityOf(r.elite.model) };
+  return {
+    trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness, gravity: gravityOf(r.elite.model),
+    lineName: goalWords(r.elite.config.task, r.elite.config.fitness).lineName,
+  };
 }
 
 function checkOptions(o) {
