@@ -1,6 +1,6 @@
 // skelevo export-animation: an elite's bones as keyframes, in skelevo's
 // format and Spine's.
-import { readEliteFile, engineForElite, prepareReplay, writeAnimationFiles, runFile, LOOP_DEFAULTS } from '../../lib/index.js';
+import { SkelevoError, readEliteFile, engineForElite, prepareReplay, writeAnimationFiles, runFile, LOOP_DEFAULTS } from '../../lib/index.js';
 import { real, positive } from '../parse.js';
 import { Option } from 'commander';
 import { gaitLoopOf, LOOP_CUTS } from '../print.js';
@@ -19,7 +19,11 @@ export function register(program) {
     .option('--rotation-tolerance <deg>', 'and within this many degrees (0: every frame)', real(0, 180), 0)
     .option('--scale <px>', 'Spine units per metre', positive, 100)
     .option('--engine <name|path>', 'physics adapter (default: the one the elite records)')
-    .action(async (path, o) => {
+    .action(async (path, o, cmd) => {
+      // as render: a flag that would do nothing without --loop is refused, not ignored
+      for (const [key, flag] of [['seamTolerance', '--seam-tolerance'], ['loopCut', '--loop-cut']]) {
+        if (cmd.getOptionValueSource(key) === 'cli' && !o.loop) throw new SkelevoError('is for --loop (a gait loop): give --loop, or leave it out', { path: flag });
+      }
       const file = runFile(path, 'elite.json');
       const elite = readEliteFile(file);
       const replay = prepareReplay(elite, await engineForElite(elite, o.engine), { file, pastTheGoal: o.loop && o.loopCut === 'past-goal' });

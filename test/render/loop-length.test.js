@@ -133,6 +133,15 @@ describe('render refuses flags that would do nothing', () => {
   });
 });
 
+describe('export-animation refuses the loop\'s flags without --loop', () => {
+  it.each([['--seam-tolerance', '0.1'], ['--loop-cut', 'before-goal']])('%s', (flag, value) => {
+    const dir = tmp();
+    const r = skelevo('export-animation', ELITE, flag, value, '--out', join(dir, 'out'));
+    expect([r.status, r.stdout, r.stderr]).toEqual([2, '', `skelevo: ${flag}: is for --loop (a gait loop): give --loop, or leave it out\n`]);
+    expect(existsSync(join(dir, 'out'))).toBe(false);
+  });
+});
+
 describeWith(['canvas'], 'render --loop-cut', () => {
   it('cuts before the goal from the recorded replay, and past it by default', () => {
     const dir = tmp();
