@@ -198,7 +198,9 @@ export function createReplay() {
     const reached = frame === t.frameCount - 1 && headX >= t.goalX - 1e-4;
     // a climb or a jump is done elsewhere than at the goal line, and under locomotion the line is a marker: named as such
     const line = goalWords(shown.elite?.config?.task, shown.elite?.config?.fitness).lineName;
-    const where = reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
+    // a marker ends nothing: the walk goes on past it, and the label says where the head is
+    const where = line === 'marker' ? (headX >= t.goalX ? 'past the marker' : `to marker ${(t.goalX - headX).toFixed(2)} m`)
+      : reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
     return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
   }
   let drawnIndex = -1;

@@ -11,6 +11,7 @@ import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
 import omggif from 'omggif';
 import { prepareReplay, renderGif } from '../../lib/node/render/render.js';
+import { renderFilm } from '../../lib/node/runs/film.js';
 import { findGaitLoop, loopCentiseconds } from '../../lib/gait/loop.js';
 import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
@@ -106,9 +107,15 @@ describeWith(['canvas'], 'GIF frame rates browsers honour', () => {
     expect(existsSync(join(dir, 'fast.gif'))).toBe(false);
   });
 
+  it('refuses a film above 50 fps in the library too, before replaying anything', async () => {
+    const e = await renderFilm([], await loadEngine('box2d-wasm'), join(tmp(), 'film.gif'), { fps: 51 }).catch((x) => x);
+    expect(e).toBeInstanceOf(ConfigError);
+    expect([e.path, e.message]).toEqual(['fps', 'expected at most 50 frames a second for a GIF (its delays are whole centiseconds, and browsers play a delay under 2 cs as 10 cs), found 51']);
+  });
+
   it('refuses --fps above 50 for a GIF from the CLI in one line naming the flag and the bound; PNG frames take it', () => {
     const dir = tmp();
-    for (const more of [[], ['--format', 'both'], ['--loop']]) {
+    for (const more of [[], ['--format', 'both'], ['--loop'], ['--film']]) {
       const r = skelevo('render', ELITE, '--fps', '60', '--width', '32', '--height', '18', '--out', join(dir, 'gif'), ...more);
       expect([r.status, r.stdout, r.stderr]).toEqual([2, '', 'skelevo: --fps: a GIF plays at most 50 frames a second (its delays are whole centiseconds, and browsers play one under 2 cs as 10 cs): give --fps 50 or less, or --format png\n']);
     }

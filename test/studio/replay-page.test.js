@@ -71,6 +71,23 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     await context.close();
   });
 
+  it('calls the goal distance a marker under the locomotion profile, in the gait table and the time label', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '6');
+    await page.selectOption('#fitness', 'locomotion');
+    await page.fill('#locomotion-seconds', '2');
+    await run(page, { seed: 3, generations: 2 });
+    await page.waitForFunction(() => window.studio.replay?.gait);
+    const rows = await page.locator('#gait tbody tr').evaluateAll((trs) => trs.map((r) => r.children[0].textContent));
+    expect(rows).toContain('steps to the marker');
+    expect(rows).not.toContain('steps to goal');
+    expect(await page.textContent('#replay-time')).toMatch(/ · (to marker [\d.]+ m|past the marker)$/);
+    expect(await page.textContent('#run-status')).not.toMatch(/goal/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('runs on the terrain and with the task picked in the form, and replays on that ground with the task\'s terms', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     await page.selectOption('#preset', 'mudfish');

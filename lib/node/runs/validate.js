@@ -11,7 +11,8 @@ import { parseConfigDocument } from './config-file.js';
 import { readRunElites } from './film.js';
 import { readGenerations } from '../render/plot.js';
 import { RUN_MARKER } from './run-files.js';
-import { FileFormatError } from '../../support/errors.js';
+import { FileFormatError, ConfigError } from '../../support/errors.js';
+import { refuseUnknown } from '../../support/options.js';
 import { brief } from '../../support/brief.js';
 import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { parseEliteDocument } from '../../run/elite.js';
@@ -48,8 +49,10 @@ const SETTINGS_FIELDS = new Set(Object.keys(DEFAULT_CONFIG));
  * @throws {import('../../support/errors.js').SkelevoError} naming the file, field and problem; a file of no kind
  *   skelevo knows, saying so
  */
-export function validateFile(file, { kind } = {}) {
-  if (kind !== undefined && !FILE_KINDS.includes(kind)) throw new FileFormatError(`expected one of ${FILE_KINDS.join(', ')}, found ${brief(kind)}`, { path: 'kind' });
+export function validateFile(file, options = {}) {
+  refuseUnknown(options, ['kind']);
+  const { kind } = options;
+  if (kind !== undefined && !FILE_KINDS.includes(kind)) throw new ConfigError(`expected one of ${FILE_KINDS.join(', ')}, found ${brief(kind)}`, { path: 'kind' });
   const lines = kind === 'generations' || kind === 'elites' || (kind === undefined && jsonLinesKind(file));
   if (lines) return checkJsonLines(file, kind ?? /** @type {FileKind} */ (lines));
   // not JSON at all (an image, a text): not a broken file of skelevo's, which would start as JSON does

@@ -198,6 +198,8 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
     expect([cli.status, cli.stdout, cli.stderr]).toEqual([2, '', `skelevo: ${settings}: generations: unknown field (check its spelling)\n`]);
     const other = spawnSync(process.execPath, [BIN, 'validate', join(dir, 'other.json')], { encoding: 'utf8' });
     expect([other.status, other.stderr.trim().split('\n').length]).toEqual([2, 1]);
+    const e = (() => { try { validateFile(settings, { kind: 'picture' }); } catch (x) { return x; } return null; })();
+    expect([e?.constructor.name, e?.path]).toEqual(['ConfigError', 'kind']);
     const wrong = spawnSync(process.execPath, [BIN, 'validate', '--kind', 'picture', settings], { encoding: 'utf8' });
     expect(wrong.status).toBe(2);
     expect(wrong.stderr.split('\n')[0]).toMatch(/--kind/);
