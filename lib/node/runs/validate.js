@@ -71,6 +71,14 @@ export function validateFile(file, options = {}) {
     throw new FileFormatError(`this is not a file skelevo reads or writes: none of its kinds has the fields ${brief(fields.join(', '))} `
       + `(give --kind ${FILE_KINDS.join('|')} to check it as one)`, { file });
   }
+  // one line of a JSON-lines file, alone in a file of its own: checked as plot and render --film read such a line
+  if (found === 'generations') {
+    for (const k of ['generation', 'best', 'mean', 'worst', 'elite']) {
+      if (typeof doc?.[k] !== 'number') throw new FileFormatError(`expected a number, found ${brief(doc?.[k])}`, { file, path: k });
+    }
+    return { kind: 'generations', summary: `valid generation log (1 generation, ${doc.generation} to ${doc.generation})` };
+  }
+  if (found === 'elites') return checkJsonLines(file, found);
   return CHECKS[found](doc, file);
 }
 
@@ -157,7 +165,7 @@ function checkJsonLines(file, kind) {
   return { kind: 'elites', summary: `valid improved elites of "${elites[0].model.name}" (${count(elites.length, 'elite')}, each checked as an elite file is)` };
 }
 
-/** @type {Record<FileKind, (doc: any, file: string) => { kind: FileKind, summary: string }>} */
+/** @type {Record<Exclude<FileKind, 'generations' | 'elites'>, (doc: any, file: string) => { kind: FileKind, summary: string }>} */
 const CHECKS = {
   checkpoint(doc, file) {
     // what resume checks: the document, its hash, its state; and, in a run's directory, the run's files against it
@@ -213,8 +221,6 @@ const CHECKS = {
     if (doc.version !== 1) throw new FileFormatError(`expected version 1, found ${brief(doc.version)}`, { file, path: 'version' });
     return { kind: 'run-marker', summary: `valid run marker (${RUN_MARKER}: skelevo made this directory for a run)` };
   },
-  generations: () => { throw new Error('unreachable: JSON lines are checked by checkJsonLines'); },
-  elites: () => { throw new Error('unreachable: JSON lines are checked by checkJsonLines'); },
 };
 
 function skeleton(doc, file) {

@@ -163,6 +163,10 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
     expect(validateFile(join(d, 'generations.jsonl'))).toEqual({ kind: 'generations', summary: 'valid generation log (3 generations, 0 to 2)' });
     expect(validateFile(join(d, 'elites.jsonl')).summary).toMatch(/^valid improved elites of "mudfish" \(\d+ elites?, each checked as an elite file is\)$/);
     expect(kind(join(d, '.skelevo-run'))).toBe('run-marker');
+    // one generation's line alone, in a file named .json, is still a generation log
+    const one = join(dir, 'one-generation.json');
+    writeFileSync(one, readFileSync(join(d, 'generations.jsonl'), 'utf8').split('\n')[0]);
+    expect(validateFile(one)).toEqual({ kind: 'generations', summary: 'valid generation log (1 generation, 0 to 0)' });
     // a generation line with a broken number is named by its line, as plot reads it
     const broken = join(dir, 'broken-generations.jsonl');
     writeFileSync(broken, readFileSync(join(d, 'generations.jsonl'), 'utf8').replace('"generation":1,', '"generation":"one",'));
