@@ -8,7 +8,7 @@ export function register(program) {
   program.command('plot')
     .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
     .argument('<path>', 'generations.jsonl, or a run directory (its generations.jsonl)')
-    .requiredOption('--out <file>', 'PNG file to write (required)')
+    .requiredOption('--out <file>', 'PNG file to write, named .png (required)')
     .option('--width <px>', 'image width', integer(100), 900)
     .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
     .option('--title <text>', 'chart title', 'fitness per generation')

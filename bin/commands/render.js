@@ -26,7 +26,7 @@ export function register(program) {
     .option('--seam-tolerance <share>', 'with --loop: the largest seam pose error accepted, as a share of the creature\'s size', real(0.0001, 1), LOOP_DEFAULTS.tolerance)
     .option('--film', 'every improved elite of the run directory, in order, labelled with generation and fitness, into film.gif', false)
     .option('--film-seconds <s>', 'with --film: seconds of each elite\'s replay', positive, FILM_DEFAULTS.seconds)
-    .option('--fps <n>', 'frames per second of simulated time', integer(1), RENDER_DEFAULTS.fps)
+    .option('--fps <n>', `frames per second of simulated time (a GIF's at most ${GIF_MAX_FPS}: browsers play faster GIF delays slower)`, integer(1), RENDER_DEFAULTS.fps)
     .option('--width <px>', `image (or sprite frame) width (default ${RENDER_DEFAULTS.width}; a sprite's ${SPRITE_FRAME.width}; a film's ${FILM_DEFAULTS.width})`, integer(16))
     .option('--height <px>', `image (or sprite frame) height (default ${RENDER_DEFAULTS.height}; a sprite's ${SPRITE_FRAME.height}; a film's ${FILM_DEFAULTS.height})`, integer(16))
     .option('--columns <n>', 'sprite sheet: frames per row (default: a near-square atlas)', integer(1))
