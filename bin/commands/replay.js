@@ -48,7 +48,7 @@ async function replay(path, o) {
   }
   // "goal" means one thing: a climb's and a jump's are the task's; under locomotion the goal distance is a marker
   const words = goalWords(elite.config.task, elite.config.fitness);
-  const reached = (ok) => (elite.config.task === 'distance' ? (ok ? words.done : words.notDone) : `task ${elite.config.task} ${ok ? 'reached' : 'not reached'}`);
+  const reached = (ok) => (ok ? words.done : words.notDone);
   if (r.unseen) {
     out.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
       + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);

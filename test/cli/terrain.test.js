@@ -39,7 +39,7 @@ describe('skelevo on terrain', () => {
     expect(j).toMatchObject({ terrain: { kind: 'hills', seed: 777 }, unseen: true, matches: null });
     expect(typeof j.goalReached).toBe('boolean');
     const text = skelevo(['replay', 'run/elite.json', '--terrain-seed', '777'], dir);
-    expect(text.out).toMatch(/^mudfish on hills seed 777 \(unseen\): \d+ steps, task obstacles (not )?reached/);
+    expect(text.out).toMatch(/^mudfish on hills seed 777 \(unseen\): \d+ steps, goal (not )?reached/);
   });
 
   it('gives one line and exit code 2 for terrain that cannot be, and writes nothing', () => {
