@@ -55,6 +55,8 @@ describeWith(['canvas'], 'one loop, one length in every output', () => {
     const atlas = JSON.parse(readFileSync(join(dir, 'sheet', 'spritesheet.json'), 'utf8'));
     expect(sum(Object.values(atlas.frames).map((f) => f.duration))).toBe(cs * 10);
     expect(atlas.meta.loop.duration).toBe(cs / 100);
+    // played at meta.fps, its frames last the loop's length too
+    expect(Object.keys(atlas.frames).length / atlas.meta.fps).toBeCloseTo(cs / 100, 9);
     // the Spine file: the last key of every timeline, as Spine takes an animation's duration
     const spine = JSON.parse(readFileSync(join(dir, 'spine', 'animation.spine.json'), 'utf8'));
     const ends = Object.values(spine.animations.walk.bones).flatMap((t) => [t.rotate.at(-1).time, t.translate.at(-1).time]);

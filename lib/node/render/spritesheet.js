@@ -84,7 +84,9 @@ export async function renderSpriteSheet(replay, file, options = {}) {
     animations: { [animation]: Object.keys(frames) },
     meta: {
       app: 'skelevo', version: VERSION, image, format: 'RGBA8888', size, scale: '1',
-      fps: o.fps, loop: o.loop ? { cycles: o.loop.cycles, seamError: o.loop.seamError, duration: loopPlaySeconds(o.loop) } : null,
+      // a loop's frames play at its frames over its played length (whole centiseconds), not quite --fps:
+      // an engine that plays them at meta.fps (PixiJS's animationSpeed) then plays the loop in that length
+      fps: o.loop ? n / loopPlaySeconds(o.loop) : o.fps, loop: o.loop ? { cycles: o.loop.cycles, seamError: o.loop.seamError, duration: loopPlaySeconds(o.loop) } : null,
     },
   };
   ensureDirectory(dirname(file) || '.');
