@@ -1,6 +1,6 @@
 // What the commands print about fitness, gaits, walks and loops, in one
 // place, so that replay, render and evolve say it alike.
-import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop } from '../lib/index.js';
+import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords } from '../lib/index.js';
 
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
@@ -12,13 +12,15 @@ export function printFitness(out, f) {
 }
 
 /** The gait metrics, one per line, in their units. */
-export function printGait(out, g) {
+export function printGait(out, g, words = goalWords()) {
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   out.write('gait:\n');
   out.write(`  upright     ${n(g.upright, 3)}  (share of steps with the head at 60% of its height or more)\n`);
   out.write(`  maxTilt     ${n(g.maxTilt, 1)}°  (largest torso rotation)\n`);
   out.write(`  speed       ${n(g.speed, 3)} m/s\n`);
-  out.write(`  stepsToGoal ${g.stepsToGoal ?? '— (not reached)'}\n`);
+  // the field's name is the file's; under locomotion the line it counts to is a marker, and says so
+  const marker = words.lineName === 'marker';
+  out.write(`  stepsToGoal ${g.stepsToGoal ?? `— (not ${marker ? 'passed' : 'reached'})`}${marker && g.stepsToGoal !== null ? '  (steps until the head passed the distance marker)' : ''}\n`);
   out.write(`  costOfTransport ${n(g.costOfTransport, 3)}\n`);
   out.write(`  period      ${g.period === null ? '— (not periodic)' : `${g.period.toFixed(3)} s`}\n`);
   const duty = Object.entries(g.dutyFactors).map(([b, d]) => `${b} ${d.toFixed(2)}`).join(', ');
@@ -26,12 +28,13 @@ export function printGait(out, g) {
 }
 
 /** The walk verdict, each field against its bar. */
-export function printWalk(out, w) {
+export function printWalk(out, w, words = goalWords()) {
   if (!w) return;
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   const b = WALK_BARS;
   const legged = Array.isArray(w.feet) && w.feet.length > 0;
-  out.write(`walk over ${w.seconds} s with the goal out of reach: ${w.natural ? 'natural' : 'not natural'}${w.gait ? ` (a ${w.gait})` : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
+  // under locomotion nothing ends at the marker: the walk is the run's own; otherwise the goal is moved out of reach
+  out.write(`walk over ${w.seconds} s${words.lineName === 'marker' ? '' : ' with the goal out of reach'}: ${w.natural ? 'natural' : 'not natural'}${w.gait ? ` (a ${w.gait})` : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
   out.write(`  survived    ${n(w.survived, 2)} s  (of ${w.seconds})\n`);
   out.write(legged
     ? `  froude      ${n(w.froude, 3)}  (at least ${b.froudeMin}: v²/(g h) of the torso's mean speed after ${b.settle} s, h the leg length; below ${b.runFroude} a walk, from it a walk or a run)\n`
@@ -58,6 +61,13 @@ function printFeet(out, w) {
   out.write(`  other       ${pc(w.otherContact)}  (something other than a foot on the ground; a walk's is ${g.walkOther * 100}% at most)\n`);
 }
 
+/**
+ * Where `--loop` cuts its loop from: the motion as it goes on past the goal
+ * (prepareReplay's pastTheGoal; a fast walker reaches the goal barely past
+ * its settling time), or the recorded replay, which ends at the goal.
+ */
+export const LOOP_CUTS = ['past-goal', 'before-goal'];
+
 /** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
 export function gaitLoopOf(replay, file, tolerance) {
   let loop;
@@ -67,8 +77,12 @@ export function gaitLoopOf(replay, file, tolerance) {
     if (e instanceof SkelevoError) e.file ??= file;
     throw e;
   }
+  // One length, the one every output plays (loopPlaySeconds), and where it comes from: the recorded
+  // steps' own length is rarely whole centiseconds, and the pose's period is not the cut's length.
+  const played = loopPlaySeconds(loop);
+  const steps = Math.abs(played - loop.duration) > 1e-9 ? `its ${loop.length} steps last ${loop.duration.toFixed(3)} s: rounded to whole centiseconds` : `${loop.length} steps`;
   process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
-    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'} of ${loop.period.toFixed(3)} s, ${loop.duration.toFixed(3)} s a pass, ${loop.speed.toFixed(3)} m/s; `
+    + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}, one pass ${played.toFixed(2)} s in every output (${steps}), ${loop.speed.toFixed(3)} m/s; `
     + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${((loop.seamError / loop.size) * 100).toFixed(2)}% of the creature's size `
     + `(${(loop.relativeSeamError * 100).toFixed(2)}% with the motion through the seam, tolerance ${(tolerance * 100).toFixed(1)}%)\n`);
   return loop;

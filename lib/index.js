@@ -28,15 +28,15 @@ export { redactUrl } from './node/queue/redact.js';
 // The thread counts a machine allows, checked as every pool checks them.
 export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
-export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS } from './node/render/render.js';
+export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS, GIF_MAX_FPS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
 export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
 export { runFile } from './node/runs/run-file.js';
 export { writeAnimationFiles } from './node/render/animation-files.js';
-export { plotGenerations, readGenerations, goalLevelOf } from './node/render/plot.js';
+export { plotGenerations, readGenerations, goalLevelOf, goalWordsOf, plotTitle } from './node/render/plot.js';
 export { CanvasMissingError } from './node/render/canvas.js';
 export { checkDocument } from './support/documents.js';
-export { validateFile } from './node/runs/validate.js';
+export { validateFile, FILE_KINDS } from './node/runs/validate.js';
 export { readConfigFile } from './node/runs/config-file.js';
 export { startStudio } from './node/studio/server.js';
 export { checkAdapter } from './node/testing/conformance.js';
