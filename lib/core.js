@@ -2,14 +2,16 @@
 // also runs in a browser. `skelevo` (lib/index.js) re-exports all of it.
 
 export { validateSkeleton, bodyLength, SKELETON_DEFAULTS } from './creature/skeleton.js';
-export { GENES, GENES_PER_JOINT, GENE, geneAt } from './controllers/open-loop/genes.js';
-export { randomChromosome, validateChromosome, describeChromosome } from './controllers/genes.js';
+export { GENES, GENES_PER_JOINT, GENE, geneAt, genesFor } from './controllers/open-loop/genes.js';
+export { randomChromosome, validateChromosome, describeChromosome } from './controllers/open-loop/chromosome.js';
 export { createRandom, fromState } from './support/random.js';
 export { mutateUniform } from './optimizers/ga/mutation.js';
 export { twoPointCrossover } from './optimizers/ga/crossover.js';
 export { rouletteWeights, rouletteSelect } from './optimizers/ga/roulette.js';
 export { rankWeights, rankSelect, tournamentSelect, SELECTIONS, RANK_PRESSURE, TOURNAMENT_SIZE } from './optimizers/ga/selection.js';
-export { createGeneticAlgorithm, GA_DEFAULTS } from './optimizers/ga/genetic-algorithm.js';
+export { GA_DEFAULTS } from './optimizers/ga/genetic-algorithm.js';
+// with `jointCount` for the report's gene table, as it always took
+export { createGeneticAlgorithm } from './run/report-ga.js';
 export { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer } from './optimizers/index.js';
 export { createCmaes, CMAES_DEFAULTS, cmaesParameters, integerStdLowerBound } from './optimizers/cmaes/cmaes.js';
 export { createMapElites, MAP_ELITES_DEFAULTS } from './optimizers/map-elites/map-elites.js';
@@ -17,13 +19,13 @@ export { createGridArchive } from './optimizers/map-elites/archive.js';
 export { createIsoLineEmitter } from './optimizers/map-elites/emitters.js';
 export { createScheduler } from './optimizers/map-elites/scheduler.js';
 export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './optimizers/map-elites/descriptors.js';
-export { createGeneSpace } from './optimizers/gene-space.js';
-export { createBoundTransform } from './optimizers/bound-transform.js';
+export { createGeneSpace } from './genome/gene-space.js';
+export { createBoundTransform } from './optimizers/cmaes/bound-transform.js';
 export { createController } from './controllers/open-loop/controller.js';
 export { CONTROLLERS, CONTROLLER_NAMES, DEFAULT_CONTROLLER, controllerGenes, controllerSpec, createControllerFor, validateControllerChromosome } from './controllers/index.js';
 export { BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, BODY_MEASURES, bodyPlan, bodySpec, bodySizes, drawnBodyValues } from './creature/body.js';
 export { chromosomeGenes, validateRunChromosome, splitChromosome } from './run/genes.js';
-export { randomGenes, validateGenes } from './controllers/genes.js';
+export { randomGenes, validateGenes } from './genome/chromosome.js';
 export { drawPerturbations, PERTURBATION_DEFAULTS } from './simulation/perturbation.js';
 export { measureRobustness, disturbedReplay, walks, WALK } from './run/robustness.js';
 export { computeFitness, DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
@@ -64,7 +66,7 @@ export * from './support/errors.js';
 /** @typedef {import('./gait/metrics.js').GaitMetrics} GaitMetrics */
 /** @typedef {import('./gait/walk.js').WalkVerdict} WalkVerdict */
 /** @typedef {import('./fitness/report.js').FitnessWeights} FitnessWeights */
-/** @typedef {import('./controllers/open-loop/genes.js').Gene} Gene */
+/** @typedef {import('./genome/gene.js').Gene} Gene */
 /** @typedef {import('./support/random.js').Random} Random */
 /** @typedef {import('./optimizers/ga/genetic-algorithm.js').Individual} Individual */
 /** @typedef {import('./optimizers/ga/genetic-algorithm.js').GeneticAlgorithmOptions} GeneticAlgorithmOptions */

@@ -6,7 +6,7 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import fc from 'fast-check';
 import { validateSkeleton } from '../lib/creature/skeleton.js';
 import { simulate } from '../lib/simulation/simulate.js';
-import { randomChromosome } from '../lib/controllers/genes.js';
+import { randomChromosome } from '../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../lib/support/random.js';
 import { parseEliteDocument, createEliteDocument } from '../lib/run/elite.js';
 import { resolveConfig } from '../lib/run/config.js';
@@ -16,7 +16,7 @@ import { KINDS, baseDocuments, answerContext, fuzzKind } from './support/fuzz-do
 import { bodyPlan, MIN_BONE_SHARE, MAX_BODY_RANGE } from '../lib/creature/body.js';
 import { boneCorners } from '../lib/creature/skeleton.js';
 import { creatureSize } from '../lib/creature/scale.js';
-import { randomGenes } from '../lib/controllers/genes.js';
+import { randomGenes } from '../lib/genome/chromosome.js';
 import { resolveConfig, simulationOptions } from '../lib/run/config.js';
 import { chromosomeGenes } from '../lib/run/genes.js';
 

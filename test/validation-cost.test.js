@@ -14,7 +14,7 @@ import { parseEliteDocument } from '../lib/run/elite.js';
 import { readConfigFile } from '../lib/node/runs/config-file.js';
 import { runEvolution, readCheckpoint } from '../lib/node/runs/run.js';
 import { loadEngine } from '../lib/node/engines/engine-loader.js';
-import { randomChromosome } from '../lib/controllers/genes.js';
+import { randomChromosome } from '../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../lib/support/random.js';
 import { SkelevoError } from '../lib/support/errors.js';
 

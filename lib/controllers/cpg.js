@@ -30,7 +30,7 @@ export const CPG_RULES = {
 };
 
 /** The per-joint genes, in order. */
-/** @type {readonly import('./open-loop/genes.js').Gene[]} */
+/** @type {readonly import('../genome/gene.js').Gene[]} */
 const JOINT_GENES = Object.freeze([
   { name: 'amplitude', min: 0, max: 1.5, kind: 'real', unit: 'rad', description: 'half the swing of the joint target' },
   { name: 'phase', min: 0, max: 1, kind: 'real', unit: 'periods', description: 'where in the shared period this joint starts its wave' },
@@ -42,7 +42,7 @@ const JOINT_GENES = Object.freeze([
 export const CPG_GENES_PER_JOINT = JOINT_GENES.length;
 
 /** The shared period gene, in units of the creature's natural time √(size/g) (lib/creature/scale.js). */
-/** @type {Readonly<import('./open-loop/genes.js').Gene>} */
+/** @type {Readonly<import('../genome/gene.js').Gene>} */
 export const PERIOD_GENE = Object.freeze({
   name: 'period', min: 1, max: 8, kind: 'real', unit: '√(size/g)', description: 'the shared period, in natural times of the creature',
 });
@@ -78,7 +78,7 @@ export const cpg = Object.freeze({
   rules: CPG_RULES,
   genes(model, settings) {
     resetBoneIndex(model, settings.resetBone);
-    /** @type {import('./open-loop/genes.js').Gene[]} */
+    /** @type {import('../genome/gene.js').Gene[]} */
     const genes = [PERIOD_GENE];
     for (const j of model.joints) for (const g of JOINT_GENES) genes.push(Object.freeze({ ...g, name: `${j.name}.${g.name}` }));
     return genes;

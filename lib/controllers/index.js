@@ -9,7 +9,8 @@ import { cpg } from './cpg.js';
 import { neural } from './neural.js';
 import { simbicon } from './simbicon/index.js';
 import { checkOptions } from '../support/options.js';
-import { validateChromosome, validateGenes } from './genes.js';
+import { validateChromosome } from './open-loop/chromosome.js';
+import { validateGenes } from '../genome/chromosome.js';
 import { ConfigError } from '../support/errors.js';
 import { isResolvedConfig } from '../support/resolved.js';
 
@@ -33,7 +34,7 @@ import { isResolvedConfig } from '../support/resolved.js';
  * @property {string} description
  * @property {Readonly<Record<string, unknown>>} defaults  its settings' defaults
  * @property {Record<string, import('../support/options.js').Rule>} rules  and their rules
- * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any) => readonly import('./open-loop/genes.js').Gene[]} genes
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any) => readonly import('../genome/gene.js').Gene[]} genes
  *   the gene of each chromosome position, for this creature
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
  * @property {Readonly<Record<string, { description: string, range: [number, number], measure: (chromosome: ArrayLike<number>) => number }>>} [measures]

@@ -50,7 +50,7 @@ export const neural = Object.freeze({
     const inputs = inputCount(model);
     const n = model.joints.length;
     const h = settings.hidden;
-    /** @type {import('./open-loop/genes.js').Gene[]} */
+    /** @type {import('../genome/gene.js').Gene[]} */
     const genes = [PERIOD_GENE];
     const weight = (name) => genes.push(Object.freeze({ name, min: -WEIGHT, max: WEIGHT, kind: 'real', unit: '', description: 'a weight of the network' }));
     if (h > 0) {

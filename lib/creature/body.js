@@ -98,7 +98,7 @@ function representatives(model, places, symmetric) {
 
 /**
  * @typedef {object} BodyPlan
- * @property {readonly import('../controllers/open-loop/genes.js').Gene[]} genes  the body's genes, in chromosome order
+ * @property {readonly import('../genome/gene.js').Gene[]} genes  the body's genes, in chromosome order
  * @property {(values: ArrayLike<number>) => object} document  the evolved skeleton document for these gene values
  * @property {(values: ArrayLike<number>) => import('./skeleton.js').SkeletonModel} model  and its model
  */
@@ -132,7 +132,7 @@ function makePlan(drawn, { mode, range }) {
   const size = creatureSize(drawn);
   const places = bones.map((b, i) => (i > 0 ? jointPlace(b, bones[b.parent]) : null));
   const rep = representatives(drawn, places, mode === 'symmetric-proportions');
-  /** @type {import('../controllers/open-loop/genes.js').Gene[]} */
+  /** @type {import('../genome/gene.js').Gene[]} */
   const genes = [];
   // where each bone's length, width and joint genes sit (-1: its joint stays at its parent's end)
   const at = bones.map(() => ({ length: -1, width: -1, joint: -1 }));

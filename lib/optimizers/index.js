@@ -6,7 +6,7 @@ import { createGeneticAlgorithm, GA_RUN_SETTINGS } from './ga/genetic-algorithm.
 import { createCmaes, resolveCmaesSettings } from './cmaes/cmaes.js';
 import { createMapElites, resolveMapElitesSettings } from './map-elites/map-elites.js';
 import { createDescriber } from './map-elites/descriptors.js';
-import { geneAt, GENES_PER_JOINT } from '../controllers/open-loop/genes.js';
+import { genesFor } from '../controllers/open-loop/genes.js';
 import { failedTerms } from '../fitness/index.js';
 import { ConfigError } from '../support/errors.js';
 
@@ -34,7 +34,7 @@ import { ConfigError } from '../support/errors.js';
 
 /**
  * @typedef {object} OptimizerProblem  what every optimizer is built from
- * @property {readonly import('../controllers/open-loop/genes.js').Gene[]} genes  the gene of each chromosome position
+ * @property {readonly import('../genome/gene.js').Gene[]} genes  the gene of each chromosome position
  * @property {import('../support/random.js').Random} random
  * @property {any} [state]   a getState() to continue from (random rebuilt from state.random); each
  *   optimizer checks it is its own kind, so it is any here rather than the OptimizerState union
@@ -106,9 +106,6 @@ export const OPTIMIZERS = Object.freeze({
 
 export const OPTIMIZER_NAMES = Object.freeze(Object.keys(OPTIMIZERS));
 
-/** The gene of each position of a creature's chromosome. */
-export const genesFor = (jointCount) => Array.from({ length: jointCount * GENES_PER_JOINT }, (_, i) => geneAt(i));
-
 /**
  * Individuals a saved state has been told (the GA's state does not count
  * them; its count follows from its generation).
@@ -122,7 +119,7 @@ export function stateEvaluations(config, state) {
 /**
  * The optimizer a run's configuration asks for, for a creature.
  * @param {{ config: import('../run/config.js').RunConfig, jointCount: number, random: import('../support/random.js').Random,
- *   state?: OptimizerState, eigen?: import('./cmaes/cmaes.js').SymmetricEigen, genes?: readonly import('../controllers/open-loop/genes.js').Gene[] }} run
+ *   state?: OptimizerState, eigen?: import('./cmaes/cmaes.js').SymmetricEigen, genes?: readonly import('../genome/gene.js').Gene[] }} run
  *   genes: the controller's gene table (default: the report's, for jointCount joints)
  * @returns {Optimizer}
  */

@@ -2,7 +2,7 @@
 // exactly, and the reference report's import/export format in spirit.
 import { validateSkeleton } from '../creature/skeleton.js';
 import { controllerSpec, validateControllerChromosome } from '../controllers/index.js';
-import { validateGenes } from '../controllers/genes.js';
+import { validateGenes } from '../genome/chromosome.js';
 import { resolveConfig } from './config.js';
 import { FileFormatError, SkeletonError, ConfigError } from '../support/errors.js';
 import { LIBRARY_LIMITS } from '../support/limits.js';

@@ -2,7 +2,7 @@
 // lib/creature/body.js) the body's, behind one gene table, so that every
 // optimizer and every controller sees one flat chromosome as before.
 import { controllerGenes, validateControllerChromosome } from '../controllers/index.js';
-import { validateGenes } from '../controllers/genes.js';
+import { validateGenes } from '../genome/chromosome.js';
 import { bodyPlan } from '../creature/body.js';
 
 /**

@@ -9,7 +9,7 @@ import { bodyPlan, drawnBodyValues, BODY_MEASURES, MIN_BONE_SHARE, legChain } fr
 import { boneCorners, validateSkeleton } from '../../lib/creature/skeleton.js';
 import { creatureSize } from '../../lib/creature/scale.js';
 import { createRandom } from '../../lib/support/random.js';
-import { randomGenes } from '../../lib/controllers/genes.js';
+import { randomGenes } from '../../lib/genome/chromosome.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
 import { chromosomeGenes, splitChromosome } from '../../lib/run/genes.js';
 import { simulate, motorTorques } from '../../lib/simulation/simulate.js';

@@ -13,7 +13,7 @@ import { resolveScoring, reportProfile } from '../../lib/fitness/index.js';
 import { withTerrain, terrainFor } from '../../lib/creature/terrain.js';
 import { climbHeight, JUMP_HEIGHT } from '../../lib/fitness/terms.js';
 import { TASKS, TASK_NAMES, checkRunGround } from '../../lib/fitness/tasks.js';
-import { randomChromosome } from '../../lib/controllers/genes.js';
+import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { validateSkeleton, creatureFrame } from '../../lib/creature/skeleton.js';
 import { createRandom } from '../../lib/support/random.js';
 

@@ -3,7 +3,7 @@ import { GAIT_MEASURES, gaitDescriptor } from '../../lib/gait/descriptors.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { loadPreset, loadEngine } from '../../lib/index.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
-import { randomChromosome } from '../../lib/controllers/genes.js';
+import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../lib/support/random.js';
 
 const gait = { upright: 0.8, maxTilt: 540, speed: 1, stepsToGoal: null, costOfTransport: null, dutyFactors: { a: 0.5, b: 1 }, period: null };

@@ -3,10 +3,11 @@
 // continues exactly, misuse of ask/tell is refused, and each converges on a
 // sphere in the gene space of a real creature's chromosome.
 import { describe, it, expect } from 'vitest';
-import { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer, genesFor } from '../../lib/optimizers/index.js';
+import { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer } from '../../lib/optimizers/index.js';
+import { genesFor } from '../../lib/controllers/open-loop/genes.js';
 import { resolveConfig } from '../../lib/run/config.js';
 import { createRandom, fromState } from '../../lib/support/random.js';
-import { validateChromosome } from '../../lib/controllers/genes.js';
+import { validateChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { symmetricEigen } from '../../lib/node/engines/eigen.js';
 
 const JOINTS = 3;

@@ -4,7 +4,7 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { drawPerturbations, PERTURBATION_DEFAULTS } from '../../lib/simulation/perturbation.js';
 import { creatureSize } from '../../lib/creature/scale.js';
-import { randomChromosome } from '../../lib/controllers/genes.js';
+import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../lib/support/random.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';

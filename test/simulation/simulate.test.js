@@ -1,7 +1,7 @@
 import { describe, it, expect, beforeAll } from 'vitest';
 import { simulate, motorTorques } from '../../lib/simulation/simulate.js';
 import { validateSkeleton } from '../../lib/creature/skeleton.js';
-import { randomChromosome } from '../../lib/controllers/genes.js';
+import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../lib/support/random.js';
 import { trajectoryHash } from '../../lib/simulation/trajectory.js';
 import { createEngine } from '../../adapters/box2d-wasm.js';

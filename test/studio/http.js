@@ -1,7 +1,7 @@
 // Real HTTP requests to a studio under test, and the documents they post.
 import { request } from 'node:http';
 import { validateSkeleton } from '../../lib/creature/skeleton.js';
-import { randomChromosome } from '../../lib/controllers/genes.js';
+import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../lib/support/random.js';
 import { resolveConfig } from '../../lib/run/config.js';
 import { createEliteDocument } from '../../lib/run/elite.js';

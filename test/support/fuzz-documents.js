@@ -35,7 +35,7 @@ import { sealCheckpoint } from '../../lib/node/runs/checkpoint-integrity.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { replayElite, assertReplayMatches } from '../../lib/run/replay.js';
 import { simulationOptions } from '../../lib/run/config.js';
-import { randomGenes } from '../../lib/controllers/genes.js';
+import { randomGenes } from '../../lib/genome/chromosome.js';
 import { chromosomeGenes } from '../../lib/run/genes.js';
 import { createRandom } from '../../lib/support/random.js';
 import { isEngineTrap } from '../../lib/run/evaluator.js';

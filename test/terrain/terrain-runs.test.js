@@ -15,7 +15,7 @@ import { simulate } from '../../lib/simulation/simulate.js';
 import { withTerrain, terrainFor, sampleSeeds } from '../../lib/creature/terrain.js';
 import { buildTerrain } from '../../lib/terrain/index.js';
 import { bodyLength } from '../../lib/creature/skeleton.js';
-import { randomChromosome } from '../../lib/controllers/genes.js';
+import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../lib/support/random.js';
 
 const say = (f) => { try { f(); } catch (e) { return `${e.constructor.name}: ${String(e)}`; } return "no error"; };

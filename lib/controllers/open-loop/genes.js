@@ -2,21 +2,7 @@
 // Random initialisation, mutation, validation and the JSON form all read it.
 // Order and ranges are the reference report's (Dunham 2014, "The Chromosome").
 
-/**
- * @typedef {object} Gene
- * @property {string} name
- * @property {number} min
- * @property {number} max
- * @property {'real' | 'integer' | 'boolean'} kind
- * @property {string} unit
- * @property {string} description
- * @property {number} [initial]  where a search that starts from one point
- *   starts this gene (CMA-ES's first mean): a body gene's drawn value, so
- *   that the search begins at the body the user drew. Without it the start
- *   is drawn uniformly over the range.
- * @property {number} [spread]  how far such a search first looks from the start, as a share of the range
- *   (CMA-ES's initial std of this gene, pycma's CMA_stds); absent: the optimizer's own first step
- */
+/** @typedef {import('../../genome/gene.js').Gene} Gene */
 
 /** @type {readonly Readonly<Gene>[]} */
 export const GENES = Object.freeze(/** @type {Gene[]} */ ([
@@ -44,24 +30,9 @@ export function geneAt(index) {
 }
 
 /**
- * Draws a gene's value uniformly over its range (integers and booleans
- * uniformly over their values).
- * @param {Gene} gene
- * @param {import('../../support/random.js').Random} random
- * @returns {number}
+ * The report's gene table for a creature of `jointCount` joints: seven
+ * genes per joint, joint by joint.
+ * @param {number} jointCount
+ * @returns {Gene[]}
  */
-export function sampleGene(gene, random) {
-  if (gene.kind === 'real') return random.uniform(gene.min, gene.max);
-  return gene.min + random.int(gene.max - gene.min + 1);
-}
-
-/**
- * Whether a value is a legal value of the gene.
- * @param {Gene} gene
- * @param {unknown} value
- */
-export function isValidGene(gene, value) {
-  if (typeof value !== 'number' || !Number.isFinite(value)) return false;
-  if (value < gene.min || value > gene.max) return false;
-  return gene.kind === 'real' || Number.isInteger(value);
-}
+export const genesFor = (jointCount) => Array.from({ length: jointCount * GENES_PER_JOINT }, (_, i) => geneAt(i));

@@ -2,7 +2,7 @@
 // gene table of lib/controllers/open-loop/genes.js), each joint its own timer, blind to the body.
 // Its state machine is lib/controllers/open-loop/controller.js, unchanged; this module only
 // registers it, so that open-loop runs stay bit-identical to the report's.
-import { GENES, GENES_PER_JOINT, GENE } from './genes.js';
+import { GENES_PER_JOINT, GENE, genesFor } from './genes.js';
 import { createController } from './controller.js';
 
 export const OPEN_LOOP_DEFAULTS = Object.freeze({});
@@ -31,7 +31,7 @@ export const openLoop = Object.freeze({
       },
     }),
   }),
-  genes: (model) => Array.from({ length: model.joints.length * GENES_PER_JOINT }, (_, i) => GENES[i % GENES_PER_JOINT]),
+  genes: (model) => genesFor(model.joints.length),
   // Behind the one controller shape: each joint's update, in joint order, as
   // the report called it (update reads only its own joint, so writing every
   // motor after computing them all sets the same speeds).

@@ -37,7 +37,7 @@ export const frac = (x) => x - Math.floor(x);
 /** The circular mean of angles (mirrored arms drawn at ±150° average to 180°, not 0°). */
 const meanAngle = (as) => Math.atan2(as.reduce((s, a) => s + Math.sin(a), 0), as.reduce((s, a) => s + Math.cos(a), 0));
 
-/** @returns {import('../../controllers/open-loop/genes.js').Gene} */
+/** @returns {import('../../genome/gene.js').Gene} */
 const gene = (name, min, max, unit, description, initial) => Object.freeze({ name, min, max, kind: /** @type {const} */ ('real'), unit, description, initial, spread: SPREAD });
 
 /**
@@ -69,7 +69,7 @@ const gene = (name, min, max, unit, description, initial) => Object.freeze({ nam
  * @typedef {object} Plan
  * @property {import('../../creature/legs.js').Leg[]} legs
  * @property {number} hipHeight  m, the mean leg length
- * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} genes
+ * @property {readonly import('../../genome/gene.js').Gene[]} genes
  * @property {number} start  gene index of where the clock starts
  * @property {number} frontOffset  the frontmost foot's leg's place in the stride (the clock starts at its swing)
  * @property {number[]} walkLag  per girdle, strides it lags the first in a walk's footfall order
@@ -105,7 +105,7 @@ function makePlan(model) {
   }
   const bones = model.bones;
   const rel = (child) => wrap(bones[child].angle - bones[bones[child].parent].angle);
-  /** @type {import('../../controllers/open-loop/genes.js').Gene[]} */
+  /** @type {import('../../genome/gene.js').Gene[]} */
   const genes = [
     gene('stride', 0.5, 2, '', "the stride period, as a share of the period animals take at the speed asked for (Alexander's stride length over the speed)", 1),
     gene('duty', -0.25, 0.25, '', 'the share of its stride a leg spends in stance, over the share animals take at the speed asked for', 0),

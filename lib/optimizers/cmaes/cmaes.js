@@ -21,8 +21,8 @@
 import { createRandom } from '../../support/random.js';
 import { checkOptions, integerIn, numberIn, boolean } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
-import { createGeneSpace, BOX } from '../gene-space.js';
-import { createBoundTransform } from '../bound-transform.js';
+import { createGeneSpace, BOX } from '../../genome/gene-space.js';
+import { createBoundTransform } from './bound-transform.js';
 import { fillNormal, normalQuantile } from '../normal.js';
 
 /**
@@ -86,7 +86,7 @@ export const CMAES_RULES = Object.freeze({
 
 /**
  * @typedef {object} CmaesOptions
- * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} genes  the gene of each chromosome position; required
+ * @property {readonly import('../../genome/gene.js').Gene[]} genes  the gene of each chromosome position; required
  * @property {SymmetricEigen} eigen  required
  * @property {Partial<CmaesSettings>} [settings]
  * @property {number[]} [mean0]  the first run's mean, in box units (default: uniform in the box; restarts always draw one)

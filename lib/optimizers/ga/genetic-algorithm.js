@@ -1,7 +1,7 @@
 // The reference report's GA as an ask/tell strategy: the caller asks for
 // chromosomes, evaluates them however it likes (inline, on workers, on other
 // machines) and tells their scores back. The strategy never runs physics.
-import { randomChromosome, randomGenes } from '../../controllers/genes.js';
+import { randomGenes } from '../../genome/chromosome.js';
 import { mutateUniform } from './mutation.js';
 import { twoPointCrossover } from './crossover.js';
 import { SELECTIONS } from './selection.js';
@@ -32,8 +32,8 @@ export const GA_DEFAULTS = Object.freeze({
 
 /**
  * @typedef {object} GeneticAlgorithmOptions
- * @property {number} [jointCount]    joints of the creature (7 genes each, the report's table); this or `genes`
- * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} [genes]  the gene of each position (a controller's table)
+ * @property {readonly import('../../genome/gene.js').Gene[]} genes  the gene of each position (required; the report's
+ *   table for a creature is genesFor(jointCount), lib/controllers/open-loop/genes.js)
  * @property {number} [populationSize]  individuals per generation, elites included (20)
  * @property {number} [mutationRate]    per-gene probability of resampling (0.35)
  * @property {number} [elites]          best-of-run individuals carried over unchanged (1)
@@ -70,7 +70,6 @@ export const GA_RUN_SETTINGS = Object.freeze({
 });
 
 const RULES = {
-  jointCount: integerIn(1, 10_000),
   genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
   ...GA_RUN_SETTINGS.rules,
@@ -83,9 +82,9 @@ const RULES = {
  * @param {GeneticAlgorithmOptions} options
  */
 export function createGeneticAlgorithm(options) {
-  const o = checkOptions(RULES, GA_DEFAULTS, options, { required: options?.genes ? [] : ['jointCount'] });
-  const { jointCount, genes, populationSize, mutationRate, elites, crossoverRate, state } = o;
-  const draw = genes ? () => randomGenes(genes, random) : () => randomChromosome(jointCount, random);
+  const o = checkOptions(RULES, GA_DEFAULTS, options, { required: ['genes'] });
+  const { genes, populationSize, mutationRate, elites, crossoverRate, state } = o;
+  const draw = () => randomGenes(genes, random);
   const select = SELECTIONS[o.selection];
   if (!(elites < populationSize)) {
     throw new ConfigError(`expected fewer elites than the population (${populationSize}), found ${elites}`, { path: 'elites' });

@@ -1,4 +1,4 @@
-import { geneAt, sampleGene } from '../../controllers/open-loop/genes.js';
+import { sampleGene } from '../../genome/gene.js';
 
 /**
  * Uniform resampling mutation, as in the reference report: each gene, with
@@ -7,13 +7,13 @@ import { geneAt, sampleGene } from '../../controllers/open-loop/genes.js';
  * @param {ArrayLike<number>} chromosome
  * @param {number} rate  per-gene probability in [0, 1]
  * @param {import('../../support/random.js').Random} random
- * @param {readonly import('../../controllers/open-loop/genes.js').Gene[]} [genes]  the gene of each position (default: the report's table)
+ * @param {readonly import('../../genome/gene.js').Gene[]} genes  the gene of each position
  * @returns {number[]}
  */
 export function mutateUniform(chromosome, rate, random, genes) {
   const out = Array.from(chromosome);
   for (let i = 0; i < out.length; i++) {
-    if (random.next() < rate) out[i] = sampleGene(genes ? genes[i] : geneAt(i), random);
+    if (random.next() < rate) out[i] = sampleGene(genes[i], random);
   }
   return out;
 }

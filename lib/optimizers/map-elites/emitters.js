@@ -7,7 +7,7 @@
 /** @typedef {import('./archive.js').ArchiveEntry} ArchiveEntry */
 /** @typedef {import('./archive.js').ArchiveState} ArchiveState */
 /** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
-import { BOX } from '../gene-space.js';
+import { BOX } from '../../genome/gene-space.js';
 import { fillNormal } from '../normal.js';
 
 /**

@@ -13,7 +13,7 @@
 import { createRandom } from '../../support/random.js';
 import { checkOptions, integerIn, numberIn } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
-import { createGeneSpace } from '../gene-space.js';
+import { createGeneSpace } from '../../genome/gene-space.js';
 import { createGridArchive } from './archive.js';
 import { createIsoLineEmitter, randomGenotypes } from './emitters.js';
 import { createScheduler } from './scheduler.js';
@@ -69,7 +69,7 @@ export function resolveMapElitesSettings(settings, { prefix = '', file } = {}) {
 
 /**
  * @typedef {object} MapElitesOptions
- * @property {readonly import('../../controllers/open-loop/genes.js').Gene[]} genes  required
+ * @property {readonly import('../../genome/gene.js').Gene[]} genes  required
  * @property {(chromosome: number[], details: any) => number[]} describe  an individual's descriptor; required
  * @property {number} batchSize  individuals per generation; required
  * @property {number} [qdOffset]  below every score (default 0); QD-score adds score − offset per cell

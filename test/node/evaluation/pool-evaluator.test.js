@@ -10,7 +10,7 @@ import { maxWorkers } from '../../../lib/node/evaluation/worker-count.js';
 import { createInlineEvaluator } from '../../../lib/run/evaluator.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
-import { randomChromosome } from '../../../lib/controllers/genes.js';
+import { randomChromosome } from '../../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { resolveConfig, simulationOptions } from '../../../lib/run/config.js';
 import { THROWS, TRAPS, OUT_OF_MEMORY, RUNAWAY, SLOW } from '../../fixtures/faulty-adapter.js';

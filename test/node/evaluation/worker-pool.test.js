@@ -14,7 +14,7 @@ import { createInlineEvaluator } from '../../../lib/run/evaluator.js';
 import { evolve } from '../../../lib/node/runs/evolve.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
-import { randomChromosome } from '../../../lib/controllers/genes.js';
+import { randomChromosome } from '../../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { resolveConfig, simulationOptions } from '../../../lib/run/config.js';
 import { TRAPS } from '../../fixtures/faulty-adapter.js';

@@ -21,7 +21,7 @@ import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { createQueueEvaluator } from '../../../lib/node/queue/queue-evaluator.js';
 import { createInlineEvaluator } from '../../../lib/run/evaluator.js';
 import { simulationOptions, resolveConfig } from '../../../lib/run/config.js';
-import { randomChromosome } from '../../../lib/controllers/genes.js';
+import { randomChromosome } from '../../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { redactUrl } from '../../../lib/node/queue/connection.js';
 import { QUEUE_NAME, specKey } from '../../../lib/node/queue/protocol.js';

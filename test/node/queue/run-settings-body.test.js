@@ -6,7 +6,7 @@ import { checkRunSettings, checkJobChromosomes } from '../../../lib/node/queue/r
 import { resolveConfig, simulationOptions } from '../../../lib/run/config.js';
 import { chromosomeGenes } from '../../../lib/run/genes.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
-import { randomGenes } from '../../../lib/controllers/genes.js';
+import { randomGenes } from '../../../lib/genome/chromosome.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { ChromosomeError } from '../../../lib/support/errors.js';
 

@@ -16,12 +16,12 @@
 // where the bound transform is the identity.
 import { describe, it, expect } from 'vitest';
 import { createCmaes, cmaesParameters, integerStdLowerBound, defaultPopulationSize, CMAES_DEFAULTS } from '../../../lib/optimizers/cmaes/cmaes.js';
-import { createBoundTransform } from '../../../lib/optimizers/bound-transform.js';
-import { createGeneSpace } from '../../../lib/optimizers/gene-space.js';
+import { createBoundTransform } from '../../../lib/optimizers/cmaes/bound-transform.js';
+import { createGeneSpace } from '../../../lib/genome/gene-space.js';
 import { normalQuantile } from '../../../lib/optimizers/normal.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { symmetricEigen } from '../../../lib/node/engines/eigen.js';
-import { genesFor } from '../../../lib/optimizers/index.js';
+import { genesFor } from '../../../lib/controllers/open-loop/genes.js';
 
 const real = (min, max) => ({ name: 'x', min, max, kind: 'real', unit: '', description: '' });
 const int = (min, max) => ({ name: 'k', min, max, kind: 'integer', unit: '', description: '' });

@@ -1,11 +1,12 @@
 import { describe, it, expect } from 'vitest';
 import { createGeneticAlgorithm } from '../../../lib/optimizers/ga/genetic-algorithm.js';
 import { createRandom } from '../../../lib/support/random.js';
-import { validateChromosome, randomChromosome } from '../../../lib/controllers/genes.js';
+import { validateChromosome, randomChromosome } from '../../../lib/controllers/open-loop/chromosome.js';
 import { GA_DEFAULTS } from '../../../lib/optimizers/ga/genetic-algorithm.js';
+import { genesFor } from '../../../lib/controllers/open-loop/genes.js';
 
 const ga = (o = {}) => createGeneticAlgorithm({
-  jointCount: 3, populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1, random: createRandom(1), ...o,
+  genes: genesFor(3), populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1, random: createRandom(1), ...o,
 });
 // A stand-in fitness with a known optimum: the sum of the genes.
 const score = (c) => c.reduce((a, b) => a + b, 0);
@@ -78,7 +79,7 @@ describe('genetic algorithm (ask/tell)', () => {
 
   it("defaults every option to the report's GA: population 20, mutation 0.35, one elite, every pair crossed", () => {
     expect(GA_DEFAULTS).toEqual({ populationSize: 20, mutationRate: 0.35, elites: 1, crossoverRate: 1, selection: 'roulette', seed: 1 });
-    const g = createGeneticAlgorithm({ jointCount: 3 });
+    const g = createGeneticAlgorithm({ genes: genesFor(3) });
     const first = g.ask();
     expect(first).toHaveLength(20);
     g.tell(first.map(score));
@@ -88,13 +89,15 @@ describe('genetic algorithm (ask/tell)', () => {
     const parents = new Set(first.map((c) => JSON.stringify(c)));
     expect(children.filter((c) => !parents.has(JSON.stringify(c))).length).toBeGreaterThan(15);
     // an option left undefined takes its default
-    expect(createGeneticAlgorithm({ jointCount: 3, mutationRate: undefined }).ask()).toEqual(createGeneticAlgorithm({ jointCount: 3 }).ask());
+    expect(createGeneticAlgorithm({ genes: genesFor(3), mutationRate: undefined }).ask()).toEqual(createGeneticAlgorithm({ genes: genesFor(3) }).ask());
   });
 
   it('refuses unknown and bad options, naming them', () => {
-    expect(() => createGeneticAlgorithm({ jointCount: 3, mutationrate: 0.2 })).toThrow(/unknown option \(known: jointCount, genes, populationSize/);
-    expect(() => createGeneticAlgorithm({ jointCount: 3, mutationRate: 2 })).toThrow(expect.objectContaining({ path: 'mutationRate' }));
-    expect(() => createGeneticAlgorithm({})).toThrow(expect.objectContaining({ path: 'jointCount', message: 'required option is missing' }));
+    expect(() => createGeneticAlgorithm({ genes: genesFor(3), mutationrate: 0.2 })).toThrow(/unknown option \(known: genes, populationSize/);
+    expect(() => createGeneticAlgorithm({ genes: genesFor(3), mutationRate: 2 })).toThrow(expect.objectContaining({ path: 'mutationRate' }));
+    expect(() => createGeneticAlgorithm({})).toThrow(expect.objectContaining({ path: 'genes', message: 'required option is missing' }));
+    // blind to creatures: a joint count is the public entry's (lib/run/report-ga.js), not the GA's
+    expect(() => createGeneticAlgorithm({ jointCount: 3 })).toThrow(/unknown option/);
   });
 
   it('breeds from the carried elite: after tell(), a dominant elite parents most children', () => {
@@ -107,7 +110,7 @@ describe('genetic algorithm (ask/tell)', () => {
     const E = randomChromosome(3, random);
     const others = Array.from({ length: 10 }, () => ({ chromosome: randomChromosome(3, random), score: 0, generation: 1 }));
     const g = createGeneticAlgorithm({
-      jointCount: 3, populationSize: 10, mutationRate: 0, crossoverRate: 0, random,
+      genes: genesFor(3), populationSize: 10, mutationRate: 0, crossoverRate: 0, random,
       state: { generation: 2, population: others, best: [{ chromosome: E, score: 1000, generation: 0 }], random: random.getState() },
     });
     const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);

@@ -3,8 +3,9 @@ import fc from 'fast-check';
 import { mutateUniform } from '../../../lib/optimizers/ga/mutation.js';
 import { twoPointCrossover } from '../../../lib/optimizers/ga/crossover.js';
 import { rouletteWeights, rouletteSelect } from '../../../lib/optimizers/ga/roulette.js';
-import { randomChromosome, validateChromosome } from '../../../lib/controllers/genes.js';
+import { randomChromosome, validateChromosome } from '../../../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../../../lib/support/random.js';
+import { genesFor } from '../../../lib/controllers/open-loop/genes.js';
 
 const seedArb = fc.integer({ min: 0, max: 0xffffffff });
 
@@ -12,7 +13,7 @@ describe('mutateUniform', () => {
   it('keeps every gene in range, for any chromosome, rate and seed', () => {
     fc.assert(fc.property(fc.integer({ min: 1, max: 12 }), fc.double({ min: 0, max: 1, noNaN: true }), seedArb, (joints, rate, seed) => {
       const r = createRandom(seed);
-      const child = mutateUniform(randomChromosome(joints, r), rate, r);
+      const child = mutateUniform(randomChromosome(joints, r), rate, r, genesFor(joints));
       validateChromosome(child, joints);
     }));
   });
@@ -21,15 +22,15 @@ describe('mutateUniform', () => {
     const r = createRandom(1);
     const p = randomChromosome(4, r);
     const before = p.slice();
-    expect(mutateUniform(p, 0, r)).toEqual(p);
-    mutateUniform(p, 1, r);
+    expect(mutateUniform(p, 0, r, genesFor(4))).toEqual(p);
+    mutateUniform(p, 1, r, genesFor(4));
     expect(p).toEqual(before);
   });
 
   it('resamples about rate × genes of them', () => {
     const r = createRandom(2);
     const p = randomChromosome(100, r);
-    const c = mutateUniform(p, 0.35, r);
+    const c = mutateUniform(p, 0.35, r, genesFor(100));
     const changed = c.filter((v, i) => v !== p[i]).length;
     // Integer and boolean genes can be resampled to the same value, so fewer
     // than 35% appear changed; 700 genes × 0.35 = 245 resampled.

@@ -4,6 +4,7 @@ import { rouletteWeights } from '../../../lib/optimizers/ga/roulette.js';
 import { rankWeights, rankSelect, tournamentSelect, RANK_PRESSURE, SELECTIONS } from '../../../lib/optimizers/ga/selection.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { createGeneticAlgorithm } from '../../../lib/optimizers/ga/genetic-algorithm.js';
+import { genesFor } from '../../../lib/controllers/open-loop/genes.js';
 
 // A population after the goal: nineteen near 99,990, one that fell.
 const late = [...Array.from({ length: 19 }, (_, i) => 99990 + i * 0.4), -5000];
@@ -44,7 +45,7 @@ describe('selection', () => {
 
   it('the GA uses the scheme it is given, and refuses an unknown one', () => {
     const run = (selection) => {
-      const g = createGeneticAlgorithm({ jointCount: 2, populationSize: 10, selection, seed: 4 });
+      const g = createGeneticAlgorithm({ genes: genesFor(2), populationSize: 10, selection, seed: 4 });
       const first = g.ask();
       g.tell(first.map((c) => c[0]));
       return g.ask();

@@ -7,7 +7,7 @@ import { createIsoLineEmitter, randomGenotypes } from '../../../lib/optimizers/m
 import { createScheduler } from '../../../lib/optimizers/map-elites/scheduler.js';
 import { resolveDescriptorSpec, createDescriber, MEASURES, DEFAULT_DESCRIPTOR } from '../../../lib/optimizers/map-elites/descriptors.js';
 import { createMapElites, resolveMapElitesSettings } from '../../../lib/optimizers/map-elites/map-elites.js';
-import { genesFor } from '../../../lib/optimizers/index.js';
+import { genesFor } from '../../../lib/controllers/open-loop/genes.js';
 import { createRandom } from '../../../lib/support/random.js';
 import { resolveConfig } from '../../../lib/run/config.js';
 

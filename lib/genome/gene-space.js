@@ -28,7 +28,7 @@ export const BOX = 10;
  */
 
 /**
- * @param {readonly import('../controllers/open-loop/genes.js').Gene[]} genes  the gene of each chromosome position
+ * @param {readonly import('./gene.js').Gene[]} genes  the gene of each chromosome position
  * @returns {GeneSpace}
  */
 export function createGeneSpace(genes) {
