@@ -12,13 +12,14 @@ export { rankWeights, rankSelect, tournamentSelect, SELECTIONS, RANK_PRESSURE, T
 export { GA_DEFAULTS } from './optimizers/ga/genetic-algorithm.js';
 // with `jointCount` for the report's gene table, as it always took
 export { createGeneticAlgorithm } from './run/report-ga.js';
-export { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer } from './optimizers/index.js';
+export { OPTIMIZERS, OPTIMIZER_NAMES } from './optimizers/index.js';
+export { createRunOptimizer } from './run/optimizer.js';
 export { createCmaes, CMAES_DEFAULTS, cmaesParameters, integerStdLowerBound } from './optimizers/cmaes/cmaes.js';
 export { createMapElites, MAP_ELITES_DEFAULTS } from './optimizers/map-elites/map-elites.js';
 export { createGridArchive } from './optimizers/map-elites/archive.js';
 export { createIsoLineEmitter } from './optimizers/map-elites/emitters.js';
 export { createScheduler } from './optimizers/map-elites/scheduler.js';
-export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './optimizers/map-elites/descriptors.js';
+export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './run/descriptors.js';
 export { createGeneSpace } from './genome/gene-space.js';
 export { createBoundTransform } from './optimizers/cmaes/bound-transform.js';
 export { createController } from './controllers/open-loop/controller.js';

@@ -7,6 +7,7 @@ import { api, runPath, connection } from '/studio/api.js';
 import { load, save } from '/studio/storage.js';
 import { readRunOptions, showProblem, describeProblem, showRunOptions } from '/studio/run-options.js';
 import { goalWords } from '/studio/goal-words.js';
+import { OPTIMIZERS } from '/lib/core.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
@@ -143,8 +144,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     chart.reset(s.goal ?? null, `run ${s.id}`);
     replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task });
     population.setRun(s);
-    // only MAP-Elites runs have an archive: asking of any other run is a 404 in the console
-    const hasArchive = s.config?.optimizer === 'map-elites';
+    // only a run whose optimizer keeps an archive has one: asking of any other run is a 404 in the console
+    const hasArchive = Boolean(OPTIMIZERS[s.config?.optimizer ?? '']?.archive);
     if (LIVE.has(s.state) || !hasArchive) archive.hide(); else archive.show(s.id, s.config?.task);
     refresh();
     markShown();

@@ -11,6 +11,54 @@ const imports = (file) => [...readFileSync(file, 'utf8').matchAll(/(?:^|\n)\s*(?
 const walk = (dir) => readdirSync(dir, { withFileTypes: true })
   .flatMap((d) => (d.isDirectory() ? walk(join(dir, d.name)) : d.name.endsWith('.js') ? [join(dir, d.name)] : []));
 
+// lib/x/… is folder x, lib/node/y/… folder node/y; the entries in lib/ itself may import anything
+const folderOf = (f) => {
+  const parts = f.slice(LIB.length).split(sep);
+  return parts.length === 1 ? null : parts[0] === 'node' && parts.length > 2 ? `node/${parts[1]}` : parts[0];
+};
+/** Which folders of lib/ each folder imports. */
+function folderEdges() {
+  const edges = new Map();
+  for (const f of walk(LIB)) {
+    const from = folderOf(f);
+    if (!from) continue;
+    const code = withoutComments(readFileSync(f, 'utf8'));
+    for (const [, a, b] of code.matchAll(/\b(?:import|export)\b[^;'"]*?\bfrom\s*['"](\.[^'"]+)['"]|\bimport\s*\(\s*['"](\.[^'"]+)['"]/g)) {
+      const to = folderOf(resolve(dirname(f), a ?? b));
+      if (to && to !== from) edges.set(from, new Set([...(edges.get(from) ?? []), to]));
+    }
+  }
+  return edges;
+}
+
+// Which folder may import which. The genome (what a gene and a chromosome
+// are) and the optimizers (searches over any gene table) sit low, beside
+// support: controllers, bodies and the run use them, never the other way.
+// The run composes the problem (creature, controller, fitness, descriptors)
+// with an optimizer; lib/node/ runs it.
+const FOLDER_IMPORTS = {
+  animation: ['support'],
+  controllers: ['creature', 'genome', 'support'],
+  creature: ['support', 'terrain'],
+  fitness: ['creature', 'gait', 'support', 'terrain'],
+  gait: ['creature', 'support', 'terrain'],
+  genome: ['support'],
+  node: ['node/engines', 'node/render'],
+  'node/engines': ['simulation', 'support'],
+  'node/evaluation': ['creature', 'fitness', 'run', 'simulation', 'support'],
+  'node/io': ['support'],
+  'node/queue': ['creature', 'fitness', 'gait', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
+  'node/render': ['animation', 'creature', 'fitness', 'node/io', 'render', 'run', 'support', 'terrain'],
+  'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'render', 'run', 'simulation', 'support'],
+  'node/studio': ['creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support', 'terrain'],
+  optimizers: ['genome', 'support'],
+  render: ['gait', 'terrain'],
+  run: ['controllers', 'creature', 'fitness', 'gait', 'genome', 'optimizers', 'simulation', 'support', 'terrain'],
+  simulation: ['controllers', 'creature', 'fitness', 'gait', 'support', 'terrain'],
+  support: ['generated'],
+  terrain: ['support'],
+};
+
 describe('architecture', () => {
   it('nothing under lib/ imports a physics engine', () => {
     for (const f of walk(LIB)) {
@@ -23,22 +71,7 @@ describe('architecture', () => {
   });
 
   it('the folders of lib/ depend on each other one way: no folder imports a folder that imports it, directly or not', () => {
-    // lib/x/… is folder x, lib/node/y/… folder node/y; the entries in lib/ itself may import anything
-    const folderOf = (f) => {
-      const parts = f.slice(LIB.length).split(sep);
-      return parts.length === 1 ? null : parts[0] === 'node' && parts.length > 2 ? `node/${parts[1]}` : parts[0];
-    };
-    const edges = new Map();
-    for (const f of walk(LIB)) {
-      const from = folderOf(f);
-      if (!from) continue;
-      const code = withoutComments(readFileSync(f, 'utf8'));
-      for (const [, a, b] of code.matchAll(/\b(?:import|export)\b[^;'"]*?\bfrom\s*['"](\.[^'"]+)['"]|\bimport\s*\(\s*['"](\.[^'"]+)['"]/g)) {
-        const spec = a ?? b;
-        const to = folderOf(resolve(dirname(f), spec));
-        if (to && to !== from) edges.set(from, new Set([...(edges.get(from) ?? []), to]));
-      }
-    }
+    const edges = folderEdges();
     expect(edges.size).toBeGreaterThan(10);
     const cycle = (start) => {
       const stack = [[start, [start]]];
@@ -53,6 +86,33 @@ describe('architecture', () => {
       return null;
     };
     for (const folder of edges.keys()) expect(cycle(folder), folder).toBeNull();
+  });
+
+  it('each folder of lib/ imports exactly the folders its row of the table names: a new arrow is a decision, made here', () => {
+    const edges = folderEdges();
+    const found = Object.fromEntries([...edges].map(([from, to]) => [from, [...to].sort()]));
+    expect(found).toEqual(FOLDER_IMPORTS);
+  });
+
+  it('the optimizers and the genome are blind to the problem: they import no gait, creature, controller, fitness or run code', () => {
+    const PROBLEM = ['gait', 'creature', 'controllers', 'fitness', 'run', 'simulation', 'terrain'];
+    const edges = folderEdges();
+    for (const folder of ['optimizers', 'genome']) {
+      expect(edges.has(folder), folder).toBe(true);
+      expect([...edges.get(folder)].filter((to) => PROBLEM.includes(to)), folder).toEqual([]);
+    }
+  });
+
+  it("nothing outside an optimizer's own folder asks for it by name: what differs, its registry entry declares", () => {
+    const STUDIO = fileURLToPath(new URL('../studio/', import.meta.url));
+    const own = join(LIB, 'optimizers') + sep;
+    const generated = join(LIB, 'generated') + sep;
+    const files = [...walk(LIB), ...walk(STUDIO)].filter((f) => !f.startsWith(generated) && (!f.startsWith(own) || f === join(own, 'index.js')));
+    expect(files.length).toBeGreaterThan(100);
+    for (const f of files) {
+      const code = withoutComments(readFileSync(f, 'utf8'));
+      expect(code, f).not.toMatch(/\boptimizer\s*[!=]==?\s*['"]|\boptimizer\s*\?\?\s*['"][a-z]/);
+    }
   });
 
   it('the library never prints: no console, no process.stdout or stderr under lib/ (the CLI prints what it reports)', () => {

@@ -37,7 +37,7 @@ export const GAIT_MEASURES = Object.freeze({
 
 /**
  * The descriptor of one evaluation: each name's gait measure, NaN for a name
- * that is not one (the main thread computes those: lib/optimizers/map-elites/descriptors.js).
+ * that is not one (the main thread computes those: lib/run/descriptors.js).
  * @param {readonly string[]} names
  * @param {import('./metrics.js').GaitMetrics} gait
  * @param {import('../creature/skeleton.js').SkeletonModel} model

@@ -1,14 +1,17 @@
 // Every optimizer a run can use, behind one ask/tell shape (pycma's and
 // evosax's): ask() for chromosomes, tell() their scores (higher is better)
-// in the same order, getState() for plain data to continue from. The run
-// loop, workers, checkpoints and resume see nothing else.
+// in the same order, getState() for plain data to continue from. Like
+// theirs, an optimizer is blind to the problem: it sees a gene table (ranges
+// and kinds), a population size, a random source, scores and, for an
+// archive, each individual's descriptor. What the run, its limits and its
+// files need to know of one (where its settings sit, what its state holds,
+// how large its generations grow) each entry declares here, so that nothing
+// outside asks for an optimizer by name.
 import { createGeneticAlgorithm, GA_RUN_SETTINGS } from './ga/genetic-algorithm.js';
 import { createCmaes, resolveCmaesSettings } from './cmaes/cmaes.js';
 import { createMapElites, resolveMapElitesSettings } from './map-elites/map-elites.js';
-import { createDescriber } from './map-elites/descriptors.js';
-import { genesFor } from '../controllers/open-loop/genes.js';
-import { failedTerms } from '../fitness/index.js';
 import { ConfigError } from '../support/errors.js';
+import { shown } from '../support/limits.js';
 
 /**
  * @typedef {object} Optimizer
@@ -38,11 +41,39 @@ import { ConfigError } from '../support/errors.js';
  * @property {import('../support/random.js').Random} random
  * @property {any} [state]   a getState() to continue from (random rebuilt from state.random); each
  *   optimizer checks it is its own kind, so it is any here rather than the OptimizerState union
- * @property {any} [settings]  the optimizer's own settings
+ * @property {any} [settings]  the optimizer's own settings (the entry's settingsKey of a run's config)
+ * @property {number} [populationSize]  the run's population (the GA's whole one, MAP-Elites' batch; CMA-ES sizes its own)
  * @property {import('./cmaes/cmaes.js').SymmetricEigen} [eigen]  CMA-ES's eigensolver
- * @property {(chromosome: number[], details: any) => number[]} [describe]  MAP-Elites' descriptor
- * @property {number} [batchSize]  MAP-Elites' individuals per generation
- * @property {number} [qdOffset]   MAP-Elites' QD-score offset
+ * @property {(chromosome: number[], details: any) => number[]} [describe]  an archive's descriptor of an individual
+ * @property {number} [qdOffset]   below every score an archive is told (its QD-score counts from it)
+ */
+
+/**
+ * What an optimizer's saved state holds, for a bound on its size: `numbers`
+ * loose numbers, `individuals` whole individuals (a chromosome and its
+ * evaluation's details), `overhead` bytes more; with an archive, its `cells`.
+ * @typedef {{ numbers: number, individuals: number, overhead?: number, cells?: number, why: string, path: string }} StateSize
+ */
+
+/**
+ * @typedef {object} OptimizerEntry
+ * @property {string} name
+ * @property {string} label  its name in a sentence
+ * @property {string} description
+ * @property {string | null} settingsKey  where a run's config keeps its settings; null: the config's top level
+ * @property {typeof GA_RUN_SETTINGS} [topLevelSettings]  those top-level settings, their defaults and rules
+ * @property {(settings: unknown, where?: { prefix?: string, file?: string }, problem?: any) => any} [resolveSettings]
+ *   fills and checks its settings; `problem`: what the problem names for them (an archive's measures and default descriptor)
+ * @property {string} population  what "the population" a user asks for is
+ * @property {string} populationKey  where the config keeps it
+ * @property {string | null} stateTag  the `optimizer` its states carry; null: none (the report's GA, from before there were others)
+ * @property {boolean} archive  whether it keeps an archive of cells, placed by each individual's descriptor (a run writes it to archive.json)
+ * @property {{ limit: string, why: (genes: number) => string }} [maxGenes]  the key of the limits table that bounds its genes, and why
+ * @property {(state: any, settings: any) => number} evaluationsOf  individuals a saved state has been told
+ * @property {(settings: any, genes: number, populationSize: number) => { size: number, path: string, grown?: string }} largestPopulation
+ *   the largest generation it can ask for, the config path that sets it, and how it grows
+ * @property {(held: { settings: any, genes: number, largest: number, evaluations: number }) => StateSize} stateSize
+ * @property {(problem: OptimizerProblem) => Optimizer} create
  */
 
 /** The GA's evaluations after `generation` generations (generation 0 evaluates everyone, later ones all but the elites). */
@@ -73,75 +104,94 @@ function createGa({ genes, random, state, settings = {} }) {
   };
 }
 
+/** CMA-ES's first λ (its default, 4 + ⌊3 ln n⌋), as it sizes it. */
+const cmaesFirstLambda = (settings, genes) => settings?.populationSize ?? 4 + Math.floor(3 * Math.log(genes));
+
+/** Every generation the run's population. */
+const fixedPopulation = (settings, genes, populationSize) => ({ size: populationSize, path: 'populationSize' });
+
 /**
  * The registered optimizers, each owning its settings: `settingsKey` is where
  * a run's config keeps them, with `resolveSettings` to fill and check them;
  * the GA's are the config's top-level keys, as in the report
  * (`topLevelSettings`, their defaults and rules).
+ * @type {Readonly<Record<string, Readonly<OptimizerEntry>>>}
  */
 export const OPTIMIZERS = Object.freeze({
   ga: Object.freeze({
-    name: 'ga', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS,
+    name: 'ga', label: 'the GA', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS,
     // what "the population" a user asks for is, and where the config keeps it
     population: 'the population, elites included', populationKey: 'populationSize',
     description: "the reference report's genetic algorithm: roulette (or rank, tournament) selection, two-point crossover, uniform resampling",
+    stateTag: null,
+    archive: false,
+    evaluationsOf: (state, settings) => gaEvaluations(state.generation, settings.populationSize, settings.elites),
+    largestPopulation: fixedPopulation,
+    // the population and the run's elites
+    stateSize: ({ settings, genes, largest }) => {
+      const kept = largest + Math.min(settings.elites ?? 1, largest);
+      return { numbers: 0, individuals: kept, why: `${shown(kept)} individuals of ${genes} genes`, path: 'populationSize' };
+    },
     /** @param {OptimizerProblem} problem */
     create: (problem) => createGa(problem),
   }),
   cmaes: Object.freeze({
-    name: 'cmaes', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
+    name: 'cmaes', label: 'CMA-ES', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
     population: 'λ of its first run (default 4 + ⌊3 ln n⌋, n the genes; IPOP doubles it on each restart)', populationKey: 'cmaes.populationSize',
     description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
+    stateTag: 'cmaes',
+    archive: false,
+    maxGenes: { limit: 'cmaesDimension', why: (genes) => `its covariance is ${genes} × ${genes}` },
+    evaluationsOf: (state) => state.evaluations,
+    // the first λ grown by every IPOP restart
+    largestPopulation: (settings, genes) => {
+      const s = settings ?? {};
+      const first = cmaesFirstLambda(s, genes);
+      const growth = s.populationGrowth ?? 2;
+      const restarts = s.restarts ?? 9;
+      return {
+        size: Math.floor(first * growth ** restarts),
+        path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize',
+        grown: `CMA-ES's largest population, ${first} × ${growth}^${restarts} after its restarts`,
+      };
+    },
+    // its covariance and a dozen and a half vectors of the dimension, and a few individuals
+    stateSize: ({ genes }) => ({ numbers: genes * genes + 16 * genes, individuals: 4, why: `its covariance, ${genes} × ${genes} numbers`, path: 'optimizer' }),
     /** @param {OptimizerProblem} problem @returns {Optimizer} */
-    create: ({ genes, random, state, settings, eigen }) => createCmaes({ genes, random, state, settings, eigen }),
+    create: ({ genes, random, state, settings, eigen }) => {
+      if (typeof eigen !== 'function') {
+        throw new ConfigError('CMA-ES needs a symmetric eigensolver: pass `eigen` to evolve() (skelevo\'s Node entry passes ml-matrix\'s)', { path: 'eigen' });
+      }
+      return createCmaes({ genes, random, state, settings, eigen });
+    },
   }),
   'map-elites': Object.freeze({
-    name: 'map-elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
+    name: 'map-elites', label: 'MAP-Elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
     population: 'its batch of new individuals per generation', populationKey: 'populationSize',
     description: 'MAP-Elites: an archive of the best individual in each cell of a behaviour space',
+    stateTag: 'map-elites',
+    archive: true,
+    evaluationsOf: (state) => state.evaluations,
+    largestPopulation: fixedPopulation,
+    // every cell the run can fill: its genotype, its individual and some keys
+    stateSize: ({ settings, genes, evaluations }) => {
+      const cells = Math.min(evaluations, settings?.descriptor?.bins?.reduce((a, b) => a * b, 1) ?? 100);
+      return { numbers: cells * genes, individuals: cells, overhead: cells * 256, cells, why: `${shown(cells)} cells of ${genes} genes`, path: 'mapElites.descriptor.bins' };
+    },
     /** @param {OptimizerProblem} problem @returns {Optimizer} */
-    create: ({ genes, random, state, settings, describe, batchSize, qdOffset }) => createMapElites({ genes, random, state, settings, describe, batchSize, qdOffset }),
+    create: ({ genes, random, state, settings, describe, populationSize, qdOffset }) => createMapElites({
+      genes, random, state, settings, describe: /** @type {any} */ (describe), batchSize: /** @type {number} */ (populationSize), qdOffset,
+    }),
   }),
 });
 
 export const OPTIMIZER_NAMES = Object.freeze(Object.keys(OPTIMIZERS));
 
 /**
- * Individuals a saved state has been told (the GA's state does not count
- * them; its count follows from its generation).
- * @param {import('../run/config.js').RunConfig} config
- * @param {any} state
+ * The optimizer whose state this is (a state that names none is the one
+ * whose states never did: the report's GA's).
+ * @param {{ optimizer?: string }} state
  */
-export function stateEvaluations(config, state) {
-  return state.evaluations ?? gaEvaluations(state.generation, config.populationSize, config.elites);
-}
-
-/**
- * The optimizer a run's configuration asks for, for a creature.
- * @param {{ config: import('../run/config.js').RunConfig, jointCount: number, random: import('../support/random.js').Random,
- *   state?: OptimizerState, eigen?: import('./cmaes/cmaes.js').SymmetricEigen, genes?: readonly import('../genome/gene.js').Gene[] }} run
- *   genes: the controller's gene table (default: the report's, for jointCount joints)
- * @returns {Optimizer}
- */
-export function createRunOptimizer({ config, jointCount, random, state, eigen, genes: table }) {
-  const entry = OPTIMIZERS[config.optimizer ?? 'ga'];
-  if (!entry) throw new ConfigError(`unknown optimizer (known: ${OPTIMIZER_NAMES.join(', ')})`, { path: 'optimizer' });
-  const genes = table ?? genesFor(jointCount);
-  if (entry.name === 'ga') {
-    return entry.create({ genes, random, state, settings: config });
-  }
-  if (entry.name === 'cmaes') {
-    if (typeof eigen !== 'function') {
-      throw new ConfigError('CMA-ES needs a symmetric eigensolver: pass `eigen` to evolve() (skelevo\'s Node entry passes ml-matrix\'s)', { path: 'eigen' });
-    }
-    return entry.create({ genes, random, state, settings: config.cmaes, eigen });
-  }
-  const { maxSteps, fitnessWeights } = config;
-  return entry.create({
-    genes, random, state, settings: config.mapElites,
-    describe: createDescriber(config.mapElites.descriptor, { maxSteps, fitnessWeights }),
-    batchSize: config.populationSize,
-    // The failed fitness is below anything a simulation scores (lib/fitness/).
-    qdOffset: failedTerms(config).total,
-  });
+export function optimizerOfState(state) {
+  return state.optimizer ?? /** @type {OptimizerEntry} */ (Object.values(OPTIMIZERS).find((o) => o.stateTag === null)).name;
 }

@@ -13,6 +13,10 @@ import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
 import { isResolvedConfig, markResolved } from '../support/resolved.js';
 import { BODY_MODES, MAX_BODY_RANGE, DEFAULT_BODY_RANGE, BODY_MEASURES, bodySpec } from '../creature/body.js';
+import { MEASURES, DEFAULT_DESCRIPTOR } from './descriptors.js';
+
+/** What the problem names for an optimizer's settings: an archive's measures, and its behaviour space by default. */
+const OPTIMIZER_PROBLEM = Object.freeze({ measures: MEASURES, descriptor: DEFAULT_DESCRIPTOR });
 
 /** The GA's own settings, at the top level of a config. */
 const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
@@ -152,7 +156,7 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
   // so that the run records every setting it used; another optimizer's
   // settings are refused, since the run would silently ignore them.
   for (const [name, { key, resolve }] of Object.entries(SETTINGS)) {
-    if (config.optimizer === name) config[key] = resolve(options[key], { prefix: `${key}.`, file });
+    if (config.optimizer === name) config[key] = resolve(options[key], { prefix: `${key}.`, file }, OPTIMIZER_PROBLEM);
     else if (options[key] !== undefined) {
       throw new ConfigError(`settings of an optimizer this run does not use (its optimizer is "${config.optimizer}")`, { path: key, file });
     }
@@ -161,7 +165,7 @@ export function resolveConfig(options = {}, { file, limits = LIB, run = true } =
   // run of another optimizer would ignore them without a word: one other
   // than the GA's default is refused. (Every config.json records the
   // defaults, so a run of another optimizer still resolves from its file.)
-  if (config.optimizer !== 'ga') {
+  if (!OPTIMIZERS[config.optimizer].topLevelSettings) {
     for (const k of GA_SETTING_KEYS) {
       if (options[k] !== undefined && options[k] !== GA_RUN_SETTINGS.defaults[k]) {
         throw new ConfigError(`a setting of the GA, which this run does not use (its optimizer is "${config.optimizer}")`, { path: k, file });
@@ -251,7 +255,8 @@ export function simulationOptions(config) {
   if ((config.terrainSamples ?? 1) !== 1) sim.terrainSamples = config.terrainSamples;
   // MAP-Elites places individuals by behaviour measured where they are
   // simulated: the names travel with the simulation settings to every worker.
-  const names = config.optimizer === 'map-elites' ? config.mapElites?.descriptor?.names : undefined;
+  const optimizer = OPTIMIZERS[config.optimizer];
+  const names = optimizer?.archive && optimizer.settingsKey ? config[optimizer.settingsKey]?.descriptor?.names : undefined;
   if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n) || Object.hasOwn(BODY_MEASURES, n))) sim.descriptor = [...names];
   if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
   const body = bodySpec(config);

@@ -1,7 +1,7 @@
 // The run loop: ask the optimizer for chromosomes, evaluate them through the
 // evaluator seam, tell the fitnesses back, report the generation. It knows
 // nothing about files, threads or terminals, nor which optimizer it drives.
-import { createRunOptimizer } from '../optimizers/index.js';
+import { createRunOptimizer } from './optimizer.js';
 import { createInlineEvaluator } from './evaluator.js';
 import { createRandom, fromState } from '../support/random.js';
 import { resolveConfig, simulationOptions } from './config.js';

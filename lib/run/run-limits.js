@@ -10,6 +10,8 @@ import { chromosomeGenes } from './genes.js';
 import { bodySpec } from '../creature/body.js';
 import { sampleSeeds, terrainFor } from '../creature/terrain.js';
 import { worldCost } from '../creature/world-cost.js';
+import { OPTIMIZERS } from '../optimizers/index.js';
+import { optimizerEntry, optimizerSettings } from './optimizer.js';
 
 /** @typedef {import('../support/limits.js').Limits} Limits */
 
@@ -60,42 +62,38 @@ const NUMBER = 25;
 const DETAILS = 1024;
 
 /**
- * What a run's saved state could grow to: its checkpoint (the GA's
- * population and its elites, CMA-ES's covariance, MAP-Elites' archive) and a
- * MAP-Elites run's archive.json (every cell an elite document), each bounded
- * from above, so that a run within the limits never writes a file its resume
- * refuses.
+ * What a run's saved state could grow to: its checkpoint (what the
+ * optimizer's state holds, as its registry entry declares it: the GA's
+ * population and its elites, CMA-ES's covariance, MAP-Elites' archive) and,
+ * for an optimizer that keeps an archive, the run's archive.json (every cell
+ * an elite document), each bounded from above, so that a run within the
+ * limits never writes a file its resume refuses.
  * @returns {{ bytes: number, file: string, why: string, path: string }}
  */
 function savedStateBytes(model, config, genes, largest, evaluations) {
   const individual = genes * NUMBER + DETAILS;
-  if (config.optimizer === 'cmaes') {
-    return { bytes: genes * genes * NUMBER + 16 * genes * NUMBER + 4 * individual, file: 'checkpoint.json', why: `its covariance, ${genes} × ${genes} numbers`, path: 'optimizer' };
-  }
-  if (config.optimizer === 'map-elites') {
-    const cells = Math.min(evaluations, /** @type {any} */ (config.mapElites)?.descriptor?.bins?.reduce((a, b) => a * b, 1) ?? 100);
-    // archive.json: each cell an elite document, with the skeleton (written with indents: twice its JSON at most)
-    const elite = 2 * (JSON.stringify(model.document).length + genes * NUMBER + DETAILS) + 4096;
-    const checkpoint = cells * (2 * genes * NUMBER + DETAILS + 256);
-    return elite * cells > checkpoint
-      ? { bytes: elite * cells, file: 'archive.json', why: `${shown(cells)} cells, each an elite document`, path: 'mapElites.descriptor.bins' }
-      : { bytes: checkpoint, file: 'checkpoint.json', why: `${shown(cells)} cells of ${genes} genes`, path: 'mapElites.descriptor.bins' };
-  }
-  const kept = largest + Math.min(config.elites ?? 1, largest);
-  return { bytes: kept * individual, file: 'checkpoint.json', why: `${shown(kept)} individuals of ${genes} genes`, path: 'populationSize' };
+  const entry = optimizerEntry(config);
+  const held = entry.stateSize({ settings: optimizerSettings(entry, config), genes, largest, evaluations });
+  const checkpoint = { bytes: held.numbers * NUMBER + held.individuals * individual + (held.overhead ?? 0), file: 'checkpoint.json', why: held.why, path: held.path };
+  if (!entry.archive) return checkpoint;
+  const cells = held.cells ?? 0;
+  // archive.json: each cell an elite document, with the skeleton (written with indents: twice its JSON at most)
+  const elite = 2 * (JSON.stringify(model.document).length + genes * NUMBER + DETAILS) + 4096;
+  return elite * cells > checkpoint.bytes
+    ? { bytes: elite * cells, file: 'archive.json', why: `${shown(cells)} cells, each an elite document`, path: held.path }
+    : checkpoint;
 }
 
 /**
- * The largest generation a run can have: the GA's and MAP-Elites' population,
- * CMA-ES's first λ grown by every IPOP restart.
+ * The largest generation a run can have, as its optimizer declares it: the
+ * GA's and MAP-Elites' population, CMA-ES's first λ grown by every IPOP
+ * restart.
  * @param {import('./config.js').RunConfig} config
  * @param {number} genes  per individual
  */
 export function largestPopulation(config, genes) {
-  if (config.optimizer !== 'cmaes') return { size: config.populationSize, path: 'populationSize' };
-  const s = /** @type {any} */ (config.cmaes ?? {});
-  const first = s.populationSize ?? 4 + Math.floor(3 * Math.log(genes));
-  return { size: Math.floor(first * (s.populationGrowth ?? 2) ** (s.restarts ?? 9)), path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize', first };
+  const entry = optimizerEntry(config);
+  return entry.largestPopulation(optimizerSettings(entry, config), genes, config.populationSize);
 }
 
 /**
@@ -135,12 +133,15 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
     if (e instanceof ConfigError && !e.file) fail(e.message, e.path);
     throw e;
   }
-  if (config.optimizer === 'cmaes' && genes > limits.cmaesDimension) {
-    fail(`expected at most ${limits.cmaesDimension} genes per individual with CMA-ES ${of}, found ${genes} (its covariance is ${genes} × ${genes}): use the GA or MAP-Elites`, 'optimizer');
+  const optimizer = optimizerEntry(config);
+  const bound = optimizer.maxGenes && limits[optimizer.maxGenes.limit];
+  if (optimizer.maxGenes && genes > bound) {
+    const others = Object.values(OPTIMIZERS).filter((o) => !o.maxGenes || !(genes > limits[o.maxGenes.limit])).map((o) => o.label);
+    fail(`expected at most ${bound} genes per individual with ${optimizer.label} ${of}, found ${genes} (${optimizer.maxGenes.why(genes)}): use ${others.join(' or ')}`, 'optimizer');
   }
   const largest = largestPopulation(config, genes);
   const perGeneration = perEvaluation * largest.size;
-  const grown = config.optimizer === 'cmaes' ? ` (CMA-ES's largest population, ${largest.first} × ${config.cmaes?.populationGrowth ?? 2}^${config.cmaes?.restarts ?? 9} after its restarts)` : '';
+  const grown = largest.grown ? ` (${largest.grown})` : '';
   if (!(perGeneration <= limits.stepsPerGeneration)) {
     fail(`expected steps a generation at most ${shown(limits.stepsPerGeneration)} ${of}, found ${shown(perEvaluation)} steps an evaluation × ${shown(largest.size)} individuals${grown} = ${shown(perGeneration)}`, largest.path);
   }

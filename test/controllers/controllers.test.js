@@ -13,7 +13,7 @@ import { naturalTime } from '../../lib/creature/scale.js';
 import { randomGenes } from '../../lib/genome/chromosome.js';
 import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
-import { createRunOptimizer } from '../../lib/optimizers/index.js';
+import { createRunOptimizer } from '../../lib/run/optimizer.js';
 import { createRandom } from '../../lib/support/random.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { symmetricEigen } from '../../lib/node/engines/eigen.js';

@@ -1,123 +1,80 @@
-// One suite over every registered optimizer (evosax's conftest pattern): the
-// same seed asks for the same chromosomes, a state survives JSON and
-// continues exactly, misuse of ask/tell is refused, and each converges on a
-// sphere in the gene space of a real creature's chromosome.
+// The registry on its own, blind to the problem (as evosax's and pycma's
+// strategies are): every entry builds from a plain gene table, a population
+// size, a random source and, for an archive, a descriptor function; and it
+// declares what a run's limits and files need to know of it, so that nothing
+// outside names it. How a run builds each for a creature is
+// test/run/optimizer.test.js.
 import { describe, it, expect } from 'vitest';
-import { OPTIMIZERS, OPTIMIZER_NAMES, createRunOptimizer } from '../../lib/optimizers/index.js';
-import { genesFor } from '../../lib/controllers/open-loop/genes.js';
-import { resolveConfig } from '../../lib/run/config.js';
-import { createRandom, fromState } from '../../lib/support/random.js';
-import { validateChromosome } from '../../lib/controllers/open-loop/chromosome.js';
+import { OPTIMIZERS, OPTIMIZER_NAMES, optimizerOfState } from '../../lib/optimizers/index.js';
+import { validateGenes } from '../../lib/genome/chromosome.js';
+import { createRandom } from '../../lib/support/random.js';
 import { symmetricEigen } from '../../lib/node/engines/eigen.js';
 
-const JOINTS = 3;
-const genes = genesFor(JOINTS);
-// A known optimum inside every range: the sphere is the mean squared
-// distance to it, each gene scaled by its range (so a random chromosome
-// scores about −0.17 and the optimum 0).
-const target = genes.map((g) => (g.kind === 'real' ? g.min + 0.37 * (g.max - g.min) : Math.round(g.min + 0.6 * (g.max - g.min))));
-const sphere = (c) => -c.reduce((a, v, i) => a + ((v - target[i]) / (genes[i].max - genes[i].min)) ** 2, 0) / c.length;
-// MAP-Elites places individuals by their first two genes.
-const details = (cs) => cs.map((c) => ({ fitness: { total: sphere(c) }, steps: 1, goalReached: false, headTouched: false, descriptor: [c[0] / 3, -c[1] / 3] }));
-
-const configFor = (name, extra = {}) => resolveConfig({
-  optimizer: name,
-  ...(name === 'map-elites' ? { mapElites: { descriptor: { names: ['time', 'drive'], bins: [5, 5] }, initialEvaluations: 40 } } : {}),
-  ...extra,
+const gene = (name, kind, min, max) => ({ name, min, max, kind, unit: '', description: '' });
+// no creature's genes: three made-up ones of each kind
+const GENES = [gene('a', 'real', -2, 2), gene('b', 'integer', 0, 9), gene('c', 'boolean', 0, 1), gene('d', 'real', 0, 100)];
+const SETTINGS = {
+  ga: { populationSize: 12, elites: 1 },
+  cmaes: {},
+  'map-elites': { descriptor: { names: ['first', 'last'], ranges: [[-2, 2], [0, 100]], bins: [4, 4] }, initialEvaluations: 12 },
+};
+const build = (name, seed = 1) => OPTIMIZERS[name].create({
+  genes: GENES, random: createRandom(seed), settings: SETTINGS[name], populationSize: 12, eigen: symmetricEigen,
+  describe: (c) => [c[0], c[3]], qdOffset: -10,
 });
-const make = (name, { seed = 1, state, config = configFor(name) } = {}) => createRunOptimizer({
-  config, jointCount: JOINTS, eigen: symmetricEigen, state,
-  random: state ? fromState(state.random) : createRandom(seed),
-});
+const score = (c) => -((c[0] - 1) ** 2) - ((c[3] - 30) / 50) ** 2 - (c[1] - 4) ** 2 / 20;
 
-/** Runs `generations` ask/tell rounds on the sphere; returns every ask. */
-function drive(opt, generations) {
-  const asked = [];
-  for (let g = 0; g < generations; g++) {
-    const cs = opt.ask();
-    asked.push(cs);
-    opt.tell(cs.map(sphere), details(cs));
-  }
-  return asked;
-}
+describe.each(OPTIMIZER_NAMES)('optimizer %s, blind to the problem', (name) => {
+  const entry = OPTIMIZERS[name];
 
-describe('the optimizer registry', () => {
-  it('registers the GA, CMA-ES and MAP-Elites, and the run configuration accepts exactly these', () => {
-    expect(OPTIMIZER_NAMES).toEqual(['ga', 'cmaes', 'map-elites']);
-    for (const name of OPTIMIZER_NAMES) expect(resolveConfig({ optimizer: name }).optimizer).toBe(name);
-    expect(() => resolveConfig({ optimizer: 'pso' })).toThrow(expect.objectContaining({ path: 'optimizer', message: 'expected one of "ga", "cmaes", "map-elites", found "pso"' }));
-  });
-});
-
-describe.each(OPTIMIZER_NAMES)('optimizer %s', (name) => {
-  it('asks for valid chromosomes of the creature', () => {
-    const opt = make(name);
-    expect(opt.name).toBe(name);
-    for (const cs of drive(opt, 4)) for (const c of cs) validateChromosome(c, JOINTS);
-    expect(opt.generation).toBe(4);
-    expect(opt.elites[0].score).toBe(Math.max(...opt.elites.map((e) => e.score)));
+  it('declares its settings, its state and its sizes as data and functions of them', () => {
+    expect(entry.name).toBe(name);
+    expect(typeof entry.label).toBe('string');
+    expect(entry.settingsKey === null ? entry.topLevelSettings : entry.resolveSettings).toBeTruthy();
+    expect(typeof entry.archive).toBe('boolean');
+    const largest = entry.largestPopulation(SETTINGS[name], GENES.length, 12);
+    expect(largest.size).toBeGreaterThanOrEqual(2);
+    const held = entry.stateSize({ settings: SETTINGS[name], genes: GENES.length, largest: largest.size, evaluations: 1000 });
+    expect(held.numbers + held.individuals).toBeGreaterThan(0);
+    if (entry.archive) expect(held.cells).toBe(16);
   });
 
-  it('counts what it was told: evaluations is the sum of the asks', () => {
-    const opt = make(name);
-    const asked = drive(opt, 5);
-    expect(opt.evaluations).toBe(asked.reduce((a, cs) => a + cs.length, 0));
-  });
-
-  it('asks for the same chromosomes from the same seed, and for others from another', () => {
-    expect(drive(make(name, { seed: 7 }), 6)).toEqual(drive(make(name, { seed: 7 }), 6));
-    expect(drive(make(name, { seed: 8 }), 1)).not.toEqual(drive(make(name, { seed: 7 }), 1));
-  });
-
-  it('continues exactly from a state that went through JSON', () => {
-    const a = make(name, { seed: 3 });
-    drive(a, 7);
-    const saved = JSON.parse(JSON.stringify(a.getState()));
-    const b = make(name, { state: saved });
-    expect(b.generation).toBe(a.generation);
-    expect(b.evaluations).toBe(a.evaluations);
-    expect(drive(b, 6)).toEqual(drive(a, 6));
-    expect(JSON.stringify(b.getState())).toBe(JSON.stringify(a.getState()));
-  });
-
-  it('refuses misuse: tell before ask, ask twice, the wrong number of scores, a state mid-generation', () => {
-    const opt = make(name);
-    expect(() => opt.tell([1])).toThrow(/tell\(\) called without ask\(\)/);
-    const cs = opt.ask();
-    expect(() => opt.ask()).toThrow(/ask\(\) called twice without tell\(\)/);
-    expect(() => opt.getState()).toThrow(/getState\(\) between ask\(\) and tell\(\)/);
-    expect(() => opt.tell([...cs.map(sphere), 0])).toThrow(new RegExp(`tell\\(\\) expected ${cs.length} scores, got ${cs.length + 1}`));
-  });
-
-  it('refuses an unknown setting, naming it', () => {
-    const key = OPTIMIZERS[name].settingsKey;
-    if (!key) {
-      expect(() => resolveConfig({ optimizer: name, mutationrate: 0.2 })).toThrow(expect.objectContaining({ path: 'mutationrate' }));
-      return;
-    }
-    expect(() => resolveConfig({ optimizer: name, [key]: { sigma: 2 } })).toThrow(expect.objectContaining({ path: `${key}.sigma` }));
-    // and settings for another optimizer than the run's
-    const other = OPTIMIZER_NAMES.find((n) => n !== name);
-    expect(() => resolveConfig({ optimizer: other, [key]: {} })).toThrow(expect.objectContaining({ path: key, message: expect.stringMatching(/settings of an optimizer this run does not use/) }));
-  });
-
-  // How close each gets in 4,000 evaluations, from a first best of −0.06 to
-  // −0.12 (measured over seeds 1–3: GA −0.019 to −0.024, CMA-ES −0.00002 or
-  // better, MAP-Elites −0.0013 to −0.0017). The GA's uniform resampling
-  // cannot fine-tune a gene, the report's known weakness; it still closes
-  // most of the gap.
-  const SPHERE_TARGET = { ga: -0.03, cmaes: -1e-4, 'map-elites': -0.005 };
-
-  it('converges on a sphere in the gene space of a 3-joint creature (4,000 evaluations)', () => {
-    const opt = make(name, { seed: 2 });
-    const first = opt.ask();
-    const start = Math.max(...first.map(sphere));
-    opt.tell(first.map(sphere), details(first));
-    while (opt.evaluations < 4000) {
+  it('asks for valid values of any gene table, and its saved state names it and counts what it was told', () => {
+    const opt = build(name);
+    let told = 0;
+    for (let g = 0; g < 4; g++) {
       const cs = opt.ask();
-      opt.tell(cs.map(sphere), details(cs));
+      for (const c of cs) validateGenes(c, GENES);
+      opt.tell(cs.map(score), cs.map((c) => ({ fitness: { total: score(c) } })));
+      told += cs.length;
     }
-    expect(start).toBeLessThan(-0.05);
-    expect(opt.elites[0].score).toBeGreaterThan(SPHERE_TARGET[name]);
+    const state = JSON.parse(JSON.stringify(opt.getState()));
+    expect(optimizerOfState(state)).toBe(name);
+    expect(entry.evaluationsOf(state, SETTINGS[name])).toBe(told);
+    expect(opt.evaluations).toBe(told);
+    expect(build(name, 5).ask()).toEqual(build(name, 5).ask());
+  });
+});
+
+describe('the registry', () => {
+  it("takes a state that names no optimizer for the GA's (the report's format, before there were others)", () => {
+    expect(OPTIMIZER_NAMES.filter((n) => OPTIMIZERS[n].stateTag === null)).toEqual(['ga']);
+    expect(optimizerOfState({})).toBe('ga');
+    expect(optimizerOfState({ optimizer: 'cmaes' })).toBe('cmaes');
+  });
+
+  it('grows only CMA-ES past its first population, and bounds only its genes', () => {
+    expect(OPTIMIZERS.cmaes.largestPopulation({ populationSize: 10, restarts: 2, populationGrowth: 2 }, 21, 20))
+      .toEqual({ size: 40, path: 'cmaes.populationSize', grown: "CMA-ES's largest population, 10 × 2^2 after its restarts" });
+    expect(OPTIMIZERS.ga.largestPopulation({}, 21, 20)).toEqual({ size: 20, path: 'populationSize' });
+    expect(OPTIMIZER_NAMES.filter((n) => OPTIMIZERS[n].maxGenes)).toEqual(['cmaes']);
+  });
+
+  it('refuses a GA state whose population is not the size it is asked to continue', () => {
+    const opt = build('ga');
+    opt.tell(opt.ask().map(score));
+    const state = opt.getState();
+    expect(() => OPTIMIZERS.ga.create({ genes: GENES, random: createRandom(1), settings: { populationSize: 13 }, state }))
+      .toThrow(expect.objectContaining({ path: 'state.population', message: "expected the run's population of 13, found 12" }));
   });
 });

@@ -53,3 +53,22 @@ describe('limits that agree', () => {
     expect(() => checkRunLimits(loadPreset('mudfish'), resolveConfig({ populationSize: LIBRARY_LIMITS.populationSize }))).not.toThrow();
   });
 });
+
+describe('limits an optimizer declares', () => {
+  const refusal = (config, limits) => { try { checkRunLimits(loadPreset('spider'), resolveConfig(config), { file: 'c.json', limits: { ...LIBRARY_LIMITS, ...limits } }); } catch (e) { return String(e); } return null; };
+
+  it("bounds CMA-ES's genes, whose covariance is n × n, and points to the optimizers without that bound", () => {
+    expect(refusal({ optimizer: 'cmaes' }, { cmaesDimension: 10 }))
+      .toMatch(/^c\.json: optimizer: expected at most 10 genes per individual with CMA-ES \(.+\), found 70 \(its covariance is 70 × 70\): use the GA or MAP-Elites$/);
+    expect(refusal({ optimizer: 'ga' }, { cmaesDimension: 10 })).toBeNull();
+  });
+
+  it("counts CMA-ES's generations at their largest, after every IPOP restart, and says so", () => {
+    // 70 genes: a first λ of 4 + ⌊3 ln 70⌋ = 16, doubled by each of 9 restarts
+    expect(refusal({ optimizer: 'cmaes', maxSteps: 100 }, { stepsPerGeneration: 100 * 16 * 2 ** 9 - 1 }))
+      .toMatch(/^c\.json: cmaes\.restarts: expected steps a generation at most .+, found 100 steps an evaluation × 8,?192 individuals \(CMA-ES's largest population, 16 × 2\^9 after its restarts\) = 819,?200$/);
+    expect(refusal({ optimizer: 'cmaes', maxSteps: 100 }, { stepsPerGeneration: 100 * 16 * 2 ** 9 })).toBeNull();
+    expect(refusal({ optimizer: 'map-elites', maxSteps: 100, populationSize: 30 }, { stepsPerGeneration: 2999 }))
+      .toMatch(/^c\.json: populationSize: expected steps a generation at most .+, found 100 steps an evaluation × 30 individuals = 3,?000$/);
+  });
+});

@@ -11,7 +11,7 @@ import { failedTerms } from '../../fitness/index.js';
 import { VERSION } from '../../support/version.js';
 import { FileFormatError, ConfigError } from '../../support/errors.js';
 import { brief } from '../../support/brief.js';
-import { resolveDescriptorSpec } from '../../optimizers/map-elites/descriptors.js';
+import { resolveDescriptorSpec } from '../../run/descriptors.js';
 import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { loadCanvas, CanvasMissingError } from '../render/canvas.js';

@@ -11,7 +11,8 @@ import { checkRunLimits } from '../../run/run-limits.js';
 import { controllerSpec } from '../../controllers/index.js';
 import { chromosomeGenes, validateRunChromosome } from '../../run/genes.js';
 import { bodySpec } from '../../creature/body.js';
-import { createRunOptimizer } from '../../optimizers/index.js';
+import { createRunOptimizer } from '../../run/optimizer.js';
+import { optimizerOfState } from '../../optimizers/index.js';
 import { fromState } from '../../support/random.js';
 import { symmetricEigen } from '../engines/eigen.js';
 import { loadEngine, BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
@@ -53,7 +54,7 @@ export function parseCheckpoint(value, { file } = {}) {
   const model = validateSkeleton(doc.skeleton, { file, path: 'skeleton' });
   const config = resolveConfig(recordedConfig(doc.config, 'checkpoint', doc.version), { file });
   checkRunLimits(model, config, { file });
-  const kind = doc.state.optimizer ?? 'ga';
+  const kind = optimizerOfState(doc.state);
   if (kind !== config.optimizer) {
     throw new FileFormatError(`expected the state of the run's optimizer "${config.optimizer}", found one of "${kind}"`, { file, path: 'state.optimizer' });
   }
@@ -92,7 +93,8 @@ function asFileError(file, f) {
  * What any checkpoint must agree with, hash or no hash (a checkpoint from
  * before the integrity hash is checked this far only): its generation count
  * within the run's and the lines it vouches for, a random state the generator
- * can leave (sfc32's is never all zero), and a GA population of the run's size.
+ * can leave (sfc32's is never all zero). The optimizer checks its own state (a
+ * GA's population of the run's size) when parseCheckpoint restores it.
  * @param {any} doc
  * @param {import('../../run/config.js').RunConfig} config
  * @param {string} file
@@ -106,9 +108,6 @@ function checkStateConsistency(doc, config, file) {
     throw new FileFormatError(`expected the ${state.generation} lines of its ${state.generation} generations, found ${doc.generationsWritten}`, { file, path: 'generationsWritten' });
   }
   if (state.random.every((w) => w === 0)) throw new FileFormatError('expected a state the random generator can be in, found all zeros', { file, path: 'state.random' });
-  if (config.optimizer === 'ga' && state.population.length !== config.populationSize) {
-    throw new FileFormatError(`expected the run's population of ${config.populationSize}, found ${state.population.length}`, { file, path: 'state.population' });
-  }
   if (state.generation > 0 && !state.best.length) throw new FileFormatError('expected the run-best individual of its generations, found none', { file, path: 'state.best' });
 }
 

@@ -12,6 +12,7 @@ import { writeJsonAtomic, readJsonFile, fsReason } from '../io/files.js';
 import { lockRun, isLockFile } from './run-lock.js';
 import { SkelevoError, FileSystemError } from '../../support/errors.js';
 import { VERSION } from '../../support/version.js';
+import { OPTIMIZERS } from '../../optimizers/index.js';
 
 /** The marker: a directory with this file was made by skelevo for a run. */
 export const RUN_MARKER = '.skelevo-run';
@@ -22,7 +23,7 @@ export const RUN_FILES = Object.freeze(['config.json', 'elite.json', 'elites.jso
 /**
  * The files of the run in `dir`.
  * @param {string} dir
- * @param {{ optimizer: string }} [config]  with MAP-Elites, its archive too
+ * @param {{ optimizer: string }} [config]  with an optimizer that keeps an archive (MAP-Elites), its archive too
  */
 export function runFilesOf(dir, config) {
   return {
@@ -31,7 +32,7 @@ export function runFilesOf(dir, config) {
     elites: join(dir, 'elites.jsonl'),
     generations: join(dir, 'generations.jsonl'),
     checkpoint: join(dir, 'checkpoint.json'),
-    ...(config?.optimizer === 'map-elites' ? { archive: join(dir, 'archive.json') } : {}),
+    ...(OPTIMIZERS[config?.optimizer ?? '']?.archive ? { archive: join(dir, 'archive.json') } : {}),
   };
 }
 

@@ -26,7 +26,7 @@ import { BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
 import { engineIdentity } from '../../simulation/engine-identity.js';
 import { runtimeIdentity } from '../../support/runtime.js';
 import { ConfigError, SkelevoError } from '../../support/errors.js';
-import { stateEvaluations } from '../../optimizers/index.js';
+import { stateEvaluations } from '../../run/optimizer.js';
 import { archiveDocument, writeArchiveMedia } from './archive-files.js';
 export { readCheckpoint, parseCheckpoint } from './checkpoint-file.js';
 import { eliteOfIndividual } from './checkpoint-file.js';

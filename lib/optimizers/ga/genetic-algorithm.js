@@ -98,6 +98,11 @@ export function createGeneticAlgorithm(options) {
   /** @type {number[][] | null} chromosomes handed out by ask() and not yet told */
   let pending = null;
   if (state) {
+    // A state told its first generation holds a whole population: restored
+    // into another size, selection would breed from the wrong pool.
+    if ((state.generation > 0 || state.population.length > 0) && state.population.length !== populationSize) {
+      throw new ConfigError(`expected the run's population of ${populationSize}, found ${state.population.length}`, { path: 'state.population' });
+    }
     ({ generation } = state);
     population = state.population.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
     best = state.best.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));

@@ -17,7 +17,7 @@ import { createGeneSpace } from '../../genome/gene-space.js';
 import { createGridArchive } from './archive.js';
 import { createIsoLineEmitter, randomGenotypes } from './emitters.js';
 import { createScheduler } from './scheduler.js';
-import { DEFAULT_DESCRIPTOR, resolveDescriptorSpec } from './descriptors.js';
+import { checkDescriptorSpec } from './descriptor-spec.js';
 
 /**
  * @typedef {object} MapElitesSettings  the run's `mapElites` settings (config.mapElites)
@@ -27,9 +27,12 @@ import { DEFAULT_DESCRIPTOR, resolveDescriptorSpec } from './descriptors.js';
  * @property {number} lineSigma  mutation along the line between two elites
  */
 
-/** @type {Readonly<MapElitesSettings>} */
+/**
+ * The defaults of every setting but the behaviour space, which is the
+ * problem's (a run's default is lib/run/descriptors.js's DEFAULT_DESCRIPTOR).
+ * @type {Readonly<Omit<MapElitesSettings, 'descriptor'>>}
+ */
 export const MAP_ELITES_DEFAULTS = Object.freeze({
-  descriptor: DEFAULT_DESCRIPTOR,
   // Five batches of the default 20: a spread of random gaits to breed from,
   // and under 2 % of a 6,000-evaluation budget.
   initialEvaluations: 100,
@@ -38,7 +41,7 @@ export const MAP_ELITES_DEFAULTS = Object.freeze({
   lineSigma: 0.2,
 });
 
-/** Rules for the settings; the descriptor is checked by resolveDescriptorSpec. */
+/** Rules for the settings; the descriptor is checked by checkDescriptorSpec. */
 export const MAP_ELITES_RULES = Object.freeze({
   descriptor: (v) => (v && typeof v === 'object' ? null : 'expected { names, ranges, bins }'),
   initialEvaluations: integerIn(1),
@@ -49,11 +52,15 @@ export const MAP_ELITES_RULES = Object.freeze({
 /**
  * @param {object} [settings]
  * @param {{ prefix?: string, file?: string }} [where]
+ * @param {{ measures?: import('./descriptor-spec.js').MeasureCatalogue, descriptor?: DescriptorSpec }} [problem]
+ *   what the problem names: the measures a descriptor may use (without them, any names, and ranges
+ *   required) and the descriptor a run that names none gets (without it, one is required)
  * @returns {MapElitesSettings}
  */
-export function resolveMapElitesSettings(settings, { prefix = '', file } = {}) {
-  const s = checkOptions(MAP_ELITES_RULES, MAP_ELITES_DEFAULTS, settings, { prefix, file });
-  s.descriptor = resolveDescriptorSpec(s.descriptor, { prefix: `${prefix}descriptor`, file });
+export function resolveMapElitesSettings(settings, { prefix = '', file } = {}, { measures, descriptor } = {}) {
+  // the descriptor first, as every config.json has recorded it
+  const s = checkOptions(MAP_ELITES_RULES, { descriptor, ...MAP_ELITES_DEFAULTS }, settings, { prefix, file, required: ['descriptor'] });
+  s.descriptor = checkDescriptorSpec(s.descriptor, { prefix: `${prefix}descriptor`, file, measures });
   return /** @type {MapElitesSettings} */ (s);
 }
 

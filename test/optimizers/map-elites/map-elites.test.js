@@ -1,15 +1,15 @@
 // MAP-Elites' parts on their own: the grid archive (cells, replacement,
 // coverage, QD-score), the iso+line emitter, the scheduler, the descriptor
-// spec and the descriptor hook, then the optimizer that joins them.
+// spec's shape, then the optimizer that joins them. What the run's measures
+// are is tested with the run (test/run/descriptors.test.js).
 import { describe, it, expect } from 'vitest';
 import { createGridArchive } from '../../../lib/optimizers/map-elites/archive.js';
 import { createIsoLineEmitter, randomGenotypes } from '../../../lib/optimizers/map-elites/emitters.js';
 import { createScheduler } from '../../../lib/optimizers/map-elites/scheduler.js';
-import { resolveDescriptorSpec, createDescriber, MEASURES, DEFAULT_DESCRIPTOR } from '../../../lib/optimizers/map-elites/descriptors.js';
+import { checkDescriptorSpec } from '../../../lib/optimizers/map-elites/descriptor-spec.js';
 import { createMapElites, resolveMapElitesSettings } from '../../../lib/optimizers/map-elites/map-elites.js';
 import { genesFor } from '../../../lib/controllers/open-loop/genes.js';
 import { createRandom } from '../../../lib/support/random.js';
-import { resolveConfig } from '../../../lib/run/config.js';
 
 const spec = { names: ['time', 'drive'], ranges: [[0, 1], [0, 1]], bins: [4, 5] };
 const entry = (descriptor, score, extra = {}) => ({ descriptor, score, chromosome: [0], genotype: [0], generation: 0, ...extra });
@@ -91,34 +91,22 @@ describe('iso+line emitter and scheduler', () => {
   });
 });
 
-describe('descriptor spec and hook', () => {
-  it('fills ranges from the measures, and names the bad field', () => {
-    expect(resolveDescriptorSpec({ names: ['time', 'progress'], bins: [3, 4] })).toEqual({ names: ['time', 'progress'], ranges: [[0, 1], [0, 1]], bins: [3, 4] });
-    const err = (s) => { try { resolveDescriptorSpec(s, { prefix: 'mapElites.descriptor' }); } catch (e) { return String(e); } return null; };
-    expect(err({ names: ['speed'], bins: [3] })).toBe('mapElites.descriptor.names[0]: unknown measure "speed" (known: upright, contact, tilt, legRatio, massRatio, time, progress, drive)');
-    expect(err({ names: ['time'], bins: [3, 3] })).toBe('mapElites.descriptor.bins: expected 1 bin counts, one per name');
-    expect(err({ names: ['time'], bins: [0] })).toBe('mapElites.descriptor.bins[0]: expected an integer in [1, 10000], found 0');
-    expect(err({ names: ['time'], ranges: [[1, 0]], bins: [3] })).toBe('mapElites.descriptor.ranges[0]: expected [low, high] with low < high, found [1,0]');
-    expect(err({ names: ['time'], bins: [3], cells: 3 })).toBe('mapElites.descriptor.cells: unknown option (known: names, ranges, bins)');
-    expect(err({ names: ['time', 'drive'], bins: [2000, 2000] })).toMatch(/expected at most 1000000 cells in all, found 4000000/);
+describe('descriptor spec (its shape only: what a name measures is the caller\'s)', () => {
+  it('takes any names with their ranges, and without a catalogue of measures requires the ranges', () => {
+    expect(checkDescriptorSpec({ names: ['speed', 'lean'], ranges: [[0, 2], [-1, 1]], bins: [3, 4] }))
+      .toEqual({ names: ['speed', 'lean'], ranges: [[0, 2], [-1, 1]], bins: [3, 4] });
+    const err = (s, o) => { try { checkDescriptorSpec(s, { prefix: 'settings.descriptor', ...o }); } catch (e) { return String(e); } return null; };
+    expect(err({ names: ['speed'], bins: [3] })).toBe('settings.descriptor.ranges: expected 1 ranges, one per name');
+    expect(err({ names: [7], ranges: [[0, 1]], bins: [3] })).toBe('settings.descriptor.names[0]: expected a measure name, found 7');
+    expect(err({ names: ['speed'], ranges: [[0, 1]], bins: [0] })).toBe('settings.descriptor.bins[0]: expected an integer in [1, 10000], found 0');
+    expect(err({ names: ['a', 'b'], ranges: [[0, 1], [0, 1]], bins: [2000, 2000] })).toMatch(/expected at most 1000000 cells in all, found 4000000/);
   });
 
-  it("takes gait measures from the simulation's descriptor and computes the main-thread measures here", () => {
-    const spec = resolveDescriptorSpec({ names: ['upright', 'time', 'drive'], bins: [2, 2, 2] });
-    const describe = createDescriber(spec, { maxSteps: 1200, fitnessWeights: { goal: 100000 } });
-    const c = genesFor(2).map(() => 0);
-    c[3] = 10; c[4] = 30; // joint 0 drives 10 of every 40 steps
-    c[10] = 0; c[11] = 0; // joint 1 never rests nor drives: counted as half
-    const r = { fitness: { total: 1, distance: 50000 }, steps: 300, goalReached: false, headTouched: false };
-    // the simulation fills its gait measures and leaves NaN for the others
-    expect(describe(c, { ...r, descriptor: [0.7, NaN, NaN] })).toEqual([0.7, 0.25, (0.25 + 0.5) / 2]);
-    // without the simulation's descriptor a gait measure is unknown: the archive leaves the individual out
-    expect(describe(c, r)).toEqual([NaN, 0.25, (0.25 + 0.5) / 2]);
-    expect(MEASURES.progress.measure(c, r, { maxSteps: 1200, fitnessWeights: { goal: 100000 } })).toBe(0.5);
-  });
-
-  it('defaults to how much of the time the creature stays up against how far its torso turns', () => {
-    expect(DEFAULT_DESCRIPTOR).toEqual({ names: ['upright', 'tilt'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
+  it('checks names against a catalogue when given one, and fills the ranges left out from it', () => {
+    const measures = { speed: { range: [0, 5] }, lean: { range: [-1, 1] } };
+    expect(checkDescriptorSpec({ names: ['lean'], bins: [2] }, { measures })).toEqual({ names: ['lean'], ranges: [[-1, 1]], bins: [2] });
+    expect(() => checkDescriptorSpec({ names: ['time'], bins: [2] }, { measures, prefix: 'd' }))
+      .toThrow(expect.objectContaining({ path: 'd.names[0]', message: 'unknown measure "time" (known: speed, lean)' }));
   });
 });
 
@@ -127,7 +115,7 @@ describe('MAP-Elites', () => {
   const score = (c) => -c.reduce((a, v, i) => a + ((v - (genes[i].min + genes[i].max) / 2) / (genes[i].max - genes[i].min)) ** 2, 0);
   const make = (o = {}) => createMapElites({
     genes, batchSize: 10, qdOffset: -100, describe: (c) => [c[0] / 3, c[7] / 3],
-    settings: { descriptor: { names: ['time', 'drive'], bins: [5, 5] }, initialEvaluations: 30 }, ...o,
+    settings: { descriptor: { names: ['time', 'drive'], ranges: [[0, 1], [0, 1]], bins: [5, 5] }, initialEvaluations: 30 }, ...o,
   });
   const results = (cs) => cs.map((c) => ({ fitness: { total: score(c) }, steps: 1, goalReached: false, headTouched: false }));
 
@@ -155,11 +143,12 @@ describe('MAP-Elites', () => {
     expect(me.elites).toHaveLength(1);
   });
 
-  it('resolves its settings with defaults and refuses unknown ones', () => {
-    expect(resolveMapElitesSettings({}).descriptor).toEqual(DEFAULT_DESCRIPTOR);
+  it('resolves its settings with defaults, its behaviour space the problem\'s, and refuses unknown ones', () => {
+    const space = { names: ['speed'], ranges: [[0, 1]], bins: [4] };
+    expect(resolveMapElitesSettings({}, {}, { descriptor: space })).toEqual({ descriptor: space, initialEvaluations: 100, isoSigma: 0.05, lineSigma: 0.2 });
+    // the descriptor first, in the order every config.json recorded
+    expect(Object.keys(resolveMapElitesSettings({ lineSigma: 0.1, descriptor: space }))).toEqual(['descriptor', 'initialEvaluations', 'isoSigma', 'lineSigma']);
+    expect(() => resolveMapElitesSettings({})).toThrow(expect.objectContaining({ path: 'descriptor', message: 'required option is missing' }));
     expect(() => resolveMapElitesSettings({ sigma: 1 }, { prefix: 'mapElites.' })).toThrow(expect.objectContaining({ path: 'mapElites.sigma' }));
-    expect(resolveConfig({ optimizer: 'map-elites' }).mapElites).toEqual({ descriptor: DEFAULT_DESCRIPTOR, initialEvaluations: 100, isoSigma: 0.05, lineSigma: 0.2 });
-    expect(() => resolveConfig({ optimizer: 'map-elites', mapElites: { descriptor: { names: ['x'], bins: [2] } } }))
-      .toThrow(expect.objectContaining({ path: 'mapElites.descriptor.names[0]' }));
   });
 });

@@ -1,6 +1,8 @@
 // Behaviour descriptors for MAP-Elites: which numbers place an individual in
 // the archive. A descriptor spec names the measures, their ranges and bins
-// (configuration, not code: `config.mapElites.descriptor`).
+// (configuration, not code: `config.mapElites.descriptor`). The archive
+// (lib/optimizers/map-elites/) sees only the spec's shape and the numbers;
+// what each name measures is the run's, here.
 //
 // Two kinds of measure. Gait measures (lib/gait/descriptors.js: upright,
 // contact, tilt) are behaviour: they are computed during the simulation,
@@ -13,17 +15,16 @@
 // motion, and stay for runs that want them. Body measures (lib/creature/body.js: legRatio, massRatio)
 // describe an evolving body; the simulation, which builds that body,
 // computes them too.
-import { ConfigError } from '../../support/errors.js';
-import { CONTROLLER_MEASURES } from '../../controllers/index.js';
-import { GAIT_MEASURES } from '../../gait/descriptors.js';
-import { brief } from '../../support/brief.js';
-import { BODY_MEASURES } from '../../creature/body.js';
+import { CONTROLLER_MEASURES } from '../controllers/index.js';
+import { GAIT_MEASURES } from '../gait/descriptors.js';
+import { BODY_MEASURES } from '../creature/body.js';
+import { checkDescriptorSpec } from '../optimizers/map-elites/descriptor-spec.js';
 
 /**
  * @typedef {object} Measure
  * @property {string} description
  * @property {[number, number]} range  its natural span (the default range in a spec)
- * @property {(chromosome: ArrayLike<number>, result: import('../../run/evaluator.js').EvaluationResult,
+ * @property {(chromosome: ArrayLike<number>, result: import('./evaluator.js').EvaluationResult,
  *   context: { maxSteps: number, fitnessWeights: Record<string, number> }) => number} [measure]
  *   computes it on the main thread; absent: only the simulation can (the result's `descriptor`)
  * @property {boolean} [fromResult]  computed during the simulation and delivered in `descriptor`
@@ -59,51 +60,26 @@ export const MEASURES = Object.freeze({
  * (a full turn) land in different places, and both are shares, so the same
  * grid fits every creature. (A creature whose head starts on the ground is
  * always "upright": its archive is one column; give it tilt × contact.)
- * @type {import('./archive.js').DescriptorSpec}
+ * @type {import('../optimizers/map-elites/archive.js').DescriptorSpec}
  */
 export const DEFAULT_DESCRIPTOR = Object.freeze({ names: ['upright', 'tilt'], ranges: [[0, 1], [0, 1]], bins: [10, 10] });
 
-/** Largest archive a spec may ask for (cells). */
-export const MAX_CELLS = 1_000_000;
-
 /**
- * Checks a descriptor spec, filling `ranges` from the measures' own when it
- * is left out. Throws a ConfigError naming the field.
+ * Checks a descriptor spec against the measures a run can name, filling
+ * `ranges` from the measures' own when it is left out. Throws a ConfigError
+ * naming the field.
  * @param {unknown} spec
  * @param {{ prefix?: string, file?: string }} [where]
- * @returns {import('./archive.js').DescriptorSpec}
+ * @returns {import('../optimizers/map-elites/archive.js').DescriptorSpec}
  */
-export function resolveDescriptorSpec(spec, { prefix = 'descriptor', file } = {}) {
-  const s = /** @type {any} */ (spec);
-  const fail = (path, message) => { throw new ConfigError(message, { path: `${prefix}${path}`, file }); };
-  if (!s || typeof s !== 'object' || Array.isArray(s)) fail('', 'expected an object { names, ranges, bins }');
-  for (const k of Object.keys(s)) if (!['names', 'ranges', 'bins'].includes(k)) fail(`.${k}`, 'unknown option (known: names, ranges, bins)');
-  const { names } = s;
-  if (!Array.isArray(names) || names.length === 0 || names.length > 8) fail('.names', 'expected 1 to 8 measure names');
-  names.forEach((name, k) => {
-    if (typeof name !== 'string' || !MEASURES[name]) {
-      fail(`.names[${k}]`, `unknown measure ${brief(name)} (known: ${Object.keys(MEASURES).join(', ')})`);
-    }
-  });
-  const ranges = s.ranges ?? names.map((name) => MEASURES[name].range);
-  if (!Array.isArray(ranges) || ranges.length !== names.length) fail('.ranges', `expected ${names.length} ranges, one per name`);
-  ranges.forEach((r, k) => {
-    if (!Array.isArray(r) || r.length !== 2 || !r.every(Number.isFinite) || !(r[0] < r[1])) fail(`.ranges[${k}]`, `expected [low, high] with low < high, found ${brief(r)}`);
-  });
-  const { bins } = s;
-  if (!Array.isArray(bins) || bins.length !== names.length) fail('.bins', `expected ${names.length} bin counts, one per name`);
-  bins.forEach((b, k) => { if (!Number.isInteger(b) || b < 1 || b > 10_000) fail(`.bins[${k}]`, `expected an integer in [1, 10000], found ${brief(b)}`); });
-  const cells = bins.reduce((a, b) => a * b, 1);
-  if (cells > MAX_CELLS) fail('.bins', `expected at most ${MAX_CELLS} cells in all, found ${cells}`);
-  return { names: names.slice(), ranges: ranges.map((r) => [r[0], r[1]]), bins: bins.slice() };
-}
+export const resolveDescriptorSpec = (spec, where = {}) => checkDescriptorSpec(spec, { ...where, measures: MEASURES });
 
 /**
  * The function that places an individual: the result's own `descriptor`
  * when the simulation supplied one, else the spec's measures computed here.
- * @param {import('./archive.js').DescriptorSpec} spec
+ * @param {import('../optimizers/map-elites/archive.js').DescriptorSpec} spec
  * @param {{ maxSteps: number, fitnessWeights: Record<string, number> }} context
- * @returns {(chromosome: ArrayLike<number>, result: import('../../run/evaluator.js').EvaluationResult) => number[]}
+ * @returns {(chromosome: ArrayLike<number>, result: import('./evaluator.js').EvaluationResult) => number[]}
  */
 export function createDescriber(spec, context) {
   const measures = spec.names.map((name) => MEASURES[name]);
