@@ -85,7 +85,6 @@ describe('types', () => {
     renderArchiveHeatmap: 'takes an archive.json as readArchiveFile gives it',
     renderGallery: 'takes an archive.json as readArchiveFile gives it, and gives back the cells it drew',
     FitnessProfile: "a profile's settings and failed terms are its own, checked by its rules (lib/fitness/)",
-    OPTIMIZERS: "the GA's settingsKey is null (its settings are the config's top level), the others' a key of the config",
     createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/run/descriptors.js)",
     controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
     TERMS: "each term's running state is its own (init() makes it), read back only by that term",

@@ -15,6 +15,7 @@ const JOINT_COUNT = { jointCount: integerIn(1, 10_000) };
 
 /**
  * @param {ReportGaOptions} options
+ * @returns {ReturnType<typeof createGaOverGenes>}
  */
 export function createGeneticAlgorithm(options) {
   if (options?.genes !== undefined || !options || typeof options !== 'object') return createGaOverGenes(/** @type {any} */ (options));
