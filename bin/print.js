@@ -34,7 +34,7 @@ export function printWalk(out, w, words = goalWords()) {
   const b = WALK_BARS;
   const legged = Array.isArray(w.feet) && w.feet.length > 0;
   // under locomotion nothing ends at the marker: the walk is the run's own; otherwise the goal is moved out of reach
-  out.write(`walk over ${w.seconds} s${words.lineName === 'marker' ? '' : ' with the goal out of reach'}: ${w.natural ? 'natural' : 'not natural'}${w.gait ? ` (a ${w.gait})` : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
+  out.write(`walk over ${w.seconds} s${words.lineName === 'marker' ? '' : ' with the goal out of reach'}: ${w.natural ? 'natural' : 'not natural'}${w.gait ? (w.gait === 'none' ? ' (no gait)' : ` (a ${w.gait})`) : ''}${w.headRidesLow ? ' (its head rides on the ground: head contact and height are not judged)' : ''}\n`);
   out.write(`  survived    ${n(w.survived, 2)} s  (of ${w.seconds})\n`);
   out.write(legged
     ? `  froude      ${n(w.froude, 3)}  (at least ${b.froudeMin}: v²/(g h) of the torso's mean speed after ${b.settle} s, h the leg length; below ${b.runFroude} a walk, from it a walk or a run)\n`

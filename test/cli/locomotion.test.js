@@ -24,7 +24,7 @@ describe('skelevo CLI: the locomotion profile', () => {
     expect(run.code).toBe(0);
     expect(run.out).toMatch(/^mudfish: elite fitness -?[\d.]+ from generation \d+, (walks|does not walk) naturally/);
     // under locomotion nothing ends at the goal distance: the walk is the run's own, and the line there a marker
-    expect(run.out).toMatch(/\nwalk over 4 s: (natural|not natural)( \(a \w+\))?\n/);
+    expect(run.out).toMatch(/\nwalk over 4 s: (natural|not natural)( \(a (?!none)\w+\)| \(no gait\))?\n/);
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
     expect(elite.config).toMatchObject({ fitness: 'locomotion', locomotion: { seconds: 4, froude: 0.3 }, maxSteps: 240, motorStrength: 1 });
     expect(Object.keys(elite.fitness)).toEqual(['total', 'alive', 'speed', 'tilt', 'form', 'effort', 'head']);
@@ -32,7 +32,7 @@ describe('skelevo CLI: the locomotion profile', () => {
 
     const text = skelevo(['replay', 'run/elite.json'], dir);
     expect(text.code).toBe(0);
-    expect(text.out).toMatch(/walk over 4 s: (natural|not natural)( \(a \w+\))?\n  survived +[\d.]+ s/);
+    expect(text.out).toMatch(/walk over 4 s: (natural|not natural)( \(a (?!none)\w+\)| \(no gait\))?\n  survived +[\d.]+ s/);
     expect(text.out).toMatch(/^mudfish: \d+ steps, head (touched the ground|kept off the ground), marker (passed|not passed), max distance/);
     expect(text.out).not.toMatch(/goal/);
     const json = JSON.parse(skelevo(['replay', 'run/elite.json', '--json'], dir).out);
