@@ -5,6 +5,9 @@ export * from './core.js';
 
 /** @typedef {import('./node/runs/evolve.js').NodeEvolveOptions} NodeEvolveOptions */
 /** @typedef {import('./node/runs/run.js').RunOptions} RunOptions */
+/** @typedef {import('./node/runs/run.js').RunOnDisk} RunOnDisk */
+/** @typedef {import('./node/runs/run.js').CompleteRunOnDisk} CompleteRunOnDisk */
+/** @typedef {import('./node/runs/run-files.js').RunFiles} RunFiles */
 /** @typedef {import('./node/render/render.js').Replay} Replay */
 export { listPresets, loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './node/runs/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engines/engine-loader.js';

@@ -73,6 +73,34 @@ describe('types', () => {
     expect(r.stdout).toMatch(/signal\.ts\(4,19\): error TS18047: 'run\.elite' is possibly 'null'/);
   });
 
+  it("types runEvolution's elite as evolve's (null only when a signal can stop a new run first) and names its files", () => {
+    const project = consumerProject();
+    writeFileSync(join(project, 'on-disk.ts'), `
+      import { loadPreset, runEvolution, type RunFiles } from 'skelevo';
+      const model = loadPreset('mudfish');
+      const run = await runEvolution({ model, outDir: 'a', config: { generations: 2 } });
+      const total: number = run.elite.fitness.total;
+      const files: RunFiles = run.files;
+      const paths: string[] = [files.config, files.elite, files.elites, files.generations, files.checkpoint];
+      const archive: string | undefined = files.archive;
+      const stoppable = await runEvolution({ model, outDir: 'b', signal: new AbortController().signal });
+      console.log(total, paths, archive, stoppable.elite?.generation);
+      export {};
+    `);
+    const good = tsc([...STRICT, 'on-disk.ts'], project);
+    expect(good.stdout + good.stderr).toBe('');
+    writeFileSync(join(project, 'on-disk-bad.ts'), `
+      import { loadPreset, runEvolution } from 'skelevo';
+      const run = await runEvolution({ model: loadPreset('mudfish'), outDir: 'b', signal: new AbortController().signal });
+      console.log(run.elite.generation);
+      console.log(run.files.elitse);
+      export {};
+    `);
+    const bad = tsc([...STRICT, 'on-disk-bad.ts'], project);
+    expect(bad.stdout).toMatch(/on-disk-bad\.ts\(4,19\): error TS18047: 'run\.elite' is possibly 'null'/);
+    expect(bad.stdout).toMatch(/on-disk-bad\.ts\(5,29\): error TS2551: Property 'elitse' does not exist on type 'RunFiles'\. Did you mean 'elite'\?/);
+  });
+
   // A consumer meets `any` only where it says why. Each export of the public
   // entries whose declared type still holds one is listed here with its
   // reason; a new one fails until it is typed or explained.

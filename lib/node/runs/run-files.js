@@ -20,9 +20,22 @@ export const RUN_MARKER = '.skelevo-run';
 export const RUN_FILES = Object.freeze(['config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES]);
 
 /**
+ * The paths of the files a run writes in its directory (docs/runs.md says
+ * what each holds).
+ * @typedef {object} RunFiles
+ * @property {string} config       config.json: the run's settings, engine and runtime
+ * @property {string} elite        elite.json: the best individual so far, replayable on its own
+ * @property {string} elites       elites.jsonl: one line per improved elite (what the evolution film replays)
+ * @property {string} generations  generations.jsonl: one report per finished generation
+ * @property {string} checkpoint   checkpoint.json: what resume continues from
+ * @property {string} [archive]    archive.json: MAP-Elites' archive (only under that optimizer)
+ */
+
+/**
  * The files of the run in `dir`.
  * @param {string} dir
  * @param {{ optimizer: string }} [config]  with MAP-Elites, its archive too
+ * @returns {RunFiles}
  */
 export function runFilesOf(dir, config) {
   return {

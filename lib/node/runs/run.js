@@ -115,9 +115,35 @@ function cutBack(file, chain) {
  */
 
 /**
- * Runs an evolution into a directory, or resumes one.
+ * What runEvolution() gives: evolve()'s summary, and where the run's files are.
+ * Its `elite` is null only when `signal` stopped a new run before its first
+ * generation ended (a resumed run always has at least its checkpoint's elite).
+ * @typedef {import('../../run/evolve.js').RunSummary & { files: import('./run-files.js').RunFiles, outDir: string }} RunOnDisk
+ */
+
+/**
+ * A run on disk with an elite: what runEvolution() gives without a signal,
+ * since every new run then finishes its first generation and every resumed
+ * one has its checkpoint's.
+ * @typedef {RunOnDisk & { elite: import('../../run/evolve.js').Elite }} CompleteRunOnDisk
+ */
+
+/**
+ * Runs an evolution into a directory, or resumes one. Without a signal the
+ * result always has an elite; with one, `elite` is null when the signal
+ * stopped a new run before its first generation ended.
+ * @overload
+ * @param {RunOptions & { signal?: undefined }} runOptions
+ * @returns {Promise<CompleteRunOnDisk>}
+ */
+/**
+ * @overload
  * @param {RunOptions} runOptions
- * @returns {Promise<import('../../run/evolve.js').RunSummary & { files: Record<string, string>, outDir: string }>}
+ * @returns {Promise<RunOnDisk>}
+ */
+/**
+ * @param {RunOptions} runOptions
+ * @returns {Promise<RunOnDisk>}
  */
 export async function runEvolution(runOptions) {
   refuseUnknown(runOptions, RUN_OPTIONS);
