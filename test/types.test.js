@@ -6,10 +6,10 @@ import { describe, it, expect, afterAll } from 'vitest';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { copyFileSync, mkdirSync, mkdtempSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { createRequire } from 'node:module';
-import { readRunnableBlocks } from './support/runnable-docs.js';
+import { readRunnableBlocks, fencedBlocks } from './support/runnable-docs.js';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const TSC = join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc');
@@ -99,6 +99,23 @@ describe('types', () => {
     const bad = tsc([...STRICT, 'on-disk-bad.ts'], project);
     expect(bad.stdout).toMatch(/on-disk-bad\.ts\(4,19\): error TS18047: 'run\.elite' is possibly 'null'/);
     expect(bad.stdout).toMatch(/on-disk-bad\.ts\(5,29\): error TS2551: Property 'elitse' does not exist on type 'RunFiles'\. Did you mean 'elite'\?/);
+  });
+
+  it('resolves every entry under node10 resolution too (a tsconfig with "module": "commonjs" reads no exports)', () => {
+    const dir = join(consumerProject(), 'node10');
+    mkdirSync(dir, { recursive: true });
+    writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'node10', private: true, type: 'commonjs' }));
+    const { exports } = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8'));
+    const entries = Object.keys(exports).filter((k) => exports[k].types).map((k) => `skelevo${k.slice(1)}`);
+    expect(entries).toContain('skelevo/adapters/box2d-wasm');
+    // every entry, so that one added to exports without typesVersions fails here
+    writeFileSync(join(dir, 'entries.ts'), `${entries.map((e, i) => `import type * as M${i} from '${e}';`).join('\n')}\nexport type All = [${entries.map((_, i) => `typeof M${i}`).join(', ')}];\n`);
+    const [dynamic] = fencedBlocks(new URL('../', import.meta.url), 'docs/library.md', 'ts');
+    writeFileSync(join(dir, 'dynamic.ts'), dynamic);
+    const r = tsc(['--strict', '--noEmit', '--module', 'commonjs', '--moduleResolution', 'node10', '--target', 'es2022',
+      '--types', 'node', '--typeRoots', join(ROOT, 'node_modules', '@types'), 'entries.ts', 'dynamic.ts'], dir);
+    expect(r.stdout + r.stderr).toBe('');
+    expect(r.status).toBe(0);
   });
 
   // A consumer meets `any` only where it says why. Each export of the public

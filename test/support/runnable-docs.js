@@ -61,6 +61,29 @@ export function runnableBlocks(text, file) {
   return blocks;
 }
 
+/**
+ * The bodies of every fenced block of one language in a Markdown file,
+ * marked to run or not (the README's tsconfig.json, docs/library.md's
+ * TypeScript), in order: what a test compiles is what a reader copies.
+ * @param {URL} root
+ * @param {string} path  relative to the repository
+ * @param {string} lang  the fence's info string (json, ts)
+ * @returns {string[]}
+ */
+export function fencedBlocks(root, path, lang) {
+  const lines = readFileSync(new URL(path, root), 'utf8').split('\n');
+  const found = [];
+  for (let i = 0; i < lines.length; i++) {
+    const open = /^(`{3,})(\w*)\s*$/.exec(lines[i]);
+    if (!open) continue;
+    const start = i + 1;
+    i = start;
+    while (i < lines.length && !lines[i].startsWith(open[1])) i++;
+    if (open[2] === lang) found.push(lines.slice(start, i).join('\n'));
+  }
+  return found;
+}
+
 /** @param {string} path  relative to the repository */
 export function readRunnableBlocks(root, path) {
   return runnableBlocks(readFileSync(new URL(path, root), 'utf8'), path);
