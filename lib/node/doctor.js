@@ -3,9 +3,13 @@
 // dependency that does not build, such as node-canvas, is dropped without a
 // word), so the README's quick start and the first canvas error point here.
 // Everything is checked, nothing is changed; the CLI prints the result.
+// It speaks to someone using skelevo, in their own project: what each part
+// lets them do. What skelevo's own test suite needs (Chromium, a Redis it
+// starts) is in docs/contributing.md, and each test that lacks it says so.
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { connect } from 'node:net';
+import { delimiter, join } from 'node:path';
 import { loadEngine, DEFAULT_ENGINE } from './engines/engine-loader.js';
 import { loadCanvas } from './render/canvas.js';
 
@@ -44,9 +48,8 @@ function checkNpm() {
   const v = r.status === 0 ? r.stdout.trim() : null;
   if (!v) return { name: 'npm', ok: false, core: false, detail: 'npm is not on the PATH: npm ci cannot install skelevo\'s dependencies', fix: 'install the npm that comes with Node (https://nodejs.org)' };
   const major = Number(v.split('.')[0]);
-  // npm 11 asks before running install scripts; node-canvas needs its own to build
-  const note = major >= 11 ? '; npm 11 warns about install scripts: node-canvas\'s must run (package.json allowScripts allows it), msgpackr-extract\'s need not' : '';
-  return { name: 'npm', ok: major >= 7, core: false, detail: `npm ${v}${note}`, ...(major >= 7 ? {} : { fix: 'npm install -g npm@10' }) };
+  // npm 11's install-script warnings are answered by the README's allowScripts, not here
+  return { name: 'npm', ok: major >= 7, core: false, detail: `npm ${v}`, ...(major >= 7 ? {} : { fix: 'npm install -g npm@10' }) };
 }
 
 async function checkPhysics() {
@@ -71,15 +74,27 @@ async function checkCanvas() {
   }
 }
 
-/** @param {NodeJS.ProcessEnv} env */
-function checkChromium(env) {
-  const candidates = env.CHROMIUM_PATH ? [env.CHROMIUM_PATH] : ['/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome'];
-  const found = candidates.find((p) => existsSync(p));
-  if (found) return { name: 'chromium', ok: true, core: false, detail: `${found}: the browser tests of npm run test:all run` };
+/** Whether `command` is an executable on env.PATH. */
+function onPath(command, env) {
+  return (env.PATH ?? '').split(delimiter).some((dir) => dir && existsSync(join(dir, command)));
+}
+
+/**
+ * Whether `skelevo studio --open` can start the default browser: with
+ * xdg-open on Linux and the BSDs (macOS's `open` and Windows' `start` are
+ * always there), as bin/commands/studio.js starts it.
+ * @param {NodeJS.ProcessEnv} env
+ */
+function checkBrowser(env) {
+  const inPage = 'a page of your own can replay elites too (skelevo/adapters/box2d-wasm-browser: docs/library.md)';
+  const opener = process.platform === 'darwin' ? 'open' : process.platform === 'win32' ? 'start' : 'xdg-open';
+  if (opener !== 'xdg-open' || onPath(opener, env)) {
+    return { name: 'browser', ok: true, core: false, detail: `${opener} starts your default browser: skelevo studio --open opens the studio in it; ${inPage}` };
+  }
   return {
-    name: 'chromium', ok: false, core: false,
-    detail: `${env.CHROMIUM_PATH ? `CHROMIUM_PATH=${env.CHROMIUM_PATH} does not exist` : 'not found'}: only npm run test:all's browser tests need it (the studio runs in your own browser)`,
-    fix: env.CHROMIUM_PATH ? 'set CHROMIUM_PATH to a Chromium or Chrome executable' : `${install('chromium', '--cask chromium')} (or set CHROMIUM_PATH)`,
+    name: 'browser', ok: false, core: false,
+    detail: `no xdg-open to start a browser: skelevo studio prints its address for you to open in any browser, and --open cannot start one; ${inPage}`,
+    fix: install('xdg-utils', 'xdg-utils'),
   };
 }
 
@@ -103,7 +118,7 @@ function pings(host, port, timeout = 1000) {
  * @param {string} [url]  the Redis to try (default redis://127.0.0.1:6379)
  */
 async function checkRedis(env, url) {
-  const target = new URL(url ?? env.SKELEVO_TEST_REDIS_URL ?? 'redis://127.0.0.1:6379');
+  const target = new URL(url ?? 'redis://127.0.0.1:6379');
   const where = `${target.hostname}:${target.port || 6379}`;
   if (await pings(target.hostname, Number(target.port || 6379))) {
     return { name: 'redis', ok: true, core: false, detail: `a Redis answers at ${where}: evolve --queue and skelevo worker work` };
@@ -112,12 +127,12 @@ async function checkRedis(env, url) {
   if (installed) {
     return {
       name: 'redis', ok: true, core: false,
-      detail: `redis-server is installed (nothing answers at ${where}): the tests start their own; evolve --queue needs one running`,
+      detail: `redis-server is installed, but nothing answers at ${where}: start it (redis-server) to evolve --queue with skelevo worker`,
     };
   }
   return {
     name: 'redis', ok: false, core: false,
-    detail: `no Redis at ${where} and no redis-server: only evolve --queue, skelevo worker and npm run test:all's queue tests need it`,
+    detail: `no Redis at ${where} and no redis-server: only evolve --queue and skelevo worker need one, to spread evaluations over machines`,
     fix: install('redis-server', 'redis'),
   };
 }
@@ -128,6 +143,6 @@ async function checkRedis(env, url) {
  * @returns {Promise<{ checks: Check[], ok: boolean }>}  ok: every core check passed
  */
 export async function checkEnvironment({ env = process.env, redisUrl } = {}) {
-  const checks = [checkNode(), checkNpm(), await checkPhysics(), await checkCanvas(), checkChromium(env), await checkRedis(env, redisUrl)];
+  const checks = [checkNode(), checkNpm(), await checkPhysics(), await checkCanvas(), checkBrowser(env), await checkRedis(env, redisUrl)];
   return { checks, ok: checks.every((c) => c.ok || !c.core) };
 }
