@@ -1,8 +1,9 @@
 // What some tests need beyond `npm ci`: node-canvas (a native addon, so an
 // optional dependency that does not build without the cairo headers),
-// Debian's Chromium, and a Redis server. On a machine without one, the tests
-// that need it skip with one line saying what is missing and how to install
-// it. Under CI=true nothing may skip: .ci/run installs everything, so a
+// Debian's Chromium, a Redis server, and for the packed tarball the npm
+// registry and tsc (absent after npm ci --omit=dev). On a machine without
+// one, the tests that need it skip with one line saying what is missing and
+// how to install it. Under CI=true nothing may skip: .ci/run installs everything, so a
 // missing requirement there fails its tests instead of hiding them.
 import { createRequire } from 'node:module';
 import { existsSync } from 'node:fs';
@@ -28,6 +29,17 @@ const REQUIREMENTS = {
     what: `Chromium (${CHROMIUM})`,
     present: () => existsSync(CHROMIUM),
     install: 'sudo apt-get install chromium, or set CHROMIUM_PATH',
+  },
+  registry: {
+    what: 'the npm registry',
+    // the packed tarball's own dependencies come from it; npm ping is what npm itself would reach
+    present: () => spawnSync('npm', ['ping', '--fetch-timeout=5000', '--fetch-retries=0'], { stdio: 'ignore', shell: process.platform === 'win32' }).status === 0,
+    install: 'a network connection to the registry npm is configured for (npm config get registry)',
+  },
+  typescript: {
+    what: "TypeScript's tsc (node_modules/typescript, a devDependency)",
+    present: () => existsSync(new URL('../../node_modules/typescript/bin/tsc', import.meta.url)),
+    install: 'npm ci',
   },
   redis: {
     what: 'a Redis server',
@@ -59,7 +71,7 @@ function skipping(title, why) {
 }
 
 /**
- * `describe` for tests that need some of canvas, chromium, redis.
+ * `describe` for tests that need some of canvas, chromium, redis, registry, typescript.
  * @param {string[]} names
  * @param {string} title
  * @param {() => void} body
@@ -77,7 +89,7 @@ export function describeWith(names, title, body) {
 }
 
 /**
- * `it` for one test that needs some of canvas, chromium, redis.
+ * `it` for one test that needs some of canvas, chromium, redis, registry, typescript.
  * @param {string[]} names
  * @param {string} title
  * @param {() => unknown} body
