@@ -4,7 +4,7 @@ import { checkEnvironment } from '../../lib/index.js';
 /** @param {import('commander').Command} program */
 export function register(program) {
   program.command('doctor')
-    .description('check what this machine can do with skelevo: Node and npm, the physics engine, node-canvas, Chromium and Redis, with the command that fixes each thing missing')
+    .description('check what this machine can do with skelevo: Node and npm, the physics engine, node-canvas, a browser for the studio and Redis, with the command that fixes each thing missing')
     .option('--queue <url>', 'the Redis to try (default: redis://127.0.0.1:6379)')
     .action(async (o) => {
       const { checks, ok } = await checkEnvironment({ redisUrl: o.queue });

@@ -114,10 +114,9 @@ function pings(host, port, timeout = 1000) {
 }
 
 /**
- * @param {NodeJS.ProcessEnv} env
- * @param {string} [url]  the Redis to try (default redis://127.0.0.1:6379)
+ * @param {string} [url]  the Redis to try (default redis://127.0.0.1:6379; SKELEVO_TEST_REDIS_URL is the tests' own, not read here)
  */
-async function checkRedis(env, url) {
+async function checkRedis(url) {
   const target = new URL(url ?? 'redis://127.0.0.1:6379');
   const where = `${target.hostname}:${target.port || 6379}`;
   if (await pings(target.hostname, Number(target.port || 6379))) {
@@ -143,6 +142,6 @@ async function checkRedis(env, url) {
  * @returns {Promise<{ checks: Check[], ok: boolean }>}  ok: every core check passed
  */
 export async function checkEnvironment({ env = process.env, redisUrl } = {}) {
-  const checks = [checkNode(), checkNpm(), await checkPhysics(), await checkCanvas(), checkBrowser(env), await checkRedis(env, redisUrl)];
+  const checks = [checkNode(), checkNpm(), await checkPhysics(), await checkCanvas(), checkBrowser(env), await checkRedis(redisUrl)];
   return { checks, ok: checks.every((c) => c.ok || !c.core) };
 }
