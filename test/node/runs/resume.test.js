@@ -3,7 +3,7 @@
 // resume.long.test.js (npm run test:all).
 import { describe, it, expect } from 'vitest';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -31,6 +31,25 @@ describe('checkpoint and resume', () => {
     const torn = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run'], { cwd, encoding: 'utf8' });
     expect(torn.status).toBe(2);
     expect(torn.stderr).toMatch(/checkpoint\.json: state\.random: expected at least 4 items, found an array of 3/);
+  });
+
+  it("gives runEvolution's elite as its type says: null only when a signal stops a new run before its first generation", async () => {
+    const { runEvolution, loadPreset } = await import('../../../lib/index.js');
+    const cwd = mkdtempSync(join(tmpdir(), 'skelevo-run-elite-'));
+    const model = loadPreset('mudfish');
+    const config = { generations: 1, populationSize: 6 };
+    const stopped = await runEvolution({ model, outDir: join(cwd, 'stopped'), config, workers: 1, signal: AbortSignal.abort() });
+    expect(stopped.elite).toBeNull();
+    const run = await runEvolution({ model, outDir: join(cwd, 'run'), config, workers: 1 });
+    expect(run.elite?.chromosome.length).toBeGreaterThan(0);
+    // RunFiles' keys, and no others, outside MAP-Elites
+    expect(Object.keys(run.files).sort()).toEqual(['checkpoint', 'config', 'elite', 'elites', 'generations']);
+    expect(run.files.elite).toBe(join(cwd, 'run', 'elite.json'));
+    // a resume stopped before it runs a generation still has the checkpoint's elite
+    const resumed = await runEvolution({ outDir: join(cwd, 'run'), resume: true, config: { generations: 2 }, workers: 1, signal: AbortSignal.abort() });
+    expect(resumed.reports).toEqual([]);
+    expect(resumed.elite?.fitness.total).toBe(run.elite?.fitness.total);
+    rmSync(cwd, { recursive: true, force: true });
   });
 
   it('--force moves an earlier run aside instead of destroying it', () => {
