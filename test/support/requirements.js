@@ -31,10 +31,10 @@ const REQUIREMENTS = {
     install: 'sudo apt-get install chromium, or set CHROMIUM_PATH',
   },
   registry: {
-    what: 'the npm registry',
+    what: 'a reachable npm registry',
     // the packed tarball's own dependencies come from it; npm ping is what npm itself would reach
     present: () => spawnSync('npm', ['ping', '--fetch-timeout=5000', '--fetch-retries=0'], { stdio: 'ignore', shell: process.platform === 'win32' }).status === 0,
-    install: 'a network connection to the registry npm is configured for (npm config get registry)',
+    install: 'a network connection to the registry that npm config get registry names',
   },
   typescript: {
     what: "TypeScript's tsc (node_modules/typescript, a devDependency)",
