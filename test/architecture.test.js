@@ -35,9 +35,9 @@ function folderEdges() {
 // are) and the optimizers (searches over any gene table) sit low, beside
 // support: controllers, bodies and the run use them, never the other way.
 // The run composes the problem (creature, controller, fitness, descriptors)
-// with an optimizer; lib/node/ runs it.
+// with an optimizer, a recipe's settings filled in first; lib/node/ runs it.
 const FOLDER_IMPORTS = {
-  animation: ['support'],
+  animation: ['gait', 'support'],
   controllers: ['creature', 'genome', 'support'],
   creature: ['support', 'terrain'],
   fitness: ['creature', 'gait', 'support', 'terrain'],
@@ -48,12 +48,13 @@ const FOLDER_IMPORTS = {
   'node/evaluation': ['creature', 'fitness', 'run', 'simulation', 'support'],
   'node/io': ['support'],
   'node/queue': ['creature', 'fitness', 'gait', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
-  'node/render': ['animation', 'creature', 'fitness', 'node/io', 'render', 'run', 'support', 'terrain'],
-  'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'render', 'run', 'simulation', 'support'],
+  'node/render': ['animation', 'creature', 'fitness', 'gait', 'node/io', 'render', 'run', 'support', 'terrain'],
+  'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'recipes', 'render', 'run', 'simulation', 'support'],
   'node/studio': ['creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support', 'terrain'],
   optimizers: ['genome', 'support'],
+  recipes: ['creature', 'support'],
   render: ['gait', 'terrain'],
-  run: ['controllers', 'creature', 'fitness', 'gait', 'genome', 'optimizers', 'simulation', 'support', 'terrain'],
+  run: ['controllers', 'creature', 'fitness', 'gait', 'genome', 'optimizers', 'recipes', 'simulation', 'support', 'terrain'],
   simulation: ['controllers', 'creature', 'fitness', 'gait', 'support', 'terrain'],
   support: ['generated'],
   terrain: ['support'],
