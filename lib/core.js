@@ -36,7 +36,7 @@ export { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS, loopCentiseconds
 export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation/keyframes.js';
 export { simulate, motorTorques, SIMULATION_DEFAULTS } from './simulation/simulate.js';
 export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';
-export { terrainFor, withTerrain, sampleSeeds } from './creature/terrain.js';
+export { terrainFor, withTerrain, sampleSeeds } from './creature/ground.js';
 export { TASKS, TASK_NAMES, resolveTask } from './fitness/tasks.js';
 export { trajectoryHash } from './simulation/trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './run/config.js';

@@ -6,7 +6,7 @@
 // so runs without a task are bit-identical to those before tasks existed.
 // docs/tasks.md defines each task's fitness.
 import { TERMS, termContext, climbHeight, addTerms, watchTerms } from './terms.js';
-import { terrainFor, checkTerrainSamples } from '../creature/terrain.js';
+import { terrainFor, checkTerrainSamples } from '../creature/ground.js';
 import { ConfigError } from '../support/errors.js';
 import { brief } from '../support/brief.js';
 

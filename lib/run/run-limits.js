@@ -8,7 +8,7 @@ import { SEEDED_KINDS } from '../terrain/index.js';
 import { controllerSpec } from '../controllers/index.js';
 import { chromosomeGenes } from './genes.js';
 import { bodySpec } from '../creature/body.js';
-import { sampleSeeds, terrainFor } from '../creature/terrain.js';
+import { sampleSeeds, terrainFor } from '../creature/ground.js';
 import { worldCost } from '../creature/world-cost.js';
 import { OPTIMIZERS } from '../optimizers/index.js';
 import { optimizerEntry, optimizerSettings } from './optimizer.js';

@@ -9,7 +9,7 @@ import { drawPerturbations } from './perturbation.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveScoring } from '../fitness/index.js';
 import { resolveTask } from '../fitness/tasks.js';
 import { termContext } from '../fitness/terms.js';
-import { terrainFor, sampleSeeds } from '../creature/terrain.js';
+import { terrainFor, sampleSeeds } from '../creature/ground.js';
 import { createRecorder } from './trajectory.js';
 import { createProbe } from './probe.js';
 import { gaitMetrics } from '../gait/metrics.js';

@@ -5,7 +5,7 @@
 // field, before any engine is asked to build it.
 import { describe, it, expect } from 'vitest';
 import { validateSkeleton } from '../../lib/creature/skeleton.js';
-import { withTerrain, terrainFor } from '../../lib/creature/terrain.js';
+import { withTerrain, terrainFor } from '../../lib/creature/ground.js';
 import { worldCost } from '../../lib/creature/world-cost.js';
 import { checkRunLimits } from '../../lib/run/run-limits.js';
 import { resolveConfig } from '../../lib/run/config.js';

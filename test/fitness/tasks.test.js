@@ -10,7 +10,7 @@ import { createEliteDocument } from '../../lib/run/elite.js';
 import { replayElite } from '../../lib/run/replay.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
 import { resolveScoring, reportProfile } from '../../lib/fitness/index.js';
-import { withTerrain, terrainFor } from '../../lib/creature/terrain.js';
+import { withTerrain, terrainFor } from '../../lib/creature/ground.js';
 import { climbHeight, JUMP_HEIGHT } from '../../lib/fitness/terms.js';
 import { TASKS, TASK_NAMES, checkRunGround } from '../../lib/fitness/tasks.js';
 import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';

@@ -8,7 +8,7 @@ import { DEFAULT_STYLE } from '../../lib/render/style.js';
 import { prepareReplay, renderFrames } from '../../lib/node/render/render.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
-import { withTerrain } from '../../lib/creature/terrain.js';
+import { withTerrain } from '../../lib/creature/ground.js';
 import { evolve } from '../../lib/run/evolve.js';
 import { createEliteDocument } from '../../lib/run/elite.js';
 import { scene } from './scenes.js';

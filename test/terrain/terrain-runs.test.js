@@ -12,7 +12,7 @@ import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
 import { simulate } from '../../lib/simulation/simulate.js';
-import { withTerrain, terrainFor, sampleSeeds } from '../../lib/creature/terrain.js';
+import { withTerrain, terrainFor, sampleSeeds } from '../../lib/creature/ground.js';
 import { buildTerrain } from '../../lib/terrain/index.js';
 import { bodyLength } from '../../lib/creature/skeleton.js';
 import { randomChromosome } from '../../lib/controllers/open-loop/chromosome.js';

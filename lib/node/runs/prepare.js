@@ -6,7 +6,7 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './presets.js';
-import { withTerrain } from '../../creature/terrain.js';
+import { withTerrain } from '../../creature/ground.js';
 import { resolveConfig } from '../../run/config.js';
 import { resolveRecipe } from '../../recipes/index.js';
 import { checkRun } from '../../run/check-run.js';

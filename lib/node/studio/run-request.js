@@ -2,7 +2,7 @@
 // as strictly as the CLI's and within the studio's limits, before anything
 // starts: the skeleton, the options, the ground they put it on, and what the
 // whole run would ask for.
-import { withTerrain } from '../../creature/terrain.js';
+import { withTerrain } from '../../creature/ground.js';
 import { SEEDED_KINDS } from '../../terrain/index.js';
 import { checkRun } from '../../run/check-run.js';
 import { SkelevoError } from '../../support/errors.js';

@@ -16,7 +16,7 @@ import IORedis from 'ioredis';
 import { Queue, QueueEvents } from 'bullmq';
 import { evolve } from '../../../lib/node/runs/evolve.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
-import { withTerrain } from '../../../lib/creature/terrain.js';
+import { withTerrain } from '../../../lib/creature/ground.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { createQueueEvaluator } from '../../../lib/node/queue/queue-evaluator.js';
 import { createInlineEvaluator } from '../../../lib/run/evaluator.js';

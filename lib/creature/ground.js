@@ -1,4 +1,4 @@
-// A creature's terrain for one seed: built once and kept (every evaluation
+// A creature's ground for one seed (its terrain, built by lib/terrain/): built once and kept (every evaluation
 // of a run asks for the same few), and checked, for a seed other than the
 // document's own, that the creature does not start inside it.
 import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from '../terrain/index.js';
