@@ -212,8 +212,11 @@ export function resolveConfig(given = {}, { file, limits = LIB, run = true, mode
 function resolveProfileSettings(config, options, profile, { file }) {
   for (const p of Object.values(PROFILES)) {
     if (!p.settings || p === profile || p.settings.key === profile.settings?.key) continue;
-    if (options[p.settings.key] !== undefined) {
-      throw new ConfigError(`settings of a fitness profile this run does not use (its profile is "${profile.name}")`, { path: p.settings.key, file });
+    const given = options[p.settings.key];
+    if (given !== undefined) {
+      // the first setting given, so that the CLI names the flag typed (--seconds, not locomotion)
+      const first = given && typeof given === 'object' && !Array.isArray(given) ? Object.keys(given)[0] : undefined;
+      throw new ConfigError(`settings of a fitness profile this run does not use (its profile is "${profile.name}")`, { path: first ? `${p.settings.key}.${first}` : p.settings.key, file });
     }
   }
   if (!profile.settings) return;

@@ -54,7 +54,7 @@ describe('skelevo CLI: the locomotion profile', () => {
     expect(bad.err).toBe('skelevo: --seconds: expected a number in [0.5, 3600], found 0.1\n');
     const other = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'natural', '--froude', '0.3', '--out', 'x'], dir);
     expect(other.code).toBe(2);
-    expect(other.err).toMatch(/^skelevo: locomotion: settings of a fitness profile this run does not use \(its profile is "natural"\)\n$/);
+    expect(other.err).toMatch(/^skelevo: --froude: settings of a fitness profile this run does not use \(its profile is "natural"\)\n$/);
     const steps = skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'locomotion', '--steps', '100', '--out', 'x'], dir);
     expect(steps.code).toBe(2);
     expect(steps.err).toMatch(/^skelevo: --steps: the locomotion profile's evaluations last locomotion\.seconds/);
