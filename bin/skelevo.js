@@ -62,12 +62,11 @@ const program = new Command()
   .name('skelevo')
   .description('Evolve 2D skeletal creatures with a genetic algorithm on real physics.')
   .version(VERSION)
-  .showHelpAfterError('(run with --help for usage)')
   .configureOutput({ outputError: (str, write) => write(usageLine(str)) })
   .exitOverride();
 for (const command of COMMANDS) command.register(program);
-// every subcommand answers as the program does
-for (const c of program.commands) c.showHelpAfterError('(run with --help for usage)').configureOutput({ outputError: (str, write) => write(usageLine(str)) });
+// every subcommand answers as the program does: one line, as the errors the library raises are
+for (const c of program.commands) c.configureOutput({ outputError: (str, write) => write(usageLine(str)) });
 
 try {
   await program.parseAsync(process.argv);

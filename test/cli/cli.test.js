@@ -119,6 +119,8 @@ describe('skelevo CLI', () => {
       expect(r.code, args.join(' ')).toBe(2);
       expect(r.err).toMatch(message);
       expect(r.err).not.toMatch(/at .*\.js:\d+/);
+      // one line, whoever found the fault: the parser or the library
+      expect(r.err.split('\n').filter(Boolean), args.join(' ')).toHaveLength(1);
     }
   });
 
