@@ -2,6 +2,8 @@
 // its summary. The settings are the library's table (RUN_FLAGS); how a run
 // starts, resumes or is refused is prepareRun's.
 import { availableParallelism } from 'node:os';
+import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { Option } from 'commander';
 import {
   DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, SkelevoError, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
@@ -112,5 +114,8 @@ function printSummary(name, result, config) {
     + ` (${result.generations} generations, ${result.evaluations} evaluations)\n`);
   printFitness(out, e.fitness);
   printWalk(out, e.walk, words);
-  out.write(`wrote ${result.files.elite}, ${result.files.generations}, ${result.files.config}${result.files.archive ? `, ${result.files.archive}` : ''}\n`);
+  // an archive's pictures are drawn only where node-canvas is: named when they were
+  const pictures = result.files.archive ? ['archive.png', 'gallery.gif'].map((f) => join(dirname(result.files.archive), f)).filter((f) => existsSync(f)) : [];
+  const written = [result.files.elite, result.files.generations, result.files.config, result.files.archive, ...pictures].filter(Boolean);
+  out.write(`wrote ${written.join(', ')}\n`);
 }

@@ -123,7 +123,7 @@ describe('a MAP-Elites run', () => {
     const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '60', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
-    expect(r.stdout).toMatch(/wrote .*archive\.json/);
+    expect(r.stdout).toMatch(/wrote run\/elite\.json, run\/generations\.jsonl, run\/config\.json, run\/archive\.json, run\/archive\.png, run\/gallery\.gif\n/);
     expect(readdirSync(join(cwd, 'run')).sort()).toEqual(['.skelevo-run', 'archive.json', 'archive.png', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'gallery.gif', 'generations.jsonl']);
     const png = readFileSync(join(cwd, 'run', 'archive.png'));
     expect(png.subarray(1, 4).toString()).toBe('PNG');
