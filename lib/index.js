@@ -17,7 +17,7 @@ export { prepareRun, isPreparedRun, defaultRunDir } from './node/runs/prepare.js
 // CMA-ES's eigendecomposition (ml-matrix), which the core takes as an option.
 export { symmetricEigen } from './node/engines/eigen.js';
 export { archiveDocument, readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/runs/archive-files.js';
-export { readEliteFile, replayEliteFile, engineForElite } from './node/runs/elite-file.js';
+export { readEliteFile, readArchiveCell, replayEliteFile, engineForElite } from './node/runs/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/runs/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/evaluation/pool-evaluator.js';

@@ -5,7 +5,7 @@ import { join } from 'node:path';
 import { Option } from 'commander';
 import {
   SkelevoError, RENDER_DEFAULTS, GIF_MAX_FPS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
-  disturbedReplay, renderGif, renderPngSequence, renderSvgSequence, renderSpriteSheet, readRunElites, renderFilm, runFile,
+  disturbedReplay, readArchiveCell, renderGif, renderPngSequence, renderSvgSequence, renderSpriteSheet, readRunElites, renderFilm, runFile,
 } from '../../lib/index.js';
 import { integer, real, positive, threadsOrAuto } from '../parse.js';
 import { gaitLoopOf, LOOP_CUTS } from '../print.js';
@@ -39,6 +39,7 @@ export function register(program) {
     .addOption(new Option('--workers <n|auto>', 'the same as --threads (the word evolve uses)').argParser(threadsOrAuto()).conflicts('threads'))
     .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb`, after checking the undisturbed one', integer(1))
     .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
+    .option('--cell <index>', 'render the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
     .action(render);
 }
 
@@ -53,14 +54,15 @@ async function render(path, o, cmd) {
   if ((o.film || ['gif', 'both'].includes(o.format)) && o.fps > GIF_MAX_FPS) {
     throw new SkelevoError(`a GIF plays at most ${GIF_MAX_FPS} frames a second (its delays are whole centiseconds, and browsers play one under 2 cs as 10 cs): give --fps ${GIF_MAX_FPS} or less, or --format png`, { path: '--fps' });
   }
+  if (o.film && o.cell !== undefined) throw new SkelevoError('a film is of a run\'s improved elites, not of an archive\'s cell: give one or the other', { path: '--cell' });
   if (o.film) return film(path, o, given, threads);
   // flags that do not go together, before any simulating
   if (o.transparent && ['gif', 'both'].includes(o.format)) throw new SkelevoError('a GIF cannot be transparent: give --format png, svg or spritesheet', { path: '--transparent' });
   if (o.format !== 'spritesheet' && o.columns) throw new SkelevoError('is for --format spritesheet', { path: '--columns' });
   if (o.footfalls && (o.format === 'spritesheet' || transparentOf(o))) throw new SkelevoError('the diagram is drawn in the ground: give --format gif, png or both, without --transparent', { path: '--footfalls' });
   const transparent = transparentOf(o);
-  const file = runFile(path, 'elite.json');
-  const elite = readEliteFile(file);
+  const file = runFile(path, o.cell === undefined ? 'elite.json' : 'archive.json');
+  const elite = o.cell === undefined ? readEliteFile(file) : readArchiveCell(file, o.cell);
   const engine = await engineForElite(elite, o.engine);
   let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial && o.loopCut === 'past-goal' });
   if (o.perturbTrial) {

@@ -20,13 +20,14 @@ export function register(program) {
     .option('--perturb-trials <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal; render --perturb-trial k draws trial k', integer(1))
     .addOption(new Option('--perturb <n>', 'the same as --perturb-trials (its name before 0.2)').argParser(integer(1)).conflicts('perturbTrials').hideHelp())
     .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
+    .option('--cell <index>', 'replay the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
     .action(replay);
 }
 
 async function replay(path, o) {
   // a run directory stands for its elite, as in render and plot
-  const file = runFile(path, 'elite.json');
-  const r = await namingFlags(() => replayEliteFile(file, { engine: o.engine, gait: true, terrainSeed: o.terrainSeed }));
+  const file = runFile(path, o.cell === undefined ? 'elite.json' : 'archive.json');
+  const r = await namingFlags(() => replayEliteFile(file, { engine: o.engine, gait: true, terrainSeed: o.terrainSeed, cell: o.cell }));
   const { engine, elite } = r;
   const spec = elite.model.world.terrain;
   const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };

@@ -135,6 +135,17 @@ describe('a MAP-Elites run', () => {
     const replay = spawnSync(process.execPath, [BIN, 'replay', file], { cwd, encoding: 'utf8' });
     expect(replay.status).toBe(0);
     expect(replay.stdout).toMatch(/fitness matches the recording exactly/);
+    // the same cell by its index, from the run directory: replayed and rendered without copying it out
+    const byIndex = spawnSync(process.execPath, [BIN, 'replay', 'run', '--cell', String(cell.index)], { cwd, encoding: 'utf8' });
+    expect([byIndex.stderr, byIndex.status]).toEqual(['', 0]);
+    expect(byIndex.stdout).toMatch(new RegExp(`total +${cell.elite.fitness.total.toFixed(4).replace('.', '\\.')}\n`));
+    expect(byIndex.stdout).toMatch(/fitness matches the recording exactly/);
+    const drawn = spawnSync(process.execPath, [BIN, 'render', 'run', '--cell', String(cell.index), '--out', 'cell', '--fps', '10'], { cwd, encoding: 'utf8' });
+    expect([drawn.stderr, drawn.status]).toEqual(['', 0]);
+    expect(readFileSync(join(cwd, 'cell', 'replay.gif')).subarray(0, 6).toString()).toBe('GIF89a');
+    const missing = spawnSync(process.execPath, [BIN, 'replay', 'run', '--cell', '100000'], { cwd, encoding: 'utf8' });
+    expect(missing.status).toBe(2);
+    expect(missing.stderr).toMatch(/^skelevo: run\/archive\.json: --cell: the archive has no cell 100000: it holds \d+ cells, \[[\d,]+\]\n$/);
   }, 120_000);
 });
 

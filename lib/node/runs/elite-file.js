@@ -4,8 +4,9 @@ import { readJsonFile } from '../io/files.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { replayElite, assertReplayMatches } from '../../run/replay.js';
-import { EngineError } from '../../support/errors.js';
+import { EngineError, ConfigError } from '../../support/errors.js';
 import { brief } from '../../support/brief.js';
+import { readArchiveFile } from './archive-files.js';
 
 /**
  * Reads and checks an elite file, ready to replay or render.
@@ -14,6 +15,23 @@ import { brief } from '../../support/brief.js';
  */
 export function readEliteFile(file) {
   return parseEliteDocument(readJsonFile(file), { file });
+}
+
+/**
+ * The elite of one cell of a MAP-Elites archive.json, checked as an elite
+ * file is: a cell's elite is a whole elite document.
+ * @param {string} file  archive.json
+ * @param {number} index  the cell's index in the grid (as archive.json and the studio name it)
+ * @returns {import('../../run/elite.js').ParsedElite}
+ */
+export function readArchiveCell(file, index) {
+  const doc = readArchiveFile(file);
+  const at = doc.cells.findIndex((c) => c.index === index);
+  if (at < 0) {
+    const held = doc.cells.map((c) => c.index);
+    throw new ConfigError(`the archive has no cell ${index}: it holds ${held.length} cells${held.length ? `, ${brief(held)}` : ''}`, { file, path: '--cell' });
+  }
+  return parseEliteDocument(doc.cells[at].elite, { file });
 }
 
 /**
@@ -37,11 +55,12 @@ export async function engineForElite(elite, given) {
  * differences are returned, never thrown.
  * On an unseen terrain seed (`terrainSeed`) there is nothing to check against: the
  * result says how the elite did there.
+ * With `cell`, the file is a MAP-Elites archive.json and the elite that cell's.
  * @param {string} file
- * @param {{ engine?: import('../../simulation/physics-adapter.js').EngineSpec, recordEvery?: number, gait?: boolean, terrainSeed?: number }} [options]
+ * @param {{ engine?: import('../../simulation/physics-adapter.js').EngineSpec, recordEvery?: number, gait?: boolean, terrainSeed?: number, cell?: number }} [options]
  */
-export async function replayEliteFile(file, { engine: given, recordEvery, gait, terrainSeed } = {}) {
-  const elite = readEliteFile(file);
+export async function replayEliteFile(file, { engine: given, recordEvery, gait, terrainSeed, cell } = {}) {
+  const elite = cell === undefined ? readEliteFile(file) : readArchiveCell(file, cell);
   const engine = await engineForElite(elite, given);
   const r = replayElite(elite, engine, { recordEvery, gait, terrainSeed });
   // A comparison is what the user asks for with an engine of their own; an
