@@ -30,14 +30,15 @@ import { RECIPES } from '../recipes/index.js';
  */
 
 const kinds = TERRAIN_KINDS.filter((k) => k !== 'polyline');
-const populations = Object.values(OPTIMIZERS).map((o) => `${o.name}: ${o.population}`).join('; ');
+// each optimizer's default said with it: CMA-ES sizes its own, so one default for the flag would be wrong for it
+const populations = Object.values(OPTIMIZERS).map((o) => `${o.name}: ${o.population}${o.populationKey === 'populationSize' ? ` (default ${DEFAULT_CONFIG.populationSize})` : ''}`).join('; ');
 
 /** @type {readonly RunFlag[]} */
 export const RUN_FLAGS = Object.freeze([
   { flag: 'recipe', value: 'name', type: 'name', choices: Object.keys(RECIPES), key: 'recipe',
     help: `settings known to work, by goal, which the flags and --config given with it override (docs/recipes.md): ${Object.values(RECIPES).map((r) => `${r.name}: ${r.description}`).join('; ')}` },
   { flag: 'generations', value: 'n', type: 'integer', key: 'generations', default: DEFAULT_CONFIG.generations, help: 'generations to run' },
-  { flag: 'population', value: 'n', type: 'integer', key: 'populationSize', default: DEFAULT_CONFIG.populationSize, help: `individuals per generation (${populations})` },
+  { flag: 'population', value: 'n', type: 'integer', key: 'populationSize', help: `individuals per generation (${populations})` },
   { flag: 'mutation-rate', value: 'r', type: 'number', key: 'mutationRate', default: DEFAULT_CONFIG.mutationRate, help: 'GA: per-gene probability of resampling' },
   { flag: 'elites', value: 'k', type: 'integer', key: 'elites', default: DEFAULT_CONFIG.elites, help: 'GA: best-of-run individuals carried over unchanged' },
   { flag: 'selection', value: 'kind', type: 'choice', choices: Object.keys(SELECTIONS), key: 'selection', default: DEFAULT_CONFIG.selection, help: 'GA: how parents are picked (roulette is the report\'s; see docs/fitness.md)' },

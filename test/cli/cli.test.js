@@ -139,11 +139,15 @@ describe('skelevo CLI', () => {
     expect(skelevo(['validate', 'worm.json'], dir).out).toBe('worm.json: valid skeleton "worm" (2 bones, 1 joint, goal 5 m)\n');
     const help = skelevo(['evolve', '--help']);
     expect(help.code).toBe(0);
-    for (const [flag, def] of [['--generations', '300'], ['--population', '20'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {
+    for (const [flag, def] of [['--generations', '300'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {
       // each flag's own entry, up to the next flag's
       const entry = help.out.split(/\n(?= {2}--)/).find((b) => b.trimStart().startsWith(`${flag} `));
       expect(entry).toMatch(new RegExp(`\\(default:\\s+${def.replace('.', '\\.')}\\)`));
     }
+    // the population's default is each optimizer's own, said once for each: CMA-ES sizes its own
+    const population = help.out.split(/\n(?= {2}--)/).find((b) => b.trimStart().startsWith('--population ')).replace(/\s+/g, ' ');
+    expect(population).toMatch(/ga: the population, elites included \(default 20\); cmaes: λ of its first run \(default 4 \+ ⌊3 ln n⌋/);
+    expect(population).toMatch(/map-elites: its batch of new individuals per generation \(default 20\)\)$/);
     expect(skelevo(['--version']).out.trim()).toMatch(/^\d+\.\d+\.\d+$/);
   });
 });
