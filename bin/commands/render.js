@@ -37,7 +37,7 @@ export function register(program) {
     .addOption(new Option('--threads <n|auto>', 'threads drawing the frames (auto: one per core once the render is big enough to gain from them); the files are the same on any number')
       .argParser(threadsOrAuto()).default('auto'))
     .addOption(new Option('--workers <n|auto>', 'the same as --threads (the word evolve uses)').argParser(threadsOrAuto()).conflicts('threads'))
-    .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb`, after checking the undisturbed one', integer(1))
+    .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb-trials`, after checking the undisturbed one', integer(1))
     .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
     .option('--cell <index>', 'render the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
     .action(render);
