@@ -2,8 +2,8 @@
 // coloured by fitness and ringed where the cell reaches the goal; clicking
 // one plays that cell's elite in the replay. Buttons rather than a canvas, so
 // that every cell has a name a screen reader and a keyboard can reach.
-import { api, runPath } from '/studio/api.js';
-import { goalWords } from '/studio/goal-words.js';
+import { api, runPath } from './api.js';
+import { goalWords } from './goal-words.js';
 
 const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 const fmt = (x) => (Math.abs(x) >= 1000 ? x.toFixed(0) : x.toFixed(1));

@@ -1,9 +1,9 @@
 // An evolved body beside the body as drawn, each standing in its drawn pose
 // at one scale, so that what grew and what shrank shows at a glance (the
 // body table beside it gives the numbers). Drawn by the renderer's own code.
-import { drawFrame } from '/lib/render/draw.js';
-import { poseOf } from '/studio/skeleton-doc.js';
-import { STYLE } from '/studio/editor-draw.js';
+import { drawFrame } from '../lib/render/draw.js';
+import { poseOf } from './skeleton-doc.js';
+import { STYLE } from './editor-draw.js';
 
 const GAP = 12;
 

@@ -2,10 +2,10 @@
 // (lib/render/draw.js, as the PNGs and GIFs are drawn), and on top of it what
 // only an editor shows: the selected bone, the bone a message is about, the
 // end points to drag, and the goal line's label.
-import { drawFrame } from '/lib/render/draw.js';
-import { DEFAULT_STYLE } from '/lib/render/style.js';
-import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from '/studio/skeleton-doc.js';
-import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '/lib/core.js';
+import { drawFrame } from '../lib/render/draw.js';
+import { DEFAULT_STYLE } from '../lib/render/style.js';
+import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from './skeleton-doc.js';
+import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/core.js';
 
 /**
  * The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0.
@@ -72,7 +72,7 @@ function outline(ctx, view, b, colour, { dash = [], pad = 3 } = {}) {
 
 /**
  * @param {{ ctx: CanvasRenderingContext2D, width: number, height: number }} size
- * @param {ReturnType<typeof import('/studio/editor-view.js').createView>} view
+ * @param {ReturnType<typeof import('./editor-view.js').createView>} view
  * @param {unknown} doc  any JSON value: what can be drawn of it is
  * @param {{ selected: number, bad: number, handles: boolean, ground?: { kind: string, seed: number } | null }} marks  bone indices
  *   (-1: none); handles: the draggable ends; ground: the terrain the run form asks for (null: the drawing's own)

@@ -29,7 +29,7 @@ export function createView(canvas, size, changed) {
     },
     /** canvas px of a world point */
     toScreen: ([x, y]) => [(x - view.left) * view.scale, view.groundY - y * view.scale],
-    /** @param {ReturnType<typeof import('/studio/skeleton-doc.js').poseOf>} pose  what is drawn of the document */
+    /** @param {ReturnType<typeof import('./skeleton-doc.js').poseOf>} pose  what is drawn of the document */
     fit(pose) {
       const W = size.width;
       const H = size.height;

@@ -4,16 +4,16 @@
 // again from the document after every change, undo included, and the line
 // under the canvas is about the last gesture only, so that none outlives
 // the edit it was about.
-import { validateSkeleton, SkelevoError } from '/lib/core.js';
+import { validateSkeleton, SkelevoError } from '../lib/core.js';
 import {
   emptyDoc, isEditable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength, groundPoints, moveGroundPoint,
   documentOf, boneOfPath,
-} from '/studio/skeleton-doc.js';
-import { autoSize } from '/studio/canvas-size.js';
-import { createView } from '/studio/editor-view.js';
-import { drawEditor } from '/studio/editor-draw.js';
-import { load, save } from '/studio/storage.js';
-import { download, jsonBlob } from '/studio/downloads.js';
+} from './skeleton-doc.js';
+import { autoSize } from './canvas-size.js';
+import { createView } from './editor-view.js';
+import { drawEditor } from './editor-draw.js';
+import { load, save } from './storage.js';
+import { download, jsonBlob } from './downloads.js';
 
 /** A drag shorter than this (CSS px) draws no bone: a slip of the hand, not a 5 cm bone. */
 export const MIN_DRAG_PX = 12;

@@ -3,7 +3,7 @@
 // generation as faint ghosts behind it, the run's best so far as an amber
 // ghost, and a label over the leader and the best. Pure drawing: it is given
 // poses and numbers.
-import { drawFrame } from '/lib/render/draw.js';
+import { drawFrame } from '../lib/render/draw.js';
 
 const GHOST = { alpha: 0.22, bone: '#5b6b80', far: '#3c4a5c', outline: '#33404f', head: '#c9a24a' };
 const BEST = { alpha: 0.7, bone: '#e0a100', far: '#a87400', outline: '#7a4d00', head: '#f0b429' };
@@ -78,7 +78,7 @@ function headTop(t, frame, sx, sy, scale) {
  * @param {{ ghosts: { trajectory: any, frame: number }[], leader: { trajectory: any, frame: number, label: string },
  *   best: { trajectory: any, frame: number, label: string } | null, cameraX: number, cameraY: number, scale: number,
  *   groundY: number, width: number, height: number, overlay: string[] }} f
- * @param {import('/lib/render/style.js').RenderStyle} style
+ * @param {import('../lib/render/style.js').RenderStyle} style
  */
 export function drawPopulation(ctx, f, style) {
   const { cameraX, cameraY, scale, groundY, width, height } = f;

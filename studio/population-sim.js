@@ -4,16 +4,17 @@
 // bit, which the view counts. A generation is simulated a few creatures at a
 // time, within a budget of milliseconds per animation frame, so that the page
 // keeps drawing and answering meanwhile.
-import { simulate, simulationOptions, validateSkeleton } from '/lib/core.js';
-import { createEngine } from '/adapters/box2d-wasm-browser.js';
-import { createPageEngines, isTrap } from '/studio/page-engine.js';
+import { simulate, simulationOptions, validateSkeleton } from '../lib/core.js';
+import { createEngine } from '../adapters/box2d-wasm-browser.js';
+import { createPageEngines, isTrap } from './page-engine.js';
+import { box2dBase } from './box2d-base.js';
 
 /** Recorded poses every this many physics steps: 30 a second at the default 1/60 s, as the replay panel records. */
 const RECORD_EVERY = 2;
 
 // Each instance its own WASM: the adapter loads one per base URL, and a query of its own
 // makes a new base for the same files.
-const PAGE_ENGINES = createPageEngines((n) => createEngine(n === 0 ? {} : { base: `/vendor/box2d-wasm/?instance=${n}` }));
+const PAGE_ENGINES = createPageEngines((n) => createEngine({ base: box2dBase(n) }));
 
 /**
  * The simulation of one generation of a run.

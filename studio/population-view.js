@@ -5,14 +5,14 @@
 // one generation plays, the newest one received is simulated, and it is
 // shown when the playing one ends (at "max", as soon as it is ready);
 // generations that came in meanwhile are skipped, and the panel says so.
-import { DEFAULT_STYLE } from '/lib/render/style.js';
-import { planFrames } from '/lib/render/view.js';
-import { heightAt } from '/lib/terrain/geometry.js';
-import { api, runPath } from '/studio/api.js';
-import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
-import { createPopulationStream } from '/studio/population-stream.js';
-import { createGenerationSimulation } from '/studio/population-sim.js';
-import { drawPopulation } from '/studio/population-draw.js';
+import { DEFAULT_STYLE } from '../lib/render/style.js';
+import { planFrames } from '../lib/render/view.js';
+import { heightAt } from '../lib/terrain/geometry.js';
+import { api, runPath } from './api.js';
+import { autoSize, drawPlaceholder } from './canvas-size.js';
+import { createPopulationStream } from './population-stream.js';
+import { createGenerationSimulation } from './population-sim.js';
+import { drawPopulation } from './population-draw.js';
 
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
 /** ms of each animation frame spent simulating the next generation: the rest draws, and answers the user */

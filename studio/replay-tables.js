@@ -3,8 +3,8 @@
 // Each gets the elite being replayed and returns its rows; every value says
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
-import { DEFAULT_CONFIG, TERMS, WALK_BARS, GAIT_BARS, resolveScoring, recordedConfig, SkelevoError } from '/lib/core.js';
-import { goalWords } from '/studio/goal-words.js';
+import { DEFAULT_CONFIG, TERMS, WALK_BARS, GAIT_BARS, resolveScoring, recordedConfig, SkelevoError } from '../lib/core.js';
+import { goalWords } from './goal-words.js';
 
 /** A torso turned further than this from its start lies on its side or its back, whatever its head's height. */
 export const TIPPED_DEGREES = 90;

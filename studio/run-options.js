@@ -6,7 +6,7 @@
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
   BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE,
-} from '/lib/core.js';
+} from '../lib/core.js';
 
 const STUDIO = limitsFor('studio');
 
