@@ -44,6 +44,11 @@ export { createInlineEvaluator } from './run/evaluator.js';
 export { evolve, evolveGenerations } from './run/evolve.js';
 export { createEliteDocument, parseEliteDocument } from './run/elite.js';
 export { replayElite, assertReplayMatches, judgeWalk, FITNESS_TERMS } from './run/replay.js';
+// What the studio's page is told of a replay, and what it may ask for (its column of the limits table), in either of its homes.
+export { replayReply, packTrajectory } from './run/replay-reply.js';
+export { STUDIO_LIMITS, studioSkeleton, studioConfig, checkStudioRun, parseStudioElite } from './run/studio-limits.js';
+export { checkRunRequest } from './run/run-request.js';
+export { goalLevelFor } from './fitness/index.js';
 export { walkVerdict, WALK_BARS } from './gait/walk.js';
 export { readFeet, GAIT_BARS } from './gait/feet.js';
 export { recordedConfig } from './run/versions.js';

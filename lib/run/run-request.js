@@ -2,11 +2,11 @@
 // as strictly as the CLI's and within the studio's limits, before anything
 // starts: the skeleton, the options, the ground they put it on, and what the
 // whole run would ask for.
-import { withTerrain } from '../../creature/terrain.js';
-import { SEEDED_KINDS } from '../../terrain/index.js';
-import { checkRun } from '../../run/check-run.js';
-import { SkelevoError } from '../../support/errors.js';
-import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './limits.js';
+import { withTerrain } from '../creature/terrain.js';
+import { SEEDED_KINDS } from '../terrain/index.js';
+import { checkRun } from './check-run.js';
+import { SkelevoError } from '../support/errors.js';
+import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './studio-limits.js';
 
 /**
  * Run options from the page. `terrain` and `terrainSeed` are the CLI's
@@ -36,7 +36,7 @@ function onTerrain(model, { terrain, terrainSeed }) {
 
 /**
  * @param {unknown} body  the request's JSON
- * @returns {{ model: import('../../creature/skeleton.js').SkeletonModel, config: import('../../run/config.js').RunConfig }}
+ * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig }}
  * @throws {SkelevoError}  the one line the page shows, at the field its path names
  */
 export function checkRunRequest(body) {

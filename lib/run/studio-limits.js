@@ -3,11 +3,11 @@
 // generous (a CLI user pays for their own CPU); the studio is a shared
 // server whose replies wait on its simulations, so it holds tighter ones,
 // well above anything the defaults or the presets come near.
-import { limitsFor } from '../../support/limits.js';
-import { checkRunLimits } from '../../run/run-limits.js';
-import { validateSkeleton } from '../../creature/skeleton.js';
-import { resolveConfig } from '../../run/config.js';
-import { parseEliteDocument } from '../../run/elite.js';
+import { limitsFor } from '../support/limits.js';
+import { checkRunLimits } from './run-limits.js';
+import { validateSkeleton } from '../creature/skeleton.js';
+import { resolveConfig } from './config.js';
+import { parseEliteDocument } from './elite.js';
 
 export const STUDIO_LIMITS = limitsFor('studio');
 
@@ -30,8 +30,8 @@ export function studioConfig(options) {
 /**
  * What a run of this skeleton with this config would ask for in all: the
  * products of the studio's limits (steps × population × trials, ...).
- * @param {import('../../creature/skeleton.js').SkeletonModel} model
- * @param {import('../../run/config.js').RunConfig} config
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./config.js').RunConfig} config
  */
 export function checkStudioRun(model, config) {
   checkRunLimits(model, config, { limits: STUDIO_LIMITS });

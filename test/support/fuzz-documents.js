@@ -28,7 +28,7 @@ import { runEvolution, parseCheckpoint } from '../../lib/node/runs/run.js';
 import { parseJson, readJsonFile } from '../../lib/node/io/files.js';
 import { loadPreset, listPresets } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
-import { checkRunRequest } from '../../lib/node/studio/run-request.js';
+import { checkRunRequest } from '../../lib/run/run-request.js';
 import { readCheckpoint, verifyRunFiles } from '../../lib/node/runs/checkpoint-file.js';
 import { runFilesOf } from '../../lib/node/runs/run-files.js';
 import { sealCheckpoint } from '../../lib/node/runs/checkpoint-integrity.js';

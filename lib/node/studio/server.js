@@ -4,7 +4,7 @@
 // Bound to loopback; requests whose Host or Origin is not this server are
 // refused, so a web page elsewhere cannot drive it (DNS rebinding, CSRF).
 // Replays and GIFs are simulated on worker threads (simulations.js), within
-// the studio's limits (limits.js), so no request holds up the others.
+// the studio's limits (lib/run/studio-limits.js), so no request holds up the others.
 import { createServer } from 'node:http';
 import { readFileSync, statSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
@@ -19,8 +19,8 @@ import { timeoutProblem } from '../../support/limit-checks.js';
 import { refuseUnknown } from '../../support/options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
-import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from './limits.js';
-import { checkRunRequest } from './run-request.js';
+import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from '../../run/studio-limits.js';
+import { checkRunRequest } from '../../run/run-request.js';
 import { HttpError } from './http-error.js';
 import { brief } from '../../support/brief.js';
 import { textDepthBeyond } from '../../support/json-depth.js';

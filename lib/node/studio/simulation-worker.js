@@ -7,10 +7,8 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Piscina } from 'piscina';
-import { replayElite, judgeWalk } from '../../run/replay.js';
-import { footfallDiagram, footfallRuns } from '../../render/footfalls.js';
-import { gravityOf } from '../../creature/scale.js';
-import { bodySizes } from '../../creature/body.js';
+import { replayElite } from '../../run/replay.js';
+import { replayReply } from '../../run/replay-reply.js';
 import { renderGif } from '../render/render.js';
 import { SkelevoError } from '../../support/errors.js';
 import { CanvasMissingError } from '../render/canvas.js';
@@ -30,47 +28,9 @@ const engine = await (async () => {
   return e;
 })();
 
-/** A trajectory as plain JSON for the page (typed arrays become arrays). */
-export function packTrajectory(t) {
-  return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact),
-    terrain: t.terrain && { ...t.terrain, ground: Array.from(t.terrain.ground), obstacles: t.terrain.obstacles.map((o) => Array.from(o)) } };
-}
-
-/**
- * Every other frame of a trajectory recorded every step (and its last), as a
- * replay recorded every two steps has them, without its contacts: what the
- * page draws.
- * @param {import('../../simulation/trajectory.js').Trajectory} t
- */
-function everyOther(t) {
-  const keep = [];
-  for (let f = 0; f < t.frameCount; f++) if (t.steps[f] % 2 === 0 || f === t.frameCount - 1) keep.push(f);
-  const per = t.bodies.length * 3;
-  const poses = new Float64Array(keep.length * per);
-  keep.forEach((f, k) => poses.set(t.poses.subarray(f * per, (f + 1) * per), k * per));
-  const { contacts: _contacts, ...rest } = t;
-  return { ...rest, every: 2, frameCount: keep.length, steps: Int32Array.from(keep, (f) => t.steps[f]), poses, headContact: Uint8Array.from(keep, (f) => t.headContact[f]) };
-}
-
 /** The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread. */
-function replayReply(doc, echo) {
-  // every step, with the feet's contacts: the walk verdict and the footfall diagram read them
-  const r = replayElite(doc, engine, { file: 'elite', recordEvery: 1, contacts: true, gait: true });
-  const t = /** @type {import('../../simulation/trajectory.js').Trajectory} */ (r.result.trajectory);
-  const diagram = footfallDiagram(t, gravityOf(r.elite.model));
-  const reply = {
-    ...(echo ? { elite: doc } : {}),
-    matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded, gait: r.result.gait,
-    // judged as the CLI judges it: for the whole time, with the goal out of reach
-    walk: judgeWalk(r.elite, engine, { trajectory: t }),
-    // the feet, step by step, for the page's footfall diagram (null without legs)
-    footfalls: diagram && footfallRuns(diagram),
-    name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(everyOther(t)),
-    // an evolved body beside the body as drawn, as replay --json gives them
-    ...(r.elite.drawnModel ? { body: { mode: r.elite.document.config.body, range: r.elite.document.config.bodyRange, drawn: bodySizes(r.elite.drawnModel), evolved: bodySizes(r.elite.model),
-      documents: { drawn: r.elite.document.drawnSkeleton, evolved: r.elite.document.skeleton } } } : {}),
-  };
-  return new TextEncoder().encode(JSON.stringify(reply));
+function encodedReply(doc, echo) {
+  return new TextEncoder().encode(JSON.stringify(replayReply(doc, engine, { echo })));
 }
 
 async function gif(doc) {
@@ -94,7 +54,7 @@ async function gif(doc) {
 export default async function simulate(task) {
   if (task.kind === 'ping') return true;
   try {
-    return /** @type {Uint8Array} */ (Piscina.move(task.kind === 'gif' ? await gif(task.elite) : replayReply(task.elite, task.echo)));
+    return /** @type {Uint8Array} */ (Piscina.move(task.kind === 'gif' ? await gif(task.elite) : encodedReply(task.elite, task.echo)));
   } catch (e) {
     // An error's class does not cross to the server's thread: decide here
     // which errors are the request's (or a missing renderer) and not a bug.

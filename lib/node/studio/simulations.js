@@ -1,7 +1,7 @@
 // The studio's simulation threads: one small piscina pool for the studio's
 // life, so that replays and GIFs never run on the thread that answers
 // requests. Work is bounded three ways: the studio's limits on each
-// document (limits.js), a fixed number of waiting tasks (more is a 503), and
+// document (lib/run/studio-limits.js), a fixed number of waiting tasks (more is a 503), and
 // a task whose client hangs up is stopped rather than finished for nobody.
 import { Piscina } from 'piscina';
 import { ConfigError, EngineError } from '../../support/errors.js';
