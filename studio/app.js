@@ -2,19 +2,30 @@
 // fitness chart, the replay of any elite, and the list of runs. Each part is
 // its own module; this one starts them and connects them. Frames are drawn
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
-import { api } from '/studio/api.js';
-import { kept } from '/studio/storage.js';
-import { createEditor } from '/studio/editor.js';
-import { renderRunOptions } from '/studio/run-options.js';
-import { createFitnessChart } from '/studio/fitness-chart.js';
-import { createReplay } from '/studio/replay.js';
-import { createRuns } from '/studio/runs.js';
-import { createArchiveView } from '/studio/archive-view.js';
-import { createPopulationView } from '/studio/population-view.js';
+import { api } from './api.js';
+import { HOME, HOME_WORDS } from './home.js';
+import { kept } from './storage.js';
+import { createEditor } from './editor.js';
+import { renderRunOptions } from './run-options.js';
+import { createFitnessChart } from './fitness-chart.js';
+import { createReplay } from './replay.js';
+import { createRuns } from './runs.js';
+import { createArchiveView } from './archive-view.js';
+import { createPopulationView } from './population-view.js';
 
 // state shared with the browser tests
 const studio = window.studio = { doc: null, valid: false, generations: [], replay: null, framesDrawn: 0, run: null, archive: null };
 
+// Which home this page is in. The static page says so under its title (its runs, storage and limits are this
+// browser's); the studio's page keeps its header as it was, its runs list naming the server's folder.
+document.body.dataset.home = HOME;
+if (HOME === 'browser') {
+  const note = document.createElement('p');
+  note.id = 'home';
+  note.className = 'note';
+  note.textContent = HOME_WORDS.browser;
+  document.querySelector('header').append(note);
+}
 renderRunOptions(document.getElementById('run-options-fields'));
 const presets = await api('/api/presets');
 let runs = null;

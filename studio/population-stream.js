@@ -2,7 +2,7 @@
 // open only while the view wants it, so that a page nobody watches costs
 // the run nothing. Only the latest generation matters: each one replaces
 // the one before, and a reconnect (EventSource's own) starts at the latest.
-import { runPath } from '/studio/api.js';
+import { runPath, openEvents } from './api.js';
 
 /**
  * @param {(generation: any) => void} onGeneration
@@ -21,7 +21,7 @@ export function createPopulationStream(onGeneration, onState) {
   }
   function open() {
     if (source || !id || over) return;
-    const mine = new EventSource(runPath(id, '/population'));
+    const mine = openEvents(runPath(id, '/population'));
     source = mine;
     mine.addEventListener('open', () => { if (source === mine) onState('open'); });
     mine.addEventListener('population', (e) => { if (source === mine) onGeneration(JSON.parse(/** @type {MessageEvent} */ (e).data)); });

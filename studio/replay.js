@@ -3,16 +3,16 @@
 // tables all come from one `shown` elite, set in one place (show()), and each
 // says which run it belongs to. A reply that arrives after the user picked
 // something else is dropped, never drawn.
-import { drawFrame } from '/lib/render/draw.js';
-import { drawFootfalls, diagramFromRuns } from '/lib/render/footfalls.js';
-import { DEFAULT_STYLE } from '/lib/render/style.js';
-import { planFrames, createCamera } from '/lib/render/view.js';
-import { api, runPath, connection } from '/studio/api.js';
-import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
-import { renderReplayTables } from '/studio/replay-tables.js';
-import { drawBodies } from '/studio/body-view.js';
-import { download, jsonBlob, eliteFileName } from '/studio/downloads.js';
-import { goalWords } from '/studio/goal-words.js';
+import { drawFrame } from '../lib/render/draw.js';
+import { drawFootfalls, diagramFromRuns } from '../lib/render/footfalls.js';
+import { DEFAULT_STYLE } from '../lib/render/style.js';
+import { planFrames, createCamera } from '../lib/render/view.js';
+import { api, runPath, connection } from './api.js';
+import { autoSize, drawPlaceholder } from './canvas-size.js';
+import { renderReplayTables } from './replay-tables.js';
+import { drawBodies } from './body-view.js';
+import { download, jsonBlob, eliteFileName } from './downloads.js';
+import { goalWords } from './goal-words.js';
 
 const FPS = 30;
 const HOLD_END = 0.5;
@@ -112,7 +112,7 @@ export function createReplay() {
   api('/api/capabilities').then((c) => {
     gif = c.gif;
     if (!gif.available) {
-      $('gif-note').textContent = 'GIF: the server has no node-canvas';
+      $('gif-note').textContent = gif.note ?? 'GIF: the server has no node-canvas';
       $('download-gif').title = gif.reason;
     }
     buttons();

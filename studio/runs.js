@@ -3,10 +3,12 @@
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
-import { api, runPath, connection } from '/studio/api.js';
-import { load, save } from '/studio/storage.js';
-import { readRunOptions, showProblem, describeProblem, showRunOptions } from '/studio/run-options.js';
-import { goalWords } from '/studio/goal-words.js';
+import { api, runPath, connection, openEvents } from './api.js';
+import { load, save } from './storage.js';
+import { readRunOptions, showProblem, describeProblem, showRunOptions } from './run-options.js';
+import { goalWords } from './goal-words.js';
+import { HOME } from './home.js';
+import { download } from './downloads.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
@@ -43,8 +45,8 @@ function withoutGround(d) {
 const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state === 'elsewhere' ? 'running elsewhere' : s.state}: ${s.generations} of ${s.planned ?? '?'}`);
 
 /**
- * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('/studio/fitness-chart.js').createFitnessChart>,
- *   replay: ReturnType<typeof import('/studio/replay.js').createReplay>, population: ReturnType<typeof import('/studio/population-view.js').createPopulationView> }} o
+ * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('./fitness-chart.js').createFitnessChart>,
+ *   replay: ReturnType<typeof import('./replay.js').createReplay>, population: ReturnType<typeof import('./population-view.js').createPopulationView> }} o
  */
 export function createRuns({ editor, chart, replay, archive, population }) {
   /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
@@ -150,7 +152,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     markShown();
     if (opened) adopt(s);
     if (s.state === 'unreadable') return;
-    const source = new EventSource(runPath(s.id, '/events'));
+    const source = openEvents(runPath(s.id, '/events'));
     mine.source = source;
     // a stream that breaks may be the server gone: ask at once rather than at the next listing
     source.addEventListener('error', () => { if (shown === mine && connection.up) refreshList(); });
@@ -221,6 +223,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       s.state === 'running' && ['pause', `pause ${s.id}`],
       s.live && ['stop', `stop ${s.id}`],
       !s.live && s.state !== 'elsewhere' && ['delete', `delete ${s.id} and its directory`],
+      // a run kept in this browser leaves it as the run folder the CLI reads
+      HOME === 'browser' && s.state !== 'unreadable' && s.generations > 0 && ['download', `download ${s.id} as a run folder (zip)`],
     ].filter(Boolean);
   }
   async function refreshList() {
@@ -281,6 +285,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s, { opened: shown?.id !== id }); }
       else if (act === 'pause') await api(runPath(id, '/pause'), {});
       else if (act === 'stop') await api(runPath(id, '/stop'), {});
+      else if (act === 'download') download(await api(runPath(id, '/folder')), `${id}.zip`);
       else if (act === 'delete') {
         if (!window.confirm(`Delete run ${id} and its directory? This cannot be undone.`)) return;
         await api(runPath(id), undefined, 'DELETE');

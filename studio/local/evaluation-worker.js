@@ -1,0 +1,45 @@
+// A Web Worker of the page's evaluation pool (worker-evaluator.js): it loads
+// box2d-wasm once (the very build Node evaluates on) and then simulates the
+// individuals it is sent, one at a time, as a Node pool lane does
+// (lib/node/evaluation/lane.js): a throw is tried again in place while the
+// individual has tries left, and a trap is reported and ends this worker's
+// use, since its engine's memory may be half-updated.
+import { simulate, validateSkeleton } from '../../lib/core.js';
+import { engineErrorText, isEngineTrap } from '../../lib/run/evaluator.js';
+import { createEngine } from '../../adapters/box2d-wasm-browser.js';
+
+/** @type {{ engine: any, model: any, simulation: any } | null} */
+let ready = null;
+
+self.onmessage = async (/** @type {MessageEvent} */ e) => {
+  const msg = e.data;
+  if (msg.init) {
+    try {
+      const engine = await createEngine({ base: msg.init.base });
+      ready = { engine, model: validateSkeleton(msg.init.skeleton), simulation: msg.init.simulation };
+      self.postMessage({ ready: true, engine: { name: engine.name, version: engine.version, build: engine.build } });
+    } catch (err) {
+      self.postMessage({ ready: false, error: String(err?.message ?? err) });
+    }
+    return;
+  }
+  const { index, chromosome, tries } = msg;
+  let error;
+  let used = 0;
+  while (used < tries) {
+    used += 1;
+    try {
+      const r = simulate(ready.engine, ready.model, chromosome, ready.simulation);
+      const { fitness, steps, goalReached, headTouched, failed, descriptor } = /** @type {any} */ (r);
+      self.postMessage({ index, used, result: { fitness, steps, goalReached, headTouched, ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}) } });
+      return;
+    } catch (err) {
+      if (isEngineTrap(err)) {
+        self.postMessage({ index, used, trapped: engineErrorText(err) });
+        return;
+      }
+      error = err;
+    }
+  }
+  self.postMessage({ index, used, threw: engineErrorText(error) });
+};

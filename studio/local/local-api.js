@@ -1,0 +1,89 @@
+// The studio server's API, answered in the static page: the same paths,
+// bodies and replies as lib/node/studio/server.js, so that the page's
+// modules (api.js's callers) run unchanged in either home. Nothing here
+// makes a request to an /api/ path; the presets come with the site's files.
+import { createLocalRuns } from './local-runs.js';
+import { openRunStore } from './run-store.js';
+import { createEngine } from '../../adapters/box2d-wasm-browser.js';
+import { box2dBase } from '../box2d-base.js';
+import { SkelevoError, STUDIO_LIMITS } from '../../lib/core.js';
+import { runFolderFiles } from './run-folder.js';
+import { zipFiles } from './zip.js';
+
+const GIF_REASON = 'the static page has no GIF renderer: download the elite and run `skelevo render` on it';
+
+/**
+ * @param {{ ApiError: new (message: string, details?: { status?: number, path?: string }) => Error, dbName?: string }} o
+ */
+export async function createLocalApi({ ApiError, dbName }) {
+  const fail = (message, details) => new ApiError(message, details);
+  let engine = null;
+  const pageEngine = () => (engine ??= createEngine({ base: box2dBase() }).catch((e) => { engine = null; throw e; }));
+  const store = await openRunStore(dbName);
+  const runs = createLocalRuns({ store, engine: pageEngine, fail });
+  let presets = null;
+
+  /** One route's answer, or the library's error as the server sends it (its message, and the field it names). */
+  async function answer(method, path, body) {
+    const [pathname] = path.split('?');
+    if (method === 'GET' && pathname === '/api/presets') {
+      presets ??= fetch(new URL('../../presets.json', import.meta.url)).then((r) => (r.ok ? r.json() : Promise.reject(fail(`the site's presets.json: HTTP ${r.status}`))));
+      return presets;
+    }
+    if (method === 'GET' && pathname === '/api/capabilities') return { gif: { available: false, reason: GIF_REASON, note: 'GIF: not in the static page' }, home: 'browser' };
+    if (method === 'GET' && pathname === '/api/runs') return { runsDir: 'this browser', runs: await runs.list() };
+    if (method === 'POST' && pathname === '/api/runs') return runs.start(body);
+    if (method === 'POST' && pathname === '/api/replay') return runs.replay(body?.elite);
+    if (method === 'POST' && pathname === '/api/gif') throw fail(GIF_REASON, { status: 501 });
+    const m = /^\/api\/runs\/([^/]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(pathname);
+    if (m) {
+      let id;
+      try { id = decodeURIComponent(m[1]); } catch { throw fail(`not a run id: ${m[1]}`, { status: 404 }); }
+      const [, , action, n] = m;
+      if (method === 'GET' && action === undefined) return runs.summary(id);
+      if (method === 'GET' && action === 'skeleton' && n === undefined) return runs.skeleton(id);
+      if (method === 'DELETE' && action === undefined) return runs.remove(id);
+      if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[action](id);
+      if (method === 'GET' && action === 'elites' && n !== undefined) return runs.replay(await runs.elite(id, Number(n)), { echo: true });
+      if (method === 'GET' && action === 'folder' && n === undefined) return runFolderZip(id);
+      if (method === 'GET' && (action === 'archive' || action === 'cells')) throw fail(`run "${id}": the static page keeps no MAP-Elites archive (skelevo studio does)`, { status: 404 });
+    }
+    throw fail(`not found: ${method} ${pathname}`, { status: 404 });
+  }
+
+  async function runFolderZip(id) {
+    const parts = await runs.folderParts(id);
+    return zipFiles(runFolderFiles(parts).map(({ name, text }) => ({ name: `${id}/${name}`, text })));
+  }
+
+  return {
+    /** As api.js's fetch: GET without a body, POST with one (or `method`). */
+    async request(path, body, method) {
+      const verb = method ?? (body === undefined ? 'GET' : 'POST');
+      // what the server would refuse before reading it (documentBytes): a body is bounded in either home
+      if (body !== undefined && JSON.stringify(body).length > STUDIO_LIMITS.documentBytes) throw fail(`request body too large (${STUDIO_LIMITS.documentBytes / 1024 / 1024} MiB at most)`, { status: 413 });
+      try {
+        // a copy, as a request's body is: nothing the page keeps is shared with a run
+        return await answer(verb, path, body === undefined ? undefined : structuredClone(body));
+      } catch (e) {
+        if (e instanceof ApiError) throw e;
+        if (e instanceof SkelevoError) throw fail(String(e), { status: 400, ...(e.path ? { path: e.path } : {}) });
+        throw fail(`internal error: ${e?.message ?? e}`, { status: 500 });
+      }
+    },
+    /**
+     * A run's event stream: `/api/runs/:id/events` (the population feed is the server's alone).
+     * @returns {() => void}  closes it
+     */
+    subscribe(path, onEvent, onError) {
+      const m = /^\/api\/runs\/([^/]+)\/events$/.exec(path);
+      if (!m) { queueMicrotask(onError); return () => {}; }
+      let closed = false;
+      let unsubscribe = () => {};
+      runs.subscribe(decodeURIComponent(m[1]), (t, d) => { if (!closed) onEvent(t, d); }, () => { if (!closed) onError(); })
+        .then((u) => { if (closed) u(); else unsubscribe = u; }, () => { if (!closed) onError(); });
+      return () => { closed = true; unsubscribe(); };
+    },
+    runs,
+  };
+}

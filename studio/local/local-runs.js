@@ -1,0 +1,311 @@
+// Runs in the static page: the studio server's run manager
+// (lib/node/studio/runs.js) rebuilt on what a browser has. The same core
+// evolveGenerations drives each run, its individuals evaluated on Web
+// Workers (worker-evaluator.js), its generations and elites kept in
+// IndexedDB (run-store.js) as the server keeps them in a run folder, and
+// announced to the page's event streams with the server's events. A run is
+// held by a Web Lock while a tab runs it, so that a second tab lists it as
+// running elsewhere, and a run whose tab went away (a reload, a closed tab)
+// is listed as stopped, to be resumed from its last generation's state.
+import {
+  evolveGenerations, createEliteDocument, simulationOptions, goalLevelFor, studioSkeleton, studioConfig, parseStudioElite,
+  checkRunRequest, replayReply, SkelevoError,
+} from '../../lib/core.js';
+import { runIsComplete } from '../../lib/run/evolve.js';
+import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
+import { loadEigen } from './eigen.js';
+
+/** Runs going at once in one page: each has its own workers, and more would only share the same cores. */
+export const MAX_LIVE_RUNS = 2;
+const LOCK = (id) => `skelevo-run:${id}`;
+const LIVE = new Set(['running', 'paused']);
+
+const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) => String(n).padStart(2, '0')).join('')
+  + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
+// as lib/node/runs/slug.js makes a run's directory name: the id becomes a folder's name when downloaded
+const slug = (name) => String(name).replace(/[^\w-]+/g, '-').replace(/-{2,}/g, '-').replace(/^-+|-+$/g, '').slice(0, 60).replace(/-+$/, '') || 'creature';
+
+/** The ground a run's skeleton stands on, as the server's list gives it (run-directory.js). */
+function terrainOf(doc) {
+  const t = doc?.world?.terrain;
+  if (t === null || typeof t !== 'object' || typeof t.kind !== 'string') return { kind: 'flat' };
+  return Number.isInteger(t.seed) ? { kind: t.kind, seed: t.seed } : { kind: t.kind };
+}
+
+/**
+ * @param {object} o
+ * @param {Awaited<ReturnType<typeof import('./run-store.js').openRunStore>>} o.store
+ * @param {() => Promise<any>} o.engine  the page's own engine (the elites' gait and their replays)
+ * @param {(message: string, details?: { status?: number, path?: string }) => Error} o.fail  the page's ApiError
+ * @param {number} [o.workers]
+ */
+export function createLocalRuns({ store, engine: pageEngine, fail, workers = browserWorkers() }) {
+  /** @type {Map<string, any>} */
+  const runs = new Map();
+  /** the stored records read back, checked within the studio's limits, by id and time of update */
+  const checked = new Map();
+
+  /**
+   * A stored record as the page may trust it: its skeleton and settings
+   * within the studio's limits (what is in IndexedDB was written by a page,
+   * but any script of this origin could have written anything there).
+   */
+  function trusted(record) {
+    const key = `${record?.id}@${record?.updated}`;
+    if (checked.has(key)) return checked.get(key);
+    let out;
+    try {
+      if (!record || typeof record.id !== 'string' || record.id.length > 200) throw new SkelevoError('not a run record', { path: 'id' });
+      const model = studioSkeleton(record.skeleton);
+      const config = studioConfig(record.config);
+      out = { record, model, config };
+    } catch (e) {
+      out = { record, error: String(e) };
+    }
+    checked.set(key, out);
+    return out;
+  }
+
+  async function heldElsewhere() {
+    try {
+      const q = await navigator.locks.query();
+      return new Set((q.held ?? []).map((l) => l.name));
+    } catch {
+      return new Set();
+    }
+  }
+
+  /** The summary the server's list gives, of a record (and its run, if this page is running it). */
+  function summaryOf(record, { run = null, elsewhere = false, error } = {}) {
+    let state = run?.state ?? record.state;
+    // a run its tab left mid-way is stopped; one another tab holds is going there
+    if (!run && LIVE.has(state)) state = elsewhere ? 'elsewhere' : 'stopped';
+    if (error) state = 'unreadable';
+    const config = record.config ?? {};
+    return {
+      id: record.id, dir: `this browser (IndexedDB): ${record.id}`, creature: record.creature, state,
+      generations: record.generations ?? 0, planned: config.generations, generation: record.generation ?? null,
+      bestFitness: record.bestFitness ?? null, firstGoalGeneration: record.firstGoalGeneration ?? null,
+      goal: error ? null : goalLevelFor(config), seed: config.seed, config: error ? undefined : config, terrain: terrainOf(record.skeleton),
+      resumable: state === 'stopped' && (record.generations ?? 0) > 0, live: Boolean(run && LIVE.has(run.state)), updated: record.updated ?? 0,
+      ...(state === 'elsewhere' ? { writer: 'another tab of this browser' } : {}),
+      ...(error ? { error } : run?.error ? { error: run.error } : record.error ? { error: record.error } : {}),
+    };
+  }
+
+  async function recordOf(id) {
+    const run = runs.get(id);
+    if (run) return { record: run.record, run };
+    const record = await store.getRun(id);
+    if (!record) throw fail(`no run "${id}" in this browser`, { status: 404 });
+    return { record, run: null };
+  }
+
+  async function summary(id) {
+    const { record, run } = await recordOf(id);
+    const t = trusted(record);
+    return summaryOf(record, { run, elsewhere: (await heldElsewhere()).has(LOCK(id)), error: t.error });
+  }
+
+  /** The events a page's stream reads first: the run's generations and elites so far, from the store. */
+  async function history(record, config) {
+    const limit = config.generations + 1; // no more lines than the run has generations, whatever the store holds
+    const [gens, elites] = await Promise.all([store.lines(record.id, 'generation', limit), store.lines(record.id, 'elite', limit)]);
+    const byGen = new Map(elites.map((e) => [e.n, e.data]));
+    const events = [];
+    for (const { n, data } of gens) {
+      events.push({ type: 'generation', data });
+      const doc = byGen.get(n);
+      if (doc) events.push({ type: 'elite', data: { generation: doc.generation, fitness: doc.fitness, goalReached: doc.goalReached } });
+    }
+    return events;
+  }
+
+  const endEvent = (run) => (run.state === 'failed' ? { type: 'failed', data: { error: run.error } }
+    : { type: 'done', data: { state: run.state, generations: run.record.generations, firstGoalGeneration: run.record.firstGoalGeneration, dir: run.record.id } });
+
+  function announce(run, event) {
+    run.log.push(event);
+    for (const f of run.listeners) f(event.type, event.data);
+  }
+
+  function liveCount() {
+    return [...runs.values()].filter((r) => LIVE.has(r.state)).length;
+  }
+
+  /**
+   * Runs a new run or a resumed one in this page, under its Web Lock.
+   * @param {{ record: any, model: any, config: any, resume?: { state: unknown }, log?: any[] }} o
+   */
+  function launch({ record, model, config, resume, log = [] }) {
+    const controller = new AbortController();
+    const run = {
+      id: record.id, record, model, config, state: 'running', error: undefined, log, listeners: new Set(),
+      /** @type {Map<number, any>} */ elites: new Map(), goalReached: false, paused: null, controller, done: null,
+    };
+    runs.set(run.id, run);
+    const body = async () => {
+      const engine = await pageEngine();
+      const sim = simulationOptions(config);
+      const eigen = config.optimizer === 'cmaes' ? await loadEigen() : undefined;
+      const evaluator = createWorkerEvaluator({ model, simulation: sim, engine, workers });
+      try {
+        const steps = evolveGenerations({ model, engine, config, evaluator, signal: controller.signal, ...(eigen ? { eigen } : {}), ...(resume ? { resume: /** @type {any} */ (resume.state) } : {}) });
+        for await (const step of steps) {
+          const g = step.report.generation;
+          const doc = step.improved ? createEliteDocument({ model, elite: step.elite, config, engine }) : null;
+          if (doc) run.elites.set(g, doc);
+          const r = run.record;
+          run.record = {
+            ...r, generations: g + 1, generation: g, bestFitness: step.report.elite, updated: Date.now(), state: run.state,
+            firstGoalGeneration: r.firstGoalGeneration ?? (step.report.goalReached ? g : null),
+          };
+          await store.addGeneration(run.record, { report: step.report, elite: doc, checkpoint: { generation: g, state: step.state } });
+          announce(run, { type: 'generation', data: step.report });
+          if (doc) announce(run, { type: 'elite', data: { generation: doc.generation, fitness: doc.fitness, goalReached: doc.goalReached } });
+          run.goalReached = step.elite.goalReached;
+          if (run.paused) await run.paused.promise;
+        }
+        const complete = runIsComplete(config, run.record.generations, { goalReached: Boolean(run.goalReached) });
+        run.state = controller.signal.aborted && !complete ? 'stopped' : 'finished';
+      } finally {
+        await evaluator.close();
+      }
+    };
+    const locked = (f) => (globalThis.navigator?.locks ? navigator.locks.request(LOCK(run.id), f) : f());
+    run.done = locked(body).catch((e) => {
+      run.state = 'failed';
+      run.error = String(e);
+    }).then(async () => {
+      run.record = { ...run.record, state: run.state, updated: Date.now(), ...(run.error ? { error: run.error } : {}) };
+      await store.putRun(run.record).catch(() => {});
+      announce(run, endEvent(run));
+    });
+    return run;
+  }
+
+  function unpause(run) {
+    if (!run.paused) return;
+    run.paused.resolve();
+    run.paused = null;
+    run.state = 'running';
+    announce(run, { type: 'state', data: { state: 'running' } });
+  }
+
+  return {
+    async list() {
+      const records = await store.listRuns();
+      const held = await heldElsewhere();
+      const all = records.map((rec) => {
+        const run = runs.get(rec.id);
+        return summaryOf(run?.record ?? rec, { run, elsewhere: held.has(LOCK(rec.id)), error: trusted(rec).error });
+      });
+      return all.sort((a, b) => Number(b.live) - Number(a.live) || b.updated - a.updated);
+    },
+    summary,
+    /** POST /api/runs: checked as the server checks it (lib/run/run-request.js), then run here. */
+    async start(body) {
+      if (liveCount() >= MAX_LIVE_RUNS) throw fail(`this page is running ${liveCount()} runs, as many as it runs at once (${MAX_LIVE_RUNS}): stop one, or wait for one to finish`, { status: 503 });
+      const { model, config } = checkRunRequest(body);
+      const base = `${slug(model.name)}-${stamp(new Date())}`;
+      let id = base;
+      for (let n = 2; runs.has(id) || await store.getRun(id); n++) id = `${base}-${n}`;
+      const now = Date.now();
+      const record = { id, creature: model.name, skeleton: model.document, config, created: now, updated: now, state: 'running', generations: 0, generation: null, bestFitness: null, firstGoalGeneration: null };
+      await store.putRun(record);
+      const run = launch({ record, model, config });
+      return summaryOf(run.record, { run });
+    },
+    async skeleton(id) {
+      const { record } = await recordOf(id);
+      const t = trusted(record);
+      if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
+      return t.model.document;
+    },
+    /** An improved elite's document: from memory, else the store, checked within the studio's limits. */
+    async elite(id, generation) {
+      const doc = runs.get(id)?.elites.get(generation) ?? (await store.line(id, 'elite', generation))?.data;
+      if (!doc) throw fail(`run "${id}" has no elite from generation ${generation}`, { status: 404 });
+      parseStudioElite(doc);
+      return doc;
+    },
+    async replay(doc, { echo = false } = {}) {
+      parseStudioElite(doc);
+      return replayReply(doc, await pageEngine(), { echo });
+    },
+    async pause(id) {
+      const run = runs.get(id);
+      if (run?.state !== 'running') throw fail(`run "${id}" is not running: only a running run can be paused`, { status: 409 });
+      let resolve;
+      run.paused = { promise: new Promise((r) => { resolve = r; }), resolve };
+      run.state = 'paused';
+      announce(run, { type: 'state', data: { state: 'paused' } });
+      return summaryOf(run.record, { run });
+    },
+    async stop(id) {
+      const run = runs.get(id);
+      if (!run || !LIVE.has(run.state)) return summary(id);
+      run.controller.abort();
+      unpause(run);
+      return summaryOf(run.record, { run });
+    },
+    /** A paused run goes on; a stopped one continues from its last generation's state, to the result it would have had. */
+    async resume(id) {
+      const live = runs.get(id);
+      if (live && LIVE.has(live.state)) { unpause(live); return summaryOf(live.record, { run: live }); }
+      const s = await summary(id);
+      if (s.state === 'elsewhere') throw fail(`run "${id}" is running in another tab of this browser: it cannot be resumed here until that ends`, { status: 409 });
+      if (s.state === 'finished') throw fail(`run "${id}" has finished all ${s.planned} generations: nothing to resume`, { status: 409 });
+      if (!s.resumable) throw fail(`run "${id}" cannot be resumed: ${s.error ?? 'it stopped before finishing a generation'}`, { status: 409 });
+      if (liveCount() >= MAX_LIVE_RUNS) throw fail(`this page is running ${liveCount()} runs, as many as it runs at once (${MAX_LIVE_RUNS})`, { status: 503 });
+      const record = await store.getRun(id);
+      const t = trusted(record);
+      const cp = await store.checkpoint(id);
+      if (!cp || cp.generation !== record.generations - 1) throw fail(`run "${id}" cannot be resumed: its state after generation ${record.generations - 1} is not in this browser`, { status: 409 });
+      const log = await history(record, t.config);
+      const run = launch({ record: { ...record, state: 'running' }, model: t.model, config: t.config, resume: cp, log });
+      // elites found before the stop are read from the store when asked for
+      return summaryOf(run.record, { run });
+    },
+    async remove(id) {
+      const run = runs.get(id);
+      if (run && LIVE.has(run.state)) throw fail(`run "${id}" is ${run.state}: stop it before deleting it`, { status: 409 });
+      if ((await summary(id)).state === 'elsewhere') throw fail(`run "${id}" is running in another tab of this browser: it cannot be deleted until that ends`, { status: 409 });
+      await store.deleteRun(id);
+      runs.delete(id);
+      return { id, deleted: true };
+    },
+    /**
+     * A run's events: what it has done so far, then live, then its end.
+     * @returns {Promise<() => void>}  unsubscribes
+     */
+    async subscribe(id, onEvent, onError) {
+      const run = runs.get(id);
+      if (run) {
+        for (const e of run.log) onEvent(e.type, e.data);
+        if (!LIVE.has(run.state)) { onEvent(endEvent(run).type, endEvent(run).data); return () => {}; }
+        run.listeners.add(onEvent);
+        return () => run.listeners.delete(onEvent);
+      }
+      const record = await store.getRun(id);
+      if (!record) { onError(); return () => {}; }
+      const t = trusted(record);
+      if (t.error) { onEvent('failed', { error: t.error }); return () => {}; }
+      for (const e of await history(record, t.config)) onEvent(e.type, e.data);
+      const s = await summary(id);
+      if (s.state !== 'elsewhere') onEvent('done', { state: s.state, generations: record.generations, firstGoalGeneration: record.firstGoalGeneration, dir: id });
+      return () => {};
+    },
+    /** Every run this page is running, stopped at once (the page is going). */
+    get live() { return [...runs.values()].filter((r) => LIVE.has(r.state)); },
+    /** What a downloaded run folder is made of (run-folder.js). */
+    async folderParts(id) {
+      const { record } = await recordOf(id);
+      const t = trusted(record);
+      if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
+      const limit = t.config.generations + 1;
+      const [gens, elites] = await Promise.all([store.lines(id, 'generation', limit), store.lines(id, 'elite', limit)]);
+      return { record, model: t.model, config: t.config, reports: gens.map((l) => l.data), elites: elites.map((l) => l.data), engine: await pageEngine() };
+    },
+  };
+}
