@@ -4,6 +4,7 @@
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
+import { createShare } from './share.js';
 import { kept } from './storage.js';
 import { createEditor } from './editor.js';
 import { renderRunOptions } from './run-options.js';
@@ -50,4 +51,11 @@ window.addEventListener('beforeunload', (e) => {
 });
 
 await runs.init();
+if (HOME === 'browser') {
+  // A run this tab was running when it went away (a reload, a crash) goes on from its last generation, to the
+  // result it would have had: the static page has no server to keep it going meanwhile.
+  const shown = runs.shown;
+  if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) document.getElementById('pause').click();
+  await createShare({ editor, replay }).open();
+}
 studio.ready = true;

@@ -326,6 +326,8 @@ export function createReplay() {
   show(null, null);
   return {
     state,
+    /** The elite document shown (a share link carries it), or null. */
+    get elite() { return shown?.elite ?? null; },
     /** The page now shows run `r` ({ id, creature, task }): the list offers its elites, and an elite of another run is no longer shown. */
     setRun(r) {
       if (run?.id === r?.id) return;

@@ -49,7 +49,7 @@ const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state ==
  *   replay: ReturnType<typeof import('./replay.js').createReplay>, population: ReturnType<typeof import('./population-view.js').createPopulationView> }} o
  */
 export function createRuns({ editor, chart, replay, archive, population }) {
-  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
+  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, interrupted?: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
   let shown = null;
   let starting = false;
 
@@ -137,7 +137,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
-    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
+    shown = { id: s.id, creature: s.creature, task: s.config?.task, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, interrupted: Boolean(s.interrupted), error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
     const mine = shown;
     save('session', 'run', s.id);
     window.studio.run = { id: s.id };

@@ -79,6 +79,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
   function summaryOf(record, { run = null, elsewhere = false, error } = {}) {
     let state = run?.state ?? record.state;
     // a run its tab left mid-way is stopped; one another tab holds is going there
+    const interrupted = !run && LIVE.has(state) && !elsewhere;
     if (!run && LIVE.has(state)) state = elsewhere ? 'elsewhere' : 'stopped';
     if (error) state = 'unreadable';
     const config = record.config ?? {};
@@ -89,6 +90,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       goal: error ? null : goalLevelFor(config), seed: config.seed, config: error ? undefined : config, terrain: terrainOf(record.skeleton),
       resumable: state === 'stopped' && (record.generations ?? 0) > 0, live: Boolean(run && LIVE.has(run.state)), updated: record.updated ?? 0,
       ...(state === 'elsewhere' ? { writer: 'another tab of this browser' } : {}),
+      // its tab went away mid-run (the user did not stop it): that tab, reloaded, takes it up again
+      ...(interrupted ? { interrupted: true } : {}),
       ...(error ? { error } : run?.error ? { error: run.error } : record.error ? { error: record.error } : {}),
     };
   }

@@ -11,6 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
+import { deflateRawSync } from 'node:zlib';
 import { buildSite } from '../../scripts/build-site.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
@@ -32,6 +33,32 @@ describeWith(['chromium'], 'the static site', () => {
   }, 60_000);
   afterAll(async () => { await browser?.close(); await site?.close(); if (dir) rmSync(dir, { recursive: true, force: true }); });
 
+  /** A fresh profile whose navigator says it has `cores` cores: the page starts min(cores, 4) workers. */
+  async function contextWith(cores) {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
+    await context.addInitScript((n) => Object.defineProperty(Navigator.prototype, 'hardwareConcurrency', { get: () => n }), cores);
+    return context;
+  }
+
+  /** The run folder of run `id`, downloaded from the runs list and unzipped; its path. */
+  async function downloadRun(page, id, where) {
+    const button = page.locator(`#runs-body tr[data-id="${id}"] button[data-action="download"]`);
+    await button.waitFor({ timeout: 10_000 });
+    const [download] = await Promise.all([page.waitForEvent('download'), button.click()]);
+    const zip = join(dir, `${where}.zip`);
+    await download.saveAs(zip);
+    const unzip = spawnSync('python3', ['-m', 'zipfile', '-e', zip, join(dir, where)], { encoding: 'utf8' });
+    expect(unzip.status, unzip.stderr).toBe(0);
+    return join(dir, where, id);
+  }
+
+  async function settings(page) {
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', String(SETTINGS.population));
+    await page.fill('#generations', String(SETTINGS.generations));
+    await page.fill('#seed', String(SETTINGS.seed));
+  }
+
   async function open(context) {
     const page = await context.newPage();
     const errors = [];
@@ -41,42 +68,32 @@ describeWith(['chromium'], 'the static site', () => {
     return { page, errors };
   }
 
-  it('evolves a mudfish in the page, byte-identical to skelevo evolve, with no /api/ request, and hands the run over to the CLI', async () => {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
+  const read = (d, f) => JSON.parse(readFileSync(join(d, f), 'utf8'));
+  /** elite.json's chromosome and fitness as text: JSON holds every float64's shortest round trip, so equal text is equal bits */
+  const bitsOf = (doc) => JSON.stringify({ generation: doc.generation, chromosome: doc.chromosome, fitness: doc.fitness });
+  let cliElite;
+  let shareUrl;
+
+  it('evolves a mudfish on 4 workers, byte-identical to skelevo evolve, with no /api/ request, and hands the run over to the CLI', async () => {
+    const context = await contextWith(4);
     const { page, errors } = await open(context);
     expect(await page.locator('#home').textContent()).toMatch(/^static page: runs evolve in this browser/);
-    await page.selectOption('#preset', 'mudfish');
-    await page.fill('#population', String(SETTINGS.population));
-    await page.fill('#generations', String(SETTINGS.generations));
-    await page.fill('#seed', String(SETTINGS.seed));
+    await settings(page);
     await page.click('#start');
     await page.waitForFunction(() => window.studio.run?.id, null, { timeout: 30_000 });
     const id = await page.evaluate(() => window.studio.run.id);
     await waitText(page, '#run-status', new RegExp(`^${id}: finished`), 120_000);
-
-    // the run folder, downloaded from the runs list
-    const row = page.locator(`#runs-body tr[data-id="${id}"]`);
-    await row.locator('button[data-action="download"]').waitFor({ timeout: 10_000 });
-    const [download] = await Promise.all([page.waitForEvent('download'), row.locator('button[data-action="download"]').click()]);
-    const zip = join(dir, `${id}.zip`);
-    await download.saveAs(zip);
-    const unzip = spawnSync('python3', ['-m', 'zipfile', '-e', zip, join(dir, 'page')], { encoding: 'utf8' });
-    expect(unzip.status, unzip.stderr).toBe(0);
-    const pageRun = join(dir, 'page', id);
+    const pageRun = await downloadRun(page, id, 'four');
 
     // the same settings given to the CLI
     const cliRun = join(dir, 'cli');
     const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--population', String(SETTINGS.population), '--generations', String(SETTINGS.generations),
       '--seed', String(SETTINGS.seed), '--workers', '1', '--out', cliRun], { encoding: 'utf8' });
     expect(cli.status, cli.stderr).toBe(0);
-    const read = (d, f) => JSON.parse(readFileSync(join(d, f), 'utf8'));
     const mine = read(pageRun, 'elite.json');
-    const theirs = read(cliRun, 'elite.json');
+    cliElite = read(cliRun, 'elite.json');
     expect(read(pageRun, 'config.json').config).toEqual(read(cliRun, 'config.json').config);
-    // byte-identical: the JSON text of the chromosome and the fitness, which holds every float64's shortest round trip
-    expect(JSON.stringify(mine.chromosome)).toBe(JSON.stringify(theirs.chromosome));
-    expect(JSON.stringify(mine.fitness)).toBe(JSON.stringify(theirs.fitness));
-    expect(mine.generation).toBe(theirs.generation);
+    expect(bitsOf(mine)).toBe(bitsOf(cliElite));
     const lines = (d, f) => readFileSync(join(d, f), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
     const strip = (r) => { const { seconds, ...rest } = r; return rest; };
     expect(lines(pageRun, 'generations.jsonl').map(strip)).toEqual(lines(cliRun, 'generations.jsonl').map(strip));
@@ -87,7 +104,14 @@ describeWith(['chromium'], 'the static site', () => {
     expect(replay.status, replay.stderr).toBe(0);
     expect(JSON.parse(replay.stdout).fitness.total).toBe(mine.fitness.total);
 
-    // kept in IndexedDB: a reload lists it, and its elites still replay in the page
+    // a link to the creature, the settings and the elite the replay shows (the run's last)
+    await waitText(page, '#replay-caption', new RegExp(`generation ${mine.generation}`), 30_000);
+    await page.click('#share');
+    await waitText(page, '#share-message', /characters: the creature, the settings and the elite shown/);
+    shareUrl = await page.locator('#share-url').inputValue();
+    process.stdout.write(`static site: share link of the mudfish with its elite: ${shareUrl.length} characters\n`);
+
+    // kept in IndexedDB: a reload lists it
     await page.reload();
     await page.waitForFunction(() => window.studio?.ready);
     await page.locator(`#runs-body tr[data-id="${id}"]`).waitFor();
@@ -95,6 +119,75 @@ describeWith(['chromium'], 'the static site', () => {
 
     expect(site.requests.filter((p) => p.includes('/api/'))).toEqual([]);
     expect(errors).toEqual([]);
+    await context.close();
+  }, 300_000);
+
+  it('gives the same elite on 1 worker, reloaded mid-run: the tab takes its run up again from its last generation', async () => {
+    const context = await contextWith(1);
+    const { page, errors } = await open(context);
+    await settings(page);
+    await page.click('#start');
+    const id = (await waitText(page, '#run-status', /^mudfish-[\w-]+: generation [12] of \d+/, 60_000)).split(':')[0];
+    await page.reload();
+    await page.waitForFunction(() => window.studio?.ready);
+    // taken up again, not finished before the reload (which would test nothing)
+    await waitText(page, '#run-status', new RegExp(`^${id}: generation [1-3] of ${SETTINGS.generations}`), 60_000);
+    await waitText(page, '#run-status', new RegExp(`^${id}: finished`), 120_000);
+    const pageRun = await downloadRun(page, id, 'one');
+    expect(bitsOf(read(pageRun, 'elite.json'))).toBe(bitsOf(cliElite));
+    const generations = readFileSync(join(pageRun, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l).generation);
+    expect(generations).toEqual([...Array(SETTINGS.generations).keys()]);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 300_000);
+
+  it('opens a share link in a fresh profile: the creature, the settings and the elite, and start evolves the same elite', async () => {
+    expect(shareUrl).toMatch(/#share=1\./);
+    const context = await contextWith(2);
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(shareUrl);
+    await page.waitForFunction(() => window.studio?.ready);
+    await waitText(page, '#share-message', /^opened a share link: mudfish, with its elite in the replay/);
+    await waitText(page, '#elite-result', 'imported: replays to its recorded fitness exactly', 30_000);
+    expect(await page.locator('#population').inputValue()).toBe(String(SETTINGS.population));
+    expect(await page.locator('#seed').inputValue()).toBe(String(SETTINGS.seed));
+    await page.click('#start');
+    await page.waitForFunction(() => window.studio.run?.id, null, { timeout: 30_000 });
+    const id = await page.evaluate(() => window.studio.run.id);
+    await waitText(page, '#run-status', new RegExp(`^${id}: finished`), 120_000);
+    expect(bitsOf(read(await downloadRun(page, id, 'shared'), 'elite.json'))).toBe(bitsOf(cliElite));
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 300_000);
+
+  it('refuses a hostile link in one line, at once: a deflate bomb, a deep nest, a skeleton past the limits, garbage', async () => {
+    const link = (json) => `${site.url}#share=1.${deflateRawSync(Buffer.from(typeof json === 'string' ? json : JSON.stringify(json))).toString('base64url')}`;
+    const skeleton = JSON.parse(readFileSync(fileURLToPath(new URL('../../fixtures/mudfish.json', import.meta.url)), 'utf8'));
+    const cases = [
+      [`${site.url}#share=1.${deflateRawSync(Buffer.alloc(64 * 1024 * 1024, 32)).toString('base64url')}`, /^share link: inflates to more than 2 MiB/],
+      [link(`${'['.repeat(100_000)}${']'.repeat(100_000)}`), /^share link: nests arrays and objects deeper/],
+      [link({ kind: 'skelevo-share', version: 1, skeleton, options: { populationSize: 1e9 } }), /^share link: .*populationSize/],
+      [link({ kind: 'skelevo-share', version: 1, skeleton: { ...skeleton, bones: Array.from({ length: 5000 }, () => skeleton.bones[0]) }, options: {} }), /^share link: .*bones/],
+      [`${site.url}#share=1.%%%not-base64`, /^share link: is not a skelevo link/],
+      [`${site.url}#share=1.${Buffer.from('not deflate at all').toString('base64url')}`, /^share link: is damaged/],
+    ];
+    const context = await contextWith(2);
+    for (const [url, message] of cases) {
+      const page = await context.newPage();
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      const t0 = Date.now();
+      await page.goto(url);
+      await page.waitForFunction(() => window.studio?.ready, null, { timeout: 15_000 });
+      const text = await page.locator('#share-message').textContent();
+      expect(text).toMatch(message);
+      expect(text).not.toMatch(/\n/);
+      expect(Date.now() - t0).toBeLessThan(15_000);
+      expect(errors).toEqual([]);
+      await page.close();
+    }
     await context.close();
   }, 300_000);
 });
