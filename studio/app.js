@@ -5,6 +5,7 @@
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
+import { addRunUpload } from './run-upload.js';
 import { kept } from './storage.js';
 import { createEditor } from './editor.js';
 import { renderRunOptions } from './run-options.js';
@@ -57,5 +58,6 @@ if (HOME === 'browser') {
   const shown = runs.shown;
   if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) document.getElementById('pause').click();
   await createShare({ editor, replay }).open();
+  addRunUpload(runs);
 }
 studio.ready = true;

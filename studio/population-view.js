@@ -13,6 +13,10 @@ import { autoSize, drawPlaceholder } from './canvas-size.js';
 import { createPopulationStream } from './population-stream.js';
 import { createGenerationSimulation } from './population-sim.js';
 import { drawPopulation } from './population-draw.js';
+import { HOME } from './home.js';
+
+// where a generation was evaluated, against which the page's own simulation of it is checked
+const EVALUATED_ON = HOME === 'browser' ? "this page's workers" : 'the server';
 
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
 /** ms of each animation frame spent simulating the next generation: the rest draws, and answers the user */
@@ -110,7 +114,7 @@ export function createPopulationView() {
     else {
       const s = shown.sim;
       const failed = s.failed ? ` (${s.failed} failed on the server, not drawn)` : '';
-      const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on the server` : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
+      const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on ${EVALUATED_ON}` : `${exposed.exact} of ${exposed.scored} scored exactly as on ${EVALUATED_ON}`;
       const over = feed === 'done' && !latest && !simulating && !ready ? ' · the run is over: this is its last generation' : '';
       text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${over}`;
     }

@@ -53,12 +53,15 @@ export function createShare({ editor, replay }) {
       // read once: a reload brings back the drawing as it is then, not the link's again
       history.replaceState(null, '', location.href.split('#')[0]);
       let share;
+      const t0 = performance.now();
       try {
         share = await decodeShare(hash);
       } catch (e) {
         say(String(e), 'error');
-        window.studio.shareError = String(e);
         return null;
+      } finally {
+        // how long the link took to read, refused or not (the tests bound it)
+        window.studio.shareMs = performance.now() - t0;
       }
       editor.load(share.skeleton, 'opened the creature of a share link (undo brings your drawing back)');
       const terrain = share.options.terrain ? { kind: share.options.terrain, ...(Number.isInteger(share.options.terrainSeed) ? { seed: share.options.terrainSeed } : {}) } : null;

@@ -9,6 +9,8 @@ import { box2dBase } from '../box2d-base.js';
 import { SkelevoError, STUDIO_LIMITS } from '../../lib/core.js';
 import { runFolderFiles } from './run-folder.js';
 import { zipFiles } from './zip.js';
+import { readZip } from './unzip.js';
+import { FOLDER_BOUNDS } from './run-folder-read.js';
 
 const GIF_REASON = 'the static page has no GIF renderer: download the elite and run `skelevo render` on it';
 
@@ -33,6 +35,10 @@ export async function createLocalApi({ ApiError, dbName }) {
     if (method === 'GET' && pathname === '/api/capabilities') return { gif: { available: false, reason: GIF_REASON, note: 'GIF: not in the static page' }, home: 'browser' };
     if (method === 'GET' && pathname === '/api/runs') return { runsDir: 'this browser', runs: await runs.list() };
     if (method === 'POST' && pathname === '/api/runs') return runs.start(body);
+    if (method === 'POST' && pathname === '/api/runs/import') {
+      if (!(body?.zip instanceof Blob)) throw fail('expected { zip: a run folder\'s zip file }', { status: 400 });
+      return runs.importFolder(await readZip(body.zip, FOLDER_BOUNDS, (m) => fail(`${body.zip.name ?? 'the file'}: ${m}`, { status: 400 })));
+    }
     if (method === 'POST' && pathname === '/api/replay') return runs.replay(body?.elite);
     if (method === 'POST' && pathname === '/api/gif') throw fail(GIF_REASON, { status: 501 });
     const m = /^\/api\/runs\/([^/]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(pathname);
@@ -61,7 +67,7 @@ export async function createLocalApi({ ApiError, dbName }) {
     async request(path, body, method) {
       const verb = method ?? (body === undefined ? 'GET' : 'POST');
       // what the server would refuse before reading it (documentBytes): a body is bounded in either home
-      if (body !== undefined && JSON.stringify(body).length > STUDIO_LIMITS.documentBytes) throw fail(`request body too large (${STUDIO_LIMITS.documentBytes / 1024 / 1024} MiB at most)`, { status: 413 });
+      if (body !== undefined && !(body?.zip instanceof Blob) && JSON.stringify(body).length > STUDIO_LIMITS.documentBytes) throw fail(`request body too large (${STUDIO_LIMITS.documentBytes / 1024 / 1024} MiB at most)`, { status: 413 });
       try {
         // a copy, as a request's body is: nothing the page keeps is shared with a run
         return await answer(verb, path, body === undefined ? undefined : structuredClone(body));
@@ -72,10 +78,18 @@ export async function createLocalApi({ ApiError, dbName }) {
       }
     },
     /**
-     * A run's event stream: `/api/runs/:id/events` (the population feed is the server's alone).
+     * A run's event stream: `/api/runs/:id/events`, or its population feed (`/population`).
      * @returns {() => void}  closes it
      */
     subscribe(path, onEvent, onError) {
+      const feed = /^\/api\/runs\/([^/]+)\/population$/.exec(path);
+      if (feed) {
+        let id;
+        try { id = decodeURIComponent(feed[1]); } catch { queueMicrotask(onError); return () => {}; }
+        const off = runs.population(id, onEvent);
+        if (!off) { queueMicrotask(onError); return () => {}; }
+        return off;
+      }
       const m = /^\/api\/runs\/([^/]+)\/events$/.exec(path);
       if (!m) { queueMicrotask(onError); return () => {}; }
       let closed = false;

@@ -14,9 +14,12 @@ import {
 import { runIsComplete } from '../../lib/run/evolve.js';
 import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
 import { loadEigen } from './eigen.js';
+import { readRunFolder } from './run-folder-read.js';
 
 /** Runs going at once in one page: each has its own workers, and more would only share the same cores. */
 export const MAX_LIVE_RUNS = 2;
+/** The population view's bounds, the server's (lib/node/studio/population-feed.js): the best 200 of a generation at most. */
+const FEED_INDIVIDUALS = 200;
 const LOCK = (id) => `skelevo-run:${id}`;
 const LIVE = new Set(['running', 'paused']);
 
@@ -145,13 +148,25 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     const run = {
       id: record.id, record, model, config, state: 'running', error: undefined, log, listeners: new Set(),
       /** @type {Map<number, any>} */ elites: new Map(), goalReached: false, paused: null, controller, done: null,
+      // the population view's feed: the latest generation's genes, best first, and who watches it
+      population: /** @type {any} */ (null), watchers: new Set(),
     };
     runs.set(run.id, run);
     const body = async () => {
       const engine = await pageEngine();
       const sim = simulationOptions(config);
       const eigen = config.optimizer === 'cmaes' ? await loadEigen() : undefined;
-      const evaluator = createWorkerEvaluator({ model, simulation: sim, engine, workers });
+      const pool = createWorkerEvaluator({ model, simulation: sim, engine, workers });
+      // The evaluator is the one place that has a generation's chromosomes with their results: the feed takes them there.
+      let evaluated = null;
+      const evaluator = {
+        evaluate: async (chromosomes, options) => {
+          const results = await pool.evaluate(chromosomes, options);
+          evaluated = { chromosomes, results };
+          return results;
+        },
+        close: () => pool.close(),
+      };
       try {
         const steps = evolveGenerations({ model, engine, config, evaluator, signal: controller.signal, ...(eigen ? { eigen } : {}), ...(resume ? { resume: /** @type {any} */ (resume.state) } : {}) });
         for await (const step of steps) {
@@ -167,6 +182,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
           announce(run, { type: 'generation', data: step.report });
           if (doc) announce(run, { type: 'elite', data: { generation: doc.generation, fitness: doc.fitness, goalReached: doc.goalReached } });
           run.goalReached = step.elite.goalReached;
+          if (evaluated) feed(run, g, evaluated, step.elite);
+          evaluated = null;
           if (run.paused) await run.paused.promise;
         }
         const complete = runIsComplete(config, run.record.generations, { goalReached: Boolean(run.goalReached) });
@@ -180,11 +197,24 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       run.state = 'failed';
       run.error = String(e);
     }).then(async () => {
+      for (const f of run.watchers) f('done', { state: run.state });
+      run.watchers.clear();
       run.record = { ...run.record, state: run.state, updated: Date.now(), ...(run.error ? { error: run.error } : {}) };
       await store.putRun(run.record).catch(() => {});
       announce(run, endEvent(run));
     });
     return run;
+  }
+
+  /** A generation for the population view, as the server's feed encodes it: best first, index breaking ties. */
+  function feed(run, generation, { chromosomes, results }, elite) {
+    const order = chromosomes.map((_, i) => i).sort((a, b) => results[b].fitness.total - results[a].fitness.total || a - b).slice(0, FEED_INDIVIDUALS);
+    run.population = {
+      generation, size: chromosomes.length, elite: { generation: elite.generation, fitness: elite.fitness.total, chromosome: elite.chromosome },
+      individuals: order.map((i) => ({ index: i, fitness: results[i].fitness.total, ...(results[i].failed ? { failed: results[i].failed } : {}), chromosome: chromosomes[i] })),
+      shown: order.length,
+    };
+    for (const f of run.watchers) f('population', run.population);
   }
 
   function unpause(run) {
@@ -299,8 +329,47 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       if (s.state !== 'elsewhere') onEvent('done', { state: s.state, generations: record.generations, firstGoalGeneration: record.firstGoalGeneration, dir: id });
       return () => {};
     },
+    /**
+     * The population view's feed of a run this page runs (or has run since it opened): the latest generation, then each one after.
+     * @returns {(() => void) | null}  unsubscribes; null: no feed (the run is not in this page's memory)
+     */
+    population(id, onEvent) {
+      const run = runs.get(id);
+      if (!run) return null;
+      if (run.population) onEvent('population', run.population);
+      if (!LIVE.has(run.state)) { onEvent('done', { state: run.state }); return () => {}; }
+      run.watchers.add(onEvent);
+      return () => run.watchers.delete(onEvent);
+    },
     /** Every run this page is running, stopped at once (the page is going). */
     get live() { return [...runs.values()].filter((r) => LIVE.has(r.state)); },
+    /**
+     * A run folder uploaded back (a download of this page's, or a CLI's run): checked file by file within the
+     * studio's limits (run-folder-read.js), then kept as a run of this browser's, to open and replay.
+     * @param {{ name: string, text: string }[]} files
+     */
+    async importFolder(files) {
+      const { folder, model, config, reports, elites } = readRunFolder(files, fail);
+      const base = slug(folder || model.name);
+      let id = base;
+      for (let n = 2; runs.has(id) || await store.getRun(id); n++) id = `${base}-${n}`;
+      const last = reports.at(-1);
+      const firstGoal = reports.find((r) => r.goalReached);
+      const now = Date.now();
+      const done = runIsComplete(config, reports.length, { goalReached: Boolean(elites.at(-1)?.goalReached) });
+      const record = {
+        id, creature: model.name, skeleton: model.document, config, created: now, updated: now, state: done ? 'finished' : 'stopped',
+        generations: reports.length, generation: last?.generation ?? null, bestFitness: last?.elite ?? null, firstGoalGeneration: firstGoal?.generation ?? null,
+        imported: true,
+      };
+      await store.putRun(record);
+      // one generation at a time, as a run writes them: a checkpoint-less run is listed, opened and replayed, never resumed
+      for (const report of reports) {
+        const elite = elites.find((e) => e.generation === report.generation) ?? null;
+        await store.addGeneration(record, { report, elite, checkpoint: { generation: -1, state: null } });
+      }
+      return summary(id);
+    },
     /** What a downloaded run folder is made of (run-folder.js). */
     async folderParts(id) {
       const { record } = await recordOf(id);

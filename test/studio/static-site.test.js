@@ -83,6 +83,9 @@ describeWith(['chromium'], 'the static site', () => {
     await page.waitForFunction(() => window.studio.run?.id, null, { timeout: 30_000 });
     const id = await page.evaluate(() => window.studio.run.id);
     await waitText(page, '#run-status', new RegExp(`^${id}: finished`), 120_000);
+    // the population view, fed by the page's own runner, simulates each generation again on the main thread's engine
+    await page.locator('#population-view').scrollIntoViewIfNeeded();
+    await waitText(page, '#population-status', new RegExp(`^generation \\d+: \\d+ creatures of ${SETTINGS.population}.*all \\d+ scored exactly as on this page's workers`), 60_000);
     const pageRun = await downloadRun(page, id, 'four');
 
     // the same settings given to the CLI
@@ -158,6 +161,19 @@ describeWith(['chromium'], 'the static site', () => {
     const id = await page.evaluate(() => window.studio.run.id);
     await waitText(page, '#run-status', new RegExp(`^${id}: finished`), 120_000);
     expect(bitsOf(read(await downloadRun(page, id, 'shared'), 'elite.json'))).toBe(bitsOf(cliElite));
+
+    // run folders uploaded back: the first test's download (stored entries), and the CLI's run directory zipped by another tool (deflated)
+    await page.setInputFiles('#import-run', join(dir, 'four.zip'));
+    const imported = (await waitText(page, '#import-run-message', /^imported four\.zip as run /)).replace('imported four.zip as run ', '');
+    await page.locator(`#runs-body tr[data-id="${imported}"]`).waitFor();
+    const zipped = spawnSync('python3', ['-c', 'import sys, zipfile, os\nz = zipfile.ZipFile(sys.argv[1], "w", zipfile.ZIP_DEFLATED)\nfor f in os.listdir(sys.argv[2]): z.write(os.path.join(sys.argv[2], f), "cli/" + f)',
+      join(dir, 'cli.zip'), join(dir, 'cli')], { encoding: 'utf8' });
+    expect(zipped.status, zipped.stderr).toBe(0);
+    await page.setInputFiles('#import-run', join(dir, 'cli.zip'));
+    const cliId = (await waitText(page, '#import-run-message', /^imported cli\.zip as run /)).replace('imported cli.zip as run ', '');
+    await page.locator(`#runs-body tr[data-id="${cliId}"] button[data-action="open"]`).click();
+    await waitText(page, '#run-status', new RegExp(`^${cliId}: finished · generation ${SETTINGS.generations} of ${SETTINGS.generations}`));
+    await waitText(page, '#replay-caption', new RegExp(`generation ${cliElite.generation}`), 30_000);
     expect(errors).toEqual([]);
     await context.close();
   }, 300_000);
@@ -178,16 +194,27 @@ describeWith(['chromium'], 'the static site', () => {
       const page = await context.newPage();
       const errors = [];
       page.on('pageerror', (e) => errors.push(e.message));
-      const t0 = Date.now();
       await page.goto(url);
-      await page.waitForFunction(() => window.studio?.ready, null, { timeout: 15_000 });
+      await page.waitForFunction(() => window.studio?.ready, null, { timeout: 30_000 });
       const text = await page.locator('#share-message').textContent();
       expect(text).toMatch(message);
       expect(text).not.toMatch(/\n/);
-      expect(Date.now() - t0).toBeLessThan(15_000);
+      // read and refused in moments, whatever the link inflates to: in Node each takes 15-130 ms here; the page's
+      // awaits share its thread with the rest of its start, on a machine other work shares
+      expect(await page.evaluate(() => window.studio.shareMs)).toBeLessThan(5000);
       expect(errors).toEqual([]);
       await page.close();
     }
+
+    // a run folder past the bounds, refused before it is inflated
+    const bomb = join(dir, 'bomb.zip');
+    const made = spawnSync('python3', ['-c', 'import sys, zipfile\nz = zipfile.ZipFile(sys.argv[1], "w", zipfile.ZIP_DEFLATED)\nz.writestr("r/config.json", b" " * (64 << 20))', bomb], { encoding: 'utf8' });
+    expect(made.status, made.stderr).toBe(0);
+    const page = await context.newPage();
+    await page.goto(site.url);
+    await page.waitForFunction(() => window.studio?.ready);
+    await page.setInputFiles('#import-run', bomb);
+    expect(await waitText(page, '#import-run-message', /^import failed: /)).toMatch(/^import failed: bomb\.zip: r\/config\.json: is 67108864 bytes, more than skelevo reads of such a run file \(2097152, the studio's limit\)$/);
     await context.close();
   }, 300_000);
 });

@@ -1,0 +1,69 @@
+#!/usr/bin/env node
+// The static site against the CLI, on this machine: one run in the built
+// page (served by a plain file server, in headless Chromium, on its Web
+// Workers) and the same run with `skelevo evolve`, timed, and their elites
+// compared bit for bit. Also how long the page takes to be ready to use,
+// and the folder's size: the issue's goals are a page run within 1.5× the
+// CLI's time, a first screen interactive within 2 s, and at most 5 MB.
+//
+//   node bench/static-site.js [PRESET] [GENERATIONS] [-- CLI FLAGS...]
+//   node bench/static-site.js human 10        # the README's walking recipe, 10 generations
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { spawnSync } from 'node:child_process';
+import { buildSite } from '../scripts/build-site.js';
+import { serveStatic } from '../test/support/static-server.js';
+import { launchChromium } from '../test/support/browser.js';
+
+const BIN = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
+const [preset = 'human', generations = '10'] = process.argv.slice(2);
+// the README's recipe for the human: locomotion under simbicon, by CMA-ES
+const RECIPE = { fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', seed: '1' };
+
+const dir = mkdtempSync(join(tmpdir(), 'skelevo-bench-site-'));
+try {
+  const built = buildSite({ out: join(dir, 'site') });
+  const site = await serveStatic(join(dir, 'site'));
+  const browser = await launchChromium();
+  const page = await (await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true })).newPage();
+  const t0 = Date.now();
+  await page.goto(site.url);
+  await page.waitForFunction(() => window.studio?.ready);
+  const ready = Date.now() - t0;
+  await page.selectOption('#preset', preset);
+  for (const [id, v] of Object.entries({ fitness: RECIPE.fitness, controller: RECIPE.controller, optimizer: RECIPE.optimizer })) await page.selectOption(`#${id}`, v);
+  await page.fill('#seed', RECIPE.seed);
+  await page.fill('#generations', generations);
+  const workers = await page.evaluate(() => Math.min(navigator.hardwareConcurrency, 4));
+  const t1 = Date.now();
+  await page.click('#start');
+  await page.waitForFunction(() => window.studio.run?.id);
+  const id = await page.evaluate(() => window.studio.run.id);
+  await page.waitForFunction((rid) => new RegExp(`^${rid}: (finished|failed)`).test(document.querySelector('#run-status').textContent), id, { timeout: 0, polling: 500 });
+  const pageMs = Date.now() - t1;
+  const status = await page.locator('#run-status').textContent();
+  const elite = await page.evaluate(async (rid) => {
+    const { localApi } = await import('./studio/api.js');
+    return (await (await localApi()).runs.folderParts(rid)).elites.at(-1) ?? null;
+  }, id).catch(() => null);
+  await browser.close();
+  await site.close();
+
+  const t2 = Date.now();
+  const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', preset, '--fitness', RECIPE.fitness, '--controller', RECIPE.controller, '--optimizer', RECIPE.optimizer,
+    '--seed', RECIPE.seed, '--generations', generations, '--out', join(dir, 'cli'), '--quiet'], { encoding: 'utf8' });
+  const cliMs = Date.now() - t2;
+  if (cli.status !== 0) throw new Error(`skelevo evolve failed: ${cli.stderr}`);
+  const theirs = JSON.parse(readFileSync(join(dir, 'cli', 'elite.json'), 'utf8'));
+  const bits = (d) => d && JSON.stringify([d.chromosome, d.fitness]);
+  console.log(JSON.stringify({
+    preset, generations: Number(generations), recipe: RECIPE, workers,
+    siteBytes: built.bytes, readyMs: ready,
+    pageMs, cliMs, ratio: Number((pageMs / cliMs).toFixed(2)), pageStatus: status,
+    sameElite: bits(elite) !== null && bits(elite) === bits(theirs), pageFitness: elite?.fitness.total ?? null, cliFitness: theirs.fitness.total,
+  }, null, 2));
+} finally {
+  rmSync(dir, { recursive: true, force: true });
+}
