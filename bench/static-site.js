@@ -8,7 +8,7 @@
 //
 //   node bench/static-site.js [PRESET] [GENERATIONS] [-- CLI FLAGS...]
 //   node bench/static-site.js human 10        # the README's walking recipe, 10 generations
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -22,6 +22,7 @@ const [preset = 'human', generations = '10'] = process.argv.slice(2);
 // the README's recipe for the human: locomotion under simbicon, by CMA-ES
 const RECIPE = { fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', seed: '1' };
 
+const pick = (r) => ({ best: r.best, mean: r.mean, worst: r.worst, elite: r.elite });
 const dir = mkdtempSync(join(tmpdir(), 'skelevo-bench-site-'));
 try {
   const built = buildSite({ out: join(dir, 'site') });
@@ -44,24 +45,30 @@ try {
   await page.waitForFunction((rid) => new RegExp(`^${rid}: (finished|failed)`).test(document.querySelector('#run-status').textContent), id, { timeout: 0, polling: 500 });
   const pageMs = Date.now() - t1;
   const status = await page.locator('#run-status').textContent();
-  const elite = await page.evaluate(async (rid) => {
+  const { elite, config, reports } = await page.evaluate(async (rid) => {
     const { localApi } = await import('./studio/api.js');
-    return (await (await localApi()).runs.folderParts(rid)).elites.at(-1) ?? null;
-  }, id).catch(() => null);
+    const parts = await (await localApi()).runs.folderParts(rid);
+    return { elite: parts.elites.at(-1) ?? null, config: parts.config, reports: parts.reports };
+  }, id);
   await browser.close();
   await site.close();
 
+  // the page's own settings, as its form resolved them (its population field, say, where the CLI would let CMA-ES pick)
+  writeFileSync(join(dir, 'config.json'), JSON.stringify({ config }));
   const t2 = Date.now();
-  const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', preset, '--fitness', RECIPE.fitness, '--controller', RECIPE.controller, '--optimizer', RECIPE.optimizer,
-    '--seed', RECIPE.seed, '--generations', generations, '--out', join(dir, 'cli'), '--quiet'], { encoding: 'utf8' });
+  const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', preset, '--config', join(dir, 'config.json'), '--out', join(dir, 'cli'), '--quiet'], { encoding: 'utf8' });
   const cliMs = Date.now() - t2;
   if (cli.status !== 0) throw new Error(`skelevo evolve failed: ${cli.stderr}`);
   const theirs = JSON.parse(readFileSync(join(dir, 'cli', 'elite.json'), 'utf8'));
+  // the first generation where the two runs part, if they do: its best, mean and worst in each
+  const cliReports = readFileSync(join(dir, 'cli', 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+  const parted = reports.findIndex((r, g) => ['best', 'mean', 'worst', 'elite'].some((k) => r[k] !== cliReports[g]?.[k]));
   const bits = (d) => d && JSON.stringify([d.chromosome, d.fitness]);
   console.log(JSON.stringify({
-    preset, generations: Number(generations), recipe: RECIPE, workers,
+    preset, generations: Number(generations), recipe: RECIPE, populationSize: config.populationSize, workers,
     siteBytes: built.bytes, readyMs: ready,
     pageMs, cliMs, ratio: Number((pageMs / cliMs).toFixed(2)), pageStatus: status,
+    partedAt: parted < 0 ? null : { generation: parted, page: pick(reports[parted]), cli: pick(cliReports[parted]) },
     sameElite: bits(elite) !== null && bits(elite) === bits(theirs), pageFitness: elite?.fitness.total ?? null, cliFitness: theirs.fitness.total,
   }, null, 2));
 } finally {
