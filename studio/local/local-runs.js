@@ -91,7 +91,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       generations: record.generations ?? 0, planned: config.generations, generation: record.generation ?? null,
       bestFitness: record.bestFitness ?? null, firstGoalGeneration: record.firstGoalGeneration ?? null,
       goal: error ? null : goalLevelFor(config), seed: config.seed, config: error ? undefined : config, terrain: terrainOf(record.skeleton),
-      resumable: state === 'stopped' && (record.generations ?? 0) > 0, live: Boolean(run && LIVE.has(run.state)), updated: record.updated ?? 0,
+      resumable: state === 'stopped' && (record.generations ?? 0) > 0 && !record.imported, live: Boolean(run && LIVE.has(run.state)), updated: record.updated ?? 0,
       ...(state === 'elsewhere' ? { writer: 'another tab of this browser' } : {}),
       // its tab went away mid-run (the user did not stop it): that tab, reloaded, takes it up again
       ...(interrupted ? { interrupted: true } : {}),
