@@ -178,6 +178,26 @@ describeWith(['chromium'], 'the static site', () => {
     await context.close();
   }, 300_000);
 
+  it('lists a run another tab is running as running elsewhere, with neither resume nor delete, and as stopped once that tab is gone', async () => {
+    const context = await contextWith(2);
+    const one = await open(context);
+    await settings(one.page);
+    await one.page.fill('#generations', '400');
+    await one.page.click('#start');
+    const id = (await waitText(one.page, '#run-status', /^mudfish-[\w-]+: generation [1-9]\d* of 400/, 60_000)).split(':')[0];
+    const two = await open(context);
+    const row = two.page.locator(`#runs-body tr[data-id="${id}"]`);
+    await row.waitFor();
+    expect(await row.locator('td').nth(1).textContent()).toMatch(/^running elsewhere: \d+ of 400$/);
+    expect(await row.locator('button').evaluateAll((bs) => bs.map((b) => b.dataset.action))).toEqual(['open', 'download']);
+    // the tab running it closes: its lock goes with it, and the run is stopped, to be resumed
+    await one.page.close();
+    await two.page.waitForFunction((rid) => /^stopped: \d+ of 400$/.test(document.querySelector(`#runs-body tr[data-id="${rid}"] td:nth-of-type(2)`)?.textContent ?? ''), id, { timeout: 30_000 });
+    expect(await row.locator('button').evaluateAll((bs) => bs.map((b) => b.dataset.action))).toEqual(['open', 'resume', 'delete', 'download']);
+    expect(one.errors.concat(two.errors)).toEqual([]);
+    await context.close();
+  }, 300_000);
+
   it('refuses a hostile link in one line, at once: a deflate bomb, a deep nest, a skeleton past the limits, garbage', async () => {
     const link = (json) => `${site.url}#share=1.${deflateRawSync(Buffer.from(typeof json === 'string' ? json : JSON.stringify(json))).toString('base64url')}`;
     const skeleton = JSON.parse(readFileSync(fileURLToPath(new URL('../../fixtures/mudfish.json', import.meta.url)), 'utf8'));
