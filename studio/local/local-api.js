@@ -59,7 +59,7 @@ export async function createLocalApi({ ApiError, dbName }) {
 
   async function runFolderZip(id) {
     const parts = await runs.folderParts(id);
-    return zipFiles(runFolderFiles(parts).map(({ name, text }) => ({ name: `${id}/${name}`, text })));
+    return zipFiles((await runFolderFiles(parts)).map(({ name, text }) => ({ name: `${id}/${name}`, text })));
   }
 
   return {

@@ -377,7 +377,11 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
       const limit = t.config.generations + 1;
       const [gens, elites] = await Promise.all([store.lines(id, 'generation', limit), store.lines(id, 'elite', limit)]);
-      return { record, model: t.model, config: t.config, reports: gens.map((l) => l.data), elites: elites.map((l) => l.data), engine: await pageEngine() };
+      const cp = await store.checkpoint(id);
+      return {
+        record, model: t.model, config: t.config, reports: gens.map((l) => l.data), elites: elites.map((l) => l.data), engine: await pageEngine(),
+        checkpoint: cp ? { generation: cp.generation, state: cp.state } : null,
+      };
     },
   };
 }

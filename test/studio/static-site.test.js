@@ -107,6 +107,16 @@ describeWith(['chromium'], 'the static site', () => {
     expect(replay.status, replay.stderr).toBe(0);
     expect(JSON.parse(replay.stdout).fitness.total).toBe(mine.fitness.total);
 
+    // its checkpoint, sealed in the page, resumes in the CLI: run on to more generations, it ends where a CLI run of as many does
+    const more = String(SETTINGS.generations + 2);
+    const resumed = spawnSync(process.execPath, [BIN, 'evolve', '--resume', pageRun, '--generations', more, '--workers', '1', '--quiet'], { encoding: 'utf8' });
+    expect(resumed.status, resumed.stderr).toBe(0);
+    const longer = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--population', String(SETTINGS.population), '--generations', more,
+      '--seed', String(SETTINGS.seed), '--workers', '1', '--out', join(dir, 'cli-longer'), '--quiet'], { encoding: 'utf8' });
+    expect(longer.status, longer.stderr).toBe(0);
+    expect(bitsOf(read(pageRun, 'elite.json'))).toBe(bitsOf(read(join(dir, 'cli-longer'), 'elite.json')));
+    expect(readFileSync(join(pageRun, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(dir, 'cli-longer', 'elites.jsonl'), 'utf8'));
+
     // a link to the creature, the settings and the elite the replay shows (the run's last)
     await waitText(page, '#replay-caption', new RegExp(`generation ${mine.generation}`), 30_000);
     await page.click('#share');
