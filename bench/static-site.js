@@ -6,8 +6,9 @@
 // and the folder's size: the issue's goals are a page run within 1.5× the
 // CLI's time, a first screen interactive within 2 s, and at most 5 MB.
 //
-//   node bench/static-site.js [PRESET] [GENERATIONS] [-- CLI FLAGS...]
-//   node bench/static-site.js human 10        # the README's walking recipe, 10 generations
+//   node bench/static-site.js [PRESET] [GENERATIONS] [recipe|defaults]
+//   node bench/static-site.js human 10             # the README's walking recipe, 10 generations
+//   node bench/static-site.js mudfish 30 defaults  # the default GA, open-loop, report fitness
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -18,9 +19,9 @@ import { serveStatic } from '../test/support/static-server.js';
 import { launchChromium } from '../test/support/browser.js';
 
 const BIN = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
-const [preset = 'human', generations = '10'] = process.argv.slice(2);
-// the README's recipe for the human: locomotion under simbicon, by CMA-ES
-const RECIPE = { fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', seed: '1' };
+const [preset = 'human', generations = '10', settings = 'recipe'] = process.argv.slice(2);
+// the README's recipe for the human: locomotion under simbicon, by CMA-ES; or the form's defaults
+const RECIPE = settings === 'defaults' ? { seed: '1' } : { fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', seed: '1' };
 
 const pick = (r) => ({ best: r.best, mean: r.mean, worst: r.worst, elite: r.elite });
 const dir = mkdtempSync(join(tmpdir(), 'skelevo-bench-site-'));
@@ -34,9 +35,10 @@ try {
   await page.waitForFunction(() => window.studio?.ready);
   const ready = Date.now() - t0;
   await page.selectOption('#preset', preset);
-  for (const [id, v] of Object.entries({ fitness: RECIPE.fitness, controller: RECIPE.controller, optimizer: RECIPE.optimizer })) await page.selectOption(`#${id}`, v);
+  for (const id of ['fitness', 'controller', 'optimizer']) if (RECIPE[id]) await page.selectOption(`#${id}`, RECIPE[id]);
   await page.fill('#seed', RECIPE.seed);
   await page.fill('#generations', generations);
+  if (process.env.BENCH_UNWATCHED) await page.uncheck('#population-watch');
   const workers = await page.evaluate(() => Math.min(navigator.hardwareConcurrency, 4));
   const t1 = Date.now();
   await page.click('#start');
