@@ -208,6 +208,35 @@ describeWith(['chromium'], 'the static site', () => {
     await context.close();
   }, 300_000);
 
+  it('lists a run whose IndexedDB record is past the studio\'s limits as unreadable, with the reason, and deletes it', async () => {
+    const context = await contextWith(2);
+    const { page, errors } = await open(context);
+    const skeleton = JSON.parse(readFileSync(fileURLToPath(new URL('../../fixtures/mudfish.json', import.meta.url)), 'utf8'));
+    // what any script of the site's origin could write into the page's store
+    await page.evaluate(`new Promise((resolve, reject) => {
+      const r = indexedDB.open('skelevo-studio', 1);
+      r.onsuccess = () => {
+        const t = r.result.transaction(['runs'], 'readwrite');
+        t.objectStore('runs').put({ id: 'forged', creature: 'forged', skeleton: ${JSON.stringify({ ...skeleton, bones: Array.from({ length: 500 }, () => skeleton.bones[0]) })},
+          config: { generations: 4 }, created: 1, updated: 1, state: 'finished', generations: 4 });
+        t.oncomplete = () => resolve(undefined);
+        t.onerror = () => reject(t.error);
+      };
+      r.onerror = () => reject(r.error);
+    })`);
+    await page.reload();
+    await page.waitForFunction(() => window.studio?.ready);
+    const row = page.locator('#runs-body tr[data-id="forged"]');
+    await row.waitFor();
+    expect(await row.locator('td').nth(1).textContent()).toBe('unreadable');
+    expect(await row.locator('td').nth(1).getAttribute('title')).toMatch(/bones: expected at most 64 bones \(the studio's limit\), found 500/);
+    page.once('dialog', (d) => d.accept());
+    await row.locator('button[data-action="delete"]').click();
+    await row.waitFor({ state: 'detached' });
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+
   it('refuses a hostile link in one line, at once: a deflate bomb, a deep nest, a skeleton past the limits, garbage', async () => {
     const link = (json) => `${site.url}#share=1.${deflateRawSync(Buffer.from(typeof json === 'string' ? json : JSON.stringify(json))).toString('base64url')}`;
     const skeleton = JSON.parse(readFileSync(fileURLToPath(new URL('../../fixtures/mudfish.json', import.meta.url)), 'utf8'));
