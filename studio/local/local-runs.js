@@ -119,7 +119,9 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     const [gens, elites] = await Promise.all([store.lines(record.id, 'generation', limit), store.lines(record.id, 'elite', limit)]);
     const byGen = new Map(elites.map((e) => [e.n, e.data]));
     const events = [];
-    for (const { n, data } of gens) {
+    for (const [k, { n, data }] of gens.entries()) {
+      // a line that is not generation k's report ends the history there, as resume cuts off a torn line
+      if (data === null || typeof data !== 'object' || n !== k || data.generation !== k || typeof data.elite !== 'number') break;
       events.push({ type: 'generation', data });
       const doc = byGen.get(n);
       if (doc) events.push({ type: 'elite', data: { generation: doc.generation, fitness: doc.fitness, goalReached: doc.goalReached } });
