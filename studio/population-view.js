@@ -5,14 +5,18 @@
 // one generation plays, the newest one received is simulated, and it is
 // shown when the playing one ends (at "max", as soon as it is ready);
 // generations that came in meanwhile are skipped, and the panel says so.
-import { DEFAULT_STYLE } from '/lib/render/style.js';
-import { planFrames } from '/lib/render/view.js';
-import { heightAt } from '/lib/terrain/geometry.js';
-import { api, runPath } from '/studio/api.js';
-import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
-import { createPopulationStream } from '/studio/population-stream.js';
-import { createGenerationSimulation } from '/studio/population-sim.js';
-import { drawPopulation } from '/studio/population-draw.js';
+import { DEFAULT_STYLE } from '../lib/render/style.js';
+import { planFrames } from '../lib/render/view.js';
+import { heightAt } from '../lib/terrain/geometry.js';
+import { api, runPath } from './api.js';
+import { autoSize, drawPlaceholder } from './canvas-size.js';
+import { createPopulationStream } from './population-stream.js';
+import { createGenerationSimulation } from './population-sim.js';
+import { drawPopulation } from './population-draw.js';
+import { HOME } from './home.js';
+
+// where a generation was evaluated, against which the page's own simulation of it is checked
+const EVALUATED_ON = HOME === 'browser' ? "this page's workers" : 'the server';
 
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
 /** ms of each animation frame spent simulating the next generation: the rest draws, and answers the user */
@@ -110,7 +114,7 @@ export function createPopulationView() {
     else {
       const s = shown.sim;
       const failed = s.failed ? ` (${s.failed} failed on the server, not drawn)` : '';
-      const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on the server` : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
+      const exact = exposed.exact === exposed.scored ? `all ${exposed.scored} scored exactly as on ${EVALUATED_ON}` : `${exposed.exact} of ${exposed.scored} scored exactly as on ${EVALUATED_ON}`;
       const over = feed === 'done' && !latest && !simulating && !ready ? ' · the run is over: this is its last generation' : '';
       text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${over}`;
     }

@@ -2,18 +2,18 @@
 // as strictly as the CLI's and within the studio's limits, before anything
 // starts: the skeleton, the options, the ground they put it on, and what the
 // whole run would ask for.
-import { withTerrain } from '../../creature/ground.js';
-import { SEEDED_KINDS } from '../../terrain/index.js';
-import { checkRun } from '../../run/check-run.js';
-import { SkelevoError } from '../../support/errors.js';
-import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './limits.js';
+import { withTerrain } from '../creature/ground.js';
+import { SEEDED_KINDS } from '../terrain/index.js';
+import { checkRun } from './check-run.js';
+import { SkelevoError } from '../support/errors.js';
+import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './studio-limits.js';
 
 /**
  * Run options from the page. `terrain` and `terrainSeed` are the CLI's
  * --terrain and --terrain-seed: they set the skeleton's ground (a seed only
  * where the kind has one).
  * @param {unknown} o
- * @param {import('../../creature/skeleton.js').SkeletonModel} model  the posted creature, for a recipe that picks from it
+ * @param {import('../creature/skeleton.js').SkeletonModel} model  the posted creature, for a recipe that picks from it
  */
 function runOptions(o, model) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
@@ -37,7 +37,7 @@ function onTerrain(model, { terrain, terrainSeed }) {
 
 /**
  * @param {unknown} body  the request's JSON
- * @returns {{ model: import('../../creature/skeleton.js').SkeletonModel, config: import('../../run/config.js').RunConfig }}
+ * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig }}
  * @throws {SkelevoError}  the one line the page shows, at the field its path names
  */
 export function checkRunRequest(body) {
