@@ -67,6 +67,7 @@ import { shown } from '../support/limits.js';
  * @property {string} population  what "the population" a user asks for is
  * @property {string} populationKey  where the config keeps it
  * @property {string | null} stateTag  the `optimizer` its states carry; null: none (the report's GA, from before there were others)
+ * @property {boolean} [needsEigen]  it needs `eigen`, a symmetric eigensolver, given by its host
  * @property {boolean} archive  whether it keeps an archive of cells, placed by each individual's descriptor (a run writes it to archive.json)
  * @property {{ limit: string, why: (genes: number) => string }} [maxGenes]  the key of the limits table that bounds its genes, and why
  * @property {(state: any, settings: any) => number} evaluationsOf  individuals a saved state has been told
@@ -141,6 +142,8 @@ export const OPTIMIZERS = Object.freeze({
     description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
     stateTag: 'cmaes',
     archive: false,
+    // a host gives it a symmetric eigensolver (Node: ml-matrix; the static page loads one only then)
+    needsEigen: true,
     maxGenes: { limit: 'cmaesDimension', why: (genes) => `its covariance is ${genes} × ${genes}` },
     evaluationsOf: (state) => state.evaluations,
     // the first λ grown by every IPOP restart

@@ -9,7 +9,7 @@
 // is listed as stopped, to be resumed from its last generation's state.
 import {
   evolveGenerations, createEliteDocument, simulationOptions, goalLevelFor, studioSkeleton, studioConfig, parseStudioElite,
-  checkRunRequest, replayReply, SkelevoError,
+  checkRunRequest, replayReply, SkelevoError, OPTIMIZERS,
 } from '../../lib/core.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
 import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
@@ -157,7 +157,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     const body = async () => {
       const engine = await pageEngine();
       const sim = simulationOptions(config);
-      const eigen = config.optimizer === 'cmaes' ? await loadEigen() : undefined;
+      const eigen = OPTIMIZERS[config.optimizer]?.needsEigen ? await loadEigen() : undefined;
       const pool = createWorkerEvaluator({ model, simulation: sim, engine, workers });
       // The evaluator is the one place that has a generation's chromosomes with their results: the feed takes them there.
       let evaluated = null;
