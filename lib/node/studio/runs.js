@@ -25,6 +25,7 @@ import { HttpError } from './http-error.js';
 import { goalLevelFor } from '../../fitness/index.js';
 import { readArchiveFile } from '../runs/archive-files.js';
 import { createPopulationFeed } from './population-feed.js';
+import { createChampions, championsOnDisk } from './champions.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';
 import { createEventStreams } from './event-streams.js';
 
@@ -127,6 +128,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     // The population view's feed sees what each generation evaluated: the
     // evaluator is the one place that has the chromosomes with their results.
     const population = createPopulationFeed();
+    // and the timelapse keeps each generation's champion (champions.js), watched or not
+    const champions = createChampions();
     let evaluated = null;
     const evaluator = Object.create(pooled);
     evaluator.evaluate = async (chromosomes, options) => {
@@ -153,7 +156,10 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
         generations += 1;
         last = step.report;
         if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = g;
-        if (evaluated) population.add({ generation: g, ...evaluated, elite: step.elite });
+        if (evaluated) {
+          population.add({ generation: g, ...evaluated, elite: step.elite });
+          champions.add({ generation: g, ...evaluated });
+        }
         evaluated = null;
         announced = g;
         const cursor = { generation: g, lines: sizeOf(files.generations), elites: elitesBytes };
@@ -197,6 +203,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       elite: (generation) => eliteOnDisk(outDir, generation),
       skeleton: model.document,
       population,
+      champions,
       /** What its event streams read. */
       source: {
         id, dir: outDir, announced: () => announced, live: () => run.live(), end: () => endEvent(),
@@ -294,6 +301,26 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
         throw new HttpError(404, `run "${id}" is not in this studio's memory: only a run it is running (or has just run) has a population to show`);
       }
       return run.population.subscribe(req, res);
+    },
+    /**
+     * Each generation's champion of run `id` from generation `from` on, for
+     * the timelapse (champions.js): a run in memory's own list, with the
+     * improved elites of its directory for the generations before it (a
+     * resumed run's, or a run this studio did not start); a run on disk's
+     * improved elites.
+     */
+    champions(id, from) {
+      const run = runs.get(id);
+      const dir = run?.dir ?? dirOf(id);
+      if (!run) return championsOnDisk(dir, from);
+      const first = run.champions.first;
+      if (first !== null && first <= from) return run.champions.from(from);
+      const disk = championsOnDisk(dir, from);
+      const before = disk.champions.filter((c) => first === null || c.generation < first);
+      if (before.length === disk.champions.length && disk.more) return { ...disk, more: true };
+      const mem = first === null ? { champions: [], more: false, stride: 1 } : run.champions.from(first);
+      const champions = [...before, ...mem.champions].slice(0, before.length + mem.champions.length);
+      return { source: before.length ? (mem.champions.length ? 'both' : 'elites') : 'memory', stride: mem.stride, champions, more: mem.more };
     },
     /** The skeleton document run `id` evolves, for a page that opens it; a 404 if no file has it. */
     skeleton(id) {

@@ -228,6 +228,11 @@ export async function startStudio(options = {}) {
       if (req.method === 'DELETE' && action === undefined) return sendJson(res, 200, runs.remove(id));
       if (req.method === 'GET' && action === 'events') return runs.subscribe(id, req, res);
       if (req.method === 'GET' && action === 'population' && n === undefined) return runs.population(id, req, res);
+      if (req.method === 'GET' && action === 'champions' && n === undefined) {
+        const from = url.searchParams.get('from') ?? '0';
+        if (!/^\d{1,15}$/.test(from)) throw new HttpError(400, `from: expected a generation (an integer >= 0), found "${from.slice(0, 40)}"`);
+        return sendJson(res, 200, runs.champions(id, Number(from)));
+      }
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents: a page wants the map, then one cell at a time
