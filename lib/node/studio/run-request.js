@@ -20,7 +20,23 @@ function runOptions(o) {
   if (workers !== undefined) {
     throw new SkelevoError('the studio\'s runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own', { path: 'options.workers' });
   }
-  return { config: studioConfig(config), terrain: terrain === '' ? undefined : terrain, terrainSeed };
+  return { config: studioConfig(cmaesPopulation(config)), terrain: terrain === '' ? undefined : terrain, terrainSeed };
+}
+
+/**
+ * CMA-ES reads its λ from cmaes.populationSize, not populationSize: the
+ * page's one population field would be ignored under it (the form said 20,
+ * the run evaluated 16, config.json recorded 20). The field is λ there, so
+ * that the run evaluates what the form says and config.json records what ran;
+ * a cmaes.populationSize given as such wins.
+ * @param {any} config
+ */
+function cmaesPopulation(config) {
+  if (config.optimizer !== 'cmaes' || config.populationSize === undefined) return config;
+  const cmaes = config.cmaes !== null && typeof config.cmaes === 'object' && !Array.isArray(config.cmaes) ? config.cmaes : undefined;
+  if (config.cmaes !== undefined && !cmaes) return config; // a malformed cmaes: the library's message names it
+  if (cmaes?.populationSize !== undefined) return config;
+  return { ...config, cmaes: { ...cmaes, populationSize: config.populationSize } };
 }
 
 /** The posted skeleton on the ground the options ask for. */
