@@ -1,10 +1,13 @@
-// The population panel: the latest generation of the run on screen, every
-// creature moving at once on one ground, simulated in this page from the
-// genomes the server streams (population-stream.js, population-sim.js) and
-// drawn overlaid (population-draw.js). Evolution never waits for it: while
-// one generation plays, the newest one received is simulated, and it is
-// shown when the playing one ends (at "max", as soon as it is ready);
-// generations that came in meanwhile are skipped, and the panel says so.
+// The population panel, in one of two modes. The timelapse (the default)
+// plays every generation's champion in order, each against the best before
+// it, each in a few seconds, so that a user sees generation 10 beat
+// generation 5, during the run and after it (population-timelapse.js). The
+// live mode shows the latest generation whole: every creature moving at
+// once on one ground, simulated in this page from the genomes the server
+// streams (population-stream.js), and it skips the generations that came
+// in while one played, and says so. Either way the simulation is this
+// page's (population-sim.js), to the server's exact fitness, and the
+// drawing overlaid (population-draw.js). Evolution never waits for it.
 import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames } from '/lib/render/view.js';
 import { heightAt } from '/lib/terrain/geometry.js';
@@ -12,6 +15,7 @@ import { api, runPath } from '/studio/api.js';
 import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
 import { createPopulationStream } from '/studio/population-stream.js';
 import { createGenerationSimulation } from '/studio/population-sim.js';
+import { createTimelapse } from '/studio/population-timelapse.js';
 import { drawPopulation } from '/studio/population-draw.js';
 
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
@@ -20,24 +24,36 @@ const BUDGET_MS = 8;
 /** s the end of a generation is held before the next one (or the same again) */
 const HOLD_END = 0.6;
 const SPEEDS = ['1', '2', '4', '16', 'max'];
+/** s of the wall a champion's whole run takes in the timelapse at 1× (a 20 s walk at 7×): 200 generations in 10 minutes, in under one at 16× */
+const SLICE_S = 3;
+/** generations whose showing the page remembers (for the tests and the panel's count) */
+const SHOWN_KEPT = 5000;
 const $ = (id) => document.getElementById(id);
 const metres = (v) => `${v.toFixed(2)} m`;
+const seconds = (v) => `${v.toFixed(1)} s`;
 
 export function createPopulationView() {
   const canvas = /** @type {HTMLCanvasElement} */ ($('population-view'));
   const watch = /** @type {HTMLInputElement} */ ($('population-watch'));
   const speedBox = /** @type {HTMLSelectElement} */ ($('population-speed'));
   const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
+  const modeBox = /** @type {HTMLSelectElement} */ ($('population-mode'));
+  const fromBox = /** @type {HTMLInputElement} */ ($('population-from'));
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   const exposed = window.studio.population = {
     generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
     drawn: 0, fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
+    mode: modeBox.value, shownGenerations: /** @type {number[]} */ ([]),
   };
+  const timelapsing = () => modeBox.value === 'timelapse';
+  const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
 
   /** the run on screen: its id, config and skeleton (fetched once) */
   let run = null;
   let runKey = null;
   let token = 0;
+  /** the run's own token: a restart of what is shown (token) must not drop its skeleton on its way */
+  let runToken = 0;
   /** the newest population event not yet begun */
   let latest = null;
   /** the generation being simulated, or 'loading' while the engine loads */
@@ -45,6 +61,8 @@ export function createPopulationView() {
   /** a generation simulated, waiting for the one playing to end */
   let ready = null;
   let skipNow = false;
+  /** the rank (0: the best) of the creature the camera follows, drawn solid */
+  let followed = 0;
   /** the generation playing: its simulation, frame plan, clock and camera */
   let shown = null;
   let paused = false;
@@ -65,9 +83,10 @@ export function createPopulationView() {
 
   async function begin() {
     // one generation ahead at most: simulating more while one waits its turn would be work thrown away
-    if (simulating || ready || !latest || !run?.skeleton) return;
-    const g = latest;
-    latest = null;
+    if (simulating || ready || !run?.skeleton) return;
+    const g = timelapsing() ? timelapse.take() : latest;
+    if (!g) return;
+    if (!timelapsing()) latest = null;
     const mine = token;
     simulating = 'loading';
     try {
@@ -94,6 +113,9 @@ export function createPopulationView() {
     exposed.exact = sim.creatures.filter((c) => c.exact).length;
     exposed.scored = sim.creatures.length;
     exposed.simulateMs = sim.spent;
+    exposed.shownGenerations.push(sim.generation);
+    if (exposed.shownGenerations.length > SHOWN_KEPT) exposed.shownGenerations.shift();
+    if (timelapsing()) fromBox.value = String(sim.generation);
     problem = '';
     status();
     begin();
@@ -104,6 +126,8 @@ export function createPopulationView() {
     let text;
     if (!run) text = 'no run shown: start one, or open a live run from the list';
     else if (problem) text = problem;
+    else if (timelapsing()) text = timelapseStatus();
+    else if (!run.live) text = `run ${run.id} is ${run.state}: its generations were shown as it evolved; pick "timelapse" to watch every generation's champion again`;
     else if (feed === 'unavailable' && !shown) text = `run ${run.id} is not in this studio's memory, so its generations' genomes were not kept: the view shows a run this studio is running or has just run`;
     else if (!watch.checked && !shown) text = 'not watching: tick "watch live" to see each generation';
     else if (!shown) text = simulating || latest ? 'simulating the latest generation in this page…' : `waiting for the first generation of run ${run.id}`;
@@ -115,6 +139,26 @@ export function createPopulationView() {
       text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${over}`;
     }
     if ($('population-status').textContent !== text) $('population-status').textContent = text;
+  }
+  function timelapseStatus() {
+    if (timelapse.problem) return timelapse.problem;
+    const span = timelapse.span;
+    const kept = timelapse.source === 'elites'
+      ? 'its improved elites (this studio no longer holds its every champion)'
+      : timelapse.stride > 1 ? `every ${timelapse.stride}th generation's champion (a long run's share)` : 'every generation\'s champion';
+    if (!shown) return span ? `timelapse of run ${run.id}: simulating the champion of generation ${span[0]} in this page…` : `timelapse of run ${run.id}: waiting for its first generation`;
+    const c = shown.individuals[0];
+    const exact = exposed.exact === exposed.scored ? 'scored exactly as on the server' : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
+    const end = timelapse.ended && !ready && !simulating ? ' · the timelapse is at its end: pick a generation to play from' : '';
+    return `timelapse of ${kept}: generation ${shown.sim.generation} of ${span ? span[1] : '?'}, ${c ? `${metres(endDistance(c))} in ${seconds(c.duration)}` : 'failed'}; simulated here, ${exact}${end}`;
+  }
+  /** The generation picker spans the champions on hand. */
+  function fromRange() {
+    const span = timelapse.span;
+    fromBox.disabled = !span || !timelapsing();
+    fromBox.min = String(span?.[0] ?? 0);
+    fromBox.max = String(span?.[1] ?? 0);
+    fromBox.setAttribute('aria-valuetext', `generation ${fromBox.value}`);
   }
 
   let lastRate = 0;
@@ -137,7 +181,11 @@ export function createPopulationView() {
     if (now - lastLabel < 500) return;
     lastLabel = now;
     let text = 'population view: nothing shown yet';
-    if (shown) {
+    if (shown && timelapsing()) {
+      const c = shown.individuals[0];
+      const b = shown.best && shown.best.generation !== shown.sim.generation ? shown.best : null;
+      text = `generation ${shown.sim.generation}: champion, ${c ? `${metres(endDistance(c))} in ${seconds(c.duration)}` : 'failed'}${b ? `; best before it (generation ${b.generation}) ${metres(endDistance(b))}` : ''}${paused ? ', paused' : ''}`;
+    } else if (shown) {
       const b = shown.best;
       const bestAt = b ? `, best so far (generation ${b.generation}) ${metres(distanceOf(b, frameOf(b)))}` : '';
       text = `population of generation ${shown.sim.generation}: ${shown.individuals.length} creatures, leader ${metres(leaderDistance)} from the start${bestAt}${paused ? ', paused' : ''}`;
@@ -153,6 +201,8 @@ export function createPopulationView() {
   };
   const headOf = (c, f) => c.trajectory.poses[(f * c.trajectory.bodies.length + c.trajectory.bodies.length - 1) * 3];
   const distanceOf = (c, f) => headOf(c, f) - c.trajectory.startX;
+  /** Where its head got to: the distance it walked, in metres. */
+  const endDistance = (c) => distanceOf(c, c.trajectory.frameCount - 1);
   const speedValue = () => speedBox.value;
 
 
@@ -163,8 +213,9 @@ export function createPopulationView() {
       return;
     }
     const frames = shown.individuals.map((c) => frameOf(c));
-    let lead = 0;
-    for (let i = 1; i < frames.length; i++) if (headOf(shown.individuals[i], frames[i]) > headOf(shown.individuals[lead], frames[lead])) lead = i;
+    // the leader is the best score (the server sends them best first), not the head furthest ahead now,
+    // which under a profile that pays for more than distance is often not the best; or the one the user follows
+    const lead = Math.min(followed, frames.length - 1);
     const leader = shown.individuals[lead] ?? shown.best;
     const leaderFrame = frames[lead] ?? frameOf(shown.best);
     // the camera follows the leader's middle, catching up over the style's lag (in simulated time)
@@ -177,13 +228,16 @@ export function createPopulationView() {
     const k = shown.camera ? 1 - Math.exp(-dt / STYLE.cameraLag) : 1;
     shown.camera = shown.camera ? { x: shown.camera.x + (target - shown.camera.x) * k, y: shown.camera.y + (targetY - shown.camera.y) * k } : { x: target, y: targetY };
     const dist = distanceOf(leader, leaderFrame);
-    const best = shown.best ? { trajectory: shown.best.trajectory, frame: frameOf(shown.best), label: `best so far · generation ${shown.best.generation}` } : null;
+    const tl = timelapsing();
+    // the first champion of a timelapse has none before it to beat
+    const bestShown = shown.best && !(tl && shown.best.generation === shown.sim.generation) ? shown.best : null;
+    const best = bestShown ? { trajectory: bestShown.trajectory, frame: frameOf(bestShown), label: `${tl ? 'best before' : 'best so far'} · generation ${bestShown.generation}` } : null;
     const speed = speedValue() === 'max' ? 'max' : `${speedValue()}×`;
     drawPopulation(size.ctx, {
       ghosts: shown.individuals.flatMap((c, i) => (i === lead ? [] : [{ trajectory: c.trajectory, frame: frames[i] }])),
-      leader: { trajectory: t, frame: leaderFrame, label: `leader · ${metres(dist)}` }, best,
+      leader: { trajectory: t, frame: leaderFrame, label: tl ? `generation ${shown.sim.generation}'s champion · ${metres(dist)}` : `${lead === 0 ? 'leader' : `rank ${lead + 1}`} · ${metres(dist)}` }, best,
       cameraX: shown.camera.x, cameraY: shown.camera.y, scale: shown.plan.scale, groundY: shown.plan.groundY, width: size.width, height: size.height,
-      overlay: [`generation ${shown.sim.generation} · ${shown.individuals.length} creatures`, `t = ${Math.min(shown.clock, shown.duration).toFixed(1)} s · ${paused ? 'paused' : speed}`],
+      overlay: [tl ? `timelapse · generation ${shown.sim.generation}` : `generation ${shown.sim.generation} · ${shown.individuals.length} creatures`, `t = ${Math.min(shown.clock, shown.duration).toFixed(1)} s · ${paused ? 'paused' : speed}`],
     }, STYLE);
     exposed.leaderDistance = dist;
     describe(now, dist);
@@ -212,10 +266,13 @@ export function createPopulationView() {
       }
     }
     const max = speedValue() === 'max';
-    const step = paused || !inView ? 0 : dt * (max ? 16 : Number(speedValue()));
+    // the timelapse plays a champion's whole run in SLICE_S of the wall at 1×
+    const pace = shown && timelapsing() ? Math.max(1, shown.duration / SLICE_S) : 1;
+    const step = paused || !inView ? 0 : dt * pace * (max ? 16 : Number(speedValue()));
     if (shown) shown.clock += step;
-    const over = shown && shown.clock > shown.duration + HOLD_END;
-    if (ready && (!shown || max || over || skipNow)) {
+    const over = shown && shown.clock > shown.duration + HOLD_END * pace;
+    if (timelapsing() && !simulating && !ready) begin();
+    if (ready && (!shown || (max && !timelapsing()) || over || skipNow)) {
       const next = ready;
       ready = null;
       skipNow = false;
@@ -233,7 +290,8 @@ export function createPopulationView() {
   function wanted() {
     const on = Boolean(run) && watch.checked && document.visibilityState === 'visible';
     exposed.watching = on;
-    stream.want(on);
+    // the timelapse reads the champions, not the feed: a page that plays it costs the run nothing
+    stream.want(on && !timelapsing() && Boolean(run?.live));
     status();
   }
   new IntersectionObserver(([e]) => { inView = e.isIntersecting; wanted(); }).observe(canvas);
@@ -252,6 +310,33 @@ export function createPopulationView() {
     if (ready) { const next = ready; ready = null; show(next); } else skipNow = true;
   };
   $('population-latest').onclick = skip;
+  /** Drops what is simulated and shown: the mode or the generation to play from changed. */
+  function restart() {
+    token += 1;
+    simulating = null;
+    ready = null;
+    shown = null;
+    latest = null;
+    followed = 0;
+    Object.assign(exposed, { generation: null, creatures: 0, exact: 0, scored: 0 });
+    const mine = token;
+    // a simulation under way for the old choice finishes into nothing (its token is old)
+    Promise.resolve().then(() => { if (mine === token) begin(); });
+  }
+  modeBox.onchange = () => {
+    exposed.mode = modeBox.value;
+    $('population-latest').hidden = timelapsing();
+    if (timelapsing() && exposed.generation !== null) timelapse.playFrom(exposed.generation);
+    restart();
+    fromRange();
+    wanted();
+  };
+  fromBox.oninput = () => {
+    fromBox.setAttribute('aria-valuetext', `generation ${fromBox.value}`);
+    timelapse.playFrom(Number(fromBox.value));
+    restart();
+    status();
+  };
   canvas.addEventListener('keydown', (e) => {
     const i = SPEEDS.indexOf(speedBox.value);
     if (e.key === ' ') setPaused(!paused);
@@ -264,6 +349,12 @@ export function createPopulationView() {
   });
 
   return {
+    /** The run on screen has ended: its list of champions is complete once read. */
+    ended() {
+      timelapse.live = false;
+      if (run) { run.live = false; run.state = 'over'; }
+      wanted();
+    },
     /** The page now shows run `s` (a run summary), or none. */
     async setRun(s) {
       // the same run, still going: nothing new, unless it stopped since and has been resumed (a new feed)
@@ -271,8 +362,12 @@ export function createPopulationView() {
       if (key === runKey && !(s?.live && stream.over)) return;
       runKey = key;
       token += 1;
-      const mine = token;
-      run = s ? { id: s.id, config: s.config, skeleton: null } : null;
+      runToken += 1;
+      const mine = runToken;
+      run = s ? { id: s.id, config: s.config, skeleton: null, live: Boolean(s.live), state: s.state } : null;
+      followed = 0;
+      timelapse.setRun(s?.config ? s : null);
+      fromRange();
       latest = null;
       simulating = null;
       ready = null;
@@ -285,15 +380,15 @@ export function createPopulationView() {
       stream.setRun(s?.live ? s.id : null);
       wanted();
       if (!run) return;
-      if (!s.live) { problem = `run ${run.id} is ${s.state}: the view shows a run's generations while it evolves (start one, or resume this one)`; status(); return; }
       if (!run.config) { problem = `the settings of run ${run.id} cannot be read: its population cannot be simulated`; status(); return; }
       try {
         const skeleton = await api(runPath(run.id, '/skeleton'));
-        if (mine !== token) return;
+        if (mine !== runToken) return;
         run.skeleton = skeleton;
         begin();
+        status();
       } catch (e) {
-        if (mine !== token) return;
+        if (mine !== runToken) return;
         problem = `could not read the creature of run ${run.id}: ${e.message}`;
         status();
       }

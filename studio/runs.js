@@ -165,8 +165,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     });
     on('elite', (e) => replay.addElite(mine.id, e));
     on('state', (d) => { mine.state = d.state; refresh(); });
-    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id, mine.task); });
-    on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); refresh(); refreshList(); });
+    on('done', (d) => { mine.state = d.state; mine.resumable = d.state === 'stopped'; source.close(); population.ended(); refresh(); refreshList(); if (hasArchive) archive.show(mine.id, mine.task); });
+    on('failed', (d) => { mine.state = 'failed'; mine.error = d.error; source.close(); population.ended(); refresh(); refreshList(); });
   }
 
   // Why the last start did not start: beside start, until the skeleton is fixed or start is tried again.

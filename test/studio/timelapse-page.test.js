@@ -1,0 +1,94 @@
+// The population view's timelapse in Chromium, on the real server, engine
+// and page (issue 35, items 1 and 6): a 30-generation mudfish run is shown
+// generation by generation, every one of its 30 champions in order (the
+// live view showed 6 of 30 and "skipped" the rest), each simulated in the
+// page to the server's exact fitness and labelled in metres and seconds;
+// after the run it can be watched again from any generation, and its
+// message never offers to resume a finished run.
+import { it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
+import { openPage, axeViolations, VIEWPORTS } from './page.js';
+
+const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'best-practice'];
+const GENERATIONS = 30;
+const LABEL = /^generation (\d+): champion, -?\d+\.\d\d m in \d+\.\d s(; best before it \(generation \d+\) -?\d+\.\d\d m)?(, paused)?$/;
+
+describeWith(['chromium'], 'the population view’s timelapse', () => {
+  let studio;
+  let browser;
+  let page;
+  let errors;
+  let runId;
+  beforeAll(async () => {
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-timelapse-page-')), workers: 1 });
+    browser = await launchChromium();
+    ({ page, errors } = await openPage(browser, studio, VIEWPORTS.laptop));
+  }, 60_000);
+  afterAll(async () => {
+    await browser?.close();
+    await studio?.close();
+  });
+
+  const view = () => page.evaluate(() => ({ ...window.studio.population }));
+  const until = (test, arg, timeout = 120_000) => page.waitForFunction(test, arg, { timeout });
+
+  it(`shows every one of a ${GENERATIONS}-generation run's champions, in order, each exact, in metres`, async () => {
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '12');
+    await page.fill('#generations', String(GENERATIONS));
+    await page.click('#start');
+    await until(() => window.studio.run?.id);
+    runId = await page.evaluate(() => window.studio.run.id);
+    await page.locator('#population-view').scrollIntoViewIfNeeded();
+    expect(await page.inputValue('#population-mode')).toBe('timelapse');
+    await page.selectOption('#population-speed', 'max');
+    // the run ends long before the timelapse does: it plays on into the list
+    await until((n) => window.studio.population.shownGenerations.length >= n, GENERATIONS, 240_000);
+    const v = await view();
+    console.log(`timelapse of a ${GENERATIONS}-generation mudfish run: ${new Set(v.shownGenerations).size} of ${GENERATIONS} generations shown, ${v.skipped} skipped`);
+    expect(v.shownGenerations.slice(0, GENERATIONS)).toEqual([...Array(GENERATIONS).keys()]);
+    expect(v.skipped).toBe(0);
+    // the champion and the best before it, each the server's fitness to the bit
+    expect(v.exact).toBe(v.scored);
+    const label = await page.locator('#population-view').getAttribute('aria-label');
+    expect(label).toMatch(LABEL);
+    expect(await page.textContent('#population-status')).toMatch(/^timelapse of every generation's champion: generation \d+ of \d+, -?\d+\.\d\d m in \d+\.\d s; simulated here, scored exactly as on the server/);
+    // the feed is not opened for it: the timelapse reads the champions
+    expect(studio.runs.get(runId).population.watching).toBe(0);
+  }, 300_000);
+
+  it('plays a finished run again from any generation, and never offers to resume it', async () => {
+    await until((id) => /finished/.test(document.getElementById('run-status').textContent), runId);
+    const before = (await view()).shownGenerations.length;
+    // the range's own keys move it a generation at a time; set at once here, as a drag would
+    await page.locator('#population-from').evaluate((r) => { r.value = '20'; r.dispatchEvent(new Event('input', { bubbles: true })); });
+    await until((n) => window.studio.population.shownGenerations.length > n + 2, before);
+    const v = await view();
+    expect(v.shownGenerations.slice(before, before + 3)).toEqual([20, 21, 22]);
+    // the whole latest generation of a finished run cannot be fed any more: the message says what can be done
+    await page.selectOption('#population-mode', 'live');
+    const status = await page.textContent('#population-status');
+    expect(status).toMatch(/timelapse/);
+    expect(status).not.toMatch(/resume/);
+    await page.selectOption('#population-mode', 'timelapse');
+  }, 120_000);
+
+  it('comes back after a reload, the timelapse from the run’s first generation', async () => {
+    await page.reload();
+    await page.waitForFunction(() => window.studio?.ready);
+    await page.locator('#population-view').scrollIntoViewIfNeeded();
+    await page.selectOption('#population-speed', 'max');
+    await until(() => window.studio.population.shownGenerations.length >= 3);
+    expect((await view()).shownGenerations.slice(0, 3)).toEqual([0, 1, 2]);
+  }, 120_000);
+
+  it('has no accessibility violations, and no page errors', async () => {
+    expect(await axeViolations(page, AXE_TAGS)).toEqual([]);
+    expect(errors).toEqual([]);
+  });
+});
