@@ -28,7 +28,16 @@ const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getE
 chart.reset(null);
 const replay = createReplay();
 const archive = createArchiveView(replay);
-const population = createPopulationView();
+// each champion the population view simulates is measured in metres: the chart and the status line lead with them
+let measuredQueued = false;
+const population = createPopulationView({
+  onMeasured(generation, metres) {
+    chart.measured(generation, metres);
+    if (measuredQueued) return;
+    measuredQueued = true;
+    requestAnimationFrame(() => { measuredQueued = false; chart.update(); runs?.refresh(); });
+  },
+});
 runs = createRuns({ editor, chart, replay, archive, population });
 
 // Nothing is lost by leaving: the drawing is kept and runs go on without the

@@ -4,7 +4,10 @@
 // and backtrack) are flat on the whole range: the "zoom on the elite" view
 // fits the axis to the elite and best lines from the goal on.
 
-const COLOURS = { elite: '#1f3556', best: '#2b6cb0', mean: '#b7791f', worst: '#8a94a3', goal: '#2e7d32' };
+const COLOURS = { elite: '#1f3556', best: '#2b6cb0', mean: '#b7791f', worst: '#8a94a3', goal: '#2e7d32', metres: '#c05621' };
+const METRES = 5;
+/** the share of the elite's generations (from the goal's first on) the zoomed axis may clip below it */
+const ZOOM_QUANTILE = 0.1;
 const fmt = (v) => v.toLocaleString('en-US', { maximumFractionDigits: 1 });
 
 /**
@@ -15,6 +18,8 @@ export function createFitnessChart(canvas, viewSelect) {
   const Chart = /** @type {any} */ (window).Chart;
   // the run's goal level, or null under a profile whose scores go past the goal (no line, no legend entry)
   let goal = null;
+  /** metres each generation's champion walked, by generation, as the page measured them */
+  const walked = new Map();
   const chart = new Chart(canvas.getContext('2d'), {
     type: 'line',
     data: { labels: [], datasets: [
@@ -23,18 +28,23 @@ export function createFitnessChart(canvas, viewSelect) {
       { label: 'mean', data: [], borderColor: COLOURS.mean, backgroundColor: COLOURS.mean, pointRadius: 0, borderWidth: 2 },
       { label: 'worst', data: [], borderColor: COLOURS.worst, backgroundColor: COLOURS.worst, pointRadius: 0, borderWidth: 2 },
       { label: 'goal', data: [], borderColor: COLOURS.goal, backgroundColor: COLOURS.goal, borderDash: [6, 4], pointRadius: 0, borderWidth: 2 },
+      // what the points mean, in metres: each generation's champion's walk, as this page simulated it
+      // (the population view measures each champion it shows); on its own axis, on the right
+      { label: 'champion walked (m)', data: [], yAxisID: 'm', borderColor: COLOURS.metres, backgroundColor: COLOURS.metres, pointRadius: 2, borderWidth: 2, spanGaps: true },
     ] },
     options: {
       animation: false, responsive: true, maintainAspectRatio: false,
       font: { size: 12 },
-      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 }, filter: (item) => item.datasetIndex !== 4 || goal !== null } } },
+      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 }, filter: (item) => (item.datasetIndex !== 4 || goal !== null) && (item.datasetIndex !== METRES || walked.size > 0) } } },
       scales: {
         x: { title: { display: true, text: 'generation', font: { size: 12 } }, ticks: { font: { size: 12 } } },
         y: { title: { display: true, text: 'fitness', font: { size: 12 } }, ticks: { font: { size: 12 } } },
+        m: { position: 'right', display: 'auto', grid: { drawOnChartArea: false }, title: { display: true, text: 'metres', font: { size: 12 } }, ticks: { font: { size: 12 } } },
       },
     },
   });
   let firstGoal = null;
+  const metresData = () => chart.data.labels.map((g) => walked.get(g) ?? null);
   let describe = () => 'no run yet';
 
   function applyView() {
@@ -42,10 +52,14 @@ export function createFitnessChart(canvas, viewSelect) {
     const [elite] = chart.data.datasets;
     if (viewSelect.value === 'zoom' && elite.data.length) {
       const from = firstGoal ?? 0;
-      // the elite's own range: a generation's best falls far below it and is clipped
+      // the elite's own range, robustly: its first generations (a fall at -25,000 before a walk at
+      // 60,000) would squash the climb that follows as the worst squash it on the whole range, so the
+      // axis starts at the elite's ZOOM_QUANTILE (what is below is clipped), and a generation's best
+      // falls far below it and is clipped too
       const values = elite.data.slice(from);
-      const lo = Math.min(...values);
-      const hi = Math.max(...values);
+      const sorted = [...values].sort((a, b) => a - b);
+      const lo = sorted[Math.floor((sorted.length - 1) * ZOOM_QUANTILE)];
+      const hi = sorted.at(-1);
       const pad = Math.max(1, (hi - lo) * 0.08);
       y.min = lo - pad;
       y.max = hi + pad;
@@ -68,6 +82,7 @@ export function createFitnessChart(canvas, viewSelect) {
       goal = goalLevel;
       firstGoal = null;
       for (const d of chart.data.datasets) d.data = [];
+      walked.clear();
       chart.data.labels = [];
       // the goal level is the run's fitnessWeights.goal, as the server reports it
       chart.data.datasets[4].label = goal === null ? 'goal' : `goal (${fmt(goal)})`;
@@ -78,9 +93,22 @@ export function createFitnessChart(canvas, viewSelect) {
       chart.data.labels.push(g.generation);
       const [elite, best, mean, worst, goalLine] = chart.data.datasets;
       elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goalLine.data.push(goal);
+      chart.data.datasets[METRES].data.push(walked.get(g.generation) ?? null);
       if (firstGoal === null && g.goalReached) firstGoal = chart.data.labels.length - 1;
       const done = chart.data.labels.length;
       describe = () => `elite ${fmt(g.elite)} after ${done}${planned ? ` of ${planned}` : ''} generations`;
+    },
+    /** Generation `generation`'s champion walked `metres` (measured in the page). */
+    measured(generation, metres) {
+      if (walked.get(generation) === metres) return;
+      walked.set(generation, metres);
+      chart.data.datasets[METRES].data = metresData();
+    },
+    /** The furthest walk measured so far: { generation, metres }, or null. */
+    furthest() {
+      let far = null;
+      for (const [generation, metres] of walked) if (!far || metres > far.metres) far = { generation, metres };
+      return far;
     },
     /** Draws what was added (once per batch of events, not per event). */
     update: applyView,

@@ -88,9 +88,11 @@ export function drawPopulation(ctx, f, style) {
   drawFrame(ctx, { trajectory: f.leader.trajectory, frame: f.leader.frame, cameraX, cameraY, scale, groundY, width, height }, style);
   ctx.save();
   for (const g of f.ghosts) drawGhost(ctx, g.trajectory, g.frame, sx, sy, scale, GHOST);
-  if (f.best) drawGhost(ctx, f.best.trajectory, f.best.frame, sx, sy, scale, BEST);
   // the leader again, over the ghosts: the one creature drawn solid
   drawGhost(ctx, f.leader.trajectory, f.leader.frame, sx, sy, scale, { alpha: 1, bone: style.bone, far: style.boneFar ?? style.bone, outline: style.boneOutline, head: style.head });
+  // the best so far over it, translucent: the leader of a generation is often the best so far itself
+  // (the same genome, the same moves), and drawn under it the amber one was hidden
+  if (f.best) drawGhost(ctx, f.best.trajectory, f.best.frame, sx, sy, scale, BEST);
   const [lx, ly] = headTop(f.leader.trajectory, f.leader.frame, sx, sy, scale);
   if (f.best) {
     const [bx, by] = headTop(f.best.trajectory, f.best.frame, sx, sy, scale);

@@ -12,6 +12,7 @@ import { DEFAULT_STYLE } from '/lib/render/style.js';
 import { planFrames } from '/lib/render/view.js';
 import { heightAt } from '/lib/terrain/geometry.js';
 import { api, runPath } from '/studio/api.js';
+import { load, save } from '/studio/storage.js';
 import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
 import { createPopulationStream } from '/studio/population-stream.js';
 import { createGenerationSimulation } from '/studio/population-sim.js';
@@ -32,13 +33,21 @@ const $ = (id) => document.getElementById(id);
 const metres = (v) => `${v.toFixed(2)} m`;
 const seconds = (v) => `${v.toFixed(1)} s`;
 
-export function createPopulationView() {
+/**
+ * @param {{ onMeasured?: (generation: number, metres: number) => void }} [options]  told how far each
+ *   generation's champion walked, as it is simulated here
+ */
+export function createPopulationView({ onMeasured = () => {} } = {}) {
   const canvas = /** @type {HTMLCanvasElement} */ ($('population-view'));
   const watch = /** @type {HTMLInputElement} */ ($('population-watch'));
   const speedBox = /** @type {HTMLSelectElement} */ ($('population-speed'));
   const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
   const modeBox = /** @type {HTMLSelectElement} */ ($('population-mode'));
   const fromBox = /** @type {HTMLInputElement} */ ($('population-from'));
+  // the mode is the tab's, as its run is: a reload comes back to what the user chose
+  const keptMode = load('session', 'population-mode');
+  if (keptMode === 'live' || keptMode === 'timelapse') modeBox.value = keptMode;
+  $('population-latest').hidden = modeBox.value === 'timelapse';
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   const exposed = window.studio.population = {
     generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
@@ -114,6 +123,8 @@ export function createPopulationView() {
     exposed.scored = sim.creatures.length;
     exposed.simulateMs = sim.spent;
     exposed.shownGenerations.push(sim.generation);
+    // the best score of its generation is its champion, in either mode
+    if (individuals[0]) onMeasured(sim.generation, endDistance(individuals[0]));
     if (exposed.shownGenerations.length > SHOWN_KEPT) exposed.shownGenerations.shift();
     if (timelapsing()) fromBox.value = String(sim.generation);
     problem = '';
@@ -325,6 +336,7 @@ export function createPopulationView() {
   }
   modeBox.onchange = () => {
     exposed.mode = modeBox.value;
+    save('session', 'population-mode', modeBox.value);
     $('population-latest').hidden = timelapsing();
     if (timelapsing() && exposed.generation !== null) timelapse.playFrom(exposed.generation);
     restart();

@@ -66,11 +66,14 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     const k = reports.length;
     const elite = reports.length ? ` · elite ${fmt(reports.at(-1).elite)}` : '';
     const goal = firstGoal !== null ? ` · ${goalWords(shown.task).done} in generation ${firstGoal}` : '';
+    // what the points mean: the furthest a champion walked, as the page simulated it (population view)
+    const far = chart.furthest();
+    const walk = far ? ` · furthest walk ${far.metres.toFixed(2)} m (generation ${far.generation}'s champion)` : '';
     switch (state) {
-      case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${elite}${goal} · ${timeLeft(reports, planned)}`;
-      case 'paused': return `${id}: paused after generation ${k} of ${planned}${elite} · resume goes on`;
-      case 'finished': return `${id}: finished · generation ${k} of ${planned}${elite}${goal}`;
-      case 'stopped': return `${id}: stopped after generation ${k} of ${planned}${elite}${shown.resumable ? ' · resume continues it' : ''}`;
+      case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${walk}${elite}${goal} · ${timeLeft(reports, planned)}`;
+      case 'paused': return `${id}: paused after generation ${k} of ${planned}${walk}${elite} · resume goes on`;
+      case 'finished': return `${id}: finished · generation ${k} of ${planned}${walk}${elite}${goal}`;
+      case 'stopped': return `${id}: stopped after generation ${k} of ${planned}${walk}${elite}${shown.resumable ? ' · resume continues it' : ''}`;
       case 'failed': return `${id} failed: ${shown.error}`;
       case 'elsewhere': return `${id}: running elsewhere (${shown.writer}) · generation ${k} of ${planned}${elite} · this page follows it, and cannot resume or delete it`;
       default: return `${id} cannot be read: ${shown.error}`;
@@ -305,6 +308,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   refresh();
   return {
     /** The editor's document changed: why a start was refused for its skeleton is no longer what the validation says. */
+    /** The status line again (a champion's walk was measured). */
+    refresh: () => status(),
     skeletonChanged() { if ($('start-error').textContent.startsWith('the skeleton')) startError(); },
     async init() {
       await refreshList();

@@ -41,6 +41,8 @@ describeWith(['chromium'], 'the live population view', () => {
   /** Starts a run of the mudfish with this population, and brings the view on screen. */
   async function startLive(populationSize, generations) {
     await page.selectOption('#preset', 'mudfish');
+    // the whole latest generation (the timelapse of champions is timelapse-page.test.js's)
+    await page.selectOption('#population-mode', 'live');
     await page.fill('#population', String(populationSize));
     await page.fill('#generations', String(generations));
     const before = await page.evaluate(() => window.studio.run?.id ?? null);
@@ -121,8 +123,10 @@ describeWith(['chromium'], 'the live population view', () => {
     await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(0);
     await page.check('#population-watch');
     await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(1);
-    await page.evaluate(() => window.scrollTo(0, 0));
+    // the panel is near the top of the page: scrolled to the bottom of a short window, it is off screen
     await page.setViewportSize({ width: 1520, height: 500 });
+    await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+    expect(await page.locator('#population-view').evaluate((c) => c.getBoundingClientRect().bottom)).toBeLessThan(0);
     await page.waitForTimeout(200);
     const drawn = (await view()).drawn;
     await page.waitForTimeout(500);

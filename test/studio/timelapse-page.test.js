@@ -48,7 +48,7 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
     expect(await page.inputValue('#population-mode')).toBe('timelapse');
     await page.selectOption('#population-speed', 'max');
     // the run ends long before the timelapse does: it plays on into the list
-    await until((n) => window.studio.population.shownGenerations.length >= n, GENERATIONS, 240_000);
+    await until((n) => window.studio.population.shownGenerations.length >= n, GENERATIONS, 150_000);
     const v = await view();
     console.log(`timelapse of a ${GENERATIONS}-generation mudfish run: ${new Set(v.shownGenerations).size} of ${GENERATIONS} generations shown, ${v.skipped} skipped`);
     expect(v.shownGenerations.slice(0, GENERATIONS)).toEqual([...Array(GENERATIONS).keys()]);
