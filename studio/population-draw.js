@@ -16,7 +16,7 @@ const BEST = { alpha: 0.7, bone: '#e0a100', far: '#a87400', outline: '#7a4d00', 
  * @param {(x: number) => number} sx
  * @param {(y: number) => number} sy
  * @param {number} scale
- * @param {{ alpha: number, bone: string, far: string, outline: string, head: string }} look  far: the far limb of a mirrored pair
+ * @param {{ alpha: number, bone: string, far: string, outline: string, head: string, width?: number }} look  far: the far limb of a mirrored pair; width: the outline's
  */
 function drawGhost(ctx, t, frame, sx, sy, scale, look) {
   const n = t.bodies.length;
@@ -24,7 +24,7 @@ function drawGhost(ctx, t, frame, sx, sy, scale, look) {
   const p = t.poses;
   ctx.globalAlpha = look.alpha;
   ctx.strokeStyle = look.outline;
-  ctx.lineWidth = 1;
+  ctx.lineWidth = look.width ?? 1;
   // the far limbs of mirrored pairs first, darker, behind the body
   const order = [...t.bodies.keys()].sort((a, b) => (t.bodies[b].side === 'far') - (t.bodies[a].side === 'far'));
   for (const b of order) {
@@ -76,7 +76,7 @@ function headTop(t, frame, sx, sy, scale) {
 /**
  * @param {CanvasRenderingContext2D} ctx
  * @param {{ ghosts: { trajectory: any, frame: number }[], leader: { trajectory: any, frame: number, label: string },
- *   best: { trajectory: any, frame: number, label: string } | null, cameraX: number, cameraY: number, scale: number,
+ *   best: { trajectory: any, frame: number, label: string, isLeader?: boolean } | null, cameraX: number, cameraY: number, scale: number,
  *   groundY: number, width: number, height: number, overlay: string[] }} f
  * @param {import('/lib/render/style.js').RenderStyle} style
  */
@@ -88,11 +88,11 @@ export function drawPopulation(ctx, f, style) {
   drawFrame(ctx, { trajectory: f.leader.trajectory, frame: f.leader.frame, cameraX, cameraY, scale, groundY, width, height }, style);
   ctx.save();
   for (const g of f.ghosts) drawGhost(ctx, g.trajectory, g.frame, sx, sy, scale, GHOST);
-  // the leader again, over the ghosts: the one creature drawn solid
-  drawGhost(ctx, f.leader.trajectory, f.leader.frame, sx, sy, scale, { alpha: 1, bone: style.bone, far: style.boneFar ?? style.bone, outline: style.boneOutline, head: style.head });
-  // the best so far over it, translucent: the leader of a generation is often the best so far itself
-  // (the same genome, the same moves), and drawn under it the amber one was hidden
-  if (f.best) drawGhost(ctx, f.best.trajectory, f.best.frame, sx, sy, scale, BEST);
+  if (f.best && !f.best.isLeader) drawGhost(ctx, f.best.trajectory, f.best.frame, sx, sy, scale, BEST);
+  // the leader again, over the ghosts: the one creature drawn solid; outlined in amber when it is the
+  // best so far itself (an improvement: the same genome, the same moves, which would hide the amber ghost)
+  const outline = f.best?.isLeader ? BEST.bone : style.boneOutline;
+  drawGhost(ctx, f.leader.trajectory, f.leader.frame, sx, sy, scale, { alpha: 1, bone: style.bone, far: style.boneFar ?? style.bone, outline, head: style.head, width: f.best?.isLeader ? 3 : 1 });
   const [lx, ly] = headTop(f.leader.trajectory, f.leader.frame, sx, sy, scale);
   if (f.best) {
     const [bx, by] = headTop(f.best.trajectory, f.best.frame, sx, sy, scale);

@@ -17,6 +17,7 @@ import { autoSize, drawPlaceholder } from '/studio/canvas-size.js';
 import { createPopulationStream } from '/studio/population-stream.js';
 import { createGenerationSimulation } from '/studio/population-sim.js';
 import { createTimelapse } from '/studio/population-timelapse.js';
+import { createBoard } from '/studio/population-board.js';
 import { drawPopulation } from '/studio/population-draw.js';
 
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
@@ -27,6 +28,8 @@ const HOLD_END = 0.6;
 const SPEEDS = ['1', '2', '4', '16', 'max'];
 /** s of the wall a champion's whole run takes in the timelapse at 1× (a 20 s walk at 7×): 200 generations in 10 minutes, in under one at 16× */
 const SLICE_S = 3;
+/** rows of the leaderboard */
+const BOARD_ROWS = 8;
 /** generations whose showing the page remembers (for the tests and the panel's count) */
 const SHOWN_KEPT = 5000;
 const $ = (id) => document.getElementById(id);
@@ -52,10 +55,34 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   const exposed = window.studio.population = {
     generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
     drawn: 0, fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
-    mode: modeBox.value, shownGenerations: /** @type {number[]} */ ([]),
+    mode: modeBox.value, shownGenerations: /** @type {number[]} */ ([]), followed: 0,
   };
   const timelapsing = () => modeBox.value === 'timelapse';
   const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
+  /** each champion the timelapse has shown, measured: its generation's score and metres (for the leaderboard) */
+  const champions = new Map();
+  const board = createBoard(/** @type {HTMLOListElement} */ ($('population-board')), $('population-board-title'), (key) => {
+    if (timelapsing()) {
+      timelapse.playFrom(key);
+      restart();
+    } else {
+      followed = key;
+      lastLabel = 0;
+      rankBoard();
+    }
+  });
+  /** The leaderboard of what is shown: the generation's creatures, or the champions seen so far. */
+  function rankBoard() {
+    if (!shown) { board.show('', [], ''); return; }
+    if (timelapsing()) {
+      const rows = [...champions.entries()].sort((a, b) => b[1].fitness - a[1].fitness || a[0] - b[0]).slice(0, BOARD_ROWS)
+        .map(([g, c]) => ({ key: g, name: `generation ${g}`, fitness: c.fitness, metres: c.metres, current: g === shown.sim.generation }));
+      board.show(`the best champions so far (of ${champions.size} shown): a click plays one`, rows, 'play');
+    } else {
+      const rows = shown.individuals.slice(0, BOARD_ROWS).map((c, i) => ({ key: i, name: `rank ${i + 1}`, fitness: c.fitness, metres: endDistance(c), current: i === followed }));
+      board.show(`generation ${shown.sim.generation}, best score first: a click (or a click on the creature) follows it`, rows.map((r) => ({ ...r, name: `creature ${r.key + 1}` })), 'follow');
+    }
+  }
 
   /** the run on screen: its id, config and skeleton (fetched once) */
   let run = null;
@@ -125,6 +152,12 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     exposed.shownGenerations.push(sim.generation);
     // the best score of its generation is its champion, in either mode
     if (individuals[0]) onMeasured(sim.generation, endDistance(individuals[0]));
+    if (timelapsing() && individuals[0]) {
+      champions.set(sim.generation, { fitness: individuals[0].fitness, metres: endDistance(individuals[0]) });
+      if (champions.size > SHOWN_KEPT) champions.delete(champions.keys().next().value);
+    }
+    followed = 0;
+    rankBoard();
     if (exposed.shownGenerations.length > SHOWN_KEPT) exposed.shownGenerations.shift();
     if (timelapsing()) fromBox.value = String(sim.generation);
     problem = '';
@@ -242,7 +275,9 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const tl = timelapsing();
     // the first champion of a timelapse has none before it to beat
     const bestShown = shown.best && !(tl && shown.best.generation === shown.sim.generation) ? shown.best : null;
-    const best = bestShown ? { trajectory: bestShown.trajectory, frame: frameOf(bestShown), label: `${tl ? 'best before' : 'best so far'} · generation ${bestShown.generation}` } : null;
+    // the best so far found in this very generation is its leader (the same genome): drawn as one
+    const isLeader = Boolean(bestShown) && !tl && bestShown.generation === shown.sim.generation && bestShown.fitness === leader.fitness;
+    const best = bestShown ? { trajectory: bestShown.trajectory, frame: frameOf(bestShown), label: `${tl ? 'best before' : 'best so far'} · generation ${bestShown.generation}`, isLeader } : null;
     const speed = speedValue() === 'max' ? 'max' : `${speedValue()}×`;
     drawPopulation(size.ctx, {
       ghosts: shown.individuals.flatMap((c, i) => (i === lead ? [] : [{ trajectory: c.trajectory, frame: frames[i] }])),
@@ -251,6 +286,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       overlay: [tl ? `timelapse · generation ${shown.sim.generation}` : `generation ${shown.sim.generation} · ${shown.individuals.length} creatures`, `t = ${Math.min(shown.clock, shown.duration).toFixed(1)} s · ${paused ? 'paused' : speed}`],
     }, STYLE);
     exposed.leaderDistance = dist;
+    exposed.followed = lead;
     describe(now, dist);
   }
 
@@ -330,10 +366,33 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     latest = null;
     followed = 0;
     Object.assign(exposed, { generation: null, creatures: 0, exact: 0, scored: 0 });
+    rankBoard();
     const mine = token;
     // a simulation under way for the old choice finishes into nothing (its token is old)
     Promise.resolve().then(() => { if (mine === token) begin(); });
   }
+  // a click on a creature in the live view follows it: the one whose head is nearest the click
+  canvas.addEventListener('click', (e) => {
+    if (!shown || timelapsing() || !shown.camera) return;
+    const r = canvas.getBoundingClientRect();
+    const x = e.clientX - r.left;
+    const y = e.clientY - r.top;
+    const sx = (v) => size.width / 2 + (v - shown.camera.x) * shown.plan.scale;
+    const sy = (v) => shown.plan.groundY - (v - shown.camera.y) * shown.plan.scale;
+    let pick = -1;
+    let near = 40; // px: a click further from every head picks none
+    shown.individuals.forEach((c, i) => {
+      const t = c.trajectory;
+      const f = frameOf(c);
+      const h = (f * t.bodies.length + t.bodies.length - 1) * 3;
+      const d = Math.hypot(sx(t.poses[h]) - x, sy(t.poses[h + 1]) - y);
+      if (d < near) { near = d; pick = i; }
+    });
+    if (pick < 0) return;
+    followed = pick;
+    lastLabel = 0;
+    rankBoard();
+  });
   modeBox.onchange = () => {
     exposed.mode = modeBox.value;
     save('session', 'population-mode', modeBox.value);
@@ -378,6 +437,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       const mine = runToken;
       run = s ? { id: s.id, config: s.config, skeleton: null, live: Boolean(s.live), state: s.state } : null;
       followed = 0;
+      champions.clear();
       timelapse.setRun(s?.config ? s : null);
       fromRange();
       latest = null;
