@@ -15,7 +15,7 @@ const BROWSER = [
   'test/core-browser.test.js',
   'test/adapters/box2d-wasm-browser.test.js',
   'test/render/spritesheet-browser.test.js',
-  'test/studio/{archive-page,body-page,browser,core-in-page,editor-page,elite-menu,elsewhere-page,layout,no-canvas,open-run,page-engine,population-page,replay-page,runs-page,server-down,timelapse-page}.test.js',
+  'test/studio/{archive-page,body-page,browser,core-in-page,editor-page,elite-menu,elsewhere-page,layout,no-canvas,open-run,page-engine,population-page,replay-page,runs-page,server-down,timelapse-page,elite-history-page}.test.js',
 ];
 const REDIS = ['test/node/queue/queue.test.js', 'test/node/queue/worker-start.test.js', 'test/cli/doctor-redis.test.js'];
 const LONG = [

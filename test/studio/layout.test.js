@@ -1,6 +1,7 @@
 // The page at 1520×1000, 1280×720 and 800×600 in Chromium: nothing is off
-// to the side, a laptop screen has the replay and its export on it without
-// scrolling, text is legible in the page and on its canvases, and axe-core
+// to the side, a laptop screen has the creature, start, the chart and the
+// population view (the timelapse of the run) on it without scrolling (issue
+// 35: the view was 1,900 px down, under the replay), text is legible in the page and on its canvases, and axe-core
 // finds no violation of WCAG 2.1 A and AA (nor of its best practices).
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
@@ -64,14 +65,14 @@ describeWith(['chromium'], 'studio layout and accessibility', () => {
       const { page, errors } = await at(viewport, { withRun });
       // nothing wider than the window, start included
       expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(viewport.width);
-      for (const sel of ['#start', '#stop', '#editor', '#replay', '#chart', '#export', '#download-gif', '#runs']) {
+      for (const sel of ['#start', '#stop', '#editor', '#replay', '#chart', '#population-view', '#export', '#download-gif', '#runs']) {
         const b = await box(page, sel);
         expect(b.x, sel).toBeGreaterThanOrEqual(0);
         expect(b.x + b.width, sel).toBeLessThanOrEqual(viewport.width);
       }
-      // on a laptop screen and above, the replay and its export are on the first screen
+      // on a laptop screen and above, the creature, start, the chart and the live view or timelapse are on the first screen
       if (viewport.height >= 720) {
-        for (const sel of ['#start', '#editor', '#chart', '#replay', '#scrub', '#terms', '#export', '#download-gif']) {
+        for (const sel of ['#start', '#editor', '#chart', '#population-view']) {
           const b = await box(page, sel);
           expect(b.y + b.height, sel).toBeLessThanOrEqual(viewport.height);
         }
