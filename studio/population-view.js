@@ -189,7 +189,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const span = timelapse.span;
     const kept = timelapse.source === 'elites'
       ? 'its improved elites (this studio no longer holds its every champion)'
-      : timelapse.stride > 1 ? `every ${timelapse.stride}th generation's champion (a long run's share)` : 'every generation\'s champion';
+      : timelapse.stride > 1 ? `every ${timelapse.stride === 2 ? '2nd' : `${timelapse.stride}th`} generation's champion (a long run's share)` : 'every generation\'s champion';
     if (!shown) return span ? `timelapse of run ${run.id}: simulating the champion of generation ${span[0]} in this page…` : `timelapse of run ${run.id}: waiting for its first generation`;
     const c = shown.individuals[0];
     const exact = exposed.exact === exposed.scored ? 'scored exactly as on the server' : `${exposed.exact} of ${exposed.scored} scored exactly as on the server`;
