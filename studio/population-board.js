@@ -39,9 +39,9 @@ export function createBoard(list, caption, onPick) {
         const b = document.createElement('button');
         b.type = 'button';
         b.dataset.key = String(r.key);
-        b.textContent = `${i + 1}. ${r.name}: ${r.metres.toFixed(2)} m · ${points(r.fitness)} points`;
-        // its name is its text (what a speech-input user says); what a click does is the list's caption
-        b.title = `${action} ${r.name}`;
+        b.textContent = `${i + 1}. ${r.name} · ${r.metres.toFixed(2)} m · ${points(r.fitness)}`;
+        // its name is its text (what a speech-input user says); what a click does, and the unit of the score, in its title
+        b.title = `${action} ${r.name}: ${r.metres.toFixed(2)} m, ${points(r.fitness)} points`;
         b.setAttribute('aria-pressed', String(r.current));
         li.append(b);
         return li;

@@ -76,11 +76,11 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     if (!shown) { board.show('', [], ''); return; }
     if (timelapsing()) {
       const rows = [...champions.entries()].sort((a, b) => b[1].fitness - a[1].fitness || a[0] - b[0]).slice(0, BOARD_ROWS)
-        .map(([g, c]) => ({ key: g, name: `generation ${g}`, fitness: c.fitness, metres: c.metres, current: g === shown.sim.generation }));
-      board.show(`the best champions so far (of ${champions.size} shown): a click plays one`, rows, 'play');
+        .map(([g, c]) => ({ key: g, name: `gen. ${g}`, fitness: c.fitness, metres: c.metres, current: g === shown.sim.generation }));
+      board.show(`best champions of ${champions.size} shown (m, points)`, rows, 'play');
     } else {
       const rows = shown.individuals.slice(0, BOARD_ROWS).map((c, i) => ({ key: i, name: `rank ${i + 1}`, fitness: c.fitness, metres: endDistance(c), current: i === followed }));
-      board.show(`generation ${shown.sim.generation}, best score first: a click (or a click on the creature) follows it`, rows.map((r) => ({ ...r, name: `creature ${r.key + 1}` })), 'follow');
+      board.show(`generation ${shown.sim.generation}, best first (m, points)`, rows.map((r) => ({ ...r, name: `no. ${r.key + 1}` })), 'follow');
     }
   }
 

@@ -96,6 +96,14 @@ describeWith(['chromium'], 'the live population view', () => {
     await page.waitForTimeout(400);
     expect((await view()).clock).toBe(clock);
     await shown(() => / paused$/.test(document.getElementById('population-view').getAttribute('aria-label')), null, 5000);
+    // the leaderboard ranks the generation by score; a click on a row follows that creature (paused: the generation stays)
+    const rows = page.locator('#population-board button');
+    expect(await rows.first().textContent()).toMatch(/^1\. no\. 1 · -?[\d.]+ m · -?[\d,.]+$/);
+    expect((await view()).followed).toBe(0);
+    await rows.nth(2).click();
+    await shown(() => window.studio.population.followed === 2, null, 5000);
+    expect(await rows.nth(2).getAttribute('aria-pressed')).toBe('true');
+    await page.locator('#population-view').focus();
     await page.keyboard.press(' ');
     expect((await view()).paused).toBe(false);
     await page.keyboard.press('+');

@@ -46,7 +46,10 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(Number(s.total.replace(/,/g, '')).toFixed(1)).toBe(fitnessIn(s.caption).toFixed(1));
   }
   const pick = (page, label) => page.selectOption('#elites-list', { label });
-  const legendOf = (page) => page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).legend.legendItems.map((i) => i.text));
+  // the fitness lines' legend; the metres line (each champion's walk, as the population view measures it while
+  // it plays) joins it whenever the view has measured one, which these tests do not wait for
+  const legendOf = (page) => page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).legend.legendItems
+    .map((i) => i.text).filter((t) => t !== 'champion walked (m)'));
 
   it('runs with the fitness profile picked in the form, and shows the replayed elite\'s gait with its units', async () => {
     const { page, errors, context } = await openPage(browser, studio);

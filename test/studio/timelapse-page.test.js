@@ -60,16 +60,44 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
     expect(await page.textContent('#population-status')).toMatch(/^timelapse of every generation's champion: generation \d+ of \d+, -?\d+\.\d\d m in \d+\.\d s; simulated here, scored exactly as on the server/);
     // the feed is not opened for it: the timelapse reads the champions
     expect(studio.runs.get(runId).population.watching).toBe(0);
+    // metres lead: the chart's metres axis has every champion's walk, and the status line the furthest
+    await until(() => document.getElementById('run-status').textContent.includes('finished'));
+    const walked = await page.evaluate(() => {
+      const chart = /** @type {any} */ (window).Chart.getChart(document.getElementById('chart'));
+      return chart.data.datasets.find((d) => d.yAxisID === 'm').data;
+    });
+    expect(walked.filter((m) => typeof m === 'number')).toHaveLength(GENERATIONS);
+    const furthest = Math.max(...walked);
+    await until(() => /furthest walk/.test(document.getElementById('run-status').textContent));
+    expect(await page.textContent('#run-status')).toContain(`furthest walk ${furthest.toFixed(2)} m (generation ${walked.indexOf(furthest)}'s champion)`);
   }, 300_000);
+
+  it('ranks the champions shown on a leaderboard, best first, and a click plays that generation', async () => {
+    const rows = page.locator('#population-board button');
+    await expect.poll(() => rows.count()).toBe(8);
+    const texts = await rows.allTextContents();
+    const parsed = texts.map((t) => /^(\d+)\. gen\. (\d+) · (-?[\d.]+) m · (-?[\d,.]+)$/.exec(t));
+    expect(parsed.every(Boolean)).toBe(true);
+    const points = parsed.map((m) => Number(m[4].replace(/,/g, '')));
+    expect(points).toEqual([...points].sort((a, b) => b - a));
+    const pick = Number(parsed[3][2]);
+    const before = (await view()).shownGenerations.length;
+    await rows.nth(3).click();
+    await until((n) => window.studio.population.shownGenerations.length > n, before);
+    expect((await view()).shownGenerations[before]).toBe(pick);
+  }, 120_000);
 
   it('plays a finished run again from any generation, and never offers to resume it', async () => {
     await until((id) => /finished/.test(document.getElementById('run-status').textContent), runId);
     const before = (await view()).shownGenerations.length;
     // the range's own keys move it a generation at a time; set at once here, as a drag would
     await page.locator('#population-from').evaluate((r) => { r.value = '20'; r.dispatchEvent(new Event('input', { bubbles: true })); });
-    await until((n) => window.studio.population.shownGenerations.length > n + 2, before);
+    await until((n) => window.studio.population.shownGenerations.slice(n).includes(22), before);
     const v = await view();
-    expect(v.shownGenerations.slice(before, before + 3)).toEqual([20, 21, 22]);
+    const at = v.shownGenerations.indexOf(20, before);
+    expect(v.shownGenerations.slice(at, at + 3)).toEqual([20, 21, 22]);
+    // at most the one playing when it was asked (it may end its turn first), then 20
+    expect(at - before).toBeLessThanOrEqual(1);
     // the whole latest generation of a finished run cannot be fed any more: the message says what can be done
     await page.selectOption('#population-mode', 'live');
     const status = await page.textContent('#population-status');
