@@ -68,7 +68,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     const goal = firstGoal !== null ? ` · ${goalWords(shown.task).done} in generation ${firstGoal}` : '';
     // what the points mean: the furthest a champion walked, as the page simulated it (population view)
     const far = chart.furthest();
-    const walk = far ? ` · furthest walk ${far.metres.toFixed(2)} m (generation ${far.generation}'s champion)` : '';
+    const walk = far ? ` · furthest walk ${far.metres.toFixed(2)} m (generation ${far.generation})` : '';
     switch (state) {
       case 'running': return k === 0 ? `${id}: evaluating generation 1 of ${planned}…` : `${id}: generation ${k} of ${planned}${walk}${elite}${goal} · ${timeLeft(reports, planned)}`;
       case 'paused': return `${id}: paused after generation ${k} of ${planned}${walk}${elite} · resume goes on`;

@@ -106,7 +106,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     // progress: generation k of N, the time left; pause shows as paused
     expect(await one.page.locator('#run-status').textContent()).toMatch(/ · about .+ left$/);
     await one.page.click('#pause');
-    await waitText(one.page, '#run-status', new RegExp(`^${first}: paused after generation \\d+ of 100000(?: · furthest walk -?[\\d.]+ m \\(generation \\d+'s champion\\))? · elite [\\d,.-]+ · resume goes on$`));
+    await waitText(one.page, '#run-status', new RegExp(`^${first}: paused after generation \\d+ of 100000(?: · furthest walk -?[\\d.]+ m \\(generation \\d+\\))? · elite [\\d,.-]+ · resume goes on$`));
     expect(await one.page.locator('#pause').textContent()).toBe('resume');
     await one.page.click('#pause');
     await waitText(one.page, '#run-status', /generation \d+ of 100000 .*about .+ left$/);
@@ -142,7 +142,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     // the CLI's run opens as a studio run does: its chart, and its elite replaying
     const elite = JSON.parse(readFileSync(join(runsDir, 'mudfish-cli', 'elite.json'), 'utf8'));
     await row(page, 'mudfish-cli').getByRole('button', { name: /^open mudfish-cli/ }).click();
-    await waitText(page, '#run-status', /^mudfish-cli: finished · generation 2 of 2(?: · furthest walk -?[\d.]+ m \(generation \d+'s champion\))? · elite /);
+    await waitText(page, '#run-status', /^mudfish-cli: finished · generation 2 of 2(?: · furthest walk -?[\d.]+ m \(generation \d+\))? · elite /);
     await waitText(page, '#replay-caption', `mudfish, generation ${elite.generation} of run mudfish-cli: fitness ${elite.fitness.total.toFixed(1)}`);
 
     // a run of another fitness profile: its own terms, each with its weight
@@ -159,7 +159,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     await page.click('#pause');
     await waitText(page, '#run-status', new RegExp(`^${id}: paused after`));
     await page.click('#stop');
-    await waitText(page, '#run-status', new RegExp(`^${id}: stopped after generation \\d+ of 30(?: · furthest walk -?[\\d.]+ m \\(generation \\d+'s champion\\))? · elite [\\d,.-]+ · resume continues it$`));
+    await waitText(page, '#run-status', new RegExp(`^${id}: stopped after generation \\d+ of 30(?: · furthest walk -?[\\d.]+ m \\(generation \\d+\\))? · elite [\\d,.-]+ · resume continues it$`));
     await waitText(page, `#runs-body tr[data-id="${id}"] td:nth-child(3)`, /^stopped: \d+ of 30$/);
     await row(page, id).getByRole('button', { name: `resume ${id}` }).click();
     await waitText(page, '#run-status', new RegExp(`^${id}: finished · generation 30 of 30`), 60_000);

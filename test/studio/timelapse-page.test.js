@@ -69,7 +69,17 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
     expect(walked.filter((m) => typeof m === 'number')).toHaveLength(GENERATIONS);
     const furthest = Math.max(...walked);
     await until(() => /furthest walk/.test(document.getElementById('run-status').textContent));
-    expect(await page.textContent('#run-status')).toContain(`furthest walk ${furthest.toFixed(2)} m (generation ${walked.indexOf(furthest)}'s champion)`);
+    expect(await page.textContent('#run-status')).toContain(`furthest walk ${furthest.toFixed(2)} m (generation ${walked.indexOf(furthest)})`);
+    // the zoom on the elite zooms: its first tenth (a fall before the first walk) is clipped, not fitted
+    await page.selectOption('#chart-view', 'zoom');
+    const zoom = await page.evaluate(() => {
+      const chart = /** @type {any} */ (window).Chart.getChart(document.getElementById('chart'));
+      return { min: chart.scales.y.min, max: chart.scales.y.max, elite: chart.data.datasets[0].data };
+    });
+    const sorted = [...zoom.elite].sort((a, b) => a - b);
+    expect(zoom.max).toBeGreaterThanOrEqual(sorted.at(-1));
+    expect(zoom.min).toBeGreaterThan(sorted[0]);
+    await page.selectOption('#chart-view', 'all');
   }, 300_000);
 
   it('ranks the champions shown on a leaderboard, best first, and a click plays that generation', async () => {
