@@ -79,8 +79,9 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
         .map(([g, c]) => ({ key: g, name: `gen. ${g}`, fitness: c.fitness, metres: c.metres, current: g === shown.sim.generation }));
       board.show(`best champions of ${champions.size} shown (m, points)`, rows, 'play');
     } else {
-      const rows = shown.individuals.slice(0, BOARD_ROWS).map((c, i) => ({ key: i, name: `rank ${i + 1}`, fitness: c.fitness, metres: endDistance(c), current: i === followed }));
-      board.show(`generation ${shown.sim.generation}, best first (m, points)`, rows.map((r) => ({ ...r, name: `no. ${r.key + 1}` })), 'follow');
+      // a click follows a creature for the generation on screen: the next one is other individuals
+      const rows = shown.individuals.slice(0, BOARD_ROWS).map((c, i) => ({ key: i, name: `no. ${i + 1}`, fitness: c.fitness, metres: endDistance(c), current: i === followed }));
+      board.show(`generation ${shown.sim.generation}, best first (m, points)`, rows, 'follow');
     }
   }
 
