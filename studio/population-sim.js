@@ -1,9 +1,11 @@
 // Simulates a generation in the page, from the genomes the server sent
 // (lib/node/studio/population-feed.js), on the box2d-wasm build the server
 // evaluated them on: each creature's fitness comes out as the server's to the
-// bit, which the view counts. A generation is simulated a few creatures at a
-// time, within a budget of milliseconds per animation frame, so that the page
-// keeps drawing and answering meanwhile.
+// bit, which the view counts. By default on a Web Worker
+// (population-worker.js), so that the page's thread only draws while a run
+// evaluates; where no worker can start, or with the page's engines given (a
+// test), on the page's thread, a few creatures at a time within a budget of
+// milliseconds per animation frame, so that the page keeps drawing meanwhile.
 import { simulate, simulationOptions, validateSkeleton } from '/lib/core.js';
 import { createEngine } from '/adapters/box2d-wasm-browser.js';
 import { createPageEngines, isTrap } from '/studio/page-engine.js';
@@ -22,20 +24,98 @@ const PAGE_ENGINES = createPageEngines((n) => createEngine(n === 0 ? {} : { base
  *   individuals: { index: number, fitness: number, failed?: string, chromosome: number[] }[] }} g  a population event
  * @param {{ engines?: ReturnType<typeof createPageEngines> }} [options]  where its engine comes from (the page's)
  */
-export async function createGenerationSimulation(run, g, { engines = PAGE_ENGINES } = {}) {
+export async function createGenerationSimulation(run, g, { engines } = {}) {
+  if (!engines && typeof Worker === 'function' && !noWorker) {
+    try {
+      return workerSimulation(run, g);
+    } catch {
+      // no module worker here: on the page's thread
+    }
+  }
+  return pageSimulation(run, g, engines ?? PAGE_ENGINES);
+}
+
+/** What a generation is to simulate: its individuals that did not fail on the server, then the best so far. */
+const todoOf = (g) => [
+  ...g.individuals.filter((i) => !i.failed).map((i) => ({ kind: /** @type {const} */ ('individual'), index: i.index, recorded: i.fitness, chromosome: i.chromosome })),
+  { kind: /** @type {const} */ ('elite'), index: -1, generation: g.elite.generation, recorded: g.elite.fitness, chromosome: g.elite.chromosome },
+];
+
+/** The one worker, made when first wanted and replaced after a trap. */
+let worker = null;
+let jobs = 0;
+/** set once a worker could not start (its module failed to load): the page simulates on its own thread from then on */
+let noWorker = false;
+
+/**
+ * A generation simulated on the worker: the same object as the page's, whose work() only says why the
+ * worker failed, if it did (the view's frame loop calls it, and shows what it throws).
+ */
+function workerSimulation(run, g) {
+  worker ??= new Worker('/studio/population-worker.js', { type: 'module' });
+  const mine = worker;
+  const job = ++jobs;
+  const todo = todoOf(g);
+  /** @type {any[]} */
+  const creatures = [];
+  let spent = 0;
+  let failure = null;
+  const onMessage = ({ data }) => {
+    if (data.job !== job) return;
+    if (data.error) {
+      failure = data.trap
+        ? `the physics engine trapped on ${data.who} (${data.error}); the next generation is simulated on a fresh engine`
+        : data.error;
+      // a trapped engine runs nothing more: the next generation gets a new worker, with a new WASM
+      if (data.trap && worker === mine) { mine.terminate(); worker = null; }
+      mine.removeEventListener('message', onMessage);
+      return;
+    }
+    const c = data.creature;
+    const t = c.trajectory;
+    // the server's number, to the bit (=== : JSON has no sign of zero)
+    creatures.push({ kind: c.kind, index: c.index, generation: c.generation, fitness: c.fitness, exact: c.fitness === c.recorded, trajectory: t, duration: t.steps[t.frameCount - 1] * t.timeStep });
+    spent += data.ms;
+    if (creatures.length === todo.length) mine.removeEventListener('message', onMessage);
+  };
+  mine.addEventListener('message', onMessage);
+  mine.addEventListener('error', (e) => {
+    e.preventDefault();
+    failure = `the simulation worker could not start (${e.message || 'its module did not load'}); the next generation is simulated on this page's thread`;
+    noWorker = true;
+    if (worker === mine) worker = null;
+  }, { once: true });
+  mine.postMessage({ job, skeleton: run.skeleton, config: run.config, todo });
+  return {
+    where: 'worker',
+    generation: g.generation,
+    size: g.size,
+    failed: g.individuals.filter((i) => i.failed).length,
+    total: todo.length,
+    get done() { return creatures.length; },
+    get finished() { return creatures.length === todo.length; },
+    get spent() { return spent; },
+    creatures,
+    /** Nothing to do on this thread; throws what the worker met, once. */
+    work() {
+      if (failure) { const f = failure; failure = null; throw new Error(f); }
+    },
+  };
+}
+
+/** A generation simulated on the page's thread, in slices. */
+async function pageSimulation(run, g, engines) {
   const held = engines.acquire();
   const e = await held;
   const model = validateSkeleton(run.skeleton);
   const sim = { ...simulationOptions(run.config), recordEvery: RECORD_EVERY };
   // what failed on the server (an explosion, a time limit) is not drawn: counted, not waited for
-  const todo = [
-    ...g.individuals.filter((i) => !i.failed).map((i) => ({ kind: /** @type {const} */ ('individual'), index: i.index, recorded: i.fitness, chromosome: i.chromosome })),
-    { kind: /** @type {const} */ ('elite'), index: -1, generation: g.elite.generation, recorded: g.elite.fitness, chromosome: g.elite.chromosome },
-  ];
+  const todo = todoOf(g);
   /** @type {{ kind: 'individual' | 'elite', index: number, generation?: number, fitness: number, exact: boolean, trajectory: any, duration: number }[]} */
   const creatures = [];
   let spent = 0;
   return {
+    where: 'page',
     generation: g.generation,
     size: g.size,
     failed: g.individuals.filter((i) => i.failed).length,

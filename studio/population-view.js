@@ -150,6 +150,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     exposed.exact = sim.creatures.filter((c) => c.exact).length;
     exposed.scored = sim.creatures.length;
     exposed.simulateMs = sim.spent;
+    exposed.simulatedOn = sim.where;
     exposed.shownGenerations.push(sim.generation);
     // the best score of its generation is its champion, in either mode
     if (individuals[0]) onMeasured(sim.generation, endDistance(individuals[0]));

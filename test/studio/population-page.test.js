@@ -185,8 +185,9 @@ describeWith(['chromium'], 'the live population view', () => {
     const median = sorted[Math.floor(sorted.length / 2)];
     const worst = sorted.at(-1);
     // the measurement the docs and the report quote
-    console.log(`population view, mudfish, ${v.creatures} creatures + the best so far, generation ${v.generation}: median ${median.toFixed(1)} ms a frame (${(1000 / median).toFixed(0)} fps), worst ${worst.toFixed(0)} ms, ${gaps.length} frames in 3 s; the generation took ${v.simulateMs.toFixed(0)} ms to simulate in the page`);
+    console.log(`population view (simulated on the ${v.simulatedOn}'s thread), mudfish, ${v.creatures} creatures + the best so far, generation ${v.generation}: median ${median.toFixed(1)} ms a frame (${(1000 / median).toFixed(0)} fps), worst ${worst.toFixed(0)} ms, ${gaps.length} frames in 3 s; the generation took ${v.simulateMs.toFixed(0)} ms to simulate in the page`);
     expect(v.creatures).toBe(99); // all but the elite carried over
+    expect(v.simulatedOn).toBe('worker');
     expect(median).toBeLessThan(50); // 20 fps at least, on a 2-core machine shared with the run
     expect(worst).toBeLessThan(400); // no frozen page: one creature's simulation at most between frames
     studio.runs.stop(runId);

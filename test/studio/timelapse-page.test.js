@@ -53,6 +53,8 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
     console.log(`timelapse of a ${GENERATIONS}-generation mudfish run: ${new Set(v.shownGenerations).size} of ${GENERATIONS} generations shown, ${v.skipped} skipped`);
     expect(v.shownGenerations.slice(0, GENERATIONS)).toEqual([...Array(GENERATIONS).keys()]);
     expect(v.skipped).toBe(0);
+    // off the page's thread: the page only draws while the run evaluates
+    expect(v.simulatedOn).toBe('worker');
     // the champion and the best before it, each the server's fitness to the bit
     expect(v.exact).toBe(v.scored);
     const label = await page.locator('#population-view').getAttribute('aria-label');
