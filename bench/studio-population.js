@@ -23,6 +23,8 @@ page.on('crash', () => console.log('the page crashed'));
 await page.goto(studio.url);
 await page.waitForFunction(() => window.studio?.ready);
 if (mode === 'fps') {
+  // the whole latest generation, every creature at once: the heaviest view (the timelapse draws two)
+  await page.selectOption('#population-mode', 'live');
   await page.selectOption('#preset', preset);
   await page.fill('#population', pop);
   await page.fill('#generations', '20000');
