@@ -6,6 +6,8 @@ import { withTerrain } from '../creature/ground.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
 import { checkRun } from './check-run.js';
 import { SkelevoError } from '../support/errors.js';
+import { RECIPES } from '../recipes/index.js';
+import { OPTIMIZERS } from '../optimizers/index.js';
 import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './studio-limits.js';
 
 /**
@@ -21,7 +23,30 @@ function runOptions(o, model) {
   if (workers !== undefined) {
     throw new SkelevoError('the studio\'s runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own', { path: 'options.workers' });
   }
-  return { config: studioConfig(config, model), terrain: terrain === '' ? undefined : terrain, terrainSeed };
+  return { config: studioConfig(optimizerPopulation(config), model), terrain: terrain === '' ? undefined : terrain, terrainSeed };
+}
+
+/**
+ * An optimizer may keep its population elsewhere than populationSize
+ * (CMA-ES reads its λ from cmaes.populationSize): the page's one population
+ * field would be ignored under it (the form said 20, the run evaluated 16,
+ * config.json recorded 20). The field is that optimizer's population there,
+ * so that the run evaluates what the form says and config.json records what
+ * ran; the nested setting given as such wins. As the CLI's --population does
+ * (configFromFlags).
+ * @param {any} config
+ */
+function optimizerPopulation(config) {
+  // the optimizer the run will have: its own, else its recipe's (walk's is CMA-ES)
+  const recipe = typeof config.recipe === 'string' && Object.hasOwn(RECIPES, config.recipe) ? RECIPES[config.recipe] : undefined;
+  const key = OPTIMIZERS[config.optimizer ?? recipe?.settings.optimizer ?? '']?.populationKey;
+  if (!key || key === 'populationSize' || config.populationSize === undefined) return config;
+  const [head, tail] = key.split('.');
+  const own = config[head] !== null && typeof config[head] === 'object' && !Array.isArray(config[head]) ? config[head] : undefined;
+  if (config[head] !== undefined && !own) return config; // malformed: the library's message names it
+  if (own?.[tail] !== undefined) return config;
+  const { populationSize, ...rest } = config;
+  return { ...rest, [head]: { ...own, [tail]: populationSize } };
 }
 
 /** The posted skeleton on the ground the options ask for. */

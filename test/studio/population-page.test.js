@@ -41,6 +41,8 @@ describeWith(['chromium'], 'the live population view', () => {
   /** Starts a run of the mudfish with this population, and brings the view on screen. */
   async function startLive(populationSize, generations) {
     await page.selectOption('#preset', 'mudfish');
+    // the whole latest generation (the timelapse of champions is timelapse-page.test.js's)
+    await page.selectOption('#population-mode', 'live');
     await page.fill('#population', String(populationSize));
     await page.fill('#generations', String(generations));
     const before = await page.evaluate(() => window.studio.run?.id ?? null);
@@ -94,6 +96,14 @@ describeWith(['chromium'], 'the live population view', () => {
     await page.waitForTimeout(400);
     expect((await view()).clock).toBe(clock);
     await shown(() => / paused$/.test(document.getElementById('population-view').getAttribute('aria-label')), null, 5000);
+    // the leaderboard ranks the generation by score; a click on a row follows that creature (paused: the generation stays)
+    const rows = page.locator('#population-board button');
+    expect(await rows.first().textContent()).toMatch(/^1\. no\. 1 · -?[\d.]+ m · -?[\d,.]+$/);
+    expect((await view()).followed).toBe(0);
+    await rows.nth(2).click();
+    await shown(() => window.studio.population.followed === 2, null, 5000);
+    expect(await rows.nth(2).getAttribute('aria-pressed')).toBe('true');
+    await page.locator('#population-view').focus();
     await page.keyboard.press(' ');
     expect((await view()).paused).toBe(false);
     await page.keyboard.press('+');
@@ -121,8 +131,10 @@ describeWith(['chromium'], 'the live population view', () => {
     await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(0);
     await page.check('#population-watch');
     await expect.poll(() => studio.runs.get(runId).population.watching, { timeout: 5000 }).toBe(1);
-    await page.evaluate(() => window.scrollTo(0, 0));
+    // the panel is near the top of the page: scrolled to the bottom of a short window, it is off screen
     await page.setViewportSize({ width: 1520, height: 500 });
+    await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+    expect(await page.locator('#population-view').evaluate((c) => c.getBoundingClientRect().bottom)).toBeLessThan(0);
     await page.waitForTimeout(200);
     const drawn = (await view()).drawn;
     await page.waitForTimeout(500);
@@ -173,8 +185,9 @@ describeWith(['chromium'], 'the live population view', () => {
     const median = sorted[Math.floor(sorted.length / 2)];
     const worst = sorted.at(-1);
     // the measurement the docs and the report quote
-    console.log(`population view, mudfish, ${v.creatures} creatures + the best so far, generation ${v.generation}: median ${median.toFixed(1)} ms a frame (${(1000 / median).toFixed(0)} fps), worst ${worst.toFixed(0)} ms, ${gaps.length} frames in 3 s; the generation took ${v.simulateMs.toFixed(0)} ms to simulate in the page`);
+    console.log(`population view (simulated on the ${v.simulatedOn}'s thread), mudfish, ${v.creatures} creatures + the best so far, generation ${v.generation}: median ${median.toFixed(1)} ms a frame (${(1000 / median).toFixed(0)} fps), worst ${worst.toFixed(0)} ms, ${gaps.length} frames in 3 s; the generation took ${v.simulateMs.toFixed(0)} ms to simulate in the page`);
     expect(v.creatures).toBe(99); // all but the elite carried over
+    expect(v.simulatedOn).toBe('worker');
     expect(median).toBeLessThan(50); // 20 fps at least, on a 2-core machine shared with the run
     expect(worst).toBeLessThan(400); // no frozen page: one creature's simulation at most between frames
     studio.runs.stop(runId);
