@@ -45,8 +45,8 @@ function optimizerPopulation(config) {
   const own = config[head] !== null && typeof config[head] === 'object' && !Array.isArray(config[head]) ? config[head] : undefined;
   if (config[head] !== undefined && !own) return config; // malformed: the library's message names it
   if (own?.[tail] !== undefined) return config;
-  const { populationSize, ...rest } = config;
-  return { ...rest, [head]: { ...own, [tail]: populationSize } };
+  // populationSize kept as well: the form shows the run's own settings again from it
+  return { ...config, [head]: { ...own, [tail]: config.populationSize } };
 }
 
 /** The posted skeleton on the ground the options ask for. */

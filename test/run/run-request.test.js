@@ -7,9 +7,9 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { checkRunRequest } from '../../lib/node/studio/run-request.js';
+import { checkRunRequest } from '../../lib/run/run-request.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
-import { call, readEvents } from './http.js';
+import { call, readEvents } from '../studio/http.js';
 
 describe('the population field under CMA-ES', () => {
   let studio;
