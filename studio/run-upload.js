@@ -4,7 +4,7 @@
 // (local/run-folder-read.js), with one line saying what came of it.
 import { api } from './api.js';
 
-/** @param {{ refresh: () => Promise<void> }} runs */
+/** @param {{ refreshList: () => Promise<void> }} runs */
 export function addRunUpload(runs) {
   const upload = document.createElement('p');
   upload.className = 'toolbar';
@@ -20,7 +20,7 @@ export function addRunUpload(runs) {
     try {
       const s = await api('/api/runs/import', { zip: file });
       status.textContent = `imported ${file.name} as run ${s.id}`;
-      await runs.refresh();
+      await runs.refreshList();
     } catch (e) {
       status.textContent = `import failed: ${e.message}`;
     }

@@ -326,6 +326,6 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     },
     get shown() { return shown; },
     /** Lists the runs again now (a run was added from elsewhere: an upload). */
-    refresh: () => refreshList(),
+    refreshList: () => refreshList(),
   };
 }
