@@ -58,7 +58,7 @@ describe('the locomotion profile in a run config', () => {
   it('refuses its settings under another profile, and bad settings by their path', () => {
     const e = (o) => { try { resolveConfig(o); } catch (err) { return err; } return null; };
     expect(e({ fitness: 'natural', locomotion: { seconds: 10 } })).toBeInstanceOf(ConfigError);
-    expect(e({ fitness: 'natural', locomotion: { seconds: 10 } }).path).toBe('locomotion');
+    expect(e({ fitness: 'natural', locomotion: { seconds: 10 } }).path).toBe('locomotion.seconds');
     expect(e({ fitness: 'locomotion', locomotion: { seconds: 0.1 } }).path).toBe('locomotion.seconds');
     expect(e({ fitness: 'locomotion', locomotion: { froude: 0 } }).path).toBe('locomotion.froude');
     expect(e({ fitness: 'locomotion', locomotion: { speed: 1 } }).path).toBe('locomotion.speed');
