@@ -140,6 +140,8 @@ describe('types', () => {
     buildTerrain: "each terrain kind's parameters are its own, checked by its generator",
     simulationOptions: 'the options an evaluation reads, as plain data that crosses to workers and Redis',
     createEliteDocument: 'drawnSkeleton is the skeleton document as drawn, checked by validateSkeleton when read',
+    replayReply: "the studio page's replay reply (the server's and the static page's): JSON the page reads, its body documents as the elite holds them",
+    packTrajectory: 'a trajectory as plain arrays for JSON or a worker message: its terrain as the trajectory holds it',
   };
   const publicAnys = () => {
     const ts = createRequire(import.meta.url)('typescript');
