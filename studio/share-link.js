@@ -7,6 +7,7 @@
 // it is used, so that a hostile link costs a line of text, never a hang.
 import { STUDIO_LIMITS, checkRunRequest, parseStudioElite, SkelevoError } from '../lib/core.js';
 import { textDepthBeyond } from '../lib/support/json-depth.js';
+import { boundedInflate } from './bounded-inflate.js';
 
 export const SHARE_PREFIX = '#share=1.';
 /** A link's longest hash: past 256 KiB browsers and chat programs cut URLs anyway. */
@@ -30,32 +31,6 @@ function fromBase64Url(text) {
   return Uint8Array.from(bin, (c) => c.charCodeAt(0));
 }
 
-/** Inflates at most `max` bytes: a link that inflates to more (a deflate bomb) is refused once it passes the bound. */
-async function inflate(bytes, max) {
-  const reader = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
-  const chunks = [];
-  let size = 0;
-  try {
-    for (;;) {
-      const { done, value } = await reader.read();
-      if (done) break;
-      size += value.length;
-      if (size > max) {
-        reader.cancel().catch(() => {});
-        throw new ShareLinkError(`inflates to more than ${max / 1024 / 1024} MiB (the studio's limit on a document)`);
-      }
-      chunks.push(value);
-    }
-  } catch (e) {
-    if (e instanceof ShareLinkError) throw e;
-    throw new ShareLinkError('is damaged: its data does not inflate (was it cut short?)', { cause: e });
-  }
-  const out = new Uint8Array(size);
-  let at = 0;
-  for (const c of chunks) { out.set(c, at); at += c.length; }
-  return out;
-}
-
 /**
  * The hash of a link to this creature and these settings (and elite).
  * @param {{ skeleton: unknown, options: object, elite?: unknown }} share
@@ -77,7 +52,9 @@ export async function encodeShare({ skeleton, options, elite }) {
 export async function decodeShare(hash) {
   if (!hash.startsWith(SHARE_PREFIX)) throw new ShareLinkError(`is not a skelevo link (its hash does not start with ${SHARE_PREFIX})`);
   if (hash.length > MAX_LINK_CHARS) throw new ShareLinkError(`is ${hash.length} characters long, more than a share link may be (${MAX_LINK_CHARS})`);
-  const bytes = await inflate(fromBase64Url(hash.slice(SHARE_PREFIX.length)), MAX_LINK_BYTES);
+  const bytes = await boundedInflate(fromBase64Url(hash.slice(SHARE_PREFIX.length)), MAX_LINK_BYTES,
+    () => new ShareLinkError(`inflates to more than ${MAX_LINK_BYTES / 1024 / 1024} MiB (the studio's limit on a document)`),
+    (cause) => new ShareLinkError('is damaged: its data does not inflate (was it cut short?)', { cause }));
   let text;
   try {
     text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);

@@ -3,6 +3,7 @@
 // Bounded before anything is inflated or parsed: the entry count, each
 // entry's size as declared and as inflated (a deflate bomb stops at its
 // bound), so that a hostile file costs a line of text, never a hang.
+import { boundedInflate } from '../bounded-inflate.js';
 
 /**
  * @param {Blob} blob
@@ -41,33 +42,11 @@ export async function readZip(blob, { maxEntries, maxEntryBytes, maxZipBytes }, 
     if (data.length !== compressed) throw fail(`${name}: is cut short`);
     let raw;
     if (method === 0) raw = data;
-    else if (method === 8) raw = await inflate(data, max, () => fail(`${name}: inflates to more than ${max} bytes (the studio's limit)`), () => fail(`${name}: is damaged (it does not inflate)`));
+    else if (method === 8) raw = await boundedInflate(data, max, () => fail(`${name}: inflates to more than ${max} bytes (the studio's limit)`), () => fail(`${name}: is damaged (it does not inflate)`));
     else throw fail(`${name}: is compressed with method ${method}, which this page does not read (stored and deflate only)`);
     let text;
     try { text = new TextDecoder('utf-8', { fatal: true }).decode(raw); } catch { throw fail(`${name}: is not UTF-8 text`); }
     out.push({ name, text });
   }
-  return out;
-}
-
-async function inflate(data, max, tooBig, damaged) {
-  const reader = new Blob([data]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
-  const chunks = [];
-  let size = 0;
-  try {
-    for (;;) {
-      const { done, value } = await reader.read();
-      if (done) break;
-      size += value.length;
-      if (size > max) { reader.cancel().catch(() => {}); throw tooBig(); }
-      chunks.push(value);
-    }
-  } catch (e) {
-    if (size > max) throw e;
-    throw damaged();
-  }
-  const out = new Uint8Array(size);
-  let o = 0;
-  for (const c of chunks) { out.set(c, o); o += c.length; }
   return out;
 }
