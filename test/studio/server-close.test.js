@@ -21,7 +21,10 @@ it('reports no internal error when it is closed in the middle of a replay', asyn
   await expect.poll(() => studio.simulations.running, { timeout: 10_000 }).toBe(1);
   await studio.close();
   const r = await reply;
-  if ('status' in r) expect(r).toEqual({ status: 503, error: 'the studio is shutting down: this request was not finished' });
-  else expect(r.hungUp).toMatch(/^(ECONNRESET|EPIPE)$/);
+  expect(r).toEqual(expect.toBeOneOf([
+    { status: 503, error: 'the studio is shutting down: this request was not finished' },
+    { hungUp: 'ECONNRESET' },
+    { hungUp: 'EPIPE' },
+  ]));
   expect(bugs).toEqual([]);
 });

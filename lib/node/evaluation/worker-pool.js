@@ -93,8 +93,12 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
   let nextSpec = 1;
   let strikes = 0;
   let closed = false;
-  /** for diagnostics and tests: `lanes`, lane tasks started (a parked or dead lane is started again) */
-  const stats = { lanes: 0 };
+  /**
+   * for diagnostics and tests: `lanes`, lane tasks started (a parked or dead
+   * lane is started again); `returned`, lane tasks that gave their thread back
+   * (parked when idle, or stopped)
+   */
+  const stats = { lanes: 0, returned: 0 };
 
   /**
    * @typedef {object} Lane
@@ -127,6 +131,7 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
       () => {
         // parked (idle) or stopped: its thread is free again
         lane.running = false;
+        stats.returned += 1;
         port1.close();
         if (lanes[k] === lane && owners.size && !closed && !broken) startLane(k);
       },

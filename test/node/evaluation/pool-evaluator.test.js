@@ -1,7 +1,7 @@
 // The worker-pool evaluator against the inline one, and its failure paths,
 // each caused for real by a deliberately faulty adapter in worker threads.
 import { describe, it, expect, beforeAll, afterEach } from 'vitest';
-import { mkdtempSync, existsSync, readFileSync } from 'node:fs';
+import { mkdtempSync, existsSync, readFileSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -201,7 +201,8 @@ describe('worker-pool evaluator', () => {
   });
 
   it('stops with a clear error, and does not crash, when replacement workers cannot start the engine', async () => {
-    env({ START_ONCE: mkdtempSync(join(tmpdir(), 'skelevo-start-once-')), START_LOADS: '2' });
+    const slots = mkdtempSync(join(tmpdir(), 'skelevo-start-once-'));
+    env({ START_ONCE: slots, START_LOADS: '2' });
     const startOnce = await loadEngine(START_ONCE);
     // Which of the two clear messages comes depends on timing: a lane that
     // went idle between the generations has returned its thread, and the
@@ -213,7 +214,8 @@ describe('worker-pool evaluator', () => {
       // start: two errors on the pool, the second long after the start.
       await expect(pool.evaluate([withGene(chromosomes[0], TRAPS), withGene(chromosomes[1], TRAPS)])).rejects.toThrow(message);
       await expect(pool.evaluate(chromosomes.slice(0, 2))).rejects.toThrow(message);
-      await new Promise((r) => setTimeout(r, 1000)); // time for the second replacement to fail too
+      // the second replacement fails too, inside this test
+      await expect.poll(() => readdirSync(slots).filter((f) => f.startsWith('refused-')).length, { timeout: 10_000 }).toBeGreaterThanOrEqual(2);
     });
   });
 

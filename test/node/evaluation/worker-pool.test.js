@@ -72,7 +72,7 @@ describe('worker pool, start-up and auto', () => {
       expect(await ev.evaluate(spiders)).toEqual(expectedSpiders);
       const started = pool.stats.lanes; // 2, or more if one ran dry for 30 ms while the other finished
       expect(started).toBeGreaterThanOrEqual(2);
-      await new Promise((r) => setTimeout(r, 300)); // the lanes park
+      await expect.poll(() => pool.stats.returned, { timeout: 10_000 }).toBeGreaterThanOrEqual(started); // the lanes park
       expect(await ev.evaluate(spiders.slice(0, 5))).toEqual(expectedSpiders.slice(0, 5));
       expect(pool.stats.lanes).toBeGreaterThanOrEqual(started + 2); // both started again
     } finally {
@@ -85,7 +85,7 @@ describe('worker pool, start-up and auto', () => {
     const ev = createPoolEvaluator({ model: snake, simulation: { ...sim, maxSteps: 100_000 }, pool });
     const still = Array.from({ length: snake.joints.length }, () => [1, -1, 2, 0, 10, 5, 0]).flat();
     const ended = expect(ev.evaluate([still, still])).rejects.toThrow('the worker pool was closed while evaluating');
-    await new Promise((r) => setTimeout(r, 300));
+    await expect.poll(() => pool.warm(), { timeout: 10_000 }).toBe(1); // its thread has the engine: the evaluation is under way
     await pool.close();
     await ended;
   });

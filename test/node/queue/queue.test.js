@@ -33,6 +33,25 @@ const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
 const FAULTY = fileURLToPath(new URL('../../fixtures/faulty-adapter.js', import.meta.url));
 const noTimes = (gs) => gs.map(({ seconds, ...g }) => g);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/** Resolves once a Redis server answers at url (a fresh one takes a moment to listen). */
+async function redisAnswers(url) {
+  for (let i = 0; ; i++) {
+    // a client of its own each try: one that retries by itself is still connecting
+    const r = new IORedis(url, { lazyConnect: true, retryStrategy: () => null });
+    r.on('error', () => {});
+    try {
+      await r.connect();
+      return;
+    } catch (e) {
+      if (i >= 100) throw e;
+      await sleep(50);
+    } finally {
+      r.disconnect();
+    }
+  }
+}
+
 const freePort = () => new Promise((resolve) => { const s = createServer().listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); }); });
 
 describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
@@ -45,10 +64,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       const port = await freePort();
       redisProcess = spawn('redis-server', ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
       url = `redis://127.0.0.1:${port}`;
-      const r = new IORedis(url, { lazyConnect: true, retryStrategy: () => 50 });
-      r.on('error', () => {});
-      for (let i = 0; i < 100; i++) { try { await r.connect(); break; } catch { await new Promise((s) => setTimeout(s, 50)); } }
-      r.disconnect();
+      await redisAnswers(url);
     }
   }, 30_000);
   afterAll(async () => {
@@ -266,7 +282,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       expect(run.reports).toHaveLength(14);
       expect(Math.max(...counts)).toBeLessThanOrEqual(1);
       expect(getEventListeners(signal, 'abort')).toHaveLength(0);
-      await sleep(50); // warnings are emitted on a later tick
+      await new Promise((r) => setImmediate(r)); // warnings are emitted on process.nextTick
       expect(warnings.filter((w) => w.name === 'MaxListenersExceededWarning').map(String)).toEqual([]);
     } finally {
       process.off('warning', onWarning);
@@ -326,7 +342,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
       let ws = [await startWorker()];
       expect((await ev.evaluate(cs)).filter((x) => x.failed)).toEqual([]);
       await stop(ws);
-      await sleep(1500); // well past the TTL, no generation under way
+      await sleep(1500); // time itself is under test: well past the 600 ms TTL, with no generation under way
       expect(await redis.exists(specKey(ev.runId))).toBe(1);
       ws = [await startWorker()];
       expect((await ev.evaluate(cs)).filter((x) => x.failed)).toEqual([]);
@@ -410,7 +426,7 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     const own = `redis://127.0.0.1:${port}`;
     const startRedis = () => spawn('redis-server', ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
     let server = startRedis();
-    await new Promise((r) => setTimeout(r, 300));
+    await redisAnswers(own);
     const w = spawn(process.execPath, [BIN, 'worker', '--queue', own, '--threads', '1'], { stdio: ['ignore', 'ignore', 'pipe'] });
     workers.add(w);
     let log = '';
@@ -418,9 +434,9 @@ describeWith(['redis'], 'distributed evaluation (BullMQ on Redis)', () => {
     while (!log.includes('worker ready')) await new Promise((r) => setTimeout(r, 20));
     server.kill('SIGKILL');
     await new Promise((r) => server.on('exit', r));
-    await new Promise((r) => setTimeout(r, 500));
+    await sleep(500); // Redis stays away a while: the worker's connection fails and retries
     server = startRedis();
-    await new Promise((r) => setTimeout(r, 500));
+    await redisAnswers(own);
     try {
       const model = loadPreset('mudfish');
       const config = { seed: 2, generations: 2 };
