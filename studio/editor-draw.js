@@ -1,10 +1,11 @@
 // Draws the editor's canvas: the creature with the renderer's own code
 // (lib/render/draw.js, as the PNGs and GIFs are drawn), and on top of it what
-// only an editor shows: the selected bone, the bone a message is about, the
-// end points to drag, and the goal line's label.
+// only an editor shows: the joints, the selected bone, the bone a message is
+// about, the end points to drag, and the goal line's label.
 import { drawFrame } from '../lib/render/draw.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from './skeleton-doc.js';
+import { jointsOf } from './bone-edits.js';
 import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/core.js';
 
 /**
@@ -44,6 +45,29 @@ export const STYLE = Object.freeze({ ...DEFAULT_STYLE, labels: true, textSize: 1
 const SELECTED = '#b7791f';
 const BAD = '#c62828';
 
+const JOINT = '#1f3556';
+
+/**
+ * Each joint as a ring at its pivot, so that where a limb turns is seen and
+ * not guessed from overlapping boxes; the selected bone's own joint larger,
+ * in the selection's colour.
+ */
+function joints(ctx, view, doc, selected) {
+  ctx.save();
+  for (const [child, , q] of jointsOf(doc)) {
+    const [x, y] = view.toScreen(q);
+    const mine = child === selected;
+    ctx.beginPath();
+    ctx.arc(x, y, mine ? 6 : 4.5, 0, 2 * Math.PI);
+    ctx.fillStyle = '#ffffff';
+    ctx.fill();
+    ctx.lineWidth = mine ? 2.5 : 1.5;
+    ctx.strokeStyle = mine ? SELECTED : JOINT;
+    ctx.stroke();
+  }
+  ctx.restore();
+}
+
 /** Outlines a bone on top of everything (a short one may be under its head); a bone with no box, where it would be. */
 function outline(ctx, view, b, colour, { dash = [], pad = 3 } = {}) {
   const [ax, ay] = view.toScreen(b.from);
@@ -81,6 +105,7 @@ export function drawEditor({ ctx, width: W, height: H }, view, doc, { selected, 
   const t = { ...poseOf(doc), terrain: groundOf(doc, ground) };
   drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
   const bones = isEditable(doc) ? /** @type {any} */ (doc).bones : [];
+  if (isEditable(doc)) joints(ctx, view, doc, selected);
   if (selected >= 0 && hasEnds(bones[selected])) outline(ctx, view, bones[selected], SELECTED);
   if (bad >= 0 && hasEnds(bones[bad])) outline(ctx, view, bones[bad], BAD, { dash: [6, 4], pad: 6 });
   if (handles) {

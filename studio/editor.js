@@ -12,6 +12,7 @@ import {
 import { autoSize } from './canvas-size.js';
 import { createView } from './editor-view.js';
 import { drawEditor } from './editor-draw.js';
+import { mirrorBone, renameBone, cycleBone, addChild, nudgeEnd } from './bone-edits.js';
 import { load, save } from './storage.js';
 import { download, jsonBlob } from './downloads.js';
 
@@ -20,6 +21,10 @@ export const MIN_DRAG_PX = 12;
 /** A click this far from a bone end or the goal line still takes it. */
 const GRAB_PX = 8;
 const GRID = 0.05;
+/** What an arrow key moves a bone's end by, m; with Shift, BIG_STEP. */
+const STEP = GRID;
+const BIG_STEP = 0.25;
+const fmt2 = (v) => v.toFixed(2);
 
 const $ = (id) => document.getElementById(id);
 
@@ -39,6 +44,8 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   let jsonError = null;
   let bad = -1;
   let valid = false;
+  /** the pan has been explained once: a user who pans on purpose is not told again */
+  let panTold = false;
   // The width field shows the selected bone's width, but new bones take the
   // width last set for them: selecting a fat bone must not make the next ones fat.
   let newWidth = Number($('width').value) > 0 ? Number($('width').value) : 0.1;
@@ -100,7 +107,12 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     $('width').value = String(selected >= 0 && Number.isFinite(doc.bones[selected].width) ? doc.bones[selected].width : newWidth);
     $('undo').disabled = history.length <= 1 && !jsonError;
     $('redo').disabled = future.length === 0;
-    $('delete').disabled = selected < 0;
+    $('delete').disabled = selected <= 0;
+    $('mirror').disabled = selected <= 0;
+    const name = /** @type {HTMLInputElement} */ ($('bone-name'));
+    name.disabled = selected < 0;
+    name.value = selected >= 0 ? String(doc.bones[selected].id ?? '') : '';
+    name.removeAttribute('aria-invalid');
     describePreset();
     save('local', 'doc', doc);
     window.studio.doc = doc;
@@ -196,19 +208,21 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     if (mode() === 'draw') {
       const parent = boneAt(doc, p);
       if (doc.bones.length === 0 || parent >= 0) drag = { kind: 'bone', from: snap(p), parent, ...base };
-      else drag = { kind: 'pan', ...base, why: 'to add a bone, start the drag on an existing one (it is jointed there); a drag on empty space pans the view' };
+      else drag = { kind: 'pan', ...base, why: 'to add a bone, start the drag on an existing one (it is jointed there); a drag on empty space pans the view',
+        tell: 'a drag on empty space pans the view; to add a bone, start the drag on an existing one (or select it and press A)' };
     } else if (mode() === 'move') {
       const near = (q) => Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX;
       const hit = ends(doc).find(([, , q]) => near(q));
       // a bone end first, then a point of the skeleton's own ground (a polyline)
       const ground = hit ? -1 : groundPoints(doc).findIndex(near);
       drag = hit ? { kind: 'end', index: hit[0], end: hit[1], ...base }
-        : ground >= 0 ? { kind: 'ground', index: ground, ...base } : { kind: 'pan', ...base };
+        : ground >= 0 ? { kind: 'ground', index: ground, ...base }
+          : { kind: 'pan', ...base, tell: 'a drag on empty space pans the view; to move a point, start the drag on its square' };
     } else {
       selected = boneAt(doc, p);
       message();
       refresh();
-      drag = selected < 0 ? { kind: 'pan', ...base } : null;
+      drag = selected < 0 ? { kind: 'pan', ...base, tell: 'a drag on empty space pans the view; a click on a bone selects it' } : null;
     }
   });
 
@@ -219,6 +233,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
       pan(e.clientX - drag.last[0], e.clientY - drag.last[1]);
       drag.last = clientOf(e);
       canvas.classList.add('panning');
+      if (drag.tell && !panTold && travelled(e) >= 3) { panTold = true; message(drag.tell, 'hint'); }
     } else if (drag.kind === 'bone') {
       draw(travelled(e) >= MIN_DRAG_PX ? addBone(doc, drag.from, p, drag.parent, widthValue()) : undefined);
     } else if (drag.kind === 'end') {
@@ -274,12 +289,62 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     zoomAt(Math.exp(-e.deltaY * 0.0015), [e.clientX - ox, e.clientY - oy]);
   }, { passive: false });
   canvas.addEventListener('keydown', (e) => {
-    const step = 40;
-    const keys = { ArrowLeft: () => pan(step, 0), ArrowRight: () => pan(-step, 0), ArrowUp: () => pan(0, step), ArrowDown: () => pan(0, -step),
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const px = 40;
+    const m = e.shiftKey ? BIG_STEP : STEP;
+    // with a bone selected the arrows shape it; with none they move the view
+    const arrows = selected >= 0 && isEditable(doc)
+      ? { ArrowLeft: () => nudge(-m, 0), ArrowRight: () => nudge(m, 0), ArrowUp: () => nudge(0, m), ArrowDown: () => nudge(0, -m) }
+      : { ArrowLeft: () => pan(px, 0), ArrowRight: () => pan(-px, 0), ArrowUp: () => pan(0, px), ArrowDown: () => pan(0, -px) };
+    const keys = { ...arrows,
       '+': () => zoomAt(1.25, [size.width / 2, size.height / 2]), '=': () => zoomAt(1.25, [size.width / 2, size.height / 2]),
-      '-': () => zoomAt(0.8, [size.width / 2, size.height / 2]) };
-    if (keys[e.key] && !e.ctrlKey && !e.metaKey) { e.preventDefault(); keys[e.key](); }
+      '-': () => zoomAt(0.8, [size.width / 2, size.height / 2]),
+      '[': () => select(-1), ']': () => select(1), a: addFromKeys, m: mirrorSelected,
+      Escape: () => { if (selected >= 0) { selected = -1; refresh(); message('no bone selected: the arrows pan the view'); } } };
+    const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+    if (keys[key]) { e.preventDefault(); keys[key](); }
   });
+  /** The keyboard's edits are refused, with the reason, on JSON that is not a skeleton. */
+  const editable = () => {
+    if (isEditable(doc)) return true;
+    message('the JSON is not a skeleton the keyboard can edit: fix it, or undo', 'hint');
+    return false;
+  };
+  function select(step) {
+    if (!editable()) return;
+    const next = cycleBone(doc, selected, step);
+    if (next < 0) { message('no bones yet: A adds the torso', 'hint'); return; }
+    selected = next;
+    refresh();
+    const b = doc.bones[selected];
+    message(`selected ${b.id} (bone ${selected + 1} of ${doc.bones.length}${selected > 0 ? `, jointed to ${b.parent}` : ', the torso'})`);
+  }
+  function addFromKeys() {
+    if (!editable()) return;
+    const parent = selected >= 0 ? selected : doc.bones.length ? -1 : 0;
+    const r = addChild(doc, parent, newWidth);
+    if ('problem' in r) { message(r.problem, 'hint'); return; }
+    selected = r.index;
+    commit(r.doc);
+    const b = doc.bones[selected];
+    message(selected === 0 ? `added the torso ${b.id}, its head on top: A adds a bone at its hips` : `added bone ${b.id} to ${b.parent}`);
+  }
+  function nudge(dx, dy) {
+    const b = doc.bones[selected];
+    if (!hasEnds(b)) { message(`bone "${b.id}" has no ends to move: fix it in the JSON`, 'hint'); return; }
+    commit(nudgeEnd(doc, selected, dx, dy));
+    const to = doc.bones[selected].to;
+    message(`moved end of ${b.id} to (${fmt2(to[0])}, ${fmt2(to[1])}) m`);
+  }
+  function mirrorSelected() {
+    if (!editable()) return;
+    const r = mirrorBone(doc, selected);
+    if ('problem' in r) { message(r.problem, 'hint'); return; }
+    const from = doc.bones[selected].id;
+    selected = r.doc.bones.length - r.ids.length;
+    commit(r.doc);
+    message(`mirrored ${from}${r.ids.length > 1 ? ` and the ${r.ids.length - 1} bones below it` : ''}: added ${r.ids.join(', ')}`);
+  }
 
   // ---------- the keyboard and the toolbar ----------
   document.addEventListener('keydown', (e) => {
@@ -291,6 +356,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   });
   function removeSelected() {
     if (selected < 0) return;
+    if (selected === 0) { message('the torso carries every other bone: clear starts a new drawing', 'hint'); return; }
     const id = doc.bones[selected].id;
     const next = deleteBone(doc, selected);
     const gone = doc.bones.length - next.bones.length;
@@ -301,6 +367,17 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   $('undo').onclick = undo;
   $('redo').onclick = redo;
   $('delete').onclick = removeSelected;
+  $('mirror').onclick = mirrorSelected;
+  $('bone-name').onchange = () => {
+    const field = /** @type {HTMLInputElement} */ ($('bone-name'));
+    if (selected < 0 || !isEditable(doc)) return;
+    const old = doc.bones[selected].id;
+    if (field.value === old) return;
+    const r = renameBone(doc, selected, field.value);
+    if ('problem' in r) { field.setAttribute('aria-invalid', 'true'); message(r.problem, 'error'); return; }
+    commit(r.doc);
+    message(`renamed ${old} to ${field.value}`);
+  };
   $('width').onchange = () => {
     const w = Number($('width').value);
     $('width').setAttribute('aria-invalid', String(!(w > 0)));

@@ -5,7 +5,7 @@
 // Each test drives the page with the mouse and keyboard and checks what the
 // page shows: its text, its buttons, and its canvas's pixels.
 import { it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, writeFileSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
@@ -15,12 +15,13 @@ import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, startRun, drag, dragPixels, screenOf, shownDoc, waitText, pixelsOf, hex, VIEWPORTS } from './page.js';
-import { eliteOf } from './http.js';
+import { eliteOf, call } from './http.js';
 
 const BONE = hex('#4a6fa5');
 const SELECTED = hex('#b7791f');
 const BAD = hex('#c62828');
 const GOAL = hex('#2e9e44');
+const WHITE = hex('#ffffff');
 const libraryMessage = (doc) => { try { validateSkeleton(doc, { file: 'skeleton' }); return 'valid'; } catch (e) { return String(e); } };
 
 describeWith(['chromium'], 'studio editor, used for real', () => {
@@ -41,6 +42,153 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await waitText(p.page, '#validation', 'valid: 3 bones, 2 joints');
     return p;
   }
+
+  /** The editor's status line, once it says `text`. */
+  const said = (page, text) => waitText(page, '#editor-message', text);
+
+  it('draws a three-bone creature with the keyboard alone, saying each step in its status line, with each joint drawn', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    // the canvas is the next Tab stop after the goal field
+    await page.locator('#goal').focus();
+    await page.keyboard.press('Tab');
+    expect(await page.evaluate(() => document.activeElement?.id)).toBe('editor');
+    expect(await page.locator('#editor-message').getAttribute('role')).toBe('status');
+    await page.keyboard.press('a');
+    await said(page, 'added the torso torso, its head on top: A adds a bone at its hips');
+    await page.keyboard.press('a');
+    await said(page, 'added bone bone1 to torso');
+    // the joint at the hips: a white ring larger than the renderer's dot, and, its bone being selected, a ring in the
+    // selection's colour just above the pivot, where the selected bone's own outline does not reach
+    const [hx, hy] = await screenOf(page, [0, 0.5]);
+    const box = await page.locator('#editor').boundingBox();
+    const [px, py] = [hx - box.x, hy - box.y];
+    const ring = () => pixelsOf(page, '#editor', WHITE, { tolerance: 6, region: [px - 3, py - 3, px + 3, py + 3] });
+    const ringSelected = () => pixelsOf(page, '#editor', SELECTED, { tolerance: 40, region: [px - 2, py - 7.5, px + 2, py - 5] });
+    expect((await ring()).count).toBeGreaterThan(10);
+    expect((await ringSelected()).count).toBeGreaterThan(3);
+    await page.keyboard.press('[');
+    await said(page, 'selected torso (bone 1 of 2, the torso)');
+    await page.keyboard.press('A');
+    await said(page, 'added bone bone2 to torso');
+    await page.keyboard.press('Shift+ArrowRight');
+    await said(page, 'moved end of bone2 to (0.25, 0.20) m');
+    await page.keyboard.press('ArrowUp');
+    await said(page, 'moved end of bone2 to (0.25, 0.25) m');
+    await waitText(page, '#validation', 'valid: 3 bones, 2 joints');
+    expect((await shownDoc(page)).bones).toEqual([
+      { id: 'torso', from: [0, 0.5], to: [0, 1], width: 0.1 },
+      { id: 'bone1', parent: 'torso', from: [0, 0.5], to: [0, 0.2], width: 0.1 },
+      { id: 'bone2', parent: 'torso', from: [0, 0.5], to: [0.25, 0.25], width: 0.1 },
+    ]);
+    await page.keyboard.press('Escape');
+    await said(page, 'no bone selected: the arrows pan the view');
+    expect((await ringSelected()).count).toBe(0);
+    expect((await ring()).count).toBeGreaterThan(10);
+    // Delete removes a limb, never the torso; undo brings the limb back
+    await page.keyboard.press(']');
+    await page.keyboard.press('Delete');
+    await said(page, 'the torso carries every other bone: clear starts a new drawing');
+    await page.keyboard.press(']');
+    await page.keyboard.press(']');
+    await page.keyboard.press('Delete');
+    await said(page, 'deleted "bone2". Undo brings it back.');
+    await page.keyboard.press('Control+z');
+    await waitText(page, '#validation', 'valid: 3 bones, 2 joints');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('mirrors a limb with M and with the button into a skeleton the library validates and the server evolves', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    const human = loadPreset('human').document;
+    const oneSided = { ...human, bones: human.bones.filter((b) => !b.id.startsWith('right-')) };
+    await page.fill('#json', JSON.stringify(oneSided));
+    await waitText(page, '#validation', 'valid: 7 bones, 6 joints');
+    await page.locator('#editor').focus();
+    for (let i = 0; i < 3; i++) await page.keyboard.press(']');
+    await said(page, 'selected left-thigh (bone 3 of 7, jointed to abdomen)');
+    await page.keyboard.press('m');
+    await said(page, 'mirrored left-thigh and the 2 bones below it: added right-thigh, right-shin, right-foot');
+    // the arm, picked with the mouse and mirrored with the button
+    await page.click('input[value=select]');
+    const arm = oneSided.bones.find((b) => b.id === 'left-upper-arm');
+    const [x, y] = await screenOf(page, [(arm.from[0] + arm.to[0]) / 2, (arm.from[1] + arm.to[1]) / 2]);
+    await page.mouse.click(x, y);
+    expect(await page.inputValue('#bone-name')).toBe('left-upper-arm');
+    await page.click('#mirror');
+    await said(page, 'mirrored left-upper-arm and the 1 bones below it: added right-upper-arm, right-forearm');
+    await waitText(page, '#validation', 'valid: 12 bones, 11 joints');
+    const doc = await shownDoc(page);
+    expect(doc.bones.find((b) => b.id === 'right-thigh')).toEqual({ id: 'right-thigh', parent: 'abdomen', from: [0, 0.75], to: [-0.1, 0.4], width: 0.12 });
+    expect(validateSkeleton(doc, { file: 'skeleton' }).joints).toHaveLength(11);
+    // the torso cannot be mirrored: the button is greyed out, and M says why
+    await page.locator('#editor').focus();
+    await page.keyboard.press('Escape');
+    await page.keyboard.press(']');
+    expect(await page.locator('#mirror').isDisabled()).toBe(true);
+    await page.keyboard.press('m');
+    await said(page, 'mirror: the torso has no joint to mirror about; select a limb');
+    // and the server takes it and evolves it
+    const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { populationSize: 4, generations: 1 } } });
+    expect(r.status).toBe(200);
+    const run = studio.runs.get(r.json().id);
+    await run.done;
+    expect(run.summary()).toMatchObject({ state: 'finished', generations: 1, creature: 'human' });
+    expect(Number.isFinite(run.summary().bestFitness)).toBe(true);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
+
+  it('renames a bone in its field, its children following into the saved JSON, and refuses a name taken or empty in one line', async () => {
+    const { page, errors, context } = await withCreature();
+    await page.locator('#editor').focus();
+    await page.keyboard.press(']');
+    await page.keyboard.press(']');
+    expect(await page.inputValue('#bone-name')).toBe('bone1');
+    await page.fill('#bone-name', 'torso');
+    await page.press('#bone-name', 'Enter');
+    await said(page, 'bone name: expected a name no other bone has, found "torso" (bones[0])');
+    expect(await page.locator('#bone-name').getAttribute('aria-invalid')).toBe('true');
+    expect((await shownDoc(page)).bones[1].id).toBe('bone1');
+    await page.fill('#bone-name', '');
+    await page.press('#bone-name', 'Enter');
+    await said(page, 'bone name: expected at least one character, found nothing');
+    await page.fill('#bone-name', 'hip');
+    await page.press('#bone-name', 'Enter');
+    await said(page, 'renamed bone1 to hip');
+    expect(await page.locator('#bone-name').getAttribute('aria-invalid')).toBeNull();
+    // a child of the renamed bone, from the keyboard: its parent is the new name
+    await page.locator('#editor').focus();
+    await page.keyboard.press('a');
+    await said(page, 'added bone bone3 to hip');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save')]);
+    const saved = JSON.parse(readFileSync(await download.path(), 'utf8'));
+    expect(saved.bones.map((b) => [b.id, b.parent])).toEqual([['torso', undefined], ['hip', 'torso'], ['bone2', 'torso'], ['bone3', 'hip']]);
+    expect(libraryMessage(saved)).toBe('valid');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('says once what a drag on empty space does instead of panning without a word', async () => {
+    const { page, errors, context } = await withCreature();
+    const v0 = await page.evaluate(() => window.studio.editorView().left);
+    await dragPixels(page, [2.5, 1.5], [-80, 0], { steps: 6 });
+    await said(page, 'a drag on empty space pans the view; to add a bone, start the drag on an existing one (or select it and press A)');
+    expect(await page.evaluate(() => window.studio.editorView().left)).toBeGreaterThan(v0);
+    expect((await shownDoc(page)).bones).toHaveLength(3);
+    // told once: the next pan is the user's own choice, and says nothing
+    await page.locator('#editor').focus();
+    await page.keyboard.press('Escape');
+    await said(page, 'no bone selected: the arrows pan the view');
+    await page.locator('#undo').focus(); // the status line, cleared by an edit
+    await page.fill('#goal', '9');
+    await page.press('#goal', 'Enter');
+    await said(page, 'goal at 9 m');
+    await dragPixels(page, [3, 1.5], [-80, 0], { steps: 6 });
+    expect(await page.locator('#editor-message').textContent()).toBe('goal at 9 m');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 
   it('answers JSON that is not a skeleton with the library’s one-line message, and loads the skeleton of an elite', async () => {
     const { page, errors, context } = await withCreature();
