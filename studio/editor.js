@@ -6,7 +6,7 @@
 // the edit it was about.
 import { validateSkeleton, SkelevoError } from '../lib/core.js';
 import {
-  emptyDoc, isEditable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength, groundPoints, moveGroundPoint,
+  emptyDoc, isEditable, isDrawable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength, groundPoints, moveGroundPoint,
   documentOf, boneOfPath,
 } from './skeleton-doc.js';
 import { autoSize } from './canvas-size.js';
@@ -206,8 +206,13 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
       return;
     }
     if (mode() === 'draw') {
-      const parent = boneAt(doc, p);
-      if (doc.bones.length === 0 || parent >= 0) drag = { kind: 'bone', from: snap(p), parent, ...base };
+      // on a bone, or just off its far end: a drag from a bone's end adds a bone there, though the
+      // pointer's pixel may fall a hair outside the box
+      const inside = boneAt(doc, p);
+      const end = inside >= 0 ? undefined : ends(doc).findLast(([i, e, q]) => e === 'to' && isDrawable(doc.bones[i])
+        && Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX);
+      const parent = end ? end[0] : inside;
+      if (doc.bones.length === 0 || parent >= 0) drag = { kind: 'bone', from: end ? [...end[2]] : snap(p), parent, ...base };
       else drag = { kind: 'pan', ...base, why: 'to add a bone, start the drag on an existing one (it is jointed there); a drag on empty space pans the view',
         tell: 'a drag on empty space pans the view; to add a bone, start the drag on an existing one (or select it and press A)' };
     } else if (mode() === 'move') {
