@@ -322,7 +322,8 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     selected = next;
     refresh();
     const b = doc.bones[selected];
-    message(`selected ${b.id} (bone ${selected + 1} of ${doc.bones.length}${selected > 0 ? `, jointed to ${b.parent}` : ', the torso'})`);
+    const joint = selected === 0 ? ', the torso' : typeof b.parent === 'string' ? `, jointed to ${b.parent}` : ', with no parent';
+    message(`selected ${b.id} (bone ${selected + 1} of ${doc.bones.length}${joint})`);
   }
   function addFromKeys() {
     if (!editable()) return;
