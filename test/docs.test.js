@@ -121,9 +121,9 @@ describe('the elites the docs show (docs/media/elites/)', () => {
     expect(r.status).toBe(0);
     const replay = JSON.parse(r.stdout);
     expect(replay.matches).toBe(true);
-    // the README and docs/morphology.md quote each elite's total, rounded
+    // the README and docs/benchmarks.md quote each elite's total, rounded
     const quoted = Math.round(replay.fitness.total).toLocaleString('en-US');
-    expect(['README.md', 'docs/morphology.md'].some((f) => readFileSync(join(ROOT, f), 'utf8').includes(quoted)), `${quoted} quoted`).toBe(true);
+    expect(['README.md', 'docs/benchmarks.md'].some((f) => readFileSync(join(ROOT, f), 'utf8').includes(quoted)), `${quoted} quoted`).toBe(true);
   });
 });
 
