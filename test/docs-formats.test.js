@@ -5,12 +5,12 @@
 // the file lacks, one the file has and the docs do not show, another type or
 // another version fails the test, naming the page, its line and the field.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { runEvolution, loadPreset, validateSkeleton } from '../lib/index.js';
+import { runEvolution, loadPreset, validateSkeleton, readConfigFile } from '../lib/index.js';
 import { departures, formatExamples, readFormatExamples } from './support/documented-formats.js';
 import { itWith } from './support/requirements.js';
 
@@ -65,6 +65,19 @@ const FORMATS = {
   } },
 };
 
+/**
+ * Documents a user writes, each checked by the reader skelevo uses for it.
+ * @type {Record<string, (example: unknown, where: string) => void>}
+ */
+const INPUTS = {
+  'skeleton': (example, where) => { validateSkeleton(example, { file: where }); },
+  'settings': (example, where) => {
+    const file = join(dir, `settings-${where.replace(/\W/g, '-')}.json`);
+    writeFileSync(file, JSON.stringify(example));
+    readConfigFile(file);
+  },
+};
+
 let exportDir;
 /** export-animation of the looping elite, once */
 function exported() {
@@ -101,17 +114,19 @@ describe('the format matcher (test/support/documented-formats.js)', () => {
 
 describe('every documented format is what skelevo writes', () => {
   it('each marked example names a known format, and each format is documented', () => {
-    expect(EXAMPLES.filter((e) => !(e.name in FORMATS) && e.name !== 'skeleton').map((e) => `${e.file}:${e.line}: ${e.name}`)).toEqual([]);
+    expect(EXAMPLES.filter((e) => !(e.name in FORMATS) && !(e.name in INPUTS)).map((e) => `${e.file}:${e.line}: ${e.name}`)).toEqual([]);
     expect(Object.keys(FORMATS).filter((name) => !EXAMPLES.some((e) => e.name === name))).toEqual([]);
   });
 
-  // a skeleton is what a user writes: the docs' example must be one skelevo accepts, as the presets are
-  // (validation refuses a field it does not know, so a stale field fails here too)
-  it('skeleton: the examples are skeletons skelevo accepts', () => {
-    const examples = EXAMPLES.filter((e) => e.name === 'skeleton');
-    expect(examples.length).toBeGreaterThan(0);
-    for (const { file, line, example } of examples) validateSkeleton(example, { file: `${file}:${line}` });
-  });
+  // what a user writes: the docs' example must be one skelevo accepts (its
+  // readers refuse a field they do not know, so a stale field fails here too)
+  for (const [name, accept] of Object.entries(INPUTS)) {
+    it(`${name}: the examples are ones skelevo accepts`, () => {
+      const examples = EXAMPLES.filter((e) => e.name === name);
+      expect(examples.length).toBeGreaterThan(0);
+      for (const { file, line, example } of examples) accept(example, `${file}:${line}`);
+    });
+  }
 
   for (const [name, { canvas, real }] of Object.entries(FORMATS)) {
     (canvas ? (title, body) => itWith(['canvas'], title, body) : it)(`${name}: the examples match the real files`, () => {
