@@ -1,6 +1,7 @@
 // Every file format the docs show as an example (a ```json block after
 // `<!-- format: NAME -->`, docs/contributing.md) against the file skelevo
-// writes: tiny real runs of each optimizer into a temporary directory, then
+// writes: tiny real runs of each optimizer (and a walk with an evolving
+// body) into a temporary directory, then
 // export-animation and a sprite sheet from the CLI. A field the docs show and
 // the file lacks, one the file has and the docs do not show, another type or
 // another version fails the test, naming the page, its line and the field.
@@ -26,14 +27,17 @@ const json = (file) => JSON.parse(readFileSync(file, 'utf8'));
 const lines = (file) => readFileSync(file, 'utf8').trim().split('\n').map((l) => JSON.parse(l));
 
 let dir;
-/** @type {Record<string, string>} one run directory per optimizer */
+/** @type {Record<string, string>} one run directory per kind of run */
 const runs = {};
 beforeAll(async () => {
   dir = mkdtempSync(join(tmpdir(), 'skelevo-doc-formats-'));
-  for (const optimizer of ['ga', 'cmaes', 'map-elites']) {
-    runs[optimizer] = join(dir, optimizer);
-    await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: runs[optimizer], workers: 1,
-      config: { seed: 1, generations: 2, populationSize: 6, optimizer } });
+  // each optimizer, and a walk with an evolving body: the fields only some runs write
+  const settings = { ga: {}, cmaes: { optimizer: 'cmaes' }, 'map-elites': { optimizer: 'map-elites' },
+    'walking-body': { fitness: 'locomotion', controller: 'cpg', body: 'proportions' } };
+  for (const [name, config] of Object.entries(settings)) {
+    runs[name] = join(dir, name);
+    await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: runs[name], workers: 1,
+      config: { seed: 1, generations: 2, populationSize: 6, ...config } });
   }
 }, 120_000);
 afterAll(() => { if (dir) rmSync(dir, { recursive: true, force: true }); });
