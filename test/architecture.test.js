@@ -37,27 +37,28 @@ function folderEdges() {
 // The run composes the problem (creature, controller, fitness, descriptors)
 // with an optimizer, a recipe's settings filled in first; lib/node/ runs it.
 const FOLDER_IMPORTS = {
-  animation: ['gait', 'support'],
-  controllers: ['creature', 'genome', 'support'],
-  creature: ['support', 'terrain'],
+  animation: ['gait', 'math', 'support'],
+  controllers: ['creature', 'genome', 'math', 'support'],
+  creature: ['math', 'support', 'terrain'],
   fitness: ['creature', 'gait', 'support', 'terrain'],
-  gait: ['creature', 'support', 'terrain'],
+  gait: ['creature', 'math', 'support', 'terrain'],
   genome: ['support'],
   node: ['node/engines', 'node/render'],
   'node/engines': ['simulation', 'support'],
   'node/evaluation': ['creature', 'fitness', 'run', 'simulation', 'support'],
   'node/io': ['support'],
-  'node/queue': ['creature', 'fitness', 'gait', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
+  'node/queue': ['creature', 'fitness', 'gait', 'math', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
   'node/render': ['animation', 'creature', 'fitness', 'gait', 'node/io', 'render', 'run', 'support', 'terrain'],
   'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'recipes', 'render', 'run', 'simulation', 'support'],
+  'node/testing': ['math'],
   'node/studio': ['fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'run', 'support'],
-  optimizers: ['genome', 'support'],
+  optimizers: ['genome', 'math', 'support'],
   recipes: ['creature', 'support'],
-  render: ['gait', 'terrain'],
+  render: ['gait', 'math', 'terrain'],
   run: ['controllers', 'creature', 'fitness', 'gait', 'genome', 'optimizers', 'recipes', 'render', 'simulation', 'support', 'terrain'],
-  simulation: ['controllers', 'creature', 'fitness', 'gait', 'support', 'terrain'],
+  simulation: ['controllers', 'creature', 'fitness', 'gait', 'math', 'support', 'terrain'],
   support: ['generated'],
-  terrain: ['support'],
+  terrain: ['math', 'support'],
 };
 
 describe('architecture', () => {
@@ -69,6 +70,20 @@ describe('architecture', () => {
 
   it('no Math.random in lib/: every random draw comes from an explicit source', () => {
     for (const f of walk(LIB)) expect(readFileSync(f, 'utf8'), f).not.toMatch(/Math\.random\s*\(/);
+  });
+
+  it('lib/ computes transcendental functions with lib/math only: no Math.sin, Math.log, Math.pow… and no ** but x ** 2 outside lib/math/', () => {
+    // Engines round Math's transcendental functions as their own libm does,
+    // so a run that called them would evolve differently in a browser or on
+    // another Node; ** is Math.pow. x ** 2 is x * x in every engine.
+    const MATH = join(LIB, 'math') + sep;
+    const files = walk(LIB).filter((f) => !f.startsWith(MATH));
+    expect(files.length).toBeGreaterThan(100);
+    for (const f of files) {
+      const code = withoutComments(readFileSync(f, 'utf8')).replace(/(["'`])(?:\\[\s\S]|(?!\1)[^\\])*\1/g, '""');
+      expect(code.match(/\bMath\s*\.\s*(?:a?sinh?|a?cosh?|a?tanh?|atan2|exp|expm1|log|log1p|log2|log10|pow|cbrt)\b/g), f).toBeNull();
+      expect(code.match(/\*\*(?!\s*2(?![\d.eE_]))\s*\S{0,12}/g), f).toBeNull();
+    }
   });
 
   it('the folders of lib/ depend on each other one way: no folder imports a folder that imports it, directly or not', () => {

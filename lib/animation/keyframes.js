@@ -12,6 +12,7 @@ import { ConfigError } from '../support/errors.js';
 import { refuseUnknown } from '../support/options.js';
 import { VERSION } from '../support/version.js';
 import { loopCentiseconds } from '../gait/loop.js';
+import { cos, sin } from '../math/index.js';
 
 export const ANIMATION_FORMAT_VERSION = 1;
 
@@ -77,8 +78,8 @@ function sampledPoses(t, loop) {
       const a = t.poses[base + b * 3 + 2];
       const h = body.kind === 'box' ? body.halfLength : 0;
       const o = out[b];
-      o.x[i] = t.poses[base + b * 3] - Math.cos(a) * h - shift;
-      o.y[i] = t.poses[base + b * 3 + 1] - Math.sin(a) * h;
+      o.x[i] = t.poses[base + b * 3] - cos(a) * h - shift;
+      o.y[i] = t.poses[base + b * 3 + 1] - sin(a) * h;
       // unwrapped, so that interpolating two keys never turns the long way round
       o.rotation[i] = i === 0 ? a : o.rotation[i - 1] + wrap(a - o.rotation[i - 1]);
     }
@@ -239,8 +240,8 @@ export function spineAnimation(doc, options = {}) {
       if (!p) { x[i] = bx * scale; y[i] = by * scale; r[i] = br * deg; continue; }
       const pr = p.keys.rotation[i];
       const dx = bx - p.keys.x[i], dy = by - p.keys.y[i];
-      x[i] = (Math.cos(pr) * dx + Math.sin(pr) * dy) * scale;
-      y[i] = (-Math.sin(pr) * dx + Math.cos(pr) * dy) * scale;
+      x[i] = (cos(pr) * dx + sin(pr) * dy) * scale;
+      y[i] = (-sin(pr) * dx + cos(pr) * dy) * scale;
       r[i] = (br - pr) * deg;
     }
     return { x, y, r };
@@ -263,7 +264,7 @@ export function spineAnimation(doc, options = {}) {
       vertices = [0, -w, l, -w, l, w, 0, w];
     } else {
       vertices = [];
-      for (let k = 0; k < 12; k++) vertices.push(Math.cos((k * Math.PI) / 6) * b.radius * scale, Math.sin((k * Math.PI) / 6) * b.radius * scale);
+      for (let k = 0; k < 12; k++) vertices.push(cos((k * Math.PI) / 6) * b.radius * scale, sin((k * Math.PI) / 6) * b.radius * scale);
     }
     attachments[names.get(b.id)] = { [names.get(b.id)]: { type: 'boundingbox', vertexCount: vertices.length / 2, vertices: vertices.map(round) } };
   }

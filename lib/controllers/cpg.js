@@ -13,6 +13,7 @@ import { naturalTime } from '../creature/scale.js';
 import { numberIn } from '../support/options.js';
 import { ConfigError } from '../support/errors.js';
 import { brief, briefKey } from '../support/brief.js';
+import { cos } from '../math/index.js';
 
 export const CPG_DEFAULTS = Object.freeze({
   ...SERVO_DEFAULTS,
@@ -54,7 +55,7 @@ export const PERIOD_GENE = Object.freeze({
  * @param {number} duty in (0, 1)
  */
 export function dutyWave(phi, duty) {
-  return phi < duty ? Math.cos((Math.PI * phi) / duty) : -Math.cos((Math.PI * (phi - duty)) / (1 - duty));
+  return phi < duty ? cos((Math.PI * phi) / duty) : -cos((Math.PI * (phi - duty)) / (1 - duty));
 }
 
 /**

@@ -13,6 +13,7 @@ import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
 import { creatureSize, naturalTime } from '../creature/scale.js';
 import { PERIOD_GENE } from './cpg.js';
 import { integerIn, numberIn } from '../support/options.js';
+import { cos, sin, tanh } from '../math/index.js';
 
 export const NEURAL_DEFAULTS = Object.freeze({
   ...SERVO_DEFAULTS,
@@ -93,25 +94,25 @@ export const neural = Object.freeze({
         for (let b = 0; b < bones; b++) x[k++] = s.contacts[b];
         x[k++] = s.tilt; x[k++] = s.torsoSpeed * t0;
         x[k++] = s.headHeight / size; x[k++] = (s.headVx * t0) / size; x[k++] = (s.headVy * t0) / size;
-        x[k++] = Math.sin(omega * s.time); x[k++] = Math.cos(omega * s.time);
+        x[k++] = sin(omega * s.time); x[k++] = cos(omega * s.time);
         x[k] = 1;
         let g = 0;
         if (h > 0) {
           for (let u = 0; u < h; u++) {
             let sum = 0;
             for (let i = 0; i < inputs; i++) sum += w[g++] * x[i];
-            hid[u] = Math.tanh(sum * inScale);
+            hid[u] = tanh(sum * inScale);
           }
           for (let j = 0; j < n; j++) {
             let sum = 0;
             for (let u = 0; u <= h; u++) sum += w[g++] * hid[u];
-            out[j] = servoSpeed(outputRange * Math.tanh(sum * hidScale), s.angles[j], servoGain, maxSpeed);
+            out[j] = servoSpeed(outputRange * tanh(sum * hidScale), s.angles[j], servoGain, maxSpeed);
           }
         } else {
           for (let j = 0; j < n; j++) {
             let sum = 0;
             for (let i = 0; i < inputs; i++) sum += w[g++] * x[i];
-            out[j] = servoSpeed(outputRange * Math.tanh(sum * inScale), s.angles[j], servoGain, maxSpeed);
+            out[j] = servoSpeed(outputRange * tanh(sum * inScale), s.angles[j], servoGain, maxSpeed);
           }
         }
       },

@@ -9,6 +9,7 @@
 import { validateSkeleton, boneCorners } from './skeleton.js';
 import { creatureSize } from './scale.js';
 import { ConfigError } from '../support/errors.js';
+import { cos, sin } from '../math/index.js';
 
 export const BODY_MODES = Object.freeze(['fixed', 'proportions', 'symmetric-proportions']);
 export const DEFAULT_BODY_RANGE = 0.5;
@@ -48,7 +49,7 @@ const shareKey = (x) => (Math.round(x * 1e6) / 1e6).toFixed(6);
  */
 function jointPlace(b, p) {
   const dx = b.from[0] - p.x, dy = b.from[1] - p.y;
-  const c = Math.cos(p.angle), s = Math.sin(p.angle);
+  const c = cos(p.angle), s = sin(p.angle);
   const along = Math.max(-1, Math.min(1, (dx * c + dy * s) / p.halfLength));
   const across = Math.max(-1, Math.min(1, (-dx * s + dy * c) / p.halfWidth));
   // a joint drawn at the end, give or take rounding, is at the end
@@ -181,10 +182,10 @@ function makePlan(drawn, { mode, range }) {
         const place = places[i];
         const e = g.joint >= 0 ? values[g.joint] : place.fromEnd;
         const along = place.end * (1 - e) * p.halfLength, across = place.across * p.halfWidth;
-        const c = Math.cos(p.angle), s = Math.sin(p.angle);
+        const c = cos(p.angle), s = sin(p.angle);
         from = [p.x + along * c - across * s, p.y + along * s + across * c];
       }
-      const to = [from[0] + length * Math.cos(b.angle), from[1] + length * Math.sin(b.angle)];
+      const to = [from[0] + length * cos(b.angle), from[1] + length * sin(b.angle)];
       built[i] = { from, to, width, angle: b.angle, halfLength: length / 2, halfWidth: width / 2, x: (from[0] + to[0]) / 2, y: (from[1] + to[1]) / 2 };
     }
     // Stand the body where the drawn one stands: its lowest point at the

@@ -7,6 +7,7 @@
 // controller (lib/controllers/simbicon.js) drives each girdle's legs half a
 // stride apart.
 import { boneCorners } from './skeleton.js';
+import { cos, sin } from '../math/index.js';
 
 /** A chain reaches the ground when its lowest point is within this share of its own length of the creature's lowest point. */
 export const REACH_SHARE = 0.25;
@@ -128,7 +129,7 @@ function find(model) {
  * @returns {[number, number] | null}
  */
 function soleOf(b, level) {
-  const c = Math.cos(b.angle), s = Math.sin(b.angle);
+  const c = cos(b.angle), s = sin(b.angle);
   // the lower edge's height along the axis: the axis point less half the width across
   const low = (u) => b.y + u * b.halfLength * s - b.halfWidth * Math.abs(c);
   const h0 = low(-1), h1 = low(1);
@@ -150,7 +151,7 @@ function soleOf(b, level) {
  * @param {number} halfLength  m
  */
 export function alongBone(px, py, x, y, angle, halfLength) {
-  return ((px - x) * Math.cos(angle) + (py - y) * Math.sin(angle)) / halfLength;
+  return ((px - x) * cos(angle) + (py - y) * sin(angle)) / halfLength;
 }
 
 /**

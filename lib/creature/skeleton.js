@@ -8,6 +8,7 @@ import { boxOverlap, circleOverlaps } from '../terrain/geometry.js';
 import { LIBRARY_LIMITS, whose } from '../support/limits.js';
 import { checkBoneCount, checkSkeletonLimits } from '../support/limit-checks.js';
 import { worldCost, worldCostProblem } from './world-cost.js';
+import { atan2, cos, sin } from '../math/index.js';
 
 export const SKELETON_DEFAULTS = Object.freeze({
   density: 1,          // kg/m², for bones and head alike
@@ -114,7 +115,7 @@ function buildModel(doc, file, fail, limits) {
     return {
       id: b.id, parent, from: [fx, fy], to: [tx, ty], width: b.width, density,
       friction: b.friction ?? SKELETON_DEFAULTS.friction,
-      x: (fx + tx) / 2, y: (fy + ty) / 2, angle: Math.atan2(ty - fy, tx - fx),
+      x: (fx + tx) / 2, y: (fy + ty) / 2, angle: atan2(ty - fy, tx - fx),
       halfLength: length / 2, halfWidth: b.width / 2, mass: density * length * b.width,
     };
   });
@@ -144,8 +145,8 @@ function buildModel(doc, file, fail, limits) {
     const p = bones[b.parent];
     const dx = b.from[0] - p.x;
     const dy = b.from[1] - p.y;
-    const along = dx * Math.cos(p.angle) + dy * Math.sin(p.angle);
-    const across = -dx * Math.sin(p.angle) + dy * Math.cos(p.angle);
+    const along = dx * cos(p.angle) + dy * sin(p.angle);
+    const across = -dx * sin(p.angle) + dy * cos(p.angle);
     if (Math.abs(along) > p.halfLength + ON_BONE_EPS || Math.abs(across) > p.halfWidth + ON_BONE_EPS) {
       fail(`joint point [${b.from.map(fmt)}] is not on parent bone "${p.id}" (the joint is a child's "from" and must lie inside its parent's box)`,
         `bones[${i}].from`);
@@ -156,7 +157,7 @@ function buildModel(doc, file, fail, limits) {
   const flat = (terrainDoc?.kind ?? 'flat') === 'flat';
   if (flat) {
     bones.forEach((b, i) => {
-      const lowest = b.y - Math.abs(Math.sin(b.angle)) * b.halfLength - Math.abs(Math.cos(b.angle)) * b.halfWidth;
+      const lowest = b.y - Math.abs(sin(b.angle)) * b.halfLength - Math.abs(cos(b.angle)) * b.halfWidth;
       if (lowest < -ON_BONE_EPS) {
         fail(`bone starts below the ground (its lowest corner is at y = ${fmt(lowest)}; the ground is y = 0)`, `bones[${i}]`);
       }
@@ -224,7 +225,7 @@ export function creatureFrame(model) {
 
 /** The four corners of a bone's box, in order around it. */
 export function boneCorners(b) {
-  const c = Math.cos(b.angle), s = Math.sin(b.angle);
+  const c = cos(b.angle), s = sin(b.angle);
   return [[1, 1], [-1, 1], [-1, -1], [1, -1]].map(([u, v]) => [
     b.x + u * b.halfLength * c - v * b.halfWidth * s,
     b.y + u * b.halfLength * s + v * b.halfWidth * c,

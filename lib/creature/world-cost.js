@@ -7,6 +7,7 @@
 // other (quadratic in the points, and a trap past its memory).
 import { segmentBoxes, extentBoxes, allBoxes, overlaps, BOX_MARGIN } from '../terrain/broad-phase.js';
 import { whose, shown } from '../support/limits.js';
+import { cos, sin } from '../math/index.js';
 
 /**
  * @typedef {object} WorldCost
@@ -18,7 +19,7 @@ import { whose, shown } from '../support/limits.js';
 /** x-extents of the creature's bodies: its bones' boxes and its head. */
 function bodyExtents(model) {
   const out = model.bones.map((b) => {
-    const half = Math.abs(Math.cos(b.angle)) * b.halfLength + Math.abs(Math.sin(b.angle)) * b.halfWidth;
+    const half = Math.abs(cos(b.angle)) * b.halfLength + Math.abs(sin(b.angle)) * b.halfWidth;
     return /** @type {[number, number]} */ ([b.x - half, b.x + half]);
   });
   out.push([model.head.x - model.head.radius, model.head.x + model.head.radius]);

@@ -12,6 +12,7 @@
 //   otherContact  the share of the span with something other than a foot on the ground, and which bones
 //   gait          walk, run, hop, skip, crawl or none, from the above
 import { onSole } from '../creature/legs.js';
+import { atan2, cos, pow, sin } from '../math/index.js';
 
 /**
  * Gaps in a foot's contact, and contacts, no longer than this share of the leg time √(h/g) are noise: a foot
@@ -149,7 +150,7 @@ export function readFeet(t, { from, end, gravity, froude }) {
     out.strideFrequency = 1 / (stride * t.timeStep);
     const x0 = t.poses[((from + ref[0]) * nb) * 3], x1 = t.poses[((from + ref[ref.length - 1]) * nb) * 3];
     out.strideLength = h > 0 ? (x1 - x0) / out.strides / h : null;
-    out.strideLengthExpected = froude !== null && froude > 0 ? 2.3 * froude ** 0.3 : null;
+    out.strideLengthExpected = froude !== null && froude > 0 ? 2.3 * pow(froude, 0.3) : null;
     out.phase = landings.map((l, k) => (k === 0 ? 0 : limbPhase(ref, l)));
     out.phase = out.phase.map((p) => (Number.isNaN(p) ? null : p));
     if (legs.length === 2 && legs[0].girdle === legs[1].girdle) out.passes = passesPerStride(t, legs, from, end, h) * stride;
@@ -196,10 +197,10 @@ function limbPhase(ref, mine) {
     while (k + 1 < ref.length && ref[k + 1] <= f) k += 1;
     if (k + 1 >= ref.length || f < ref[k]) continue;
     const p = (f - ref[k]) / (ref[k + 1] - ref[k]);
-    sx += Math.cos(2 * Math.PI * p); sy += Math.sin(2 * Math.PI * p); n += 1;
+    sx += cos(2 * Math.PI * p); sy += sin(2 * Math.PI * p); n += 1;
   }
   if (n === 0) return NaN;
-  const a = Math.atan2(sy, sx) / (2 * Math.PI);
+  const a = atan2(sy, sx) / (2 * Math.PI);
   return a < 0 ? a + 1 : a;
 }
 
@@ -210,7 +211,7 @@ function passesPerStride(t, legs, from, end, h) {
     const b = l.bones[l.bones.length - 1];
     const p = ((f * nb) + b) * 3;
     const body = t.bodies[b];
-    return t.poses[p] + Math.cos(t.poses[p + 2]) * l.footPoint * /** @type {number} */ (body.halfLength);
+    return t.poses[p] + cos(t.poses[p + 2]) * l.footPoint * /** @type {number} */ (body.halfLength);
   };
   const margin = PASS_MARGIN * h;
   let side = 0;

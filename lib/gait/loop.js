@@ -18,6 +18,7 @@
 import { SETTLING_TIME } from './metrics.js';
 import { NoGaitCycleError, ConfigError } from '../support/errors.js';
 import { refuseUnknown } from '../support/options.js';
+import { cos, sin } from '../math/index.js';
 
 /**
  * @typedef {object} LoopOptions
@@ -115,8 +116,8 @@ function posePoints(t) {
       const body = t.bodies[b];
       if (body.kind === 'box') {
         const a = t.poses[base + b * 3 + 2];
-        const dx = Math.cos(a) * body.halfLength;
-        const dy = Math.sin(a) * body.halfLength;
+        const dx = cos(a) * body.halfLength;
+        const dy = sin(a) * body.halfLength;
         out[k++] = x - dx; out[k++] = y - dy;
         out[k++] = x + dx; out[k++] = y + dy;
       } else {

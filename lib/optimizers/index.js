@@ -12,6 +12,7 @@ import { createCmaes, resolveCmaesSettings } from './cmaes/cmaes.js';
 import { createMapElites, resolveMapElitesSettings } from './map-elites/map-elites.js';
 import { ConfigError } from '../support/errors.js';
 import { shown } from '../support/limits.js';
+import { log, pow } from '../math/index.js';
 
 /**
  * @typedef {object} Optimizer
@@ -106,7 +107,7 @@ function createGa({ genes, random, state, settings = {} }) {
 }
 
 /** CMA-ES's first λ (its default, 4 + ⌊3 ln n⌋), as it sizes it. */
-const cmaesFirstLambda = (settings, genes) => settings?.populationSize ?? 4 + Math.floor(3 * Math.log(genes));
+const cmaesFirstLambda = (settings, genes) => settings?.populationSize ?? 4 + Math.floor(3 * log(genes));
 
 /** Every generation the run's population. */
 const fixedPopulation = (settings, genes, populationSize) => ({ size: populationSize, path: 'populationSize' });
@@ -153,7 +154,7 @@ export const OPTIMIZERS = Object.freeze({
       const growth = s.populationGrowth ?? 2;
       const restarts = s.restarts ?? 9;
       return {
-        size: Math.floor(first * growth ** restarts),
+        size: Math.floor(first * pow(growth, restarts)),
         path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize',
         grown: `CMA-ES's largest population, ${first} × ${growth}^${restarts} after its restarts`,
       };

@@ -3,6 +3,8 @@
 // the number of draws (and so every later draw) depends only on how many
 // deviates were asked for, never on their values.
 
+import { cos, log, sin } from '../math/index.js';
+
 /**
  * Fills `out` with standard normal deviates.
  * @param {import('../support/random.js').Random} random
@@ -11,10 +13,10 @@
 export function fillNormal(random, out) {
   for (let i = 0; i < out.length; i += 2) {
     // 1 − u is in (0, 1], so the logarithm is finite.
-    const r = Math.sqrt(-2 * Math.log(1 - random.next()));
+    const r = Math.sqrt(-2 * log(1 - random.next()));
     const t = 2 * Math.PI * random.next();
-    out[i] = r * Math.cos(t);
-    if (i + 1 < out.length) out[i + 1] = r * Math.sin(t);
+    out[i] = r * cos(t);
+    if (i + 1 < out.length) out[i + 1] = r * sin(t);
   }
   return out;
 }
@@ -33,7 +35,7 @@ export function normalQuantile(p) {
   const d = [0.007784695709041462, 0.3224671290700398, 2.445134137142996, 3.754408661907416];
   const low = 0.02425;
   if (p < low) {
-    const q = Math.sqrt(-2 * Math.log(p));
+    const q = Math.sqrt(-2 * log(p));
     return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
   }
   if (p > 1 - low) return -normalQuantile(1 - p);

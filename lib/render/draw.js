@@ -3,6 +3,7 @@
 // poses and numbers, never touches physics.
 import { heightAt } from '../terrain/geometry.js';
 import { drawFootfalls } from './footfalls.js';
+import { cos, sin } from '../math/index.js';
 
 /**
  * @typedef {object} FrameState
@@ -77,8 +78,8 @@ export function drawFrame(ctx, f, style) {
     const body = t.bodies[b];
     if (body.kind !== 'box' || body.parent < 0) continue;
     const a = p[base + b * 3 + 2];
-    const jx = p[base + b * 3] - Math.cos(a) * body.halfLength;
-    const jy = p[base + b * 3 + 1] - Math.sin(a) * body.halfLength;
+    const jx = p[base + b * 3] - cos(a) * body.halfLength;
+    const jy = p[base + b * 3 + 1] - sin(a) * body.halfLength;
     ctx.beginPath();
     ctx.arc(sx(jx), sy(jy), jr, 0, 2 * Math.PI);
     ctx.fill();

@@ -4,6 +4,7 @@
 // be streamed.
 import { heightAt } from '../terrain/geometry.js';
 import { loopPlaySeconds } from '../gait/loop.js';
+import { cos, exp, sin } from '../math/index.js';
 
 /**
  * @typedef {object} FramePlan
@@ -131,8 +132,8 @@ export function fitMotion(t, plan, cameraOf, { width, height, margin = 3 }) {
       const y = t.poses[base + b * 3 + 1] - camera.y;
       const a = t.poses[base + b * 3 + 2];
       const [ex, ey] = body.kind === 'circle' ? [body.radius, body.radius]
-        : [Math.abs(Math.cos(a)) * body.halfLength + Math.abs(Math.sin(a)) * body.halfWidth,
-          Math.abs(Math.sin(a)) * body.halfLength + Math.abs(Math.cos(a)) * body.halfWidth];
+        : [Math.abs(cos(a)) * body.halfLength + Math.abs(sin(a)) * body.halfWidth,
+          Math.abs(sin(a)) * body.halfLength + Math.abs(cos(a)) * body.halfWidth];
       across = Math.max(across, Math.abs(x - ex - pad), Math.abs(x + ex + pad));
       top = Math.max(top, y + ey + pad);
       bottom = Math.min(bottom, y - ey - pad);
@@ -155,7 +156,7 @@ export function fitMotion(t, plan, cameraOf, { width, height, margin = 3 }) {
  * @param {{ ground: ArrayLike<number> } | null} [terrain]  the trajectory's terrain
  */
 export function createCamera(bodyCount, fps, lag, terrain = null) {
-  const k = lag > 0 ? 1 - Math.exp(-1 / (fps * lag)) : 1;
+  const k = lag > 0 ? 1 - exp(-1 / (fps * lag)) : 1;
   let x = null;
   let y = 0;
   return {

@@ -14,6 +14,7 @@
 // its height by at most a step (a tenth of the creature's size by default).
 import { SkelevoError } from '../support/errors.js';
 import { heightAt } from '../terrain/geometry.js';
+import { cos, sin } from '../math/index.js';
 
 /**
  * @typedef {object} ProbeNeeds
@@ -106,7 +107,7 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
       let y = pose[1] - s.radius;
       if (s.radius === 0) {
         // the box's lowest corner
-        const c = Math.cos(pose[2]), sn = Math.sin(pose[2]);
+        const c = cos(pose[2]), sn = sin(pose[2]);
         const u = sn > 0 ? -1 : 1, v = c > 0 ? -1 : 1;
         x += u * s.halfLength * c - v * s.halfWidth * sn;
         y += u * s.halfLength * sn + v * s.halfWidth * c;

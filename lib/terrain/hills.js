@@ -3,6 +3,8 @@
 // joined by half cosines (level at every crest and trough, so the slope is
 // continuous). The first hill rises from the level runway.
 
+import { cos } from '../math/index.js';
+
 export const name = 'hills';
 
 /** Defaults, in body lengths L (bodyLength(model)). */
@@ -41,6 +43,6 @@ export function hump(p, span, h1, maxSegment) {
   const n = Math.max(4, Math.ceil(span / maxSegment));
   for (let i = 1; i <= n; i++) {
     const t = i / n;
-    p.lineTo(x0 + span * t, h0 + (h1 - h0) * (1 - Math.cos(Math.PI * t)) / 2);
+    p.lineTo(x0 + span * t, h0 + (h1 - h0) * (1 - cos(Math.PI * t)) / 2);
   }
 }

@@ -3,6 +3,8 @@
 // these, so that the same genes walk slowly and run fast as the speed asked
 // for changes (the speed as a Froude number v²/(g h), h the leg length).
 
+import { pow } from '../../math/index.js';
+
 /** The Froude number the stride falls back on when no speed is asked for: a walk's. */
 export const DEFAULT_FROUDE = 0.25;
 /** The walk–run transition (Alexander 1989): below it a walk's duty factor, from it a run's. */
@@ -16,7 +18,7 @@ const clamp = (x, lo, hi) => (x < lo ? lo : x > hi ? hi : x);
  * √(Fr g h), which is 2.3 Fr^−0.2.
  * @param {number} froude
  */
-export const stridePeriod = (froude) => 2.3 * clamp(froude, 0.02, 4) ** -0.2;
+export const stridePeriod = (froude) => 2.3 * pow(clamp(froude, 0.02, 4), -0.2);
 
 /**
  * The duty factor a biped takes at a Froude number: a walk's, from 0.62 at a

@@ -31,6 +31,7 @@ import { gravityOf } from '../../creature/scale.js';
 import { numberIn } from '../../support/options.js';
 import { planOf, wrap, frac, KNEE_SPAN, LIMB_SPAN } from './plan.js';
 import { stridePeriod, dutyFactor, DEFAULT_FROUDE } from './gait.js';
+import { cos } from '../../math/index.js';
 
 export const SIMBICON_DEFAULTS = Object.freeze({
   /** the servos' gain, per leg time √(leg/g): 3 is 11 /s on the human */
@@ -56,7 +57,7 @@ export const SIMBICON_RULES = {
 const SWING = 0, PLANTED = 1, REACHING = 2;
 
 /** 0 before `from`, 1 after `to`, a half cosine between. */
-const ramp = (x, from, to) => (x <= from ? 0 : x >= to ? 1 : 0.5 - 0.5 * Math.cos((Math.PI * (x - from)) / (to - from)));
+const ramp = (x, from, to) => (x <= from ? 0 : x >= to ? 1 : 0.5 - 0.5 * cos((Math.PI * (x - from)) / (to - from)));
 
 /** @type {import('../index.js').ControllerKind} */
 export const simbicon = Object.freeze({
@@ -177,7 +178,7 @@ export const simbicon = Object.freeze({
         }
         for (const o of limbs) {
           const p = o.program;
-          const a = p.centre + c[p.offset] + c[p.amplitude] * Math.cos(2 * Math.PI * (clock + c[p.phase] + o.shift));
+          const a = p.centre + c[p.offset] + c[p.amplitude] * cos(2 * Math.PI * (clock + c[p.phase] + o.shift));
           out[o.joint] = servoSpeed(wrap(a - drawnRel[o.joint + 1]), s.angles[o.joint], gain, maxSpeed);
         }
       },
@@ -207,7 +208,7 @@ function jointLimits(plan, n, margin) {
 /** A leg's foot point's world x: the middle of its sole on the foot bone. */
 function footX(P, leg, bones) {
   const b = leg.foot;
-  return P[3 * b] + Math.cos(P[3 * b + 2]) * leg.footPoint * bones[b].halfLength;
+  return P[3 * b] + cos(P[3 * b + 2]) * leg.footPoint * bones[b].halfLength;
 }
 
 export { KNEE_SPAN };

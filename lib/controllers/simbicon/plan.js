@@ -21,6 +21,7 @@
 import { findLegs, mirroredLimbs } from '../../creature/legs.js';
 import { gravityOf } from '../../creature/scale.js';
 import { ConfigError } from '../../support/errors.js';
+import { atan2, cos, sin } from '../../math/index.js';
 
 /** A search's first step, as a share of each gene's range: near the walk it starts from (CMA-ES: 1.5 of the box's 10). */
 export const SPREAD = 0.15;
@@ -35,7 +36,7 @@ export const LIMB_SPAN = 2;
 export const wrap = (a) => a - 2 * Math.PI * Math.round(a / (2 * Math.PI));
 export const frac = (x) => x - Math.floor(x);
 /** The circular mean of angles (mirrored arms drawn at ±150° average to 180°, not 0°). */
-const meanAngle = (as) => Math.atan2(as.reduce((s, a) => s + Math.sin(a), 0), as.reduce((s, a) => s + Math.cos(a), 0));
+const meanAngle = (as) => atan2(as.reduce((s, a) => s + sin(a), 0), as.reduce((s, a) => s + cos(a), 0));
 
 /** @returns {import('../../genome/gene.js').Gene} */
 const gene = (name, min, max, unit, description, initial) => Object.freeze({ name, min, max, kind: /** @type {const} */ ('real'), unit, description, initial, spread: SPREAD });
@@ -248,7 +249,7 @@ function upperWeight(model, legs, hipHeight) {
  */
 export function liftSign(b, turn) {
   const dx = b.to[0] - b.from[0], dy = b.to[1] - b.from[1];
-  const end = (a) => ({ x: dx * Math.cos(a) - dy * Math.sin(a), y: dx * Math.sin(a) + dy * Math.cos(a) });
+  const end = (a) => ({ x: dx * cos(a) - dy * sin(a), y: dx * sin(a) + dy * cos(a) });
   const ccw = end(turn), cw = end(-turn);
   const slack = 1e-6 * Math.hypot(dx, dy);
   if (Math.abs(ccw.y - cw.y) > slack) return ccw.y > cw.y ? 1 : -1;
@@ -258,5 +259,5 @@ export function liftSign(b, turn) {
 /** A leg's foot point's x in the drawn pose. */
 function footDrawnX(bones, leg) {
   const b = bones[leg.foot];
-  return b.x + Math.cos(b.angle) * leg.footPoint * b.halfLength;
+  return b.x + cos(b.angle) * leg.footPoint * b.halfLength;
 }

@@ -25,6 +25,7 @@ import { createWorkerPool } from '../evaluation/worker-pool.js';
 import { workerName } from './job-size.js';
 import { VERSION } from '../../support/version.js';
 import { brief } from '../../support/brief.js';
+import { pow } from '../../math/index.js';
 
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
 const KEEP_RUNS = 4;
@@ -51,7 +52,7 @@ async function waitForRedis(url, log, { first, max }) {
       return;
     } catch (e) {
       if (e instanceof SkelevoError) throw e; // a malformed URL does not get better with time
-      const wait = Math.min(max, first * 2 ** (attempt - 1));
+      const wait = Math.min(max, first * pow(2, attempt - 1));
       const why = String(e.message).split('\n')[0];
       log(attempt === 1
         ? `cannot reach Redis at ${redactUrl(url)} (${why}): trying again in ${wait / 1000} s, then at growing intervals (Ctrl-C stops)`

@@ -7,6 +7,7 @@
 import assert from 'node:assert/strict';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
+import { atan2, cos, sin, tan } from '../../math/index.js';
 
 const DT = 1 / 60;
 /** @type {import('../../simulation/physics-adapter.js').WorldDef} */
@@ -65,7 +66,7 @@ export const conformanceCases = [
       const base = w.addBox({ ...BOX, x: 0, y: 0.1, halfLength: 5, halfWidth: 0.1, density: 1e4 });
       const post = w.addBox({ ...BOX, x: 0, y: 1.6, angle: Math.PI / 2, halfLength: 1.4, halfWidth: 0.05, density: 1e4 });
       const L = 1;
-      const bob = w.addBox({ ...BOX, x: (L / 2) * Math.sin(0.1), y: 3 - (L / 2) * Math.cos(0.1), angle: 0.1 - Math.PI / 2,
+      const bob = w.addBox({ ...BOX, x: (L / 2) * sin(0.1), y: 3 - (L / 2) * cos(0.1), angle: 0.1 - Math.PI / 2,
         halfLength: L / 2, halfWidth: 0.02, density: 1 });
       w.addRevoluteJoint({ bodyA: base, bodyB: post, x: 0, y: 0.2, lowerAngle: 0, upperAngle: 0, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
       w.addRevoluteJoint({ bodyA: post, bodyB: bob, x: 0, y: 3, lowerAngle: -3, upperAngle: 3, enableMotor: false, maxMotorTorque: 0, motorSpeed: 0 });
@@ -194,7 +195,7 @@ export const conformanceCases = [
         enableMotor: true, maxMotorTorque: 100, motorSpeed: 0 });
       for (let i = 0; i < 120; i++) w.step();
       const m = 1 * L * 0.1;
-      const expected = m * 10 * (L / 2) * Math.cos(w.getJointAngle(j));
+      const expected = m * 10 * (L / 2) * cos(w.getJointAngle(j));
       near(w.getMotorTorque(j), expected, 0.01 * expected, 'holding torque (N·m)');
       // a joint without a motor applies none
       const free = w.addRevoluteJoint({ bodyA: base, bodyB: w.addBox({ ...BOX, x: -1, y: 1 }), x: -1, y: 1, lowerAngle: -3, upperAngle: 3,
@@ -324,17 +325,17 @@ export const conformanceCases = [
       // semi-implicit Euler it covers a Δt² n(n+1)/2.
       const w = world();
       const th = 0.3;
-      w.addTerrain({ points: [-20, 20 * Math.tan(th), 20, -20 * Math.tan(th)], friction: 1 });
+      w.addTerrain({ points: [-20, 20 * tan(th), 20, -20 * tan(th)], friction: 1 });
       const r = 0.5;
-      const ball = w.addCircle({ x: r * Math.sin(th), y: r * Math.cos(th), radius: r, density: 1, friction: 1 });
+      const ball = w.addCircle({ x: r * sin(th), y: r * cos(th), radius: r, density: 1, friction: 1 });
       const [x0, y0] = pose(w, ball);
       const n = 60;
       for (let i = 0; i < n; i++) w.step();
       const [x, y] = pose(w, ball);
-      const a = (2 / 3) * 10 * Math.sin(th);
+      const a = (2 / 3) * 10 * sin(th);
       const expected = a * DT * DT * n * (n + 1) / 2;
       near(Math.hypot(x - x0, y - y0), expected, 0.03 * expected, 'distance rolled down the slope in 1 s (m)');
-      near(Math.atan2(y0 - y, x - x0), th, 0.01, 'direction of travel: along the slope (rad)');
+      near(atan2(y0 - y, x - x0), th, 0.01, 'direction of travel: along the slope (rad)');
       const v = new Float64Array(3);
       w.readVelocity(ball, v, 0);
       near(-v[2] * r, Math.hypot(v[0], v[1]), 0.03 * Math.hypot(v[0], v[1]), 'rolling, not sliding: ω r = v (m/s)');
@@ -367,9 +368,9 @@ export const conformanceCases = [
     run(engine, world) {
       const w = world();
       const th = 0.2;
-      w.addTerrain({ points: [-10, 10 * Math.tan(th), 10, -10 * Math.tan(th)], friction: 0.8 });
+      w.addTerrain({ points: [-10, 10 * tan(th), 10, -10 * tan(th)], friction: 0.8 });
       // a stump: an obstacle piece standing on the slope's line at x = 4..4.5
-      const foot = (x) => -x * Math.tan(th);
+      const foot = (x) => -x * tan(th);
       w.addTerrain({ points: [4, foot(4), 4, foot(4) + 0.5, 4.5, foot(4) + 0.5, 4.5, foot(4.5)], friction: 0.8, obstacle: true });
       const r = 0.2;
       const ball = w.addCircle({ x: 0, y: 1, radius: r, density: 1, friction: 0.8 });

@@ -24,6 +24,7 @@ import { ConfigError } from '../../support/errors.js';
 import { createGeneSpace, BOX } from '../../genome/gene-space.js';
 import { createBoundTransform } from './bound-transform.js';
 import { fillNormal, normalQuantile } from '../normal.js';
+import { exp, log, pow } from '../../math/index.js';
 
 /**
  * @typedef {object} CmaesSettings  the run's `cmaes` settings (config.cmaes)
@@ -140,7 +141,7 @@ export function integerStdLowerBound(n, mueff, nInt, binary) {
  */
 export function cmaesParameters(n, lambda, active = true) {
   const mu = Math.floor(lambda / 2);
-  const raw = Array.from({ length: lambda }, (_, i) => Math.log((lambda + 1) / 2) - Math.log(i + 1));
+  const raw = Array.from({ length: lambda }, (_, i) => log((lambda + 1) / 2) - log(i + 1));
   const pos = raw.slice(0, mu);
   const neg = raw.slice(mu);
   const sumPos = pos.reduce((a, b) => a + b, 0);
@@ -161,7 +162,7 @@ export function cmaesParameters(n, lambda, active = true) {
 }
 
 /** The default population of dimension n: 4 + ⌊3 ln n⌋. */
-export const defaultPopulationSize = (n) => 4 + Math.floor(3 * Math.log(n));
+export const defaultPopulationSize = (n) => 4 + Math.floor(3 * log(n));
 
 const OPTION_RULES = {
   ...CMAES_RULES,
@@ -310,7 +311,7 @@ export function createCmaes(options) {
 
   function restartRun() {
     const restart = s.restart + 1;
-    const lambda = Math.max(s.lambda, Math.floor(lambda0 * settings.populationGrowth ** Math.min(restart, settings.restarts)));
+    const lambda = Math.max(s.lambda, Math.floor(lambda0 * pow(settings.populationGrowth, Math.min(restart, settings.restarts))));
     Object.assign(s, freshRun(restart, lambda, uniformMean()));
     derive();
   }
@@ -408,7 +409,7 @@ export function createCmaes(options) {
       const fs = Math.sqrt(cs * (2 - cs) * mueff);
       s.ps = s.ps.map((v, i) => (1 - cs) * v + fs * cy[i]);
       const psNorm = Math.hypot(...s.ps);
-      const hsig = psNorm / Math.sqrt(1 - (1 - cs) ** (2 * (s.runGeneration + 1))) < (1.4 + 2 / (n + 1)) * chiN ? 1 : 0;
+      const hsig = psNorm / Math.sqrt(1 - pow(1 - cs, 2 * (s.runGeneration + 1))) < (1.4 + 2 / (n + 1)) * chiN ? 1 : 0;
       const fc = hsig * Math.sqrt(cc * (2 - cc) * mueff);
       s.pc = s.pc.map((v, i) => (1 - cc) * v + fc * yw[i]);
       // Negative weights act on y rescaled to the length of a typical sample
@@ -431,7 +432,7 @@ export function createCmaes(options) {
         }
       }
       // pycma caps the exponent at 1: one generation at most multiplies σ by e.
-      s.sigma *= Math.exp(Math.min(1, (cs / ds) * (psNorm / chiN - 1)));
+      s.sigma *= exp(Math.min(1, (cs / ds) * (psNorm / chiN - 1)));
       // Per-coordinate std limits, as a diagonal rescaling of C (which keeps
       // it positive definite and its correlations): integer coordinates keep
       // their floor, and no coordinate's std exceeds a third of the box
