@@ -6,8 +6,12 @@
 // and the folder's size: the issue's goals are a page run within 1.5× the
 // CLI's time, a first screen interactive within 2 s, and at most 5 MB.
 //
-//   node bench/static-site.js [PRESET] [GENERATIONS] [recipe|defaults]
+//   node bench/static-site.js [PRESET] [GENERATIONS] [recipe|defaults] [SECONDS]
 //   node bench/static-site.js human 10             # the README's walking recipe, 10 generations
+//   node bench/static-site.js human 3 recipe 4     # the same, each evaluation 4 s (locomotion.seconds)
+// (The recipe's 20 s evaluations are past the page's limit of steps a
+// generation for CMA-ES's largest population after its restarts, so the page
+// refuses them; 4 s is within it.)
 //   node bench/static-site.js mudfish 30 defaults  # the default GA, open-loop, report fitness
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -19,7 +23,7 @@ import { serveStatic } from '../test/support/static-server.js';
 import { launchChromium } from '../test/support/browser.js';
 
 const BIN = fileURLToPath(new URL('../bin/skelevo.js', import.meta.url));
-const [preset = 'human', generations = '10', settings = 'recipe'] = process.argv.slice(2);
+const [preset = 'human', generations = '10', settings = 'recipe', seconds] = process.argv.slice(2);
 // the README's recipe for the human: locomotion under simbicon, by CMA-ES; or the form's defaults
 const RECIPE = settings === 'defaults' ? { seed: '1' } : { fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', seed: '1' };
 
@@ -32,17 +36,18 @@ try {
   const page = await (await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true })).newPage();
   const t0 = Date.now();
   await page.goto(site.url);
-  await page.waitForFunction(() => window.studio?.ready);
+  await page.waitForFunction(() => window.studio?.ready, null, { timeout: 0 });
   const ready = Date.now() - t0;
   await page.selectOption('#preset', preset);
   for (const id of ['fitness', 'controller', 'optimizer']) if (RECIPE[id]) await page.selectOption(`#${id}`, RECIPE[id]);
   await page.fill('#seed', RECIPE.seed);
   await page.fill('#generations', generations);
+  if (seconds) await page.fill('#locomotion-seconds', seconds);
   if (process.env.BENCH_UNWATCHED) await page.uncheck('#population-watch');
   const workers = await page.evaluate(() => Math.min(navigator.hardwareConcurrency, 4));
   const t1 = Date.now();
   await page.click('#start');
-  await page.waitForFunction(() => window.studio.run?.id);
+  await page.waitForFunction(() => window.studio.run?.id, null, { timeout: 0 });
   const id = await page.evaluate(() => window.studio.run.id);
   await page.waitForFunction((rid) => new RegExp(`^${rid}: (finished|failed)`).test(document.querySelector('#run-status').textContent), id, { timeout: 0, polling: 500 });
   const pageMs = Date.now() - t1;

@@ -1,7 +1,7 @@
-// The JavaScript runtime a result was computed on. Math.sin, Math.atan2 and
-// friends feed the physics (joint anchors, angles), and V8 does not promise
-// the same last bit for them across versions, so an exact replay is promised
-// only on the runtime that recorded it; a mismatch elsewhere says so.
+// The JavaScript runtime a result was computed on. The core computes its
+// transcendental functions with lib/math, the same bits on every runtime, so
+// a result should not depend on it; it is recorded still, and named when a
+// replay differs, because that is the first thing to ask then.
 // Read from globals (no imports), so the core still runs in a browser.
 
 /**

@@ -1,6 +1,7 @@
 // The studio with nothing to install: `npm run build:site` into a folder,
 // served by a plain static file server under a sub-path (no studio server),
-// opened in Chromium. The page evolves a mudfish on its Web Workers, makes no
+// opened in Chromium. The page evolves a mudfish on its Web Workers (and a
+// human under the walk recipe's CMA-ES, simbicon and locomotion), makes no
 // request to an /api/ path, keeps the run across a reload, and hands it over
 // as a run folder whose elite.json is the one `skelevo evolve` writes with
 // the same settings, chromosome and fitness to the bit, and which
@@ -134,6 +135,37 @@ describeWith(['chromium'], 'the static site', () => {
     expect(errors).toEqual([]);
     await context.close();
   }, 300_000);
+
+  it('evolves a human under the walk recipe\'s settings (locomotion, simbicon, CMA-ES) to the elite skelevo evolve gives, bit for bit: the core computes with lib/math, not the browser\'s Math', async () => {
+    const context = await contextWith(2);
+    const { page, errors } = await open(context);
+    await page.selectOption('#preset', 'human');
+    for (const [id, value] of [['fitness', 'locomotion'], ['controller', 'simbicon'], ['optimizer', 'cmaes']]) await page.selectOption(`#${id}`, value);
+    await page.fill('#generations', '3');
+    await page.fill('#seed', '1');
+    // 4 s evaluations: the recipe's 20 s are past the page's limit of steps a generation (for CMA-ES's largest population)
+    await page.fill('#locomotion-seconds', '4');
+    await page.click('#start');
+    await page.waitForFunction(() => window.studio.run?.id, null, { timeout: 60_000 });
+    const id = await page.evaluate(() => window.studio.run.id);
+    await waitText(page, '#run-status', new RegExp(`^${id}: finished`), 240_000);
+    const pageRun = await downloadRun(page, id, 'walk');
+    const { config } = read(pageRun, 'config.json');
+    expect(config).toMatchObject({ fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', generations: 3, seed: 1 });
+
+    // the page's settings (its population field sets CMA-ES's λ) given to the CLI
+    const cliRun = join(dir, 'cli-walk');
+    const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'human', '--config', join(pageRun, 'config.json'), '--workers', '1', '--out', cliRun, '--quiet'], { encoding: 'utf8' });
+    expect(cli.status, cli.stderr).toBe(0);
+    expect(read(cliRun, 'config.json').config).toEqual(config);
+    expect(bitsOf(read(pageRun, 'elite.json'))).toBe(bitsOf(read(cliRun, 'elite.json')));
+    const lines = (d, f) => readFileSync(join(d, f), 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+    const strip = (r) => { const { seconds, ...rest } = r; return rest; };
+    expect(lines(pageRun, 'generations.jsonl').map(strip)).toEqual(lines(cliRun, 'generations.jsonl').map(strip));
+    expect(readFileSync(join(pageRun, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(cliRun, 'elites.jsonl'), 'utf8'));
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 400_000);
 
   it('gives the same elite on 1 worker, reloaded mid-run: the tab takes its run up again from its last generation', async () => {
     const context = await contextWith(1);
