@@ -65,10 +65,25 @@ function validateAll(c, docs) {
 }
 
 /**
- * `v` with every number to 12 significant digits: Math.atan2 in Node 20's V8
- * and in current Chromium's can differ in the last bit, which bone angles show.
+ * lib/math's functions on 20,000 arguments each, as bit patterns (hex), so that
+ * -0 and NaN survive the page's JSON. Math's own differ between Node 20 and
+ * this Chromium for up to 15% of these.
  */
-const rounded = (v) => JSON.parse(JSON.stringify(v, (_, x) => (typeof x === 'number' ? Number(x.toPrecision(12)) : x)));
+function mathBits(M) {
+  const f64 = new Float64Array(1);
+  const u32 = new Uint32Array(f64.buffer);
+  const hex = (v) => { f64[0] = v; return u32[1].toString(16) + ':' + u32[0].toString(16); };
+  const xs = [];
+  let s = 12345;
+  for (let i = 0; i < 20000; i++) { s = (s * 1103515245 + 12345) % 2147483648; xs.push((s / 2147483648) * 20 - 10); }
+  xs.push(0, -0, Infinity, -Infinity, NaN, 1e300, -1e22, 5e-324);
+  const fns = {
+    sin: (x) => M.sin(x), cos: (x) => M.cos(x), tan: (x) => M.tan(x), atan: (x) => M.atan(x), atan2: (x) => M.atan2(x, 3.1),
+    exp: (x) => M.exp(x), expm1: (x) => M.expm1(x), log: (x) => M.log(Math.abs(x) + 1e-3), tanh: (x) => M.tanh(x),
+    pow: (x) => M.pow(Math.abs(x), 0.37), powInt: (x) => M.pow(x, 7),
+  };
+  return Object.fromEntries(Object.entries(fns).map(([k, f]) => [k, xs.map((x) => hex(f(x))).join(' ')]));
+}
 
 function evolveSome(c, { skeleton, seed, generations }) {
   const model = c.validateSkeleton(skeleton);
@@ -126,7 +141,8 @@ describeWith(['chromium'], 'skelevo/core in a browser', () => {
     const docs = PRESETS.map((doc) => ({ name: `${doc.name}.json`, kind: 'skeleton', doc }));
     const inBrowser = await inPage(validateAll, docs);
     expect(inBrowser.map((r) => r.valid)).toEqual(docs.map(() => true));
-    expect(rounded(inBrowser)).toEqual(rounded(validateAll(core, docs)));
+    // to the bit: bone angles come from lib/math's atan2, not the engine's Math.atan2
+    expect(inBrowser).toEqual(validateAll(core, docs));
   });
 
   it('rejects a bone with an unknown parent with the exact one-line error', async () => {
@@ -148,6 +164,15 @@ describeWith(['chromium'], 'skelevo/core in a browser', () => {
     const inBrowser = await inPage(validateAll, docs);
     expect(inBrowser.map((r) => r.line)).toEqual(docs.map((d) => `${d.name}: ${EXPECTED[d.name]}`));
     expect(inBrowser.every((r) => r.skelevoError)).toBe(true);
+  });
+
+  it("computes lib/math's functions to the bit as Node does, where the engines' own Math functions differ", async () => {
+    const inBrowser = await page.evaluate(`import('/lib/math/index.js').then((M) => (${mathBits.toString()})(M))`);
+    const inNode = mathBits(await import('../lib/math/index.js'));
+    for (const k of Object.keys(inNode)) expect(inBrowser[k] === inNode[k], k).toBe(true);
+    // what the comparison would catch: the page's own Math differs from Node's on these arguments
+    const native = await page.evaluate(`(${mathBits.toString()})(Math)`);
+    expect(Object.keys(inNode).filter((k) => native[k] !== mathBits(Math)[k])).toEqual(expect.arrayContaining(['log', 'exp', 'pow', 'sin', 'cos', 'atan2']));
   });
 
   it('runs ask/tell generations of the GA with computeFitness, exactly as in Node', async () => {
