@@ -1,3 +1,14 @@
+// scalbn below is ported from fdlibm's s_scalbn.c (http://www.netlib.org/fdlibm).
+//
+// ====================================================
+// Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+//
+// Developed at SunSoft, a Sun Microsystems, Inc. business.
+// Permission to use, copy, modify, and distribute this
+// software is freely granted, provided that this notice
+// is preserved.
+// ====================================================
+//
 // One shared scratch double and its two 32-bit halves: fdlibm reads and
 // writes a double's high and low words, and doing it through one buffer keeps
 // every call free of allocation.
