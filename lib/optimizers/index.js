@@ -72,8 +72,8 @@ import { log, pow } from '../math/index.js';
  * @property {boolean} archive  whether it keeps an archive of cells, placed by each individual's descriptor (a run writes it to archive.json)
  * @property {{ limit: string, why: (genes: number) => string }} [maxGenes]  the key of the limits table that bounds its genes, and why
  * @property {(state: any, settings: any) => number} evaluationsOf  individuals a saved state has been told
- * @property {(settings: any, genes: number, populationSize: number) => { size: number, path: string, grown?: string }} largestPopulation
- *   the largest generation it can ask for, the config path that sets it, and how it grows
+ * @property {(settings: any, genes: number, populationSize: number, run?: { evaluations?: number, generations?: number }) => { size: number, path: string, grown?: string }} largestPopulation
+ *   the largest generation it can ask for within the run's generations and evaluation budget, the config path that sets it, and how it grows
  * @property {(held: { settings: any, genes: number, largest: number, evaluations: number }) => StateSize} stateSize
  * @property {(problem: OptimizerProblem) => Optimizer} create
  */
@@ -147,16 +147,32 @@ export const OPTIMIZERS = Object.freeze({
     needsEigen: true,
     maxGenes: { limit: 'cmaesDimension', why: (genes) => `its covariance is ${genes} × ${genes}` },
     evaluationsOf: (state) => state.evaluations,
-    // the first λ grown by every IPOP restart
-    largestPopulation: (settings, genes) => {
+    // The first λ grown by every IPOP restart, but no further than the run
+    // can reach: each λ runs a generation at least before the next restart,
+    // and a generation starts only while the run has generations and
+    // evaluations left, so a restart its predecessors' least cost rules out
+    // never comes.
+    largestPopulation: (settings, genes, _populationSize, run = {}) => {
       const s = settings ?? {};
       const first = cmaesFirstLambda(s, genes);
       const growth = s.populationGrowth ?? 2;
       const restarts = s.restarts ?? 9;
+      const { evaluations = Infinity, generations = Infinity } = run;
+      let lambda = first;
+      let reached = 0;
+      for (let k = 1, spent = first; k <= restarts && k < generations && spent < evaluations; k++) {
+        lambda = Math.max(lambda, Math.floor(first * pow(growth, k)));
+        spent += lambda;
+        reached = k;
+      }
+      if (reached === restarts) {
+        return { size: lambda, path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize', grown: `CMA-ES's largest population, ${first} × ${growth}^${restarts} after its restarts` };
+      }
+      const within = reached + 1 >= generations ? `${generations} generations` : `${evaluations} evaluations`;
       return {
-        size: Math.floor(first * pow(growth, restarts)),
-        path: s.populationSize === undefined ? 'cmaes.restarts' : 'cmaes.populationSize',
-        grown: `CMA-ES's largest population, ${first} × ${growth}^${restarts} after its restarts`,
+        size: lambda,
+        path: reached + 1 >= generations ? 'generations' : 'evaluations',
+        grown: `CMA-ES's largest population within ${within}, ${first} × ${growth}^${reached} after ${reached} of its ${restarts} restarts`,
       };
     },
     // its covariance and a dozen and a half vectors of the dimension, and a few individuals

@@ -87,13 +87,13 @@ function savedStateBytes(model, config, genes, largest, evaluations) {
 /**
  * The largest generation a run can have, as its optimizer declares it: the
  * GA's and MAP-Elites' population, CMA-ES's first λ grown by every IPOP
- * restart.
+ * restart its generations and evaluation budget leave room for.
  * @param {import('./config.js').RunConfig} config
  * @param {number} genes  per individual
  */
 export function largestPopulation(config, genes) {
   const entry = optimizerEntry(config);
-  return entry.largestPopulation(optimizerSettings(entry, config), genes, config.populationSize);
+  return entry.largestPopulation(optimizerSettings(entry, config), genes, config.populationSize, { evaluations: config.evaluations, generations: config.generations });
 }
 
 /**

@@ -70,6 +70,22 @@ describe('the registry', () => {
     expect(OPTIMIZER_NAMES.filter((n) => OPTIMIZERS[n].maxGenes)).toEqual(['cmaes']);
   });
 
+  it("grows CMA-ES's population only as far as the run can reach: each earlier λ costs a generation at least", () => {
+    const s = { populationSize: 20, restarts: 9, populationGrowth: 2 };
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20).size).toBe(10_240);
+    // 20 + 40 + … + 2,560 = 5,100 < 6,000 evaluations: the 5,120 generation can start; 10,240 needs 10,220 spent first
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { evaluations: 6000 }))
+      .toEqual({ size: 5120, path: 'evaluations', grown: "CMA-ES's largest population within 6000 evaluations, 20 × 2^8 after 8 of its 9 restarts" });
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { evaluations: 5100 }).size).toBe(2560);
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { evaluations: 5101 }).size).toBe(5120);
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { evaluations: 1e9 }).size).toBe(10_240);
+    // three generations: two restarts at most
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { generations: 3 }))
+      .toEqual({ size: 80, path: 'generations', grown: "CMA-ES's largest population within 3 generations, 20 × 2^2 after 2 of its 9 restarts" });
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { generations: 1 }).size).toBe(20);
+    expect(OPTIMIZERS.cmaes.largestPopulation(s, 30, 20, { generations: 10 }).size).toBe(10_240);
+  });
+
   it('refuses a GA state whose population is not the size it is asked to continue', () => {
     const opt = build('ga');
     opt.tell(opt.ask().map(score));

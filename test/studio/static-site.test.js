@@ -143,7 +143,7 @@ describeWith(['chromium'], 'the static site', () => {
     for (const [id, value] of [['fitness', 'locomotion'], ['controller', 'simbicon'], ['optimizer', 'cmaes']]) await page.selectOption(`#${id}`, value);
     await page.fill('#generations', '3');
     await page.fill('#seed', '1');
-    // 4 s evaluations: the recipe's 20 s are past the page's limit of steps a generation (for CMA-ES's largest population)
+    // 4 s evaluations, to keep the test short (3 generations bound CMA-ES's growth, so 20 s would pass the limits too)
     await page.fill('#locomotion-seconds', '4');
     await page.click('#start');
     await page.waitForFunction(() => window.studio.run?.id, null, { timeout: 60_000 });
