@@ -6,22 +6,48 @@
 import { ConfigError } from './errors.js';
 import { brief, briefKey } from './brief.js';
 
-/** A rule returns null for a good value, else what was expected. */
-/** @typedef {(value: unknown) => string | null} Rule */
+/**
+ * A rule returns null for a good value, else what was expected. It carries
+ * `spec`, what it accepts as a JSON-Schema-like object, so that the schemas,
+ * the CLI's help and the docs' tables are derived from the rule rather than
+ * copied by hand; a rule whose test no spec can state (a bone id, a
+ * descriptor checked elsewhere) states one by hand with withSpec().
+ * @typedef {((value: unknown) => string | null) & { spec?: RuleSpec }} Rule
+ */
+/**
+ * @typedef {{ type?: string | string[], minimum?: number, maximum?: number, exclusiveMinimum?: number,
+ *   enum?: readonly unknown[], default?: unknown, description?: string } & Record<string, unknown>} RuleSpec
+ */
+
+/**
+ * A rule with its spec: `spec` over whatever the rule carried (a description
+ * or a default added to a shared bound keeps the bound).
+ * @param {(value: unknown) => string | null} rule
+ * @param {RuleSpec} spec
+ * @returns {Rule}
+ */
+export const withSpec = (rule, spec) => Object.assign((v) => rule(v), { spec: Object.freeze({ .../** @type {Rule} */ (rule).spec, ...spec }) });
 
 /** @returns {Rule} */
-export const integerIn = (min, max = Number.MAX_SAFE_INTEGER) => (v) => (typeof v === 'number' && Number.isInteger(v) && v >= min && v <= max
-  ? null : `expected an integer in [${min}, ${max}]`);
+export const integerIn = (min, max = Number.MAX_SAFE_INTEGER) => withSpec((v) => (typeof v === 'number' && Number.isInteger(v) && v >= min && v <= max
+  ? null : `expected an integer in [${min}, ${max}]`),
+// an open top is stated as none, as JSON Schema has it, not as 2^53 - 1
+{ type: 'integer', minimum: min, ...(max === Number.MAX_SAFE_INTEGER ? {} : { maximum: max }) });
 
 /** @returns {Rule} */
-export const numberIn = (min, max, { openMin = false } = {}) => (v) => (typeof v === 'number' && Number.isFinite(v)
-  && (openMin ? v > min : v >= min) && v <= max ? null : `expected a number in ${openMin ? '(' : '['}${min}, ${max}]`);
+export const numberIn = (min, max, { openMin = false } = {}) => withSpec((v) => (typeof v === 'number' && Number.isFinite(v)
+  && (openMin ? v > min : v >= min) && v <= max ? null : `expected a number in ${openMin ? '(' : '['}${min}, ${max}]`),
+{ type: 'number', ...(openMin ? { exclusiveMinimum: min } : { minimum: min }), ...(max === Number.MAX_VALUE || max === Infinity ? {} : { maximum: max }) });
 
 /** @type {Rule} */
-export const boolean = (v) => (typeof v === 'boolean' ? null : 'expected true or false');
+export const boolean = withSpec((v) => (typeof v === 'boolean' ? null : 'expected true or false'), { type: 'boolean' });
 
 /** @returns {Rule} */
-export const oneOf = (values) => (v) => (values.includes(v) ? null : `expected one of ${values.map((x) => JSON.stringify(x)).join(', ')}`);
+export const oneOf = (values) => withSpec((v) => (values.includes(v) ? null : `expected one of ${values.map((x) => JSON.stringify(x)).join(', ')}`),
+  { enum: Object.freeze([...values]) });
+
+/** An object whose own keys some other resolver checks (a kind's settings, weights). */
+export const plainObject = withSpec((v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'), { type: 'object' });
 
 /**
  * Merges `options` over `defaults` and checks every key against `rules`.
