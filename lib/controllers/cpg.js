@@ -10,7 +10,7 @@
 // Gaussian-smoothed square wave.
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
 import { naturalTime } from '../creature/scale.js';
-import { numberIn } from '../support/options.js';
+import { numberIn, withSpec } from '../support/options.js';
 import { ConfigError } from '../support/errors.js';
 import { brief, briefKey } from '../support/brief.js';
 
@@ -23,10 +23,11 @@ export const CPG_DEFAULTS = Object.freeze({
 });
 
 export const CPG_RULES = {
-  servoGain: numberIn(0, 1e4, { openMin: true }),
-  maxSpeed: numberIn(0, 1e3, { openMin: true }),
-  limitMargin: numberIn(0, 3),
-  resetBone: (v) => (v === null || (typeof v === 'string' && v.length > 0) ? null : 'expected a bone id or null'),
+  servoGain: withSpec(numberIn(0, 1e4, { openMin: true }), { description: '1/s: how fast the servo closes on its target' }),
+  maxSpeed: withSpec(numberIn(0, 1e3, { openMin: true }), { description: "rad/s: the servo's top speed" }),
+  limitMargin: withSpec(numberIn(0, 3), { description: "rad: each joint's limits lie this far beyond the range its wave sweeps" }),
+  resetBone: withSpec((v) => (v === null || (typeof v === 'string' && v.length > 0) ? null : 'expected a bone id or null'),
+    { type: ['string', 'null'], description: 'the id of the bone whose landing restarts the clock; null: the clock runs free' }),
 };
 
 /** The per-joint genes, in order. */
@@ -73,6 +74,8 @@ export function resetBoneIndex(model, id) {
 /** @type {import('./index.js').ControllerKind} */
 export const cpg = Object.freeze({
   name: 'cpg',
+  label: 'a central pattern generator',
+  settingsKey: 'cpg',
   description: 'a shared clock; per joint amplitude, phase, duty cycle, offset and torso tilt and tilt-rate gains give a target held by a servo',
   defaults: CPG_DEFAULTS,
   rules: CPG_RULES,

@@ -31,9 +31,11 @@ import { isResolvedConfig } from '../support/resolved.js';
 /**
  * @typedef {object} ControllerKind
  * @property {string} name
+ * @property {string} label  its name in a sentence
  * @property {string} description
+ * @property {string | null} settingsKey  where a run's config keeps its settings; null: it has none
  * @property {Readonly<Record<string, unknown>>} defaults  its settings' defaults
- * @property {Record<string, import('../support/options.js').Rule>} rules  and their rules
+ * @property {Record<string, import('../support/options.js').Rule>} rules  and their rules, each with its spec and help
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any) => readonly import('../genome/gene.js').Gene[]} genes
  *   the gene of each chromosome position, for this creature
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
@@ -57,8 +59,8 @@ export const CONTROLLER_MEASURES = Object.freeze(Object.fromEntries(Object.value
 /** The report's controller, and the default. */
 export const DEFAULT_CONTROLLER = 'open-loop';
 
-/** The config key holding a kind's settings (the kind's name; open-loop has none). */
-export const settingsKeyOf = (kind) => (kind === DEFAULT_CONTROLLER ? null : kind);
+/** The config key holding a kind's settings (its entry's; open-loop has none). */
+export const settingsKeyOf = (kind) => (Object.hasOwn(CONTROLLERS, kind) ? CONTROLLERS[kind].settingsKey : null);
 
 /**
  * A kind's settings over its defaults, checked.

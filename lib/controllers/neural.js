@@ -12,7 +12,7 @@
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
 import { creatureSize, naturalTime } from '../creature/scale.js';
 import { PERIOD_GENE } from './cpg.js';
-import { integerIn, numberIn } from '../support/options.js';
+import { integerIn, numberIn, withSpec } from '../support/options.js';
 
 export const NEURAL_DEFAULTS = Object.freeze({
   ...SERVO_DEFAULTS,
@@ -24,11 +24,11 @@ export const NEURAL_DEFAULTS = Object.freeze({
 });
 
 export const NEURAL_RULES = {
-  servoGain: numberIn(0, 1e4, { openMin: true }),
-  maxSpeed: numberIn(0, 1e3, { openMin: true }),
-  hidden: integerIn(0, 64),
-  outputRange: numberIn(0, 3, { openMin: true }),
-  limitMargin: numberIn(0, 3),
+  servoGain: withSpec(numberIn(0, 1e4, { openMin: true }), { description: '1/s: how fast the servo closes on its target' }),
+  maxSpeed: withSpec(numberIn(0, 1e3, { openMin: true }), { description: "rad/s: the servo's top speed" }),
+  hidden: withSpec(integerIn(0, 64), { description: 'hidden tanh units (0: the inputs drive the outputs directly)' }),
+  outputRange: withSpec(numberIn(0, 3, { openMin: true }), { description: 'rad: the largest joint target' }),
+  limitMargin: withSpec(numberIn(0, 3), { description: "rad: each joint's limits lie this far beyond its targets' range" }),
 };
 
 /** Weight genes range over [−WEIGHT, WEIGHT] (Keiwan's initial range). */
@@ -43,6 +43,8 @@ export const inputCount = (model) => 2 * model.joints.length + model.bones.lengt
 /** @type {import('./index.js').ControllerKind} */
 export const neural = Object.freeze({
   name: 'neural',
+  label: 'a neural network',
+  settingsKey: 'neural',
   description: 'a feed-forward network reading joints, contacts, torso, head and a clock; outputs joint targets held by a servo',
   defaults: NEURAL_DEFAULTS,
   rules: NEURAL_RULES,

@@ -21,6 +21,7 @@ export { TASKS, TASK_NAMES, withTask } from './tasks.js';
 /**
  * @typedef {object} FitnessProfile
  * @property {string} name
+ * @property {string} [label]  its name in a sentence (a built-in's; a user's definition has its name)
  * @property {string} [description]
  * @property {readonly string[]} terms  the terms it reports, `total` first (the packing order)
  * @property {string} [task]  the task whose terms it carries (lib/fitness/tasks.js), if any

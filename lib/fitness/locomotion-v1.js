@@ -111,6 +111,7 @@ const targetSpeed = (froude, gravity, height) => Math.sqrt(froude * gravity * Ma
 /** @type {import('./index.js').FitnessProfile} */
 export const locomotionV1Profile = Object.freeze({
   name: 'locomotion-v1',
+  label: 'locomotion, as first measured',
   description: "the locomotion profile before the feet were measured (h the torso's height, no effort): what elites written by skelevo 0.1 replay with",
   terms: Object.freeze(['total', 'alive', 'speed', 'tilt', 'form']),
   weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000, form: 50000 }),

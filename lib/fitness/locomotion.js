@@ -19,7 +19,7 @@
 // steady head and a fall that ends the run (Wang, Fleet & Hertzmann 2009;
 // Geijtenbeek et al. 2013).
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from '../gait/falls.js';
-import { numberIn } from '../support/options.js';
+import { numberIn, withSpec } from '../support/options.js';
 import { naturalTime, gravityOf } from '../creature/scale.js';
 import { WALK_BARS, quantile } from '../gait/walk-bars.js';
 import { findLegs } from '../creature/legs.js';
@@ -90,11 +90,14 @@ export const MAX_SPEEDS = 8;
 
 const oneFroude = numberIn(0, 10, { openMin: true });
 export const LOCOMOTION_RULES = {
-  seconds: numberIn(0.5, 3600),
+  seconds: withSpec(numberIn(0.5, 3600), { description: 's every evaluation lasts, unless the creature falls first' }),
   // one speed, or several asked for in turn over equal shares of the time
-  froude: (v) => (Array.isArray(v)
+  froude: withSpec((v) => (Array.isArray(v)
     ? (v.length >= 1 && v.length <= MAX_SPEEDS && v.every((x) => oneFroude(x) === null) ? null : `expected 1 to ${MAX_SPEEDS} numbers in (0, 10]`)
-    : oneFroude(v)),
+    : oneFroude(v)), {
+    oneOf: [oneFroude.spec, { type: 'array', minItems: 1, maxItems: MAX_SPEEDS, items: oneFroude.spec }],
+    description: "the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time",
+  }),
 };
 
 /**
@@ -150,6 +153,7 @@ export function froudeHeight(model, terrain = null) {
 /** @type {import('./index.js').FitnessProfile} */
 export const locomotionProfile = Object.freeze({
   name: 'locomotion',
+  label: 'locomotion at a target speed',
   description: 'walk upright for a fixed time at a target speed (a Froude number); a fall ends the evaluation',
   terms: Object.freeze(['total', 'alive', 'speed', 'tilt', 'form', 'effort', 'head']),
   weights: Object.freeze({ alive: 20000, speed: 100000, tilt: 20000, form: 50000, effort: 50000, head: 50000 }),

@@ -15,6 +15,7 @@ import { composeProfile } from './compose.js';
 
 export const naturalProfile = composeProfile({
   name: 'natural',
+  label: 'natural motion',
   description: 'progress while upright and for as long as it stays up, then sooner and cheaper',
   weights: {
     progress: 100000,

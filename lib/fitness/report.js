@@ -70,6 +70,7 @@ export function failedFitness(maxSteps, weights = DEFAULT_FITNESS_WEIGHTS) {
  */
 export const reportProfile = Object.freeze({
   name: 'report',
+  label: "the reference report's",
   terms: Object.freeze(['total', 'distance', 'backtrack', 'headContact', 'time']),
   weights: DEFAULT_FITNESS_WEIGHTS,
   needs: Object.freeze({}),

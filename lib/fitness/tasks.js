@@ -12,6 +12,7 @@ import { brief } from '../support/brief.js';
 
 /**
  * @typedef {object} Task
+ * @property {string} label  its name in a sentence
  * @property {string} description
  * @property {Readonly<Record<string, number>>} terms  library terms it adds, with their default weights
  * @property {string | null} terrain  the terrain kind it is meant for (a check that refuses the
@@ -25,6 +26,7 @@ import { brief } from '../support/brief.js';
 /** @type {Readonly<Record<string, Task>>} */
 export const TASKS = Object.freeze({
   distance: {
+    label: 'the goal line',
     description: 'reach the goal line (the report\'s task)',
     terms: Object.freeze({}),
     terrain: null,
@@ -32,6 +34,7 @@ export const TASKS = Object.freeze({
     goalTerm: 0,
   },
   jump: {
+    label: 'a jump',
     description: 'jump: lift every body off the ground, as high as it goes (done at a clearance of a quarter of the creature\'s size)',
     terms: Object.freeze({ jump: 100000 }),
     terrain: 'flat',
@@ -39,6 +42,7 @@ export const TASKS = Object.freeze({
     goalTerm: 1,
   },
   climb: {
+    label: 'a climb',
     description: 'climb: stand as high as the highest ground before the goal line (the top of the stairs)',
     terms: Object.freeze({ climb: 100000 }),
     terrain: 'stairs',
@@ -46,6 +50,7 @@ export const TASKS = Object.freeze({
     goalTerm: 1,
   },
   obstacles: {
+    label: 'the obstacle course',
     description: 'cross the obstacle course to the goal line, touching the obstacles as little as possible',
     terms: Object.freeze({ obstacleContact: 20000 }),
     terrain: 'course',

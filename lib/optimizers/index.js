@@ -8,8 +8,8 @@
 // how large its generations grow) each entry declares here, so that nothing
 // outside asks for an optimizer by name.
 import { createGeneticAlgorithm, GA_RUN_SETTINGS } from './ga/genetic-algorithm.js';
-import { createCmaes, resolveCmaesSettings } from './cmaes/cmaes.js';
-import { createMapElites, resolveMapElitesSettings } from './map-elites/map-elites.js';
+import { createCmaes, resolveCmaesSettings, CMAES_DEFAULTS, CMAES_RULES } from './cmaes/cmaes.js';
+import { createMapElites, resolveMapElitesSettings, MAP_ELITES_DEFAULTS, MAP_ELITES_RULES } from './map-elites/map-elites.js';
 import { ConfigError } from '../support/errors.js';
 import { shown } from '../support/limits.js';
 
@@ -62,6 +62,8 @@ import { shown } from '../support/limits.js';
  * @property {string} description
  * @property {string | null} settingsKey  where a run's config keeps its settings; null: the config's top level
  * @property {typeof GA_RUN_SETTINGS} [topLevelSettings]  those top-level settings, their defaults and rules
+ * @property {{ defaults: Readonly<Record<string, unknown>>, rules: Readonly<Record<string, import('../support/options.js').Rule>> }} settings
+ *   its settings' defaults and rules (each with its spec and help): what resolveSettings checks, or the top-level ones
  * @property {(settings: unknown, where?: { prefix?: string, file?: string }, problem?: any) => any} [resolveSettings]
  *   fills and checks its settings; `problem`: what the problem names for them (an archive's measures and default descriptor)
  * @property {string} population  what "the population" a user asks for is
@@ -120,7 +122,7 @@ const fixedPopulation = (settings, genes, populationSize) => ({ size: population
  */
 export const OPTIMIZERS = Object.freeze({
   ga: Object.freeze({
-    name: 'ga', label: 'the GA', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS,
+    name: 'ga', label: 'the GA', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS, settings: GA_RUN_SETTINGS,
     // what "the population" a user asks for is, and where the config keeps it
     population: 'the population, elites included', populationKey: 'populationSize',
     description: "the reference report's genetic algorithm: roulette (or rank, tournament) selection, two-point crossover, uniform resampling",
@@ -138,6 +140,7 @@ export const OPTIMIZERS = Object.freeze({
   }),
   cmaes: Object.freeze({
     name: 'cmaes', label: 'CMA-ES', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
+    settings: { defaults: CMAES_DEFAULTS, rules: CMAES_RULES },
     population: 'λ of its first run (default 4 + ⌊3 ln n⌋, n the genes; IPOP doubles it on each restart)', populationKey: 'cmaes.populationSize',
     description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
     stateTag: 'cmaes',
@@ -170,6 +173,8 @@ export const OPTIMIZERS = Object.freeze({
   }),
   'map-elites': Object.freeze({
     name: 'map-elites', label: 'MAP-Elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
+    // its descriptor's default is the problem's (lib/run/descriptors.js)
+    settings: { defaults: MAP_ELITES_DEFAULTS, rules: MAP_ELITES_RULES },
     population: 'its batch of new individuals per generation', populationKey: 'populationSize',
     description: 'MAP-Elites: an archive of the best individual in each cell of a behaviour space',
     stateTag: 'map-elites',

@@ -2,13 +2,13 @@
 // exact messages. Numbers are the reference report's where it gives them.
 import { ConfigError } from '../support/errors.js';
 import { SIMULATION_DEFAULTS } from '../simulation/simulate.js';
-import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES } from '../fitness/index.js';
+import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES, LEGACY_PROFILES } from '../fitness/index.js';
 import { TASK_NAMES, resolveTask } from '../fitness/tasks.js';
 import { GA_DEFAULTS, GA_RUN_SETTINGS } from '../optimizers/ga/genetic-algorithm.js';
 import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
-import { checkOptions, integerIn, numberIn, boolean, oneOf } from '../support/options.js';
+import { checkOptions, integerIn, numberIn, boolean, oneOf, plainObject } from '../support/options.js';
 import { GAIT_MEASURES } from '../gait/descriptors.js';
-import { CONTROLLER_NAMES, CONTROLLER_MEASURES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
+import { CONTROLLERS, CONTROLLER_NAMES, CONTROLLER_MEASURES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
 import { checkConfigLimits } from '../support/limit-checks.js';
 import { isResolvedConfig, markResolved } from '../support/resolved.js';
@@ -21,6 +21,15 @@ const OPTIMIZER_PROBLEM = Object.freeze({ measures: MEASURES, descriptor: DEFAUL
 
 /** The GA's own settings, at the top level of a config. */
 const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
+
+/**
+ * The config keys where a registry's kinds keep their settings, each an
+ * object that its kind's own rules check once the kind is known (and that
+ * another kind's run refuses): taken from the registries, so that a new kind
+ * with settings needs no line here.
+ * @param {Iterable<string | null | undefined>} keys
+ */
+const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(Boolean).map((k) => [k, plainObject]));
 
 /**
  * @typedef {object} RunConfig
@@ -96,7 +105,8 @@ const RULES = {
   seed: integerIn(0, 0xffffffff),
   generations: integerIn(1, LIB.generations),
   populationSize: integerIn(2, LIB.populationSize),
-  ...GA_RUN_SETTINGS.rules,
+  // the top-level settings of the optimizer that keeps them there (the report's GA)
+  ...Object.assign({}, ...Object.values(OPTIMIZERS).map((o) => o.topLevelSettings?.rules ?? {})),
   elites: integerIn(0, LIB.populationSize),
   timeStep: numberIn(LIMITS.timeStep.min, LIB.timeStep),
   velocityIterations: integerIn(1, LIB.iterations),
@@ -108,17 +118,14 @@ const RULES = {
   task: oneOf(TASK_NAMES),
   terrainSamples: integerIn(1, LIB.terrainSamples),
   fitness: () => null, // checked by resolveProfile, with its own messages
-  fitnessWeights: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  fitnessWeights: plainObject,
   optimizer: oneOf(OPTIMIZER_NAMES),
   evaluations: integerIn(1, LIB.evaluations),
-  cmaes: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
-  mapElites: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  ...settingsObjects(Object.values(OPTIMIZERS).map((o) => o.settingsKey)),
   controller: oneOf(CONTROLLER_NAMES),
-  cpg: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
-  neural: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
-  simbicon: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  ...settingsObjects(Object.values(CONTROLLERS).map((c) => c.settingsKey)),
   perturbTrain: integerIn(0, LIB.perturbTrain),
-  locomotion: (v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  ...settingsObjects([...Object.values(PROFILES), ...Object.values(LEGACY_PROFILES)].map((p) => p.settings?.key)),
   body: oneOf(BODY_MODES),
   bodyRange: numberIn(0, MAX_BODY_RANGE, { openMin: true }),
   // a recipe's name as recorded; any name, so that a file keeps validating after its recipe is gone

@@ -10,6 +10,9 @@ export const OPEN_LOOP_DEFAULTS = Object.freeze({});
 /** @type {import('../index.js').ControllerKind} */
 export const openLoop = Object.freeze({
   name: 'open-loop',
+  label: "the report's open loop",
+  // the report's config had no settings for it, and its files keep none
+  settingsKey: null,
   description: "the reference report's: per joint limits, a speed, and active/rest/stuck timers; no senses",
   defaults: OPEN_LOOP_DEFAULTS,
   rules: {},

@@ -28,7 +28,7 @@
 // √(leg / g)), so that one gene table means the same on every creature.
 import { servoSpeed } from '../servo.js';
 import { gravityOf } from '../../creature/scale.js';
-import { numberIn } from '../../support/options.js';
+import { numberIn, withSpec } from '../../support/options.js';
 import { planOf, wrap, frac, KNEE_SPAN, LIMB_SPAN } from './plan.js';
 import { stridePeriod, dutyFactor, DEFAULT_FROUDE } from './gait.js';
 
@@ -46,11 +46,11 @@ export const SIMBICON_DEFAULTS = Object.freeze({
 });
 
 export const SIMBICON_RULES = {
-  stiffness: numberIn(0, 1e3, { openMin: true }),
-  maxSpeed: numberIn(0, 1e4, { openMin: true }),
-  limitMargin: numberIn(0, 3),
-  minSwing: numberIn(0, 1),
-  maxWait: numberIn(0, 100),
+  stiffness: withSpec(numberIn(0, 1e3, { openMin: true }), { description: "the servos' gain, per leg time √(leg/g)" }),
+  maxSpeed: withSpec(numberIn(0, 1e4, { openMin: true }), { description: "rad per leg time: the servos' top speed" }),
+  limitMargin: withSpec(numberIn(0, 3), { description: "rad: each joint's limits lie this far beyond the range its genes can ask" }),
+  minSwing: withSpec(numberIn(0, 1), { description: 'share of a swing after which a swing foot that touches the ground has landed' }),
+  maxWait: withSpec(numberIn(0, 100), { description: 'strides the clock waits, at most, for a swing foot that has not landed' }),
 };
 
 const SWING = 0, PLANTED = 1, REACHING = 2;
@@ -61,6 +61,8 @@ const ramp = (x, from, to) => (x <= from ? 0 : x >= to ? 1 : 0.5 - 0.5 * Math.co
 /** @type {import('../index.js').ControllerKind} */
 export const simbicon = Object.freeze({
   name: 'simbicon',
+  label: 'a walking state machine after SIMBICON for creatures with legs',
+  settingsKey: 'simbicon',
   description: 'a stride state machine after SIMBICON for a creature with two or more legs: a girdle\'s legs half a stride apart, stepping when their feet land; stance hips hold the torso, swing hips place the foot with balance feedback',
   defaults: SIMBICON_DEFAULTS,
   rules: SIMBICON_RULES,

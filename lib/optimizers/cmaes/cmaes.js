@@ -19,7 +19,7 @@
 // that this module stays in the browser-safe core while Node uses ml-matrix's
 // (lib/node/engines/eigen.js).
 import { createRandom } from '../../support/random.js';
-import { checkOptions, integerIn, numberIn, boolean } from '../../support/options.js';
+import { checkOptions, integerIn, numberIn, boolean, withSpec } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
 import { createGeneSpace, BOX } from '../../genome/gene-space.js';
 import { createBoundTransform } from './bound-transform.js';
@@ -64,18 +64,18 @@ const MAX_POPULATION = 100_000;
 
 /** Rules for the settings (shared with the run configuration). */
 export const CMAES_RULES = Object.freeze({
-  populationSize: integerIn(2, MAX_POPULATION),
-  sigma0: numberIn(0, BOX, { openMin: true }),
-  restarts: integerIn(0, 1000),
-  populationGrowth: numberIn(1, 100),
-  stallGenerations: integerIn(1),
-  tolFun: numberIn(0, 1e300),
-  tolFunHist: numberIn(0, 1e300),
-  tolX: numberIn(0, 1e300),
-  tolConditionCov: numberIn(1, Number.MAX_VALUE),
-  tolFlatFitness: integerIn(1),
-  active: boolean,
-  elitist: boolean,
+  populationSize: withSpec(integerIn(2, MAX_POPULATION), { description: 'λ of the first run (default 4 + ⌊3 ln n⌋, n the genes)' }),
+  sigma0: withSpec(numberIn(0, BOX, { openMin: true }), { description: 'initial step size, in units of a [0, 10] box' }),
+  restarts: withSpec(integerIn(0, 1000), { description: 'IPOP restarts, each growing the population' }),
+  populationGrowth: withSpec(numberIn(1, 100), { description: 'factor on λ per restart' }),
+  stallGenerations: withSpec(integerIn(1), { description: "generations without a better best before a restart (default 10 + ⌈30 n / λ⌉)" }),
+  tolFun: withSpec(numberIn(0, 1e300), { description: "restart once the last generations' best scores and this one's lie within it" }),
+  tolFunHist: withSpec(numberIn(0, 1e300), { description: "restart once the last generations' best scores lie within it" }),
+  tolX: withSpec(numberIn(0, 1e300), { description: "restart once every coordinate's step is below it" }),
+  tolConditionCov: withSpec(numberIn(1, Number.MAX_VALUE), { description: "restart once the covariance's condition number is above it" }),
+  tolFlatFitness: withSpec(integerIn(1), { description: 'generations in a row of a flat ranking before a restart (default round(3 + 30 n_int / n))' }),
+  active: withSpec(boolean, { description: 'negative weights for the worst half (active CMA)' }),
+  elitist: withSpec(boolean, { description: "the run's best so far joins every ranking" }),
 });
 
 /**

@@ -6,7 +6,7 @@ import { mutateUniform } from './mutation.js';
 import { twoPointCrossover } from './crossover.js';
 import { SELECTIONS } from './selection.js';
 import { createRandom } from '../../support/random.js';
-import { checkOptions, integerIn, numberIn, oneOf } from '../../support/options.js';
+import { checkOptions, integerIn, numberIn, oneOf, withSpec } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
 
 /**
@@ -61,11 +61,11 @@ export const GA_DEFAULTS = Object.freeze({
 export const GA_RUN_SETTINGS = Object.freeze({
   defaults: Object.freeze({ mutationRate: GA_DEFAULTS.mutationRate, elites: GA_DEFAULTS.elites, crossoverRate: GA_DEFAULTS.crossoverRate, selection: GA_DEFAULTS.selection }),
   rules: Object.freeze({
-    mutationRate: numberIn(0, 1),
+    mutationRate: withSpec(numberIn(0, 1), { description: 'per-gene resampling probability' }),
     // at most the population, whose own bound the run's config sets
-    elites: integerIn(0),
-    crossoverRate: numberIn(0, 1),
-    selection: oneOf(Object.keys(SELECTIONS)),
+    elites: withSpec(integerIn(0), { description: "best-of-run individuals carried over unchanged" }),
+    crossoverRate: withSpec(numberIn(0, 1), { description: 'probability a selected pair is crossed' }),
+    selection: withSpec(oneOf(Object.keys(SELECTIONS)), { description: 'how parents are picked' }),
   }),
 });
 

@@ -11,7 +11,7 @@
 /** @typedef {import('./archive.js').ArchiveState} ArchiveState */
 /** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
 import { createRandom } from '../../support/random.js';
-import { checkOptions, integerIn, numberIn } from '../../support/options.js';
+import { checkOptions, integerIn, numberIn, withSpec } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
 import { createGeneSpace } from '../../genome/gene-space.js';
 import { createGridArchive } from './archive.js';
@@ -43,10 +43,21 @@ export const MAP_ELITES_DEFAULTS = Object.freeze({
 
 /** Rules for the settings; the descriptor is checked by checkDescriptorSpec. */
 export const MAP_ELITES_RULES = Object.freeze({
-  descriptor: (v) => (v && typeof v === 'object' ? null : 'expected { names, ranges, bins }'),
-  initialEvaluations: integerIn(1),
-  isoSigma: numberIn(0, 10),
-  lineSigma: numberIn(0, 10),
+  // its fields are checked by checkDescriptorSpec, against the problem's measures: the spec says their shape
+  descriptor: withSpec((v) => (v && typeof v === 'object' ? null : 'expected { names, ranges, bins }'), {
+    type: 'object',
+    additionalProperties: false,
+    required: ['names', 'bins'],
+    properties: {
+      names: { type: 'array', items: { type: 'string' }, minItems: 1, maxItems: 8 },
+      ranges: { type: 'array', items: { type: 'array', items: { type: 'number' }, minItems: 2, maxItems: 2 } },
+      bins: { type: 'array', items: { type: 'integer', minimum: 1 } },
+    },
+    description: 'the behaviour space: measure names, their ranges and bins per measure',
+  }),
+  initialEvaluations: withSpec(integerIn(1), { description: 'uniform random individuals before any child' }),
+  isoSigma: withSpec(numberIn(0, 10), { description: "isotropic mutation, as a share of each gene's range" }),
+  lineSigma: withSpec(numberIn(0, 10), { description: 'mutation along the line between two elites' }),
 });
 
 /**

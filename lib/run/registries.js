@@ -1,0 +1,57 @@
+// The registries as plain data: every kind a run can name (optimizers,
+// controllers, fitness profiles, tasks, terrain kinds), with its label, its
+// help and each of its settings' spec and default. The schemas, the CLI's
+// help, the docs' tables and a form's fields are derived from this listing,
+// so that a new kind in its registry reaches each of them with no hand copy.
+import { OPTIMIZERS } from '../optimizers/index.js';
+import { CONTROLLERS } from '../controllers/index.js';
+import { PROFILES } from '../fitness/index.js';
+import { TASKS } from '../fitness/tasks.js';
+import { GENERATORS, TERRAIN_KINDS } from '../terrain/index.js';
+
+/**
+ * @typedef {import('../support/options.js').RuleSpec} SettingSpec  a setting's spec, its default included where it has one
+ * @typedef {{ name: string, label: string, description: string, settingsKey: string | null,
+ *   settings: Readonly<Record<string, SettingSpec>> }} KindDescriptor
+ */
+
+/**
+ * Each setting's spec with its default, in the rules' order.
+ * @param {{ defaults?: Readonly<Record<string, unknown>>, rules?: Readonly<Record<string, import('../support/options.js').Rule>> } | undefined} settings
+ * @returns {Record<string, SettingSpec>}
+ */
+export function settingSpecs(settings) {
+  const { defaults = {}, rules = {} } = settings ?? {};
+  return Object.fromEntries(Object.entries(rules).map(([k, rule]) => {
+    const spec = { ...rule.spec };
+    // a default that is the problem's or the run's (CMA-ES's λ, MAP-Elites' descriptor) is stated by its help
+    if (defaults[k] !== undefined) spec.default = defaults[k];
+    return [k, spec];
+  }));
+}
+
+/** @returns {KindDescriptor} */
+const describeKind = ({ name, label, description }, settingsKey, settings) => ({
+  name, label: label ?? name, description: description ?? '', settingsKey, settings: settingSpecs(settings),
+});
+
+/**
+ * Every registry's kinds, as JSON-safe data (a deep copy each call: the
+ * caller may keep or change it).
+ */
+export function registryDescriptors() {
+  return structuredClone({
+    optimizers: Object.values(OPTIMIZERS).map((o) => describeKind(o, o.settingsKey, o.settings)),
+    controllers: Object.values(CONTROLLERS).map((c) => describeKind(c, c.settingsKey, c)),
+    fitness: Object.values(PROFILES).map((p) => describeKind(p, p.settings?.key ?? null, p.settings)),
+    tasks: Object.entries(TASKS).map(([name, t]) => describeKind({ ...t, name }, null, undefined)),
+    terrain: TERRAIN_KINDS.map((name) => ({
+      name,
+      label: name,
+      description: name === 'flat' ? 'the plane y = 0' : GENERATORS[name].DESCRIPTION,
+      settingsKey: null,
+      // sizes in body lengths, which the skeleton's world.terrain gives in metres (difficulty: a factor)
+      settings: Object.fromEntries(Object.entries(name === 'flat' ? {} : GENERATORS[name].DEFAULTS).map(([k, v]) => [k, { type: 'number', exclusiveMinimum: 0, default: v }])),
+    })),
+  });
+}
