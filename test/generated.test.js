@@ -18,9 +18,9 @@ const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const read = (...p) => JSON.parse(readFileSync(join(ROOT, ...p), 'utf8'));
 
 describe('lib/generated/', () => {
-  it('is up to date with schemas/*.json and package.json (npm run build:validators regenerates it)', () => {
+  it('is up to date with the registries, schemas/*.json and package.json (npm run build:validators regenerates it)', () => {
     const files = generatedFiles();
-    expect(readdirSync(GENERATED_DIR).map((f) => join(GENERATED_DIR, f)).sort()).toEqual(Object.keys(files).sort());
+    expect(readdirSync(GENERATED_DIR).map((f) => join(GENERATED_DIR, f)).sort()).toEqual(Object.keys(files).filter((f) => f.startsWith(GENERATED_DIR)).sort());
     for (const [file, text] of Object.entries(files)) {
       expect(readFileSync(file, 'utf8') === text, `${file} is out of date: run npm run build:validators`).toBe(true);
     }

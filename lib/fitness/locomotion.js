@@ -90,7 +90,7 @@ export const MAX_SPEEDS = 8;
 
 const oneFroude = numberIn(0, 10, { openMin: true });
 export const LOCOMOTION_RULES = {
-  seconds: withSpec(numberIn(0.5, 3600), { description: 's every evaluation lasts, unless the creature falls first' }),
+  seconds: withSpec(numberIn(0.5, 3600), { description: 'seconds every evaluation lasts, unless the creature falls first' }),
   // one speed, or several asked for in turn over equal shares of the time
   froude: withSpec((v) => (Array.isArray(v)
     ? (v.length >= 1 && v.length <= MAX_SPEEDS && v.every((x) => oneFroude(x) === null) ? null : `expected 1 to ${MAX_SPEEDS} numbers in (0, 10]`)

@@ -1135,7 +1135,7 @@ export const checkpoint = validate11;
 const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile; before 4, locomotion-v1) and hashes `integrity`'s list of files with the content; 3 adds `integrity`; 2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`. Versions 1 and 2 still resume, checked for consistency only"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from: a hint for the user, who gives it to resume with --engine (resume never loads a module named in a file)"},"integrity":{"type":"object","description":"SHA-256 over the checkpoint's content (version 4: everything but `content` itself, the list of files included; version 3: everything but this block, as JSON.stringify writes it) and over the run files it vouches for: resume refuses a checkpoint or run file that does not match, and a checkpoint of version 3 or later without this block","required":["algorithm","content","files"],"additionalProperties":false,"properties":{"algorithm":{"const":"sha256"},"content":{"type":"string","pattern":"^[0-9a-f]{64}$"},"files":{"type":"object","additionalProperties":false,"properties":{"generations.jsonl":{"$ref":"#/definitions/lineChain"},"elites.jsonl":{"$ref":"#/definitions/lineChain"},"elite.json":{"type":"string","pattern":"^[0-9a-f]{64}$","description":"of elite.json's JSON without its config (which a resume with a new limit rewrites)"}}}}},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"lineChain":{"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}},"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
 const schema14 = {"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}};
-const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"recipe":{"type":"string","description":"a settings file's recipe (lib/recipes/: walk, reach, explore, jump, climb): its settings fill those the file leaves out; a run's config records it as fromRecipe"},"fromRecipe":{"type":"string","minLength":1,"maxLength":1000,"description":"the recipe a run's settings came from: information only, never applied again (its settings are all in this config)"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}]}}}}};
+const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1,"description":"per-gene resampling probability","default":0.35},"elites":{"type":"integer","minimum":0,"description":"best-of-run individuals carried over unchanged","default":1},"crossoverRate":{"type":"number","minimum":0,"maximum":1,"description":"probability a selected pair is crossed","default":1},"selection":{"enum":["roulette","rank","tournament"],"description":"how parents are picked","default":"roulette"},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md): distance (the goal line), jump (a jump), climb (a climb) or obstacles (the obstacle course), the first by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"recipe":{"type":"string","description":"a settings file's recipe (lib/recipes/: walk, reach, explore, jump, climb): its settings fill those the file leaves out; a run's config records it as fromRecipe"},"fromRecipe":{"type":"string","minLength":1,"maxLength":1000,"description":"the recipe a run's settings came from: information only, never applied again (its settings are all in this config)"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search (docs/optimizers.md): the GA, CMA-ES or MAP-Elites, the first by default"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"the settings of CMA-ES, with optimizer \"cmaes\"","properties":{"populationSize":{"type":"integer","minimum":2,"maximum":100000,"description":"λ of the first run (default 4 + ⌊3 ln n⌋, n the genes)"},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10,"description":"initial step size, in units of a [0, 10] box","default":3},"restarts":{"type":"integer","minimum":0,"maximum":1000,"description":"IPOP restarts, each growing the population","default":9},"populationGrowth":{"type":"number","minimum":1,"maximum":100,"description":"factor on λ per restart","default":2},"stallGenerations":{"type":"integer","minimum":1,"description":"generations without a better best before a restart (default 10 + ⌈30 n / λ⌉)"},"tolFun":{"type":"number","minimum":0,"maximum":1e+300,"description":"restart once the last generations' best scores and this one's lie within it","default":1e-11},"tolFunHist":{"type":"number","minimum":0,"maximum":1e+300,"description":"restart once the last generations' best scores lie within it","default":1e-12},"tolX":{"type":"number","minimum":0,"maximum":1e+300,"description":"restart once every coordinate's step is below it","default":1e-11},"tolConditionCov":{"type":"number","minimum":1,"description":"restart once the covariance's condition number is above it","default":100000000000000},"tolFlatFitness":{"type":"integer","minimum":1,"description":"generations in a row of a flat ranking before a restart (default round(3 + 30 n_int / n))"},"active":{"type":"boolean","description":"negative weights for the worst half (active CMA)","default":true},"elitist":{"type":"boolean","description":"the run's best so far joins every ranking","default":false}}},"mapElites":{"type":"object","additionalProperties":false,"description":"the settings of MAP-Elites, with optimizer \"map-elites\"","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}},"description":"the behaviour space: measure names, their ranges and bins per measure"},"initialEvaluations":{"type":"integer","minimum":1,"description":"uniform random individuals before any child","default":100},"isoSigma":{"type":"number","minimum":0,"maximum":10,"description":"isotropic mutation, as a share of each gene's range","default":0.05},"lineSigma":{"type":"number","minimum":0,"maximum":10,"description":"mutation along the line between two elites","default":0.2}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints (docs/controllers.md): the report's open loop, a central pattern generator, a neural network or a walking state machine after SIMBICON for creatures with legs, the first by default"},"cpg":{"type":"object","additionalProperties":false,"description":"the settings of a central pattern generator, with controller \"cpg\"","properties":{"servoGain":{"type":"number","exclusiveMinimum":0,"maximum":10000,"description":"1/s: how fast the servo closes on its target","default":10},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":1000,"description":"rad/s: the servo's top speed","default":6},"limitMargin":{"type":"number","minimum":0,"maximum":3,"description":"rad: each joint's limits lie this far beyond the range its wave sweeps","default":0.3},"resetBone":{"type":["string","null"],"description":"the id of the bone whose landing restarts the clock; null: the clock runs free","default":null}}},"neural":{"type":"object","additionalProperties":false,"description":"the settings of a neural network, with controller \"neural\"","properties":{"servoGain":{"type":"number","exclusiveMinimum":0,"maximum":10000,"description":"1/s: how fast the servo closes on its target","default":10},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":1000,"description":"rad/s: the servo's top speed","default":6},"hidden":{"type":"integer","minimum":0,"maximum":64,"description":"hidden tanh units (0: the inputs drive the outputs directly)","default":4},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3,"description":"rad: the largest joint target","default":1.2},"limitMargin":{"type":"number","minimum":0,"maximum":3,"description":"rad: each joint's limits lie this far beyond its targets' range","default":0.3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the settings of a walking state machine after SIMBICON for creatures with legs, with controller \"simbicon\"","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000,"description":"the servos' gain, per leg time √(leg/g)","default":3},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000,"description":"rad per leg time: the servos' top speed","default":25},"limitMargin":{"type":"number","minimum":0,"maximum":3,"description":"rad: each joint's limits lie this far beyond the range its genes can ask","default":0.3},"minSwing":{"type":"number","minimum":0,"maximum":1,"description":"share of a swing after which a swing foot that touches the ground has landed","default":0.7},"maxWait":{"type":"number","minimum":0,"maximum":100,"description":"strides the clock waits, at most, for a swing foot that has not landed","default":0.5}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the settings of locomotion at a target speed, with fitness \"locomotion\"","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"seconds every evaluation lasts, unless the creature falls first","default":20},"froude":{"oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}],"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","default":0.25}}}}};
 const schema32 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func8 = Object.prototype.hasOwnProperty;
 const pattern0 = new RegExp("^[0-9a-f]{64}$", "u");
@@ -4568,13 +4568,23 @@ vErrors.push(err126);
 errors++;
 }
 if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 < 2 || isNaN(data59)){
-const err127 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(data59 > 100000 || isNaN(data59)){
+const err127 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100000},message:"must be <= 100000"};
 if(vErrors === null){
 vErrors = [err127];
 }
 else {
 vErrors.push(err127);
+}
+errors++;
+}
+if(data59 < 2 || isNaN(data59)){
+const err128 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(vErrors === null){
+vErrors = [err128];
+}
+else {
+vErrors.push(err128);
 }
 errors++;
 }
@@ -4584,17 +4594,7 @@ if(data58.sigma0 !== undefined){
 let data60 = data58.sigma0;
 if((typeof data60 == "number") && (isFinite(data60))){
 if(data60 > 10 || isNaN(data60)){
-const err128 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
-if(vErrors === null){
-vErrors = [err128];
-}
-else {
-vErrors.push(err128);
-}
-errors++;
-}
-if(data60 <= 0 || isNaN(data60)){
-const err129 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err129 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -4603,9 +4603,8 @@ vErrors.push(err129);
 }
 errors++;
 }
-}
-else {
-const err130 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data60 <= 0 || isNaN(data60)){
+const err130 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -4615,10 +4614,8 @@ vErrors.push(err130);
 errors++;
 }
 }
-if(data58.restarts !== undefined){
-let data61 = data58.restarts;
-if(!(((typeof data61 == "number") && (!(data61 % 1) && !isNaN(data61))) && (isFinite(data61)))){
-const err131 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err131 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -4627,9 +4624,11 @@ vErrors.push(err131);
 }
 errors++;
 }
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 < 0 || isNaN(data61)){
-const err132 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data58.restarts !== undefined){
+let data61 = data58.restarts;
+if(!(((typeof data61 == "number") && (!(data61 % 1) && !isNaN(data61))) && (isFinite(data61)))){
+const err132 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -4638,13 +4637,9 @@ vErrors.push(err132);
 }
 errors++;
 }
-}
-}
-if(data58.populationGrowth !== undefined){
-let data62 = data58.populationGrowth;
-if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 < 1 || isNaN(data62)){
-const err133 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 > 1000 || isNaN(data61)){
+const err133 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -4653,9 +4648,8 @@ vErrors.push(err133);
 }
 errors++;
 }
-}
-else {
-const err134 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data61 < 0 || isNaN(data61)){
+const err134 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -4665,10 +4659,12 @@ vErrors.push(err134);
 errors++;
 }
 }
-if(data58.stallGenerations !== undefined){
-let data63 = data58.stallGenerations;
-if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
-const err135 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data58.populationGrowth !== undefined){
+let data62 = data58.populationGrowth;
+if((typeof data62 == "number") && (isFinite(data62))){
+if(data62 > 100 || isNaN(data62)){
+const err135 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -4677,9 +4673,8 @@ vErrors.push(err135);
 }
 errors++;
 }
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 < 1 || isNaN(data63)){
-const err136 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data62 < 1 || isNaN(data62)){
+const err136 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -4689,12 +4684,8 @@ vErrors.push(err136);
 errors++;
 }
 }
-}
-if(data58.tolFun !== undefined){
-let data64 = data58.tolFun;
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 < 0 || isNaN(data64)){
-const err137 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err137 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -4704,8 +4695,10 @@ vErrors.push(err137);
 errors++;
 }
 }
-else {
-const err138 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data58.stallGenerations !== undefined){
+let data63 = data58.stallGenerations;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err138 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -4714,12 +4707,9 @@ vErrors.push(err138);
 }
 errors++;
 }
-}
-if(data58.tolFunHist !== undefined){
-let data65 = data58.tolFunHist;
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 < 0 || isNaN(data65)){
-const err139 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 < 1 || isNaN(data63)){
+const err139 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -4729,8 +4719,12 @@ vErrors.push(err139);
 errors++;
 }
 }
-else {
-const err140 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data58.tolFun !== undefined){
+let data64 = data58.tolFun;
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 > 1e+300 || isNaN(data64)){
+const err140 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -4739,12 +4733,8 @@ vErrors.push(err140);
 }
 errors++;
 }
-}
-if(data58.tolX !== undefined){
-let data66 = data58.tolX;
-if((typeof data66 == "number") && (isFinite(data66))){
-if(data66 < 0 || isNaN(data66)){
-const err141 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data64 < 0 || isNaN(data64)){
+const err141 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -4755,7 +4745,7 @@ errors++;
 }
 }
 else {
-const err142 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err142 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -4765,11 +4755,11 @@ vErrors.push(err142);
 errors++;
 }
 }
-if(data58.tolConditionCov !== undefined){
-let data67 = data58.tolConditionCov;
-if((typeof data67 == "number") && (isFinite(data67))){
-if(data67 < 1 || isNaN(data67)){
-const err143 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data58.tolFunHist !== undefined){
+let data65 = data58.tolFunHist;
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 > 1e+300 || isNaN(data65)){
+const err143 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -4778,9 +4768,8 @@ vErrors.push(err143);
 }
 errors++;
 }
-}
-else {
-const err144 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data65 < 0 || isNaN(data65)){
+const err144 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -4790,10 +4779,8 @@ vErrors.push(err144);
 errors++;
 }
 }
-if(data58.tolFlatFitness !== undefined){
-let data68 = data58.tolFlatFitness;
-if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
-const err145 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err145 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -4802,9 +4789,12 @@ vErrors.push(err145);
 }
 errors++;
 }
-if((typeof data68 == "number") && (isFinite(data68))){
-if(data68 < 1 || isNaN(data68)){
-const err146 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data58.tolX !== undefined){
+let data66 = data58.tolX;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 > 1e+300 || isNaN(data66)){
+const err146 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -4813,11 +4803,8 @@ vErrors.push(err146);
 }
 errors++;
 }
-}
-}
-if(data58.active !== undefined){
-if(typeof data58.active !== "boolean"){
-const err147 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data66 < 0 || isNaN(data66)){
+const err147 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -4827,9 +4814,8 @@ vErrors.push(err147);
 errors++;
 }
 }
-if(data58.elitist !== undefined){
-if(typeof data58.elitist !== "boolean"){
-const err148 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err148 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -4839,9 +4825,11 @@ vErrors.push(err148);
 errors++;
 }
 }
-}
-else {
-const err149 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data58.tolConditionCov !== undefined){
+let data67 = data58.tolConditionCov;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 < 1 || isNaN(data67)){
+const err149 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -4851,12 +4839,8 @@ vErrors.push(err149);
 errors++;
 }
 }
-if(data26.mapElites !== undefined){
-let data71 = data26.mapElites;
-if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
-for(const key9 in data71){
-if(!((((key9 === "descriptor") || (key9 === "initialEvaluations")) || (key9 === "isoSigma")) || (key9 === "lineSigma"))){
-const err150 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+else {
+const err150 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -4866,11 +4850,10 @@ vErrors.push(err150);
 errors++;
 }
 }
-if(data71.descriptor !== undefined){
-let data72 = data71.descriptor;
-if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
-if(data72.names === undefined){
-const err151 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(data58.tolFlatFitness !== undefined){
+let data68 = data58.tolFlatFitness;
+if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
+const err151 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -4879,8 +4862,9 @@ vErrors.push(err151);
 }
 errors++;
 }
-if(data72.bins === undefined){
-const err152 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 < 1 || isNaN(data68)){
+const err152 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -4889,9 +4873,11 @@ vErrors.push(err152);
 }
 errors++;
 }
-for(const key10 in data72){
-if(!(((key10 === "names") || (key10 === "ranges")) || (key10 === "bins"))){
-const err153 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+}
+}
+if(data58.active !== undefined){
+if(typeof data58.active !== "boolean"){
+const err153 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -4901,11 +4887,9 @@ vErrors.push(err153);
 errors++;
 }
 }
-if(data72.names !== undefined){
-let data73 = data72.names;
-if(Array.isArray(data73)){
-if(data73.length > 8){
-const err154 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data58.elitist !== undefined){
+if(typeof data58.elitist !== "boolean"){
+const err154 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -4914,8 +4898,10 @@ vErrors.push(err154);
 }
 errors++;
 }
-if(data73.length < 1){
-const err155 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+else {
+const err155 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -4924,10 +4910,13 @@ vErrors.push(err155);
 }
 errors++;
 }
-const len0 = data73.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data73[i0] !== "string"){
-const err156 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data26.mapElites !== undefined){
+let data71 = data26.mapElites;
+if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
+for(const key9 in data71){
+if(!((((key9 === "descriptor") || (key9 === "initialEvaluations")) || (key9 === "isoSigma")) || (key9 === "lineSigma"))){
+const err156 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -4937,14 +4926,85 @@ vErrors.push(err156);
 errors++;
 }
 }
-}
-else {
-const err157 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data71.descriptor !== undefined){
+let data72 = data71.descriptor;
+if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
+if(data72.names === undefined){
+const err157 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err157];
 }
 else {
 vErrors.push(err157);
+}
+errors++;
+}
+if(data72.bins === undefined){
+const err158 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if(vErrors === null){
+vErrors = [err158];
+}
+else {
+vErrors.push(err158);
+}
+errors++;
+}
+for(const key10 in data72){
+if(!(((key10 === "names") || (key10 === "ranges")) || (key10 === "bins"))){
+const err159 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err159];
+}
+else {
+vErrors.push(err159);
+}
+errors++;
+}
+}
+if(data72.names !== undefined){
+let data73 = data72.names;
+if(Array.isArray(data73)){
+if(data73.length > 8){
+const err160 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(vErrors === null){
+vErrors = [err160];
+}
+else {
+vErrors.push(err160);
+}
+errors++;
+}
+if(data73.length < 1){
+const err161 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(vErrors === null){
+vErrors = [err161];
+}
+else {
+vErrors.push(err161);
+}
+errors++;
+}
+const len0 = data73.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data73[i0] !== "string"){
+const err162 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err162];
+}
+else {
+vErrors.push(err162);
+}
+errors++;
+}
+}
+}
+else {
+const err163 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err163];
+}
+else {
+vErrors.push(err163);
 }
 errors++;
 }
@@ -4957,22 +5017,22 @@ for(let i1=0; i1<len1; i1++){
 let data76 = data75[i1];
 if(Array.isArray(data76)){
 if(data76.length > 2){
-const err158 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+const err164 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
-vErrors = [err158];
+vErrors = [err164];
 }
 else {
-vErrors.push(err158);
+vErrors.push(err164);
 }
 errors++;
 }
 if(data76.length < 2){
-const err159 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+const err165 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
-vErrors = [err159];
+vErrors = [err165];
 }
 else {
-vErrors.push(err159);
+vErrors.push(err165);
 }
 errors++;
 }
@@ -4980,36 +5040,36 @@ const len2 = data76.length;
 for(let i2=0; i2<len2; i2++){
 let data77 = data76[i2];
 if(!((typeof data77 == "number") && (isFinite(data77)))){
-const err160 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err166 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err160];
+vErrors = [err166];
 }
 else {
-vErrors.push(err160);
+vErrors.push(err166);
 }
 errors++;
 }
 }
 }
 else {
-const err161 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err167 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err161];
+vErrors = [err167];
 }
 else {
-vErrors.push(err161);
+vErrors.push(err167);
 }
 errors++;
 }
 }
 }
 else {
-const err162 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err168 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err162];
+vErrors = [err168];
 }
 else {
-vErrors.push(err162);
+vErrors.push(err168);
 }
 errors++;
 }
@@ -5021,82 +5081,7 @@ const len3 = data78.length;
 for(let i3=0; i3<len3; i3++){
 let data79 = data78[i3];
 if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
-const err163 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err163];
-}
-else {
-vErrors.push(err163);
-}
-errors++;
-}
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 < 1 || isNaN(data79)){
-const err164 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err164];
-}
-else {
-vErrors.push(err164);
-}
-errors++;
-}
-}
-}
-}
-else {
-const err165 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err165];
-}
-else {
-vErrors.push(err165);
-}
-errors++;
-}
-}
-}
-else {
-const err166 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err166];
-}
-else {
-vErrors.push(err166);
-}
-errors++;
-}
-}
-if(data71.initialEvaluations !== undefined){
-let data80 = data71.initialEvaluations;
-if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
-const err167 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err167];
-}
-else {
-vErrors.push(err167);
-}
-errors++;
-}
-if((typeof data80 == "number") && (isFinite(data80))){
-if(data80 < 1 || isNaN(data80)){
-const err168 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err168];
-}
-else {
-vErrors.push(err168);
-}
-errors++;
-}
-}
-}
-if(data71.isoSigma !== undefined){
-let data81 = data71.isoSigma;
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 < 0 || isNaN(data81)){
-const err169 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err169 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -5105,9 +5090,9 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-else {
-const err170 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data79 == "number") && (isFinite(data79))){
+if(data79 < 1 || isNaN(data79)){
+const err170 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -5117,11 +5102,10 @@ vErrors.push(err170);
 errors++;
 }
 }
-if(data71.lineSigma !== undefined){
-let data82 = data71.lineSigma;
-if((typeof data82 == "number") && (isFinite(data82))){
-if(data82 < 0 || isNaN(data82)){
-const err171 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err171 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -5131,8 +5115,9 @@ vErrors.push(err171);
 errors++;
 }
 }
+}
 else {
-const err172 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err172 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -5142,9 +5127,10 @@ vErrors.push(err172);
 errors++;
 }
 }
-}
-else {
-const err173 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data71.initialEvaluations !== undefined){
+let data80 = data71.initialEvaluations;
+if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
+const err173 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -5153,11 +5139,9 @@ vErrors.push(err173);
 }
 errors++;
 }
-}
-if(data26.controller !== undefined){
-let data83 = data26.controller;
-if(!((((data83 === "open-loop") || (data83 === "cpg")) || (data83 === "neural")) || (data83 === "simbicon"))){
-const err174 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if((typeof data80 == "number") && (isFinite(data80))){
+if(data80 < 1 || isNaN(data80)){
+const err174 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -5167,12 +5151,12 @@ vErrors.push(err174);
 errors++;
 }
 }
-if(data26.cpg !== undefined){
-let data84 = data26.cpg;
-if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
-for(const key11 in data84){
-if(!((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "limitMargin")) || (key11 === "resetBone"))){
-const err175 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+}
+if(data71.isoSigma !== undefined){
+let data81 = data71.isoSigma;
+if((typeof data81 == "number") && (isFinite(data81))){
+if(data81 > 10 || isNaN(data81)){
+const err175 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -5181,12 +5165,8 @@ vErrors.push(err175);
 }
 errors++;
 }
-}
-if(data84.servoGain !== undefined){
-let data85 = data84.servoGain;
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 <= 0 || isNaN(data85)){
-const err176 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data81 < 0 || isNaN(data81)){
+const err176 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -5197,7 +5177,7 @@ errors++;
 }
 }
 else {
-const err177 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err177 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -5207,11 +5187,11 @@ vErrors.push(err177);
 errors++;
 }
 }
-if(data84.maxSpeed !== undefined){
-let data86 = data84.maxSpeed;
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 <= 0 || isNaN(data86)){
-const err178 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data71.lineSigma !== undefined){
+let data82 = data71.lineSigma;
+if((typeof data82 == "number") && (isFinite(data82))){
+if(data82 > 10 || isNaN(data82)){
+const err178 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -5220,9 +5200,8 @@ vErrors.push(err178);
 }
 errors++;
 }
-}
-else {
-const err179 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data82 < 0 || isNaN(data82)){
+const err179 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -5232,11 +5211,8 @@ vErrors.push(err179);
 errors++;
 }
 }
-if(data84.limitMargin !== undefined){
-let data87 = data84.limitMargin;
-if((typeof data87 == "number") && (isFinite(data87))){
-if(data87 > 3 || isNaN(data87)){
-const err180 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err180 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -5245,8 +5221,10 @@ vErrors.push(err180);
 }
 errors++;
 }
-if(data87 < 0 || isNaN(data87)){
-const err181 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err181 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -5256,8 +5234,10 @@ vErrors.push(err181);
 errors++;
 }
 }
-else {
-const err182 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.controller !== undefined){
+let data83 = data26.controller;
+if(!((((data83 === "open-loop") || (data83 === "cpg")) || (data83 === "neural")) || (data83 === "simbicon"))){
+const err182 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -5267,10 +5247,12 @@ vErrors.push(err182);
 errors++;
 }
 }
-if(data84.resetBone !== undefined){
-let data88 = data84.resetBone;
-if((typeof data88 !== "string") && (data88 !== null)){
-const err183 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(data26.cpg !== undefined){
+let data84 = data26.cpg;
+if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
+for(const key11 in data84){
+if(!((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "limitMargin")) || (key11 === "resetBone"))){
+const err183 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -5280,9 +5262,11 @@ vErrors.push(err183);
 errors++;
 }
 }
-}
-else {
-const err184 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data84.servoGain !== undefined){
+let data85 = data84.servoGain;
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 > 10000 || isNaN(data85)){
+const err184 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -5291,13 +5275,8 @@ vErrors.push(err184);
 }
 errors++;
 }
-}
-if(data26.neural !== undefined){
-let data89 = data26.neural;
-if(data89 && typeof data89 == "object" && !Array.isArray(data89)){
-for(const key12 in data89){
-if(!(((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "hidden")) || (key12 === "outputRange")) || (key12 === "limitMargin"))){
-const err185 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+if(data85 <= 0 || isNaN(data85)){
+const err185 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -5307,11 +5286,8 @@ vErrors.push(err185);
 errors++;
 }
 }
-if(data89.servoGain !== undefined){
-let data90 = data89.servoGain;
-if((typeof data90 == "number") && (isFinite(data90))){
-if(data90 <= 0 || isNaN(data90)){
-const err186 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err186 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -5321,8 +5297,11 @@ vErrors.push(err186);
 errors++;
 }
 }
-else {
-const err187 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data84.maxSpeed !== undefined){
+let data86 = data84.maxSpeed;
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 > 1000 || isNaN(data86)){
+const err187 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -5331,12 +5310,8 @@ vErrors.push(err187);
 }
 errors++;
 }
-}
-if(data89.maxSpeed !== undefined){
-let data91 = data89.maxSpeed;
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 <= 0 || isNaN(data91)){
-const err188 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data86 <= 0 || isNaN(data86)){
+const err188 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -5347,7 +5322,7 @@ errors++;
 }
 }
 else {
-const err189 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err189 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -5357,10 +5332,11 @@ vErrors.push(err189);
 errors++;
 }
 }
-if(data89.hidden !== undefined){
-let data92 = data89.hidden;
-if(!(((typeof data92 == "number") && (!(data92 % 1) && !isNaN(data92))) && (isFinite(data92)))){
-const err190 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data84.limitMargin !== undefined){
+let data87 = data84.limitMargin;
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 > 3 || isNaN(data87)){
+const err190 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -5369,9 +5345,8 @@ vErrors.push(err190);
 }
 errors++;
 }
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 > 64 || isNaN(data92)){
-const err191 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(data87 < 0 || isNaN(data87)){
+const err191 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -5380,8 +5355,9 @@ vErrors.push(err191);
 }
 errors++;
 }
-if(data92 < 0 || isNaN(data92)){
-const err192 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err192 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -5391,12 +5367,10 @@ vErrors.push(err192);
 errors++;
 }
 }
-}
-if(data89.outputRange !== undefined){
-let data93 = data89.outputRange;
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 > 3 || isNaN(data93)){
-const err193 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data84.resetBone !== undefined){
+let data88 = data84.resetBone;
+if((typeof data88 !== "string") && (data88 !== null)){
+const err193 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -5405,8 +5379,10 @@ vErrors.push(err193);
 }
 errors++;
 }
-if(data93 <= 0 || isNaN(data93)){
-const err194 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+else {
+const err194 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -5416,8 +5392,12 @@ vErrors.push(err194);
 errors++;
 }
 }
-else {
-const err195 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.neural !== undefined){
+let data89 = data26.neural;
+if(data89 && typeof data89 == "object" && !Array.isArray(data89)){
+for(const key12 in data89){
+if(!(((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "hidden")) || (key12 === "outputRange")) || (key12 === "limitMargin"))){
+const err195 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -5427,11 +5407,11 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data89.limitMargin !== undefined){
-let data94 = data89.limitMargin;
-if((typeof data94 == "number") && (isFinite(data94))){
-if(data94 > 3 || isNaN(data94)){
-const err196 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data89.servoGain !== undefined){
+let data90 = data89.servoGain;
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 > 10000 || isNaN(data90)){
+const err196 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -5440,8 +5420,8 @@ vErrors.push(err196);
 }
 errors++;
 }
-if(data94 < 0 || isNaN(data94)){
-const err197 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data90 <= 0 || isNaN(data90)){
+const err197 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -5452,7 +5432,7 @@ errors++;
 }
 }
 else {
-const err198 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err198 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -5462,9 +5442,11 @@ vErrors.push(err198);
 errors++;
 }
 }
-}
-else {
-const err199 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data89.maxSpeed !== undefined){
+let data91 = data89.maxSpeed;
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 > 1000 || isNaN(data91)){
+const err199 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -5473,13 +5455,8 @@ vErrors.push(err199);
 }
 errors++;
 }
-}
-if(data26.simbicon !== undefined){
-let data95 = data26.simbicon;
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-for(const key13 in data95){
-if(!(((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing")) || (key13 === "maxWait"))){
-const err200 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+if(data91 <= 0 || isNaN(data91)){
+const err200 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -5489,11 +5466,8 @@ vErrors.push(err200);
 errors++;
 }
 }
-if(data95.stiffness !== undefined){
-let data96 = data95.stiffness;
-if((typeof data96 == "number") && (isFinite(data96))){
-if(data96 > 1000 || isNaN(data96)){
-const err201 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+else {
+const err201 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -5502,8 +5476,11 @@ vErrors.push(err201);
 }
 errors++;
 }
-if(data96 <= 0 || isNaN(data96)){
-const err202 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data89.hidden !== undefined){
+let data92 = data89.hidden;
+if(!(((typeof data92 == "number") && (!(data92 % 1) && !isNaN(data92))) && (isFinite(data92)))){
+const err202 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -5512,9 +5489,9 @@ vErrors.push(err202);
 }
 errors++;
 }
-}
-else {
-const err203 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 > 64 || isNaN(data92)){
+const err203 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -5523,12 +5500,8 @@ vErrors.push(err203);
 }
 errors++;
 }
-}
-if(data95.maxSpeed !== undefined){
-let data97 = data95.maxSpeed;
-if((typeof data97 == "number") && (isFinite(data97))){
-if(data97 > 10000 || isNaN(data97)){
-const err204 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data92 < 0 || isNaN(data92)){
+const err204 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -5537,8 +5510,13 @@ vErrors.push(err204);
 }
 errors++;
 }
-if(data97 <= 0 || isNaN(data97)){
-const err205 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data89.outputRange !== undefined){
+let data93 = data89.outputRange;
+if((typeof data93 == "number") && (isFinite(data93))){
+if(data93 > 3 || isNaN(data93)){
+const err205 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -5547,9 +5525,8 @@ vErrors.push(err205);
 }
 errors++;
 }
-}
-else {
-const err206 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data93 <= 0 || isNaN(data93)){
+const err206 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -5559,11 +5536,8 @@ vErrors.push(err206);
 errors++;
 }
 }
-if(data95.limitMargin !== undefined){
-let data98 = data95.limitMargin;
-if((typeof data98 == "number") && (isFinite(data98))){
-if(data98 > 3 || isNaN(data98)){
-const err207 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err207 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -5572,8 +5546,12 @@ vErrors.push(err207);
 }
 errors++;
 }
-if(data98 < 0 || isNaN(data98)){
-const err208 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data89.limitMargin !== undefined){
+let data94 = data89.limitMargin;
+if((typeof data94 == "number") && (isFinite(data94))){
+if(data94 > 3 || isNaN(data94)){
+const err208 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -5582,9 +5560,8 @@ vErrors.push(err208);
 }
 errors++;
 }
-}
-else {
-const err209 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data94 < 0 || isNaN(data94)){
+const err209 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -5594,11 +5571,8 @@ vErrors.push(err209);
 errors++;
 }
 }
-if(data95.minSwing !== undefined){
-let data99 = data95.minSwing;
-if((typeof data99 == "number") && (isFinite(data99))){
-if(data99 > 1 || isNaN(data99)){
-const err210 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err210 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -5607,8 +5581,10 @@ vErrors.push(err210);
 }
 errors++;
 }
-if(data99 < 0 || isNaN(data99)){
-const err211 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err211 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -5618,8 +5594,12 @@ vErrors.push(err211);
 errors++;
 }
 }
-else {
-const err212 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data26.simbicon !== undefined){
+let data95 = data26.simbicon;
+if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
+for(const key13 in data95){
+if(!(((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing")) || (key13 === "maxWait"))){
+const err212 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -5629,11 +5609,11 @@ vErrors.push(err212);
 errors++;
 }
 }
-if(data95.maxWait !== undefined){
-let data100 = data95.maxWait;
-if((typeof data100 == "number") && (isFinite(data100))){
-if(data100 > 100 || isNaN(data100)){
-const err213 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+if(data95.stiffness !== undefined){
+let data96 = data95.stiffness;
+if((typeof data96 == "number") && (isFinite(data96))){
+if(data96 > 1000 || isNaN(data96)){
+const err213 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -5642,8 +5622,8 @@ vErrors.push(err213);
 }
 errors++;
 }
-if(data100 < 0 || isNaN(data100)){
-const err214 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data96 <= 0 || isNaN(data96)){
+const err214 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -5654,7 +5634,7 @@ errors++;
 }
 }
 else {
-const err215 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err215 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -5664,9 +5644,11 @@ vErrors.push(err215);
 errors++;
 }
 }
-}
-else {
-const err216 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data95.maxSpeed !== undefined){
+let data97 = data95.maxSpeed;
+if((typeof data97 == "number") && (isFinite(data97))){
+if(data97 > 10000 || isNaN(data97)){
+const err216 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -5675,11 +5657,8 @@ vErrors.push(err216);
 }
 errors++;
 }
-}
-if(data26.perturbTrain !== undefined){
-let data101 = data26.perturbTrain;
-if(!(((typeof data101 == "number") && (!(data101 % 1) && !isNaN(data101))) && (isFinite(data101)))){
-const err217 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data97 <= 0 || isNaN(data97)){
+const err217 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -5688,9 +5667,9 @@ vErrors.push(err217);
 }
 errors++;
 }
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 > 1000 || isNaN(data101)){
-const err218 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err218 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -5699,8 +5678,12 @@ vErrors.push(err218);
 }
 errors++;
 }
-if(data101 < 0 || isNaN(data101)){
-const err219 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data95.limitMargin !== undefined){
+let data98 = data95.limitMargin;
+if((typeof data98 == "number") && (isFinite(data98))){
+if(data98 > 3 || isNaN(data98)){
+const err219 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -5709,12 +5692,8 @@ vErrors.push(err219);
 }
 errors++;
 }
-}
-}
-if(data26.body !== undefined){
-let data102 = data26.body;
-if(!(((data102 === "fixed") || (data102 === "proportions")) || (data102 === "symmetric-proportions"))){
-const err220 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data98 < 0 || isNaN(data98)){
+const err220 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -5724,11 +5703,8 @@ vErrors.push(err220);
 errors++;
 }
 }
-if(data26.bodyRange !== undefined){
-let data103 = data26.bodyRange;
-if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 > 0.9 || isNaN(data103)){
-const err221 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+else {
+const err221 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -5737,8 +5713,12 @@ vErrors.push(err221);
 }
 errors++;
 }
-if(data103 <= 0 || isNaN(data103)){
-const err222 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data95.minSwing !== undefined){
+let data99 = data95.minSwing;
+if((typeof data99 == "number") && (isFinite(data99))){
+if(data99 > 1 || isNaN(data99)){
+const err222 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -5747,9 +5727,8 @@ vErrors.push(err222);
 }
 errors++;
 }
-}
-else {
-const err223 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99 < 0 || isNaN(data99)){
+const err223 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -5759,12 +5738,8 @@ vErrors.push(err223);
 errors++;
 }
 }
-if(data26.locomotion !== undefined){
-let data104 = data26.locomotion;
-if(data104 && typeof data104 == "object" && !Array.isArray(data104)){
-for(const key14 in data104){
-if(!((key14 === "seconds") || (key14 === "froude"))){
-const err224 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+else {
+const err224 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -5774,11 +5749,11 @@ vErrors.push(err224);
 errors++;
 }
 }
-if(data104.seconds !== undefined){
-let data105 = data104.seconds;
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 > 3600 || isNaN(data105)){
-const err225 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data95.maxWait !== undefined){
+let data100 = data95.maxWait;
+if((typeof data100 == "number") && (isFinite(data100))){
+if(data100 > 100 || isNaN(data100)){
+const err225 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -5787,8 +5762,8 @@ vErrors.push(err225);
 }
 errors++;
 }
-if(data105 < 0.5 || isNaN(data105)){
-const err226 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(data100 < 0 || isNaN(data100)){
+const err226 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -5799,12 +5774,157 @@ errors++;
 }
 }
 else {
-const err227 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err227 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err227];
 }
 else {
 vErrors.push(err227);
+}
+errors++;
+}
+}
+}
+else {
+const err228 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err228];
+}
+else {
+vErrors.push(err228);
+}
+errors++;
+}
+}
+if(data26.perturbTrain !== undefined){
+let data101 = data26.perturbTrain;
+if(!(((typeof data101 == "number") && (!(data101 % 1) && !isNaN(data101))) && (isFinite(data101)))){
+const err229 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err229];
+}
+else {
+vErrors.push(err229);
+}
+errors++;
+}
+if((typeof data101 == "number") && (isFinite(data101))){
+if(data101 > 1000 || isNaN(data101)){
+const err230 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err230];
+}
+else {
+vErrors.push(err230);
+}
+errors++;
+}
+if(data101 < 0 || isNaN(data101)){
+const err231 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err231];
+}
+else {
+vErrors.push(err231);
+}
+errors++;
+}
+}
+}
+if(data26.body !== undefined){
+let data102 = data26.body;
+if(!(((data102 === "fixed") || (data102 === "proportions")) || (data102 === "symmetric-proportions"))){
+const err232 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err232];
+}
+else {
+vErrors.push(err232);
+}
+errors++;
+}
+}
+if(data26.bodyRange !== undefined){
+let data103 = data26.bodyRange;
+if((typeof data103 == "number") && (isFinite(data103))){
+if(data103 > 0.9 || isNaN(data103)){
+const err233 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(vErrors === null){
+vErrors = [err233];
+}
+else {
+vErrors.push(err233);
+}
+errors++;
+}
+if(data103 <= 0 || isNaN(data103)){
+const err234 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err234];
+}
+else {
+vErrors.push(err234);
+}
+errors++;
+}
+}
+else {
+const err235 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err235];
+}
+else {
+vErrors.push(err235);
+}
+errors++;
+}
+}
+if(data26.locomotion !== undefined){
+let data104 = data26.locomotion;
+if(data104 && typeof data104 == "object" && !Array.isArray(data104)){
+for(const key14 in data104){
+if(!((key14 === "seconds") || (key14 === "froude"))){
+const err236 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err236];
+}
+else {
+vErrors.push(err236);
+}
+errors++;
+}
+}
+if(data104.seconds !== undefined){
+let data105 = data104.seconds;
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 > 3600 || isNaN(data105)){
+const err237 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(vErrors === null){
+vErrors = [err237];
+}
+else {
+vErrors.push(err237);
+}
+errors++;
+}
+if(data105 < 0.5 || isNaN(data105)){
+const err238 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(vErrors === null){
+vErrors = [err238];
+}
+else {
+vErrors.push(err238);
+}
+errors++;
+}
+}
+else {
+const err239 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err239];
+}
+else {
+vErrors.push(err239);
 }
 errors++;
 }
@@ -5817,33 +5937,33 @@ let passing1 = null;
 const _errs229 = errors;
 if((typeof data106 == "number") && (isFinite(data106))){
 if(data106 > 10 || isNaN(data106)){
-const err228 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err240 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
-vErrors = [err228];
+vErrors = [err240];
 }
 else {
-vErrors.push(err228);
+vErrors.push(err240);
 }
 errors++;
 }
 if(data106 <= 0 || isNaN(data106)){
-const err229 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err241 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
-vErrors = [err229];
+vErrors = [err241];
 }
 else {
-vErrors.push(err229);
+vErrors.push(err241);
 }
 errors++;
 }
 }
 else {
-const err230 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err242 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err230];
+vErrors = [err242];
 }
 else {
-vErrors.push(err230);
+vErrors.push(err242);
 }
 errors++;
 }
@@ -5855,22 +5975,22 @@ passing1 = 0;
 const _errs231 = errors;
 if(Array.isArray(data106)){
 if(data106.length > 8){
-const err231 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+const err243 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
-vErrors = [err231];
+vErrors = [err243];
 }
 else {
-vErrors.push(err231);
+vErrors.push(err243);
 }
 errors++;
 }
 if(data106.length < 1){
-const err232 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+const err244 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
-vErrors = [err232];
+vErrors = [err244];
 }
 else {
-vErrors.push(err232);
+vErrors.push(err244);
 }
 errors++;
 }
@@ -5879,45 +5999,45 @@ for(let i4=0; i4<len4; i4++){
 let data107 = data106[i4];
 if((typeof data107 == "number") && (isFinite(data107))){
 if(data107 > 10 || isNaN(data107)){
-const err233 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err245 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
-vErrors = [err233];
+vErrors = [err245];
 }
 else {
-vErrors.push(err233);
+vErrors.push(err245);
 }
 errors++;
 }
 if(data107 <= 0 || isNaN(data107)){
-const err234 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err246 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
-vErrors = [err234];
+vErrors = [err246];
 }
 else {
-vErrors.push(err234);
+vErrors.push(err246);
 }
 errors++;
 }
 }
 else {
-const err235 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err247 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err235];
+vErrors = [err247];
 }
 else {
-vErrors.push(err235);
+vErrors.push(err247);
 }
 errors++;
 }
 }
 }
 else {
-const err236 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err248 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err236];
+vErrors = [err248];
 }
 else {
-vErrors.push(err236);
+vErrors.push(err248);
 }
 errors++;
 }
@@ -5933,12 +6053,12 @@ passing1 = 1;
 }
 }
 if(!valid32){
-const err237 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+const err249 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err237];
+vErrors = [err249];
 }
 else {
-vErrors.push(err237);
+vErrors.push(err249);
 }
 errors++;
 }
@@ -5956,24 +6076,24 @@ vErrors = null;
 }
 }
 else {
-const err238 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err250 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err238];
+vErrors = [err250];
 }
 else {
-vErrors.push(err238);
+vErrors.push(err250);
 }
 errors++;
 }
 }
 }
 else {
-const err239 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err251 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err239];
+vErrors = [err251];
 }
 else {
-vErrors.push(err239);
+vErrors.push(err251);
 }
 errors++;
 }
@@ -5981,23 +6101,23 @@ errors++;
 if(data.generationsWritten !== undefined){
 let data108 = data.generationsWritten;
 if(!(((typeof data108 == "number") && (!(data108 % 1) && !isNaN(data108))) && (isFinite(data108)))){
-const err240 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err252 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
-vErrors = [err240];
+vErrors = [err252];
 }
 else {
-vErrors.push(err240);
+vErrors.push(err252);
 }
 errors++;
 }
 if((typeof data108 == "number") && (isFinite(data108))){
 if(data108 < 0 || isNaN(data108)){
-const err241 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err253 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
-vErrors = [err241];
+vErrors = [err253];
 }
 else {
-vErrors.push(err241);
+vErrors.push(err253);
 }
 errors++;
 }
@@ -6012,24 +6132,24 @@ if(errors === _errs240){
 if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
 let missing0;
 if((data109.optimizer === undefined) && (missing0 = "optimizer")){
-const err242 = {};
+const err254 = {};
 if(vErrors === null){
-vErrors = [err242];
+vErrors = [err254];
 }
 else {
-vErrors.push(err242);
+vErrors.push(err254);
 }
 errors++;
 }
 else {
 if(data109.optimizer !== undefined){
 if(typeof data109.optimizer !== "string"){
-const err243 = {};
+const err255 = {};
 if(vErrors === null){
-vErrors = [err243];
+vErrors = [err255];
 }
 else {
-vErrors.push(err243);
+vErrors.push(err255);
 }
 errors++;
 }
@@ -6037,12 +6157,12 @@ errors++;
 }
 }
 else {
-const err244 = {};
+const err256 = {};
 if(vErrors === null){
-vErrors = [err244];
+vErrors = [err256];
 }
 else {
-vErrors.push(err244);
+vErrors.push(err256);
 }
 errors++;
 }
@@ -6061,12 +6181,12 @@ let ifClause0;
 if(_valid2){
 const _errs244 = errors;
 if(!(data109 && typeof data109 == "object" && !Array.isArray(data109))){
-const err245 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err257 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err245];
+vErrors = [err257];
 }
 else {
-vErrors.push(err245);
+vErrors.push(err257);
 }
 errors++;
 }
@@ -6078,35 +6198,35 @@ else {
 const _errs246 = errors;
 if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
 if(data109.population === undefined){
-const err246 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+const err258 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
-vErrors = [err246];
+vErrors = [err258];
 }
 else {
-vErrors.push(err246);
+vErrors.push(err258);
 }
 errors++;
 }
 if(data109.population !== undefined){
 if(!(Array.isArray(data109.population))){
-const err247 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err259 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err247];
+vErrors = [err259];
 }
 else {
-vErrors.push(err247);
+vErrors.push(err259);
 }
 errors++;
 }
 }
 }
 else {
-const err248 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err260 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err248];
+vErrors = [err260];
 }
 else {
-vErrors.push(err248);
+vErrors.push(err260);
 }
 errors++;
 }
@@ -6115,55 +6235,55 @@ valid35 = _valid2;
 ifClause0 = "else";
 }
 if(!valid35){
-const err249 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+const err261 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
-vErrors = [err249];
+vErrors = [err261];
 }
 else {
-vErrors.push(err249);
+vErrors.push(err261);
 }
 errors++;
 }
 if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
 if(data109.generation === undefined){
-const err250 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+const err262 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
-vErrors = [err250];
+vErrors = [err262];
 }
 else {
-vErrors.push(err250);
+vErrors.push(err262);
 }
 errors++;
 }
 if(data109.best === undefined){
-const err251 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+const err263 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
-vErrors = [err251];
+vErrors = [err263];
 }
 else {
-vErrors.push(err251);
+vErrors.push(err263);
 }
 errors++;
 }
 if(data109.random === undefined){
-const err252 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+const err264 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
-vErrors = [err252];
+vErrors = [err264];
 }
 else {
-vErrors.push(err252);
+vErrors.push(err264);
 }
 errors++;
 }
 if(data109.optimizer !== undefined){
 let data112 = data109.optimizer;
 if(!((data112 === "cmaes") || (data112 === "map-elites"))){
-const err253 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+const err265 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
-vErrors = [err253];
+vErrors = [err265];
 }
 else {
-vErrors.push(err253);
+vErrors.push(err265);
 }
 errors++;
 }
@@ -6171,23 +6291,23 @@ errors++;
 if(data109.evaluations !== undefined){
 let data113 = data109.evaluations;
 if(!(((typeof data113 == "number") && (!(data113 % 1) && !isNaN(data113))) && (isFinite(data113)))){
-const err254 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err266 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
-vErrors = [err254];
+vErrors = [err266];
 }
 else {
-vErrors.push(err254);
+vErrors.push(err266);
 }
 errors++;
 }
 if((typeof data113 == "number") && (isFinite(data113))){
 if(data113 < 0 || isNaN(data113)){
-const err255 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err267 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
-vErrors = [err255];
+vErrors = [err267];
 }
 else {
-vErrors.push(err255);
+vErrors.push(err267);
 }
 errors++;
 }
@@ -6196,23 +6316,23 @@ errors++;
 if(data109.generation !== undefined){
 let data114 = data109.generation;
 if(!(((typeof data114 == "number") && (!(data114 % 1) && !isNaN(data114))) && (isFinite(data114)))){
-const err256 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err268 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
-vErrors = [err256];
+vErrors = [err268];
 }
 else {
-vErrors.push(err256);
+vErrors.push(err268);
 }
 errors++;
 }
 if((typeof data114 == "number") && (isFinite(data114))){
 if(data114 < 0 || isNaN(data114)){
-const err257 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err269 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
-vErrors = [err257];
+vErrors = [err269];
 }
 else {
-vErrors.push(err257);
+vErrors.push(err269);
 }
 errors++;
 }
@@ -6226,22 +6346,22 @@ for(let i5=0; i5<len5; i5++){
 let data116 = data115[i5];
 if(data116 && typeof data116 == "object" && !Array.isArray(data116)){
 if(data116.chromosome === undefined){
-const err258 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+const err270 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
-vErrors = [err258];
+vErrors = [err270];
 }
 else {
-vErrors.push(err258);
+vErrors.push(err270);
 }
 errors++;
 }
 if(data116.generation === undefined){
-const err259 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+const err271 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
-vErrors = [err259];
+vErrors = [err271];
 }
 else {
-vErrors.push(err259);
+vErrors.push(err271);
 }
 errors++;
 }
@@ -6252,24 +6372,24 @@ const len6 = data117.length;
 for(let i6=0; i6<len6; i6++){
 let data118 = data117[i6];
 if(!((typeof data118 == "number") && (isFinite(data118)))){
-const err260 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err272 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err260];
+vErrors = [err272];
 }
 else {
-vErrors.push(err260);
+vErrors.push(err272);
 }
 errors++;
 }
 }
 }
 else {
-const err261 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err273 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err261];
+vErrors = [err273];
 }
 else {
-vErrors.push(err261);
+vErrors.push(err273);
 }
 errors++;
 }
@@ -6277,12 +6397,12 @@ errors++;
 if(data116.score !== undefined){
 let data119 = data116.score;
 if(!((typeof data119 == "number") && (isFinite(data119)))){
-const err262 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err274 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err262];
+vErrors = [err274];
 }
 else {
-vErrors.push(err262);
+vErrors.push(err274);
 }
 errors++;
 }
@@ -6290,12 +6410,12 @@ errors++;
 if(data116.fitness !== undefined){
 let data120 = data116.fitness;
 if(!((typeof data120 == "number") && (isFinite(data120)))){
-const err263 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err275 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err263];
+vErrors = [err275];
 }
 else {
-vErrors.push(err263);
+vErrors.push(err275);
 }
 errors++;
 }
@@ -6303,23 +6423,23 @@ errors++;
 if(data116.generation !== undefined){
 let data121 = data116.generation;
 if(!(((typeof data121 == "number") && (!(data121 % 1) && !isNaN(data121))) && (isFinite(data121)))){
-const err264 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const err276 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
-vErrors = [err264];
+vErrors = [err276];
 }
 else {
-vErrors.push(err264);
+vErrors.push(err276);
 }
 errors++;
 }
 if((typeof data121 == "number") && (isFinite(data121))){
 if(data121 < 0 || isNaN(data121)){
-const err265 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err277 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
-vErrors = [err265];
+vErrors = [err277];
 }
 else {
-vErrors.push(err265);
+vErrors.push(err277);
 }
 errors++;
 }
@@ -6328,36 +6448,36 @@ errors++;
 if(data116.details !== undefined){
 let data122 = data116.details;
 if(!(data122 && typeof data122 == "object" && !Array.isArray(data122))){
-const err266 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err278 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err266];
+vErrors = [err278];
 }
 else {
-vErrors.push(err266);
+vErrors.push(err278);
 }
 errors++;
 }
 }
 }
 else {
-const err267 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err279 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err267];
+vErrors = [err279];
 }
 else {
-vErrors.push(err267);
+vErrors.push(err279);
 }
 errors++;
 }
 }
 }
 else {
-const err268 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err280 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err268];
+vErrors = [err280];
 }
 else {
-vErrors.push(err268);
+vErrors.push(err280);
 }
 errors++;
 }
@@ -6370,22 +6490,22 @@ for(let i7=0; i7<len7; i7++){
 let data124 = data123[i7];
 if(data124 && typeof data124 == "object" && !Array.isArray(data124)){
 if(data124.chromosome === undefined){
-const err269 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+const err281 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
-vErrors = [err269];
+vErrors = [err281];
 }
 else {
-vErrors.push(err269);
+vErrors.push(err281);
 }
 errors++;
 }
 if(data124.generation === undefined){
-const err270 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+const err282 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
-vErrors = [err270];
+vErrors = [err282];
 }
 else {
-vErrors.push(err270);
+vErrors.push(err282);
 }
 errors++;
 }
@@ -6396,155 +6516,7 @@ const len8 = data125.length;
 for(let i8=0; i8<len8; i8++){
 let data126 = data125[i8];
 if(!((typeof data126 == "number") && (isFinite(data126)))){
-const err271 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err271];
-}
-else {
-vErrors.push(err271);
-}
-errors++;
-}
-}
-}
-else {
-const err272 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err272];
-}
-else {
-vErrors.push(err272);
-}
-errors++;
-}
-}
-if(data124.score !== undefined){
-let data127 = data124.score;
-if(!((typeof data127 == "number") && (isFinite(data127)))){
-const err273 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err273];
-}
-else {
-vErrors.push(err273);
-}
-errors++;
-}
-}
-if(data124.fitness !== undefined){
-let data128 = data124.fitness;
-if(!((typeof data128 == "number") && (isFinite(data128)))){
-const err274 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err274];
-}
-else {
-vErrors.push(err274);
-}
-errors++;
-}
-}
-if(data124.generation !== undefined){
-let data129 = data124.generation;
-if(!(((typeof data129 == "number") && (!(data129 % 1) && !isNaN(data129))) && (isFinite(data129)))){
-const err275 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err275];
-}
-else {
-vErrors.push(err275);
-}
-errors++;
-}
-if((typeof data129 == "number") && (isFinite(data129))){
-if(data129 < 0 || isNaN(data129)){
-const err276 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err276];
-}
-else {
-vErrors.push(err276);
-}
-errors++;
-}
-}
-}
-if(data124.details !== undefined){
-let data130 = data124.details;
-if(!(data130 && typeof data130 == "object" && !Array.isArray(data130))){
-const err277 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err277];
-}
-else {
-vErrors.push(err277);
-}
-errors++;
-}
-}
-}
-else {
-const err278 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err278];
-}
-else {
-vErrors.push(err278);
-}
-errors++;
-}
-}
-}
-else {
-const err279 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err279];
-}
-else {
-vErrors.push(err279);
-}
-errors++;
-}
-}
-if(data109.random !== undefined){
-let data131 = data109.random;
-if(Array.isArray(data131)){
-if(data131.length > 4){
-const err280 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
-if(vErrors === null){
-vErrors = [err280];
-}
-else {
-vErrors.push(err280);
-}
-errors++;
-}
-if(data131.length < 4){
-const err281 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
-if(vErrors === null){
-vErrors = [err281];
-}
-else {
-vErrors.push(err281);
-}
-errors++;
-}
-const len9 = data131.length;
-for(let i9=0; i9<len9; i9++){
-let data132 = data131[i9];
-if(!(((typeof data132 == "number") && (!(data132 % 1) && !isNaN(data132))) && (isFinite(data132)))){
-const err282 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err282];
-}
-else {
-vErrors.push(err282);
-}
-errors++;
-}
-if((typeof data132 == "number") && (isFinite(data132))){
-if(data132 > 4294967295 || isNaN(data132)){
-const err283 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+const err283 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err283];
 }
@@ -6553,8 +6525,10 @@ vErrors.push(err283);
 }
 errors++;
 }
-if(data132 < 0 || isNaN(data132)){
-const err284 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err284 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err284];
 }
@@ -6564,10 +6538,10 @@ vErrors.push(err284);
 errors++;
 }
 }
-}
-}
-else {
-const err285 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data124.score !== undefined){
+let data127 = data124.score;
+if(!((typeof data127 == "number") && (isFinite(data127)))){
+const err285 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err285];
 }
@@ -6577,9 +6551,10 @@ vErrors.push(err285);
 errors++;
 }
 }
-}
-else {
-const err286 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data124.fitness !== undefined){
+let data128 = data124.fitness;
+if(!((typeof data128 == "number") && (isFinite(data128)))){
+const err286 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err286];
 }
@@ -6589,14 +6564,159 @@ vErrors.push(err286);
 errors++;
 }
 }
-}
-else {
-const err287 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data124.generation !== undefined){
+let data129 = data124.generation;
+if(!(((typeof data129 == "number") && (!(data129 % 1) && !isNaN(data129))) && (isFinite(data129)))){
+const err287 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err287];
 }
 else {
 vErrors.push(err287);
+}
+errors++;
+}
+if((typeof data129 == "number") && (isFinite(data129))){
+if(data129 < 0 || isNaN(data129)){
+const err288 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err288];
+}
+else {
+vErrors.push(err288);
+}
+errors++;
+}
+}
+}
+if(data124.details !== undefined){
+let data130 = data124.details;
+if(!(data130 && typeof data130 == "object" && !Array.isArray(data130))){
+const err289 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err289];
+}
+else {
+vErrors.push(err289);
+}
+errors++;
+}
+}
+}
+else {
+const err290 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err290];
+}
+else {
+vErrors.push(err290);
+}
+errors++;
+}
+}
+}
+else {
+const err291 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err291];
+}
+else {
+vErrors.push(err291);
+}
+errors++;
+}
+}
+if(data109.random !== undefined){
+let data131 = data109.random;
+if(Array.isArray(data131)){
+if(data131.length > 4){
+const err292 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err292];
+}
+else {
+vErrors.push(err292);
+}
+errors++;
+}
+if(data131.length < 4){
+const err293 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err293];
+}
+else {
+vErrors.push(err293);
+}
+errors++;
+}
+const len9 = data131.length;
+for(let i9=0; i9<len9; i9++){
+let data132 = data131[i9];
+if(!(((typeof data132 == "number") && (!(data132 % 1) && !isNaN(data132))) && (isFinite(data132)))){
+const err294 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err294];
+}
+else {
+vErrors.push(err294);
+}
+errors++;
+}
+if((typeof data132 == "number") && (isFinite(data132))){
+if(data132 > 4294967295 || isNaN(data132)){
+const err295 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err295];
+}
+else {
+vErrors.push(err295);
+}
+errors++;
+}
+if(data132 < 0 || isNaN(data132)){
+const err296 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err296];
+}
+else {
+vErrors.push(err296);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err297 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err297];
+}
+else {
+vErrors.push(err297);
+}
+errors++;
+}
+}
+}
+else {
+const err298 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err298];
+}
+else {
+vErrors.push(err298);
+}
+errors++;
+}
+}
+}
+else {
+const err299 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err299];
+}
+else {
+vErrors.push(err299);
 }
 errors++;
 }
@@ -7488,13 +7608,23 @@ vErrors.push(err68);
 errors++;
 }
 if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 < 2 || isNaN(data32)){
-const err69 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(data32 > 100000 || isNaN(data32)){
+const err69 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100000},message:"must be <= 100000"};
 if(vErrors === null){
 vErrors = [err69];
 }
 else {
 vErrors.push(err69);
+}
+errors++;
+}
+if(data32 < 2 || isNaN(data32)){
+const err70 = {instancePath:instancePath+"/cmaes/populationSize",schemaPath:"#/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(vErrors === null){
+vErrors = [err70];
+}
+else {
+vErrors.push(err70);
 }
 errors++;
 }
@@ -7504,17 +7634,7 @@ if(data31.sigma0 !== undefined){
 let data33 = data31.sigma0;
 if((typeof data33 == "number") && (isFinite(data33))){
 if(data33 > 10 || isNaN(data33)){
-const err70 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
-if(vErrors === null){
-vErrors = [err70];
-}
-else {
-vErrors.push(err70);
-}
-errors++;
-}
-if(data33 <= 0 || isNaN(data33)){
-const err71 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err71 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -7523,9 +7643,8 @@ vErrors.push(err71);
 }
 errors++;
 }
-}
-else {
-const err72 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data33 <= 0 || isNaN(data33)){
+const err72 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -7535,10 +7654,8 @@ vErrors.push(err72);
 errors++;
 }
 }
-if(data31.restarts !== undefined){
-let data34 = data31.restarts;
-if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
-const err73 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err73 = {instancePath:instancePath+"/cmaes/sigma0",schemaPath:"#/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -7547,9 +7664,11 @@ vErrors.push(err73);
 }
 errors++;
 }
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 < 0 || isNaN(data34)){
-const err74 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data31.restarts !== undefined){
+let data34 = data31.restarts;
+if(!(((typeof data34 == "number") && (!(data34 % 1) && !isNaN(data34))) && (isFinite(data34)))){
+const err74 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -7558,13 +7677,9 @@ vErrors.push(err74);
 }
 errors++;
 }
-}
-}
-if(data31.populationGrowth !== undefined){
-let data35 = data31.populationGrowth;
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 1 || isNaN(data35)){
-const err75 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 > 1000 || isNaN(data34)){
+const err75 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -7573,9 +7688,8 @@ vErrors.push(err75);
 }
 errors++;
 }
-}
-else {
-const err76 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data34 < 0 || isNaN(data34)){
+const err76 = {instancePath:instancePath+"/cmaes/restarts",schemaPath:"#/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -7585,10 +7699,12 @@ vErrors.push(err76);
 errors++;
 }
 }
-if(data31.stallGenerations !== undefined){
-let data36 = data31.stallGenerations;
-if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
-const err77 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data31.populationGrowth !== undefined){
+let data35 = data31.populationGrowth;
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 > 100 || isNaN(data35)){
+const err77 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -7597,9 +7713,8 @@ vErrors.push(err77);
 }
 errors++;
 }
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 1 || isNaN(data36)){
-const err78 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data35 < 1 || isNaN(data35)){
+const err78 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -7609,12 +7724,8 @@ vErrors.push(err78);
 errors++;
 }
 }
-}
-if(data31.tolFun !== undefined){
-let data37 = data31.tolFun;
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 0 || isNaN(data37)){
-const err79 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err79 = {instancePath:instancePath+"/cmaes/populationGrowth",schemaPath:"#/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -7624,8 +7735,10 @@ vErrors.push(err79);
 errors++;
 }
 }
-else {
-const err80 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data31.stallGenerations !== undefined){
+let data36 = data31.stallGenerations;
+if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
+const err80 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -7634,12 +7747,9 @@ vErrors.push(err80);
 }
 errors++;
 }
-}
-if(data31.tolFunHist !== undefined){
-let data38 = data31.tolFunHist;
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 < 0 || isNaN(data38)){
-const err81 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 < 1 || isNaN(data36)){
+const err81 = {instancePath:instancePath+"/cmaes/stallGenerations",schemaPath:"#/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -7649,8 +7759,12 @@ vErrors.push(err81);
 errors++;
 }
 }
-else {
-const err82 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data31.tolFun !== undefined){
+let data37 = data31.tolFun;
+if((typeof data37 == "number") && (isFinite(data37))){
+if(data37 > 1e+300 || isNaN(data37)){
+const err82 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -7659,12 +7773,8 @@ vErrors.push(err82);
 }
 errors++;
 }
-}
-if(data31.tolX !== undefined){
-let data39 = data31.tolX;
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 < 0 || isNaN(data39)){
-const err83 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data37 < 0 || isNaN(data37)){
+const err83 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -7675,7 +7785,7 @@ errors++;
 }
 }
 else {
-const err84 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err84 = {instancePath:instancePath+"/cmaes/tolFun",schemaPath:"#/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -7685,11 +7795,11 @@ vErrors.push(err84);
 errors++;
 }
 }
-if(data31.tolConditionCov !== undefined){
-let data40 = data31.tolConditionCov;
-if((typeof data40 == "number") && (isFinite(data40))){
-if(data40 < 1 || isNaN(data40)){
-const err85 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data31.tolFunHist !== undefined){
+let data38 = data31.tolFunHist;
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 > 1e+300 || isNaN(data38)){
+const err85 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -7698,9 +7808,8 @@ vErrors.push(err85);
 }
 errors++;
 }
-}
-else {
-const err86 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data38 < 0 || isNaN(data38)){
+const err86 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -7710,10 +7819,8 @@ vErrors.push(err86);
 errors++;
 }
 }
-if(data31.tolFlatFitness !== undefined){
-let data41 = data31.tolFlatFitness;
-if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
-const err87 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err87 = {instancePath:instancePath+"/cmaes/tolFunHist",schemaPath:"#/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -7722,9 +7829,12 @@ vErrors.push(err87);
 }
 errors++;
 }
-if((typeof data41 == "number") && (isFinite(data41))){
-if(data41 < 1 || isNaN(data41)){
-const err88 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data31.tolX !== undefined){
+let data39 = data31.tolX;
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 > 1e+300 || isNaN(data39)){
+const err88 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -7733,11 +7843,8 @@ vErrors.push(err88);
 }
 errors++;
 }
-}
-}
-if(data31.active !== undefined){
-if(typeof data31.active !== "boolean"){
-const err89 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data39 < 0 || isNaN(data39)){
+const err89 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -7747,9 +7854,8 @@ vErrors.push(err89);
 errors++;
 }
 }
-if(data31.elitist !== undefined){
-if(typeof data31.elitist !== "boolean"){
-const err90 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err90 = {instancePath:instancePath+"/cmaes/tolX",schemaPath:"#/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -7759,9 +7865,11 @@ vErrors.push(err90);
 errors++;
 }
 }
-}
-else {
-const err91 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data31.tolConditionCov !== undefined){
+let data40 = data31.tolConditionCov;
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 1 || isNaN(data40)){
+const err91 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -7771,12 +7879,8 @@ vErrors.push(err91);
 errors++;
 }
 }
-if(data.mapElites !== undefined){
-let data44 = data.mapElites;
-if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
-for(const key5 in data44){
-if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
-const err92 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+else {
+const err92 = {instancePath:instancePath+"/cmaes/tolConditionCov",schemaPath:"#/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -7786,11 +7890,10 @@ vErrors.push(err92);
 errors++;
 }
 }
-if(data44.descriptor !== undefined){
-let data45 = data44.descriptor;
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-if(data45.names === undefined){
-const err93 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(data31.tolFlatFitness !== undefined){
+let data41 = data31.tolFlatFitness;
+if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
+const err93 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -7799,8 +7902,9 @@ vErrors.push(err93);
 }
 errors++;
 }
-if(data45.bins === undefined){
-const err94 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 1 || isNaN(data41)){
+const err94 = {instancePath:instancePath+"/cmaes/tolFlatFitness",schemaPath:"#/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -7809,9 +7913,11 @@ vErrors.push(err94);
 }
 errors++;
 }
-for(const key6 in data45){
-if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
-const err95 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+}
+}
+if(data31.active !== undefined){
+if(typeof data31.active !== "boolean"){
+const err95 = {instancePath:instancePath+"/cmaes/active",schemaPath:"#/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -7821,11 +7927,9 @@ vErrors.push(err95);
 errors++;
 }
 }
-if(data45.names !== undefined){
-let data46 = data45.names;
-if(Array.isArray(data46)){
-if(data46.length > 8){
-const err96 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data31.elitist !== undefined){
+if(typeof data31.elitist !== "boolean"){
+const err96 = {instancePath:instancePath+"/cmaes/elitist",schemaPath:"#/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -7834,8 +7938,10 @@ vErrors.push(err96);
 }
 errors++;
 }
-if(data46.length < 1){
-const err97 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+else {
+const err97 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -7844,10 +7950,13 @@ vErrors.push(err97);
 }
 errors++;
 }
-const len0 = data46.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data46[i0] !== "string"){
-const err98 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data.mapElites !== undefined){
+let data44 = data.mapElites;
+if(data44 && typeof data44 == "object" && !Array.isArray(data44)){
+for(const key5 in data44){
+if(!((((key5 === "descriptor") || (key5 === "initialEvaluations")) || (key5 === "isoSigma")) || (key5 === "lineSigma"))){
+const err98 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -7857,14 +7966,85 @@ vErrors.push(err98);
 errors++;
 }
 }
-}
-else {
-const err99 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data44.descriptor !== undefined){
+let data45 = data44.descriptor;
+if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
+if(data45.names === undefined){
+const err99 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err99];
 }
 else {
 vErrors.push(err99);
+}
+errors++;
+}
+if(data45.bins === undefined){
+const err100 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if(vErrors === null){
+vErrors = [err100];
+}
+else {
+vErrors.push(err100);
+}
+errors++;
+}
+for(const key6 in data45){
+if(!(((key6 === "names") || (key6 === "ranges")) || (key6 === "bins"))){
+const err101 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err101];
+}
+else {
+vErrors.push(err101);
+}
+errors++;
+}
+}
+if(data45.names !== undefined){
+let data46 = data45.names;
+if(Array.isArray(data46)){
+if(data46.length > 8){
+const err102 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(vErrors === null){
+vErrors = [err102];
+}
+else {
+vErrors.push(err102);
+}
+errors++;
+}
+if(data46.length < 1){
+const err103 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(vErrors === null){
+vErrors = [err103];
+}
+else {
+vErrors.push(err103);
+}
+errors++;
+}
+const len0 = data46.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data46[i0] !== "string"){
+const err104 = {instancePath:instancePath+"/mapElites/descriptor/names/" + i0,schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err104];
+}
+else {
+vErrors.push(err104);
+}
+errors++;
+}
+}
+}
+else {
+const err105 = {instancePath:instancePath+"/mapElites/descriptor/names",schemaPath:"#/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err105];
+}
+else {
+vErrors.push(err105);
 }
 errors++;
 }
@@ -7877,22 +8057,22 @@ for(let i1=0; i1<len1; i1++){
 let data49 = data48[i1];
 if(Array.isArray(data49)){
 if(data49.length > 2){
-const err100 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+const err106 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
-vErrors = [err100];
+vErrors = [err106];
 }
 else {
-vErrors.push(err100);
+vErrors.push(err106);
 }
 errors++;
 }
 if(data49.length < 2){
-const err101 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+const err107 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
-vErrors = [err101];
+vErrors = [err107];
 }
 else {
-vErrors.push(err101);
+vErrors.push(err107);
 }
 errors++;
 }
@@ -7900,36 +8080,36 @@ const len2 = data49.length;
 for(let i2=0; i2<len2; i2++){
 let data50 = data49[i2];
 if(!((typeof data50 == "number") && (isFinite(data50)))){
-const err102 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err108 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err102];
+vErrors = [err108];
 }
 else {
-vErrors.push(err102);
+vErrors.push(err108);
 }
 errors++;
 }
 }
 }
 else {
-const err103 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err109 = {instancePath:instancePath+"/mapElites/descriptor/ranges/" + i1,schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err103];
+vErrors = [err109];
 }
 else {
-vErrors.push(err103);
+vErrors.push(err109);
 }
 errors++;
 }
 }
 }
 else {
-const err104 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err110 = {instancePath:instancePath+"/mapElites/descriptor/ranges",schemaPath:"#/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err104];
+vErrors = [err110];
 }
 else {
-vErrors.push(err104);
+vErrors.push(err110);
 }
 errors++;
 }
@@ -7941,82 +8121,7 @@ const len3 = data51.length;
 for(let i3=0; i3<len3; i3++){
 let data52 = data51[i3];
 if(!(((typeof data52 == "number") && (!(data52 % 1) && !isNaN(data52))) && (isFinite(data52)))){
-const err105 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err105];
-}
-else {
-vErrors.push(err105);
-}
-errors++;
-}
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 < 1 || isNaN(data52)){
-const err106 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err106];
-}
-else {
-vErrors.push(err106);
-}
-errors++;
-}
-}
-}
-}
-else {
-const err107 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err107];
-}
-else {
-vErrors.push(err107);
-}
-errors++;
-}
-}
-}
-else {
-const err108 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err108];
-}
-else {
-vErrors.push(err108);
-}
-errors++;
-}
-}
-if(data44.initialEvaluations !== undefined){
-let data53 = data44.initialEvaluations;
-if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
-const err109 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err109];
-}
-else {
-vErrors.push(err109);
-}
-errors++;
-}
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 < 1 || isNaN(data53)){
-const err110 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err110];
-}
-else {
-vErrors.push(err110);
-}
-errors++;
-}
-}
-}
-if(data44.isoSigma !== undefined){
-let data54 = data44.isoSigma;
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 0 || isNaN(data54)){
-const err111 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err111 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -8025,9 +8130,9 @@ vErrors.push(err111);
 }
 errors++;
 }
-}
-else {
-const err112 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 < 1 || isNaN(data52)){
+const err112 = {instancePath:instancePath+"/mapElites/descriptor/bins/" + i3,schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -8037,11 +8142,10 @@ vErrors.push(err112);
 errors++;
 }
 }
-if(data44.lineSigma !== undefined){
-let data55 = data44.lineSigma;
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 0 || isNaN(data55)){
-const err113 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err113 = {instancePath:instancePath+"/mapElites/descriptor/bins",schemaPath:"#/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -8051,8 +8155,9 @@ vErrors.push(err113);
 errors++;
 }
 }
+}
 else {
-const err114 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err114 = {instancePath:instancePath+"/mapElites/descriptor",schemaPath:"#/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -8062,9 +8167,10 @@ vErrors.push(err114);
 errors++;
 }
 }
-}
-else {
-const err115 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data44.initialEvaluations !== undefined){
+let data53 = data44.initialEvaluations;
+if(!(((typeof data53 == "number") && (!(data53 % 1) && !isNaN(data53))) && (isFinite(data53)))){
+const err115 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -8073,11 +8179,9 @@ vErrors.push(err115);
 }
 errors++;
 }
-}
-if(data.controller !== undefined){
-let data56 = data.controller;
-if(!((((data56 === "open-loop") || (data56 === "cpg")) || (data56 === "neural")) || (data56 === "simbicon"))){
-const err116 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if((typeof data53 == "number") && (isFinite(data53))){
+if(data53 < 1 || isNaN(data53)){
+const err116 = {instancePath:instancePath+"/mapElites/initialEvaluations",schemaPath:"#/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -8087,12 +8191,12 @@ vErrors.push(err116);
 errors++;
 }
 }
-if(data.cpg !== undefined){
-let data57 = data.cpg;
-if(data57 && typeof data57 == "object" && !Array.isArray(data57)){
-for(const key7 in data57){
-if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
-const err117 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
+}
+if(data44.isoSigma !== undefined){
+let data54 = data44.isoSigma;
+if((typeof data54 == "number") && (isFinite(data54))){
+if(data54 > 10 || isNaN(data54)){
+const err117 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -8101,12 +8205,8 @@ vErrors.push(err117);
 }
 errors++;
 }
-}
-if(data57.servoGain !== undefined){
-let data58 = data57.servoGain;
-if((typeof data58 == "number") && (isFinite(data58))){
-if(data58 <= 0 || isNaN(data58)){
-const err118 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data54 < 0 || isNaN(data54)){
+const err118 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -8117,7 +8217,7 @@ errors++;
 }
 }
 else {
-const err119 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err119 = {instancePath:instancePath+"/mapElites/isoSigma",schemaPath:"#/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -8127,11 +8227,11 @@ vErrors.push(err119);
 errors++;
 }
 }
-if(data57.maxSpeed !== undefined){
-let data59 = data57.maxSpeed;
-if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 <= 0 || isNaN(data59)){
-const err120 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data44.lineSigma !== undefined){
+let data55 = data44.lineSigma;
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 > 10 || isNaN(data55)){
+const err120 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -8140,9 +8240,8 @@ vErrors.push(err120);
 }
 errors++;
 }
-}
-else {
-const err121 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data55 < 0 || isNaN(data55)){
+const err121 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -8152,11 +8251,8 @@ vErrors.push(err121);
 errors++;
 }
 }
-if(data57.limitMargin !== undefined){
-let data60 = data57.limitMargin;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 > 3 || isNaN(data60)){
-const err122 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err122 = {instancePath:instancePath+"/mapElites/lineSigma",schemaPath:"#/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -8165,8 +8261,10 @@ vErrors.push(err122);
 }
 errors++;
 }
-if(data60 < 0 || isNaN(data60)){
-const err123 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err123 = {instancePath:instancePath+"/mapElites",schemaPath:"#/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -8176,8 +8274,10 @@ vErrors.push(err123);
 errors++;
 }
 }
-else {
-const err124 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.controller !== undefined){
+let data56 = data.controller;
+if(!((((data56 === "open-loop") || (data56 === "cpg")) || (data56 === "neural")) || (data56 === "simbicon"))){
+const err124 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -8187,10 +8287,12 @@ vErrors.push(err124);
 errors++;
 }
 }
-if(data57.resetBone !== undefined){
-let data61 = data57.resetBone;
-if((typeof data61 !== "string") && (data61 !== null)){
-const err125 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(data.cpg !== undefined){
+let data57 = data.cpg;
+if(data57 && typeof data57 == "object" && !Array.isArray(data57)){
+for(const key7 in data57){
+if(!((((key7 === "servoGain") || (key7 === "maxSpeed")) || (key7 === "limitMargin")) || (key7 === "resetBone"))){
+const err125 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key7},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -8200,9 +8302,11 @@ vErrors.push(err125);
 errors++;
 }
 }
-}
-else {
-const err126 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data57.servoGain !== undefined){
+let data58 = data57.servoGain;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 > 10000 || isNaN(data58)){
+const err126 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -8211,13 +8315,8 @@ vErrors.push(err126);
 }
 errors++;
 }
-}
-if(data.neural !== undefined){
-let data62 = data.neural;
-if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
-for(const key8 in data62){
-if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
-const err127 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+if(data58 <= 0 || isNaN(data58)){
+const err127 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -8227,11 +8326,8 @@ vErrors.push(err127);
 errors++;
 }
 }
-if(data62.servoGain !== undefined){
-let data63 = data62.servoGain;
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 <= 0 || isNaN(data63)){
-const err128 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err128 = {instancePath:instancePath+"/cpg/servoGain",schemaPath:"#/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -8241,8 +8337,11 @@ vErrors.push(err128);
 errors++;
 }
 }
-else {
-const err129 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data57.maxSpeed !== undefined){
+let data59 = data57.maxSpeed;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 > 1000 || isNaN(data59)){
+const err129 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -8251,12 +8350,8 @@ vErrors.push(err129);
 }
 errors++;
 }
-}
-if(data62.maxSpeed !== undefined){
-let data64 = data62.maxSpeed;
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 <= 0 || isNaN(data64)){
-const err130 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data59 <= 0 || isNaN(data59)){
+const err130 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -8267,7 +8362,7 @@ errors++;
 }
 }
 else {
-const err131 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err131 = {instancePath:instancePath+"/cpg/maxSpeed",schemaPath:"#/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -8277,10 +8372,11 @@ vErrors.push(err131);
 errors++;
 }
 }
-if(data62.hidden !== undefined){
-let data65 = data62.hidden;
-if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
-const err132 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data57.limitMargin !== undefined){
+let data60 = data57.limitMargin;
+if((typeof data60 == "number") && (isFinite(data60))){
+if(data60 > 3 || isNaN(data60)){
+const err132 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -8289,9 +8385,8 @@ vErrors.push(err132);
 }
 errors++;
 }
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 > 64 || isNaN(data65)){
-const err133 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(data60 < 0 || isNaN(data60)){
+const err133 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -8300,8 +8395,9 @@ vErrors.push(err133);
 }
 errors++;
 }
-if(data65 < 0 || isNaN(data65)){
-const err134 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err134 = {instancePath:instancePath+"/cpg/limitMargin",schemaPath:"#/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -8311,12 +8407,10 @@ vErrors.push(err134);
 errors++;
 }
 }
-}
-if(data62.outputRange !== undefined){
-let data66 = data62.outputRange;
-if((typeof data66 == "number") && (isFinite(data66))){
-if(data66 > 3 || isNaN(data66)){
-const err135 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data57.resetBone !== undefined){
+let data61 = data57.resetBone;
+if((typeof data61 !== "string") && (data61 !== null)){
+const err135 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -8325,8 +8419,10 @@ vErrors.push(err135);
 }
 errors++;
 }
-if(data66 <= 0 || isNaN(data66)){
-const err136 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+else {
+const err136 = {instancePath:instancePath+"/cpg",schemaPath:"#/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -8336,8 +8432,12 @@ vErrors.push(err136);
 errors++;
 }
 }
-else {
-const err137 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.neural !== undefined){
+let data62 = data.neural;
+if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
+for(const key8 in data62){
+if(!(((((key8 === "servoGain") || (key8 === "maxSpeed")) || (key8 === "hidden")) || (key8 === "outputRange")) || (key8 === "limitMargin"))){
+const err137 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -8347,11 +8447,11 @@ vErrors.push(err137);
 errors++;
 }
 }
-if(data62.limitMargin !== undefined){
-let data67 = data62.limitMargin;
-if((typeof data67 == "number") && (isFinite(data67))){
-if(data67 > 3 || isNaN(data67)){
-const err138 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data62.servoGain !== undefined){
+let data63 = data62.servoGain;
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 > 10000 || isNaN(data63)){
+const err138 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -8360,8 +8460,8 @@ vErrors.push(err138);
 }
 errors++;
 }
-if(data67 < 0 || isNaN(data67)){
-const err139 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data63 <= 0 || isNaN(data63)){
+const err139 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -8372,7 +8472,7 @@ errors++;
 }
 }
 else {
-const err140 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err140 = {instancePath:instancePath+"/neural/servoGain",schemaPath:"#/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -8382,9 +8482,11 @@ vErrors.push(err140);
 errors++;
 }
 }
-}
-else {
-const err141 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data62.maxSpeed !== undefined){
+let data64 = data62.maxSpeed;
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 > 1000 || isNaN(data64)){
+const err141 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -8393,13 +8495,8 @@ vErrors.push(err141);
 }
 errors++;
 }
-}
-if(data.simbicon !== undefined){
-let data68 = data.simbicon;
-if(data68 && typeof data68 == "object" && !Array.isArray(data68)){
-for(const key9 in data68){
-if(!(((((key9 === "stiffness") || (key9 === "maxSpeed")) || (key9 === "limitMargin")) || (key9 === "minSwing")) || (key9 === "maxWait"))){
-const err142 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(data64 <= 0 || isNaN(data64)){
+const err142 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -8409,11 +8506,8 @@ vErrors.push(err142);
 errors++;
 }
 }
-if(data68.stiffness !== undefined){
-let data69 = data68.stiffness;
-if((typeof data69 == "number") && (isFinite(data69))){
-if(data69 > 1000 || isNaN(data69)){
-const err143 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+else {
+const err143 = {instancePath:instancePath+"/neural/maxSpeed",schemaPath:"#/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -8422,8 +8516,11 @@ vErrors.push(err143);
 }
 errors++;
 }
-if(data69 <= 0 || isNaN(data69)){
-const err144 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data62.hidden !== undefined){
+let data65 = data62.hidden;
+if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
+const err144 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -8432,9 +8529,9 @@ vErrors.push(err144);
 }
 errors++;
 }
-}
-else {
-const err145 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 > 64 || isNaN(data65)){
+const err145 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -8443,12 +8540,8 @@ vErrors.push(err145);
 }
 errors++;
 }
-}
-if(data68.maxSpeed !== undefined){
-let data70 = data68.maxSpeed;
-if((typeof data70 == "number") && (isFinite(data70))){
-if(data70 > 10000 || isNaN(data70)){
-const err146 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data65 < 0 || isNaN(data65)){
+const err146 = {instancePath:instancePath+"/neural/hidden",schemaPath:"#/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -8457,8 +8550,13 @@ vErrors.push(err146);
 }
 errors++;
 }
-if(data70 <= 0 || isNaN(data70)){
-const err147 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data62.outputRange !== undefined){
+let data66 = data62.outputRange;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 > 3 || isNaN(data66)){
+const err147 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -8467,9 +8565,8 @@ vErrors.push(err147);
 }
 errors++;
 }
-}
-else {
-const err148 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data66 <= 0 || isNaN(data66)){
+const err148 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -8479,11 +8576,8 @@ vErrors.push(err148);
 errors++;
 }
 }
-if(data68.limitMargin !== undefined){
-let data71 = data68.limitMargin;
-if((typeof data71 == "number") && (isFinite(data71))){
-if(data71 > 3 || isNaN(data71)){
-const err149 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err149 = {instancePath:instancePath+"/neural/outputRange",schemaPath:"#/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -8492,8 +8586,12 @@ vErrors.push(err149);
 }
 errors++;
 }
-if(data71 < 0 || isNaN(data71)){
-const err150 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data62.limitMargin !== undefined){
+let data67 = data62.limitMargin;
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 > 3 || isNaN(data67)){
+const err150 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -8502,9 +8600,8 @@ vErrors.push(err150);
 }
 errors++;
 }
-}
-else {
-const err151 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data67 < 0 || isNaN(data67)){
+const err151 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -8514,11 +8611,8 @@ vErrors.push(err151);
 errors++;
 }
 }
-if(data68.minSwing !== undefined){
-let data72 = data68.minSwing;
-if((typeof data72 == "number") && (isFinite(data72))){
-if(data72 > 1 || isNaN(data72)){
-const err152 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err152 = {instancePath:instancePath+"/neural/limitMargin",schemaPath:"#/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -8527,8 +8621,10 @@ vErrors.push(err152);
 }
 errors++;
 }
-if(data72 < 0 || isNaN(data72)){
-const err153 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err153 = {instancePath:instancePath+"/neural",schemaPath:"#/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -8538,8 +8634,12 @@ vErrors.push(err153);
 errors++;
 }
 }
-else {
-const err154 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data.simbicon !== undefined){
+let data68 = data.simbicon;
+if(data68 && typeof data68 == "object" && !Array.isArray(data68)){
+for(const key9 in data68){
+if(!(((((key9 === "stiffness") || (key9 === "maxSpeed")) || (key9 === "limitMargin")) || (key9 === "minSwing")) || (key9 === "maxWait"))){
+const err154 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -8549,11 +8649,11 @@ vErrors.push(err154);
 errors++;
 }
 }
-if(data68.maxWait !== undefined){
-let data73 = data68.maxWait;
-if((typeof data73 == "number") && (isFinite(data73))){
-if(data73 > 100 || isNaN(data73)){
-const err155 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+if(data68.stiffness !== undefined){
+let data69 = data68.stiffness;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 > 1000 || isNaN(data69)){
+const err155 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -8562,8 +8662,8 @@ vErrors.push(err155);
 }
 errors++;
 }
-if(data73 < 0 || isNaN(data73)){
-const err156 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data69 <= 0 || isNaN(data69)){
+const err156 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -8574,7 +8674,7 @@ errors++;
 }
 }
 else {
-const err157 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err157 = {instancePath:instancePath+"/simbicon/stiffness",schemaPath:"#/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -8584,9 +8684,11 @@ vErrors.push(err157);
 errors++;
 }
 }
-}
-else {
-const err158 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data68.maxSpeed !== undefined){
+let data70 = data68.maxSpeed;
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 > 10000 || isNaN(data70)){
+const err158 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -8595,11 +8697,8 @@ vErrors.push(err158);
 }
 errors++;
 }
-}
-if(data.perturbTrain !== undefined){
-let data74 = data.perturbTrain;
-if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
-const err159 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data70 <= 0 || isNaN(data70)){
+const err159 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -8608,9 +8707,9 @@ vErrors.push(err159);
 }
 errors++;
 }
-if((typeof data74 == "number") && (isFinite(data74))){
-if(data74 > 1000 || isNaN(data74)){
-const err160 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err160 = {instancePath:instancePath+"/simbicon/maxSpeed",schemaPath:"#/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -8619,8 +8718,12 @@ vErrors.push(err160);
 }
 errors++;
 }
-if(data74 < 0 || isNaN(data74)){
-const err161 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data68.limitMargin !== undefined){
+let data71 = data68.limitMargin;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 > 3 || isNaN(data71)){
+const err161 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -8629,12 +8732,8 @@ vErrors.push(err161);
 }
 errors++;
 }
-}
-}
-if(data.body !== undefined){
-let data75 = data.body;
-if(!(((data75 === "fixed") || (data75 === "proportions")) || (data75 === "symmetric-proportions"))){
-const err162 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data71 < 0 || isNaN(data71)){
+const err162 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -8644,11 +8743,8 @@ vErrors.push(err162);
 errors++;
 }
 }
-if(data.bodyRange !== undefined){
-let data76 = data.bodyRange;
-if((typeof data76 == "number") && (isFinite(data76))){
-if(data76 > 0.9 || isNaN(data76)){
-const err163 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+else {
+const err163 = {instancePath:instancePath+"/simbicon/limitMargin",schemaPath:"#/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -8657,8 +8753,12 @@ vErrors.push(err163);
 }
 errors++;
 }
-if(data76 <= 0 || isNaN(data76)){
-const err164 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data68.minSwing !== undefined){
+let data72 = data68.minSwing;
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 > 1 || isNaN(data72)){
+const err164 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -8667,9 +8767,8 @@ vErrors.push(err164);
 }
 errors++;
 }
-}
-else {
-const err165 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data72 < 0 || isNaN(data72)){
+const err165 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -8679,12 +8778,8 @@ vErrors.push(err165);
 errors++;
 }
 }
-if(data.locomotion !== undefined){
-let data77 = data.locomotion;
-if(data77 && typeof data77 == "object" && !Array.isArray(data77)){
-for(const key10 in data77){
-if(!((key10 === "seconds") || (key10 === "froude"))){
-const err166 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+else {
+const err166 = {instancePath:instancePath+"/simbicon/minSwing",schemaPath:"#/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -8694,11 +8789,11 @@ vErrors.push(err166);
 errors++;
 }
 }
-if(data77.seconds !== undefined){
-let data78 = data77.seconds;
-if((typeof data78 == "number") && (isFinite(data78))){
-if(data78 > 3600 || isNaN(data78)){
-const err167 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data68.maxWait !== undefined){
+let data73 = data68.maxWait;
+if((typeof data73 == "number") && (isFinite(data73))){
+if(data73 > 100 || isNaN(data73)){
+const err167 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -8707,8 +8802,8 @@ vErrors.push(err167);
 }
 errors++;
 }
-if(data78 < 0.5 || isNaN(data78)){
-const err168 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(data73 < 0 || isNaN(data73)){
+const err168 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -8719,12 +8814,157 @@ errors++;
 }
 }
 else {
-const err169 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err169 = {instancePath:instancePath+"/simbicon/maxWait",schemaPath:"#/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err169];
 }
 else {
 vErrors.push(err169);
+}
+errors++;
+}
+}
+}
+else {
+const err170 = {instancePath:instancePath+"/simbicon",schemaPath:"#/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err170];
+}
+else {
+vErrors.push(err170);
+}
+errors++;
+}
+}
+if(data.perturbTrain !== undefined){
+let data74 = data.perturbTrain;
+if(!(((typeof data74 == "number") && (!(data74 % 1) && !isNaN(data74))) && (isFinite(data74)))){
+const err171 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err171];
+}
+else {
+vErrors.push(err171);
+}
+errors++;
+}
+if((typeof data74 == "number") && (isFinite(data74))){
+if(data74 > 1000 || isNaN(data74)){
+const err172 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err172];
+}
+else {
+vErrors.push(err172);
+}
+errors++;
+}
+if(data74 < 0 || isNaN(data74)){
+const err173 = {instancePath:instancePath+"/perturbTrain",schemaPath:"#/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err173];
+}
+else {
+vErrors.push(err173);
+}
+errors++;
+}
+}
+}
+if(data.body !== undefined){
+let data75 = data.body;
+if(!(((data75 === "fixed") || (data75 === "proportions")) || (data75 === "symmetric-proportions"))){
+const err174 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err174];
+}
+else {
+vErrors.push(err174);
+}
+errors++;
+}
+}
+if(data.bodyRange !== undefined){
+let data76 = data.bodyRange;
+if((typeof data76 == "number") && (isFinite(data76))){
+if(data76 > 0.9 || isNaN(data76)){
+const err175 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(vErrors === null){
+vErrors = [err175];
+}
+else {
+vErrors.push(err175);
+}
+errors++;
+}
+if(data76 <= 0 || isNaN(data76)){
+const err176 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err176];
+}
+else {
+vErrors.push(err176);
+}
+errors++;
+}
+}
+else {
+const err177 = {instancePath:instancePath+"/bodyRange",schemaPath:"#/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err177];
+}
+else {
+vErrors.push(err177);
+}
+errors++;
+}
+}
+if(data.locomotion !== undefined){
+let data77 = data.locomotion;
+if(data77 && typeof data77 == "object" && !Array.isArray(data77)){
+for(const key10 in data77){
+if(!((key10 === "seconds") || (key10 === "froude"))){
+const err178 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err178];
+}
+else {
+vErrors.push(err178);
+}
+errors++;
+}
+}
+if(data77.seconds !== undefined){
+let data78 = data77.seconds;
+if((typeof data78 == "number") && (isFinite(data78))){
+if(data78 > 3600 || isNaN(data78)){
+const err179 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(vErrors === null){
+vErrors = [err179];
+}
+else {
+vErrors.push(err179);
+}
+errors++;
+}
+if(data78 < 0.5 || isNaN(data78)){
+const err180 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(vErrors === null){
+vErrors = [err180];
+}
+else {
+vErrors.push(err180);
+}
+errors++;
+}
+}
+else {
+const err181 = {instancePath:instancePath+"/locomotion/seconds",schemaPath:"#/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err181];
+}
+else {
+vErrors.push(err181);
 }
 errors++;
 }
@@ -8737,33 +8977,33 @@ let passing1 = null;
 const _errs171 = errors;
 if((typeof data79 == "number") && (isFinite(data79))){
 if(data79 > 10 || isNaN(data79)){
-const err170 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err182 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
-vErrors = [err170];
+vErrors = [err182];
 }
 else {
-vErrors.push(err170);
+vErrors.push(err182);
 }
 errors++;
 }
 if(data79 <= 0 || isNaN(data79)){
-const err171 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err183 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
-vErrors = [err171];
+vErrors = [err183];
 }
 else {
-vErrors.push(err171);
+vErrors.push(err183);
 }
 errors++;
 }
 }
 else {
-const err172 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err184 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err172];
+vErrors = [err184];
 }
 else {
-vErrors.push(err172);
+vErrors.push(err184);
 }
 errors++;
 }
@@ -8775,22 +9015,22 @@ passing1 = 0;
 const _errs173 = errors;
 if(Array.isArray(data79)){
 if(data79.length > 8){
-const err173 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+const err185 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
-vErrors = [err173];
+vErrors = [err185];
 }
 else {
-vErrors.push(err173);
+vErrors.push(err185);
 }
 errors++;
 }
 if(data79.length < 1){
-const err174 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+const err186 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
-vErrors = [err174];
+vErrors = [err186];
 }
 else {
-vErrors.push(err174);
+vErrors.push(err186);
 }
 errors++;
 }
@@ -8799,45 +9039,45 @@ for(let i4=0; i4<len4; i4++){
 let data80 = data79[i4];
 if((typeof data80 == "number") && (isFinite(data80))){
 if(data80 > 10 || isNaN(data80)){
-const err175 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err187 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
-vErrors = [err175];
+vErrors = [err187];
 }
 else {
-vErrors.push(err175);
+vErrors.push(err187);
 }
 errors++;
 }
 if(data80 <= 0 || isNaN(data80)){
-const err176 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err188 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
-vErrors = [err176];
+vErrors = [err188];
 }
 else {
-vErrors.push(err176);
+vErrors.push(err188);
 }
 errors++;
 }
 }
 else {
-const err177 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err189 = {instancePath:instancePath+"/locomotion/froude/" + i4,schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err177];
+vErrors = [err189];
 }
 else {
-vErrors.push(err177);
+vErrors.push(err189);
 }
 errors++;
 }
 }
 }
 else {
-const err178 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err190 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err178];
+vErrors = [err190];
 }
 else {
-vErrors.push(err178);
+vErrors.push(err190);
 }
 errors++;
 }
@@ -8853,12 +9093,12 @@ passing1 = 1;
 }
 }
 if(!valid21){
-const err179 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+const err191 = {instancePath:instancePath+"/locomotion/froude",schemaPath:"#/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err179];
+vErrors = [err191];
 }
 else {
-vErrors.push(err179);
+vErrors.push(err191);
 }
 errors++;
 }
@@ -8876,24 +9116,24 @@ vErrors = null;
 }
 }
 else {
-const err180 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err192 = {instancePath:instancePath+"/locomotion",schemaPath:"#/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err180];
+vErrors = [err192];
 }
 else {
-vErrors.push(err180);
+vErrors.push(err192);
 }
 errors++;
 }
 }
 }
 else {
-const err181 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err193 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
-vErrors = [err181];
+vErrors = [err193];
 }
 else {
-vErrors.push(err181);
+vErrors.push(err193);
 }
 errors++;
 }
@@ -11057,13 +11297,23 @@ vErrors.push(err172);
 errors++;
 }
 if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 < 2 || isNaN(data85)){
-const err173 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(data85 > 100000 || isNaN(data85)){
+const err173 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100000},message:"must be <= 100000"};
 if(vErrors === null){
 vErrors = [err173];
 }
 else {
 vErrors.push(err173);
+}
+errors++;
+}
+if(data85 < 2 || isNaN(data85)){
+const err174 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+if(vErrors === null){
+vErrors = [err174];
+}
+else {
+vErrors.push(err174);
 }
 errors++;
 }
@@ -11073,17 +11323,7 @@ if(data84.sigma0 !== undefined){
 let data86 = data84.sigma0;
 if((typeof data86 == "number") && (isFinite(data86))){
 if(data86 > 10 || isNaN(data86)){
-const err174 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
-if(vErrors === null){
-vErrors = [err174];
-}
-else {
-vErrors.push(err174);
-}
-errors++;
-}
-if(data86 <= 0 || isNaN(data86)){
-const err175 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err175 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -11092,9 +11332,8 @@ vErrors.push(err175);
 }
 errors++;
 }
-}
-else {
-const err176 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data86 <= 0 || isNaN(data86)){
+const err176 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -11104,10 +11343,8 @@ vErrors.push(err176);
 errors++;
 }
 }
-if(data84.restarts !== undefined){
-let data87 = data84.restarts;
-if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
-const err177 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err177 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -11116,9 +11353,11 @@ vErrors.push(err177);
 }
 errors++;
 }
-if((typeof data87 == "number") && (isFinite(data87))){
-if(data87 < 0 || isNaN(data87)){
-const err178 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data84.restarts !== undefined){
+let data87 = data84.restarts;
+if(!(((typeof data87 == "number") && (!(data87 % 1) && !isNaN(data87))) && (isFinite(data87)))){
+const err178 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -11127,13 +11366,9 @@ vErrors.push(err178);
 }
 errors++;
 }
-}
-}
-if(data84.populationGrowth !== undefined){
-let data88 = data84.populationGrowth;
-if((typeof data88 == "number") && (isFinite(data88))){
-if(data88 < 1 || isNaN(data88)){
-const err179 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data87 == "number") && (isFinite(data87))){
+if(data87 > 1000 || isNaN(data87)){
+const err179 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -11142,9 +11377,8 @@ vErrors.push(err179);
 }
 errors++;
 }
-}
-else {
-const err180 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data87 < 0 || isNaN(data87)){
+const err180 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -11154,10 +11388,12 @@ vErrors.push(err180);
 errors++;
 }
 }
-if(data84.stallGenerations !== undefined){
-let data89 = data84.stallGenerations;
-if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
-const err181 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data84.populationGrowth !== undefined){
+let data88 = data84.populationGrowth;
+if((typeof data88 == "number") && (isFinite(data88))){
+if(data88 > 100 || isNaN(data88)){
+const err181 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -11166,9 +11402,8 @@ vErrors.push(err181);
 }
 errors++;
 }
-if((typeof data89 == "number") && (isFinite(data89))){
-if(data89 < 1 || isNaN(data89)){
-const err182 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data88 < 1 || isNaN(data88)){
+const err182 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -11178,12 +11413,8 @@ vErrors.push(err182);
 errors++;
 }
 }
-}
-if(data84.tolFun !== undefined){
-let data90 = data84.tolFun;
-if((typeof data90 == "number") && (isFinite(data90))){
-if(data90 < 0 || isNaN(data90)){
-const err183 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err183 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -11193,8 +11424,10 @@ vErrors.push(err183);
 errors++;
 }
 }
-else {
-const err184 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data84.stallGenerations !== undefined){
+let data89 = data84.stallGenerations;
+if(!(((typeof data89 == "number") && (!(data89 % 1) && !isNaN(data89))) && (isFinite(data89)))){
+const err184 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -11203,12 +11436,9 @@ vErrors.push(err184);
 }
 errors++;
 }
-}
-if(data84.tolFunHist !== undefined){
-let data91 = data84.tolFunHist;
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 < 0 || isNaN(data91)){
-const err185 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data89 == "number") && (isFinite(data89))){
+if(data89 < 1 || isNaN(data89)){
+const err185 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -11218,8 +11448,12 @@ vErrors.push(err185);
 errors++;
 }
 }
-else {
-const err186 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data84.tolFun !== undefined){
+let data90 = data84.tolFun;
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 > 1e+300 || isNaN(data90)){
+const err186 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -11228,12 +11462,8 @@ vErrors.push(err186);
 }
 errors++;
 }
-}
-if(data84.tolX !== undefined){
-let data92 = data84.tolX;
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 < 0 || isNaN(data92)){
-const err187 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data90 < 0 || isNaN(data90)){
+const err187 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -11244,7 +11474,7 @@ errors++;
 }
 }
 else {
-const err188 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err188 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -11254,11 +11484,11 @@ vErrors.push(err188);
 errors++;
 }
 }
-if(data84.tolConditionCov !== undefined){
-let data93 = data84.tolConditionCov;
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 < 1 || isNaN(data93)){
-const err189 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data84.tolFunHist !== undefined){
+let data91 = data84.tolFunHist;
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 > 1e+300 || isNaN(data91)){
+const err189 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -11267,9 +11497,8 @@ vErrors.push(err189);
 }
 errors++;
 }
-}
-else {
-const err190 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data91 < 0 || isNaN(data91)){
+const err190 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -11279,10 +11508,8 @@ vErrors.push(err190);
 errors++;
 }
 }
-if(data84.tolFlatFitness !== undefined){
-let data94 = data84.tolFlatFitness;
-if(!(((typeof data94 == "number") && (!(data94 % 1) && !isNaN(data94))) && (isFinite(data94)))){
-const err191 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err191 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -11291,9 +11518,12 @@ vErrors.push(err191);
 }
 errors++;
 }
-if((typeof data94 == "number") && (isFinite(data94))){
-if(data94 < 1 || isNaN(data94)){
-const err192 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data84.tolX !== undefined){
+let data92 = data84.tolX;
+if((typeof data92 == "number") && (isFinite(data92))){
+if(data92 > 1e+300 || isNaN(data92)){
+const err192 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1e+300},message:"must be <= 1e+300"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -11302,11 +11532,8 @@ vErrors.push(err192);
 }
 errors++;
 }
-}
-}
-if(data84.active !== undefined){
-if(typeof data84.active !== "boolean"){
-const err193 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data92 < 0 || isNaN(data92)){
+const err193 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -11316,9 +11543,8 @@ vErrors.push(err193);
 errors++;
 }
 }
-if(data84.elitist !== undefined){
-if(typeof data84.elitist !== "boolean"){
-const err194 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err194 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -11328,9 +11554,11 @@ vErrors.push(err194);
 errors++;
 }
 }
-}
-else {
-const err195 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data84.tolConditionCov !== undefined){
+let data93 = data84.tolConditionCov;
+if((typeof data93 == "number") && (isFinite(data93))){
+if(data93 < 1 || isNaN(data93)){
+const err195 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -11340,12 +11568,8 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data52.mapElites !== undefined){
-let data97 = data52.mapElites;
-if(data97 && typeof data97 == "object" && !Array.isArray(data97)){
-for(const key11 in data97){
-if(!((((key11 === "descriptor") || (key11 === "initialEvaluations")) || (key11 === "isoSigma")) || (key11 === "lineSigma"))){
-const err196 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+else {
+const err196 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -11355,11 +11579,10 @@ vErrors.push(err196);
 errors++;
 }
 }
-if(data97.descriptor !== undefined){
-let data98 = data97.descriptor;
-if(data98 && typeof data98 == "object" && !Array.isArray(data98)){
-if(data98.names === undefined){
-const err197 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+if(data84.tolFlatFitness !== undefined){
+let data94 = data84.tolFlatFitness;
+if(!(((typeof data94 == "number") && (!(data94 % 1) && !isNaN(data94))) && (isFinite(data94)))){
+const err197 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -11368,8 +11591,9 @@ vErrors.push(err197);
 }
 errors++;
 }
-if(data98.bins === undefined){
-const err198 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if((typeof data94 == "number") && (isFinite(data94))){
+if(data94 < 1 || isNaN(data94)){
+const err198 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -11378,9 +11602,11 @@ vErrors.push(err198);
 }
 errors++;
 }
-for(const key12 in data98){
-if(!(((key12 === "names") || (key12 === "ranges")) || (key12 === "bins"))){
-const err199 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+}
+}
+if(data84.active !== undefined){
+if(typeof data84.active !== "boolean"){
+const err199 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -11390,11 +11616,9 @@ vErrors.push(err199);
 errors++;
 }
 }
-if(data98.names !== undefined){
-let data99 = data98.names;
-if(Array.isArray(data99)){
-if(data99.length > 8){
-const err200 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data84.elitist !== undefined){
+if(typeof data84.elitist !== "boolean"){
+const err200 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -11403,8 +11627,10 @@ vErrors.push(err200);
 }
 errors++;
 }
-if(data99.length < 1){
-const err201 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+}
+else {
+const err201 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -11413,10 +11639,13 @@ vErrors.push(err201);
 }
 errors++;
 }
-const len4 = data99.length;
-for(let i4=0; i4<len4; i4++){
-if(typeof data99[i4] !== "string"){
-const err202 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data52.mapElites !== undefined){
+let data97 = data52.mapElites;
+if(data97 && typeof data97 == "object" && !Array.isArray(data97)){
+for(const key11 in data97){
+if(!((((key11 === "descriptor") || (key11 === "initialEvaluations")) || (key11 === "isoSigma")) || (key11 === "lineSigma"))){
+const err202 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -11426,14 +11655,85 @@ vErrors.push(err202);
 errors++;
 }
 }
-}
-else {
-const err203 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data97.descriptor !== undefined){
+let data98 = data97.descriptor;
+if(data98 && typeof data98 == "object" && !Array.isArray(data98)){
+if(data98.names === undefined){
+const err203 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err203];
 }
 else {
 vErrors.push(err203);
+}
+errors++;
+}
+if(data98.bins === undefined){
+const err204 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+if(vErrors === null){
+vErrors = [err204];
+}
+else {
+vErrors.push(err204);
+}
+errors++;
+}
+for(const key12 in data98){
+if(!(((key12 === "names") || (key12 === "ranges")) || (key12 === "bins"))){
+const err205 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err205];
+}
+else {
+vErrors.push(err205);
+}
+errors++;
+}
+}
+if(data98.names !== undefined){
+let data99 = data98.names;
+if(Array.isArray(data99)){
+if(data99.length > 8){
+const err206 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(vErrors === null){
+vErrors = [err206];
+}
+else {
+vErrors.push(err206);
+}
+errors++;
+}
+if(data99.length < 1){
+const err207 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+if(vErrors === null){
+vErrors = [err207];
+}
+else {
+vErrors.push(err207);
+}
+errors++;
+}
+const len4 = data99.length;
+for(let i4=0; i4<len4; i4++){
+if(typeof data99[i4] !== "string"){
+const err208 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i4,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err208];
+}
+else {
+vErrors.push(err208);
+}
+errors++;
+}
+}
+}
+else {
+const err209 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err209];
+}
+else {
+vErrors.push(err209);
 }
 errors++;
 }
@@ -11446,22 +11746,22 @@ for(let i5=0; i5<len5; i5++){
 let data102 = data101[i5];
 if(Array.isArray(data102)){
 if(data102.length > 2){
-const err204 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+const err210 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
-vErrors = [err204];
+vErrors = [err210];
 }
 else {
-vErrors.push(err204);
+vErrors.push(err210);
 }
 errors++;
 }
 if(data102.length < 2){
-const err205 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+const err211 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
-vErrors = [err205];
+vErrors = [err211];
 }
 else {
-vErrors.push(err205);
+vErrors.push(err211);
 }
 errors++;
 }
@@ -11469,36 +11769,36 @@ const len6 = data102.length;
 for(let i6=0; i6<len6; i6++){
 let data103 = data102[i6];
 if(!((typeof data103 == "number") && (isFinite(data103)))){
-const err206 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5+"/" + i6,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err212 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5+"/" + i6,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err206];
+vErrors = [err212];
 }
 else {
-vErrors.push(err206);
+vErrors.push(err212);
 }
 errors++;
 }
 }
 }
 else {
-const err207 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err213 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i5,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err207];
+vErrors = [err213];
 }
 else {
-vErrors.push(err207);
+vErrors.push(err213);
 }
 errors++;
 }
 }
 }
 else {
-const err208 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err214 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err208];
+vErrors = [err214];
 }
 else {
-vErrors.push(err208);
+vErrors.push(err214);
 }
 errors++;
 }
@@ -11510,82 +11810,7 @@ const len7 = data104.length;
 for(let i7=0; i7<len7; i7++){
 let data105 = data104[i7];
 if(!(((typeof data105 == "number") && (!(data105 % 1) && !isNaN(data105))) && (isFinite(data105)))){
-const err209 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err209];
-}
-else {
-vErrors.push(err209);
-}
-errors++;
-}
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 < 1 || isNaN(data105)){
-const err210 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err210];
-}
-else {
-vErrors.push(err210);
-}
-errors++;
-}
-}
-}
-}
-else {
-const err211 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
-if(vErrors === null){
-vErrors = [err211];
-}
-else {
-vErrors.push(err211);
-}
-errors++;
-}
-}
-}
-else {
-const err212 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err212];
-}
-else {
-vErrors.push(err212);
-}
-errors++;
-}
-}
-if(data97.initialEvaluations !== undefined){
-let data106 = data97.initialEvaluations;
-if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
-const err213 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err213];
-}
-else {
-vErrors.push(err213);
-}
-errors++;
-}
-if((typeof data106 == "number") && (isFinite(data106))){
-if(data106 < 1 || isNaN(data106)){
-const err214 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err214];
-}
-else {
-vErrors.push(err214);
-}
-errors++;
-}
-}
-}
-if(data97.isoSigma !== undefined){
-let data107 = data97.isoSigma;
-if((typeof data107 == "number") && (isFinite(data107))){
-if(data107 < 0 || isNaN(data107)){
-const err215 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err215 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -11594,9 +11819,9 @@ vErrors.push(err215);
 }
 errors++;
 }
-}
-else {
-const err216 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 < 1 || isNaN(data105)){
+const err216 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i7,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -11606,11 +11831,10 @@ vErrors.push(err216);
 errors++;
 }
 }
-if(data97.lineSigma !== undefined){
-let data108 = data97.lineSigma;
-if((typeof data108 == "number") && (isFinite(data108))){
-if(data108 < 0 || isNaN(data108)){
-const err217 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err217 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -11620,8 +11844,9 @@ vErrors.push(err217);
 errors++;
 }
 }
+}
 else {
-const err218 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err218 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -11631,9 +11856,10 @@ vErrors.push(err218);
 errors++;
 }
 }
-}
-else {
-const err219 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data97.initialEvaluations !== undefined){
+let data106 = data97.initialEvaluations;
+if(!(((typeof data106 == "number") && (!(data106 % 1) && !isNaN(data106))) && (isFinite(data106)))){
+const err219 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -11642,11 +11868,9 @@ vErrors.push(err219);
 }
 errors++;
 }
-}
-if(data52.controller !== undefined){
-let data109 = data52.controller;
-if(!((((data109 === "open-loop") || (data109 === "cpg")) || (data109 === "neural")) || (data109 === "simbicon"))){
-const err220 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if((typeof data106 == "number") && (isFinite(data106))){
+if(data106 < 1 || isNaN(data106)){
+const err220 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -11656,12 +11880,12 @@ vErrors.push(err220);
 errors++;
 }
 }
-if(data52.cpg !== undefined){
-let data110 = data52.cpg;
-if(data110 && typeof data110 == "object" && !Array.isArray(data110)){
-for(const key13 in data110){
-if(!((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "resetBone"))){
-const err221 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+}
+if(data97.isoSigma !== undefined){
+let data107 = data97.isoSigma;
+if((typeof data107 == "number") && (isFinite(data107))){
+if(data107 > 10 || isNaN(data107)){
+const err221 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -11670,12 +11894,8 @@ vErrors.push(err221);
 }
 errors++;
 }
-}
-if(data110.servoGain !== undefined){
-let data111 = data110.servoGain;
-if((typeof data111 == "number") && (isFinite(data111))){
-if(data111 <= 0 || isNaN(data111)){
-const err222 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data107 < 0 || isNaN(data107)){
+const err222 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -11686,7 +11906,7 @@ errors++;
 }
 }
 else {
-const err223 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err223 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -11696,11 +11916,11 @@ vErrors.push(err223);
 errors++;
 }
 }
-if(data110.maxSpeed !== undefined){
-let data112 = data110.maxSpeed;
-if((typeof data112 == "number") && (isFinite(data112))){
-if(data112 <= 0 || isNaN(data112)){
-const err224 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data97.lineSigma !== undefined){
+let data108 = data97.lineSigma;
+if((typeof data108 == "number") && (isFinite(data108))){
+if(data108 > 10 || isNaN(data108)){
+const err224 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -11709,9 +11929,8 @@ vErrors.push(err224);
 }
 errors++;
 }
-}
-else {
-const err225 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data108 < 0 || isNaN(data108)){
+const err225 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -11721,11 +11940,8 @@ vErrors.push(err225);
 errors++;
 }
 }
-if(data110.limitMargin !== undefined){
-let data113 = data110.limitMargin;
-if((typeof data113 == "number") && (isFinite(data113))){
-if(data113 > 3 || isNaN(data113)){
-const err226 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err226 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -11734,8 +11950,10 @@ vErrors.push(err226);
 }
 errors++;
 }
-if(data113 < 0 || isNaN(data113)){
-const err227 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err227 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -11745,8 +11963,10 @@ vErrors.push(err227);
 errors++;
 }
 }
-else {
-const err228 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.controller !== undefined){
+let data109 = data52.controller;
+if(!((((data109 === "open-loop") || (data109 === "cpg")) || (data109 === "neural")) || (data109 === "simbicon"))){
+const err228 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -11756,10 +11976,12 @@ vErrors.push(err228);
 errors++;
 }
 }
-if(data110.resetBone !== undefined){
-let data114 = data110.resetBone;
-if((typeof data114 !== "string") && (data114 !== null)){
-const err229 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+if(data52.cpg !== undefined){
+let data110 = data52.cpg;
+if(data110 && typeof data110 == "object" && !Array.isArray(data110)){
+for(const key13 in data110){
+if(!((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "resetBone"))){
+const err229 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -11769,9 +11991,11 @@ vErrors.push(err229);
 errors++;
 }
 }
-}
-else {
-const err230 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data110.servoGain !== undefined){
+let data111 = data110.servoGain;
+if((typeof data111 == "number") && (isFinite(data111))){
+if(data111 > 10000 || isNaN(data111)){
+const err230 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -11780,13 +12004,8 @@ vErrors.push(err230);
 }
 errors++;
 }
-}
-if(data52.neural !== undefined){
-let data115 = data52.neural;
-if(data115 && typeof data115 == "object" && !Array.isArray(data115)){
-for(const key14 in data115){
-if(!(((((key14 === "servoGain") || (key14 === "maxSpeed")) || (key14 === "hidden")) || (key14 === "outputRange")) || (key14 === "limitMargin"))){
-const err231 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(data111 <= 0 || isNaN(data111)){
+const err231 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -11796,11 +12015,8 @@ vErrors.push(err231);
 errors++;
 }
 }
-if(data115.servoGain !== undefined){
-let data116 = data115.servoGain;
-if((typeof data116 == "number") && (isFinite(data116))){
-if(data116 <= 0 || isNaN(data116)){
-const err232 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err232 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -11810,8 +12026,11 @@ vErrors.push(err232);
 errors++;
 }
 }
-else {
-const err233 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data110.maxSpeed !== undefined){
+let data112 = data110.maxSpeed;
+if((typeof data112 == "number") && (isFinite(data112))){
+if(data112 > 1000 || isNaN(data112)){
+const err233 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -11820,12 +12039,8 @@ vErrors.push(err233);
 }
 errors++;
 }
-}
-if(data115.maxSpeed !== undefined){
-let data117 = data115.maxSpeed;
-if((typeof data117 == "number") && (isFinite(data117))){
-if(data117 <= 0 || isNaN(data117)){
-const err234 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data112 <= 0 || isNaN(data112)){
+const err234 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -11836,7 +12051,7 @@ errors++;
 }
 }
 else {
-const err235 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err235 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -11846,10 +12061,11 @@ vErrors.push(err235);
 errors++;
 }
 }
-if(data115.hidden !== undefined){
-let data118 = data115.hidden;
-if(!(((typeof data118 == "number") && (!(data118 % 1) && !isNaN(data118))) && (isFinite(data118)))){
-const err236 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data110.limitMargin !== undefined){
+let data113 = data110.limitMargin;
+if((typeof data113 == "number") && (isFinite(data113))){
+if(data113 > 3 || isNaN(data113)){
+const err236 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -11858,9 +12074,8 @@ vErrors.push(err236);
 }
 errors++;
 }
-if((typeof data118 == "number") && (isFinite(data118))){
-if(data118 > 64 || isNaN(data118)){
-const err237 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if(data113 < 0 || isNaN(data113)){
+const err237 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -11869,8 +12084,9 @@ vErrors.push(err237);
 }
 errors++;
 }
-if(data118 < 0 || isNaN(data118)){
-const err238 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err238 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -11880,12 +12096,10 @@ vErrors.push(err238);
 errors++;
 }
 }
-}
-if(data115.outputRange !== undefined){
-let data119 = data115.outputRange;
-if((typeof data119 == "number") && (isFinite(data119))){
-if(data119 > 3 || isNaN(data119)){
-const err239 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data110.resetBone !== undefined){
+let data114 = data110.resetBone;
+if((typeof data114 !== "string") && (data114 !== null)){
+const err239 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -11894,8 +12108,10 @@ vErrors.push(err239);
 }
 errors++;
 }
-if(data119 <= 0 || isNaN(data119)){
-const err240 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+else {
+const err240 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -11905,8 +12121,12 @@ vErrors.push(err240);
 errors++;
 }
 }
-else {
-const err241 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.neural !== undefined){
+let data115 = data52.neural;
+if(data115 && typeof data115 == "object" && !Array.isArray(data115)){
+for(const key14 in data115){
+if(!(((((key14 === "servoGain") || (key14 === "maxSpeed")) || (key14 === "hidden")) || (key14 === "outputRange")) || (key14 === "limitMargin"))){
+const err241 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -11916,11 +12136,11 @@ vErrors.push(err241);
 errors++;
 }
 }
-if(data115.limitMargin !== undefined){
-let data120 = data115.limitMargin;
-if((typeof data120 == "number") && (isFinite(data120))){
-if(data120 > 3 || isNaN(data120)){
-const err242 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data115.servoGain !== undefined){
+let data116 = data115.servoGain;
+if((typeof data116 == "number") && (isFinite(data116))){
+if(data116 > 10000 || isNaN(data116)){
+const err242 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -11929,8 +12149,8 @@ vErrors.push(err242);
 }
 errors++;
 }
-if(data120 < 0 || isNaN(data120)){
-const err243 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data116 <= 0 || isNaN(data116)){
+const err243 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -11941,7 +12161,7 @@ errors++;
 }
 }
 else {
-const err244 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err244 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -11951,9 +12171,11 @@ vErrors.push(err244);
 errors++;
 }
 }
-}
-else {
-const err245 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data115.maxSpeed !== undefined){
+let data117 = data115.maxSpeed;
+if((typeof data117 == "number") && (isFinite(data117))){
+if(data117 > 1000 || isNaN(data117)){
+const err245 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -11962,13 +12184,8 @@ vErrors.push(err245);
 }
 errors++;
 }
-}
-if(data52.simbicon !== undefined){
-let data121 = data52.simbicon;
-if(data121 && typeof data121 == "object" && !Array.isArray(data121)){
-for(const key15 in data121){
-if(!(((((key15 === "stiffness") || (key15 === "maxSpeed")) || (key15 === "limitMargin")) || (key15 === "minSwing")) || (key15 === "maxWait"))){
-const err246 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
+if(data117 <= 0 || isNaN(data117)){
+const err246 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -11978,11 +12195,8 @@ vErrors.push(err246);
 errors++;
 }
 }
-if(data121.stiffness !== undefined){
-let data122 = data121.stiffness;
-if((typeof data122 == "number") && (isFinite(data122))){
-if(data122 > 1000 || isNaN(data122)){
-const err247 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+else {
+const err247 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -11991,8 +12205,11 @@ vErrors.push(err247);
 }
 errors++;
 }
-if(data122 <= 0 || isNaN(data122)){
-const err248 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data115.hidden !== undefined){
+let data118 = data115.hidden;
+if(!(((typeof data118 == "number") && (!(data118 % 1) && !isNaN(data118))) && (isFinite(data118)))){
+const err248 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -12001,9 +12218,9 @@ vErrors.push(err248);
 }
 errors++;
 }
-}
-else {
-const err249 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data118 == "number") && (isFinite(data118))){
+if(data118 > 64 || isNaN(data118)){
+const err249 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -12012,12 +12229,8 @@ vErrors.push(err249);
 }
 errors++;
 }
-}
-if(data121.maxSpeed !== undefined){
-let data123 = data121.maxSpeed;
-if((typeof data123 == "number") && (isFinite(data123))){
-if(data123 > 10000 || isNaN(data123)){
-const err250 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data118 < 0 || isNaN(data118)){
+const err250 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -12026,8 +12239,13 @@ vErrors.push(err250);
 }
 errors++;
 }
-if(data123 <= 0 || isNaN(data123)){
-const err251 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+if(data115.outputRange !== undefined){
+let data119 = data115.outputRange;
+if((typeof data119 == "number") && (isFinite(data119))){
+if(data119 > 3 || isNaN(data119)){
+const err251 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -12036,9 +12254,8 @@ vErrors.push(err251);
 }
 errors++;
 }
-}
-else {
-const err252 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data119 <= 0 || isNaN(data119)){
+const err252 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -12048,11 +12265,8 @@ vErrors.push(err252);
 errors++;
 }
 }
-if(data121.limitMargin !== undefined){
-let data124 = data121.limitMargin;
-if((typeof data124 == "number") && (isFinite(data124))){
-if(data124 > 3 || isNaN(data124)){
-const err253 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err253 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -12061,8 +12275,12 @@ vErrors.push(err253);
 }
 errors++;
 }
-if(data124 < 0 || isNaN(data124)){
-const err254 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data115.limitMargin !== undefined){
+let data120 = data115.limitMargin;
+if((typeof data120 == "number") && (isFinite(data120))){
+if(data120 > 3 || isNaN(data120)){
+const err254 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -12071,9 +12289,8 @@ vErrors.push(err254);
 }
 errors++;
 }
-}
-else {
-const err255 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data120 < 0 || isNaN(data120)){
+const err255 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -12083,11 +12300,8 @@ vErrors.push(err255);
 errors++;
 }
 }
-if(data121.minSwing !== undefined){
-let data125 = data121.minSwing;
-if((typeof data125 == "number") && (isFinite(data125))){
-if(data125 > 1 || isNaN(data125)){
-const err256 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+else {
+const err256 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -12096,8 +12310,10 @@ vErrors.push(err256);
 }
 errors++;
 }
-if(data125 < 0 || isNaN(data125)){
-const err257 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err257 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -12107,8 +12323,12 @@ vErrors.push(err257);
 errors++;
 }
 }
-else {
-const err258 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data52.simbicon !== undefined){
+let data121 = data52.simbicon;
+if(data121 && typeof data121 == "object" && !Array.isArray(data121)){
+for(const key15 in data121){
+if(!(((((key15 === "stiffness") || (key15 === "maxSpeed")) || (key15 === "limitMargin")) || (key15 === "minSwing")) || (key15 === "maxWait"))){
+const err258 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -12118,11 +12338,11 @@ vErrors.push(err258);
 errors++;
 }
 }
-if(data121.maxWait !== undefined){
-let data126 = data121.maxWait;
-if((typeof data126 == "number") && (isFinite(data126))){
-if(data126 > 100 || isNaN(data126)){
-const err259 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+if(data121.stiffness !== undefined){
+let data122 = data121.stiffness;
+if((typeof data122 == "number") && (isFinite(data122))){
+if(data122 > 1000 || isNaN(data122)){
+const err259 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -12131,8 +12351,8 @@ vErrors.push(err259);
 }
 errors++;
 }
-if(data126 < 0 || isNaN(data126)){
-const err260 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data122 <= 0 || isNaN(data122)){
+const err260 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -12143,7 +12363,7 @@ errors++;
 }
 }
 else {
-const err261 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err261 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -12153,9 +12373,11 @@ vErrors.push(err261);
 errors++;
 }
 }
-}
-else {
-const err262 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data121.maxSpeed !== undefined){
+let data123 = data121.maxSpeed;
+if((typeof data123 == "number") && (isFinite(data123))){
+if(data123 > 10000 || isNaN(data123)){
+const err262 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -12164,11 +12386,8 @@ vErrors.push(err262);
 }
 errors++;
 }
-}
-if(data52.perturbTrain !== undefined){
-let data127 = data52.perturbTrain;
-if(!(((typeof data127 == "number") && (!(data127 % 1) && !isNaN(data127))) && (isFinite(data127)))){
-const err263 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data123 <= 0 || isNaN(data123)){
+const err263 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -12177,9 +12396,9 @@ vErrors.push(err263);
 }
 errors++;
 }
-if((typeof data127 == "number") && (isFinite(data127))){
-if(data127 > 1000 || isNaN(data127)){
-const err264 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+else {
+const err264 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -12188,8 +12407,12 @@ vErrors.push(err264);
 }
 errors++;
 }
-if(data127 < 0 || isNaN(data127)){
-const err265 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data121.limitMargin !== undefined){
+let data124 = data121.limitMargin;
+if((typeof data124 == "number") && (isFinite(data124))){
+if(data124 > 3 || isNaN(data124)){
+const err265 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -12198,12 +12421,8 @@ vErrors.push(err265);
 }
 errors++;
 }
-}
-}
-if(data52.body !== undefined){
-let data128 = data52.body;
-if(!(((data128 === "fixed") || (data128 === "proportions")) || (data128 === "symmetric-proportions"))){
-const err266 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(data124 < 0 || isNaN(data124)){
+const err266 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -12213,11 +12432,8 @@ vErrors.push(err266);
 errors++;
 }
 }
-if(data52.bodyRange !== undefined){
-let data129 = data52.bodyRange;
-if((typeof data129 == "number") && (isFinite(data129))){
-if(data129 > 0.9 || isNaN(data129)){
-const err267 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+else {
+const err267 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -12226,8 +12442,12 @@ vErrors.push(err267);
 }
 errors++;
 }
-if(data129 <= 0 || isNaN(data129)){
-const err268 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data121.minSwing !== undefined){
+let data125 = data121.minSwing;
+if((typeof data125 == "number") && (isFinite(data125))){
+if(data125 > 1 || isNaN(data125)){
+const err268 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -12236,9 +12456,8 @@ vErrors.push(err268);
 }
 errors++;
 }
-}
-else {
-const err269 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data125 < 0 || isNaN(data125)){
+const err269 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -12248,12 +12467,8 @@ vErrors.push(err269);
 errors++;
 }
 }
-if(data52.locomotion !== undefined){
-let data130 = data52.locomotion;
-if(data130 && typeof data130 == "object" && !Array.isArray(data130)){
-for(const key16 in data130){
-if(!((key16 === "seconds") || (key16 === "froude"))){
-const err270 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
+else {
+const err270 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -12263,11 +12478,11 @@ vErrors.push(err270);
 errors++;
 }
 }
-if(data130.seconds !== undefined){
-let data131 = data130.seconds;
-if((typeof data131 == "number") && (isFinite(data131))){
-if(data131 > 3600 || isNaN(data131)){
-const err271 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data121.maxWait !== undefined){
+let data126 = data121.maxWait;
+if((typeof data126 == "number") && (isFinite(data126))){
+if(data126 > 100 || isNaN(data126)){
+const err271 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -12276,8 +12491,8 @@ vErrors.push(err271);
 }
 errors++;
 }
-if(data131 < 0.5 || isNaN(data131)){
-const err272 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(data126 < 0 || isNaN(data126)){
+const err272 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -12288,12 +12503,157 @@ errors++;
 }
 }
 else {
-const err273 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err273 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err273];
 }
 else {
 vErrors.push(err273);
+}
+errors++;
+}
+}
+}
+else {
+const err274 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err274];
+}
+else {
+vErrors.push(err274);
+}
+errors++;
+}
+}
+if(data52.perturbTrain !== undefined){
+let data127 = data52.perturbTrain;
+if(!(((typeof data127 == "number") && (!(data127 % 1) && !isNaN(data127))) && (isFinite(data127)))){
+const err275 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err275];
+}
+else {
+vErrors.push(err275);
+}
+errors++;
+}
+if((typeof data127 == "number") && (isFinite(data127))){
+if(data127 > 1000 || isNaN(data127)){
+const err276 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(vErrors === null){
+vErrors = [err276];
+}
+else {
+vErrors.push(err276);
+}
+errors++;
+}
+if(data127 < 0 || isNaN(data127)){
+const err277 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err277];
+}
+else {
+vErrors.push(err277);
+}
+errors++;
+}
+}
+}
+if(data52.body !== undefined){
+let data128 = data52.body;
+if(!(((data128 === "fixed") || (data128 === "proportions")) || (data128 === "symmetric-proportions"))){
+const err278 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+if(vErrors === null){
+vErrors = [err278];
+}
+else {
+vErrors.push(err278);
+}
+errors++;
+}
+}
+if(data52.bodyRange !== undefined){
+let data129 = data52.bodyRange;
+if((typeof data129 == "number") && (isFinite(data129))){
+if(data129 > 0.9 || isNaN(data129)){
+const err279 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(vErrors === null){
+vErrors = [err279];
+}
+else {
+vErrors.push(err279);
+}
+errors++;
+}
+if(data129 <= 0 || isNaN(data129)){
+const err280 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(vErrors === null){
+vErrors = [err280];
+}
+else {
+vErrors.push(err280);
+}
+errors++;
+}
+}
+else {
+const err281 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err281];
+}
+else {
+vErrors.push(err281);
+}
+errors++;
+}
+}
+if(data52.locomotion !== undefined){
+let data130 = data52.locomotion;
+if(data130 && typeof data130 == "object" && !Array.isArray(data130)){
+for(const key16 in data130){
+if(!((key16 === "seconds") || (key16 === "froude"))){
+const err282 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key16},message:"must NOT have additional properties"};
+if(vErrors === null){
+vErrors = [err282];
+}
+else {
+vErrors.push(err282);
+}
+errors++;
+}
+}
+if(data130.seconds !== undefined){
+let data131 = data130.seconds;
+if((typeof data131 == "number") && (isFinite(data131))){
+if(data131 > 3600 || isNaN(data131)){
+const err283 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(vErrors === null){
+vErrors = [err283];
+}
+else {
+vErrors.push(err283);
+}
+errors++;
+}
+if(data131 < 0.5 || isNaN(data131)){
+const err284 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+if(vErrors === null){
+vErrors = [err284];
+}
+else {
+vErrors.push(err284);
+}
+errors++;
+}
+}
+else {
+const err285 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(vErrors === null){
+vErrors = [err285];
+}
+else {
+vErrors.push(err285);
 }
 errors++;
 }
@@ -12306,33 +12666,33 @@ let passing1 = null;
 const _errs278 = errors;
 if((typeof data132 == "number") && (isFinite(data132))){
 if(data132 > 10 || isNaN(data132)){
-const err274 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err286 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
-vErrors = [err274];
+vErrors = [err286];
 }
 else {
-vErrors.push(err274);
+vErrors.push(err286);
 }
 errors++;
 }
 if(data132 <= 0 || isNaN(data132)){
-const err275 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err287 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
-vErrors = [err275];
+vErrors = [err287];
 }
 else {
-vErrors.push(err275);
+vErrors.push(err287);
 }
 errors++;
 }
 }
 else {
-const err276 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err288 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err276];
+vErrors = [err288];
 }
 else {
-vErrors.push(err276);
+vErrors.push(err288);
 }
 errors++;
 }
@@ -12344,22 +12704,22 @@ passing1 = 0;
 const _errs280 = errors;
 if(Array.isArray(data132)){
 if(data132.length > 8){
-const err277 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+const err289 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
-vErrors = [err277];
+vErrors = [err289];
 }
 else {
-vErrors.push(err277);
+vErrors.push(err289);
 }
 errors++;
 }
 if(data132.length < 1){
-const err278 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+const err290 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
-vErrors = [err278];
+vErrors = [err290];
 }
 else {
-vErrors.push(err278);
+vErrors.push(err290);
 }
 errors++;
 }
@@ -12368,45 +12728,45 @@ for(let i8=0; i8<len8; i8++){
 let data133 = data132[i8];
 if((typeof data133 == "number") && (isFinite(data133))){
 if(data133 > 10 || isNaN(data133)){
-const err279 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+const err291 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
-vErrors = [err279];
+vErrors = [err291];
 }
 else {
-vErrors.push(err279);
+vErrors.push(err291);
 }
 errors++;
 }
 if(data133 <= 0 || isNaN(data133)){
-const err280 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err292 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
-vErrors = [err280];
+vErrors = [err292];
 }
 else {
-vErrors.push(err280);
+vErrors.push(err292);
 }
 errors++;
 }
 }
 else {
-const err281 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err293 = {instancePath:instancePath+"/config/locomotion/froude/" + i8,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
-vErrors = [err281];
+vErrors = [err293];
 }
 else {
-vErrors.push(err281);
+vErrors.push(err293);
 }
 errors++;
 }
 }
 }
 else {
-const err282 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err294 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
-vErrors = [err282];
+vErrors = [err294];
 }
 else {
-vErrors.push(err282);
+vErrors.push(err294);
 }
 errors++;
 }
@@ -12422,12 +12782,12 @@ passing1 = 1;
 }
 }
 if(!valid39){
-const err283 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+const err295 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
-vErrors = [err283];
+vErrors = [err295];
 }
 else {
-vErrors.push(err283);
+vErrors.push(err295);
 }
 errors++;
 }
@@ -12445,155 +12805,7 @@ vErrors = null;
 }
 }
 else {
-const err284 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err284];
-}
-else {
-vErrors.push(err284);
-}
-errors++;
-}
-}
-}
-else {
-const err285 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err285];
-}
-else {
-vErrors.push(err285);
-}
-errors++;
-}
-}
-if(data.engine !== undefined){
-let data134 = data.engine;
-if(data134 && typeof data134 == "object" && !Array.isArray(data134)){
-if(data134.name === undefined){
-const err286 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
-if(vErrors === null){
-vErrors = [err286];
-}
-else {
-vErrors.push(err286);
-}
-errors++;
-}
-if(data134.version === undefined){
-const err287 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
-if(vErrors === null){
-vErrors = [err287];
-}
-else {
-vErrors.push(err287);
-}
-errors++;
-}
-if(data134.name !== undefined){
-let data135 = data134.name;
-if(typeof data135 === "string"){
-if(func2(data135) < 1){
-const err288 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
-if(vErrors === null){
-vErrors = [err288];
-}
-else {
-vErrors.push(err288);
-}
-errors++;
-}
-}
-else {
-const err289 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err289];
-}
-else {
-vErrors.push(err289);
-}
-errors++;
-}
-}
-if(data134.version !== undefined){
-let data136 = data134.version;
-if(typeof data136 === "string"){
-if(func2(data136) < 1){
-const err290 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
-if(vErrors === null){
-vErrors = [err290];
-}
-else {
-vErrors.push(err290);
-}
-errors++;
-}
-}
-else {
-const err291 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err291];
-}
-else {
-vErrors.push(err291);
-}
-errors++;
-}
-}
-if(data134.build !== undefined){
-if(typeof data134.build !== "string"){
-const err292 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err292];
-}
-else {
-vErrors.push(err292);
-}
-errors++;
-}
-}
-}
-else {
-const err293 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
-if(vErrors === null){
-vErrors = [err293];
-}
-else {
-vErrors.push(err293);
-}
-errors++;
-}
-}
-if(data.runtime !== undefined){
-let data138 = data.runtime;
-if(data138 && typeof data138 == "object" && !Array.isArray(data138)){
-if(data138.node !== undefined){
-if(typeof data138.node !== "string"){
-const err294 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err294];
-}
-else {
-vErrors.push(err294);
-}
-errors++;
-}
-}
-if(data138.v8 !== undefined){
-if(typeof data138.v8 !== "string"){
-const err295 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
-if(vErrors === null){
-vErrors = [err295];
-}
-else {
-vErrors.push(err295);
-}
-errors++;
-}
-}
-if(data138.userAgent !== undefined){
-if(typeof data138.userAgent !== "string"){
-const err296 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+const err296 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err296];
 }
@@ -12605,7 +12817,7 @@ errors++;
 }
 }
 else {
-const err297 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err297 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err297];
 }
@@ -12615,9 +12827,11 @@ vErrors.push(err297);
 errors++;
 }
 }
-if(data.skelevo !== undefined){
-if(typeof data.skelevo !== "string"){
-const err298 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data.engine !== undefined){
+let data134 = data.engine;
+if(data134 && typeof data134 == "object" && !Array.isArray(data134)){
+if(data134.name === undefined){
+const err298 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err298];
 }
@@ -12626,15 +12840,161 @@ vErrors.push(err298);
 }
 errors++;
 }
-}
-}
-else {
-const err299 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data134.version === undefined){
+const err299 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/required",keyword:"required",params:{missingProperty: "version"},message:"must have required property '"+"version"+"'"};
 if(vErrors === null){
 vErrors = [err299];
 }
 else {
 vErrors.push(err299);
+}
+errors++;
+}
+if(data134.name !== undefined){
+let data135 = data134.name;
+if(typeof data135 === "string"){
+if(func2(data135) < 1){
+const err300 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err300];
+}
+else {
+vErrors.push(err300);
+}
+errors++;
+}
+}
+else {
+const err301 = {instancePath:instancePath+"/engine/name",schemaPath:"engine.schema.json/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err301];
+}
+else {
+vErrors.push(err301);
+}
+errors++;
+}
+}
+if(data134.version !== undefined){
+let data136 = data134.version;
+if(typeof data136 === "string"){
+if(func2(data136) < 1){
+const err302 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if(vErrors === null){
+vErrors = [err302];
+}
+else {
+vErrors.push(err302);
+}
+errors++;
+}
+}
+else {
+const err303 = {instancePath:instancePath+"/engine/version",schemaPath:"engine.schema.json/properties/version/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err303];
+}
+else {
+vErrors.push(err303);
+}
+errors++;
+}
+}
+if(data134.build !== undefined){
+if(typeof data134.build !== "string"){
+const err304 = {instancePath:instancePath+"/engine/build",schemaPath:"engine.schema.json/properties/build/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err304];
+}
+else {
+vErrors.push(err304);
+}
+errors++;
+}
+}
+}
+else {
+const err305 = {instancePath:instancePath+"/engine",schemaPath:"engine.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err305];
+}
+else {
+vErrors.push(err305);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data138 = data.runtime;
+if(data138 && typeof data138 == "object" && !Array.isArray(data138)){
+if(data138.node !== undefined){
+if(typeof data138.node !== "string"){
+const err306 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err306];
+}
+else {
+vErrors.push(err306);
+}
+errors++;
+}
+}
+if(data138.v8 !== undefined){
+if(typeof data138.v8 !== "string"){
+const err307 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err307];
+}
+else {
+vErrors.push(err307);
+}
+errors++;
+}
+}
+if(data138.userAgent !== undefined){
+if(typeof data138.userAgent !== "string"){
+const err308 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err308];
+}
+else {
+vErrors.push(err308);
+}
+errors++;
+}
+}
+}
+else {
+const err309 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err309];
+}
+else {
+vErrors.push(err309);
+}
+errors++;
+}
+}
+if(data.skelevo !== undefined){
+if(typeof data.skelevo !== "string"){
+const err310 = {instancePath:instancePath+"/skelevo",schemaPath:"#/properties/skelevo/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err310];
+}
+else {
+vErrors.push(err310);
+}
+errors++;
+}
+}
+}
+else {
+const err311 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err311];
+}
+else {
+vErrors.push(err311);
 }
 errors++;
 }
