@@ -1,10 +1,11 @@
 // The run settings a user sets by name — the command line's flags, and the
 // names its errors use — in one table. Each row says which config key (or
 // run option) a flag sets, what kind of value it takes and what it means;
-// choices and defaults come from the registries and DEFAULT_CONFIG, so a
-// new optimizer, controller, profile or task shows up here with nothing to
-// add. The bounds are not here: resolveConfig checks every value, once, and
-// its errors name the flag through flagForPath.
+// choices and defaults come from the registries and DEFAULT_CONFIG, and a
+// kind's own setting's help and default from the kind's rules, so a new
+// optimizer, controller, profile or task shows up here with nothing to add.
+// The bounds are not here: resolveConfig checks every value, once, and its
+// errors name the flag through flagForPath.
 import { DEFAULT_CONFIG } from './config.js';
 import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
 import { CONTROLLERS, CONTROLLER_NAMES } from '../controllers/index.js';
@@ -13,7 +14,6 @@ import { TASK_NAMES } from '../fitness/tasks.js';
 import { SELECTIONS } from '../optimizers/ga/selection.js';
 import { BODY_MODES, DEFAULT_BODY_RANGE } from '../creature/body.js';
 import { TERRAIN_KINDS, SEEDED_KINDS } from '../terrain/index.js';
-import { LOCOMOTION_DEFAULTS } from '../fitness/locomotion.js';
 import { RECIPES } from '../recipes/index.js';
 
 /**
@@ -33,15 +33,40 @@ const kinds = TERRAIN_KINDS.filter((k) => k !== 'polyline');
 // each optimizer's default said with it: CMA-ES sizes its own, so one default for the flag would be wrong for it
 const populations = Object.values(OPTIMIZERS).map((o) => `${o.name}: ${o.population}${o.populationKey === 'populationSize' ? ` (default ${DEFAULT_CONFIG.populationSize})` : ''}`).join('; ');
 
+// the optimizer whose settings sit at the config's top level (the report's GA), and the profile that keeps its own
+const TOP = /** @type {import('../optimizers/index.js').OptimizerEntry} */ (Object.values(OPTIMIZERS).find((o) => o.topLevelSettings));
+const profileWith = (key) => /** @type {import('../fitness/index.js').FitnessProfile & { settings: NonNullable<import('../fitness/index.js').FitnessProfile['settings']> }} */ (Object.values(PROFILES).find((p) => p.settings?.key === key));
+
+/**
+ * A kind's setting as a flag: its help is the setting's own (its rule's
+ * spec), said with the kind that has it, and its default the kind's.
+ * @param {Omit<RunFlag, 'help'> & { key: string }} row
+ * @param {{ defaults: Readonly<Record<string, any>>, rules: Readonly<Record<string, import('../support/options.js').Rule>> }} settings
+ * @param {string} whose  e.g. "GA", "with --fitness locomotion"
+ * @param {{ extra?: string, inHelp?: boolean }} [how]  extra: said after the setting's help; inHelp: the default
+ *   said in the help rather than as the row's default (one that holds only with the kind)
+ * @returns {RunFlag}
+ */
+function settingFlag(row, settings, whose, { extra = '', inHelp = false } = {}) {
+  const name = /** @type {string} */ (row.key.split('.').at(-1));
+  const given = settings.defaults[name];
+  const help = `${whose}: ${settings.rules[name].spec?.description ?? name}${extra}${inHelp ? ` (default ${given})` : ''}`;
+  return inHelp ? { ...row, help } : { ...row, default: given, help };
+}
+const locomotion = profileWith('locomotion');
+const withLocomotion = `with --fitness ${locomotion.name}`;
+const ga = TOP.name.toUpperCase();
+
 /** @type {readonly RunFlag[]} */
 export const RUN_FLAGS = Object.freeze([
   { flag: 'recipe', value: 'name', type: 'name', choices: Object.keys(RECIPES), key: 'recipe',
     help: `settings known to work, by goal, which the flags and --config given with it override (docs/recipes.md): ${Object.values(RECIPES).map((r) => `${r.name}: ${r.description}`).join('; ')}` },
   { flag: 'generations', value: 'n', type: 'integer', key: 'generations', default: DEFAULT_CONFIG.generations, help: 'generations to run' },
   { flag: 'population', value: 'n', type: 'integer', key: 'populationSize', help: `individuals per generation (${populations})` },
-  { flag: 'mutation-rate', value: 'r', type: 'number', key: 'mutationRate', default: DEFAULT_CONFIG.mutationRate, help: 'GA: per-gene probability of resampling' },
-  { flag: 'elites', value: 'k', type: 'integer', key: 'elites', default: DEFAULT_CONFIG.elites, help: 'GA: best-of-run individuals carried over unchanged' },
-  { flag: 'selection', value: 'kind', type: 'choice', choices: Object.keys(SELECTIONS), key: 'selection', default: DEFAULT_CONFIG.selection, help: 'GA: how parents are picked (roulette is the report\'s; see docs/fitness.md)' },
+  settingFlag({ flag: 'mutation-rate', value: 'r', type: 'number', key: 'mutationRate' }, TOP.settings, ga),
+  settingFlag({ flag: 'elites', value: 'k', type: 'integer', key: 'elites' }, TOP.settings, ga),
+  settingFlag({ flag: 'selection', value: 'kind', type: 'choice', choices: Object.keys(SELECTIONS), key: 'selection' }, TOP.settings, ga,
+    { extra: " (roulette is the report's; see docs/fitness.md)" }),
   { flag: 'seed', value: 's', type: 'integer', key: 'seed', default: DEFAULT_CONFIG.seed, help: 'random seed, an integer' },
   { flag: 'optimizer', value: 'name', type: 'choice', choices: OPTIMIZER_NAMES, key: 'optimizer', default: DEFAULT_CONFIG.optimizer, help: `the search: ${Object.values(OPTIMIZERS).map((o) => `${o.name}, ${o.description}`).join('; ')} (see docs/optimizers.md)` },
   { flag: 'controller', value: 'kind', type: 'choice', choices: CONTROLLER_NAMES, key: 'controller', default: DEFAULT_CONFIG.controller, help: `what drives the joints: ${Object.values(CONTROLLERS).map((k) => `${k.name}, ${k.description}`).join('; ')} (see docs/controllers.md); its settings go in --config` },
@@ -53,8 +78,9 @@ export const RUN_FLAGS = Object.freeze([
   { flag: 'motor-strength', value: 'x', type: 'number', key: 'motorStrength', default: DEFAULT_CONFIG.motorStrength, help: 'motor torque scale, times the creature\'s weight and bone length (docs/fitness.md, "Motors")' },
   { flag: 'stop-at-goal', type: 'switch', key: 'stopAtGoal', help: 'stop at the first generation whose elite reaches the goal' },
   { flag: 'fitness', value: 'profile', type: 'choice', choices: Object.keys(PROFILES), key: 'fitness', default: DEFAULT_CONFIG.fitness, help: `fitness profile: ${Object.values(PROFILES).map((p) => `${p.name}, ${p.description ?? 'the reference report\'s'}`).join('; ')} (see docs/fitness.md); a profile of your own goes in --config` },
-  { flag: 'seconds', value: 's', type: 'number', key: 'locomotion.seconds', help: `with --fitness locomotion: seconds every evaluation lasts, unless the creature falls first (default ${LOCOMOTION_DEFAULTS.seconds})` },
-  { flag: 'froude', value: 'F[,F…]', type: 'numbers', key: 'locomotion.froude', help: `with --fitness locomotion: the target speed as a Froude number v²/(g h), h the leg length (the hips' height in the drawn pose; for a creature without legs, the torso's); people walk near 0.25 and run from 0.5 (default ${LOCOMOTION_DEFAULTS.froude}); several, comma-separated, are asked for in turn over equal shares of the time, going faster than asked then costing as going slower does` },
+  settingFlag({ flag: 'seconds', value: 's', type: 'number', key: `${locomotion.settings.key}.seconds` }, locomotion.settings, withLocomotion, { inHelp: true }),
+  settingFlag({ flag: 'froude', value: 'F[,F…]', type: 'numbers', key: `${locomotion.settings.key}.froude` }, locomotion.settings, withLocomotion,
+    { extra: '; people walk near 0.25 and run from 0.5, several are comma-separated, and going faster than asked costs as going slower does', inHelp: true }),
   { flag: 'task', value: 'kind', type: 'choice', choices: TASK_NAMES, key: 'task', default: DEFAULT_CONFIG.task, help: 'what the creature is asked to do (see docs/tasks.md)' },
   { flag: 'terrain-samples', value: 'k', type: 'integer', key: 'terrainSamples', default: DEFAULT_CONFIG.terrainSamples, help: 'score each individual over k terrain seeds (the terrain\'s seed and the ones after it), to breed for a kind of ground rather than one track' },
   { flag: 'terrain', value: 'kind', type: 'choice', choices: kinds, option: 'terrain', help: `the ground, over the skeleton's own: ${kinds.join(', ')} (default: the skeleton's own, flat without one; sizes in the creature's body lengths; a polyline goes in the skeleton, see docs/terrain.md)` },
