@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// Writes the generated files: the parts of schemas/*.json the registries own
-// (scripts/build-schemas.js), then the modules of lib/generated/: the JSON
+// Writes the generated files: the parts of schemas/*.json and the docs' tables
+// that the registries own (scripts/build-schemas.js, scripts/docs-tables.js), then the modules of lib/generated/: the JSON
 // Schema validators of schemas/*.json, compiled ahead of time by ajv's
 // standalone code generation, and the package version. The core imports these instead of
 // ajv (CommonJS) and JSON files, which a browser cannot load. Run it with
@@ -13,6 +13,7 @@ import { readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { schemaFiles } from './build-schemas.js';
+import { docsFiles } from './docs-tables.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
@@ -76,7 +77,7 @@ export function versionSource() {
 
 /** Every generated file, by absolute path: the schemas first, which the validators are compiled from. */
 export function generatedFiles() {
-  return { ...schemaFiles(SCHEMAS), [join(GENERATED_DIR, 'validators.js')]: validatorsSource(), [join(GENERATED_DIR, 'version.js')]: versionSource() };
+  return { ...schemaFiles(SCHEMAS), ...docsFiles(join(ROOT, 'docs')), [join(GENERATED_DIR, 'validators.js')]: validatorsSource(), [join(GENERATED_DIR, 'version.js')]: versionSource() };
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {

@@ -32,7 +32,7 @@ export function settingSpecs(settings) {
 
 /** @returns {KindDescriptor} */
 const describeKind = ({ name, label, description }, settingsKey, settings) => ({
-  name, label: label ?? name, description: description ?? '', settingsKey, settings: settingSpecs(settings),
+  name, label: label ?? name, description: description ?? label ?? '', settingsKey, settings: settingSpecs(settings),
 });
 
 /**
