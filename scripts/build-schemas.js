@@ -99,7 +99,23 @@ const UPDATES = {
     schema.properties.state.properties.optimizer = { enum: Object.values(OPTIMIZERS).map((o) => o.stateTag).filter(Boolean) };
   },
   skeleton(schema, r) {
-    schema.properties.world.properties.terrain.properties.kind = { enum: r.terrain.map((t) => t.name) };
+    const terrain = schema.properties.world.properties.terrain;
+    terrain.properties.kind = { enum: r.terrain.map((t) => t.name) };
+    // one block per kind: what its world.terrain may hold (a size's default is in body lengths, not the metres given here)
+    terrain.allOf = r.terrain.map((t) => ({
+      if: { type: 'object', properties: { kind: { const: t.name } } },
+      then: {
+        type: 'object',
+        description: t.label,
+        additionalProperties: false,
+        ...(t.required.length ? { required: t.required } : {}),
+        properties: {
+          kind: true,
+          ...(t.seeded ? { seed: { $ref: '#/definitions/terrainSeed' }, start: { $ref: '#/definitions/terrainStart' } } : {}),
+          ...Object.fromEntries(Object.entries(t.settings).map(([k, { default: _, ...spec }]) => [k, spec])),
+        },
+      },
+    }));
   },
 };
 

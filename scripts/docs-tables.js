@@ -64,7 +64,7 @@ export function docsTables() {
     },
     'terrain.md': {
       terrain: table(['`world.terrain.kind`', 'what it is', 'sizes (default: in body lengths; difficulty, a factor)'], r.terrain.map((t) => [`\`${t.name}\`${t.name === 'flat' ? ' (default)' : ''}`, t.description,
-        Object.entries(t.settings).map(([k, s]) => `\`${k}\` ${s.default}`).join(', ') || '—'])),
+        Object.entries(t.settings).map(([k, s]) => (s.default === undefined ? `\`${k}\`` : `\`${k}\` ${s.default}`)).join(', ') || '—'])),
     },
   };
 }

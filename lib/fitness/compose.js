@@ -9,12 +9,12 @@ import { ConfigError } from '../support/errors.js';
 export const FALLEN_TIME = 0.5;
 
 /**
- * @param {{ name: string, weights: Record<string, number>, endWhenFallen?: boolean, description?: string }} spec
+ * @param {{ name: string, weights: Record<string, number>, endWhenFallen?: boolean, label?: string, description?: string }} spec
  *   weights: term name → default weight; endWhenFallen: end an evaluation once the
  *   creature has been fully fallen for FALLEN_TIME (an open-loop gait does not get up)
  * @returns {import('./index.js').FitnessProfile}
  */
-export function composeProfile({ name, weights, endWhenFallen = false, description }) {
+export function composeProfile({ name, weights, endWhenFallen = false, label, description }) {
   const names = Object.keys(weights);
   if (names.length === 0) throw new ConfigError('a profile needs at least one term', { path: 'fitness.terms' });
   for (const t of names) {
@@ -26,6 +26,8 @@ export function composeProfile({ name, weights, endWhenFallen = false, descripti
   const terms = Object.freeze(['total', ...names]);
   return Object.freeze({
     name,
+    // a user's own definition has none: its name is what it is called
+    ...(label ? { label } : {}),
     description,
     terms,
     weights: Object.freeze({ ...weights }),

@@ -51,17 +51,17 @@ const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(B
  *   the fitness profile: 'report' (the default, the reference report's), 'natural', or a definition
  * @property {Record<string, number>} fitnessWeights  the profile's term weights, over its defaults
  * @property {boolean} stopAtGoal     end the run at the first generation whose elite reaches the goal
- * @property {'distance' | 'jump' | 'climb' | 'obstacles'} task  what the creature is asked to do ('distance',
+ * @property {string} task  what the creature is asked to do, a name in TASKS ('distance',
  *   the goal line); the task's terms are added to the profile's (lib/fitness/tasks.js, docs/tasks.md)
  * @property {number} terrainSamples  terrain seeds each individual is scored over (1): the skeleton's
  *   terrain seed and the ones after it, so that the search breeds for a kind of ground, not one track
- * @property {'ga' | 'cmaes' | 'map-elites'} optimizer  the search (default: the report's GA)
+ * @property {string} optimizer  the search, a name in OPTIMIZERS (default: the report's GA)
  * @property {number} [evaluations]  a budget of evaluations, for every optimizer: the run ends after the
  *   first generation that brings the total to it (given without `generations`, only the budget binds)
  * @property {import('../optimizers/cmaes/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
  * @property {import('../optimizers/map-elites/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
  *   optimizer map-elites)
- * @property {'open-loop' | 'cpg' | 'neural' | 'simbicon'} controller  what drives the joints (default: the report's open loop;
+ * @property {string} controller  what drives the joints, a name in CONTROLLERS (default: the report's open loop;
  *   lib/controllers/, docs/controllers.md)
  * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
  * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)

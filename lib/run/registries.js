@@ -7,7 +7,7 @@ import { OPTIMIZERS } from '../optimizers/index.js';
 import { CONTROLLERS } from '../controllers/index.js';
 import { PROFILES } from '../fitness/index.js';
 import { TASKS } from '../fitness/tasks.js';
-import { GENERATORS, TERRAIN_KINDS } from '../terrain/index.js';
+import { GENERATORS, TERRAIN_KINDS, SEEDED_KINDS, terrainParamSpecs } from '../terrain/index.js';
 
 /**
  * @typedef {import('../support/options.js').RuleSpec} SettingSpec  a setting's spec, its default included where it has one
@@ -30,7 +30,12 @@ export function settingSpecs(settings) {
   }));
 }
 
-/** @returns {KindDescriptor} */
+/**
+ * @param {{ name: string, label?: string, description?: string }} kind
+ * @param {string | null} settingsKey
+ * @param {Parameters<typeof settingSpecs>[0]} settings
+ * @returns {KindDescriptor}
+ */
 const describeKind = ({ name, label, description }, settingsKey, settings) => ({
   name, label: label ?? name, description: description ?? label ?? '', settingsKey, settings: settingSpecs(settings),
 });
@@ -45,13 +50,19 @@ export function registryDescriptors() {
     controllers: Object.values(CONTROLLERS).map((c) => describeKind(c, c.settingsKey, c)),
     fitness: Object.values(PROFILES).map((p) => describeKind(p, p.settings?.key ?? null, p.settings)),
     tasks: Object.entries(TASKS).map(([name, t]) => describeKind({ ...t, name }, null, undefined)),
-    terrain: TERRAIN_KINDS.map((name) => ({
-      name,
-      label: name,
-      description: name === 'flat' ? 'the plane y = 0' : GENERATORS[name].DESCRIPTION,
-      settingsKey: null,
-      // sizes in body lengths, which the skeleton's world.terrain gives in metres (difficulty: a factor)
-      settings: Object.fromEntries(Object.entries(name === 'flat' ? {} : GENERATORS[name].DEFAULTS).map(([k, v]) => [k, { type: 'number', exclusiveMinimum: 0, default: v }])),
-    })),
+    // a terrain's settings sit in the skeleton's world.terrain, beside its kind; a size's default is in body lengths
+    terrain: TERRAIN_KINDS.map((name) => {
+      const gen = /** @type {Record<string, any> | undefined} */ (GENERATORS[name]);
+      const specs = terrainParamSpecs(name);
+      return {
+        name,
+        label: gen?.SUMMARY ?? 'the plane y = 0',
+        description: gen?.DESCRIPTION ?? 'the plane y = 0',
+        settingsKey: null,
+        seeded: SEEDED_KINDS.includes(name),
+        required: [...(gen?.REQUIRED ?? [])],
+        settings: Object.fromEntries(Object.entries(specs).map(([k, spec]) => [k, gen?.DEFAULTS[k] === undefined ? spec : { ...spec, default: gen.DEFAULTS[k] }])),
+      };
+    }),
   });
 }

@@ -21,6 +21,10 @@ export const DEFAULTS = Object.freeze({ difficulty: 1 });
 
 export const DESCRIPTION = 'a seeded mix of hills, stairs, pits and stumps that gets harder with distance';
 
+/** What the skeleton schema says of it, and of its setting (a factor, not a size). */
+export const SUMMARY = 'a seeded mix of hills, stairs, pits and stumps that gets harder with distance';
+export const PARAMS = Object.freeze({ difficulty: 'scales every feature' });
+
 /** The size ramp at the start of the course and at the goal line. */
 export const RAMP = Object.freeze({ start: 0.4, goal: 1 });
 

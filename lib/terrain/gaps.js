@@ -7,6 +7,13 @@ export const DEFAULTS = Object.freeze({ width: 0.25, depth: 0.25 });
 
 export const DESCRIPTION = 'pits `width` wide and `depth` deep, 1–2 L apart';
 
+/** What the skeleton schema says of it, and of each size (m; its default is DEFAULTS' in body lengths). */
+export const SUMMARY = 'pits in level ground, 1-2 body lengths apart';
+export const PARAMS = Object.freeze({
+  width: 'm',
+  depth: 'm',
+});
+
 /**
  * @param {{ width: number, depth: number }} params
  * @param {import('./index.js').Frame} frame

@@ -10,6 +10,13 @@ export const DEFAULTS = Object.freeze({ amplitude: 0.1, wavelength: 2 });
 
 export const DESCRIPTION = 'smooth seeded hills: crest and trough heights up to `amplitude`, about `wavelength` apart';
 
+/** What the skeleton schema says of it, and of each size (m; its default is DEFAULTS' in body lengths). */
+export const SUMMARY = 'smooth seeded hills';
+export const PARAMS = Object.freeze({
+  amplitude: 'the largest crest or trough height, m',
+  wavelength: 'about twice the crest-to-trough spacing, m',
+});
+
 /** Segments per metre of hill are chosen so that a segment is at most this share of L. */
 const RESOLUTION = 1 / 8;
 

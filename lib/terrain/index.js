@@ -29,6 +29,26 @@ export const TERRAIN_KINDS = Object.freeze(['flat', ...Object.keys(GENERATORS)])
 /** Kinds drawn from a seed (flat and polyline are the same every time). */
 export const SEEDED_KINDS = Object.freeze(['hills', 'stairs', 'gaps', 'stumps', 'course']);
 
+/** A setting of a kind that scales its features rather than sizing them, and so is not in body lengths. */
+export const isFactor = (key) => key === 'difficulty';
+
+/**
+ * What a kind's world.terrain may hold beyond its kind, seed and start, as
+ * JSON-Schema-like specs (the skeleton schema's, generated from these): a
+ * size in m, whose default is DEFAULTS' in body lengths, a factor, or a
+ * generator's own schema (polyline's points).
+ * @param {string} kind
+ * @returns {Record<string, Record<string, unknown>>}
+ */
+export function terrainParamSpecs(kind) {
+  const gen = /** @type {Record<string, any> | undefined} */ (GENERATORS[kind]);
+  return Object.fromEntries(Object.entries(gen?.PARAMS ?? {}).map(([k, p]) => {
+    if (typeof p !== 'string') return [k, p];
+    const v = gen?.DEFAULTS[k];
+    return [k, { type: 'number', exclusiveMinimum: 0, description: isFactor(k) ? `${p} (default ${v})` : `${p}; default ${v} body lengths` }];
+  }));
+}
+
 /** Default `start`: this many L ahead of the creature's front. */
 export const RUNWAY = 0.5;
 /** Features run this many L past the goal line. */
@@ -80,7 +100,7 @@ export function resolveTerrainSpec(doc, { L, front }) {
   if (kind === 'flat') return { kind, params: {} };
   if (kind === 'polyline') return { kind, params: { points: doc.points } };
   const gen = GENERATORS[kind];
-  const params = Object.fromEntries(Object.entries(gen.DEFAULTS).map(([k, v]) => [k, doc[k] ?? (k === 'difficulty' ? v : v * L)]));
+  const params = Object.fromEntries(Object.entries(gen.DEFAULTS).map(([k, v]) => [k, doc[k] ?? (isFactor(k) ? v : v * L)]));
   return { kind, seed: doc.seed ?? DEFAULT_TERRAIN_SEED, start: doc.start ?? front + RUNWAY * L, params };
 }
 

@@ -9,6 +9,15 @@ export const DEFAULTS = Object.freeze({});
 
 export const DESCRIPTION = 'your own ground: `points` [[x, y], …] left to right, level beyond the ends';
 
+/** What the skeleton schema says of it. */
+export const SUMMARY = 'your own ground, continued level beyond its ends';
+export const PARAMS = Object.freeze({
+  points: Object.freeze({ type: 'array', minItems: 2, items: { $ref: '#/definitions/point' },
+    description: "[x, y] in the skeleton's coordinates, left to right (x never decreasing: equal x makes a vertical wall)" }),
+});
+/** Fields a polyline must have: its points are all it is. */
+export const REQUIRED = Object.freeze(['points']);
+
 /**
  * What is wrong with a polyline's points, or null.
  * @param {number[][]} points  already of the schema's shape

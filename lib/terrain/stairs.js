@@ -8,6 +8,13 @@ export const DEFAULTS = Object.freeze({ stepHeight: 0.1, stepDepth: 0.3 });
 
 export const DESCRIPTION = 'flights of 3–5 steps up and down (`stepHeight` × `stepDepth`), landings between';
 
+/** What the skeleton schema says of it, and of each size (m; its default is DEFAULTS' in body lengths). */
+export const SUMMARY = 'flights of 3-5 steps up, a landing, 3-5 down, a landing (so the ground may go below where it started)';
+export const PARAMS = Object.freeze({
+  stepHeight: 'm',
+  stepDepth: 'm',
+});
+
 /**
  * @param {{ stepHeight: number, stepDepth: number }} params
  * @param {import('./index.js').Frame} frame

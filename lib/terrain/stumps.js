@@ -8,6 +8,13 @@ export const DEFAULTS = Object.freeze({ height: 0.1, width: 0.1 });
 
 export const DESCRIPTION = 'stumps (obstacles) `height` tall and `width` wide, 1–2 L apart';
 
+/** What the skeleton schema says of it, and of each size (m; its default is DEFAULTS' in body lengths). */
+export const SUMMARY = 'obstacles on level ground, 1-2 body lengths apart';
+export const PARAMS = Object.freeze({
+  height: 'm',
+  width: 'm',
+});
+
 /**
  * @param {{ height: number, width: number }} params
  * @param {import('./index.js').Frame} frame
