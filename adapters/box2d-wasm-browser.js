@@ -4,38 +4,90 @@
 // Only the loading differs: Emscripten's ES glue and the WASM are fetched
 // from `base` (the studio serves node_modules/box2d-wasm's files read-only
 // under /vendor/box2d-wasm/), and the version comes with them.
+//
+// The WASM is compiled once per page and shared: every instance of a realm
+// (the page's engines, one made afresh after a trap) is made from one
+// WebAssembly.Module, and a page hands that module to its Web Workers
+// (createEngine's `module`). Chromium compiles a module lazily, each function
+// on its first call with its baseline compiler (Liftoff), and optimises
+// (TurboFan) the functions that turn out hot; that work belongs to the
+// module, so a worker given the page's module runs code the page and the
+// other workers have already optimised, where a worker compiling its own
+// copy starts cold and pays for it in its first few hundred simulations.
 import { name, BUILD, engineOf } from './shared/box2d-engine.js';
 
 export { name };
 
+/** @type {Map<string, Promise<WebAssembly.Module>>} */
+const compiling = new Map();
 /** @type {Map<string, Promise<{ box2d: any, version: string }>>} */
 const loading = new Map();
+/** @type {WeakMap<WebAssembly.Module, number>} */
+const moduleIds = new WeakMap();
+let modulesSeen = 0;
 
-function loadBox2D(base) {
-  if (!loading.has(base)) {
-    loading.set(base, (async () => {
-      const [{ default: factory }, wasm, pkg] = await Promise.all([
+const fetchOk = (url) => fetch(url).then((r) => (r.ok ? r : Promise.reject(new Error(`box2d-wasm: ${new URL(url).pathname.split('/').pop()}: HTTP ${r.status}`))));
+
+/**
+ * The compiled WASM at `base`, once per realm and URL (an instance's query, `?instance=n`, is not part of it).
+ * @param {string | URL} [base]
+ * @returns {Promise<WebAssembly.Module>}
+ */
+export function compileBox2D(base = '/vendor/box2d-wasm/') {
+  const url = new URL(BUILD, new URL(base, globalThis.location?.href));
+  url.search = '';
+  const key = url.href;
+  if (!compiling.has(key)) {
+    compiling.set(key, (async () => {
+      const response = await fetchOk(key);
+      // streaming compiles while the bytes arrive; a host that serves .wasm under another type gets the buffered compile
+      if (typeof WebAssembly.compileStreaming === 'function' && /^application\/wasm\b/.test(response.headers.get('content-type') ?? '')) {
+        return WebAssembly.compileStreaming(response);
+      }
+      return WebAssembly.compile(await response.arrayBuffer());
+    })());
+    compiling.get(key).catch(() => compiling.delete(key));
+  }
+  return compiling.get(key);
+}
+
+function loadBox2D(base, given) {
+  // one instance per base and module: a module handed in is its own key, for a worker may be handed a fresh one
+  if (given && !moduleIds.has(given)) moduleIds.set(given, ++modulesSeen);
+  const key = given ? `${base}#module=${moduleIds.get(given)}` : base;
+  if (!loading.has(key)) {
+    loading.set(key, (async () => {
+      const [{ default: factory }, module, pkg] = await Promise.all([
         import(new URL('Box2D.js', base).href),
-        fetch(new URL(BUILD, base)).then((r) => (r.ok ? r.arrayBuffer() : Promise.reject(new Error(`box2d-wasm: ${BUILD}: HTTP ${r.status}`)))),
-        fetch(new URL('package.json', base)).then((r) => (r.ok ? r.json() : Promise.reject(new Error(`box2d-wasm: package.json: HTTP ${r.status}`)))),
+        given ?? compileBox2D(base),
+        fetchOk(new URL('package.json', base).href).then((r) => r.json()),
       ]);
-      // the binary is handed over: the glue would otherwise look for it beside itself, under its own name
-      const box2d = await factory({ wasmBinary: new Uint8Array(wasm) });
+      // the glue is handed the compiled module: it would otherwise fetch and compile the WASM itself, beside its own URL
+      // (and one that fails to instantiate fails the load, where the glue would wait on it for ever)
+      let refuse;
+      const refused = new Promise((_, reject) => { refuse = reject; });
+      const box2d = await Promise.race([refused, factory({
+        instantiateWasm(imports, receive) {
+          WebAssembly.instantiate(module, imports).then((instance) => receive(instance), refuse);
+          return {};
+        },
+      })]);
       return { box2d, version: pkg.version };
     })());
     // a failed load (the server away) may be tried again
-    loading.get(base).catch(() => loading.delete(base));
+    loading.get(key).catch(() => loading.delete(key));
   }
-  return loading.get(base);
+  return loading.get(key);
 }
 
 /**
  * Loads box2d-wasm once per page and base (later calls share the module).
- * @param {{ base?: string | URL }} [options]  where Box2D.js, Box2D.wasm and package.json are served
+ * @param {{ base?: string | URL, module?: WebAssembly.Module }} [options]
+ *   base: where Box2D.js, Box2D.wasm and package.json are served; module: Box2D.wasm compiled already (compileBox2D), as a page posts it to a worker
  * @returns {Promise<import('../lib/simulation/physics-adapter.js').Engine>}
  */
-export async function createEngine({ base = '/vendor/box2d-wasm/' } = {}) {
-  const { box2d, version } = await loadBox2D(new URL(base, globalThis.location?.href).href);
+export async function createEngine({ base = '/vendor/box2d-wasm/', module } = {}) {
+  const { box2d, version } = await loadBox2D(new URL(base, globalThis.location?.href).href, module);
   return engineOf(box2d, version);
 }
 

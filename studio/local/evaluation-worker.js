@@ -1,5 +1,6 @@
 // A Web Worker of the page's evaluation pool (worker-evaluator.js): it loads
-// box2d-wasm once (the very build Node evaluates on) and then simulates the
+// box2d-wasm once (the very build Node evaluates on, compiled by the page and
+// posted here as a WebAssembly.Module) and then simulates the
 // individuals it is sent, one at a time, as a Node pool lane does
 // (lib/node/evaluation/lane.js): a throw is tried again in place while the
 // individual has tries left, and a trap is reported and ends this worker's
@@ -15,7 +16,7 @@ self.onmessage = async (/** @type {MessageEvent} */ e) => {
   const msg = e.data;
   if (msg.init) {
     try {
-      const engine = await createEngine({ base: msg.init.base });
+      const engine = await createEngine({ base: msg.init.base, module: msg.init.module });
       ready = { engine, model: validateSkeleton(msg.init.skeleton), simulation: msg.init.simulation };
       self.postMessage({ ready: true, engine: { name: engine.name, version: engine.version, build: engine.build } });
     } catch (err) {

@@ -12,6 +12,7 @@
 import { DEFAULT_RETRIES, failedResult } from '../../lib/run/evaluator.js';
 import { EngineError } from '../../lib/support/errors.js';
 import { box2dBase } from '../box2d-base.js';
+import { compileBox2D } from '../../adapters/box2d-wasm-browser.js';
 
 /** ms one evaluation may take, from when its worker starts it: Node's pool default. */
 export const EVALUATION_TIMEOUT = 30_000;
@@ -37,6 +38,8 @@ export function browserWorkers() {
 export function createWorkerEvaluator({ model, simulation, engine, workers = browserWorkers(), retries = DEFAULT_RETRIES, evaluationTimeout = EVALUATION_TIMEOUT }) {
   const tries = 1 + retries;
   const init = { skeleton: model.document, simulation, base: box2dBase() };
+  // compiled once, by the page, for every worker: each then starts on code the others have already optimised (the adapter says why)
+  const compiled = compileBox2D(init.base);
   let closed = false;
   /** @type {null | { onMessage: (slot: any, msg: any) => void, onBroken: (e: Error) => void }} */
   let job = null;
@@ -44,7 +47,9 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
   function startSlot() {
     const worker = new Worker(new URL('./evaluation-worker.js', import.meta.url), { type: 'module' });
     const slot = { worker, busy: /** @type {null | { index: number, timer: any }} */ (null), ready: /** @type {Promise<void>} */ (/** @type {any} */ (null)), live: true };
+    let refuse = /** @type {(e: Error) => void} */ (() => {});
     slot.ready = new Promise((resolve, reject) => {
+      refuse = reject;
       worker.onmessage = (e) => {
         const msg = e.data;
         if ('ready' in msg) {
@@ -64,7 +69,9 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
       };
     });
     slot.ready.catch(() => {}); // awaited by whoever dispatches to it
-    worker.postMessage({ init });
+    compiled.then((module) => worker.postMessage({ init: { ...init, module } }), (e) => {
+      refuse(new EngineError(`the page could not load the physics engine: ${e?.message ?? e}`, { path: 'engine' }));
+    });
     return slot;
   }
   const slots = Array.from({ length: workers }, startSlot);
