@@ -9,8 +9,14 @@
 //   node bench/static-site.js [PRESET] [GENERATIONS] [recipe|defaults]
 //   node bench/static-site.js human 10             # the README's walking recipe, 10 generations
 //   node bench/static-site.js mudfish 30 defaults  # the default GA, open-loop, report fitness
+//   BENCH_SECONDS=19.5 node bench/static-site.js human 40  # the locomotion profile's seconds, set in the form
+//
+// BENCH_SECONDS exists because the studio refuses the human's walk recipe at
+// its default 20 s: 1,200 steps × CMA-ES's largest population after 9 IPOP
+// restarts (10,240) is over the studio's 1.2e7 steps a generation; at 19.5 s
+// it is under, and the page and the CLI still run one and the same config.
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { tmpdir, loadavg } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
@@ -36,13 +42,16 @@ try {
   const ready = Date.now() - t0;
   await page.selectOption('#preset', preset);
   for (const id of ['fitness', 'controller', 'optimizer']) if (RECIPE[id]) await page.selectOption(`#${id}`, RECIPE[id]);
+  if (process.env.BENCH_SECONDS) await page.fill('#locomotion-seconds', process.env.BENCH_SECONDS);
   await page.fill('#seed', RECIPE.seed);
   await page.fill('#generations', generations);
   if (process.env.BENCH_UNWATCHED) await page.uncheck('#population-watch');
   const workers = await page.evaluate(() => Math.min(navigator.hardwareConcurrency, 4));
   const t1 = Date.now();
   await page.click('#start');
-  await page.waitForFunction(() => window.studio.run?.id);
+  // a run the page refuses says why under start: that, rather than a bare timeout
+  await page.waitForFunction(() => window.studio.run?.id || document.querySelector('#options-error')?.textContent, null, { timeout: 30_000 }).catch(() => {});
+  if (!(await page.evaluate(() => window.studio.run?.id))) throw new Error(`the page did not start the run: ${await page.locator('#options-error').textContent()}`);
   const id = await page.evaluate(() => window.studio.run.id);
   await page.waitForFunction((rid) => new RegExp(`^${rid}: (finished|failed)`).test(document.querySelector('#run-status').textContent), id, { timeout: 0, polling: 500 });
   const pageMs = Date.now() - t1;
@@ -67,7 +76,7 @@ try {
   const parted = reports.findIndex((r, g) => ['best', 'mean', 'worst', 'elite'].some((k) => r[k] !== cliReports[g]?.[k]));
   const bits = (d) => d && JSON.stringify([d.chromosome, d.fitness]);
   console.log(JSON.stringify({
-    preset, generations: Number(generations), recipe: RECIPE, populationSize: config.populationSize, workers,
+    preset, generations: Number(generations), recipe: RECIPE, seconds: process.env.BENCH_SECONDS ?? null, load: loadavg().map((x) => x.toFixed(2)).join(' '), populationSize: config.populationSize, workers,
     siteBytes: built.bytes, readyMs: ready,
     pageMs, cliMs, ratio: Number((pageMs / cliMs).toFixed(2)), pageStatus: status,
     partedAt: parted < 0 ? null : { generation: parted, page: pick(reports[parted]), cli: pick(cliReports[parted]) },
