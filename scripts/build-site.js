@@ -8,9 +8,9 @@
 // It ships what the studio server serves the page and nothing more: lib/
 // less lib/node/ and lib/index.js (the browser-safe core), the browser
 // adapter, box2d-wasm's glue, WASM and version, Chart.js, ml-matrix (CMA-ES's
-// eigensolver) and the presets. Every import of every module shipped is
-// checked to resolve inside the folder, so a page that would fail on a
-// static host fails here instead.
+// eigensolver), gifenc (the page's GIFs) and the presets. Every import of
+// every module shipped is checked to resolve inside the folder, so a page
+// that would fail on a static host fails here instead.
 import { parseArgs } from 'node:util';
 import { readFileSync, writeFileSync, mkdirSync, readdirSync, existsSync, rmSync, statSync, copyFileSync } from 'node:fs';
 import { join, dirname, relative, resolve, sep, posix } from 'node:path';
@@ -45,6 +45,8 @@ function sources() {
   files.set('vendor/box2d-wasm/package.json', join(box2d, 'package.json'));
   files.set('vendor/chart.umd.js', join(dirname(require.resolve('chart.js')), 'chart.umd.js'));
   files.set('vendor/ml-matrix.umd.js', join(dirname(require.resolve('ml-matrix')), 'matrix.umd.js'));
+  // the GIF worker's encoder: gifenc's ES build, 9 KB (studio/local/gif-worker.js)
+  files.set('vendor/gifenc.esm.js', join(dirname(require.resolve('gifenc/package.json')), 'dist', 'gifenc.esm.js'));
   return files;
 }
 

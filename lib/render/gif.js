@@ -14,6 +14,13 @@ import { framePlan, drawFrames, frameDuration } from './frames.js';
 import { ConfigError } from '../support/errors.js';
 
 /**
+ * The studio's "download GIF", in either home (the server's simulation
+ * worker, the static page's GIF worker): smaller than `skelevo render`'s
+ * default, to be made while its user waits.
+ */
+export const STUDIO_GIF = Object.freeze({ width: 480, height: 270, fps: 20 });
+
+/**
  * The most frames a second a GIF plays as written: its delays are whole
  * centiseconds, and browsers play a delay under 2 cs as 10 cs (so 60 fps,
  * the physics rate, played at about a third of its speed). At 50 fps or less

@@ -7,9 +7,7 @@
 import { mkdirSync, renameSync, rmSync, readdirSync, writeFileSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { loadCanvas } from './canvas.js';
-import { replayElite, replayPastTheGoal, assertReplayMatches } from '../../run/replay.js';
-import { gravityOf } from '../../creature/scale.js';
-import { goalWords } from '../../fitness/goal-words.js';
+import { prepareReplay } from '../../run/render-replay.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 import { writeFileAtomic, ensureDirectory } from '../io/files.js';
@@ -18,40 +16,9 @@ import {
 } from './render-chunks.js';
 import { renderThreads, frameChunks, renderChunks } from './render-threads.js';
 
-export { RENDER_DEFAULTS, GIF_MAX_FPS, pngFrameName, svgFrameName, gifPalette, quantize, colourCache };
+export { prepareReplay, RENDER_DEFAULTS, GIF_MAX_FPS, pngFrameName, svgFrameName, gifPalette, quantize, colourCache };
 
-/**
- * @typedef {object} Replay  what a renderer needs: a trajectory and its labels
- * @property {import('../../simulation/trajectory.js').Trajectory} trajectory  recorded every step
- * @property {string} name
- * @property {number} [generation]
- * @property {import('../../fitness/index.js').FitnessTerms} fitness  the replay's terms
- * @property {string[]} [label]  the overlay's lines after the name, instead of fitness, time and distance (a film's)
- * @property {number} [gravity]  |g| of its world, m/s² (10 unless given), for the footfall diagram's feet
- * @property {string} [lineName]  what the overlay calls the line at the goal distance: "goal" unless given, "marker"
- *   under the locomotion profile, "goal line" for a climb or a jump (lib/fitness/goal-words.js)
- */
-
-/**
- * Re-simulates an elite with every step recorded and checks that it scores
- * what its file says.
- * @param {unknown} doc  elite document (or what readEliteFile / parseEliteDocument returned)
- * @param {import('../../simulation/physics-adapter.js').Engine} engine
- * @param {{ file?: string, allowMismatch?: boolean, pastTheGoal?: boolean }} [options]  pastTheGoal: the motion
- *   as it would go on past the goal line, for cutting a gait loop (the recorded fitness is still checked)
- * @returns {Replay}
- */
-export function prepareReplay(doc, engine, { file, allowMismatch = false, pastTheGoal = false } = {}) {
-  const r = replayElite(doc, engine, { file, recordEvery: 1, contacts: true });
-  if (!allowMismatch) assertReplayMatches(r, { file, doing: 'not rendering' });
-  // a gait loop is cut from the walk as it would go on past the goal line
-  // (lib/run/replay.js replayPastTheGoal); the recorded motion if that differs
-  const trajectory = (pastTheGoal && replayPastTheGoal(r.elite, engine, r.result.trajectory, { file })) || r.result.trajectory;
-  return {
-    trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness, gravity: gravityOf(r.elite.model),
-    lineName: goalWords(r.elite.config.task, r.elite.config.fitness).lineName,
-  };
-}
+/** @typedef {import('../../run/render-replay.js').Replay} Replay */
 
 function checkOptions(o) {
   refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style', 'loop', 'footfalls']);

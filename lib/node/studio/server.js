@@ -49,6 +49,8 @@ const VENDOR = {
   '/adapters/box2d-wasm-browser.js': join(ROOT, 'adapters', 'box2d-wasm-browser.js'),
   '/adapters/shared/box2d-engine.js': join(ROOT, 'adapters', 'shared', 'box2d-engine.js'),
   '/adapters/shared/checks.js': join(ROOT, 'adapters', 'shared', 'checks.js'),
+  // gifenc's ES build: the static page's GIF worker imports it (studio/local/gif-worker.js), so the page's modules load in either home
+  '/vendor/gifenc.esm.js': join(dirname(require.resolve('gifenc/package.json')), 'dist', 'gifenc.esm.js'),
 };
 const MAX_BODY = STUDIO_LIMITS.documentBytes;
 const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at most)`;

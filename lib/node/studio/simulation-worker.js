@@ -10,6 +10,7 @@ import { Piscina } from 'piscina';
 import { replayElite } from '../../run/replay.js';
 import { replayReply } from '../../run/replay-reply.js';
 import { renderGif } from '../render/render.js';
+import { STUDIO_GIF } from '../../render/gif.js';
 import { SkelevoError } from '../../support/errors.js';
 import { CanvasMissingError } from '../render/canvas.js';
 import { isEngineTrap } from '../../run/evaluator.js';
@@ -39,7 +40,7 @@ async function gif(doc) {
   try {
     const file = join(dir, 'replay.gif');
     await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness },
-      file, { width: 480, height: 270, fps: 20 });
+      file, STUDIO_GIF);
     // a copy, so that moving its buffer to the server cannot take a shared Buffer pool along
     return new Uint8Array(readFileSync(file));
   } finally {
