@@ -6,13 +6,11 @@ import { createLocalRuns } from './local-runs.js';
 import { openRunStore } from './run-store.js';
 import { createEngine } from '../../adapters/box2d-wasm-browser.js';
 import { box2dBase } from '../box2d-base.js';
-import { SkelevoError, STUDIO_LIMITS } from '../../lib/core.js';
+import { SkelevoError, STUDIO_LIMITS, parseStudioElite } from '../../lib/core.js';
 import { runFolderFiles } from './run-folder.js';
 import { zipFiles } from './zip.js';
 import { readZip } from './unzip.js';
 import { FOLDER_BOUNDS } from './run-folder-read.js';
-
-const GIF_REASON = 'the static page has no GIF renderer: download the elite and run `skelevo render` on it';
 
 /**
  * @param {{ ApiError: new (message: string, details?: { status?: number, path?: string }) => Error, dbName?: string }} o
@@ -32,7 +30,10 @@ export async function createLocalApi({ ApiError, dbName }) {
       presets ??= fetch(new URL('../../presets.json', import.meta.url)).then((r) => (r.ok ? r.json() : Promise.reject(fail(`the site's presets.json: HTTP ${r.status}`))));
       return presets;
     }
-    if (method === 'GET' && pathname === '/api/capabilities') return { gif: { available: false, reason: GIF_REASON, note: 'GIF: not in the static page' }, home: 'browser' };
+    // the page draws GIFs itself, in a worker with an OffscreenCanvas; a browser without one cannot
+    if (method === 'GET' && pathname === '/api/capabilities') {
+      return { gif: typeof OffscreenCanvas === 'function' ? { available: true } : { available: false, reason: 'this browser has no OffscreenCanvas, which the page draws its GIFs on: download the elite and run `skelevo render` on it', note: 'GIF: not in this browser' }, home: 'browser' };
+    }
     if (method === 'GET' && pathname === '/api/runs') return { runsDir: 'this browser', runs: await runs.list() };
     if (method === 'POST' && pathname === '/api/runs') return runs.start(body);
     if (method === 'POST' && pathname === '/api/runs/import') {
@@ -40,7 +41,12 @@ export async function createLocalApi({ ApiError, dbName }) {
       return runs.importFolder(await readZip(body.zip, FOLDER_BOUNDS, (m) => fail(`${body.zip.name ?? 'the file'}: ${m}`, { status: 400 })));
     }
     if (method === 'POST' && pathname === '/api/replay') return runs.replay(body?.elite);
-    if (method === 'POST' && pathname === '/api/gif') throw fail(GIF_REASON, { status: 501 });
+    if (method === 'POST' && pathname === '/api/gif') {
+      parseStudioElite(body?.elite);
+      // loaded when first asked for: most visits make no GIF
+      const { pageGif } = await import('./page-gif.js');
+      return pageGif(body.elite);
+    }
     const m = /^\/api\/runs\/([^/]+)(?:\/(\w+))?(?:\/(\d+))?$/.exec(pathname);
     if (m) {
       let id;
@@ -52,7 +58,16 @@ export async function createLocalApi({ ApiError, dbName }) {
       if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[action](id);
       if (method === 'GET' && action === 'elites' && n !== undefined) return runs.replay(await runs.elite(id, Number(n)), { echo: true });
       if (method === 'GET' && action === 'folder' && n === undefined) return runFolderZip(id);
-      if (method === 'GET' && (action === 'archive' || action === 'cells')) throw fail(`run "${id}": the static page keeps no MAP-Elites archive (skelevo studio does)`, { status: 404 });
+      if (method === 'GET' && action === 'archive' && n === undefined) {
+        // the cells without their elite documents, as the server sends them: a page wants the map, then one cell at a time
+        const { cells, ...doc } = await runs.archive(id);
+        return { ...doc, cells: cells.map((c) => ({ index: c.index, bin: c.bin, descriptor: c.descriptor, fitness: c.elite.fitness.total, goalReached: c.elite.goalReached })) };
+      }
+      if (method === 'GET' && action === 'cells' && n !== undefined) {
+        const cell = (await runs.archive(id)).cells.find((c) => c.index === Number(n));
+        if (!cell) throw fail(`run "${id}" has no elite in archive cell ${n}`, { status: 404 });
+        return runs.replay(cell.elite, { echo: true });
+      }
     }
     throw fail(`not found: ${method} ${pathname}`, { status: 404 });
   }

@@ -12,6 +12,7 @@ import {
   checkRunRequest, replayReply, SkelevoError, OPTIMIZERS,
 } from '../../lib/core.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
+import { archiveDocument, checkArchiveShape } from '../../lib/run/archive-document.js';
 import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
 import { loadEigen } from './eigen.js';
 import { readRunFolder } from './run-folder-read.js';
@@ -47,6 +48,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
   const runs = new Map();
   /** the stored records read back, checked within the studio's limits, by id and time of update */
   const checked = new Map();
+  /** the archive last asked for, by id and generation: the panel asks for the map, then for a cell at a time */
+  let lastArchive = { key: '', doc: /** @type {Promise<any> | null} */ (null) };
 
   /**
    * A stored record as the page may trust it: its skeleton and settings
@@ -227,7 +230,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     announce(run, { type: 'state', data: { state: 'running' } });
   }
 
-  return {
+  const api = {
     async list() {
       const records = await store.listRuns();
       const held = await heldElsewhere();
@@ -372,6 +375,33 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       }
       return summary(id);
     },
+    /**
+     * A MAP-Elites run's archive.json, as the CLI writes it: made from the state after its last generation,
+     * which the store keeps with that generation (so a run's archive survives a reload as its checkpoint does).
+     */
+    async archive(id) {
+      const { record, run } = await recordOf(id);
+      if (run && LIVE.has(run.state)) throw fail(`run "${id}" is still going: its archive is written when it ends`, { status: 404 });
+      const t = trusted(record);
+      if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
+      if (!OPTIMIZERS[t.config.optimizer]?.archive) throw fail(`run "${id}" has no archive (only MAP-Elites runs write one)`, { status: 404 });
+      const cp = await store.checkpoint(id);
+      if (!cp?.state) throw fail(`run "${id}" has no archive in this browser (an imported run keeps none)`, { status: 404 });
+      const key = `${id}@${cp.generation}`;
+      if (lastArchive.key !== key) {
+        const made = (async () => {
+          // the state was read back from IndexedDB, which any script of this origin can write: the document is checked as the CLI checks a file
+          try {
+            return checkArchiveShape(archiveDocument({ model: t.model, config: t.config, engine: await pageEngine(), state: /** @type {any} */ (cp.state) }), 'archive.json');
+          } catch (e) {
+            throw fail(`run "${id}": its archive cannot be made from its stored state: ${e?.message ?? e}`, { status: 404 });
+          }
+        })();
+        lastArchive = { key, doc: made };
+        made.catch(() => { if (lastArchive.doc === made) lastArchive = { key: '', doc: null }; });
+      }
+      return lastArchive.doc;
+    },
     /** What a downloaded run folder is made of (run-folder.js). */
     async folderParts(id) {
       const { record } = await recordOf(id);
@@ -383,7 +413,10 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       return {
         record, model: t.model, config: t.config, reports: gens.map((l) => l.data), elites: elites.map((l) => l.data), engine: await pageEngine(),
         checkpoint: cp ? { generation: cp.generation, state: cp.state } : null,
+        // a MAP-Elites run's folder holds its archive.json, for `skelevo replay --cell N`
+        archive: OPTIMIZERS[t.config.optimizer]?.archive && cp?.state ? await api.archive(id) : null,
       };
     },
   };
+  return api;
 }

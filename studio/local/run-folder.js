@@ -1,8 +1,9 @@
 // A run kept in this browser as the run folder `skelevo evolve --out` writes
 // (lib/node/runs/run.js): its marker, config.json, generations.jsonl,
-// elites.jsonl and elite.json, in the same formats to the byte, so that
-// `skelevo replay`, `render` and the studio's list read a downloaded run as
-// one of their own, and, from its checkpoint.json (sealed as
+// elites.jsonl, elite.json and a MAP-Elites run's archive.json, in the same
+// formats to the byte, so that `skelevo replay` (and `replay --cell`),
+// `render` and the studio's list read a downloaded run as one of their own,
+// and, from its checkpoint.json (sealed as
 // lib/node/runs/checkpoint-integrity.js seals one, with SubtleCrypto's
 // SHA-256), `skelevo evolve --resume` continues it.
 import { VERSION, engineIdentity, runtimeIdentity } from '../../lib/core.js';
@@ -40,11 +41,11 @@ export function eliteLine(doc) {
 }
 
 /**
- * @param {{ record: any, model: any, config: any, reports: object[], elites: any[], engine: any, checkpoint?: { generation: number, state: any } | null }} run
- *   checkpoint: the optimizer's state after the last generation, if the page has it
+ * @param {{ record: any, model: any, config: any, reports: object[], elites: any[], engine: any, checkpoint?: { generation: number, state: any } | null, archive?: object | null }} run
+ *   checkpoint: the optimizer's state after the last generation, if the page has it; archive: a MAP-Elites run's archive.json document
  * @returns {Promise<{ name: string, text: string }[]>}
  */
-export async function runFolderFiles({ record, model, config, reports, elites, engine, checkpoint }) {
+export async function runFolderFiles({ record, model, config, reports, elites, engine, checkpoint, archive }) {
   const generationLines = reports.map((v) => `${JSON.stringify(v)}\n`);
   const eliteLines = elites.map((d) => `${JSON.stringify(eliteLine(d))}\n`);
   const identity = engineIdentity(engine);
@@ -56,6 +57,7 @@ export async function runFolderFiles({ record, model, config, reports, elites, e
   ];
   const last = elites.at(-1);
   if (last) files.push({ name: 'elite.json', text: pretty(last) });
+  if (archive) files.push({ name: 'archive.json', text: pretty(archive) });
   // only the state after the folder's last generation resumes to the uninterrupted run's result
   if (checkpoint?.state && checkpoint.generation === reports.length - 1) {
     const { config: _config, ...eliteRest } = last ?? {};

@@ -5,13 +5,7 @@
 // node-canvas; without it they are skipped with a notice, never failing the run.
 import { join } from 'node:path';
 import * as gifenc from 'gifenc';
-import { createGridArchive } from '../../optimizers/map-elites/archive.js';
-import { createEliteDocument } from '../../run/elite.js';
-import { failedTerms } from '../../fitness/index.js';
-import { VERSION } from '../../support/version.js';
-import { FileFormatError, ConfigError } from '../../support/errors.js';
-import { brief } from '../../support/brief.js';
-import { resolveDescriptorSpec } from '../../run/descriptors.js';
+import { ARCHIVE_FORMAT_VERSION, archiveDocument, checkArchiveShape } from '../../run/archive-document.js';
 import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { DEFAULT_STYLE } from '../../render/style.js';
 import { loadCanvas, CanvasMissingError } from '../render/canvas.js';
@@ -24,34 +18,8 @@ const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 /** Files a MAP-Elites run writes besides the usual ones. */
 export const ARCHIVE_FILES = Object.freeze(['archive.json', 'archive.png', 'gallery.gif']);
 
-export const ARCHIVE_FORMAT_VERSION = 1;
-
-/**
- * The archive.json document of a MAP-Elites state.
- * @param {{ model: import('../../creature/skeleton.js').SkeletonModel, config: import('../../run/config.js').RunConfig,
- *   engine: import('../../simulation/physics-adapter.js').Engine, state: import('../../optimizers/map-elites/map-elites.js').MapElitesState }} run
- */
-export function archiveDocument({ model, config, engine, state }) {
-  const spec = /** @type {import('../../optimizers/map-elites/map-elites.js').MapElitesSettings} */ (config.mapElites).descriptor;
-  const archive = createGridArchive(spec, { state: state.archive });
-  const offset = failedTerms(config).total;
-  return {
-    version: ARCHIVE_FORMAT_VERSION,
-    kind: 'skelevo-archive',
-    skelevo: VERSION,
-    descriptor: spec,
-    generation: state.generation,
-    evaluations: state.evaluations,
-    coverage: archive.coverage,
-    qdScore: archive.qdScore(offset),
-    qdScoreOffset: offset,
-    cells: archive.entries().map((c) => {
-      const d = /** @type {import('../../run/evaluator.js').EvaluationResult} */ (c.details);
-      const elite = { chromosome: c.chromosome, fitness: d.fitness, generation: c.generation, steps: d.steps, goalReached: d.goalReached };
-      return { index: c.index, bin: archive.binsOf(c.index), descriptor: c.descriptor, elite: createEliteDocument({ model, elite, config, engine }) };
-    }),
-  };
-}
+// the document itself is the core's, which the static page writes too
+export { ARCHIVE_FORMAT_VERSION, archiveDocument, checkArchiveShape };
 
 /**
  * Reads an archive.json, checking its shape (each cell's elite is checked
@@ -60,56 +28,6 @@ export function archiveDocument({ model, config, engine, state }) {
  */
 export function readArchiveFile(file) {
   return checkArchiveShape(readJsonFile(file, { maxBytes: LIBRARY_LIMITS.checkpointBytes }), file);
-}
-
-/**
- * An archive.json's own fields, each checked as whatever reads it uses it:
- * its kind, version and descriptor (a spec MAP-Elites accepts); its numbers;
- * and a list of at most a grid's cells, each once, each with its place in the
- * grid (its index, and its bin in every dimension, that index's), its
- * descriptor, and an elite document with its fitness and outcome (each cell's
- * elite is checked whole when it is replayed).
- * @param {unknown} value
- * @param {string} [file]
- * @returns {any}
- */
-export function checkArchiveShape(value, file) {
-  const doc = /** @type {any} */ (value);
-  const fail = (message, path) => { throw new FileFormatError(message, { file, path }); };
-  if (doc?.kind !== 'skelevo-archive') fail('expected a skelevo archive (kind "skelevo-archive")', 'kind');
-  if (doc.version !== ARCHIVE_FORMAT_VERSION) fail(`expected version ${ARCHIVE_FORMAT_VERSION}, found ${brief(doc.version)}`, 'version');
-  let spec;
-  try {
-    spec = resolveDescriptorSpec(doc.descriptor, { file });
-  } catch (e) {
-    if (e instanceof ConfigError) fail(e.message, e.path);
-    throw e;
-  }
-  for (const k of ['coverage', 'qdScore', 'qdScoreOffset']) if (!Number.isFinite(doc[k])) fail(`expected a number, found ${brief(doc[k])}`, k);
-  for (const k of ['generation', 'evaluations']) if (!(Number.isInteger(doc[k]) && doc[k] >= 0)) fail(`expected an integer ≥ 0, found ${brief(doc[k])}`, k);
-  if (!Array.isArray(doc.cells)) fail('expected an array of cells', 'cells');
-  const grid = spec.bins.reduce((a, b) => a * b, 1);
-  if (doc.cells.length > grid) fail(`expected at most the grid's ${grid} cells, found ${doc.cells.length}`, 'cells');
-  const seen = new Set();
-  doc.cells.forEach((cell, i) => {
-    const at = `cells[${i}]`;
-    if (cell === null || typeof cell !== 'object' || Array.isArray(cell)) fail('expected a cell: { index, bin, descriptor, elite }', at);
-    if (!Number.isInteger(cell.index) || cell.index < 0 || cell.index >= grid) fail(`expected the cell's index in the grid, an integer in [0, ${grid - 1}], found ${brief(cell.index)}`, `${at}.index`);
-    if (seen.has(cell.index)) fail(`expected each cell once, found index ${cell.index} again`, `${at}.index`);
-    seen.add(cell.index);
-    // row-major, the first dimension slowest (archive.js)
-    let rest = cell.index;
-    const bins = spec.bins.map((_, k) => spec.bins.slice(k + 1).reduce((a, b) => a * b, 1)).map((size) => { const b = Math.floor(rest / size); rest %= size; return b; });
-    if (!Array.isArray(cell.bin) || cell.bin.length !== bins.length || cell.bin.some((b, k) => b !== bins[k])) fail(`expected the bins of index ${cell.index}, ${brief(bins)}, found ${brief(cell.bin)}`, `${at}.bin`);
-    if (!Array.isArray(cell.descriptor) || cell.descriptor.length !== spec.names.length || !cell.descriptor.every(Number.isFinite)) {
-      fail(`expected ${spec.names.length} numbers, one per measure, found ${brief(cell.descriptor)}`, `${at}.descriptor`);
-    }
-    const e = cell.elite;
-    if (e === null || typeof e !== 'object' || Array.isArray(e)) fail('expected the cell\'s elite document', `${at}.elite`);
-    if (!Number.isFinite(e.fitness?.total)) fail(`expected the elite's fitness terms, with a total, found ${brief(e.fitness)}`, `${at}.elite.fitness`);
-    if (typeof e.goalReached !== 'boolean') fail(`expected true or false, found ${brief(e.goalReached)}`, `${at}.elite.goalReached`);
-  });
-  return doc;
 }
 
 /**
