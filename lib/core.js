@@ -52,6 +52,11 @@ export { createEliteDocument, parseEliteDocument } from './run/elite.js';
 export { replayElite, assertReplayMatches, judgeWalk, FITNESS_TERMS } from './run/replay.js';
 // What the studio's page is told of a replay, and what it may ask for (its column of the limits table), in either of its homes.
 export { replayReply, packTrajectory } from './run/replay-reply.js';
+// What a renderer draws of an elite, its frames as GIF bytes with a given encoder, and a MAP-Elites run's archive.json:
+// the CLI's, and the static page's, which makes its GIFs and archives in the browser.
+export { prepareReplay } from './run/render-replay.js';
+export { encodeGifFrames, STUDIO_GIF } from './render/gif.js';
+export { archiveDocument, checkArchiveShape } from './run/archive-document.js';
 export { STUDIO_LIMITS, studioSkeleton, studioConfig, checkStudioRun, parseStudioElite } from './run/studio-limits.js';
 export { checkRunRequest } from './run/run-request.js';
 export { goalLevelFor } from './fitness/index.js';

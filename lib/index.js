@@ -16,7 +16,7 @@ export { runEvolution, readCheckpoint } from './node/runs/run.js';
 export { prepareRun, isPreparedRun, defaultRunDir } from './node/runs/prepare.js';
 // CMA-ES's eigendecomposition (ml-matrix), which the core takes as an option.
 export { symmetricEigen } from './node/engines/eigen.js';
-export { archiveDocument, readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/runs/archive-files.js';
+export { readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/runs/archive-files.js';
 export { readEliteFile, readArchiveCell, replayEliteFile, engineForElite } from './node/runs/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/runs/evolve.js';
@@ -31,7 +31,7 @@ export { redactUrl } from './node/queue/redact.js';
 // The thread counts a machine allows, checked as every pool checks them.
 export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
-export { prepareReplay, renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS, GIF_MAX_FPS } from './node/render/render.js';
+export { renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS, GIF_MAX_FPS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
 export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
 export { runFile } from './node/runs/run-file.js';

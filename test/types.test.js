@@ -126,6 +126,8 @@ describe('types', () => {
     startStudio: "the studio server's run registry (lib/node/studio/, typed separately): JSON over HTTP, checked per request",
     readCheckpoint: 'a checkpoint document as read: checked by schemas/checkpoint.schema.json and its integrity hash, not by a type',
     archiveDocument: "an archive.json's cells hold whole elite documents (drawnSkeleton as read)",
+    checkArchiveShape: 'an archive.json as read: its shape is what it checks, and each cell is parsed when it is replayed',
+    encodeGifFrames: "takes gifenc's GIFEncoder and any 2D canvas (node-canvas, an OffscreenCanvas), neither typed here",
     readArchiveFile: 'an archive.json as read: checkArchiveShape checks its shape, and each cell is parsed when it is replayed',
     renderArchiveHeatmap: 'takes an archive.json as readArchiveFile gives it',
     renderGallery: 'takes an archive.json as readArchiveFile gives it, and gives back the cells it drew',
