@@ -5,7 +5,9 @@
 // (lib/node/evaluation/lane.js): a throw is tried again in place while the
 // individual has tries left, and a trap is reported and ends this worker's
 // use, since its engine's memory may be half-updated.
-import { simulate, validateSkeleton } from '../../lib/core.js';
+// the modules it uses, not lib/core.js: a worker fetches and parses every module it imports before it can start, 62 here against the core's 113
+import { simulate } from '../../lib/simulation/simulate.js';
+import { validateSkeleton } from '../../lib/creature/skeleton.js';
 import { engineErrorText, isEngineTrap } from '../../lib/run/evaluator.js';
 import { createEngine } from '../../adapters/box2d-wasm-browser.js';
 
