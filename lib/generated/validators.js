@@ -1132,17 +1132,17 @@ return errors === 0;
 
 /** @type {import('../support/schema-errors.js').Validator} */
 export const checkpoint = validate11;
-const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile; before 4, locomotion-v1) and hashes `integrity`'s list of files with the content; 3 adds `integrity`; 2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`. Versions 1 and 2 still resume, checked for consistency only"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from: a hint for the user, who gives it to resume with --engine (resume never loads a module named in a file)"},"integrity":{"type":"object","description":"SHA-256 over the checkpoint's content (version 4: everything but `content` itself, the list of files included; version 3: everything but this block, as JSON.stringify writes it) and over the run files it vouches for: resume refuses a checkpoint or run file that does not match, and a checkpoint of version 3 or later without this block","required":["algorithm","content","files"],"additionalProperties":false,"properties":{"algorithm":{"const":"sha256"},"content":{"type":"string","pattern":"^[0-9a-f]{64}$"},"files":{"type":"object","additionalProperties":false,"properties":{"generations.jsonl":{"$ref":"#/definitions/lineChain"},"elites.jsonl":{"$ref":"#/definitions/lineChain"},"elite.json":{"type":"string","pattern":"^[0-9a-f]{64}$","description":"of elite.json's JSON without its config (which a resume with a new limit rewrites)"}}}}},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"lineChain":{"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}},"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
+const schema12 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/checkpoint.schema.json","title":"skelevo checkpoint","description":"Everything needed to continue a run exactly: the optimizer's state (the GA's population, CMA-ES's distribution or MAP-Elites' archive), run-best individuals and random state after `state.generation` completed generations, plus the run's skeleton, configuration and engine.","type":"object","required":["version","kind","skelevo","engine","skeleton","config","generationsWritten","state"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile; before 4, locomotion-v1) and hashes `integrity`'s list of files with the content; 3 adds `integrity`; 2 since skelevo 0.2: individuals carry `score`; version 1 called it `fitness`. Versions 1 and 2 still resume, checked for consistency only"},"kind":{"const":"skelevo-checkpoint"},"skelevo":{"type":"string"},"engine":{"$ref":"engine.schema.json"},"engineModule":{"type":"string","description":"file URL of the adapter module a custom engine was loaded from: a hint for the user, who gives it to resume with --engine (resume never loads a module named in a file)"},"integrity":{"type":"object","description":"SHA-256 over the checkpoint's content (version 4: everything but `content` itself, the list of files included; version 3: everything but this block, as JSON.stringify writes it) and over the run files it vouches for: resume refuses a checkpoint or run file that does not match, and a checkpoint of version 3 or later without this block","required":["algorithm","content","files"],"additionalProperties":false,"properties":{"algorithm":{"const":"sha256"},"content":{"type":"string","pattern":"^[0-9a-f]{64}$"},"files":{"type":"object","additionalProperties":false,"properties":{"generations.jsonl":{"$ref":"#/definitions/lineChain"},"elites.jsonl":{"$ref":"#/definitions/lineChain"},"champions.jsonl":{"$ref":"#/definitions/lineChain"},"elite.json":{"type":"string","pattern":"^[0-9a-f]{64}$","description":"of elite.json's JSON without its config (which a resume with a new limit rewrites)"}}}}},"runtime":{"type":"object","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skeleton":{"$ref":"skeleton.schema.json"},"config":{"$ref":"config.schema.json"},"generationsWritten":{"type":"integer","minimum":0,"description":"lines of generations.jsonl that belong to the checkpointed generations"},"state":{"type":"object","description":"the optimizer's getState(): the GA's has no `optimizer` field and holds its population; CMA-ES's and MAP-Elites' name themselves","required":["generation","best","random"],"if":{"type":"object","required":["optimizer"],"properties":{"optimizer":{"type":"string"}}},"then":{"type":"object"},"else":{"type":"object","required":["population"],"properties":{"population":{"type":"array"}}},"properties":{"optimizer":{"enum":["cmaes","map-elites"]},"evaluations":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"population":{"type":"array","items":{"$ref":"#/definitions/individual"}},"best":{"type":"array","items":{"$ref":"#/definitions/individual"}},"random":{"type":"array","items":{"type":"integer","minimum":0,"maximum":4294967295},"minItems":4,"maxItems":4}}}},"definitions":{"lineChain":{"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}},"individual":{"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}}}};
 const schema13 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/engine.schema.json","title":"physics engine identity","type":"object","required":["name","version"],"properties":{"name":{"type":"string","minLength":1},"version":{"type":"string","minLength":1},"build":{"type":"string"}}};
 const schema14 = {"type":"object","description":"a JSON-lines file's first `lines` lines (`bytes` bytes): chain is the SHA-256 of the chain before each line followed by the line, from the SHA-256 of \"skelevo-lines\"","required":["lines","bytes","chain"],"additionalProperties":false,"properties":{"lines":{"type":"integer","minimum":0},"bytes":{"type":"integer","minimum":0},"chain":{"type":"string","pattern":"^[0-9a-f]{64}$"}}};
-const schema31 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"recipe":{"type":"string","description":"a settings file's recipe (lib/recipes/: walk, reach, explore, jump, climb): its settings fill those the file leaves out; a run's config records it as fromRecipe"},"fromRecipe":{"type":"string","minLength":1,"maxLength":1000,"description":"the recipe a run's settings came from: information only, never applied again (its settings are all in this config)"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}]}}}}};
-const schema32 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
+const schema32 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/config.schema.json","title":"skelevo run configuration","description":"The options of one run (config.json holds it under \"config\"; elite.json and checkpoint.json carry it too). Ranges are checked again, with exact messages, by resolveConfig.","type":"object","additionalProperties":false,"properties":{"seed":{"type":"integer","minimum":0,"maximum":4294967295},"generations":{"type":"integer","minimum":1},"populationSize":{"type":"integer","minimum":2},"mutationRate":{"type":"number","minimum":0,"maximum":1},"elites":{"type":"integer","minimum":0},"crossoverRate":{"type":"number","minimum":0,"maximum":1},"selection":{"enum":["roulette","rank","tournament"]},"timeStep":{"type":"number","exclusiveMinimum":0,"maximum":1},"velocityIterations":{"type":"integer","minimum":1},"positionIterations":{"type":"integer","minimum":1},"maxSteps":{"type":"integer","minimum":1},"motorStrength":{"type":"number","exclusiveMinimum":0},"jointSpeed":{"type":"number","minimum":0,"maximum":1000,"description":"the motors' top speed in radians per natural time √(size/g), whatever the controller asks (0 or absent: the controller's own limits)"},"stopAtGoal":{"type":"boolean"},"task":{"enum":["distance","jump","climb","obstacles"],"description":"what the creature is asked to do (docs/tasks.md); distance, the goal line, by default"},"terrainSamples":{"type":"integer","minimum":1,"maximum":64,"description":"terrain seeds each individual is scored over: the skeleton's terrain seed and the ones after it"},"recipe":{"type":"string","description":"a settings file's recipe (lib/recipes/: walk, reach, explore, jump, climb): its settings fill those the file leaves out; a run's config records it as fromRecipe"},"fromRecipe":{"type":"string","minLength":1,"maxLength":1000,"description":"the recipe a run's settings came from: information only, never applied again (its settings are all in this config)"},"fitness":{"description":"the fitness profile: \"report\" (the default), \"natural\", \"locomotion\", or a definition from the term library","oneOf":[{"type":"string","enum":["report","natural","locomotion","locomotion-v1"]},{"type":"object","required":["name","terms"],"additionalProperties":false,"properties":{"name":{"type":"string","minLength":1},"terms":{"type":"object","additionalProperties":{"type":"number","minimum":0}},"endWhenFallen":{"type":"boolean"}}}]},"fitnessWeights":{"type":"object","description":"weights of the profile's terms, over its defaults (the report's: goal, backtrack, headContact, time)","properties":{"goal":{"type":"number","exclusiveMinimum":0},"backtrack":{"type":"number","minimum":0},"headContact":{"type":"number","minimum":0},"time":{"type":"number","minimum":0}},"additionalProperties":{"type":"number","minimum":0}},"optimizer":{"enum":["ga","cmaes","map-elites"],"description":"the search: the report's GA (default), CMA-ES or MAP-Elites (docs/optimizers.md)"},"evaluations":{"type":"integer","minimum":1,"description":"budget of evaluations: the run ends after the first generation that reaches it"},"cmaes":{"type":"object","additionalProperties":false,"description":"CMA-ES's settings (lib/optimizers/cmaes/cmaes.js, CMAES_DEFAULTS)","properties":{"populationSize":{"type":"integer","minimum":2},"sigma0":{"type":"number","exclusiveMinimum":0,"maximum":10},"restarts":{"type":"integer","minimum":0},"populationGrowth":{"type":"number","minimum":1},"stallGenerations":{"type":"integer","minimum":1},"tolFun":{"type":"number","minimum":0},"tolFunHist":{"type":"number","minimum":0},"tolX":{"type":"number","minimum":0},"tolConditionCov":{"type":"number","minimum":1},"tolFlatFitness":{"type":"integer","minimum":1},"active":{"type":"boolean"},"elitist":{"type":"boolean"}}},"mapElites":{"type":"object","additionalProperties":false,"description":"MAP-Elites' settings (lib/optimizers/map-elites/map-elites.js, MAP_ELITES_DEFAULTS)","properties":{"descriptor":{"type":"object","additionalProperties":false,"required":["names","bins"],"properties":{"names":{"type":"array","items":{"type":"string"},"minItems":1,"maxItems":8},"ranges":{"type":"array","items":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}},"bins":{"type":"array","items":{"type":"integer","minimum":1}}}},"initialEvaluations":{"type":"integer","minimum":1},"isoSigma":{"type":"number","minimum":0},"lineSigma":{"type":"number","minimum":0}}},"controller":{"enum":["open-loop","cpg","neural","simbicon"],"description":"what drives the joints: the report's open loop (default), a central pattern generator, a neural network, or a walking state machine after SIMBICON for creatures with legs (docs/controllers.md)"},"cpg":{"type":"object","additionalProperties":false,"description":"the cpg controller's settings (lib/controllers/cpg.js, CPG_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"limitMargin":{"type":"number","minimum":0,"maximum":3},"resetBone":{"type":["string","null"]}}},"neural":{"type":"object","additionalProperties":false,"description":"the neural controller's settings (lib/controllers/neural.js, NEURAL_DEFAULTS)","properties":{"servoGain":{"type":"number","exclusiveMinimum":0},"maxSpeed":{"type":"number","exclusiveMinimum":0},"hidden":{"type":"integer","minimum":0,"maximum":64},"outputRange":{"type":"number","exclusiveMinimum":0,"maximum":3},"limitMargin":{"type":"number","minimum":0,"maximum":3}}},"simbicon":{"type":"object","additionalProperties":false,"description":"the simbicon controller's settings (lib/controllers/simbicon.js, SIMBICON_DEFAULTS)","properties":{"stiffness":{"type":"number","exclusiveMinimum":0,"maximum":1000},"maxSpeed":{"type":"number","exclusiveMinimum":0,"maximum":10000},"limitMargin":{"type":"number","minimum":0,"maximum":3},"minSwing":{"type":"number","minimum":0,"maximum":1},"maxWait":{"type":"number","minimum":0,"maximum":100}}},"perturbTrain":{"type":"integer","minimum":0,"maximum":1000,"description":"score each individual by the worst of this many disturbed trials (lib/simulation/perturbation.js)"},"body":{"enum":["fixed","proportions","symmetric-proportions"],"description":"whether the body evolves with the controller: the drawn body (fixed, the default), each bone's length, width and joint place as genes (proportions), or those with mirrored limbs kept equal (symmetric-proportions); docs/morphology.md"},"bodyRange":{"type":"number","exclusiveMinimum":0,"maximum":0.9,"description":"how far an evolving body's sizes may stray from the drawn ones, as a share (0.5: ±50%)"},"locomotion":{"type":"object","additionalProperties":false,"description":"the locomotion profile's settings (lib/fitness/locomotion.js, LOCOMOTION_DEFAULTS)","properties":{"seconds":{"type":"number","minimum":0.5,"maximum":3600,"description":"s every evaluation lasts, unless the creature falls first"},"froude":{"description":"the target speed as a Froude number v²/(g h), h the leg length: the hips' height in the drawn pose, or for a creature without legs the torso's (under locomotion-v1, the torso's starting height); or 1 to 8 of them, asked for in turn over equal shares of the time","oneOf":[{"type":"number","exclusiveMinimum":0,"maximum":10},{"type":"array","minItems":1,"maxItems":8,"items":{"type":"number","exclusiveMinimum":0,"maximum":10}}]}}}}};
+const schema33 = {"type":"object","required":["chromosome","generation"],"properties":{"chromosome":{"type":"array","items":{"type":"number"}},"score":{"type":"number","description":"what selection maximises (version 2)"},"fitness":{"type":"number","description":"version 1's name for score"},"generation":{"type":"integer","minimum":0},"details":{"type":"object"}}};
 const func8 = Object.prototype.hasOwnProperty;
 const pattern0 = new RegExp("^[0-9a-f]{64}$", "u");
-const schema16 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/skeleton.schema.json","title":"skelevo skeleton","description":"A 2D creature: boxes (bones) joined by motorised revolute joints, a round head on the torso's `to` end, and a goal line. Lengths in metres, y up, x towards the goal.","type":"object","required":["name","head","bones","goal"],"additionalProperties":false,"properties":{"version":{"const":1,"description":"format version; 1 if absent"},"name":{"type":"string","minLength":1},"description":{"type":"string"},"head":{"type":"object","required":["radius"],"additionalProperties":false,"properties":{"radius":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}},"bones":{"type":"array","minItems":2,"items":{"type":"object","required":["id","from","to","width"],"additionalProperties":false,"properties":{"id":{"type":"string","minLength":1},"parent":{"type":"string","minLength":1},"from":{"$ref":"#/definitions/point"},"to":{"$ref":"#/definitions/point"},"width":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}}},"goal":{"type":"object","required":["distance"],"additionalProperties":false,"properties":{"distance":{"type":"number","exclusiveMinimum":0,"description":"metres from the head's start to the goal line"}}},"world":{"type":"object","additionalProperties":false,"properties":{"gravity":{"$ref":"#/definitions/point"},"groundFriction":{"type":"number","minimum":0},"terrain":{"type":"object","description":"the ground (default flat: the plane y = 0). Sizes are in metres and default to multiples of the creature's body length (the larger side of its bounding box); see docs/terrain.md","required":["kind"],"properties":{"kind":{"enum":["flat","hills","stairs","gaps","stumps","course","polyline"]}},"allOf":[{"if":{"type":"object","properties":{"kind":{"const":"flat"}}},"then":{"type":"object","description":"the plane y = 0","additionalProperties":false,"properties":{"kind":true}}},{"if":{"type":"object","properties":{"kind":{"const":"hills"}}},"then":{"type":"object","description":"smooth seeded hills","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"amplitude":{"type":"number","exclusiveMinimum":0,"description":"the largest crest or trough height, m; default 0.1 body lengths"},"wavelength":{"type":"number","exclusiveMinimum":0,"description":"about twice the crest-to-trough spacing, m; default 2 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stairs"}}},"then":{"type":"object","description":"flights of 3-5 steps up, a landing, 3-5 down, a landing (so the ground may go below where it started)","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"stepHeight":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"stepDepth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.3 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"gaps"}}},"then":{"type":"object","description":"pits in level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"},"depth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stumps"}}},"then":{"type":"object","description":"obstacles on level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"height":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"course"}}},"then":{"type":"object","description":"a seeded mix of hills, stairs, pits and stumps that gets harder with distance","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"difficulty":{"type":"number","exclusiveMinimum":0,"description":"scales every feature (default 1)"}}}},{"if":{"type":"object","properties":{"kind":{"const":"polyline"}}},"then":{"type":"object","description":"your own ground, continued level beyond its ends","additionalProperties":false,"required":["points"],"properties":{"kind":true,"points":{"type":"array","minItems":2,"items":{"$ref":"#/definitions/point"},"description":"[x, y] in the skeleton's coordinates, left to right (x never decreasing: equal x makes a vertical wall)"}}}}]}}}},"definitions":{"terrainSeed":{"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"},"terrainStart":{"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"},"point":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}}};
-const schema17 = {"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2};
-const schema20 = {"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"};
-const schema21 = {"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"};
+const schema17 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/skeleton.schema.json","title":"skelevo skeleton","description":"A 2D creature: boxes (bones) joined by motorised revolute joints, a round head on the torso's `to` end, and a goal line. Lengths in metres, y up, x towards the goal.","type":"object","required":["name","head","bones","goal"],"additionalProperties":false,"properties":{"version":{"const":1,"description":"format version; 1 if absent"},"name":{"type":"string","minLength":1},"description":{"type":"string"},"head":{"type":"object","required":["radius"],"additionalProperties":false,"properties":{"radius":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}},"bones":{"type":"array","minItems":2,"items":{"type":"object","required":["id","from","to","width"],"additionalProperties":false,"properties":{"id":{"type":"string","minLength":1},"parent":{"type":"string","minLength":1},"from":{"$ref":"#/definitions/point"},"to":{"$ref":"#/definitions/point"},"width":{"type":"number","exclusiveMinimum":0},"density":{"type":"number","exclusiveMinimum":0},"friction":{"type":"number","minimum":0}}}},"goal":{"type":"object","required":["distance"],"additionalProperties":false,"properties":{"distance":{"type":"number","exclusiveMinimum":0,"description":"metres from the head's start to the goal line"}}},"world":{"type":"object","additionalProperties":false,"properties":{"gravity":{"$ref":"#/definitions/point"},"groundFriction":{"type":"number","minimum":0},"terrain":{"type":"object","description":"the ground (default flat: the plane y = 0). Sizes are in metres and default to multiples of the creature's body length (the larger side of its bounding box); see docs/terrain.md","required":["kind"],"properties":{"kind":{"enum":["flat","hills","stairs","gaps","stumps","course","polyline"]}},"allOf":[{"if":{"type":"object","properties":{"kind":{"const":"flat"}}},"then":{"type":"object","description":"the plane y = 0","additionalProperties":false,"properties":{"kind":true}}},{"if":{"type":"object","properties":{"kind":{"const":"hills"}}},"then":{"type":"object","description":"smooth seeded hills","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"amplitude":{"type":"number","exclusiveMinimum":0,"description":"the largest crest or trough height, m; default 0.1 body lengths"},"wavelength":{"type":"number","exclusiveMinimum":0,"description":"about twice the crest-to-trough spacing, m; default 2 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stairs"}}},"then":{"type":"object","description":"flights of 3-5 steps up, a landing, 3-5 down, a landing (so the ground may go below where it started)","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"stepHeight":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"stepDepth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.3 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"gaps"}}},"then":{"type":"object","description":"pits in level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"},"depth":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.25 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"stumps"}}},"then":{"type":"object","description":"obstacles on level ground, 1-2 body lengths apart","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"height":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"},"width":{"type":"number","exclusiveMinimum":0,"description":"m; default 0.1 body lengths"}}}},{"if":{"type":"object","properties":{"kind":{"const":"course"}}},"then":{"type":"object","description":"a seeded mix of hills, stairs, pits and stumps that gets harder with distance","additionalProperties":false,"properties":{"kind":true,"seed":{"$ref":"#/definitions/terrainSeed"},"start":{"$ref":"#/definitions/terrainStart"},"difficulty":{"type":"number","exclusiveMinimum":0,"description":"scales every feature (default 1)"}}}},{"if":{"type":"object","properties":{"kind":{"const":"polyline"}}},"then":{"type":"object","description":"your own ground, continued level beyond its ends","additionalProperties":false,"required":["points"],"properties":{"kind":true,"points":{"type":"array","minItems":2,"items":{"$ref":"#/definitions/point"},"description":"[x, y] in the skeleton's coordinates, left to right (x never decreasing: equal x makes a vertical wall)"}}}}]}}}},"definitions":{"terrainSeed":{"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"},"terrainStart":{"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"},"point":{"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2}}};
+const schema18 = {"type":"array","items":{"type":"number"},"minItems":2,"maxItems":2};
+const schema21 = {"type":"integer","minimum":0,"maximum":4294967295,"description":"the terrain's own random seed (default 1): the same seed gives the same ground"};
+const schema22 = {"type":"number","description":"m, the world x where the features begin; the ground is level (y = 0) before it. Default: 0.5 body lengths ahead of the creature's front"};
 
 function validate12(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/skeleton.schema.json" */;
@@ -2941,7 +2941,7 @@ errors++;
 if(data24.kind !== undefined){
 let data54 = data24.kind;
 if(!(((((((data54 === "flat") || (data54 === "hills")) || (data54 === "stairs")) || (data54 === "gaps")) || (data54 === "stumps")) || (data54 === "course")) || (data54 === "polyline"))){
-const err137 = {instancePath:instancePath+"/world/terrain/kind",schemaPath:"#/properties/world/properties/terrain/properties/kind/enum",keyword:"enum",params:{allowedValues: schema16.properties.world.properties.terrain.properties.kind.enum},message:"must be equal to one of the allowed values"};
+const err137 = {instancePath:instancePath+"/world/terrain/kind",schemaPath:"#/properties/world/properties/terrain/properties/kind/enum",keyword:"enum",params:{allowedValues: schema17.properties.world.properties.terrain.properties.kind.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -3308,7 +3308,7 @@ if(data8.files !== undefined){
 let data11 = data8.files;
 if(data11 && typeof data11 == "object" && !Array.isArray(data11)){
 for(const key1 in data11){
-if(!(((key1 === "generations.jsonl") || (key1 === "elites.jsonl")) || (key1 === "elite.json"))){
+if(!((((key1 === "generations.jsonl") || (key1 === "elites.jsonl")) || (key1 === "champions.jsonl")) || (key1 === "elite.json"))){
 const err27 = {instancePath:instancePath+"/integrity/files",schemaPath:"#/properties/integrity/properties/files/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key1},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err27];
@@ -3583,11 +3583,11 @@ vErrors.push(err49);
 errors++;
 }
 }
-if(data11["elite.json"] !== undefined){
-let data20 = data11["elite.json"];
-if(typeof data20 === "string"){
-if(!pattern0.test(data20)){
-const err50 = {instancePath:instancePath+"/integrity/files/elite.json",schemaPath:"#/properties/integrity/properties/files/properties/elite.json/pattern",keyword:"pattern",params:{pattern: "^[0-9a-f]{64}$"},message:"must match pattern \""+"^[0-9a-f]{64}$"+"\""};
+if(data11["champions.jsonl"] !== undefined){
+let data20 = data11["champions.jsonl"];
+if(data20 && typeof data20 == "object" && !Array.isArray(data20)){
+if(data20.lines === undefined){
+const err50 = {instancePath:instancePath+"/integrity/files/champions.jsonl",schemaPath:"#/definitions/lineChain/required",keyword:"required",params:{missingProperty: "lines"},message:"must have required property '"+"lines"+"'"};
 if(vErrors === null){
 vErrors = [err50];
 }
@@ -3596,9 +3596,8 @@ vErrors.push(err50);
 }
 errors++;
 }
-}
-else {
-const err51 = {instancePath:instancePath+"/integrity/files/elite.json",schemaPath:"#/properties/integrity/properties/files/properties/elite.json/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data20.bytes === undefined){
+const err51 = {instancePath:instancePath+"/integrity/files/champions.jsonl",schemaPath:"#/definitions/lineChain/required",keyword:"required",params:{missingProperty: "bytes"},message:"must have required property '"+"bytes"+"'"};
 if(vErrors === null){
 vErrors = [err51];
 }
@@ -3607,10 +3606,8 @@ vErrors.push(err51);
 }
 errors++;
 }
-}
-}
-else {
-const err52 = {instancePath:instancePath+"/integrity/files",schemaPath:"#/properties/integrity/properties/files/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data20.chain === undefined){
+const err52 = {instancePath:instancePath+"/integrity/files/champions.jsonl",schemaPath:"#/definitions/lineChain/required",keyword:"required",params:{missingProperty: "chain"},message:"must have required property '"+"chain"+"'"};
 if(vErrors === null){
 vErrors = [err52];
 }
@@ -3619,10 +3616,9 @@ vErrors.push(err52);
 }
 errors++;
 }
-}
-}
-else {
-const err53 = {instancePath:instancePath+"/integrity",schemaPath:"#/properties/integrity/type",keyword:"type",params:{type: "object"},message:"must be object"};
+for(const key4 in data20){
+if(!(((key4 === "lines") || (key4 === "bytes")) || (key4 === "chain"))){
+const err53 = {instancePath:instancePath+"/integrity/files/champions.jsonl",schemaPath:"#/definitions/lineChain/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err53];
 }
@@ -3632,12 +3628,10 @@ vErrors.push(err53);
 errors++;
 }
 }
-if(data.runtime !== undefined){
-let data21 = data.runtime;
-if(data21 && typeof data21 == "object" && !Array.isArray(data21)){
-if(data21.node !== undefined){
-if(typeof data21.node !== "string"){
-const err54 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data20.lines !== undefined){
+let data21 = data20.lines;
+if(!(((typeof data21 == "number") && (!(data21 % 1) && !isNaN(data21))) && (isFinite(data21)))){
+const err54 = {instancePath:instancePath+"/integrity/files/champions.jsonl/lines",schemaPath:"#/definitions/lineChain/properties/lines/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err54];
 }
@@ -3646,10 +3640,9 @@ vErrors.push(err54);
 }
 errors++;
 }
-}
-if(data21.v8 !== undefined){
-if(typeof data21.v8 !== "string"){
-const err55 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if((typeof data21 == "number") && (isFinite(data21))){
+if(data21 < 0 || isNaN(data21)){
+const err55 = {instancePath:instancePath+"/integrity/files/champions.jsonl/lines",schemaPath:"#/definitions/lineChain/properties/lines/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err55];
 }
@@ -3659,9 +3652,11 @@ vErrors.push(err55);
 errors++;
 }
 }
-if(data21.userAgent !== undefined){
-if(typeof data21.userAgent !== "string"){
-const err56 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data20.bytes !== undefined){
+let data22 = data20.bytes;
+if(!(((typeof data22 == "number") && (!(data22 % 1) && !isNaN(data22))) && (isFinite(data22)))){
+const err56 = {instancePath:instancePath+"/integrity/files/champions.jsonl/bytes",schemaPath:"#/definitions/lineChain/properties/bytes/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err56];
 }
@@ -3670,15 +3665,152 @@ vErrors.push(err56);
 }
 errors++;
 }
-}
-}
-else {
-const err57 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data22 == "number") && (isFinite(data22))){
+if(data22 < 0 || isNaN(data22)){
+const err57 = {instancePath:instancePath+"/integrity/files/champions.jsonl/bytes",schemaPath:"#/definitions/lineChain/properties/bytes/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err57];
 }
 else {
 vErrors.push(err57);
+}
+errors++;
+}
+}
+}
+if(data20.chain !== undefined){
+let data23 = data20.chain;
+if(typeof data23 === "string"){
+if(!pattern0.test(data23)){
+const err58 = {instancePath:instancePath+"/integrity/files/champions.jsonl/chain",schemaPath:"#/definitions/lineChain/properties/chain/pattern",keyword:"pattern",params:{pattern: "^[0-9a-f]{64}$"},message:"must match pattern \""+"^[0-9a-f]{64}$"+"\""};
+if(vErrors === null){
+vErrors = [err58];
+}
+else {
+vErrors.push(err58);
+}
+errors++;
+}
+}
+else {
+const err59 = {instancePath:instancePath+"/integrity/files/champions.jsonl/chain",schemaPath:"#/definitions/lineChain/properties/chain/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err59];
+}
+else {
+vErrors.push(err59);
+}
+errors++;
+}
+}
+}
+else {
+const err60 = {instancePath:instancePath+"/integrity/files/champions.jsonl",schemaPath:"#/definitions/lineChain/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err60];
+}
+else {
+vErrors.push(err60);
+}
+errors++;
+}
+}
+if(data11["elite.json"] !== undefined){
+let data24 = data11["elite.json"];
+if(typeof data24 === "string"){
+if(!pattern0.test(data24)){
+const err61 = {instancePath:instancePath+"/integrity/files/elite.json",schemaPath:"#/properties/integrity/properties/files/properties/elite.json/pattern",keyword:"pattern",params:{pattern: "^[0-9a-f]{64}$"},message:"must match pattern \""+"^[0-9a-f]{64}$"+"\""};
+if(vErrors === null){
+vErrors = [err61];
+}
+else {
+vErrors.push(err61);
+}
+errors++;
+}
+}
+else {
+const err62 = {instancePath:instancePath+"/integrity/files/elite.json",schemaPath:"#/properties/integrity/properties/files/properties/elite.json/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err62];
+}
+else {
+vErrors.push(err62);
+}
+errors++;
+}
+}
+}
+else {
+const err63 = {instancePath:instancePath+"/integrity/files",schemaPath:"#/properties/integrity/properties/files/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err63];
+}
+else {
+vErrors.push(err63);
+}
+errors++;
+}
+}
+}
+else {
+const err64 = {instancePath:instancePath+"/integrity",schemaPath:"#/properties/integrity/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err64];
+}
+else {
+vErrors.push(err64);
+}
+errors++;
+}
+}
+if(data.runtime !== undefined){
+let data25 = data.runtime;
+if(data25 && typeof data25 == "object" && !Array.isArray(data25)){
+if(data25.node !== undefined){
+if(typeof data25.node !== "string"){
+const err65 = {instancePath:instancePath+"/runtime/node",schemaPath:"#/properties/runtime/properties/node/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err65];
+}
+else {
+vErrors.push(err65);
+}
+errors++;
+}
+}
+if(data25.v8 !== undefined){
+if(typeof data25.v8 !== "string"){
+const err66 = {instancePath:instancePath+"/runtime/v8",schemaPath:"#/properties/runtime/properties/v8/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err66];
+}
+else {
+vErrors.push(err66);
+}
+errors++;
+}
+}
+if(data25.userAgent !== undefined){
+if(typeof data25.userAgent !== "string"){
+const err67 = {instancePath:instancePath+"/runtime/userAgent",schemaPath:"#/properties/runtime/properties/userAgent/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(vErrors === null){
+vErrors = [err67];
+}
+else {
+vErrors.push(err67);
+}
+errors++;
+}
+}
+}
+else {
+const err68 = {instancePath:instancePath+"/runtime",schemaPath:"#/properties/runtime/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err68];
+}
+else {
+vErrors.push(err68);
 }
 errors++;
 }
@@ -3690,144 +3822,11 @@ errors = vErrors.length;
 }
 }
 if(data.config !== undefined){
-let data26 = data.config;
-if(data26 && typeof data26 == "object" && !Array.isArray(data26)){
-for(const key4 in data26){
-if(!(func8.call(schema31.properties, key4))){
-const err58 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
-if(vErrors === null){
-vErrors = [err58];
-}
-else {
-vErrors.push(err58);
-}
-errors++;
-}
-}
-if(data26.seed !== undefined){
-let data27 = data26.seed;
-if(!(((typeof data27 == "number") && (!(data27 % 1) && !isNaN(data27))) && (isFinite(data27)))){
-const err59 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err59];
-}
-else {
-vErrors.push(err59);
-}
-errors++;
-}
-if((typeof data27 == "number") && (isFinite(data27))){
-if(data27 > 4294967295 || isNaN(data27)){
-const err60 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
-if(vErrors === null){
-vErrors = [err60];
-}
-else {
-vErrors.push(err60);
-}
-errors++;
-}
-if(data27 < 0 || isNaN(data27)){
-const err61 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err61];
-}
-else {
-vErrors.push(err61);
-}
-errors++;
-}
-}
-}
-if(data26.generations !== undefined){
-let data28 = data26.generations;
-if(!(((typeof data28 == "number") && (!(data28 % 1) && !isNaN(data28))) && (isFinite(data28)))){
-const err62 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err62];
-}
-else {
-vErrors.push(err62);
-}
-errors++;
-}
-if((typeof data28 == "number") && (isFinite(data28))){
-if(data28 < 1 || isNaN(data28)){
-const err63 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
-if(vErrors === null){
-vErrors = [err63];
-}
-else {
-vErrors.push(err63);
-}
-errors++;
-}
-}
-}
-if(data26.populationSize !== undefined){
-let data29 = data26.populationSize;
-if(!(((typeof data29 == "number") && (!(data29 % 1) && !isNaN(data29))) && (isFinite(data29)))){
-const err64 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
-if(vErrors === null){
-vErrors = [err64];
-}
-else {
-vErrors.push(err64);
-}
-errors++;
-}
-if((typeof data29 == "number") && (isFinite(data29))){
-if(data29 < 2 || isNaN(data29)){
-const err65 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
-if(vErrors === null){
-vErrors = [err65];
-}
-else {
-vErrors.push(err65);
-}
-errors++;
-}
-}
-}
-if(data26.mutationRate !== undefined){
-let data30 = data26.mutationRate;
-if((typeof data30 == "number") && (isFinite(data30))){
-if(data30 > 1 || isNaN(data30)){
-const err66 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
-if(vErrors === null){
-vErrors = [err66];
-}
-else {
-vErrors.push(err66);
-}
-errors++;
-}
-if(data30 < 0 || isNaN(data30)){
-const err67 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
-if(vErrors === null){
-vErrors = [err67];
-}
-else {
-vErrors.push(err67);
-}
-errors++;
-}
-}
-else {
-const err68 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
-if(vErrors === null){
-vErrors = [err68];
-}
-else {
-vErrors.push(err68);
-}
-errors++;
-}
-}
-if(data26.elites !== undefined){
-let data31 = data26.elites;
-if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
-const err69 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+let data30 = data.config;
+if(data30 && typeof data30 == "object" && !Array.isArray(data30)){
+for(const key5 in data30){
+if(!(func8.call(schema32.properties, key5))){
+const err69 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -3836,9 +3835,11 @@ vErrors.push(err69);
 }
 errors++;
 }
-if((typeof data31 == "number") && (isFinite(data31))){
-if(data31 < 0 || isNaN(data31)){
-const err70 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data30.seed !== undefined){
+let data31 = data30.seed;
+if(!(((typeof data31 == "number") && (!(data31 % 1) && !isNaN(data31))) && (isFinite(data31)))){
+const err70 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -3847,13 +3848,9 @@ vErrors.push(err70);
 }
 errors++;
 }
-}
-}
-if(data26.crossoverRate !== undefined){
-let data32 = data26.crossoverRate;
-if((typeof data32 == "number") && (isFinite(data32))){
-if(data32 > 1 || isNaN(data32)){
-const err71 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+if((typeof data31 == "number") && (isFinite(data31))){
+if(data31 > 4294967295 || isNaN(data31)){
+const err71 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
 if(vErrors === null){
 vErrors = [err71];
 }
@@ -3862,8 +3859,8 @@ vErrors.push(err71);
 }
 errors++;
 }
-if(data32 < 0 || isNaN(data32)){
-const err72 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data31 < 0 || isNaN(data31)){
+const err72 = {instancePath:instancePath+"/config/seed",schemaPath:"config.schema.json/properties/seed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err72];
 }
@@ -3873,8 +3870,11 @@ vErrors.push(err72);
 errors++;
 }
 }
-else {
-const err73 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data30.generations !== undefined){
+let data32 = data30.generations;
+if(!(((typeof data32 == "number") && (!(data32 % 1) && !isNaN(data32))) && (isFinite(data32)))){
+const err73 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err73];
 }
@@ -3883,11 +3883,9 @@ vErrors.push(err73);
 }
 errors++;
 }
-}
-if(data26.selection !== undefined){
-let data33 = data26.selection;
-if(!(((data33 === "roulette") || (data33 === "rank")) || (data33 === "tournament"))){
-const err74 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema31.properties.selection.enum},message:"must be equal to one of the allowed values"};
+if((typeof data32 == "number") && (isFinite(data32))){
+if(data32 < 1 || isNaN(data32)){
+const err74 = {instancePath:instancePath+"/config/generations",schemaPath:"config.schema.json/properties/generations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -3897,11 +3895,11 @@ vErrors.push(err74);
 errors++;
 }
 }
-if(data26.timeStep !== undefined){
-let data34 = data26.timeStep;
-if((typeof data34 == "number") && (isFinite(data34))){
-if(data34 > 1 || isNaN(data34)){
-const err75 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+}
+if(data30.populationSize !== undefined){
+let data33 = data30.populationSize;
+if(!(((typeof data33 == "number") && (!(data33 % 1) && !isNaN(data33))) && (isFinite(data33)))){
+const err75 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err75];
 }
@@ -3910,8 +3908,9 @@ vErrors.push(err75);
 }
 errors++;
 }
-if(data34 <= 0 || isNaN(data34)){
-const err76 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data33 == "number") && (isFinite(data33))){
+if(data33 < 2 || isNaN(data33)){
+const err76 = {instancePath:instancePath+"/config/populationSize",schemaPath:"config.schema.json/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err76];
 }
@@ -3921,8 +3920,12 @@ vErrors.push(err76);
 errors++;
 }
 }
-else {
-const err77 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data30.mutationRate !== undefined){
+let data34 = data30.mutationRate;
+if((typeof data34 == "number") && (isFinite(data34))){
+if(data34 > 1 || isNaN(data34)){
+const err77 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err77];
 }
@@ -3931,11 +3934,8 @@ vErrors.push(err77);
 }
 errors++;
 }
-}
-if(data26.velocityIterations !== undefined){
-let data35 = data26.velocityIterations;
-if(!(((typeof data35 == "number") && (!(data35 % 1) && !isNaN(data35))) && (isFinite(data35)))){
-const err78 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data34 < 0 || isNaN(data34)){
+const err78 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err78];
 }
@@ -3944,9 +3944,9 @@ vErrors.push(err78);
 }
 errors++;
 }
-if((typeof data35 == "number") && (isFinite(data35))){
-if(data35 < 1 || isNaN(data35)){
-const err79 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+else {
+const err79 = {instancePath:instancePath+"/config/mutationRate",schemaPath:"config.schema.json/properties/mutationRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err79];
 }
@@ -3956,11 +3956,10 @@ vErrors.push(err79);
 errors++;
 }
 }
-}
-if(data26.positionIterations !== undefined){
-let data36 = data26.positionIterations;
-if(!(((typeof data36 == "number") && (!(data36 % 1) && !isNaN(data36))) && (isFinite(data36)))){
-const err80 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data30.elites !== undefined){
+let data35 = data30.elites;
+if(!(((typeof data35 == "number") && (!(data35 % 1) && !isNaN(data35))) && (isFinite(data35)))){
+const err80 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err80];
 }
@@ -3969,9 +3968,9 @@ vErrors.push(err80);
 }
 errors++;
 }
-if((typeof data36 == "number") && (isFinite(data36))){
-if(data36 < 1 || isNaN(data36)){
-const err81 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data35 == "number") && (isFinite(data35))){
+if(data35 < 0 || isNaN(data35)){
+const err81 = {instancePath:instancePath+"/config/elites",schemaPath:"config.schema.json/properties/elites/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err81];
 }
@@ -3982,10 +3981,11 @@ errors++;
 }
 }
 }
-if(data26.maxSteps !== undefined){
-let data37 = data26.maxSteps;
-if(!(((typeof data37 == "number") && (!(data37 % 1) && !isNaN(data37))) && (isFinite(data37)))){
-const err82 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data30.crossoverRate !== undefined){
+let data36 = data30.crossoverRate;
+if((typeof data36 == "number") && (isFinite(data36))){
+if(data36 > 1 || isNaN(data36)){
+const err82 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err82];
 }
@@ -3994,9 +3994,8 @@ vErrors.push(err82);
 }
 errors++;
 }
-if((typeof data37 == "number") && (isFinite(data37))){
-if(data37 < 1 || isNaN(data37)){
-const err83 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data36 < 0 || isNaN(data36)){
+const err83 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err83];
 }
@@ -4006,12 +4005,8 @@ vErrors.push(err83);
 errors++;
 }
 }
-}
-if(data26.motorStrength !== undefined){
-let data38 = data26.motorStrength;
-if((typeof data38 == "number") && (isFinite(data38))){
-if(data38 <= 0 || isNaN(data38)){
-const err84 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err84 = {instancePath:instancePath+"/config/crossoverRate",schemaPath:"config.schema.json/properties/crossoverRate/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -4021,8 +4016,10 @@ vErrors.push(err84);
 errors++;
 }
 }
-else {
-const err85 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data30.selection !== undefined){
+let data37 = data30.selection;
+if(!(((data37 === "roulette") || (data37 === "rank")) || (data37 === "tournament"))){
+const err85 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema32.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err85];
 }
@@ -4032,11 +4029,11 @@ vErrors.push(err85);
 errors++;
 }
 }
-if(data26.jointSpeed !== undefined){
-let data39 = data26.jointSpeed;
-if((typeof data39 == "number") && (isFinite(data39))){
-if(data39 > 1000 || isNaN(data39)){
-const err86 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data30.timeStep !== undefined){
+let data38 = data30.timeStep;
+if((typeof data38 == "number") && (isFinite(data38))){
+if(data38 > 1 || isNaN(data38)){
+const err86 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err86];
 }
@@ -4045,8 +4042,8 @@ vErrors.push(err86);
 }
 errors++;
 }
-if(data39 < 0 || isNaN(data39)){
-const err87 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data38 <= 0 || isNaN(data38)){
+const err87 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -4057,7 +4054,7 @@ errors++;
 }
 }
 else {
-const err88 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err88 = {instancePath:instancePath+"/config/timeStep",schemaPath:"config.schema.json/properties/timeStep/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -4067,9 +4064,10 @@ vErrors.push(err88);
 errors++;
 }
 }
-if(data26.stopAtGoal !== undefined){
-if(typeof data26.stopAtGoal !== "boolean"){
-const err89 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if(data30.velocityIterations !== undefined){
+let data39 = data30.velocityIterations;
+if(!(((typeof data39 == "number") && (!(data39 % 1) && !isNaN(data39))) && (isFinite(data39)))){
+const err89 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -4078,11 +4076,9 @@ vErrors.push(err89);
 }
 errors++;
 }
-}
-if(data26.task !== undefined){
-let data41 = data26.task;
-if(!((((data41 === "distance") || (data41 === "jump")) || (data41 === "climb")) || (data41 === "obstacles"))){
-const err90 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema31.properties.task.enum},message:"must be equal to one of the allowed values"};
+if((typeof data39 == "number") && (isFinite(data39))){
+if(data39 < 1 || isNaN(data39)){
+const err90 = {instancePath:instancePath+"/config/velocityIterations",schemaPath:"config.schema.json/properties/velocityIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -4092,10 +4088,11 @@ vErrors.push(err90);
 errors++;
 }
 }
-if(data26.terrainSamples !== undefined){
-let data42 = data26.terrainSamples;
-if(!(((typeof data42 == "number") && (!(data42 % 1) && !isNaN(data42))) && (isFinite(data42)))){
-const err91 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+}
+if(data30.positionIterations !== undefined){
+let data40 = data30.positionIterations;
+if(!(((typeof data40 == "number") && (!(data40 % 1) && !isNaN(data40))) && (isFinite(data40)))){
+const err91 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -4104,9 +4101,9 @@ vErrors.push(err91);
 }
 errors++;
 }
-if((typeof data42 == "number") && (isFinite(data42))){
-if(data42 > 64 || isNaN(data42)){
-const err92 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+if((typeof data40 == "number") && (isFinite(data40))){
+if(data40 < 1 || isNaN(data40)){
+const err92 = {instancePath:instancePath+"/config/positionIterations",schemaPath:"config.schema.json/properties/positionIterations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -4115,8 +4112,12 @@ vErrors.push(err92);
 }
 errors++;
 }
-if(data42 < 1 || isNaN(data42)){
-const err93 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data30.maxSteps !== undefined){
+let data41 = data30.maxSteps;
+if(!(((typeof data41 == "number") && (!(data41 % 1) && !isNaN(data41))) && (isFinite(data41)))){
+const err93 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -4125,11 +4126,9 @@ vErrors.push(err93);
 }
 errors++;
 }
-}
-}
-if(data26.recipe !== undefined){
-if(typeof data26.recipe !== "string"){
-const err94 = {instancePath:instancePath+"/config/recipe",schemaPath:"config.schema.json/properties/recipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if((typeof data41 == "number") && (isFinite(data41))){
+if(data41 < 1 || isNaN(data41)){
+const err94 = {instancePath:instancePath+"/config/maxSteps",schemaPath:"config.schema.json/properties/maxSteps/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err94];
 }
@@ -4139,11 +4138,12 @@ vErrors.push(err94);
 errors++;
 }
 }
-if(data26.fromRecipe !== undefined){
-let data44 = data26.fromRecipe;
-if(typeof data44 === "string"){
-if(func2(data44) > 1000){
-const err95 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/maxLength",keyword:"maxLength",params:{limit: 1000},message:"must NOT have more than 1000 characters"};
+}
+if(data30.motorStrength !== undefined){
+let data42 = data30.motorStrength;
+if((typeof data42 == "number") && (isFinite(data42))){
+if(data42 <= 0 || isNaN(data42)){
+const err95 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err95];
 }
@@ -4152,8 +4152,9 @@ vErrors.push(err95);
 }
 errors++;
 }
-if(func2(data44) < 1){
-const err96 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+}
+else {
+const err96 = {instancePath:instancePath+"/config/motorStrength",schemaPath:"config.schema.json/properties/motorStrength/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err96];
 }
@@ -4163,8 +4164,11 @@ vErrors.push(err96);
 errors++;
 }
 }
-else {
-const err97 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data30.jointSpeed !== undefined){
+let data43 = data30.jointSpeed;
+if((typeof data43 == "number") && (isFinite(data43))){
+if(data43 > 1000 || isNaN(data43)){
+const err97 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err97];
 }
@@ -4173,15 +4177,8 @@ vErrors.push(err97);
 }
 errors++;
 }
-}
-if(data26.fitness !== undefined){
-let data45 = data26.fitness;
-const _errs95 = errors;
-let valid12 = false;
-let passing0 = null;
-const _errs96 = errors;
-if(typeof data45 !== "string"){
-const err98 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data43 < 0 || isNaN(data43)){
+const err98 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err98];
 }
@@ -4190,8 +4187,9 @@ vErrors.push(err98);
 }
 errors++;
 }
-if(!((((data45 === "report") || (data45 === "natural")) || (data45 === "locomotion")) || (data45 === "locomotion-v1"))){
-const err99 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+}
+else {
+const err99 = {instancePath:instancePath+"/config/jointSpeed",schemaPath:"config.schema.json/properties/jointSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err99];
 }
@@ -4200,15 +4198,10 @@ vErrors.push(err99);
 }
 errors++;
 }
-var _valid0 = _errs96 === errors;
-if(_valid0){
-valid12 = true;
-passing0 = 0;
 }
-const _errs98 = errors;
-if(data45 && typeof data45 == "object" && !Array.isArray(data45)){
-if(data45.name === undefined){
-const err100 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
+if(data30.stopAtGoal !== undefined){
+if(typeof data30.stopAtGoal !== "boolean"){
+const err100 = {instancePath:instancePath+"/config/stopAtGoal",schemaPath:"config.schema.json/properties/stopAtGoal/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err100];
 }
@@ -4217,8 +4210,11 @@ vErrors.push(err100);
 }
 errors++;
 }
-if(data45.terms === undefined){
-const err101 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
+}
+if(data30.task !== undefined){
+let data45 = data30.task;
+if(!((((data45 === "distance") || (data45 === "jump")) || (data45 === "climb")) || (data45 === "obstacles"))){
+const err101 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema32.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err101];
 }
@@ -4227,9 +4223,11 @@ vErrors.push(err101);
 }
 errors++;
 }
-for(const key5 in data45){
-if(!(((key5 === "name") || (key5 === "terms")) || (key5 === "endWhenFallen"))){
-const err102 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key5},message:"must NOT have additional properties"};
+}
+if(data30.terrainSamples !== undefined){
+let data46 = data30.terrainSamples;
+if(!(((typeof data46 == "number") && (!(data46 % 1) && !isNaN(data46))) && (isFinite(data46)))){
+const err102 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err102];
 }
@@ -4238,12 +4236,9 @@ vErrors.push(err102);
 }
 errors++;
 }
-}
-if(data45.name !== undefined){
-let data46 = data45.name;
-if(typeof data46 === "string"){
-if(func2(data46) < 1){
-const err103 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
+if((typeof data46 == "number") && (isFinite(data46))){
+if(data46 > 64 || isNaN(data46)){
+const err103 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err103];
 }
@@ -4252,9 +4247,8 @@ vErrors.push(err103);
 }
 errors++;
 }
-}
-else {
-const err104 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
+if(data46 < 1 || isNaN(data46)){
+const err104 = {instancePath:instancePath+"/config/terrainSamples",schemaPath:"config.schema.json/properties/terrainSamples/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err104];
 }
@@ -4264,14 +4258,10 @@ vErrors.push(err104);
 errors++;
 }
 }
-if(data45.terms !== undefined){
-let data47 = data45.terms;
-if(data47 && typeof data47 == "object" && !Array.isArray(data47)){
-for(const key6 in data47){
-let data48 = data47[key6];
-if((typeof data48 == "number") && (isFinite(data48))){
-if(data48 < 0 || isNaN(data48)){
-const err105 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data30.recipe !== undefined){
+if(typeof data30.recipe !== "string"){
+const err105 = {instancePath:instancePath+"/config/recipe",schemaPath:"config.schema.json/properties/recipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err105];
 }
@@ -4281,8 +4271,11 @@ vErrors.push(err105);
 errors++;
 }
 }
-else {
-const err106 = {instancePath:instancePath+"/config/fitness/terms/" + key6.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data30.fromRecipe !== undefined){
+let data48 = data30.fromRecipe;
+if(typeof data48 === "string"){
+if(func2(data48) > 1000){
+const err106 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/maxLength",keyword:"maxLength",params:{limit: 1000},message:"must NOT have more than 1000 characters"};
 if(vErrors === null){
 vErrors = [err106];
 }
@@ -4291,10 +4284,8 @@ vErrors.push(err106);
 }
 errors++;
 }
-}
-}
-else {
-const err107 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(func2(data48) < 1){
+const err107 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err107];
 }
@@ -4304,9 +4295,8 @@ vErrors.push(err107);
 errors++;
 }
 }
-if(data45.endWhenFallen !== undefined){
-if(typeof data45.endWhenFallen !== "boolean"){
-const err108 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+else {
+const err108 = {instancePath:instancePath+"/config/fromRecipe",schemaPath:"config.schema.json/properties/fromRecipe/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err108];
 }
@@ -4316,9 +4306,14 @@ vErrors.push(err108);
 errors++;
 }
 }
-}
-else {
-const err109 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data30.fitness !== undefined){
+let data49 = data30.fitness;
+const _errs105 = errors;
+let valid14 = false;
+let passing0 = null;
+const _errs106 = errors;
+if(typeof data49 !== "string"){
+const err109 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err109];
 }
@@ -4327,19 +4322,8 @@ vErrors.push(err109);
 }
 errors++;
 }
-var _valid0 = _errs98 === errors;
-if(_valid0 && valid12){
-valid12 = false;
-passing0 = [passing0, 1];
-}
-else {
-if(_valid0){
-valid12 = true;
-passing0 = 1;
-}
-}
-if(!valid12){
-const err110 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
+if(!((((data49 === "report") || (data49 === "natural")) || (data49 === "locomotion")) || (data49 === "locomotion-v1"))){
+const err110 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema32.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err110];
 }
@@ -4348,27 +4332,15 @@ vErrors.push(err110);
 }
 errors++;
 }
-else {
-errors = _errs95;
-if(vErrors !== null){
-if(_errs95){
-vErrors.length = _errs95;
+var _valid0 = _errs106 === errors;
+if(_valid0){
+valid14 = true;
+passing0 = 0;
 }
-else {
-vErrors = null;
-}
-}
-}
-}
-if(data26.fitnessWeights !== undefined){
-let data50 = data26.fitnessWeights;
-if(data50 && typeof data50 == "object" && !Array.isArray(data50)){
-for(const key7 in data50){
-if(!((((key7 === "goal") || (key7 === "backtrack")) || (key7 === "headContact")) || (key7 === "time"))){
-let data51 = data50[key7];
-if((typeof data51 == "number") && (isFinite(data51))){
-if(data51 < 0 || isNaN(data51)){
-const err111 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const _errs108 = errors;
+if(data49 && typeof data49 == "object" && !Array.isArray(data49)){
+if(data49.name === undefined){
+const err111 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "name"},message:"must have required property '"+"name"+"'"};
 if(vErrors === null){
 vErrors = [err111];
 }
@@ -4377,9 +4349,8 @@ vErrors.push(err111);
 }
 errors++;
 }
-}
-else {
-const err112 = {instancePath:instancePath+"/config/fitnessWeights/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data49.terms === undefined){
+const err112 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/required",keyword:"required",params:{missingProperty: "terms"},message:"must have required property '"+"terms"+"'"};
 if(vErrors === null){
 vErrors = [err112];
 }
@@ -4388,13 +4359,9 @@ vErrors.push(err112);
 }
 errors++;
 }
-}
-}
-if(data50.goal !== undefined){
-let data52 = data50.goal;
-if((typeof data52 == "number") && (isFinite(data52))){
-if(data52 <= 0 || isNaN(data52)){
-const err113 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+for(const key6 in data49){
+if(!(((key6 === "name") || (key6 === "terms")) || (key6 === "endWhenFallen"))){
+const err113 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err113];
 }
@@ -4404,8 +4371,11 @@ vErrors.push(err113);
 errors++;
 }
 }
-else {
-const err114 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data49.name !== undefined){
+let data50 = data49.name;
+if(typeof data50 === "string"){
+if(func2(data50) < 1){
+const err114 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/minLength",keyword:"minLength",params:{limit: 1},message:"must NOT have fewer than 1 characters"};
 if(vErrors === null){
 vErrors = [err114];
 }
@@ -4415,11 +4385,8 @@ vErrors.push(err114);
 errors++;
 }
 }
-if(data50.backtrack !== undefined){
-let data53 = data50.backtrack;
-if((typeof data53 == "number") && (isFinite(data53))){
-if(data53 < 0 || isNaN(data53)){
-const err115 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err115 = {instancePath:instancePath+"/config/fitness/name",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/name/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err115];
 }
@@ -4429,8 +4396,14 @@ vErrors.push(err115);
 errors++;
 }
 }
-else {
-const err116 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data49.terms !== undefined){
+let data51 = data49.terms;
+if(data51 && typeof data51 == "object" && !Array.isArray(data51)){
+for(const key7 in data51){
+let data52 = data51[key7];
+if((typeof data52 == "number") && (isFinite(data52))){
+if(data52 < 0 || isNaN(data52)){
+const err116 = {instancePath:instancePath+"/config/fitness/terms/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -4440,11 +4413,8 @@ vErrors.push(err116);
 errors++;
 }
 }
-if(data50.headContact !== undefined){
-let data54 = data50.headContact;
-if((typeof data54 == "number") && (isFinite(data54))){
-if(data54 < 0 || isNaN(data54)){
-const err117 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err117 = {instancePath:instancePath+"/config/fitness/terms/" + key7.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err117];
 }
@@ -4454,8 +4424,9 @@ vErrors.push(err117);
 errors++;
 }
 }
+}
 else {
-const err118 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err118 = {instancePath:instancePath+"/config/fitness/terms",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/terms/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err118];
 }
@@ -4465,11 +4436,9 @@ vErrors.push(err118);
 errors++;
 }
 }
-if(data50.time !== undefined){
-let data55 = data50.time;
-if((typeof data55 == "number") && (isFinite(data55))){
-if(data55 < 0 || isNaN(data55)){
-const err119 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data49.endWhenFallen !== undefined){
+if(typeof data49.endWhenFallen !== "boolean"){
+const err119 = {instancePath:instancePath+"/config/fitness/endWhenFallen",schemaPath:"config.schema.json/properties/fitness/oneOf/1/properties/endWhenFallen/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err119];
 }
@@ -4479,8 +4448,9 @@ vErrors.push(err119);
 errors++;
 }
 }
+}
 else {
-const err120 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err120 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/1/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -4489,10 +4459,19 @@ vErrors.push(err120);
 }
 errors++;
 }
-}
+var _valid0 = _errs108 === errors;
+if(_valid0 && valid14){
+valid14 = false;
+passing0 = [passing0, 1];
 }
 else {
-const err121 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(_valid0){
+valid14 = true;
+passing0 = 1;
+}
+}
+if(!valid14){
+const err121 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf",keyword:"oneOf",params:{passingSchemas: passing0},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err121];
 }
@@ -4501,11 +4480,27 @@ vErrors.push(err121);
 }
 errors++;
 }
+else {
+errors = _errs105;
+if(vErrors !== null){
+if(_errs105){
+vErrors.length = _errs105;
 }
-if(data26.optimizer !== undefined){
-let data56 = data26.optimizer;
-if(!(((data56 === "ga") || (data56 === "cmaes")) || (data56 === "map-elites"))){
-const err122 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+else {
+vErrors = null;
+}
+}
+}
+}
+if(data30.fitnessWeights !== undefined){
+let data54 = data30.fitnessWeights;
+if(data54 && typeof data54 == "object" && !Array.isArray(data54)){
+for(const key8 in data54){
+if(!((((key8 === "goal") || (key8 === "backtrack")) || (key8 === "headContact")) || (key8 === "time"))){
+let data55 = data54[key8];
+if((typeof data55 == "number") && (isFinite(data55))){
+if(data55 < 0 || isNaN(data55)){
+const err122 = {instancePath:instancePath+"/config/fitnessWeights/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err122];
 }
@@ -4515,10 +4510,8 @@ vErrors.push(err122);
 errors++;
 }
 }
-if(data26.evaluations !== undefined){
-let data57 = data26.evaluations;
-if(!(((typeof data57 == "number") && (!(data57 % 1) && !isNaN(data57))) && (isFinite(data57)))){
-const err123 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err123 = {instancePath:instancePath+"/config/fitnessWeights/" + key8.replace(/~/g, "~0").replace(/\//g, "~1"),schemaPath:"config.schema.json/properties/fitnessWeights/additionalProperties/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err123];
 }
@@ -4527,9 +4520,13 @@ vErrors.push(err123);
 }
 errors++;
 }
-if((typeof data57 == "number") && (isFinite(data57))){
-if(data57 < 1 || isNaN(data57)){
-const err124 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data54.goal !== undefined){
+let data56 = data54.goal;
+if((typeof data56 == "number") && (isFinite(data56))){
+if(data56 <= 0 || isNaN(data56)){
+const err124 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err124];
 }
@@ -4539,13 +4536,8 @@ vErrors.push(err124);
 errors++;
 }
 }
-}
-if(data26.cmaes !== undefined){
-let data58 = data26.cmaes;
-if(data58 && typeof data58 == "object" && !Array.isArray(data58)){
-for(const key8 in data58){
-if(!(func8.call(schema31.properties.cmaes.properties, key8))){
-const err125 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key8},message:"must NOT have additional properties"};
+else {
+const err125 = {instancePath:instancePath+"/config/fitnessWeights/goal",schemaPath:"config.schema.json/properties/fitnessWeights/properties/goal/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -4555,10 +4547,11 @@ vErrors.push(err125);
 errors++;
 }
 }
-if(data58.populationSize !== undefined){
-let data59 = data58.populationSize;
-if(!(((typeof data59 == "number") && (!(data59 % 1) && !isNaN(data59))) && (isFinite(data59)))){
-const err126 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data54.backtrack !== undefined){
+let data57 = data54.backtrack;
+if((typeof data57 == "number") && (isFinite(data57))){
+if(data57 < 0 || isNaN(data57)){
+const err126 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err126];
 }
@@ -4567,9 +4560,9 @@ vErrors.push(err126);
 }
 errors++;
 }
-if((typeof data59 == "number") && (isFinite(data59))){
-if(data59 < 2 || isNaN(data59)){
-const err127 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
+}
+else {
+const err127 = {instancePath:instancePath+"/config/fitnessWeights/backtrack",schemaPath:"config.schema.json/properties/fitnessWeights/properties/backtrack/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err127];
 }
@@ -4579,12 +4572,11 @@ vErrors.push(err127);
 errors++;
 }
 }
-}
-if(data58.sigma0 !== undefined){
-let data60 = data58.sigma0;
-if((typeof data60 == "number") && (isFinite(data60))){
-if(data60 > 10 || isNaN(data60)){
-const err128 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data54.headContact !== undefined){
+let data58 = data54.headContact;
+if((typeof data58 == "number") && (isFinite(data58))){
+if(data58 < 0 || isNaN(data58)){
+const err128 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err128];
 }
@@ -4593,8 +4585,9 @@ vErrors.push(err128);
 }
 errors++;
 }
-if(data60 <= 0 || isNaN(data60)){
-const err129 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err129 = {instancePath:instancePath+"/config/fitnessWeights/headContact",schemaPath:"config.schema.json/properties/fitnessWeights/properties/headContact/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err129];
 }
@@ -4604,8 +4597,11 @@ vErrors.push(err129);
 errors++;
 }
 }
-else {
-const err130 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data54.time !== undefined){
+let data59 = data54.time;
+if((typeof data59 == "number") && (isFinite(data59))){
+if(data59 < 0 || isNaN(data59)){
+const err130 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err130];
 }
@@ -4615,10 +4611,8 @@ vErrors.push(err130);
 errors++;
 }
 }
-if(data58.restarts !== undefined){
-let data61 = data58.restarts;
-if(!(((typeof data61 == "number") && (!(data61 % 1) && !isNaN(data61))) && (isFinite(data61)))){
-const err131 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err131 = {instancePath:instancePath+"/config/fitnessWeights/time",schemaPath:"config.schema.json/properties/fitnessWeights/properties/time/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err131];
 }
@@ -4627,9 +4621,10 @@ vErrors.push(err131);
 }
 errors++;
 }
-if((typeof data61 == "number") && (isFinite(data61))){
-if(data61 < 0 || isNaN(data61)){
-const err132 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+else {
+const err132 = {instancePath:instancePath+"/config/fitnessWeights",schemaPath:"config.schema.json/properties/fitnessWeights/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err132];
 }
@@ -4639,12 +4634,10 @@ vErrors.push(err132);
 errors++;
 }
 }
-}
-if(data58.populationGrowth !== undefined){
-let data62 = data58.populationGrowth;
-if((typeof data62 == "number") && (isFinite(data62))){
-if(data62 < 1 || isNaN(data62)){
-const err133 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if(data30.optimizer !== undefined){
+let data60 = data30.optimizer;
+if(!(((data60 === "ga") || (data60 === "cmaes")) || (data60 === "map-elites"))){
+const err133 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema32.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err133];
 }
@@ -4654,8 +4647,10 @@ vErrors.push(err133);
 errors++;
 }
 }
-else {
-const err134 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data30.evaluations !== undefined){
+let data61 = data30.evaluations;
+if(!(((typeof data61 == "number") && (!(data61 % 1) && !isNaN(data61))) && (isFinite(data61)))){
+const err134 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err134];
 }
@@ -4664,11 +4659,9 @@ vErrors.push(err134);
 }
 errors++;
 }
-}
-if(data58.stallGenerations !== undefined){
-let data63 = data58.stallGenerations;
-if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
-const err135 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if((typeof data61 == "number") && (isFinite(data61))){
+if(data61 < 1 || isNaN(data61)){
+const err135 = {instancePath:instancePath+"/config/evaluations",schemaPath:"config.schema.json/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err135];
 }
@@ -4677,9 +4670,14 @@ vErrors.push(err135);
 }
 errors++;
 }
-if((typeof data63 == "number") && (isFinite(data63))){
-if(data63 < 1 || isNaN(data63)){
-const err136 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+if(data30.cmaes !== undefined){
+let data62 = data30.cmaes;
+if(data62 && typeof data62 == "object" && !Array.isArray(data62)){
+for(const key9 in data62){
+if(!(func8.call(schema32.properties.cmaes.properties, key9))){
+const err136 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -4689,12 +4687,10 @@ vErrors.push(err136);
 errors++;
 }
 }
-}
-if(data58.tolFun !== undefined){
-let data64 = data58.tolFun;
-if((typeof data64 == "number") && (isFinite(data64))){
-if(data64 < 0 || isNaN(data64)){
-const err137 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data62.populationSize !== undefined){
+let data63 = data62.populationSize;
+if(!(((typeof data63 == "number") && (!(data63 % 1) && !isNaN(data63))) && (isFinite(data63)))){
+const err137 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err137];
 }
@@ -4703,9 +4699,9 @@ vErrors.push(err137);
 }
 errors++;
 }
-}
-else {
-const err138 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data63 == "number") && (isFinite(data63))){
+if(data63 < 2 || isNaN(data63)){
+const err138 = {instancePath:instancePath+"/config/cmaes/populationSize",schemaPath:"config.schema.json/properties/cmaes/properties/populationSize/minimum",keyword:"minimum",params:{comparison: ">=", limit: 2},message:"must be >= 2"};
 if(vErrors === null){
 vErrors = [err138];
 }
@@ -4715,11 +4711,12 @@ vErrors.push(err138);
 errors++;
 }
 }
-if(data58.tolFunHist !== undefined){
-let data65 = data58.tolFunHist;
-if((typeof data65 == "number") && (isFinite(data65))){
-if(data65 < 0 || isNaN(data65)){
-const err139 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data62.sigma0 !== undefined){
+let data64 = data62.sigma0;
+if((typeof data64 == "number") && (isFinite(data64))){
+if(data64 > 10 || isNaN(data64)){
+const err139 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err139];
 }
@@ -4728,9 +4725,8 @@ vErrors.push(err139);
 }
 errors++;
 }
-}
-else {
-const err140 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data64 <= 0 || isNaN(data64)){
+const err140 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err140];
 }
@@ -4740,11 +4736,8 @@ vErrors.push(err140);
 errors++;
 }
 }
-if(data58.tolX !== undefined){
-let data66 = data58.tolX;
-if((typeof data66 == "number") && (isFinite(data66))){
-if(data66 < 0 || isNaN(data66)){
-const err141 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+else {
+const err141 = {instancePath:instancePath+"/config/cmaes/sigma0",schemaPath:"config.schema.json/properties/cmaes/properties/sigma0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err141];
 }
@@ -4754,8 +4747,10 @@ vErrors.push(err141);
 errors++;
 }
 }
-else {
-const err142 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data62.restarts !== undefined){
+let data65 = data62.restarts;
+if(!(((typeof data65 == "number") && (!(data65 % 1) && !isNaN(data65))) && (isFinite(data65)))){
+const err142 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err142];
 }
@@ -4764,12 +4759,9 @@ vErrors.push(err142);
 }
 errors++;
 }
-}
-if(data58.tolConditionCov !== undefined){
-let data67 = data58.tolConditionCov;
-if((typeof data67 == "number") && (isFinite(data67))){
-if(data67 < 1 || isNaN(data67)){
-const err143 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+if((typeof data65 == "number") && (isFinite(data65))){
+if(data65 < 0 || isNaN(data65)){
+const err143 = {instancePath:instancePath+"/config/cmaes/restarts",schemaPath:"config.schema.json/properties/cmaes/properties/restarts/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err143];
 }
@@ -4779,8 +4771,12 @@ vErrors.push(err143);
 errors++;
 }
 }
-else {
-const err144 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+if(data62.populationGrowth !== undefined){
+let data66 = data62.populationGrowth;
+if((typeof data66 == "number") && (isFinite(data66))){
+if(data66 < 1 || isNaN(data66)){
+const err144 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err144];
 }
@@ -4790,10 +4786,8 @@ vErrors.push(err144);
 errors++;
 }
 }
-if(data58.tolFlatFitness !== undefined){
-let data68 = data58.tolFlatFitness;
-if(!(((typeof data68 == "number") && (!(data68 % 1) && !isNaN(data68))) && (isFinite(data68)))){
-const err145 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err145 = {instancePath:instancePath+"/config/cmaes/populationGrowth",schemaPath:"config.schema.json/properties/cmaes/properties/populationGrowth/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -4802,9 +4796,11 @@ vErrors.push(err145);
 }
 errors++;
 }
-if((typeof data68 == "number") && (isFinite(data68))){
-if(data68 < 1 || isNaN(data68)){
-const err146 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+if(data62.stallGenerations !== undefined){
+let data67 = data62.stallGenerations;
+if(!(((typeof data67 == "number") && (!(data67 % 1) && !isNaN(data67))) && (isFinite(data67)))){
+const err146 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err146];
 }
@@ -4813,11 +4809,9 @@ vErrors.push(err146);
 }
 errors++;
 }
-}
-}
-if(data58.active !== undefined){
-if(typeof data58.active !== "boolean"){
-const err147 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+if((typeof data67 == "number") && (isFinite(data67))){
+if(data67 < 1 || isNaN(data67)){
+const err147 = {instancePath:instancePath+"/config/cmaes/stallGenerations",schemaPath:"config.schema.json/properties/cmaes/properties/stallGenerations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err147];
 }
@@ -4827,9 +4821,12 @@ vErrors.push(err147);
 errors++;
 }
 }
-if(data58.elitist !== undefined){
-if(typeof data58.elitist !== "boolean"){
-const err148 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
+}
+if(data62.tolFun !== undefined){
+let data68 = data62.tolFun;
+if((typeof data68 == "number") && (isFinite(data68))){
+if(data68 < 0 || isNaN(data68)){
+const err148 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err148];
 }
@@ -4839,9 +4836,8 @@ vErrors.push(err148);
 errors++;
 }
 }
-}
 else {
-const err149 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err149 = {instancePath:instancePath+"/config/cmaes/tolFun",schemaPath:"config.schema.json/properties/cmaes/properties/tolFun/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err149];
 }
@@ -4851,12 +4847,11 @@ vErrors.push(err149);
 errors++;
 }
 }
-if(data26.mapElites !== undefined){
-let data71 = data26.mapElites;
-if(data71 && typeof data71 == "object" && !Array.isArray(data71)){
-for(const key9 in data71){
-if(!((((key9 === "descriptor") || (key9 === "initialEvaluations")) || (key9 === "isoSigma")) || (key9 === "lineSigma"))){
-const err150 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key9},message:"must NOT have additional properties"};
+if(data62.tolFunHist !== undefined){
+let data69 = data62.tolFunHist;
+if((typeof data69 == "number") && (isFinite(data69))){
+if(data69 < 0 || isNaN(data69)){
+const err150 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err150];
 }
@@ -4866,11 +4861,8 @@ vErrors.push(err150);
 errors++;
 }
 }
-if(data71.descriptor !== undefined){
-let data72 = data71.descriptor;
-if(data72 && typeof data72 == "object" && !Array.isArray(data72)){
-if(data72.names === undefined){
-const err151 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
+else {
+const err151 = {instancePath:instancePath+"/config/cmaes/tolFunHist",schemaPath:"config.schema.json/properties/cmaes/properties/tolFunHist/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err151];
 }
@@ -4879,8 +4871,12 @@ vErrors.push(err151);
 }
 errors++;
 }
-if(data72.bins === undefined){
-const err152 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
+}
+if(data62.tolX !== undefined){
+let data70 = data62.tolX;
+if((typeof data70 == "number") && (isFinite(data70))){
+if(data70 < 0 || isNaN(data70)){
+const err152 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err152];
 }
@@ -4889,9 +4885,9 @@ vErrors.push(err152);
 }
 errors++;
 }
-for(const key10 in data72){
-if(!(((key10 === "names") || (key10 === "ranges")) || (key10 === "bins"))){
-const err153 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
+}
+else {
+const err153 = {instancePath:instancePath+"/config/cmaes/tolX",schemaPath:"config.schema.json/properties/cmaes/properties/tolX/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err153];
 }
@@ -4901,11 +4897,11 @@ vErrors.push(err153);
 errors++;
 }
 }
-if(data72.names !== undefined){
-let data73 = data72.names;
-if(Array.isArray(data73)){
-if(data73.length > 8){
-const err154 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+if(data62.tolConditionCov !== undefined){
+let data71 = data62.tolConditionCov;
+if((typeof data71 == "number") && (isFinite(data71))){
+if(data71 < 1 || isNaN(data71)){
+const err154 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err154];
 }
@@ -4914,8 +4910,9 @@ vErrors.push(err154);
 }
 errors++;
 }
-if(data73.length < 1){
-const err155 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+else {
+const err155 = {instancePath:instancePath+"/config/cmaes/tolConditionCov",schemaPath:"config.schema.json/properties/cmaes/properties/tolConditionCov/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err155];
 }
@@ -4924,10 +4921,11 @@ vErrors.push(err155);
 }
 errors++;
 }
-const len0 = data73.length;
-for(let i0=0; i0<len0; i0++){
-if(typeof data73[i0] !== "string"){
-const err156 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
+}
+if(data62.tolFlatFitness !== undefined){
+let data72 = data62.tolFlatFitness;
+if(!(((typeof data72 == "number") && (!(data72 % 1) && !isNaN(data72))) && (isFinite(data72)))){
+const err156 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err156];
 }
@@ -4936,10 +4934,9 @@ vErrors.push(err156);
 }
 errors++;
 }
-}
-}
-else {
-const err157 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data72 == "number") && (isFinite(data72))){
+if(data72 < 1 || isNaN(data72)){
+const err157 = {instancePath:instancePath+"/config/cmaes/tolFlatFitness",schemaPath:"config.schema.json/properties/cmaes/properties/tolFlatFitness/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err157];
 }
@@ -4949,15 +4946,10 @@ vErrors.push(err157);
 errors++;
 }
 }
-if(data72.ranges !== undefined){
-let data75 = data72.ranges;
-if(Array.isArray(data75)){
-const len1 = data75.length;
-for(let i1=0; i1<len1; i1++){
-let data76 = data75[i1];
-if(Array.isArray(data76)){
-if(data76.length > 2){
-const err158 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
+}
+if(data62.active !== undefined){
+if(typeof data62.active !== "boolean"){
+const err158 = {instancePath:instancePath+"/config/cmaes/active",schemaPath:"config.schema.json/properties/cmaes/properties/active/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err158];
 }
@@ -4966,8 +4958,10 @@ vErrors.push(err158);
 }
 errors++;
 }
-if(data76.length < 2){
-const err159 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
+}
+if(data62.elitist !== undefined){
+if(typeof data62.elitist !== "boolean"){
+const err159 = {instancePath:instancePath+"/config/cmaes/elitist",schemaPath:"config.schema.json/properties/cmaes/properties/elitist/type",keyword:"type",params:{type: "boolean"},message:"must be boolean"};
 if(vErrors === null){
 vErrors = [err159];
 }
@@ -4976,11 +4970,10 @@ vErrors.push(err159);
 }
 errors++;
 }
-const len2 = data76.length;
-for(let i2=0; i2<len2; i2++){
-let data77 = data76[i2];
-if(!((typeof data77 == "number") && (isFinite(data77)))){
-const err160 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+}
+}
+else {
+const err160 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err160];
 }
@@ -4990,9 +4983,12 @@ vErrors.push(err160);
 errors++;
 }
 }
-}
-else {
-const err161 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data30.mapElites !== undefined){
+let data75 = data30.mapElites;
+if(data75 && typeof data75 == "object" && !Array.isArray(data75)){
+for(const key10 in data75){
+if(!((((key10 === "descriptor") || (key10 === "initialEvaluations")) || (key10 === "isoSigma")) || (key10 === "lineSigma"))){
+const err161 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err161];
 }
@@ -5002,9 +4998,11 @@ vErrors.push(err161);
 errors++;
 }
 }
-}
-else {
-const err162 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data75.descriptor !== undefined){
+let data76 = data75.descriptor;
+if(data76 && typeof data76 == "object" && !Array.isArray(data76)){
+if(data76.names === undefined){
+const err162 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "names"},message:"must have required property '"+"names"+"'"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -5013,15 +5011,8 @@ vErrors.push(err162);
 }
 errors++;
 }
-}
-if(data72.bins !== undefined){
-let data78 = data72.bins;
-if(Array.isArray(data78)){
-const len3 = data78.length;
-for(let i3=0; i3<len3; i3++){
-let data79 = data78[i3];
-if(!(((typeof data79 == "number") && (!(data79 % 1) && !isNaN(data79))) && (isFinite(data79)))){
-const err163 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data76.bins === undefined){
+const err163 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/required",keyword:"required",params:{missingProperty: "bins"},message:"must have required property '"+"bins"+"'"};
 if(vErrors === null){
 vErrors = [err163];
 }
@@ -5030,9 +5021,9 @@ vErrors.push(err163);
 }
 errors++;
 }
-if((typeof data79 == "number") && (isFinite(data79))){
-if(data79 < 1 || isNaN(data79)){
-const err164 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+for(const key11 in data76){
+if(!(((key11 === "names") || (key11 === "ranges")) || (key11 === "bins"))){
+const err164 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err164];
 }
@@ -5042,10 +5033,11 @@ vErrors.push(err164);
 errors++;
 }
 }
-}
-}
-else {
-const err165 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data76.names !== undefined){
+let data77 = data76.names;
+if(Array.isArray(data77)){
+if(data77.length > 8){
+const err165 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err165];
 }
@@ -5054,10 +5046,8 @@ vErrors.push(err165);
 }
 errors++;
 }
-}
-}
-else {
-const err166 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data77.length < 1){
+const err166 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err166];
 }
@@ -5066,11 +5056,10 @@ vErrors.push(err166);
 }
 errors++;
 }
-}
-if(data71.initialEvaluations !== undefined){
-let data80 = data71.initialEvaluations;
-if(!(((typeof data80 == "number") && (!(data80 % 1) && !isNaN(data80))) && (isFinite(data80)))){
-const err167 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+const len0 = data77.length;
+for(let i0=0; i0<len0; i0++){
+if(typeof data77[i0] !== "string"){
+const err167 = {instancePath:instancePath+"/config/mapElites/descriptor/names/" + i0,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/items/type",keyword:"type",params:{type: "string"},message:"must be string"};
 if(vErrors === null){
 vErrors = [err167];
 }
@@ -5079,9 +5068,10 @@ vErrors.push(err167);
 }
 errors++;
 }
-if((typeof data80 == "number") && (isFinite(data80))){
-if(data80 < 1 || isNaN(data80)){
-const err168 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
+}
+}
+else {
+const err168 = {instancePath:instancePath+"/config/mapElites/descriptor/names",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/names/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -5091,12 +5081,15 @@ vErrors.push(err168);
 errors++;
 }
 }
-}
-if(data71.isoSigma !== undefined){
-let data81 = data71.isoSigma;
-if((typeof data81 == "number") && (isFinite(data81))){
-if(data81 < 0 || isNaN(data81)){
-const err169 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data76.ranges !== undefined){
+let data79 = data76.ranges;
+if(Array.isArray(data79)){
+const len1 = data79.length;
+for(let i1=0; i1<len1; i1++){
+let data80 = data79[i1];
+if(Array.isArray(data80)){
+if(data80.length > 2){
+const err169 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/maxItems",keyword:"maxItems",params:{limit: 2},message:"must NOT have more than 2 items"};
 if(vErrors === null){
 vErrors = [err169];
 }
@@ -5105,9 +5098,8 @@ vErrors.push(err169);
 }
 errors++;
 }
-}
-else {
-const err170 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data80.length < 2){
+const err170 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/minItems",keyword:"minItems",params:{limit: 2},message:"must NOT have fewer than 2 items"};
 if(vErrors === null){
 vErrors = [err170];
 }
@@ -5116,12 +5108,11 @@ vErrors.push(err170);
 }
 errors++;
 }
-}
-if(data71.lineSigma !== undefined){
-let data82 = data71.lineSigma;
-if((typeof data82 == "number") && (isFinite(data82))){
-if(data82 < 0 || isNaN(data82)){
-const err171 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const len2 = data80.length;
+for(let i2=0; i2<len2; i2++){
+let data81 = data80[i2];
+if(!((typeof data81 == "number") && (isFinite(data81)))){
+const err171 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1+"/" + i2,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err171];
 }
@@ -5131,8 +5122,9 @@ vErrors.push(err171);
 errors++;
 }
 }
+}
 else {
-const err172 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err172 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges/" + i1,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/items/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err172];
 }
@@ -5144,7 +5136,7 @@ errors++;
 }
 }
 else {
-const err173 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err173 = {instancePath:instancePath+"/config/mapElites/descriptor/ranges",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/ranges/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err173];
 }
@@ -5154,10 +5146,14 @@ vErrors.push(err173);
 errors++;
 }
 }
-if(data26.controller !== undefined){
-let data83 = data26.controller;
-if(!((((data83 === "open-loop") || (data83 === "cpg")) || (data83 === "neural")) || (data83 === "simbicon"))){
-const err174 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+if(data76.bins !== undefined){
+let data82 = data76.bins;
+if(Array.isArray(data82)){
+const len3 = data82.length;
+for(let i3=0; i3<len3; i3++){
+let data83 = data82[i3];
+if(!(((typeof data83 == "number") && (!(data83 % 1) && !isNaN(data83))) && (isFinite(data83)))){
+const err174 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err174];
 }
@@ -5166,13 +5162,9 @@ vErrors.push(err174);
 }
 errors++;
 }
-}
-if(data26.cpg !== undefined){
-let data84 = data26.cpg;
-if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
-for(const key11 in data84){
-if(!((((key11 === "servoGain") || (key11 === "maxSpeed")) || (key11 === "limitMargin")) || (key11 === "resetBone"))){
-const err175 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key11},message:"must NOT have additional properties"};
+if((typeof data83 == "number") && (isFinite(data83))){
+if(data83 < 1 || isNaN(data83)){
+const err175 = {instancePath:instancePath+"/config/mapElites/descriptor/bins/" + i3,schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err175];
 }
@@ -5182,11 +5174,10 @@ vErrors.push(err175);
 errors++;
 }
 }
-if(data84.servoGain !== undefined){
-let data85 = data84.servoGain;
-if((typeof data85 == "number") && (isFinite(data85))){
-if(data85 <= 0 || isNaN(data85)){
-const err176 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+}
+else {
+const err176 = {instancePath:instancePath+"/config/mapElites/descriptor/bins",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/properties/bins/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err176];
 }
@@ -5196,8 +5187,9 @@ vErrors.push(err176);
 errors++;
 }
 }
+}
 else {
-const err177 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err177 = {instancePath:instancePath+"/config/mapElites/descriptor",schemaPath:"config.schema.json/properties/mapElites/properties/descriptor/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err177];
 }
@@ -5207,11 +5199,10 @@ vErrors.push(err177);
 errors++;
 }
 }
-if(data84.maxSpeed !== undefined){
-let data86 = data84.maxSpeed;
-if((typeof data86 == "number") && (isFinite(data86))){
-if(data86 <= 0 || isNaN(data86)){
-const err178 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data75.initialEvaluations !== undefined){
+let data84 = data75.initialEvaluations;
+if(!(((typeof data84 == "number") && (!(data84 % 1) && !isNaN(data84))) && (isFinite(data84)))){
+const err178 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err178];
 }
@@ -5220,9 +5211,9 @@ vErrors.push(err178);
 }
 errors++;
 }
-}
-else {
-const err179 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if((typeof data84 == "number") && (isFinite(data84))){
+if(data84 < 1 || isNaN(data84)){
+const err179 = {instancePath:instancePath+"/config/mapElites/initialEvaluations",schemaPath:"config.schema.json/properties/mapElites/properties/initialEvaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 1},message:"must be >= 1"};
 if(vErrors === null){
 vErrors = [err179];
 }
@@ -5232,11 +5223,12 @@ vErrors.push(err179);
 errors++;
 }
 }
-if(data84.limitMargin !== undefined){
-let data87 = data84.limitMargin;
-if((typeof data87 == "number") && (isFinite(data87))){
-if(data87 > 3 || isNaN(data87)){
-const err180 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+}
+if(data75.isoSigma !== undefined){
+let data85 = data75.isoSigma;
+if((typeof data85 == "number") && (isFinite(data85))){
+if(data85 < 0 || isNaN(data85)){
+const err180 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err180];
 }
@@ -5245,8 +5237,9 @@ vErrors.push(err180);
 }
 errors++;
 }
-if(data87 < 0 || isNaN(data87)){
-const err181 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err181 = {instancePath:instancePath+"/config/mapElites/isoSigma",schemaPath:"config.schema.json/properties/mapElites/properties/isoSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err181];
 }
@@ -5256,8 +5249,11 @@ vErrors.push(err181);
 errors++;
 }
 }
-else {
-const err182 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data75.lineSigma !== undefined){
+let data86 = data75.lineSigma;
+if((typeof data86 == "number") && (isFinite(data86))){
+if(data86 < 0 || isNaN(data86)){
+const err182 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err182];
 }
@@ -5267,10 +5263,8 @@ vErrors.push(err182);
 errors++;
 }
 }
-if(data84.resetBone !== undefined){
-let data88 = data84.resetBone;
-if((typeof data88 !== "string") && (data88 !== null)){
-const err183 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+else {
+const err183 = {instancePath:instancePath+"/config/mapElites/lineSigma",schemaPath:"config.schema.json/properties/mapElites/properties/lineSigma/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err183];
 }
@@ -5282,7 +5276,7 @@ errors++;
 }
 }
 else {
-const err184 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err184 = {instancePath:instancePath+"/config/mapElites",schemaPath:"config.schema.json/properties/mapElites/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err184];
 }
@@ -5292,12 +5286,10 @@ vErrors.push(err184);
 errors++;
 }
 }
-if(data26.neural !== undefined){
-let data89 = data26.neural;
-if(data89 && typeof data89 == "object" && !Array.isArray(data89)){
-for(const key12 in data89){
-if(!(((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "hidden")) || (key12 === "outputRange")) || (key12 === "limitMargin"))){
-const err185 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
+if(data30.controller !== undefined){
+let data87 = data30.controller;
+if(!((((data87 === "open-loop") || (data87 === "cpg")) || (data87 === "neural")) || (data87 === "simbicon"))){
+const err185 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema32.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err185];
 }
@@ -5307,11 +5299,12 @@ vErrors.push(err185);
 errors++;
 }
 }
-if(data89.servoGain !== undefined){
-let data90 = data89.servoGain;
-if((typeof data90 == "number") && (isFinite(data90))){
-if(data90 <= 0 || isNaN(data90)){
-const err186 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data30.cpg !== undefined){
+let data88 = data30.cpg;
+if(data88 && typeof data88 == "object" && !Array.isArray(data88)){
+for(const key12 in data88){
+if(!((((key12 === "servoGain") || (key12 === "maxSpeed")) || (key12 === "limitMargin")) || (key12 === "resetBone"))){
+const err186 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key12},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err186];
 }
@@ -5321,8 +5314,11 @@ vErrors.push(err186);
 errors++;
 }
 }
-else {
-const err187 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data88.servoGain !== undefined){
+let data89 = data88.servoGain;
+if((typeof data89 == "number") && (isFinite(data89))){
+if(data89 <= 0 || isNaN(data89)){
+const err187 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err187];
 }
@@ -5332,11 +5328,8 @@ vErrors.push(err187);
 errors++;
 }
 }
-if(data89.maxSpeed !== undefined){
-let data91 = data89.maxSpeed;
-if((typeof data91 == "number") && (isFinite(data91))){
-if(data91 <= 0 || isNaN(data91)){
-const err188 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+else {
+const err188 = {instancePath:instancePath+"/config/cpg/servoGain",schemaPath:"config.schema.json/properties/cpg/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err188];
 }
@@ -5346,8 +5339,11 @@ vErrors.push(err188);
 errors++;
 }
 }
-else {
-const err189 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data88.maxSpeed !== undefined){
+let data90 = data88.maxSpeed;
+if((typeof data90 == "number") && (isFinite(data90))){
+if(data90 <= 0 || isNaN(data90)){
+const err189 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err189];
 }
@@ -5357,10 +5353,8 @@ vErrors.push(err189);
 errors++;
 }
 }
-if(data89.hidden !== undefined){
-let data92 = data89.hidden;
-if(!(((typeof data92 == "number") && (!(data92 % 1) && !isNaN(data92))) && (isFinite(data92)))){
-const err190 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err190 = {instancePath:instancePath+"/config/cpg/maxSpeed",schemaPath:"config.schema.json/properties/cpg/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err190];
 }
@@ -5369,9 +5363,12 @@ vErrors.push(err190);
 }
 errors++;
 }
-if((typeof data92 == "number") && (isFinite(data92))){
-if(data92 > 64 || isNaN(data92)){
-const err191 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
+}
+if(data88.limitMargin !== undefined){
+let data91 = data88.limitMargin;
+if((typeof data91 == "number") && (isFinite(data91))){
+if(data91 > 3 || isNaN(data91)){
+const err191 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err191];
 }
@@ -5380,8 +5377,8 @@ vErrors.push(err191);
 }
 errors++;
 }
-if(data92 < 0 || isNaN(data92)){
-const err192 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data91 < 0 || isNaN(data91)){
+const err192 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err192];
 }
@@ -5391,12 +5388,8 @@ vErrors.push(err192);
 errors++;
 }
 }
-}
-if(data89.outputRange !== undefined){
-let data93 = data89.outputRange;
-if((typeof data93 == "number") && (isFinite(data93))){
-if(data93 > 3 || isNaN(data93)){
-const err193 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+else {
+const err193 = {instancePath:instancePath+"/config/cpg/limitMargin",schemaPath:"config.schema.json/properties/cpg/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err193];
 }
@@ -5405,8 +5398,11 @@ vErrors.push(err193);
 }
 errors++;
 }
-if(data93 <= 0 || isNaN(data93)){
-const err194 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+if(data88.resetBone !== undefined){
+let data92 = data88.resetBone;
+if((typeof data92 !== "string") && (data92 !== null)){
+const err194 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema32.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err194];
 }
@@ -5416,8 +5412,9 @@ vErrors.push(err194);
 errors++;
 }
 }
+}
 else {
-const err195 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err195 = {instancePath:instancePath+"/config/cpg",schemaPath:"config.schema.json/properties/cpg/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err195];
 }
@@ -5427,11 +5424,12 @@ vErrors.push(err195);
 errors++;
 }
 }
-if(data89.limitMargin !== undefined){
-let data94 = data89.limitMargin;
-if((typeof data94 == "number") && (isFinite(data94))){
-if(data94 > 3 || isNaN(data94)){
-const err196 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+if(data30.neural !== undefined){
+let data93 = data30.neural;
+if(data93 && typeof data93 == "object" && !Array.isArray(data93)){
+for(const key13 in data93){
+if(!(((((key13 === "servoGain") || (key13 === "maxSpeed")) || (key13 === "hidden")) || (key13 === "outputRange")) || (key13 === "limitMargin"))){
+const err196 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err196];
 }
@@ -5440,8 +5438,12 @@ vErrors.push(err196);
 }
 errors++;
 }
-if(data94 < 0 || isNaN(data94)){
-const err197 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data93.servoGain !== undefined){
+let data94 = data93.servoGain;
+if((typeof data94 == "number") && (isFinite(data94))){
+if(data94 <= 0 || isNaN(data94)){
+const err197 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err197];
 }
@@ -5452,7 +5454,7 @@ errors++;
 }
 }
 else {
-const err198 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err198 = {instancePath:instancePath+"/config/neural/servoGain",schemaPath:"config.schema.json/properties/neural/properties/servoGain/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err198];
 }
@@ -5462,9 +5464,11 @@ vErrors.push(err198);
 errors++;
 }
 }
-}
-else {
-const err199 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data93.maxSpeed !== undefined){
+let data95 = data93.maxSpeed;
+if((typeof data95 == "number") && (isFinite(data95))){
+if(data95 <= 0 || isNaN(data95)){
+const err199 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err199];
 }
@@ -5474,12 +5478,8 @@ vErrors.push(err199);
 errors++;
 }
 }
-if(data26.simbicon !== undefined){
-let data95 = data26.simbicon;
-if(data95 && typeof data95 == "object" && !Array.isArray(data95)){
-for(const key13 in data95){
-if(!(((((key13 === "stiffness") || (key13 === "maxSpeed")) || (key13 === "limitMargin")) || (key13 === "minSwing")) || (key13 === "maxWait"))){
-const err200 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key13},message:"must NOT have additional properties"};
+else {
+const err200 = {instancePath:instancePath+"/config/neural/maxSpeed",schemaPath:"config.schema.json/properties/neural/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err200];
 }
@@ -5489,11 +5489,10 @@ vErrors.push(err200);
 errors++;
 }
 }
-if(data95.stiffness !== undefined){
-let data96 = data95.stiffness;
-if((typeof data96 == "number") && (isFinite(data96))){
-if(data96 > 1000 || isNaN(data96)){
-const err201 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+if(data93.hidden !== undefined){
+let data96 = data93.hidden;
+if(!(((typeof data96 == "number") && (!(data96 % 1) && !isNaN(data96))) && (isFinite(data96)))){
+const err201 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err201];
 }
@@ -5502,8 +5501,9 @@ vErrors.push(err201);
 }
 errors++;
 }
-if(data96 <= 0 || isNaN(data96)){
-const err202 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data96 == "number") && (isFinite(data96))){
+if(data96 > 64 || isNaN(data96)){
+const err202 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/maximum",keyword:"maximum",params:{comparison: "<=", limit: 64},message:"must be <= 64"};
 if(vErrors === null){
 vErrors = [err202];
 }
@@ -5512,9 +5512,8 @@ vErrors.push(err202);
 }
 errors++;
 }
-}
-else {
-const err203 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data96 < 0 || isNaN(data96)){
+const err203 = {instancePath:instancePath+"/config/neural/hidden",schemaPath:"config.schema.json/properties/neural/properties/hidden/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err203];
 }
@@ -5524,11 +5523,12 @@ vErrors.push(err203);
 errors++;
 }
 }
-if(data95.maxSpeed !== undefined){
-let data97 = data95.maxSpeed;
+}
+if(data93.outputRange !== undefined){
+let data97 = data93.outputRange;
 if((typeof data97 == "number") && (isFinite(data97))){
-if(data97 > 10000 || isNaN(data97)){
-const err204 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
+if(data97 > 3 || isNaN(data97)){
+const err204 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err204];
 }
@@ -5538,7 +5538,7 @@ vErrors.push(err204);
 errors++;
 }
 if(data97 <= 0 || isNaN(data97)){
-const err205 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+const err205 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err205];
 }
@@ -5549,7 +5549,7 @@ errors++;
 }
 }
 else {
-const err206 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err206 = {instancePath:instancePath+"/config/neural/outputRange",schemaPath:"config.schema.json/properties/neural/properties/outputRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err206];
 }
@@ -5559,11 +5559,11 @@ vErrors.push(err206);
 errors++;
 }
 }
-if(data95.limitMargin !== undefined){
-let data98 = data95.limitMargin;
+if(data93.limitMargin !== undefined){
+let data98 = data93.limitMargin;
 if((typeof data98 == "number") && (isFinite(data98))){
 if(data98 > 3 || isNaN(data98)){
-const err207 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
+const err207 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err207];
 }
@@ -5573,7 +5573,7 @@ vErrors.push(err207);
 errors++;
 }
 if(data98 < 0 || isNaN(data98)){
-const err208 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+const err208 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err208];
 }
@@ -5584,7 +5584,7 @@ errors++;
 }
 }
 else {
-const err209 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err209 = {instancePath:instancePath+"/config/neural/limitMargin",schemaPath:"config.schema.json/properties/neural/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err209];
 }
@@ -5594,11 +5594,9 @@ vErrors.push(err209);
 errors++;
 }
 }
-if(data95.minSwing !== undefined){
-let data99 = data95.minSwing;
-if((typeof data99 == "number") && (isFinite(data99))){
-if(data99 > 1 || isNaN(data99)){
-const err210 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
+}
+else {
+const err210 = {instancePath:instancePath+"/config/neural",schemaPath:"config.schema.json/properties/neural/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err210];
 }
@@ -5607,8 +5605,13 @@ vErrors.push(err210);
 }
 errors++;
 }
-if(data99 < 0 || isNaN(data99)){
-const err211 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data30.simbicon !== undefined){
+let data99 = data30.simbicon;
+if(data99 && typeof data99 == "object" && !Array.isArray(data99)){
+for(const key14 in data99){
+if(!(((((key14 === "stiffness") || (key14 === "maxSpeed")) || (key14 === "limitMargin")) || (key14 === "minSwing")) || (key14 === "maxWait"))){
+const err211 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err211];
 }
@@ -5618,8 +5621,11 @@ vErrors.push(err211);
 errors++;
 }
 }
-else {
-const err212 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99.stiffness !== undefined){
+let data100 = data99.stiffness;
+if((typeof data100 == "number") && (isFinite(data100))){
+if(data100 > 1000 || isNaN(data100)){
+const err212 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err212];
 }
@@ -5628,12 +5634,8 @@ vErrors.push(err212);
 }
 errors++;
 }
-}
-if(data95.maxWait !== undefined){
-let data100 = data95.maxWait;
-if((typeof data100 == "number") && (isFinite(data100))){
-if(data100 > 100 || isNaN(data100)){
-const err213 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
+if(data100 <= 0 || isNaN(data100)){
+const err213 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err213];
 }
@@ -5642,8 +5644,9 @@ vErrors.push(err213);
 }
 errors++;
 }
-if(data100 < 0 || isNaN(data100)){
-const err214 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err214 = {instancePath:instancePath+"/config/simbicon/stiffness",schemaPath:"config.schema.json/properties/simbicon/properties/stiffness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err214];
 }
@@ -5653,8 +5656,11 @@ vErrors.push(err214);
 errors++;
 }
 }
-else {
-const err215 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data99.maxSpeed !== undefined){
+let data101 = data99.maxSpeed;
+if((typeof data101 == "number") && (isFinite(data101))){
+if(data101 > 10000 || isNaN(data101)){
+const err215 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10000},message:"must be <= 10000"};
 if(vErrors === null){
 vErrors = [err215];
 }
@@ -5663,10 +5669,8 @@ vErrors.push(err215);
 }
 errors++;
 }
-}
-}
-else {
-const err216 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data101 <= 0 || isNaN(data101)){
+const err216 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err216];
 }
@@ -5676,10 +5680,8 @@ vErrors.push(err216);
 errors++;
 }
 }
-if(data26.perturbTrain !== undefined){
-let data101 = data26.perturbTrain;
-if(!(((typeof data101 == "number") && (!(data101 % 1) && !isNaN(data101))) && (isFinite(data101)))){
-const err217 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+const err217 = {instancePath:instancePath+"/config/simbicon/maxSpeed",schemaPath:"config.schema.json/properties/simbicon/properties/maxSpeed/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err217];
 }
@@ -5688,9 +5690,12 @@ vErrors.push(err217);
 }
 errors++;
 }
-if((typeof data101 == "number") && (isFinite(data101))){
-if(data101 > 1000 || isNaN(data101)){
-const err218 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
+}
+if(data99.limitMargin !== undefined){
+let data102 = data99.limitMargin;
+if((typeof data102 == "number") && (isFinite(data102))){
+if(data102 > 3 || isNaN(data102)){
+const err218 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3},message:"must be <= 3"};
 if(vErrors === null){
 vErrors = [err218];
 }
@@ -5699,8 +5704,8 @@ vErrors.push(err218);
 }
 errors++;
 }
-if(data101 < 0 || isNaN(data101)){
-const err219 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(data102 < 0 || isNaN(data102)){
+const err219 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err219];
 }
@@ -5710,11 +5715,8 @@ vErrors.push(err219);
 errors++;
 }
 }
-}
-if(data26.body !== undefined){
-let data102 = data26.body;
-if(!(((data102 === "fixed") || (data102 === "proportions")) || (data102 === "symmetric-proportions"))){
-const err220 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+else {
+const err220 = {instancePath:instancePath+"/config/simbicon/limitMargin",schemaPath:"config.schema.json/properties/simbicon/properties/limitMargin/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -5724,11 +5726,11 @@ vErrors.push(err220);
 errors++;
 }
 }
-if(data26.bodyRange !== undefined){
-let data103 = data26.bodyRange;
+if(data99.minSwing !== undefined){
+let data103 = data99.minSwing;
 if((typeof data103 == "number") && (isFinite(data103))){
-if(data103 > 0.9 || isNaN(data103)){
-const err221 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
+if(data103 > 1 || isNaN(data103)){
+const err221 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1},message:"must be <= 1"};
 if(vErrors === null){
 vErrors = [err221];
 }
@@ -5737,8 +5739,8 @@ vErrors.push(err221);
 }
 errors++;
 }
-if(data103 <= 0 || isNaN(data103)){
-const err222 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if(data103 < 0 || isNaN(data103)){
+const err222 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err222];
 }
@@ -5749,7 +5751,7 @@ errors++;
 }
 }
 else {
-const err223 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err223 = {instancePath:instancePath+"/config/simbicon/minSwing",schemaPath:"config.schema.json/properties/simbicon/properties/minSwing/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err223];
 }
@@ -5759,12 +5761,11 @@ vErrors.push(err223);
 errors++;
 }
 }
-if(data26.locomotion !== undefined){
-let data104 = data26.locomotion;
-if(data104 && typeof data104 == "object" && !Array.isArray(data104)){
-for(const key14 in data104){
-if(!((key14 === "seconds") || (key14 === "froude"))){
-const err224 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key14},message:"must NOT have additional properties"};
+if(data99.maxWait !== undefined){
+let data104 = data99.maxWait;
+if((typeof data104 == "number") && (isFinite(data104))){
+if(data104 > 100 || isNaN(data104)){
+const err224 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/maximum",keyword:"maximum",params:{comparison: "<=", limit: 100},message:"must be <= 100"};
 if(vErrors === null){
 vErrors = [err224];
 }
@@ -5773,12 +5774,8 @@ vErrors.push(err224);
 }
 errors++;
 }
-}
-if(data104.seconds !== undefined){
-let data105 = data104.seconds;
-if((typeof data105 == "number") && (isFinite(data105))){
-if(data105 > 3600 || isNaN(data105)){
-const err225 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
+if(data104 < 0 || isNaN(data104)){
+const err225 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err225];
 }
@@ -5787,8 +5784,9 @@ vErrors.push(err225);
 }
 errors++;
 }
-if(data105 < 0.5 || isNaN(data105)){
-const err226 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
+}
+else {
+const err226 = {instancePath:instancePath+"/config/simbicon/maxWait",schemaPath:"config.schema.json/properties/simbicon/properties/maxWait/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err226];
 }
@@ -5798,8 +5796,9 @@ vErrors.push(err226);
 errors++;
 }
 }
+}
 else {
-const err227 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
+const err227 = {instancePath:instancePath+"/config/simbicon",schemaPath:"config.schema.json/properties/simbicon/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err227];
 }
@@ -5809,15 +5808,10 @@ vErrors.push(err227);
 errors++;
 }
 }
-if(data104.froude !== undefined){
-let data106 = data104.froude;
-const _errs228 = errors;
-let valid32 = false;
-let passing1 = null;
-const _errs229 = errors;
-if((typeof data106 == "number") && (isFinite(data106))){
-if(data106 > 10 || isNaN(data106)){
-const err228 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data30.perturbTrain !== undefined){
+let data105 = data30.perturbTrain;
+if(!(((typeof data105 == "number") && (!(data105 % 1) && !isNaN(data105))) && (isFinite(data105)))){
+const err228 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err228];
 }
@@ -5826,8 +5820,9 @@ vErrors.push(err228);
 }
 errors++;
 }
-if(data106 <= 0 || isNaN(data106)){
-const err229 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+if((typeof data105 == "number") && (isFinite(data105))){
+if(data105 > 1000 || isNaN(data105)){
+const err229 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/maximum",keyword:"maximum",params:{comparison: "<=", limit: 1000},message:"must be <= 1000"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -5836,9 +5831,8 @@ vErrors.push(err229);
 }
 errors++;
 }
-}
-else {
-const err230 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data105 < 0 || isNaN(data105)){
+const err230 = {instancePath:instancePath+"/config/perturbTrain",schemaPath:"config.schema.json/properties/perturbTrain/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err230];
 }
@@ -5847,15 +5841,12 @@ vErrors.push(err230);
 }
 errors++;
 }
-var _valid1 = _errs229 === errors;
-if(_valid1){
-valid32 = true;
-passing1 = 0;
 }
-const _errs231 = errors;
-if(Array.isArray(data106)){
-if(data106.length > 8){
-const err231 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
+}
+if(data30.body !== undefined){
+let data106 = data30.body;
+if(!(((data106 === "fixed") || (data106 === "proportions")) || (data106 === "symmetric-proportions"))){
+const err231 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema32.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err231];
 }
@@ -5864,8 +5855,12 @@ vErrors.push(err231);
 }
 errors++;
 }
-if(data106.length < 1){
-const err232 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
+}
+if(data30.bodyRange !== undefined){
+let data107 = data30.bodyRange;
+if((typeof data107 == "number") && (isFinite(data107))){
+if(data107 > 0.9 || isNaN(data107)){
+const err232 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/maximum",keyword:"maximum",params:{comparison: "<=", limit: 0.9},message:"must be <= 0.9"};
 if(vErrors === null){
 vErrors = [err232];
 }
@@ -5874,12 +5869,8 @@ vErrors.push(err232);
 }
 errors++;
 }
-const len4 = data106.length;
-for(let i4=0; i4<len4; i4++){
-let data107 = data106[i4];
-if((typeof data107 == "number") && (isFinite(data107))){
-if(data107 > 10 || isNaN(data107)){
-const err233 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
+if(data107 <= 0 || isNaN(data107)){
+const err233 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err233];
 }
@@ -5888,8 +5879,9 @@ vErrors.push(err233);
 }
 errors++;
 }
-if(data107 <= 0 || isNaN(data107)){
-const err234 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
+}
+else {
+const err234 = {instancePath:instancePath+"/config/bodyRange",schemaPath:"config.schema.json/properties/bodyRange/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err234];
 }
@@ -5899,8 +5891,12 @@ vErrors.push(err234);
 errors++;
 }
 }
-else {
-const err235 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data30.locomotion !== undefined){
+let data108 = data30.locomotion;
+if(data108 && typeof data108 == "object" && !Array.isArray(data108)){
+for(const key15 in data108){
+if(!((key15 === "seconds") || (key15 === "froude"))){
+const err235 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key15},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err235];
 }
@@ -5910,9 +5906,11 @@ vErrors.push(err235);
 errors++;
 }
 }
-}
-else {
-const err236 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data108.seconds !== undefined){
+let data109 = data108.seconds;
+if((typeof data109 == "number") && (isFinite(data109))){
+if(data109 > 3600 || isNaN(data109)){
+const err236 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/maximum",keyword:"maximum",params:{comparison: "<=", limit: 3600},message:"must be <= 3600"};
 if(vErrors === null){
 vErrors = [err236];
 }
@@ -5921,19 +5919,8 @@ vErrors.push(err236);
 }
 errors++;
 }
-var _valid1 = _errs231 === errors;
-if(_valid1 && valid32){
-valid32 = false;
-passing1 = [passing1, 1];
-}
-else {
-if(_valid1){
-valid32 = true;
-passing1 = 1;
-}
-}
-if(!valid32){
-const err237 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
+if(data109 < 0.5 || isNaN(data109)){
+const err237 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0.5},message:"must be >= 0.5"};
 if(vErrors === null){
 vErrors = [err237];
 }
@@ -5942,21 +5929,9 @@ vErrors.push(err237);
 }
 errors++;
 }
-else {
-errors = _errs228;
-if(vErrors !== null){
-if(_errs228){
-vErrors.length = _errs228;
 }
 else {
-vErrors = null;
-}
-}
-}
-}
-}
-else {
-const err238 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err238 = {instancePath:instancePath+"/config/locomotion/seconds",schemaPath:"config.schema.json/properties/locomotion/properties/seconds/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err238];
 }
@@ -5966,9 +5941,15 @@ vErrors.push(err238);
 errors++;
 }
 }
-}
-else {
-const err239 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data108.froude !== undefined){
+let data110 = data108.froude;
+const _errs238 = errors;
+let valid34 = false;
+let passing1 = null;
+const _errs239 = errors;
+if((typeof data110 == "number") && (isFinite(data110))){
+if(data110 > 10 || isNaN(data110)){
+const err239 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err239];
 }
@@ -5977,11 +5958,8 @@ vErrors.push(err239);
 }
 errors++;
 }
-}
-if(data.generationsWritten !== undefined){
-let data108 = data.generationsWritten;
-if(!(((typeof data108 == "number") && (!(data108 % 1) && !isNaN(data108))) && (isFinite(data108)))){
-const err240 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data110 <= 0 || isNaN(data110)){
+const err240 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err240];
 }
@@ -5990,9 +5968,9 @@ vErrors.push(err240);
 }
 errors++;
 }
-if((typeof data108 == "number") && (isFinite(data108))){
-if(data108 < 0 || isNaN(data108)){
-const err241 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+else {
+const err241 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/0/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err241];
 }
@@ -6001,18 +5979,15 @@ vErrors.push(err241);
 }
 errors++;
 }
+var _valid1 = _errs239 === errors;
+if(_valid1){
+valid34 = true;
+passing1 = 0;
 }
-}
-if(data.state !== undefined){
-let data109 = data.state;
-const _errs239 = errors;
-let valid35 = true;
-const _errs240 = errors;
-if(errors === _errs240){
-if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
-let missing0;
-if((data109.optimizer === undefined) && (missing0 = "optimizer")){
-const err242 = {};
+const _errs241 = errors;
+if(Array.isArray(data110)){
+if(data110.length > 8){
+const err242 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/maxItems",keyword:"maxItems",params:{limit: 8},message:"must NOT have more than 8 items"};
 if(vErrors === null){
 vErrors = [err242];
 }
@@ -6021,10 +5996,8 @@ vErrors.push(err242);
 }
 errors++;
 }
-else {
-if(data109.optimizer !== undefined){
-if(typeof data109.optimizer !== "string"){
-const err243 = {};
+if(data110.length < 1){
+const err243 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/minItems",keyword:"minItems",params:{limit: 1},message:"must NOT have fewer than 1 items"};
 if(vErrors === null){
 vErrors = [err243];
 }
@@ -6033,11 +6006,12 @@ vErrors.push(err243);
 }
 errors++;
 }
-}
-}
-}
-else {
-const err244 = {};
+const len4 = data110.length;
+for(let i4=0; i4<len4; i4++){
+let data111 = data110[i4];
+if((typeof data111 == "number") && (isFinite(data111))){
+if(data111 > 10 || isNaN(data111)){
+const err244 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 10},message:"must be <= 10"};
 if(vErrors === null){
 vErrors = [err244];
 }
@@ -6046,22 +6020,8 @@ vErrors.push(err244);
 }
 errors++;
 }
-}
-var _valid2 = _errs240 === errors;
-errors = _errs239;
-if(vErrors !== null){
-if(_errs239){
-vErrors.length = _errs239;
-}
-else {
-vErrors = null;
-}
-}
-let ifClause0;
-if(_valid2){
-const _errs244 = errors;
-if(!(data109 && typeof data109 == "object" && !Array.isArray(data109))){
-const err245 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data111 <= 0 || isNaN(data111)){
+const err245 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/exclusiveMinimum",keyword:"exclusiveMinimum",params:{comparison: ">", limit: 0},message:"must be > 0"};
 if(vErrors === null){
 vErrors = [err245];
 }
@@ -6070,15 +6030,9 @@ vErrors.push(err245);
 }
 errors++;
 }
-var _valid2 = _errs244 === errors;
-valid35 = _valid2;
-ifClause0 = "then";
 }
 else {
-const _errs246 = errors;
-if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
-if(data109.population === undefined){
-const err246 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
+const err246 = {instancePath:instancePath+"/config/locomotion/froude/" + i4,schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err246];
 }
@@ -6087,9 +6041,10 @@ vErrors.push(err246);
 }
 errors++;
 }
-if(data109.population !== undefined){
-if(!(Array.isArray(data109.population))){
-const err247 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+}
+}
+else {
+const err247 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf/1/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err247];
 }
@@ -6098,10 +6053,19 @@ vErrors.push(err247);
 }
 errors++;
 }
-}
+var _valid1 = _errs241 === errors;
+if(_valid1 && valid34){
+valid34 = false;
+passing1 = [passing1, 1];
 }
 else {
-const err248 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(_valid1){
+valid34 = true;
+passing1 = 1;
+}
+}
+if(!valid34){
+const err248 = {instancePath:instancePath+"/config/locomotion/froude",schemaPath:"config.schema.json/properties/locomotion/properties/froude/oneOf",keyword:"oneOf",params:{passingSchemas: passing1},message:"must match exactly one schema in oneOf"};
 if(vErrors === null){
 vErrors = [err248];
 }
@@ -6110,12 +6074,21 @@ vErrors.push(err248);
 }
 errors++;
 }
-var _valid2 = _errs246 === errors;
-valid35 = _valid2;
-ifClause0 = "else";
+else {
+errors = _errs238;
+if(vErrors !== null){
+if(_errs238){
+vErrors.length = _errs238;
 }
-if(!valid35){
-const err249 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
+else {
+vErrors = null;
+}
+}
+}
+}
+}
+else {
+const err249 = {instancePath:instancePath+"/config/locomotion",schemaPath:"config.schema.json/properties/locomotion/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err249];
 }
@@ -6124,9 +6097,10 @@ vErrors.push(err249);
 }
 errors++;
 }
-if(data109 && typeof data109 == "object" && !Array.isArray(data109)){
-if(data109.generation === undefined){
-const err250 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+else {
+const err250 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err250];
 }
@@ -6135,8 +6109,11 @@ vErrors.push(err250);
 }
 errors++;
 }
-if(data109.best === undefined){
-const err251 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
+}
+if(data.generationsWritten !== undefined){
+let data112 = data.generationsWritten;
+if(!(((typeof data112 == "number") && (!(data112 % 1) && !isNaN(data112))) && (isFinite(data112)))){
+const err251 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err251];
 }
@@ -6145,8 +6122,9 @@ vErrors.push(err251);
 }
 errors++;
 }
-if(data109.random === undefined){
-const err252 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
+if((typeof data112 == "number") && (isFinite(data112))){
+if(data112 < 0 || isNaN(data112)){
+const err252 = {instancePath:instancePath+"/generationsWritten",schemaPath:"#/properties/generationsWritten/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err252];
 }
@@ -6155,10 +6133,18 @@ vErrors.push(err252);
 }
 errors++;
 }
-if(data109.optimizer !== undefined){
-let data112 = data109.optimizer;
-if(!((data112 === "cmaes") || (data112 === "map-elites"))){
-const err253 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+}
+}
+if(data.state !== undefined){
+let data113 = data.state;
+const _errs249 = errors;
+let valid37 = true;
+const _errs250 = errors;
+if(errors === _errs250){
+if(data113 && typeof data113 == "object" && !Array.isArray(data113)){
+let missing0;
+if((data113.optimizer === undefined) && (missing0 = "optimizer")){
+const err253 = {};
 if(vErrors === null){
 vErrors = [err253];
 }
@@ -6167,11 +6153,10 @@ vErrors.push(err253);
 }
 errors++;
 }
-}
-if(data109.evaluations !== undefined){
-let data113 = data109.evaluations;
-if(!(((typeof data113 == "number") && (!(data113 % 1) && !isNaN(data113))) && (isFinite(data113)))){
-const err254 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+if(data113.optimizer !== undefined){
+if(typeof data113.optimizer !== "string"){
+const err254 = {};
 if(vErrors === null){
 vErrors = [err254];
 }
@@ -6180,9 +6165,11 @@ vErrors.push(err254);
 }
 errors++;
 }
-if((typeof data113 == "number") && (isFinite(data113))){
-if(data113 < 0 || isNaN(data113)){
-const err255 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+}
+}
+else {
+const err255 = {};
 if(vErrors === null){
 vErrors = [err255];
 }
@@ -6192,11 +6179,21 @@ vErrors.push(err255);
 errors++;
 }
 }
+var _valid2 = _errs250 === errors;
+errors = _errs249;
+if(vErrors !== null){
+if(_errs249){
+vErrors.length = _errs249;
 }
-if(data109.generation !== undefined){
-let data114 = data109.generation;
-if(!(((typeof data114 == "number") && (!(data114 % 1) && !isNaN(data114))) && (isFinite(data114)))){
-const err256 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+else {
+vErrors = null;
+}
+}
+let ifClause0;
+if(_valid2){
+const _errs254 = errors;
+if(!(data113 && typeof data113 == "object" && !Array.isArray(data113))){
+const err256 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/then/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err256];
 }
@@ -6205,9 +6202,15 @@ vErrors.push(err256);
 }
 errors++;
 }
-if((typeof data114 == "number") && (isFinite(data114))){
-if(data114 < 0 || isNaN(data114)){
-const err257 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+var _valid2 = _errs254 === errors;
+valid37 = _valid2;
+ifClause0 = "then";
+}
+else {
+const _errs256 = errors;
+if(data113 && typeof data113 == "object" && !Array.isArray(data113)){
+if(data113.population === undefined){
+const err257 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/required",keyword:"required",params:{missingProperty: "population"},message:"must have required property '"+"population"+"'"};
 if(vErrors === null){
 vErrors = [err257];
 }
@@ -6216,17 +6219,9 @@ vErrors.push(err257);
 }
 errors++;
 }
-}
-}
-if(data109.population !== undefined){
-let data115 = data109.population;
-if(Array.isArray(data115)){
-const len5 = data115.length;
-for(let i5=0; i5<len5; i5++){
-let data116 = data115[i5];
-if(data116 && typeof data116 == "object" && !Array.isArray(data116)){
-if(data116.chromosome === undefined){
-const err258 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+if(data113.population !== undefined){
+if(!(Array.isArray(data113.population))){
+const err258 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/else/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err258];
 }
@@ -6235,8 +6230,10 @@ vErrors.push(err258);
 }
 errors++;
 }
-if(data116.generation === undefined){
-const err259 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+}
+}
+else {
+const err259 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/else/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err259];
 }
@@ -6245,14 +6242,12 @@ vErrors.push(err259);
 }
 errors++;
 }
-if(data116.chromosome !== undefined){
-let data117 = data116.chromosome;
-if(Array.isArray(data117)){
-const len6 = data117.length;
-for(let i6=0; i6<len6; i6++){
-let data118 = data117[i6];
-if(!((typeof data118 == "number") && (isFinite(data118)))){
-const err260 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+var _valid2 = _errs256 === errors;
+valid37 = _valid2;
+ifClause0 = "else";
+}
+if(!valid37){
+const err260 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/if",keyword:"if",params:{failingKeyword: ifClause0},message:"must match \""+ifClause0+"\" schema"};
 if(vErrors === null){
 vErrors = [err260];
 }
@@ -6261,10 +6256,9 @@ vErrors.push(err260);
 }
 errors++;
 }
-}
-}
-else {
-const err261 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data113 && typeof data113 == "object" && !Array.isArray(data113)){
+if(data113.generation === undefined){
+const err261 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err261];
 }
@@ -6273,11 +6267,8 @@ vErrors.push(err261);
 }
 errors++;
 }
-}
-if(data116.score !== undefined){
-let data119 = data116.score;
-if(!((typeof data119 == "number") && (isFinite(data119)))){
-const err262 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data113.best === undefined){
+const err262 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "best"},message:"must have required property '"+"best"+"'"};
 if(vErrors === null){
 vErrors = [err262];
 }
@@ -6286,11 +6277,8 @@ vErrors.push(err262);
 }
 errors++;
 }
-}
-if(data116.fitness !== undefined){
-let data120 = data116.fitness;
-if(!((typeof data120 == "number") && (isFinite(data120)))){
-const err263 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data113.random === undefined){
+const err263 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/required",keyword:"required",params:{missingProperty: "random"},message:"must have required property '"+"random"+"'"};
 if(vErrors === null){
 vErrors = [err263];
 }
@@ -6299,11 +6287,10 @@ vErrors.push(err263);
 }
 errors++;
 }
-}
-if(data116.generation !== undefined){
-let data121 = data116.generation;
-if(!(((typeof data121 == "number") && (!(data121 % 1) && !isNaN(data121))) && (isFinite(data121)))){
-const err264 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data113.optimizer !== undefined){
+let data116 = data113.optimizer;
+if(!((data116 === "cmaes") || (data116 === "map-elites"))){
+const err264 = {instancePath:instancePath+"/state/optimizer",schemaPath:"#/properties/state/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema12.properties.state.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err264];
 }
@@ -6312,9 +6299,11 @@ vErrors.push(err264);
 }
 errors++;
 }
-if((typeof data121 == "number") && (isFinite(data121))){
-if(data121 < 0 || isNaN(data121)){
-const err265 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data113.evaluations !== undefined){
+let data117 = data113.evaluations;
+if(!(((typeof data117 == "number") && (!(data117 % 1) && !isNaN(data117))) && (isFinite(data117)))){
+const err265 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err265];
 }
@@ -6323,12 +6312,9 @@ vErrors.push(err265);
 }
 errors++;
 }
-}
-}
-if(data116.details !== undefined){
-let data122 = data116.details;
-if(!(data122 && typeof data122 == "object" && !Array.isArray(data122))){
-const err266 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data117 == "number") && (isFinite(data117))){
+if(data117 < 0 || isNaN(data117)){
+const err266 = {instancePath:instancePath+"/state/evaluations",schemaPath:"#/properties/state/properties/evaluations/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err266];
 }
@@ -6339,8 +6325,10 @@ errors++;
 }
 }
 }
-else {
-const err267 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data113.generation !== undefined){
+let data118 = data113.generation;
+if(!(((typeof data118 == "number") && (!(data118 % 1) && !isNaN(data118))) && (isFinite(data118)))){
+const err267 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err267];
 }
@@ -6349,10 +6337,9 @@ vErrors.push(err267);
 }
 errors++;
 }
-}
-}
-else {
-const err268 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if((typeof data118 == "number") && (isFinite(data118))){
+if(data118 < 0 || isNaN(data118)){
+const err268 = {instancePath:instancePath+"/state/generation",schemaPath:"#/properties/state/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err268];
 }
@@ -6362,15 +6349,16 @@ vErrors.push(err268);
 errors++;
 }
 }
-if(data109.best !== undefined){
-let data123 = data109.best;
-if(Array.isArray(data123)){
-const len7 = data123.length;
-for(let i7=0; i7<len7; i7++){
-let data124 = data123[i7];
-if(data124 && typeof data124 == "object" && !Array.isArray(data124)){
-if(data124.chromosome === undefined){
-const err269 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
+}
+if(data113.population !== undefined){
+let data119 = data113.population;
+if(Array.isArray(data119)){
+const len5 = data119.length;
+for(let i5=0; i5<len5; i5++){
+let data120 = data119[i5];
+if(data120 && typeof data120 == "object" && !Array.isArray(data120)){
+if(data120.chromosome === undefined){
+const err269 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err269];
 }
@@ -6379,8 +6367,8 @@ vErrors.push(err269);
 }
 errors++;
 }
-if(data124.generation === undefined){
-const err270 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
+if(data120.generation === undefined){
+const err270 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err270];
 }
@@ -6389,14 +6377,14 @@ vErrors.push(err270);
 }
 errors++;
 }
-if(data124.chromosome !== undefined){
-let data125 = data124.chromosome;
-if(Array.isArray(data125)){
-const len8 = data125.length;
-for(let i8=0; i8<len8; i8++){
-let data126 = data125[i8];
-if(!((typeof data126 == "number") && (isFinite(data126)))){
-const err271 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data120.chromosome !== undefined){
+let data121 = data120.chromosome;
+if(Array.isArray(data121)){
+const len6 = data121.length;
+for(let i6=0; i6<len6; i6++){
+let data122 = data121[i6];
+if(!((typeof data122 == "number") && (isFinite(data122)))){
+const err271 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome/" + i6,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err271];
 }
@@ -6408,7 +6396,7 @@ errors++;
 }
 }
 else {
-const err272 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err272 = {instancePath:instancePath+"/state/population/" + i5+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err272];
 }
@@ -6418,10 +6406,10 @@ vErrors.push(err272);
 errors++;
 }
 }
-if(data124.score !== undefined){
-let data127 = data124.score;
-if(!((typeof data127 == "number") && (isFinite(data127)))){
-const err273 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data120.score !== undefined){
+let data123 = data120.score;
+if(!((typeof data123 == "number") && (isFinite(data123)))){
+const err273 = {instancePath:instancePath+"/state/population/" + i5+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err273];
 }
@@ -6431,10 +6419,10 @@ vErrors.push(err273);
 errors++;
 }
 }
-if(data124.fitness !== undefined){
-let data128 = data124.fitness;
-if(!((typeof data128 == "number") && (isFinite(data128)))){
-const err274 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
+if(data120.fitness !== undefined){
+let data124 = data120.fitness;
+if(!((typeof data124 == "number") && (isFinite(data124)))){
+const err274 = {instancePath:instancePath+"/state/population/" + i5+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err274];
 }
@@ -6444,10 +6432,10 @@ vErrors.push(err274);
 errors++;
 }
 }
-if(data124.generation !== undefined){
-let data129 = data124.generation;
-if(!(((typeof data129 == "number") && (!(data129 % 1) && !isNaN(data129))) && (isFinite(data129)))){
-const err275 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data120.generation !== undefined){
+let data125 = data120.generation;
+if(!(((typeof data125 == "number") && (!(data125 % 1) && !isNaN(data125))) && (isFinite(data125)))){
+const err275 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err275];
 }
@@ -6456,9 +6444,9 @@ vErrors.push(err275);
 }
 errors++;
 }
-if((typeof data129 == "number") && (isFinite(data129))){
-if(data129 < 0 || isNaN(data129)){
-const err276 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if((typeof data125 == "number") && (isFinite(data125))){
+if(data125 < 0 || isNaN(data125)){
+const err276 = {instancePath:instancePath+"/state/population/" + i5+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err276];
 }
@@ -6469,10 +6457,10 @@ errors++;
 }
 }
 }
-if(data124.details !== undefined){
-let data130 = data124.details;
-if(!(data130 && typeof data130 == "object" && !Array.isArray(data130))){
-const err277 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data120.details !== undefined){
+let data126 = data120.details;
+if(!(data126 && typeof data126 == "object" && !Array.isArray(data126))){
+const err277 = {instancePath:instancePath+"/state/population/" + i5+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err277];
 }
@@ -6484,7 +6472,7 @@ errors++;
 }
 }
 else {
-const err278 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+const err278 = {instancePath:instancePath+"/state/population/" + i5,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
 if(vErrors === null){
 vErrors = [err278];
 }
@@ -6496,7 +6484,7 @@ errors++;
 }
 }
 else {
-const err279 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+const err279 = {instancePath:instancePath+"/state/population",schemaPath:"#/properties/state/properties/population/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err279];
 }
@@ -6506,11 +6494,15 @@ vErrors.push(err279);
 errors++;
 }
 }
-if(data109.random !== undefined){
-let data131 = data109.random;
-if(Array.isArray(data131)){
-if(data131.length > 4){
-const err280 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(data113.best !== undefined){
+let data127 = data113.best;
+if(Array.isArray(data127)){
+const len7 = data127.length;
+for(let i7=0; i7<len7; i7++){
+let data128 = data127[i7];
+if(data128 && typeof data128 == "object" && !Array.isArray(data128)){
+if(data128.chromosome === undefined){
+const err280 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "chromosome"},message:"must have required property '"+"chromosome"+"'"};
 if(vErrors === null){
 vErrors = [err280];
 }
@@ -6519,8 +6511,8 @@ vErrors.push(err280);
 }
 errors++;
 }
-if(data131.length < 4){
-const err281 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(data128.generation === undefined){
+const err281 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/required",keyword:"required",params:{missingProperty: "generation"},message:"must have required property '"+"generation"+"'"};
 if(vErrors === null){
 vErrors = [err281];
 }
@@ -6529,11 +6521,14 @@ vErrors.push(err281);
 }
 errors++;
 }
-const len9 = data131.length;
-for(let i9=0; i9<len9; i9++){
-let data132 = data131[i9];
-if(!(((typeof data132 == "number") && (!(data132 % 1) && !isNaN(data132))) && (isFinite(data132)))){
-const err282 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(data128.chromosome !== undefined){
+let data129 = data128.chromosome;
+if(Array.isArray(data129)){
+const len8 = data129.length;
+for(let i8=0; i8<len8; i8++){
+let data130 = data129[i8];
+if(!((typeof data130 == "number") && (isFinite(data130)))){
+const err282 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome/" + i8,schemaPath:"#/definitions/individual/properties/chromosome/items/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err282];
 }
@@ -6542,9 +6537,10 @@ vErrors.push(err282);
 }
 errors++;
 }
-if((typeof data132 == "number") && (isFinite(data132))){
-if(data132 > 4294967295 || isNaN(data132)){
-const err283 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+}
+}
+else {
+const err283 = {instancePath:instancePath+"/state/best/" + i7+"/chromosome",schemaPath:"#/definitions/individual/properties/chromosome/type",keyword:"type",params:{type: "array"},message:"must be array"};
 if(vErrors === null){
 vErrors = [err283];
 }
@@ -6553,8 +6549,11 @@ vErrors.push(err283);
 }
 errors++;
 }
-if(data132 < 0 || isNaN(data132)){
-const err284 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+}
+if(data128.score !== undefined){
+let data131 = data128.score;
+if(!((typeof data131 == "number") && (isFinite(data131)))){
+const err284 = {instancePath:instancePath+"/state/best/" + i7+"/score",schemaPath:"#/definitions/individual/properties/score/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err284];
 }
@@ -6564,10 +6563,10 @@ vErrors.push(err284);
 errors++;
 }
 }
-}
-}
-else {
-const err285 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(data128.fitness !== undefined){
+let data132 = data128.fitness;
+if(!((typeof data132 == "number") && (isFinite(data132)))){
+const err285 = {instancePath:instancePath+"/state/best/" + i7+"/fitness",schemaPath:"#/definitions/individual/properties/fitness/type",keyword:"type",params:{type: "number"},message:"must be number"};
 if(vErrors === null){
 vErrors = [err285];
 }
@@ -6577,9 +6576,10 @@ vErrors.push(err285);
 errors++;
 }
 }
-}
-else {
-const err286 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(data128.generation !== undefined){
+let data133 = data128.generation;
+if(!(((typeof data133 == "number") && (!(data133 % 1) && !isNaN(data133))) && (isFinite(data133)))){
+const err286 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
 if(vErrors === null){
 vErrors = [err286];
 }
@@ -6588,15 +6588,147 @@ vErrors.push(err286);
 }
 errors++;
 }
-}
-}
-else {
-const err287 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if((typeof data133 == "number") && (isFinite(data133))){
+if(data133 < 0 || isNaN(data133)){
+const err287 = {instancePath:instancePath+"/state/best/" + i7+"/generation",schemaPath:"#/definitions/individual/properties/generation/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
 if(vErrors === null){
 vErrors = [err287];
 }
 else {
 vErrors.push(err287);
+}
+errors++;
+}
+}
+}
+if(data128.details !== undefined){
+let data134 = data128.details;
+if(!(data134 && typeof data134 == "object" && !Array.isArray(data134))){
+const err288 = {instancePath:instancePath+"/state/best/" + i7+"/details",schemaPath:"#/definitions/individual/properties/details/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err288];
+}
+else {
+vErrors.push(err288);
+}
+errors++;
+}
+}
+}
+else {
+const err289 = {instancePath:instancePath+"/state/best/" + i7,schemaPath:"#/definitions/individual/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err289];
+}
+else {
+vErrors.push(err289);
+}
+errors++;
+}
+}
+}
+else {
+const err290 = {instancePath:instancePath+"/state/best",schemaPath:"#/properties/state/properties/best/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err290];
+}
+else {
+vErrors.push(err290);
+}
+errors++;
+}
+}
+if(data113.random !== undefined){
+let data135 = data113.random;
+if(Array.isArray(data135)){
+if(data135.length > 4){
+const err291 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/maxItems",keyword:"maxItems",params:{limit: 4},message:"must NOT have more than 4 items"};
+if(vErrors === null){
+vErrors = [err291];
+}
+else {
+vErrors.push(err291);
+}
+errors++;
+}
+if(data135.length < 4){
+const err292 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/minItems",keyword:"minItems",params:{limit: 4},message:"must NOT have fewer than 4 items"};
+if(vErrors === null){
+vErrors = [err292];
+}
+else {
+vErrors.push(err292);
+}
+errors++;
+}
+const len9 = data135.length;
+for(let i9=0; i9<len9; i9++){
+let data136 = data135[i9];
+if(!(((typeof data136 == "number") && (!(data136 % 1) && !isNaN(data136))) && (isFinite(data136)))){
+const err293 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/type",keyword:"type",params:{type: "integer"},message:"must be integer"};
+if(vErrors === null){
+vErrors = [err293];
+}
+else {
+vErrors.push(err293);
+}
+errors++;
+}
+if((typeof data136 == "number") && (isFinite(data136))){
+if(data136 > 4294967295 || isNaN(data136)){
+const err294 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/maximum",keyword:"maximum",params:{comparison: "<=", limit: 4294967295},message:"must be <= 4294967295"};
+if(vErrors === null){
+vErrors = [err294];
+}
+else {
+vErrors.push(err294);
+}
+errors++;
+}
+if(data136 < 0 || isNaN(data136)){
+const err295 = {instancePath:instancePath+"/state/random/" + i9,schemaPath:"#/properties/state/properties/random/items/minimum",keyword:"minimum",params:{comparison: ">=", limit: 0},message:"must be >= 0"};
+if(vErrors === null){
+vErrors = [err295];
+}
+else {
+vErrors.push(err295);
+}
+errors++;
+}
+}
+}
+}
+else {
+const err296 = {instancePath:instancePath+"/state/random",schemaPath:"#/properties/state/properties/random/type",keyword:"type",params:{type: "array"},message:"must be array"};
+if(vErrors === null){
+vErrors = [err296];
+}
+else {
+vErrors.push(err296);
+}
+errors++;
+}
+}
+}
+else {
+const err297 = {instancePath:instancePath+"/state",schemaPath:"#/properties/state/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err297];
+}
+else {
+vErrors.push(err297);
+}
+errors++;
+}
+}
+}
+else {
+const err298 = {instancePath,schemaPath:"#/type",keyword:"type",params:{type: "object"},message:"must be object"};
+if(vErrors === null){
+vErrors = [err298];
+}
+else {
+vErrors.push(err298);
 }
 errors++;
 }
@@ -6613,7 +6745,7 @@ let vErrors = null;
 let errors = 0;
 if(data && typeof data == "object" && !Array.isArray(data)){
 for(const key0 in data){
-if(!(func8.call(schema31.properties, key0))){
+if(!(func8.call(schema32.properties, key0))){
 const err0 = {instancePath,schemaPath:"#/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key0},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err0];
@@ -6807,7 +6939,7 @@ errors++;
 if(data.selection !== undefined){
 let data6 = data.selection;
 if(!(((data6 === "roulette") || (data6 === "rank")) || (data6 === "tournament"))){
-const err16 = {instancePath:instancePath+"/selection",schemaPath:"#/properties/selection/enum",keyword:"enum",params:{allowedValues: schema31.properties.selection.enum},message:"must be equal to one of the allowed values"};
+const err16 = {instancePath:instancePath+"/selection",schemaPath:"#/properties/selection/enum",keyword:"enum",params:{allowedValues: schema32.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err16];
 }
@@ -7002,7 +7134,7 @@ errors++;
 if(data.task !== undefined){
 let data14 = data.task;
 if(!((((data14 === "distance") || (data14 === "jump")) || (data14 === "climb")) || (data14 === "obstacles"))){
-const err32 = {instancePath:instancePath+"/task",schemaPath:"#/properties/task/enum",keyword:"enum",params:{allowedValues: schema31.properties.task.enum},message:"must be equal to one of the allowed values"};
+const err32 = {instancePath:instancePath+"/task",schemaPath:"#/properties/task/enum",keyword:"enum",params:{allowedValues: schema32.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err32];
 }
@@ -7111,7 +7243,7 @@ vErrors.push(err40);
 errors++;
 }
 if(!((((data18 === "report") || (data18 === "natural")) || (data18 === "locomotion")) || (data18 === "locomotion-v1"))){
-const err41 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+const err41 = {instancePath:instancePath+"/fitness",schemaPath:"#/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema32.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err41];
 }
@@ -7425,7 +7557,7 @@ errors++;
 if(data.optimizer !== undefined){
 let data29 = data.optimizer;
 if(!(((data29 === "ga") || (data29 === "cmaes")) || (data29 === "map-elites"))){
-const err64 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+const err64 = {instancePath:instancePath+"/optimizer",schemaPath:"#/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema32.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err64];
 }
@@ -7464,7 +7596,7 @@ if(data.cmaes !== undefined){
 let data31 = data.cmaes;
 if(data31 && typeof data31 == "object" && !Array.isArray(data31)){
 for(const key4 in data31){
-if(!(func8.call(schema31.properties.cmaes.properties, key4))){
+if(!(func8.call(schema32.properties.cmaes.properties, key4))){
 const err67 = {instancePath:instancePath+"/cmaes",schemaPath:"#/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err67];
@@ -8077,7 +8209,7 @@ errors++;
 if(data.controller !== undefined){
 let data56 = data.controller;
 if(!((((data56 === "open-loop") || (data56 === "cpg")) || (data56 === "neural")) || (data56 === "simbicon"))){
-const err116 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+const err116 = {instancePath:instancePath+"/controller",schemaPath:"#/properties/controller/enum",keyword:"enum",params:{allowedValues: schema32.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err116];
 }
@@ -8190,7 +8322,7 @@ errors++;
 if(data57.resetBone !== undefined){
 let data61 = data57.resetBone;
 if((typeof data61 !== "string") && (data61 !== null)){
-const err125 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+const err125 = {instancePath:instancePath+"/cpg/resetBone",schemaPath:"#/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema32.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err125];
 }
@@ -8634,7 +8766,7 @@ errors++;
 if(data.body !== undefined){
 let data75 = data.body;
 if(!(((data75 === "fixed") || (data75 === "proportions")) || (data75 === "symmetric-proportions"))){
-const err162 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+const err162 = {instancePath:instancePath+"/body",schemaPath:"#/properties/body/enum",keyword:"enum",params:{allowedValues: schema32.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err162];
 }
@@ -8903,7 +9035,7 @@ return errors === 0;
 
 /** @type {import('../support/schema-errors.js').Validator} */
 export const elite = validate15;
-const schema35 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile, before 4 locomotion-v1, and its walk verdict has the feet); 3 keeps each fact once (the controller, the seed and an evolving body's mode and range are the config's); 2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural","simbicon"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"drawnSkeleton":{"$ref":"skeleton.schema.json","description":"with an evolving body (config.body): the body as drawn; skeleton is then the evolved body, built from this one by body.genes"},"body":{"type":"object","description":"with an evolving body: its gene values (lib/creature/body.js; before version 3 also its config's mode and range); chromosome is then the controller's genes only","required":["genes"],"additionalProperties":false,"properties":{"mode":{"enum":["proportions","symmetric-proportions"]},"range":{"type":"number","exclusiveMinimum":0,"maximum":0.9},"genes":{"type":"array","items":{"type":"number"}}}},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the gait metrics in docs/how-it-works.md): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"walk":{"type":"object","description":"the walk verdict (lib/gait/walk.js, docs/fitness.md): measured on its replay of the whole time with the goal out of reach","required":["seconds","survived","froude","tiltRms","headBob","headLow","loopSeam","headRidesLow","natural"],"additionalProperties":false,"properties":{"seconds":{"type":"number","exclusiveMinimum":0},"survived":{"type":"number","minimum":0},"froude":{"type":["number","null"]},"tiltRms":{"type":["number","null"],"minimum":0},"headBob":{"type":["number","null"]},"headLow":{"type":["number","null"]},"loopSeam":{"type":["number","null"],"minimum":0},"headRidesLow":{"type":"boolean"},"natural":{"type":"boolean"},"gait":{"enum":["walk","run","hop","skip","crawl","none",null],"description":"what the feet did (lib/gait/feet.js); absent in an elite judged before the feet were measured"},"feet":{"type":"array","items":{"type":"object","required":["id","duty"],"additionalProperties":false,"properties":{"id":{"type":"string"},"duty":{"type":"number","minimum":0,"maximum":1}}}},"flight":{"type":["number","null"],"minimum":0,"maximum":1},"phase":{"type":["array","null"],"items":{"type":["number","null"]}},"strideLength":{"type":["number","null"]},"strideLengthExpected":{"type":["number","null"]},"strideFrequency":{"type":["number","null"]},"passes":{"type":["number","null"]},"otherContact":{"type":["number","null"],"minimum":0,"maximum":1}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
+const schema36 = {"$schema":"http://json-schema.org/draft-07/schema#","$id":"https://skelevo.dev/schemas/elite.schema.json","title":"skelevo elite","description":"One individual with everything needed to replay it exactly: its skeleton, chromosome, recorded fitness terms, run configuration and engine. Chromosome length and gene ranges are checked against the skeleton's joints beyond this schema.","type":"object","required":["version","skeleton","chromosome","fitness","config"],"properties":{"version":{"enum":[1,2,3,4],"description":"4 measures the feet (its config's \"locomotion\" is today's profile, before 4 locomotion-v1, and its walk verdict has the feet); 3 keeps each fact once (the controller, the seed and an evolving body's mode and range are the config's); 2 adds controller; version-1 elites are the report's open loop"},"controller":{"type":"object","description":"what drove the joints (lib/controllers/): the kind and every setting; must agree with config.controller and its settings","required":["kind","settings"],"additionalProperties":false,"properties":{"kind":{"enum":["open-loop","cpg","neural","simbicon"]},"settings":{"type":"object"}}},"skeleton":{"$ref":"skeleton.schema.json"},"drawnSkeleton":{"$ref":"skeleton.schema.json","description":"with an evolving body (config.body): the body as drawn; skeleton is then the evolved body, built from this one by body.genes"},"body":{"type":"object","description":"with an evolving body: its gene values (lib/creature/body.js; before version 3 also its config's mode and range); chromosome is then the controller's genes only","required":["genes"],"additionalProperties":false,"properties":{"mode":{"enum":["proportions","symmetric-proportions"]},"range":{"type":"number","exclusiveMinimum":0,"maximum":0.9},"genes":{"type":"array","items":{"type":"number"}}}},"chromosome":{"type":"array","items":{"type":"number"}},"fitness":{"type":"object","description":"the recorded terms of the run's fitness profile (config.fitness), and their total; the report's are distance, backtrack, headContact and time","required":["total"],"properties":{"total":{"type":"number"}},"additionalProperties":{"type":"number"}},"gait":{"type":"object","description":"how the elite moved (see the gait metrics in docs/how-it-works.md): measured on its replay","required":["upright","maxTilt","speed","stepsToGoal","costOfTransport","dutyFactors","period"],"properties":{"upright":{"type":"number","minimum":0,"maximum":1},"maxTilt":{"type":"number","minimum":0},"speed":{"type":"number"},"stepsToGoal":{"type":["integer","null"],"minimum":1},"costOfTransport":{"type":["number","null"],"minimum":0},"dutyFactors":{"type":"object","additionalProperties":{"type":"number","minimum":0,"maximum":1}},"period":{"type":["number","null"],"exclusiveMinimum":0}}},"walk":{"type":"object","description":"the walk verdict (lib/gait/walk.js, docs/fitness.md): measured on its replay of the whole time with the goal out of reach","required":["seconds","survived","froude","tiltRms","headBob","headLow","loopSeam","headRidesLow","natural"],"additionalProperties":false,"properties":{"seconds":{"type":"number","exclusiveMinimum":0},"survived":{"type":"number","minimum":0},"froude":{"type":["number","null"]},"tiltRms":{"type":["number","null"],"minimum":0},"headBob":{"type":["number","null"]},"headLow":{"type":["number","null"]},"loopSeam":{"type":["number","null"],"minimum":0},"headRidesLow":{"type":"boolean"},"natural":{"type":"boolean"},"gait":{"enum":["walk","run","hop","skip","crawl","none",null],"description":"what the feet did (lib/gait/feet.js); absent in an elite judged before the feet were measured"},"feet":{"type":"array","items":{"type":"object","required":["id","duty"],"additionalProperties":false,"properties":{"id":{"type":"string"},"duty":{"type":"number","minimum":0,"maximum":1}}}},"flight":{"type":["number","null"],"minimum":0,"maximum":1},"phase":{"type":["array","null"],"items":{"type":["number","null"]}},"strideLength":{"type":["number","null"]},"strideLengthExpected":{"type":["number","null"]},"strideFrequency":{"type":["number","null"]},"passes":{"type":["number","null"]},"otherContact":{"type":["number","null"],"minimum":0,"maximum":1}}},"goalReached":{"type":"boolean"},"steps":{"type":"integer","minimum":0},"generation":{"type":"integer","minimum":0},"seed":{"type":"integer","minimum":0},"config":{"$ref":"config.schema.json"},"engine":{"$ref":"engine.schema.json"},"runtime":{"type":"object","description":"the JavaScript runtime that computed the recorded fitness: Math functions feed the physics, and another V8 may round them differently","properties":{"node":{"type":"string"},"v8":{"type":"string"},"userAgent":{"type":"string"}}},"skelevo":{"type":"string"}}};
 
 function validate15(data, {instancePath="", parentData, parentDataProperty, rootData=data}={}){
 /*# sourceURL="https://skelevo.dev/schemas/elite.schema.json" */;
@@ -8963,7 +9095,7 @@ errors++;
 if(data.version !== undefined){
 let data0 = data.version;
 if(!((((data0 === 1) || (data0 === 2)) || (data0 === 3)) || (data0 === 4))){
-const err5 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/enum",keyword:"enum",params:{allowedValues: schema35.properties.version.enum},message:"must be equal to one of the allowed values"};
+const err5 = {instancePath:instancePath+"/version",schemaPath:"#/properties/version/enum",keyword:"enum",params:{allowedValues: schema36.properties.version.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err5];
 }
@@ -9011,7 +9143,7 @@ errors++;
 if(data1.kind !== undefined){
 let data2 = data1.kind;
 if(!((((data2 === "open-loop") || (data2 === "cpg")) || (data2 === "neural")) || (data2 === "simbicon"))){
-const err9 = {instancePath:instancePath+"/controller/kind",schemaPath:"#/properties/controller/properties/kind/enum",keyword:"enum",params:{allowedValues: schema35.properties.controller.properties.kind.enum},message:"must be equal to one of the allowed values"};
+const err9 = {instancePath:instancePath+"/controller/kind",schemaPath:"#/properties/controller/properties/kind/enum",keyword:"enum",params:{allowedValues: schema36.properties.controller.properties.kind.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err9];
 }
@@ -9086,7 +9218,7 @@ errors++;
 if(data6.mode !== undefined){
 let data7 = data6.mode;
 if(!((data7 === "proportions") || (data7 === "symmetric-proportions"))){
-const err14 = {instancePath:instancePath+"/body/mode",schemaPath:"#/properties/body/properties/mode/enum",keyword:"enum",params:{allowedValues: schema35.properties.body.properties.mode.enum},message:"must be equal to one of the allowed values"};
+const err14 = {instancePath:instancePath+"/body/mode",schemaPath:"#/properties/body/properties/mode/enum",keyword:"enum",params:{allowedValues: schema36.properties.body.properties.mode.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err14];
 }
@@ -9403,7 +9535,7 @@ errors++;
 if(data16.stepsToGoal !== undefined){
 let data20 = data16.stepsToGoal;
 if((!(((typeof data20 == "number") && (!(data20 % 1) && !isNaN(data20))) && (isFinite(data20)))) && (data20 !== null)){
-const err40 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema35.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
+const err40 = {instancePath:instancePath+"/gait/stepsToGoal",schemaPath:"#/properties/gait/properties/stepsToGoal/type",keyword:"type",params:{type: schema36.properties.gait.properties.stepsToGoal.type},message:"must be integer,null"};
 if(vErrors === null){
 vErrors = [err40];
 }
@@ -9428,7 +9560,7 @@ errors++;
 if(data16.costOfTransport !== undefined){
 let data21 = data16.costOfTransport;
 if((!((typeof data21 == "number") && (isFinite(data21)))) && (data21 !== null)){
-const err42 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema35.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
+const err42 = {instancePath:instancePath+"/gait/costOfTransport",schemaPath:"#/properties/gait/properties/costOfTransport/type",keyword:"type",params:{type: schema36.properties.gait.properties.costOfTransport.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err42];
 }
@@ -9503,7 +9635,7 @@ errors++;
 if(data16.period !== undefined){
 let data24 = data16.period;
 if((!((typeof data24 == "number") && (isFinite(data24)))) && (data24 !== null)){
-const err48 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema35.properties.gait.properties.period.type},message:"must be number,null"};
+const err48 = {instancePath:instancePath+"/gait/period",schemaPath:"#/properties/gait/properties/period/type",keyword:"type",params:{type: schema36.properties.gait.properties.period.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err48];
 }
@@ -9631,7 +9763,7 @@ vErrors.push(err59);
 errors++;
 }
 for(const key4 in data25){
-if(!(func8.call(schema35.properties.walk.properties, key4))){
+if(!(func8.call(schema36.properties.walk.properties, key4))){
 const err60 = {instancePath:instancePath+"/walk",schemaPath:"#/properties/walk/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key4},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err60];
@@ -9695,7 +9827,7 @@ errors++;
 if(data25.froude !== undefined){
 let data28 = data25.froude;
 if((!((typeof data28 == "number") && (isFinite(data28)))) && (data28 !== null)){
-const err65 = {instancePath:instancePath+"/walk/froude",schemaPath:"#/properties/walk/properties/froude/type",keyword:"type",params:{type: schema35.properties.walk.properties.froude.type},message:"must be number,null"};
+const err65 = {instancePath:instancePath+"/walk/froude",schemaPath:"#/properties/walk/properties/froude/type",keyword:"type",params:{type: schema36.properties.walk.properties.froude.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err65];
 }
@@ -9708,7 +9840,7 @@ errors++;
 if(data25.tiltRms !== undefined){
 let data29 = data25.tiltRms;
 if((!((typeof data29 == "number") && (isFinite(data29)))) && (data29 !== null)){
-const err66 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/type",keyword:"type",params:{type: schema35.properties.walk.properties.tiltRms.type},message:"must be number,null"};
+const err66 = {instancePath:instancePath+"/walk/tiltRms",schemaPath:"#/properties/walk/properties/tiltRms/type",keyword:"type",params:{type: schema36.properties.walk.properties.tiltRms.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err66];
 }
@@ -9733,7 +9865,7 @@ errors++;
 if(data25.headBob !== undefined){
 let data30 = data25.headBob;
 if((!((typeof data30 == "number") && (isFinite(data30)))) && (data30 !== null)){
-const err68 = {instancePath:instancePath+"/walk/headBob",schemaPath:"#/properties/walk/properties/headBob/type",keyword:"type",params:{type: schema35.properties.walk.properties.headBob.type},message:"must be number,null"};
+const err68 = {instancePath:instancePath+"/walk/headBob",schemaPath:"#/properties/walk/properties/headBob/type",keyword:"type",params:{type: schema36.properties.walk.properties.headBob.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err68];
 }
@@ -9746,7 +9878,7 @@ errors++;
 if(data25.headLow !== undefined){
 let data31 = data25.headLow;
 if((!((typeof data31 == "number") && (isFinite(data31)))) && (data31 !== null)){
-const err69 = {instancePath:instancePath+"/walk/headLow",schemaPath:"#/properties/walk/properties/headLow/type",keyword:"type",params:{type: schema35.properties.walk.properties.headLow.type},message:"must be number,null"};
+const err69 = {instancePath:instancePath+"/walk/headLow",schemaPath:"#/properties/walk/properties/headLow/type",keyword:"type",params:{type: schema36.properties.walk.properties.headLow.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err69];
 }
@@ -9759,7 +9891,7 @@ errors++;
 if(data25.loopSeam !== undefined){
 let data32 = data25.loopSeam;
 if((!((typeof data32 == "number") && (isFinite(data32)))) && (data32 !== null)){
-const err70 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/type",keyword:"type",params:{type: schema35.properties.walk.properties.loopSeam.type},message:"must be number,null"};
+const err70 = {instancePath:instancePath+"/walk/loopSeam",schemaPath:"#/properties/walk/properties/loopSeam/type",keyword:"type",params:{type: schema36.properties.walk.properties.loopSeam.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err70];
 }
@@ -9808,7 +9940,7 @@ errors++;
 if(data25.gait !== undefined){
 let data35 = data25.gait;
 if(!(((((((data35 === "walk") || (data35 === "run")) || (data35 === "hop")) || (data35 === "skip")) || (data35 === "crawl")) || (data35 === "none")) || (data35 === null))){
-const err74 = {instancePath:instancePath+"/walk/gait",schemaPath:"#/properties/walk/properties/gait/enum",keyword:"enum",params:{allowedValues: schema35.properties.walk.properties.gait.enum},message:"must be equal to one of the allowed values"};
+const err74 = {instancePath:instancePath+"/walk/gait",schemaPath:"#/properties/walk/properties/gait/enum",keyword:"enum",params:{allowedValues: schema36.properties.walk.properties.gait.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err74];
 }
@@ -9931,7 +10063,7 @@ errors++;
 if(data25.flight !== undefined){
 let data40 = data25.flight;
 if((!((typeof data40 == "number") && (isFinite(data40)))) && (data40 !== null)){
-const err84 = {instancePath:instancePath+"/walk/flight",schemaPath:"#/properties/walk/properties/flight/type",keyword:"type",params:{type: schema35.properties.walk.properties.flight.type},message:"must be number,null"};
+const err84 = {instancePath:instancePath+"/walk/flight",schemaPath:"#/properties/walk/properties/flight/type",keyword:"type",params:{type: schema36.properties.walk.properties.flight.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err84];
 }
@@ -9966,7 +10098,7 @@ errors++;
 if(data25.phase !== undefined){
 let data41 = data25.phase;
 if((!(Array.isArray(data41))) && (data41 !== null)){
-const err87 = {instancePath:instancePath+"/walk/phase",schemaPath:"#/properties/walk/properties/phase/type",keyword:"type",params:{type: schema35.properties.walk.properties.phase.type},message:"must be array,null"};
+const err87 = {instancePath:instancePath+"/walk/phase",schemaPath:"#/properties/walk/properties/phase/type",keyword:"type",params:{type: schema36.properties.walk.properties.phase.type},message:"must be array,null"};
 if(vErrors === null){
 vErrors = [err87];
 }
@@ -9980,7 +10112,7 @@ const len3 = data41.length;
 for(let i3=0; i3<len3; i3++){
 let data42 = data41[i3];
 if((!((typeof data42 == "number") && (isFinite(data42)))) && (data42 !== null)){
-const err88 = {instancePath:instancePath+"/walk/phase/" + i3,schemaPath:"#/properties/walk/properties/phase/items/type",keyword:"type",params:{type: schema35.properties.walk.properties.phase.items.type},message:"must be number,null"};
+const err88 = {instancePath:instancePath+"/walk/phase/" + i3,schemaPath:"#/properties/walk/properties/phase/items/type",keyword:"type",params:{type: schema36.properties.walk.properties.phase.items.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err88];
 }
@@ -9995,7 +10127,7 @@ errors++;
 if(data25.strideLength !== undefined){
 let data43 = data25.strideLength;
 if((!((typeof data43 == "number") && (isFinite(data43)))) && (data43 !== null)){
-const err89 = {instancePath:instancePath+"/walk/strideLength",schemaPath:"#/properties/walk/properties/strideLength/type",keyword:"type",params:{type: schema35.properties.walk.properties.strideLength.type},message:"must be number,null"};
+const err89 = {instancePath:instancePath+"/walk/strideLength",schemaPath:"#/properties/walk/properties/strideLength/type",keyword:"type",params:{type: schema36.properties.walk.properties.strideLength.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err89];
 }
@@ -10008,7 +10140,7 @@ errors++;
 if(data25.strideLengthExpected !== undefined){
 let data44 = data25.strideLengthExpected;
 if((!((typeof data44 == "number") && (isFinite(data44)))) && (data44 !== null)){
-const err90 = {instancePath:instancePath+"/walk/strideLengthExpected",schemaPath:"#/properties/walk/properties/strideLengthExpected/type",keyword:"type",params:{type: schema35.properties.walk.properties.strideLengthExpected.type},message:"must be number,null"};
+const err90 = {instancePath:instancePath+"/walk/strideLengthExpected",schemaPath:"#/properties/walk/properties/strideLengthExpected/type",keyword:"type",params:{type: schema36.properties.walk.properties.strideLengthExpected.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err90];
 }
@@ -10021,7 +10153,7 @@ errors++;
 if(data25.strideFrequency !== undefined){
 let data45 = data25.strideFrequency;
 if((!((typeof data45 == "number") && (isFinite(data45)))) && (data45 !== null)){
-const err91 = {instancePath:instancePath+"/walk/strideFrequency",schemaPath:"#/properties/walk/properties/strideFrequency/type",keyword:"type",params:{type: schema35.properties.walk.properties.strideFrequency.type},message:"must be number,null"};
+const err91 = {instancePath:instancePath+"/walk/strideFrequency",schemaPath:"#/properties/walk/properties/strideFrequency/type",keyword:"type",params:{type: schema36.properties.walk.properties.strideFrequency.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err91];
 }
@@ -10034,7 +10166,7 @@ errors++;
 if(data25.passes !== undefined){
 let data46 = data25.passes;
 if((!((typeof data46 == "number") && (isFinite(data46)))) && (data46 !== null)){
-const err92 = {instancePath:instancePath+"/walk/passes",schemaPath:"#/properties/walk/properties/passes/type",keyword:"type",params:{type: schema35.properties.walk.properties.passes.type},message:"must be number,null"};
+const err92 = {instancePath:instancePath+"/walk/passes",schemaPath:"#/properties/walk/properties/passes/type",keyword:"type",params:{type: schema36.properties.walk.properties.passes.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err92];
 }
@@ -10047,7 +10179,7 @@ errors++;
 if(data25.otherContact !== undefined){
 let data47 = data25.otherContact;
 if((!((typeof data47 == "number") && (isFinite(data47)))) && (data47 !== null)){
-const err93 = {instancePath:instancePath+"/walk/otherContact",schemaPath:"#/properties/walk/properties/otherContact/type",keyword:"type",params:{type: schema35.properties.walk.properties.otherContact.type},message:"must be number,null"};
+const err93 = {instancePath:instancePath+"/walk/otherContact",schemaPath:"#/properties/walk/properties/otherContact/type",keyword:"type",params:{type: schema36.properties.walk.properties.otherContact.type},message:"must be number,null"};
 if(vErrors === null){
 vErrors = [err93];
 }
@@ -10182,7 +10314,7 @@ if(data.config !== undefined){
 let data52 = data.config;
 if(data52 && typeof data52 == "object" && !Array.isArray(data52)){
 for(const key6 in data52){
-if(!(func8.call(schema31.properties, key6))){
+if(!(func8.call(schema32.properties, key6))){
 const err104 = {instancePath:instancePath+"/config",schemaPath:"config.schema.json/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key6},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err104];
@@ -10376,7 +10508,7 @@ errors++;
 if(data52.selection !== undefined){
 let data59 = data52.selection;
 if(!(((data59 === "roulette") || (data59 === "rank")) || (data59 === "tournament"))){
-const err120 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema31.properties.selection.enum},message:"must be equal to one of the allowed values"};
+const err120 = {instancePath:instancePath+"/config/selection",schemaPath:"config.schema.json/properties/selection/enum",keyword:"enum",params:{allowedValues: schema32.properties.selection.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err120];
 }
@@ -10571,7 +10703,7 @@ errors++;
 if(data52.task !== undefined){
 let data67 = data52.task;
 if(!((((data67 === "distance") || (data67 === "jump")) || (data67 === "climb")) || (data67 === "obstacles"))){
-const err136 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema31.properties.task.enum},message:"must be equal to one of the allowed values"};
+const err136 = {instancePath:instancePath+"/config/task",schemaPath:"config.schema.json/properties/task/enum",keyword:"enum",params:{allowedValues: schema32.properties.task.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err136];
 }
@@ -10680,7 +10812,7 @@ vErrors.push(err144);
 errors++;
 }
 if(!((((data71 === "report") || (data71 === "natural")) || (data71 === "locomotion")) || (data71 === "locomotion-v1"))){
-const err145 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema31.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
+const err145 = {instancePath:instancePath+"/config/fitness",schemaPath:"config.schema.json/properties/fitness/oneOf/0/enum",keyword:"enum",params:{allowedValues: schema32.properties.fitness.oneOf[0].enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err145];
 }
@@ -10994,7 +11126,7 @@ errors++;
 if(data52.optimizer !== undefined){
 let data82 = data52.optimizer;
 if(!(((data82 === "ga") || (data82 === "cmaes")) || (data82 === "map-elites"))){
-const err168 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema31.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
+const err168 = {instancePath:instancePath+"/config/optimizer",schemaPath:"config.schema.json/properties/optimizer/enum",keyword:"enum",params:{allowedValues: schema32.properties.optimizer.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err168];
 }
@@ -11033,7 +11165,7 @@ if(data52.cmaes !== undefined){
 let data84 = data52.cmaes;
 if(data84 && typeof data84 == "object" && !Array.isArray(data84)){
 for(const key10 in data84){
-if(!(func8.call(schema31.properties.cmaes.properties, key10))){
+if(!(func8.call(schema32.properties.cmaes.properties, key10))){
 const err171 = {instancePath:instancePath+"/config/cmaes",schemaPath:"config.schema.json/properties/cmaes/additionalProperties",keyword:"additionalProperties",params:{additionalProperty: key10},message:"must NOT have additional properties"};
 if(vErrors === null){
 vErrors = [err171];
@@ -11646,7 +11778,7 @@ errors++;
 if(data52.controller !== undefined){
 let data109 = data52.controller;
 if(!((((data109 === "open-loop") || (data109 === "cpg")) || (data109 === "neural")) || (data109 === "simbicon"))){
-const err220 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema31.properties.controller.enum},message:"must be equal to one of the allowed values"};
+const err220 = {instancePath:instancePath+"/config/controller",schemaPath:"config.schema.json/properties/controller/enum",keyword:"enum",params:{allowedValues: schema32.properties.controller.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err220];
 }
@@ -11759,7 +11891,7 @@ errors++;
 if(data110.resetBone !== undefined){
 let data114 = data110.resetBone;
 if((typeof data114 !== "string") && (data114 !== null)){
-const err229 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema31.properties.cpg.properties.resetBone.type},message:"must be string,null"};
+const err229 = {instancePath:instancePath+"/config/cpg/resetBone",schemaPath:"config.schema.json/properties/cpg/properties/resetBone/type",keyword:"type",params:{type: schema32.properties.cpg.properties.resetBone.type},message:"must be string,null"};
 if(vErrors === null){
 vErrors = [err229];
 }
@@ -12203,7 +12335,7 @@ errors++;
 if(data52.body !== undefined){
 let data128 = data52.body;
 if(!(((data128 === "fixed") || (data128 === "proportions")) || (data128 === "symmetric-proportions"))){
-const err266 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema31.properties.body.enum},message:"must be equal to one of the allowed values"};
+const err266 = {instancePath:instancePath+"/config/body",schemaPath:"config.schema.json/properties/body/enum",keyword:"enum",params:{allowedValues: schema32.properties.body.enum},message:"must be equal to one of the allowed values"};
 if(vErrors === null){
 vErrors = [err266];
 }

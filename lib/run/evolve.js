@@ -13,6 +13,7 @@ import { chromosomeGenes } from './genes.js';
 import { resolveProfile } from '../fitness/index.js';
 import { walkVerdict } from '../gait/walk.js';
 import { gravityOf } from '../creature/scale.js';
+import { championsLine } from './champions.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
@@ -73,6 +74,8 @@ function refuseNodeOnly(options) {
  * @property {import('./config.js').RunConfig} config
  * @property {import('../optimizers/index.js').OptimizerState} state  the optimizer's state, to resume from
  * @property {number} evaluations  individuals evaluated since the run began, this generation's included
+ * @property {import('./champions.js').ChampionsLine | null} champions  this generation's best few and its spread
+ *   (null: every individual failed), what champions.jsonl keeps
  */
 
 /**
@@ -222,7 +225,7 @@ export async function* evolveGenerations(evolveOptions) {
         const { dutyFactors, ...summary } = gait;
         report.gait = summary;
       }
-      yield { report, elite, improved, config, state: optimizer.getState(), evaluations: optimizer.evaluations };
+      yield { report, elite, improved, config, state: optimizer.getState(), evaluations: optimizer.evaluations, champions: championsLine(g, chromosomes, results) };
       await yieldToEventLoop();
       if (config.stopAtGoal && elite.goalReached) return;
     }

@@ -22,7 +22,7 @@ describe('skelevo CLI', () => {
     expect(r.err).not.toMatch(/at .*\.js:\d+/); // no stack trace
     expect(r.code).toBe(0);
     expect(r.out).toMatch(/mudfish: elite fitness -?\d+\.\d+ from generation \d/);
-    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['.skelevo-run', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl']);
+    expect(readdirSync(join(dir, 'run')).sort()).toEqual(['.skelevo-run', 'champions.jsonl', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl']);
 
     const lines = readFileSync(join(dir, 'run', 'generations.jsonl'), 'utf8').trim().split('\n').map(JSON.parse);
     expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);

@@ -1,10 +1,11 @@
 // Every generation's champion, for the timelapse (lib/node/studio/champions.js):
 // a real run's list holds one champion per generation, each the generation's
 // best as generations.jsonl reports it and re-simulating to its fitness in
-// Node; it pages; it thins to an even share past its bound; a run the
-// studio no longer holds answers with its improved elites from disk.
+// Node; it pages; it thins to an even share past its bound; after a
+// restart the run's champions.jsonl answers with the same champions, and a
+// run from before that file with its improved elites from disk.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
@@ -32,7 +33,7 @@ describe('every generation’s champion', () => {
     await studio.runs.get(id).done;
     const reports = (await readEvents(studio.port, id)).filter((e) => e.type === 'generation').map((e) => e.data);
     const r = (await call(studio.port, `/api/runs/${id}/champions?from=0`)).json();
-    expect(r.source).toBe('memory');
+    expect(r.source).toBe('champions');
     expect(r.champions.map((c) => c.generation)).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
     // each the best its generation evaluated (a GA's carried-over elite is not evaluated again: best ≤ the report's)
     for (const c of r.champions) expect(c.fitness).toBeLessThanOrEqual(reports[c.generation].best);
@@ -44,7 +45,20 @@ describe('every generation’s champion', () => {
     // from a generation on
     expect((await call(studio.port, `/api/runs/${id}/champions?from=5`)).json().champions.map((c) => c.generation)).toEqual([5, 6, 7]);
     expect((await call(studio.port, `/api/runs/${id}/champions?from=x`)).status).toBe(400);
-    // no longer in memory (a restart): its improved elites from elites.jsonl, each with its genome
+    // after a restart: the same champions, from the run's champions.jsonl, each with its generation's spread
+    await studio.close();
+    studio = await startStudio({ port: 0, runsDir, workers: 1 });
+    const again = (await call(studio.port, `/api/runs/${id}/champions?from=0`)).json();
+    expect(again.source).toBe('champions');
+    expect(again.champions.map(({ generation, fitness, chromosome }) => ({ generation, fitness, chromosome })))
+      .toEqual(r.champions.map(({ generation, fitness, chromosome }) => ({ generation, fitness, chromosome })));
+    for (const c of again.champions) {
+      expect(c.spread.fitness.p100).toBe(c.fitness);
+      expect(c.spread.fitness.p0).toBeLessThanOrEqual(c.spread.fitness.p50);
+      expect(c.spread.evaluated).toBe(reports[c.generation].evaluations);
+    }
+    // a run from before champions.jsonl: its improved elites from elites.jsonl, each with its genome
+    rmSync(join(runsDir, id, 'champions.jsonl'));
     const disk = championsOnDisk(join(runsDir, id), 0);
     expect(disk.source).toBe('elites');
     expect(disk.champions.length).toBeGreaterThan(0);

@@ -48,7 +48,7 @@ describe('runs on disk, as the studio lists them', () => {
     expect(runs.map((r) => r.id)).not.toContain('link');
     const del = await call(studio.port, '/api/runs/link', { method: 'DELETE' });
     expect([del.status, del.json().error]).toEqual([404, `no run "link" in ${runsDir}`]);
-    expect(readdirSync(run).sort()).toEqual(['.skelevo-run', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl']);
+    expect(readdirSync(run).sort()).toEqual(['.skelevo-run', 'champions.jsonl', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl']);
     expect((await call(studio.port, '/api/runs/link')).status).toBe(404);
   });
 

@@ -136,7 +136,7 @@ export function eliteOfIndividual(cp, ind, config = cp.config) {
  * file's chain as far as the checkpoint goes, which resume cuts the file
  * back to and continues from, and what to do with elite.json.
  * @param {{ file: string, doc: any, model: any, config: any }} cp
- * @param {{ generations: string, elites: string }} files
+ * @param {{ generations: string, elites: string, champions: string }} files
  * @param {string} dir
  */
 export function verifyRunFiles(cp, files, dir) {
@@ -145,16 +145,18 @@ export function verifyRunFiles(cp, files, dir) {
   const generations = verifyLines(files.generations, {
     lines: keep, recorded: recorded['generations.jsonl'], keep: (v, k) => v?.generation === k, name: 'generations.jsonl',
   });
-  // a run from before elites.jsonl has none, and gets none
-  const hasElites = existsSync(files.elites);
-  if (hasElites && cp.doc.integrity && !recorded['elites.jsonl'] && keep > 0) {
-    throw new FileFormatError("its integrity block vouches for no elites.jsonl, which its run has written: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)", { file: cp.file, path: 'integrity.files' });
-  }
-  const elites = hasElites
-    ? verifyLines(files.elites, { recorded: recorded['elites.jsonl'], keep: (v) => Number.isInteger(v?.generation) && v.generation < keep, name: 'elites.jsonl' })
-    : null;
+  // a run from before elites.jsonl (or champions.jsonl) has none, and gets none
+  const byGeneration = (file, name) => {
+    if (!existsSync(file)) return null;
+    if (cp.doc.integrity && !recorded[name] && keep > 0) {
+      throw new FileFormatError(`its integrity block vouches for no ${name}, which its run has written: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)`, { file: cp.file, path: 'integrity.files' });
+    }
+    return verifyLines(file, { recorded: recorded[name], keep: (v) => Number.isInteger(v?.generation) && v.generation < keep, name });
+  };
+  const elites = byGeneration(files.elites, 'elites.jsonl');
+  const champions = byGeneration(files.champions, 'champions.jsonl');
   const elite = verifyElite(dir, cp.doc, cp.doc.state.best.map((ind) => eliteOfIndividual(cp, ind)));
-  return { generations, elites, elite };
+  return { generations, elites, champions, elite };
 }
 
 /**

@@ -64,16 +64,17 @@ function contentHash(doc) {
 /**
  * A checkpoint document with its integrity block.
  * @param {object} doc  the checkpoint without one
- * @param {{ generations: LineChain, elites: LineChain | null, elite: string | null }} files
- *   the run's files as written when it is sealed (elites: null for a run without elites.jsonl;
+ * @param {{ generations: LineChain, elites: LineChain | null, champions?: LineChain | null, elite: string | null }} files
+ *   the run's files as written when it is sealed (elites, champions: null for a run from before that file;
  *   elite: eliteHash of elite.json, null before there is one)
  */
-export function sealCheckpoint(doc, { generations, elites, elite }) {
+export function sealCheckpoint(doc, { generations, elites, champions = null, elite }) {
   const integrity = {
     algorithm: 'sha256',
     files: {
       'generations.jsonl': generations,
       ...(elites ? { 'elites.jsonl': elites } : {}),
+      ...(champions ? { 'champions.jsonl': champions } : {}),
       ...(elite ? { 'elite.json': elite } : {}),
     },
   };

@@ -18,7 +18,7 @@ import { OPTIMIZERS } from '../../optimizers/index.js';
 export const RUN_MARKER = '.skelevo-run';
 
 /** The files of a run, beside its marker. */
-export const RUN_FILES = Object.freeze(['config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl', 'checkpoint.json', ...ARCHIVE_FILES]);
+export const RUN_FILES = Object.freeze(['config.json', 'elite.json', 'elites.jsonl', 'generations.jsonl', 'champions.jsonl', 'checkpoint.json', ...ARCHIVE_FILES]);
 
 /**
  * The paths of the files a run writes in its directory (docs/runs.md says
@@ -28,6 +28,7 @@ export const RUN_FILES = Object.freeze(['config.json', 'elite.json', 'elites.jso
  * @property {string} elite        elite.json: the best individual so far, replayable on its own
  * @property {string} elites       elites.jsonl: one line per improved elite (what the evolution film replays)
  * @property {string} generations  generations.jsonl: one report per finished generation
+ * @property {string} champions    champions.jsonl: each generation's best few and its spread (lib/run/champions.js)
  * @property {string} checkpoint   checkpoint.json: what resume continues from
  * @property {string} [archive]    archive.json: MAP-Elites' archive (only under that optimizer)
  */
@@ -44,6 +45,7 @@ export function runFilesOf(dir, config) {
     elite: join(dir, 'elite.json'),
     elites: join(dir, 'elites.jsonl'),
     generations: join(dir, 'generations.jsonl'),
+    champions: join(dir, 'champions.jsonl'),
     checkpoint: join(dir, 'checkpoint.json'),
     ...(OPTIMIZERS[config?.optimizer ?? '']?.archive ? { archive: join(dir, 'archive.json') } : {}),
   };

@@ -3,8 +3,10 @@
 // config.json and checkpoint.json are replaced atomically;
 // generations.jsonl gets one line per finished generation, and elites.jsonl
 // one per improved elite (its generation, chromosome and fitness: what the
-// evolution film replays). Each generation writes, in order: the elite (if it
-// improved) and its elites.jsonl line, its generations line, the checkpoint.
+// evolution film replays), and champions.jsonl one per generation kept
+// (lib/run/champions.js: its best few and its spread, for a timelapse).
+// Each generation writes, in order: the elite (if it improved) and its
+// elites.jsonl line, its generations line, its champions line, the checkpoint.
 // A kill at any instant therefore leaves a checkpoint and at most one line
 // (perhaps torn) past it in each file, which resume cuts off and recomputes
 // identically.
@@ -12,6 +14,7 @@ import { mkdirSync, existsSync, renameSync, rmSync, rmdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { evolveGenerations, NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
 import { collectRun, runIsComplete, budgetSpent } from '../../run/evolve.js';
+import { keepsChampions } from '../../run/champions.js';
 import { refuseUnknown } from '../../support/options.js';
 import { createEliteDocument } from '../../run/elite.js';
 import { VERSION } from '../../support/version.js';
@@ -208,7 +211,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
   // Redis, an engine that will not start) leaves nothing behind, so that it
   // can simply be run again; a run with results keeps them.
   const forgetNewRun = () => {
-    for (const f of [files.config, files.generations, files.elites, join(outDir, RUN_MARKER)]) rmSync(f, { force: true });
+    for (const f of [files.config, files.generations, files.elites, files.champions, join(outDir, RUN_MARKER)]) rmSync(f, { force: true });
     if (createdDir) rmSync(outDir, { recursive: true, force: true });
   };
   let generationsWritten = 0;
@@ -217,14 +220,16 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
   // are written, and elite.json (checkpoint-integrity.js)
   let generationsChain = emptyChain();
   let elitesChain = /** @type {import('./checkpoint-integrity.js').LineChain | null} */ (emptyChain());
+  let championsChain = /** @type {import('./checkpoint-integrity.js').LineChain | null} */ (emptyChain());
   let eliteFileHash = null;
   if (cp) {
     // Everything has been checked: only now is anything written.
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
-    ({ generations: generationsChain, elites: elitesChain } = chains);
+    ({ generations: generationsChain, elites: elitesChain, champions: championsChain } = chains);
     cutBack(files.generations, generationsChain);
     cutBack(files.elites, elitesChain);
+    cutBack(files.champions, championsChain);
     if (chains.elite === 'after') {
       // found after the checkpoint, and found again by the generations resume recomputes:
       // until then, elite.json is the checkpoint's own
@@ -249,6 +254,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
       writeConfig();
       createEmptyFile(files.generations);
       createEmptyFile(files.elites);
+      createEmptyFile(files.champions);
     } catch (e) {
       forgetNewRun();
       throw e;
@@ -286,6 +292,10 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
         if (renderEvery > 0) unrendered = doc;
       }
       generationsChain = extendChain(generationsChain, appendJsonLine(files.generations, step.report));
+      // a run from before champions.jsonl keeps going without one (its timelapse has its improved elites)
+      if (championsChain && step.champions && keepsChampions(step.report.generation)) {
+        championsChain = extendChain(championsChain, appendJsonLine(files.champions, step.champions));
+      }
       generationsWritten += 1;
       ran += 1;
       if (firstGoalGeneration === null && step.report.goalReached) firstGoalGeneration = step.report.generation;
@@ -299,7 +309,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
           version: CHECKPOINT_FORMAT_VERSION, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: identity,
           ...(engineModule ? { engineModule } : {}), runtime: runtimeIdentity(),
           skeleton: model.document, config, generationsWritten, firstGoalGeneration, state: step.state,
-        }, { generations: generationsChain, elites: elitesChain, elite: eliteFileHash }), { compact: true });
+        }, { generations: generationsChain, elites: elitesChain, champions: championsChain, elite: eliteFileHash }), { compact: true });
       }
       if (unrendered && step.report.generation - lastRendered >= renderEvery) await renderElite(unrendered);
       yield step;

@@ -23,6 +23,7 @@ import { runFilesOf } from './run-files.js';
 import { DEFAULT_CONFIG } from '../../run/config.js';
 import { SkelevoError } from '../../support/errors.js';
 import { checkArchiveShape } from './archive-files.js';
+import { championsLineProblem } from '../../run/champions.js';
 
 /** "1 joint", "3 joints". */
 const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
@@ -32,14 +33,14 @@ const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
  * skelevo reads, and each it writes.
  */
 export const FILE_KINDS = Object.freeze([
-  'skeleton', 'elite', 'settings', 'config', 'checkpoint', 'archive', 'animation', 'spritesheet', 'spine', 'generations', 'elites', 'run-marker',
+  'skeleton', 'elite', 'settings', 'config', 'checkpoint', 'archive', 'animation', 'spritesheet', 'spine', 'generations', 'elites', 'champions', 'run-marker',
 ]);
 
 const SKELETON_FIELDS = ['head', 'bones', 'goal', 'world'];
 const SETTINGS_FIELDS = new Set(Object.keys(DEFAULT_CONFIG));
 
 /**
- * @typedef {'skeleton' | 'elite' | 'settings' | 'config' | 'checkpoint' | 'archive' | 'animation' | 'spritesheet' | 'spine' | 'generations' | 'elites' | 'run-marker'} FileKind
+ * @typedef {'skeleton' | 'elite' | 'settings' | 'config' | 'checkpoint' | 'archive' | 'animation' | 'spritesheet' | 'spine' | 'generations' | 'elites' | 'champions' | 'run-marker'} FileKind
  */
 
 /**
@@ -53,7 +54,7 @@ export function validateFile(file, options = {}) {
   refuseUnknown(options, ['kind']);
   const { kind } = options;
   if (kind !== undefined && !FILE_KINDS.includes(kind)) throw new ConfigError(`expected one of ${FILE_KINDS.join(', ')}, found ${brief(kind)}`, { path: 'kind' });
-  const lines = kind === 'generations' || kind === 'elites' || (kind === undefined && jsonLinesKind(file));
+  const lines = kind === 'generations' || kind === 'elites' || kind === 'champions' || (kind === undefined && jsonLinesKind(file));
   if (lines) return checkJsonLines(file, kind ?? /** @type {FileKind} */ (lines));
   // not JSON at all (an image, a text): not a broken file of skelevo's, which would start as JSON does
   const start = kind === undefined ? firstBytes(file) : null;
@@ -78,7 +79,7 @@ export function validateFile(file, options = {}) {
     }
     return { kind: 'generations', summary: `valid generation log (1 generation, ${doc.generation} to ${doc.generation})` };
   }
-  if (found === 'elites') return checkJsonLines(file, found);
+  if (found === 'elites' || found === 'champions') return checkJsonLines(file, found);
   return CHECKS[found](doc, file);
 }
 
@@ -102,6 +103,8 @@ export function kindOf(doc) {
   if (has('skeleton') && has('bones') && (has('animations') || typeof doc.skeleton?.spine === 'string')) return 'spine';
   // a generation's line of generations.jsonl, alone in a file
   if (has('generation') && has('best') && has('mean')) return 'generations';
+  // a generation's line of champions.jsonl
+  if (has('generation') && has('champions') && has('spread')) return 'champions';
   if (has('config') && !has('bones')) return 'config';
   const keys = Object.keys(doc);
   if (keys.some((k) => SKELETON_FIELDS.includes(k))) return 'skeleton';
@@ -116,7 +119,7 @@ export function kindOf(doc) {
  * JSON object on its own (a JSON document's first line of many is not), and
  * more after it or a name ending .jsonl.
  * @param {string} file
- * @returns {'generations' | 'elites' | null}
+ * @returns {'generations' | 'elites' | 'champions' | null}
  */
 function jsonLinesKind(file) {
   const text = firstBytes(file);
@@ -127,6 +130,7 @@ function jsonLinesKind(file) {
   try { first = JSON.parse(end < 0 ? text : text.slice(0, end)); } catch { return null; }
   if (first === null || typeof first !== 'object' || Array.isArray(first)) return null;
   if (end >= 0 && text.slice(end).trim() === '' && !file.endsWith('.jsonl')) return null;
+  if ('champions' in first && 'spread' in first) return 'champions';
   if ('chromosome' in first) return 'elites';
   if ('generation' in first && 'best' in first) return 'generations';
   return null;
@@ -155,6 +159,19 @@ function checkJsonLines(file, kind) {
     eachJsonLine(file, () => { lines += 1; });
     return { kind, summary: `valid generation log (${count(lines, 'generation')}, ${generations[0].generation} to ${generations.at(-1).generation})` };
   }
+  if (kind === 'champions') {
+    let lines = 0;
+    let last = -1;
+    let top = 0;
+    eachJsonLine(file, (v) => {
+      if (v.generation <= last) throw new FileFormatError(`line ${lines + 1} is generation ${v.generation}, after generation ${last}: expected the generations in increasing order`, { file });
+      last = v.generation;
+      top = Math.max(top, v.champions.length);
+      lines += 1;
+    }, { check: championsLineProblem, links: 'refuse' });
+    if (!lines) throw new FileFormatError('holds no generation\'s champions', { file });
+    return { kind, summary: `valid champions log (${count(lines, 'generation')} to generation ${last}, up to ${top} champions each)` };
+  }
   // each line is an improved elite's own parts, read with the run's elite.json (its skeleton, config and engine)
   const dir = dirname(file);
   if (basename(file) !== 'elites.jsonl' || !existsSync(join(dir, 'elite.json'))) {
@@ -165,7 +182,7 @@ function checkJsonLines(file, kind) {
   return { kind: 'elites', summary: `valid improved elites of "${elites[0].model.name}" (${count(elites.length, 'elite')}, each checked as an elite file is)` };
 }
 
-/** @type {Record<Exclude<FileKind, 'generations' | 'elites'>, (doc: any, file: string) => { kind: FileKind, summary: string }>} */
+/** @type {Record<Exclude<FileKind, 'generations' | 'elites' | 'champions'>, (doc: any, file: string) => { kind: FileKind, summary: string }>} */
 const CHECKS = {
   checkpoint(doc, file) {
     // what resume checks: the document, its hash, its state; and, in a run's directory, the run's files against it

@@ -304,18 +304,19 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     },
     /**
      * Each generation's champion of run `id` from generation `from` on, for
-     * the timelapse (champions.js): a run in memory's own list, with the
+     * the timelapse (champions.js): its champions.jsonl, live or not; for a
+     * run from before that file, a run in memory's own list, with the
      * improved elites of its directory for the generations before it (a
-     * resumed run's, or a run this studio did not start); a run on disk's
-     * improved elites.
+     * resumed run's, or a run this studio did not start), and a run on
+     * disk's improved elites.
      */
     champions(id, from) {
       const run = runs.get(id);
       const dir = run?.dir ?? dirOf(id);
-      if (!run) return championsOnDisk(dir, from);
+      const disk = championsOnDisk(dir, from);
+      if (!run || disk.source === 'champions') return disk;
       const first = run.champions.first;
       if (first !== null && first <= from) return run.champions.from(from);
-      const disk = championsOnDisk(dir, from);
       const before = disk.champions.filter((c) => first === null || c.generation < first);
       if (before.length === disk.champions.length && disk.more) return { ...disk, more: true };
       const mem = first === null ? { champions: [], more: false, stride: 1 } : run.champions.from(first);

@@ -4,7 +4,7 @@
 // for real; this file damages their directories.)
 import { describe, it, expect, beforeAll } from 'vitest';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync, readdirSync, cpSync, existsSync, appendFileSync, statSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync, readdirSync, cpSync, existsSync, appendFileSync, statSync, rmSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -108,6 +108,14 @@ describe('resume checks a run directory before it writes anything', () => {
     }, /checkpoint\.json: integrity\.files: its integrity block vouches for no generations\.jsonl, which its run has written/],
     ['elites.jsonl taken out of the list', (dir) => edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['elites.jsonl']; }),
       /checkpoint\.json: integrity\.files: its integrity block vouches for no elites\.jsonl, which its run has written/],
+    ['champions.jsonl taken out of the list', (dir) => edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['champions.jsonl']; }),
+      /checkpoint\.json: integrity\.files: its integrity block vouches for no champions\.jsonl, which its run has written/],
+    ["an edited champion's gene", (dir) => {
+      const file = join(dir, 'champions.jsonl');
+      const lines = readFileSync(file, 'utf8').trim().split('\n').map((l) => JSON.parse(l));
+      lines[1].champions[0].chromosome[0] += 1e-9;
+      writeFileSync(file, `${lines.map((l) => JSON.stringify(l)).join('\n')}\n`);
+    }, /champions\.jsonl: its first 4 lines do not match the checkpoint's hash of champions\.jsonl/],
     // elite.json is parsed as an elite, and must be the run's own
     ['an elite.json that is only {"generation": 1005}', (dir) => writeFileSync(join(dir, 'elite.json'), '{"generation": 1005}'),
       /elite\.json: is not an elite \(skeleton: required field is missing \(is this an elite file\?\)\): was it edited by hand, or damaged\?/],
@@ -128,11 +136,26 @@ describe('resume checks a run directory before it writes anything', () => {
     const r = resumeDamaged('torn', (dir) => {
       appendFileSync(join(dir, 'generations.jsonl'), '{"generation": 4, "be');
       appendFileSync(join(dir, 'elites.jsonl'), '{"generation": 4, "fi');
+      appendFileSync(join(dir, 'champions.jsonl'), '{"generation": 4, "ch');
     });
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
     expect(readFileSync(join(r.dir, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(full, 'elites.jsonl'), 'utf8'));
+    // every generation's champions, as the uninterrupted run wrote them
+    const champions = readFileSync(join(r.dir, 'champions.jsonl'), 'utf8');
+    expect(champions).toBe(readFileSync(join(full, 'champions.jsonl'), 'utf8'));
+    expect(champions.trim().split('\n').map((l) => JSON.parse(l).generation)).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
+  });
+
+  it('resumes a run from before champions.jsonl without one, to the uninterrupted elite', () => {
+    const r = resumeDamaged('no-champions', (dir) => {
+      rmSync(join(dir, 'champions.jsonl'));
+      edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['champions.jsonl']; });
+    });
+    expect([r.stderr, r.status]).toEqual(['', 0]);
+    expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
+    expect(existsSync(join(r.dir, 'champions.jsonl'))).toBe(false);
   });
 
   it('resumes a checkpoint from before the hash, saying that it was checked for consistency only', () => {

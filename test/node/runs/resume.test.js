@@ -43,7 +43,7 @@ describe('checkpoint and resume', () => {
     const run = await runEvolution({ model, outDir: join(cwd, 'run'), config, workers: 1 });
     expect(run.elite?.chromosome.length).toBeGreaterThan(0);
     // RunFiles' keys, and no others, outside MAP-Elites
-    expect(Object.keys(run.files).sort()).toEqual(['checkpoint', 'config', 'elite', 'elites', 'generations']);
+    expect(Object.keys(run.files).sort()).toEqual(['champions', 'checkpoint', 'config', 'elite', 'elites', 'generations']);
     expect(run.files.elite).toBe(join(cwd, 'run', 'elite.json'));
     // a resume stopped before it runs a generation still has the checkpoint's elite
     const resumed = await runEvolution({ outDir: join(cwd, 'run'), resume: true, config: { generations: 2 }, workers: 1, signal: AbortSignal.abort() });

@@ -155,14 +155,19 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
     expect(errorOf(write('bad-rate.json', { generations: 10, mutationRate: 3 }))).toBe(`${dir}/bad-rate.json: mutationRate: expected a number <= 1, found number 3`);
   });
 
-  it("knows each of a run's files: config.json, elite.json, checkpoint.json, generations.jsonl, elites.jsonl and its marker", () => {
+  it("knows each of a run's files: config.json, elite.json, checkpoint.json, generations.jsonl, elites.jsonl, champions.jsonl and its marker", () => {
     const d = run.outDir;
     expect(kind(join(d, 'config.json'))).toBe('config');
     expect(kind(join(d, 'elite.json'))).toBe('elite');
     expect(kind(join(d, 'checkpoint.json'))).toBe('checkpoint');
     expect(validateFile(join(d, 'generations.jsonl'))).toEqual({ kind: 'generations', summary: 'valid generation log (3 generations, 0 to 2)' });
     expect(validateFile(join(d, 'elites.jsonl')).summary).toMatch(/^valid improved elites of "mudfish" \(\d+ elites?, each checked as an elite file is\)$/);
+    expect(validateFile(join(d, 'champions.jsonl'))).toEqual({ kind: 'champions', summary: 'valid champions log (3 generations to generation 2, up to 5 champions each)' });
     expect(kind(join(d, '.skelevo-run'))).toBe('run-marker');
+    // a champions line whose gene is not a number is named by its line and field
+    const badChampions = join(dir, 'bad-champions.jsonl');
+    writeFileSync(badChampions, readFileSync(join(d, 'champions.jsonl'), 'utf8').replace(/"chromosome":\[[-\d.e]+/, '"chromosome":["x"'));
+    expect(errorOf(badChampions)).toBe(`${badChampions}: line 1 champions[0]: expected { index, fitness, chromosome: [numbers] }`);
     // one generation's line alone, in a file named .json, is still a generation log
     const one = join(dir, 'one-generation.json');
     writeFileSync(one, readFileSync(join(d, 'generations.jsonl'), 'utf8').split('\n')[0]);
@@ -192,7 +197,7 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
 
   it('says "not a file skelevo reads" of anything else, in one line, exit 2; --kind checks a file as the kind given', () => {
     expect(errorOf(write('other.json', { hello: 1 }))).toBe(`${dir}/other.json: this is not a file skelevo reads or writes: none of its kinds has the fields "hello" `
-      + '(give --kind skeleton|elite|settings|config|checkpoint|archive|animation|spritesheet|spine|generations|elites|run-marker to check it as one)');
+      + '(give --kind skeleton|elite|settings|config|checkpoint|archive|animation|spritesheet|spine|generations|elites|champions|run-marker to check it as one)');
     const gif = join(dir, 'picture.gif');
     writeFileSync(gif, Buffer.from([0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 0x01, 0x00, 0xff]));
     expect(errorOf(gif)).toBe(`${gif}: this is not a file skelevo reads or writes: they are JSON or JSON lines, and this is not JSON (it starts with "GIF89a")`);
