@@ -6,9 +6,10 @@ import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
 import { addRunUpload } from './run-upload.js';
-import { kept } from './storage.js';
+import { kept, load, save } from './storage.js';
 import { createEditor } from './editor.js';
-import { renderRunOptions, fillFromRecipe } from './run-options.js';
+import { renderRunOptions, fillFromRecipe, goalSetup } from './run-options.js';
+import { createRunEstimate } from './run-estimate.js';
 import { createFitnessChart } from './fitness-chart.js';
 import { createReplay } from './replay.js';
 import { createRuns } from './runs.js';
@@ -31,6 +32,20 @@ if (HOME === 'browser') {
 renderRunOptions(document.getElementById('run-options-fields'), undefined, { creature: () => studio.doc });
 const presets = await api('/api/presets');
 let runs = null;
+// The form opens on the goal: what it asks of the creature, the setup it recommends, and how long that takes here
+const LIVE = new Set(['running', 'paused']);
+const estimate = createRunEstimate({ creature: () => studio.doc, valid: () => studio.valid, busy: () => LIVE.has(runs?.shown?.state) });
+function showGoal() {
+  const g = goalSetup(studio.doc);
+  document.getElementById('goal-summary').textContent = g ? `Goal: ${g.summary}.` : '';
+  document.getElementById('goal-setup').textContent = g?.setup ?? '';
+}
+document.getElementById('recipe').addEventListener('change', showGoal);
+// the advanced settings open as the user last left them (closed the first time)
+const advanced = /** @type {HTMLDetailsElement} */ (document.getElementById('advanced'));
+advanced.open = load('local', 'advanced') === true;
+advanced.addEventListener('toggle', () => save('local', 'advanced', advanced.open));
+for (const type of ['change', 'input']) document.getElementById('run-options').addEventListener(type, () => estimate.changed());
 // the editor previews the ground the form's terrain asks for ("as drawn": the drawing's own)
 const field = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
 const ground = () => (field('terrain').value ? { kind: field('terrain').value, seed: Number(field('terrain-seed').value) } : null);
@@ -40,6 +55,8 @@ const editor = createEditor({
     runs?.skeletonChanged(valid);
     // the goal's picks follow the creature (walk: simbicon on two or more legs, else cpg)
     if (valid) fillFromRecipe(undefined, doc, { only: 'picked' });
+    showGoal();
+    estimate.changed();
   },
 });
 for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('input', () => editor.redraw());
@@ -68,6 +85,8 @@ window.addEventListener('beforeunload', (e) => {
 });
 
 await runs.init();
+showGoal();
+estimate.changed();
 if (HOME === 'browser') {
   // A run this tab was running when it went away (a reload, a crash) goes on from its last generation, to the
   // result it would have had: the static page has no server to keep it going meanwhile.

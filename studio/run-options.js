@@ -1,10 +1,11 @@
 // The Evolve form: one entry per field, rendered and read from this list,
 // so that a new run option (a fitness profile, an optimizer, a controller,
-// terrain) is one more entry. `key` is the run option (a dotted path for a
+// terrain) is one more entry. The form opens on the goal (a recipe); every
+// other field sits in the "advanced" group, under what it is about. `key` is the run option (a dotted path for a
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
 import {
-  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
+  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
   BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton,
 } from '../lib/core.js';
 
@@ -13,8 +14,9 @@ const STUDIO = limitsFor('studio');
 // The choices are the registries' (a new optimizer, controller, profile or
 // task appears here by itself, under its own name); these are the page's
 // words for the built-in ones.
+// (a goal's words are its recipe's own: lib/recipes)
 const LABELS = {
-  recipe: { walk: 'walk', reach: "reach the goal (the report's)", explore: 'explore (many gaits)', jump: 'jump', climb: 'climb stairs' },
+  recipe: Object.fromEntries(RECIPE_NAMES.map((n) => [n, RECIPES[n].label])),
   optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
   fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
   controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)', simbicon: 'simbicon (walks on its legs)' },
@@ -47,49 +49,62 @@ const UNBUDGETED = RECIPE_NAMES.filter((n) => !BUDGETED.includes(n));
  *   field (e.g. a profile's own settings): hidden and left out of the options otherwise
  * @property {string} [omit]  a choice that stands for the option left out (the body as drawn is a config without `body`)
  * @property {boolean} [toolbar]  shown in the form's toolbar, beside its title, rather than among the fields
+ * @property {keyof typeof GROUPS} [group]  which of the advanced groups it is in
+ * @property {boolean} [optional]  an empty input leaves the option out (its default)
  */
+
+/** The advanced fields' groups, in the form's order: what each is about. */
+export const GROUPS = Object.freeze({
+  evolved: 'what is evolved',
+  how: 'how: the search',
+  judged: 'judged by',
+  where: 'where: the task and ground',
+  run: 'the run',
+});
 
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
   // first: it fills the fields below it, which the user may still change
   { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: choicesOf('recipe', RECIPE_NAMES), omit: NO_RECIPE, toolbar: true,
-    title: `settings known to work, by goal; choosing one fills the fields below (docs/recipes.md): ${Object.values(RECIPES).map((r) => `${r.name}: ${r.description}`).join('; ')}` },
-  { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, title: 'individuals per generation' },
-  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, title: 'chance that each gene is drawn afresh in a child' },
-  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, title: 'best individuals carried over unchanged' },
-  { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, title: 'the same seed and settings give the same run' },
-  // fewer than a CLI run's 300: a page's run is one to watch
-  { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, when: { key: 'recipe', value: UNBUDGETED }, title: 'generations to run' },
-  { key: 'evaluations', id: 'evaluations', label: 'evaluations', type: 'number', value: 6000, min: 1, step: 1, when: { key: 'recipe', value: BUDGETED },
-    title: "the run's budget: it ends after the generation that brings its evaluations to this" },
-  { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: DEFAULT_CONFIG.optimizer,
-    choices: choicesOf('optimizer', OPTIMIZER_NAMES),
-    title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
-  { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: /** @type {string} */ (DEFAULT_CONFIG.fitness),
-    choices: choicesOf('fitness', Object.keys(PROFILES)),
-    title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
-  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' },
-    title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
-  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' },
-    title: "the target speed as a Froude number v²/(g h), h the leg length (the hips' height as drawn; a creature without legs, the torso's): people walk near 0.25 and start to run near 0.5, whatever their size" },
-  { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: DEFAULT_CONFIG.controller,
+    title: 'what the creature should learn to do; choosing one sets up the run for it (the advanced settings below show how; docs/recipes.md)' },
+  { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: DEFAULT_CONFIG.controller, group: 'evolved',
     choices: choicesOf('controller', CONTROLLER_NAMES),
     title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, a small neural network reading joints, contacts, torso and head, or a walking state machine for a creature with two or more legs that steps when its feet land (docs/controllers.md)" },
-  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: choicesOf('body', BODY_MODES), omit: 'fixed',
+  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: choicesOf('body', BODY_MODES), omit: 'fixed', group: 'evolved',
     title: "whether the body evolves with the gait: as drawn, each bone's length, width and joint place within a range of the drawing, or those with mirrored limbs kept equal (docs/morphology.md; flat ground only)" },
-  { key: 'bodyRange', id: 'body-range', label: 'body range', type: 'number', value: DEFAULT_BODY_RANGE, min: 0.05, max: MAX_BODY_RANGE, step: 0.05, when: { key: 'body', value: EVOLVING },
+  { key: 'bodyRange', id: 'body-range', label: 'body range', type: 'number', value: DEFAULT_BODY_RANGE, min: 0.05, max: MAX_BODY_RANGE, step: 0.05, when: { key: 'body', value: EVOLVING }, group: 'evolved',
     title: 'how far each size may stray from the drawn one, as a share (0.5: ±50%)' },
-  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, when: { key: 'optimizer', value: 'ga' },
+  { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: DEFAULT_CONFIG.optimizer, group: 'how',
+    choices: choicesOf('optimizer', OPTIMIZER_NAMES),
+    title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
+  // its label and hover text are the optimizer's own word for it (populationLabel): CMA-ES's is λ
+  // empty: the optimizer's own default (CMA-ES's λ grows with the genes, and IPOP doubles it: a fixed 20 could pass the studio's limits)
+  { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, group: 'how', optional: true, title: 'individuals per generation' },
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, group: 'how', title: 'chance that each gene is drawn afresh in a child' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, group: 'how', title: 'best individuals carried over unchanged' },
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, when: { key: 'optimizer', value: 'ga' }, group: 'how',
     choices: choicesOf('selection', Object.keys(SELECTIONS)),
     title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
-  { key: 'task', id: 'task', label: 'task', type: 'select', value: DEFAULT_CONFIG.task,
+  // fewer than a CLI run's 300: a page's run is one to watch
+  { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, when: { key: 'recipe', value: UNBUDGETED }, group: 'how', title: 'generations to run' },
+  { key: 'evaluations', id: 'evaluations', label: 'evaluations', type: 'number', value: 6000, min: 1, step: 1, when: { key: 'recipe', value: BUDGETED }, group: 'how',
+    title: "the run's budget: it ends after the generation that brings its evaluations to this" },
+  { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: /** @type {string} */ (DEFAULT_CONFIG.fitness), group: 'judged',
+    choices: choicesOf('fitness', Object.keys(PROFILES)),
+    title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
+  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' }, group: 'judged',
+    title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
+  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' }, group: 'judged',
+    title: "the target speed as a Froude number v²/(g h), h the leg length (the hips' height as drawn; a creature without legs, the torso's): people walk near 0.25 and start to run near 0.5, whatever their size" },
+  { key: 'task', id: 'task', label: 'task', type: 'select', value: DEFAULT_CONFIG.task, group: 'where',
     choices: choicesOf('task', TASK_NAMES),
     title: 'what the creature is asked to do: reach the goal line (distance), jump, climb stairs, or cross obstacles; its terms are added to the fitness (docs/tasks.md)' },
-  { key: 'terrain', id: 'terrain', label: 'terrain', type: 'select', value: '',
+  { key: 'terrain', id: 'terrain', label: 'terrain', type: 'select', value: '', group: 'where',
     choices: [{ value: '', label: 'as drawn' }, ...choicesOf('terrain', TERRAIN_KINDS.filter((k) => k !== 'polyline'))],
     title: "the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", config: false },
-  { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
-  { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
+  { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, group: 'where', title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
+  { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, group: 'where', title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
+  { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, group: 'run', title: 'the same seed and settings give the same run' },
 ];
 
 const $ = (id) => document.getElementById(id);
@@ -144,6 +159,22 @@ export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = 
  *   picks a setting from it (walk, its controller)
  */
 export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
+  // the groups, in their order, each made when its first field comes
+  /** @type {Map<string, HTMLFieldSetElement>} */
+  const groups = new Map();
+  const groupOf = (name) => {
+    if (!groups.has(name)) {
+      const set = document.createElement('fieldset');
+      set.className = 'group';
+      set.dataset.group = name;
+      const legend = document.createElement('legend');
+      legend.textContent = GROUPS[name] ?? name;
+      set.append(legend);
+      groups.set(name, set);
+    }
+    return groups.get(name);
+  };
+  for (const name of Object.keys(GROUPS)) if (fields.some((f) => f.group === name && !f.toolbar)) form.append(groupOf(name));
   for (const f of fields) {
     const label = document.createElement('label');
     label.className = f.toolbar ? 'toolbar-field' : `field field-${f.type}`;
@@ -163,7 +194,28 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     // beside the form's title, where it takes no row of its own (the replay stays on a laptop's first screen)
     const toolbar = f.toolbar ? form.closest('form')?.querySelector('.toolbar h2') : null;
     if (toolbar) toolbar.after(label);
+    else if (f.group) groupOf(f.group).append(label);
     else form.append(label);
+  }
+  // the population is what the optimizer calls it (CMA-ES's λ)
+  const optimizer = /** @type {HTMLSelectElement | null} */ ($('optimizer'));
+  const population = fields.find((f) => f.key === 'populationSize');
+  if (optimizer && population) {
+    let shownFor = optimizer.value;
+    const syncPopulation = () => {
+      const words = populationWords(optimizer.value, population);
+      const input = /** @type {HTMLInputElement} */ ($(population.id));
+      const label = /** @type {HTMLElement} */ (input.parentElement);
+      // an optimizer that sizes its own population starts from its default; the others from the form's
+      const own = (name) => OPTIMIZERS[name]?.populationKey !== 'populationSize';
+      if (own(optimizer.value) !== own(shownFor)) input.value = own(optimizer.value) ? '' : String(population.value);
+      shownFor = optimizer.value;
+      input.placeholder = own(optimizer.value) ? 'default' : '';
+      label.title = words.title;
+      /** @type {HTMLElement} */ (label.firstElementChild).textContent = words.label;
+    };
+    optimizer.addEventListener('change', syncPopulation);
+    syncPopulation();
   }
   // A field that belongs to one choice of another shows only with it.
   for (const f of fields) {
@@ -176,6 +228,52 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     sync();
   }
   $('recipe')?.addEventListener('change', () => fillFromRecipe(fields, creature?.()));
+}
+
+/**
+ * The population field's words under an optimizer: its registry entry says
+ * what "the population" is for it (lib/optimizers: CMA-ES's is λ of its
+ * first run).
+ * @param {string} name
+ * @param {RunField} field
+ */
+export function populationWords(name, field) {
+  const entry = OPTIMIZERS[name];
+  if (!entry) return { label: field.label, title: field.title };
+  const own = entry.populationKey !== 'populationSize';
+  return {
+    label: own ? `${field.label} (${entry.population.split(' ')[0]})` : field.label,
+    title: `under ${entry.label}: ${entry.population}`,
+  };
+}
+
+const FIELD_WORDS = {
+  optimizer: (v) => OPTIMIZERS[v]?.label ?? v,
+  fitness: (v) => `${LABELS.fitness[v]?.split(' (')[0] ?? v} fitness`,
+  controller: (v) => `the ${LABELS.controller[v]?.split(' (')[0] ?? v} controller`,
+  task: (v) => (v === DEFAULT_CONFIG.task ? null : `the ${v} task`),
+};
+
+/**
+ * What the chosen goal asks of the creature (its recipe's plain line), and
+ * the setup it recommends for the creature drawn: the settings it fills in,
+ * those it picks from the creature included.
+ * @param {unknown} doc  the skeleton document drawn
+ * @param {RunField[]} [fields]
+ * @returns {{ summary: string, setup: string } | null}
+ */
+export function goalSetup(doc, fields = RUN_FIELDS) {
+  const field = fields.find((f) => f.key === 'recipe');
+  const recipe = field && RECIPES[/** @type {HTMLSelectElement} */ ($(field.id))?.value];
+  if (!recipe) return null;
+  const model = modelOf(doc);
+  const settings = recipeSettings(recipe.name, model);
+  const valueOf = (key) => settings[key] ?? fields.find((f) => f.key === key)?.value;
+  const parts = ['fitness', 'optimizer', 'controller', 'task'].map((k) => (model || !Object.hasOwn(recipe.byCreature ?? {}, k) ? FIELD_WORDS[k](valueOf(k)) : null));
+  const budget = BUDGETED.includes(recipe.name) ? `${Number(valueOf('evaluations')).toLocaleString('en')} evaluations` : `${valueOf('generations')} generations`;
+  const ground = recipe.terrain ? `on ${recipe.terrain}` : null;
+  const name = model ? `for ${model.name}` : 'for a valid creature';
+  return { summary: recipe.summary, setup: `recommended ${name}: ${[...parts, budget, ground].filter(Boolean).join(', ')}` };
 }
 
 /** Whether a field applies with the form's other choices as they are. */
@@ -211,6 +309,7 @@ export function readRunOptions(fields = RUN_FIELDS) {
     if (f.type === 'checkbox') value = input.checked;
     else if (f.type === 'select') value = input.value;
     else {
+      if (input.value.trim() === '' && f.optional) continue; // the library's default
       if (input.value.trim() === '') return { options: null, problem: { field: f, message: `${f.label}: enter a number` } };
       value = Number(input.value);
     }
@@ -258,6 +357,9 @@ export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
     let value = getPath(config, f.key);
     if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
     if (f.key === 'terrainSeed') value = terrain?.seed;
+    // an optimizer that keeps its population elsewhere (CMA-ES's λ) shows that one, or its default
+    const key = OPTIMIZERS[/** @type {any} */ (config).optimizer]?.populationKey;
+    if (f.key === 'populationSize' && key && key !== 'populationSize') value = getPath(config, key) ?? '';
     // a run records the recipe it came from; the goal shows it, before the settings it fills are set from the run's own
     if (f.key === 'recipe') value = f.choices?.some((c) => c.value === /** @type {any} */ (config).fromRecipe) ? /** @type {any} */ (config).fromRecipe : f.omit;
     if (value === undefined && f.omit !== undefined) value = f.omit;

@@ -15,7 +15,9 @@ import { brief } from '../support/brief.js';
 /**
  * @typedef {object} Recipe
  * @property {string} name
- * @property {string} description  what a run of it evolves, in a user's words
+ * @property {string} label  the goal in a few words, for a picker ("climb stairs")
+ * @property {string} summary  what a run of it asks of the creature, in one plain line (no setting named)
+ * @property {string} description  what a run of it evolves, with the settings it uses
  * @property {Readonly<Record<string, unknown>>} settings  the run settings it sets (a user's own override each)
  * @property {Readonly<Record<string, { choose: (model: import('../creature/skeleton.js').SkeletonModel) => unknown, rule: string }>>} [byCreature]
  *   settings it picks from the creature, for a run that does not set them (`rule`: how, in words)
@@ -27,6 +29,8 @@ import { brief } from '../support/brief.js';
 export const RECIPES = Object.freeze({
   walk: Object.freeze({
     name: 'walk',
+    label: 'walk',
+    summary: 'walk upright on its legs at a natural pace, for a fixed time, as far as it can',
     description: 'walk upright at a natural speed (the locomotion profile, CMA-ES, 6,000 evaluations; the simbicon controller on two or more legs, else cpg)',
     settings: Object.freeze({ fitness: 'locomotion', optimizer: 'cmaes', evaluations: 6000 }),
     byCreature: Object.freeze({
@@ -36,21 +40,29 @@ export const RECIPES = Object.freeze({
   }),
   reach: Object.freeze({
     name: 'reach',
+    label: 'reach the goal',
+    summary: "get its head past the goal line by any means, crawling and tumbling included (the original report's task)",
     description: "reach the goal line by any means: the report's settings, the defaults (the GA, the open loop, 300 generations)",
     settings: Object.freeze({}),
   }),
   explore: Object.freeze({
     name: 'explore',
+    label: 'explore many gaits',
+    summary: 'find many different ways of moving, each kept beside the others in a map of gaits',
     description: 'many different gaits in one archive (MAP-Elites, 6,000 evaluations; archive.png, gallery.gif)',
     settings: Object.freeze({ optimizer: 'map-elites', evaluations: 6000 }),
   }),
   jump: Object.freeze({
     name: 'jump',
+    label: 'jump',
+    summary: 'jump as high as it can, every part of it off the ground',
     description: 'jump, every body off the ground, as high as it can (the jump task, CMA-ES, 2,000 evaluations)',
     settings: Object.freeze({ task: 'jump', optimizer: 'cmaes', evaluations: 2000 }),
   }),
   climb: Object.freeze({
     name: 'climb',
+    label: 'climb stairs',
+    summary: 'climb to the top of a flight of stairs',
     description: 'climb to the top of the stairs (the climb task on stairs, CMA-ES, 2,000 evaluations)',
     settings: Object.freeze({ task: 'climb', optimizer: 'cmaes', evaluations: 2000 }),
     terrain: 'stairs',

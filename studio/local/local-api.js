@@ -35,6 +35,7 @@ export async function createLocalApi({ ApiError, dbName }) {
     if (method === 'GET' && pathname === '/api/capabilities') return { gif: { available: false, reason: GIF_REASON, note: 'GIF: not in the static page' }, home: 'browser' };
     if (method === 'GET' && pathname === '/api/runs') return { runsDir: 'this browser', runs: await runs.list() };
     if (method === 'POST' && pathname === '/api/runs') return runs.start(body);
+    if (method === 'POST' && pathname === '/api/estimate') return runs.estimate(body);
     if (method === 'POST' && pathname === '/api/runs/import') {
       if (!(body?.zip instanceof Blob)) throw fail('expected { zip: a run folder\'s zip file }', { status: 400 });
       return runs.importFolder(await readZip(body.zip, FOLDER_BOUNDS, (m) => fail(`${body.zip.name ?? 'the file'}: ${m}`, { status: 400 })));

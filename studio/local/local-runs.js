@@ -12,6 +12,7 @@ import {
   checkRunRequest, replayReply, SkelevoError, OPTIMIZERS,
 } from '../../lib/core.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
+import { estimateRun } from '../../lib/run/estimate.js';
 import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
 import { loadEigen } from './eigen.js';
 import { readRunFolder } from './run-folder-read.js';
@@ -238,6 +239,22 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       return all.sort((a, b) => Number(b.live) - Number(a.live) || b.updated - a.updated);
     },
     summary,
+    /**
+     * POST /api/estimate: how long that run would take in this page, part of its
+     * first generation timed on workers of its own (lib/run/estimate.js), as many as a run gets.
+     */
+    async estimate(body) {
+      const { model, config } = checkRunRequest(body);
+      const engine = await pageEngine();
+      const eigen = OPTIMIZERS[config.optimizer]?.needsEigen ? await loadEigen() : undefined;
+      const evaluator = createWorkerEvaluator({ model, simulation: simulationOptions(config), engine, workers });
+      try {
+        // a run starts workers of its own too: their start is part of its time
+        return await estimateRun({ model, config, evaluator, workers, cold: true, ...(eigen ? { eigen } : {}) });
+      } finally {
+        await evaluator.close();
+      }
+    },
     /** POST /api/runs: checked as the server checks it (lib/run/run-request.js), then run here. */
     async start(body) {
       if (liveCount() >= MAX_LIVE_RUNS) throw fail(`this page is running ${liveCount()} runs, as many as it runs at once (${MAX_LIVE_RUNS}): stop one, or wait for one to finish`, { status: 503 });

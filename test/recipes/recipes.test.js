@@ -16,11 +16,14 @@ const err = (f) => { try { f(); } catch (e) { return String(e); } return null; }
 const asRecorded = (c) => JSON.parse(JSON.stringify(c));
 
 describe('the recipes', () => {
-  it('offer walk, reach, explore, jump and climb, each described, and no run (no controller reaches a running speed)', () => {
+  it('offer walk, reach, explore, jump and climb, each labelled and described, and no run (no controller reaches a running speed)', () => {
     expect(RECIPE_NAMES).toEqual(['walk', 'reach', 'explore', 'jump', 'climb']);
     expect(RECIPE_NAMES).not.toContain('run');
     for (const r of Object.values(RECIPES)) {
       expect(r.description.length).toBeGreaterThan(20);
+      // a picker's words: a short label, and one plain line that names no setting
+      expect(r.label.length).toBeLessThanOrEqual(20);
+      expect(r.summary).not.toMatch(/\n|CMA-ES|MAP-Elites|GA\b|profile|controller|evaluations/);
       // every setting a recipe sets is a run setting, so a run of it resolves
       expect(() => resolveConfig({ recipe: r.name }, { model: human })).not.toThrow();
     }

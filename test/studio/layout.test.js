@@ -48,7 +48,7 @@ describeWith(['chromium'], 'studio layout and accessibility', () => {
 
   /** A page at `viewport`, as it opens; with `withRun`, showing the run with its elite replaying. */
   async function at(viewport, { withRun = true } = {}) {
-    const { page, errors } = await openPage(browser, studio, viewport, { context });
+    const { page, errors } = await openPage(browser, studio, viewport, { context, advanced: false });
     await page.setViewportSize(viewport);
     await page.selectOption('#preset', 'spider');
     if (withRun) {

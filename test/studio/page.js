@@ -9,15 +9,25 @@ const require = createRequire(import.meta.url);
 
 export const VIEWPORTS = { wide: { width: 1520, height: 1000 }, laptop: { width: 1280, height: 720 }, small: { width: 800, height: 600 } };
 
-/** A new page on the studio, with its page errors collected. */
-export async function openPage(browser, studio, viewport = VIEWPORTS.wide, { context } = {}) {
+/**
+ * A new page on the studio, with its page errors collected. `advanced`: the
+ * Evolve form's advanced settings opened, as a user who sets them does (the
+ * page keeps them open across reloads); false leaves the page as it opens.
+ */
+export async function openPage(browser, studio, viewport = VIEWPORTS.wide, { context, advanced = true } = {}) {
   const ctx = context ?? await browser.newContext({ viewport, deviceScaleFactor: 1, acceptDownloads: true });
   const page = await ctx.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(studio.url);
   await page.waitForFunction(() => window.studio?.ready);
+  await openAdvanced(page, advanced);
   return { page, errors, context: ctx };
+}
+
+/** Opens (or closes) the Evolve form's advanced settings as a user does, by its summary. */
+export async function openAdvanced(page, open = true) {
+  if (await page.locator('#advanced').evaluate((d) => /** @type {HTMLDetailsElement} */ (d).open) !== open) await page.click('#advanced > summary');
 }
 
 /** Client coordinates of a world point (m) in the editor, as the editor's view now maps it. */

@@ -16,7 +16,7 @@ import { buildSite } from '../../scripts/build-site.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { serveStatic } from '../support/static-server.js';
-import { waitText } from './page.js';
+import { waitText, openAdvanced } from './page.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const SETTINGS = { population: 12, generations: 4, seed: 7 };
@@ -65,6 +65,7 @@ describeWith(['chromium'], 'the static site', () => {
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(site.url);
     await page.waitForFunction(() => window.studio?.ready, null, { timeout: 30_000 });
+    await openAdvanced(page);
     return { page, errors };
   }
 

@@ -28,6 +28,8 @@ import { createPopulationFeed } from './population-feed.js';
 import { createChampions, championsOnDisk } from './champions.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';
 import { createEventStreams } from './event-streams.js';
+import { estimateRun, needsEigen } from '../../run/estimate.js';
+import { symmetricEigen } from '../engines/eigen.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
@@ -48,6 +50,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
   // Started with the first run, kept for the studio's life (its threads hold
   // their engines); a pool whose threads cannot start the engine is replaced.
   let pool = null;
+  /** the estimate being measured (estimate()), or a settled promise */
+  let estimating = Promise.resolve();
   const sharedPool = () => {
     if (!pool || pool.broken) {
       pool?.close().catch(() => {});
@@ -263,6 +267,26 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     start(model, config) {
       checkCapacity();
       return launch({ id: newRunId(model), model, config }).summary();
+    },
+    /**
+     * How long a run of `model` and `config` would take here: part of its
+     * first generation timed on the pool its run would use (estimate.js).
+     * One measurement at a time: two at once would each time half the pool.
+     */
+    estimate(model, config) {
+      const measure = async () => {
+        const cold = !pool;
+        const evaluator = createPoolEvaluator({ model, simulation: simulationOptions(config), pool: sharedPool() });
+        try {
+          return await estimateRun({ model, config, evaluator, workers: evaluator.workers, cold, ...(needsEigen(config) ? { eigen: symmetricEigen } : {}) });
+        } finally {
+          await evaluator.close();
+          releasePool();
+        }
+      };
+      const next = estimating.then(measure, measure);
+      estimating = next.catch(() => {});
+      return next;
     },
     /** A run in memory (live, or recently finished). */
     get: (id) => runs.get(id),

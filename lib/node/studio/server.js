@@ -188,6 +188,11 @@ export async function startStudio(options = {}) {
       const { model, config } = checkRunRequest(await readBody(req));
       return runs.start(model, config);
     },
+    // the run that body would start, timed here but not started (lib/run/estimate.js)
+    'POST /api/estimate': async (req) => {
+      const { model, config } = checkRunRequest(await readBody(req));
+      return runs.estimate(model, config);
+    },
   };
 
   async function handle(req, res) {

@@ -1,0 +1,90 @@
+// The Evolve form opens on a goal (issue 35, item 10), in Chromium: the goal
+// picker's choices and words are the library's recipes, the setup it
+// recommends follows the creature, every other field waits under "advanced"
+// in its group, the population says what it is under the optimizer chosen,
+// start is on a small screen's first view, and the form says how long the
+// run will take here: an estimate within a factor of 3 of the run's own time.
+import { it, expect, beforeAll, afterAll } from 'vitest';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { startStudio } from '../../lib/node/studio/server.js';
+import { RECIPES, RECIPE_NAMES, OPTIMIZERS } from '../../lib/index.js';
+import { describeWith } from '../support/requirements.js';
+import { launchChromium } from '../support/browser.js';
+import { openPage, openAdvanced, waitText, VIEWPORTS } from './page.js';
+
+describeWith(['chromium'], 'studio Evolve form', () => {
+  let studio;
+  let browser;
+  beforeAll(async () => {
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-studio-form-')), workers: 1 });
+    browser = await launchChromium();
+  }, 60_000);
+  afterAll(async () => { await browser?.close(); await studio?.close(); });
+
+  it('opens on the goal at 800×600: the recipes in their own words, start on the first screen, the rest under "advanced"', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.small, { advanced: false });
+    const options = await page.locator('#recipe option').evaluateAll((os) => os.map((o) => [/** @type {HTMLOptionElement} */ (o).value, o.textContent]));
+    expect(options).toEqual(RECIPE_NAMES.map((n) => [n, RECIPES[n].label]));
+    // start, and the goal beside it, without scrolling
+    for (const sel of ['#start', '#recipe', '#estimate']) {
+      const b = await page.locator(sel).boundingBox();
+      expect(b.y + b.height, sel).toBeLessThanOrEqual(VIEWPORTS.small.height);
+      expect(b.y, sel).toBeGreaterThanOrEqual(0);
+    }
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    // no other field shows until "advanced" is opened; then each sits in its group
+    const visible = () => page.locator('#run-options-fields input, #run-options-fields select').evaluateAll((els) => els.filter((e) => e.checkVisibility()).map((e) => e.id));
+    expect(await visible()).toEqual([]);
+    await openAdvanced(page);
+    const groups = await page.locator('#run-options-fields fieldset.group').evaluateAll((sets) => sets.map((s) => [s.querySelector('legend').textContent, [...s.querySelectorAll('input, select')].filter((e) => e.checkVisibility()).map((e) => e.id)]));
+    expect(groups).toEqual([
+      ['what is evolved', ['controller', 'body']],
+      ['how: the search', ['optimizer', 'population', 'mutation', 'elites', 'selection', 'generations']],
+      ['judged by', ['fitness']],
+      ['where: the task and ground', ['task', 'terrain', 'terrain-seed', 'terrain-samples']],
+      ['the run', ['seed']],
+    ]);
+    // the goal's plain line and the setup it recommends for the creature drawn
+    await page.selectOption('#preset', 'human');
+    await page.selectOption('#recipe', 'walk');
+    expect(await page.locator('#goal-summary').textContent()).toBe(`Goal: ${RECIPES.walk.summary}.`);
+    expect(await page.locator('#goal-setup').textContent()).toBe('recommended for human: locomotion fitness, CMA-ES, the simbicon controller, 6,000 evaluations');
+    await page.selectOption('#preset', 'snake');
+    await waitText(page, '#goal-setup', /^recommended for snake: locomotion fitness, CMA-ES, the cpg controller, 6,000 evaluations$/);
+    // CMA-ES reads no mutation, elites or selection, and its population is λ, from its default unless set
+    expect(await visible()).not.toContain('mutation');
+    const population = page.locator('label:has(#population)');
+    expect(await population.locator('span').textContent()).toBe('population (λ)');
+    expect(await population.getAttribute('title')).toBe(`under CMA-ES: ${OPTIMIZERS.cmaes.population}`);
+    expect([await page.inputValue('#population'), await page.getAttribute('#population', 'placeholder')]).toEqual(['', 'default']);
+    await page.selectOption('#recipe', 'reach');
+    expect([await population.locator('span').textContent(), await page.inputValue('#population')]).toEqual(['population', '20']);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 90_000);
+
+  it('says how long the run takes on this machine, follows the budget, and is within a factor of 3 of the run', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    await page.selectOption('#preset', 'mudfish');
+    await page.fill('#population', '10');
+    await page.fill('#generations', '10');
+    const first = await waitText(page, '#estimate', /^about .+ on this machine \(an estimate: 100 evaluations at [\d.,]+ a second on 1 worker/, 60_000);
+    // the budget doubles: so does what is estimated
+    await page.fill('#generations', '20');
+    await waitText(page, '#estimate', /^about .+ on this machine \(an estimate: 200 evaluations/, 60_000);
+    expect(first).not.toBe(await page.locator('#estimate').textContent());
+    const estimate = await page.evaluate(() => window.studio.estimate);
+    expect(estimate).toMatchObject({ evaluations: 200, perGeneration: 10, workers: 1 });
+    const t0 = Date.now();
+    await page.click('#start');
+    await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 120_000);
+    const actual = (Date.now() - t0) / 1000;
+    const ratio = estimate.seconds / actual;
+    expect(ratio, `estimated ${estimate.seconds.toFixed(1)} s, took ${actual.toFixed(1)} s`).toBeGreaterThanOrEqual(0.33);
+    expect(ratio, `estimated ${estimate.seconds.toFixed(1)} s, took ${actual.toFixed(1)} s`).toBeLessThanOrEqual(3);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 240_000);
+});
