@@ -98,7 +98,7 @@ export function eliteChampionsOnDisk(dir, from, bounds = {}) {
       // a damaged line: the champions before it are still the run's
     }
   }
-  return { source: 'elites', stride: 1, champions, more };
+  return { source: /** @type {const} */ ('elites'), stride: 1, champions, more };
 }
 
 /**

@@ -51,6 +51,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
   // their engines); a pool whose threads cannot start the engine is replaced.
   let pool = null;
   /** the estimate being measured (estimate()), or a settled promise */
+  /** @type {Promise<void>} */
   let estimating = Promise.resolve();
   const sharedPool = () => {
     if (!pool || pool.broken) {
@@ -285,7 +286,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
         }
       };
       const next = estimating.then(measure, measure);
-      estimating = next.catch(() => {});
+      estimating = next.then(() => {}, () => {});
       return next;
     },
     /** A run in memory (live, or recently finished). */
