@@ -5,7 +5,7 @@
 // champion. Rows are rebuilt only when what they rank changes, never per
 // frame, so that a row keeps the keyboard's focus while the view plays.
 
-const points = (v) => v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 });
+import { points } from './format.js';
 
 /**
  * @typedef {{ key: number, name: string, fitness: number, metres: number, current: boolean }} BoardRow

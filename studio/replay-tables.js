@@ -5,10 +5,12 @@
 // seconds.
 import { DEFAULT_CONFIG, TERMS, WALK_BARS, GAIT_BARS, resolveScoring, recordedConfig, SkelevoError } from '../lib/core.js';
 import { goalWords } from './goal-words.js';
+import { mass } from './format.js';
 
 /** A torso turned further than this from its start lies on its side or its back, whatever its head's height. */
 export const TIPPED_DEGREES = 90;
 
+// two decimals here, where one would hide small terms (the time term is 0.01 a step); with the page's separators
 const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
 // `|| 0`: a term of -0 points reads as 0, not "-0"
 const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleString('en-US');
@@ -116,9 +118,9 @@ REPLAY_TABLES.push({
     return [
       ...Object.keys(drawn.bones).map((id) => {
         const d = drawn.bones[id], e = evolved.bones[id];
-        return [id, side(d.length, e.length, cm), side(d.width, e.width, cm), side(d.mass, e.mass, (x) => `${num(x, 2)} kg`)];
+        return [id, side(d.length, e.length, cm), side(d.width, e.width, cm), side(d.mass, e.mass, mass)];
       }),
-      ['whole body', side(drawn.size, evolved.size, cm), `${body.mode}, ±${num(body.range * 100, 0)}%`, side(drawn.mass, evolved.mass, (x) => `${num(x, 1)} kg`)],
+      ['whole body', side(drawn.size, evolved.size, cm), `${body.mode}, ±${num(body.range * 100, 0)}%`, side(drawn.mass, evolved.mass, mass)],
     ];
   },
 });
@@ -169,31 +171,34 @@ function profileRows(profile, f, w) {
     `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${profile.descriptions?.[t] ?? TERMS[t]?.description ?? ''}`]);
 }
 
-/** Renders every table for `shown` (or empty ones, when nothing is shown). */
-export function renderReplayTables(container, shown, caption) {
-  container.replaceChildren(...REPLAY_TABLES.map((t) => {
+/**
+ * Renders every table that has rows for `shown`; none while nothing is
+ * shown (a table of headers alone says nothing). A caption names its table
+ * only: the replay's caption above names the elite, once.
+ */
+export function renderReplayTables(container, shown) {
+  if (!shown) { container.replaceChildren(); return; }
+  container.replaceChildren(...REPLAY_TABLES.map((t) => ({ t, rows: t.rows(shown) })).filter(({ rows }) => rows.length).map(({ t, rows }) => {
     const table = document.createElement('table');
     table.id = t.id;
     table.dataset.testid = t.id;
     const cap = table.createCaption();
-    cap.textContent = shown ? `${t.caption}: ${caption}` : `${t.caption}: no elite shown`;
+    cap.textContent = `${t.caption} of the elite shown`;
     const head = table.createTHead().insertRow();
     for (const c of t.columns) { const th = document.createElement('th'); th.scope = 'col'; th.textContent = c; head.append(th); }
     const body = table.createTBody();
-    if (shown) {
-      for (const cells of t.rows(shown)) {
-        const tr = body.insertRow();
-        cells.forEach((c, i) => {
-          const cell = document.createElement(i === 0 ? 'th' : 'td');
-          if (i === 0) /** @type {HTMLTableCellElement} */ (cell).scope = 'row';
-          if (Array.isArray(c)) {
-            // a list: its items are kept whole and the cell wraps between them
-            cell.className = 'list';
-            c.forEach((item, k) => { if (k) cell.append(', '); const span = document.createElement('span'); span.textContent = item; cell.append(span); });
-          } else cell.textContent = c;
-          tr.append(cell);
-        });
-      }
+    for (const cells of rows) {
+      const tr = body.insertRow();
+      cells.forEach((c, i) => {
+        const cell = document.createElement(i === 0 ? 'th' : 'td');
+        if (i === 0) /** @type {HTMLTableCellElement} */ (cell).scope = 'row';
+        if (Array.isArray(c)) {
+          // a list: its items are kept whole and the cell wraps between them
+          cell.className = 'list';
+          c.forEach((item, k) => { if (k) cell.append(', '); const span = document.createElement('span'); span.textContent = item; cell.append(span); });
+        } else cell.textContent = c;
+        tr.append(cell);
+      });
     }
     return table;
   }));

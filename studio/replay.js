@@ -3,6 +3,7 @@
 // tables all come from one `shown` elite, set in one place (show()), and each
 // says which run it belongs to. A reply that arrives after the user picked
 // something else is dropped, never drawn.
+import { points } from './format.js';
 import { drawFrame } from '../lib/render/draw.js';
 import { drawFootfalls, diagramFromRuns } from '../lib/render/footfalls.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
@@ -18,7 +19,8 @@ const FPS = 30;
 const HOLD_END = 0.5;
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
 const $ = (id) => document.getElementById(id);
-const fmt = (v) => v.toFixed(1);
+// points as every part of the page writes them (format.js)
+const fmt = points;
 
 export function createReplay() {
   const canvas = /** @type {HTMLCanvasElement} */ ($('replay'));
@@ -88,7 +90,7 @@ export function createReplay() {
     clock = 0;
     const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
     $('replay-caption').textContent = caption;
-    renderReplayTables($('replay-tables'), shown, caption);
+    renderReplayTables($('replay-tables'), shown);
     drawBodies(/** @type {HTMLCanvasElement} */ ($('body-view')), shown?.body?.documents);
     renderList(shown ? entry.key : '');
     scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);

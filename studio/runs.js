@@ -3,6 +3,7 @@
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
+import { points } from './format.js';
 import { api, runPath, connection, openEvents } from './api.js';
 import { load, save } from './storage.js';
 import { readRunOptions, showProblem, describeProblem, showRunOptions } from './run-options.js';
@@ -12,7 +13,7 @@ import { download } from './downloads.js';
 import { OPTIMIZERS } from '../lib/core.js';
 
 const $ = (id) => document.getElementById(id);
-const fmt = (v) => (v === null || v === undefined ? '–' : v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }));
+const fmt = (v) => (v === null || v === undefined ? '–' : points(v));
 const LIVE = new Set(['running', 'paused']);
 const LIST_EVERY_MS = 3000;
 
@@ -240,6 +241,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       return;
     }
     $('runs-status').textContent = data.runs.length ? `${data.runs.length} in ${data.runsDir}` : `none yet in ${data.runsDir}`;
+    // a table of headers alone says nothing: it shows once there is a run to list
+    $('runs').hidden = !data.runs.length;
     const body = $('runs-body');
     const seen = new Set();
     // rows are updated in place, so that a button keeps the keyboard's focus across refreshes

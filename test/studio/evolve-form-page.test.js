@@ -4,6 +4,8 @@
 // in its group, the population says what it is under the optimizer chosen,
 // start is on a small screen's first view, and the form says how long the
 // run will take here: an estimate within a factor of 3 of the run's own time.
+// And the clutter around it (item 12): no table of headers alone on the first
+// screen, the elite named once, masses to two significant digits.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,6 +15,8 @@ import { RECIPES, RECIPE_NAMES, OPTIMIZERS } from '../../lib/index.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, openAdvanced, waitText, VIEWPORTS } from './page.js';
+import { call } from './http.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 
 describeWith(['chromium'], 'studio Evolve form', () => {
   let studio;
@@ -87,4 +91,28 @@ describeWith(['chromium'], 'studio Evolve form', () => {
     expect(errors).toEqual([]);
     await context.close();
   }, 240_000);
+
+  it('shows no table of headers alone, names the elite once, and writes masses to two significant digits', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop, { advanced: false });
+    const emptyTables = () => page.locator('table').evaluateAll((ts) => ts.filter((t) => t.checkVisibility() && !t.querySelector('tbody tr')).map((t) => t.id));
+    expect(await emptyTables()).toEqual([]);
+    const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { populationSize: 6, generations: 2, body: 'proportions' } } });
+    const { id } = r.json();
+    await studio.runs.get(id).done;
+    await page.reload();
+    await page.waitForFunction(() => window.studio?.ready);
+    await page.locator(`#runs-body tr[data-id="${id}"]`).getByRole('button', { name: new RegExp(`^open ${id}`) }).click();
+    await waitText(page, '#replay-caption', new RegExp(`of run ${id}: fitness`));
+    await page.waitForSelector('table#body tbody tr');
+    expect(await emptyTables()).toEqual([]);
+    // the replay's caption names the elite; the tables under it name themselves
+    const captions = await page.locator('#replay-tables caption').allTextContents();
+    expect(captions.length).toBeGreaterThan(1);
+    for (const c of captions) expect(c).toMatch(/^[a-z ]+ of the elite shown$/);
+    const masses = [...(await page.locator('table#body').textContent()).matchAll(/(\d[\d,]*(?:\.\d+)?) (kg|g)\b/g)].map((m) => m[1]);
+    expect(masses.length).toBeGreaterThan(2);
+    for (const m of masses) expect(m.replace(/[,.]/g, '').replace(/^0+/, '').replace(/0+$/, '').length, m).toBeLessThanOrEqual(2);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 120_000);
 });

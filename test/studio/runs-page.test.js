@@ -143,7 +143,7 @@ describeWith(['chromium'], 'studio runs, used for real', () => {
     const elite = JSON.parse(readFileSync(join(runsDir, 'mudfish-cli', 'elite.json'), 'utf8'));
     await row(page, 'mudfish-cli').getByRole('button', { name: /^open mudfish-cli/ }).click();
     await waitText(page, '#run-status', /^mudfish-cli: finished · generation 2 of 2(?: · furthest walk -?[\d.]+ m \(generation \d+\))? · elite /);
-    await waitText(page, '#replay-caption', `mudfish, generation ${elite.generation} of run mudfish-cli: fitness ${elite.fitness.total.toFixed(1)}`);
+    await waitText(page, '#replay-caption', `mudfish, generation ${elite.generation} of run mudfish-cli: fitness ${elite.fitness.total.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 })}`);
 
     // a run of another fitness profile: its own terms, each with its weight
     await row(page, 'mudfish-natural').getByRole('button', { name: /^open mudfish-natural/ }).click();
