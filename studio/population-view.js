@@ -54,13 +54,6 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   // the mode is the tab's, as its run is: a reload comes back to what the user chose
   const keptMode = load('session', 'population-mode');
   if (keptMode === 'live' || keptMode === 'timelapse') modeBox.value = keptMode;
-  // the static page's runner keeps no champions (the server's list): it shows the latest generation
-  if (HOME === 'browser') {
-    const timelapse = /** @type {HTMLOptionElement} */ (modeBox.querySelector('option[value="timelapse"]'));
-    timelapse.disabled = true;
-    timelapse.textContent = 'timelapse (with skelevo studio)';
-    modeBox.value = 'live';
-  }
   $('population-latest').hidden = modeBox.value === 'timelapse';
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   const exposed = window.studio.population = {
@@ -185,7 +178,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     else if (problem) text = problem;
     else if (timelapsing()) text = timelapseStatus();
     // a run that ended while its last generation plays keeps playing it (below); one opened over says so
-    else if (!run.live && !shown) text = `run ${run.id} is ${run.state}: its generations were shown as it evolved${HOME === 'browser' ? '' : '; pick "timelapse" to watch every generation\'s champion again'}`;
+    else if (!run.live && !shown) text = `run ${run.id} is ${run.state}: its generations were shown as it evolved; pick "timelapse" to watch every generation's champion again`;
     else if (feed === 'unavailable' && !shown) text = `run ${run.id} is not in this studio's memory, so its generations' genomes were not kept: the view shows a run this studio is running or has just run`;
     else if (!watch.checked && !shown) text = 'not watching: tick "watch live" to see each generation';
     else if (!shown) text = simulating || latest ? 'simulating the latest generation in this page…' : `waiting for the first generation of run ${run.id}`;

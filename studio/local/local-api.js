@@ -53,6 +53,11 @@ export async function createLocalApi({ ApiError, dbName }) {
       if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[action](id);
       if (method === 'GET' && action === 'elites' && n !== undefined) return runs.replay(await runs.elite(id, Number(n)), { echo: true });
       if (method === 'GET' && action === 'folder' && n === undefined) return runFolderZip(id);
+      if (method === 'GET' && action === 'champions' && n === undefined) {
+        const from = new URLSearchParams(path.split('?')[1] ?? '').get('from') ?? '0';
+        if (!/^\d{1,15}$/.test(from)) throw fail(`from: expected a generation (an integer >= 0), found "${from.slice(0, 40)}"`, { status: 400 });
+        return runs.champions(id, Number(from));
+      }
       if (method === 'GET' && (action === 'archive' || action === 'cells')) throw fail(`run "${id}": the static page keeps no MAP-Elites archive (skelevo studio does)`, { status: 404 });
     }
     throw fail(`not found: ${method} ${pathname}`, { status: 404 });

@@ -13,6 +13,10 @@ import {
 } from '../../lib/core.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
 import { estimateRun } from '../../lib/run/estimate.js';
+import { keepsChampions, championStride } from '../../lib/run/champions.js';
+
+/** Champions one GET answers with at most, as the server's (lib/node/studio/champions.js) */
+const CHAMPIONS_PAGE = 100;
 import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
 import { loadEigen } from './eigen.js';
 import { readRunFolder } from './run-folder-read.js';
@@ -181,7 +185,9 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
             ...r, generations: g + 1, generation: g, bestFitness: step.report.elite, updated: Date.now(), state: run.state,
             firstGoalGeneration: r.firstGoalGeneration ?? (step.report.goalReached ? g : null),
           };
-          await store.addGeneration(run.record, { report: step.report, elite: doc, checkpoint: { generation: g, state: step.state } });
+          // each generation's champions, as a run folder's champions.jsonl keeps them (lib/run/champions.js)
+          const champions = step.champions && keepsChampions(g) ? step.champions : null;
+          await store.addGeneration(run.record, { report: step.report, elite: doc, champions, checkpoint: { generation: g, state: step.state } });
           announce(run, { type: 'generation', data: step.report });
           if (doc) announce(run, { type: 'elite', data: { generation: doc.generation, fitness: doc.fitness, goalReached: doc.goalReached } });
           run.goalReached = step.elite.goalReached;
@@ -390,15 +396,33 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       return summary(id);
     },
     /** What a downloaded run folder is made of (run-folder.js). */
+    /**
+     * GET /api/runs/ID/champions: each generation's champion from generation `from` on, a page at a
+     * time, as the server answers from a run's champions.jsonl (lib/node/studio/champions.js).
+     */
+    async champions(id, from) {
+      const { record } = await recordOf(id);
+      const limit = (trusted(record).config?.generations ?? 0) + 1;
+      const lines = (await store.lines(id, 'champions', limit)).map((l) => l.data).filter((v) => v.generation >= from);
+      if (!lines.length) {
+        // a run kept before its champions were (or imported from a folder): its improved elites, each its generation's best
+        const elites = (await store.lines(id, 'elite', limit)).map((l) => l.data).filter((d) => d.generation >= from);
+        const shown = elites.slice(0, CHAMPIONS_PAGE).map((d) => ({ generation: d.generation, fitness: d.fitness.total, chromosome: d.chromosome }));
+        return { source: 'elites', stride: 1, champions: shown, more: elites.length > shown.length };
+      }
+      const page = lines.slice(0, CHAMPIONS_PAGE);
+      const champions = page.map((v) => ({ generation: v.generation, fitness: v.champions[0].fitness, chromosome: v.champions[0].chromosome, spread: v.spread }));
+      return { source: 'champions', stride: champions.length ? championStride(champions.at(-1).generation) : 1, champions, more: lines.length > page.length };
+    },
     async folderParts(id) {
       const { record } = await recordOf(id);
       const t = trusted(record);
       if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
       const limit = t.config.generations + 1;
-      const [gens, elites] = await Promise.all([store.lines(id, 'generation', limit), store.lines(id, 'elite', limit)]);
+      const [gens, elites, champions] = await Promise.all(['generation', 'elite', 'champions'].map((kind) => store.lines(id, kind, limit)));
       const cp = await store.checkpoint(id);
       return {
-        record, model: t.model, config: t.config, reports: gens.map((l) => l.data), elites: elites.map((l) => l.data), engine: await pageEngine(),
+        record, model: t.model, config: t.config, reports: gens.map((l) => l.data), elites: elites.map((l) => l.data), champions: champions.map((l) => l.data), engine: await pageEngine(),
         checkpoint: cp ? { generation: cp.generation, state: cp.state } : null,
       };
     },

@@ -1,6 +1,6 @@
 // A run kept in this browser as the run folder `skelevo evolve --out` writes
 // (lib/node/runs/run.js): its marker, config.json, generations.jsonl,
-// elites.jsonl and elite.json, in the same formats to the byte, so that
+// elites.jsonl, champions.jsonl and elite.json, in the same formats to the byte, so that
 // `skelevo replay`, `render` and the studio's list read a downloaded run as
 // one of their own, and, from its checkpoint.json (sealed as
 // lib/node/runs/checkpoint-integrity.js seals one, with SubtleCrypto's
@@ -40,12 +40,13 @@ export function eliteLine(doc) {
 }
 
 /**
- * @param {{ record: any, model: any, config: any, reports: object[], elites: any[], engine: any, checkpoint?: { generation: number, state: any } | null }} run
+ * @param {{ record: any, model: any, config: any, reports: object[], elites: any[], champions?: object[], engine: any, checkpoint?: { generation: number, state: any } | null }} run
  *   checkpoint: the optimizer's state after the last generation, if the page has it
  * @returns {Promise<{ name: string, text: string }[]>}
  */
-export async function runFolderFiles({ record, model, config, reports, elites, engine, checkpoint }) {
+export async function runFolderFiles({ record, model, config, reports, elites, champions = [], engine, checkpoint }) {
   const generationLines = reports.map((v) => `${JSON.stringify(v)}\n`);
+  const championLines = champions.map((v) => `${JSON.stringify(v)}\n`);
   const eliteLines = elites.map((d) => `${JSON.stringify(eliteLine(d))}\n`);
   const identity = engineIdentity(engine);
   const files = [
@@ -53,6 +54,7 @@ export async function runFolderFiles({ record, model, config, reports, elites, e
     { name: 'config.json', text: pretty({ version: CONFIG_FILE_VERSION, skelevo: VERSION, creature: model.name, config, engine: identity, runtime: runtimeIdentity() }) },
     { name: 'generations.jsonl', text: generationLines.join('') },
     { name: 'elites.jsonl', text: eliteLines.join('') },
+    { name: 'champions.jsonl', text: championLines.join('') },
   ];
   const last = elites.at(-1);
   if (last) files.push({ name: 'elite.json', text: pretty(last) });
@@ -62,6 +64,7 @@ export async function runFolderFiles({ record, model, config, reports, elites, e
     const vouched = {
       'generations.jsonl': await chainOf(generationLines),
       'elites.jsonl': await chainOf(eliteLines),
+      'champions.jsonl': await chainOf(championLines),
       ...(last ? { 'elite.json': await sha256(JSON.stringify(eliteRest)) } : {}),
     };
     const doc = {

@@ -52,11 +52,12 @@ export async function openRunStore(name = DB) {
      * @param {object} run  the run's record after this generation
      * @param {{ report: object, elite: object | null, checkpoint: { generation: number, state: unknown } }} g
      */
-    async addGeneration(run, { report, elite, checkpoint }) {
+    async addGeneration(run, { report, elite, champions, checkpoint }) {
       const t = tx(['runs', 'lines', 'checkpoints'], 'readwrite');
       const n = /** @type {any} */ (report).generation;
       t.objectStore('lines').put({ id: run.id, kind: 'generation', n, data: report });
       if (elite) t.objectStore('lines').put({ id: run.id, kind: 'elite', n, data: elite });
+      if (champions) t.objectStore('lines').put({ id: run.id, kind: 'champions', n, data: champions });
       t.objectStore('checkpoints').put({ id: run.id, ...checkpoint });
       t.objectStore('runs').put(run);
       await done(t);
@@ -73,7 +74,7 @@ export async function openRunStore(name = DB) {
     async deleteRun(id) {
       const t = tx(['runs', 'lines', 'checkpoints'], 'readwrite');
       t.objectStore('runs').delete(id);
-      for (const kind of ['generation', 'elite']) t.objectStore('lines').delete(range(id, kind));
+      for (const kind of ['generation', 'elite', 'champions']) t.objectStore('lines').delete(range(id, kind));
       t.objectStore('checkpoints').delete(id);
       await done(t);
     },

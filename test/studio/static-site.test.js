@@ -102,6 +102,8 @@ describeWith(['chromium'], 'the static site', () => {
     const strip = (r) => { const { seconds, ...rest } = r; return rest; };
     expect(lines(pageRun, 'generations.jsonl').map(strip)).toEqual(lines(cliRun, 'generations.jsonl').map(strip));
     expect(readFileSync(join(pageRun, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(cliRun, 'elites.jsonl'), 'utf8'));
+    // every generation's champions, kept in the page as the CLI writes them
+    expect(readFileSync(join(pageRun, 'champions.jsonl'), 'utf8')).toBe(readFileSync(join(cliRun, 'champions.jsonl'), 'utf8'));
 
     // the CLI replays the page's elite exactly
     const replay = spawnSync(process.execPath, [BIN, 'replay', join(pageRun, 'elite.json'), '--json'], { encoding: 'utf8' });
@@ -117,6 +119,7 @@ describeWith(['chromium'], 'the static site', () => {
     expect(longer.status, longer.stderr).toBe(0);
     expect(bitsOf(read(pageRun, 'elite.json'))).toBe(bitsOf(read(join(dir, 'cli-longer'), 'elite.json')));
     expect(readFileSync(join(pageRun, 'elites.jsonl'), 'utf8')).toBe(readFileSync(join(dir, 'cli-longer', 'elites.jsonl'), 'utf8'));
+    expect(readFileSync(join(pageRun, 'champions.jsonl'), 'utf8')).toBe(readFileSync(join(dir, 'cli-longer', 'champions.jsonl'), 'utf8'));
 
     // a link to the creature, the settings and the elite the replay shows (the run's last)
     await waitText(page, '#replay-caption', new RegExp(`generation ${mine.generation}`), 30_000);
