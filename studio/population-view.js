@@ -54,6 +54,8 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   // the mode is the tab's, as its run is: a reload comes back to what the user chose
   const keptMode = load('session', 'population-mode');
   if (keptMode === 'live' || keptMode === 'timelapse') modeBox.value = keptMode;
+  // the static page opens on the latest generation, which its own runner feeds as it evolves; its timelapse is a pick away
+  else if (HOME === 'browser') modeBox.value = 'live';
   $('population-latest').hidden = modeBox.value === 'timelapse';
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   const exposed = window.studio.population = {
