@@ -13,7 +13,7 @@ import { OPTIMIZERS } from '../optimizers/index.js';
 /** The bounds of one measurement. */
 export const ESTIMATE = Object.freeze({
   /** evaluations timed at least (more on more workers: two rounds of them) */
-  timed: 6,
+  timed: 12,
 });
 
 /**

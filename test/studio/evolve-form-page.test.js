@@ -86,7 +86,8 @@ describeWith(['chromium'], 'studio Evolve form', () => {
     await waitText(page, '#run-status', /^mudfish-[\w-]+: finished/, 120_000);
     const actual = (Date.now() - t0) / 1000;
     const ratio = estimate.seconds / actual;
-    expect(ratio, `estimated ${estimate.seconds.toFixed(1)} s, took ${actual.toFixed(1)} s`).toBeGreaterThanOrEqual(0.33);
+    console.log(`estimate ${estimate.seconds.toFixed(1)} s (${estimate.evaluations} evaluations at ${estimate.rate.toFixed(1)} a second, start ${estimate.startup.toFixed(1)} s), run ${actual.toFixed(1)} s: ratio ${ratio.toFixed(2)}`);
+    expect(ratio, `estimated ${estimate.seconds.toFixed(1)} s (${JSON.stringify(estimate)}), took ${actual.toFixed(1)} s`).toBeGreaterThanOrEqual(0.33);
     expect(ratio, `estimated ${estimate.seconds.toFixed(1)} s, took ${actual.toFixed(1)} s`).toBeLessThanOrEqual(3);
     expect(errors).toEqual([]);
     await context.close();
