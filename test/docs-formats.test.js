@@ -58,6 +58,7 @@ const FORMATS = {
   'checkpoint.json': { real: () => Object.values(runs).map((d) => json(join(d, 'checkpoint.json'))) },
   'generations.jsonl': { real: () => Object.values(runs).flatMap((d) => lines(join(d, 'generations.jsonl'))) },
   'elites.jsonl': { real: () => Object.values(runs).flatMap((d) => lines(join(d, 'elites.jsonl'))) },
+  'champions.jsonl': { real: () => Object.values(runs).flatMap((d) => lines(join(d, 'champions.jsonl'))) },
   '.skelevo-run': { real: () => Object.values(runs).map((d) => json(join(d, '.skelevo-run'))) },
   'archive.json': { real: () => [json(join(runs['map-elites'], 'archive.json'))] },
   'animation.json': { real: () => [json(join(exported(), 'animation.json'))] },

@@ -36,6 +36,7 @@ export async function createLocalApi({ ApiError, dbName }) {
     }
     if (method === 'GET' && pathname === '/api/runs') return { runsDir: 'this browser', runs: await runs.list() };
     if (method === 'POST' && pathname === '/api/runs') return runs.start(body);
+    if (method === 'POST' && pathname === '/api/estimate') return runs.estimate(body);
     if (method === 'POST' && pathname === '/api/runs/import') {
       if (!(body?.zip instanceof Blob)) throw fail('expected { zip: a run folder\'s zip file }', { status: 400 });
       return runs.importFolder(await readZip(body.zip, FOLDER_BOUNDS, (m) => fail(`${body.zip.name ?? 'the file'}: ${m}`, { status: 400 })));
@@ -58,6 +59,11 @@ export async function createLocalApi({ ApiError, dbName }) {
       if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[action](id);
       if (method === 'GET' && action === 'elites' && n !== undefined) return runs.replay(await runs.elite(id, Number(n)), { echo: true });
       if (method === 'GET' && action === 'folder' && n === undefined) return runFolderZip(id);
+      if (method === 'GET' && action === 'champions' && n === undefined) {
+        const from = new URLSearchParams(path.split('?')[1] ?? '').get('from') ?? '0';
+        if (!/^\d{1,15}$/.test(from)) throw fail(`from: expected a generation (an integer >= 0), found "${from.slice(0, 40)}"`, { status: 400 });
+        return runs.champions(id, Number(from));
+      }
       if (method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents, as the server sends them: a page wants the map, then one cell at a time
         const { cells, ...doc } = await runs.archive(id);

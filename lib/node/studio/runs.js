@@ -28,6 +28,8 @@ import { createPopulationFeed } from './population-feed.js';
 import { createChampions, championsOnDisk } from './champions.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';
 import { createEventStreams } from './event-streams.js';
+import { estimateRun, needsEigen } from '../../run/estimate.js';
+import { symmetricEigen } from '../engines/eigen.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
@@ -48,6 +50,9 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
   // Started with the first run, kept for the studio's life (its threads hold
   // their engines); a pool whose threads cannot start the engine is replaced.
   let pool = null;
+  /** the estimate being measured (estimate()), or a settled promise */
+  /** @type {Promise<void>} */
+  let estimating = Promise.resolve();
   const sharedPool = () => {
     if (!pool || pool.broken) {
       pool?.close().catch(() => {});
@@ -264,6 +269,26 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       checkCapacity();
       return launch({ id: newRunId(model), model, config }).summary();
     },
+    /**
+     * How long a run of `model` and `config` would take here: part of its
+     * first generation timed on the pool its run would use (estimate.js).
+     * One measurement at a time: two at once would each time half the pool.
+     */
+    estimate(model, config) {
+      const measure = async () => {
+        const cold = !pool;
+        const evaluator = createPoolEvaluator({ model, simulation: simulationOptions(config), pool: sharedPool() });
+        try {
+          return await estimateRun({ model, config, evaluator, workers: evaluator.workers, cold, ...(needsEigen(config) ? { eigen: symmetricEigen } : {}) });
+        } finally {
+          await evaluator.close();
+          releasePool();
+        }
+      };
+      const next = estimating.then(measure, measure);
+      estimating = next.then(() => {}, () => {});
+      return next;
+    },
     /** A run in memory (live, or recently finished). */
     get: (id) => runs.get(id),
     /** Every run: this studio's in memory, and every run directory on disk. */
@@ -304,18 +329,19 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     },
     /**
      * Each generation's champion of run `id` from generation `from` on, for
-     * the timelapse (champions.js): a run in memory's own list, with the
+     * the timelapse (champions.js): its champions.jsonl, live or not; for a
+     * run from before that file, a run in memory's own list, with the
      * improved elites of its directory for the generations before it (a
-     * resumed run's, or a run this studio did not start); a run on disk's
-     * improved elites.
+     * resumed run's, or a run this studio did not start), and a run on
+     * disk's improved elites.
      */
     champions(id, from) {
       const run = runs.get(id);
       const dir = run?.dir ?? dirOf(id);
-      if (!run) return championsOnDisk(dir, from);
+      const disk = championsOnDisk(dir, from);
+      if (!run || disk.source === 'champions') return disk;
       const first = run.champions.first;
       if (first !== null && first <= from) return run.champions.from(from);
-      const disk = championsOnDisk(dir, from);
       const before = disk.champions.filter((c) => first === null || c.generation < first);
       if (before.length === disk.champions.length && disk.more) return { ...disk, more: true };
       const mem = first === null ? { champions: [], more: false, stride: 1 } : run.champions.from(first);
