@@ -14,6 +14,7 @@ export { GA_DEFAULTS } from './optimizers/ga/genetic-algorithm.js';
 export { createGeneticAlgorithm } from './run/report-ga.js';
 export { OPTIMIZERS, OPTIMIZER_NAMES } from './optimizers/index.js';
 export { createRunOptimizer } from './run/optimizer.js';
+export { estimateRun, ESTIMATE } from './run/estimate.js';
 export { createCmaes, CMAES_DEFAULTS, cmaesParameters, integerStdLowerBound } from './optimizers/cmaes/cmaes.js';
 export { createMapElites, MAP_ELITES_DEFAULTS } from './optimizers/map-elites/map-elites.js';
 export { createGridArchive } from './optimizers/map-elites/archive.js';
