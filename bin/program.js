@@ -1,0 +1,96 @@
+// The skelevo command line as one commander program, apart from the process
+// that runs it: skelevo.js runs it on process.argv, and the grammar test
+// (test/cli/grammar.test.js) walks its commands and flags in-process.
+import { Command, CommanderError } from 'commander';
+import { SkelevoError, VERSION } from '../lib/index.js';
+import { EXIT_USAGE } from './exits.js';
+import * as evolve from './commands/evolve.js';
+import * as replay from './commands/replay.js';
+import * as render from './commands/render.js';
+import * as exportAnimation from './commands/export-animation.js';
+import * as plot from './commands/plot.js';
+import * as checkAdapter from './commands/check-adapter.js';
+import * as studio from './commands/studio.js';
+import * as worker from './commands/worker.js';
+import * as doctor from './commands/doctor.js';
+import * as presets from './commands/presets.js';
+import * as validate from './commands/validate.js';
+
+const COMMANDS = [evolve, replay, render, exportAnimation, plot, checkAdapter, studio, worker, doctor, presets, validate];
+
+/**
+ * Commander's usage errors in skelevo's one style: "error: option '--seed <s>'
+ * argument 'x' is invalid. expected …" becomes "skelevo: --seed: expected …".
+ * @param {string} text
+ */
+export function usageLine(text) {
+  const [first, ...rest] = text.replace(/\n$/, '').split('\n');
+  const m = /^error: (.*)$/.exec(first);
+  if (!m) return text;
+  const body = m[1];
+  /** @type {[RegExp, (...parts: string[]) => string][]} */
+  const patterns = [
+    [/^option '(--[\w-]+)[^']*' argument '(.*)' is invalid\. (.*)$/s, (flag, _v, why) => `${flag}: ${why.replace(/^Allowed choices are (.*)\.$/, 'expected one of $1')}${why.startsWith('Allowed') ? `, found "${_v}"` : ''}`],
+    [/^unknown option '(.*)'$/, (flag) => `${flag}: unknown option`],
+    [/^required option '(--[\w-]+)[^']*' not specified$/, (flag) => `${flag}: required option not given`],
+    [/^option '(--[\w-]+)[^']*' argument missing$/, (flag) => `${flag}: expected a value after it`],
+    [/^option '(--[\w-]+)[^']*' cannot be used with option '(--[\w-]+)[^']*'$/, (a, b) => `${a}: cannot be combined with ${b}`],
+    [/^missing required argument '(.*)'$/, (arg) => `<${arg}>: required argument not given`],
+    [/^unknown command '(.*)'$/, (cmd) => `${cmd}: unknown command`],
+    [/^too many arguments.*$/, () => body],
+  ];
+  for (const [re, say] of patterns) {
+    const hit = re.exec(body);
+    if (hit) {
+      const hint = rest.filter((l) => l.trim()).map((l) => l.replace(/^\((.*)\)$/, '$1').replace(/^Did you mean/, 'did you mean')).join(' ');
+      return `skelevo: ${say(...hit.slice(1))}${hint ? ` (${hint})` : ''}\n`;
+    }
+  }
+  return `skelevo: ${body}${rest.length ? `\n${rest.join('\n')}` : ''}\n`;
+}
+
+/**
+ * The program, every command registered, its usage errors in skelevo's style.
+ * @param {{ writeOut?: (s: string) => void, writeErr?: (s: string) => void }} [io]  where help and errors go (default: the process's)
+ */
+export function createProgram(io = {}) {
+  const output = {
+    writeOut: io.writeOut ?? ((s) => process.stdout.write(s)),
+    writeErr: io.writeErr ?? ((s) => process.stderr.write(s)),
+    outputError: (str, write) => write(usageLine(str)),
+  };
+  const program = new Command()
+    .name('skelevo')
+    .description('Evolve 2D skeletal creatures with a genetic algorithm on real physics.')
+    .version(VERSION)
+    .configureOutput(output)
+    .exitOverride();
+  for (const command of COMMANDS) command.register(program);
+  // every subcommand answers as the program does: one line, as the errors the library raises are
+  for (const c of program.commands) c.configureOutput(output);
+  return program;
+}
+
+/**
+ * Runs the command line `argv` (as process.argv: node, script, arguments…);
+ * every error becomes one line, `skelevo: <where>: <what>`, on `writeErr`.
+ * @param {string[]} argv
+ * @param {{ writeOut?: (s: string) => void, writeErr?: (s: string) => void }} [io]
+ * @returns {Promise<number>}  the exit code (exits.js); an action may have set process.exitCode too
+ */
+export async function runCli(argv, io = {}) {
+  const writeErr = io.writeErr ?? ((s) => process.stderr.write(s));
+  try {
+    await createProgram(io).parseAsync(argv);
+    return 0;
+  } catch (e) {
+    // Commander already printed its message (or the help / version text).
+    if (e instanceof CommanderError) return e.exitCode === 0 ? 0 : EXIT_USAGE;
+    if (e instanceof SkelevoError) {
+      writeErr(`skelevo: ${e}\n`);
+      return e.exitCode;
+    }
+    writeErr(`skelevo: internal error (please report it): ${e?.stack ?? e}\n`);
+    return 1;
+  }
+}
