@@ -6,7 +6,7 @@
 import { pathToFileURL } from 'node:url';
 import { resolve } from 'node:path';
 import { checkAdapterModule, checkWorld } from '../../simulation/physics-adapter.js';
-import { EngineError } from '../../support/errors.js';
+import { EngineError, ConfigError } from '../../support/errors.js';
 
 /** Built-in adapters by name. */
 export const BUILTIN_ADAPTERS = Object.freeze({
@@ -27,11 +27,12 @@ const shown = (spec) => {
  * The module specifier an engine name or path stands for (what a worker
  * thread would import to get the same engine): a built-in's URL, or the
  * file: URL of a path (resolved against the current directory) or of a file:
- * URL. Every other URL scheme is refused.
+ * URL. Every other URL scheme is refused, as a name typed wrong is: the
+ * user's input, not this machine's engine failing (ConfigError, exit 2).
  * @param {string} spec
  */
 export function adapterSpecifier(spec) {
-  if (typeof spec !== 'string' || spec === '') throw new EngineError(`expected an engine name or a module path, found ${shown(spec)}`, { path: 'engine' });
+  if (typeof spec !== 'string' || spec === '') throw new ConfigError(`expected an engine name or a module path, found ${shown(spec)}`, { path: 'engine' });
   if (Object.hasOwn(BUILTIN_ADAPTERS, spec)) return BUILTIN_ADAPTERS[spec];
   // two letters at least, so that a Windows drive (C:\…) is a path
   const scheme = /^([a-z][a-z0-9+.-]+):/i.exec(spec)?.[1].toLowerCase();
@@ -39,16 +40,16 @@ export function adapterSpecifier(spec) {
     try {
       return new URL(spec).href;
     } catch {
-      throw new EngineError(`"${shown(spec)}" is not a valid file: URL`, { path: 'engine' });
+      throw new ConfigError(`"${shown(spec)}" is not a valid file: URL`, { path: 'engine' });
     }
   }
   if (scheme) {
-    throw new EngineError(`refusing engine "${shown(spec)}": a ${scheme}: URL is not a local file (give a built-in name, a file path or a file: URL)`, { path: 'engine' });
+    throw new ConfigError(`refusing engine "${shown(spec)}": a ${scheme}: URL is not a local file (give a built-in name, a file path or a file: URL)`, { path: 'engine' });
   }
   if (spec.startsWith('.') || spec.startsWith('/') || spec.endsWith('.js') || spec.endsWith('.mjs')) {
     return pathToFileURL(resolve(spec)).href;
   }
-  throw new EngineError(`unknown engine "${shown(spec)}" (built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}; or give a path to an adapter module)`, { path: 'engine' });
+  throw new ConfigError(`unknown engine "${shown(spec)}" (built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}; or give a path to an adapter module)`, { path: 'engine' });
 }
 
 /**

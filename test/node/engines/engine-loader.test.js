@@ -16,9 +16,10 @@ describe('engine loader', () => {
     ['https://example.invalid/adapter.js', 'https'],
     ['node:fs', 'node'],
     ['blob:nodedata:1234', 'blob'],
-  ])('refuses %s with a one-line EngineError, importing nothing', async (spec, scheme) => {
+  ])('refuses %s with a one-line ConfigError (bad input, exit 2), importing nothing', async (spec, scheme) => {
     const e = await loadEngine(spec).catch((x) => x);
-    expect(e.name).toBe('EngineError');
+    expect(e.name).toBe('ConfigError');
+    expect(e.exitCode).toBe(2);
     expect(e.path).toBe('engine');
     expect(String(e)).toMatch(new RegExp(`^engine: refusing engine ".{1,60}": a ${scheme}: URL is not a local file \\(give a built-in name, a file path or a file: URL\\)$`));
     expect(String(e)).not.toContain('\n');
