@@ -12,6 +12,7 @@ import { connect } from 'node:net';
 import { delimiter, join } from 'node:path';
 import { loadEngine, DEFAULT_ENGINE } from './engines/engine-loader.js';
 import { loadCanvas } from './render/canvas.js';
+import { checkRedisUrl } from './queue/url.js';
 
 /** The oldest Node skelevo runs on (package.json's engines). */
 export const NODE_MAJOR = 20;
@@ -117,7 +118,7 @@ function pings(host, port, timeout = 1000) {
  * @param {string} [url]  the Redis to try (default redis://127.0.0.1:6379; SKELEVO_TEST_REDIS_URL is the tests' own, not read here)
  */
 async function checkRedis(url) {
-  const target = new URL(url ?? 'redis://127.0.0.1:6379');
+  const target = checkRedisUrl(url ?? 'redis://127.0.0.1:6379');
   const where = `${target.hostname}:${target.port || 6379}`;
   if (await pings(target.hostname, Number(target.port || 6379))) {
     return { name: 'redis', ok: true, core: false, detail: `a Redis answers at ${where}: evolve --queue and skelevo worker work` };

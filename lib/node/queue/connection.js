@@ -1,8 +1,8 @@
 // Redis connections for the queue, from a URL: redis://[:password@]host:port[/db]
 // or rediss:// for TLS. The password never appears in anything we print.
 import { Redis } from 'ioredis';
-import { ConfigError } from '../../support/errors.js';
 import { redactUrl } from './redact.js';
+import { checkRedisUrl } from './url.js';
 
 export { redactUrl };
 export { QUEUE_NAME, specKey } from './protocol.js';
@@ -12,11 +12,7 @@ export { QUEUE_NAME, specKey } from './protocol.js';
  * @returns {Redis}
  */
 export function connect(url) {
-  let u;
-  try { u = new URL(url); } catch { u = null; }
-  if (!u || !['redis:', 'rediss:'].includes(u.protocol)) {
-    throw new ConfigError(`expected redis://HOST:PORT[/DB] or rediss://… (TLS), found ${redactUrl(url)}`, { path: 'queue' });
-  }
+  checkRedisUrl(url);
   // BullMQ's blocking commands need maxRetriesPerRequest: null; ioredis
   // reconnects by itself when Redis restarts.
   const redis = new Redis(url, { maxRetriesPerRequest: null, enableReadyCheck: true, lazyConnect: false });
