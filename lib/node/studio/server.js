@@ -6,7 +6,7 @@
 // Replays and GIFs are simulated on worker threads (simulations.js), within
 // the studio's limits (lib/run/studio-limits.js), so no request holds up the others.
 import { createServer } from 'node:http';
-import { readFileSync, statSync } from 'node:fs';
+import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join, extname, normalize, sep, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
@@ -143,6 +143,9 @@ export async function startStudio(options = {}) {
     const problem = timeoutProblem(v);
     if (problem) throw new SkelevoError(`${problem}, found ${brief(v)}`, { path: k });
   }
+  // before the server listens: a page's first run would find a file where its directory goes
+  if (typeof runsDir !== 'string' || runsDir === '') throw new SkelevoError(`expected a directory, found ${brief(runsDir)}`, { path: 'runsDir' });
+  if (existsSync(runsDir) && !statSync(runsDir).isDirectory()) throw new SkelevoError('is not a directory (a file of that name is in the way): choose another', { path: 'runsDir' });
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
   const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns, streams });
