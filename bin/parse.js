@@ -30,6 +30,25 @@ export const integer = (min) => (value) => {
   return n;
 };
 
+/** An integer in [min, max]. */
+export const integerIn = (min, max) => (value) => {
+  const n = anyInteger(value);
+  if (n < min || n > max) throw new InvalidArgumentError(`expected an integer in [${min}, ${max}], found "${value}"`);
+  return n;
+};
+
+// Files skelevo writes, and pictures a user might expect: a directory named
+// like one is a file name given where a directory goes, and would be made a
+// directory holding what the command writes.
+const FILE_EXTENSIONS = ['png', 'gif', 'svg', 'jpg', 'jpeg', 'webp', 'mp4', 'json', 'jsonl'];
+
+/** A directory a command writes into: never named as one of the files it or others write. */
+export const directory = (value) => {
+  const ext = /\.([a-z0-9]+)$/i.exec(value.replace(/[/\\]+$/, ''))?.[1]?.toLowerCase();
+  if (ext && FILE_EXTENSIONS.includes(ext)) throw new InvalidArgumentError(`expected a directory to write into, found a file name, "${value}": give a directory (the files in it are named for you)`);
+  return value;
+};
+
 /** A number in [min, max]. */
 export const real = (min, max) => (value) => {
   const n = anyNumber(value);

@@ -9,7 +9,7 @@ import {
   DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, SkelevoError, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
   redactUrl, checkWorkers, maxWorkers, goalWords,
 } from '../../lib/index.js';
-import { integer, threadsOrAuto, runFlagOptions, givenRunFlags } from '../parse.js';
+import { integer, threadsOrAuto, runFlagOptions, givenRunFlags, directory } from '../parse.js';
 import { printFitness, printWalk } from '../print.js';
 import { namingFlags, EXIT_STOPPED } from '../exits.js';
 import { createProgress } from '../progress.js';
@@ -31,7 +31,7 @@ export function register(program) {
     .option('--queue <url>', 'evaluate on `skelevo worker` processes through Redis (redis://HOST:PORT[/DB], rediss:// for TLS)')
     .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker, counted from its start: an evaluation that overruns it is stopped and run again, then marked failed', integer(1), POOL_DEFAULTS.evaluationTimeout)
     .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
-    .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)')
+    .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)', directory)
     .option('--resume <dir>', 'continue the run in <dir> from its checkpoint (same result as if it had never stopped)')
     .option('--checkpoint-every <k>', 'generations between checkpoints', integer(1), 1)
     .option('--force', 'start over in a directory that holds a run (its files move to replaced-N/)', false)

@@ -1,7 +1,7 @@
 // skelevo plot: a run's fitness per generation, and its elite's gait, as a PNG.
 import { basename, extname } from 'node:path';
 import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, goalWordsOf, runFile } from '../../lib/index.js';
-import { integer } from '../parse.js';
+import { integerIn } from '../parse.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {
@@ -9,8 +9,8 @@ export function register(program) {
     .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
     .argument('<path>', 'generations.jsonl, or a run directory (its generations.jsonl)')
     .requiredOption('--out <file>', 'PNG file to write, named .png (required)')
-    .option('--width <px>', 'image width', integer(100), 900)
-    .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integer(100))
+    .option('--width <px>', 'image width', integerIn(100, 8192), 900)
+    .option('--height <px>', 'image height (default 500, or 700 with the gait panel)', integerIn(100, 8192))
     .option('--title <text>', 'chart title', 'fitness per generation')
     .action(async (path, o) => {
       // before reading the run: the plot is PNG bytes, and a .jpg holding them would lie

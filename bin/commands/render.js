@@ -4,10 +4,11 @@
 import { join } from 'node:path';
 import { Option } from 'commander';
 import {
-  SkelevoError, RENDER_DEFAULTS, GIF_MAX_FPS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
+  SkelevoError, ReplayMismatchError, RENDER_DEFAULTS, GIF_MAX_FPS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
   disturbedReplay, readArchiveCell, renderGif, renderPngSequence, renderSvgSequence, renderSpriteSheet, readRunElites, renderFilm, runFile,
 } from '../../lib/index.js';
-import { integer, real, positive, threadsOrAuto } from '../parse.js';
+import { integer, integerIn, real, positive, threadsOrAuto, directory } from '../parse.js';
+import { namingFlags } from '../exits.js';
 import { gaitLoopOf, LOOP_CUTS } from '../print.js';
 
 /** @param {import('commander').Command} program */
@@ -16,7 +17,7 @@ export function register(program) {
     .description('re-simulate an elite, check its fitness, and render it: PNG or SVG frames, an animated GIF, or a sprite sheet; '
       + 'with --loop one seamless gait cycle in place; with --film every improved elite of a run')
     .argument('<path>', 'elite.json, or a run directory (its elite.json)')
-    .requiredOption('--out <dir>', 'output directory (required)')
+    .requiredOption('--out <dir>', 'output directory (required)', directory)
     .addOption(new Option('--format <format>', 'what to write: PNG frames, a GIF, both, SVG frames, or a sprite sheet (PNG atlas + TexturePacker JSON hash)')
       .choices(['png', 'gif', 'both', 'svg', 'spritesheet']).default('gif'))
     .option('--loop', 'one seamless gait cycle (or a few) in place, camera moving with the torso; refused when the motion has no cycle', false)
@@ -29,7 +30,7 @@ export function register(program) {
     .option('--fps <n>', `frames per second of simulated time (a GIF's at most ${GIF_MAX_FPS}: browsers play faster GIF delays slower)`, integer(1), RENDER_DEFAULTS.fps)
     .option('--width <px>', `image (or sprite frame) width (default ${RENDER_DEFAULTS.width}; a sprite's ${SPRITE_FRAME.width}; a film's ${FILM_DEFAULTS.width})`, integer(16))
     .option('--height <px>', `image (or sprite frame) height (default ${RENDER_DEFAULTS.height}; a sprite's ${SPRITE_FRAME.height}; a film's ${FILM_DEFAULTS.height})`, integer(16))
-    .option('--columns <n>', 'sprite sheet: frames per row (default: a near-square atlas)', integer(1))
+    .option('--columns <n>', 'with --format spritesheet: frames per row (default: a near-square atlas)', integer(1))
     .addOption(new Option('--transparent', 'the creature alone, on transparency (default for a sprite sheet; PNG and SVG frames take it too; a GIF cannot be)').conflicts('opaque'))
     .option('--opaque', 'the sky and ground behind the creature (default for PNG and SVG frames and GIFs; a sprite sheet takes it too)')
     .option('--hold <s>', `seconds to hold the last frame (default ${RENDER_DEFAULTS.holdEnd}; a film's ${FILM_DEFAULTS.holdEnd})`, real(0, 60))
@@ -38,14 +39,24 @@ export function register(program) {
       .argParser(threadsOrAuto()).default('auto'))
     .addOption(new Option('--workers <n|auto>', 'the same as --threads (the word evolve uses)').argParser(threadsOrAuto()).conflicts('threads'))
     .option('--perturb-trial <k>', 'render disturbed replay k (1-based) of `replay --perturb-trials`, after checking the undisturbed one', integer(1))
-    .option('--perturb-seed <s>', 'seed of the disturbances', integer(0), 1)
+    .option('--perturb-seed <s>', 'with --perturb-trial: the seed of the disturbances', integer(0), 1)
     .option('--cell <index>', 'render the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
-    .action(render);
+    .option('--allow-mismatch', 'render an elite whose replay no longer scores what it recorded (another engine build or runtime, an edited file), saying by how much, rather than refusing it', false)
+    .action((path, o, cmd) => namingFlags(() => render(path, o, cmd), {
+      width: '--width', height: '--height', fps: '--fps', holdEnd: '--hold', columns: '--columns', engine: '--engine', trials: '--perturb-trial', trial: '--perturb-trial',
+      threads: cmd.getOptionValueSource('workers') === 'cli' ? '--workers' : '--threads',
+    }));
 }
 
 async function render(path, o, cmd) {
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
   const threads = o.workers ?? o.threads;
+  if (given('perturbSeed') && !o.perturbTrial) throw new SkelevoError('is for --perturb-trial (the disturbances of a disturbed replay): give --perturb-trial, or leave it out', { path: '--perturb-seed' });
+  if (given('hold') && o.loop) throw new SkelevoError('a loop plays on without an end to hold: leave --hold out with --loop', { path: '--hold' });
+  // only PNG frames and GIFs are drawn on threads
+  const threadsFlag = given('workers') ? '--workers' : given('threads') ? '--threads' : null;
+  if (threadsFlag && !o.film && ['svg', 'spritesheet'].includes(o.format)) throw new SkelevoError(`${o.format === 'svg' ? 'SVG frames are' : 'a sprite sheet is'} drawn on one thread: leave it out, or give --format png, gif or both`, { path: threadsFlag });
+  if (o.allowMismatch && o.film) throw new SkelevoError('cannot be combined with --film (a film\'s elites are each checked)', { path: '--allow-mismatch' });
   // a flag that would do nothing in this combination is refused, not ignored
   if (given('filmSeconds') && !o.film) throw new SkelevoError('is for --film (the seconds of each elite\'s replay in a run\'s film): give --film, or leave it out', { path: '--film-seconds' });
   for (const [key, flag] of [['seamTolerance', '--seam-tolerance'], ['loopCut', '--loop-cut']]) {
@@ -64,7 +75,8 @@ async function render(path, o, cmd) {
   const file = runFile(path, o.cell === undefined ? 'elite.json' : 'archive.json');
   const elite = o.cell === undefined ? readEliteFile(file) : readArchiveCell(file, o.cell);
   const engine = await engineForElite(elite, o.engine);
-  let replay = prepareReplay(elite, engine, { file, pastTheGoal: o.loop && !o.perturbTrial && o.loopCut === 'past-goal' });
+  let replay = preparedOrNamed(elite, engine, { file, allowMismatch: o.allowMismatch, pastTheGoal: o.loop && !o.perturbTrial && o.loopCut === 'past-goal' });
+  if (o.allowMismatch) noteMismatch(elite, engine, replay, file);
   if (o.perturbTrial) {
     const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
     replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
@@ -118,4 +130,25 @@ async function film(path, o, given, threads) {
     ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}),
   });
   process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+}
+
+/**
+ * prepareReplay, whose refusal of a mismatched elite names the flag that
+ * renders it anyway.
+ * @param {Parameters<typeof prepareReplay>} args
+ */
+export function preparedOrNamed(...args) {
+  try {
+    return prepareReplay(...args);
+  } catch (e) {
+    if (e instanceof ReplayMismatchError) e.message += '; --allow-mismatch renders it all the same';
+    throw e;
+  }
+}
+
+/** Under --allow-mismatch, what the file claims against what is drawn, on stderr. */
+export function noteMismatch(elite, engine, replay, file) {
+  const recorded = elite.fitness.total, replayed = replay.fitness.total;
+  if (recorded === replayed) return;
+  process.stderr.write(`note: ${file}: replayed to fitness ${replayed.toFixed(4)} where it recorded ${recorded.toFixed(4)} (with ${engine.name} ${engine.version}): drawing the replay, as --allow-mismatch asks\n`);
 }

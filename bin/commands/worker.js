@@ -1,8 +1,8 @@
 // skelevo worker: evaluation jobs taken from a Redis queue, until a signal.
 import { availableParallelism } from 'node:os';
 import { Option } from 'commander';
-import { POOL_DEFAULTS, BUILTIN_ADAPTERS, startQueueWorker } from '../../lib/index.js';
-import { integer } from '../parse.js';
+import { POOL_DEFAULTS, BUILTIN_ADAPTERS, startQueueWorker, checkWorkers } from '../../lib/index.js';
+import { integer, integerIn } from '../parse.js';
 import { namingFlags, untilSignal } from '../exits.js';
 
 /** @param {import('commander').Command} program */
@@ -10,9 +10,9 @@ export function register(program) {
   program.command('worker')
     .description('take evaluation jobs from a Redis queue (skelevo evolve --queue) and evaluate them here')
     .requiredOption('--queue <url>', 'redis://HOST:PORT[/DB] or rediss://… (a password in the URL is never printed) (required)')
-    .option('--concurrency <n>', 'jobs taken at once (default: twice --threads, so that no thread idles at the end of a job)', integer(1))
-    .option('--threads <n>', 'worker threads evaluating each job on this machine', integer(1), availableParallelism())
-    .addOption(new Option('--workers <n>', 'the same as --threads (the word evolve uses)').argParser(integer(1)).conflicts('threads'))
+    .option('--concurrency <n>', 'jobs taken at once (default: twice --threads, so that no thread idles at the end of a job)', integerIn(1, 1000))
+    .option('--threads <n>', 'worker threads evaluating each job on this machine', (v) => checkWorkers(integer(1)(v), '--threads'), availableParallelism())
+    .addOption(new Option('--workers <n>', 'the same as --threads (the word evolve uses)').argParser((v) => checkWorkers(integer(1)(v), '--workers')).conflicts('threads'))
     .option('--lock-duration <ms>', 'a job whose worker stops renewing its lock this long is re-run elsewhere', integer(500), 30_000)
     .option('--eval-timeout <ms>', 'time limit of one evaluation: one that overruns it is stopped and counts as failed; SIGTERM waits at most this long for the jobs under way', integer(1), POOL_DEFAULTS.evaluationTimeout)
     .option('--engine <path>', 'also run jobs of runs on this adapter module (relative to this directory; repeatable). '
