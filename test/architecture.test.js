@@ -43,7 +43,7 @@ const FOLDER_IMPORTS = {
   fitness: ['creature', 'gait', 'support', 'terrain'],
   gait: ['creature', 'support', 'terrain'],
   genome: ['support'],
-  node: ['node/engines', 'node/render'],
+  node: ['node/engines', 'node/queue', 'node/render'], // the doctor checks a --queue URL as the queue does (node/queue/url.js, no Redis client)
   'node/engines': ['simulation', 'support'],
   'node/evaluation': ['creature', 'fitness', 'run', 'simulation', 'support'],
   'node/io': ['support'],
