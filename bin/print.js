@@ -1,6 +1,6 @@
 // What the commands print about fitness, gaits, walks and loops, in one
 // place, so that replay, render and evolve say it alike.
-import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords } from '../lib/index.js';
+import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords, formatMass, formatLength } from '../lib/index.js';
 
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
@@ -9,6 +9,25 @@ export const termsOf = (f) => [...Object.keys(f).filter((k) => k !== 'total'), '
 
 export function printFitness(out, f) {
   for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
+}
+
+/**
+ * An evolved body against the one drawn: the whole body, then bone by bone
+ * (bodySizes' of each), so that a replay says which body it replayed.
+ * @param {{ write: (s: string) => unknown }} out
+ * @param {{ mode: string, range: number, drawn: ReturnType<typeof import('../lib/index.js').bodySizes>, evolved: ReturnType<typeof import('../lib/index.js').bodySizes> }} body
+ */
+export function printBody(out, { mode, range, drawn, evolved }) {
+  out.write(`body: evolved (${mode}, within ±${Math.round(range * 100)}% of the drawn), mass ${formatMass(evolved.mass)} (drawn ${formatMass(drawn.mass)}), `
+    + `size ${formatLength(evolved.size)} (drawn ${formatLength(drawn.size)})\n`);
+  const ids = Object.keys(evolved.bones);
+  const w = Math.max(4, ...ids.map((id) => id.length));
+  const cell = (e, d) => `${e} (${d})`.padEnd(20);
+  out.write(`  ${'bone'.padEnd(w)}  ${cell('length', 'drawn')}${cell('width', 'drawn')}${'mass (drawn)'}\n`);
+  for (const id of ids) {
+    const e = evolved.bones[id], d = drawn.bones[id];
+    out.write(`  ${id.padEnd(w)}  ${cell(formatLength(e.length), formatLength(d.length))}${cell(formatLength(e.width), formatLength(d.width))}${formatMass(e.mass)} (${formatMass(d.mass)})\n`);
+  }
 }
 
 /** The gait metrics, one per line, in their units. */

@@ -62,6 +62,7 @@ export { findLegs, legLength } from './creature/legs.js';
 export { LOCOMOTION_DEFAULTS, targetSpeed, froudeHeight } from './fitness/locomotion.js';
 export { engineIdentity, sameEngine, describeEngine } from './simulation/engine-identity.js';
 export { runtimeIdentity } from './support/runtime.js';
+export { formatQuantity, formatMass, formatLength } from './support/units.js';
 export { checkAdapterModule } from './simulation/physics-adapter.js';
 export * from './support/errors.js';
 

@@ -1,6 +1,5 @@
 // skelevo presets: the built-in creatures, one line each.
-import { listPresets, loadPreset, bodyLength } from '../../lib/index.js';
-import { fmt } from '../print.js';
+import { listPresets, loadPreset, bodyLength, formatLength, formatMass } from '../../lib/index.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {
@@ -10,7 +9,7 @@ export function register(program) {
       for (const name of listPresets()) {
         const m = loadPreset(name);
         process.stdout.write(`${name.padEnd(10)} ${String(m.joints.length).padStart(2)} joints, ${m.bones.length} bones, `
-          + `body ${fmt(bodyLength(m))} m, goal ${m.goal.distance} m  ${m.document.description ?? ''}\n`);
+          + `body ${formatLength(bodyLength(m))}, ${formatMass(m.mass)}, goal ${m.goal.distance} m  ${m.document.description ?? ''}\n`);
       }
     });
 }

@@ -2,11 +2,11 @@
 // recorded; on an unseen track, how it does there; under disturbances, how
 // often it still gets there.
 import {
-  SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile, goalWords,
+  SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile, goalWords, DEFAULT_BODY_RANGE,
 } from '../../lib/index.js';
 import { Option } from 'commander';
 import { integer } from '../parse.js';
-import { printFitness, printGait, printWalk, termsOf } from '../print.js';
+import { printFitness, printGait, printWalk, printBody, termsOf } from '../print.js';
 import { namingFlags } from '../exits.js';
 
 /** @param {import('commander').Command} program */
@@ -19,12 +19,16 @@ export function register(program) {
     .option('--terrain-seed <s>', 'replay on the elite\'s kind of terrain with this seed, an unseen track: says how it does there (no check against the recording)', integer(0))
     .option('--perturb-trials <n>', 'then replay it n more times under seeded disturbances (a push on the torso at 0.5–3 s, ground friction ±30%) and print the share that still reach the goal; render --perturb-trial k draws trial k', integer(1))
     .addOption(new Option('--perturb <n>', 'the same as --perturb-trials (its name before 0.2)').argParser(integer(1)).conflicts('perturbTrials').hideHelp())
-    .option('--perturb-seed <s>', 'seed of those disturbances', integer(0), 1)
+    .option('--perturb-seed <s>', 'with --perturb-trials: the seed of those disturbances', integer(0), 1)
     .option('--cell <index>', 'replay the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
     .action(replay);
 }
 
-async function replay(path, o) {
+async function replay(path, o, cmd) {
+  // a flag that would do nothing in this combination is refused, not ignored
+  if (cmd.getOptionValueSource('perturbSeed') === 'cli' && !(o.perturbTrials ?? o.perturb)) {
+    throw new SkelevoError('is for --perturb-trials (the disturbances of the disturbed replays): give --perturb-trials, or leave it out', { path: '--perturb-seed' });
+  }
   // a run directory stands for its elite, as in render and plot
   const file = runFile(path, o.cell === undefined ? 'elite.json' : 'archive.json');
   const r = await namingFlags(() => replayEliteFile(file, { engine: o.engine, gait: true, terrainSeed: o.terrainSeed, cell: o.cell }));
@@ -32,10 +36,14 @@ async function replay(path, o) {
   const spec = elite.model.world.terrain;
   const terrain = { kind: spec.kind, seed: o.terrainSeed ?? spec.seed ?? null };
   const trials = o.perturbTrials ?? o.perturb;
-  const robustness = trials ? measureRobustness(elite, engine, { trials, seed: o.perturbSeed }) : null;
+  const robustness = trials ? await namingFlags(() => measureRobustness(elite, engine, { trials, seed: o.perturbSeed }), { trials: o.perturb ? '--perturb' : '--perturb-trials', seed: '--perturb-seed' }) : null;
   // judged as a viewer would: for the whole time, with the goal out of reach (not on an unseen track)
   const walk = r.unseen ? null : judgeWalk(elite, engine);
   const out = process.stdout;
+  // an evolved body is part of what was replayed: the drawn one is in the file beside it
+  const body = elite.drawnModel ? {
+    mode: elite.document.config.body, range: elite.document.config.bodyRange ?? DEFAULT_BODY_RANGE, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model),
+  } : null;
   if (o.json) {
     const { steps, goalReached, headTouched, maxDistance } = r.result;
     out.write(`${JSON.stringify({
@@ -43,7 +51,7 @@ async function replay(path, o) {
       fitness: r.result.fitness, gait: r.result.gait, walk, steps, goalReached, headTouched, maxDistance,
       matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
       ...(robustness ? { robustness } : {}),
-      ...(elite.drawnModel ? { body: { mode: elite.document.config.body, range: elite.document.config.bodyRange, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model) } } : {}),
+      ...(body ? { body: { ...body, range: elite.document.config.bodyRange } } : {}),
     })}\n`);
     return;
   }
@@ -53,6 +61,7 @@ async function replay(path, o) {
   if (r.unseen) {
     out.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
       + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+    if (body) printBody(out, body);
     printFitness(out, r.result.fitness);
     printGait(out, r.result.gait, words);
     printRobustness(robustness, words);
@@ -62,6 +71,7 @@ async function replay(path, o) {
   if (!r.sameEngine) process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
   out.write(`${elite.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
     + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
+  if (body) printBody(out, body);
   if (!r.sameEngine) {
     // Another engine is expected to differ: report how (the library did not fail it).
     out.write(`  ${'term'.padEnd(12)}${`recorded (${rec.name})`.padStart(22)}${`replayed (${engine.name})`.padStart(22)}${'difference'.padStart(14)}\n`);

@@ -34,6 +34,17 @@ describe('skelevo CLI: an evolving body', () => {
     const ratio = j.body.evolved.bones['left-thigh'].length / j.body.drawn.bones['left-thigh'].length;
     expect(ratio).toBeGreaterThanOrEqual(0.7 - 1e-3);
     expect(ratio).toBeLessThanOrEqual(1.3 + 1e-3);
+    // the text replay says which body it replayed: the whole, then each bone against the drawn one, in one format ("0.49 kg")
+    const text = skelevo(['replay', 'run/elite.json'], dir);
+    expect(text.code).toBe(0);
+    const lines = text.out.split('\n');
+    const kg = (x) => `${x < 1 ? x.toPrecision(2) : x.toFixed(2)} kg`;
+    expect(lines[1]).toBe(`body: evolved (symmetric-proportions, within ±30% of the drawn), mass ${kg(j.body.evolved.mass)} (drawn 0.49 kg), size ${j.body.evolved.size.toFixed(2)} m (drawn ${j.body.drawn.size.toFixed(2)} m)`);
+    const thigh = lines.find((l) => l.trim().startsWith('left-thigh'));
+    expect(thigh.trim().split(/\s+/)).toEqual(['left-thigh', `${j.body.evolved.bones['left-thigh'].length.toPrecision(2)}`, 'm', '(0.36', 'm)',
+      j.body.evolved.bones['left-thigh'].width.toPrecision(2), 'm', `(${j.body.drawn.bones['left-thigh'].width.toPrecision(2)}`, 'm)',
+      j.body.evolved.bones['left-thigh'].mass.toPrecision(2), 'kg', `(${j.body.drawn.bones['left-thigh'].mass.toPrecision(2)}`, 'kg)']);
+    expect(lines.filter((l) => /^ {2}\S/.test(l) && / kg \(/.test(l))).toHaveLength(Object.keys(j.body.drawn.bones).length);
   }, 60_000);
 
   it('refuses a range that could shrink a bone to nothing, and a range without a body that evolves, in one line', () => {
