@@ -77,6 +77,9 @@ export const LOCOMOTION_ACTUATION = Object.freeze({
   jointSpeed: 2.4,
 });
 
+/** s from the start after which the profile (and the walk verdict) judges the gait: before it, the creature stands up from its drawn pose. */
+export const LOCOMOTION_SETTLE = WALK_BARS.settle;
+
 export const LOCOMOTION_DEFAULTS = Object.freeze({
   /** s: how long every evaluation lasts (unless the creature falls first) */
   seconds: 20,

@@ -126,20 +126,26 @@ export function trajectoryHash(t) {
 }
 
 /**
- * The first `seconds` of a trajectory (its frames at steps up to that time).
+ * `seconds` of a trajectory from `from` s on (its frames at steps in that
+ * time), its steps counted from the clip's first frame, so that it plays as
+ * a motion of its own.
  * @param {Trajectory} t
  * @param {number} seconds
+ * @param {number} [from]  s into the motion where the clip starts (0: its start)
  * @returns {Trajectory}
  */
-export function clipTrajectory(t, seconds) {
-  let n = 0;
-  while (n < t.frameCount && t.steps[n] * t.timeStep <= seconds + 1e-9) n += 1;
-  n = Math.max(1, n);
-  if (n === t.frameCount) return t;
+export function clipTrajectory(t, seconds, from = 0) {
+  let a = 0;
+  while (a < t.frameCount - 1 && t.steps[a] * t.timeStep < from - 1e-9) a += 1;
+  const start = t.steps[a];
+  let n = a;
+  while (n < t.frameCount && (t.steps[n] - start) * t.timeStep <= seconds + 1e-9) n += 1;
+  n = Math.max(a + 1, n);
+  if (a === 0 && n === t.frameCount) return t;
   const per = t.bodies.length * 3;
   const bones = t.bodies.length - 1;
   return {
-    ...t, frameCount: n, steps: t.steps.slice(0, n), poses: t.poses.slice(0, n * per), headContact: t.headContact.slice(0, n),
-    ...(t.contacts ? { contacts: t.contacts.slice(0, n * bones * 2) } : {}),
+    ...t, frameCount: n - a, steps: t.steps.slice(a, n).map((s) => s - start), poses: t.poses.slice(a * per, n * per), headContact: t.headContact.slice(a, n),
+    ...(t.contacts ? { contacts: t.contacts.slice(a * bones * 2, n * bones * 2) } : {}),
   };
 }

@@ -14,6 +14,7 @@ import { loadCanvas } from '../render/canvas.js';
 import { encodeGifFrames, checkGifFps, RENDER_DEFAULTS } from '../render/render-chunks.js';
 import { renderThreads, renderChunks } from '../render/render-threads.js';
 import { clipTrajectory } from '../../simulation/trajectory.js';
+import { LOCOMOTION_SETTLE } from '../../fitness/locomotion.js';
 import { readJsonLines } from '../io/jsonl.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
@@ -39,6 +40,21 @@ export function readRunElites(dir) {
   });
   if (elites.length === 0) return { elites: [last], complete: false };
   return { elites, complete: true };
+}
+
+/**
+ * Where an elite's clip starts, s into its replay. A locomotion elite's first
+ * seconds are its stand-up from the drawn pose, the same in every elite of a
+ * run; its gait is what the profile judges from LOCOMOTION_SETTLE on, and what
+ * the film shows, as much of it as the replay holds.
+ * @param {import('../../run/elite.js').ParsedElite} elite
+ * @param {import('../../simulation/trajectory.js').Trajectory} t
+ * @param {number} seconds  the clip's length
+ */
+export function filmStart(elite, t, seconds) {
+  if (elite.config.fitness !== 'locomotion') return 0;
+  const duration = t.steps[t.frameCount - 1] * t.timeStep;
+  return Math.max(0, Math.min(LOCOMOTION_SETTLE, duration - seconds));
 }
 
 /**
@@ -75,7 +91,7 @@ export async function renderFilm(elites, engine, file, options = {}) {
     const r = prepareReplay(elite, engine, { file: elite.file });
     return {
       ...r,
-      trajectory: clipTrajectory(r.trajectory, seconds),
+      trajectory: clipTrajectory(r.trajectory, seconds, filmStart(elite, r.trajectory, seconds)),
       label: [`fitness ${r.fitness.total.toFixed(1)}`, `improvement ${k + 1} of ${elites.length}`],
     };
   });
