@@ -150,5 +150,5 @@ export function preparedOrNamed(...args) {
 export function noteMismatch(elite, engine, replay, file) {
   const recorded = elite.fitness.total, replayed = replay.fitness.total;
   if (recorded === replayed) return;
-  process.stderr.write(`note: ${file}: replayed to fitness ${replayed.toFixed(4)} where it recorded ${recorded.toFixed(4)} (with ${engine.name} ${engine.version}): drawing the replay, as --allow-mismatch asks\n`);
+  process.stderr.write(`note: ${file}: replayed to fitness ${replayed.toFixed(4)} where it recorded ${recorded.toFixed(4)} (with ${engine.name} ${engine.version}): using the replay as it goes now, as --allow-mismatch asks\n`);
 }
