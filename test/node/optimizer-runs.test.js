@@ -120,8 +120,7 @@ describe('a MAP-Elites run', () => {
 
   itWith(['canvas'], 'draws archive.png and gallery.gif with the CLI, and `skelevo replay` takes a cell as it is', () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-archive-cli-'));
-    // 5 s evaluations: the gallery and the cell's render draw each replay, and what is checked holds at any length
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '60', '--steps', '300', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
+    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '60', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(r.stdout).toMatch(/wrote run\/elite\.json, run\/generations\.jsonl, run\/config\.json, run\/archive\.json, run\/archive\.png, run\/gallery\.gif\n/);

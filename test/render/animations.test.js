@@ -331,7 +331,7 @@ describeWith(['canvas'], 'animation outputs', () => {
 
     it('render --transparent writes PNG frames of the creature alone; --format svg writes SVG frames; a GIF cannot be transparent', async () => {
       const dir = tmp();
-      const args = (format, out, ...more) => [BIN, 'render', fixture('mudfish-natural'), '--format', format, '--width', '80', '--height', '60', '--fps', '5', '--out', join(dir, out), ...more];
+      const args = (format, out, ...more) => [BIN, 'render', fixture('mudfish-natural'), '--loop', '--format', format, '--width', '80', '--height', '60', '--fps', '5', '--out', join(dir, out), ...more];
       const png = spawnSync(process.execPath, args('png', 'png', '--transparent'), { encoding: 'utf8' });
       expect(png.status).toBe(0);
       const frame = await pngPixels(readFileSync(join(dir, 'png', 'frame-00001.png')));
