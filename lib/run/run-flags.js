@@ -42,7 +42,7 @@ const profileWith = (key) => /** @type {import('../fitness/index.js').FitnessPro
  * spec), said with the kind that has it, and its default the kind's.
  * @param {Omit<RunFlag, 'help'> & { key: string }} row
  * @param {{ defaults: Readonly<Record<string, any>>, rules: Readonly<Record<string, import('../support/options.js').Rule>> }} settings
- * @param {string} whose  e.g. "GA", "with --fitness locomotion"
+ * @param {string} whose  e.g. "with --optimizer ga", "with --fitness locomotion"
  * @param {{ extra?: string, inHelp?: boolean }} [how]  extra: said after the setting's help; inHelp: the default
  *   said in the help rather than as the row's default (one that holds only with the kind)
  * @returns {RunFlag}
@@ -55,7 +55,7 @@ function settingFlag(row, settings, whose, { extra = '', inHelp = false } = {}) 
 }
 const locomotion = profileWith('locomotion');
 const withLocomotion = `with --fitness ${locomotion.name}`;
-const ga = TOP.name.toUpperCase();
+const ga = `with --optimizer ${TOP.name}`;
 
 /** @type {readonly RunFlag[]} */
 export const RUN_FLAGS = Object.freeze([
@@ -71,7 +71,7 @@ export const RUN_FLAGS = Object.freeze([
   { flag: 'optimizer', value: 'name', type: 'choice', choices: OPTIMIZER_NAMES, key: 'optimizer', default: DEFAULT_CONFIG.optimizer, help: `the search: ${Object.values(OPTIMIZERS).map((o) => `${o.name}, ${o.description}`).join('; ')} (see docs/optimizers.md)` },
   { flag: 'controller', value: 'kind', type: 'choice', choices: CONTROLLER_NAMES, key: 'controller', default: DEFAULT_CONFIG.controller, help: `what drives the joints: ${Object.values(CONTROLLERS).map((k) => `${k.name}, ${k.description}`).join('; ')} (see docs/controllers.md); its settings go in --config` },
   { flag: 'body', value: 'mode', type: 'choice', choices: BODY_MODES, key: 'body', default: 'fixed', help: 'whether the body evolves too: the drawn body, each bone\'s length, width and joint place as genes, or those with mirrored limbs kept equal (see docs/morphology.md)' },
-  { flag: 'body-range', value: 'r', type: 'number', key: 'bodyRange', help: `with an evolving body: how far its sizes may stray from the drawn ones, as a share (default ${DEFAULT_BODY_RANGE}: ±${DEFAULT_BODY_RANGE * 100}%)` },
+  { flag: 'body-range', value: 'r', type: 'number', key: 'bodyRange', help: `with --body proportions or symmetric-proportions: how far its sizes may stray from the drawn ones, as a share (default ${DEFAULT_BODY_RANGE}: ±${DEFAULT_BODY_RANGE * 100}%)` },
   { flag: 'perturb-train', value: 'k', type: 'integer', key: 'perturbTrain', help: 'score each individual by the worst of k disturbed trials (a push on the torso, ground friction ±30%), to breed robust gaits' },
   { flag: 'evaluations', value: 'n', type: 'integer', key: 'evaluations', help: 'a budget of evaluations, for every optimizer: the run ends after the generation that reaches it (given alone, it is the only limit; the locomotion profile sets one of its own)' },
   { flag: 'steps', value: 'n', type: 'integer', key: 'maxSteps', default: DEFAULT_CONFIG.maxSteps, help: 'physics steps per evaluation, 60 per simulated second' },
