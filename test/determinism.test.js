@@ -3,8 +3,9 @@
 // worker threads; and one fixed run is pinned to committed values, in the
 // spirit of Box2D v3's test_determinism.c, so that a change of code, engine
 // build or Node version that alters results is caught. (The golden run
-// predates the gait metrics: its generations hash covers the report's own
-// fields, which must not change; the elite's gait is checked elsewhere.)
+// predates the gait metrics and the generations' spread: its generations hash
+// covers the report's own fields, which must not change; the elite's gait is
+// checked elsewhere, and the spread is compared across worker counts here.)
 //
 // When a change is meant to alter results, regenerate the golden file with
 //   UPDATE_GOLDEN=1 npx vitest run test/determinism.test.js
@@ -45,6 +46,7 @@ describe('determinism', () => {
     if (workers === 1) return;
     expect(runs[workers].elite).toBe(runs[1].elite);
     expect(runs[workers].generations).toBe(runs[1].generations);
+    expect(runs[workers].generations).toContain('"spread":{"score":[');
   });
 
   it('matches the committed golden run: elite, fitness and the hash of its replayed trajectory', async () => {
@@ -57,7 +59,7 @@ describe('determinism', () => {
       eliteGeneration: doc.generation,
       fitness: doc.fitness,
       chromosomeSha256: sha(JSON.stringify(doc.chromosome)),
-      generationsSha256: sha(generations),
+      generationsSha256: sha(generations.split('\n').map((line) => { const { spread, ...rest } = JSON.parse(line); return JSON.stringify(rest); }).join('\n')),
       trajectory: { frames: replay.result.trajectory.frameCount, hash: trajectoryHash(replay.result.trajectory) },
     };
     expect(replay.matches).toBe(true);

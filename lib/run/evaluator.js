@@ -17,6 +17,8 @@ import { brief } from '../support/brief.js';
  * @property {number} steps
  * @property {boolean} goalReached
  * @property {boolean} headTouched
+ * @property {number} [distance]  m: the head's distance from its start at the end (the simulation's
+ *   finalDistance; none when the evaluation failed before it measured one), for the generation's spread
  * @property {string} [failed]
  * @property {unknown} [error]  not enumerable: what an inline evaluation threw, if it did
  * @property {number[]} [descriptor]  the individual's behaviour, for optimizers that keep an archive of them
@@ -72,11 +74,19 @@ export function retriesProblem(retries) {
   return typeof retries === 'number' && Number.isInteger(retries) && retries >= 0 ? null : 'expected an integer >= 0 (re-runs of a failed individual)';
 }
 
+/**
+ * The distance walked, as a result carries it: only when it is a number of
+ * metres (an exploded simulation measures NaN), so that every evaluator,
+ * whatever crosses its threads, gives the same result.
+ * @param {number | undefined} finalDistance
+ */
+export const finiteDistance = (finalDistance) => (Number.isFinite(finalDistance) ? { distance: finalDistance } : {});
+
 // A behaviour descriptor, when the simulation measured one, rides along for
 // MAP-Elites (as it does across threads in result-packing.js).
 /** @param {import('../simulation/simulate.js').SimulationResult & { descriptor?: number[] }} r @returns {EvaluationResult} */
-const pick = ({ fitness, steps, goalReached, headTouched, failed, descriptor }) => ({
-  fitness, steps, goalReached, headTouched, ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}),
+const pick = ({ fitness, steps, goalReached, headTouched, finalDistance, failed, descriptor }) => ({
+  fitness, steps, goalReached, headTouched, ...finiteDistance(finalDistance), ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}),
 });
 
 /**

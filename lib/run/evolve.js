@@ -13,6 +13,7 @@ import { chromosomeGenes } from './genes.js';
 import { resolveProfile } from '../fitness/index.js';
 import { walkVerdict } from '../gait/walk.js';
 import { gravityOf } from '../creature/scale.js';
+import { generationSpread } from './spread.js';
 
 /** Every option evolve() and evolveGenerations() take. */
 export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evaluator', 'signal', 'resume', 'onGeneration', 'eigen']);
@@ -35,6 +36,8 @@ function refuseNodeOnly(options) {
  * @property {number} best      best fitness among this generation's evaluated individuals
  * @property {number} mean      mean over them
  * @property {number} worst     worst among them
+ * @property {import('./spread.js').GenerationSpread} [spread]  percentiles (p10, p25, p50, p75, p90) of this
+ *   generation's scores and of the distances its individuals walked (absent from runs written before it)
  * @property {number} elite     fitness of the best individual of the run so far
  * @property {boolean} goalReached  whether the run's elite has crossed the goal line
  * @property {number} evaluations   individuals simulated in this generation (not cumulative: a run's
@@ -199,6 +202,7 @@ export async function* evolveGenerations(evolveOptions) {
         best: Math.max(...totals),
         mean: totals.reduce((a, b) => a + b, 0) / totals.length,
         worst: Math.min(...totals),
+        spread: generationSpread(totals, results),
         elite: elite.fitness.total,
         goalReached: elite.goalReached,
         evaluations: chromosomes.length,

@@ -5,7 +5,7 @@
 // individual has tries left, and a trap is reported and ends this worker's
 // use, since its engine's memory may be half-updated.
 import { simulate, validateSkeleton } from '../../lib/core.js';
-import { engineErrorText, isEngineTrap } from '../../lib/run/evaluator.js';
+import { engineErrorText, finiteDistance, isEngineTrap } from '../../lib/run/evaluator.js';
 import { createEngine } from '../../adapters/box2d-wasm-browser.js';
 
 /** @type {{ engine: any, model: any, simulation: any } | null} */
@@ -30,8 +30,8 @@ self.onmessage = async (/** @type {MessageEvent} */ e) => {
     used += 1;
     try {
       const r = simulate(ready.engine, ready.model, chromosome, ready.simulation);
-      const { fitness, steps, goalReached, headTouched, failed, descriptor } = /** @type {any} */ (r);
-      self.postMessage({ index, used, result: { fitness, steps, goalReached, headTouched, ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}) } });
+      const { fitness, steps, goalReached, headTouched, finalDistance, failed, descriptor } = /** @type {any} */ (r);
+      self.postMessage({ index, used, result: { fitness, steps, goalReached, headTouched, ...finiteDistance(finalDistance), ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}) } });
       return;
     } catch (err) {
       if (isEngineTrap(err)) {

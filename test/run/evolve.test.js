@@ -50,6 +50,22 @@ describe('evolve', () => {
     expect(Object.keys(run.elite.fitness).sort()).toEqual(['backtrack', 'distance', 'headContact', 'time', 'total']);
   });
 
+  it('reports each generation\'s spread: percentiles of its scores and of the metres its individuals walked', async () => {
+    const run = await evolve({ model: mudfish, engine, config: { seed: 1, generations: 2, populationSize: 8, elites: 2 } });
+    for (const g of run.reports) {
+      const { score, distance } = g.spread;
+      expect(score).toHaveLength(5);
+      expect(score[0]).toBeGreaterThanOrEqual(g.worst);
+      expect(score[4]).toBeLessThanOrEqual(g.best);
+      for (let k = 1; k < 5; k++) expect(score[k]).toBeGreaterThanOrEqual(score[k - 1]);
+      expect(distance).toHaveLength(5);
+      for (let k = 1; k < 5; k++) expect(distance[k]).toBeGreaterThanOrEqual(distance[k - 1]);
+    }
+    // metres, not points: a mudfish in a few seconds gets less than its 10 m goal
+    expect(Math.abs(run.reports[0].spread.distance[4])).toBeLessThan(10);
+    expect(run.reports[0].spread.distance[4]).toBeGreaterThan(run.reports[0].spread.distance[0]);
+  });
+
   it('stops at the goal when asked to, and reports the first generation at the goal', async () => {
     const run = await evolve({ model: mudfish, engine, config: { seed: 1, generations: 300, stopAtGoal: true } });
     expect(run.firstGoalGeneration).not.toBeNull();

@@ -1,9 +1,10 @@
 // Evaluation results as fixed-width rows of a Float64Array, so that a
 // batch's results cross the thread (or Redis) boundary as numbers: the
-// fitness terms in a fixed order, steps, flags, a failure code, and the
-// behaviour descriptor if the run has one. The width depends on the run's
-// settings (which terms its fitness has, how long its descriptor is), so
-// both sides derive the same layout from the settings they share.
+// fitness terms in a fixed order, steps, flags, a failure code, the distance
+// walked (NaN for none), and the behaviour descriptor if the run has one.
+// The width depends on the run's settings (which terms its fitness has, how
+// long its descriptor is), so both sides derive the same layout from the
+// settings they share.
 import { FITNESS_TERMS } from '../../run/replay.js';
 import { resolveScoring } from '../../fitness/index.js';
 
@@ -24,7 +25,7 @@ const FAILURES = ['', 'physics-explosion'];
  */
 export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {}) {
   const n = terms.length;
-  const width = n + 3 + descriptorLength;
+  const width = n + 4 + descriptorLength;
   return {
     width,
     terms,
@@ -39,7 +40,9 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
       // that fails the packer's job as the engine's throw itself would have.
       if (code < 0) throw r.error ?? new Error(r.failed.replace(/^engine-error: /, ''));
       out[o + n + 2] = code;
-      for (let d = 0; d < descriptorLength; d++) out[o + n + 3 + d] = r.descriptor?.[d] ?? NaN;
+      // a lane packs simulate()'s own result, which calls it finalDistance
+      out[o + n + 3] = r.distance ?? /** @type {any} */ (r).finalDistance ?? NaN;
+      for (let d = 0; d < descriptorLength; d++) out[o + n + 4 + d] = r.descriptor?.[d] ?? NaN;
     },
     unpack(a, o) {
       const fitness = /** @type {any} */ ({});
@@ -52,7 +55,8 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
         headTouched: (a[o + n + 1] & 2) === 2,
       };
       if (a[o + n + 2]) r.failed = FAILURES[a[o + n + 2]];
-      if (descriptorLength) r.descriptor = Array.from({ length: descriptorLength }, (_, d) => a[o + n + 3 + d]);
+      if (Number.isFinite(a[o + n + 3])) r.distance = a[o + n + 3];
+      if (descriptorLength) r.descriptor = Array.from({ length: descriptorLength }, (_, d) => a[o + n + 4 + d]);
       return r;
     },
   };

@@ -8,11 +8,14 @@ describe('result packing', () => {
     const out = new Float64Array(layout.width * 2);
     layout.pack(r, out, layout.width);
     expect(layout.unpack(out, layout.width)).toEqual(r);
+    const walked = { ...r, distance: -0.1234567891 };
+    layout.pack(walked, out, 0);
+    expect(layout.unpack(out, 0)).toEqual(walked);
   });
 
   it('carries any fitness terms and a behaviour descriptor, in the width they need', () => {
     const layout = resultLayout({ terms: ['total', 'progress', 'upright'], descriptorLength: 3 });
-    expect(layout.width).toBe(3 + 3 + 3);
+    expect(layout.width).toBe(3 + 4 + 3);
     const r = { fitness: { total: 2, progress: 1.5, upright: 0.5 }, steps: 7, goalReached: false, headTouched: true, failed: 'physics-explosion', descriptor: [0.25, 1, 0] };
     const out = [];
     layout.pack(r, out, 0);
