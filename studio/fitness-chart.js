@@ -2,17 +2,45 @@
 // the goal its total sits near the goal level (100,000 by default) while the
 // worst are thousands below, so the gains that remain (a few points of time
 // and backtrack) are flat on the whole range: the "zoom on the elite" view
-// fits the axis to the elite and best lines from the goal on.
+// fits the axis to the elite and best lines from the goal on. Behind the
+// lines, each generation's spread (generations.jsonl's `spread`) is drawn as
+// bands, in points and in metres: the middle half filled, p10 to p90 lighter.
+// The default view follows the elite: its whole climb, and as much again below
+// it for the bands, so that a worst of -400,000 does not flatten it.
 
 const COLOURS = { elite: '#1f3556', best: '#2b6cb0', mean: '#b7791f', worst: '#8a94a3', goal: '#2e7d32', metres: '#c05621' };
 const METRES = 5;
+/** the first band's dataset: score p90, p10, p75, p25, then the same in metres */
+const BANDS = 6;
+const BAND_FILL = { score: ['rgba(43, 108, 176, 0.12)', 'rgba(43, 108, 176, 0.28)'], distance: ['rgba(192, 86, 33, 0.12)', 'rgba(192, 86, 33, 0.28)'] };
 /** the share of the elite's generations (from the goal's first on) the zoomed axis may clip below it */
 const ZOOM_QUANTILE = 0.1;
 const fmt = (v) => v.toLocaleString('en-US', { maximumFractionDigits: 1 });
+/** a spread's percentiles, in SPREAD_PERCENTILES' order (lib/run/spread.js), by name */
+const P = { p10: 0, p25: 1, p75: 3, p90: 4 };
+
+/**
+ * The band datasets of one measure: the upper edge of each band fills down to
+ * its lower edge (Chart.js' fill to an absolute dataset index), and only the
+ * upper edge of the inner band has a legend entry.
+ * @param {'score' | 'distance'} measure
+ * @param {number} first  the index of its first dataset
+ */
+function bandDatasets(measure, first) {
+  const axis = measure === 'distance' ? { yAxisID: 'm' } : {};
+  const edge = (p, fill, colour) => ({
+    label: `${measure} ${p}`, data: [], ...axis, pointRadius: 0, borderWidth: 0, spanGaps: true, order: 1,
+    borderColor: 'transparent', backgroundColor: colour ?? 'transparent', fill: fill ?? false, band: { measure, p },
+  });
+  return [
+    edge('p90', first + 1, BAND_FILL[measure][0]), edge('p10'),
+    { ...edge('p75', first + 3, BAND_FILL[measure][1]), label: measure === 'distance' ? 'population walked (m)' : 'population (points)' }, edge('p25'),
+  ];
+}
 
 /**
  * @param {HTMLCanvasElement} canvas
- * @param {HTMLSelectElement} viewSelect  'all' | 'zoom'
+ * @param {HTMLSelectElement} viewSelect  'elite' (the default) | 'all' | 'zoom'
  */
 export function createFitnessChart(canvas, viewSelect) {
   const Chart = /** @type {any} */ (window).Chart;
@@ -31,11 +59,12 @@ export function createFitnessChart(canvas, viewSelect) {
       // what the points mean, in metres: each generation's champion's walk, as this page simulated it
       // (the population view measures each champion it shows); on its own axis, on the right
       { label: 'champion walked (m)', data: [], yAxisID: 'm', borderColor: COLOURS.metres, backgroundColor: COLOURS.metres, pointRadius: 2, borderWidth: 2, spanGaps: true },
+      ...bandDatasets('score', BANDS), ...bandDatasets('distance', BANDS + 4),
     ] },
     options: {
       animation: false, responsive: true, maintainAspectRatio: false,
       font: { size: 12 },
-      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 }, filter: (item) => (item.datasetIndex !== 4 || goal !== null) && (item.datasetIndex !== METRES || walked.size > 0) } } },
+      plugins: { legend: { position: 'bottom', labels: { boxWidth: 14, boxHeight: 8, padding: 8, font: { size: 12 }, filter: legendShows } } },
       scales: {
         x: { title: { display: true, text: 'generation', font: { size: 12 } }, ticks: { font: { size: 12 } } },
         y: { title: { display: true, text: 'fitness', font: { size: 12 } }, ticks: { font: { size: 12 } } },
@@ -43,6 +72,15 @@ export function createFitnessChart(canvas, viewSelect) {
       },
     },
   });
+  // (Chart.js calls it while the chart is being built, so it reads the data it is given, not `chart`)
+  function legendShows(item, data) {
+    const i = item.datasetIndex;
+    if (i === 4) return goal !== null;
+    if (i === METRES) return walked.size > 0;
+    const { band, data: values } = data.datasets[i];
+    // one entry a measure, once a generation has its spread (runs from before it have none)
+    return !band || (band.p === 'p75' && values.some((v) => v !== null));
+  }
   let firstGoal = null;
   const metresData = () => chart.data.labels.map((g) => walked.get(g) ?? null);
   let describe = () => 'no run yet';
@@ -65,6 +103,15 @@ export function createFitnessChart(canvas, viewSelect) {
       y.max = hi + pad;
       // said along the x axis, which has the room: up the y axis of a 140 px chart the words were cut off
       chart.options.scales.x.title.text = `generation · fitness zoomed on the elite${firstGoal === null ? '' : ` from generation ${firstGoal}`}`;
+    } else if (viewSelect.value === 'elite' && elite.data.length) {
+      // the elite's whole climb, and as much again below it, where the spread's bands show; the worst, far
+      // below, is clipped rather than flattening the climb
+      const lo = Math.min(...elite.data);
+      const hi = Math.max(...elite.data);
+      const span = Math.max(1, hi - lo);
+      y.min = lo - span;
+      y.max = hi + span * 0.08;
+      chart.options.scales.x.title.text = 'generation · fitness follows the elite';
     } else {
       delete y.min;
       delete y.max;
@@ -93,6 +140,7 @@ export function createFitnessChart(canvas, viewSelect) {
       chart.data.labels.push(g.generation);
       const [elite, best, mean, worst, goalLine] = chart.data.datasets;
       elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goalLine.data.push(goal);
+      for (const d of chart.data.datasets.slice(BANDS)) d.data.push(g.spread?.[d.band.measure]?.[P[d.band.p]] ?? null);
       chart.data.datasets[METRES].data.push(walked.get(g.generation) ?? null);
       if (firstGoal === null && g.goalReached) firstGoal = chart.data.labels.length - 1;
       const done = chart.data.labels.length;

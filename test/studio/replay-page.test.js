@@ -47,9 +47,10 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   }
   const pick = (page, label) => page.selectOption('#elites-list', { label });
   // the fitness lines' legend; the metres line (each champion's walk, as the population view measures it while
-  // it plays) joins it whenever the view has measured one, which these tests do not wait for
+  // it plays) joins it whenever the view has measured one, which these tests do not wait for, and the spread's
+  // bands (test/studio/spread-page.test.js) once a generation has one
   const legendOf = (page) => page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).legend.legendItems
-    .map((i) => i.text).filter((t) => t !== 'champion walked (m)'));
+    .map((i) => i.text).filter((t) => !['champion walked (m)', 'population (points)', 'population walked (m)'].includes(t)));
 
   it('runs with the fitness profile picked in the form, and shows the replayed elite\'s gait with its units', async () => {
     const { page, errors, context } = await openPage(browser, studio);
@@ -290,6 +291,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
       const ys = /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).getDatasetMeta(0).data.map((p) => p.y);
       return Math.max(...ys) - Math.min(...ys);
     });
+    await page.selectOption('#chart-view', 'all');
     expect(await eliteSpan()).toBeLessThan(3);
     expect(await legendOf(page)).toEqual(['elite', 'best', 'mean', 'worst', 'goal (100,000)']);
     await page.selectOption('#chart-view', 'zoom');
