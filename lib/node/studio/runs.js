@@ -28,6 +28,7 @@ import { createPopulationFeed } from './population-feed.js';
 import { createChampions, championsOnDisk } from './champions.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';
 import { createEventStreams } from './event-streams.js';
+import { createViewGate } from '../../run/view-gate.js';
 
 export const KEEP_FINISHED_RUNS = 20;
 
@@ -107,6 +108,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     const files = runFilesOf(outDir);
     const controller = new AbortController();
     let paused = null;
+    // watch mode: a page that asks for it holds the run until it has shown each generation (bounded)
+    const gate = createViewGate();
     let state = 'running';
     let error;
     let last = null;
@@ -168,6 +171,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
           elitesBytes = sizeOf(files.elites);
           announce({ type: 'elite', data: { generation: step.elite.generation, fitness: step.elite.fitness, goalReached: step.elite.goalReached }, cursor: { ...cursor, elites: elitesBytes } });
         }
+        await gate.wait(g, controller.signal);
         if (paused) await paused.promise;
       },
     }).then((r) => {
@@ -231,6 +235,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
         run.unpause();
         return run.summary();
       },
+      gate,
     };
     runs.set(id, run);
     return run;
@@ -354,6 +359,22 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       const run = runs.get(id);
       if (!run?.live()) return summary(id); // stopping what has stopped is no error
       return run.stop();
+    },
+    /** Watch mode on or off for a live run: it waits for its page to show each generation (lib/run/view-gate.js). */
+    watch(id, on) {
+      if (typeof on !== 'boolean') throw new HttpError(400, 'on: expected true or false (whether the run waits for the view)');
+      const run = runs.get(id);
+      if (!run?.live()) throw new HttpError(409, `run "${id}" is not running: only a running run can wait for its view`);
+      run.gate.watch(on);
+      return { id, watching: run.gate.watching };
+    },
+    /** The page has shown generation `generation` of run `id`: a watched run may breed the next. */
+    shown(id, generation) {
+      const run = runs.get(id);
+      // a run that has ended waits for nobody: an acknowledgement that comes late is no error
+      if (run?.live()) run.gate.shown(generation);
+      else dirOf(id);
+      return { id, shown: generation };
     },
     /**
      * Continues a paused run, or a stopped one (from its checkpoint, as

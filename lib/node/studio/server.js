@@ -234,6 +234,8 @@ export async function startStudio(options = {}) {
         return sendJson(res, 200, runs.champions(id, Number(from)));
       }
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
+      if (req.method === 'POST' && action === 'watch' && n === undefined) return sendJson(res, 200, runs.watch(id, ((await readBody(req)) ?? {}).on));
+      if (req.method === 'POST' && action === 'shown' && n !== undefined) return sendJson(res, 200, runs.shown(id, Number(n)));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents: a page wants the map, then one cell at a time
         const { cells, ...doc } = runs.archive(id);
