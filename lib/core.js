@@ -48,6 +48,7 @@ export { LIMITS, LIMIT_PROFILES, limitsFor } from './support/limits.js';
 export { checkRunLimits } from './run/run-limits.js';
 export { createInlineEvaluator } from './run/evaluator.js';
 export { evolve, evolveGenerations } from './run/evolve.js';
+export { createViewGate, VIEW_WAIT_MS } from './run/view-gate.js';
 export { createEliteDocument, parseEliteDocument } from './run/elite.js';
 export { replayElite, assertReplayMatches, judgeWalk, FITNESS_TERMS } from './run/replay.js';
 // What the studio's page is told of a replay, and what it may ask for (its column of the limits table), in either of its homes.

@@ -7,7 +7,10 @@
 // streams (population-stream.js), and it skips the generations that came
 // in while one played, and says so. Either way the simulation is this
 // page's (population-sim.js), to the server's exact fitness, and the
-// drawing overlaid (population-draw.js). Evolution never waits for it.
+// drawing overlaid (population-draw.js). Evolution never waits for it,
+// unless "wait for the view" is ticked (watch mode): then the run breeds no
+// generation until this view has played the one before to its end, and the
+// view says so to the run (POST /api/runs/ID/shown/N, lib/run/view-gate.js).
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { planFrames } from '../lib/render/view.js';
 import { heightAt } from '../lib/terrain/geometry.js';
@@ -47,6 +50,9 @@ const seconds = (v) => `${v.toFixed(1)} s`;
 export function createPopulationView({ onMeasured = () => {} } = {}) {
   const canvas = /** @type {HTMLCanvasElement} */ ($('population-view'));
   const watch = /** @type {HTMLInputElement} */ ($('population-watch'));
+  const waitBox = /** @type {HTMLInputElement} */ ($('population-wait'));
+  // the tab's choice, as its run is: a reload that comes back to a run comes back to waiting for it
+  waitBox.checked = load('session', 'population-wait') === true;
   const speedBox = /** @type {HTMLSelectElement} */ ($('population-speed'));
   const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
   const modeBox = /** @type {HTMLSelectElement} */ ($('population-mode'));
@@ -67,6 +73,8 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
     drawn: 0, fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
     mode: modeBox.value, shownGenerations: /** @type {number[]} */ ([]), followed: 0,
+    /** watch mode: whether the run waits for this view, and the generations this view told it it showed */
+    waiting: false, acknowledged: /** @type {number[]} */ ([]),
   };
   const timelapsing = () => modeBox.value === 'timelapse';
   const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
@@ -332,6 +340,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const step = paused || !inView ? 0 : dt * pace * (max ? 16 : Number(speedValue()));
     if (shown) shown.clock += step;
     const over = shown && shown.clock > shown.duration + HOLD_END * pace;
+    if (over && !shown.acknowledged) { shown.acknowledged = true; acknowledge(shown.sim.generation); }
     if (timelapsing() && !simulating && !ready) begin();
     if (ready && (!shown || (max && !timelapsing()) || over || skipNow)) {
       const next = ready;
@@ -347,12 +356,31 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   }
   requestAnimationFrame(tick);
 
+  // ---------- watch mode ----------
+  /** Whether the run on screen should wait for this view: asked of the run whenever that changes. */
+  function waitWanted() {
+    const on = Boolean(run?.live) && waitBox.checked && watch.checked;
+    if (on === exposed.waiting) return;
+    exposed.waiting = on;
+    // a run that is over waits for nobody; one that ended meanwhile answers 409: nothing to say
+    if (run?.live) api(runPath(run.id, '/watch'), { on }).catch(() => {});
+  }
+  /** This view has played generation `generation` to its end: a run that waits for it may breed the next. */
+  function acknowledge(generation) {
+    if (!exposed.waiting || !run?.live) return;
+    exposed.acknowledged.push(generation);
+    if (exposed.acknowledged.length > SHOWN_KEPT) exposed.acknowledged.shift();
+    api(runPath(run.id, `/shown/${generation}`), {}).catch(() => {});
+  }
+  waitBox.onchange = () => { save('session', 'population-wait', waitBox.checked); waitWanted(); };
+
   // ---------- controls ----------
   function wanted() {
     const on = Boolean(run) && watch.checked && document.visibilityState === 'visible';
     exposed.watching = on;
     // the timelapse reads the champions, not the feed: a page that plays it costs the run nothing
     stream.want(on && !timelapsing() && Boolean(run?.live));
+    waitWanted();
     status();
   }
   new IntersectionObserver(([e]) => { inView = e.isIntersecting; wanted(); }).observe(canvas);
@@ -449,7 +477,11 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       token += 1;
       runToken += 1;
       const mine = runToken;
+      // the run shown until now need not wait for this view any more
+      if (exposed.waiting && run?.live) api(runPath(run.id, '/watch'), { on: false }).catch(() => {});
       run = s ? { id: s.id, config: s.config, skeleton: null, live: Boolean(s.live), state: s.state } : null;
+      // a new run has been asked nothing yet (wanted() below asks it to wait, if the box says so)
+      exposed.waiting = false;
       followed = 0;
       champions.clear();
       timelapse.setRun(s?.config ? s : null);

@@ -9,7 +9,7 @@
 // is listed as stopped, to be resumed from its last generation's state.
 import {
   evolveGenerations, createEliteDocument, simulationOptions, goalLevelFor, studioSkeleton, studioConfig, parseStudioElite,
-  checkRunRequest, replayReply, SkelevoError, OPTIMIZERS,
+  checkRunRequest, replayReply, SkelevoError, OPTIMIZERS, createViewGate,
 } from '../../lib/core.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
 import { createWorkerEvaluator, browserWorkers } from './worker-evaluator.js';
@@ -152,6 +152,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       /** @type {Map<number, any>} */ elites: new Map(), goalReached: false, paused: null, controller, done: null,
       // the population view's feed: the latest generation's genes, best first, and who watches it
       population: /** @type {any} */ (null), watchers: new Set(),
+      // watch mode: the view of this page holds the run until it has shown each generation (lib/run/view-gate.js)
+      gate: createViewGate(),
     };
     runs.set(run.id, run);
     const body = async () => {
@@ -186,6 +188,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
           run.goalReached = step.elite.goalReached;
           if (evaluated) feed(run, g, evaluated, step.elite);
           evaluated = null;
+          await run.gate.wait(g, controller.signal);
           if (run.paused) await run.paused.promise;
         }
         const complete = runIsComplete(config, run.record.generations, { goalReached: Boolean(run.goalReached) });
@@ -283,6 +286,21 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       run.controller.abort();
       unpause(run);
       return summaryOf(run.record, { run });
+    },
+    /** Watch mode on or off for a live run of this page: as the server's (lib/node/studio/runs.js). */
+    async watch(id, on) {
+      if (typeof on !== 'boolean') throw fail('on: expected true or false (whether the run waits for the view)', { status: 400 });
+      const run = runs.get(id);
+      if (!run || !LIVE.has(run.state)) throw fail(`run "${id}" is not running: only a running run can wait for its view`, { status: 409 });
+      run.gate.watch(on);
+      return { id, watching: run.gate.watching };
+    },
+    /** The view has shown generation `generation` of run `id`. */
+    async shown(id, generation) {
+      const run = runs.get(id);
+      if (run && LIVE.has(run.state)) run.gate.shown(generation);
+      else await summary(id);
+      return { id, shown: generation };
     },
     /** A paused run goes on; a stopped one continues from its last generation's state, to the result it would have had. */
     async resume(id) {
