@@ -2,7 +2,10 @@
 // imported. What the list selects, what the canvas draws, the caption and the
 // tables all come from one `shown` elite, set in one place (show()), and each
 // says which run it belongs to. A reply that arrives after the user picked
-// something else is dropped, never drawn.
+// something else is dropped, never drawn. An elite is replayed in this
+// browser first (page-replay.js), and the panel says where it was replayed
+// and whether it scored its recorded fitness to the bit; the server replays
+// only what the page cannot (no WebAssembly, an engine that will not load).
 import { drawFrame } from '../lib/render/draw.js';
 import { drawFootfalls, diagramFromRuns } from '../lib/render/footfalls.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
@@ -13,12 +16,16 @@ import { renderReplayTables } from './replay-tables.js';
 import { drawBodies } from './body-view.js';
 import { download, jsonBlob, eliteFileName } from './downloads.js';
 import { goalWords } from './goal-words.js';
+import { replayInPage, PageReplayUnavailable, PageReplayRefused } from './page-replay.js';
+import { HOME } from './home.js';
 
 const FPS = 30;
 const HOLD_END = 0.5;
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => v.toFixed(1);
+/** where a reply replayed that this page did not: the server, or in the static page its own runner (on the page's thread) */
+const SERVER = 'server';
 
 export function createReplay() {
   const canvas = /** @type {HTMLCanvasElement} */ ($('replay'));
@@ -88,6 +95,8 @@ export function createReplay() {
     clock = 0;
     const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
     $('replay-caption').textContent = caption;
+    const where = shown ? whereText(reply) : '';
+    $('replay-where').textContent = where;
     renderReplayTables($('replay-tables'), shown, caption);
     drawBodies(/** @type {HTMLCanvasElement} */ ($('body-view')), shown?.body?.documents);
     renderList(shown ? entry.key : '');
@@ -96,6 +105,7 @@ export function createReplay() {
     scrub.disabled = !shown;
     buttons();
     window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
+      where, replayedIn: reply.replayedIn ?? null, matches: reply.matches,
       terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
     drawNow();
   }
@@ -123,6 +133,39 @@ export function createReplay() {
     show(null, null);
   }
 
+  /**
+   * A run's elite, replayed in this page from its document; on the server
+   * (which replays it from its files) only when this page cannot.
+   */
+  async function replayRunElite(entry) {
+    const doc = await api(runPath(entry.runId, `/elite/${entry.generation}`));
+    try {
+      return { ...await replayInPage(doc, { echo: true }), replayedIn: 'browser' };
+    } catch (e) {
+      if (!(e instanceof PageReplayUnavailable)) throw e;
+      return { ...await api(runPath(entry.runId, `/elites/${entry.generation}`)), replayedIn: SERVER, pageCannot: e.message };
+    }
+  }
+  /** An imported document, replayed and checked in this page; on the server only when this page cannot. */
+  async function replayImport(elite) {
+    try {
+      return { ...await replayInPage(elite), replayedIn: 'browser' };
+    } catch (e) {
+      if (e instanceof PageReplayRefused) throw e;
+      if (!(e instanceof PageReplayUnavailable)) throw e;
+      return { ...await api('/api/replay', { elite }), replayedIn: SERVER, pageCannot: e.message };
+    }
+  }
+  /** Where the elite on screen was replayed, and whether it scored its recorded fitness to the bit. */
+  function whereText(reply) {
+    const where = reply.replayedIn === 'browser' ? 'replayed in this browser'
+      : `replayed ${HOME === 'browser' ? 'in this page' : 'on the server'}${reply.pageCannot ? ` (this browser could not: ${reply.pageCannot})` : ''}`;
+    if (reply.matches) return `${where}: exact`;
+    const total = reply.differences.find((d) => d.term === 'total');
+    const by = total && typeof total.recorded === 'number' && typeof total.replayed === 'number' ? ` by ${Math.abs(total.replayed - total.recorded).toPrecision(3)} points` : '';
+    return `${where}: differs from its recorded fitness${by} (${reply.differences.map(describeDifference).join('; ')})`;
+  }
+
   async function load(entry, { auto = false } = {}) {
     const mine = ++token;
     if (!auto) {
@@ -133,7 +176,8 @@ export function createReplay() {
       renderList(entry.key);
     }
     try {
-      const reply = entry.reply ?? await api(runPath(entry.runId, entry.kind === 'cell' ? `/cells/${entry.cell.index}` : `/elites/${entry.generation}`));
+      const reply = entry.reply ?? (entry.kind === 'run' ? await replayRunElite(entry)
+        : { ...await api(runPath(entry.runId, `/cells/${entry.cell.index}`)), replayedIn: SERVER });
       if (entry.kind === 'cell' && typeof reply.generation === 'number') entry.generation = reply.generation;
       if (mine === token) show(entry, reply);
     } catch (err) {
@@ -278,7 +322,7 @@ export function createReplay() {
     }
     result('replaying the import…');
     try {
-      const reply = await api('/api/replay', { elite });
+      const reply = await replayImport(elite);
       imports += 1;
       const entry = { key: `import:${imports}`, kind: /** @type {const} */ ('import'), name: reply.name, generation: reply.generation ?? 0, fitness: reply.fitness, reply: { ...reply, elite } };
       entries.push(entry);

@@ -52,6 +52,7 @@ export async function createLocalApi({ ApiError, dbName }) {
       if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[action](id);
       if (method === 'POST' && action === 'watch' && n === undefined) return runs.watch(id, body?.on);
       if (method === 'POST' && action === 'shown' && n !== undefined) return runs.shown(id, Number(n));
+      if (method === 'GET' && action === 'elite' && n !== undefined) return runs.elite(id, Number(n));
       if (method === 'GET' && action === 'elites' && n !== undefined) return runs.replay(await runs.elite(id, Number(n)), { echo: true });
       if (method === 'GET' && action === 'folder' && n === undefined) return runFolderZip(id);
       if (method === 'GET' && (action === 'archive' || action === 'cells')) throw fail(`run "${id}": the static page keeps no MAP-Elites archive (skelevo studio does)`, { status: 404 });

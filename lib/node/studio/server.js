@@ -246,6 +246,8 @@ export async function startStudio(options = {}) {
         if (!cell) throw new HttpError(404, `run "${id}" has no elite in archive cell ${n}`);
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: cell.elite, echo: true }));
       }
+      // the document alone, for the page to replay on its own physics (studio/page-replay.js); /elites/N replays it here
+      if (req.method === 'GET' && action === 'elite' && n !== undefined) return sendJson(res, 200, runs.elite(id, Number(n)));
       if (req.method === 'GET' && action === 'elites' && n !== undefined) {
         const doc = runs.elite(id, Number(n));
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: doc, echo: true }));
