@@ -22,7 +22,7 @@ const P = { p10: 0, p25: 1, p75: 3, p90: 4 };
 /**
  * The band datasets of one measure: the upper edge of each band fills down to
  * its lower edge (Chart.js' fill to an absolute dataset index), and only the
- * upper edge of the inner band has a legend entry.
+ * upper edge of the inner band of the points has a legend entry.
  * @param {'score' | 'distance'} measure
  * @param {number} first  the index of its first dataset
  */
@@ -34,7 +34,7 @@ function bandDatasets(measure, first) {
   });
   return [
     edge('p90', first + 1, BAND_FILL[measure][0]), edge('p10'),
-    { ...edge('p75', first + 3, BAND_FILL[measure][1]), label: measure === 'distance' ? 'population walked (m)' : 'population (points)' }, edge('p25'),
+    { ...edge('p75', first + 3, BAND_FILL[measure][1]), label: measure === 'distance' ? 'spread (m)' : 'spread' }, edge('p25'),
   ];
 }
 
@@ -78,8 +78,9 @@ export function createFitnessChart(canvas, viewSelect) {
     if (i === 4) return goal !== null;
     if (i === METRES) return walked.size > 0;
     const { band, data: values } = data.datasets[i];
-    // one entry a measure, once a generation has its spread (runs from before it have none)
-    return !band || (band.p === 'p75' && values.some((v) => v !== null));
+    // one entry for both measures' bands (the legend's row has no room for more at 800×600, where the
+    // chart is 140 px high), once a generation has its spread (runs from before it have none)
+    return !band || (band.p === 'p75' && band.measure === 'score' && values.some((v) => v !== null));
   }
   let firstGoal = null;
   const metresData = () => chart.data.labels.map((g) => walked.get(g) ?? null);

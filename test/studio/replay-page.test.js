@@ -50,7 +50,7 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
   // it plays) joins it whenever the view has measured one, which these tests do not wait for, and the spread's
   // bands (test/studio/spread-page.test.js) once a generation has one
   const legendOf = (page) => page.evaluate(() => /** @type {any} */ (window).Chart.getChart(document.getElementById('chart')).legend.legendItems
-    .map((i) => i.text).filter((t) => !['champion walked (m)', 'population (points)', 'population walked (m)'].includes(t)));
+    .map((i) => i.text).filter((t) => !['champion walked (m)', 'spread'].includes(t)));
 
   it('runs with the fitness profile picked in the form, and shows the replayed elite\'s gait with its units', async () => {
     const { page, errors, context } = await openPage(browser, studio);

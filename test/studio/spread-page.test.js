@@ -53,8 +53,8 @@ describeWith(['chromium'], 'the chart’s spread', () => {
     }
     // p10..p90 lighter behind p25..p75, each filled down to its own lower edge
     expect(c.fills).toEqual(['score p90 to p10', 'score p75 to p25', 'distance p90 to p10', 'distance p75 to p25']);
-    expect(c.legend).toEqual(expect.arrayContaining(['population (points)', 'population walked (m)']));
-    expect(c.legend.filter((t) => /p\d0|p\d5/.test(t))).toEqual([]);
+    // one legend entry for the bands (the legend's row has room for no more at 800×600)
+    expect(c.legend.filter((t) => /spread|p\d0|p\d5/.test(t))).toEqual(['spread']);
     // the default view: the elite's climb fills the axis; the worst, far below, does not set it
     expect(await page.inputValue('#chart-view')).toBe('elite');
     const lo = Math.min(...c.elite);
