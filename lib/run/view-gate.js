@@ -34,7 +34,7 @@ export function createViewGate({ timeoutMs = VIEW_WAIT_MS } = {}) {
 
   return {
     get watching() { return watching; },
-    get shown() { return shown; },
+    get lastShown() { return shown; },
     /** waits that held the run, and those of them that ran out of time (for the tests and the summary) */
     get waits() { return waits; },
     get timeouts() { return timeouts; },
