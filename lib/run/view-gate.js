@@ -38,13 +38,19 @@ export function createViewGate({ timeoutMs = VIEW_WAIT_MS } = {}) {
     /** waits that held the run, and those of them that ran out of time (for the tests and the summary) */
     get waits() { return waits; },
     get timeouts() { return timeouts; },
-    /** The page wants the run to wait for it (true) or not (false). */
+    /**
+     * The page wants the run to wait for it (true) or not (false).
+     * @param {boolean} on
+     */
     watch(on) {
       watching = Boolean(on);
       if (watching) gaveUpOn = null;
       else release();
     },
-    /** The page has shown generation `generation`. */
+    /**
+     * The page has shown generation `generation`.
+     * @param {number} generation
+     */
     shown(generation) {
       if (generation > shown) shown = generation;
       if (gaveUpOn !== null && shown >= gaveUpOn) gaveUpOn = null;
