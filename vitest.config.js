@@ -17,7 +17,7 @@ const BROWSER = [
   'test/render/spritesheet-browser.test.js',
   'test/studio/static-site.test.js',
   'test/studio/static-evaluator.test.js',
-  'test/studio/{archive-page,body-page,browser,core-in-page,editor-page,elite-menu,elsewhere-page,goal-page,layout,no-canvas,open-run,page-engine,population-page,replay-page,runs-page,server-down,timelapse-page,elite-history-page,spread-page,watch-page,replay-in-page}.test.js',
+  'test/studio/{archive-page,body-page,browser,core-in-page,editor-page,elite-menu,elsewhere-page,goal-page,layout,no-canvas,open-run,page-engine,population-page,replay-page,runs-page,server-down,timelapse-page,elite-history-page,spread-page,watch-page,replay-in-page,static-watch}.test.js',
 ];
 const REDIS = ['test/node/queue/queue.test.js', 'test/node/queue/worker-start.test.js', 'test/cli/doctor-redis.test.js'];
 const LONG = [
