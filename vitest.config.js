@@ -19,7 +19,7 @@ const BROWSER = [
   'test/studio/static-evaluator.test.js',
   'test/studio/static-gif.test.js',
   'test/studio/static-archive.test.js',
-  'test/studio/{archive-page,body-page,browser,core-in-page,editor-page,elite-menu,elsewhere-page,goal-page,evolve-form-page,layout,no-canvas,open-run,page-engine,population-page,replay-page,runs-page,server-down,timelapse-page,elite-history-page}.test.js',
+  'test/studio/{archive-page,body-page,browser,core-in-page,editor-page,elite-menu,elsewhere-page,goal-page,evolve-form-page,layout,no-canvas,open-run,page-engine,population-page,replay-page,runs-page,server-down,timelapse-page,elite-history-page,spread-page,watch-page,replay-in-page,static-watch}.test.js',
 ];
 const REDIS = ['test/node/queue/queue.test.js', 'test/node/queue/worker-start.test.js', 'test/cli/doctor-redis.test.js'];
 const LONG = [

@@ -8,7 +8,7 @@
 // the modules it uses, not lib/core.js: a worker fetches and parses every module it imports before it can start, 62 here against the core's 113
 import { simulate } from '../../lib/simulation/simulate.js';
 import { validateSkeleton } from '../../lib/creature/skeleton.js';
-import { engineErrorText, isEngineTrap } from '../../lib/run/evaluator.js';
+import { engineErrorText, finiteDistance, isEngineTrap } from '../../lib/run/evaluator.js';
 import { createEngine } from '../../adapters/box2d-wasm-browser.js';
 
 /** @type {{ engine: any, model: any, simulation: any } | null} */
@@ -33,8 +33,8 @@ self.onmessage = async (/** @type {MessageEvent} */ e) => {
     used += 1;
     try {
       const r = simulate(ready.engine, ready.model, chromosome, ready.simulation);
-      const { fitness, steps, goalReached, headTouched, failed, descriptor } = /** @type {any} */ (r);
-      self.postMessage({ index, used, result: { fitness, steps, goalReached, headTouched, ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}) } });
+      const { fitness, steps, goalReached, headTouched, finalDistance, failed, descriptor } = /** @type {any} */ (r);
+      self.postMessage({ index, used, result: { fitness, steps, goalReached, headTouched, ...finiteDistance(finalDistance), ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}) } });
       return;
     } catch (err) {
       if (isEngineTrap(err)) {

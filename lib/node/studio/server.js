@@ -244,6 +244,8 @@ export async function startStudio(options = {}) {
         return sendJson(res, 200, runs.champions(id, Number(from)));
       }
       if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
+      if (req.method === 'POST' && action === 'watch' && n === undefined) return sendJson(res, 200, runs.watch(id, ((await readBody(req)) ?? {}).on));
+      if (req.method === 'POST' && action === 'shown' && n !== undefined) return sendJson(res, 200, runs.shown(id, Number(n)));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents: a page wants the map, then one cell at a time
         const { cells, ...doc } = runs.archive(id);
@@ -254,6 +256,8 @@ export async function startStudio(options = {}) {
         if (!cell) throw new HttpError(404, `run "${id}" has no elite in archive cell ${n}`);
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: cell.elite, echo: true }));
       }
+      // the document alone, for the page to replay on its own physics (studio/page-replay.js); /elites/N replays it here
+      if (req.method === 'GET' && action === 'elite' && n !== undefined) return sendJson(res, 200, runs.elite(id, Number(n)));
       if (req.method === 'GET' && action === 'elites' && n !== undefined) {
         const doc = runs.elite(id, Number(n));
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: doc, echo: true }));
