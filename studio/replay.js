@@ -18,6 +18,7 @@ import { download, jsonBlob, eliteFileName } from './downloads.js';
 import { goalWords } from './goal-words.js';
 import { replayInPage, PageReplayUnavailable, PageReplayRefused } from './page-replay.js';
 import { HOME } from './home.js';
+import { points } from './format.js';
 
 const FPS = 30;
 const HOLD_END = 0.5;
