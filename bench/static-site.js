@@ -37,6 +37,8 @@ try {
   await page.waitForFunction(() => window.studio?.ready, null, { timeout: 0 });
   const ready = Date.now() - t0;
   await page.selectOption('#preset', preset);
+  // the settings below sit under the form's "advanced"; open it as a user does
+  if (!(await page.locator('#advanced').evaluate((d) => d.open))) await page.click('#advanced > summary');
   for (const id of ['fitness', 'controller', 'optimizer']) if (RECIPE[id]) await page.selectOption(`#${id}`, RECIPE[id]);
   if (process.env.BENCH_SECONDS) await page.fill('#locomotion-seconds', process.env.BENCH_SECONDS);
   await page.fill('#seed', RECIPE.seed);
