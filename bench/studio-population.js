@@ -22,6 +22,8 @@ page.on('pageerror', (e) => console.log('page error:', e.message));
 page.on('crash', () => console.log('the page crashed'));
 await page.goto(studio.url);
 await page.waitForFunction(() => window.studio?.ready);
+// the settings below sit under the Evolve form's "advanced"; open it as a user does
+if (!(await page.locator('#advanced').evaluate((d) => d.open))) await page.click('#advanced > summary');
 if (mode === 'fps') {
   // the whole latest generation, every creature at once: the heaviest view (the timelapse draws two)
   await page.selectOption('#population-mode', 'live');

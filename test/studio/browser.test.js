@@ -14,7 +14,7 @@ import { startStudio } from '../../lib/node/studio/server.js';
 import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { describeWith, itWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
-import { drag as dragTo, shownDoc } from './page.js';
+import { drag as dragTo, shownDoc, openAdvanced } from './page.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const GOLDEN = fileURLToPath(new URL('../golden/studio/editor.png', import.meta.url));
@@ -83,6 +83,7 @@ describeWith(['chromium'], 'studio in a browser', () => {
   });
 
   it('runs 5 generations live: the chart, the elites list and the replay update', async () => {
+    await openAdvanced(page); // generations sit under the Evolve form's "advanced"
     await page.fill('#generations', '5');
     await page.click('#start');
     await page.waitForFunction(() => / finished · generation 5 of 5/.test(document.getElementById('run-status').textContent), null, { timeout: 60_000 });

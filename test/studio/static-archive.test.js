@@ -14,7 +14,7 @@ import { readArchiveFile } from '../../lib/node/runs/archive-files.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { serveStatic } from '../support/static-server.js';
-import { waitText, fitnessIn } from './page.js';
+import { waitText, fitnessIn, openAdvanced } from './page.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 
@@ -37,6 +37,7 @@ describeWith(['chromium'], 'the static page: a MAP-Elites run and its archive', 
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(site.url);
     await page.waitForFunction(() => window.studio?.ready, null, { timeout: 30_000 });
+    await openAdvanced(page); // the settings below sit under the Evolve form's "advanced"
     await page.selectOption('#preset', 'mudfish');
     await page.fill('#population', '10');
     await page.fill('#generations', '6');

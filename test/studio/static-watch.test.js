@@ -10,7 +10,7 @@ import { buildSite } from '../../scripts/build-site.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { serveStatic } from '../support/static-server.js';
-import { waitText } from './page.js';
+import { waitText, openAdvanced } from './page.js';
 
 const GENERATIONS = 5;
 
@@ -33,6 +33,7 @@ describeWith(['chromium'], 'watch mode in the static page', () => {
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(site.url);
     await page.waitForFunction(() => window.studio?.ready, null, { timeout: 30_000 });
+    await openAdvanced(page); // the settings below sit under the Evolve form's "advanced"
     await page.selectOption('#preset', 'mudfish');
     await page.fill('#population', '8');
     await page.fill('#generations', String(GENERATIONS));
