@@ -59,7 +59,8 @@ describeWith(['chromium'], 'studio: a run opened from the list', () => {
       const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('mudfish').document, options: { populationSize: 2, generations: 1 } } });
       await studio.runs.get(r.json().id).done;
     }
-    const { page, errors, context } = await openPage(browser, studio);
+    // as the page opens: the goal and start, the advanced settings closed
+    const { page, errors, context } = await openPage(browser, studio, undefined, { advanced: false });
     await page.waitForFunction(() => document.querySelectorAll('#runs-body tr').length >= 6);
     let stops = 0;
     while (stops < 60 && !(await page.evaluate(() => document.activeElement?.id === 'start'))) {
