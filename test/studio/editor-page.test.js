@@ -337,7 +337,9 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
 
   for (const viewport of [VIEWPORTS.laptop, VIEWPORTS.small]) {
     it(`keeps the canvas where it is under the pointer as the preset menu's name changes (${viewport.width}×${viewport.height})`, async () => {
-      const { page, errors, context } = await openPage(browser, studio, viewport);
+      const { page, errors, context } = await openPage(browser, studio, viewport, { advanced: false });
+      // at 800×600 the Evolve form comes first and the editor under it: where a user scrolls to draw
+      await page.locator('#editor').scrollIntoViewIfNeeded();
       const top = async () => (await page.locator('#editor').boundingBox()).y;
       const before = await top();
       await drag(page, [0, 0.6], [1, 0.6]);
