@@ -187,7 +187,9 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     starting = true; // a second click while the first is on its way starts nothing
     buttons();
     try {
-      const r = await api('/api/runs', { skeleton: editor.doc, options });
+      // watch mode from the first generation, if the view will wait: asked later, the run would be ahead already
+      const watch = /** @type {HTMLInputElement} */ ($('population-wait')).checked && /** @type {HTMLInputElement} */ ($('population-watch')).checked;
+      const r = await api('/api/runs', { skeleton: editor.doc, options, watch });
       await show(r.id, r);
       refreshList();
     } catch (err) {

@@ -5,7 +5,7 @@
 import { withTerrain } from '../creature/ground.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
 import { checkRun } from './check-run.js';
-import { SkelevoError } from '../support/errors.js';
+import { SkelevoError, ConfigError } from '../support/errors.js';
 import { RECIPES } from '../recipes/index.js';
 import { OPTIMIZERS } from '../optimizers/index.js';
 import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './studio-limits.js';
@@ -61,17 +61,21 @@ function onTerrain(model, { terrain, terrainSeed }) {
 }
 
 /**
- * @param {unknown} body  the request's JSON
- * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig }}
+ * @param {unknown} body  the request's JSON; `watch: true` starts the run in watch mode, waiting
+ *   for the page's view from its first generation (a page that asked once the run had started
+ *   would miss the generations bred meanwhile); it is the page's, and changes nothing the run computes
+ * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig, watch: boolean }}
  * @throws {SkelevoError}  the one line the page shows, at the field its path names
  */
 export function checkRunRequest(body) {
   const b = /** @type {any} */ (body);
+  const watch = b?.watch ?? false;
+  if (typeof watch !== 'boolean') throw new ConfigError(`expected true or false, found ${JSON.stringify(watch)?.slice(0, 40)}`, { path: 'watch' });
   const model = studioSkeleton(b?.skeleton);
   const { config, ...ground } = runOptions(b?.options ?? {}, model);
   const onGround = onTerrain(model, ground);
   // the library's checks, once (the run that starts takes the pair as checked), then the studio's tighter limits
   checkRun(onGround, config);
   checkStudioRun(onGround, config);
-  return { model: onGround, config };
+  return { model: onGround, config, watch };
 }

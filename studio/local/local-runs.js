@@ -257,7 +257,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
      * first generation timed on workers of its own (lib/run/estimate.js), as many as a run gets.
      */
     async estimate(body) {
-      const { model, config } = checkRunRequest(body);
+      const { model, config, watch } = checkRunRequest(body);
       const engine = await pageEngine();
       const eigen = OPTIMIZERS[config.optimizer]?.needsEigen ? await loadEigen() : undefined;
       const evaluator = createWorkerEvaluator({ model, simulation: simulationOptions(config), engine, workers });
@@ -271,7 +271,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     /** POST /api/runs: checked as the server checks it (lib/run/run-request.js), then run here. */
     async start(body) {
       if (liveCount() >= MAX_LIVE_RUNS) throw fail(`this page is running ${liveCount()} runs, as many as it runs at once (${MAX_LIVE_RUNS}): stop one, or wait for one to finish`, { status: 503 });
-      const { model, config } = checkRunRequest(body);
+      const { model, config, watch } = checkRunRequest(body);
       const base = `${slug(model.name)}-${stamp(new Date())}`;
       let id = base;
       for (let n = 2; runs.has(id) || await store.getRun(id); n++) id = `${base}-${n}`;
@@ -279,6 +279,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       const record = { id, creature: model.name, skeleton: model.document, config, created: now, updated: now, state: 'running', generations: 0, generation: null, bestFitness: null, firstGoalGeneration: null };
       await store.putRun(record);
       const run = launch({ record, model, config });
+      if (watch) run.gate.watch(true);
       return summaryOf(run.record, { run });
     },
     async skeleton(id) {

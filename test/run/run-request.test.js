@@ -39,3 +39,28 @@ describe('the population field under CMA-ES', () => {
     expect(() => checkRunRequest({ skeleton, options: { optimizer: 'cmaes', populationSize: 20, cmaes: 3 } })).toThrow(/expected an object/);
   });
 });
+
+describe('watch mode asked with the run', () => {
+  let studio;
+  beforeAll(async () => {
+    studio = await startStudio({ port: 0, runsDir: mkdtempSync(join(tmpdir(), 'skelevo-run-request-watch-')), workers: 1 });
+  });
+  afterAll(() => studio?.close());
+
+  // asked once the run had started, a page would find it generations ahead: a warm pool breeds in milliseconds
+  it('starts a run that waits for the view from its first generation, and breeds none while the view shows none', async () => {
+    const body = { skeleton: loadPreset('mudfish').document, options: { populationSize: 4, generations: 3, seed: 1 }, watch: true };
+    const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body })).json();
+    const run = studio.runs.get(id);
+    expect(run.gate.watching).toBe(true);
+    await expect.poll(() => run.gate.waits, { timeout: 20_000 }).toBeGreaterThan(0);
+    expect(run.summary().generations).toBe(1);
+    studio.runs.stop(id);
+  });
+
+  it('refuses a watch that is not true or false, naming it, and defaults to not watching', () => {
+    const skeleton = loadPreset('mudfish').document;
+    expect(() => checkRunRequest({ skeleton, options: {}, watch: 'yes' })).toThrow(expect.objectContaining({ path: 'watch', message: 'expected true or false, found "yes"' }));
+    expect(checkRunRequest({ skeleton, options: {} }).watch).toBe(false);
+  });
+});

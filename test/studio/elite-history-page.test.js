@@ -2,8 +2,9 @@
 // (issue 35, item 5): the elite menu holds every improved elite that
 // elites.jsonl holds, one entry each named by its generation, after a
 // reload and after the studio restarted on the same folder; and the
-// timelapse of a run the restarted studio never ran plays its improved
-// elites, in order, each to its recorded fitness.
+// timelapse of a run the restarted studio never ran plays every
+// generation's champion from the run's files, in order, each to its
+// recorded fitness.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -51,13 +52,15 @@ describeWith(['chromium'], 'the history of elites after a reload and a restart',
       const entries = await menu(page);
       expect(entries.map((t) => Number(/^generation (\d+): /.exec(t)[1]))).toEqual(generations);
       if (restart) {
-        // a run this studio did not run: the timelapse plays its improved elites from disk, each exactly
+        // a run this studio did not run: the timelapse plays every generation's champion from the
+        // run's champions.jsonl on disk, in order, each exactly
+        const all = Array.from({ length: 25 }, (_, g) => g);
         await page.selectOption('#population-speed', 'max');
-        await page.waitForFunction((n) => window.studio.population.shownGenerations.length >= n, generations.length, { timeout: 60_000 });
+        await page.waitForFunction((n) => window.studio.population.shownGenerations.length >= n, all.length, { timeout: 60_000 });
         const v = await page.evaluate(() => ({ ...window.studio.population }));
-        expect(v.shownGenerations.slice(0, generations.length)).toEqual(generations);
+        expect(v.shownGenerations.slice(0, all.length)).toEqual(all);
         expect(v.exact).toBe(v.scored);
-        expect(await page.textContent('#population-status')).toMatch(/^timelapse of its improved elites/);
+        expect(await page.textContent('#population-status')).toMatch(/^timelapse of every generation's champion/);
       }
       expect(errors).toEqual([]);
       await page.close();

@@ -48,6 +48,8 @@ describeWith(['chromium'], 'watch mode: the run waits for the view', () => {
 
     await page.getByLabel('wait for the view').check();
     await page.click('#start');
+    // a view off screen shows nothing (and so holds the run): keep it in sight, below the opened form
+    await page.locator('#population-view').scrollIntoViewIfNeeded();
     await page.waitForFunction((old) => window.studio.run?.id && window.studio.run.id !== old, free);
     const id = await page.evaluate(() => window.studio.run.id);
     const run = studio.runs.get(id);

@@ -107,14 +107,16 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
    * @param {any} o.model
    * @param {any} o.config
    * @param {boolean} [o.resume]
+   * @param {boolean} [o.watch]  in watch mode from the start
    */
-  function launch({ id, model, config, resume = false }) {
+  function launch({ id, model, config, resume = false, watch = false }) {
     const outDir = join(runsDir, id);
     const files = runFilesOf(outDir);
     const controller = new AbortController();
     let paused = null;
     // watch mode: a page that asks for it holds the run until it has shown each generation (bounded)
     const gate = createViewGate();
+    if (watch) gate.watch(true);
     let state = 'running';
     let error;
     let last = null;
@@ -270,9 +272,10 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     get streams() { return streams.count; },
     summary,
     /** @returns {import('./run-directory.js').RunSummary} */
-    start(model, config) {
+    /** @param {{ watch?: boolean }} [how]  watch: wait for the page's view from the first generation */
+    start(model, config, { watch = false } = {}) {
       checkCapacity();
-      return launch({ id: newRunId(model), model, config }).summary();
+      return launch({ id: newRunId(model), model, config, watch }).summary();
     },
     /**
      * How long a run of `model` and `config` would take here: part of its

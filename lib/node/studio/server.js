@@ -190,8 +190,8 @@ export async function startStudio(options = {}) {
     },
     'GET /api/runs': () => ({ runsDir, runs: runs.list() }),
     'POST /api/runs': async (req) => {
-      const { model, config } = checkRunRequest(await readBody(req));
-      return runs.start(model, config);
+      const { model, config, watch } = checkRunRequest(await readBody(req));
+      return runs.start(model, config, { watch });
     },
     // the run that body would start, timed here but not started (lib/run/estimate.js)
     'POST /api/estimate': async (req) => {
