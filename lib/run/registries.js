@@ -56,12 +56,12 @@ export function registryDescriptors() {
       const specs = terrainParamSpecs(name);
       return {
         name,
-        label: gen?.SUMMARY ?? 'the plane y = 0',
-        description: gen?.DESCRIPTION ?? 'the plane y = 0',
-        settingsKey: null,
+        label: /** @type {string} */ (gen?.SUMMARY ?? 'the plane y = 0'),
+        description: /** @type {string} */ (gen?.DESCRIPTION ?? 'the plane y = 0'),
+        settingsKey: /** @type {string | null} */ (null),
         seeded: SEEDED_KINDS.includes(name),
-        required: [...(gen?.REQUIRED ?? [])],
-        settings: Object.fromEntries(Object.entries(specs).map(([k, spec]) => [k, gen?.DEFAULTS[k] === undefined ? spec : { ...spec, default: gen.DEFAULTS[k] }])),
+        required: /** @type {string[]} */ ([...(gen?.REQUIRED ?? [])]),
+        settings: /** @type {Record<string, SettingSpec>} */ (Object.fromEntries(Object.entries(specs).map(([k, spec]) => [k, gen?.DEFAULTS[k] === undefined ? spec : { ...spec, default: gen.DEFAULTS[k] }]))),
       };
     }),
   });

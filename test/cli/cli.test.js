@@ -26,7 +26,7 @@ describe('skelevo CLI', () => {
 
     const lines = readFileSync(join(dir, 'run', 'generations.jsonl'), 'utf8').trim().split('\n').map(JSON.parse);
     expect(lines.map((l) => l.generation)).toEqual([0, 1, 2, 3]);
-    expect(Object.keys(lines[0]).sort()).toEqual(['best', 'elite', 'evaluations', 'gait', 'generation', 'goalReached', 'mean', 'seconds', 'worst']);
+    expect(Object.keys(lines[0]).sort()).toEqual(['best', 'elite', 'evaluations', 'gait', 'generation', 'goalReached', 'mean', 'seconds', 'spread', 'worst']);
     expect(Object.keys(lines[0].gait).sort()).toEqual(['costOfTransport', 'maxTilt', 'period', 'speed', 'stepsToGoal', 'upright']);
     // plain progress lines when not on a terminal, numbering generations as the files do
     expect(r.err).toMatch(/gen 3 \(4\/4\) elite/);

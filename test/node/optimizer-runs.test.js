@@ -124,7 +124,7 @@ describe('a MAP-Elites run', () => {
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(r.stdout).toMatch(/wrote run\/elite\.json, run\/generations\.jsonl, run\/config\.json, run\/archive\.json, run\/archive\.png, run\/gallery\.gif\n/);
-    expect(readdirSync(join(cwd, 'run')).sort()).toEqual(['.skelevo-run', 'archive.json', 'archive.png', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'gallery.gif', 'generations.jsonl']);
+    expect(readdirSync(join(cwd, 'run')).sort()).toEqual(['.skelevo-run', 'archive.json', 'archive.png', 'champions.jsonl', 'checkpoint.json', 'config.json', 'elite.json', 'elites.jsonl', 'gallery.gif', 'generations.jsonl']);
     const png = readFileSync(join(cwd, 'run', 'archive.png'));
     expect(png.subarray(1, 4).toString()).toBe('PNG');
     expect(readFileSync(join(cwd, 'run', 'gallery.gif')).subarray(0, 6).toString()).toBe('GIF89a');

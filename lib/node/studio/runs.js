@@ -271,8 +271,12 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     /** event streams open now */
     get streams() { return streams.count; },
     summary,
-    /** @returns {import('./run-directory.js').RunSummary} */
-    /** @param {{ watch?: boolean }} [how]  watch: wait for the page's view from the first generation */
+    /**
+     * @param {any} model  checked by checkRunRequest
+     * @param {any} config  resolved by it
+     * @param {{ watch?: boolean }} [how]  watch: wait for the page's view from the first generation
+     * @returns {import('./run-directory.js').RunSummary}
+     */
     start(model, config, { watch = false } = {}) {
       checkCapacity();
       return launch({ id: newRunId(model), model, config, watch }).summary();
