@@ -15,6 +15,7 @@ import { mkdtempSync, writeFileSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { createProgram, runCli } from '../../bin/program.js';
+import { itWith } from '../support/requirements.js';
 
 const program = createProgram();
 const commands = program.commands;
@@ -91,7 +92,8 @@ describe('the grammar of every command', () => {
     expect(valued.length).toBeGreaterThan(60);
   });
 
-  it('refuses a bad value of every flag with exit 2 and one line naming the flag', async () => {
+  // a rendering command without node-canvas says so first (exit 1), before it reads its --out
+  itWith(['canvas'], 'refuses a bad value of every flag with exit 2 and one line naming the flag', async () => {
     for (const [name, o] of valued) {
       for (const value of badValues(o)) expectRefused(await cli([name, ...BASE[name](o.long), o.long, value]), o.long, value);
     }

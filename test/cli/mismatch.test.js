@@ -2,7 +2,8 @@
 // build or V8, an edited file): render and export-animation refuse it, the
 // line naming the flag that takes it anyway, and with --allow-mismatch they
 // use the replay as it goes now and say by how much it differs.
-import { describe, it, expect } from 'vitest';
+import { describe, expect } from 'vitest';
+import { itWith } from '../support/requirements.js';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -16,7 +17,7 @@ const skelevo = (args, cwd) => {
 };
 
 describe('a mismatched elite', () => {
-  it('is refused naming --allow-mismatch, and rendered and exported with it, the difference noted', () => {
+  itWith(['canvas'], 'is refused naming --allow-mismatch, and rendered and exported with it, the difference noted', () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-mismatch-'));
     expect(skelevo(['evolve', '--preset', 'mudfish', '--generations', '1', '--population', '2', '--steps', '30', '--workers', '1', '--quiet', '--out', 'run'], dir).code).toBe(0);
     const doc = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
