@@ -23,6 +23,7 @@ import {
 } from '../lib/index.js';
 import { buildCreature, motorTorques } from '../lib/simulation/simulate.js';
 import { createControllerFor } from '../lib/controllers/index.js';
+import { bodyFacts } from '../lib/creature/body-facts.js';
 import { createSenses } from '../lib/controllers/senses.js';
 import { seedRange, median } from './support.js';
 
@@ -108,7 +109,7 @@ for (const name of creatures) {
   const model = loadPreset(name);
   const sims = ['open-loop', 'neural'].map((kind) => {
     const config = resolveConfig(configOf(kind, 1, 0));
-    const genes = controllerGenes(model, controllerSpec(config));
+    const genes = controllerGenes(model, controllerSpec(config), bodyFacts(model));
     const r = createRandom(7);
     return { kind, sim: { ...simulationOptions(config), fitness: 'report', maxSteps: 600 }, chromosomes: Array.from({ length: 20 }, () => randomGenes(genes, r)) };
   });
@@ -142,7 +143,7 @@ for (const name of creatures) {
     let control = 0, physics = 0;
     for (let round = -1; round < ROUNDS; round++) {
       for (let i = 0; i < 10; i++) {
-        const ctrl = /** @type {any} */ (createControllerFor(model, spec, randomGenes(controllerGenes(model, spec), r)));
+        const ctrl = /** @type {any} */ (createControllerFor(model, spec, randomGenes(controllerGenes(model, spec, bodyFacts(model)), r), bodyFacts(model)));
         const world = engine.createWorld({ gravity: model.world.gravity, timeStep: config.timeStep, velocityIterations: config.velocityIterations, positionIterations: config.positionIterations });
         const creature = buildCreature(world, model, ctrl, motorTorques(model, config.motorStrength));
         const n = creature.joints.length;

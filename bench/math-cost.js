@@ -24,7 +24,7 @@ const setup = async (L) => {
   const engine = await L.loadEngine();
   const model = L.loadPreset('human');
   const config = L.resolveConfig(elite?.config ?? { fitness: 'locomotion', controller: 'simbicon', optimizer: 'cmaes', seed: 1 });
-  const genes = L.controllerGenes(model, L.controllerSpec(config));
+  const genes = L.controllerGenes(model, L.controllerSpec(config), L.bodyFacts?.(model));
   const r = L.createRandom(99);
   const chromosomes = [...(elite ? Array(10).fill(elite.chromosome) : []), ...Array.from({ length: elite ? 190 : 200 }, () => L.randomGenes(genes, r))];
   return { L, engine, model, sim: L.simulationOptions(config), chromosomes };

@@ -67,6 +67,7 @@ export { walkVerdict, WALK_BARS } from './gait/walk.js';
 export { readFeet, GAIT_BARS } from './gait/feet.js';
 export { recordedConfig } from './run/versions.js';
 export { findLegs, legLength } from './creature/legs.js';
+export { bodyFacts } from './creature/body-facts.js';
 export { LOCOMOTION_DEFAULTS, targetSpeed, froudeHeight } from './fitness/locomotion.js';
 export { engineIdentity, sameEngine, describeEngine } from './simulation/engine-identity.js';
 export { runtimeIdentity } from './support/runtime.js';

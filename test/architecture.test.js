@@ -38,7 +38,7 @@ function folderEdges() {
 // with an optimizer, a recipe's settings filled in first; lib/node/ runs it.
 const FOLDER_IMPORTS = {
   animation: ['gait', 'math', 'support'],
-  controllers: ['creature', 'genome', 'math', 'support'],
+  controllers: ['genome', 'math', 'support'],
   creature: ['math', 'support', 'terrain'],
   fitness: ['creature', 'gait', 'support', 'terrain'],
   gait: ['creature', 'math', 'support', 'terrain'],
@@ -110,12 +110,12 @@ describe('architecture', () => {
     expect(found).toEqual(FOLDER_IMPORTS);
   });
 
-  it('the optimizers and the genome are blind to the problem: they import no gait, creature, controller, fitness or run code', () => {
+  it('the optimizers, the genome and the controllers are blind to the problem: they import no gait, creature, fitness or run code (nor each other\'s)', () => {
     const PROBLEM = ['gait', 'creature', 'controllers', 'fitness', 'run', 'simulation', 'terrain'];
     const edges = folderEdges();
-    for (const folder of ['optimizers', 'genome']) {
+    for (const folder of ['optimizers', 'genome', 'controllers']) {
       expect(edges.has(folder), folder).toBe(true);
-      expect([...edges.get(folder)].filter((to) => PROBLEM.includes(to)), folder).toEqual([]);
+      expect([...edges.get(folder)].filter((to) => PROBLEM.includes(to) && to !== folder), folder).toEqual([]);
     }
   });
 

@@ -9,7 +9,6 @@
 // hexapod controller (2015), with a smooth duty-cycle wave in place of their
 // Gaussian-smoothed square wave.
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
-import { naturalTime } from '../creature/scale.js';
 import { numberIn, withSpec } from '../support/options.js';
 import { ConfigError } from '../support/errors.js';
 import { brief, briefKey } from '../support/brief.js';
@@ -43,7 +42,7 @@ const JOINT_GENES = Object.freeze([
 ]);
 export const CPG_GENES_PER_JOINT = JOINT_GENES.length;
 
-/** The shared period gene, in units of the creature's natural time √(size/g) (lib/creature/scale.js). */
+/** The shared period gene, in units of the creature's natural time √(size/g) (the body's naturalTime). */
 /** @type {Readonly<import('../genome/gene.js').Gene>} */
 export const PERIOD_GENE = Object.freeze({
   name: 'period', min: 1, max: 8, kind: 'real', unit: '√(size/g)', description: 'the shared period, in natural times of the creature',
@@ -87,12 +86,12 @@ export const cpg = Object.freeze({
     for (const j of model.joints) for (const g of JOINT_GENES) genes.push(Object.freeze({ ...g, name: `${j.name}.${g.name}` }));
     return genes;
   },
-  create(model, settings, chromosome) {
+  create(model, settings, chromosome, body) {
     const n = model.joints.length;
-    const period = chromosome[0] * naturalTime(model);
+    const period = chromosome[0] * body.naturalTime;
     const amplitude = new Float64Array(n), phase = new Float64Array(n), duty = new Float64Array(n);
     const offset = new Float64Array(n), tiltGain = new Float64Array(n), tiltRateGain = new Float64Array(n);
-    const t0 = naturalTime(model);
+    const t0 = body.naturalTime;
     const lower = new Float64Array(n), upper = new Float64Array(n);
     for (let j = 0; j < n; j++) {
       const g = 1 + j * CPG_GENES_PER_JOINT;

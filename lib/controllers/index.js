@@ -3,13 +3,15 @@
 // and its state machine; nothing else knows what a gene means. The
 // optimizers see only the table, the simulation only the controller it
 // makes. Nothing here is engine-specific: controllers read numbers the
-// simulation senses through the adapter contract (senses.js).
+// simulation senses through the adapter contract (senses.js). Nor is it
+// creature code: what a kind needs of the body beyond the drawn model (its
+// size, natural time, gravity, legs) the run hands in as `body`
+// (lib/creature/body-facts.js).
 import { openLoop } from './open-loop/index.js';
 import { cpg } from './cpg.js';
 import { neural } from './neural.js';
 import { simbicon } from './simbicon/index.js';
 import { checkOptions } from '../support/options.js';
-import { validateChromosome } from './open-loop/chromosome.js';
 import { validateGenes } from '../genome/chromosome.js';
 import { ConfigError } from '../support/errors.js';
 import { isResolvedConfig } from '../support/resolved.js';
@@ -36,12 +38,16 @@ import { isResolvedConfig } from '../support/resolved.js';
  * @property {string | null} settingsKey  where a run's config keeps its settings; null: it has none
  * @property {Readonly<Record<string, unknown>>} defaults  its settings' defaults
  * @property {Record<string, import('../support/options.js').Rule>} rules  and their rules, each with its spec and help
- * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any) => readonly import('../genome/gene.js').Gene[]} genes
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, body: BodyFacts) => readonly import('../genome/gene.js').Gene[]} genes
  *   the gene of each chromosome position, for this creature
- * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>) => Controller} create
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, chromosome: ArrayLike<number>, body: BodyFacts) => Controller} create
+ * @property {(chromosome: unknown, model: import('../creature/skeleton.js').SkeletonModel, where: { file?: string, path?: string }) => number[]} [validate]
+ *   its own check of a chromosome, for messages more telling than the gene table's (the report's, for open-loop)
  * @property {Readonly<Record<string, { description: string, range: [number, number], measure: (chromosome: ArrayLike<number>) => number }>>} [measures]
  *   what its genes say about a chromosome, as MAP-Elites measures (only its own runs may name them)
  */
+
+/** @typedef {import('../creature/body-facts.js').BodyFacts} BodyFacts */
 
 /**
  * @typedef {object} ControllerSpec  what a run's config says about its controller
@@ -103,10 +109,11 @@ function kindOf(spec) {
  * The gene of each chromosome position, for a creature and a controller
  * (default: the report's).
  * @param {import('../creature/skeleton.js').SkeletonModel} model
- * @param {ControllerSpec} [spec]
+ * @param {ControllerSpec | undefined} spec
+ * @param {BodyFacts} body  the creature's (bodyFacts(model))
  */
-export function controllerGenes(model, spec) {
-  return kindOf(spec).genes(model, (spec ?? OPEN_LOOP).settings);
+export function controllerGenes(model, spec, body) {
+  return kindOf(spec).genes(model, (spec ?? OPEN_LOOP).settings, body);
 }
 
 /**
@@ -114,10 +121,11 @@ export function controllerGenes(model, spec) {
  * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {ControllerSpec | undefined} spec
  * @param {ArrayLike<number>} chromosome
+ * @param {BodyFacts} body  the creature's (bodyFacts(model))
  * @returns {Controller}
  */
-export function createControllerFor(model, spec, chromosome) {
-  return kindOf(spec).create(model, (spec ?? OPEN_LOOP).settings, chromosome);
+export function createControllerFor(model, spec, chromosome, body) {
+  return kindOf(spec).create(model, (spec ?? OPEN_LOOP).settings, chromosome, body);
 }
 
 /**
@@ -152,10 +160,12 @@ export function resolveControllerConfig(config, options, { file } = {}) {
  * @param {unknown} chromosome
  * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {ControllerSpec | undefined} spec
+ * @param {BodyFacts} body  the creature's (bodyFacts(model))
  * @param {{ file?: string, path?: string }} [where]
  * @returns {number[]}
  */
-export function validateControllerChromosome(chromosome, model, spec, where = {}) {
-  if ((spec ?? OPEN_LOOP).kind === DEFAULT_CONTROLLER) return validateChromosome(chromosome, model.joints.length, where);
-  return validateGenes(chromosome, controllerGenes(model, spec), where);
+export function validateControllerChromosome(chromosome, model, spec, body, where = {}) {
+  const k = kindOf(spec);
+  if (k.validate) return k.validate(chromosome, model, where);
+  return validateGenes(chromosome, k.genes(model, (spec ?? OPEN_LOOP).settings, body), where);
 }

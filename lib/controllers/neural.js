@@ -10,7 +10,6 @@
 // Each layer divides its sums by √(its inputs), so that weights drawn over
 // the genes' range neither saturate nor vanish however many inputs there are.
 import { servoSpeed, SERVO_DEFAULTS } from './servo.js';
-import { creatureSize, naturalTime } from '../creature/scale.js';
 import { PERIOD_GENE } from './cpg.js';
 import { integerIn, numberIn, withSpec } from '../support/options.js';
 import { cos, sin, tanh } from '../math/index.js';
@@ -64,13 +63,13 @@ export const neural = Object.freeze({
     }
     return genes;
   },
-  create(model, settings, chromosome) {
+  create(model, settings, chromosome, body) {
     const n = model.joints.length;
     const bones = model.bones.length;
     const inputs = inputCount(model);
     const h = settings.hidden;
-    const t0 = naturalTime(model);
-    const size = creatureSize(model);
+    const t0 = body.naturalTime;
+    const size = body.size;
     const period = chromosome[0] * t0;
     const w = Float64Array.from(chromosome).subarray(1);
     const x = new Float64Array(inputs);

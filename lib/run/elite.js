@@ -2,6 +2,7 @@
 // exactly, and the reference report's import/export format in spirit.
 import { validateSkeleton } from '../creature/skeleton.js';
 import { controllerSpec, validateControllerChromosome } from '../controllers/index.js';
+import { bodyFacts } from '../creature/body-facts.js';
 import { validateGenes } from '../genome/chromosome.js';
 import { resolveConfig } from './config.js';
 import { FileFormatError, SkeletonError, ConfigError } from '../support/errors.js';
@@ -118,7 +119,7 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
     throw new FileFormatError(`the controller (${d.controller.kind}) differs from the one its config runs (${controller.kind}, ${JSON.stringify(controller.settings)})`, { file, path: 'controller' });
   }
   try {
-    validateControllerChromosome(d.chromosome, model, controller, { file });
+    validateControllerChromosome(d.chromosome, model, controller, bodyFacts(model), { file });
   } catch (e) {
     // the config against this skeleton (a cpg's reset bone must be one of its bones): the config's field, in this file
     if (e instanceof ConfigError && !e.file) throw new ConfigError(e.message, { file, path: `config.${e.path}` });

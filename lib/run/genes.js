@@ -4,6 +4,7 @@
 import { controllerGenes, validateControllerChromosome } from '../controllers/index.js';
 import { validateGenes } from '../genome/chromosome.js';
 import { bodyPlan } from '../creature/body.js';
+import { bodyFacts } from '../creature/body-facts.js';
 
 /**
  * What a chromosome holds: the controller (absent: the report's open loop)
@@ -18,7 +19,7 @@ import { bodyPlan } from '../creature/body.js';
  * @param {ChromosomeSpec} spec
  */
 export function chromosomeGenes(model, { controller, body }) {
-  const genes = controllerGenes(model, controller);
+  const genes = controllerGenes(model, controller, bodyFacts(model));
   return body ? [...genes, ...bodyPlan(model, body).genes] : genes;
 }
 
@@ -31,7 +32,7 @@ export function chromosomeGenes(model, { controller, body }) {
  * @returns {number[]}
  */
 export function validateRunChromosome(chromosome, model, spec, where = {}) {
-  if (!spec.body) return validateControllerChromosome(chromosome, model, spec.controller, where);
+  if (!spec.body) return validateControllerChromosome(chromosome, model, spec.controller, bodyFacts(model), where);
   return validateGenes(chromosome, chromosomeGenes(model, spec), where);
 }
 

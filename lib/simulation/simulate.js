@@ -16,6 +16,7 @@ import { gaitMetrics } from '../gait/metrics.js';
 import { gaitDescriptor } from '../gait/descriptors.js';
 import { refuseUnknown } from '../support/options.js';
 import { naturalTime } from '../creature/scale.js';
+import { bodyFacts } from '../creature/body-facts.js';
 import { bodyPlan, BODY_MEASURES } from '../creature/body.js';
 
 /**
@@ -225,7 +226,7 @@ function simulateOn(engine, model, chromosome, o, seed) {
   const profile = resolveScoring(o.fitness, o.task);
   const task = resolveTask(o.task);
   const terrain = terrainFor(model, seed);
-  const controller = createControllerFor(model, o.controller, chromosome);
+  const controller = createControllerFor(model, o.controller, chromosome, bodyFacts(model));
   const world = engine.createWorld({
     gravity: model.world.gravity, timeStep: o.timeStep,
     velocityIterations: o.velocityIterations, positionIterations: o.positionIterations,

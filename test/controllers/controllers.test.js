@@ -6,6 +6,7 @@
 // servo, tilt feedback and phase reset, the neural net's size.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { CONTROLLERS, CONTROLLER_NAMES, controllerGenes, controllerSpec, createControllerFor, validateControllerChromosome } from '../../lib/controllers/index.js';
+import { bodyFacts } from '../../lib/creature/body-facts.js';
 import { dutyWave, CPG_GENES_PER_JOINT } from '../../lib/controllers/cpg.js';
 import { inputCount } from '../../lib/controllers/neural.js';
 import { servoSpeed } from '../../lib/controllers/servo.js';
@@ -44,7 +45,7 @@ describe('the controller registry', () => {
   });
 
   it('refuses a reset bone the creature does not have, when the genes are made', () => {
-    expect(() => controllerGenes(human, specOf('cpg', { resetBone: 'tail' }))).toThrow(expect.objectContaining({ path: 'cpg.resetBone', message: expect.stringMatching(/unknown bone "tail"/) }));
+    expect(() => controllerGenes(human, specOf('cpg', { resetBone: 'tail' }), bodyFacts(human))).toThrow(expect.objectContaining({ path: 'cpg.resetBone', message: expect.stringMatching(/unknown bone "tail"/) }));
   });
 
   it('adds nothing to the simulation options of the report\'s controller', () => {
@@ -55,7 +56,7 @@ describe('the controller registry', () => {
 
 describe.each(CONTROLLER_NAMES)('controller %s', (kind) => {
   const spec = specOf(kind);
-  const genes = controllerGenes(human, spec);
+  const genes = controllerGenes(human, spec, bodyFacts(human));
 
   it('has a well-formed gene table: named, min < max, real or integer', () => {
     expect(genes.length).toBeGreaterThan(human.joints.length);
@@ -70,7 +71,7 @@ describe.each(CONTROLLER_NAMES)('controller %s', (kind) => {
     const r = createRandom(11);
     const opts = { maxSteps: 240, controller: spec };
     for (let i = 0; i < 3; i++) {
-      const c = validateControllerChromosome(randomGenes(genes, r), human, spec);
+      const c = validateControllerChromosome(randomGenes(genes, r), human, spec, bodyFacts(human));
       const a = simulate(engine, human, c, opts);
       expect(Number.isFinite(a.fitness.total)).toBe(true);
       expect(simulate(engine, human, c, opts)).toEqual(a);
@@ -79,10 +80,10 @@ describe.each(CONTROLLER_NAMES)('controller %s', (kind) => {
 
   it('refuses a chromosome that does not fit its table, naming the gene', () => {
     const c = randomGenes(genes, createRandom(1));
-    expect(() => validateControllerChromosome(c.slice(1), human, spec)).toThrow(/expected \d+ genes/);
+    expect(() => validateControllerChromosome(c.slice(1), human, spec, bodyFacts(human))).toThrow(/expected \d+ genes/);
     const bad = c.slice();
     bad[1] = genes[1].max + 1;
-    expect(() => validateControllerChromosome(bad, human, spec)).toThrow(expect.objectContaining({ path: 'chromosome[1]' }));
+    expect(() => validateControllerChromosome(bad, human, spec, bodyFacts(human))).toThrow(expect.objectContaining({ path: 'chromosome[1]' }));
   });
 
   it.each(['ga', 'cmaes'])('is searched by %s within its table', (optimizer) => {
@@ -90,7 +91,7 @@ describe.each(CONTROLLER_NAMES)('controller %s', (kind) => {
     const opt = createRunOptimizer({ config, jointCount: human.joints.length, genes, random: createRandom(3), eigen: symmetricEigen });
     for (let g = 0; g < 3; g++) {
       const cs = opt.ask();
-      for (const c of cs) validateControllerChromosome(c, human, spec);
+      for (const c of cs) validateControllerChromosome(c, human, spec, bodyFacts(human));
       opt.tell(cs.map((c) => -c.reduce((a, v) => a + v * v, 0)), cs.map(() => ({ fitness: { total: 0 }, steps: 1, goalReached: false, headTouched: false })));
     }
   });
@@ -103,7 +104,7 @@ describe('open-loop', () => {
     expect(simulate(engine, mudfish, c, { maxSteps: 300, controller: spec })).toEqual(simulate(engine, mudfish, c, { maxSteps: 300 }));
     // and its gene table is the report's
     const r1 = createRandom(9), r2 = createRandom(9);
-    expect(randomGenes(controllerGenes(mudfish, spec), r1)).toEqual(randomChromosome(mudfish.joints.length, r2));
+    expect(randomGenes(controllerGenes(mudfish, spec, bodyFacts(mudfish)), r1)).toEqual(randomChromosome(mudfish.joints.length, r2));
   });
 });
 
@@ -142,7 +143,7 @@ describe('cpg', () => {
 
   it('shares one clock of `period` natural times: a joint\'s target repeats every period and follows its phase', () => {
     const period = 2 * naturalTime(mudfish);
-    const ctrl = createControllerFor(mudfish, spec, chromosome({}));
+    const ctrl = createControllerFor(mudfish, spec, chromosome({}), bodyFacts(mudfish));
     const s = senses(n, mudfish.bones.length);
     expect(target(ctrl, s)).toBeCloseTo(0.1 + 0.5, 12);
     s.time = period / 4; // half of the duty cycle 0.5: the wave crosses 0
@@ -151,13 +152,13 @@ describe('cpg', () => {
     expect(target(ctrl, s)).toBeCloseTo(0.1 - 0.5, 12);
     s.time = 3 * period;
     expect(target(ctrl, s)).toBeCloseTo(0.6, 9);
-    const late = createControllerFor(mudfish, spec, chromosome({ phase: 0.5 }));
+    const late = createControllerFor(mudfish, spec, chromosome({ phase: 0.5 }), bodyFacts(mudfish));
     s.time = 0;
     expect(target(late, s)).toBeCloseTo(0.1 - 0.5, 12);
   });
 
   it('adds tiltGain × the torso\'s tilt to the target, and sets limits just beyond the swing', () => {
-    const ctrl = createControllerFor(mudfish, spec, chromosome({ tiltGain: -1.5 }));
+    const ctrl = createControllerFor(mudfish, spec, chromosome({ tiltGain: -1.5 }), bodyFacts(mudfish));
     const s = senses(n, mudfish.bones.length);
     s.tilt = 0.2;
     expect(target(ctrl, s)).toBeCloseTo(0.6 - 0.3, 12);
@@ -167,7 +168,7 @@ describe('cpg', () => {
   });
 
   it('adds tiltRateGain × the torso\'s angular speed in radians per natural time: a damper on the tilt', () => {
-    const ctrl = createControllerFor(mudfish, spec, chromosome({ tiltRateGain: 0.5 }));
+    const ctrl = createControllerFor(mudfish, spec, chromosome({ tiltRateGain: 0.5 }), bodyFacts(mudfish));
     const s = senses(n, mudfish.bones.length);
     s.torsoSpeed = 2; // rad/s
     expect(target(ctrl, s)).toBeCloseTo(0.6 + 0.5 * 2 * naturalTime(mudfish), 12);
@@ -175,7 +176,7 @@ describe('cpg', () => {
 
   it('restarts the clock when the reset bone lands, and not while it stays down', () => {
     const bone = mudfish.bones[1].id;
-    const ctrl = createControllerFor(mudfish, specOf('cpg', { servoGain: 1, maxSpeed: 100, resetBone: bone }), chromosome({}));
+    const ctrl = createControllerFor(mudfish, specOf('cpg', { servoGain: 1, maxSpeed: 100, resetBone: bone }), chromosome({}), bodyFacts(mudfish));
     expect(ctrl.needs.contacts).toBe(true);
     const period = 2 * naturalTime(mudfish);
     const s = senses(n, mudfish.bones.length);
@@ -192,18 +193,18 @@ describe('neural', () => {
   it('has a period gene and one weight per connection of its layers, biases included', () => {
     const I = inputCount(human);
     expect(I).toBe(2 * 11 + 12 + 2 + 3 + 2 + 1);
-    expect(controllerGenes(human, specOf('neural', { hidden: 5 }))).toHaveLength(1 + 5 * I + 11 * 6);
-    expect(controllerGenes(human, specOf('neural', { hidden: 0 }))).toHaveLength(1 + 11 * I);
+    expect(controllerGenes(human, specOf('neural', { hidden: 5 }), bodyFacts(human))).toHaveLength(1 + 5 * I + 11 * 6);
+    expect(controllerGenes(human, specOf('neural', { hidden: 0 }), bodyFacts(human))).toHaveLength(1 + 11 * I);
   });
 
   it('outputs targets within ±outputRange, and all-zero weights hold the drawn pose', () => {
     const spec = specOf('neural', { servoGain: 1, maxSpeed: 100 });
-    const genes = controllerGenes(human, spec);
+    const genes = controllerGenes(human, spec, bodyFacts(human));
     const s = senses(human.joints.length, human.bones.length);
     const out = new Float64Array(human.joints.length);
-    createControllerFor(human, spec, genes.map((g, i) => (i === 0 ? 2 : 0))).drive(s, out);
+    createControllerFor(human, spec, genes.map((g, i) => (i === 0 ? 2 : 0)), bodyFacts(human)).drive(s, out);
     expect([...out]).toEqual(new Array(human.joints.length).fill(0));
-    createControllerFor(human, spec, genes.map((g, i) => (i === 0 ? 2 : g.max))).drive(s, out);
+    createControllerFor(human, spec, genes.map((g, i) => (i === 0 ? 2 : g.max)), bodyFacts(human)).drive(s, out);
     for (const v of out) expect(Math.abs(v)).toBeLessThanOrEqual(1.2);
   });
 });

@@ -13,6 +13,7 @@ import { validateSkeleton } from '../../lib/creature/skeleton.js';
 import { gravityOf } from '../../lib/creature/scale.js';
 import { resolveConfig, simulationOptions } from '../../lib/run/config.js';
 import { controllerSpec, controllerGenes } from '../../lib/controllers/index.js';
+import { bodyFacts } from '../../lib/creature/body-facts.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
@@ -22,7 +23,7 @@ const human = loadPreset('human');
 
 describe('the simbicon gene table', () => {
   it("is the stride's, the torso's and the balance feedback's genes, one program for the human's two legs, and one for its two arms", () => {
-    const names = simbicon.genes(human, SIMBICON_DEFAULTS).map((g) => g.name);
+    const names = simbicon.genes(human, SIMBICON_DEFAULTS, bodyFacts(human)).map((g) => g.name);
     expect(names.slice(0, 8)).toEqual(['stride', 'duty', 'lean', 'torsoStiffness', 'torsoDamping', 'balanceDistance', 'balanceSpeed', 'start']);
     expect(names.filter((n) => n.startsWith('girdle0.'))).toEqual([
       'girdle0.hip.swingEarly', 'girdle0.hip.swingLate',
@@ -38,14 +39,14 @@ describe('the simbicon gene table', () => {
 
   it('starts each gene inside its range at SIMBICON\'s walk, with a search\'s first step a share of the range', () => {
     for (const name of ['human', 'spider', 'strider', 'mudfish']) {
-      for (const g of simbicon.genes(loadPreset(name), SIMBICON_DEFAULTS)) {
+      for (const g of simbicon.genes(loadPreset(name), SIMBICON_DEFAULTS, bodyFacts(loadPreset(name)))) {
         expect(g.min, g.name).toBeLessThan(g.max);
         expect(g.initial, g.name).toBeGreaterThanOrEqual(g.min);
         expect(g.initial, g.name).toBeLessThanOrEqual(g.max);
         expect(g.spread).toBe(SPREAD);
       }
     }
-    const g = Object.fromEntries(simbicon.genes(human, SIMBICON_DEFAULTS).map((x) => [x.name, x]));
+    const g = Object.fromEntries(simbicon.genes(human, SIMBICON_DEFAULTS, bodyFacts(human)).map((x) => [x.name, x]));
     // the knee bent forward early in the swing (a human's knee), the toes up
     expect(g['girdle0.shin.swingEarly'].initial).toBeCloseTo(-1.1, 9);
     expect(g['girdle0.foot.swingEarly'].initial).toBeGreaterThan(g['girdle0.foot.stance'].initial);
@@ -53,15 +54,15 @@ describe('the simbicon gene table', () => {
 
   it('gives a quadruped a lag for its second girdle and one program per girdle, each leg turned from its own drawn pose', () => {
     const strider = loadPreset('strider');
-    const names = simbicon.genes(strider, SIMBICON_DEFAULTS).map((x) => x.name);
+    const names = simbicon.genes(strider, SIMBICON_DEFAULTS, bodyFacts(strider)).map((x) => x.name);
     expect(names).toContain('girdle1.lag');
     // the strider's girdles each hold two legs of two bones (of different shapes): one program per girdle
     expect(names.filter((n) => n.endsWith('.hip.swingEarly'))).toEqual(['girdle0.hip.swingEarly', 'girdle1.hip.swingEarly']);
-    expect(planOf(strider).legTurns.some((t) => t.hip !== 0)).toBe(true);
-    expect(planOf(human).legTurns.every((t) => t.hip === 0 && t.joints.every((x) => x === 0))).toBe(true);
+    expect(planOf(strider, bodyFacts(strider)).legTurns.some((t) => t.hip !== 0)).toBe(true);
+    expect(planOf(human, bodyFacts(human)).legTurns.every((t) => t.hip === 0 && t.joints.every((x) => x === 0))).toBe(true);
     // a walk's footfall order is built in (the fore girdle a quarter stride behind the hind); the gene only nudges it
-    expect(planOf(strider).walkLag).toEqual([0, 0.25]);
-    const lag = Object.fromEntries(simbicon.genes(strider, SIMBICON_DEFAULTS).map((x) => [x.name, x]))['girdle1.lag'];
+    expect(planOf(strider, bodyFacts(strider)).walkLag).toEqual([0, 0.25]);
+    const lag = Object.fromEntries(simbicon.genes(strider, SIMBICON_DEFAULTS, bodyFacts(strider)).map((x) => [x.name, x]))['girdle1.lag'];
     expect([lag.min, lag.initial, lag.max]).toEqual([-LAG_NUDGE, 0, LAG_NUDGE]);
   });
 
@@ -70,13 +71,13 @@ describe('the simbicon gene table', () => {
     const rename = (id) => `b${doc.bones.findIndex((b) => b.id === id)}`;
     const renamed = validateSkeleton({ ...doc, bones: doc.bones.map((b) => ({ ...b, id: rename(b.id), ...(b.parent ? { parent: rename(b.parent) } : {}) })) });
     const strip = (genes) => genes.map((g) => [g.min, g.max, g.initial]);
-    expect(strip(simbicon.genes(renamed, SIMBICON_DEFAULTS))).toEqual(strip(simbicon.genes(human, SIMBICON_DEFAULTS)));
+    expect(strip(simbicon.genes(renamed, SIMBICON_DEFAULTS, bodyFacts(renamed)))).toEqual(strip(simbicon.genes(human, SIMBICON_DEFAULTS, bodyFacts(human))));
   });
 
   it('refuses a creature with fewer than two legs, naming the controller and what to use instead', () => {
     const snake = loadPreset('snake');
-    expect(() => controllerGenes(snake, controllerSpec(resolveConfig({ controller: 'simbicon' })))).toThrow(ConfigError);
-    expect(() => simbicon.genes(snake, SIMBICON_DEFAULTS)).toThrow(expect.objectContaining({ path: 'controller', message: expect.stringMatching(/needs a creature with two or more legs.*"snake" has 0: use cpg or neural/) }));
+    expect(() => controllerGenes(snake, controllerSpec(resolveConfig({ controller: 'simbicon' })), bodyFacts(snake))).toThrow(ConfigError);
+    expect(() => simbicon.genes(snake, SIMBICON_DEFAULTS, bodyFacts(snake))).toThrow(expect.objectContaining({ path: 'controller', message: expect.stringMatching(/needs a creature with two or more legs.*"snake" has 0: use cpg or neural/) }));
   });
 });
 
@@ -94,7 +95,7 @@ function senses(model) {
 }
 
 describe('the simbicon state machine', () => {
-  const genes = simbicon.genes(human, SIMBICON_DEFAULTS);
+  const genes = simbicon.genes(human, SIMBICON_DEFAULTS, bodyFacts(human));
   const at = (name) => genes.findIndex((g) => g.name === name);
   const chromosome = (set = {}) => genes.map((g) => set[g.name] ?? g.initial);
   const [left, right] = findLegs(human).legs;
@@ -113,7 +114,7 @@ describe('the simbicon state machine', () => {
   const stance = (r, l) => Number.isFinite(r.limits[hipOf(l)]);
 
   it("starts with the front leg's swing and the back leg's stance: a swing hip is a servo, a stance hip on the ground is driven by torque", () => {
-    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome());
+    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome(), bodyFacts(human));
     const s = senses(human);
     foot(s, left, true); foot(s, right, true);
     const r = drive(ctrl, s);
@@ -126,11 +127,11 @@ describe('the simbicon state machine', () => {
   it('puts the torque on the torso that the lean asks for, split between the planted hips, and takes up a swing hip\'s', () => {
     // the clock started at the left leg's stance: both legs in stance (the left at 0, the right at 0.5, the duty 0.58)
     const c = chromosome({ lean: -0.2, torsoDamping: 0, start: -dutyFactor(DEFAULT_FROUDE) });
-    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, c);
+    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, c, bodyFacts(human));
     const s = senses(human);
     foot(s, left, true); foot(s, right, true);
     const r = drive(ctrl, s);
-    const K = c[at('torsoStiffness')] * planOf(human).upperWeight;
+    const K = c[at('torsoStiffness')] * planOf(human, bodyFacts(human)).upperWeight;
     // a torque of K × (lean − tilt) on the torso, half from each hip: each motor drives its thigh with the opposite
     expect(r.limits[hipOf(left)]).toBeCloseTo((K * 0.2) / 2, 12);
     expect(r.limits[hipOf(right)]).toBeCloseTo((K * 0.2) / 2, 12);
@@ -138,7 +139,7 @@ describe('the simbicon state machine', () => {
   });
 
   it('lifts no leg before the one swinging ahead of it lands: the clock waits for a swing foot still in the air', () => {
-    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome());
+    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome(), bodyFacts(human));
     const s = senses(human);
     foot(s, right, true);
     // the left foot swings and never comes down: its swing ends at 0.4 of a stride, and the right leg stays
@@ -157,7 +158,7 @@ describe('the simbicon state machine', () => {
   });
 
   it('lands a swing foot that touches the ground late in its swing, and swings the other leg after its stance', () => {
-    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome());
+    const ctrl = simbicon.create(human, SIMBICON_DEFAULTS, chromosome(), bodyFacts(human));
     const s = senses(human);
     foot(s, right, true);
     const period = stridePeriod(DEFAULT_FROUDE) * tL;
@@ -174,7 +175,7 @@ describe('the simbicon state machine', () => {
 
   it('steps further ahead the further the centre of mass is ahead of the planted feet (c_d) and the faster than asked it goes (c_v)', () => {
     const hipTarget = (set, move) => {
-      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, stiffness: 1 }, chromosome(set));
+      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, stiffness: 1 }, chromosome(set), bodyFacts(human));
       const s = senses(human);
       foot(s, right, true);
       move(s);
@@ -196,7 +197,7 @@ describe('simbicon on real physics', () => {
 
   it('gives the same bits twice, and is told the speed the locomotion profile asks for', () => {
     const config = resolveConfig({ controller: 'simbicon', fitness: 'locomotion', locomotion: { seconds: 3 } });
-    const c = controllerGenes(human, controllerSpec(config)).map((g) => g.initial);
+    const c = controllerGenes(human, controllerSpec(config), bodyFacts(human)).map((g) => g.initial);
     const a = simulate(engine, human, c, { ...simulationOptions(config), recordEvery: 10 });
     const b = simulate(engine, human, c, { ...simulationOptions(config), recordEvery: 10 });
     expect(b.fitness).toEqual(a.fitness);
@@ -216,12 +217,12 @@ describe('the stride at the speed asked for', () => {
   });
 
   it('walks with both feet down between steps when asked for a walking speed, and runs with both up when asked for a run', () => {
-    const genes = simbicon.genes(human, SIMBICON_DEFAULTS);
+    const genes = simbicon.genes(human, SIMBICON_DEFAULTS, bodyFacts(human));
     const [left, right] = findLegs(human).legs;
     const h = findLegs(human).hipHeight;
     const phases = (froude) => {
       // no early landing (minSwing 1), every foot on the ground when in stance: the clock runs free, its schedule seen whole
-      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, minSwing: 1 }, genes.map((g) => g.initial));
+      const ctrl = simbicon.create(human, { ...SIMBICON_DEFAULTS, minSwing: 1 }, genes.map((g) => g.initial), bodyFacts(human));
       const s = senses(human);
       s.targetSpeed = Math.sqrt(froude * gravityOf(human) * h);
       for (const x of [...left.soles, ...right.soles]) s.contacts[x.bone] = 1;

@@ -14,6 +14,7 @@ import { FALL_HEAD, FALL_TILT, hasFallen, headRidesLow } from '../../lib/gait/fa
 import { walkVerdict } from '../../lib/gait/walk.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { controllerGenes, controllerSpec } from '../../lib/controllers/index.js';
+import { bodyFacts } from '../../lib/creature/body-facts.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { ConfigError } from '../../lib/support/errors.js';
@@ -128,7 +129,7 @@ describe('the locomotion profile on real physics', () => {
   let engine;
   beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
 
-  const still = (model, config) => controllerGenes(model, controllerSpec(config)).map((g) => (g.name === 'period' ? 2 : g.name.endsWith('duty') ? 0.5 : 0));
+  const still = (model, config) => controllerGenes(model, controllerSpec(config), bodyFacts(model)).map((g) => (g.name === 'period' ? 2 : g.name.endsWith('duty') ? 0.5 : 0));
 
   it('gives a creature that holds its drawn pose upright the whole time the whole alive weight and no speed', () => {
     const model = loadPreset('mudfish');
@@ -153,7 +154,7 @@ describe('the locomotion profile on real physics', () => {
   it('scores the form term from the same measures the walk verdict gives the replay', () => {
     const model = loadPreset('mudfish');
     const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg', locomotion: { seconds: 6 } });
-    const genes = controllerGenes(model, controllerSpec(config));
+    const genes = controllerGenes(model, controllerSpec(config), bodyFacts(model));
     const random = createRandom(7);
     let missed = 0;
     for (let k = 0; k < 6; k++) {
@@ -187,7 +188,7 @@ describe('effort and a steady head', () => {
   it('cost nothing for a creature whose motors hold still in the air, and more the harder its motors and head work', () => {
     const model = loadPreset('mudfish');
     const config = resolveConfig({ fitness: 'locomotion', controller: 'cpg', locomotion: { seconds: 4 } });
-    const genes = controllerGenes(model, controllerSpec(config));
+    const genes = controllerGenes(model, controllerSpec(config), bodyFacts(model));
     const at = (amplitude) => genes.map((g) => (g.name === 'period' ? 2 : g.name.endsWith('duty') ? 0.5 : g.name.endsWith('amplitude') ? amplitude : 0));
     const still = simulate(engine, model, at(0), simulationOptions(config));
     const busy = simulate(engine, model, at(1.2), simulationOptions(config));

@@ -4,6 +4,7 @@
 // registers it, so that open-loop runs stay bit-identical to the report's.
 import { GENES_PER_JOINT, GENE, genesFor } from './genes.js';
 import { createController } from './controller.js';
+import { validateChromosome } from './chromosome.js';
 
 export const OPEN_LOOP_DEFAULTS = Object.freeze({});
 
@@ -35,6 +36,8 @@ export const openLoop = Object.freeze({
     }),
   }),
   genes: (model) => genesFor(model.joints.length),
+  // the report's messages for a chromosome that does not fit
+  validate: (chromosome, model, where) => validateChromosome(chromosome, model.joints.length, where),
   // Behind the one controller shape: each joint's update, in joint order, as
   // the report called it (update reads only its own joint, so writing every
   // motor after computing them all sets the same speeds).

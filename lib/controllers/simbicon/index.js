@@ -27,7 +27,6 @@
 // Gains and times are in the creature's own units (its leg length and
 // √(leg / g)), so that one gene table means the same on every creature.
 import { servoSpeed } from '../servo.js';
-import { gravityOf } from '../../creature/scale.js';
 import { numberIn, withSpec } from '../../support/options.js';
 import { planOf, wrap, frac, KNEE_SPAN, LIMB_SPAN } from './plan.js';
 import { stridePeriod, dutyFactor, DEFAULT_FROUDE } from './gait.js';
@@ -67,16 +66,16 @@ export const simbicon = Object.freeze({
   description: 'a stride state machine after SIMBICON for a creature with two or more legs: a girdle\'s legs half a stride apart, stepping when their feet land; stance hips hold the torso, swing hips place the foot with balance feedback',
   defaults: SIMBICON_DEFAULTS,
   rules: SIMBICON_RULES,
-  genes: (model) => planOf(model).genes,
-  create(model, settings, c) {
-    const plan = planOf(model);
+  genes: (model, settings, body) => planOf(model, body).genes,
+  create(model, settings, c, body) {
+    const plan = planOf(model, body);
     const { legs, programs, legProgram, legTurns, limbs, drawnRel } = plan;
     const bones = model.bones;
     const n = model.joints.length;
     const L = plan.hipHeight;
-    const tL = Math.sqrt(L / gravityOf(model));
+    const tL = Math.sqrt(L / body.gravity);
     const vL = L / tL;
-    const g = gravityOf(model);
+    const g = body.gravity;
     const strideShare = c[0], dutyShift = c[1];
     const lean = c[2], torsoK = c[3] * plan.upperWeight, damping = c[4] * tL, cd = c[5], cv = c[6];
     // the stride at the speed asked for: its period and duty follow what animals do at that speed

@@ -18,8 +18,6 @@
 // Each gene starts (CMA-ES's first mean) at SIMBICON's walk (Yin et al. 2007,
 // its 2D walk's targets) in the creature's own units, and a search starts
 // with a step of SPREAD of its range around it.
-import { findLegs, mirroredLimbs } from '../../creature/legs.js';
-import { gravityOf } from '../../creature/scale.js';
 import { ConfigError } from '../../support/errors.js';
 import { atan2, cos, sin } from '../../math/index.js';
 
@@ -90,17 +88,18 @@ const plans = new WeakMap();
 /**
  * The plan for a creature, cached: every evaluation asks for it.
  * @param {import('../../creature/skeleton.js').SkeletonModel} model
+ * @param {import('../../creature/body-facts.js').BodyFacts} body
  * @returns {Plan}
  */
-export function planOf(model) {
+export function planOf(model, body) {
   let plan = plans.get(model);
-  if (!plan) plans.set(model, (plan = makePlan(model)));
+  if (!plan) plans.set(model, (plan = makePlan(model, body)));
   return plan;
 }
 
 /** @param {import('../../creature/skeleton.js').SkeletonModel} model */
-function makePlan(model) {
-  const { legs, girdles, hipHeight } = findLegs(model);
+function makePlan(model, body) {
+  const { legs, girdles, hipHeight } = body.legs;
   if (legs.length < 2) {
     throw new ConfigError(`the simbicon controller needs a creature with two or more legs (chains of bones that hang from a branching bone and reach the ground); "${model.name}" has ${legs.length}: use cpg or neural`, { path: 'controller' });
   }
@@ -147,10 +146,10 @@ function makePlan(model) {
       programs.push(p);
     }
   });
-  const limbs = limbJoints(model, { rel, at });
+  const limbs = limbJoints(model, body, { rel, at });
   return {
     legs, hipHeight, genes: Object.freeze(genes), start, frontOffset: offsetOf(front), walkLag, lag, programs, legProgram, legTurns, legOffset,
-    limbs, upperWeight: upperWeight(model, legs, hipHeight),
+    limbs, upperWeight: upperWeight(model, legs, hipHeight, body.gravity),
     drawnRel: bones.map((b, i) => (i > 0 ? rel(i) : 0)),
   };
 }
@@ -204,13 +203,13 @@ function legProgramOf(group, name, { bones, rel, at }) {
  * stride apart; every other joint has its own.
  * @returns {LimbJoint[]}
  */
-function limbJoints(model, { rel, at }) {
+function limbJoints(model, body, { rel, at }) {
   const bones = model.bones;
-  const inLegs = new Set(findLegs(model).legs.flatMap((l) => l.bones));
+  const inLegs = new Set(body.legs.legs.flatMap((l) => l.bones));
   /** @type {Map<number, number[]>} a pair's members, by the bone listed first */
   const mates = new Map();
   const paired = new Set();
-  for (const [a, b] of mirroredLimbs(model)) {
+  for (const [a, b] of body.mirroredLimbs) {
     for (let d = 0; d < Math.min(a.length, b.length); d++) { mates.set(a[d], [a[d], b[d]]); paired.add(b[d]); }
   }
   const out = [];
@@ -230,13 +229,13 @@ function limbJoints(model, { rel, at }) {
 }
 
 /** The upper body's (everything but the legs) weight times its centre's distance from the hips, N·m. */
-function upperWeight(model, legs, hipHeight) {
+function upperWeight(model, legs, hipHeight, gravity) {
   const inLegs = new Set(legs.flatMap((l) => l.bones));
   const parts = [...model.bones.filter((_, i) => !inLegs.has(i)).map((b) => ({ m: b.mass, x: b.x, y: b.y })), { m: model.head.mass, x: model.head.x, y: model.head.y }];
   const mass = parts.reduce((a, b) => a + b.m, 0);
   const ux = parts.reduce((a, b) => a + b.m * b.x, 0) / mass, uy = parts.reduce((a, b) => a + b.m * b.y, 0) / mass;
   const hx = legs.reduce((a, l) => a + l.hip[0], 0) / legs.length, hy = legs.reduce((a, l) => a + l.hip[1], 0) / legs.length;
-  return mass * gravityOf(model) * Math.max(Math.hypot(ux - hx, uy - hy), 0.1 * hipHeight);
+  return mass * gravity * Math.max(Math.hypot(ux - hx, uy - hy), 0.1 * hipHeight);
 }
 
 /**
