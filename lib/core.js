@@ -41,7 +41,7 @@ export { terrainFor, withTerrain, sampleSeeds } from './creature/ground.js';
 export { TASKS, TASK_NAMES, resolveTask } from './fitness/tasks.js';
 export { trajectoryHash } from './simulation/trajectory.js';
 export { DEFAULT_CONFIG, resolveConfig, simulationOptions } from './run/config.js';
-export { registryDescriptors } from './run/registries.js';
+export { registryDescriptors, settingOwner } from './run/registries.js';
 // Named settings known to work (walk, reach, explore, jump, climb): config.recipe.
 export { RECIPES, RECIPE_NAMES, resolveRecipe, recipeSettings } from './recipes/index.js';
 // The run settings a user sets by name (the command line's flags), and the flag an error's path stands for.

@@ -6,7 +6,7 @@
 // that path are shown under the field's own label, never the option's name.
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
-  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton,
+  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, settingOwner,
 } from '../lib/core.js';
 
 const STUDIO = limitsFor('studio');
@@ -80,9 +80,9 @@ export const RUN_FIELDS = [
   // its label and hover text are the optimizer's own word for it (populationLabel): CMA-ES's is λ
   // empty: the optimizer's own default (CMA-ES's λ grows with the genes, and IPOP doubles it: a fixed 20 could pass the studio's limits)
   { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, group: 'how', optional: true, title: 'individuals per generation' },
-  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, group: 'how', title: 'chance that each gene is drawn afresh in a child' },
-  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, group: 'how', title: 'best individuals carried over unchanged' },
-  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, when: { key: 'optimizer', value: 'ga' }, group: 'how',
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, group: 'how', title: 'chance that each gene is drawn afresh in a child' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, group: 'how', title: 'best individuals carried over unchanged' },
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, group: 'how',
     choices: choicesOf('selection', Object.keys(SELECTIONS)),
     title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
   // fewer than a CLI run's 300: a page's run is one to watch
@@ -92,9 +92,9 @@ export const RUN_FIELDS = [
   { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: /** @type {string} */ (DEFAULT_CONFIG.fitness), group: 'judged',
     choices: choicesOf('fitness', Object.keys(PROFILES)),
     title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
-  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' }, group: 'judged',
+  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, group: 'judged',
     title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
-  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' }, group: 'judged',
+  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, group: 'judged',
     title: "the target speed as a Froude number v²/(g h), h the leg length (the hips' height as drawn; a creature without legs, the torso's): people walk near 0.25 and start to run near 0.5, whatever their size" },
   { key: 'task', id: 'task', label: 'task', type: 'select', value: DEFAULT_CONFIG.task, group: 'where',
     choices: choicesOf('task', TASK_NAMES),
@@ -106,6 +106,8 @@ export const RUN_FIELDS = [
   { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, group: 'where', title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, group: 'run', title: 'the same seed and settings give the same run' },
 ];
+// a kind's own setting shows only while that kind is chosen: the registry says whose it is
+for (const f of RUN_FIELDS) f.when ??= settingOwner(f.key) ?? undefined;
 
 const $ = (id) => document.getElementById(id);
 

@@ -66,3 +66,32 @@ export function registryDescriptors() {
     }),
   });
 }
+
+/** The run option that chooses a kind of each registry whose kinds own settings. */
+const CHOSEN_BY = Object.freeze({ optimizers: 'optimizer', controllers: 'controller', fitness: 'fitness' });
+
+/** @type {Map<string, { key: string, value: string }> | undefined} */
+let owners;
+
+/**
+ * The kind that owns a run option, as the choice a form shows it with: a
+ * setting under a kind's settingsKey (`locomotion.seconds`, `cmaes.sigma0`),
+ * or one of a kind that keeps its settings at the config's top level (the
+ * GA's `mutationRate`). Null: no kind owns it (it applies to every run).
+ * @param {string} key  a run option's path
+ * @returns {{ key: string, value: string } | null}
+ */
+export function settingOwner(key) {
+  if (!owners) {
+    owners = new Map();
+    const all = registryDescriptors();
+    for (const [registry, chosenBy] of Object.entries(CHOSEN_BY)) {
+      for (const kind of /** @type {KindDescriptor[]} */ (all[/** @type {keyof typeof all} */ (registry)])) {
+        for (const setting of Object.keys(kind.settings)) {
+          owners.set(kind.settingsKey ? `${kind.settingsKey}.${setting}` : setting, Object.freeze({ key: chosenBy, value: kind.name }));
+        }
+      }
+    }
+  }
+  return owners.get(key) ?? null;
+}

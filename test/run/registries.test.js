@@ -5,7 +5,7 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { registryDescriptors } from '../../lib/run/registries.js';
+import { registryDescriptors, settingOwner } from '../../lib/run/registries.js';
 import { OPTIMIZERS } from '../../lib/optimizers/index.js';
 import { CONTROLLERS } from '../../lib/controllers/index.js';
 import { PROFILES, LEGACY_PROFILES } from '../../lib/fitness/index.js';
@@ -71,5 +71,21 @@ describe('every kind\'s settings', () => {
     const all = registryDescriptors();
     expect(JSON.parse(JSON.stringify(all))).toEqual(all);
     for (const k of Object.values(all).flat()) expect(k.label, k.name).toMatch(/\S/);
+  });
+
+  it("says which kind owns a setting, so that a form shows it with that kind's choice alone", () => {
+    expect(settingOwner('mutationRate')).toEqual({ key: 'optimizer', value: 'ga' });
+    expect(settingOwner('selection')).toEqual({ key: 'optimizer', value: 'ga' });
+    expect(settingOwner('cmaes.sigma0')).toEqual({ key: 'optimizer', value: 'cmaes' });
+    expect(settingOwner('locomotion.froude')).toEqual({ key: 'fitness', value: 'locomotion' });
+    expect(settingOwner('cpg.servoGain')).toEqual({ key: 'controller', value: 'cpg' });
+    // a run's own options belong to no kind
+    for (const key of ['populationSize', 'seed', 'generations', 'cmaes']) expect(settingOwner(key), key).toBeNull();
+    // every kind's every setting has its owner
+    for (const [registry, chosenBy] of [['optimizers', 'optimizer'], ['controllers', 'controller'], ['fitness', 'fitness']]) {
+      for (const kind of registryDescriptors()[registry]) {
+        for (const k of Object.keys(kind.settings)) expect(settingOwner(kind.settingsKey ? `${kind.settingsKey}.${k}` : k)).toEqual({ key: chosenBy, value: kind.name });
+      }
+    }
   });
 });
