@@ -24,6 +24,8 @@ import { ConfigError } from '../../support/errors.js';
 import { createGeneSpace, BOX } from '../../genome/gene-space.js';
 import { createBoundTransform } from './bound-transform.js';
 import { fillNormal, normalQuantile } from '../normal.js';
+import { createAskGuard } from '../ask-tell.js';
+import { runLimits, recordProgress, stopReason, nextLambda } from './restarts.js';
 import { exp, log, pow } from '../../math/index.js';
 
 /**
@@ -223,6 +225,16 @@ function checkState(s, n) {
 }
 
 /**
+ * Refuses a score CMA-ES cannot rank: its update weighs samples by rank, and a NaN has none.
+ * @param {ArrayLike<number>} scores
+ */
+function finiteScores(scores) {
+  for (let k = 0; k < scores.length; k++) {
+    if (!Number.isFinite(scores[k])) throw new RangeError(`tell() expected finite scores, got ${scores[k]} at ${k}`);
+  }
+}
+
+/**
  * @param {CmaesOptions} options
  */
 export function createCmaes(options) {
@@ -268,16 +280,12 @@ export function createCmaes(options) {
   let B;         // eigenvectors of C (columns)
   let D;         // square roots of C's eigenvalues
   let minStd;    // per-coordinate std floor (box units)
-  let historyLength;
-  let flatLimit;
-  let stallLimit;
+  let limits;    // how long the current run may go on (restarts.js)
   function derive() {
     p = cmaesParameters(n, s.lambda, settings.active);
     minStd = space.step.map((step, i) => (space.integer[i]
       ? step * integerStdLowerBound(n, p.mueff, space.integerCount, space.boolean[i]) : 0));
-    historyLength = 10 + Math.ceil((30 * n) / s.lambda);
-    flatLimit = settings.tolFlatFitness ?? Math.round(3 + (30 * space.integerCount) / n);
-    stallLimit = settings.stallGenerations ?? historyLength;
+    limits = runLimits(n, s.lambda, space.integerCount, settings);
     decompose();
   }
   function decompose() {
@@ -305,33 +313,86 @@ export function createCmaes(options) {
     return out;
   };
 
-  /** @type {number[][] | null} genotypes handed out by ask() and not yet told */
-  let pending = null;
-  let pendingChromosomes = null;
+  /** @type {ReturnType<typeof createAskGuard<{ xs: number[][], chromosomes: number[][] }>>} genotypes (xs) handed out by ask() and not yet told */
+  const pending = createAskGuard();
 
   function restartRun() {
     const restart = s.restart + 1;
-    const lambda = Math.max(s.lambda, Math.floor(lambda0 * pow(settings.populationGrowth, Math.min(restart, settings.restarts))));
-    Object.assign(s, freshRun(restart, lambda, uniformMean()));
+    Object.assign(s, freshRun(restart, nextLambda(s, restart, lambda0, settings), uniformMean()));
     derive();
   }
 
-  /** Why the current run should end, or null (pycma's termination criteria, plus a stall limit). */
-  function stopReason(sortedScores) {
-    const h = s.history;
-    const range = (xs) => Math.max(...xs) - Math.min(...xs);
-    const full = h.length >= historyLength;
-    if (full && range(h) < settings.tolFunHist) return 'tolFunHist';
-    if (full && range(h) < settings.tolFun && range(sortedScores) < settings.tolFun) return 'tolFun';
-    if (s.flat >= flatLimit) return 'tolFlatFitness';
-    let small = true;
-    for (let i = 0; i < n && small; i++) small = s.sigma * Math.sqrt(s.C[i][i]) < settings.tolX && s.sigma * Math.abs(s.pc[i]) < settings.tolX;
-    if (small) return 'tolX';
-    const dmax = Math.max(...D);
-    const dmin = Math.min(...D);
-    if ((dmax / dmin) ** 2 > settings.tolConditionCov) return 'tolConditionCov';
-    if (s.runGeneration - s.runBestGeneration >= stallLimit) return 'stall';
-    return null;
+  /**
+   * CMA-ES's update from one generation's samples, ranked: the mean, the
+   * evolution paths, the covariance and the step size.
+   * @param {number[][]} xs  the samples, in ask order
+   * @param {number[]} order  their indices, best first
+   * @param {number[]} sorted  their scores, best first (with the elitist run best, changed in place)
+   */
+  function adapt(xs, order, sorted) {
+    const { mu, weights, mueff, cs, ds, cc, c1, cmu, chiN } = p;
+    const old = s.mean;
+    let ys = order.map((k) => xs[k].map((v, i) => (v - old[i]) / s.sigma));
+    if (settings.elitist && s.runBestX && s.runBest > sorted[0]) {
+      // pycma's CMA_elitist: the run's best so far joins the ranking (it
+      // is known, so it costs no evaluation), its step clipped to the
+      // Mahalanobis length of a typical sample as pycma clips injections.
+      const y = s.runBestX.map((v, i) => (v - old[i]) / s.sigma);
+      const len = Math.hypot(...invSqrt(y));
+      const limit = Math.sqrt(n) + (2 * n) / (n + 2);
+      ys = [len > limit ? y.map((v) => (v * limit) / len) : y, ...ys.slice(0, -1)];
+      sorted.unshift(s.runBest);
+      sorted.pop();
+    }
+    const yw = new Array(n).fill(0);
+    for (let r = 0; r < mu; r++) for (let i = 0; i < n; i++) yw[i] += weights[r] * ys[r][i];
+    s.mean = old.map((m, i) => m + s.sigma * yw[i]);
+    const cy = invSqrt(yw);
+    const fs = Math.sqrt(cs * (2 - cs) * mueff);
+    s.ps = s.ps.map((v, i) => (1 - cs) * v + fs * cy[i]);
+    const psNorm = Math.hypot(...s.ps);
+    const hsig = psNorm / Math.sqrt(1 - pow(1 - cs, 2 * (s.runGeneration + 1))) < (1.4 + 2 / (n + 1)) * chiN ? 1 : 0;
+    const fc = hsig * Math.sqrt(cc * (2 - cc) * mueff);
+    s.pc = s.pc.map((v, i) => (1 - cc) * v + fc * yw[i]);
+    // Negative weights act on y rescaled to the length of a typical sample
+    // (w° of eq. 46), so that a far-off bad sample cannot shrink C to nothing.
+    const wo = weights.map((w, r) => {
+      if (w >= 0) return w;
+      const v = invSqrt(ys[r]);
+      return (w * n) / Math.max(1e-300, v.reduce((a, b) => a + b * b, 0));
+    });
+    const wsum = weights.reduce((a, b) => a + b, 0);
+    const keep = 1 + c1 * (1 - hsig) * cc * (2 - cc) - c1 - cmu * wsum;
+    const C = s.C;
+    for (let i = 0; i < n; i++) {
+      for (let j = i; j < n; j++) {
+        let rank = 0;
+        for (let r = 0; r < ys.length; r++) if (wo[r] !== 0) rank += wo[r] * ys[r][i] * ys[r][j];
+        const v = keep * C[i][j] + c1 * s.pc[i] * s.pc[j] + cmu * rank;
+        C[i][j] = v;
+        C[j][i] = v;
+      }
+    }
+    // pycma caps the exponent at 1: one generation at most multiplies σ by e.
+    s.sigma *= exp(Math.min(1, (cs / ds) * (psNorm / chiN - 1)));
+    limitStds(C);
+  }
+
+  /**
+   * Per-coordinate std limits, as a diagonal rescaling of C (which keeps it
+   * positive definite and its correlations): integer coordinates keep their
+   * floor, and no coordinate's std exceeds a third of the box (pycma's
+   * maxstd_boundrange), past which sampling is merely uniform.
+   * @param {number[][]} C
+   */
+  function limitStds(C) {
+    for (let i = 0; i < n; i++) {
+      const std = s.sigma * Math.sqrt(C[i][i]);
+      const f = std < minStd[i] ? minStd[i] / std : std > BOX / 3 ? BOX / 3 / std : 1;
+      if (f !== 1) {
+        for (let j = 0; j < n; j++) { C[i][j] *= f; C[j][i] *= f; }
+      }
+    }
   }
 
   return {
@@ -347,21 +408,22 @@ export function createCmaes(options) {
 
     /** @returns {number[][]} λ chromosomes */
     ask() {
-      if (pending) throw new Error('ask() called twice without tell()');
-      const z = fillNormal(random, new Float64Array(n * s.lambda));
-      pending = [];
-      pendingChromosomes = [];
-      for (let k = 0; k < s.lambda; k++) {
-        const x = new Array(n);
-        for (let i = 0; i < n; i++) {
-          let a = 0;
-          for (let j = 0; j < n; j++) a += B[i][j] * D[j] * z[k * n + j];
-          x[i] = s.mean[i] + s.sigma * a;
+      return pending.asked(() => {
+        const z = fillNormal(random, new Float64Array(n * s.lambda));
+        const xs = [];
+        const chromosomes = [];
+        for (let k = 0; k < s.lambda; k++) {
+          const x = new Array(n);
+          for (let i = 0; i < n; i++) {
+            let a = 0;
+            for (let j = 0; j < n; j++) a += B[i][j] * D[j] * z[k * n + j];
+            x[i] = s.mean[i] + s.sigma * a;
+          }
+          xs.push(x);
+          chromosomes.push(space.toChromosome(x.map((v, i) => transform.transform(v, i))));
         }
-        pending.push(x);
-        pendingChromosomes.push(space.toChromosome(x.map((v, i) => transform.transform(v, i))));
-      }
-      return pendingChromosomes.map((c) => c.slice());
+        return { xs, chromosomes };
+      }).chromosomes.map((c) => c.slice());
     },
 
     /**
@@ -370,15 +432,7 @@ export function createCmaes(options) {
      * @param {unknown[]} [details]
      */
     tell(scores, details) {
-      if (!pending) throw new Error('tell() called without ask()');
-      if (scores.length !== pending.length) throw new RangeError(`tell() expected ${pending.length} scores, got ${scores.length}`);
-      for (let k = 0; k < scores.length; k++) {
-        if (!Number.isFinite(scores[k])) throw new RangeError(`tell() expected finite scores, got ${scores[k]} at ${k}`);
-      }
-      const xs = pending;
-      const chromosomes = pendingChromosomes;
-      pending = null;
-      pendingChromosomes = null;
+      const { xs, chromosomes } = pending.told(scores, finiteScores);
       const generation = s.generation;
       /** @type {import('../ga/genetic-algorithm.js').Individual[]} */
       const evaluated = chromosomes.map((chromosome, k) => ({ chromosome, score: scores[k], generation, details: details?.[k] }));
@@ -387,76 +441,12 @@ export function createCmaes(options) {
       const sorted = order.map((k) => scores[k]);
       const top = evaluated[order[0]];
       if (!s.best.length || top.score > s.best[0].score) s.best = [top];
-
-      const { mu, weights, mueff, cs, ds, cc, c1, cmu, chiN } = p;
-      const old = s.mean;
-      let ys = order.map((k) => xs[k].map((v, i) => (v - old[i]) / s.sigma));
-      if (settings.elitist && s.runBestX && s.runBest > sorted[0]) {
-        // pycma's CMA_elitist: the run's best so far joins the ranking (it
-        // is known, so it costs no evaluation), its step clipped to the
-        // Mahalanobis length of a typical sample as pycma clips injections.
-        const y = s.runBestX.map((v, i) => (v - old[i]) / s.sigma);
-        const len = Math.hypot(...invSqrt(y));
-        const limit = Math.sqrt(n) + (2 * n) / (n + 2);
-        ys = [len > limit ? y.map((v) => (v * limit) / len) : y, ...ys.slice(0, -1)];
-        sorted.unshift(s.runBest);
-        sorted.pop();
-      }
-      const yw = new Array(n).fill(0);
-      for (let r = 0; r < mu; r++) for (let i = 0; i < n; i++) yw[i] += weights[r] * ys[r][i];
-      s.mean = old.map((m, i) => m + s.sigma * yw[i]);
-      const cy = invSqrt(yw);
-      const fs = Math.sqrt(cs * (2 - cs) * mueff);
-      s.ps = s.ps.map((v, i) => (1 - cs) * v + fs * cy[i]);
-      const psNorm = Math.hypot(...s.ps);
-      const hsig = psNorm / Math.sqrt(1 - pow(1 - cs, 2 * (s.runGeneration + 1))) < (1.4 + 2 / (n + 1)) * chiN ? 1 : 0;
-      const fc = hsig * Math.sqrt(cc * (2 - cc) * mueff);
-      s.pc = s.pc.map((v, i) => (1 - cc) * v + fc * yw[i]);
-      // Negative weights act on y rescaled to the length of a typical sample
-      // (w° of eq. 46), so that a far-off bad sample cannot shrink C to nothing.
-      const wo = weights.map((w, r) => {
-        if (w >= 0) return w;
-        const v = invSqrt(ys[r]);
-        return (w * n) / Math.max(1e-300, v.reduce((a, b) => a + b * b, 0));
-      });
-      const wsum = weights.reduce((a, b) => a + b, 0);
-      const keep = 1 + c1 * (1 - hsig) * cc * (2 - cc) - c1 - cmu * wsum;
-      const C = s.C;
-      for (let i = 0; i < n; i++) {
-        for (let j = i; j < n; j++) {
-          let rank = 0;
-          for (let r = 0; r < ys.length; r++) if (wo[r] !== 0) rank += wo[r] * ys[r][i] * ys[r][j];
-          const v = keep * C[i][j] + c1 * s.pc[i] * s.pc[j] + cmu * rank;
-          C[i][j] = v;
-          C[j][i] = v;
-        }
-      }
-      // pycma caps the exponent at 1: one generation at most multiplies σ by e.
-      s.sigma *= exp(Math.min(1, (cs / ds) * (psNorm / chiN - 1)));
-      // Per-coordinate std limits, as a diagonal rescaling of C (which keeps
-      // it positive definite and its correlations): integer coordinates keep
-      // their floor, and no coordinate's std exceeds a third of the box
-      // (pycma's maxstd_boundrange), past which sampling is merely uniform.
-      for (let i = 0; i < n; i++) {
-        const std = s.sigma * Math.sqrt(C[i][i]);
-        const f = std < minStd[i] ? minStd[i] / std : std > BOX / 3 ? BOX / 3 / std : 1;
-        if (f !== 1) {
-          for (let j = 0; j < n; j++) { C[i][j] *= f; C[j][i] *= f; }
-        }
-      }
+      adapt(xs, order, sorted);
       s.generation += 1;
       s.evaluations += scores.length;
-      s.runGeneration += 1;
-      s.history.push(sorted[0]);
-      if (s.history.length > historyLength) s.history.shift();
-      if (s.runBest === null || scores[order[0]] > s.runBest) {
-        s.runBest = scores[order[0]];
-        s.runBestGeneration = s.runGeneration;
-        s.runBestX = xs[order[0]].slice();
-      }
-      s.flat = sorted[0] === sorted[Math.min(sorted.length - 1, Math.ceil(0.1 + s.lambda / 4) - 1)] ? s.flat + 1 : 0;
+      recordProgress(s, { best: scores[order[0]], bestX: xs[order[0]], sorted }, limits);
       decompose();
-      const stopped = stopReason(sorted);
+      const stopped = stopReason(s, sorted, D, settings, limits);
       const report = { sigma: s.sigma, populationSize: s.lambda, restarts: s.restart };
       if (stopped) {
         report.restartedOn = stopped;
@@ -467,7 +457,7 @@ export function createCmaes(options) {
 
     /** @returns {CmaesState} */
     getState() {
-      if (pending) throw new Error('getState() between ask() and tell()');
+      pending.idle();
       return structuredClone({ ...s, random: random.getState() });
     },
   };

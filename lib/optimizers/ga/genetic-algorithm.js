@@ -8,6 +8,7 @@ import { SELECTIONS } from './selection.js';
 import { createRandom } from '../../support/random.js';
 import { checkOptions, integerIn, numberIn, oneOf, withSpec } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
+import { createAskGuard } from '../ask-tell.js';
 
 /**
  * @typedef {object} Individual
@@ -95,8 +96,8 @@ export function createGeneticAlgorithm(options) {
   let population = [];
   /** @type {Individual[]} best of the whole run, best first */
   let best = [];
-  /** @type {number[][] | null} chromosomes handed out by ask() and not yet told */
-  let pending = null;
+  /** @type {ReturnType<typeof createAskGuard<{ chromosomes: number[][] }>>} chromosomes handed out by ask() and not yet told */
+  const pending = createAskGuard();
   if (state) {
     // A state told its first generation holds a whole population: restored
     // into another size, selection would breed from the wrong pool.
@@ -135,11 +136,10 @@ export function createGeneticAlgorithm(options) {
      * @returns {number[][]}
      */
     ask() {
-      if (pending) throw new Error('ask() called twice without tell()');
-      pending = generation === 0
+      const { chromosomes } = pending.asked(() => ({ chromosomes: generation === 0
         ? Array.from({ length: populationSize }, draw)
-        : breed(populationSize - best.slice(0, elites).length);
-      return pending.map((c) => c.slice());
+        : breed(populationSize - best.slice(0, elites).length) }));
+      return chromosomes.map((c) => c.slice());
     },
 
     /**
@@ -151,12 +151,7 @@ export function createGeneticAlgorithm(options) {
      * @returns {{ generation: number, evaluated: Individual[], elite: Individual }}
      */
     tell(scores, details) {
-      if (!pending) throw new Error('tell() called without ask()');
-      if (scores.length !== pending.length) {
-        throw new RangeError(`tell() expected ${pending.length} scores, got ${scores.length}`);
-      }
-      const evaluated = pending.map((chromosome, k) => ({ chromosome, score: scores[k], generation, details: details?.[k] }));
-      pending = null;
+      const evaluated = pending.told(scores).chromosomes.map((chromosome, k) => ({ chromosome, score: scores[k], generation, details: details?.[k] }));
       population = [...best.slice(0, elites), ...evaluated];
       // Stable sort: among equals the earlier-found individual stays ahead, so
       // ties resolve the same way on every run.
@@ -173,7 +168,7 @@ export function createGeneticAlgorithm(options) {
      * @returns {GeneticAlgorithmState}
      */
     getState() {
-      if (pending) throw new Error('getState() between ask() and tell()');
+      pending.idle();
       return { generation, population, best, random: random.getState() };
     },
   };

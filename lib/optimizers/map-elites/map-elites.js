@@ -18,6 +18,7 @@ import { createGridArchive } from './archive.js';
 import { createIsoLineEmitter, randomGenotypes } from './emitters.js';
 import { createScheduler } from './scheduler.js';
 import { checkDescriptorSpec } from './descriptor-spec.js';
+import { createAskGuard } from '../ask-tell.js';
 
 /**
  * @typedef {object} MapElitesSettings  the run's `mapElites` settings (config.mapElites)
@@ -140,8 +141,8 @@ export function createMapElites(options) {
   let evaluations = state?.evaluations ?? 0;
   /** @type {import('../ga/genetic-algorithm.js').Individual[]} */
   let best = state ? structuredClone(state.best) : [];
-  /** @type {{ genotypes: number[][], chromosomes: number[][] } | null} */
-  let pending = null;
+  /** @type {ReturnType<typeof createAskGuard<{ genotypes: number[][], chromosomes: number[][] }>>} the batch out, not yet told */
+  const pending = createAskGuard();
 
   const stats = () => ({ coverage: archive.coverage, qdScore: archive.qdScore(o.qdOffset), cells: archive.size });
 
@@ -157,13 +158,13 @@ export function createMapElites(options) {
     stats,
 
     ask() {
-      if (pending) throw new Error('ask() called twice without tell()');
-      const random0 = Math.max(0, Math.min(o.batchSize, settings.initialEvaluations - evaluations));
-      const genotypes = random0 > 0
-        ? randomGenotypes(n, random0, random)
-        : scheduler.ask(o.batchSize, random).genotypes;
-      pending = { genotypes, chromosomes: genotypes.map((g) => space.toChromosome(g)) };
-      return pending.chromosomes.map((c) => c.slice());
+      return pending.asked(() => {
+        const random0 = Math.max(0, Math.min(o.batchSize, settings.initialEvaluations - evaluations));
+        const genotypes = random0 > 0
+          ? randomGenotypes(n, random0, random)
+          : scheduler.ask(o.batchSize, random).genotypes;
+        return { genotypes, chromosomes: genotypes.map((g) => space.toChromosome(g)) };
+      }).chromosomes.map((c) => c.slice());
     },
 
     /**
@@ -171,10 +172,7 @@ export function createMapElites(options) {
      * @param {any[]} [details]  evaluation results: a failed one (`failed`) is never archived
      */
     tell(scores, details) {
-      if (!pending) throw new Error('tell() called without ask()');
-      if (scores.length !== pending.chromosomes.length) throw new RangeError(`tell() expected ${pending.chromosomes.length} scores, got ${scores.length}`);
-      const { genotypes, chromosomes } = pending;
-      pending = null;
+      const { genotypes, chromosomes } = pending.told(scores);
       const g = generation;
       const evaluated = chromosomes.map((chromosome, k) => ({ chromosome, score: scores[k], generation: g, details: details?.[k] }));
       const statuses = scheduler.tell(evaluated.map((ind, k) => {
@@ -191,7 +189,7 @@ export function createMapElites(options) {
 
     /** @returns {MapElitesState} */
     getState() {
-      if (pending) throw new Error('getState() between ask() and tell()');
+      pending.idle();
       return { optimizer: 'map-elites', generation, evaluations, archive: archive.getState(), best: structuredClone(best), random: random.getState() };
     },
   };
