@@ -5,6 +5,7 @@ import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from '../terrain/index.js';
 import { bodyLength, startOverlap, validateSkeleton } from './skeleton.js';
 import { SkeletonError, ConfigError } from '../support/errors.js';
 import { brief } from '../support/brief.js';
+import { seedRule } from '../support/options.js';
 
 /** Seeds kept per model: a run uses a handful; replays on unseen seeds add one each. */
 const KEPT = 64;
@@ -93,8 +94,8 @@ export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
   if (seed !== undefined && !SEEDED_KINDS.includes(k)) {
     throw new ConfigError(`${k === 'flat' ? 'flat ground' : 'a polyline'} has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
   }
-  if (seed !== undefined && (!Number.isSafeInteger(seed) || seed < 0 || seed > 0xffffffff)) {
-    throw new ConfigError(`expected an integer in [0, 4294967295], found ${brief(seed)}`, { path: 'terrainSeed' });
+  if (seed !== undefined && seedRule(seed)) {
+    throw new ConfigError(`${seedRule(seed)}, found ${brief(seed)}`, { path: 'terrainSeed' });
   }
   if (k === 'flat' && current.kind === 'flat') return model;
   const terrain = k === current.kind ? { ...current } : { kind: k };

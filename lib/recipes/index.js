@@ -9,7 +9,7 @@
 // and their commands); a goal no setting reaches yet (running) is not offered.
 import { findLegs } from '../creature/legs.js';
 import { ConfigError } from '../support/errors.js';
-import { closestName } from '../support/options.js';
+import { closestName, isPlainObject } from '../support/options.js';
 import { brief } from '../support/brief.js';
 
 /**
@@ -83,8 +83,6 @@ export function resolveRecipe(name, { file } = {}) {
   throw new ConfigError(`unknown recipe ${brief(name, 42)} (${near ? `did you mean "${near}"? ` : ''}recipes: ${RECIPE_NAMES.join(', ')})`, { path: 'recipe', file });
 }
 
-const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
-
 /**
  * A run's options with its recipe's settings under them: each setting the
  * options leave out taken from the recipe, `recipe` replaced by `fromRecipe`.
@@ -96,7 +94,7 @@ const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v)
  * @returns {Record<string, any>}
  */
 export function applyRecipe(options, { model, file } = {}) {
-  if (!isObject(options) || options.recipe === undefined) return options;
+  if (!isPlainObject(options) || options.recipe === undefined) return options;
   const { recipe: name, ...given } = options;
   const recipe = resolveRecipe(name, { file });
   if (given.fromRecipe !== undefined) {

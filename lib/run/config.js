@@ -6,7 +6,7 @@ import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES
 import { TASK_NAMES, resolveTask } from '../fitness/tasks.js';
 import { GA_DEFAULTS, GA_RUN_SETTINGS } from '../optimizers/ga/genetic-algorithm.js';
 import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
-import { checkOptions, integerIn, numberIn, boolean, oneOf, plainObject } from '../support/options.js';
+import { checkOptions, integerIn, numberIn, boolean, oneOf, plainObject, seedRule, isPlainObject } from '../support/options.js';
 import { GAIT_MEASURES } from '../gait/descriptors.js';
 import { CONTROLLERS, CONTROLLER_NAMES, CONTROLLER_MEASURES, DEFAULT_CONTROLLER, resolveControllerConfig, controllerSpec } from '../controllers/index.js';
 import { LIBRARY_LIMITS as LIB, LIMITS } from '../support/limits.js';
@@ -102,7 +102,7 @@ export const DEFAULT_CONFIG = Object.freeze({
 // The library's limits (lib/support/limits.js) are these ranges; a tighter profile
 // (the studio's, a queue worker's) is checked after them.
 const RULES = {
-  seed: integerIn(0, 0xffffffff),
+  seed: seedRule,
   generations: integerIn(1, LIB.generations),
   populationSize: integerIn(2, LIB.populationSize),
   // the top-level settings of the optimizer that keeps them there (the report's GA)
@@ -222,7 +222,7 @@ function resolveProfileSettings(config, options, profile, { file }) {
     const given = options[p.settings.key];
     if (given !== undefined) {
       // the first setting given, so that the CLI names the flag typed (--seconds, not locomotion)
-      const first = given && typeof given === 'object' && !Array.isArray(given) ? Object.keys(given)[0] : undefined;
+      const first = isPlainObject(given) ? Object.keys(given)[0] : undefined;
       throw new ConfigError(`settings of a fitness profile this run does not use (its profile is "${profile.name}")`, { path: first ? `${p.settings.key}.${first}` : p.settings.key, file });
     }
   }

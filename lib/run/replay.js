@@ -3,6 +3,7 @@ import { parseEliteDocument } from './elite.js';
 import { simulate } from '../simulation/simulate.js';
 import { simulationOptions } from './config.js';
 import { ReplayMismatchError, ConfigError } from '../support/errors.js';
+import { seedRule } from '../support/options.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
 import { reportProfile } from '../fitness/index.js';
 import { sameEngine, describeEngine, engineIdentity } from '../simulation/engine-identity.js';
@@ -44,8 +45,8 @@ export function replayElite(doc, engine, { file, recordEvery, contacts, gait, te
     if (!SEEDED_KINDS.includes(kind)) {
       throw new ConfigError(`the elite was bred on ${kind === 'flat' ? 'flat ground' : 'a polyline'}, which has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
     }
-    if (!Number.isSafeInteger(terrainSeed) || terrainSeed < 0 || terrainSeed > 0xffffffff) {
-      throw new ConfigError(`expected an integer in [0, 4294967295], found ${terrainSeed}`, { path: 'terrainSeed' });
+    if (seedRule(terrainSeed)) {
+      throw new ConfigError(`${seedRule(terrainSeed)}, found ${terrainSeed}`, { path: 'terrainSeed' });
     }
   }
   const sim = { ...simulationOptions(elite.config), recordEvery, contacts, gait };

@@ -6,6 +6,7 @@ import { withTerrain } from '../creature/ground.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
 import { checkRun } from './check-run.js';
 import { SkelevoError, ConfigError } from '../support/errors.js';
+import { isPlainObject } from '../support/options.js';
 import { RECIPES } from '../recipes/index.js';
 import { OPTIMIZERS } from '../optimizers/index.js';
 import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './studio-limits.js';
@@ -42,7 +43,7 @@ function optimizerPopulation(config) {
   const key = OPTIMIZERS[config.optimizer ?? recipe?.settings.optimizer ?? '']?.populationKey;
   if (!key || key === 'populationSize' || config.populationSize === undefined) return config;
   const [head, tail] = key.split('.');
-  const own = config[head] !== null && typeof config[head] === 'object' && !Array.isArray(config[head]) ? config[head] : undefined;
+  const own = isPlainObject(config[head]) ? config[head] : undefined;
   if (config[head] !== undefined && !own) return config; // malformed: the library's message names it
   if (own?.[tail] !== undefined) return config;
   // populationSize kept as well: the form shows the run's own settings again from it

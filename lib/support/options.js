@@ -5,6 +5,7 @@
 // is an error, so that a misspelt option is never silently ignored.
 import { ConfigError } from './errors.js';
 import { brief, briefKey } from './brief.js';
+import { SEED_MAX } from './random.js';
 
 /**
  * A rule returns null for a good value, else what was expected. It carries
@@ -46,8 +47,14 @@ export const boolean = withSpec((v) => (typeof v === 'boolean' ? null : 'expecte
 export const oneOf = (values) => withSpec((v) => (values.includes(v) ? null : `expected one of ${values.map((x) => JSON.stringify(x)).join(', ')}`),
   { enum: Object.freeze([...values]) });
 
+/** @param {unknown} v  @returns {v is Record<string, unknown>} an object, neither null nor an array */
+export const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
 /** An object whose own keys some other resolver checks (a kind's settings, weights). */
-export const plainObject = withSpec((v) => (v !== null && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'), { type: 'object' });
+export const plainObject = withSpec((v) => (isPlainObject(v) ? null : 'expected an object'), { type: 'object' });
+
+/** A seed (lib/support/random.js): the one rule for every seed a config or an option gives. */
+export const seedRule = integerIn(0, SEED_MAX);
 
 /**
  * Merges `options` over `defaults` and checks every key against `rules`.

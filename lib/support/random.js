@@ -25,12 +25,18 @@ function splitmix32(seed) {
   };
 }
 
+/** The largest seed: every seed a run, a terrain or a random source takes is an integer in [0, SEED_MAX]. */
+export const SEED_MAX = 0xffffffff;
+
+/** @param {unknown} v */
+export const isSeed = (v) => Number.isInteger(v) && /** @type {number} */ (v) >= 0 && /** @type {number} */ (v) <= SEED_MAX;
+
 /**
  * @param {number} seed  an integer in [0, 2^32)
  * @returns {Random}
  */
 export function createRandom(seed) {
-  if (!Number.isInteger(seed) || seed < 0 || seed > 0xffffffff) {
+  if (!isSeed(seed)) {
     throw new RangeError(`seed must be an integer in [0, 4294967295], got ${seed}`);
   }
   const sm = splitmix32(seed);
@@ -46,7 +52,7 @@ export function createRandom(seed) {
  * @returns {Random}
  */
 export function fromState(state) {
-  if (!Array.isArray(state) || state.length !== 4 || !state.every((w) => Number.isInteger(w) && w >= 0 && w <= 0xffffffff)) {
+  if (!Array.isArray(state) || state.length !== 4 || !state.every(isSeed)) {
     throw new RangeError('random state must be four unsigned 32-bit integers');
   }
   let [a, b, c, d] = state;

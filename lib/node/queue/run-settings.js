@@ -13,12 +13,12 @@ import { validateRunChromosome } from '../../run/genes.js';
 import { GAIT_MEASURES } from '../../gait/descriptors.js';
 import { BODY_MEASURES } from '../../creature/body.js';
 import { ConfigError } from '../../support/errors.js';
+import { isPlainObject } from '../../support/options.js';
 import { PROFILES, LEGACY_PROFILES } from '../../fitness/index.js';
 
 export const QUEUE_LIMITS = limitsFor('queue');
 
 const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain', 'body', 'jointSpeed', 'fitnessSettings'];
-const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
  * The run configuration a run's simulation options come from (those that
@@ -26,7 +26,7 @@ const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v)
  * @param {any} sim
  */
 function configOf(sim) {
-  if (!isObject(sim)) throw new ConfigError('expected an object', { path: 'simulation' });
+  if (!isPlainObject(sim)) throw new ConfigError('expected an object', { path: 'simulation' });
   const stray = Object.keys(sim).find((k) => !SIMULATION_KEYS.includes(k));
   if (stray) throw new ConfigError(`unknown option (known: ${SIMULATION_KEYS.join(', ')})`, { path: `simulation.${stray}` });
   const { descriptor, controller, perturbTrain, body, fitnessSettings, ...config } = sim;
@@ -37,17 +37,17 @@ function configOf(sim) {
     config[key] = fitnessSettings;
   }
   if (body !== undefined) {
-    if (!isObject(body)) throw new ConfigError('expected { mode, range }', { path: 'simulation.body' });
+    if (!isPlainObject(body)) throw new ConfigError('expected { mode, range }', { path: 'simulation.body' });
     config.body = body.mode;
     config.bodyRange = body.range;
   }
   if (controller !== undefined) {
-    if (!isObject(controller) || typeof controller.kind !== 'string') throw new ConfigError('expected { kind, settings }', { path: 'simulation.controller' });
+    if (!isPlainObject(controller) || typeof controller.kind !== 'string') throw new ConfigError('expected { kind, settings }', { path: 'simulation.controller' });
     config.controller = controller.kind;
     config[controller.kind] = controller.settings;
   }
   if (perturbTrain !== undefined) {
-    if (!isObject(perturbTrain)) throw new ConfigError('expected { trials, seed }', { path: 'simulation.perturbTrain' });
+    if (!isPlainObject(perturbTrain)) throw new ConfigError('expected { trials, seed }', { path: 'simulation.perturbTrain' });
     config.perturbTrain = perturbTrain.trials;
     config.seed = perturbTrain.seed;
   }

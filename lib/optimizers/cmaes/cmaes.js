@@ -19,7 +19,7 @@
 // that this module stays in the browser-safe core while Node uses ml-matrix's
 // (lib/node/engines/eigen.js).
 import { createRandom } from '../../support/random.js';
-import { checkOptions, integerIn, numberIn, boolean, withSpec } from '../../support/options.js';
+import { checkOptions, integerIn, numberIn, boolean, withSpec, plainObject, seedRule } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
 import { createGeneSpace, BOX } from '../../genome/gene-space.js';
 import { createBoundTransform } from './bound-transform.js';
@@ -170,10 +170,10 @@ const OPTION_RULES = {
   ...CMAES_RULES,
   genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
   eigen: (v) => (typeof v === 'function' ? null : 'expected a symmetric eigensolver function (skelevo passes ml-matrix\'s in Node)'),
-  settings: (v) => (v && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  settings: plainObject,
   mean0: (v) => (Array.isArray(v) && v.every(Number.isFinite) ? null : 'expected an array of numbers'),
   random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
-  seed: integerIn(0, 0xffffffff),
+  seed: seedRule,
   state: (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'cmaes' ? null : 'expected a CMA-ES state from getState()'),
 };
 

@@ -6,7 +6,7 @@ import { mutateUniform } from './mutation.js';
 import { twoPointCrossover } from './crossover.js';
 import { SELECTIONS } from './selection.js';
 import { createRandom } from '../../support/random.js';
-import { checkOptions, integerIn, numberIn, oneOf, withSpec } from '../../support/options.js';
+import { checkOptions, integerIn, numberIn, oneOf, withSpec, seedRule } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
 import { createAskGuard } from '../ask-tell.js';
 
@@ -74,7 +74,7 @@ const RULES = {
   genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
   ...GA_RUN_SETTINGS.rules,
-  seed: integerIn(0, 0xffffffff),
+  seed: seedRule,
   random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
   state: (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
 };

@@ -11,7 +11,7 @@
 /** @typedef {import('./archive.js').ArchiveState} ArchiveState */
 /** @typedef {import('./archive.js').DescriptorSpec} DescriptorSpec */
 import { createRandom } from '../../support/random.js';
-import { checkOptions, integerIn, numberIn, withSpec } from '../../support/options.js';
+import { checkOptions, integerIn, numberIn, withSpec, plainObject, seedRule } from '../../support/options.js';
 import { ConfigError } from '../../support/errors.js';
 import { createGeneSpace } from '../../genome/gene-space.js';
 import { createGridArchive } from './archive.js';
@@ -103,9 +103,9 @@ const OPTION_RULES = {
   describe: (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
   batchSize: integerIn(1, 1_000_000),
   qdOffset: numberIn(-Number.MAX_VALUE, Number.MAX_VALUE),
-  settings: (v) => (v && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
+  settings: plainObject,
   random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
-  seed: integerIn(0, 0xffffffff),
+  seed: seedRule,
   state: (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'map-elites' ? null : 'expected a MAP-Elites state from getState()'),
 };
 
