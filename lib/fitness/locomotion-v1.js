@@ -28,24 +28,12 @@
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from '../gait/falls.js';
 import { numberIn } from '../support/options.js';
 import { naturalTime, gravityOf } from '../creature/scale.js';
-import { quantile } from '../gait/walk-bars.js';
+import { quantile, beyondBars } from '../gait/walk-bars.js';
 
 /** The walk bars this profile scored against, frozen with it. */
 const WALK_BARS = Object.freeze({ settle: 2, froudeMax: 0.6, tiltRms: 15, headBob: 0.25, headLow: 0.75 });
 
-const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
 
-/** How far span measures are past those bars, in [0, 4] (each miss as a share of its bar, capped at 1). */
-function beyondBars(m, low) {
-  const b = WALK_BARS;
-  let e = m.tiltRms === null ? 1 : share((m.tiltRms - b.tiltRms) / b.tiltRms);
-  e += m.froude === null ? 1 : share((m.froude - b.froudeMax) / b.froudeMax);
-  if (!low) {
-    e += m.headBob === null ? 1 : share((m.headBob - b.headBob) / b.headBob);
-    e += m.headLow === null ? 1 : share((b.headLow - m.headLow) / b.headLow);
-  }
-  return e;
-}
 
 const UPRIGHT_HEAD = 0.85;
 const UPRIGHT_TILT = Math.PI / 4;
@@ -178,7 +166,7 @@ export const locomotionV1Profile = Object.freeze({
         return hasFallen(m, low);
       },
       finish() {
-        const e = span < 2 ? 4 : beyondBars(spanMeasures(heights.subarray(0, span), tiltSquares, (spanX1 - spanX0) / ((span - 1) * timeStep), { g, headY0, torsoY0 }), low);
+        const e = span < 2 ? 4 : beyondBars(spanMeasures(heights.subarray(0, span), tiltSquares, (spanX1 - spanX0) / ((span - 1) * timeStep), { g, headY0, torsoY0 }), low, { bars: WALK_BARS });
         const form = e > 0 ? FORM_STEP + e : 0;
         const out = { total: 0, alive: 0 + (w.alive * alive) / n, speed: 0 + (w.speed * speed) / n, tilt: 0 - (w.tilt * tilt) / n, form: 0 - w.form * form };
         out.total = out.alive + out.speed + out.tilt + out.form;

@@ -21,7 +21,7 @@
 import { FALL_HEAD, FALL_TILT, headRidesLow, hasFallen } from '../gait/falls.js';
 import { numberIn, withSpec } from '../support/options.js';
 import { naturalTime, gravityOf } from '../creature/scale.js';
-import { WALK_BARS, quantile } from '../gait/walk-bars.js';
+import { WALK_BARS, quantile, beyondBars as barsMissed } from '../gait/walk-bars.js';
 import { findLegs } from '../creature/legs.js';
 import { heightAt } from '../terrain/geometry.js';
 
@@ -33,27 +33,16 @@ export const UPRIGHT_TILT = Math.PI / 4;
 export const TILT_SCALE = FALL_TILT;
 /** The speed the ramp rewards is smoothed over this many of the creature's natural times. */
 export const SPEED_SMOOTHING = 1;
-/** The bars the form term scores against (lib/gait/walk-bars.js): the torso's tilt, the head's bob and low point. */
-const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
-
 /**
- * How far a motion's span measures are past a natural walk's bars, in [0, 3]:
- * for each of the torso's RMS tilt, the head's bob and its low point (these
- * two not where the head rides low), the miss as a share of its bar, capped
- * at 1, summed; 0 when all are cleared. How fast it moves is the speed
- * term's, and how its feet move is the search's: the profile names no gait.
+ * How far a motion's span measures are past a natural walk's bars
+ * (lib/gait/walk-bars.js), in [0, 3]: the torso's RMS tilt, the head's bob
+ * and its low point (these two not where the head rides low). How fast it
+ * moves is the speed term's, and how its feet move is the search's: the
+ * profile names no gait.
  * @param {{ tiltRms: number | null, headBob: number | null, headLow: number | null }} m
  * @param {boolean} low  the head rides low
  */
-export function beyondBars(m, low) {
-  const b = WALK_BARS;
-  let e = m.tiltRms === null ? 1 : share((m.tiltRms - b.tiltRms) / b.tiltRms);
-  if (!low) {
-    e += m.headBob === null ? 1 : share((m.headBob - b.headBob) / b.headBob);
-    e += m.headLow === null ? 1 : share((b.headLow - m.headLow) / b.headLow);
-  }
-  return e;
-}
+export const beyondBars = (m, low) => barsMissed(m, low, { speed: false });
 
 /**
  * The form term's cost of missing any bar at all, on top of the misses' sum:

@@ -40,13 +40,16 @@ const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
  * rides low), the miss as a share of its bar, capped at 1, summed. 0 when
  * every one of them is cleared. The slowest speed is left to the speed term
  * of a profile, and the loop to the search: neither has a share to give.
- * @param {{ froude: number | null, tiltRms: number | null, headBob: number | null, headLow: number | null }} m
+ * @param {{ froude?: number | null, tiltRms: number | null, headBob: number | null, headLow: number | null }} m
  * @param {boolean} low  the head rides low
+ * @param {{ bars?: { tiltRms: number, froudeMax: number, headBob: number, headLow: number }, speed?: boolean }} [how]
+ *   bars: a profile's own (a legacy one keeps those it was scored by); speed: false leaves the fastest
+ *   speed to the profile's own term (in [0, 3] then)
  */
-export function beyondBars(m, low) {
-  const b = WALK_BARS;
+export function beyondBars(m, low, { bars = WALK_BARS, speed = true } = {}) {
+  const b = bars;
   let e = m.tiltRms === null ? 1 : share((m.tiltRms - b.tiltRms) / b.tiltRms);
-  e += m.froude === null ? 1 : share((m.froude - b.froudeMax) / b.froudeMax);
+  if (speed) e += m.froude === null ? 1 : share((/** @type {number} */ (m.froude) - b.froudeMax) / b.froudeMax);
   if (!low) {
     e += m.headBob === null ? 1 : share((m.headBob - b.headBob) / b.headBob);
     e += m.headLow === null ? 1 : share((b.headLow - m.headLow) / b.headLow);
