@@ -119,16 +119,15 @@ describe('architecture', () => {
     }
   });
 
-  it("nothing outside an optimizer's own folder asks for it by name: what differs, its registry entry declares", () => {
+  it.each(['optimizer', 'controller'])("nothing outside its own folder asks for a %s by name: what differs, its registry entry declares", (kind) => {
     const STUDIO = fileURLToPath(new URL('../studio/', import.meta.url));
-    const own = join(LIB, 'optimizers') + sep;
+    const BIN = fileURLToPath(new URL('../bin/', import.meta.url));
+    const own = join(LIB, `${kind}s`) + sep;
     const generated = join(LIB, 'generated') + sep;
-    const files = [...walk(LIB), ...walk(STUDIO)].filter((f) => !f.startsWith(generated) && (!f.startsWith(own) || f === join(own, 'index.js')));
+    const files = [...walk(LIB), ...walk(STUDIO), ...walk(BIN)].filter((f) => !f.startsWith(generated) && (!f.startsWith(own) || f === join(own, 'index.js')));
     expect(files.length).toBeGreaterThan(100);
-    for (const f of files) {
-      const code = withoutComments(readFileSync(f, 'utf8'));
-      expect(code, f).not.toMatch(/\boptimizer\s*[!=]==?\s*['"]|\boptimizer\s*\?\?\s*['"][a-z]/);
-    }
+    const byName = new RegExp(`\\b${kind}\\s*[!=]==?\\s*['"]|\\b${kind}\\s*\\?\\?\\s*['"][a-z]`);
+    for (const f of files) expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(byName);
   });
 
   it('the library never prints: no console, no process.stdout or stderr under lib/ (the CLI prints what it reports)', () => {

@@ -7,7 +7,7 @@ import { dirname, join } from 'node:path';
 import { Option } from 'commander';
 import {
   DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, SkelevoError, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
-  redactUrl, checkWorkers, maxWorkers, goalWords,
+  redactUrl, checkWorkers, maxWorkers, goalWords, DEFAULT_CONTROLLER,
 } from '../../lib/index.js';
 import { integer, threadsOrAuto, runFlagOptions, givenRunFlags, directory } from '../parse.js';
 import { printFitness, printWalk } from '../print.js';
@@ -93,7 +93,7 @@ async function evolve(o, cmd) {
 
 /** What the run is, once everything is checked. */
 function startLine(r, queue, workers) {
-  const controller = r.config.controller !== 'open-loop' ? ` and the ${r.config.controller} controller` : '';
+  const controller = r.config.controller !== DEFAULT_CONTROLLER ? ` and the ${r.config.controller} controller` : '';
   const where = queue ? `queue workers via ${redactUrl(queue)}` : r.threads === 1 ? 'the main thread'
     : workers === 'auto' ? `up to ${r.threads} worker threads (auto: the main thread until they pay)` : `${r.threads} worker threads`;
   const recipe = r.config.fromRecipe ? `, recipe ${r.config.fromRecipe},` : '';

@@ -7,10 +7,11 @@
 // - under the locomotion profile nothing ends at the goal distance: the walk
 //   goes on for its seconds, scored on how it walks, and the line at that
 //   distance is a distance marker the head passes, not a goal.
-// Shared by the CLI, the plot and the studio (studio/goal-words.js).
-
-/** Profiles whose line at the goal distance is a marker: they score a walk of so many seconds. */
-const MARKER_PROFILES = new Set(['locomotion', 'locomotion-v1']);
+// Shared by the CLI, the plot and the studio (studio/goal-words.js). A task
+// says its own words (its `words`), a profile whether its goal is a marker
+// (`goalIsMarker`): nothing here names either.
+import { TASKS } from './tasks.js';
+import { PROFILES, LEGACY_PROFILES } from './index.js';
 
 /**
  * @typedef {object} GoalWords
@@ -32,9 +33,10 @@ const MARKER_PROFILES = new Set(['locomotion', 'locomotion-v1']);
  */
 export function goalWords(task = 'distance', fitness = 'report') {
   const words = (subject, verb, rest) => ({ subject, done: `${subject} ${verb}`, notDone: `${subject} not ${verb}`, first: `${subject} first ${verb}`, ...rest });
-  if (task === 'climb') return words('top of the stairs', 'reached', { goal: 'the top of the stairs', mark: '(top reached)', line: false, lineName: 'goal line', ring: 'reaches the top of the stairs' });
-  if (task === 'jump') return words('jump height', 'reached', { goal: 'every body off the ground by a quarter of its size', mark: '(jumped)', line: false, lineName: 'goal line', ring: 'jumps high enough' });
-  if (typeof fitness === 'string' && MARKER_PROFILES.has(fitness)) {
+  const own = Object.hasOwn(TASKS, task) ? TASKS[task].words : undefined;
+  if (own) return words(own.subject, 'reached', { goal: own.goal, mark: own.mark, line: false, lineName: 'goal line', ring: own.ring });
+  const profile = typeof fitness === 'string' ? (Object.hasOwn(PROFILES, fitness) ? PROFILES[fitness] : LEGACY_PROFILES[fitness]) : undefined;
+  if (profile?.goalIsMarker) {
     return words('marker', 'passed', { goal: 'none: the walk goes on for its seconds', mark: '(marker)', line: false, lineName: 'marker', ring: 'passes the marker' });
   }
   return words('goal', 'reached', { goal: 'the goal line', mark: '(goal)', line: true, lineName: 'goal', ring: 'reaches the goal' });

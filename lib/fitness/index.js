@@ -38,6 +38,8 @@ export { TASKS, TASK_NAMES, withTask } from './tasks.js';
  * @property {Readonly<Record<string, string>>} [descriptions]  what each of its own terms measures (the
  *   term library's describe themselves)
  * @property {boolean} [judgesWalk]  its elites are judged as walks (lib/gait/walk.js) on their replay
+ * @property {boolean} [goalIsMarker]  nothing ends at the goal distance: it scores a walk of so many seconds,
+ *   and the line there is a marker the head passes (lib/fitness/goal-words.js)
  * @property {number} [budget]  the evaluations a run of it gets unless it sets a budget or a generation count
  * @property {(settings: any, config: { timeStep: number }) => Record<string, number>} [derive]
  *   run settings the profile sets unless the user gives them (its evaluation length, its motor strength)

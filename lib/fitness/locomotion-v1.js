@@ -111,6 +111,7 @@ export const locomotionV1Profile = Object.freeze({
   }),
   needs: Object.freeze({ torso: true }),
   judgesWalk: true,
+  goalIsMarker: true,
   /** legacy: a run may not name it, only the files that recorded it */
   legacy: true,
   settings: Object.freeze({ key: 'locomotion', defaults: LOCOMOTION_DEFAULTS, rules: LOCOMOTION_RULES }),

@@ -21,6 +21,8 @@ import { brief } from '../support/brief.js';
  *   whether the task is done, after the last step
  * @property {number} goalTerm  the raw value of its terms' weighted sum when just done, per unit
  *   weight of its first term (for the level plots mark)
+ * @property {{ subject: string, goal: string, mark: string, ring: string }} [words]  what its goal is called where it is
+ *   not the goal line (lib/fitness/goal-words.js): what is reached, what that means, an elite's mark, a cell's ring
  */
 
 /** @type {Readonly<Record<string, Task>>} */
@@ -40,6 +42,7 @@ export const TASKS = Object.freeze({
     terrain: 'flat',
     reached: (m, c) => m.maxClearance >= c.jumpHeight,
     goalTerm: 1,
+    words: Object.freeze({ subject: 'jump height', goal: 'every body off the ground by a quarter of its size', mark: '(jumped)', ring: 'jumps high enough' }),
   },
   climb: {
     label: 'a climb',
@@ -48,6 +51,7 @@ export const TASKS = Object.freeze({
     terrain: 'stairs',
     reached: (m, c) => c.climbHeight > 0 && m.climbed >= c.climbHeight,
     goalTerm: 1,
+    words: Object.freeze({ subject: 'top of the stairs', goal: 'the top of the stairs', mark: '(top reached)', ring: 'reaches the top of the stairs' }),
   },
   obstacles: {
     label: 'the obstacle course',
