@@ -7,7 +7,12 @@
 // resumes from its own settings, never from what the recipe says today.
 // Each recipe here was measured (docs/benchmarks.md, "Recipes", has the runs
 // and their commands); a goal no setting reaches yet (running) is not offered.
-import { findLegs } from '../creature/legs.js';
+// Each recipe is a file of its own, and a new one is that file and its line here.
+import { walk } from './walk.js';
+import { reach } from './reach.js';
+import { explore } from './explore.js';
+import { jump } from './jump.js';
+import { climb } from './climb.js';
 import { ConfigError } from '../support/errors.js';
 import { closestName, isPlainObject } from '../support/options.js';
 import { brief } from '../support/brief.js';
@@ -26,48 +31,7 @@ import { brief } from '../support/brief.js';
  */
 
 /** @type {Readonly<Record<string, Readonly<Recipe>>>} */
-export const RECIPES = Object.freeze({
-  walk: Object.freeze({
-    name: 'walk',
-    label: 'walk',
-    summary: 'walk upright on its legs at a natural pace, for a fixed time, as far as it can',
-    description: 'walk upright at a natural speed (the locomotion profile, CMA-ES, 6,000 evaluations; the simbicon controller on two or more legs, else cpg)',
-    settings: Object.freeze({ fitness: 'locomotion', optimizer: 'cmaes', evaluations: 6000 }),
-    byCreature: Object.freeze({
-      // simbicon steps on legs and refuses a creature without two; the cpg walks the others
-      controller: Object.freeze({ choose: (model) => (findLegs(model).legs.length >= 2 ? 'simbicon' : 'cpg'), rule: 'simbicon on two or more legs, else cpg' }),
-    }),
-  }),
-  reach: Object.freeze({
-    name: 'reach',
-    label: 'reach the goal',
-    summary: "get its head past the goal line by any means, crawling and tumbling included (the original report's task)",
-    description: "reach the goal line by any means: the report's settings, the defaults (the GA, the open loop, 300 generations)",
-    settings: Object.freeze({}),
-  }),
-  explore: Object.freeze({
-    name: 'explore',
-    label: 'explore many gaits',
-    summary: 'find many different ways of moving, each kept beside the others in a map of gaits',
-    description: 'many different gaits in one archive (MAP-Elites, 6,000 evaluations; archive.png, gallery.gif)',
-    settings: Object.freeze({ optimizer: 'map-elites', evaluations: 6000 }),
-  }),
-  jump: Object.freeze({
-    name: 'jump',
-    label: 'jump',
-    summary: 'jump as high as it can, every part of it off the ground',
-    description: 'jump, every body off the ground, as high as it can (the jump task, CMA-ES, 2,000 evaluations)',
-    settings: Object.freeze({ task: 'jump', optimizer: 'cmaes', evaluations: 2000 }),
-  }),
-  climb: Object.freeze({
-    name: 'climb',
-    label: 'climb stairs',
-    summary: 'climb to the top of a flight of stairs',
-    description: 'climb to the top of the stairs (the climb task on stairs, CMA-ES, 2,000 evaluations)',
-    settings: Object.freeze({ task: 'climb', optimizer: 'cmaes', evaluations: 2000 }),
-    terrain: 'stairs',
-  }),
-});
+export const RECIPES = Object.freeze({ walk, reach, explore, jump, climb });
 
 export const RECIPE_NAMES = Object.freeze(Object.keys(RECIPES));
 
