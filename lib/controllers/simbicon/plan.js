@@ -97,7 +97,10 @@ export function planOf(model, body) {
   return plan;
 }
 
-/** @param {import('../../creature/skeleton.js').SkeletonModel} model */
+/**
+ * @param {import('../../creature/skeleton.js').SkeletonModel} model
+ * @param {import('../../creature/body-facts.js').BodyFacts} body
+ */
 function makePlan(model, body) {
   const { legs, girdles, hipHeight } = body.legs;
   if (legs.length < 2) {
@@ -201,6 +204,9 @@ function legProgramOf(group, name, { bones, rel, at }) {
  * The joints outside the legs, each with its program: the two joints at one
  * depth of a pair of mirrored limbs (lib/creature/legs.js) share one, half a
  * stride apart; every other joint has its own.
+ * @param {import('../../creature/skeleton.js').SkeletonModel} model
+ * @param {import('../../creature/body-facts.js').BodyFacts} body
+ * @param {{ rel: (child: number) => number, at: (g: import('../../genome/gene.js').Gene) => number }} make
  * @returns {LimbJoint[]}
  */
 function limbJoints(model, body, { rel, at }) {
