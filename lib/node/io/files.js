@@ -303,19 +303,30 @@ function openOwn(file, flags) {
 }
 
 /**
- * Appends one JSON line.
- * @returns {string} the line, with its newline
+ * Does `use` with one of a run's own files open (openOwn), and closes it; an
+ * error names the file.
+ * @param {string} file
+ * @param {number} flags
+ * @param {(fd: number) => void} use
  */
-export function appendJsonLine(file, value) {
-  const line = `${JSON.stringify(value)}\n`;
-  const fd = openOwn(file, O_CREAT | O_APPEND);
+function withOwnFile(file, flags, use) {
+  const fd = openOwn(file, flags);
   try {
-    writeAll(fd, line);
+    use(fd);
   } catch (e) {
     throw writeError(e, file);
   } finally {
     closeSync(fd);
   }
+}
+
+/**
+ * Appends one JSON line.
+ * @returns {string} the line, with its newline
+ */
+export function appendJsonLine(file, value) {
+  const line = `${JSON.stringify(value)}\n`;
+  withOwnFile(file, O_CREAT | O_APPEND, (fd) => writeAll(fd, line));
   return line;
 }
 
@@ -333,16 +344,11 @@ export function createEmptyFile(file) {
  * @param {number} bytes
  */
 export function truncateFile(file, bytes) {
-  const fd = openOwn(file, 0);
-  try {
+  withOwnFile(file, 0, (fd) => {
     const st = fstatSync(fd);
     if (!st.isFile()) throw new FileSystemError(`is ${kindOf(st)}, expected a regular file`, { file });
     if (st.size > bytes) ftruncateSync(fd, bytes);
-  } catch (e) {
-    throw writeError(e, file);
-  } finally {
-    closeSync(fd);
-  }
+  });
 }
 
 /**
