@@ -99,6 +99,17 @@ describe.each(OPTIMIZER_NAMES)('optimizer %s', (name) => {
     expect(() => opt.tell([...cs.map(sphere), 0])).toThrow(new RegExp(`tell\\(\\) expected ${cs.length} scores, got ${cs.length + 1}`));
   });
 
+  it('draws nothing for a refused ask: a run that misused it goes on as one that did not', () => {
+    const misused = make(name);
+    const clean = make(name);
+    for (const opt of [misused, clean]) {
+      const cs = opt.ask();
+      if (opt === misused) expect(() => opt.ask()).toThrow(/called twice/);
+      opt.tell(cs.map(sphere), details(cs));
+    }
+    expect(misused.ask()).toEqual(clean.ask());
+  });
+
   it('refuses an unknown setting, naming it', () => {
     const key = OPTIMIZERS[name].settingsKey;
     if (!key) {
