@@ -30,7 +30,7 @@ const aT = new Float64Array([
 ]);
 const huge = 1.0e300;
 
-/** The arctangent, as Node 20's Math.atan. */
+/** The arctangent, as Node 20's Math.atan. @param {number} x @returns {number} */
 export const atan = (x) => {
   let id;
   const hx = high(x);
@@ -69,7 +69,7 @@ const pi_o_2 = 1.5707963267948965580E+00;
 const pi = 3.1415926535897931160E+00;
 const pi_lo = 1.2246467991473531772E-16;
 
-/** The angle of the point (x, y), as Node 20's Math.atan2(y, x). */
+/** The angle of the point (x, y), as Node 20's Math.atan2(y, x). @param {number} y @param {number} x @returns {number} */
 export const atan2 = (y, x) => {
   let z;
   const hx = high(x);

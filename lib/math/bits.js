@@ -20,15 +20,15 @@ const i32 = new Int32Array(f64.buffer);
 const HI = new Uint8Array(new Uint16Array([1]).buffer)[0] === 1 ? 1 : 0;
 const LO = 1 - HI;
 
-/** The high word, signed, as fdlibm's int32_t. */
+/** The high word, signed, as fdlibm's int32_t. @param {number} x @returns {number} */
 export const high = (x) => { f64[0] = x; return i32[HI]; };
-/** The low word, unsigned, as fdlibm's uint32_t. */
+/** The low word, unsigned, as fdlibm's uint32_t. @param {number} x @returns {number} */
 export const low = (x) => { f64[0] = x; return u32[LO]; };
-/** The double whose words are hi and lo (each taken mod 2^32). */
+/** The double whose words are hi and lo (each taken mod 2^32). @param {number} hi @param {number} lo @returns {number} */
 export const words = (hi, lo) => { u32[HI] = hi; u32[LO] = lo; return f64[0]; };
-/** x with its low word replaced. */
+/** x with its low word replaced. @param {number} x @param {number} lo @returns {number} */
 export const withLow = (x, lo) => { f64[0] = x; u32[LO] = lo; return f64[0]; };
-/** x with its high word replaced. */
+/** x with its high word replaced. @param {number} x @param {number} hi @returns {number} */
 export const withHigh = (x, hi) => { f64[0] = x; u32[HI] = hi; return f64[0]; };
 
 const two54 = 1.80143985094819840000e+16;
@@ -36,7 +36,7 @@ const twom54 = 5.55111512312578270212e-17;
 const huge = 1.0e+300;
 const tiny = 1.0e-300;
 
-/** x * 2^n, rounded once (C's scalbn), without Math.pow. */
+/** x * 2^n, rounded once (C's scalbn), without Math.pow. @param {number} x @param {number} n @returns {number} */
 export const scalbn = (x, n) => {
   let hx = high(x);
   const lx = low(x);

@@ -31,7 +31,7 @@ const tiny = 1.0e-300;
 const twom1000 = 9.33263618503218878990e-302;
 const two1023 = 8.988465674311579539e307;
 
-/** e^x, as Node 20's Math.exp. */
+/** e^x, as Node 20's Math.exp. @param {number} x @returns {number} */
 export const exp = (x) => {
   let hi = 0, lo = 0, k = 0;
   let hx = high(x);
@@ -82,7 +82,7 @@ const Q3 = -7.93650757867487942473e-05;
 const Q4 = 4.00821782732936239552e-06;
 const Q5 = -2.01099218183624371326e-07;
 
-/** e^x - 1, as Node 20's Math.expm1 (and the core of its tanh). */
+/** e^x - 1, as Node 20's Math.expm1 (and the core of its tanh). @param {number} x @returns {number} */
 export const expm1 = (x) => {
   let hi, lo, c = 0, k, t, y;
   let hx = high(x);
@@ -159,7 +159,7 @@ const Lg5 = 1.818357216161805012e-01;
 const Lg6 = 1.531383769920937332e-01;
 const Lg7 = 1.479819860511658591e-01;
 
-/** The natural logarithm, as Node 20's Math.log. */
+/** The natural logarithm, as Node 20's Math.log. @param {number} x @returns {number} */
 export const log = (x) => {
   let hx = high(x);
   const lx = low(x);
@@ -208,7 +208,7 @@ export const log = (x) => {
   return dk * ln2_hi - ((s * (f - R) - dk * ln2_lo) - f);
 };
 
-/** The hyperbolic tangent, as Node 20's Math.tanh. */
+/** The hyperbolic tangent, as Node 20's Math.tanh. @param {number} x @returns {number} */
 export const tanh = (x) => {
   let z;
   const jx = high(x);

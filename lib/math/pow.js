@@ -40,7 +40,7 @@ const ivln2 = 1.44269504088896338700e+00;
 const ivln2_h = 1.44269502162933349609e+00;
 const ivln2_l = 1.92596299112661746887e-08;
 
-/** x to the power y, as Node 20's Math.pow and its ** operator. */
+/** x to the power y, as Node 20's Math.pow and its ** operator. @param {number} x @param {number} y @returns {number} */
 export const pow = (x, y) => {
   let z, ax, z_h, z_l, p_h, p_l, y1, t1, t2, r, s, t, u, v, w;
   let i, j, k, n;

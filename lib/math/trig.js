@@ -62,6 +62,7 @@ const fq = new Float64Array(20);
 const q = new Float64Array(20);
 
 // __kernel_rem_pio2 as V8 calls it: prec 2, so jk = init_jk[2] = 4 terms.
+/** @param {Float64Array} x @param {number} e0 @param {number} nx @returns {number} */
 const kernelRemPio2 = (x, e0, nx) => {
   const jk = 4;
   const jp = jk;
@@ -167,6 +168,7 @@ const kernelRemPio2 = (x, e0, nx) => {
 };
 
 // __ieee754_rem_pio2: n with y[0] + y[1] = x - n*pi/2.
+/** @param {number} x @returns {number} */
 const remPio2 = (x) => {
   const hx = high(x);
   const ix = hx & 0x7fffffff;
@@ -234,6 +236,7 @@ const C4 = -2.75573143513906633035e-07;
 const C5 = 2.08757232129817482790e-09;
 const C6 = -1.13596475577881948265e-11;
 
+/** @param {number} x @param {number} yy @returns {number} */
 const kernelCos = (x, yy) => {
   const ix = high(x) & 0x7fffffff;
   if (ix < 0x3e400000) {
@@ -255,6 +258,7 @@ const S4 = 2.75573137070700676789e-06;
 const S5 = -2.50507602534068634195e-08;
 const S6 = 1.58969099521155010221e-10;
 
+/** @param {number} x @param {number} yy @param {number} iy @returns {number} */
 const kernelSin = (x, yy, iy) => {
   const ix = high(x) & 0x7fffffff;
   if (ix < 0x3e400000) {
@@ -279,6 +283,7 @@ const T = new Float64Array([
 const pio4 = 7.85398163397448278999e-01;
 const pio4lo = 3.06161699786838301793e-17;
 
+/** @param {number} x @param {number} yy @param {number} iy @returns {number} */
 const kernelTan = (x, yy, iy) => {
   let z, r, v, w, s;
   const hx = high(x);
@@ -325,7 +330,7 @@ const kernelTan = (x, yy, iy) => {
   return t + a * (s + t * v);
 };
 
-/** The sine, as Node 20's Math.sin. */
+/** The sine, as Node 20's Math.sin. @param {number} x @returns {number} */
 export const sin = (x) => {
   const ix = high(x) & 0x7fffffff;
   if (ix <= 0x3fe921fb) return kernelSin(x, 0, 0);
@@ -339,7 +344,7 @@ export const sin = (x) => {
   }
 };
 
-/** The cosine, as Node 20's Math.cos. */
+/** The cosine, as Node 20's Math.cos. @param {number} x @returns {number} */
 export const cos = (x) => {
   const ix = high(x) & 0x7fffffff;
   if (ix <= 0x3fe921fb) return kernelCos(x, 0);
@@ -353,7 +358,7 @@ export const cos = (x) => {
   }
 };
 
-/** The tangent, as Node 20's Math.tan. */
+/** The tangent, as Node 20's Math.tan. @param {number} x @returns {number} */
 export const tan = (x) => {
   const ix = high(x) & 0x7fffffff;
   if (ix <= 0x3fe921fb) return kernelTan(x, 0, 1);
