@@ -36,7 +36,7 @@ function pickError(errors) {
   return unknown;
 }
 
-/** Whether two names are within two edits of each other (a typo). */
+/** Whether two names are within two edits of each other (a typo). @param {string} a @param {string} b */
 function close(a, b) {
   const d = Array.from({ length: a.length + 1 }, (_, i) => [i, ...new Array(b.length).fill(0)]);
   for (let j = 1; j <= b.length; j++) d[0][j] = j;

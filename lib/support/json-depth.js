@@ -24,7 +24,7 @@ export function depthProblem(value, max) {
     const [v, depth, path] = /** @type {[unknown, number, string]} */ (stack.pop());
     if (depth >= max) return { path, depth: depth + 1 };
     // only the way down to the first value too deep is walked here: the rest was counted
-    const deep = (c) => c !== null && typeof c === 'object' && beyond(c, max - depth - 1);
+    const deep = /** @param {unknown} c */ (c) => c !== null && typeof c === 'object' && beyond(c, max - depth - 1);
     if (Array.isArray(v)) {
       const i = v.findIndex(deep);
       stack.push([v[i], depth + 1, `${path}[${i}]`]);
@@ -36,7 +36,7 @@ export function depthProblem(value, max) {
   return null;
 }
 
-/** Whether `value` has a value nested past `max` levels, counted with a stack of its own. */
+/** Whether `value` has a value nested past `max` levels, counted with a stack of its own. @param {unknown} value @param {number} max */
 function beyond(value, max) {
   if (value === null || typeof value !== 'object') return false;
   const values = [value];

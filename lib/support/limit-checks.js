@@ -8,7 +8,7 @@ import { ConfigError } from './errors.js';
 
 /** @typedef {import('./limits.js').Limits} Limits */
 
-const unit = (key) => (LIMITS[key].unit ? ` ${LIMITS[key].unit}` : '');
+const unit = /** @param {string} key */ (key) => (LIMITS[key].unit ? ` ${LIMITS[key].unit}` : '');
 
 /**
  * Why `v` is beyond limit `key`, or null.
@@ -28,7 +28,7 @@ export function rangeProblem(limits, key, v) {
  * than 2^31 - 1 ms fires at once, so a day is the most.
  * @param {unknown} v
  */
-export const timeoutProblem = (v) => (Number.isInteger(v) && /** @type {number} */ (v) >= LIMITS.timeoutMs.min && /** @type {number} */ (v) <= LIBRARY_LIMITS.timeoutMs
+export const timeoutProblem = (v) => (Number.isInteger(v) && /** @type {number} */ (v) >= /** @type {number} */ (LIMITS.timeoutMs.min) && /** @type {number} */ (v) <= LIBRARY_LIMITS.timeoutMs
   ? null : `expected an integer in [${LIMITS.timeoutMs.min}, ${LIBRARY_LIMITS.timeoutMs}] ms`);
 
 /**
@@ -38,13 +38,16 @@ export const timeoutProblem = (v) => (Number.isInteger(v) && /** @type {number} 
  * @param {(message: string, path: string) => never} fail
  */
 export function checkSkeletonLimits(d, limits = LIBRARY_LIMITS, fail) {
+  /** @param {string} key @param {number} v @param {string} path */
   const check = (key, v, path) => {
     const problem = rangeProblem(limits, key, v);
     if (problem) fail(problem, path);
   };
+  /** @param {string} key @param {unknown} s @param {string} path */
   const text = (key, s, path) => {
     if (typeof s === 'string' && s.length > limits[key]) fail(`expected at most ${limits[key]} characters (${whose(limits)}), found ${s.length}`, path);
   };
+  /** @param {number[]} p @param {string} path */
   const point = (p, path) => {
     const c = limits.coordinate;
     if (!(Math.abs(p[0]) <= c && Math.abs(p[1]) <= c)) fail(`expected two numbers within ±${c} m (${whose(limits)}), found [${p.map(shown).join(', ')}]`, path);
@@ -52,7 +55,7 @@ export function checkSkeletonLimits(d, limits = LIBRARY_LIMITS, fail) {
   checkBoneCount(d, limits, fail);
   text('nameLength', d.name, 'name');
   text('textLength', d.description, 'description');
-  d.bones.forEach((b, i) => {
+  d.bones.forEach(/** @param {{ id: string, parent?: string, from: number[], to: number[], width: number, density?: number, friction?: number }} b @param {number} i */ (b, i) => {
     text('nameLength', b.id, `bones[${i}].id`);
     text('nameLength', b.parent, `bones[${i}].parent`);
     point(b.from, `bones[${i}].from`);
@@ -88,7 +91,7 @@ export function checkSkeletonLimits(d, limits = LIBRARY_LIMITS, fail) {
   if (t.difficulty !== undefined) check('terrainDifficulty', t.difficulty, 'world.terrain.difficulty');
   if (Array.isArray(t.points)) {
     if (t.points.length > limits.terrainPoints) fail(`expected at most ${limits.terrainPoints} points (${whose(limits)}), found ${t.points.length}`, 'world.terrain.points');
-    t.points.forEach((p, i) => point(p, `world.terrain.points[${i}]`));
+    t.points.forEach(/** @param {number[]} p @param {number} i */ (p, i) => point(p, `world.terrain.points[${i}]`));
   }
 }
 
@@ -113,7 +116,9 @@ export function checkBoneCount(d, limits, fail) {
  *   (population, generations, budget); false for an elite's config, which a replay reads for one simulation
  */
 export function checkConfigLimits(config, limits, { file, prefix = '', run = true } = {}) {
+  /** @param {string} message @param {string} path @returns {never} */
   const fail = (message, path) => { throw new ConfigError(message, { file, path: prefix + path }); };
+  /** @param {string} key @param {number | undefined} v @param {string} [path] */
   const check = (key, v, path = key) => {
     const problem = v === undefined ? null : rangeProblem(limits, key, v);
     if (problem) fail(problem, path);

@@ -108,8 +108,8 @@ export function limitsFor(profile = 'library') {
 /** The library's bounds, the default wherever none are given. */
 export const LIBRARY_LIMITS = limitsFor('library');
 
-/** Whose limit a message names. */
+/** Whose limit a message names. @param {Limits} limits */
 export const whose = (limits) => ({ library: "skelevo's limit", studio: "the studio's limit", queue: "a queue worker's limit" })[limits.profile];
 
-/** A number as a message shows it: 12000, 1.2e+7 for the big ones. */
+/** A number as a message shows it: 12000, 1.2e+7 for the big ones. @param {number} n */
 export const shown = (n) => (Math.abs(n) >= 1e7 && Number.isFinite(n) ? n.toExponential().replace('e+', 'e') : String(n));

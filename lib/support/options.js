@@ -26,15 +26,15 @@ import { brief, briefKey } from './brief.js';
  * @param {RuleSpec} spec
  * @returns {Rule}
  */
-export const withSpec = (rule, spec) => Object.assign((v) => rule(v), { spec: Object.freeze({ .../** @type {Rule} */ (rule).spec, ...spec }) });
+export const withSpec = (rule, spec) => Object.assign(/** @param {unknown} v */ (v) => rule(v), { spec: Object.freeze({ .../** @type {Rule} */ (rule).spec, ...spec }) });
 
-/** @returns {Rule} */
+/** @param {number} min @param {number} [max] @returns {Rule} */
 export const integerIn = (min, max = Number.MAX_SAFE_INTEGER) => withSpec((v) => (typeof v === 'number' && Number.isInteger(v) && v >= min && v <= max
   ? null : `expected an integer in [${min}, ${max}]`),
 // an open top is stated as none, as JSON Schema has it, not as 2^53 - 1
 { type: 'integer', minimum: min, ...(max === Number.MAX_SAFE_INTEGER ? {} : { maximum: max }) });
 
-/** @returns {Rule} */
+/** @param {number} min @param {number} max @param {{ openMin?: boolean }} [options] @returns {Rule} */
 export const numberIn = (min, max, { openMin = false } = {}) => withSpec((v) => (typeof v === 'number' && Number.isFinite(v)
   && (openMin ? v > min : v >= min) && v <= max ? null : `expected a number in ${openMin ? '(' : '['}${min}, ${max}]`),
 { type: 'number', ...(openMin ? { exclusiveMinimum: min } : { minimum: min }), ...(max === Number.MAX_VALUE || max === Infinity ? {} : { maximum: max }) });
@@ -42,7 +42,7 @@ export const numberIn = (min, max, { openMin = false } = {}) => withSpec((v) => 
 /** @type {Rule} */
 export const boolean = withSpec((v) => (typeof v === 'boolean' ? null : 'expected true or false'), { type: 'boolean' });
 
-/** @returns {Rule} */
+/** @param {readonly unknown[]} values @returns {Rule} */
 export const oneOf = (values) => withSpec((v) => (values.includes(v) ? null : `expected one of ${values.map((x) => JSON.stringify(x)).join(', ')}`),
   { enum: Object.freeze([...values]) });
 
@@ -95,7 +95,7 @@ export function refuseUnknown(options, known, { prefix = '', ErrorClass = Config
   }
 }
 
-/** An unknown key's message: the known ones, and the one it was likely meant to be. */
+/** An unknown key's message: the known ones, and the one it was likely meant to be. @param {string} key @param {readonly string[]} known */
 function unknownOption(key, known) {
   const near = closestName(key, known);
   return `unknown option (known: ${known.join(', ')}${near ? `; did you mean "${near}"?` : ''})`;
@@ -110,6 +110,7 @@ function unknownOption(key, known) {
  * @returns {string | null}
  */
 export function closestName(name, known) {
+  /** @param {string} a @param {string} b */
   const distance = (a, b) => {
     let row = Array.from({ length: b.length + 1 }, (_, j) => j);
     for (let i = 1; i <= a.length; i++) {

@@ -14,6 +14,7 @@
  * @property {() => number[]} getState  four uint32 words
  */
 
+/** @param {number} seed @returns {() => number} */
 function splitmix32(seed) {
   let s = seed >>> 0;
   return () => {

@@ -3,7 +3,7 @@
 // them again (a run's options are resolved once, where it is prepared).
 const RESOLVED = new WeakSet();
 
-/** Whether `config` is a result of resolveConfig (and so frozen and whole). */
+/** Whether `config` is a result of resolveConfig (and so frozen and whole). @param {unknown} config */
 export const isResolvedConfig = (config) => typeof config === 'object' && config !== null && RESOLVED.has(config);
 
 /**
@@ -18,6 +18,7 @@ export function markResolved(config) {
   return config;
 }
 
+/** @param {unknown} o */
 function deepFreeze(o) {
   if (typeof o !== 'object' || o === null || Object.isFrozen(o)) return;
   for (const v of Object.values(o)) deepFreeze(v);

@@ -15,13 +15,13 @@ export function runtimeIdentity() {
   return { userAgent: /** @type {any} */ (globalThis).navigator?.userAgent ?? 'unknown' };
 }
 
-/** Whether two runtimes compute Math the same way, as far as we can tell: the same V8, or the same browser. */
+/** Whether two runtimes compute Math the same way, as far as we can tell: the same V8, or the same browser. @param {RuntimeIdentity | undefined} a @param {RuntimeIdentity | undefined} b */
 export function sameRuntime(a, b) {
   if (!a || !b) return false;
   return a.v8 !== undefined ? a.v8 === b.v8 : a.userAgent === b.userAgent;
 }
 
-/** `Node 20.20.2 (V8 11.3.244.8-node.33)`, for messages. */
+/** `Node 20.20.2 (V8 11.3.244.8-node.33)`, for messages. @param {RuntimeIdentity | undefined} r */
 export function describeRuntime(r) {
   if (!r) return 'an unrecorded runtime';
   return r.node ? `Node ${r.node} (V8 ${r.v8})` : r.userAgent ?? 'an unknown runtime';

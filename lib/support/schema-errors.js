@@ -18,12 +18,13 @@ import { brief, briefKey } from './brief.js';
  * @typedef {((data: unknown) => boolean) & { errors?: SchemaError[] | null }} Validator
  */
 
-/** `/bones/3/width` → `bones[3].width` */
+/** `/bones/3/width` → `bones[3].width` @param {string} pointer @returns {string} */
 export function pointerToPath(pointer) {
   return pointer.split('/').slice(1).map((s) => briefKey(s.replace(/~1/g, '/').replace(/~0/g, '~')))
     .reduce((acc, seg) => (/^\d+$/.test(seg) ? `${acc}[${seg}]` : acc ? `${acc}.${seg}` : seg), '');
 }
 
+/** @param {unknown} value */
 function found(value) {
   if (value === undefined) return 'nothing';
   if (value === null) return 'null';
@@ -32,8 +33,10 @@ function found(value) {
   return `${typeof value} ${brief(value)}`;
 }
 
+/** @param {unknown} doc @param {string} pointer @returns {unknown} */
 function valueAt(doc, pointer) {
-  let v = doc;
+  // a document of any shape, walked wherever its pointer leads
+  let v = /** @type {any} */ (doc);
   for (const seg of pointer.split('/').slice(1)) v = v?.[seg.replace(/~1/g, '/').replace(/~0/g, '~')];
   return v;
 }
@@ -46,6 +49,7 @@ function valueAt(doc, pointer) {
 export function describeSchemaError(e, doc) {
   const path = pointerToPath(e.instancePath);
   const v = valueAt(doc, e.instancePath);
+  /** @param {string} p @param {string} k */
   const join = (p, k) => (p ? `${p}.${k}` : k);
   switch (e.keyword) {
     case 'required':
@@ -63,7 +67,7 @@ export function describeSchemaError(e, doc) {
     case 'const':
       return { path, message: `expected ${JSON.stringify(e.params.allowedValue)}, found ${found(v)}` };
     case 'enum':
-      return { path, message: `expected one of ${e.params.allowedValues.map((x) => JSON.stringify(x)).join(', ')}, found ${found(v)}` };
+      return { path, message: `expected one of ${e.params.allowedValues.map(/** @param {unknown} x */ (x) => JSON.stringify(x)).join(', ')}, found ${found(v)}` };
     case 'exclusiveMinimum':
       return { path, message: `expected a number > ${e.params.limit}, found ${found(v)}` };
     case 'minimum':
