@@ -31,6 +31,11 @@ const MARKER_PROFILES = new Set(['locomotion', 'locomotion-v1']);
  * @returns {GoalWords}
  */
 export function goalWords(task = 'distance', fitness = 'report') {
+  /**
+   * @param {string} subject @param {string} verb
+   * @param {{ goal: string, mark: string, line: boolean, lineName: string, ring: string }} rest
+   * @returns {GoalWords}
+   */
   const words = (subject, verb, rest) => ({ subject, done: `${subject} ${verb}`, notDone: `${subject} not ${verb}`, first: `${subject} first ${verb}`, ...rest });
   if (task === 'climb') return words('top of the stairs', 'reached', { goal: 'the top of the stairs', mark: '(top reached)', line: false, lineName: 'goal line', ring: 'reaches the top of the stairs' });
   if (task === 'jump') return words('jump height', 'reached', { goal: 'every body off the ground by a quarter of its size', mark: '(jumped)', line: false, lineName: 'goal line', ring: 'jumps high enough' });

@@ -108,8 +108,8 @@ export const LEGACY_PROFILES = Object.freeze({ 'locomotion-v1': locomotionV1Prof
 export function resolveProfile(spec = 'report', { file } = {}) {
   if (typeof spec === 'object' && spec !== null && composed.has(spec)) return composed.get(spec);
   if (typeof spec === 'string') {
-    if (Object.hasOwn(PROFILES, spec)) return PROFILES[spec];
-    if (Object.hasOwn(LEGACY_PROFILES, spec)) return LEGACY_PROFILES[spec];
+    if (Object.hasOwn(PROFILES, spec)) return PROFILES[/** @type {keyof typeof PROFILES} */ (spec)];
+    if (Object.hasOwn(LEGACY_PROFILES, spec)) return LEGACY_PROFILES[/** @type {keyof typeof LEGACY_PROFILES} */ (spec)];
     throw new ConfigError(`expected one of ${Object.keys(PROFILES).map((k) => JSON.stringify(k)).join(', ')} or a profile definition { name, terms }, found ${brief(spec)}`, { path: 'fitness', file });
   }
   if (spec === null || typeof spec !== 'object' || Array.isArray(spec)) {

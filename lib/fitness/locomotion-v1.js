@@ -33,9 +33,13 @@ import { quantile } from '../gait/walk-bars.js';
 /** The walk bars this profile scored against, frozen with it. */
 const WALK_BARS = Object.freeze({ settle: 2, froudeMax: 0.6, tiltRms: 15, headBob: 0.25, headLow: 0.75 });
 
-const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
+const share = /** @param {number} x */ (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
 
-/** How far span measures are past those bars, in [0, 4] (each miss as a share of its bar, capped at 1). */
+/**
+ * How far span measures are past those bars, in [0, 4] (each miss as a share of its bar, capped at 1).
+ * @param {{ froude: number | null, tiltRms: number | null, headBob: number | null, headLow: number | null }} m
+ * @param {boolean} low  the head rides low
+ */
 function beyondBars(m, low) {
   const b = WALK_BARS;
   let e = m.tiltRms === null ? 1 : share((m.tiltRms - b.tiltRms) / b.tiltRms);
@@ -85,7 +89,7 @@ const LOCOMOTION_RULES = {
   froude: numberIn(0, 10, { openMin: true }),
 };
 
-const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
+const clamp01 = /** @param {number} x */ (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
 
 /**
  * The creature's uprightness after a step, in [0, 1]: 1 with the head at
@@ -200,6 +204,7 @@ export const locomotionV1Profile = Object.freeze({
  * @param {Float64Array} heights  the head's height each step of the span (sorted here, in place)
  * @param {number} tiltSquares  the sum of the torso's squared tilt over the span, rad²
  * @param {number} v  the torso's mean forward speed over the span, m/s
+ * @param {{ g: number, headY0: number, torsoY0: number }} start  gravity and the start's heights, m
  */
 function spanMeasures(heights, tiltSquares, v, { g, headY0, torsoY0 }) {
   heights.sort();

@@ -34,7 +34,7 @@ export const TILT_SCALE = FALL_TILT;
 /** The speed the ramp rewards is smoothed over this many of the creature's natural times. */
 export const SPEED_SMOOTHING = 1;
 /** The bars the form term scores against (lib/gait/walk-bars.js): the torso's tilt, the head's bob and low point. */
-const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
+const share = /** @param {number} x */ (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
 
 /**
  * How far a motion's span measures are past a natural walk's bars, in [0, 3]:
@@ -116,7 +116,7 @@ export function froudeSchedule(froude, n) {
   return (step) => froude[Math.min(k - 1, Math.floor((step * k) / Math.max(1, n)))];
 }
 
-const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
+const clamp01 = /** @param {number} x */ (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
 
 /**
  * The creature's uprightness after a step, in [0, 1]: 1 with the head at
@@ -185,7 +185,7 @@ export const locomotionProfile = Object.freeze({
     // slower does (a tent, not a ramp): else one fast gait would earn every share of the time.
     const several = Array.isArray(settings.froude) && settings.froude.length > 1;
     const schedule = froudeSchedule(settings.froude, n);
-    const speedAt = (step) => targetSpeed(schedule(step), g, h);
+    const speedAt = /** @param {number} step */ (step) => targetSpeed(schedule(step), g, h);
     let target = speedAt(0);
     // the torso's forward speed, smoothed exponentially over ~ a natural time
     const alpha = Math.min(1, timeStep / (SPEED_SMOOTHING * naturalTime(model)));
@@ -254,6 +254,7 @@ export const locomotionProfile = Object.freeze({
  * lib/gait/walk.js computes them from a trajectory.
  * @param {Float64Array} heights  the head's height each step of the span (sorted here, in place)
  * @param {number} tiltSquares  the sum of the torso's squared tilt over the span, rad²
+ * @param {{ headY0: number }} start  the head's height at the start, m
  */
 function spanMeasures(heights, tiltSquares, { headY0 }) {
   heights.sort();

@@ -21,7 +21,7 @@ export const FALLEN_HEIGHT = 0.5;
 export const UPRIGHT_TILT = Math.PI / 4;
 export const FALLEN_TILT = Math.PI / 3;
 
-const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
+const clamp01 = /** @param {number} x */ (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
 
 /**
  * (Without the torso measured, m.tilt stays 0 and only the head counts.)
@@ -94,7 +94,6 @@ export function climbHeight(model, terrain) {
  * @property {(s: any, m: import('../simulation/probe.js').Measurements, c: TermContext) => number} value  the raw term at the end
  */
 
-/** @type {Readonly<Record<string, Term>>} */
 /**
  * Adds each named term's weighted value to a fitness and to its total, in
  * order (the order a total is summed in is part of its bits).
@@ -119,7 +118,7 @@ export function addTerms(out, names, w, valueOf) {
  * What the named terms keep over an evaluation: their states, and one
  * observe(m) that feeds every term that watches the steps.
  * @param {readonly string[]} names
- * @param {object} c  the term context (termContext)
+ * @param {TermContext} c  the term context (termContext)
  */
 export function watchTerms(names, c) {
   const states = names.map((t) => TERMS[t].init());
@@ -127,7 +126,7 @@ export function watchTerms(names, c) {
   return {
     states,
     watching: observers.length > 0,
-    /** @returns {number} the step's uprightness */
+    /** @param {import('../simulation/probe.js').Measurements} m @returns {number} the step's uprightness */
     observe(m) {
       const u = uprightness(m);
       for (const [o, s] of observers) o(s, m, u, c);
@@ -136,6 +135,7 @@ export function watchTerms(names, c) {
   };
 }
 
+/** @type {Readonly<Record<string, Term>>} */
 export const TERMS = Object.freeze({
   progress: {
     description: 'head progress towards the goal counted while upright (each step\'s advance × uprightness), over the goal distance; 1 at the goal line',
