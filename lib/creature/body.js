@@ -21,6 +21,13 @@ export const MIN_BONE_SHARE = 0.05;
 export const MIN_WIDTH_SHARE = 0.01;
 
 /** @typedef {{ mode: 'proportions' | 'symmetric-proportions', range: number }} BodySpec */
+/** @typedef {import('./skeleton.js').SkeletonModel} SkeletonModel */
+/** @typedef {import('./skeleton.js').BoneModel} BoneModel */
+/** @typedef {{ fromEnd: number, end: number, across: number }} JointPlace  where a joint sits on its parent (jointPlace) */
+/**
+ * A bone of an evolved body as it is built, parents first.
+ * @typedef {{ from: number[], to: number[], width: number, angle: number, halfLength: number, halfWidth: number, x: number, y: number }} BuiltBone
+ */
 
 /**
  * The body spec a resolved run config implies, or null for the drawn body.
@@ -37,15 +44,18 @@ const AT_END = 1e-9;
 
 // Drawn values are compared after rounding, so that a limb drawn by hand
 // with coordinates mirrored to the last digit still counts as the same shape.
-const key = (x) => Number(x).toPrecision(6);
-const shown = (x) => String(Number(x.toPrecision(4)));
-const shareKey = (x) => (Math.round(x * 1e6) / 1e6).toFixed(6);
+const key = /** @param {number} x */ (x) => Number(x).toPrecision(6);
+const shown = /** @param {number} x */ (x) => String(Number(x.toPrecision(4)));
+const shareKey = /** @param {number} x */ (x) => (Math.round(x * 1e6) / 1e6).toFixed(6);
 
 /**
  * A joint's place on its parent: its distance from the parent's nearer end as
  * a share of the parent's half length (0 at an end, 1 at the middle), the
  * end it is measured from, and its offset across the parent as a share of the
  * parent's half width.
+ * @param {BoneModel} b
+ * @param {BoneModel} p  its parent
+ * @returns {JointPlace}
  */
 function jointPlace(b, p) {
   const dx = b.from[0] - p.x, dy = b.from[1] - p.y;
@@ -57,9 +67,9 @@ function jointPlace(b, p) {
   return { fromEnd, end: along < 0 ? -1 : 1, across };
 }
 
-/** Bone indices parents first (the document may list a child before its parent). */
+/** Bone indices parents first (the document may list a child before its parent). @param {SkeletonModel} model */
 function treeOrder(model) {
-  const children = model.bones.map(() => []);
+  const children = model.bones.map(() => /** @type {number[]} */ ([]));
   model.bones.forEach((b, i) => { if (i > 0) children[b.parent].push(i); });
   const order = [0];
   for (let k = 0; k < order.length; k++) order.push(...children[order[k]]);
@@ -70,19 +80,25 @@ function treeOrder(model) {
  * For each bone, the bone whose genes it uses: itself, or under
  * symmetric-proportions the matching bone of the first of its equally
  * shaped siblings' subtrees (mirrored limbs found by shape, not by name).
+ * @param {SkeletonModel} model
+ * @param {readonly (JointPlace | null)[]} places  null for the torso
+ * @param {boolean} symmetric
+ * @returns {number[]}
  */
 function representatives(model, places, symmetric) {
   const { order, children } = treeOrder(model);
   const rep = model.bones.map((_, i) => i);
   if (!symmetric) return rep;
+  /** @type {string[]} */
   const sig = new Array(model.bones.length);
   for (const i of [...order].reverse()) {
     const b = model.bones[i];
     // the offset across the parent by size only: a mirrored limb has it on the other side
-    const own = [key(2 * b.halfLength), key(b.width), i > 0 ? shareKey(places[i].fromEnd) : '', i > 0 ? shareKey(Math.abs(places[i].across)) : ''];
+    const own = [key(2 * b.halfLength), key(b.width), i > 0 ? shareKey(/** @type {JointPlace} */ (places[i]).fromEnd) : '', i > 0 ? shareKey(Math.abs(/** @type {JointPlace} */ (places[i]).across)) : ''];
     sig[i] = `${own.join(',')}[${children[i].map((c) => sig[c]).sort().join(';')}]`;
   }
-  const byShape = (list) => [...list].sort((a, b) => (sig[a] < sig[b] ? -1 : sig[a] > sig[b] ? 1 : a - b));
+  const byShape = /** @param {number[]} list */ (list) => [...list].sort((a, b) => (sig[a] < sig[b] ? -1 : sig[a] > sig[b] ? 1 : a - b));
+  /** @param {number} a @param {number} b */
   const match = (a, b) => {
     rep[b] = a;
     const ca = byShape(children[a]), cb = byShape(children[b]);
@@ -122,12 +138,17 @@ export function bodyPlan(drawn, spec) {
   return plan;
 }
 
+/**
+ * @param {SkeletonModel} drawn
+ * @param {BodySpec} spec
+ * @returns {BodyPlan}
+ */
 function makePlan(drawn, { mode, range }) {
   if (!(range > 0 && range <= MAX_BODY_RANGE)) throw new ConfigError(`expected a number in (0, ${MAX_BODY_RANGE}], found ${range}`, { path: 'bodyRange' });
-  if ((drawn.document.world?.terrain?.kind ?? 'flat') !== 'flat') {
+  if ((/** @type {{ world?: { terrain?: { kind?: string } } }} */ (drawn.document).world?.terrain?.kind ?? 'flat') !== 'flat') {
     // A body placed anew on uneven ground could start inside it, and the
     // terrain's own sizes follow the creature's: both need more than this.
-    throw new ConfigError(`an evolving body needs flat ground for now; this skeleton's terrain is "${drawn.document.world.terrain.kind}"`, { path: 'body' });
+    throw new ConfigError(`an evolving body needs flat ground for now; this skeleton's terrain is "${/** @type {{ world: { terrain: { kind: string } } }} */ (drawn.document).world.terrain.kind}"`, { path: 'body' });
   }
   const bones = drawn.bones;
   const size = creatureSize(drawn);
@@ -137,6 +158,7 @@ function makePlan(drawn, { mode, range }) {
   const genes = [];
   // where each bone's length, width and joint genes sit (-1: its joint stays at its parent's end)
   const at = bones.map(() => ({ length: -1, width: -1, joint: -1 }));
+  /** @param {number} i */
   const sharing = (i) => {
     const others = bones.filter((_, k) => k !== i && rep[k] === i).map((b) => `"${b.id}"`);
     return others.length ? ` (shared with ${others.join(', ')}, of the same drawn shape)` : '';
@@ -166,12 +188,15 @@ function makePlan(drawn, { mode, range }) {
     }
   });
   const { order } = treeOrder(drawn);
+  /** @param {readonly BuiltBone[]} bs @param {{ x: number, y: number, radius: number }} head */
   const lowest = (bs, head) => Math.min(head.y - head.radius, ...bs.map((b) => Math.min(...boneCorners(b).map((p) => p[1]))));
   const drawnLowest = lowest(bones, drawn.head);
   const drawnHeadBottom = drawn.head.y - drawn.head.radius;
 
+  /** @param {ArrayLike<number>} values */
   const document = (values) => {
-    const built = bones.map(() => null);
+    // filled parents first (tree order): a bone's parent is built before it is read
+    const built = /** @type {BuiltBone[]} */ (bones.map(() => /** @type {BuiltBone | null} */ (null)));
     for (const i of order) {
       const b = bones[i], g = at[rep[i]];
       const length = values[g.length], width = values[g.width];
@@ -179,7 +204,7 @@ function makePlan(drawn, { mode, range }) {
       if (i === 0) from = b.from;
       else {
         const p = built[b.parent];
-        const place = places[i];
+        const place = /** @type {JointPlace} */ (places[i]);
         const e = g.joint >= 0 ? values[g.joint] : place.fromEnd;
         const along = place.end * (1 - e) * p.halfLength, across = place.across * p.halfWidth;
         const c = cos(p.angle), s = sin(p.angle);
@@ -194,7 +219,7 @@ function makePlan(drawn, { mode, range }) {
     let dy = drawnLowest - lowest(built, head);
     // a body whose head became its lowest point is stood on no lower than the drawn head
     if (head.y - head.radius + dy <= 0) dy = drawnHeadBottom - (head.y - head.radius);
-    const d = drawn.document;
+    const d = /** @type {{ bones: object[] }} */ (drawn.document);
     return {
       ...d,
       bones: d.bones.map((db, i) => ({
@@ -205,7 +230,7 @@ function makePlan(drawn, { mode, range }) {
   return Object.freeze({
     genes: Object.freeze(genes),
     document,
-    model: (values) => validateSkeleton(document(values), { path: 'body' }),
+    model: /** @param {ArrayLike<number>} values */ (values) => validateSkeleton(document(values), { path: 'body' }),
   });
 }
 
@@ -225,7 +250,7 @@ export function drawnBodyValues(drawn, spec) {
  * @param {import('./skeleton.js').SkeletonModel} model
  */
 export function bodySizes(model) {
-  const r = (x) => Math.round(x * 1e4) / 1e4;
+  const r = /** @param {number} x */ (x) => Math.round(x * 1e4) / 1e4;
   return {
     size: r(creatureSize(model)),
     mass: r(model.mass),
@@ -251,6 +276,7 @@ export function legChain(model) {
   return chain;
 }
 
+/** @param {SkeletonModel} model @param {readonly number[]} chain */
 const legOverTorso = (model, chain) => chain.reduce((a, i) => a + model.bones[i].halfLength, 0) / model.bones[0].halfLength;
 
 /**

@@ -64,14 +64,24 @@ export function findLegs(model) {
   return legs;
 }
 
-/** The lowest y of a bone's box. */
+/** The lowest y of a bone's box. @param {import('./skeleton.js').BoneModel} b */
 const lowestOf = (b) => Math.min(...boneCorners(b).map((c) => c[1]));
 
+/**
+ * A chain of bones that hangs from a branching bone and reaches the ground: a leg.
+ * @typedef {{ parent: number, chain: number[], length: number, low: number }} Chain
+ */
+
+/**
+ * @param {import('./skeleton.js').SkeletonModel} model
+ * @returns {Legs}
+ */
 function find(model) {
   const bones = model.bones;
   const children = bones.map(() => /** @type {number[]} */ ([]));
   bones.forEach((b, i) => { if (i > 0) children[b.parent].push(i); });
   const floor = Math.min(model.head.y - model.head.radius, ...bones.map(lowestOf));
+  /** @type {Chain[]} */
   const chains = [];
   for (let p = 0; p < bones.length; p++) {
     if (children[p].length < 2) continue;
@@ -87,7 +97,7 @@ function find(model) {
   }
   const meanLength = chains.length ? chains.reduce((s, c) => s + c.length, 0) / chains.length : 0;
   // girdles: legs hanging from one point of one bone
-  /** @type {{ legs: any[], hip: [number, number], parent: number }[]} */
+  /** @type {{ legs: Chain[], hip: [number, number], parent: number }[]} */
   const girdles = [];
   for (const c of chains) {
     const hip = bones[c.chain[0]].from;
@@ -131,7 +141,7 @@ function find(model) {
 function soleOf(b, level) {
   const c = cos(b.angle), s = sin(b.angle);
   // the lower edge's height along the axis: the axis point less half the width across
-  const low = (u) => b.y + u * b.halfLength * s - b.halfWidth * Math.abs(c);
+  const low = /** @param {number} u */ (u) => b.y + u * b.halfLength * s - b.halfWidth * Math.abs(c);
   const h0 = low(-1), h1 = low(1);
   if (Math.min(h0, h1) > level) return null;
   if (Math.max(h0, h1) <= level) return [-1, 1];
@@ -194,10 +204,11 @@ export function mirroredLimbs(model) {
   if (pairs) return pairs;
   const bones = model.bones;
   const inLegs = new Set(findLegs(model).legs.flatMap((l) => l.bones));
-  const key = (i) => `${bones[i].parent}:${bones[i].from.map((v) => v.toPrecision(6))}:${(2 * bones[i].halfLength).toPrecision(6)}:${bones[i].width.toPrecision(6)}`;
+  const key = /** @param {number} i */ (i) => `${bones[i].parent}:${bones[i].from.map((v) => v.toPrecision(6))}:${(2 * bones[i].halfLength).toPrecision(6)}:${bones[i].width.toPrecision(6)}`;
+  /** @type {Map<string, number[]>} */
   const byKey = new Map();
   for (let i = 1; i < bones.length; i++) if (!inLegs.has(i)) byKey.set(key(i), [...(byKey.get(key(i)) ?? []), i]);
-  const chainOf = (i) => {
+  const chainOf = /** @param {number} i */ (i) => {
     const chain = [i];
     for (;;) {
       const kids = bones.flatMap((b, k) => (k > 0 && b.parent === chain[chain.length - 1] ? [k] : []));
@@ -224,8 +235,8 @@ export function limbSides(model) {
   if (sides) return sides;
   const bones = model.bones;
   sides = new Int8Array(bones.length);
-  const below = (i) => { const out = [i]; for (let k = 0; k < out.length; k++) bones.forEach((b, j) => { if (j > 0 && b.parent === out[k]) out.push(j); }); return out; };
-  const mark = (near, far) => { for (const i of below(near)) sides[i] = 1; for (const i of below(far)) sides[i] = 2; };
+  const below = /** @param {number} i */ (i) => { const out = [i]; for (let k = 0; k < out.length; k++) bones.forEach((b, j) => { if (j > 0 && b.parent === out[k]) out.push(j); }); return out; };
+  const mark = /** @param {number} near @param {number} far */ (near, far) => { for (const i of below(near)) sides[i] = 1; for (const i of below(far)) sides[i] = 2; };
   const { legs, girdles } = findLegs(model);
   for (const g of girdles) if (g.legs.length === 2) mark(legs[g.legs[0]].bones[0], legs[g.legs[1]].bones[0]);
   for (const [a, b] of mirroredLimbs(model)) if (sides[a[0]] === 0) mark(a[0], b[0]);

@@ -10,7 +10,10 @@ import { bodyLength } from './skeleton.js';
  */
 export const creatureSize = (model) => bodyLength(model);
 
-/** Gravity's magnitude in the creature's world, m/s² (10 in a world without gravity, so times stay finite). */
+/**
+ * Gravity's magnitude in the creature's world, m/s² (10 in a world without gravity, so times stay finite).
+ * @param {import('./skeleton.js').SkeletonModel} model
+ */
 export function gravityOf(model) {
   const g = Math.hypot(model.world.gravity[0], model.world.gravity[1]);
   return g > 0 ? g : 10;

@@ -53,9 +53,14 @@ const ON_BONE_EPS = 1e-6;
  * @property {object} document  the validated document, as given
  */
 
+/**
+ * A bone of a schema-valid skeleton document, as drawn.
+ * @typedef {{ id: string, parent?: string, from: number[], to: number[], width: number, density?: number, friction?: number }} BoneDocument
+ */
 
 
-const fmt = (n) => String(Math.round(n * 1000) / 1000);
+
+const fmt = /** @param {number} n */ (n) => String(Math.round(n * 1000) / 1000);
 
 /**
  * Validates a skeleton document and returns its model.
@@ -66,6 +71,7 @@ const fmt = (n) => String(Math.round(n * 1000) / 1000);
  * @returns {SkeletonModel}
  */
 export function validateSkeleton(doc, { file, path: prefix = '', limits = LIBRARY_LIMITS } = {}) {
+  /** @param {string} message @param {string} [path] @returns {never} */
   const fail = (message, path) => {
     throw new SkeletonError(message, { path: prefix && path ? `${prefix}.${path}` : prefix || path, file });
   };
@@ -74,8 +80,15 @@ export function validateSkeleton(doc, { file, path: prefix = '', limits = LIBRAR
 
 // A skeleton of one bone is checked as fully as any other before it is
 // refused for its count: the missing joint is rarely its only fault.
-const oneBone = (e) => e.keyword === 'minItems' && e.instancePath === '/bones' && e.params.limit === 2;
+const oneBone = /** @param {import('../support/schema-errors.js').SchemaError} e */ (e) => e.keyword === 'minItems' && e.instancePath === '/bones' && e.params.limit === 2;
 
+/**
+ * @param {unknown} doc
+ * @param {string | undefined} file
+ * @param {(message: string, path?: string) => never} fail
+ * @param {import('../support/limits.js').Limits} limits
+ * @returns {SkeletonModel}
+ */
 function buildModel(doc, file, fail, limits) {
   checkBoneCount(doc, limits, fail);
   let deferred = null;
@@ -83,12 +96,14 @@ function buildModel(doc, file, fail, limits) {
     const d = /** @type {any} */ (doc);
     deferred = checkDocumentDeferring('skeleton', doc, { file, ErrorClass: SkeletonError, defer: (e) => oneBone(e) && d.bones.length === 1 });
   } catch (e) {
-    fail(e.message, e.path);
+    // checkDocumentDeferring throws SkeletonErrors only (its ErrorClass)
+    const err = /** @type {SkeletonError} */ (e);
+    fail(err.message, err.path);
   }
   const d = /** @type {any} */ (doc);
   checkSkeletonLimits(d, limits, fail);
   const index = new Map();
-  d.bones.forEach((b, i) => {
+  d.bones.forEach(/** @param {BoneDocument} b @param {number} i */ (b, i) => {
     if (index.has(b.id)) fail(`duplicate bone id "${b.id}" (also bones[${index.get(b.id)}])`, `bones[${i}].id`);
     index.set(b.id, i);
   });
@@ -96,10 +111,11 @@ function buildModel(doc, file, fail, limits) {
     fail('the first bone is the torso and has no parent', 'bones[0].parent');
   }
 
-  const bones = d.bones.map((b, i) => {
+  /** @type {BoneModel[]} */
+  const bones = d.bones.map(/** @param {BoneDocument} b @param {number} i @returns {BoneModel} */ (b, i) => {
     const [fx, fy] = b.from;
     const [tx, ty] = b.to;
-    for (const [k, v] of [['from', b.from], ['to', b.to]]) {
+    for (const [k, v] of /** @type {[string, number[]][]} */ ([['from', b.from], ['to', b.to]])) {
       if (!v.every(Number.isFinite)) fail('expected two finite numbers', `bones[${i}].${k}`);
     }
     const length = Math.hypot(tx - fx, ty - fy);
@@ -223,7 +239,10 @@ export function creatureFrame(model) {
   return { L: bodyLength(model), front };
 }
 
-/** The four corners of a bone's box, in order around it. */
+/**
+ * The four corners of a bone's box, in order around it.
+ * @param {{ x: number, y: number, angle: number, halfLength: number, halfWidth: number }} b
+ */
 export function boneCorners(b) {
   const c = cos(b.angle), s = sin(b.angle);
   return [[1, 1], [-1, 1], [-1, -1], [1, -1]].map(([u, v]) => [
@@ -247,7 +266,7 @@ const BUILD_COST = Object.freeze({ groundDensity: 2 * LIBRARY_LIMITS.groundDensi
  * the head touching it. The message names the bone, where, and what to change.
  * @param {SkeletonModel} model
  * @param {number} [seed]  default: the terrain's own
- * @param {{ maxPoints?: number, limits?: { groundDensity: number, worldPairs: number, profile?: string } }} [limit]
+ * @param {{ maxPoints?: number, limits?: { groundDensity: number, worldPairs: number, profile?: string } | import('../support/limits.js').Limits }} [limit]
  *   refuse a terrain that needs more points than maxPoints, or costs more than the limits
  * @returns {{ message: string, path: string } | null}
  */

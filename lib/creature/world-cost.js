@@ -16,7 +16,7 @@ import { cos, sin } from '../math/index.js';
  * @property {number} pairs    pairs of shapes (segments, bodies) whose fattened boxes overlap in x
  */
 
-/** x-extents of the creature's bodies: its bones' boxes and its head. */
+/** x-extents of the creature's bodies: its bones' boxes and its head. @param {import('./skeleton.js').SkeletonModel} model */
 function bodyExtents(model) {
   const out = model.bones.map((b) => {
     const half = Math.abs(cos(b.angle)) * b.halfLength + Math.abs(sin(b.angle)) * b.halfWidth;
@@ -42,7 +42,7 @@ export function worldCost(model, terrain) {
  * Why the creature on this terrain would cost the physics more than the
  * limits allow, or null.
  * @param {WorldCost} cost
- * @param {{ groundDensity: number, worldPairs: number, profile?: string }} limits
+ * @param {{ groundDensity: number, worldPairs: number, profile?: string } | import('../support/limits.js').Limits} limits  BUILD_COST's (skeleton.js) or a profile's
  * @param {{ what: string, path: string, user: boolean }} where  the ground as the message names it
  * @returns {{ message: string, path: string } | null}
  */
