@@ -53,6 +53,7 @@ export function archiveDocument({ model, config, engine, state }) {
  */
 export function checkArchiveShape(value, file) {
   const doc = /** @type {any} */ (value);
+  /** @param {string} message @param {string | undefined} path @returns {never} */
   const fail = (message, path) => { throw new FileFormatError(message, { file, path }); };
   if (doc?.kind !== 'skelevo-archive') fail('expected a skelevo archive (kind "skelevo-archive")', 'kind');
   if (doc.version !== ARCHIVE_FORMAT_VERSION) fail(`expected version ${ARCHIVE_FORMAT_VERSION}, found ${brief(doc.version)}`, 'version');
@@ -69,7 +70,7 @@ export function checkArchiveShape(value, file) {
   const grid = spec.bins.reduce((a, b) => a * b, 1);
   if (doc.cells.length > grid) fail(`expected at most the grid's ${grid} cells, found ${doc.cells.length}`, 'cells');
   const seen = new Set();
-  doc.cells.forEach((cell, i) => {
+  doc.cells.forEach(/** @param {any} cell  as the file has it, checked here @param {number} i */ (cell, i) => {
     const at = `cells[${i}]`;
     if (cell === null || typeof cell !== 'object' || Array.isArray(cell)) fail('expected a cell: { index, bin, descriptor, elite }', at);
     if (!Number.isInteger(cell.index) || cell.index < 0 || cell.index >= grid) fail(`expected the cell's index in the grid, an integer in [0, ${grid - 1}], found ${brief(cell.index)}`, `${at}.index`);
@@ -78,7 +79,7 @@ export function checkArchiveShape(value, file) {
     // row-major, the first dimension slowest (archive.js)
     let rest = cell.index;
     const bins = spec.bins.map((_, k) => spec.bins.slice(k + 1).reduce((a, b) => a * b, 1)).map((size) => { const b = Math.floor(rest / size); rest %= size; return b; });
-    if (!Array.isArray(cell.bin) || cell.bin.length !== bins.length || cell.bin.some((b, k) => b !== bins[k])) fail(`expected the bins of index ${cell.index}, ${brief(bins)}, found ${brief(cell.bin)}`, `${at}.bin`);
+    if (!Array.isArray(cell.bin) || cell.bin.length !== bins.length || cell.bin.some(/** @param {unknown} b @param {number} k */ (b, k) => b !== bins[k])) fail(`expected the bins of index ${cell.index}, ${brief(bins)}, found ${brief(cell.bin)}`, `${at}.bin`);
     if (!Array.isArray(cell.descriptor) || cell.descriptor.length !== spec.names.length || !cell.descriptor.every(Number.isFinite)) {
       fail(`expected ${spec.names.length} numbers, one per measure, found ${brief(cell.descriptor)}`, `${at}.descriptor`);
     }

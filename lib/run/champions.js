@@ -42,7 +42,7 @@ export function championStride(g, every = CHAMPION_LINES.every) {
   return stride;
 }
 
-/** The p-th percentile of sorted values, by nearest rank (a score some individual had). */
+/** The p-th percentile of sorted values, by nearest rank (a score some individual had). @param {number[]} sorted @param {number} p */
 const percentile = (sorted, p) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil((p / 100) * sorted.length) - 1))];
 
 /**
@@ -89,7 +89,7 @@ export function championsLineProblem(v) {
   if (!Number.isInteger(v.generation) || v.generation < 0) return 'has no generation (expected an integer ≥ 0)';
   if (!Array.isArray(v.champions) || !v.champions.length) return 'has no champions (expected a non-empty array)';
   for (const [k, c] of v.champions.entries()) {
-    if (!Number.isInteger(c?.index) || typeof c.fitness !== 'number' || !Array.isArray(c.chromosome) || !c.chromosome.every((x) => typeof x === 'number' && Number.isFinite(x))) {
+    if (!Number.isInteger(c?.index) || typeof c.fitness !== 'number' || !Array.isArray(c.chromosome) || !c.chromosome.every(/** @param {unknown} x */ (x) => typeof x === 'number' && Number.isFinite(x))) {
       return `champions[${k}]: expected { index, fitness, chromosome: [numbers] }`;
     }
   }

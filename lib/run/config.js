@@ -108,7 +108,7 @@ const RULES = {
   // the top-level settings of the optimizer that keeps them there (the report's GA)
   ...Object.assign({}, ...Object.values(OPTIMIZERS).map((o) => o.topLevelSettings?.rules ?? {})),
   elites: integerIn(0, LIB.populationSize),
-  timeStep: numberIn(LIMITS.timeStep.min, LIB.timeStep),
+  timeStep: numberIn(/** @type {number} */ (LIMITS.timeStep.min), LIB.timeStep),
   velocityIterations: integerIn(1, LIB.iterations),
   positionIterations: integerIn(1, LIB.iterations),
   maxSteps: integerIn(1, LIB.maxSteps),
@@ -129,7 +129,7 @@ const RULES = {
   body: oneOf(BODY_MODES),
   bodyRange: numberIn(0, MAX_BODY_RANGE, { openMin: true }),
   // a recipe's name as recorded; any name, so that a file keeps validating after its recipe is gone
-  fromRecipe: (v) => (typeof v === 'string' && v.length > 0 && v.length <= LIB.nameLength ? null : `expected a recipe's name (at most ${LIB.nameLength} characters)`),
+  fromRecipe: /** @param {unknown} v */ (v) => (typeof v === 'string' && v.length > 0 && v.length <= LIB.nameLength ? null : `expected a recipe's name (at most ${LIB.nameLength} characters)`),
 };
 
 /** Where each optimizer beyond the GA keeps its own settings in a config, and their resolver (the registry's). */
@@ -140,7 +140,7 @@ const REPORT_WEIGHT_RULES = {
   goal: numberIn(0, LIB.fitnessWeight, { openMin: true }), backtrack: WEIGHT, headContact: WEIGHT, time: WEIGHT,
 };
 /** The weights a profile accepts: its own terms', each a number >= 0 (the report's goal > 0), and its task's. */
-const weightRules = (profile, task) => ({
+const weightRules = /** @param {import('../fitness/index.js').FitnessProfile} profile @param {import('../fitness/tasks.js').Task} task */ (profile, task) => ({
   ...(profile === reportProfile ? REPORT_WEIGHT_RULES : Object.fromEntries(Object.keys(profile.weights).map((k) => [k, WEIGHT]))),
   ...Object.fromEntries(Object.keys(task.terms).filter((t) => TERMS[t]).map((t) => [t, WEIGHT])),
 });
@@ -187,7 +187,7 @@ export function resolveConfig(given = {}, { file, limits = LIB, run = true, mode
   // defaults, so a run of another optimizer still resolves from its file.)
   if (!OPTIMIZERS[config.optimizer].topLevelSettings) {
     for (const k of GA_SETTING_KEYS) {
-      if (options[k] !== undefined && options[k] !== GA_RUN_SETTINGS.defaults[k]) {
+      if (options[k] !== undefined && options[k] !== GA_RUN_SETTINGS.defaults[/** @type {keyof typeof GA_RUN_SETTINGS.defaults} */ (k)]) {
         throw new ConfigError(`a setting of the GA, which this run does not use (its optimizer is "${config.optimizer}")`, { path: k, file });
       }
     }
@@ -272,20 +272,21 @@ export function simulationOptions(config) {
   const { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights } = config;
   /** @type {Record<string, any> & { timeStep: number }} */
   const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
-  if (config.jointSpeed > 0) sim.jointSpeed = config.jointSpeed;
+  if ((config.jointSpeed ?? 0) > 0) sim.jointSpeed = config.jointSpeed;
   // the distance task on one track adds none either
   if ((config.task ?? 'distance') !== 'distance') sim.task = config.task;
   if ((config.terrainSamples ?? 1) !== 1) sim.terrainSamples = config.terrainSamples;
   // MAP-Elites places individuals by behaviour measured where they are
   // simulated: the names travel with the simulation settings to every worker.
   const optimizer = OPTIMIZERS[config.optimizer];
-  const names = optimizer?.archive && optimizer.settingsKey ? config[optimizer.settingsKey]?.descriptor?.names : undefined;
+  // the one optimizer that keeps an archive, MAP-Elites, keeps its settings under mapElites
+  const names = optimizer?.archive && optimizer.settingsKey ? config[/** @type {'mapElites'} */ (optimizer.settingsKey)]?.descriptor?.names : undefined;
   if (names?.some((n) => Object.hasOwn(GAIT_MEASURES, n) || Object.hasOwn(BODY_MEASURES, n))) sim.descriptor = [...names];
   if ((config.controller ?? DEFAULT_CONTROLLER) !== DEFAULT_CONTROLLER) sim.controller = controllerSpec(config);
   const body = bodySpec(config);
   if (body) sim.body = body;
-  if (config.perturbTrain > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
+  if ((config.perturbTrain ?? 0) > 0) sim.perturbTrain = { trials: config.perturbTrain, seed: config.seed };
   const settingsKey = typeof config.fitness === 'string' ? resolveProfile(config.fitness).settings?.key : undefined;
-  if (settingsKey) sim.fitnessSettings = config[settingsKey];
+  if (settingsKey) sim.fitnessSettings = /** @type {Record<string, unknown>} */ (config)[settingsKey];
   return sim;
 }

@@ -44,7 +44,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
   const parts = spec ? splitChromosome(elite.chromosome, model, spec) : null;
   return {
     version: ELITE_FORMAT_VERSION,
-    skeleton: parts ? bodyPlan(model, spec).document(parts.body) : model.document,
+    skeleton: parts ? bodyPlan(model, /** @type {import('../creature/body.js').BodySpec} */ (spec)).document(parts.body) : model.document,
     ...(parts ? { drawnSkeleton: model.document, body: { genes: parts.body } } : {}),
     chromosome: parts ? parts.controller : elite.chromosome,
     fitness: elite.fitness,
@@ -80,7 +80,7 @@ export function createEliteDocument({ model, elite, config, engine }) {
 
 const parsed = new WeakSet();
 
-/** Whether `x` came from parseEliteDocument (so it need not be checked again). */
+/** Whether `x` came from parseEliteDocument (so it need not be checked again). @param {unknown} x */
 export const isParsedElite = (x) => typeof x === 'object' && x !== null && parsed.has(x);
 
 /**
@@ -143,6 +143,10 @@ export function parseEliteDocument(doc, { file, limits } = {}) {
  * evolved the body (null otherwise): the skeleton must be the body its
  * genes build from the drawn one, since a hand edit of one alone would
  * replay a body the run never evolved.
+ * @param {any} d  the elite document as given (its schema checked)
+ * @param {import('./config.js').RunConfig} config
+ * @param {string | undefined} file
+ * @param {import('../support/limits.js').Limits | undefined} limits
  * @returns {import('../creature/skeleton.js').SkeletonModel | null}
  */
 function evolvedBody(d, config, file, limits) {

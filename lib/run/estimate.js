@@ -51,7 +51,7 @@ export async function estimateRun({ model, config, evaluator, workers, cold = fa
     genes: chromosomeGenes(model, { controller: sim.controller, body: sim.body }),
   });
   const first = optimizer.ask();
-  const pick = (from, n) => Array.from({ length: n }, (_, i) => first[(from + i) % first.length]);
+  const pick = /** @param {number} from @param {number} n */ (from, n) => Array.from({ length: n }, (_, i) => first[(from + i) % first.length]);
   // one round to start every thread's engine, then two rounds timed
   const t0 = now();
   const warm = await evaluator.evaluate(pick(0, workers));
@@ -77,5 +77,5 @@ export async function estimateRun({ model, config, evaluator, workers, cold = fa
   };
 }
 
-/** Whether a config's optimizer needs an eigensolver from its host (CMA-ES). */
+/** Whether a config's optimizer needs an eigensolver from its host (CMA-ES). @param {import('./config.js').RunConfig} config */
 export const needsEigen = (config) => Boolean(OPTIMIZERS[config.optimizer]?.needsEigen);

@@ -107,6 +107,7 @@ const pick = ({ fitness, steps, goalReached, headTouched, finalDistance, failed,
 export function createInlineEvaluator(engine, model, simulationOptions, { retries = DEFAULT_RETRIES } = {}) {
   const problem = retriesProblem(retries);
   if (problem) throw new ConfigError(`${problem}, found ${brief(retries)}`, { path: 'retries' });
+  /** @param {number[]} c @param {number} index */
   const evaluateOne = (c, index) => {
     let error;
     for (let run = 0; run <= retries; run++) {
@@ -122,7 +123,8 @@ export function createInlineEvaluator(engine, model, simulationOptions, { retrie
     }
     // The error rides along, not enumerable (it is not part of the result):
     // a caller that must send the result somewhere it cannot go can raise it.
-    return Object.defineProperty(failedResult(simulationOptions, engineErrorText(error)), 'error', { value: error });
+    // every simulation's options carry its maxSteps (simulationOptions in config.js)
+    return Object.defineProperty(failedResult(/** @type {{ maxSteps: number }} */ (simulationOptions), engineErrorText(error)), 'error', { value: error });
   };
   return {
     async evaluate(chromosomes) {

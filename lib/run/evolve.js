@@ -26,6 +26,7 @@ export const EVOLVE_OPTIONS = Object.freeze(['model', 'engine', 'config', 'evalu
  */
 export const NODE_ONLY = Object.freeze(['workers', 'evaluationTimeout', 'retries', 'queue', 'queueTuning', 'onNotice']);
 
+/** @param {object | undefined} options */
 function refuseNodeOnly(options) {
   const k = NODE_ONLY.find((n) => options && Object.hasOwn(options, n));
   if (k) throw new ConfigError('needs Node: import evolve from "skelevo" (the main entry) rather than "skelevo/core", which evaluates inline or on an evaluator you give', { path: k });
@@ -99,7 +100,13 @@ function refuseNodeOnly(options) {
  * replay must score exactly what the evaluation did (wherever it ran): if it
  * does not, the run's results are not reproducible, which is worth stopping
  * for rather than recording an elite that will not replay.
- * @returns {import('../gait/metrics.js').GaitMetrics}
+ * @param {import('../simulation/physics-adapter.js').Engine} engine
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {Elite} elite
+ * @param {ReturnType<typeof simulationOptions>} sim
+ * @param {import('./evaluator.js').EvaluationResult & { gait?: import('../gait/metrics.js').GaitMetrics, walk?: import('../gait/walk.js').WalkVerdict }} details  the elite's, kept with the measures
+ * @param {{ seconds: number } | null} judge  a walk to judge, for so long
+ * @returns {import('../gait/metrics.js').GaitMetrics | null}  null for a failed evaluation
  */
 function measureGait(engine, model, elite, sim, details, judge) {
   // A failed evaluation's fitness is the fixed failed one, not a score its
@@ -116,7 +123,8 @@ function measureGait(engine, model, elite, sim, details, judge) {
   }
   details.gait = replay.gait;
   if (judge) details.walk = walkVerdict(/** @type {any} */ (replay.trajectory), { seconds: judge.seconds, gravity: gravityOf(model) });
-  return replay.gait;
+  // asked for (gait: true), so measured
+  return /** @type {import('../gait/metrics.js').GaitMetrics} */ (replay.gait);
 }
 
 /**
@@ -198,6 +206,7 @@ export async function* evolveGenerations(evolveOptions) {
       const { evaluated, elite: best, report: extra } = optimizer.tell(selectionScores(results), results);
       const totals = evaluated.map((i) => i.score);
       const r = /** @type {import('./evaluator.js').EvaluationResult} */ (best.details);
+      /** @type {Elite} */
       const elite = { chromosome: best.chromosome, fitness: r.fitness, generation: best.generation, steps: r.steps, goalReached: r.goalReached };
       /** @type {GenerationReport} */
       const report = {
@@ -338,7 +347,7 @@ export async function collectRun(steps, { config: options, model, resume, onGene
     if (firstNaturalGeneration === null && step.report.walk?.natural) firstNaturalGeneration = step.report.generation;
     await onGeneration?.(step);
   }
-  const generations = reports.length ? reports.at(-1).generation + 1 : resume?.generation ?? 0;
+  const generations = reports.length ? /** @type {GenerationReport} */ (reports.at(-1)).generation + 1 : resume?.generation ?? 0;
   return {
     elite, reports, generations, config, firstGoalGeneration, firstGoalEvaluations, firstNaturalGeneration, evaluations,
     stopped: !runIsComplete(config, generations, elite, evaluations),

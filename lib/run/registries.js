@@ -52,7 +52,7 @@ export function registryDescriptors() {
     tasks: Object.entries(TASKS).map(([name, t]) => describeKind({ ...t, name }, null, undefined)),
     // a terrain's settings sit in the skeleton's world.terrain, beside its kind; a size's default is in body lengths
     terrain: TERRAIN_KINDS.map((name) => {
-      const gen = /** @type {Record<string, any> | undefined} */ (GENERATORS[name]);
+      const gen = /** @type {Record<string, any> | undefined} */ (GENERATORS[/** @type {keyof typeof GENERATORS} */ (name)]);
       const specs = terrainParamSpecs(name);
       return {
         name,

@@ -32,7 +32,9 @@ export function prepareReplay(doc, engine, { file, allowMismatch = false, pastTh
   if (!allowMismatch) assertReplayMatches(r, { file, doing: 'not rendering' });
   // a gait loop is cut from the walk as it would go on past the goal line
   // (replay.js replayPastTheGoal); the recorded motion if that differs
-  const trajectory = (pastTheGoal && replayPastTheGoal(r.elite, engine, r.result.trajectory, { file })) || r.result.trajectory;
+  // recorded (recordEvery: 1)
+  const recorded = /** @type {import('../simulation/trajectory.js').Trajectory} */ (r.result.trajectory);
+  const trajectory = (pastTheGoal && replayPastTheGoal(r.elite, engine, recorded, { file })) || recorded;
   return {
     trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness, gravity: gravityOf(r.elite.model),
     lineName: goalWords(r.elite.config.task, r.elite.config.fitness).lineName,

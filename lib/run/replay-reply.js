@@ -9,7 +9,7 @@ import { footfallDiagram, footfallRuns } from '../render/footfalls.js';
 import { gravityOf } from '../creature/scale.js';
 import { bodySizes } from '../creature/body.js';
 
-/** A trajectory as plain JSON for the page (typed arrays become arrays). */
+/** A trajectory as plain JSON for the page (typed arrays become arrays). @param {import('../simulation/trajectory.js').Trajectory} t */
 export function packTrajectory(t) {
   return { ...t, steps: Array.from(t.steps), poses: Array.from(t.poses, (v) => Math.round(v * 1e5) / 1e5), headContact: Array.from(t.headContact),
     terrain: t.terrain && { ...t.terrain, ground: Array.from(t.terrain.ground), obstacles: t.terrain.obstacles.map((o) => Array.from(o)) } };
@@ -42,6 +42,8 @@ export function replayReply(doc, engine, { echo = false } = {}) {
   const r = replayElite(doc, engine, { file: 'elite', recordEvery: 1, contacts: true, gait: true });
   const t = /** @type {import('../simulation/trajectory.js').Trajectory} */ (r.result.trajectory);
   const diagram = footfallDiagram(t, gravityOf(r.elite.model));
+  // the fields of the checked elite document read here
+  const d = /** @type {{ config: import('./config.js').RunConfig, skeleton: object, drawnSkeleton?: object }} */ (r.elite.document);
   return {
     ...(echo ? { elite: doc } : {}),
     matches: r.matches, differences: r.differences, fitness: r.result.fitness, recorded: r.recorded, gait: r.result.gait,
@@ -51,7 +53,7 @@ export function replayReply(doc, engine, { echo = false } = {}) {
     footfalls: diagram && footfallRuns(diagram),
     name: r.elite.model.name, generation: r.elite.generation, trajectory: packTrajectory(everyOther(t)),
     // an evolved body beside the body as drawn, as replay --json gives them
-    ...(r.elite.drawnModel ? { body: { mode: r.elite.document.config.body, range: r.elite.document.config.bodyRange, drawn: bodySizes(r.elite.drawnModel), evolved: bodySizes(r.elite.model),
-      documents: { drawn: r.elite.document.drawnSkeleton, evolved: r.elite.document.skeleton } } } : {}),
+    ...(r.elite.drawnModel ? { body: { mode: d.config.body, range: d.config.bodyRange, drawn: bodySizes(r.elite.drawnModel), evolved: bodySizes(r.elite.model),
+      documents: { drawn: d.drawnSkeleton, evolved: d.skeleton } } } : {}),
   };
 }

@@ -30,7 +30,7 @@ export const walks = (r) => Boolean(r.goalReached && r.gait && r.gait.upright >=
  *   (the walk verdict natural, its gait a walk or a run), and each trial's gait by name
  */
 
-/** One trial each, disturbed by the replay's draws (not the training's worst-of-K). */
+/** One trial each, disturbed by the replay's draws (not the training's worst-of-K). @param {import('./elite.js').ParsedElite} elite */
 function trialOptions(elite) {
   const { perturbTrain, ...sim } = simulationOptions(elite.config);
   return sim;
@@ -70,9 +70,10 @@ export function measureRobustness(doc, engine, { trials, seed = 1 }) {
     const r = simulate(engine, elite.model, elite.chromosome, { ...sim, perturbation, gait: true, ...(judged ? { recordEvery: 1, contacts: true } : {}) });
     if (r.goalReached) reached += 1;
     if (walks(r)) walked += 1;
-    upright += r.gait.upright;
-    speed += r.gait.speed;
-    maxTilt = Math.max(maxTilt, r.gait.maxTilt);
+    // measured (gait: true)
+    upright += /** @type {import('../gait/metrics.js').GaitMetrics} */ (r.gait).upright;
+    speed += /** @type {import('../gait/metrics.js').GaitMetrics} */ (r.gait).speed;
+    maxTilt = Math.max(maxTilt, /** @type {import('../gait/metrics.js').GaitMetrics} */ (r.gait).maxTilt);
     if (judged) {
       const v = walkVerdict(/** @type {any} */ (r.trajectory), { seconds, gravity: gravityOf(elite.model) });
       if (v.survived >= seconds - elite.config.timeStep / 2) walk.stayedUp += 1;

@@ -35,7 +35,7 @@ const populations = Object.values(OPTIMIZERS).map((o) => `${o.name}: ${o.populat
 
 // the optimizer whose settings sit at the config's top level (the report's GA), and the profile that keeps its own
 const TOP = /** @type {import('../optimizers/index.js').OptimizerEntry} */ (Object.values(OPTIMIZERS).find((o) => o.topLevelSettings));
-const profileWith = (key) => /** @type {import('../fitness/index.js').FitnessProfile & { settings: NonNullable<import('../fitness/index.js').FitnessProfile['settings']> }} */ (Object.values(PROFILES).find((p) => p.settings?.key === key));
+const profileWith = /** @param {string} key */ (key) => /** @type {import('../fitness/index.js').FitnessProfile & { settings: NonNullable<import('../fitness/index.js').FitnessProfile['settings']> }} */ (Object.values(PROFILES).find((p) => p.settings?.key === key));
 
 /**
  * A kind's setting as a flag: its help is the setting's own (its rule's
@@ -105,7 +105,7 @@ export function flagForPath(path) {
   const row = RUN_FLAGS.find((r) => r.key === path || r.option === path)
     ?? RUN_FLAGS.find((r) => r.key && Object.values(OPTIMIZERS).some((o) => o.populationKey === path && r.key === 'populationSize'));
   if (row) return `--${row.flag}`;
-  return Object.hasOwn(OPTION_FLAGS, path) ? `--${OPTION_FLAGS[path]}` : null;
+  return Object.hasOwn(OPTION_FLAGS, path) ? `--${OPTION_FLAGS[/** @type {keyof typeof OPTION_FLAGS} */ (path)]}` : null;
 }
 
 /**

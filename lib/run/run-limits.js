@@ -15,13 +15,17 @@ import { optimizerEntry, optimizerSettings } from './optimizer.js';
 
 /** @typedef {import('../support/limits.js').Limits} Limits */
 
-const stepsPerEvaluation = (config) => config.maxSteps * Math.max(1, config.perturbTrain ?? 0) * (config.terrainSamples ?? 1);
+const stepsPerEvaluation = /** @param {{ maxSteps: number, perturbTrain?: number, terrainSamples?: number }} config */ (config) => config.maxSteps * Math.max(1, config.perturbTrain ?? 0) * (config.terrainSamples ?? 1);
 
 /**
  * The ground of every terrain seed an evaluation samples, against what a
  * world may cost the physics (lib/creature/world-cost.js): the skeleton's
  * validation held its own seed to the limits, and another seed's features
  * are drawn anew.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./config.js').RunConfig} config
+ * @param {Limits} limits
+ * @param {(message: string, path?: string) => never} fail
  */
 function checkSampledGround(model, config, limits, fail) {
   const { kind, seed: own } = model.world.terrain;
@@ -47,7 +51,7 @@ function checkSampledGround(model, config, limits, fail) {
     const cost = worldCost(model, terrain);
     const [what, bound, found] = cost.deepest > limits.groundDensity ? ['segments of ground within 0.1 m of one x', limits.groundDensity, cost.deepest]
       : cost.pairs > limits.worldPairs ? ['pairs of shapes whose boxes overlap in x as the world is built', limits.worldPairs, cost.pairs] : [];
-    if (what) fail(`expected at most ${shown(bound)} ${what} on every terrain sample (${whose(limits)}), found ${shown(found)} on seed ${seed}: sample fewer seeds, or make the terrain's features larger`, 'terrainSamples');
+    if (what) fail(`expected at most ${shown(/** @type {number} */ (bound))} ${what} on every terrain sample (${whose(limits)}), found ${shown(/** @type {number} */ (found))} on seed ${seed}: sample fewer seeds, or make the terrain's features larger`, 'terrainSamples');
   }
 }
 
@@ -68,6 +72,11 @@ const DETAILS = 1024;
  * for an optimizer that keeps an archive, the run's archive.json (every cell
  * an elite document), each bounded from above, so that a run within the
  * limits never writes a file its resume refuses.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {import('./config.js').RunConfig} config
+ * @param {number} genes  per individual
+ * @param {number} largest  the largest population
+ * @param {number} evaluations  the run's, at most
  * @returns {{ bytes: number, file: string, why: string, path: string }}
  */
 function savedStateBytes(model, config, genes, largest, evaluations) {
@@ -109,6 +118,7 @@ export function largestPopulation(config, genes) {
  * @param {boolean} [where.run]  false: one simulation (an elite's replay), not a run
  */
 export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, prefix = '', run = true } = {}) {
+  /** @param {string} message @param {string} [path] @returns {never} */
   const fail = (message, path) => { throw new ConfigError(message, { file, path: prefix + path }); };
   const of = `(${whose(limits)})`;
   const trials = Math.max(1, config.perturbTrain ?? 0);
@@ -135,7 +145,7 @@ export function checkRunLimits(model, config, { limits = LIBRARY_LIMITS, file, p
   }
   const optimizer = optimizerEntry(config);
   const bound = optimizer.maxGenes && limits[optimizer.maxGenes.limit];
-  if (optimizer.maxGenes && genes > bound) {
+  if (optimizer.maxGenes && genes > /** @type {number} */ (bound)) {
     const others = Object.values(OPTIMIZERS).filter((o) => !o.maxGenes || !(genes > limits[o.maxGenes.limit])).map((o) => o.label);
     fail(`expected at most ${bound} genes per individual with ${optimizer.label} ${of}, found ${genes} (${optimizer.maxGenes.why(genes)}): use ${others.join(' or ')}`, 'optimizer');
   }

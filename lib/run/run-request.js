@@ -49,7 +49,11 @@ function optimizerPopulation(config) {
   return { ...config, [head]: { ...own, [tail]: config.populationSize } };
 }
 
-/** The posted skeleton on the ground the options ask for. */
+/**
+ * The posted skeleton on the ground the options ask for.
+ * @param {import('../creature/skeleton.js').SkeletonModel} model
+ * @param {{ terrain?: string, terrainSeed?: number }} options
+ */
 function onTerrain(model, { terrain, terrainSeed }) {
   const kind = terrain ?? model.world.terrain.kind;
   try {

@@ -19,7 +19,7 @@ export function createViewGate({ timeoutMs = VIEW_WAIT_MS } = {}) {
   let watching = false;
   /** the newest generation the page has shown */
   let shown = -1;
-  /** the generation a wait gave up on, or null: until the page shows it, no wait */
+  /** @type {number | null} the generation a wait gave up on, or null: until the page shows it, no wait */
   let gaveUpOn = null;
   /** @type {{ generation: number, resolve: () => void } | null} */
   let waiting = null;
