@@ -26,6 +26,7 @@ export function fillNormal(random, out) {
  * approximation (relative error below 1.2e-9), which is ample for the
  * step-size floors it sets.
  * @param {number} p  in (0, 1)
+ * @returns {number}
  */
 export function normalQuantile(p) {
   if (!(p > 0 && p < 1)) throw new RangeError(`expected a probability in (0, 1), found ${p}`);

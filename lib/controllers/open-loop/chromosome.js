@@ -49,6 +49,7 @@ export function validateChromosome(chromosome, jointCount, { file, path = 'chrom
 export function describeChromosome(chromosome, jointNames = []) {
   const joints = [];
   for (let j = 0; j * GENES_PER_JOINT < chromosome.length; j++) {
+    /** @type {Record<string, string | number>} */
     const o = { joint: jointNames[j] ?? j };
     GENES.forEach((g, k) => { o[g.name] = chromosome[j * GENES_PER_JOINT + k]; });
     joints.push(o);

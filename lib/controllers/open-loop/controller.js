@@ -58,6 +58,7 @@ export function createController(chromosome) {
     direction[j] = 1;
   }
 
+  /** @param {number} j @param {number} angle @param {number} jointSpeed */
   function update(j, angle, jointSpeed) {
     if (mode[j] === CYCLE) {
       if (active[j] && phase[j] >= activeTime[j]) { active[j] = 0; phase[j] = 0; }

@@ -10,7 +10,7 @@ export const DEFAULT_FROUDE = 0.25;
 /** The walk–run transition (Alexander 1989): below it a walk's duty factor, from it a run's. */
 export const RUN_FROUDE = 0.5;
 
-const clamp = (x, lo, hi) => (x < lo ? lo : x > hi ? hi : x);
+const clamp = /** @param {number} x @param {number} lo @param {number} hi */ (x, lo, hi) => (x < lo ? lo : x > hi ? hi : x);
 
 /**
  * The stride period animals take at a Froude number, in leg times √(h/g):

@@ -28,7 +28,7 @@ export function randomGenotypes(n, count, random) {
   return Array.from({ length: count }, () => Array.from({ length: n }, () => random.uniform(0, BOX)));
 }
 
-const clip = (v) => Math.min(BOX, Math.max(0, v));
+const clip = /** @param {number} v */ (v) => Math.min(BOX, Math.max(0, v));
 
 /**
  * The Iso+LineDD operator of Vassiliades & Mouret (2018, "Discovering the

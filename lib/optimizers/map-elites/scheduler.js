@@ -23,7 +23,9 @@ export function createScheduler({ archive, emitters }) {
      * @returns {{ genotypes: number[][], emitter: number[] }}
      */
     ask(batchSize, random) {
+      /** @type {number[][]} */
       const genotypes = [];
+      /** @type {number[]} */
       const emitter = [];
       emitters.forEach((e, k) => {
         const share = Math.floor(batchSize / emitters.length) + (k < batchSize % emitters.length ? 1 : 0);
