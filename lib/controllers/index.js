@@ -59,7 +59,7 @@ export const CONTROLLER_MEASURES = Object.freeze(Object.fromEntries(Object.value
 /** The report's controller, and the default. */
 export const DEFAULT_CONTROLLER = 'open-loop';
 
-/** The config key holding a kind's settings (its entry's; open-loop has none). */
+/** The config key holding a kind's settings (its entry's; open-loop has none). @param {string} kind */
 export const settingsKeyOf = (kind) => (Object.hasOwn(CONTROLLERS, kind) ? CONTROLLERS[kind].settingsKey : null);
 
 /**

@@ -55,7 +55,7 @@ export const neural = Object.freeze({
     const h = settings.hidden;
     /** @type {import('../genome/gene.js').Gene[]} */
     const genes = [PERIOD_GENE];
-    const weight = (name) => genes.push(Object.freeze({ name, min: -WEIGHT, max: WEIGHT, kind: 'real', unit: '', description: 'a weight of the network' }));
+    const weight = /** @param {string} name */ (name) => genes.push(Object.freeze({ name, min: -WEIGHT, max: WEIGHT, kind: 'real', unit: '', description: 'a weight of the network' }));
     if (h > 0) {
       for (let u = 0; u < h; u++) for (let i = 0; i < inputs; i++) weight(`hidden${u}.in${i}`);
       for (let o = 0; o < n; o++) for (let u = 0; u <= h; u++) weight(`${model.joints[o].name}.${u === h ? 'bias' : `hidden${u}`}`);

@@ -70,12 +70,12 @@ export const GA_RUN_SETTINGS = Object.freeze({
 });
 
 const RULES = {
-  genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
+  genes: /** @param {unknown} v */ (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
   ...GA_RUN_SETTINGS.rules,
   seed: integerIn(0, 0xffffffff),
-  random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
-  state: (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
+  random: /** @param {any} v  as given */ (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
+  state: /** @param {any} v  as given */ (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
 };
 
 /**
@@ -104,10 +104,11 @@ export function createGeneticAlgorithm(options) {
       throw new ConfigError(`expected the run's population of ${populationSize}, found ${state.population.length}`, { path: 'state.population' });
     }
     ({ generation } = state);
-    population = state.population.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
-    best = state.best.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
+    population = state.population.map(/** @param {Individual} i */ (i) => ({ ...i, chromosome: i.chromosome.slice() }));
+    best = state.best.map(/** @param {Individual} i */ (i) => ({ ...i, chromosome: i.chromosome.slice() }));
   }
 
+  /** @param {number} count */
   function breed(count) {
     const scores = population.map((p) => p.score);
     const children = [];

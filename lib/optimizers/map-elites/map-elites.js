@@ -98,14 +98,14 @@ export function resolveMapElitesSettings(settings, { prefix = '', file } = {}, {
  */
 
 const OPTION_RULES = {
-  genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
-  describe: (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
+  genes: /** @param {unknown} v */ (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
+  describe: /** @param {unknown} v */ (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
   batchSize: integerIn(1, 1_000_000),
   qdOffset: numberIn(-Number.MAX_VALUE, Number.MAX_VALUE),
   settings: (v) => (v && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
-  random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
+  random: /** @param {any} v  as given */ (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
   seed: integerIn(0, 0xffffffff),
-  state: (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'map-elites' ? null : 'expected a MAP-Elites state from getState()'),
+  state: /** @param {unknown} v */ (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'map-elites' ? null : 'expected a MAP-Elites state from getState()'),
 };
 
 /**
@@ -124,7 +124,7 @@ export function createMapElites(options) {
     if (!Number.isInteger(state.generation) || !Number.isInteger(state.evaluations) || !Array.isArray(state.archive?.cells) || !Array.isArray(state.best)) {
       throw new ConfigError('expected a MAP-Elites state { generation, evaluations, archive: { cells }, best }', { path: 'state' });
     }
-    state.archive.cells.forEach((c, k) => {
+    state.archive.cells.forEach(/** @param {any} c  as the state has it, checked here @param {number} k */ (c, k) => {
       if (c === null || typeof c !== 'object') throw new ConfigError('expected a cell { index, genotype, … }', { path: `state.archive.cells[${k}]` });
       if (!Array.isArray(c.genotype) || c.genotype.length !== n || !c.genotype.every(Number.isFinite)) throw new ConfigError(`expected ${n} numbers`, { path: `state.archive.cells[${k}].genotype` });
       if (!Number.isInteger(c.index) || c.index < 0 || c.index >= cells) throw new ConfigError(`expected a cell index in [0, ${cells - 1}]`, { path: `state.archive.cells[${k}].index` });

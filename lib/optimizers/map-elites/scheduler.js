@@ -36,7 +36,7 @@ export function createScheduler({ archive, emitters }) {
     /**
      * Offers the evaluated individuals to the archive, in batch order (so an
      * earlier one wins a tie for a cell).
-     * @param {Omit<ArchiveEntry, 'index'>[]} entries  null entries (failed evaluations) are skipped
+     * @param {(Omit<ArchiveEntry, 'index'> | null)[]} entries  null entries (failed evaluations) are skipped
      */
     tell(entries) {
       return entries.map((e) => (e ? archive.add(e) : { status: /** @type {'rejected'} */ ('rejected'), index: -1 }));
