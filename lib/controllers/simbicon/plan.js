@@ -33,12 +33,15 @@ export const LAG_NUDGE = 0.08;
 /** rad either side of its centre a joint outside the legs swings at most (offset plus amplitude). */
 export const LIMB_SPAN = 2;
 
-export const wrap = (a) => a - 2 * Math.PI * Math.round(a / (2 * Math.PI));
-export const frac = (x) => x - Math.floor(x);
-/** The circular mean of angles (mirrored arms drawn at ±150° average to 180°, not 0°). */
+export const wrap = /** @param {number} a */ (a) => a - 2 * Math.PI * Math.round(a / (2 * Math.PI));
+export const frac = /** @param {number} x */ (x) => x - Math.floor(x);
+/** The circular mean of angles (mirrored arms drawn at ±150° average to 180°, not 0°). @param {number[]} as */
 const meanAngle = (as) => atan2(as.reduce((s, a) => s + sin(a), 0), as.reduce((s, a) => s + cos(a), 0));
 
-/** @returns {import('../../genome/gene.js').Gene} */
+/**
+ * @param {string} name @param {number} min @param {number} max @param {string} unit @param {string} description @param {number} initial
+ * @returns {import('../../genome/gene.js').Gene}
+ */
 const gene = (name, min, max, unit, description, initial) => Object.freeze({ name, min, max, kind: /** @type {const} */ ('real'), unit, description, initial, spread: SPREAD });
 
 /**
@@ -105,7 +108,7 @@ function makePlan(model) {
     throw new ConfigError(`the simbicon controller needs a creature with two or more legs (chains of bones that hang from a branching bone and reach the ground); "${model.name}" has ${legs.length}: use cpg or neural`, { path: 'controller' });
   }
   const bones = model.bones;
-  const rel = (child) => wrap(bones[child].angle - bones[bones[child].parent].angle);
+  const rel = /** @param {number} child */ (child) => wrap(bones[child].angle - bones[bones[child].parent].angle);
   /** @type {import('../../genome/gene.js').Gene[]} */
   const genes = [
     gene('stride', 0.5, 2, '', "the stride period, as a share of the period animals take at the speed asked for (Alexander's stride length over the speed)", 1),
@@ -116,10 +119,10 @@ function makePlan(model) {
     gene('balanceDistance', -0.5, 2, 'rad per leg length', "c_d: the swing hip's step forward per leg length the centre of mass is ahead of the stance feet", 0),
     gene('balanceSpeed', -0.5, 2, 'rad per √(g·leg)', "c_v: the swing hip's step forward per unit of the centre of mass's speed over the speed asked for", 0.5),
   ];
-  const at = (g) => { genes.push(g); return genes.length - 1; };
+  const at = /** @param {import('../../genome/gene.js').Gene} g */ (g) => { genes.push(g); return genes.length - 1; };
   // The clock starts, by default, with the frontmost foot's leg beginning its
   // swing, so that the body first falls forward over the feet behind it.
-  const offsetOf = (l) => girdles[l.girdle].legs.indexOf(l.index) / girdles[l.girdle].legs.length;
+  const offsetOf = /** @param {import('../../creature/legs.js').Leg} l */ (l) => girdles[l.girdle].legs.indexOf(l.index) / girdles[l.girdle].legs.length;
   const front = legs.reduce((a, l) => (footDrawnX(bones, l) > footDrawnX(bones, a) ? l : a), legs[0]);
   const start = at(gene('start', -0.5, 0.5, 'strides', "where the stride clock starts, after the frontmost foot's leg begins its swing", 0.02));
   // A walk's footfall order is structure, as the mirrored legs' half stride is: girdle i lags the first by
@@ -128,6 +131,7 @@ function makePlan(model) {
   // less than the verdict's slack, so that no search can drift to a trot, a pace or a bound.
   const walkLag = girdles.map((g, i) => i / legs.length);
   const lag = girdles.map((g, i) => (i === 0 ? -1 : at(gene(`girdle${i}.lag`, -LAG_NUDGE, LAG_NUDGE, 'strides', 'how far this girdle\'s stride lags the first girdle\'s beyond a walk\'s footfall order (its i / legs of a stride)', 0))));
+  /** @type {LegProgram[]} */
   const programs = [];
   const legProgram = new Array(legs.length);
   const legOffset = legs.map(offsetOf);
@@ -155,23 +159,33 @@ function makePlan(model) {
   };
 }
 
-/** A leg's shape: its bones' lengths and widths. */
+/** A leg's shape: its bones' lengths and widths. @param {import('../../creature/legs.js').Leg} l @param {readonly import('../../creature/skeleton.js').BoneModel[]} bones */
 const shapeOf = (l, bones) => l.bones.map((b) => `${(2 * bones[b].halfLength).toPrecision(6)}x${bones[b].width.toPrecision(6)}`).join(',');
-const sameShape = (members, bones) => members.every((l) => shapeOf(l, bones) === shapeOf(members[0], bones));
+const sameShape = /** @param {import('../../creature/legs.js').Leg[]} members @param {readonly import('../../creature/skeleton.js').BoneModel[]} bones */ (members, bones) => members.every((l) => shapeOf(l, bones) === shapeOf(members[0], bones));
 
-/** A girdle's legs that share a program: all of them when they have as many bones, else each its own. */
+/**
+ * A girdle's legs that share a program: all of them when they have as many bones, else each its own.
+ * @param {number[]} girdleLegs  leg indices
+ * @param {import('../../creature/legs.js').Leg[]} legs
+ * @returns {number[][]}
+ */
 function programGroups(girdleLegs, legs) {
   return girdleLegs.every((l) => legs[l].bones.length === legs[girdleLegs[0]].bones.length) ? [girdleLegs] : girdleLegs.map((l) => [l]);
 }
 
 /**
  * One leg program's genes, for legs of one shape.
+ * @param {import('../../creature/legs.js').Leg[]} group
+ * @param {string} name  its genes' prefix
+ * @param {{ bones: readonly import('../../creature/skeleton.js').BoneModel[], rel: (child: number) => number, at: (g: import('../../genome/gene.js').Gene) => number }} context
+ *   rel: a bone's drawn angle from its parent's; at: adds a gene, returning its index
  * @returns {LegProgram}
  */
 function legProgramOf(group, name, { bones, rel, at }) {
   const first = group[0];
   // the hip's angles are the thigh's from straight down (forward positive), around the mean of its drawn ones
   const drawn = meanAngle(group.map((l) => bones[l.bones[0]].angle + Math.PI / 2));
+  /** @param {string} key @param {number} lo @param {number} hi @param {number} initial @param {string} description */
   const hipGene = (key, lo, hi, initial, description) => at(gene(`${name}.hip.${key}`, drawn + lo, drawn + hi, 'rad', description, drawn + initial));
   return {
     drawnHip: drawn,
@@ -185,6 +199,7 @@ function legProgramOf(group, name, { bones, rel, at }) {
       const span = knee ? KNEE_SPAN : FOOT_SPAN;
       const lift = liftSign(bones[bone], knee ? 1.1 : 0.6);
       const joint = `${name}.${group.length > 1 ? bones[bone].id.replace(/^(left|right)-/, '') : bones[bone].id}`;
+      /** @param {string} key @param {number} initial @param {string} description */
       const angle = (key, initial, description) => at(gene(`${joint}.${key}`, centre - span, centre + span, 'rad', description, centre + lift * initial));
       return {
         centre, span,
@@ -202,6 +217,8 @@ function legProgramOf(group, name, { bones, rel, at }) {
  * The joints outside the legs, each with its program: the two joints at one
  * depth of a pair of mirrored limbs (lib/creature/legs.js) share one, half a
  * stride apart; every other joint has its own.
+ * @param {import('../../creature/skeleton.js').SkeletonModel} model
+ * @param {{ rel: (child: number) => number, at: (g: import('../../genome/gene.js').Gene) => number }} context  as legProgramOf's
  * @returns {LimbJoint[]}
  */
 function limbJoints(model, { rel, at }) {
@@ -213,6 +230,7 @@ function limbJoints(model, { rel, at }) {
   for (const [a, b] of mirroredLimbs(model)) {
     for (let d = 0; d < Math.min(a.length, b.length); d++) { mates.set(a[d], [a[d], b[d]]); paired.add(b[d]); }
   }
+  /** @type {LimbJoint[]} */
   const out = [];
   for (let child = 1; child < bones.length; child++) {
     if (inLegs.has(child) || paired.has(child)) continue;
@@ -229,7 +247,12 @@ function limbJoints(model, { rel, at }) {
   return out;
 }
 
-/** The upper body's (everything but the legs) weight times its centre's distance from the hips, N·m. */
+/**
+ * The upper body's (everything but the legs) weight times its centre's distance from the hips, N·m.
+ * @param {import('../../creature/skeleton.js').SkeletonModel} model
+ * @param {import('../../creature/legs.js').Leg[]} legs
+ * @param {number} hipHeight  m
+ */
 function upperWeight(model, legs, hipHeight) {
   const inLegs = new Set(legs.flatMap((l) => l.bones));
   const parts = [...model.bones.filter((_, i) => !inLegs.has(i)).map((b) => ({ m: b.mass, x: b.x, y: b.y })), { m: model.head.mass, x: model.head.x, y: model.head.y }];
@@ -249,14 +272,14 @@ function upperWeight(model, legs, hipHeight) {
  */
 export function liftSign(b, turn) {
   const dx = b.to[0] - b.from[0], dy = b.to[1] - b.from[1];
-  const end = (a) => ({ x: dx * cos(a) - dy * sin(a), y: dx * sin(a) + dy * cos(a) });
+  const end = /** @param {number} a */ (a) => ({ x: dx * cos(a) - dy * sin(a), y: dx * sin(a) + dy * cos(a) });
   const ccw = end(turn), cw = end(-turn);
   const slack = 1e-6 * Math.hypot(dx, dy);
   if (Math.abs(ccw.y - cw.y) > slack) return ccw.y > cw.y ? 1 : -1;
   return ccw.x < cw.x ? 1 : -1;
 }
 
-/** A leg's foot point's x in the drawn pose. */
+/** A leg's foot point's x in the drawn pose. @param {readonly import('../../creature/skeleton.js').BoneModel[]} bones @param {import('../../creature/legs.js').Leg} leg */
 function footDrawnX(bones, leg) {
   const b = bones[leg.foot];
   return b.x + cos(b.angle) * leg.footPoint * b.halfLength;
