@@ -56,7 +56,7 @@ export const SIMBICON_RULES = {
 
 const SWING = 0, PLANTED = 1, REACHING = 2;
 
-/** 0 before `from`, 1 after `to`, a half cosine between. */
+/** 0 before `from`, 1 after `to`, a half cosine between. @param {number} x @param {number} from @param {number} to */
 const ramp = (x, from, to) => (x <= from ? 0 : x >= to ? 1 : 0.5 - 0.5 * cos((Math.PI * (x - from)) / (to - from)));
 
 /** @type {import('../index.js').ControllerKind} */
@@ -81,7 +81,7 @@ export const simbicon = Object.freeze({
     const lean = c[2], torsoK = c[3] * plan.upperWeight, damping = c[4] * tL, cd = c[5], cv = c[6];
     // the stride at the speed asked for: its period and duty follow what animals do at that speed
     let period = 0, duty = 0, asked = NaN;
-    const stride = (speed) => {
+    const stride = /** @param {number} speed */ (speed) => {
       asked = speed;
       const froude = speed >= 0 ? (speed * speed) / (g * L) : DEFAULT_FROUDE;
       period = strideShare * stridePeriod(froude) * tL;
@@ -96,8 +96,11 @@ export const simbicon = Object.freeze({
     const mass = [...bones.map((b) => b.mass), model.head.mass];
     const totalMass = mass.reduce((a, b) => a + b, 0);
     const soleBones = legs.map((l) => [...new Set(l.soles.map((x) => x.bone))]);
-    const down = (s, l) => { for (const b of soleBones[l.index]) if (s.contacts[b]) return true; return false; };
-    /** The hip's target joint angle for the thigh at θ from straight down, given its parent's angle now. */
+    const down = /** @param {import('../senses.js').Senses} s @param {import('../../creature/legs.js').Leg} l */ (s, l) => { for (const b of soleBones[l.index]) if (s.contacts[b]) return true; return false; };
+    /**
+     * The hip's target joint angle for the thigh at θ from straight down, given its parent's angle now.
+     * @param {Float64Array} P  the bodies' poses @param {import('../../creature/legs.js').Leg} l @param {number} theta
+     */
     const hipTarget = (P, l, theta) => wrap(-Math.PI / 2 + theta - bones[l.bones[0]].angle) - (P[3 * l.parent + 2] - bones[l.parent].angle);
     const state = new Uint8Array(legs.length);
     // whether each leg has landed since its last swing (every leg stands at the start)
@@ -106,9 +109,9 @@ export const simbicon = Object.freeze({
     let clock = NaN;
     let lastTime = 0;
     let waited = 0;
-    const land = (l) => { landed[l.index] = 1; };
+    const land = /** @param {import('../../creature/legs.js').Leg} l */ (l) => { landed[l.index] = 1; };
 
-    /** The clock's advance this step, waiting for a swing foot still in the air, then moved on by a landing. */
+    /** The clock's advance this step, waiting for a swing foot still in the air, then moved on by a landing. @param {import('../senses.js').Senses} s */
     function tick(s) {
       if (s.targetSpeed !== asked && !(Number.isNaN(s.targetSpeed) && Number.isNaN(asked))) stride(s.targetSpeed);
       if (Number.isNaN(clock)) clock = frac(duty - plan.frontOffset + c[plan.start]);
@@ -156,11 +159,12 @@ export const simbicon = Object.freeze({
           const hip = l.joints[0];
           const phi = frac(clock + psi[l.index]);
           const sw = state[l.index] === SWING ? (phi - duty) / (1 - duty) : 1;
-          limits[hip] = Infinity;
+          // limitsTorque: the simulation hands this kind the motors' limits
+          /** @type {Float64Array} */ (limits)[hip] = Infinity;
           if (state[l.index] === PLANTED) {
             // a speed it never reaches: the motor applies its limit, the torque
             out[hip] = stanceTorque > 0 ? maxSpeed : -maxSpeed;
-            limits[hip] = Math.abs(stanceTorque);
+            /** @type {Float64Array} */ (limits)[hip] = Math.abs(stanceTorque);
           } else {
             // swinging: from the early target to the late one with the feedback; reaching: the late one
             const w = ramp(sw, 0.45, 0.55);
@@ -175,7 +179,7 @@ export const simbicon = Object.freeze({
             const held = (1 - push) * c[pj.stance] + push * c[pj.push];
             const a = turn.joints[k] + (state[l.index] === PLANTED ? held : (1 - w) * ((1 - u) * held + u * c[pj.early]) + w * c[pj.late]);
             out[j] = servoSpeed(wrap(a - drawnRel[j + 1]), s.angles[j], gain, maxSpeed);
-            limits[j] = Infinity;
+            /** @type {Float64Array} */ (limits)[j] = Infinity;
           });
         }
         for (const o of limbs) {
@@ -197,6 +201,7 @@ export const simbicon = Object.freeze({
  */
 function jointLimits(plan, n, margin) {
   const lower = new Float64Array(n).fill(-Math.PI), upper = new Float64Array(n).fill(Math.PI);
+  /** @param {number} joint @param {number} centre @param {number} span */
   const set = (joint, centre, span) => {
     const d = wrap(centre - plan.drawnRel[joint + 1]);
     lower[joint] = Math.min(0, d - span) - margin;
@@ -207,7 +212,10 @@ function jointLimits(plan, n, margin) {
   return { lower, upper };
 }
 
-/** A leg's foot point's world x: the middle of its sole on the foot bone. */
+/**
+ * A leg's foot point's world x: the middle of its sole on the foot bone.
+ * @param {Float64Array} P  the bodies' poses @param {import('../../creature/legs.js').Leg} leg @param {readonly import('../../creature/skeleton.js').BoneModel[]} bones
+ */
 function footX(P, leg, bones) {
   const b = leg.foot;
   return P[3 * b] + cos(P[3 * b + 2]) * leg.footPoint * bones[b].halfLength;
