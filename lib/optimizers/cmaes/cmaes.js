@@ -161,7 +161,7 @@ export function cmaesParameters(n, lambda, active = true) {
   return { lambda, mu, weights, mueff, cs, ds, cc, c1, cmu, chiN };
 }
 
-/** The default population of dimension n: 4 + ⌊3 ln n⌋. */
+/** The default population of dimension n: 4 + ⌊3 ln n⌋. @param {number} n */
 export const defaultPopulationSize = (n) => 4 + Math.floor(3 * log(n));
 
 const OPTION_RULES = {
@@ -185,12 +185,14 @@ export function resolveCmaesSettings(settings, { prefix = '', file } = {}) {
   return /** @type {CmaesSettings} */ (checkOptions(CMAES_RULES, CMAES_DEFAULTS, settings, { prefix, file }));
 }
 
-const matrix = (v, n) => Array.isArray(v) && v.length === n && v.every((row) => Array.isArray(row) && row.length === n && row.every(Number.isFinite));
-const vector = (v, n) => Array.isArray(v) && v.length === n && v.every(Number.isFinite);
+const matrix = /** @param {any} v  as saved @param {number} n */ (v, n) => Array.isArray(v) && v.length === n && v.every((row) => Array.isArray(row) && row.length === n && row.every(Number.isFinite));
+const vector = /** @param {unknown} v @param {number} n */ (v, n) => Array.isArray(v) && v.length === n && v.every(Number.isFinite);
 
 /**
  * Whether a finite n × n matrix can be a saved covariance: what the
  * decomposition needs to be handed (a damaged one made ml-matrix's throw).
+ * @param {number[][]} C
+ * @param {number} n
  */
 function covariance(C, n) {
   for (let i = 0; i < n; i++) {
@@ -204,8 +206,9 @@ function covariance(C, n) {
   return true;
 }
 
-/** Throws a ConfigError naming the first malformed field of a saved state. */
+/** Throws a ConfigError naming the first malformed field of a saved state. @param {any} s  as saved @param {number} n */
 function checkState(s, n) {
+  /** @param {string} path @param {string} what @returns {never} */
   const bad = (path, what) => { throw new ConfigError(`expected ${what}`, { path: `state.${path}` }); };
   for (const k of ['generation', 'evaluations', 'restart', 'runGeneration', 'runBestGeneration', 'flat']) {
     if (!Number.isInteger(s[k]) || s[k] < 0) bad(k, 'an integer >= 0');
@@ -240,7 +243,8 @@ export function createCmaes(options) {
   let s;
   // A gene with a spread of its own starts with that std (a share of its range; pycma's CMA_stds): a
   // controller whose genes start at a known gait searches near it rather than a third of the box away.
-  const variance = o.genes.map((g) => (g.spread === undefined ? 1 : ((g.spread * BOX) / settings.sigma0) ** 2));
+  const variance = o.genes.map(/** @param {import('../../genome/gene.js').Gene} g */ (g) => (g.spread === undefined ? 1 : ((g.spread * BOX) / settings.sigma0) ** 2));
+  /** @param {number} restart @param {number} lambda @param {number[]} mean */
   const freshRun = (restart, lambda, mean) => ({
     restart, lambda, runGeneration: 0, mean, sigma: settings.sigma0,
     C: Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? variance[i] : 0))),
@@ -251,7 +255,7 @@ export function createCmaes(options) {
   // its range would make the first generations search a different creature
   // each sample. The draw is taken either way, so the other genes' starts
   // do not depend on which genes have one.
-  const initial = space.toBox(o.genes.map((g) => g.initial ?? g.min));
+  const initial = space.toBox(o.genes.map(/** @param {import('../../genome/gene.js').Gene} g */ (g) => g.initial ?? g.min));
   const uniformMean = () => Array.from({ length: n }, (_, i) => {
     const u = random.uniform(0, BOX);
     return o.genes[i].initial === undefined ? u : initial[i];
@@ -296,7 +300,7 @@ export function createCmaes(options) {
   }
   derive();
 
-  /** C^(-1/2) v = B D⁻¹ Bᵀ v */
+  /** C^(-1/2) v = B D⁻¹ Bᵀ v @param {number[]} v */
   const invSqrt = (v) => {
     const t = new Array(n).fill(0);
     for (let k = 0; k < n; k++) { let a = 0; for (let i = 0; i < n; i++) a += B[i][k] * v[i]; t[k] = a / D[k]; }
