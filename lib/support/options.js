@@ -54,7 +54,7 @@ export const plainObject = withSpec((v) => (v !== null && typeof v === 'object' 
  * @template {object} T
  * @param {Record<string, Rule>} rules  every allowed key
  * @param {T} defaults
- * @param {object | undefined} options
+ * @param {unknown} options  as given: anything but an object (or undefined) is refused
  * @param {{ required?: string[], prefix?: string, file?: string, ErrorClass?: typeof ConfigError }} [where]
  * @returns {{ -readonly [K in keyof T]: T[K] } & Record<string, any>}
  */

@@ -177,7 +177,7 @@ const OPTION_RULES = {
 
 /**
  * Resolves CMA-ES settings: defaults merged once, unknown keys refused.
- * @param {object} [settings]
+ * @param {unknown} [settings]
  * @param {{ prefix?: string, file?: string }} [where]
  * @returns {CmaesSettings}
  */

@@ -61,7 +61,7 @@ export const MAP_ELITES_RULES = Object.freeze({
 });
 
 /**
- * @param {object} [settings]
+ * @param {unknown} [settings]
  * @param {{ prefix?: string, file?: string }} [where]
  * @param {{ measures?: import('./descriptor-spec.js').MeasureCatalogue, descriptor?: DescriptorSpec }} [problem]
  *   what the problem names: the measures a descriptor may use (without them, any names, and ranges
