@@ -218,7 +218,6 @@ function legProgramOf(group, name, { bones, rel, at }) {
  * depth of a pair of mirrored limbs (lib/creature/legs.js) share one, half a
  * stride apart; every other joint has its own.
  * @param {import('../../creature/skeleton.js').SkeletonModel} model
- * @param {{ rel: (child: number) => number, at: (g: import('../../genome/gene.js').Gene) => number }} context  as legProgramOf's
  * @returns {LimbJoint[]}
  */
 function limbJoints(model, { rel, at }) {
