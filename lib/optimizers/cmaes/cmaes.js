@@ -268,9 +268,13 @@ export function createCmaes(options) {
   }
 
   // Derived from the state, never saved: recomputed identically on restore.
+  /** @type {ReturnType<typeof cmaesParameters>} */
   let p;         // strategy parameters of the current λ
+  /** @type {number[][]} */
   let B;         // eigenvectors of C (columns)
+  /** @type {number[]} */
   let D;         // square roots of C's eigenvalues
+  /** @type {number[]} */
   let minStd;    // per-coordinate std floor (box units)
   let historyLength;
   let flatLimit;
