@@ -33,13 +33,9 @@ import { quantile } from '../gait/walk-bars.js';
 /** The walk bars this profile scored against, frozen with it. */
 const WALK_BARS = Object.freeze({ settle: 2, froudeMax: 0.6, tiltRms: 15, headBob: 0.25, headLow: 0.75 });
 
-const share = /** @param {number} x */ (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
+const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
 
-/**
- * How far span measures are past those bars, in [0, 4] (each miss as a share of its bar, capped at 1).
- * @param {{ froude: number | null, tiltRms: number | null, headBob: number | null, headLow: number | null }} m
- * @param {boolean} low  the head rides low
- */
+/** How far span measures are past those bars, in [0, 4] (each miss as a share of its bar, capped at 1). */
 function beyondBars(m, low) {
   const b = WALK_BARS;
   let e = m.tiltRms === null ? 1 : share((m.tiltRms - b.tiltRms) / b.tiltRms);

@@ -34,7 +34,7 @@ export const TILT_SCALE = FALL_TILT;
 /** The speed the ramp rewards is smoothed over this many of the creature's natural times. */
 export const SPEED_SMOOTHING = 1;
 /** The bars the form term scores against (lib/gait/walk-bars.js): the torso's tilt, the head's bob and low point. */
-const share = /** @param {number} x */ (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
+const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
 
 /**
  * How far a motion's span measures are past a natural walk's bars, in [0, 3]:

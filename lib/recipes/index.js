@@ -35,7 +35,7 @@ export const RECIPES = Object.freeze({
     settings: Object.freeze({ fitness: 'locomotion', optimizer: 'cmaes', evaluations: 6000 }),
     byCreature: Object.freeze({
       // simbicon steps on legs and refuses a creature without two; the cpg walks the others
-      controller: Object.freeze({ choose: /** @param {import('../creature/skeleton.js').SkeletonModel} model */ (model) => (findLegs(model).legs.length >= 2 ? 'simbicon' : 'cpg'), rule: 'simbicon on two or more legs, else cpg' }),
+      controller: Object.freeze({ choose: (model) => (findLegs(model).legs.length >= 2 ? 'simbicon' : 'cpg'), rule: 'simbicon on two or more legs, else cpg' }),
     }),
   }),
   reach: Object.freeze({
@@ -83,7 +83,7 @@ export function resolveRecipe(name, { file } = {}) {
   throw new ConfigError(`unknown recipe ${brief(name, 42)} (${near ? `did you mean "${near}"? ` : ''}recipes: ${RECIPE_NAMES.join(', ')})`, { path: 'recipe', file });
 }
 
-const isObject = /** @param {unknown} v */ (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
  * A run's options with its recipe's settings under them: each setting the
