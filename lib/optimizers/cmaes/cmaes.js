@@ -164,6 +164,7 @@ export function cmaesParameters(n, lambda, active = true) {
 /** The default population of dimension n: 4 + ⌊3 ln n⌋. @param {number} n */
 export const defaultPopulationSize = (n) => 4 + Math.floor(3 * log(n));
 
+/** @type {Record<string, (v: any) => string | null>} each rule reads its option as given */
 const OPTION_RULES = {
   ...CMAES_RULES,
   genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),

@@ -69,13 +69,14 @@ export const GA_RUN_SETTINGS = Object.freeze({
   }),
 });
 
+/** @type {Record<string, (v: any) => string | null>} each rule reads its option as given */
 const RULES = {
   genes: /** @param {unknown} v */ (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
   ...GA_RUN_SETTINGS.rules,
   seed: integerIn(0, 0xffffffff),
-  random: /** @param {any} v  as given */ (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
-  state: /** @param {any} v  as given */ (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
+  random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
+  state: (v) => (v && typeof v === 'object' && Array.isArray(v.population) ? null : 'expected a state from getState()'),
 };
 
 /**

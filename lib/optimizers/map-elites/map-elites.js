@@ -97,15 +97,16 @@ export function resolveMapElitesSettings(settings, { prefix = '', file } = {}, {
  * @property {MapElitesState} [state]
  */
 
+/** @type {Record<string, (v: any) => string | null>} each rule reads its option as given */
 const OPTION_RULES = {
   genes: /** @param {unknown} v */ (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
   describe: /** @param {unknown} v */ (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
   batchSize: integerIn(1, 1_000_000),
   qdOffset: numberIn(-Number.MAX_VALUE, Number.MAX_VALUE),
   settings: (v) => (v && typeof v === 'object' && !Array.isArray(v) ? null : 'expected an object'),
-  random: /** @param {any} v  as given */ (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
+  random: (v) => (v && typeof v.next === 'function' && typeof v.getState === 'function' ? null : 'expected a random source (createRandom)'),
   seed: integerIn(0, 0xffffffff),
-  state: /** @param {unknown} v */ (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'map-elites' ? null : 'expected a MAP-Elites state from getState()'),
+  state: (v) => (v && typeof v === 'object' && /** @type {any} */ (v).optimizer === 'map-elites' ? null : 'expected a MAP-Elites state from getState()'),
 };
 
 /**
