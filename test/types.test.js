@@ -134,7 +134,6 @@ describe('types', () => {
     FitnessProfile: "a profile's settings and failed terms are its own, checked by its rules (lib/fitness/)",
     createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/run/descriptors.js)",
     controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
-    TERMS: "each term's running state is its own (init() makes it), read back only by that term",
     resolveProfile: 'gives a FitnessProfile (see there)',
     resolveScoring: 'gives a FitnessProfile (see there)',
     composeProfile: 'gives a FitnessProfile (see there)',
@@ -143,7 +142,6 @@ describe('types', () => {
     simulationOptions: 'the options an evaluation reads, as plain data that crosses to workers and Redis',
     createEliteDocument: 'drawnSkeleton is the skeleton document as drawn, checked by validateSkeleton when read',
     replayReply: "the studio page's replay reply (the server's and the static page's): JSON the page reads, its body documents as the elite holds them",
-    packTrajectory: 'a trajectory as plain arrays for JSON or a worker message: its terrain as the trajectory holds it',
   };
   const publicAnys = () => {
     const ts = createRequire(import.meta.url)('typescript');
