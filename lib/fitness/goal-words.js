@@ -32,6 +32,11 @@ import { PROFILES, LEGACY_PROFILES } from './index.js';
  * @returns {GoalWords}
  */
 export function goalWords(task = 'distance', fitness = 'report') {
+  /**
+   * @param {string} subject @param {string} verb
+   * @param {{ goal: string, mark: string, line: boolean, lineName: string, ring: string }} rest
+   * @returns {GoalWords}
+   */
   const words = (subject, verb, rest) => ({ subject, done: `${subject} ${verb}`, notDone: `${subject} not ${verb}`, first: `${subject} first ${verb}`, ...rest });
   const own = Object.hasOwn(TASKS, task) ? TASKS[task].words : undefined;
   if (own) return words(own.subject, 'reached', { goal: own.goal, mark: own.mark, line: false, lineName: 'goal line', ring: own.ring });

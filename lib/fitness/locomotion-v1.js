@@ -73,7 +73,7 @@ const LOCOMOTION_RULES = {
   froude: numberIn(0, 10, { openMin: true }),
 };
 
-const clamp01 = (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
+const clamp01 = /** @param {number} x */ (x) => (x < 0 ? 0 : x > 1 ? 1 : x);
 
 /**
  * The creature's uprightness after a step, in [0, 1]: 1 with the head at
@@ -189,6 +189,7 @@ export const locomotionV1Profile = Object.freeze({
  * @param {Float64Array} heights  the head's height each step of the span (sorted here, in place)
  * @param {number} tiltSquares  the sum of the torso's squared tilt over the span, rad²
  * @param {number} v  the torso's mean forward speed over the span, m/s
+ * @param {{ g: number, headY0: number, torsoY0: number }} start  gravity and the start's heights, m
  */
 function spanMeasures(heights, tiltSquares, v, { g, headY0, torsoY0 }) {
   heights.sort();

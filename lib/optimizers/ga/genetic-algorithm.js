@@ -70,8 +70,9 @@ export const GA_RUN_SETTINGS = Object.freeze({
   }),
 });
 
+/** @type {Record<string, (v: any) => string | null>} each rule reads its option as given */
 const RULES = {
-  genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
+  genes: /** @param {unknown} v */ (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected a gene table (an array of genes)'),
   populationSize: integerIn(2),
   ...GA_RUN_SETTINGS.rules,
   seed: seedRule,
@@ -105,10 +106,11 @@ export function createGeneticAlgorithm(options) {
       throw new ConfigError(`expected the run's population of ${populationSize}, found ${state.population.length}`, { path: 'state.population' });
     }
     ({ generation } = state);
-    population = state.population.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
-    best = state.best.map((i) => ({ ...i, chromosome: i.chromosome.slice() }));
+    population = state.population.map(/** @param {Individual} i */ (i) => ({ ...i, chromosome: i.chromosome.slice() }));
+    best = state.best.map(/** @param {Individual} i */ (i) => ({ ...i, chromosome: i.chromosome.slice() }));
   }
 
+  /** @param {number} count */
   function breed(count) {
     const scores = population.map((p) => p.score);
     const children = [];

@@ -62,7 +62,7 @@ export const MAP_ELITES_RULES = Object.freeze({
 });
 
 /**
- * @param {object} [settings]
+ * @param {unknown} [settings]
  * @param {{ prefix?: string, file?: string }} [where]
  * @param {{ measures?: import('./descriptor-spec.js').MeasureCatalogue, descriptor?: DescriptorSpec }} [problem]
  *   what the problem names: the measures a descriptor may use (without them, any names, and ranges
@@ -98,9 +98,10 @@ export function resolveMapElitesSettings(settings, { prefix = '', file } = {}, {
  * @property {MapElitesState} [state]
  */
 
+/** @type {Record<string, (v: any) => string | null>} each rule reads its option as given */
 const OPTION_RULES = {
-  genes: (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
-  describe: (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
+  genes: /** @param {unknown} v */ (v) => (Array.isArray(v) && v.length > 0 ? null : 'expected the gene of each chromosome position'),
+  describe: /** @param {unknown} v */ (v) => (typeof v === 'function' ? null : 'expected a function (chromosome, result) => descriptor'),
   batchSize: integerIn(1, 1_000_000),
   qdOffset: numberIn(-Number.MAX_VALUE, Number.MAX_VALUE),
   settings: plainObject,
@@ -125,7 +126,7 @@ export function createMapElites(options) {
     if (!Number.isInteger(state.generation) || !Number.isInteger(state.evaluations) || !Array.isArray(state.archive?.cells) || !Array.isArray(state.best)) {
       throw new ConfigError('expected a MAP-Elites state { generation, evaluations, archive: { cells }, best }', { path: 'state' });
     }
-    state.archive.cells.forEach((c, k) => {
+    state.archive.cells.forEach(/** @param {any} c  as the state has it, checked here @param {number} k */ (c, k) => {
       if (c === null || typeof c !== 'object') throw new ConfigError('expected a cell { index, genotype, … }', { path: `state.archive.cells[${k}]` });
       if (!Array.isArray(c.genotype) || c.genotype.length !== n || !c.genotype.every(Number.isFinite)) throw new ConfigError(`expected ${n} numbers`, { path: `state.archive.cells[${k}].genotype` });
       if (!Number.isInteger(c.index) || c.index < 0 || c.index >= cells) throw new ConfigError(`expected a cell index in [0, ${cells - 1}]`, { path: `state.archive.cells[${k}].index` });

@@ -23,7 +23,9 @@ export function createScheduler({ archive, emitters }) {
      * @returns {{ genotypes: number[][], emitter: number[] }}
      */
     ask(batchSize, random) {
+      /** @type {number[][]} */
       const genotypes = [];
+      /** @type {number[]} */
       const emitter = [];
       emitters.forEach((e, k) => {
         const share = Math.floor(batchSize / emitters.length) + (k < batchSize % emitters.length ? 1 : 0);
@@ -34,7 +36,7 @@ export function createScheduler({ archive, emitters }) {
     /**
      * Offers the evaluated individuals to the archive, in batch order (so an
      * earlier one wins a tie for a cell).
-     * @param {Omit<ArchiveEntry, 'index'>[]} entries  null entries (failed evaluations) are skipped
+     * @param {(Omit<ArchiveEntry, 'index'> | null)[]} entries  null entries (failed evaluations) are skipped
      */
     tell(entries) {
       return entries.map((e) => (e ? archive.add(e) : { status: /** @type {'rejected'} */ ('rejected'), index: -1 }));
