@@ -40,7 +40,7 @@ export function goalWords(task = 'distance', fitness = 'report') {
   const words = (subject, verb, rest) => ({ subject, done: `${subject} ${verb}`, notDone: `${subject} not ${verb}`, first: `${subject} first ${verb}`, ...rest });
   const own = Object.hasOwn(TASKS, task) ? TASKS[task].words : undefined;
   if (own) return words(own.subject, 'reached', { goal: own.goal, mark: own.mark, line: false, lineName: 'goal line', ring: own.ring });
-  const profile = typeof fitness === 'string' ? (Object.hasOwn(PROFILES, fitness) ? PROFILES[fitness] : LEGACY_PROFILES[fitness]) : undefined;
+  const profile = typeof fitness === 'string' ? (Object.hasOwn(PROFILES, fitness) ? /** @type {Record<string, import('./index.js').FitnessProfile>} */ (PROFILES)[fitness] : /** @type {Record<string, import('./index.js').FitnessProfile | undefined>} */ (LEGACY_PROFILES)[fitness]) : undefined;
   if (profile?.goalIsMarker) {
     return words('marker', 'passed', { goal: 'none: the walk goes on for its seconds', mark: '(marker)', line: false, lineName: 'marker', ring: 'passes the marker' });
   }

@@ -11,6 +11,6 @@ export const walk = Object.freeze({
   settings: Object.freeze({ fitness: 'locomotion', optimizer: 'cmaes', evaluations: 6000 }),
   byCreature: Object.freeze({
     // simbicon steps on legs and refuses a creature without two; the cpg walks the others
-    controller: Object.freeze({ choose: (model) => (findLegs(model).legs.length >= 2 ? 'simbicon' : 'cpg'), rule: 'simbicon on two or more legs, else cpg' }),
+    controller: Object.freeze({ choose: (/** @type {import('../creature/skeleton.js').SkeletonModel} */ model) => (findLegs(model).legs.length >= 2 ? 'simbicon' : 'cpg'), rule: 'simbicon on two or more legs, else cpg' }),
   }),
 });

@@ -289,6 +289,7 @@ export function createCmaes(options) {
   let D;         // square roots of C's eigenvalues
   /** @type {number[]} */
   let minStd;    // per-coordinate std floor (box units)
+  /** @type {import('./restarts.js').RunLimits} */
   let limits;    // how long the current run may go on (restarts.js)
   function derive() {
     p = cmaesParameters(n, s.lambda, settings.active);
@@ -342,7 +343,8 @@ export function createCmaes(options) {
     const { mu, weights, mueff, cs, ds, cc, c1, cmu, chiN } = p;
     const old = s.mean;
     let ys = order.map((k) => xs[k].map((v, i) => (v - old[i]) / s.sigma));
-    if (settings.elitist && s.runBestX && s.runBest > sorted[0]) {
+    const runBest = s.runBest;
+    if (settings.elitist && s.runBestX && runBest !== null && runBest > sorted[0]) {
       // pycma's CMA_elitist: the run's best so far joins the ranking (it
       // is known, so it costs no evaluation), its step clipped to the
       // Mahalanobis length of a typical sample as pycma clips injections.
@@ -350,7 +352,7 @@ export function createCmaes(options) {
       const len = Math.hypot(...invSqrt(y));
       const limit = Math.sqrt(n) + (2 * n) / (n + 2);
       ys = [len > limit ? y.map((v) => (v * limit) / len) : y, ...ys.slice(0, -1)];
-      sorted.unshift(s.runBest);
+      sorted.unshift(runBest);
       sorted.pop();
     }
     const yw = new Array(n).fill(0);
@@ -456,6 +458,7 @@ export function createCmaes(options) {
       recordProgress(s, { best: scores[order[0]], bestX: xs[order[0]], sorted }, limits);
       decompose();
       const stopped = stopReason(s, sorted, D, settings, limits);
+      /** @type {{ sigma: number, populationSize: number, restarts: number, restartedOn?: string }} */
       const report = { sigma: s.sigma, populationSize: s.lambda, restarts: s.restart };
       if (stopped) {
         report.restartedOn = stopped;

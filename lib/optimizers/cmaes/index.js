@@ -3,7 +3,12 @@ import { createCmaes, resolveCmaesSettings, CMAES_DEFAULTS, CMAES_RULES } from '
 import { ConfigError } from '../../support/errors.js';
 import { log, pow } from '../../math/index.js';
 
-/** CMA-ES's first λ (its default, 4 + ⌊3 ln n⌋), as it sizes it. */
+/**
+ * CMA-ES's first λ (its default, 4 + ⌊3 ln n⌋), as it sizes it.
+ * @param {{ populationSize?: number } | undefined} settings
+ * @param {number} genes
+ * @returns {number}
+ */
 const cmaesFirstLambda = (settings, genes) => settings?.populationSize ?? 4 + Math.floor(3 * log(genes));
 
 /** @type {Readonly<import('../index.js').OptimizerEntry>} */

@@ -58,7 +58,7 @@ export function recordProgress(s, { best, bestX, sorted }, limits) {
 export function stopReason(s, sortedScores, D, settings, limits) {
   const n = D.length;
   const h = s.history;
-  const range = (xs) => Math.max(...xs) - Math.min(...xs);
+  const range = (/** @type {number[]} */ xs) => Math.max(...xs) - Math.min(...xs);
   const full = h.length >= limits.historyLength;
   if (full && range(h) < settings.tolFunHist) return 'tolFunHist';
   if (full && range(h) < settings.tolFun && range(sortedScores) < settings.tolFun) return 'tolFun';

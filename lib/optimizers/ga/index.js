@@ -4,7 +4,11 @@ import { createGeneticAlgorithm, GA_RUN_SETTINGS } from './genetic-algorithm.js'
 import { fixedPopulation } from '../population.js';
 import { shown } from '../../support/limits.js';
 
-/** The GA's evaluations after `generation` generations (generation 0 evaluates everyone, later ones all but the elites). */
+/**
+ * The GA's evaluations after `generation` generations (generation 0 evaluates everyone, later ones all but the elites).
+ * @param {number} generation @param {number} populationSize @param {number} elites
+ * @returns {number}
+ */
 const gaEvaluations = (generation, populationSize, elites) => (generation === 0 ? 0 : populationSize + (generation - 1) * (populationSize - elites));
 
 /**

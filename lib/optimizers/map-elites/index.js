@@ -17,7 +17,7 @@ export const mapElites = Object.freeze({
   largestPopulation: fixedPopulation,
   // every cell the run can fill: its genotype, its individual and some keys
   stateSize: ({ settings, genes, evaluations }) => {
-    const cells = Math.min(evaluations, settings?.descriptor?.bins?.reduce((a, b) => a * b, 1) ?? 100);
+    const cells = Math.min(evaluations, settings?.descriptor?.bins?.reduce((/** @type {number} */ a, /** @type {number} */ b) => a * b, 1) ?? 100);
     return { numbers: cells * genes, individuals: cells, overhead: cells * 256, cells, why: `${shown(cells)} cells of ${genes} genes`, path: 'mapElites.descriptor.bins' };
   },
   /** @param {import('../index.js').OptimizerProblem} problem @returns {import('../index.js').Optimizer} */
