@@ -7,7 +7,7 @@ export * from './core.js';
 /** @typedef {import('./node/runs/run.js').RunOptions} RunOptions */
 /** @typedef {import('./node/runs/run.js').RunOnDisk} RunOnDisk */
 /** @typedef {import('./node/runs/run.js').CompleteRunOnDisk} CompleteRunOnDisk */
-/** @typedef {import('./node/runs/run-files.js').RunFiles} RunFiles */
+/** @typedef {import('./node/documents/run-layout.js').RunFiles} RunFiles */
 /** @typedef {import('./node/render/render.js').Replay} Replay */
 export { listPresets, loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './node/runs/presets.js';
 export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engines/engine-loader.js';
@@ -16,8 +16,9 @@ export { runEvolution, readCheckpoint } from './node/runs/run.js';
 export { prepareRun, isPreparedRun, defaultRunDir } from './node/runs/prepare.js';
 // CMA-ES's eigendecomposition (ml-matrix), which the core takes as an option.
 export { symmetricEigen } from './node/engines/eigen.js';
-export { readArchiveFile, renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/runs/archive-files.js';
-export { readEliteFile, readArchiveCell, replayEliteFile, engineForElite } from './node/runs/elite-file.js';
+export { readArchiveFile } from './node/documents/archive-file.js';
+export { renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/render/archive-media.js';
+export { readEliteFile, readArchiveCell, replayEliteFile, engineForElite } from './node/documents/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/runs/evolve.js';
 export { createPoolEvaluator, POOL_DEFAULTS } from './node/evaluation/pool-evaluator.js';
@@ -33,14 +34,16 @@ export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS, GIF_MAX_FPS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
-export { readRunElites, renderFilm, FILM_DEFAULTS } from './node/runs/film.js';
-export { runFile } from './node/runs/run-file.js';
+export { renderFilm, FILM_DEFAULTS } from './node/render/film.js';
+export { readRunElites } from './node/documents/run-elites.js';
+export { runFile } from './node/documents/run-file.js';
 export { writeAnimationFiles } from './node/render/animation-files.js';
-export { plotGenerations, readGenerations, goalLevelOf, goalWordsOf, plotTitle } from './node/render/plot.js';
+export { plotGenerations, goalLevelOf, goalWordsOf, plotTitle } from './node/render/plot.js';
+export { readGenerations } from './node/documents/generations-file.js';
 export { CanvasMissingError } from './node/render/canvas.js';
 export { checkDocument } from './support/documents.js';
-export { validateFile, FILE_KINDS } from './node/runs/validate.js';
-export { readConfigFile } from './node/runs/config-file.js';
+export { validateFile, FILE_KINDS } from './node/documents/validate.js';
+export { readConfigFile } from './node/documents/config-file.js';
 export { startStudio } from './node/studio/server.js';
 export { checkAdapter } from './node/testing/conformance.js';
 export { checkEnvironment } from './node/doctor.js';

@@ -44,14 +44,17 @@ const FOLDER_IMPORTS = {
   gait: ['creature', 'math', 'support', 'terrain'],
   genome: ['support'],
   node: ['node/engines', 'node/queue', 'node/render'], // the doctor checks a --queue URL as the queue does (node/queue/url.js, no Redis client)
+  // the documents a run writes, read back and checked (elites, checkpoints, configs, archives, run directories)
+  'node/documents': ['controllers', 'creature', 'node/engines', 'node/io', 'optimizers', 'run', 'simulation', 'support'],
   'node/engines': ['simulation', 'support'],
   'node/evaluation': ['creature', 'fitness', 'run', 'simulation', 'support'],
   'node/io': ['support'],
   'node/queue': ['creature', 'fitness', 'gait', 'math', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
-  'node/render': ['animation', 'fitness', 'gait', 'node/io', 'render', 'run', 'support'],
-  'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'recipes', 'render', 'run', 'simulation', 'support'],
+  'node/render': ['animation', 'fitness', 'gait', 'node/documents', 'node/io', 'render', 'run', 'simulation', 'support'],
+  // a run's lifecycle: it composes the rooms below it and holds no reader or renderer of its own
+  'node/runs': ['creature', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'recipes', 'run', 'simulation', 'support'],
   'node/testing': ['math'],
-  'node/studio': ['fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support'],
+  'node/studio': ['fitness', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support'],
   optimizers: ['genome', 'math', 'support'],
   recipes: ['creature', 'support'],
   render: ['gait', 'math', 'support', 'terrain'],

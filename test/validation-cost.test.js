@@ -11,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { validateSkeleton } from '../lib/creature/skeleton.js';
 import { parseEliteDocument } from '../lib/run/elite.js';
-import { readConfigFile } from '../lib/node/runs/config-file.js';
+import { readConfigFile } from '../lib/node/documents/config-file.js';
 import { runEvolution, readCheckpoint } from '../lib/node/runs/run.js';
 import { loadEngine } from '../lib/node/engines/engine-loader.js';
 import { randomChromosome } from '../lib/controllers/open-loop/chromosome.js';

@@ -144,10 +144,64 @@ export const GIF_HEAD = new TextEncoder().encode('GIF89a');
 export const GIF_TRAILER = Uint8Array.of(0x3b);
 
 /**
+ * A GIF's frames written one at a time with any GIFEncoder, in the palette of
+ * `style`: frame 0 whole (with the screen descriptor, palette and loop
+ * setting, unless `opensFile` is false: then it is a whole frame that follows
+ * another replay's in the same file, as a film's next elite does), every
+ * later one as the pixels that changed since the frame added before it. One
+ * extra palette entry marks "unchanged": those pixels are written transparent
+ * over the previous frame, which LZW packs into long runs (the background
+ * rarely changes). Quantising uses only the real colours, so no drawn pixel
+ * can map to it.
+ * @param {(options: { auto: boolean }) => any} GIFEncoder  gifenc's
+ * @param {import('./style.js').RenderStyle} style
+ * @param {{ opensFile?: boolean }} [where]
+ */
+export function gifFrameWriter(GIFEncoder, style, { opensFile = true } = {}) {
+  const colours = gifPalette(style).slice(0, 255);
+  const clear = colours.length;
+  const palette = [...colours, [255, 0, 255]];
+  const gif = GIFEncoder({ auto: false });
+  const cache = colourCache();
+  /** @type {Uint8Array | null} */
+  let previous = null;
+  /** @type {Uint8Array | null} */
+  let index = null;
+  return {
+    /**
+     * Adds frame i (its RGBA pixels), lasting `delay` ms; with `compareOnly`
+     * it is only the frame the next one is compared against, not written (a
+     * range that starts after frame 0 draws the frame before it for that).
+     * @param {Uint8ClampedArray} rgba
+     * @param {number} width
+     * @param {number} height
+     * @param {number} i
+     * @param {number} delay
+     * @param {boolean} [compareOnly]
+     */
+    add(rgba, width, height, i, delay, compareOnly = false) {
+      [previous, index] = [index, previous ?? new Uint8Array(width * height)];
+      quantize(rgba, colours, cache, index);
+      if (compareOnly) return;
+      if (i > 0 && previous) {
+        const delta = new Uint8Array(index.length);
+        for (let p = 0; p < index.length; p++) delta[p] = index[p] === previous[p] ? clear : index[p];
+        gif.writeFrame(delta, width, height, { delay, transparent: true, transparentIndex: clear, dispose: 1 });
+      } else if (opensFile) {
+        gif.writeFrame(index, width, height, { first: true, palette, delay, repeat: 0, dispose: 1 });
+      } else {
+        gif.writeFrame(index, width, height, { delay, dispose: 1 });
+      }
+    },
+    /** The frames' bytes so far, without GIF_HEAD and GIF_TRAILER. @returns {Uint8Array} */
+    bytes: () => gif.bytes(),
+  };
+}
+
+/**
  * GIF frames from … to − 1, encoded: the file's bytes for those frames
  * (frame 0's include the screen descriptor, palette and loop setting, unless
- * `opensFile` is false: then frame 0 is a whole frame that follows another
- * replay's in the same file, as a film's next elite does).
+ * `opensFile` is false: gifFrameWriter says how).
  * @param {(options: { auto: boolean }) => any} GIFEncoder  gifenc's
  * @param {import('./frames.js').CanvasModule} canvasLib
  * @param {import('./frames.js').Replay} replay
@@ -157,35 +211,12 @@ export const GIF_TRAILER = Uint8Array.of(0x3b);
  * @param {{ opensFile?: boolean }} [where]
  * @returns {Uint8Array}
  */
-export function encodeGifFrames(GIFEncoder, canvasLib, replay, options, from, to, { opensFile = true } = {}) {
-  const style = { ...DEFAULT_STYLE, ...options.style };
-  const colours = gifPalette(style).slice(0, 255);
-  // One extra entry marks "unchanged since the last frame": those pixels are
-  // written transparent over the previous frame, which LZW packs into long
-  // runs (the background rarely changes). Quantising uses only the real
-  // colours, so no drawn pixel can map to it.
-  const clear = colours.length;
-  const palette = [...colours, [255, 0, 255]];
-  const gif = GIFEncoder({ auto: false });
+export function encodeGifFrames(GIFEncoder, canvasLib, replay, options, from, to, where = {}) {
+  const writer = gifFrameWriter(GIFEncoder, { ...DEFAULT_STYLE, ...options.style }, where);
   const { frameSeconds } = framePlan(replay, options).plan;
-  let previous = null;
-  let index = null;
-  const cache = colourCache();
   for (const { index: i, ctx, canvas } of drawFrames(canvasLib, replay, options, Math.max(0, from - 1), to)) {
     const { data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
-    [previous, index] = [index, previous ?? new Uint8Array(canvas.width * canvas.height)];
-    quantize(data, colours, cache, index);
-    if (i < from) continue; // the frame before the range: only compared against
-    const delay = gifDelay(i, frameSeconds);
-    if (i > 0 && previous) {
-      const delta = new Uint8Array(index.length);
-      for (let p = 0; p < index.length; p++) delta[p] = index[p] === previous[p] ? clear : index[p];
-      gif.writeFrame(delta, canvas.width, canvas.height, { delay, transparent: true, transparentIndex: clear, dispose: 1 });
-    } else if (opensFile) {
-      gif.writeFrame(index, canvas.width, canvas.height, { first: true, palette, delay, repeat: 0, dispose: 1 });
-    } else {
-      gif.writeFrame(index, canvas.width, canvas.height, { delay, dispose: 1 });
-    }
+    writer.add(data, canvas.width, canvas.height, i, gifDelay(i, frameSeconds), i < from);
   }
-  return gif.bytes();
+  return writer.bytes();
 }

@@ -4,7 +4,7 @@
 // archive.json, in the same formats to the byte, so that `skelevo replay`
 // (and `replay --cell`), `render` and the studio's list read a downloaded run
 // as one of their own, and, from its checkpoint.json (sealed as
-// lib/node/runs/checkpoint-integrity.js seals one, with SubtleCrypto's
+// lib/node/documents/checkpoint-integrity.js seals one, with SubtleCrypto's
 // SHA-256), `skelevo evolve --resume` continues it.
 import { VERSION, engineIdentity, runtimeIdentity } from '../../lib/core.js';
 

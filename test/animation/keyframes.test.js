@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import * as spine from '@esotericsoftware/spine-core';
 import { keyframeAnimation, spineAnimation, poseAt, reduceKeys } from '../../lib/animation/keyframes.js';
 import { findGaitLoop, loopCentiseconds } from '../../lib/gait/loop.js';
-import { readEliteFile } from '../../lib/node/runs/elite-file.js';
+import { readEliteFile } from '../../lib/node/documents/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
 import { ConfigError } from '../../lib/support/errors.js';

@@ -7,7 +7,7 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { fileURLToPath } from 'node:url';
 import { findGaitLoop, poseError, jointAnglesOf, LOOP_DEFAULTS } from '../../lib/gait/loop.js';
 import { NoGaitCycleError, ConfigError } from '../../lib/support/errors.js';
-import { readEliteFile } from '../../lib/node/runs/elite-file.js';
+import { readEliteFile } from '../../lib/node/documents/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
 

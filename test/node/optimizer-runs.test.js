@@ -12,7 +12,8 @@ import { runEvolution, readCheckpoint } from '../../lib/node/runs/run.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
-import { readArchiveFile, diverseCells } from '../../lib/node/runs/archive-files.js';
+import { readArchiveFile } from '../../lib/node/documents/archive-file.js';
+import { diverseCells } from '../../lib/node/render/archive-media.js';
 import { itWith, itLongEach } from '../support/requirements.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));

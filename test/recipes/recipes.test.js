@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import { RECIPES, RECIPE_NAMES, resolveRecipe, recipeSettings, applyRecipe } from '../../lib/recipes/index.js';
 import { resolveConfig, DEFAULT_CONFIG } from '../../lib/run/config.js';
 import { loadPreset, findLegs, prepareRun, runEvolution, readEliteFile, readCheckpoint, validateFile, replayEliteFile } from '../../lib/index.js';
-import { parseConfigDocument } from '../../lib/node/runs/config-file.js';
+import { parseConfigDocument } from '../../lib/node/documents/config-file.js';
 import { recordedConfig } from '../../lib/run/versions.js';
 
 const human = loadPreset('human');

@@ -14,7 +14,7 @@ import { loadCanvas } from '../../lib/node/render/canvas.js';
 import { prepareReplay } from '../../lib/node/render/render.js';
 import { renderSpriteSheet } from '../../lib/node/render/spritesheet.js';
 import { findGaitLoop } from '../../lib/gait/loop.js';
-import { readEliteFile } from '../../lib/node/runs/elite-file.js';
+import { readEliteFile } from '../../lib/node/documents/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';

@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { recordedConfig, FEET_FORMAT } from '../../lib/run/versions.js';
 import { parseEliteDocument, ELITE_FORMAT_VERSION } from '../../lib/run/elite.js';
 import { replayElite } from '../../lib/run/replay.js';
-import { parseConfigDocument } from '../../lib/node/runs/config-file.js';
+import { parseConfigDocument } from '../../lib/node/documents/config-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 
 const legacy = JSON.parse(readFileSync(new URL('../../docs/media/elites/human-fixed-seed1.json', import.meta.url), 'utf8'));

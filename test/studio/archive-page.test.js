@@ -7,7 +7,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { readArchiveFile } from '../../lib/node/runs/archive-files.js';
+import { readArchiveFile } from '../../lib/node/documents/archive-file.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, startRun, waitText, fitnessIn } from './page.js';

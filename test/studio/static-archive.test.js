@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
 import { buildSite } from '../../scripts/build-site.js';
-import { readArchiveFile } from '../../lib/node/runs/archive-files.js';
+import { readArchiveFile } from '../../lib/node/documents/archive-file.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { serveStatic } from '../support/static-server.js';

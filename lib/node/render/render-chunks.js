@@ -7,7 +7,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as gifenc from 'gifenc';
 import { RENDER_DEFAULTS, frameDuration, framePlan, overlayLines, goalFrame, drawFrames } from '../../render/frames.js';
-import { GIF_MAX_FPS, checkGifFps, gifDelay, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER, encodeGifFrames as encodeWith } from '../../render/gif.js';
+import { GIF_MAX_FPS, checkGifFps, gifDelay, gifPalette, quantize, colourCache, GIF_HEAD, GIF_TRAILER, encodeGifFrames as encodeWith, gifFrameWriter } from '../../render/gif.js';
 
 // The planning, drawing and encoding are the core's (lib/render/frames.js,
 // gif.js), which the static page draws its GIFs with too; this module gives
@@ -57,4 +57,13 @@ export function writePngFrames(canvasLib, replay, options, dir, from, to) {
  */
 export function encodeGifFrames(canvasLib, replay, options, from, to, where) {
   return encodeWith(GIFEncoder, canvasLib, replay, options, from, to, where);
+}
+
+/**
+ * A GIF written a frame at a time, with gifenc (lib/render/gif.js): for
+ * frames composed here rather than drawn from one replay (a gallery's panels).
+ * @param {import('../../render/style.js').RenderStyle} style
+ */
+export function gifFrames(style) {
+  return gifFrameWriter(GIFEncoder, style);
 }

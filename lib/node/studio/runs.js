@@ -23,7 +23,7 @@ import { SkelevoError, FileSystemError } from '../../support/errors.js';
 import { simulationOptions } from '../../run/config.js';
 import { HttpError } from './http-error.js';
 import { goalLevelFor } from '../../fitness/index.js';
-import { readArchiveFile } from '../runs/archive-files.js';
+import { readArchiveFile } from '../documents/archive-file.js';
 import { createPopulationFeed } from './population-feed.js';
 import { createChampions, championsOnDisk } from './champions.js';
 import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';

@@ -9,7 +9,7 @@ import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { readGenerations, PLOT_REPORTS } from '../../../lib/node/render/plot.js';
+import { readGenerations, PLOT_REPORTS } from '../../../lib/node/documents/generations-file.js';
 import { readRunDirectory } from '../../../lib/node/studio/run-directory.js';
 
 const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));

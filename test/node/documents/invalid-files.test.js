@@ -5,7 +5,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
-import { validateFile } from '../../../lib/node/runs/validate.js';
+import { validateFile } from '../../../lib/node/documents/validate.js';
 import { SkelevoError } from '../../../lib/support/errors.js';
 
 const DIR = fileURLToPath(new URL('../../fixtures/invalid/', import.meta.url));

@@ -6,7 +6,7 @@ import { loadEngine, BUILTIN_ADAPTERS, DEFAULT_ENGINE } from '../engines/engine-
 import { replayElite, assertReplayMatches } from '../../run/replay.js';
 import { EngineError, ConfigError } from '../../support/errors.js';
 import { brief } from '../../support/brief.js';
-import { readArchiveFile } from './archive-files.js';
+import { readArchiveFile } from './archive-file.js';
 
 /**
  * Reads and checks an elite file, ready to replay or render.

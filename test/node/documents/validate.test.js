@@ -1,5 +1,5 @@
 // `skelevo validate` knows every file a run and its exports write: beside the
-// skeleton, elite, config and checkpoint (test/node/runs/invalid-files.test.js),
+// skeleton, elite, config and checkpoint (test/node/documents/invalid-files.test.js),
 // an export's animation.json and a MAP-Elites run's archive.json, each checked
 // by the code that reads it, each fault one line naming the file and field.
 import { describe, it, expect, beforeAll } from 'vitest';
@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
-import { validateFile } from '../../../lib/node/runs/validate.js';
+import { validateFile } from '../../../lib/node/documents/validate.js';
 import { runEvolution } from '../../../lib/node/runs/run.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';

@@ -8,9 +8,8 @@ import { dirname, basename, join } from 'node:path';
 import { readJsonFile } from '../io/files.js';
 import { eachJsonLine } from '../io/jsonl.js';
 import { parseConfigDocument } from './config-file.js';
-import { readRunElites } from './film.js';
-import { readGenerations } from '../render/plot.js';
-import { RUN_MARKER } from './run-files.js';
+import { readRunElites } from './run-elites.js';
+import { readGenerations } from './generations-file.js';
 import { FileFormatError, ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 import { brief } from '../../support/brief.js';
@@ -19,10 +18,10 @@ import { parseEliteDocument } from '../../run/elite.js';
 import { validateSkeleton } from '../../creature/skeleton.js';
 import { checkDocument } from '../../support/documents.js';
 import { parseCheckpoint, verifyRunFiles } from './checkpoint-file.js';
-import { runFilesOf } from './run-files.js';
+import { RUN_MARKER, runFilesOf } from './run-layout.js';
 import { DEFAULT_CONFIG } from '../../run/config.js';
 import { SkelevoError } from '../../support/errors.js';
-import { checkArchiveShape } from './archive-files.js';
+import { checkArchiveShape } from '../../run/archive-document.js';
 import { championsLineProblem } from '../../run/champions.js';
 
 /** "1 joint", "3 joints". */

@@ -1,46 +1,20 @@
 // The evolution film: every improved elite of a run, in the order the run
 // found them, each replayed for a few seconds and labelled with its
 // generation and fitness, in one GIF. A run's improved elites are in its
-// elites.jsonl (lib/node/runs/run.js writes one line per improvement); a run
-// from before that file has its last elite only (elite.json), and its film
-// is that one elite.
-import { existsSync } from 'node:fs';
-import { runFile } from './run-file.js';
-import { join } from 'node:path';
-import { readEliteFile } from './elite-file.js';
-import { parseEliteDocument } from '../../run/elite.js';
-import { prepareReplay, writeGifFile } from '../render/render.js';
-import { loadCanvas } from '../render/canvas.js';
-import { encodeGifFrames, checkGifFps, RENDER_DEFAULTS } from '../render/render-chunks.js';
-import { renderThreads, renderChunks } from '../render/render-threads.js';
+// elites.jsonl (lib/node/runs/run.js writes one line per improvement,
+// lib/node/documents/run-elites.js reads them); a run from before that file
+// has its last elite only (elite.json), and its film is that one elite.
+import { prepareReplay, writeGifFile } from './render.js';
+import { loadCanvas } from './canvas.js';
+import { encodeGifFrames, checkGifFps, RENDER_DEFAULTS } from './render-chunks.js';
+import { renderThreads, renderChunks } from './render-threads.js';
 import { clipTrajectory } from '../../simulation/trajectory.js';
 import { LOCOMOTION_SETTLE } from '../../fitness/locomotion.js';
-import { readJsonLines } from '../io/jsonl.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 
 /** @type {Readonly<{ seconds: number, holdEnd: number, width: number, height: number, fps: number }>} s of each elite's replay, s of its last frame held */
 export const FILM_DEFAULTS = Object.freeze({ seconds: 2, holdEnd: 0.5, width: 480, height: 270, fps: 30 });
-
-/**
- * Every improved elite of a run directory, in order, as parsed elites.
- * @param {string} dir
- * @returns {{ elites: import('../../run/elite.js').ParsedElite[], complete: boolean }}  complete: false for a run
- *   from before elites.jsonl, which has its last elite only
- */
-export function readRunElites(dir) {
-  const last = readEliteFile(runFile(dir, 'elite.json'));
-  const file = join(dir, 'elites.jsonl');
-  if (!existsSync(file)) return { elites: [last], complete: false };
-  const base = /** @type {any} */ (last.document);
-  const elites = readJsonLines(file).values.map((line, i) => {
-    // The run's skeleton, config and engine (elite.json's), with this elite's own parts.
-    const { gait: _gait, ...rest } = base;
-    return parseEliteDocument({ ...rest, ...line }, { file: `${file}:${i + 1}` });
-  });
-  if (elites.length === 0) return { elites: [last], complete: false };
-  return { elites, complete: true };
-}
 
 /**
  * Where an elite's clip starts, s into its replay. A locomotion elite's first
