@@ -3,7 +3,7 @@
 // evolution on each (human, seed 1) with the generation it first reached
 // the goal; and how each preset's box2d-wasm elite scores when replayed on
 // planck (it differs: see docs/adapters.md).
-import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, createRandom, evolve, createEliteDocument, replayElite } from '../lib/index.js';
+import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, createRandom, evolve, createEliteDocument, replayElite } from '../lib/internals.js';
 
 export async function runAdapterBench({ individuals = 30, rounds = 3 } = {}) {
   const engines = { 'box2d-wasm': await loadEngine('box2d-wasm'), planck: await loadEngine('planck') };

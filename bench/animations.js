@@ -14,7 +14,7 @@ import { tmpdir, loadavg } from 'node:os';
 import { join } from 'node:path';
 import {
   evolve, loadPreset, loadEngine, listPresets, createEliteDocument, prepareReplay, findGaitLoop, runEvolution, readRunElites, renderFilm,
-} from '../lib/index.js';
+} from '../lib/internals.js';
 import { seedRange } from './support.js';
 
 const { values } = parseArgs({

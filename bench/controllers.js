@@ -20,7 +20,7 @@ import { loadavg } from 'node:os';
 import {
   evolve, loadPreset, loadEngine, createEliteDocument, measureRobustness, walks, simulate, randomGenes, createRandom,
   controllerGenes, controllerSpec, resolveConfig, simulationOptions,
-} from '../lib/index.js';
+} from '../lib/internals.js';
 import { buildCreature, motorTorques } from '../lib/simulation/simulate.js';
 import { createControllerFor } from '../lib/controllers/index.js';
 import { createSenses } from '../lib/controllers/senses.js';

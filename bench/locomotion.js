@@ -21,7 +21,7 @@
 import { parseArgs } from 'node:util';
 import { availableParallelism, loadavg } from 'node:os';
 import { createRunner } from './locomotion/processes.js';
-import { listPresets, loadPreset, loadSkeletonFile, findLegs } from '../lib/index.js';
+import { listPresets, loadPreset, loadSkeletonFile, findLegs } from '../lib/internals.js';
 import { seedRange, median } from './support.js';
 
 const { values } = parseArgs({

@@ -9,14 +9,16 @@
 //
 //   mkdir /tmp/base && git archive 663f501 | tar -x -C /tmp/base && ln -s "$PWD/node_modules" /tmp/base/
 //   node bench/math-cost.js /tmp/base [ELITE.json] [ROUNDS]
-import { readFileSync } from 'node:fs';
+import { readFileSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 const [base, eliteFile, rounds = '9'] = process.argv.slice(2);
 if (!base) throw new Error('usage: node bench/math-cost.js BASELINE_TREE [ELITE.json] [ROUNDS]');
-const A = await import('../lib/index.js');
-const B = await import(pathToFileURL(resolve(base, 'lib/index.js')).href);
+// Trees before lib/internals.js exported everything from lib/index.js.
+const entry = (root) => pathToFileURL(resolve(root, existsSync(resolve(root, 'lib/internals.js')) ? 'lib/internals.js' : 'lib/index.js')).href;
+const A = await import(entry(new URL('../', import.meta.url).pathname));
+const B = await import(entry(base));
 const elite = eliteFile ? JSON.parse(readFileSync(eliteFile, 'utf8')) : null;
 const ROUNDS = Number(rounds);
 

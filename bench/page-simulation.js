@@ -13,7 +13,7 @@ import { join } from 'node:path';
 import { buildSite } from '../scripts/build-site.js';
 import { serveStatic } from '../test/support/static-server.js';
 import { CHROMIUM } from '../test/support/requirements.js';
-import * as core from '../lib/core.js';
+import * as core from '../lib/core-internals.js';
 import { createEngine } from '../adapters/box2d-wasm.js';
 import { loadPreset } from '../lib/node/runs/presets.js';
 
@@ -52,7 +52,7 @@ try {
   const src = batch.toString();
   out.chromium = { version: browser.version(), flags: process.env.BENCH_JS_FLAGS ?? '' };
   out.chromium.main = await page.evaluate(async ({ src, skeleton, n, rounds }) => {
-    const core = await import('../../lib/core.js');
+    const core = await import('../../lib/core-internals.js');
     const { createEngine } = await import('../../adapters/box2d-wasm-browser.js');
     const engine = await createEngine({ base: new URL('../../vendor/box2d-wasm/', location.href) });
     const batch = (0, eval)(`(${src})`);
@@ -61,7 +61,7 @@ try {
   out.chromium.worker = await page.evaluate(({ src, skeleton, n, rounds }) => new Promise((resolve, reject) => {
     const code = `
       self.onmessage = async (e) => {
-        const core = await import(e.data.root + 'lib/core.js');
+        const core = await import(e.data.root + 'lib/core-internals.js');
         const { createEngine } = await import(e.data.root + 'adapters/box2d-wasm-browser.js');
         const engine = await createEngine({ base: e.data.root + 'vendor/box2d-wasm/' });
         const batch = (0, eval)('(' + e.data.src + ')');

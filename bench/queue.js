@@ -12,7 +12,7 @@ import { spawn, spawnSync } from 'node:child_process';
 import { createServer } from 'node:net';
 import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
-import { loadPreset, loadEngine, createPoolEvaluator, createInlineEvaluator, resolveConfig, QUEUE_DEFAULTS, evolve } from '../lib/index.js';
+import { loadPreset, loadEngine, createPoolEvaluator, createInlineEvaluator, resolveConfig, QUEUE_DEFAULTS, evolve } from '../lib/internals.js';
 import { simulationOptions } from '../lib/run/config.js';
 import { createQueueEvaluator } from '../lib/node/queue/queue-evaluator.js';
 import { jobSizeFor } from '../lib/node/queue/job-size.js';

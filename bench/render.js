@@ -5,7 +5,7 @@
 import { mkdtempSync, rmSync, readFileSync } from 'node:fs';
 import { tmpdir, availableParallelism } from 'node:os';
 import { join } from 'node:path';
-import { loadPreset, loadEngine, simulate, randomChromosome, createRandom, createEliteDocument, resolveConfig, replayElite } from '../lib/index.js';
+import { loadPreset, loadEngine, simulate, randomChromosome, createRandom, createEliteDocument, resolveConfig, replayElite } from '../lib/internals.js';
 import { prepareReplay, renderGif, renderPngSequence } from '../lib/node/render/render.js';
 import { simulationOptions } from '../lib/run/config.js';
 

@@ -8,7 +8,7 @@
 // measured in this run.
 import { parseArgs } from 'node:util';
 import { availableParallelism, loadavg } from 'node:os';
-import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, createRandom, DEFAULT_CONFIG } from '../lib/index.js';
+import { listPresets, loadPreset, loadEngine, simulate, randomChromosome, createRandom, DEFAULT_CONFIG } from '../lib/internals.js';
 import { loadBox2D, bareEvaluate } from './bare-box2d.js';
 import { runScaling } from './scaling.js';
 import { runStartupBench } from './startup.js';

@@ -11,7 +11,7 @@
 // goal is picked than the worst one at the goal, under roulette, rank and
 // tournament selection.
 import { parseArgs } from 'node:util';
-import { evolveGenerations, loadPreset, loadEngine, rouletteWeights, rankWeights, TOURNAMENT_SIZE } from '../lib/index.js';
+import { evolveGenerations, loadPreset, loadEngine, rouletteWeights, rankWeights, TOURNAMENT_SIZE } from '../lib/internals.js';
 
 const { values } = parseArgs({ options: {
   presets: { type: 'string', default: 'human,spider,snake,mudfish' },

@@ -5,7 +5,7 @@
 import { parseArgs } from 'node:util';
 import { setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
-import { loadPreset, loadEngine, simulate, randomChromosome, createRandom } from '../lib/index.js';
+import { loadPreset, loadEngine, simulate, randomChromosome, createRandom } from '../lib/internals.js';
 
 const { values } = parseArgs({ options: {
   evaluations: { type: 'string', default: '100000' },

@@ -16,7 +16,7 @@ import { tmpdir, availableParallelism } from 'node:os';
 import { join } from 'node:path';
 import { createRunner } from './locomotion/processes.js';
 import { seedRange } from './support.js';
-import { loadEngine, readEliteFile, replayElite, readFeet, froudeHeight, loadPreset, loadSkeletonFile } from '../lib/index.js';
+import { loadEngine, readEliteFile, replayElite, readFeet, froudeHeight, loadPreset, loadSkeletonFile } from '../lib/internals.js';
 
 const { values } = parseArgs({
   options: {

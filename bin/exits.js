@@ -1,6 +1,6 @@
 // Exit codes (0 ok, 1 runtime failure, 2 bad usage or bad input, 130 stopped
 // by a signal), signals, and the flag an error names.
-import { SkelevoError, flagForPath } from '../lib/index.js';
+import { SkelevoError, flagForPath } from '../lib/internals.js';
 
 export const EXIT_USAGE = 2;
 export const EXIT_STOPPED = 130;

@@ -3,7 +3,7 @@
 // flagForPath); the bounds checked here are those of flags the library has
 // no setting for (a plot's size, a port).
 import { InvalidArgumentError, Option } from 'commander';
-import { RUN_FLAGS } from '../lib/index.js';
+import { RUN_FLAGS } from '../lib/internals.js';
 
 const isInteger = (value) => /^\s*-?\d+\s*$/.test(value) && Number.isSafeInteger(Number(value));
 

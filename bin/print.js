@@ -1,6 +1,6 @@
 // What the commands print about fitness, gaits, walks and loops, in one
 // place, so that replay, render and evolve say it alike.
-import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords, formatMass, formatLength } from '../lib/index.js';
+import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords, formatMass, formatLength } from '../lib/internals.js';
 
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
@@ -15,7 +15,7 @@ export function printFitness(out, f) {
  * An evolved body against the one drawn: the whole body, then bone by bone
  * (bodySizes' of each), so that a replay says which body it replayed.
  * @param {{ write: (s: string) => unknown }} out
- * @param {{ mode: string, range: number, drawn: ReturnType<typeof import('../lib/index.js').bodySizes>, evolved: ReturnType<typeof import('../lib/index.js').bodySizes> }} body
+ * @param {{ mode: string, range: number, drawn: ReturnType<typeof import('../lib/internals.js').bodySizes>, evolved: ReturnType<typeof import('../lib/internals.js').bodySizes> }} body
  */
 export function printBody(out, { mode, range, drawn, evolved }) {
   out.write(`body: evolved (${mode}, within ±${Math.round(range * 100)}% of the drawn), mass ${formatMass(evolved.mass)} (drawn ${formatMass(drawn.mass)}), `

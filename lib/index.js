@@ -1,5 +1,9 @@
-// skelevo's public API. Everything a program needs is exported here; the CLI
-// (bin/skelevo.js) uses nothing else. The browser-safe part is `skelevo/core`.
+// skelevo's public API: the core (skelevo/core) and what needs Node (files,
+// presets, engines by name, worker threads, rendering with node-canvas). What
+// is exported here is the documented surface (docs/library.md lists it) and
+// changes only with a major version; the CLI, the benchmarks and the tests
+// also use lib/internals.js (`skelevo/internals`), which may change in any
+// release.
 
 export * from './core.js';
 
@@ -9,41 +13,32 @@ export * from './core.js';
 /** @typedef {import('./node/runs/run.js').CompleteRunOnDisk} CompleteRunOnDisk */
 /** @typedef {import('./node/documents/run-layout.js').RunFiles} RunFiles */
 /** @typedef {import('./node/render/render.js').Replay} Replay */
-export { listPresets, loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './node/runs/presets.js';
-export { loadEngine, DEFAULT_ENGINE, BUILTIN_ADAPTERS } from './node/engines/engine-loader.js';
-export { runEvolution, readCheckpoint } from './node/runs/run.js';
+export { listPresets, loadPreset } from './node/runs/presets.js';
+export { loadEngine } from './node/engines/engine-loader.js';
+export { runEvolution } from './node/runs/run.js';
 // A run as a user asks for it, checked once and frozen: what runEvolution(), the CLI and the studio start.
-export { prepareRun, isPreparedRun, defaultRunDir } from './node/runs/prepare.js';
+export { prepareRun } from './node/runs/prepare.js';
 // CMA-ES's eigendecomposition (ml-matrix), which the core takes as an option.
 export { symmetricEigen } from './node/engines/eigen.js';
-export { readArchiveFile } from './node/documents/archive-file.js';
-export { renderArchiveHeatmap, renderGallery, writeArchiveMedia } from './node/render/archive-media.js';
-export { readEliteFile, readArchiveCell, replayEliteFile, engineForElite } from './node/documents/elite-file.js';
+export { readEliteFile, replayEliteFile, engineForElite } from './node/documents/elite-file.js';
 // Node's evolve: engines by name, worker-thread evaluation (shadows the core's).
 export { evolve, evolveGenerations } from './node/runs/evolve.js';
-export { createPoolEvaluator, POOL_DEFAULTS } from './node/evaluation/pool-evaluator.js';
+export { createPoolEvaluator } from './node/evaluation/pool-evaluator.js';
 // Worker threads kept warm across runs (the studio, a queue worker, sweeps).
-export { createWorkerPool, WORKER_POOL_DEFAULTS } from './node/evaluation/worker-pool.js';
+export { createWorkerPool } from './node/evaluation/worker-pool.js';
 // Distributed evaluation (BullMQ and ioredis are loaded only when it is used).
 export { startQueueWorker } from './node/queue/lazy.js';
 export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
-// A Redis URL with its password hidden, for anything that shows one.
-export { redactUrl } from './node/queue/redact.js';
-// The thread counts a machine allows, checked as every pool checks them.
-export { checkWorkers, maxWorkers } from './node/evaluation/worker-count.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
-export { renderFrames, renderPngSequence, renderSvgSequence, renderGif, pngFrameName, svgFrameName, gifPalette, RENDER_DEFAULTS, GIF_MAX_FPS } from './node/render/render.js';
-export { renderSpriteSheet, SPRITE_STYLE, SPRITE_FRAME, MAX_ATLAS_SIDE } from './node/render/spritesheet.js';
-export { renderFilm, FILM_DEFAULTS } from './node/render/film.js';
+export { renderFrames, renderPngSequence, renderSvgSequence, renderGif, GIF_MAX_FPS } from './node/render/render.js';
+export { renderSpriteSheet, SPRITE_STYLE } from './node/render/spritesheet.js';
+export { renderFilm } from './node/render/film.js';
 export { readRunElites } from './node/documents/run-elites.js';
-export { runFile } from './node/documents/run-file.js';
 export { writeAnimationFiles } from './node/render/animation-files.js';
-export { plotGenerations, goalLevelOf, goalWordsOf, plotTitle } from './node/render/plot.js';
+export { plotGenerations } from './node/render/plot.js';
 export { readGenerations } from './node/documents/generations-file.js';
 export { CanvasMissingError } from './node/render/canvas.js';
 export { checkDocument } from './support/documents.js';
-export { validateFile, FILE_KINDS } from './node/documents/validate.js';
 export { readConfigFile } from './node/documents/config-file.js';
 export { startStudio } from './node/studio/server.js';
 export { checkAdapter } from './node/testing/conformance.js';
-export { checkEnvironment } from './node/doctor.js';

@@ -8,7 +8,7 @@
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import { evolve, loadPreset, loadEngine, createEliteDocument, prepareReplay, findGaitLoop, renderGif, renderSpriteSheet } from '../lib/index.js';
+import { evolve, loadPreset, loadEngine, createEliteDocument, prepareReplay, findGaitLoop, renderGif, renderSpriteSheet } from '../lib/internals.js';
 
 const { values } = parseArgs({ options: { seed: { type: 'string', default: '1' } } });
 const seed = Number(values.seed);

@@ -6,7 +6,7 @@
 // own layout (index.html, studio/, lib/, adapters/, vendor/), and every
 // module imports by relative path, so the page works from any sub-path.
 // It ships what the studio server serves the page and nothing more: lib/
-// less lib/node/ and lib/index.js (the browser-safe core), the browser
+// less lib/node/, lib/index.js and lib/internals.js (the browser-safe core), the browser
 // adapter, box2d-wasm's glue, WASM and version, Chart.js, ml-matrix (CMA-ES's
 // eigensolver), gifenc (the page's GIFs) and the presets. Every import of
 // every module shipped is checked to resolve inside the folder, so a page
@@ -31,7 +31,7 @@ function sources() {
   const files = new Map();
   const lib = join(ROOT, 'lib');
   for (const f of walk(lib)) {
-    if (!f.endsWith('.js') || f.startsWith(join(lib, 'node') + sep) || f === join(lib, 'index.js')) continue;
+    if (!f.endsWith('.js') || f.startsWith(join(lib, 'node') + sep) || ['index.js', 'internals.js'].includes(relative(lib, f))) continue;
     files.set(posix.join('lib', relative(lib, f).split(sep).join('/')), f);
   }
   for (const f of walk(join(ROOT, 'studio'))) {

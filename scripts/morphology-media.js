@@ -10,7 +10,7 @@ import { writeFileSync, mkdirSync } from 'node:fs';
 import { dirname } from 'node:path';
 import gifenc from 'gifenc';
 import canvasModule from 'canvas';
-import { loadEngine, readEliteFile, prepareReplay, renderFrames, bodySizes } from '../lib/index.js';
+import { loadEngine, readEliteFile, prepareReplay, renderFrames, bodySizes } from '../lib/internals.js';
 
 const { GIFEncoder, quantize, applyPalette } = gifenc.GIFEncoder ? gifenc : gifenc.default;
 const { createCanvas } = canvasModule;

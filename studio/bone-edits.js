@@ -3,7 +3,7 @@
 // an end by a step). Pure functions on a skeleton document, like
 // skeleton-doc.js: each returns a new document or says in one line why not,
 // so that the editor only shows what they return.
-import { STUDIO_LIMITS } from '../lib/core.js';
+import { STUDIO_LIMITS } from '../lib/core-internals.js';
 import { moveEnd, isDrawable } from './skeleton-doc.js';
 
 const round = (v) => Math.round(v * 1000) / 1000 + 0; // + 0: no "-0" in the JSON

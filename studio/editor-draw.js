@@ -6,7 +6,7 @@ import { drawFrame } from '../lib/render/draw.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from './skeleton-doc.js';
 import { jointsOf } from './bone-edits.js';
-import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/core.js';
+import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/core-internals.js';
 
 /**
  * The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0.

@@ -3,7 +3,7 @@
 // Each gets the elite being replayed and returns its rows; every value says
 // its unit, since fitness points are not metres and the "time" term is not
 // seconds.
-import { DEFAULT_CONFIG, TERMS, WALK_BARS, GAIT_BARS, resolveScoring, recordedConfig, SkelevoError } from '../lib/core.js';
+import { DEFAULT_CONFIG, TERMS, WALK_BARS, GAIT_BARS, resolveScoring, recordedConfig, SkelevoError } from '../lib/core-internals.js';
 import { goalWords } from './goal-words.js';
 import { mass } from './format.js';
 

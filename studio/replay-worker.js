@@ -5,7 +5,7 @@
 // replayed it. A document the library refuses is said as the library says it
 // (`invalid`); an engine that cannot load or traps is `engine`, and the page
 // asks the server instead.
-import { parseStudioElite, replayReply, SkelevoError } from '../lib/core.js';
+import { parseStudioElite, replayReply, SkelevoError } from '../lib/core-internals.js';
 import { createEngine } from '../adapters/box2d-wasm-browser.js';
 import { box2dBase } from './box2d-base.js';
 

@@ -7,7 +7,7 @@
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
   BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton,
-} from '../lib/core.js';
+} from '../lib/core-internals.js';
 
 const STUDIO = limitsFor('studio');
 

@@ -10,7 +10,7 @@ import { readRunOptions, showProblem, describeProblem, showRunOptions } from './
 import { goalWords } from './goal-words.js';
 import { HOME } from './home.js';
 import { download } from './downloads.js';
-import { OPTIMIZERS } from '../lib/core.js';
+import { OPTIMIZERS } from '../lib/core-internals.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : points(v));

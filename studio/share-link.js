@@ -5,7 +5,7 @@
 // (docs/limits.md): its length, what it inflates to, how deep its JSON nests
 // and every document in it are bounded by the studio's limits before any of
 // it is used, so that a hostile link costs a line of text, never a hang.
-import { STUDIO_LIMITS, checkRunRequest, parseStudioElite, SkelevoError } from '../lib/core.js';
+import { STUDIO_LIMITS, checkRunRequest, parseStudioElite, SkelevoError } from '../lib/core-internals.js';
 import { textDepthBeyond } from '../lib/support/json-depth.js';
 import { boundedInflate } from './bounded-inflate.js';
 

@@ -6,6 +6,8 @@ import { fileURLToPath } from 'node:url';
 import { moduleGraph, withoutComments } from './support/module-graph.js';
 
 const LIB = fileURLToPath(new URL('../lib/', import.meta.url));
+/** lib/'s entries that import Node modules: skelevo and skelevo/internals. */
+const NODE_ENTRIES = [join(LIB, 'index.js'), join(LIB, 'internals.js')];
 const imports = (file) => [...readFileSync(file, 'utf8').matchAll(/(?:^|\n)\s*(?:import|export)[^'"]*?from\s+['"]([^'"]+)['"]|import\(\s*['"]([^'"]+)['"]\s*\)/g)]
   .map((m) => m[1] ?? m[2]);
 const walk = (dir) => readdirSync(dir, { withFileTypes: true })
@@ -141,7 +143,7 @@ describe('architecture', () => {
     }
   });
 
-  it('the CLI uses the public entry only: every import of bin/ is lib/index.js, a package or a node: built-in', () => {
+  it("the CLI uses the package's entries only: every import of bin/ is lib/index.js, lib/internals.js, a package or a node: built-in", () => {
     const BIN = fileURLToPath(new URL('../bin/', import.meta.url));
     const files = walk(BIN);
     expect(files.length).toBeGreaterThan(0);
@@ -149,24 +151,33 @@ describe('architecture', () => {
       for (const spec of moduleGraph(f)[f] ?? []) {
         if (!spec.startsWith('.')) continue;
         const target = resolve(dirname(f), spec);
-        expect(target.startsWith(BIN) || target === join(LIB, 'index.js'), `${f} imports "${spec}"`).toBe(true);
+        expect(target.startsWith(BIN) || NODE_ENTRIES.includes(target), `${f} imports "${spec}"`).toBe(true);
       }
       // and no code loaded later from elsewhere in lib/
-      expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(/import\(\s*['"]\.\.\/lib\/(?!index\.js['"])/);
+      expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(/import\(\s*['"]\.\.\/lib\/(?!(?:index|internals)\.js['"])/);
     }
   });
 });
 
 // What makes skelevo/core browser-safe: a browser resolves neither bare
 // specifiers (ajv), nor node: built-ins, nor JSON without import attributes,
-// and the page is never served lib/node/.
-describe('the core (skelevo/core, lib/core.js) loads in a browser', () => {
+// and the page is never served lib/node/. lib/core-internals.js re-exports
+// lib/core.js and the core's internals (the studio's page imports it), so
+// its graph holds the core's.
+describe('the core (skelevo/core, lib/core.js, and lib/core-internals.js) loads in a browser', () => {
   const NODE = join(LIB, 'node') + sep;
-  const inCore = (f) => f.startsWith(LIB) && !f.startsWith(NODE);
+  const inCore = (f) => f.startsWith(LIB) && !f.startsWith(NODE) && !NODE_ENTRIES.includes(f);
   let graph;
-  beforeAll(() => { graph = moduleGraph(join(LIB, 'core.js')); });
+  beforeAll(() => { graph = moduleGraph(join(LIB, 'core-internals.js')); });
 
-  it('every module reachable from lib/core.js imports only core modules: relative .js paths inside lib/, outside lib/node/', () => {
+  it('lib/core-internals.js holds all of lib/core.js', async () => {
+    expect(graph[join(LIB, 'core-internals.js')]).toContain('./core.js');
+    const core = await import('../lib/core.js');
+    const internals = await import('../lib/core-internals.js');
+    for (const [name, value] of Object.entries(core)) expect(internals[name], name).toBe(value);
+  });
+
+  it('every module reachable from lib/core-internals.js imports only core modules: relative .js paths inside lib/, outside lib/node/', () => {
     expect(Object.keys(graph).length).toBeGreaterThan(10);
     for (const [file, specs] of Object.entries(graph)) {
       for (const spec of specs) {
@@ -179,12 +190,12 @@ describe('the core (skelevo/core, lib/core.js) loads in a browser', () => {
     }
   });
 
-  it('no module reachable from lib/core.js loads code otherwise (import(), require())', () => {
+  it('no module reachable from lib/core-internals.js loads code otherwise (import(), require())', () => {
     for (const f of Object.keys(graph)) expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(/\bimport\s*\(|\brequire\s*\(/);
   });
 
-  it('lib/ outside lib/node/ is the core: every module there but lib/index.js is reachable from lib/core.js (the studio serves exactly these)', () => {
-    const outside = walk(LIB).filter((f) => inCore(f) && f !== join(LIB, 'index.js'));
+  it('lib/ outside lib/node/ is the core: every module there but the Node entries (lib/index.js, lib/internals.js) is reachable from lib/core-internals.js (the studio serves exactly these)', () => {
+    const outside = walk(LIB).filter((f) => inCore(f));
     expect(outside.sort()).toEqual(Object.keys(graph).sort());
   });
 });

@@ -18,6 +18,7 @@ describe('build:site', () => {
     // nothing of Node's side
     expect(existsSync(join(out, 'lib/node'))).toBe(false);
     expect(existsSync(join(out, 'lib/index.js'))).toBe(false);
+    expect(existsSync(join(out, 'lib/internals.js'))).toBe(false);
     const presets = JSON.parse(readFileSync(join(out, 'presets.json'), 'utf8'));
     expect(presets.map((p) => p.name)).toContain('mudfish');
     // built again over itself: a site it built is replaced

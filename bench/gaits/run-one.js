@@ -1,7 +1,7 @@
 // One evolution of the gait benchmark, on a worker thread (bench/gaits.js
 // runs several at once): returns when the elite first reached the goal, and
 // the elite's gait then and at the end.
-import { evolveGenerations, loadPreset, loadSkeletonFile, loadEngine, simulate, simulationOptions, resolveConfig } from '../../lib/index.js';
+import { evolveGenerations, loadPreset, loadSkeletonFile, loadEngine, simulate, simulationOptions, resolveConfig } from '../../lib/internals.js';
 
 const engine = await loadEngine('box2d-wasm');
 

@@ -7,7 +7,7 @@ import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   evolveGenerations, loadPreset, loadSkeletonFile, loadEngine, createEliteDocument, withTerrain, measureRobustness, replayElite, walkVerdict,
-} from '../../lib/index.js';
+} from '../../lib/internals.js';
 
 const engine = await loadEngine('box2d-wasm');
 

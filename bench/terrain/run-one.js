@@ -2,7 +2,7 @@
 // runs several at once): breeds an elite on a terrain (one track, or
 // `terrainSamples` of them), then says how it does on its own track and on
 // unseen seeds of the same kind (replay --terrain-seed).
-import { evolveGenerations, loadPreset, loadEngine, withTerrain, replayElite, createEliteDocument, resolveConfig } from '../../lib/index.js';
+import { evolveGenerations, loadPreset, loadEngine, withTerrain, replayElite, createEliteDocument, resolveConfig } from '../../lib/internals.js';
 
 const engine = await loadEngine('box2d-wasm');
 

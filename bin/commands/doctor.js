@@ -1,5 +1,5 @@
 // skelevo doctor: what this machine can do with skelevo, and how to fix what is missing.
-import { checkEnvironment } from '../../lib/index.js';
+import { checkEnvironment } from '../../lib/internals.js';
 import { namingFlags } from '../exits.js';
 
 /** @param {import('commander').Command} program */

@@ -8,7 +8,7 @@ import { Option } from 'commander';
 import {
   DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, SkelevoError, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
   redactUrl, checkWorkers, maxWorkers, goalWords,
-} from '../../lib/index.js';
+} from '../../lib/internals.js';
 import { integer, threadsOrAuto, runFlagOptions, givenRunFlags, directory } from '../parse.js';
 import { printFitness, printWalk } from '../print.js';
 import { namingFlags, EXIT_STOPPED } from '../exits.js';

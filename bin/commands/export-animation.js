@@ -1,6 +1,6 @@
 // skelevo export-animation: an elite's bones as keyframes, in skelevo's
 // format and Spine's.
-import { SkelevoError, readEliteFile, engineForElite, writeAnimationFiles, runFile, LOOP_DEFAULTS } from '../../lib/index.js';
+import { SkelevoError, readEliteFile, engineForElite, writeAnimationFiles, runFile, LOOP_DEFAULTS } from '../../lib/internals.js';
 import { real, positive, directory } from '../parse.js';
 import { namingFlags } from '../exits.js';
 import { Option } from 'commander';

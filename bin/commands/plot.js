@@ -1,6 +1,6 @@
 // skelevo plot: a run's fitness per generation, and its elite's gait, as a PNG.
 import { basename, extname } from 'node:path';
-import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, goalWordsOf, runFile } from '../../lib/index.js';
+import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, goalWordsOf, runFile } from '../../lib/internals.js';
 import { integerIn } from '../parse.js';
 
 /** @param {import('commander').Command} program */

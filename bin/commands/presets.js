@@ -1,5 +1,5 @@
 // skelevo presets: the built-in creatures, one line each.
-import { listPresets, loadPreset, bodyLength, formatLength, formatMass } from '../../lib/index.js';
+import { listPresets, loadPreset, bodyLength, formatLength, formatMass } from '../../lib/internals.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {

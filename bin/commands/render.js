@@ -6,7 +6,7 @@ import { Option } from 'commander';
 import {
   SkelevoError, ReplayMismatchError, RENDER_DEFAULTS, GIF_MAX_FPS, LOOP_DEFAULTS, FILM_DEFAULTS, SPRITE_STYLE, SPRITE_FRAME, readEliteFile, engineForElite, prepareReplay,
   disturbedReplay, readArchiveCell, renderGif, renderPngSequence, renderSvgSequence, renderSpriteSheet, readRunElites, renderFilm, runFile,
-} from '../../lib/index.js';
+} from '../../lib/internals.js';
 import { integer, integerIn, real, positive, threadsOrAuto, directory } from '../parse.js';
 import { namingFlags } from '../exits.js';
 import { gaitLoopOf, LOOP_CUTS } from '../print.js';

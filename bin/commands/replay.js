@@ -3,7 +3,7 @@
 // often it still gets there.
 import {
   SkelevoError, describeEngine, replayEliteFile, measureRobustness, judgeWalk, bodySizes, runFile, goalWords, DEFAULT_BODY_RANGE,
-} from '../../lib/index.js';
+} from '../../lib/internals.js';
 import { Option } from 'commander';
 import { integer } from '../parse.js';
 import { printFitness, printGait, printWalk, printBody, termsOf } from '../print.js';

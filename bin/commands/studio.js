@@ -1,7 +1,7 @@
 // skelevo studio: the browser studio's server, until a signal stops it.
 import { spawn } from 'node:child_process';
 import { availableParallelism } from 'node:os';
-import { DEFAULT_ENGINE, startStudio, checkWorkers } from '../../lib/index.js';
+import { DEFAULT_ENGINE, startStudio, checkWorkers } from '../../lib/internals.js';
 import { integer } from '../parse.js';
 import { namingFlags, untilSignal } from '../exits.js';
 

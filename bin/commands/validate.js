@@ -1,7 +1,7 @@
 // skelevo validate: whether a file skelevo reads or writes is one it would
 // accept, its kind worked out from what it holds (or forced with --kind).
 import { Option } from 'commander';
-import { validateFile, FILE_KINDS } from '../../lib/index.js';
+import { validateFile, FILE_KINDS } from '../../lib/internals.js';
 
 /** @param {import('commander').Command} program */
 export function register(program) {

@@ -1,7 +1,7 @@
 // skelevo worker: evaluation jobs taken from a Redis queue, until a signal.
 import { availableParallelism } from 'node:os';
 import { Option } from 'commander';
-import { POOL_DEFAULTS, BUILTIN_ADAPTERS, startQueueWorker, checkWorkers } from '../../lib/index.js';
+import { POOL_DEFAULTS, BUILTIN_ADAPTERS, startQueueWorker, checkWorkers } from '../../lib/internals.js';
 import { integer, integerIn } from '../parse.js';
 import { namingFlags, untilSignal } from '../exits.js';
 

@@ -6,7 +6,7 @@ import { createLocalRuns } from './local-runs.js';
 import { openRunStore } from './run-store.js';
 import { createEngine } from '../../adapters/box2d-wasm-browser.js';
 import { box2dBase } from '../box2d-base.js';
-import { SkelevoError, STUDIO_LIMITS, parseStudioElite } from '../../lib/core.js';
+import { SkelevoError, STUDIO_LIMITS, parseStudioElite } from '../../lib/core-internals.js';
 import { runFolderFiles } from './run-folder.js';
 import { zipFiles } from './zip.js';
 import { readZip } from './unzip.js';

@@ -10,7 +10,7 @@
 import {
   evolveGenerations, createEliteDocument, simulationOptions, goalLevelFor, studioSkeleton, studioConfig, parseStudioElite,
   checkRunRequest, replayReply, SkelevoError, OPTIMIZERS, createViewGate,
-} from '../../lib/core.js';
+} from '../../lib/core-internals.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
 import { archiveDocument, checkArchiveShape } from '../../lib/run/archive-document.js';
 import { estimateRun } from '../../lib/run/estimate.js';

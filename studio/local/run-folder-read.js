@@ -3,7 +3,7 @@
 // elites.jsonl's elites made whole from elite.json's run-wide fields, each
 // checked within the studio's limits (docs/limits.md) before any is kept, so
 // that a hostile upload is refused in one line naming the file.
-import { STUDIO_LIMITS, studioConfig, studioSkeleton, parseStudioElite, SkelevoError, recordedConfig } from '../../lib/core.js';
+import { STUDIO_LIMITS, studioConfig, studioSkeleton, parseStudioElite, SkelevoError, recordedConfig } from '../../lib/core-internals.js';
 import { textDepthBeyond } from '../../lib/support/json-depth.js';
 
 /** What a run folder holds at most: its files, and what skelevo reads whole of one. */

@@ -6,7 +6,7 @@
 // as one of their own, and, from its checkpoint.json (sealed as
 // lib/node/documents/checkpoint-integrity.js seals one, with SubtleCrypto's
 // SHA-256), `skelevo evolve --resume` continues it.
-import { VERSION, engineIdentity, runtimeIdentity } from '../../lib/core.js';
+import { VERSION, engineIdentity, runtimeIdentity } from '../../lib/core-internals.js';
 
 /** config.json's and checkpoint.json's versions, as lib/node/runs/run.js writes them (CONFIG_FILE_VERSION, CHECKPOINT_FORMAT_VERSION). */
 export const CONFIG_FILE_VERSION = 3;

@@ -34,7 +34,7 @@ const RUNS = [
 
 // Imported as the studio page imports them: unbundled, by URL.
 const PAGE = `<!doctype html><title>blank</title><link rel="icon" href="data:,"><script type="module">
-Promise.all([import('/lib/core.js'), import('/adapters/box2d-wasm-browser.js')])
+Promise.all([import('/lib/core-internals.js'), import('/adapters/box2d-wasm-browser.js')])
   .then(([core, adapter]) => { window.loaded = { core, adapter }; }, (e) => { window.loadError = String(e); });
 </script>`;
 

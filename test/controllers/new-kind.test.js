@@ -88,7 +88,7 @@ describe('a new controller kind: one file and its registry line', () => {
 
     // the registry listing a form reads, and the studio's form itself
     const listed = node(['--input-type=module', '-e', `
-      const { registryDescriptors, resolveConfig } = await import('./lib/core.js');
+      const { registryDescriptors, resolveConfig } = await import('./lib/core-internals.js');
       let refused;
       try { resolveConfig({ controller: 'constant', constant: { scale: 11 } }); } catch (e) { refused = \`\${e.path}: \${e.message}\`; }
       const { RUN_FIELDS } = await import('./studio/run-options.js');

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { RECIPES, RECIPE_NAMES, resolveRecipe, recipeSettings, applyRecipe } from '../../lib/recipes/index.js';
 import { resolveConfig, DEFAULT_CONFIG } from '../../lib/run/config.js';
-import { loadPreset, findLegs, prepareRun, runEvolution, readEliteFile, readCheckpoint, validateFile, replayEliteFile } from '../../lib/index.js';
+import { loadPreset, findLegs, prepareRun, runEvolution, readEliteFile, readCheckpoint, validateFile, replayEliteFile } from '../../lib/internals.js';
 import { parseConfigDocument } from '../../lib/node/documents/config-file.js';
 import { recordedConfig } from '../../lib/run/versions.js';
 

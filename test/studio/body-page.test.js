@@ -7,7 +7,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, BODY_MODES } from '../../lib/core.js';
+import { OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, BODY_MODES } from '../../lib/core-internals.js';
 import { readEliteFile } from '../../lib/node/documents/elite-file.js';
 import { bodySizes } from '../../lib/creature/body.js';
 import { describeWith } from '../support/requirements.js';

@@ -35,7 +35,7 @@ describe('the studio server and skelevo/core', () => {
     }
   });
 
-  it.each(['/lib/node/studio/server.js', '/lib/node/files.js', '/lib/index.js', '/lib/../package.json', '/lib/%2e%2e/package.json',
+  it.each(['/lib/node/studio/server.js', '/lib/node/files.js', '/lib/index.js', '/lib/internals.js', '/lib/../package.json', '/lib/%2e%2e/package.json',
     '/lib/generated/../node/run.js', '/lib/', '/lib/render'])('never serves %s', async (path) => {
     const res = await fetch(new URL(path, studio.url));
     expect(res.status).toBe(404);

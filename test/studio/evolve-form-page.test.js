@@ -11,7 +11,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { startStudio } from '../../lib/node/studio/server.js';
-import { RECIPES, RECIPE_NAMES, OPTIMIZERS } from '../../lib/index.js';
+import { RECIPES, RECIPE_NAMES, OPTIMIZERS } from '../../lib/internals.js';
 import { describeWith } from '../support/requirements.js';
 import { launchChromium } from '../support/browser.js';
 import { openPage, openAdvanced, waitText, VIEWPORTS } from './page.js';

@@ -14,7 +14,7 @@ import { launchChromium } from '../support/browser.js';
 import { serveStatic } from '../support/static-server.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
-import { createInlineEvaluator, resolveConfig, simulationOptions, chromosomeGenes, randomGenes, createRandom } from '../../lib/core.js';
+import { createInlineEvaluator, resolveConfig, simulationOptions, chromosomeGenes, randomGenes, createRandom } from '../../lib/core-internals.js';
 
 describeWith(['chromium'], 'the static page\'s Web Worker evaluator', () => {
   let dir;

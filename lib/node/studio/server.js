@@ -7,7 +7,7 @@
 // the studio's limits (lib/run/studio-limits.js), so no request holds up the others.
 import { createServer } from 'node:http';
 import { existsSync, readFileSync, statSync } from 'node:fs';
-import { join, extname, normalize, sep, dirname } from 'node:path';
+import { join, extname, normalize, sep, dirname, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createRequire } from 'node:module';
 import { SkelevoError } from '../../support/errors.js';
@@ -58,15 +58,19 @@ const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at mos
 /** ms a client may take to send a whole request, and its headers: then Node answers 408 and hangs up. */
 export const STUDIO_TIMEOUTS = Object.freeze({ requestTimeout: STUDIO_LIMITS.requestMs, headersTimeout: 10_000 });
 
+/** lib/'s entries that import Node modules: never served. */
+const NODE_ENTRIES = ['index.js', 'internals.js'];
+
 /** Serves a file from one of the allowed folders, never outside them. */
 function staticFile(pathname) {
   if (STATIC[pathname]) return STATIC[pathname];
   if (Object.hasOwn(VENDOR, pathname)) return VENDOR[pathname];
-  // The page imports skelevo's core to validate edits itself: lib/core.js and
-  // every module it reaches, which is lib/ less lib/node/ and lib/index.js
+  // The page imports skelevo's core to validate edits itself: lib/core.js,
+  // lib/core-internals.js and every module they reach, which is lib/ less
+  // lib/node/ and the Node entries, lib/index.js and lib/internals.js
   // (test/architecture.test.js keeps it so). The Node side is never served.
   const lib = join(ROOT, 'lib');
-  const isCore = (file) => file.endsWith('.js') && !file.startsWith(join(lib, 'node') + sep) && file !== join(lib, 'index.js');
+  const isCore = (file) => file.endsWith('.js') && !file.startsWith(join(lib, 'node') + sep) && !NODE_ENTRIES.includes(relative(lib, file));
   /** @type {[string, string, (file: string) => boolean][]} */
   const roots = [['/studio/', join(ROOT, 'studio'), () => true], ['/lib/', lib, isCore]];
   for (const [prefix, dir, allowed] of roots) {

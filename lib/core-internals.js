@@ -1,0 +1,62 @@
+// The core's internals: lib/core.js and every other browser-safe module a
+// program of this package needs (the studio's page, the static site, the CLI
+// through lib/internals.js). No promise of stability: a name here may change
+// or go in any release, which is why it is not in skelevo/core.
+
+export * from './core.js';
+export { SKELETON_DEFAULTS } from './creature/skeleton.js';
+export { GENES_PER_JOINT, GENE, geneAt, genesFor } from './controllers/open-loop/genes.js';
+export { randomChromosome, validateChromosome, describeChromosome } from './controllers/open-loop/chromosome.js';
+export { fromState } from './support/random.js';
+export { rankWeights, rankSelect, tournamentSelect, SELECTIONS, RANK_PRESSURE, TOURNAMENT_SIZE } from './optimizers/ga/selection.js';
+export { OPTIMIZERS, OPTIMIZER_NAMES } from './optimizers/index.js';
+export { createRunOptimizer } from './run/optimizer.js';
+export { estimateRun, ESTIMATE } from './run/estimate.js';
+export { createCmaes, CMAES_DEFAULTS, cmaesParameters, integerStdLowerBound } from './optimizers/cmaes/cmaes.js';
+export { createMapElites, MAP_ELITES_DEFAULTS } from './optimizers/map-elites/map-elites.js';
+export { createGridArchive } from './optimizers/map-elites/archive.js';
+export { createIsoLineEmitter } from './optimizers/map-elites/emitters.js';
+export { createScheduler } from './optimizers/map-elites/scheduler.js';
+export { MEASURES, DEFAULT_DESCRIPTOR, createDescriber } from './run/descriptors.js';
+export { createGeneSpace } from './genome/gene-space.js';
+export { createBoundTransform } from './optimizers/cmaes/bound-transform.js';
+export { CONTROLLERS, CONTROLLER_NAMES, DEFAULT_CONTROLLER, controllerGenes, controllerSpec, createControllerFor, validateControllerChromosome } from './controllers/index.js';
+export { BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, BODY_MEASURES, bodyPlan, bodySpec, bodySizes, drawnBodyValues } from './creature/body.js';
+export { chromosomeGenes, validateRunChromosome, splitChromosome } from './run/genes.js';
+export { validateGenes } from './genome/chromosome.js';
+export { drawPerturbations, PERTURBATION_DEFAULTS } from './simulation/perturbation.js';
+export { disturbedReplay, walks, WALK } from './run/robustness.js';
+export { DEFAULT_FITNESS_WEIGHTS, PROFILES, TERMS, resolveProfile, resolveScoring, composeProfile } from './fitness/index.js';
+export { goalWords } from './fitness/goal-words.js';
+export { gaitMetrics } from './gait/metrics.js';
+export { poseError, jointAnglesOf, LOOP_DEFAULTS, loopCentiseconds, loopPlaySeconds } from './gait/loop.js';
+export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation/keyframes.js';
+export { motorTorques, SIMULATION_DEFAULTS } from './simulation/simulate.js';
+export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';
+export { terrainFor, sampleSeeds } from './creature/ground.js';
+export { TASKS, TASK_NAMES, resolveTask } from './fitness/tasks.js';
+export { trajectoryHash } from './simulation/trajectory.js';
+export { registryDescriptors } from './run/registries.js';
+export { resolveRecipe, recipeSettings } from './recipes/index.js';
+export { RUN_FLAGS, flagForPath, configFromFlags } from './run/run-flags.js';
+export { LIMITS, LIMIT_PROFILES } from './support/limits.js';
+export { createInlineEvaluator } from './run/evaluator.js';
+export { createViewGate, VIEW_WAIT_MS } from './run/view-gate.js';
+export { createEliteDocument } from './run/elite.js';
+export { assertReplayMatches, judgeWalk, FITNESS_TERMS } from './run/replay.js';
+export { replayReply, packTrajectory } from './run/replay-reply.js';
+export { encodeGifFrames, STUDIO_GIF } from './render/gif.js';
+export { archiveDocument, checkArchiveShape } from './run/archive-document.js';
+export { STUDIO_LIMITS, studioSkeleton, studioConfig, checkStudioRun, parseStudioElite } from './run/studio-limits.js';
+export { checkRunRequest } from './run/run-request.js';
+export { goalLevelFor } from './fitness/index.js';
+export { walkVerdict, WALK_BARS } from './gait/walk.js';
+export { readFeet, GAIT_BARS } from './gait/feet.js';
+export { recordedConfig } from './run/versions.js';
+export { findLegs, legLength } from './creature/legs.js';
+export { LOCOMOTION_DEFAULTS, targetSpeed, froudeHeight } from './fitness/locomotion.js';
+export { engineIdentity, describeEngine } from './simulation/engine-identity.js';
+export { runtimeIdentity } from './support/runtime.js';
+export { formatQuantity, formatMass, formatLength } from './support/units.js';
+export { checkAdapterModule } from './simulation/physics-adapter.js';
+export { planFrames, createCamera } from './render/view.js';
