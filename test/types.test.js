@@ -119,31 +119,14 @@ describe('types', () => {
   });
 
   // A consumer meets `any` only where it says why. Each export of the public
-  // entries whose declared type still holds one is listed here with its
-  // reason; a new one fails until it is typed or explained.
+  // entries (skelevo and skelevo/core: skelevo/internals promises no types)
+  // whose declared type still holds one is listed here with its reason; a
+  // new one fails until it is typed or explained.
   const EXPLAINED = {
     startQueueWorker: "BullMQ's Worker<any, any>: job data is checked at run time (run-settings.js), not typed",
     startStudio: "the studio server's run registry (lib/node/studio/, typed separately): JSON over HTTP, checked per request",
-    readCheckpoint: 'a checkpoint document as read: checked by schemas/checkpoint.schema.json and its integrity hash, not by a type',
-    archiveDocument: "an archive.json's cells hold whole elite documents (drawnSkeleton as read)",
-    checkArchiveShape: 'an archive.json as read: its shape is what it checks, and each cell is parsed when it is replayed',
-    encodeGifFrames: "takes gifenc's GIFEncoder and any 2D canvas (node-canvas, an OffscreenCanvas), neither typed here",
-    readArchiveFile: 'an archive.json as read: checkArchiveShape checks its shape, and each cell is parsed when it is replayed',
-    renderArchiveHeatmap: 'takes an archive.json as readArchiveFile gives it',
-    renderGallery: 'takes an archive.json as readArchiveFile gives it, and gives back the cells it drew',
     FitnessProfile: "a profile's settings and failed terms are its own, checked by its rules (lib/fitness/)",
-    createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/run/descriptors.js)",
-    controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
-    TERMS: "each term's running state is its own (init() makes it), read back only by that term",
-    resolveProfile: 'gives a FitnessProfile (see there)',
-    resolveScoring: 'gives a FitnessProfile (see there)',
-    composeProfile: 'gives a FitnessProfile (see there)',
-    spineAnimation: "Spine's JSON: bone and slot names as the animation document has them",
-    buildTerrain: "each terrain kind's parameters are its own, checked by its generator",
     simulationOptions: 'the options an evaluation reads, as plain data that crosses to workers and Redis',
-    createEliteDocument: 'drawnSkeleton is the skeleton document as drawn, checked by validateSkeleton when read',
-    replayReply: "the studio page's replay reply (the server's and the static page's): JSON the page reads, its body documents as the elite holds them",
-    packTrajectory: 'a trajectory as plain arrays for JSON or a worker message: its terrain as the trajectory holds it',
   };
   const publicAnys = () => {
     const ts = createRequire(import.meta.url)('typescript');

@@ -1,9 +1,10 @@
 // box2d-wasm in a page, bit for bit: the studio server serves the adapter's
 // browser loader, box2d-wasm's ES glue and the same non-SIMD WASM Node loads;
 // Chromium replays real elites (evolved here, in Node, on open-loop, CPG and
-// neural controllers, flat ground and hills) through skelevo/core, and every
-// fitness term, step count and trajectory must be Node's exactly, with every
-// world the page made destroyed again.
+// neural controllers, flat ground and hills) through the core's replay and
+// trajectory hash (lib/core-internals.js), and every fitness term, step count
+// and trajectory must be Node's exactly, with every world the page made
+// destroyed again.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
