@@ -34,6 +34,7 @@ const KEEP_ABOVE = 0.9;
 /** A world's set-up and tear-down in steps' worth of time (measured 3-7 on the presets): short evaluations are not free. */
 const SETUP_STEPS = 5;
 
+/** @param {import('../../run/evaluator.js').EvaluationResult[]} results */
 const work = (results) => results.reduce((n, r) => n + r.steps + SETUP_STEPS, 0);
 
 /**
@@ -50,22 +51,30 @@ const work = (results) => results.reduce((n, r) => n + r.steps + SETUP_STEPS, 0)
  */
 export function createAutoEvaluator({ engine, model, simulation, workers, generations, evaluationTimeout, retries, startAfterMs = START_AFTER_MS }) {
   const inline = createInlineEvaluator(engine, model, simulation, { retries });
-  /** @type {ReturnType<typeof createPoolEvaluator> | null} */
+  /** @typedef {ReturnType<typeof createPoolEvaluator>} PoolEvaluator */
+  /** @type {PoolEvaluator | null} */
   let pool = null;
   let started = false;
   let gaveUp = false;
   const inlineRate = { work: 0, ms: 0, calls: 0 };
   const trial = { work: 0, ms: 0, calls: 0 };
+  /** @param {boolean} help */
   const start = (help) => {
     started = true;
     pool = createPoolEvaluator({ engine, model, simulation, workers, evaluationTimeout, retries, inlineUntilWarm: help });
+    return pool;
   };
 
+  /**
+   * Only called while there is a pool.
+   * @param {number[][]} chromosomes
+   * @param {{ signal?: AbortSignal }} [options]
+   */
   async function onPool(chromosomes, options) {
     // warm before the generation: it ran on workers alone
-    const warm = pool.warm;
+    const warm = /** @type {PoolEvaluator} */ (pool).warm;
     const t0 = performance.now();
-    const results = await pool.evaluate(chromosomes, options);
+    const results = await /** @type {PoolEvaluator} */ (pool).evaluate(chromosomes, options);
     if (warm && inlineRate.ms > 0) {
       trial.work += work(results);
       trial.ms += performance.now() - t0;
@@ -74,7 +83,7 @@ export function createAutoEvaluator({ engine, model, simulation, workers, genera
         const slower = trial.work / trial.ms < KEEP_ABOVE * (inlineRate.work / inlineRate.ms);
         if (slower) {
           gaveUp = true;
-          const p = pool;
+          const p = /** @type {PoolEvaluator} */ (pool);
           pool = null;
           await p.close();
         }
@@ -100,9 +109,9 @@ export function createAutoEvaluator({ engine, model, simulation, workers, genera
         // re-run the individual that trapped (and fail it if it traps again).
         if (!isEngineTrap(/** @type {any} */ (e)?.cause)) throw e;
         gaveUp = false;
-        start(false);
+        const fresh = start(false);
         inlineRate.ms = 0; // no comparison: inline is no longer an option
-        return pool.evaluate(chromosomes, options);
+        return fresh.evaluate(chromosomes, options);
       }
       const ms = performance.now() - t0;
       inlineRate.work += work(results);

@@ -36,19 +36,25 @@ export const POOL_DEFAULTS = Object.freeze({
   startupTimeout: WORKER_POOL_DEFAULTS.startupTimeout,
 });
 
+/** @typedef {import('../../simulation/simulate.js').SimulationOptions} SimulationOptions */
+
 const OPTION_RULES = {
   evaluationTimeout: timeoutProblem,
   retries: retriesProblem,
   startupTimeout: timeoutProblem,
+  /** @param {unknown} v */
   resourceLimits: (v) => (typeof v === 'object' && v !== null ? null : 'expected an object of worker_threads resource limits'),
+  /** @param {unknown} v */
   inlineUntilWarm: (v) => (typeof v === 'boolean' ? null : 'expected true or false'),
-  pool: (v) => (v && typeof v.open === 'function' && typeof v.warm === 'function' ? null : 'expected a pool from createWorkerPool()'),
+  /** @param {unknown} v */
+  pool: (v) => (v && typeof /** @type {{ open?: unknown }} */ (v).open === 'function' && typeof /** @type {{ warm?: unknown }} */ (v).warm === 'function' ? null : 'expected a pool from createWorkerPool()'),
 };
 const KNOWN = ['engine', 'model', 'simulation', 'workers', ...Object.keys(OPTION_RULES)];
 // options that belong to the pool's threads, not to one run on them
 const POOL_ONLY = ['workers', 'startupTimeout', 'resourceLimits'];
 
-const firstLine = (e) => String(e?.message ?? e).split('\n')[0];
+/** @param {unknown} e  whatever a worker died of: an Error, or anything thrown */
+const firstLine = (e) => String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e).split('\n')[0];
 const nextTurn = () => new Promise((resolve) => setImmediate(resolve));
 
 /**
@@ -78,22 +84,25 @@ export function createPoolEvaluator(options) {
   const layout = layoutFor(simulation);
   /** @type {typeof POOL_DEFAULTS & { resourceLimits?: import('node:worker_threads').ResourceLimits, inlineUntilWarm: boolean, pool?: ReturnType<typeof createWorkerPool> }} */
   const o = { ...POOL_DEFAULTS, inlineUntilWarm: false };
+  // by name: the rules have just checked each value
+  const given = /** @type {Record<string, unknown>} */ (options);
   for (const [k, rule] of Object.entries(OPTION_RULES)) {
-    if (options[k] === undefined) continue;
-    const err = rule(options[k]);
-    if (err) throw new ConfigError(`${err}, found ${k === 'pool' ? typeof options[k] : JSON.stringify(options[k])}`, { path: k });
-    o[k] = options[k];
+    if (given[k] === undefined) continue;
+    const err = rule(given[k]);
+    if (err) throw new ConfigError(`${err}, found ${k === 'pool' ? typeof given[k] : JSON.stringify(given[k])}`, { path: k });
+    /** @type {Record<string, unknown>} */ (o)[k] = given[k];
   }
   let pool = o.pool;
   const own = !pool;
   if (pool) {
-    const clash = POOL_ONLY.find((k) => options[k] !== undefined);
+    const clash = POOL_ONLY.find((k) => given[k] !== undefined);
     if (clash) throw new ConfigError('belongs to the pool\'s threads: give it to createWorkerPool(), not to an evaluator on a shared pool', { path: clash });
     if (options.engine && !sameEngine(options.engine, pool.engine)) {
       throw new ConfigError(`the pool's threads run ${describeEngine(pool.engine)}, not ${describeEngine(options.engine)}`, { path: 'engine' });
     }
   } else {
-    pool = createWorkerPool({ engine: options.engine, workers: options.workers, startupTimeout: o.startupTimeout, resourceLimits: o.resourceLimits });
+    // (createWorkerPool names a missing engine in its own error)
+    pool = createWorkerPool({ engine: /** @type {NonNullable<typeof options.engine>} */ (options.engine), workers: options.workers, startupTimeout: o.startupTimeout, resourceLimits: o.resourceLimits });
   }
   const workers = pool.workers;
   const tries = 1 + o.retries;
@@ -132,6 +141,7 @@ export function createPoolEvaluator(options) {
       let resolved = 0;
       let wake = () => {};
 
+      /** @param {number} i @param {import('../../run/evaluator.js').EvaluationResult} result */
       const resolve = (i, result) => {
         if (results[i] !== undefined) return;
         results[i] = result;
@@ -139,13 +149,14 @@ export function createPoolEvaluator(options) {
       };
       // Individual i's try on item t failed by its own fault: again on
       // another worker while it has tries left, else failed.
+      /** @param {number} t @param {string} why */
       const charge = (t, why) => {
         const i = block.individualOf(t);
         if (block.triesLeft(i) > 0) {
           block.post(i);
           pool.posted();
         } else {
-          resolve(i, failedResult(simulation, why));
+          resolve(i, failedResult(/** @type {SimulationOptions} */ (simulation), why));
         }
       };
       const scan = () => {
@@ -155,7 +166,7 @@ export function createPoolEvaluator(options) {
           const { kind } = block.state(t);
           const i = block.individualOf(t);
           if (kind === 'evaluated') resolve(i, block.result(i));
-          else if (kind === 'threw') resolve(i, failedResult(simulation, block.text(i)));
+          else if (kind === 'threw') resolve(i, failedResult(/** @type {SimulationOptions} */ (simulation), block.text(i)));
           else if (kind === 'trapped') charge(t, block.text(i));
           else continue;
           done[t] = 1;
@@ -203,7 +214,8 @@ export function createPoolEvaluator(options) {
             // A trapped engine here cannot be replaced (see the inline
             // evaluator): this thread stops helping, and the individual goes
             // back to the workers as a failed try.
-            if (runItem(inlineEngine, inlineSpec, lane, t) === 'trapped') inlineEngine = null;
+            // (inlineSpec is made whenever inlineEngine is)
+            if (runItem(inlineEngine, /** @type {NonNullable<typeof inlineSpec>} */ (inlineSpec), lane, t) === 'trapped') inlineEngine = null;
             scan();
             await nextTurn(); // a signal, a dead worker or a timer can come in
           }

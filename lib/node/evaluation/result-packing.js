@@ -38,7 +38,7 @@ export function resultLayout({ terms = FITNESS_TERMS, descriptorLength = 0 } = {
       // A failure with a text of its own (an engine's error) has no code here.
       // An inline evaluator's result still holds the error it came from: raising
       // that fails the packer's job as the engine's throw itself would have.
-      if (code < 0) throw r.error ?? new Error(r.failed.replace(/^engine-error: /, ''));
+      if (code < 0) throw r.error ?? new Error(/** @type {string} */ (r.failed).replace(/^engine-error: /, ''));
       out[o + n + 2] = code;
       // a lane packs simulate()'s own result, which calls it finalDistance
       out[o + n + 3] = r.distance ?? /** @type {any} */ (r).finalDistance ?? NaN;

@@ -23,6 +23,7 @@ import { monotonicMs } from './work-block.js';
 export function watchTimeLimits(block, lanes, ms, onOverrun) {
   const timers = new Array(lanes);
   let stopped = false;
+  /** @param {number} k */
   const check = (k) => {
     if (stopped) return;
     const r = block.running(k);

@@ -48,10 +48,15 @@ const HEADER = 8;
  * @property {number} width     numbers per packed result
  */
 
-/** Byte offsets of each part of a block of this shape, and its size. */
+/**
+ * Byte offsets of each part of a block of this shape, and its size.
+ * @param {BlockShape} shape
+ */
 function offsets({ count, genes, capacity, lanes, width }) {
+  /** @type {Record<string, number>} */
   const o = {};
   let at = 0;
+  /** @param {string} name @param {number} bytes */
   const take = (name, bytes, align = 4) => { at = Math.ceil(at / align) * align; o[name] = at; at += bytes; };
   take('header', 4 * HEADER);
   take('individual', 4 * capacity);
@@ -67,6 +72,10 @@ function offsets({ count, genes, capacity, lanes, width }) {
   return { o, bytes: at };
 }
 
+/**
+ * @param {SharedArrayBuffer} buffer
+ * @param {BlockShape} shape
+ */
 function views(buffer, shape) {
   const { count, genes, capacity, lanes, width } = shape;
   const { o } = offsets(shape);
@@ -109,11 +118,12 @@ export function createWorkBlock(chromosomes, { capacity, lanes, layout, tries })
   v.header[TRIES] = tries;
   const decoder = new TextDecoder();
 
+  /** @param {number} s */
   const kind = (s) => s >>> LANE_BITS;
   return {
     buffer,
     shape,
-    /** Appends an item for individual `i`; returns its item number. Main thread only. */
+    /** Appends an item for individual `i`; returns its item number. Main thread only. @param {number} i */
     post(i) {
       const t = Atomics.load(v.header, TAIL);
       if (t >= capacity) throw new Error(`work block full (${capacity} items): a fault loop the pool should have stopped`);
@@ -122,25 +132,26 @@ export function createWorkBlock(chromosomes, { capacity, lanes, layout, tries })
       return t;
     },
     posted: () => Atomics.load(v.header, TAIL),
-    /** individual of item `t` */
+    /** individual of item `t` @param {number} t */
     individualOf: (t) => v.individual[t],
     /**
      * What item `t` is: { kind, lane } with kind one of free, running,
      * evaluated, threw, trapped, settled.
+     * @param {number} t
      */
     state(t) {
       const s = Atomics.load(v.status, t);
       return { kind: KINDS[kind(s)], lane: s & LANE_MASK };
     },
-    /** The packed result of individual `i` (its item was evaluated). */
+    /** The packed result of individual `i` (its item was evaluated). @param {number} i */
     result: (i) => layout.unpack(v.results, i * layout.width),
-    /** The failure text of individual `i`'s last failed try. */
+    /** The failure text of individual `i`'s last failed try. @param {number} i */
     text: (i) => decoder.decode(v.texts.slice(i * TEXT_BYTES, i * TEXT_BYTES + Atomics.load(v.lengths, i))),
-    /** Tries individual `i` has left. */
+    /** Tries individual `i` has left. @param {number} i */
     triesLeft: (i) => Math.max(0, tries - Atomics.load(v.used, i)),
-    /** Gives back the try of an individual whose worker was stopped for another's sake. */
+    /** Gives back the try of an individual whose worker was stopped for another's sake. @param {number} i */
     refund(i) { Atomics.sub(v.used, i, 1); },
-    /** Marks an item of a dead lane as dealt with, so that a replacement reusing the lane's slot is not mistaken for it. */
+    /** Marks an item of a dead lane as dealt with, so that a replacement reusing the lane's slot is not mistaken for it. @param {number} t */
     settle(t) { Atomics.store(v.status, t, SETTLED << LANE_BITS); },
     /**
      * The item lane `k` is running and since when (ms on monotonicMs()), or
@@ -157,14 +168,14 @@ export function createWorkBlock(chromosomes, { capacity, lanes, layout, tries })
       if (Atomics.load(v.status, c - 1) !== ((RUNNING << LANE_BITS) | k)) return null;
       return { item: c - 1, since: v.epoch[0] + since };
     },
-    /** The item on lane `k`'s status word, if it is still that lane's running one. */
+    /** The item on lane `k`'s status word, if it is still that lane's running one. @param {number} k */
     runningItemOf(k) {
       for (let t = 0; t < Atomics.load(v.header, TAIL); t++) {
         if (Atomics.load(v.status, t) === ((RUNNING << LANE_BITS) | k)) return t;
       }
       return -1;
     },
-    /** Whether an item trapped on lane `k`. */
+    /** Whether an item trapped on lane `k`. @param {number} k */
     trappedOn(k) {
       for (let t = 0; t < Atomics.load(v.header, TAIL); t++) {
         if (Atomics.load(v.status, t) === ((TRAPPED << LANE_BITS) | k)) return true;
@@ -172,7 +183,11 @@ export function createWorkBlock(chromosomes, { capacity, lanes, layout, tries })
       return false;
     },
     progress: () => Atomics.load(v.header, PROGRESS),
-    /** Resolves when a lane reports progress after `seen` (or at once if it already has). */
+    /**
+     * Resolves when a lane reports progress after `seen` (or at once if it already has).
+     * @param {number} seen
+     * @returns {Promise<string>}
+     */
     nextProgress(seen) {
       // (TypeScript's ES2022 library does not declare waitAsync; Node has it since 16.)
       const w = /** @type {any} */ (Atomics).waitAsync(v.header, PROGRESS, seen);
@@ -197,11 +212,14 @@ export function openWorkBlock(buffer, shape, lane) {
   const v = views(buffer, shape);
   const { genes } = shape;
   const epoch = v.epoch[0];
+  /** @param {number} k */
   const mine = (k) => (k << LANE_BITS) | lane;
+  /** @param {number} t @param {number} k */
   const finish = (t, k) => {
     Atomics.store(v.status, t, mine(k));
     Atomics.store(v.current, lane, 0);
   };
+  /** @param {number} t @param {string} text @param {number} k */
   const fail = (t, text, k) => {
     const i = v.individual[t];
     const { written } = new TextEncoder().encodeInto(text, v.texts.subarray(i * TEXT_BYTES, (i + 1) * TEXT_BYTES));
@@ -244,14 +262,16 @@ export function openWorkBlock(buffer, shape, lane) {
     },
     /** Restarts item `t`'s clock (a re-try in place). */
     restart() { Atomics.store(v.startedAt, lane, Math.round(monotonicMs() - epoch)); },
+    /** @param {number} t */
     individualOf: (t) => v.individual[t],
-    /** The chromosome of item `t`'s individual, as the plain array simulate() takes. */
+    /** The chromosome of item `t`'s individual, as the plain array simulate() takes. @param {number} t */
     chromosome(t) {
       const i = v.individual[t];
       return Array.from(v.chromosomes.subarray(i * genes, (i + 1) * genes));
     },
     /** where individual i's result is packed */
     results: v.results,
+    /** @param {number} i */
     resultOffset: (i) => i * shape.width,
     /** @param {number} t */
     evaluated: (t) => finish(t, EVALUATED),

@@ -24,7 +24,8 @@ export const WORKER_POOL_DEFAULTS = Object.freeze({
 /** Lane deaths in a row with nobody to blame before the pool gives up. */
 const STRIKES = 3;
 
-const firstLine = (e) => String(e?.message ?? e).split('\n')[0];
+/** @param {unknown} e  whatever a worker failed with: an Error, or anything thrown */
+const firstLine = (e) => String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e).split('\n')[0];
 
 /**
  * @typedef {object} BlockOwner  an evaluator's open block, as the pool sees it
@@ -68,10 +69,12 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
   const owners = new Set();
   /** @type {EngineError | null} */
   let broken = null;
+  /** @type {(e: EngineError) => void} */
   let reportBroken;
   /** @type {Promise<never>} it only ever rejects */
   const whenBroken = new Promise((_, reject) => { reportBroken = reject; });
   whenBroken.catch(() => {});
+  /** @param {EngineError} e */
   const breakWith = (e) => {
     if (broken) return;
     broken = e;
@@ -107,11 +110,12 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
    * @property {Set<number>} specs  specs sent to it
    * @property {AbortController} ac
    * @property {unknown} stoppedFor
-   * @property {Promise<unknown>} task
+   * @property {Promise<unknown> | null} task  null only until piscina.run() gives it, at once
    */
   /** @type {(Lane | null)[]} */
   const lanes = Array.from({ length: workers }, () => null);
 
+  /** @param {Lane} lane @param {BlockOwner} owner */
   const send = (lane, owner) => {
     if (!lane.specs.has(owner.specId)) {
       lane.port.postMessage({ spec: { id: owner.specId, ...specs.get(owner.specId) } });
@@ -120,6 +124,7 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
     lane.port.postMessage({ block: owner.block.buffer, shape: owner.block.shape, specId: owner.specId });
   };
 
+  /** @param {number} k */
   function startLane(k) {
     const { port1, port2 } = new MessageChannel();
     /** @type {Lane} */
