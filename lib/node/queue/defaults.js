@@ -1,5 +1,15 @@
 // The queue's tuning, on its own so that `import 'skelevo'` can export it
 // without loading BullMQ and ioredis.
+
+/**
+ * @typedef {object} QueueTuning  a run's queue settings: QUEUE_DEFAULTS with the run's own
+ * @property {number | 'auto'} jobSize
+ * @property {number} attempts
+ * @property {number} backoff
+ * @property {number} generationTimeout
+ * @property {number} settingsTtl
+ * @property {number} noWorkerNotice
+ */
 export const QUEUE_DEFAULTS = Object.freeze({
   /**
    * individuals per job: a number, or 'auto' (see job-size.js): two jobs per

@@ -20,6 +20,7 @@ export const MAX_AUTO_JOB = 50;
 export const UNKNOWN_THREADS_JOB = 5;
 
 /** The BullMQ worker name of a `skelevo worker` with this many threads. */
+/** @param {number} threads */
 export const workerName = (threads) => `threads-${threads}`;
 
 /**

@@ -26,21 +26,30 @@ import { brief } from '../../support/brief.js';
 export { QUEUE_DEFAULTS };
 
 /** 90 s, 3 min: how long a wait was, as a notice says it. */
+/** @param {number} ms */
 const seconds = (ms) => (ms < 120_000 ? `${+(ms / 1000).toFixed(1)} s` : `${+(ms / 60_000).toFixed(1)} min`);
 
 // Smallest sensible values; a TTL under 100 ms would be renewed every few ms.
 const MIN = { jobSize: 1, attempts: 1, backoff: 0, generationTimeout: 1, settingsTtl: 100, noWorkerNotice: 1 };
 
+/**
+ * @param {Record<string, unknown> | undefined} tuning  as the caller gave it
+ * @returns {import('./defaults.js').QueueTuning}
+ */
 function checkTuning(tuning) {
+  /** @type {import('./defaults.js').QueueTuning} */
   const o = { ...QUEUE_DEFAULTS };
+  // by name: each value is checked before it is kept
+  const set = /** @type {Record<string, unknown>} */ (o);
   for (const [k, v] of Object.entries(tuning ?? {})) {
     if (v === undefined) continue;
     if (!Object.hasOwn(MIN, k)) throw new ConfigError(`unknown queue setting (known: ${Object.keys(MIN).join(', ')})`, { path: `queueTuning.${k}` });
     if (k === 'jobSize' && v === 'auto') { o[k] = v; continue; }
-    if (!Number.isSafeInteger(v) || v < MIN[k]) {
-      throw new ConfigError(`expected an integer >= ${MIN[k]}${k === 'jobSize' ? ' or "auto"' : ''}, found ${brief(v)}`, { path: `queueTuning.${k}` });
+    const min = MIN[/** @type {keyof typeof MIN} */ (k)]; // (an own key of MIN, checked above)
+    if (!Number.isSafeInteger(v) || /** @type {number} */ (v) < min) {
+      throw new ConfigError(`expected an integer >= ${min}${k === 'jobSize' ? ' or "auto"' : ''}, found ${brief(v)}`, { path: `queueTuning.${k}` });
     }
-    o[k] = v;
+    set[k] = v;
   }
   return o;
 }
@@ -64,7 +73,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
     await checkReachable(url);
   } catch (e) {
     if (e instanceof ConfigError) throw e;
-    throw new EngineError(`cannot reach Redis at ${redactUrl(url)}: ${String(e.message).split('\n')[0]}`, { path: 'queue' });
+    throw new EngineError(`cannot reach Redis at ${redactUrl(url)}: ${String(/** @type {{ message?: unknown }} */ (e).message).split('\n')[0]}`, { path: 'queue' });
   }
   const connection = connect(url);
   const runId = randomUUID();
@@ -95,8 +104,9 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
   const renewal = setInterval(store, Math.max(1, Math.floor(o.settingsTtl / 3)));
   renewal.unref(); // never what keeps a process alive
   const layout = layoutFor(simulation);
+  /** @param {string} error */
   const failed = (error) => ({
-    fitness: failedTerms(simulation),
+    fitness: failedTerms(/** @type {import('../../simulation/simulate.js').SimulationOptions} */ (simulation)),
     steps: 0, goalReached: false, headTouched: false, failed: error,
   });
   let generation = 0;
@@ -118,12 +128,14 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
   // isFinished check, no removal: jobs remove themselves when they end).
   /** @type {Map<string, { done: (out: number[]) => void, fail: (why: string) => void }>} */
   const pending = new Map();
+  /** @param {{ jobId: string, returnvalue: unknown }} event */
   const onCompleted = ({ jobId, returnvalue }) => {
     const p = pending.get(jobId);
     if (!p) return;
     pending.delete(jobId);
-    p.done(returnvalue); // QueueEvents has parsed it
+    p.done(/** @type {number[]} */ (returnvalue)); // QueueEvents has parsed it
   };
+  /** @param {{ jobId: string, failedReason?: string }} event */
   const onFailed = ({ jobId, failedReason }) => {
     const p = pending.get(jobId);
     if (!p) return;
@@ -140,8 +152,10 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
    * @param {number} gen
    */
   function watchForWorkers(gen) {
+    /** @type {NodeJS.Timeout | undefined} */
     let timer;
     let waited = 0;
+    /** @param {number} interval */
     const schedule = (interval) => {
       timer = setTimeout(async () => {
         waited += interval;
@@ -174,21 +188,23 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
       const ids = new Set();
       // The generation's limit and its abort: one timer and one listener,
       // removed when it ends (a run's signal outlives thousands of generations).
+      /** @type {(reason: unknown) => void} */
       let stop;
       const stopped = new Promise((_, reject) => { stop = reject; });
       stopped.catch(() => {});
       const timer = setTimeout(() => stop(new EngineError(`generation ${gen}'s jobs did not all finish within ${o.generationTimeout} ms (queueTuning.generationTimeout): are queue workers running?`, { path: 'queue' })), o.generationTimeout);
       const watch = watchForWorkers(gen);
-      const onAbort = () => stop(signal.reason ?? new Error('aborted'));
+      const onAbort = () => stop(/** @type {AbortSignal} */ (signal).reason ?? new Error('aborted')); // only ever signal's listener
       signal?.addEventListener('abort', onAbort, { once: true });
       // One job per batch; a batch that fails every attempt is split into
       // single-individual jobs, so one bad individual never fails the others.
+      /** @param {number[][]} batches  individuals' indices, a job each */
       async function run(batches) {
         const jobs = batches.map((indices) => {
           // BullMQ refuses ':' in custom ids
           const jobId = `${runId}-${gen}-${serial++}`;
           ids.add(jobId);
-          const end = new Promise((done, fail) => pending.set(jobId, { done, fail: (why) => fail(new Error(why)) }));
+          const end = /** @type {Promise<number[]>} */ (new Promise((done, fail) => pending.set(jobId, { done, fail: (why) => fail(new Error(why)) })));
           return { jobId, indices, end };
         });
         await queue.addBulk(jobs.map(({ jobId, indices }) => ({
@@ -203,7 +219,7 @@ export async function createQueueEvaluator({ url, engine, model, simulation, tun
           } catch (e) {
             // still pending: the generation stopped (an abort, its time limit), not the job
             if (pending.has(jobId)) throw e;
-            const why = String(e?.message ?? e);
+            const why = String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e);
             if (why.startsWith(INCOMPATIBLE)) throw new EngineError(`a queue worker refused the run: ${why}`, { path: 'queue' });
             if (why.startsWith(SETTINGS_GONE)) {
               throw new EngineError(`a queue worker found no settings for this run in Redis: they expired (${o.settingsTtl} ms unless renewed) or Redis lost them`, { path: 'queue' });

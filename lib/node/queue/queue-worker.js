@@ -30,6 +30,7 @@ import { pow } from '../../math/index.js';
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
 const KEEP_RUNS = 4;
 
+/** @param {unknown} text */
 const oneLine = (text) => String(text).replace(/\s+/g, ' ').slice(0, 200);
 
 /** ms before the second attempt to reach Redis, and the most between two (the wait doubles). */
@@ -53,7 +54,7 @@ async function waitForRedis(url, log, { first, max }) {
     } catch (e) {
       if (e instanceof SkelevoError) throw e; // a malformed URL does not get better with time
       const wait = Math.min(max, first * pow(2, attempt - 1));
-      const why = String(e.message).split('\n')[0];
+      const why = String(/** @type {{ message?: unknown }} */ (e).message).split('\n')[0];
       log(attempt === 1
         ? `cannot reach Redis at ${redactUrl(url)} (${why}): trying again in ${wait / 1000} s, then at growing intervals (Ctrl-C stops)`
         : `attempt ${attempt}: still cannot reach Redis (${why}); next attempt in ${wait / 1000} s`);
@@ -94,17 +95,19 @@ export async function startQueueWorker(options) {
   // runs this worker keeps set up do not each hold threads of their own.
   /** @type {Map<string, ReturnType<typeof createWorkerPool>>} */
   const pools = new Map();
+  /** @param {Awaited<ReturnType<typeof loadEngine>>} engine  loaded by name, so it has a specifier */
   const poolFor = (engine) => {
-    let pool = pools.get(engine.specifier);
+    let pool = pools.get(/** @type {string} */ (engine.specifier));
     if (!pool || pool.broken) {
       // a broken pool (its threads cannot start the engine) is replaced, so that the next run tries afresh
       pool?.close().catch(() => {});
       pool = createWorkerPool({ engine, workers: threads });
-      pools.set(engine.specifier, pool);
+      pools.set(/** @type {string} */ (engine.specifier), pool);
     }
     return pool;
   };
 
+  /** @param {string} runId */
   async function setUp(runId) {
     const text = await redis.get(specKey(runId));
     if (!text) throw new UnrecoverableError(`${SETTINGS_GONE} run ${runId} has no settings in Redis`);
@@ -141,6 +144,7 @@ export async function startQueueWorker(options) {
     // results go back packed, in the layout the run's settings imply
     const layout = layoutFor(simulation);
     return {
+      /** @param {unknown} chromosomes  a job's, as Redis gave them */
       evaluate: (chromosomes) => {
         try {
           checkJobChromosomes(chromosomes, run);
@@ -148,7 +152,7 @@ export async function startQueueWorker(options) {
           if (e instanceof SkelevoError) throw new UnrecoverableError(`${INCOMPATIBLE} a job of the run: ${oneLine(e)}`);
           throw e;
         }
-        return evaluator.evaluate(chromosomes);
+        return evaluator.evaluate(/** @type {number[][]} */ (chromosomes)); // checked just above
       },
       close: () => evaluator.close(),
       layout,

@@ -10,9 +10,10 @@
  * @param {(runId: string) => void} [options.onClose]
  */
 export function createRunCache({ keep, open, onClose = () => {} }) {
-  /** runId → { ready, jobs }, in order of last use (oldest first) */
+  /** @type {Map<string, { ready: Promise<R>, jobs: number }>} runId → { ready, jobs }, in order of last use (oldest first) */
   const entries = new Map();
 
+  /** @param {string} runId @param {{ ready: Promise<R>, jobs: number }} entry */
   function closeEntry(runId, entry) {
     entries.delete(runId);
     return entry.ready.then((run) => run.close()).then(() => onClose(runId), () => {});

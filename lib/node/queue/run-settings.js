@@ -15,9 +15,12 @@ import { BODY_MEASURES } from '../../creature/body.js';
 import { ConfigError } from '../../support/errors.js';
 import { PROFILES, LEGACY_PROFILES } from '../../fitness/index.js';
 
+/** @typedef {import('../../fitness/index.js').FitnessProfile} FitnessProfile */
+
 export const QUEUE_LIMITS = limitsFor('queue');
 
 const SIMULATION_KEYS = ['timeStep', 'velocityIterations', 'positionIterations', 'maxSteps', 'motorStrength', 'fitness', 'fitnessWeights', 'task', 'terrainSamples', 'descriptor', 'controller', 'perturbTrain', 'body', 'jointSpeed', 'fitnessSettings'];
+/** @param {unknown} v */
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
@@ -32,7 +35,7 @@ function configOf(sim) {
   const { descriptor, controller, perturbTrain, body, fitnessSettings, ...config } = sim;
   // a profile's own settings (the locomotion profile's seconds and Froude number) go back under its key
   if (fitnessSettings !== undefined) {
-    const key = typeof config.fitness === 'string' ? (PROFILES[config.fitness] ?? LEGACY_PROFILES[config.fitness])?.settings?.key : undefined;
+    const key = typeof config.fitness === 'string' ? (/** @type {Record<string, FitnessProfile | undefined>} */ (PROFILES)[config.fitness] ?? /** @type {Record<string, FitnessProfile | undefined>} */ (LEGACY_PROFILES)[config.fitness])?.settings?.key : undefined;
     if (!key) throw new ConfigError('settings of a profile that has none', { path: 'simulation.fitnessSettings' });
     config[key] = fitnessSettings;
   }

@@ -6,6 +6,7 @@ import { fileURLToPath } from 'node:url';
 import { BUILTIN_ADAPTERS, adapterSpecifier } from '../engines/engine-loader.js';
 import { EngineError } from '../../support/errors.js';
 
+/** @param {unknown} text */
 const firstLine = (text) => String(text).split('\n')[0];
 
 /**
@@ -24,7 +25,7 @@ export async function workerEngines(allowed = []) {
       // Importing only reads the adapter's name; the engine starts per run.
       mod = await import(url);
     } catch (e) {
-      throw new EngineError(`cannot load engine "${spec}": ${firstLine(e?.message ?? e)}`, { path: 'engine' });
+      throw new EngineError(`cannot load engine "${spec}": ${firstLine(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e)}`, { path: 'engine' });
     }
     if (typeof mod.name !== 'string' || typeof mod.createEngine !== 'function') {
       throw new EngineError(`"${spec}" is not a physics adapter: it must export "name" (string) and "createEngine" (function)`, { path: 'engine' });
@@ -45,5 +46,5 @@ export async function workerEngines(allowed = []) {
  * @param {Map<string, string>} engines
  */
 export function describeEngines(engines) {
-  return [...engines].map(([name, url]) => (url === BUILTIN_ADAPTERS[name] ? name : `${name} (${fileURLToPath(url)})`)).join(', ');
+  return [...engines].map(([name, url]) => (url === /** @type {Record<string, string | undefined>} */ (BUILTIN_ADAPTERS)[name] ? name : `${name} (${fileURLToPath(url)})`)).join(', ');
 }
