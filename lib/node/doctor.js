@@ -26,9 +26,15 @@ export const NODE_MAJOR = 20;
  * @property {string} [fix]  the command that fixes it, when not ok
  */
 
+/** @typedef {{ message?: unknown, cause?: { message?: unknown } }} Thrown  what a catch may hold, read as an Error */
+
 const DEBIAN = () => existsSync('/usr/bin/apt-get');
 
-/** How to install system packages here, as one command. */
+/**
+ * How to install system packages here, as one command.
+ * @param {string} debian  the packages' Debian names, space-separated
+ * @param {string} brew  their Homebrew names
+ */
 function install(debian, brew) {
   if (process.platform === 'darwin') return `brew install ${brew}`;
   return DEBIAN() ? `sudo apt-get install -y ${debian}` : `install ${debian.split(' ').join(', ')} with your system's package manager`;
@@ -58,7 +64,7 @@ async function checkPhysics() {
     const engine = await loadEngine(DEFAULT_ENGINE);
     return { name: 'physics', ok: true, core: true, detail: `${engine.name} ${engine.version} loads: evolve, replay and the studio work` };
   } catch (e) {
-    return { name: 'physics', ok: false, core: true, detail: `${DEFAULT_ENGINE} does not load (${String(e?.message ?? e).split('\n')[0]})`, fix: 'npm ci' };
+    return { name: 'physics', ok: false, core: true, detail: `${DEFAULT_ENGINE} does not load (${String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e).split('\n')[0]})`, fix: 'npm ci' };
   }
 }
 
@@ -69,13 +75,17 @@ async function checkCanvas() {
   } catch (e) {
     return {
       name: 'node-canvas', ok: false, core: false,
-      detail: `does not load, so render, plot and the archive images do not work (${String(e?.cause?.message ?? e.message).split('\n')[0]})`,
+      detail: `does not load, so render, plot and the archive images do not work (${String(/** @type {Thrown} */ (e)?.cause?.message ?? /** @type {Thrown} */ (e).message).split('\n')[0]})`,
       fix: `${install('build-essential libcairo2-dev libpango1.0-dev libjpeg-dev libgif-dev librsvg2-dev', 'pkg-config cairo pango libpng jpeg giflib librsvg')} && npm ci`,
     };
   }
 }
 
-/** Whether `command` is an executable on env.PATH. */
+/**
+ * Whether `command` is an executable on env.PATH.
+ * @param {string} command
+ * @param {NodeJS.ProcessEnv} env
+ */
 function onPath(command, env) {
   return (env.PATH ?? '').split(delimiter).some((dir) => dir && existsSync(join(dir, command)));
 }
@@ -101,11 +111,14 @@ function checkBrowser(env) {
 
 /**
  * Whether a Redis server answers PING at host:port within `timeout` ms.
+ * @param {string} host
+ * @param {number} port
  * @returns {Promise<boolean>}
  */
 function pings(host, port, timeout = 1000) {
   return new Promise((resolve) => {
     const socket = connect({ host, port });
+    /** @param {boolean} ok */
     const done = (ok) => { socket.destroy(); resolve(ok); };
     socket.setTimeout(timeout, () => done(false));
     socket.on('error', () => done(false));

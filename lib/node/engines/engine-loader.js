@@ -18,6 +18,7 @@ export const DEFAULT_ENGINE = 'box2d-wasm';
 
 // How a spec is shown in an error: on one line, and short, since a data: URL
 // can hold a whole program.
+/** @param {unknown} spec */
 const shown = (spec) => {
   const line = String(spec).replace(/\s+/g, ' ');
   return line.length > 60 ? `${line.slice(0, 57)}...` : line;
@@ -33,7 +34,7 @@ const shown = (spec) => {
  */
 export function adapterSpecifier(spec) {
   if (typeof spec !== 'string' || spec === '') throw new ConfigError(`expected an engine name or a module path, found ${shown(spec)}`, { path: 'engine' });
-  if (Object.hasOwn(BUILTIN_ADAPTERS, spec)) return BUILTIN_ADAPTERS[spec];
+  if (Object.hasOwn(BUILTIN_ADAPTERS, spec)) return /** @type {Record<string, string>} */ (BUILTIN_ADAPTERS)[spec];
   // two letters at least, so that a Windows drive (C:\…) is a path
   const scheme = /^([a-z][a-z0-9+.-]+):/i.exec(spec)?.[1].toLowerCase();
   if (scheme === 'file') {
@@ -67,7 +68,7 @@ export async function loadEngine(spec = DEFAULT_ENGINE) {
     try {
       mod = await import(url);
     } catch (e) {
-      throw new EngineError(`cannot load engine "${shown(spec)}": ${String(e?.message ?? e).split('\n')[0]}`, { path: 'engine', cause: e });
+      throw new EngineError(`cannot load engine "${shown(spec)}": ${String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e).split('\n')[0]}`, { path: 'engine', cause: e });
     }
   }
   checkAdapterModule(mod, typeof spec === 'string' ? spec : 'engine');
@@ -75,7 +76,7 @@ export async function loadEngine(spec = DEFAULT_ENGINE) {
   try {
     engine = await mod.createEngine();
   } catch (e) {
-    throw new EngineError(`engine "${mod.name}" failed to start: ${e.message}`, { path: 'engine', cause: e });
+    throw new EngineError(`engine "${mod.name}" failed to start: ${/** @type {{ message?: unknown }} */ (e).message}`, { path: 'engine', cause: e });
   }
   // Worker threads import the adapter themselves; remember what to import.
   if (typeof spec === 'string' && !engine.specifier) engine = { ...engine, specifier: adapterSpecifier(spec) };

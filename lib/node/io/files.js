@@ -16,6 +16,7 @@ import { LIBRARY_LIMITS } from '../../support/limits.js';
 import { textDepthBeyond } from '../../support/json-depth.js';
 
 const MiB = 1024 * 1024;
+/** @param {number} bytes */
 const sizeOf = (bytes) => (bytes % MiB === 0 ? `${bytes / MiB} MiB` : `${bytes} bytes`);
 // Where a platform has no such flag (O_NOFOLLOW and O_NONBLOCK on Windows), it is 0: open as usual.
 const { O_RDONLY, O_WRONLY, O_RDWR, O_CREAT, O_EXCL, O_TRUNC, O_APPEND } = constants;
@@ -35,10 +36,13 @@ const REASONS = Object.freeze({
  * @param {any} e
  */
 export function fsReason(e) {
-  return REASONS[e?.code] ?? e?.code ?? String(e?.message ?? e);
+  return /** @type {Record<string, string | undefined>} */ (REASONS)[e?.code] ?? e?.code ?? String(e?.message ?? e);
 }
 
-/** What kind of thing a stat is, for a refusal: "a FIFO", "a directory". */
+/**
+ * What kind of thing a stat is, for a refusal: "a FIFO", "a directory".
+ * @param {import('node:fs').Stats} st
+ */
 function kindOf(st) {
   if (st.isDirectory()) return 'a directory';
   if (st.isFIFO()) return 'a FIFO (a named pipe)';
@@ -61,8 +65,8 @@ function openRegular(file, { links = 'follow' } = {}) {
   try {
     fd = openSync(file, O_RDONLY | O_NONBLOCK | (links === 'refuse' ? O_NOFOLLOW : 0));
   } catch (e) {
-    if (e.code === 'ENOENT') throw new FileFormatError('no such file', { file });
-    if (e.code === 'ELOOP' && links === 'refuse') throw new FileFormatError('is a symbolic link: a run\'s files are read only as skelevo wrote them, never through a link', { file });
+    if (/** @type {NodeJS.ErrnoException} */ (e).code === 'ENOENT') throw new FileFormatError('no such file', { file });
+    if (/** @type {NodeJS.ErrnoException} */ (e).code === 'ELOOP' && links === 'refuse') throw new FileFormatError('is a symbolic link: a run\'s files are read only as skelevo wrote them, never through a link', { file });
     throw new FileFormatError(`cannot be read (${fsReason(e)})`, { file });
   }
   const st = fstatSync(fd);
@@ -218,13 +222,14 @@ export function parseJson(text, { file } = {}) {
  * @param {string} text
  */
 export function jsonErrorOffset(text) {
+  /** @param {number} k */
   const failsInside = (k) => {
     try {
       JSON.parse(text.slice(0, k));
       return false;
     } catch (e) {
-      if (/Unexpected end/.test(e.message)) return false;
-      const m = /position (\d+)/.exec(e.message);
+      if (/Unexpected end/.test(/** @type {SyntaxError} */ (e).message)) return false;
+      const m = /position (\d+)/.exec(/** @type {SyntaxError} */ (e).message);
       return !(m && Number(m[1]) >= k);
     }
   };
@@ -238,13 +243,21 @@ export function jsonErrorOffset(text) {
   return lo;
 }
 
-/** Writes all of `data` to a descriptor (a write may take less than it is given). */
+/**
+ * Writes all of `data` to a descriptor (a write may take less than it is given).
+ * @param {number} fd
+ * @param {string | Uint8Array} data
+ */
 function writeAll(fd, data) {
   const bytes = typeof data === 'string' ? Buffer.from(data) : data;
   for (let at = 0; at < bytes.length;) at += writeSync(fd, bytes, at, bytes.length - at);
 }
 
-/** A write that failed, as the one line that says why. */
+/**
+ * A write that failed, as the one line that says why.
+ * @param {unknown} e
+ * @param {string} file
+ */
 const writeError = (e, file) => (e instanceof SkelevoError ? e : new FileSystemError(`cannot be written (${fsReason(e)})`, { file, cause: e }));
 
 /**
@@ -297,13 +310,15 @@ function openOwn(file, flags) {
   try {
     return openSync(file, O_WRONLY | O_NOFOLLOW | flags, 0o666);
   } catch (e) {
-    if (e.code === 'ELOOP') throw new FileSystemError('is a symbolic link: skelevo writes a run\'s files only as files of their own, never through a link', { file, cause: e });
+    if (/** @type {NodeJS.ErrnoException} */ (e).code === 'ELOOP') throw new FileSystemError('is a symbolic link: skelevo writes a run\'s files only as files of their own, never through a link', { file, cause: e });
     throw writeError(e, file);
   }
 }
 
 /**
  * Appends one JSON line.
+ * @param {string} file
+ * @param {unknown} value
  * @returns {string} the line, with its newline
  */
 export function appendJsonLine(file, value) {
@@ -376,7 +391,7 @@ export function ensureDirectory(dir) {
       made = d === resolve(dir);
     } catch (e) {
       // made meanwhile by another process: there, and not this one's
-      if (e.code === 'EEXIST' && statOrNull(d)?.isDirectory()) continue;
+      if (/** @type {NodeJS.ErrnoException} */ (e).code === 'EEXIST' && statOrNull(d)?.isDirectory()) continue;
       throw new SkelevoError(`cannot be created (${fsReason(e)}${d === resolve(dir) ? '' : ` at ${d}`})`, { file: dir });
     }
   }
@@ -394,7 +409,7 @@ export function statOrNull(path) {
   try {
     return statSync(path, { throwIfNoEntry: false }) ?? null;
   } catch (e) {
-    if (e.code === 'ENOTDIR') return null;
+    if (/** @type {NodeJS.ErrnoException} */ (e).code === 'ENOTDIR') return null;
     throw new SkelevoError(`cannot be looked at (${fsReason(e)})`, { file: path, cause: e });
   }
 }

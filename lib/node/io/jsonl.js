@@ -78,7 +78,9 @@ export function eachJsonLine(file, each, { check, links, start = 0, first = 0 } 
  */
 export function readJsonLines(file, { check, links, missing = 'empty' } = {}) {
   if (missing === 'error' && !existsSync(file)) throw new FileFormatError('no such file', { file });
+  /** @type {JsonLines['values']} */
   const values = [];
+  /** @type {string[]} */
   const lines = [];
   let total = 0;
   const { torn } = eachJsonLine(file, (value, line) => {

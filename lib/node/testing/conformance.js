@@ -14,16 +14,18 @@ const DT = 1 / 60;
 const WORLD = { gravity: [0, -10], timeStep: DT, velocityIterations: 8, positionIterations: 3 };
 const BOX = { angle: 0, halfLength: 0.5, halfWidth: 0.1, density: 1, friction: 0.8 };
 
+/** @type {(() => void) | undefined} */
 let gc;
 /** A real garbage collection, so a heap reading measures live objects only. */
 function collect() {
   if (!gc) {
     setFlagsFromString('--expose-gc');
-    gc = runInNewContext('gc');
+    gc = /** @type {() => void} */ (runInNewContext('gc'));
   }
   gc();
 }
 
+/** @param {number} actual @param {number} expected @param {number} tolerance @param {string} what */
 const near = (actual, expected, tolerance, what) => assert.ok(Math.abs(actual - expected) <= tolerance,
   `${what}: expected ${expected} ± ${tolerance}, got ${actual}`);
 
@@ -81,7 +83,7 @@ export const conformanceCases = [
         prev = a;
       }
       assert.ok(crossings.length >= 3, 'the pendulum swings');
-      const period = (crossings.at(-1) - crossings[0]) / (crossings.length - 1) * DT;
+      const period = (/** @type {number} */ (crossings.at(-1)) - crossings[0]) / (crossings.length - 1) * DT;
       // slender rod pivoting at one end: I = m L²/3, d = L/2  →  T = 2π √(2L / 3g)
       const expected = 2 * Math.PI * Math.sqrt((2 * L) / (3 * 10));
       near(period, expected, 0.03 * expected, 'pendulum period (s)');
@@ -176,7 +178,7 @@ export const conformanceCases = [
       near(v[2], 0, 1e-9, 'falling ω');
       assert.equal(w.isTouchingGround(falling), false, 'a body in the air touches nothing');
       w.readVelocity(resting, v, 0);
-      for (const [k, what] of [[0, 'vx'], [1, 'vy'], [2, 'ω']]) near(v[k], 0, 1e-6, `resting ${what}`);
+      for (const [k, what] of /** @type {[number, string][]} */ ([[0, 'vx'], [1, 'vy'], [2, 'ω']])) near(v[k], 0, 1e-6, `resting ${what}`);
       assert.equal(w.isTouchingGround(resting), true, 'a body at rest on the ground reports contact');
     },
   },
@@ -370,6 +372,7 @@ export const conformanceCases = [
       const th = 0.2;
       w.addTerrain({ points: [-10, 10 * tan(th), 10, -10 * tan(th)], friction: 0.8 });
       // a stump: an obstacle piece standing on the slope's line at x = 4..4.5
+      /** @param {number} x */
       const foot = (x) => -x * tan(th);
       w.addTerrain({ points: [4, foot(4), 4, foot(4) + 0.5, 4.5, foot(4) + 0.5, 4.5, foot(4.5)], friction: 0.8, obstacle: true });
       const r = 0.2;
@@ -445,9 +448,10 @@ export const conformanceCases = [
       collect();
       const after = engine.memory?.();
       if (before) {
-        assert.equal(after.nativeBytes, before.nativeBytes, 'native memory grew');
-        if (before.heapTop !== undefined) assert.equal(after.heapTop, before.heapTop, 'the native heap top moved: something leaked');
-        if (before.wrappers !== undefined) assert.ok(after.wrappers <= before.wrappers, 'binding wrappers piled up');
+        const now = /** @type {NonNullable<typeof after>} */ (after); // the same engine's memory(), as before's
+        assert.equal(now.nativeBytes, before.nativeBytes, 'native memory grew');
+        if (before.heapTop !== undefined) assert.equal(now.heapTop, before.heapTop, 'the native heap top moved: something leaked');
+        if (before.wrappers !== undefined) assert.ok(/** @type {number} */ (now.wrappers) <= before.wrappers, 'binding wrappers piled up');
       }
       // a leak of 100 bytes of JS per cycle would pass 1 MB
       const grown = process.memoryUsage().heapUsed - heapBefore;
@@ -487,6 +491,10 @@ export const conformanceCases = [
   },
 ];
 
+/**
+ * @param {import('../../simulation/physics-adapter.js').World} w
+ * @param {number} id  a body
+ */
 function pose(w, id) {
   const o = new Float64Array(3);
   w.readPose(id, o, 0);
@@ -499,6 +507,7 @@ function pose(w, id) {
  * @param {import('../../simulation/physics-adapter.js').Engine} engine
  */
 export function runCase(c, engine) {
+  /** @type {import('../../simulation/physics-adapter.js').World[]} */
   const worlds = [];
   try {
     c.run(engine, (def = {}) => {
@@ -523,7 +532,7 @@ export function checkAdapter(engine) {
       runCase(c, engine);
       return { name: c.name, ok: true, ms: performance.now() - t };
     } catch (e) {
-      return { name: c.name, ok: false, error: String(e?.message ?? e).split('\n')[0], ms: performance.now() - t };
+      return { name: c.name, ok: false, error: String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e).split('\n')[0], ms: performance.now() - t };
     }
   });
 }
