@@ -25,6 +25,7 @@ export class CanvasMissingError extends SkelevoError {
  * @property {(source: string | Uint8Array) => Promise<any>} loadImage
  */
 
+/** @type {Promise<CanvasModule> | undefined} */
 let loaded;
 
 /** @returns {Promise<CanvasModule>} */

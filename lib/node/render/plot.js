@@ -27,6 +27,7 @@ export const PLOT_REPORTS = 50_000;
  */
 export function readGenerations(file) {
   if (!existsSync(file)) throw new FileFormatError('no such file', { file });
+  /** @type {import('../../run/evolve.js').GenerationReport[]} */
   let kept = [];
   let stride = 1;
   let last = null;
@@ -114,9 +115,16 @@ export async function plotGenerations(generations, file, options = {}) {
   // upright it stays and how far its torso turns, generation by generation.
   const fitnessHeight = withGait ? Math.round(height * 0.62) : height;
   const labels = generations.map((g) => g.generation);
+  /**
+   * @param {(number | null)[]} values
+   * @param {string} label
+   * @param {string} colour
+   * @param {object} [extra]
+   */
   const series = (values, label, colour, extra = {}) => ({
     label, data: values, borderColor: colour, backgroundColor: colour, pointRadius: 0, borderWidth: 2, ...extra,
   });
+  /** @param {'elite' | 'best' | 'mean' | 'worst'} k */
   const of = (k) => generations.map((g) => g[k]);
   const out = createCanvas(width, height);
   const ctx = out.getContext('2d');
@@ -137,6 +145,7 @@ export async function plotGenerations(generations, file, options = {}) {
     ...(withGait ? { right: { position: 'right', display: true, grid: { display: false }, ticks: { display: false }, afterFit: axisWidth(RIGHT_AXIS) } } : {}),
   });
   if (withGait) {
+    /** @param {'upright' | 'maxTilt'} k */
     const gait = (k, scale = 1) => generations.map((g) => (g.gait && g.gait[k] !== null ? g.gait[k] * scale : null));
     drawChart(Chart, createCanvas(width, height - fitnessHeight), ctx, fitnessHeight, {
       labels,
@@ -160,11 +169,18 @@ export async function plotGenerations(generations, file, options = {}) {
 // above, "100" below), so that the panels' generations line up.
 const LEFT_AXIS = 80;
 const RIGHT_AXIS = 60;
+/** @param {number} px @returns {(scale: { width: number }) => void} */
 const axisWidth = (px) => (scale) => { scale.width = px; };
 
 /**
  * Draws one line chart on `canvas` (white behind it) and copies it onto
  * `target` at row `y` (before the chart is destroyed: destroying clears it).
+ * @param {typeof import('chart.js/auto').default} Chart
+ * @param {import('./canvas.js').Canvas} canvas
+ * @param {{ drawImage(image: import('./canvas.js').Canvas, x: number, y: number): void }} target  a node-canvas 2D context
+ * @param {number} y
+ * @param {import('chart.js').ChartData<'line', (number | null)[], number>} data
+ * @param {{ title: string } & Record<string, unknown>} panel  the title, and the y axes by id
  */
 function drawChart(Chart, canvas, target, y, data, { title, ...scales }) {
   const chart = new Chart(canvas.getContext('2d'), {
@@ -175,7 +191,8 @@ function drawChart(Chart, canvas, target, y, data, { title, ...scales }) {
       animation: false,
       devicePixelRatio: 1,
       // the legend in the datasets' order, whatever order they are drawn in
-      plugins: { title: { display: true, text: title }, legend: { position: 'bottom', labels: { sort: (a, b) => a.datasetIndex - b.datasetIndex } } },
+      // (a line chart's legend items are its datasets: each has its index)
+      plugins: { title: { display: true, text: title }, legend: { position: 'bottom', labels: { sort: (a, b) => /** @type {number} */ (a.datasetIndex) - /** @type {number} */ (b.datasetIndex) } } },
       scales: { x: { title: { display: true, text: 'generation' }, ticks: { maxTicksLimit: 12 } }, ...scales },
     },
     plugins: [{

@@ -3,6 +3,7 @@
 // (render-threads.js). Any range gives the bytes the whole sequence has
 // there (lib/render/frames.js and gif.js say how), so that a GIF or PNG
 // sequence is byte-identical however its frames were split.
+/// <reference path="./gifenc.d.ts" />
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as gifenc from 'gifenc';
@@ -16,7 +17,7 @@ export { RENDER_DEFAULTS, frameDuration, framePlan, overlayLines, goalFrame, dra
 
 // gifenc ships CommonJS (which Node imports as a default export) and an ESM
 // build (which bundlers and vitest pick, with named exports): take either.
-const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
+const { GIFEncoder } = /** @type {typeof gifenc.default} */ (gifenc.GIFEncoder ? gifenc : gifenc.default); // either build has it there
 
 /** File name of PNG frame i (0-based): frame-00001.png, sortable. */
 /** @type {(i: number) => string} */

@@ -20,7 +20,8 @@ export default function renderChunks({ kind, replay, options, dir, chunks, next 
     const [from, to] = chunks[c];
     if (kind === 'film') done.push({ chunk: c, bytes: encodeGifFrames(canvasLib, replay[c], options, 0, Infinity, { opensFile: c === 0 }) });
     else if (kind === 'gif') done.push({ chunk: c, bytes: encodeGifFrames(canvasLib, replay, options, from, to) });
-    else { writePngFrames(canvasLib, replay, options, dir, from, to); done.push({ chunk: c }); }
+    // (a png task always names its folder)
+    else { writePngFrames(canvasLib, replay, options, /** @type {string} */ (dir), from, to); done.push({ chunk: c }); }
   }
   return { done };
 }

@@ -20,10 +20,11 @@ export { prepareReplay, RENDER_DEFAULTS, GIF_MAX_FPS, pngFrameName, svgFrameName
 
 /** @typedef {import('../../run/render-replay.js').Replay} Replay */
 
+/** @param {typeof RENDER_DEFAULTS & DrawOptions} o  the defaults with the caller's options over them */
 function checkOptions(o) {
   refuseUnknown(o, ['width', 'height', 'fps', 'holdEnd', 'style', 'loop', 'footfalls']);
   if (o.footfalls !== undefined && typeof o.footfalls !== 'boolean') throw new ConfigError(`expected true or false, found ${o.footfalls}`, { path: 'footfalls' });
-  for (const k of ['width', 'height', 'fps']) {
+  for (const k of /** @type {const} */ (['width', 'height', 'fps'])) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
   }
   if (!(o.holdEnd >= 0 && o.holdEnd <= 60)) throw new ConfigError(`expected seconds in [0, 60], found ${o.holdEnd}`, { path: 'holdEnd' });
@@ -52,7 +53,11 @@ export async function* renderFrames(replay, options = {}) {
  *   to pay for starting a worker, else 1); the file is the same byte for byte on any number
  */
 
-/** The frame count, the threads and their chunks of a file render. */
+/**
+ * The frame count, the threads and their chunks of a file render.
+ * @param {Replay} replay
+ * @param {FileRenderOptions} options
+ */
 function split(replay, options) {
   const { threads, ...drawing } = options;
   checkOptions({ ...RENDER_DEFAULTS, ...drawing });

@@ -48,7 +48,7 @@ export async function renderSpriteSheet(replay, file, options = {}) {
   // an opaque sheet's frames must hold the whole creature too
   const style = { labels: false, fitMotion: true, ...(transparent ? SPRITE_STYLE : {}), ...drawing.style };
   const o = { ...RENDER_DEFAULTS, ...SPRITE_FRAME, ...drawing, style };
-  for (const k of ['width', 'height', 'fps']) {
+  for (const k of /** @type {const} */ (['width', 'height', 'fps'])) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > MAX_ATLAS_SIDE) throw new ConfigError(`expected an integer in [1, ${MAX_ATLAS_SIDE}], found ${o[k]}`, { path: k });
   }
   const { plan } = framePlan(replay, o);
@@ -65,6 +65,7 @@ export async function renderSpriteSheet(replay, file, options = {}) {
   const actx = atlas.getContext('2d');
   const image = basename(file);
   const stem = image.slice(0, -4);
+  /** @param {number} i */
   const name = (i) => `${animation}-${String(i).padStart(String(n - 1).length, '0')}`;
   /** @type {Record<string, object>} */
   const frames = {};
