@@ -26,6 +26,8 @@ export const CHAMPIONS = Object.freeze({
   page: 100,
 });
 
+/** @typedef {{ generation: number, fitness: number, chromosome: number[], spread?: object }} Champion */
+
 /**
  * @param {Partial<typeof CHAMPIONS>} [bounds]
  */
@@ -83,6 +85,7 @@ export function createChampions(bounds = {}) {
 export function eliteChampionsOnDisk(dir, from, bounds = {}) {
   const b = { ...CHAMPIONS, ...bounds };
   const file = join(dir, 'elites.jsonl');
+  /** @type {Champion[]} */
   const champions = [];
   let more = false;
   if (existsSync(file)) {
@@ -111,7 +114,10 @@ const indexes = new Map();
 /** Indexes kept at most (one per run directory read lately). */
 const INDEXES = 64;
 
-/** The index of `file` as it is now; null if it is missing or holds no line. */
+/**
+ * The index of `file` as it is now; null if it is missing or holds no line.
+ * @param {string} file
+ */
 function indexOf(file) {
   const st = statSync(file, { throwIfNoEntry: false });
   if (!st?.isFile() || st.size === 0) return null;
@@ -124,7 +130,7 @@ function indexOf(file) {
       const problem = championsLineProblem(v);
       if (problem) throw new SkelevoError(`line ${ix.lines + 1} ${problem}`, { file });
       // a resumed run's file is cut back before it is written again: generations only grow
-      if (!ix.at.length || v.generation > ix.at.at(-1).generation) ix.at.push({ generation: v.generation, byte });
+      if (!ix.at.length || v.generation > /** @type {{ generation: number }} */ (ix.at.at(-1)).generation) ix.at.push({ generation: v.generation, byte });
       byte += Buffer.byteLength(line);
       ix.lines += 1;
     }, { links: 'refuse', start: ix.bytes, first: ix.lines });
@@ -132,7 +138,7 @@ function indexOf(file) {
   }
   indexes.delete(file);
   indexes.set(file, ix);
-  if (indexes.size > INDEXES) indexes.delete(indexes.keys().next().value);
+  if (indexes.size > INDEXES) indexes.delete(/** @type {string} */ (indexes.keys().next().value)); // (not empty: over INDEXES)
   return ix.at.length ? ix : null;
 }
 
@@ -159,15 +165,16 @@ export function championsOnDisk(dir, from, bounds = {}) {
   if (!ix) return eliteChampionsOnDisk(dir, from, bounds);
   const start = ix.at.findIndex((a) => a.generation >= from);
   if (start < 0) return { source: 'champions', stride: 1, champions: [], more: false };
+  /** @type {Champion[]} */
   const champions = [];
   eachJsonLine(file, (v) => {
     if (champions.length >= b.page) return true;
-    if (champions.length && v.generation <= champions.at(-1).generation) return false;
+    if (champions.length && v.generation <= /** @type {Champion} */ (champions.at(-1)).generation) return false;
     const [best] = v.champions;
     champions.push({ generation: v.generation, fitness: best.fitness, chromosome: best.chromosome, spread: v.spread });
     return false;
   }, { links: 'refuse', start: ix.at[start].byte, first: start });
   // a long run's lines are every 2^k-th generation from some point on (lib/run/champions.js)
-  const stride = champions.length ? championStride(champions.at(-1).generation) : 1;
+  const stride = champions.length ? championStride(/** @type {Champion} */ (champions.at(-1)).generation) : 1;
   return { source: 'champions', stride, champions, more: start + champions.length < ix.at.length };
 }

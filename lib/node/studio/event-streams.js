@@ -36,17 +36,29 @@ export const EVENT_STREAMS = Object.freeze({
  *   elsewhere (the stream ends, and the page's reconnect goes on reading)
  */
 
+/** @typedef {{ id?: string, type: string, data: unknown }} StreamEvent  one server-sent event */
+/**
+ * @typedef {object} Stream  one page's event stream
+ * @property {EventSourceOfRun} run
+ * @property {import('node:http').ServerResponse} res
+ * @property {import('./run-directory.js').Cursor} cursor  where in the run's history it has got to
+ * @property {boolean} live    caught up: it is sent the run's events as they come
+ * @property {boolean} closed
+ */
+
 /**
  * @param {Partial<typeof EVENT_STREAMS>} [given]
  */
 export function createEventStreams(given = {}) {
   const b = { ...EVENT_STREAMS, ...given };
-  /** @type {Map<string, Set<any>>} */
+  /** @type {Map<string, Set<Stream>>} */
   const byRun = new Map();
   let open = 0;
 
+  /** @param {Stream} s @param {StreamEvent} e */
   const write = (s, e) => s.res.write(`${e.id === undefined ? '' : `id: ${e.id}\n`}event: ${e.type}\ndata: ${JSON.stringify(e.data)}\n\n`);
 
+  /** @param {Stream} s */
   function close(s) {
     if (s.closed) return;
     s.closed = true;
@@ -56,7 +68,10 @@ export function createEventStreams(given = {}) {
     if (set && !set.size) byRun.delete(s.run.id);
   }
 
-  /** Waits until the client has taken what it was sent; false if it is gone, or was dropped for not taking it. */
+  /**
+   * Waits until the client has taken what it was sent; false if it is gone, or was dropped for not taking it.
+   * @param {Stream} s
+   */
   async function drained(s) {
     if (!s.res.writableNeedDrain) return !s.res.destroyed;
     const done = new AbortController();
@@ -71,7 +86,10 @@ export function createEventStreams(given = {}) {
     return got === 'drained';
   }
 
-  /** Writes the history from the stream's cursor, page by page, then goes live (or ends). */
+  /**
+   * Writes the history from the stream's cursor, page by page, then goes live (or ends).
+   * @param {Stream} s
+   */
   async function pump(s) {
     for (;;) {
       if (s.res.destroyed) return;
@@ -119,10 +137,11 @@ export function createEventStreams(given = {}) {
       const mine = byRun.get(run.id)?.size ?? 0;
       if (mine >= b.perRun) throw new HttpError(503, `${mine} pages are reading run "${run.id}", as many as the studio serves one run at once: close one`, { 'retry-after': '10' });
       if (open >= b.total) throw new HttpError(503, `the studio is serving ${open} event streams, as many as it serves at once: close a page`, { 'retry-after': '10' });
+      /** @type {Stream} */
       const s = { run, res, cursor: cursorOf(run.dir, req.headers['last-event-id']), live: false, closed: false };
       open += 1;
       if (!byRun.has(run.id)) byRun.set(run.id, new Set());
-      byRun.get(run.id).add(s);
+      /** @type {Set<Stream>} */ (byRun.get(run.id)).add(s); // (made just above if it was not there)
       res.on('close', () => close(s));
       res.writeHead(200, { 'content-type': 'text/event-stream', 'cache-control': 'no-store', connection: 'keep-alive' });
       pump(s).catch(() => res.destroy());
@@ -145,7 +164,11 @@ export function createEventStreams(given = {}) {
         write(s, e);
       }
     },
-    /** A live run has ended: its caught-up streams get its last event; the others get it once they catch up. */
+    /**
+     * A live run has ended: its caught-up streams get its last event; the others get it once they catch up.
+     * @param {string} id
+     * @param {StreamEvent | null} e
+     */
     finish(id, e) {
       for (const s of byRun.get(id) ?? []) {
         if (!s.live) continue;
@@ -154,7 +177,7 @@ export function createEventStreams(given = {}) {
         s.res.end();
       }
     },
-    /** Ends every stream of a run (dropped from memory: a reconnect reads its directory). */
+    /** Ends every stream of a run (dropped from memory: a reconnect reads its directory). @param {string} id */
     disconnect(id) {
       for (const s of byRun.get(id) ?? []) s.res.end();
     },

@@ -41,6 +41,8 @@ export function encodeGeneration(g, bounds) {
   return `${head}${parts.join(',')}],"shown":${parts.length}}`;
 }
 
+/** @typedef {Parameters<typeof encodeGeneration>[0]} FeedGeneration */
+
 /**
  * @param {Partial<typeof POPULATION_FEED>} [bounds]
  */
@@ -48,18 +50,21 @@ export function createPopulationFeed(bounds = {}) {
   const b = { ...POPULATION_FEED, ...bounds };
   /** @type {Set<import('node:http').ServerResponse>} */
   const watchers = new Set();
-  /** the latest generation, kept as given (encoded on demand) */
+  /** @type {FeedGeneration | null} the latest generation, kept as given (encoded on demand) */
   let latest = null;
+  /** @type {string | null} */
   let encoded = null;
   let ended = false;
   let encodings = 0;
+  // (only written once there is a generation)
   const eventOf = () => {
     if (encoded === null) {
       encodings += 1;
-      encoded = `event: population\ndata: ${encodeGeneration(latest, b)}\n\n`;
+      encoded = `event: population\ndata: ${encodeGeneration(/** @type {FeedGeneration} */ (latest), b)}\n\n`;
     }
     return encoded;
   };
+  /** @param {import('node:http').ServerResponse} res */
   const write = (res) => {
     if (res.writableLength > b.behindBytes) return; // behind: this one is missed, the next may go
     res.write(eventOf());
@@ -68,19 +73,23 @@ export function createPopulationFeed(bounds = {}) {
     get watching() { return watchers.size; },
     /** generations encoded so far: none while nobody watches */
     get encodings() { return encodings; },
-    /** A generation evaluated: what the view shows next. */
+    /** A generation evaluated: what the view shows next. @param {FeedGeneration} generation */
     add(generation) {
       latest = generation;
       encoded = null;
       for (const res of watchers) write(res);
     },
-    /** The run is over: watchers keep the last generation and are told so. */
+    /** The run is over: watchers keep the last generation and are told so. @param {string} state  how it ended */
     end(state) {
       ended = true;
       for (const res of watchers) res.end(`event: done\ndata: ${JSON.stringify({ state })}\n\n`);
       watchers.clear();
     },
-    /** An SSE stream of the generations from now on, the latest one first. */
+    /**
+     * An SSE stream of the generations from now on, the latest one first.
+     * @param {import('node:http').IncomingMessage} req
+     * @param {import('node:http').ServerResponse} res
+     */
     subscribe(req, res) {
       if (!ended && watchers.size >= b.watchers) {
         throw new HttpError(503, `${watchers.size} pages are watching this run's population, as many as the studio feeds at once: close one`, { 'retry-after': '10' });
