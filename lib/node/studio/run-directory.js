@@ -48,14 +48,20 @@ import { SkelevoError } from '../../support/errors.js';
  * @property {string} [writer]     who is writing it, when it is running elsewhere
  */
 
-/** The run directory of `id` under `runsDir`, or null for a name that is not one directory's. */
+/**
+ * The run directory of `id` under `runsDir`, or null for a name that is not one directory's.
+ * @param {string} runsDir
+ * @param {unknown} id  as a request gave it
+ */
 export function runDirOf(runsDir, id) {
   if (typeof id !== 'string' || id === '' || id === '.' || id === '..' || basename(id) !== id || /[\\/\0]/.test(id)) return null;
   return join(runsDir, id);
 }
 
-const isReport = (r) => (r === null || typeof r !== 'object' || !Number.isInteger(r.generation) ? "is not a generation's report" : null);
+/** @param {unknown} r  a line as parsed */
+const isReport = (r) => (r === null || typeof r !== 'object' || !Number.isInteger(/** @type {{ generation?: unknown }} */ (r).generation) ? "is not a generation's report" : null);
 
+/** @param {string} file */
 const stat = (file) => {
   try {
     return lstatSync(file, { throwIfNoEntry: false, bigint: true }) ?? null;
@@ -101,10 +107,19 @@ function historyOf(file, had) {
   return { ...h, bytes: h.bytes + read.bytes, lines: h.lines + read.lines };
 }
 
+/** @param {string} file */
 const mtime = (file) => Number(stat(file)?.mtimeMs ?? 0);
 
 /** Runs' summaries, by directory: a bounded number, the least recently read dropped first. */
 const KEPT = 1000;
+/**
+ * @typedef {object} CacheEntry  a run directory as last read
+ * @property {string} others  config.json's, elite.json's and checkpoint.json's identities and sizes
+ * @property {ReturnType<typeof settledPart> | null} settled
+ * @property {History | null} history
+ * @property {RunSummary} summary
+ */
+/** @type {Map<string, CacheEntry>} */
 const cache = new Map();
 
 /**
@@ -129,6 +144,7 @@ export function readRunDirectory(dir) {
     id: basename(dir), dir, creature: null, generations: 0, planned: null, generation: null, bestFitness: null,
     firstGoalGeneration: null, goal: null, seed: null, config: null, terrain: null, resumable: false, live: false, updated,
   };
+  /** @type {CacheEntry} */
   let entry;
   try {
     const settled = had && had.others === others && had.settled ? had.settled : settledPart(files, dir);
@@ -139,7 +155,7 @@ export function readRunDirectory(dir) {
     entry = { others, settled: null, history: null, summary: { ...base, state: 'unreadable', error: String(e) } };
   }
   cache.set(dir, entry);
-  if (cache.size > KEPT) cache.delete(cache.keys().next().value);
+  if (cache.size > KEPT) cache.delete(/** @type {string} */ (cache.keys().next().value)); // (not empty: over KEPT)
   // whoever writes it now: asked every time (a lock comes and goes without a file of the run changing)
   const writer = runLockHolder(dir);
   if (writer && !writer.self && entry.summary.state !== 'unreadable') {
@@ -148,7 +164,11 @@ export function readRunDirectory(dir) {
   return { summary: entry.summary };
 }
 
-/** What changes only when config.json, elite.json or checkpoint.json do. */
+/**
+ * What changes only when config.json, elite.json or checkpoint.json do.
+ * @param {Record<string, string>} files  the run's files by name
+ * @param {string} dir
+ */
 function settledPart(files, dir) {
   const doc = /** @type {any} */ (readJsonFile(files['config.json'], { links: 'refuse' }));
   // version 1 named the creature `skeleton`
@@ -160,6 +180,12 @@ function settledPart(files, dir) {
   return { creature, config, checkpoint: existsSync(files['checkpoint.json']), terrain: terrainOf(skeletonOnDisk(dir, { eliteOnly: true })) };
 }
 
+/**
+ * @param {Omit<RunSummary, 'state'>} base  what a run has before it is read
+ * @param {ReturnType<typeof settledPart>} settled
+ * @param {History} history
+ * @returns {RunSummary}
+ */
 function summaryOf(base, { creature, config, checkpoint, terrain }, history) {
   const last = history.last;
   const complete = runIsComplete(config, history.lines, { goalReached: Boolean(last?.goalReached) });
@@ -180,12 +206,17 @@ function summaryOf(base, { creature, config, checkpoint, terrain }, history) {
   };
 }
 
-/** The ground a skeleton document stands on: its world.terrain, flat without one; null for no document. */
+/**
+ * The ground a skeleton document stands on: its world.terrain, flat without one; null for no document.
+ * @param {unknown} doc  as read or posted: anything
+ * @returns {{ kind: string, seed?: number } | null}
+ */
 export function terrainOf(doc) {
   if (doc === null || typeof doc !== 'object') return null;
-  const t = doc.world?.terrain;
+  // (each part is checked before it is used)
+  const t = /** @type {{ world?: { terrain?: { kind?: unknown, seed?: unknown } | null } }} */ (doc).world?.terrain;
   if (t === null || typeof t !== 'object' || typeof t.kind !== 'string') return { kind: 'flat' };
-  return Number.isInteger(t.seed) ? { kind: t.kind, seed: t.seed } : { kind: t.kind };
+  return Number.isInteger(t.seed) ? { kind: t.kind, seed: /** @type {number} */ (t.seed) } : { kind: t.kind };
 }
 
 /**
@@ -221,7 +252,7 @@ export function listRunDirectories(runsDir) {
   const dirs = new Set(names.filter((n) => !n.startsWith('.')).map((n) => join(runsDir, n)));
   // a run deleted (by hand, or by another studio) is forgotten
   for (const dir of cache.keys()) if (dir.startsWith(runsDir) && !dirs.has(dir)) cache.delete(dir);
-  return [...dirs].map((d) => readRunDirectory(d)?.summary).filter(Boolean).sort((a, b) => b.updated - a.updated);
+  return /** @type {RunSummary[]} */ ([...dirs].map((d) => readRunDirectory(d)?.summary).filter(Boolean)).sort((a, b) => b.updated - a.updated);
 }
 
 /** Summaries kept now (for tests of the bound). */
@@ -242,6 +273,7 @@ export function eliteOnDisk(dir, generation) {
     const doc = /** @type {any} */ (readJsonFile(file, { links: 'refuse' }));
     parseEliteDocument(doc, { file });
     if (generation === undefined || doc.generation === generation) return doc;
+    /** @type {object | null} */
     let found = null;
     const lines = join(dir, 'elites.jsonl');
     eachJsonLine(lines, (line) => {
@@ -270,7 +302,7 @@ export function eliteOnDisk(dir, generation) {
 /** The cursor of a first connection. */
 export const START = Object.freeze({ generation: -1, lines: 0, elites: 0 });
 
-/** A cursor as an event id: `GENERATION.BYTES.BYTES`. */
+/** A cursor as an event id: `GENERATION.BYTES.BYTES`. @param {Cursor} c */
 export const cursorId = (c) => `${c.generation}.${c.lines}.${c.elites}`;
 
 /**
@@ -285,10 +317,11 @@ export function cursorOf(dir, id) {
   const m = /^(-1|\d{1,15})\.(\d{1,15})\.(\d{1,15})$/.exec(typeof id === 'string' ? id : '');
   if (!m) return START;
   const c = { generation: Number(m[1]), lines: Number(m[2]), elites: Number(m[3]) };
+  /** @param {string} file @param {number} offset */
   const atLineStart = (file, offset) => {
     if (offset === 0) return true;
     const st = stat(file);
-    return Boolean(st) && offset <= Number(st.size) && bytesAt(file, offset - 1, 1, { links: 'refuse' })[0] === 10;
+    return Boolean(st) && offset <= Number(/** @type {NonNullable<typeof st>} */ (st).size) && bytesAt(file, offset - 1, 1, { links: 'refuse' })[0] === 10;
   };
   return atLineStart(join(dir, 'generations.jsonl'), c.lines) && atLineStart(join(dir, 'elites.jsonl'), c.elites) ? c : START;
 }
@@ -305,6 +338,7 @@ export function cursorOf(dir, id) {
  * @returns {{ events: { id: string, type: string, data: any }[], cursor: Cursor, more: boolean }}  more: the page was full
  */
 export function historyPage(dir, cursor, { lines = 256, upTo = Infinity } = {}) {
+  /** @type {{ r: { generation: number }, after: number }[]} */
   const reports = [];
   let bytes = cursor.lines;
   eachJsonLine(join(dir, 'generations.jsonl'), (r, line) => {
@@ -312,9 +346,11 @@ export function historyPage(dir, cursor, { lines = 256, upTo = Infinity } = {}) 
     reports.push({ r, after: (bytes += Buffer.byteLength(line)) });
     return reports.length >= lines;
   }, { check: isReport, links: 'refuse', start: cursor.lines, first: cursor.generation + 1 });
+  /** @type {{ id: string, type: string, data: unknown }[]} */
   const events = [];
   let c = cursor;
-  const lastGeneration = reports.length ? reports.at(-1).r.generation : cursor.generation;
+  const lastGeneration = reports.length ? /** @type {(typeof reports)[number]} */ (reports.at(-1)).r.generation : cursor.generation;
+  /** @type {{ e: { generation: number, fitness?: unknown, goalReached?: unknown }, after: number }[]} */
   const elites = [];
   const elitesFile = join(dir, 'elites.jsonl');
   if (existsSync(elitesFile)) {
@@ -330,6 +366,7 @@ export function historyPage(dir, cursor, { lines = 256, upTo = Infinity } = {}) 
   }
   let k = 0;
   // an elite at or before the cursor's generation that the page has not had (it went away between the two) comes first
+  /** @param {number} generation */
   const elitesUpTo = (generation) => {
     while (k < elites.length && elites[k].e.generation <= generation) {
       const { e, after: eliteBytes } = elites[k++];
