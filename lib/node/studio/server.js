@@ -29,9 +29,11 @@ import { loadCanvas } from '../render/canvas.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
+/** @type {Record<string, string | undefined>} */
 const STATIC = {
   '/': join(ROOT, 'studio', 'index.html'),
 };
+/** @type {Record<string, string | undefined>} */
 const TYPES = {
   '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
   '.wasm': 'application/wasm', '.json': 'application/json; charset=utf-8',
@@ -42,6 +44,7 @@ const TYPES = {
 // These three files and the adapter's browser modules, nothing else of
 // node_modules or adapters/.
 const BOX2D = dirname(require.resolve('box2d-wasm/package.json'));
+/** @type {Record<string, string>} */
 const VENDOR = {
   '/vendor/box2d-wasm/Box2D.js': join(BOX2D, 'dist', 'es', 'Box2D.js'),
   '/vendor/box2d-wasm/Box2D.wasm': join(BOX2D, 'dist', 'es', 'Box2D.wasm'),
@@ -58,7 +61,10 @@ const BODY_LIMIT = `request body too large (${MAX_BODY / 1024 / 1024} MiB at mos
 /** ms a client may take to send a whole request, and its headers: then Node answers 408 and hangs up. */
 export const STUDIO_TIMEOUTS = Object.freeze({ requestTimeout: STUDIO_LIMITS.requestMs, headersTimeout: 10_000 });
 
-/** Serves a file from one of the allowed folders, never outside them. */
+/**
+ * Serves a file from one of the allowed folders, never outside them.
+ * @param {string} pathname
+ */
 function staticFile(pathname) {
   if (STATIC[pathname]) return STATIC[pathname];
   if (Object.hasOwn(VENDOR, pathname)) return VENDOR[pathname];
@@ -66,6 +72,7 @@ function staticFile(pathname) {
   // every module it reaches, which is lib/ less lib/node/ and lib/index.js
   // (test/architecture.test.js keeps it so). The Node side is never served.
   const lib = join(ROOT, 'lib');
+  /** @param {string} file */
   const isCore = (file) => file.endsWith('.js') && !file.startsWith(join(lib, 'node') + sep) && file !== join(lib, 'index.js');
   /** @type {[string, string, (file: string) => boolean][]} */
   const roots = [['/studio/', join(ROOT, 'studio'), () => true], ['/lib/', lib, isCore]];
@@ -82,8 +89,10 @@ function staticFile(pathname) {
 
 // Only regular files: reading a folder would fail with EISDIR (a 500 that
 // names the server's internals) where the answer is simply "not found".
+/** @param {string} file */
 const isFile = (file) => statSync(file, { throwIfNoEntry: false })?.isFile() ?? false;
 
+/** @param {import('node:http').IncomingMessage} req */
 async function readBody(req) {
   // refused before a byte of it is read: a declared 1 GB would otherwise be waited for
   if (Number(req.headers['content-length']) > MAX_BODY) throw new HttpError(413, BODY_LIMIT, { connection: 'close' });
@@ -151,6 +160,7 @@ export async function startStudio(options = {}) {
   const engine = await loadEngine(engineSpec);
   const simulations = await createSimulationPool({ engine, ...simulation });
   const runs = createRunManager({ engine, runsDir, workers, maxRuns, keepFinished: keepFinishedRuns, streams });
+  /** @type {string | null} set once the server listens, before any request */
   let origin = null;
   // Asked once, by the first page: a page greys out what this server cannot do rather than fail after the click.
   let canvas = null;
@@ -162,6 +172,8 @@ export async function startStudio(options = {}) {
   /**
    * A task on a simulation thread for this request; stopped if the client
    * hangs up first, so that an abandoned replay does not keep a thread.
+   * @param {import('node:http').ServerResponse} res
+   * @param {object} task
    */
   async function simulate(res, task) {
     const hangUp = new AbortController();
@@ -175,6 +187,7 @@ export async function startStudio(options = {}) {
     }
   }
 
+  /** @type {Record<string, (req: import('node:http').IncomingMessage) => unknown>} */
   const api = {
     'GET /api/capabilities': capabilities,
     'GET /api/presets': () => listPresets().map((name) => ({ name, skeleton: loadPreset(name).document })),
@@ -200,10 +213,14 @@ export async function startStudio(options = {}) {
     },
   };
 
+  /**
+   * @param {import('node:http').IncomingMessage} req
+   * @param {import('node:http').ServerResponse} res
+   */
   async function handle(req, res) {
     // a path, as a browser sends it: an absolute URL names another host than this one
     if (!req.url?.startsWith('/') || req.url.startsWith('//')) throw new HttpError(400, 'refused: a request names a path on this studio, such as /api/runs', { connection: 'close' });
-    const url = new URL(req.url, origin);
+    const url = new URL(req.url, /** @type {string} */ (origin));
     // One Host, as HTTP/1.1 requires (a proxy and this server could read two differently).
     const hosts = req.rawHeaders.filter((h, i) => i % 2 === 0 && h.toLowerCase() === 'host').length;
     if (hosts !== 1) throw new HttpError(400, `refused: a request has exactly one Host header, this one has ${hosts}`, { connection: 'close' });
@@ -243,7 +260,7 @@ export async function startStudio(options = {}) {
         if (!/^\d{1,15}$/.test(from)) throw new HttpError(400, `from: expected a generation (an integer >= 0), found "${from.slice(0, 40)}"`);
         return sendJson(res, 200, runs.champions(id, Number(from)));
       }
-      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
+      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[/** @type {'pause' | 'resume' | 'stop'} */ (action)](id));
       if (req.method === 'POST' && action === 'watch' && n === undefined) return sendJson(res, 200, runs.watch(id, ((await readBody(req)) ?? {}).on));
       if (req.method === 'POST' && action === 'shown' && n !== undefined) return sendJson(res, 200, runs.shown(id, Number(n)));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
@@ -308,14 +325,14 @@ export async function startStudio(options = {}) {
     if (!socket.writable || /** @type {any} */ (e).code === 'ECONNRESET') { socket.destroy(); return; }
     const code = /** @type {any} */ (e).code;
     const [status, reason] = code === 'ERR_HTTP_REQUEST_TIMEOUT' ? [408, 'Request Timeout'] : code === 'HPE_HEADER_OVERFLOW' ? [431, 'Request Header Fields Too Large'] : [400, 'Bad Request'];
-    const body = JSON.stringify({ error: status === 408 ? 'the request took too long to arrive' : `malformed request: ${MALFORMED[code] ?? 'not HTTP this server reads'}` });
+    const body = JSON.stringify({ error: status === 408 ? 'the request took too long to arrive' : `malformed request: ${/** @type {Record<string, string | undefined>} */ (MALFORMED)[code] ?? 'not HTTP this server reads'}` });
     socket.end(`HTTP/1.1 ${status} ${reason}\r\ncontent-type: application/json; charset=utf-8\r\ncontent-length: ${Buffer.byteLength(body)}\r\nconnection: close\r\n\r\n${body}`);
   });
   try {
     await new Promise((resolve, reject) => { server.once('error', reject); server.listen(port, '127.0.0.1', () => resolve(undefined)); });
   } catch (e) {
     await simulations.close(); // its threads would keep the process alive
-    const why = { EADDRINUSE: 'another program listens on it', EACCES: 'this user may not listen on it (below 1024, it takes privileges)' }[/** @type {any} */ (e).code];
+    const why = /** @type {Record<string, string | undefined>} */ ({ EADDRINUSE: 'another program listens on it', EACCES: 'this user may not listen on it (below 1024, it takes privileges)' })[/** @type {any} */ (e).code];
     if (why) throw new SkelevoError(`cannot listen on port ${port} of 127.0.0.1: ${why}; choose another, or 0 for any free one`, { path: 'port', cause: e });
     throw e;
   }
@@ -330,13 +347,16 @@ export async function startStudio(options = {}) {
       closing = true;
       await runs.stopAll();
       server.closeAllConnections?.();
-      await new Promise((resolve) => server.close(() => resolve()));
+      await /** @type {Promise<void>} */ (new Promise((resolve) => server.close(() => resolve())));
       await simulations.close();
     },
   };
 }
 
-/** A run id from the URL: a directory's name, which may hold any character but a slash. */
+/**
+ * A run id from the URL: a directory's name, which may hold any character but a slash.
+ * @param {string} raw
+ */
 function decodeId(raw) {
   try {
     return decodeURIComponent(raw);
@@ -345,12 +365,24 @@ function decodeId(raw) {
   }
 }
 
+/**
+ * @param {import('node:http').ServerResponse} res
+ * @param {number} status
+ * @param {unknown} value
+ * @param {Record<string, string>} [headers]
+ */
 function sendJson(res, status, value, headers = {}) {
   const body = JSON.stringify(value);
   res.writeHead(status, { 'content-type': 'application/json; charset=utf-8', 'content-length': Buffer.byteLength(body), 'cache-control': 'no-store', ...headers });
   res.end(body);
 }
 
+/**
+ * @param {import('node:http').ServerResponse} res
+ * @param {string} type
+ * @param {Uint8Array} bytes
+ * @param {Record<string, string>} [headers]
+ */
 function sendBytes(res, type, bytes, headers = {}) {
   res.writeHead(200, { 'content-type': type, 'content-length': bytes.length, 'cache-control': 'no-store', ...headers });
   res.end(bytes);

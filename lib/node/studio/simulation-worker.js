@@ -29,17 +29,23 @@ const engine = await (async () => {
   return e;
 })();
 
-/** The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread. */
+/**
+ * The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread.
+ * @param {unknown} doc  an elite document, as the page sent it
+ * @param {boolean} echo
+ */
 function encodedReply(doc, echo) {
   return new TextEncoder().encode(JSON.stringify(replayReply(doc, engine, { echo })));
 }
 
+/** @param {unknown} doc  an elite document, as the page sent it */
 async function gif(doc) {
   const r = replayElite(doc, engine, { file: 'elite', recordEvery: 1 });
   const dir = mkdtempSync(join(tmpdir(), 'skelevo-studio-gif-'));
   try {
     const file = join(dir, 'replay.gif');
-    await renderGif({ trajectory: r.result.trajectory, name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness },
+    // (recordEvery: 1 records the trajectory)
+    await renderGif({ trajectory: /** @type {import('../../simulation/trajectory.js').Trajectory} */ (r.result.trajectory), name: r.elite.model.name, generation: r.elite.generation, fitness: r.result.fitness },
       file, STUDIO_GIF);
     // a copy, so that moving its buffer to the server cannot take a shared Buffer pool along
     return new Uint8Array(readFileSync(file));

@@ -53,7 +53,7 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
     await Promise.race([pool.run({ kind: 'ping' }), startFailure]);
   } catch (e) {
     await pool.destroy();
-    throw new EngineError(`the studio's simulation threads could not start the engine: ${String(e?.message ?? e).split('\n')[0]}`, { path: 'engine', cause: e });
+    throw new EngineError(`the studio's simulation threads could not start the engine: ${String(/** @type {{ message?: unknown } | null} */ (e)?.message ?? e).split('\n')[0]}`, { path: 'engine', cause: e });
   }
   startFailure.catch(() => {});
 
@@ -79,7 +79,7 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
         return out;
       } catch (e) {
         if (signal?.aborted) stats.aborted += 1;
-        if (String(e?.message).endsWith(`worker exited with code: ${TRAPPED_EXIT}`)) {
+        if (String(/** @type {{ message?: unknown } | null} */ (e)?.message).endsWith(`worker exited with code: ${TRAPPED_EXIT}`)) {
           stats.trapped += 1;
           throw new HttpError(500, TRAPPED);
         }
