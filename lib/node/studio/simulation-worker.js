@@ -32,7 +32,7 @@ const engine = await (async () => {
 /**
  * The reply to a replay, encoded here: for a long one, stringifying alone would hold the server's thread.
  * @param {unknown} doc  an elite document, as the page sent it
- * @param {boolean} echo
+ * @param {boolean} [echo]  the reply carries the document too
  */
 function encodedReply(doc, echo) {
   return new TextEncoder().encode(JSON.stringify(replayReply(doc, engine, { echo })));
