@@ -32,8 +32,28 @@ import { estimateRun, needsEigen } from '../../run/estimate.js';
 import { symmetricEigen } from '../engines/eigen.js';
 import { createViewGate } from '../../run/view-gate.js';
 
+/** @typedef {import('./run-directory.js').RunSummary} RunSummary */
+/**
+ * @typedef {object} Run  a run this studio is running, or has run lately
+ * @property {string} id
+ * @property {string} dir
+ * @property {Promise<void>} done  settles when it ends, whatever the end
+ * @property {() => boolean} live  running or paused
+ * @property {() => RunSummary} summary
+ * @property {(generation: number) => ReturnType<typeof eliteOnDisk>} elite
+ * @property {unknown} skeleton  the skeleton document it evolves
+ * @property {ReturnType<typeof createPopulationFeed>} population
+ * @property {ReturnType<typeof createChampions>} champions
+ * @property {import('./event-streams.js').EventSourceOfRun} source
+ * @property {() => RunSummary} pause
+ * @property {() => RunSummary} unpause
+ * @property {() => RunSummary} stop
+ * @property {ReturnType<typeof createViewGate>} gate
+ */
+
 export const KEEP_FINISHED_RUNS = 20;
 
+/** @param {Date} d */
 const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) => String(n).padStart(2, '0')).join('')
   + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
 
@@ -45,11 +65,14 @@ const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) =>
  *   ones are dropped, their files stay); streams: the bounds of the event streams (event-streams.js)
  */
 export function createRunManager({ engine, runsDir, workers = availableParallelism(), maxRuns = availableParallelism(), keepFinished = KEEP_FINISHED_RUNS, streams: streamBounds }) {
+  /** @type {Map<string, Run>} */
   const runs = new Map();
   const streams = createEventStreams(streamBounds);
+  /** @type {string[]} ids of the finished runs kept, oldest first */
   const finished = [];
   // Started with the first run, kept for the studio's life (its threads hold
   // their engines); a pool whose threads cannot start the engine is replaced.
+  /** @type {ReturnType<typeof createWorkerPool> | null} */
   let pool = null;
   /** the estimate being measured (estimate()), or a settled promise */
   /** @type {Promise<void>} */
@@ -78,19 +101,23 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     }
   }
 
+  /** @param {Run} run */
   function retire(run) {
     // a resumed run finishes again under the same id: counted once
     if (finished.includes(run.id)) finished.splice(finished.indexOf(run.id), 1);
     finished.push(run.id);
     while (finished.length > keepFinished) {
-      const old = runs.get(finished.shift());
+      const old = runs.get(/** @type {string} */ (finished.shift())); // (longer than keepFinished)
       if (!old || old.live()) continue; // resumed since, or deleted
       runs.delete(old.id);
       streams.disconnect(old.id);
     }
   }
 
-  /** A new run's directory: named after the creature and the time, never an existing one. */
+  /**
+   * A new run's directory: named after the creature and the time, never an existing one.
+   * @param {{ name: string }} model
+   */
   function newRunId(model) {
     const base = `${slug(model.name)}-${stamp(new Date())}`;
     let id = base;
@@ -108,18 +135,23 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
    * @param {any} o.config
    * @param {boolean} [o.resume]
    * @param {boolean} [o.watch]  in watch mode from the start
+   * @returns {Run}
    */
   function launch({ id, model, config, resume = false, watch = false }) {
     const outDir = join(runsDir, id);
     const files = runFilesOf(outDir);
     const controller = new AbortController();
+    /** @type {{ promise: Promise<unknown>, resolve: () => void } | null} */
     let paused = null;
     // watch mode: a page that asks for it holds the run until it has shown each generation (bounded)
     const gate = createViewGate();
     if (watch) gate.watch(true);
     let state = 'running';
+    /** @type {string | undefined} */
     let error;
+    /** @type {{ generation: number, elite: number | null } | null} */
     let last = null;
+    /** @type {number | null} */
     let firstGoalGeneration = null;
     let generations = 0;
     // the last generation whose lines are on disk and announced: a stream reads its history up to it
@@ -128,7 +160,9 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     // event is before its elite's, so that a page that reconnects between them gets the elite
     let elitesBytes = 0;
     let updated = Date.now();
+    /** @param {string} file */
     const sizeOf = (file) => statSync(file, { throwIfNoEntry: false })?.size ?? 0;
+    /** @param {{ type: string, data: unknown, cursor?: import('./run-directory.js').Cursor }} e */
     const announce = (e) => {
       updated = Date.now();
       streams.announce(id, e.cursor ? { ...e, id: cursorId(e.cursor) } : e);
@@ -140,8 +174,10 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     const population = createPopulationFeed();
     // and the timelapse keeps each generation's champion (champions.js), watched or not
     const champions = createChampions();
+    /** @type {{ chromosomes: number[][], results: import('../../run/evaluator.js').EvaluationResult[] } | null} */
     let evaluated = null;
     const evaluator = Object.create(pooled);
+    /** @param {number[][]} chromosomes @param {{ signal?: AbortSignal }} [options] */
     evaluator.evaluate = async (chromosomes, options) => {
       const results = await pooled.evaluate(chromosomes, options);
       evaluated = { chromosomes, results };
@@ -210,7 +246,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
         config, terrain: terrainOf(model.document),
         resumable: state === 'stopped', live: run.live(), updated, ...(error ? { error } : {}),
       }),
-      /** An improved elite of this run, from its files (none is kept in memory). */
+      /** An improved elite of this run, from its files (none is kept in memory). @param {number} generation */
       elite: (generation) => eliteOnDisk(outDir, generation),
       skeleton: model.document,
       population,
@@ -222,7 +258,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       pause() {
         if (state === 'running' && !paused) {
           let resolve;
-          paused = { promise: new Promise((r) => { resolve = r; }), resolve };
+          // (the executor sets it at once, which the checker cannot see)
+          paused = { promise: new Promise((r) => { resolve = r; }), resolve: /** @type {() => void} */ (/** @type {unknown} */ (resolve)) };
           state = 'paused';
           announce({ type: 'state', data: { state } });
         }
@@ -248,16 +285,26 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     return run;
   }
 
-  /** The directory of a run this studio can see (a marked one, and no link: run-files.js), or a 404. */
+  /**
+   * The directory of a run this studio can see (a marked one, and no link: run-files.js), or a 404.
+   * @param {string} id
+   */
   function dirOf(id) {
     const dir = runDirOf(runsDir, id);
     if (!dir || !readRunDirectory(dir)) throw new HttpError(404, `no run "${id}" in ${runsDir}`);
     return dir;
   }
 
-  const summary = (id) => runs.get(id)?.summary() ?? readRunDirectory(dirOf(id)).summary;
+  // (a directory dirOf() found is a run's)
+  /** @param {string} id */
+  const summary = (id) => runs.get(id)?.summary() ?? /** @type {{ summary: RunSummary }} */ (readRunDirectory(dirOf(id))).summary;
 
-  /** Refuses to act on a run another process is writing (a `skelevo evolve` of it, another studio). */
+  /**
+   * Refuses to act on a run another process is writing (a `skelevo evolve` of it, another studio).
+   * @param {string} dir
+   * @param {string} id
+   * @param {string} what  what it cannot be: "resumed", "deleted"
+   */
   function refuseElsewhere(dir, id, what) {
     const writer = runLockHolder(dir);
     if (writer && !writer.self) throw new HttpError(409, `run "${id}" is running elsewhere (${describeHolder(writer)}): it cannot be ${what} until that ends; nothing was changed`);
@@ -285,6 +332,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
      * How long a run of `model` and `config` would take here: part of its
      * first generation timed on the pool its run would use (estimate.js).
      * One measurement at a time: two at once would each time half the pool.
+     * @param {import('../../creature/skeleton.js').SkeletonModel} model  checked by checkRunRequest
+     * @param {import('../../run/config.js').RunConfig} config  resolved by it
      */
     estimate(model, config) {
       const measure = async () => {
@@ -301,7 +350,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       estimating = next.then(() => {}, () => {});
       return next;
     },
-    /** A run in memory (live, or recently finished). */
+    /** A run in memory (live, or recently finished). @param {string} id */
     get: (id) => runs.get(id),
     /** Every run: this studio's in memory, and every run directory on disk. */
     list() {
@@ -310,7 +359,12 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       const all = [...mine, ...listRunDirectories(runsDir).filter((s) => !seen.has(s.id))];
       return all.sort((a, b) => Number(b.live) - Number(a.live) || b.updated - a.updated);
     },
-    /** The run's events: its history from the page's cursor, then live (event-streams.js). */
+    /**
+     * The run's events: its history from the page's cursor, then live (event-streams.js).
+     * @param {string} id
+     * @param {import('node:http').IncomingMessage} req
+     * @param {import('node:http').ServerResponse} res
+     */
     subscribe(id, req, res) {
       const run = runs.get(id);
       if (run) return streams.open(run.source, req, res);
@@ -330,6 +384,9 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     /**
      * The live population view's feed of run `id` (population-feed.js): a
      * run in memory only, since no run directory keeps its generations' genomes.
+     * @param {string} id
+     * @param {import('node:http').IncomingMessage} req
+     * @param {import('node:http').ServerResponse} res
      */
     population(id, req, res) {
       const run = runs.get(id);
@@ -346,6 +403,8 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
      * improved elites of its directory for the generations before it (a
      * resumed run's, or a run this studio did not start), and a run on
      * disk's improved elites.
+     * @param {string} id
+     * @param {number} from
      */
     champions(id, from) {
       const run = runs.get(id);
@@ -360,13 +419,17 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       const champions = [...before, ...mem.champions].slice(0, before.length + mem.champions.length);
       return { source: before.length ? (mem.champions.length ? 'both' : 'elites') : 'memory', stride: mem.stride, champions, more: mem.more };
     },
-    /** The skeleton document run `id` evolves, for a page that opens it; a 404 if no file has it. */
+    /** The skeleton document run `id` evolves, for a page that opens it; a 404 if no file has it. @param {string} id */
     skeleton(id) {
       const doc = runs.get(id)?.skeleton ?? skeletonOnDisk(dirOf(id));
       if (!doc) throw new HttpError(404, `run "${id}" has no skeleton on disk (neither elite.json nor checkpoint.json can be read)`);
       return doc;
     },
-    /** An improved elite of run `id`, from its files: elite.json, or its generation's line of elites.jsonl. */
+    /**
+     * An improved elite of run `id`, from its files: elite.json, or its generation's line of elites.jsonl.
+     * @param {string} id
+     * @param {number} generation
+     */
     elite(id, generation) {
       const doc = eliteOnDisk(runs.get(id)?.dir ?? dirOf(id), generation);
       if (!doc) throw new HttpError(404, `run "${id}" has no elite from generation ${generation}`);
@@ -375,6 +438,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     /**
      * A MAP-Elites run's archive (archive.json, written when the run ends or
      * stops), or a 404 for a run that has none.
+     * @param {string} id
      */
     archive(id) {
       const run = runs.get(id);
@@ -383,17 +447,23 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       if (!existsSync(file)) throw new HttpError(404, `run "${id}" has no archive (only MAP-Elites runs write one)`);
       return readArchiveFile(file);
     },
+    /** @param {string} id */
     pause(id) {
       const run = runs.get(id);
       if (!run?.live()) throw new HttpError(409, `run "${id}" is not running: only a running run can be paused`);
       return run.pause();
     },
+    /** @param {string} id */
     stop(id) {
       const run = runs.get(id);
       if (!run?.live()) return summary(id); // stopping what has stopped is no error
       return run.stop();
     },
-    /** Watch mode on or off for a live run: it waits for its page to show each generation (lib/run/view-gate.js). */
+    /**
+     * Watch mode on or off for a live run: it waits for its page to show each generation (lib/run/view-gate.js).
+     * @param {string} id
+     * @param {unknown} on  as the request gave it
+     */
     watch(id, on) {
       if (typeof on !== 'boolean') throw new HttpError(400, 'on: expected true or false (whether the run waits for the view)');
       const run = runs.get(id);
@@ -401,7 +471,11 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       run.gate.watch(on);
       return { id, watching: run.gate.watching };
     },
-    /** The page has shown generation `generation` of run `id`: a watched run may breed the next. */
+    /**
+     * The page has shown generation `generation` of run `id`: a watched run may breed the next.
+     * @param {string} id
+     * @param {number} generation
+     */
     shown(id, generation) {
       const run = runs.get(id);
       // a run that has ended waits for nobody: an acknowledgement that comes late is no error
@@ -412,6 +486,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     /**
      * Continues a paused run, or a stopped one (from its checkpoint, as
      * `skelevo evolve --resume` does: to the result it would have had).
+     * @param {string} id
      */
     resume(id) {
       const run = runs.get(id);
@@ -419,7 +494,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       checkCapacity();
       const dir = dirOf(id);
       refuseElsewhere(dir, id, 'resumed');
-      const s = readRunDirectory(dir).summary;
+      const s = /** @type {{ summary: RunSummary }} */ (readRunDirectory(dir)).summary; // (dirOf() found it a run)
       if (s.state === 'finished') throw new HttpError(409, `run "${id}" has finished all ${s.planned} generations: nothing to resume`);
       if (!s.resumable) throw new HttpError(409, `run "${id}" cannot be resumed: ${s.error ?? 'it has no checkpoint (it stopped before finishing a generation)'}`);
       const cp = readCheckpoint(dir);
@@ -430,6 +505,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
      * writing, and only when it holds nothing but what a run writes
      * (run-files.js). A live run must be stopped first. A refusal (409)
      * deletes nothing.
+     * @param {string} id
      */
     remove(id) {
       const run = runs.get(id);

@@ -29,6 +29,12 @@ import { loadCanvas } from '../render/canvas.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
+/**
+ * A cell of a run's archive.json (lib/run/archive-document.js), which its reader
+ * has checked the shape of.
+ * @typedef {{ index: number, bin: number[], descriptor: number[], elite: { fitness: { total: number }, goalReached: boolean } }} ArchiveCell
+ */
+
 /** @type {Record<string, string | undefined>} */
 const STATIC = {
   '/': join(ROOT, 'studio', 'index.html'),
@@ -266,10 +272,10 @@ export async function startStudio(options = {}) {
       if (req.method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents: a page wants the map, then one cell at a time
         const { cells, ...doc } = runs.archive(id);
-        return sendJson(res, 200, { ...doc, cells: cells.map((c) => ({ index: c.index, bin: c.bin, descriptor: c.descriptor, fitness: c.elite.fitness.total, goalReached: c.elite.goalReached })) });
+        return sendJson(res, 200, { ...doc, cells: cells.map(/** @param {ArchiveCell} c */ (c) => ({ index: c.index, bin: c.bin, descriptor: c.descriptor, fitness: c.elite.fitness.total, goalReached: c.elite.goalReached })) });
       }
       if (req.method === 'GET' && action === 'cells' && n !== undefined) {
-        const cell = runs.archive(id).cells.find((c) => c.index === Number(n));
+        const cell = runs.archive(id).cells.find(/** @param {ArchiveCell} c */ (c) => c.index === Number(n));
         if (!cell) throw new HttpError(404, `run "${id}" has no elite in archive cell ${n}`);
         return sendBytes(res, 'application/json; charset=utf-8', await simulate(res, { kind: 'replay', elite: cell.elite, echo: true }));
       }
