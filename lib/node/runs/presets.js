@@ -17,7 +17,7 @@ export function listPresets() {
   return readdirSync(FIXTURES).filter((f) => f.endsWith('.json')).map((f) => f.slice(0, -5)).sort();
 }
 
-/** Path of a preset's skeleton file. */
+/** Path of a preset's skeleton file. @param {string} name */
 export function presetPath(name) {
   return join(FIXTURES, `${name}.json`);
 }

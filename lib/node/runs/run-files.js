@@ -55,6 +55,7 @@ export function runFilesOf(dir, config) {
 const RENDER = /^generation-\d{5,}\.gif$/;
 const REPLACED = /^replaced-\d+$/;
 /** A file being written atomically when a kill came (files.js: `.NAME.RANDOM.tmp`; before, `.NAME.PID.tmp`). */
+/** @param {string} name */
 const TEMPORARY = (name) => new RegExp(`^\\.${name.replace(/\./g, '\\.')}\\.(\\d+|[0-9a-f]{16})\\.tmp$`);
 const TEMPORARIES = [...RUN_FILES, RUN_MARKER].map(TEMPORARY);
 
@@ -111,6 +112,7 @@ export function runFilesState(dir) {
 }
 
 /** Whether a directory holds (part of) a run, as the CLI decides it: one of its files, marked or not. */
+/** @param {string} dir */
 export const holdsRun = (dir) => RUN_FILES.some((f) => existsSync(join(dir, f)));
 
 /**
@@ -119,7 +121,9 @@ export const holdsRun = (dir) => RUN_FILES.some((f) => existsSync(join(dir, f)))
  * @returns {string[]}
  */
 export function foreignEntries(dir) {
+  /** @type {string[]} */
   const foreign = [];
+  /** @param {string} at @param {string} rel  `at` relative to `dir` @param {boolean} top  whether `at` is `dir` */
   const visit = (at, rel, top) => {
     for (const d of readdirSync(at, { withFileTypes: true })) {
       const name = `${rel}${d.name}`;
@@ -174,6 +178,7 @@ export function deleteRunDirectory(dir) {
     throw e;
   }
   // Out of sight, and empty of anything but a run's files: emptied file by file.
+  /** @param {string} at */
   const removeFiles = (at) => {
     for (const d of readdirSync(at, { withFileTypes: true })) {
       if (d.isDirectory()) {

@@ -28,7 +28,10 @@ const BREAKING = '.skelevo-lock-breaking';
  */
 export const isLockFile = (name) => /^\.skelevo-lock(-breaking)?(\.[0-9a-f]{16}\.tmp)?$/.test(name);
 
-/** A process's start time, in clock ticks since boot (Linux: field 22 of /proc/PID/stat), or null where it cannot be told. */
+/**
+ * A process's start time, in clock ticks since boot (Linux: field 22 of /proc/PID/stat), or null where it cannot be told.
+ * @param {number} pid
+ */
 function startTime(pid) {
   try {
     const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
@@ -48,13 +51,13 @@ function bootId() {
   }
 }
 
-/** Whether a process of this pid is running here (EPERM: it is, another user's). */
+/** Whether a process of this pid is running here (EPERM: it is, another user's). @param {number} pid */
 function running(pid) {
   try {
     process.kill(pid, 0);
     return true;
   } catch (e) {
-    return e.code === 'EPERM';
+    return /** @type {NodeJS.ErrnoException} */ (e).code === 'EPERM';
   }
 }
 
@@ -71,7 +74,11 @@ const SELF = Object.freeze({ pid: process.pid, started: startTime(process.pid), 
  * @property {string} purpose  what it holds the run for: evolve, resume, delete
  */
 
-/** What a lock file says, or null if it cannot be read as a lock. */
+/**
+ * What a lock file says, or null if it cannot be read as a lock.
+ * @param {string} file
+ * @returns {LockHolder | null}
+ */
 function readHolder(file) {
   try {
     const h = JSON.parse(readFileSync(file, 'utf8'));
@@ -109,7 +116,10 @@ export function runLockHolder(dir) {
   return { ...h, self: h.pid === SELF.pid && h.host === SELF.host && h.started === SELF.started };
 }
 
-/** The holder in words, for a refusal. */
+/**
+ * The holder in words, for a refusal.
+ * @param {LockHolder & { self?: boolean }} h  host 'unknown': a lock file that cannot be read (nothing else of it is read)
+ */
 export function describeHolder(h) {
   if (h.host === 'unknown') return `its lock file ${LOCK_FILE} cannot be read as one skelevo writes (if no run is going there, delete that file)`;
   const where = h.host === SELF.host ? '' : ` on host ${h.host}`;
@@ -132,11 +142,11 @@ export function lockRun(dir, purpose) {
       placeAt(dir, LOCK_FILE, holder);
       break;
     } catch (e) {
-      if (e.code !== 'EEXIST') throw new FileSystemError(`cannot be locked for writing (${fsReason(e)})`, { file: dir, cause: e });
+      if (/** @type {NodeJS.ErrnoException} */ (e).code !== 'EEXIST') throw new FileSystemError(`cannot be locked for writing (${fsReason(e)})`, { file: dir, cause: e });
     }
     const h = runLockHolder(dir);
     if (h || attempt > 0 || !breakStale(dir)) {
-      throw new SkelevoError(`is being written by another run: ${describeHolder(h ?? readHolder(file) ?? { host: 'unknown' })}; one run directory has one writer at a time`, { file: dir });
+      throw new SkelevoError(`is being written by another run: ${describeHolder(h ?? readHolder(file) ?? /** @type {LockHolder} */ ({ host: 'unknown' }))}; one run directory has one writer at a time`, { file: dir });
     }
   }
   held.set(file, holder.since);
@@ -155,6 +165,7 @@ export function lockRun(dir, purpose) {
  * its own, broken the same way if its holder died): between reading who
  * holds the lock and removing it, no other breaker acts, and a lock taken
  * meanwhile by a live writer is read, and kept.
+ * @param {string} dir
  * @returns {boolean} whether a stale lock was removed
  */
 function breakStale(dir) {
@@ -163,7 +174,7 @@ function breakStale(dir) {
   try {
     placeAt(dir, BREAKING, mine);
   } catch (e) {
-    if (e.code !== 'EEXIST') return false;
+    if (/** @type {NodeJS.ErrnoException} */ (e).code !== 'EEXIST') return false;
     const b = readHolder(breaking);
     if (!b || !gone(b)) return false; // another breaker is at work
     try { unlinkSync(breaking); } catch { return false; }
@@ -183,6 +194,9 @@ function breakStale(dir) {
 /**
  * Writes a holder beside `name`, then hard-links it into place: the file
  * appears whole or not at all, and the link fails (EEXIST) if one is there.
+ * @param {string} dir
+ * @param {string} name
+ * @param {LockHolder} holder
  */
 function placeAt(dir, name, holder) {
   const tmp = join(dir, `${name}.${randomBytes(8).toString('hex')}.tmp`);
@@ -196,7 +210,7 @@ function placeAt(dir, name, holder) {
   try {
     linkSync(tmp, join(dir, name));
   } catch (e) {
-    if (!['EPERM', 'ENOTSUP', 'EOPNOTSUPP', 'ENOSYS'].includes(e.code)) throw e;
+    if (!['EPERM', 'ENOTSUP', 'EOPNOTSUPP', 'ENOSYS'].includes(/** @type {{ code: string }} */ (e).code)) throw e;
     // a file system without hard links: created exclusively instead (its holder written just after)
     const lock = openSync(join(dir, name), constants.O_WRONLY | constants.O_CREAT | constants.O_EXCL | (constants.O_NOFOLLOW ?? 0), 0o644);
     try { writeSync(lock, `${JSON.stringify(holder)}\n`); } finally { closeSync(lock); }
@@ -205,7 +219,11 @@ function placeAt(dir, name, holder) {
   }
 }
 
-/** Removes a lock file if it is still this holder's (a lock broken as stale and taken since is another's). */
+/**
+ * Removes a lock file if it is still this holder's (a lock broken as stale and taken since is another's).
+ * @param {string} file
+ * @param {number} since
+ */
 function removeOwn(file, since) {
   const h = readHolder(file);
   if (h?.pid !== SELF.pid || h.since !== since) return;
