@@ -87,6 +87,15 @@ export function plannedThreads(engine, workers, populationSize) {
 /**
  * Inline, on a pool, or 'auto' (see plannedThreads); worker threads asked
  * for with an engine object are a mistake to name.
+ * @param {object} o
+ * @param {import('../../simulation/physics-adapter.js').Engine & { specifier?: string }} o.engine  loaded
+ * @param {import('../../creature/skeleton.js').SkeletonModel} o.model
+ * @param {object} o.simulation
+ * @param {number | 'auto' | undefined} o.workers
+ * @param {number} o.populationSize
+ * @param {number} o.generations  still to come
+ * @param {number} [o.evaluationTimeout]
+ * @param {number} [o.retries]
  */
 function localEvaluator({ engine, model, simulation, workers, populationSize, generations, evaluationTimeout, retries }) {
   const canThread = Boolean(engine.specifier);

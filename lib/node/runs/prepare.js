@@ -121,14 +121,16 @@ async function prepareResume({ preset, skeleton, model, terrain, config: options
   const creature = Object.entries({ model, preset, skeleton, terrain }).find(([, v]) => v !== undefined)?.[0];
   if (creature) throw new ConfigError('a resumed run keeps its own skeleton and terrain: give none', { path: creature });
   if (force) throw new ConfigError('cannot be combined with resume: force starts over, resume continues', { path: 'force' });
-  const changed = Object.keys(options ?? {}).find((k) => options[k] !== undefined && !RESUMABLE.includes(k));
+  // (a key of options: it is there)
+  const changed = Object.keys(options ?? {}).find((k) => /** @type {Record<string, unknown>} */ (options)[k] !== undefined && !RESUMABLE.includes(k));
   if (changed) {
     throw new ConfigError(`cannot be changed on resume: a resumed run keeps its own settings (only ${RESUMABLE.join(', ')} may change)`, { path: changed });
   }
   // what the checks below read: the run refuses to start if it changed before it took the lock
   const state = runFilesState(outDir);
   const checkpoint = readCheckpoint(outDir);
-  const chains = verifyRunFiles(checkpoint, runFilesOf(outDir), outDir);
+  // (readCheckpoint always names its file: parseCheckpoint's is optional)
+  const chains = verifyRunFiles(/** @type {typeof checkpoint & { file: string }} */ (checkpoint), runFilesOf(outDir), outDir);
   const engine = await resumeEngine(checkpoint, spec);
   // Only the limits may change on resume; everything else would make the
   // result differ from the uninterrupted run. A generation limit that was

@@ -75,7 +75,11 @@ function archiveRun(dir) {
   return to;
 }
 
-/** Cuts a JSON-lines file back to the lines a checkpoint vouches for, dropping any written after it (and a torn last line). */
+/**
+ * Cuts a JSON-lines file back to the lines a checkpoint vouches for, dropping any written after it (and a torn last line).
+ * @param {string} file
+ * @param {import('./checkpoint-integrity.js').LineChain | null} chain
+ */
 function cutBack(file, chain) {
   if (chain && existsSync(file)) truncateFile(file, chain.bytes);
 }
@@ -195,6 +199,9 @@ function refuseChangedSince(run) {
 /**
  * The run, its lock held.
  * @param {Readonly<import('./prepare.js').PreparedRun>} run
+ * @param {{ createdDir: boolean, renderEvery: number, render: object, checkpointEvery: number, archiveMedia: boolean,
+ *   evaluation: Pick<RunOptions, 'workers' | 'evaluationTimeout' | 'retries' | 'queue' | 'queueTuning' | 'evaluator'> }
+ *   & Pick<RunOptions, 'signal' | 'onGeneration' | 'onStart' | 'onRender' | 'onNotice'>} options  runEvolution's, defaults filled in
  */
 async function writeRun(run, { createdDir, signal, onGeneration, onStart, renderEvery, render, onRender, checkpointEvery, archiveMedia, onNotice, evaluation }) {
   const { model, config, engine, outDir } = run;
@@ -221,16 +228,18 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
   let generationsChain = emptyChain();
   let elitesChain = /** @type {import('./checkpoint-integrity.js').LineChain | null} */ (emptyChain());
   let championsChain = /** @type {import('./checkpoint-integrity.js').LineChain | null} */ (emptyChain());
+  /** @type {string | null} */
   let eliteFileHash = null;
   if (cp) {
     // Everything has been checked: only now is anything written.
     state = cp.doc.state;
     generationsWritten = cp.doc.generationsWritten;
-    ({ generations: generationsChain, elites: elitesChain, champions: championsChain } = chains);
+    // (a resumed run has its chains)
+    ({ generations: generationsChain, elites: elitesChain, champions: championsChain } = /** @type {NonNullable<typeof chains>} */ (chains));
     cutBack(files.generations, generationsChain);
     cutBack(files.elites, elitesChain);
     cutBack(files.champions, championsChain);
-    if (chains.elite === 'after') {
+    if (/** @type {NonNullable<typeof chains>} */ (chains).elite === 'after') {
       // found after the checkpoint, and found again by the generations resume recomputes:
       // until then, elite.json is the checkpoint's own
       const best = cp.doc.state.best[0];
@@ -266,7 +275,9 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
   let firstGoalGeneration = cp?.doc.firstGoalGeneration ?? null;
   let ran = 0;
   let lastRendered = -Infinity;
+  /** @type {ReturnType<typeof createEliteDocument> | null} */
   let unrendered = null;
+  /** @param {ReturnType<typeof createEliteDocument>} doc */
   const renderElite = async (doc) => {
     const file = join(outDir, 'renders', `generation-${String(doc.generation).padStart(5, '0')}.gif`);
     await renderGif(prepareReplay(doc, engine), file, render);
@@ -279,6 +290,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
     threads: evaluation.queue || evaluation.evaluator ? null : plannedThreads(engine, evaluation.workers, config.populationSize),
   });
 
+  /** @param {ReturnType<typeof evolveGenerations>} steps */
   async function* withFiles(steps) {
     for await (const step of steps) {
       // The elite file first: generations.jsonl never names an elite that is
@@ -304,7 +316,8 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
       if ((step.report.generation + 1) % checkpointEvery === 0 || last) {
         // The archive first, like the elite: the checkpoint never vouches
         // for an archive that is not on disk.
-        if (files.archive) writeJsonAtomic(files.archive, archiveDocument({ model, config, engine, state: step.state }));
+        // (a run with an archive is a MAP-Elites run)
+        if (files.archive) writeJsonAtomic(files.archive, archiveDocument({ model, config, engine, state: /** @type {import('../../optimizers/map-elites/map-elites.js').MapElitesState} */ (step.state) }));
         writeJsonAtomic(files.checkpoint, sealCheckpoint({
           version: CHECKPOINT_FORMAT_VERSION, kind: 'skelevo-checkpoint', skelevo: VERSION, engine: identity,
           ...(engineModule ? { engineModule } : {}), runtime: runtimeIdentity(),
@@ -338,11 +351,13 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
 /**
  * The prepared run given, or one prepared from the request's parts (a run
  * given whole takes none of them: they are in it).
+ * @param {RunOptions['run']} given
+ * @param {Parameters<typeof prepareRun>[0]} request
  */
 async function preparedRun(given, request) {
   if (given === undefined) return prepareRun(request);
   if (!isPreparedRun(given)) throw new ConfigError('expected a run from prepareRun()', { path: 'run' });
-  const extra = Object.keys(request).find((k) => request[k] !== undefined);
+  const extra = Object.keys(request).find((k) => /** @type {Record<string, unknown>} */ (request)[k] !== undefined);
   if (extra) throw new ConfigError('is part of the prepared run: give it to prepareRun(), not beside the run', { path: extra });
   return given;
 }
@@ -359,8 +374,12 @@ export function eliteLine(doc) {
   return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome, ...body };
 }
 
-/** The Elite of a checkpointed individual. */
+/**
+ * The Elite of a checkpointed individual.
+ * @param {{ generation: number, details?: unknown }} ind  its details: its evaluation's result
+ */
 function pickElite(ind) {
-  const d = ind.details ?? {};
+  // (a checkpoint's individuals carry their evaluation's result)
+  const d = /** @type {import('../../run/evaluator.js').EvaluationResult} */ (ind.details ?? {});
   return { fitness: d.fitness, generation: ind.generation, steps: d.steps, goalReached: d.goalReached };
 }
