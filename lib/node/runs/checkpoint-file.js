@@ -61,7 +61,7 @@ export function parseCheckpoint(value, { file } = {}) {
   checkStateConsistency(doc, config, file);
   const chromosomeSpec = { controller: controllerSpec(config), body: bodySpec(config) };
   const genes = chromosomeGenes(model, chromosomeSpec);
-  for (const [k, list] of [['population', doc.state.population ?? []], ['best', doc.state.best]]) {
+  for (const [k, list] of /** @type {[string, { chromosome: unknown, score: unknown }[]][]} */ ([['population', doc.state.population ?? []], ['best', doc.state.best]])) {
     list.forEach((ind, i) => {
       validateRunChromosome(ind.chromosome, model, chromosomeSpec, { file, path: `state.${k}[${i}].chromosome` });
       if (typeof ind.score !== 'number' || Number.isNaN(ind.score)) throw new FileFormatError('expected a number', { file, path: `state.${k}[${i}].score` });
@@ -97,7 +97,7 @@ function asFileError(file, f) {
  * GA's population of the run's size) when parseCheckpoint restores it.
  * @param {any} doc
  * @param {import('../../run/config.js').RunConfig} config
- * @param {string} file
+ * @param {string | undefined} file
  */
 function checkStateConsistency(doc, config, file) {
   const { state } = doc;
@@ -107,7 +107,7 @@ function checkStateConsistency(doc, config, file) {
   if (doc.generationsWritten !== state.generation) {
     throw new FileFormatError(`expected the ${state.generation} lines of its ${state.generation} generations, found ${doc.generationsWritten}`, { file, path: 'generationsWritten' });
   }
-  if (state.random.every((w) => w === 0)) throw new FileFormatError('expected a state the random generator can be in, found all zeros', { file, path: 'state.random' });
+  if (state.random.every(/** @param {unknown} w */ (w) => w === 0)) throw new FileFormatError('expected a state the random generator can be in, found all zeros', { file, path: 'state.random' });
   if (state.generation > 0 && !state.best.length) throw new FileFormatError('expected the run-best individual of its generations, found none', { file, path: 'state.best' });
 }
 
@@ -146,6 +146,7 @@ export function verifyRunFiles(cp, files, dir) {
     lines: keep, recorded: recorded['generations.jsonl'], keep: (v, k) => v?.generation === k, name: 'generations.jsonl',
   });
   // a run from before elites.jsonl (or champions.jsonl) has none, and gets none
+  /** @param {string} file @param {string} name */
   const byGeneration = (file, name) => {
     if (!existsSync(file)) return null;
     if (cp.doc.integrity && !recorded[name] && keep > 0) {
@@ -155,7 +156,7 @@ export function verifyRunFiles(cp, files, dir) {
   };
   const elites = byGeneration(files.elites, 'elites.jsonl');
   const champions = byGeneration(files.champions, 'champions.jsonl');
-  const elite = verifyElite(dir, cp.doc, cp.doc.state.best.map((ind) => eliteOfIndividual(cp, ind)));
+  const elite = verifyElite(dir, cp.doc, cp.doc.state.best.map(/** @param {unknown} ind */ (ind) => eliteOfIndividual(cp, ind)));
   return { generations, elites, champions, elite };
 }
 
@@ -163,6 +164,8 @@ export function verifyRunFiles(cp, files, dir) {
  * The engine a resumed run must use: the one its checkpoint records. A
  * built-in engine is loaded by name; a custom adapter only from `given`, the
  * module the user names (it must be that build).
+ * @param {{ file?: string, doc: any }} cp  as readCheckpoint gives it
+ * @param {Parameters<typeof loadEngine>[0]} given
  */
 export async function resumeEngine(cp, given) {
   const rec = cp.doc.engine;

@@ -20,6 +20,7 @@ import { FileFormatError, SkelevoError } from '../../support/errors.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { sameEngine } from '../../simulation/engine-identity.js';
 
+/** @param {string} text */
 const sha256 = (text) => createHash('sha256').update(text).digest('hex');
 
 /** The chain of an empty file. */
@@ -43,7 +44,10 @@ export const emptyChain = () => ({ lines: 0, bytes: 0, chain: CHAIN_START });
  */
 export const extendChain = (c, line) => ({ lines: c.lines + 1, bytes: c.bytes + Buffer.byteLength(line), chain: sha256(c.chain + line) });
 
-/** The hash of an elite document as resume compares it: without its config, which resume may rewrite. */
+/**
+ * The hash of an elite document as resume compares it: without its config, which resume may rewrite.
+ * @param {unknown} doc
+ */
 export function eliteHash(doc) {
   const { config: _config, ...rest } = /** @type {any} */ (doc);
   return sha256(JSON.stringify(rest));
@@ -53,6 +57,7 @@ export function eliteHash(doc) {
  * The hash of a checkpoint's content: everything but the hash itself
  * (version 4: the list of files it vouches for with it); version 3's,
  * everything but its integrity block.
+ * @param {{ version?: unknown, integrity?: { algorithm?: string, content?: string, files?: unknown } }} doc
  */
 function contentHash(doc) {
   const { integrity, ...rest } = doc;
@@ -81,6 +86,7 @@ export function sealCheckpoint(doc, { generations, elites, champions = null, eli
   return { ...doc, integrity: { algorithm: integrity.algorithm, content: contentHash({ ...doc, integrity }), files: integrity.files } };
 }
 
+/** @param {string} what */
 const changed = (what) => `${what}: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)`;
 
 /**
@@ -88,7 +94,7 @@ const changed = (what) => `${what}: was it edited by hand, or damaged? (resume c
  * that should have one and has none, or whose list of files leaves out one
  * its run has written.
  * @param {any} doc  as read (versions 1 and 2, written before the hash, have none)
- * @param {string} file
+ * @param {string | undefined} file
  */
 export function verifyCheckpointContent(doc, file) {
   if (!doc.integrity) {
@@ -132,6 +138,7 @@ export function verifyLines(file, { lines, recorded, keep, name }) {
 }
 
 /** A config as the elites of one run share it: a resume may change its limits. */
+/** @param {Record<string, unknown> | null | undefined} config  as read */
 const runSettings = (config) => {
   const { generations: _g, evaluations: _e, ...rest } = config ?? {};
   return JSON.stringify(rest);
@@ -168,6 +175,7 @@ export function verifyElite(dir, doc, own) {
   const sameRun = JSON.stringify(elite.drawnSkeleton ?? elite.skeleton) === JSON.stringify(doc.skeleton)
     && sameEngine(elite.engine, doc.engine) && runSettings(elite.config) === runSettings(doc.config);
   // before the hash: its genes (controller's and body's) those of one of the checkpoint's best
+  /** @param {{ chromosome?: unknown, body?: { genes?: unknown } }} e */
   const genes = (e) => JSON.stringify([e.chromosome, e.body?.genes ?? null]);
   if (!doc.integrity && sameRun && own.some((o) => genes(o) === genes(elite))) return 'vouched';
   if (sameRun && Number.isInteger(elite.generation) && elite.generation >= doc.state.generation) return 'after';

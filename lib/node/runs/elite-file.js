@@ -26,9 +26,9 @@ export function readEliteFile(file) {
  */
 export function readArchiveCell(file, index) {
   const doc = readArchiveFile(file);
-  const at = doc.cells.findIndex((c) => c.index === index);
+  const at = doc.cells.findIndex(/** @param {{ index: number }} c */ (c) => c.index === index);
   if (at < 0) {
-    const held = doc.cells.map((c) => c.index);
+    const held = doc.cells.map(/** @param {{ index: number }} c */ (c) => c.index);
     throw new ConfigError(`the archive has no cell ${index}: it holds ${held.length} cells${held.length ? `, ${brief(held)}` : ''}`, { file, path: '--cell' });
   }
   return parseEliteDocument(doc.cells[at].elite, { file });

@@ -81,7 +81,7 @@ export async function renderFilm(elites, engine, file, options = {}) {
   refuseUnknown(options, ['seconds', 'holdEnd', 'width', 'height', 'fps', 'threads', 'style']);
   const { threads, seconds, ...o } = { ...FILM_DEFAULTS, ...options };
   if (!(seconds > 0 && seconds <= 3600)) throw new ConfigError(`expected seconds in (0, 3600], found ${seconds}`, { path: 'seconds' });
-  for (const k of ['width', 'height', 'fps']) {
+  for (const k of /** @type {const} */ (['width', 'height', 'fps'])) {
     if (!Number.isInteger(o[k]) || o[k] < 1 || o[k] > 8192) throw new ConfigError(`expected an integer in [1, 8192], found ${o[k]}`, { path: k });
   }
   if (!(o.holdEnd >= 0 && o.holdEnd <= 60)) throw new ConfigError(`expected seconds in [0, 60], found ${o.holdEnd}`, { path: 'holdEnd' });
