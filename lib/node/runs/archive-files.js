@@ -13,7 +13,12 @@ import { readJsonFile, writeFileAtomic } from '../io/files.js';
 import { prepareReplay, renderFrames, gifPalette, quantize, colourCache } from '../render/render.js';
 import { gifDelay } from '../render/render-chunks.js';
 
-const { GIFEncoder } = gifenc.GIFEncoder ? gifenc : gifenc.default;
+const { GIFEncoder } = /** @type {typeof gifenc.default} */ (gifenc.GIFEncoder ? gifenc : gifenc.default); // either build has it there
+
+/**
+ * A cell of archive.json, as checkArchiveShape passed it.
+ * @typedef {{ index: number, bin: number[], descriptor: number[], elite: { fitness: { total: number }, goalReached: boolean } }} Cell
+ */
 
 /** Files a MAP-Elites run writes besides the usual ones. */
 export const ARCHIVE_FILES = Object.freeze(['archive.json', 'archive.png', 'gallery.gif']);
@@ -34,11 +39,13 @@ export function readArchiveFile(file) {
  * Up to `count` cells far apart in the behaviour space: the best cell that
  * reaches the goal, then repeatedly the cell farthest (in grid units) from
  * those chosen. Cells that reach the goal come before any that do not.
- * @param {any[]} cells  archive.json cells
+ * @param {Cell[]} cells  archive.json cells
  * @param {number} count
  */
 export function diverseCells(cells, count) {
+  /** @param {Cell} c */
   const score = (c) => c.elite.fitness.total;
+  /** @type {Cell[]} */
   const chosen = [];
   for (const pool of [cells.filter((c) => c.elite.goalReached), cells.filter((c) => !c.elite.goalReached)]) {
     const left = [...pool];
@@ -57,6 +64,7 @@ export function diverseCells(cells, count) {
 
 // A perceptual ramp (viridis' end points and three between) for scores.
 const RAMP = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+/** @param {number} t  0 … 1 */
 const ramp = (t) => {
   const x = Math.min(1, Math.max(0, t)) * (RAMP.length - 1);
   const i = Math.min(RAMP.length - 2, Math.floor(x));
@@ -83,7 +91,7 @@ export async function renderArchiveHeatmap(doc, file, { width = 640, height = 52
     const key = `${c.bin[0]},${bins.length > 1 ? c.bin[1] : 0}`;
     if (!grid.has(key) || grid.get(key).elite.fitness.total < c.elite.fitness.total) grid.set(key, c);
   }
-  const scores = doc.cells.map((c) => c.elite.fitness.total);
+  const scores = doc.cells.map(/** @param {Cell} c */ (c) => c.elite.fitness.total);
   const lo = Math.min(...scores);
   const hi = Math.max(...scores);
   const canvas = createCanvas(width, height);
@@ -97,8 +105,8 @@ export async function renderArchiveHeatmap(doc, file, { width = 640, height = 52
   ctx.fillStyle = style.text;
   ctx.font = `15px ${style.font}`;
   ctx.textAlign = 'left';
-  ctx.fillText(`MAP-Elites archive: ${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells (${(doc.coverage * 100).toFixed(0)} %), `
-    + `${doc.cells.filter((c) => c.elite.goalReached).length} reach the goal`, left, 20);
+  ctx.fillText(`MAP-Elites archive: ${doc.cells.length} of ${bins.reduce(/** @param {number} a @param {number} b */ (a, b) => a * b, 1)} cells (${(doc.coverage * 100).toFixed(0)} %), `
+    + `${doc.cells.filter(/** @param {Cell} c */ (c) => c.elite.goalReached).length} reach the goal`, left, 20);
   ctx.font = `12px ${style.font}`;
   ctx.fillText(`QD-score ${doc.qdScore.toExponential(3)}, after ${doc.evaluations} evaluations`, left, 37);
   for (let i = 0; i < nx; i++) {
@@ -117,6 +125,7 @@ export async function renderArchiveHeatmap(doc, file, { width = 640, height = 52
       }
     }
   }
+  /** @param {number} v */
   const fmt = (v) => String(+v.toFixed(3));
   ctx.fillStyle = style.text;
   ctx.textAlign = 'center';
@@ -170,7 +179,7 @@ export async function renderGallery(doc, engine, file, { count = 4, panelWidth =
   const panels = cells.map((c) => ({
     cell: c,
     frames: renderFrames(prepareReplay(c.elite, engine), { width: panelWidth, height: panelHeight, fps, holdEnd: 1 }),
-    canvas: null,
+    canvas: /** @type {import('../render/canvas.js').Canvas | null} */ (null),
     done: false,
   }));
   // As renderGif does: one palette entry past the colours marks pixels
@@ -199,7 +208,7 @@ export async function renderGallery(doc, engine, file, { count = 4, panelWidth =
       const x = (k % cols) * panelWidth;
       const y = Math.floor(k / cols) * panelHeight;
       if (p.canvas) ctx.drawImage(p.canvas, x, y);
-      const label = doc.descriptor.names.map((name, i) => `${name} ${p.cell.descriptor[i].toFixed(2)}`).join(', ');
+      const label = doc.descriptor.names.map(/** @param {string} name @param {number} i */ (name, i) => `${name} ${p.cell.descriptor[i].toFixed(2)}`).join(', ');
       ctx.fillStyle = style.overlay;
       ctx.fillRect(x, y + panelHeight - 18, panelWidth, 18);
       ctx.fillStyle = style.text;
