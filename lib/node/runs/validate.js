@@ -26,6 +26,7 @@ import { checkArchiveShape } from './archive-files.js';
 import { championsLineProblem } from '../../run/champions.js';
 
 /** "1 joint", "3 joints". */
+/** @param {number} n @param {string} noun */
 const count = (n, noun) => `${n} ${noun}${n === 1 ? '' : 's'}`;
 
 /**
@@ -90,6 +91,7 @@ export function validateFile(file, options = {}) {
  */
 export function kindOf(doc) {
   if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) return null;
+  /** @param {string} k */
   const has = (k) => k in doc;
   if (doc.kind === 'skelevo-checkpoint') return 'checkpoint';
   if (doc.kind === 'skelevo-archive') return 'archive';
@@ -151,13 +153,18 @@ function firstBytes(file) {
   } catch { return null; }
 }
 
-/** A JSON-lines file, as plot and render --film read it. */
+/**
+ * A JSON-lines file, as plot and render --film read it.
+ * @param {string} file
+ * @param {FileKind} kind  generations, champions or elites
+ * @returns {{ kind: FileKind, summary: string }}
+ */
 function checkJsonLines(file, kind) {
   if (kind === 'generations') {
     const generations = readGenerations(file);
     let lines = 0;
     eachJsonLine(file, () => { lines += 1; });
-    return { kind, summary: `valid generation log (${count(lines, 'generation')}, ${generations[0].generation} to ${generations.at(-1).generation})` };
+    return { kind, summary: `valid generation log (${count(lines, 'generation')}, ${generations[0].generation} to ${/** @type {{ generation: number }} */ (generations.at(-1)).generation})` };
   }
   if (kind === 'champions') {
     let lines = 0;
@@ -189,7 +196,7 @@ const CHECKS = {
     const cp = parseCheckpoint(doc, { file });
     const dir = dirname(file);
     const beside = basename(file) === 'checkpoint.json' && existsSync(join(dir, 'generations.jsonl'));
-    if (beside) verifyRunFiles(cp, runFilesOf(dir), dir);
+    if (beside) verifyRunFiles(/** @type {typeof cp & { file: string }} */ (cp), runFilesOf(dir), dir); // (parseCheckpoint was given the file)
     return {
       kind: 'checkpoint',
       summary: `valid checkpoint of "${cp.model.name}" after ${doc.state.generation} generations${beside ? ', and the run files beside it agree with it' : ''}`,
@@ -203,7 +210,7 @@ const CHECKS = {
   archive(doc, file) {
     // a MAP-Elites run's archive: every cell's elite is checked as an elite file is
     checkArchiveShape(doc, file);
-    doc.cells.forEach((cell, i) => {
+    doc.cells.forEach(/** @param {{ elite: unknown }} cell @param {number} i */ (cell, i) => {
       try {
         parseEliteDocument(cell.elite, { file });
       } catch (e) {
@@ -240,21 +247,27 @@ const CHECKS = {
   },
 };
 
+/** @param {unknown} doc @param {string} file */
 function skeleton(doc, file) {
   const m = validateSkeleton(doc, { file });
   return { kind: /** @type {FileKind} */ ('skeleton'), summary: `valid skeleton "${m.name}" (${count(m.bones.length, 'bone')}, ${count(m.joints.length, 'joint')}, goal ${m.goal.distance} m)` };
 }
 
+/** @param {unknown} v */
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
-const isCount = (v) => Number.isInteger(v) && v >= 0;
+/** @param {unknown} v */
+const isCount = (v) => Number.isInteger(v) && /** @type {number} */ (v) >= 0;
 
 /**
  * A sprite sheet's atlas as Phaser and PixiJS read it (TexturePacker's JSON
  * hash, lib/node/render/spritesheet.js): every frame's rectangle inside the
  * image's size, its duration in ms, and the animations naming frames it has.
+ * @param {any} doc  as read: anything, each part checked before it is used
+ * @param {string} file
  * @returns {{ kind: FileKind, summary: string }}
  */
 function checkSpriteAtlas(doc, file) {
+  /** @param {string | undefined} path @param {string} message @returns {never} */
   const fail = (path, message) => { throw new FileFormatError(message, { file, path }); };
   if (!isObject(doc)) fail(undefined, `expected a sprite sheet's atlas object, found ${brief(doc)}`);
   if (!isObject(doc.meta)) fail('meta', `expected an object, found ${brief(doc.meta)}`);
@@ -279,7 +292,7 @@ function checkSpriteAtlas(doc, file) {
   if (!isObject(animations)) fail('animations', `expected lists of frame names by animation, found ${brief(animations)}`);
   for (const [a, list] of Object.entries(animations)) {
     if (!Array.isArray(list)) fail(`animations.${a}`, `expected a list of frame names, found ${brief(list)}`);
-    list.forEach((n, i) => { if (!(n in doc.frames)) fail(`animations.${a}[${i}]`, `expected a frame's name, found ${brief(n)}, which frames does not have`); });
+    list.forEach(/** @param {any} n  as read @param {number} i */ (n, i) => { if (!(n in doc.frames)) fail(`animations.${a}[${i}]`, `expected a frame's name, found ${brief(n)}, which frames does not have`); });
   }
   const frame = doc.frames[names[0]].frame;
   return {
@@ -294,20 +307,23 @@ function checkSpriteAtlas(doc, file) {
  * (lib/animation/keyframes.js spineAnimation): bones named once each, each
  * after its parent; slots on bones it has; animations whose timelines name
  * bones it has, their keys in time order.
+ * @param {any} doc  as read: anything, each part checked before it is used
+ * @param {string} file
  * @returns {{ kind: FileKind, summary: string }}
  */
 function checkSpine(doc, file) {
+  /** @param {string} path @param {string} message @returns {never} */
   const fail = (path, message) => { throw new FileFormatError(message, { file, path }); };
   if (!isObject(doc) || !isObject(doc.skeleton)) fail('skeleton', `expected Spine's skeleton block, found ${brief(doc?.skeleton)}`);
   if (!Array.isArray(doc.bones) || doc.bones.length === 0) fail('bones', `expected a list of bones, found ${brief(doc.bones)}`);
   const seen = new Set();
-  doc.bones.forEach((b, i) => {
+  doc.bones.forEach(/** @param {any} b  as read @param {number} i */ (b, i) => {
     if (!isObject(b) || typeof b.name !== 'string') fail(`bones[${i}].name`, `expected a bone's name, found ${brief(b?.name)}`);
     if (seen.has(b.name)) fail(`bones[${i}].name`, `expected each bone once, found "${b.name}" again`);
     if (b.parent !== undefined && !seen.has(b.parent)) fail(`bones[${i}].parent`, `expected a bone listed before it, found ${brief(b.parent)}`);
     seen.add(b.name);
   });
-  (doc.slots ?? []).forEach((s, i) => { if (!seen.has(s?.bone)) fail(`slots[${i}].bone`, `expected a bone's name, found ${brief(s?.bone)}`); });
+  (doc.slots ?? []).forEach(/** @param {any} s  as read @param {number} i */ (s, i) => { if (!seen.has(s?.bone)) fail(`slots[${i}].bone`, `expected a bone's name, found ${brief(s?.bone)}`); });
   if (!isObject(doc.animations)) fail('animations', `expected animations by name, found ${brief(doc.animations)}`);
   const lengths = [];
   for (const [name, a] of Object.entries(doc.animations)) {
@@ -317,7 +333,7 @@ function checkSpine(doc, file) {
       for (const [t, keys] of Object.entries(timelines ?? {})) {
         if (!Array.isArray(keys)) fail(`animations.${name}.bones.${bone}.${t}`, `expected a list of keys, found ${brief(keys)}`);
         let last = -Infinity;
-        keys.forEach((k, i) => {
+        keys.forEach(/** @param {any} k  as read @param {number} i */ (k, i) => {
           const time = k?.time ?? 0;
           if (!(typeof time === 'number' && time >= last)) fail(`animations.${name}.bones.${bone}.${t}[${i}].time`, `expected seconds, not before the key before, found ${brief(k?.time)}`);
           last = time;
