@@ -19,6 +19,7 @@ export const PLOT_REPORTS = 50_000;
  */
 export function readGenerations(file) {
   if (!existsSync(file)) throw new FileFormatError('no such file', { file });
+  /** @type {import('../../run/evolve.js').GenerationReport[]} */
   let kept = [];
   let stride = 1;
   let last = null;
