@@ -26,6 +26,7 @@ const loading = new Map();
 const moduleIds = new WeakMap();
 let modulesSeen = 0;
 
+/** @param {string} url */
 const fetchOk = (url) => fetch(url).then((r) => (r.ok ? r : Promise.reject(new Error(`box2d-wasm: ${new URL(url).pathname.split('/').pop()}: HTTP ${r.status}`))));
 
 /**
@@ -46,11 +47,16 @@ export function compileBox2D(base = '/vendor/box2d-wasm/') {
       }
       return WebAssembly.compile(await response.arrayBuffer());
     })());
-    compiling.get(key).catch(() => compiling.delete(key));
+    /** @type {Promise<WebAssembly.Module>} */ (compiling.get(key)).catch(() => compiling.delete(key));
   }
-  return compiling.get(key);
+  return /** @type {Promise<WebAssembly.Module>} */ (compiling.get(key)); // set just above, if it was not already
 }
 
+/**
+ * @param {string} base  the URL Box2D.js, Box2D.wasm and package.json are served under
+ * @param {WebAssembly.Module} [given]  Box2D.wasm compiled already
+ * @returns {Promise<{ box2d: any, version: string }>}
+ */
 function loadBox2D(base, given) {
   // one instance per base and module: a module handed in is its own key, for a worker may be handed a fresh one
   if (given && !moduleIds.has(given)) moduleIds.set(given, ++modulesSeen);
@@ -64,9 +70,11 @@ function loadBox2D(base, given) {
       ]);
       // the glue is handed the compiled module: it would otherwise fetch and compile the WASM itself, beside its own URL
       // (and one that fails to instantiate fails the load, where the glue would wait on it for ever)
+      /** @type {(reason: unknown) => void} */
       let refuse;
       const refused = new Promise((_, reject) => { refuse = reject; });
       const box2d = await Promise.race([refused, factory({
+        /** @param {WebAssembly.Imports} imports @param {(instance: WebAssembly.Instance) => void} receive */
         instantiateWasm(imports, receive) {
           WebAssembly.instantiate(module, imports).then((instance) => receive(instance), refuse);
           return {};
@@ -75,9 +83,9 @@ function loadBox2D(base, given) {
       return { box2d, version: pkg.version };
     })());
     // a failed load (the server away) may be tried again
-    loading.get(key).catch(() => loading.delete(key));
+    /** @type {Promise<{ box2d: any, version: string }>} */ (loading.get(key)).catch(() => loading.delete(key));
   }
-  return loading.get(key);
+  return /** @type {Promise<{ box2d: any, version: string }>} */ (loading.get(key)); // set just above, if it was not already
 }
 
 /**

@@ -10,9 +10,57 @@ const require = createRequire(import.meta.url);
 
 export const name = 'planck';
 
+// planck's module, as far as this adapter uses it. Typed here rather than as
+// planck's own types, so that type-checking and the declarations build
+// without the optional package installed (as lib/node/render/canvas.js does
+// for node-canvas).
+/**
+ * @typedef {{ x: number, y: number }} PlanckVec2
+ * @typedef {object} PlanckShape  a shape a fixture is made of (opaque here)
+ * @typedef {PlanckShape & { setPrevVertex: (v: PlanckVec2) => void, setNextVertex: (v: PlanckVec2) => void }} PlanckChain
+ * @typedef {object} PlanckContact
+ * @property {() => boolean} isTouching
+ * @property {() => { pointCount: number }} getManifold
+ * @property {(into: null) => { points: PlanckVec2[] }} getWorldManifold
+ * @typedef {object} PlanckContactEdge
+ * @property {PlanckContactEdge | null} next
+ * @property {PlanckBody} other
+ * @property {PlanckContact} contact
+ * @typedef {object} PlanckBody
+ * @property {(shape: PlanckShape, def: { density: number, friction: number, filterGroupIndex?: number }) => unknown} createFixture
+ * @property {() => PlanckVec2} getPosition
+ * @property {() => number} getAngle
+ * @property {() => PlanckVec2} getLinearVelocity
+ * @property {() => number} getAngularVelocity
+ * @property {() => PlanckContactEdge | null} getContactList
+ * @property {(impulse: PlanckVec2, point: PlanckVec2, wake: boolean) => void} applyLinearImpulse
+ * @property {() => PlanckVec2} getWorldCenter
+ * @typedef {object} PlanckRevoluteJoint
+ * @property {(speed: number) => void} setMotorSpeed
+ * @property {(torque: number) => void} setMaxMotorTorque
+ * @property {() => number} getJointAngle
+ * @property {() => number} getJointSpeed
+ * @property {(inverseTimeStep: number) => number} getMotorTorque
+ * @typedef {object} PlanckWorld
+ * @property {(def: { type: 'dynamic' | 'static', position?: PlanckVec2, angle?: number, allowSleep?: boolean }) => PlanckBody} createBody
+ * @property {(joint: PlanckRevoluteJoint) => PlanckRevoluteJoint} createJoint
+ * @property {(timeStep: number, velocityIterations: number, positionIterations: number) => void} step
+ * @typedef {object} PlanckModule
+ * @property {new (def: { gravity: PlanckVec2 }) => PlanckWorld} World
+ * @property {(x: number, y: number) => PlanckVec2} Vec2
+ * @property {new (a: PlanckVec2, b: PlanckVec2) => PlanckShape} Edge
+ * @property {new (vertices: PlanckVec2[], loop: boolean) => PlanckChain} Chain
+ * @property {new (halfWidth: number, halfHeight: number) => PlanckShape} Box
+ * @property {new (radius: number) => PlanckShape} Circle
+ * @property {new (def: object, a: PlanckBody, b: PlanckBody, anchor: PlanckVec2) => PlanckRevoluteJoint} RevoluteJoint
+ */
+
+/** @param {string} what @param {Record<string, unknown>} values */
 const checkFinite = (what, values) => check(name, what, values);
 
+/** @type {PlanckModule | undefined} */
 let planck;
+/** @type {string | undefined} */
 let version;
 
 /**
@@ -27,24 +75,42 @@ export async function createEngine() {
       while (!existsSync(join(dir, 'package.json'))) dir = dirname(dir);
       version = JSON.parse(readFileSync(join(dir, 'package.json'), 'utf8')).version;
     } catch (e) {
-      throw new Error(`the planck engine needs the planck package: run "npm install planck" (${String(e.message).split('\n')[0]})`);
+      throw new Error(`the planck engine needs the planck package: run "npm install planck" (${String(/** @type {Error} */ (e).message).split('\n')[0]})`);
     }
   }
-  return { name, version, createWorld: (def) => createWorld(planck, def) };
+  // both set above, or it threw
+  return { name, version: /** @type {string} */ (version), createWorld: (def) => createWorld(/** @type {PlanckModule} */ (planck), def) };
 }
 
+/**
+ * @param {PlanckModule} pl
+ * @param {import('../lib/simulation/physics-adapter.js').WorldDef} def
+ * @returns {import('../lib/simulation/physics-adapter.js').World}
+ */
 function createWorld(pl, def) {
   checkFinite('createWorld', { gx: def.gravity[0], gy: def.gravity[1], timeStep: def.timeStep });
   const { timeStep, velocityIterations, positionIterations } = def;
   let world = new pl.World({ gravity: pl.Vec2(def.gravity[0], def.gravity[1]) });
+  /** @type {ReturnType<typeof registry<PlanckBody, PlanckRevoluteJoint>>} */
   const ids = registry(name);
   const { bodies, joints, body, joint, alive } = ids;
+  /** @type {PlanckBody | null} */
   let ground = null;
+  /** @type {PlanckBody | null} */
   let obstacles = null;  // the static body holding the obstacle pieces
   // Creature bodies share a negative group, so they never collide with each
   // other; the ground (group 0) collides with all of them.
   const CREATURE_GROUP = -1;
 
+  /**
+   * @param {number} x
+   * @param {number} y
+   * @param {number} angle
+   * @param {PlanckShape} shape
+   * @param {number} density
+   * @param {number} friction
+   * @returns {number} the body's id
+   */
   function addDynamic(x, y, angle, shape, density, friction) {
     const b = world.createBody({ type: 'dynamic', position: pl.Vec2(x, y), angle, allowSleep: false });
     b.createFixture(shape, { density, friction, filterGroupIndex: CREATURE_GROUP });
@@ -163,7 +229,7 @@ function createWorld(pl, def) {
       // planck's objects are garbage-collected: dropping every reference is
       // all a world needs.
       if (!ids.destroy()) return;
-      world = null;
+      world = /** @type {PlanckWorld} */ (/** @type {unknown} */ (null)); // never read again: alive() refuses every call that would
       ground = null;
       obstacles = null;
     },

@@ -98,12 +98,14 @@ export function engineOf(box2d, version) {
   };
 }
 
+/** @param {string} what @param {Record<string, unknown>} values */
 const checkFinite = (what, values) => check(name, what, values);
 
 /**
  * @param {any} box2d
  * @param {ReturnType<typeof makeScratch>} scratch
  * @param {import('../../lib/simulation/physics-adapter.js').WorldDef} def
+ * @returns {import('../../lib/simulation/physics-adapter.js').World}
  */
 function createWorld(box2d, scratch, def) {
   // Looked up per world: each is a trampoline until its first call, which
@@ -159,11 +161,13 @@ function createWorld(box2d, scratch, def) {
 
   // Ids index plain arrays of pointers; anything else (an unknown id, a
   // world destroyed and emptied) reads as a non-number.
+  /** @param {number} id @param {string} what @returns {number} a b2Body* */
   const body = (id, what) => {
     const b = bodies[id];
     if (typeof b !== 'number') throw unknownId(name, what, 'body', id);
     return b;
   };
+  /** @param {number} id @param {string} what @returns {number} a b2Joint* */
   const joint = (id, what) => {
     const j = joints[id];
     if (typeof j !== 'number') throw unknownId(name, what, 'joint', id);
@@ -174,6 +178,13 @@ function createWorld(box2d, scratch, def) {
   // each other, while the ground (group 0) still collides with all of them.
   const CREATURE_GROUP = -1;
 
+  /**
+   * @param {number} b  a b2Body*
+   * @param {number} shape  a b2Shape*
+   * @param {number} density
+   * @param {number} friction
+   * @param {number} group
+   */
   function addFixture(b, shape, density, friction, group) {
     const fd = scratch.fixtureDef;
     fdShape(fd, shape);
@@ -184,6 +195,15 @@ function createWorld(box2d, scratch, def) {
     createFixture(b, fd);
   }
 
+  /**
+   * @param {number} x
+   * @param {number} y
+   * @param {number} angle
+   * @param {number} shape  a b2Shape*
+   * @param {number} density
+   * @param {number} friction
+   * @returns {number} the body's id
+   */
   function addDynamic(x, y, angle, shape, density, friction) {
     const bd = scratch.dynamicDef;
     setVec(scratch.vecA, x, y);
@@ -199,6 +219,7 @@ function createWorld(box2d, scratch, def) {
 
   // Walks the body's contact edges: creature bodies make contacts only with
   // static bodies (the ground and the obstacles), never with each other.
+  /** @param {number} b  a b2Body* @param {boolean} obstaclesOnly */
   function touching(b, obstaclesOnly) {
     for (let edge = rawContactList(b); edge !== 0; edge = rawEdgeNext(edge)) {
       const other = rawEdgeOther(edge);
@@ -210,6 +231,7 @@ function createWorld(box2d, scratch, def) {
   // The points where a body touches the ground or an obstacle: each touching
   // contact's world manifold (its points, in the engine's float32), as many
   // as fit in out.
+  /** @param {number} b  a b2Body* @param {Float64Array} out @returns {number} */
   function contactPoints(b, out) {
     let k = 0;
     const cap = out.length >> 1;
@@ -260,6 +282,7 @@ function createWorld(box2d, scratch, def) {
         f32[at + 2 * i] = points[2 * (n - 1 - i)];
         f32[at + 2 * i + 1] = points[2 * (n - 1 - i) + 1];
       }
+      /** @param {number} i @param {number} k */
       const v = (i, k) => f32[at + 2 * i + k];
       setVec(scratch.vecA, 2 * v(0, 0) - v(1, 0), 2 * v(0, 1) - v(1, 1));
       setVec(scratch.vecB, 2 * v(n - 1, 0) - v(n - 2, 0), 2 * v(n - 1, 1) - v(n - 2, 1));

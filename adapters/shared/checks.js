@@ -71,26 +71,35 @@ export function checkJoint(engine, d) {
 export const unknownId = (engine, what, kind, id) => new RangeError(`${engine} ${what}: unknown ${kind} ${id}`);
 
 /**
- * Id → object lookups with a clear error for unknown ids.
+ * Id → object lookups with a clear error for unknown ids. B and J are what the
+ * engine holds for a body and a joint; a caller names them by the type it
+ * declares the registry with (inferred from that), else they stay unknown.
+ * @template [B=unknown]
+ * @template [J=unknown]
  * @param {string} engine
  */
 export function registry(engine) {
+  /** @type {B[]} */
   const bodies = [];
+  /** @type {J[]} */
   const joints = [];
   let destroyed = false;
   return {
     bodies,
     joints,
+    /** @param {number} id @param {string} what */
     body(id, what) {
       const b = bodies[id];
       if (b === undefined) throw unknownId(engine, what, 'body', id);
       return b;
     },
+    /** @param {number} id @param {string} what */
     joint(id, what) {
       const j = joints[id];
       if (j === undefined) throw unknownId(engine, what, 'joint', id);
       return j;
     },
+    /** @param {string} what */
     alive(what) {
       if (destroyed) throw new Error(`${engine} ${what}: world was destroyed`);
     },
