@@ -2,11 +2,18 @@
 // place, so that replay, render and evolve say it alike.
 import { SkelevoError, WALK_BARS, GAIT_BARS, findGaitLoop, loopPlaySeconds, goalWords, formatMass, formatLength } from '../lib/index.js';
 
+/** @typedef {{ write: (s: string) => unknown }} Out  a stream the commands print to */
+
+/** @param {number} x */
 export const fmt = (x) => (Number.isInteger(x) ? String(x) : x.toFixed(2));
 
-/** A fitness's terms in print order: the profile's, then the total. */
+/**
+ * A fitness's terms in print order: the profile's, then the total.
+ * @param {import('../lib/fitness/index.js').FitnessTerms} f
+ */
 export const termsOf = (f) => [...Object.keys(f).filter((k) => k !== 'total'), 'total'];
 
+/** @param {Out} out @param {import('../lib/fitness/index.js').FitnessTerms} f */
 export function printFitness(out, f) {
   for (const k of termsOf(f)) out.write(`  ${k.padEnd(12)}${f[k].toFixed(4).padStart(14)}\n`);
 }
@@ -22,6 +29,7 @@ export function printBody(out, { mode, range, drawn, evolved }) {
     + `size ${formatLength(evolved.size)} (drawn ${formatLength(drawn.size)})\n`);
   const ids = Object.keys(evolved.bones);
   const w = Math.max(4, ...ids.map((id) => id.length));
+  /** @param {string} e @param {string} d */
   const cell = (e, d) => `${e} (${d})`.padEnd(20);
   out.write(`  ${'bone'.padEnd(w)}  ${cell('length', 'drawn')}${cell('width', 'drawn')}${'mass (drawn)'}\n`);
   for (const id of ids) {
@@ -30,8 +38,13 @@ export function printBody(out, { mode, range, drawn, evolved }) {
   }
 }
 
-/** The gait metrics, one per line, in their units. */
+/**
+ * The gait metrics, one per line, in their units.
+ * @param {Out} out
+ * @param {import('../lib/gait/metrics.js').GaitMetrics} g
+ */
 export function printGait(out, g, words = goalWords()) {
+  /** @param {number | null} x @param {number} d */
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   out.write('gait:\n');
   out.write(`  upright     ${n(g.upright, 3)}  (share of steps with the head at 60% of its height or more)\n`);
@@ -46,9 +59,14 @@ export function printGait(out, g, words = goalWords()) {
   out.write(`  dutyFactors ${duty || '— (no bone touched the ground)'}\n`);
 }
 
-/** The walk verdict, each field against its bar. */
+/**
+ * The walk verdict, each field against its bar.
+ * @param {Out} out
+ * @param {import('../lib/gait/walk.js').WalkVerdict | null | undefined} w  none: nothing to print
+ */
 export function printWalk(out, w, words = goalWords()) {
   if (!w) return;
+  /** @param {number | null} x @param {number} d */
   const n = (x, d) => (x === null ? '—' : x.toFixed(d));
   const b = WALK_BARS;
   const legged = Array.isArray(w.feet) && w.feet.length > 0;
@@ -65,13 +83,19 @@ export function printWalk(out, w, words = goalWords()) {
   out.write(`  loopSeam    ${w.loopSeam === null ? '— (no gait cycle)' : `${(w.loopSeam * 100).toFixed(2)}%`}  (at most ${b.loopSeam * 100}% of its size)\n`);
 }
 
-/** What the feet did, each measure against what a walk does. */
+/**
+ * What the feet did, each measure against what a walk does.
+ * @param {Out} out
+ * @param {import('../lib/gait/walk.js').WalkVerdict} w  a legged creature's: it has feet
+ */
 function printFeet(out, w) {
+  /** @param {number | null | undefined} x */
   const pc = (x) => (x === null || x === undefined ? '—' : `${(x * 100).toFixed(0)}%`);
+  /** @param {number | null | undefined} x @param {number} d */
   const n = (x, d) => (x === null || x === undefined ? '—' : x.toFixed(d));
   const g = GAIT_BARS;
   out.write(`  gait        ${w.gait ?? '—'}  (walk, run, hop, skip, crawl or none, from the feet below)\n`);
-  out.write(`  feet        ${w.feet.map((f) => `${f.id} ${f.duty.toFixed(2)}`).join(', ')}  (each foot's share of the time on the ground; a walk's are ${g.walkDuty} or more)\n`);
+  out.write(`  feet        ${/** @type {{ id: string, duty: number }[]} */ (w.feet).map((f) => `${f.id} ${f.duty.toFixed(2)}`).join(', ')}  (each foot's share of the time on the ground; a walk's are ${g.walkDuty} or more)\n`);
   out.write(`  flight      ${pc(w.flight)}  (no foot on the ground; a walk's is ${g.walkFlight * 100}% at most)\n`);
   const phase = w.phase && w.phase.length > 1 ? w.phase.slice(1).map((p) => n(p, 2)).join(', ') : '—';
   out.write(`  phase       ${phase}  (where in the first foot's stride each other foot lands; a walk's footfalls are evenly spaced)\n`);
@@ -87,7 +111,12 @@ function printFeet(out, w) {
  */
 export const LOOP_CUTS = ['past-goal', 'before-goal'];
 
-/** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
+/**
+ * A replay's gait loop, reported on stdout; a refusal names the elite's file.
+ * @param {import('../lib/run/render-replay.js').Replay} replay
+ * @param {string} file
+ * @param {number} tolerance
+ */
 export function gaitLoopOf(replay, file, tolerance) {
   let loop;
   try {

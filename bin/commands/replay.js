@@ -24,6 +24,18 @@ export function register(program) {
     .action(replay);
 }
 
+/**
+ * @typedef {object} ReplayFlags  replay's flags, as commander parsed them
+ * @property {string} [engine]
+ * @property {boolean} json
+ * @property {number} [terrainSeed]
+ * @property {number} [perturbTrials]
+ * @property {number} [perturb]
+ * @property {number} perturbSeed
+ * @property {number} [cell]
+ */
+
+/** @param {string} path @param {ReplayFlags} o @param {import('commander').Command} cmd */
 async function replay(path, o, cmd) {
   // a flag that would do nothing in this combination is refused, not ignored
   if (cmd.getOptionValueSource('perturbSeed') === 'cli' && !(o.perturbTrials ?? o.perturb)) {
@@ -41,8 +53,10 @@ async function replay(path, o, cmd) {
   const walk = r.unseen ? null : judgeWalk(elite, engine);
   const out = process.stdout;
   // an evolved body is part of what was replayed: the drawn one is in the file beside it
+  // the document passed its schema; one with a drawn model names how its body evolves
+  const eliteDoc = /** @type {{ config: { body: string, bodyRange?: number } }} */ (elite.document);
   const body = elite.drawnModel ? {
-    mode: elite.document.config.body, range: elite.document.config.bodyRange ?? DEFAULT_BODY_RANGE, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model),
+    mode: eliteDoc.config.body, range: eliteDoc.config.bodyRange ?? DEFAULT_BODY_RANGE, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model),
   } : null;
   if (o.json) {
     const { steps, goalReached, headTouched, maxDistance } = r.result;
@@ -51,19 +65,20 @@ async function replay(path, o, cmd) {
       fitness: r.result.fitness, gait: r.result.gait, walk, steps, goalReached, headTouched, maxDistance,
       matches: r.unseen ? null : r.matches, engine: engine.name, recordedEngine: elite.engine?.name ?? null,
       ...(robustness ? { robustness } : {}),
-      ...(body ? { body: { ...body, range: elite.document.config.bodyRange } } : {}),
+      ...(body ? { body: { ...body, range: eliteDoc.config.bodyRange } } : {}),
     })}\n`);
     return;
   }
   // "goal" means one thing: a climb's and a jump's are the task's; under locomotion the goal distance is a marker
   const words = goalWords(elite.config.task, elite.config.fitness);
+  /** @param {boolean} ok */
   const reached = (ok) => (ok ? words.done : words.notDone);
   if (r.unseen) {
     out.write(`${elite.model.name} on ${terrain.kind} seed ${terrain.seed} (unseen): ${r.result.steps} steps, `
       + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
     if (body) printBody(out, body);
     printFitness(out, r.result.fitness);
-    printGait(out, r.result.gait, words);
+    printGait(out, /** @type {import('../../lib/gait/metrics.js').GaitMetrics} */ (r.result.gait), words); // replayed with gait: true
     printRobustness(robustness, words);
     return;
   }
@@ -83,12 +98,16 @@ async function replay(path, o, cmd) {
     return;
   }
   printFitness(out, r.result.fitness);
-  printGait(out, r.result.gait, words);
+  printGait(out, /** @type {import('../../lib/gait/metrics.js').GaitMetrics} */ (r.result.gait), words); // replayed with gait: true
   printWalk(out, walk, words);
   out.write('fitness matches the recording exactly\n');
   printRobustness(robustness, words);
 }
 
+/**
+ * @param {import('../../lib/run/robustness.js').Robustness | null} robustness
+ * @param {import('../../lib/fitness/goal-words.js').GoalWords} words
+ */
 function printRobustness(robustness, words) {
   if (!robustness) return;
   const { trials, reached, walked, seed, gait: g } = robustness;
