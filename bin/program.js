@@ -57,7 +57,7 @@ export function createProgram(io = {}) {
   const output = {
     writeOut: io.writeOut ?? ((s) => process.stdout.write(s)),
     writeErr: io.writeErr ?? ((s) => process.stderr.write(s)),
-    outputError: (str, write) => write(usageLine(str)),
+    outputError: (/** @type {string} */ str, /** @type {(s: string) => void} */ write) => write(usageLine(str)),
   };
   const program = new Command()
     .name('skelevo')
@@ -90,7 +90,8 @@ export async function runCli(argv, io = {}) {
       writeErr(`skelevo: ${e}\n`);
       return e.exitCode;
     }
-    writeErr(`skelevo: internal error (please report it): ${e?.stack ?? e}\n`);
+    // anything may be thrown: an Error's stack says most
+    writeErr(`skelevo: internal error (please report it): ${/** @type {{ stack?: string } | null | undefined} */ (e)?.stack ?? e}\n`);
     return 1;
   }
 }

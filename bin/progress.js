@@ -2,7 +2,20 @@
 // (CI logs and pipes get one readable line per generation). Generations are
 // numbered from 0, as in every file a run writes, the summary and the plot;
 // the count done is shown beside the number.
-import cliProgress from 'cli-progress';
+import { createRequire } from 'node:module';
+
+// cli-progress ships no types: it is required (the same module object the
+// default import gave) and typed as far as this file uses it.
+/**
+ * @typedef {object} SingleBar
+ * @property {(total: number, start: number, payload: Record<string, string | number>) => void} start
+ * @property {(value: number, payload: Record<string, string | number>) => void} update
+ * @property {() => void} stop
+ * @typedef {object} CliProgress
+ * @property {new (options: object, preset: object) => SingleBar} SingleBar
+ * @property {{ shades_classic: object }} Presets
+ */
+const cliProgress = /** @type {CliProgress} */ (createRequire(import.meta.url)('cli-progress'));
 
 /**
  * @param {{ total: number, unit?: 'generations' | 'evaluations', quiet: boolean, stream: NodeJS.WriteStream }} options
@@ -20,6 +33,7 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
     }, cliProgress.Presets.shades_classic);
     bar.start(total, 0, { generation: '-', elite: '-', mean: '-', label: 'goal', goal: 'no' });
     return {
+      /** @param {import('../lib/run/evolve.js').GenerationReport} r @param {number} evaluations */
       update(r, evaluations) {
         bar.update(byEvaluations ? Math.min(total, evaluations) : r.generation + 1, { generation: r.generation, elite: r.elite.toFixed(0), mean: r.mean.toFixed(0), ...verdict(r) });
       },
@@ -27,6 +41,7 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
     };
   }
   return {
+    /** @param {import('../lib/run/evolve.js').GenerationReport} r @param {number} evaluations */
     update(r, evaluations) {
       stream.write(`${byEvaluations ? `evals ${evaluations}/${total} gen ${r.generation}` : `gen ${r.generation} (${r.generation + 1}/${total})`} elite ${r.elite.toFixed(1)} best ${r.best.toFixed(1)} `
         + `mean ${r.mean.toFixed(1)} worst ${r.worst.toFixed(1)} ${Object.values(verdict(r)).join(' ')} (${r.seconds.toFixed(2)} s)\n`);

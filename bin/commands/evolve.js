@@ -39,9 +39,20 @@ export function register(program) {
     .action(evolve);
 }
 
+/**
+ * evolve's flags, as commander parsed them: these, and the run flags (RUN_FLAGS) by their attribute names.
+ * @typedef {{
+ *   preset?: string, skeleton?: string, config?: string, engine: string, workers: number | 'auto', threads?: number | 'auto',
+ *   queue?: string, evalTimeout: number, renderEvery?: number, out?: string, resume?: string, checkpointEvery: number,
+ *   force: boolean, quiet: boolean, terrain?: string, terrainSeed?: number,
+ * } & Record<string, unknown>} EvolveFlags
+ */
+
+/** @param {EvolveFlags} o @param {import('commander').Command} cmd */
 async function evolve(o, cmd) {
   // Only what the user typed: defaults are the library's to apply, and a
   // resumed run must be told only what it may change.
+  /** @param {string} k */
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
   const workers = o.threads ?? o.workers;
   const run = await namingFlags(() => {
@@ -80,7 +91,8 @@ async function evolve(o, cmd) {
       onGeneration: (s) => progress?.update(s.report, s.evaluations),
     }), { workers: given('threads') ? '--threads' : '--workers' });
   } finally {
-    progress?.stop();
+    // onStart may have set it: the checker does not see the callback run
+    /** @type {ReturnType<typeof createProgress> | null} */ (progress)?.stop();
     process.off('SIGINT', onSignal);
     process.off('SIGTERM', onSignal);
   }
@@ -91,7 +103,12 @@ async function evolve(o, cmd) {
   }
 }
 
-/** What the run is, once everything is checked. */
+/**
+ * What the run is, once everything is checked.
+ * @param {Parameters<NonNullable<import('../../lib/node/runs/run.js').RunOptions['onStart']>>[0]} r
+ * @param {string | undefined} queue
+ * @param {number | 'auto'} workers
+ */
 function startLine(r, queue, workers) {
   const controller = r.config.controller !== 'open-loop' ? ` and the ${r.config.controller} controller` : '';
   const where = queue ? `queue workers via ${redactUrl(queue)}` : r.threads === 1 ? 'the main thread'
@@ -102,6 +119,11 @@ function startLine(r, queue, workers) {
     + `${r.resumed ? `resuming from its checkpoint in ${r.outDir}` : `seed ${r.config.seed}, into ${r.outDir}`}`;
 }
 
+/**
+ * @param {string} name
+ * @param {import('../../lib/node/runs/run.js').RunOnDisk} result
+ * @param {import('../../lib/run/config.js').RunConfig} config
+ */
 function printSummary(name, result, config) {
   const e = result.elite;
   if (!e) return;
@@ -115,7 +137,7 @@ function printSummary(name, result, config) {
   printFitness(out, e.fitness);
   printWalk(out, e.walk, words);
   // an archive's pictures are drawn only where node-canvas is: named when they were
-  const pictures = result.files.archive ? ['archive.png', 'gallery.gif'].map((f) => join(dirname(result.files.archive), f)).filter((f) => existsSync(f)) : [];
+  const pictures = result.files.archive ? ['archive.png', 'gallery.gif'].map((f) => join(dirname(/** @type {string} */ (result.files.archive)), f)).filter((f) => existsSync(f)) : [];
   const written = [result.files.elite, result.files.generations, result.files.config, result.files.archive, ...pictures].filter(Boolean);
   out.write(`wrote ${written.join(', ')}\n`);
 }

@@ -9,7 +9,7 @@ export function register(program) {
       for (const name of listPresets()) {
         const m = loadPreset(name);
         process.stdout.write(`${name.padEnd(10)} ${String(m.joints.length).padStart(2)} joints, ${m.bones.length} bones, `
-          + `body ${formatLength(bodyLength(m))}, ${formatMass(m.mass)}, goal ${m.goal.distance} m  ${m.document.description ?? ''}\n`);
+          + `body ${formatLength(bodyLength(m))}, ${formatMass(m.mass)}, goal ${m.goal.distance} m  ${/** @type {{ description?: string }} */ (m.document).description ?? ''}\n`);
       }
     });
 }

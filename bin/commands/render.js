@@ -48,7 +48,35 @@ export function register(program) {
     }));
 }
 
+/**
+ * @typedef {object} RenderFlags  render's flags, as commander parsed them
+ * @property {string} out
+ * @property {'png' | 'gif' | 'both' | 'svg' | 'spritesheet'} format
+ * @property {boolean} loop
+ * @property {boolean} footfalls
+ * @property {string} loopCut
+ * @property {number} seamTolerance
+ * @property {boolean} film
+ * @property {number} filmSeconds
+ * @property {number} fps
+ * @property {number} [width]
+ * @property {number} [height]
+ * @property {number} [columns]
+ * @property {boolean} [transparent]
+ * @property {boolean} [opaque]
+ * @property {number} [hold]
+ * @property {string} [engine]
+ * @property {number | 'auto'} threads
+ * @property {number | 'auto'} [workers]
+ * @property {number} [perturbTrial]
+ * @property {number} perturbSeed
+ * @property {number} [cell]
+ * @property {boolean} allowMismatch
+ */
+
+/** @param {string} path @param {RenderFlags} o @param {import('commander').Command} cmd */
 async function render(path, o, cmd) {
+  /** @param {string} k */
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
   const threads = o.workers ?? o.threads;
   if (given('perturbSeed') && !o.perturbTrial) throw new SkelevoError('is for --perturb-trial (the disturbances of a disturbed replay): give --perturb-trial, or leave it out', { path: '--perturb-seed' });
@@ -79,7 +107,8 @@ async function render(path, o, cmd) {
   if (o.allowMismatch) noteMismatch(elite, engine, replay, file);
   if (o.perturbTrial) {
     const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
-    replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
+    // recordEvery: 1 records the trajectory
+    replay = { ...replay, trajectory: /** @type {import('../../lib/simulation/trajectory.js').Trajectory} */ (result.trajectory), fitness: result.fitness };
     process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
       + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
   }
@@ -115,15 +144,22 @@ async function render(path, o, cmd) {
   }
 }
 
-/** One meaning for both words, whatever the format: which one is the default is the format's. */
+/** One meaning for both words, whatever the format: which one is the default is the format's. @param {RenderFlags} o */
 const transparentOf = (o) => o.transparent ?? (o.opaque ? false : o.format === 'spritesheet');
 
+/**
+ * @param {string} path
+ * @param {RenderFlags} o
+ * @param {(k: string) => boolean} given
+ * @param {number | 'auto'} threads
+ */
 async function film(path, o, given, threads) {
-  for (const flag of ['loop', 'footfalls', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag] !== undefined && o[flag] !== false) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
+  for (const flag of /** @type {const} */ (['loop', 'footfalls', 'columns', 'opaque', 'transparent', 'perturbTrial'])) if (o[flag] !== undefined && o[flag] !== false) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
   if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
   const { elites, complete } = readRunElites(path);
   if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
-  const engine = await engineForElite(elites.at(-1), o.engine);
+  // readRunElites gives at least the run's last elite
+  const engine = await engineForElite(/** @type {import('../../lib/run/elite.js').ParsedElite} */ (elites.at(-1)), o.engine);
   const file = join(o.out, 'film.gif');
   const r = await renderFilm(elites, engine, file, {
     seconds: o.filmSeconds, fps: o.fps, threads, ...(o.hold !== undefined ? { holdEnd: o.hold } : {}),
@@ -146,7 +182,13 @@ export function preparedOrNamed(...args) {
   }
 }
 
-/** Under --allow-mismatch, what the file claims against what is drawn, on stderr. */
+/**
+ * Under --allow-mismatch, what the file claims against what is drawn, on stderr.
+ * @param {import('../../lib/run/elite.js').ParsedElite} elite
+ * @param {import('../../lib/simulation/physics-adapter.js').Engine} engine
+ * @param {import('../../lib/run/render-replay.js').Replay} replay
+ * @param {string} file
+ */
 export function noteMismatch(elite, engine, replay, file) {
   const recorded = elite.fitness.total, replayed = replay.fitness.total;
   if (recorded === replayed) return;

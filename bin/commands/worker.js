@@ -18,7 +18,7 @@ export function register(program) {
     .option('--engine <path>', 'also run jobs of runs on this adapter module (relative to this directory; repeatable). '
       + `Built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}. A run names its engine by adapter name, never by path`, (v, all = []) => [...all, v])
     .action(async (o) => {
-      const log = (line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
+      const log = (/** @type {string} */ line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
       const threads = o.workers ?? o.threads;
       const w = await namingFlags(() => startQueueWorker({
         url: o.queue, engines: o.engine ?? [], concurrency: o.concurrency ?? 2 * threads, threads,
