@@ -46,7 +46,7 @@ export function extentBoxes(extents) {
   return { lefts, rights };
 }
 
-/** Two sorted lists as one, in linear time. */
+/** Two sorted lists as one, in linear time. @param {Float64Array} a @param {Float64Array} b */
 function merged(a, b) {
   if (!a.length) return b;
   if (!b.length) return a;
@@ -57,7 +57,7 @@ function merged(a, b) {
   return out;
 }
 
-/** Whether a list is sorted (the obstacles of a generator are left to right; a check costs one pass). */
+/** Whether a list is sorted (the obstacles of a generator are left to right; a check costs one pass). @param {Float64Array} a */
 const isSorted = (a) => {
   for (let i = 1; i < a.length; i++) if (a[i] < a[i - 1]) return false;
   return true;
@@ -69,7 +69,9 @@ const isSorted = (a) => {
  * @returns {Boxes}
  */
 export function allBoxes(sets) {
+  /** @type {Float64Array} */
   let lefts = new Float64Array(0);
+  /** @type {Float64Array} */
   let rights = new Float64Array(0);
   for (const s of sets) {
     lefts = merged(lefts, isSorted(s.lefts) ? s.lefts : Float64Array.from(s.lefts).sort());

@@ -28,7 +28,7 @@ export function generate({ width, depth }, frame, random, p) {
   return { obstacles: [] };
 }
 
-/** @param {ReturnType<import('./path.js').createPath>} p */
+/** @param {ReturnType<import('./path.js').createPath>} p @param {number} width @param {number} depth */
 export function pit(p, width, depth) {
   p.wall(-depth).flat(width).wall(depth);
 }

@@ -57,6 +57,8 @@ function firstAtOrAfter(p, x) {
 /**
  * The highest point of the polyline over [x0, x1].
  * @param {ArrayLike<number>} p
+ * @param {number} x0
+ * @param {number} x1
  */
 export function highestOver(p, x0, x1) {
   let h = Math.max(heightAt(p, x0), heightAt(p, x1));
@@ -69,6 +71,8 @@ const EPS = 1e-6;
 /**
  * Whether a point lies strictly inside a convex polygon (corners in order).
  * @param {number[][]} poly
+ * @param {number} x
+ * @param {number} y
  */
 function insideConvex(poly, x, y) {
   let sign = 0;
@@ -83,6 +87,7 @@ function insideConvex(poly, x, y) {
   return true;
 }
 
+/** The distance from (px, py) to the segment from (ax, ay) to (bx, by). @param {number} px @param {number} py @param {number} ax @param {number} ay @param {number} bx @param {number} by */
 function segmentDistance(px, py, ax, ay, bx, by) {
   const dx = bx - ax, dy = by - ay;
   const len2 = dx * dx + dy * dy;
@@ -116,6 +121,9 @@ export function boxOverlap(p, corners) {
  * Whether a circle overlaps or touches the solid below the polyline: its
  * centre below it, or a segment closer than its radius.
  * @param {ArrayLike<number>} p
+ * @param {number} x
+ * @param {number} y
+ * @param {number} r
  */
 export function circleOverlaps(p, x, y, r) {
   if (y < lowestAt(p, x)) return true;

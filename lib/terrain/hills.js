@@ -44,6 +44,9 @@ export function generate({ amplitude, wavelength }, frame, random, path) {
 /**
  * A half cosine from the path's height to h1 over `span`.
  * @param {ReturnType<import('./path.js').createPath>} p
+ * @param {number} span
+ * @param {number} h1
+ * @param {number} maxSegment
  */
 export function hump(p, span, h1, maxSegment) {
   const x0 = p.x, h0 = p.y;

@@ -29,7 +29,7 @@ export const TERRAIN_KINDS = Object.freeze(['flat', ...Object.keys(GENERATORS)])
 /** Kinds drawn from a seed (flat and polyline are the same every time). */
 export const SEEDED_KINDS = Object.freeze(['hills', 'stairs', 'gaps', 'stumps', 'course']);
 
-/** A setting of a kind that scales its features rather than sizing them, and so is not in body lengths. */
+/** A setting of a kind that scales its features rather than sizing them, and so is not in body lengths. @param {string} key */
 export const isFactor = (key) => key === 'difficulty';
 
 /**
@@ -41,7 +41,7 @@ export const isFactor = (key) => key === 'difficulty';
  * @returns {Record<string, Record<string, unknown>>}
  */
 export function terrainParamSpecs(kind) {
-  const gen = /** @type {Record<string, any> | undefined} */ (GENERATORS[kind]);
+  const gen = /** @type {Record<string, any> | undefined} */ (/** @type {Record<string, Generator | undefined>} */ (GENERATORS)[kind]);
   return Object.fromEntries(Object.entries(gen?.PARAMS ?? {}).map(([k, p]) => {
     if (typeof p !== 'string') return [k, p];
     const v = gen?.DEFAULTS[k];
@@ -90,6 +90,14 @@ const BUILD_POINTS = 2 * LIBRARY_LIMITS.terrainPoints;
  */
 
 /**
+ * A generated kind's module (GENERATORS), as this file calls it: DEFAULTS, its sizes in L (a factor as it
+ * is); generate, on the kind's own params (a method, so each module's narrower params fit), polyline's on
+ * its points alone, giving the ground, the others drawing theirs on the path from the frame and the random source.
+ * @typedef {{ DEFAULTS: Readonly<Record<string, number>>, generate(params: Record<string, any>, frame?: Frame,
+ *   random?: import('../support/random.js').Random, path?: import('./path.js').Path): { ground?: number[], obstacles: number[][] } }} Generator
+ */
+
+/**
  * Fills in a terrain's defaults for a creature of size L.
  * @param {any} doc  world.terrain as the schema checked it
  * @param {{ L: number, front: number }} creature  its size and its front (largest x)
@@ -99,7 +107,7 @@ export function resolveTerrainSpec(doc, { L, front }) {
   const kind = doc?.kind ?? 'flat';
   if (kind === 'flat') return { kind, params: {} };
   if (kind === 'polyline') return { kind, params: { points: doc.points } };
-  const gen = GENERATORS[kind];
+  const gen = /** @type {Record<string, Generator>} */ (GENERATORS)[kind]; // a generated kind: the schema checked it
   const params = Object.fromEntries(Object.entries(gen.DEFAULTS).map(([k, v]) => [k, doc[k] ?? (isFactor(k) ? v : v * L)]));
   return { kind, seed: doc.seed ?? DEFAULT_TERRAIN_SEED, start: doc.start ?? front + RUNWAY * L, params };
 }
@@ -114,20 +122,24 @@ export function resolveTerrainSpec(doc, { L, front }) {
  */
 export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed = spec.seed) {
   if (spec.kind === 'flat') return null;
-  const gen = GENERATORS[spec.kind];
+  const gen = /** @type {Record<string, Generator>} */ (GENERATORS)[spec.kind]; // not flat: a generated kind
+  /** @type {number[]} */
   let ground;
+  /** @type {number[][]} */
   let obstacles = [];
   if (spec.kind === 'polyline') {
-    ground = gen.generate(spec.params).ground;
+    ground = /** @type {number[]} */ (gen.generate(spec.params).ground); // polyline's generator gives the ground itself
   } else {
-    const frame = { start: spec.start, end: Math.max(goalX, spec.start) + END_MARGIN * L, goalX: Math.max(goalX, spec.start + L), L };
+    // every generated kind's spec has a start, and every one but polyline's a seed (resolveTerrainSpec)
+    const start = /** @type {number} */ (spec.start);
+    const frame = { start, end: Math.max(goalX, start) + END_MARGIN * L, goalX: Math.max(goalX, start + L), L };
     const tooMany = () => {
-      const e = new SkeletonError(`the ${spec.kind} would need more than ${maxPoints} points of ground from x = ${+spec.start.toFixed(3)} to ${+frame.end.toFixed(3)} m: `
+      const e = new SkeletonError(`the ${spec.kind} would need more than ${maxPoints} points of ground from x = ${+start.toFixed(3)} to ${+frame.end.toFixed(3)} m: `
         + 'begin it nearer the creature (start), bring the goal nearer, or make its features larger', { path: 'world.terrain' });
       throw Object.assign(e, { limit: 'terrainPoints' });
     };
-    const path = createPath(spec.start, 0, { maxPoints, tooMany });
-    ({ obstacles } = gen.generate(spec.params, frame, createRandom(seed), path));
+    const path = createPath(start, 0, { maxPoints, tooMany });
+    ({ obstacles } = gen.generate(spec.params, frame, createRandom(/** @type {number} */ (seed)), path));
     ground = path.points();
   }
   const far = [-FAR, ground[1], ...ground, FAR, ground[ground.length - 1]];
@@ -144,7 +156,7 @@ export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed 
   }
   return {
     kind: spec.kind,
-    seed: spec.kind === 'polyline' ? null : seed,
+    seed: spec.kind === 'polyline' ? null : /** @type {number} */ (seed),
     ground: Float64Array.from(far),
     obstacles: obstacles.map((o) => Float64Array.from(o)),
     surface: Float64Array.from(withObstacles(far, obstacles)),
@@ -155,6 +167,9 @@ export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed 
  * The ground with each obstacle's outline in place of the ground under it.
  * Obstacles stand on level ground whose points include their feet, and do
  * not overlap (the generators make them so).
+ * @param {number[]} ground
+ * @param {number[][]} obstacles
+ * @returns {number[]}
  */
 function withObstacles(ground, obstacles) {
   if (!obstacles.length) return ground;

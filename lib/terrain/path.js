@@ -7,11 +7,22 @@
 export const MIN_SEGMENT = 0.005;
 
 /**
+ * @typedef {object} Path  a polyline under construction; each method returns the path, to chain
+ * @property {number} x  the last point's
+ * @property {number} y
+ * @property {(nx: number, ny: number) => Path} lineTo
+ * @property {(length: number) => Path} flat
+ * @property {(dy: number) => Path} wall
+ * @property {() => number[]} points
+ */
+
+/**
  * @param {number} x
  * @param {number} y
  * @param {{ maxPoints?: number, tooMany?: () => never }} [limit]  a generator asks for at most
  *   this many points (every call counts, kept or not, so that features too small to
  *   advance cannot loop for ever); `tooMany` throws when it asks for more
+ * @returns {Path}
  */
 export function createPath(x, y, { maxPoints = Infinity, tooMany = () => { throw new RangeError(`a terrain path of more than ${maxPoints} points`); } } = {}) {
   const pts = [x, y];
@@ -19,7 +30,7 @@ export function createPath(x, y, { maxPoints = Infinity, tooMany = () => { throw
   const path = {
     get x() { return pts[pts.length - 2]; },
     get y() { return pts[pts.length - 1]; },
-    /** Adds a point (x >= the last one's). */
+    /** Adds a point (x >= the last one's). @param {number} nx @param {number} ny @returns {Path} */
     lineTo(nx, ny) {
       if (++asked > maxPoints) tooMany();
       const lx = pts[pts.length - 2];
@@ -29,9 +40,9 @@ export function createPath(x, y, { maxPoints = Infinity, tooMany = () => { throw
       pts.push(nx, ny);
       return path;
     },
-    /** A level stretch of `length` m. */
+    /** A level stretch of `length` m. @param {number} length @returns {Path} */
     flat(length) { return path.lineTo(path.x + length, path.y); },
-    /** A vertical wall up (dy > 0) or down. */
+    /** A vertical wall up (dy > 0) or down. @param {number} dy @returns {Path} */
     wall(dy) { return path.lineTo(path.x, path.y + dy); },
     /** @returns {number[]} x0, y0, x1, y1, … */
     points: () => pts.slice(),

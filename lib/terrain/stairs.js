@@ -34,6 +34,9 @@ export function generate({ stepHeight, stepDepth }, frame, random, p) {
 /**
  * `n` steps, each a wall of `dy` then a tread of `depth`.
  * @param {ReturnType<import('./path.js').createPath>} p
+ * @param {number} n
+ * @param {number} dy
+ * @param {number} depth
  */
 export function flight(p, n, dy, depth) {
   for (let i = 0; i < n; i++) p.wall(dy).flat(depth);

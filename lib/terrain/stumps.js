@@ -33,6 +33,8 @@ export function generate({ height, width }, frame, random, p) {
 /**
  * A stump standing on the path where it is, and the level ground under it.
  * @param {ReturnType<import('./path.js').createPath>} p
+ * @param {number} height
+ * @param {number} width
  * @returns {number[]} the stump's outline, left to right, feet on the ground
  */
 export function stump(p, height, width) {
