@@ -87,11 +87,11 @@ function sampledPoses(t, loop) {
   // A loop's keys are timed over its played length (whole centiseconds, as
   // its GIF and sprite atlas play it): the recorded steps spaced evenly over
   // it, so that the animation lasts what every other output says.
-  if (loop) return { first, count, poses: out, time: (i) => (i * loopCentiseconds(loop)) / (100 * loop.length) };
-  return { first, count, poses: out, time: (i) => (t.steps[first + i] - t.steps[first]) * t.timeStep };
+  if (loop) return { first, count, poses: out, time: (/** @type {number} */ i) => (i * loopCentiseconds(loop)) / (100 * loop.length) };
+  return { first, count, poses: out, time: (/** @type {number} */ i) => (t.steps[first + i] - t.steps[first]) * t.timeStep };
 }
 
-/** An angle difference in (−π, π]. */
+/** An angle difference in (−π, π]. @param {number} d */
 function wrap(d) {
   const r = d - 2 * Math.PI * Math.round(d / (2 * Math.PI));
   return r <= -Math.PI ? r + 2 * Math.PI : r;
@@ -109,6 +109,7 @@ export function reduceKeys(channels, count) {
   if (channels.every((c) => c.tolerance === 0)) return Array.from({ length: count }, (_, i) => i);
   const keys = [0];
   let a = 0;
+  /** @param {number} a @param {number} b */
   const fits = (a, b) => {
     for (const { values, tolerance } of channels) {
       for (let i = a + 1; i < b; i++) {
@@ -127,9 +128,10 @@ export function reduceKeys(channels, count) {
   return keys;
 }
 
+/** @param {KeyframeOptions} o */
 function checkOptions(o) {
   refuseUnknown(o, Object.keys(KEYFRAME_DEFAULTS));
-  for (const k of ['position', 'rotation']) {
+  for (const k of /** @type {const} */ (['position', 'rotation'])) {
     if (!(o[k] >= 0 && o[k] <= 10)) throw new ConfigError(`expected a tolerance in [0, 10], found ${o[k]}`, { path: k });
   }
 }
@@ -168,9 +170,16 @@ export function keyframeAnimation(replay, options = {}) {
   };
 }
 
-/** The bones reordered so that each comes after its parent (Spine requires it). */
+/**
+ * The bones reordered so that each comes after its parent (Spine requires it).
+ * @template {{ id: string, parent: string | null }} B
+ * @param {B[]} bones
+ * @returns {B[]}
+ */
 function parentsFirst(bones) {
+  /** @type {B[]} */
   const out = [];
+  /** @type {Set<string>} */
   const placed = new Set();
   while (out.length < bones.length) {
     const before = out.length;
@@ -219,6 +228,7 @@ export function spineAnimation(doc, options = {}) {
     throw new ConfigError('expected every frame (tolerance 0): Spine\'s keys are reduced in each bone\'s own frame, from all of them', { path: 'tolerance' });
   }
   const byId = new Map(doc.bones.map((b) => [b.id, b]));
+  /** @type {Map<string, string>} */
   const names = new Map();
   const used = new Set(['root']);
   for (const b of doc.bones) {
@@ -246,35 +256,41 @@ export function spineAnimation(doc, options = {}) {
     }
     return { x, y, r };
   });
+  /** @param {number} v */
   const round = (v) => Math.round(v * 1e4) / 1e4;
   const bones = [{ name: 'root' }, ...doc.bones.map((b, k) => ({
     name: names.get(b.id), parent: b.parent === null ? 'root' : names.get(b.parent),
-    ...(b.kind === 'box' ? { length: round(b.length * scale) } : {}),
+    ...(b.kind === 'box' ? { length: round(/** @type {number} */ (b.length) * scale) } : {}),
     x: round(local[k].x[0]), y: round(local[k].y[0]), rotation: round(local[k].r[0]),
   }))];
   // Slots are Spine's draw order: the far limbs of mirrored pairs first (behind the body), tinted darker
   // (FAR_TINT), so that attachments a user adds show which limb leads, as skelevo's own frames do.
   const slots = [...doc.bones.filter((b) => b.side === 'far'), ...doc.bones.filter((b) => b.side !== 'far')]
     .map((b) => ({ name: names.get(b.id), bone: names.get(b.id), attachment: names.get(b.id), ...(b.side === 'far' ? { color: FAR_TINT } : {}) }));
+  /** @type {Record<string, object>} */
   const attachments = {};
   for (const b of doc.bones) {
     let vertices;
+    // a box's track has its length and width, the head's its radius; every bone was named above
+    const name = /** @type {string} */ (names.get(b.id));
     if (b.kind === 'box') {
-      const l = b.length * scale, w = (b.width * scale) / 2;
+      const l = /** @type {number} */ (b.length) * scale, w = (/** @type {number} */ (b.width) * scale) / 2;
       vertices = [0, -w, l, -w, l, w, 0, w];
     } else {
       vertices = [];
-      for (let k = 0; k < 12; k++) vertices.push(cos((k * Math.PI) / 6) * b.radius * scale, sin((k * Math.PI) / 6) * b.radius * scale);
+      const radius = /** @type {number} */ (b.radius);
+      for (let k = 0; k < 12; k++) vertices.push(cos((k * Math.PI) / 6) * radius * scale, sin((k * Math.PI) / 6) * radius * scale);
     }
-    attachments[names.get(b.id)] = { [names.get(b.id)]: { type: 'boundingbox', vertexCount: vertices.length / 2, vertices: vertices.map(round) } };
+    attachments[name] = { [name]: { type: 'boundingbox', vertexCount: vertices.length / 2, vertices: vertices.map(round) } };
   }
+  /** @type {Record<string, object>} */
   const timelines = {};
   doc.bones.forEach((b, k) => {
     const L = local[k];
     const rotateKeys = reduceKeys([{ values: L.r, tolerance: tolerance.rotation }], frames);
     const translateKeys = reduceKeys([{ values: L.x, tolerance: tolerance.position }, { values: L.y, tolerance: tolerance.position }], frames);
-    const time = (i) => round(b.keys.time[i]);
-    timelines[names.get(b.id)] = {
+    const time = (/** @type {number} */ i) => round(b.keys.time[i]);
+    timelines[/** @type {string} */ (names.get(b.id))] = {
       rotate: rotateKeys.map((i) => ({ time: time(i), value: round(L.r[i] - L.r[0]) })),
       translate: translateKeys.map((i) => ({ time: time(i), x: round(L.x[i] - L.x[0]), y: round(L.y[i] - L.y[0]) })),
     };

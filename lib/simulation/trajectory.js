@@ -9,7 +9,7 @@ import { findLegs, alongBone, limbSides } from '../creature/legs.js';
  * @typedef {object} Trajectory
  * @property {number} timeStep   s per physics step
  * @property {number} every      steps between recorded frames (the last frame may be closer)
- * @property {{ kind: 'box' | 'circle', id: string, parent: number, halfLength?: number, halfWidth?: number, radius?: number, side?: 'near' | 'far' }[]} bodies
+ * @property {TrajectoryBody[]} bodies
  *   bones in skeleton order, then the head; `parent` is the index of the body
  *   it is jointed to (-1 for the torso), the joint sitting at a bone's `from` end; `side`: of a pair of
  *   mirrored limbs, the near or the far one (lib/creature/legs.js limbSides), which renderers shade apart
@@ -25,6 +25,13 @@ import { findLegs, alongBone, limbSides } from '../creature/legs.js';
  *   contact points with the ground lie at that frame (the least and the greatest, in units of the bone's half
  *   length from its centre: −1 its `from` end, +1 its `to` end), NaN for a bone that touches nothing
  * @property {TrajectoryLeg[]} [legs]  with contacts recorded: the creature's legs
+ */
+
+/**
+ * A body as a trajectory draws it: a bone's box (m, half sizes) or the head's circle, told apart by `kind`.
+ * @typedef {{ id: string, parent: number, side?: 'near' | 'far' } & (
+ *   { kind: 'box', halfLength: number, halfWidth: number, radius?: undefined }
+ *   | { kind: 'circle', radius: number, halfLength?: undefined, halfWidth?: undefined })} TrajectoryBody
  */
 
 /**
@@ -59,8 +66,11 @@ export function createRecorder(model, bodyCount, every, timeStep, terrain = null
     })),
     { kind: 'circle', id: 'head', parent: 0, radius: model.head.radius },
   ];
+  /** @type {number[]} */
   const poses = [];
+  /** @type {number[]} */
   const steps = [];
+  /** @type {number[]} */
   const contact = [];
   const buf = new Float64Array(bodyCount * 3);
   const nBones = model.bones.length;
@@ -68,6 +78,12 @@ export function createRecorder(model, bodyCount, every, timeStep, terrain = null
   /** @type {number[]} */
   const along = [];
   return {
+    /**
+     * @param {import('./physics-adapter.js').World} world
+     * @param {ArrayLike<number>} ids  the bodies' ids, in the trajectory's order
+     * @param {number} step
+     * @param {boolean} headContact
+     */
     capture(world, ids, step, headContact) {
       for (let i = 0; i < ids.length; i++) world.readPose(ids[i], buf, i * 3);
       for (let i = 0; i < buf.length; i++) poses.push(buf[i]);
