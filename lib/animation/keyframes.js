@@ -283,7 +283,7 @@ export function spineAnimation(doc, options = {}) {
     }
     attachments[name] = { [name]: { type: 'boundingbox', vertexCount: vertices.length / 2, vertices: vertices.map(round) } };
   }
-  /** @type {Record<string, object>} */
+  /** @type {Record<string, { rotate: { time: number, value: number }[], translate: { time: number, x: number, y: number }[] }>} */
   const timelines = {};
   doc.bones.forEach((b, k) => {
     const L = local[k];

@@ -148,7 +148,7 @@ export function createProbe(world, creature, model, needs, { timeStep, maxSteps,
       }
       if (record) { record.headX[0] = m.headX; record.headY[0] = m.headY; record.torsoAngle[0] = lastAngle; }
     },
-    /** Reads the state after a step; `goal` is the goal distance. */
+    /** Reads the state after a step; `goal` is the goal distance. @param {number} goal m */
     afterStep(goal) {
       world.readPose(head, pose, 0);
       m.step += 1;

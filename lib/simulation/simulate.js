@@ -27,7 +27,8 @@ import { bodyPlan, BODY_MEASURES } from '../creature/body.js';
  * @property {number} motorStrength       motor torque scale, see motorTorques()
  * @property {number} [jointSpeed]        the motors' top speed in radians per natural time √(size/g)
  *   (lib/creature/scale.js), whatever the controller asks; absent: the controller's own limits only
- * @property {string | object} fitness  the fitness profile: a built-in name or a definition (see lib/fitness/)
+ * @property {Parameters<typeof import('../fitness/index.js').resolveProfile>[0]} fitness  the fitness profile: a built-in name
+ *   or a definition (see lib/fitness/)
  * @property {Record<string, number>} fitnessWeights  the profile's weights
  * @property {Record<string, unknown>} [fitnessSettings]  the profile's own settings, for a profile that has them
  * @property {string} task               what the creature is asked to do (lib/fitness/tasks.js): 'distance'
@@ -88,7 +89,7 @@ export function motorTorques(model, motorStrength) {
   return model.joints.map((j) => motorStrength * model.mass * TORQUE_GRAVITY * 2 * model.bones[j.child].halfLength);
 }
 
-/** A motor speed within ±cap. */
+/** A motor speed within ±cap. @param {number} v @param {number} cap */
 const clampSpeed = (v, cap) => (v > cap ? cap : v < -cap ? -cap : v);
 
 /**
@@ -160,7 +161,7 @@ export function buildCreature(world, model, limits, torques, frictionScale = 1, 
 export function simulate(engine, model, chromosome, options = {}) {
   refuseUnknown(options, SIMULATION_OPTIONS);
   if (options.body) return simulateEvolvedBody(engine, model, chromosome, options);
-  if (options.perturbTrain?.trials > 0) return worstTrial(engine, model, chromosome, options);
+  if ((options.perturbTrain?.trials ?? 0) > 0) return worstTrial(engine, model, chromosome, options);
   const o = { ...SIMULATION_DEFAULTS, ...options };
   // Weights the caller left out (a task's terms, say) are the profile's own.
   const scoring = resolveScoring(o.fitness, o.task);
@@ -169,6 +170,7 @@ export function simulate(engine, model, chromosome, options = {}) {
   if (seeds.length === 1) return simulateOn(engine, model, chromosome, o, seeds[0]);
   const runs = seeds.map((seed, k) => simulateOn(engine, model, chromosome, k === 0 ? o : { ...o, recordEvery: 0, contacts: false, gait: false, descriptor: undefined }, seed));
   const failed = runs.find((r) => r.failed);
+  /** @param {(r: SimulationResult) => number} f */
   const mean = (f) => runs.reduce((a, r) => a + f(r), 0) / runs.length;
   const fitness = failed ? failed.fitness : /** @type {import('../fitness/index.js').FitnessTerms} */ (
     Object.fromEntries(Object.keys(runs[0].fitness).map((t) => [t, mean((r) => r.fitness[t])])));
@@ -202,12 +204,13 @@ export function simulate(engine, model, chromosome, options = {}) {
  * @returns {SimulationResult}
  */
 function simulateEvolvedBody(engine, drawn, chromosome, { body, ...rest }) {
-  const plan = bodyPlan(drawn, body);
+  const plan = bodyPlan(drawn, /** @type {import('../creature/body.js').BodySpec} */ (body)); // called only with one
   const n = chromosome.length - plan.genes.length;
   const evolved = plan.model(Array.prototype.slice.call(chromosome, n));
   const result = simulate(engine, evolved, Array.prototype.slice.call(chromosome, 0, n), rest);
   if (result.descriptor) {
-    result.descriptor = result.descriptor.map((v, k) => (Object.hasOwn(BODY_MEASURES, rest.descriptor[k]) ? BODY_MEASURES[rest.descriptor[k]].measure(evolved, drawn) : v));
+    const names = /** @type {string[]} */ (rest.descriptor); // a result has a descriptor only when asked for one
+    result.descriptor = result.descriptor.map((v, k) => (Object.hasOwn(BODY_MEASURES, names[k]) ? BODY_MEASURES[names[k]].measure(evolved, drawn) : v));
   }
   return result;
 }
@@ -234,7 +237,7 @@ function simulateOn(engine, model, chromosome, o, seed) {
     const torques = motorTorques(model, o.motorStrength);
     const creature = buildCreature(world, model, controller, torques, o.perturbation?.frictionScale, terrain);
     const { joints } = creature;
-    const recorder = o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain, { contacts: Boolean(o.contacts) }) : null;
+    const recorder = o.recordEvery && o.recordEvery > 0 ? createRecorder(model, creature.bodies.length, o.recordEvery, o.timeStep, terrain, { contacts: Boolean(o.contacts) }) : null;
     // Each joint's angle and speed after the last step: what the controller
     // reads next, and what the probe's work and the gait record use.
     const angles = new Float64Array(joints.length);
@@ -268,7 +271,7 @@ function simulateOn(engine, model, chromosome, o, seed) {
     const limits = controller.limitsTorque ? Float64Array.from(torques) : null;
     const lastLimits = limits ? Float64Array.from(torques) : null;
     const pushStep = o.perturbation ? o.perturbation.pushStep : -1;
-    const cap = o.jointSpeed > 0 ? o.jointSpeed / naturalTime(model) : 0;
+    const cap = o.jointSpeed && o.jointSpeed > 0 ? o.jointSpeed / naturalTime(model) : 0;
     probe.start();
     readJoints();
     recorder?.capture(world, creature.bodies, 0, false);
@@ -277,7 +280,7 @@ function simulateOn(engine, model, chromosome, o, seed) {
       senses.read();
       if (command) senses.targetSpeed = command(m.step);
       controller.drive(senses, motors, limits);
-      if (limits) {
+      if (limits && lastLimits) { // both or neither
         for (let j = 0; j < joints.length; j++) {
           const limit = limits[j] >= 0 && limits[j] < torques[j] ? limits[j] : limits[j] >= 0 ? torques[j] : 0;
           if (limit !== lastLimits[j]) { world.setMaxMotorTorque(joints[j], limit); lastLimits[j] = limit; }
@@ -285,7 +288,7 @@ function simulateOn(engine, model, chromosome, o, seed) {
       }
       if (cap === 0) for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], motors[j]);
       else for (let j = 0; j < joints.length; j++) world.setMotorSpeed(joints[j], clampSpeed(motors[j], cap));
-      if (m.step === pushStep) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);
+      if (m.step === pushStep && o.perturbation) world.applyImpulse(creature.bodies[0], o.perturbation.pushImpulse[0], o.perturbation.pushImpulse[1]);
       world.step();
       readJoints();
       probe.afterStep(goal);
@@ -296,7 +299,8 @@ function simulateOn(engine, model, chromosome, o, seed) {
       }
       const end = scorer.observe(m);
       const last = end || m.step === o.maxSteps;
-      if (recorder && (last || m.step % o.recordEvery === 0)) recorder.capture(world, creature.bodies, m.step, m.headTouched);
+      // a recorder is made only with recordEvery > 0
+      if (recorder && (last || m.step % /** @type {number} */ (o.recordEvery) === 0)) recorder.capture(world, creature.bodies, m.step, m.headTouched);
       if (end) break;
     }
 
@@ -329,7 +333,8 @@ function simulateOn(engine, model, chromosome, o, seed) {
  * @returns {SimulationResult}
  */
 function worstTrial(engine, model, chromosome, options) {
-  const { perturbTrain, ...rest } = options;
+  const { perturbTrain: given, ...rest } = options;
+  const perturbTrain = /** @type {{ trials: number, seed: number }} */ (given); // called only with one
   const timeStep = options.timeStep ?? SIMULATION_DEFAULTS.timeStep;
   let worst = null;
   for (const perturbation of drawPerturbations(model, { trials: perturbTrain.trials, seed: perturbTrain.seed, timeStep, stream: 'train' })) {
