@@ -104,7 +104,7 @@ export function footfalls(t, { from, end, gravity }) {
   return { down, other, otherCount };
 }
 
-/** The mean hip height of a trajectory's legs, m (0 without legs). */
+/** The mean hip height of a trajectory's legs, m (0 without legs). @param {import('../simulation/trajectory.js').TrajectoryLeg[]} legs */
 const legHeight = (legs) => (legs.length ? legs.reduce((s, l) => s + l.hipHeight, 0) / legs.length : 0);
 
 /**
@@ -120,6 +120,7 @@ export function readFeet(t, { from, end, gravity, froude }) {
   const frames = Math.max(0, end - from + 1);
   const h = legHeight(legs);
   const { down, other, otherCount } = footfalls(t, { from, end, gravity });
+  /** @param {number} n */
   const share = (n) => (frames ? n / frames : 0);
   const feet = legs.map((l, k) => ({ id: l.id, duty: share(count(down[k])) }));
   let airborne = 0;
@@ -159,10 +160,12 @@ export function readFeet(t, { from, end, gravity, froude }) {
   return out;
 }
 
+/** @param {Uint8Array} a */
 const count = (a) => a.reduce((s, v) => s + v, 0);
 
-/** Fills gaps, then drops contacts, of at most `n` frames. */
+/** Fills gaps, then drops contacts, of at most `n` frames. @param {Uint8Array} d @param {number} n */
 function debounce(d, n) {
+  /** @param {number} value @param {number} set */
   const runs = (value, set) => {
     let i = 0;
     while (i < d.length) {
@@ -178,7 +181,7 @@ function debounce(d, n) {
   runs(1, 0);
 }
 
-/** The frames at which a foot comes down (after being up). */
+/** The frames at which a foot comes down (after being up). @param {Uint8Array} d @returns {number[]} */
 function touchdowns(d) {
   const out = [];
   for (let i = 1; i < d.length; i++) if (d[i] && !d[i - 1]) out.push(i);
@@ -189,6 +192,8 @@ function touchdowns(d) {
  * A leg's footfall phase after the reference leg's: for each of its
  * footfalls inside a reference stride, how far into that stride it lands; the
  * circular mean of those.
+ * @param {number[]} ref
+ * @param {number[]} mine
  */
 function limbPhase(ref, mine) {
   let sx = 0, sy = 0, n = 0;
@@ -204,9 +209,17 @@ function limbPhase(ref, mine) {
   return a < 0 ? a + 1 : a;
 }
 
-/** How often a frame a biped's feet pass each other, with a margin against noise. */
+/**
+ * How often a frame a biped's feet pass each other, with a margin against noise.
+ * @param {import('../simulation/trajectory.js').Trajectory} t
+ * @param {import('../simulation/trajectory.js').TrajectoryLeg[]} legs
+ * @param {number} from
+ * @param {number} end
+ * @param {number} h
+ */
 function passesPerStride(t, legs, from, end, h) {
   const nb = t.bodies.length;
+  /** @param {number} f @param {import('../simulation/trajectory.js').TrajectoryLeg} l */
   const x = (f, l) => {
     const b = l.bones[l.bones.length - 1];
     const p = ((f * nb) + b) * 3;
@@ -226,6 +239,7 @@ function passesPerStride(t, legs, from, end, h) {
 }
 
 /** The circular distance between two phases, in [0, 0.5]. */
+/** @param {number} a @param {number} b */
 const apart = (a, b) => { const d = Math.abs(a - b) % 1; return Math.min(d, 1 - d); };
 
 /**
@@ -252,7 +266,9 @@ function nameGait(m, legs) {
   }
   if (even && m.passes !== null && Math.abs(m.passes - b.passes) > 0.5) even = false;
   if (!even) return 'skip';
-  if (m.flight <= b.walkFlight && m.feet.every((f) => f.duty >= b.walkDuty) && m.otherContact <= b.walkOther) return 'walk';
-  if (m.flight > b.walkFlight && m.feet.every((f) => f.duty < b.walkDuty)) return 'run';
+  // a creature with legs has a flight share
+  const flight = /** @type {number} */ (m.flight);
+  if (flight <= b.walkFlight && m.feet.every((f) => f.duty >= b.walkDuty) && m.otherContact <= b.walkOther) return 'walk';
+  if (flight > b.walkFlight && m.feet.every((f) => f.duty < b.walkDuty)) return 'run';
   return 'skip';
 }

@@ -128,7 +128,7 @@ function posePoints(t) {
   return { points: out, perFrame };
 }
 
-/** The creature's size in its first recorded pose: the larger side of its box, m. */
+/** The creature's size in its first recorded pose: the larger side of its box, m. @param {import('../simulation/trajectory.js').Trajectory} t */
 export function trajectorySize(t) {
   const { points, perFrame } = posePoints({ ...t, frameCount: 1 });
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
@@ -142,6 +142,8 @@ export function trajectorySize(t) {
 /**
  * RMS distance between the pose points of frames a and b, m.
  * @param {{ points: Float64Array, perFrame: number }} pp
+ * @param {number} a
+ * @param {number} b
  */
 function poseDistance({ points, perFrame }, a, b) {
   let s = 0;
@@ -162,6 +164,7 @@ export function poseError(t, a, b) {
   return poseDistance(posePoints(t), a, b);
 }
 
+/** @param {LoopOptions} o */
 function checkOptions(o) {
   refuseUnknown(o, Object.keys(LOOP_DEFAULTS));
   if (!(o.tolerance > 0 && o.tolerance <= 1)) throw new ConfigError(`expected a share of the creature's size in (0, 1], found ${o.tolerance}`, { path: 'tolerance' });
@@ -175,6 +178,9 @@ function checkOptions(o) {
  * d(L) is the mean squared pose distance between frames L apart,
  * d'(L) = d(L) / mean(d(1..L)); the period is the first local minimum of d'
  * below YIN_THRESHOLD, else the lowest one below PERIODIC_DIFFERENCE.
+ * @param {{ points: Float64Array, perFrame: number }} pp
+ * @param {number} from
+ * @param {number} to
  * @returns {{ frames: number, score: number } | null}  score: d' at the period (0: an exact repeat)
  */
 function posePeriod(pp, from, to) {
@@ -255,7 +261,7 @@ export function findGaitLoop(t, options = {}) {
       + `(best seam error ${best.error.toFixed(3)} m = ${(relative * 100).toFixed(1)}% of the creature's size, tolerance ${(o.tolerance * 100).toFixed(1)}%)`);
   }
   const n = t.bodies.length;
-  const torsoX = (f) => t.poses[f * n * 3];
+  const torsoX = (/** @type {number} */ f) => t.poses[f * n * 3];
   const progress = torsoX(best.start + best.length) - torsoX(best.start);
   const speed = progress / (best.length * t.timeStep);
   // The camera moves at the torso's mean speed, placed so that the torso's

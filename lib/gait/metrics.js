@@ -88,7 +88,7 @@ export function maxTilt(angles) {
   return (worst * 180) / Math.PI;
 }
 
-/** An angle difference in (−π, π]. */
+/** An angle difference in (−π, π]. @param {number} d */
 function wrap(d) {
   const t = d % (2 * Math.PI);
   if (t > Math.PI) return t - 2 * Math.PI;

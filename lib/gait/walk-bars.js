@@ -23,7 +23,7 @@ export const WALK_BARS = Object.freeze({
 });
 
 
-/** The q-quantile of sorted values (linear between neighbours). */
+/** The q-quantile of sorted values (linear between neighbours). @param {ArrayLike<number>} sorted @param {number} q */
 export function quantile(sorted, q) {
   const i = q * (sorted.length - 1);
   const lo = Math.floor(i);
@@ -31,6 +31,7 @@ export function quantile(sorted, q) {
   return sorted[lo] + (sorted[hi] - sorted[lo]) * (i - lo);
 }
 
+/** @param {number} x */
 const share = (x) => (x <= 0 ? 0 : x >= 1 ? 1 : x);
 
 /**

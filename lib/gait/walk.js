@@ -49,6 +49,7 @@ const NO_FEET = Object.freeze({
   gait: null, feet: [], flight: null, phase: null, strideLength: null, strideLengthExpected: null, strideFrequency: null, passes: null, otherContact: null,
 });
 
+/** @param {number} d */
 const wrap = (d) => {
   const t = d % (2 * Math.PI);
   return t > Math.PI ? t - 2 * Math.PI : t <= -Math.PI ? t + 2 * Math.PI : t;
@@ -69,9 +70,11 @@ export function walkVerdict(t, { seconds, gravity }) {
   const head = t.bodies.findIndex((b) => b.kind === 'circle');
   const p = t.poses;
   const surface = t.terrain?.surface ?? null;
+  /** @param {number} x */
   const ground = (x) => (surface ? heightAt(surface, x) : 0);
+  /** @param {number} f  frame @param {number} b  body @param {number} k  0 x, 1 y, 2 angle */
   const at = (f, b, k) => p[(f * nb + b) * 3 + k];
-  const headY = (f) => at(f, head, 1) - ground(at(f, head, 0));
+  const headY = (/** @type {number} */ f) => at(f, head, 1) - ground(at(f, head, 0));
   const headY0 = headY(0);
   const torsoY0 = at(0, 0, 1) - ground(at(0, 0, 0));
   // the Froude number's h: the leg length, or the torso's height for a creature without legs
