@@ -30,9 +30,9 @@ import { cos, sin } from '../math/index.js';
  */
 export function drawFrame(ctx, f, style) {
   const { trajectory: t, frame, cameraX, scale, groundY, width, height } = f;
-  const sx = (x) => width / 2 + (x - cameraX) * scale;
+  const sx = (/** @type {number} */ x) => width / 2 + (x - cameraX) * scale;
   const cameraY = f.cameraY ?? 0;
-  const sy = (y) => groundY - (y - cameraY) * scale;
+  const sy = (/** @type {number} */ y) => groundY - (y - cameraY) * scale;
   const worldLeft = cameraX - width / 2 / scale;
   const worldRight = cameraX + width / 2 / scale;
 

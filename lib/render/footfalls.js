@@ -86,7 +86,9 @@ export function drawFootfalls(ctx, d, frame, rect, style, { seconds = 3, labels 
  * @param {FootfallDiagram} d
  */
 export function footfallRuns(d) {
+  /** @param {Uint8Array} down @returns {[number, number][]} */
   const runs = (down) => {
+    /** @type {[number, number][]} */
     const out = [];
     for (let i = 0; i < down.length; i++) {
       if (!down[i]) continue;
@@ -106,6 +108,7 @@ export function footfallRuns(d) {
  * @returns {FootfallDiagram}
  */
 export function diagramFromRuns(r) {
+  /** @param {[number, number][]} runs */
   const fill = (runs) => {
     const a = new Uint8Array(r.frames);
     for (const [from, to] of runs) a.fill(1, Math.max(0, from), Math.min(r.frames, to));

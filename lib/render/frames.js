@@ -28,6 +28,12 @@ import { loopPlaySeconds } from '../gait/loop.js';
  *   node-canvas, or a page's `(w, h) => new OffscreenCanvas(w, h)`
  */
 
+/**
+ * renderFrames' options, as far as the frames read them (lib/node/render/render.js has the rest)
+ * @typedef {Partial<typeof RENDER_DEFAULTS> & { style?: Partial<import('./style.js').RenderStyle>,
+ *   loop?: import('../gait/loop.js').GaitLoop, footfalls?: boolean, surface?: 'svg' }} FrameOptions
+ */
+
 /** @type {Readonly<{ width: number, height: number, fps: number, holdEnd: number }>} px, px, frames per simulated second, s */
 export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30, holdEnd: 1 });
 
@@ -42,14 +48,14 @@ export const RENDER_DEFAULTS = Object.freeze({ width: 640, height: 360, fps: 30,
  * @param {number} perSecond  units a second
  */
 export function frameDuration(i, frameSeconds, perSecond) {
-  const at = (k) => Math.round(k * frameSeconds * perSecond + 1e-9);
+  const at = (/** @type {number} */ k) => Math.round(k * frameSeconds * perSecond + 1e-9);
   return at(i + 1) - at(i);
 }
 
 /**
  * The frames of a replay with these options.
  * @param {Replay} replay
- * @param {object} options  renderFrames' options
+ * @param {FrameOptions} options  renderFrames' options
  */
 export function framePlan(replay, options) {
   const o = { ...RENDER_DEFAULTS, ...options };
@@ -61,6 +67,7 @@ export function framePlan(replay, options) {
   if (!style.fitMotion) return { o, style, plan };
   // the cameras drawFrames will use, frame by frame
   const camera = createCamera(t.bodies.length, o.fps, style.cameraLag, t.terrain);
+  /** @param {number} i  output frame @param {number} frame  recorded frame */
   const cameraOf = (i, frame) => {
     const x = plan.cameraAt ? plan.cameraAt(i) : camera.next(t.poses, frame * t.bodies.length * 3);
     return { x, y: !t.terrain ? 0 : plan.cameraAt ? heightAt(t.terrain.ground, x) : camera.y };
@@ -127,7 +134,7 @@ export function goalFrame(t) {
  * Draws frames from … to − 1 of a replay, in order, on one reused canvas.
  * @param {CanvasModule} canvasLib
  * @param {Replay} replay
- * @param {object} options  renderFrames' options (checked)
+ * @param {FrameOptions} options  renderFrames' options (checked)
  * @param {number} from
  * @param {number} [to]  default: the last frame + 1
  * @returns {Generator<{ index: number, frameCount: number, canvas: any, ctx: any }>}

@@ -58,18 +58,22 @@ export function gifDelay(i, frameSeconds) {
  * @param {import('./style.js').RenderStyle} style
  */
 export function gifPalette(style) {
+  /** @param {string | undefined} c  a style's colour (boneFar may be absent) */
   const parse = (c) => {
-    const m = /^#([0-9a-f]{6})$/i.exec(c);
+    // exec reads an absent colour as "undefined", which is none
+    const m = /^#([0-9a-f]{6})$/i.exec(/** @type {string} */ (c));
     if (!m) return null;
     const n = parseInt(m[1], 16);
     return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
   };
-  const keys = ['background', 'ground', 'groundLine', 'marks', 'startLine', 'goal', 'bone', 'boneFar', 'boneOutline', 'joint', 'jointOutline', 'head', 'headContact', 'headOutline', 'text'];
-  const colours = keys.map((k) => parse(style[k])).filter(Boolean);
+  const keys = /** @type {const} */ (['background', 'ground', 'groundLine', 'marks', 'startLine', 'goal', 'bone', 'boneFar', 'boneOutline', 'joint', 'jointOutline', 'head', 'headContact', 'headOutline', 'text']);
+  // filter(Boolean) drops the colours that did not parse
+  const colours = /** @type {number[][]} */ (keys.map((k) => parse(style[k])).filter(Boolean));
   const bg = [parse(style.background) ?? [255, 255, 255], parse(style.ground) ?? [200, 200, 200]];
   /** @type {number[][]} [r, g, b] each */
   const palette = [];
   const seen = new Set();
+  /** @param {number[]} c */
   const add = (c) => { const k = c.join(','); if (!seen.has(k) && palette.length < 256) { seen.add(k); palette.push(c); } };
   colours.forEach(add);
   // The overlay box as drawn over the sky, before the ramps fill the palette:
@@ -151,7 +155,7 @@ export const GIF_TRAILER = Uint8Array.of(0x3b);
  * @param {(options: { auto: boolean }) => any} GIFEncoder  gifenc's
  * @param {import('./frames.js').CanvasModule} canvasLib
  * @param {import('./frames.js').Replay} replay
- * @param {object} options
+ * @param {import('./frames.js').FrameOptions} options
  * @param {number} from
  * @param {number} to
  * @param {{ opensFile?: boolean }} [where]

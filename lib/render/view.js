@@ -53,7 +53,7 @@ export function planFrames(t, { width, height, fps, holdEnd = 0, style }) {
   // frame's time. The last moving frame and the held ones show the last
   // recorded pose (within a frame's time of it): the motion's end, where the
   // goal was reached, is otherwise never drawn.
-  const recordedFrame = (i) => {
+  const recordedFrame = (/** @type {number} */ i) => {
     const step = i >= moving - 1 ? lastStep : Math.min(lastStep, Math.round(i / fps / t.timeStep));
     let lo = 0;
     let hi = t.frameCount - 1;
@@ -86,9 +86,9 @@ export function planLoopFrames(t, loop, { width, height, fps, style }) {
   const seconds = loopPlaySeconds(loop);
   // rounded down, so that no frame is shorter than 1/fps: at a GIF's 50 fps or less every delay is then 2 cs or more
   const frameCount = Math.max(1, Math.floor(seconds * fps + 1e-9));
-  const offset = (i) => Math.round((i * loop.length) / frameCount);
-  const recordedFrame = (i) => loop.startFrame + offset(i);
-  const cameraAt = (i) => loop.cameraStart + (loop.progress * offset(i)) / loop.length;
+  const offset = (/** @type {number} */ i) => Math.round((i * loop.length) / frameCount);
+  const recordedFrame = (/** @type {number} */ i) => loop.startFrame + offset(i);
+  const cameraAt = (/** @type {number} */ i) => loop.cameraStart + (loop.progress * offset(i)) / loop.length;
   const travel = Math.abs(loop.progress);
   // about a mark a metre, but a whole number of marks per loop
   const spacing = travel < 1e-3 ? 1 : travel < 0.5 ? travel * Math.ceil(0.5 / travel) : travel / Math.round(travel);
@@ -157,6 +157,7 @@ export function fitMotion(t, plan, cameraOf, { width, height, margin = 3 }) {
  */
 export function createCamera(bodyCount, fps, lag, terrain = null) {
   const k = lag > 0 ? 1 - exp(-1 / (fps * lag)) : 1;
+  /** @type {number | null} */
   let x = null;
   let y = 0;
   return {
@@ -170,7 +171,7 @@ export function createCamera(bodyCount, fps, lag, terrain = null) {
       for (let b = 0; b < bodyCount; b++) sum += poses[offset + b * 3];
       const target = sum / bodyCount;
       const first = x === null;
-      x = first ? target : x + (target - x) * k;
+      x = x === null ? target : x + (target - x) * k; // first, said so the checker narrows x
       if (terrain) {
         const h = heightAt(terrain.ground, target);
         y = first ? h : y + (h - y) * k;
