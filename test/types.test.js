@@ -1,4 +1,4 @@
-// The JSDoc types are checked, not decoration: tsc --checkJs over lib/,
+// The JSDoc types are checked, not decoration: tsc --checkJs --strict over lib/,
 // adapters/ and bin/ (tsconfig.json) must find nothing. The declarations
 // users get are built from the same comments (npm run build:types, run by
 // npm pack); test/package.test.js compiles a --strict consumer against them.
@@ -46,7 +46,9 @@ const STRICT = ['--strict', '--noEmit', '--target', 'es2022', '--module', 'noden
   '--types', 'node', '--typeRoots', join(ROOT, 'node_modules', '@types')];
 
 describe('types', () => {
-  it('type-checks the JavaScript with tsc --checkJs, with no errors', () => {
+  it('type-checks the JavaScript with tsc --checkJs --strict, with no errors', () => {
+    // strict is the project's setting, not a flag this test adds: `npm run typecheck` checks the same
+    expect(JSON.parse(readFileSync(join(ROOT, 'tsconfig.json'), 'utf8')).compilerOptions.strict).toBe(true);
     const r = spawnSync(process.execPath, [join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', join(ROOT, 'tsconfig.json')], { cwd: ROOT, encoding: 'utf8' });
     expect(r.stdout + r.stderr).toBe('');
     expect(r.status).toBe(0);
