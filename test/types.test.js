@@ -128,16 +128,7 @@ describe('types', () => {
     startQueueWorker: "BullMQ's Worker<any, any>: job data is checked at run time (run-settings.js), not typed",
     startStudio: "the studio server's run registry (lib/node/studio/, typed separately): JSON over HTTP, checked per request",
     FitnessProfile: "a profile's settings and failed terms are its own, checked by its rules (lib/fitness/)",
-    createMapElites: "the descriptor reads an evaluation's details, which each descriptor measure knows (lib/run/descriptors.js)",
-    controllerSpec: 'reads only the controller keys of a resolved config, which may hold any settings',
-    resolveProfile: 'gives a FitnessProfile (see there)',
-    resolveScoring: 'gives a FitnessProfile (see there)',
-    composeProfile: 'gives a FitnessProfile (see there)',
-    spineAnimation: "Spine's JSON: bone and slot names as the animation document has them",
-    buildTerrain: "each terrain kind's parameters are its own, checked by its generator",
     simulationOptions: 'the options an evaluation reads, as plain data that crosses to workers and Redis',
-    createEliteDocument: 'drawnSkeleton is the skeleton document as drawn, checked by validateSkeleton when read',
-    replayReply: "the studio page's replay reply (the server's and the static page's): JSON the page reads, its body documents as the elite holds them",
   };
   const publicAnys = () => {
     const ts = createRequire(import.meta.url)('typescript');

@@ -37,6 +37,7 @@ export const POOL_DEFAULTS = Object.freeze({
 });
 
 /** @typedef {import('../../simulation/simulate.js').SimulationOptions} SimulationOptions */
+/** @typedef {import('./worker-pool.js').BlockOwner} BlockOwner */
 
 const OPTION_RULES = {
   evaluationTimeout: timeoutProblem,
