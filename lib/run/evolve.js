@@ -6,6 +6,7 @@ import { createInlineEvaluator } from './evaluator.js';
 import { createRandom, fromState } from '../support/random.js';
 import { resolveConfig, simulationOptions } from './config.js';
 import { refuseUnknown } from '../support/options.js';
+import { isResolvedConfig } from '../support/resolved.js';
 import { ConfigError, EngineError } from '../support/errors.js';
 import { simulate } from '../simulation/simulate.js';
 import { checkRun } from './check-run.js';
@@ -152,20 +153,42 @@ const yieldToEventLoop = typeof setImmediate === 'function'
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /**
+ * A run's options checked, and its config resolved and checked against its
+ * creature: once, at the door (evolve(), evolveGenerations()); the loop
+ * below takes the result as it is.
+ * @param {EvolveOptions} evolveOptions
+ */
+function resolveEvolveOptions(evolveOptions) {
+  refuseNodeOnly(evolveOptions);
+  refuseUnknown(evolveOptions, EVOLVE_OPTIONS);
+  const { model, engine, evaluator } = evolveOptions;
+  if (!model) throw new ConfigError('required option is missing', { path: 'model' });
+  if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
+  const config = resolveConfig(evolveOptions.config, { model });
+  checkRun(model, config);
+  return { ...evolveOptions, config };
+}
+
+/**
  * Runs the evolution, yielding after every generation. Breaking out of the
  * loop, or aborting the signal, stops it cleanly.
  * @param {EvolveOptions} evolveOptions
  * @returns {AsyncGenerator<GenerationStep, void, undefined>}
  */
 export async function* evolveGenerations(evolveOptions) {
-  refuseNodeOnly(evolveOptions);
-  refuseUnknown(evolveOptions, EVOLVE_OPTIONS);
-  const { model, engine, config: options, evaluator, signal, resume, eigen } = evolveOptions;
-  if (!model) throw new ConfigError('required option is missing', { path: 'model' });
-  if (!engine && !evaluator) throw new ConfigError('required option is missing (an engine, or an evaluator)', { path: 'engine' });
-  const config = resolveConfig(options, { model });
+  yield* runGenerations(resolveEvolveOptions(evolveOptions));
+}
+
+/**
+ * The run loop over a config already resolved and checked against its
+ * creature (resolveConfig and checkRun, where the run was prepared: Node's
+ * prepareRun, or evolveGenerations above): it never resolves one itself.
+ * @param {EvolveOptions & { config: import('./config.js').RunConfig }} run
+ * @returns {AsyncGenerator<GenerationStep, void, undefined>}
+ */
+export async function* runGenerations({ model, engine, config, evaluator, signal, resume, eigen }) {
+  if (!isResolvedConfig(config)) throw new ConfigError('expected a resolved config (resolveConfig()): the run loop takes it as it is', { path: 'config' });
   const sim = simulationOptions(config);
-  checkRun(model, config);
   const ev = evaluator ?? createInlineEvaluator(engine, model, sim);
   const optimizer = createRunOptimizer({
     config, jointCount: model.joints.length, eigen, genes: chromosomeGenes(model, { controller: sim.controller, body: sim.body }),
@@ -272,8 +295,10 @@ export function budgetSpent(config, evaluations) {
  * @param {EvolveOptions & { onGeneration?: OnGeneration }} options
  * @returns {Promise<RunSummary>}
  */
-export function evolve(options) {
-  return collectRun(evolveGenerations(options), options);
+export async function evolve(options) {
+  const { onGeneration, ...evolveOptions } = options ?? {};
+  const run = resolveEvolveOptions(evolveOptions);
+  return collectRun(runGenerations(run), { config: run.config, resume: run.resume, onGeneration });
 }
 
 /**
@@ -315,13 +340,14 @@ export function runIsComplete(config, generations, elite, evaluations = 0) {
 /**
  * Drains a run's generations into a summary, calling onGeneration for each.
  * @param {AsyncIterable<GenerationStep>} steps
- * @param {{ config?: object, model?: import('../creature/skeleton.js').SkeletonModel, resume?: { generation: number, evaluations?: number }, onGeneration?: OnGeneration }} options
+ * @param {{ config: import('./config.js').RunConfig, resume?: { generation: number, evaluations?: number }, onGeneration?: OnGeneration }} options
+ *   config: the run's, resolved (what a run that yields no step reports)
  * @returns {Promise<RunSummary>}
  */
-export async function collectRun(steps, { config: options, model, resume, onGeneration }) {
+export async function collectRun(steps, { config: resolved, resume, onGeneration }) {
   const reports = [];
   let elite = null;
-  let config = resolveConfig(options, { model });
+  let config = resolved;
   let firstGoalGeneration = null;
   let firstGoalEvaluations = null;
   let firstNaturalGeneration = null;

@@ -3,7 +3,8 @@
 // default, see auto-evaluator.js and autoWorkers(); a count asks for that
 // many, never more than the population; 1 evaluates inline on the calling
 // thread).
-import { evolveGenerations as coreGenerations, collectRun, EVOLVE_OPTIONS, NODE_ONLY } from '../../run/evolve.js';
+import { runGenerations, collectRun, EVOLVE_OPTIONS, NODE_ONLY } from '../../run/evolve.js';
+import { checkRun } from '../../run/check-run.js';
 import { refuseUnknown } from '../../support/options.js';
 
 /** Every option Node's evolve() takes: the core's, and where to evaluate. */
@@ -45,27 +46,52 @@ import { symmetricEigen } from '../engines/eigen.js';
  */
 
 /**
+ * Node's options checked, the engine loaded and the config resolved and
+ * checked against the creature: once, at the door (evolve(),
+ * evolveGenerations()).
+ * @param {NodeEvolveOptions} evolveOptions
+ */
+async function resolveNodeOptions(evolveOptions) {
+  refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);
+  const { engine = DEFAULT_ENGINE, model } = evolveOptions;
+  if (!model) throw new ConfigError('required option is missing', { path: 'model' });
+  const loaded = await loadEngine(engine);
+  const config = resolveConfig(evolveOptions.config, { model });
+  checkRun(model, config);
+  return { ...evolveOptions, engine: loaded, config };
+}
+
+/**
  * @param {NodeEvolveOptions} evolveOptions
  * @returns {AsyncGenerator<import('../../run/evolve.js').GenerationStep, void, undefined>}
  */
 export async function* evolveGenerations(evolveOptions) {
-  refuseUnknown(evolveOptions, NODE_EVOLVE_OPTIONS);
-  const { engine = DEFAULT_ENGINE, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, onNotice, ...options } = evolveOptions;
-  const loaded = await loadEngine(engine);
-  const config = resolveConfig(options.config, { model: options.model });
+  yield* runNodeGenerations(await resolveNodeOptions(evolveOptions));
+}
+
+/**
+ * The run on its evaluator (a queue, worker threads or inline, or the one
+ * given), over a loaded engine and a config resolved and checked where the
+ * run was prepared (runEvolution's prepareRun, or the doors above): nothing
+ * here resolves it again.
+ * @param {NodeEvolveOptions & { engine: import('../../simulation/physics-adapter.js').Engine, config: import('../../run/config.js').RunConfig }} run
+ * @returns {AsyncGenerator<import('../../run/evolve.js').GenerationStep, void, undefined>}
+ */
+export async function* runNodeGenerations(run) {
+  const { engine, config, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, onNotice, ...options } = run;
   const simulation = simulationOptions(config);
   let own = null;
   if (!evaluator && queue) {
-    own = await createQueueEvaluator({ url: queue, engine: loaded, model: options.model, simulation, tuning: queueTuning, onNotice });
+    own = await createQueueEvaluator({ url: queue, engine, model: options.model, simulation, tuning: queueTuning, onNotice });
   } else if (!evaluator) {
     own = localEvaluator({
-      engine: loaded, model: options.model, simulation, workers, populationSize: config.populationSize,
+      engine, model: options.model, simulation, workers, populationSize: config.populationSize,
       generations: config.generations - (options.resume?.generation ?? 0), evaluationTimeout, retries,
     });
   }
   try {
     // CMA-ES's eigendecomposition is ml-matrix's here (the core takes one in).
-    yield* coreGenerations({ ...options, eigen: options.eigen ?? symmetricEigen, engine: loaded, evaluator: evaluator ?? own ?? undefined });
+    yield* runGenerations({ ...options, config, eigen: options.eigen ?? symmetricEigen, engine, evaluator: evaluator ?? own ?? undefined });
   } finally {
     await own?.close();
   }
@@ -117,6 +143,8 @@ function localEvaluator({ engine, model, simulation, workers, populationSize, ge
  * @param {NodeEvolveOptions & { onGeneration?: import('../../run/evolve.js').OnGeneration }} options
  * @returns {Promise<import('../../run/evolve.js').RunSummary>}
  */
-export function evolve(options) {
-  return collectRun(evolveGenerations(options), options);
+export async function evolve(options) {
+  const { onGeneration, ...evolveOptions } = options ?? {};
+  const run = await resolveNodeOptions(evolveOptions);
+  return collectRun(runNodeGenerations(run), { config: run.config, resume: run.resume, onGeneration });
 }
