@@ -25,7 +25,7 @@ export { createPoolEvaluator, POOL_DEFAULTS } from './node/evaluation/pool-evalu
 export { createWorkerPool, WORKER_POOL_DEFAULTS } from './node/evaluation/worker-pool.js';
 // Distributed evaluation (BullMQ and ioredis are loaded only when it is used).
 export { startQueueWorker } from './node/queue/lazy.js';
-export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
+export { QUEUE_DEFAULTS, QUEUE_WORKER_DEFAULTS } from './node/queue/defaults.js';
 // A Redis URL with its password hidden, for anything that shows one.
 export { redactUrl } from './node/queue/redact.js';
 // The thread counts a machine allows, checked as every pool checks them.

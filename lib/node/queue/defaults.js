@@ -1,3 +1,5 @@
+import { availableParallelism } from 'node:os';
+
 // The queue's tuning, on its own so that `import 'skelevo'` can export it
 // without loading BullMQ and ioredis.
 export const QUEUE_DEFAULTS = Object.freeze({
@@ -24,4 +26,17 @@ export const QUEUE_DEFAULTS = Object.freeze({
    * says so (onNotice); then again after twice as long each time
    */
   noWorkerNotice: 60_000,
+});
+
+/**
+ * A queue worker's (`skelevo worker`'s) defaults, the CLI's as the
+ * library's: one thread per core, twice as many jobs taken at once as
+ * threads (so that no thread idles at the end of a job), and a job's lock
+ * held 30 s without renewal before the job is re-run elsewhere.
+ */
+export const QUEUE_WORKER_DEFAULTS = Object.freeze({
+  threads: () => availableParallelism(),
+  /** @param {number} threads */
+  concurrency: (threads) => 2 * threads,
+  lockDuration: 30_000,
 });

@@ -7,7 +7,6 @@
 // against a queue worker's limits (run-settings.js). It refuses a run made by
 // another skelevo or engine version.
 import { Worker, UnrecoverableError } from 'bullmq';
-import { availableParallelism } from 'node:os';
 import { connect, checkReachable } from './connection.js';
 import { redactUrl } from './redact.js';
 import { QUEUE_NAME, specKey, INCOMPATIBLE, SETTINGS_GONE } from './protocol.js';
@@ -26,6 +25,7 @@ import { workerName } from './job-size.js';
 import { VERSION } from '../../support/version.js';
 import { brief } from '../../support/brief.js';
 import { pow } from '../../math/index.js';
+import { QUEUE_WORKER_DEFAULTS } from './defaults.js';
 
 /** Runs kept set up (engine and threads) after their last job, for runs that take turns. */
 const KEEP_RUNS = 4;
@@ -67,8 +67,8 @@ async function waitForRedis(url, log, { first, max }) {
  * @param {string} options.url
  * @param {string[]} [options.engines]   adapter module paths this worker may load besides the
  *   built-in ones; relative paths are resolved against the current directory at start
- * @param {number} [options.concurrency]  jobs taken at once (1)
- * @param {number} [options.threads]      worker threads per run on this machine (availableParallelism)
+ * @param {number} [options.concurrency]  jobs taken at once (twice the threads: QUEUE_WORKER_DEFAULTS)
+ * @param {number} [options.threads]      worker threads per run on this machine (one per core)
  * @param {number} [options.lockDuration] ms; a job whose worker stops renewing its lock this long is stalled and re-run
  * @param {number} [options.evaluationTimeout] ms one evaluation may take before it is stopped and counts as failed
  *   (POOL_DEFAULTS'); close() waits at most this long for the jobs under way
@@ -78,8 +78,8 @@ async function waitForRedis(url, log, { first, max }) {
 export async function startQueueWorker(options) {
   refuseUnknown(options, ['url', 'engines', 'concurrency', 'threads', 'lockDuration', 'evaluationTimeout', 'log', 'retry']);
   const {
-    url, engines: allowed = [], concurrency = 1, threads = availableParallelism(), lockDuration = 30_000,
-    evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {}, retry = REDIS_RETRY,
+    url, engines: allowed = [], threads = QUEUE_WORKER_DEFAULTS.threads(), concurrency = QUEUE_WORKER_DEFAULTS.concurrency(threads),
+    lockDuration = QUEUE_WORKER_DEFAULTS.lockDuration, evaluationTimeout = POOL_DEFAULTS.evaluationTimeout, log = () => {}, retry = REDIS_RETRY,
   } = options;
   for (const [k, v] of /** @type {[string, number][]} */ ([['lockDuration', lockDuration], ['evaluationTimeout', evaluationTimeout]])) {
     const problem = timeoutProblem(v);
@@ -185,6 +185,8 @@ export async function startQueueWorker(options) {
 
   return {
     worker,
+    /** what it runs with, its defaults applied */
+    settings: Object.freeze({ concurrency, threads, lockDuration, evaluationTimeout }),
     /**
      * Finishes the jobs under way, waiting at most one evaluation's time
      * limit; then stops them (their locks lapse, and other workers run them).
