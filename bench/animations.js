@@ -13,7 +13,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir, loadavg } from 'node:os';
 import { join } from 'node:path';
 import {
-  evolve, loadPreset, loadEngine, listPresets, createEliteDocument, prepareReplay, findGaitLoop, runEvolution, readRunElites, renderFilm,
+  evolve, loadPreset, loadEngine, listPresets, createEliteDocument, prepareReplay, findGaitLoop, runEvolution, prepareRun, readRunElites, renderFilm,
 } from '../lib/index.js';
 import { seedRange } from './support.js';
 
@@ -54,7 +54,7 @@ if (only.includes('loops')) {
 if (only.includes('film')) {
   // A run whose improved elites make about 600 frames at 2 s each (61 frames + 15 held).
   const dir = mkdtempSync(join(tmpdir(), 'skelevo-bench-film-'));
-  await runEvolution({ model: loadPreset('mudfish'), config: { seed: 1, generations: 40 }, outDir: join(dir, 'run'), workers: 1 });
+  await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), config: { seed: 1, generations: 40 }, outDir: join(dir, 'run') }), workers: 1 });
   const { elites } = readRunElites(join(dir, 'run'));
   const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
   const times = { 1: [], auto: [] };

@@ -17,6 +17,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runEvolution } from '../lib/node/runs/run.js';
+import { prepareRun } from '../lib/node/runs/prepare.js';
 import { loadPreset } from '../lib/node/runs/presets.js';
 import { loadEngine } from '../lib/node/engines/engine-loader.js';
 import { replayElite } from '../lib/run/replay.js';
@@ -28,7 +29,7 @@ const RUN = { preset: 'spider', config: { seed: 3, generations: 15 } }; // its e
 async function runWith(workers) {
   const outDir = mkdtempSync(join(tmpdir(), `skelevo-det-${workers}-`));
   const engine = await loadEngine('box2d-wasm');
-  await runEvolution({ model: loadPreset(RUN.preset), engine, config: RUN.config, outDir, workers });
+  await runEvolution({ run: await prepareRun({ model: loadPreset(RUN.preset), engine, config: RUN.config, outDir }), workers });
   const elite = readFileSync(join(outDir, 'elite.json'), 'utf8');
   const generations = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n')
     .map((line) => { const { seconds, gait, ...rest } = JSON.parse(line); return JSON.stringify(rest); }).join('\n');

@@ -11,7 +11,7 @@ import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { runEvolution, loadPreset, validateSkeleton, readConfigFile } from '../lib/index.js';
+import { runEvolution, prepareRun, loadPreset, validateSkeleton, readConfigFile } from '../lib/index.js';
 import { departures, formatExamples, readFormatExamples } from './support/documented-formats.js';
 import { itWith } from './support/requirements.js';
 
@@ -36,8 +36,7 @@ beforeAll(async () => {
     'walking-body': { fitness: 'locomotion', controller: 'cpg', body: 'proportions' } };
   for (const [name, config] of Object.entries(settings)) {
     runs[name] = join(dir, name);
-    await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: runs[name], workers: 1,
-      config: { seed: 1, generations: 2, populationSize: 6, ...config } });
+    await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: runs[name], config: { seed: 1, generations: 2, populationSize: 6, ...config } }), workers: 1 });
   }
 }, 120_000);
 afterAll(() => { if (dir) rmSync(dir, { recursive: true, force: true }); });

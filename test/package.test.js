@@ -123,7 +123,7 @@ describeWith(['registry'], 'the published package, installed into an empty proje
     const options = ['--strict', '--noEmit', '--target', 'es2022', '--module', 'nodenext', '--moduleResolution', 'nodenext',
       '--types', 'node', '--typeRoots', join(ROOT, 'node_modules', '@types')];
     writeFileSync(join(project, 'good.ts'), `
-      import { evolve, simulate, validateSkeleton, loadPreset, runEvolution, SkeletonError, type SkeletonModel } from 'skelevo';
+      import { evolve, simulate, validateSkeleton, loadPreset, runEvolution, prepareRun, SkeletonError, type SkeletonModel } from 'skelevo';
       import { createEngine } from 'skelevo/adapters/box2d-wasm';
       import { createEngine as createBrowserEngine } from 'skelevo/adapters/box2d-wasm-browser';
       import { createGeneticAlgorithm, createRandom } from 'skelevo/core';
@@ -135,7 +135,7 @@ describeWith(['registry'], 'the published package, installed into an empty proje
       const best: number | undefined = run.elite?.fitness.total;
       const result = simulate(engine, model, run.elite!.chromosome, { recordEvery: 2 });
       const steps: number = result.steps;
-      const onDisk = await runEvolution({ model, engine: 'box2d-wasm', outDir: 'typed', config: { generations: 2 } });
+      const onDisk = await runEvolution({ run: await prepareRun({ model, engine: 'box2d-wasm', outDir: 'typed', config: { generations: 2 } }) });
       const file: string = onDisk.files.elite;
       const ga = createGeneticAlgorithm({ jointCount: model.joints.length, random: createRandom(3) });
       ga.tell(ga.ask().map(() => 0));

@@ -76,22 +76,22 @@ describe('types', () => {
   it("types runEvolution's elite as evolve's (null only when a signal can stop a new run first) and names its files", () => {
     const project = consumerProject();
     writeFileSync(join(project, 'on-disk.ts'), `
-      import { loadPreset, runEvolution, type RunFiles } from 'skelevo';
+      import { loadPreset, runEvolution, prepareRun, type RunFiles } from 'skelevo';
       const model = loadPreset('mudfish');
-      const run = await runEvolution({ model, outDir: 'a', config: { generations: 2 } });
+      const run = await runEvolution({ run: await prepareRun({ model, outDir: 'a', config: { generations: 2 } }) });
       const total: number = run.elite.fitness.total;
       const files: RunFiles = run.files;
       const paths: string[] = [files.config, files.elite, files.elites, files.generations, files.checkpoint];
       const archive: string | undefined = files.archive;
-      const stoppable = await runEvolution({ model, outDir: 'b', signal: new AbortController().signal });
+      const stoppable = await runEvolution({ run: await prepareRun({ model, outDir: 'b' }), signal: new AbortController().signal });
       console.log(total, paths, archive, stoppable.elite?.generation);
       export {};
     `);
     const good = tsc([...STRICT, 'on-disk.ts'], project);
     expect(good.stdout + good.stderr).toBe('');
     writeFileSync(join(project, 'on-disk-bad.ts'), `
-      import { loadPreset, runEvolution } from 'skelevo';
-      const run = await runEvolution({ model: loadPreset('mudfish'), outDir: 'b', signal: new AbortController().signal });
+      import { loadPreset, runEvolution, prepareRun } from 'skelevo';
+      const run = await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), outDir: 'b' }), signal: new AbortController().signal });
       console.log(run.elite.generation);
       console.log(run.files.elitse);
       export {};

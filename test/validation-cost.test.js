@@ -13,6 +13,7 @@ import { validateSkeleton } from '../lib/creature/skeleton.js';
 import { parseEliteDocument } from '../lib/run/elite.js';
 import { readConfigFile } from '../lib/node/runs/config-file.js';
 import { runEvolution, readCheckpoint } from '../lib/node/runs/run.js';
+import { prepareRun } from '../lib/node/runs/prepare.js';
 import { loadEngine } from '../lib/node/engines/engine-loader.js';
 import { randomChromosome } from '../lib/controllers/open-loop/chromosome.js';
 import { createRandom } from '../lib/support/random.js';
@@ -97,7 +98,7 @@ describe('validation cost is linear in the document, at the limits', () => {
       const dirs = {};
       for (const n of [1000, 1000 / SCALE]) {
         dirs[n] = join(mkdtempSync(join(tmpdir(), 'skelevo-cost-cp-')), 'run');
-        await runEvolution({ model: validateSkeleton(chain(n)), engine, workers: 1, outDir: dirs[n], config: { generations: 1, populationSize: 8, maxSteps: 1 } });
+        await runEvolution({ run: await prepareRun({ model: validateSkeleton(chain(n)), engine, outDir: dirs[n], config: { generations: 1, populationSize: 8, maxSteps: 1 } }), workers: 1 });
       }
       expect(ratio((n) => dirs[n], 1000, (dir) => readCheckpoint(dir))).toBeLessThan(SCALE * LINEAR_SLACK);
     });

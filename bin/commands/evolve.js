@@ -1,12 +1,13 @@
 // skelevo evolve: a run's flags to a prepared run, the run, its progress and
 // its summary. The settings are the library's table (RUN_FLAGS); how a run
-// starts, resumes or is refused is prepareRun's.
+// starts, resumes or is refused, and every default, is the library's
+// (prepareRun, runEvolution): this file reads flags and prints.
 import { availableParallelism } from 'node:os';
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { Option } from 'commander';
 import {
-  DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, SkelevoError, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
+  DEFAULT_ENGINE, DEFAULT_PRESET, POOL_DEFAULTS, listPresets, readConfigFile, configFromFlags, prepareRun, runEvolution,
   redactUrl, checkWorkers, maxWorkers, goalWords,
 } from '../../lib/index.js';
 import { integer, threadsOrAuto, runFlagOptions, givenRunFlags, directory } from '../parse.js';
@@ -23,39 +24,32 @@ export function register(program) {
   for (const option of runFlagOptions()) cmd.addOption(option);
   cmd
     .option('--config <file>', 'run settings from a JSON file (a run\'s config.json, or a bare settings object); flags given here override it')
-    .option('--engine <name|path>', 'physics adapter: a built-in name or a module path', DEFAULT_ENGINE)
+    .option('--engine <name|path>', `physics adapter: a built-in name or a module path (default: ${DEFAULT_ENGINE}; a resumed run's own)`)
     .addOption(new Option('--workers <n|auto>', `worker threads evaluating the population. auto: one per core (${availableParallelism()} here), never more than the population, started once the run is long enough to gain from them, `
-      + `with the main thread evaluating until they are warm; N: every evaluation on one of N workers, at most ${maxWorkers()} here (the larger of 8 and the cores), never more than the population; 1 evaluates inline`)
-      .argParser(threadsOrAuto((n) => checkWorkers(n, '--workers'))).default('auto'))
+      + `with the main thread evaluating until they are warm (the default); N: every evaluation on one of N workers, at most ${maxWorkers()} here (the larger of 8 and the cores), never more than the population; 1 evaluates inline`)
+      .argParser(threadsOrAuto((n) => checkWorkers(n, '--workers'))))
     .addOption(new Option('--threads <n|auto>', 'the same as --workers (the word render and worker use)').argParser(threadsOrAuto((n) => checkWorkers(n, '--threads'))).conflicts('workers'))
     .option('--queue <url>', 'evaluate on `skelevo worker` processes through Redis (redis://HOST:PORT[/DB], rediss:// for TLS)')
-    .option('--eval-timeout <ms>', 'time limit of one evaluation on a worker, counted from its start: an evaluation that overruns it is stopped and run again, then marked failed', integer(1), POOL_DEFAULTS.evaluationTimeout)
+    .option('--eval-timeout <ms>', `time limit of one evaluation on a worker, counted from its start: an evaluation that overruns it is stopped and run again, then marked failed (default: ${POOL_DEFAULTS.evaluationTimeout})`, integer(1))
     .option('--render-every <k>', 'render the elite to renders/generation-N.gif when it improves, at most every k generations (needs node-canvas)', integer(1))
     .option('--out <dir>', 'output directory (default: runs/<creature>-seed<seed>)', directory)
     .option('--resume <dir>', 'continue the run in <dir> from its checkpoint (same result as if it had never stopped)')
-    .option('--checkpoint-every <k>', 'generations between checkpoints', integer(1), 1)
+    .option('--checkpoint-every <k>', 'generations between checkpoints (default: 1)', integer(1))
     .option('--force', 'start over in a directory that holds a run (its files move to replaced-N/)', false)
     .option('--quiet', 'print only the final summary', false)
     .action(evolve);
 }
 
 async function evolve(o, cmd) {
-  // Only what the user typed: defaults are the library's to apply, and a
-  // resumed run must be told only what it may change.
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
   const workers = o.threads ?? o.workers;
-  const run = await namingFlags(() => {
-    const config = configFromFlags(givenRunFlags(cmd, o), o.config ? readConfigFile(o.config) : {});
-    if (o.resume) {
-      const mixed = ['preset', 'skeleton', 'out', 'force', 'terrain', 'terrainSeed'].find((k) => given(k));
-      if (mixed) throw new SkelevoError('cannot be combined with --resume: a resumed run keeps its own skeleton, terrain and directory', { path: `--${mixed.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
-    }
-    const terrain = o.terrain !== undefined || o.terrainSeed !== undefined ? { kind: o.terrain, seed: o.terrainSeed } : undefined;
-    return prepareRun({
-      ...(o.resume ? { resume: true, outDir: o.resume, config } : { preset: o.preset, skeleton: o.skeleton, terrain, config, outDir: o.out, force: o.force }),
-      engine: given('engine') || !o.resume ? o.engine : undefined,
-    });
-  }, { preset: '--preset' }, o.config);
+  // Only what the user typed: defaults are the library's to apply, and a
+  // resumed run must be told only what it may change (prepareRun refuses the rest).
+  const run = await namingFlags(() => prepareRun({
+    preset: o.preset, skeleton: o.skeleton, outDir: o.out, force: o.force, resume: o.resume, engine: o.engine,
+    terrain: o.terrain !== undefined || o.terrainSeed !== undefined ? { kind: o.terrain, seed: o.terrainSeed } : undefined,
+    config: configFromFlags(givenRunFlags(cmd, o), o.config ? readConfigFile(o.config) : {}),
+  }), { preset: '--preset', terrainSeed: '--terrain-seed' }, o.config);
   const controller = new AbortController();
   const onSignal = () => {
     if (controller.signal.aborted) process.exit(EXIT_STOPPED);
@@ -74,7 +68,7 @@ async function evolve(o, cmd) {
       onNotice: (message) => process.stderr.write(`note: ${message}\n`),
       onStart: (r) => {
         if (r.archived) process.stderr.write(`moved the earlier run's files to ${r.archived}\n`);
-        if (!o.quiet) process.stderr.write(`${startLine(r, o.queue, workers)}\n`);
+        if (!o.quiet) process.stderr.write(`${startLine(r, o.queue)}\n`);
         progress = createProgress({ total: r.config.evaluations ?? r.config.generations, unit: r.config.evaluations ? 'evaluations' : 'generations', quiet: o.quiet, stream: process.stderr });
       },
       onGeneration: (s) => progress?.update(s.report, s.evaluations),
@@ -92,10 +86,10 @@ async function evolve(o, cmd) {
 }
 
 /** What the run is, once everything is checked. */
-function startLine(r, queue, workers) {
+function startLine(r, queue) {
   const controller = r.config.controller !== 'open-loop' ? ` and the ${r.config.controller} controller` : '';
   const where = queue ? `queue workers via ${redactUrl(queue)}` : r.threads === 1 ? 'the main thread'
-    : workers === 'auto' ? `up to ${r.threads} worker threads (auto: the main thread until they pay)` : `${r.threads} worker threads`;
+    : r.workers === 'auto' ? `up to ${r.threads} worker threads (auto: the main thread until they pay)` : `${r.threads} worker threads`;
   const recipe = r.config.fromRecipe ? `, recipe ${r.config.fromRecipe},` : '';
   return `evolving ${r.model.name} (${r.model.joints.length} joints, goal ${r.model.goal.distance} m)${recipe} with ${r.config.optimizer}${controller} `
     + `with ${r.engine.name} ${r.engine.version} on ${where}, `

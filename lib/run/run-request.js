@@ -1,29 +1,65 @@
-// A run the page asks for (POST /api/runs: { skeleton, options }), checked
-// as strictly as the CLI's and within the studio's limits, before anything
-// starts: the skeleton, the options, the ground they put it on, and what the
-// whole run would ask for.
+// A run's parts composed into the pair it evolves, and a run the page asks
+// for (POST /api/runs: { skeleton, options }) read into those parts. One
+// composition for every door: Node's prepareRun() (the CLI, the studio's
+// server, the library) and the page's own runs call runParts(), so a
+// creature, a ground and settings make the same run wherever they are given.
 import { withTerrain } from '../creature/ground.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
 import { checkRun } from './check-run.js';
+import { checkRunLimits } from './run-limits.js';
+import { resolveConfig } from './config.js';
 import { SkelevoError, ConfigError } from '../support/errors.js';
-import { RECIPES } from '../recipes/index.js';
+import { RECIPES, resolveRecipe } from '../recipes/index.js';
 import { OPTIMIZERS } from '../optimizers/index.js';
-import { studioSkeleton, studioConfig, checkStudioRun, STUDIO_LIMITS } from './studio-limits.js';
+import { studioSkeleton, STUDIO_LIMITS } from './studio-limits.js';
+
+/**
+ * The ground a run goes on: what it asks for, with the kind its recipe is
+ * meant for (climb: stairs) when it names no kind and the creature was drawn
+ * on flat ground (a ground the user drew or named is theirs).
+ * @param {Partial<import('./config.js').RunConfig> | undefined} options
+ * @param {import('../creature/skeleton.js').SkeletonModel} drawn
+ * @param {{ kind?: string, seed?: number } | undefined} terrain
+ */
+function recipeGround(options, drawn, terrain) {
+  const name = /** @type {any} */ (options)?.recipe;
+  if (name === undefined || terrain?.kind !== undefined || drawn.world.terrain.kind !== 'flat') return terrain;
+  const kind = resolveRecipe(name).terrain;
+  return kind ? { ...terrain, kind } : terrain;
+}
+
+/**
+ * A new run's creature on its ground and its settings resolved, the pair
+ * checked: the one place a run's config is resolved (everything downstream
+ * takes it as it is).
+ * @param {{ model: import('../creature/skeleton.js').SkeletonModel, terrain?: { kind?: string, seed?: number },
+ *   config?: Partial<import('./config.js').RunConfig>, limits?: import('../support/limits.js').Limits }} parts
+ *   limits: a profile tighter than the library's the run must keep (the studio's)
+ * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig }}
+ */
+export function runParts({ model: drawn, terrain, config: options, limits }) {
+  const ground = recipeGround(options, drawn, terrain);
+  const model = ground ? withTerrain(drawn, ground, limits ? { limits } : {}) : drawn;
+  const config = resolveConfig(options, limits ? { model, limits } : { model });
+  // the library's checks, once (the run takes the pair as checked), then a tighter profile's
+  checkRun(model, config);
+  if (limits) checkRunLimits(model, config, { limits });
+  return { model, config };
+}
 
 /**
  * Run options from the page. `terrain` and `terrainSeed` are the CLI's
  * --terrain and --terrain-seed: they set the skeleton's ground (a seed only
  * where the kind has one).
  * @param {unknown} o
- * @param {import('../creature/skeleton.js').SkeletonModel} model  the posted creature, for a recipe that picks from it
  */
-function runOptions(o, model) {
+function runOptions(o) {
   if (o === null || typeof o !== 'object' || Array.isArray(o)) throw new SkelevoError('expected an object', { path: 'options' });
   const { workers, terrain, terrainSeed, ...config } = /** @type {any} */ (o);
   if (workers !== undefined) {
     throw new SkelevoError('the studio\'s runs share its pool of worker threads (skelevo studio --workers N): a run cannot ask for threads of its own', { path: 'options.workers' });
   }
-  return { config: studioConfig(optimizerPopulation(config), model), terrain: terrain === '' ? undefined : terrain, terrainSeed };
+  return { config: optimizerPopulation(config), terrain: terrain === '' ? undefined : terrain, terrainSeed };
 }
 
 /**
@@ -49,33 +85,63 @@ function optimizerPopulation(config) {
   return { ...config, [head]: { ...own, [tail]: config.populationSize } };
 }
 
-/** The posted skeleton on the ground the options ask for. */
-function onTerrain(model, { terrain, terrainSeed }) {
+/**
+ * The ground the page asks for, as a run request's terrain: a seed only where
+ * the kind has one, and "as drawn" meaning the drawn ground even under a
+ * recipe that is meant for another (the page shows that recipe's ground in
+ * its menu: what it sends is the user's choice).
+ */
+function pageGround(model, { terrain, terrainSeed }) {
   const kind = terrain ?? model.world.terrain.kind;
-  try {
-    return withTerrain(model, { kind: terrain, seed: SEEDED_KINDS.includes(kind) ? terrainSeed : undefined }, { limits: STUDIO_LIMITS });
-  } catch (e) {
-    if (e instanceof SkelevoError && (e.path === 'terrain' || e.path === 'terrainSeed')) e.path = `options.${e.path}`;
-    throw e;
-  }
+  const seed = SEEDED_KINDS.includes(kind) ? terrainSeed : undefined;
+  if (terrain === undefined && seed === undefined) return kind === 'flat' ? { kind } : undefined;
+  return { kind: terrain, seed };
 }
 
 /**
+ * The page's fields that set the ground are its options' (options.terrain,
+ * options.terrainSeed): an error at one names it there.
+ * @param {unknown} e
+ */
+export function atPageField(e) {
+  if (e instanceof SkelevoError && (e.path === 'terrain' || e.path === 'terrainSeed')) e.path = `options.${e.path}`;
+  return e;
+}
+
+/**
+ * A posted run read into a run request's parts, checked as far as the page's
+ * own fields go (the skeleton within the studio's limits, the options'
+ * shape); the parts are resolved and checked by runParts() or prepareRun(),
+ * within STUDIO_LIMITS.
  * @param {unknown} body  the request's JSON; `watch: true` starts the run in watch mode, waiting
  *   for the page's view from its first generation (a page that asked once the run had started
  *   would miss the generations bred meanwhile); it is the page's, and changes nothing the run computes
- * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig, watch: boolean }}
+ * @returns {{ request: { model: import('../creature/skeleton.js').SkeletonModel, terrain?: { kind?: string, seed?: number },
+ *   config: Partial<import('./config.js').RunConfig> }, watch: boolean }}
  * @throws {SkelevoError}  the one line the page shows, at the field its path names
  */
-export function checkRunRequest(body) {
+export function readRunRequest(body) {
   const b = /** @type {any} */ (body);
   const watch = b?.watch ?? false;
   if (typeof watch !== 'boolean') throw new ConfigError(`expected true or false, found ${JSON.stringify(watch)?.slice(0, 40)}`, { path: 'watch' });
   const model = studioSkeleton(b?.skeleton);
-  const { config, ...ground } = runOptions(b?.options ?? {}, model);
-  const onGround = onTerrain(model, ground);
-  // the library's checks, once (the run that starts takes the pair as checked), then the studio's tighter limits
-  checkRun(onGround, config);
-  checkStudioRun(onGround, config);
-  return { model: onGround, config, watch };
+  const { config, ...ground } = runOptions(b?.options ?? {});
+  return { request: { model, terrain: pageGround(model, ground), config }, watch };
+}
+
+/**
+ * A posted run composed and checked within the studio's limits, before
+ * anything starts (where no prepareRun() is: the page's own runs, a shared
+ * link, an estimate).
+ * @param {unknown} body  see readRunRequest
+ * @returns {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig, watch: boolean }}
+ * @throws {SkelevoError}  the one line the page shows, at the field its path names
+ */
+export function checkRunRequest(body) {
+  const { request, watch } = readRunRequest(body);
+  try {
+    return { ...runParts({ ...request, limits: STUDIO_LIMITS }), watch };
+  } catch (e) {
+    throw atPageField(e);
+  }
 }

@@ -10,6 +10,7 @@ import { resolveConfig } from '../../lib/run/config.js';
 import { simulate } from '../../lib/simulation/simulate.js';
 import { evolve } from '../../lib/run/evolve.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { createEngine } from '../../adapters/box2d-wasm.js';
 
@@ -112,10 +113,9 @@ describe('the natural profile, on real physics', () => {
     const model = loadPreset('spider');
     const config = { seed: 2, generations: 8, fitness: 'natural' };
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-natural-'));
-    const run = async (name, options) => {
-      const r = await runEvolution({ model: options.resume ? undefined : model, engine: 'box2d-wasm', outDir: join(dir, name), ...options });
-      return r;
-    };
+    const run = async (name, { workers, ...request }) => runEvolution({
+      run: await prepareRun({ model: request.resume ? undefined : model, engine: 'box2d-wasm', outDir: join(dir, name), ...request }), workers,
+    });
     await run('one', { config, workers: 1 });
     await run('two', { config, workers: 2 });
     await run('cut', { config: { ...config, generations: 4 }, workers: 1 });

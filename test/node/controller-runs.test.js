@@ -8,6 +8,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
@@ -18,7 +19,7 @@ beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
 
 async function eliteOf(config, workers) {
   const outDir = mkdtempSync(join(tmpdir(), `skelevo-ctrl-${workers}-`));
-  await runEvolution({ model: loadPreset('mudfish'), engine, config, outDir, workers });
+  await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine, config, outDir }), workers });
   return readFileSync(join(outDir, 'elite.json'), 'utf8');
 }
 

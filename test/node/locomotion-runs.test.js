@@ -7,6 +7,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite, judgeWalk } from '../../lib/run/replay.js';
@@ -24,7 +25,7 @@ const RUNS = {
 
 async function run(config, workers, extra = {}) {
   const outDir = extra.outDir ?? mkdtempSync(join(tmpdir(), `skelevo-locomotion-${workers}-`));
-  const summary = await runEvolution({ model: loadPreset('spider'), engine, config, outDir, workers, archiveMedia: false, ...extra });
+  const summary = await runEvolution({ run: await prepareRun({ model: loadPreset('spider'), engine, config, outDir }), workers, archiveMedia: false, ...extra });
   return { outDir, summary, elite: readFileSync(join(outDir, 'elite.json'), 'utf8') };
 }
 
@@ -50,7 +51,7 @@ describe('a stopped locomotion run, resumed', () => {
     const controller = new AbortController();
     const cut = await run(config, 1, { signal: controller.signal, onGeneration: (g) => { if (g.report.generation === 0) controller.abort(); } });
     expect(cut.summary.stopped).toBe(true);
-    const resumed = await runEvolution({ outDir: cut.outDir, resume: true, engine, workers: 2 });
+    const resumed = await runEvolution({ run: await prepareRun({ outDir: cut.outDir, resume: true, engine }), workers: 2 });
     expect(resumed.stopped).toBe(false);
     expect(readFileSync(join(cut.outDir, 'elite.json'), 'utf8')).toBe(full.elite);
     const strip = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => { const { seconds, ...g } = JSON.parse(l); return g; });

@@ -8,6 +8,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite, judgeWalk } from '../../lib/run/replay.js';
@@ -31,7 +32,7 @@ const RUNS = {
 
 async function run(config, workers, extra = {}) {
   const outDir = extra.outDir ?? mkdtempSync(join(tmpdir(), `skelevo-morphology-${workers}-`));
-  const summary = await runEvolution({ model: loadPreset('human'), engine, config, outDir, workers, archiveMedia: false, ...extra });
+  const summary = await runEvolution({ run: await prepareRun({ model: loadPreset('human'), engine, config, outDir }), workers, archiveMedia: false, ...extra });
   return { outDir, summary, elite: readFileSync(join(outDir, 'elite.json'), 'utf8') };
 }
 
@@ -81,7 +82,7 @@ describe('a stopped run with an evolving body, resumed', () => {
     const controller = new AbortController();
     const cut = await run(config, 1, { signal: controller.signal, onGeneration: (g) => { if (g.report.generation === 0) controller.abort(); } });
     expect(cut.summary.stopped).toBe(true);
-    const resumed = await runEvolution({ outDir: cut.outDir, resume: true, engine, workers: 2 });
+    const resumed = await runEvolution({ run: await prepareRun({ outDir: cut.outDir, resume: true, engine }), workers: 2 });
     expect(resumed.stopped).toBe(false);
     expect(readFileSync(join(cut.outDir, 'elite.json'), 'utf8')).toBe(full.elite);
     const strip = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => { const { seconds, ...g } = JSON.parse(l); return g; });

@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runEvolution, readCheckpoint } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
@@ -24,7 +25,7 @@ beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
 
 async function run(config, workers, extra = {}) {
   const outDir = mkdtempSync(join(tmpdir(), `skelevo-opt-${config.optimizer}-${workers}-`));
-  const summary = await runEvolution({ model: loadPreset('spider'), engine: 'box2d-wasm', config, outDir, workers, archiveMedia: false, ...extra });
+  const summary = await runEvolution({ run: await prepareRun({ model: loadPreset('spider'), engine: 'box2d-wasm', config, outDir }), workers, archiveMedia: false, ...extra });
   return { outDir, summary, elite: readFileSync(join(outDir, 'elite.json'), 'utf8'), generations: withoutTimes(outDir) };
 }
 
@@ -75,7 +76,7 @@ describe('a MAP-Elites run', () => {
   let outDir;
   beforeAll(async () => {
     outDir = mkdtempSync(join(tmpdir(), 'skelevo-archive-'));
-    await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', config: { optimizer: 'map-elites', seed: 2, evaluations: 400 }, outDir, workers: 1, archiveMedia: false });
+    await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine: 'box2d-wasm', config: { optimizer: 'map-elites', seed: 2, evaluations: 400 }, outDir }), workers: 1, archiveMedia: false });
   });
 
   it('writes archive.json: every cell a complete elite document that replays to its recorded fitness', () => {

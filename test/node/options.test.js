@@ -4,7 +4,7 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { evolve, runEvolution, simulate, loadPreset, loadEngine, plotGenerations, renderGif, startStudio, startQueueWorker, createPoolEvaluator, createGeneticAlgorithm, resolveConfig } from '../../lib/index.js';
+import { evolve, runEvolution, prepareRun, simulate, loadPreset, loadEngine, plotGenerations, renderGif, startStudio, startQueueWorker, createPoolEvaluator, createGeneticAlgorithm, resolveConfig } from '../../lib/index.js';
 
 describe('options objects', () => {
   let engine;
@@ -16,7 +16,7 @@ describe('options objects', () => {
 
   it.each([
     ['evolve', () => evolve({ model, engine, workers: 1, generation: 3 }), 'generation'],
-    ['runEvolution', () => runEvolution({ model, engine, outDir: join(mkdtempSync(join(tmpdir(), 'skelevo-opt-')), 'r'), checkpointevery: 2 }), 'checkpointevery'],
+    ['runEvolution', async () => runEvolution({ run: await prepareRun({ model, engine, outDir: join(mkdtempSync(join(tmpdir(), 'skelevo-opt-')), 'r') }), checkpointevery: 2 }), 'checkpointevery'],
     ['simulate', async () => simulate(engine, model, new Array(21).fill(0), { recordevery: 2 }), 'recordevery'],
     ['plotGenerations', () => plotGenerations([], 'x.png', { colour: 'red' }), 'colour'],
     ['renderGif', () => renderGif({ trajectory: null, name: 'x', fitness: null }, 'x.gif', { widht: 10 }), 'widht'],

@@ -20,6 +20,7 @@ import { findGaitLoop, loopCentiseconds } from '../../lib/gait/loop.js';
 import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { describeWith, itLong } from '../support/requirements.js';
 
@@ -253,7 +254,7 @@ describeWith(['canvas'], 'animation outputs', () => {
     let dir;
     beforeAll(async () => {
       dir = tmp();
-      await runEvolution({ model: loadPreset('mudfish'), config: { seed: 1, generations: 12 }, outDir: join(dir, 'run'), workers: 1 });
+      await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), config: { seed: 1, generations: 12 }, outDir: join(dir, 'run') }), workers: 1 });
     });
 
     it('keeps every improved elite of a run, in order, each replaying to its recorded fitness', () => {

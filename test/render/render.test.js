@@ -16,6 +16,7 @@ import { DEFAULT_STYLE } from '../../lib/render/style.js';
 import { prepareReplay, renderFrames, renderPngSequence, renderGif } from '../../lib/node/render/render.js';
 import { plotGenerations, readGenerations, goalLevelOf } from '../../lib/node/render/plot.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { evolve } from '../../lib/node/runs/evolve.js';
@@ -238,7 +239,7 @@ describeWith(['canvas'], 'rendering', () => {
 
   it('marks the goal at the level the run scores a head on the goal line (its fitnessWeights.goal)', async () => {
     const dir = tmp();
-    const run = await runEvolution({ model: loadPreset('mudfish'), engine, workers: 1, outDir: join(dir, 'run'), config: { generations: 2, fitnessWeights: { goal: 2500 } } });
+    const run = await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine, outDir: join(dir, 'run'), config: { generations: 2, fitnessWeights: { goal: 2500 } } }), workers: 1 });
     expect(goalLevelOf(run.files.generations)).toBe(2500);
     writeFileSync(join(dir, 'loose.jsonl'), readFileSync(run.files.generations));
     expect(goalLevelOf(join(dir, 'loose.jsonl'))).toBe(100000); // no config.json beside it: the default

@@ -4,7 +4,7 @@
 // it is. Counted by watching the one checker every resolution goes through
 // (lib/support/options.js) over a real run.
 import { describe, it, expect, vi } from 'vitest';
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
@@ -18,6 +18,13 @@ vi.mock('../../lib/support/options.js', async (importOriginal) => {
 vi.mock('../../lib/fitness/tasks.js', async (importOriginal) => {
   const real = await importOriginal();
   return { ...real, checkRunGround: (...a) => { checks.ground += 1; return real.checkRunGround(...a); } };
+});
+// every call of resolveConfig, and whether it was given a config to resolve or one already resolved
+const resolves = vi.hoisted(() => []);
+vi.mock('../../lib/run/config.js', async (importOriginal) => {
+  const real = await importOriginal();
+  const { isResolvedConfig } = await import('../../lib/support/resolved.js');
+  return { ...real, resolveConfig: (given, where) => { resolves.push(isResolvedConfig(given) ? 'resolved' : 'given'); return real.resolveConfig(given, where); } };
 });
 vi.mock('../../lib/node/engines/engine-loader.js', async (importOriginal) => {
   const real = await importOriginal();
@@ -34,7 +41,7 @@ describe('one prepared run', () => {
     calls.length = 0;
     Object.assign(checks, { ground: 0, loads: 0 });
     const out = join(mkdtempSync(join(tmpdir(), 'skelevo-prepared-')), 'run');
-    await runEvolution({ model: loadPreset('mudfish'), config: { generations: 3, controller: 'cpg', optimizer: 'cmaes', maxSteps: 120 }, outDir: out, workers: 1, engine: 'box2d-wasm' });
+    await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), config: { generations: 3, controller: 'cpg', optimizer: 'cmaes', maxSteps: 120 }, outDir: out, engine: 'box2d-wasm' }), workers: 1 });
     expect(calls.filter((c) => c.defaults === DEFAULT_CONFIG)).toHaveLength(1);
     expect(checks).toEqual({ ground: 1, loads: 1 });
     expect(calls.filter((c) => c.prefix === 'cpg.')).toHaveLength(1);
@@ -60,8 +67,33 @@ describe('one prepared run', () => {
     expect(r.generations).toBe(2);
     expect(calls.filter((c) => c.defaults === DEFAULT_CONFIG)).toHaveLength(1);
     expect(checks).toEqual({ ground: 1, loads: 1 });
-    await expect(runEvolution({ run, config: { seed: 2 } })).rejects.toMatchObject({ path: 'config', message: expect.stringMatching(/^is part of the prepared run/) });
+    await expect(runEvolution({ run, config: { seed: 2 } })).rejects.toMatchObject({ path: 'config', message: expect.stringMatching(/^is part of a run request: give it to prepareRun\(\)/) });
     await expect(runEvolution({ run: { ...run } })).rejects.toMatchObject({ path: 'run', message: 'expected a run from prepareRun()' });
     await expect(prepareRun({ preset: 'mudfish', skeleton: 'x.json' })).rejects.toMatchObject({ path: 'skeleton' });
+  });
+
+  it('is the only door: a run\'s parts given to runEvolution are refused with where they go, and a run is required', async () => {
+    const out = join(mkdtempSync(join(tmpdir(), 'skelevo-door-')), 'run');
+    for (const [parts, path] of [[{ model: loadPreset('mudfish'), outDir: out }, 'model'], [{ outDir: out, resume: true }, 'outDir'], [{ preset: 'mudfish' }, 'preset']]) {
+      await expect(runEvolution(/** @type {any} */ (parts))).rejects.toMatchObject({ path, message: 'is part of a run request: give it to prepareRun() and pass its result as runEvolution({ run })' });
+    }
+    await expect(runEvolution(/** @type {any} */ ({ workers: 1 }))).rejects.toMatchObject({ path: 'run', message: expect.stringMatching(/^required: the run from prepareRun\(\)/) });
+    expect(existsSync(out)).toBe(false);
+  });
+
+  it('resolves the config in one pass along a run: the Node run, the core loop and the summary take it as resolved', async () => {
+    resolves.length = 0;
+    const out = join(mkdtempSync(join(tmpdir(), 'skelevo-once-')), 'run');
+    const run = await prepareRun({ preset: 'mudfish', config: { generations: 2, populationSize: 4, maxSteps: 60 }, outDir: out, engine: 'box2d-wasm' });
+    expect(resolves).toEqual(['given']);
+    await runEvolution({ run, workers: 1 });
+    expect(resolves).toEqual(['given']);
+    // a resume reads its checkpoint and elite.json (each document resolves its own config) and
+    // resolves the raised limit once; the run itself resolves none
+    resolves.length = 0;
+    const resumed = await prepareRun({ resume: out, config: { generations: 3 } });
+    expect(resolves).toEqual(['given', 'given', 'given']);
+    await runEvolution({ run: resumed, workers: 1 });
+    expect(resolves).toHaveLength(3);
   });
 });

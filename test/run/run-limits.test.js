@@ -10,6 +10,7 @@ import { checkRunLimits } from '../../lib/run/run-limits.js';
 import { resolveConfig } from '../../lib/run/config.js';
 import { LIMITS, LIMIT_PROFILES, LIBRARY_LIMITS } from '../../lib/support/limits.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { ConfigError } from '../../lib/support/errors.js';
@@ -36,7 +37,7 @@ describe('limits that agree', () => {
     const model = loadPreset(preset);
     const config = resolveConfig({ seed: 2, maxSteps: 120, ...options });
     const outDir = join(mkdtempSync(join(tmpdir(), 'skelevo-saved-')), 'run');
-    await runEvolution({ model, engine, config, outDir, workers: 1, archiveMedia: false });
+    await runEvolution({ run: await prepareRun({ model, engine, config, outDir }), workers: 1, archiveMedia: false });
     const files = ['checkpoint.json', ...(options.optimizer === 'map-elites' ? ['archive.json'] : [])];
     const written = Math.max(...files.map((f) => statSync(join(outDir, f)).size));
     // the bound refuses a limit just under what the run wrote: it is at least that

@@ -25,6 +25,7 @@ import { parseEliteDocument } from '../../lib/run/elite.js';
 import { limitsFor, LIBRARY_LIMITS } from '../../lib/support/limits.js';
 import { parseConfigDocument } from '../../lib/node/runs/config-file.js';
 import { runEvolution, parseCheckpoint } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { parseJson, readJsonFile } from '../../lib/node/io/files.js';
 import { loadPreset, listPresets } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
@@ -124,7 +125,7 @@ export async function baseDocuments() {
     const config = { seed: i + 1, generations: 2, populationSize: 4, maxSteps: 60, ...o };
     if (o.evaluations) delete config.generations;
     if (o.optimizer === 'cmaes') delete config.populationSize;
-    await runEvolution({ model: loadPreset(i % 2 ? 'spider' : 'mudfish'), engine, workers: 1, outDir, config, archiveMedia: false });
+    await runEvolution({ run: await prepareRun({ model: loadPreset(i % 2 ? 'spider' : 'mudfish'), engine, outDir, config }), workers: 1, archiveMedia: false });
     elites.push(readJsonFile(join(outDir, 'elite.json')));
     runDirs.push(outDir);
     const checkpoint = /** @type {any} */ (readJsonFile(join(outDir, 'checkpoint.json')));

@@ -8,6 +8,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runEvolution } from '../../lib/node/runs/run.js';
+import { prepareRun } from '../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
@@ -74,7 +75,7 @@ describe('runs on terrain, on real physics', () => {
   async function run(workers, { kind = 'hills', seed = 2, config = {} } = {}) {
     const outDir = mkdtempSync(join(tmpdir(), `skelevo-terrain-${workers}-`));
     const model = withTerrain(loadPreset('mudfish'), { kind, seed });
-    await runEvolution({ model, engine, config: { seed: 4, generations: 4, populationSize: 12, ...config }, outDir, workers });
+    await runEvolution({ run: await prepareRun({ model, engine, config: { seed: 4, generations: 4, populationSize: 12, ...config }, outDir }), workers });
     const elite = readFileSync(join(outDir, 'elite.json'), 'utf8');
     const generations = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n')
       .map((l) => { const { seconds, ...g } = JSON.parse(l); return JSON.stringify(g); });
@@ -110,10 +111,10 @@ describe('runs on terrain, on real physics', () => {
     const model = withTerrain(loadPreset('mudfish'), { kind: 'course', seed: 3 });
     const config = { seed: 6, populationSize: 10, terrainSamples: 2, task: 'obstacles' };
     const whole = mkdtempSync(join(tmpdir(), 'skelevo-terrain-whole-'));
-    await runEvolution({ model, engine, config: { ...config, generations: 4 }, outDir: whole, workers: 1 });
+    await runEvolution({ run: await prepareRun({ model, engine, config: { ...config, generations: 4 }, outDir: whole }), workers: 1 });
     const parts = mkdtempSync(join(tmpdir(), 'skelevo-terrain-parts-'));
-    await runEvolution({ model, engine, config: { ...config, generations: 2 }, outDir: parts, workers: 1 });
-    await runEvolution({ engine, config: { generations: 4 }, outDir: parts, resume: true, workers: 2 });
+    await runEvolution({ run: await prepareRun({ model, engine, config: { ...config, generations: 2 }, outDir: parts }), workers: 1 });
+    await runEvolution({ run: await prepareRun({ engine, config: { generations: 4 }, outDir: parts, resume: true }), workers: 2 });
     const lines = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n').map((l) => { const { seconds, ...g } = JSON.parse(l); return g; });
     expect(lines(parts)).toEqual(lines(whole));
     expect(readFileSync(join(parts, 'elite.json'), 'utf8')).toBe(readFileSync(join(whole, 'elite.json'), 'utf8'));
@@ -157,7 +158,7 @@ describe('terrain and tasks with every optimizer', () => {
     const config = { ...opt, seed: 1, task: 'climb', fitness: 'natural', terrainSamples: 2 };
     const runOn = async (workers) => {
       const outDir = mkdtempSync(join(tmpdir(), `skelevo-terrain-${name}-${opt.controller ?? ''}-${workers}-`));
-      await runEvolution({ model, engine, config, outDir, workers, archiveMedia: false });
+      await runEvolution({ run: await prepareRun({ model, engine, config, outDir }), workers, archiveMedia: false });
       return readFileSync(join(outDir, 'elite.json'), 'utf8');
     };
     const one = await runOn(1);

@@ -3,13 +3,15 @@
 // resume — turned into one frozen description, each part checked once, here,
 // with the library's one-line errors. The command line, the studio and
 // runEvolution() all go through it; everything downstream takes it as it is.
+// The rules of a resume live here too: where its checkpoint is, that the run
+// files are what it vouches for, and that only its limits change.
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { loadPreset, loadSkeletonFile, DEFAULT_PRESET } from './presets.js';
-import { withTerrain } from '../../creature/ground.js';
 import { resolveConfig } from '../../run/config.js';
-import { resolveRecipe } from '../../recipes/index.js';
 import { checkRun } from '../../run/check-run.js';
+import { checkRunLimits } from '../../run/run-limits.js';
+import { runParts } from '../../run/run-request.js';
 import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
 import { readCheckpoint, verifyRunFiles, resumeEngine } from './checkpoint-file.js';
 import { runFilesOf, holdsRun, runFilesState } from './run-files.js';
@@ -28,7 +30,7 @@ export const defaultRunDir = (model, seed) => join('runs', `${slug(model.name)}-
 const RESUMABLE = Object.freeze(['generations', 'evaluations']);
 
 /** Every part of a run request. */
-export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrain', 'config', 'engine', 'outDir', 'resume', 'force']);
+export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrain', 'config', 'engine', 'outDir', 'resume', 'force', 'limits']);
 
 /**
  * @typedef {object} RunRequest  a run as a user asks for it
@@ -40,9 +42,12 @@ export const RUN_REQUEST = Object.freeze(['preset', 'skeleton', 'model', 'terrai
  *   `generations` and `evaluations` (to run longer)
  * @property {import('../../simulation/physics-adapter.js').EngineSpec} [engine]  name, module path, adapter module or loaded engine (default
  *   box2d-wasm; on resume, the run's own, by name, or the module given here)
- * @property {string} [outDir]  default runs/<creature>-seed<seed>; with resume, the run's directory
- * @property {boolean} [resume]  continue the run in outDir from its checkpoint
+ * @property {string} [outDir]  default runs/<creature>-seed<seed>; with `resume: true`, the run's directory
+ * @property {boolean | string} [resume]  continue a run from its checkpoint: the one in outDir (true), or
+ *   in this directory (a path, as `--resume DIR` gives it; then no outDir)
  * @property {boolean} [force]  start over in a directory that holds a run (its files move to replaced-N/)
+ * @property {import('../../support/limits.js').Limits} [limits]  a profile tighter than the library's that the
+ *   creature, its ground and the settings must keep (the studio's STUDIO_LIMITS)
  */
 
 /**
@@ -72,38 +77,19 @@ export const isPreparedRun = (run) => typeof run === 'object' && run !== null &&
  */
 export async function prepareRun(request) {
   refuseUnknown(request, RUN_REQUEST);
-  const { outDir, resume = false, force = false } = request;
+  const { resume = false, force = false } = request;
   const prepared = resume ? await prepareResume(request) : await prepareNew(request);
-  const run = Object.freeze({ ...prepared, force: Boolean(force) && !resume, outDir: prepared.outDir ?? outDir });
+  const run = Object.freeze({ ...prepared, force: Boolean(force) && !resume });
   PREPARED.add(run);
   return run;
 }
 
-/**
- * The ground a run goes on: what it asks for, with the kind its recipe is
- * meant for (climb: stairs) when it names no kind and the creature was drawn
- * on flat ground (a ground the user drew or named is theirs).
- * @param {RunRequest['config']} options
- * @param {import('../../creature/skeleton.js').SkeletonModel} drawn
- * @param {RunRequest['terrain']} terrain
- * @returns {RunRequest['terrain']}
- */
-function recipeGround(options, drawn, terrain) {
-  const name = /** @type {any} */ (options)?.recipe;
-  if (name === undefined || terrain?.kind !== undefined || drawn.world.terrain.kind !== 'flat') return terrain;
-  const kind = resolveRecipe(name).terrain;
-  return kind ? { ...terrain, kind } : terrain;
-}
-
 /** @param {RunRequest} request */
-async function prepareNew({ preset, skeleton, model: given, terrain, config: options, engine: spec, outDir, force }) {
+async function prepareNew({ preset, skeleton, model: given, terrain, config: options, engine: spec, outDir, force, limits }) {
   const named = Object.entries({ preset, skeleton, model: given }).filter(([, v]) => v !== undefined).map(([k]) => k);
   if (named.length > 1) throw new ConfigError(`give one creature: ${named.join(' and ')} were both given`, { path: named[1] });
   const drawn = given ?? (skeleton !== undefined ? loadSkeletonFile(skeleton) : loadPreset(preset ?? DEFAULT_PRESET));
-  const ground = recipeGround(options, drawn, terrain);
-  const model = ground ? withTerrain(drawn, ground) : drawn;
-  const config = resolveConfig(options, { model });
-  checkRun(model, config);
+  const { model, config } = runParts({ model: drawn, terrain, config: options, limits });
   const dir = outDir ?? defaultRunDir(model, config.seed);
   if (statOrNull(dir)?.isDirectory() === false) {
     throw new SkelevoError('is not a directory (a file of that name is in the way): choose another --out', { file: dir });
@@ -115,12 +101,34 @@ async function prepareNew({ preset, skeleton, model: given, terrain, config: opt
   return { model, config, engine, outDir: dir, resume: null };
 }
 
-/** @param {RunRequest} request */
-async function prepareResume({ preset, skeleton, model, terrain, config: options, engine: spec, outDir, force }) {
+/** What a resume may not be given: a resumed run keeps its own creature, ground and directory. */
+const NOT_ON_RESUME = Object.freeze(['preset', 'skeleton', 'model', 'terrain', 'force']);
+
+/**
+ * The directory of the run a request resumes.
+ * @param {RunRequest} request
+ */
+function resumedDir({ resume, outDir }) {
+  if (typeof resume === 'string') {
+    if (outDir !== undefined) throw new ConfigError('cannot be combined with resume: a resumed run keeps its own directory', { path: 'outDir' });
+    if (!resume) throw new ConfigError('expected the directory of the run to resume, found ""', { path: 'resume' });
+    return resume;
+  }
+  if (resume !== true) throw new ConfigError(`expected true or the directory of the run to resume, found ${JSON.stringify(resume)?.slice(0, 40)}`, { path: 'resume' });
   if (!outDir) throw new ConfigError('give the directory of the run to resume', { path: 'outDir' });
-  const creature = Object.entries({ model, preset, skeleton, terrain }).find(([, v]) => v !== undefined)?.[0];
-  if (creature) throw new ConfigError('a resumed run keeps its own skeleton and terrain: give none', { path: creature });
-  if (force) throw new ConfigError('cannot be combined with resume: force starts over, resume continues', { path: 'force' });
+  return outDir;
+}
+
+/** @param {RunRequest} request */
+async function prepareResume(request) {
+  const { config: options, engine: spec, limits } = request;
+  const outDir = resumedDir(request);
+  const mixed = NOT_ON_RESUME.find((k) => request[k] !== undefined && request[k] !== false);
+  if (mixed) {
+    // a ground asked for by its seed alone is named by it (the CLI's --terrain-seed)
+    const path = mixed === 'terrain' && request.terrain?.kind === undefined && request.terrain?.seed !== undefined ? 'terrainSeed' : mixed;
+    throw new ConfigError(`cannot be combined with resume: a resumed run keeps its own ${mixed === 'force' ? 'files (force starts over, resume continues)' : 'skeleton, terrain and directory'}`, { path });
+  }
   const changed = Object.keys(options ?? {}).find((k) => options[k] !== undefined && !RESUMABLE.includes(k));
   if (changed) {
     throw new ConfigError(`cannot be changed on resume: a resumed run keeps its own settings (only ${RESUMABLE.join(', ')} may change)`, { path: changed });
@@ -133,13 +141,15 @@ async function prepareResume({ preset, skeleton, model, terrain, config: options
   // Only the limits may change on resume; everything else would make the
   // result differ from the uninterrupted run. A generation limit that was
   // set from the budget alone follows a new budget.
-  const limits = {};
-  if (options?.generations) limits.generations = options.generations;
+  const limitsGiven = {};
+  if (options?.generations) limitsGiven.generations = options.generations;
   if (options?.evaluations) {
-    limits.evaluations = options.evaluations;
-    if (!options.generations && checkpoint.config.generations === checkpoint.config.evaluations) limits.generations = options.evaluations;
+    limitsGiven.evaluations = options.evaluations;
+    if (!options.generations && checkpoint.config.generations === checkpoint.config.evaluations) limitsGiven.generations = options.evaluations;
   }
-  const config = resolveConfig({ ...checkpoint.config, ...limits });
+  // the checkpoint's own config as it is, unless a limit changes
+  const config = Object.keys(limitsGiven).length ? resolveConfig({ ...checkpoint.config, ...limitsGiven }, limits ? { limits } : {}) : checkpoint.config;
   checkRun(checkpoint.model, config);
+  if (limits) checkRunLimits(checkpoint.model, config, { limits });
   return { model: checkpoint.model, config, engine, outDir, resume: { checkpoint, chains, state } };
 }

@@ -12,8 +12,9 @@
 // identically.
 import { mkdirSync, existsSync, renameSync, rmSync, rmdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { evolveGenerations, NODE_EVOLVE_OPTIONS, plannedThreads } from './evolve.js';
-import { collectRun, runIsComplete, budgetSpent } from '../../run/evolve.js';
+import { runNodeGenerations, plannedThreads } from './evolve.js';
+import { checkWorkersOption } from '../evaluation/worker-count.js';
+import { collectRun, runIsComplete, budgetSpent, NODE_ONLY } from '../../run/evolve.js';
 import { keepsChampions } from '../../run/champions.js';
 import { refuseUnknown } from '../../support/options.js';
 import { createEliteDocument } from '../../run/elite.js';
@@ -22,7 +23,7 @@ import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, createE
 import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker, runFilesOf, runFilesState } from './run-files.js';
 import { lockRun } from './run-lock.js';
 import { emptyChain, extendChain, eliteHash, sealCheckpoint } from './checkpoint-integrity.js';
-import { prepareRun, isPreparedRun, defaultRunDir } from './prepare.js';
+import { isPreparedRun, defaultRunDir, RUN_REQUEST } from './prepare.js';
 import { prepareReplay, renderGif } from '../render/render.js';
 import { loadCanvas } from '../render/canvas.js';
 import { BUILTIN_ADAPTERS } from '../engines/engine-loader.js';
@@ -54,8 +55,14 @@ export const CONFIG_FILE_VERSION = 3;
  */
 export const CHECKPOINT_FORMAT_VERSION = 4;
 
-/** Every option runEvolution() takes: evolve()'s, and the run directory's. */
-const RUN_OPTIONS = Object.freeze([...NODE_EVOLVE_OPTIONS.filter((k) => k !== 'resume'), 'outDir', 'onStart', 'renderEvery', 'render', 'onRender', 'resume', 'force', 'checkpointEvery', 'archiveMedia', 'run']);
+/**
+ * What runEvolution() takes beside the prepared run: how and where it
+ * evaluates and what it tells its caller, none of which changes its result.
+ */
+const RUNTIME_OPTIONS = Object.freeze([
+  'run', 'signal', 'onStart', 'onGeneration', 'onNotice', 'onRender', 'renderEvery', 'render', 'checkpointEvery', 'archiveMedia',
+  ...NODE_ONLY, 'evaluator', 'eigen',
+]);
 
 export { defaultRunDir };
 
@@ -81,18 +88,9 @@ function cutBack(file, chain) {
 }
 
 /**
- * @typedef {object} RunOptions
- * @property {import('./prepare.js').PreparedRun} [run]  the run, as prepareRun() made it; or, for runEvolution
- *   to prepare it, the parts of a run request (model, engine, config, outDir, resume, force; see prepareRun)
- * @property {import('../../creature/skeleton.js').SkeletonModel} [model]  required for a new run; a resumed run keeps its own
- * @property {import('../../simulation/physics-adapter.js').EngineSpec} [engine]  name, module path, adapter module or engine (default box2d-wasm; on
- *   resume, the run's own)
- * @property {Partial<import('../../run/config.js').RunConfig>} [config]  a new run's settings; on resume only
- *   `generations` and `evaluations` may be given (to run longer)
- * @property {string} [outDir]  default runs/<creature>-seed<seed>; required with resume
- * @property {boolean} [resume]  continue the run in outDir from its checkpoint, to the result it would
- *   have had uninterrupted
- * @property {boolean} [force]  start a new run in a directory that holds one: its files move to replaced-N/
+ * @typedef {object} RunOptions  a prepared run and what it needs at run time (none of it changes the result)
+ * @property {Readonly<import('./prepare.js').PreparedRun>} run  the run, as prepareRun() made it (its creature,
+ *   settings, engine, directory, and the checkpoint it resumes from, all checked once there)
  * @property {number} [checkpointEvery]  generations between checkpoints (1)
  * @property {number} [renderEvery]  render the elite to renders/generation-NNNNN.gif when it improves, at
  *   most every this many generations, and the final elite at the end (0: never; needs node-canvas)
@@ -103,9 +101,11 @@ function cutBack(file, chain) {
  * @property {(message: string) => void} [onNotice]  something the user should know that is not an error (a
  *   skipped picture)
  * @property {(run: { model: import('../../creature/skeleton.js').SkeletonModel, engine: import('../../simulation/physics-adapter.js').Engine,
- *   config: import('../../run/config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null, threads: number | null }) => void} [onStart]
+ *   config: import('../../run/config.js').RunConfig, outDir: string, resumed: boolean, archived: string | null, threads: number | null,
+ *   workers: number | 'auto' }) => void} [onStart]
  *   called once everything is checked, before generation 0 (or the first resumed one); `threads`:
- *   the worker threads evaluating here (1: inline; null: a queue or a given evaluator)
+ *   the worker threads evaluating here (1: inline; null: a queue or a given evaluator); `workers`: the
+ *   option as it applies ('auto' unless a count was given)
  * @property {import('../../run/evolve.js').OnGeneration} [onGeneration]  after each generation's files are written; its promise is
  *   awaited: a caller may hold the run between generations (the studio's pause)
  * @property {AbortSignal} [signal]  stops the run after the generation under way
@@ -149,13 +149,12 @@ function cutBack(file, chain) {
  * @returns {Promise<RunOnDisk>}
  */
 export async function runEvolution(runOptions) {
-  refuseUnknown(runOptions, RUN_OPTIONS);
+  refuseRunParts(runOptions);
+  refuseUnknown(runOptions, RUNTIME_OPTIONS);
   const {
-    run: given, model: givenModel, engine: engineSpec, config: options, outDir: givenDir, signal, onGeneration, onStart,
-    renderEvery = 0, render = PROGRESS_RENDER, onRender, resume, force, checkpointEvery = 1,
+    run, signal, onGeneration, onStart, renderEvery = 0, render = PROGRESS_RENDER, onRender, checkpointEvery = 1,
     archiveMedia = true, onNotice, ...evaluation
   } = runOptions;
-  const run = await preparedRun(given, { model: givenModel, engine: engineSpec, config: options, outDir: givenDir, resume, force });
   // Rendering needs node-canvas: find out now, not after hours of evolution.
   if (renderEvery > 0) await loadCanvas();
   const createdDir = run.resume ? false : ensureDirectory(run.outDir);
@@ -277,6 +276,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
   onStart?.({
     model, engine, config, outDir, resumed: Boolean(cp), archived,
     threads: evaluation.queue || evaluation.evaluator ? null : plannedThreads(engine, evaluation.workers, config.populationSize),
+    workers: checkWorkersOption(evaluation.workers),
   });
 
   async function* withFiles(steps) {
@@ -318,7 +318,7 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
 
   let summary;
   try {
-    summary = await collectRun(withFiles(evolveGenerations({ model, engine, config, signal, resume: state, onNotice, ...evaluation })),
+    summary = await collectRun(withFiles(runNodeGenerations({ model, engine, config, signal, resume: state, onNotice, ...evaluation })),
       { config, resume: state, onGeneration });
   } catch (e) {
     if (!cp && ran === 0) forgetNewRun();
@@ -336,15 +336,16 @@ async function writeRun(run, { createdDir, signal, onGeneration, onStart, render
 }
 
 /**
- * The prepared run given, or one prepared from the request's parts (a run
- * given whole takes none of them: they are in it).
+ * Only a prepared run starts: its parts (a creature, settings, a directory,
+ * resume) are prepareRun()'s to check, so there is one door to a run.
+ * @param {unknown} runOptions
  */
-async function preparedRun(given, request) {
-  if (given === undefined) return prepareRun(request);
-  if (!isPreparedRun(given)) throw new ConfigError('expected a run from prepareRun()', { path: 'run' });
-  const extra = Object.keys(request).find((k) => request[k] !== undefined);
-  if (extra) throw new ConfigError('is part of the prepared run: give it to prepareRun(), not beside the run', { path: extra });
-  return given;
+function refuseRunParts(runOptions) {
+  const o = /** @type {Record<string, unknown>} */ (runOptions ?? {});
+  const part = RUN_REQUEST.find((k) => o[k] !== undefined);
+  if (part) throw new ConfigError('is part of a run request: give it to prepareRun() and pass its result as runEvolution({ run })', { path: part });
+  if (o.run === undefined) throw new ConfigError('required: the run from prepareRun() (runEvolution({ run: await prepareRun({ model, config, outDir }) }))', { path: 'run' });
+  if (!isPreparedRun(o.run)) throw new ConfigError('expected a run from prepareRun()', { path: 'run' });
 }
 
 /**

@@ -13,7 +13,10 @@
 import { join } from 'node:path';
 import { existsSync, statSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
-import { runEvolution, readCheckpoint } from '../runs/run.js';
+import { runEvolution } from '../runs/run.js';
+import { prepareRun } from '../runs/prepare.js';
+import { STUDIO_LIMITS } from '../../run/studio-limits.js';
+import { atPageField } from '../../run/run-request.js';
 import { createPoolEvaluator } from '../evaluation/pool-evaluator.js';
 import { createWorkerPool } from '../evaluation/worker-pool.js';
 import { deleteRunDirectory, isRunDirectory, runFilesOf } from '../runs/run-files.js';
@@ -90,27 +93,29 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     }
   }
 
+  /** ids of new runs being prepared: two started in one second are not given the same directory */
+  const reserved = new Set();
+
   /** A new run's directory: named after the creature and the time, never an existing one. */
   function newRunId(model) {
     const base = `${slug(model.name)}-${stamp(new Date())}`;
     let id = base;
-    for (let n = 2; runs.has(id) || existsSync(join(runsDir, id)); n++) id = `${base}-${n}`;
+    for (let n = 2; runs.has(id) || reserved.has(id) || existsSync(join(runsDir, id)); n++) id = `${base}-${n}`;
     return id;
   }
 
   /**
-   * Starts runEvolution for a new run or a resumed one. Its history is its
+   * Starts runEvolution for a prepared run, new or resumed. Its history is its
    * files (run-directory.js); what the page learns live is announced to its
    * event streams as each generation's lines are written.
    * @param {object} o
    * @param {string} o.id
-   * @param {any} o.model
-   * @param {any} o.config
-   * @param {boolean} [o.resume]
+   * @param {Readonly<import('../runs/prepare.js').PreparedRun>} o.prepared
    * @param {boolean} [o.watch]  in watch mode from the start
    */
-  function launch({ id, model, config, resume = false, watch = false }) {
-    const outDir = join(runsDir, id);
+  function launch({ id, prepared, watch = false }) {
+    const { model, config, outDir } = prepared;
+    const resume = Boolean(prepared.resume);
     const files = runFilesOf(outDir);
     const controller = new AbortController();
     let paused = null;
@@ -148,8 +153,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       return results;
     };
     const done = runEvolution({
-      ...(resume ? { resume: true, engine } : { model, engine, config }),
-      outDir, signal: controller.signal, evaluator,
+      run: prepared, signal: controller.signal, evaluator,
       // A resumed run's page sees the whole run: the generations before the
       // stop are on disk, as far as resume cut them back.
       onStart: () => {
@@ -272,14 +276,24 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
     get streams() { return streams.count; },
     summary,
     /**
-     * @param {any} model  checked by checkRunRequest
-     * @param {any} config  resolved by it
+     * Prepares a new run within the studio's limits (prepareRun, as the CLI
+     * does, so that a run is checked and composed in one place) and starts it.
+     * @param {ReturnType<typeof import('../../run/run-request.js').readRunRequest>['request']} request  the page's
+     *   creature, ground and settings (readRunRequest)
      * @param {{ watch?: boolean }} [how]  watch: wait for the page's view from the first generation
-     * @returns {import('./run-directory.js').RunSummary}
+     * @returns {Promise<import('./run-directory.js').RunSummary>}
      */
-    start(model, config, { watch = false } = {}) {
+    async start(request, { watch = false } = {}) {
       checkCapacity();
-      return launch({ id: newRunId(model), model, config, watch }).summary();
+      const id = newRunId(request.model);
+      reserved.add(id);
+      try {
+        const prepared = await prepareRun({ ...request, engine, outDir: join(runsDir, id), limits: STUDIO_LIMITS }).catch((e) => { throw atPageField(e); });
+        checkCapacity(); // again: another run may have started while this one was prepared
+        return launch({ id, prepared, watch }).summary();
+      } finally {
+        reserved.delete(id);
+      }
     },
     /**
      * How long a run of `model` and `config` would take here: part of its
@@ -413,7 +427,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
      * Continues a paused run, or a stopped one (from its checkpoint, as
      * `skelevo evolve --resume` does: to the result it would have had).
      */
-    resume(id) {
+    async resume(id) {
       const run = runs.get(id);
       if (run?.live()) return run.unpause();
       checkCapacity();
@@ -422,8 +436,10 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       const s = readRunDirectory(dir).summary;
       if (s.state === 'finished') throw new HttpError(409, `run "${id}" has finished all ${s.planned} generations: nothing to resume`);
       if (!s.resumable) throw new HttpError(409, `run "${id}" cannot be resumed: ${s.error ?? 'it has no checkpoint (it stopped before finishing a generation)'}`);
-      const cp = readCheckpoint(dir);
-      return launch({ id, model: cp.model, config: cp.config, resume: true }).summary();
+      // without the studio's limits: a run the CLI started in this folder resumes here as it would there
+      const prepared = await prepareRun({ resume: dir, engine });
+      checkCapacity();
+      return launch({ id, prepared }).summary();
     },
     /**
      * Deletes a run's directory: only a marked one, no link, that no run is

@@ -20,7 +20,7 @@ import { refuseUnknown } from '../../support/options.js';
 import { createRunManager } from './runs.js';
 import { createSimulationPool } from './simulations.js';
 import { studioSkeleton, parseStudioElite, STUDIO_LIMITS } from '../../run/studio-limits.js';
-import { checkRunRequest } from '../../run/run-request.js';
+import { checkRunRequest, readRunRequest } from '../../run/run-request.js';
 import { HttpError } from './http-error.js';
 import { brief } from '../../support/brief.js';
 import { textDepthBeyond } from '../../support/json-depth.js';
@@ -190,8 +190,8 @@ export async function startStudio(options = {}) {
     },
     'GET /api/runs': () => ({ runsDir, runs: runs.list() }),
     'POST /api/runs': async (req) => {
-      const { model, config, watch } = checkRunRequest(await readBody(req));
-      return runs.start(model, config, { watch });
+      const { request, watch } = readRunRequest(await readBody(req));
+      return runs.start(request, { watch });
     },
     // the run that body would start, timed here but not started (lib/run/estimate.js)
     'POST /api/estimate': async (req) => {
@@ -243,7 +243,7 @@ export async function startStudio(options = {}) {
         if (!/^\d{1,15}$/.test(from)) throw new HttpError(400, `from: expected a generation (an integer >= 0), found "${from.slice(0, 40)}"`);
         return sendJson(res, 200, runs.champions(id, Number(from)));
       }
-      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, runs[action](id));
+      if (req.method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return sendJson(res, 200, await runs[action](id));
       if (req.method === 'POST' && action === 'watch' && n === undefined) return sendJson(res, 200, runs.watch(id, ((await readBody(req)) ?? {}).on));
       if (req.method === 'POST' && action === 'shown' && n !== undefined) return sendJson(res, 200, runs.shown(id, Number(n)));
       if (req.method === 'GET' && action === 'archive' && n === undefined) {

@@ -9,6 +9,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { evolve } from '../../../lib/node/runs/evolve.js';
 import { runEvolution } from '../../../lib/node/runs/run.js';
+import { prepareRun } from '../../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { maxWorkers } from '../../../lib/node/evaluation/worker-count.js';
@@ -24,7 +25,7 @@ afterEach(() => {
 /** A run's files as the determinism test compares them: generations.jsonl without `seconds`, elite.json. */
 async function runFiles(workers, engine) {
   const outDir = mkdtempSync(join(tmpdir(), `skelevo-faults-${workers}-`));
-  await runEvolution({ model: loadPreset('spider'), engine, config: { seed: 5, generations: 8 }, outDir, workers });
+  await runEvolution({ run: await prepareRun({ model: loadPreset('spider'), engine, config: { seed: 5, generations: 8 }, outDir }), workers });
   const generations = readFileSync(join(outDir, 'generations.jsonl'), 'utf8').trim().split('\n')
     .map((line) => { const { seconds, ...rest } = JSON.parse(line); return JSON.stringify(rest); }).join('\n');
   return { generations, elite: readFileSync(join(outDir, 'elite.json'), 'utf8') };

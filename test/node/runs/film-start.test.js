@@ -8,6 +8,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { runEvolution } from '../../../lib/node/runs/run.js';
+import { prepareRun } from '../../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { readRunElites, filmStart } from '../../../lib/node/runs/film.js';
@@ -20,7 +21,7 @@ beforeAll(async () => { engine = await loadEngine('box2d-wasm'); });
 
 async function lastElite(config) {
   const outDir = mkdtempSync(join(tmpdir(), 'skelevo-film-start-'));
-  await runEvolution({ model: loadPreset('mudfish'), engine, config: { generations: 1, populationSize: 2, seed: 1, ...config }, outDir, workers: 1, archiveMedia: false });
+  await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine, config: { generations: 1, populationSize: 2, seed: 1, ...config }, outDir }), workers: 1, archiveMedia: false });
   const elite = readRunElites(outDir).elites.at(-1);
   return { elite, t: prepareReplay(elite, engine).trajectory };
 }

@@ -34,19 +34,19 @@ describe('checkpoint and resume', () => {
   });
 
   it("gives runEvolution's elite as its type says: null only when a signal stops a new run before its first generation", async () => {
-    const { runEvolution, loadPreset } = await import('../../../lib/index.js');
+    const { runEvolution, prepareRun, loadPreset } = await import('../../../lib/index.js');
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-run-elite-'));
     const model = loadPreset('mudfish');
     const config = { generations: 1, populationSize: 6 };
-    const stopped = await runEvolution({ model, outDir: join(cwd, 'stopped'), config, workers: 1, signal: AbortSignal.abort() });
+    const stopped = await runEvolution({ run: await prepareRun({ model, outDir: join(cwd, 'stopped'), config }), workers: 1, signal: AbortSignal.abort() });
     expect(stopped.elite).toBeNull();
-    const run = await runEvolution({ model, outDir: join(cwd, 'run'), config, workers: 1 });
+    const run = await runEvolution({ run: await prepareRun({ model, outDir: join(cwd, 'run'), config }), workers: 1 });
     expect(run.elite?.chromosome.length).toBeGreaterThan(0);
     // RunFiles' keys, and no others, outside MAP-Elites
     expect(Object.keys(run.files).sort()).toEqual(['champions', 'checkpoint', 'config', 'elite', 'elites', 'generations']);
     expect(run.files.elite).toBe(join(cwd, 'run', 'elite.json'));
     // a resume stopped before it runs a generation still has the checkpoint's elite
-    const resumed = await runEvolution({ outDir: join(cwd, 'run'), resume: true, config: { generations: 2 }, workers: 1, signal: AbortSignal.abort() });
+    const resumed = await runEvolution({ run: await prepareRun({ outDir: join(cwd, 'run'), resume: true, config: { generations: 2 } }), workers: 1, signal: AbortSignal.abort() });
     expect(resumed.reports).toEqual([]);
     expect(resumed.elite?.fitness.total).toBe(run.elite?.fitness.total);
     rmSync(cwd, { recursive: true, force: true });

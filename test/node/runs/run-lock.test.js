@@ -9,6 +9,7 @@ import { tmpdir, hostname } from 'node:os';
 import { join } from 'node:path';
 import { lockRun, runLockHolder, LOCK_FILE } from '../../../lib/node/runs/run-lock.js';
 import { runEvolution } from '../../../lib/node/runs/run.js';
+import { prepareRun } from '../../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { SkelevoError } from '../../../lib/support/errors.js';
@@ -70,14 +71,14 @@ describe('the lock of a run directory', () => {
     beforeAll(async () => {
       engine = await loadEngine('box2d-wasm');
       stopped = join(tmp(), 'run');
-      await runEvolution({ model: loadPreset('mudfish'), engine, config, outDir: stopped, workers: 1 });
+      await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine, config, outDir: stopped }), workers: 1 });
     });
 
     it('races two resumes of one run 50 times: the second is always refused, and generations.jsonl is never interleaved', async () => {
       for (let race = 0; race < 50; race++) {
         const dir = join(tmp(), 'run');
         cpSync(stopped, dir, { recursive: true });
-        const resume = () => runEvolution({ resume: true, outDir: dir, config: { generations: 6 }, workers: 1 });
+        const resume = async () => runEvolution({ run: await prepareRun({ resume: true, outDir: dir, config: { generations: 6 } }), workers: 1 });
         const outcomes = await Promise.allSettled([resume(), resume()]);
         const refused = outcomes.filter((o) => o.status === 'rejected');
         expect(refused, `race ${race}`).toHaveLength(1);
@@ -92,13 +93,12 @@ describe('the lock of a run directory', () => {
     it('releases it on every way out: a run that ends, one that is stopped, one that fails', async () => {
       const dir = join(tmp(), 'run');
       const stop = new AbortController();
-      const run = runEvolution({ model: loadPreset('mudfish'), engine, config: { ...config, generations: 1000 }, outDir: dir, workers: 1, signal: stop.signal,
-        onGeneration: (s) => { expect(runLockHolder(dir)).toMatchObject({ self: true, purpose: 'evolve' }); if (s.report.generation === 1) stop.abort(); } });
+      const run = runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine, config: { ...config, generations: 1000 }, outDir: dir }), workers: 1, signal: stop.signal, onGeneration: (s) => { expect(runLockHolder(dir)).toMatchObject({ self: true, purpose: 'evolve' }); if (s.report.generation === 1) stop.abort(); } });
       expect((await run).stopped).toBe(true);
       expect(existsSync(join(dir, LOCK_FILE))).toBe(false);
       // a run that fails at its first generation
       const failing = join(tmp(), 'run');
-      await expect(runEvolution({ model: loadPreset('mudfish'), engine, config, outDir: failing, workers: 1, onGeneration: () => { throw new Error('listener failed'); } })).rejects.toThrow('listener failed');
+      await expect(runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine, config, outDir: failing }), workers: 1, onGeneration: () => { throw new Error('listener failed'); } })).rejects.toThrow('listener failed');
       expect(existsSync(join(failing, LOCK_FILE))).toBe(false);
     });
   });

@@ -10,6 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { spawnSync } from 'node:child_process';
 import { validateFile } from '../../../lib/node/runs/validate.js';
 import { runEvolution } from '../../../lib/node/runs/run.js';
+import { prepareRun } from '../../../lib/node/runs/prepare.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { prepareReplay } from '../../../lib/node/render/render.js';
@@ -26,10 +27,7 @@ describe('validate: animation.json and archive.json', () => {
   let animation;
   let archive;
   beforeAll(async () => {
-    const run = await runEvolution({
-      model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'run'), workers: 1,
-      config: { optimizer: 'map-elites', evaluations: 40, seed: 1 },
-    });
+    const run = await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'run'), config: { optimizer: 'map-elites', evaluations: 40, seed: 1 } }), workers: 1 });
     archive = JSON.parse(readFileSync(join(run.outDir, 'archive.json'), 'utf8'));
     const replay = prepareReplay(JSON.parse(readFileSync(run.files.elite, 'utf8')), await loadEngine('box2d-wasm'));
     animation = JSON.parse(JSON.stringify(keyframeAnimation(replay)));
@@ -100,7 +98,7 @@ describe('validate: animation.json and archive.json', () => {
 describe('validate: a checkpoint, as resume reads it', () => {
   let run;
   beforeAll(async () => {
-    run = await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'cp-run'), workers: 1, config: { generations: 3, populationSize: 6, seed: 2 } });
+    run = await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'cp-run'), config: { generations: 3, populationSize: 6, seed: 2 } }), workers: 1 });
   });
   const copy = (name) => {
     const to = join(dir, name);
@@ -135,7 +133,7 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
   let run;
   let out;
   beforeAll(async () => {
-    run = await runEvolution({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'kinds-run'), workers: 1, config: { generations: 3, populationSize: 6, seed: 3 } });
+    run = await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), engine: 'box2d-wasm', outDir: join(dir, 'kinds-run'), config: { generations: 3, populationSize: 6, seed: 3 } }), workers: 1 });
     out = join(dir, 'kinds-out');
     const elite = JSON.parse(readFileSync(run.files.elite, 'utf8'));
     const replay = prepareReplay(elite, await loadEngine('box2d-wasm'));
