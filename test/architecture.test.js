@@ -49,7 +49,7 @@ const FOLDER_IMPORTS = {
   'node/io': ['support'],
   'node/queue': ['creature', 'fitness', 'gait', 'math', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
   'node/render': ['animation', 'fitness', 'gait', 'node/io', 'render', 'run', 'support'],
-  'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'recipes', 'render', 'run', 'simulation', 'support'],
+  'node/runs': ['controllers', 'creature', 'fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'optimizers', 'render', 'run', 'simulation', 'support'],
   'node/testing': ['math'],
   'node/studio': ['fitness', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support'],
   optimizers: ['genome', 'math', 'support'],
