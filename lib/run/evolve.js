@@ -296,7 +296,7 @@ export function budgetSpent(config, evaluations) {
  * @returns {Promise<RunSummary>}
  */
 export async function evolve(options) {
-  const { onGeneration, ...evolveOptions } = options ?? {};
+  const { onGeneration, ...evolveOptions } = options;
   const run = resolveEvolveOptions(evolveOptions);
   return collectRun(runGenerations(run), { config: run.config, resume: run.resume, onGeneration });
 }

@@ -144,7 +144,7 @@ function localEvaluator({ engine, model, simulation, workers, populationSize, ge
  * @returns {Promise<import('../../run/evolve.js').RunSummary>}
  */
 export async function evolve(options) {
-  const { onGeneration, ...evolveOptions } = options ?? {};
+  const { onGeneration, ...evolveOptions } = options;
   const run = await resolveNodeOptions(evolveOptions);
   return collectRun(runNodeGenerations(run), { config: run.config, resume: run.resume, onGeneration });
 }
