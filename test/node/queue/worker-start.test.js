@@ -4,6 +4,7 @@
 import { it, expect } from 'vitest';
 import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
+import { availableParallelism } from 'node:os';
 import { startQueueWorker } from '../../../lib/node/queue/queue-worker.js';
 import { describeWith } from '../../support/requirements.js';
 
@@ -37,4 +38,30 @@ describeWith(['redis'], 'a worker started before its Redis', () => {
     expect(text[attempts + 1]).toMatch(/^worker ready on /);
     expect(text.filter((l) => /queue error/.test(l))).toEqual([]);
   }, 60_000);
+});
+
+describeWith(['redis'], "a worker's defaults", () => {
+  it("are skelevo worker's: one thread per core, twice as many jobs at once, a 30 s lock and the pool's time limit", async () => {
+    // the test Redis, or one of its own as the test above starts
+    let server = null;
+    let url = process.env.SKELEVO_TEST_REDIS_URL;
+    if (!url) {
+      const port = await freePort();
+      server = spawn('redis-server', ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'], { stdio: 'ignore' });
+      url = `redis://127.0.0.1:${port}`;
+    }
+    const lines = [];
+    const worker = await startQueueWorker({ url, log: (line) => lines.push(line) });
+    try {
+      const threads = availableParallelism();
+      expect(worker.settings).toEqual({ threads, concurrency: 2 * threads, lockDuration: 30_000, evaluationTimeout: 30_000 });
+      expect(lines.at(-1)).toMatch(new RegExp(`^worker ready on .*, ${2 * threads} job\\(s\\) at a time, ${threads} thread\\(s\\)`));
+      const told = await startQueueWorker({ url, threads: 3, log: () => {} });
+      expect(told.settings).toMatchObject({ threads: 3, concurrency: 6 });
+      await told.close();
+    } finally {
+      await worker.close();
+      server?.kill();
+    }
+  }, 30_000);
 });
