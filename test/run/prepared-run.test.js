@@ -96,4 +96,23 @@ describe('one prepared run', () => {
     await runEvolution({ run: resumed, workers: 1 });
     expect(resolves).toHaveLength(3);
   });
+
+  it('holds resume\'s rules: a run to resume by its directory, and nothing it keeps of its own given again', async () => {
+    const out = join(mkdtempSync(join(tmpdir(), 'skelevo-resume-rules-')), 'run');
+    await runEvolution({ run: await prepareRun({ preset: 'mudfish', config: { generations: 1, populationSize: 4, maxSteps: 60 }, outDir: out }), workers: 1 });
+    const byDir = await prepareRun({ resume: out, config: { generations: 2 } });
+    const byFlag = await prepareRun({ resume: true, outDir: out, config: { generations: 2 } });
+    expect([byDir.outDir, byDir.resume?.checkpoint.doc.generationsWritten, byDir.config]).toEqual([out, 1, byFlag.config]);
+    const refusals = [
+      [{ resume: out, outDir: 'elsewhere' }, 'outDir', 'cannot be combined with resume: a resumed run keeps its own directory'],
+      [{ resume: out, preset: 'spider' }, 'preset', 'cannot be combined with resume: a resumed run keeps its own skeleton, terrain and directory'],
+      [{ resume: out, terrain: { seed: 3 } }, 'terrainSeed', 'cannot be combined with resume: a resumed run keeps its own skeleton, terrain and directory'],
+      [{ resume: out, terrain: { kind: 'hills' } }, 'terrain', 'cannot be combined with resume: a resumed run keeps its own skeleton, terrain and directory'],
+      [{ resume: out, force: true }, 'force', 'cannot be combined with resume: a resumed run keeps its own files (force starts over, resume continues)'],
+      [{ resume: out, config: { seed: 4 } }, 'seed', 'cannot be changed on resume: a resumed run keeps its own settings (only generations, evaluations may change)'],
+      [{ resume: 5 }, 'resume', 'expected true or the directory of the run to resume, found 5'],
+      [{ resume: true }, 'outDir', 'give the directory of the run to resume'],
+    ];
+    for (const [request, path, message] of refusals) await expect(prepareRun(/** @type {any} */ (request)), path).rejects.toMatchObject({ path, message });
+  });
 });
