@@ -6,7 +6,7 @@
 // and never with a file no run writes; and no run id reaches outside the
 // runs folder.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync, cpSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync, cpSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -77,6 +77,13 @@ describe('studio runs on disk', () => {
     const replay = await call(studio.port, `/api/runs/mudfish-cli/elites/${elite.generation}`);
     expect(replay.status).toBe(200);
     expect(replay.json().fitness).toEqual(elite.fitness);
+  });
+
+  it("prepares a posted run as the CLI does, within the studio's limits: one beyond them is refused at its field and leaves nothing", async () => {
+    const before = readdirSync(runsDir).sort();
+    const r = await post('/api/runs', { skeleton: loadPreset('mudfish').document, options: { generations: 200_000 } });
+    expect([r.status, r.json().path, r.json().error]).toEqual([400, 'generations', "generations: expected at most 100000 generations (the studio's limit), found 200000"]);
+    expect(readdirSync(runsDir).sort()).toEqual(before);
   });
 
   it('resumes a stopped run from its checkpoint to the result of an uninterrupted one (determinism untouched)', async () => {
