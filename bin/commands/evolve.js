@@ -49,7 +49,7 @@ async function evolve(o, cmd) {
     preset: o.preset, skeleton: o.skeleton, outDir: o.out, force: o.force, resume: o.resume, engine: o.engine,
     terrain: o.terrain !== undefined || o.terrainSeed !== undefined ? { kind: o.terrain, seed: o.terrainSeed } : undefined,
     config: configFromFlags(givenRunFlags(cmd, o), o.config ? readConfigFile(o.config) : {}),
-  }), { preset: '--preset', terrainSeed: '--terrain-seed' }, o.config);
+  }), { preset: '--preset', skeleton: '--skeleton', terrainSeed: '--terrain-seed' }, o.config);
   const controller = new AbortController();
   const onSignal = () => {
     if (controller.signal.aborted) process.exit(EXIT_STOPPED);
