@@ -94,9 +94,12 @@ describe('types', () => {
       const run = await runEvolution({ run: await prepareRun({ model: loadPreset('mudfish'), outDir: 'b' }), signal: new AbortController().signal });
       console.log(run.elite.generation);
       console.log(run.files.elitse);
+      await runEvolution({ model: loadPreset('mudfish'), outDir: 'c' });
       export {};
     `);
     const bad = tsc([...STRICT, 'on-disk-bad.ts'], project);
+    // one door: a run's parts are prepareRun's, and runEvolution's type says so
+    expect(bad.stdout).toMatch(/on-disk-bad\.ts\(6,28\): error TS2769: No overload matches this call/);
     expect(bad.stdout).toMatch(/on-disk-bad\.ts\(4,19\): error TS18047: 'run\.elite' is possibly 'null'/);
     expect(bad.stdout).toMatch(/on-disk-bad\.ts\(5,29\): error TS2551: Property 'elitse' does not exist on type 'RunFiles'\. Did you mean 'elite'\?/);
   });

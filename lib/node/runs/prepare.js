@@ -141,14 +141,14 @@ async function prepareResume(request) {
   // Only the limits may change on resume; everything else would make the
   // result differ from the uninterrupted run. A generation limit that was
   // set from the budget alone follows a new budget.
-  const limitsGiven = {};
-  if (options?.generations) limitsGiven.generations = options.generations;
+  const raised = {};
+  if (options?.generations) raised.generations = options.generations;
   if (options?.evaluations) {
-    limitsGiven.evaluations = options.evaluations;
-    if (!options.generations && checkpoint.config.generations === checkpoint.config.evaluations) limitsGiven.generations = options.evaluations;
+    raised.evaluations = options.evaluations;
+    if (!options.generations && checkpoint.config.generations === checkpoint.config.evaluations) raised.generations = options.evaluations;
   }
   // the checkpoint's own config as it is, unless a limit changes
-  const config = Object.keys(limitsGiven).length ? resolveConfig({ ...checkpoint.config, ...limitsGiven }, limits ? { limits } : {}) : checkpoint.config;
+  const config = Object.keys(raised).length ? resolveConfig({ ...checkpoint.config, ...raised }, limits ? { limits } : {}) : checkpoint.config;
   checkRun(checkpoint.model, config);
   if (limits) checkRunLimits(checkpoint.model, config, { limits });
   return { model: checkpoint.model, config, engine, outDir, resume: { checkpoint, chains, state } };
