@@ -28,7 +28,7 @@ export { createPoolEvaluator } from './node/evaluation/pool-evaluator.js';
 export { createWorkerPool } from './node/evaluation/worker-pool.js';
 // Distributed evaluation (BullMQ and ioredis are loaded only when it is used).
 export { startQueueWorker } from './node/queue/lazy.js';
-export { QUEUE_DEFAULTS } from './node/queue/defaults.js';
+export { QUEUE_DEFAULTS, QUEUE_WORKER_DEFAULTS } from './node/queue/defaults.js';
 // Rendering and plotting (node-canvas is loaded only when they are called).
 export { renderFrames, renderPngSequence, renderSvgSequence, renderGif, GIF_MAX_FPS } from './node/render/render.js';
 export { renderSpriteSheet, SPRITE_STYLE } from './node/render/spritesheet.js';

@@ -54,7 +54,7 @@ const FOLDER_IMPORTS = {
   'node/queue': ['creature', 'fitness', 'gait', 'math', 'node/engines', 'node/evaluation', 'run', 'simulation', 'support'],
   'node/render': ['animation', 'fitness', 'gait', 'node/documents', 'node/io', 'render', 'run', 'simulation', 'support'],
   // a run's lifecycle: it composes the rooms below it and holds no reader or renderer of its own
-  'node/runs': ['creature', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'recipes', 'run', 'simulation', 'support'],
+  'node/runs': ['creature', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'run', 'simulation', 'support'],
   'node/testing': ['math'],
   'node/studio': ['fitness', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support'],
   optimizers: ['genome', 'math', 'support'],
