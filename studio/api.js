@@ -1,3 +1,4 @@
+// @ts-check
 // The studio server's API as the page uses it. Every failure becomes an
 // ApiError with the server's one-line message (and the field it names, when
 // it names one), so that no page shows a bare status code.
@@ -21,6 +22,7 @@ export const connection = {
   up: true,
   /** @type {Set<(up: boolean) => void>} */
   listeners: new Set(),
+  /** @param {boolean} up */
   set(up) {
     if (up === connection.up) return;
     connection.up = up;
@@ -51,7 +53,7 @@ export async function api(path, body, method) {
   return data;
 }
 
-export const runPath = (id, rest = '') => `/api/runs/${encodeURIComponent(id)}${rest}`;
+export const runPath = (/** @type {string} */ id, rest = '') => `/api/runs/${encodeURIComponent(id)}${rest}`;
 
 /** @type {Promise<any> | null} */
 let local = null;
@@ -83,7 +85,7 @@ class LocalEvents extends EventTarget {
     this.unsubscribe = () => {};
     localApi().then((l) => {
       if (this.readyState === 2) return;
-      this.unsubscribe = l.subscribe(path, (type, data) => {
+      this.unsubscribe = l.subscribe(path, (/** @type {string} */ type, /** @type {unknown} */ data) => {
         if (this.readyState !== 2) this.dispatchEvent(new MessageEvent(type, { data: JSON.stringify(data) }));
       }, () => { this.readyState = 2; this.dispatchEvent(new Event('error')); });
       if (this.readyState === 0) { this.readyState = 1; this.dispatchEvent(new Event('open')); }

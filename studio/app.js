@@ -2,6 +2,7 @@
 // fitness chart, the replay of any elite, and the list of runs. Each part is
 // its own module; this one starts them and connects them. Frames are drawn
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
+import { debug } from './debug.js';
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
@@ -16,8 +17,6 @@ import { createRuns } from './runs.js';
 import { createArchiveView } from './archive-view.js';
 import { createPopulationView } from './population-view.js';
 
-// state shared with the browser tests
-const studio = window.studio = { doc: null, valid: false, generations: [], replay: null, framesDrawn: 0, run: null, archive: null };
 
 // Which home this page is in. The static page says so under its title (its runs, storage and limits are this
 // browser's); the studio's page keeps its header as it was, its runs list naming the server's folder.
@@ -29,14 +28,14 @@ if (HOME === 'browser') {
   note.textContent = HOME_WORDS.browser;
   document.querySelector('header').append(note);
 }
-renderRunOptions(document.getElementById('run-options-fields'), undefined, { creature: () => studio.doc });
+renderRunOptions(document.getElementById('run-options-fields'), undefined, { creature: () => debug.doc });
 const presets = await api('/api/presets');
 let runs = null;
 // The form opens on the goal: what it asks of the creature, the setup it recommends, and how long that takes here
 const LIVE = new Set(['running', 'paused']);
-const estimate = createRunEstimate({ creature: () => studio.doc, valid: () => studio.valid, busy: () => LIVE.has(runs?.shown?.state) });
+const estimate = createRunEstimate({ creature: () => debug.doc, valid: () => debug.valid, busy: () => LIVE.has(runs?.shown?.state) });
 function showGoal() {
-  const g = goalSetup(studio.doc);
+  const g = goalSetup(debug.doc);
   document.getElementById('goal-summary').textContent = g ? `Goal: ${g.summary}.` : '';
   document.getElementById('goal-setup').textContent = g?.setup ?? '';
 }
@@ -95,4 +94,4 @@ if (HOME === 'browser') {
   await createShare({ editor, replay }).open();
   addRunUpload(runs);
 }
-studio.ready = true;
+debug.ready = true;

@@ -2,6 +2,7 @@
 // coloured by fitness and ringed where the cell reaches the goal; clicking
 // one plays that cell's elite in the replay. Buttons rather than a canvas, so
 // that every cell has a name a screen reader and a keyboard can reach.
+import { debug } from './debug.js';
 import { api, runPath } from './api.js';
 import { goalWords } from './goal-words.js';
 
@@ -30,7 +31,7 @@ export function createArchiveView(replay) {
     token += 1;
     panel.hidden = true;
     grid.replaceChildren();
-    window.studio.archive = null;
+    debug.archive = null;
   }
 
   function render(runId, doc, task, fitness) {
@@ -93,7 +94,7 @@ export function createArchiveView(replay) {
     $('archive-legend').replaceChildren(`colour: fitness ${fmt(lo)}`, ramp, `${fmt(hi)} · ◯ ${words.ring} · grey: no elite`);
     $('archive-axes').textContent = bins.length === 2 ? `across: ${names[0]} (${doc.descriptor.ranges[0].join('–')}) · up: ${names[1]} (${doc.descriptor.ranges[1].join('–')})` : '';
     panel.hidden = false;
-    window.studio.archive = { runId, cells: doc.cells.length, coverage: doc.coverage, atGoal };
+    debug.archive = { runId, cells: doc.cells.length, coverage: doc.coverage, atGoal };
   }
 
   return {

@@ -7,7 +7,10 @@ import { STYLE } from './editor-draw.js';
 
 const GAP = 12;
 
-/** The box around a skeleton document's bones and head, m. */
+/**
+ * The box around a skeleton document's bones and head, m.
+ * @param {{ bones: import('./skeleton-doc.js').Bone[], head?: { radius?: number } }} doc  valid: the run's drawn or evolved body
+ */
 function extent(doc) {
   const xs = [], ys = [];
   for (const b of doc.bones) for (const p of [b.from, b.to]) { xs.push(p[0]); ys.push(p[1]); }

@@ -1,3 +1,4 @@
+// @ts-check
 // Raw deflate inflated at most `max` bytes at a time: what a page reads from
 // a zip or a link is refused as soon as it passes its bound (a deflate bomb
 // never grows past it), and data that does not inflate is said to be damaged.
@@ -10,7 +11,7 @@
  * @returns {Promise<Uint8Array>}
  */
 export async function boundedInflate(data, max, tooBig, damaged) {
-  const reader = new Blob([data]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+  const reader = new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (data)]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
   const chunks = [];
   let size = 0;
   try {

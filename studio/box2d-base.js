@@ -1,3 +1,4 @@
+// @ts-check
 // Where the page fetches box2d-wasm's glue, WASM and version: beside the
 // page's own folder, found from this module's URL rather than the site's
 // root, so that the same page works from the studio (/vendor/box2d-wasm/) and

@@ -1,3 +1,4 @@
+// @ts-check
 // Canvases drawn at the size they are shown. A canvas whose backing store is
 // scaled by CSS scales its text too (a 12 px label shown at half size is
 // 6 px), so each canvas here gets a backing store of its CSS size times the
@@ -12,6 +13,8 @@
  */
 export function autoSize(canvas, onResize) {
   const ctx = canvas.getContext('2d');
+  // a canvas already given another context (webgl) is the page's own bug
+  if (!ctx) throw new Error(`studio: canvas #${canvas.id} has no 2D context`);
   const size = { width: 0, height: 0, ctx };
   const apply = (notify = true) => {
     // the content box: a border around the canvas is not drawn on

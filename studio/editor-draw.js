@@ -29,7 +29,7 @@ function groundOf(doc, choice) {
   const pts = groundPoints(doc);
   if (kind === 'polyline') {
     if (pts.length < 2) return null;
-    const ground = [-1e4, pts[0][1], ...pts.flat(), 1e4, pts.at(-1)[1]];
+    const ground = Float64Array.of(-1e4, pts[0][1], ...pts.flat(), 1e4, pts[pts.length - 1][1]);
     return { kind, seed: null, ground, obstacles: [] };
   }
   try {

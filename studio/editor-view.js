@@ -28,7 +28,7 @@ export function createView(canvas, size, changed) {
       return [view.left + (e.clientX - ox) / view.scale, (view.groundY - (e.clientY - oy)) / view.scale];
     },
     /** canvas px of a world point */
-    toScreen: ([x, y]) => [(x - view.left) * view.scale, view.groundY - y * view.scale],
+    toScreen: (/** @type {[number, number] | number[]} */ [x, y]) => [(x - view.left) * view.scale, view.groundY - y * view.scale],
     /** @param {ReturnType<typeof import('./skeleton-doc.js').poseOf>} pose  what is drawn of the document */
     fit(pose) {
       const W = size.width;

@@ -4,6 +4,8 @@
 // again from the document after every change, undo included, and the line
 // under the canvas is about the last gesture only, so that none outlives
 // the edit it was about.
+import { byId, byIdOf } from './dom.js';
+import { debug } from './debug.js';
 import { validateSkeleton, SkelevoError } from '../lib/core.js';
 import {
   emptyDoc, isEditable, isDrawable, hasEnds, boneAt, addBone, deleteBone, moveEnd, setWidth, setGoal, ends, poseOf, goalOf, boneLength, groundPoints, moveGroundPoint,
@@ -26,7 +28,9 @@ const STEP = GRID;
 const BIG_STEP = 0.25;
 const fmt2 = (v) => v.toFixed(2);
 
-const $ = (id) => document.getElementById(id);
+const $ = byId;
+const input = (/** @type {string} */ id) => byIdOf(id, HTMLInputElement);
+const button = (/** @type {string} */ id) => byIdOf(id, HTMLButtonElement);
 
 /**
  * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
@@ -35,6 +39,8 @@ const $ = (id) => document.getElementById(id);
 export function createEditor({ presets, onChange = () => {}, ground = () => null }) {
   const canvas = /** @type {HTMLCanvasElement} */ ($('editor'));
   const stored = load('local', 'doc');
+  // any JSON value as typed or opened: the mouse edits it only once isEditable says it can
+  /** @type {any} */
   let doc = stored !== undefined && stored !== null && typeof stored === 'object' ? stored : emptyDoc();
   const history = [JSON.stringify(doc)];
   let future = [];
@@ -48,7 +54,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   let panTold = false;
   // The width field shows the selected bone's width, but new bones take the
   // width last set for them: selecting a fat bone must not make the next ones fat.
-  let newWidth = Number($('width').value) > 0 ? Number($('width').value) : 0.1;
+  let newWidth = Number(input('width').value) > 0 ? Number(input('width').value) : 0.1;
   const size = autoSize(canvas, () => { if (view.auto) fit(); else draw(); });
   const view = createView(canvas, size, () => draw());
 
@@ -99,24 +105,24 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   function refresh({ keepText = false } = {}) {
     if (!isEditable(doc) || selected >= doc.bones.length) selected = -1;
     // the text first: a parse error of text that is replaced no longer holds
-    if (!keepText) { $('json').value = JSON.stringify(doc, null, 2); jsonError = null; }
+    if (!keepText) { byIdOf('json', HTMLTextAreaElement).value = JSON.stringify(doc, null, 2); jsonError = null; }
     validate();
     draw();
     const g = goalOf(doc);
-    if (Number.isFinite(g)) $('goal').value = String(g);
-    $('width').value = String(selected >= 0 && Number.isFinite(doc.bones[selected].width) ? doc.bones[selected].width : newWidth);
-    $('undo').disabled = history.length <= 1 && !jsonError;
-    $('redo').disabled = future.length === 0;
-    $('delete').disabled = selected <= 0;
-    $('mirror').disabled = selected <= 0;
+    if (Number.isFinite(g)) input('goal').value = String(g);
+    input('width').value = String(selected >= 0 && Number.isFinite(doc.bones[selected].width) ? doc.bones[selected].width : newWidth);
+    button('undo').disabled = history.length <= 1 && !jsonError;
+    button('redo').disabled = future.length === 0;
+    button('delete').disabled = selected <= 0;
+    button('mirror').disabled = selected <= 0;
     const name = /** @type {HTMLInputElement} */ ($('bone-name'));
     name.disabled = selected < 0;
     name.value = selected >= 0 ? String(doc.bones[selected].id ?? '') : '';
     name.removeAttribute('aria-invalid');
     describePreset();
     save('local', 'doc', doc);
-    window.studio.doc = doc;
-    window.studio.valid = valid;
+    debug.doc = doc;
+    debug.valid = valid;
     onChange(doc, valid);
   }
 
@@ -384,19 +390,19 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     commit(r.doc);
     message(`renamed ${old} to ${field.value}`);
   };
-  $('width').onchange = () => {
-    const w = Number($('width').value);
-    $('width').setAttribute('aria-invalid', String(!(w > 0)));
-    if (!(w > 0)) { message(`width: expected a number > 0 (m), found ${$('width').value || 'nothing'}`, 'error'); return; }
+  input('width').onchange = () => {
+    const w = Number(input('width').value);
+    input('width').setAttribute('aria-invalid', String(!(w > 0)));
+    if (!(w > 0)) { message(`width: expected a number > 0 (m), found ${input('width').value || 'nothing'}`, 'error'); return; }
     // in the draw tool the field is the pen's width too: the bone just drawn and the next ones
     const pen = selected < 0 || mode() === 'draw';
     if (pen) newWidth = w;
     if (selected >= 0) { commit(setWidth(doc, selected, w)); message(`"${doc.bones[selected].id}" is ${w} m wide${pen ? ', as new bones will be' : ''}`); } else message(`new bones will be ${w} m wide`);
   };
-  $('goal').onchange = () => {
-    const g = Number($('goal').value);
-    $('goal').setAttribute('aria-invalid', String(!(g > 0)));
-    if (!(g > 0)) { message(`goal: expected a distance > 0 (m), found ${$('goal').value || 'nothing'}`, 'error'); return; }
+  input('goal').onchange = () => {
+    const g = Number(input('goal').value);
+    input('goal').setAttribute('aria-invalid', String(!(g > 0)));
+    if (!(g > 0)) { message(`goal: expected a distance > 0 (m), found ${input('goal').value || 'nothing'}`, 'error'); return; }
     if (isEditable(doc)) { commit(setGoal(doc, g)); message(`goal at ${g} m`); }
   };
   $('clear').onclick = () => replace(emptyDoc(Number.isFinite(goalOf(doc)) ? goalOf(doc) : 8), 'cleared');
@@ -414,7 +420,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     } catch (err) {
       jsonError = err.message;
       validate();
-      $('undo').disabled = false;
+      button('undo').disabled = false;
       return;
     }
     jsonError = null;
@@ -445,7 +451,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   };
   $('save').onclick = () => download(jsonBlob(doc), `${typeof doc?.name === 'string' ? doc.name : 'skeleton'}.json`);
 
-  window.studio.editorView = () => ({ scale: view.scale, left: view.left, groundY: view.groundY });
+  debug.editorView = () => ({ scale: view.scale, left: view.left, groundY: view.groundY });
   refresh();
   fit();
   if (stored !== undefined && isEditable(doc) && doc.bones.length) message('your drawing from last time (clear starts a new one)');

@@ -1,16 +1,17 @@
+// @ts-check
 // The page's numbers, one way each wherever they are shown: points with one
 // decimal and thousands separated, metres with two decimals, masses to two
 // significant digits (the CLI's rule), and a duration in words.
 
 /** Fitness points: 60,222.1 */
-export const points = (v) => (Number.isFinite(v) ? v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }) : '–');
+export const points = (/** @type {number | null | undefined} */ v) => (typeof v === 'number' && Number.isFinite(v) ? v.toLocaleString('en-US', { minimumFractionDigits: 1, maximumFractionDigits: 1 }) : '–');
 
 /** Metres: 6.20 m */
 // a walk of -0.004 m is 0.00 m, not "-0.00 m"
-export const metres = (v) => `${((Number.isFinite(v) ? Math.round(v * 100) / 100 : 0) || 0).toFixed(2)} m`;
+export const metres = (/** @type {number | null | undefined} */ v) => `${((typeof v === 'number' && Number.isFinite(v) ? Math.round(v * 100) / 100 : 0) || 0).toFixed(2)} m`;
 
 /** A count: 6,000 */
-export const count = (n) => Math.round(n).toLocaleString('en-US');
+export const count = (/** @type {number} */ n) => Math.round(n).toLocaleString('en-US');
 
 /**
  * A mass to two significant digits: 52 kg, 0.52 kg, and below 0.1 kg in

@@ -1,3 +1,4 @@
+// @ts-check
 // What "the goal" is, in the words of a run's task and profile: the
 // library's (lib/fitness/goal-words.js), so that the studio says what the CLI
 // and the plot say.

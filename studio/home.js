@@ -1,3 +1,4 @@
+// @ts-check
 // Which of its two homes the page is in: served by `skelevo studio` (runs on
 // the server, in its runs folder), or built by `npm run build:site` into a
 // folder of static files (runs in this browser: Web Workers and IndexedDB).

@@ -1,3 +1,4 @@
+// @ts-check
 // The page's physics engine, replaced after a trap. A WebAssembly trap stops
 // the engine's code in the middle of a call: its memory may hold half-made
 // state, and the next simulation on it may never return (the run pool's
@@ -6,7 +7,7 @@
 // WASM: a trapped engine is dropped, and the next generation gets a fresh one.
 
 /** Whether an error is a WebAssembly trap (any other throw leaves the engine as it was). */
-export const isTrap = (e) => typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
+export const isTrap = (/** @type {unknown} */ e) => typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
 
 /**
  * @param {(instance: number) => Promise<any>} create  a new engine: instance 0 is the first, each a WASM of its own
@@ -27,6 +28,7 @@ export function createPageEngines(create) {
       return current;
     },
     /** The engine behind `held` trapped: it is never handed out again. */
+    /** @param {unknown} held */
     retire(held) {
       if (current === held) current = null;
     },

@@ -1,3 +1,4 @@
+// @ts-check
 // Replays in the page: an elite document replayed on this browser's own
 // physics, in a worker (replay-worker.js), before any server is asked. What
 // the page cannot do (no Worker, no WebAssembly, an engine that fails to load
@@ -17,6 +18,7 @@ let jobs = 0;
 /** @type {Map<number, { resolve: (reply: any) => void, reject: (e: Error) => void }>} */
 const pending = new Map();
 
+/** @param {Error} e */
 function failAll(e) {
   for (const p of pending.values()) p.reject(e);
   pending.clear();
@@ -50,7 +52,7 @@ export function replayInPage(elite, { echo = false } = {}) {
     try {
       worker ??= start();
     } catch (e) {
-      reject(e instanceof PageReplayUnavailable ? e : new PageReplayUnavailable(String(e?.message ?? e)));
+      reject(e instanceof PageReplayUnavailable ? e : new PageReplayUnavailable(e instanceof Error ? e.message : String(e)));
       return;
     }
     const job = ++jobs;

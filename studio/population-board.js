@@ -1,3 +1,4 @@
+// @ts-check
 // The population view's leaderboard: a short ranked list beside what the
 // canvas shows, each row its rank, its score and the metres it walked, and
 // a button: in the live view a click follows that creature (the camera and

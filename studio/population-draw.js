@@ -11,7 +11,7 @@ const BEST = { alpha: 0.7, bone: '#e0a100', far: '#a87400', outline: '#7a4d00', 
 /**
  * One creature's bones and head, in one colour (a ghost).
  * @param {CanvasRenderingContext2D} ctx
- * @param {any} t  its trajectory
+ * @param {import('../lib/simulation/trajectory.js').Trajectory} t  its trajectory
  * @param {number} frame
  * @param {(x: number) => number} sx
  * @param {(y: number) => number} sy
@@ -26,7 +26,7 @@ function drawGhost(ctx, t, frame, sx, sy, scale, look) {
   ctx.strokeStyle = look.outline;
   ctx.lineWidth = look.width ?? 1;
   // the far limbs of mirrored pairs first, darker, behind the body
-  const order = [...t.bodies.keys()].sort((a, b) => (t.bodies[b].side === 'far') - (t.bodies[a].side === 'far'));
+  const order = [...t.bodies.keys()].sort((a, b) => Number(t.bodies[b].side === 'far') - Number(t.bodies[a].side === 'far'));
   for (const b of order) {
     const body = t.bodies[b];
     ctx.fillStyle = body.side === 'far' ? look.far : look.bone;

@@ -11,6 +11,7 @@
 // unless "wait for the view" is ticked (watch mode): then the run breeds no
 // generation until this view has played the one before to its end, and the
 // view says so to the run (POST /api/runs/ID/shown/N, lib/run/view-gate.js).
+import { debug } from './debug.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { planFrames } from '../lib/render/view.js';
 import { heightAt } from '../lib/terrain/geometry.js';
@@ -39,6 +40,35 @@ const SLICE_S = 3;
 const BOARD_ROWS = 8;
 /** generations whose showing the page remembers (for the tests and the panel's count) */
 const SHOWN_KEPT = 5000;
+/**
+ * What the browser tests read of this view (debug.js): the generation shown and how it is drawn.
+ * @typedef {object} PopulationCounters
+ * @property {number | null} generation  shown
+ * @property {number} size  of the generation
+ * @property {number} creatures  drawn
+ * @property {number} exact  of those scored, how many matched the run's own scores
+ * @property {number} scored
+ * @property {number | null} runGeneration  the latest the run announced
+ * @property {number} skipped  generations never begun: a newer one came first
+ * @property {number} clock  s of the shown generation's walk
+ * @property {boolean} paused
+ * @property {string} speed
+ * @property {number} drawn  frames
+ * @property {number} fps
+ * @property {number} msPerFrame
+ * @property {number} worstFrameMs
+ * @property {number} simulateMs
+ * @property {string} [simulatedOn]  where the generation was simulated (population-sim.js)
+ * @property {number | null} leaderDistance  m
+ * @property {boolean} watching
+ * @property {string} label
+ * @property {string} mode  'live' or 'timelapse'
+ * @property {number[]} shownGenerations
+ * @property {number} followed  the creature the camera follows
+ * @property {boolean} waiting  watch mode: whether the run waits for this view
+ * @property {number[]} acknowledged  the generations this view told the run it showed
+ */
+
 const $ = (id) => document.getElementById(id);
 const metres = (v) => `${v.toFixed(2)} m`;
 const seconds = (v) => `${v.toFixed(1)} s`;
@@ -64,13 +94,15 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   else if (HOME === 'browser') modeBox.value = 'live';
   $('population-latest').hidden = modeBox.value === 'timelapse';
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
-  const exposed = window.studio.population = {
+  /** @type {PopulationCounters} */
+  const counters = {
     generation: null, size: 0, creatures: 0, exact: 0, scored: 0, runGeneration: null, skipped: 0, clock: 0, paused: false, speed: '1',
     drawn: 0, fps: 0, msPerFrame: 0, worstFrameMs: 0, simulateMs: 0, leaderDistance: null, watching: false, label: '',
-    mode: modeBox.value, shownGenerations: /** @type {number[]} */ ([]), followed: 0,
+    mode: modeBox.value, shownGenerations: [], followed: 0,
     /** watch mode: whether the run waits for this view, and the generations this view told it it showed */
-    waiting: false, acknowledged: /** @type {number[]} */ ([]),
+    waiting: false, acknowledged: [],
   };
+  const exposed = debug.population = counters;
   const timelapsing = () => modeBox.value === 'timelapse';
   const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
   /** each champion the timelapse has shown, measured: its generation's score and metres (for the leaderboard) */

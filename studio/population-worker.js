@@ -30,7 +30,7 @@ self.onmessage = async ({ data }) => {
       }
       const t = r.trajectory;
       // the poses move to the page rather than being copied: a human's 20 s are a few hundred KB
-      self.postMessage({ job, creature: { kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total, recorded: c.recorded, trajectory: t }, ms: performance.now() - t0 }, [t.poses.buffer]);
+      self.postMessage({ job, creature: { kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total, recorded: c.recorded, trajectory: t }, ms: performance.now() - t0 }, { transfer: [t.poses.buffer] });
     }
   } catch (err) {
     self.postMessage({ job, error: err instanceof Error ? err.message : String(err), trap: false, who: 'the generation' });

@@ -21,6 +21,17 @@ const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleStr
  * @property {any} elite  its elite document
  * @property {import('../lib/gait/metrics.js').GaitMetrics | undefined} [gait]  measured on the replay
  * @property {import('../lib/gait/walk.js').WalkVerdict | null | undefined} [walk]  judged on a replay of the whole time
+ * @property {EvolvedBody | null} [body]  an evolved body against the drawn one, as the replay reply gives it
+ */
+
+/**
+ * @typedef {{ size: number, mass: number, bones: Record<string, { length: number, width: number, mass: number }> }} BodyMeasures
+ * @typedef {object} EvolvedBody
+ * @property {string} mode  how the run evolved the body (docs/morphology.md)
+ * @property {number} range  how far a bone may change, a fraction
+ * @property {BodyMeasures} drawn
+ * @property {BodyMeasures} evolved
+ * @property {{ drawn: unknown, evolved: unknown }} [documents]  the two skeleton documents, for the body view
  */
 
 /**

@@ -1,3 +1,4 @@
+// @ts-check
 // The replay panel's physics off the page's thread: a module worker that
 // replays one elite document on the page's own box2d-wasm build and core
 // (the population view's, population-worker.js), and answers what the server

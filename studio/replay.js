@@ -6,6 +6,7 @@
 // browser first (page-replay.js), and the panel says where it was replayed
 // and whether it scored its recorded fitness to the bit; the server replays
 // only what the page cannot (no WebAssembly, an engine that will not load).
+import { debug } from './debug.js';
 import { drawFrame } from '../lib/render/draw.js';
 import { drawFootfalls, diagramFromRuns } from '../lib/render/footfalls.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
@@ -106,7 +107,7 @@ export function createReplay() {
     scrub.value = '0';
     scrub.disabled = !shown;
     buttons();
-    window.studio.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
+    debug.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
       where, replayedIn: reply.replayedIn ?? null, matches: reply.matches,
       terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
     drawNow();
@@ -261,7 +262,7 @@ export function createReplay() {
     }, STYLE);
     // the footfall diagram, its cursor at the step this frame shows
     if (r.diagram && feetSize.width > 1) drawFootfalls(feetSize.ctx, r.diagram, t.steps[m.frame], { x: 0, y: 0, width: feetSize.width, height: feetSize.height }, STYLE, { seconds: 4, fontPx: 12 });
-    window.studio.framesDrawn += 1;
+    debug.framesDrawn += 1;
     if (i !== drawnIndex) {
       drawnIndex = i;
       scrub.value = String(i);

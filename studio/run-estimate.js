@@ -5,6 +5,7 @@
 // again when the creature, the goal or a setting changes, a moment after the
 // last change; never while a run this page shows is going, whose threads it
 // would share.
+import { debug } from './debug.js';
 import { api } from './api.js';
 import { readRunOptions } from './run-options.js';
 import { duration, count } from './format.js';
@@ -61,7 +62,7 @@ export function createRunEstimate({ creature, valid, busy }) {
       if (n !== seq) return;
       const w = estimateWords(e);
       say(w.headline, w.detail);
-      /** @type {any} */ (window).studio.estimate = e;
+      debug.estimate = e;
     } catch (err) {
       if (n !== seq) return;
       say(`no estimate: ${err.message}`);

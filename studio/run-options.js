@@ -179,12 +179,14 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     const label = document.createElement('label');
     label.className = f.toolbar ? 'toolbar-field' : `field field-${f.type}`;
     label.title = f.title;
-    const input = f.type === 'select' ? document.createElement('select') : document.createElement('input');
+    const select = f.type === 'select' ? document.createElement('select') : null;
+    const box = select ? null : document.createElement('input');
+    const input = select ?? /** @type {HTMLInputElement} */ (box);
     input.id = f.id;
     input.name = f.key;
-    if (f.type === 'select') for (const c of f.choices ?? []) input.append(new Option(c.label, c.value));
-    else input.type = f.type;
-    if (f.type === 'checkbox') input.checked = Boolean(f.value);
+    if (select) for (const c of f.choices ?? []) select.append(new Option(c.label, c.value));
+    else if (box) box.type = f.type;
+    if (box && f.type === 'checkbox') box.checked = Boolean(f.value);
     else input.value = String(f.value);
     for (const a of ['min', 'max', 'step']) if (f[a] !== undefined) input.setAttribute(a, String(f[a]));
     input.setAttribute('aria-describedby', 'options-error');
@@ -316,7 +318,7 @@ export function readRunOptions(fields = RUN_FIELDS) {
     if (f.omit !== undefined && value === f.omit) continue;
     setPath(options, f.key, value);
     if (f.config !== false) setPath(config, f.key, value);
-    if (f.key === 'terrainSeed' && !(Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
+    if (f.key === 'terrainSeed' && !(typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
       return { options: null, problem: { field: f, message: `${f.label}: expected an integer in [0, 4294967295], found ${input.value}` } };
     }
   }

@@ -3,6 +3,7 @@
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
+import { debug } from './debug.js';
 import { points } from './format.js';
 import { api, runPath, connection, openEvents } from './api.js';
 import { load, save } from './storage.js';
@@ -47,11 +48,12 @@ function withoutGround(d) {
 const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state === 'elsewhere' ? 'running elsewhere' : s.state}: ${s.generations} of ${s.planned ?? '?'}`);
 
 /**
- * @param {{ editor: { doc: unknown, valid: boolean }, chart: ReturnType<typeof import('./fitness-chart.js').createFitnessChart>,
- *   replay: ReturnType<typeof import('./replay.js').createReplay>, population: ReturnType<typeof import('./population-view.js').createPopulationView> }} o
+ * @param {{ editor: ReturnType<typeof import('./editor.js').createEditor>, chart: ReturnType<typeof import('./fitness-chart.js').createFitnessChart>,
+ *   replay: ReturnType<typeof import('./replay.js').createReplay>, archive: ReturnType<typeof import('./archive-view.js').createArchiveView>,
+ *   population: ReturnType<typeof import('./population-view.js').createPopulationView> }} o
  */
 export function createRuns({ editor, chart, replay, archive, population }) {
-  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, interrupted?: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null }} */
+  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, interrupted?: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null, task?: string, fitness?: string }} */
   let shown = null;
   let starting = false;
 
@@ -112,7 +114,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     shown?.source?.close();
     shown = null;
     save('session', 'run', undefined);
-    window.studio.run = null;
+    debug.run = null;
     chart.reset(null);
     replay.setRun(null);
     population.setRun(null);
@@ -145,8 +147,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     shown = { id: s.id, creature: s.creature, task: s.config?.task, fitness: s.config?.fitness, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, interrupted: Boolean(s.interrupted), error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
     const mine = shown;
     save('session', 'run', s.id);
-    window.studio.run = { id: s.id };
-    window.studio.generations = mine.reports;
+    debug.run = { id: s.id };
+    debug.generations = mine.reports;
     chart.reset(s.goal ?? null, `run ${s.id}`);
     replay.setRun({ id: s.id, creature: s.creature ?? 'creature', task: s.config?.task, fitness: s.config?.fitness });
     population.setRun(s);
@@ -282,7 +284,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     });
     for (const [id, tr] of rows) if (!seen.has(id)) { tr.remove(); rows.delete(id); }
     markShown();
-    window.studio.runsListed = (window.studio.runsListed ?? 0) + 1;
+    debug.runsListed += 1;
   }
   $('runs-body').addEventListener('click', async (e) => {
     const b = /** @type {HTMLElement} */ (e.target).closest('button');

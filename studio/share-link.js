@@ -1,3 +1,4 @@
+// @ts-check
 // Share links: a run's creature and settings (and, if one is shown, an
 // elite) in the page's URL, as deflated JSON in its hash (#share=1.…), so
 // that the link opens the same run on any machine, and `skelevo evolve`
@@ -20,11 +21,12 @@ export class ShareLinkError extends SkelevoError {
   constructor(message, o = {}) { super(message, { file: 'share link', ...o }); }
 }
 
-const toBase64Url = (bytes) => {
+const toBase64Url = (/** @type {Uint8Array} */ bytes) => {
   let s = '';
   for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
   return btoa(s).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 };
+/** @param {string} text */
 function fromBase64Url(text) {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new ShareLinkError('is not a skelevo link: its data holds characters base64url has none of');
   const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4));

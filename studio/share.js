@@ -3,6 +3,7 @@
 // and the elite shown into a box (and the clipboard), and a link opened that
 // fills the editor, the form and the replay with what it holds, or says in
 // one line why it will not.
+import { debug } from './debug.js';
 import { encodeShare, decodeShare, SHARE_PREFIX } from './share-link.js';
 import { readRunOptions, showProblem, showRunOptions } from './run-options.js';
 
@@ -61,7 +62,7 @@ export function createShare({ editor, replay }) {
         return null;
       } finally {
         // how long the link took to read, refused or not (the tests bound it)
-        window.studio.shareMs = performance.now() - t0;
+        debug.shareMs = performance.now() - t0;
       }
       editor.load(share.skeleton, 'opened the creature of a share link (undo brings your drawing back)');
       const terrain = share.options.terrain ? { kind: share.options.terrain, ...(Number.isInteger(share.options.terrainSeed) ? { seed: share.options.terrainSeed } : {}) } : null;

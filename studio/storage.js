@@ -1,3 +1,4 @@
+// @ts-check
 // What the page keeps across reloads. The drawing is the user's work, kept
 // in localStorage (shared by this studio's tabs); the run a tab shows is the
 // tab's own, in sessionStorage. Storage can be full or switched off: `saved`
@@ -10,6 +11,11 @@ export const kept = { saved: true };
 /** @param {'local' | 'session'} where */
 const store = (where) => { try { return where === 'local' ? window.localStorage : window.sessionStorage; } catch { return null; } };
 
+/**
+ * @param {'local' | 'session'} where
+ * @param {string} key
+ * @returns {unknown}
+ */
 export function load(where, key) {
   try {
     const text = store(where)?.getItem(PREFIX + key);
@@ -19,6 +25,11 @@ export function load(where, key) {
   }
 }
 
+/**
+ * @param {'local' | 'session'} where
+ * @param {string} key
+ * @param {unknown} value  JSON
+ */
 export function save(where, key, value) {
   try {
     const s = store(where);

@@ -52,6 +52,17 @@ describe('types', () => {
     expect(r.status).toBe(0);
   });
 
+  // The page (studio/) is checked on two levels: every module against the
+  // DOM's types (tsconfig.studio-all.json: a name used but never imported,
+  // a property the page's own types lack), and the modules that say
+  // `// @ts-check` on their first line under --strict (tsconfig.studio.json).
+  // test/studio/strict-modules.test.js keeps the list of those not yet strict.
+  it.each(['tsconfig.studio-all.json', 'tsconfig.studio.json'])("type-checks the studio's page with %s, with no errors", (config) => {
+    const r = tsc(['-p', join(ROOT, config)]);
+    expect(r.stdout + r.stderr).toBe('');
+    expect(r.status).toBe(0);
+  });
+
   it("compiles the README's library example under --strict: a typed onGeneration step, an elite without a non-null assertion", () => {
     const project = consumerProject();
     const example = readRunnableBlocks(new URL('../', import.meta.url), 'README.md').find((b) => b.lang === 'js' && /from 'skelevo'/.test(b.body.join('\n')));

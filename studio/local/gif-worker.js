@@ -20,7 +20,7 @@ self.onmessage = async ({ data }) => {
     bytes.set(GIF_HEAD, 0);
     bytes.set(frames, GIF_HEAD.length);
     bytes.set(GIF_TRAILER, GIF_HEAD.length + frames.length);
-    self.postMessage({ bytes }, [bytes.buffer]);
+    self.postMessage({ bytes }, { transfer: [bytes.buffer] });
   } catch (err) {
     self.postMessage({ error: err instanceof Error ? err.message : String(err) });
   }

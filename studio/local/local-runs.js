@@ -88,6 +88,10 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
   }
 
   /** The summary the server's list gives, of a record (and its run, if this page is running it). */
+  /**
+   * @param {any} record
+   * @param {{ run?: any, elsewhere?: boolean, error?: string }} [o]
+   */
   function summaryOf(record, { run = null, elsewhere = false, error } = {}) {
     let state = run?.state ?? record.state;
     // a run its tab left mid-way is stopped; one another tab holds is going there

@@ -1,3 +1,4 @@
+// @ts-check
 // The studio's GIF of an elite, made in the static page (gif-worker.js): the
 // server's /api/gif reply, a GIF file, with nothing sent anywhere. One
 // worker per GIF, ended when it is done: its engine and its 16 MiB colour

@@ -34,7 +34,7 @@ export async function openRunStore(name = DB) {
   };
   /** @type {IDBDatabase} */
   const db = await done(req);
-  const tx = (stores, mode = 'readonly') => db.transaction(stores, mode);
+  const tx = (/** @type {string[]} */ stores, /** @type {IDBTransactionMode} */ mode = 'readonly') => db.transaction(stores, mode);
   const range = (id, kind) => IDBKeyRange.bound([id, kind, -Infinity], [id, kind, Infinity]);
   return {
     /** @param {object} run */
@@ -50,7 +50,7 @@ export async function openRunStore(name = DB) {
     /**
      * A generation's lines and the run's new record and checkpoint, all or none.
      * @param {object} run  the run's record after this generation
-     * @param {{ report: object, elite: object | null, checkpoint: { generation: number, state: unknown } }} g
+     * @param {{ report: object, elite: object | null, champions?: object | null, checkpoint: { generation: number, state: unknown } }} g
      */
     async addGeneration(run, { report, elite, champions, checkpoint }) {
       const t = tx(['runs', 'lines', 'checkpoints'], 'readwrite');

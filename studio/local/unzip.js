@@ -1,3 +1,4 @@
+// @ts-check
 // Reads a zip of text files: a run folder uploaded back into the page
 // (zip.js writes them; any zip tool's stored or deflated entries read too).
 // Bounded before anything is inflated or parsed: the entry count, each

@@ -1,3 +1,4 @@
+// @ts-check
 // A zip of text files, stored uncompressed: what a browser needs to hand over
 // a run folder in one download, with nothing to install. Stored entries keep
 // this small and exact (any unzip reads them); the files are text a few

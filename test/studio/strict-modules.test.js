@@ -1,0 +1,35 @@
+// The page's modules under tsc --strict (tsconfig.studio.json checks those
+// whose first line is `// @ts-check`; test/types.test.js runs it). Every
+// module is strict but the ones listed here, which tsconfig.studio-all.json
+// still checks without --strict: the list only shrinks. A new module starts
+// strict; a listed one made strict leaves the list.
+import { describe, it, expect } from 'vitest';
+import { readdirSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
+
+const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
+
+const NOT_YET_STRICT = [
+  'app.js', 'archive-view.js', 'body-view.js', 'bone-edits.js', 'editor-draw.js', 'editor-view.js', 'editor.js',
+  'fitness-chart.js', 'population-draw.js', 'population-sim.js', 'population-stream.js', 'population-timelapse.js',
+  'population-view.js', 'population-worker.js', 'replay-tables.js', 'replay.js', 'run-estimate.js', 'run-options.js',
+  'run-upload.js', 'runs.js', 'share.js',
+  'local/eigen.js', 'local/evaluation-worker.js', 'local/gif-worker.js', 'local/local-api.js', 'local/local-runs.js',
+  'local/run-folder-read.js', 'local/run-folder.js', 'local/run-store.js', 'local/worker-evaluator.js',
+];
+
+const modules = () => readdirSync(STUDIO, { recursive: true, encoding: 'utf8' })
+  .filter((f) => f.endsWith('.js')).map((f) => f.split('\\').join('/')).sort();
+
+describe("the studio's modules under --strict", () => {
+  it('are every module but the listed ones, each strict one saying so on its first line', () => {
+    const loose = modules().filter((f) => readFileSync(join(STUDIO, f), 'utf8').split('\n', 1)[0] !== '// @ts-check');
+    expect(loose).toEqual([...NOT_YET_STRICT].sort());
+  });
+
+  it('opt out of no check: no @ts-nocheck or @ts-ignore anywhere in the page', () => {
+    const hiding = modules().filter((f) => /@ts-(nocheck|ignore|expect-error)/.test(readFileSync(join(STUDIO, f), 'utf8')));
+    expect(hiding).toEqual([]);
+  });
+});
