@@ -5,25 +5,78 @@
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
 import {
-  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
-  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton,
+  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, PROFILES,
+  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, registryDescriptors,
 } from '../lib/core.js';
 
 const STUDIO = limitsFor('studio');
 
-// The choices are the registries' (a new optimizer, controller, profile or
-// task appears here by itself, under its own name); these are the page's
-// words for the built-in ones.
-// (a goal's words are its recipe's own: lib/recipes)
-const LABELS = {
-  recipe: Object.fromEntries(RECIPE_NAMES.map((n) => [n, RECIPES[n].label])),
-  optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
-  fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
-  controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)', simbicon: 'simbicon (walks on its legs)' },
-  body: { fixed: 'as drawn', proportions: 'proportions', 'symmetric-proportions': 'mirrored' },
-};
-/** @param {string} key @param {readonly string[]} names */
-const choicesOf = (key, names) => names.map((k) => ({ value: k, label: LABELS[key]?.[k] ?? k }));
+// The kinds and their settings are the registries' own, words included
+// (registryDescriptors: each kind's label and description, each setting's
+// bounds, default and description): a new optimizer, controller, profile,
+// task or terrain appears here by itself, saying what it is.
+const KINDS = registryDescriptors();
+/** @typedef {ReturnType<typeof registryDescriptors>} Kinds */
+/** @typedef {Kinds[keyof Kinds][number]} Kind */
+
+/** A label longer than this would widen the form's selects: the kind shows by its name, its label on hover. */
+export const CHOICE_LABEL_MAX = 32;
+const bare = (/** @type {string} */ t) => t.toLowerCase().replace(/[^a-z0-9]/g, '');
+
+/**
+ * What a select shows for a kind: its label when that is its name written
+ * out ("CMA-ES" for cmaes, "jump" for "a jump"), else its name with the
+ * label beside it ("cpg (a central pattern generator)"), or the name alone
+ * where the label is too long for a select.
+ * @param {{ name: string, label: string }} kind
+ */
+export function kindLabel({ name, label }) {
+  const plain = label.replace(/^(the|an?) /, '');
+  if (bare(plain) === bare(name)) return plain;
+  return label.length <= CHOICE_LABEL_MAX ? `${name} (${label})` : name;
+}
+
+/**
+ * A select's choices for a registry's kinds, each saying on hover what it is.
+ * @param {{ name: string, label: string, description: string }[]} kinds
+ */
+const kindChoices = (kinds) => kinds.map((k) => ({ value: k.name, label: kindLabel(k), title: k.label === k.description ? k.label : `${k.label}: ${k.description}` }));
+
+/**
+ * A select's hover text: what it chooses (and where the docs say more), then each kind's own words.
+ * @param {string} purpose
+ * @param {{ name: string, description: string }[]} kinds
+ */
+const kindsTitle = (purpose, kinds) => [purpose, ...kinds.map((k) => `• ${k.name}: ${k.description}`)].join('\n');
+
+/**
+ * A kind's setting as its registry states it: its words, default and bounds.
+ * @param {keyof Kinds} registry
+ * @param {string} kind
+ * @param {string} key
+ * @returns {{ title: string, value: number | string, min?: number, max?: number, choices?: { value: string, label: string }[] }}
+ */
+function settingOf(registry, kind, key) {
+  const entry = /** @type {Kind[]} */ (KINDS[registry]).find((k) => k.name === kind);
+  const spec = entry?.settings[key];
+  if (!spec) throw new Error(`studio: the ${registry} registry's ${kind} has no setting ${key}`);
+  // a setting that takes a number or a list of them (Froude targets) is asked for as one number
+  const alternatives = /** @type {import('../lib/support/options.js').RuleSpec[] | undefined} */ (spec.oneOf);
+  const number = alternatives?.find((s) => s.type === 'number') ?? spec;
+  return {
+    title: spec.description ?? key,
+    value: /** @type {number | string} */ (spec.default),
+    ...(number.minimum !== undefined ? { min: number.minimum } : {}),
+    ...(number.maximum !== undefined ? { max: number.maximum } : {}),
+    ...(spec.enum ? { choices: spec.enum.map((v) => ({ value: String(v), label: String(v) })) } : {}),
+  };
+}
+
+const GROUNDS = KINDS.terrain.filter((k) => k.name !== 'polyline');
+const RECIPE_CHOICES = RECIPE_NAMES.map((n) => ({ value: n, label: RECIPES[n].label }));
+// the body modes are not a registry: the page's words for them
+const BODY_CHOICES = [{ value: 'fixed', label: 'as drawn' }, { value: 'proportions', label: 'proportions' }, { value: 'symmetric-proportions', label: 'mirrored' }]
+  .filter((c) => BODY_MODES.includes(c.value));
 /** An evolving body's modes: every mode but the drawn body. */
 const EVOLVING = BODY_MODES.filter((m) => m !== 'fixed');
 /** The recipe that stands for none: the defaults (the form's own). */
@@ -43,7 +96,7 @@ const UNBUDGETED = RECIPE_NAMES.filter((n) => !BUDGETED.includes(n));
  * @property {number} [min]
  * @property {number} [max]
  * @property {number} [step]
- * @property {{ value: string, label: string }[]} [choices]  for a select
+ * @property {{ value: string, label: string, title?: string }[]} [choices]  for a select; title: what the choice is, on hover
  * @property {boolean} [config]  false: not part of the run's config (checked by the server alone)
  * @property {{ key: string, value: string | readonly string[] }} [when]  only with this choice (or one of these) of another
  *   field (e.g. a profile's own settings): hidden and left out of the options otherwise
@@ -65,43 +118,37 @@ export const GROUPS = Object.freeze({
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
   // first: it fills the fields below it, which the user may still change
-  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: choicesOf('recipe', RECIPE_NAMES), omit: NO_RECIPE, toolbar: true,
+  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: RECIPE_CHOICES, omit: NO_RECIPE, toolbar: true,
     title: 'what the creature should learn to do; choosing one sets up the run for it (the advanced settings below show how; docs/recipes.md)' },
   { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: DEFAULT_CONFIG.controller, group: 'evolved',
-    choices: choicesOf('controller', CONTROLLER_NAMES),
-    title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, a small neural network reading joints, contacts, torso and head, or a walking state machine for a creature with two or more legs that steps when its feet land (docs/controllers.md)" },
-  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: choicesOf('body', BODY_MODES), omit: 'fixed', group: 'evolved',
+    choices: kindChoices(KINDS.controllers), title: kindsTitle('what drives the joints (docs/controllers.md)', KINDS.controllers) },
+  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: BODY_CHOICES, omit: 'fixed', group: 'evolved',
     title: "whether the body evolves with the gait: as drawn, each bone's length, width and joint place within a range of the drawing, or those with mirrored limbs kept equal (docs/morphology.md; flat ground only)" },
   { key: 'bodyRange', id: 'body-range', label: 'body range', type: 'number', value: DEFAULT_BODY_RANGE, min: 0.05, max: MAX_BODY_RANGE, step: 0.05, when: { key: 'body', value: EVOLVING }, group: 'evolved',
     title: 'how far each size may stray from the drawn one, as a share (0.5: ±50%)' },
   { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: DEFAULT_CONFIG.optimizer, group: 'how',
-    choices: choicesOf('optimizer', OPTIMIZER_NAMES),
-    title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
+    choices: kindChoices(KINDS.optimizers), title: kindsTitle("the search; MAP-Elites' archive of different gaits appears below the replay when the run ends (docs/optimizers.md)", KINDS.optimizers) },
   // its label and hover text are the optimizer's own word for it (populationLabel): CMA-ES's is λ
   // empty: the optimizer's own default (CMA-ES's λ grows with the genes, and IPOP doubles it: a fixed 20 could pass the studio's limits)
   { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, group: 'how', optional: true, title: 'individuals per generation' },
-  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, when: { key: 'optimizer', value: 'ga' }, group: 'how', title: 'chance that each gene is drawn afresh in a child' },
-  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, when: { key: 'optimizer', value: 'ga' }, group: 'how', title: 'best individuals carried over unchanged' },
-  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, when: { key: 'optimizer', value: 'ga' }, group: 'how',
-    choices: choicesOf('selection', Object.keys(SELECTIONS)),
-    title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', ...settingOf('optimizers', 'ga', 'mutationRate'), step: 0.05, when: { key: 'optimizer', value: 'ga' }, group: 'how' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', ...settingOf('optimizers', 'ga', 'elites'), step: 1, when: { key: 'optimizer', value: 'ga' }, group: 'how' },
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', ...settingOf('optimizers', 'ga', 'selection'), when: { key: 'optimizer', value: 'ga' }, group: 'how' },
   // fewer than a CLI run's 300: a page's run is one to watch
   { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, when: { key: 'recipe', value: UNBUDGETED }, group: 'how', title: 'generations to run' },
   { key: 'evaluations', id: 'evaluations', label: 'evaluations', type: 'number', value: 6000, min: 1, step: 1, when: { key: 'recipe', value: BUDGETED }, group: 'how',
     title: "the run's budget: it ends after the generation that brings its evaluations to this" },
   { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: /** @type {string} */ (DEFAULT_CONFIG.fitness), group: 'judged',
-    choices: choicesOf('fitness', Object.keys(PROFILES)),
-    title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
-  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, when: { key: 'fitness', value: 'locomotion' }, group: 'judged',
-    title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
-  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, when: { key: 'fitness', value: 'locomotion' }, group: 'judged',
-    title: "the target speed as a Froude number v²/(g h), h the leg length (the hips' height as drawn; a creature without legs, the torso's): people walk near 0.25 and start to run near 0.5, whatever their size" },
+    choices: kindChoices(KINDS.fitness), title: kindsTitle('what the run rewards (docs/fitness.md)', KINDS.fitness) },
+  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', ...settingOf('fitness', 'locomotion', 'seconds'), step: 1, when: { key: 'fitness', value: 'locomotion' }, group: 'judged' },
+  // above 0, as the profile asks (an input's min is inclusive); the form asks for one target, not a list of them
+  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', ...settingOf('fitness', 'locomotion', 'froude'), min: 0.01, step: 0.05, when: { key: 'fitness', value: 'locomotion' }, group: 'judged' },
   { key: 'task', id: 'task', label: 'task', type: 'select', value: DEFAULT_CONFIG.task, group: 'where',
-    choices: choicesOf('task', TASK_NAMES),
-    title: 'what the creature is asked to do: reach the goal line (distance), jump, climb stairs, or cross obstacles; its terms are added to the fitness (docs/tasks.md)' },
+    choices: kindChoices(KINDS.tasks), title: kindsTitle('what the creature is asked to do; its terms are added to the fitness (docs/tasks.md)', KINDS.tasks) },
   { key: 'terrain', id: 'terrain', label: 'terrain', type: 'select', value: '', group: 'where',
-    choices: [{ value: '', label: 'as drawn' }, ...choicesOf('terrain', TERRAIN_KINDS.filter((k) => k !== 'polyline'))],
-    title: "the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", config: false },
+    // a polyline is drawn, not chosen: it is the skeleton's own ground ("as drawn")
+    choices: [{ value: '', label: 'as drawn', title: "the skeleton's own world.terrain" }, ...kindChoices(GROUNDS)],
+    title: kindsTitle("the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", GROUNDS), config: false },
   { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, group: 'where', title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
   { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, group: 'where', title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, group: 'run', title: 'the same seed and settings give the same run' },
@@ -184,7 +231,7 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     const input = select ?? /** @type {HTMLInputElement} */ (box);
     input.id = f.id;
     input.name = f.key;
-    if (select) for (const c of f.choices ?? []) select.append(new Option(c.label, c.value));
+    if (select) for (const c of f.choices ?? []) select.append(Object.assign(new Option(c.label, c.value), c.title ? { title: c.title } : {}));
     else if (box) box.type = f.type;
     if (box && f.type === 'checkbox') box.checked = Boolean(f.value);
     else input.value = String(f.value);
@@ -251,8 +298,8 @@ export function populationWords(name, field) {
 
 const FIELD_WORDS = {
   optimizer: (v) => OPTIMIZERS[v]?.label ?? v,
-  fitness: (v) => `${LABELS.fitness[v]?.split(' (')[0] ?? v} fitness`,
-  controller: (v) => `the ${LABELS.controller[v]?.split(' (')[0] ?? v} controller`,
+  fitness: (v) => `${v} fitness`,
+  controller: (v) => `the ${v} controller`,
   task: (v) => (v === DEFAULT_CONFIG.task ? null : `the ${v} task`),
 };
 
