@@ -1,3 +1,4 @@
+// @ts-check
 // An evolved body beside the body as drawn, each standing in its drawn pose
 // at one scale, so that what grew and what shrank shows at a glance (the
 // body table beside it gives the numbers). Drawn by the renderer's own code.

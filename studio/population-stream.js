@@ -1,3 +1,4 @@
+// @ts-check
 // The page's end of a run's population feed (GET /api/runs/:id/population):
 // open only while the view wants it, so that a page nobody watches costs
 // the run nothing. Only the latest generation matters: each one replaces
@@ -11,6 +12,7 @@ import { runPath, openEvents } from './api.js';
 export function createPopulationStream(onGeneration, onState) {
   /** @type {EventSource | null} */
   let source = null;
+  /** @type {string | null} */
   let id = null;
   let wanted = false;
   let over = false;
@@ -38,6 +40,7 @@ export function createPopulationStream(onGeneration, onState) {
   }
   return {
     /** The run whose population is wanted (null: none). */
+    /** @param {string | null} runId */
     setRun(runId) {
       if (runId === id) return;
       close();
@@ -46,6 +49,7 @@ export function createPopulationStream(onGeneration, onState) {
       if (wanted) open();
     },
     /** Whether the view is watching now (ticked, the tab visible, the canvas on screen). */
+    /** @param {boolean} on */
     want(on) {
       wanted = on;
       if (on) open(); else close();

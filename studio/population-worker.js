@@ -1,3 +1,4 @@
+// @ts-check
 // The population view's physics off the page's thread (issue 35, item 8):
 // a module worker that simulates a generation's creatures, one message per
 // creature as it is done, on the same box2d-wasm build and core as the
@@ -29,6 +30,8 @@ self.onmessage = async ({ data }) => {
         return;
       }
       const t = r.trajectory;
+      // recordEvery above asks for one: a simulation without it is a bug of the core's, said as one
+      if (!t) throw new Error('simulate gave no trajectory though one was asked for');
       // the poses move to the page rather than being copied: a human's 20 s are a few hundred KB
       self.postMessage({ job, creature: { kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total, recorded: c.recorded, trajectory: t }, ms: performance.now() - t0 }, { transfer: [t.poses.buffer] });
     }

@@ -1,3 +1,4 @@
+// @ts-check
 // How long the run the form describes will take here, said beside start
 // ("about 1 min 20 s on this machine"): the server (or, in the static page,
 // this page's workers) evaluates part of the run's first generation for real
@@ -15,9 +16,12 @@ const SETTLE_MS = 600;
 /** ms between looks at whether the run on screen has ended */
 const BUSY_RETRY_MS = 5000;
 
-const $ = (id) => document.getElementById(id);
+import { byId } from './dom.js';
 
-/** What the page says of an estimate (lib/run/estimate.js's RunEstimate). */
+/**
+ * What the page says of an estimate (lib/run/estimate.js's RunEstimate).
+ * @param {import('../lib/run/estimate.js').RunEstimate} e
+ */
 export function estimateWords(e) {
   const workers = `${e.workers} worker${e.workers === 1 ? '' : 's'}`;
   const longer = e.wholeLength > 1.5 * e.seconds ? `; longer as its creatures learn to stay up, up to ${duration(e.wholeLength)}` : '';
@@ -32,8 +36,9 @@ export function estimateWords(e) {
  *   creature: the skeleton drawn; busy: a run this page shows is going
  */
 export function createRunEstimate({ creature, valid, busy }) {
-  const out = /** @type {HTMLElement} */ ($('estimate'));
+  const out = byId('estimate');
   let seq = 0;
+  /** @type {ReturnType<typeof setTimeout> | null} */
   let timer = null;
   /** @param {string} text @param {string} [detail]  said after it, in plain weight */
   const say = (text, detail = '') => {
@@ -65,7 +70,7 @@ export function createRunEstimate({ creature, valid, busy }) {
       debug.estimate = e;
     } catch (err) {
       if (n !== seq) return;
-      say(`no estimate: ${err.message}`);
+      say(`no estimate: ${err instanceof Error ? err.message : String(err)}`);
     }
   }
 

@@ -1,17 +1,19 @@
+// @ts-check
 // The static page's "import run…": a run folder as a zip (a download of this
 // page's, or a `skelevo evolve --out` directory zipped) uploaded back into
 // the runs list, checked by the local runner within the studio's limits
 // (local/run-folder-read.js), with one line saying what came of it.
 import { api } from './api.js';
+import { byId } from './dom.js';
 
 /** @param {{ refreshList: () => Promise<void> }} runs */
 export function addRunUpload(runs) {
   const upload = document.createElement('p');
   upload.className = 'toolbar';
   upload.innerHTML = '<label class="file" title="a run folder as a zip: a download of this page, or a skelevo evolve --out directory">import run… <input type="file" id="import-run" accept=".zip,application/zip"></label> <span id="import-run-message" class="message" role="status"></span>';
-  document.getElementById('runs-title').after(upload);
+  byId('runs-title').after(upload);
   const input = /** @type {HTMLInputElement} */ (upload.querySelector('input'));
-  const status = document.getElementById('import-run-message');
+  const status = byId('import-run-message');
   input.onchange = async () => {
     const file = input.files?.[0];
     if (!file) return;
@@ -22,7 +24,7 @@ export function addRunUpload(runs) {
       status.textContent = `imported ${file.name} as run ${s.id}`;
       await runs.refreshList();
     } catch (e) {
-      status.textContent = `import failed: ${e.message}`;
+      status.textContent = `import failed: ${e instanceof Error ? e.message : String(e)}`;
     }
   };
 }

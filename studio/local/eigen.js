@@ -1,3 +1,4 @@
+// @ts-check
 // CMA-ES's eigensolver in the page: ml-matrix's, as in Node
 // (lib/node/engines/eigen.js), from its self-contained UMD build, which the
 // site ships beside the page (the core imports no package, so it takes the
@@ -5,13 +6,15 @@
 
 /** @type {Promise<any> | null} */
 let loading = null;
+/** the UMD build's global, once its script has run */
+const loaded = () => /** @type {{ mlMatrix?: any }} */ (globalThis).mlMatrix;
 
 function load() {
-  if (globalThis.mlMatrix) return Promise.resolve(globalThis.mlMatrix);
+  if (loaded()) return Promise.resolve(loaded());
   loading ??= new Promise((resolve, reject) => {
     const s = document.createElement('script');
     s.src = new URL('../../vendor/ml-matrix.umd.js', import.meta.url).href;
-    s.onload = () => resolve(globalThis.mlMatrix);
+    s.onload = () => resolve(loaded());
     s.onerror = () => { loading = null; reject(new Error('could not load ml-matrix, the eigensolver CMA-ES needs')); };
     document.head.append(s);
   });

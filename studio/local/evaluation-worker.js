@@ -1,3 +1,4 @@
+// @ts-check
 // A Web Worker of the page's evaluation pool (worker-evaluator.js): it loads
 // box2d-wasm once (the very build Node evaluates on, compiled by the page and
 // posted here as a WebAssembly.Module) and then simulates the
@@ -22,17 +23,20 @@ self.onmessage = async (/** @type {MessageEvent} */ e) => {
       ready = { engine, model: validateSkeleton(msg.init.skeleton), simulation: msg.init.simulation };
       self.postMessage({ ready: true, engine: { name: engine.name, version: engine.version, build: engine.build } });
     } catch (err) {
-      self.postMessage({ ready: false, error: String(err?.message ?? err) });
+      self.postMessage({ ready: false, error: err instanceof Error ? err.message : String(err) });
     }
     return;
   }
   const { index, chromosome, tries } = msg;
+  // the pool sends individuals only after this worker said it is ready: one sooner is said as a throw, as any other
+  if (!ready) { self.postMessage({ index, used: 0, threw: 'the evaluation worker was sent an individual before its init' }); return; }
+  const { engine, model, simulation } = ready;
   let error;
   let used = 0;
   while (used < tries) {
     used += 1;
     try {
-      const r = simulate(ready.engine, ready.model, chromosome, ready.simulation);
+      const r = simulate(engine, model, chromosome, simulation);
       const { fitness, steps, goalReached, headTouched, finalDistance, failed, descriptor } = /** @type {any} */ (r);
       self.postMessage({ index, used, result: { fitness, steps, goalReached, headTouched, ...finiteDistance(finalDistance), ...(failed ? { failed } : {}), ...(descriptor ? { descriptor } : {}) } });
       return;

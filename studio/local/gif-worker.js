@@ -1,3 +1,4 @@
+// @ts-check
 // The static page's "download GIF": a Web Worker that replays the elite
 // (checked against its recorded fitness, as `skelevo render` checks it),
 // draws its frames with the core's drawing code on an OffscreenCanvas and
@@ -9,7 +10,7 @@ import { encodeGifFrames, GIF_HEAD, GIF_TRAILER } from '../../lib/render/gif.js'
 import { GIFEncoder } from '../../vendor/gifenc.esm.js';
 import { createEngine } from '../../adapters/box2d-wasm-browser.js';
 
-const canvasLib = { createCanvas: (width, height) => new OffscreenCanvas(width, height) };
+const canvasLib = { createCanvas: (/** @type {number} */ width, /** @type {number} */ height) => new OffscreenCanvas(width, height) };
 
 self.onmessage = async ({ data }) => {
   try {

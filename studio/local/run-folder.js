@@ -1,3 +1,4 @@
+// @ts-check
 // A run kept in this browser as the run folder `skelevo evolve --out` writes
 // (lib/node/runs/run.js): its marker, config.json, generations.jsonl,
 // elites.jsonl, champions.jsonl, elite.json and a MAP-Elites run's
@@ -12,9 +13,10 @@ import { VERSION, engineIdentity, runtimeIdentity } from '../../lib/core.js';
 export const CONFIG_FILE_VERSION = 3;
 export const CHECKPOINT_FORMAT_VERSION = 4;
 
-const sha256 = async (text) => Array.from(new Uint8Array(await crypto.subtle.digest('SHA-256', new TextEncoder().encode(text))), (b) => b.toString(16).padStart(2, '0')).join('');
+const sha256 = async (/** @type {string} */ text) => Array.from(new Uint8Array(await crypto.subtle.digest('SHA-256', new TextEncoder().encode(text))), (b) => b.toString(16).padStart(2, '0')).join('');
 
 /** A JSON-lines file's hash chain over its lines (each with its newline), as checkpoint-integrity.js's extendChain makes it. */
+/** @param {string[]} lines */
 async function chainOf(lines) {
   let c = { lines: 0, bytes: 0, chain: await sha256('skelevo-lines') };
   for (const line of lines) c = { lines: c.lines + 1, bytes: c.bytes + new TextEncoder().encode(line).length, chain: await sha256(c.chain + line) };
@@ -31,9 +33,10 @@ async function sealed(doc, files) {
   return { ...doc, integrity: { algorithm: 'sha256', content, files } };
 }
 
-const pretty = (v) => `${JSON.stringify(v, null, 2)}\n`;
+const pretty = (/** @type {unknown} */ v) => `${JSON.stringify(v, null, 2)}\n`;
 
 /** An elite's line in elites.jsonl: what differs from elite to elite of one run (as run.js's eliteLine). */
+/** @param {{ generation: number, chromosome: number[], fitness: unknown, goalReached: boolean, steps: number, gait?: unknown, body?: unknown, skeleton?: unknown }} doc */
 export function eliteLine(doc) {
   const { generation, chromosome, fitness, goalReached, steps, gait } = doc;
   const body = doc.body ? { skeleton: doc.skeleton, body: doc.body } : {};

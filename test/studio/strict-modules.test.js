@@ -11,12 +11,10 @@ import { join } from 'node:path';
 const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
-  'app.js', 'archive-view.js', 'body-view.js', 'bone-edits.js', 'editor-draw.js', 'editor-view.js', 'editor.js',
-  'fitness-chart.js', 'population-draw.js', 'population-sim.js', 'population-stream.js', 'population-timelapse.js',
-  'population-view.js', 'population-worker.js', 'replay-tables.js', 'replay.js', 'run-estimate.js', 'run-options.js',
-  'run-upload.js', 'runs.js', 'share.js',
-  'local/eigen.js', 'local/evaluation-worker.js', 'local/gif-worker.js', 'local/local-api.js', 'local/local-runs.js',
-  'local/run-folder-read.js', 'local/run-folder.js', 'local/run-store.js', 'local/worker-evaluator.js',
+  'app.js', 'archive-view.js', 'bone-edits.js', 'editor-draw.js', 'editor-view.js', 'editor.js', 'fitness-chart.js',
+  'population-draw.js', 'population-sim.js', 'population-timelapse.js', 'population-view.js', 'replay-tables.js',
+  'replay.js', 'run-options.js', 'runs.js', 'share.js', 'local/local-api.js', 'local/local-runs.js',
+  'local/run-folder-read.js', 'local/run-store.js', 'local/worker-evaluator.js',
 ];
 
 const modules = () => readdirSync(STUDIO, { recursive: true, encoding: 'utf8' })
