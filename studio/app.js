@@ -1,8 +1,10 @@
+// @ts-check
 // The studio page: a skeleton editor, the run it evolves with its live
 // fitness chart, the replay of any elite, and the list of runs. Each part is
 // its own module; this one starts them and connects them. Frames are drawn
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
 import { debug } from './debug.js';
+import { byId, byIdOf } from './dom.js';
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
@@ -26,32 +28,33 @@ if (HOME === 'browser') {
   note.id = 'home';
   note.className = 'note';
   note.textContent = HOME_WORDS.browser;
-  document.querySelector('header').append(note);
+  document.querySelector('header')?.append(note);
 }
-renderRunOptions(document.getElementById('run-options-fields'), undefined, { creature: () => debug.doc });
+renderRunOptions(byId('run-options-fields'), undefined, { creature: () => debug.doc });
 const presets = await api('/api/presets');
+/** @type {ReturnType<typeof createRuns> | null} */
 let runs = null;
 // The form opens on the goal: what it asks of the creature, the setup it recommends, and how long that takes here
 const LIVE = new Set(['running', 'paused']);
-const estimate = createRunEstimate({ creature: () => debug.doc, valid: () => debug.valid, busy: () => LIVE.has(runs?.shown?.state) });
+const estimate = createRunEstimate({ creature: () => debug.doc, valid: () => debug.valid, busy: () => LIVE.has(runs?.shown?.state ?? '') });
 function showGoal() {
   const g = goalSetup(debug.doc);
-  document.getElementById('goal-summary').textContent = g ? `Goal: ${g.summary}.` : '';
-  document.getElementById('goal-setup').textContent = g?.setup ?? '';
+  byId('goal-summary').textContent = g ? `Goal: ${g.summary}.` : '';
+  byId('goal-setup').textContent = g?.setup ?? '';
 }
-document.getElementById('recipe').addEventListener('change', showGoal);
+byId('recipe').addEventListener('change', showGoal);
 // the advanced settings open as the user last left them (closed the first time)
-const advanced = /** @type {HTMLDetailsElement} */ (document.getElementById('advanced'));
+const advanced = byIdOf('advanced', HTMLDetailsElement);
 advanced.open = load('local', 'advanced') === true;
 advanced.addEventListener('toggle', () => save('local', 'advanced', advanced.open));
-for (const type of ['change', 'input']) document.getElementById('run-options').addEventListener(type, () => estimate.changed());
+for (const type of ['change', 'input']) byId('run-options').addEventListener(type, () => estimate.changed());
 // the editor previews the ground the form's terrain asks for ("as drawn": the drawing's own)
-const field = (id) => /** @type {HTMLInputElement} */ (document.getElementById(id));
+const field = (/** @type {string} */ id) => /** @type {HTMLInputElement | HTMLSelectElement} */ (byId(id));
 const ground = () => (field('terrain').value ? { kind: field('terrain').value, seed: Number(field('terrain-seed').value) } : null);
 const editor = createEditor({
   presets, ground,
   onChange: (doc, valid) => {
-    runs?.skeletonChanged(valid);
+    runs?.skeletonChanged();
     // the goal's picks follow the creature (walk: simbicon on two or more legs, else cpg)
     if (valid) fillFromRecipe(undefined, doc, { only: 'picked' });
     showGoal();
@@ -60,7 +63,7 @@ const editor = createEditor({
 });
 for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('input', () => editor.redraw());
 for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('change', () => editor.redraw());
-const chart = createFitnessChart(/** @type {HTMLCanvasElement} */ (document.getElementById('chart')), /** @type {HTMLSelectElement} */ (document.getElementById('chart-view')));
+const chart = createFitnessChart(byIdOf('chart', HTMLCanvasElement), byIdOf('chart-view', HTMLSelectElement));
 chart.reset(null);
 const replay = createReplay();
 const archive = createArchiveView(replay);
@@ -90,7 +93,7 @@ if (HOME === 'browser') {
   // A run this tab was running when it went away (a reload, a crash) goes on from its last generation, to the
   // result it would have had: the static page has no server to keep it going meanwhile.
   const shown = runs.shown;
-  if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) document.getElementById('pause').click();
+  if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) byId('pause').click();
   await createShare({ editor, replay }).open();
   addRunUpload(runs);
 }

@@ -1,3 +1,4 @@
+// @ts-check
 // Draws the editor's canvas: the creature with the renderer's own code
 // (lib/render/draw.js, as the PNGs and GIFs are drawn), and on top of it what
 // only an editor shows: the joints, the selected bone, the bone a message is
@@ -8,9 +9,14 @@ import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } f
 import { jointsOf } from './bone-edits.js';
 import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/core.js';
 
+/** @typedef {ReturnType<typeof import('./editor-view.js').createView>} View */
+
 /**
  * The ground of a skeleton document's world.terrain, if it is a valid skeleton on terrain; null: draw the plane y = 0.
  * With `choice` (the run form's terrain), the ground the run will put it on, laid out as the server lays it (withTerrain).
+ * @param {unknown} doc
+ * @param {{ kind: string, seed: number } | null} choice
+ * @returns {import('../lib/simulation/trajectory.js').Trajectory['terrain']}
  */
 function groundOf(doc, choice) {
   if (choice) {
@@ -51,6 +57,10 @@ const JOINT = '#1f3556';
  * Each joint as a ring at its pivot, so that where a limb turns is seen and
  * not guessed from overlapping boxes; the selected bone's own joint larger,
  * in the selection's colour.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {View} view
+ * @param {import('./skeleton-doc.js').EditableDoc} doc
+ * @param {number} selected  a bone's index, or -1
  */
 function joints(ctx, view, doc, selected) {
   ctx.save();
@@ -68,7 +78,14 @@ function joints(ctx, view, doc, selected) {
   ctx.restore();
 }
 
-/** Outlines a bone on top of everything (a short one may be under its head); a bone with no box, where it would be. */
+/**
+ * Outlines a bone on top of everything (a short one may be under its head); a bone with no box, where it would be.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {View} view
+ * @param {{ from: number[], to: number[] }} b
+ * @param {string} colour
+ * @param {{ dash?: number[], pad?: number }} [look]  pad: px around the bone's box
+ */
 function outline(ctx, view, b, colour, { dash = [], pad = 3 } = {}) {
   const [ax, ay] = view.toScreen(b.from);
   const [bx, by] = view.toScreen(b.to);
@@ -104,7 +121,7 @@ function outline(ctx, view, b, colour, { dash = [], pad = 3 } = {}) {
 export function drawEditor({ ctx, width: W, height: H }, view, doc, { selected, bad, handles, ground = null }) {
   const t = { ...poseOf(doc), terrain: groundOf(doc, ground) };
   drawFrame(ctx, { trajectory: t, frame: 0, cameraX: view.left + W / 2 / view.scale, scale: view.scale, groundY: view.groundY, width: W, height: H }, STYLE);
-  const bones = isEditable(doc) ? /** @type {any} */ (doc).bones : [];
+  const bones = isEditable(doc) ? doc.bones : [];
   if (isEditable(doc)) joints(ctx, view, doc, selected);
   if (selected >= 0 && hasEnds(bones[selected])) outline(ctx, view, bones[selected], SELECTED);
   if (bad >= 0 && hasEnds(bones[bad])) outline(ctx, view, bones[bad], BAD, { dash: [6, 4], pad: 6 });

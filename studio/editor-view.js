@@ -1,3 +1,4 @@
+// @ts-check
 // Where the editor's canvas looks: pixels per metre, the world x at its left
 // edge and the row of the ground. The wheel zooms about the pointer, a drag
 // on empty space pans, and fit shows the creature and its goal line
@@ -39,7 +40,7 @@ export function createView(canvas, size, changed) {
         const body = pose.bodies[b];
         const [x, y] = [pose.poses[b * 3], pose.poses[b * 3 + 1]];
         // a bone's box lies within this of its centre, whatever its angle
-        const r = body.kind === 'circle' ? body.radius : body.halfLength + body.halfWidth;
+        const r = body.kind === 'circle' ? body.radius ?? 0 : (body.halfLength ?? 0) + (body.halfWidth ?? 0);
         xs.push(x - r, x + r);
         top = Math.max(top, y + r);
       }
@@ -52,7 +53,11 @@ export function createView(canvas, size, changed) {
       view.groundY = ground;
       view.auto = true;
     },
-    /** Zooms by `factor` keeping the world point under canvas px (px, py) where it is. */
+    /**
+     * Zooms by `factor` keeping the world point under canvas px (px, py) where it is.
+     * @param {number} factor
+     * @param {number[]} p
+     */
     zoomAt(factor, [px, py]) {
       const scale = Math.min(ZOOM.max, Math.max(ZOOM.min, view.scale * factor));
       const wx = view.left + px / view.scale;
@@ -63,6 +68,7 @@ export function createView(canvas, size, changed) {
       view.auto = false;
       changed();
     },
+    /** @param {number} dx  @param {number} dy  canvas px */
     pan(dx, dy) {
       view.left -= dx / view.scale;
       view.groundY += dy;

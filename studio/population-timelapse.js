@@ -1,3 +1,4 @@
+// @ts-check
 // The timelapse's source: every generation's champion of the run on screen
 // (GET /api/runs/ID/champions, lib/node/studio/champions.js), in order, one
 // at a time, as population events the view simulates and plays like any
@@ -16,11 +17,13 @@ const POLL_MS = 1000;
 export function createTimelapse(onChange) {
   /** @type {{ generation: number, fitness: number, chromosome: number[] }[]} */
   let list = [];
+  /** @type {string | null} */
   let id = null;
   let live = false;
   let more = true;
   let source = '';
   let stride = 1;
+  /** @type {Promise<void> | null} */
   let fetching = null;
   let problem = '';
   /** index in `list` of the next champion to play */
@@ -31,33 +34,40 @@ export function createTimelapse(onChange) {
   async function fetchMore() {
     if (fetching || !id) return;
     const mine = token;
-    const from = list.length ? list.at(-1).generation + 1 : 0;
+    const from = list.length ? list[list.length - 1].generation + 1 : 0;
     lastAsk = performance.now();
-    fetching = api(runPath(id, `/champions?from=${from}`)).then((r) => {
+    fetching = api(runPath(id, `/champions?from=${from}`)).then((/** @type {{ champions: typeof list, more: boolean, source: string, stride: number }} */ r) => {
       if (mine !== token) return;
       // the in-memory list may have been thinned since: keep what is in order
-      list.push(...r.champions.filter((c) => !list.length || c.generation > list.at(-1).generation));
+      list.push(...r.champions.filter((c) => !list.length || c.generation > list[list.length - 1].generation));
       more = r.more;
       source = r.source;
       stride = r.stride;
       problem = '';
       onChange('grew');
-    }, (e) => {
+    }, (/** @type {unknown} */ e) => {
       if (mine !== token) return;
-      problem = `could not read the run's champions: ${e.message}`;
+      problem = `could not read the run's champions: ${e instanceof Error ? e.message : String(e)}`;
       onChange('problem');
     }).finally(() => { if (mine === token) fetching = null; });
   }
 
-  /** The best champion in list[0 .. i) (the one to beat), or null. */
+  /**
+   * The best champion in list[0 .. i) (the one to beat), or null.
+   * @param {number} i
+   */
   function bestBefore(i) {
+    /** @type {typeof list[number] | null} */
     let best = null;
     for (let k = 0; k < i; k++) if (!best || list[k].fitness > best.fitness) best = list[k];
     return best;
   }
 
   return {
-    /** The run whose champions are played: `s` a run summary, or null. */
+    /**
+     * The run whose champions are played: `s` a run summary, or null.
+     * @param {{ id: string, live?: boolean } | null} s
+     */
     setRun(s) {
       token += 1;
       id = s?.id ?? null;
@@ -70,16 +80,17 @@ export function createTimelapse(onChange) {
       if (id) fetchMore();
     },
     /** The run is over: what is on the server now is the whole list. */
-    set live(on) { live = on; if (!on) more = true; },
+    set live(/** @type {boolean} */ on) { live = on; if (!on) more = true; },
     get problem() { return problem; },
     get source() { return source; },
     get stride() { return stride; },
     get count() { return list.length; },
     /** the generations the list holds so far, first and last */
-    get span() { return list.length ? [list[0].generation, list.at(-1).generation] : null; },
+    get span() { return list.length ? [list[0].generation, list[list.length - 1].generation] : null; },
     /** whether a next champion is on hand (else more is being asked for, or there is none yet) */
     get waiting() { return next >= list.length; },
     /** The timelapse plays on from generation `g` (the first champion at or after it). */
+    /** @param {number} g */
     playFrom(g) {
       const i = list.findIndex((c) => c.generation >= g);
       next = i < 0 ? Math.max(0, list.length - 1) : i;

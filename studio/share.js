@@ -1,3 +1,4 @@
+// @ts-check
 // The static page's share links (share-link.js) in the page: a "share link"
 // button beside start that puts a link to the drawing, the form's settings
 // and the elite shown into a box (and the clipboard), and a link opened that
@@ -7,7 +8,9 @@ import { debug } from './debug.js';
 import { encodeShare, decodeShare, SHARE_PREFIX } from './share-link.js';
 import { readRunOptions, showProblem, showRunOptions } from './run-options.js';
 
-const $ = (id) => document.getElementById(id);
+import { byId, byIdOf } from './dom.js';
+
+const $ = byId;
 
 /**
  * @param {{ editor: { doc: unknown, valid: boolean, load: (doc: unknown, what: string) => void }, replay: { elite: unknown } }} o
@@ -23,7 +26,7 @@ export function createShare({ editor, replay }) {
   box.className = 'share';
   box.innerHTML = '<label>share link <input id="share-url" readonly spellcheck="false"></label> <span id="share-message" class="message" role="status"></span>';
   $('start-error').after(box);
-  const say = (text, kind = '') => {
+  const say = (/** @type {string} */ text, kind = '') => {
     const m = $('share-message');
     m.textContent = text;
     m.className = `message ${kind}`;
@@ -38,11 +41,11 @@ export function createShare({ editor, replay }) {
       const elite = replay.elite;
       const hash = await encodeShare({ skeleton: editor.doc, options, elite });
       const url = `${location.href.split('#')[0]}${hash}`;
-      /** @type {HTMLInputElement} */ ($('share-url')).value = url;
+      byIdOf('share-url', HTMLInputElement).value = url;
       const copied = await navigator.clipboard?.writeText(url).then(() => true, () => false);
       say(`${url.length.toLocaleString('en-US')} characters: the creature, the settings${elite ? ' and the elite shown' : ''}${copied ? ' (copied)' : ''}`, 'ok');
     } catch (e) {
-      say(`no link: ${e.message}`, 'error');
+      say(`no link: ${e instanceof Error ? e.message : String(e)}`, 'error');
     }
   };
 
@@ -68,7 +71,7 @@ export function createShare({ editor, replay }) {
       const terrain = share.options.terrain ? { kind: share.options.terrain, ...(Number.isInteger(share.options.terrainSeed) ? { seed: share.options.terrainSeed } : {}) } : null;
       showRunOptions(share.config, terrain);
       if (share.elite) {
-        /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = JSON.stringify(share.elite, null, 2);
+        byIdOf('elite-json', HTMLTextAreaElement).value = JSON.stringify(share.elite, null, 2);
         $('import').click();
       }
       say(`opened a share link: ${share.model.name}${share.elite ? ', with its elite in the replay' : ''}; start runs it`, 'ok');

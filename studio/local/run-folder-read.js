@@ -1,3 +1,4 @@
+// @ts-check
 // A run folder read back into the page (an uploaded zip: unzip.js), as the
 // CLI reads one: config.json's settings, generations.jsonl's lines,
 // elites.jsonl's elites made whole from elite.json's run-wide fields, each
@@ -10,7 +11,7 @@ import { textDepthBeyond } from '../../lib/support/json-depth.js';
 export const FOLDER_BOUNDS = Object.freeze({
   maxEntries: 16,
   // the JSON-lines files as skelevo reads them whole, every other file as one document
-  maxEntryBytes: (name) => (name.endsWith('.jsonl') ? STUDIO_LIMITS.linesBytes : STUDIO_LIMITS.documentBytes),
+  maxEntryBytes: (/** @type {string} */ name) => (name.endsWith('.jsonl') ? STUDIO_LIMITS.linesBytes : STUDIO_LIMITS.documentBytes),
   maxZipBytes: 2 * STUDIO_LIMITS.linesBytes + 16 * STUDIO_LIMITS.documentBytes,
 });
 
@@ -18,8 +19,14 @@ export const FOLDER_BOUNDS = Object.freeze({
  * @param {(message: string) => Error} fail
  */
 function parser(fail) {
-  /** One JSON document of `file`, bounded as a file is. */
+  /**
+   * One JSON document of `file`, bounded as a file is.
+   * @param {string | undefined} text  undefined: the file is not in the folder
+   * @param {string} file
+   * @returns {any}  the document as read: each reader below checks its own
+   */
   return (text, file, max = STUDIO_LIMITS.documentBytes) => {
+    if (text === undefined) throw fail(`${file}: not in the folder`);
     if (text.length > max) throw fail(`${file}: more than ${max} bytes (the studio's limit)`);
     if (textDepthBeyond(text, STUDIO_LIMITS.jsonDepth) >= 0) throw fail(`${file}: nests arrays and objects more than ${STUDIO_LIMITS.jsonDepth} deep (the studio's limit)`);
     try { return JSON.parse(text.replace(/^\ufeff/, '')); } catch { throw fail(`${file}: not valid JSON`); }
@@ -34,8 +41,9 @@ export function readRunFolder(files, fail) {
   const names = files.map((f) => f.name);
   const top = names.find((n) => n.endsWith('config.json'))?.slice(0, -'config.json'.length) ?? null;
   if (top === null || (top && !/^[^/]+\/$/.test(top))) throw fail('is not a run folder: no config.json at its top or in one folder', { status: 400 });
-  const file = (n) => files.find((f) => f.name === `${top}${n}`)?.text;
+  const file = (/** @type {string} */ n) => files.find((f) => f.name === `${top}${n}`)?.text;
   const parse = parser((m) => fail(m, { status: 400 }));
+  /** @type {<T>(f: () => T, where: string) => T} */
   const wrap = (f, where) => {
     try { return f(); } catch (e) { if (e instanceof SkelevoError) throw fail(`${where}: ${e.message}`, { status: 400, path: e.path }); throw e; }
   };
@@ -47,7 +55,7 @@ export function readRunFolder(files, fail) {
   const elite = parse(eliteText, 'elite.json');
   const parsed = wrap(() => parseStudioElite(elite), 'elite.json');
   const model = wrap(() => studioSkeleton(elite.drawnSkeleton ?? elite.skeleton), 'elite.json');
-  const lines = (name) => {
+  const lines = (/** @type {string} */ name) => {
     const text = file(name) ?? '';
     if (text.length > STUDIO_LIMITS.linesBytes) throw fail(`${name}: more than ${STUDIO_LIMITS.linesBytes} bytes (the studio's limit)`, { status: 400 });
     const out = text.split('\n').filter((l) => l.trim()).map((l, i) => parse(l, `${name} line ${i + 1}`));

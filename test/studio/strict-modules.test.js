@@ -11,10 +11,9 @@ import { join } from 'node:path';
 const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
-  'app.js', 'archive-view.js', 'bone-edits.js', 'editor-draw.js', 'editor-view.js', 'editor.js', 'fitness-chart.js',
-  'population-draw.js', 'population-sim.js', 'population-timelapse.js', 'population-view.js', 'replay-tables.js',
-  'replay.js', 'run-options.js', 'runs.js', 'share.js', 'local/local-api.js', 'local/local-runs.js',
-  'local/run-folder-read.js', 'local/run-store.js', 'local/worker-evaluator.js',
+  'archive-view.js', 'bone-edits.js', 'editor.js', 'fitness-chart.js', 'population-draw.js', 'population-sim.js',
+  'population-view.js', 'replay-tables.js', 'replay.js', 'run-options.js', 'runs.js', 'local/local-api.js',
+  'local/local-runs.js', 'local/run-store.js', 'local/worker-evaluator.js',
 ];
 
 const modules = () => readdirSync(STUDIO, { recursive: true, encoding: 'utf8' })
