@@ -1,3 +1,4 @@
+// @ts-check
 // Simulates a generation in the page, from the genomes the server sent
 // (lib/node/studio/population-feed.js), on the box2d-wasm build the server
 // evaluated them on: each creature's fitness comes out as the server's to the
@@ -19,10 +20,17 @@ const RECORD_EVERY = 2;
 const PAGE_ENGINES = createPageEngines((n) => createEngine({ base: box2dBase(n) }));
 
 /**
+ * @typedef {{ skeleton: unknown, config: any }} PopulationRun  the run's skeleton document and resolved config (as the server sent it)
+ * @typedef {{ generation: number, size: number, shown: number, elite: { generation: number, fitness: number, chromosome: number[] },
+ *   individuals: { index: number, fitness: number, failed?: string, chromosome: number[] }[] }} PopulationEvent  a population event
+ * @typedef {{ kind: 'individual' | 'elite', index: number, generation?: number, fitness: number, exact: boolean,
+ *   trajectory: import('../lib/simulation/trajectory.js').Trajectory, duration: number }} SimulatedCreature
+ */
+
+/**
  * The simulation of one generation of a run.
- * @param {{ skeleton: unknown, config: any }} run  the run's skeleton document and resolved config
- * @param {{ generation: number, size: number, shown: number, elite: { generation: number, fitness: number, chromosome: number[] },
- *   individuals: { index: number, fitness: number, failed?: string, chromosome: number[] }[] }} g  a population event
+ * @param {PopulationRun} run
+ * @param {PopulationEvent} g
  * @param {{ engines?: ReturnType<typeof createPageEngines> }} [options]  where its engine comes from (the page's)
  */
 export async function createGenerationSimulation(run, g, { engines } = {}) {
@@ -36,13 +44,18 @@ export async function createGenerationSimulation(run, g, { engines } = {}) {
   return pageSimulation(run, g, engines ?? PAGE_ENGINES);
 }
 
-/** What a generation is to simulate: its individuals that did not fail on the server, then the best so far. */
+/**
+ * What a generation is to simulate: its individuals that did not fail on the server, then the best so far.
+ * @param {PopulationEvent} g
+ * @returns {{ kind: 'individual' | 'elite', index: number, generation?: number, recorded: number, chromosome: number[] }[]}
+ */
 const todoOf = (g) => [
   ...g.individuals.filter((i) => !i.failed).map((i) => ({ kind: /** @type {const} */ ('individual'), index: i.index, recorded: i.fitness, chromosome: i.chromosome })),
   { kind: /** @type {const} */ ('elite'), index: -1, generation: g.elite.generation, recorded: g.elite.fitness, chromosome: g.elite.chromosome },
 ];
 
 /** The one worker, made when first wanted and replaced after a trap. */
+/** @type {Worker | null} */
 let worker = null;
 let jobs = 0;
 /** set once a worker could not start (its module failed to load): the page simulates on its own thread from then on */
@@ -51,17 +64,20 @@ let noWorker = false;
 /**
  * A generation simulated on the worker: the same object as the page's, whose work() only says why the
  * worker failed, if it did (the view's frame loop calls it, and shows what it throws).
+ * @param {PopulationRun} run
+ * @param {PopulationEvent} g
  */
 function workerSimulation(run, g) {
   worker ??= new Worker(new URL('./population-worker.js', import.meta.url), { type: 'module' });
   const mine = worker;
   const job = ++jobs;
   const todo = todoOf(g);
-  /** @type {any[]} */
+  /** @type {SimulatedCreature[]} */
   const creatures = [];
   let spent = 0;
+  /** @type {string | null} */
   let failure = null;
-  const onMessage = ({ data }) => {
+  const onMessage = (/** @type {MessageEvent} */ { data }) => {
     if (data.job !== job) return;
     if (data.error) {
       failure = data.trap
@@ -80,7 +96,7 @@ function workerSimulation(run, g) {
     if (creatures.length === todo.length) mine.removeEventListener('message', onMessage);
   };
   mine.addEventListener('message', onMessage);
-  mine.addEventListener('error', (e) => {
+  mine.addEventListener('error', (/** @type {ErrorEvent} */ e) => {
     e.preventDefault();
     failure = `the simulation worker could not start (${e.message || 'its module did not load'}); the next generation is simulated on this page's thread`;
     noWorker = true;
@@ -104,7 +120,12 @@ function workerSimulation(run, g) {
   };
 }
 
-/** A generation simulated on the page's thread, in slices. */
+/**
+ * A generation simulated on the page's thread, in slices.
+ * @param {PopulationRun} run
+ * @param {PopulationEvent} g
+ * @param {ReturnType<typeof createPageEngines>} engines
+ */
 async function pageSimulation(run, g, engines) {
   const held = engines.acquire();
   const e = await held;
@@ -112,7 +133,7 @@ async function pageSimulation(run, g, engines) {
   const sim = { ...simulationOptions(run.config), recordEvery: RECORD_EVERY };
   // what failed on the server (an explosion, a time limit) is not drawn: counted, not waited for
   const todo = todoOf(g);
-  /** @type {{ kind: 'individual' | 'elite', index: number, generation?: number, fitness: number, exact: boolean, trajectory: any, duration: number }[]} */
+  /** @type {SimulatedCreature[]} */
   const creatures = [];
   let spent = 0;
   return {
@@ -141,9 +162,11 @@ async function pageSimulation(run, g, engines) {
           if (!isTrap(err)) throw err;
           // this engine runs nothing more: the next generation gets a fresh one
           engines.retire(held);
-          throw new Error(`the physics engine trapped on ${c.kind === 'elite' ? 'the best so far' : `creature ${c.index}`} (${err.message}); the next generation is simulated on a fresh engine`);
+          throw new Error(`the physics engine trapped on ${c.kind === 'elite' ? 'the best so far' : `creature ${c.index}`} (${/** @type {Error} */ (err).message}); the next generation is simulated on a fresh engine`);
         }
         const t = r.trajectory;
+        // recordEvery above asks for one: a simulation without it is a bug of the core's, said as one
+        if (!t) throw new Error('simulate gave no trajectory though one was asked for');
         creatures.push({
           kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total,
           // the server's number, to the bit (=== : JSON has no sign of zero)

@@ -245,7 +245,7 @@ export function poseOf(doc) {
   const bones = all.filter(isDrawable);
   const index = new Map(bones.map((b, i) => [b.id, i]));
   /** @type {import('../lib/simulation/trajectory.js').Trajectory['bodies']} */
-  const bodies = bones.map((b) => ({ kind: 'box', id: String(b.id), parent: b === all[0] ? -1 : index.get(String(b.parent)) ?? 0,
+  const bodies = bones.map((b) => ({ kind: 'box', id: String(b.id), parent: b === all[0] ? -1 : (typeof b.parent === 'string' ? index.get(b.parent) : undefined) ?? 0,
     halfLength: boneLength(b) / 2, halfWidth: b.width / 2 }));
   const poses = bones.flatMap((b) => [(b.from[0] + b.to[0]) / 2, (b.from[1] + b.to[1]) / 2, Math.atan2(b.to[1] - b.from[1], b.to[0] - b.from[0])]);
   const torso = isDrawable(all[0]) ? all[0] : null;
