@@ -1,9 +1,11 @@
+// @ts-check
 // The Evolve form: one entry per field, rendered and read from this list,
 // so that a new run option (a fitness profile, an optimizer, a controller,
 // terrain) is one more entry. The form opens on the goal (a recipe); every
 // other field sits in the "advanced" group, under what it is about. `key` is the run option (a dotted path for a
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
+import { byId } from './dom.js';
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, PROFILES,
   BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, registryDescriptors,
@@ -154,12 +156,18 @@ export const RUN_FIELDS = [
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, group: 'run', title: 'the same seed and settings give the same run' },
 ];
 
-const $ = (id) => document.getElementById(id);
+/** A field's element, or null where the form is not rendered (a test's own list of fields). */
+const $ = (/** @type {string} */ id) => document.getElementById(id);
+/** A rendered field's input or select: both say their value as text. */
+const inputOf = (/** @type {RunField} */ f) => /** @type {HTMLInputElement} */ (byId(f.id));
 
 /** The fields a recipe may fill: every recipe's settings, those it picks from the creature, and the ground. */
 const RECIPE_KEYS = new Set([...Object.values(RECIPES).flatMap((r) => [...Object.keys(r.settings), ...Object.keys(r.byCreature ?? {})]), 'terrain']);
 
-/** The creature a skeleton document draws, or undefined while it is not valid. */
+/**
+ * The creature a skeleton document draws, or undefined while it is not valid.
+ * @param {unknown} doc
+ */
 function modelOf(doc) {
   try {
     return doc ? validateSkeleton(doc) : undefined;
@@ -181,7 +189,7 @@ function modelOf(doc) {
 export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = {}) {
   const field = fields.find((f) => f.key === 'recipe');
   if (!field) return;
-  const recipe = RECIPES[/** @type {HTMLSelectElement} */ ($(field.id)).value];
+  const recipe = RECIPES[inputOf(field).value];
   if (!recipe) return;
   const model = modelOf(doc);
   const settings = recipeSettings(recipe.name, model);
@@ -191,7 +199,7 @@ export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = 
     // what it picks from a drawing that is not valid yet stays as it is
     if (picked.includes(f.key) && !model) continue;
     const value = f.key === 'terrain' ? recipe.terrain ?? '' : settings[f.key] ?? f.value;
-    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    const input = inputOf(f);
     if (input.value === String(value)) continue;
     input.value = String(value);
     input.dispatchEvent(new Event('change', { bubbles: true })); // a profile's own fields show with it
@@ -209,17 +217,17 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
   // the groups, in their order, each made when its first field comes
   /** @type {Map<string, HTMLFieldSetElement>} */
   const groups = new Map();
-  const groupOf = (name) => {
+  const groupOf = (/** @type {string} */ name) => {
     if (!groups.has(name)) {
       const set = document.createElement('fieldset');
       set.className = 'group';
       set.dataset.group = name;
       const legend = document.createElement('legend');
-      legend.textContent = GROUPS[name] ?? name;
+      legend.textContent = Object.hasOwn(GROUPS, name) ? GROUPS[/** @type {keyof typeof GROUPS} */ (name)] : name;
       set.append(legend);
       groups.set(name, set);
     }
-    return groups.get(name);
+    return /** @type {HTMLFieldSetElement} */ (groups.get(name));
   };
   for (const name of Object.keys(GROUPS)) if (fields.some((f) => f.group === name && !f.toolbar)) form.append(groupOf(name));
   for (const f of fields) {
@@ -235,7 +243,7 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     else if (box) box.type = f.type;
     if (box && f.type === 'checkbox') box.checked = Boolean(f.value);
     else input.value = String(f.value);
-    for (const a of ['min', 'max', 'step']) if (f[a] !== undefined) input.setAttribute(a, String(f[a]));
+    for (const a of /** @type {const} */ (['min', 'max', 'step'])) if (f[a] !== undefined) input.setAttribute(a, String(f[a]));
     input.setAttribute('aria-describedby', 'options-error');
     const text = document.createElement('span');
     text.textContent = f.label;
@@ -253,10 +261,10 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     let shownFor = optimizer.value;
     const syncPopulation = () => {
       const words = populationWords(optimizer.value, population);
-      const input = /** @type {HTMLInputElement} */ ($(population.id));
+      const input = inputOf(population);
       const label = /** @type {HTMLElement} */ (input.parentElement);
       // an optimizer that sizes its own population starts from its default; the others from the form's
-      const own = (name) => OPTIMIZERS[name]?.populationKey !== 'populationSize';
+      const own = (/** @type {string} */ name) => OPTIMIZERS[name]?.populationKey !== 'populationSize';
       if (own(optimizer.value) !== own(shownFor)) input.value = own(optimizer.value) ? '' : String(population.value);
       shownFor = optimizer.value;
       input.placeholder = own(optimizer.value) ? 'default' : '';
@@ -271,7 +279,7 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     if (!f.when) continue;
     const owner = fields.find((o) => o.key === f.when?.key);
     const select = owner && /** @type {HTMLSelectElement} */ ($(owner.id));
-    const label = /** @type {HTMLElement} */ ($(f.id).parentElement);
+    const label = /** @type {HTMLElement} */ (byId(f.id).parentElement);
     const sync = () => { label.hidden = !applies(f, fields); };
     select?.addEventListener('change', sync);
     sync();
@@ -296,6 +304,7 @@ export function populationWords(name, field) {
   };
 }
 
+/** @type {Record<string, (v: string) => string | null>} */
 const FIELD_WORDS = {
   optimizer: (v) => OPTIMIZERS[v]?.label ?? v,
   fitness: (v) => `${v} fitness`,
@@ -313,34 +322,49 @@ const FIELD_WORDS = {
  */
 export function goalSetup(doc, fields = RUN_FIELDS) {
   const field = fields.find((f) => f.key === 'recipe');
-  const recipe = field && RECIPES[/** @type {HTMLSelectElement} */ ($(field.id))?.value];
+  const chosen = field && /** @type {HTMLSelectElement | null} */ ($(field.id))?.value;
+  const recipe = chosen ? RECIPES[chosen] : undefined;
   if (!recipe) return null;
   const model = modelOf(doc);
   const settings = recipeSettings(recipe.name, model);
-  const valueOf = (key) => settings[key] ?? fields.find((f) => f.key === key)?.value;
-  const parts = ['fitness', 'optimizer', 'controller', 'task'].map((k) => (model || !Object.hasOwn(recipe.byCreature ?? {}, k) ? FIELD_WORDS[k](valueOf(k)) : null));
+  const valueOf = (/** @type {string} */ key) => settings[key] ?? fields.find((f) => f.key === key)?.value;
+  const parts = ['fitness', 'optimizer', 'controller', 'task'].map((k) => (model || !Object.hasOwn(recipe.byCreature ?? {}, k) ? FIELD_WORDS[k](String(valueOf(k))) : null));
   const budget = BUDGETED.includes(recipe.name) ? `${Number(valueOf('evaluations')).toLocaleString('en')} evaluations` : `${valueOf('generations')} generations`;
   const ground = recipe.terrain ? `on ${recipe.terrain}` : null;
   const name = model ? `for ${model.name}` : 'for a valid creature';
   return { summary: recipe.summary, setup: `recommended ${name}: ${[...parts, budget, ground].filter(Boolean).join(', ')}` };
 }
 
-/** Whether a field applies with the form's other choices as they are. */
+/**
+ * Whether a field applies with the form's other choices as they are.
+ * @param {RunField} f
+ * @param {RunField[]} fields
+ */
 function applies(f, fields) {
-  if (!f.when) return true;
-  const owner = fields.find((o) => o.key === f.when?.key);
-  const chosen = /** @type {HTMLSelectElement} */ ($(owner?.id ?? '')).value;
-  return Boolean(owner) && (Array.isArray(f.when.value) ? f.when.value.includes(chosen) : chosen === f.when.value);
+  const when = f.when;
+  if (!when) return true;
+  const owner = fields.find((o) => o.key === when.key);
+  if (!owner) return false;
+  const chosen = inputOf(owner).value;
+  return Array.isArray(when.value) ? when.value.includes(chosen) : chosen === when.value;
 }
 
+/**
+ * @param {Record<string, any>} obj  the options (or config) being built: plain objects all the way down
+ * @param {string} path  dotted
+ * @param {unknown} value
+ */
 const setPath = (obj, path, value) => {
   const keys = path.split('.');
   let o = obj;
   for (const k of keys.slice(0, -1)) o = o[k] ??= {};
-  o[keys.at(-1)] = value;
+  o[keys[keys.length - 1]] = value;
 };
 
-/** The field an error's path names: `populationSize`, or the server's `options.terrainSeed`. */
+/**
+ * The field an error's path names: `populationSize`, or the server's `options.terrainSeed`.
+ * @param {string} path
+ */
 export const fieldOf = (path, fields = RUN_FIELDS) => fields.find((f) => path === f.key || path === `options.${f.key}`);
 
 /**
@@ -379,38 +403,47 @@ export function readRunOptions(fields = RUN_FIELDS) {
   return { options, problem: null };
 }
 
-/** A library message about `path`, under the form's name for it. */
+/**
+ * A library message about `path`, under the form's name for it.
+ * @param {string | null | undefined} path
+ * @param {string} message
+ * @returns {{ field: RunField | undefined, message: string }}
+ */
 export function describeProblem(path, message, fields = RUN_FIELDS) {
   const field = fieldOf(path ?? '', fields);
   return { field, message: field ? `${field.label}: ${message}` : message };
 }
 
-/** Shows a problem at its field, or clears every field's. */
+/**
+ * Shows a problem at its field, or clears every field's.
+ * @param {{ field: RunField | undefined, message: string } | null} problem
+ */
 export function showProblem(problem, fields = RUN_FIELDS) {
-  for (const f of fields) $(f.id).setAttribute('aria-invalid', String(problem?.field === f));
-  $('options-error').textContent = problem?.message ?? '';
+  for (const f of fields) byId(f.id).setAttribute('aria-invalid', String(problem?.field === f));
+  byId('options-error').textContent = problem?.message ?? '';
 }
 
-const getPath = (obj, path) => path.split('.').reduce((o, k) => (o === null || typeof o !== 'object' ? undefined : o[k]), obj);
+/** @type {(obj: unknown, path: string) => unknown} */
+const getPath = (obj, path) => path.split('.').reduce((o, k) => (o === null || typeof o !== 'object' ? undefined : /** @type {Record<string, unknown>} */ (o)[k]), obj);
 
 /**
  * Fills the form with a run's own settings (its resolved config, and the
  * ground it runs on), so that what the form says is the run on screen and
  * start runs it again. A setting the form has no field for stays as it is.
- * @param {object} config
+ * @param {{ optimizer?: string, fromRecipe?: string } & Record<string, unknown>} config
  * @param {{ kind: string, seed?: number } | null} terrain
  */
 export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
   for (const f of fields) {
-    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    const input = inputOf(f);
     let value = getPath(config, f.key);
     if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
     if (f.key === 'terrainSeed') value = terrain?.seed;
     // an optimizer that keeps its population elsewhere (CMA-ES's λ) shows that one, or its default
-    const key = OPTIMIZERS[/** @type {any} */ (config).optimizer]?.populationKey;
+    const key = OPTIMIZERS[String(config.optimizer)]?.populationKey;
     if (f.key === 'populationSize' && key && key !== 'populationSize') value = getPath(config, key) ?? '';
     // a run records the recipe it came from; the goal shows it, before the settings it fills are set from the run's own
-    if (f.key === 'recipe') value = f.choices?.some((c) => c.value === /** @type {any} */ (config).fromRecipe) ? /** @type {any} */ (config).fromRecipe : f.omit;
+    if (f.key === 'recipe') value = f.choices?.some((c) => c.value === config.fromRecipe) ? config.fromRecipe : f.omit;
     if (value === undefined && f.omit !== undefined) value = f.omit;
     if (value === undefined) continue;
     if (f.type === 'checkbox') input.checked = Boolean(value);

@@ -12,7 +12,7 @@ const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
   'archive-view.js', 'editor.js', 'fitness-chart.js', 'population-draw.js', 'population-view.js', 'replay-tables.js',
-  'replay.js', 'run-options.js', 'runs.js', 'local/local-api.js', 'local/local-runs.js', 'local/run-store.js',
+  'replay.js', 'runs.js', 'local/local-api.js', 'local/local-runs.js', 'local/run-store.js',
   'local/worker-evaluator.js',
 ];
 
