@@ -1,3 +1,4 @@
+// @ts-check
 // Draws a generation on one ground: the scenery and the leader through the
 // renderer every other picture uses (lib/render/draw.js), the rest of the
 // generation as faint ghosts behind it, the run's best so far as an amber
@@ -5,13 +6,14 @@
 // poses and numbers.
 import { drawFrame } from '../lib/render/draw.js';
 
+/** @typedef {import('../lib/simulation/trajectory.js').Trajectory} Trajectory */
 const GHOST = { alpha: 0.22, bone: '#5b6b80', far: '#3c4a5c', outline: '#33404f', head: '#c9a24a' };
 const BEST = { alpha: 0.7, bone: '#e0a100', far: '#a87400', outline: '#7a4d00', head: '#f0b429' };
 
 /**
  * One creature's bones and head, in one colour (a ghost).
  * @param {CanvasRenderingContext2D} ctx
- * @param {import('../lib/simulation/trajectory.js').Trajectory} t  its trajectory
+ * @param {Trajectory} t  its trajectory
  * @param {number} frame
  * @param {(x: number) => number} sx
  * @param {(y: number) => number} sy
@@ -34,15 +36,15 @@ function drawGhost(ctx, t, frame, sx, sy, scale, look) {
       ctx.save();
       ctx.translate(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]));
       ctx.rotate(-p[base + b * 3 + 2]);
-      const w = body.halfLength * scale;
-      const h = body.halfWidth * scale;
+      const w = (body.halfLength ?? 0) * scale;
+      const h = (body.halfWidth ?? 0) * scale;
       ctx.fillRect(-w, -h, 2 * w, 2 * h);
       ctx.strokeRect(-w, -h, 2 * w, 2 * h);
       ctx.restore();
     } else {
       ctx.fillStyle = look.head;
       ctx.beginPath();
-      ctx.arc(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]), body.radius * scale, 0, 2 * Math.PI);
+      ctx.arc(sx(p[base + b * 3]), sy(p[base + b * 3 + 1]), (body.radius ?? 0) * scale, 0, 2 * Math.PI);
       ctx.fill();
       ctx.stroke();
     }
@@ -50,7 +52,15 @@ function drawGhost(ctx, t, frame, sx, sy, scale, look) {
   ctx.globalAlpha = 1;
 }
 
-/** A label on a white box, centred over a point; kept inside the canvas. */
+/**
+ * A label on a white box, centred over a point; kept inside the canvas.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {string} text
+ * @param {number} x  canvas px
+ * @param {number} y  canvas px
+ * @param {number} width  the canvas's, px
+ * @param {string} colour
+ */
 function label(ctx, text, x, y, width, colour) {
   ctx.font = '12px sans-serif';
   ctx.textAlign = 'center';
@@ -66,24 +76,31 @@ function label(ctx, text, x, y, width, colour) {
   ctx.fillText(text, cx, top + 15);
 }
 
-/** The head's highest point on screen in frame `frame`. */
+/**
+ * The head's highest point on screen in frame `frame`.
+ * @param {Trajectory} t
+ * @param {number} frame
+ * @param {(x: number) => number} sx
+ * @param {(y: number) => number} sy
+ * @param {number} scale  px/m
+ */
 function headTop(t, frame, sx, sy, scale) {
   const n = t.bodies.length;
   const h = (frame * n + n - 1) * 3;
-  return [sx(t.poses[h]), sy(t.poses[h + 1]) - t.bodies[n - 1].radius * scale];
+  return [sx(t.poses[h]), sy(t.poses[h + 1]) - (t.bodies[n - 1].radius ?? 0) * scale];
 }
 
 /**
  * @param {CanvasRenderingContext2D} ctx
- * @param {{ ghosts: { trajectory: any, frame: number }[], leader: { trajectory: any, frame: number, label: string },
- *   best: { trajectory: any, frame: number, label: string, isLeader?: boolean } | null, cameraX: number, cameraY: number, scale: number,
+ * @param {{ ghosts: { trajectory: Trajectory, frame: number }[], leader: { trajectory: Trajectory, frame: number, label: string },
+ *   best: { trajectory: Trajectory, frame: number, label: string, isLeader?: boolean } | null, cameraX: number, cameraY: number, scale: number,
  *   groundY: number, width: number, height: number, overlay: string[] }} f
  * @param {import('../lib/render/style.js').RenderStyle} style
  */
 export function drawPopulation(ctx, f, style) {
   const { cameraX, cameraY, scale, groundY, width, height } = f;
-  const sx = (x) => width / 2 + (x - cameraX) * scale;
-  const sy = (y) => groundY - (y - cameraY) * scale;
+  const sx = (/** @type {number} */ x) => width / 2 + (x - cameraX) * scale;
+  const sy = (/** @type {number} */ y) => groundY - (y - cameraY) * scale;
   // the scenery (ground, marks, start and goal lines), with the leader as every picture draws a creature
   drawFrame(ctx, { trajectory: f.leader.trajectory, frame: f.leader.frame, cameraX, cameraY, scale, groundY, width, height }, style);
   ctx.save();
@@ -105,7 +122,12 @@ export function drawPopulation(ctx, f, style) {
   ctx.restore();
 }
 
-/** Lines of text top left, on the renderer's overlay colour. */
+/**
+ * Lines of text top left, on the renderer's overlay colour.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {string[]} lines
+ * @param {import('../lib/render/style.js').RenderStyle} style
+ */
 function overlay(ctx, lines, style) {
   if (!lines.length) return;
   const size = 13;
