@@ -1,3 +1,4 @@
+// @ts-check
 // A MAP-Elites run's archive: one button per cell of its behaviour space,
 // coloured by fitness and ringed where the cell reaches the goal; clicking
 // one plays that cell's elite in the replay. Buttons rather than a canvas, so
@@ -5,11 +6,15 @@
 import { debug } from './debug.js';
 import { api, runPath } from './api.js';
 import { goalWords } from './goal-words.js';
+import { byId } from './dom.js';
 
-const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
-const fmt = (x) => (Math.abs(x) >= 1000 ? x.toFixed(0) : x.toFixed(1));
+const $ = byId;
+const fmt = (/** @type {number} */ x) => (Math.abs(x) >= 1000 ? x.toFixed(0) : x.toFixed(1));
 
-/** viridis at t in [0, 1], coarsely: the heat map's colours (archive.png uses the same ramp). */
+/**
+ * viridis at t in [0, 1], coarsely: the heat map's colours (archive.png uses the same ramp).
+ * @param {number} t
+ */
 function colour(t) {
   const stops = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
   const x = Math.min(1, Math.max(0, t)) * (stops.length - 1);
@@ -34,16 +39,23 @@ export function createArchiveView(replay) {
     debug.archive = null;
   }
 
+  /**
+   * @typedef {{ index: number, bin: number[], descriptor: number[], fitness: number, goalReached: boolean }} Cell  an archive.json cell, as read
+   * @param {string} runId
+   * @param {{ cells: Cell[], coverage: number, descriptor: { names: string[], bins: number[], ranges: [number, number][] } }} doc  the run's archive.json
+   * @param {string | undefined} task
+   * @param {string | undefined} fitness
+   */
   function render(runId, doc, task, fitness) {
     const words = goalWords(task, fitness);
     const { names, bins } = doc.descriptor;
-    const label = (c) => names.map((n, i) => `${n} ${c.descriptor[i].toFixed(2)}`).join(', ');
+    const label = (/** @type {Cell} */ c) => names.map((n, i) => `${n} ${c.descriptor[i].toFixed(2)}`).join(', ');
     const lo = Math.min(...doc.cells.map((c) => c.fitness));
     const hi = Math.max(...doc.cells.map((c) => c.fitness));
     const atGoal = doc.cells.filter((c) => c.goalReached).length;
     $('archive-caption').textContent = `${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells filled (${(doc.coverage * 100).toFixed(0)} %) · ◯ ${words.ring}: ${atGoal} · `
       + `${names.join(' × ')} · pick a cell to replay its elite`;
-    const button = (c) => {
+    const button = (/** @type {Cell} */ c) => {
       const b = document.createElement('button');
       b.type = 'button';
       b.className = `cell${c.goalReached ? ' goal' : ''}`;
@@ -81,6 +93,7 @@ export function createArchiveView(replay) {
       grid.style.gridTemplateColumns = '';
       grid.replaceChildren(...[...doc.cells].sort((a, b) => b.fitness - a.fitness).map(button));
     }
+    /** @type {(el: HTMLElement, range: [number, number], reverse: boolean) => void} */
     const ticks = (el, [a, b], reverse) => {
       const values = [a, (a + b) / 2, b].map((v) => String(Number(v.toFixed(2))));
       el.replaceChildren(...(reverse ? values.reverse() : values).map((v) => Object.assign(document.createElement('span'), { textContent: v })));
@@ -99,7 +112,12 @@ export function createArchiveView(replay) {
 
   return {
     hide,
-    /** Shows run `id`'s archive if it has one (a MAP-Elites run that has ended); hides the panel otherwise. */
+    /**
+     * Shows run `id`'s archive if it has one (a MAP-Elites run that has ended); hides the panel otherwise.
+     * @param {string} id
+     * @param {string} [task]
+     * @param {string} [fitness]
+     */
     async show(id, task, fitness) {
       const mine = ++token;
       let doc;

@@ -1,3 +1,4 @@
+// @ts-check
 // The tables under the replay, one entry each: a later table (the gait
 // metrics of the replayed elite, say) is one more entry in REPLAY_TABLES.
 // Each gets the elite being replayed and returns its rows; every value says
@@ -11,9 +12,9 @@ import { mass } from './format.js';
 export const TIPPED_DEGREES = 90;
 
 // two decimals here, where one would hide small terms (the time term is 0.01 a step); with the page's separators
-const pts = (v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
+const pts = (/** @type {number | undefined} */ v) => (v || 0).toLocaleString('en-US', { minimumFractionDigits: 2, maximumFractionDigits: 2 });
 // `|| 0`: a term of -0 points reads as 0, not "-0"
-const num = (v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleString('en-US');
+const num = (/** @type {number} */ v, d = 2) => ((Math.round(v * 10 ** d) / 10 ** d) || 0).toLocaleString('en-US');
 
 /**
  * @typedef {object} Shown  the elite the replay shows
@@ -122,8 +123,9 @@ REPLAY_TABLES.push({
   columns: ['bone', 'length', 'width', 'mass'],
   rows({ body }) {
     if (!body) return [['—', 'as drawn', 'as drawn', 'the run evolved the controller only (body: fixed)']];
-    const change = (a, b) => `${b >= a ? '+' : '−'}${num(Math.abs(b / a - 1) * 100, 0)}%`;
-    const cm = (x) => `${num(x * 100, 0)} cm`;
+    const change = (/** @type {number} */ a, /** @type {number} */ b) => `${b >= a ? '+' : '−'}${num(Math.abs(b / a - 1) * 100, 0)}%`;
+    const cm = (/** @type {number} */ x) => `${num(x * 100, 0)} cm`;
+    /** @type {(a: number, b: number, unit: (x: number) => string) => string} */
     const side = (a, b, unit) => `${unit(a)} → ${unit(b)} (${change(a, b)})`;
     const { drawn, evolved } = body;
     return [
@@ -145,13 +147,15 @@ REPLAY_TABLES.push({
     if (!w) return [['—', '—', 'not judged (terrain is laid out only to the goal line)']];
     const b = WALK_BARS;
     const g = GAIT_BARS;
+    /** @type {<T>(x: T | null | undefined, f: (x: T) => string) => string} */
     const or = (x, f) => (x === null || x === undefined ? '—' : f(x));
     const head = w.headRidesLow ? 'not judged: its head rides on the ground' : null;
-    const legged = Array.isArray(w.feet) && w.feet.length > 0;
-    const pc = (x) => `${num(x * 100, 0)}%`;
+    const legs = Array.isArray(w.feet) ? w.feet : [];
+    const legged = legs.length > 0;
+    const pc = (/** @type {number} */ x) => `${num(x * 100, 0)}%`;
     const feet = legged ? [
       ['gait', w.gait ?? '—', `a walk (below ${b.runFroude} Froude; a walk or a run from it), from the feet below`],
-      ['feet down', w.feet.map((f) => `${f.id} ${pc(f.duty)}`), `each foot at least ${pc(g.walkDuty)} of the time`],
+      ['feet down', legs.map((f) => `${f.id} ${pc(f.duty)}`), `each foot at least ${pc(g.walkDuty)} of the time`],
       ['airborne', or(w.flight, pc), `at most ${pc(g.walkFlight)}: no foot on the ground`],
       ['footfalls', w.phase && w.phase.length > 1 ? w.phase.slice(1).map((p) => (p === null ? '—' : num(p, 2))) : '—', 'evenly spaced: the second of two feet half a stride after the first'],
       ...(w.passes === null || w.passes === undefined ? [] : [['feet passing', `${num(w.passes, 1)} a stride`, 'twice a stride: each foot leads in turn']]),
@@ -176,16 +180,22 @@ REPLAY_TABLES.push({
  * The terms of a profile made of library terms: each is its weight times a
  * dimensionless value, which the description says how to read.
  */
-/** @param {{ terms: readonly string[], descriptions?: Readonly<Record<string, string>> }} profile */
+/**
+ * @param {{ terms: readonly string[], descriptions?: Readonly<Record<string, string>> }} profile
+ * @param {Record<string, number>} f  the fitness terms, as replayed
+ * @param {Record<string, number>} w  the profile's weights
+ */
 function profileRows(profile, f, w) {
   return profile.terms.filter((t) => t !== 'total').map((t) => [t, pts(f[t] ?? 0),
-    `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${profile.descriptions?.[t] ?? TERMS[t]?.description ?? ''}`]);
+    `${w[t] ? num((f[t] ?? 0) / w[t], 3) : '–'} × ${num(w[t] ?? 0)}: ${profile.descriptions?.[t] ?? (Object.hasOwn(TERMS, t) ? TERMS[/** @type {keyof typeof TERMS} */ (t)].description : undefined) ?? ''}`]);
 }
 
 /**
  * Renders every table that has rows for `shown`; none while nothing is
  * shown (a table of headers alone says nothing). A caption names its table
  * only: the replay's caption above names the elite, once.
+ * @param {HTMLElement} container
+ * @param {Shown | null} shown
  */
 export function renderReplayTables(container, shown) {
   if (!shown) { container.replaceChildren(); return; }

@@ -11,8 +11,8 @@ import { join } from 'node:path';
 const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
-  'archive-view.js', 'editor.js', 'fitness-chart.js', 'population-view.js', 'replay-tables.js', 'replay.js', 'runs.js',
-  'local/local-api.js', 'local/local-runs.js', 'local/run-store.js', 'local/worker-evaluator.js',
+  'editor.js', 'fitness-chart.js', 'population-view.js', 'replay.js', 'runs.js', 'local/local-api.js',
+  'local/local-runs.js', 'local/run-store.js', 'local/worker-evaluator.js',
 ];
 
 const modules = () => readdirSync(STUDIO, { recursive: true, encoding: 'utf8' })
