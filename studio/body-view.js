@@ -1,3 +1,4 @@
+// @ts-check
 // An evolved body beside the body as drawn, each standing in its drawn pose
 // at one scale, so that what grew and what shrank shows at a glance (the
 // body table beside it gives the numbers). Drawn by the renderer's own code.
@@ -7,7 +8,10 @@ import { STYLE } from './editor-draw.js';
 
 const GAP = 12;
 
-/** The box around a skeleton document's bones and head, m. */
+/**
+ * The box around a skeleton document's bones and head, m.
+ * @param {{ bones: import('./skeleton-doc.js').Bone[], head?: { radius?: number } }} doc  valid: the run's drawn or evolved body
+ */
 function extent(doc) {
   const xs = [], ys = [];
   for (const b of doc.bones) for (const p of [b.from, b.to]) { xs.push(p[0]); ys.push(p[1]); }

@@ -1,29 +1,84 @@
+// @ts-check
 // The Evolve form: one entry per field, rendered and read from this list,
 // so that a new run option (a fitness profile, an optimizer, a controller,
 // terrain) is one more entry. The form opens on the goal (a recipe); every
 // other field sits in the "advanced" group, under what it is about. `key` is the run option (a dotted path for a
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
+import { byId } from './dom.js';
 import {
-  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, OPTIMIZER_NAMES, CONTROLLER_NAMES, PROFILES, TASK_NAMES, SELECTIONS, TERRAIN_KINDS,
-  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, settingOwner,
+  resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, PROFILES,
+  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, registryDescriptors, settingOwner,
 } from '../lib/core-internals.js';
 
 const STUDIO = limitsFor('studio');
 
-// The choices are the registries' (a new optimizer, controller, profile or
-// task appears here by itself, under its own name); these are the page's
-// words for the built-in ones.
-// (a goal's words are its recipe's own: lib/recipes)
-const LABELS = {
-  recipe: Object.fromEntries(RECIPE_NAMES.map((n) => [n, RECIPES[n].label])),
-  optimizer: { ga: "GA (the report's)", cmaes: 'CMA-ES', 'map-elites': 'MAP-Elites (many gaits)' },
-  fitness: { report: 'report (reach the goal)', natural: 'natural (walk upright)', locomotion: 'locomotion (walk on)' },
-  controller: { 'open-loop': 'open loop (the report\'s)', cpg: 'cpg (shared clock, tilt feedback)', neural: 'neural (senses the body)', simbicon: 'simbicon (walks on its legs)' },
-  body: { fixed: 'as drawn', proportions: 'proportions', 'symmetric-proportions': 'mirrored' },
-};
-/** @param {string} key @param {readonly string[]} names */
-const choicesOf = (key, names) => names.map((k) => ({ value: k, label: LABELS[key]?.[k] ?? k }));
+// The kinds and their settings are the registries' own, words included
+// (registryDescriptors: each kind's label and description, each setting's
+// bounds, default and description): a new optimizer, controller, profile,
+// task or terrain appears here by itself, saying what it is.
+const KINDS = registryDescriptors();
+/** @typedef {ReturnType<typeof registryDescriptors>} Kinds */
+/** @typedef {Kinds[keyof Kinds][number]} Kind */
+
+/** A label longer than this would widen the form's selects: the kind shows by its name, its label on hover. */
+export const CHOICE_LABEL_MAX = 32;
+const bare = (/** @type {string} */ t) => t.toLowerCase().replace(/[^a-z0-9]/g, '');
+
+/**
+ * What a select shows for a kind: its label when that is its name written
+ * out ("CMA-ES" for cmaes, "jump" for "a jump"), else its name with the
+ * label beside it ("cpg (a central pattern generator)"), or the name alone
+ * where the label is too long for a select.
+ * @param {{ name: string, label: string }} kind
+ */
+export function kindLabel({ name, label }) {
+  const plain = label.replace(/^(the|an?) /, '');
+  if (bare(plain) === bare(name)) return plain;
+  return label.length <= CHOICE_LABEL_MAX ? `${name} (${label})` : name;
+}
+
+/**
+ * A select's choices for a registry's kinds, each saying on hover what it is.
+ * @param {{ name: string, label: string, description: string }[]} kinds
+ */
+const kindChoices = (kinds) => kinds.map((k) => ({ value: k.name, label: kindLabel(k), title: k.label === k.description ? k.label : `${k.label}: ${k.description}` }));
+
+/**
+ * A select's hover text: what it chooses (and where the docs say more), then each kind's own words.
+ * @param {string} purpose
+ * @param {{ name: string, description: string }[]} kinds
+ */
+const kindsTitle = (purpose, kinds) => [purpose, ...kinds.map((k) => `• ${k.name}: ${k.description}`)].join('\n');
+
+/**
+ * A kind's setting as its registry states it: its words, default and bounds.
+ * @param {keyof Kinds} registry
+ * @param {string} kind
+ * @param {string} key
+ * @returns {{ title: string, value: number | string, min?: number, max?: number, choices?: { value: string, label: string }[] }}
+ */
+function settingOf(registry, kind, key) {
+  const entry = /** @type {Kind[]} */ (KINDS[registry]).find((k) => k.name === kind);
+  const spec = entry?.settings[key];
+  if (!spec) throw new Error(`studio: the ${registry} registry's ${kind} has no setting ${key}`);
+  // a setting that takes a number or a list of them (Froude targets) is asked for as one number
+  const alternatives = /** @type {import('../lib/support/options.js').RuleSpec[] | undefined} */ (spec.oneOf);
+  const number = alternatives?.find((s) => s.type === 'number') ?? spec;
+  return {
+    title: spec.description ?? key,
+    value: /** @type {number | string} */ (spec.default),
+    ...(number.minimum !== undefined ? { min: number.minimum } : {}),
+    ...(number.maximum !== undefined ? { max: number.maximum } : {}),
+    ...(spec.enum ? { choices: spec.enum.map((v) => ({ value: String(v), label: String(v) })) } : {}),
+  };
+}
+
+const GROUNDS = KINDS.terrain.filter((k) => k.name !== 'polyline');
+const RECIPE_CHOICES = RECIPE_NAMES.map((n) => ({ value: n, label: RECIPES[n].label }));
+// the body modes are not a registry: the page's words for them
+const BODY_CHOICES = [{ value: 'fixed', label: 'as drawn' }, { value: 'proportions', label: 'proportions' }, { value: 'symmetric-proportions', label: 'mirrored' }]
+  .filter((c) => BODY_MODES.includes(c.value));
 /** An evolving body's modes: every mode but the drawn body. */
 const EVOLVING = BODY_MODES.filter((m) => m !== 'fixed');
 /** The recipe that stands for none: the defaults (the form's own). */
@@ -43,7 +98,7 @@ const UNBUDGETED = RECIPE_NAMES.filter((n) => !BUDGETED.includes(n));
  * @property {number} [min]
  * @property {number} [max]
  * @property {number} [step]
- * @property {{ value: string, label: string }[]} [choices]  for a select
+ * @property {{ value: string, label: string, title?: string }[]} [choices]  for a select; title: what the choice is, on hover
  * @property {boolean} [config]  false: not part of the run's config (checked by the server alone)
  * @property {{ key: string, value: string | readonly string[] }} [when]  only with this choice (or one of these) of another
  *   field (e.g. a profile's own settings): hidden and left out of the options otherwise
@@ -65,43 +120,37 @@ export const GROUPS = Object.freeze({
 /** @type {RunField[]} */
 export const RUN_FIELDS = [
   // first: it fills the fields below it, which the user may still change
-  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: choicesOf('recipe', RECIPE_NAMES), omit: NO_RECIPE, toolbar: true,
+  { key: 'recipe', id: 'recipe', label: 'goal', type: 'select', value: NO_RECIPE, choices: RECIPE_CHOICES, omit: NO_RECIPE, toolbar: true,
     title: 'what the creature should learn to do; choosing one sets up the run for it (the advanced settings below show how; docs/recipes.md)' },
   { key: 'controller', id: 'controller', label: 'controller', type: 'select', value: DEFAULT_CONFIG.controller, group: 'evolved',
-    choices: choicesOf('controller', CONTROLLER_NAMES),
-    title: "what drives the joints: the report's per-joint timers, a shared clock with a servo and torso-tilt feedback, a small neural network reading joints, contacts, torso and head, or a walking state machine for a creature with two or more legs that steps when its feet land (docs/controllers.md)" },
-  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: choicesOf('body', BODY_MODES), omit: 'fixed', group: 'evolved',
+    choices: kindChoices(KINDS.controllers), title: kindsTitle('what drives the joints (docs/controllers.md)', KINDS.controllers) },
+  { key: 'body', id: 'body', label: 'body', type: 'select', value: 'fixed', choices: BODY_CHOICES, omit: 'fixed', group: 'evolved',
     title: "whether the body evolves with the gait: as drawn, each bone's length, width and joint place within a range of the drawing, or those with mirrored limbs kept equal (docs/morphology.md; flat ground only)" },
   { key: 'bodyRange', id: 'body-range', label: 'body range', type: 'number', value: DEFAULT_BODY_RANGE, min: 0.05, max: MAX_BODY_RANGE, step: 0.05, when: { key: 'body', value: EVOLVING }, group: 'evolved',
     title: 'how far each size may stray from the drawn one, as a share (0.5: ±50%)' },
   { key: 'optimizer', id: 'optimizer', label: 'optimizer', type: 'select', value: DEFAULT_CONFIG.optimizer, group: 'how',
-    choices: choicesOf('optimizer', OPTIMIZER_NAMES),
-    title: "the search: the report's genetic algorithm, CMA-ES (faster to the goal), or MAP-Elites, whose archive of different gaits appears below the replay when the run ends (docs/optimizers.md)" },
+    choices: kindChoices(KINDS.optimizers), title: kindsTitle("the search; MAP-Elites' archive of different gaits appears below the replay when the run ends (docs/optimizers.md)", KINDS.optimizers) },
   // its label and hover text are the optimizer's own word for it (populationLabel): CMA-ES's is λ
   // empty: the optimizer's own default (CMA-ES's λ grows with the genes, and IPOP doubles it: a fixed 20 could pass the studio's limits)
   { key: 'populationSize', id: 'population', label: 'population', type: 'number', value: DEFAULT_CONFIG.populationSize, min: 2, step: 1, group: 'how', optional: true, title: 'individuals per generation' },
-  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', value: DEFAULT_CONFIG.mutationRate, min: 0, max: 1, step: 0.05, group: 'how', title: 'chance that each gene is drawn afresh in a child' },
-  { key: 'elites', id: 'elites', label: 'elites', type: 'number', value: DEFAULT_CONFIG.elites, min: 0, step: 1, group: 'how', title: 'best individuals carried over unchanged' },
-  { key: 'selection', id: 'selection', label: 'selection', type: 'select', value: DEFAULT_CONFIG.selection, group: 'how',
-    choices: choicesOf('selection', Object.keys(SELECTIONS)),
-    title: "how parents are picked: roulette (the report's), or by rank or tournament, which keep the pressure once scores bunch up" },
+  { key: 'mutationRate', id: 'mutation', label: 'mutation', type: 'number', ...settingOf('optimizers', 'ga', 'mutationRate'), step: 0.05, group: 'how' },
+  { key: 'elites', id: 'elites', label: 'elites', type: 'number', ...settingOf('optimizers', 'ga', 'elites'), step: 1, group: 'how' },
+  { key: 'selection', id: 'selection', label: 'selection', type: 'select', ...settingOf('optimizers', 'ga', 'selection'), group: 'how' },
   // fewer than a CLI run's 300: a page's run is one to watch
   { key: 'generations', id: 'generations', label: 'generations', type: 'number', value: 100, min: 1, step: 1, when: { key: 'recipe', value: UNBUDGETED }, group: 'how', title: 'generations to run' },
   { key: 'evaluations', id: 'evaluations', label: 'evaluations', type: 'number', value: 6000, min: 1, step: 1, when: { key: 'recipe', value: BUDGETED }, group: 'how',
     title: "the run's budget: it ends after the generation that brings its evaluations to this" },
   { key: 'fitness', id: 'fitness', label: 'fitness', type: 'select', value: /** @type {string} */ (DEFAULT_CONFIG.fitness), group: 'judged',
-    choices: choicesOf('fitness', Object.keys(PROFILES)),
-    title: "what the run rewards: the report's goal line by any means, walking upright to it, or walking upright for a fixed time at a natural speed (docs/fitness.md)" },
-  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', value: PROFILES.locomotion.settings.defaults.seconds, min: 0.5, max: 3600, step: 1, group: 'judged',
-    title: 'how long every evaluation lasts, unless the creature falls first: the goal line is only a distance marker' },
-  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', value: PROFILES.locomotion.settings.defaults.froude, min: 0.01, max: 10, step: 0.05, group: 'judged',
-    title: "the target speed as a Froude number v²/(g h), h the leg length (the hips' height as drawn; a creature without legs, the torso's): people walk near 0.25 and start to run near 0.5, whatever their size" },
+    choices: kindChoices(KINDS.fitness), title: kindsTitle('what the run rewards (docs/fitness.md)', KINDS.fitness) },
+  { key: 'locomotion.seconds', id: 'locomotion-seconds', label: 'seconds', type: 'number', ...settingOf('fitness', 'locomotion', 'seconds'), step: 1, group: 'judged' },
+  // above 0, as the profile asks (an input's min is inclusive); the form asks for one target, not a list of them
+  { key: 'locomotion.froude', id: 'locomotion-froude', label: 'Froude', type: 'number', ...settingOf('fitness', 'locomotion', 'froude'), min: 0.01, step: 0.05, group: 'judged' },
   { key: 'task', id: 'task', label: 'task', type: 'select', value: DEFAULT_CONFIG.task, group: 'where',
-    choices: choicesOf('task', TASK_NAMES),
-    title: 'what the creature is asked to do: reach the goal line (distance), jump, climb stairs, or cross obstacles; its terms are added to the fitness (docs/tasks.md)' },
+    choices: kindChoices(KINDS.tasks), title: kindsTitle('what the creature is asked to do; its terms are added to the fitness (docs/tasks.md)', KINDS.tasks) },
   { key: 'terrain', id: 'terrain', label: 'terrain', type: 'select', value: '', group: 'where',
-    choices: [{ value: '', label: 'as drawn' }, ...choicesOf('terrain', TERRAIN_KINDS.filter((k) => k !== 'polyline'))],
-    title: "the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", config: false },
+    // a polyline is drawn, not chosen: it is the skeleton's own ground ("as drawn")
+    choices: [{ value: '', label: 'as drawn', title: "the skeleton's own world.terrain" }, ...kindChoices(GROUNDS)],
+    title: kindsTitle("the ground: as drawn (the skeleton's own world.terrain), or a kind whose sizes are in the creature's body lengths (docs/tasks.md)", GROUNDS), config: false },
   { key: 'terrainSeed', id: 'terrain-seed', label: 'terrain seed', type: 'number', value: 1, min: 0, step: 1, group: 'where', title: 'the seed of seeded terrain: the same seed gives the same ground', config: false },
   { key: 'terrainSamples', id: 'terrain-samples', label: 'terrain samples', type: 'number', value: 1, min: 1, max: 16, step: 1, group: 'where', title: 'score each individual over this many seeds of its terrain, to breed for a kind of ground rather than one track' },
   { key: 'seed', id: 'seed', label: 'seed', type: 'number', value: DEFAULT_CONFIG.seed, min: 0, step: 1, group: 'run', title: 'the same seed and settings give the same run' },
@@ -109,12 +158,18 @@ export const RUN_FIELDS = [
 // a kind's own setting shows only while that kind is chosen: the registry says whose it is
 for (const f of RUN_FIELDS) f.when ??= settingOwner(f.key) ?? undefined;
 
-const $ = (id) => document.getElementById(id);
+/** A field's element, or null where the form is not rendered (a test's own list of fields). */
+const $ = (/** @type {string} */ id) => document.getElementById(id);
+/** A rendered field's input or select: both say their value as text. */
+const inputOf = (/** @type {RunField} */ f) => /** @type {HTMLInputElement} */ (byId(f.id));
 
 /** The fields a recipe may fill: every recipe's settings, those it picks from the creature, and the ground. */
 const RECIPE_KEYS = new Set([...Object.values(RECIPES).flatMap((r) => [...Object.keys(r.settings), ...Object.keys(r.byCreature ?? {})]), 'terrain']);
 
-/** The creature a skeleton document draws, or undefined while it is not valid. */
+/**
+ * The creature a skeleton document draws, or undefined while it is not valid.
+ * @param {unknown} doc
+ */
 function modelOf(doc) {
   try {
     return doc ? validateSkeleton(doc) : undefined;
@@ -136,7 +191,7 @@ function modelOf(doc) {
 export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = {}) {
   const field = fields.find((f) => f.key === 'recipe');
   if (!field) return;
-  const recipe = RECIPES[/** @type {HTMLSelectElement} */ ($(field.id)).value];
+  const recipe = RECIPES[inputOf(field).value];
   if (!recipe) return;
   const model = modelOf(doc);
   const settings = recipeSettings(recipe.name, model);
@@ -146,7 +201,7 @@ export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = 
     // what it picks from a drawing that is not valid yet stays as it is
     if (picked.includes(f.key) && !model) continue;
     const value = f.key === 'terrain' ? recipe.terrain ?? '' : settings[f.key] ?? f.value;
-    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    const input = inputOf(f);
     if (input.value === String(value)) continue;
     input.value = String(value);
     input.dispatchEvent(new Event('change', { bubbles: true })); // a profile's own fields show with it
@@ -164,31 +219,33 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
   // the groups, in their order, each made when its first field comes
   /** @type {Map<string, HTMLFieldSetElement>} */
   const groups = new Map();
-  const groupOf = (name) => {
+  const groupOf = (/** @type {string} */ name) => {
     if (!groups.has(name)) {
       const set = document.createElement('fieldset');
       set.className = 'group';
       set.dataset.group = name;
       const legend = document.createElement('legend');
-      legend.textContent = GROUPS[name] ?? name;
+      legend.textContent = Object.hasOwn(GROUPS, name) ? GROUPS[/** @type {keyof typeof GROUPS} */ (name)] : name;
       set.append(legend);
       groups.set(name, set);
     }
-    return groups.get(name);
+    return /** @type {HTMLFieldSetElement} */ (groups.get(name));
   };
   for (const name of Object.keys(GROUPS)) if (fields.some((f) => f.group === name && !f.toolbar)) form.append(groupOf(name));
   for (const f of fields) {
     const label = document.createElement('label');
     label.className = f.toolbar ? 'toolbar-field' : `field field-${f.type}`;
     label.title = f.title;
-    const input = f.type === 'select' ? document.createElement('select') : document.createElement('input');
+    const select = f.type === 'select' ? document.createElement('select') : null;
+    const box = select ? null : document.createElement('input');
+    const input = select ?? /** @type {HTMLInputElement} */ (box);
     input.id = f.id;
     input.name = f.key;
-    if (f.type === 'select') for (const c of f.choices ?? []) input.append(new Option(c.label, c.value));
-    else input.type = f.type;
-    if (f.type === 'checkbox') input.checked = Boolean(f.value);
+    if (select) for (const c of f.choices ?? []) select.append(Object.assign(new Option(c.label, c.value), c.title ? { title: c.title } : {}));
+    else if (box) box.type = f.type;
+    if (box && f.type === 'checkbox') box.checked = Boolean(f.value);
     else input.value = String(f.value);
-    for (const a of ['min', 'max', 'step']) if (f[a] !== undefined) input.setAttribute(a, String(f[a]));
+    for (const a of /** @type {const} */ (['min', 'max', 'step'])) if (f[a] !== undefined) input.setAttribute(a, String(f[a]));
     input.setAttribute('aria-describedby', 'options-error');
     const text = document.createElement('span');
     text.textContent = f.label;
@@ -206,10 +263,10 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     let shownFor = optimizer.value;
     const syncPopulation = () => {
       const words = populationWords(optimizer.value, population);
-      const input = /** @type {HTMLInputElement} */ ($(population.id));
+      const input = inputOf(population);
       const label = /** @type {HTMLElement} */ (input.parentElement);
       // an optimizer that sizes its own population starts from its default; the others from the form's
-      const own = (name) => OPTIMIZERS[name]?.populationKey !== 'populationSize';
+      const own = (/** @type {string} */ name) => OPTIMIZERS[name]?.populationKey !== 'populationSize';
       if (own(optimizer.value) !== own(shownFor)) input.value = own(optimizer.value) ? '' : String(population.value);
       shownFor = optimizer.value;
       input.placeholder = own(optimizer.value) ? 'default' : '';
@@ -224,7 +281,7 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     if (!f.when) continue;
     const owner = fields.find((o) => o.key === f.when?.key);
     const select = owner && /** @type {HTMLSelectElement} */ ($(owner.id));
-    const label = /** @type {HTMLElement} */ ($(f.id).parentElement);
+    const label = /** @type {HTMLElement} */ (byId(f.id).parentElement);
     const sync = () => { label.hidden = !applies(f, fields); };
     select?.addEventListener('change', sync);
     sync();
@@ -249,10 +306,11 @@ export function populationWords(name, field) {
   };
 }
 
+/** @type {Record<string, (v: string) => string | null>} */
 const FIELD_WORDS = {
   optimizer: (v) => OPTIMIZERS[v]?.label ?? v,
-  fitness: (v) => `${LABELS.fitness[v]?.split(' (')[0] ?? v} fitness`,
-  controller: (v) => `the ${LABELS.controller[v]?.split(' (')[0] ?? v} controller`,
+  fitness: (v) => `${v} fitness`,
+  controller: (v) => `the ${v} controller`,
   task: (v) => (v === DEFAULT_CONFIG.task ? null : `the ${v} task`),
 };
 
@@ -266,34 +324,49 @@ const FIELD_WORDS = {
  */
 export function goalSetup(doc, fields = RUN_FIELDS) {
   const field = fields.find((f) => f.key === 'recipe');
-  const recipe = field && RECIPES[/** @type {HTMLSelectElement} */ ($(field.id))?.value];
+  const chosen = field && /** @type {HTMLSelectElement | null} */ ($(field.id))?.value;
+  const recipe = chosen ? RECIPES[chosen] : undefined;
   if (!recipe) return null;
   const model = modelOf(doc);
   const settings = recipeSettings(recipe.name, model);
-  const valueOf = (key) => settings[key] ?? fields.find((f) => f.key === key)?.value;
-  const parts = ['fitness', 'optimizer', 'controller', 'task'].map((k) => (model || !Object.hasOwn(recipe.byCreature ?? {}, k) ? FIELD_WORDS[k](valueOf(k)) : null));
+  const valueOf = (/** @type {string} */ key) => settings[key] ?? fields.find((f) => f.key === key)?.value;
+  const parts = ['fitness', 'optimizer', 'controller', 'task'].map((k) => (model || !Object.hasOwn(recipe.byCreature ?? {}, k) ? FIELD_WORDS[k](String(valueOf(k))) : null));
   const budget = BUDGETED.includes(recipe.name) ? `${Number(valueOf('evaluations')).toLocaleString('en')} evaluations` : `${valueOf('generations')} generations`;
   const ground = recipe.terrain ? `on ${recipe.terrain}` : null;
   const name = model ? `for ${model.name}` : 'for a valid creature';
   return { summary: recipe.summary, setup: `recommended ${name}: ${[...parts, budget, ground].filter(Boolean).join(', ')}` };
 }
 
-/** Whether a field applies with the form's other choices as they are. */
+/**
+ * Whether a field applies with the form's other choices as they are.
+ * @param {RunField} f
+ * @param {RunField[]} fields
+ */
 function applies(f, fields) {
-  if (!f.when) return true;
-  const owner = fields.find((o) => o.key === f.when?.key);
-  const chosen = /** @type {HTMLSelectElement} */ ($(owner?.id ?? '')).value;
-  return Boolean(owner) && (Array.isArray(f.when.value) ? f.when.value.includes(chosen) : chosen === f.when.value);
+  const when = f.when;
+  if (!when) return true;
+  const owner = fields.find((o) => o.key === when.key);
+  if (!owner) return false;
+  const chosen = inputOf(owner).value;
+  return Array.isArray(when.value) ? when.value.includes(chosen) : chosen === when.value;
 }
 
+/**
+ * @param {Record<string, any>} obj  the options (or config) being built: plain objects all the way down
+ * @param {string} path  dotted
+ * @param {unknown} value
+ */
 const setPath = (obj, path, value) => {
   const keys = path.split('.');
   let o = obj;
   for (const k of keys.slice(0, -1)) o = o[k] ??= {};
-  o[keys.at(-1)] = value;
+  o[keys[keys.length - 1]] = value;
 };
 
-/** The field an error's path names: `populationSize`, or the server's `options.terrainSeed`. */
+/**
+ * The field an error's path names: `populationSize`, or the server's `options.terrainSeed`.
+ * @param {string} path
+ */
 export const fieldOf = (path, fields = RUN_FIELDS) => fields.find((f) => path === f.key || path === `options.${f.key}`);
 
 /**
@@ -318,7 +391,7 @@ export function readRunOptions(fields = RUN_FIELDS) {
     if (f.omit !== undefined && value === f.omit) continue;
     setPath(options, f.key, value);
     if (f.config !== false) setPath(config, f.key, value);
-    if (f.key === 'terrainSeed' && !(Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
+    if (f.key === 'terrainSeed' && !(typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= 0xffffffff)) {
       return { options: null, problem: { field: f, message: `${f.label}: expected an integer in [0, 4294967295], found ${input.value}` } };
     }
   }
@@ -332,38 +405,47 @@ export function readRunOptions(fields = RUN_FIELDS) {
   return { options, problem: null };
 }
 
-/** A library message about `path`, under the form's name for it. */
+/**
+ * A library message about `path`, under the form's name for it.
+ * @param {string | null | undefined} path
+ * @param {string} message
+ * @returns {{ field: RunField | undefined, message: string }}
+ */
 export function describeProblem(path, message, fields = RUN_FIELDS) {
   const field = fieldOf(path ?? '', fields);
   return { field, message: field ? `${field.label}: ${message}` : message };
 }
 
-/** Shows a problem at its field, or clears every field's. */
+/**
+ * Shows a problem at its field, or clears every field's.
+ * @param {{ field: RunField | undefined, message: string } | null} problem
+ */
 export function showProblem(problem, fields = RUN_FIELDS) {
-  for (const f of fields) $(f.id).setAttribute('aria-invalid', String(problem?.field === f));
-  $('options-error').textContent = problem?.message ?? '';
+  for (const f of fields) byId(f.id).setAttribute('aria-invalid', String(problem?.field === f));
+  byId('options-error').textContent = problem?.message ?? '';
 }
 
-const getPath = (obj, path) => path.split('.').reduce((o, k) => (o === null || typeof o !== 'object' ? undefined : o[k]), obj);
+/** @type {(obj: unknown, path: string) => unknown} */
+const getPath = (obj, path) => path.split('.').reduce((o, k) => (o === null || typeof o !== 'object' ? undefined : /** @type {Record<string, unknown>} */ (o)[k]), obj);
 
 /**
  * Fills the form with a run's own settings (its resolved config, and the
  * ground it runs on), so that what the form says is the run on screen and
  * start runs it again. A setting the form has no field for stays as it is.
- * @param {object} config
+ * @param {{ optimizer?: string, fromRecipe?: string } & Record<string, unknown>} config
  * @param {{ kind: string, seed?: number } | null} terrain
  */
 export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
   for (const f of fields) {
-    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    const input = inputOf(f);
     let value = getPath(config, f.key);
     if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
     if (f.key === 'terrainSeed') value = terrain?.seed;
     // an optimizer that keeps its population elsewhere (CMA-ES's λ) shows that one, or its default
-    const key = OPTIMIZERS[/** @type {any} */ (config).optimizer]?.populationKey;
+    const key = OPTIMIZERS[String(config.optimizer)]?.populationKey;
     if (f.key === 'populationSize' && key && key !== 'populationSize') value = getPath(config, key) ?? '';
     // a run records the recipe it came from; the goal shows it, before the settings it fills are set from the run's own
-    if (f.key === 'recipe') value = f.choices?.some((c) => c.value === /** @type {any} */ (config).fromRecipe) ? /** @type {any} */ (config).fromRecipe : f.omit;
+    if (f.key === 'recipe') value = f.choices?.some((c) => c.value === config.fromRecipe) ? config.fromRecipe : f.omit;
     if (value === undefined && f.omit !== undefined) value = f.omit;
     if (value === undefined) continue;
     if (f.type === 'checkbox') input.checked = Boolean(value);
