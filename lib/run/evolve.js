@@ -154,8 +154,9 @@ function selectionScores(results) {
 // synchronously, and without this a signal handler, a server's request or a
 // page's UI would wait for the whole run. setImmediate where there is one
 // (Node), a zero timeout elsewhere.
-const yieldToEventLoop = typeof setImmediate === 'function'
-  ? () => new Promise((resolve) => setImmediate(resolve))
+const immediate = typeof setImmediate === 'function' ? setImmediate : undefined;
+const yieldToEventLoop = immediate
+  ? () => new Promise((resolve) => immediate(resolve))
   : () => new Promise((resolve) => setTimeout(resolve, 0));
 
 const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());

@@ -3,7 +3,7 @@
 // fields, and the words and bounds it takes from the registries, are
 // checked here against the library itself.
 import { describe, it, expect } from 'vitest';
-import { registryDescriptors, OPTIMIZERS, DEFAULT_CONFIG, resolveConfig, limitsFor } from '../../lib/core.js';
+import { registryDescriptors, OPTIMIZERS, DEFAULT_CONFIG, resolveConfig, limitsFor } from '../../lib/core-internals.js';
 import { RUN_FIELDS, GROUPS, kindLabel, CHOICE_LABEL_MAX, populationWords, fieldOf, describeProblem } from '../../studio/run-options.js';
 
 const KINDS = registryDescriptors();
