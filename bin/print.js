@@ -87,8 +87,11 @@ function printFeet(out, w) {
  */
 export const LOOP_CUTS = ['past-goal', 'before-goal'];
 
-/** A replay's gait loop, reported on stdout; a refusal names the elite's file. */
-export function gaitLoopOf(replay, file, tolerance) {
+/**
+ * A replay's gait loop, reported on `out`; a refusal names the elite's file.
+ * @param {{ write: (s: string) => unknown }} out
+ */
+export function gaitLoopOf(out, replay, file, tolerance) {
   let loop;
   try {
     loop = findGaitLoop(replay.trajectory, { tolerance });
@@ -100,7 +103,7 @@ export function gaitLoopOf(replay, file, tolerance) {
   // steps' own length is rarely whole centiseconds, and the pose's period is not the cut's length.
   const played = loopPlaySeconds(loop);
   const steps = Math.abs(played - loop.duration) > 1e-9 ? `its ${loop.length} steps last ${loop.duration.toFixed(3)} s: rounded to whole centiseconds` : `${loop.length} steps`;
-  process.stdout.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
+  out.write(`gait loop: frames ${loop.startFrame}–${loop.startFrame + loop.length} of the replay (${(loop.startFrame * replay.trajectory.timeStep).toFixed(2)} s on), `
     + `${loop.cycles} cycle${loop.cycles === 1 ? '' : 's'}, one pass ${played.toFixed(2)} s in every output (${steps}), ${loop.speed.toFixed(3)} m/s; `
     + `seam pose error ${(loop.seamError * 1000).toFixed(1)} mm = ${((loop.seamError / loop.size) * 100).toFixed(2)}% of the creature's size `
     + `(${(loop.relativeSeamError * 100).toFixed(2)}% with the motion through the seam, tolerance ${(tolerance * 100).toFixed(1)}%)\n`);

@@ -54,9 +54,36 @@ export function usageLine(text) {
  * @param {{ writeOut?: (s: string) => void, writeErr?: (s: string) => void }} [io]  where help and errors go (default: the process's)
  */
 export function createProgram(io = {}) {
+  return programFor(cliOf(io));
+}
+
+/**
+ * What one run of the command line writes to and exits with. The commands
+ * write here, never to the process's streams, and set `exitCode` rather than
+ * process.exitCode: a run in-process (the tests, a host program) then leaves
+ * nothing behind for the next.
+ * @typedef {{ write: (s: string) => unknown, isTTY?: boolean }} Sink
+ * @typedef {{ out: Sink, err: Sink, exitCode: number }} Cli
+ */
+
+/**
+ * @param {{ writeOut?: (s: string) => void, writeErr?: (s: string) => void }} io
+ * @returns {Cli}
+ */
+function cliOf(io) {
+  return {
+    // the process's own streams when no sink is given, so that a terminal still gets evolve's progress bar
+    out: io.writeOut ? { write: io.writeOut } : process.stdout,
+    err: io.writeErr ? { write: io.writeErr } : process.stderr,
+    exitCode: 0,
+  };
+}
+
+/** @param {Cli} cli */
+function programFor(cli) {
   const output = {
-    writeOut: io.writeOut ?? ((s) => process.stdout.write(s)),
-    writeErr: io.writeErr ?? ((s) => process.stderr.write(s)),
+    writeOut: (s) => { cli.out.write(s); },
+    writeErr: (s) => { cli.err.write(s); },
     outputError: (str, write) => write(usageLine(str)),
   };
   const program = new Command()
@@ -65,7 +92,7 @@ export function createProgram(io = {}) {
     .version(VERSION)
     .configureOutput(output)
     .exitOverride();
-  for (const command of COMMANDS) command.register(program);
+  for (const command of COMMANDS) command.register(program, cli);
   // every subcommand answers as the program does: one line, as the errors the library raises are
   for (const c of program.commands) c.configureOutput(output);
   return program;
@@ -76,13 +103,14 @@ export function createProgram(io = {}) {
  * every error becomes one line, `skelevo: <where>: <what>`, on `writeErr`.
  * @param {string[]} argv
  * @param {{ writeOut?: (s: string) => void, writeErr?: (s: string) => void }} [io]
- * @returns {Promise<number>}  the exit code (exits.js); an action may have set process.exitCode too
+ * @returns {Promise<number>}  the exit code (exits.js): an action's own (a failed check, a stopped run), or its error's
  */
 export async function runCli(argv, io = {}) {
-  const writeErr = io.writeErr ?? ((s) => process.stderr.write(s));
+  const cli = cliOf(io);
+  const writeErr = (s) => { cli.err.write(s); };
   try {
-    await createProgram(io).parseAsync(argv);
-    return 0;
+    await programFor(cli).parseAsync(argv);
+    return cli.exitCode;
   } catch (e) {
     // Commander already printed its message (or the help / version text).
     if (e instanceof CommanderError) return e.exitCode === 0 ? 0 : EXIT_USAGE;

@@ -5,7 +5,7 @@
 import cliProgress from 'cli-progress';
 
 /**
- * @param {{ total: number, unit?: 'generations' | 'evaluations', quiet: boolean, stream: NodeJS.WriteStream }} options
+ * @param {{ total: number, unit?: 'generations' | 'evaluations', quiet: boolean, stream: import('./program.js').Sink }} options
  *   `unit`: what `total` counts (a run with an evaluation budget counts evaluations)
  */
 export function createProgress({ total, unit = 'generations', quiet, stream }) {
@@ -13,7 +13,7 @@ export function createProgress({ total, unit = 'generations', quiet, stream }) {
   const byEvaluations = unit === 'evaluations';
   if (stream.isTTY) {
     const bar = new cliProgress.SingleBar({
-      stream,
+      stream: /** @type {NodeJS.WriteStream} */ (stream),
       format: `${byEvaluations ? 'evals {value}/{total} gen {generation}' : 'gen {generation} ({value}/{total})'} [{bar}] elite {elite} mean {mean} {label} {goal} eta {eta_formatted}`,
       hideCursor: true,
       clearOnComplete: false,

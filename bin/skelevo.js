@@ -12,6 +12,4 @@ process.stdout.on('error', (e) => {
   throw e;
 });
 
-const code = await runCli(process.argv);
-// an action that set its own exit code (a failed check, a stopped run) keeps it
-if (code !== 0 || process.exitCode === undefined) process.exitCode = code;
+process.exitCode = await runCli(process.argv);

@@ -14,8 +14,11 @@ import { printFitness, printWalk } from '../print.js';
 import { namingFlags, EXIT_STOPPED } from '../exits.js';
 import { createProgress } from '../progress.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   const cmd = program.command('evolve')
     .description('evolve a creature and write elite.json, generations.jsonl and config.json into --out')
     .addOption(new Option('--preset <name>', `built-in creature (${listPresets().join(', ')}; default ${DEFAULT_PRESET})`).conflicts('skeleton'))
@@ -36,10 +39,11 @@ export function register(program) {
     .option('--checkpoint-every <k>', 'generations between checkpoints', integer(1), 1)
     .option('--force', 'start over in a directory that holds a run (its files move to replaced-N/)', false)
     .option('--quiet', 'print only the final summary', false)
-    .action(evolve);
+    .action((o, cmd) => evolve(cli, o, cmd));
 }
 
-async function evolve(o, cmd) {
+/** @param {import('../program.js').Cli} cli */
+async function evolve(cli, o, cmd) {
   // Only what the user typed: defaults are the library's to apply, and a
   // resumed run must be told only what it may change.
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
@@ -60,7 +64,7 @@ async function evolve(o, cmd) {
   const onSignal = () => {
     if (controller.signal.aborted) process.exit(EXIT_STOPPED);
     controller.abort();
-    process.stderr.write('\nstopping: the files keep the last completed generation (press Ctrl-C again to quit now)\n');
+    cli.err.write('\nstopping: the files keep the last completed generation (press Ctrl-C again to quit now)\n');
   };
   process.on('SIGINT', onSignal);
   process.on('SIGTERM', onSignal);
@@ -71,11 +75,11 @@ async function evolve(o, cmd) {
     result = await namingFlags(() => runEvolution({
       run, signal: controller.signal, workers, evaluationTimeout: o.evalTimeout, queue: o.queue,
       renderEvery: o.renderEvery ?? 0, checkpointEvery: o.checkpointEvery,
-      onNotice: (message) => process.stderr.write(`note: ${message}\n`),
+      onNotice: (message) => cli.err.write(`note: ${message}\n`),
       onStart: (r) => {
-        if (r.archived) process.stderr.write(`moved the earlier run's files to ${r.archived}\n`);
-        if (!o.quiet) process.stderr.write(`${startLine(r, o.queue, workers)}\n`);
-        progress = createProgress({ total: r.config.evaluations ?? r.config.generations, unit: r.config.evaluations ? 'evaluations' : 'generations', quiet: o.quiet, stream: process.stderr });
+        if (r.archived) cli.err.write(`moved the earlier run's files to ${r.archived}\n`);
+        if (!o.quiet) cli.err.write(`${startLine(r, o.queue, workers)}\n`);
+        progress = createProgress({ total: r.config.evaluations ?? r.config.generations, unit: r.config.evaluations ? 'evaluations' : 'generations', quiet: o.quiet, stream: cli.err });
       },
       onGeneration: (s) => progress?.update(s.report, s.evaluations),
     }), { workers: given('threads') ? '--threads' : '--workers' });
@@ -84,10 +88,10 @@ async function evolve(o, cmd) {
     process.off('SIGINT', onSignal);
     process.off('SIGTERM', onSignal);
   }
-  printSummary(run.model.name, result, run.config);
+  printSummary(cli.out, run.model.name, result, run.config);
   if (result.stopped) {
-    process.stderr.write(`stopped after ${result.generations} completed generations\n`);
-    process.exitCode = EXIT_STOPPED;
+    cli.err.write(`stopped after ${result.generations} completed generations\n`);
+    cli.exitCode = EXIT_STOPPED;
   }
 }
 
@@ -102,10 +106,9 @@ function startLine(r, queue, workers) {
     + `${r.resumed ? `resuming from its checkpoint in ${r.outDir}` : `seed ${r.config.seed}, into ${r.outDir}`}`;
 }
 
-function printSummary(name, result, config) {
+function printSummary(out, name, result, config) {
   const e = result.elite;
   if (!e) return;
-  const out = process.stdout;
   // what reaching means is the task's (a jump's height, a climb's top), and under locomotion the line is a marker
   const words = goalWords(config.task, config.fitness);
   out.write(`${name}: elite fitness ${e.fitness.total.toFixed(2)} from generation ${e.generation}`

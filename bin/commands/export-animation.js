@@ -7,8 +7,11 @@ import { Option } from 'commander';
 import { gaitLoopOf, LOOP_CUTS } from '../print.js';
 import { preparedOrNamed, noteMismatch } from './render.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   program.command('export-animation')
     .description('re-simulate an elite, check its fitness, and write its bones\' keyframes: animation.json (skelevo\'s format, docs/animation.md) and animation.spine.json (Spine JSON)')
     .argument('<path>', 'elite.json, or a run directory (its elite.json)')
@@ -31,10 +34,10 @@ export function register(program) {
       const elite = readEliteFile(file);
       const engine = await engineForElite(elite, o.engine);
       const replay = preparedOrNamed(elite, engine, { file, allowMismatch: o.allowMismatch, pastTheGoal: o.loop && o.loopCut === 'past-goal' });
-      if (o.allowMismatch) noteMismatch(elite, engine, replay, file);
-      const loop = o.loop ? gaitLoopOf(replay, file, o.seamTolerance) : null;
+      if (o.allowMismatch) noteMismatch(cli.err, elite, engine, replay, file);
+      const loop = o.loop ? gaitLoopOf(cli.out, replay, file, o.seamTolerance) : null;
       const r = writeAnimationFiles(replay, o.out, { loop, position: o.positionTolerance, rotation: (o.rotationTolerance * Math.PI) / 180, scale: o.scale });
-      process.stdout.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `
+      cli.out.write(`wrote ${r.files.join(' and ')} (${r.doc.bones.length} bones, ${r.doc.frames} frames over ${r.doc.duration.toFixed(2)} s; `
         + `${r.keys} keys, ${r.spineKeys} Spine keys)\n`);
     }, { engine: '--engine', scale: '--scale', position: '--position-tolerance', rotation: '--rotation-tolerance' }));
 }

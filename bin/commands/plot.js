@@ -3,8 +3,11 @@ import { basename, extname } from 'node:path';
 import { SkelevoError, readGenerations, plotGenerations, goalLevelOf, goalWordsOf, runFile } from '../../lib/index.js';
 import { integerIn } from '../parse.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   program.command('plot')
     .description('plot elite, best, mean and worst fitness per generation to a PNG, and the elite\'s gait below when the run measured it')
     .argument('<path>', 'generations.jsonl, or a run directory (its generations.jsonl)')
@@ -18,6 +21,6 @@ export function register(program) {
       const file = runFile(path, 'generations.jsonl');
       const generations = readGenerations(file);
       await plotGenerations(generations, o.out, { width: o.width, height: o.height, title: o.title, goal: goalLevelOf(file), words: goalWordsOf(file) });
-      process.stdout.write(`wrote ${o.out} (${generations.length} generations)\n`);
+      cli.out.write(`wrote ${o.out} (${generations.length} generations)\n`);
     });
 }

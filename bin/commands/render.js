@@ -11,8 +11,11 @@ import { integer, integerIn, real, positive, threadsOrAuto, directory } from '..
 import { namingFlags } from '../exits.js';
 import { gaitLoopOf, LOOP_CUTS } from '../print.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   program.command('render')
     .description('re-simulate an elite, check its fitness, and render it: PNG or SVG frames, an animated GIF, or a sprite sheet; '
       + 'with --loop one seamless gait cycle in place; with --film every improved elite of a run')
@@ -42,13 +45,14 @@ export function register(program) {
     .option('--perturb-seed <s>', 'with --perturb-trial: the seed of the disturbances', integer(0), 1)
     .option('--cell <index>', 'render the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
     .option('--allow-mismatch', 'render an elite whose replay no longer scores what it recorded (another engine build or runtime, an edited file), saying by how much, rather than refusing it', false)
-    .action((path, o, cmd) => namingFlags(() => render(path, o, cmd), {
+    .action((path, o, cmd) => namingFlags(() => render(cli, path, o, cmd), {
       width: '--width', height: '--height', fps: '--fps', holdEnd: '--hold', columns: '--columns', engine: '--engine', trials: '--perturb-trial', trial: '--perturb-trial',
       threads: cmd.getOptionValueSource('workers') === 'cli' ? '--workers' : '--threads',
     }));
 }
 
-async function render(path, o, cmd) {
+/** @param {import('../program.js').Cli} cli */
+async function render(cli, path, o, cmd) {
   const given = (k) => cmd.getOptionValueSource(k) === 'cli';
   const threads = o.workers ?? o.threads;
   if (given('perturbSeed') && !o.perturbTrial) throw new SkelevoError('is for --perturb-trial (the disturbances of a disturbed replay): give --perturb-trial, or leave it out', { path: '--perturb-seed' });
@@ -66,7 +70,7 @@ async function render(path, o, cmd) {
     throw new SkelevoError(`a GIF plays at most ${GIF_MAX_FPS} frames a second (its delays are whole centiseconds, and browsers play one under 2 cs as 10 cs): give --fps ${GIF_MAX_FPS} or less, or --format png`, { path: '--fps' });
   }
   if (o.film && o.cell !== undefined) throw new SkelevoError('a film is of a run\'s improved elites, not of an archive\'s cell: give one or the other', { path: '--cell' });
-  if (o.film) return film(path, o, given, threads);
+  if (o.film) return film(cli, path, o, given, threads);
   // flags that do not go together, before any simulating
   if (o.transparent && ['gif', 'both'].includes(o.format)) throw new SkelevoError('a GIF cannot be transparent: give --format png, svg or spritesheet', { path: '--transparent' });
   if (o.format !== 'spritesheet' && o.columns) throw new SkelevoError('is for --format spritesheet', { path: '--columns' });
@@ -76,22 +80,22 @@ async function render(path, o, cmd) {
   const elite = o.cell === undefined ? readEliteFile(file) : readArchiveCell(file, o.cell);
   const engine = await engineForElite(elite, o.engine);
   let replay = preparedOrNamed(elite, engine, { file, allowMismatch: o.allowMismatch, pastTheGoal: o.loop && !o.perturbTrial && o.loopCut === 'past-goal' });
-  if (o.allowMismatch) noteMismatch(elite, engine, replay, file);
+  if (o.allowMismatch) noteMismatch(cli.err, elite, engine, replay, file);
   if (o.perturbTrial) {
     const { result, perturbation: p } = disturbedReplay(elite, engine, { trial: o.perturbTrial - 1, seed: o.perturbSeed, recordEvery: 1 });
     replay = { ...replay, trajectory: result.trajectory, fitness: result.fitness };
-    process.stdout.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
+    cli.out.write(`disturbed replay ${o.perturbTrial} (seed ${o.perturbSeed}): pushed ${p.pushImpulse[0] > 0 ? 'forwards' : 'backwards'} at ${(p.pushStep * elite.config.timeStep).toFixed(2)} s, `
       + `friction ×${p.frictionScale.toFixed(2)}; goal ${result.goalReached ? 'reached' : 'not reached'}\n`);
   }
   const size = { ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}) };
   /** @type {Record<string, any>} */
   const options = { fps: o.fps, ...(o.hold !== undefined ? { holdEnd: o.hold } : {}), ...size, ...(transparent && o.format !== 'spritesheet' ? { style: SPRITE_STYLE } : {}) };
-  if (o.loop) options.loop = gaitLoopOf(replay, file, o.seamTolerance);
+  if (o.loop) options.loop = gaitLoopOf(cli.out, replay, file, o.seamTolerance);
   if (o.footfalls) {
     if (!replay.trajectory.legs?.length) throw new SkelevoError(`${replay.name} has no legs (chains of bones that reach the ground from a branching bone): it has no footfalls to draw`, { path: '--footfalls' });
     options.footfalls = true;
   }
-  const out = process.stdout;
+  const out = cli.out;
   if (o.format === 'spritesheet') {
     const r = await renderSpriteSheet(replay, join(o.out, 'spritesheet.png'), { ...options, columns: o.columns, transparent });
     const frame = { width: o.width ?? SPRITE_FRAME.width, height: o.height ?? SPRITE_FRAME.height };
@@ -118,18 +122,19 @@ async function render(path, o, cmd) {
 /** One meaning for both words, whatever the format: which one is the default is the format's. */
 const transparentOf = (o) => o.transparent ?? (o.opaque ? false : o.format === 'spritesheet');
 
-async function film(path, o, given, threads) {
+/** @param {import('../program.js').Cli} cli */
+async function film(cli, path, o, given, threads) {
   for (const flag of ['loop', 'footfalls', 'columns', 'opaque', 'transparent', 'perturbTrial']) if (o[flag] !== undefined && o[flag] !== false) throw new SkelevoError('cannot be combined with --film', { path: `--${flag.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)}` });
   if (given('format') && o.format !== 'gif') throw new SkelevoError('a film is a GIF: give --format gif or none', { path: '--format' });
   const { elites, complete } = readRunElites(path);
-  if (!complete) process.stderr.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
+  if (!complete) cli.err.write(`note: ${path} holds no elites.jsonl (a run from before skelevo kept every improved elite): the film has its last elite only\n`);
   const engine = await engineForElite(elites.at(-1), o.engine);
   const file = join(o.out, 'film.gif');
   const r = await renderFilm(elites, engine, file, {
     seconds: o.filmSeconds, fps: o.fps, threads, ...(o.hold !== undefined ? { holdEnd: o.hold } : {}),
     ...(o.width ? { width: o.width } : {}), ...(o.height ? { height: o.height } : {}),
   });
-  process.stdout.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
+  cli.out.write(`wrote ${file} (${r.elites} elites, ${r.frames} frames, ${(r.bytes / 1024).toFixed(0)} KiB)\n`);
 }
 
 /**
@@ -147,8 +152,8 @@ export function preparedOrNamed(...args) {
 }
 
 /** Under --allow-mismatch, what the file claims against what is drawn, on stderr. */
-export function noteMismatch(elite, engine, replay, file) {
+export function noteMismatch(err, elite, engine, replay, file) {
   const recorded = elite.fitness.total, replayed = replay.fitness.total;
   if (recorded === replayed) return;
-  process.stderr.write(`note: ${file}: replayed to fitness ${replayed.toFixed(4)} where it recorded ${recorded.toFixed(4)} (with ${engine.name} ${engine.version}): using the replay as it goes now, as --allow-mismatch asks\n`);
+  err.write(`note: ${file}: replayed to fitness ${replayed.toFixed(4)} where it recorded ${recorded.toFixed(4)} (with ${engine.name} ${engine.version}): using the replay as it goes now, as --allow-mismatch asks\n`);
 }

@@ -9,8 +9,11 @@ import { integer } from '../parse.js';
 import { printFitness, printGait, printWalk, printBody, termsOf } from '../print.js';
 import { namingFlags } from '../exits.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   program.command('replay')
     .description('re-simulate an elite, print its fitness terms, and fail if they differ from the recorded ones')
     .argument('<file>', 'elite.json, or a run directory (its elite.json)')
@@ -21,10 +24,11 @@ export function register(program) {
     .addOption(new Option('--perturb <n>', 'the same as --perturb-trials (its name before 0.2)').argParser(integer(1)).conflicts('perturbTrials').hideHelp())
     .option('--perturb-seed <s>', 'with --perturb-trials: the seed of those disturbances', integer(0), 1)
     .option('--cell <index>', 'replay the elite of this cell of a MAP-Elites archive.json (or of a run directory\'s), by its index in the grid', integer(0))
-    .action(replay);
+    .action((path, o, cmd) => replay(cli, path, o, cmd));
 }
 
-async function replay(path, o, cmd) {
+/** @param {import('../program.js').Cli} cli */
+async function replay(cli, path, o, cmd) {
   // a flag that would do nothing in this combination is refused, not ignored
   if (cmd.getOptionValueSource('perturbSeed') === 'cli' && !(o.perturbTrials ?? o.perturb)) {
     throw new SkelevoError('is for --perturb-trials (the disturbances of the disturbed replays): give --perturb-trials, or leave it out', { path: '--perturb-seed' });
@@ -39,7 +43,7 @@ async function replay(path, o, cmd) {
   const robustness = trials ? await namingFlags(() => measureRobustness(elite, engine, { trials, seed: o.perturbSeed }), { trials: o.perturb ? '--perturb' : '--perturb-trials', seed: '--perturb-seed' }) : null;
   // judged as a viewer would: for the whole time, with the goal out of reach (not on an unseen track)
   const walk = r.unseen ? null : judgeWalk(elite, engine);
-  const out = process.stdout;
+  const out = cli.out;
   // an evolved body is part of what was replayed: the drawn one is in the file beside it
   const body = elite.drawnModel ? {
     mode: elite.document.config.body, range: elite.document.config.bodyRange ?? DEFAULT_BODY_RANGE, drawn: bodySizes(elite.drawnModel), evolved: bodySizes(elite.model),
@@ -64,11 +68,11 @@ async function replay(path, o, cmd) {
     if (body) printBody(out, body);
     printFitness(out, r.result.fitness);
     printGait(out, r.result.gait, words);
-    printRobustness(robustness, words);
+    printRobustness(out, robustness, words);
     return;
   }
   const rec = elite.engine ?? { name: 'an unrecorded engine', version: '?' };
-  if (!r.sameEngine) process.stderr.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
+  if (!r.sameEngine) cli.err.write(`note: recorded with ${describeEngine(rec)}, replaying with ${describeEngine(engine)}: results may differ\n`);
   out.write(`${elite.model.name}: ${r.result.steps} steps, head ${r.result.headTouched ? 'touched the ground' : 'kept off the ground'}, `
     + `${reached(r.result.goalReached)}, max distance ${r.result.maxDistance.toFixed(3)} m\n`);
   if (body) printBody(out, body);
@@ -79,25 +83,25 @@ async function replay(path, o, cmd) {
       out.write(`  ${k.padEnd(12)}${r.recorded[k].toFixed(4).padStart(22)}${r.result.fitness[k].toFixed(4).padStart(22)}${(r.result.fitness[k] - r.recorded[k]).toFixed(4).padStart(14)}\n`);
     }
     out.write(r.matches ? 'fitness matches the recording exactly\n' : 'fitness differs on the other engine, as expected (see docs/adapters.md)\n');
-    printRobustness(robustness, words);
+    printRobustness(out, robustness, words);
     return;
   }
   printFitness(out, r.result.fitness);
   printGait(out, r.result.gait, words);
   printWalk(out, walk, words);
   out.write('fitness matches the recording exactly\n');
-  printRobustness(robustness, words);
+  printRobustness(out, robustness, words);
 }
 
-function printRobustness(robustness, words) {
+function printRobustness(out, robustness, words) {
   if (!robustness) return;
   const { trials, reached, walked, seed, gait: g } = robustness;
-  process.stdout.write(`robustness: ${reached} of ${trials} disturbed replays ${words.lineName === 'marker' ? 'passed the marker' : 'reached the goal'} (${((100 * reached) / trials).toFixed(0)}%), `
+  out.write(`robustness: ${reached} of ${trials} disturbed replays ${words.lineName === 'marker' ? 'passed the marker' : 'reached the goal'} (${((100 * reached) / trials).toFixed(0)}%), `
     + `${walked} walking upright (seed ${seed})\n`);
-  process.stdout.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
+  out.write(`  mean upright ${g.upright.toFixed(3)}, largest maxTilt ${g.maxTilt.toFixed(1)}°, mean speed ${g.speed.toFixed(3)} m/s\n`);
   const w = robustness.walk;
   if (w) {
     const gaits = Object.entries(w.gaits).map(([k, n]) => `${k} ${n}`).join(', ');
-    process.stdout.write(`  ${w.stayedUp} of ${trials} stayed up the whole time (${((100 * w.stayedUp) / trials).toFixed(0)}%), ${w.walking} still walking naturally (${((100 * w.walking) / trials).toFixed(0)}%); gaits: ${gaits}\n`);
+    out.write(`  ${w.stayedUp} of ${trials} stayed up the whole time (${((100 * w.stayedUp) / trials).toFixed(0)}%), ${w.walking} still walking naturally (${((100 * w.walking) / trials).toFixed(0)}%); gaits: ${gaits}\n`);
   }
 }

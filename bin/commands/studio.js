@@ -5,8 +5,11 @@ import { DEFAULT_ENGINE, startStudio, checkWorkers } from '../../lib/index.js';
 import { integer } from '../parse.js';
 import { namingFlags, untilSignal } from '../exits.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   program.command('studio')
     .description('open the browser studio: draw a skeleton, evolve it live, play and export its elites')
     .option('--port <n>', 'port on 127.0.0.1 (0: any free port)', integer(0), 0)
@@ -18,18 +21,19 @@ export function register(program) {
     .action(async (o) => {
       const studio = await namingFlags(() => startStudio({
         port: o.port, runsDir: o.runs, engine: o.engine, workers: o.workers, maxRuns: o.maxRuns,
-        onError: (e, r) => process.stderr.write(`skelevo studio: ${r.method} ${r.url}: ${/** @type {any} */ (e)?.stack ?? e}\n`),
+        onError: (e, r) => cli.err.write(`skelevo studio: ${r.method} ${r.url}: ${/** @type {any} */ (e)?.stack ?? e}\n`),
       }), { port: '--port', workers: '--workers', maxRuns: '--max-runs', engine: '--engine', runsDir: '--runs' });
-      process.stdout.write(`skelevo studio on ${studio.url} (loopback only; Ctrl-C to stop)\n`);
-      if (o.open) openBrowser(studio.url);
+      cli.out.write(`skelevo studio on ${studio.url} (loopback only; Ctrl-C to stop)\n`);
+      if (o.open) openBrowser(cli, studio.url);
       await untilSignal();
       await studio.close();
     });
 }
 
-function openBrowser(url) {
+/** @param {import('../program.js').Cli} cli */
+function openBrowser(cli, url) {
   const opener = process.platform === 'darwin' ? 'open' : process.platform === 'win32' ? 'start' : 'xdg-open';
   spawn(opener, [url], { stdio: 'ignore', detached: true, shell: process.platform === 'win32' }).on('error', () => {
-    process.stderr.write(`could not start a browser: open ${url} yourself\n`);
+    cli.err.write(`could not start a browser: open ${url} yourself\n`);
   }).unref();
 }

@@ -5,8 +5,11 @@ import { POOL_DEFAULTS, BUILTIN_ADAPTERS, startQueueWorker, checkWorkers } from 
 import { integer, integerIn } from '../parse.js';
 import { namingFlags, untilSignal } from '../exits.js';
 
-/** @param {import('commander').Command} program */
-export function register(program) {
+/**
+ * @param {import('commander').Command} program
+ * @param {import('../program.js').Cli} cli  where this run's output and exit code go
+ */
+export function register(program, cli) {
   program.command('worker')
     .description('take evaluation jobs from a Redis queue (skelevo evolve --queue) and evaluate them here')
     .requiredOption('--queue <url>', 'redis://HOST:PORT[/DB] or rediss://… (a password in the URL is never printed) (required)')
@@ -18,7 +21,7 @@ export function register(program) {
     .option('--engine <path>', 'also run jobs of runs on this adapter module (relative to this directory; repeatable). '
       + `Built in: ${Object.keys(BUILTIN_ADAPTERS).join(', ')}. A run names its engine by adapter name, never by path`, (v, all = []) => [...all, v])
     .action(async (o) => {
-      const log = (line) => process.stderr.write(`${new Date().toISOString()} ${line}\n`);
+      const log = (line) => cli.err.write(`${new Date().toISOString()} ${line}\n`);
       const threads = o.workers ?? o.threads;
       const w = await namingFlags(() => startQueueWorker({
         url: o.queue, engines: o.engine ?? [], concurrency: o.concurrency ?? 2 * threads, threads,
