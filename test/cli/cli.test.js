@@ -1,24 +1,24 @@
-// The command line end to end, as a user runs it: a real process, real files
-// in a temp directory, exit codes and what is printed.
+// The command line end to end, as a user runs it: real files in a temp
+// directory, exit codes and what is printed. A run and its replay, one usage
+// error and a closed pipe go through a real process; the other commands run
+// in this one (runCli), which prints and exits alike at a fraction of the cost.
 import { describe, it, expect } from 'vitest';
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { runSkelevo, spawnSkelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
-
-function skelevo(args, cwd) {
-  const r = spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8', env: { ...process.env, CI: 'true' } });
-  return { code: r.status, out: r.stdout, err: r.stderr };
-}
+const answer = (r) => ({ code: r.status, out: r.stdout, err: r.stderr });
+const spawned = (args, cwd) => answer(spawnSkelevo(args, cwd, { CI: 'true' }));
+const skelevo = async (args, cwd) => answer(await runSkelevo(args, cwd));
 const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-cli-'));
 
 describe('skelevo CLI', () => {
   it('evolve writes elite.json, elites.jsonl, generations.jsonl and config.json, and replay reproduces the elite exactly', () => {
     const dir = tmp();
-    const r = skelevo(['evolve', '--preset', 'mudfish', '--generations', '4', '--seed', '2', '--out', 'run'], dir);
+    const r = spawned(['evolve', '--preset', 'mudfish', '--generations', '4', '--seed', '2', '--out', 'run'], dir);
     expect(r.err).not.toMatch(/at .*\.js:\d+/); // no stack trace
     expect(r.code).toBe(0);
     expect(r.out).toMatch(/mudfish: elite fitness -?\d+\.\d+ from generation \d/);
@@ -40,19 +40,19 @@ describe('skelevo CLI', () => {
     expect(elite.fitness.total).toBe(lines.at(-1).elite);
     expect(r.out).toContain(`from generation ${elite.generation}`);
 
-    const replay = skelevo(['replay', 'run/elite.json'], dir);
+    const replay = spawned(['replay', 'run/elite.json'], dir);
     expect(replay.code).toBe(0);
     expect(replay.out).toMatch(/fitness matches the recording exactly/);
     expect(replay.out).toContain(elite.fitness.total.toFixed(4));
     expect(replay.out).toMatch(/gait:\n {2}upright {5}\d\.\d{3}/);
     // the run directory stands for its elite, as in render and plot
-    expect(skelevo(['replay', 'run'], dir).out).toBe(replay.out);
+    expect(spawned(['replay', 'run'], dir).out).toBe(replay.out);
   });
 
-  it('replay --json prints the fitness terms and the gait block as one JSON object, for scripts', () => {
+  it('replay --json prints the fitness terms and the gait block as one JSON object, for scripts', async () => {
     const dir = tmp();
-    expect(skelevo(['evolve', '--preset', 'spider', '--generations', '3', '--fitness', 'natural', '--out', 'run', '--workers', '1', '--quiet'], dir).code).toBe(0);
-    const r = skelevo(['replay', 'run/elite.json', '--json'], dir);
+    expect((await skelevo(['evolve', '--preset', 'spider', '--generations', '3', '--fitness', 'natural', '--out', 'run', '--workers', '1', '--quiet'], dir)).code).toBe(0);
+    const r = await skelevo(['replay', 'run/elite.json', '--json'], dir);
     expect(r.code).toBe(0);
     expect(r.out.trim().split('\n')).toHaveLength(1);
     const j = JSON.parse(r.out);
@@ -64,45 +64,45 @@ describe('skelevo CLI', () => {
     expect(j).toMatchObject({ creature: 'spider', matches: true, engine: 'box2d-wasm' });
   });
 
-  it('replay exits 1 and says which term differs when the recording does not match', () => {
+  it('replay exits 1 and says which term differs when the recording does not match', async () => {
     const dir = tmp();
-    expect(skelevo(['evolve', '--generations', '2', '--out', 'run', '--quiet'], dir).code).toBe(0);
+    expect((await skelevo(['evolve', '--generations', '2', '--out', 'run', '--quiet'], dir)).code).toBe(0);
     const file = join(dir, 'run', 'elite.json');
     const elite = JSON.parse(readFileSync(file, 'utf8'));
     elite.fitness.time += 1;
     writeFileSync(file, JSON.stringify(elite));
-    const r = skelevo(['replay', file], dir);
+    const r = await skelevo(['replay', file], dir);
     expect(r.code).toBe(1);
     expect(r.err).toMatch(/elite\.json: fitness differs from the recording: time recorded/);
   });
 
-  it('refuses to write into an earlier run unless --force (or --resume)', () => {
+  it('refuses to write into an earlier run unless --force (or --resume)', async () => {
     const dir = tmp();
-    expect(skelevo(['evolve', '--generations', '1', '--out', 'run', '--quiet'], dir).code).toBe(0);
+    expect((await skelevo(['evolve', '--generations', '1', '--out', 'run', '--quiet'], dir)).code).toBe(0);
     const before = readFileSync(join(dir, 'run', 'elite.json'), 'utf8');
-    const r = skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet'], dir);
+    const r = await skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet'], dir);
     expect(r.code).toBe(2);
     expect(r.err).toBe('skelevo: run: already holds a run: pass --resume to continue it, --force to start over (its files move to replaced-N/), or choose another --out\n');
     expect(readFileSync(join(dir, 'run', 'elite.json'), 'utf8')).toBe(before);
-    expect(skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet', '--force'], dir).code).toBe(0);
+    expect((await skelevo(['evolve', '--generations', '1', '--seed', '5', '--out', 'run', '--quiet', '--force'], dir)).code).toBe(0);
   });
 
-  it('gives one line and exit code 2 for a bad skeleton, with no stack trace and no output files', () => {
+  it('gives one line and exit code 2 for a bad skeleton, with no stack trace and no output files', async () => {
     const dir = tmp();
     writeFileSync(join(dir, 'worm.json'), JSON.stringify({
       name: 'worm', head: { radius: 0.1 }, goal: { distance: 5 },
       bones: [{ id: 'torso', from: [0, 1], to: [1, 1], width: 0.1 }, { id: 'tail', parent: 'shin', from: [0, 1], to: [-1, 1], width: 0.1 }],
     }));
-    const r = skelevo(['evolve', '--skeleton', 'worm.json', '--out', 'run'], dir);
+    const r = await skelevo(['evolve', '--skeleton', 'worm.json', '--out', 'run'], dir);
     expect(r.code).toBe(2);
     expect(r.err).toBe('skelevo: worm.json: bones[1].parent: unknown bone "shin"\n');
     expect(existsSync(join(dir, 'run'))).toBe(false);
-    const v = skelevo(['validate', 'worm.json'], dir);
+    const v = await skelevo(['validate', 'worm.json'], dir);
     expect(v.code).toBe(2);
     expect(v.err).toBe('skelevo: worm.json: bones[1].parent: unknown bone "shin"\n');
   });
 
-  it('gives exit code 2 for usage errors: bad numbers, unknown options, missing files, unknown presets', () => {
+  it('gives exit code 2 for usage errors: bad numbers, unknown options, missing files, unknown presets', async () => {
     const dir = tmp();
     const cases = [
       [['evolve', '--generations', 'ten'], /^skelevo: --generations: expected an integer, found "ten"\n/],
@@ -114,8 +114,10 @@ describe('skelevo CLI', () => {
       [['frobnicate'], /^skelevo: frobnicate: unknown command\n/],
       [['evolve', '--preset', 'snake', '--skeleton', 'x.json'], /^skelevo: --preset: cannot be combined with --skeleton\n/],
     ];
+    // through the real binary once: the same line and exit code as in this process
+    expect(spawned(['frobnicate'], dir)).toEqual({ code: 2, out: '', err: 'skelevo: frobnicate: unknown command\n' });
     for (const [args, message] of cases) {
-      const r = skelevo(args, dir);
+      const r = await skelevo(args, dir);
       expect(r.code, args.join(' ')).toBe(2);
       expect(r.err).toMatch(message);
       expect(r.err).not.toMatch(/at .*\.js:\d+/);
@@ -124,11 +126,11 @@ describe('skelevo CLI', () => {
     }
   });
 
-  it('lists presets, validates files, and documents every option with its default', () => {
-    const presets = skelevo(['presets']);
+  it('lists presets, validates files, and documents every option with its default', async () => {
+    const presets = await skelevo(['presets']);
     expect(presets.code).toBe(0);
     expect(presets.out.trim().split('\n').map((l) => l.split(/\s+/)[0])).toEqual(['chain', 'human', 'mudfish', 'snake', 'spider', 'strider']);
-    const ok = skelevo(['validate', fileURLToPath(new URL('../../fixtures/human.json', import.meta.url))]);
+    const ok = await skelevo(['validate', fileURLToPath(new URL('../../fixtures/human.json', import.meta.url))]);
     expect(ok.code).toBe(0);
     expect(ok.out).toMatch(/valid skeleton "human" \(12 bones, 11 joints, goal 8\.1 m\)/);
     const dir = tmp();
@@ -136,8 +138,8 @@ describe('skelevo CLI', () => {
       name: 'worm', head: { radius: 0.1 }, goal: { distance: 5 },
       bones: [{ id: 'torso', from: [0, 1], to: [1, 1], width: 0.2 }, { id: 'tail', parent: 'torso', from: [0, 1], to: [-1, 1], width: 0.1 }],
     }));
-    expect(skelevo(['validate', 'worm.json'], dir).out).toBe('worm.json: valid skeleton "worm" (2 bones, 1 joint, goal 5 m)\n');
-    const help = skelevo(['evolve', '--help']);
+    expect((await skelevo(['validate', 'worm.json'], dir)).out).toBe('worm.json: valid skeleton "worm" (2 bones, 1 joint, goal 5 m)\n');
+    const help = await skelevo(['evolve', '--help']);
     expect(help.code).toBe(0);
     for (const [flag, def] of [['--generations', '300'], ['--mutation-rate', '0.35'], ['--elites', '1'], ['--seed', '1'], ['--steps', '1200']]) {
       // each flag's own entry, up to the next flag's
@@ -148,7 +150,7 @@ describe('skelevo CLI', () => {
     const population = help.out.split(/\n(?= {2}--)/).find((b) => b.trimStart().startsWith('--population ')).replace(/\s+/g, ' ');
     expect(population).toMatch(/ga: the population, elites included \(default 20\); cmaes: λ of its first run \(default 4 \+ ⌊3 ln n⌋/);
     expect(population).toMatch(/map-elites: its batch of new individuals per generation \(default 20\)\)$/);
-    expect(skelevo(['--version']).out.trim()).toMatch(/^\d+\.\d+\.\d+$/);
+    expect((await skelevo(['--version'])).out.trim()).toMatch(/^\d+\.\d+\.\d+$/);
   });
 });
 
