@@ -2,28 +2,26 @@
 // replay --json printing both bodies' sizes, and one-line errors for ranges
 // a body cannot keep.
 import { describe, it, expect } from 'vitest';
-import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { runSkelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
-const skelevo = (args, cwd) => {
-  const r = spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8', env: { ...process.env, CI: 'true' } });
+const skelevo = async (args, cwd) => {
+  const r = await runSkelevo(args, cwd);
   return { code: r.status, out: r.stdout, err: r.stderr };
 };
 
 describe('skelevo CLI: an evolving body', () => {
-  it('evolves with --body symmetric-proportions --body-range 0.3, and replay --json prints the drawn and the evolved body', () => {
+  it('evolves with --body symmetric-proportions --body-range 0.3, and replay --json prints the drawn and the evolved body', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-body-cli-'));
-    const run = skelevo(['evolve', '--preset', 'human', '--body', 'symmetric-proportions', '--body-range', '0.3', '--generations', '2', '--population', '6',
+    const run = await skelevo(['evolve', '--preset', 'human', '--body', 'symmetric-proportions', '--body-range', '0.3', '--generations', '2', '--population', '6',
       '--steps', '120', '--workers', '1', '--out', 'run', '--quiet'], dir);
     expect(run.err).toBe('');
     expect(run.code).toBe(0);
     const elite = JSON.parse(readFileSync(join(dir, 'run', 'elite.json'), 'utf8'));
     expect(elite.config).toMatchObject({ body: 'symmetric-proportions', bodyRange: 0.3 });
-    const json = skelevo(['replay', 'run/elite.json', '--json'], dir);
+    const json = await skelevo(['replay', 'run/elite.json', '--json'], dir);
     expect(json.code).toBe(0);
     const j = JSON.parse(json.out);
     expect(j.matches).toBe(true);
@@ -35,7 +33,7 @@ describe('skelevo CLI: an evolving body', () => {
     expect(ratio).toBeGreaterThanOrEqual(0.7 - 1e-3);
     expect(ratio).toBeLessThanOrEqual(1.3 + 1e-3);
     // the text replay says which body it replayed: the whole, then each bone against the drawn one, in one format ("0.49 kg")
-    const text = skelevo(['replay', 'run/elite.json'], dir);
+    const text = await skelevo(['replay', 'run/elite.json'], dir);
     expect(text.code).toBe(0);
     const lines = text.out.split('\n');
     const kg = (x) => `${x < 1 ? x.toPrecision(2) : x.toFixed(2)} kg`;
@@ -47,12 +45,12 @@ describe('skelevo CLI: an evolving body', () => {
     expect(lines.filter((l) => /^ {2}\S/.test(l) && / kg \(/.test(l))).toHaveLength(Object.keys(j.body.drawn.bones).length);
   }, 60_000);
 
-  it('refuses a range that could shrink a bone to nothing, and a range without a body that evolves, in one line', () => {
+  it('refuses a range that could shrink a bone to nothing, and a range without a body that evolves, in one line', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'skelevo-body-cli-'));
-    const wide = skelevo(['evolve', '--preset', 'human', '--body', 'proportions', '--body-range', '0.95', '--generations', '1', '--out', 'run'], dir);
+    const wide = await skelevo(['evolve', '--preset', 'human', '--body', 'proportions', '--body-range', '0.95', '--generations', '1', '--out', 'run'], dir);
     expect(wide.code).toBe(2);
     expect(wide.err.trim()).toBe('skelevo: --body-range: expected a number in (0, 0.9], found 0.95');
-    const alone = skelevo(['evolve', '--preset', 'human', '--body-range', '0.3', '--generations', '1', '--out', 'run'], dir);
+    const alone = await skelevo(['evolve', '--preset', 'human', '--body-range', '0.3', '--generations', '1', '--out', 'run'], dir);
     expect(alone.code).toBe(2);
     expect(alone.err.trim()).toBe('skelevo: --body-range: a body range is for a body that evolves: set body to "proportions" or "symmetric-proportions"');
   }, 60_000);
