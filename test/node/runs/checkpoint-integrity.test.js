@@ -3,15 +3,13 @@
 // it never runs code a file names. (resume.test.js kills and resumes runs
 // for real; this file damages their directories.)
 import { describe, it, expect, beforeAll } from 'vitest';
-import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, readdirSync, cpSync, existsSync, appendFileSync, statSync, rmSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { runSkelevo as skelevo } from '../../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
-const skelevo = (args, cwd) => spawnSync(process.execPath, [BIN, ...args], { cwd, encoding: 'utf8' });
 
 /** Every file under dir with its hash: what "rewrites nothing" compares. */
 function snapshot(dir) {
@@ -40,22 +38,22 @@ const asVersion3 = (cp) => {
 describe('resume checks a run directory before it writes anything', () => {
   let cwd;
   let full;
-  beforeAll(() => {
+  beforeAll(async () => {
     cwd = mkdtempSync(join(tmpdir(), 'skelevo-integrity-'));
     const args = ['--preset', 'mudfish', '--population', '10', '--seed', '3', '--quiet', '--workers', '1'];
-    expect(skelevo(['evolve', ...args, '--generations', '8', '--out', 'full'], cwd).status).toBe(0);
-    expect(skelevo(['evolve', ...args, '--generations', '4', '--out', 'part'], cwd).status).toBe(0);
-    expect(skelevo(['evolve', ...args, '--seed', '4', '--generations', '9', '--out', 'other'], cwd).status).toBe(0);
+    expect((await skelevo(['evolve', ...args, '--generations', '8', '--out', 'full'], cwd)).status).toBe(0);
+    expect((await skelevo(['evolve', ...args, '--generations', '4', '--out', 'part'], cwd)).status).toBe(0);
+    expect((await skelevo(['evolve', ...args, '--seed', '4', '--generations', '9', '--out', 'other'], cwd)).status).toBe(0);
     full = join(cwd, 'full');
   });
 
   /** A copy of the 4-generation run, damaged by `damage`, resumed to 8 generations. */
-  function resumeDamaged(name, damage) {
+  async function resumeDamaged(name, damage) {
     const dir = join(cwd, name);
     cpSync(join(cwd, 'part'), dir, { recursive: true });
     damage(dir);
     const before = snapshot(dir);
-    const r = skelevo(['evolve', '--resume', name, '--generations', '8', '--quiet', '--workers', '1'], cwd);
+    const r = await skelevo(['evolve', '--resume', name, '--generations', '8', '--quiet', '--workers', '1'], cwd);
     return { ...r, before, after: snapshot(dir), dir };
   }
 
@@ -123,8 +121,8 @@ describe('resume checks a run directory before it writes anything', () => {
       /elite\.json: does not match the checkpoint's hash of it, nor is it an elite its run found after the checkpoint/],
     ["an elite.json of the run's own from an earlier generation, not the one vouched for", (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 0; }),
       /elite\.json: does not match the checkpoint's hash of it, nor is it an elite its run found after the checkpoint/],
-  ])('refuses %s in one line, and rewrites nothing', (name, damage, message) => {
-    const r = resumeDamaged(name.replace(/\W+/g, '-'), damage);
+  ])('refuses %s in one line, and rewrites nothing', async (name, damage, message) => {
+    const r = await resumeDamaged(name.replace(/\W+/g, '-'), damage);
     expect(r.stderr.trim()).toMatch(message);
     expect(r.stderr.trim().split('\n')).toHaveLength(1);
     expect(r.stderr).toMatch(/^skelevo: /);
@@ -132,8 +130,8 @@ describe('resume checks a run directory before it writes anything', () => {
     expect(r.after).toEqual(r.before);
   });
 
-  it('cuts a torn last line off and resumes to the uninterrupted result', () => {
-    const r = resumeDamaged('torn', (dir) => {
+  it('cuts a torn last line off and resumes to the uninterrupted result', async () => {
+    const r = await resumeDamaged('torn', (dir) => {
       appendFileSync(join(dir, 'generations.jsonl'), '{"generation": 4, "be');
       appendFileSync(join(dir, 'elites.jsonl'), '{"generation": 4, "fi');
       appendFileSync(join(dir, 'champions.jsonl'), '{"generation": 4, "ch');
@@ -148,8 +146,8 @@ describe('resume checks a run directory before it writes anything', () => {
     expect(champions.trim().split('\n').map((l) => JSON.parse(l).generation)).toEqual([0, 1, 2, 3, 4, 5, 6, 7]);
   });
 
-  it('resumes a run from before champions.jsonl without one, to the uninterrupted elite', () => {
-    const r = resumeDamaged('no-champions', (dir) => {
+  it('resumes a run from before champions.jsonl without one, to the uninterrupted elite', async () => {
+    const r = await resumeDamaged('no-champions', (dir) => {
       rmSync(join(dir, 'champions.jsonl'));
       edit(cp(dir), (c) => { asVersion3(c); delete c.integrity.files['champions.jsonl']; });
     });
@@ -158,47 +156,47 @@ describe('resume checks a run directory before it writes anything', () => {
     expect(existsSync(join(r.dir, 'champions.jsonl'))).toBe(false);
   });
 
-  it('resumes a checkpoint from before the hash, saying that it was checked for consistency only', () => {
-    const r = resumeDamaged('old', (dir) => edit(cp(dir), unsealed));
+  it('resumes a checkpoint from before the hash, saying that it was checked for consistency only', async () => {
+    const r = await resumeDamaged('old', (dir) => edit(cp(dir), unsealed));
     expect(r.stderr).toBe("note: old/checkpoint.json has no integrity hash (it was written by skelevo before version 3 of the checkpoint format): it and the run's files were checked for consistency only\n");
     expect(r.status).toBe(0);
     expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
     expect(json(cp(r.dir)).version).toBe(4); // sealed from here on
   });
 
-  it('resumes a version-3 checkpoint (its content hashed without its list) to the uninterrupted result', () => {
-    const r = resumeDamaged('v3', (dir) => edit(cp(dir), asVersion3));
+  it('resumes a version-3 checkpoint (its content hashed without its list) to the uninterrupted result', async () => {
+    const r = await resumeDamaged('v3', (dir) => edit(cp(dir), asVersion3));
     expect([r.stderr, r.status]).toEqual(['', 0]);
     expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
   });
 
-  it("replaces a forged elite of a generation past the checkpoint with the checkpoint's own, and resumes to the uninterrupted result", () => {
+  it("replaces a forged elite of a generation past the checkpoint with the checkpoint's own, and resumes to the uninterrupted result", async () => {
     // the run's own skeleton, settings and engine, of a generation the checkpoint has not reached: it
     // would be the elite a kill left between writing elite.json and its checkpoint, which resume finds again
-    const r = resumeDamaged('forged', (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; }));
+    const r = await resumeDamaged('forged', (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; }));
     expect([r.stderr, r.status]).toEqual(['', 0]);
     expect(readFileSync(join(r.dir, 'elite.json'), 'utf8')).toBe(readFileSync(join(full, 'elite.json'), 'utf8'));
   });
 
-  it("stops a resume that is stopped before it finds the elite again with the checkpoint's own elite, not the forged one", () => {
-    const r = resumeDamaged('forged-short', (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; }));
+  it("stops a resume that is stopped before it finds the elite again with the checkpoint's own elite, not the forged one", async () => {
+    const r = await resumeDamaged('forged-short', (dir) => edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; }));
     expect(r.status).toBe(0);
     const dir = join(cwd, 'forged-none');
     cpSync(join(cwd, 'part'), dir, { recursive: true });
     const vouched = readFileSync(join(dir, 'elite.json'), 'utf8');
     edit(join(dir, 'elite.json'), (e) => { e.generation = 1005; e.fitness.total = 99_999_999; });
     // resumed without a generation more: what it leaves is the checkpoint's elite
-    expect(skelevo(['evolve', '--resume', 'forged-none', '--generations', '4', '--quiet', '--workers', '1'], cwd).status).toBe(0);
+    expect((await skelevo(['evolve', '--resume', 'forged-none', '--generations', '4', '--quiet', '--workers', '1'], cwd)).status).toBe(0);
     expect(json(join(dir, 'elite.json')).fitness.total).toBe(JSON.parse(vouched).fitness.total);
-    expect(skelevo(['replay', join(dir, 'elite.json')], cwd).status).toBe(0);
+    expect((await skelevo(['replay', join(dir, 'elite.json')], cwd)).status).toBe(0);
   });
 });
 
 describe('code only from the command line', () => {
-  it("never imports the module a run directory's checkpoint names, and asks for --engine", () => {
+  it("never imports the module a run directory's checkpoint names, and asks for --engine", async () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-evil-'));
     const adapter = fileURLToPath(new URL('../../fixtures/renamed-adapter.js', import.meta.url));
-    expect(skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--quiet', '--workers', '1', '--engine', adapter, '--out', 'run'], cwd).status).toBe(0);
+    expect((await skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--quiet', '--workers', '1', '--engine', adapter, '--out', 'run'], cwd)).status).toBe(0);
     // a crafted module that leaves a file behind if it is ever imported
     const evil = join(cwd, 'evil.mjs');
     const proof = join(cwd, 'imported');
@@ -207,13 +205,13 @@ describe('code only from the command line', () => {
     const file = join(cwd, 'run', 'checkpoint.json');
     edit(file, (c) => { c.engineModule = pathToFileURL(evil).href; unsealed(c); });
     const before = snapshot(join(cwd, 'run'));
-    const r = skelevo(['evolve', '--resume', 'run', '--generations', '3', '--quiet', '--workers', '1'], cwd);
+    const r = await skelevo(['evolve', '--resume', 'run', '--generations', '3', '--quiet', '--workers', '1'], cwd);
     expect(r.stderr).toMatch(/^(note: .*\n)?skelevo: run\/checkpoint\.json: engine: the run used engine "renamed", which is not built in: give its adapter module \(--engine PATH\) \(the run recorded ".*evil\.mjs"; skelevo never loads code named in a file\)\n$/);
     expect(r.status).toBe(2);
     expect(existsSync(proof)).toBe(false);
     expect(snapshot(join(cwd, 'run'))).toEqual(before);
     // the user names the module: the run goes on
-    const ok = skelevo(['evolve', '--resume', 'run', '--generations', '3', '--quiet', '--workers', '1', '--engine', adapter], cwd);
+    const ok = await skelevo(['evolve', '--resume', 'run', '--generations', '3', '--quiet', '--workers', '1', '--engine', adapter], cwd);
     expect(ok.status).toBe(0);
     expect(existsSync(proof)).toBe(false);
     expect(statSync(join(cwd, 'run', 'generations.jsonl')).size).toBeGreaterThan(0);
