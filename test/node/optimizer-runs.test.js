@@ -3,19 +3,17 @@
 // run, elites record their optimizer and replay exactly, and a MAP-Elites
 // run's archive.json holds complete elite documents.
 import { describe, it, expect, beforeAll } from 'vitest';
-import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { runEvolution, readCheckpoint } from '../../lib/node/runs/run.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { replayElite } from '../../lib/run/replay.js';
 import { readArchiveFile, diverseCells } from '../../lib/node/runs/archive-files.js';
 import { itWith, itLongEach } from '../support/requirements.js';
+import { runSkelevo as skelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const withoutTimes = (dir) => readFileSync(join(dir, 'generations.jsonl'), 'utf8').trim().split('\n')
   .map((l) => { const { seconds, ...g } = JSON.parse(l); return JSON.stringify(g); }).join('\n');
 
@@ -110,7 +108,7 @@ describe('a MAP-Elites run', () => {
     }
   });
 
-  it('chooses gallery cells far apart, those at the goal first', () => {
+  it('chooses gallery cells far apart, those at the goal first', async () => {
     const doc = readArchiveFile(join(outDir, 'archive.json'));
     const picked = diverseCells(doc.cells, 4);
     expect(new Set(picked.map((c) => c.index)).size).toBe(picked.length);
@@ -118,9 +116,9 @@ describe('a MAP-Elites run', () => {
     picked.slice(0, Math.min(4, atGoal)).forEach((c) => expect(c.elite.goalReached).toBe(true));
   });
 
-  itWith(['canvas'], 'draws archive.png and gallery.gif with the CLI, and `skelevo replay` takes a cell as it is', () => {
+  itWith(['canvas'], 'draws archive.png and gallery.gif with the CLI, and `skelevo replay` takes a cell as it is', async () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-archive-cli-'));
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '60', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], { cwd, encoding: 'utf8' });
+    const r = await skelevo(['evolve', '--preset', 'mudfish', '--optimizer', 'map-elites', '--evaluations', '60', '--seed', '5', '--workers', '1', '--quiet', '--out', 'run'], cwd);
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(r.stdout).toMatch(/wrote run\/elite\.json, run\/generations\.jsonl, run\/config\.json, run\/archive\.json, run\/archive\.png, run\/gallery\.gif\n/);
@@ -132,41 +130,41 @@ describe('a MAP-Elites run', () => {
     const cell = doc.cells.at(-1);
     const file = join(cwd, 'cell.json');
     writeFileSync(file, JSON.stringify(cell.elite));
-    const replay = spawnSync(process.execPath, [BIN, 'replay', file], { cwd, encoding: 'utf8' });
+    const replay = await skelevo(['replay', file], cwd);
     expect(replay.status).toBe(0);
     expect(replay.stdout).toMatch(/fitness matches the recording exactly/);
     // the same cell by its index, from the run directory: replayed and rendered without copying it out
-    const byIndex = spawnSync(process.execPath, [BIN, 'replay', 'run', '--cell', String(cell.index)], { cwd, encoding: 'utf8' });
+    const byIndex = await skelevo(['replay', 'run', '--cell', String(cell.index)], cwd);
     expect([byIndex.stderr, byIndex.status]).toEqual(['', 0]);
     expect(byIndex.stdout).toMatch(new RegExp(`total +${cell.elite.fitness.total.toFixed(4).replace('.', '\\.')}\n`));
     expect(byIndex.stdout).toMatch(/fitness matches the recording exactly/);
-    const drawn = spawnSync(process.execPath, [BIN, 'render', 'run', '--cell', String(cell.index), '--out', 'cell', '--fps', '10'], { cwd, encoding: 'utf8' });
+    const drawn = await skelevo(['render', 'run', '--cell', String(cell.index), '--out', 'cell', '--fps', '10'], cwd);
     expect([drawn.stderr, drawn.status]).toEqual(['', 0]);
     expect(readFileSync(join(cwd, 'cell', 'replay.gif')).subarray(0, 6).toString()).toBe('GIF89a');
-    const missing = spawnSync(process.execPath, [BIN, 'replay', 'run', '--cell', '100000'], { cwd, encoding: 'utf8' });
+    const missing = await skelevo(['replay', 'run', '--cell', '100000'], cwd);
     expect(missing.status).toBe(2);
     expect(missing.stderr).toMatch(/^skelevo: run\/archive\.json: --cell: the archive has no cell 100000: it holds \d+ cells, \[[\d,]+\]\n$/);
   }, 120_000);
 });
 
 describe('the CLI', () => {
-  it('takes --optimizer and --evaluations, names its flags in errors, and prints the evaluations used', () => {
+  it('takes --optimizer and --evaluations, names its flags in errors, and prints the evaluations used', async () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-opt-cli-'));
-    const cli = (args) => spawnSync(process.execPath, [BIN, 'evolve', ...args], { cwd, encoding: 'utf8' });
-    const ok = cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--evaluations', '60', '--population', '6', '--workers', '1', '--quiet', '--out', 'run']);
+    const cli = (args) => skelevo(['evolve', ...args], cwd);
+    const ok = await cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--evaluations', '60', '--population', '6', '--workers', '1', '--quiet', '--out', 'run']);
     expect(ok.stderr).toBe('');
     expect(ok.status).toBe(0);
     expect(ok.stdout).toMatch(/\(10 generations, 60 evaluations\)/);
     const config = JSON.parse(readFileSync(join(cwd, 'run', 'config.json'), 'utf8')).config;
     expect(config).toMatchObject({ optimizer: 'cmaes', evaluations: 60, generations: 60, populationSize: 20 });
     expect(config.cmaes.populationSize).toBe(6);
-    const bad = cli(['--preset', 'mudfish', '--optimizer', 'pso']);
+    const bad = await cli(['--preset', 'mudfish', '--optimizer', 'pso']);
     expect(bad.status).toBe(2);
     expect(bad.stderr).toMatch(/^skelevo: --optimizer: expected one of ga, cmaes, map-elites, found "pso"\n/);
-    const small = cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--population', '1']);
+    const small = await cli(['--preset', 'mudfish', '--optimizer', 'cmaes', '--population', '1']);
     expect(small.status).toBe(2);
     // resume may raise the budget, and the run continues to it
-    const more = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run', '--evaluations', '90', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    const more = await skelevo(['evolve', '--resume', 'run', '--evaluations', '90', '--quiet', '--workers', '1'], cwd);
     expect(more.stderr).toBe('');
     expect(more.stdout).toMatch(/\(15 generations, 90 evaluations\)/);
     expect(existsSync(join(cwd, 'run', 'archive.json'))).toBe(false);

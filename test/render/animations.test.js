@@ -8,7 +8,6 @@ import { readFileSync, mkdtempSync, readdirSync, existsSync, rmSync, cpSync } fr
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { spawnSync } from 'node:child_process';
 import pixelmatch from 'pixelmatch';
 import omggif from 'omggif';
 import { loadCanvas } from '../../lib/node/render/canvas.js';
@@ -22,8 +21,8 @@ import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { runEvolution } from '../../lib/node/runs/run.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { describeWith, itLong } from '../support/requirements.js';
+import { runSkelevo as skelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const fixture = (name) => fileURLToPath(new URL(`../fixtures/elites/${name}.json`, import.meta.url));
 const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-animations-'));
 
@@ -81,7 +80,7 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(seam).toBeGreaterThan(0); // and the comparison sees motion at all
     });
 
-    it('draws the pose after the loop\'s last frame (the pose it returns to) within a few pixels of its first frame', async () => {
+    it('draws the pose after the loop\'s last frame (the pose it returns to) within a few pixels of its first frame', () => {
       // the loop's frame 0, and the recorded frame one whole pass later, each drawn with the camera at the torso's mean progress
       const [first] = [...drawFrames(canvasLib, walker, { ...options, loop }, 0, 1)].map((f) => rgba(f.canvas).slice());
       const after = { ...loop, startFrame: loop.startFrame + loop.length, cameraStart: loop.cameraStart + loop.progress };
@@ -281,12 +280,12 @@ describeWith(['canvas'], 'animation outputs', () => {
       expect(r1.frames).toBeGreaterThan((elites.length - 1) * 3);
     });
 
-    it('films a run from before elites.jsonl as its last elite, and says so from the CLI', () => {
+    it('films a run from before elites.jsonl as its last elite, and says so from the CLI', async () => {
       const old = join(dir, 'old');
       cpSync(join(dir, 'run'), old, { recursive: true });
       rmSync(join(old, 'elites.jsonl'));
       expect(readRunElites(old)).toMatchObject({ complete: false, elites: [{ generation: readEliteFile(join(old, 'elite.json')).generation }] });
-      const r = spawnSync(process.execPath, [BIN, 'render', old, '--film', '--out', join(dir, 'oldfilm'), '--width', '80', '--height', '48', '--fps', '5'], { encoding: 'utf8' });
+      const r = await skelevo(['render', old, '--film', '--out', join(dir, 'oldfilm'), '--width', '80', '--height', '48', '--fps', '5']);
       expect(r.status).toBe(0);
       expect(r.stderr).toMatch(/^note: .* holds no elites\.jsonl/);
       expect(r.stdout).toMatch(/wrote .*film\.gif \(1 elites,/);
@@ -294,35 +293,35 @@ describeWith(['canvas'], 'animation outputs', () => {
   });
 
   describe('the CLI', () => {
-    it('render --loop on a run directory reports the seam error; plot takes the directory too', () => {
+    it('render --loop on a run directory reports the seam error; plot takes the directory too', async () => {
       const dir = tmp();
       const run = join(dir, 'run');
       cpSync(fixture('mudfish-natural'), join(dir, 'elite.json'));
-      const r = spawnSync(process.execPath, [BIN, 'render', join(dir, 'elite.json'), '--loop', '--out', join(dir, 'out'), '--width', '160', '--height', '90', '--fps', '10'], { encoding: 'utf8' });
+      const r = await skelevo(['render', join(dir, 'elite.json'), '--loop', '--out', join(dir, 'out'), '--width', '160', '--height', '90', '--fps', '10']);
       expect(r.stderr).toBe('');
       expect(r.status).toBe(0);
       expect(r.stdout).toMatch(/^gait loop: frames \d+–\d+ of the replay .* seam pose error [\d.]+ mm = [\d.]+% of the creature's size \([\d.]+% with the motion through the seam, tolerance 5.0%\)\n/);
       expect(existsSync(join(dir, 'out', 'loop.gif'))).toBe(true);
-      const sheet = spawnSync(process.execPath, [BIN, 'render', join(dir, 'elite.json'), '--loop', '--format', 'spritesheet', '--width', '64', '--height', '64', '--fps', '10', '--out', join(dir, 'sheet')], { encoding: 'utf8' });
+      const sheet = await skelevo(['render', join(dir, 'elite.json'), '--loop', '--format', 'spritesheet', '--width', '64', '--height', '64', '--fps', '10', '--out', join(dir, 'sheet')]);
       expect(sheet.status).toBe(0);
       expect(JSON.parse(readFileSync(join(dir, 'sheet', 'spritesheet.json'), 'utf8')).meta.image).toBe('spritesheet.png');
-      const ev = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '3', '--out', run, '--workers', '1', '--quiet'], { encoding: 'utf8' });
+      const ev = await skelevo(['evolve', '--generations', '3', '--out', run, '--workers', '1', '--quiet']);
       expect(ev.status).toBe(0);
-      const plot = spawnSync(process.execPath, [BIN, 'plot', run, '--out', join(dir, 'plot.png'), '--width', '300', '--height', '200'], { encoding: 'utf8' });
+      const plot = await skelevo(['plot', run, '--out', join(dir, 'plot.png'), '--width', '300', '--height', '200']);
       expect(plot.stdout).toBe(`wrote ${join(dir, 'plot.png')} (3 generations)\n`);
-      const render = spawnSync(process.execPath, [BIN, 'render', run, '--out', join(dir, 'r'), '--width', '80', '--height', '48', '--fps', '5'], { encoding: 'utf8' });
+      const render = await skelevo(['render', run, '--out', join(dir, 'r'), '--width', '80', '--height', '48', '--fps', '5']);
       expect(render.status).toBe(0);
       expect(existsSync(join(dir, 'r', 'replay.gif'))).toBe(true);
     });
 
-    itLong('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', () => {
+    itLong('export-animation writes skelevo\'s keyframe JSON and Spine\'s, the same bytes every time', async () => {
       const dir = tmp();
-      const run = (out) => spawnSync(process.execPath, [BIN, 'export-animation', fixture('mudfish-natural'), '--loop', '--rotation-tolerance', '0.5', '--position-tolerance', '0.005', '--out', join(dir, out)], { encoding: 'utf8' });
-      const r = run('a');
+      const run = (out) => skelevo(['export-animation', fixture('mudfish-natural'), '--loop', '--rotation-tolerance', '0.5', '--position-tolerance', '0.005', '--out', join(dir, out)]);
+      const r = await run('a');
       expect(r.stderr).toBe('');
       expect(r.status).toBe(0);
       expect(r.stdout).toMatch(/\nwrote .*animation\.json and .*animation\.spine\.json \(5 bones, \d+ frames over [\d.]+ s; \d+ keys, \d+ Spine keys\)\n$/);
-      run('b');
+      await run('b');
       for (const f of ['animation.json', 'animation.spine.json']) expect(readFileSync(join(dir, 'b', f), 'utf8')).toBe(readFileSync(join(dir, 'a', f), 'utf8'));
       const doc = JSON.parse(readFileSync(join(dir, 'a', 'animation.json'), 'utf8'));
       expect(doc).toMatchObject({ format: 'skelevo-animation', version: 1, tolerance: { position: 0.005 } });
@@ -331,45 +330,45 @@ describeWith(['canvas'], 'animation outputs', () => {
 
     it('render --transparent writes PNG frames of the creature alone; --format svg writes SVG frames; a GIF cannot be transparent', async () => {
       const dir = tmp();
-      const args = (format, out, ...more) => [BIN, 'render', fixture('mudfish-natural'), '--loop', '--format', format, '--width', '80', '--height', '60', '--fps', '5', '--out', join(dir, out), ...more];
-      const png = spawnSync(process.execPath, args('png', 'png', '--transparent'), { encoding: 'utf8' });
+      const args = (format, out, ...more) => ['render', fixture('mudfish-natural'), '--loop', '--format', format, '--width', '80', '--height', '60', '--fps', '5', '--out', join(dir, out), ...more];
+      const png = await skelevo(args('png', 'png', '--transparent'));
       expect(png.status).toBe(0);
       const frame = await pngPixels(readFileSync(join(dir, 'png', 'frame-00001.png')));
       expect(frame.data[3]).toBe(0); // the corner: no sky
       expect(Math.max(...frame.data.filter((_, k) => k % 4 === 3))).toBe(255); // the creature
-      const svg = spawnSync(process.execPath, args('svg', 'svg'), { encoding: 'utf8' });
+      const svg = await skelevo(args('svg', 'svg'));
       expect(svg.status).toBe(0);
       expect(svg.stdout).toMatch(/wrote \d+ frames to .*frame-00001\.svg/);
       expect(readdirSync(join(dir, 'svg')).every((f) => /^frame-\d{5}\.svg$/.test(f))).toBe(true);
-      const gif = spawnSync(process.execPath, args('gif', 'gif', '--transparent'), { encoding: 'utf8' });
+      const gif = await skelevo(args('gif', 'gif', '--transparent'));
       expect(gif.status).toBe(2);
       expect(gif.stderr).toMatch(/^skelevo: --transparent: a GIF cannot be transparent/);
       // the two words mean the same for every format; only which is the default is the format's
-      const opaque = spawnSync(process.execPath, args('png', 'opaque', '--opaque'), { encoding: 'utf8' });
+      const opaque = await skelevo(args('png', 'opaque', '--opaque'));
       expect(opaque.status).toBe(0);
       expect((await pngPixels(readFileSync(join(dir, 'opaque', 'frame-00001.png')))).data[3]).toBe(255); // the sky
-      const sheet = spawnSync(process.execPath, args('spritesheet', 'sheet', '--transparent'), { encoding: 'utf8' });
+      const sheet = await skelevo(args('spritesheet', 'sheet', '--transparent'));
       expect(sheet.status).toBe(0);
       expect((await pngPixels(readFileSync(join(dir, 'sheet', 'spritesheet.png')))).data[3]).toBe(0);
-      const both = spawnSync(process.execPath, args('png', 'both', '--transparent', '--opaque'), { encoding: 'utf8' });
+      const both = await skelevo(args('png', 'both', '--transparent', '--opaque'));
       expect([both.status, both.stderr.split('\n')[0]]).toEqual([2, 'skelevo: --transparent: cannot be combined with --opaque']);
     });
 
-    it('render --loop of a creature that falls exits 2 with one line naming the file, and writes nothing', () => {
+    it('render --loop of a creature that falls exits 2 with one line naming the file, and writes nothing', async () => {
       const dir = tmp();
-      const r = spawnSync(process.execPath, [BIN, 'render', fixture('human-natural'), '--loop', '--out', join(dir, 'out')], { encoding: 'utf8' });
+      const r = await skelevo(['render', fixture('human-natural'), '--loop', '--out', join(dir, 'out')]);
       expect(r.status).toBe(2);
       expect(r.stderr.trim().split('\n')).toHaveLength(1);
       expect(r.stderr).toMatch(/^skelevo: .*human-natural\.json: no gait cycle: /);
       expect(existsSync(join(dir, 'out'))).toBe(false);
     });
 
-    it('refuses a directory that holds no run, and flags that do not go together', () => {
+    it('refuses a directory that holds no run, and flags that do not go together', async () => {
       const dir = tmp();
-      const r = spawnSync(process.execPath, [BIN, 'render', dir, '--out', join(dir, 'o')], { encoding: 'utf8' });
+      const r = await skelevo(['render', dir, '--out', join(dir, 'o')]);
       expect(r.status).toBe(2);
       expect(r.stderr).toMatch(/holds no elite\.json: is it a run directory\?/);
-      const both = spawnSync(process.execPath, [BIN, 'render', dir, '--film', '--loop', '--out', join(dir, 'o')], { encoding: 'utf8' });
+      const both = await skelevo(['render', dir, '--film', '--loop', '--out', join(dir, 'o')]);
       expect(both.stderr).toMatch(/--loop: cannot be combined with --film/);
     });
   });

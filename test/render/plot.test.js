@@ -4,8 +4,6 @@
 // goal line that means nothing.
 import { describe, it, expect, beforeAll } from 'vitest';
 import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, readdirSync } from 'node:fs';
-import { spawnSync } from 'node:child_process';
-import { fileURLToPath } from 'node:url';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { loadCanvas } from '../../lib/node/render/canvas.js';
@@ -13,8 +11,7 @@ import { plotGenerations, goalLevelOf } from '../../lib/node/render/plot.js';
 import { resolveConfig } from '../../lib/run/config.js';
 import { describeWith } from '../support/requirements.js';
 import { ConfigError } from '../../lib/support/errors.js';
-
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
+import { runSkelevo as skelevo } from '../support/cli.js';
 
 const W = 900;
 const H = 700; // with the gait panel: the fitness panel is the top 62%
@@ -109,7 +106,7 @@ describeWith(['canvas'], 'the fitness plot', () => {
       expect([e.path, e.message]).toEqual(['file', `expected a .png file name (the plot is a PNG), found "${name}"`]);
     }
     expect(readdirSync(dir)).toEqual([]);
-    const r = spawnSync(process.execPath, [BIN, 'plot', join(dir, 'no-run'), '--out', join(dir, 'x.jpg')], { encoding: 'utf8' });
+    const r = await skelevo(['plot', join(dir, 'no-run'), '--out', join(dir, 'x.jpg')]);
     expect([r.status, r.stdout, r.stderr]).toEqual([2, '', 'skelevo: --out: expected a .png file name (the plot is a PNG), found "x.jpg"\n']);
     // the extension's case is not the format
     await plotGenerations(generations(1000), join(dir, 'FITNESS.PNG'));

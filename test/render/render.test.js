@@ -22,6 +22,7 @@ import { evolve } from '../../lib/node/runs/evolve.js';
 import { createEliteDocument } from '../../lib/run/elite.js';
 import { SCENES } from './scenes.js';
 import { describeWith, itLong } from '../support/requirements.js';
+import { runSkelevo as skelevo } from '../support/cli.js';
 
 const GOLDEN = fileURLToPath(new URL('../golden/render/', import.meta.url));
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
@@ -80,7 +81,7 @@ describeWith(['canvas'], 'rendering', () => {
     expect(pixelmatch(a, b, null, W, H, { threshold: 0.1 })).toBeGreaterThan(W * H * 0.01);
   });
 
-  it('colours the head red while it touches the ground', async () => {
+  it('colours the head red while it touches the ground', () => {
     const at = (c, x, y) => [...c.getContext('2d').getImageData(x, y, 1, 1).data.slice(0, 3)];
     // head centre at world (0.5, 0.15): pixel (W/2 + 0, groundY − 0.15 × scale)
     const x = W / 2;
@@ -205,10 +206,10 @@ describeWith(['canvas'], 'rendering', () => {
     expect(() => readGenerations(file)).toThrow(/line 2 is not valid JSON/);
   });
 
-  it('skelevo render and plot write their files; a tampered elite exits 1 and writes nothing', () => {
+  it('skelevo render and plot write their files; a tampered elite exits 1 and writes nothing', async () => {
     const dir = tmp();
     writeFileSync(join(dir, 'elite.json'), JSON.stringify(eliteDoc));
-    const ok = spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', 'out', '--format', 'both', '--width', '160', '--height', '90', '--fps', '10'], { cwd: dir, encoding: 'utf8' });
+    const ok = await skelevo(['render', 'elite.json', '--out', 'out', '--format', 'both', '--width', '160', '--height', '90', '--fps', '10'], dir);
     expect(ok.stderr).toBe('');
     expect(ok.status).toBe(0);
     const files = readdirSync(join(dir, 'out'));
@@ -216,18 +217,18 @@ describeWith(['canvas'], 'rendering', () => {
     expect(files).toContain('frame-00001.png');
 
     writeFileSync(join(dir, 'bad.json'), JSON.stringify({ ...eliteDoc, fitness: { ...eliteDoc.fitness, total: 1 } }));
-    const bad = spawnSync(process.execPath, [BIN, 'render', 'bad.json', '--out', 'out2'], { cwd: dir, encoding: 'utf8' });
+    const bad = await skelevo(['render', 'bad.json', '--out', 'out2'], dir);
     expect(bad.status).toBe(1);
     expect(bad.stderr).toMatch(/^skelevo: bad\.json: fitness differs from the recording, not rendering/);
     expect(existsSync(join(dir, 'out2'))).toBe(false);
 
-    const usage = spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', 'o', '--format', 'jpeg'], { cwd: dir, encoding: 'utf8' });
+    const usage = await skelevo(['render', 'elite.json', '--out', 'o', '--format', 'jpeg'], dir);
     expect(usage.status).toBe(2);
     expect(usage.stderr).toMatch(/^skelevo: --format: expected one of png, gif, both, svg, spritesheet, found /);
 
-    const run = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '4', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
+    const run = await skelevo(['evolve', '--generations', '4', '--out', 'run', '--workers', '1', '--quiet'], dir);
     expect(run.status).toBe(0);
-    const plot = spawnSync(process.execPath, [BIN, 'plot', 'run/generations.jsonl', '--out', 'plot/fitness.png', '--width', '300', '--height', '200'], { cwd: dir, encoding: 'utf8' });
+    const plot = await skelevo(['plot', 'run/generations.jsonl', '--out', 'plot/fitness.png', '--width', '300', '--height', '200'], dir);
     expect(plot.stderr).toBe('');
     expect(plot.status).toBe(0);
     expect(plot.stdout).toBe('wrote plot/fitness.png (4 generations)\n');
@@ -244,9 +245,9 @@ describeWith(['canvas'], 'rendering', () => {
     expect(goalLevelOf(join(dir, 'loose.jsonl'))).toBe(100000); // no config.json beside it: the default
   });
 
-  itLong('renders GIFs during a run with --render-every, at most every k generations, and the final elite', () => {
+  itLong('renders GIFs during a run with --render-every, at most every k generations, and the final elite', async () => {
     const dir = tmp();
-    const ok = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '6', '--render-every', '3', '--out', 'run', '--workers', '1', '--quiet'], { cwd: dir, encoding: 'utf8' });
+    const ok = await skelevo(['evolve', '--generations', '6', '--render-every', '3', '--out', 'run', '--workers', '1', '--quiet'], dir);
     expect(ok.status).toBe(0);
     const gifs = readdirSync(join(dir, 'run', 'renders'));
     expect(gifs.length).toBeGreaterThanOrEqual(1);

@@ -2,23 +2,21 @@
 // SIGKILLed and resumed to their uninterrupted result are in
 // resume.long.test.js (npm run test:all).
 import { describe, it, expect } from 'vitest';
-import { spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-
-const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
+import { runSkelevo as skelevo } from '../../support/cli.js';
 
 describe('checkpoint and resume', () => {
-  it('refuses to resume a directory without a checkpoint, a damaged checkpoint, or on another engine', () => {
+  it('refuses to resume a directory without a checkpoint, a damaged checkpoint, or on another engine', async () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-bad-'));
-    const none = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'nothing'], { cwd, encoding: 'utf8' });
+    const none = await skelevo(['evolve', '--resume', 'nothing'], cwd);
     expect(none.status).toBe(2);
     expect(none.stderr).toMatch(/^skelevo: nothing: no checkpoint\.json: nothing to resume/);
 
-    expect(spawnSync(process.execPath, [BIN, 'evolve', '--generations', '2', '--out', 'run', '--quiet', '--workers', '1'], { cwd }).status).toBe(0);
-    const other = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run', '--engine', 'planck'], { cwd, encoding: 'utf8' });
+    expect((await skelevo(['evolve', '--generations', '2', '--out', 'run', '--quiet', '--workers', '1'], cwd)).status).toBe(0);
+    const other = await skelevo(['evolve', '--resume', 'run', '--engine', 'planck'], cwd);
     expect(other.status).toBe(2);
     expect(other.stderr).toMatch(/engine: the run used engine box2d-wasm .* not planck/);
 
@@ -28,7 +26,7 @@ describe('checkpoint and resume', () => {
     cp.version = 2;
     cp.state.random = [1, 2, 3];
     writeFileSync(file, JSON.stringify(cp));
-    const torn = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'run'], { cwd, encoding: 'utf8' });
+    const torn = await skelevo(['evolve', '--resume', 'run'], cwd);
     expect(torn.status).toBe(2);
     expect(torn.stderr).toMatch(/checkpoint\.json: state\.random: expected at least 4 items, found an array of 3/);
   });
@@ -52,27 +50,27 @@ describe('checkpoint and resume', () => {
     rmSync(cwd, { recursive: true, force: true });
   });
 
-  it('--force moves an earlier run aside instead of destroying it', () => {
+  it('--force moves an earlier run aside instead of destroying it', async () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-force-'));
-    expect(spawnSync(process.execPath, [BIN, 'evolve', '--generations', '3', '--out', 'run', '--quiet', '--workers', '1'], { cwd }).status).toBe(0);
+    expect((await skelevo(['evolve', '--generations', '3', '--out', 'run', '--quiet', '--workers', '1'], cwd)).status).toBe(0);
     const before = readFileSync(join(cwd, 'run', 'elite.json'), 'utf8');
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--generations', '1', '--seed', '9', '--out', 'run', '--quiet', '--force', '--workers', '1'], { cwd, encoding: 'utf8' });
+    const r = await skelevo(['evolve', '--generations', '1', '--seed', '9', '--out', 'run', '--quiet', '--force', '--workers', '1'], cwd);
     expect(r.status).toBe(0);
     expect(r.stderr).toMatch(/moved the earlier run's files to run\/replaced-1/);
     expect(readFileSync(join(cwd, 'run', 'replaced-1', 'elite.json'), 'utf8')).toBe(before);
   });
 
-  it('resumes a run made with a custom adapter module from the module the user names, never from the one the run recorded', () => {
+  it('resumes a run made with a custom adapter module from the module the user names, never from the one the run recorded', async () => {
     const cwd = mkdtempSync(join(tmpdir(), 'skelevo-resume-custom-'));
     const adapter = fileURLToPath(new URL('../../fixtures/renamed-adapter.js', import.meta.url));
     const args = ['--preset', 'mudfish', '--seed', '2', '--quiet', '--workers', '1'];
-    expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--generations', '6', '--engine', adapter, '--out', 'full'], { cwd }).status).toBe(0);
-    expect(spawnSync(process.execPath, [BIN, 'evolve', ...args, '--generations', '3', '--engine', adapter, '--out', 'part'], { cwd }).status).toBe(0);
+    expect((await skelevo(['evolve', ...args, '--generations', '6', '--engine', adapter, '--out', 'full'], cwd)).status).toBe(0);
+    expect((await skelevo(['evolve', ...args, '--generations', '3', '--engine', adapter, '--out', 'part'], cwd)).status).toBe(0);
     // the recorded module is a hint in the message, not something resume imports
-    const asked = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    const asked = await skelevo(['evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1'], cwd);
     expect(asked.status).toBe(2);
     expect(asked.stderr).toMatch(/^skelevo: part\/checkpoint\.json: engine: the run used engine "renamed", which is not built in: give its adapter module \(--engine PATH\) \(the run recorded "file:.*renamed-adapter\.js"; skelevo never loads code named in a file\)\n$/);
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1', '--engine', adapter], { cwd, encoding: 'utf8' });
+    const r = await skelevo(['evolve', '--resume', 'part', '--generations', '6', '--quiet', '--workers', '1', '--engine', adapter], cwd);
     expect(r.stderr).toBe('');
     expect(r.status).toBe(0);
     expect(readFileSync(join(cwd, 'part', 'elite.json'), 'utf8')).toBe(readFileSync(join(cwd, 'full', 'elite.json'), 'utf8'));
@@ -83,7 +81,7 @@ describe('checkpoint and resume', () => {
     delete cp.integrity;
     cp.version = 2;
     writeFileSync(join(cwd, 'part', 'checkpoint.json'), JSON.stringify(cp));
-    const lost = spawnSync(process.execPath, [BIN, 'evolve', '--resume', 'part', '--generations', '8', '--quiet', '--workers', '1'], { cwd, encoding: 'utf8' });
+    const lost = await skelevo(['evolve', '--resume', 'part', '--generations', '8', '--quiet', '--workers', '1'], cwd);
     expect(lost.status).toBe(2);
     expect(lost.stderr).toBe('skelevo: part/checkpoint.json: engine: the run used engine "renamed", which is not built in: give its adapter module (--engine PATH)\n');
   });

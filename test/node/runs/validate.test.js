@@ -7,7 +7,6 @@ import { mkdtempSync, readFileSync, writeFileSync, cpSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { spawnSync } from 'node:child_process';
 import { validateFile } from '../../../lib/node/runs/validate.js';
 import { runEvolution } from '../../../lib/node/runs/run.js';
 import { loadPreset } from '../../../lib/node/runs/presets.js';
@@ -15,8 +14,8 @@ import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { prepareReplay } from '../../../lib/node/render/render.js';
 import { keyframeAnimation } from '../../../lib/animation/keyframes.js';
 import { writeAnimationFiles } from '../../../lib/node/render/animation-files.js';
+import { runSkelevo as skelevo } from '../../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'skelevo-validate-'));
 const write = (name, doc) => { const f = join(dir, name); writeFileSync(f, JSON.stringify(doc)); return f; };
 /** The one line validate's error gives. */
@@ -86,11 +85,11 @@ describe('validate: animation.json and archive.json', () => {
     for (const [change, message] of cases) expect(errorOf(write('broken-archive.json', { ...archive, ...change })), JSON.stringify(change).slice(0, 80)).toMatch(message);
   });
 
-  it('skelevo validate prints one line for each, and exits 0, or 2 for a broken one', () => {
-    const ok = spawnSync(process.execPath, [BIN, 'validate', write('archive.json', archive)], { encoding: 'utf8' });
+  it('skelevo validate prints one line for each, and exits 0, or 2 for a broken one', async () => {
+    const ok = await skelevo(['validate', write('archive.json', archive)]);
     expect(ok.status).toBe(0);
     expect(ok.stdout).toMatch(/archive\.json: valid archive of "mudfish"/);
-    const bad = spawnSync(process.execPath, [BIN, 'validate', join(dir, 'bad-kind.json')], { encoding: 'utf8' });
+    const bad = await skelevo(['validate', join(dir, 'bad-kind.json')]);
     expect(bad.status).toBe(2);
     expect(bad.stderr.trim().split('\n')).toHaveLength(1);
     expect(bad.stderr).toMatch(/bad-kind\.json: bones\[1\]\.kind: /);
@@ -121,12 +120,12 @@ describe('validate: a checkpoint, as resume reads it', () => {
     expect(errorOf(write('edited-checkpoint.json', cp))).toMatch(/edited-checkpoint\.json: integrity\.content: its content does not match its integrity hash/);
   });
 
-  it('refuses a checkpoint whose run files beside it were edited, as resume does', () => {
+  it('refuses a checkpoint whose run files beside it were edited, as resume does', async () => {
     const to = copy('cp-edited');
     const file = join(to, 'generations.jsonl');
     writeFileSync(file, readFileSync(file, 'utf8').replace('"generation":1,', '"generation":1,"note":1,'));
     expect(errorOf(join(to, 'checkpoint.json'))).toBe(`${file}: its first 3 lines do not match the checkpoint's hash of generations.jsonl: was it edited by hand, or damaged? (resume changes nothing until the run's files agree with their checkpoint)`);
-    const cli = spawnSync(process.execPath, [BIN, 'validate', join(to, 'checkpoint.json')], { encoding: 'utf8' });
+    const cli = await skelevo(['validate', join(to, 'checkpoint.json')]);
     expect([cli.status, cli.stderr.trim().split('\n').length]).toEqual([2, 1]);
   });
 });
@@ -178,7 +177,7 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
     expect(errorOf(broken)).toBe(`${broken}: generation: line 2: expected a number, found "one"`);
   });
 
-  it("knows export-animation's Spine file and a sprite sheet's atlas, and checks what their readers rely on", async () => {
+  it("knows export-animation's Spine file and a sprite sheet's atlas, and checks what their readers rely on", () => {
     expect(validateFile(join(out, 'animation.spine.json')).summary).toMatch(/^valid Spine file \(Spine 4\.2\.00; 6 bones; 1 animation: "mudfish" of [\d.]+ s\)$/);
     expect(kind(join(out, 'animation.json'))).toBe('animation');
     const spine = JSON.parse(readFileSync(join(out, 'animation.spine.json'), 'utf8'));
@@ -195,7 +194,7 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
       .toBe(`${dir}/atlas-name.json: animations.a[1]: expected a frame's name, found "a-2", which frames does not have`);
   });
 
-  it('says "not a file skelevo reads" of anything else, in one line, exit 2; --kind checks a file as the kind given', () => {
+  it('says "not a file skelevo reads" of anything else, in one line, exit 2; --kind checks a file as the kind given', async () => {
     expect(errorOf(write('other.json', { hello: 1 }))).toBe(`${dir}/other.json: this is not a file skelevo reads or writes: none of its kinds has the fields "hello" `
       + '(give --kind skeleton|elite|settings|config|checkpoint|archive|animation|spritesheet|spine|generations|elites|champions|run-marker to check it as one)');
     const gif = join(dir, 'picture.gif');
@@ -203,13 +202,13 @@ describe('validate: every kind of file skelevo reads or writes, known by what it
     expect(errorOf(gif)).toBe(`${gif}: this is not a file skelevo reads or writes: they are JSON or JSON lines, and this is not JSON (it starts with "GIF89a")`);
     const settings = write('as-skeleton.json', { generations: 10 });
     expect(errorOf(settings)).toBeNull();
-    const cli = spawnSync(process.execPath, [BIN, 'validate', '--kind', 'skeleton', settings], { encoding: 'utf8' });
+    const cli = await skelevo(['validate', '--kind', 'skeleton', settings]);
     expect([cli.status, cli.stdout, cli.stderr]).toEqual([2, '', `skelevo: ${settings}: generations: unknown field (check its spelling)\n`]);
-    const other = spawnSync(process.execPath, [BIN, 'validate', join(dir, 'other.json')], { encoding: 'utf8' });
+    const other = await skelevo(['validate', join(dir, 'other.json')]);
     expect([other.status, other.stderr.trim().split('\n').length]).toEqual([2, 1]);
     const e = (() => { try { validateFile(settings, { kind: 'picture' }); } catch (x) { return x; } return null; })();
     expect([e?.constructor.name, e?.path]).toEqual(['ConfigError', 'kind']);
-    const wrong = spawnSync(process.execPath, [BIN, 'validate', '--kind', 'picture', settings], { encoding: 'utf8' });
+    const wrong = await skelevo(['validate', '--kind', 'picture', settings]);
     expect(wrong.status).toBe(2);
     expect(wrong.stderr.split('\n')[0]).toMatch(/--kind/);
   });
