@@ -8,7 +8,6 @@ import { readFileSync, mkdtempSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { spawnSync } from 'node:child_process';
 import omggif from 'omggif';
 import { prepareReplay, renderGif } from '../../lib/node/render/render.js';
 import { renderFilm } from '../../lib/node/runs/film.js';
@@ -17,11 +16,11 @@ import { readEliteFile } from '../../lib/node/runs/elite-file.js';
 import { loadEngine } from '../../lib/node/engines/engine-loader.js';
 import { ConfigError } from '../../lib/support/errors.js';
 import { describeWith } from '../support/requirements.js';
+import { runSkelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const ELITE = fileURLToPath(new URL('../fixtures/elites/mudfish-natural.json', import.meta.url));
 const tmp = () => mkdtempSync(join(tmpdir(), 'skelevo-loop-length-'));
-const skelevo = (...args) => spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8' });
+const skelevo = (...args) => runSkelevo(args);
 
 const gifDelays = (file) => {
   const reader = new omggif.GifReader(readFileSync(file));
@@ -33,10 +32,10 @@ describeWith(['canvas'], 'one loop, one length in every output', () => {
   // the mudfish's loop past the goal is 548 steps, 9.1333 s: not a whole number of centiseconds, nor of 1/30 s frames
   const dir = tmp();
   const runs = {};
-  beforeAll(() => {
-    runs.gif = skelevo('render', ELITE, '--loop', '--width', '48', '--height', '27', '--out', join(dir, 'gif'));
-    runs.sheet = skelevo('render', ELITE, '--loop', '--format', 'spritesheet', '--width', '24', '--height', '24', '--out', join(dir, 'sheet'));
-    runs.spine = skelevo('export-animation', ELITE, '--loop', '--out', join(dir, 'spine'));
+  beforeAll(async () => {
+    runs.gif = await skelevo('render', ELITE, '--loop', '--width', '48', '--height', '27', '--out', join(dir, 'gif'));
+    runs.sheet = await skelevo('render', ELITE, '--loop', '--format', 'spritesheet', '--width', '24', '--height', '24', '--out', join(dir, 'sheet'));
+    runs.spine = await skelevo('export-animation', ELITE, '--loop', '--out', join(dir, 'spine'));
   });
 
   it('states the same length in the log, the GIF, the sprite atlas and the Spine file, exactly', () => {
@@ -67,7 +66,7 @@ describeWith(['canvas'], 'one loop, one length in every output', () => {
     expect(doc.bones[0].keys.time.at(-1)).toBe(cs / 100);
   });
 
-  it('samples the frames evenly over the pass: no frame shorter than 1/fps, the GIF and the atlas the same frames', () => {
+  it('samples the frames evenly over the pass: no frame shorter than 1/fps, the GIF and the atlas the same frames', async () => {
     const delays = gifDelays(join(dir, 'gif', 'loop.gif'));
     const atlas = JSON.parse(readFileSync(join(dir, 'sheet', 'spritesheet.json'), 'utf8'));
     const ms = Object.values(atlas.frames).map((f) => f.duration);
@@ -115,14 +114,14 @@ describeWith(['canvas'], 'GIF frame rates browsers honour', () => {
     expect([e.path, e.message]).toEqual(['fps', 'expected at most 50 frames a second for a GIF (its delays are whole centiseconds, and browsers play a delay under 2 cs as 10 cs), found 51']);
   });
 
-  it('refuses --fps above 50 for a GIF from the CLI in one line naming the flag and the bound; PNG frames take it', () => {
+  it('refuses --fps above 50 for a GIF from the CLI in one line naming the flag and the bound; PNG frames take it', async () => {
     const dir = tmp();
     for (const more of [[], ['--format', 'both'], ['--loop'], ['--film']]) {
-      const r = skelevo('render', ELITE, '--fps', '60', '--width', '32', '--height', '18', '--out', join(dir, 'gif'), ...more);
+      const r = await skelevo('render', ELITE, '--fps', '60', '--width', '32', '--height', '18', '--out', join(dir, 'gif'), ...more);
       expect([r.status, r.stdout, r.stderr]).toEqual([2, '', 'skelevo: --fps: a GIF plays at most 50 frames a second (its delays are whole centiseconds, and browsers play one under 2 cs as 10 cs): give --fps 50 or less, or --format png\n']);
     }
     expect(existsSync(join(dir, 'gif'))).toBe(false);
-    const png = skelevo('render', ELITE, '--fps', '60', '--format', 'png', '--width', '16', '--height', '16', '--hold', '0', '--out', join(dir, 'png'));
+    const png = await skelevo('render', ELITE, '--fps', '60', '--format', 'png', '--width', '16', '--height', '16', '--hold', '0', '--out', join(dir, 'png'));
     expect(png.status).toBe(0);
   });
 });
@@ -132,9 +131,9 @@ describe('render refuses flags that would do nothing', () => {
     [['--film-seconds', '3'], '--film-seconds', 'is for --film'],
     [['--seam-tolerance', '0.1'], '--seam-tolerance', 'is for --loop'],
     [['--loop-cut', 'before-goal'], '--loop-cut', 'is for --loop'],
-  ])('%j without its mode: one line naming the flag, exit 2', (args, flag, says) => {
+  ])('%j without its mode: one line naming the flag, exit 2', async (args, flag, says) => {
     const dir = tmp();
-    const r = skelevo('render', ELITE, ...args, '--out', join(dir, 'out'));
+    const r = await skelevo('render', ELITE, ...args, '--out', join(dir, 'out'));
     expect(r.status).toBe(2);
     expect(r.stderr.split('\n')[0]).toMatch(new RegExp(`^skelevo: ${flag}: ${says}`));
     expect(r.stderr.trim().split('\n')).toHaveLength(1);
@@ -143,19 +142,19 @@ describe('render refuses flags that would do nothing', () => {
 });
 
 describe('export-animation refuses the loop\'s flags without --loop', () => {
-  it.each([['--seam-tolerance', '0.1'], ['--loop-cut', 'before-goal']])('%s', (flag, value) => {
+  it.each([['--seam-tolerance', '0.1'], ['--loop-cut', 'before-goal']])('%s', async (flag, value) => {
     const dir = tmp();
-    const r = skelevo('export-animation', ELITE, flag, value, '--out', join(dir, 'out'));
+    const r = await skelevo('export-animation', ELITE, flag, value, '--out', join(dir, 'out'));
     expect([r.status, r.stdout, r.stderr]).toEqual([2, '', `skelevo: ${flag}: is for --loop (a gait loop): give --loop, or leave it out\n`]);
     expect(existsSync(join(dir, 'out'))).toBe(false);
   });
 });
 
 describeWith(['canvas'], 'render --loop-cut', () => {
-  it('cuts before the goal from the recorded replay, and past it by default', () => {
+  it('cuts before the goal from the recorded replay, and past it by default', async () => {
     const dir = tmp();
-    const before = skelevo('render', ELITE, '--loop', '--loop-cut', 'before-goal', '--fps', '10', '--width', '32', '--height', '18', '--out', join(dir, 'a'));
-    const past = skelevo('render', ELITE, '--loop', '--fps', '10', '--width', '32', '--height', '18', '--out', join(dir, 'b'));
+    const before = await skelevo('render', ELITE, '--loop', '--loop-cut', 'before-goal', '--fps', '10', '--width', '32', '--height', '18', '--out', join(dir, 'a'));
+    const past = await skelevo('render', ELITE, '--loop', '--fps', '10', '--width', '32', '--height', '18', '--out', join(dir, 'b'));
     expect([before.status, past.status]).toEqual([0, 0]);
     const from = (r) => Number(r.stdout.match(/frames (\d+)–(\d+) of the replay/)[2]);
     // the recorded replay ends at the goal: its loop ends within it; the default's runs on past it

@@ -13,6 +13,7 @@ import { loadPreset } from '../../../lib/node/runs/presets.js';
 import { loadEngine } from '../../../lib/node/engines/engine-loader.js';
 import { maxWorkers } from '../../../lib/node/evaluation/worker-count.js';
 import { createEngine } from '../../../adapters/box2d-wasm.js';
+import { runSkelevo } from '../../support/cli.js';
 
 const FAULTY = fileURLToPath(new URL('../../fixtures/faulty-adapter.js', import.meta.url));
 const BIN = fileURLToPath(new URL('../../../bin/skelevo.js', import.meta.url));
@@ -80,7 +81,7 @@ describe('evolve on worker threads', () => {
   it(`refuses more worker threads than the machine allows (${maxWorkers()}), from the library and the command line`, async () => {
     await expect(evolve({ model: loadPreset('mudfish'), workers: 999, config: { generations: 1 } }))
       .rejects.toThrow(expect.objectContaining({ name: 'ConfigError', path: 'workers', message: expect.stringMatching(/^expected at most \d+ worker threads on this machine/) }));
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--workers', '999'], { cwd: mkdtempSync(join(tmpdir(), 'skelevo-999-')), encoding: 'utf8', timeout: 60_000 });
+    const r = await runSkelevo(['evolve', '--workers', '999'], mkdtempSync(join(tmpdir(), 'skelevo-999-')));
     expect(r.status).toBe(2);
     // one line, naming the option, the cap and why
     expect(r.stderr).toMatch(new RegExp(`^skelevo: --workers: expected at most ${maxWorkers()} worker threads on this machine \\(the larger of 8 and its \\d+ cores: .*\\), found 999\n$`));
