@@ -66,7 +66,7 @@ describeWith(['canvas'], 'one loop, one length in every output', () => {
     expect(doc.bones[0].keys.time.at(-1)).toBe(cs / 100);
   });
 
-  it('samples the frames evenly over the pass: no frame shorter than 1/fps, the GIF and the atlas the same frames', async () => {
+  it('samples the frames evenly over the pass: no frame shorter than 1/fps, the GIF and the atlas the same frames', () => {
     const delays = gifDelays(join(dir, 'gif', 'loop.gif'));
     const atlas = JSON.parse(readFileSync(join(dir, 'sheet', 'spritesheet.json'), 'utf8'));
     const ms = Object.values(atlas.frames).map((f) => f.duration);

@@ -169,13 +169,13 @@ describeWith(['canvas'], 'rendering', () => {
     expect(gif.numFrames()).toBe(pngs[0].length);
   });
 
-  it('skelevo render on worker threads writes what one thread writes, and exits cleanly', () => {
+  it('skelevo render on worker threads writes what one thread writes, and exits cleanly', async () => {
     const dir = tmp();
     writeFileSync(join(dir, 'elite.json'), JSON.stringify(eliteDoc));
-    const render = (threads) => spawnSync(process.execPath, [BIN, 'render', 'elite.json', '--out', `out${threads}`, '--format', 'both', '--width', '160', '--height', '90', '--hold', '2', '--threads', String(threads)],
-      { cwd: dir, encoding: 'utf8', timeout: 60_000 });
-    for (const threads of [1, 2]) {
-      const r = render(threads);
+    const args = (threads) => ['render', 'elite.json', '--out', `out${threads}`, '--format', 'both', '--width', '160', '--height', '90', '--hold', '2', '--threads', String(threads)];
+    // the threaded render in a process of its own, whose exit is what is tested; one thread here
+    const threaded = spawnSync(process.execPath, [BIN, ...args(2)], { cwd: dir, encoding: 'utf8', timeout: 60_000 });
+    for (const r of [threaded, await skelevo(args(1), dir)]) {
       expect(r.signal).toBeNull(); // node-canvas unloaded under cairo would be a SIGSEGV at exit
       expect(r.stderr).toBe('');
       expect(r.status).toBe(0);
