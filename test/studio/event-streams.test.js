@@ -6,16 +6,14 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, readFileSync, writeFileSync, cpSync } from 'node:fs';
 import { connect } from 'node:net';
-import { spawnSync } from 'node:child_process';
 import { EventEmitter } from 'node:events';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { createEventStreams } from '../../lib/node/studio/event-streams.js';
 import { call, readEvents } from './http.js';
+import { runSkelevo as skelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const GENERATIONS = 60_000;
 
 /** A request for a run's events on a socket that never reads what comes back. */
@@ -33,7 +31,7 @@ describe('event streams of long histories, under clients that never read', () =>
   const streams = () => studio.runs.streams;
   beforeAll(async () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-streams-'));
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--quiet', '--out', join(runsDir, 'a')], { encoding: 'utf8' });
+    const r = await skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--quiet', '--out', join(runsDir, 'a')]);
     expect(r.status, r.stderr).toBe(0);
     // a long history: 60,000 generations' lines (about 24 MB), more than any socket buffers
     const line = JSON.parse(readFileSync(join(runsDir, 'a', 'generations.jsonl'), 'utf8').split('\n')[0]);

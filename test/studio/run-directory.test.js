@@ -13,6 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { readRunDirectory, listRunDirectories, cachedRuns, historyPage, START } from '../../lib/node/studio/run-directory.js';
 import { call, readEvents } from './http.js';
+import { runSkelevo as skelevo } from '../support/cli.js';
 
 const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 const canFifo = spawnSync('mkfifo', ['--help']).status === 0;
@@ -25,7 +26,7 @@ describe('runs on disk, as the studio lists them', () => {
   beforeAll(async () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-run-dir-'));
     outside = mkdtempSync(join(tmpdir(), 'skelevo-run-dir-outside-'));
-    const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '3', '--population', '4', '--workers', '1', '--quiet', '--out', join(outside, 'target')], { encoding: 'utf8' });
+    const r = await skelevo(['evolve', '--preset', 'mudfish', '--generations', '3', '--population', '4', '--workers', '1', '--quiet', '--out', join(outside, 'target')]);
     expect(r.status, r.stderr).toBe(0);
     run = join(outside, 'target');
     cpSync(run, join(runsDir, 'plain'), { recursive: true });

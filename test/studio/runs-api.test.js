@@ -9,13 +9,11 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, existsSync, cpSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { spawnSync } from 'node:child_process';
 import { startStudio } from '../../lib/node/studio/server.js';
 import { loadPreset } from '../../lib/node/runs/presets.js';
 import { call, readEvents } from './http.js';
+import { runSkelevo as skelevo } from '../support/cli.js';
 
-const BIN = fileURLToPath(new URL('../../bin/skelevo.js', import.meta.url));
 /** What skelevo writes into a directory it makes for a run (lib/node/runs/run-files.js). */
 const mark = (dir) => writeFileSync(join(dir, '.skelevo-run'), '{"kind": "skelevo-run", "version": 1}');
 const withoutClock = (text) => text.trim().split('\n').map((l) => { const { seconds, ...r } = JSON.parse(l); return r; });
@@ -27,9 +25,9 @@ describe('studio runs on disk', () => {
   const start = async (options) => (await post('/api/runs', { skeleton: loadPreset('mudfish').document, options: { populationSize: 6, ...options } })).json();
   beforeAll(async () => {
     runsDir = mkdtempSync(join(tmpdir(), 'skelevo-studio-disk-'));
-    const cli = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-cli')], { encoding: 'utf8' });
+    const cli = await skelevo(['evolve', '--preset', 'mudfish', '--generations', '2', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-cli')]);
     expect(cli.status, cli.stderr).toBe(0);
-    const natural = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--fitness', 'natural', '--generations', '1', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-natural')], { encoding: 'utf8' });
+    const natural = await skelevo(['evolve', '--preset', 'mudfish', '--fitness', 'natural', '--generations', '1', '--population', '4', '--workers', '1', '--out', join(runsDir, 'mudfish-natural')]);
     expect(natural.status, natural.stderr).toBe(0);
     mkdirSync(join(runsDir, 'torn'));
     mark(join(runsDir, 'torn'));
@@ -48,7 +46,7 @@ describe('studio runs on disk', () => {
     writeFileSync(join(runsDir, 'annotated', 'notes.md'), 'seed 1 looked promising');
     // a run started again with --force: its earlier files are in replaced-1/
     for (const extra of [[], ['--force']]) {
-      const r = spawnSync(process.execPath, [BIN, 'evolve', '--preset', 'mudfish', '--generations', '1', '--population', '2', '--workers', '1', '--quiet', ...extra, '--out', join(runsDir, 'twice')], { encoding: 'utf8' });
+      const r = await skelevo(['evolve', '--preset', 'mudfish', '--generations', '1', '--population', '2', '--workers', '1', '--quiet', ...extra, '--out', join(runsDir, 'twice')]);
       expect(r.status, r.stderr).toBe(0);
     }
     mkdirSync(join(runsDir, 'notes'));
