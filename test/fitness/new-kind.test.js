@@ -32,7 +32,7 @@ describe('a new fitness profile: one file and its registry line', () => {
     expect(copy.changed.filter((f) => !copy.generated.has(f))).toEqual(['lib/fitness/farthest.js', 'lib/fitness/index.js']);
 
     const listed = copy.node(['--input-type=module', '-e', `
-      const { registryDescriptors } = await import('./lib/core.js');
+      const { registryDescriptors } = await import('./lib/core-internals.js');
       const { RUN_FIELDS } = await import('./studio/run-options.js');
       const kind = registryDescriptors().fitness.find((c) => c.name === 'farthest');
       console.log(JSON.stringify({ kind, choices: RUN_FIELDS.find((f) => f.key === 'fitness').choices.map((c) => c.value) }));`]);

@@ -68,7 +68,7 @@ describe('a new optimizer: one file and its registry line', () => {
     expect(config.properties.randomSearch.properties.draws).toMatchObject({ type: 'integer', minimum: 1, maximum: 3, default: 1 });
 
     const listed = copy.node(['--input-type=module', '-e', `
-      const { registryDescriptors, resolveConfig } = await import('./lib/core.js');
+      const { registryDescriptors, resolveConfig } = await import('./lib/core-internals.js');
       let refused;
       try { resolveConfig({ optimizer: 'random', randomSearch: { draws: 4 } }); } catch (e) { refused = \`\${e.path}: \${e.message}\`; }
       const { RUN_FIELDS } = await import('./studio/run-options.js');
