@@ -59,7 +59,7 @@ export const REPLAY_TABLES = [
         return Object.entries(f).map(([t, v]) => [t, pts(v), '']);
       }
       const w = { ...profile.weights, ...elite?.config?.fitnessWeights };
-      if (profile.name !== 'report') return [...profileRows(profile, f, w), ['total', pts(f.total), 'the sum, which the run ranks by']];
+      if (profile.name !== DEFAULT_CONFIG.fitness) return [...profileRows(profile, f, w), ['total', pts(f.total), 'the sum, which the run ranks by']];
       const dt = elite?.config?.timeStep ?? DEFAULT_CONFIG.timeStep;
       const goal = elite?.skeleton?.goal?.distance;
       const perMetre = goal > 0 ? w.goal / goal : NaN;

@@ -11,7 +11,7 @@ import { readRunOptions, showProblem, describeProblem, showRunOptions } from './
 import { goalWords } from './goal-words.js';
 import { HOME } from './home.js';
 import { download } from './downloads.js';
-import { OPTIMIZERS } from '../lib/core-internals.js';
+import { OPTIMIZERS, DEFAULT_CONFIG } from '../lib/core-internals.js';
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v) => (v === null || v === undefined ? '–' : points(v));
@@ -33,7 +33,7 @@ function setupOf(s) {
   if (!s.config) return '–';
   const c = s.config;
   const ground = s.terrain ? `${s.terrain.kind}${s.terrain.seed !== undefined ? ` ${s.terrain.seed}` : ''}` : '';
-  return [c.optimizer, c.controller, ground, c.task !== 'distance' && c.task, c.fitness !== 'report' && c.fitness].filter(Boolean).join(' · ');
+  return [c.optimizer, c.controller, ground, c.task !== DEFAULT_CONFIG.task && c.task, c.fitness !== DEFAULT_CONFIG.fitness && c.fitness].filter(Boolean).join(' · ');
 }
 
 /** A skeleton document less its world.terrain (and a world left empty by that). */

@@ -21,9 +21,14 @@ import { brief } from '../support/brief.js';
  *   whether the task is done, after the last step
  * @property {number} goalTerm  the raw value of its terms' weighted sum when just done, per unit
  *   weight of its first term (for the level plots mark)
+ * @property {(model: import('../creature/skeleton.js').SkeletonModel, terrain: import('../terrain/index.js').Terrain | null) => string | null} [groundFault]
+ *   what ground it needs, when the model's ground cannot serve it (checked before a run starts); null: it can
  * @property {{ subject: string, goal: string, mark: string, ring: string }} [words]  what its goal is called where it is
  *   not the goal line (lib/fitness/goal-words.js): what is reached, what that means, an elite's mark, a cell's ring
  */
+
+/** The task a config without one runs: the one whose scoring is the profile's alone. */
+export const DEFAULT_TASK = 'distance';
 
 /** @type {Readonly<Record<string, Task>>} */
 export const TASKS = Object.freeze({
@@ -50,6 +55,7 @@ export const TASKS = Object.freeze({
     terms: Object.freeze({ climb: 100000 }),
     terrain: 'stairs',
     reached: (m, c) => c.climbHeight > 0 && m.climbed >= c.climbHeight,
+    groundFault: (model, terrain) => (climbHeight(model, terrain) <= 0 ? 'ground that rises between the creature and its goal line' : null),
     goalTerm: 1,
     words: Object.freeze({ subject: 'top of the stairs', goal: 'the top of the stairs', mark: '(top reached)', ring: 'reaches the top of the stairs' }),
   },
@@ -70,7 +76,7 @@ export const TASK_NAMES = Object.freeze(Object.keys(TASKS));
  * @param {{ file?: string }} [where]
  * @returns {Task}
  */
-export function resolveTask(name = 'distance', { file } = {}) {
+export function resolveTask(name = DEFAULT_TASK, { file } = {}) {
   const t = Object.hasOwn(TASKS, name) ? TASKS[name] : undefined;
   if (!t) throw new ConfigError(`expected one of ${TASK_NAMES.map((k) => JSON.stringify(k)).join(', ')}, found ${brief(name)}`, { path: 'task', file });
   return t;
@@ -87,7 +93,7 @@ const withTasks = new WeakMap();
  * @param {string} [taskName]
  * @returns {import('./index.js').FitnessProfile}
  */
-export function withTask(profile, taskName = 'distance') {
+export function withTask(profile, taskName = DEFAULT_TASK) {
   const task = resolveTask(taskName);
   const added = Object.keys(task.terms).filter((t) => !profile.terms.includes(t));
   if (added.length === 0) return profile;
@@ -130,13 +136,15 @@ export function withTask(profile, taskName = 'distance') {
 
 /**
  * Checks, before a run starts, that its task can be done on its ground:
- * climbing needs ground that rises between the start and the goal line.
+ * a task that needs some ground (the climb, ground that rises) says what it misses.
  * @param {import('../creature/skeleton.js').SkeletonModel} model
  * @param {string} taskName
  */
 export function checkTaskGround(model, taskName) {
-  if (taskName === 'climb' && climbHeight(model, terrainFor(model)) <= 0) {
-    throw new ConfigError(`the climb task needs ground that rises between the creature and its goal line, and ${model.world.terrain.kind} ground does not (try the terrain "${TASKS.climb.terrain}")`, { path: 'task' });
+  const task = resolveTask(taskName);
+  const fault = task.groundFault?.(model, terrainFor(model));
+  if (fault) {
+    throw new ConfigError(`the ${taskName} task needs ${fault}, and ${model.world.terrain.kind} ground does not (try the terrain "${task.terrain}")`, { path: 'task' });
   }
 }
 

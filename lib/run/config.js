@@ -3,7 +3,7 @@
 import { ConfigError } from '../support/errors.js';
 import { SIMULATION_DEFAULTS } from '../simulation/simulate.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveProfile, reportProfile, TERMS, PROFILES, LEGACY_PROFILES } from '../fitness/index.js';
-import { TASK_NAMES, resolveTask } from '../fitness/tasks.js';
+import { TASK_NAMES, DEFAULT_TASK, resolveTask } from '../fitness/tasks.js';
 import { GA_DEFAULTS, GA_RUN_SETTINGS } from '../optimizers/ga/genetic-algorithm.js';
 import { OPTIMIZERS, OPTIMIZER_NAMES } from '../optimizers/index.js';
 import { checkOptions, integerIn, numberIn, boolean, oneOf, plainObject, seedRule, isPlainObject } from '../support/options.js';
@@ -93,7 +93,7 @@ export const DEFAULT_CONFIG = Object.freeze({
   fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
   stopAtGoal: false,
-  task: 'distance',
+  task: DEFAULT_TASK,
   terrainSamples: SIMULATION_DEFAULTS.terrainSamples,
   optimizer: 'ga',
   controller: DEFAULT_CONTROLLER,
@@ -274,7 +274,7 @@ export function simulationOptions(config) {
   const sim = { timeStep, velocityIterations, positionIterations, maxSteps, motorStrength, fitness, fitnessWeights };
   if ((config.jointSpeed ?? 0) > 0) sim.jointSpeed = config.jointSpeed;
   // the distance task on one track adds none either
-  if ((config.task ?? 'distance') !== 'distance') sim.task = config.task;
+  if ((config.task ?? DEFAULT_TASK) !== DEFAULT_TASK) sim.task = config.task;
   if ((config.terrainSamples ?? 1) !== 1) sim.terrainSamples = config.terrainSamples;
   // MAP-Elites places individuals by behaviour measured where they are
   // simulated: the names travel with the simulation settings to every worker.

@@ -7,7 +7,7 @@ import { createControllerFor } from '../controllers/index.js';
 import { createSenses } from '../controllers/senses.js';
 import { drawPerturbations } from './perturbation.js';
 import { DEFAULT_FITNESS_WEIGHTS, resolveScoring } from '../fitness/index.js';
-import { resolveTask } from '../fitness/tasks.js';
+import { resolveTask, DEFAULT_TASK } from '../fitness/tasks.js';
 import { termContext } from '../fitness/terms.js';
 import { terrainFor, sampleSeeds } from '../creature/ground.js';
 import { createRecorder } from './trajectory.js';
@@ -57,7 +57,7 @@ export const SIMULATION_DEFAULTS = Object.freeze({
   motorStrength: 10,
   fitness: 'report',
   fitnessWeights: DEFAULT_FITNESS_WEIGHTS,
-  task: 'distance',
+  task: DEFAULT_TASK,
   terrainSamples: 1,
 });
 
@@ -307,8 +307,8 @@ function simulateOn(engine, model, chromosome, o, seed) {
 
     if (!failed && exploded()) failed = 'physics-explosion';
     const fitness = failed ? profile.failed(o.fitnessWeights, { maxSteps: o.maxSteps }) : scorer.finish(m);
-    // The task says what "done" is; for the distance task, the goal line.
-    const goalReached = o.task === 'distance' ? m.goalReached : task.reached(m, termContext(model, run));
+    // The task says what "done" is (the default task, the goal line).
+    const goalReached = task.reached(m, termContext(model, run));
     /** @type {SimulationResult} */
     const result = { fitness, steps: m.step, goalReached, headTouched: m.headTouched, maxDistance: m.maxDistance, finalDistance: m.distance };
     if (failed) result.failed = failed;
