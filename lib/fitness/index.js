@@ -38,6 +38,10 @@ export { TASKS, TASK_NAMES, withTask } from './tasks.js';
  * @property {Readonly<Record<string, string>>} [descriptions]  what each of its own terms measures (the
  *   term library's describe themselves)
  * @property {boolean} [judgesWalk]  its elites are judged as walks (lib/gait/walk.js) on their replay
+ * @property {boolean} [judgesOwnReplay]  the walk judged is the elite's own replay, the whole evaluation
+ *   (else it is watched for a fixed time with its goal out of reach, lib/run/replay.js's judgeWalk)
+ * @property {number} [settle]  s at the start of its elites' replays spent standing up, the same in every
+ *   elite of a run: a film of them skips it
  * @property {boolean} [goalIsMarker]  nothing ends at the goal distance: it scores a walk of so many seconds,
  *   and the line there is a marker the head passes (lib/fitness/goal-words.js)
  * @property {number} [budget]  the evaluations a run of it gets unless it sets a budget or a generation count

@@ -4,6 +4,8 @@
 // versions.js). Its target speed's Froude number takes h as the torso's
 // starting height, it has no effort term, and it scores against the walk
 // bars of that time (below, frozen). Everything else: lib/fitness/locomotion.js.
+// Its registry entry and scorer repeat much of locomotion.js's on purpose, not
+// imported: a change made there for new runs must never reach the files this replays.
 //
 // What follows is that profile's own description: walk for as long as you are watched, at a
 // natural speed. An evaluation lasts a fixed time (its `seconds` setting),
@@ -110,6 +112,8 @@ export const locomotionV1Profile = Object.freeze({
     form: 'minus how far the motion after its first 2 s misses a natural walk\'s bars (RMS tilt, fastest Froude number, head bob, head low point): each miss as a share of its bar, capped at 1, summed, plus 0.25 when any is missed; 0 when all are cleared',
   }),
   needs: Object.freeze({ torso: true }),
+  // Neither judgesOwnReplay nor settle: its elites' walk verdicts were recorded watching them
+  // for the default seconds with the goal out of reach, and their films start at 0 s.
   judgesWalk: true,
   goalIsMarker: true,
   /** legacy: a run may not name it, only the files that recorded it */

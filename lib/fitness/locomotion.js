@@ -160,6 +160,10 @@ export const locomotionProfile = Object.freeze({
   needs: Object.freeze({ torso: true, effort: true }),
   /** Its elites get a walk verdict (lib/gait/walk.js) on their replay of the whole time. */
   judgesWalk: true,
+  /** The walk judged is its own replay, the whole evaluation. */
+  judgesOwnReplay: true,
+  /** Its elites' first seconds are the stand-up from the drawn pose, the same in every elite of a run. */
+  settle: LOCOMOTION_SETTLE,
   goalIsMarker: true,
   settings: Object.freeze({ key: 'locomotion', defaults: LOCOMOTION_DEFAULTS, rules: LOCOMOTION_RULES }),
   /** The evaluations a run gets unless it sets a budget or a generation count: what bench:locomotion measures. */

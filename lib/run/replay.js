@@ -5,7 +5,7 @@ import { simulationOptions } from './config.js';
 import { ReplayMismatchError, ConfigError } from '../support/errors.js';
 import { seedRule } from '../support/options.js';
 import { SEEDED_KINDS } from '../terrain/index.js';
-import { reportProfile } from '../fitness/index.js';
+import { reportProfile, resolveProfile } from '../fitness/index.js';
 import { sameEngine, describeEngine, engineIdentity } from '../simulation/engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from '../support/runtime.js';
 import { walkVerdict } from '../gait/walk.js';
@@ -144,8 +144,7 @@ export function judgeWalk(doc, engine, { file, seconds = LOCOMOTION_DEFAULTS.sec
   const elite = parseEliteDocument(doc, { file });
   const gravity = gravityOf(elite.model);
   const sim = simulationOptions(elite.config);
-  const own = typeof elite.config.fitness === 'string' && elite.config.fitness === 'locomotion';
-  if (own) {
+  if (resolveProfile(elite.config.fitness).judgesOwnReplay) {
     const t = trajectory?.every === 1 && trajectory.contacts ? trajectory : simulate(engine, elite.model, elite.chromosome, { ...sim, recordEvery: 1, contacts: true }).trajectory;
     return walkVerdict(/** @type {any} */ (t), { seconds: elite.config.maxSteps * elite.config.timeStep, gravity });
   }

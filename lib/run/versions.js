@@ -19,6 +19,8 @@ export const FEET_FORMAT = Object.freeze({ elite: 4, checkpoint: 4, config: 3 })
  * @returns {C}
  */
 export function recordedConfig(config, kind, version) {
+  // Tied to the names by nature: files from before FEET_FORMAT said "locomotion" and meant the
+  // profile now named locomotion-v1, so this one migration reads a profile's name, and no property could stand in.
   if (config && typeof config === 'object' && config.fitness === 'locomotion' && typeof version === 'number' && version < FEET_FORMAT[kind]) {
     return /** @type {C} */ ({ ...config, fitness: 'locomotion-v1' });
   }

@@ -9,7 +9,7 @@ import { loadCanvas } from './canvas.js';
 import { encodeGifFrames, checkGifFps, RENDER_DEFAULTS } from './render-chunks.js';
 import { renderThreads, renderChunks } from './render-threads.js';
 import { clipTrajectory } from '../../simulation/trajectory.js';
-import { LOCOMOTION_SETTLE } from '../../fitness/locomotion.js';
+import { resolveProfile } from '../../fitness/index.js';
 import { ConfigError } from '../../support/errors.js';
 import { refuseUnknown } from '../../support/options.js';
 
@@ -17,18 +17,19 @@ import { refuseUnknown } from '../../support/options.js';
 export const FILM_DEFAULTS = Object.freeze({ seconds: 2, holdEnd: 0.5, width: 480, height: 270, fps: 30 });
 
 /**
- * Where an elite's clip starts, s into its replay. A locomotion elite's first
- * seconds are its stand-up from the drawn pose, the same in every elite of a
- * run; its gait is what the profile judges from LOCOMOTION_SETTLE on, and what
+ * Where an elite's clip starts, s into its replay. A profile that declares a
+ * settle (locomotion) has its elites stand up from the drawn pose first, the
+ * same in every elite of a run; the gait it judges comes after, and is what
  * the film shows, as much of it as the replay holds.
  * @param {import('../../run/elite.js').ParsedElite} elite
  * @param {import('../../simulation/trajectory.js').Trajectory} t
  * @param {number} seconds  the clip's length
  */
 export function filmStart(elite, t, seconds) {
-  if (elite.config.fitness !== 'locomotion') return 0;
+  const settle = resolveProfile(elite.config.fitness).settle;
+  if (!settle) return 0;
   const duration = t.steps[t.frameCount - 1] * t.timeStep;
-  return Math.max(0, Math.min(LOCOMOTION_SETTLE, duration - seconds));
+  return Math.max(0, Math.min(settle, duration - seconds));
 }
 
 /**
