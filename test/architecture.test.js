@@ -4,6 +4,10 @@ import { readdirSync, readFileSync, existsSync } from 'node:fs';
 import { join, dirname, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { moduleGraph, withoutComments } from './support/module-graph.js';
+import { OPTIMIZER_NAMES } from '../lib/optimizers/index.js';
+import { CONTROLLER_NAMES } from '../lib/controllers/index.js';
+import { PROFILES, LEGACY_PROFILES } from '../lib/fitness/index.js';
+import { TASK_NAMES } from '../lib/fitness/tasks.js';
 
 const LIB = fileURLToPath(new URL('../lib/', import.meta.url));
 /** lib/'s entries that import Node modules: skelevo and skelevo/internals. */
@@ -133,6 +137,42 @@ describe('architecture', () => {
     expect(files.length).toBeGreaterThan(100);
     const byName = new RegExp(`\\b${kind}\\s*[!=]==?\\s*['"]|\\b${kind}\\s*\\?\\?\\s*['"][a-z]`);
     for (const f of files) expect(withoutComments(readFileSync(f, 'utf8')), f).not.toMatch(byName);
+  });
+
+  // Each kind's name as a literal compared (=== 'x', 'x' !==, case 'x':) anywhere but its own file or
+  // folder: the comparisons the variable-named guard above cannot see (elite.config.fitness, c.task).
+  const KINDS = {
+    optimizer: { names: () => OPTIMIZER_NAMES, own: (n) => [join(LIB, 'optimizers', n) + sep] },
+    controller: { names: () => CONTROLLER_NAMES, own: (n) => [join(LIB, 'controllers', n) + sep, join(LIB, 'controllers', `${n}.js`)] },
+    'fitness profile': { names: () => [...Object.keys(PROFILES), ...Object.keys(LEGACY_PROFILES)], own: (n) => [join(LIB, 'fitness', `${n}.js`)] },
+    task: { names: () => TASK_NAMES, own: () => [join(LIB, 'fitness', 'tasks.js')] },
+  };
+  // Where the same word is another thing's name, or a name is read on purpose: file → names, and why.
+  const NOT_A_KIND = {
+    // a gait measure called distance, the chart's metre axis: not the task
+    [join('studio', 'fitness-chart.js')]: ['distance'],
+    // files written before FEET_FORMAT called locomotion-v1 "locomotion": the migration reads the name
+    [join('lib', 'run', 'versions.js')]: ['locomotion'],
+  };
+
+  it.each(Object.keys(KINDS))('no file but its own compares a %s\'s name: what differs, its registry entry declares', (kind) => {
+    const ROOT = fileURLToPath(new URL('../', import.meta.url));
+    const generated = join(LIB, 'generated') + sep;
+    const files = [LIB, join(ROOT, 'studio'), join(ROOT, 'bin'), join(ROOT, 'adapters')].flatMap(walk).filter((f) => !f.startsWith(generated));
+    const names = KINDS[kind].names();
+    expect(names.length).toBeGreaterThan(1);
+    const found = [];
+    for (const name of names) {
+      const q = `['"]${name.replace(/-/g, '\\-')}['"]`;
+      const compared = new RegExp(`[!=]==?\\s*${q}|${q}\\s*[!=]==?|\\bcase\\s+${q}\\s*:`);
+      const own = KINDS[kind].own(name);
+      for (const f of files) {
+        if (own.some((o) => (o.endsWith(sep) ? f.startsWith(o) : f === o))) continue;
+        if (NOT_A_KIND[f.slice(ROOT.length)]?.includes(name)) continue;
+        if (compared.test(withoutComments(readFileSync(f, 'utf8')))) found.push(`${f.slice(ROOT.length)}: ${name}`);
+      }
+    }
+    expect(found).toEqual([]);
   });
 
   it('the library never prints: no console, no process.stdout or stderr under lib/ (the CLI prints what it reports)', () => {
