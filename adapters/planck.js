@@ -58,6 +58,19 @@ export const name = 'planck';
 /** @param {string} what @param {Record<string, unknown>} values */
 const checkFinite = (what, values) => check(name, what, values);
 
+/**
+ * A body's pose or velocity as readPose and readVelocity lay it out: x, y, then the angle or its rate.
+ * @param {Float64Array} out
+ * @param {number} offset
+ * @param {{ x: number, y: number }} v
+ * @param {number} a
+ */
+const putState = (out, offset, v, a) => {
+  out[offset] = v.x;
+  out[offset + 1] = v.y;
+  out[offset + 2] = a;
+};
+
 /** @type {PlanckModule | undefined} */
 let planck;
 /** @type {string | undefined} */
@@ -93,7 +106,7 @@ function createWorld(pl, def) {
   let world = new pl.World({ gravity: pl.Vec2(def.gravity[0], def.gravity[1]) });
   /** @type {ReturnType<typeof registry<PlanckBody, PlanckRevoluteJoint>>} */
   const ids = registry(name);
-  const { bodies, joints, body, joint, alive } = ids;
+  const { bodies, joints, body, joint, alive, groundCall } = ids;
   /** @type {PlanckBody | null} */
   let ground = null;
   /** @type {PlanckBody | null} */
@@ -120,14 +133,12 @@ function createWorld(pl, def) {
 
   return {
     addGround({ friction }) {
-      alive('addGround');
-      checkFinite('addGround', { friction });
+      groundCall('addGround', friction);
       ground ??= world.createBody({ type: 'static' });
       ground.createFixture(new pl.Edge(pl.Vec2(-1e4, 0), pl.Vec2(1e4, 0)), { friction, density: 0 });
     },
     addTerrain({ points, friction, obstacle = false }) {
-      alive('addTerrain');
-      checkFinite('addTerrain', { friction });
+      groundCall('addTerrain', friction);
       checkTerrainPoints(name, points);
       const body = obstacle ? (obstacles ??= world.createBody({ type: 'static' })) : (ground ??= world.createBody({ type: 'static' }));
       // planck's chains collide on both sides, so their direction does not
@@ -173,17 +184,11 @@ function createWorld(pl, def) {
     getJointSpeed(id) { return joint(id, 'getJointSpeed').getJointSpeed(); },
     readPose(id, out, offset) {
       const b = body(id, 'readPose');
-      const p = b.getPosition();
-      out[offset] = p.x;
-      out[offset + 1] = p.y;
-      out[offset + 2] = b.getAngle();
+      putState(out, offset, b.getPosition(), b.getAngle());
     },
     readVelocity(id, out, offset) {
       const b = body(id, 'readVelocity');
-      const v = b.getLinearVelocity();
-      out[offset] = v.x;
-      out[offset + 1] = v.y;
-      out[offset + 2] = b.getAngularVelocity();
+      putState(out, offset, b.getLinearVelocity(), b.getAngularVelocity());
     },
     getMotorTorque(id) {
       // planck reports the motor's impulse over the step; times 1/dt is the torque.

@@ -148,7 +148,7 @@ function createWorld(box2d, scratch, def) {
 
   // Body and joint pointers by id; `alive` refuses calls after destroy().
   const ids = registry(name);
-  const { bodies, joints, alive } = ids;
+  const { bodies, joints, alive, groundCall } = ids;
   // Each body's position and linear velocity as HEAPF32 indices. The heap
   // view is replaced when WASM memory grows (a step may allocate contacts);
   // the old one is then detached and reads undefined, which is the sign to
@@ -254,8 +254,7 @@ function createWorld(box2d, scratch, def) {
 
   return {
     addGround({ friction }) {
-      alive('addGround');
-      checkFinite('addGround', { friction });
+      groundCall('addGround', friction);
       if (ground === -1) ground = createBody(world, scratch.staticDef);
       setVec(scratch.vecA, -1e4, 0);
       setVec(scratch.vecB, 1e4, 0);
@@ -264,8 +263,7 @@ function createWorld(box2d, scratch, def) {
     },
 
     addTerrain({ points, friction, obstacle = false }) {
-      alive('addTerrain');
-      checkFinite('addTerrain', { friction });
+      groundCall('addTerrain', friction);
       checkTerrainPoints(name, points);
       let b;
       if (obstacle) b = obstacles === -1 ? (obstacles = createBody(world, scratch.staticDef)) : obstacles;

@@ -84,6 +84,10 @@ export function registry(engine) {
   /** @type {J[]} */
   const joints = [];
   let destroyed = false;
+  /** @param {string} what */
+  const alive = (what) => {
+    if (destroyed) throw new Error(`${engine} ${what}: world was destroyed`);
+  };
   return {
     bodies,
     joints,
@@ -99,9 +103,15 @@ export function registry(engine) {
       if (j === undefined) throw unknownId(engine, what, 'joint', id);
       return j;
     },
-    /** @param {string} what */
-    alive(what) {
-      if (destroyed) throw new Error(`${engine} ${what}: world was destroyed`);
+    alive,
+    /**
+     * What addGround and addTerrain check first, in this order: the world, then the friction.
+     * @param {string} what
+     * @param {number} friction
+     */
+    groundCall(what, friction) {
+      alive(what);
+      checkFinite(engine, what, { friction });
     },
     /** @returns {boolean} whether this call destroyed it (false if it already was) */
     destroy() {
