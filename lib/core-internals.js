@@ -42,7 +42,7 @@ export { RUN_FLAGS, flagForPath, configFromFlags } from './run/run-flags.js';
 export { LIMITS, LIMIT_PROFILES } from './support/limits.js';
 export { createInlineEvaluator } from './run/evaluator.js';
 export { createViewGate, VIEW_WAIT_MS } from './run/view-gate.js';
-export { createEliteDocument } from './run/elite.js';
+export { createEliteDocument, eliteLine } from './run/elite.js';
 export { assertReplayMatches, judgeWalk, FITNESS_TERMS } from './run/replay.js';
 export { replayReply, packTrajectory } from './run/replay-reply.js';
 export { encodeGifFrames, STUDIO_GIF } from './render/gif.js';

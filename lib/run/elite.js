@@ -62,6 +62,19 @@ export function createEliteDocument({ model, elite, config, engine }) {
 }
 
 /**
+ * An improved elite's line in elites.jsonl: what differs from elite to elite
+ * of one run (the skeleton, config and engine are the run's, in elite.json).
+ * Here, in the core, so that a run written by the page's own loop has the same lines.
+ * @param {{ generation?: number, chromosome: number[], fitness: unknown, goalReached: boolean, steps: number, gait?: unknown, body?: unknown, skeleton?: unknown }} doc
+ */
+export function eliteLine(doc) {
+  const { generation, chromosome, fitness, goalReached, steps, gait } = doc;
+  // an evolving body differs from elite to elite too: a film shows it change
+  const body = doc.body ? { skeleton: doc.skeleton, body: doc.body } : {};
+  return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome, ...body };
+}
+
+/**
  * @typedef {object} ParsedElite  an elite document, checked and ready to replay
  * @property {import('../creature/skeleton.js').SkeletonModel} model
  * @property {number[]} chromosome

@@ -17,7 +17,7 @@ import { checkWorkersOption } from '../evaluation/worker-count.js';
 import { collectRun, runIsComplete, budgetSpent, NODE_ONLY } from '../../run/evolve.js';
 import { keepsChampions } from '../../run/champions.js';
 import { refuseUnknown } from '../../support/options.js';
-import { createEliteDocument } from '../../run/elite.js';
+import { createEliteDocument, eliteLine } from '../../run/elite.js';
 import { VERSION } from '../../support/version.js';
 import { appendJsonLine, readJsonFile, writeJsonAtomic, ensureDirectory, createEmptyFile, truncateFile } from '../io/files.js';
 import { RUN_FILES, RUN_MARKER, holdsRun, isMarkedRun, writeRunMarker, runFilesOf, runFilesState } from './run-files.js';
@@ -360,18 +360,6 @@ function refuseRunParts(runOptions) {
   if (part) throw new ConfigError('is part of a run request: give it to prepareRun() and pass its result as runEvolution({ run })', { path: part });
   if (o.run === undefined) throw new ConfigError('required: the run from prepareRun() (runEvolution({ run: await prepareRun({ model, config, outDir }) }))', { path: 'run' });
   if (!isPreparedRun(o.run)) throw new ConfigError('expected a run from prepareRun()', { path: 'run' });
-}
-
-/**
- * An improved elite's line in elites.jsonl: what differs from elite to elite
- * of one run (the skeleton, config and engine are the run's, in elite.json).
- * @param {ReturnType<typeof createEliteDocument>} doc
- */
-export function eliteLine(doc) {
-  const { generation, chromosome, fitness, goalReached, steps, gait } = doc;
-  // an evolving body differs from elite to elite too: a film shows it change
-  const body = doc.body ? { skeleton: doc.skeleton, body: doc.body } : {};
-  return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome, ...body };
 }
 
 /**
