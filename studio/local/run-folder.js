@@ -7,7 +7,7 @@
 // as one of their own, and, from its checkpoint.json (sealed as
 // lib/node/documents/checkpoint-integrity.js seals one, with SubtleCrypto's
 // SHA-256), `skelevo evolve --resume` continues it.
-import { VERSION, engineIdentity, runtimeIdentity } from '../../lib/core-internals.js';
+import { VERSION, engineIdentity, runtimeIdentity, eliteLine } from '../../lib/core-internals.js';
 
 /** config.json's and checkpoint.json's versions, as lib/node/runs/run.js writes them (CONFIG_FILE_VERSION, CHECKPOINT_FORMAT_VERSION). */
 export const CONFIG_FILE_VERSION = 3;
@@ -34,14 +34,6 @@ async function sealed(doc, files) {
 }
 
 const pretty = (/** @type {unknown} */ v) => `${JSON.stringify(v, null, 2)}\n`;
-
-/** An elite's line in elites.jsonl: what differs from elite to elite of one run (as run.js's eliteLine). */
-/** @param {{ generation: number, chromosome: number[], fitness: unknown, goalReached: boolean, steps: number, gait?: unknown, body?: unknown, skeleton?: unknown }} doc */
-export function eliteLine(doc) {
-  const { generation, chromosome, fitness, goalReached, steps, gait } = doc;
-  const body = doc.body ? { skeleton: doc.skeleton, body: doc.body } : {};
-  return { generation, fitness, goalReached, steps, ...(gait ? { gait } : {}), chromosome, ...body };
-}
 
 /**
  * @param {{ record: any, model: any, config: any, reports: object[], elites: any[], champions?: object[], engine: any, checkpoint?: { generation: number, state: any } | null, archive?: object | null }} run
