@@ -1,3 +1,4 @@
+// @ts-check
 // The live fitness chart of the run the page shows. Once the elite reaches
 // the goal its total sits near the goal level (100,000 by default) while the
 // worst are thousands below, so the gains that remain (a few points of time
@@ -15,9 +16,17 @@ const BANDS = 6;
 const BAND_FILL = { score: ['rgba(43, 108, 176, 0.12)', 'rgba(43, 108, 176, 0.28)'], distance: ['rgba(192, 86, 33, 0.12)', 'rgba(192, 86, 33, 0.28)'] };
 /** the share of the elite's generations (from the goal's first on) the zoomed axis may clip below it */
 const ZOOM_QUANTILE = 0.1;
-const fmt = (v) => v.toLocaleString('en-US', { maximumFractionDigits: 1 });
+const fmt = (/** @type {number} */ v) => v.toLocaleString('en-US', { maximumFractionDigits: 1 });
 /** a spread's percentiles, in SPREAD_PERCENTILES' order (lib/run/spread.js), by name */
 const P = { p10: 0, p25: 1, p75: 3, p90: 4 };
+
+/** @typedef {'score' | 'distance'} Measure */
+/** @typedef {keyof typeof P} Percentile */
+/**
+ * @typedef {object} ChartDataset  one line of the chart, as Chart.js holds it (the band ones say which)
+ * @property {(number | null)[]} data
+ * @property {{ measure: Measure, p: Percentile }} [band]
+ */
 
 /**
  * The band datasets of one measure: the upper edge of each band fills down to
@@ -28,6 +37,11 @@ const P = { p10: 0, p25: 1, p75: 3, p90: 4 };
  */
 function bandDatasets(measure, first) {
   const axis = measure === 'distance' ? { yAxisID: 'm' } : {};
+  /**
+   * @param {Percentile} p
+   * @param {number} [fill]  the dataset index it fills down to
+   * @param {string} [colour]
+   */
   const edge = (p, fill, colour) => ({
     label: `${measure} ${p}`, data: [], ...axis, pointRadius: 0, borderWidth: 0, spanGaps: true, order: 1,
     borderColor: 'transparent', backgroundColor: colour ?? 'transparent', fill: fill ?? false, band: { measure, p },
@@ -45,6 +59,7 @@ function bandDatasets(measure, first) {
 export function createFitnessChart(canvas, viewSelect) {
   const Chart = /** @type {any} */ (window).Chart;
   // the run's goal level, or null under a profile whose scores go past the goal (no line, no legend entry)
+  /** @type {number | null} */
   let goal = null;
   /** metres each generation's champion walked, by generation, as the page measured them */
   const walked = new Map();
@@ -73,6 +88,10 @@ export function createFitnessChart(canvas, viewSelect) {
     },
   });
   // (Chart.js calls it while the chart is being built, so it reads the data it is given, not `chart`)
+  /**
+   * @param {{ datasetIndex: number }} item
+   * @param {{ datasets: ChartDataset[] }} data
+   */
   function legendShows(item, data) {
     const i = item.datasetIndex;
     if (i === 4) return goal !== null;
@@ -82,8 +101,9 @@ export function createFitnessChart(canvas, viewSelect) {
     // chart is 140 px high), once a generation has its spread (runs from before it have none)
     return !band || (band.p === 'p75' && band.measure === 'score' && values.some((v) => v !== null));
   }
+  /** @type {number | null} the index of the first generation that reached the goal */
   let firstGoal = null;
-  const metresData = () => chart.data.labels.map((g) => walked.get(g) ?? null);
+  const metresData = () => chart.data.labels.map((/** @type {number} */ g) => walked.get(g) ?? null);
   let describe = () => 'no run yet';
 
   function applyView() {
@@ -125,7 +145,11 @@ export function createFitnessChart(canvas, viewSelect) {
 
   return {
     chart,
-    /** Empties the chart for a run whose goal level is `goalLevel`. */
+    /**
+     * Empties the chart for a run whose goal level is `goalLevel`.
+     * @param {number | null} goalLevel
+     * @param {string} [label]
+     */
     reset(goalLevel, label = 'no run yet') {
       goal = goalLevel;
       firstGoal = null;
@@ -137,17 +161,25 @@ export function createFitnessChart(canvas, viewSelect) {
       describe = () => label;
       applyView();
     },
+    /**
+     * @param {import('../lib/run/evolve.js').GenerationReport} g
+     * @param {number | null} [planned]  the generations the run plans (null: not known)
+     */
     add(g, planned) {
       chart.data.labels.push(g.generation);
       const [elite, best, mean, worst, goalLine] = chart.data.datasets;
       elite.data.push(g.elite); best.data.push(g.best); mean.data.push(g.mean); worst.data.push(g.worst); goalLine.data.push(goal);
-      for (const d of chart.data.datasets.slice(BANDS)) d.data.push(g.spread?.[d.band.measure]?.[P[d.band.p]] ?? null);
+      for (const d of /** @type {Required<ChartDataset>[]} */ (chart.data.datasets.slice(BANDS))) d.data.push(g.spread?.[d.band.measure]?.[P[d.band.p]] ?? null);
       chart.data.datasets[METRES].data.push(walked.get(g.generation) ?? null);
       if (firstGoal === null && g.goalReached) firstGoal = chart.data.labels.length - 1;
       const done = chart.data.labels.length;
       describe = () => `elite ${fmt(g.elite)} after ${done}${planned ? ` of ${planned}` : ''} generations`;
     },
-    /** Generation `generation`'s champion walked `metres` (measured in the page). */
+    /**
+     * Generation `generation`'s champion walked `metres` (measured in the page).
+     * @param {number} generation
+     * @param {number} metres
+     */
     measured(generation, metres) {
       if (walked.get(generation) === metres) return;
       walked.set(generation, metres);
@@ -155,6 +187,7 @@ export function createFitnessChart(canvas, viewSelect) {
     },
     /** The furthest walk measured so far: { generation, metres }, or null. */
     furthest() {
+      /** @type {{ generation: number, metres: number } | null} */
       let far = null;
       for (const [generation, metres] of walked) if (!far || metres > far.metres) far = { generation, metres };
       return far;
