@@ -16,9 +16,9 @@
  * @property {unknown} walk
  * @property {string} caption
  * @property {string} where
- * @property {number | null} replayedIn
+ * @property {string | null} replayedIn  where it was replayed: 'browser' or 'server'
  * @property {boolean | undefined} matches
- * @property {{ kind: string, seed: number } | null} terrain
+ * @property {{ kind: string, seed: number | null } | null} terrain  seed: null for a terrain drawn without one
  */
 
 /**

@@ -1,3 +1,4 @@
+// @ts-check
 // The replay panel: one elite at a time, of the run the page shows or
 // imported. What the list selects, what the canvas draws, the caption and the
 // tables all come from one `shown` elite, set in one place (show()), and each
@@ -20,11 +21,48 @@ import { goalWords } from './goal-words.js';
 import { replayInPage, PageReplayUnavailable, PageReplayRefused } from './page-replay.js';
 import { HOME } from './home.js';
 import { points } from './format.js';
+import { byId } from './dom.js';
+
+/** @typedef {import('./replay-tables.js').Shown} Shown */
+/**
+ * @typedef {object} Difference  a fitness term that replayed otherwise than recorded
+ * @property {string} term
+ * @property {unknown} recorded
+ * @property {unknown} replayed
+ */
+/**
+ * @typedef {Shown & {
+ *   trajectory: import('../lib/simulation/trajectory.js').Trajectory,
+ *   name?: string, generation?: number, matches: boolean, differences: Difference[],
+ *   replayedIn?: string, pageCannot?: string,
+ *   footfalls?: ReturnType<typeof import('../lib/render/footfalls.js').footfallRuns> | null,
+ * }} Reply  a replayed elite, as this page (page-replay.js) or the server gives it
+ */
+/**
+ * @typedef {object} EntryBase
+ * @property {string} key
+ * @property {number} generation
+ * @property {{ total: number }} fitness  as recorded (an import's: as replayed)
+ * @property {boolean} [goalReached]
+ * @property {string} name
+ * @property {string} [runId]
+ * @property {Reply} [reply]  an import's, replayed once
+ */
+/**
+ * @typedef {EntryBase & ({ kind: 'run' | 'import' } | { kind: 'cell', cell: { index: number, label: string } })} Entry
+ *   an elite the list offers: a run's, an import, or a cell of a run's archive
+ */
+/**
+ * @typedef {Reply & { entry: Entry, plan: import('../lib/render/view.js').FramePlan,
+ *   diagram: import('../lib/render/footfalls.js').FootfallDiagram | null }} ShownElite
+ */
+/** @typedef {{ id: string, creature: string, task?: string, fitness?: string }} ShownRun  the run the page shows */
+/** @typedef {{ index: number, label: string, fitness: number, goalReached?: boolean }} ArchiveCell */
 
 const FPS = 30;
 const HOLD_END = 0.5;
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
-const $ = (id) => document.getElementById(id);
+const $ = byId;
 // points as every part of the page writes them (format.js)
 const fmt = points;
 /** where a reply replayed that this page did not: the server, or in the static page its own runner (on the page's thread) */
@@ -38,12 +76,12 @@ export function createReplay() {
   const size = autoSize(canvas, () => { if (shown) shown.plan = plan(shown.trajectory); drawNow(); });
   const feetCanvas = /** @type {HTMLCanvasElement} */ ($('footfalls'));
   const feetSize = autoSize(feetCanvas, () => drawNow());
-  /** the run whose elites the list offers */
+  /** @type {ShownRun | null} the run whose elites the list offers */
   let run = null;
-  /** @type {{ key: string, kind: 'run' | 'import' | 'cell', generation: number, fitness: any, goalReached?: boolean, name: string, runId?: string, cell?: { index: number, label: string }, reply?: any }[]} */
+  /** @type {Entry[]} */
   let entries = [];
   let imports = 0;
-  /** the elite on the canvas, or null */
+  /** @type {ShownElite | null} the elite on the canvas, or null */
   let shown = null;
   /** what the canvas says instead, when nothing is shown */
   let placeholder = 'no elite yet: start a run, open one from the list of runs, or import one';
@@ -53,19 +91,21 @@ export function createReplay() {
   let last = performance.now();
   const state = { gifRendering: false };
 
-  const plan = (t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
-  const entryLabel = (e) => (e.kind === 'run'
+  const plan = (/** @type {import('../lib/simulation/trajectory.js').Trajectory} */ t) => planFrames(t, { width: size.width, height: size.height, fps: FPS, holdEnd: HOLD_END, style: STYLE });
+  const entryLabel = (/** @type {Entry} */ e) => (e.kind === 'run'
     ? `generation ${e.generation}: ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task, run?.fitness).mark}` : ''}`
     : e.kind === 'cell' ? `archive cell ${e.cell.index} (${e.cell.label}): ${fmt(e.fitness.total)}${e.goalReached ? ` ${goalWords(run?.task, run?.fitness).mark}` : ''}`
       : `imported ${e.name}, generation ${e.generation}: ${fmt(e.fitness.total)}`);
-  const belongs = (e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}`
+  const belongs = (/** @type {Entry} */ e) => (e.kind === 'run' ? `${e.name}, generation ${e.generation} of run ${e.runId}`
     : e.kind === 'cell' ? `${e.name}, archive cell ${e.cell.index} (${e.cell.label}) of run ${e.runId}`
       : `${e.name}, generation ${e.generation}, imported (not from a run)`);
 
+  /** @param {string} value  the key of the entry selected, or '' */
   function renderList(value) {
+    /** @type {HTMLElement[]} */
     const options = [];
     if (value === '') options.push(new Option(entries.length ? 'pick an elite' : 'no elite yet', ''));
-    const group = (label, items) => {
+    const group = (/** @type {string} */ label, /** @type {Entry[]} */ items) => {
       if (!items.length) return;
       const g = document.createElement('optgroup');
       g.label = label;
@@ -85,7 +125,11 @@ export function createReplay() {
     list.title = list.selectedOptions[0]?.textContent ?? '';
   }
 
-  /** The one place the shown elite changes: list, caption, tables and canvas follow it. */
+  /**
+   * The one place the shown elite changes: list, caption, tables and canvas follow it.
+   * @param {Entry | null} entry
+   * @param {Reply | null} reply
+   */
   function show(entry, reply) {
     // what the last import, export or download said was about the elite that was on screen
     if (shown?.entry !== entry && !state.gifRendering) result('');
@@ -96,20 +140,20 @@ export function createReplay() {
       feetCanvas.setAttribute('aria-label', `footfall diagram: ${shown.diagram.feet.map((f) => f.id).join(', ')}, each solid while its foot is on the ground`);
     }
     clock = 0;
-    const caption = shown ? `${belongs(entry)}: fitness ${fmt(reply.fitness.total)}` : placeholder;
+    const caption = shown ? `${belongs(shown.entry)}: fitness ${fmt(shown.fitness.total)}` : placeholder;
     $('replay-caption').textContent = caption;
-    const where = shown ? whereText(reply) : '';
+    const where = shown ? whereText(shown) : '';
     $('replay-where').textContent = where;
     renderReplayTables($('replay-tables'), shown);
     drawBodies(/** @type {HTMLCanvasElement} */ ($('body-view')), shown?.body?.documents);
-    renderList(shown ? entry.key : '');
+    renderList(shown ? shown.entry.key : '');
     scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);
     scrub.value = '0';
     scrub.disabled = !shown;
     buttons();
-    debug.replay = shown && { name: entry.name, generation: entry.generation, runId: entry.runId ?? null, fitness: reply.fitness, gait: reply.gait ?? null, walk: reply.walk ?? null, caption,
-      where, replayedIn: reply.replayedIn ?? null, matches: reply.matches,
-      terrain: reply.trajectory?.terrain ? { kind: reply.trajectory.terrain.kind, seed: reply.trajectory.terrain.seed } : null };
+    debug.replay = shown && { name: shown.entry.name, generation: shown.entry.generation, runId: shown.entry.runId ?? null, fitness: shown.fitness, gait: shown.gait ?? null, walk: shown.walk ?? null, caption,
+      where, replayedIn: shown.replayedIn ?? null, matches: shown.matches,
+      terrain: shown.trajectory?.terrain ? { kind: shown.trajectory.terrain.kind, seed: shown.trajectory.terrain.seed } : null };
     drawNow();
   }
   /** Export and the JSON download are the page's own; import and the GIF need the server. */
@@ -120,16 +164,18 @@ export function createReplay() {
     /** @type {HTMLInputElement} */ ($('import-file')).disabled = !connection.up;
   }
   connection.listeners.add(() => buttons());
-  /** what the server said of its GIF renderer: null until it has */
+  /** @type {{ available: boolean, note?: string, reason?: string } | null} what the server said of its GIF renderer: null until it has */
   let gif = null;
   api('/api/capabilities').then((c) => {
-    gif = c.gif;
-    if (!gif.available) {
-      $('gif-note').textContent = gif.note ?? 'GIF: the server has no node-canvas';
-      $('download-gif').title = gif.reason;
+    const said = /** @type {{ available: boolean, note?: string, reason?: string }} */ (c.gif);
+    gif = said;
+    if (!said.available) {
+      $('gif-note').textContent = said.note ?? 'GIF: the server has no node-canvas';
+      $('download-gif').title = /** @type {string} */ (said.reason);
     }
     buttons();
   }, () => {}); // a server that does not answer is said by the banner
+  /** @param {string} text  what the canvas says instead */
   function clear(text) {
     token += 1; // a reply on its way is for something no longer asked for
     placeholder = text;
@@ -140,16 +186,25 @@ export function createReplay() {
    * A run's elite, replayed in this page from its document; on the server
    * (which replays it from its files) only when this page cannot.
    */
+  /**
+   * @param {Entry} entry  of kind 'run'
+   * @returns {Promise<Reply>}
+   */
   async function replayRunElite(entry) {
-    const doc = await api(runPath(entry.runId, `/elite/${entry.generation}`));
+    const runId = /** @type {string} */ (entry.runId);
+    const doc = await api(runPath(runId, `/elite/${entry.generation}`));
     try {
       return { ...await replayInPage(doc, { echo: true }), replayedIn: 'browser' };
     } catch (e) {
       if (!(e instanceof PageReplayUnavailable)) throw e;
-      return { ...await api(runPath(entry.runId, `/elites/${entry.generation}`)), replayedIn: SERVER, pageCannot: e.message };
+      return { ...await api(runPath(runId, `/elites/${entry.generation}`)), replayedIn: SERVER, pageCannot: e.message };
     }
   }
   /** An imported document, replayed and checked in this page; on the server only when this page cannot. */
+  /**
+   * @param {unknown} elite  the document, as parsed
+   * @returns {Promise<Reply>}
+   */
   async function replayImport(elite) {
     try {
       return { ...await replayInPage(elite), replayedIn: 'browser' };
@@ -160,6 +215,7 @@ export function createReplay() {
     }
   }
   /** Where the elite on screen was replayed, and whether it scored its recorded fitness to the bit. */
+  /** @param {Reply} reply */
   function whereText(reply) {
     const where = reply.replayedIn === 'browser' ? 'replayed in this browser'
       : `replayed ${HOME === 'browser' ? 'in this page' : 'on the server'}${reply.pageCannot ? ` (this browser could not: ${reply.pageCannot})` : ''}`;
@@ -169,6 +225,10 @@ export function createReplay() {
     return `${where}: differs from its recorded fitness${by} (${reply.differences.map(describeDifference).join('; ')})`;
   }
 
+  /**
+   * @param {Entry} entry
+   * @param {{ auto?: boolean }} [o]  auto: followed, not picked by the user
+   */
   async function load(entry, { auto = false } = {}) {
     const mine = ++token;
     if (!auto) {
@@ -179,13 +239,14 @@ export function createReplay() {
       renderList(entry.key);
     }
     try {
+      /** @type {Reply} */
       const reply = entry.reply ?? (entry.kind === 'run' ? await replayRunElite(entry)
-        : { ...await api(runPath(entry.runId, `/cells/${entry.cell.index}`)), replayedIn: SERVER });
+        : { ...await api(runPath(/** @type {string} */ (entry.runId), `/cells/${/** @type {Entry & { kind: 'cell' }} */ (entry).cell.index}`)), replayedIn: SERVER });
       if (entry.kind === 'cell' && typeof reply.generation === 'number') entry.generation = reply.generation;
       if (mine === token) show(entry, reply);
     } catch (err) {
       if (mine !== token) return;
-      placeholder = `could not replay ${belongs(entry)}: ${err.message}`;
+      placeholder = `could not replay ${belongs(entry)}: ${/** @type {Error} */ (err).message}`;
       show(null, null);
       renderList(entry.key);
     }
@@ -196,6 +257,7 @@ export function createReplay() {
   // about the run it was made in, so the next run shown is followed again.
   // Only an untick by the user's own hand outlasts the run.
   let letGo = false;
+  /** @param {string} why  what now stays on screen */
   function followOff(why) {
     if (!follow.checked) return; // unticked by the user already: it stays so
     follow.checked = false;
@@ -221,13 +283,15 @@ export function createReplay() {
 
   // ---------- drawing ----------
   /** The recorded frame output frame i shows: the final pose (the goal reached, or the fall) is held at the end. */
+  /** @param {number} i  only while an elite is shown, as every drawing function */
   function frameAt(i) {
-    const { trajectory: t, plan: p } = shown;
+    const { trajectory: t, plan: p } = /** @type {ShownElite} */ (shown);
     const moving = p.frameCount - Math.round(HOLD_END * FPS);
     return i >= moving - 1 ? t.frameCount - 1 : p.recordedFrame(i);
   }
+  /** @param {number} i */
   function cameraAt(i) {
-    const t = shown.trajectory;
+    const t = /** @type {ShownElite} */ (shown).trajectory;
     // a fresh camera run up to frame i: scrubbing shows what playing would
     const cam = createCamera(t.bodies.length, FPS, STYLE.cameraLag, t.terrain ?? null);
     let x = 0;
@@ -235,8 +299,10 @@ export function createReplay() {
     return { x, y: cam.y };
   }
   /** What the time label and the overlay say about frame i. */
+  /** @param {number} i */
   function moment(i) {
-    const t = shown.trajectory;
+    const on = /** @type {ShownElite} */ (shown);
+    const t = on.trajectory;
     const frame = frameAt(i);
     const headX = t.poses[(frame * t.bodies.length + t.bodies.length - 1) * 3];
     const end = t.steps[t.frameCount - 1] * t.timeStep;
@@ -244,15 +310,16 @@ export function createReplay() {
     // the simulation ends at the step the head crosses the goal line: the last frame is that moment
     const reached = frame === t.frameCount - 1 && headX >= t.goalX - 1e-4;
     // a climb or a jump is done elsewhere than at the goal line, and under locomotion the line is a marker: named as such
-    const line = goalWords(shown.elite?.config?.task, shown.elite?.config?.fitness).lineName;
+    const line = goalWords(on.elite?.config?.task, on.elite?.config?.fitness).lineName;
     // a marker ends nothing: the walk goes on past it, and the label says where the head is
     const where = line === 'marker' ? (headX >= t.goalX ? 'past the marker' : `to marker ${(t.goalX - headX).toFixed(2)} m`)
       : reached ? `${line} reached at ${end.toFixed(2)} s` : `to ${line} ${Math.max(0, t.goalX - headX).toFixed(2)} m`;
     return { frame, time: `t = ${now.toFixed(2)} s of ${end.toFixed(2)} s`, where };
   }
   let drawnIndex = -1;
+  /** @param {number} i */
   function drawAt(i) {
-    const r = shown;
+    const r = /** @type {ShownElite} */ (shown);
     const t = r.trajectory;
     const m = moment(i);
     const cam = cameraAt(i);
@@ -280,6 +347,7 @@ export function createReplay() {
       scrub.setAttribute('aria-valuetext', 'no elite shown');
     }
   }
+  /** @param {DOMHighResTimeStamp} now */
   function tick(now) {
     const dt = (now - last) / 1000;
     last = now;
@@ -290,13 +358,17 @@ export function createReplay() {
     requestAnimationFrame(tick);
   }
   requestAnimationFrame(tick);
-  const setPlaying = (on) => { playing = on; $('play').textContent = on ? 'pause' : 'play'; $('play').setAttribute('aria-pressed', String(!on)); };
+  const setPlaying = (/** @type {boolean} */ on) => { playing = on; $('play').textContent = on ? 'pause' : 'play'; $('play').setAttribute('aria-pressed', String(!on)); };
   $('play').onclick = () => setPlaying(!playing);
   scrub.oninput = () => { setPlaying(false); clock = Number(scrub.value) / FPS; drawNow(); };
 
   // ---------- export, import, downloads ----------
-  const result = (text, kind = '') => { $('elite-result').textContent = text; $('elite-result').className = `message ${kind}`; };
-  const names = () => ({ creature: shown.entry.name, run: shown.entry.runId ?? null, generation: shown.entry.generation });
+  const result = (/** @type {string} */ text, kind = '') => { $('elite-result').textContent = text; $('elite-result').className = `message ${kind}`; };
+  // (only while an elite is shown)
+  const names = () => {
+    const { entry } = /** @type {ShownElite} */ (shown);
+    return { creature: entry.name, run: entry.runId ?? null, generation: entry.generation };
+  };
   $('elite-json').addEventListener('input', () => result(''));
   $('export').onclick = () => {
     if (!shown) return;
@@ -304,30 +376,34 @@ export function createReplay() {
     result(`the elite of ${belongs(shown.entry)} is in the box below`);
   };
   // The largest decimals two numbers differ at, from 2 on: "91,705.85" against "91,705.84", not 17 digits of each.
-  const apart = (a, b) => {
+  const apart = (/** @type {number} */ a, /** @type {number} */ b) => {
     let d = 2;
     while (d < 12 && a.toFixed(d) === b.toFixed(d)) d += 1;
-    const f = (v) => v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
+    const f = (/** @type {number} */ v) => v.toLocaleString('en-US', { minimumFractionDigits: d, maximumFractionDigits: d });
     return [f(a), f(b)];
   };
-  const describeDifference = (d) => {
+  const describeDifference = (/** @type {Difference} */ d) => {
     if (typeof d.recorded !== 'number' || typeof d.replayed !== 'number') return `${d.term} recorded ${d.recorded}, replayed ${d.replayed}`;
     const [r, p] = apart(d.recorded, d.replayed);
     return `${d.term} recorded ${r}, replayed ${p}`;
   };
+  /**
+   * @param {string} text  an elite document's JSON
+   * @param {string} [from]  where it came from, said before an error
+   */
   async function importText(text, from = '') {
     let elite;
     try {
       elite = JSON.parse(text);
     } catch (err) {
-      result(`import failed: ${from}not valid JSON: ${err.message}`, 'error');
+      result(`import failed: ${from}not valid JSON: ${/** @type {Error} */ (err).message}`, 'error');
       return;
     }
     result('replaying the import…');
     try {
       const reply = await replayImport(elite);
       imports += 1;
-      const entry = { key: `import:${imports}`, kind: /** @type {const} */ ('import'), name: reply.name, generation: reply.generation ?? 0, fitness: reply.fitness, reply: { ...reply, elite } };
+      const entry = { key: `import:${imports}`, kind: /** @type {const} */ ('import'), name: /** @type {string} */ (reply.name), generation: reply.generation ?? 0, fitness: reply.fitness, reply: { ...reply, elite } };
       entries.push(entry);
       followOff('the import');
       token += 1;
@@ -335,7 +411,7 @@ export function createReplay() {
       result(reply.matches ? 'imported: replays to its recorded fitness exactly'
         : `imported, but it replays differently: ${reply.differences.map(describeDifference).join('; ')}`, reply.matches ? 'ok' : 'error');
     } catch (err) {
-      result(`import failed: ${from}${err.message}`, 'error');
+      result(`import failed: ${from}${/** @type {Error} */ (err).message}`, 'error');
     }
   }
   $('import').onclick = () => importText(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
@@ -363,7 +439,7 @@ export function createReplay() {
       download(await api('/api/gif', { elite: shown.elite }), name);
       result(`downloaded ${name}`, 'ok');
     } catch (err) {
-      result(`GIF failed: ${err.message}`, 'error');
+      result(`GIF failed: ${/** @type {Error} */ (err).message}`, 'error');
     } finally {
       state.gifRendering = false;
       button.textContent = 'download GIF';
@@ -377,7 +453,10 @@ export function createReplay() {
     state,
     /** The elite document shown (a share link carries it), or null. */
     get elite() { return shown?.elite ?? null; },
-    /** The page now shows run `r` ({ id, creature, task }): the list offers its elites, and an elite of another run is no longer shown. */
+    /**
+     * The page now shows run `r` ({ id, creature, task }): the list offers its elites, and an elite of another run is no longer shown.
+     * @param {ShownRun | null} r
+     */
     setRun(r) {
       if (run?.id === r?.id) return;
       run = r;
@@ -387,9 +466,13 @@ export function createReplay() {
       if (!shown || shown.entry.kind !== 'import' || follow.checked) clear(r ? `waiting for the first elite of run ${r.id}` : 'no elite yet');
       else renderList(shown.entry.key);
     },
-    /** Plays a cell of run `runId`'s archive (the run the page shows): the user picked it, so "follow the newest" lets go. */
+    /**
+     * Plays a cell of run `runId`'s archive (the run the page shows): the user picked it, so "follow the newest" lets go.
+     * @param {string} runId
+     * @param {ArchiveCell} cell
+     */
     play(runId, cell) {
-      if (run?.id !== runId) return;
+      if (!run || run.id !== runId) return;
       const key = `cell:${cell.index}`;
       let entry = entries.find((e) => e.key === key);
       if (!entry) {
@@ -399,9 +482,13 @@ export function createReplay() {
       followOff(`archive cell ${cell.index}`);
       load(entry);
     },
-    /** A run's improved elite (its `elite` event). */
+    /**
+     * A run's improved elite (its `elite` event).
+     * @param {string} runId
+     * @param {{ generation: number, fitness: { total: number }, goalReached?: boolean }} e
+     */
     addElite(runId, e) {
-      if (run?.id !== runId || entries.some((x) => x.key === `run:${e.generation}`)) return;
+      if (!run || run.id !== runId || entries.some((x) => x.key === `run:${e.generation}`)) return;
       const entry = { key: `run:${e.generation}`, kind: /** @type {const} */ ('run'), runId, name: run.creature, generation: e.generation, fitness: e.fitness, goalReached: e.goalReached };
       entries.push(entry);
       if (follow.checked) {
