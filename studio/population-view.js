@@ -1,3 +1,4 @@
+// @ts-check
 // The population panel, in one of two modes. The timelapse (the default)
 // plays every generation's champion in order, each against the best before
 // it, each in a few seconds, so that a user sees generation 10 beat
@@ -24,6 +25,31 @@ import { createTimelapse } from './population-timelapse.js';
 import { createBoard } from './population-board.js';
 import { drawPopulation } from './population-draw.js';
 import { HOME } from './home.js';
+import { byId } from './dom.js';
+
+/** @typedef {import('./population-sim.js').PopulationEvent} PopulationEvent */
+/** @typedef {import('./population-sim.js').SimulatedCreature} SimulatedCreature */
+/** @typedef {Awaited<ReturnType<typeof createGenerationSimulation>>} GenerationSimulation */
+/**
+ * @typedef {object} ShownGeneration  the generation playing
+ * @property {GenerationSimulation} sim
+ * @property {SimulatedCreature[]} individuals  best first
+ * @property {SimulatedCreature | undefined} best  the best so far (the run's elite), drawn beside them
+ * @property {import('../lib/render/view.js').FramePlan} plan
+ * @property {number} clock  s of its walk
+ * @property {number} duration  s: its longest walk
+ * @property {{ x: number, y: number } | null} camera
+ * @property {boolean} [acknowledged]  told to a run that waits for this view
+ */
+/**
+ * @typedef {object} ViewedRun  the run on screen
+ * @property {string} id
+ * @property {unknown} config  its resolved config, or none when it cannot be read
+ * @property {unknown} skeleton  its skeleton document, once fetched
+ * @property {boolean} live
+ * @property {string} state
+ */
+/** @typedef {{ id: string, config?: unknown, live?: boolean, state: string }} RunSummary  a run as the runs list has it */
 
 // where a generation was evaluated, against which the page's own simulation of it is checked
 const EVALUATED_ON = HOME === 'browser' ? "this page's workers" : 'the server';
@@ -69,9 +95,9 @@ const SHOWN_KEPT = 5000;
  * @property {number[]} acknowledged  the generations this view told the run it showed
  */
 
-const $ = (id) => document.getElementById(id);
-const metres = (v) => `${v.toFixed(2)} m`;
-const seconds = (v) => `${v.toFixed(1)} s`;
+const $ = byId;
+const metres = (/** @type {number} */ v) => `${v.toFixed(2)} m`;
+const seconds = (/** @type {number} */ v) => `${v.toFixed(1)} s`;
 
 /**
  * @param {{ onMeasured?: (generation: number, metres: number) => void }} [options]  told how far each
@@ -105,7 +131,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   const exposed = debug.population = counters;
   const timelapsing = () => modeBox.value === 'timelapse';
   const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
-  /** each champion the timelapse has shown, measured: its generation's score and metres (for the leaderboard) */
+  /** @type {Map<number, { fitness: number, metres: number }>} each champion the timelapse has shown, measured: its generation's score and metres (for the leaderboard) */
   const champions = new Map();
   const board = createBoard(/** @type {HTMLOListElement} */ ($('population-board')), $('population-board-title'), (key) => {
     if (timelapsing()) {
@@ -120,9 +146,10 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   /** The leaderboard of what is shown: the generation's creatures, or the champions seen so far. */
   function rankBoard() {
     if (!shown) { board.show('', [], ''); return; }
+    const generation = shown.sim.generation;
     if (timelapsing()) {
       const rows = [...champions.entries()].sort((a, b) => b[1].fitness - a[1].fitness || a[0] - b[0]).slice(0, BOARD_ROWS)
-        .map(([g, c]) => ({ key: g, name: `gen. ${g}`, fitness: c.fitness, metres: c.metres, current: g === shown.sim.generation }));
+        .map(([g, c]) => ({ key: g, name: `gen. ${g}`, fitness: c.fitness, metres: c.metres, current: g === generation }));
       board.show(`best champions of ${champions.size} shown (m, points)`, rows, 'play');
     } else {
       // a click follows a creature for the generation on screen: the next one is other individuals
@@ -131,29 +158,30 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     }
   }
 
-  /** the run on screen: its id, config and skeleton (fetched once) */
+  /** @type {ViewedRun | null} the run on screen: its id, config and skeleton (fetched once) */
   let run = null;
+  /** @type {string | null} */
   let runKey = null;
   let token = 0;
   /** the run's own token: a restart of what is shown (token) must not drop its skeleton on its way */
   let runToken = 0;
-  /** the newest population event not yet begun */
+  /** @type {PopulationEvent | null} the newest population event not yet begun */
   let latest = null;
-  /** the generation being simulated, or 'loading' while the engine loads */
+  /** @type {GenerationSimulation | 'loading' | null} the generation being simulated, or 'loading' while the engine loads */
   let simulating = null;
-  /** a generation simulated, waiting for the one playing to end */
+  /** @type {GenerationSimulation | null} a generation simulated, waiting for the one playing to end */
   let ready = null;
   let skipNow = false;
   /** the rank (0: the best) of the creature the camera follows, drawn solid */
   let followed = 0;
-  /** the generation playing: its simulation, frame plan, clock and camera */
+  /** @type {ShownGeneration | null} the generation playing: its simulation, frame plan, clock and camera */
   let shown = null;
   let paused = false;
   let inView = false;
   let problem = '';
   let feed = 'closed';
 
-  const planOf = (sim) => planFrames(sim.creatures[0].trajectory, { width: size.width, height: size.height, fps: 30, style: STYLE });
+  const planOf = (/** @type {GenerationSimulation} */ sim) => planFrames(sim.creatures[0].trajectory, { width: size.width, height: size.height, fps: 30, style: STYLE });
 
   // ---------- what arrives ----------
   const stream = createPopulationStream((g) => {
@@ -179,11 +207,12 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     } catch (e) {
       if (mine !== token) return;
       simulating = null;
-      problem = `could not simulate in this page: ${e.message}`;
+      problem = `could not simulate in this page: ${/** @type {Error} */ (e).message}`;
       status();
     }
   }
 
+  /** @param {GenerationSimulation} sim */
   function show(sim) {
     const individuals = sim.creatures.filter((c) => c.kind === 'individual');
     shown = {
@@ -202,7 +231,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     if (individuals[0]) onMeasured(sim.generation, endDistance(individuals[0]));
     if (timelapsing() && individuals[0]) {
       champions.set(sim.generation, { fitness: individuals[0].fitness, metres: endDistance(individuals[0]) });
-      if (champions.size > SHOWN_KEPT) champions.delete(champions.keys().next().value);
+      if (champions.size > SHOWN_KEPT) champions.delete(/** @type {number} */ (champions.keys().next().value));
     }
     followed = 0;
     rankBoard();
@@ -215,6 +244,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
 
   // ---------- what the panel says ----------
   function status() {
+    /** @type {string} */
     let text;
     if (!run) text = 'no run shown: start one, or open a live run from the list';
     else if (problem) text = problem;
@@ -239,7 +269,9 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const kept = timelapse.source === 'elites'
       ? 'its improved elites (this studio no longer holds its every champion)'
       : timelapse.stride > 1 ? `every ${timelapse.stride === 2 ? '2nd' : `${timelapse.stride}th`} generation's champion (a long run's share)` : 'every generation\'s champion';
-    if (!shown) return span ? `timelapse of run ${run.id}: simulating the champion of generation ${span[0]} in this page…` : `timelapse of run ${run.id}: waiting for its first generation`;
+    // status() asks only with a run on screen
+    const runId = /** @type {ViewedRun} */ (run).id;
+    if (!shown) return span ? `timelapse of run ${runId}: simulating the champion of generation ${span[0]} in this page…` : `timelapse of run ${runId}: waiting for its first generation`;
     const c = shown.individuals[0];
     const exact = exposed.exact === exposed.scored ? `scored exactly as on ${EVALUATED_ON}` : `${exposed.exact} of ${exposed.scored} scored exactly as on ${EVALUATED_ON}`;
     const end = timelapse.ended && !ready && !simulating ? ' · the timelapse is at its end: pick a generation to play from' : '';
@@ -255,7 +287,9 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   }
 
   let lastRate = 0;
+  /** @type {number[]} ms between the last frames */
   const gaps = [];
+  /** @param {DOMHighResTimeStamp} now */
   function rate(now) {
     if (now - lastRate < 500) return;
     lastRate = now;
@@ -270,6 +304,10 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   }
 
   let lastLabel = 0;
+  /**
+   * @param {DOMHighResTimeStamp} now
+   * @param {number} leaderDistance  m
+   */
   function describe(now, leaderDistance) {
     if (now - lastLabel < 500) return;
     lastLabel = now;
@@ -288,17 +326,22 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   }
 
   // ---------- playing ----------
-  const frameOf = (c) => {
+  // (only while a generation is shown)
+  const frameOf = (/** @type {SimulatedCreature} */ c) => {
     const t = c.trajectory;
-    return Math.min(t.frameCount - 1, Math.floor(shown.clock / (t.timeStep * t.every)));
+    return Math.min(t.frameCount - 1, Math.floor(/** @type {ShownGeneration} */ (shown).clock / (t.timeStep * t.every)));
   };
-  const headOf = (c, f) => c.trajectory.poses[(f * c.trajectory.bodies.length + c.trajectory.bodies.length - 1) * 3];
-  const distanceOf = (c, f) => headOf(c, f) - c.trajectory.startX;
+  const headOf = (/** @type {SimulatedCreature} */ c, /** @type {number} */ f) => c.trajectory.poses[(f * c.trajectory.bodies.length + c.trajectory.bodies.length - 1) * 3];
+  const distanceOf = (/** @type {SimulatedCreature} */ c, /** @type {number} */ f) => headOf(c, f) - c.trajectory.startX;
   /** Where its head got to: the distance it walked, in metres. */
-  const endDistance = (c) => distanceOf(c, c.trajectory.frameCount - 1);
+  const endDistance = (/** @type {SimulatedCreature} */ c) => distanceOf(c, c.trajectory.frameCount - 1);
   const speedValue = () => speedBox.value;
 
 
+  /**
+   * @param {DOMHighResTimeStamp} now
+   * @param {number} dt  s of simulated time since the last frame
+   */
   function draw(now, dt) {
     if (!shown) {
       drawPlaceholder(size, $('population-status').textContent, STYLE);
@@ -310,7 +353,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     // which under a profile that pays for more than distance is often not the best; or the one the user follows
     const lead = Math.min(followed, frames.length - 1);
     const leader = shown.individuals[lead] ?? shown.best;
-    const leaderFrame = frames[lead] ?? frameOf(shown.best);
+    const leaderFrame = frames[lead] ?? frameOf(/** @type {SimulatedCreature} */ (shown.best));
     // the camera follows the leader's middle, catching up over the style's lag (in simulated time)
     const t = leader.trajectory;
     const n = t.bodies.length;
@@ -325,7 +368,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     // the first champion of a timelapse has none before it to beat
     const bestShown = shown.best && !(tl && shown.best.generation === shown.sim.generation) ? shown.best : null;
     // the best so far found in this very generation is its leader (the same genome): drawn as one
-    const isLeader = Boolean(bestShown) && !tl && bestShown.generation === shown.sim.generation && bestShown.fitness === leader.fitness;
+    const isLeader = bestShown !== null && !tl && bestShown.generation === shown.sim.generation && bestShown.fitness === leader.fitness;
     const best = bestShown ? { trajectory: bestShown.trajectory, frame: frameOf(bestShown), label: `${tl ? 'best before' : 'best so far'} · generation ${bestShown.generation}`, isLeader } : null;
     const speed = speedValue() === 'max' ? 'max' : `${speedValue()}×`;
     drawPopulation(size.ctx, {
@@ -340,6 +383,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   }
 
   let last = performance.now();
+  /** @param {DOMHighResTimeStamp} now */
   function tick(now) {
     const dt = Math.min(0.25, (now - last) / 1000);
     gaps.push(now - last);
@@ -351,12 +395,13 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       try {
         simulating.work(now + BUDGET_MS);
       } catch (e) {
-        problem = `could not simulate generation ${simulating.generation} in this page: ${e.message}`;
+        problem = `could not simulate generation ${simulating.generation} in this page: ${/** @type {Error} */ (e).message}`;
         simulating = null;
         status();
         begin(); // the next generation, if one has come, on an engine that is sound
       }
-      if (simulating?.finished) {
+      // (begin() above may have set it loading the next)
+      if (typeof simulating === 'object' && simulating?.finished) {
         ready = simulating;
         simulating = null;
       }
@@ -367,14 +412,14 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const step = paused || !inView ? 0 : dt * pace * (max ? 16 : Number(speedValue()));
     if (shown) shown.clock += step;
     const over = shown && shown.clock > shown.duration + HOLD_END * pace;
-    if (over && !shown.acknowledged) { shown.acknowledged = true; acknowledge(shown.sim.generation); }
+    if (over && shown && !shown.acknowledged) { shown.acknowledged = true; acknowledge(shown.sim.generation); }
     if (timelapsing() && !simulating && !ready) begin();
     if (ready && (!shown || (max && !timelapsing()) || over || skipNow)) {
       const next = ready;
       ready = null;
       skipNow = false;
       show(next);
-    } else if (over) shown.clock = 0; // nothing newer yet: the same generation again
+    } else if (over && shown) shown.clock = 0; // nothing newer yet: the same generation again
     exposed.clock = shown?.clock ?? 0;
     // nobody sees a canvas off screen: it is not drawn
     if (inView) { draw(now, step); exposed.drawn += 1; }
@@ -393,6 +438,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     if (run?.live) api(runPath(run.id, '/watch'), { on }).catch(() => {});
   }
   /** This view has played generation `generation` to its end: a run that waits for it may breed the next. */
+  /** @param {number} generation */
   function acknowledge(generation) {
     if (!exposed.waiting || !run?.live) return;
     exposed.acknowledged.push(generation);
@@ -413,7 +459,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   new IntersectionObserver(([e]) => { inView = e.isIntersecting; wanted(); }).observe(canvas);
   document.addEventListener('visibilitychange', wanted);
   watch.onchange = wanted;
-  const setPaused = (on) => {
+  const setPaused = (/** @type {boolean} */ on) => {
     paused = on;
     exposed.paused = on;
     pauseButton.textContent = on ? 'play' : 'pause';
@@ -446,8 +492,9 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const r = canvas.getBoundingClientRect();
     const x = e.clientX - r.left;
     const y = e.clientY - r.top;
-    const sx = (v) => size.width / 2 + (v - shown.camera.x) * shown.plan.scale;
-    const sy = (v) => shown.plan.groundY - (v - shown.camera.y) * shown.plan.scale;
+    const { camera, plan } = shown;
+    const sx = (/** @type {number} */ v) => size.width / 2 + (v - camera.x) * plan.scale;
+    const sy = (/** @type {number} */ v) => plan.groundY - (v - camera.y) * plan.scale;
     let pick = -1;
     let near = 40; // px: a click further from every head picks none
     shown.individuals.forEach((c, i) => {
@@ -495,7 +542,10 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       if (run) { run.live = false; run.state = 'over'; }
       wanted();
     },
-    /** The page now shows run `s` (a run summary), or none. */
+    /**
+     * The page now shows run `s` (a run summary), or none.
+     * @param {RunSummary | null} s
+     */
     async setRun(s) {
       // the same run, still going: nothing new, unless it stopped since and has been resumed (a new feed)
       const key = s ? `${s.id} ${Boolean(s.live)}` : null;
@@ -534,7 +584,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
         status();
       } catch (e) {
         if (mine !== runToken) return;
-        problem = `could not read the creature of run ${run.id}: ${e.message}`;
+        problem = `could not read the creature of run ${run.id}: ${/** @type {Error} */ (e).message}`;
         status();
       }
     },

@@ -11,7 +11,7 @@ import { join } from 'node:path';
 const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
-  'editor.js', 'population-view.js', 'runs.js', 'local/local-api.js',
+  'editor.js', 'runs.js', 'local/local-api.js',
   'local/local-runs.js', 'local/run-store.js', 'local/worker-evaluator.js',
 ];
 
