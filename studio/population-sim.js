@@ -103,21 +103,10 @@ function workerSimulation(run, g) {
     if (worker === mine) worker = null;
   }, { once: true });
   mine.postMessage({ job, skeleton: run.skeleton, config: run.config, todo });
-  return {
-    where: 'worker',
-    generation: g.generation,
-    size: g.size,
-    failed: g.individuals.filter((i) => i.failed).length,
-    total: todo.length,
-    get done() { return creatures.length; },
-    get finished() { return creatures.length === todo.length; },
-    get spent() { return spent; },
-    creatures,
-    /** Nothing to do on this thread; throws what the worker met, once. */
-    work() {
-      if (failure) { const f = failure; failure = null; throw new Error(f); }
-    },
-  };
+  // nothing to do on this thread: throws what the worker met, once
+  return generationSimulation('worker', g, todo, creatures, () => spent, () => {
+    if (failure) { const f = failure; failure = null; throw new Error(f); }
+  });
 }
 
 /**
@@ -136,8 +125,50 @@ async function pageSimulation(run, g, engines) {
   /** @type {SimulatedCreature[]} */
   const creatures = [];
   let spent = 0;
+  /**
+   * Simulates creatures until `until` (a performance.now() time), at least one.
+   * @param {number} until
+   */
+  const work = (until) => {
+    do {
+      const t0 = performance.now();
+      const c = todo[creatures.length];
+      let r;
+      try {
+        r = simulate(e, model, c.chromosome, sim);
+      } catch (err) {
+        if (!isTrap(err)) throw err;
+        // this engine runs nothing more: the next generation gets a fresh one
+        engines.retire(held);
+        throw new Error(`the physics engine trapped on ${c.kind === 'elite' ? 'the best so far' : `creature ${c.index}`} (${/** @type {Error} */ (err).message}); the next generation is simulated on a fresh engine`);
+      }
+      const t = r.trajectory;
+      // recordEvery above asks for one: a simulation without it is a bug of the core's, said as one
+      if (!t) throw new Error('simulate gave no trajectory though one was asked for');
+      creatures.push({
+        kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total,
+        // the server's number, to the bit (=== : JSON has no sign of zero)
+        exact: r.fitness.total === c.recorded,
+        trajectory: t, duration: t.steps[t.frameCount - 1] * t.timeStep,
+      });
+      spent += performance.now() - t0;
+    } while (creatures.length < todo.length && performance.now() < until);
+  };
+  return generationSimulation('page', g, todo, creatures, () => spent, work);
+}
+
+/**
+ * A generation's simulation as the view reads it, on the worker or on the page's thread alike.
+ * @param {'worker' | 'page'} where
+ * @param {PopulationEvent} g
+ * @param {unknown[]} todo  what it is to simulate
+ * @param {SimulatedCreature[]} creatures  simulated so far
+ * @param {() => number} spent  ms spent simulating so far
+ * @param {(until: number) => void} work  simulates (on the page) or says what the worker met
+ */
+function generationSimulation(where, g, todo, creatures, spent, work) {
   return {
-    where: 'page',
+    where,
     generation: g.generation,
     size: g.size,
     failed: g.individuals.filter((i) => i.failed).length,
@@ -145,36 +176,8 @@ async function pageSimulation(run, g, engines) {
     get done() { return creatures.length; },
     get finished() { return creatures.length === todo.length; },
     /** ms spent simulating so far */
-    get spent() { return spent; },
+    get spent() { return spent(); },
     creatures,
-    /**
-     * Simulates creatures until `until` (a performance.now() time), at least one.
-     * @param {number} until
-     */
-    work(until) {
-      do {
-        const t0 = performance.now();
-        const c = todo[creatures.length];
-        let r;
-        try {
-          r = simulate(e, model, c.chromosome, sim);
-        } catch (err) {
-          if (!isTrap(err)) throw err;
-          // this engine runs nothing more: the next generation gets a fresh one
-          engines.retire(held);
-          throw new Error(`the physics engine trapped on ${c.kind === 'elite' ? 'the best so far' : `creature ${c.index}`} (${/** @type {Error} */ (err).message}); the next generation is simulated on a fresh engine`);
-        }
-        const t = r.trajectory;
-        // recordEvery above asks for one: a simulation without it is a bug of the core's, said as one
-        if (!t) throw new Error('simulate gave no trajectory though one was asked for');
-        creatures.push({
-          kind: c.kind, index: c.index, generation: c.generation, fitness: r.fitness.total,
-          // the server's number, to the bit (=== : JSON has no sign of zero)
-          exact: r.fitness.total === c.recorded,
-          trajectory: t, duration: t.steps[t.frameCount - 1] * t.timeStep,
-        });
-        spent += performance.now() - t0;
-      } while (creatures.length < todo.length && performance.now() < until);
-    },
+    work,
   };
 }
