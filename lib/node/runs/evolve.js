@@ -2,20 +2,17 @@
 // by string, and evaluation on a worker-thread pool (`workers`: 'auto' by
 // default, see auto-evaluator.js and autoWorkers(); a count asks for that
 // many, never more than the population; 1 evaluates inline on the calling
-// thread).
+// thread; the choosing is evaluation/choose-evaluator.js's).
 import { runGenerations, collectRun, EVOLVE_OPTIONS, NODE_ONLY } from '../../run/evolve.js';
 import { checkRun } from '../../run/check-run.js';
 import { refuseUnknown } from '../../support/options.js';
 
 /** Every option Node's evolve() takes: the core's, and where to evaluate. */
 export const NODE_EVOLVE_OPTIONS = Object.freeze([...EVOLVE_OPTIONS, ...NODE_ONLY]);
-import { createInlineEvaluator } from '../../run/evaluator.js';
 import { ConfigError } from '../../support/errors.js';
-import { workersFor, checkWorkersOption } from '../evaluation/worker-count.js';
 import { resolveConfig, simulationOptions } from '../../run/config.js';
 import { loadEngine, DEFAULT_ENGINE } from '../engines/engine-loader.js';
-import { createPoolEvaluator } from '../evaluation/pool-evaluator.js';
-import { createAutoEvaluator } from '../evaluation/auto-evaluator.js';
+import { chooseEvaluator } from '../evaluation/choose-evaluator.js';
 import { createQueueEvaluator } from '../queue/lazy.js';
 import { symmetricEigen } from '../engines/eigen.js';
 
@@ -79,59 +76,17 @@ export async function* evolveGenerations(evolveOptions) {
  */
 export async function* runNodeGenerations(run) {
   const { engine, config, workers, evaluationTimeout, retries, evaluator, queue, queueTuning, onNotice, ...options } = run;
-  const simulation = simulationOptions(config);
-  let own = null;
-  if (!evaluator && queue) {
-    own = await createQueueEvaluator({ url: queue, engine, model: options.model, simulation, tuning: queueTuning, onNotice });
-  } else if (!evaluator) {
-    own = localEvaluator({
-      engine, model: options.model, simulation, workers, populationSize: config.populationSize,
-      generations: config.generations - (options.resume?.generation ?? 0), evaluationTimeout, retries,
-    });
-  }
+  const own = evaluator ? null : await chooseEvaluator({
+    engine, model: options.model, simulation: simulationOptions(config), populationSize: config.populationSize,
+    generations: config.generations - (options.resume?.generation ?? 0),
+    workers, evaluationTimeout, retries, queue, queueTuning, onNotice, createQueueEvaluator,
+  });
   try {
     // CMA-ES's eigendecomposition is ml-matrix's here (the core takes one in).
     yield* runGenerations({ ...options, config, eigen: options.eigen ?? symmetricEigen, engine, evaluator: evaluator ?? own ?? undefined });
   } finally {
     await own?.close();
   }
-}
-
-/**
- * How many threads a run evaluates on here: 1 is inline. Worker threads load
- * the engine themselves, by name or module path, so an engine given as an
- * object (no `specifier`) evaluates inline unless a count is asked for.
- * With 'auto', this is the most it uses: it may end before it needs them.
- * @param {{ specifier?: string }} engine  a loaded engine
- * @param {number | 'auto' | undefined} workers
- * @param {number} populationSize
- */
-export function plannedThreads(engine, workers, populationSize) {
-  return checkWorkersOption(workers) === 'auto' && !engine.specifier ? 1 : workersFor(workers, populationSize);
-}
-
-/**
- * Inline, on a pool, or 'auto' (see plannedThreads); worker threads asked
- * for with an engine object are a mistake to name.
- * @param {object} o
- * @param {import('../../simulation/physics-adapter.js').Engine & { specifier?: string }} o.engine  loaded
- * @param {import('../../creature/skeleton.js').SkeletonModel} o.model
- * @param {object} o.simulation
- * @param {number | 'auto' | undefined} o.workers
- * @param {number} o.populationSize
- * @param {number} o.generations  still to come
- * @param {number} [o.evaluationTimeout]
- * @param {number} [o.retries]
- */
-function localEvaluator({ engine, model, simulation, workers, populationSize, generations, evaluationTimeout, retries }) {
-  const canThread = Boolean(engine.specifier);
-  const threads = plannedThreads(engine, workers, populationSize);
-  if (threads === 1) return createInlineEvaluator(engine, model, simulation, { retries });
-  if (!canThread) {
-    throw new ConfigError(`worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" (or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline`, { path: 'engine' });
-  }
-  if (checkWorkersOption(workers) === 'auto') return createAutoEvaluator({ engine, model, simulation, workers: threads, generations, evaluationTimeout, retries });
-  return createPoolEvaluator({ engine, model, simulation, workers: threads, evaluationTimeout, retries });
 }
 
 /**

@@ -12,7 +12,8 @@
 // identically.
 import { mkdirSync, existsSync, renameSync, rmSync, rmdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { runNodeGenerations, plannedThreads } from './evolve.js';
+import { runNodeGenerations } from './evolve.js';
+import { plannedThreads } from '../evaluation/choose-evaluator.js';
 import { checkWorkersOption } from '../evaluation/worker-count.js';
 import { collectRun, runIsComplete, budgetSpent, NODE_ONLY } from '../../run/evolve.js';
 import { keepsChampions } from '../../run/champions.js';
