@@ -32,7 +32,46 @@ const GA_SETTING_KEYS = Object.freeze(Object.keys(GA_RUN_SETTINGS.rules));
 const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(Boolean).map((k) => [k, plainObject]));
 
 /**
- * @typedef {object} RunConfig
+ * A value as a user may give it: a default's literal type (Object.freeze
+ * keeps 0.3 as 0.3) widened to its primitive.
+ * @template V
+ * @typedef {V extends number ? number : V extends string ? string : V extends boolean ? boolean : V} Widened
+ */
+
+/**
+ * Some of a kind's settings, typed from its frozen defaults.
+ * @template T
+ * @typedef {{ [K in keyof T]?: Widened<T[K]> }} GivenSettings
+ */
+
+/**
+ * The settings each kind keeps under its own key of a config (its registry
+ * entry's `settingsKey`, or a fitness profile's `settings.key`), each given
+ * in part and filled from the kind's defaults (with that kind only: another
+ * kind's are refused). The registries type their entries' keys as any
+ * string, so TypeScript cannot derive this list from them; test/types.test.js
+ * derives it from the registries at run time and fails for a key missing
+ * here, or typed loosely.
+ * @typedef {object} KindSettings
+ * @property {Partial<import('../optimizers/cmaes/cmaes.js').CmaesSettings>} [cmaes]  CMA-ES's (optimizer cmaes)
+ * @property {Partial<import('../optimizers/map-elites/map-elites.js').MapElitesSettings>} [mapElites]  MAP-Elites'
+ *   (optimizer map-elites)
+ * @property {GivenSettings<typeof import('../controllers/cpg.js').CPG_DEFAULTS>} [cpg]  the cpg controller's (controller cpg)
+ * @property {GivenSettings<typeof import('../controllers/neural.js').NEURAL_DEFAULTS>} [neural]  the neural controller's
+ *   (controller neural)
+ * @property {GivenSettings<typeof import('../controllers/simbicon/index.js').SIMBICON_DEFAULTS>} [simbicon]  the simbicon
+ *   controller's (controller simbicon)
+ * @property {GivenSettings<typeof import('../fitness/locomotion.js').LOCOMOTION_DEFAULTS>} [locomotion]  the locomotion
+ *   profile's (fitness locomotion; lib/fitness/locomotion.js)
+ */
+
+/**
+ * @typedef {RunSettings & KindSettings} RunConfig
+ */
+
+/**
+ * Every setting of a run but those a kind keeps under its own key (KindSettings).
+ * @typedef {object} RunSettings
  * @property {number} seed            random seed, integer in [0, 2^32)
  * @property {number} generations     generations to run (generation 0 is the random one)
  * @property {number} populationSize  individuals per generation, elites included (20)
@@ -58,15 +97,8 @@ const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(B
  * @property {string} optimizer  the search, a name in OPTIMIZERS (default: the report's GA)
  * @property {number} [evaluations]  a budget of evaluations, for every optimizer: the run ends after the
  *   first generation that brings the total to it (given without `generations`, only the budget binds)
- * @property {import('../optimizers/cmaes/cmaes.js').CmaesSettings} [cmaes]  CMA-ES's settings (with optimizer cmaes)
- * @property {import('../optimizers/map-elites/map-elites.js').MapElitesSettings} [mapElites]  MAP-Elites' settings (with
- *   optimizer map-elites)
  * @property {string} controller  what drives the joints, a name in CONTROLLERS (default: the report's open loop;
  *   lib/controllers/, docs/controllers.md)
- * @property {Record<string, unknown>} [cpg]     the cpg controller's settings (with controller cpg)
- * @property {Record<string, unknown>} [neural]  the neural controller's settings (with controller neural)
- * @property {{ seconds: number, froude: number }} [locomotion]  the locomotion profile's settings (with fitness
- *   locomotion; lib/fitness/locomotion.js)
  * @property {number} [perturbTrain]  score each individual by the worst of this many disturbed trials
  *   (lib/simulation/perturbation.js); absent or 0: one undisturbed trial, the report's
  * @property {'fixed' | 'proportions' | 'symmetric-proportions'} [body]  whether the body evolves with the
