@@ -117,6 +117,46 @@ describe('types', () => {
     expect(bad.stdout).toMatch(/on-disk-bad\.ts\(5,29\): error TS2551: Property 'elitse' does not exist on type 'RunFiles'\. Did you mean 'elite'\?/);
   });
 
+  // A kind's settings sit under its own key of a config. The registries
+  // cannot tell TypeScript those keys (their entries type them as any
+  // string), so RunConfig names them: this derives them from the registries
+  // at run time, so that a kind whose key RunConfig lacks, or types as any
+  // record, fails here rather than being refused to TypeScript users.
+  it("types every settings key a registry names: a consumer gives each kind's defaults under its key; a misspelt key or setting is refused", async () => {
+    const { OPTIMIZERS } = await import('../lib/optimizers/index.js');
+    const { CONTROLLERS } = await import('../lib/controllers/index.js');
+    const { PROFILES, LEGACY_PROFILES } = await import('../lib/fitness/index.js');
+    const kinds = [
+      ...Object.values(OPTIMIZERS).map((o) => [o.settingsKey, o.settings.defaults]),
+      ...Object.values(CONTROLLERS).map((c) => [c.settingsKey, c.defaults]),
+      ...[...Object.values(PROFILES), ...Object.values(LEGACY_PROFILES)].map((p) => [p.settings?.key, p.settings?.defaults]),
+    ].filter(([key]) => key);
+    expect(kinds.map(([key]) => key)).toEqual(expect.arrayContaining(['cmaes', 'mapElites', 'cpg', 'neural', 'simbicon', 'locomotion']));
+    const project = consumerProject();
+    writeFileSync(join(project, 'kind-keys.ts'), [
+      "import type { RunConfig } from 'skelevo';",
+      // any, unknown or a record of any keys would take a misspelt setting
+      'type Loose<T> = 0 extends 1 & T ? true : unknown extends T ? true : string extends keyof T ? true : false;',
+      ...kinds.map(([key, defaults], i) => `const given${i}: Partial<RunConfig> = { ${JSON.stringify(key)}: ${JSON.stringify(defaults)} };
+`
+        + `const loose${i}: Loose<NonNullable<RunConfig[${JSON.stringify(key)}]>> = false;`),
+      `console.log(${kinds.map((_, i) => `given${i}, loose${i}`).join(', ')});`,
+      'export {};',
+    ].join('\n'));
+    const good = tsc([...STRICT, 'kind-keys.ts'], project);
+    expect(good.stdout + good.stderr).toBe('');
+    writeFileSync(join(project, 'kind-keys-bad.ts'), `
+      import type { RunConfig } from 'skelevo';
+      const key: Partial<RunConfig> = { optimizer: 'cmaes', cmaez: { sigma0: 2 } };
+      const setting: Partial<RunConfig> = { controller: 'simbicon', simbicon: { stifness: 2 } };
+      console.log(key, setting);
+      export {};
+    `);
+    const bad = tsc([...STRICT, 'kind-keys-bad.ts'], project);
+    expect(bad.stdout).toMatch(/kind-keys-bad\.ts\(3,61\): error TS2561: Object literal may only specify known properties, but 'cmaez' does not exist in type 'Partial<RunConfig>'\. Did you mean to write 'cmaes'\?/);
+    expect(bad.stdout).toMatch(/kind-keys-bad\.ts\(4,81\): error TS2561: .*'stifness' does not exist.*Did you mean to write 'stiffness'\?/);
+  });
+
   it('resolves every entry under node10 resolution too (a tsconfig with "module": "commonjs" reads no exports)', () => {
     const dir = join(consumerProject(), 'node10');
     mkdirSync(dir, { recursive: true });
