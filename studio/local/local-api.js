@@ -1,3 +1,4 @@
+// @ts-check
 // The studio server's API, answered in the static page: the same paths,
 // bodies and replies as lib/node/studio/server.js, so that the page's
 // modules (api.js's callers) run unchanged in either home. Nothing here
@@ -13,9 +14,15 @@ import { readZip } from './unzip.js';
 import { FOLDER_BOUNDS } from './run-folder-read.js';
 
 /**
+ * An archive.json cell, as checkArchiveShape has checked it (lib/run/archive-document.js).
+ * @typedef {{ index: number, bin: number[], descriptor: number[], elite: { fitness: { total: number }, goalReached: boolean } }} ArchiveCell
+ */
+
+/**
  * @param {{ ApiError: new (message: string, details?: { status?: number, path?: string }) => Error, dbName?: string }} o
  */
 export async function createLocalApi({ ApiError, dbName }) {
+  /** @type {(message: string, details?: { status?: number, path?: string }) => Error} */
   const fail = (message, details) => new ApiError(message, details);
   let engine = null;
   const pageEngine = () => (engine ??= createEngine({ base: box2dBase() }).catch((e) => { engine = null; throw e; }));
@@ -23,7 +30,12 @@ export async function createLocalApi({ ApiError, dbName }) {
   const runs = createLocalRuns({ store, engine: pageEngine, fail });
   let presets = null;
 
-  /** One route's answer, or the library's error as the server sends it (its message, and the field it names). */
+  /**
+   * One route's answer, or the library's error as the server sends it (its message, and the field it names).
+   * @param {string} method
+   * @param {string} path
+   * @param {any} body  the page's request body, a JSON value or { zip: Blob }: each route checks its own
+   */
   async function answer(method, path, body) {
     const [pathname] = path.split('?');
     if (method === 'GET' && pathname === '/api/presets') {
@@ -56,7 +68,7 @@ export async function createLocalApi({ ApiError, dbName }) {
       if (method === 'GET' && action === undefined) return runs.summary(id);
       if (method === 'GET' && action === 'skeleton' && n === undefined) return runs.skeleton(id);
       if (method === 'DELETE' && action === undefined) return runs.remove(id);
-      if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[action](id);
+      if (method === 'POST' && ['pause', 'resume', 'stop'].includes(action) && n === undefined) return runs[/** @type {'pause' | 'resume' | 'stop'} */ (action)](id);
       if (method === 'POST' && action === 'watch' && n === undefined) return runs.watch(id, body?.on);
       if (method === 'POST' && action === 'shown' && n !== undefined) return runs.shown(id, Number(n));
       if (method === 'GET' && action === 'elite' && n !== undefined) return runs.elite(id, Number(n));
@@ -70,10 +82,10 @@ export async function createLocalApi({ ApiError, dbName }) {
       if (method === 'GET' && action === 'archive' && n === undefined) {
         // the cells without their elite documents, as the server sends them: a page wants the map, then one cell at a time
         const { cells, ...doc } = await runs.archive(id);
-        return { ...doc, cells: cells.map((c) => ({ index: c.index, bin: c.bin, descriptor: c.descriptor, fitness: c.elite.fitness.total, goalReached: c.elite.goalReached })) };
+        return { ...doc, cells: cells.map((/** @type {ArchiveCell} */ c) => ({ index: c.index, bin: c.bin, descriptor: c.descriptor, fitness: c.elite.fitness.total, goalReached: c.elite.goalReached })) };
       }
       if (method === 'GET' && action === 'cells' && n !== undefined) {
-        const cell = (await runs.archive(id)).cells.find((c) => c.index === Number(n));
+        const cell = (await runs.archive(id)).cells.find((/** @type {ArchiveCell} */ c) => c.index === Number(n));
         if (!cell) throw fail(`run "${id}" has no elite in archive cell ${n}`, { status: 404 });
         return runs.replay(cell.elite, { echo: true });
       }
@@ -81,13 +93,19 @@ export async function createLocalApi({ ApiError, dbName }) {
     throw fail(`not found: ${method} ${pathname}`, { status: 404 });
   }
 
+  /** @param {string} id */
   async function runFolderZip(id) {
     const parts = await runs.folderParts(id);
     return zipFiles((await runFolderFiles(parts)).map(({ name, text }) => ({ name: `${id}/${name}`, text })));
   }
 
   return {
-    /** As api.js's fetch: GET without a body, POST with one (or `method`). */
+    /**
+     * As api.js's fetch: GET without a body, POST with one (or `method`).
+     * @param {string} path
+     * @param {any} [body]  as answer's
+     * @param {string} [method]
+     */
     async request(path, body, method) {
       const verb = method ?? (body === undefined ? 'GET' : 'POST');
       // what the server would refuse before reading it (documentBytes): a body is bounded in either home
@@ -98,11 +116,14 @@ export async function createLocalApi({ ApiError, dbName }) {
       } catch (e) {
         if (e instanceof ApiError) throw e;
         if (e instanceof SkelevoError) throw fail(String(e), { status: 400, ...(e.path ? { path: e.path } : {}) });
-        throw fail(`internal error: ${e?.message ?? e}`, { status: 500 });
+        throw fail(`internal error: ${/** @type {{ message?: unknown } | null | undefined} */ (e)?.message ?? e}`, { status: 500 });
       }
     },
     /**
      * A run's event stream: `/api/runs/:id/events`, or its population feed (`/population`).
+     * @param {string} path
+     * @param {import('./local-runs.js').Listener} onEvent
+     * @param {() => void} onError
      * @returns {() => void}  closes it
      */
     subscribe(path, onEvent, onError) {

@@ -1,3 +1,4 @@
+// @ts-check
 // Runs in the static page: the studio server's run manager
 // (lib/node/studio/runs.js) rebuilt on what a browser has. The same core
 // evolveGenerations drives each run, its individuals evaluated on Web
@@ -27,32 +28,37 @@ const CHAMPIONS_PAGE = 100;
 export const MAX_LIVE_RUNS = 2;
 /** The population view's bounds, the server's (lib/node/studio/population-feed.js): the best 200 of a generation at most. */
 const FEED_INDIVIDUALS = 200;
-const LOCK = (id) => `skelevo-run:${id}`;
+const LOCK = (/** @type {string} */ id) => `skelevo-run:${id}`;
 const LIVE = new Set(['running', 'paused']);
 
-const stamp = (d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) => String(n).padStart(2, '0')).join('')
+const stamp = (/** @type {Date} */ d) => [d.getFullYear(), d.getMonth() + 1, d.getDate()].map((n) => String(n).padStart(2, '0')).join('')
   + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
 // as lib/node/runs/slug.js makes a run's directory name: the id becomes a folder's name when downloaded
-const slug = (name) => String(name).replace(/[^\w-]+/g, '-').replace(/-{2,}/g, '-').replace(/^-+|-+$/g, '').slice(0, 60).replace(/-+$/, '') || 'creature';
+const slug = (/** @type {unknown} */ name) => String(name).replace(/[^\w-]+/g, '-').replace(/-{2,}/g, '-').replace(/^-+|-+$/g, '').slice(0, 60).replace(/-+$/, '') || 'creature';
 
-/** The ground a run's skeleton stands on, as the server's list gives it (run-directory.js). */
+/**
+ * The ground a run's skeleton stands on, as the server's list gives it (run-directory.js).
+ * @param {any} doc  a stored record's skeleton: any shape, it was read back from IndexedDB
+ */
 function terrainOf(doc) {
   const t = doc?.world?.terrain;
   if (t === null || typeof t !== 'object' || typeof t.kind !== 'string') return { kind: 'flat' };
   return Number.isInteger(t.seed) ? { kind: t.kind, seed: t.seed } : { kind: t.kind };
 }
 
+/** @typedef {(type: string, data: unknown) => void} Listener  an event stream's reader: the event's name and its data */
+
 /**
  * @param {object} o
  * @param {Awaited<ReturnType<typeof import('./run-store.js').openRunStore>>} o.store
- * @param {() => Promise<any>} o.engine  the page's own engine (the elites' gait and their replays)
+ * @param {() => Promise<import('../../lib/simulation/physics-adapter.js').Engine>} o.engine  the page's own engine (the elites' gait and their replays)
  * @param {(message: string, details?: { status?: number, path?: string }) => Error} o.fail  the page's ApiError
  * @param {number} [o.workers]
  */
 export function createLocalRuns({ store, engine: pageEngine, fail, workers = browserWorkers() }) {
-  /** @type {Map<string, any>} */
+  /** @type {Map<string, Run>} */
   const runs = new Map();
-  /** the stored records read back, checked within the studio's limits, by id and time of update */
+  /** @type {Map<string, Trusted>} the stored records read back, checked within the studio's limits, by id and time of update */
   const checked = new Map();
   /** the archive last asked for, by id and generation: the panel asks for the map, then for a cell at a time */
   let lastArchive = { key: '', doc: /** @type {Promise<any> | null} */ (null) };
@@ -61,10 +67,15 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
    * A stored record as the page may trust it: its skeleton and settings
    * within the studio's limits (what is in IndexedDB was written by a page,
    * but any script of this origin could have written anything there).
+   * @typedef {{ record: any, model: import('../../lib/creature/skeleton.js').SkeletonModel, config: import('../../lib/run/config.js').RunConfig, error?: undefined }} Readable
+   * @typedef {Readable | { record: any, error: string, model?: undefined, config?: undefined }} Trusted
+   * @param {any} record
+   * @returns {Trusted}
    */
   function trusted(record) {
     const key = `${record?.id}@${record?.updated}`;
-    if (checked.has(key)) return checked.get(key);
+    if (checked.has(key)) return /** @type {Trusted} */ (checked.get(key));
+    /** @type {Trusted} */
     let out;
     try {
       if (!record || typeof record.id !== 'string' || record.id.length > 200) throw new SkelevoError('not a run record', { path: 'id' });
@@ -112,6 +123,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     };
   }
 
+  /** @param {string} id */
   async function recordOf(id) {
     const run = runs.get(id);
     if (run) return { record: run.record, run };
@@ -120,13 +132,18 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     return { record, run: null };
   }
 
+  /** @param {string} id */
   async function summary(id) {
     const { record, run } = await recordOf(id);
     const t = trusted(record);
     return summaryOf(record, { run, elsewhere: (await heldElsewhere()).has(LOCK(id)), error: t.error });
   }
 
-  /** The events a page's stream reads first: the run's generations and elites so far, from the store. */
+  /**
+   * The events a page's stream reads first: the run's generations and elites so far, from the store.
+   * @param {any} record
+   * @param {import('../../lib/run/config.js').RunConfig} config
+   */
   async function history(record, config) {
     const limit = config.generations + 1; // no more lines than the run has generations, whatever the store holds
     const [gens, elites] = await Promise.all([store.lines(record.id, 'generation', limit), store.lines(record.id, 'elite', limit)]);
@@ -142,9 +159,13 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     return events;
   }
 
-  const endEvent = (run) => (run.state === 'failed' ? { type: 'failed', data: { error: run.error } }
+  const endEvent = (/** @type {Run} */ run) => (run.state === 'failed' ? { type: 'failed', data: { error: run.error } }
     : { type: 'done', data: { state: run.state, generations: run.record.generations, firstGoalGeneration: run.record.firstGoalGeneration, dir: run.record.id } });
 
+  /**
+   * @param {Run} run
+   * @param {{ type: string, data: unknown }} event
+   */
   function announce(run, event) {
     run.log.push(event);
     for (const f of run.listeners) f(event.type, event.data);
@@ -155,11 +176,34 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
   }
 
   /**
+   * A run this page is running, or has run since it opened.
+   * @typedef {object} Run
+   * @property {string} id
+   * @property {any} record  its stored record, as it is after its last generation
+   * @property {import('../../lib/creature/skeleton.js').SkeletonModel} model
+   * @property {import('../../lib/run/config.js').RunConfig} config
+   * @property {string} state
+   * @property {string | undefined} error
+   * @property {{ type: string, data: unknown }[]} log  its events so far, for a stream that opens late
+   * @property {Set<Listener>} listeners
+   * @property {Map<number, any>} elites  the improved elites' documents, by generation
+   * @property {boolean} goalReached
+   * @property {null | { promise: Promise<void>, resolve: () => void }} paused
+   * @property {AbortController} controller
+   * @property {Promise<void> | null} done
+   * @property {any} population  the population view's latest generation (feed)
+   * @property {Set<Listener>} watchers
+   * @property {ReturnType<typeof createViewGate>} gate
+   */
+
+  /**
    * Runs a new run or a resumed one in this page, under its Web Lock.
-   * @param {{ record: any, model: any, config: any, resume?: { state: unknown }, log?: any[] }} o
+   * @param {{ record: any, model: import('../../lib/creature/skeleton.js').SkeletonModel, config: import('../../lib/run/config.js').RunConfig, resume?: { state: unknown }, log?: { type: string, data: unknown }[] }} o
+   * @returns {Run}
    */
   function launch({ record, model, config, resume, log = [] }) {
     const controller = new AbortController();
+    /** @type {Run} */
     const run = {
       id: record.id, record, model, config, state: 'running', error: undefined, log, listeners: new Set(),
       /** @type {Map<number, any>} */ elites: new Map(), goalReached: false, paused: null, controller, done: null,
@@ -175,7 +219,9 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       const eigen = OPTIMIZERS[config.optimizer]?.needsEigen ? await loadEigen() : undefined;
       const pool = createWorkerEvaluator({ model, simulation: sim, engine, workers });
       // The evaluator is the one place that has a generation's chromosomes with their results: the feed takes them there.
+      /** @type {null | { chromosomes: number[][], results: import('../../lib/run/evaluator.js').EvaluationResult[] }} */
       let evaluated = null;
+      /** @type {import('../../lib/run/evaluator.js').Evaluator} */
       const evaluator = {
         evaluate: async (chromosomes, options) => {
           const results = await pool.evaluate(chromosomes, options);
@@ -212,7 +258,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
         await evaluator.close();
       }
     };
-    const locked = (f) => (globalThis.navigator?.locks ? navigator.locks.request(LOCK(run.id), f) : f());
+    const locked = (/** @type {() => Promise<void>} */ f) => (globalThis.navigator?.locks ? navigator.locks.request(LOCK(run.id), f) : f());
     run.done = locked(body).catch((e) => {
       run.state = 'failed';
       run.error = String(e);
@@ -226,7 +272,13 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     return run;
   }
 
-  /** A generation for the population view, as the server's feed encodes it: best first, index breaking ties. */
+  /**
+   * A generation for the population view, as the server's feed encodes it: best first, index breaking ties.
+   * @param {Run} run
+   * @param {number} generation
+   * @param {{ chromosomes: number[][], results: import('../../lib/run/evaluator.js').EvaluationResult[] }} evaluated
+   * @param {{ generation: number, fitness: { total: number }, chromosome: number[] }} elite
+   */
   function feed(run, generation, { chromosomes, results }, elite) {
     const order = chromosomes.map((_, i) => i).sort((a, b) => results[b].fitness.total - results[a].fitness.total || a - b).slice(0, FEED_INDIVIDUALS);
     run.population = {
@@ -237,6 +289,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     for (const f of run.watchers) f('population', run.population);
   }
 
+  /** @param {Run} run */
   function unpause(run) {
     if (!run.paused) return;
     run.paused.resolve();
@@ -260,6 +313,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
      * POST /api/estimate: how long that run would take in this page, part of its
      * first generation timed on workers of its own (lib/run/estimate.js), as many as a run gets.
      */
+    /** @param {unknown} body */
     async estimate(body) {
       const { model, config, watch } = checkRunRequest(body);
       const engine = await pageEngine();
@@ -273,6 +327,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       }
     },
     /** POST /api/runs: checked as the server checks it (lib/run/run-request.js), then run here. */
+    /** @param {unknown} body */
     async start(body) {
       if (liveCount() >= MAX_LIVE_RUNS) throw fail(`this page is running ${liveCount()} runs, as many as it runs at once (${MAX_LIVE_RUNS}): stop one, or wait for one to finish`, { status: 503 });
       const { model, config, watch } = checkRunRequest(body);
@@ -286,32 +341,43 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       if (watch) run.gate.watch(true);
       return summaryOf(run.record, { run });
     },
+    /** @param {string} id */
     async skeleton(id) {
       const { record } = await recordOf(id);
       const t = trusted(record);
-      if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
+      if (t.error !== undefined) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
       return t.model.document;
     },
     /** An improved elite's document: from memory, else the store, checked within the studio's limits. */
+    /**
+     * @param {string} id
+     * @param {number} generation
+     */
     async elite(id, generation) {
       const doc = runs.get(id)?.elites.get(generation) ?? (await store.line(id, 'elite', generation))?.data;
       if (!doc) throw fail(`run "${id}" has no elite from generation ${generation}`, { status: 404 });
       parseStudioElite(doc);
       return doc;
     },
+    /**
+     * @param {unknown} doc
+     * @param {{ echo?: boolean }} [o]
+     */
     async replay(doc, { echo = false } = {}) {
       parseStudioElite(doc);
       return replayReply(doc, await pageEngine(), { echo });
     },
+    /** @param {string} id */
     async pause(id) {
       const run = runs.get(id);
       if (run?.state !== 'running') throw fail(`run "${id}" is not running: only a running run can be paused`, { status: 409 });
-      let resolve;
+      let resolve = /** @type {() => void} */ (() => {});
       run.paused = { promise: new Promise((r) => { resolve = r; }), resolve };
       run.state = 'paused';
       announce(run, { type: 'state', data: { state: 'paused' } });
       return summaryOf(run.record, { run });
     },
+    /** @param {string} id */
     async stop(id) {
       const run = runs.get(id);
       if (!run || !LIVE.has(run.state)) return summary(id);
@@ -320,6 +386,10 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       return summaryOf(run.record, { run });
     },
     /** Watch mode on or off for a live run of this page: as the server's (lib/node/studio/runs.js). */
+    /**
+     * @param {string} id
+     * @param {unknown} on
+     */
     async watch(id, on) {
       if (typeof on !== 'boolean') throw fail('on: expected true or false (whether the run waits for the view)', { status: 400 });
       const run = runs.get(id);
@@ -328,6 +398,10 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       return { id, watching: run.gate.watching };
     },
     /** The view has shown generation `generation` of run `id`. */
+    /**
+     * @param {string} id
+     * @param {number} generation
+     */
     async shown(id, generation) {
       const run = runs.get(id);
       if (run && LIVE.has(run.state)) run.gate.shown(generation);
@@ -335,6 +409,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       return { id, shown: generation };
     },
     /** A paused run goes on; a stopped one continues from its last generation's state, to the result it would have had. */
+    /** @param {string} id */
     async resume(id) {
       const live = runs.get(id);
       if (live && LIVE.has(live.state)) { unpause(live); return summaryOf(live.record, { run: live }); }
@@ -344,7 +419,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       if (!s.resumable) throw fail(`run "${id}" cannot be resumed: ${s.error ?? 'it stopped before finishing a generation'}`, { status: 409 });
       if (liveCount() >= MAX_LIVE_RUNS) throw fail(`this page is running ${liveCount()} runs, as many as it runs at once (${MAX_LIVE_RUNS})`, { status: 503 });
       const record = await store.getRun(id);
-      const t = trusted(record);
+      // resumable, so readable: an unreadable record's summary is not resumable
+      const t = /** @type {Readable} */ (trusted(record));
       const cp = await store.checkpoint(id);
       if (!cp || cp.generation !== record.generations - 1) throw fail(`run "${id}" cannot be resumed: its state after generation ${record.generations - 1} is not in this browser`, { status: 409 });
       const log = await history(record, t.config);
@@ -352,6 +428,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       // elites found before the stop are read from the store when asked for
       return summaryOf(run.record, { run });
     },
+    /** @param {string} id */
     async remove(id) {
       const run = runs.get(id);
       if (run && LIVE.has(run.state)) throw fail(`run "${id}" is ${run.state}: stop it before deleting it`, { status: 409 });
@@ -362,6 +439,9 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     },
     /**
      * A run's events: what it has done so far, then live, then its end.
+     * @param {string} id
+     * @param {Listener} onEvent
+     * @param {() => void} onError
      * @returns {Promise<() => void>}  unsubscribes
      */
     async subscribe(id, onEvent, onError) {
@@ -375,7 +455,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       const record = await store.getRun(id);
       if (!record) { onError(); return () => {}; }
       const t = trusted(record);
-      if (t.error) { onEvent('failed', { error: t.error }); return () => {}; }
+      if (t.error !== undefined) { onEvent('failed', { error: t.error }); return () => {}; }
       for (const e of await history(record, t.config)) onEvent(e.type, e.data);
       const s = await summary(id);
       if (s.state !== 'elsewhere') onEvent('done', { state: s.state, generations: record.generations, firstGoalGeneration: record.firstGoalGeneration, dir: id });
@@ -383,6 +463,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     },
     /**
      * The population view's feed of a run this page runs (or has run since it opened): the latest generation, then each one after.
+     * @param {string} id
+     * @param {Listener} onEvent
      * @returns {(() => void) | null}  unsubscribes; null: no feed (the run is not in this page's memory)
      */
     population(id, onEvent) {
@@ -425,12 +507,13 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     /**
      * A MAP-Elites run's archive.json, as the CLI writes it: made from the state after its last generation,
      * which the store keeps with that generation (so a run's archive survives a reload as its checkpoint does).
+     * @param {string} id
      */
     async archive(id) {
       const { record, run } = await recordOf(id);
       if (run && LIVE.has(run.state)) throw fail(`run "${id}" is still going: its archive is written when it ends`, { status: 404 });
       const t = trusted(record);
-      if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
+      if (t.error !== undefined) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
       if (!OPTIMIZERS[t.config.optimizer]?.archive) throw fail(`run "${id}" has no archive (only MAP-Elites runs write one)`, { status: 404 });
       const cp = await store.checkpoint(id);
       if (!cp?.state) throw fail(`run "${id}" has no archive in this browser (an imported run keeps none)`, { status: 404 });
@@ -441,7 +524,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
           try {
             return checkArchiveShape(archiveDocument({ model: t.model, config: t.config, engine: await pageEngine(), state: /** @type {any} */ (cp.state) }), 'archive.json');
           } catch (e) {
-            throw fail(`run "${id}": its archive cannot be made from its stored state: ${e?.message ?? e}`, { status: 404 });
+            throw fail(`run "${id}": its archive cannot be made from its stored state: ${/** @type {{ message?: unknown } | null | undefined} */ (e)?.message ?? e}`, { status: 404 });
           }
         })();
         lastArchive = { key, doc: made };
@@ -453,6 +536,8 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
     /**
      * GET /api/runs/ID/champions: each generation's champion from generation `from` on, a page at a
      * time, as the server answers from a run's champions.jsonl (lib/node/studio/champions.js).
+     * @param {string} id
+     * @param {number} from
      */
     async champions(id, from) {
       const { record } = await recordOf(id);
@@ -466,12 +551,13 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       }
       const page = lines.slice(0, CHAMPIONS_PAGE);
       const champions = page.map((v) => ({ generation: v.generation, fitness: v.champions[0].fitness, chromosome: v.champions[0].chromosome, spread: v.spread }));
-      return { source: 'champions', stride: champions.length ? championStride(champions.at(-1).generation) : 1, champions, more: lines.length > page.length };
+      return { source: 'champions', stride: champions.length ? championStride(/** @type {{ generation: number }} */ (champions.at(-1)).generation) : 1, champions, more: lines.length > page.length };
     },
+    /** @param {string} id */
     async folderParts(id) {
       const { record } = await recordOf(id);
       const t = trusted(record);
-      if (t.error) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
+      if (t.error !== undefined) throw fail(`run "${id}" cannot be read: ${t.error}`, { status: 404 });
       const limit = t.config.generations + 1;
       const [gens, elites, champions] = await Promise.all(['generation', 'elite', 'champions'].map((kind) => store.lines(id, kind, limit)));
       const cp = await store.checkpoint(id);

@@ -1,3 +1,4 @@
+// @ts-check
 // Runs kept in this browser: IndexedDB, so that they survive a reload and a
 // closed tab. One record per run (its creature, settings, state), one per
 // line its run folder would hold (generations.jsonl's and elites.jsonl's,
@@ -5,6 +6,8 @@
 // the last generation, to resume from. A generation is written in one
 // transaction, so the store never holds a generation without its elite or
 // a checkpoint ahead of its lines.
+
+/** A run's record: keyed by its id, the rest is the run's own (local-runs.js writes it). @typedef {{ id: string, [field: string]: unknown }} RunRecord */
 
 const DB = 'skelevo-studio';
 const VERSION = 1;
@@ -35,26 +38,26 @@ export async function openRunStore(name = DB) {
   /** @type {IDBDatabase} */
   const db = await done(req);
   const tx = (/** @type {string[]} */ stores, /** @type {IDBTransactionMode} */ mode = 'readonly') => db.transaction(stores, mode);
-  const range = (id, kind) => IDBKeyRange.bound([id, kind, -Infinity], [id, kind, Infinity]);
+  const range = (/** @type {string} */ id, /** @type {string} */ kind) => IDBKeyRange.bound([id, kind, -Infinity], [id, kind, Infinity]);
   return {
-    /** @param {object} run */
+    /** @param {RunRecord} run */
     async putRun(run) {
       const t = tx(['runs'], 'readwrite');
       t.objectStore('runs').put(run);
       await done(t);
     },
-    /** @returns {Promise<any>} */
+    /** @type {(id: string) => Promise<any>} */
     getRun: (id) => done(tx(['runs']).objectStore('runs').get(id)),
     /** @returns {Promise<any[]>} */
     listRuns: () => done(tx(['runs']).objectStore('runs').getAll()),
     /**
      * A generation's lines and the run's new record and checkpoint, all or none.
-     * @param {object} run  the run's record after this generation
-     * @param {{ report: object, elite: object | null, champions?: object | null, checkpoint: { generation: number, state: unknown } }} g
+     * @param {RunRecord} run  the run's record after this generation
+     * @param {{ report: { generation: number }, elite: object | null, champions?: object | null, checkpoint: { generation: number, state: unknown } }} g
      */
     async addGeneration(run, { report, elite, champions, checkpoint }) {
       const t = tx(['runs', 'lines', 'checkpoints'], 'readwrite');
-      const n = /** @type {any} */ (report).generation;
+      const n = report.generation;
       t.objectStore('lines').put({ id: run.id, kind: 'generation', n, data: report });
       if (elite) t.objectStore('lines').put({ id: run.id, kind: 'elite', n, data: elite });
       if (champions) t.objectStore('lines').put({ id: run.id, kind: 'champions', n, data: champions });
@@ -64,13 +67,14 @@ export async function openRunStore(name = DB) {
     },
     /**
      * Lines of one kind, in generation order, at most `limit` of them (a store written by hand may hold any number).
-     * @returns {Promise<{ n: number, data: any }[]>}
+     * @type {(id: string, kind: string, limit?: number) => Promise<{ n: number, data: any }[]>}
      */
     lines: (id, kind, limit) => done(tx(['lines']).objectStore('lines').getAll(range(id, kind), limit)),
-    /** @returns {Promise<any>} */
+    /** @type {(id: string, kind: string, n: number) => Promise<any>} */
     line: (id, kind, n) => done(tx(['lines']).objectStore('lines').get([id, kind, n])),
-    /** @returns {Promise<any>} */
+    /** @type {(id: string) => Promise<any>} */
     checkpoint: (id) => done(tx(['checkpoints']).objectStore('checkpoints').get(id)),
+    /** @param {string} id */
     async deleteRun(id) {
       const t = tx(['runs', 'lines', 'checkpoints'], 'readwrite');
       t.objectStore('runs').delete(id);

@@ -1,3 +1,4 @@
+// @ts-check
 // The static page's evaluator: the `evaluate(chromosomes) → results` seam of
 // lib/run/evaluator.js on a pool of Web Workers (evaluation-worker.js), as
 // lib/node/evaluation/pool-evaluator.js is on worker threads. Results are
@@ -13,6 +14,13 @@ import { DEFAULT_RETRIES, failedResult } from '../../lib/run/evaluator.js';
 import { EngineError } from '../../lib/support/errors.js';
 import { box2dBase } from '../box2d-base.js';
 import { compileBox2D } from '../../adapters/box2d-wasm-browser.js';
+
+/** @typedef {import('../../lib/simulation/simulate.js').SimulationOptions} SimulationOptions */
+
+/**
+ * A worker's answer for one individual (evaluation-worker.js): its result, or why it has none.
+ * @typedef {{ index: number, used: number, result?: import('../../lib/run/evaluator.js').EvaluationResult, threw?: string, trapped?: string }} WorkerReply
+ */
 
 /** ms one evaluation may take, from when its worker starts it: Node's pool default. */
 export const EVALUATION_TIMEOUT = 30_000;
@@ -41,7 +49,7 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
   // compiled once, by the page, for every worker: each then starts on code the others have already optimised (the adapter says why)
   const compiled = compileBox2D(init.base);
   let closed = false;
-  /** @type {null | { onMessage: (slot: any, msg: any) => void, onBroken: (e: Error) => void }} */
+  /** @type {null | { onMessage: (slot: Slot, msg: WorkerReply) => void, onBroken: (e: Error) => void }} */
   let job = null;
 
   function startSlot() {
@@ -54,7 +62,7 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
         const msg = e.data;
         if ('ready' in msg) {
           if (!msg.ready) { reject(new EngineError(`a Web Worker could not load the physics engine: ${msg.error}`, { path: 'engine' })); return; }
-          const same = ['name', 'version', 'build'].every((k) => msg.engine[k] === engine[k]);
+          const same = /** @type {const} */ (['name', 'version', 'build']).every((k) => msg.engine[k] === engine[k]);
           if (!same) { reject(new EngineError(`a Web Worker loaded ${msg.engine.name} ${msg.engine.version} (${msg.engine.build}), the page runs ${engine.name} ${engine.version} (${engine.build})`, { path: 'engine' })); return; }
           resolve();
           return;
@@ -70,12 +78,14 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
     });
     slot.ready.catch(() => {}); // awaited by whoever dispatches to it
     compiled.then((module) => worker.postMessage({ init: { ...init, module } }), (e) => {
-      refuse(new EngineError(`the page could not load the physics engine: ${e?.message ?? e}`, { path: 'engine' }));
+      refuse(new EngineError(`the page could not load the physics engine: ${/** @type {{ message?: unknown } | null | undefined} */ (e)?.message ?? e}`, { path: 'engine' }));
     });
     return slot;
   }
+  /** @typedef {ReturnType<typeof startSlot>} Slot */
   const slots = Array.from({ length: workers }, startSlot);
   /** Ends a worker whose engine may be corrupt (a trap) or that overran its time, and starts a fresh one in its place. */
+  /** @param {Slot} slot */
   function replace(slot) {
     slot.live = false;
     if (slot.busy) clearTimeout(slot.busy.timer);
@@ -98,27 +108,28 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
       if (n === 0) return results;
       return new Promise((resolve, reject) => {
         let over = false;
-        const finish = (error) => {
+        const finish = (/** @type {unknown} */ error = undefined) => {
           if (over) return;
           over = true;
           job = null;
           signal?.removeEventListener('abort', onAbort);
           if (error) reject(error); else resolve(results);
         };
-        const settle = (i, result) => {
+        const settle = (/** @type {number} */ i, /** @type {import('../../lib/run/evaluator.js').EvaluationResult} */ result) => {
           if (results[i] !== undefined) return;
           results[i] = result;
           resolved += 1;
           if (resolved === n) finish();
         };
         // Individual i's try failed by its own fault: again on a fresh worker while it has tries left, else failed.
-        const charge = (i, why) => {
-          if (left[i] > 0) queue.push(i); else settle(i, failedResult(simulation, why));
+        const charge = (/** @type {number} */ i, /** @type {string} */ why) => {
+          if (left[i] > 0) queue.push(i); else settle(i, failedResult(/** @type {SimulationOptions} */ (simulation), why));
         };
-        const dispatch = (slot) => {
+        const dispatch = (/** @type {Slot} */ slot) => {
           slot.ready.then(() => {
             if (over || !slot.live || slot.busy || !queue.length) return;
-            const index = queue.shift();
+            // the queue was just seen non-empty
+            const index = /** @type {number} */ (queue.shift());
             const timer = setTimeout(() => {
               left[index] -= 1;
               const fresh = replace(slot);
@@ -134,7 +145,7 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
         const onAbort = () => {
           // a generation stopped mid-way is dropped whole: its workers are ended, not waited for
           for (const s of [...slots]) if (s.busy) replace(s);
-          finish(signal.reason);
+          finish(signal?.reason);
         };
         signal?.addEventListener('abort', onAbort, { once: true });
         job = {
@@ -145,7 +156,7 @@ export function createWorkerEvaluator({ model, simulation, engine, workers = bro
             const i = msg.index;
             left[i] -= msg.used;
             if (msg.result) settle(i, msg.result);
-            else if (msg.threw) settle(i, failedResult(simulation, msg.threw));
+            else if (msg.threw) settle(i, failedResult(/** @type {SimulationOptions} */ (simulation), msg.threw));
             else if (msg.trapped) { replace(slot); charge(i, msg.trapped); }
             if (!over) dispatchAll();
           },

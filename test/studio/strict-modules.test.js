@@ -11,8 +11,7 @@ import { join } from 'node:path';
 const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
-  'editor.js', 'fitness-chart.js', 'population-view.js', 'replay.js', 'runs.js', 'local/local-api.js',
-  'local/local-runs.js', 'local/run-store.js', 'local/worker-evaluator.js',
+  'editor.js', 'fitness-chart.js', 'population-view.js', 'replay.js', 'runs.js',
 ];
 
 const modules = () => readdirSync(STUDIO, { recursive: true, encoding: 'utf8' })
