@@ -1,3 +1,4 @@
+// @ts-check
 // The skeleton editor: a canvas to draw, move and select bones, a view that
 // zooms and pans, undo and redo, the JSON the CLI reads, and the library's
 // own validation. Each message has one place: the validation is worked out
@@ -26,11 +27,17 @@ const GRID = 0.05;
 /** What an arrow key moves a bone's end by, m; with Shift, BIG_STEP. */
 const STEP = GRID;
 const BIG_STEP = 0.25;
-const fmt2 = (v) => v.toFixed(2);
+const fmt2 = (/** @type {number} */ v) => v.toFixed(2);
 
 const $ = byId;
 const input = (/** @type {string} */ id) => byIdOf(id, HTMLInputElement);
 const button = (/** @type {string} */ id) => byIdOf(id, HTMLButtonElement);
+
+/**
+ * The pointer's gesture under way, from where it started (client px) and where it last was.
+ * @typedef {{ client: number[], last: number[] } & ({ kind: 'pan', why?: string, tell?: string } | { kind: 'bone', from: number[], parent: number }
+ *   | { kind: 'end', index: number, end: 'from' | 'to', preview?: unknown } | { kind: 'ground', index: number, preview?: unknown } | { kind: 'goal', preview?: unknown })} Drag
+ */
 
 /**
  * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
@@ -43,10 +50,14 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   /** @type {any} */
   let doc = stored !== undefined && stored !== null && typeof stored === 'object' ? stored : emptyDoc();
   const history = [JSON.stringify(doc)];
+  /** @type {string[]} */
   let future = [];
+  /** @type {string | null} */
   let lastSource = null;
   let selected = -1;
+  /** @type {Drag | null} */
   let drag = null;
+  /** @type {string | null} */
   let jsonError = null;
   let bad = -1;
   let valid = false;
@@ -62,7 +73,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   const message = (text = '', kind = '') => { $('editor-message').textContent = text; $('editor-message').className = `message ${kind}`; };
 
   function validate() {
-    const show = (ok, text, kind) => { valid = ok; $('validation').textContent = text; $('validation').className = `validation ${kind}`; };
+    const show = (/** @type {boolean} */ ok, /** @type {string} */ text, /** @type {string} */ kind) => { valid = ok; $('validation').textContent = text; $('validation').className = `validation ${kind}`; };
     bad = -1;
     let where = '';
     if (jsonError) {
@@ -96,7 +107,8 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   // ---------- view and drawing ----------
   const { toWorld, toScreen, fit: fitView, zoomAt, pan } = view;
   const fit = () => { fitView(poseOf(doc)); draw(); };
-  const clientOf = (e) => [e.clientX, e.clientY];
+  const clientOf = (/** @type {PointerEvent} */ e) => [e.clientX, e.clientY];
+  /** @param {unknown} [preview]  a document the gesture would make, drawn in place of the document */
   function draw(preview) {
     drawEditor(size, view, preview ?? doc, { selected, bad: preview ? -1 : bad, handles: mode() === 'move', ground: ground() });
   }
@@ -129,6 +141,8 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   /**
    * A new version of the document. Consecutive edits of the JSON text are
    * one step of undo, not one per keystroke.
+   * @param {unknown} next
+   * @param {{ source?: string, keepText?: boolean }} [o]
    */
   function commit(next, { source = 'canvas', keepText = false } = {}) {
     if (source === 'json' && lastSource === 'json' && history.length > 1) history[history.length - 1] = JSON.stringify(next);
@@ -146,21 +160,26 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
       return;
     }
     if (history.length <= 1) return;
-    future.push(history.pop());
-    doc = JSON.parse(history.at(-1));
+    // more than one version: there is one to pop and one left
+    future.push(/** @type {string} */ (history.pop()));
+    doc = JSON.parse(/** @type {string} */ (history.at(-1)));
     lastSource = null;
     message();
     refresh();
   }
   function redo() {
     if (!future.length) return;
-    history.push(future.pop());
-    doc = JSON.parse(history.at(-1));
+    history.push(/** @type {string} */ (future.pop()));
+    doc = JSON.parse(/** @type {string} */ (history.at(-1)));
     lastSource = null;
     message();
     refresh();
   }
-  /** Replaces the drawing (a preset, a file): undo brings the old one back, and the message says so. */
+  /**
+   * Replaces the drawing (a preset, a file): undo brings the old one back, and the message says so.
+   * @param {unknown} next
+   * @param {string} what
+   */
   function replace(next, what) {
     const hadDrawing = isEditable(doc) && doc.bones.length > 0 && JSON.stringify(doc) !== JSON.stringify(next);
     selected = -1;
@@ -185,13 +204,18 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
 
   // ---------- the mouse ----------
   const mode = () => /** @type {HTMLInputElement} */ (document.querySelector('input[name=mode]:checked')).value;
+  /**
+   * @param {number[]} p
+   * @returns {number[]}
+   */
   function snap(p) {
     if (!(/** @type {HTMLInputElement} */ ($('snap')).checked)) return p;
     for (const [, , q] of ends(doc)) if (Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX) return [...q];
     return p.map((v) => Math.round(v / GRID) * GRID);
   }
   const widthValue = () => newWidth;
-  const travelled = (e) => Math.hypot(e.clientX - drag.client[0], e.clientY - drag.client[1]);
+  // asked during a drag only
+  const travelled = (/** @type {PointerEvent} */ e) => Math.hypot(e.clientX - /** @type {Drag} */ (drag).client[0], e.clientY - /** @type {Drag} */ (drag).client[1]);
 
   canvas.addEventListener('pointerdown', (e) => {
     if (e.button !== 0 && e.button !== 1) return;
@@ -222,7 +246,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
       else drag = { kind: 'pan', ...base, why: 'to add a bone, start the drag on an existing one (it is jointed there); a drag on empty space pans the view',
         tell: 'a drag on empty space pans the view; to add a bone, start the drag on an existing one (or select it and press A)' };
     } else if (mode() === 'move') {
-      const near = (q) => Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX;
+      const near = (/** @type {number[]} */ q) => Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX;
       const hit = ends(doc).find(([, , q]) => near(q));
       // a bone end first, then a point of the skeleton's own ground (a polyline)
       const ground = hit ? -1 : groundPoints(doc).findIndex(near);
@@ -259,7 +283,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     }
   });
 
-  const endDrag = (e) => {
+  const endDrag = (/** @type {PointerEvent} */ e) => {
     if (!drag) return;
     const d = drag;
     drag = null;
@@ -313,7 +337,8 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
       '[': () => select(-1), ']': () => select(1), a: addFromKeys, m: mirrorSelected,
       Escape: () => { if (selected >= 0) { selected = -1; refresh(); message('no bone selected: the arrows pan the view'); } } };
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-    if (keys[key]) { e.preventDefault(); keys[key](); }
+    const act = /** @type {Record<string, (() => void) | undefined>} */ (keys)[key];
+    if (act) { e.preventDefault(); act(); }
   });
   /** The keyboard's edits are refused, with the reason, on JSON that is not a skeleton. */
   const editable = () => {
@@ -321,6 +346,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     message('the JSON is not a skeleton the keyboard can edit: fix it, or undo', 'hint');
     return false;
   };
+  /** @param {1 | -1} step */
   function select(step) {
     if (!editable()) return;
     const next = cycleBone(doc, selected, step);
@@ -341,6 +367,10 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     const b = doc.bones[selected];
     message(selected === 0 ? `added the torso ${b.id}, its head on top: A adds a bone at its hips` : `added bone ${b.id} to ${b.parent}`);
   }
+  /**
+   * @param {number} dx
+   * @param {number} dy
+   */
   function nudge(dx, dy) {
     const b = doc.bones[selected];
     if (!hasEnds(b)) { message(`bone "${b.id}" has no ends to move: fix it in the JSON`, 'hint'); return; }
@@ -418,7 +448,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     try {
       value = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('json')).value);
     } catch (err) {
-      jsonError = err.message;
+      jsonError = /** @type {SyntaxError} */ (err).message;
       validate();
       button('undo').disabled = false;
       return;
@@ -443,7 +473,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     try {
       value = JSON.parse(await f.text());
     } catch (err) {
-      message(`${f.name}: not valid JSON: ${err.message}`, 'error');
+      message(`${f.name}: not valid JSON: ${/** @type {SyntaxError} */ (err).message}`, 'error');
       return;
     }
     const { doc: next, elite } = documentOf(value);
@@ -461,6 +491,6 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     /** Draws again: the ground the form asks for changed. */
     redraw: () => draw(),
     /** Loads a skeleton from elsewhere (a run's creature). */
-    load: (next, what) => replace(structuredClone(next), what),
+    load: (/** @type {unknown} */ next, /** @type {string} */ what) => replace(structuredClone(next), what),
   };
 }
