@@ -1,8 +1,10 @@
+// @ts-check
 // Runs in the page: the one run it shows (its chart, its progress, its
 // pause and stop), and the list of every run the studio can see (its own
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
+import { byId } from './dom.js';
 import { debug } from './debug.js';
 import { points } from './format.js';
 import { api, runPath, connection, openEvents } from './api.js';
@@ -13,12 +15,24 @@ import { HOME } from './home.js';
 import { download } from './downloads.js';
 import { OPTIMIZERS } from '../lib/core-internals.js';
 
-const $ = (id) => document.getElementById(id);
-const fmt = (v) => (v === null || v === undefined ? '–' : points(v));
+const $ = byId;
+const fmt = (/** @type {number | null | undefined} */ v) => (v === null || v === undefined ? '–' : points(v));
 const LIVE = new Set(['running', 'paused']);
 const LIST_EVERY_MS = 3000;
 
-/** "about 1 min 20 s left", from the generations' own wall-clock times. */
+/**
+ * A run as the server's list and summary give it (lib/node/studio/runs.js; local/local-runs.js in the static page).
+ * @typedef {{ id: string, creature?: string, dir: string, state: string, generations: number, planned?: number, resumable: boolean, live: boolean,
+ *   interrupted?: boolean, error?: string, writer?: string, bestFitness?: number | null, goal?: number | null,
+ *   config?: { optimizer?: string, controller?: string, task?: string, fitness?: string } & Record<string, unknown>,
+ *   terrain: { kind: string, seed?: number } | null }} RunSummary
+ */
+
+/**
+ * "about 1 min 20 s left", from the generations' own wall-clock times.
+ * @param {{ seconds?: number }[]} reports
+ * @param {number} planned
+ */
 function timeLeft(reports, planned) {
   const recent = reports.slice(-10);
   const left = planned - reports.length;
@@ -28,7 +42,10 @@ function timeLeft(reports, planned) {
   return `about ${text} left`;
 }
 
-/** What tells runs of one creature apart in the list: "cmaes · neural · stairs 4 · climb". */
+/**
+ * What tells runs of one creature apart in the list: "cmaes · neural · stairs 4 · climb".
+ * @param {RunSummary} s
+ */
 function setupOf(s) {
   if (!s.config) return '–';
   const c = s.config;
@@ -36,7 +53,10 @@ function setupOf(s) {
   return [c.optimizer, c.controller, ground, c.task !== 'distance' && c.task, c.fitness !== 'report' && c.fitness].filter(Boolean).join(' · ');
 }
 
-/** A skeleton document less its world.terrain (and a world left empty by that). */
+/**
+ * A skeleton document less its world.terrain (and a world left empty by that).
+ * @param {any} d  any JSON value: the server's, or the editor's as typed
+ */
 function withoutGround(d) {
   if (d === null || typeof d !== 'object' || d.world === null || typeof d.world !== 'object' || !('terrain' in d.world)) return d;
   const { terrain, ...world } = d.world;
@@ -45,7 +65,7 @@ function withoutGround(d) {
 }
 
 /** The run's state as the list says it: "running: 12 of 40", "running elsewhere: 12 of 40" for a run another process writes. */
-const progress = (s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state === 'elsewhere' ? 'running elsewhere' : s.state}: ${s.generations} of ${s.planned ?? '?'}`);
+const progress = (/** @type {RunSummary} */ s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state === 'elsewhere' ? 'running elsewhere' : s.state}: ${s.generations} of ${s.planned ?? '?'}`);
 
 /**
  * @param {{ editor: ReturnType<typeof import('./editor.js').createEditor>, chart: ReturnType<typeof import('./fitness-chart.js').createFitnessChart>,
@@ -58,6 +78,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   let starting = false;
 
   // ---------- the shown run ----------
+  /** @param {string} [text] */
   function status(text) {
     $('run-status').textContent = text ?? describe();
   }
@@ -126,6 +147,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
    * The form and the editor take the settings and the creature of run `s`,
    * opened from the list or come back to on a reload: what they show is the
    * run on screen, and start runs it again. (A run started here has them already.)
+   * @param {RunSummary} s
    */
   async function adopt(s) {
     if (s.config) showRunOptions(s.config, s.terrain);
@@ -136,11 +158,15 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       return; // a run whose skeleton is unreadable opens all the same: its chart and replay need none
     }
     // the same creature on a ground the form's terrain now names is the drawing already: a reload of one's own run leaves it be
-    const kept = s.terrain && s.terrain.kind !== 'polyline' ? withoutGround : (d) => d;
+    const kept = s.terrain && s.terrain.kind !== 'polyline' ? withoutGround : (/** @type {unknown} */ d) => d;
     if (shown?.id === s.id && JSON.stringify(kept(doc)) !== JSON.stringify(kept(editor.doc))) editor.load(doc, `opened the creature of run ${s.id}`);
   }
 
-  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. With `opened`, the form and editor take its settings. */
+  /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. With `opened`, the form and editor take its settings.
+   * @param {string} id
+   * @param {RunSummary} [summary]
+   * @param {{ opened?: boolean }} [o]
+   */
   async function show(id, summary, { opened = false } = {}) {
     const s = summary ?? await api(runPath(id));
     shown?.source?.close();
@@ -163,7 +189,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     mine.source = source;
     // a stream that breaks may be the server gone: ask at once rather than at the next listing
     source.addEventListener('error', () => { if (shown === mine && connection.up) refreshList(); });
-    const on = (type, f) => source.addEventListener(type, (e) => { if (shown === mine) f(JSON.parse(/** @type {MessageEvent} */ (e).data)); });
+    // each event's data is the server's JSON, as lib/node/studio/runs.js sends it
+    const on = (/** @type {string} */ type, /** @type {(data: any) => void} */ f) => source.addEventListener(type, (e) => { if (shown === mine) f(JSON.parse(/** @type {MessageEvent} */ (e).data)); });
     on('generation', (g) => {
       if (mine.reports.length && g.generation <= mine.reports.at(-1).generation) return; // already had it
       mine.reports.push(g);
@@ -195,8 +222,9 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       await show(r.id, r);
       refreshList();
     } catch (err) {
-      if (err.path) showProblem(describeProblem(err.path, err.message.startsWith(`${err.path}: `) ? err.message.slice(err.path.length + 2) : err.message));
-      else startError(`could not start: ${err.message}`);
+      const e = /** @type {Error & { path?: string }} */ (err);
+      if (e.path) showProblem(describeProblem(e.path, e.message.startsWith(`${e.path}: `) ? e.message.slice(e.path.length + 2) : e.message));
+      else startError(`could not start: ${e.message}`);
     } finally {
       starting = false;
       buttons();
@@ -215,18 +243,23 @@ export function createRuns({ editor, chart, replay, archive, population }) {
         // a stopped run resumes as a new event stream, from its first generation
         if (state === 'stopped') await show(id, s);
       }
-    } catch (err) { status(err.message); }
+    } catch (err) { status(/** @type {Error} */ (err).message); }
     refreshList();
   };
-  $('stop').onclick = async () => { if (shown) { try { await api(runPath(shown.id, '/stop'), {}); } catch (err) { status(err.message); } } };
+  $('stop').onclick = async () => { if (shown) { try { await api(runPath(shown.id, '/stop'), {}); } catch (err) { status(/** @type {Error} */ (err).message); } } };
 
   // ---------- the list of runs ----------
+  /** @type {Map<string, HTMLTableRowElement>} */
   const rows = new Map();
   function markShown() {
     for (const [id, tr] of rows) if (shown?.id === id) tr.setAttribute('aria-current', 'true'); else tr.removeAttribute('aria-current');
   }
+  /**
+   * @param {RunSummary} s
+   * @returns {[string, string][]}  each action's name and its label
+   */
   function actionsOf(s) {
-    return [
+    return /** @type {[string, string][]} */ ([
       s.state !== 'unreadable' && ['open', `open ${s.id}: its chart and replay`],
       (s.resumable || s.state === 'paused') && ['resume', `resume ${s.id}`],
       s.state === 'running' && ['pause', `pause ${s.id}`],
@@ -234,14 +267,14 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       !s.live && s.state !== 'elsewhere' && ['delete', `delete ${s.id} and its directory`],
       // a run kept in this browser leaves it as the run folder the CLI reads
       HOME === 'browser' && s.state !== 'unreadable' && s.generations > 0 && ['download', `download ${s.id} as a run folder (zip)`],
-    ].filter(Boolean);
+    ].filter(Boolean));
   }
   async function refreshList() {
     let data;
     try {
       data = await api('/api/runs');
     } catch (err) {
-      $('runs-status').textContent = `could not list the runs: ${err.message}`;
+      $('runs-status').textContent = `could not list the runs: ${/** @type {Error} */ (err).message}`;
       return;
     }
     $('runs-status').textContent = data.runs.length ? `${data.runs.length} in ${data.runsDir}` : `none yet in ${data.runsDir}`;
@@ -250,7 +283,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     const body = $('runs-body');
     const seen = new Set();
     // rows are updated in place, so that a button keeps the keyboard's focus across refreshes
-    data.runs.forEach((s, i) => {
+    data.runs.forEach((/** @type {RunSummary} */ s, /** @type {number} */ i) => {
       seen.add(s.id);
       let tr = rows.get(s.id);
       if (!tr) {
@@ -260,7 +293,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
         tr.children[1].setAttribute('scope', 'row');
         rows.set(s.id, tr);
       }
-      const [creature, run, state, best, setup, actions] = tr.children;
+      const [creature, run, state, best, setup, actions] = /** @type {HTMLCollectionOf<HTMLElement>} */ (tr.children);
       setup.textContent = setupOf(s);
       creature.textContent = s.creature ?? '?';
       run.textContent = s.id;
@@ -289,7 +322,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   $('runs-body').addEventListener('click', async (e) => {
     const b = /** @type {HTMLElement} */ (e.target).closest('button');
     if (!b) return;
-    const id = b.closest('tr').dataset.id;
+    // every row is a run's, its id set when it was made
+    const id = /** @type {string} */ (/** @type {HTMLTableRowElement} */ (b.closest('tr')).dataset.id);
     const act = b.dataset.action;
     try {
       if (act === 'open') await show(id, undefined, { opened: true });
@@ -303,7 +337,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
         if (shown?.id === id) forget();
       }
     } catch (err) {
-      $('runs-status').textContent = `${act} ${id}: ${err.message}`;
+      $('runs-status').textContent = `${act} ${id}: ${/** @type {Error} */ (err).message}`;
     }
     refreshList();
   });

@@ -11,7 +11,7 @@ import { join } from 'node:path';
 const STUDIO = fileURLToPath(new URL('../../studio/', import.meta.url));
 
 const NOT_YET_STRICT = [
-  'fitness-chart.js', 'population-view.js', 'replay.js', 'runs.js',
+  'fitness-chart.js', 'population-view.js', 'replay.js',
 ];
 
 const modules = () => readdirSync(STUDIO, { recursive: true, encoding: 'utf8' })
