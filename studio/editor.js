@@ -160,16 +160,20 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
       return;
     }
     if (history.length <= 1) return;
-    // more than one version: there is one to pop and one left
-    future.push(/** @type {string} */ (history.pop()));
-    doc = JSON.parse(/** @type {string} */ (history.at(-1)));
-    lastSource = null;
-    message();
-    refresh();
+    shift(history, future);
   }
   function redo() {
     if (!future.length) return;
-    history.push(/** @type {string} */ (future.pop()));
+    shift(future, history);
+  }
+  /**
+   * Undo and redo alike: a version goes from one stack to the other, and the
+   * document becomes the one on top of the history.
+   * @param {string[]} from  never empty (history keeps one version besides the popped one)
+   * @param {string[]} to
+   */
+  function shift(from, to) {
+    to.push(/** @type {string} */ (from.pop()));
     doc = JSON.parse(/** @type {string} */ (history.at(-1)));
     lastSource = null;
     message();
