@@ -54,13 +54,13 @@ describe('types', () => {
     expect(r.status).toBe(0);
   });
 
-  // The page (studio/) is checked on two levels: every module against the
-  // DOM's types (tsconfig.studio-all.json: a name used but never imported,
-  // a property the page's own types lack), and the modules that say
-  // `// @ts-check` on their first line under --strict (tsconfig.studio.json).
-  // test/studio/strict-modules.test.js keeps the list of those not yet strict.
-  it.each(['tsconfig.studio-all.json', 'tsconfig.studio.json'])("type-checks the studio's page with %s, with no errors", (config) => {
-    const r = tsc(['-p', join(ROOT, config)]);
+  // The page (studio/) is checked as lib/ is: every module, against the
+  // DOM's types, under --strict (tsconfig.studio.json), so that a name used
+  // but never imported fails here rather than in a browser.
+  it("type-checks the studio's page under --strict, with no errors", () => {
+    const settings = JSON.parse(readFileSync(join(ROOT, 'tsconfig.studio.json'), 'utf8')).compilerOptions;
+    expect(settings).toMatchObject({ strict: true, checkJs: true });
+    const r = tsc(['-p', join(ROOT, 'tsconfig.studio.json')]);
     expect(r.stdout + r.stderr).toBe('');
     expect(r.status).toBe(0);
   });
