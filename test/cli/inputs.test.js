@@ -156,8 +156,13 @@ describe('messages that say what happened', () => {
   it('an evaluation time limit too short for anything says so, and does not blame the engine', async () => {
     const cwd = tmp();
     const line = oneLine(await skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--population', '4', '--generations', '2', '--out', 'run', '--quiet'], cwd));
-    expect(line).toBe('skelevo: --eval-timeout: every evaluation of generation 0 ran out of time (timeout: evaluation took longer than 1 ms): raise the time limit of one evaluation');
-    expect(existsSync(join(cwd, 'run'))).toBe(false); // a run that failed before its first generation leaves nothing
+    // Almost always generation 0; on a loaded machine the time limit's timer
+    // can fire after a creature that fell at once has already answered, and
+    // then generation 1 is the first with no evaluation in time.
+    const m = /^skelevo: --eval-timeout: every evaluation of generation (\d+) ran out of time \(timeout: evaluation took longer than 1 ms\): raise the time limit of one evaluation$/.exec(line);
+    expect(m, line).not.toBeNull();
+    // a run that failed before its first generation leaves nothing; one that failed later keeps what it wrote
+    expect(existsSync(join(cwd, 'run'))).toBe(Number(m?.[1]) > 0);
   });
 
   it("a one-bone skeleton names its real fault before its bone count", async () => {
