@@ -49,6 +49,8 @@ describeWith(['chromium'], 'watch mode in the static page', () => {
     const runOnce = async () => {
       const before = await page.evaluate(() => window.studio.run?.id ?? null);
       await page.click('#start');
+      // clicking start scrolls the form into view; a view off screen plays nothing, so bring it back to watch
+      await page.locator('#population-view').scrollIntoViewIfNeeded();
       await page.waitForFunction((old) => window.studio.run?.id && window.studio.run.id !== old, before, { timeout: 30_000 });
       return page.evaluate(() => window.studio.run.id);
     };
