@@ -25,3 +25,33 @@ export function byIdOf(id, type) {
   if (!(e instanceof type)) throw new Error(`studio: #${id} is a <${byId(id).tagName.toLowerCase()}>, expected a ${type.name}`);
   return /** @type {InstanceType<T>} */ (e);
 }
+
+/**
+ * A component's own elements: looked up inside its root, so two components
+ * never reach each other's elements by a page-wide id, and one can be
+ * mounted (or tested) on any root that carries its markup. Elements keep
+ * their ids (the page's tests and labels use them); `part` looks one up
+ * under the root only, and says which root lacks it.
+ * @param {HTMLElement} root
+ */
+export function within(root) {
+  const where = root.id ? `#${root.id}` : `<${root.tagName.toLowerCase()}>`;
+  /** @param {string} id @returns {HTMLElement} */
+  const part = (id) => {
+    const e = root.querySelector(`#${CSS.escape(id)}`);
+    if (!(e instanceof HTMLElement)) throw new Error(`studio: ${where} has no element #${id}`);
+    return e;
+  };
+  /**
+   * @template {typeof HTMLElement} T
+   * @param {string} id
+   * @param {T} type
+   * @returns {InstanceType<T>}
+   */
+  const partOf = (id, type) => {
+    const e = part(id);
+    if (!(e instanceof type)) throw new Error(`studio: ${where} #${id} is a <${part(id).tagName.toLowerCase()}>, expected a ${type.name}`);
+    return /** @type {InstanceType<T>} */ (e);
+  };
+  return { root, part, partOf };
+}
