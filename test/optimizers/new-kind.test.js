@@ -13,19 +13,18 @@ afterAll(() => { for (const d of dirs) rmSync(d, { recursive: true, force: true 
 const KIND = `// A throwaway optimizer: every generation a fresh uniform draw over the genes.
 import { randomGenes } from '../genome/chromosome.js';
 import { checkOptions, integerIn, withSpec } from '../support/options.js';
+import { defineOptimizer } from './define.js';
 
 const DEFAULTS = Object.freeze({ draws: 1 });
 const RULES = { draws: withSpec(integerIn(1, 3), { description: 'draws per individual, the last kept' }) };
 
-export const randomSearch = Object.freeze({
+// what it shares with most optimizers (its states tagged with its name, no archive, ...) defineOptimizer fills in
+export const randomSearch = defineOptimizer({
   name: 'random', label: 'random search', settingsKey: 'randomSearch',
   description: 'a fresh uniform draw over the genes every generation',
   settings: { defaults: DEFAULTS, rules: RULES },
   resolveSettings: (settings, where = {}) => checkOptions(RULES, DEFAULTS, settings, where),
   population: 'the individuals drawn per generation', populationKey: 'populationSize',
-  stateTag: 'random', archive: false,
-  evaluationsOf: (state) => state.evaluations,
-  largestPopulation: (settings, genes, populationSize) => ({ size: populationSize, path: 'populationSize' }),
   stateSize: ({ genes }) => ({ numbers: 0, individuals: 1, why: \`one individual of \${genes} genes\`, path: 'populationSize' }),
   create({ genes, random, state, settings, populationSize }) {
     let generation = state?.generation ?? 0, evaluations = state?.evaluations ?? 0;

@@ -1,6 +1,7 @@
 // CMA-ES with IPOP restarts as a registered optimizer (lib/optimizers/index.js).
 import { createCmaes, resolveCmaesSettings, CMAES_DEFAULTS, CMAES_RULES } from './cmaes.js';
 import { ConfigError } from '../../support/errors.js';
+import { defineOptimizer } from '../define.js';
 import { log, pow } from '../../math/index.js';
 
 /**
@@ -11,18 +12,14 @@ import { log, pow } from '../../math/index.js';
  */
 const cmaesFirstLambda = (settings, genes) => settings?.populationSize ?? 4 + Math.floor(3 * log(genes));
 
-/** @type {Readonly<import('../index.js').OptimizerEntry>} */
-export const cmaes = Object.freeze({
+export const cmaes = defineOptimizer({
   name: 'cmaes', label: 'CMA-ES', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
   settings: { defaults: CMAES_DEFAULTS, rules: CMAES_RULES },
   population: 'λ of its first run (default 4 + ⌊3 ln n⌋, n the genes; IPOP doubles it on each restart)', populationKey: 'cmaes.populationSize',
   description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
-  stateTag: 'cmaes',
-  archive: false,
   // a host gives it a symmetric eigensolver (Node: ml-matrix; the static page loads one only then)
   needsEigen: true,
   maxGenes: { limit: 'cmaesDimension', why: (genes) => `its covariance is ${genes} × ${genes}` },
-  evaluationsOf: (state) => state.evaluations,
   // The first λ grown by every IPOP restart, but no further than the run
   // can reach: each λ runs a generation at least before the next restart,
   // and a generation starts only while the run has generations and

@@ -1,7 +1,7 @@
 // The report's GA as a registered optimizer (lib/optimizers/index.js): its
 // settings sit at the config's top level, where the report put them.
 import { createGeneticAlgorithm, GA_RUN_SETTINGS } from './genetic-algorithm.js';
-import { fixedPopulation } from '../population.js';
+import { defineOptimizer } from '../define.js';
 import { shown } from '../../support/limits.js';
 
 /**
@@ -36,16 +36,14 @@ function createGa({ genes, random, state, settings = {} }) {
   };
 }
 
-/** @type {Readonly<import('../index.js').OptimizerEntry>} */
-export const ga = Object.freeze({
+export const ga = defineOptimizer({
   name: 'ga', label: 'the GA', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS, settings: GA_RUN_SETTINGS,
   // what "the population" a user asks for is, and where the config keeps it
   population: 'the population, elites included', populationKey: 'populationSize',
   description: "the reference report's genetic algorithm: roulette (or rank, tournament) selection, two-point crossover, uniform resampling",
+  // its states name no optimizer: the report's, from before there were others
   stateTag: null,
-  archive: false,
   evaluationsOf: (state, settings) => gaEvaluations(state.generation, settings.populationSize, settings.elites),
-  largestPopulation: fixedPopulation,
   // the population and the run's elites
   stateSize: ({ settings, genes, largest }) => {
     const kept = largest + Math.min(settings.elites ?? 1, largest);

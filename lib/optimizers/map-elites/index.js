@@ -1,20 +1,16 @@
 // MAP-Elites as a registered optimizer (lib/optimizers/index.js): the one
 // that keeps an archive, placed by each individual's descriptor.
 import { createMapElites, resolveMapElitesSettings, MAP_ELITES_DEFAULTS, MAP_ELITES_RULES } from './map-elites.js';
-import { fixedPopulation } from '../population.js';
+import { defineOptimizer } from '../define.js';
 import { shown } from '../../support/limits.js';
 
-/** @type {Readonly<import('../index.js').OptimizerEntry>} */
-export const mapElites = Object.freeze({
+export const mapElites = defineOptimizer({
   name: 'map-elites', label: 'MAP-Elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
   // its descriptor's default is the problem's (lib/run/descriptors.js)
   settings: { defaults: MAP_ELITES_DEFAULTS, rules: MAP_ELITES_RULES },
   population: 'its batch of new individuals per generation', populationKey: 'populationSize',
   description: 'MAP-Elites: an archive of the best individual in each cell of a behaviour space',
-  stateTag: 'map-elites',
   archive: true,
-  evaluationsOf: (state) => state.evaluations,
-  largestPopulation: fixedPopulation,
   // every cell the run can fill: its genotype, its individual and some keys
   stateSize: ({ settings, genes, evaluations }) => {
     const cells = Math.min(evaluations, settings?.descriptor?.bins?.reduce((/** @type {number} */ a, /** @type {number} */ b) => a * b, 1) ?? 100);
