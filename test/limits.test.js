@@ -52,6 +52,13 @@ describe('the limits table', () => {
     expect(() => limitsFor(/** @type {any} */ ('cli'))).toThrow(/unknown limit profile/);
   });
 
+  it("gives a queue worker the studio's bounds, but for the numbers a worker is never told", () => {
+    const studio = limitsFor('studio'), queue = limitsFor('queue');
+    const unseen = Object.keys(LIMITS).filter((k) => LIMITS[k].queue === null);
+    expect(unseen).toEqual(['checkpointBytes', 'linesBytes', 'generations', 'evaluations', 'stepsPerRun', 'cmaesDimension', 'liveRuns', 'requestMs']);
+    for (const k of Object.keys(LIMITS)) expect(queue[k], k).toBe(unseen.includes(k) ? Infinity : studio[k]);
+  });
+
   it("is docs/limits.md's table, as scripts/limits-table.js prints it", () => {
     expect(readFileSync(new URL('../docs/limits.md', import.meta.url), 'utf8')).toContain(limitsTable());
   });
