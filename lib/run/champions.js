@@ -4,6 +4,7 @@
 // walking after a restart, from disk alone, and a chart can draw the
 // generation's bands. Pure: the run loop makes the line, the run directory
 // writes it.
+import { percentiles } from './spread.js';
 
 /** The bounds (docs/runs.md says them to users). */
 export const CHAMPION_LINES = Object.freeze({
@@ -17,8 +18,8 @@ export const CHAMPION_LINES = Object.freeze({
   every: 1000,
 });
 
-/** The percentiles of a generation's scores a line keeps. */
-export const SPREAD_PERCENTILES = Object.freeze([0, 10, 25, 50, 75, 90, 100]);
+/** The percentiles of a generation's scores a line keeps (by nearest rank: scores some individual had). */
+export const CHAMPION_PERCENTILES = Object.freeze([0, 10, 25, 50, 75, 90, 100]);
 
 /**
  * Whether generation `g`'s line is written: every generation up to `every`,
@@ -41,9 +42,6 @@ export function championStride(g, every = CHAMPION_LINES.every) {
   while (g >= stride * every) stride *= 2;
   return stride;
 }
-
-/** The p-th percentile of sorted values, by nearest rank (a score some individual had). @param {number[]} sorted @param {number} p */
-const percentile = (sorted, p) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil((p / 100) * sorted.length) - 1))];
 
 /**
  * @typedef {object} ChampionsLine  one line of champions.jsonl
@@ -68,14 +66,14 @@ export function championsLine(generation, chromosomes, results, { top = CHAMPION
   if (!ok.length) return null;
   // best first; a tie goes to the earlier individual, as the optimizers' own elites do
   const ranked = [...ok].sort((a, b) => results[b].fitness.total - results[a].fitness.total || a - b);
-  const sorted = ok.map((i) => results[i].fitness.total).sort((a, b) => a - b);
+  const spread = /** @type {number[]} */ (percentiles(ok.map((i) => results[i].fitness.total), CHAMPION_PERCENTILES, 'nearest'));
   return {
     generation,
     champions: ranked.slice(0, top).map((i) => ({ index: i, fitness: results[i].fitness.total, chromosome: chromosomes[i] })),
     spread: {
       evaluated: results.length,
       failed: results.length - ok.length,
-      fitness: Object.fromEntries(SPREAD_PERCENTILES.map((p) => [`p${p}`, percentile(sorted, p)])),
+      fitness: Object.fromEntries(CHAMPION_PERCENTILES.map((p, k) => [`p${p}`, spread[k]])),
     },
   };
 }

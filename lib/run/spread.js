@@ -8,21 +8,35 @@
 export const SPREAD_PERCENTILES = Object.freeze([10, 25, 50, 75, 90]);
 
 /**
- * Percentiles by linear interpolation between closest ranks (the default of
- * R and NumPy), or null when there are no finite values.
- * @param {number[]} values
- * @param {readonly number[]} [ps]  in 0..100
- * @returns {number[] | null}
+ * The p-th percentile (0..100) of sorted values, by each rule a run's files
+ * record. Two, because each file has kept its own since it first had one:
+ * changing either would change the numbers of runs already written.
+ * @type {Readonly<Record<'linear' | 'nearest', (sorted: number[], p: number) => number>>}
  */
-export function percentiles(values, ps = SPREAD_PERCENTILES) {
-  const sorted = values.filter(Number.isFinite).sort((a, b) => a - b);
-  if (!sorted.length) return null;
-  return ps.map((p) => {
+const AT = Object.freeze({
+  // between closest ranks (the default of R and NumPy): generations.jsonl's spread
+  linear: (sorted, p) => {
     const at = (sorted.length - 1) * (p / 100);
     const lo = Math.floor(at);
     const hi = Math.min(lo + 1, sorted.length - 1);
     return sorted[lo] + (sorted[hi] - sorted[lo]) * (at - lo);
-  });
+  },
+  // by nearest rank, always a score some individual had: champions.jsonl's spread
+  nearest: (sorted, p) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil((p / 100) * sorted.length) - 1))],
+});
+
+/**
+ * Percentiles of the finite values, in the order of `ps`, whatever order the
+ * values come in; null when there are none.
+ * @param {number[]} values
+ * @param {readonly number[]} [ps]  in 0..100
+ * @param {keyof typeof AT} [rule]
+ * @returns {number[] | null}
+ */
+export function percentiles(values, ps = SPREAD_PERCENTILES, rule = 'linear') {
+  const sorted = values.filter(Number.isFinite).sort((a, b) => a - b);
+  if (!sorted.length) return null;
+  return ps.map((p) => AT[rule](sorted, p));
 }
 
 /**

@@ -9,6 +9,12 @@ describe('a generation\'s spread', () => {
     expect(percentiles([])).toBeNull();
   });
 
+  it("takes champions.jsonl's nearest rank on asking, a value some individual had", () => {
+    expect(percentiles([4, 0, 3, 1, 2], [0, 10, 50, 90, 100], 'nearest')).toEqual([0, 0, 2, 4, 4]);
+    expect(percentiles([4, 0, 3, 1, 2], [0, 10, 50, 90, 100])).toEqual([0, 0.4, 2, 3.6, 4]);
+    expect(percentiles([5, 1], [25, 75], 'nearest')).toEqual([1, 5]);
+  });
+
   it('measures distance over the evaluations that did not fail, and says null when all did', () => {
     const ok = (distance) => ({ distance });
     const s = generationSpread([1, 2, 3], [ok(0.5), { failed: 'physics-explosion', distance: 99 }, ok(1.5)]);
