@@ -7,17 +7,16 @@
 // another version fails the test, naming the page, its line and the field.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runEvolution, prepareRun, loadPreset, validateSkeleton, readConfigFile } from '../lib/index.js';
 import { departures, formatExamples, readFormatExamples } from './support/documented-formats.js';
 import { itWith } from './support/requirements.js';
+import { runSkelevo } from './support/cli.js';
 
 const ROOT_URL = new URL('../', import.meta.url);
 const ROOT = fileURLToPath(ROOT_URL);
-const BIN = join(ROOT, 'bin', 'skelevo.js');
 // the elite animation.md shows: its loop before the goal is the docs' 1.30 s stroke
 const LOOPING_ELITE = join(ROOT, 'test', 'fixtures', 'elites', 'mudfish-natural.json');
 const DOCS = ['README.md', ...readdirSync(join(ROOT, 'docs')).filter((f) => f.endsWith('.md')).sort().map((f) => `docs/${f}`)];
@@ -41,15 +40,16 @@ beforeAll(async () => {
 }, 120_000);
 afterAll(() => { if (dir) rmSync(dir, { recursive: true, force: true }); });
 
-const cli = (...args) => {
-  const r = spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8' });
+// in this process: what is checked is the files the command writes, not the process
+const cli = async (...args) => {
+  const r = await runSkelevo(args);
   if (r.status !== 0) throw new Error(`skelevo ${args.join(' ')} exited ${r.status}: ${r.stderr}`);
 };
 
 /**
  * What each documented format is checked against: every real document of that
  * kind the runs above wrote (a JSON-lines file gives one per line).
- * @type {Record<string, { canvas?: boolean, real: () => unknown[] }>}
+ * @type {Record<string, { canvas?: boolean, real: () => unknown[] | Promise<unknown[]> }>}
  */
 const FORMATS = {
   'elite.json': { real: () => Object.values(runs).map((d) => json(join(d, 'elite.json'))) },
@@ -60,11 +60,11 @@ const FORMATS = {
   'champions.jsonl': { real: () => Object.values(runs).flatMap((d) => lines(join(d, 'champions.jsonl'))) },
   '.skelevo-run': { real: () => Object.values(runs).map((d) => json(join(d, '.skelevo-run'))) },
   'archive.json': { real: () => [json(join(runs['map-elites'], 'archive.json'))] },
-  'animation.json': { real: () => [json(join(exported(), 'animation.json'))] },
-  'animation.spine.json': { real: () => [json(join(exported(), 'animation.spine.json'))] },
-  'spritesheet.json': { canvas: true, real: () => {
+  'animation.json': { real: async () => [json(join(await exported(), 'animation.json'))] },
+  'animation.spine.json': { real: async () => [json(join(await exported(), 'animation.spine.json'))] },
+  'spritesheet.json': { canvas: true, real: async () => {
     const out = join(dir, 'sheet');
-    cli('render', LOOPING_ELITE, '--loop', '--loop-cut', 'before-goal', '--format', 'spritesheet', '--out', out);
+    await cli('render', LOOPING_ELITE, '--loop', '--loop-cut', 'before-goal', '--format', 'spritesheet', '--out', out);
     return [json(join(out, 'spritesheet.json'))];
   } },
 };
@@ -82,14 +82,15 @@ const INPUTS = {
   },
 };
 
-let exportDir;
-/** export-animation of the looping elite, once */
+let exporting;
+/** export-animation of the looping elite, once: its directory */
 function exported() {
-  if (!exportDir) {
-    exportDir = join(dir, 'animation');
-    cli('export-animation', LOOPING_ELITE, '--loop', '--loop-cut', 'before-goal', '--out', exportDir);
-  }
-  return exportDir;
+  exporting ??= (async () => {
+    const out = join(dir, 'animation');
+    await cli('export-animation', LOOPING_ELITE, '--loop', '--loop-cut', 'before-goal', '--out', out);
+    return out;
+  })();
+  return exporting;
 }
 
 describe('the format matcher (test/support/documented-formats.js)', () => {
@@ -133,10 +134,10 @@ describe('every documented format is what skelevo writes', () => {
   }
 
   for (const [name, { canvas, real }] of Object.entries(FORMATS)) {
-    (canvas ? (title, body) => itWith(['canvas'], title, body) : it)(`${name}: the examples match the real files`, () => {
+    (canvas ? (title, body) => itWith(['canvas'], title, body) : it)(`${name}: the examples match the real files`, async () => {
       const examples = EXAMPLES.filter((e) => e.name === name);
       expect(examples.length, `a <!-- format: ${name} --> example in the docs`).toBeGreaterThan(0);
-      const documents = real();
+      const documents = await real();
       expect(documents.length).toBeGreaterThan(0);
       const stale = [];
       for (const { file, line, example } of examples) {
