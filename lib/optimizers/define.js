@@ -44,7 +44,7 @@ function checkEntry(entry) {
     /** @type {readonly string[]} */
     const allowed = kinds;
     const fits = allowed.some((k) => (k === 'null' ? v === null : k === 'absent' ? v === undefined : is[/** @type {keyof typeof is} */ (k)](v)));
-    if (!fits) throw new TypeError(`${who}: ${key}: expected ${allowed.map((k) => (k === 'absent' ? 'nothing' : k)).join(' or ')}, found ${v === null ? 'null' : typeof v}`);
+    if (!fits) throw new TypeError(`${who}: ${key}: expected ${allowed.map((k) => (k === 'absent' ? 'nothing' : k)).join(' or ')}, found ${v === null ? 'null' : v === '' ? 'an empty string' : typeof v}`);
   }
   const settings = /** @type {Record<string, unknown>} */ (entry.settings);
   if (!is.object(settings.defaults) || !is.object(settings.rules)) throw new TypeError(`${who}: settings: expected { defaults, rules }`);

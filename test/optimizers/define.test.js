@@ -32,6 +32,7 @@ describe('defineOptimizer', () => {
     const without = (key) => { const d = declared(); delete d[key]; return d; };
     expect(() => defineOptimizer(without('create'))).toThrow(new TypeError('optimizer "walker": create: expected function, found undefined'));
     expect(() => defineOptimizer({ ...declared(), stateTags: 'w' })).toThrow(/^optimizer "walker": unknown field "stateTags" \(known: name, /);
+    expect(() => defineOptimizer({ ...declared(), label: '' })).toThrow('optimizer "walker": label: expected string, found an empty string');
     expect(() => defineOptimizer({ ...declared(), archive: 'yes' })).toThrow('optimizer "walker": archive: expected boolean, found string');
     expect(() => defineOptimizer({ ...declared(), settingsKey: undefined })).toThrow('optimizer "walker": settingsKey: expected string or null, found undefined');
     expect(() => defineOptimizer(without('resolveSettings'))).toThrow('optimizer "walker": resolveSettings: expected a function, as it has a settingsKey');
