@@ -65,8 +65,8 @@ for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('input'
 for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('change', () => editor.redraw());
 const chart = createFitnessChart(byIdOf('chart', HTMLCanvasElement), byIdOf('chart-view', HTMLSelectElement));
 chart.reset(null);
-const replay = createReplay();
-const archive = createArchiveView(replay);
+const replay = createReplay({ root: byId('replay-panel') });
+const archive = createArchiveView({ root: byId('archive-panel'), replay });
 // each champion the population view simulates is measured in metres: the chart and the status line lead with them
 let measuredQueued = false;
 const population = createPopulationView({

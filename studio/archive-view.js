@@ -6,9 +6,8 @@
 import { debug } from './debug.js';
 import { api, runPath } from './api.js';
 import { goalWords } from './goal-words.js';
-import { byId } from './dom.js';
+import { within } from './dom.js';
 
-const $ = byId;
 const fmt = (/** @type {number} */ x) => (Math.abs(x) >= 1000 ? x.toFixed(0) : x.toFixed(1));
 
 /**
@@ -25,16 +24,26 @@ function colour(t) {
 }
 
 /**
- * @param {{ play: (runId: string, cell: { index: number, label: string, fitness: number, goalReached: boolean }) => void }} replay
+ * The archive, on the panel `root` that carries its markup (index.html's
+ * #archive-panel), which it hides while the run shown has no archive. A cell
+ * plays in the replay, another panel: through the replay's own calls only.
+ * @param {{ root: HTMLElement, replay: {
+ *   play: (runId: string, cell: { index: number, label: string, fitness: number, goalReached: boolean }) => void,
+ *   reveal: () => void } }} o
  */
-export function createArchiveView(replay) {
-  const panel = $('archive-panel');
-  const grid = $('archive-grid');
+export function createArchiveView({ root, replay }) {
+  const { part } = within(root);
+  const grid = part('archive-grid');
+  const caption = part('archive-caption');
+  const xTicks = part('archive-x');
+  const yTicks = part('archive-y');
+  const legend = part('archive-legend');
+  const axes = part('archive-axes');
   let token = 0;
 
   function hide() {
     token += 1;
-    panel.hidden = true;
+    root.hidden = true;
     grid.replaceChildren();
     debug.archive = null;
   }
@@ -53,7 +62,7 @@ export function createArchiveView(replay) {
     const lo = Math.min(...doc.cells.map((c) => c.fitness));
     const hi = Math.max(...doc.cells.map((c) => c.fitness));
     const atGoal = doc.cells.filter((c) => c.goalReached).length;
-    $('archive-caption').textContent = `${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells filled (${(doc.coverage * 100).toFixed(0)} %) · ◯ ${words.ring}: ${atGoal} · `
+    caption.textContent = `${doc.cells.length} of ${bins.reduce((a, b) => a * b, 1)} cells filled (${(doc.coverage * 100).toFixed(0)} %) · ◯ ${words.ring}: ${atGoal} · `
       + `${names.join(' × ')} · pick a cell to replay its elite`;
     const button = (/** @type {Cell} */ c) => {
       const b = document.createElement('button');
@@ -70,7 +79,7 @@ export function createArchiveView(replay) {
       b.onclick = () => {
         replay.play(runId, { index: c.index, label: label(c), fitness: c.fitness, goalReached: c.goalReached });
         // the archive sits below the replay: without this the cell plays where the user cannot see it
-        $('replay').scrollIntoView({ block: 'center' });
+        replay.reveal();
       };
       return b;
     };
@@ -99,14 +108,14 @@ export function createArchiveView(replay) {
       el.replaceChildren(...(reverse ? values.reverse() : values).map((v) => Object.assign(document.createElement('span'), { textContent: v })));
     };
     if (bins.length === 2) {
-      ticks($('archive-x'), doc.descriptor.ranges[0], false);
-      ticks($('archive-y'), doc.descriptor.ranges[1], true);
-    } else { $('archive-x').replaceChildren(); $('archive-y').replaceChildren(); }
+      ticks(xTicks, doc.descriptor.ranges[0], false);
+      ticks(yTicks, doc.descriptor.ranges[1], true);
+    } else { xTicks.replaceChildren(); yTicks.replaceChildren(); }
     const ramp = Object.assign(document.createElement('span'), { className: 'ramp' });
     ramp.setAttribute('aria-hidden', 'true');
-    $('archive-legend').replaceChildren(`colour: fitness ${fmt(lo)}`, ramp, `${fmt(hi)} · ◯ ${words.ring} · grey: no elite`);
-    $('archive-axes').textContent = bins.length === 2 ? `across: ${names[0]} (${doc.descriptor.ranges[0].join('–')}) · up: ${names[1]} (${doc.descriptor.ranges[1].join('–')})` : '';
-    panel.hidden = false;
+    legend.replaceChildren(`colour: fitness ${fmt(lo)}`, ramp, `${fmt(hi)} · ◯ ${words.ring} · grey: no elite`);
+    axes.textContent = bins.length === 2 ? `across: ${names[0]} (${doc.descriptor.ranges[0].join('–')}) · up: ${names[1]} (${doc.descriptor.ranges[1].join('–')})` : '';
+    root.hidden = false;
     debug.archive = { runId, cells: doc.cells.length, coverage: doc.coverage, atGoal };
   }
 

@@ -21,7 +21,7 @@ import { goalWords } from './goal-words.js';
 import { replayInPage, PageReplayUnavailable, PageReplayRefused } from './page-replay.js';
 import { HOME } from './home.js';
 import { points } from './format.js';
-import { byId } from './dom.js';
+import { within } from './dom.js';
 
 /** @typedef {import('./replay-tables.js').Shown} Shown */
 /**
@@ -62,19 +62,40 @@ import { byId } from './dom.js';
 const FPS = 30;
 const HOLD_END = 0.5;
 const STYLE = { ...DEFAULT_STYLE, textSize: 12 };
-const $ = byId;
 // points as every part of the page writes them (format.js)
 const fmt = points;
 /** where a reply replayed that this page did not: the server, or in the static page its own runner (on the page's thread) */
 const SERVER = 'server';
 
-export function createReplay() {
-  const canvas = /** @type {HTMLCanvasElement} */ ($('replay'));
-  const list = /** @type {HTMLSelectElement} */ ($('elites-list'));
-  const follow = /** @type {HTMLInputElement} */ ($('follow'));
-  const scrub = /** @type {HTMLInputElement} */ ($('scrub'));
+/**
+ * The replay, on the panel `root` that carries its markup (index.html's
+ * #replay-panel): it reaches only the elements under it.
+ * @param {{ root: HTMLElement }} o
+ */
+export function createReplay({ root }) {
+  const { part, partOf } = within(root);
+  const canvas = partOf('replay', HTMLCanvasElement);
+  const list = partOf('elites-list', HTMLSelectElement);
+  const follow = partOf('follow', HTMLInputElement);
+  const followNote = part('follow-note');
+  const scrub = partOf('scrub', HTMLInputElement);
+  const timeLabel = part('replay-time');
+  const speed = partOf('speed', HTMLSelectElement);
+  const playButton = partOf('play', HTMLButtonElement);
+  const captionLine = part('replay-caption');
+  const whereLine = part('replay-where');
+  const tables = part('replay-tables');
+  const bodyView = partOf('body-view', HTMLCanvasElement);
+  const exportButton = partOf('export', HTMLButtonElement);
+  const importButton = partOf('import', HTMLButtonElement);
+  const importFile = partOf('import-file', HTMLInputElement);
+  const downloadElite = partOf('download-elite', HTMLButtonElement);
+  const downloadGif = partOf('download-gif', HTMLButtonElement);
+  const gifNote = part('gif-note');
+  const resultLine = part('elite-result');
+  const json = partOf('elite-json', HTMLTextAreaElement);
+  const feetCanvas = partOf('footfalls', HTMLCanvasElement);
   const size = autoSize(canvas, () => { if (shown) shown.plan = plan(shown.trajectory); drawNow(); });
-  const feetCanvas = /** @type {HTMLCanvasElement} */ ($('footfalls'));
   const feetSize = autoSize(feetCanvas, () => drawNow());
   /** @type {ShownRun | null} the run whose elites the list offers */
   let run = null;
@@ -141,11 +162,11 @@ export function createReplay() {
     }
     clock = 0;
     const caption = shown ? `${belongs(shown.entry)}: fitness ${fmt(shown.fitness.total)}` : placeholder;
-    $('replay-caption').textContent = caption;
+    captionLine.textContent = caption;
     const where = shown ? whereText(shown) : '';
-    $('replay-where').textContent = where;
-    renderReplayTables($('replay-tables'), shown);
-    drawBodies(/** @type {HTMLCanvasElement} */ ($('body-view')), shown?.body?.documents);
+    whereLine.textContent = where;
+    renderReplayTables(tables, shown);
+    drawBodies(bodyView, shown?.body?.documents);
     renderList(shown ? shown.entry.key : '');
     scrub.max = String(shown ? shown.plan.frameCount - 1 : 0);
     scrub.value = '0';
@@ -158,10 +179,10 @@ export function createReplay() {
   }
   /** Export and the JSON download are the page's own; import and the GIF need the server. */
   function buttons() {
-    for (const id of ['export', 'download-elite']) /** @type {HTMLButtonElement} */ ($(id)).disabled = !shown;
-    /** @type {HTMLButtonElement} */ ($('download-gif')).disabled = !shown || state.gifRendering || !connection.up || gif?.available === false;
-    /** @type {HTMLButtonElement} */ ($('import')).disabled = !connection.up;
-    /** @type {HTMLInputElement} */ ($('import-file')).disabled = !connection.up;
+    for (const b of [exportButton, downloadElite]) b.disabled = !shown;
+    downloadGif.disabled = !shown || state.gifRendering || !connection.up || gif?.available === false;
+    importButton.disabled = !connection.up;
+    importFile.disabled = !connection.up;
   }
   connection.listeners.add(() => buttons());
   /** @type {{ available: boolean, note?: string, reason?: string } | null} what the server said of its GIF renderer: null until it has */
@@ -170,8 +191,8 @@ export function createReplay() {
     const said = /** @type {{ available: boolean, note?: string, reason?: string }} */ (c.gif);
     gif = said;
     if (!said.available) {
-      $('gif-note').textContent = said.note ?? 'GIF: the server has no node-canvas';
-      $('download-gif').title = /** @type {string} */ (said.reason);
+      gifNote.textContent = said.note ?? 'GIF: the server has no node-canvas';
+      downloadGif.title = /** @type {string} */ (said.reason);
     }
     buttons();
   }, () => {}); // a server that does not answer is said by the banner
@@ -262,12 +283,12 @@ export function createReplay() {
     if (!follow.checked) return; // unticked by the user already: it stays so
     follow.checked = false;
     letGo = true;
-    $('follow-note').textContent = `off: ${why} stays on screen`;
+    followNote.textContent = `off: ${why} stays on screen`;
   }
   function followOn() {
     follow.checked = true;
     letGo = false;
-    $('follow-note').textContent = '';
+    followNote.textContent = '';
   }
   list.onchange = () => {
     followOff('your pick');
@@ -276,7 +297,7 @@ export function createReplay() {
   };
   follow.onchange = () => {
     letGo = false;
-    $('follow-note').textContent = '';
+    followNote.textContent = '';
     const newest = entries.filter((e) => e.kind === 'run').at(-1);
     if (follow.checked && newest && shown?.entry !== newest) load(newest, { auto: true });
   };
@@ -334,7 +355,7 @@ export function createReplay() {
       drawnIndex = i;
       scrub.value = String(i);
       const label = `${m.time} · ${m.where}`;
-      $('replay-time').textContent = label;
+      timeLabel.textContent = label;
       scrub.setAttribute('aria-valuetext', label);
     }
   }
@@ -343,7 +364,7 @@ export function createReplay() {
     if (shown) drawAt(Math.min(shown.plan.frameCount - 1, Math.floor(clock * FPS)));
     else {
       drawPlaceholder(size, placeholder, STYLE);
-      $('replay-time').textContent = 't = –';
+      timeLabel.textContent = 't = –';
       scrub.setAttribute('aria-valuetext', 'no elite shown');
     }
   }
@@ -352,27 +373,27 @@ export function createReplay() {
     const dt = (now - last) / 1000;
     last = now;
     if (shown) {
-      if (playing) clock = (clock + dt * Number(/** @type {HTMLSelectElement} */ ($('speed')).value)) % (shown.plan.frameCount / FPS);
+      if (playing) clock = (clock + dt * Number(speed.value)) % (shown.plan.frameCount / FPS);
       drawAt(Math.min(shown.plan.frameCount - 1, Math.floor(clock * FPS)));
     }
     requestAnimationFrame(tick);
   }
   requestAnimationFrame(tick);
-  const setPlaying = (/** @type {boolean} */ on) => { playing = on; $('play').textContent = on ? 'pause' : 'play'; $('play').setAttribute('aria-pressed', String(!on)); };
-  $('play').onclick = () => setPlaying(!playing);
+  const setPlaying = (/** @type {boolean} */ on) => { playing = on; playButton.textContent = on ? 'pause' : 'play'; playButton.setAttribute('aria-pressed', String(!on)); };
+  playButton.onclick = () => setPlaying(!playing);
   scrub.oninput = () => { setPlaying(false); clock = Number(scrub.value) / FPS; drawNow(); };
 
   // ---------- export, import, downloads ----------
-  const result = (/** @type {string} */ text, kind = '') => { $('elite-result').textContent = text; $('elite-result').className = `message ${kind}`; };
+  const result = (/** @type {string} */ text, kind = '') => { resultLine.textContent = text; resultLine.className = `message ${kind}`; };
   // (only while an elite is shown)
   const names = () => {
     const { entry } = /** @type {ShownElite} */ (shown);
     return { creature: entry.name, run: entry.runId ?? null, generation: entry.generation };
   };
-  $('elite-json').addEventListener('input', () => result(''));
-  $('export').onclick = () => {
+  json.addEventListener('input', () => result(''));
+  exportButton.onclick = () => {
     if (!shown) return;
-    /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = JSON.stringify(shown.elite, null, 2);
+    json.value = JSON.stringify(shown.elite, null, 2);
     result(`the elite of ${belongs(shown.entry)} is in the box below`);
   };
   // The largest decimals two numbers differ at, from 2 on: "91,705.85" against "91,705.84", not 17 digits of each.
@@ -414,26 +435,25 @@ export function createReplay() {
       result(`import failed: ${from}${/** @type {Error} */ (err).message}`, 'error');
     }
   }
-  $('import').onclick = () => importText(/** @type {HTMLTextAreaElement} */ ($('elite-json')).value);
-  $('import-file').onchange = async (e) => {
+  importButton.onclick = () => importText(json.value);
+  importFile.onchange = async (e) => {
     const input = /** @type {HTMLInputElement} */ (e.target);
     const f = input.files?.[0];
     if (!f) return;
     input.value = ''; // the same file can be imported again
     const text = await f.text();
     // the box shows what was imported, as after a paste
-    /** @type {HTMLTextAreaElement} */ ($('elite-json')).value = text;
+    json.value = text;
     await importText(text, `${f.name}: `);
   };
-  $('download-elite').onclick = () => { if (shown) download(jsonBlob(shown.elite), eliteFileName(names(), 'json')); };
-  $('download-gif').onclick = async () => {
+  downloadElite.onclick = () => { if (shown) download(jsonBlob(shown.elite), eliteFileName(names(), 'json')); };
+  downloadGif.onclick = async () => {
     if (!shown || state.gifRendering) return;
-    const button = /** @type {HTMLButtonElement} */ ($('download-gif'));
     const name = eliteFileName(names(), 'gif');
     state.gifRendering = true;
-    button.disabled = true;
-    button.textContent = 'rendering GIF…';
-    button.setAttribute('aria-busy', 'true');
+    downloadGif.disabled = true;
+    downloadGif.textContent = 'rendering GIF…';
+    downloadGif.setAttribute('aria-busy', 'true');
     result(`rendering ${name} on the server…`);
     try {
       download(await api('/api/gif', { elite: shown.elite }), name);
@@ -442,8 +462,8 @@ export function createReplay() {
       result(`GIF failed: ${/** @type {Error} */ (err).message}`, 'error');
     } finally {
       state.gifRendering = false;
-      button.textContent = 'download GIF';
-      button.removeAttribute('aria-busy');
+      downloadGif.textContent = 'download GIF';
+      downloadGif.removeAttribute('aria-busy');
       buttons();
     }
   };
@@ -451,6 +471,14 @@ export function createReplay() {
   show(null, null);
   return {
     state,
+    /** Brings the canvas on screen, for a pick made elsewhere on the page (the archive's cells sit below it). */
+    reveal() { canvas.scrollIntoView({ block: 'center' }); },
+    /**
+     * Imports an elite's JSON as if pasted in the box and "import elite" pressed (a share link's elite):
+     * the box shows it, and while the button is disabled (no server) nothing is imported, as a click would do.
+     * @param {string} text
+     */
+    importJson(text) { json.value = text; importButton.click(); },
     /** The elite document shown (a share link carries it), or null. */
     get elite() { return shown?.elite ?? null; },
     /**

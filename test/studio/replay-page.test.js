@@ -313,4 +313,40 @@ describeWith(['chromium'], 'studio replay and chart, used for real', () => {
     expect(errors).toEqual([]);
     await context.close();
   }, 120_000);
+
+  it('works on the root it is given: a copy of the panel imports on its own, and a root without an element is named', async () => {
+    const { page, errors, context } = await openPage(browser, studio);
+    const before = await page.evaluate(() => ({ caption: document.getElementById('replay-caption').textContent, result: document.getElementById('elite-result').textContent }));
+    // the page's own modules, mounted again on copies of their panels: ids repeat, so only a lookup under the root finds the copy's
+    // (a string: vitest would rewrite an import() written in this file)
+    await page.evaluate("Promise.all([import('/studio/replay.js'), import('/studio/archive-view.js')]).then(([r, a]) => { window.modules = { ...r, ...a }; })");
+    const refused = await page.evaluate(() => {
+      const { createReplay, createArchiveView } = /** @type {any} */ (window).modules;
+      const copy = (/** @type {string} */ id, /** @type {string} */ as) => {
+        const c = /** @type {HTMLElement} */ (document.getElementById(id).cloneNode(true));
+        c.id = as;
+        document.body.append(c);
+        return c;
+      };
+      const replay = createReplay({ root: copy('replay-panel', 'replay-copy') });
+      const noScrub = copy('replay-panel', 'replay-no-scrub');
+      noScrub.querySelector('#scrub').remove();
+      const noGrid = copy('archive-panel', 'archive-no-grid');
+      noGrid.querySelector('#archive-grid').remove();
+      const said = (/** @type {() => unknown} */ f) => { try { f(); return 'made'; } catch (e) { return /** @type {Error} */ (e).message; } };
+      return [said(() => createReplay({ root: noScrub })), said(() => createArchiveView({ root: noGrid, replay }))];
+    });
+    expect(refused).toEqual(['studio: #replay-no-scrub has no element #scrub', 'studio: #archive-no-grid has no element #archive-grid']);
+    const elite = eliteOf(loadPreset('mudfish').document, {}, await loadEngine('box2d-wasm'));
+    await page.fill('#replay-copy #elite-json', JSON.stringify(elite));
+    await page.click('#replay-copy #import');
+    await waitText(page, '#replay-copy #elite-result', /^imported, but it replays differently: /);
+    await waitText(page, '#replay-copy #replay-caption', /^mudfish, generation 0, imported \(not from a run\): fitness/);
+    expect(await page.locator('#replay-copy #elites-list option').allTextContents()).toEqual([expect.stringMatching(/^imported mudfish, generation 0: /)]);
+    // the page's own panel saw none of it
+    expect(await page.evaluate(() => ({ caption: document.getElementById('replay-caption').textContent, result: document.getElementById('elite-result').textContent }))).toEqual(before);
+    expect(await page.locator('#replay-panel #elites-list option').allTextContents()).toEqual(['no elite yet']);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 60_000);
 });
