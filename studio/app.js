@@ -52,7 +52,7 @@ for (const type of ['change', 'input']) byId('run-options').addEventListener(typ
 const field = (/** @type {string} */ id) => /** @type {HTMLInputElement | HTMLSelectElement} */ (byId(id));
 const ground = () => (field('terrain').value ? { kind: field('terrain').value, seed: Number(field('terrain-seed').value) } : null);
 const editor = createEditor({
-  presets, ground,
+  root: byId('editor-panel'), presets, ground,
   onChange: (doc, valid) => {
     runs?.skeletonChanged();
     // the goal's picks follow the creature (walk: simbicon on two or more legs, else cpg)

@@ -5,7 +5,7 @@
 // again from the document after every change, undo included, and the line
 // under the canvas is about the last gesture only, so that none outlives
 // the edit it was about.
-import { byId, byIdOf } from './dom.js';
+import { within } from './dom.js';
 import { debug } from './debug.js';
 import { validateSkeleton, SkelevoError } from '../lib/core.js';
 import {
@@ -29,10 +29,6 @@ const STEP = GRID;
 const BIG_STEP = 0.25;
 const fmt2 = (/** @type {number} */ v) => v.toFixed(2);
 
-const $ = byId;
-const input = (/** @type {string} */ id) => byIdOf(id, HTMLInputElement);
-const button = (/** @type {string} */ id) => byIdOf(id, HTMLButtonElement);
-
 /**
  * The pointer's gesture under way, from where it started (client px) and where it last was.
  * @typedef {{ client: number[], last: number[] } & ({ kind: 'pan', why?: string, tell?: string } | { kind: 'bone', from: number[], parent: number }
@@ -40,11 +36,15 @@ const button = (/** @type {string} */ id) => byIdOf(id, HTMLButtonElement);
  */
 
 /**
- * @param {{ presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
- *   ground?: () => ({ kind: string, seed: number } | null) }} o  ground: the terrain the next run will put the creature on (null: its own)
+ * @param {{ root: HTMLElement, presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
+ *   ground?: () => ({ kind: string, seed: number } | null) }} o  root: the element holding the editor's markup (the page's
+ *   #editor-panel); ground: the terrain the next run will put the creature on (null: its own)
  */
-export function createEditor({ presets, onChange = () => {}, ground = () => null }) {
-  const canvas = /** @type {HTMLCanvasElement} */ ($('editor'));
+export function createEditor({ root, presets, onChange = () => {}, ground = () => null }) {
+  const { part: $, partOf } = within(root);
+  const input = (/** @type {string} */ id) => partOf(id, HTMLInputElement);
+  const button = (/** @type {string} */ id) => partOf(id, HTMLButtonElement);
+  const canvas = partOf('editor', HTMLCanvasElement);
   const stored = load('local', 'doc');
   // any JSON value as typed or opened: the mouse edits it only once isEditable says it can
   /** @type {any} */
@@ -117,7 +117,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   function refresh({ keepText = false } = {}) {
     if (!isEditable(doc) || selected >= doc.bones.length) selected = -1;
     // the text first: a parse error of text that is replaced no longer holds
-    if (!keepText) { byIdOf('json', HTMLTextAreaElement).value = JSON.stringify(doc, null, 2); jsonError = null; }
+    if (!keepText) { partOf('json', HTMLTextAreaElement).value = JSON.stringify(doc, null, 2); jsonError = null; }
     validate();
     draw();
     const g = goalOf(doc);
@@ -127,7 +127,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     button('redo').disabled = future.length === 0;
     button('delete').disabled = selected <= 0;
     button('mirror').disabled = selected <= 0;
-    const name = /** @type {HTMLInputElement} */ ($('bone-name'));
+    const name = input('bone-name');
     name.disabled = selected < 0;
     name.value = selected >= 0 ? String(doc.bones[selected].id ?? '') : '';
     name.removeAttribute('aria-invalid');
@@ -194,7 +194,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
 
   // ---------- the preset menu says what is loaded ----------
   function describePreset() {
-    const sel = /** @type {HTMLSelectElement} */ ($('preset'));
+    const sel = partOf('preset', HTMLSelectElement);
     const text = JSON.stringify(doc);
     const match = presets.find((p) => JSON.stringify(p.skeleton) === text);
     const name = doc && typeof doc === 'object' && typeof doc.name === 'string' ? doc.name : null;
@@ -207,13 +207,13 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   }
 
   // ---------- the mouse ----------
-  const mode = () => /** @type {HTMLInputElement} */ (document.querySelector('input[name=mode]:checked')).value;
+  const mode = () => /** @type {HTMLInputElement} */ (root.querySelector('input[name=mode]:checked')).value;
   /**
    * @param {number[]} p
    * @returns {number[]}
    */
   function snap(p) {
-    if (!(/** @type {HTMLInputElement} */ ($('snap')).checked)) return p;
+    if (!(input('snap').checked)) return p;
     for (const [, , q] of ends(doc)) if (Math.hypot((q[0] - p[0]) * view.scale, (q[1] - p[1]) * view.scale) < GRAB_PX) return [...q];
     return p.map((v) => Math.round(v / GRID) * GRID);
   }
@@ -393,6 +393,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   }
 
   // ---------- the keyboard and the toolbar ----------
+  // undo, redo and delete answer anywhere on the page, not only under the root: the last edit is the drawing's wherever the focus went
   document.addEventListener('keydown', (e) => {
     if (['TEXTAREA', 'INPUT', 'SELECT'].includes(/** @type {HTMLElement} */ (e.target).tagName)) return;
     const k = e.key.toLowerCase();
@@ -415,7 +416,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   $('delete').onclick = removeSelected;
   $('mirror').onclick = mirrorSelected;
   $('bone-name').onchange = () => {
-    const field = /** @type {HTMLInputElement} */ ($('bone-name'));
+    const field = input('bone-name');
     if (selected < 0 || !isEditable(doc)) return;
     const old = doc.bones[selected].id;
     if (field.value === old) return;
@@ -441,7 +442,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   };
   $('clear').onclick = () => replace(emptyDoc(Number.isFinite(goalOf(doc)) ? goalOf(doc) : 8), 'cleared');
   $('fit').onclick = () => fit();
-  for (const r of document.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => {
+  for (const r of root.querySelectorAll('input[name=mode]')) /** @type {HTMLInputElement} */ (r).onchange = () => {
     message();
     // back to drawing: the field goes back to the width new bones get, not the last selected bone's
     if (mode() === 'draw' && selected >= 0) { selected = -1; refresh(); } else draw();
@@ -450,7 +451,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
     message(); // what the last gesture said (a preset loaded, say) is not about this text
     let value;
     try {
-      value = JSON.parse(/** @type {HTMLTextAreaElement} */ ($('json')).value);
+      value = JSON.parse(partOf('json', HTMLTextAreaElement).value);
     } catch (err) {
       jsonError = /** @type {SyntaxError} */ (err).message;
       validate();
@@ -465,7 +466,7 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   });
   for (const p of presets) $('preset').append(new Option(p.name, p.name));
   $('preset').onchange = () => {
-    const p = presets.find((x) => x.name === /** @type {HTMLSelectElement} */ ($('preset')).value);
+    const p = presets.find((x) => x.name === partOf('preset', HTMLSelectElement).value);
     if (p) replace(structuredClone(p.skeleton), `loaded the ${p.name} preset`);
   };
   $('open-file').onchange = async (e) => {
@@ -492,6 +493,8 @@ export function createEditor({ presets, onChange = () => {}, ground = () => null
   return {
     get doc() { return doc; },
     get valid() { return valid; },
+    /** What the validation line says: why the skeleton is not valid yet, when it is not. */
+    get validation() { return $('validation').textContent ?? ''; },
     /** Draws again: the ground the form asks for changed. */
     redraw: () => draw(),
     /** Loads a skeleton from elsewhere (a run's creature). */

@@ -532,6 +532,47 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  it('works on the root it is given: a second editor on a copy of the panel edits its own drawing, and lacks what its root lacks', async () => {
+    const { page, errors, context } = await withCreature();
+    const before = { json: await page.locator('#json').inputValue(), message: await page.locator('#editor-message').textContent() };
+    // The copy sits in a form of its own so that its tool radios are a group of their own. A string, not a
+    // function: the test runner would rewrite a function's import(). The page has a #validation-bone; the
+    // first copy has none, and must say so rather than use the page's.
+    const refused = await page.evaluate(`import('/studio/editor.js').then(({ createEditor }) => {
+      const copy = (id) => {
+        const host = document.body.appendChild(document.createElement('form'));
+        host.id = id + '-host';
+        const root = host.appendChild(document.getElementById('editor-panel').cloneNode(true));
+        root.id = id;
+        return root;
+      };
+      const lacking = copy('editor-lacking');
+      lacking.querySelector('#validation-bone').remove();
+      let refused = null;
+      try { createEditor({ root: lacking, presets: [] }); } catch (e) { refused = e.message; }
+      document.getElementById('editor-lacking-host').remove();
+      window.second = createEditor({ root: copy('editor-second'), presets: [] });
+      return refused;
+    })`);
+    expect(refused).toBe('studio: #editor-lacking has no element #validation-bone');
+    const second = (id) => page.locator(`#editor-second ${id}`);
+    // it opens on the drawing kept, then clears and draws in its own canvas, its own words under it
+    expect(await second('#validation').textContent()).toBe('valid: 3 bones, 2 joints');
+    await second('#clear').click();
+    expect(await second('#validation').textContent()).toBe('draw a torso to start');
+    await second('#editor').focus();
+    await page.keyboard.press('a');
+    expect(await second('#editor-message').textContent()).toBe('added the torso torso, its head on top: A adds a bone at its hips');
+    expect(JSON.parse(await second('#json').inputValue()).bones).toHaveLength(1);
+    // the page's own editor is as it was
+    const mine = (id) => page.locator(`#editor-panel ${id}`);
+    expect(await mine('#json').inputValue()).toBe(before.json);
+    expect(await mine('#editor-message').textContent()).toBe(before.message);
+    expect(await mine('#validation').textContent()).toBe('valid: 3 bones, 2 joints');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('names the run form’s fields in their errors, as the form calls them, and starts nothing while one is wrong', async () => {
     const { page, errors, context } = await withCreature();
     await page.fill('#mutation', '7');
