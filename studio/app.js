@@ -4,14 +4,14 @@
 // its own module; this one starts them and connects them. Frames are drawn
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
 import { debug } from './debug.js';
-import { byId, byIdOf } from './dom.js';
+import { byId, byIdOf, within } from './dom.js';
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
 import { addRunUpload } from './run-upload.js';
 import { kept, load, save } from './storage.js';
 import { createEditor } from './editor.js';
-import { renderRunOptions, fillFromRecipe, goalSetup } from './run-options.js';
+import { renderRunOptions, fillFromRecipe, goalSetup, readRunOptions, showProblem, showRunOptions } from './run-options.js';
 import { createRunEstimate } from './run-estimate.js';
 import { createFitnessChart } from './fitness-chart.js';
 import { createReplay } from './replay.js';
@@ -94,7 +94,17 @@ if (HOME === 'browser') {
   // result it would have had: the static page has no server to keep it going meanwhile.
   const shown = runs.shown;
   if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) byId('pause').click();
-  await createShare({ editor, replay }).open();
+  const replayPanel = within(byId('replay-panel'));
+  await createShare({
+    editor, replay,
+    form: { read: readRunOptions, showProblem, show: showRunOptions },
+    // the replay imports an elite from its box: a link's elite goes in the box and is imported as a user would
+    showElite: (elite) => {
+      replayPanel.partOf('elite-json', HTMLTextAreaElement).value = JSON.stringify(elite, null, 2);
+      replayPanel.part('import').click();
+    },
+    buttonAfter: byId('stop'), boxAfter: byId('start-error'),
+  }).open();
   addRunUpload(runs);
 }
 debug.ready = true;

@@ -6,44 +6,51 @@
 // one line why it will not.
 import { debug } from './debug.js';
 import { encodeShare, decodeShare, SHARE_PREFIX } from './share-link.js';
-import { readRunOptions, showProblem, showRunOptions } from './run-options.js';
-
-import { byId, byIdOf } from './dom.js';
-
-const $ = byId;
 
 /**
- * @param {{ editor: { doc: unknown, valid: boolean, load: (doc: unknown, what: string) => void }, replay: { elite: unknown } }} o
+ * The share box has no panel of its own: its button and its box are placed
+ * in the run form's, and what it reads and fills belongs to the editor, the
+ * form and the replay, each reached through what app.js passes in.
+ * @param {{
+ *   editor: { doc: unknown, valid: boolean, validation: string, load: (doc: unknown, what: string) => void },
+ *   replay: { elite: unknown },
+ *   form: { read: () => ReturnType<typeof import('./run-options.js').readRunOptions>, showProblem: typeof import('./run-options.js').showProblem,
+ *     show: typeof import('./run-options.js').showRunOptions },
+ *   showElite: (elite: unknown) => void,
+ *   buttonAfter: Element, boxAfter: Element,
+ * }} o  form: the run form's settings, read, its problem shown, filled from a link;
+ *   showElite: replays an elite a link carries; buttonAfter, boxAfter: where the button (beside start) and the box go
  */
-export function createShare({ editor, replay }) {
+export function createShare({ editor, replay, form, showElite, buttonAfter, boxAfter }) {
   const button = document.createElement('button');
   button.type = 'button';
   button.id = 'share';
   button.textContent = 'share link';
   button.title = 'a link that opens this creature, these settings and the elite shown, in any browser';
-  $('stop').after(button);
+  buttonAfter.after(button);
   const box = document.createElement('p');
   box.className = 'share';
   box.innerHTML = '<label>share link <input id="share-url" readonly spellcheck="false"></label> <span id="share-message" class="message" role="status"></span>';
-  $('start-error').after(box);
+  boxAfter.after(box);
+  const url = /** @type {HTMLInputElement} */ (box.querySelector('input'));
+  const message = /** @type {HTMLElement} */ (box.querySelector('span'));
   const say = (/** @type {string} */ text, kind = '') => {
-    const m = $('share-message');
-    m.textContent = text;
-    m.className = `message ${kind}`;
+    message.textContent = text;
+    message.className = `message ${kind}`;
   };
 
   button.onclick = async () => {
-    const { options, problem } = readRunOptions();
-    showProblem(problem);
+    const { options, problem } = form.read();
+    form.showProblem(problem);
     if (problem) { say('fix the settings first', 'error'); return; }
-    if (!editor.valid) { say(`the skeleton is not valid yet: ${$('validation').textContent}`, 'error'); return; }
+    if (!editor.valid) { say(`the skeleton is not valid yet: ${editor.validation}`, 'error'); return; }
     try {
       const elite = replay.elite;
       const hash = await encodeShare({ skeleton: editor.doc, options, elite });
-      const url = `${location.href.split('#')[0]}${hash}`;
-      byIdOf('share-url', HTMLInputElement).value = url;
-      const copied = await navigator.clipboard?.writeText(url).then(() => true, () => false);
-      say(`${url.length.toLocaleString('en-US')} characters: the creature, the settings${elite ? ' and the elite shown' : ''}${copied ? ' (copied)' : ''}`, 'ok');
+      const link = `${location.href.split('#')[0]}${hash}`;
+      url.value = link;
+      const copied = await navigator.clipboard?.writeText(link).then(() => true, () => false);
+      say(`${link.length.toLocaleString('en-US')} characters: the creature, the settings${elite ? ' and the elite shown' : ''}${copied ? ' (copied)' : ''}`, 'ok');
     } catch (e) {
       say(`no link: ${e instanceof Error ? e.message : String(e)}`, 'error');
     }
@@ -69,11 +76,8 @@ export function createShare({ editor, replay }) {
       }
       editor.load(share.skeleton, 'opened the creature of a share link (undo brings your drawing back)');
       const terrain = share.options.terrain ? { kind: share.options.terrain, ...(Number.isInteger(share.options.terrainSeed) ? { seed: share.options.terrainSeed } : {}) } : null;
-      showRunOptions(share.config, terrain);
-      if (share.elite) {
-        byIdOf('elite-json', HTMLTextAreaElement).value = JSON.stringify(share.elite, null, 2);
-        $('import').click();
-      }
+      form.show(share.config, terrain);
+      if (share.elite) showElite(share.elite);
       say(`opened a share link: ${share.model.name}${share.elite ? ', with its elite in the replay' : ''}; start runs it`, 'ok');
       return share;
     },
