@@ -310,6 +310,11 @@ describeWith(['chromium'], 'the static site', () => {
     await page.waitForFunction(() => window.studio?.ready);
     await page.setInputFiles('#import-run', bomb);
     expect(await waitText(page, '#import-run-message', /^import failed: /)).toMatch(/^import failed: bomb\.zip: r\/config\.json: is 67108864 bytes, more than skelevo reads of such a run file \(2097152, the studio's limit\)$/);
+
+    // no link to a drawing that is not a skeleton yet: the share box gives the editor's own reason
+    await page.click('#clear');
+    await page.click('#share');
+    expect(await waitText(page, '#share-message', /^the skeleton/)).toBe('the skeleton is not valid yet: draw a torso to start');
     await context.close();
   }, 300_000);
 });
