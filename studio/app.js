@@ -4,7 +4,7 @@
 // its own module; this one starts them and connects them. Frames are drawn
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
 import { debug } from './debug.js';
-import { byId, byIdOf, within } from './dom.js';
+import { byId, byIdOf } from './dom.js';
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
@@ -94,15 +94,11 @@ if (HOME === 'browser') {
   // result it would have had: the static page has no server to keep it going meanwhile.
   const shown = runs.shown;
   if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) byId('pause').click();
-  const replayPanel = within(byId('replay-panel'));
   await createShare({
     editor, replay,
     form: { read: readRunOptions, showProblem, show: showRunOptions },
-    // the replay imports an elite from its box: a link's elite goes in the box and is imported as a user would
-    showElite: (elite) => {
-      replayPanel.partOf('elite-json', HTMLTextAreaElement).value = JSON.stringify(elite, null, 2);
-      replayPanel.part('import').click();
-    },
+    // a link's elite goes in the replay's box and is imported as a user would
+    showElite: (elite) => replay.importJson(JSON.stringify(elite, null, 2)),
     buttonAfter: byId('stop'), boxAfter: byId('start-error'),
   }).open();
   addRunUpload(runs);
