@@ -4,14 +4,14 @@
 // its own module; this one starts them and connects them. Frames are drawn
 // with the same code as skelevo's PNG/GIF renderer (lib/render/draw.js).
 import { debug } from './debug.js';
-import { byId, byIdOf } from './dom.js';
+import { byId, within } from './dom.js';
 import { api } from './api.js';
 import { HOME, HOME_WORDS } from './home.js';
 import { createShare } from './share.js';
 import { addRunUpload } from './run-upload.js';
-import { kept, load, save } from './storage.js';
+import { kept } from './storage.js';
 import { createEditor } from './editor.js';
-import { renderRunOptions, fillFromRecipe, goalSetup } from './run-options.js';
+import { createRunForm } from './run-form.js';
 import { createRunEstimate } from './run-estimate.js';
 import { createFitnessChart } from './fitness-chart.js';
 import { createReplay } from './replay.js';
@@ -30,40 +30,28 @@ if (HOME === 'browser') {
   note.textContent = HOME_WORDS.browser;
   document.querySelector('header')?.append(note);
 }
-renderRunOptions(byId('run-options-fields'), undefined, { creature: () => debug.doc });
+const evolvePanel = byId('evolve-panel');
+const runsPanel = byId('runs-panel');
+const evolve = within(evolvePanel);
+const form = createRunForm({ root: evolvePanel, creature: () => debug.doc });
 const presets = await api('/api/presets');
 /** @type {ReturnType<typeof createRuns> | null} */
 let runs = null;
-// The form opens on the goal: what it asks of the creature, the setup it recommends, and how long that takes here
+// The form says how long its run takes here
 const LIVE = new Set(['running', 'paused']);
-const estimate = createRunEstimate({ creature: () => debug.doc, valid: () => debug.valid, busy: () => LIVE.has(runs?.shown?.state ?? '') });
-function showGoal() {
-  const g = goalSetup(debug.doc);
-  byId('goal-summary').textContent = g ? `Goal: ${g.summary}.` : '';
-  byId('goal-setup').textContent = g?.setup ?? '';
-}
-byId('recipe').addEventListener('change', showGoal);
-// the advanced settings open as the user last left them (closed the first time)
-const advanced = byIdOf('advanced', HTMLDetailsElement);
-advanced.open = load('local', 'advanced') === true;
-advanced.addEventListener('toggle', () => save('local', 'advanced', advanced.open));
-for (const type of ['change', 'input']) byId('run-options').addEventListener(type, () => estimate.changed());
+const estimate = createRunEstimate({ root: evolvePanel, read: form.read, creature: () => debug.doc, valid: () => debug.valid, busy: () => LIVE.has(runs?.shown?.state ?? '') });
+form.onChange(() => estimate.changed());
 // the editor previews the ground the form's terrain asks for ("as drawn": the drawing's own)
-const field = (/** @type {string} */ id) => /** @type {HTMLInputElement | HTMLSelectElement} */ (byId(id));
-const ground = () => (field('terrain').value ? { kind: field('terrain').value, seed: Number(field('terrain-seed').value) } : null);
 const editor = createEditor({
-  presets, ground,
+  presets, ground: form.ground,
   onChange: (doc, valid) => {
     runs?.skeletonChanged();
-    // the goal's picks follow the creature (walk: simbicon on two or more legs, else cpg)
-    if (valid) fillFromRecipe(undefined, doc, { only: 'picked' });
-    showGoal();
+    form.creatureChanged(doc, valid);
     estimate.changed();
   },
 });
-for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('input', () => editor.redraw());
-for (const id of ['terrain', 'terrain-seed']) field(id).addEventListener('change', () => editor.redraw());
-const chart = createFitnessChart(byIdOf('chart', HTMLCanvasElement), byIdOf('chart-view', HTMLSelectElement));
+form.onGroundChange(() => editor.redraw());
+const chart = createFitnessChart(evolve.partOf('chart', HTMLCanvasElement), evolve.partOf('chart-view', HTMLSelectElement));
 chart.reset(null);
 const replay = createReplay();
 const archive = createArchiveView(replay);
@@ -77,7 +65,15 @@ const population = createPopulationView({
     requestAnimationFrame(() => { measuredQueued = false; chart.update(); runs?.refresh(); });
   },
 });
-runs = createRuns({ editor, chart, replay, archive, population });
+// what the editor says of the skeleton, and whether the population view will wait: the other panels' own, read where they are
+const { part: editorPart } = within(byId('editor-panel'));
+const { partOf: populationPart } = within(byId('population-panel'));
+runs = createRuns({
+  root: runsPanel, controls: evolvePanel, banner: byId('server-down'), form,
+  validation: () => editorPart('validation').textContent,
+  watchFromStart: () => populationPart('population-wait', HTMLInputElement).checked && populationPart('population-watch', HTMLInputElement).checked,
+  editor, chart, replay, archive, population,
+});
 
 // Nothing is lost by leaving: the drawing is kept and runs go on without the
 // page. Leaving asks first only when something would be: a drawing the
@@ -87,14 +83,14 @@ window.addEventListener('beforeunload', (e) => {
 });
 
 await runs.init();
-showGoal();
+form.showGoal();
 estimate.changed();
 if (HOME === 'browser') {
   // A run this tab was running when it went away (a reload, a crash) goes on from its last generation, to the
   // result it would have had: the static page has no server to keep it going meanwhile.
   const shown = runs.shown;
-  if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) byId('pause').click();
-  await createShare({ editor, replay }).open();
-  addRunUpload(runs);
+  if (shown?.state === 'stopped' && shown.interrupted && shown.resumable) runs.resume();
+  await createShare({ editor, replay, form }).open();
+  addRunUpload({ root: runsPanel, runs });
 }
 debug.ready = true;

@@ -8,15 +8,13 @@
 // would share.
 import { debug } from './debug.js';
 import { api } from './api.js';
-import { readRunOptions } from './run-options.js';
 import { duration, count } from './format.js';
+import { within } from './dom.js';
 
 /** ms after the last change before measuring */
 const SETTLE_MS = 600;
 /** ms between looks at whether the run on screen has ended */
 const BUSY_RETRY_MS = 5000;
-
-import { byId } from './dom.js';
 
 /**
  * What the page says of an estimate (lib/run/estimate.js's RunEstimate).
@@ -32,11 +30,12 @@ export function estimateWords(e) {
 }
 
 /**
- * @param {{ creature: () => unknown, valid: () => boolean, busy: () => boolean }} page
- *   creature: the skeleton drawn; busy: a run this page shows is going
+ * @param {{ root: HTMLElement, read: () => ReturnType<typeof import('./run-options.js').readRunOptions>,
+ *   creature: () => unknown, valid: () => boolean, busy: () => boolean }} page
+ *   root: the panel whose #estimate it writes; read: the form's options; creature: the skeleton drawn; busy: a run this page shows is going
  */
-export function createRunEstimate({ creature, valid, busy }) {
-  const out = byId('estimate');
+export function createRunEstimate({ root, read, creature, valid, busy }) {
+  const out = within(root).part('estimate');
   let seq = 0;
   /** @type {ReturnType<typeof setTimeout> | null} */
   let timer = null;
@@ -54,7 +53,7 @@ export function createRunEstimate({ creature, valid, busy }) {
     timer = null;
     const n = ++seq;
     if (!valid()) { say('how long a run takes is measured once the creature is valid'); return; }
-    const { options, problem } = readRunOptions();
+    const { options, problem } = read();
     if (problem) { say('how long a run takes is measured once the settings are valid'); return; }
     if (busy()) {
       say('how long the next run takes is measured when this one is not going');

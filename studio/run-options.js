@@ -5,7 +5,7 @@
 // other field sits in the "advanced" group, under what it is about. `key` is the run option (a dotted path for a
 // nested one, e.g. 'fitnessWeights.goal'); errors the library reports for
 // that path are shown under the field's own label, never the option's name.
-import { byId } from './dom.js';
+import { within } from './dom.js';
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, PROFILES,
   BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, registryDescriptors, settingOwner,
@@ -158,10 +158,16 @@ export const RUN_FIELDS = [
 // a kind's own setting shows only while that kind is chosen: the registry says whose it is
 for (const f of RUN_FIELDS) f.when ??= settingOwner(f.key) ?? undefined;
 
-/** A field's element, or null where the form is not rendered (a test's own list of fields). */
-const $ = (/** @type {string} */ id) => document.getElementById(id);
-/** A rendered field's input or select: both say their value as text. */
-const inputOf = (/** @type {RunField} */ f) => /** @type {HTMLInputElement} */ (byId(f.id));
+/**
+ * A rendered field's input or select (both say their value as text), under
+ * the form it was rendered in: every function here that reads or writes the
+ * form is given it, so the page's other panels are never searched.
+ * @param {HTMLElement} form
+ * @param {RunField} f
+ */
+const inputOf = (form, f) => /** @type {HTMLInputElement} */ (within(form).part(f.id));
+/** The field with option `key`, where the list has one (a test's own list of fields may not). */
+const fieldWith = (/** @type {string} */ key, fields = RUN_FIELDS) => fields.find((f) => f.key === key);
 
 /** The fields a recipe may fill: every recipe's settings, those it picks from the creature, and the ground. */
 const RECIPE_KEYS = new Set([...Object.values(RECIPES).flatMap((r) => [...Object.keys(r.settings), ...Object.keys(r.byCreature ?? {})]), 'terrain']);
@@ -184,14 +190,15 @@ function modelOf(doc) {
  * recipe may set back to its default, so that the form is the recipe's
  * settings (the user may change any of them after). `only`: just the fields
  * it picks from the creature (the drawing changed).
- * @param {RunField[]} fields
+ * @param {HTMLElement} form  where the fields were rendered
  * @param {unknown} doc  the skeleton document drawn
  * @param {{ only?: 'picked' }} [which]
+ * @param {RunField[]} [fields]
  */
-export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = {}) {
-  const field = fields.find((f) => f.key === 'recipe');
+export function fillFromRecipe(form, doc = undefined, { only } = {}, fields = RUN_FIELDS) {
+  const field = fieldWith('recipe', fields);
   if (!field) return;
-  const recipe = RECIPES[inputOf(field).value];
+  const recipe = RECIPES[inputOf(form, field).value];
   if (!recipe) return;
   const model = modelOf(doc);
   const settings = recipeSettings(recipe.name, model);
@@ -201,7 +208,7 @@ export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = 
     // what it picks from a drawing that is not valid yet stays as it is
     if (picked.includes(f.key) && !model) continue;
     const value = f.key === 'terrain' ? recipe.terrain ?? '' : settings[f.key] ?? f.value;
-    const input = inputOf(f);
+    const input = inputOf(form, f);
     if (input.value === String(value)) continue;
     input.value = String(value);
     input.dispatchEvent(new Event('change', { bubbles: true })); // a profile's own fields show with it
@@ -209,13 +216,15 @@ export function fillFromRecipe(fields = RUN_FIELDS, doc = undefined, { only } = 
 }
 
 /**
- * Renders the fields into `form`.
+ * Renders the fields into `form`: the advanced ones into its
+ * #run-options-fields, a toolbar one beside its title.
  * @param {HTMLElement} form
  * @param {RunField[]} [fields]
  * @param {{ creature?: () => unknown }} [page]  creature: the skeleton document drawn, for a recipe that
  *   picks a setting from it (walk, its controller)
  */
 export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
+  const into = within(form).part('run-options-fields');
   // the groups, in their order, each made when its first field comes
   /** @type {Map<string, HTMLFieldSetElement>} */
   const groups = new Map();
@@ -231,7 +240,7 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     }
     return /** @type {HTMLFieldSetElement} */ (groups.get(name));
   };
-  for (const name of Object.keys(GROUPS)) if (fields.some((f) => f.group === name && !f.toolbar)) form.append(groupOf(name));
+  for (const name of Object.keys(GROUPS)) if (fields.some((f) => f.group === name && !f.toolbar)) into.append(groupOf(name));
   for (const f of fields) {
     const label = document.createElement('label');
     label.className = f.toolbar ? 'toolbar-field' : `field field-${f.type}`;
@@ -251,19 +260,20 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
     text.textContent = f.label;
     label.append(text, input);
     // beside the form's title, where it takes no row of its own (the replay stays on a laptop's first screen)
-    const toolbar = f.toolbar ? form.closest('form')?.querySelector('.toolbar h2') : null;
+    const toolbar = f.toolbar ? form.querySelector('.toolbar h2') : null;
     if (toolbar) toolbar.after(label);
     else if (f.group) groupOf(f.group).append(label);
-    else form.append(label);
+    else into.append(label);
   }
   // the population is what the optimizer calls it (CMA-ES's λ)
-  const optimizer = /** @type {HTMLSelectElement | null} */ ($('optimizer'));
-  const population = fields.find((f) => f.key === 'populationSize');
+  const optimizerField = fieldWith('optimizer', fields);
+  const optimizer = optimizerField && inputOf(form, optimizerField);
+  const population = fieldWith('populationSize', fields);
   if (optimizer && population) {
     let shownFor = optimizer.value;
     const syncPopulation = () => {
       const words = populationWords(optimizer.value, population);
-      const input = inputOf(population);
+      const input = inputOf(form, population);
       const label = /** @type {HTMLElement} */ (input.parentElement);
       // an optimizer that sizes its own population starts from its default; the others from the form's
       const own = (/** @type {string} */ name) => OPTIMIZERS[name]?.populationKey !== 'populationSize';
@@ -280,13 +290,14 @@ export function renderRunOptions(form, fields = RUN_FIELDS, { creature } = {}) {
   for (const f of fields) {
     if (!f.when) continue;
     const owner = fields.find((o) => o.key === f.when?.key);
-    const select = owner && /** @type {HTMLSelectElement} */ ($(owner.id));
-    const label = /** @type {HTMLElement} */ (byId(f.id).parentElement);
-    const sync = () => { label.hidden = !applies(f, fields); };
+    const select = owner && inputOf(form, owner);
+    const label = /** @type {HTMLElement} */ (inputOf(form, f).parentElement);
+    const sync = () => { label.hidden = !applies(form, f, fields); };
     select?.addEventListener('change', sync);
     sync();
   }
-  $('recipe')?.addEventListener('change', () => fillFromRecipe(fields, creature?.()));
+  const recipe = fieldWith('recipe', fields);
+  if (recipe) inputOf(form, recipe).addEventListener('change', () => fillFromRecipe(form, creature?.(), {}, fields));
 }
 
 /**
@@ -318,14 +329,13 @@ const FIELD_WORDS = {
  * What the chosen goal asks of the creature (its recipe's plain line), and
  * the setup it recommends for the creature drawn: the settings it fills in,
  * those it picks from the creature included.
+ * @param {string} chosen  the recipe the goal field names
  * @param {unknown} doc  the skeleton document drawn
  * @param {RunField[]} [fields]
  * @returns {{ summary: string, setup: string } | null}
  */
-export function goalSetup(doc, fields = RUN_FIELDS) {
-  const field = fields.find((f) => f.key === 'recipe');
-  const chosen = field && /** @type {HTMLSelectElement | null} */ ($(field.id))?.value;
-  const recipe = chosen ? RECIPES[chosen] : undefined;
+export function goalSetup(chosen, doc, fields = RUN_FIELDS) {
+  const recipe = Object.hasOwn(RECIPES, chosen) ? RECIPES[chosen] : undefined;
   if (!recipe) return null;
   const model = modelOf(doc);
   const settings = recipeSettings(recipe.name, model);
@@ -339,15 +349,16 @@ export function goalSetup(doc, fields = RUN_FIELDS) {
 
 /**
  * Whether a field applies with the form's other choices as they are.
+ * @param {HTMLElement} form
  * @param {RunField} f
  * @param {RunField[]} fields
  */
-function applies(f, fields) {
+function applies(form, f, fields) {
   const when = f.when;
   if (!when) return true;
   const owner = fields.find((o) => o.key === when.key);
   if (!owner) return false;
-  const chosen = inputOf(owner).value;
+  const chosen = inputOf(form, owner).value;
   return Array.isArray(when.value) ? when.value.includes(chosen) : chosen === when.value;
 }
 
@@ -372,14 +383,15 @@ export const fieldOf = (path, fields = RUN_FIELDS) => fields.find((f) => path ==
 /**
  * The options the form asks for, checked in the page by the library (as
  * the server will check them), or the first problem, in the form's words.
+ * @param {HTMLElement} form
  * @returns {{ options: object, problem: null } | { options: null, problem: { field: RunField | undefined, message: string } }}
  */
-export function readRunOptions(fields = RUN_FIELDS) {
+export function readRunOptions(form, fields = RUN_FIELDS) {
   const options = {};
   const config = {};
   for (const f of fields) {
-    if (!applies(f, fields)) continue;
-    const input = /** @type {HTMLInputElement} */ ($(f.id));
+    if (!applies(form, f, fields)) continue;
+    const input = inputOf(form, f);
     let value;
     if (f.type === 'checkbox') value = input.checked;
     else if (f.type === 'select') value = input.value;
@@ -418,11 +430,12 @@ export function describeProblem(path, message, fields = RUN_FIELDS) {
 
 /**
  * Shows a problem at its field, or clears every field's.
+ * @param {HTMLElement} form
  * @param {{ field: RunField | undefined, message: string } | null} problem
  */
-export function showProblem(problem, fields = RUN_FIELDS) {
-  for (const f of fields) byId(f.id).setAttribute('aria-invalid', String(problem?.field === f));
-  byId('options-error').textContent = problem?.message ?? '';
+export function showProblem(form, problem, fields = RUN_FIELDS) {
+  for (const f of fields) inputOf(form, f).setAttribute('aria-invalid', String(problem?.field === f));
+  within(form).part('options-error').textContent = problem?.message ?? '';
 }
 
 /** @type {(obj: unknown, path: string) => unknown} */
@@ -432,12 +445,13 @@ const getPath = (obj, path) => path.split('.').reduce((o, k) => (o === null || t
  * Fills the form with a run's own settings (its resolved config, and the
  * ground it runs on), so that what the form says is the run on screen and
  * start runs it again. A setting the form has no field for stays as it is.
+ * @param {HTMLElement} form
  * @param {{ optimizer?: string, fromRecipe?: string } & Record<string, unknown>} config
  * @param {{ kind: string, seed?: number } | null} terrain
  */
-export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
+export function showRunOptions(form, config, terrain, fields = RUN_FIELDS) {
   for (const f of fields) {
-    const input = inputOf(f);
+    const input = inputOf(form, f);
     let value = getPath(config, f.key);
     if (f.key === 'terrain') value = terrain && f.choices?.some((c) => c.value === terrain.kind) ? terrain.kind : '';
     if (f.key === 'terrainSeed') value = terrain?.seed;
@@ -452,5 +466,5 @@ export function showRunOptions(config, terrain, fields = RUN_FIELDS) {
     else input.value = String(value);
     input.dispatchEvent(new Event('change', { bubbles: true })); // a profile's own fields show with it
   }
-  showProblem(null, fields);
+  showProblem(form, null, fields);
 }

@@ -4,16 +4,17 @@
 // the runs list, checked by the local runner within the studio's limits
 // (local/run-folder-read.js), with one line saying what came of it.
 import { api } from './api.js';
-import { byId } from './dom.js';
+import { within } from './dom.js';
 
-/** @param {{ refreshList: () => Promise<void> }} runs */
-export function addRunUpload(runs) {
+/** @param {{ root: HTMLElement, runs: { refreshList: () => Promise<void> } }} o  root: the runs panel, under whose title it goes */
+export function addRunUpload({ root, runs }) {
+  const { part } = within(root);
   const upload = document.createElement('p');
   upload.className = 'toolbar';
   upload.innerHTML = '<label class="file" title="a run folder as a zip: a download of this page, or a skelevo evolve --out directory">import run… <input type="file" id="import-run" accept=".zip,application/zip"></label> <span id="import-run-message" class="message" role="status"></span>';
-  byId('runs-title').after(upload);
+  part('runs-title').after(upload);
   const input = /** @type {HTMLInputElement} */ (upload.querySelector('input'));
-  const status = byId('import-run-message');
+  const status = part('import-run-message');
   input.onchange = async () => {
     const file = input.files?.[0];
     if (!file) return;

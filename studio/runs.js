@@ -4,18 +4,17 @@
 // and the CLI's, live or on disk), each of which can be opened, resumed,
 // stopped or deleted. The shown run is kept per tab, so a reload comes back
 // to it, still live if it is still going.
-import { byId } from './dom.js';
+import { within } from './dom.js';
 import { debug } from './debug.js';
 import { points } from './format.js';
 import { api, runPath, connection, openEvents } from './api.js';
 import { load, save } from './storage.js';
-import { readRunOptions, showProblem, describeProblem, showRunOptions } from './run-options.js';
+import { describeProblem } from './run-options.js';
 import { goalWords } from './goal-words.js';
 import { HOME } from './home.js';
 import { download } from './downloads.js';
 import { OPTIMIZERS, DEFAULT_CONFIG } from '../lib/core-internals.js';
 
-const $ = byId;
 const fmt = (/** @type {number | null | undefined} */ v) => (v === null || v === undefined ? '–' : points(v));
 const LIVE = new Set(['running', 'paused']);
 const LIST_EVERY_MS = 3000;
@@ -68,11 +67,27 @@ function withoutGround(d) {
 const progress = (/** @type {RunSummary} */ s) => (s.state === 'unreadable' ? 'unreadable' : `${s.state === 'elsewhere' ? 'running elsewhere' : s.state}: ${s.generations} of ${s.planned ?? '?'}`);
 
 /**
- * @param {{ editor: ReturnType<typeof import('./editor.js').createEditor>, chart: ReturnType<typeof import('./fitness-chart.js').createFitnessChart>,
+ * @param {{ root: HTMLElement, controls: HTMLElement, banner: HTMLElement,
+ *   form: ReturnType<typeof import('./run-form.js').createRunForm>, validation: () => string, watchFromStart: () => boolean,
+ *   editor: ReturnType<typeof import('./editor.js').createEditor>, chart: ReturnType<typeof import('./fitness-chart.js').createFitnessChart>,
  *   replay: ReturnType<typeof import('./replay.js').createReplay>, archive: ReturnType<typeof import('./archive-view.js').createArchiveView>,
  *   population: ReturnType<typeof import('./population-view.js').createPopulationView> }} o
+ *   root: the runs panel, whose list this fills; controls: the panel of the run shown (#evolve-panel: its form's start, pause and
+ *   stop, its status line); banner: where the server's absence is said, over the page; form: the Evolve form's API (run-form.js);
+ *   validation: what the editor says of the skeleton; watchFromStart: whether the population view asks a new run to wait for it
  */
-export function createRuns({ editor, chart, replay, archive, population }) {
+export function createRuns({ root, controls, banner, form, validation, watchFromStart, editor, chart, replay, archive, population }) {
+  const list = within(root);
+  const shownPart = within(controls);
+  const button = (/** @type {string} */ id) => shownPart.partOf(id, HTMLButtonElement);
+  const startButton = button('start');
+  const startAnother = button('start-another');
+  const pauseButton = button('pause');
+  const stopButton = button('stop');
+  const runStatus = shownPart.part('run-status');
+  const startErrorLine = shownPart.part('start-error');
+  const runsStatus = list.part('runs-status');
+  const body = list.part('runs-body');
   /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, interrupted?: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null, task?: string, fitness?: string }} */
   let shown = null;
   let starting = false;
@@ -80,7 +95,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   // ---------- the shown run ----------
   /** @param {string} [text] */
   function status(text) {
-    $('run-status').textContent = text ?? describe();
+    runStatus.textContent = text ?? describe();
   }
   function describe() {
     // what the page last heard is not news: without the server nothing moves on, and no time is left to count
@@ -109,17 +124,15 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   function buttons() {
     const live = Boolean(shown && LIVE.has(shown.state));
     const down = !connection.up;
-    const start = /** @type {HTMLButtonElement} */ ($('start'));
-    start.disabled = starting || live || down;
-    start.title = down ? 'the studio server does not answer' : live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
-    $('start-another').hidden = !live;
-    /** @type {HTMLButtonElement} */ ($('start-another')).disabled = starting || down;
-    const pause = /** @type {HTMLButtonElement} */ ($('pause'));
+    startButton.disabled = starting || live || down;
+    startButton.title = down ? 'the studio server does not answer' : live ? 'this page\'s run is going: stop it first, or start another' : 'start evolving the skeleton with these settings';
+    startAnother.hidden = !live;
+    startAnother.disabled = starting || down;
     const canResume = shown?.state === 'paused' || (shown?.state === 'stopped' && shown.resumable);
-    pause.disabled = down || !(shown?.state === 'running' || canResume);
-    pause.textContent = canResume ? 'resume' : 'pause';
-    /** @type {HTMLButtonElement} */ ($('stop')).disabled = down || !live;
-    for (const b of /** @type {NodeListOf<HTMLButtonElement>} */ ($('runs-body').querySelectorAll('button'))) b.disabled = down;
+    pauseButton.disabled = down || !(shown?.state === 'running' || canResume);
+    pauseButton.textContent = canResume ? 'resume' : 'pause';
+    stopButton.disabled = down || !live;
+    for (const b of body.querySelectorAll('button')) b.disabled = down;
   }
   const refresh = () => { status(); buttons(); };
 
@@ -150,7 +163,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
    * @param {RunSummary} s
    */
   async function adopt(s) {
-    if (s.config) showRunOptions(s.config, s.terrain);
+    if (s.config) form.show(s.config, s.terrain);
     let doc;
     try {
       doc = await api(runPath(s.id, '/skeleton'));
@@ -206,34 +219,34 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   }
 
   // Why the last start did not start: beside start, until the skeleton is fixed or start is tried again.
-  const startError = (text = '') => { $('start-error').textContent = text; };
+  const startError = (text = '') => { startErrorLine.textContent = text; };
   async function start() {
     startError();
-    const { options, problem } = readRunOptions();
-    showProblem(problem);
+    const { options, problem } = form.read();
+    form.showProblem(problem);
     if (problem) return;
-    if (!editor.valid) { startError(`the skeleton is not valid yet: ${$('validation').textContent}`); return; }
+    if (!editor.valid) { startError(`the skeleton is not valid yet: ${validation()}`); return; }
     starting = true; // a second click while the first is on its way starts nothing
     buttons();
     try {
       // watch mode from the first generation, if the view will wait: asked later, the run would be ahead already
-      const watch = /** @type {HTMLInputElement} */ ($('population-wait')).checked && /** @type {HTMLInputElement} */ ($('population-watch')).checked;
+      const watch = watchFromStart();
       const r = await api('/api/runs', { skeleton: editor.doc, options, watch });
       await show(r.id, r);
       refreshList();
     } catch (err) {
       const e = /** @type {Error & { path?: string }} */ (err);
-      if (e.path) showProblem(describeProblem(e.path, e.message.startsWith(`${e.path}: `) ? e.message.slice(e.path.length + 2) : e.message));
+      if (e.path) form.showProblem(describeProblem(e.path, e.message.startsWith(`${e.path}: `) ? e.message.slice(e.path.length + 2) : e.message));
       else startError(`could not start: ${e.message}`);
     } finally {
       starting = false;
       buttons();
     }
   }
-  $('run-options').addEventListener('submit', (e) => { e.preventDefault(); if (!(/** @type {HTMLButtonElement} */ ($('start'))).disabled) start(); });
-  $('run-options').addEventListener('input', () => showProblem(readRunOptions().problem));
-  $('start-another').onclick = start;
-  $('pause').onclick = async () => {
+  shownPart.partOf('run-options', HTMLFormElement).addEventListener('submit', (e) => { e.preventDefault(); if (!startButton.disabled) start(); });
+  startAnother.onclick = start;
+  // pause a running run; resume a paused or a stopped one
+  async function pauseOrResume() {
     if (!shown) return;
     const { id, state } = shown;
     try {
@@ -245,8 +258,9 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       }
     } catch (err) { status(/** @type {Error} */ (err).message); }
     refreshList();
-  };
-  $('stop').onclick = async () => { if (shown) { try { await api(runPath(shown.id, '/stop'), {}); } catch (err) { status(/** @type {Error} */ (err).message); } } };
+  }
+  pauseButton.onclick = pauseOrResume;
+  stopButton.onclick = async () => { if (shown) { try { await api(runPath(shown.id, '/stop'), {}); } catch (err) { status(/** @type {Error} */ (err).message); } } };
 
   // ---------- the list of runs ----------
   /** @type {Map<string, HTMLTableRowElement>} */
@@ -274,13 +288,12 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     try {
       data = await api('/api/runs');
     } catch (err) {
-      $('runs-status').textContent = `could not list the runs: ${/** @type {Error} */ (err).message}`;
+      runsStatus.textContent = `could not list the runs: ${/** @type {Error} */ (err).message}`;
       return;
     }
-    $('runs-status').textContent = data.runs.length ? `${data.runs.length} in ${data.runsDir}` : `none yet in ${data.runsDir}`;
+    runsStatus.textContent = data.runs.length ? `${data.runs.length} in ${data.runsDir}` : `none yet in ${data.runsDir}`;
     // a table of headers alone says nothing: it shows once there is a run to list
-    $('runs').hidden = !data.runs.length;
-    const body = $('runs-body');
+    list.part('runs').hidden = !data.runs.length;
     const seen = new Set();
     // rows are updated in place, so that a button keeps the keyboard's focus across refreshes
     data.runs.forEach((/** @type {RunSummary} */ s, /** @type {number} */ i) => {
@@ -319,7 +332,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     markShown();
     debug.runsListed += 1;
   }
-  $('runs-body').addEventListener('click', async (e) => {
+  body.addEventListener('click', async (e) => {
     const b = /** @type {HTMLElement} */ (e.target).closest('button');
     if (!b) return;
     // every row is a run's, its id set when it was made
@@ -337,7 +350,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
         if (shown?.id === id) forget();
       }
     } catch (err) {
-      $('runs-status').textContent = `${act} ${id}: ${/** @type {Error} */ (err).message}`;
+      runsStatus.textContent = `${act} ${id}: ${/** @type {Error} */ (err).message}`;
     }
     refreshList();
   });
@@ -345,7 +358,6 @@ export function createRuns({ editor, chart, replay, archive, population }) {
 
   // The server gone: said over the page, every control that needs it off, until a request is answered again.
   connection.listeners.add((up) => {
-    const banner = $('server-down');
     banner.hidden = up;
     banner.textContent = up ? '' : `The studio server does not answer (was \`skelevo studio\` stopped?): nothing can be started, paused or stopped until it is back. This page asks again every ${LIST_EVERY_MS / 1000} s.`;
     refresh();
@@ -357,7 +369,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     /** The editor's document changed: why a start was refused for its skeleton is no longer what the validation says. */
     /** The status line again (a champion's walk was measured). */
     refresh: () => status(),
-    skeletonChanged() { if ($('start-error').textContent.startsWith('the skeleton')) startError(); },
+    skeletonChanged() { if (startErrorLine.textContent.startsWith('the skeleton')) startError(); },
     async init() {
       await refreshList();
       const id = load('session', 'run');
@@ -366,6 +378,8 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       }
     },
     get shown() { return shown; },
+    /** Resumes the run shown, as its resume button does (a stopped run the page was running when it went away). */
+    resume() { if (!pauseButton.disabled) pauseOrResume(); },
     /** Lists the runs again now (a run was added from elsewhere: an upload). */
     refreshList: () => refreshList(),
   };

@@ -6,16 +6,16 @@
 // one line why it will not.
 import { debug } from './debug.js';
 import { encodeShare, decodeShare, SHARE_PREFIX } from './share-link.js';
-import { readRunOptions, showProblem, showRunOptions } from './run-options.js';
 
 import { byId, byIdOf } from './dom.js';
 
 const $ = byId;
 
 /**
- * @param {{ editor: { doc: unknown, valid: boolean, load: (doc: unknown, what: string) => void }, replay: { elite: unknown } }} o
+ * @param {{ editor: { doc: unknown, valid: boolean, load: (doc: unknown, what: string) => void }, replay: { elite: unknown },
+ *   form: Pick<ReturnType<typeof import('./run-form.js').createRunForm>, 'read' | 'showProblem' | 'show'> }} o  form: the Evolve form's API
  */
-export function createShare({ editor, replay }) {
+export function createShare({ editor, replay, form }) {
   const button = document.createElement('button');
   button.type = 'button';
   button.id = 'share';
@@ -33,8 +33,8 @@ export function createShare({ editor, replay }) {
   };
 
   button.onclick = async () => {
-    const { options, problem } = readRunOptions();
-    showProblem(problem);
+    const { options, problem } = form.read();
+    form.showProblem(problem);
     if (problem) { say('fix the settings first', 'error'); return; }
     if (!editor.valid) { say(`the skeleton is not valid yet: ${$('validation').textContent}`, 'error'); return; }
     try {
@@ -69,7 +69,7 @@ export function createShare({ editor, replay }) {
       }
       editor.load(share.skeleton, 'opened the creature of a share link (undo brings your drawing back)');
       const terrain = share.options.terrain ? { kind: share.options.terrain, ...(Number.isInteger(share.options.terrainSeed) ? { seed: share.options.terrainSeed } : {}) } : null;
-      showRunOptions(share.config, terrain);
+      form.show(share.config, terrain);
       if (share.elite) {
         byIdOf('elite-json', HTMLTextAreaElement).value = JSON.stringify(share.elite, null, 2);
         $('import').click();
