@@ -6,6 +6,9 @@
 // run will take here: an estimate within a factor of 3 of the run's own time.
 // And the clutter around it (item 12): no table of headers alone on the first
 // screen, the elite named once, masses to two significant digits.
+// And the form is a component on the root it is given (issue 33): a second
+// copy of its panel is rendered, filled and read on its own, and a root that
+// lacks its markup is named in the error.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -65,6 +68,63 @@ describeWith(['chromium'], 'studio Evolve form', () => {
     expect([await page.inputValue('#population'), await page.getAttribute('#population', 'placeholder')]).toEqual(['', 'default']);
     await page.selectOption('#recipe', 'reach');
     expect([await population.locator('span').textContent(), await page.inputValue('#population')]).toEqual(['population', '20']);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 90_000);
+
+  it('mounts on the root it is given: a second Evolve panel is filled and read on its own, and a root without the markup is named', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop, { advanced: false });
+    // the page's own modules, imported by the page (a function passed to evaluate would have its import() rewritten for Node)
+    const mount = async ({ createRunForm, createRuns, addRunUpload, createRunEstimate }) => {
+      const page = document.getElementById('evolve-panel');
+      const pageState = () => ({ recipe: page.querySelector('#recipe').value, seed: page.querySelector('#seed').value, terrain: page.querySelector('#terrain').value,
+        goal: page.querySelector('#goal-summary').textContent, fields: page.querySelectorAll('#run-options-fields input, #run-options-fields select').length });
+      const before = pageState();
+      // the panel as the page's markup has it, before any field is rendered into it
+      const markup = new DOMParser().parseFromString(await (await fetch(location.href)).text(), 'text/html').getElementById('evolve-panel');
+      const second = document.importNode(markup, true);
+      second.id = 'evolve-panel-2';
+      document.body.append(second);
+      const form = createRunForm({ root: second, creature: () => window.studio.doc });
+      const set = (/** @type {string} */ id, /** @type {string} */ value) => {
+        const e = second.querySelector(`#${id}`);
+        e.value = value;
+        e.dispatchEvent(new Event('change', { bubbles: true }));
+      };
+      set('recipe', 'walk');
+      set('seed', '7');
+      const kind = [...second.querySelectorAll('#terrain option')].map((o) => o.value).find(Boolean);
+      set('terrain', kind);
+      const read = form.read();
+      const thrown = (/** @type {() => unknown} */ f) => { try { f(); return null; } catch (e) { return e.message; } };
+      const out = {
+        before, after: pageState(), kind, ground: form.ground(), seed: read.options?.seed,
+        secondFields: second.querySelectorAll('#run-options-fields input, #run-options-fields select').length,
+        secondGoal: second.querySelector('#goal-summary').textContent,
+        // each component says which root lacks what it needs
+        bareForm: thrown(() => createRunForm({ root: document.createElement('section'), creature: () => null })),
+        listOnForm: thrown(() => createRuns({ root: page, controls: page, banner: document.body, form })),
+        uploadOnForm: thrown(() => addRunUpload({ root: page, runs: { refreshList: async () => {} } })),
+        estimateOnList: thrown(() => createRunEstimate({ root: document.getElementById('runs-panel'), read: form.read, creature: () => null, valid: () => false, busy: () => false })),
+      };
+      second.remove();
+      return out;
+    };
+    const modules = ['run-form', 'runs', 'run-upload', 'run-estimate'];
+    const seen = await page.evaluate(`Promise.all(${JSON.stringify(modules)}.map((m) => import(new URL('studio/' + m + '.js', location.href).href)))
+      .then((ms) => (${mount.toString()})(Object.assign({}, ...ms)))`);
+    // the second form has its own fields, filled and read there; the page's form is as it was
+    expect(seen.secondFields).toBe(seen.before.fields);
+    expect(seen.secondGoal).toMatch(/^Goal: /);
+    expect(seen.secondGoal).not.toBe(seen.before.goal);
+    expect(seen.seed).toBe(7);
+    expect(seen.ground).toEqual({ kind: seen.kind, seed: 1 });
+    expect(seen.after).toEqual(seen.before);
+    expect(seen.before.recipe).toBe('reach');
+    expect(seen.bareForm).toBe('studio: <section> has no element #run-options');
+    expect(seen.listOnForm).toBe('studio: #evolve-panel has no element #runs-status');
+    expect(seen.uploadOnForm).toBe('studio: #evolve-panel has no element #runs-title');
+    expect(seen.estimateOnList).toBe('studio: #runs-panel has no element #estimate');
     expect(errors).toEqual([]);
     await context.close();
   }, 90_000);
