@@ -4,7 +4,9 @@
 // checked here against the library itself.
 import { describe, it, expect } from 'vitest';
 import { registryDescriptors, OPTIMIZERS, DEFAULT_CONFIG, resolveConfig, limitsFor } from '../../lib/core-internals.js';
-import { RUN_FIELDS, GROUPS, kindLabel, CHOICE_LABEL_MAX, populationWords, fieldOf, describeProblem } from '../../studio/run-options.js';
+import { RUN_FIELDS, GROUPS, kindLabel, CHOICE_LABEL_MAX, populationWords, fieldOf, describeProblem, goalSetup } from '../../studio/run-options.js';
+import { RECIPES } from '../../lib/internals.js';
+import { loadPreset } from '../../lib/node/runs/presets.js';
 
 const KINDS = registryDescriptors();
 const field = (key) => RUN_FIELDS.find((f) => f.key === key);
@@ -112,5 +114,13 @@ describe('the form as a whole', () => {
     expect(describeProblem('mutationRate', 'expected a number in [0, 1]')).toEqual({ field: field('mutationRate'), message: 'mutation: expected a number in [0, 1]' });
     expect(describeProblem('maxSteps', 'too many')).toEqual({ field: undefined, message: 'too many' });
     expect(describeProblem(undefined, 'no path')).toEqual({ field: undefined, message: 'no path' });
+  });
+
+  it('says what the goal named asks and the setup it recommends, picking from the creature only once it is valid', () => {
+    expect(goalSetup('walk', loadPreset('human').document)).toEqual({
+      summary: RECIPES.walk.summary, setup: 'recommended for human: locomotion fitness, CMA-ES, the simbicon controller, 6,000 evaluations',
+    });
+    expect(goalSetup('walk', { bones: 'not yet' })?.setup).toBe('recommended for a valid creature: locomotion fitness, CMA-ES, 6,000 evaluations');
+    for (const name of ['', 'no-such-goal', 'toString']) expect(goalSetup(name, undefined), name).toBeNull();
   });
 });
