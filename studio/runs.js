@@ -245,7 +245,7 @@ export function createRuns({ root, controls, banner, form, validation, watchFrom
   }
   shownPart.partOf('run-options', HTMLFormElement).addEventListener('submit', (e) => { e.preventDefault(); if (!startButton.disabled) start(); });
   startAnother.onclick = start;
-  // pause a running run; resume a paused or a stopped one
+  // the pause button's, named: an interrupted run the static page comes back to resumes through it too (resume below)
   async function pauseOrResume() {
     if (!shown) return;
     const { id, state } = shown;
@@ -366,9 +366,9 @@ export function createRuns({ root, controls, banner, form, validation, watchFrom
 
   refresh();
   return {
-    /** The editor's document changed: why a start was refused for its skeleton is no longer what the validation says. */
     /** The status line again (a champion's walk was measured). */
     refresh: () => status(),
+    /** The editor's document changed: why a start was refused for its skeleton is no longer what the validation says. */
     skeletonChanged() { if (startErrorLine.textContent.startsWith('the skeleton')) startError(); },
     async init() {
       await refreshList();
