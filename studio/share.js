@@ -14,11 +14,10 @@ import { encodeShare, decodeShare, SHARE_PREFIX } from './share-link.js';
  * @param {{
  *   editor: { doc: unknown, valid: boolean, validation: string, load: (doc: unknown, what: string) => void },
  *   replay: { elite: unknown },
- *   form: { read: () => ReturnType<typeof import('./run-options.js').readRunOptions>, showProblem: typeof import('./run-options.js').showProblem,
- *     show: typeof import('./run-options.js').showRunOptions },
+ *   form: Pick<ReturnType<typeof import('./run-form.js').createRunForm>, 'read' | 'showProblem' | 'show'>,
  *   showElite: (elite: unknown) => void,
  *   buttonAfter: Element, boxAfter: Element,
- * }} o  form: the run form's settings, read, its problem shown, filled from a link;
+ * }} o  form: the run form's API (its settings read, its problem shown, filled from a link);
  *   showElite: replays an elite a link carries; buttonAfter, boxAfter: where the button (beside start) and the box go
  */
 export function createShare({ editor, replay, form, showElite, buttonAfter, boxAfter }) {
