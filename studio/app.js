@@ -70,6 +70,7 @@ const archive = createArchiveView(replay);
 // each champion the population view simulates is measured in metres: the chart and the status line lead with them
 let measuredQueued = false;
 const population = createPopulationView({
+  root: byId('population-panel'),
   onMeasured(generation, metres) {
     chart.measured(generation, metres);
     if (measuredQueued) return;

@@ -25,7 +25,7 @@ import { createTimelapse } from './population-timelapse.js';
 import { createBoard } from './population-board.js';
 import { drawPopulation } from './population-draw.js';
 import { HOME } from './home.js';
-import { byId } from './dom.js';
+import { within } from './dom.js';
 
 /** @typedef {import('./population-sim.js').PopulationEvent} PopulationEvent */
 /** @typedef {import('./population-sim.js').SimulatedCreature} SimulatedCreature */
@@ -95,30 +95,35 @@ const SHOWN_KEPT = 5000;
  * @property {number[]} acknowledged  the generations this view told the run it showed
  */
 
-const $ = byId;
 const metres = (/** @type {number} */ v) => `${v.toFixed(2)} m`;
 const seconds = (/** @type {number} */ v) => `${v.toFixed(1)} s`;
 
 /**
- * @param {{ onMeasured?: (generation: number, metres: number) => void }} [options]  told how far each
+ * @param {object} options
+ * @param {HTMLElement} options.root  the panel (#population-panel): every element of the view is looked up under it
+ * @param {(generation: number, metres: number) => void} [options.onMeasured]  told how far each
  *   generation's champion walked, as it is simulated here
  */
-export function createPopulationView({ onMeasured = () => {} } = {}) {
-  const canvas = /** @type {HTMLCanvasElement} */ ($('population-view'));
-  const watch = /** @type {HTMLInputElement} */ ($('population-watch'));
-  const waitBox = /** @type {HTMLInputElement} */ ($('population-wait'));
+export function createPopulationView({ root, onMeasured = () => {} }) {
+  const { part, partOf } = within(root);
+  const canvas = partOf('population-view', HTMLCanvasElement);
+  const watch = partOf('population-watch', HTMLInputElement);
+  const waitBox = partOf('population-wait', HTMLInputElement);
   // the tab's choice, as its run is: a reload that comes back to a run comes back to waiting for it
   waitBox.checked = load('session', 'population-wait') === true;
-  const speedBox = /** @type {HTMLSelectElement} */ ($('population-speed'));
-  const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
-  const modeBox = /** @type {HTMLSelectElement} */ ($('population-mode'));
-  const fromBox = /** @type {HTMLInputElement} */ ($('population-from'));
+  const speedBox = partOf('population-speed', HTMLSelectElement);
+  const pauseButton = partOf('population-pause', HTMLButtonElement);
+  const modeBox = partOf('population-mode', HTMLSelectElement);
+  const fromBox = partOf('population-from', HTMLInputElement);
   // the mode is the tab's, as its run is: a reload comes back to what the user chose
   const keptMode = load('session', 'population-mode');
   if (keptMode === 'live' || keptMode === 'timelapse') modeBox.value = keptMode;
   // the static page opens on the latest generation, which its own runner feeds as it evolves; its timelapse is a pick away
   else if (HOME === 'browser') modeBox.value = 'live';
-  $('population-latest').hidden = modeBox.value === 'timelapse';
+  const latestButton = part('population-latest');
+  const statusLine = part('population-status');
+  const rateLine = part('population-rate');
+  latestButton.hidden = modeBox.value === 'timelapse';
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   /** @type {PopulationCounters} */
   const counters = {
@@ -133,7 +138,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
   /** @type {Map<number, { fitness: number, metres: number }>} each champion the timelapse has shown, measured: its generation's score and metres (for the leaderboard) */
   const champions = new Map();
-  const board = createBoard(/** @type {HTMLOListElement} */ ($('population-board')), $('population-board-title'), (key) => {
+  const board = createBoard(partOf('population-board', HTMLOListElement), part('population-board-title'), (key) => {
     if (timelapsing()) {
       timelapse.playFrom(key);
       restart();
@@ -261,7 +266,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       const over = feed === 'done' && !latest && !simulating && !ready ? ' · the run is over: this is its last generation' : '';
       text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${over}`;
     }
-    if ($('population-status').textContent !== text) $('population-status').textContent = text;
+    if (statusLine.textContent !== text) statusLine.textContent = text;
   }
   function timelapseStatus() {
     if (timelapse.problem) return timelapse.problem;
@@ -300,7 +305,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const sim = typeof simulating === 'object' && simulating ? ` · simulating generation ${simulating.generation}: ${simulating.done} of ${simulating.total}` : '';
     // here, not in the status line: it changes with every generation, and a live region that did would chatter
     const behind = shown && exposed.runGeneration !== null && exposed.runGeneration > shown.sim.generation ? ` · the run is at generation ${exposed.runGeneration}` : '';
-    $('population-rate').textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${behind}${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
+    rateLine.textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${behind}${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
   }
 
   let lastLabel = 0;
@@ -344,7 +349,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
    */
   function draw(now, dt) {
     if (!shown) {
-      drawPlaceholder(size, $('population-status').textContent, STYLE);
+      drawPlaceholder(size, statusLine.textContent, STYLE);
       describe(now, 0);
       return;
     }
@@ -471,7 +476,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   const skip = () => {
     if (ready) { const next = ready; ready = null; show(next); } else skipNow = true;
   };
-  $('population-latest').onclick = skip;
+  latestButton.onclick = skip;
   /** Drops what is simulated and shown: the mode or the generation to play from changed. */
   function restart() {
     token += 1;
@@ -512,7 +517,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   modeBox.onchange = () => {
     exposed.mode = modeBox.value;
     save('session', 'population-mode', modeBox.value);
-    $('population-latest').hidden = timelapsing();
+    latestButton.hidden = timelapsing();
     if (timelapsing() && exposed.generation !== null) timelapse.playFrom(exposed.generation);
     restart();
     fromRange();
