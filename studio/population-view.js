@@ -12,6 +12,10 @@
 // unless "wait for the view" is ticked (watch mode): then the run breeds no
 // generation until this view has played the one before to its end, and the
 // view says so to the run (POST /api/runs/ID/shown/N, lib/run/view-gate.js).
+// It waits only on a view someone can see: scrolled off screen or in a
+// hidden tab, the view neither simulates nor plays, so it tells the run to
+// go on without it until it is back (a user who scrolls to the form must
+// not stall the run).
 import { debug } from './debug.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { planFrames } from '../lib/render/view.js';
@@ -91,7 +95,7 @@ const SHOWN_KEPT = 5000;
  * @property {string} mode  'live' or 'timelapse'
  * @property {number[]} shownGenerations
  * @property {number} followed  the creature the camera follows
- * @property {boolean} waiting  watch mode: whether the run waits for this view
+ * @property {boolean} waiting  watch mode: whether the run waits for this view (only while the view can be seen)
  * @property {number[]} acknowledged  the generations this view told the run it showed
  */
 
@@ -183,6 +187,8 @@ export function createPopulationView({ root, onMeasured = () => {} }) {
   let shown = null;
   let paused = false;
   let inView = false;
+  /** watch mode: a run this page has just shown may have been told to wait at its start (runs.js), whatever this view has told it since */
+  let waitUnknown = false;
   let problem = '';
   let feed = 'closed';
 
@@ -434,10 +440,13 @@ export function createPopulationView({ root, onMeasured = () => {} }) {
   requestAnimationFrame(tick);
 
   // ---------- watch mode ----------
+  /** Whether a run should wait for this view: the box says so, and someone can see the view. */
+  const waitsNow = () => waitBox.checked && watch.checked && inView && document.visibilityState === 'visible';
   /** Whether the run on screen should wait for this view: asked of the run whenever that changes. */
   function waitWanted() {
-    const on = Boolean(run?.live) && waitBox.checked && watch.checked;
-    if (on === exposed.waiting) return;
+    const on = Boolean(run?.live) && waitsNow();
+    if (on === exposed.waiting && !waitUnknown) return;
+    waitUnknown = false;
     exposed.waiting = on;
     // a run that is over waits for nobody; one that ended meanwhile answers 409: nothing to say
     if (run?.live) api(runPath(run.id, '/watch'), { on }).catch(() => {});
@@ -541,6 +550,8 @@ export function createPopulationView({ root, onMeasured = () => {} }) {
   });
 
   return {
+    /** Whether a run started now should wait for this view from its first generation (asked later, it would be ahead already). */
+    startsWaiting: waitsNow,
     /** The run on screen has ended: its list of champions is complete once read. */
     ended() {
       timelapse.live = false;
@@ -562,8 +573,10 @@ export function createPopulationView({ root, onMeasured = () => {} }) {
       // the run shown until now need not wait for this view any more
       if (exposed.waiting && run?.live) api(runPath(run.id, '/watch'), { on: false }).catch(() => {});
       run = s ? { id: s.id, config: s.config, skeleton: null, live: Boolean(s.live), state: s.state } : null;
-      // a new run has been asked nothing yet (wanted() below asks it to wait, if the box says so)
+      // a new run has been asked nothing by this view yet (wanted() below asks it to wait, or not, if the box says
+      // so): one this page started with the box ticked was asked to wait from its first generation, even off screen
       exposed.waiting = false;
+      waitUnknown = Boolean(s?.live) && waitBox.checked && watch.checked;
       followed = 0;
       champions.clear();
       timelapse.setRun(s?.config ? s : null);

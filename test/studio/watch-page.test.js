@@ -2,6 +2,8 @@
 // "wait for the view" ticked, the run breeds no generation before the page's
 // timelapse has played the one before to its end, so every generation is seen
 // as it comes; the result is the unwatched run's, and a reload keeps waiting.
+// It waits only on a view that can be seen: scrolled off screen, the view
+// tells the run to go on, and on screen again it is waited for again.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -47,9 +49,8 @@ describeWith(['chromium'], 'watch mode: the run waits for the view', () => {
     expect(studio.runs.get(free).gate.waits).toBe(0);
 
     await page.getByLabel('wait for the view').check();
-    await page.click('#start');
-    // a view off screen shows nothing (and so holds the run): keep it in sight, below the opened form
-    await page.locator('#population-view').scrollIntoViewIfNeeded();
+    // a view off screen is not waited for: start without the scroll to the form that a click makes, so the view stays watched
+    await page.$eval('#start', (b) => b.click());
     await page.waitForFunction((old) => window.studio.run?.id && window.studio.run.id !== old, free);
     const id = await page.evaluate(() => window.studio.run.id);
     const run = studio.runs.get(id);
@@ -76,4 +77,32 @@ describeWith(['chromium'], 'watch mode: the run waits for the view', () => {
     expect(errors).toEqual([]);
     await context.close();
   }, 240_000);
+
+  it('does not hold the run while its view is scrolled off screen, and waits again once the view is back', async () => {
+    const { page, errors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    await setUp(page);
+    await page.fill('#generations', '100000');
+    await page.getByLabel('wait for the view').check();
+    await page.click('#start');
+    await page.waitForFunction(() => window.studio.run?.id);
+    const id = await page.evaluate(() => window.studio.run.id);
+    const run = studio.runs.get(id);
+    // to the top of the page, the form: the view is below the window
+    await page.evaluate(() => window.scrollTo(0, 0));
+    expect(await page.locator('#population-view').evaluate((c) => c.getBoundingClientRect().top)).toBeGreaterThan(VIEWPORTS.laptop.height);
+    // unseen, the run goes on by itself: no 30 s wait ran out, so none held it (at most one began before the view said so)
+    await expect.poll(() => run.summary().generations, { timeout: 60_000 }).toBeGreaterThanOrEqual(4);
+    expect(run.gate.timeouts).toBe(0);
+    expect(run.gate.waits).toBeLessThanOrEqual(1);
+    expect(await page.evaluate(() => window.studio.population.waiting)).toBe(false);
+    // seen again, it is waited for again
+    const waits = run.gate.waits;
+    await page.locator('#population-view').scrollIntoViewIfNeeded();
+    await expect.poll(() => page.evaluate(() => window.studio.population.waiting), { timeout: 10_000 }).toBe(true);
+    await expect.poll(() => run.gate.waits, { timeout: 60_000 }).toBeGreaterThan(waits);
+    expect(run.gate.timeouts).toBe(0);
+    studio.runs.stop(id);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 180_000);
 });
