@@ -2,6 +2,7 @@
 // page's own runner waits on its own view. With "wait for the view" ticked,
 // the run never gets more than one generation past the last one the view
 // played, and its elite is the unwatched run's; nothing asks an /api/ path.
+// A view scrolled off screen is not waited for: the run goes on unseen.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -48,9 +49,8 @@ describeWith(['chromium'], 'watch mode in the static page', () => {
     })()`);
     const runOnce = async () => {
       const before = await page.evaluate(() => window.studio.run?.id ?? null);
-      await page.click('#start');
-      // clicking start scrolls the form into view; a view off screen plays nothing, so bring it back to watch
-      await page.locator('#population-view').scrollIntoViewIfNeeded();
+      // a view off screen is not waited for: start without the scroll to the form that a click makes, so the view stays watched
+      await page.$eval('#start', (b) => b.click());
       await page.waitForFunction((old) => window.studio.run?.id && window.studio.run.id !== old, before, { timeout: 30_000 });
       return page.evaluate(() => window.studio.run.id);
     };
@@ -71,6 +71,23 @@ describeWith(['chromium'], 'watch mode in the static page', () => {
     expect((await page.evaluate(() => window.studio.population.acknowledged)).length).toBeGreaterThanOrEqual(GENERATIONS - 1);
     expect(await bestOf(watched)).toBe(await bestOf(free));
     expect(typeof await bestOf(free)).toBe('number');
+
+    // the box still ticked, the view scrolled away (to the form at the top): the run is not held for it, and ends
+    const seen = (await page.evaluate(() => window.studio.population.acknowledged)).length;
+    await page.click('#start');
+    await page.evaluate(() => window.scrollTo(0, 0));
+    expect(await page.locator('#population-view').evaluate((c) => c.getBoundingClientRect().top)).toBeGreaterThan(900);
+    await page.waitForFunction((old) => window.studio.run?.id && window.studio.run.id !== old, watched, { timeout: 30_000 });
+    const unseen = await page.evaluate(() => window.studio.run.id);
+    await waitText(page, '#run-status', new RegExp(`^${unseen}`));
+    const waiting = [];
+    while (!/finished/.test(await page.textContent('#run-status'))) {
+      waiting.push(await page.evaluate(() => window.studio.population.waiting));
+      await new Promise((r) => setTimeout(r, 25));
+    }
+    expect(waiting.filter(Boolean)).toEqual([]);
+    expect((await page.evaluate(() => window.studio.population.acknowledged)).length).toBe(seen);
+    expect(await bestOf(unseen)).toBe(await bestOf(free));
     expect(site.requests.filter((p) => p.includes('/api/'))).toEqual([]);
     expect(errors).toEqual([]);
     await context.close();
