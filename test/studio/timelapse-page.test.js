@@ -4,7 +4,8 @@
 // live view showed 6 of 30 and "skipped" the rest), each simulated in the
 // page to the server's exact fitness and labelled in metres and seconds;
 // after the run it can be watched again from any generation, and its
-// message never offers to resume a finished run.
+// message never offers to resume a finished run. The view is made on the
+// panel it is given, and reaches no element outside it.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -130,5 +131,29 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
   it('has no accessibility violations, and no page errors', async () => {
     expect(await axeViolations(page, AXE_TAGS)).toEqual([]);
     expect(errors).toEqual([]);
+  });
+
+  it('is made on the panel it is given: a second copy of the panel answers its own controls, and one that lacks an element is named', async () => {
+    // a page of its own: a second view takes over the page's test hook
+    const { page: other, errors: otherErrors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    // (a string, so that the test runner leaves its import() alone)
+    const seen = await other.evaluate(`(async () => {
+      const { createPopulationView } = await import(new URL('studio/population-view.js', document.baseURI).href);
+      const panel = document.getElementById('population-panel');
+      const copy = panel.cloneNode(true);
+      copy.id = 'population-copy';
+      panel.after(copy);
+      createPopulationView({ root: copy });
+      copy.querySelector('#population-pause').click();
+      const broken = panel.cloneNode(true);
+      broken.id = 'population-broken';
+      broken.querySelector('#population-rate').remove();
+      let problem = '';
+      try { createPopulationView({ root: broken }); } catch (e) { problem = e.message; }
+      return { copy: copy.querySelector('#population-pause').textContent, page: panel.querySelector('#population-pause').textContent, problem };
+    })()`);
+    expect(seen).toEqual({ copy: 'play', page: 'pause', problem: 'studio: #population-broken has no element #population-rate' });
+    expect(otherErrors).toEqual([]);
+    await context.close();
   });
 });
