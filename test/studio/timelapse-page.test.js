@@ -102,9 +102,14 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
 
   it('plays a finished run again from any generation, and never offers to resume it', async () => {
     await until((id) => /finished/.test(document.getElementById('run-status').textContent), runId);
-    const before = (await view()).shownGenerations.length;
-    // the range's own keys move it a generation at a time; set at once here, as a drag would
-    await page.locator('#population-from').evaluate((r) => { r.value = '20'; r.dispatchEvent(new Event('input', { bubbles: true })); });
+    // the range's own keys move it a generation at a time; set at once here, as a drag would, and counted in the same
+    // task: at "max" a champion plays in a fraction of a second, and a loaded machine's round trip can outlast two
+    const before = await page.locator('#population-from').evaluate((r) => {
+      const n = window.studio.population.shownGenerations.length;
+      r.value = '20';
+      r.dispatchEvent(new Event('input', { bubbles: true }));
+      return n;
+    });
     await until((n) => window.studio.population.shownGenerations.slice(n).includes(22), before);
     const v = await view();
     const at = v.shownGenerations.indexOf(20, before);
