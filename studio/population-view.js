@@ -12,6 +12,10 @@
 // unless "wait for the view" is ticked (watch mode): then the run breeds no
 // generation until this view has played the one before to its end, and the
 // view says so to the run (POST /api/runs/ID/shown/N, lib/run/view-gate.js).
+// It waits only on a view someone can see: scrolled off screen or in a
+// hidden tab, the view neither simulates nor plays, so it tells the run to
+// go on without it until it is back (a user who scrolls to the form must
+// not stall the run).
 import { debug } from './debug.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { planFrames } from '../lib/render/view.js';
@@ -25,7 +29,7 @@ import { createTimelapse } from './population-timelapse.js';
 import { createBoard } from './population-board.js';
 import { drawPopulation } from './population-draw.js';
 import { HOME } from './home.js';
-import { byId } from './dom.js';
+import { within } from './dom.js';
 
 /** @typedef {import('./population-sim.js').PopulationEvent} PopulationEvent */
 /** @typedef {import('./population-sim.js').SimulatedCreature} SimulatedCreature */
@@ -91,34 +95,39 @@ const SHOWN_KEPT = 5000;
  * @property {string} mode  'live' or 'timelapse'
  * @property {number[]} shownGenerations
  * @property {number} followed  the creature the camera follows
- * @property {boolean} waiting  watch mode: whether the run waits for this view
+ * @property {boolean} waiting  watch mode: whether the run waits for this view (only while the view can be seen)
  * @property {number[]} acknowledged  the generations this view told the run it showed
  */
 
-const $ = byId;
 const metres = (/** @type {number} */ v) => `${v.toFixed(2)} m`;
 const seconds = (/** @type {number} */ v) => `${v.toFixed(1)} s`;
 
 /**
- * @param {{ onMeasured?: (generation: number, metres: number) => void }} [options]  told how far each
+ * @param {object} options
+ * @param {HTMLElement} options.root  the panel (#population-panel): every element of the view is looked up under it
+ * @param {(generation: number, metres: number) => void} [options.onMeasured]  told how far each
  *   generation's champion walked, as it is simulated here
  */
-export function createPopulationView({ onMeasured = () => {} } = {}) {
-  const canvas = /** @type {HTMLCanvasElement} */ ($('population-view'));
-  const watch = /** @type {HTMLInputElement} */ ($('population-watch'));
-  const waitBox = /** @type {HTMLInputElement} */ ($('population-wait'));
+export function createPopulationView({ root, onMeasured = () => {} }) {
+  const { part, partOf } = within(root);
+  const canvas = partOf('population-view', HTMLCanvasElement);
+  const watch = partOf('population-watch', HTMLInputElement);
+  const waitBox = partOf('population-wait', HTMLInputElement);
   // the tab's choice, as its run is: a reload that comes back to a run comes back to waiting for it
   waitBox.checked = load('session', 'population-wait') === true;
-  const speedBox = /** @type {HTMLSelectElement} */ ($('population-speed'));
-  const pauseButton = /** @type {HTMLButtonElement} */ ($('population-pause'));
-  const modeBox = /** @type {HTMLSelectElement} */ ($('population-mode'));
-  const fromBox = /** @type {HTMLInputElement} */ ($('population-from'));
+  const speedBox = partOf('population-speed', HTMLSelectElement);
+  const pauseButton = partOf('population-pause', HTMLButtonElement);
+  const modeBox = partOf('population-mode', HTMLSelectElement);
+  const fromBox = partOf('population-from', HTMLInputElement);
   // the mode is the tab's, as its run is: a reload comes back to what the user chose
   const keptMode = load('session', 'population-mode');
   if (keptMode === 'live' || keptMode === 'timelapse') modeBox.value = keptMode;
   // the static page opens on the latest generation, which its own runner feeds as it evolves; its timelapse is a pick away
   else if (HOME === 'browser') modeBox.value = 'live';
-  $('population-latest').hidden = modeBox.value === 'timelapse';
+  const latestButton = part('population-latest');
+  const statusLine = part('population-status');
+  const rateLine = part('population-rate');
+  latestButton.hidden = modeBox.value === 'timelapse';
   const size = autoSize(canvas, () => { if (shown) shown.plan = planOf(shown.sim); });
   /** @type {PopulationCounters} */
   const counters = {
@@ -133,7 +142,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   const timelapse = createTimelapse(() => { begin(); status(); fromRange(); });
   /** @type {Map<number, { fitness: number, metres: number }>} each champion the timelapse has shown, measured: its generation's score and metres (for the leaderboard) */
   const champions = new Map();
-  const board = createBoard(/** @type {HTMLOListElement} */ ($('population-board')), $('population-board-title'), (key) => {
+  const board = createBoard(partOf('population-board', HTMLOListElement), part('population-board-title'), (key) => {
     if (timelapsing()) {
       timelapse.playFrom(key);
       restart();
@@ -178,6 +187,8 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   let shown = null;
   let paused = false;
   let inView = false;
+  /** watch mode: a run this page has just shown may have been told to wait at its start (runs.js), whatever this view has told it since */
+  let waitUnknown = false;
   let problem = '';
   let feed = 'closed';
 
@@ -261,7 +272,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       const over = feed === 'done' && !latest && !simulating && !ready ? ' · the run is over: this is its last generation' : '';
       text = `generation ${s.generation}: ${shown.individuals.length} creatures of ${s.size}${failed} and the best so far, simulated in this browser; ${exact}${over}`;
     }
-    if ($('population-status').textContent !== text) $('population-status').textContent = text;
+    if (statusLine.textContent !== text) statusLine.textContent = text;
   }
   function timelapseStatus() {
     if (timelapse.problem) return timelapse.problem;
@@ -300,7 +311,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
     const sim = typeof simulating === 'object' && simulating ? ` · simulating generation ${simulating.generation}: ${simulating.done} of ${simulating.total}` : '';
     // here, not in the status line: it changes with every generation, and a live region that did would chatter
     const behind = shown && exposed.runGeneration !== null && exposed.runGeneration > shown.sim.generation ? ` · the run is at generation ${exposed.runGeneration}` : '';
-    $('population-rate').textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${behind}${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
+    rateLine.textContent = shown ? `drawing at ${exposed.fps.toFixed(0)} frames a second (${mean.toFixed(1)} ms each)${behind}${sim}${exposed.skipped ? ` · ${exposed.skipped} generations skipped to keep up` : ''}` : sim.slice(3);
   }
 
   let lastLabel = 0;
@@ -344,7 +355,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
    */
   function draw(now, dt) {
     if (!shown) {
-      drawPlaceholder(size, $('population-status').textContent, STYLE);
+      drawPlaceholder(size, statusLine.textContent, STYLE);
       describe(now, 0);
       return;
     }
@@ -429,10 +440,13 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   requestAnimationFrame(tick);
 
   // ---------- watch mode ----------
+  /** Whether a run should wait for this view: the box says so, and someone can see the view. */
+  const waitsNow = () => waitBox.checked && watch.checked && inView && document.visibilityState === 'visible';
   /** Whether the run on screen should wait for this view: asked of the run whenever that changes. */
   function waitWanted() {
-    const on = Boolean(run?.live) && waitBox.checked && watch.checked;
-    if (on === exposed.waiting) return;
+    const on = Boolean(run?.live) && waitsNow();
+    if (on === exposed.waiting && !waitUnknown) return;
+    waitUnknown = false;
     exposed.waiting = on;
     // a run that is over waits for nobody; one that ended meanwhile answers 409: nothing to say
     if (run?.live) api(runPath(run.id, '/watch'), { on }).catch(() => {});
@@ -471,7 +485,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   const skip = () => {
     if (ready) { const next = ready; ready = null; show(next); } else skipNow = true;
   };
-  $('population-latest').onclick = skip;
+  latestButton.onclick = skip;
   /** Drops what is simulated and shown: the mode or the generation to play from changed. */
   function restart() {
     token += 1;
@@ -512,7 +526,7 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   modeBox.onchange = () => {
     exposed.mode = modeBox.value;
     save('session', 'population-mode', modeBox.value);
-    $('population-latest').hidden = timelapsing();
+    latestButton.hidden = timelapsing();
     if (timelapsing() && exposed.generation !== null) timelapse.playFrom(exposed.generation);
     restart();
     fromRange();
@@ -536,6 +550,8 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
   });
 
   return {
+    /** Whether a run started now should wait for this view from its first generation (asked later, it would be ahead already). */
+    startsWaiting: waitsNow,
     /** The run on screen has ended: its list of champions is complete once read. */
     ended() {
       timelapse.live = false;
@@ -557,8 +573,10 @@ export function createPopulationView({ onMeasured = () => {} } = {}) {
       // the run shown until now need not wait for this view any more
       if (exposed.waiting && run?.live) api(runPath(run.id, '/watch'), { on: false }).catch(() => {});
       run = s ? { id: s.id, config: s.config, skeleton: null, live: Boolean(s.live), state: s.state } : null;
-      // a new run has been asked nothing yet (wanted() below asks it to wait, if the box says so)
+      // a new run has been asked nothing by this view yet (wanted() below asks it to wait, or not, if the box says
+      // so): one this page started with the box ticked was asked to wait from its first generation, even off screen
       exposed.waiting = false;
+      waitUnknown = Boolean(s?.live) && waitBox.checked && watch.checked;
       followed = 0;
       champions.clear();
       timelapse.setRun(s?.config ? s : null);

@@ -4,7 +4,8 @@
 // live view showed 6 of 30 and "skipped" the rest), each simulated in the
 // page to the server's exact fitness and labelled in metres and seconds;
 // after the run it can be watched again from any generation, and its
-// message never offers to resume a finished run.
+// message never offers to resume a finished run. The view is made on the
+// panel it is given, and reaches no element outside it.
 import { it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -101,9 +102,14 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
 
   it('plays a finished run again from any generation, and never offers to resume it', async () => {
     await until((id) => /finished/.test(document.getElementById('run-status').textContent), runId);
-    const before = (await view()).shownGenerations.length;
-    // the range's own keys move it a generation at a time; set at once here, as a drag would
-    await page.locator('#population-from').evaluate((r) => { r.value = '20'; r.dispatchEvent(new Event('input', { bubbles: true })); });
+    // the range's own keys move it a generation at a time; set at once here, as a drag would, and counted in the same
+    // task: at "max" a champion plays in a fraction of a second, and a loaded machine's round trip can outlast two
+    const before = await page.locator('#population-from').evaluate((r) => {
+      const n = window.studio.population.shownGenerations.length;
+      r.value = '20';
+      r.dispatchEvent(new Event('input', { bubbles: true }));
+      return n;
+    });
     await until((n) => window.studio.population.shownGenerations.slice(n).includes(22), before);
     const v = await view();
     const at = v.shownGenerations.indexOf(20, before);
@@ -130,5 +136,29 @@ describeWith(['chromium'], 'the population view’s timelapse', () => {
   it('has no accessibility violations, and no page errors', async () => {
     expect(await axeViolations(page, AXE_TAGS)).toEqual([]);
     expect(errors).toEqual([]);
+  });
+
+  it('is made on the panel it is given: a second copy of the panel answers its own controls, and one that lacks an element is named', async () => {
+    // a page of its own: a second view takes over the page's test hook
+    const { page: other, errors: otherErrors, context } = await openPage(browser, studio, VIEWPORTS.laptop);
+    // (a string, so that the test runner leaves its import() alone)
+    const seen = await other.evaluate(`(async () => {
+      const { createPopulationView } = await import(new URL('studio/population-view.js', document.baseURI).href);
+      const panel = document.getElementById('population-panel');
+      const copy = panel.cloneNode(true);
+      copy.id = 'population-copy';
+      panel.after(copy);
+      createPopulationView({ root: copy });
+      copy.querySelector('#population-pause').click();
+      const broken = panel.cloneNode(true);
+      broken.id = 'population-broken';
+      broken.querySelector('#population-rate').remove();
+      let problem = '';
+      try { createPopulationView({ root: broken }); } catch (e) { problem = e.message; }
+      return { copy: copy.querySelector('#population-pause').textContent, page: panel.querySelector('#population-pause').textContent, problem };
+    })()`);
+    expect(seen).toEqual({ copy: 'play', page: 'pause', problem: 'studio: #population-broken has no element #population-rate' });
+    expect(otherErrors).toEqual([]);
+    await context.close();
   });
 });
