@@ -66,13 +66,10 @@ const population = createPopulationView({
     requestAnimationFrame(() => { measuredQueued = false; chart.update(); runs?.refresh(); });
   },
 });
-// what the editor says of the skeleton, and whether the population view will wait: the other panels' own, read where they are
-const { part: editorPart } = within(byId('editor-panel'));
-const { partOf: populationPart } = within(byId('population-panel'));
 runs = createRuns({
   root: runsPanel, controls: evolvePanel, banner: byId('server-down'), form,
-  validation: () => editorPart('validation').textContent,
-  watchFromStart: () => populationPart('population-wait', HTMLInputElement).checked && populationPart('population-watch', HTMLInputElement).checked,
+  validation: () => editor.validation,
+  watchFromStart: () => population.startsWaiting(),
   editor, chart, replay, archive, population,
 });
 
@@ -95,7 +92,7 @@ if (HOME === 'browser') {
     editor, replay, form,
     // a link's elite goes in the replay's box and is imported as a user would
     showElite: (elite) => replay.importJson(JSON.stringify(elite, null, 2)),
-    buttonAfter: byId('stop'), boxAfter: byId('start-error'),
+    buttonAfter: evolve.part('stop'), boxAfter: evolve.part('start-error'),
   }).open();
   addRunUpload({ root: runsPanel, runs });
 }

@@ -23,3 +23,15 @@ describe("the studio's modules under --strict", () => {
     expect(hiding).toEqual([]);
   });
 });
+
+describe("the studio's components", () => {
+  // Each component is created on a root and reaches its elements through
+  // within(root) (studio/dom.js): only app.js, which finds the panels and
+  // connects them, may look an element up in the whole page.
+  it('reach no element by page-wide id, but in app.js', () => {
+    const pageWide = /\bbyId(Of)?\(|document\.(getElementById|querySelector(All)?)\(/;
+    const reaching = modules().filter((f) => f !== 'dom.js' && f !== 'app.js')
+      .filter((f) => pageWide.test(readFileSync(join(STUDIO, f), 'utf8')));
+    expect(reaching).toEqual([]);
+  });
+});
