@@ -71,7 +71,7 @@ export function resetBoneIndex(model, id) {
   return i;
 }
 
-/** @type {import('./index.js').ControllerKind} */
+/** @type {import('./index.js').ControllerKind<'cpg', typeof CPG_DEFAULTS>} */
 export const cpg = Object.freeze({
   name: 'cpg',
   label: 'a central pattern generator',

@@ -31,12 +31,18 @@ import { isResolvedConfig } from '../support/resolved.js';
 
 
 /**
+ * A controller kind. A kind states its own key and defaults' type
+ * (`ControllerKind<'cpg', typeof CPG_DEFAULTS>`), from which RunConfig's key
+ * for its settings is derived (lib/run/config.js); a kind that leaves them
+ * out types its key as any string, and RunConfig gains no key from it.
+ * @template {string | null} [Key=string | null]
+ * @template {Readonly<Record<string, unknown>>} [Defaults=Readonly<Record<string, unknown>>]
  * @typedef {object} ControllerKind
  * @property {string} name
  * @property {string} label  its name in a sentence
  * @property {string} description
- * @property {string | null} settingsKey  where a run's config keeps its settings; null: it has none
- * @property {Readonly<Record<string, unknown>>} defaults  its settings' defaults
+ * @property {Key} settingsKey  where a run's config keeps its settings; null: it has none
+ * @property {Defaults} defaults  its settings' defaults
  * @property {Record<string, import('../support/options.js').Rule>} rules  and their rules, each with its spec and help
  * @property {(model: import('../creature/skeleton.js').SkeletonModel, settings: any, body: BodyFacts) => readonly import('../genome/gene.js').Gene[]} genes
  *   the gene of each chromosome position, for this creature
@@ -55,8 +61,14 @@ import { isResolvedConfig } from '../support/resolved.js';
  * @property {Record<string, unknown>} settings  every setting, defaults filled in
  */
 
+// Each kind with its own type, kept for RunConfig's keys to be derived from;
+// CONTROLLERS is the same object, typed for lookup by any name.
+const REGISTERED = Object.freeze({ 'open-loop': openLoop, cpg, neural, simbicon });
+
+/** @typedef {typeof REGISTERED} ControllerRegistry  every kind under its name, each with its own key and defaults' type */
+
 /** @type {Readonly<Record<string, ControllerKind>>} */
-export const CONTROLLERS = Object.freeze({ 'open-loop': openLoop, cpg, neural, simbicon });
+export const CONTROLLERS = REGISTERED;
 export const CONTROLLER_NAMES = Object.freeze(Object.keys(CONTROLLERS));
 
 /** Every kind's own MAP-Elites measures, by name, each with the kind that owns it. */

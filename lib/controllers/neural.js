@@ -40,7 +40,7 @@ const WEIGHT = 3;
  */
 export const inputCount = (model) => 2 * model.joints.length + model.bones.length + 2 + 3 + 2 + 1;
 
-/** @type {import('./index.js').ControllerKind} */
+/** @type {import('./index.js').ControllerKind<'neural', typeof NEURAL_DEFAULTS>} */
 export const neural = Object.freeze({
   name: 'neural',
   label: 'a neural network',

@@ -19,6 +19,12 @@ export { computeFitness, failedFitness, DEFAULT_FITNESS_WEIGHTS, reportProfile, 
 export { TASKS, TASK_NAMES, withTask } from './tasks.js';
 
 /**
+ * A fitness profile. A profile with settings states their key and defaults'
+ * type (`FitnessProfile<'locomotion', typeof LOCOMOTION_DEFAULTS>`), from
+ * which RunConfig's key for them is derived (lib/run/config.js); one that
+ * leaves them out types its key as any string, and RunConfig gains no key from it.
+ * @template {string} [Key=string]
+ * @template {Readonly<Record<string, any>>} [Defaults=Readonly<Record<string, any>>]
  * @typedef {object} FitnessProfile
  * @property {string} name
  * @property {string} [label]  its name in a sentence (a built-in's; a user's definition has its name)
@@ -33,7 +39,7 @@ export { TASKS, TASK_NAMES, withTask } from './tasks.js';
  *   speed it asks for, m/s (or per step, a function of the step), which a controller may steer by
  * @property {(weights: Record<string, number>, context: { maxSteps: number }) => FitnessTerms} failed
  *   the fitness of an evaluation that failed (an explosion, an engine error)
- * @property {{ key: string, defaults: Readonly<Record<string, any>>, rules: Record<string, import('../support/options.js').Rule> }} [settings]
+ * @property {{ key: Key, defaults: Defaults, rules: Record<string, import('../support/options.js').Rule> }} [settings]
  *   the profile's own settings, kept in a run's config under `key`
  * @property {Readonly<Record<string, string>>} [descriptions]  what each of its own terms measures (the
  *   term library's describe themselves)

@@ -142,7 +142,7 @@ export function froudeHeight(model, terrain = null) {
   return t.y - (terrain?.surface ? heightAt(terrain.surface, t.x) : 0);
 }
 
-/** @type {import('./index.js').FitnessProfile} */
+/** @type {import('./index.js').FitnessProfile<'locomotion', typeof LOCOMOTION_DEFAULTS>} */
 export const locomotionProfile = Object.freeze({
   name: 'locomotion',
   label: 'locomotion at a target speed',

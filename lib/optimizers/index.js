@@ -55,15 +55,21 @@ import { mapElites } from './map-elites/index.js';
  */
 
 /**
+ * An optimizer's entry. An entry states its own key and settings' type
+ * (`OptimizerEntry<'cmaes', CmaesSettings>`), from which RunConfig's key for
+ * them is derived (lib/run/config.js); an entry that leaves them out types
+ * its key as any string, and RunConfig gains no key from it.
+ * @template {string | null} [Key=string | null]
+ * @template [Settings=unknown]
  * @typedef {object} OptimizerEntry
  * @property {string} name
  * @property {string} label  its name in a sentence
  * @property {string} description
- * @property {string | null} settingsKey  where a run's config keeps its settings; null: the config's top level
+ * @property {Key} settingsKey  where a run's config keeps its settings; null: the config's top level
  * @property {typeof import('./ga/genetic-algorithm.js').GA_RUN_SETTINGS} [topLevelSettings]  those top-level settings, their defaults and rules
  * @property {{ defaults: Readonly<Record<string, unknown>>, rules: Readonly<Record<string, import('../support/options.js').Rule>> }} settings
  *   its settings' defaults and rules (each with its spec and help): what resolveSettings checks, or the top-level ones
- * @property {(settings: unknown, where?: { prefix?: string, file?: string }, problem?: any) => any} [resolveSettings]
+ * @property {(settings: unknown, where?: { prefix?: string, file?: string }, problem?: any) => Settings} [resolveSettings]
  *   fills and checks its settings; `problem`: what the problem names for them (an archive's measures and default descriptor)
  * @property {string} population  what "the population" a user asks for is
  * @property {string} populationKey  where the config keeps it
@@ -78,6 +84,12 @@ import { mapElites } from './map-elites/index.js';
  * @property {(problem: OptimizerProblem) => Optimizer} create
  */
 
+// Each entry with its own type, kept for RunConfig's keys to be derived from;
+// OPTIMIZERS is the same object, typed for lookup by any name.
+const REGISTERED = Object.freeze({ ga, cmaes, 'map-elites': mapElites });
+
+/** @typedef {typeof REGISTERED} OptimizerRegistry  every entry under its name, each with its own key and settings' type */
+
 /**
  * The registered optimizers, each owning its settings: `settingsKey` is where
  * a run's config keeps them, with `resolveSettings` to fill and check them;
@@ -85,7 +97,7 @@ import { mapElites } from './map-elites/index.js';
  * (`topLevelSettings`, their defaults and rules).
  * @type {Readonly<Record<string, Readonly<OptimizerEntry>>>}
  */
-export const OPTIMIZERS = Object.freeze({ ga, cmaes, 'map-elites': mapElites });
+export const OPTIMIZERS = REGISTERED;
 
 export const OPTIMIZER_NAMES = Object.freeze(Object.keys(OPTIMIZERS));
 

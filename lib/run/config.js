@@ -45,24 +45,34 @@ const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(B
  */
 
 /**
+ * A registry entry's key for its settings as RunConfig names it: none for a
+ * kind with none (null), or for one that types its key as any string, which
+ * would let any key through.
+ * @template K
+ * @typedef {K extends string ? (string extends K ? never : K) : never} OwnKey
+ */
+
+/** @typedef {import('../optimizers/index.js').OptimizerRegistry} Optimizers */
+/** @typedef {import('../controllers/index.js').ControllerRegistry} Controllers */
+/** @typedef {typeof import('../fitness/index.js').PROFILES} Profiles  the offered ones: a legacy profile keeps an offered one's key */
+
+/**
+ * @typedef {{ [E in Optimizers[keyof Optimizers] as OwnKey<E['settingsKey']>]?:
+ *   Partial<ReturnType<NonNullable<E['resolveSettings']>>> }} OptimizerKeys
+ */
+/** @typedef {{ [E in Controllers[keyof Controllers] as OwnKey<E['settingsKey']>]?: GivenSettings<E['defaults']> }} ControllerKeys */
+/**
+ * @typedef {{ [E in Profiles[keyof Profiles] as OwnKey<NonNullable<E['settings']>['key']>]?:
+ *   GivenSettings<NonNullable<E['settings']>['defaults']> }} ProfileKeys
+ */
+
+/**
  * The settings each kind keeps under its own key of a config (its registry
  * entry's `settingsKey`, or a fitness profile's `settings.key`), each given
  * in part and filled from the kind's defaults (with that kind only: another
- * kind's are refused). The registries type their entries' keys as any
- * string, so TypeScript cannot derive this list from them; test/types.test.js
- * derives it from the registries at run time and fails for a key missing
- * here, or typed loosely.
- * @typedef {object} KindSettings
- * @property {Partial<import('../optimizers/cmaes/cmaes.js').CmaesSettings>} [cmaes]  CMA-ES's (optimizer cmaes)
- * @property {Partial<import('../optimizers/map-elites/map-elites.js').MapElitesSettings>} [mapElites]  MAP-Elites'
- *   (optimizer map-elites)
- * @property {GivenSettings<typeof import('../controllers/cpg.js').CPG_DEFAULTS>} [cpg]  the cpg controller's (controller cpg)
- * @property {GivenSettings<typeof import('../controllers/neural.js').NEURAL_DEFAULTS>} [neural]  the neural controller's
- *   (controller neural)
- * @property {GivenSettings<typeof import('../controllers/simbicon/index.js').SIMBICON_DEFAULTS>} [simbicon]  the simbicon
- *   controller's (controller simbicon)
- * @property {GivenSettings<typeof import('../fitness/locomotion.js').LOCOMOTION_DEFAULTS>} [locomotion]  the locomotion
- *   profile's (fitness locomotion; lib/fitness/locomotion.js)
+ * kind's are refused). Derived from the registries, each entry typed with its
+ * own key and settings: a new kind's key appears here with its entry.
+ * @typedef {OptimizerKeys & ControllerKeys & ProfileKeys} KindSettings
  */
 
 /**

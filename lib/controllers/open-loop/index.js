@@ -8,7 +8,7 @@ import { validateChromosome } from './chromosome.js';
 
 export const OPEN_LOOP_DEFAULTS = Object.freeze({});
 
-/** @type {import('../index.js').ControllerKind} */
+/** @type {import('../index.js').ControllerKind<null, typeof OPEN_LOOP_DEFAULTS>} */
 export const openLoop = Object.freeze({
   name: 'open-loop',
   label: "the report's open loop",

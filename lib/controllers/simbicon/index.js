@@ -58,7 +58,7 @@ const SWING = 0, PLANTED = 1, REACHING = 2;
 /** 0 before `from`, 1 after `to`, a half cosine between. @param {number} x @param {number} from @param {number} to */
 const ramp = (x, from, to) => (x <= from ? 0 : x >= to ? 1 : 0.5 - 0.5 * cos((Math.PI * (x - from)) / (to - from)));
 
-/** @type {import('../index.js').ControllerKind} */
+/** @type {import('../index.js').ControllerKind<'simbicon', typeof SIMBICON_DEFAULTS>} */
 export const simbicon = Object.freeze({
   name: 'simbicon',
   label: 'a walking state machine after SIMBICON for creatures with legs',

@@ -11,7 +11,7 @@ import { log, pow } from '../../math/index.js';
  */
 const cmaesFirstLambda = (settings, genes) => settings?.populationSize ?? 4 + Math.floor(3 * log(genes));
 
-/** @type {Readonly<import('../index.js').OptimizerEntry>} */
+/** @type {Readonly<import('../index.js').OptimizerEntry<'cmaes', import('./cmaes.js').CmaesSettings>>} */
 export const cmaes = Object.freeze({
   name: 'cmaes', label: 'CMA-ES', settingsKey: 'cmaes', resolveSettings: resolveCmaesSettings,
   settings: { defaults: CMAES_DEFAULTS, rules: CMAES_RULES },

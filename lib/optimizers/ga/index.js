@@ -36,7 +36,7 @@ function createGa({ genes, random, state, settings = {} }) {
   };
 }
 
-/** @type {Readonly<import('../index.js').OptimizerEntry>} */
+/** @type {Readonly<import('../index.js').OptimizerEntry<null>>} */
 export const ga = Object.freeze({
   name: 'ga', label: 'the GA', settingsKey: null, topLevelSettings: GA_RUN_SETTINGS, settings: GA_RUN_SETTINGS,
   // what "the population" a user asks for is, and where the config keeps it

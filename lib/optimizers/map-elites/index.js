@@ -4,7 +4,7 @@ import { createMapElites, resolveMapElitesSettings, MAP_ELITES_DEFAULTS, MAP_ELI
 import { fixedPopulation } from '../population.js';
 import { shown } from '../../support/limits.js';
 
-/** @type {Readonly<import('../index.js').OptimizerEntry>} */
+/** @type {Readonly<import('../index.js').OptimizerEntry<'mapElites', import('./map-elites.js').MapElitesSettings>>} */
 export const mapElites = Object.freeze({
   name: 'map-elites', label: 'MAP-Elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
   // its descriptor's default is the problem's (lib/run/descriptors.js)
