@@ -6,7 +6,7 @@ import { describe, it, expect, afterAll } from 'vitest';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { join } from 'node:path';
-import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { copyFileSync, cpSync, mkdirSync, mkdtempSync, readFileSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { createRequire } from 'node:module';
 import { readRunnableBlocks, fencedBlocks } from './support/runnable-docs.js';
@@ -117,11 +117,12 @@ describe('types', () => {
     expect(bad.stdout).toMatch(/on-disk-bad\.ts\(5,29\): error TS2551: Property 'elitse' does not exist on type 'RunFiles'\. Did you mean 'elite'\?/);
   });
 
-  // A kind's settings sit under its own key of a config. The registries
-  // cannot tell TypeScript those keys (their entries type them as any
-  // string), so RunConfig names them: this derives them from the registries
-  // at run time, so that a kind whose key RunConfig lacks, or types as any
-  // record, fails here rather than being refused to TypeScript users.
+  // A kind's settings sit under its own key of a config, and RunConfig's
+  // keys for them are derived from the registries' types (lib/run/config.js).
+  // This checks the derivation against the registries as they run: a kind
+  // whose entry types its key as any string gets no key in RunConfig, and
+  // fails here rather than being refused to TypeScript users; one typed as
+  // any record would take a misspelt setting.
   it("types every settings key a registry names: a consumer gives each kind's defaults under its key; a misspelt key or setting is refused", async () => {
     const { OPTIMIZERS } = await import('../lib/optimizers/index.js');
     const { CONTROLLERS } = await import('../lib/controllers/index.js');
@@ -156,6 +157,100 @@ describe('types', () => {
     expect(bad.stdout).toMatch(/kind-keys-bad\.ts\(3,61\): error TS2561: Object literal may only specify known properties, but 'cmaez' does not exist in type 'Partial<RunConfig>'\. Did you mean to write 'cmaes'\?/);
     expect(bad.stdout).toMatch(/kind-keys-bad\.ts\(4,81\): error TS2561: .*'stifness' does not exist.*Did you mean to write 'stiffness'\?/);
   });
+
+  // The derivation itself: a copy of the package with one throwaway kind of
+  // each registry, each its own file and a registry line, built as npm
+  // packs it. Its keys appear in RunConfig typed from the entries, and
+  // against the real package the same config is refused, so they came from
+  // those lines. A kind that types its key as any string adds no key (it
+  // would let every misspelt key through).
+  const THROWAWAY = {
+    'controllers/throwaway.js': `
+      const THROWAWAY_DEFAULTS = Object.freeze({ gain: 2, mode: 'soft' });
+      /** @type {import('./index.js').ControllerKind<'throwaway', typeof THROWAWAY_DEFAULTS>} */
+      export const throwaway = {
+        name: 'throwaway', label: 'a throwaway kind', description: 'types only', settingsKey: 'throwaway',
+        defaults: THROWAWAY_DEFAULTS, rules: {}, genes: () => [], create: () => { throw new Error('types only'); },
+      };
+      /** @type {import('./index.js').ControllerKind} */
+      export const loose = { ...throwaway, name: 'loose', settingsKey: 'loose' };
+    `,
+    'optimizers/throwaway.js': `
+      /** @typedef {{ step: number, greedy: boolean }} ThrowawaySettings */
+      /** @type {import('./index.js').OptimizerEntry<'throwawayOptimizer', ThrowawaySettings>} */
+      export const throwawayOptimizer = {
+        name: 'throwaway-optimizer', label: 'a throwaway optimizer', description: 'types only', settingsKey: 'throwawayOptimizer',
+        settings: { defaults: {}, rules: {} }, resolveSettings: () => ({ step: 1, greedy: false }),
+        population: 'none', populationKey: 'populationSize', stateTag: 'throwaway', archive: false, evaluationsOf: () => 0,
+        largestPopulation: () => ({ size: 1, path: 'populationSize' }), stateSize: () => ({ numbers: 0, individuals: 0, why: '', path: '' }),
+        create: () => { throw new Error('types only'); },
+      };
+    `,
+    'fitness/throwaway.js': `
+      const THROWAWAY_DEFAULTS = Object.freeze({ span: 3 });
+      /** @type {import('./index.js').FitnessProfile<'throwawayProfile', typeof THROWAWAY_DEFAULTS>} */
+      export const throwawayProfile = {
+        name: 'throwaway-profile', terms: ['total'], weights: {}, needs: {},
+        settings: { key: 'throwawayProfile', defaults: THROWAWAY_DEFAULTS, rules: {} },
+        createScorer: () => { throw new Error('types only'); }, failed: () => ({ total: 0 }), goalLevel: () => 0,
+      };
+    `,
+  };
+  // each registry's line, and the import of its new entries
+  const REGISTRY_LINES = [
+    ['controllers/index.js', 'const REGISTERED = Object.freeze({', 'throwaway, loose, ', "import { throwaway, loose } from './throwaway.js';"],
+    ['optimizers/index.js', 'const REGISTERED = Object.freeze({', 'throwawayOptimizer, ', "import { throwawayOptimizer } from './throwaway.js';"],
+    ['fitness/index.js', 'export const PROFILES = Object.freeze({', 'throwawayProfile, ', "import { throwawayProfile } from './throwaway.js';"],
+  ];
+
+  it("derives RunConfig's kind keys from the registries: a throwaway kind's file and registry line add its key, typed from its entry", () => {
+    const dir = mkdtempSync(join(tmpdir(), 'skelevo-kinds-'));
+    dirs.push(dir);
+    symlinkSync(join(ROOT, 'node_modules'), join(dir, 'node_modules'), 'dir');
+    const pkg = join(dir, 'project', 'node_modules', 'skelevo');
+    mkdirSync(pkg, { recursive: true });
+    for (const f of ['package.json', 'tsconfig.json', 'tsconfig.types.json']) copyFileSync(join(ROOT, f), join(pkg, f));
+    for (const d of ['lib', 'adapters']) cpSync(join(ROOT, d), join(pkg, d), { recursive: true });
+    for (const [file, text] of Object.entries(THROWAWAY)) writeFileSync(join(pkg, 'lib', file), text);
+    for (const [file, line, entries, imported] of REGISTRY_LINES) {
+      const path = join(pkg, 'lib', file);
+      const text = readFileSync(path, 'utf8');
+      expect(text, `${file}'s registry line`).toContain(line);
+      writeFileSync(path, `${imported}\n${text.replace(line, `${line} ${entries}`)}`);
+    }
+    const built = tsc(['-p', join(pkg, 'tsconfig.types.json'), '--outDir', join(pkg, 'types')]);
+    expect(built.stdout + built.stderr).toBe('');
+    const project = join(dir, 'project');
+    writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
+    const given = `
+      import type { RunConfig } from 'skelevo';
+      const config: Partial<RunConfig> = { controller: 'throwaway', throwaway: { gain: 3, mode: 'hard' },
+        throwawayOptimizer: { step: 2 }, throwawayProfile: { span: 4 }, cmaes: { sigma0: 2 }, locomotion: { froude: [0.2, 0.3] } };
+      console.log(config);
+      export {};
+    `;
+    writeFileSync(join(project, 'throwaway.ts'), given);
+    const good = tsc([...STRICT, 'throwaway.ts'], project);
+    expect(good.stdout + good.stderr).toBe('');
+    writeFileSync(join(project, 'throwaway-bad.ts'), `
+      import type { RunConfig } from 'skelevo';
+      const setting: Partial<RunConfig> = { throwaway: { gian: 3 } };
+      const value: Partial<RunConfig> = { throwawayOptimizer: { greedy: 'yes' } };
+      const loose: Partial<RunConfig> = { loose: { gain: 1 } };
+      const key: Partial<RunConfig> = { throwawayProfil: { span: 1 } };
+      console.log(setting, value, loose, key);
+      export {};
+    `);
+    const bad = tsc([...STRICT, 'throwaway-bad.ts'], project);
+    expect(bad.stdout).toMatch(/throwaway-bad\.ts\(3,58\): error TS2353: .*'gian' does not exist in type 'GivenSettings<Readonly<\{ gain: 2; mode: "soft"; \}>>'/);
+    expect(bad.stdout).toMatch(/throwaway-bad\.ts\(4,65\): error TS2322: Type 'string' is not assignable to type 'boolean \| undefined'/);
+    expect(bad.stdout).toMatch(/throwaway-bad\.ts\(5,43\): error TS2353: .*'loose' does not exist in type 'Partial<RunConfig>'/);
+    expect(bad.stdout).toMatch(/throwaway-bad\.ts\(6,41\): error TS2561: .*'throwawayProfil' does not exist.*Did you mean to write 'throwawayProfile'\?/);
+    // the package as it is has none of them
+    writeFileSync(join(consumerProject(), 'throwaway.ts'), given);
+    const real = tsc([...STRICT, 'throwaway.ts'], consumerProject());
+    expect(real.stdout).toMatch(/throwaway\.ts\(3,69\): error TS2353: .*'throwaway' does not exist in type 'Partial<RunConfig>'/);
+  }, 300_000); // it builds the declarations twice (the copy's, and the real package's if no test before it did)
 
   it('resolves every entry under node10 resolution too (a tsconfig with "module": "commonjs" reads no exports)', () => {
     const dir = join(consumerProject(), 'node10');
