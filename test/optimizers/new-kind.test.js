@@ -57,7 +57,7 @@ describe('a new optimizer: one file and its registry line', () => {
     const copy = copyWithKind({
       file: 'lib/optimizers/random-search.js', text: KIND, registry: 'lib/optimizers/index.js',
       edits: [["import { mapElites } from './map-elites/index.js';\n", "import { mapElites } from './map-elites/index.js';\nimport { randomSearch } from './random-search.js';\n"],
-        ["export const OPTIMIZERS = Object.freeze({ ga, cmaes, 'map-elites': mapElites });", "export const OPTIMIZERS = Object.freeze({ ga, cmaes, 'map-elites': mapElites, random: randomSearch });"]],
+        ["const REGISTERED = Object.freeze({ ga, cmaes, 'map-elites': mapElites });", "const REGISTERED = Object.freeze({ ga, cmaes, 'map-elites': mapElites, random: randomSearch });"]],
     });
     dirs.push(copy.dir);
     expect(copy.added).toBe(1);
