@@ -9,9 +9,14 @@ import { fixedPopulation } from './population.js';
 /** @param {{ evaluations: number }} state */
 const toldSoFar = (state) => state.evaluations;
 
-/** @typedef {import('./index.js').OptimizerEntry} OptimizerEntry */
 /** @typedef {'stateTag' | 'archive' | 'evaluationsOf' | 'largestPopulation'} SharedField */
-/** @typedef {Omit<OptimizerEntry, SharedField> & Partial<Pick<OptimizerEntry, SharedField>>} OptimizerDeclaration */
+/**
+ * An entry as its file declares it: the fields most optimizers share may be left out.
+ * @template {string | null} [Key=string | null]
+ * @template [Settings=unknown]
+ * @typedef {Omit<import('./index.js').OptimizerEntry<Key, Settings>, SharedField>
+ *   & Partial<Pick<import('./index.js').OptimizerEntry<Key, Settings>, SharedField>>} OptimizerDeclaration
+ */
 
 const is = {
   string: (/** @type {unknown} */ v) => typeof v === 'string' && v.length > 0,
@@ -57,10 +62,13 @@ function checkEntry(entry) {
 /**
  * A registry entry: the declaration's fields, over the ones most optimizers
  * share: its states tagged with its name, no archive, its state's own
- * evaluation count, the run's population every generation.
- * @template {OptimizerDeclaration} const E
- * @param {E} declaration
- * @returns {Readonly<Omit<OptimizerEntry, keyof E> & E>}
+ * evaluation count, the run's population every generation. Its settings
+ * key and its settings' type are kept: RunConfig's key for them is derived
+ * from them (lib/run/config.js).
+ * @template {string | null} Key
+ * @template Settings
+ * @param {OptimizerDeclaration<Key, Settings>} declaration
+ * @returns {Readonly<import('./index.js').OptimizerEntry<Key, Settings>>}
  */
 export function defineOptimizer(declaration) {
   const entry = {
@@ -71,5 +79,5 @@ export function defineOptimizer(declaration) {
     ...declaration,
   };
   checkEntry(entry);
-  return /** @type {any} */ (Object.freeze(entry));
+  return Object.freeze(entry);
 }

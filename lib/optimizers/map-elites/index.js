@@ -4,6 +4,7 @@ import { createMapElites, resolveMapElitesSettings, MAP_ELITES_DEFAULTS, MAP_ELI
 import { defineOptimizer } from '../define.js';
 import { shown } from '../../support/limits.js';
 
+/** @type {Readonly<import('../index.js').OptimizerEntry<'mapElites', import('./map-elites.js').MapElitesSettings>>} */
 export const mapElites = defineOptimizer({
   name: 'map-elites', label: 'MAP-Elites', settingsKey: 'mapElites', resolveSettings: resolveMapElitesSettings,
   // its descriptor's default is the problem's (lib/run/descriptors.js)
