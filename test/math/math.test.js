@@ -37,6 +37,9 @@ const SPECIAL = [0, -0, Infinity, -Infinity, NaN, 1, -1, 0.5, -0.5, 2, -2, 3, 10
   56 * Math.LN2, 0.6744, 0.4375, 1.1875, 2.4375, 2 ** 66, 1 + 2 ** -52, 1 - 2 ** -53, 0.7853981633974483, 1.5707963267948966];
 // near every multiple of pi/2 up to 64: where the reduction cancels most
 for (let k = 1; k <= 64; k++) for (const d of [-2, -1, 0, 1, 2]) SPECIAL.push(k * (Math.PI / 2) + d * 2 ** -50 * k);
+// near multiples of pi/2 in the medium range whose reduction takes fdlibm's
+// third round (pio2_3): without it sin, cos or tan of these is a bit off
+SPECIAL.push(46066.74387591393, 65359.26436160885, 130718.5287232177, 183107.7278144811);
 
 // Arguments in typed arrays and one call per function in a tight loop: a
 // million comparisons take milliseconds, not seconds.
