@@ -11,7 +11,8 @@
 // is preserved.
 // ====================================================
 import { high, low, words, withHigh } from './bits.js';
-import { P1, P2, P3, P4, P5 } from './exp-poly.js';
+import { P } from './exp-poly.js';
+import { horner3, horner4, horner5 } from './poly.js';
 
 const halF = [0.5, -0.5];
 const o_threshold = 7.09782712893383973096e+02;
@@ -62,7 +63,7 @@ export const exp = (x) => {
   }
   const t = x * x;
   const twopk = k >= -1021 ? words((0x3ff00000 + (k << 20)) | 0, 0) : words((0x3ff00000 + ((k + 1000) << 20)) | 0, 0);
-  const c = x - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
+  const c = x - t * horner5(t, P);
   if (k === 0) return 1 - ((x * c) / (c - 2.0) - x);
   const y = 1 - ((lo - (x * c) / (2.0 - c)) - hi);
   if (k >= -1021) {
@@ -72,11 +73,11 @@ export const exp = (x) => {
   return y * twopk * twom1000;
 };
 
-const Q1 = -3.33333333333331316428e-02;
-const Q2 = 1.58730158725481460165e-03;
-const Q3 = -7.93650757867487942473e-05;
-const Q4 = 4.00821782732936239552e-06;
-const Q5 = -2.01099218183624371326e-07;
+// s_expm1.c's Q1 … Q5.
+const Q = new Float64Array([
+  -3.33333333333331316428e-02, 1.58730158725481460165e-03, -7.93650757867487942473e-05,
+  4.00821782732936239552e-06, -2.01099218183624371326e-07,
+]);
 
 /** e^x - 1, as Node 20's Math.expm1 (and the core of its tanh). @param {number} x @returns {number} */
 export const expm1 = (x) => {
@@ -115,7 +116,7 @@ export const expm1 = (x) => {
   }
   const hfx = 0.5 * x;
   const hxs = x * hfx;
-  const r1 = 1 + hxs * (Q1 + hxs * (Q2 + hxs * (Q3 + hxs * (Q4 + hxs * Q5))));
+  const r1 = 1 + hxs * horner5(hxs, Q);
   t = 3.0 - r1 * hfx;
   let e = hxs * ((r1 - t) / (6.0 - x * t));
   if (k === 0) return x - (x * e - hxs);
@@ -147,13 +148,10 @@ export const expm1 = (x) => {
 };
 
 const two54 = 1.80143985094819840000e+16;
-const Lg1 = 6.666666666666735130e-01;
-const Lg2 = 3.999999999940941908e-01;
-const Lg3 = 2.857142874366239149e-01;
-const Lg4 = 2.222219843214978396e-01;
-const Lg5 = 1.818357216161805012e-01;
-const Lg6 = 1.531383769920937332e-01;
-const Lg7 = 1.479819860511658591e-01;
+// e_log.c's Lg1, Lg3, Lg5, Lg7 and Lg2, Lg4, Lg6: the two polynomials in s^4
+// it splits the series into.
+const Lg_ODD = new Float64Array([6.666666666666735130e-01, 2.857142874366239149e-01, 1.818357216161805012e-01, 1.479819860511658591e-01]);
+const Lg_EVEN = new Float64Array([3.999999999940941908e-01, 2.222219843214978396e-01, 1.531383769920937332e-01]);
 
 /** The natural logarithm, as Node 20's Math.log. @param {number} x @returns {number} */
 export const log = (x) => {
@@ -191,8 +189,8 @@ export const log = (x) => {
   let j = hx - 0x6147a;
   const w = z * z;
   const jj = 0x6b851 - hx;
-  const t1 = w * (Lg2 + w * (Lg4 + w * Lg6));
-  const t2 = z * (Lg1 + w * (Lg3 + w * (Lg5 + w * Lg7)));
+  const t1 = w * horner3(w, Lg_EVEN);
+  const t2 = z * horner4(w, Lg_ODD);
   j |= jj;
   const R = t2 + t1;
   if (j > 0) {

@@ -11,7 +11,8 @@
 // is preserved.
 // ====================================================
 import { high, low, words, withLow, withHigh, scalbn } from './bits.js';
-import { P1, P2, P3, P4, P5 } from './exp-poly.js';
+import { P } from './exp-poly.js';
+import { horner5, horner6 } from './poly.js';
 
 const bp = [1.0, 1.5];
 const dp_h = [0.0, 5.84962487220764160156e-01];
@@ -19,12 +20,11 @@ const dp_l = [0.0, 1.35003920212974897128e-08];
 const two53 = 9007199254740992.0;
 const huge = 1.0e300;
 const tiny = 1.0e-300;
-const L1 = 5.99999999999994648725e-01;
-const L2 = 4.28571428578550184252e-01;
-const L3 = 3.33333329818377432918e-01;
-const L4 = 2.72728123808534006489e-01;
-const L5 = 2.30660745775561754067e-01;
-const L6 = 2.06975017800338417784e-01;
+// e_pow.c's L1 … L6, for log(1+s)/s.
+const L = new Float64Array([
+  5.99999999999994648725e-01, 4.28571428578550184252e-01, 3.33333329818377432918e-01,
+  2.72728123808534006489e-01, 2.30660745775561754067e-01, 2.06975017800338417784e-01,
+]);
 const lg2 = 6.93147180559945286227e-01;
 const lg2_h = 6.93147182464599609375e-01;
 const lg2_l = -1.90465429995776804525e-09;
@@ -140,7 +140,7 @@ export const pow = (x, y) => {
     let t_l = ax - (t_h - bp[k]);
     const s_l = v * ((u - s_h * t_h) - s_h * t_l);
     let s2 = ss * ss;
-    r = s2 * s2 * (L1 + s2 * (L2 + s2 * (L3 + s2 * (L4 + s2 * (L5 + s2 * L6)))));
+    r = s2 * s2 * horner6(s2, L);
     r += s_l * (s_h + ss);
     s2 = s_h * s_h;
     t_h = withLow(3.0 + s2 + r, 0);
@@ -187,7 +187,7 @@ export const pow = (x, y) => {
   z = u + v;
   w = v - (z - u);
   t = z * z;
-  t1 = z - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
+  t1 = z - t * horner5(t, P);
   r = (z * t1) / ((t1 - 2) - (w + z * w));
   z = 1 - (r - z);
   j = high(z);

@@ -11,6 +11,7 @@
 // is preserved.
 // ====================================================
 import { high, low, words, withLow, withHigh, scalbn } from './bits.js';
+import { horner5, horner6 } from './poly.js';
 
 // 2/pi in 24-bit chunks, for reducing arguments beyond 2^19 * pi/2.
 const two_over_pi = new Int32Array([
@@ -229,12 +230,12 @@ const remPio2 = (x) => {
   return n;
 };
 
-const C1 = 4.16666666666666019037e-02;
-const C2 = -1.38888888888741095749e-03;
-const C3 = 2.48015872894767294178e-05;
-const C4 = -2.75573143513906633035e-07;
-const C5 = 2.08757232129817482790e-09;
-const C6 = -1.13596475577881948265e-11;
+// __kernel_cos (k_cos.c): its C1 … C6.
+const C = new Float64Array([
+  4.16666666666666019037e-02, -1.38888888888741095749e-03,
+  2.48015872894767294178e-05, -2.75573143513906633035e-07,
+  2.08757232129817482790e-09, -1.13596475577881948265e-11,
+]);
 
 /** @param {number} x @param {number} yy @returns {number} */
 const kernelCos = (x, yy) => {
@@ -243,7 +244,7 @@ const kernelCos = (x, yy) => {
     if ((x | 0) === 0) return 1;
   }
   const z = x * x;
-  const r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+  const r = z * horner6(z, C);
   if (ix < 0x3fd33333) return 1 - (0.5 * z - (z * r - x * yy));
   const qx = ix > 0x3fe90000 ? 0.28125 : words(ix - 0x00200000, 0);
   const iz = 0.5 * z - qx;
@@ -251,12 +252,12 @@ const kernelCos = (x, yy) => {
   return a - (iz - (z * r - x * yy));
 };
 
+// __kernel_sin (k_sin.c): its S1, and S2 … S6 as one polynomial.
 const S1 = -1.66666666666666324348e-01;
-const S2 = 8.33333333332248946124e-03;
-const S3 = -1.98412698298579493134e-04;
-const S4 = 2.75573137070700676789e-06;
-const S5 = -2.50507602534068634195e-08;
-const S6 = 1.58969099521155010221e-10;
+const S = new Float64Array([
+  8.33333333332248946124e-03, -1.98412698298579493134e-04, 2.75573137070700676789e-06,
+  -2.50507602534068634195e-08, 1.58969099521155010221e-10,
+]);
 
 /** @param {number} x @param {number} yy @param {number} iy @returns {number} */
 const kernelSin = (x, yy, iy) => {
@@ -266,19 +267,21 @@ const kernelSin = (x, yy, iy) => {
   }
   const z = x * x;
   const v = z * x;
-  const r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+  const r = horner5(z, S);
   if (iy === 0) return x + v * (S1 + z * r);
   return x - ((z * (0.5 * yy - v * r) - yy) - v * S1);
 };
 
-const T = new Float64Array([
-  3.33333333333334091986e-01, 1.33333333333201242699e-01,
-  5.39682539762260521377e-02, 2.18694882948595424599e-02,
-  8.86323982359930005737e-03, 3.59207910759131235356e-03,
-  1.45620945432529025516e-03, 5.88041240820264096874e-04,
-  2.46463134818469906812e-04, 7.81794442939557092300e-05,
-  7.14072491382608190305e-05, -1.85586374855275456654e-05,
-  2.59073051863633712884e-05,
+// __kernel_tan (k_tan.c): its T[0], and T[1], T[3] … T[11] and T[2], T[4] … T[12],
+// the two polynomials in x^4 it splits the series into.
+const T0 = 3.33333333333334091986e-01;
+const T_ODD = new Float64Array([
+  1.33333333333201242699e-01, 2.18694882948595424599e-02, 3.59207910759131235356e-03,
+  5.88041240820264096874e-04, 7.81794442939557092300e-05, -1.85586374855275456654e-05,
+]);
+const T_EVEN = new Float64Array([
+  5.39682539762260521377e-02, 8.86323982359930005737e-03, 1.45620945432529025516e-03,
+  2.46463134818469906812e-04, 7.14072491382608190305e-05, 2.59073051863633712884e-05,
 ]);
 const pio4 = 7.85398163397448278999e-01;
 const pio4lo = 3.06161699786838301793e-17;
@@ -311,11 +314,11 @@ const kernelTan = (x, yy, iy) => {
   }
   z = x * x;
   w = z * z;
-  r = T[1] + w * (T[3] + w * (T[5] + w * (T[7] + w * (T[9] + w * T[11]))));
-  v = z * (T[2] + w * (T[4] + w * (T[6] + w * (T[8] + w * (T[10] + w * T[12])))));
+  r = horner6(w, T_ODD);
+  v = z * horner6(w, T_EVEN);
   s = z * x;
   r = yy + z * (s * (r + v) + yy);
-  r += T[0] * s;
+  r += T0 * s;
   w = x + r;
   if (ix >= 0x3fe59428) {
     v = iy;
