@@ -45,6 +45,9 @@ const pio2_2 = 6.07710050630396597660e-11;
 const pio2_2t = 2.02226624879595063154e-21;
 const pio2_3 = 2.02226624871116645580e-21;
 const pio2_3t = 8.47842766036889956997e-32;
+// The medium reduction's 2nd and 3rd rounds: [pio2_k, pio2_kt, how many bits
+// the round before may cancel before this one is needed].
+const REFINE = Object.freeze([Object.freeze([pio2_2, pio2_2t, 16]), Object.freeze([pio2_3, pio2_3t, 49])]);
 
 const PIo2 = new Float64Array([
   1.57079625129699707031e+00, 7.54978941586159635335e-08,
@@ -197,20 +200,16 @@ const remPio2 = (x) => {
       j = ix >> 20;
       y[0] = r - w;
       i = j - ((high(y[0]) >> 20) & 0x7ff);
-      if (i > 16) {
+      // fdlibm's 2nd and 3rd iterations: each is taken only when the one
+      // before cancelled so many bits that y[0] is short of precision.
+      for (const [hi, lo, bits] of REFINE) {
+        if (i <= bits) break;
         t = r;
-        w = fn * pio2_2;
+        w = fn * hi;
         r = t - w;
-        w = fn * pio2_2t - ((t - r) - w);
+        w = fn * lo - ((t - r) - w);
         y[0] = r - w;
         i = j - ((high(y[0]) >> 20) & 0x7ff);
-        if (i > 49) {
-          t = r;
-          w = fn * pio2_3;
-          r = t - w;
-          w = fn * pio2_3t - ((t - r) - w);
-          y[0] = r - w;
-        }
       }
     }
     y[1] = (r - y[0]) - w;
