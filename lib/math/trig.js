@@ -285,6 +285,20 @@ const T_EVEN = new Float64Array([
 const pio4 = 7.85398163397448278999e-01;
 const pio4lo = 3.06161699786838301793e-17;
 
+// -1/(x + tail) to more than a double's precision, as __kernel_tan computes
+// -1/tan near odd multiples of pi/2: w and -1/w are cut to their high words,
+// whose products are exact, and the low parts corrected for.
+/** @param {number} x @param {number} tail @returns {number} */
+const minusReciprocal = (x, tail) => {
+  const w = x + tail;
+  const z = withLow(w, 0);
+  const v = tail - (z - x);
+  const a = -1 / w;
+  const t = withLow(a, 0);
+  const s = 1 + t * z;
+  return t + a * (s + t * v);
+};
+
 /** @param {number} x @param {number} yy @param {number} iy @returns {number} */
 const kernelTan = (x, yy, iy) => {
   let z, r, v, w, s;
@@ -294,14 +308,7 @@ const kernelTan = (x, yy, iy) => {
     if ((x | 0) === 0) {
       if (((ix | low(x)) | (iy + 1)) === 0) return 1 / Math.abs(x);
       if (iy === 1) return x;
-      // -1/(x+y), carefully.
-      w = x + yy;
-      z = withLow(w, 0);
-      v = yy - (z - x);
-      const a = -1 / w;
-      const t = withLow(a, 0);
-      s = 1 + t * z;
-      return t + a * (s + t * v);
+      return minusReciprocal(x, yy);
     }
   }
   if (ix >= 0x3fe59428) {
@@ -324,12 +331,7 @@ const kernelTan = (x, yy, iy) => {
     return (1 - ((hx >> 30) & 2)) * (v - 2.0 * (x - (w * w / (w + v) - r)));
   }
   if (iy === 1) return w;
-  z = withLow(w, 0);
-  v = r - (z - x);
-  const a = -1.0 / w;
-  const t = withLow(a, 0);
-  s = 1.0 + t * z;
-  return t + a * (s + t * v);
+  return minusReciprocal(x, r);
 };
 
 /** The sine, as Node 20's Math.sin. @param {number} x @returns {number} */
