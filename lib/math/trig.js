@@ -271,8 +271,11 @@ const kernelSin = (x, yy, iy) => {
   return x - ((z * (0.5 * yy - v * r) - yy) - v * S1);
 };
 
-// __kernel_tan (k_tan.c): its T[0], and T[1], T[3] … T[11] and T[2], T[4] … T[12],
-// the two polynomials in x^4 it splits the series into.
+// __kernel_tan (k_tan.c): pi/4 in two parts, for folding |x| > 0.6744 onto
+// pi/4 - |x|; then its T[0], and T[1], T[3] … T[11] and T[2], T[4] … T[12],
+// the two polynomials in x^4 it splits the rest of the series into.
+const pio4 = 7.85398163397448278999e-01;
+const pio4lo = 3.06161699786838301793e-17;
 const T0 = 3.33333333333334091986e-01;
 const T_ODD = new Float64Array([
   1.33333333333201242699e-01, 2.18694882948595424599e-02, 3.59207910759131235356e-03,
@@ -282,8 +285,6 @@ const T_EVEN = new Float64Array([
   5.39682539762260521377e-02, 8.86323982359930005737e-03, 1.45620945432529025516e-03,
   2.46463134818469906812e-04, 7.14072491382608190305e-05, 2.59073051863633712884e-05,
 ]);
-const pio4 = 7.85398163397448278999e-01;
-const pio4lo = 3.06161699786838301793e-17;
 
 // -1/(x + tail) to more than a double's precision, as __kernel_tan computes
 // -1/tan near odd multiples of pi/2: w and -1/w are cut to their high words,
