@@ -32,7 +32,7 @@ export { gaitMetrics } from './gait/metrics.js';
 export { poseError, jointAnglesOf, LOOP_DEFAULTS, loopCentiseconds, loopPlaySeconds } from './gait/loop.js';
 export { keyframeAnimation, spineAnimation, poseAt, reduceKeys, KEYFRAME_DEFAULTS, ANIMATION_FORMAT_VERSION, SPINE_VERSION } from './animation/keyframes.js';
 export { motorTorques, SIMULATION_DEFAULTS } from './simulation/simulate.js';
-export { TERRAIN_KINDS, SEEDED_KINDS, buildTerrain, surfaceHeight } from './terrain/index.js';
+export { TERRAIN_KINDS, SEEDED_KINDS, OFFERED_KINDS, FLAT, isFlat, isUserGround, hasSeed, groundOfDocument, buildTerrain, surfaceHeight } from './terrain/index.js';
 export { terrainFor, sampleSeeds } from './creature/ground.js';
 export { TASKS, TASK_NAMES, resolveTask } from './fitness/tasks.js';
 export { trajectoryHash } from './simulation/trajectory.js';

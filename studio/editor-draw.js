@@ -7,7 +7,7 @@ import { drawFrame } from '../lib/render/draw.js';
 import { DEFAULT_STYLE } from '../lib/render/style.js';
 import { isEditable, isDrawable, hasEnds, ends, poseOf, goalOf, groundPoints } from './skeleton-doc.js';
 import { jointsOf } from './bone-edits.js';
-import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/core-internals.js';
+import { validateSkeleton, terrainFor, withTerrain, hasSeed, isFlat, isUserGround } from '../lib/core-internals.js';
 
 /** @typedef {ReturnType<typeof import('./editor-view.js').createView>} View */
 
@@ -21,7 +21,7 @@ import { validateSkeleton, terrainFor, withTerrain, SEEDED_KINDS } from '../lib/
 function groundOf(doc, choice) {
   if (choice) {
     try {
-      const model = withTerrain(validateSkeleton(doc), { kind: choice.kind, seed: SEEDED_KINDS.includes(choice.kind) ? choice.seed : undefined });
+      const model = withTerrain(validateSkeleton(doc), { kind: choice.kind, seed: hasSeed(choice.kind) ? choice.seed : undefined });
       const t = terrainFor(model);
       return t && { kind: t.kind, seed: t.seed, ground: t.ground, obstacles: t.obstacles };
     } catch {
@@ -29,11 +29,11 @@ function groundOf(doc, choice) {
     }
   }
   const kind = /** @type {any} */ (doc)?.world?.terrain?.kind;
-  if (kind === undefined || kind === 'flat') return null;
-  // a polyline is drawn from its points as they are, valid or not, so that a
+  if (isFlat(kind)) return null;
+  // the user's own ground is drawn from its points as they are, valid or not, so that a
   // point dragged into a bone shows where it is (the message says what is wrong)
   const pts = groundPoints(doc);
-  if (kind === 'polyline') {
+  if (isUserGround(kind)) {
     if (pts.length < 2) return null;
     const ground = Float64Array.of(-1e4, pts[0][1], ...pts.flat(), 1e4, pts[pts.length - 1][1]);
     return { kind, seed: null, ground, obstacles: [] };

@@ -8,7 +8,7 @@
 import { byId } from './dom.js';
 import {
   resolveConfig, SkelevoError, limitsFor, DEFAULT_CONFIG, OPTIMIZERS, PROFILES,
-  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, registryDescriptors, settingOwner,
+  BODY_MODES, DEFAULT_BODY_RANGE, MAX_BODY_RANGE, RECIPES, RECIPE_NAMES, recipeSettings, validateSkeleton, registryDescriptors, settingOwner, OFFERED_KINDS,
 } from '../lib/core-internals.js';
 
 const STUDIO = limitsFor('studio');
@@ -74,7 +74,7 @@ function settingOf(registry, kind, key) {
   };
 }
 
-const GROUNDS = KINDS.terrain.filter((k) => k.name !== 'polyline');
+const GROUNDS = KINDS.terrain.filter((k) => OFFERED_KINDS.includes(k.name));
 const RECIPE_CHOICES = RECIPE_NAMES.map((n) => ({ value: n, label: RECIPES[n].label }));
 // the body modes are not a registry: the page's words for them
 const BODY_CHOICES = [{ value: 'fixed', label: 'as drawn' }, { value: 'proportions', label: 'proportions' }, { value: 'symmetric-proportions', label: 'mirrored' }]

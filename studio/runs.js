@@ -13,7 +13,7 @@ import { readRunOptions, showProblem, describeProblem, showRunOptions } from './
 import { goalWords } from './goal-words.js';
 import { HOME } from './home.js';
 import { download } from './downloads.js';
-import { OPTIMIZERS, DEFAULT_CONFIG } from '../lib/core-internals.js';
+import { OPTIMIZERS, DEFAULT_CONFIG, isUserGround } from '../lib/core-internals.js';
 
 const $ = byId;
 const fmt = (/** @type {number | null | undefined} */ v) => (v === null || v === undefined ? '–' : points(v));
@@ -158,7 +158,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
       return; // a run whose skeleton is unreadable opens all the same: its chart and replay need none
     }
     // the same creature on a ground the form's terrain now names is the drawing already: a reload of one's own run leaves it be
-    const kept = s.terrain && s.terrain.kind !== 'polyline' ? withoutGround : (/** @type {unknown} */ d) => d;
+    const kept = s.terrain && !isUserGround(s.terrain.kind) ? withoutGround : (/** @type {unknown} */ d) => d;
     if (shown?.id === s.id && JSON.stringify(kept(doc)) !== JSON.stringify(kept(editor.doc))) editor.load(doc, `opened the creature of run ${s.id}`);
   }
 

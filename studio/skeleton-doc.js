@@ -4,6 +4,7 @@
 // The editor also holds documents that are not skeletons yet (typed or
 // opened JSON); the drawing helpers below draw what can be drawn of them and
 // never throw, so that the library's message is what the user gets.
+import { isUserGround } from '../lib/terrain/kinds.js';
 
 /** @typedef {[number, number]} Point  world m */
 /**
@@ -169,14 +170,14 @@ export function moveEnd(doc, index, end, p) {
 }
 
 /**
- * The points of the document's own ground, when it is a polyline
+ * The points of the document's own ground, when it is the user's own (a polyline)
  * (world.terrain.points), that the editor can drag; [] otherwise.
  * @param {unknown} doc
  * @returns {Point[]}
  */
 export function groundPoints(doc) {
   const t = isObject(doc) && isObject(doc.world) && isObject(doc.world.terrain) ? doc.world.terrain : null;
-  return t?.kind === 'polyline' && Array.isArray(t.points) ? t.points.filter(isPoint) : [];
+  return isUserGround(typeof t?.kind === 'string' ? t.kind : undefined) && Array.isArray(t?.points) ? t.points.filter(isPoint) : [];
 }
 
 /**

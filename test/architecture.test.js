@@ -8,6 +8,7 @@ import { OPTIMIZER_NAMES } from '../lib/optimizers/index.js';
 import { CONTROLLER_NAMES } from '../lib/controllers/index.js';
 import { PROFILES, LEGACY_PROFILES } from '../lib/fitness/index.js';
 import { TASK_NAMES } from '../lib/fitness/tasks.js';
+import { TERRAIN_KINDS } from '../lib/terrain/index.js';
 
 const LIB = fileURLToPath(new URL('../lib/', import.meta.url));
 /** lib/'s entries that import Node modules: skelevo and skelevo/internals. */
@@ -60,7 +61,8 @@ const FOLDER_IMPORTS = {
   // a run's lifecycle: it composes the rooms below it and holds no reader or renderer of its own
   'node/runs': ['creature', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/queue', 'node/render', 'run', 'simulation', 'support'],
   'node/testing': ['math'],
-  'node/studio': ['fitness', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support'],
+  // the studio's run list names each run's ground as lib/terrain/ reads it from a skeleton (groundOfDocument)
+  'node/studio': ['fitness', 'node/documents', 'node/engines', 'node/evaluation', 'node/io', 'node/render', 'node/runs', 'render', 'run', 'support', 'terrain'],
   optimizers: ['genome', 'math', 'support'],
   recipes: ['creature', 'support'],
   render: ['gait', 'math', 'support', 'terrain'],
@@ -146,6 +148,8 @@ describe('architecture', () => {
     controller: { names: () => CONTROLLER_NAMES, own: (n) => [join(LIB, 'controllers', n) + sep, join(LIB, 'controllers', `${n}.js`)] },
     'fitness profile': { names: () => [...Object.keys(PROFILES), ...Object.keys(LEGACY_PROFILES)], own: (n) => [join(LIB, 'fitness', `${n}.js`)] },
     task: { names: () => TASK_NAMES, own: () => [join(LIB, 'fitness', 'tasks.js')] },
+    // flat ground has no file of its own: it is FLAT, and lib/terrain/kinds.js answers for it without its name compared
+    'terrain kind': { names: () => TERRAIN_KINDS, own: (n) => [join(LIB, 'terrain', `${n}.js`)] },
   };
   // Where the same word is another thing's name, or a name is read on purpose: file → names, and why.
   const NOT_A_KIND = {

@@ -9,6 +9,7 @@
 import { validateSkeleton, boneCorners } from './skeleton.js';
 import { creatureSize } from './scale.js';
 import { ConfigError } from '../support/errors.js';
+import { isFlat } from '../terrain/index.js';
 import { cos, sin } from '../math/index.js';
 
 export const BODY_MODES = Object.freeze(['fixed', 'proportions', 'symmetric-proportions']);
@@ -145,7 +146,7 @@ export function bodyPlan(drawn, spec) {
  */
 function makePlan(drawn, { mode, range }) {
   if (!(range > 0 && range <= MAX_BODY_RANGE)) throw new ConfigError(`expected a number in (0, ${MAX_BODY_RANGE}], found ${range}`, { path: 'bodyRange' });
-  if ((/** @type {{ world?: { terrain?: { kind?: string } } }} */ (drawn.document).world?.terrain?.kind ?? 'flat') !== 'flat') {
+  if (!isFlat(/** @type {{ world?: { terrain?: { kind?: string } } }} */ (drawn.document).world?.terrain?.kind)) {
     // A body placed anew on uneven ground could start inside it, and the
     // terrain's own sizes follow the creature's: both need more than this.
     throw new ConfigError(`an evolving body needs flat ground for now; this skeleton's terrain is "${/** @type {{ world: { terrain: { kind: string } } }} */ (drawn.document).world.terrain.kind}"`, { path: 'body' });

@@ -1,7 +1,7 @@
 // A creature's ground for one seed (its terrain, built by lib/terrain/): built once and kept (every evaluation
 // of a run asks for the same few), and checked, for a seed other than the
 // document's own, that the creature does not start inside it.
-import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS } from '../terrain/index.js';
+import { buildTerrain, SEEDED_KINDS, TERRAIN_KINDS, FLAT, isFlat, isUserGround, hasSeed, groundWords } from '../terrain/index.js';
 import { bodyLength, startOverlap, validateSkeleton } from './skeleton.js';
 import { SkeletonError, ConfigError } from '../support/errors.js';
 import { brief } from '../support/brief.js';
@@ -21,8 +21,8 @@ const built = new WeakMap();
  */
 export function terrainFor(model, seed) {
   const spec = model.world.terrain;
-  if (spec.kind === 'flat') return null;
-  const key = spec.kind === 'polyline' ? undefined : seed ?? spec.seed;
+  if (isFlat(spec.kind)) return null;
+  const key = isUserGround(spec.kind) ? undefined : seed ?? spec.seed;
   let bySeed = built.get(model);
   if (!bySeed) built.set(model, bySeed = new Map());
   if (bySeed.has(key)) return /** @type {any} */ (bySeed.get(key));
@@ -46,9 +46,9 @@ export function terrainFor(model, seed) {
  */
 export function sampleSeeds(model, samples, base) {
   const spec = model.world.terrain;
-  if (!SEEDED_KINDS.includes(spec.kind)) {
+  if (!hasSeed(spec.kind)) {
     if (samples > 1) {
-      throw new ConfigError(`expected 1: ${spec.kind === 'flat' ? 'flat ground' : 'a polyline'} has no seed, so every sample would be the same ground (terrainSamples is for seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSamples' });
+      throw new ConfigError(`expected 1: ${groundWords(spec.kind)} has no seed, so every sample would be the same ground (terrainSamples is for seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSamples' });
     }
     return [undefined];
   }
@@ -83,24 +83,24 @@ export function checkTerrainSamples(model, samples) {
 export function withTerrain(model, { kind, seed } = {}, { limits } = {}) {
   if (kind === undefined && seed === undefined) return model;
   const doc = /** @type {any} */ (model.document);
-  const current = doc.world?.terrain ?? { kind: 'flat' };
+  const current = doc.world?.terrain ?? { kind: FLAT };
   const k = kind ?? current.kind;
   if (!TERRAIN_KINDS.includes(k)) {
     throw new ConfigError(`expected one of ${TERRAIN_KINDS.join(', ')}, found ${brief(k)}`, { path: 'terrain' });
   }
-  if (k === 'polyline' && current.kind !== 'polyline') {
-    throw new ConfigError('a polyline is the user\'s own points: give it in the skeleton\'s world.terrain ({ "kind": "polyline", "points": [[x, y], …] })', { path: 'terrain' });
+  if (isUserGround(k) && current.kind !== k) {
+    throw new ConfigError(`${groundWords(k)} is the user's own points: give it in the skeleton's world.terrain ({ "kind": "${k}", "points": [[x, y], …] })`, { path: 'terrain' });
   }
-  if (seed !== undefined && !SEEDED_KINDS.includes(k)) {
-    throw new ConfigError(`${k === 'flat' ? 'flat ground' : 'a polyline'} has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
+  if (seed !== undefined && !hasSeed(k)) {
+    throw new ConfigError(`${groundWords(k)} has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
   }
   if (seed !== undefined && seedRule(seed)) {
     throw new ConfigError(`${seedRule(seed)}, found ${brief(seed)}`, { path: 'terrainSeed' });
   }
-  if (k === 'flat' && current.kind === 'flat') return model;
+  if (isFlat(k) && isFlat(current.kind)) return model;
   const terrain = k === current.kind ? { ...current } : { kind: k };
   if (seed !== undefined) terrain.seed = seed;
   const world = { ...(doc.world ?? {}), terrain };
-  if (k === 'flat') delete world.terrain;
+  if (isFlat(k)) delete world.terrain;
   return validateSkeleton({ ...doc, world }, limits ? { limits } : {});
 }

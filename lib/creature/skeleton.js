@@ -3,7 +3,7 @@
 // engine-agnostic model the simulation builds from.
 import { SkeletonError } from '../support/errors.js';
 import { checkDocumentDeferring } from '../support/documents.js';
-import { resolveTerrainSpec, buildTerrain, GENERATORS, RUNWAY as RUNWAY_SHARE } from '../terrain/index.js';
+import { resolveTerrainSpec, buildTerrain, GENERATORS, RUNWAY as RUNWAY_SHARE, FLAT, isFlat, isUserGround } from '../terrain/index.js';
 import { boxOverlap, circleOverlaps } from '../terrain/geometry.js';
 import { LIBRARY_LIMITS, whose } from '../support/limits.js';
 import { checkBoneCount, checkSkeletonLimits } from '../support/limit-checks.js';
@@ -48,7 +48,7 @@ const ON_BONE_EPS = 1e-6;
  *   one per non-torso bone, in bone order: joint j drives bone j + 1
  * @property {{ distance: number }} goal
  * @property {{ gravity: [number, number], groundFriction: number, terrain: import('../terrain/index.js').TerrainSpec }} world
- *   terrain: the ground (lib/terrain/), its sizes resolved for this creature; kind 'flat' is the plane y = 0
+ *   terrain: the ground (lib/terrain/), its sizes resolved for this creature; flat ground (FLAT) is the plane y = 0
  * @property {number} mass   total, kg
  * @property {object} document  the validated document, as given
  */
@@ -170,7 +170,7 @@ function buildModel(doc, file, fail, limits) {
   });
 
   const terrainDoc = d.world?.terrain;
-  const flat = (terrainDoc?.kind ?? 'flat') === 'flat';
+  const flat = isFlat(terrainDoc?.kind);
   if (flat) {
     bones.forEach((b, i) => {
       const lowest = b.y - Math.abs(sin(b.angle)) * b.halfLength - Math.abs(cos(b.angle)) * b.halfWidth;
@@ -202,7 +202,7 @@ function buildModel(doc, file, fail, limits) {
     world: {
       gravity: /** @type {[number, number]} */ ([gravity[0], gravity[1]]),
       groundFriction: d.world?.groundFriction ?? SKELETON_DEFAULTS.groundFriction,
-      terrain: /** @type {import('../terrain/index.js').TerrainSpec} */ ({ kind: 'flat', params: {} }),
+      terrain: /** @type {import('../terrain/index.js').TerrainSpec} */ ({ kind: FLAT, params: {} }),
     },
     mass: bones.reduce((m, b) => m + b.mass, 0) + head.mass,
     document: d,
@@ -212,8 +212,10 @@ function buildModel(doc, file, fail, limits) {
   }
   if (!flat) {
     const { L, front } = creatureFrame(model);
-    if (terrainDoc.kind === 'polyline') {
-      const problem = GENERATORS.polyline.pointsProblem(terrainDoc.points);
+    // a kind with points of its own checks them (the schema said only their shape)
+    const pointsProblem = /** @type {Record<string, { pointsProblem?: typeof GENERATORS.polyline.pointsProblem }>} */ (GENERATORS)[terrainDoc.kind]?.pointsProblem;
+    if (pointsProblem) {
+      const problem = pointsProblem(terrainDoc.points);
       if (problem) fail(problem.message, `world.terrain.points[${problem.index}]`);
     }
     model.world.terrain = resolveTerrainSpec(terrainDoc, { L, front });
@@ -272,10 +274,10 @@ const BUILD_COST = Object.freeze({ groundDensity: 2 * LIBRARY_LIMITS.groundDensi
  */
 export function startOverlap(model, seed, { maxPoints, limits = BUILD_COST } = {}) {
   const spec = model.world.terrain;
-  if (spec.kind === 'flat') return null;
+  if (isFlat(spec.kind)) return null;
   const terrain = /** @type {import('../terrain/index.js').Terrain} */ (buildTerrain(spec, { goalX: model.head.x + model.goal.distance, L: bodyLength(model), maxPoints }, seed));
   const surface = terrain.surface;
-  const user = spec.kind === 'polyline';
+  const user = isUserGround(spec.kind);
   const what = user ? 'the ground' : `the ${spec.kind} (seed ${terrain.seed})`;
   const costly = worldCostProblem(worldCost(model, terrain), limits, { what, path: user ? 'world.terrain.points' : 'world.terrain', user });
   if (costly) return costly;

@@ -4,7 +4,7 @@ import { simulate } from '../simulation/simulate.js';
 import { simulationOptions } from './config.js';
 import { ReplayMismatchError, ConfigError } from '../support/errors.js';
 import { seedRule } from '../support/options.js';
-import { SEEDED_KINDS } from '../terrain/index.js';
+import { SEEDED_KINDS, isFlat, hasSeed, groundWords } from '../terrain/index.js';
 import { reportProfile, resolveProfile } from '../fitness/index.js';
 import { sameEngine, describeEngine, engineIdentity } from '../simulation/engine-identity.js';
 import { runtimeIdentity, sameRuntime, describeRuntime } from '../support/runtime.js';
@@ -42,8 +42,8 @@ export function replayElite(doc, engine, { file, recordEvery, contacts, gait, te
   const unseen = terrainSeed !== undefined;
   if (unseen) {
     const kind = elite.model.world.terrain.kind;
-    if (!SEEDED_KINDS.includes(kind)) {
-      throw new ConfigError(`the elite was bred on ${kind === 'flat' ? 'flat ground' : 'a polyline'}, which has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
+    if (!hasSeed(kind)) {
+      throw new ConfigError(`the elite was bred on ${groundWords(kind)}, which has no seed (seeded kinds: ${SEEDED_KINDS.join(', ')})`, { path: 'terrainSeed' });
     }
     if (seedRule(terrainSeed)) {
       throw new ConfigError(`${seedRule(terrainSeed)}, found ${terrainSeed}`, { path: 'terrainSeed' });
@@ -113,7 +113,7 @@ export function replayPastTheGoal(doc, engine, recorded, { file } = {}) {
   // Terrain is laid out to its goal line and a margin past it: moving the
   // goal would move (or multiply) the ground, so only flat ground goes on.
   const terrain = /** @type {any} */ (elite.model.world).terrain;
-  if (terrain && terrain.kind !== 'flat') return null;
+  if (terrain && !isFlat(terrain.kind)) return null;
   const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
   const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...simulationOptions(elite.config), recordEvery: 1, contacts: Boolean(recorded.contacts) });
   if (!t || recorded.every !== 1 || t.bodies.length !== recorded.bodies.length || t.frameCount < recorded.frameCount) return null;
@@ -149,7 +149,7 @@ export function judgeWalk(doc, engine, { file, seconds = LOCOMOTION_DEFAULTS.sec
     return walkVerdict(/** @type {any} */ (t), { seconds: elite.config.maxSteps * elite.config.timeStep, gravity });
   }
   const terrain = /** @type {any} */ (elite.model.world).terrain;
-  if (terrain && terrain.kind !== 'flat') return null;
+  if (terrain && !isFlat(terrain.kind)) return null;
   const model = { ...elite.model, goal: { ...elite.model.goal, distance: elite.model.goal.distance * 1e6 } };
   const maxSteps = Math.max(1, Math.round(seconds / elite.config.timeStep));
   const { trajectory: t } = simulate(engine, model, elite.chromosome, { ...sim, maxSteps, recordEvery: 1, contacts: true });

@@ -13,7 +13,7 @@ import { PROFILES } from '../fitness/index.js';
 import { TASK_NAMES } from '../fitness/tasks.js';
 import { SELECTIONS } from '../optimizers/ga/selection.js';
 import { BODY_MODES, DEFAULT_BODY_RANGE } from '../creature/body.js';
-import { TERRAIN_KINDS, SEEDED_KINDS } from '../terrain/index.js';
+import { OFFERED_KINDS, SEEDED_KINDS } from '../terrain/index.js';
 import { RECIPES } from '../recipes/index.js';
 
 /**
@@ -29,7 +29,6 @@ import { RECIPES } from '../recipes/index.js';
  * @property {string} help
  */
 
-const kinds = TERRAIN_KINDS.filter((k) => k !== 'polyline');
 // each optimizer's default said with it: CMA-ES sizes its own, so one default for the flag would be wrong for it
 const populations = Object.values(OPTIMIZERS).map((o) => `${o.name}: ${o.population}${o.populationKey === 'populationSize' ? ` (default ${DEFAULT_CONFIG.populationSize})` : ''}`).join('; ');
 
@@ -83,7 +82,7 @@ export const RUN_FLAGS = Object.freeze([
     { extra: '; people walk near 0.25 and run from 0.5, several are comma-separated, and going faster than asked costs as going slower does', inHelp: true }),
   { flag: 'task', value: 'kind', type: 'choice', choices: TASK_NAMES, key: 'task', default: DEFAULT_CONFIG.task, help: 'what the creature is asked to do (see docs/tasks.md)' },
   { flag: 'terrain-samples', value: 'k', type: 'integer', key: 'terrainSamples', default: DEFAULT_CONFIG.terrainSamples, help: 'score each individual over k terrain seeds (the terrain\'s seed and the ones after it), to breed for a kind of ground rather than one track' },
-  { flag: 'terrain', value: 'kind', type: 'choice', choices: kinds, option: 'terrain', help: `the ground, over the skeleton's own: ${kinds.join(', ')} (default: the skeleton's own, flat without one; sizes in the creature's body lengths; a polyline goes in the skeleton, see docs/terrain.md)` },
+  { flag: 'terrain', value: 'kind', type: 'choice', choices: OFFERED_KINDS, option: 'terrain', help: `the ground, over the skeleton's own: ${OFFERED_KINDS.join(', ')} (default: the skeleton's own, flat without one; sizes in the creature's body lengths; a polyline goes in the skeleton, see docs/terrain.md)` },
   { flag: 'terrain-seed', value: 's', type: 'integer', option: 'terrainSeed', help: `the seed of a seeded terrain (${SEEDED_KINDS.join(', ')}; default: the skeleton's, else 1)` },
 ]);
 

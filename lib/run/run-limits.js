@@ -4,7 +4,7 @@
 // gene table (and so sit with the run, not with the limits).
 import { LIBRARY_LIMITS, whose, shown } from '../support/limits.js';
 import { ConfigError, SkelevoError } from '../support/errors.js';
-import { SEEDED_KINDS } from '../terrain/index.js';
+import { hasSeed } from '../terrain/index.js';
 import { controllerSpec } from '../controllers/index.js';
 import { chromosomeGenes } from './genes.js';
 import { bodySpec } from '../creature/body.js';
@@ -30,7 +30,7 @@ const stepsPerEvaluation = /** @param {{ maxSteps: number, perturbTrain?: number
 function checkSampledGround(model, config, limits, fail) {
   const { kind, seed: own } = model.world.terrain;
   // flat ground and a polyline have one ground, which the skeleton's own checks held, and no seeds to sample
-  if (!SEEDED_KINDS.includes(kind)) {
+  if (!hasSeed(kind)) {
     try {
       sampleSeeds(model, config.terrainSamples ?? 1);
     } catch (e) {

@@ -4,7 +4,7 @@
 // server, the library) and the page's own runs call runParts(), so a
 // creature, a ground and settings make the same run wherever they are given.
 import { withTerrain } from '../creature/ground.js';
-import { SEEDED_KINDS } from '../terrain/index.js';
+import { isFlat, hasSeed } from '../terrain/index.js';
 import { checkRun } from './check-run.js';
 import { checkRunLimits } from './run-limits.js';
 import { resolveConfig } from './config.js';
@@ -24,7 +24,7 @@ import { studioSkeleton, STUDIO_LIMITS } from './studio-limits.js';
  */
 function recipeGround(options, drawn, terrain) {
   const name = /** @type {any} */ (options)?.recipe;
-  if (name === undefined || terrain?.kind !== undefined || drawn.world.terrain.kind !== 'flat') return terrain;
+  if (name === undefined || terrain?.kind !== undefined || !isFlat(drawn.world.terrain.kind)) return terrain;
   const kind = resolveRecipe(name).terrain;
   return kind ? { ...terrain, kind } : terrain;
 }
@@ -96,8 +96,8 @@ function optimizerPopulation(config) {
  */
 function pageGround(model, { terrain, terrainSeed }) {
   const kind = terrain ?? model.world.terrain.kind;
-  const seed = SEEDED_KINDS.includes(kind) ? terrainSeed : undefined;
-  if (terrain === undefined && seed === undefined) return kind === 'flat' ? { kind } : undefined;
+  const seed = hasSeed(kind) ? terrainSeed : undefined;
+  if (terrain === undefined && seed === undefined) return isFlat(kind) ? { kind } : undefined;
   return { kind: terrain, seed };
 }
 

@@ -12,22 +12,11 @@
 import { createRandom } from '../support/random.js';
 import { createPath, MIN_SEGMENT } from './path.js';
 import { heightAt } from './geometry.js';
-import * as hills from './hills.js';
-import * as stairs from './stairs.js';
-import * as gaps from './gaps.js';
-import * as stumps from './stumps.js';
-import * as course from './course.js';
-import * as polyline from './polyline.js';
+import { FLAT, GENERATORS, isFlat, isUserGround } from './kinds.js';
 import { SkeletonError } from '../support/errors.js';
 import { LIBRARY_LIMITS } from '../support/limits.js';
 
-/** The generated kinds, by name; `flat` (the plane y = 0) has no generator. */
-export const GENERATORS = Object.freeze({ hills, stairs, gaps, stumps, course, polyline });
-
-export const TERRAIN_KINDS = Object.freeze(['flat', ...Object.keys(GENERATORS)]);
-
-/** Kinds drawn from a seed (flat and polyline are the same every time). */
-export const SEEDED_KINDS = Object.freeze(['hills', 'stairs', 'gaps', 'stumps', 'course']);
+export { FLAT, GENERATORS, TERRAIN_KINDS, SEEDED_KINDS, OFFERED_KINDS, isFlat, isUserGround, hasSeed, groundWords, groundOfDocument } from './kinds.js';
 
 /** A setting of a kind that scales its features rather than sizing them, and so is not in body lengths. @param {string} key */
 export const isFactor = (key) => key === 'difficulty';
@@ -104,9 +93,9 @@ const BUILD_POINTS = 2 * LIBRARY_LIMITS.terrainPoints;
  * @returns {TerrainSpec}
  */
 export function resolveTerrainSpec(doc, { L, front }) {
-  const kind = doc?.kind ?? 'flat';
-  if (kind === 'flat') return { kind, params: {} };
-  if (kind === 'polyline') return { kind, params: { points: doc.points } };
+  const kind = doc?.kind ?? FLAT;
+  if (isFlat(kind)) return { kind, params: {} };
+  if (isUserGround(kind)) return { kind, params: { points: doc.points } };
   const gen = /** @type {Record<string, Generator>} */ (GENERATORS)[kind]; // a generated kind: the schema checked it
   const params = Object.fromEntries(Object.entries(gen.DEFAULTS).map(([k, v]) => [k, doc[k] ?? (isFactor(k) ? v : v * L)]));
   return { kind, seed: doc.seed ?? DEFAULT_TERRAIN_SEED, start: doc.start ?? front + RUNWAY * L, params };
@@ -121,16 +110,16 @@ export function resolveTerrainSpec(doc, { L, front }) {
  * @returns {Terrain | null}  null for flat ground
  */
 export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed = spec.seed) {
-  if (spec.kind === 'flat') return null;
+  if (isFlat(spec.kind)) return null;
   const gen = /** @type {Record<string, Generator>} */ (GENERATORS)[spec.kind]; // not flat: a generated kind
   /** @type {number[]} */
   let ground;
   /** @type {number[][]} */
   let obstacles = [];
-  if (spec.kind === 'polyline') {
-    ground = /** @type {number[]} */ (gen.generate(spec.params).ground); // polyline's generator gives the ground itself
+  if (isUserGround(spec.kind)) {
+    ground = /** @type {number[]} */ (gen.generate(spec.params).ground); // the user's ground is its points: its generator gives the ground itself
   } else {
-    // every generated kind's spec has a start, and every one but polyline's a seed (resolveTerrainSpec)
+    // every generated kind's spec has a start, and every one but the user's own ground a seed (resolveTerrainSpec)
     const start = /** @type {number} */ (spec.start);
     const frame = { start, end: Math.max(goalX, start) + END_MARGIN * L, goalX: Math.max(goalX, start + L), L };
     const tooMany = () => {
@@ -156,7 +145,7 @@ export function buildTerrain(spec, { goalX, L, maxPoints = BUILD_POINTS }, seed 
   }
   return {
     kind: spec.kind,
-    seed: spec.kind === 'polyline' ? null : /** @type {number} */ (seed),
+    seed: isUserGround(spec.kind) ? null : /** @type {number} */ (seed),
     ground: Float64Array.from(far),
     obstacles: obstacles.map((o) => Float64Array.from(o)),
     surface: Float64Array.from(withObstacles(far, obstacles)),

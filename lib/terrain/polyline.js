@@ -5,6 +5,11 @@ import { MIN_SEGMENT } from './path.js';
 
 export const name = 'polyline';
 
+/** The user's own ground: it has no seed, and a run cannot put a creature on it by name (lib/terrain/kinds.js). */
+export const USER_GROUND = true;
+/** What a message calls it. */
+export const WORDS = 'a polyline';
+
 export const DEFAULTS = Object.freeze({});
 
 export const DESCRIPTION = 'your own ground: `points` [[x, y], …] left to right, level beyond the ends';

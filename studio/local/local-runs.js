@@ -10,7 +10,7 @@
 // is listed as stopped, to be resumed from its last generation's state.
 import {
   evolveGenerations, createEliteDocument, simulationOptions, goalLevelFor, studioSkeleton, studioConfig, parseStudioElite,
-  checkRunRequest, replayReply, SkelevoError, OPTIMIZERS, createViewGate,
+  checkRunRequest, replayReply, SkelevoError, OPTIMIZERS, createViewGate, FLAT, groundOfDocument,
 } from '../../lib/core-internals.js';
 import { runIsComplete } from '../../lib/run/evolve.js';
 import { archiveDocument, checkArchiveShape } from '../../lib/run/archive-document.js';
@@ -35,16 +35,6 @@ const stamp = (/** @type {Date} */ d) => [d.getFullYear(), d.getMonth() + 1, d.g
   + `-${[d.getHours(), d.getMinutes(), d.getSeconds()].map((n) => String(n).padStart(2, '0')).join('')}`;
 // as lib/node/runs/slug.js makes a run's directory name: the id becomes a folder's name when downloaded
 const slug = (/** @type {unknown} */ name) => String(name).replace(/[^\w-]+/g, '-').replace(/-{2,}/g, '-').replace(/^-+|-+$/g, '').slice(0, 60).replace(/-+$/, '') || 'creature';
-
-/**
- * The ground a run's skeleton stands on, as the server's list gives it (run-directory.js).
- * @param {any} doc  a stored record's skeleton: any shape, it was read back from IndexedDB
- */
-function terrainOf(doc) {
-  const t = doc?.world?.terrain;
-  if (t === null || typeof t !== 'object' || typeof t.kind !== 'string') return { kind: 'flat' };
-  return Number.isInteger(t.seed) ? { kind: t.kind, seed: t.seed } : { kind: t.kind };
-}
 
 /** @typedef {(type: string, data: unknown) => void} Listener  an event stream's reader: the event's name and its data */
 
@@ -114,7 +104,7 @@ export function createLocalRuns({ store, engine: pageEngine, fail, workers = bro
       id: record.id, dir: `this browser (IndexedDB): ${record.id}`, creature: record.creature, state,
       generations: record.generations ?? 0, planned: config.generations, generation: record.generation ?? null,
       bestFitness: record.bestFitness ?? null, firstGoalGeneration: record.firstGoalGeneration ?? null,
-      goal: error ? null : goalLevelFor(config), seed: config.seed, config: error ? undefined : config, terrain: terrainOf(record.skeleton),
+      goal: error ? null : goalLevelFor(config), seed: config.seed, config: error ? undefined : config, terrain: groundOfDocument(record.skeleton) ?? { kind: FLAT },
       resumable: state === 'stopped' && (record.generations ?? 0) > 0 && !record.imported, live: Boolean(run && LIVE.has(run.state)), updated: record.updated ?? 0,
       ...(state === 'elsewhere' ? { writer: 'another tab of this browser' } : {}),
       // its tab went away mid-run (the user did not stop it): that tab, reloaded, takes it up again

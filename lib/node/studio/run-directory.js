@@ -24,6 +24,7 @@ import { goalLevelFor } from '../../fitness/index.js';
 import { parseEliteDocument } from '../../run/elite.js';
 import { runIsComplete } from '../../run/evolve.js';
 import { SkelevoError } from '../../support/errors.js';
+import { groundOfDocument } from '../../terrain/index.js';
 
 /**
  * @typedef {object} RunSummary  what GET /api/runs lists for each run
@@ -177,7 +178,7 @@ function settledPart(files, dir) {
     throw new SkelevoError('expected a run\'s config.json (with "creature" and "config")', { file: files['config.json'] });
   }
   const config = resolveConfig(recordedConfig(doc.config, 'config', doc.version), { file: files['config.json'] });
-  return { creature, config, checkpoint: existsSync(files['checkpoint.json']), terrain: terrainOf(skeletonOnDisk(dir, { eliteOnly: true })) };
+  return { creature, config, checkpoint: existsSync(files['checkpoint.json']), terrain: groundOfDocument(skeletonOnDisk(dir, { eliteOnly: true })) };
 }
 
 /**
@@ -204,19 +205,6 @@ function summaryOf(base, { creature, config, checkpoint, terrain }, history) {
     terrain,
     resumable: !complete && checkpoint,
   };
-}
-
-/**
- * The ground a skeleton document stands on: its world.terrain, flat without one; null for no document.
- * @param {unknown} doc  as read or posted: anything
- * @returns {{ kind: string, seed?: number } | null}
- */
-export function terrainOf(doc) {
-  if (doc === null || typeof doc !== 'object') return null;
-  // (each part is checked before it is used)
-  const t = /** @type {{ world?: { terrain?: { kind?: unknown, seed?: unknown } | null } }} */ (doc).world?.terrain;
-  if (t === null || typeof t !== 'object' || typeof t.kind !== 'string') return { kind: 'flat' };
-  return Number.isInteger(t.seed) ? { kind: t.kind, seed: /** @type {number} */ (t.seed) } : { kind: t.kind };
 }
 
 /**

@@ -29,7 +29,8 @@ import { goalLevelFor } from '../../fitness/index.js';
 import { readArchiveFile } from '../documents/archive-file.js';
 import { createPopulationFeed } from './population-feed.js';
 import { createChampions, championsOnDisk } from './champions.js';
-import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, terrainOf, cursorId } from './run-directory.js';
+import { runDirOf, readRunDirectory, listRunDirectories, eliteOnDisk, skeletonOnDisk, cursorId } from './run-directory.js';
+import { groundOfDocument } from '../../terrain/index.js';
 import { createEventStreams } from './event-streams.js';
 import { estimateRun, needsEigen } from '../../run/estimate.js';
 import { symmetricEigen } from '../engines/eigen.js';
@@ -247,7 +248,7 @@ export function createRunManager({ engine, runsDir, workers = availableParalleli
       summary: () => ({
         id, dir: outDir, creature: model.name, state, generations, planned: config.generations,
         generation: last?.generation ?? null, bestFitness: last?.elite ?? null, firstGoalGeneration, goal, seed: config.seed,
-        config, terrain: terrainOf(model.document),
+        config, terrain: groundOfDocument(model.document),
         resumable: state === 'stopped', live: run.live(), updated, ...(error ? { error } : {}),
       }),
       /** An improved elite of this run, from its files (none is kept in memory). @param {number} generation */
