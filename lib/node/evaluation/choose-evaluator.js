@@ -4,8 +4,8 @@
 // this folder (its workers run the pool), so importing it here would turn
 // the folders' one-way order into a cycle.
 import { createInlineEvaluator } from '../../run/evaluator.js';
-import { ConfigError } from '../../support/errors.js';
 import { workersFor, checkWorkersOption } from './worker-count.js';
+import { threadSpecifier } from './thread-engine.js';
 import { createPoolEvaluator } from './pool-evaluator.js';
 import { createAutoEvaluator } from './auto-evaluator.js';
 
@@ -71,9 +71,7 @@ export function plannedThreads(engine, workers, populationSize) {
 function localEvaluator({ engine, model, simulation, workers, populationSize, generations, evaluationTimeout, retries }) {
   const threads = plannedThreads(engine, workers, populationSize);
   if (threads === 1) return createInlineEvaluator(engine, model, simulation, { retries });
-  if (!engine.specifier) {
-    throw new ConfigError(`worker threads load the engine themselves, so they need its name or module path: pass engine: "box2d-wasm" (or a path, or the result of loadEngine(name or path)) instead of an engine object, or workers: 1 to evaluate inline`, { path: 'engine' });
-  }
+  threadSpecifier(engine, ', or workers: 1 to evaluate inline');
   if (checkWorkersOption(workers) === 'auto') return createAutoEvaluator({ engine, model, simulation, workers: threads, generations, evaluationTimeout, retries });
   return createPoolEvaluator({ engine, model, simulation, workers: threads, evaluationTimeout, retries });
 }

@@ -9,8 +9,9 @@ import { Piscina } from 'piscina';
 import { MessageChannel } from 'node:worker_threads';
 import { availableParallelism } from 'node:os';
 import { checkWorkers } from './worker-count.js';
+import { threadSpecifier } from './thread-engine.js';
 import { SIGNAL, STOP } from './lane.js';
-import { ConfigError, EngineError } from '../../support/errors.js';
+import { EngineError } from '../../support/errors.js';
 
 const WORKER = new URL('./evaluation-worker.js', import.meta.url).href;
 
@@ -46,9 +47,7 @@ const firstLine = (e) => String(/** @type {{ message?: unknown } | null} */ (e)?
  * @param {import('node:worker_threads').ResourceLimits} [options.resourceLimits]
  */
 export function createWorkerPool({ engine, workers: asked, startupTimeout = WORKER_POOL_DEFAULTS.startupTimeout, idleMs = WORKER_POOL_DEFAULTS.idleMs, resourceLimits }) {
-  if (!engine?.specifier) {
-    throw new ConfigError('worker threads load the engine themselves: give it by name or module path (loadEngine("box2d-wasm")), not as an object', { path: 'engine' });
-  }
+  const adapter = threadSpecifier(engine);
   const workers = checkWorkers(asked ?? availableParallelism());
   const started = new Int32Array(new SharedArrayBuffer(4));
   const words = new Int32Array(new SharedArrayBuffer(8));
@@ -58,7 +57,7 @@ export function createWorkerPool({ engine, workers: asked, startupTimeout = WORK
     maxThreads: workers,
     idleTimeout: Infinity,
     resourceLimits,
-    workerData: { adapter: engine.specifier, expectEngine: { name: engine.name, version: engine.version, build: engine.build }, started },
+    workerData: { adapter, expectEngine: { name: engine.name, version: engine.version, build: engine.build }, started },
   });
 
   // piscina reports a worker that fails outside any task (one that cannot

@@ -4,9 +4,10 @@
 // document (lib/run/studio-limits.js), a fixed number of waiting tasks (more is a 503), and
 // a task whose client hangs up is stopped rather than finished for nobody.
 import { Piscina } from 'piscina';
-import { ConfigError, EngineError } from '../../support/errors.js';
+import { EngineError } from '../../support/errors.js';
 import { HttpError } from './http-error.js';
 import { loadCanvas } from '../render/canvas.js';
+import { threadSpecifier } from '../evaluation/thread-engine.js';
 
 const WORKER = new URL('./simulation-worker.js', import.meta.url).href;
 
@@ -30,9 +31,8 @@ export const SIMULATION_DEFAULTS = Object.freeze({
  * @param {number} [options.queue]
  */
 export async function createSimulationPool({ engine, threads = SIMULATION_DEFAULTS.threads, queue = SIMULATION_DEFAULTS.queue }) {
-  if (!engine.specifier) {
-    throw new ConfigError('the studio simulates on worker threads, which load the engine themselves: give it by name or module path', { path: 'engine' });
-  }
+  // the studio simulates on worker threads
+  const adapter = threadSpecifier(engine);
   // node-canvas loaded only on worker threads crashes the process (SIGSEGV)
   // when the last of them exits: its native library is unloaded while cairo
   // still holds on to it. Loaded here too, it stays for the process's life.
@@ -43,7 +43,7 @@ export async function createSimulationPool({ engine, threads = SIMULATION_DEFAUL
     minThreads: 1,
     maxThreads: threads,
     idleTimeout: 60_000,
-    workerData: { adapter: engine.specifier, expectEngine: { name: engine.name, version: engine.version, build: engine.build } },
+    workerData: { adapter, expectEngine: { name: engine.name, version: engine.version, build: engine.build } },
   });
   // A thread that cannot load the engine never takes a task; piscina reports
   // it as an 'error' on the pool. Waiting for one task here makes a broken

@@ -222,7 +222,7 @@ describe('worker-pool evaluator', () => {
   it('needs an engine given by name or path, since each worker loads its own', () => {
     const { specifier, ...anonymous } = engine;
     expect(() => createPoolEvaluator({ engine: anonymous, model, simulation: sim, workers: 2 }))
-      .toThrow(/give it by name or module path/);
+      .toThrow(expect.objectContaining({ name: 'ConfigError', path: 'engine', message: expect.stringMatching(/^worker threads load the engine themselves, so they need its name or module path: .* instead of an engine object$/) }));
   });
 
   it('rejects an unknown option, naming it and the known ones, and bad values, naming the option', () => {
