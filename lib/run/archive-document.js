@@ -14,6 +14,32 @@ import { resolveDescriptorSpec } from './descriptors.js';
 export const ARCHIVE_FORMAT_VERSION = 1;
 
 /**
+ * A cell of archive.json as checkArchiveShape passed it: its place in the grid, its descriptor, and its
+ * elite document, of which only the fitness and the outcome are checked (the rest when it is replayed).
+ * @typedef {object} ArchiveCell
+ * @property {number} index       in the grid, row-major
+ * @property {number[]} bin       that index's bin in every dimension
+ * @property {number[]} descriptor  one number per measure
+ * @property {{ fitness: { total: number, [term: string]: unknown }, goalReached: boolean, [field: string]: unknown }} elite
+ */
+
+/**
+ * archive.json as checkArchiveShape passed it (archiveDocument writes it).
+ * @typedef {object} ArchiveDocument
+ * @property {typeof ARCHIVE_FORMAT_VERSION} version
+ * @property {'skelevo-archive'} kind
+ * @property {unknown} [skelevo]  the version that wrote it, as the file has it (not checked: shown only)
+ * @property {import('../optimizers/map-elites/archive.js').DescriptorSpec} descriptor  the file's, resolved (ranges left out
+ *   are the measures' own), so that what draws the archive has every dimension's range
+ * @property {number} generation
+ * @property {number} evaluations
+ * @property {number} coverage
+ * @property {number} qdScore
+ * @property {number} qdScoreOffset
+ * @property {ArchiveCell[]} cells
+ */
+
+/**
  * The archive.json document of a MAP-Elites state.
  * @param {{ model: import('../creature/skeleton.js').SkeletonModel, config: import('./config.js').RunConfig,
  *   engine: import('../simulation/physics-adapter.js').Engine, state: import('../optimizers/map-elites/map-elites.js').MapElitesState }} run
@@ -49,7 +75,7 @@ export function archiveDocument({ model, config, engine, state }) {
  * elite is checked whole when it is replayed).
  * @param {unknown} value
  * @param {string} [file]
- * @returns {any}
+ * @returns {ArchiveDocument}
  */
 export function checkArchiveShape(value, file) {
   const doc = /** @type {any} */ (value);
@@ -88,6 +114,6 @@ export function checkArchiveShape(value, file) {
     if (!Number.isFinite(e.fitness?.total)) fail(`expected the elite's fitness terms, with a total, found ${brief(e.fitness)}`, `${at}.elite.fitness`);
     if (typeof e.goalReached !== 'boolean') fail(`expected true or false, found ${brief(e.goalReached)}`, `${at}.elite.goalReached`);
   });
-  return doc;
+  return /** @type {ArchiveDocument} */ ({ ...doc, descriptor: spec });
 }
 

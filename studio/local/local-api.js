@@ -13,10 +13,7 @@ import { zipFiles } from './zip.js';
 import { readZip } from './unzip.js';
 import { FOLDER_BOUNDS } from './run-folder-read.js';
 
-/**
- * An archive.json cell, as checkArchiveShape has checked it (lib/run/archive-document.js).
- * @typedef {{ index: number, bin: number[], descriptor: number[], elite: { fitness: { total: number }, goalReached: boolean } }} ArchiveCell
- */
+/** @typedef {import('../../lib/run/archive-document.js').ArchiveCell} ArchiveCell */
 
 /**
  * @param {{ ApiError: new (message: string, details?: { status?: number, path?: string }) => Error, dbName?: string }} o

@@ -11,10 +11,7 @@ import { readArchiveFile } from '../documents/archive-file.js';
 import { prepareReplay, renderFrames, writeGifFile } from './render.js';
 import { gifDelay, gifFrames } from './render-chunks.js';
 
-/**
- * A cell of archive.json, as checkArchiveShape passed it.
- * @typedef {{ index: number, bin: number[], descriptor: number[], elite: { fitness: { total: number }, goalReached: boolean } }} Cell
- */
+/** @typedef {import('../../run/archive-document.js').ArchiveCell} Cell */
 
 /**
  * Up to `count` cells far apart in the behaviour space: the best cell that
@@ -58,7 +55,7 @@ const ramp = (t) => {
  * The heat map: one square per cell of the first two descriptor dimensions
  * (a higher-dimensional archive shows the best over the others), coloured by
  * score, with a ring on cells whose elite reaches the goal.
- * @param {any} doc  archive.json
+ * @param {import('../../run/archive-document.js').ArchiveDocument} doc  archive.json, checked
  * @param {string} file
  * @param {{ width?: number, height?: number }} [size]
  */
@@ -141,7 +138,7 @@ export async function renderArchiveHeatmap(doc, file, { width = 640, height = 52
 /**
  * The gallery: up to four diverse elites replayed side by side, each in its
  * own panel and camera, labelled with its cell's descriptor.
- * @param {any} doc  archive.json
+ * @param {import('../../run/archive-document.js').ArchiveDocument} doc  archive.json, checked
  * @param {import('../../simulation/physics-adapter.js').Engine} engine
  * @param {string} file
  * @param {{ count?: number, panelWidth?: number, panelHeight?: number, fps?: number }} [options]
