@@ -70,7 +70,7 @@ import { mapElites } from './map-elites/index.js';
  * @property {string | null} stateTag  the `optimizer` its states carry; null: none (the report's GA, from before there were others)
  * @property {boolean} [needsEigen]  it needs `eigen`, a symmetric eigensolver, given by its host
  * @property {boolean} archive  whether it keeps an archive of cells, placed by each individual's descriptor (a run writes it to archive.json)
- * @property {{ limit: string, why: (genes: number) => string }} [maxGenes]  the key of the limits table that bounds its genes, and why
+ * @property {{ limit: import('../support/limits.js').LimitName, why: (genes: number) => string }} [maxGenes]  the key of the limits table that bounds its genes, and why
  * @property {(state: any, settings: any) => number} evaluationsOf  individuals a saved state has been told
  * @property {(settings: any, genes: number, populationSize: number, run?: { evaluations?: number, generations?: number }) => { size: number, path: string, grown?: string }} largestPopulation
  *   the largest generation it can ask for within the run's generations and evaluation budget, the config path that sets it, and how it grows

@@ -7,13 +7,14 @@ import { LIBRARY_LIMITS, LIMITS, whose, shown } from './limits.js';
 import { ConfigError } from './errors.js';
 
 /** @typedef {import('./limits.js').Limits} Limits */
+/** @typedef {import('./limits.js').LimitName} LimitName */
 
-const unit = /** @param {string} key */ (key) => (LIMITS[key].unit ? ` ${LIMITS[key].unit}` : '');
+const unit = /** @param {LimitName} key */ (key) => (LIMITS[key].unit ? ` ${LIMITS[key].unit}` : '');
 
 /**
  * Why `v` is beyond limit `key`, or null.
  * @param {Limits} limits
- * @param {string} key
+ * @param {LimitName} key
  * @param {number} v
  */
 export function rangeProblem(limits, key, v) {
@@ -38,12 +39,12 @@ export const timeoutProblem = (v) => (Number.isInteger(v) && /** @type {number} 
  * @param {(message: string, path: string) => never} fail
  */
 export function checkSkeletonLimits(d, limits = LIBRARY_LIMITS, fail) {
-  /** @param {string} key @param {number} v @param {string} path */
+  /** @param {LimitName} key @param {number} v @param {string} path */
   const check = (key, v, path) => {
     const problem = rangeProblem(limits, key, v);
     if (problem) fail(problem, path);
   };
-  /** @param {string} key @param {unknown} s @param {string} path */
+  /** @param {LimitName} key @param {unknown} s @param {string} path */
   const text = (key, s, path) => {
     if (typeof s === 'string' && s.length > limits[key]) fail(`expected at most ${limits[key]} characters (${whose(limits)}), found ${s.length}`, path);
   };
@@ -118,7 +119,7 @@ export function checkBoneCount(d, limits, fail) {
 export function checkConfigLimits(config, limits, { file, prefix = '', run = true } = {}) {
   /** @param {string} message @param {string} path @returns {never} */
   const fail = (message, path) => { throw new ConfigError(message, { file, path: prefix + path }); };
-  /** @param {string} key @param {number | undefined} v @param {string} [path] */
+  /** @param {LimitName} key @param {number | undefined} v @param {string} [path] */
   const check = (key, v, path = key) => {
     const problem = v === undefined ? null : rangeProblem(limits, key, v);
     if (problem) fail(problem, path);

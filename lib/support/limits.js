@@ -36,8 +36,8 @@ const MiB = 1024 * 1024;
  * @property {number | null} queue
  */
 
-/** @type {Readonly<Record<string, Readonly<Limit>>>} */
-export const LIMITS = Object.freeze({
+// each row a Limit, and its names the only ones a profile's bounds have (a key misspelt is a type error)
+const TABLE = /** @satisfies {Record<string, Limit>} */ ({
   documentBytes: { what: 'bytes of one JSON document: a skeleton, elite or config file, a request body, a run\'s settings in Redis', why: 'a document is read and parsed whole: 64 MiB is many times a 1,000-bone skeleton; 2 MiB, what a page posts', unit: 'bytes', library: 64 * MiB, studio: 2 * MiB, queue: 2 * MiB },
   checkpointBytes: { what: 'bytes of what a run saves to resume from (checkpoint.json, a MAP-Elites run\'s archive.json), read whole: a run that could save more is refused before it starts', why: 'the largest file read whole, under V8\'s 512 MiB string (a parse holds the text and the value at once)', unit: 'bytes', library: 256 * MiB, studio: 256 * MiB, queue: null },
   linesBytes: { what: 'bytes of a run\'s generations.jsonl or elites.jsonl read whole (a film\'s elites); resume, plot and the studio read any length a line at a time', why: 'what is read whole is held in memory: only a film reads its lines so; resume, plot and the studio read a line at a time', unit: 'bytes', library: 256 * MiB, studio: 256 * MiB, queue: null },
@@ -77,11 +77,16 @@ export const LIMITS = Object.freeze({
   requestMs: { what: 'ms a client may take to send a whole request (headers: 10 s); then 408', why: 'a client that sends slowly holds a connection meanwhile', unit: 'ms', library: null, studio: 30_000, queue: null },
 });
 
+/** @typedef {keyof typeof TABLE} LimitName */
+
+/** Every limit, by name. @type {Readonly<Record<LimitName, Readonly<Limit>>>} */
+export const LIMITS = Object.freeze(TABLE);
+
 /** The profiles, library first. */
 export const LIMIT_PROFILES = Object.freeze(/** @type {LimitProfile[]} */ (['library', 'studio', 'queue']));
 
 /**
- * @typedef {Readonly<Record<string, number>> & { profile: LimitProfile }} Limits
+ * @typedef {Readonly<Record<LimitName, number>> & { readonly profile: LimitProfile }} Limits
  *   one profile's bounds, by limit name (a bound a profile does not have is Infinity)
  */
 

@@ -21,7 +21,7 @@ export const cmaes = Object.freeze({
   archive: false,
   // a host gives it a symmetric eigensolver (Node: ml-matrix; the static page loads one only then)
   needsEigen: true,
-  maxGenes: { limit: 'cmaesDimension', why: (genes) => `its covariance is ${genes} × ${genes}` },
+  maxGenes: { limit: /** @type {const} */ ('cmaesDimension'), why: (genes) => `its covariance is ${genes} × ${genes}` },
   evaluationsOf: (state) => state.evaluations,
   // The first λ grown by every IPOP restart, but no further than the run
   // can reach: each λ runs a generation at least before the next restart,
