@@ -35,6 +35,7 @@ export const connection = {
  * @param {string} path
  * @param {unknown} [body]
  * @param {string} [method]
+ * @returns {Promise<unknown>}  the route's JSON, or a Blob for a file: each caller says which its route answers
  */
 export async function api(path, body, method) {
   if (HOME === 'browser') return (await localApi()).request(path, body, method);

@@ -31,7 +31,7 @@ if (HOME === 'browser') {
   document.querySelector('header')?.append(note);
 }
 renderRunOptions(byId('run-options-fields'), undefined, { creature: () => debug.doc });
-const presets = await api('/api/presets');
+const presets = /** @type {{ name: string, skeleton: object }[]} */ (await api('/api/presets'));
 /** @type {ReturnType<typeof createRuns> | null} */
 let runs = null;
 // The form opens on the goal: what it asks of the creature, the setup it recommends, and how long that takes here

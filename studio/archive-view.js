@@ -122,7 +122,7 @@ export function createArchiveView(replay) {
       const mine = ++token;
       let doc;
       try {
-        doc = await api(runPath(id, '/archive'));
+        doc = /** @type {Parameters<typeof render>[1]} */ (await api(runPath(id, '/archive')));
       } catch {
         if (mine === token) hide();
         return;

@@ -36,7 +36,7 @@ export function createTimelapse(onChange) {
     const mine = token;
     const from = list.length ? list[list.length - 1].generation + 1 : 0;
     lastAsk = performance.now();
-    fetching = api(runPath(id, `/champions?from=${from}`)).then((/** @type {{ champions: typeof list, more: boolean, source: string, stride: number }} */ r) => {
+    fetching = /** @type {Promise<{ champions: typeof list, more: boolean, source: string, stride: number }>} */ (api(runPath(id, `/champions?from=${from}`))).then((r) => {
       if (mine !== token) return;
       // the in-memory list may have been thinned since: keep what is in order
       list.push(...r.champions.filter((c) => !list.length || c.generation > list[list.length - 1].generation));

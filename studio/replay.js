@@ -166,8 +166,8 @@ export function createReplay() {
   connection.listeners.add(() => buttons());
   /** @type {{ available: boolean, note?: string, reason?: string } | null} what the server said of its GIF renderer: null until it has */
   let gif = null;
-  api('/api/capabilities').then((c) => {
-    const said = /** @type {{ available: boolean, note?: string, reason?: string }} */ (c.gif);
+  /** @type {Promise<{ gif: { available: boolean, note?: string, reason?: string } }>} */ (api('/api/capabilities')).then((c) => {
+    const said = c.gif;
     gif = said;
     if (!said.available) {
       $('gif-note').textContent = said.note ?? 'GIF: the server has no node-canvas';
@@ -197,7 +197,7 @@ export function createReplay() {
       return { ...await replayInPage(doc, { echo: true }), replayedIn: 'browser' };
     } catch (e) {
       if (!(e instanceof PageReplayUnavailable)) throw e;
-      return { ...await api(runPath(runId, `/elites/${entry.generation}`)), replayedIn: SERVER, pageCannot: e.message };
+      return { .../** @type {Reply} */ (await api(runPath(runId, `/elites/${entry.generation}`))), replayedIn: SERVER, pageCannot: e.message };
     }
   }
   /** An imported document, replayed and checked in this page; on the server only when this page cannot. */
@@ -211,7 +211,7 @@ export function createReplay() {
     } catch (e) {
       if (e instanceof PageReplayRefused) throw e;
       if (!(e instanceof PageReplayUnavailable)) throw e;
-      return { ...await api('/api/replay', { elite }), replayedIn: SERVER, pageCannot: e.message };
+      return { .../** @type {Reply} */ (await api('/api/replay', { elite })), replayedIn: SERVER, pageCannot: e.message };
     }
   }
   /** Where the elite on screen was replayed, and whether it scored its recorded fitness to the bit. */
@@ -241,7 +241,7 @@ export function createReplay() {
     try {
       /** @type {Reply} */
       const reply = entry.reply ?? (entry.kind === 'run' ? await replayRunElite(entry)
-        : { ...await api(runPath(/** @type {string} */ (entry.runId), `/cells/${/** @type {Entry & { kind: 'cell' }} */ (entry).cell.index}`)), replayedIn: SERVER });
+        : { .../** @type {Reply} */ (await api(runPath(/** @type {string} */ (entry.runId), `/cells/${/** @type {Entry & { kind: 'cell' }} */ (entry).cell.index}`))), replayedIn: SERVER });
       if (entry.kind === 'cell' && typeof reply.generation === 'number') entry.generation = reply.generation;
       if (mine === token) show(entry, reply);
     } catch (err) {
@@ -436,7 +436,7 @@ export function createReplay() {
     button.setAttribute('aria-busy', 'true');
     result(`rendering ${name} on the server…`);
     try {
-      download(await api('/api/gif', { elite: shown.elite }), name);
+      download(/** @type {Blob} */ (await api('/api/gif', { elite: shown.elite })), name);
       result(`downloaded ${name}`, 'ok');
     } catch (err) {
       result(`GIF failed: ${/** @type {Error} */ (err).message}`, 'error');

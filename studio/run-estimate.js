@@ -63,7 +63,7 @@ export function createRunEstimate({ creature, valid, busy }) {
     }
     say('measuring how long this run takes on this machine…');
     try {
-      const e = await api('/api/estimate', { skeleton: creature(), options });
+      const e = /** @type {import('../lib/run/estimate.js').RunEstimate} */ (await api('/api/estimate', { skeleton: creature(), options }));
       if (n !== seq) return;
       const w = estimateWords(e);
       say(w.headline, w.detail);

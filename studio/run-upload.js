@@ -20,7 +20,7 @@ export function addRunUpload(runs) {
     input.value = ''; // the same file can be imported again
     status.textContent = `reading ${file.name}…`;
     try {
-      const s = await api('/api/runs/import', { zip: file });
+      const s = /** @type {{ id: string }} */ (await api('/api/runs/import', { zip: file }));
       status.textContent = `imported ${file.name} as run ${s.id}`;
       await runs.refreshList();
     } catch (e) {

@@ -31,11 +31,11 @@ const LIST_EVERY_MS = 3000;
 /**
  * "about 1 min 20 s left", from the generations' own wall-clock times.
  * @param {{ seconds?: number }[]} reports
- * @param {number} planned
+ * @param {number | undefined} planned  none: a run whose settings cannot be read, whose time left is not known
  */
 function timeLeft(reports, planned) {
   const recent = reports.slice(-10);
-  const left = planned - reports.length;
+  const left = (planned ?? 0) - reports.length;
   if (!recent.length || left <= 0) return '';
   const s = Math.round((recent.reduce((a, r) => a + (r.seconds ?? 0), 0) / recent.length) * left);
   const text = s < 1 ? 'under a second' : s < 60 ? `${s} s` : s < 3600 ? `${Math.floor(s / 60)} min ${s % 60} s` : `${Math.floor(s / 3600)} h ${Math.floor((s % 3600) / 60)} min`;
@@ -73,7 +73,7 @@ const progress = (/** @type {RunSummary} */ s) => (s.state === 'unreadable' ? 'u
  *   population: ReturnType<typeof import('./population-view.js').createPopulationView> }} o
  */
 export function createRuns({ editor, chart, replay, archive, population }) {
-  /** @type {null | { id: string, creature: string, dir: string, planned: number, state: string, resumable: boolean, interrupted?: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null, task?: string, fitness?: string }} */
+  /** @type {null | { id: string, creature?: string, dir: string, planned?: number, state: string, resumable: boolean, interrupted?: boolean, error?: string, writer?: string, reports: any[], firstGoal: number | null, source: EventSource | null, task?: string, fitness?: string }} */
   let shown = null;
   let starting = false;
 
@@ -168,7 +168,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
    * @param {{ opened?: boolean }} [o]
    */
   async function show(id, summary, { opened = false } = {}) {
-    const s = summary ?? await api(runPath(id));
+    const s = summary ?? /** @type {RunSummary} */ (await api(runPath(id)));
     shown?.source?.close();
     shown = { id: s.id, creature: s.creature, task: s.config?.task, fitness: s.config?.fitness, dir: s.dir, planned: s.planned, state: s.state, resumable: s.resumable, interrupted: Boolean(s.interrupted), error: s.error, writer: s.writer, reports: [], firstGoal: null, source: null };
     const mine = shown;
@@ -218,7 +218,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     try {
       // watch mode from the first generation, if the view will wait: asked later, the run would be ahead already
       const watch = /** @type {HTMLInputElement} */ ($('population-wait')).checked && /** @type {HTMLInputElement} */ ($('population-watch')).checked;
-      const r = await api('/api/runs', { skeleton: editor.doc, options, watch });
+      const r = /** @type {RunSummary} */ (await api('/api/runs', { skeleton: editor.doc, options, watch }));
       await show(r.id, r);
       refreshList();
     } catch (err) {
@@ -239,7 +239,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     try {
       if (state === 'running') await api(runPath(id, '/pause'), {});
       else {
-        const s = await api(runPath(id, '/resume'), {});
+        const s = /** @type {RunSummary} */ (await api(runPath(id, '/resume'), {}));
         // a stopped run resumes as a new event stream, from its first generation
         if (state === 'stopped') await show(id, s);
       }
@@ -272,7 +272,7 @@ export function createRuns({ editor, chart, replay, archive, population }) {
   async function refreshList() {
     let data;
     try {
-      data = await api('/api/runs');
+      data = /** @type {{ runs: RunSummary[], runsDir: string }} */ (await api('/api/runs'));
     } catch (err) {
       $('runs-status').textContent = `could not list the runs: ${/** @type {Error} */ (err).message}`;
       return;
@@ -327,10 +327,10 @@ export function createRuns({ editor, chart, replay, archive, population }) {
     const act = b.dataset.action;
     try {
       if (act === 'open') await show(id, undefined, { opened: true });
-      else if (act === 'resume') { const s = await api(runPath(id, '/resume'), {}); await show(id, s, { opened: shown?.id !== id }); }
+      else if (act === 'resume') { const s = /** @type {RunSummary} */ (await api(runPath(id, '/resume'), {})); await show(id, s, { opened: shown?.id !== id }); }
       else if (act === 'pause') await api(runPath(id, '/pause'), {});
       else if (act === 'stop') await api(runPath(id, '/stop'), {});
-      else if (act === 'download') download(await api(runPath(id, '/folder')), `${id}.zip`);
+      else if (act === 'download') download(/** @type {Blob} */ (await api(runPath(id, '/folder'))), `${id}.zip`);
       else if (act === 'delete') {
         if (!window.confirm(`Delete run ${id} and its directory? This cannot be undone.`)) return;
         await api(runPath(id), undefined, 'DELETE');
