@@ -131,7 +131,7 @@ export function createArchiveView({ root, replay }) {
       const mine = ++token;
       let doc;
       try {
-        doc = await api(runPath(id, '/archive'));
+        doc = /** @type {Parameters<typeof render>[1]} */ (await api(runPath(id, '/archive')));
       } catch {
         if (mine === token) hide();
         return;

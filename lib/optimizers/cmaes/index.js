@@ -20,7 +20,7 @@ export const cmaes = defineOptimizer({
   description: 'CMA-ES with IPOP restarts, in a normalised box with integer handling',
   // a host gives it a symmetric eigensolver (Node: ml-matrix; the static page loads one only then)
   needsEigen: true,
-  maxGenes: { limit: 'cmaesDimension', why: (genes) => `its covariance is ${genes} × ${genes}` },
+  maxGenes: { limit: /** @type {const} */ ('cmaesDimension'), why: (genes) => `its covariance is ${genes} × ${genes}` },
   // The first λ grown by every IPOP restart, but no further than the run
   // can reach: each λ runs a generation at least before the next restart,
   // and a generation starts only while the run has generations and
