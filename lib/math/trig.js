@@ -10,7 +10,7 @@
 // software is freely granted, provided that this notice
 // is preserved.
 // ====================================================
-import { high, low, words, withLow, withHigh, scalbn } from './bits.js';
+import { high, low, words, withLow, scalbn } from './bits.js';
 import { horner5, horner6 } from './poly.js';
 
 // 2/pi in 24-bit chunks, for reducing arguments beyond 2^19 * pi/2.
