@@ -2,7 +2,7 @@
 // rejected with the library's messages, documents beyond the studio's limits
 // refused, and runs that outlive their page (the last few finished ones in
 // memory). Simulating off the server's thread: simulations.test.js.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect, vi, beforeAll, afterAll } from 'vitest';
 import { request } from 'node:http';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -131,9 +131,11 @@ describe('studio server', () => {
   it('pauses and resumes a run between generations, and stops it', async () => {
     const doc = loadPreset('mudfish').document;
     const { id } = (await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: doc, options: { generations: 100000 } } })).json();
-    await new Promise((r) => setTimeout(r, 300));
+    // paused once it has bred: a pause before its first generation would test nothing of "between generations"
+    await vi.waitFor(async () => expect((await call(studio.port, `/api/runs/${id}`)).json().generations).toBeGreaterThan(0), { timeout: 60_000, interval: 50 });
     expect((await call(studio.port, `/api/runs/${id}/pause`, { method: 'POST', body: {} })).json().state).toBe('paused');
     const a = (await call(studio.port, `/api/runs/${id}`)).json().generations;
+    // a window in which a run not paused would breed more than one more generation
     await new Promise((r) => setTimeout(r, 300));
     const b = (await call(studio.port, `/api/runs/${id}`)).json().generations;
     expect(b - a).toBeLessThanOrEqual(1); // at most the generation under way finished
