@@ -172,7 +172,11 @@ export function createRuns({ root, controls, banner, form, validation, watchFrom
     }
     // the same creature on a ground the form's terrain now names is the drawing already: a reload of one's own run leaves it be
     const kept = s.terrain && !isUserGround(s.terrain.kind) ? withoutGround : (/** @type {unknown} */ d) => d;
-    if (shown?.id === s.id && JSON.stringify(kept(doc)) !== JSON.stringify(kept(editor.doc))) editor.load(doc, `opened the creature of run ${s.id}`);
+    if (shown?.id === s.id && JSON.stringify(kept(doc)) !== JSON.stringify(kept(editor.doc))) {
+      editor.load(doc, `opened the creature of run ${s.id}`);
+      // the new creature had the goal pick its settings (walk: the controller for its legs) over the run's: the form says the run's again
+      if (s.config) form.show(s.config, s.terrain);
+    }
   }
 
   /** Shows run `id`: its chart, elites and state, from its first generation; live if it is going. With `opened`, the form and editor take its settings.

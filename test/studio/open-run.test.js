@@ -73,6 +73,23 @@ describeWith(['chromium'], 'studio: a run opened from the list', () => {
     await context.close();
   }, 60_000);
 
+  it('keeps the opened run\'s own controller when its creature is not the one drawn: the goal\'s pick for the creature does not win over the run\'s', async () => {
+    // a walk whose controller the user changed from the goal's pick (simbicon, for the spider's legs)
+    const r = await call(studio.port, '/api/runs', { method: 'POST', body: { skeleton: loadPreset('spider').document,
+      options: { recipe: 'walk', controller: 'neural', optimizer: 'ga', populationSize: 2, generations: 1, evaluations: 2 } } });
+    const walk = r.json().id;
+    await studio.runs.get(walk).done;
+    const { page, errors, context } = await openPage(browser, studio);
+    await page.selectOption('#preset', 'mudfish');
+    const row = page.locator(`#runs-body tr[data-id="${walk}"]`);
+    await row.getByRole('button', { name: new RegExp(`^open ${walk}`) }).click();
+    await waitText(page, '#editor-message', `opened the creature of run ${walk}. Undo (Ctrl+Z) brings your drawing back.`);
+    expect((await shownDoc(page)).name).toBe('spider');
+    expect([await page.inputValue('#recipe'), await page.inputValue('#controller')]).toEqual(['walk', 'neural']);
+    expect(errors).toEqual([]);
+    await context.close();
+  }, 90_000);
+
   it('shows the opened run\'s settings in the form and its creature in the editor, also after a reload', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     const consoleErrors = [];
