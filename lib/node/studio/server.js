@@ -29,11 +29,7 @@ import { loadCanvas } from '../render/canvas.js';
 
 const require = createRequire(import.meta.url);
 const ROOT = fileURLToPath(new URL('../../../', import.meta.url));
-/**
- * A cell of a run's archive.json (lib/run/archive-document.js), which its reader
- * has checked the shape of.
- * @typedef {{ index: number, bin: number[], descriptor: number[], elite: { fitness: { total: number }, goalReached: boolean } }} ArchiveCell
- */
+/** @typedef {import('../../run/archive-document.js').ArchiveCell} ArchiveCell  a cell of archive.json, as its reader checked it */
 
 /** @type {Record<string, string | undefined>} */
 const STATIC = {
