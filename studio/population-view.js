@@ -187,7 +187,7 @@ export function createPopulationView({ root, onMeasured = () => {} }) {
   let shown = null;
   let paused = false;
   let inView = false;
-  /** watch mode: a run this page has just shown may have been told to wait at its start (runs.js), whatever this view has told it since */
+  /** watch mode: a run this page has just shown may be waiting already (started so through startsWaiting, or a reload's), whatever this view has told it since */
   let waitUnknown = false;
   let problem = '';
   let feed = 'closed';
@@ -574,7 +574,7 @@ export function createPopulationView({ root, onMeasured = () => {} }) {
       if (exposed.waiting && run?.live) api(runPath(run.id, '/watch'), { on: false }).catch(() => {});
       run = s ? { id: s.id, config: s.config, skeleton: null, live: Boolean(s.live), state: s.state } : null;
       // a new run has been asked nothing by this view yet (wanted() below asks it to wait, or not, if the box says
-      // so): one this page started with the box ticked was asked to wait from its first generation, even off screen
+      // so), but it may wait already: started waiting (startsWaiting, while this view was seen) or told so before a reload
       exposed.waiting = false;
       waitUnknown = Boolean(s?.live) && waitBox.checked && watch.checked;
       followed = 0;
