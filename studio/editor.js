@@ -18,6 +18,8 @@ import { drawEditor } from './editor-draw.js';
 import { mirrorBone, renameBone, cycleBone, addChild, nudgeEnd } from './bone-edits.js';
 import { load, save } from './storage.js';
 import { download, jsonBlob } from './downloads.js';
+import { parseJsonText, readJsonFile } from './json-text.js';
+import { LIBRARY_LIMITS } from '../lib/support/limits.js';
 
 /** A drag shorter than this (CSS px) draws no bone: a slip of the hand, not a 5 cm bone. */
 export const MIN_DRAG_PX = 12;
@@ -57,7 +59,7 @@ export function createEditor({ root, presets, onChange = () => {}, ground = () =
   let selected = -1;
   /** @type {Drag | null} */
   let drag = null;
-  /** @type {string | null} */
+  /** @type {string | null} why the text in the box is not the document: the validation line says it */
   let jsonError = null;
   let bad = -1;
   let valid = false;
@@ -77,7 +79,7 @@ export function createEditor({ root, presets, onChange = () => {}, ground = () =
     bad = -1;
     let where = '';
     if (jsonError) {
-      show(false, `the JSON does not parse: ${jsonError}`, 'error');
+      show(false, jsonError, 'error');
     } else if (isEditable(doc) && doc.bones.length === 0) {
       show(false, 'draw a torso to start', '');
     } else {
@@ -449,17 +451,16 @@ export function createEditor({ root, presets, onChange = () => {}, ground = () =
   };
   $('json').addEventListener('input', () => {
     message(); // what the last gesture said (a preset loaded, say) is not about this text
-    let value;
-    try {
-      value = JSON.parse(partOf('json', HTMLTextAreaElement).value);
-    } catch (err) {
-      jsonError = /** @type {SyntaxError} */ (err).message;
+    // the editor checks a skeleton with the library's limits, and so bounds the text it reads
+    const read = parseJsonText(partOf('json', HTMLTextAreaElement).value, LIBRARY_LIMITS);
+    if ('problem' in read) {
+      jsonError = read.syntax !== undefined ? `the JSON does not parse: ${read.syntax}` : `the JSON ${read.problem}`;
       validate();
       button('undo').disabled = false;
       return;
     }
     jsonError = null;
-    const { doc: next, elite } = documentOf(value);
+    const { doc: next, elite } = documentOf(read.value);
     selected = -1;
     commit(next, { source: 'json', keepText: !elite });
     if (elite) message(`that was an elite (generation ${elite.generation}): its skeleton is loaded`);
@@ -474,14 +475,9 @@ export function createEditor({ root, presets, onChange = () => {}, ground = () =
     const f = input.files?.[0];
     if (!f) return;
     input.value = ''; // the same file can be opened again
-    let value;
-    try {
-      value = JSON.parse(await f.text());
-    } catch (err) {
-      message(`${f.name}: not valid JSON: ${/** @type {SyntaxError} */ (err).message}`, 'error');
-      return;
-    }
-    const { doc: next, elite } = documentOf(value);
+    const read = await readJsonFile(f, LIBRARY_LIMITS);
+    if ('problem' in read) { message(`${f.name}: ${read.problem}`, 'error'); return; }
+    const { doc: next, elite } = documentOf(read.value);
     replace(next, elite ? `opened the skeleton of the elite in ${f.name} (generation ${elite.generation})` : `opened ${f.name}`);
   };
   $('save').onclick = () => download(jsonBlob(doc), `${typeof doc?.name === 'string' ? doc.name : 'skeleton'}.json`);

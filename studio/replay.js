@@ -22,6 +22,8 @@ import { replayInPage, PageReplayUnavailable, PageReplayRefused } from './page-r
 import { HOME } from './home.js';
 import { points } from './format.js';
 import { within } from './dom.js';
+import { parseJsonText, sizeProblem } from './json-text.js';
+import { STUDIO_LIMITS } from '../lib/core-internals.js';
 
 /** @typedef {import('./replay-tables.js').Shown} Shown */
 /**
@@ -413,13 +415,10 @@ export function createReplay({ root }) {
    * @param {string} [from]  where it came from, said before an error
    */
   async function importText(text, from = '') {
-    let elite;
-    try {
-      elite = JSON.parse(text);
-    } catch (err) {
-      result(`import failed: ${from}not valid JSON: ${/** @type {Error} */ (err).message}`, 'error');
-      return;
-    }
+    // an elite is replayed within the studio's limits, in this page or on the server: its text is bounded by them too
+    const read = parseJsonText(text, STUDIO_LIMITS);
+    if ('problem' in read) { result(`import failed: ${from}${read.problem}`, 'error'); return; }
+    const elite = read.value;
     result('replaying the import…');
     try {
       const reply = await replayImport(elite);
@@ -441,6 +440,8 @@ export function createReplay({ root }) {
     const f = input.files?.[0];
     if (!f) return;
     input.value = ''; // the same file can be imported again
+    const big = sizeProblem(f, STUDIO_LIMITS);
+    if (big) { result(`import failed: ${f.name}: ${big}`, 'error'); return; }
     const text = await f.text();
     // the box shows what was imported, as after a paste
     json.value = text;

@@ -3,6 +3,11 @@
 // in localStorage (shared by this studio's tabs); the run a tab shows is the
 // tab's own, in sessionStorage. Storage can be full or switched off: `saved`
 // says whether the last write held, so that leaving can warn when it did not.
+// What storage holds is read as any JSON from a user is (json-text.js): a
+// value nested past the limit, which another page of this origin or an old
+// version may have left, is as good as none, rather than a page that cannot start.
+import { parseJsonText } from './json-text.js';
+import { LIBRARY_LIMITS } from '../lib/support/limits.js';
 
 const PREFIX = 'skelevo.studio.';
 
@@ -19,7 +24,9 @@ const store = (where) => { try { return where === 'local' ? window.localStorage 
 export function load(where, key) {
   try {
     const text = store(where)?.getItem(PREFIX + key);
-    return text == null ? undefined : JSON.parse(text);
+    if (text == null) return undefined;
+    const read = parseJsonText(text, LIBRARY_LIMITS);
+    return 'problem' in read ? undefined : read.value;
   } catch {
     return undefined;
   }

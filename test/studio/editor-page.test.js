@@ -220,6 +220,33 @@ describeWith(['chromium'], 'studio editor, used for real', () => {
     await context.close();
   });
 
+  it('refuses JSON nested past the limit, opened, pasted, imported or kept from last time, in one line and with no page error', async () => {
+    const { page, errors, context } = await withCreature();
+    // a skeleton's bones 200,000 arrays deep: JSON.parse reads it, the undo history's stringify overflowed its stack
+    const deep = `{"version":1,"bones":${'['.repeat(200_000)}${']'.repeat(200_000)}}`;
+    const file = join(mkdtempSync(join(tmpdir(), 'skelevo-deep-file-')), 'deep.json');
+    writeFileSync(file, deep);
+    const line = (whose) => `nests arrays and objects more than 64 deep (${whose}): skelevo writes none so deep`;
+    await page.setInputFiles('#open-file', file);
+    await said(page, `deep.json: ${line("skelevo's limit")}`);
+    expect(await page.locator('#validation').textContent()).toBe('valid: 3 bones, 2 joints');
+    await page.fill('#json', deep);
+    await waitText(page, '#validation', `the JSON ${line("skelevo's limit")}`);
+    await page.click('#undo');
+    await waitText(page, '#validation', 'valid: 3 bones, 2 joints');
+    // an elite is replayed within the studio's limits, and its text is bounded by them
+    await page.setInputFiles('#import-file', file);
+    await waitText(page, '#elite-result', `import failed: deep.json: ${line("the studio's limit")}`);
+    expect(errors).toEqual([]);
+    // a drawing kept from last time that nests so deep (another page of this origin wrote it) is as good as none
+    await page.evaluate((text) => localStorage.setItem('skelevo.studio.doc', text), deep);
+    await page.reload();
+    await page.waitForFunction(() => window.studio?.ready);
+    await waitText(page, '#validation', 'draw a torso to start');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('draws no bone for a slip of the mouse, and shows the bone it does draw', async () => {
     const { page, errors, context } = await openPage(browser, studio);
     // a 5-pixel drag on the empty canvas: no torso hidden under its head
