@@ -29,6 +29,8 @@ const toBase64Url = (/** @type {Uint8Array} */ bytes) => {
 /** @param {string} text */
 function fromBase64Url(text) {
   if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new ShareLinkError('is not a skelevo link: its data holds characters base64url has none of');
+  // one character past a multiple of four is no whole byte: atob would throw a DOMException of its own words
+  if (text.length % 4 === 1) throw new ShareLinkError('is damaged: its data was cut short (its length is one no base64url text has)');
   const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4));
   return Uint8Array.from(bin, (c) => c.charCodeAt(0));
 }

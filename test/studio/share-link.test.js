@@ -50,6 +50,8 @@ describe('a share link', () => {
     const cases = [
       ['#other=1.abc', /is not a skelevo link \(its hash does not start with #share=1\.\)/],
       [`${SHARE_PREFIX}a+b`, /base64url has none of/],
+      // cut to a length no base64url text has: atob's own DOMException reached the page
+      [`${SHARE_PREFIX}${b64url(deflateRawSync(Buffer.from(share()))).slice(0, 4 * 50 + 1)}`, /is damaged: its data was cut short/],
       [`${SHARE_PREFIX}${b64url(Buffer.from('not deflate at all'))}`, /is damaged: its data does not inflate/],
       [hashOf('\u00ff'.repeat(3)).replace(/.$/, ''), /is damaged/],
       [SHARE_PREFIX + b64url(deflateRawSync(Buffer.from([0xc3, 0x28]))), /is damaged: it is not UTF-8 text/],
