@@ -34,7 +34,7 @@ const evolvePanel = byId('evolve-panel');
 const runsPanel = byId('runs-panel');
 const evolve = within(evolvePanel);
 const form = createRunForm({ root: evolvePanel, creature: () => debug.doc });
-const presets = /** @type {{ name: string, skeleton: object }[]} */ (await api('/api/presets'));
+const presets = /** @type {import('./editor.js').Preset[]} */ (await api('/api/presets'));
 /** @type {ReturnType<typeof createRuns> | null} */
 let runs = null;
 // The form says how long its run takes here

@@ -37,8 +37,10 @@ const fmt2 = (/** @type {number} */ v) => v.toFixed(2);
  *   | { kind: 'end', index: number, end: 'from' | 'to', preview?: unknown } | { kind: 'ground', index: number, preview?: unknown } | { kind: 'goal', preview?: unknown })} Drag
  */
 
+/** @typedef {{ name: string, skeleton: object }} Preset  a preset as GET /api/presets lists it */
+
 /**
- * @param {{ root: HTMLElement, presets: { name: string, skeleton: object }[], onChange?: (doc: unknown, valid: boolean) => void,
+ * @param {{ root: HTMLElement, presets: Preset[], onChange?: (doc: unknown, valid: boolean) => void,
  *   ground?: () => ({ kind: string, seed: number } | null) }} o  root: the element holding the editor's markup (the page's
  *   #editor-panel); ground: the terrain the next run will put the creature on (null: its own)
  */

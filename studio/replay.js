@@ -187,9 +187,10 @@ export function createReplay({ root }) {
     importFile.disabled = !connection.up;
   }
   connection.listeners.add(() => buttons());
-  /** @type {{ available: boolean, note?: string, reason?: string } | null} what the server said of its GIF renderer: null until it has */
+  /** @typedef {{ available: boolean, note?: string, reason?: string }} GifCapability  GET /api/capabilities' gif (the static page's runner answers it too) */
+  /** @type {GifCapability | null} what the server said of its GIF renderer: null until it has */
   let gif = null;
-  /** @type {Promise<{ gif: { available: boolean, note?: string, reason?: string } }>} */ (api('/api/capabilities')).then((c) => {
+  /** @type {Promise<{ gif: GifCapability }>} */ (api('/api/capabilities')).then((c) => {
     const said = c.gif;
     gif = said;
     if (!said.available) {
