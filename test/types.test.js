@@ -158,6 +158,34 @@ describe('types', () => {
     expect(bad.stdout).toMatch(/kind-keys-bad\.ts\(4,81\): error TS2561: .*'stifness' does not exist.*Did you mean to write 'stiffness'\?/);
   });
 
+  // A kind key's description is its registry entry's, carried by a filter
+  // over the registry's names (KeysOf, lib/run/config.js) into the published
+  // declarations: a consumer's editor shows it as the key's tooltip. None
+  // reaches a key renamed from its entry's name (map-elites' mapElites):
+  // TypeScript links no declaration through a renaming mapped type.
+  it("describes each kind key that is its entry's name, in a consumer's tooltip, and keeps the keys assignable", () => {
+    const ts = createRequire(import.meta.url)('typescript');
+    const project = consumerProject();
+    const file = join(project, 'kind-docs.ts');
+    const keys = ['cmaes', 'cpg', 'neural', 'simbicon', 'locomotion', 'mapElites'];
+    const text = `import type { RunConfig } from 'skelevo';\nconst c: Partial<RunConfig> = { ${keys.map((k) => `${k}: {}`).join(', ')} };\n`
+      + `c.cmaes = {};\nc.mapElites = {};\nexport { c };\n`;
+    writeFileSync(file, text);
+    const options = { strict: true, noEmit: true, target: ts.ScriptTarget.ES2022, module: ts.ModuleKind.NodeNext, moduleResolution: ts.ModuleResolutionKind.NodeNext, types: [] };
+    const ls = ts.createLanguageService({
+      getScriptFileNames: () => [file], getScriptVersion: () => '1', getCurrentDirectory: () => project, getCompilationSettings: () => options,
+      getScriptSnapshot: (f) => (ts.sys.fileExists(f) ? ts.ScriptSnapshot.fromString(ts.sys.readFile(f)) : undefined),
+      getDefaultLibFileName: ts.getDefaultLibFilePath, fileExists: ts.sys.fileExists, readFile: ts.sys.readFile, readDirectory: ts.sys.readDirectory,
+      directoryExists: ts.sys.directoryExists, getDirectories: ts.sys.getDirectories, realpath: ts.sys.realpath,
+    });
+    expect(ls.getSemanticDiagnostics(file).map((d) => ts.flattenDiagnosticMessageText(d.messageText, ' '))).toEqual([]);
+    const docs = Object.fromEntries(keys.map((k) => [k, ts.displayPartsToString(ls.getQuickInfoAtPosition(file, text.indexOf(`${k}:`))?.documentation ?? [])]));
+    expect(docs).toEqual({
+      ...Object.fromEntries(keys.slice(0, -1).map((k) => [k, expect.stringMatching(new RegExp(`\\(\\w+ ${k}[;)].*: in a run's config, its settings$`))])),
+      mapElites: '',
+    });
+  });
+
   // The derivation itself: a copy of the package with one throwaway kind of
   // each registry, each its own file and a registry line, built as npm
   // packs it. Its keys appear in RunConfig typed from the entries, and

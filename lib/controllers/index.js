@@ -62,8 +62,17 @@ import { isResolvedConfig } from '../support/resolved.js';
  */
 
 // Each kind with its own type, kept for RunConfig's keys to be derived from;
-// CONTROLLERS is the same object, typed for lookup by any name.
-const REGISTERED = Object.freeze({ 'open-loop': openLoop, cpg, neural, simbicon });
+// CONTROLLERS is the same object, typed for lookup by any name. A kind's
+// description here is its config key's too (lib/run/config.js, KeysOf).
+const REGISTERED = Object.freeze({
+  'open-loop': openLoop,
+  /** the cpg controller, a central pattern generator (controller cpg): in a run's config, its settings */
+  cpg,
+  /** the neural controller (controller neural): in a run's config, its settings */
+  neural,
+  /** the simbicon controller (controller simbicon): in a run's config, its settings */
+  simbicon,
+});
 
 /** @typedef {typeof REGISTERED} ControllerRegistry  every kind under its name, each with its own key and defaults' type */
 

@@ -102,8 +102,16 @@ export function goalLevelFor(config) {
   return profile.goalIsLevel ? profile.goalLevel(config.fitnessWeights) : null;
 }
 
-/** The built-in profiles by name. */
-export const PROFILES = Object.freeze({ report: reportProfile, natural: naturalProfile, locomotion: locomotionProfile });
+/**
+ * The built-in profiles by name. A profile's description here is its config
+ * key's too, where it has settings (lib/run/config.js, KeysOf).
+ */
+export const PROFILES = Object.freeze({
+  report: reportProfile,
+  natural: naturalProfile,
+  /** the locomotion profile (fitness locomotion; lib/fitness/locomotion.js): in a run's config, its settings */
+  locomotion: locomotionProfile,
+});
 
 /**
  * Profiles kept so that the files that recorded them replay to the bit

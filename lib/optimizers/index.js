@@ -85,8 +85,14 @@ import { mapElites } from './map-elites/index.js';
  */
 
 // Each entry with its own type, kept for RunConfig's keys to be derived from;
-// OPTIMIZERS is the same object, typed for lookup by any name.
-const REGISTERED = Object.freeze({ ga, cmaes, 'map-elites': mapElites });
+// OPTIMIZERS is the same object, typed for lookup by any name. An entry's
+// description here is its config key's too, where the key is its name (KeysOf).
+const REGISTERED = Object.freeze({
+  ga,
+  /** CMA-ES (optimizer cmaes): in a run's config, its settings */
+  cmaes,
+  'map-elites': mapElites,
+});
 
 /** @typedef {typeof REGISTERED} OptimizerRegistry  every entry under its name, each with its own key and settings' type */
 

@@ -57,13 +57,26 @@ const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(B
 /** @typedef {typeof import('../fitness/index.js').PROFILES} Profiles  the offered ones: a legacy profile keeps an offered one's key */
 
 /**
- * @typedef {{ [E in Optimizers[keyof Optimizers] as OwnKey<E['settingsKey']>]?:
- *   Partial<ReturnType<NonNullable<E['resolveSettings']>>> }} OptimizerKeys
+ * Each entry of a registry, under its name: the key RunConfig keeps its settings under, and their type.
+ * @typedef {{ [N in keyof Optimizers]: { key: OwnKey<Optimizers[N]['settingsKey']>,
+ *   settings: Partial<ReturnType<NonNullable<Optimizers[N]['resolveSettings']>>> } }} OptimizerSettings
+ * @typedef {{ [N in keyof Controllers]: { key: OwnKey<Controllers[N]['settingsKey']>, settings: GivenSettings<Controllers[N]['defaults']> } }} ControllerSettings
+ * @typedef {{ [N in keyof Profiles]: { key: OwnKey<NonNullable<Profiles[N]['settings']>['key']>,
+ *   settings: GivenSettings<NonNullable<Profiles[N]['settings']>['defaults']> } }} ProfileSettings
  */
-/** @typedef {{ [E in Controllers[keyof Controllers] as OwnKey<E['settingsKey']>]?: GivenSettings<E['defaults']> }} ControllerKeys */
+
 /**
- * @typedef {{ [E in Profiles[keyof Profiles] as OwnKey<NonNullable<E['settings']>['key']>]?:
- *   GivenSettings<NonNullable<E['settings']>['defaults']> }} ProfileKeys
+ * One registry's keys of RunConfig: each entry's settings under its key. A
+ * key that is its entry's name is kept by a filter, which is what lets the
+ * entry's description in its registry reach the key's tooltip in an editor:
+ * TypeScript links a mapped property to the one it came from only when the
+ * key is kept, never when renamed (checked with tsc 5.9's quickinfo), so a
+ * key renamed from its entry's name (map-elites' mapElites) comes from the
+ * second half, with no description. -readonly: the registries are frozen,
+ * and a config's keys are not.
+ * @template {Record<string, { key: string, settings: unknown }>} M
+ * @typedef {{ -readonly [N in keyof M as N & M[N]['key']]?: M[N]['settings'] }
+ *   & { -readonly [N in keyof M as N extends M[N]['key'] ? never : M[N]['key']]?: M[N]['settings'] }} KeysOf
  */
 
 /**
@@ -72,7 +85,7 @@ const settingsObjects = (keys) => Object.fromEntries([...new Set(keys)].filter(B
  * in part and filled from the kind's defaults (with that kind only: another
  * kind's are refused). Derived from the registries, each entry typed with its
  * own key and settings: a new kind's key appears here with its entry.
- * @typedef {OptimizerKeys & ControllerKeys & ProfileKeys} KindSettings
+ * @typedef {KeysOf<OptimizerSettings> & KeysOf<ControllerSettings> & KeysOf<ProfileSettings>} KindSettings
  */
 
 /**
