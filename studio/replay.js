@@ -22,6 +22,8 @@ import { replayInPage, PageReplayUnavailable, PageReplayRefused } from './page-r
 import { HOME } from './home.js';
 import { points } from './format.js';
 import { within } from './dom.js';
+import { parseJsonText, sizeProblem } from './json-text.js';
+import { STUDIO_LIMITS } from '../lib/core-internals.js';
 
 /** @typedef {import('./replay-tables.js').Shown} Shown */
 /**
@@ -185,9 +187,10 @@ export function createReplay({ root }) {
     importFile.disabled = !connection.up;
   }
   connection.listeners.add(() => buttons());
-  /** @type {{ available: boolean, note?: string, reason?: string } | null} what the server said of its GIF renderer: null until it has */
+  /** @typedef {{ available: boolean, note?: string, reason?: string }} GifCapability  GET /api/capabilities' gif (the static page's runner answers it too) */
+  /** @type {GifCapability | null} what the server said of its GIF renderer: null until it has */
   let gif = null;
-  /** @type {Promise<{ gif: { available: boolean, note?: string, reason?: string } }>} */ (api('/api/capabilities')).then((c) => {
+  /** @type {Promise<{ gif: GifCapability }>} */ (api('/api/capabilities')).then((c) => {
     const said = c.gif;
     gif = said;
     if (!said.available) {
@@ -413,13 +416,10 @@ export function createReplay({ root }) {
    * @param {string} [from]  where it came from, said before an error
    */
   async function importText(text, from = '') {
-    let elite;
-    try {
-      elite = JSON.parse(text);
-    } catch (err) {
-      result(`import failed: ${from}not valid JSON: ${/** @type {Error} */ (err).message}`, 'error');
-      return;
-    }
+    // an elite is replayed within the studio's limits, in this page or on the server: its text is bounded by them too
+    const read = parseJsonText(text, STUDIO_LIMITS);
+    if ('problem' in read) { result(`import failed: ${from}${read.problem}`, 'error'); return; }
+    const elite = read.value;
     result('replaying the import…');
     try {
       const reply = await replayImport(elite);
@@ -441,6 +441,8 @@ export function createReplay({ root }) {
     const f = input.files?.[0];
     if (!f) return;
     input.value = ''; // the same file can be imported again
+    const big = sizeProblem(f, STUDIO_LIMITS);
+    if (big) { result(`import failed: ${f.name}: ${big}`, 'error'); return; }
     const text = await f.text();
     // the box shows what was imported, as after a paste
     json.value = text;
