@@ -155,14 +155,19 @@ describe('messages that say what happened', () => {
 
   it('an evaluation time limit too short for anything says so, and does not blame the engine', async () => {
     const cwd = tmp();
-    const line = oneLine(await skelevo(['evolve', '--eval-timeout', '1', '--workers', '2', '--population', '4', '--generations', '2', '--out', 'run', '--quiet'], cwd));
-    // Almost always generation 0; on a loaded machine the time limit's timer
-    // can fire after a creature that fell at once has already answered, and
-    // then generation 1 is the first with no evaluation in time.
-    const m = /^skelevo: --eval-timeout: every evaluation of generation (\d+) ran out of time \(timeout: evaluation took longer than 1 ms\): raise the time limit of one evaluation$/.exec(line);
-    expect(m, line).not.toBeNull();
-    // a run that failed before its first generation leaves nothing; one that failed later keeps what it wrote
-    expect(existsSync(join(cwd, 'run'))).toBe(Number(m?.[1]) > 0);
+    // A slab lying flat, its head off the ground, never ends an evaluation
+    // early (the report's profile ends one at head contact): its 20,000 steps
+    // take tens of ms, so no creature answers within the 1 ms however late a
+    // loaded machine fires the timer. A random creature that fell at once
+    // could, and carry the run past generation 0 (a CI run under load saw it).
+    writeFileSync(join(cwd, 'slab.json'), JSON.stringify(worm({
+      head: { radius: 0.05 },
+      bones: [{ id: 't', from: [0, 0.1], to: [2, 0.1], width: 0.2 }, { id: 'a', parent: 't', from: [1, 0.2], to: [1, 0.5], width: 0.05 }],
+    })));
+    const line = oneLine(await skelevo(['evolve', '--skeleton', 'slab.json', '--eval-timeout', '1', '--steps', '20000', '--workers', '2', '--population', '4', '--generations', '2', '--out', 'run', '--quiet'], cwd));
+    expect(line).toBe('skelevo: --eval-timeout: every evaluation of generation 0 ran out of time (timeout: evaluation took longer than 1 ms): raise the time limit of one evaluation');
+    // a run that failed before its first generation leaves nothing
+    expect(existsSync(join(cwd, 'run'))).toBe(false);
   });
 
   it("a one-bone skeleton names its real fault before its bone count", async () => {
