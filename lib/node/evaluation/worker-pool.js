@@ -13,7 +13,8 @@ import { threadSpecifier } from './thread-engine.js';
 import { SIGNAL, STOP } from './lane.js';
 import { EngineError } from '../../support/errors.js';
 
-const WORKER = new URL('./evaluation-worker.js', import.meta.url).href;
+// a CommonJS door, so that piscina never require()s the ES module (evaluation-worker.cjs says why)
+const WORKER = new URL('./evaluation-worker.cjs', import.meta.url).href;
 
 export const WORKER_POOL_DEFAULTS = Object.freeze({
   /** ms all workers together may take to load the engine at start */
