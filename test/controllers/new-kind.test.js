@@ -41,11 +41,11 @@ describe('a new controller kind: one file and its registry line', () => {
     const copy = copyWithKind({
       file: 'lib/controllers/constant.js', text: KIND, registry: 'lib/controllers/index.js',
       edits: [["import { simbicon } from './simbicon/index.js';\n", "import { simbicon } from './simbicon/index.js';\nimport { constant } from './constant.js';\n"],
-        ["Object.freeze({ 'open-loop': openLoop, cpg, neural, simbicon })", "Object.freeze({ 'open-loop': openLoop, cpg, neural, simbicon, constant })"]],
+        ['  simbicon,\n});', '  simbicon,\n  constant,\n});']],
     });
     dirs.push(copy.dir);
     const { dir, build, changed, generated, after, node, skelevo } = copy;
-    expect(copy.added).toBe(1);
+    expect(copy.added).toBe(2); // its import and its line in the registry
     expect(build.status, build.stderr).toBe(0);
 
     // what changed beyond the two edits is what the build generates

@@ -24,10 +24,10 @@ describe('a new fitness profile: one file and its registry line', () => {
     const copy = copyWithKind({
       file: 'lib/fitness/farthest.js', text: KIND, registry: 'lib/fitness/index.js',
       edits: [["import { TERMS } from './terms.js';\n", "import { TERMS } from './terms.js';\nimport { farthestProfile } from './farthest.js';\n"],
-        ['locomotion: locomotionProfile });', 'locomotion: locomotionProfile, farthest: farthestProfile });']],
+        ['  locomotion: locomotionProfile,\n});', '  locomotion: locomotionProfile,\n  farthest: farthestProfile,\n});']],
     });
     dirs.push(copy.dir);
-    expect(copy.added).toBe(1);
+    expect(copy.added).toBe(2); // its import and its line in the registry
     expect(copy.build.status, copy.build.stderr).toBe(0);
     expect(copy.changed.filter((f) => !copy.generated.has(f))).toEqual(['lib/fitness/farthest.js', 'lib/fitness/index.js']);
 

@@ -56,10 +56,10 @@ describe('a new optimizer: one file and its registry line', () => {
     const copy = copyWithKind({
       file: 'lib/optimizers/random-search.js', text: KIND, registry: 'lib/optimizers/index.js',
       edits: [["import { mapElites } from './map-elites/index.js';\n", "import { mapElites } from './map-elites/index.js';\nimport { randomSearch } from './random-search.js';\n"],
-        ["const REGISTERED = Object.freeze({ ga, cmaes, 'map-elites': mapElites });", "const REGISTERED = Object.freeze({ ga, cmaes, 'map-elites': mapElites, random: randomSearch });"]],
+        ["  'map-elites': mapElites,\n});", "  'map-elites': mapElites,\n  random: randomSearch,\n});"]],
     });
     dirs.push(copy.dir);
-    expect(copy.added).toBe(1);
+    expect(copy.added).toBe(2); // its import and its line in the registry
     expect(copy.build.status, copy.build.stderr).toBe(0);
     expect(copy.changed.filter((f) => !copy.generated.has(f))).toEqual(['lib/optimizers/index.js', 'lib/optimizers/random-search.js']);
     const config = JSON.parse(copy.after['schemas/config.schema.json']);
